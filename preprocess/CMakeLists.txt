@@ -1,0 +1,20 @@
+# Map compilation (offline). CGAL stays inside few translation units here:
+# free_space_cgal.cpp (polygons, simplification, skeleton) and visibility_cgal.cpp.
+find_package(CGAL REQUIRED)
+find_package(octomap REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+file(GLOB FORESIGHT_PREPROCESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(foresight_preprocess STATIC ${FORESIGHT_PREPROCESS_SOURCES})
+add_library(foresight::preprocess ALIAS foresight_preprocess)
+set_target_properties(foresight_preprocess PROPERTIES EXPORT_NAME preprocess OUTPUT_NAME foresight_preprocess)
+target_include_directories(foresight_preprocess PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(foresight_preprocess
+  PUBLIC foresight_runtime foresight_planning
+  PRIVATE CGAL::CGAL octomap yaml-cpp PNG::PNG)
+target_compile_definitions(foresight_preprocess PRIVATE FORESIGHT_VERSION="${PROJECT_VERSION}")
+foresight_set_warnings(foresight_preprocess)
+install(TARGETS foresight_preprocess EXPORT foresightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,57 @@
+#pragma once
+// Robot, human, sensor and graph parameters from the scenario, carried in the
+// compiled artifact so run-time code uses the values the map was compiled for.
+// Defaults are DESIGN.md's.
+#include <vector>
+
+namespace foresight {
+
+struct RobotParameters {
+  double radius_m = 0.25;
+  double speed_mps = 1.0;
+  double fov_deg = 58.0;
+  double range_m = 10.0;
+  double rotate_s = 6.0;
+  // Polygon footprint in the robot frame (Nav2 convention); empty = circle of radius_m.
+  std::vector<std::vector<double>> footprint;
+};
+
+struct HumanParameters {
+  double radius_m = 0.20;
+  double speed_min_mps = 0.5;
+  double speed_max_mps = 1.2;
+  double wait_min_s = 10.0;
+  double wait_max_s = 60.0;
+  int visits = 4;
+};
+
+struct SensorParameters {
+  double false_negative_near = 0.05;  // at distance 0
+  double false_negative_far = 0.15;   // at robot.range_m
+};
+
+struct DynamicObstacleParameters {
+  int count_min = 3;
+  int count_max = 5;
+  double speed_min_mps = 0.5;
+  double speed_max_mps = 1.2;
+  double radius_m = 0.3;
+};
+
+struct GraphParameters {
+  double node_spacing_m = 1.5;
+  // Free-space components smaller than this are ignored (sensor speckle).
+  double min_component_area_m2 = 0.5;
+  // Boundary simplification tolerance in cells (CGAL Polyline_simplification_2).
+  double simplify_tolerance_cells = 0.75;
+};
+
+struct AgentParameters {
+  RobotParameters robot;
+  HumanParameters human;
+  SensorParameters sensor;
+  DynamicObstacleParameters dynamic_obstacles;
+  GraphParameters graph;
+};
+
+}  // namespace foresight

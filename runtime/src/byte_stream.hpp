@@ -1,0 +1,87 @@
+#pragma once
+// Little-endian binary encoding for the artifact. The reader bounds-checks
+// every read, so a malformed payload throws instead of reading past the end.
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace foresight::detail {
+
+class ByteWriter {
+ public:
+  template <typename T>
+  void put(T value) {
+    static_assert(std::is_arithmetic_v<T>);
+    const auto* p = reinterpret_cast<const char*>(&value);
+    bytes_.append(p, sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put<std::uint32_t>(static_cast<std::uint32_t>(s.size()));
+    bytes_.append(s);
+  }
+  template <typename T>
+  void put_array(const std::vector<T>& values) {
+    static_assert(std::is_arithmetic_v<T>);
+    put<std::uint64_t>(values.size());
+    if (!values.empty()) bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+struct MalformedPayload : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class ByteReader {
+ public:
+  ByteReader(const char* data, std::size_t size) : data_(data), size_(size) {}
+
+  template <typename T>
+  T get() {
+    static_assert(std::is_arithmetic_v<T>);
+    need(sizeof(T));
+    T value;
+    std::memcpy(&value, data_ + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return value;
+  }
+  std::string get_string() {
+    const auto n = get<std::uint32_t>();
+    need(n);
+    std::string s(data_ + pos_, n);
+    pos_ += n;
+    return s;
+  }
+  template <typename T>
+  std::vector<T> get_array() {
+    const auto n = get<std::uint64_t>();
+    if (n > (size_ - pos_) / sizeof(T)) throw MalformedPayload("array length exceeds section");
+    std::vector<T> values(static_cast<std::size_t>(n));
+    if (n) std::memcpy(values.data(), data_ + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+    return values;
+  }
+  // A count that must be plausible given the bytes left (each item >= min_item_bytes).
+  std::size_t get_count(std::size_t min_item_bytes) {
+    const auto n = get<std::uint64_t>();
+    if (min_item_bytes > 0 && n > (size_ - pos_) / min_item_bytes) throw MalformedPayload("count exceeds section");
+    return static_cast<std::size_t>(n);
+  }
+  bool at_end() const { return pos_ == size_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (n > size_ - pos_) throw MalformedPayload("read past end of section");
+  }
+  const char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace foresight::detail

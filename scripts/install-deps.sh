@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages foresight builds against. Idempotent: does
+# nothing (and needs no network) when every package is already installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config python3
+  libcgal-dev liboctomap-dev libompl-dev libeigen3-dev
+  libboost-graph-dev libboost-program-options-dev libboost-filesystem-dev
+  libcairo2-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
+  libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Builds the Google Benchmark programs (Release, no tests), runs every
+# benchmarks/*_bench.cpp program with JSON output and regenerates
+# docs/benchmarks.md from the JSON (scripts/benchmarks_to_markdown.py).
+#
+# Usage: scripts/run-benchmarks.sh [extra Google Benchmark flags...]
+#   e.g. scripts/run-benchmarks.sh --benchmark_filter=Find1
+# Environment:
+#   BUILD_DIR    build directory (default: <repo>/build-bench)
+#   REPETITIONS  repetitions per benchmark (default: 3)
+#   JOBS         parallel build jobs (default: nproc)
+#   OUTPUT       markdown file (default: <repo>/docs/benchmarks.md)
+# Progress goes to stderr; the JSON results stay in $BUILD_DIR/benchmark-results/.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${BUILD_DIR:-$root/build-bench}"
+repetitions="${REPETITIONS:-3}"
+jobs="${JOBS:-$(nproc)}"
+output="${OUTPUT:-$root/docs/benchmarks.md}"
+
+log() { echo "run-benchmarks: $*" >&2; }
+
+# The command line as the user would type it again (for the report).
+invocation="scripts/run-benchmarks.sh"
+for a in "$@"; do invocation+=" $(printf '%q' "$a")"; done
+for v in BUILD_DIR REPETITIONS JOBS OUTPUT; do
+  if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
+done
+
+benches=()
+for src in "$root"/benchmarks/*_bench.cpp; do
+  [ -e "$src" ] || continue
+  benches+=("$(basename "$src" .cpp)")
+done
+if [ ${#benches[@]} -eq 0 ]; then
+  log "no benchmarks/*_bench.cpp found"
+  exit 1
+fi
+
+cached_type=""
+if [ -f "$build_dir/CMakeCache.txt" ]; then
+  cached_type="$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build_dir/CMakeCache.txt")"
+fi
+if [ "$cached_type" != "Release" ]; then
+  log "configuring $build_dir (Release, no tests)"
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DFORESIGHT_BUILD_TESTS=OFF \
+    -DFORESIGHT_BUILD_BENCHMARKS=ON >&2
+fi
+log "building ${benches[*]} in $build_dir (-j$jobs)"
+cmake --build "$build_dir" -j"$jobs" --target "${benches[@]}" >&2
+
+results="$build_dir/benchmark-results"
+mkdir -p "$results"
+rm -f "$results"/*.json
+json_files=()
+bench_commands=()
+for b in "${benches[@]}"; do
+  bin="$build_dir/benchmarks/$b"
+  json="$results/$b.json"
+  args=(--benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true
+        --benchmark_out_format=json --benchmark_out="$json" "$@")
+  log "running $b (console progress below, JSON to $json)"
+  # Console table on stderr for progress; the JSON file is what the report uses.
+  "$bin" --benchmark_format=console "${args[@]}" >&2
+  json_files+=("$json")
+  bench_commands+=(--bench-command "benchmarks/$b ${args[*]/#--benchmark_out=*/--benchmark_out=$b.json}")
+done
+
+source_rev=""
+if rev="$(git -C "$root" rev-parse --short HEAD 2>/dev/null)"; then
+  source_rev="git commit $rev (working tree may differ)"
+fi
+
+log "writing $output"
+python3 "$root/scripts/benchmarks_to_markdown.py" \
+  --command "$invocation" "${bench_commands[@]}" \
+  --nproc "$(nproc)" --build-type Release --source "$source_rev" \
+  --output "$output" "${json_files[@]}"
+log "done"

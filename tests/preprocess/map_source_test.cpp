@@ -1,0 +1,641 @@
+// Golden tests for ROS map loading (nav2 map_io semantics) and OctoMap
+// projection, plus one test per broken input. Fixtures: tests/fixtures/maps
+// (binary images from tests/fixtures/make_fixtures.py, 4 x 3 pixels).
+#include "foresight/preprocess/map_source.hpp"
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "foresight/runtime/checksum.hpp"
+#include "foresight/runtime/input_error.hpp"
+#include "test_paths.hpp"
+
+namespace foresight {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string map_fixture(const std::string& name) { return test::fixtures_dir() + "/maps/" + name; }
+
+// The grid as text, TOP row first (like the image): O occupied, F free, U unknown.
+std::vector<std::string> rows_top_first(const OccupancyGrid& g) {
+  std::vector<std::string> rows;
+  for (int y = g.height_cells - 1; y >= 0; --y) {
+    std::string row;
+    for (int x = 0; x < g.width_cells; ++x) {
+      switch (g.at(x, y)) {
+        case CellState::kFree:
+          row += 'F';
+          break;
+        case CellState::kOccupied:
+          row += 'O';
+          break;
+        case CellState::kUnknown:
+          row += 'U';
+          break;
+      }
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+using Rows = std::vector<std::string>;
+
+// The grey fixture (GREY in make_fixtures.py) under nav2's defaults.
+const Rows kGreyTrinary = {"OFFU", "FUOU", "FFFO"};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+// Runs `f`, expects an InputError, checks it is one line, and returns it.
+std::optional<InputError> catch_input_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
+    return std::nullopt;
+  }
+  ADD_FAILURE() << "expected InputError, nothing was thrown";
+  return std::nullopt;
+}
+
+std::optional<InputError> ros_map_error(const std::string& yaml) {
+  return catch_input_error([&] { load_ros_map(yaml); });
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// ------------------------------------------------------------- golden maps
+
+TEST(MapSource, PgmP5TrinaryGolden) {
+  const LoadedMap m = load_ros_map(map_fixture("grey_p5.yaml"));
+  EXPECT_EQ(m.grid.width_cells, 4);
+  EXPECT_EQ(m.grid.height_cells, 3);
+  EXPECT_EQ(m.grid.cell_count(), 12u);
+  EXPECT_DOUBLE_EQ(m.grid.resolution_m, 0.5);
+  EXPECT_EQ(rows_top_first(m.grid), kGreyTrinary);
+  EXPECT_EQ(m.source_path, map_fixture("grey_p5.yaml"));
+}
+
+TEST(MapSource, PgmP2MatchesP5) {
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_p2.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, OptionalKeysTakeNav2Defaults) {
+  // negate 0, occupied_thresh 0.65, free_thresh 0.196, mode trinary: pixel
+  // 205 (occ 0.19608) stays unknown and 206 (occ 0.192) is free.
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_defaults.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, PngGreyMatchesPgm) {
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_png.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, InterlacedPngMatchesPgm) {
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_interlaced.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, SixteenBitImagesAreScaledTo8Bit) {
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey16.yaml")).grid), kGreyTrinary);
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey16_png.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, PgmMaxvalBelow255IsScaled) {
+  // maxval 15: 0 -> black, 15 -> white, 7 -> shade 0.467 (unknown).
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_maxval15.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, PngRgbaTrinaryAveragesOpacityIn) {
+  // nav2 (trinary): shade = mean(R, G, B, opacity). Pure red (255,0,0,255)
+  // -> shade 0.5 -> unknown; transparent black -> shade 0 -> occupied;
+  // transparent white -> shade 0.75 -> unknown; half-transparent white -> free.
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("rgba_trinary.yaml")).grid),
+            (Rows{"OFUU", "FOUO", "FFFO"}));
+}
+
+TEST(MapSource, PngRgbaScaleTransparentIsUnknown) {
+  // nav2 (scale): any transparency -> unknown; otherwise shade = mean(R, G, B);
+  // red -> occ 0.667 -> occupied; grey 100 (occ 0.608) is a probability -> unknown.
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("rgba_scale.yaml")).grid),
+            (Rows{"OFUO", "FUUO", "FFUO"}));
+}
+
+TEST(MapSource, PalettePngWithTransparency) {
+  // index 0 black, 1 white, 2 transparent white; scale mode.
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("palette.yaml")).grid),
+            (Rows{"OFFU", "FUOU", "FFFO"}));
+}
+
+TEST(MapSource, NegateInvertsTheShade) {
+  const Rows expected = {"FOOO", "OUUU", "OOOF"};
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("negate.yaml")).grid), expected);
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("negate_bool.yaml")).grid), expected);
+}
+
+TEST(MapSource, ScaleModeIsCaseInsensitiveAndInBetweenIsUnknown) {
+  // Grey 128 (occ 0.498) would be a probability in nav2; we keep it unknown.
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("scale_grey.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, RawModeUsesPixelValues) {
+  // RAW in make_fixtures.py: 0 free, 100 occupied, anything else unknown.
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("raw.yaml")).grid),
+            (Rows{"FOUU", "OFUU", "FFUO"}));
+}
+
+TEST(MapSource, OriginIsLowerLeftCornerAndTopImageRowIsTopGridRow) {
+  const LoadedMap m = load_ros_map(map_fixture("grey_p5.yaml"));
+  const OccupancyGrid& g = m.grid;
+  EXPECT_DOUBLE_EQ(g.origin_x_m, -1.0);
+  EXPECT_DOUBLE_EQ(g.origin_y_m, 2.0);
+  EXPECT_DOUBLE_EQ(g.cell_center_x_m(0), -1.0 + 0.25);
+  EXPECT_DOUBLE_EQ(g.cell_center_y_m(0), 2.0 + 0.25);
+  // Top-left pixel (black) is cell (0, height-1); bottom-right (black) is (3, 0).
+  EXPECT_EQ(g.at(0, 2), CellState::kOccupied);
+  EXPECT_EQ(g.at(3, 0), CellState::kOccupied);
+  EXPECT_EQ(g.at(0, 0), CellState::kFree);
+  EXPECT_EQ(g.at(3, 2), CellState::kUnknown);
+  // World point inside the bottom-right cell.
+  EXPECT_EQ(g.world_to_cell_x(-1.0 + 3.6 / 2), 3);
+  EXPECT_EQ(g.world_to_cell_y(2.1), 0);
+  EXPECT_DOUBLE_EQ(g.width_m(), 2.0);
+  EXPECT_DOUBLE_EQ(g.height_m(), 1.5);
+}
+
+TEST(MapSource, RelativeImagePathResolvesAgainstYamlFolder) {
+  const LoadedMap m = load_ros_map(map_fixture("nested/relative.yaml"));
+  EXPECT_EQ(rows_top_first(m.grid), kGreyTrinary);
+  EXPECT_EQ(fs::weakly_canonical(m.image_path), fs::weakly_canonical(map_fixture("grey_p5.pgm")));
+}
+
+TEST(MapSource, AbsoluteImagePathIsUsedAsIs) {
+  const std::string dir = test::make_temp_dir("abs-image");
+  const std::string yaml = dir + "/map.yaml";
+  write_file(yaml, "image: " + map_fixture("grey_p5.pgm") +
+                       "\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\n");
+  const LoadedMap m = load_ros_map(yaml);
+  EXPECT_EQ(rows_top_first(m.grid), kGreyTrinary);
+  EXPECT_EQ(m.image_path, fs::path(map_fixture("grey_p5.pgm")).lexically_normal().string());
+}
+
+TEST(MapSource, UnknownKeysAreIgnoredLikeNav2) {
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("extra_keys.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, ContentHashCoversYamlTextThenImageBytes) {
+  const std::string yaml = map_fixture("grey_p5.yaml");
+  const LoadedMap m = load_ros_map(yaml);
+  const std::string yaml_text = read_file(yaml);
+  const std::string image = read_file(map_fixture("grey_p5.pgm"));
+  EXPECT_EQ(m.content_hash, fnv1a64(image, fnv1a64(yaml_text)));
+
+  // A different YAML text (same image) changes the hash.
+  const std::string dir = test::make_temp_dir("hash");
+  fs::copy_file(map_fixture("grey_p5.pgm"), dir + "/grey_p5.pgm");
+  write_file(dir + "/map.yaml", yaml_text + "# a comment\n");
+  EXPECT_NE(load_ros_map(dir + "/map.yaml").content_hash, m.content_hash);
+}
+
+TEST(MapSource, LoadMapDispatchesOnExtension) {
+  EXPECT_EQ(rows_top_first(load_map(map_fixture("grey_p5.yaml"), {}).grid), kGreyTrinary);
+  const std::string dir = test::make_temp_dir("dispatch");
+  write_file(dir + "/map.pgm", read_file(map_fixture("grey_p5.pgm")));
+  auto e = catch_input_error([&] { load_map(dir + "/map.pgm", {}); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), dir + "/map.pgm");
+  EXPECT_TRUE(contains(e->problem(), "unsupported map file type")) << e->what();
+}
+
+// ------------------------------------------------------------- broken maps
+
+TEST(MapSource, MissingYamlFile) {
+  const std::string path = map_fixture("broken/does_not_exist.yaml");
+  auto e = ros_map_error(path);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), path);
+  EXPECT_EQ(e->field(), "");
+  EXPECT_TRUE(contains(e->problem(), "not found")) << e->what();
+}
+
+TEST(MapSource, MissingImage) {
+  const std::string yaml = map_fixture("broken/missing_image.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "does_not_exist.pgm")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "not found")) << e->what();
+}
+
+TEST(MapSource, TextFileNamedPgmIsNotAnImage) {
+  const std::string yaml = map_fixture("broken/not_an_image.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "not a PGM (P2/P5) or PNG image")) << e->what();
+}
+
+TEST(MapSource, TruncatedPgmP5) {
+  const std::string yaml = map_fixture("broken/truncated.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "truncated PGM: pixel data has 5 of 12 bytes")) << e->what();
+}
+
+TEST(MapSource, TruncatedPgmP2) {
+  const std::string yaml = map_fixture("broken/truncated_p2.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "truncated PGM")) << e->what();
+}
+
+TEST(MapSource, TruncatedPng) {
+  const std::string yaml = map_fixture("broken/truncated_png.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "invalid PNG")) << e->what();
+}
+
+TEST(MapSource, PngWithBadCrc) {
+  auto e = ros_map_error(map_fixture("broken/corrupt_png.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "invalid PNG")) << e->what();
+}
+
+TEST(MapSource, ColourPpmIsNotSupported) {
+  auto e = ros_map_error(map_fixture("broken/colour_ppm.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "unsupported PNM type P6")) << e->what();
+}
+
+TEST(MapSource, PgmValueAboveMaxval) {
+  auto e = ros_map_error(map_fixture("broken/value_above_maxval.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "above maxval 15")) << e->what();
+}
+
+TEST(MapSource, YamlWithoutResolution) {
+  const std::string yaml = map_fixture("broken/no_resolution.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "resolution");
+  EXPECT_TRUE(contains(e->problem(), "required key is missing")) << e->what();
+}
+
+TEST(MapSource, ResolutionZero) {
+  const std::string yaml = map_fixture("broken/resolution_zero.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "resolution");
+  EXPECT_TRUE(contains(e->problem(), "must be > 0 (got 0)")) << e->what();
+}
+
+TEST(MapSource, ResolutionNegativeNamesLineAndColumn) {
+  const std::string yaml = map_fixture("broken/resolution_negative.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "resolution");
+  EXPECT_EQ(e->problem(), "must be > 0 (got -0.1) at line 2:13");
+  EXPECT_EQ(std::string(e->what()), yaml + ": resolution: must be > 0 (got -0.1) at line 2:13");
+}
+
+TEST(MapSource, ResolutionNotANumber) {
+  auto e = ros_map_error(map_fixture("broken/resolution_string.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "resolution");
+  EXPECT_TRUE(contains(e->problem(), "must be a number (got 'fine')")) << e->what();
+}
+
+TEST(MapSource, ImageOverPixelLimitIsRejectedFromTheHeader) {
+  // huge.pgm claims 10000 x 10000 but holds only 64 pixel bytes: the limit
+  // must be reported, not truncation, so the header is checked first.
+  const std::string yaml = map_fixture("broken/huge.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "10000 x 10000")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "limit of " + std::to_string(kMaxMapPixels))) << e->what();
+}
+
+TEST(MapSource, PngOverPixelLimitIsRejectedFromTheHeader) {
+  // A valid IHDR claiming 8000 x 8000 (64 M pixels) and no image data.
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  std::string ihdr("IHDR", 4);
+  const unsigned char dims[13] = {0, 0, 0x1f, 0x40, 0, 0, 0x1f, 0x40, 8, 0, 0, 0, 0};
+  ihdr.append(reinterpret_cast<const char*>(dims), sizeof dims);
+  const std::uint32_t crc = crc32(ihdr.data(), ihdr.size());
+  png.append(std::string("\0\0\0\x0d", 4)).append(ihdr);
+  for (int shift = 24; shift >= 0; shift -= 8)
+    png.push_back(static_cast<char>((crc >> shift) & 0xFF));
+  const std::string dir = test::make_temp_dir("huge-png");
+  write_file(dir + "/huge.png", png);
+  write_file(dir + "/map.yaml", "image: huge.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  auto e = ros_map_error(dir + "/map.yaml");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "8000 x 8000")) << e->what();
+}
+
+TEST(MapSource, MapWithoutFreeSpace) {
+  const std::string yaml = map_fixture("no_free.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "no free cells")) << e->what();
+}
+
+TEST(MapSource, MalformedYamlSyntax) {
+  const std::string yaml = map_fixture("broken/malformed.yaml");
+  auto e = ros_map_error(yaml);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), yaml);
+  EXPECT_EQ(e->field(), "");
+  EXPECT_TRUE(contains(e->problem(), "invalid YAML")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), " at line ")) << e->what();
+}
+
+TEST(MapSource, RotatedOriginIsRejected) {
+  auto e = ros_map_error(map_fixture("broken/rotated.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "origin");
+  EXPECT_TRUE(contains(e->problem(), "yaw must be 0 (rotated maps are not supported")) << e->what();
+}
+
+TEST(MapSource, OriginNeedsThreeElements) {
+  auto e = ros_map_error(map_fixture("broken/origin_two.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "origin");
+  EXPECT_TRUE(contains(e->problem(), "3 numbers")) << e->what();
+}
+
+TEST(MapSource, FreeThresholdMustBeBelowOccupied) {
+  auto e = ros_map_error(map_fixture("broken/thresholds_swapped.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "free_thresh");
+  EXPECT_TRUE(contains(e->problem(), "must be < occupied_thresh")) << e->what();
+}
+
+TEST(MapSource, ThresholdOutsideUnitInterval) {
+  auto e = ros_map_error(map_fixture("broken/threshold_range.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "occupied_thresh");
+  EXPECT_TRUE(contains(e->problem(), "must be in [0, 1] (got 1.5)")) << e->what();
+}
+
+TEST(MapSource, UnknownMode) {
+  auto e = ros_map_error(map_fixture("broken/bad_mode.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "mode");
+  EXPECT_TRUE(contains(e->problem(), "trinary, scale or raw")) << e->what();
+}
+
+TEST(MapSource, MissingImageKey) {
+  auto e = ros_map_error(map_fixture("broken/no_image.yaml"));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "image");
+  EXPECT_TRUE(contains(e->problem(), "required key is missing")) << e->what();
+}
+
+TEST(MapSource, EmptyAndNonMappingYaml) {
+  const std::string dir = test::make_temp_dir("empty-yaml");
+  write_file(dir + "/empty.yaml", "");
+  write_file(dir + "/list.yaml", "- 1\n- 2\n");
+  for (const char* name : {"/empty.yaml", "/list.yaml"}) {
+    auto e = ros_map_error(dir + name);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->file(), dir + name);
+    EXPECT_TRUE(contains(e->problem(), "expected a mapping")) << e->what();
+  }
+}
+
+TEST(MapSource, GarbageBytesNeverCrash) {
+  // Every prefix of valid images must load or fail with InputError.
+  const std::string dir = test::make_temp_dir("prefixes");
+  write_file(dir + "/map.yaml", "image: img\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  for (const char* source : {"grey_p5.pgm", "grey_p2.pgm", "grey.png", "rgba.png", "palette.png",
+                             "grey_interlaced.png"}) {
+    const std::string bytes = read_file(map_fixture(source));
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+      write_file(dir + "/img", bytes.substr(0, n));
+      try {
+        load_ros_map(dir + "/map.yaml");
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "image") << source << " prefix " << n << ": " << e.what();
+      }
+    }
+  }
+}
+
+// ------------------------------------------------------------- OctoMap
+
+// A 4 m x 3 m room at 0.1 m: free air over x in [0, 3), z in [0, 2) except
+// under/at the table top, a wall of occupied voxels at x in [3.9, 4.0) for
+// z in [0, 2), a table top occupied only at z in [1.5, 1.6) over x, y in
+// [1, 2); nothing at all (unknown) for x in [3.0, 3.9).
+class OctomapProjectionTest : public ::testing::Test {
+ protected:
+  static constexpr double kRes = 0.1;
+
+  void SetUp() override {
+    dir_ = test::make_temp_dir("octomap");
+    octomap::OcTree tree(kRes);
+    auto centre = [](int i) { return (i + 0.5) * kRes; };
+    for (int ix = 0; ix < 40; ++ix) {
+      for (int iy = 0; iy < 30; ++iy) {
+        for (int iz = 0; iz < 20; ++iz) {
+          const octomap::point3d p(static_cast<float>(centre(ix)), static_cast<float>(centre(iy)),
+                                   static_cast<float>(centre(iz)));
+          const bool table = ix >= 10 && ix < 20 && iy >= 10 && iy < 20 && iz == 15;
+          if (ix == 39 || table) {
+            tree.updateNode(p, true);
+          } else if (ix < 30) {
+            tree.updateNode(p, false);
+          }
+        }
+      }
+    }
+    tree.updateInnerOccupancy();
+    ASSERT_TRUE(tree.write(ot_path()));
+    ASSERT_TRUE(tree.writeBinary(bt_path()));
+    // Pruning merged uniform air into leaves larger than one voxel, so the
+    // projection must spread a leaf over several cells.
+    int large_leaves = 0;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      large_leaves += it.getSize() > 1.5 * kRes ? 1 : 0;
+    }
+    ASSERT_GT(large_leaves, 0);
+  }
+
+  std::string bt_path() const { return dir_ + "/room.bt"; }
+  std::string ot_path() const { return dir_ + "/room.ot"; }
+
+  static OctomapProjection band(double z_min, double z_max, double res = 0.0) {
+    OctomapProjection p;
+    p.z_min_m = z_min;
+    p.z_max_m = z_max;
+    p.resolution_m = res;
+    return p;
+  }
+
+  std::string dir_;
+};
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapLowBandBtAndOt) {
+  for (const std::string& path : {bt_path(), ot_path()}) {
+    SCOPED_TRACE(path);
+    const LoadedMap m = load_octomap(path, band(0.0, 1.0));
+    const OccupancyGrid& g = m.grid;
+    ASSERT_EQ(g.width_cells, 40);
+    ASSERT_EQ(g.height_cells, 30);
+    EXPECT_NEAR(g.resolution_m, kRes, 1e-12);
+    EXPECT_NEAR(g.origin_x_m, 0.0, 1e-9);
+    EXPECT_NEAR(g.origin_y_m, 0.0, 1e-9);
+    EXPECT_EQ(m.source_path, path);
+    EXPECT_EQ(m.content_hash, fnv1a64(read_file(path)));
+    for (int y = 0; y < 30; ++y) {
+      EXPECT_EQ(g.at(39, y), CellState::kOccupied) << "wall at y " << y;
+      EXPECT_EQ(g.at(0, y), CellState::kFree);
+      EXPECT_EQ(g.at(29, y), CellState::kFree);
+      for (int x = 30; x < 39; ++x) EXPECT_EQ(g.at(x, y), CellState::kUnknown) << x << "," << y;
+    }
+    // Below the table top: free air.
+    EXPECT_EQ(g.at(15, 15), CellState::kFree);
+    EXPECT_EQ(g.at(10, 10), CellState::kFree);
+  }
+}
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapTableOnlyInsideTheBand) {
+  for (const std::string& path : {bt_path(), ot_path()}) {
+    SCOPED_TRACE(path);
+    const OccupancyGrid high = load_octomap(path, band(1.2, 2.0)).grid;
+    for (int x = 10; x < 20; ++x) {
+      for (int y = 10; y < 20; ++y) EXPECT_EQ(high.at(x, y), CellState::kOccupied) << x << "," << y;
+    }
+    EXPECT_EQ(high.at(9, 15), CellState::kFree);
+    EXPECT_EQ(high.at(20, 15), CellState::kFree);
+    EXPECT_EQ(high.at(39, 0), CellState::kOccupied);
+    EXPECT_EQ(high.at(35, 0), CellState::kUnknown);
+
+    // A band that only touches the table top (z = 1.6) does not include it.
+    const OccupancyGrid touching = load_octomap(path, band(1.6, 2.0)).grid;
+    EXPECT_EQ(touching.at(15, 15), CellState::kFree);
+    // A band that cuts into it does.
+    EXPECT_EQ(load_octomap(path, band(1.55, 2.0)).grid.at(15, 15), CellState::kOccupied);
+  }
+}
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapCoarserGridResolution) {
+  const OccupancyGrid g = load_octomap(bt_path(), band(1.2, 2.0, 0.2)).grid;
+  ASSERT_EQ(g.width_cells, 20);
+  ASSERT_EQ(g.height_cells, 15);
+  EXPECT_DOUBLE_EQ(g.resolution_m, 0.2);
+  EXPECT_EQ(g.at(19, 7), CellState::kOccupied);  // x in [3.8, 4.0) holds the wall
+  EXPECT_EQ(g.at(15, 7), CellState::kUnknown);   // x in [3.0, 3.2): nothing
+  EXPECT_EQ(g.at(7, 7), CellState::kOccupied);   // the table
+  EXPECT_EQ(g.at(2, 2), CellState::kFree);
+}
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapFinerGridResolution) {
+  const OccupancyGrid g = load_octomap(ot_path(), band(0.0, 1.0, 0.05)).grid;
+  ASSERT_EQ(g.width_cells, 80);
+  ASSERT_EQ(g.height_cells, 60);
+  for (int y = 0; y < 60; y += 7) {
+    EXPECT_EQ(g.at(79, y), CellState::kOccupied);
+    EXPECT_EQ(g.at(78, y), CellState::kOccupied);
+    EXPECT_EQ(g.at(77, y), CellState::kUnknown);
+    EXPECT_EQ(g.at(59, y), CellState::kFree);
+    EXPECT_EQ(g.at(60, y), CellState::kUnknown);
+  }
+}
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapLoadMapDispatches) {
+  EXPECT_EQ(load_map(bt_path(), band(0.0, 1.0)).grid.width_cells, 40);
+  EXPECT_EQ(load_map(ot_path(), band(0.0, 1.0)).grid.width_cells, 40);
+}
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapBandWithoutFreeSpace) {
+  auto e = catch_input_error([&] { load_octomap(bt_path(), band(2.5, 3.0)); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), bt_path());
+  EXPECT_TRUE(contains(e->problem(), "no free cells")) << e->what();
+}
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapEmptyBandIsRejected) {
+  auto e = catch_input_error([&] { load_octomap(bt_path(), band(1.0, 1.0)); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->field(), "--z-min");
+  EXPECT_TRUE(contains(e->problem(), "must be < --z-max")) << e->what();
+}
+
+TEST_F(OctomapProjectionTest, MapSourceOctomapBrokenFilesNeverCrash) {
+  // Every prefix of both files, and a text file named .bt/.ot.
+  for (const std::string& path : {bt_path(), ot_path()}) {
+    const std::string bytes = read_file(path);
+    const std::string ext = fs::path(path).extension().string();
+    const std::string broken = dir_ + "/broken" + ext;
+    write_file(broken, "this is not an octree\n");
+    auto e = catch_input_error([&] { load_octomap(broken, band(0.0, 1.0)); });
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->file(), broken);
+    for (std::size_t n = 0; n + 1 < bytes.size(); n += 1 + n / 7) {
+      write_file(broken, bytes.substr(0, n));
+      auto err = catch_input_error([&] { load_octomap(broken, band(0.0, 1.0)); });
+      ASSERT_TRUE(err) << ext << " prefix " << n;
+      EXPECT_EQ(err->file(), broken);
+    }
+    // Flipped bytes inside the node data: load or InputError, never a crash.
+    for (std::size_t i = bytes.size() / 2; i < bytes.size(); i += 97) {
+      std::string flipped = bytes;
+      flipped[i] = static_cast<char>(flipped[i] ^ 0x5A);
+      write_file(broken, flipped);
+      try {
+        load_octomap(broken, band(0.0, 1.0));
+      } catch (const InputError&) {
+      }
+    }
+  }
+  auto missing = catch_input_error([&] { load_octomap(dir_ + "/none.bt", band(0.0, 1.0)); });
+  ASSERT_TRUE(missing);
+  EXPECT_TRUE(contains(missing->problem(), "not found"));
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,28 @@
+#include "test_paths.hpp"
+
+#include <atomic>
+#include <filesystem>
+#include <random>
+
+#include <unistd.h>
+
+namespace foresight::test {
+
+std::string source_dir() { return FORESIGHT_SOURCE_DIR; }
+std::string fixtures_dir() { return FORESIGHT_FIXTURES_DIR; }
+std::string shared_maps_dir() { return FORESIGHT_SHARED_MAPS_DIR; }
+bool have_shared_maps() { return FORESIGHT_HAVE_SHARED_MAPS != 0; }
+std::string foresight_binary() { return FORESIGHT_BINARY; }
+
+std::string make_temp_dir(const std::string& tag) {
+  static std::atomic<int> counter{0};
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() /
+                 ("foresight-test-" + tag + "-" + std::to_string(::getpid()) + "-" +
+                  std::to_string(counter++));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+}  // namespace foresight::test

@@ -1,0 +1,165 @@
+// End-to-end tests of the `foresight` binary: help and version, compile ->
+// info/export/render, byte-identical artifacts, and one clear line with exit
+// code 2 (and no output file) for every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_paths.hpp"
+
+namespace foresight {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class Cli : public testing::Test {
+ protected:
+  void SetUp() override { dir_ = test::make_temp_dir("cli"); }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun run(const std::string& args) {
+    const fs::path out = fs::path(dir_) / "stdout.txt", err = fs::path(dir_) / "stderr.txt";
+    const std::string cmd = "'" + test::foresight_binary() + "' " + args + " > '" + out.string() + "' 2> '" +
+                            err.string() + "' < /dev/null";
+    const int status = std::system(cmd.c_str());
+    CliRun r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  static std::string data(const std::string& rel) { return test::source_dir() + "/data/" + rel; }
+  static std::string fixture(const std::string& rel) { return test::fixtures_dir() + "/" + rel; }
+
+  // Bad input: exit 2, exactly one line on stderr naming `mention`, no output file.
+  void expect_bad_input(const std::string& input, const std::string& mention) {
+    const std::string out = path("bad.fsm");
+    const CliRun r = run("compile '" + input + "' -o '" + out + "' --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(mention), std::string::npos) << "expected '" << mention << "' in: " << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& f : fs::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << f.path();
+  }
+
+  std::string dir_;
+};
+
+TEST_F(Cli, HelpAndVersion) {
+  CliRun r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("compile"), std::string::npos);
+  r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out.rfind("foresight ", 0), 0u);
+  for (const char* cmd : {"compile", "info", "export", "render"}) {
+    r = run(std::string(cmd) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_FALSE(r.out.empty()) << cmd;
+  }
+  EXPECT_EQ(run("").exit_code, 2);
+  EXPECT_EQ(run("frobnicate").exit_code, 2);
+  EXPECT_EQ(run("compile").exit_code, 2);
+  EXPECT_EQ(run("compile --no-such-flag x").exit_code, 2);
+}
+
+TEST_F(Cli, CompileInfoExportRenderFind1) {
+  const std::string out = path("find1.fsm");
+  CliRun r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("[compile]"), std::string::npos) << "progress goes to stderr";
+  EXPECT_TRUE(r.out.empty());
+
+  r = run("info '" + out + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto info = nlohmann::json::parse(r.out);
+  for (const char* key : {"format_version", "nodes", "edges", "robot_edges", "human_only_edges", "free_cells",
+                          "components", "max_cell_to_node_m", "mean_visible_nodes"}) {
+    EXPECT_TRUE(info.contains(key)) << key;
+  }
+  EXPECT_EQ(info["format_version"], 1);
+  EXPECT_GT(info["nodes"].get<int>(), 100);
+  EXPECT_GT(info["human_only_edges"].get<int>(), 0) << "find1 has a passage only a person fits through";
+  EXPECT_EQ(info["components"], 1);
+  EXPECT_LE(info["max_cell_to_node_m"].get<double>(), 1.5 * 1.5);
+  EXPECT_EQ(info["edges"].get<int>(), info["robot_edges"].get<int>() + info["human_only_edges"].get<int>() +
+                                          info["impassable_edges"].get<int>());
+
+  r = run("export '" + out + "' --format json -o '" + path("g.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto graph = nlohmann::json::parse(slurp(path("g.json")));
+  EXPECT_EQ(graph["nodes"].size(), info["nodes"].get<std::size_t>());
+  EXPECT_EQ(graph["edges"].size(), info["edges"].get<std::size_t>());
+  EXPECT_EQ(graph["visibility"].size(), info["nodes"].get<std::size_t>());
+
+  r = run("export '" + out + "' --format graphml -o '" + path("g.graphml") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(path("g.graphml")).find("<graphml"), std::string::npos);
+
+  r = run("render '" + out + "' -o '" + path("g.png") + "' --node 10");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(path("g.png")).substr(1, 3), "PNG");
+  r = run("render '" + out + "' -o '" + path("g.svg") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(Cli, ArtifactIsByteIdenticalAcrossRunsAndThreadCounts) {
+  const std::string a = path("a.fsm"), b = path("b.fsm");
+  ASSERT_EQ(run("compile '" + data("find2/scenario.yaml") + "' -o '" + a + "' -q --threads 1").exit_code, 0);
+  ASSERT_EQ(run("compile '" + data("find2/scenario.yaml") + "' -o '" + b + "' -q --threads 2").exit_code, 0);
+  EXPECT_EQ(slurp(a), slurp(b));
+}
+
+TEST_F(Cli, BareMapYamlCompilesWithDefaults) {
+  const std::string out = path("bare.fsm");
+  const CliRun r = run("compile '" + data("follow/map.yaml") + "' -o '" + out + "' -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CliRun info = run("info '" + out + "' --json");
+  EXPECT_EQ(nlohmann::json::parse(info.out)["destinations"], 0);
+}
+
+TEST_F(Cli, MissingFile) { expect_bad_input(path("nope.yaml"), "nope.yaml"); }
+TEST_F(Cli, NotAnImage) { expect_bad_input(fixture("maps/broken/not_an_image.yaml"), "image"); }
+TEST_F(Cli, TruncatedPgm) { expect_bad_input(fixture("maps/broken/truncated.yaml"), "image"); }
+TEST_F(Cli, YamlWithoutResolution) { expect_bad_input(fixture("maps/broken/no_resolution.yaml"), "resolution"); }
+TEST_F(Cli, ZeroResolution) { expect_bad_input(fixture("maps/broken/resolution_zero.yaml"), "resolution"); }
+TEST_F(Cli, NegativeResolution) { expect_bad_input(fixture("maps/broken/resolution_negative.yaml"), "resolution"); }
+TEST_F(Cli, ImageOverSizeLimit) { expect_bad_input(fixture("maps/broken/huge.yaml"), "image"); }
+TEST_F(Cli, MapWithNoFreeSpace) { expect_bad_input(fixture("maps/no_free.yaml"), "image"); }
+TEST_F(Cli, DestinationInAWall) { expect_bad_input(fixture("cli/destination_in_wall.yaml"), "destinations[1] (wall)"); }
+TEST_F(Cli, DestinationOutsideTheMap) { expect_bad_input(fixture("cli/destination_outside.yaml"), "outside the map"); }
+TEST_F(Cli, UnknownScenarioKey) { expect_bad_input(fixture("scenarios/broken/unknown_key.yaml"), "robot.raduis_m"); }
+TEST_F(Cli, MalformedYaml) { expect_bad_input(fixture("scenarios/broken/malformed.yaml"), "malformed.yaml"); }
+
+TEST_F(Cli, CorruptArtifactIsRejectedByEveryReader) {
+  const std::string bad = path("bad.fsm");
+  std::ofstream(bad) << "FSIGHTMP but not really";
+  for (const std::string& cmd : {"info '" + bad + "'", "export '" + bad + "' --format json -o '" + path("x.json") + "'",
+                                 "render '" + bad + "' -o '" + path("x.png") + "'"}) {
+    const CliRun r = run(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_NE(r.err.find("bad.fsm"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("x.json")));
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,19 @@
+# The `foresight` CLI: one binary, one file per subcommand, each a thin layer
+# over the libraries. Rendering (Cairo) lives here because only tools draw.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(nlohmann_json REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+file(GLOB FORESIGHT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM FORESIGHT_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# The subcommands as a library so tests can call them in-process too.
+add_library(foresight_cli STATIC ${FORESIGHT_TOOL_SOURCES})
+target_include_directories(foresight_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(foresight_cli PUBLIC foresight_preprocess foresight_planning foresight_runtime
+  PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json Boost::program_options)
+target_compile_definitions(foresight_cli PRIVATE FORESIGHT_VERSION="${PROJECT_VERSION}")
+foresight_set_warnings(foresight_cli)
+add_executable(foresight main.cpp)
+target_link_libraries(foresight PRIVATE foresight_cli)
+foresight_set_warnings(foresight)
+install(TARGETS foresight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

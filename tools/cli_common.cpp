@@ -1,0 +1,43 @@
+#include "cli_common.hpp"
+
+#include <boost/program_options/errors.hpp>
+#include <iostream>
+
+#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/input_error.hpp"
+
+namespace foresight::cli {
+
+int guarded(const std::string& command, std::ostream& err, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    err << "foresight " << command << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ArtifactError& e) {
+    err << "foresight " << command << ": " << e.what() << "\n";
+    return e.code() == ArtifactErrorCode::kCannotWrite ? kExitFailure : kExitBadInput;
+  } catch (const UsageError& e) {
+    err << "foresight " << command << ": " << e.what() << " (see `foresight " << command << " --help`)\n";
+    return kExitBadInput;
+  } catch (const boost::program_options::error& e) {
+    err << "foresight " << command << ": " << e.what() << " (see `foresight " << command << " --help`)\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "foresight " << command << ": internal error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+CompiledMap load_compiled(const std::string& path) { return load_artifact(path); }
+
+void StderrProgress::report(std::string_view stage, double fraction) {
+  if (quiet_) return;
+  if (fraction <= 0.0) {
+    err_ << "[" << prefix_ << "] " << stage << " ..." << std::flush;
+  } else if (fraction >= 1.0) {
+    err_ << " done\n" << std::flush;
+  }
+}
+
+}  // namespace foresight::cli

@@ -1,0 +1,62 @@
+// foresight compile <scenario.yaml | map.yaml | map.bt | map.ot> -o OUT
+#include <boost/program_options.hpp>
+#include <iomanip>
+#include <ostream>
+
+#include "cli_common.hpp"
+#include "foresight/preprocess/compile_map.hpp"
+#include "foresight/runtime/artifact.hpp"
+
+namespace po = boost::program_options;
+
+namespace foresight::cli {
+
+int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("compile", err, [&] {
+    po::options_description visible("foresight compile <scenario.yaml | map.yaml | map.bt | map.ot> -o OUT");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("output,o", po::value<std::string>(), "compiled map to write (written atomically)")
+        ("z-min", po::value<double>(), "OctoMap: lowest height of the band projected to 2D (m)")
+        ("z-max", po::value<double>(), "OctoMap: highest height of the band (m)")
+        ("threads", po::value<int>()->default_value(2), "threads for the distance tables")
+        ("quiet,q", "no progress on stderr");
+    po::options_description all;
+    all.add(visible).add_options()("input", po::value<std::string>());
+    po::positional_options_description positional;
+    positional.add("input", 1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      out << visible << "\nA scenario.yaml names its map and the robot, person and graph parameters\n"
+                        "(docs/scenario.md); a bare map uses the defaults.\n";
+      return kExitOk;
+    }
+    if (!vm.count("input")) throw UsageError("missing input file");
+    if (!vm.count("output")) throw UsageError("missing -o OUT");
+    CompileOptions options;
+    options.threads = vm["threads"].as<int>();
+    if (options.threads < 1) throw UsageError("--threads must be >= 1");
+    if (vm.count("z-min")) options.z_min_m = vm["z-min"].as<double>();
+    if (vm.count("z-max")) options.z_max_m = vm["z-max"].as<double>();
+    StderrProgress progress(err, "compile", vm.count("quiet") > 0);
+    CompileReport report;
+    const CompiledMap map = compile_file(vm["input"].as<std::string>(), options, progress, &report);
+    const std::string output = vm["output"].as<std::string>();
+    save_artifact(map, output);
+    if (!vm.count("quiet")) {
+      std::size_t robot = 0, human_only = 0;
+      for (const auto& e : map.edges) {
+        robot += e.robot_passable;
+        human_only += e.human_passable && !e.robot_passable;
+      }
+      err << "[compile] wrote " << output << ": " << map.nodes.size() << " nodes, " << map.edges.size()
+          << " edges (" << robot << " robot, " << human_only << " human-only), " << map.component_count
+          << " component(s); boundary " << report.traced_vertices << " -> " << report.simplified_vertices
+          << " vertices\n";
+    }
+    return kExitOk;
+  });
+}
+
+}  // namespace foresight::cli

@@ -1,0 +1,21 @@
+#pragma once
+// The `foresight` subcommands. Each parses its arguments, calls the libraries,
+// prints, and returns the exit code: 0 ok, 1 no solution / runtime failure,
+// 2 bad input or usage (one line on `err` naming file, field and problem).
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace foresight::cli {
+
+using Args = std::vector<std::string>;
+
+int run_compile(const Args& args, std::ostream& out, std::ostream& err);
+int run_info(const Args& args, std::ostream& out, std::ostream& err);
+int run_export(const Args& args, std::ostream& out, std::ostream& err);
+int run_render(const Args& args, std::ostream& out, std::ostream& err);
+
+// Dispatches argv[1] to a subcommand; handles --help and --version.
+int run_main(const Args& args, std::ostream& out, std::ostream& err);
+
+}  // namespace foresight::cli
