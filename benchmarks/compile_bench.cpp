@@ -356,13 +356,14 @@ void register_benchmarks() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->Iterations(1);
-    // Every shared map, one iteration per repetition (the slowest take seconds).
+    // Every shared map. No fixed iteration count: Google Benchmark starts with
+    // one iteration and repeats only maps that take less than --benchmark_min_time,
+    // so the slow ones run once per repetition and the fast ones average out noise.
     for (const SharedMap& m : shared) {
       benchmark::RegisterBenchmark(("BM_CompileSharedMap/" + m.name).c_str(),
                                    [m](benchmark::State& state) { compile_shared_map(state, m); })
           ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->Iterations(1);
+          ->UseRealTime();
     }
   }
 
@@ -374,15 +375,13 @@ void register_benchmarks() {
       ->Args({3, 2})
       ->Args({4, 2})
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime()
-      ->Iterations(1);
+      ->UseRealTime();
 
   for (double s : {3.0, 2.0, 1.5, 1.0, 0.75, 0.5}) {
     benchmark::RegisterBenchmark(("BM_CompileFind1NodeSpacing/" + format_spacing(s)).c_str(),
                                  [s](benchmark::State& state) { BM_CompileFind1NodeSpacing(state, s); })
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->Iterations(1);
+        ->UseRealTime();
   }
 }
 

@@ -146,8 +146,15 @@ struct Builder {
     return grid.in_bounds(x, y) && components.kept(grid.index(x, y));
   }
   std::size_t cell_of(Point2 p) const { return grid.index(grid.world_to_cell_x(p.x_m), grid.world_to_cell_y(p.y_m)); }
+  // Exact clearance of the point near walls (a node in the middle of a
+  // two-cell slit sits on a cell corner, where the cell-centre value is half a
+  // cell too small); the distance transform beyond the radii that matter.
   float clearance_at(Point2 p) const {
-    return clearance.cell_clearance_m(grid.world_to_cell_x(p.x_m), grid.world_to_cell_y(p.y_m));
+    const double cap = std::max(parameters.robot.radius_m, parameters.human.radius_m) + 2 * grid.resolution_m;
+    const double exact = clearance.point_clearance_m(p, cap);
+    if (exact < cap) return static_cast<float>(exact);
+    return std::max(static_cast<float>(cap),
+                    clearance.cell_clearance_m(grid.world_to_cell_x(p.x_m), grid.world_to_cell_y(p.y_m)));
   }
 
   int add_node(Point2 p, NodeKind kind, std::string name = {}) {
@@ -162,6 +169,9 @@ struct Builder {
   }
   bool try_add(Point2 p, NodeKind kind) {
     if (!in_kept_cell(p) || hash.has_node_within(p, min_separation_m)) return false;
+    // Skeleton points where not even a person fits (between clutter specks)
+    // make poor nodes; coverage fills such areas from better-placed nodes.
+    if (clearance_at(p) < parameters.human.radius_m) return false;
     if (kind == NodeKind::kCorridor && clearance_at(p) >= spacing_m) kind = NodeKind::kRoom;
     add_node(p, kind);
     return true;
@@ -234,14 +244,15 @@ struct Builder {
     for (int v = 0; v < n; ++v) out.skeleton_vertices += s.removed[v] ? 0 : 1;
   }
 
-  // Where an uncovered cell is farthest from every node, add a node near it,
-  // shifted (within half a spacing) to where the clearance is larger so it
-  // does not hug a wall.
+  // Where an uncovered cell is farthest from every node, add a node near it:
+  // up to 0.75 spacing away (so the cell stays covered) where the clearance is
+  // largest, capped at what the robot needs, so it does not hug a wall.
   Point2 coverage_position(std::size_t far_cell) const {
     const int fx = static_cast<int>(far_cell % grid.width_cells), fy = static_cast<int>(far_cell / grid.width_cells);
     const Point2 far{grid.cell_center_x_m(fx), grid.cell_center_y_m(fy)};
-    const int r = std::max(1, static_cast<int>(0.5 * spacing_m / grid.resolution_m));
-    const double cap = 0.5 * spacing_m;
+    const double reach = 0.75 * spacing_m;
+    const int r = std::max(1, static_cast<int>(reach / grid.resolution_m));
+    const double cap = std::max(0.5 * spacing_m, parameters.robot.radius_m + 2 * grid.resolution_m);
     Point2 best = far;
     double best_score = -1.0;
     for (int y = fy - r; y <= fy + r; ++y) {
@@ -249,9 +260,9 @@ struct Builder {
         if (!grid.in_bounds(x, y) || components.label[grid.index(x, y)] != components.label[far_cell]) continue;
         const Point2 p{grid.cell_center_x_m(x), grid.cell_center_y_m(y)};
         const double d = distance(p, far);
-        if (d > 0.5 * spacing_m || !grid_line_of_sight(grid, far, p)) continue;
+        if (d > reach) continue;
         const double score = std::min<double>(clearance.cell_clearance_m(x, y), cap) - 1e-3 * d;
-        if (score > best_score) {
+        if (score > best_score && grid_line_of_sight(grid, far, p)) {
           best_score = score;
           best = p;
         }
@@ -342,6 +353,7 @@ struct Builder {
       out.edges.push_back(e);
       parent[find(parent, a)] = find(parent, b);
     }
+    drop_redundant_impassable_edges();
     std::vector<std::pair<int, int>> bridges;
     for (const auto& [a, b] : blocked) {
       if (find(parent, a) != find(parent, b)) {
@@ -350,6 +362,27 @@ struct Builder {
       }
     }
     return bridges;
+  }
+
+  // An edge too narrow for the robot and the person is only kept where it is
+  // the sole link between two parts of the graph (a component must stay
+  // connected); elsewhere it is clutter in the picture and in every search.
+  void drop_redundant_impassable_edges() {
+    std::vector<int> parent(out.nodes.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const auto& e : out.edges) {
+      if (e.human_passable) parent[find(parent, e.u.value)] = find(parent, e.v.value);
+    }
+    std::vector<GraphEdge> kept;
+    for (const auto& e : out.edges) {
+      if (!e.human_passable) {
+        const int a = find(parent, e.u.value), b = find(parent, e.v.value);
+        if (a == b) continue;
+        parent[a] = b;
+      }
+      kept.push_back(e);
+    }
+    out.edges = std::move(kept);
   }
 
   // Joins two touching regions whose nodes cannot see each other: walks the

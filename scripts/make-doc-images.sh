@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Regenerates the pictures in docs/images from the shipped environments and
+# two real maps. Needs a built `foresight` (scripts/quickstart.sh builds it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${BUILD_DIR:-build}/tools/foresight
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for env in find1 find2 find3 follow known_a known_b; do
+  "$bin" compile "data/$env/scenario.yaml" -o "$tmp/$env.fsm" -q
+  "$bin" render "$tmp/$env.fsm" -o "docs/images/${env}_graph.png" -q
+done
+"$bin" render "$tmp/find1.fsm" -o docs/images/find1_node_visibility.png --node 23 -q
+shared=../shared/maps
+if [ -d "$shared" ]; then
+  "$bin" compile "$shared/intel_lab/intel.yaml" -o "$tmp/intel.fsm" -q
+  "$bin" render "$tmp/intel.fsm" -o docs/images/intel_lab_graph.png -q
+  "$bin" compile "$shared/aws_small_house/map.yaml" -o "$tmp/house.fsm" -q
+  "$bin" render "$tmp/house.fsm" -o docs/images/aws_small_house_graph.png -q
+fi
+ls -l docs/images >&2
