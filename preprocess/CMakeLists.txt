@@ -16,5 +16,11 @@ target_link_libraries(foresight_preprocess
   PRIVATE CGAL::CGAL octomap yaml-cpp PNG::PNG)
 target_compile_definitions(foresight_preprocess PRIVATE FORESIGHT_VERSION="${PROJECT_VERSION}")
 foresight_set_warnings(foresight_preprocess)
+if(FORESIGHT_SANITIZE)
+  # CGAL's arrangement iterators static_cast an Arr_face to the Arrangement's
+  # derived Face type, which UBSan's vptr check reports inside CGAL headers;
+  # keep every other UBSan check on these two files.
+  set_source_files_properties(src/free_space_cgal.cpp src/visibility_cgal.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 install(TARGETS foresight_preprocess EXPORT foresightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -29,6 +29,18 @@ int guarded(const std::string& command, std::ostream& err, const std::function<i
   }
 }
 
+boost::program_options::variables_map parse_with_input(const Args& args,
+                                                       const boost::program_options::options_description& visible) {
+  namespace po = boost::program_options;
+  po::options_description all;
+  all.add(visible).add_options()("input", po::value<std::string>());
+  po::positional_options_description positional;
+  positional.add("input", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  return vm;
+}
+
 CompiledMap load_compiled(const std::string& path) { return load_artifact(path); }
 
 void StderrProgress::report(std::string_view stage, double fraction) {

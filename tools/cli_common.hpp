@@ -1,6 +1,7 @@
 #pragma once
 // Shared plumbing for the subcommands: argument parsing with
 // Boost.Program_options, error-to-exit-code mapping, progress on stderr.
+#include <boost/program_options.hpp>
 #include <functional>
 #include <stdexcept>
 #include <iosfwd>
@@ -24,6 +25,11 @@ int guarded(const std::string& command, std::ostream& err, const std::function<i
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Parses `args` against `visible` plus one positional argument stored as
+// "input" (every subcommand takes one input file first).
+boost::program_options::variables_map parse_with_input(const Args& args,
+                                                       const boost::program_options::options_description& visible);
 
 // Loads a compiled map, turning loader errors into InputError-like lines.
 CompiledMap load_compiled(const std::string& path);

@@ -21,12 +21,7 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
         ("z-max", po::value<double>(), "OctoMap: highest height of the band (m)")
         ("threads", po::value<int>()->default_value(2), "threads for the distance tables")
         ("quiet,q", "no progress on stderr");
-    po::options_description all;
-    all.add(visible).add_options()("input", po::value<std::string>());
-    po::positional_options_description positional;
-    positional.add("input", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible << "\nA scenario.yaml names its map and the robot, person and graph parameters\n"
                         "(docs/scenario.md); a bare map uses the defaults.\n";

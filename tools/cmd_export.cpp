@@ -18,12 +18,7 @@ int run_export(const Args& args, std::ostream& out, std::ostream& err) {
         ("format,f", po::value<std::string>(), "json (nodes, edges, visibility and FOV sets) or graphml (networkx, yEd)")
         ("output,o", po::value<std::string>(), "file to write (written atomically)")
         ("quiet,q", "no summary on stderr");
-    po::options_description all;
-    all.add(visible).add_options()("input", po::value<std::string>());
-    po::positional_options_description positional;
-    positional.add("input", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
           << "\nJSON: {format_version, resolution_m, nodes: [{id, x, y, kind, name, clearance_m}],\n"

@@ -14,12 +14,7 @@ int run_info(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("info", err, [&] {
     po::options_description visible("foresight info COMPILED [--json]");
     visible.add_options()("help,h", "show this help")("json", "machine-readable output on stdout");
-    po::options_description all;
-    all.add(visible).add_options()("input", po::value<std::string>());
-    po::positional_options_description positional;
-    positional.add("input", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible;
       return kExitOk;

@@ -20,12 +20,7 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
         ("scale,s", po::value<double>(), "pixels per metre (default: longer side ~1600 px, >= 4 px per cell)")
         ("no-labels", "no node ids or destination names")
         ("quiet,q", "no summary on stderr");
-    po::options_description all;
-    all.add(visible).add_options()("input", po::value<std::string>());
-    po::positional_options_description positional;
-    positional.add("input", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
           << "\nGrid: free white, occupied dark grey, unknown hatched grey; blue: free-space outline.\n"

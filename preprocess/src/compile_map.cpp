@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "foresight/planning/distance_tables.hpp"
+#include "foresight/planning/person_model_builder.hpp"
 #include "foresight/preprocess/clearance_field.hpp"
 #include "foresight/preprocess/free_components.hpp"
 #include "foresight/runtime/artifact.hpp"
@@ -78,6 +79,34 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
     fixed.push_back({d.name, d.position});
   }
   return fixed;
+}
+
+// Scenario names -> destination indices, then build_person_model (given
+// paths mapped onto the graph, missing ones generated).
+PersonModel person_model_from_scenario(const CompiledMap& map, const Scenario& scenario) {
+  const std::string file = scenario.source_path.empty() ? scenario.map_path : scenario.source_path;
+  auto index_of = [&](const std::string& name, const std::string& field) {
+    for (std::size_t i = 0; i < map.destinations.size(); ++i) {
+      if (map.destinations[i].name == name) return static_cast<std::int32_t>(i);
+    }
+    throw InputError(file, field, "unknown destination '" + name + "'");
+  };
+  PersonModelInput input;
+  input.human = scenario.parameters.human;
+  for (const auto& t : scenario.transitions) {
+    input.transitions.push_back({index_of(t.from, "transitions." + t.from), index_of(t.to, "transitions." + t.from + "." + t.to),
+                                 t.probability});
+  }
+  for (std::size_t i = 0; i < scenario.paths.size(); ++i) {
+    const auto& p = scenario.paths[i];
+    const std::string field = "paths[" + std::to_string(i) + "]";
+    input.paths.push_back({index_of(p.from, field + ".from"), index_of(p.to, field + ".to"), p.weight, p.points});
+  }
+  try {
+    return build_person_model(map, input, PathGenerationOptions{});
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file, "paths", e.what());
+  }
 }
 
 double wrap_angle(double a) {
@@ -183,6 +212,10 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   timer.start("distances");
   out.robot_distance_m = all_pairs_distances(out.nodes, out.edges, Traveller::kRobot, options.threads);
   out.human_distance_m = all_pairs_distances(out.nodes, out.edges, Traveller::kHuman, options.threads);
+  timer.stop();
+
+  timer.start("person model");
+  out.person = person_model_from_scenario(out, scenario);
   timer.stop();
 
   for (const auto& ring : geometry.rings) out.free_space_rings.push_back(ring);

@@ -196,6 +196,21 @@ std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
   section("RDST", [&](ByteWriter& w) { w.put_array(m.robot_distance_m); });
   section("HDST", [&](ByteWriter& w) { w.put_array(m.human_distance_m); });
   section("RING", [&](ByteWriter& w) { put_rings(w, m.free_space_rings); });
+  section("PMOD", [&](ByteWriter& w) {
+    const auto& pm = m.person;
+    w.put<std::uint64_t>(pm.transition.size());
+    for (const auto& row : pm.transition) {
+      for (double p : row) w.put<double>(p);
+    }
+    w.put<std::uint64_t>(pm.paths.size());
+    for (const auto& path : pm.paths) {
+      w.put<std::int32_t>(path.from);
+      w.put<std::int32_t>(path.to);
+      w.put<double>(path.weight);
+      put_rings(w, {path.points});
+      put_id_lists(w, {path.nodes});
+    }
+  });
   return sections;
 }
 
@@ -315,6 +330,30 @@ CompiledMap decode_sections(const std::map<std::uint32_t, std::pair<const char*,
   {
     auto r = reader("RING");
     m.free_space_rings = get_rings(r);
+  }
+  {
+    auto r = reader("PMOD");
+    const std::size_t d = r.get_count(8);
+    check(d == m.destinations.size() || d == 0, "transition matrix size mismatch");
+    m.person.transition.assign(d, std::vector<double>(d));
+    for (auto& row : m.person.transition) {
+      for (double& p : row) p = r.get<double>();
+    }
+    m.person.paths.resize(r.get_count(16));
+    for (auto& path : m.person.paths) {
+      path.from = r.get<std::int32_t>();
+      path.to = r.get<std::int32_t>();
+      check(path.from >= 0 && static_cast<std::size_t>(path.from) < d && path.to >= 0 &&
+                static_cast<std::size_t>(path.to) < d,
+            "path destination out of range");
+      path.weight = r.get<double>();
+      auto points = get_rings(r);
+      auto nodes = get_id_lists(r, n_nodes);
+      check(points.size() == 1 && nodes.size() == 1, "malformed path");
+      path.points = std::move(points[0]);
+      path.nodes = std::move(nodes[0]);
+    }
+    m.person.human = m.parameters.human;
   }
   m.rebuild_adjacency();
   return m;

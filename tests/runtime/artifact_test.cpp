@@ -42,6 +42,9 @@ CompiledMap small_map() {
   m.robot_distance_m = {0, 0.5f, inf, 0.5f, 0, inf, inf, inf, 0};
   m.human_distance_m = {0, 0.5f, 1.2f, 0.5f, 0, 0.7f, 1.2f, 0.7f, 0};
   m.free_space_rings = {{{-1, 2}, {0, 2}, {0, 3}, {-1, 3}}};
+  m.destinations.push_back({"door", NodeId(2)});
+  m.person.transition = {{0.0, 1.0}, {1.0, 0.0}};
+  m.person.paths = {{0, 1, 2.5, {{-0.75, 2.25}, {0.25, 2.75}}, {NodeId(0), NodeId(1), NodeId(2)}}};
   return m;
 }
 
@@ -98,6 +101,13 @@ TEST_F(ArtifactTest, RoundTripKeepsEverything) {
   EXPECT_TRUE(r.edges[1].human_passable);
   EXPECT_DOUBLE_EQ(r.edges[1].length_m, 0.7);
   EXPECT_EQ(r.destinations[0].node, NodeId(0));
+  EXPECT_EQ(r.person.transition, m.person.transition);
+  ASSERT_EQ(r.person.paths.size(), 1u);
+  EXPECT_EQ(r.person.paths[0].to, 1);
+  EXPECT_DOUBLE_EQ(r.person.paths[0].weight, 2.5);
+  EXPECT_EQ(r.person.paths[0].nodes, m.person.paths[0].nodes);
+  EXPECT_DOUBLE_EQ(r.person.paths[0].points[1].y_m, 2.75);
+  EXPECT_EQ(r.person.human.visits, 7) << "person.human comes from the parameters";
   EXPECT_EQ(r.cell_to_node, m.cell_to_node);
   EXPECT_EQ(r.visible_nodes, m.visible_nodes);
   EXPECT_EQ(r.fov_nodes, m.fov_nodes);

@@ -11,13 +11,10 @@
 #include "foresight/runtime/agent_parameters.hpp"
 #include "foresight/runtime/ids.hpp"
 #include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/person_model.hpp"
+#include "foresight/runtime/point2.hpp"
 
 namespace foresight {
-
-struct Point2 {
-  double x_m = 0.0;
-  double y_m = 0.0;
-};
 
 enum class NodeKind : std::uint8_t { kCorridor = 0, kJunction = 1, kRoom = 2, kDestination = 3 };
 
@@ -80,6 +77,10 @@ struct CompiledMap {
   // Shortest-path distances in metres, row-major N x N; +inf when unreachable.
   std::vector<float> robot_distance_m;
   std::vector<float> human_distance_m;
+
+  // The person's habits on this graph: destination transitions and typical
+  // paths (built from the scenario at compile time; person.human = parameters.human).
+  PersonModel person;
 
   // Simplified free-space boundary rings (outer boundaries CCW, holes CW).
   std::vector<std::vector<Point2>> free_space_rings;
