@@ -26,6 +26,11 @@ add_subdirectory(planning)
 add_subdirectory(preprocess)
 add_subdirectory(tools)
 
+# Examples are docs: the programs in docs/examples are built with everything else.
+if(EXISTS ${PROJECT_SOURCE_DIR}/docs/examples/CMakeLists.txt)
+  add_subdirectory(docs/examples)
+endif()
+
 if(FORESIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

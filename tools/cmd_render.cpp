@@ -1,7 +1,14 @@
 // foresight render COMPILED -o FILE.png|FILE.svg [--node K] [--scale PX_PER_M] [--no-labels]
+//                  [--belief --seed S [--episode K] --episode-step N [--method full|limited]
+//                   [--value likelihood|predicted|current] [--time-limit SECONDS]]
 #include <boost/program_options.hpp>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <ostream>
+
+#include "foresight/runtime/person_hmm.hpp"
 
 #include "cli_common.hpp"
 #include "map_render.hpp"
@@ -19,6 +26,15 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
         ("node,n", po::value<long long>(), "show node K's visibility polygon, O_k, FOV cone and FOV set")
         ("scale,s", po::value<double>(), "pixels per metre (default: longer side ~1600 px, >= 4 px per cell)")
         ("no-labels", "no node ids or destination names")
+        ("belief", "draw a moment of a simulated search (Fig. 20): nodes coloured by l_k, robot, person, goal")
+        ("seed", po::value<std::string>(), "--belief: master seed, as `find-bench --seed` (default 1)")
+        ("episode", po::value<std::string>(), "--belief: episode index k, as in find-bench (default 0)")
+        ("episode-step", po::value<std::string>(), "--belief: the step to show (default 0)")
+        ("method", po::value<std::string>(), "--belief: full (default) or limited")
+        ("value", po::value<std::string>(),
+         "--belief: likelihood (l_k of the last selection, default), predicted (belief at the goal's arrival) "
+         "or current (belief now)")
+        ("time-limit", po::value<std::string>(), "--belief: switch to greedy after SECONDS, as in find-bench")
         ("quiet,q", "no summary on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -26,7 +42,10 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
           << "\nGrid: free white, occupied dark grey, unknown hatched grey; blue: free-space outline.\n"
              "Edges: green-grey robot-passable, orange human-only, dotted red too narrow for both.\n"
              "With --node K: yellow visibility polygon, gold rings O_k, blue FOV cone along K's\n"
-             "first edge and blue rings for its FOV set; other nodes faded. World +y is up.\n";
+             "first edge and blue rings for its FOV set; other nodes faded. World +y is up.\n"
+             "With --belief: episode k of --seed run with --method up to --episode-step; nodes coloured\n"
+             "(light yellow -> dark red) by the observability likelihood l_k the last selection\n"
+             "maximised; robot (blue, FOV cone), person (magenta), goal (black rings), route (dashed).\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing compiled map");
@@ -54,6 +73,74 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
       options.focus = NodeId(static_cast<std::int32_t>(k));
     }
     options.title = std::filesystem::path(input).stem().string();
+    const bool belief = vm.count("belief") > 0;
+    for (const char* key : {"seed", "episode", "episode-step", "method", "value", "time-limit"}) {
+      if (!belief && vm.count(key)) throw UsageError(std::string("--") + key + " needs --belief");
+    }
+    if (belief) {
+      if (vm.count("node")) throw UsageError("--belief and --node cannot be combined");
+      auto integer = [&](const char* key, long long fallback) -> long long {
+        if (!vm.count(key)) return fallback;
+        const std::string text = vm[key].as<std::string>();
+        errno = 0;
+        char* end = nullptr;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || errno == ERANGE || v < 0) {
+          throw UsageError(std::string("--") + key + ": '" + text + "' must be a non-negative integer");
+        }
+        return v;
+      };
+      EpisodeSnapshotOptions snap_options;
+      snap_options.seed = static_cast<std::uint64_t>(integer("seed", 1));
+      snap_options.episode = static_cast<std::uint64_t>(integer("episode", 0));
+      snap_options.step = integer("episode-step", 0);
+      const std::string method = vm.count("method") ? vm["method"].as<std::string>() : "full";
+      if (method == "full") {
+        snap_options.method = search::SelectorKind::kFull;
+      } else if (method == "limited") {
+        snap_options.method = search::SelectorKind::kLimited;
+      } else {
+        throw UsageError("--method: '" + method + "' must be full or limited");
+      }
+      const std::string value = vm.count("value") ? vm["value"].as<std::string>() : "likelihood";
+      if (value == "likelihood") {
+        snap_options.value = BeliefValue::kLikelihood;
+      } else if (value == "predicted") {
+        snap_options.value = BeliefValue::kPredicted;
+      } else if (value == "current") {
+        snap_options.value = BeliefValue::kCurrent;
+      } else {
+        throw UsageError("--value: '" + value + "' must be likelihood, predicted or current");
+      }
+      if (vm.count("time-limit")) {
+        const std::string text = vm["time-limit"].as<std::string>();
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0.0)) {
+          throw UsageError("--time-limit: '" + text + "' must be a positive number of seconds");
+        }
+        snap_options.episode_options.switch_to_greedy_after_s = v;
+      }
+      if (map.destinations.empty()) {
+        throw UsageError("--belief: '" + input + "' has no destinations (compile it from a scenario.yaml)");
+      }
+      PersonHmm hmm = [&] {
+        try {
+          return PersonHmm::build(map, map.person);
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(std::string("--belief: ") + e.what());
+        }
+      }();
+      const EpisodeSnapshot snap = episode_snapshot(map, hmm, snap_options);
+      options.belief = snap.overlay;
+      if (!vm.count("quiet")) {
+        err << "[render] " << method << " seed " << snap_options.seed << " episode " << snap_options.episode
+            << ": step " << snap.shown_step << (snap.found ? " (person found)" : "") << ", selection at step "
+            << snap.selection_step << " from node " << snap.selection_robot_node.value << " -> goal "
+            << snap.overlay.goal.value << (snap.selection_matches ? "" : " (differs from the recomputed argmax l_k)")
+            << "\n";
+      }
+    }
     RenderGeometry geo;
     try {
       geo = render_geometry(map, options);

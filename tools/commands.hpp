@@ -14,6 +14,10 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err);
 int run_info(const Args& args, std::ostream& out, std::ostream& err);
 int run_export(const Args& args, std::ostream& out, std::ostream& err);
 int run_render(const Args& args, std::ostream& out, std::ostream& err);
+// People finding (chapter 6): paired evaluation, time-limit calibration, bar charts.
+int run_find_bench(const Args& args, std::ostream& out, std::ostream& err);
+int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err);
+int run_find_plot(const Args& args, std::ostream& out, std::ostream& err);
 
 // Dispatches argv[1] to a subcommand; handles --help and --version.
 int run_main(const Args& args, std::ostream& out, std::ostream& err);

@@ -16,6 +16,9 @@ constexpr const char* kUsage =
     "  info      OUT [--json]                        summarise a compiled map\n"
     "  export    OUT --format json|graphml -o FILE   export the graph and visibility sets\n"
     "  render    OUT -o FILE.png|FILE.svg [--node K] draw the map, graph and visibility\n"
+    "  find-bench     <scenario.yaml | OUT> --runs N --seed S [--json]   paired finding evaluation\n"
+    "  find-calibrate <scenario.yaml | OUT> --runs M --seed S [--json]   pick the switch-to-greedy limit\n"
+    "  find-plot      BENCH.json... -o FILE.svg      relative search times (Fig. 21/22)\n"
     "\n"
     "`foresight <command> --help` describes each command. Exit codes: 0 ok,\n"
     "1 no solution or runtime failure, 2 bad input or usage.\n";
@@ -38,7 +41,8 @@ int run_main(const Args& args, std::ostream& out, std::ostream& err) {
   }
   using Runner = int (*)(const Args&, std::ostream&, std::ostream&);
   static const std::map<std::string, Runner> commands = {
-      {"compile", run_compile}, {"info", run_info}, {"export", run_export}, {"render", run_render}};
+      {"compile", run_compile}, {"info", run_info}, {"export", run_export}, {"render", run_render},
+      {"find-bench", run_find_bench}, {"find-calibrate", run_find_calibrate}, {"find-plot", run_find_plot}};
   const auto it = commands.find(command);
   if (it == commands.end()) {
     err << "foresight: unknown command '" << command << "'\n" << kUsage;

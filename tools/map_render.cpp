@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/graph_route.hpp"
+#include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
 
@@ -48,6 +50,23 @@ constexpr Rgb kColorFocus = hex(0x000000);
 constexpr Rgb kColorText = hex(0x202020);
 constexpr Rgb kColorIdText = hex(0x505a60);
 constexpr Rgb kColorWhite = hex(0xffffff);
+constexpr Rgb kColorRobot = hex(0x0d47a1);     // belief overlay: robot and its FOV
+constexpr Rgb kColorPerson = hex(0xd81b60);    // the (hidden) person
+constexpr Rgb kColorGoal = hex(0x000000);      // selected search location
+constexpr Rgb kColorRoute = hex(0x1565c0);
+constexpr Rgb kColorNoValue = hex(0x9e9e9e);
+
+// Sequential scale of the belief overlay (ColorBrewer YlOrRd-like), 5 stops.
+constexpr Rgb kScaleStops[] = {hex(0xffffcc), hex(0xfed976), hex(0xfd8d3c), hex(0xe31a1c), hex(0x800026)};
+
+Rgb scale_color(double fraction) {
+  const double f = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : 0.0;
+  const double pos = f * 4.0;
+  const int i = std::min(3, static_cast<int>(pos));
+  const double t = pos - i;
+  const Rgb a = kScaleStops[i], b = kScaleStops[i + 1];
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+}
 
 Rgb kind_color(NodeKind kind) {
   switch (kind) {
@@ -171,6 +190,7 @@ bool contains(const std::vector<NodeId>& sorted_or_not, NodeId id) {
 enum class Swatch {
   kFree, kOccupied, kUnknown, kOutline, kRobotEdge, kHumanOnlyEdge, kImpassableEdge, kCorridor, kJunction, kRoom,
   kDestination, kVisibility, kRange, kVisibleRing, kFovCone, kFovRing, kFocusNode, kFaded,
+  kGradient, kNoValue, kRobot, kPerson, kGoal, kRoute, kRotateAt,
 };
 
 struct LegendItem {
@@ -184,6 +204,8 @@ constexpr double kTitleSizePx = 17.0;
 constexpr double kSubtitleSizePx = 15.0;
 constexpr double kLegendSizePx = 13.0;
 constexpr double kSwatchW = 30.0;
+constexpr double kGradientW = 130.0;  // the belief overlay's colour scale
+double swatch_width(Swatch s) { return s == Swatch::kGradient ? kGradientW : kSwatchW; }
 constexpr double kSwatchH = 14.0;
 constexpr double kLegendRowH = 22.0;
 constexpr double kLegendPad = 10.0;
@@ -201,6 +223,9 @@ struct Layout {
   double scale_bar_m = 1.0, scale_bar_x = 0.0, scale_bar_y = 0.0;
   double mark = 1.0;  // size factor for dots, rings and lines
   Focus focus;
+  const BeliefOverlay* belief = nullptr;  // options.belief, when drawn
+  double value_max = 0.0;                 // the scale's top (largest finite value)
+  bool has_subtitle() const { return focus.active || belief != nullptr; }
 };
 
 double nice_scale_bar_m(double px_per_m, double max_px) {
@@ -262,6 +287,27 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
   }
   L.mark = std::clamp(s / 40.0, 0.8, 1.6);
   L.focus = make_focus(map, options.focus);
+  if (options.belief) {
+    const BeliefOverlay& b = *options.belief;
+    if (options.focus.valid()) throw std::invalid_argument("a belief overlay cannot be drawn with a focus node");
+    if (b.node_values.size() != map.nodes.size()) {
+      throw std::invalid_argument("belief overlay: " + std::to_string(b.node_values.size()) + " values for " +
+                                  std::to_string(map.nodes.size()) + " nodes");
+    }
+    auto check_node = [&](NodeId id, const char* what) {
+      if (id.valid() && id.index() >= map.nodes.size()) {
+        throw std::invalid_argument(std::string("belief overlay: ") + what + " node " + std::to_string(id.value) +
+                                    " out of range");
+      }
+    };
+    check_node(b.goal, "goal");
+    for (const NodeId id : b.route) check_node(id, "route");
+    for (const NodeId id : b.rotate_at) check_node(id, "rotation");
+    L.belief = &b;
+    for (const double v : b.node_values) {
+      if (std::isfinite(v)) L.value_max = std::max(L.value_max, v);
+    }
+  }
 
   const double width = std::ceil(std::max(L.map_w_px + 2.0 * kMarginPx, kMinCanvasWidthPx));
   const double text_room = width - 2.0 * kMarginPx;
@@ -273,8 +319,8 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
   double y = kMarginPx;
   L.title_baseline = y + L.title_size;
   y += L.title_size * 1.4;
-  if (L.focus.active) {
-    L.subtitle = subtitle_line(map, L.focus);
+  if (L.has_subtitle()) {
+    L.subtitle = L.belief ? L.belief->subtitle : subtitle_line(map, L.focus);
     const double sw = text_width(measure, L.subtitle, kSubtitleSizePx, true);
     if (sw > text_room) L.subtitle_size = std::max(8.0, kSubtitleSizePx * text_room / sw);
     L.subtitle_baseline = y + L.subtitle_size;
@@ -299,10 +345,26 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
   items.push_back({Swatch::kRobotEdge, "edge, robot-passable (" + std::to_string(c.robot) + ")"});
   items.push_back({Swatch::kHumanOnlyEdge, "edge, human-only (" + std::to_string(c.human_only) + ")"});
   items.push_back({Swatch::kImpassableEdge, "edge, too narrow for both (" + std::to_string(c.impassable) + ")"});
-  items.push_back({Swatch::kCorridor, "corridor node"});
-  items.push_back({Swatch::kJunction, "junction node"});
-  items.push_back({Swatch::kRoom, "room node"});
-  items.push_back({Swatch::kDestination, "destination"});
+  if (L.belief) {
+    const std::string top = L.value_max >= 0.01 ? fixed(L.value_max, 3) : [&] {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2e", L.value_max);
+      return std::string(buf);
+    }();
+    items.push_back({Swatch::kGradient, L.belief->value_label + ": 0 \u2026 " + top});
+    items.push_back({Swatch::kNoValue, "no value (not a candidate)"});
+    items.push_back({Swatch::kDestination, "destination (diamond)"});
+    items.push_back({Swatch::kRobot, "robot + FOV " + fixed(map.parameters.robot.fov_deg, 0) + "\u00b0"});
+    items.push_back({Swatch::kPerson, "person (unseen)"});
+    if (L.belief->goal.valid()) items.push_back({Swatch::kGoal, "selected goal"});
+    if (L.belief->route.size() >= 2) items.push_back({Swatch::kRoute, "planned route"});
+    if (!L.belief->rotate_at.empty()) items.push_back({Swatch::kRotateAt, "360\u00b0 observation on the way"});
+  } else {
+    items.push_back({Swatch::kCorridor, "corridor node"});
+    items.push_back({Swatch::kJunction, "junction node"});
+    items.push_back({Swatch::kRoom, "room node"});
+    items.push_back({Swatch::kDestination, "destination"});
+  }
   if (L.focus.active) {
     const std::string k = std::to_string(L.focus.node.value);
     items.push_back({Swatch::kFocusNode, "node K = " + k});
@@ -323,7 +385,7 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
   double cy = L.legend_y + kLegendPad;
   int rows = 1;
   for (LegendItem& it : items) {
-    const double w = kSwatchW + 6.0 + text_width(measure, it.label, kLegendSizePx, false);
+    const double w = swatch_width(it.swatch) + 6.0 + text_width(measure, it.label, kLegendSizePx, false);
     if (cx + w > row_limit && cx > L.legend_x + kLegendPad) {
       cx = L.legend_x + kLegendPad;
       cy += kLegendRowH;
@@ -498,7 +560,7 @@ void draw_focus_outlines(cairo_t* cr, const CompiledMap& map, const Layout& L) {
 void draw_edges(cairo_t* cr, const CompiledMap& map, const Layout& L) {
   const RenderGeometry& geo = L.geo;
   const double m = L.mark;
-  const double alpha = L.focus.active ? 0.7 : 1.0;
+  const double alpha = L.focus.active ? 0.7 : L.belief ? 0.55 : 1.0;
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   // Impassable first (underneath), human-only last (on top: they matter most).
   for (int pass = 0; pass < 3; ++pass) {
@@ -636,6 +698,151 @@ void draw_nodes(cairo_t* cr, const CompiledMap& map, const Layout& L, bool label
   }
 }
 
+// ---------------------------------------------------------------- belief overlay
+void robot_marker(cairo_t* cr, double x, double y, double r, double heading_rad) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, r, 0.0, 2.0 * kPi);
+  set_color(cr, kColorRobot);
+  cairo_fill_preserve(cr);
+  set_color(cr, kColorWhite);
+  cairo_set_line_width(cr, 1.5);
+  cairo_stroke(cr);
+  // Heading: picture y points down, world y up.
+  cairo_move_to(cr, x, y);
+  cairo_line_to(cr, x + 1.9 * r * std::cos(heading_rad), y - 1.9 * r * std::sin(heading_rad));
+  set_color(cr, kColorRobot);
+  cairo_set_line_width(cr, 2.5);
+  cairo_stroke(cr);
+}
+
+void person_marker(cairo_t* cr, double x, double y, double r) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, r, 0.0, 2.0 * kPi);
+  set_color(cr, kColorPerson);
+  cairo_fill_preserve(cr);
+  set_color(cr, kColorWhite);
+  cairo_set_line_width(cr, 1.5);
+  cairo_stroke(cr);
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, r * 0.35, 0.0, 2.0 * kPi);
+  set_color(cr, kColorWhite);
+  cairo_fill(cr);
+}
+
+void goal_marker(cairo_t* cr, double x, double y, double r) {
+  ring(cr, x, y, r, 2.6, kColorWhite);
+  ring(cr, x, y, r, 1.6, kColorGoal);
+  ring(cr, x, y, r + 4.0, 1.6, kColorGoal);
+}
+
+void value_dot(cairo_t* cr, NodeKind kind, double x, double y, double m, double value, double value_max) {
+  const bool has = std::isfinite(value);
+  cairo_new_path(cr);
+  if (kind == NodeKind::kDestination) {
+    diamond_path(cr, x, y, 7.0 * m);
+  } else {
+    cairo_arc(cr, x, y, (has ? 4.6 : 2.8) * m, 0.0, 2.0 * kPi);
+  }
+  if (has) {
+    set_color(cr, scale_color(value_max > 0.0 ? value / value_max : 0.0));
+    cairo_fill_preserve(cr);
+    set_color(cr, hex(0x5d4037));
+    cairo_set_line_width(cr, 0.9);
+  } else {
+    set_color(cr, kColorWhite);
+    cairo_fill_preserve(cr);
+    set_color(cr, kColorNoValue);
+    cairo_set_line_width(cr, 1.1);
+  }
+  cairo_stroke(cr);
+}
+
+void draw_belief(cairo_t* cr, const CompiledMap& map, const Layout& L, bool labels) {
+  const BeliefOverlay& b = *L.belief;
+  const RenderGeometry& geo = L.geo;
+  const double m = L.mark;
+  const double rx = geo.x_px(b.robot.x_m), ry = geo.y_px(b.robot.y_m);
+  const double range_px = map.parameters.robot.range_m * geo.scale_px_per_m;
+  // What the robot sees this step: its cone, or the full range while rotating; clipped to the map.
+  cairo_save(cr);
+  cairo_rectangle(cr, geo.map_left_px, geo.map_top_px, L.map_w_px, L.map_h_px);
+  cairo_clip(cr);
+  cairo_new_path(cr);
+  if (b.robot_rotating) {
+    cairo_arc(cr, rx, ry, range_px, 0.0, 2.0 * kPi);
+  } else {
+    const double half = map.parameters.robot.fov_deg * kPi / 360.0;
+    cairo_move_to(cr, rx, ry);
+    // Picture angles run clockwise: negate the world heading.
+    cairo_arc(cr, rx, ry, range_px, -b.robot_heading_rad - half, -b.robot_heading_rad + half);
+    cairo_close_path(cr);
+  }
+  set_color(cr, kColorRobot, 0.12);
+  cairo_fill_preserve(cr);
+  set_color(cr, kColorRobot, 0.7);
+  cairo_set_line_width(cr, 1.2);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  // The plan's route.
+  if (b.route.size() >= 2) {
+    const double dash[] = {8.0, 5.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    for (std::size_t i = 0; i < b.route.size(); ++i) {
+      const Point2 p = map.nodes[b.route[i].index()].position;
+      if (i == 0) {
+        cairo_move_to(cr, geo.x_px(p.x_m), geo.y_px(p.y_m));
+      } else {
+        cairo_line_to(cr, geo.x_px(p.x_m), geo.y_px(p.y_m));
+      }
+    }
+    set_color(cr, kColorRoute, 0.9);
+    cairo_set_line_width(cr, 3.0 * m);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+  // Nodes, the larger values on top.
+  std::vector<std::size_t> order(map.nodes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto key = [&](std::size_t i) { return std::isfinite(b.node_values[i]) ? b.node_values[i] : -1.0; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return key(a) < key(c); });
+  for (const std::size_t i : order) {
+    const GraphNode& n = map.nodes[i];
+    value_dot(cr, n.kind, geo.x_px(n.position.x_m), geo.y_px(n.position.y_m), m, b.node_values[i], L.value_max);
+  }
+  for (const NodeId id : b.rotate_at) {
+    const Point2 p = map.nodes[id.index()].position;
+    ring(cr, geo.x_px(p.x_m), geo.y_px(p.y_m), 8.0 * m, 2.2 * m, kColorRoute);
+  }
+  if (b.goal.valid()) {
+    const Point2 p = map.nodes[b.goal.index()].position;
+    goal_marker(cr, geo.x_px(p.x_m), geo.y_px(p.y_m), 10.0 * m);
+  }
+  const double person_r = std::max(5.0, map.parameters.human.radius_m * geo.scale_px_per_m);
+  person_marker(cr, geo.x_px(b.person.x_m), geo.y_px(b.person.y_m), person_r);
+  const double robot_r = std::max(6.0, map.parameters.robot.radius_m * geo.scale_px_per_m);
+  robot_marker(cr, rx, ry, robot_r, b.robot_heading_rad);
+  if (!labels) return;
+  for (std::size_t i = 0; i < map.nodes.size(); ++i) {
+    const GraphNode& n = map.nodes[i];
+    if (n.kind != NodeKind::kDestination && n.name.empty()) continue;
+    const std::string text = n.name.empty() ? std::string("destination") : n.name;
+    const double w = text_width(cr, text, 12.0, true);
+    double x = geo.x_px(n.position.x_m) + 8.0 * m;
+    if (x + w > geo.width_px - 2.0) x = geo.x_px(n.position.x_m) - 8.0 * m - w;
+    draw_text(cr, text, x, geo.y_px(n.position.y_m) - 8.0 * m, 12.0, true, kColorText, 1.0, 3.5);
+  }
+  if (b.goal.valid()) {
+    const Point2 p = map.nodes[b.goal.index()].position;
+    const std::string text = "goal " + std::to_string(b.goal.value);
+    draw_text(cr, text, geo.x_px(p.x_m) + 12.0 * m, geo.y_px(p.y_m) + 14.0 * m + 10.0, 13.0, true, kColorGoal, 1.0,
+              3.5);
+  }
+  draw_text(cr, "robot", rx + robot_r + 4.0, ry + robot_r + 12.0, 12.0, true, kColorRobot, 1.0, 3.5);
+  draw_text(cr, "person", geo.x_px(b.person.x_m) + person_r + 4.0, geo.y_px(b.person.y_m) + person_r + 12.0, 12.0,
+            true, kColorPerson, 1.0, 3.5);
+}
+
 void draw_swatch(cairo_t* cr, const LegendItem& it) {
   const double x = it.x, y = it.y, w = kSwatchW, h = kSwatchH;
   const double cx = x + w / 2.0, cy = y + h / 2.0;
@@ -721,6 +928,34 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       draw_node_marker(cr, NodeKind::kCorridor, cx, cy, 1.0, 1.0);
       break;
     case Swatch::kFocusNode: draw_focus_node(cr, cx, cy, 0.8); break;
+    case Swatch::kGradient: {
+      const int steps = 64;
+      const double gw = kGradientW;
+      for (int i = 0; i < steps; ++i) {
+        cairo_rectangle(cr, x + gw * i / steps, y, gw / steps + 0.6, h);
+        set_color(cr, scale_color((i + 0.5) / steps));
+        cairo_fill(cr);
+      }
+      cairo_rectangle(cr, x + 0.5, y + 0.5, gw - 1.0, h - 1.0);
+      set_color(cr, hex(0x808080));
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+      break;
+    }
+    case Swatch::kNoValue: value_dot(cr, NodeKind::kCorridor, cx, cy, 1.2, std::nan(""), 1.0); break;
+    case Swatch::kRobot: robot_marker(cr, cx - 4.0, cy, 5.0, 0.0); break;
+    case Swatch::kPerson: person_marker(cr, cx, cy, 5.5); break;
+    case Swatch::kGoal: goal_marker(cr, cx, cy, 4.0); break;
+    case Swatch::kRoute: {
+      const double dash[] = {8.0, 5.0};
+      cairo_set_dash(cr, dash, 2, 0.0);
+      line(kColorRoute, 3.0, false);
+      break;
+    }
+    case Swatch::kRotateAt:
+      ring(cr, cx, cy, 6.5, 2.2, kColorRoute);
+      value_dot(cr, NodeKind::kCorridor, cx, cy, 1.0, 0.5, 1.0);
+      break;
   }
 }
 
@@ -733,7 +968,8 @@ void draw_legend(cairo_t* cr, const Layout& L) {
   cairo_stroke(cr);
   for (const LegendItem& it : L.legend) {
     draw_swatch(cr, it);
-    draw_text(cr, it.label, it.x + kSwatchW + 6.0, it.y + kSwatchH - 2.0, kLegendSizePx, false, kColorText);
+    draw_text(cr, it.label, it.x + swatch_width(it.swatch) + 6.0, it.y + kSwatchH - 2.0, kLegendSizePx, false,
+              kColorText);
   }
 }
 
@@ -785,14 +1021,18 @@ void draw(cairo_t* cr, const CompiledMap& map, const RenderOptions& options, con
   cairo_restore(cr);
 
   // Nodes and labels may reach a little past the map's border.
-  draw_nodes(cr, map, L, options.labels);
+  if (L.belief) {
+    draw_belief(cr, map, L, options.labels);
+  } else {
+    draw_nodes(cr, map, L, options.labels);
+  }
   cairo_rectangle(cr, geo.map_left_px - 0.5, geo.map_top_px - 0.5, L.map_w_px + 1.0, L.map_h_px + 1.0);
   set_color(cr, hex(0x9e9e9e));
   cairo_set_line_width(cr, 1.0);
   cairo_stroke(cr);
 
   draw_text(cr, L.title, kMarginPx, L.title_baseline, L.title_size, true, kColorText);
-  if (L.focus.active) draw_text(cr, L.subtitle, kMarginPx, L.subtitle_baseline, L.subtitle_size, true, hex(0x01579b));
+  if (L.has_subtitle()) draw_text(cr, L.subtitle, kMarginPx, L.subtitle_baseline, L.subtitle_size, true, hex(0x01579b));
   draw_legend(cr, L);
   draw_scale_bar(cr, L);
 }
@@ -816,6 +1056,11 @@ double default_scale_px_per_m(const OccupancyGrid& grid) {
   double s = std::max(1600.0 / longer_m, 4.0 / grid.resolution_m);
   s = std::min(s, (kMaxImageSidePx - 64.0) / longer_m);
   return s;
+}
+
+ScaleColor belief_scale_color(double fraction) {
+  const Rgb c = scale_color(fraction);
+  return {c.r, c.g, c.b};
 }
 
 RenderGeometry render_geometry(const CompiledMap& map, const RenderOptions& options) {
@@ -867,6 +1112,116 @@ std::string render_map_bytes(const CompiledMap& map, const RenderOptions& option
 void render_map(const CompiledMap& map, const RenderOptions& options, const std::string& path) {
   const ImageFormat format = image_format_for(path);
   write_file_atomically(path, render_map_bytes(map, options, format));
+}
+
+namespace {
+
+NodeId nearest_node(const CompiledMap& map, Point2 p) {
+  const NodeId at = map.node_at(p.x_m, p.y_m);
+  if (at.valid()) return at;
+  NodeId best;
+  double best_d = 0.0;
+  for (std::size_t i = 0; i < map.nodes.size(); ++i) {
+    const double d = std::hypot(map.nodes[i].position.x_m - p.x_m, map.nodes[i].position.y_m - p.y_m);
+    if (!best.valid() || d < best_d) {
+      best = NodeId(static_cast<std::int32_t>(i));
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+std::string seconds_text(double s) { return fixed(s, 1) + " s"; }
+
+}  // namespace
+
+EpisodeSnapshot episode_snapshot(const CompiledMap& map, const PersonHmm& hmm, const EpisodeSnapshotOptions& options) {
+  using search::SelectorKind;
+  if (options.method != SelectorKind::kLimited && options.method != SelectorKind::kFull) {
+    throw std::invalid_argument(std::string("--method: '") + search::to_string(options.method) +
+                                "' has no l_k to show (limited or full)");
+  }
+  if (options.step < 0) throw std::invalid_argument("--episode-step must be >= 0");
+  const double dt = step_seconds(map.parameters);
+  search::EpisodeOptions eo = options.episode_options;
+  eo.max_time_s = static_cast<double>(options.step) * dt;
+  const std::uint64_t seed = sim::episode_seed(options.seed, options.episode);
+  std::vector<search::EpisodeStep> trace;
+  const search::EpisodeResult result = search::run_search_episode(map, hmm, options.method, seed, eo, &trace);
+  if (trace.empty()) throw std::runtime_error("the episode recorded no steps");
+
+  EpisodeSnapshot snap;
+  const std::size_t shown = std::min<std::size_t>(static_cast<std::size_t>(options.step), trace.size() - 1);
+  snap.shown_step = static_cast<std::int64_t>(shown);
+  snap.found = result.found && shown + 1 == trace.size();
+  // The last selection at or before the shown step.
+  std::size_t sel = 1;
+  for (std::size_t s = shown; s >= 1; --s) {
+    if (trace[s].goal != trace[s - 1].goal) {
+      sel = s;
+      break;
+    }
+  }
+  snap.selection_step = static_cast<std::int64_t>(sel);
+  const search::EpisodeStep& before = trace[sel - 1];
+  const NodeId robot_node = sel == 1 ? nearest_node(map, trace[0].robot) : trace[sel - 1].goal;
+  snap.selection_robot_node = robot_node;
+  snap.after_switch = before.time_s >= options.episode_options.switch_to_greedy_after_s;
+  const search::SearchContext context{map, hmm, before.belief, robot_node, before.time_s};
+  const std::vector<search::CandidateScore> scores =
+      search::score_candidates(context, options.method, options.episode_options.selector);
+
+  // The goal: the episode's when it selected one, else the argmax (step 0: the coming selection).
+  NodeId argmax;
+  for (const search::CandidateScore& c : scores) {
+    if (c.candidate && (!argmax.valid() || c.score > scores[argmax.index()].score + 1e-12)) argmax = c.node;
+  }
+  const NodeId goal = shown >= sel && trace[sel].goal.valid() ? trace[sel].goal : argmax;
+  snap.selection_matches = argmax.valid() && goal.valid() &&
+                           scores[goal.index()].score >= scores[argmax.index()].score - 1e-12;
+  snap.goal_score = goal.valid() ? scores[goal.index()].score : 0.0;
+
+  BeliefOverlay& o = snap.overlay;
+  const search::EpisodeStep& now = trace[shown];
+  o.robot = now.robot;
+  o.robot_heading_rad = now.robot_heading_rad;
+  o.robot_rotating = now.rotating;
+  o.person = now.person;
+  o.goal = goal;
+  if (goal.valid()) {
+    const search::CandidateScore& g = scores[goal.index()];
+    o.route = !g.route.empty() ? g.route : robot_route(map, robot_node, goal);
+    o.rotate_at = g.rotate_at;
+  }
+  const char* eq = options.method == SelectorKind::kFull ? "Eq. 36" : "Eq. 34";
+  o.node_values.assign(map.nodes.size(), std::nan(""));
+  switch (options.value) {
+    case BeliefValue::kLikelihood:
+      for (const search::CandidateScore& c : scores) {
+        if (c.candidate) o.node_values[c.node.index()] = c.score;
+      }
+      o.value_label = std::string("l_k (") + eq + ") at step " + std::to_string(sel);
+      break;
+    case BeliefValue::kPredicted: {
+      const int arrival = goal.valid() ? std::max(1, scores[goal.index()].arrival_step) : 1;
+      const std::vector<Belief> predicted = hmm.predict_steps(before.belief, arrival);
+      const Belief& b = predicted.back();
+      for (Eigen::Index i = 0; i < b.size(); ++i) o.node_values[static_cast<std::size_t>(i)] = b[i];
+      o.value_label = "predicted belief Bel(t+" + std::to_string(arrival) + ") at the goal's arrival";
+      break;
+    }
+    case BeliefValue::kCurrent:
+      for (Eigen::Index i = 0; i < now.belief.size(); ++i) o.node_values[static_cast<std::size_t>(i)] = now.belief[i];
+      o.value_label = "belief at step " + std::to_string(shown);
+      break;
+  }
+  o.subtitle = std::string(search::to_string(options.method)) + " \u00b7 seed " + std::to_string(options.seed) +
+               " episode " + std::to_string(options.episode) + " \u00b7 step " + std::to_string(shown) + " (" +
+               seconds_text(now.time_s) + ")" + (snap.found ? ", person found" : "") + " \u00b7 selection at step " +
+               std::to_string(sel) + " from node " + std::to_string(robot_node.value) +
+               (goal.valid() ? ": goal " + std::to_string(goal.value) + ", l_k = " + fixed(snap.goal_score, 4) : "") +
+               (snap.after_switch ? " (after the switch to greedy: not this selector's plan)" : "");
+  return snap;
 }
 
 }  // namespace foresight

@@ -1,0 +1,103 @@
+#pragma once
+// Choosing where to search next (dissertation 6.4). One interface, four
+// implementations: `limited` (HMM-based simulations, Eq. 34-35, Algorithm 2),
+// `full` (Eq. 36-39: observations along the path, repetition factor alpha,
+// intermediate 360° observations at intersections with c = 2), and the
+// baselines `greedy` (nearest unvisited destination, then start over) and
+// `one-step` (one step toward the most likely node, Goldhoorn et al. 2017).
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/person_hmm.hpp"
+
+namespace foresight::search {
+
+enum class SelectorKind { kGreedy, kOneStep, kLimited, kFull };
+
+const char* to_string(SelectorKind kind);  // "greedy", "one-step", "limited", "full"
+// Parses those names; throws std::invalid_argument naming the bad one.
+SelectorKind selector_from_string(std::string_view name);
+
+// What the robot does next: drive `route` (robot-passable edges, without
+// re-planning midway, 6.4.2), doing a full rotation at each node listed in
+// `rotate_at` when it gets there (the full version's intermediate
+// observations) and at the goal if `rotate_at_goal`.
+struct SearchPlan {
+  std::vector<NodeId> route;      // robot's current node first, goal last; size 1 = stay
+  std::vector<NodeId> rotate_at;  // intermediate route nodes with a 360° observation
+  bool rotate_at_goal = true;
+  double score = 0.0;             // the selector's l_k of the goal (0 for baselines)
+
+  NodeId goal() const { return route.empty() ? NodeId() : route.back(); }
+};
+
+struct SearchContext {
+  const CompiledMap& map;
+  const PersonHmm& hmm;
+  const Belief& belief;  // current, after this step's negative observation
+  NodeId robot_node;
+  double time_s = 0.0;   // since the search started
+};
+
+struct SelectorOptions {
+  double rotation_gain_c = 2.0;  // Eq. 39's c (full version)
+};
+
+class SearchSelector {
+ public:
+  virtual ~SearchSelector() = default;
+  virtual SelectorKind kind() const = 0;
+  // Not const: greedy remembers visited destinations. One selector per episode.
+  virtual SearchPlan select(const SearchContext& context) = 0;
+};
+
+std::unique_ptr<SearchSelector> make_selector(SelectorKind kind, const SelectorOptions& options = {});
+
+// Robot steps to drive `distance_m` (one step = robot.speed_mps * step_seconds,
+// i.e. one node spacing): ceil, at least 1 for a positive distance.
+int robot_steps_for(const CompiledMap& map, double distance_m);
+
+// ---------------------------------------------------------------------------
+// The clock and the scoring behind `limited` and `full`, exposed for the
+// episode loop, tests and pictures (render --belief colours nodes by l_k).
+// The interpretations are written down at the top of search_selector.cpp.
+
+// Steps of one 360° observation: ceil(robot.rotate_s / dt), dt = step_seconds;
+// 0 when rotate_s is 0.
+int rotation_steps(const CompiledMap& map);
+
+// Step index at which the robot reaches each node of `route` (element 0 is 0):
+// robot_steps_for(cumulative route length), driving without stops.
+std::vector<int> route_arrival_steps(const CompiledMap& map, const std::vector<NodeId>& route);
+
+// Eq. 37-38, the repetition reduction factor of one path: the number of nodes
+// observed for the first time divided by the number of observations counted
+// with repetitions, over the intermediate steps' observed sets Q (one vector
+// per step; a node listed twice in one set counts twice). 1 when nothing is
+// observed (no repetitions).
+double repetition_factor(const std::vector<std::vector<NodeId>>& observed_per_step);
+
+// How `limited` or `full` scores one node k as the next search location.
+struct CandidateScore {
+  NodeId node;
+  bool candidate = false;          // robot-reachable and not the robot's own node
+  double distance_m = 0.0;         // robot distance n_r -> k (+inf when unreachable)
+  int drive_steps = 0;             // J: steps to drive there
+  int arrival_step = 0;            // time index of the goal term: J, plus rotation delays (full)
+  double goal_term = 0.0;          // Σ_{i∈O_k} Bel_{t+arrival}(i)   (Eq. 34 / first term of Eq. 36)
+  double path_term = 0.0;          // α/(J-1) Σ_δ Σ_{i∈Q} Bel_{t+δ}(i)  (full only; 0 when J = 1)
+  double alpha = 1.0;              // Eq. 37 (full only)
+  double score = 0.0;              // l_k = goal_term + path_term
+  std::vector<NodeId> route;       // full: robot_route(n_r, k); limited: left empty
+  std::vector<NodeId> rotate_at;   // full: intermediate nodes where Eq. 39 chose a rotation
+};
+
+// l_k for every node (result[k].node == k; non-candidates have score 0).
+// `kind` must be kLimited or kFull (std::invalid_argument otherwise).
+std::vector<CandidateScore> score_candidates(const SearchContext& context, SelectorKind kind,
+                                             const SelectorOptions& options = {});
+
+}  // namespace foresight::search

@@ -1,0 +1,586 @@
+// foresight find-bench     <scenario.yaml | compiled.fsm> --runs N --seed S [--methods ...] [--threads K]
+//                          [--time-limit SECONDS] [--json] [--plot FILE.svg|FILE.png]
+// foresight find-calibrate <scenario.yaml | compiled.fsm> --runs M --seed S [--candidates 60,120,...] [--json]
+// foresight find-plot      BENCH.json... -o FILE.svg|FILE.png [--baseline greedy|one-step|both]
+//
+// The paired evaluation of the people-finding methods (dissertation 6.5):
+// planning/find_benchmark.hpp does the work; this file parses, loads,
+// prints JSON with a fixed number of decimals (so the same seed gives the
+// same bytes at any --threads) and draws Fig. 21/22-style bars.
+#include <unistd.h>
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "cli_common.hpp"
+#include "find_plot.hpp"
+#include "foresight/planning/find_benchmark.hpp"
+#include "foresight/preprocess/compile_map.hpp"
+#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/person_hmm.hpp"
+
+namespace po = boost::program_options;
+using json = nlohmann::ordered_json;
+
+namespace foresight::cli {
+
+namespace {
+
+using search::SelectorKind;
+
+// ---------------------------------------------------------------- arguments
+
+long long parse_integer(const std::string& option, const std::string& text, long long min, long long max) {
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < min || v > max) {
+    throw UsageError("--" + option + ": '" + text + "' must be an integer in " + std::to_string(min) + ".." +
+                     std::to_string(max));
+  }
+  return v;
+}
+
+std::uint64_t parse_seed(const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || text[0] == '+' || *end != '\0' || errno == ERANGE) {
+    throw UsageError("--seed: '" + text + "' must be a non-negative integer below 2^64");
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+double parse_seconds(const std::string& option, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || !(v > 0.0)) {
+    throw UsageError("--" + option + ": '" + text + "' must be a positive number of seconds");
+  }
+  return v;
+}
+
+std::string fmt_seconds(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
+std::vector<double> parse_candidates(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(parse_seconds("candidates", item));
+  if (out.empty() || (!text.empty() && text.back() == ',')) {
+    throw UsageError("--candidates: '" + text + "' must be a comma-separated list of seconds, e.g. 60,120,300");
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (out[i] == out[j]) throw UsageError("--candidates: " + fmt_seconds(out[i]) + " s given twice");
+    }
+  }
+  return out;
+}
+
+std::vector<SelectorKind> parse_methods(const std::string& text) {
+  try {
+    return parse_find_methods(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--methods: ") + e.what());
+  }
+}
+
+int default_threads() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+// ---------------------------------------------------------------- input
+
+bool is_scenario_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".yaml" || ext == ".yml";
+}
+
+// data/find1/scenario.yaml -> "find1"; maps/find1.fsm -> "find1".
+std::string environment_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string stem = p.stem().string();
+  if ((stem == "scenario" || stem == "map") && is_scenario_path(path)) {
+    const std::string parent = std::filesystem::absolute(p).parent_path().filename().string();
+    if (!parent.empty()) return parent;
+  }
+  return stem;
+}
+
+struct Environment {
+  CompiledMap map;
+  PersonHmm hmm;
+  std::string name;
+};
+
+Environment load_environment(const std::string& input, const std::string& name, std::ostream& err, bool quiet) {
+  CompiledMap map;
+  if (is_scenario_path(input)) {
+    StderrProgress progress(err, "compile", quiet);
+    CompileOptions options;
+    map = compile_file(input, options, progress);
+  } else {
+    map = load_compiled(input);
+  }
+  if (map.destinations.empty()) {
+    throw InputError(input, "destinations", "none: finding needs the person's destinations (a scenario.yaml)");
+  }
+  try {
+    PersonHmm hmm = PersonHmm::build(map, map.person);
+    return Environment{std::move(map), std::move(hmm), name.empty() ? environment_name(input) : name};
+  } catch (const std::invalid_argument& e) {
+    throw InputError(input, "person model", e.what());
+  }
+}
+
+// ---------------------------------------------------------------- output
+
+// Progress bar on stderr: rewritten in place on a terminal, a line every 10 % otherwise.
+class ProgressBar final : public ProgressSink {
+ public:
+  ProgressBar(std::ostream& err, std::string prefix, bool quiet)
+      : err_(err), prefix_(std::move(prefix)), quiet_(quiet), tty_(&err == &std::cerr && isatty(STDERR_FILENO)) {}
+  void report(std::string_view stage, double fraction) override {
+    if (quiet_) return;
+    const int pct = static_cast<int>(std::floor(std::clamp(fraction, 0.0, 1.0) * 100.0));
+    if (tty_) {
+      if (pct == last_ && fraction < 1.0) return;
+      last_ = pct;
+      constexpr int kWidth = 40;
+      const int filled = pct * kWidth / 100;
+      err_ << "\r[" << prefix_ << "] " << stage << " [" << std::string(static_cast<std::size_t>(filled), '#')
+           << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << std::setw(3) << pct << "%";
+      if (fraction >= 1.0) err_ << "\n";
+      err_ << std::flush;
+    } else {
+      const int decile = pct / 10;
+      if (decile == last_) return;
+      last_ = decile;
+      err_ << "[" << prefix_ << "] " << stage << " " << decile * 10 << "%\n" << std::flush;
+    }
+  }
+
+ private:
+  std::ostream& err_;
+  std::string prefix_;
+  bool quiet_;
+  bool tty_;
+  int last_ = -1;
+};
+
+// Fixed precision: values rounded to `decimals` places (seconds and percent
+// to 1e-4), p-values to 6 significant digits; NaN and infinity as null.
+json fixed_number(double v, int decimals = 4) {
+  if (!std::isfinite(v)) return nullptr;
+  const double scale = std::pow(10.0, decimals);
+  const double r = std::round(v * scale) / scale;
+  return r == 0.0 ? 0.0 : r;  // no "-0.0"
+}
+
+json p_value(double p) {
+  if (!std::isfinite(p)) return nullptr;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", p);
+  return std::strtod(buf, nullptr);
+}
+
+json seed_json(std::uint64_t seed) { return seed; }
+
+json bench_json(const Environment& env, const FindBenchmarkResult& r, const FindBenchmarkSummary& s,
+                bool has_time_limit) {
+  json j;
+  j["environment"] = env.name;
+  j["runs"] = r.options.runs;
+  j["seed"] = seed_json(r.options.seed);
+  j["time_limit_s"] = has_time_limit ? fixed_number(r.options.episode.switch_to_greedy_after_s) : json(nullptr);
+  j["max_time_s"] = fixed_number(r.options.episode.max_time_s);
+  j["step_s"] = fixed_number(step_seconds(env.map.parameters));
+  json methods = json::object();
+  for (const FindMethodSummary& m : s.methods) {
+    json e;
+    e["mean_search_s"] = fixed_number(m.search_s.mean);
+    e["median_search_s"] = fixed_number(m.search_s.median);
+    e["ci95_s"] = fixed_number(m.search_s.ci95_half_width);
+    e["relative_to_greedy_pct"] = m.relative_to_greedy ? fixed_number(m.relative_to_greedy->percent) : json(nullptr);
+    e["relative_to_greedy_ci95_pct"] =
+        m.relative_to_greedy ? fixed_number(m.relative_to_greedy->ci95_half_width_percent) : json(nullptr);
+    e["relative_to_one_step_pct"] =
+        m.relative_to_one_step ? fixed_number(m.relative_to_one_step->percent) : json(nullptr);
+    e["relative_to_one_step_ci95_pct"] =
+        m.relative_to_one_step ? fixed_number(m.relative_to_one_step->ci95_half_width_percent) : json(nullptr);
+    e["switched_to_greedy_pct"] = fixed_number(m.switched_to_greedy_pct);
+    e["found_pct"] = fixed_number(m.found_pct);
+    e["mean_robot_path_m"] = fixed_number(m.mean_robot_path_m);
+    methods[search::to_string(m.kind)] = e;
+  }
+  j["methods"] = methods;
+  json tests = json::array();
+  for (const FindPairTest& p : s.pairs) {
+    json t;
+    t["a"] = search::to_string(p.a);
+    t["b"] = search::to_string(p.b);
+    t["p"] = p_value(p.test.p_two_tailed);
+    t["t"] = fixed_number(p.test.t);
+    t["mean_difference_s"] = fixed_number(p.test.mean_difference);
+    t["ci95_difference_s"] = fixed_number(p.test.ci95_half_width);
+    tests.push_back(t);
+  }
+  j["paired_t_tests"] = tests;
+  return j;
+}
+
+std::string fmt(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string fmt_p(double p) {
+  if (!std::isfinite(p)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", p);
+  return buf;
+}
+
+void print_bench_table(std::ostream& out, const Environment& env, const FindBenchmarkResult& r,
+                       const FindBenchmarkSummary& s, bool has_time_limit) {
+  out << env.name << ": " << r.options.runs << " paired runs, seed " << r.options.seed << ", time limit "
+      << (has_time_limit ? fmt(r.options.episode.switch_to_greedy_after_s, 1) + " s" : std::string("none"))
+      << "\n\n";
+  out << std::left << std::setw(10) << "method" << std::right << std::setw(10) << "mean s" << std::setw(10)
+      << "median s" << std::setw(10) << "ci95 s" << std::setw(12) << "vs greedy" << std::setw(13) << "vs one-step"
+      << std::setw(11) << "switched" << std::setw(9) << "found" << "\n";
+  for (const FindMethodSummary& m : s.methods) {
+    out << std::left << std::setw(10) << search::to_string(m.kind) << std::right << std::setw(10)
+        << fmt(m.search_s.mean, 1) << std::setw(10) << fmt(m.search_s.median, 1) << std::setw(10)
+        << fmt(m.search_s.ci95_half_width, 1) << std::setw(12)
+        << (m.relative_to_greedy ? fmt(m.relative_to_greedy->percent, 1) + " %" : std::string("-")) << std::setw(13)
+        << (m.relative_to_one_step ? fmt(m.relative_to_one_step->percent, 1) + " %" : std::string("-"))
+        << std::setw(11) << fmt(m.switched_to_greedy_pct, 2) + " %" << std::setw(9) << fmt(m.found_pct, 1) + " %"
+        << "\n";
+  }
+  if (!s.pairs.empty()) out << "\npaired two-tailed t-tests (search time a - b):\n";
+  for (const FindPairTest& p : s.pairs) {
+    out << "  " << std::left << std::setw(9) << search::to_string(p.a) << " vs " << std::setw(9)
+        << search::to_string(p.b) << std::right << " mean difference " << std::setw(8)
+        << fmt(p.test.mean_difference, 1) << " s  p = " << fmt_p(p.test.p_two_tailed) << "\n";
+  }
+}
+
+// ---------------------------------------------------------------- plots
+
+// Panels "relative to greedy" (Fig. 21) and "relative to one-step" (Fig. 22)
+// from one or several find-bench JSON documents.
+std::vector<FindPlotPanel> panels_from_json(const std::vector<json>& docs, const std::string& baselines) {
+  struct Base {
+    const char* method;
+    const char* key;
+    const char* title;
+  };
+  const Base all[] = {{"greedy", "relative_to_greedy", "relative to greedy (cf. Fig. 21)"},
+                      {"one-step", "relative_to_one_step", "relative to one-step (cf. Fig. 22)"}};
+  std::vector<FindPlotPanel> panels;
+  for (const Base& b : all) {
+    if (baselines != "both" && baselines != b.method) continue;
+    FindPlotPanel panel;
+    panel.title = b.title;
+    panel.baseline = b.method;
+    for (const json& d : docs) {
+      FindPlotGroup g;
+      g.environment = d.value("environment", std::string("?"));
+      for (const auto& [name, m] : d.at("methods").items()) {
+        const json& pct = m.at(std::string(b.key) + "_pct");
+        if (pct.is_null()) continue;
+        FindPlotBar bar;
+        bar.method = name;
+        bar.percent = pct.get<double>();
+        const json& ci = m.at(std::string(b.key) + "_ci95_pct");
+        bar.ci95_percent = ci.is_null() ? 0.0 : ci.get<double>();
+        g.bars.push_back(bar);
+      }
+      if (!g.bars.empty()) panel.groups.push_back(g);
+    }
+    if (!panel.groups.empty()) panels.push_back(panel);
+  }
+  return panels;
+}
+
+std::string plot_caption(const std::vector<json>& docs) {
+  std::string c = "Mean search time per method, paired runs (";
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    if (i) c += "; ";
+    c += docs[i].value("environment", std::string("?")) + ": " + std::to_string(docs[i].value("runs", 0)) +
+         " runs, seed " + std::to_string(docs[i].value("seed", std::uint64_t{0}));
+    const json& tl = docs[i].at("time_limit_s");
+    if (!tl.is_null()) c += ", limit " + fmt(tl.get<double>(), 0) + " s";
+  }
+  c += "); whiskers: 95 % CI of the paired difference to the baseline.";
+  return c;
+}
+
+void check_plot_path(const std::string& path, const char* option) {
+  try {
+    (void)image_format_for(path);
+  } catch (const std::invalid_argument&) {
+    throw UsageError(std::string(option) + ": '" + path + "' must end in .png or .svg");
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- find-bench
+
+int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("find-bench", err, [&] {
+    po::options_description visible(
+        "foresight find-bench <scenario.yaml | compiled.fsm> --runs N --seed S [options]");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("runs,r", po::value<std::string>()->default_value("100"), "paired episodes N (every method runs each)")
+        ("seed", po::value<std::string>()->default_value("1"), "master seed; episode k uses episode_seed(S, k)")
+        ("methods,m", po::value<std::string>()->default_value("greedy,one-step,limited,full"),
+         "comma-separated methods, in output order")
+        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
+        ("time-limit", po::value<std::string>(),
+         "seconds after which every method switches to greedy (Table 4; from `foresight find-calibrate`); "
+         "default: never")
+        ("max-time", po::value<std::string>()->default_value("3600"),
+         "seconds after which an episode ends as not found (counted with this time)")
+        ("json", "machine-readable output on stdout")
+        ("plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")
+        ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("quiet,q", "no progress on stderr");
+    const po::variables_map vm = parse_with_input(args, visible);
+    if (vm.count("help")) {
+      out << visible
+          << "\nEvery method meets the same person trajectory, obstacles and sensor noise in episode k.\n"
+             "Search times of episodes in which the person is not found count as --max-time.\n"
+             "JSON: environment, runs, seed, time_limit_s, methods {mean_search_s, median_search_s,\n"
+             "ci95_s, relative_to_greedy_pct, relative_to_one_step_pct (+ _ci95_pct), switched_to_greedy_pct,\n"
+             "found_pct, mean_robot_path_m}, paired_t_tests [{a, b, p, t, mean_difference_s, ci95_difference_s}].\n";
+      return kExitOk;
+    }
+    if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    FindBenchmarkOptions options;
+    options.runs = static_cast<int>(parse_integer("runs", vm["runs"].as<std::string>(), 1, 100000000));
+    options.seed = parse_seed(vm["seed"].as<std::string>());
+    options.methods = parse_methods(vm["methods"].as<std::string>());
+    options.threads = vm.count("threads")
+                          ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
+                          : default_threads();
+    const bool has_time_limit = vm.count("time-limit") > 0;
+    if (has_time_limit) {
+      options.episode.switch_to_greedy_after_s = parse_seconds("time-limit", vm["time-limit"].as<std::string>());
+    }
+    options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
+    std::string plot;
+    if (vm.count("plot")) {
+      plot = vm["plot"].as<std::string>();
+      check_plot_path(plot, "--plot");
+      const auto has = [&](SelectorKind k) {
+        return std::find(options.methods.begin(), options.methods.end(), k) != options.methods.end();
+      };
+      if (!has(SelectorKind::kGreedy) && !has(SelectorKind::kOneStep)) {
+        throw UsageError("--plot draws times relative to greedy or one-step; --methods has neither");
+      }
+    }
+    const bool quiet = vm.count("quiet") > 0;
+    const std::string input = vm["input"].as<std::string>();
+    const Environment env =
+        load_environment(input, vm.count("name") ? vm["name"].as<std::string>() : std::string(), err, quiet);
+    ProgressBar progress(err, "find-bench " + env.name, quiet);
+    const FindBenchmarkResult result = run_find_benchmark(env.map, env.hmm, options, progress);
+    const FindBenchmarkSummary summary = summarize(result);
+    const json j = bench_json(env, result, summary, has_time_limit);
+    if (vm.count("json")) {
+      out << j.dump(2) << "\n";
+    } else {
+      print_bench_table(out, env, result, summary, has_time_limit);
+    }
+    if (!plot.empty()) {
+      const std::vector<json> docs{j};
+      render_find_plot(panels_from_json(docs, "both"), plot_caption(docs), plot);
+      if (!quiet) err << "[find-bench] wrote " << plot << "\n";
+    }
+    return kExitOk;
+  });
+}
+
+// ---------------------------------------------------------------- find-calibrate
+
+int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("find-calibrate", err, [&] {
+    po::options_description visible(
+        "foresight find-calibrate <scenario.yaml | compiled.fsm> --runs M --seed S [options]");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("runs,r", po::value<std::string>()->default_value("200"), "episodes M per method and candidate")
+        ("seed", po::value<std::string>()->default_value("2"),
+         "master seed (use a different one than for find-bench)")
+        ("candidates", po::value<std::string>()->default_value("30,60,90,120,180,240,300,420,600"),
+         "candidate time limits in seconds, comma-separated")
+        ("methods,m", po::value<std::string>()->default_value("one-step,limited,full"),
+         "methods run per candidate (the objective averages limited and full)")
+        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
+        ("max-time", po::value<std::string>()->default_value("3600"),
+         "seconds after which an episode ends as not found")
+        ("json", "machine-readable output on stdout")
+        ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("quiet,q", "no progress on stderr");
+    const po::variables_map vm = parse_with_input(args, visible);
+    if (vm.count("help")) {
+      out << visible
+          << "\nFor every candidate limit L the same M episodes (seeds episode_seed(S, k)) run for every\n"
+             "method with a switch to greedy after L seconds. The chosen limit minimises the mean search\n"
+             "time of the HMM-based methods (the average of the limited and full means; all listed\n"
+             "methods if neither is listed); ties go to the smaller limit.\n";
+      return kExitOk;
+    }
+    if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    CalibrationOptions options;
+    options.runs = static_cast<int>(parse_integer("runs", vm["runs"].as<std::string>(), 1, 100000000));
+    options.seed = parse_seed(vm["seed"].as<std::string>());
+    options.candidates_s = parse_candidates(vm["candidates"].as<std::string>());
+    options.methods = parse_methods(vm["methods"].as<std::string>());
+    options.threads = vm.count("threads")
+                          ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
+                          : default_threads();
+    options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
+    const bool quiet = vm.count("quiet") > 0;
+    const std::string input = vm["input"].as<std::string>();
+    const Environment env =
+        load_environment(input, vm.count("name") ? vm["name"].as<std::string>() : std::string(), err, quiet);
+    ProgressBar progress(err, "find-calibrate " + env.name, quiet);
+    const CalibrationResult r = calibrate_time_limit(env.map, env.hmm, options, progress);
+    if (vm.count("json")) {
+      json j;
+      j["environment"] = env.name;
+      j["runs"] = options.runs;
+      j["seed"] = seed_json(options.seed);
+      j["max_time_s"] = fixed_number(options.episode.max_time_s);
+      json objective = json::array();
+      for (const SelectorKind k : r.objective_methods) objective.push_back(search::to_string(k));
+      j["objective_methods"] = objective;
+      j["chosen_time_limit_s"] = fixed_number(r.chosen_limit_s);
+      json table = json::array();
+      for (const CalibrationRow& row : r.rows) {
+        json t;
+        t["time_limit_s"] = fixed_number(row.limit_s);
+        t["objective_s"] = fixed_number(row.objective_s);
+        json methods = json::object();
+        for (const CalibrationMethodRow& m : row.methods) {
+          methods[search::to_string(m.kind)] = {{"mean_search_s", fixed_number(m.mean_search_s)},
+                                                {"switched_to_greedy_pct", fixed_number(m.switched_to_greedy_pct)}};
+        }
+        t["methods"] = methods;
+        table.push_back(t);
+      }
+      j["table"] = table;
+      out << j.dump(2) << "\n";
+    } else {
+      out << env.name << ": time-limit calibration, " << options.runs << " runs per method and limit, seed "
+          << options.seed << "\n\n"
+          << std::right << std::setw(9) << "limit s" << std::setw(13) << "objective s";
+      for (const SelectorKind k : options.methods) {
+        out << std::setw(16) << (std::string(search::to_string(k)) + " s") << std::setw(10) << "switched";
+      }
+      out << "\n";
+      for (const CalibrationRow& row : r.rows) {
+        out << std::setw(9) << fmt(row.limit_s, 0) << std::setw(13) << fmt(row.objective_s, 1);
+        for (const CalibrationMethodRow& m : row.methods) {
+          out << std::setw(16) << fmt(m.mean_search_s, 1) << std::setw(10) << fmt(m.switched_to_greedy_pct, 1) + " %";
+        }
+        out << (row.limit_s == r.chosen_limit_s ? "  <- chosen" : "") << "\n";
+      }
+      out << "\nchosen time limit: " << fmt(r.chosen_limit_s, 0) << " s\n";
+    }
+    return kExitOk;
+  });
+}
+
+// ---------------------------------------------------------------- find-plot
+
+int run_find_plot(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("find-plot", err, [&] {
+    po::options_description visible("foresight find-plot BENCH.json... -o FILE.svg|FILE.png [--baseline ...]");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("output,o", po::value<std::string>(), "picture to write, .svg or .png")
+        ("baseline,b", po::value<std::string>()->default_value("both"),
+         "greedy (Fig. 21), one-step (Fig. 22) or both (two panels)")
+        ("caption", po::value<std::string>(), "text under the chart (default: runs and seeds)")
+        ("quiet,q", "no summary on stderr");
+    po::options_description all;
+    all.add(visible).add_options()("inputs", po::value<std::vector<std::string>>());
+    po::positional_options_description positional;
+    positional.add("inputs", -1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      out << visible << "\nOne group of bars per `foresight find-bench --json` file (one environment each).\n";
+      return kExitOk;
+    }
+    if (!vm.count("inputs")) throw UsageError("missing find-bench JSON files");
+    if (!vm.count("output")) throw UsageError("missing -o FILE.svg|FILE.png");
+    const std::string output = vm["output"].as<std::string>();
+    check_plot_path(output, "-o");
+    const std::string baseline = vm["baseline"].as<std::string>();
+    if (baseline != "greedy" && baseline != "one-step" && baseline != "both") {
+      throw UsageError("--baseline: '" + baseline + "' must be greedy, one-step or both");
+    }
+    std::vector<json> docs;
+    for (const std::string& path : vm["inputs"].as<std::vector<std::string>>()) {
+      std::ifstream in(path);
+      if (!in) throw InputError(path, "", "cannot open");
+      try {
+        json d = json::parse(in);
+        if (!d.contains("methods") || !d["methods"].is_object() || !d.contains("time_limit_s")) {
+          throw InputError(path, "methods", "not a `foresight find-bench --json` document");
+        }
+        docs.push_back(std::move(d));
+      } catch (const json::exception& e) {
+        throw InputError(path, "", std::string("not valid find-bench JSON: ") + e.what());
+      }
+    }
+    std::vector<FindPlotPanel> panels;
+    try {
+      panels = panels_from_json(docs, baseline);
+    } catch (const json::exception& e) {
+      throw InputError(vm["inputs"].as<std::vector<std::string>>().front(), "methods",
+                       std::string("missing relative times: ") + e.what());
+    }
+    if (panels.empty()) throw UsageError("no environment has the baseline '" + baseline + "' among its methods");
+    const std::string caption = vm.count("caption") ? vm["caption"].as<std::string>() : plot_caption(docs);
+    try {
+      render_find_plot(panels, caption, output);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    if (!vm.count("quiet")) err << "[find-plot] wrote " << output << "\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace foresight::cli

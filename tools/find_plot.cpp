@@ -1,0 +1,325 @@
+#include "find_plot.hpp"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "foresight/runtime/artifact.hpp"
+
+namespace foresight {
+
+namespace {
+
+struct Rgb {
+  double r, g, b;
+};
+constexpr Rgb hex(std::uint32_t v) {
+  return {((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0};
+}
+constexpr double kPi = 3.14159265358979323846;
+constexpr Rgb kText = hex(0x202020);
+constexpr Rgb kAxis = hex(0x606060);
+constexpr Rgb kGrid = hex(0xe0e0e0);
+constexpr Rgb kBaseline = hex(0xc62828);
+constexpr Rgb kWhite = hex(0xffffff);
+
+Rgb method_color(const std::string& method) {
+  if (method == "greedy") return hex(0x9e9e9e);
+  if (method == "one-step") return hex(0x1e88e5);
+  if (method == "limited") return hex(0xfb8c00);
+  if (method == "full") return hex(0x2e7d32);
+  return hex(0x7e57c2);
+}
+
+void set_color(cairo_t* cr, Rgb c, double a = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, a); }
+
+void set_font(cairo_t* cr, double size, bool bold) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+}
+
+double text_width(cairo_t* cr, const std::string& s, double size, bool bold) {
+  set_font(cr, size, bold);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+// align: 0 left, 0.5 centre, 1 right of x.
+void text(cairo_t* cr, const std::string& s, double x, double y, double size, bool bold, Rgb c, double align = 0.0) {
+  const double w = text_width(cr, s, size, bold);
+  cairo_move_to(cr, x - align * w, y);
+  set_color(cr, c);
+  cairo_show_text(cr, s.c_str());
+  cairo_new_path(cr);
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+constexpr double kMargin = 16.0;
+constexpr double kBarW = 34.0;
+constexpr double kBarGap = 6.0;
+constexpr double kGroupGap = 34.0;
+constexpr double kPlotH = 300.0;
+constexpr double kAxisW = 58.0;
+constexpr double kPanelGap = 36.0;
+constexpr double kMinPanelW = 300.0;
+
+struct PanelLayout {
+  double x = 0.0;      // left of the panel (axis labels start here)
+  double plot_x = 0.0; // left of the plot area
+  double plot_w = 0.0;
+  double y_max_pct = 0.0;
+  double tick_pct = 20.0;
+};
+
+void validate(const std::vector<FindPlotPanel>& panels) {
+  if (panels.empty()) throw std::invalid_argument("find plot: no panels");
+  for (const FindPlotPanel& p : panels) {
+    if (p.groups.empty()) throw std::invalid_argument("find plot: panel '" + p.title + "' has no environments");
+    for (const FindPlotGroup& g : p.groups) {
+      if (g.bars.empty()) throw std::invalid_argument("find plot: environment '" + g.environment + "' has no bars");
+      for (const FindPlotBar& b : g.bars) {
+        if (!std::isfinite(b.percent)) {
+          throw std::invalid_argument("find plot: " + g.environment + "/" + b.method + " has no finite value");
+        }
+      }
+    }
+  }
+}
+
+double group_width(const FindPlotGroup& g) {
+  return static_cast<double>(g.bars.size()) * kBarW + static_cast<double>(g.bars.size() - 1) * kBarGap;
+}
+
+double plot_width(const FindPlotPanel& p) {
+  double w = kGroupGap;
+  for (const FindPlotGroup& g : p.groups) w += group_width(g) + kGroupGap;
+  return std::max(w, kMinPanelW);
+}
+
+double top_of(const FindPlotBar& b) {
+  const double ci = std::isfinite(b.ci95_percent) && b.ci95_percent > 0.0 ? b.ci95_percent : 0.0;
+  return b.percent + ci;
+}
+
+PanelLayout panel_layout(const FindPlotPanel& p, double x) {
+  PanelLayout L;
+  L.x = x;
+  L.plot_x = x + kAxisW;
+  L.plot_w = plot_width(p);
+  double top = 100.0;
+  for (const FindPlotGroup& g : p.groups) {
+    for (const FindPlotBar& b : g.bars) top = std::max(top, top_of(b));
+  }
+  L.tick_pct = top <= 150.0 ? 20.0 : top <= 300.0 ? 50.0 : 100.0;
+  // Room above the tallest whisker for its value label.
+  L.y_max_pct = std::ceil((top * 1.08 + 1e-9) / L.tick_pct) * L.tick_pct;
+  return L;
+}
+
+struct ChartLayout {
+  double width = 0.0, height = 0.0;
+  double legend_y = 0.0;
+  double plot_top = 0.0;
+  std::vector<PanelLayout> panels;
+  std::vector<std::string> legend_methods;
+};
+
+ChartLayout chart_layout(const std::vector<FindPlotPanel>& panels) {
+  ChartLayout C;
+  double x = kMargin;
+  for (const FindPlotPanel& p : panels) {
+    C.panels.push_back(panel_layout(p, x));
+    x += kAxisW + C.panels.back().plot_w + kPanelGap;
+    for (const FindPlotGroup& g : p.groups) {
+      for (const FindPlotBar& b : g.bars) {
+        if (std::find(C.legend_methods.begin(), C.legend_methods.end(), b.method) == C.legend_methods.end()) {
+          C.legend_methods.push_back(b.method);
+        }
+      }
+    }
+  }
+  C.width = std::ceil(x - kPanelGap + kMargin);
+  C.legend_y = kMargin;
+  C.plot_top = C.legend_y + 24.0 + 34.0;  // legend row, then the panel titles
+  C.height = std::ceil(C.plot_top + kPlotH + 50.0 + 22.0 + kMargin);
+  return C;
+}
+
+void draw_panel(cairo_t* cr, const FindPlotPanel& p, const PanelLayout& L, double top) {
+  const double bottom = top + kPlotH;
+  auto y_of = [&](double pct) { return bottom - pct / L.y_max_pct * kPlotH; };
+  // Title above the plot.
+  text(cr, p.title, L.plot_x + L.plot_w / 2.0, top - 12.0, 14.0, true, kText, 0.5);
+  // Grid lines and tick labels.
+  for (double t = 0.0; t <= L.y_max_pct + 1e-9; t += L.tick_pct) {
+    const double y = std::round(y_of(t)) + 0.5;
+    cairo_move_to(cr, L.plot_x, y);
+    cairo_line_to(cr, L.plot_x + L.plot_w, y);
+    set_color(cr, kGrid);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    text(cr, fixed(t, 0) + " %", L.plot_x - 6.0, y + 4.0, 11.0, false, kAxis, 1.0);
+  }
+  // Axis label, rotated.
+  cairo_save(cr);
+  cairo_move_to(cr, L.x + 12.0, top + kPlotH / 2.0);
+  cairo_rotate(cr, -kPi / 2.0);
+  const std::string ylabel = "search time, " + p.baseline + " = 100 %";
+  set_font(cr, 11.0, false);
+  cairo_rel_move_to(cr, -text_width(cr, ylabel, 11.0, false) / 2.0, 0.0);
+  set_color(cr, kAxis);
+  cairo_show_text(cr, ylabel.c_str());
+  cairo_new_path(cr);
+  cairo_restore(cr);
+
+  double gx = L.plot_x + kGroupGap;
+  // Centre the groups when the panel is wider than they need.
+  double used = kGroupGap;
+  for (const FindPlotGroup& g : p.groups) used += group_width(g) + kGroupGap;
+  gx += (L.plot_w - used) / 2.0;
+  for (const FindPlotGroup& g : p.groups) {
+    double bx = gx;
+    for (const FindPlotBar& b : g.bars) {
+      const double y = y_of(std::max(0.0, b.percent));
+      cairo_rectangle(cr, bx, y, kBarW, bottom - y);
+      set_color(cr, method_color(b.method), b.method == p.baseline ? 0.55 : 1.0);
+      cairo_fill(cr);
+      const bool whisker = std::isfinite(b.ci95_percent) && b.ci95_percent > 0.0;
+      double label_y = y;
+      if (whisker) {
+        const double cx = bx + kBarW / 2.0;
+        const double lo = y_of(std::max(0.0, b.percent - b.ci95_percent));
+        const double hi = y_of(b.percent + b.ci95_percent);
+        cairo_move_to(cr, cx, lo);
+        cairo_line_to(cr, cx, hi);
+        cairo_move_to(cr, cx - 6.0, lo);
+        cairo_line_to(cr, cx + 6.0, lo);
+        cairo_move_to(cr, cx - 6.0, hi);
+        cairo_line_to(cr, cx + 6.0, hi);
+        set_color(cr, kText);
+        cairo_set_line_width(cr, 1.3);
+        cairo_stroke(cr);
+        label_y = hi;
+      }
+      text(cr, fixed(b.percent, 1), bx + kBarW / 2.0, label_y - (whisker ? 7.0 : 4.0), 10.0, false, kText, 0.5);
+      bx += kBarW + kBarGap;
+    }
+    text(cr, g.environment, gx + group_width(g) / 2.0, bottom + 18.0, 12.0, true, kText, 0.5);
+    gx += group_width(g) + kGroupGap;
+  }
+  // The baseline's 100 % line, dashed, over the bars.
+  const double dash[] = {6.0, 4.0};
+  cairo_set_dash(cr, dash, 2, 0.0);
+  cairo_move_to(cr, L.plot_x, std::round(y_of(100.0)) + 0.5);
+  cairo_line_to(cr, L.plot_x + L.plot_w, std::round(y_of(100.0)) + 0.5);
+  set_color(cr, kBaseline, 0.9);
+  cairo_set_line_width(cr, 1.4);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
+  // Axes.
+  cairo_move_to(cr, L.plot_x + 0.5, top);
+  cairo_line_to(cr, L.plot_x + 0.5, bottom + 0.5);
+  cairo_line_to(cr, L.plot_x + L.plot_w, bottom + 0.5);
+  set_color(cr, kAxis);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+}
+
+void draw_chart(cairo_t* cr, const std::vector<FindPlotPanel>& panels, const std::string& caption,
+                const ChartLayout& C) {
+  set_color(cr, kWhite);
+  cairo_paint(cr);
+  // Legend: one swatch per method.
+  double x = kMargin;
+  for (const std::string& m : C.legend_methods) {
+    cairo_rectangle(cr, x, C.legend_y + 2.0, 22.0, 13.0);
+    set_color(cr, method_color(m));
+    cairo_fill(cr);
+    text(cr, m, x + 28.0, C.legend_y + 13.0, 13.0, false, kText);
+    x += 28.0 + text_width(cr, m, 13.0, false) + 20.0;
+  }
+  // A whisker glyph: vertical line with caps.
+  cairo_move_to(cr, x + 11.0, C.legend_y + 1.0);
+  cairo_line_to(cr, x + 11.0, C.legend_y + 16.0);
+  cairo_move_to(cr, x + 6.0, C.legend_y + 1.0);
+  cairo_line_to(cr, x + 16.0, C.legend_y + 1.0);
+  cairo_move_to(cr, x + 6.0, C.legend_y + 16.0);
+  cairo_line_to(cr, x + 16.0, C.legend_y + 16.0);
+  set_color(cr, kText);
+  cairo_set_line_width(cr, 1.3);
+  cairo_stroke(cr);
+  text(cr, "95 % CI (paired)", x + 28.0, C.legend_y + 13.0, 13.0, false, kText);
+  for (std::size_t i = 0; i < panels.size(); ++i) draw_panel(cr, panels[i], C.panels[i], C.plot_top);
+  if (!caption.empty()) {
+    double size = 11.0;
+    const double room = C.width - 2.0 * kMargin;
+    const double w = text_width(cr, caption, size, false);
+    if (w > room) size = std::max(7.0, size * room / w);
+    text(cr, caption, kMargin, C.height - kMargin, size, false, kAxis);
+  }
+}
+
+using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void check(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
+  }
+}
+
+}  // namespace
+
+std::string render_find_plot_bytes(const std::vector<FindPlotPanel>& panels, const std::string& caption,
+                                   ImageFormat format) {
+  validate(panels);
+  const ChartLayout C = chart_layout(panels);
+  const int w = static_cast<int>(C.width), h = static_cast<int>(C.height);
+  std::string bytes;
+  if (format == ImageFormat::kPng) {
+    SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), cairo_surface_destroy);
+    check(cairo_surface_status(s.get()), "image surface");
+    {
+      ContextPtr cr(cairo_create(s.get()), cairo_destroy);
+      draw_chart(cr.get(), panels, caption, C);
+      check(cairo_status(cr.get()), "drawing");
+    }
+    check(cairo_surface_write_to_png_stream(s.get(), append_bytes, &bytes), "PNG encoding");
+  } else {
+    SurfacePtr s(cairo_svg_surface_create_for_stream(append_bytes, &bytes, w, h), cairo_surface_destroy);
+    check(cairo_surface_status(s.get()), "SVG surface");
+    {
+      ContextPtr cr(cairo_create(s.get()), cairo_destroy);
+      draw_chart(cr.get(), panels, caption, C);
+      check(cairo_status(cr.get()), "drawing");
+    }
+    cairo_surface_finish(s.get());
+    check(cairo_surface_status(s.get()), "SVG encoding");
+  }
+  return bytes;
+}
+
+void render_find_plot(const std::vector<FindPlotPanel>& panels, const std::string& caption, const std::string& path) {
+  const ImageFormat format = image_format_for(path);
+  write_file_atomically(path, render_find_plot_bytes(panels, caption, format));
+}
+
+}  // namespace foresight
