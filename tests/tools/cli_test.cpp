@@ -148,6 +148,22 @@ TEST_F(Cli, DestinationOutsideTheMap) { expect_bad_input(fixture("cli/destinatio
 TEST_F(Cli, UnknownScenarioKey) { expect_bad_input(fixture("scenarios/broken/unknown_key.yaml"), "robot.raduis_m"); }
 TEST_F(Cli, MalformedYaml) { expect_bad_input(fixture("scenarios/broken/malformed.yaml"), "malformed.yaml"); }
 
+TEST_F(Cli, DestinationThePersonCannotReach) {
+  expect_bad_input(fixture("cli/unreachable_destination.yaml"), "cannot reach destination 1 'pocket'");
+}
+TEST_F(Cli, NegativeTransitionProbability) {
+  expect_bad_input(fixture("cli/negative_probability.yaml"), "transitions.desk.studio");
+}
+
+TEST_F(Cli, FindBenchNeedsDestinations) {
+  const std::string out = path("bare.fsm");
+  ASSERT_EQ(run("compile '" + data("follow/map.yaml") + "' -o '" + out + "' -q").exit_code, 0);
+  const CliRun r = run("find-bench '" + out + "' --runs 5 --seed 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("destinations"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, CorruptArtifactIsRejectedByEveryReader) {
   const std::string bad = path("bad.fsm");
   std::ofstream(bad) << "FSIGHTMP but not really";
