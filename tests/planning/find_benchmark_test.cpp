@@ -16,22 +16,21 @@
 
 #include "foresight/planning/distance_tables.hpp"
 #include "foresight/planning/person_model_builder.hpp"
-#include "foresight/runtime/grid_line_of_sight.hpp"
 #include "foresight/runtime/sim/rng.hpp"
+#include "runtime/search_test_map.hpp"
 
 namespace foresight {
 namespace {
 
 using search::SelectorKind;
 
-constexpr double kPi = 3.14159265358979323846;
-
 // A T of corridors, 2 m wide, at 0.25 m: west-east along y = 1.5 m from
 // x = 0.5 to 19.5 m (nodes 0..11 every 1.5 m from x = 1.5), and a branch
 // north from the junction node 6 at x = 10.5 m (nodes 12..16 at y = 3..9 m).
-// Destinations: west = node 0, east = node 11, north = node 16. O_k, FOV
-// sets, cell -> node and distance tables are computed here the way the
-// compiler defines them (line of sight on the grid, range, fov cone).
+// Destinations: west = node 0, east = node 11, north = node 16. Cell ->
+// node, O_k and FOV sets come from testing::derive_tables (the way the
+// compiler defines them: line of sight on the grid, range, fov cone), the
+// distance tables from the planning library's all_pairs_distances.
 CompiledMap t_floor() {
   CompiledMap m;
   OccupancyGrid& g = m.grid;
@@ -67,57 +66,8 @@ CompiledMap t_floor() {
     m.nodes[node].name = name;
     m.destinations.push_back({name, NodeId(node)});
   }
-  const std::size_t n = m.nodes.size();
-  // Cell -> nearest node in line of sight.
-  m.cell_to_node.assign(g.cell_count(), -1);
-  for (int y = 0; y < g.height_cells; ++y) {
-    for (int x = 0; x < g.width_cells; ++x) {
-      if (!g.is_free(x, y)) continue;
-      const Point2 c{g.cell_center_x_m(x), g.cell_center_y_m(y)};
-      double best = 1e9;
-      for (std::size_t k = 0; k < n; ++k) {
-        const Point2 p = m.nodes[k].position;
-        const double d = std::hypot(p.x_m - c.x_m, p.y_m - c.y_m);
-        if (d < best && grid_line_of_sight(g, c, p)) {
-          best = d;
-          m.cell_to_node[g.index(x, y)] = static_cast<std::int32_t>(k);
-        }
-      }
-    }
-  }
-  m.node_component.assign(n, 0);
-  m.component_count = 1;
-  const double range = m.parameters.robot.range_m;
-  m.visible_nodes.assign(n, {});
-  m.visibility_polygons.assign(n, {});
-  for (std::size_t k = 0; k < n; ++k) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point2 a = m.nodes[k].position, b = m.nodes[i].position;
-      if (std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) <= range && grid_line_of_sight(g, a, b)) {
-        m.visible_nodes[k].push_back(NodeId(static_cast<std::int32_t>(i)));
-      }
-    }
-  }
-  const double half_fov = m.parameters.robot.fov_deg * kPi / 360.0;
-  m.fov_nodes.assign(2 * m.edges.size(), {});
-  for (std::size_t e = 0; e < m.edges.size(); ++e) {
-    for (int dir = 0; dir < 2; ++dir) {
-      const NodeId from = dir == 0 ? m.edges[e].u : m.edges[e].v;
-      const NodeId to = dir == 0 ? m.edges[e].v : m.edges[e].u;
-      const Point2 a = m.nodes[from.index()].position, b = m.nodes[to.index()].position;
-      const double heading = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
-      for (const NodeId i : m.visible_nodes[from.index()]) {
-        const Point2 p = m.nodes[i.index()].position;
-        if (i == from) {
-          m.fov_nodes[2 * e + dir].push_back(i);
-          continue;
-        }
-        double diff = std::atan2(p.y_m - a.y_m, p.x_m - a.x_m) - heading;
-        diff = std::atan2(std::sin(diff), std::cos(diff));
-        if (std::fabs(diff) <= half_fov) m.fov_nodes[2 * e + dir].push_back(i);
-      }
-    }
-  }
+  testing::derive_tables(m);  // cell -> node, O_k, FOV sets (its distance tables are replaced below)
+  m.visibility_polygons.assign(m.nodes.size(), {});
   m.robot_distance_m = all_pairs_distances(m.nodes, m.edges, Traveller::kRobot);
   m.human_distance_m = all_pairs_distances(m.nodes, m.edges, Traveller::kHuman);
   m.rebuild_adjacency();

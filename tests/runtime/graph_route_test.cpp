@@ -7,60 +7,27 @@
 #include <random>
 #include <vector>
 
+#include "runtime/hand_graph.hpp"
+
 namespace foresight {
 namespace {
+
+using test::ids;
 
 // A hand-made graph: nodes at given positions, edges with passability, and
 // distance tables from a plain Floyd–Warshall over the edges each traveller may use.
 struct GraphBuilder {
   CompiledMap map;
 
-  int node(double x, double y) {
-    GraphNode n;
-    n.position = {x, y};
-    map.nodes.push_back(n);
-    return static_cast<int>(map.nodes.size()) - 1;
-  }
+  int node(double x, double y) { return test::add_node(map, x, y); }
   void edge(int u, int v, bool robot = true, bool human = true, double length_m = -1.0) {
-    GraphEdge e;
-    e.u = NodeId(u);
-    e.v = NodeId(v);
-    const Point2 a = map.nodes[static_cast<std::size_t>(u)].position;
-    const Point2 b = map.nodes[static_cast<std::size_t>(v)].position;
-    e.length_m = length_m >= 0.0 ? length_m : std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
-    e.robot_passable = robot;
-    e.human_passable = human;
-    map.edges.push_back(e);
-  }
-  static std::vector<float> floyd_warshall(const CompiledMap& m, bool robot) {
-    const std::size_t n = m.nodes.size();
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> d(n * n, inf);
-    for (std::size_t i = 0; i < n; ++i) d[i * n + i] = 0.0;
-    for (const GraphEdge& e : m.edges) {
-      if (robot ? !e.robot_passable : !e.human_passable) continue;
-      const std::size_t u = e.u.index(), v = e.v.index();
-      d[u * n + v] = std::min(d[u * n + v], e.length_m);
-      d[v * n + u] = std::min(d[v * n + u], e.length_m);
-    }
-    for (std::size_t k = 0; k < n; ++k)
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = 0; j < n; ++j) d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
-    return std::vector<float>(d.begin(), d.end());
+    map.edges.push_back(test::make_edge(map, u, v, robot, human, length_m));
   }
   CompiledMap& finish() {
-    map.rebuild_adjacency();
-    map.robot_distance_m = floyd_warshall(map, true);
-    map.human_distance_m = floyd_warshall(map, false);
+    test::finish_graph(map);
     return map;
   }
 };
-
-std::vector<NodeId> ids(std::initializer_list<int> v) {
-  std::vector<NodeId> out;
-  for (int i : v) out.emplace_back(i);
-  return out;
-}
 
 // Square 0(0,0) 1(0,3) 2(3,3) 3(3,0): robot edges 0-1, 1-2, 2-3; the direct
 // side 0-3 (3 m) is human-only, so the robot must go round (9 m).

@@ -9,17 +9,14 @@
 #include <vector>
 
 #include "foresight/runtime/graph_route.hpp"
+#include "runtime/hand_graph.hpp"
 
 namespace foresight::search {
 namespace {
 
 constexpr double kTol = 1e-12;
 
-std::vector<NodeId> ids(std::initializer_list<int> v) {
-  std::vector<NodeId> out;
-  for (int i : v) out.emplace_back(i);
-  return out;
-}
+using test::ids;
 
 // A hand-made compiled map: nodes, robot/human edges, hand-written O_k and
 // FOV sets, distance tables from a plain Floyd–Warshall. Clock: spacing 1.5 m,
@@ -33,24 +30,13 @@ struct MapBuilder {
     map.parameters.robot.rotate_s = 6.0;
   }
   int node(double x, double y) {
-    GraphNode n;
-    n.position = {x, y};
-    map.nodes.push_back(n);
     map.visible_nodes.emplace_back();
-    return static_cast<int>(map.nodes.size()) - 1;
+    return test::add_node(map, x, y);
   }
   // A skeleton branch point: where the full version may rotate (Eq. 39).
   void junction(int n) { map.nodes[n].kind = NodeKind::kJunction; }
   void edge(int u, int v, bool robot = true) {
-    GraphEdge e;
-    e.u = NodeId(u);
-    e.v = NodeId(v);
-    const Point2 a = map.nodes[static_cast<std::size_t>(u)].position;
-    const Point2 b = map.nodes[static_cast<std::size_t>(v)].position;
-    e.length_m = std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
-    e.robot_passable = robot;
-    e.human_passable = true;
-    map.edges.push_back(e);
+    map.edges.push_back(test::make_edge(map, u, v, robot, /*human=*/true));
     map.fov_nodes.emplace_back();
     map.fov_nodes.emplace_back();
   }
@@ -72,25 +58,8 @@ struct MapBuilder {
   }
   void destination(const char* name, int n) { map.destinations.push_back({name, NodeId(n)}); }
 
-  static std::vector<float> floyd_warshall(const CompiledMap& m, bool robot) {
-    const std::size_t n = m.nodes.size();
-    std::vector<double> d(n * n, std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < n; ++i) d[i * n + i] = 0.0;
-    for (const GraphEdge& e : m.edges) {
-      if (robot ? !e.robot_passable : !e.human_passable) continue;
-      const std::size_t u = e.u.index(), v = e.v.index();
-      d[u * n + v] = std::min(d[u * n + v], e.length_m);
-      d[v * n + u] = std::min(d[v * n + u], e.length_m);
-    }
-    for (std::size_t k = 0; k < n; ++k)
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = 0; j < n; ++j) d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
-    return std::vector<float>(d.begin(), d.end());
-  }
   CompiledMap finish() {
-    map.rebuild_adjacency();
-    map.robot_distance_m = floyd_warshall(map, true);
-    map.human_distance_m = floyd_warshall(map, false);
+    test::finish_graph(map);
     return map;
   }
 };

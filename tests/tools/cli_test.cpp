@@ -10,40 +10,21 @@
 #include <sstream>
 
 #include "test_paths.hpp"
+#include "tools/cli_runner.hpp"
 
 namespace foresight {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::CliRun;
+using test::slurp;
 
 class Cli : public testing::Test {
  protected:
   void SetUp() override { dir_ = test::make_temp_dir("cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun run(const std::string& args) {
-    const fs::path out = fs::path(dir_) / "stdout.txt", err = fs::path(dir_) / "stderr.txt";
-    const std::string cmd = "'" + test::foresight_binary() + "' " + args + " > '" + out.string() + "' 2> '" +
-                            err.string() + "' < /dev/null";
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-  }
+  CliRun run(const std::string& args) const { return test::run_cli(dir_, args); }
   std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
   static std::string data(const std::string& rel) { return test::source_dir() + "/data/" + rel; }
   static std::string fixture(const std::string& rel) { return test::fixtures_dir() + "/" + rel; }
