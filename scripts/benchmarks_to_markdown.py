@@ -105,6 +105,8 @@ def load_runs(paths):
 def fmt_time(s):
     if s is None:
         return "–"
+    if s < 1e-6:
+        return f"{s * 1e9:.0f} ns"
     if s < 1e-3:
         return f"{s * 1e6:.1f} µs"
     if s < 1.0:
@@ -268,7 +270,8 @@ def runs_label(run):
 
 
 def targets_section(runs):
-    targeted = [r for r in runs if r.counter("target_s") is not None or r.name in DESCRIPTIONS]
+    # The finding benchmarks have their own section (finding_section).
+    targeted = [r for r in runs if not is_finding(r) and (r.counter("target_s") is not None or r.name in DESCRIPTIONS)]
     if not targeted:
         return []
     rows = []
@@ -388,6 +391,163 @@ def growth_nodes_section(runs):
             exponent_line(ok, "nodes", "nodes")]
 
 
+# ---------------------------------------------------------------------------
+# Finding (benchmarks/finding_bench.cpp).
+
+FINDING_PREFIX = "BM_Find"
+METHOD_ORDER = ["greedy", "one-step", "limited", "full"]
+
+
+def is_finding(run):
+    return run.name.startswith(FINDING_PREFIX)
+
+
+def decision_parts(run):
+    """BM_FindDecision/<method>/<env> -> (method, env); None for other runs."""
+    parts = run.name.split("/")
+    if len(parts) == 3 and parts[0] == "BM_FindDecision":
+        return parts[1], parts[2]
+    return None
+
+
+def fmt_counter_time(run, key):
+    v = run.counter(key)
+    return fmt_time(v) if v else "–"
+
+
+def describe_finding(run):
+    nodes = f"{fmt_int(run.counter('nodes'))} nodes" if run.counter("nodes") else ""
+    env = f"`{run.label}`" if run.label else ""
+    where = ", ".join(x for x in (env, nodes) if x)
+    dp = decision_parts(run)
+    if dp:
+        return (f"one `{dp[0]}` selector decision (`make_selector(kind)->select(...)`) on {where}; "
+                f"mean over {fmt_int(run.counter('start_nodes'))} robot start nodes "
+                f"(fastest {fmt_counter_time(run, 'fastest_start_s')}, "
+                f"slowest {fmt_counter_time(run, 'slowest_start_s')})")
+    if run.name.startswith("BM_FindHmmStep/"):
+        return (f"`PersonHmm::predict` then `observe_negative` on {where}, "
+                f"{fmt_int(run.counter('transition_nnz'))} non-zeros in P; FOV sets of "
+                f"{fmt_int(run.counter('fov_edges'))} robot-passable edges "
+                f"({fmt_num(run.counter('fov_nodes'))} nodes on average)")
+    if run.name.startswith("BM_FindEpisodes/"):
+        episodes, methods = run.counter("episodes"), run.counter("methods")
+        limit = run.counter("time_limit_s")
+        limit_text = f"switch to greedy after {fmt_num(limit, 0)} s (calibrated)" if limit else "no time limit"
+        per = ""
+        if episodes and methods and run.seconds and not run.error:
+            per = f", {fmt_time(run.seconds / (episodes * methods))} per episode"
+        found = run.counter("found_pct")
+        found_text = f", {fmt_num(found)} % found" if found is not None else ""
+        return (f"`run_find_benchmark` on {where}: {fmt_int(episodes)} episodes × {fmt_int(methods)} methods, "
+                f"{fmt_int(run.counter('threads'))} threads, {limit_text}{found_text}{per}")
+    return where
+
+
+def finding_context(contexts):
+    """The context of the finding_bench JSON (the first file's when none is)."""
+    for c in contexts:
+        if "foresight_find_start_nodes" in c:
+            return c
+    return contexts[0] if contexts else {}
+
+
+def finding_section(runs, ctx):
+    finding = [r for r in runs if is_finding(r)]
+    if not finding:
+        return []
+    out = ["## Finding", "",
+           "`benchmarks/finding_bench.cpp`. A decision is `make_selector(kind)->select(SearchContext{...})` on the "
+           f"belief after the robot's first 360° look from its start node found nobody, predicted "
+           f"{ctx.get('foresight_find_belief_steps', '?')} steps; the iterations cycle through "
+           f"{ctx.get('foresight_find_start_nodes', '?')} fixed robot start nodes spread over the largest "
+           "robot-connected component, so *measured* is the median over repetitions of the mean decision over "
+           "those nodes, and *fastest*/*slowest start node* are the per-node means. Targets are reported, "
+           "not asserted."]
+    load = ctx.get("load_avg")
+    if load:
+        out += ["", "Load average when `finding_bench` started: " + ", ".join(f"{v:.2f}" for v in load) + "."]
+
+    targeted = [r for r in finding if r.counter("target_s") is not None]
+    if targeted:
+        rows = []
+        for r in targeted:
+            target = r.counter("target_s")
+            within = "–" if r.error else ("yes" if r.seconds < target else "**no**")
+            measured = fmt_measured(r) if not r.error else f"error: {r.error}"
+            rows.append([f"`{r.name}`", describe_finding(r), measured, "< " + fmt_time(target), within,
+                         runs_label(r)])
+        out += ["", "### Targets", "",
+                table(["benchmark", "what", "measured", "target", "within target", "repetitions × iterations"],
+                      rows)]
+
+    decisions = [r for r in finding if decision_parts(r)]
+    first_env = decision_parts(decisions[0])[1] if decisions else None
+    on_first = [r for r in decisions if decision_parts(r)[1] == first_env]
+    if on_first:
+        on_first.sort(key=lambda r: METHOD_ORDER.index(decision_parts(r)[0])
+                      if decision_parts(r)[0] in METHOD_ORDER else len(METHOD_ORDER))
+        rows = []
+        for r in on_first:
+            method = decision_parts(r)[0]
+            if r.error:
+                rows.append(error_row(method, r.error, 5))
+                continue
+            rows.append([f"`{method}`", fmt_measured(r), fmt_counter_time(r, "fastest_start_s"),
+                         fmt_counter_time(r, "slowest_start_s"), runs_label(r)])
+        label = on_first[0].label or first_env
+        out += ["", f"### Selectors on {first_env}", "",
+                f"One decision per method on `{label}` ({fmt_int(on_first[0].counter('nodes'))} nodes), "
+                "the same start nodes and beliefs for every method.", "",
+                table(["method", "decision", "fastest start node", "slowest start node",
+                       "repetitions × iterations"], rows)]
+
+    growth_methods = [m for m in ("full", "limited")
+                      if any(decision_parts(r)[0] == m for r in decisions)]
+    envs = []
+    for r in decisions:
+        env = decision_parts(r)[1]
+        if env not in envs and all(any(decision_parts(x) == (m, env) for x in decisions) for m in growth_methods):
+            envs.append(env)
+    if len(envs) > 1 and growth_methods:
+        by = {decision_parts(r): r for r in decisions}
+
+        def env_nodes(env):
+            return next((by[(m, env)].counter("nodes") or 0 for m in growth_methods if not by[(m, env)].error), 0)
+
+        envs.sort(key=env_nodes)
+        rows = []
+        for env in envs:
+            ref = next((by[(m, env)] for m in growth_methods if not by[(m, env)].error), by[(growth_methods[0], env)])
+            row = [f"`{env}`", ref.label or "–", fmt_int(ref.counter("nodes")), fmt_int(ref.counter("edges")),
+                   fmt_int(ref.counter("destinations"))]
+            for m in growth_methods:
+                r = by[(m, env)]
+                row += ([f"error: {r.error}", "–"] if r.error else
+                        [fmt_time(r.seconds), fmt_counter_time(r, "slowest_start_s")])
+            rows.append(row)
+        header = ["environment", "source", "nodes", "edges", "destinations"]
+        for m in growth_methods:
+            header += [f"`{m}` decision", f"`{m}` slowest start node"]
+        lines = []
+        for m in growth_methods:
+            ok = [by[(m, env)] for env in envs if not by[(m, env)].error]
+            k, n = loglog_slope([r.counter("nodes") for r in ok], [r.seconds for r in ok])
+            if k is None:
+                lines.append(f"`{m}`: not enough points for a growth exponent.")
+            else:
+                lines.append(f"Fitted growth exponent of a `{m}` decision (log-log least-squares slope of the mean "
+                             f"decision over nodes, {n} points): **seconds ∝ nodes^{k:.2f}**.")
+        out += ["", "### Decision cost vs node count", "",
+                "`full` and `limited` decisions on the finding environments, on find1 recompiled at smaller "
+                "`graph.node_spacing_m`, and on the shared real map with the most graph nodes (compiled bare to "
+                "count nodes, then given destinations at farthest-point-sampled free nodes that the robot and the "
+                "person can reach, and compiled again with `compile_map`), fewest nodes first.", "",
+                table(header, rows), ""]
+        out += [lines[0]] + sum(([""] + [l] for l in lines[1:]), [])
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("json", nargs="+", help="Google Benchmark JSON output files")
@@ -412,7 +572,7 @@ def main():
         out.append(f"- Source: {args.source}")
     out.append("")
     for section in (targets_section(runs), shared_section(runs), growth_area_section(runs, ctx),
-                    growth_nodes_section(runs)):
+                    growth_nodes_section(runs), finding_section(runs, finding_context(contexts))):
         if section:
             out += section + [""]
     errors = [r for r in runs if r.error]

@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # Builds the Google Benchmark programs (Release, no tests), runs every
 # benchmarks/*_bench.cpp program with JSON output and regenerates
-# docs/benchmarks.md from the JSON (scripts/benchmarks_to_markdown.py).
+# docs/benchmarks.md from the JSON (scripts/benchmarks_to_markdown.py):
+# compile_bench -> Targets, Shared building maps, Growth sections;
+# finding_bench -> Finding section.
 #
 # Usage: scripts/run-benchmarks.sh [extra Google Benchmark flags...]
 #   e.g. scripts/run-benchmarks.sh --benchmark_filter=Find1
+#   (a program whose benchmarks the filter skips contributes nothing)
 # Environment:
+#   BENCHES      programs to run, space-separated (default: every benchmarks/*_bench.cpp),
+#                e.g. BENCHES=finding_bench
 #   BUILD_DIR    build directory (default: <repo>/build-bench)
 #   REPETITIONS  repetitions per benchmark (default: 3)
 #   JOBS         parallel build jobs (default: nproc)
@@ -24,15 +29,25 @@ log() { echo "run-benchmarks: $*" >&2; }
 # The command line as the user would type it again (for the report).
 invocation="scripts/run-benchmarks.sh"
 for a in "$@"; do invocation+=" $(printf '%q' "$a")"; done
-for v in BUILD_DIR REPETITIONS JOBS OUTPUT; do
+for v in BENCHES BUILD_DIR REPETITIONS JOBS OUTPUT; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
 benches=()
-for src in "$root"/benchmarks/*_bench.cpp; do
-  [ -e "$src" ] || continue
-  benches+=("$(basename "$src" .cpp)")
-done
+if [ -n "${BENCHES:-}" ]; then
+  for b in $BENCHES; do
+    if [ ! -e "$root/benchmarks/$b.cpp" ]; then
+      log "BENCHES: no benchmarks/$b.cpp"
+      exit 2
+    fi
+    benches+=("$b")
+  done
+else
+  for src in "$root"/benchmarks/*_bench.cpp; do
+    [ -e "$src" ] || continue
+    benches+=("$(basename "$src" .cpp)")
+  done
+fi
 if [ ${#benches[@]} -eq 0 ]; then
   log "no benchmarks/*_bench.cpp found"
   exit 1
@@ -63,9 +78,19 @@ for b in "${benches[@]}"; do
   log "running $b (console progress below, JSON to $json)"
   # Console table on stderr for progress; the JSON file is what the report uses.
   "$bin" --benchmark_format=console "${args[@]}" >&2
+  # Google Benchmark leaves the file empty when the filter matched nothing.
+  if [ ! -s "$json" ]; then
+    log "$b ran no benchmark; left out of the report"
+    continue
+  fi
   json_files+=("$json")
   bench_commands+=(--bench-command "benchmarks/$b ${args[*]/#--benchmark_out=*/--benchmark_out=$b.json}")
 done
+
+if [ ${#json_files[@]} -eq 0 ]; then
+  log "no benchmark ran; $output left unchanged"
+  exit 1
+fi
 
 source_rev=""
 if rev="$(git -C "$root" rev-parse --short HEAD 2>/dev/null)"; then
