@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <string_view>
 #include <map>
 #include <tuple>
 
@@ -28,6 +30,31 @@ using Ct = CGAL::Constrained_triangulation_plus_2<Cdt>;
 
 using SdgTraits = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<K>;
 using Sdg = CGAL::Segment_Delaunay_graph_2<SdgTraits>;
+
+// CGAL's squared-distance cost plus a tie-breaker that depends only on the
+// vertex position. Pixel staircases give thousands of exactly equal costs,
+// and the simplifier's queue would otherwise resolve those ties by memory
+// address, so two compiles of one map in one process could differ. The
+// perturbation (1e-9 of the threshold at most) never reorders unequal costs.
+class DeterministicSquaredDistanceCost {
+ public:
+  explicit DeterministicSquaredDistanceCost(double threshold) : scale_(1e-9 * threshold) {}
+
+  boost::optional<double> operator()(const Ct& ct, Ct::Vertices_in_constraint_iterator vertex) const {
+    const boost::optional<double> cost = PS::Squared_distance_cost()(ct, vertex);
+    if (!cost) return cost;
+    const auto& p = (*vertex)->point();
+    const double xy[2] = {p.x(), p.y()};
+    std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a over the coordinates' bits
+    for (unsigned char byte : std::string_view(reinterpret_cast<const char*>(xy), sizeof xy)) {
+      h = (h ^ byte) * 0x100000001b3ULL;
+    }
+    return *cost + scale_ * static_cast<double>(h >> 11) / 9007199254740992.0;
+  }
+
+ private:
+  double scale_;
+};
 
 double signed_area(const Ring& ring) {
   double a = 0.0;
@@ -57,7 +84,8 @@ FreeSpaceGeometry simplify_free_space(std::vector<Ring> traced, double tolerance
     for (const auto& p : ring) pts.emplace_back(p.x_m, p.y_m);
     ids.emplace_back(ct.insert_constraint(pts.begin(), pts.end(), /*close=*/true), signed_area(ring) > 0);
   }
-  PS::simplify(ct, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
+  const double threshold = tolerance_m * tolerance_m;
+  PS::simplify(ct, DeterministicSquaredDistanceCost(threshold), PS::Stop_above_cost_threshold(threshold));
   for (const auto& [cid, ccw] : ids) {
     Ring ring;
     for (auto v = ct.vertices_in_constraint_begin(cid); v != ct.vertices_in_constraint_end(cid); ++v) {
@@ -156,10 +184,8 @@ std::vector<SkeletonSegment> medial_axis(const FreeSpaceGeometry& geometry, cons
       previous = next;
     }
   }
-  // CGAL's spatial sort inside insert_segments shuffles with a process-wide
-  // random generator, so the edge order (and the last bits of constructed
-  // points) can differ between calls. Snap to a 1 nm grid and sort, so the
-  // graph built from the skeleton is the same every time.
+  // The Voronoi edges come out in the triangulation's storage order; snap to
+  // a 1 nm grid and sort, so the graph built from them never depends on it.
   auto snap = [](double v) { return std::round(v * 1e9) / 1e9; };
   auto key = [](const SkeletonSegment& s) { return std::make_tuple(s.a.x_m, s.a.y_m, s.b.x_m, s.b.y_m); };
   for (auto& seg : out) {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "foresight/runtime/input_error.hpp"
+#include "test_paths.hpp"
 
 namespace foresight {
 namespace {
@@ -188,6 +189,21 @@ TEST(CompileMap, SameInputGivesIdenticalGraphAtAnyThreadCount) {
   EXPECT_EQ(a.robot_distance_m, c.robot_distance_m);
   EXPECT_EQ(a.visible_nodes, c.visible_nodes);
   EXPECT_EQ(a.cell_to_node, c.cell_to_node);
+}
+
+TEST(CompileMap, RepeatedCompilesInOneProcessAreIdentical) {
+  // A real laser map has many co-circular boundary sites, where CGAL's
+  // randomised insertion order could pick a different (equally valid)
+  // Delaunay triangulation on a second compile in the same process.
+  if (!test::have_shared_maps()) GTEST_SKIP() << "../shared/maps not present";
+  const std::string input = test::shared_maps_dir() + "/aws_hospital/hospital.yaml";
+  NullProgress progress;
+  const CompiledMap first = compile_file(input, CompileOptions{}, progress);
+  const CompiledMap second = compile_file(input, CompileOptions{}, progress);
+  ASSERT_EQ(first.nodes.size(), second.nodes.size());
+  EXPECT_EQ(first.edges.size(), second.edges.size());
+  EXPECT_EQ(first.cell_to_node, second.cell_to_node);
+  EXPECT_EQ(first.visible_nodes, second.visible_nodes);
 }
 
 }  // namespace
