@@ -186,6 +186,18 @@ def loglog_slope(xs, ys):
     return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx, len(pts)
 
 
+def loglog_r2(xs, ys, slope):
+    """Coefficient of determination of the log-log fit with `slope`; None when undefined."""
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x and y and x > 0 and y > 0]
+    if len(pts) < 2 or slope is None:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    ss_tot = sum((p[1] - my) ** 2 for p in pts)
+    ss_res = sum((p[1] - (my + slope * (p[0] - mx))) ** 2 for p in pts)
+    return None if ss_tot == 0 else 1.0 - ss_res / ss_tot
+
+
 def exponent_line(runs, xkey, xname):
     ok = [r for r in runs if not r.error]
     k, n = loglog_slope([r.counter(xkey) for r in ok], [r.seconds for r in ok])
@@ -532,12 +544,15 @@ def finding_section(runs, ctx):
         lines = []
         for m in growth_methods:
             ok = [by[(m, env)] for env in envs if not by[(m, env)].error]
-            k, n = loglog_slope([r.counter("nodes") for r in ok], [r.seconds for r in ok])
+            xs, ys = [r.counter("nodes") for r in ok], [r.seconds for r in ok]
+            k, n = loglog_slope(xs, ys)
             if k is None:
                 lines.append(f"`{m}`: not enough points for a growth exponent.")
             else:
+                r2 = loglog_r2(xs, ys, k)
+                fit = f" (R² = {r2:.2f} of the log-log fit)" if r2 is not None else ""
                 lines.append(f"Fitted growth exponent of a `{m}` decision (log-log least-squares slope of the mean "
-                             f"decision over nodes, {n} points): **seconds ∝ nodes^{k:.2f}**.")
+                             f"decision over nodes, {n} points): **seconds ∝ nodes^{k:.2f}**{fit}.")
         out += ["", "### Decision cost vs node count", "",
                 "`full` and `limited` decisions on the finding environments, on find1 recompiled at smaller "
                 "`graph.node_spacing_m`, and on the shared real map with the most graph nodes (compiled bare to "

@@ -10,7 +10,8 @@
 #   (a program whose benchmarks the filter skips contributes nothing)
 # Environment:
 #   BENCHES      programs to run, space-separated (default: every benchmarks/*_bench.cpp),
-#                e.g. BENCHES=finding_bench
+#                e.g. BENCHES=finding_bench (the report then holds only their sections:
+#                set OUTPUT elsewhere to keep docs/benchmarks.md whole)
 #   BUILD_DIR    build directory (default: <repo>/build-bench)
 #   REPETITIONS  repetitions per benchmark (default: 3)
 #   JOBS         parallel build jobs (default: nproc)
