@@ -73,8 +73,8 @@
 //
 // Cost: limited is one pass over the nodes after T predictions; full also
 // reconstructs each candidate's route from the distance table and walks it,
-// with set sums memoised per (time index, set) and buffers kept in the
-// selector between decisions.
+// summing the (small) FOV / O sets directly at each step. select() does not
+// keep every candidate's route: it rebuilds only the chosen one.
 #include "foresight/runtime/search/search_selector.hpp"
 
 #include <algorithm>
@@ -92,61 +92,15 @@ namespace {
 constexpr double kScoreTie = 1e-12;
 constexpr double kStepSlack = 1e-4;  // fraction of a step forgiven by the ceil
 
-// Memoised set sums Σ_{i∈set} Bel_{t+τ}(i) keyed by (τ, set); the storage is
-// kept between calls (a generation counter invalidates it) so a decision
-// allocates nothing here once warmed up.
-class SumMemo {
- public:
-  void start(std::size_t width) {
-    if (width != width_) {
-      width_ = width;
-      slots_.clear();
-    }
-    if (++generation_ == 0) {  // wrapped: forget everything
-      for (Slot& slot : slots_) slot.generation = 0;
-      generation_ = 1;
-    }
-  }
-  // Null when not yet computed in this generation; then call store().
-  const double* find(int tau, std::size_t key) {
-    const Slot& slot = at(tau, key);
-    return slot.generation == generation_ ? &slot.value : nullptr;
-  }
-  double store(int tau, std::size_t key, double value) {
-    Slot& slot = at(tau, key);
-    slot.generation = generation_;
-    slot.value = value;
-    return value;
-  }
-
- private:
-  struct Slot {
-    double value = 0.0;
-    std::uint32_t generation = 0;
-  };
-  Slot& at(int tau, std::size_t key) {
-    const std::size_t i = static_cast<std::size_t>(tau) * width_ + key;
-    if (i >= slots_.size()) slots_.resize((static_cast<std::size_t>(tau) + 8) * width_);
-    return slots_[i];
-  }
-
-  std::size_t width_ = 0;
-  std::uint32_t generation_ = 0;
-  std::vector<Slot> slots_;
-};
-
 // Predicted beliefs Bel_{t+τ} (τ ≥ 1), extended on demand (rotation delays
-// can reach past the initial horizon), with memoised sums over O_k and over
-// the directed FOV sets.
+// can reach past the initial horizon), with sums over O_k and over the
+// directed FOV sets. The sets are small (tens of nodes), so the sums are
+// recomputed on each use: cheaper than a memo table, and the same
+// additions in the same order.
 class BeliefHorizon {
  public:
-  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, int initial_steps,
-                SumMemo& visible_memo, SumMemo& fov_memo)
-      : map_(map), hmm_(hmm), now_(now), beliefs_(hmm.predict_steps(now, initial_steps)),
-        visible_memo_(visible_memo), fov_memo_(fov_memo) {
-    visible_memo_.start(map.node_count());
-    fov_memo_.start(map.fov_nodes.size());
-  }
+  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, int initial_steps)
+      : map_(map), hmm_(hmm), now_(now), beliefs_(hmm.predict_steps(now, initial_steps)) {}
 
   const Belief& at(int tau) {
     while (static_cast<int>(beliefs_.size()) < tau) {
@@ -155,21 +109,15 @@ class BeliefHorizon {
     return beliefs_[static_cast<std::size_t>(tau - 1)];
   }
 
-  double sum_visible(NodeId k, int tau) {
-    if (const double* v = visible_memo_.find(tau, k.index())) return *v;
-    return visible_memo_.store(tau, k.index(), sum(map_.visible_nodes[k.index()], at(tau)));
-  }
+  double sum_visible(NodeId k, int tau) { return sum(map_.visible_nodes[k.index()], at(tau)); }
 
-  double sum_fov(EdgeId e, bool from_u, int tau) {
-    const std::size_t key = e.index() * 2 + (from_u ? 0 : 1);
-    if (const double* v = fov_memo_.find(tau, key)) return *v;
-    return fov_memo_.store(tau, key, sum(map_.fov_nodes[key], at(tau)));
-  }
+  double sum_fov(EdgeId e, bool from_u, int tau) { return sum(map_.fov_set(e, from_u), at(tau)); }
 
  private:
   static double sum(const std::vector<NodeId>& set, const Belief& bel) {
+    const double* p = bel.data();
     double s = 0.0;
-    for (NodeId i : set) s += bel[static_cast<Eigen::Index>(i.index())];
+    for (NodeId i : set) s += p[i.index()];
     return s;
   }
 
@@ -177,13 +125,10 @@ class BeliefHorizon {
   const PersonHmm& hmm_;
   const Belief& now_;
   std::vector<Belief> beliefs_;
-  SumMemo& visible_memo_;
-  SumMemo& fov_memo_;
 };
 
 // Buffers reused from one decision to the next.
 struct Scratch {
-  SumMemo visible_memo, fov_memo;
   std::vector<NodeId> route;
   std::vector<EdgeId> route_edges;
   std::vector<int> arrive;
@@ -296,8 +241,10 @@ void score_full(const CompiledMap& map, const SelectorOptions& options, int rota
 
 // Scores every node into `out` (resized to the node count; its vectors'
 // capacity is reused).
+// keep_routes = false leaves CandidateScore::route empty (select() rebuilds
+// the chosen one: robot_route is deterministic, so it is the same route).
 void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOptions& options, Scratch& scratch,
-               std::vector<CandidateScore>& out) {
+               std::vector<CandidateScore>& out, bool keep_routes = true) {
   if (kind != SelectorKind::kLimited && kind != SelectorKind::kFull) {
     throw std::invalid_argument(std::string("score_candidates: no l_k for selector '") + to_string(kind) + "'");
   }
@@ -320,7 +267,7 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
     c.drive_steps = std::max(1, robot_steps_for(map, c.distance_m));
     horizon_steps = std::max(horizon_steps, c.drive_steps);
   }
-  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, horizon_steps, scratch.visible_memo, scratch.fov_memo);
+  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, horizon_steps);
 
   if (kind == SelectorKind::kLimited) {
     for (CandidateScore& c : out) {
@@ -341,7 +288,7 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
       c.candidate = false;  // distance table inconsistent with the edges: not drivable
       continue;
     }
-    c.route.assign(scratch.route.begin(), scratch.route.end());
+    if (keep_routes) c.route.assign(scratch.route.begin(), scratch.route.end());
     score_full(map, options, rotate_steps, horizon, scratch, c);
   }
 }
@@ -359,7 +306,7 @@ class HmmSimulationSelector final : public SearchSelector {
   SelectorKind kind() const override { return kind_; }
 
   SearchPlan select(const SearchContext& ctx) override {
-    score_all(ctx, kind_, options_, scratch_, scores_);
+    score_all(ctx, kind_, options_, scratch_, scores_, /*keep_routes=*/false);
     for (;;) {
       CandidateScore* best = nullptr;
       for (CandidateScore& c : scores_) {
@@ -367,7 +314,7 @@ class HmmSimulationSelector final : public SearchSelector {
       }
       if (!best) return stay_plan(ctx.robot_node, true);
       SearchPlan plan;
-      plan.route = kind_ == SelectorKind::kFull ? best->route : robot_route(ctx.map, ctx.robot_node, best->node);
+      plan.route = robot_route(ctx.map, ctx.robot_node, best->node);
       if (plan.route.size() < 2) {  // not drivable after all; take the next best
         best->candidate = false;
         continue;
