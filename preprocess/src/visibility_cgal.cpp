@@ -2,7 +2,7 @@
 // Triangular_expansion_visibility_2 on an exact-constructions arrangement
 // (EPICK throws Bad_object_cast on rotated scenes; see BUILD-NOTES.md).
 #include <CGAL/Arr_segment_traits_2.h>
-#include <CGAL/Arr_trapezoid_ric_point_location.h>
+#include <CGAL/Arr_landmarks_point_location.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -22,7 +22,9 @@ using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;  // for point
 using Traits = CGAL::Arr_segment_traits_2<K>;
 using Arrangement = CGAL::Arrangement_2<Traits>;
 using Visibility = CGAL::Triangular_expansion_visibility_2<Arrangement, CGAL::Tag_true>;
-using PointLocation = CGAL::Arr_trapezoid_ric_point_location<Arrangement>;
+// Landmarks rather than the trapezoidal map: deterministic, and CGAL 5.5's
+// Trapezoidal_decomposition_2 reads an uninitialised bool that UBSan reports.
+using PointLocation = CGAL::Arr_landmarks_point_location<Arrangement>;
 using DirectedSegment = std::tuple<double, double, double, double>;
 
 }  // namespace
