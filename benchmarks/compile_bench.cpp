@@ -15,6 +15,8 @@
 // of the wall time (map loading, artifact assembly).
 #include <benchmark/benchmark.h>
 
+#include "bench_context.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -385,28 +387,13 @@ void register_benchmarks() {
   }
 }
 
-std::string compiler_version() {
-#if defined(__clang__)
-  return std::string("clang ") + __clang_version__;
-#elif defined(__GNUC__)
-  return std::string("gcc ") + __VERSION__;
-#else
-  return "unknown";
-#endif
-}
-
 }  // namespace
 }  // namespace foresight
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("foresight_compiler", foresight::compiler_version());
-#ifdef NDEBUG
-  benchmark::AddCustomContext("foresight_assertions", "off (NDEBUG)");
-#else
-  benchmark::AddCustomContext("foresight_assertions", "on");
-#endif
+  foresight::bench::add_build_context();
   benchmark::AddCustomContext("foresight_compile_threads", std::to_string(foresight::CompileOptions{}.threads));
   benchmark::AddCustomContext("foresight_shared_maps_dir", foresight::kSharedMapsDir);
   benchmark::AddCustomContext("foresight_tile_door_width_m", std::to_string(foresight::kTileDoorWidth_m));

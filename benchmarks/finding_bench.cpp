@@ -24,6 +24,8 @@
 // node_spacing_m, start_nodes, and the benchmark-specific ones named above.
 #include <benchmark/benchmark.h>
 
+#include "bench_context.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -48,6 +50,7 @@
 #include "foresight/preprocess/compile_map.hpp"
 #include "foresight/preprocess/map_source.hpp"
 #include "foresight/preprocess/scenario.hpp"
+#include "foresight/runtime/graph_route.hpp"
 #include "foresight/runtime/person_hmm.hpp"
 #include "foresight/runtime/progress.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
@@ -104,30 +107,6 @@ struct Environment {
 };
 
 // Nodes of the largest component over robot-passable edges, ascending.
-std::vector<NodeId> largest_robot_component(const CompiledMap& map) {
-  const std::size_t n = map.node_count();
-  std::vector<char> seen(n, 0);
-  std::vector<NodeId> best, current, stack;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (seen[s]) continue;
-    current.clear();
-    stack.assign(1, NodeId(static_cast<std::int32_t>(s)));
-    seen[s] = 1;
-    while (!stack.empty()) {
-      const NodeId u = stack.back();
-      stack.pop_back();
-      current.push_back(u);
-      for (const Neighbor& nb : map.adjacency[u.index()]) {
-        if (!map.edges[nb.edge.index()].robot_passable || seen[nb.node.index()]) continue;
-        seen[nb.node.index()] = 1;
-        stack.push_back(nb.node);
-      }
-    }
-    if (current.size() > best.size()) best = current;
-  }
-  std::sort(best.begin(), best.end());
-  return best;
-}
 
 // kStartNodes nodes evenly spread over the (ascending) largest robot component.
 std::vector<NodeId> fixed_start_nodes(const CompiledMap& map) {
@@ -499,28 +478,13 @@ void register_benchmarks(Environments& envs) {
   }
 }
 
-std::string compiler_version() {
-#if defined(__clang__)
-  return std::string("clang ") + __clang_version__;
-#elif defined(__GNUC__)
-  return std::string("gcc ") + __VERSION__;
-#else
-  return "unknown";
-#endif
-}
-
 }  // namespace
 }  // namespace foresight
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("foresight_compiler", foresight::compiler_version());
-#ifdef NDEBUG
-  benchmark::AddCustomContext("foresight_assertions", "off (NDEBUG)");
-#else
-  benchmark::AddCustomContext("foresight_assertions", "on");
-#endif
+  foresight::bench::add_build_context();
   benchmark::AddCustomContext("foresight_shared_maps_dir", foresight::kSharedMapsDir);
   benchmark::AddCustomContext("foresight_find_start_nodes", std::to_string(foresight::kStartNodes));
   benchmark::AddCustomContext("foresight_find_belief_steps", std::to_string(foresight::kBeliefSteps));

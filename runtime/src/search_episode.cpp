@@ -4,6 +4,8 @@
 // (search_executor.hpp).
 #include "foresight/runtime/search/search_episode.hpp"
 
+#include "foresight/runtime/graph_route.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -28,33 +30,6 @@ void check_adjacency(const CompiledMap& map, const char* where) {
                                 ": the map has no adjacency lists (load_artifact builds them; hand-built maps "
                                 "call rebuild_adjacency())");
   }
-}
-
-// Nodes of the largest component over robot-passable edges, ascending; the
-// component of the smallest node id wins a tie.
-std::vector<NodeId> largest_robot_component(const CompiledMap& map) {
-  const std::size_t n = map.node_count();
-  std::vector<char> seen(n, 0);
-  std::vector<NodeId> best, current, stack;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (seen[s]) continue;
-    current.clear();
-    stack.assign(1, NodeId(static_cast<std::int32_t>(s)));
-    seen[s] = 1;
-    while (!stack.empty()) {
-      const NodeId u = stack.back();
-      stack.pop_back();
-      current.push_back(u);
-      for (const Neighbor& nb : map.adjacency[u.index()]) {
-        if (!map.edges[nb.edge.index()].robot_passable || seen[nb.node.index()]) continue;
-        seen[nb.node.index()] = 1;
-        stack.push_back(nb.node);
-      }
-    }
-    if (current.size() > best.size()) best = current;
-  }
-  std::sort(best.begin(), best.end());
-  return best;
 }
 
 double normalized_angle(double a) {

@@ -32,4 +32,8 @@ EdgeId robot_edge_between(const CompiledMap& map, NodeId a, NodeId b);
 // +inf if two consecutive nodes are not joined by a robot-passable edge.
 double route_length_m(const CompiledMap& map, const std::vector<NodeId>& route);
 
+// Nodes of the largest component over robot-passable edges, ascending; the
+// component of the smallest node id wins a tie (where a simulated robot starts).
+std::vector<NodeId> largest_robot_component(const CompiledMap& map);
+
 }  // namespace foresight

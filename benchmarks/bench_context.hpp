@@ -1,0 +1,29 @@
+#pragma once
+// Context every foresight benchmark records in its JSON (compiler,
+// assertions), read by scripts/benchmarks_to_markdown.py.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace foresight::bench {
+
+inline std::string compiler_version() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("gcc ") + __VERSION__;
+#else
+  return "unknown";
+#endif
+}
+
+inline void add_build_context() {
+  benchmark::AddCustomContext("foresight_compiler", compiler_version());
+#ifdef NDEBUG
+  benchmark::AddCustomContext("foresight_assertions", "off (NDEBUG)");
+#else
+  benchmark::AddCustomContext("foresight_assertions", "on");
+#endif
+}
+
+}  // namespace foresight::bench
