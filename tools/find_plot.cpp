@@ -1,5 +1,7 @@
 #include "find_plot.hpp"
 
+#include "cairo_text.hpp"
+
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -38,19 +40,6 @@ Rgb method_color(const std::string& method) {
 }
 
 void set_color(cairo_t* cr, Rgb c, double a = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, a); }
-
-void set_font(cairo_t* cr, double size, bool bold) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-double text_width(cairo_t* cr, const std::string& s, double size, bool bold) {
-  set_font(cr, size, bold);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.x_advance;
-}
 
 // align: 0 left, 0.5 centre, 1 right of x.
 void text(cairo_t* cr, const std::string& s, double x, double y, double size, bool bold, Rgb c, double align = 0.0) {

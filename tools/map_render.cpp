@@ -1,5 +1,7 @@
 #include "map_render.hpp"
 
+#include "cairo_text.hpp"
+
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -81,20 +83,7 @@ Rgb kind_color(NodeKind kind) {
 void set_color(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
 // ---------------------------------------------------------------- text
-constexpr const char* kFontFamily = "sans-serif";
 
-void set_font(cairo_t* cr, double size_px, bool bold) {
-  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size_px);
-}
-
-double text_width(cairo_t* cr, const std::string& text, double size_px, bool bold) {
-  set_font(cr, size_px, bold);
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, text.c_str(), &ext);
-  return ext.x_advance;
-}
 
 // Text at baseline (x, y), optionally with a white halo so it reads over any background.
 void draw_text(cairo_t* cr, const std::string& text, double x, double y, double size_px, bool bold, Rgb color,

@@ -1,4 +1,5 @@
 #include "foresight/planning/find_benchmark.hpp"
+#include "foresight/planning/thread_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -89,14 +90,7 @@ void run_episodes(const CompiledMap& map, const PersonHmm& hmm, const std::vecto
     }
   };
   const int n_threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), total));
-  if (n_threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(n_threads));
-    for (int t = 0; t < n_threads; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-  }
+  run_on_threads(n_threads, worker);
   if (error) std::rethrow_exception(error);
 }
 

@@ -1,4 +1,5 @@
 #include "foresight/planning/sarsa_lambda.hpp"
+#include "foresight/planning/thread_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -297,14 +298,7 @@ std::vector<SarsaResult> train_many(const std::vector<SarsaProblem>& problems, i
     }
   };
   const int n_threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), problems.size()));
-  if (n_threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(n_threads));
-    for (int t = 0; t < n_threads; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-  }
+  run_on_threads(n_threads, worker);
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);  // the lowest-index failure, at any thread count
   }
