@@ -12,6 +12,7 @@
 #include "foresight/preprocess/free_components.hpp"
 #include "foresight/runtime/artifact.hpp"
 #include "foresight/runtime/checksum.hpp"
+#include "foresight/runtime/fov_sets.hpp"
 #include "foresight/runtime/grid_line_of_sight.hpp"
 #include "foresight/runtime/input_error.hpp"
 #include "free_space_geometry.hpp"
@@ -19,8 +20,6 @@
 
 namespace foresight {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 class StageTimer {
  public:
@@ -109,12 +108,6 @@ PersonModel person_model_from_scenario(const CompiledMap& map, const Scenario& s
   }
 }
 
-double wrap_angle(double a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a < -kPi) a += 2 * kPi;
-  return a;
-}
-
 }  // namespace
 
 CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const CompileOptions& options,
@@ -191,22 +184,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
     }
     out.visibility_polygons[k] = std::move(visibility[k].polygon);
   }
-  const double half_fov = 0.5 * params.robot.fov_deg * kPi / 180.0;
-  out.fov_nodes.resize(2 * out.edges.size());
-  for (std::size_t e = 0; e < out.edges.size(); ++e) {
-    for (int dir = 0; dir < 2; ++dir) {
-      const NodeId from = dir == 0 ? out.edges[e].u : out.edges[e].v;
-      const NodeId to = dir == 0 ? out.edges[e].v : out.edges[e].u;
-      const Point2 a = out.nodes[from.index()].position, b = out.nodes[to.index()].position;
-      const double heading = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
-      for (NodeId j : out.visible_nodes[from.index()]) {
-        const Point2 c = out.nodes[j.index()].position;
-        if (j == from || std::abs(wrap_angle(std::atan2(c.y_m - a.y_m, c.x_m - a.x_m) - heading)) <= half_fov) {
-          out.fov_nodes[2 * e + dir].push_back(j);
-        }
-      }
-    }
-  }
+  out.fov_nodes = fov_sets_from_visibility(out);
   timer.stop();
 
   timer.start("distances");

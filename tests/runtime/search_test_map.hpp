@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/fov_sets.hpp"
 #include "foresight/runtime/grid_line_of_sight.hpp"
 #include "foresight/runtime/person_hmm.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
@@ -81,24 +82,7 @@ inline void derive_tables(CompiledMap& m) {
       }
     }
   }
-  // FOV sets: the part of O_from inside the fov cone along the edge.
-  const double half_rad = 0.5 * m.parameters.robot.fov_deg * 3.14159265358979323846 / 180.0;
-  m.fov_nodes.assign(2 * m.edges.size(), {});
-  for (std::size_t e = 0; e < m.edges.size(); ++e) {
-    for (int dir = 0; dir < 2; ++dir) {
-      const NodeId from = dir == 0 ? m.edges[e].u : m.edges[e].v;
-      const NodeId to = dir == 0 ? m.edges[e].v : m.edges[e].u;
-      const Point2 a = m.nodes[from.index()].position, b = m.nodes[to.index()].position;
-      const double heading = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
-      for (NodeId j : m.visible_nodes[from.index()]) {
-        const Point2 p = m.nodes[j.index()].position;
-        const double d = distance(a, p);
-        double diff = std::atan2(p.y_m - a.y_m, p.x_m - a.x_m) - heading;
-        diff = std::atan2(std::sin(diff), std::cos(diff));
-        if (d == 0.0 || std::abs(diff) <= half_rad + 1e-12) m.fov_nodes[2 * e + dir].push_back(j);
-      }
-    }
-  }
+  m.fov_nodes = fov_sets_from_visibility(m);
   // All-pairs shortest paths (Floyd-Warshall) over robot- and human-passable edges.
   auto table = [&](bool robot) {
     std::vector<double> d(n * n, std::numeric_limits<double>::infinity());
