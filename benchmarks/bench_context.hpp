@@ -3,6 +3,7 @@
 // assertions), read by scripts/benchmarks_to_markdown.py.
 #include <benchmark/benchmark.h>
 
+#include <functional>
 #include <string>
 
 namespace foresight::bench {
@@ -24,6 +25,18 @@ inline void add_build_context() {
 #else
   benchmark::AddCustomContext("foresight_assertions", "on");
 #endif
+}
+
+// The main() of every benchmark program: Google Benchmark's flags, the build
+// context, then `setup` (extra context, RegisterBenchmark calls), then the run.
+inline int benchmark_main(int argc, char** argv, const std::function<void()>& setup = {}) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  add_build_context();
+  if (setup) setup();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
 }
 
 }  // namespace foresight::bench

@@ -391,14 +391,10 @@ void register_benchmarks() {
 }  // namespace foresight
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  foresight::bench::add_build_context();
-  benchmark::AddCustomContext("foresight_compile_threads", std::to_string(foresight::CompileOptions{}.threads));
-  benchmark::AddCustomContext("foresight_shared_maps_dir", foresight::kSharedMapsDir);
-  benchmark::AddCustomContext("foresight_tile_door_width_m", std::to_string(foresight::kTileDoorWidth_m));
-  foresight::register_benchmarks();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return foresight::bench::benchmark_main(argc, argv, [] {
+    benchmark::AddCustomContext("foresight_compile_threads", std::to_string(foresight::CompileOptions{}.threads));
+    benchmark::AddCustomContext("foresight_shared_maps_dir", foresight::kSharedMapsDir);
+    benchmark::AddCustomContext("foresight_tile_door_width_m", std::to_string(foresight::kTileDoorWidth_m));
+    foresight::register_benchmarks();
+  });
 }

@@ -482,15 +482,11 @@ void register_benchmarks(Environments& envs) {
 }  // namespace foresight
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  foresight::bench::add_build_context();
-  benchmark::AddCustomContext("foresight_shared_maps_dir", foresight::kSharedMapsDir);
-  benchmark::AddCustomContext("foresight_find_start_nodes", std::to_string(foresight::kStartNodes));
-  benchmark::AddCustomContext("foresight_find_belief_steps", std::to_string(foresight::kBeliefSteps));
-  foresight::Environments envs;
-  foresight::register_benchmarks(envs);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  foresight::Environments envs;  // outlives the run: the benchmarks read it
+  return foresight::bench::benchmark_main(argc, argv, [&envs] {
+    benchmark::AddCustomContext("foresight_shared_maps_dir", foresight::kSharedMapsDir);
+    benchmark::AddCustomContext("foresight_find_start_nodes", std::to_string(foresight::kStartNodes));
+    benchmark::AddCustomContext("foresight_find_belief_steps", std::to_string(foresight::kBeliefSteps));
+    foresight::register_benchmarks(envs);
+  });
 }

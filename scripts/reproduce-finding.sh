@@ -47,15 +47,9 @@ for v in RUNS SEED CAL_RUNS CAL_SEED CANDIDATES ENVS; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
-foresight="$build_dir/tools/foresight"
-if [ ! -x "$foresight" ]; then
-  if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-    log "configuring $build_dir (Release)"
-    cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >&2
-  fi
-  log "building foresight in $build_dir"
-  cmake --build "$build_dir" -j"$(nproc)" --target foresight >&2
-fi
+# shellcheck source=lib.sh
+source "$root/scripts/lib.sh"
+foresight="$(foresight_binary "$build_dir" "$root" reproduce-finding)"
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT

@@ -60,9 +60,10 @@ if [ -f "$build_dir/CMakeCache.txt" ]; then
 fi
 if [ "$cached_type" != "Release" ]; then
   log "configuring $build_dir (Release, no tests)"
-  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DFORESIGHT_BUILD_TESTS=OFF \
-    -DFORESIGHT_BUILD_BENCHMARKS=ON >&2
 fi
+# Always (re)configure: the benchmark programs are globbed, so a new one needs it.
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DFORESIGHT_BUILD_TESTS=OFF \
+  -DFORESIGHT_BUILD_BENCHMARKS=ON > /dev/null
 log "building ${benches[*]} in $build_dir (-j$jobs)"
 cmake --build "$build_dir" -j"$jobs" --target "${benches[@]}" >&2
 

@@ -25,6 +25,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "find_plot.hpp"
 #include "foresight/planning/find_benchmark.hpp"
@@ -42,37 +43,6 @@ namespace {
 using search::SelectorKind;
 
 // ---------------------------------------------------------------- arguments
-
-long long parse_integer(const std::string& option, const std::string& text, long long min, long long max) {
-  errno = 0;
-  char* end = nullptr;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE || v < min || v > max) {
-    throw UsageError("--" + option + ": '" + text + "' must be an integer in " + std::to_string(min) + ".." +
-                     std::to_string(max));
-  }
-  return v;
-}
-
-std::uint64_t parse_seed(const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || text[0] == '+' || *end != '\0' || errno == ERANGE) {
-    throw UsageError("--seed: '" + text + "' must be a non-negative integer below 2^64");
-  }
-  return static_cast<std::uint64_t>(v);
-}
-
-double parse_seconds(const std::string& option, const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || !(v > 0.0)) {
-    throw UsageError("--" + option + ": '" + text + "' must be a positive number of seconds");
-  }
-  return v;
-}
 
 std::string fmt_seconds(double v) {
   std::ostringstream ss;
@@ -104,29 +74,7 @@ std::vector<SelectorKind> parse_methods(const std::string& text) {
   }
 }
 
-int default_threads() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(n);
-}
-
 // ---------------------------------------------------------------- input
-
-bool is_scenario_path(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".yaml" || ext == ".yml";
-}
-
-// data/find1/scenario.yaml -> "find1"; maps/find1.fsm -> "find1".
-std::string environment_name(const std::string& path) {
-  const std::filesystem::path p(path);
-  const std::string stem = p.stem().string();
-  if ((stem == "scenario" || stem == "map") && is_scenario_path(path)) {
-    const std::string parent = std::filesystem::absolute(p).parent_path().filename().string();
-    if (!parent.empty()) return parent;
-  }
-  return stem;
-}
 
 struct Environment {
   CompiledMap map;
@@ -135,14 +83,7 @@ struct Environment {
 };
 
 Environment load_environment(const std::string& input, const std::string& name, std::ostream& err, bool quiet) {
-  CompiledMap map;
-  if (is_scenario_path(input)) {
-    StderrProgress progress(err, "compile", quiet);
-    CompileOptions options;
-    map = compile_file(input, options, progress);
-  } else {
-    map = load_compiled(input);
-  }
+  CompiledMap map = load_map_input(input, err, quiet);
   if (map.destinations.empty()) {
     throw InputError(input, "destinations", "none: finding needs the person's destinations (a scenario.yaml)");
   }
@@ -155,55 +96,6 @@ Environment load_environment(const std::string& input, const std::string& name, 
 }
 
 // ---------------------------------------------------------------- output
-
-// Progress bar on stderr: rewritten in place on a terminal, a line every 10 % otherwise.
-class ProgressBar final : public ProgressSink {
- public:
-  ProgressBar(std::ostream& err, std::string prefix, bool quiet)
-      : err_(err), prefix_(std::move(prefix)), quiet_(quiet), tty_(&err == &std::cerr && isatty(STDERR_FILENO)) {}
-  void report(std::string_view stage, double fraction) override {
-    if (quiet_) return;
-    const int pct = static_cast<int>(std::floor(std::clamp(fraction, 0.0, 1.0) * 100.0));
-    if (tty_) {
-      if (pct == last_ && fraction < 1.0) return;
-      last_ = pct;
-      constexpr int kWidth = 40;
-      const int filled = pct * kWidth / 100;
-      err_ << "\r[" << prefix_ << "] " << stage << " [" << std::string(static_cast<std::size_t>(filled), '#')
-           << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << std::setw(3) << pct << "%";
-      if (fraction >= 1.0) err_ << "\n";
-      err_ << std::flush;
-    } else {
-      const int decile = pct / 10;
-      if (decile == last_) return;
-      last_ = decile;
-      err_ << "[" << prefix_ << "] " << stage << " " << decile * 10 << "%\n" << std::flush;
-    }
-  }
-
- private:
-  std::ostream& err_;
-  std::string prefix_;
-  bool quiet_;
-  bool tty_;
-  int last_ = -1;
-};
-
-// Fixed precision: values rounded to `decimals` places (seconds and percent
-// to 1e-4), p-values to 6 significant digits; NaN and infinity as null.
-json fixed_number(double v, int decimals = 4) {
-  if (!std::isfinite(v)) return nullptr;
-  const double scale = std::pow(10.0, decimals);
-  const double r = std::round(v * scale) / scale;
-  return r == 0.0 ? 0.0 : r;  // no "-0.0"
-}
-
-json p_value(double p) {
-  if (!std::isfinite(p)) return nullptr;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", p);
-  return std::strtod(buf, nullptr);
-}
 
 json seed_json(std::uint64_t seed) { return seed; }
 
@@ -248,20 +140,6 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   }
   j["paired_t_tests"] = tests;
   return j;
-}
-
-std::string fmt(double v, int decimals) {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string fmt_p(double p) {
-  if (!std::isfinite(p)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", p);
-  return buf;
 }
 
 void print_bench_table(std::ostream& out, const Environment& env, const FindBenchmarkResult& r,

@@ -11,7 +11,9 @@
 #include "foresight/runtime/person_hmm.hpp"
 
 #include "cli_common.hpp"
+#include "follow_episode_overlay.hpp"
 #include "map_render.hpp"
+#include "route_json.hpp"
 
 namespace po = boost::program_options;
 
@@ -26,6 +28,7 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
         ("node,n", po::value<long long>(), "show node K's visibility polygon, O_k, FOV cone and FOV set")
         ("scale,s", po::value<double>(), "pixels per metre (default: longer side ~1600 px, >= 4 px per cell)")
         ("no-labels", "no node ids or destination names")
+        ("route", po::value<std::string>(), "draw a route (`foresight route --json` output) with the footprint along it")
         ("belief", "draw a moment of a simulated search (Fig. 20): nodes coloured by l_k, robot, person, goal")
         ("seed", po::value<std::string>(), "--belief: master seed, as `find-bench --seed` (default 1)")
         ("episode", po::value<std::string>(), "--belief: episode index k, as in find-bench (default 0)")
@@ -35,12 +38,15 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
          "--belief: likelihood (l_k of the last selection, default), predicted (belief at the goal's arrival) "
          "or current (belief now)")
         ("time-limit", po::value<std::string>(), "--belief: switch to greedy after SECONDS, as in find-bench")
+        ("follow-episode", po::value<std::string>(),
+         "draw a following episode (follow-bench --episode-json): particles, robot path, observations")
         ("quiet,q", "no summary on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
           << "\nGrid: free white, occupied dark grey, unknown hatched grey; blue: free-space outline.\n"
-             "Edges: green-grey robot-passable, orange human-only, dotted red too narrow for both.\n"
+             "Edges: green-grey robot-passable, orange human-only, dotted red too narrow for both,\n"
+             "violet dashes robot-impassable because of the footprint's shape. --route: teal footprints.\n"
              "With --node K: yellow visibility polygon, gold rings O_k, blue FOV cone along K's\n"
              "first edge and blue rings for its FOV set; other nodes faded. World +y is up.\n"
              "With --belief: episode k of --seed run with --method up to --episode-step; nodes coloured\n"
@@ -141,6 +147,11 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
             << "\n";
       }
     }
+    if (vm.count("follow-episode")) {
+      if (belief || vm.count("node")) throw UsageError("--follow-episode cannot be combined with --belief or --node");
+      options.belief = follow_episode_overlay(map, vm["follow-episode"].as<std::string>());
+    }
+    if (vm.count("route")) options.route = read_route_json(vm["route"].as<std::string>());
     RenderGeometry geo;
     try {
       geo = render_geometry(map, options);

@@ -14,10 +14,18 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err);
 int run_info(const Args& args, std::ostream& out, std::ostream& err);
 int run_export(const Args& args, std::ostream& out, std::ostream& err);
 int run_render(const Args& args, std::ostream& out, std::ostream& err);
+// An executable SE(2) route for the robot's footprint (OMPL).
+int run_route(const Args& args, std::ostream& out, std::ostream& err);
 // People finding (chapter 6): paired evaluation, time-limit calibration, bar charts.
 int run_find_bench(const Args& args, std::ostream& out, std::ostream& err);
 int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err);
 int run_find_plot(const Args& args, std::ostream& out, std::ostream& err);
+int run_known_bench(const Args& args, std::ostream& out, std::ostream& err);  // chapter 4: Table 1
+
+// Following under occlusions (chapter 5): trajectories, SARSA(λ) training, paired evaluation.
+int run_follow_trajectories(const Args& args, std::ostream& out, std::ostream& err);
+int run_follow_train(const Args& args, std::ostream& out, std::ostream& err);
+int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err);
 
 // Dispatches argv[1] to a subcommand; handles --help and --version.
 int run_main(const Args& args, std::ostream& out, std::ostream& err);

@@ -1,8 +1,8 @@
 #include "find_plot.hpp"
 
+#include "cairo_image.hpp"
 #include "cairo_text.hpp"
 
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -261,49 +261,14 @@ void draw_chart(cairo_t* cr, const std::vector<FindPlotPanel>& panels, const std
   }
 }
 
-using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-void check(cairo_status_t status, const char* what) {
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
-  }
-}
-
 }  // namespace
 
 std::string render_find_plot_bytes(const std::vector<FindPlotPanel>& panels, const std::string& caption,
                                    ImageFormat format) {
   validate(panels);
   const ChartLayout C = chart_layout(panels);
-  const int w = static_cast<int>(C.width), h = static_cast<int>(C.height);
-  std::string bytes;
-  if (format == ImageFormat::kPng) {
-    SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), cairo_surface_destroy);
-    check(cairo_surface_status(s.get()), "image surface");
-    {
-      ContextPtr cr(cairo_create(s.get()), cairo_destroy);
-      draw_chart(cr.get(), panels, caption, C);
-      check(cairo_status(cr.get()), "drawing");
-    }
-    check(cairo_surface_write_to_png_stream(s.get(), append_bytes, &bytes), "PNG encoding");
-  } else {
-    SurfacePtr s(cairo_svg_surface_create_for_stream(append_bytes, &bytes, w, h), cairo_surface_destroy);
-    check(cairo_surface_status(s.get()), "SVG surface");
-    {
-      ContextPtr cr(cairo_create(s.get()), cairo_destroy);
-      draw_chart(cr.get(), panels, caption, C);
-      check(cairo_status(cr.get()), "drawing");
-    }
-    cairo_surface_finish(s.get());
-    check(cairo_surface_status(s.get()), "SVG encoding");
-  }
-  return bytes;
+  return encode_cairo_image(static_cast<int>(C.width), static_cast<int>(C.height), format,
+                            [&](cairo_t* cr) { draw_chart(cr, panels, caption, C); });
 }
 
 void render_find_plot(const std::vector<FindPlotPanel>& panels, const std::string& caption, const std::string& path) {

@@ -16,6 +16,7 @@
 
 #include "foresight/runtime/artifact.hpp"
 #include "foresight/runtime/graph_route.hpp"
+#include "foresight/runtime/robot_footprint.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
@@ -40,6 +41,8 @@ constexpr Rgb kColorOutline = hex(0x1e5bd8);        // free-space boundary
 constexpr Rgb kColorRobotEdge = hex(0x7d9a86);      // green-grey
 constexpr Rgb kColorHumanOnlyEdge = hex(0xff8c00);  // orange, as in the dissertation's Fig. 13/19
 constexpr Rgb kColorImpassableEdge = hex(0xe53935); // dotted red
+constexpr Rgb kColorShapeBlockedEdge = hex(0x6a1b9a);  // violet dashes: too awkward for the footprint's shape
+constexpr Rgb kColorFootprint = hex(0x00838f);       // the body along a route
 constexpr Rgb kColorCorridor = hex(0x455a64);
 constexpr Rgb kColorJunction = hex(0x8e24aa);
 constexpr Rgb kColorRoom = hex(0x00897b);
@@ -113,11 +116,18 @@ std::string fixed(double v, int decimals) {
 // ---------------------------------------------------------------- graph facts
 struct EdgeCounts {
   std::size_t robot = 0, human_only = 0, impassable = 0;
+  std::size_t shape_blocked = 0;  // of human_only + impassable: blocked by the footprint's shape
 };
+
+bool shape_blocked(const CompiledMap& map, std::size_t edge) {
+  return map.edge_routes.size() == map.edges.size() && map.edge_routes[edge].footprint_blocked;
+}
 
 EdgeCounts count_edges(const CompiledMap& map) {
   EdgeCounts c;
-  for (const GraphEdge& e : map.edges) {
+  for (std::size_t i = 0; i < map.edges.size(); ++i) {
+    const GraphEdge& e = map.edges[i];
+    if (shape_blocked(map, i)) ++c.shape_blocked;
     if (e.robot_passable) {
       ++c.robot;
     } else if (e.human_passable) {
@@ -179,7 +189,7 @@ bool contains(const std::vector<NodeId>& sorted_or_not, NodeId id) {
 enum class Swatch {
   kFree, kOccupied, kUnknown, kOutline, kRobotEdge, kHumanOnlyEdge, kImpassableEdge, kCorridor, kJunction, kRoom,
   kDestination, kVisibility, kRange, kVisibleRing, kFovCone, kFovRing, kFocusNode, kFaded,
-  kGradient, kNoValue, kRobot, kPerson, kGoal, kRoute, kRotateAt,
+  kGradient, kNoValue, kRobot, kPerson, kGoal, kRoute, kRotateAt, kShapeBlockedEdge, kFootprint,
 };
 
 struct LegendItem {
@@ -276,6 +286,9 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
   }
   L.mark = std::clamp(s / 40.0, 0.8, 1.6);
   L.focus = make_focus(map, options.focus);
+  if (options.route && options.route->waypoints.size() < 2) {
+    throw std::invalid_argument("route overlay: needs at least 2 waypoints");
+  }
   if (options.belief) {
     const BeliefOverlay& b = *options.belief;
     if (options.focus.valid()) throw std::invalid_argument("a belief overlay cannot be drawn with a focus node");
@@ -334,6 +347,15 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
   items.push_back({Swatch::kRobotEdge, "edge, robot-passable (" + std::to_string(c.robot) + ")"});
   items.push_back({Swatch::kHumanOnlyEdge, "edge, human-only (" + std::to_string(c.human_only) + ")"});
   items.push_back({Swatch::kImpassableEdge, "edge, too narrow for both (" + std::to_string(c.impassable) + ")"});
+  if (!map.parameters.robot.footprint.empty() || c.shape_blocked > 0) {
+    items.push_back({Swatch::kShapeBlockedEdge,
+                     "edge, robot-impassable for the footprint's shape (" + std::to_string(c.shape_blocked) + ")"});
+  }
+  if (options.route) {
+    items.push_back({Swatch::kRoute, "route " + fixed(options.route->length_m, 2) + " m (" +
+                                         std::to_string(options.route->waypoints.size()) + " waypoints)"});
+    items.push_back({Swatch::kFootprint, "footprint along the route"});
+  }
   if (L.belief) {
     const std::string top = L.value_max >= 0.01 ? fixed(L.value_max, 3) : [&] {
       char buf[32];
@@ -551,10 +573,12 @@ void draw_edges(cairo_t* cr, const CompiledMap& map, const Layout& L) {
   const double m = L.mark;
   const double alpha = L.focus.active ? 0.7 : L.belief ? 0.55 : 1.0;
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  // Impassable first (underneath), human-only last (on top: they matter most).
-  for (int pass = 0; pass < 3; ++pass) {
-    for (const GraphEdge& e : map.edges) {
-      const int kind = e.robot_passable ? 1 : e.human_passable ? 2 : 0;
+  // Impassable first (underneath), human-only last (on top: they matter most);
+  // edges blocked only by the footprint's shape get their own dashes.
+  for (int pass = 0; pass < 4; ++pass) {
+    for (std::size_t i = 0; i < map.edges.size(); ++i) {
+      const GraphEdge& e = map.edges[i];
+      const int kind = shape_blocked(map, i) ? 3 : e.robot_passable ? 1 : e.human_passable ? 2 : 0;
       if (kind != pass) continue;
       const Point2 a = map.nodes[e.u.index()].position;
       const Point2 b = map.nodes[e.v.index()].position;
@@ -570,10 +594,15 @@ void draw_edges(cairo_t* cr, const CompiledMap& map, const Layout& L) {
       cairo_set_dash(cr, nullptr, 0, 0.0);
       cairo_set_line_width(cr, 2.0 * m);
       set_color(cr, kColorRobotEdge, alpha);
-    } else {
+    } else if (pass == 2) {
       cairo_set_dash(cr, nullptr, 0, 0.0);
       cairo_set_line_width(cr, 3.2 * m);
       set_color(cr, kColorHumanOnlyEdge);  // never faded: they are what the picture is often about
+    } else {
+      const double dashes[] = {6.0 * m, 3.0 * m};
+      cairo_set_dash(cr, dashes, 2, 0.0);
+      cairo_set_line_width(cr, 3.2 * m);
+      set_color(cr, kColorShapeBlockedEdge);
     }
     cairo_stroke(cr);
   }
@@ -832,6 +861,16 @@ void draw_belief(cairo_t* cr, const CompiledMap& map, const Layout& L, bool labe
             true, kColorPerson, 1.0, 3.5);
 }
 
+void outlined_box(cairo_t* cr, double x, double y, double w, double h, Rgb fill, double fill_alpha, Rgb line,
+                  double line_width) {
+  cairo_rectangle(cr, x, y, w, h);
+  set_color(cr, fill, fill_alpha);
+  cairo_fill_preserve(cr);
+  set_color(cr, line);
+  cairo_set_line_width(cr, line_width);
+  cairo_stroke(cr);
+}
+
 void draw_swatch(cairo_t* cr, const LegendItem& it) {
   const double x = it.x, y = it.y, w = kSwatchW, h = kSwatchH;
   const double cx = x + w / 2.0, cy = y + h / 2.0;
@@ -883,12 +922,7 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
     case Swatch::kRoom: draw_node_marker(cr, NodeKind::kRoom, cx, cy, 1.2, 1.0); break;
     case Swatch::kDestination: draw_node_marker(cr, NodeKind::kDestination, cx, cy, 1.0, 1.0); break;
     case Swatch::kVisibility:
-      cairo_rectangle(cr, x + 0.5, y + 0.5, w - 1.0, h - 1.0);
-      set_color(cr, kColorVisibilityFill, 0.45);
-      cairo_fill_preserve(cr);
-      set_color(cr, kColorVisibilityLine);
-      cairo_set_line_width(cr, 1.0);
-      cairo_stroke(cr);
+      outlined_box(cr, x + 0.5, y + 0.5, w - 1.0, h - 1.0, kColorVisibilityFill, 0.45, kColorVisibilityLine, 1.0);
       break;
     case Swatch::kRange: {
       const double dash[] = {6.0, 4.0};
@@ -945,7 +979,72 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       ring(cr, cx, cy, 6.5, 2.2, kColorRoute);
       value_dot(cr, NodeKind::kCorridor, cx, cy, 1.0, 0.5, 1.0);
       break;
+    case Swatch::kShapeBlockedEdge: {
+      const double dashes[] = {6.0, 3.0};
+      cairo_set_dash(cr, dashes, 2, 0.0);
+      line(kColorShapeBlockedEdge, 3.2, false);
+      break;
+    }
+    case Swatch::kFootprint:
+      outlined_box(cr, x + 6.5, y + 2.5, w - 13.0, h - 5.0, kColorFootprint, 0.18, kColorFootprint, 1.4);
+      break;
   }
+}
+
+// The body's outline at a pose, in picture coordinates.
+void footprint_path(cairo_t* cr, const RenderGeometry& geo, const RobotFootprint& f, const Waypoint& pose) {
+  if (f.is_circle()) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, geo.x_px(pose.x_m), geo.y_px(pose.y_m), f.radius_m() * geo.scale_px_per_m, 0.0, 2.0 * kPi);
+    return;
+  }
+  polygon_path(cr, geo, f.placed(pose));
+}
+
+// The route as a line with the footprint every ~0.5 m (and at both ends),
+// a tick from each body's origin along its heading.
+void draw_route(cairo_t* cr, const CompiledMap& map, const RouteOverlay& route, const Layout& L) {
+  const RenderGeometry& geo = L.geo;
+  const RobotFootprint f = RobotFootprint::from_parameters(map.parameters.robot);
+  const auto& w = route.waypoints;
+  std::vector<Waypoint> poses{w.front()};
+  const double spacing_m = std::max(0.5, route.length_m / 60.0);
+  double travelled = 0.0, next = spacing_m;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const double seg = std::hypot(w[i].x_m - w[i - 1].x_m, w[i].y_m - w[i - 1].y_m);
+    const double turn = std::remainder(w[i].yaw_rad - w[i - 1].yaw_rad, 2.0 * kPi);
+    for (; seg > 0.0 && next < travelled + seg; next += spacing_m) {
+      const double t = (next - travelled) / seg;
+      poses.push_back({w[i - 1].x_m + t * (w[i].x_m - w[i - 1].x_m), w[i - 1].y_m + t * (w[i].y_m - w[i - 1].y_m),
+                       w[i - 1].yaw_rad + t * turn});
+    }
+    travelled += seg;
+  }
+  poses.push_back(w.back());
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const bool end = i == 0 || i + 1 == poses.size();
+    footprint_path(cr, geo, f, poses[i]);
+    set_color(cr, kColorFootprint, end ? 0.35 : 0.08);
+    cairo_fill_preserve(cr);
+    set_color(cr, kColorFootprint, end ? 1.0 : 0.6);
+    cairo_set_line_width(cr, end ? 1.8 : 1.0);
+    cairo_stroke(cr);
+    const double tick_m = std::max(0.15, 0.6 * f.circumscribed_radius_m());
+    cairo_move_to(cr, geo.x_px(poses[i].x_m), geo.y_px(poses[i].y_m));
+    cairo_line_to(cr, geo.x_px(poses[i].x_m + tick_m * std::cos(poses[i].yaw_rad)),
+                  geo.y_px(poses[i].y_m + tick_m * std::sin(poses[i].yaw_rad)));
+    set_color(cr, kColorFootprint, end ? 1.0 : 0.6);
+    cairo_stroke(cr);
+  }
+  cairo_move_to(cr, geo.x_px(w.front().x_m), geo.y_px(w.front().y_m));
+  for (const Waypoint& p : w) cairo_line_to(cr, geo.x_px(p.x_m), geo.y_px(p.y_m));
+  const double dash[] = {8.0, 5.0};
+  cairo_set_dash(cr, dash, 2, 0.0);
+  set_color(cr, kColorRoute);
+  cairo_set_line_width(cr, 2.6 * L.mark);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
 }
 
 void draw_legend(cairo_t* cr, const Layout& L) {
@@ -1007,6 +1106,7 @@ void draw(cairo_t* cr, const CompiledMap& map, const RenderOptions& options, con
   cairo_stroke(cr);
   if (L.focus.active) draw_focus_outlines(cr, map, L);
   draw_edges(cr, map, L);
+  if (options.route) draw_route(cr, map, *options.route, L);
   cairo_restore(cr);
 
   // Nodes and labels may reach a little past the map's border.

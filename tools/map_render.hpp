@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/edge_route.hpp"
 #include "foresight/runtime/person_hmm.hpp"
 #include "foresight/runtime/search/search_episode.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
@@ -32,12 +33,20 @@ struct BeliefOverlay {
   std::vector<NodeId> rotate_at;    // intermediate 360° observations of the plan
 };
 
+// A robot route drawn over the map (`foresight route -o`, `render --route`):
+// the path and the footprint at poses along it.
+struct RouteOverlay {
+  std::vector<Waypoint> waypoints;  // at least 2
+  double length_m = 0.0;
+};
+
 struct RenderOptions {
   double scale_px_per_m = 0.0;  // 0: automatic (longer side ~1600 px, at least 4 px per cell)
   NodeId focus;                 // invalid: no focus node
   bool labels = true;           // node ids and destination names
   std::string title;            // first words of the title line, e.g. the map's file name
   std::optional<BeliefOverlay> belief;  // not together with `focus`
+  std::optional<RouteOverlay> route;    // footprint from map.parameters.robot
 };
 
 enum class ImageFormat { kPng, kSvg };

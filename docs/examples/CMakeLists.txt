@@ -17,3 +17,21 @@ if(FORESIGHT_BUILD_TESTS AND TARGET foresight)
   set_tests_properties(example.search_session.find1 PROPERTIES FIXTURES_REQUIRED example_find1
                        PASS_REGULAR_EXPRESSION "person found")
 endif()
+
+add_executable(follow_session_example follow_session_example.cpp)
+target_link_libraries(follow_session_example PRIVATE foresight_runtime)
+foresight_set_warnings(follow_session_example)
+
+# Smoke test: trajectories, a short training and a followed walk on data/follow.
+if(FORESIGHT_BUILD_TESTS AND TARGET foresight)
+  add_test(NAME example.follow_session.help COMMAND follow_session_example --help)
+  add_test(NAME example.follow_session.prepare
+           COMMAND sh -c "'$<TARGET_FILE:foresight>' compile '${PROJECT_SOURCE_DIR}/data/follow/scenario.yaml' -o follow.fsm -q && '$<TARGET_FILE:foresight>' follow-train '${PROJECT_SOURCE_DIR}/data/follow/scenario.yaml' -o follow.fsq --episodes 200 --particles 50 -q"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example.follow_session.prepare PROPERTIES FIXTURES_SETUP example_follow)
+  add_test(NAME example.follow_session.follow
+           COMMAND follow_session_example ${CMAKE_CURRENT_BINARY_DIR}/follow.fsm ${CMAKE_CURRENT_BINARY_DIR}/follow.fsq
+                   --start office --steps 40)
+  set_tests_properties(example.follow_session.follow PROPERTIES FIXTURES_REQUIRED example_follow
+                       PASS_REGULAR_EXPRESSION "followed for 40 steps")
+endif()

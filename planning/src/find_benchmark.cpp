@@ -1,16 +1,12 @@
 #include "foresight/planning/find_benchmark.hpp"
-#include "foresight/planning/thread_pool.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
-#include <thread>
 
+#include "foresight/planning/parallel_jobs.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
@@ -30,68 +26,17 @@ void check_methods(const std::vector<SelectorKind>& methods) {
   }
 }
 
-// Progress from several threads: one report at a time, only when the shown
-// fraction moves by at least `kStep` (and always at the end).
-class SharedProgress {
- public:
-  SharedProgress(ProgressSink& sink, std::string stage, std::size_t total)
-      : sink_(sink), stage_(std::move(stage)), total_(total) {}
-  void start() { sink_.report(stage_, 0.0); }
-  void one_done() {
-    const std::size_t done = ++done_;
-    const double f = static_cast<double>(done) / static_cast<double>(total_);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (done == total_ || f - last_ >= kStep) {
-      if (f > last_) {
-        last_ = f;
-        sink_.report(stage_, f);
-      }
-    }
-  }
-
- private:
-  static constexpr double kStep = 0.005;
-  ProgressSink& sink_;
-  std::string stage_;
-  std::size_t total_;
-  std::atomic<std::size_t> done_{0};
-  std::mutex mutex_;
-  double last_ = 0.0;
-};
-
 // Runs `runs` episodes of every method into `out` (pre-sized), work items
-// handed out in (episode, method) order from an atomic counter.
+// handed out in (episode, method) order.
 void run_episodes(const CompiledMap& map, const PersonHmm& hmm, const std::vector<SelectorKind>& methods, int runs,
                   std::uint64_t seed, int threads, const search::EpisodeOptions& episode,
                   std::vector<MethodEpisodes>& out, SharedProgress& progress) {
   const std::size_t m = methods.size();
-  const std::size_t total = static_cast<std::size_t>(runs) * m;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (;;) {
-      if (failed.load()) return;
-      const std::size_t item = next++;
-      if (item >= total) return;
-      const std::size_t k = item / m;
-      const std::size_t method = item % m;
-      try {
-        out[method].episodes[k] =
-            search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), episode);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-        return;
-      }
-      progress.one_done();
-    }
-  };
-  const int n_threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), total));
-  run_on_threads(n_threads, worker);
-  if (error) std::rethrow_exception(error);
+  run_jobs(threads, static_cast<std::size_t>(runs) * m, [&](std::size_t item) {
+    const std::size_t k = item / m;
+    const std::size_t method = item % m;
+    out[method].episodes[k] = search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), episode);
+  }, &progress);
 }
 
 const MethodEpisodes* find_method(const FindBenchmarkResult& r, SelectorKind kind) {

@@ -108,6 +108,16 @@ PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double
   return r;
 }
 
+PairedZTest paired_z_test(const std::vector<double>& a, const std::vector<double>& b) {
+  const PairedTTest t = paired_t_test(a, b);
+  PairedZTest z;
+  z.count = t.count;
+  z.mean_difference = t.mean_difference;
+  z.z = t.t;
+  z.p_two_tailed = std::isnan(t.t) ? kNaN : std::erfc(std::fabs(t.t) / std::sqrt(2.0));
+  return z;
+}
+
 double relative_percent(double mean_a, double mean_b) {
   if (std::isnan(mean_a) || std::isnan(mean_b) || mean_b == 0.0) return kNaN;
   return 100.0 * mean_a / mean_b;

@@ -188,10 +188,15 @@ void SarsaLearner::update(std::size_t visited_pair, double td_error) {
   }
   const double step = options_.alpha * td_error;
   const double cutoff = options_.trace_cutoff;
+  const bool replacing = options_.traces == TraceKind::kReplacing;
   double* values = q_.mutable_values().data();
   for (std::size_t i = 0; i < active_.size();) {
     ActiveTrace& t = active_[i];
-    t.trace = decay_ * t.trace + (t.pair == visited_pair ? 1.0 : 0.0);  // Eq. 16
+    if (t.pair != visited_pair) {
+      t.trace *= decay_;
+    } else {
+      t.trace = replacing ? 1.0 : decay_ * t.trace + 1.0;  // Eq. 16 (accumulating), or replacing
+    }
     values[t.pair] += step * t.trace;                                   // Eq. 17
     if (t.trace < cutoff) {
       // Drop; the last entry (not yet processed this step) moves into slot i.

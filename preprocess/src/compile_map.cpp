@@ -8,7 +8,8 @@
 
 #include "foresight/planning/distance_tables.hpp"
 #include "foresight/planning/person_model_builder.hpp"
-#include "foresight/preprocess/clearance_field.hpp"
+#include "foresight/planning/route_edges.hpp"
+#include "foresight/runtime/clearance_field.hpp"
 #include "foresight/preprocess/free_components.hpp"
 #include "foresight/runtime/artifact.hpp"
 #include "foresight/runtime/checksum.hpp"
@@ -20,6 +21,8 @@
 
 namespace foresight {
 namespace {
+
+constexpr std::uint64_t kEdgeRouteSeed = 1;
 
 class StageTimer {
  public:
@@ -147,12 +150,24 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   report->max_cell_to_node_m = graph.max_cell_to_node_m;
   timer.stop();
 
+  // Robot passability for polygon footprints and every edge's route (OMPL);
+  // a fixed seed, recorded in the manifest: the artifact depends on nothing else.
+  timer.start("edge routes");
+  EdgeRoutingOptions routing;
+  routing.threads = options.threads;
+  routing.seed = kEdgeRouteSeed;
+  EdgeRoutingReport routing_report;
+  std::vector<EdgeRoute> edge_routes =
+      route_edges(clearance, graph.nodes, graph.edges, params.robot, routing, progress, &routing_report);
+  timer.stop();
+
   CompiledMap out;
   out.format_version = kArtifactFormatVersion;
   out.parameters = params;
   out.grid = grid;
   out.nodes = std::move(graph.nodes);
   out.edges = std::move(graph.edges);
+  out.edge_routes = std::move(edge_routes);
   out.cell_to_node = std::move(graph.cell_to_node);
   for (std::size_t i = 0; i < fixed.size(); ++i) out.destinations.push_back({fixed[i].name, NodeId(static_cast<std::int32_t>(i))});
   out.component_count = components.count();
@@ -209,6 +224,13 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
       {"coverage_nodes", std::to_string(report->coverage_nodes)},
       {"bridge_nodes", std::to_string(report->bridge_nodes)},
       {"visibility_fallback_nodes", std::to_string(report->visibility_fallback_nodes)},
+      {"footprint", params.robot.footprint.empty() ? "circle" : "polygon"},
+      {"edge_route_seed", std::to_string(routing.seed)},
+      {"edge_route_max_iterations", std::to_string(routing.planning.max_iterations)},
+      {"edge_routes_straight", std::to_string(routing_report.straight)},
+      {"edge_routes_planned", std::to_string(routing_report.planned)},
+      {"edges_footprint_blocked", std::to_string(routing_report.footprint_blocked)},
+      {"edge_routes_time_capped", std::to_string(routing_report.time_capped)},
   };
   return out;
 }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "foresight/preprocess/clearance_field.hpp"
+#include "foresight/runtime/clearance_field.hpp"
 #include "foresight/preprocess/free_components.hpp"
 #include "foresight/runtime/agent_parameters.hpp"
 #include "foresight/runtime/compiled_map.hpp"

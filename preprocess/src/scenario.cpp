@@ -29,6 +29,32 @@ std::string format_number(double v) {
   return out.str();
 }
 
+// Do two non-adjacent edges of the closed polygon cross (or touch)?
+bool self_intersecting(const std::vector<std::vector<double>>& pts) {
+  const std::size_t n = pts.size();
+  auto orient = [](const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c) {
+    const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    return (v > 0) - (v < 0);
+  };
+  auto on_segment = [](const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& p) {
+    return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) && std::min(a[1], b[1]) <= p[1] &&
+           p[1] <= std::max(a[1], b[1]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
+      const auto &a = pts[i], &b = pts[(i + 1) % n], &c = pts[j], &d = pts[(j + 1) % n];
+      const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+      if (o1 != o2 && o3 != o4) return true;
+      if ((o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
+          (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b))) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 class ScenarioParser {
  public:
   ScenarioParser(const std::string& path, const std::string& text)
@@ -173,7 +199,8 @@ class ScenarioParser {
 
   void parse_robot(const YAML::Node& node) {
     const YamlMap m(node, "robot", reader_,
-                    {"radius_m", "speed_mps", "fov_deg", "range_m", "rotate_s", "footprint"});
+                    {"radius_m", "speed_mps", "fov_deg", "range_m", "rotate_s", "footprint",
+                     "footprint_inflation_m"});
     RobotParameters& r = scenario_.parameters.robot;
     if (auto* n = m.find("radius_m"))
       r.radius_m = number(*n, m.field("radius_m"), Bound::kPositive);
@@ -189,6 +216,13 @@ class ScenarioParser {
     if (auto* n = m.find("rotate_s"))
       r.rotate_s = number(*n, m.field("rotate_s"), Bound::kNonNegative);
     if (auto* n = m.find("footprint")) r.footprint = footprint(*n, m.field("footprint"));
+    if (auto* n = m.find("footprint_inflation_m")) {
+      if (r.footprint.empty()) {
+        reader_.fail(m.field("footprint_inflation_m"),
+                     "needs robot.footprint (a circle robot grows robot.radius_m instead)", *n);
+      }
+      r.footprint_inflation_m = number(*n, m.field("footprint_inflation_m"), Bound::kNonNegative);
+    }
   }
 
   // A polygon [[x, y], ...] with >= 3 points and non-zero area. Nav2 params
@@ -225,6 +259,13 @@ class ScenarioParser {
       twice_area += a[0] * b[1] - b[0] * a[1];
     }
     if (std::abs(twice_area) < 1e-12) reader_.fail(field, "polygon has zero area", given);
+    if (self_intersecting(points)) reader_.fail(field, "polygon edges cross each other", given);
+    for (const auto& p : points) {
+      if (std::hypot(p[0], p[1]) > 100.0) {
+        reader_.fail(field, "point (" + format_number(p[0]) + ", " + format_number(p[1]) +
+                                ") is more than 100 m from the robot's origin", given);
+      }
+    }
     return points;
   }
 

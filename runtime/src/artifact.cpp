@@ -1,5 +1,6 @@
 #include "foresight/runtime/artifact.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -82,6 +83,7 @@ void put_parameters(ByteWriter& w, const AgentParameters& p) {
     w.put<double>(pt.size() > 0 ? pt[0] : 0.0);
     w.put<double>(pt.size() > 1 ? pt[1] : 0.0);
   }
+  w.put<double>(p.robot.footprint_inflation_m);
   w.put<double>(p.human.radius_m);
   w.put<double>(p.human.speed_min_mps);
   w.put<double>(p.human.speed_max_mps);
@@ -113,6 +115,7 @@ AgentParameters get_parameters(ByteReader& r) {
     const double y = r.get<double>();
     pt = {x, y};
   }
+  p.robot.footprint_inflation_m = r.get<double>();
   p.human.radius_m = r.get<double>();
   p.human.speed_min_mps = r.get<double>();
   p.human.speed_max_mps = r.get<double>();
@@ -176,6 +179,19 @@ std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
       w.put<double>(e.length_m);
       w.put<double>(e.clearance_m);
       w.put<std::uint8_t>(static_cast<std::uint8_t>((e.robot_passable ? 1 : 0) | (e.human_passable ? 2 : 0)));
+    }
+  });
+  section("ROUT", [&](ByteWriter& w) {
+    w.put<std::uint64_t>(m.edge_routes.size());
+    for (const auto& route : m.edge_routes) {
+      w.put<std::uint8_t>(route.footprint_blocked ? 1 : 0);
+      w.put<double>(route.length_m);
+      w.put<std::uint64_t>(route.waypoints.size());
+      for (const auto& p : route.waypoints) {
+        w.put<double>(p.x_m);
+        w.put<double>(p.y_m);
+        w.put<double>(p.yaw_rad);
+      }
     }
   });
   section("DEST", [&](ByteWriter& w) {
@@ -281,6 +297,29 @@ CompiledMap decode_sections(const std::map<std::uint32_t, std::pair<const char*,
       const auto flags = r.get<std::uint8_t>();
       e.robot_passable = flags & 1;
       e.human_passable = flags & 2;
+    }
+  }
+  {
+    auto r = reader("ROUT");
+    m.edge_routes.resize(r.get_count(17));
+    check(m.edge_routes.empty() || m.edge_routes.size() == m.edges.size(), "edge route count mismatch");
+    for (std::size_t i = 0; i < m.edge_routes.size(); ++i) {
+      EdgeRoute& route = m.edge_routes[i];
+      const auto flags = r.get<std::uint8_t>();
+      check(flags <= 1, "bad edge route flags");
+      route.footprint_blocked = flags & 1;
+      route.length_m = r.get<double>();
+      check(std::isfinite(route.length_m) && route.length_m >= 0.0, "bad edge route length");
+      route.waypoints.resize(r.get_count(24));
+      for (auto& p : route.waypoints) {
+        p.x_m = r.get<double>();
+        p.y_m = r.get<double>();
+        p.yaw_rad = r.get<double>();
+        check(std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad), "bad edge route waypoint");
+      }
+      check(route.waypoints.empty() || route.waypoints.size() >= 2, "edge route with one waypoint");
+      check(route.waypoints.empty() || !route.footprint_blocked, "footprint-blocked edge with a route");
+      check(route.waypoints.empty() != m.edges[i].robot_passable, "edge route does not match robot passability");
     }
   }
   {

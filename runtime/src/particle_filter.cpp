@@ -19,7 +19,6 @@ constexpr std::uint64_t kMotionStream = 2;
 constexpr std::uint64_t kResampleStream = 3;
 constexpr std::uint64_t kPredictionStream = 4;
 
-double distance_m(Point2 a, Point2 b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
 [[noreturn]] void invalid(const std::string& what) {
   throw std::invalid_argument("GraphParticleFilter: " + what);

@@ -64,7 +64,6 @@ namespace {
 
 constexpr double kStochasticTolerance = 1e-9;
 
-double distance_m(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("PersonHmm: " + what); }
 

@@ -6,9 +6,6 @@
 
 namespace foresight::sim {
 namespace {
-
-double distance_m(Point2 a, Point2 b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
-
 Point2 lerp(Point2 a, Point2 b, double t) {
   return {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)};
 }

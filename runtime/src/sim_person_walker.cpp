@@ -12,7 +12,6 @@ namespace {
 constexpr std::uint64_t kStartStream = 1;
 constexpr std::uint64_t kWalkStream = 2;
 
-double distance_m(Point2 a, Point2 b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
 std::vector<double> cumulative_lengths(const std::vector<Point2>& points) {
   std::vector<double> out(points.size(), 0.0);

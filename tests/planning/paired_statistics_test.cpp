@@ -122,3 +122,22 @@ TEST(PairedStatistics, RelativeMeans) {
 
 }  // namespace
 }  // namespace foresight
+
+namespace foresight {
+namespace {
+
+TEST(PairedStatistics, PairedZTestUsesTheNormalTail) {
+  // Same statistic as the t-test (sqrt(10)); p from the standard normal: 2 (1 - Phi(z)).
+  const PairedZTest z = paired_z_test({3, 5, 4, 6, 7}, {2, 4, 4, 5, 5});
+  EXPECT_EQ(z.count, 5u);
+  EXPECT_NEAR(z.z, std::sqrt(10.0), 1e-12);
+  EXPECT_NEAR(z.p_two_tailed, 0.00156540, 1e-7);
+  // z = 1.959964 gives p = 0.05.
+  EXPECT_NEAR(paired_z_test({1.959964, 1.959964 + 2.0, 1.959964 - 2.0}, {0, 0, 0}).p_two_tailed,
+              2.0 * (1.0 - 0.5 * std::erfc(-1.959964 * std::sqrt(3.0) / (2.0 * std::sqrt(2.0)))), 1e-9);
+  EXPECT_EQ(paired_z_test({1, 1}, {1, 1}).p_two_tailed, 1.0);
+  EXPECT_TRUE(std::isnan(paired_z_test({1}, {0}).p_two_tailed));
+}
+
+}  // namespace
+}  // namespace foresight

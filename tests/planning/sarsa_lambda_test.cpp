@@ -142,6 +142,24 @@ TEST(SarsaLambdaTest, TracesAccumulateOnRevisits) {
   learner.run_episode(env, rng, 0.0);
 }
 
+TEST(SarsaLambdaTest, ReplacingTracesResetToOneOnRevisits) {
+  Conveyor env(1);
+  SarsaOptions o;
+  o.gamma = 0.9;
+  o.lambda = 0.5;
+  o.max_steps_per_episode = 6;
+  o.traces = TraceKind::kReplacing;
+  SarsaLearner learner(env, o);
+  int steps = 0;
+  learner.set_observer([&](const SarsaLearner& l, const SarsaTransition&) {
+    EXPECT_DOUBLE_EQ(l.trace(0, 0), 1.0);
+    ++steps;
+  });
+  sim::Rng rng(1);
+  learner.run_episode(env, rng, 0.0);
+  EXPECT_EQ(steps, 6);
+}
+
 TEST(SarsaLambdaTest, TraceCutoffKeepsUpdatesSparseAndChangesNothingMeasurable) {
   // Long episodes: with cutoff 1e-6 and γλ = 0.855 a trace lives ~88 steps.
   Conveyor conveyor(500);

@@ -75,7 +75,7 @@ TEST_F(Cli, CompileInfoExportRenderFind1) {
                           "components", "max_cell_to_node_m", "mean_visible_nodes"}) {
     EXPECT_TRUE(info.contains(key)) << key;
   }
-  EXPECT_EQ(info["format_version"], 1);
+  EXPECT_EQ(info["format_version"], 2);
   EXPECT_GT(info["nodes"].get<int>(), 100);
   EXPECT_GT(info["human_only_edges"].get<int>(), 0) << "find1 has a passage only a person fits through";
   EXPECT_EQ(info["components"], 1);

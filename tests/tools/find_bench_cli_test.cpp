@@ -11,8 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "test_paths.hpp"
-#include "tools/cli_runner.hpp"
+#include "tools/cli_fixture.hpp"
 
 namespace foresight {
 namespace {
@@ -22,25 +21,10 @@ using json = nlohmann::ordered_json;  // keeps the output's key order
 using test::CliRun;
 using test::slurp;
 
-class FindBenchCli : public testing::Test {
+class FindBenchCli : public test::CliFixture {
  protected:
-  void SetUp() override { dir_ = test::make_temp_dir("find_bench_cli"); }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun run(const std::string& args) const { return test::run_cli(dir_, args); }
-  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
-  static std::string find1() { return "'" + test::source_dir() + "/data/find1/scenario.yaml'"; }
-
-  // Exit 2 with exactly one line on stderr that mentions `mention`.
-  void expect_usage_error(const std::string& args, const std::string& mention) {
-    const CliRun r = run(args);
-    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(mention), std::string::npos) << "expected '" << mention << "' in: " << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-  }
-
-  std::string dir_;
+  FindBenchCli() : CliFixture("find_bench_cli") {}
+  static std::string find1() { return data_arg("find1/scenario.yaml"); }
 };
 
 TEST_F(FindBenchCli, JsonHasTheDocumentedFields) {

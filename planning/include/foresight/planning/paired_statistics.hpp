@@ -59,6 +59,17 @@ struct PairedTTest {
 // Throws std::invalid_argument when a and b differ in size.
 PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double>& b);
 
+// Two-tailed paired z-test (Table 2's test, 5.5.2): the statistic of the
+// paired t-test, z = mean(d) / (s_d / sqrt(n)), against the standard normal:
+// p = erfc(|z| / sqrt 2). Same edge cases as paired_t_test.
+struct PairedZTest {
+  std::size_t count = 0;
+  double mean_difference = 0.0;
+  double z = 0.0;
+  double p_two_tailed = 1.0;
+};
+PairedZTest paired_z_test(const std::vector<double>& a, const std::vector<double>& b);
+
 // 100 * mean_a / mean_b; NaN when mean_b is 0 or either is NaN.
 double relative_percent(double mean_a, double mean_b);
 

@@ -80,6 +80,12 @@ double epsilon_at(const EpsilonSchedule& schedule, int episode);
 EpsilonSchedule parse_epsilon_schedule(const std::string& text);
 std::string format_epsilon_schedule(const EpsilonSchedule& schedule);
 
+// Eq. 16 accumulates: a pair revisited within an episode gets e + 1.
+// Replacing traces (Singh and Sutton 1996) reset it to 1 instead, so a state
+// the agent loops in (waiting) is not credited several times for one return;
+// an option for comparison, not the dissertation's default.
+enum class TraceKind : std::uint8_t { kAccumulating = 0, kReplacing = 1 };
+
 struct SarsaOptions {
   double alpha = 0.1;    // learning rate, (0, 1]
   double gamma = 0.95;   // discount, [0, 1]
@@ -90,6 +96,7 @@ struct SarsaOptions {
   double initial_q = 0.0;
   std::uint64_t seed = 1;
   double trace_cutoff = 1e-6;        // traces below this are dropped; 0 keeps every trace until episode end
+  TraceKind traces = TraceKind::kAccumulating;  // Eq. 16
 };
 // Throws std::invalid_argument naming the first bad field.
 void validate(const SarsaOptions& options);

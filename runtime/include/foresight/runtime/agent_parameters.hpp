@@ -14,6 +14,8 @@ struct RobotParameters {
   double rotate_s = 6.0;
   // Polygon footprint in the robot frame (Nav2 convention); empty = circle of radius_m.
   std::vector<std::vector<double>> footprint;
+  // Safety margin added around the polygon footprint (docs/routes.md).
+  double footprint_inflation_m = 0.0;
 };
 
 struct HumanParameters {

@@ -9,7 +9,8 @@
 
 namespace foresight {
 
-constexpr std::uint32_t kArtifactFormatVersion = 1;
+// 2: PARM carries robot.footprint_inflation_m; ROUT (edge routes) added.
+constexpr std::uint32_t kArtifactFormatVersion = 2;
 
 enum class ArtifactErrorCode {
   kCannotOpen,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "foresight/runtime/agent_parameters.hpp"
+#include "foresight/runtime/edge_route.hpp"
 #include "foresight/runtime/ids.hpp"
 #include "foresight/runtime/occupancy_grid.hpp"
 #include "foresight/runtime/person_model.hpp"
@@ -73,6 +74,10 @@ struct CompiledMap {
   // FOV set for driving along edge e: index 2e for u->v, 2e+1 for v->u; the
   // subset of O_from inside the fov_deg cone around the edge heading.
   std::vector<std::vector<NodeId>> fov_nodes;
+
+  // The robot's route along each edge (index = edge index); empty for maps
+  // built by hand. Distance tables use the straight edge lengths.
+  std::vector<EdgeRoute> edge_routes;
 
   // Shortest-path distances in metres, row-major N x N; +inf when unreachable.
   std::vector<float> robot_distance_m;

@@ -1,11 +1,12 @@
 #pragma once
 // Clearance: distance from a free point to the nearest cell that is not free
 // (occupied, unknown or outside the map). A robot of radius r fits where the
-// clearance is at least r.
+// clearance is at least r. Shared by the map compiler (edge clearance) and
+// the route planner (footprint collision checks, planning/footprint_checker.hpp).
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
 #include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/point2.hpp"
 
 namespace foresight {
 
@@ -16,7 +17,13 @@ class ClearanceField {
   // the nearest non-free cell's boundary.
   explicit ClearanceField(const OccupancyGrid& grid);
 
+  // 0 for cells that are not free. An upper bound of the exact distance from
+  // the cell centre; the exact distance is at least this minus
+  // kCentreSlackCells * resolution (the Euclidean transform runs between cell
+  // centres, the nearest obstacle square can reach (sqrt 2 - 1) / 2 cell nearer).
   float cell_clearance_m(int x, int y) const { return clearance_m_[grid_->index(x, y)]; }
+  static constexpr double kCentreSlackCells = 0.2072;
+  const OccupancyGrid& grid() const { return *grid_; }
   // Exact distance from a world point to the nearest non-free cell square,
   // searched within `cap_m`; returns cap_m when nothing is nearer, 0 inside a
   // non-free cell.

@@ -1,4 +1,4 @@
-#include "foresight/preprocess/clearance_field.hpp"
+#include "foresight/runtime/clearance_field.hpp"
 
 #include <algorithm>
 #include <cmath>

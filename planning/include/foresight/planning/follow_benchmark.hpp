@@ -1,0 +1,91 @@
+#pragma once
+// Paired evaluation of the following policies (dissertation 5.5.2, Tables 2
+// and 3): run k uses test trajectory k mod T and seed episode_seed(seed, k)
+// for every method, so all methods meet the same person walk, the same
+// sensor noise and the same particle-filter streams. Runs are spread over
+// threads and stored by index: the results are bit-identical at any thread
+// count.
+//
+// Measures, per method:
+// * failed_runs_pct: runs in which the robot did not meet the person at the
+//   final destination within max_steps;
+// * mean_path_m: metres driven, over the method's successful runs;
+// * path_reduction_vs_direct_pct = 100 (1 - mean(a) / mean(direct)) over the
+//   runs both the method and direct following succeeded in (a paired
+//   sample; positive = shorter than direct following), with the two-tailed
+//   paired z-test (the dissertation's test) and paired t-test on those pairs.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foresight/planning/paired_statistics.hpp"
+#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/follow/follow_policy.hpp"
+#include "foresight/runtime/follow/follow_simulation.hpp"
+#include "foresight/runtime/follow/person_trajectory.hpp"
+#include "foresight/runtime/progress.hpp"
+#include "foresight/runtime/q_table.hpp"
+
+namespace foresight {
+
+struct FollowBenchmarkOptions {
+  std::vector<FollowMethod> methods = all_follow_methods();
+  int runs = 420;           // >= 1; run k uses test trajectory k mod T
+  std::uint64_t seed = 1;
+  int threads = 1;          // >= 1; the results do not depend on it
+  FollowSimulationOptions simulation;  // 1000 particles, i = 3, 100 steps
+};
+
+struct FollowRun {
+  std::int32_t trajectory = 0;  // index into the test trajectories
+  std::int32_t route = -1;      // that trajectory's route
+  bool met = false;
+  double robot_path_m = 0.0;
+  std::int64_t steps = 0;
+  int observations = 0;
+};
+
+struct FollowMethodRuns {
+  FollowMethod method = FollowMethod::kDirect;
+  std::vector<FollowRun> runs;  // index k = run k
+};
+
+struct FollowBenchmarkResult {
+  FollowBenchmarkOptions options;
+  std::vector<FollowMethodRuns> methods;  // in options.methods order
+};
+
+// `tables` is required when kLearned is among the methods: a table named by
+// each test trajectory's start destination (std::invalid_argument otherwise,
+// as for no test trajectory, runs < 1, threads < 1, repeated methods).
+// Progress: stage "episodes".
+FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::vector<PersonTrajectory>& test,
+                                           const QTableFile* tables, const FollowBenchmarkOptions& options,
+                                           ProgressSink& progress);
+
+struct FollowRouteSummary {
+  std::int32_t route = -1;
+  int runs = 0;
+  double failed_runs_pct = 0.0;
+  double mean_path_m = 0.0;  // successful runs (NaN if none)
+};
+
+struct FollowMethodSummary {
+  FollowMethod method = FollowMethod::kDirect;
+  int runs = 0;
+  double failed_runs_pct = 0.0;
+  double mean_path_m = 0.0;           // over the method's successful runs (NaN if none)
+  double mean_steps = 0.0;            // time to meet, successful runs, in steps
+  double mean_observations = 0.0;     // observation actions per run
+  // Against direct following (absent for direct itself or when it was not run):
+  std::optional<double> path_reduction_vs_direct_pct;
+  std::size_t paired_runs = 0;        // runs both succeeded in
+  std::optional<PairedZTest> z_test;  // on path(method) - path(direct)
+  std::optional<PairedTTest> t_test;
+  std::vector<FollowRouteSummary> routes;  // by route, ascending
+};
+
+std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmarkResult& result);
+
+}  // namespace foresight

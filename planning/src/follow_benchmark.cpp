@@ -1,0 +1,125 @@
+#include "foresight/planning/follow_benchmark.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "foresight/planning/parallel_jobs.hpp"
+#include "foresight/runtime/sim/rng.hpp"
+
+namespace foresight {
+
+FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::vector<PersonTrajectory>& test,
+                                           const QTableFile* tables, const FollowBenchmarkOptions& options,
+                                           ProgressSink& progress) {
+  if (test.empty()) throw std::invalid_argument("follow benchmark: no test trajectory");
+  if (options.runs < 1) throw std::invalid_argument("follow benchmark: runs must be >= 1");
+  if (options.threads < 1) throw std::invalid_argument("follow benchmark: threads must be >= 1");
+  if (options.methods.empty()) throw std::invalid_argument("follow benchmark: no method");
+  for (std::size_t i = 0; i < options.methods.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.methods[i] == options.methods[j])
+        throw std::invalid_argument(std::string("follow benchmark: method '") + to_string(options.methods[i]) +
+                                    "' given twice");
+  for (const PersonTrajectory& t : test) validate_trajectory(t, map);
+
+  const FollowActionSpace space(map);
+  // Policies per (method, trajectory start): only the learned one differs by start.
+  std::vector<std::vector<std::unique_ptr<FollowPolicy>>> policies(options.methods.size());
+  for (std::size_t m = 0; m < options.methods.size(); ++m) {
+    for (const PersonTrajectory& t : test) {
+      const QTable* table = nullptr;
+      if (options.methods[m] == FollowMethod::kLearned) {
+        const std::string& start = map.destinations[static_cast<std::size_t>(t.from_destination)].name;
+        table = tables == nullptr ? nullptr : tables->find(start);
+        if (table == nullptr)
+          throw std::invalid_argument("follow benchmark: the policy has no Q-table for start destination '" + start +
+                                      "' (trajectory '" + t.name + "')");
+      }
+      policies[m].push_back(make_follow_policy(options.methods[m], space, table));
+    }
+  }
+
+  FollowBenchmarkResult result;
+  result.options = options;
+  for (FollowMethod m : options.methods) result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(options.runs))});
+  const std::size_t method_count = options.methods.size();
+  SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * method_count);
+  shared.start();
+  run_jobs(options.threads, static_cast<std::size_t>(options.runs) * method_count, [&](std::size_t item) {
+    const std::size_t k = item / method_count;
+    const std::size_t m = item % method_count;
+    const std::size_t t = k % test.size();
+    const FollowEpisodeResult e = run_follow_episode(map, space, test[t], *policies[m][t],
+                                                     sim::episode_seed(options.seed, k), options.simulation);
+    FollowRun& run = result.methods[m].runs[k];
+    run.trajectory = static_cast<std::int32_t>(t);
+    run.route = test[t].route;
+    run.met = e.met;
+    run.robot_path_m = e.robot_path_m;
+    run.steps = e.steps;
+    run.observations = e.observations;
+  }, &shared);
+  return result;
+}
+
+std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmarkResult& result) {
+  const FollowMethodRuns* direct = nullptr;
+  for (const FollowMethodRuns& m : result.methods)
+    if (m.method == FollowMethod::kDirect) direct = &m;
+  std::vector<FollowMethodSummary> out;
+  for (const FollowMethodRuns& m : result.methods) {
+    FollowMethodSummary s;
+    s.method = m.method;
+    s.runs = static_cast<int>(m.runs.size());
+    std::vector<double> paths, steps;
+    double observations = 0.0;
+    int failed = 0;
+    for (const FollowRun& r : m.runs) {
+      observations += r.observations;
+      if (!r.met) {
+        ++failed;
+        continue;
+      }
+      paths.push_back(r.robot_path_m);
+      steps.push_back(static_cast<double>(r.steps));
+    }
+    s.failed_runs_pct = s.runs == 0 ? 0.0 : 100.0 * failed / s.runs;
+    s.mean_path_m = paths.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(paths);
+    s.mean_steps = steps.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(steps);
+    s.mean_observations = s.runs == 0 ? 0.0 : observations / s.runs;
+    if (direct != nullptr && m.method != FollowMethod::kDirect) {
+      std::vector<double> a, b;
+      for (std::size_t k = 0; k < m.runs.size(); ++k) {
+        if (!m.runs[k].met || !direct->runs[k].met) continue;
+        a.push_back(m.runs[k].robot_path_m);
+        b.push_back(direct->runs[k].robot_path_m);
+      }
+      s.paired_runs = a.size();
+      if (!a.empty()) {
+        s.path_reduction_vs_direct_pct = 100.0 * (1.0 - mean(a) / mean(b));
+        s.z_test = paired_z_test(a, b);
+        s.t_test = paired_t_test(a, b);
+      }
+    }
+    std::map<std::int32_t, std::vector<const FollowRun*>> by_route;
+    for (const FollowRun& r : m.runs) by_route[r.route].push_back(&r);
+    for (const auto& [route, runs] : by_route) {
+      FollowRouteSummary rs;
+      rs.route = route;
+      rs.runs = static_cast<int>(runs.size());
+      std::vector<double> met_paths;
+      for (const FollowRun* r : runs)
+        if (r->met) met_paths.push_back(r->robot_path_m);
+      rs.failed_runs_pct = 100.0 * static_cast<double>(runs.size() - met_paths.size()) / static_cast<double>(runs.size());
+      rs.mean_path_m = met_paths.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(met_paths);
+      s.routes.push_back(rs);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace foresight

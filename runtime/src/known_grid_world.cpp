@@ -1,0 +1,144 @@
+#include "foresight/runtime/known/grid_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace foresight::known {
+
+namespace {
+
+// Distance from p to the square of map cell (x, y).
+double distance_to_cell(const OccupancyGrid& map, Point2 p, int x, int y) {
+  const double x0 = map.origin_x_m + x * map.resolution_m, y0 = map.origin_y_m + y * map.resolution_m;
+  const double dx = std::max({x0 - p.x_m, 0.0, p.x_m - (x0 + map.resolution_m)});
+  const double dy = std::max({y0 - p.y_m, 0.0, p.y_m - (y0 + map.resolution_m)});
+  return std::hypot(dx, dy);
+}
+
+}  // namespace
+
+double clearance_m(const OccupancyGrid& map, Point2 p, double cap_m) {
+  const int cx = map.world_to_cell_x(p.x_m), cy = map.world_to_cell_y(p.y_m);
+  const int k = static_cast<int>(std::ceil(cap_m / map.resolution_m)) + 1;
+  double best = cap_m;
+  for (int y = cy - k; y <= cy + k; ++y) {
+    for (int x = cx - k; x <= cx + k; ++x) {
+      if (map.is_free(x, y)) continue;  // outside the map counts as not free
+      best = std::min(best, distance_to_cell(map, p, x, y));
+    }
+  }
+  return best;
+}
+
+bool disc_is_free(const OccupancyGrid& map, Point2 centre, double radius_m) {
+  const int x0 = map.world_to_cell_x(centre.x_m - radius_m), x1 = map.world_to_cell_x(centre.x_m + radius_m);
+  const int y0 = map.world_to_cell_y(centre.y_m - radius_m), y1 = map.world_to_cell_y(centre.y_m + radius_m);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (!map.is_free(x, y) && distance_to_cell(map, centre, x, y) < radius_m) return false;
+    }
+  }
+  return true;
+}
+
+bool segment_is_free(const OccupancyGrid& map, Point2 a, Point2 b, double radius_m, double step_m) {
+  const double length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  const int samples = std::max(1, static_cast<int>(std::ceil(length / step_m)));
+  for (int i = 0; i <= samples; ++i) {
+    const double f = static_cast<double>(i) / samples;
+    if (!disc_is_free(map, {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m)}, radius_m)) return false;
+  }
+  return true;
+}
+
+Point2 GridWorld::centre(int index) const {
+  const GridCell c = cell(index);
+  return {origin_x_m_ + (c.x + 0.5) * cell_m_, origin_y_m_ + (c.y + 0.5) * cell_m_};
+}
+
+int GridWorld::cell_at(Point2 p) const {
+  const GridCell c{static_cast<int>(std::floor((p.x_m - origin_x_m_) / cell_m_)),
+                   static_cast<int>(std::floor((p.y_m - origin_y_m_) / cell_m_))};
+  return in_bounds(c) ? index(c) : -1;
+}
+
+double GridWorld::action_length_m(int action) const {
+  if (action == kStay) return 0.0;
+  return (kActionDx[static_cast<std::size_t>(action)] != 0 && kActionDy[static_cast<std::size_t>(action)] != 0)
+             ? std::sqrt(2.0) * cell_m_
+             : cell_m_;
+}
+
+GridWorld GridWorld::build(const OccupancyGrid& map, double radius_m, CellRule rule, const GridWorldOptions& options) {
+  if (!(options.cell_m > 0.0)) throw std::invalid_argument("grid world: cell size must be > 0");
+  if (!(options.collision_step_m > 0.0)) throw std::invalid_argument("grid world: collision step must be > 0");
+  if (!(radius_m > 0.0)) throw std::invalid_argument("grid world: radius must be > 0");
+  GridWorld g;
+  g.cell_m_ = options.cell_m;
+  g.radius_m_ = radius_m;
+  g.origin_x_m_ = map.origin_x_m;
+  g.origin_y_m_ = map.origin_y_m;
+  // 1e-9: 4.8 m / 0.6 m is 8 cells even when the division rounds down.
+  g.width_ = static_cast<int>(std::floor(map.width_m() / options.cell_m + 1e-9));
+  g.height_ = static_cast<int>(std::floor(map.height_m() / options.cell_m + 1e-9));
+  if (g.width_ < 1 || g.height_ < 1) throw std::invalid_argument("grid world: map smaller than one cell");
+  const int n = g.cell_count();
+  g.passable_.assign(static_cast<std::size_t>(n), 0);
+  g.clearance_.assign(static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const Point2 c = g.centre(i);
+    g.clearance_[static_cast<std::size_t>(i)] = clearance_m(map, c, 2.0);
+    bool ok = disc_is_free(map, c, radius_m);
+    if (!ok && rule == CellRule::kAnywhere) {
+      // Sample the cell on a lattice of about the collision step's size.
+      const int k = std::max(2, static_cast<int>(std::ceil(options.cell_m / (2.0 * options.collision_step_m))));
+      for (int sy = 0; sy <= k && !ok; ++sy) {
+        for (int sx = 0; sx <= k && !ok; ++sx) {
+          const Point2 p{c.x_m + options.cell_m * (static_cast<double>(sx) / k - 0.5),
+                         c.y_m + options.cell_m * (static_cast<double>(sy) / k - 0.5)};
+          ok = disc_is_free(map, p, radius_m);
+        }
+      }
+    }
+    g.passable_[static_cast<std::size_t>(i)] = ok ? 1 : 0;
+  }
+  g.moves_.assign(static_cast<std::size_t>(n * kActionCount), -1);
+  for (int i = 0; i < n; ++i) {
+    if (!g.passable(i)) continue;
+    const GridCell from = g.cell(i);
+    for (int a = 0; a < kActionCount; ++a) {
+      const GridCell to{from.x + kActionDx[static_cast<std::size_t>(a)], from.y + kActionDy[static_cast<std::size_t>(a)]};
+      if (!g.in_bounds(to) || !g.passable(g.index(to))) continue;
+      const int j = g.index(to);
+      bool ok = true;
+      if (a != kStay) {
+        if (rule == CellRule::kCentre) {
+          ok = segment_is_free(map, g.centre(i), g.centre(j), radius_m, options.collision_step_m);
+        } else if (from.x != to.x && from.y != to.y) {
+          // A person may pass a corner diagonally only where one of the two
+          // side cells is passable too (no cutting through a wall's corner).
+          ok = g.passable(g.index({to.x, from.y})) || g.passable(g.index({from.x, to.y}));
+        }
+      }
+      if (ok) g.moves_[static_cast<std::size_t>(i * kActionCount + a)] = j;
+    }
+  }
+  g.nearest_.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < n; ++j) {
+      if (!g.passable(j)) continue;
+      const Point2 a = g.centre(i), b = g.centre(j);
+      const double d = std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+      if (d < best - 1e-12) {
+        best = d;
+        g.nearest_[static_cast<std::size_t>(i)] = j;
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace foresight::known

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Reproduces the following-under-occlusions results of the dissertation's
+# chapter 5 (Tables 2 and 3) on data/follow and regenerates the chapter-5
+# section of docs/results.md. One command:
+#
+#   scripts/reproduce-following.sh
+#
+# Steps: regenerate the 105 trajectories with their seed and check they are
+# the shipped data/follow/trajectories.json (`foresight follow-trajectories`);
+# train one Q-table per start destination on the 60 % training trajectories
+# (`foresight follow-train`, learning curves drawn); run the paired
+# evaluation on the 40 % test trajectories (`foresight follow-bench`); the
+# same with replacing eligibility traces (an ablation); draw
+# one learned-policy episode (`foresight render --episode`); format
+# everything (scripts/results_following_to_markdown.py). Every number in the
+# section comes from the JSON files written here.
+#
+# Environment:
+#   BUILD_DIR   build directory with the foresight binary (default: <repo>/build)
+#   RUNS        paired runs (default: 420 = 10 per test trajectory)
+#   SEED        evaluation seed (default: 1); TRAIN_SEED learning seed (default: 1)
+#   THREADS     worker threads (default: nproc; the results do not depend on it)
+#   EPISODE_RUN run drawn in the episode picture (default: 0)
+#   RESULTS_DIR where the JSON files go (default: <repo>/docs/results/following)
+#   OUTPUT      markdown file (default: <repo>/docs/results.md; only the chapter-5 section is replaced)
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${BUILD_DIR:-$root/build}"
+runs="${RUNS:-420}"
+seed="${SEED:-1}"
+train_seed="${TRAIN_SEED:-1}"
+threads="${THREADS:-$(nproc)}"
+episode_run="${EPISODE_RUN:-0}"
+results="${RESULTS_DIR:-$root/docs/results/following}"
+output="${OUTPUT:-$root/docs/results.md}"
+images="$root/docs/images"
+scenario="$root/data/follow/scenario.yaml"
+
+log() { echo "reproduce-following: $*" >&2; }
+invocation="scripts/reproduce-following.sh"
+for v in RUNS SEED TRAIN_SEED EPISODE_RUN; do
+  if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
+done
+
+# shellcheck source=lib.sh
+source "$root/scripts/lib.sh"
+foresight="$(foresight_binary "$build_dir" "$root" reproduce-following)"
+mkdir -p "$results" "$images"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+log "trajectories (seed 1) -> check against data/follow/trajectories.json"
+"$foresight" follow-trajectories "$scenario" -o "$work/trajectories.json" --seed 1 --per-route 15 -q > /dev/null
+if ! cmp -s "$work/trajectories.json" "$root/data/follow/trajectories.json"; then
+  log "the shipped data/follow/trajectories.json differs from the generator's output; regenerate it with:"
+  log "  foresight follow-trajectories data/follow/scenario.yaml -o data/follow/trajectories.json --seed 1"
+  exit 1
+fi
+
+log "training (seed $train_seed)"
+"$foresight" follow-train "$scenario" -o "$work/follow.fsq" --seed "$train_seed" --threads "$threads" \
+  --plot "$images/follow_learning_curves.png" --json > "$results/train.json"
+log "evaluation ($runs paired runs, seed $seed)"
+"$foresight" follow-bench "$scenario" --policy "$work/follow.fsq" --runs "$runs" --seed "$seed" \
+  --threads "$threads" --json --episode-json "$results/episode.json" --episode-run "$episode_run" \
+  --episode-method learned > "$results/bench.json"
+log "ablation: replacing instead of accumulating eligibility traces (same seeds)"
+"$foresight" follow-train "$scenario" -o "$work/follow-replacing.fsq" --seed "$train_seed" --threads "$threads" \
+  --traces replacing -q > /dev/null
+"$foresight" follow-bench "$scenario" --policy "$work/follow-replacing.fsq" --runs "$runs" --seed "$seed" \
+  --threads "$threads" --methods learned,direct --json -q > "$results/bench-replacing-traces.json"
+log "the learned policy on its own training trajectories"
+"$foresight" follow-bench "$scenario" --policy "$work/follow.fsq" --runs "$runs" --seed "$seed" \
+  --threads "$threads" --methods learned,direct --split train --json -q > "$results/bench-training-set.json"
+"$foresight" compile "$scenario" -o "$work/follow.fsm" > /dev/null 2>&1
+if "$foresight" render "$work/follow.fsm" --follow-episode "$results/episode.json" -o "$images/follow_episode.png" \
+     > /dev/null 2> "$work/render.err"; then
+  episode_image="images/follow_episode.png"
+else
+  log "episode picture skipped: $(cat "$work/render.err")"
+  episode_image=""
+fi
+python3 "$root/scripts/results_following_to_markdown.py" --bench "$results/bench.json" --ablation "$results/bench-replacing-traces.json" --training-set "$results/bench-training-set.json" --train "$results/train.json" \
+  --episode "$results/episode.json" --episode-image "$episode_image" --command "$invocation" --output "$output"
+log "wrote the chapter-5 section of $output"

@@ -1,0 +1,121 @@
+#include "foresight/runtime/follow/follow_simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include "foresight/runtime/follow/follow_policy.hpp"
+#include "foresight/runtime/search/search_selector.hpp"
+#include "runtime/follow_test_support.hpp"
+
+namespace foresight {
+namespace {
+
+using testing::find_path;
+using testing::walk_path;
+
+constexpr std::int32_t kA = 0, kB = 1;
+
+FollowSimulationOptions small_filter() {
+  FollowSimulationOptions o;
+  o.filter.particle_count = 200;
+  return o;
+}
+
+TEST(FollowSimulation, StartsAtTheStartDestinationSeeingThePerson) {
+  const CompiledMap m = testing::loop_map();
+  const FollowActionSpace space(m);
+  const PersonTrajectory t = walk_path(m, find_path(m, kA, kB));
+  const FollowSimulation sim(m, space, t, 7, small_filter());
+  EXPECT_EQ(sim.context().robot_node, m.destinations[kA].node);
+  EXPECT_TRUE(sim.context().person_visible);
+  EXPECT_EQ(sim.destination_node(), m.destinations[kB].node);
+  EXPECT_TRUE(sim.context().prediction.node.valid());
+  EXPECT_FALSE(sim.met());
+}
+
+TEST(FollowSimulation, DirectFollowingMeetsThePersonAlongAnOpenCorridor) {
+  const CompiledMap m = testing::loop_map();
+  const FollowActionSpace space(m);
+  const PersonTrajectory t = walk_path(m, find_path(m, kA, kB), 0.8);
+  const FollowEpisodeResult r = run_follow_episode(m, space, t, DirectFollowingPolicy(space), 7, small_filter());
+  ASSERT_TRUE(r.met);
+  EXPECT_NEAR(r.robot_path_m, m.robot_distance(m.destinations[kA].node, m.destinations[kB].node), 1e-6);
+  EXPECT_GE(r.steps, t.arrival_step());
+}
+
+TEST(FollowSimulation, MovesCostTheirEdgeLengthAndObservationsTakeTheRotationTime) {
+  const CompiledMap m = testing::loop_map();
+  const FollowActionSpace space(m);
+  const PersonTrajectory t = walk_path(m, find_path(m, kA, kB));
+  FollowSimulation sim(m, space, t, 7, small_filter());
+  const FollowAction move = space.action(NodeId(0), FollowActionSpace::kFirstMoveIndex);
+  sim.execute(move);
+  EXPECT_EQ(sim.step(), 1);
+  EXPECT_NEAR(sim.robot_path_m(), m.edges[move.edge.index()].length_m, 1e-12);
+  // Out of view behind the robot (a walks away along the ring while the robot turned toward node 1 or 19).
+  FollowSimulationOptions no_conversion = small_filter();
+  no_conversion.convert_waits_to_observations = false;
+  const PersonTrajectory to_c = walk_path(m, find_path(m, kA, 2));
+  FollowSimulation rotating(m, space, to_c, 7, no_conversion);
+  const std::int64_t before = rotating.step();
+  rotating.execute(FollowAction::observe());
+  const std::int64_t took = rotating.step() - before;
+  EXPECT_GE(took, 1);
+  EXPECT_LE(took, search::rotation_steps(m));
+  if (!rotating.context().person_visible) {
+    EXPECT_EQ(took, search::rotation_steps(m));
+  }
+  EXPECT_EQ(rotating.observation_count(), 1);
+}
+
+TEST(FollowSimulation, RejectsAMoveOverARobotImpassableEdge) {
+  const CompiledMap m = testing::loop_map();
+  const FollowActionSpace space(m);
+  const std::size_t path = find_path(m, 3, kB, testing::kSlitNode);
+  ASSERT_LT(path, m.person.paths.size());
+  const PersonTrajectory t = walk_path(m, path);
+  FollowSimulation sim(m, space, t, 7, small_filter());
+  EXPECT_THROW(sim.execute({FollowActionKind::kMove, NodeId(5), EdgeId(0)}), std::logic_error);
+}
+
+TEST(FollowSimulation, SameSeedSameEpisodeDifferentSeedDifferentFilter) {
+  const CompiledMap m = testing::loop_map();
+  const FollowActionSpace space(m);
+  const PersonTrajectory t = walk_path(m, find_path(m, kA, 2), 0.7);
+  const auto policy = make_follow_policy(FollowMethod::kThreeStepsAhead, space);
+  FollowSimulationOptions o = small_filter();
+  o.record = true;
+  const FollowEpisodeResult a = run_follow_episode(m, space, t, *policy, 11, o);
+  const FollowEpisodeResult b = run_follow_episode(m, space, t, *policy, 11, o);
+  ASSERT_EQ(a.records.size(), b.records.size());
+  for (std::size_t k = 0; k < a.records.size(); ++k) {
+    EXPECT_EQ(a.records[k].robot_node, b.records[k].robot_node);
+    EXPECT_EQ(a.records[k].predicted_node, b.records[k].predicted_node);
+    EXPECT_EQ(a.records[k].person_visible, b.records[k].person_visible);
+  }
+  EXPECT_EQ(a.robot_path_m, b.robot_path_m);
+  EXPECT_EQ(a.records.front().step, 0);
+  EXPECT_EQ(a.records.back().step, a.steps);
+}
+
+TEST(FollowSimulation, DirectFollowingGetsStuckWhereThePersonTakesTheHumanOnlySlit) {
+  CompiledMap m = testing::loop_map();
+  // A short view so the person is lost behind the slit's walls.
+  m.parameters.robot.range_m = 3.0;
+  const FollowActionSpace space(m);
+  const std::size_t path = find_path(m, 3, kB, testing::kSlitNode);
+  ASSERT_LT(path, m.person.paths.size());
+  const PersonTrajectory t = walk_path(m, path, 0.8);
+  FollowSimulationOptions o = small_filter();
+  o.record = true;
+  const FollowEpisodeResult direct = run_follow_episode(m, space, t, DirectFollowingPolicy(space), 5, o);
+  EXPECT_FALSE(direct.met);
+  // It ends at the slit's entrance, never inside.
+  EXPECT_NE(direct.records.back().robot_node, NodeId(testing::kSlitNode));
+  // Heading for the predicted final destination goes round and meets the person.
+  const FollowEpisodeResult heuristic =
+      run_follow_episode(m, space, t, PredictionHeuristicPolicy(space, FollowMethod::kFinalDestination), 5, o);
+  EXPECT_TRUE(heuristic.met);
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,88 @@
+// End-to-end tests of `foresight follow-trajectories`, `follow-train` and
+// `follow-bench` on data/follow: files written, JSON fields, byte-identical
+// output at any --threads, and one line + exit code 2 for bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tools/cli_fixture.hpp"
+
+namespace foresight {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+using test::CliRun;
+
+class FollowCli : public test::CliFixture {
+ protected:
+  FollowCli() : CliFixture("follow_cli") {}
+  // A scratch file, quoted for the shell.
+  std::string file(const std::string& name) const { return "'" + path(name) + "'"; }
+  static std::string follow() { return data_arg("follow/scenario.yaml"); }
+};
+
+TEST_F(FollowCli, TrainAndBenchEndToEnd) {
+  CliRun r = run("follow-trajectories " + follow() + " -o " + file("t.json") + " --seed 3 --per-route 5 -q --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["trajectories"], 35);
+  r = run("follow-train " + follow() + " --trajectories " + file("t.json") + " -o " + file("p.fsq") +
+          " --episodes 60 --particles 50 -q --json --plot " + file("curve.svg"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json train = json::parse(r.out);
+  EXPECT_EQ(train["tables"].size(), 3u);  // entrance, office, meeting
+  EXPECT_TRUE(fs::exists(fs::path(dir_) / "p.fsq"));
+  EXPECT_NE(test::slurp(fs::path(dir_) / "curve.svg").find("<svg"), std::string::npos);
+  const std::string bench = "follow-bench " + follow() + " --trajectories " + file("t.json") + " --policy " +
+                            file("p.fsq") + " --runs 16 --seed 2 --particles 50 -q --json";
+  const CliRun one = run(bench + " --threads 1");
+  const CliRun two = run(bench + " --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const json j = json::parse(one.out);
+  EXPECT_EQ(j["runs"], 16);
+  for (const char* m : {"learned", "direct", "three-steps-ahead", "final-destination"}) {
+    ASSERT_TRUE(j["methods"].contains(m)) << m;
+    for (const char* key : {"mean_path_m", "path_reduction_vs_direct_pct", "failed_runs_pct", "p_z", "p_t", "routes"})
+      EXPECT_TRUE(j["methods"][m].contains(key)) << m << "." << key;
+  }
+  EXPECT_TRUE(j["methods"]["direct"]["path_reduction_vs_direct_pct"].is_null());
+  // One episode for the picture.
+  r = run(bench + " --methods direct --episode-json " + file("ep.json") + " --episode-run 3 --episode-method direct");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(fs::path(dir_) / "ep.json");
+  const json ep = json::parse(in);
+  EXPECT_EQ(ep["method"], "direct");
+  EXPECT_FALSE(ep["steps"].empty());
+  EXPECT_EQ(ep["particles"].size(), 50u);
+}
+
+TEST_F(FollowCli, BadInputGivesOneLineAndExitCode2) {
+  expect_usage_error("follow-bench " + follow() + " --runs 2 -q", "--policy");
+  expect_usage_error("follow-bench " + follow() + " --methods direct,closest -q", "closest");
+  expect_usage_error("follow-train " + follow() + " -q", "-o");
+  expect_usage_error("follow-bench " + follow() + " --methods direct --split validation -q", "--split");
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --traces dutch -q", "--traces");
+  std::ofstream(fs::path(dir_) / "broken.json") << "{\"format\": \"foresight-person-trajectories\", \"version\": 1, "
+                                                    "\"dt_s\": 1.5, \"trajectories\": [{\"name\": \"x\", \"from\": "
+                                                    "\"attic\", \"to\": \"office\", \"split\": \"train\", "
+                                                    "\"positions\": [[1.5, 10], [2, 10]]}]}";
+  expect_usage_error("follow-train " + follow() + " --trajectories " + file("broken.json") + " -o " + file("p.fsq") + " -q",
+                   "trajectories[0].from");
+  EXPECT_FALSE(fs::exists(fs::path(dir_) / "p.fsq"));
+  std::ofstream(fs::path(dir_) / "bad.fsq") << "not a q-table";
+  expect_usage_error("follow-bench " + follow() + " --policy " + file("bad.fsq") + " -q", "bad.fsq");
+  std::ofstream(fs::path(dir_) / "wall.json") << "{\"format\": \"foresight-person-trajectories\", \"version\": 1, "
+                                                  "\"dt_s\": 1.5, \"trajectories\": [{\"name\": \"x\", \"from\": "
+                                                  "\"entrance\", \"to\": \"office\", \"split\": \"test\", "
+                                                  "\"positions\": [[1.5, 10], [0.1, 0.1]]}]}";
+  expect_usage_error("follow-bench " + follow() + " --methods direct --trajectories " + file("wall.json") + " -q",
+                   "outside the mapped free space");
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,458 @@
+// foresight follow-trajectories <scenario.yaml | compiled.fsm> -o FILE.json [--seed S] [--per-route N]
+// foresight follow-train        <scenario.yaml | compiled.fsm> -o POLICY.fsq [--trajectories FILE] [--plot FILE.svg]
+// foresight follow-bench        <scenario.yaml | compiled.fsm> --policy POLICY.fsq --runs N --seed S [--json]
+//
+// Foresighted following under occlusions (dissertation chapter 5): the
+// seeded trajectory generator, SARSA(λ) training of one Q-table per start
+// destination, and the paired evaluation against direct following and the
+// two prediction heuristics (Tables 2 and 3). The work is in
+// planning/follow_*.hpp; this file parses, loads, prints (JSON numbers with
+// fixed precision, so one seed gives the same bytes at any --threads).
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "bench_cli.hpp"
+#include "cli_common.hpp"
+#include "follow_plot.hpp"
+#include "follow_trajectory_file.hpp"
+#include "map_render.hpp"
+#include "foresight/planning/follow_benchmark.hpp"
+#include "foresight/planning/follow_training.hpp"
+#include "foresight/planning/follow_trajectories.hpp"
+#include "foresight/preprocess/scenario.hpp"
+#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/input_error.hpp"
+
+namespace po = boost::program_options;
+using json = nlohmann::ordered_json;
+
+namespace foresight::cli {
+
+namespace {
+
+CompiledMap load_follow_map(const std::string& input, std::ostream& err, bool quiet) {
+  CompiledMap map = load_map_input(input, err, quiet);
+  if (map.destinations.size() < 2 || map.person.paths.empty())
+    throw InputError(input, "paths", "following needs destinations and the person's typical paths (a scenario.yaml)");
+  return map;
+}
+
+std::vector<PersonTrajectory> load_follow_trajectories(const po::variables_map& vm, const std::string& input,
+                                                       const CompiledMap& map) {
+  const std::string path =
+      vm.count("trajectories") ? vm["trajectories"].as<std::string>() : default_trajectories_path(input);
+  return load_trajectories(path, map);
+}
+
+QTableFile load_policy(const std::string& path) {
+  try {
+    return load_q_tables(path);
+  } catch (const QTableFileError& e) {
+    throw InputError(path, "policy", e.what());
+  }
+}
+
+double mean_of(const std::vector<SarsaEpisodeStats>& curve, std::size_t from, std::size_t to) {
+  double sum = 0.0;
+  for (std::size_t k = from; k < to; ++k) sum += curve[k].total_reward;
+  return to > from ? sum / static_cast<double>(to - from) : std::nan("");
+}
+
+double success_pct(const std::vector<SarsaEpisodeStats>& curve, std::size_t from, std::size_t to, double r_max) {
+  std::size_t n = 0;
+  for (std::size_t k = from; k < to; ++k) n += curve[k].terminal && curve[k].total_reward > 0.5 * r_max ? 1 : 0;
+  return to > from ? 100.0 * static_cast<double>(n) / static_cast<double>(to - from) : std::nan("");
+}
+
+double parse_fraction(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v >= 0.0 && v <= 1.0))
+    throw UsageError("--" + option + ": '" + text + "' must be a number in [0, 1]");
+  return v;
+}
+
+void check_image_path(const std::string& path, const char* option) {
+  try {
+    (void)image_format_for(path);
+  } catch (const std::invalid_argument&) {
+    throw UsageError(std::string(option) + ": '" + path + "' must end in .svg or .png");
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- follow-trajectories
+
+int run_follow_trajectories(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("follow-trajectories", err, [&] {
+    po::options_description visible("foresight follow-trajectories <scenario.yaml | compiled.fsm> -o FILE.json [options]");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("output,o", po::value<std::string>(), "trajectory file to write (JSON)")
+        ("seed", po::value<std::string>()->default_value("1"), "seed; trajectory j of route r uses split(r).split(j)")
+        ("per-route", po::value<std::string>()->default_value("15"), "trajectories per route")
+        ("train-percent", po::value<std::string>()->default_value("60"), "share of each route's trajectories for training")
+        ("json", "summary as JSON on stdout")
+        ("quiet,q", "no progress on stderr");
+    const po::variables_map vm = parse_with_input(args, visible);
+    if (vm.count("help")) {
+      out << visible
+          << "\nRoutes are the scenario's `paths:` (a compiled map: all typical paths). Each trajectory\n"
+             "jitters the route's vertices (person disc kept on free cells), draws a speed in the\n"
+             "human speed range with per-step noise and samples the walk every step (docs/following.md).\n";
+      return kExitOk;
+    }
+    if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    if (!vm.count("output")) throw UsageError("missing -o FILE.json");
+    const std::string input = vm["input"].as<std::string>();
+    const bool quiet = vm.count("quiet") > 0;
+    const CompiledMap map = load_follow_map(input, err, quiet);
+    FollowTrajectoryOptions options;
+    options.seed = parse_seed(vm["seed"].as<std::string>());
+    options.per_route = static_cast<int>(parse_integer("per-route", vm["per-route"].as<std::string>(), 1, 100000));
+    options.train_fraction = static_cast<double>(parse_integer("train-percent", vm["train-percent"].as<std::string>(), 0, 100)) / 100.0;
+    if (is_scenario_path(input)) {
+      const std::size_t given = load_scenario(input).paths.size();
+      for (std::size_t r = 0; r < given; ++r) options.routes.push_back(static_cast<std::int32_t>(r));
+    }
+    const std::vector<PersonTrajectory> trajectories = generate_follow_trajectories(map, options);
+    save_trajectories(vm["output"].as<std::string>(), map, trajectories,
+                      {{"command", "foresight follow-trajectories"}, {"environment", environment_name(input)},
+                       {"seed", std::to_string(options.seed)}, {"per_route", std::to_string(options.per_route)},
+                       {"train_fraction", std::to_string(options.train_fraction)}});
+    std::map<std::int32_t, std::pair<int, int>> per_route;  // train, test
+    for (const PersonTrajectory& t : trajectories)
+      (t.split == TrajectorySplit::kTrain ? per_route[t.route].first : per_route[t.route].second)++;
+    if (vm.count("json")) {
+      json j;
+      j["trajectories"] = trajectories.size();
+      json routes = json::array();
+      for (const auto& [r, c] : per_route) routes.push_back({{"route", r + 1}, {"train", c.first}, {"test", c.second}});
+      j["routes"] = routes;
+      out << j.dump(2) << "\n";
+    } else {
+      out << trajectories.size() << " trajectories written to " << vm["output"].as<std::string>() << "\n";
+      for (const auto& [r, c] : per_route)
+        out << "  route " << r + 1 << ": " << c.first << " train, " << c.second << " test\n";
+    }
+    return kExitOk;
+  });
+}
+
+// ---------------------------------------------------------------- follow-train
+
+int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("follow-train", err, [&] {
+    po::options_description visible("foresight follow-train <scenario.yaml | compiled.fsm> -o POLICY.fsq [options]");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("output,o", po::value<std::string>(), "Q-table file to write")
+        ("trajectories", po::value<std::string>(), "trajectory file (default: trajectories.json beside the input)")
+        ("episodes", po::value<std::string>()->default_value("4000"), "learning episodes per Q-table")
+        ("seed", po::value<std::string>()->default_value("1"), "learning seed")
+        ("particles", po::value<std::string>()->default_value("200"), "particle-filter size while learning")
+        ("alpha", po::value<std::string>()->default_value("0.1"), "learning rate")
+        ("gamma", po::value<std::string>()->default_value("0.95"), "discount")
+        ("lambda", po::value<std::string>()->default_value("0.9"), "eligibility-trace decay")
+        ("traces", po::value<std::string>()->default_value("accumulating"),
+         "accumulating (Eq. 16) or replacing eligibility traces")
+        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; the tables do not depend on it)")
+        ("plot", po::value<std::string>(), "draw the return per episode, .svg or .png")
+        ("json", "summary as JSON on stdout")
+        ("quiet,q", "no progress on stderr");
+    const po::variables_map vm = parse_with_input(args, visible);
+    if (vm.count("help")) {
+      out << visible
+          << "\nOne Q-table per start destination of the training trajectories, SARSA(lambda) with\n"
+             "epsilon 0.35, at most 100 steps per episode, reward Eq. 31 with R_max = 10000.\n";
+      return kExitOk;
+    }
+    if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    if (!vm.count("output")) throw UsageError("missing -o POLICY.fsq");
+    std::string plot;
+    if (vm.count("plot")) {
+      plot = vm["plot"].as<std::string>();
+      check_image_path(plot, "--plot");
+    }
+    FollowTrainingOptions options;
+    options.sarsa.max_episodes = static_cast<int>(parse_integer("episodes", vm["episodes"].as<std::string>(), 1, 10000000));
+    options.sarsa.seed = parse_seed(vm["seed"].as<std::string>());
+    options.simulation.filter.particle_count =
+        static_cast<std::size_t>(parse_integer("particles", vm["particles"].as<std::string>(), 1, 1000000));
+    options.threads = vm.count("threads")
+                          ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
+                          : default_threads();
+    options.sarsa.alpha = parse_fraction("alpha", vm["alpha"].as<std::string>());
+    options.sarsa.gamma = parse_fraction("gamma", vm["gamma"].as<std::string>());
+    options.sarsa.lambda = parse_fraction("lambda", vm["lambda"].as<std::string>());
+    const std::string traces = vm["traces"].as<std::string>();
+    if (traces == "replacing") {
+      options.sarsa.traces = TraceKind::kReplacing;
+    } else if (traces != "accumulating") {
+      throw UsageError("--traces: '" + traces + "' must be accumulating or replacing");
+    }
+    const std::string input = vm["input"].as<std::string>();
+    const bool quiet = vm.count("quiet") > 0;
+    const CompiledMap map = load_follow_map(input, err, quiet);
+    const std::vector<PersonTrajectory> trajectories = load_follow_trajectories(vm, input, map);
+    ProgressBar progress(err, "follow-train " + environment_name(input), quiet);
+    FollowTrainingResult result = train_follow_policies(map, trajectories, options, progress);
+    result.file.manifest["map"] = input;
+    save_q_tables(result.file, vm["output"].as<std::string>());
+    if (!plot.empty()) {
+      std::vector<LearningCurve> curves;
+      for (const FollowTableResult& t : result.tables) {
+        LearningCurve c;
+        c.name = t.start_destination;
+        for (const SarsaEpisodeStats& e : t.learning.curve) c.returns.push_back(e.total_reward);
+        curves.push_back(std::move(c));
+      }
+      render_learning_curves(curves, "follow-train " + environment_name(input) + ", seed " +
+                                         std::to_string(options.sarsa.seed), plot);
+    }
+    json j;
+    j["environment"] = environment_name(input);
+    j["episodes"] = options.sarsa.max_episodes;
+    j["seed"] = options.sarsa.seed;
+    json tables = json::array();
+    for (const FollowTableResult& t : result.tables) {
+      const auto& curve = t.learning.curve;
+      const std::size_t n = curve.size(), tenth = std::max<std::size_t>(1, n / 10);
+      json e;
+      e["start"] = t.start_destination;
+      e["training_trajectories"] = t.training_trajectories;
+      e["direct_failed_pct"] = fixed_number(t.direct_failed_pct, 2);
+      e["mean_return_first_10pct"] = fixed_number(mean_of(curve, 0, tenth), 1);
+      e["mean_return_last_10pct"] = fixed_number(mean_of(curve, n - tenth, n), 1);
+      e["success_first_10pct"] = fixed_number(success_pct(curve, 0, tenth, options.r_max), 2);
+      e["success_last_10pct"] = fixed_number(success_pct(curve, n - tenth, n, options.r_max), 2);
+      tables.push_back(e);
+    }
+    j["tables"] = tables;
+    if (vm.count("json")) {
+      out << j.dump(2) << "\n";
+    } else {
+      out << "wrote " << result.tables.size() << " Q-tables to " << vm["output"].as<std::string>() << "\n";
+      out << std::left << std::setw(12) << "start" << std::right << std::setw(8) << "trajs" << std::setw(16)
+          << "return first" << std::setw(15) << "return last" << std::setw(15) << "success first" << std::setw(14)
+          << "success last" << "\n";
+      for (const json& e : tables) {
+        out << std::left << std::setw(12) << e["start"].get<std::string>() << std::right << std::setw(8)
+            << e["training_trajectories"].get<int>() << std::setw(16) << e["mean_return_first_10pct"].dump()
+            << std::setw(15) << e["mean_return_last_10pct"].dump() << std::setw(13)
+            << e["success_first_10pct"].dump() << " %" << std::setw(12) << e["success_last_10pct"].dump() << " %\n";
+      }
+      out << "(first/last 10 % of the episodes; success = met at the destination by a path shorter than direct following)\n";
+    }
+    return kExitOk;
+  });
+}
+
+// ---------------------------------------------------------------- follow-bench
+
+namespace {
+
+json episode_json(const CompiledMap& map, const PersonTrajectory& t, FollowMethod method, std::size_t run,
+                  const FollowEpisodeResult& e, int particles_step) {
+  json j;
+  j["format"] = "foresight-follow-episode";
+  j["version"] = 1;
+  j["method"] = to_string(method);
+  j["run"] = run;
+  j["trajectory"] = t.name;
+  j["from"] = map.destinations[static_cast<std::size_t>(t.from_destination)].name;
+  j["to"] = map.destinations[static_cast<std::size_t>(t.to_destination)].name;
+  j["met"] = e.met;
+  j["robot_path_m"] = fixed_number(e.robot_path_m);
+  j["particles_step"] = particles_step;
+  json steps = json::array();
+  for (const FollowStepRecord& r : e.records) {
+    json s;
+    s["step"] = r.step;
+    s["robot"] = {fixed_number(r.robot.x_m), fixed_number(r.robot.y_m), fixed_number(r.robot.heading_rad)};
+    s["robot_node"] = r.robot_node.value;
+    s["person"] = {fixed_number(r.person.x_m), fixed_number(r.person.y_m)};
+    s["visible"] = r.person_visible;
+    s["rotating"] = r.rotating;
+    s["predicted_node"] = r.predicted_node.value;
+    s["predicted_destination_node"] = r.predicted_destination_node.value;
+    s["action"] = to_string(r.action);
+    steps.push_back(s);
+  }
+  j["steps"] = steps;
+  json particles = json::array();
+  for (const Point2& p : e.particles) particles.push_back({fixed_number(p.x_m, 3), fixed_number(p.y_m, 3)});
+  j["particles"] = particles;
+  return j;
+}
+
+}  // namespace
+
+int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("follow-bench", err, [&] {
+    po::options_description visible(
+        "foresight follow-bench <scenario.yaml | compiled.fsm> --policy POLICY.fsq --runs N --seed S [options]");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("policy,p", po::value<std::string>(), "Q-tables from follow-train (needed for the learned method)")
+        ("trajectories", po::value<std::string>(), "trajectory file (default: trajectories.json beside the input)")
+        ("runs,r", po::value<std::string>()->default_value("420"), "paired runs N; run k uses test trajectory k mod T")
+        ("seed", po::value<std::string>()->default_value("1"), "master seed; run k uses episode_seed(S, k)")
+        ("methods,m", po::value<std::string>()->default_value("learned,direct,three-steps-ahead,final-destination"),
+         "comma-separated methods, in output order")
+        ("particles", po::value<std::string>()->default_value("1000"), "particle-filter size")
+        ("split", po::value<std::string>()->default_value("test"),
+         "evaluate on the test (default) or the training trajectories")
+        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
+        ("episode-json", po::value<std::string>(), "also write one episode (for `foresight render --follow-episode`)")
+        ("episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")
+        ("episode-method", po::value<std::string>()->default_value("learned"), "method of --episode-json")
+        ("particles-step", po::value<std::string>()->default_value("-1"),
+         "step whose particles --episode-json keeps (default: the middle of the episode)")
+        ("json", "machine-readable output on stdout")
+        ("quiet,q", "no progress on stderr");
+    const po::variables_map vm = parse_with_input(args, visible);
+    if (vm.count("help")) {
+      out << visible
+          << "\nJSON: environment, runs, seed, test_trajectories, methods {mean_path_m, failed_runs_pct,\n"
+             "path_reduction_vs_direct_pct, paired_runs, z, p_z, t, p_t, mean_steps, mean_observations}.\n"
+             "The path reduction is over the runs both the method and direct following succeeded in.\n";
+      return kExitOk;
+    }
+    if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    FollowBenchmarkOptions options;
+    options.runs = static_cast<int>(parse_integer("runs", vm["runs"].as<std::string>(), 1, 100000000));
+    options.seed = parse_seed(vm["seed"].as<std::string>());
+    options.threads = vm.count("threads")
+                          ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
+                          : default_threads();
+    options.simulation.filter.particle_count =
+        static_cast<std::size_t>(parse_integer("particles", vm["particles"].as<std::string>(), 1, 1000000));
+    options.methods.clear();
+    {
+      std::stringstream ss(vm["methods"].as<std::string>());
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        try {
+          options.methods.push_back(parse_follow_method(item));
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(std::string("--methods: ") + e.what());
+        }
+      }
+    }
+    const bool needs_policy =
+        std::find(options.methods.begin(), options.methods.end(), FollowMethod::kLearned) != options.methods.end();
+    if (needs_policy && !vm.count("policy")) throw UsageError("--policy POLICY.fsq is needed for the learned method");
+    const std::string input = vm["input"].as<std::string>();
+    const bool quiet = vm.count("quiet") > 0;
+    const CompiledMap map = load_follow_map(input, err, quiet);
+    const std::string split = vm["split"].as<std::string>();
+    if (split != "test" && split != "train") throw UsageError("--split: '" + split + "' must be test or train");
+    const std::vector<PersonTrajectory> test = select_split(
+        load_follow_trajectories(vm, input, map), split == "test" ? TrajectorySplit::kTest : TrajectorySplit::kTrain);
+    if (test.empty()) throw InputError(input, "trajectories", "no trajectory with split \"" + split + "\"");
+    QTableFile policy;
+    if (vm.count("policy")) {
+      policy = load_policy(vm["policy"].as<std::string>());
+      const auto fp = policy.manifest.find("graph_fingerprint");
+      if (fp != policy.manifest.end() && fp->second != follow_graph_fingerprint(map))
+        throw InputError(vm["policy"].as<std::string>(), "graph_fingerprint",
+                         "the Q-tables were trained on another graph; retrain with follow-train");
+    }
+    ProgressBar progress(err, "follow-bench " + environment_name(input), quiet);
+    const FollowBenchmarkResult result = run_follow_benchmark(map, test, vm.count("policy") ? &policy : nullptr, options, progress);
+    const std::vector<FollowMethodSummary> summary = summarize_follow_benchmark(result);
+
+    if (vm.count("episode-json")) {
+      const auto run = static_cast<std::size_t>(parse_integer("episode-run", vm["episode-run"].as<std::string>(), 0, options.runs - 1));
+      FollowMethod method;
+      try {
+        method = parse_follow_method(vm["episode-method"].as<std::string>());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--episode-method: ") + e.what());
+      }
+      const PersonTrajectory& t = test[run % test.size()];
+      FollowSimulationOptions sim = options.simulation;
+      sim.record = true;
+      int particles_step = static_cast<int>(parse_integer("particles-step", vm["particles-step"].as<std::string>(), -1, 100000));
+      const FollowActionSpace space(map);
+      const QTable* table = method == FollowMethod::kLearned
+                                ? policy.find(map.destinations[static_cast<std::size_t>(t.from_destination)].name)
+                                : nullptr;
+      if (method == FollowMethod::kLearned && table == nullptr) throw UsageError("--episode-method learned needs --policy");
+      const auto chosen = make_follow_policy(method, space, table);
+      const std::uint64_t seed = sim::episode_seed(options.seed, run);
+      if (particles_step < 0) {  // the middle of the episode, found by a first run
+        particles_step = static_cast<int>(run_follow_episode(map, space, t, *chosen, seed, sim).steps / 2);
+      }
+      sim.record_particles_at_step = particles_step;
+      const FollowEpisodeResult e = run_follow_episode(map, space, t, *chosen, seed, sim);
+      write_file_atomically(vm["episode-json"].as<std::string>(),
+                            episode_json(map, t, method, run, e, particles_step).dump(1) + "\n");
+    }
+
+    json j;
+    j["environment"] = environment_name(input);
+    j["runs"] = options.runs;
+    j["seed"] = options.seed;
+    j["split"] = split;
+    j["test_trajectories"] = test.size();
+    j["particles"] = options.simulation.filter.particle_count;
+    j["max_steps"] = options.simulation.max_steps;
+    j["step_s"] = fixed_number(step_seconds(map.parameters));
+    json methods = json::object();
+    for (const FollowMethodSummary& s : summary) {
+      json e;
+      e["mean_path_m"] = fixed_number(s.mean_path_m);
+      e["failed_runs_pct"] = fixed_number(s.failed_runs_pct);
+      e["path_reduction_vs_direct_pct"] =
+          s.path_reduction_vs_direct_pct ? fixed_number(*s.path_reduction_vs_direct_pct) : json(nullptr);
+      e["paired_runs"] = s.paired_runs;
+      e["z"] = s.z_test ? fixed_number(s.z_test->z) : json(nullptr);
+      e["p_z"] = s.z_test ? p_value(s.z_test->p_two_tailed) : json(nullptr);
+      e["t"] = s.t_test ? fixed_number(s.t_test->t) : json(nullptr);
+      e["p_t"] = s.t_test ? p_value(s.t_test->p_two_tailed) : json(nullptr);
+      e["mean_steps"] = fixed_number(s.mean_steps);
+      e["mean_observations"] = fixed_number(s.mean_observations);
+      json routes = json::array();
+      for (const FollowRouteSummary& r : s.routes)
+        routes.push_back({{"route", r.route + 1}, {"runs", r.runs}, {"failed_runs_pct", fixed_number(r.failed_runs_pct)},
+                          {"mean_path_m", fixed_number(r.mean_path_m)}});
+      e["routes"] = routes;
+      methods[to_string(s.method)] = e;
+    }
+    j["methods"] = methods;
+    if (vm.count("json")) {
+      out << j.dump(2) << "\n";
+    } else {
+      out << environment_name(input) << ": " << options.runs << " paired runs over " << test.size()
+          << " test trajectories, seed " << options.seed << "\n\n";
+      out << std::left << std::setw(19) << "method" << std::right << std::setw(12) << "mean path" << std::setw(11)
+          << "failed" << std::setw(15) << "vs direct" << std::setw(10) << "p (z)" << std::setw(8) << "pairs" << "\n";
+      for (const FollowMethodSummary& s : summary) {
+        out << std::left << std::setw(19) << to_string(s.method) << std::right << std::setw(10) << fmt(s.mean_path_m, 2)
+            << " m" << std::setw(9) << fmt(s.failed_runs_pct, 2) << " %" << std::setw(13)
+            << (s.path_reduction_vs_direct_pct ? fmt(*s.path_reduction_vs_direct_pct, 2) + " %" : std::string("-"))
+            << std::setw(10) << (s.z_test ? fmt_p(s.z_test->p_two_tailed) : std::string("-")) << std::setw(8)
+            << s.paired_runs << "\n";
+      }
+      out << "(vs direct: path reduction over runs both succeeded in; positive = shorter)\n\nper route, failed % / mean path m:\n";
+      for (const FollowMethodSummary& s : summary) {
+        out << "  " << std::left << std::setw(19) << to_string(s.method) << std::right;
+        for (const FollowRouteSummary& r : s.routes)
+          out << "  r" << r.route + 1 << " " << fmt(r.failed_runs_pct, 0) << "%/" << fmt(r.mean_path_m, 1);
+        out << "\n";
+      }
+    }
+    return kExitOk;
+  });
+}
+
+}  // namespace foresight::cli

@@ -1,0 +1,67 @@
+#include "follow_episode_overlay.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "foresight/runtime/input_error.hpp"
+#include "json_file.hpp"
+
+namespace foresight::cli {
+
+BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& path) {
+  using json = nlohmann::ordered_json;
+  const auto j = read_json_file(path);
+  if (!j.is_object() || j.value("format", "") != "foresight-follow-episode")
+    throw InputError(path, "format", "not a follow episode (write one with follow-bench --episode-json)");
+  if (!j.contains("steps") || !j.at("steps").is_array() || j.at("steps").empty())
+    throw InputError(path, "steps", "missing or empty");
+  const int shown = j.value("particles_step", 0);
+  const auto node_of = [&](const json& v, const std::string& field) {
+    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= static_cast<long long>(map.node_count()))
+      throw InputError(path, field, "node id out of range for this map");
+    return NodeId(v.get<std::int32_t>());
+  };
+  BeliefOverlay o;
+  o.node_values.assign(map.node_count(), 0.0);
+  const json& particles = j.value("particles", json::array());
+  for (const json& p : particles) {
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw InputError(path, "particles", "must be [x, y] pairs");
+    const NodeId k = map.node_at(p[0].get<double>(), p[1].get<double>());
+    if (k.valid()) o.node_values[k.index()] += 1.0 / static_cast<double>(particles.size());
+  }
+  o.value_label = "share of particles";
+  const json& steps = j.at("steps");
+  const json* at = &steps.front();
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const json& s = steps[i];
+    if (!s.is_object()) throw InputError(path, "steps[" + std::to_string(i) + "]", "must be an object");
+    const std::string where = "steps[" + std::to_string(i) + "]";
+    const NodeId robot = node_of(s.value("robot_node", json()), where + ".robot_node");
+    if (o.route.empty() || o.route.back() != robot) o.route.push_back(robot);
+    if (s.value("action", "") == "observe" && (o.rotate_at.empty() || o.rotate_at.back() != robot))
+      o.rotate_at.push_back(robot);
+    if (s.value("step", -1) == shown) at = &s;
+  }
+  if (!at->contains("robot") || !at->contains("person"))
+    throw InputError(path, "steps.robot", "every step needs robot [x, y, heading] and person [x, y]");
+  const json& r = at->at("robot");
+  const json& p = at->at("person");
+  if (!r.is_array() || r.size() != 3 || !p.is_array() || p.size() != 2 || !r[0].is_number() || !r[1].is_number() ||
+      !r[2].is_number() || !p[0].is_number() || !p[1].is_number())
+    throw InputError(path, "steps.robot", "must be [x, y, heading] and person [x, y]");
+  o.robot = {r[0].get<double>(), r[1].get<double>()};
+  o.robot_heading_rad = r[2].get<double>();
+  o.robot_rotating = (*at).value("rotating", false);
+  o.person = {p[0].get<double>(), p[1].get<double>()};
+  const json predicted = (*at).value("predicted_node", json());
+  if (predicted.is_number_integer() && predicted.get<long long>() >= 0) o.goal = node_of(predicted, "predicted_node");
+  o.subtitle = j.value("method", std::string("?")) + " following, " + j.value("trajectory", std::string("?")) + " (" +
+               j.value("from", std::string("?")) + " -> " + j.value("to", std::string("?")) + "), step " +
+               std::to_string(shown) + "; route = robot path, goal = predicted node (3 steps ahead), " +
+               (j.value("met", false) ? "met" : "not met");
+  return o;
+}
+
+}  // namespace foresight::cli
