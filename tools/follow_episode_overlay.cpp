@@ -43,6 +43,9 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
     if (s.value("action", "") == "observe" && (o.rotate_at.empty() || o.rotate_at.back() != robot))
       o.rotate_at.push_back(robot);
     if (s.value("step", -1) == shown) at = &s;
+    const json& person = s.contains("person") ? s.at("person") : json();
+    if (person.is_array() && person.size() == 2 && person[0].is_number() && person[1].is_number())
+      o.person_path.push_back({person[0].get<double>(), person[1].get<double>()});
   }
   if (!at->contains("robot") || !at->contains("person"))
     throw InputError(path, "steps.robot", "every step needs robot [x, y, heading] and person [x, y]");
@@ -57,9 +60,12 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
   o.person = {p[0].get<double>(), p[1].get<double>()};
   const json predicted = (*at).value("predicted_node", json());
   if (predicted.is_number_integer() && predicted.get<long long>() >= 0) o.goal = node_of(predicted, "predicted_node");
+  o.goal_label = "predicted node (3 steps ahead)";
+  o.route_label = "robot's path";
+  o.rotate_label = "360\u00b0 observation";
   o.subtitle = j.value("method", std::string("?")) + " following, " + j.value("trajectory", std::string("?")) + " (" +
-               j.value("from", std::string("?")) + " -> " + j.value("to", std::string("?")) + "), step " +
-               std::to_string(shown) + "; route = robot path, goal = predicted node (3 steps ahead), " +
+               j.value("from", std::string("?")) + " -> " + j.value("to", std::string("?")) + "), particles and poses at step " +
+               std::to_string(shown) + ", " +
                (j.value("met", false) ? "met" : "not met");
   return o;
 }

@@ -189,7 +189,7 @@ bool contains(const std::vector<NodeId>& sorted_or_not, NodeId id) {
 enum class Swatch {
   kFree, kOccupied, kUnknown, kOutline, kRobotEdge, kHumanOnlyEdge, kImpassableEdge, kCorridor, kJunction, kRoom,
   kDestination, kVisibility, kRange, kVisibleRing, kFovCone, kFovRing, kFocusNode, kFaded,
-  kGradient, kNoValue, kRobot, kPerson, kGoal, kRoute, kRotateAt, kShapeBlockedEdge, kFootprint,
+  kGradient, kNoValue, kRobot, kPerson, kPersonPath, kGoal, kRoute, kRotateAt, kShapeBlockedEdge, kFootprint,
 };
 
 struct LegendItem {
@@ -367,9 +367,15 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
     items.push_back({Swatch::kDestination, "destination (diamond)"});
     items.push_back({Swatch::kRobot, "robot + FOV " + fixed(map.parameters.robot.fov_deg, 0) + "\u00b0"});
     items.push_back({Swatch::kPerson, "person (unseen)"});
-    if (L.belief->goal.valid()) items.push_back({Swatch::kGoal, "selected goal"});
-    if (L.belief->route.size() >= 2) items.push_back({Swatch::kRoute, "planned route"});
-    if (!L.belief->rotate_at.empty()) items.push_back({Swatch::kRotateAt, "360\u00b0 observation on the way"});
+    const BeliefOverlay& b = *L.belief;
+    const auto or_default = [](const std::string& label, const char* fallback) {
+      return label.empty() ? std::string(fallback) : label;
+    };
+    if (!b.person_path.empty()) items.push_back({Swatch::kPersonPath, "person's path"});
+    if (b.goal.valid()) items.push_back({Swatch::kGoal, or_default(b.goal_label, "selected goal")});
+    if (b.route.size() >= 2) items.push_back({Swatch::kRoute, or_default(b.route_label, "planned route")});
+    if (!b.rotate_at.empty())
+      items.push_back({Swatch::kRotateAt, or_default(b.rotate_label, "360\u00b0 observation on the way")});
   } else {
     items.push_back({Swatch::kCorridor, "corridor node"});
     items.push_back({Swatch::kJunction, "junction node"});
@@ -801,6 +807,18 @@ void draw_belief(cairo_t* cr, const CompiledMap& map, const Layout& L, bool labe
   cairo_set_line_width(cr, 1.2);
   cairo_stroke(cr);
   cairo_restore(cr);
+  // The person's walk (following episodes).
+  if (b.person_path.size() >= 2) {
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (std::size_t i = 0; i < b.person_path.size(); ++i) {
+      const Point2 p = b.person_path[i];
+      (i == 0 ? cairo_move_to : cairo_line_to)(cr, geo.x_px(p.x_m), geo.y_px(p.y_m));
+    }
+    set_color(cr, kColorPerson, 0.75);
+    cairo_set_line_width(cr, 2.4 * m);
+    cairo_stroke(cr);
+  }
   // The plan's route.
   if (b.route.size() >= 2) {
     const double dash[] = {8.0, 5.0};
@@ -968,6 +986,7 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
     case Swatch::kNoValue: value_dot(cr, NodeKind::kCorridor, cx, cy, 1.2, std::nan(""), 1.0); break;
     case Swatch::kRobot: robot_marker(cr, cx - 4.0, cy, 5.0, 0.0); break;
     case Swatch::kPerson: person_marker(cr, cx, cy, 5.5); break;
+    case Swatch::kPersonPath: line(kColorPerson, 2.4, false); break;
     case Swatch::kGoal: goal_marker(cr, cx, cy, 4.0); break;
     case Swatch::kRoute: {
       const double dash[] = {8.0, 5.0};

@@ -31,6 +31,9 @@ struct BeliefOverlay {
   NodeId goal;                      // invalid: none
   std::vector<NodeId> route;        // the plan being driven, robot's node first
   std::vector<NodeId> rotate_at;    // intermediate 360° observations of the plan
+  std::vector<Point2> person_path;  // the person's walk (a following episode); empty: not drawn
+  // Legend wording; empty: the search wording ("selected goal", "planned route", ...).
+  std::string goal_label, route_label, rotate_label;
 };
 
 // A robot route drawn over the map (`foresight route -o`, `render --route`):

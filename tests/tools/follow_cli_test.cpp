@@ -59,6 +59,16 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
   EXPECT_EQ(ep["method"], "direct");
   EXPECT_FALSE(ep["steps"].empty());
   EXPECT_EQ(ep["particles"].size(), 50u);
+  // ... and drawn over the map.
+  ASSERT_EQ(run("compile " + follow() + " -o " + file("follow.fsm") + " -q").exit_code, 0);
+  r = run("render " + file("follow.fsm") + " --follow-episode " + file("ep.json") + " -o " + file("ep.png") + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::slurp(fs::path(dir_) / "ep.png").substr(1, 3), "PNG");
+  std::ofstream(fs::path(dir_) / "not-episode.json") << "{\"format\": \"something else\"}";
+  expect_usage_error("render " + file("follow.fsm") + " --follow-episode " + file("not-episode.json") + " -o " +
+                         file("bad.png") + " -q",
+                     "not-episode.json");
+  EXPECT_FALSE(fs::exists(fs::path(dir_) / "bad.png"));
 }
 
 TEST_F(FollowCli, BadInputGivesOneLineAndExitCode2) {
