@@ -361,10 +361,11 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     QTableFile policy;
     if (vm.count("policy")) {
       policy = load_policy(vm["policy"].as<std::string>());
-      const auto fp = policy.manifest.find("graph_fingerprint");
-      if (fp != policy.manifest.end() && fp->second != follow_graph_fingerprint(map))
-        throw InputError(vm["policy"].as<std::string>(), "graph_fingerprint",
-                         "the Q-tables were trained on another graph; retrain with follow-train");
+      try {
+        check_follow_graph_fingerprint(policy.manifest, map);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(vm["policy"].as<std::string>(), "graph_fingerprint", e.what());
+      }
     }
     ProgressBar progress(err, "follow-bench " + environment_name(input), quiet);
     const FollowBenchmarkResult result = run_follow_benchmark(map, test, vm.count("policy") ? &policy : nullptr, options, progress);

@@ -6,36 +6,15 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "foresight/runtime/disc_collision.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
 namespace {
 
-// Every cell a disc of `radius_m` at p overlaps is free.
-bool disc_free(const OccupancyGrid& grid, Point2 p, double radius_m) {
-  const double r = radius_m;
-  const int x0 = grid.world_to_cell_x(p.x_m - r), x1 = grid.world_to_cell_x(p.x_m + r);
-  const int y0 = grid.world_to_cell_y(p.y_m - r), y1 = grid.world_to_cell_y(p.y_m + r);
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      // Closest point of the cell to p.
-      const double cx = std::clamp(p.x_m, grid.origin_x_m + x * grid.resolution_m, grid.origin_x_m + (x + 1) * grid.resolution_m);
-      const double cy = std::clamp(p.y_m, grid.origin_y_m + y * grid.resolution_m, grid.origin_y_m + (y + 1) * grid.resolution_m);
-      if (std::hypot(cx - p.x_m, cy - p.y_m) >= r) continue;
-      if (!grid.is_free(x, y)) return false;
-    }
-  }
-  return true;
-}
-
+// The person's disc swept along a segment, checked every quarter cell.
 bool segment_free(const OccupancyGrid& grid, Point2 a, Point2 b, double radius_m) {
-  const double length = distance_m(a, b);
-  const int samples = std::max(1, static_cast<int>(std::ceil(length / (0.25 * grid.resolution_m))));
-  for (int i = 0; i <= samples; ++i) {
-    const double t = static_cast<double>(i) / samples;
-    if (!disc_free(grid, {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)}, radius_m)) return false;
-  }
-  return true;
+  return segment_is_free(grid, a, b, radius_m, 0.25 * grid.resolution_m);
 }
 
 constexpr double kPi = 3.14159265358979323846;

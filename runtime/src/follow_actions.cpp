@@ -113,6 +113,15 @@ std::string follow_graph_fingerprint(const CompiledMap& map) {
   return text;
 }
 
+void check_follow_graph_fingerprint(const std::map<std::string, std::string>& manifest, const CompiledMap& map) {
+  const auto it = manifest.find("graph_fingerprint");
+  if (it == manifest.end()) return;
+  const std::string expected = follow_graph_fingerprint(map);
+  if (it->second != expected)
+    throw std::invalid_argument("the Q-tables were trained on another graph (fingerprint " + it->second +
+                                ", this map " + expected + "); retrain with follow-train");
+}
+
 FollowAction effective_action(const FollowAction& requested, const FollowAction& previous, bool person_visible) {
   if (requested.kind == FollowActionKind::kWait && previous.kind != FollowActionKind::kMove && !person_visible)
     return FollowAction::observe();

@@ -36,11 +36,11 @@ FollowSession FollowSession::load(const std::string& compiled_map_path, const st
 
 FollowSession::FollowSession(CompiledMap map, QTableFile tables, const FollowSessionOptions& options)
     : state_(std::make_unique<State>(std::move(map), std::move(tables), options)) {
-  const auto fingerprint = state_->tables.manifest.find("graph_fingerprint");
-  const std::string expected = follow_graph_fingerprint(state_->map);
-  if (fingerprint != state_->tables.manifest.end() && fingerprint->second != expected)
-    throw std::invalid_argument("follow session: the Q-tables were trained on another graph (fingerprint " +
-                                fingerprint->second + ", this map " + expected + "); retrain with follow-train");
+  try {
+    check_follow_graph_fingerprint(state_->tables.manifest, state_->map);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("follow session: ") + e.what());
+  }
   for (const NamedQTable& t : state_->tables.tables) {
     bool known = false;
     for (const Destination& d : state_->map.destinations) known = known || d.name == t.name;

@@ -101,10 +101,10 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     f.neighbor_offset_[k + 1] = f.neighbors_.size();
   }
 
-  // Human shortest-path distances: the map's table when present, else Dijkstra from every node.
-  if (map.human_distance_m.size() == n * n) {
-    f.distance_m_ = map.human_distance_m;
-  } else {
+  // Human shortest-path distances: the map's table when present (read in
+  // place, not copied: learning creates a filter per episode), else Dijkstra
+  // from every node into the filter's own table.
+  if (map.human_distance_m.size() != n * n) {
     f.distance_m_.assign(n * n, kUnreachable);
     using Item = std::pair<float, std::size_t>;
     for (std::size_t src = 0; src < n; ++src) {

@@ -186,7 +186,10 @@ class GraphParticleFilter {
                                      path_offset_[static_cast<std::size_t>(path)]);
   }
   double step_sample_m(Draws& draws) const;
-  float human_distance_m(NodeId a, NodeId b) const { return distance_m_[a.index() * node_count_ + b.index()]; }
+  float human_distance_m(NodeId a, NodeId b) const {
+    const std::vector<float>& table = distance_m_.empty() ? map_->human_distance_m : distance_m_;
+    return table[a.index() * node_count_ + b.index()];
+  }
   void finish_update();
   ParticlePrediction cluster(const std::vector<Particle>& particles, int steps);
 
@@ -199,7 +202,7 @@ class GraphParticleFilter {
   // Human-passable adjacency (CSR).
   std::vector<std::size_t> neighbor_offset_;
   std::vector<HumanNeighbor> neighbors_;
-  // Human shortest-path distances, N x N (the map's table, or computed).
+  // Human shortest-path distances, N x N, when the map has no table (else empty: the map's is used).
   std::vector<float> distance_m_;
   // Per path: cumulative arc length at each node (flat, offsets per path).
   std::vector<std::size_t> path_offset_;

@@ -16,6 +16,7 @@
 // another robot component) is replaced by its robot proxy: the nearest node
 // (Euclidean, lowest id on ties) of the largest robot component.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,9 @@ class FollowActionSpace {
 // positions and the edges with their robot passability, as 16 hex digits.
 // Stored in the Q-table manifest as "graph_fingerprint" and checked on load.
 std::string follow_graph_fingerprint(const CompiledMap& map);
+// std::invalid_argument when `manifest` names another graph's fingerprint
+// (a manifest without one is accepted).
+void check_follow_graph_fingerprint(const std::map<std::string, std::string>& manifest, const CompiledMap& map);
 
 // 5.4.2: the action actually executed. `requested` is what the policy chose,
 // `previous` the last executed action, `person_visible` whether the person is

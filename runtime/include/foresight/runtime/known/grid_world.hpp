@@ -14,6 +14,7 @@
 #include <array>
 #include <vector>
 
+#include "foresight/runtime/disc_collision.hpp"
 #include "foresight/runtime/occupancy_grid.hpp"
 #include "foresight/runtime/point2.hpp"
 
@@ -35,14 +36,10 @@ struct GridWorldOptions {
   double collision_step_m = 0.03;  // sampling step of the swept-disc check (4.4.1)
 };
 
-// Exact test of a disc against the occupancy map: true if no non-free map
-// cell (or the outside of the map) comes closer than `radius_m` to `centre`.
-bool disc_is_free(const OccupancyGrid& map, Point2 centre, double radius_m);
-// The disc swept from a to b, sampled every `step_m` (both ends included).
-bool segment_is_free(const OccupancyGrid& map, Point2 a, Point2 b, double radius_m, double step_m);
-// Distance from `p` to the nearest non-free map cell (0 inside one), searched
-// within `cap_m` (returned when nothing is nearer).
-double clearance_m(const OccupancyGrid& map, Point2 p, double cap_m);
+// The map-level disc checks (disc_collision.hpp), also under known::.
+using foresight::clearance_m;
+using foresight::disc_is_free;
+using foresight::segment_is_free;
 
 class GridWorld {
  public:
