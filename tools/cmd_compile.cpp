@@ -20,6 +20,7 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
         ("z-min", po::value<double>(), "OctoMap: lowest height of the band projected to 2D (m)")
         ("z-max", po::value<double>(), "OctoMap: highest height of the band (m)")
         ("threads", po::value<int>()->default_value(2), "threads for the distance tables")
+        ("strict", "exit 1 (and write nothing) when a walkable region's graph splits into several components")
         ("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -38,6 +39,17 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
     CompileReport report;
     const CompiledMap map = compile_file(vm["input"].as<std::string>(), options, progress, &report);
     const std::string output = vm["output"].as<std::string>();
+    const GraphQuality& q = report.quality;
+    if (q.regions_with_split_graph > 0) {
+      err << "[compile] warning: " << q.regions_with_split_graph
+          << " walkable region(s) split into several human-graph components (see graph_quality in `foresight info "
+             "--json`)\n";
+      if (vm.count("strict")) return kExitFailure;
+    }
+    if (q.robot_regions_with_split_graph > 0) {
+      err << "[compile] warning: " << q.robot_regions_with_split_graph
+          << " robot region(s) split into several robot-graph components (the footprint's shape blocks edges there)\n";
+    }
     save_artifact(map, output);
     if (!vm.count("quiet")) {
       std::size_t robot = 0, human_only = 0;
@@ -47,7 +59,7 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
       }
       err << "[compile] wrote " << output << ": " << map.nodes.size() << " nodes, " << map.edges.size()
           << " edges (" << robot << " robot, " << human_only << " human-only), " << map.component_count
-          << " component(s); boundary " << report.traced_vertices << " -> " << report.simplified_vertices
+          << " walkable region(s), " << q.human_components << " human-graph component(s); boundary " << report.traced_vertices << " -> " << report.simplified_vertices
           << " vertices\n";
     }
     return kExitOk;

@@ -9,6 +9,28 @@
 namespace po = boost::program_options;
 
 namespace foresight::cli {
+namespace {
+
+// The manifest's "quality.*" entries (docs/map-compiler.md, "Graph
+// quality") as numbers; empty for maps compiled without them.
+nlohmann::ordered_json graph_quality_json(const CompiledMap& map) {
+  nlohmann::ordered_json q = nlohmann::ordered_json::object();
+  const std::string prefix = "quality.", cleanup = "cleanup.";
+  for (const auto& [key, value] : map.manifest) {
+    if (key.compare(0, prefix.size(), prefix) != 0) continue;
+    std::string name = key.substr(prefix.size());
+    nlohmann::ordered_json number = nlohmann::ordered_json::parse(value, nullptr, /*allow_exceptions=*/false);
+    if (number.is_discarded()) number = value;
+    if (name.compare(0, cleanup.size(), cleanup) == 0) {
+      q["cleanup"][name.substr(cleanup.size())] = number;
+    } else {
+      q[name] = number;
+    }
+  }
+  return q;
+}
+
+}  // namespace
 
 int run_info(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("info", err, [&] {
@@ -37,6 +59,7 @@ int run_info(const Args& args, std::ostream& out, std::ostream& err) {
       j["mean_visible_nodes"] = s.mean_visible_nodes;
       j["mean_fov_nodes"] = s.mean_fov_nodes;
       j["grid"] = {{"width_cells", s.width_cells}, {"height_cells", s.height_cells}, {"resolution_m", s.resolution_m}};
+      j["graph_quality"] = graph_quality_json(map);
       nlohmann::ordered_json manifest;
       for (const auto& [k, v] : map.manifest) manifest[k] = v;
       j["manifest"] = manifest;
@@ -48,10 +71,25 @@ int run_info(const Args& args, std::ostream& out, std::ostream& err) {
         << "nodes            " << s.nodes << " (" << s.destinations << " destinations)\n"
         << "edges            " << s.edges << ": " << s.robot_edges << " robot-passable, " << s.human_only_edges
         << " human-only, " << s.impassable_edges << " too narrow for both\n"
-        << "free cells       " << s.free_cells << " in " << s.components << " component(s)\n"
+        << "free cells       " << s.free_cells << " mapped to nodes; " << s.components << " walkable region(s)\n"
         << "cell to node     at most " << s.max_cell_to_node_m << " m (geodesic)\n"
         << "visible nodes    " << s.mean_visible_nodes << " per node (360 deg), " << s.mean_fov_nodes
         << " per FOV set\n";
+    const nlohmann::ordered_json q = graph_quality_json(map);
+    if (!q.empty()) {
+      const auto& c = q["cleanup"];
+      out << "graph quality    " << q["walkable_regions"] << " walkable region(s), " << q["human_components"]
+          << " human-graph component(s) (" << q["regions_with_split_graph"] << " region(s) split), "
+          << q["robot_regions"] << " robot region(s), " << q["robot_components"] << " robot component(s) ("
+          << q["robot_regions_with_split_graph"] << " split); largest component holds "
+          << 100.0 * q["largest_component_node_share"].get<double>() << " % of the nodes\n"
+          << "cleanup          " << c["specks_ignored"] << " speck(s) left out of the skeleton ("
+          << c["speck_area_m2"] << " m2), " << c["pockets_dropped"] << " walkable pocket(s) dropped ("
+          << c["pocket_area_m2"] << " m2), " << c["narrow_free_area_m2"]
+          << " m2 of free cells too close to an obstacle for a person's centre, "
+          << c["unknown_specks_filled"] << " unknown hole(s) read as free, " << c["destinations_moved"]
+          << " destination(s) moved onto a walkable cell\n";
+    }
     for (const auto& d : map.destinations) {
       const auto& p = map.nodes[d.node.index()].position;
       out << "destination      " << d.name << " at (" << p.x_m << ", " << p.y_m << "), node " << d.node.value << "\n";

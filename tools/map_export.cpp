@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "foresight/runtime/edge_path.hpp"
+
 namespace foresight {
 
 namespace {
@@ -68,13 +70,16 @@ std::string export_json(const CompiledMap& map) {
   nlohmann::ordered_json edges = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < map.edges.size(); ++i) {
     const GraphEdge& e = map.edges[i];
+    nlohmann::ordered_json path = nlohmann::ordered_json::array();
+    for (const Point2& p : edge_polyline(map, EdgeId(static_cast<std::int32_t>(i)), e.u)) path.push_back({p.x_m, p.y_m});
     edges.push_back({{"id", i},
                      {"u", e.u.value},
                      {"v", e.v.value},
                      {"length_m", e.length_m},
                      {"clearance_m", e.clearance_m},
                      {"robot", e.robot_passable},
-                     {"human", e.human_passable}});
+                     {"human", e.human_passable},
+                     {"path", std::move(path)}});
   }
   j["edges"] = std::move(edges);
   nlohmann::ordered_json visibility = nlohmann::ordered_json::object();
@@ -123,6 +128,7 @@ std::string export_graphml(const CompiledMap& map) {
       {"e_clearance_m", "edge", "clearance_m", "double"},
       {"robot", "edge", "robot", "boolean"},
       {"human", "edge", "human", "boolean"},
+      {"path", "edge", "path", "string"},
   };
   for (const Key& k : keys) {
     x << "  <key id=\"" << k.id << "\" for=\"" << k.domain << "\" attr.name=\"" << k.name << "\" attr.type=\""
@@ -157,7 +163,13 @@ std::string export_graphml(const CompiledMap& map) {
       << "<data key=\"e_clearance_m\">" << number(e.clearance_m) << "</data>"
       << "<data key=\"robot\">" << (e.robot_passable ? "true" : "false") << "</data>"
       << "<data key=\"human\">" << (e.human_passable ? "true" : "false") << "</data>"
-      << "</edge>\n";
+      << "<data key=\"path\">[";
+    const char* sep = "";
+    for (const Point2& p : edge_polyline(map, EdgeId(static_cast<std::int32_t>(i)), e.u)) {
+      x << sep << "[" << number(p.x_m) << ", " << number(p.y_m) << "]";
+      sep = ", ";
+    }
+    x << "]</data></edge>\n";
   }
   x << "  </graph>\n</graphml>\n";
   return x.str();

@@ -10,11 +10,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <vector>
 
 #include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/edge_path.hpp"
 #include "foresight/runtime/graph_route.hpp"
 #include "foresight/runtime/robot_footprint.hpp"
 #include "foresight/runtime/sim/rng.hpp"
@@ -113,7 +115,56 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
+// Islands (human-graph components other than the largest), one colour each,
+// cycled: distinct from the node-kind colours and from each other.
+constexpr Rgb kIslandColors[] = {hex(0xd81b60), hex(0x1e88e5), hex(0xfdd835), hex(0x43a047), hex(0xf4511e),
+                                 hex(0x5e35b1), hex(0x00acc1), hex(0x6d4c41), hex(0xc0ca33), hex(0x3949ab)};
+
 // ---------------------------------------------------------------- graph facts
+// Human-graph component per node, ranked by size (0 = largest, ties by the
+// smallest node id), and how many there are.
+struct NodeComponents {
+  std::vector<int> rank;
+  int count = 0;
+  double largest_share = 0.0;
+};
+
+NodeComponents human_components(const CompiledMap& map) {
+  const std::size_t n = map.nodes.size();
+  std::vector<int> label(n, -1);
+  std::vector<std::size_t> size;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (label[start] >= 0) continue;
+    const int id = static_cast<int>(size.size());
+    std::vector<std::size_t> stack{start};
+    label[start] = id;
+    std::size_t count = 0;
+    while (!stack.empty()) {
+      const std::size_t k = stack.back();
+      stack.pop_back();
+      ++count;
+      if (k >= map.adjacency.size()) continue;
+      for (const Neighbor& nb : map.adjacency[k]) {
+        if (!map.edges[nb.edge.index()].human_passable || label[nb.node.index()] >= 0) continue;
+        label[nb.node.index()] = id;
+        stack.push_back(nb.node.index());
+      }
+    }
+    size.push_back(count);
+  }
+  std::vector<int> order(size.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size[a] > size[b]; });
+  std::vector<int> rank_of(size.size());
+  for (std::size_t r = 0; r < order.size(); ++r) rank_of[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
+  NodeComponents out;
+  out.count = static_cast<int>(size.size());
+  out.rank.resize(n);
+  for (std::size_t k = 0; k < n; ++k) out.rank[k] = rank_of[static_cast<std::size_t>(label[k])];
+  out.largest_share = n ? static_cast<double>(size[static_cast<std::size_t>(order[0])]) / static_cast<double>(n) : 0.0;
+  return out;
+}
+
 struct EdgeCounts {
   std::size_t robot = 0, human_only = 0, impassable = 0;
   std::size_t shape_blocked = 0;  // of human_only + impassable: blocked by the footprint's shape
@@ -173,8 +224,10 @@ Focus make_focus(const CompiledMap& map, NodeId k) {
     const bool from_u = e.u == k;
     f.has_edge = true;
     f.toward = from_u ? e.v : e.u;
+    // Along the first piece of the edge's path, as the FOV set (fov_sets.hpp).
+    const std::vector<Point2> path = edge_polyline(map, first, k);
     const Point2 a = map.nodes[k.index()].position;
-    const Point2 b = map.nodes[f.toward.index()].position;
+    const Point2 b = path.size() >= 2 ? path[1] : map.nodes[f.toward.index()].position;
     f.heading_rad = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
     if (first.index() * 2 + 1 < map.fov_nodes.size()) f.fov = map.fov_set(first, from_u);
   }
@@ -190,6 +243,7 @@ enum class Swatch {
   kFree, kOccupied, kUnknown, kOutline, kRobotEdge, kHumanOnlyEdge, kImpassableEdge, kCorridor, kJunction, kRoom,
   kDestination, kVisibility, kRange, kVisibleRing, kFovCone, kFovRing, kFocusNode, kFaded,
   kGradient, kNoValue, kRobot, kPerson, kPersonPath, kGoal, kRoute, kRotateAt, kShapeBlockedEdge, kFootprint,
+  kIsland,
 };
 
 struct LegendItem {
@@ -222,6 +276,7 @@ struct Layout {
   double scale_bar_m = 1.0, scale_bar_x = 0.0, scale_bar_y = 0.0;
   double mark = 1.0;  // size factor for dots, rings and lines
   Focus focus;
+  NodeComponents components;              // islands get their own colours when there are several
   const BeliefOverlay* belief = nullptr;  // options.belief, when drawn
   double value_max = 0.0;                 // the scale's top (largest finite value)
   bool has_subtitle() const { return focus.active || belief != nullptr; }
@@ -286,6 +341,7 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
   }
   L.mark = std::clamp(s / 40.0, 0.8, 1.6);
   L.focus = make_focus(map, options.focus);
+  L.components = human_components(map);
   if (options.route && options.route->waypoints.size() < 2) {
     throw std::invalid_argument("route overlay: needs at least 2 waypoints");
   }
@@ -381,6 +437,11 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
     items.push_back({Swatch::kJunction, "junction node"});
     items.push_back({Swatch::kRoom, "room node"});
     items.push_back({Swatch::kDestination, "destination"});
+    if (L.components.count > 1) {
+      items.push_back({Swatch::kIsland, "islands: " + std::to_string(L.components.count - 1) +
+                                            " human-graph components apart from the largest (" +
+                                            fixed(100.0 * L.components.largest_share, 1) + " % of nodes)"});
+    }
   }
   if (L.focus.active) {
     const std::string k = std::to_string(L.focus.node.value);
@@ -586,10 +647,9 @@ void draw_edges(cairo_t* cr, const CompiledMap& map, const Layout& L) {
       const GraphEdge& e = map.edges[i];
       const int kind = shape_blocked(map, i) ? 3 : e.robot_passable ? 1 : e.human_passable ? 2 : 0;
       if (kind != pass) continue;
-      const Point2 a = map.nodes[e.u.index()].position;
-      const Point2 b = map.nodes[e.v.index()].position;
-      cairo_move_to(cr, geo.x_px(a.x_m), geo.y_px(a.y_m));
-      cairo_line_to(cr, geo.x_px(b.x_m), geo.y_px(b.y_m));
+      const std::vector<Point2> path = edge_polyline(map, EdgeId(static_cast<std::int32_t>(i)), e.u);
+      cairo_move_to(cr, geo.x_px(path.front().x_m), geo.y_px(path.front().y_m));
+      for (std::size_t k = 1; k < path.size(); ++k) cairo_line_to(cr, geo.x_px(path[k].x_m), geo.y_px(path[k].y_m));
     }
     if (pass == 0) {
       const double dots[] = {0.01, 4.0 * m};
@@ -623,10 +683,12 @@ void diamond_path(cairo_t* cr, double x, double y, double r) {
   cairo_close_path(cr);
 }
 
-void draw_node_marker(cairo_t* cr, NodeKind kind, double x, double y, double m, double alpha) {
+// `fill` replaces the kind's colour (islands, human_components()).
+void draw_node_marker(cairo_t* cr, NodeKind kind, double x, double y, double m, double alpha,
+                      const Rgb* fill = nullptr) {
   if (kind == NodeKind::kDestination) {
     diamond_path(cr, x, y, 7.5 * m);
-    set_color(cr, kColorDestination, alpha);
+    set_color(cr, fill ? *fill : kColorDestination, alpha);
     cairo_fill_preserve(cr);
     set_color(cr, kColorWhite, alpha);
     cairo_set_line_width(cr, 1.5);
@@ -635,7 +697,7 @@ void draw_node_marker(cairo_t* cr, NodeKind kind, double x, double y, double m, 
   }
   cairo_new_path(cr);
   cairo_arc(cr, x, y, 3.4 * m, 0.0, 2.0 * kPi);
-  set_color(cr, kind_color(kind), alpha);
+  set_color(cr, fill ? *fill : kind_color(kind), alpha);
   cairo_fill_preserve(cr);
   set_color(cr, kColorWhite, alpha);
   cairo_set_line_width(cr, 0.8);
@@ -683,7 +745,9 @@ void draw_nodes(cairo_t* cr, const CompiledMap& map, const Layout& L, bool label
     const GraphNode& n = map.nodes[i];
     const NodeId id(static_cast<std::int32_t>(i));
     const bool faded = f.active && id != f.node && !contains(f.visible, id);
-    draw_node_marker(cr, n.kind, geo.x_px(n.position.x_m), geo.y_px(n.position.y_m), m, faded ? 0.3 : 1.0);
+    const int rank = i < L.components.rank.size() ? L.components.rank[i] : 0;
+    const Rgb* island = rank > 0 ? &kIslandColors[(rank - 1) % std::size(kIslandColors)] : nullptr;
+    draw_node_marker(cr, n.kind, geo.x_px(n.position.x_m), geo.y_px(n.position.y_m), m, faded ? 0.3 : 1.0, island);
   }
   if (f.active) {
     const Point2 p = map.nodes[f.node.index()].position;
@@ -938,6 +1002,9 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
     case Swatch::kFaded: draw_node_marker(cr, NodeKind::kCorridor, cx, cy, 1.2, 0.3); break;
     case Swatch::kJunction: draw_node_marker(cr, NodeKind::kJunction, cx, cy, 1.2, 1.0); break;
     case Swatch::kRoom: draw_node_marker(cr, NodeKind::kRoom, cx, cy, 1.2, 1.0); break;
+    case Swatch::kIsland:
+      for (int i = 0; i < 3; ++i) draw_node_marker(cr, NodeKind::kCorridor, cx - 8.0 + 8.0 * i, cy, 1.0, 1.0, &kIslandColors[i]);
+      break;
     case Swatch::kDestination: draw_node_marker(cr, NodeKind::kDestination, cx, cy, 1.0, 1.0); break;
     case Swatch::kVisibility:
       outlined_box(cr, x + 0.5, y + 0.5, w - 1.0, h - 1.0, kColorVisibilityFill, 0.45, kColorVisibilityLine, 1.0);

@@ -13,6 +13,8 @@
 #include <string>
 #include <utility>
 
+#include "foresight/runtime/edge_path.hpp"
+
 namespace foresight {
 namespace {
 
@@ -167,7 +169,12 @@ struct Context {
   std::string destination_label(std::int32_t d) const {
     return "destination " + std::to_string(d) + " '" + map.destinations[static_cast<std::size_t>(d)].name + "'";
   }
-  Point2 position(std::int32_t node) const { return map.nodes[static_cast<std::size_t>(node)].position; }
+  // The walk through `nodes` along the edges' paths.
+  std::vector<Point2> polyline(const std::vector<std::int32_t>& nodes) const {
+    std::vector<NodeId> ids;
+    for (std::int32_t v : nodes) ids.push_back(NodeId(v));
+    return node_route_polyline(map, ids, /*robot=*/false);
+  }
 
   // a .. b on human-passable edges (just {a} if a == b); empty if unreachable.
   std::vector<std::int32_t> join(std::int32_t a, std::int32_t b) {
@@ -298,9 +305,17 @@ TypicalPath map_given_path(Context& ctx, const PathInput& in, std::size_t index)
   nodes.insert(nodes.end(), suffix.begin() + 1, suffix.end());
   for (std::int32_t v : nodes) out.nodes.push_back(NodeId(v));
 
-  for (std::size_t k = 0; k + 1 < prefix.size(); ++k) out.points.push_back(ctx.position(prefix[k]));
+  // From the destination node along the edges to where the given polyline
+  // starts, the polyline, and from where it ends along the edges again.
+  if (prefix.size() > 1) {
+    out.points = ctx.polyline(prefix);
+    out.points.pop_back();
+  }
   out.points.insert(out.points.end(), in.points.begin(), in.points.end());
-  for (std::size_t k = 1; k < suffix.size(); ++k) out.points.push_back(ctx.position(suffix[k]));
+  if (suffix.size() > 1) {
+    const std::vector<Point2> tail = ctx.polyline(suffix);
+    out.points.insert(out.points.end(), tail.begin() + 1, tail.end());
+  }
   return out;
 }
 
@@ -340,10 +355,8 @@ std::vector<TypicalPath> generate_paths(Context& ctx, std::int32_t from, std::in
     p.from = from;
     p.to = to;
     p.weight = weight;
-    for (std::int32_t v : nodes) {
-      p.nodes.push_back(NodeId(v));
-      p.points.push_back(ctx.position(v));
-    }
+    for (std::int32_t v : nodes) p.nodes.push_back(NodeId(v));
+    p.points = ctx.polyline(nodes);
     return p;
   };
   if (s == t) return {make_path({s}, options.shortest_weight)};

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "foresight/runtime/edge_path.hpp"
 #include "foresight/runtime/graph_route.hpp"
 #include "foresight/runtime/robot_footprint.hpp"
 
@@ -60,7 +61,8 @@ RouteQueryResult RoutePlanner::plan(const RouteQuery& query) const {
                                                 " to node " + std::to_string(to.value));
   }
   std::vector<Point2> guide{query.start};
-  for (NodeId n : result.guide_nodes) guide.push_back(map.nodes[n.index()].position);
+  const std::vector<Point2> along_edges = node_route_polyline(map, result.guide_nodes, /*robot=*/true);
+  guide.insert(guide.end(), along_edges.begin(), along_edges.end());
   guide.push_back(goal);
   for (std::size_t i = 1; i < guide.size(); ++i) result.guide_length_m += distance_m(guide[i - 1], guide[i]);
   result.straight_length_m = distance_m(query.start, goal);

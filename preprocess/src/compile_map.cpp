@@ -11,11 +11,15 @@
 #include "foresight/planning/route_edges.hpp"
 #include "foresight/runtime/clearance_field.hpp"
 #include "foresight/preprocess/free_components.hpp"
+#include "foresight/preprocess/graph_quality.hpp"
+#include "foresight/preprocess/map_cleanup.hpp"
+#include "foresight/preprocess/walkable_regions.hpp"
 #include "foresight/runtime/artifact.hpp"
 #include "foresight/runtime/checksum.hpp"
 #include "foresight/runtime/fov_sets.hpp"
 #include "foresight/runtime/grid_line_of_sight.hpp"
 #include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/robot_footprint.hpp"
 #include "free_space_geometry.hpp"
 #include "graph_builder.hpp"
 
@@ -58,11 +62,17 @@ std::string number(double v) {
   return s.str();
 }
 
-// Destinations must sit in free space of a kept component.
+// Destinations must sit in free space of a kept component. One where a
+// person does not quite fit (against a wall, in a niche) moves to the
+// nearest walkable cell in sight within kDestinationSnapM.
+constexpr double kDestinationSnapM = 1.0;
+
 std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, const OccupancyGrid& grid,
-                                                    const FreeComponents& components) {
+                                                    const FreeComponents& components, const WalkableRegions& regions,
+                                                    std::size_t* moved) {
   std::vector<detail::FixedNode> fixed;
   const std::string file = scenario.source_path.empty() ? scenario.map_path : scenario.source_path;
+  const double human_radius_m = scenario.parameters.human.radius_m;
   for (std::size_t i = 0; i < scenario.destinations.size(); ++i) {
     const auto& d = scenario.destinations[i];
     const std::string field = "destinations[" + std::to_string(i) + "] (" + d.name + ")";
@@ -78,7 +88,36 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
     if (!components.kept(grid.index(x, y))) {
       throw InputError(file, field, format_point(d.position) + " is in a free pocket smaller than graph.min_component_area_m2");
     }
-    fixed.push_back({d.name, d.position});
+    if (regions.walkable(grid.index(x, y))) {
+      fixed.push_back({d.name, d.position});
+      continue;
+    }
+    const int r = static_cast<int>(std::ceil(kDestinationSnapM / grid.resolution_m));
+    double best_m = INFINITY;
+    Point2 best{};
+    for (int cy = y - r; cy <= y + r; ++cy) {
+      for (int cx = x - r; cx <= x + r; ++cx) {
+        if (!grid.in_bounds(cx, cy) || !regions.walkable(grid.index(cx, cy))) continue;
+        const Point2 c{grid.cell_center_x_m(cx), grid.cell_center_y_m(cy)};
+        const double m = distance_m(c, d.position);
+        if (m < best_m && m <= kDestinationSnapM && grid_line_of_sight(grid, d.position, c)) {
+          best_m = m;
+          best = c;
+        }
+      }
+    }
+    if (!std::isfinite(best_m)) {
+      const bool fits = body_fits_cell(ClearanceField(grid, /*border_is_obstacle=*/false), x, y, human_radius_m);
+      throw InputError(file, field,
+                       format_point(d.position) +
+                           (fits ? " is in a walkable pocket smaller than cleanup.min_region_area_m2 = " +
+                                       number(scenario.parameters.cleanup.min_region_area_m2) + " m2"
+                                 : " is where a person (human.radius_m = " + number(human_radius_m) +
+                                       ") does not fit, and no walkable cell is within " + number(kDestinationSnapM) +
+                                       " m in sight"));
+    }
+    ++*moved;
+    fixed.push_back({d.name, best});
   }
   return fixed;
 }
@@ -118,18 +157,36 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   CompileReport local;
   if (!report) report = &local;
   StageTimer timer(progress, report);
-  const OccupancyGrid& grid = map.grid;
   const AgentParameters& params = scenario.parameters;
 
   timer.start("free space");
+  OccupancyGrid grid = map.grid;
+  GraphQuality quality;
+  const UnknownCleanup unknown = apply_unknown_policy(grid, params.cleanup);
+  quality.unknown_specks_filled = unknown.specks;
+  quality.unknown_cells_read_as_free = unknown.cells_made_free;
   const FreeComponents components = label_free_components(grid, params.graph.min_component_area_m2);
   if (components.count() == 0) {
     throw InputError(map.source_path, "image",
                      "no free-space region of at least graph.min_component_area_m2 = " +
                          number(params.graph.min_component_area_m2) + " m2");
   }
-  const auto fixed = checked_destinations(scenario, grid, components);
   const ClearanceField clearance(grid);
+  const RobotFootprint footprint = RobotFootprint::from_parameters(params.robot);
+  const double robot_radius_m = footprint.inscribed_radius_m() > 0.0 ? footprint.inscribed_radius_m() : params.robot.radius_m;
+  const WalkableRegions regions =
+      label_walkable_regions(grid, params.human.radius_m, robot_radius_m, params.cleanup.min_region_area_m2);
+  if (regions.count() == 0) {
+    throw InputError(map.source_path, "image",
+                     "no region where a person (human.radius_m = " + number(params.human.radius_m) +
+                         ") fits of at least cleanup.min_region_area_m2 = " +
+                         number(params.cleanup.min_region_area_m2) + " m2");
+  }
+  const double cell_area_m2 = grid.resolution_m * grid.resolution_m;
+  quality.pockets_dropped = regions.dropped_regions;
+  quality.pocket_area_m2 = static_cast<double>(regions.dropped_region_cells) * cell_area_m2;
+  quality.narrow_free_area_m2 = static_cast<double>(regions.narrow_free_cells) * cell_area_m2;
+  const auto fixed = checked_destinations(scenario, grid, components, regions, &quality.destinations_moved);
   auto traced = detail::trace_free_space_rings(grid, components);
   const detail::FreeSpaceGeometry geometry =
       detail::simplify_free_space(std::move(traced), params.graph.simplify_tolerance_cells * grid.resolution_m);
@@ -138,15 +195,32 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   timer.stop();
 
   timer.start("skeleton");
-  const auto skeleton = detail::medial_axis(geometry, grid, components);
+  // The skeleton runs on the map without its specks (map_cleanup.hpp).
+  const SpeckCleanup specks = remove_specks(grid, params.cleanup.speck_area_m2);
+  quality.specks_ignored = specks.specks;
+  quality.speck_area_m2 = static_cast<double>(specks.speck_cells) * cell_area_m2;
+  std::vector<detail::SkeletonSegment> skeleton;
+  if (specks.specks == 0) {
+    skeleton = detail::medial_axis(geometry, grid, components);
+  } else {
+    const FreeComponents clean_components =
+        label_free_components(specks.skeleton_grid, params.graph.min_component_area_m2);
+    const detail::FreeSpaceGeometry clean_geometry = detail::simplify_free_space(
+        detail::trace_free_space_rings(specks.skeleton_grid, clean_components),
+        params.graph.simplify_tolerance_cells * grid.resolution_m);
+    skeleton = detail::medial_axis(clean_geometry, specks.skeleton_grid, clean_components);
+  }
   report->skeleton_segments = skeleton.size();
   timer.stop();
 
   timer.start("graph");
-  detail::BuiltGraph graph = detail::build_graph(grid, components, clearance, skeleton, fixed, params);
+  detail::BuiltGraph graph = detail::build_graph(grid, regions, clearance, skeleton, fixed, params);
   report->skeleton_vertices = graph.skeleton_vertices;
   report->coverage_nodes = graph.coverage_nodes;
-  report->bridge_nodes = graph.bridge_nodes;
+  report->robot_region_nodes = graph.robot_region_nodes;
+  report->merged_nodes = graph.merged_nodes;
+  report->robot_detours = graph.robot_detours;
+  report->robot_links = graph.robot_links;
   report->max_cell_to_node_m = graph.max_cell_to_node_m;
   timer.stop();
 
@@ -170,12 +244,8 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   out.edge_routes = std::move(edge_routes);
   out.cell_to_node = std::move(graph.cell_to_node);
   for (std::size_t i = 0; i < fixed.size(); ++i) out.destinations.push_back({fixed[i].name, NodeId(static_cast<std::int32_t>(i))});
-  out.component_count = components.count();
-  out.node_component.resize(out.nodes.size());
-  for (std::size_t i = 0; i < out.nodes.size(); ++i) {
-    const auto& p = out.nodes[i].position;
-    out.node_component[i] = components.label[grid.index(grid.world_to_cell_x(p.x_m), grid.world_to_cell_y(p.y_m))];
-  }
+  out.component_count = regions.count();
+  out.node_component = std::move(graph.node_region);
   out.rebuild_adjacency();
 
   timer.start("visibility");
@@ -222,7 +292,10 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
       {"simplified_vertices", std::to_string(report->simplified_vertices)},
       {"skeleton_segments", std::to_string(report->skeleton_segments)},
       {"coverage_nodes", std::to_string(report->coverage_nodes)},
-      {"bridge_nodes", std::to_string(report->bridge_nodes)},
+      {"robot_region_nodes", std::to_string(report->robot_region_nodes)},
+      {"merged_nodes", std::to_string(report->merged_nodes)},
+      {"robot_detours", std::to_string(report->robot_detours)},
+      {"robot_links", std::to_string(report->robot_links)},
       {"visibility_fallback_nodes", std::to_string(report->visibility_fallback_nodes)},
       {"footprint", params.robot.footprint.empty() ? "circle" : "polygon"},
       {"edge_route_seed", std::to_string(routing.seed)},
@@ -232,6 +305,21 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
       {"edges_footprint_blocked", std::to_string(routing_report.footprint_blocked)},
       {"edge_routes_time_capped", std::to_string(routing_report.time_capped)},
   };
+  const GraphQuality measured = measure_graph_quality(out, regions, graph.max_cell_to_node_m);
+  quality = [&] {
+    GraphQuality q = measured;
+    q.specks_ignored = quality.specks_ignored;
+    q.speck_area_m2 = quality.speck_area_m2;
+    q.pockets_dropped = quality.pockets_dropped;
+    q.pocket_area_m2 = quality.pocket_area_m2;
+    q.narrow_free_area_m2 = quality.narrow_free_area_m2;
+    q.unknown_specks_filled = quality.unknown_specks_filled;
+    q.unknown_cells_read_as_free = quality.unknown_cells_read_as_free;
+    q.destinations_moved = quality.destinations_moved;
+    return q;
+  }();
+  report->quality = quality;
+  for (auto& entry : quality_manifest(quality)) out.manifest.push_back(std::move(entry));
   return out;
 }
 

@@ -5,22 +5,31 @@
 #include <queue>
 
 namespace foresight {
+namespace {
 
-GeodesicPartition::GeodesicPartition(const OccupancyGrid& grid, const FreeComponents& components)
+using Item = std::pair<float, std::size_t>;
+using MinQueue = std::priority_queue<Item, std::vector<Item>, std::greater<Item>>;
+
+}  // namespace
+
+GeodesicPartition::GeodesicPartition(const OccupancyGrid& grid, const std::vector<std::int32_t>& traversable)
     : grid_(&grid),
-      components_(&components),
+      traversable_(&traversable),
       nearest_(grid.cell_count(), -1),
-      distance_m_(grid.cell_count(), std::numeric_limits<float>::infinity()) {}
+      distance_m_(grid.cell_count(), std::numeric_limits<float>::infinity()),
+      parent_(grid.cell_count(), -1) {}
 
 void GeodesicPartition::add_source(std::size_t cell, std::int32_t node) {
   const OccupancyGrid& g = *grid_;
-  using Item = std::pair<float, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  const std::vector<std::int32_t>& mask = *traversable_;
+  MinQueue queue;
   distance_m_[cell] = 0.0f;
   nearest_[cell] = node;
+  parent_[cell] = static_cast<std::int64_t>(cell);
   queue.push({0.0f, cell});
   const float straight = static_cast<float>(g.resolution_m);
   const float diagonal = static_cast<float>(g.resolution_m * std::sqrt(2.0));
+  auto open = [&](int x, int y) { return g.in_bounds(x, y) && mask[g.index(x, y)] >= 0; };
   while (!queue.empty()) {
     const auto [d, c] = queue.top();
     queue.pop();
@@ -31,15 +40,15 @@ void GeodesicPartition::add_source(std::size_t cell, std::int32_t node) {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const int nx = x + dx, ny = y + dy;
-        if (!g.in_bounds(nx, ny)) continue;
+        if (!open(nx, ny)) continue;
+        if (dx != 0 && dy != 0 && (!open(x + dx, y) || !open(x, y + dy))) continue;
         const std::size_t m = g.index(nx, ny);
-        if (!components_->kept(m)) continue;
-        if (dx != 0 && dy != 0 && (!g.is_free(x + dx, y) || !g.is_free(x, y + dy))) continue;
         const float nd = d + (dx != 0 && dy != 0 ? diagonal : straight);
         // Ties keep the earlier node, so the partition does not depend on float noise.
         if (nd < distance_m_[m]) {
           distance_m_[m] = nd;
           nearest_[m] = node;
+          parent_[m] = static_cast<std::int64_t>(c);
           queue.push({nd, m});
         }
       }
@@ -47,11 +56,20 @@ void GeodesicPartition::add_source(std::size_t cell, std::int32_t node) {
   }
 }
 
+std::vector<std::size_t> GeodesicPartition::path_to_source(std::size_t cell) const {
+  std::vector<std::size_t> out{cell};
+  if (nearest_[cell] < 0) return out;
+  while (parent_[out.back()] != static_cast<std::int64_t>(out.back())) {
+    out.push_back(static_cast<std::size_t>(parent_[out.back()]));
+  }
+  return out;
+}
+
 std::size_t GeodesicPartition::farthest_cell(double* distance_m) const {
   std::size_t best = 0;
   double best_d = -1.0;
   for (std::size_t c = 0; c < distance_m_.size(); ++c) {
-    if (!components_->kept(c)) continue;
+    if (!traversable(c)) continue;
     const double d = distance_m_[c];
     if (d > best_d) {
       best_d = d;
@@ -60,6 +78,49 @@ std::size_t GeodesicPartition::farthest_cell(double* distance_m) const {
   }
   if (distance_m) *distance_m = best_d;
   return best;
+}
+
+std::vector<std::int32_t> GeodesicPartition::nearest_over_free_cells() const {
+  const OccupancyGrid& g = *grid_;
+  std::vector<std::int32_t> out = nearest_;
+  std::vector<float> dist = distance_m_;
+  MinQueue queue;
+  const float straight = static_cast<float>(g.resolution_m);
+  const float diagonal = static_cast<float>(g.resolution_m * std::sqrt(2.0));
+  auto open = [&](int x, int y) { return g.is_free(x, y) && !traversable(g.index(x, y)); };
+  // Seeds: partition cells next to a free cell outside the partition.
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    if (!traversable(c) || out[c] < 0) continue;
+    const int x = static_cast<int>(c % g.width_cells), y = static_cast<int>(c / g.width_cells);
+    bool border = false;
+    for (int dy = -1; dy <= 1 && !border; ++dy) {
+      for (int dx = -1; dx <= 1 && !border; ++dx) border = (dx || dy) && open(x + dx, y + dy);
+    }
+    if (border) queue.push({dist[c], c});
+  }
+  while (!queue.empty()) {
+    const auto [d, c] = queue.top();
+    queue.pop();
+    if (d > dist[c]) continue;
+    const int x = static_cast<int>(c % g.width_cells);
+    const int y = static_cast<int>(c / g.width_cells);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const int nx = x + dx, ny = y + dy;
+        if (!open(nx, ny)) continue;
+        if (dx != 0 && dy != 0 && (!g.is_free(x + dx, y) || !g.is_free(x, y + dy))) continue;
+        const std::size_t m = g.index(nx, ny);
+        const float nd = d + (dx != 0 && dy != 0 ? diagonal : straight);
+        if (nd < dist[m]) {
+          dist[m] = nd;
+          out[m] = out[c];
+          queue.push({nd, m});
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace foresight

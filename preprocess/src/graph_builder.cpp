@@ -6,10 +6,13 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 
+#include "edge_paths.hpp"
 #include "foresight/preprocess/geodesic_partition.hpp"
 #include "foresight/runtime/grid_line_of_sight.hpp"
+#include "foresight/runtime/polyline.hpp"
 
 namespace foresight::detail {
 namespace {
@@ -124,33 +127,42 @@ class NodeSpacing {
 
 struct Builder {
   const OccupancyGrid& grid;
-  const FreeComponents& components;
+  const WalkableRegions& regions;
   const ClearanceField& clearance;
   const AgentParameters& parameters;
   double spacing_m;
   double min_separation_m;
+  std::size_t fixed_count = 0;
   BuiltGraph out;
   NodeSpacing hash;
 
-  Builder(const OccupancyGrid& g, const FreeComponents& c, const ClearanceField& cl, const AgentParameters& p)
+  Builder(const OccupancyGrid& g, const WalkableRegions& r, const ClearanceField& cl, const AgentParameters& p)
       : grid(g),
-        components(c),
+        regions(r),
         clearance(cl),
         parameters(p),
         spacing_m(p.graph.node_spacing_m),
         min_separation_m(0.6 * p.graph.node_spacing_m),
         hash(0.6 * p.graph.node_spacing_m) {}
 
-  bool in_kept_cell(Point2 p) const {
-    const int x = grid.world_to_cell_x(p.x_m), y = grid.world_to_cell_y(p.y_m);
-    return grid.in_bounds(x, y) && components.kept(grid.index(x, y));
-  }
   std::size_t cell_of(Point2 p) const { return grid.index(grid.world_to_cell_x(p.x_m), grid.world_to_cell_y(p.y_m)); }
+  bool in_walkable_cell(Point2 p) const {
+    const int x = grid.world_to_cell_x(p.x_m), y = grid.world_to_cell_y(p.y_m);
+    return grid.in_bounds(x, y) && regions.walkable(grid.index(x, y));
+  }
+  bool drivable_node(std::size_t node) const { return regions.drivable(cell_of(out.nodes[node].position)); }
+  Point2 centre(std::size_t c) const {
+    return {grid.cell_center_x_m(static_cast<int>(c % grid.width_cells)),
+            grid.cell_center_y_m(static_cast<int>(c / grid.width_cells))};
+  }
   // Exact clearance of the point near walls (a node in the middle of a
   // two-cell slit sits on a cell corner, where the cell-centre value is half a
   // cell too small); the distance transform beyond the radii that matter.
+  double clearance_cap_m() const {
+    return std::max(parameters.robot.radius_m, parameters.human.radius_m) + 2 * grid.resolution_m;
+  }
   float clearance_at(Point2 p) const {
-    const double cap = std::max(parameters.robot.radius_m, parameters.human.radius_m) + 2 * grid.resolution_m;
+    const double cap = clearance_cap_m();
     const double exact = clearance.point_clearance_m(p, cap);
     if (exact < cap) return static_cast<float>(exact);
     return std::max(static_cast<float>(cap),
@@ -168,10 +180,9 @@ struct Builder {
     return static_cast<int>(out.nodes.size()) - 1;
   }
   bool try_add(Point2 p, NodeKind kind) {
-    if (!in_kept_cell(p) || hash.has_node_within(p, min_separation_m)) return false;
-    // Skeleton points where not even a person fits (between clutter specks)
-    // make poor nodes; coverage fills such areas from better-placed nodes.
-    if (clearance_at(p) < parameters.human.radius_m) return false;
+    // Only where a person fits: skeleton points between clutter specks or in
+    // slits make poor nodes; coverage fills such areas from better places.
+    if (!in_walkable_cell(p) || hash.has_node_within(p, min_separation_m)) return false;
     if (kind == NodeKind::kCorridor && clearance_at(p) >= spacing_m) kind = NodeKind::kRoom;
     add_node(p, kind);
     return true;
@@ -190,24 +201,10 @@ struct Builder {
 
     std::vector<char> visited(n, 0);
     auto sample_chain = [&](const std::vector<Point2>& chain) {
-      double length = 0.0;
-      for (std::size_t i = 1; i < chain.size(); ++i) length += distance(chain[i - 1], chain[i]);
+      const std::vector<double> cumulative = cumulative_lengths(chain);
+      const double length = cumulative.back();
       const int pieces = std::max(1, static_cast<int>(std::lround(length / spacing_m)));
-      double walked = 0.0;
-      std::size_t i = 1;
-      for (int k = 1; k < pieces; ++k) {
-        const double target = length * k / pieces;
-        while (i < chain.size() && walked + distance(chain[i - 1], chain[i]) < target) {
-          walked += distance(chain[i - 1], chain[i]);
-          ++i;
-        }
-        if (i >= chain.size()) break;
-        const double seg = distance(chain[i - 1], chain[i]);
-        const double t = seg > 0 ? (target - walked) / seg : 0.0;
-        try_add({chain[i - 1].x_m + t * (chain[i].x_m - chain[i - 1].x_m),
-                 chain[i - 1].y_m + t * (chain[i].y_m - chain[i - 1].y_m)},
-                NodeKind::kCorridor);
-      }
+      for (int k = 1; k < pieces; ++k) try_add(point_at(chain, cumulative, length * k / pieces), NodeKind::kCorridor);
     };
     auto walk = [&](int start, int first) {
       std::vector<Point2> chain{s.position[start]};
@@ -244,25 +241,36 @@ struct Builder {
     for (int v = 0; v < n; ++v) out.skeleton_vertices += s.removed[v] ? 0 : 1;
   }
 
+  GeodesicPartition partition_all() const {
+    GeodesicPartition partition(grid, regions.region);
+    for (std::size_t i = 0; i < out.nodes.size(); ++i) {
+      partition.add_source(cell_of(out.nodes[i].position), static_cast<std::int32_t>(i));
+    }
+    return partition;
+  }
+
   // Where an uncovered cell is farthest from every node, add a node near it:
-  // up to 0.75 spacing away (so the cell stays covered) where the clearance is
-  // largest, capped at what the robot needs, so it does not hug a wall.
+  // up to 0.4 spacing away (so it stays more than 0.6 spacing, by grid
+  // steps, from every other node and is never merged) where the clearance
+  // is largest, capped at what the robot needs, so it does not hug a wall.
   Point2 coverage_position(std::size_t far_cell) const {
     const int fx = static_cast<int>(far_cell % grid.width_cells), fy = static_cast<int>(far_cell / grid.width_cells);
-    const Point2 far{grid.cell_center_x_m(fx), grid.cell_center_y_m(fy)};
-    const double reach = 0.75 * spacing_m;
+    const Point2 far = centre(far_cell);
+    const std::int32_t region = regions.region[far_cell];
+    const double reach = 0.4 * spacing_m;
     const int r = std::max(1, static_cast<int>(reach / grid.resolution_m));
     const double cap = std::max(0.5 * spacing_m, parameters.robot.radius_m + 2 * grid.resolution_m);
+    auto same_region = [&](int x, int y) { return grid.in_bounds(x, y) && regions.region[grid.index(x, y)] == region; };
     Point2 best = far;
     double best_score = -1.0;
     for (int y = fy - r; y <= fy + r; ++y) {
       for (int x = fx - r; x <= fx + r; ++x) {
-        if (!grid.in_bounds(x, y) || components.label[grid.index(x, y)] != components.label[far_cell]) continue;
+        if (!same_region(x, y)) continue;
         const Point2 p{grid.cell_center_x_m(x), grid.cell_center_y_m(y)};
         const double d = distance(p, far);
         if (d > reach) continue;
         const double score = std::min<double>(clearance.cell_clearance_m(x, y), cap) - 1e-3 * d;
-        if (score > best_score && grid_line_of_sight(grid, far, p)) {
+        if (score > best_score && segment_through_cells(grid, far, p, same_region)) {
           best_score = score;
           best = p;
         }
@@ -271,21 +279,13 @@ struct Builder {
     return best;
   }
 
-  GeodesicPartition partition_all() const {
-    GeodesicPartition partition(grid, components);
-    for (std::size_t i = 0; i < out.nodes.size(); ++i) {
-      partition.add_source(cell_of(out.nodes[i].position), static_cast<std::int32_t>(i));
-    }
-    return partition;
-  }
-
   void cover(GeodesicPartition& partition) {
     // Cells still farther than a spacing from every node; the list only
     // shrinks as nodes are added, so each round scans what is left.
     std::vector<std::size_t> uncovered;
     const auto& dist = partition.distance_m();
     for (std::size_t c = 0; c < dist.size(); ++c) {
-      if (components.kept(c) && dist[c] > spacing_m) uncovered.push_back(c);
+      if (regions.walkable(c) && dist[c] > spacing_m) uncovered.push_back(c);
     }
     while (!uncovered.empty()) {
       std::size_t far_cell = uncovered.front();
@@ -304,164 +304,188 @@ struct Builder {
     }
   }
 
-  // Candidate edges: node pairs whose geodesic cells touch.
-  std::set<std::pair<int, int>> touching_pairs(const GeodesicPartition& partition) const {
-    std::set<std::pair<int, int>> pairs;
-    const auto& nearest = partition.nearest_node();
-    for (int y = 0; y < grid.height_cells; ++y) {
-      for (int x = 0; x < grid.width_cells; ++x) {
-        const int a = nearest[grid.index(x, y)];
-        if (a < 0) continue;
-        for (const auto& [nx, ny] : {std::pair{x + 1, y}, std::pair{x, y + 1}}) {
-          if (!grid.in_bounds(nx, ny)) continue;
-          const int b = nearest[grid.index(nx, ny)];
-          if (b >= 0 && b != a) pairs.insert({std::min(a, b), std::max(a, b)});
-        }
+  // Every robot region holds a node the robot can stand on: where one has
+  // none, a node goes to its widest cell.
+  void ensure_robot_region_nodes(GeodesicPartition& partition) {
+    std::vector<char> has_node(static_cast<std::size_t>(regions.robot_region_count), 0);
+    for (const auto& n : out.nodes) {
+      const std::int32_t r = regions.robot_region[cell_of(n.position)];
+      if (r >= 0) has_node[static_cast<std::size_t>(r)] = 1;
+    }
+    std::vector<std::size_t> widest(has_node.size(), SIZE_MAX);
+    for (std::size_t c = 0; c < regions.robot_region.size(); ++c) {
+      const std::int32_t r = regions.robot_region[c];
+      if (r < 0 || has_node[static_cast<std::size_t>(r)]) continue;
+      std::size_t& w = widest[static_cast<std::size_t>(r)];
+      const int x = static_cast<int>(c % grid.width_cells), y = static_cast<int>(c / grid.width_cells);
+      if (w == SIZE_MAX || clearance.cell_clearance_m(x, y) >
+                               clearance.cell_clearance_m(static_cast<int>(w % grid.width_cells),
+                                                          static_cast<int>(w / grid.width_cells))) {
+        w = c;
       }
     }
-    return pairs;
+    for (std::size_t c : widest) {
+      if (c == SIZE_MAX) continue;
+      const int id = add_node(centre(c), NodeKind::kRoom);
+      ++out.robot_region_nodes;
+      partition.add_source(c, id);
+    }
   }
 
-  static int find(std::vector<int>& parent, int v) {
+  // Nodes whose walkable path to a neighbour (their edge) is shorter than
+  // half a spacing (pockets of SLAM noise breed such clusters) are merged
+  // into one: a destination wins, then a node the robot can stand on, then
+  // the wider, then the older. Returns whether any node went; the edges are
+  // then stale.
+  bool merge_close_nodes() {
+    auto rank = [&](std::size_t k) {
+      return std::make_tuple(k < fixed_count ? 1 : 0, drivable_node(k) ? 1 : 0, out.nodes[k].clearance_m,
+                             -static_cast<long long>(k));
+    };
+    std::vector<const GraphEdge*> close;
+    for (const auto& e : out.edges) {
+      if (e.length_m < 0.5 * spacing_m) close.push_back(&e);
+    }
+    std::stable_sort(close.begin(), close.end(),
+                     [](const GraphEdge* l, const GraphEdge* r) { return l->length_m < r->length_m; });
+    std::vector<char> removed(out.nodes.size(), 0);
+    bool any = false;
+    for (const GraphEdge* e : close) {
+      const std::size_t a = e->u.index(), b = e->v.index();
+      if (removed[a] || removed[b]) continue;
+      if (a < fixed_count && b < fixed_count) continue;  // two destinations stay two nodes
+      removed[rank(a) < rank(b) ? a : b] = 1;
+      any = true;
+    }
+    if (!any) return false;
+    std::vector<GraphNode> kept;
+    hash = NodeSpacing(min_separation_m);
+    for (std::size_t k = 0; k < out.nodes.size(); ++k) {
+      if (removed[k]) {
+        ++out.merged_nodes;
+        continue;
+      }
+      hash.add(out.nodes[k].position);
+      kept.push_back(std::move(out.nodes[k]));
+    }
+    out.nodes = std::move(kept);
+    out.edges.clear();
+    return true;
+  }
+
+  GraphEdge make_edge(std::int32_t a, std::int32_t b, std::vector<Point2> path, bool drivable) const {
+    GraphEdge e;
+    e.u = NodeId(a);
+    e.v = NodeId(b);
+    e.path = std::move(path);
+    e.length_m = polyline_length_m(e.path);
+    double c = clearance_cap_m();
+    for (std::size_t i = 1; i < e.path.size() && c > 0.0; ++i) {
+      c = std::min(c, clearance.segment_clearance_m(e.path[i - 1], e.path[i], c));
+    }
+    e.clearance_m = c;
+    e.human_passable = true;
+    e.robot_passable = drivable;
+    return e;
+  }
+
+  // One edge per touching pair of walkable cells, along the shortest
+  // walkable path between the two nodes. It is robot-passable when that path
+  // (or one at most half as long again inside the same two cells) stays on
+  // drivable cells.
+  void connect(const GeodesicPartition& partition) {
+    out.edges.clear();
+    const auto& nearest = partition.nearest_node();
+    for (const auto& crossing : boundary_crossings(grid, partition)) {
+      const std::vector<std::size_t> cells = crossing_cells(partition, crossing);
+      const Point2 pa = out.nodes[static_cast<std::size_t>(crossing.a)].position;
+      const Point2 pb = out.nodes[static_cast<std::size_t>(crossing.b)].position;
+      std::vector<Point2> path;
+      if (std::all_of(cells.begin(), cells.end(), [&](std::size_t c) { return regions.drivable(c); })) {
+        path = pull_string(grid, regions.robot_region, pa, cells, pb);
+      } else if (regions.drivable(cells.front()) && regions.drivable(cells.back())) {
+        const std::vector<std::size_t> detour = shortest_cell_path(grid, cells.front(), cells.back(), [&](std::size_t c) {
+          return regions.drivable(c) && (nearest[c] == crossing.a || nearest[c] == crossing.b);
+        });
+        const double limit_m = 1.5 * cell_path_length_m(grid, cells) + 2.0 * grid.resolution_m;
+        if (!detour.empty() && cell_path_length_m(grid, detour) <= limit_m) {
+          path = pull_string(grid, regions.robot_region, pa, detour, pb);
+          out.robot_detours += path.empty() ? 0 : 1;
+        }
+      }
+      const bool drivable = !path.empty();
+      if (!drivable) path = pull_string(grid, regions.region, pa, cells, pb);
+      if (path.empty()) continue;  // cannot happen: partition steps stay on walkable cells
+      out.edges.push_back(make_edge(crossing.a, crossing.b, std::move(path), drivable));
+    }
+    // Two destinations in one cell: the later owns the cell; the earlier is
+    // joined to it inside the cell.
+    for (std::size_t k = 0; k < out.nodes.size(); ++k) {
+      const std::int32_t owner = nearest[cell_of(out.nodes[k].position)];
+      if (owner < 0 || owner == static_cast<std::int32_t>(k)) continue;
+      const auto a = static_cast<std::int32_t>(std::min<std::size_t>(k, static_cast<std::size_t>(owner)));
+      const auto b = static_cast<std::int32_t>(std::max<std::size_t>(k, static_cast<std::size_t>(owner)));
+      const bool drivable = regions.drivable(cell_of(out.nodes[k].position));
+      out.edges.push_back(make_edge(a, b, {out.nodes[static_cast<std::size_t>(a)].position,
+                                           out.nodes[static_cast<std::size_t>(b)].position}, drivable));
+    }
+  }
+
+  static std::size_t find(std::vector<std::size_t>& parent, std::size_t v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
   }
 
-  // Edges between touching, mutually visible nodes. Returns touching pairs
-  // that are not visible and join otherwise disconnected parts of the graph.
-  std::vector<std::pair<int, int>> connect(const GeodesicPartition& partition) {
-    out.edges.clear();
-    const double cap = std::max(parameters.robot.radius_m, parameters.human.radius_m) + 2 * grid.resolution_m;
-    std::vector<std::pair<int, int>> blocked;
-    std::vector<int> parent(out.nodes.size());
+  // Each robot region's nodes form one component over robot-passable edges:
+  // a partition of the drivable cells among the nodes standing on them
+  // gives candidate links along drivable paths; the shortest ones that join
+  // two components are added (or replace a human-only edge's path), as in
+  // Kruskal's algorithm.
+  void connect_robot_regions() {
+    const std::size_t n = out.nodes.size();
+    std::vector<std::size_t> parent(n);
     std::iota(parent.begin(), parent.end(), 0);
-    auto candidates = touching_pairs(partition);
-    candidates.insert(forced.begin(), forced.end());
-    for (const auto& [a, b] : candidates) {
-      const Point2 pa = out.nodes[a].position, pb = out.nodes[b].position;
-      if (!grid_line_of_sight(grid, pa, pb)) {
-        blocked.push_back({a, b});
-        continue;
+    std::map<std::pair<std::int32_t, std::int32_t>, std::size_t> edge_of;
+    for (std::size_t i = 0; i < out.edges.size(); ++i) {
+      const GraphEdge& e = out.edges[i];
+      edge_of[{e.u.value, e.v.value}] = i;
+      if (e.robot_passable) parent[find(parent, e.u.index())] = find(parent, e.v.index());
+    }
+    GeodesicPartition robot(grid, regions.robot_region);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (drivable_node(k)) robot.add_source(cell_of(out.nodes[k].position), static_cast<std::int32_t>(k));
+    }
+    std::vector<BoundaryCrossing> crossings = boundary_crossings(grid, robot);
+    std::stable_sort(crossings.begin(), crossings.end(),
+                     [](const BoundaryCrossing& l, const BoundaryCrossing& r) { return l.length_m < r.length_m; });
+    for (const auto& crossing : crossings) {
+      const auto a = static_cast<std::size_t>(crossing.a), b = static_cast<std::size_t>(crossing.b);
+      if (find(parent, a) == find(parent, b)) continue;
+      std::vector<Point2> path = pull_string(grid, regions.robot_region, out.nodes[a].position,
+                                             crossing_cells(robot, crossing), out.nodes[b].position);
+      if (path.empty()) continue;  // cannot happen: partition steps stay on drivable cells
+      GraphEdge e = make_edge(crossing.a, crossing.b, std::move(path), true);
+      auto it = edge_of.find({crossing.a, crossing.b});
+      if (it != edge_of.end()) {
+        out.edges[it->second] = std::move(e);
+      } else {
+        edge_of[{crossing.a, crossing.b}] = out.edges.size();
+        out.edges.push_back(std::move(e));
       }
-      GraphEdge e;
-      e.u = NodeId(a);
-      e.v = NodeId(b);
-      e.length_m = distance(pa, pb);
-      e.clearance_m = clearance.segment_clearance_m(pa, pb, cap);
-      e.robot_passable = e.clearance_m >= parameters.robot.radius_m;
-      e.human_passable = e.clearance_m >= parameters.human.radius_m;
-      out.edges.push_back(e);
+      ++out.robot_links;
       parent[find(parent, a)] = find(parent, b);
     }
-    drop_redundant_impassable_edges();
-    std::vector<std::pair<int, int>> bridges;
-    for (const auto& [a, b] : blocked) {
-      if (find(parent, a) != find(parent, b)) {
-        bridges.push_back({a, b});
-        parent[find(parent, a)] = find(parent, b);
-      }
-    }
-    return bridges;
   }
-
-  // An edge too narrow for the robot and the person is only kept where it is
-  // the sole link between two parts of the graph (a component must stay
-  // connected); elsewhere it is clutter in the picture and in every search.
-  void drop_redundant_impassable_edges() {
-    std::vector<int> parent(out.nodes.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    for (const auto& e : out.edges) {
-      if (e.human_passable) parent[find(parent, e.u.value)] = find(parent, e.v.value);
-    }
-    std::vector<GraphEdge> kept;
-    for (const auto& e : out.edges) {
-      if (!e.human_passable) {
-        const int a = find(parent, e.u.value), b = find(parent, e.v.value);
-        if (a == b) continue;
-        parent[a] = b;
-      }
-      kept.push_back(e);
-    }
-    out.edges = std::move(kept);
-  }
-
-  // Joins two touching regions whose nodes cannot see each other: walks the
-  // grid path between them (inside the two regions) and adds nodes where the
-  // line of sight breaks, each linked to the previous by a forced edge.
-  void bridge(GeodesicPartition& partition, int a, int b) {
-    const auto& nearest = partition.nearest_node();
-    const std::size_t start = cell_of(out.nodes[a].position), goal = cell_of(out.nodes[b].position);
-    std::vector<std::size_t> came_from(grid.cell_count(), SIZE_MAX);
-    std::vector<std::size_t> frontier{start};
-    came_from[start] = start;
-    for (int restricted = 1; restricted >= 0 && came_from[goal] == SIZE_MAX; --restricted) {
-      if (!restricted) {  // regions not connected through themselves: use the whole component
-        std::fill(came_from.begin(), came_from.end(), SIZE_MAX);
-        came_from[start] = start;
-        frontier = {start};
-      }
-      for (std::size_t i = 0; i < frontier.size() && came_from[goal] == SIZE_MAX; ++i) {
-        const std::size_t c = frontier[i];
-        const int x = static_cast<int>(c % grid.width_cells), y = static_cast<int>(c / grid.width_cells);
-        for (const auto& [nx, ny] : {std::pair{x + 1, y}, std::pair{x - 1, y}, std::pair{x, y + 1}, std::pair{x, y - 1}}) {
-          if (!grid.in_bounds(nx, ny)) continue;
-          const std::size_t m = grid.index(nx, ny);
-          if (came_from[m] != SIZE_MAX || !components.kept(m)) continue;
-          if (restricted && nearest[m] != a && nearest[m] != b) continue;
-          came_from[m] = c;
-          frontier.push_back(m);
-        }
-      }
-    }
-    if (came_from[goal] == SIZE_MAX) return;  // different components: nothing to bridge
-    std::vector<std::size_t> path{goal};
-    while (path.back() != start) path.push_back(came_from[path.back()]);
-    std::reverse(path.begin(), path.end());
-    auto centre = [&](std::size_t c) {
-      return Point2{grid.cell_center_x_m(static_cast<int>(c % grid.width_cells)),
-                    grid.cell_center_y_m(static_cast<int>(c / grid.width_cells))};
-    };
-    int current = a;
-    std::size_t index = 0;
-    while (!grid_line_of_sight(grid, out.nodes[current].position, out.nodes[b].position)) {
-      std::size_t next = index + 1;
-      for (std::size_t j = path.size() - 1; j > index + 1; --j) {
-        if (grid_line_of_sight(grid, out.nodes[current].position, centre(path[j]))) {
-          next = j;
-          break;
-        }
-      }
-      // The goal cell's centre is not b's position; stop one cell short, from
-      // where b is always visible (two adjacent cells form a convex rectangle).
-      next = std::min(next, path.size() - 2);
-      if (next <= index) break;
-      int id = -1;
-      if (partition.distance_m()[path[next]] == 0.0f) {  // reuse a node already in that cell
-        const int there = nearest[path[next]];
-        if (grid_line_of_sight(grid, out.nodes[current].position, out.nodes[there].position)) id = there;
-      }
-      if (id < 0) {
-        id = add_node(centre(path[next]), NodeKind::kCorridor);
-        partition.add_source(path[next], id);
-        ++out.bridge_nodes;
-      }
-      forced.insert({std::min(current, id), std::max(current, id)});
-      current = id;
-      index = next;
-    }
-    if (current != b) forced.insert({std::min(current, b), std::max(current, b)});
-  }
-
-  std::set<std::pair<int, int>> forced;  // mutually visible pairs that must be edges
 };
 
 }  // namespace
 
-BuiltGraph build_graph(const OccupancyGrid& grid, const FreeComponents& components, const ClearanceField& clearance,
+BuiltGraph build_graph(const OccupancyGrid& grid, const WalkableRegions& regions, const ClearanceField& clearance,
                        const std::vector<SkeletonSegment>& skeleton_segments, const std::vector<FixedNode>& fixed,
                        const AgentParameters& parameters) {
-  Builder b(grid, components, clearance, parameters);
+  Builder b(grid, regions, clearance, parameters);
   for (const auto& f : fixed) b.add_node(f.position, NodeKind::kDestination, f.name);
+  b.fixed_count = fixed.size();
   Skeleton skeleton = make_skeleton(skeleton_segments, grid, clearance);
   prune_spurs(skeleton, parameters.graph.node_spacing_m);
   b.place_skeleton_nodes(skeleton);
@@ -469,13 +493,16 @@ BuiltGraph build_graph(const OccupancyGrid& grid, const FreeComponents& componen
   GeodesicPartition partition = b.partition_all();
   for (int round = 0;; ++round) {
     b.cover(partition);
-    const auto bridges = b.connect(partition);
-    if (bridges.empty() || round >= 20) break;
-    // Bridge nodes join the partition incrementally: add_source only
-    // relaxes the cells they are now nearest to.
-    for (const auto& [u, v] : bridges) b.bridge(partition, u, v);
+    b.ensure_robot_region_nodes(partition);
+    b.connect(partition);
+    if (round >= 8 || !b.merge_close_nodes()) break;
+    partition = b.partition_all();
   }
-  b.out.cell_to_node = partition.nearest_node();
+  b.connect_robot_regions();
+
+  b.out.cell_to_node = partition.nearest_over_free_cells();
+  b.out.node_region.resize(b.out.nodes.size());
+  for (std::size_t k = 0; k < b.out.nodes.size(); ++k) b.out.node_region[k] = regions.region[b.cell_of(b.out.nodes[k].position)];
   double far_m = 0.0;
   partition.farthest_cell(&far_m);
   b.out.max_cell_to_node_m = std::max(0.0, far_m);

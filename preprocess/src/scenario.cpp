@@ -79,7 +79,7 @@ class ScenarioParser {
                    root_);
     }
     const YamlMap top(root_, "", reader_,
-                      {"map", "robot", "human", "sensor", "dynamic_obstacles", "graph", "octomap",
+                      {"map", "robot", "human", "sensor", "dynamic_obstacles", "graph", "cleanup", "octomap",
                        "destinations", "transitions", "paths", "trajectories"});
     parse_map(top);
     if (const YAML::Node* n = top.find("robot")) parse_robot(*n);
@@ -87,11 +87,13 @@ class ScenarioParser {
     if (const YAML::Node* n = top.find("sensor")) parse_sensor(*n);
     if (const YAML::Node* n = top.find("dynamic_obstacles")) parse_dynamic_obstacles(*n);
     if (const YAML::Node* n = top.find("graph")) parse_graph(*n);
+    if (const YAML::Node* n = top.find("cleanup")) parse_cleanup(*n);
     if (const YAML::Node* n = top.find("octomap")) parse_octomap(*n);
     if (const YAML::Node* n = top.find("destinations")) parse_destinations(*n);
     if (const YAML::Node* n = top.find("transitions")) parse_transitions(*n);
     if (const YAML::Node* n = top.find("paths")) parse_paths(*n);
     if (const YAML::Node* n = top.find("trajectories")) parse_trajectories(*n);
+    if (!unknown_speck_area_given_) scenario_.parameters.cleanup.unknown_speck_area_m2 = default_unknown_speck_area_m2(scenario_.map_path);
     return scenario_;
   }
 
@@ -346,6 +348,29 @@ class ScenarioParser {
     }
   }
 
+  void parse_cleanup(const YAML::Node& node) {
+    const YamlMap m(node, "cleanup", reader_,
+                    {"speck_area_m2", "min_region_area_m2", "unknown_speck_area_m2", "unknown"});
+    MapCleanupParameters& c = scenario_.parameters.cleanup;
+    if (auto* n = m.find("speck_area_m2")) {
+      c.speck_area_m2 = number(*n, m.field("speck_area_m2"), Bound::kNonNegative);
+    }
+    if (auto* n = m.find("min_region_area_m2")) {
+      c.min_region_area_m2 = number(*n, m.field("min_region_area_m2"), Bound::kNonNegative);
+    }
+    if (auto* n = m.find("unknown_speck_area_m2")) {
+      c.unknown_speck_area_m2 = number(*n, m.field("unknown_speck_area_m2"), Bound::kNonNegative);
+      unknown_speck_area_given_ = true;
+    }
+    if (auto* n = m.find("unknown")) {
+      const std::string v = reader_.string(*n, m.field("unknown"));
+      if (v != "obstacle" && v != "free") {
+        reader_.fail(m.field("unknown"), "must be 'obstacle' or 'free' (got '" + v + "')", *n);
+      }
+      c.unknown_is_free = v == "free";
+    }
+  }
+
   void parse_octomap(const YAML::Node& node) {
     const YamlMap m(node, "octomap", reader_, {"z_min_m", "z_max_m"});
     if (auto* n = m.find("z_min_m"))
@@ -470,6 +495,7 @@ class ScenarioParser {
   }
 
   std::string path_;
+  bool unknown_speck_area_given_ = false;
   YamlReader reader_;
   YAML::Node root_;
   Scenario scenario_;
@@ -486,9 +512,16 @@ Scenario load_scenario(const std::string& yaml_path) {
   }
 }
 
+double default_unknown_speck_area_m2(const std::string& map_path) {
+  std::string ext = std::filesystem::path(map_path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".bt" || ext == ".ot" ? kUnknownSpeckAreaOctomapM2 : 0.0;
+}
+
 Scenario default_scenario(const std::string& map_path) {
   Scenario s;
   s.map_path = map_path;
+  s.parameters.cleanup.unknown_speck_area_m2 = default_unknown_speck_area_m2(map_path);
   return s;
 }
 

@@ -100,6 +100,10 @@ void put_parameters(ByteWriter& w, const AgentParameters& p) {
   w.put<double>(p.graph.node_spacing_m);
   w.put<double>(p.graph.min_component_area_m2);
   w.put<double>(p.graph.simplify_tolerance_cells);
+  w.put<double>(p.cleanup.speck_area_m2);
+  w.put<double>(p.cleanup.min_region_area_m2);
+  w.put<double>(p.cleanup.unknown_speck_area_m2);
+  w.put<std::uint8_t>(p.cleanup.unknown_is_free ? 1 : 0);
 }
 
 AgentParameters get_parameters(ByteReader& r) {
@@ -132,6 +136,12 @@ AgentParameters get_parameters(ByteReader& r) {
   p.graph.node_spacing_m = r.get<double>();
   p.graph.min_component_area_m2 = r.get<double>();
   p.graph.simplify_tolerance_cells = r.get<double>();
+  p.cleanup.speck_area_m2 = r.get<double>();
+  p.cleanup.min_region_area_m2 = r.get<double>();
+  p.cleanup.unknown_speck_area_m2 = r.get<double>();
+  const auto unknown = r.get<std::uint8_t>();
+  if (unknown > 1) throw MalformedPayload("bad cleanup flag");
+  p.cleanup.unknown_is_free = unknown == 1;
   return p;
 }
 
@@ -180,6 +190,12 @@ std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
       w.put<double>(e.clearance_m);
       w.put<std::uint8_t>(static_cast<std::uint8_t>((e.robot_passable ? 1 : 0) | (e.human_passable ? 2 : 0)));
     }
+  });
+  section("EPTH", [&](ByteWriter& w) {
+    std::vector<std::vector<Point2>> paths;
+    paths.reserve(m.edges.size());
+    for (const auto& e : m.edges) paths.push_back(e.path);
+    put_rings(w, paths);
   });
   section("ROUT", [&](ByteWriter& w) {
     w.put<std::uint64_t>(m.edge_routes.size());
@@ -297,6 +313,27 @@ CompiledMap decode_sections(const std::map<std::uint32_t, std::pair<const char*,
       const auto flags = r.get<std::uint8_t>();
       e.robot_passable = flags & 1;
       e.human_passable = flags & 2;
+    }
+  }
+  {
+    auto r = reader("EPTH");
+    auto paths = get_rings(r);
+    check(paths.size() == m.edges.size(), "edge path count mismatch");
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      GraphEdge& e = m.edges[i];
+      e.path = std::move(paths[i]);
+      if (e.path.empty()) continue;
+      check(e.path.size() >= 2, "edge path with one point");
+      double length = 0.0;
+      for (std::size_t k = 0; k < e.path.size(); ++k) {
+        check(std::isfinite(e.path[k].x_m) && std::isfinite(e.path[k].y_m), "bad edge path point");
+        if (k > 0) length += distance_m(e.path[k - 1], e.path[k]);
+      }
+      const Point2 a = m.nodes[e.u.index()].position, b = m.nodes[e.v.index()].position;
+      check(e.path.front().x_m == a.x_m && e.path.front().y_m == a.y_m && e.path.back().x_m == b.x_m &&
+                e.path.back().y_m == b.y_m,
+            "edge path does not run from its u node to its v node");
+      check(std::abs(length - e.length_m) <= 1e-6 * std::max(1.0, length), "edge length differs from its path");
     }
   }
   {

@@ -43,13 +43,15 @@ void distance_transform_1d(const std::vector<double>& f, std::vector<double>& d,
 
 }  // namespace
 
-ClearanceField::ClearanceField(const OccupancyGrid& grid) : grid_(&grid) {
-  // Pad by one cell on each side: outside the map counts as not free.
+ClearanceField::ClearanceField(const OccupancyGrid& grid, bool border_is_obstacle) : grid_(&grid) {
+  // Pad by one cell on each side: outside the map counts as not free (or as
+  // nothing at all).
   const int w = grid.width_cells + 2, h = grid.height_cells + 2;
   std::vector<double> dist(static_cast<std::size_t>(w) * h, kFar);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const bool free = grid.is_free(x - 1, y - 1);
+      const bool inside = grid.in_bounds(x - 1, y - 1);
+      const bool free = grid.is_free(x - 1, y - 1) || (!inside && !border_is_obstacle);
       if (!free) dist[static_cast<std::size_t>(y) * w + x] = 0.0;
     }
   }
@@ -106,9 +108,16 @@ double ClearanceField::segment_clearance_m(Point2 a, Point2 b, double cap_m) con
   const double length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
   const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * grid_->resolution_m))));
   double best = cap_m;
+  const OccupancyGrid& g = *grid_;
+  // A point's exact clearance is at least its cell's value minus the centre
+  // slack and half a diagonal: far from walls no exact search is needed.
+  const double cell_slack_m = (kCentreSlackCells + 0.5 * std::sqrt(2.0)) * g.resolution_m;
   for (int i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
-    best = std::min(best, point_clearance_m({a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)}, best));
+    const Point2 p{a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)};
+    const int cx = g.world_to_cell_x(p.x_m), cy = g.world_to_cell_y(p.y_m);
+    if (g.is_free(cx, cy) && cell_clearance_m(cx, cy) - cell_slack_m >= best) continue;
+    best = std::min(best, point_clearance_m(p, best));
     if (best <= 0.0) break;
   }
   return best;

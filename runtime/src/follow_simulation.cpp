@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "foresight/runtime/edge_path.hpp"
 #include "foresight/runtime/follow/follow_policy.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
@@ -125,7 +126,10 @@ FollowAction FollowSimulation::execute(const FollowAction& requested) {
       const GraphEdge& edge = map_->edges[action.edge.index()];
       robot_path_m_ += edge.length_m;
       const Point2 to = map_->nodes[action.target.index()].position;
-      pose_.heading_rad = std::atan2(to.y_m - pose_.y_m, to.x_m - pose_.x_m);
+      // It arrives facing along the last piece of the edge's path.
+      const std::vector<Point2> path = edge_polyline(*map_, action.edge, context_.robot_node);
+      const Point2 from = path.size() >= 2 ? path[path.size() - 2] : pose_.position();
+      pose_.heading_rad = std::atan2(to.y_m - from.y_m, to.x_m - from.x_m);
       pose_.x_m = to.x_m;
       pose_.y_m = to.y_m;
       context_.robot_node = action.target;

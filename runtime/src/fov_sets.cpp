@@ -11,7 +11,11 @@ std::vector<std::vector<NodeId>> fov_sets_from_visibility(const CompiledMap& map
     for (int dir = 0; dir < 2; ++dir) {
       const NodeId from = dir == 0 ? map.edges[e].u : map.edges[e].v;
       const NodeId to = dir == 0 ? map.edges[e].v : map.edges[e].u;
-      const Point2 a = map.nodes[from.index()].position, b = map.nodes[to.index()].position;
+      // The camera faces where the robot leaves `from`: along the first
+      // piece of the edge's path (the straight segment for hand-built edges).
+      const Point2 a = map.nodes[from.index()].position;
+      const std::vector<Point2>& path = map.edges[e].path;
+      const Point2 b = path.size() >= 2 ? (dir == 0 ? path[1] : path[path.size() - 2]) : map.nodes[to.index()].position;
       const double heading = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
       for (NodeId j : map.visible_nodes[from.index()]) {
         const Point2 c = map.nodes[j.index()].position;

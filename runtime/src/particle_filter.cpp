@@ -9,7 +9,9 @@
 #include <string>
 #include <utility>
 
+#include "foresight/runtime/edge_path.hpp"
 #include "foresight/runtime/false_negative_model.hpp"
+#include "foresight/runtime/polyline.hpp"
 
 namespace foresight {
 namespace {
@@ -84,7 +86,7 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     if (!e.human_passable) continue;
     if (!e.u.valid() || !e.v.valid() || e.u.index() >= n || e.v.index() >= n) invalid("an edge has an invalid node");
     if (e.u == e.v) continue;
-    const float len = static_cast<float>(distance_m(map.nodes[e.u.index()].position, map.nodes[e.v.index()].position));
+    const float len = static_cast<float>(e.length_m);
     adjacency[e.u.index()].push_back({e.v, len});
     adjacency[e.v.index()].push_back({e.u, len});
   }
@@ -150,16 +152,13 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     for (std::size_t k = 1; k < path.nodes.size(); ++k) {
       const NodeId a = path.nodes[k - 1], b = path.nodes[k];
       if (a != b) {
-        bool joined = false;
-        for (std::size_t i = f.neighbor_offset_[a.index()]; i < f.neighbor_offset_[a.index() + 1]; ++i) {
-          joined = joined || f.neighbors_[i].node == b;
-        }
+        const bool joined = std::isfinite(f.hop_length_m(a, b));
         if (!joined) {
           invalid(name + ": nodes " + std::to_string(a.value) + " and " + std::to_string(b.value) +
                   " are not joined by a human-passable edge");
         }
+        acc += f.hop_length_m(a, b);
       }
-      acc += distance_m(map.nodes[a.index()].position, map.nodes[b.index()].position);
       f.cumulative_m_.push_back(acc);
     }
     f.path_offset_[pi + 1] = f.cumulative_m_.size();
@@ -337,7 +336,7 @@ void GraphParticleFilter::walk_off_path(Particle& p, double s_m) const {
         return;
       }
       p.hop_progress_m = 0.0;
-      p.hop_length_m = distance_m(map_->nodes[p.hop_from.index()].position, map_->nodes[p.hop_to.index()].position);
+      p.hop_length_m = hop_length_m(p.hop_from, p.hop_to);
     }
     const double need = p.hop_length_m - p.hop_progress_m;
     if (s_m < need) {
@@ -561,21 +560,32 @@ std::vector<double> GraphParticleFilter::node_histogram() const {
   return out;
 }
 
+float GraphParticleFilter::hop_length_m(NodeId from, NodeId to) const {
+  if (from == to) return 0.0F;
+  for (std::size_t i = neighbor_offset_[from.index()]; i < neighbor_offset_[from.index() + 1]; ++i) {
+    if (neighbors_[i].node == to) return neighbors_[i].length_m;
+  }
+  return kUnreachable;
+}
+
 Point2 GraphParticleFilter::particle_position(const Particle& p) const {
-  auto lerp = [](Point2 a, Point2 b, double t) { return Point2{a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)}; };
+  // `along_m` metres from node `from` along the (shortest human) edge to `to`.
+  auto along_edge = [&](NodeId from, NodeId to, double along_m) {
+    const std::vector<Point2> polyline = edge_polyline(*map_, human_edge_between(*map_, from, to), from);
+    if (polyline.empty()) return map_->nodes[from.index()].position;
+    return point_at(polyline, cumulative_lengths(polyline), along_m);
+  };
   if (p.off_path) {
-    const Point2 a = map_->nodes[p.hop_from.index()].position;
-    if (!p.hop_to.valid() || !(p.hop_length_m > 0.0)) return a;
-    return lerp(a, map_->nodes[p.hop_to.index()].position, std::clamp(p.hop_progress_m / p.hop_length_m, 0.0, 1.0));
+    if (!p.hop_to.valid() || !(p.hop_length_m > 0.0)) return map_->nodes[p.hop_from.index()].position;
+    return along_edge(p.hop_from, p.hop_to, std::clamp(p.hop_progress_m, 0.0, p.hop_length_m));
   }
   if (p.path < 0) return map_->nodes[p.node.index()].position;
   const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(p.path)];
   const std::int32_t k = p.path_index;
-  const Point2 a = map_->nodes[tp.nodes[static_cast<std::size_t>(k)].index()].position;
-  if (p.waiting || k + 1 >= path_size(p.path)) return p.waiting ? map_->nodes[p.node.index()].position : a;
+  const NodeId a = tp.nodes[static_cast<std::size_t>(k)];
+  if (p.waiting || k + 1 >= path_size(p.path)) return map_->nodes[(p.waiting ? p.node : a).index()].position;
   const double s0 = cumulative_m(p.path, k), s1 = cumulative_m(p.path, k + 1);
-  const double t = s1 > s0 ? std::clamp((p.along_m - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
-  return lerp(a, map_->nodes[tp.nodes[static_cast<std::size_t>(k + 1)].index()].position, t);
+  return along_edge(a, tp.nodes[static_cast<std::size_t>(k + 1)], std::clamp(p.along_m - s0, 0.0, s1 - s0));
 }
 
 }  // namespace foresight

@@ -59,6 +59,8 @@
 #include <string>
 #include <utility>
 
+#include "foresight/runtime/edge_path.hpp"
+
 namespace foresight {
 namespace {
 
@@ -259,7 +261,7 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
     if (nodes.size() == 1) nodes.push_back(nodes.front());
     arc.assign(nodes.size(), 0.0);
     for (std::size_t k = 1; k < nodes.size(); ++k) {
-      arc[k] = arc[k - 1] + distance_m(map.nodes[nodes[k - 1].index()].position, map.nodes[nodes[k].index()].position);
+      arc[k] = arc[k - 1] + hop_length_m(map, nodes[k - 1], nodes[k]);
     }
     reach.assign(nodes.size(), 0.0);
     reach[0] = 1.0;

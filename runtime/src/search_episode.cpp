@@ -150,12 +150,14 @@ EpisodeResult run_search_episode(const CompiledMap& map, const PersonHmm& hmm, S
         executor.spend_step();
         break;
       case PlanExecutor::Action::kDrive: {
-        const std::size_t next = executor.reached_index() + 1;
-        const std::vector<Point2> waypoints =
-            detail::route_positions(map, executor.plan(), next, executor.stop_index());
+        const detail::RoutePath way =
+            detail::route_path(map, executor.plan(), executor.reached_index(), executor.stop_index(), pose.position());
+        const std::vector<Point2> ahead(way.points.begin() + 1, way.points.end());
         double driven_m = 0.0;
-        const std::size_t reached = detail::drive_along(pose, waypoints, waypoints.size() - 1, step_m, &driven_m);
-        for (std::size_t i = 0; i < reached; ++i) executor.arrive();
+        detail::drive_along(pose, ahead, ahead.size() - 1, step_m, &driven_m);
+        for (double arc_m : way.node_arc_m) {
+          if (arc_m <= driven_m + 1e-9) executor.arrive();
+        }
         result.robot_path_m += driven_m;
         shown_heading = pose.heading_rad;
         break;

@@ -6,6 +6,10 @@
 #include <limits>
 #include <utility>
 
+#include "foresight/runtime/edge_path.hpp"
+#include "foresight/runtime/graph_route.hpp"
+#include "foresight/runtime/polyline.hpp"
+
 namespace foresight::search::detail {
 
 NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback) {
@@ -143,6 +147,36 @@ std::vector<Point2> route_positions(const CompiledMap& map, const SearchPlan& pl
   std::vector<Point2> out;
   for (std::size_t i = first; i <= last && i < plan.route.size(); ++i) {
     out.push_back(map.nodes[plan.route[i].index()].position);
+  }
+  return out;
+}
+
+RoutePath route_path(const CompiledMap& map, const SearchPlan& plan, std::size_t reached, std::size_t last,
+                     Point2 robot) {
+  RoutePath out;
+  out.points.push_back(robot);
+  if (reached >= last || last >= plan.route.size()) return out;
+  double arc = 0.0;
+  for (std::size_t i = reached; i < last; ++i) {
+    const NodeId a = plan.route[i], b = plan.route[i + 1];
+    const std::vector<Point2> edge = edge_polyline(map, robot_edge_between(map, a, b), a);
+    const std::vector<Point2> piece =
+        edge.empty() ? std::vector<Point2>{map.nodes[a.index()].position, map.nodes[b.index()].position} : edge;
+    const std::vector<double> cumulative = cumulative_lengths(piece);
+    // On the first edge the robot is somewhere along the path already.
+    const double from_m = i == reached ? nearest_arc_length(piece, cumulative, robot) : 0.0;
+    Point2 previous = out.points.back();
+    for (std::size_t k = 1; k < piece.size(); ++k) {
+      if (cumulative[k] <= from_m) continue;
+      arc += distance_m(previous, piece[k]);
+      out.points.push_back(piece[k]);
+      previous = piece[k];
+    }
+    if (out.points.size() == 1) {  // already at b
+      out.points.push_back(piece.back());
+      arc += distance_m(robot, piece.back());
+    }
+    out.node_arc_m.push_back(arc);
   }
   return out;
 }

@@ -9,8 +9,8 @@
 //    (Table 4);
 //  * PlanExecutor: where the robot is within the current SearchPlan (route
 //    nodes reached, rotation steps left), without re-planning midway (6.4.2);
-//  * drive_along: the motion model of a step (speed * dt metres along the
-//    route polyline, stopping where a rotation is due or at the goal).
+//  * route_path + drive_along: the motion model of a step (speed * dt metres
+//    along the edges' paths, stopping where a rotation is due or at the goal).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -118,5 +118,14 @@ std::size_t drive_along(sim::RobotPose& pose, const std::vector<Point2>& waypoin
 // Positions of plan.route[first .. last], inclusive.
 std::vector<Point2> route_positions(const CompiledMap& map, const SearchPlan& plan, std::size_t first,
                                     std::size_t last);
+
+// The way ahead along the edges' paths: from `robot` (projected onto the
+// path of the edge route[reached] -> route[reached + 1]) to route[last].
+struct RoutePath {
+  std::vector<Point2> points;      // points[0] = robot
+  std::vector<double> node_arc_m;  // arc length along `points` of route[reached + 1 .. last]
+};
+RoutePath route_path(const CompiledMap& map, const SearchPlan& plan, std::size_t reached, std::size_t last,
+                     Point2 robot);
 
 }  // namespace foresight::search::detail

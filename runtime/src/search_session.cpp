@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "foresight/runtime/edge_path.hpp"
+#include "foresight/runtime/polyline.hpp"
 #include "search_executor.hpp"
 
 namespace foresight::search {
@@ -21,28 +23,26 @@ using detail::PlanExecutor;
 
 double distance(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
-double distance_to_segment(Point2 p, Point2 a, Point2 b) {
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  const double len2 = dx * dx + dy * dy;
-  double t = 0.0;
-  if (len2 > 0.0) t = std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2, 0.0, 1.0);
-  return std::hypot(a.x_m + t * dx - p.x_m, a.y_m + t * dy - p.y_m);
+double distance_to_polyline(Point2 p, const std::vector<Point2>& points) {
+  const double s = nearest_arc_length(points, cumulative_lengths(points), p);
+  return distance(p, point_at(points, cumulative_lengths(points), s));
 }
 
 // Marks the route nodes the robot at `p` has reached: the next node when
-// within `tolerance_m`, and every node before the route segment (up to the
-// next stop) nearest to the robot when that segment is within `corridor_m`.
-// Stops where a rotation becomes due.
+// within `tolerance_m`, and every node before the route edge (up to the
+// next stop, measured along the edges' paths) nearest to the robot when
+// that edge is within `corridor_m`. Stops where a rotation becomes due.
 void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, double tolerance_m,
                    double corridor_m) {
-  auto at = [&](std::size_t i) { return map.nodes[executor.plan().route[i].index()].position; };
+  const std::vector<NodeId>& route = executor.plan().route;
+  auto at = [&](std::size_t i) { return map.nodes[route[i].index()].position; };
   while (executor.action() == PlanExecutor::Action::kDrive) {
     const std::size_t r = executor.reached_index();
     const std::size_t stop = executor.stop_index();
     std::size_t nearest = r;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t j = r; j < stop; ++j) {
-      const double d = distance_to_segment(p, at(j), at(j + 1));
+      const double d = distance_to_polyline(p, node_route_polyline(map, {route[j], route[j + 1]}, /*robot=*/true));
       if (d < best - 1e-12) {
         best = d;
         nearest = j;
@@ -104,7 +104,10 @@ struct SearchSession::State {
       d.route.assign(route.begin() + static_cast<std::ptrdiff_t>(next), route.end());
       d.waypoints = detail::route_positions(*map, executor.plan(), next, route.size() - 1);
     }
-    if (action == PlanExecutor::Action::kDrive) d.stop = executor.stop_index() - next;
+    if (action == PlanExecutor::Action::kDrive) {
+      d.stop = executor.stop_index() - next;
+      d.path = detail::route_path(*map, executor.plan(), executor.reached_index(), executor.stop_index(), robot).points;
+    }
     return d;
   }
 };
@@ -208,8 +211,9 @@ bool SearchSession::finished() const { return state_->finished; }
 
 RobotPose drive_toward(const RobotPose& pose, const SearchDecision& decision, double distance_m) {
   RobotPose out = pose;
-  if (decision.finished || decision.rotate || decision.waypoints.empty()) return out;
-  detail::drive_along(out, decision.waypoints, decision.stop, distance_m);
+  if (decision.finished || decision.rotate || decision.path.size() < 2) return out;
+  const std::vector<Point2> ahead(decision.path.begin() + 1, decision.path.end());
+  detail::drive_along(out, ahead, ahead.size() - 1, distance_m);
   return out;
 }
 

@@ -55,7 +55,7 @@ CompiledMap t_floor() {
   for (int j = 0; j < 5; ++j) m.nodes.push_back(GraphNode{{10.5, 3.0 + 1.5 * j}, NodeKind::kCorridor, 1.0, ""});
   auto edge = [&](int u, int v) {
     const Point2 a = m.nodes[u].position, b = m.nodes[v].position;
-    m.edges.push_back({NodeId(u), NodeId(v), std::hypot(a.x_m - b.x_m, a.y_m - b.y_m), 1.0, true, true});
+    m.edges.push_back({NodeId(u), NodeId(v), std::hypot(a.x_m - b.x_m, a.y_m - b.y_m), 1.0, true, true, {}});
   };
   for (int i = 0; i < 11; ++i) edge(i, i + 1);
   edge(6, 12);

@@ -29,7 +29,7 @@ CompiledMap graph_map(const std::vector<Point2>& positions, const std::vector<Ed
   for (const Point2& p : positions) m.nodes.push_back({p, NodeKind::kCorridor, 0.5, ""});
   for (const EdgeSpec& e : edges) {
     const Point2 a = positions[static_cast<std::size_t>(e.u)], b = positions[static_cast<std::size_t>(e.v)];
-    m.edges.push_back({NodeId(e.u), NodeId(e.v), std::hypot(a.x_m - b.x_m, a.y_m - b.y_m), 0.5, e.robot, e.human});
+    m.edges.push_back({NodeId(e.u), NodeId(e.v), std::hypot(a.x_m - b.x_m, a.y_m - b.y_m), 0.5, e.robot, e.human, {}});
   }
   for (std::size_t d = 0; d < dest_nodes.size(); ++d) {
     const std::string name = "d" + std::to_string(d);

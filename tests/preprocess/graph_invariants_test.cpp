@@ -1,7 +1,8 @@
 // Graph invariants on every shipped environment and every real map in
-// ../shared/maps: nodes in free cells, edges through free cells only, each
-// component's graph connected, every free cell near a node, and the CGAL
-// visibility sets agreeing with grid ray casting.
+// ../shared/maps (graph_checks.hpp): nodes on walkable cells, edge paths
+// where the traveller fits, one graph component per walkable (and robot)
+// region, every walkable cell near a node of its own region, no clusters of
+// nodes, and the CGAL visibility sets agreeing with grid ray casting.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,8 @@
 
 #include "foresight/preprocess/compile_map.hpp"
 #include "foresight/runtime/grid_line_of_sight.hpp"
+#include "foresight/runtime/map_summary.hpp"
+#include "graph_checks.hpp"
 #include "test_paths.hpp"
 
 namespace foresight {
@@ -60,99 +63,45 @@ std::string test_name(const testing::TestParamInfo<std::string>& info) {
 
 class GraphInvariants : public testing::TestWithParam<std::string> {};
 
-TEST_P(GraphInvariants, NodesLieInFreeCells) {
+TEST_P(GraphInvariants, NodesLieOnWalkableCells) {
   const CompiledMap& m = compiled(GetParam());
   ASSERT_GT(m.nodes.size(), 0u);
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-    const Point2 p = m.nodes[i].position;
-    EXPECT_TRUE(m.grid.is_free(m.grid.world_to_cell_x(p.x_m), m.grid.world_to_cell_y(p.y_m)))
-        << "node " << i << " at (" << p.x_m << ", " << p.y_m << ")";
-  }
+  EXPECT_TRUE(test::nodes_on_walkable_cells(m));
 }
 
-TEST_P(GraphInvariants, NoEdgeCrossesANonFreeCell) {
-  const CompiledMap& m = compiled(GetParam());
-  const double step = m.grid.resolution_m / 16.0;
-  for (std::size_t e = 0; e < m.edges.size(); ++e) {
-    const Point2 a = m.nodes[m.edges[e].u.index()].position, b = m.nodes[m.edges[e].v.index()].position;
-    const int samples = static_cast<int>(std::ceil(std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / step));
-    for (int s = 0; s <= samples; ++s) {
-      const double t = samples ? static_cast<double>(s) / samples : 0.0;
-      const double x = a.x_m + t * (b.x_m - a.x_m), y = a.y_m + t * (b.y_m - a.y_m);
-      ASSERT_TRUE(m.grid.is_free(m.grid.world_to_cell_x(x), m.grid.world_to_cell_y(y)))
-          << "edge " << e << " crosses a non-free cell at (" << x << ", " << y << ")";
-    }
-  }
+TEST_P(GraphInvariants, EdgePathsStayWhereTheTravellerFits) {
+  EXPECT_TRUE(test::edge_paths_follow_free_space(compiled(GetParam())));
 }
 
-TEST_P(GraphInvariants, EachComponentsGraphIsConnected) {
+TEST_P(GraphInvariants, OneHumanComponentPerWalkableRegion) {
   const CompiledMap& m = compiled(GetParam());
-  std::vector<int> seen(m.nodes.size(), 0);
-  std::map<int, int> searches_per_component;
-  for (std::size_t start = 0; start < m.nodes.size(); ++start) {
-    if (seen[start]) continue;
-    ++searches_per_component[m.node_component[start]];
-    std::queue<std::size_t> q;
-    q.push(start);
-    seen[start] = 1;
-    while (!q.empty()) {
-      const auto n = q.front();
-      q.pop();
-      for (const auto& nb : m.adjacency[n]) {
-        if (!seen[nb.node.index()]) {
-          seen[nb.node.index()] = 1;
-          q.push(nb.node.index());
-        }
-      }
-    }
-  }
-  for (const auto& [component, searches] : searches_per_component) {
-    EXPECT_EQ(searches, 1) << "component " << component << " splits into " << searches << " graph parts";
-  }
-  EXPECT_EQ(static_cast<int>(searches_per_component.size()), m.component_count);
+  EXPECT_TRUE(test::one_human_component_per_walkable_region(m));
+  EXPECT_EQ(manifest_value(m, "quality.regions_with_split_graph"), "0");
 }
 
-TEST_P(GraphInvariants, EveryFreeCellIsNearANode) {
+TEST_P(GraphInvariants, OneRobotComponentPerRobotRegion) {
   const CompiledMap& m = compiled(GetParam());
-  const OccupancyGrid& g = m.grid;
-  // Independent multi-source Dijkstra (8-connected, no corner cutting).
-  std::vector<double> dist(g.cell_count(), INFINITY);
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-  for (const auto& n : m.nodes) {
-    const auto c = g.index(g.world_to_cell_x(n.position.x_m), g.world_to_cell_y(n.position.y_m));
-    dist[c] = 0;
-    q.push({0, c});
-  }
-  while (!q.empty()) {
-    const auto [d, c] = q.top();
-    q.pop();
-    if (d > dist[c]) continue;
-    const int x = static_cast<int>(c % g.width_cells), y = static_cast<int>(c / g.width_cells);
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((!dx && !dy) || !g.is_free(x + dx, y + dy)) continue;
-        if (dx && dy && (!g.is_free(x + dx, y) || !g.is_free(x, y + dy))) continue;
-        const double nd = d + g.resolution_m * ((dx && dy) ? std::sqrt(2.0) : 1.0);
-        const auto n = g.index(x + dx, y + dy);
-        if (nd < dist[n]) {
-          dist[n] = nd;
-          q.push({nd, n});
-        }
-      }
-    }
-  }
-  double worst = 0.0;
-  for (std::size_t c = 0; c < g.cell_count(); ++c) {
-    if (std::isfinite(dist[c])) {
-      ASSERT_GE(m.cell_to_node[c], 0) << "reachable free cell " << c << " has no node";
-      worst = std::max(worst, dist[c]);
-    } else {
-      ASSERT_EQ(m.cell_to_node[c], -1) << "unreachable cell " << c << " maps to a node";
-    }
-  }
-  EXPECT_LE(worst, 1.5 * m.parameters.graph.node_spacing_m);
+  EXPECT_TRUE(test::one_robot_component_per_robot_region(m));
+  EXPECT_EQ(manifest_value(m, "quality.robot_regions_with_split_graph"), "0");
 }
+
+TEST_P(GraphInvariants, EveryWalkableCellIsNearANodeOfItsRegion) {
+  const CompiledMap& m = compiled(GetParam());
+  double worst_m = 0.0;
+  EXPECT_TRUE(test::walkable_cells_near_own_nodes(m, &worst_m));
+  RecordProperty("worst_cell_to_node_m", std::to_string(worst_m));
+  // Free cells outside every walkable region still map to a node when a
+  // free path leads to one.
+  std::size_t free = 0, mapped = 0;
+  for (std::size_t c = 0; c < m.grid.cell_count(); ++c) {
+    if (m.grid.cells[c] != CellState::kFree) continue;
+    ++free;
+    mapped += m.cell_to_node[c] >= 0 ? 1 : 0;
+  }
+  EXPECT_GT(mapped, free / 2);
+}
+
+TEST_P(GraphInvariants, NoClusteredNodes) { EXPECT_TRUE(test::no_clustered_nodes(compiled(GetParam()))); }
 
 TEST_P(GraphInvariants, VisibilityAgreesWithGridRayCasting) {
   const CompiledMap& m = compiled(GetParam());

@@ -30,7 +30,12 @@ CompiledMap small_map() {
   m.nodes = {{{-0.75, 2.25}, NodeKind::kDestination, 0.25, "desk"},
              {{-0.25, 2.25}, NodeKind::kCorridor, 0.2, ""},
              {{0.25, 2.75}, NodeKind::kRoom, 0.1, ""}};
-  m.edges = {{NodeId(0), NodeId(1), 0.5, 0.25, true, true}, {NodeId(1), NodeId(2), 0.7, 0.21, false, true}};
+  // Edge 1 bends round the occupied cell: its path and its length agree.
+  const std::vector<Point2> bend{{-0.25, 2.25}, {-0.2, 2.6}, {0.25, 2.75}};
+  m.edges = {{NodeId(0), NodeId(1), 0.5, 0.25, true, true, {}},
+             {NodeId(1), NodeId(2), distance_m(bend[0], bend[1]) + distance_m(bend[1], bend[2]), 0.21, false, true, bend}};
+  m.parameters.cleanup.speck_area_m2 = 0.07;
+  m.parameters.cleanup.unknown_speck_area_m2 = 0.3;
   m.destinations = {{"desk", NodeId(0)}};
   m.cell_to_node = {0, 1, -1, 0, -1, 2};
   m.node_component = {0, 0, 0};
@@ -99,7 +104,12 @@ TEST_F(ArtifactTest, RoundTripKeepsEverything) {
   ASSERT_EQ(r.edges.size(), 2u);
   EXPECT_FALSE(r.edges[1].robot_passable);
   EXPECT_TRUE(r.edges[1].human_passable);
-  EXPECT_DOUBLE_EQ(r.edges[1].length_m, 0.7);
+  EXPECT_DOUBLE_EQ(r.edges[1].length_m, m.edges[1].length_m);
+  EXPECT_TRUE(r.edges[0].path.empty());
+  ASSERT_EQ(r.edges[1].path.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.edges[1].path[1].y_m, 2.6);
+  EXPECT_DOUBLE_EQ(r.parameters.cleanup.speck_area_m2, 0.07);
+  EXPECT_DOUBLE_EQ(r.parameters.cleanup.unknown_speck_area_m2, 0.3);
   EXPECT_EQ(r.destinations[0].node, NodeId(0));
   EXPECT_EQ(r.person.transition, m.person.transition);
   ASSERT_EQ(r.person.paths.size(), 1u);
@@ -175,6 +185,24 @@ TEST_F(ArtifactTest, NotAnArtifactAndMissingFile) {
   write_bytes(path_, "image: map.pgm\nresolution: 0.05\n");
   EXPECT_EQ(load_error(path_), ArtifactErrorCode::kNotAnArtifact);
   EXPECT_EQ(load_error((fs::path(dir_) / "missing.fsm").string()), ArtifactErrorCode::kCannotOpen);
+}
+
+// A writer bug (checksum fine, contents inconsistent) is refused as malformed.
+TEST_F(ArtifactTest, EdgePathsMustMatchTheirEdges) {
+  CompiledMap off_the_node = small_map();
+  off_the_node.edges[1].path.front().x_m += 0.01;
+  save_artifact(off_the_node, path_);
+  EXPECT_EQ(load_error(path_), ArtifactErrorCode::kMalformed);
+
+  CompiledMap wrong_length = small_map();
+  wrong_length.edges[1].length_m += 0.1;
+  save_artifact(wrong_length, path_);
+  EXPECT_EQ(load_error(path_), ArtifactErrorCode::kMalformed);
+
+  CompiledMap one_point = small_map();
+  one_point.edges[1].path.resize(1);
+  save_artifact(one_point, path_);
+  EXPECT_EQ(load_error(path_), ArtifactErrorCode::kMalformed);
 }
 
 TEST_F(ArtifactTest, FailedWriteLeavesNoFile) {

@@ -76,7 +76,7 @@ TEST_F(EdgeRouteArtifact, RoundTripKeepsRoutesAndInflation) {
   const CompiledMap m = routed_map();
   save_artifact(m, path("map.fsm"));
   const CompiledMap r = load_artifact(path("map.fsm"));
-  EXPECT_EQ(r.format_version, 2u);
+  EXPECT_EQ(r.format_version, kArtifactFormatVersion);
   EXPECT_DOUBLE_EQ(r.parameters.robot.footprint_inflation_m, 0.05);
   ASSERT_EQ(r.edge_routes.size(), 2u);
   ASSERT_EQ(r.edge_routes[0].waypoints.size(), 3u);

@@ -34,8 +34,8 @@ inline CompiledMap corridor_map() {
     m.nodes.push_back(n);
   }
   m.nodes.push_back(GraphNode{{4.5, 2.5}, NodeKind::kRoom, 0.25, ""});
-  for (int i = 0; i < 11; ++i) m.edges.push_back({NodeId(i), NodeId(i + 1), 1.5, 1.25, true, true});
-  m.edges.push_back({NodeId(2), NodeId(12), 1.0, 0.25, true, false});
+  for (int i = 0; i < 11; ++i) m.edges.push_back({NodeId(i), NodeId(i + 1), 1.5, 1.25, true, true, {}});
+  m.edges.push_back({NodeId(2), NodeId(12), 1.0, 0.25, true, false, {}});
   m.destinations = {{"a", NodeId(0)}, {"b", NodeId(11)}};
   m.cell_to_node.assign(g.cell_count(), -1);
   for (int y = 1; y < g.height_cells - 1; ++y) {

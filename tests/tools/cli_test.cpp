@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "foresight/runtime/artifact.hpp"
 #include "test_paths.hpp"
 #include "tools/cli_runner.hpp"
 
@@ -75,13 +76,28 @@ TEST_F(Cli, CompileInfoExportRenderFind1) {
                           "components", "max_cell_to_node_m", "mean_visible_nodes"}) {
     EXPECT_TRUE(info.contains(key)) << key;
   }
-  EXPECT_EQ(info["format_version"], 2);
+  EXPECT_EQ(info["format_version"], kArtifactFormatVersion);
   EXPECT_GT(info["nodes"].get<int>(), 100);
   EXPECT_GT(info["human_only_edges"].get<int>(), 0) << "find1 has a passage only a person fits through";
   EXPECT_EQ(info["components"], 1);
   EXPECT_LE(info["max_cell_to_node_m"].get<double>(), 1.5 * 1.5);
   EXPECT_EQ(info["edges"].get<int>(), info["robot_edges"].get<int>() + info["human_only_edges"].get<int>() +
                                           info["impassable_edges"].get<int>());
+  const auto& quality = info.at("graph_quality");
+  for (const char* key : {"walkable_regions", "robot_regions", "human_components", "robot_components",
+                          "regions_with_split_graph", "robot_regions_with_split_graph",
+                          "largest_component_node_share", "impassable_edges", "nodes_outside_walkable",
+                          "max_cell_to_node_m"}) {
+    EXPECT_TRUE(quality.contains(key)) << key;
+  }
+  EXPECT_EQ(quality["walkable_regions"], 1);
+  EXPECT_EQ(quality["human_components"], 1);
+  EXPECT_EQ(quality["regions_with_split_graph"], 0);
+  EXPECT_DOUBLE_EQ(quality["largest_component_node_share"].get<double>(), 1.0);
+  for (const char* key : {"specks_ignored", "speck_area_m2", "pockets_dropped", "pocket_area_m2",
+                          "narrow_free_area_m2", "unknown_specks_filled", "destinations_moved"}) {
+    EXPECT_TRUE(quality.at("cleanup").contains(key)) << key;
+  }
 
   r = run("export '" + out + "' --format json -o '" + path("g.json") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -89,6 +105,10 @@ TEST_F(Cli, CompileInfoExportRenderFind1) {
   EXPECT_EQ(graph["nodes"].size(), info["nodes"].get<std::size_t>());
   EXPECT_EQ(graph["edges"].size(), info["edges"].get<std::size_t>());
   EXPECT_EQ(graph["visibility"].size(), info["nodes"].get<std::size_t>());
+  for (const auto& e : graph["edges"]) {
+    ASSERT_GE(e.at("path").size(), 2u);
+    EXPECT_DOUBLE_EQ(e["path"][0][0].get<double>(), graph["nodes"][e["u"].get<int>()]["x"].get<double>());
+  }
 
   r = run("export '" + out + "' --format graphml -o '" + path("g.graphml") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -99,6 +119,14 @@ TEST_F(Cli, CompileInfoExportRenderFind1) {
   EXPECT_EQ(slurp(path("g.png")).substr(1, 3), "PNG");
   r = run("render '" + out + "' -o '" + path("g.svg") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(Cli, StrictCompileOfASoundMapSucceeds) {
+  const std::string out = path("strict.fsm");
+  const CliRun r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --strict");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 TEST_F(Cli, ArtifactIsByteIdenticalAcrossRunsAndThreadCounts) {

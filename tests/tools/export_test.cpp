@@ -47,6 +47,9 @@ CompiledMap export_map_fixture() {
   e1.v = NodeId(2);
   e1.clearance_m = 0.21;
   e1.robot_passable = false;
+  // e1 bends: its path goes up the corridor's middle and back.
+  e1.path = {{1.0, 0.5}, {1.3, 0.6}, {1.625, 0.5}};
+  e1.length_m = distance_m(e1.path[0], e1.path[1]) + distance_m(e1.path[1], e1.path[2]);
   m.edges = {e0, e1};
   m.destinations = {{"desk <A&B>", NodeId(0)}, {"coffee", NodeId(2)}};
   m.cell_to_node.assign(32, -1);
@@ -108,6 +111,9 @@ TEST(ExportJson, HasTheGraphVisibilityAndDestinations) {
   EXPECT_FALSE(edges[1].at("robot").get<bool>());  // the human-only edge
   EXPECT_TRUE(edges[1].at("human").get<bool>());
   EXPECT_DOUBLE_EQ(edges[1].at("clearance_m").get<double>(), 0.21);
+  // Every edge carries its path; a hand-built straight edge, the segment.
+  EXPECT_EQ(edges[0].at("path"), nlohmann::json::parse("[[0.375, 0.5], [1.0, 0.5]]"));
+  EXPECT_EQ(edges[1].at("path"), nlohmann::json::parse("[[1.0, 0.5], [1.3, 0.6], [1.625, 0.5]]"));
 
   const auto& vis = j.at("visibility");
   ASSERT_EQ(vis.size(), 3u);
@@ -147,7 +153,8 @@ TEST(ExportGraphml, IsWellFormedEnoughAndDeclaresTheKeys) {
                           "for=\"edge\" attr.name=\"length_m\" attr.type=\"double\"",
                           "for=\"edge\" attr.name=\"clearance_m\" attr.type=\"double\"",
                           "for=\"edge\" attr.name=\"robot\" attr.type=\"boolean\"",
-                          "for=\"edge\" attr.name=\"human\" attr.type=\"boolean\""}) {
+                          "for=\"edge\" attr.name=\"human\" attr.type=\"boolean\"",
+                          "for=\"edge\" attr.name=\"path\" attr.type=\"string\""}) {
     EXPECT_NE(x.find(key), std::string::npos) << key;
   }
   // Names are escaped; the raw markup never appears.
@@ -155,6 +162,7 @@ TEST(ExportGraphml, IsWellFormedEnoughAndDeclaresTheKeys) {
   EXPECT_EQ(x.find("<A&B>"), std::string::npos);
   EXPECT_NE(x.find("source=\"1\" target=\"2\""), std::string::npos);
   EXPECT_NE(x.find("<data key=\"robot\">false</data><data key=\"human\">true</data>"), std::string::npos);
+  EXPECT_NE(x.find("<data key=\"path\">[[1, 0.5], [1.3, 0.6], [1.625, 0.5]]</data>"), std::string::npos);
   // Every '<' opens a tag: no stray markup characters in text.
   EXPECT_EQ(count_of(x, "<"), count_of(x, ">"));
 }
@@ -246,7 +254,8 @@ TEST_F(ExportCli, NetworkxReadsTheGraphml) {
                            "assert isinstance(g.nodes[2]['clearance_m'], float)\n"
                            "e = g.edges[1, 2]\n"
                            "assert e['robot'] is False and e['human'] is True, e\n"
-                           "assert abs(e['length_m'] - 0.625) < 1e-12 and abs(e['clearance_m'] - 0.21) < 1e-12\n"
+                           "assert abs(e['length_m'] - 0.656264528735224) < 1e-9 and abs(e['clearance_m'] - 0.21) < 1e-12\n"
+                           "assert e['path'] == '[[1, 0.5], [1.3, 0.6], [1.625, 0.5]]', e\n"
                            "assert g.graph['resolution_m'] == 0.25\n";
   EXPECT_EQ(std::system(("python3 " + script + " " + graphml).c_str()), 0);
 }

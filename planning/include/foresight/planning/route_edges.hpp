@@ -1,10 +1,11 @@
 #pragma once
 // Robot passability and routes for every graph edge (compile time).
-// Circle robots keep the exact clearance test (edge.robot_passable as the
-// graph builder set it) and get the straight segment as their route. For a
-// polygon footprint an edge is robot-passable iff OMPL (plan_se2) finds a
-// collision-free route between its end nodes, any heading at either end,
-// inside a corridor around the edge within the iteration budget.
+// Circle robots keep the graph builder's test (edge.robot_passable: the
+// edge's path stays on cells where the robot fits) and drive the edge's path
+// as their route. For a polygon footprint an edge is robot-passable iff OMPL
+// (plan_se2) finds a collision-free route between its end nodes, any heading
+// at either end, inside a corridor around the edge's path within the
+// iteration budget.
 #include <cstdint>
 #include <vector>
 
@@ -31,7 +32,7 @@ struct EdgeRoutingOptions {
 };
 
 struct EdgeRoutingReport {
-  std::size_t straight = 0;           // passable along the straight segment
+  std::size_t straight = 0;           // passable along the edge's own path
   std::size_t planned = 0;            // passable with an OMPL route
   std::size_t footprint_blocked = 0;  // wide enough for the inscribed circle, no route for the polygon
   std::size_t impassable = 0;         // all impassable edges (including footprint_blocked)

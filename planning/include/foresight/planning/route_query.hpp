@@ -43,7 +43,7 @@ struct RouteQueryResult {
   std::vector<Waypoint> waypoints;  // start pose first, goal last
   double length_m = 0.0;            // (x, y) length of the waypoints
   std::vector<NodeId> guide_nodes;  // the graph path used as the guide
-  double guide_length_m = 0.0;      // start -> guide nodes -> goal, straight segments
+  double guide_length_m = 0.0;      // start -> guide nodes (along their edges' paths) -> goal
   double straight_length_m = 0.0;   // |goal - start|
   int iterations = 0;
   bool time_capped = false;

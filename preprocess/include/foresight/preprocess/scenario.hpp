@@ -45,6 +45,11 @@ Scenario load_scenario(const std::string& yaml_path);
 // A scenario with default parameters for a bare map (map.yaml, .bt, .ot).
 Scenario default_scenario(const std::string& map_path);
 
+// cleanup.unknown_speck_area_m2 when the scenario does not set it: an
+// OctoMap's height band leaves unobserved columns inside rooms
+// (kUnknownSpeckAreaOctomapM2); a ROS map keeps its unknown cells (0).
+double default_unknown_speck_area_m2(const std::string& map_path);
+
 // True if the YAML file looks like a scenario (has a `map` key) rather than a
 // ROS map (has `image`). Throws InputError if it cannot be read or parsed.
 bool is_scenario_file(const std::string& yaml_path);

@@ -48,12 +48,37 @@ struct GraphParameters {
   double simplify_tolerance_cells = 0.75;
 };
 
+// What the compiler ignores or drops before it builds the graph
+// (docs/map-compiler.md, "Map cleanup"). Cleanup never turns an occupied
+// cell into a free one; unknown cells become free only through
+// `unknown_speck_area_m2` and `unknown_is_free`.
+struct MapCleanupParameters {
+  // Non-free blobs (occupied or unknown, 8-connected, not touching the map
+  // border) smaller than this are left out of the skeleton (SLAM specks,
+  // chair legs): they still block paths and sight.
+  double speck_area_m2 = 0.1;
+  // Walkable regions (where a person fits) smaller than this carry no nodes.
+  double min_region_area_m2 = 1.0;
+  // Unknown blobs enclosed by free cells (8-connected, every neighbour free)
+  // smaller than this read as free: columns an OctoMap's sensor never saw
+  // in the height band, unobserved cells inside a SLAM map's rooms. The
+  // scenario loader defaults it by map type (kUnknownSpeckAreaOctomapM2 for
+  // OctoMaps, 0 for ROS maps, whose unknown cells nav2 keeps unknown).
+  double unknown_speck_area_m2 = 0.0;
+  // Unknown cells read as free (nav2's static layer with
+  // track_unknown_space: false); by default they are not traversable.
+  bool unknown_is_free = false;
+};
+
+constexpr double kUnknownSpeckAreaOctomapM2 = 0.25;
+
 struct AgentParameters {
   RobotParameters robot;
   HumanParameters human;
   SensorParameters sensor;
   DynamicObstacleParameters dynamic_obstacles;
   GraphParameters graph;
+  MapCleanupParameters cleanup;
 };
 
 }  // namespace foresight

@@ -10,7 +10,9 @@
 namespace foresight {
 
 // 2: PARM carries robot.footprint_inflation_m; ROUT (edge routes) added.
-constexpr std::uint32_t kArtifactFormatVersion = 2;
+// 3: edges follow free space (EPTH: one polyline per edge); PARM carries the
+//    map cleanup parameters.
+constexpr std::uint32_t kArtifactFormatVersion = 3;
 
 enum class ArtifactErrorCode {
   kCannotOpen,

@@ -15,7 +15,10 @@ class ClearanceField {
   // Exact Euclidean distance transform (Felzenszwalb & Huttenlocher) of the
   // non-free cells; `cell_clearance_m` is measured from each cell's centre to
   // the nearest non-free cell's boundary.
-  explicit ClearanceField(const OccupancyGrid& grid);
+  // `border_is_obstacle`: cells outside the map count as not free (the
+  // default, for collision checks); false measures to the map's own non-free
+  // cells only, as nav2's inflation does (walkable_regions.hpp).
+  explicit ClearanceField(const OccupancyGrid& grid, bool border_is_obstacle = true);
 
   // 0 for cells that are not free. An upper bound of the exact distance from
   // the cell centre; the exact distance is at least this minus

@@ -30,10 +30,14 @@ struct GraphNode {
 
 struct GraphEdge {
   NodeId u, v;
-  double length_m = 0.0;     // Euclidean length of the straight segment u-v
-  double clearance_m = 0.0;  // smallest distance to a non-free cell along the segment
+  double length_m = 0.0;     // length of `path` (of the straight segment u-v when `path` is empty)
+  double clearance_m = 0.0;  // smallest distance to a non-free cell along the path
   bool robot_passable = false;
   bool human_passable = false;
+  // The walkable path from u's position to v's through free space (first
+  // point = u, last = v), as the compiler found it; empty for hand-built
+  // graphs, where the edge is the straight segment (edge_path.hpp).
+  std::vector<Point2> path;
 };
 
 // One directed traversal of an edge, used to key the FOV sets.
@@ -62,8 +66,8 @@ struct CompiledMap {
   // cell_to_node[grid.index(x, y)]: geodesically nearest node, -1 for cells that
   // are not free or not reachable from any node.
   std::vector<std::int32_t> cell_to_node;
-  // Connected free-space component id per node (components are counted over
-  // free cells that carry graph nodes).
+  // Walkable region per node: the 4-connected regions of free cells where a
+  // person fits (docs/map-compiler.md), numbered 0 .. component_count - 1.
   std::vector<std::int32_t> node_component;
   std::int32_t component_count = 0;
 
@@ -76,7 +80,7 @@ struct CompiledMap {
   std::vector<std::vector<NodeId>> fov_nodes;
 
   // The robot's route along each edge (index = edge index); empty for maps
-  // built by hand. Distance tables use the straight edge lengths.
+  // built by hand. Distance tables use the edge lengths (GraphEdge::length_m).
   std::vector<EdgeRoute> edge_routes;
 
   // Shortest-path distances in metres, row-major N x N; +inf when unreachable.

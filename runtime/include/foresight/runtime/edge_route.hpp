@@ -1,6 +1,6 @@
 #pragma once
 // The robot's own route along one graph edge, computed at compile time
-// (planning/edge_passability.hpp: straight segment, or an OMPL SE(2) route
+// (planning/route_edges.hpp: the edge's path, or an OMPL SE(2) route
 // for polygon footprints) and carried in the artifact so the robot needs no
 // planner to drive an edge (waypoints.hpp).
 #include <vector>

@@ -177,6 +177,8 @@ class GraphParticleFilter {
   void leave_path(Particle& p, Draws& draws) const;
   void wander(Particle& p, Draws& draws) const;
   NodeId next_hop(NodeId from, NodeId target) const;
+  // Length of the human-passable edge from -> to (0 when from == to, +inf when none).
+  float hop_length_m(NodeId from, NodeId to) const;
   NodeId nearest_path_node(const Particle& p) const;
   double cumulative_m(std::int32_t path, std::int32_t index) const {
     return cumulative_m_[path_offset_[static_cast<std::size_t>(path)] + static_cast<std::size_t>(index)];

@@ -77,6 +77,10 @@ struct SearchDecision {
   // route[stop] is where the robot must stop next: a node where the plan
   // observes with a rotation, or the goal. Meaningless while `rotate`.
   std::size_t stop = 0;
+  // The way to route[stop] through free space, from the robot's position
+  // along the edges' paths (the compiler's walkable polylines): follow it,
+  // or hand it to the navigation stack as a guide. Empty when not driving.
+  std::vector<Point2> path;
   bool new_plan = false;            // this update selected a new search location
   bool switched_to_greedy = false;  // the method has handed over to greedy
   NodeId robot_node;                // the node the session places the robot at
@@ -123,8 +127,8 @@ class SearchSession {
 };
 
 // A stand-in for the robot's navigation stack, for simulations and examples:
-// the pose after driving `distance_m` along decision.waypoints up to
-// waypoints[stop] (heading = direction of the last movement). Nothing moves
+// the pose after driving `distance_m` along decision.path (to
+// waypoints[stop]; heading = direction of the last movement). Nothing moves
 // while the decision says rotate or finished. Same motion model as
 // run_search_episode.
 RobotPose drive_toward(const RobotPose& pose, const SearchDecision& decision, double distance_m);

@@ -1,0 +1,40 @@
+#pragma once
+// Where a person fits, and where the robot does (docs/map-compiler.md,
+// "Walkable regions"). A free cell is walkable when its centre lies at least
+// the human radius from the centre of every non-free cell of the map (nav2's
+// inflation convention: a body centred anywhere in the cell fits to within
+// half a cell; the map border is no obstacle). Walkable regions are the 4-connected sets of walkable cells; those
+// smaller than cleanup.min_region_area_m2 are dropped (no nodes). Robot
+// regions are the same with the robot's inscribed radius, inside kept
+// walkable regions.
+#include <cstdint>
+#include <vector>
+
+#include "foresight/runtime/clearance_field.hpp"
+#include "foresight/runtime/occupancy_grid.hpp"
+
+namespace foresight {
+
+// Does a body of `radius_m` centred in cell (x, y) fit, by the convention
+// above? `clearance` built with border_is_obstacle = false.
+bool body_fits_cell(const ClearanceField& clearance, int x, int y, double radius_m);
+
+struct WalkableRegions {
+  std::vector<std::int32_t> region;        // per cell: kept walkable region id, -1 elsewhere
+  std::vector<std::int64_t> region_cells;  // per kept region
+  std::vector<std::int32_t> robot_region;  // per cell: kept robot region id, -1 elsewhere
+  std::int32_t robot_region_count = 0;
+  // Cleanup report: free cells where no person fits, and dropped pockets.
+  std::int64_t narrow_free_cells = 0;
+  std::size_t dropped_regions = 0;
+  std::int64_t dropped_region_cells = 0;
+
+  std::int32_t count() const { return static_cast<std::int32_t>(region_cells.size()); }
+  bool walkable(std::size_t cell) const { return region[cell] >= 0; }
+  bool drivable(std::size_t cell) const { return robot_region[cell] >= 0; }
+};
+
+WalkableRegions label_walkable_regions(const OccupancyGrid& grid, double human_radius_m, double robot_radius_m,
+                                       double min_region_area_m2);
+
+}  // namespace foresight
