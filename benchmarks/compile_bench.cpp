@@ -1,14 +1,15 @@
 // Map compilation and artifact loading benchmarks (Google Benchmark).
 //
-// Measures the issue's targets (find1 end to end < 1 s, the largest shared
-// map < 20 s, loading a find1 artifact < 10 ms) and how compile time grows
+// Measures the targets (find1 end to end < 0.1 s, every shared map < 10 s,
+// loading a find1 artifact < 10 ms) and how compile time grows
 // with map area (find1 tiled into one bigger building) and with node count
 // (find1 at smaller node spacings). Targets are emitted as the `target_s`
 // counter and only reported, never asserted: scripts/run-benchmarks.sh turns
 // the JSON output into docs/benchmarks.md.
 //
 // Counters (all per iteration): cells, width_cells, height_cells,
-// resolution_m, area_m2, free_area_m2, nodes, edges, components, iters (timed
+// resolution_m, area_m2, free_area_m2, nodes, edges, components (walkable
+// regions), human_components, regions_split (graph_quality), iters (timed
 // iterations per repetition) and the compile stages from
 // CompileReport::stage_seconds as stage<i>_<name>_s (numbered so that the
 // alphabetical JSON order is the compile order); stage<n>_other_s is the rest
@@ -45,8 +46,8 @@ namespace foresight {
 namespace {
 
 // Targets from the issue, in seconds.
-constexpr double kFind1CompileTarget_s = 1.0;
-constexpr double kLargestMapCompileTarget_s = 20.0;
+constexpr double kFind1CompileTarget_s = 0.1;
+constexpr double kSharedMapCompileTarget_s = 10.0;  // every map, the largest included
 constexpr double kArtifactLoadTarget_s = 0.010;
 
 // Width of the door opened through the shared walls of two tiles.
@@ -80,6 +81,7 @@ class CompileCounters {
       stage_count_ = std::max(stage_count_, report.stage_seconds.size());
     }
     other_s_ += std::max(0.0, wall_s - staged_s);
+    quality_ = report.quality;
   }
   void write(benchmark::State& state, const CompiledMap& map) const {
     for (const auto& [key, s] : stages_) state.counters[key] = benchmark::Counter(s, benchmark::Counter::kAvgIterations);
@@ -97,6 +99,8 @@ class CompileCounters {
     state.counters["nodes"] = static_cast<double>(map.nodes.size());
     state.counters["edges"] = static_cast<double>(map.edges.size());
     state.counters["components"] = map.component_count;
+    state.counters["human_components"] = quality_.human_components;
+    state.counters["regions_split"] = quality_.regions_with_split_graph;
     state.counters["iters"] = static_cast<double>(state.iterations());
   }
 
@@ -104,6 +108,7 @@ class CompileCounters {
   std::map<std::string, double> stages_;
   std::size_t stage_count_ = 0;
   double other_s_ = 0.0;
+  GraphQuality quality_;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -353,7 +358,7 @@ void register_benchmarks() {
     benchmark::RegisterBenchmark("BM_CompileLargestSharedMap",
                                  [big](benchmark::State& state) {
                                    compile_shared_map(state, big);
-                                   state.counters["target_s"] = kLargestMapCompileTarget_s;
+                                   state.counters["target_s"] = kSharedMapCompileTarget_s;
                                  })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
@@ -363,7 +368,10 @@ void register_benchmarks() {
     // so the slow ones run once per repetition and the fast ones average out noise.
     for (const SharedMap& m : shared) {
       benchmark::RegisterBenchmark(("BM_CompileSharedMap/" + m.name).c_str(),
-                                   [m](benchmark::State& state) { compile_shared_map(state, m); })
+                                   [m](benchmark::State& state) {
+                                     compile_shared_map(state, m);
+                                     state.counters["target_s"] = kSharedMapCompileTarget_s;
+                                   })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }

@@ -319,24 +319,32 @@ def shared_section(runs):
     for r in sorted(shared, key=lambda r: r.counter("cells", 0) or 0):
         name = r.name.split("/", 1)[1]
         if r.error:
-            rows.append(error_row(name, r.error, 9 + len(names)))
+            rows.append(error_row(name, r.error, 12 + len(names)))
             continue
+        target = r.counter("target_s")
+        within = "–" if target is None else ("yes" if r.seconds < target else "**no**")
         rows.append([f"`{name}`",
                      f"{fmt_int(r.counter('width_cells'))}×{fmt_int(r.counter('height_cells'))}",
                      fmt_num(r.counter("resolution_m"), 2),
                      fmt_num(r.counter("free_area_m2"), 0),
                      fmt_int(r.counter("components")),
+                     fmt_int(r.counter("human_components")),
+                     fmt_int(r.counter("regions_split")),
                      fmt_int(r.counter("nodes")),
                      fmt_int(r.counter("edges")),
-                     fmt_time(r.seconds)] + stage_cells(r, names) + [dominant(r)])
+                     fmt_time(r.seconds), within] + stage_cells(r, names) + [dominant(r)])
     reps = sorted({r.repetitions for r in ok})
     reps_text = "/".join(str(n) for n in reps) if reps else "?"
     out = ["## Shared building maps", "",
            "Every `*.yaml` map in the shared maps folder, compiled end to end with default scenario "
            f"parameters (`compile_file` on the bare map; median of {reps_text} runs), smallest grid first. "
            "Stage columns in milliseconds.", "",
-           table(["map", "grid (cells)", "m/cell", "free m²", "components", "nodes", "edges", "compile"] + names +
-                 ["dominant stage"], rows)]
+           "*walkable regions* are the connected areas where a person fits, *human components* the "
+           "components of the graph over human-passable edges, *regions split* the walkable regions whose nodes "
+           "fall into more than one component (`graph_quality` in `foresight info --json`; must be 0). "
+           "The target is < 10 s per map on this machine.", "",
+           table(["map", "grid (cells)", "m/cell", "free m²", "walkable regions", "human components",
+                  "regions split", "nodes", "edges", "compile", "< 10 s"] + names + ["dominant stage"], rows)]
     if ok:
         slow = max(ok, key=lambda r: r.seconds)
         big = max(ok, key=lambda r: r.counter("cells", 0) or 0)

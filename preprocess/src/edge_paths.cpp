@@ -124,6 +124,17 @@ std::vector<Point2> pull_string(const OccupancyGrid& grid, const std::vector<std
   return out;
 }
 
+bool polyline_on_cells(const OccupancyGrid& grid, const std::vector<std::int32_t>& labels,
+                       const std::vector<Point2>& points) {
+  if (points.empty()) return false;
+  auto open = [&](int x, int y) { return grid.in_bounds(x, y) && labels[grid.index(x, y)] >= 0; };
+  if (points.size() == 1) return open(grid.world_to_cell_x(points[0].x_m), grid.world_to_cell_y(points[0].y_m));
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (!segment_through_cells(grid, points[i - 1], points[i], open)) return false;
+  }
+  return true;
+}
+
 double cell_path_length_m(const OccupancyGrid& grid, const std::vector<std::size_t>& cells) {
   double total = 0.0;
   for (std::size_t i = 1; i < cells.size(); ++i) {

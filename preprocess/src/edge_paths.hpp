@@ -41,6 +41,11 @@ std::vector<std::size_t> shortest_cell_path(const OccupancyGrid& grid, std::size
 std::vector<Point2> pull_string(const OccupancyGrid& grid, const std::vector<std::int32_t>& labels, Point2 from,
                                 const std::vector<std::size_t>& cells, Point2 to);
 
+// Does every segment of the polyline stay on cells labelled >= 0? False for
+// an empty polyline.
+bool polyline_on_cells(const OccupancyGrid& grid, const std::vector<std::int32_t>& labels,
+                       const std::vector<Point2>& points);
+
 // Length of a cell path (straight and diagonal steps).
 double cell_path_length_m(const OccupancyGrid& grid, const std::vector<std::size_t>& cells);
 

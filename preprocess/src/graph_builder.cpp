@@ -250,14 +250,17 @@ struct Builder {
   }
 
   // Where an uncovered cell is farthest from every node, add a node near it:
-  // up to 0.4 spacing away (so it stays more than 0.6 spacing, by grid
-  // steps, from every other node and is never merged) where the clearance
-  // is largest, capped at what the robot needs, so it does not hug a wall.
-  Point2 coverage_position(std::size_t far_cell) const {
+  // up to 0.75 spacing away, in sight, where the clearance is largest (capped
+  // at what the robot needs, so it does not hug a wall), but far enough from
+  // every other node that its edges stay longer than half a spacing (so it is
+  // never merged away): grid steps overestimate a path by up to 8.3 %, and
+  // the other node may sit anywhere in its cell.
+  Point2 coverage_position(std::size_t far_cell, const GeodesicPartition& partition) const {
     const int fx = static_cast<int>(far_cell % grid.width_cells), fy = static_cast<int>(far_cell / grid.width_cells);
     const Point2 far = centre(far_cell);
     const std::int32_t region = regions.region[far_cell];
-    const double reach = 0.4 * spacing_m;
+    const double reach = 0.75 * spacing_m;
+    const float min_separation = static_cast<float>(0.5 * spacing_m * 1.083 + 2.0 * grid.resolution_m);
     const int r = std::max(1, static_cast<int>(reach / grid.resolution_m));
     const double cap = std::max(0.5 * spacing_m, parameters.robot.radius_m + 2 * grid.resolution_m);
     auto same_region = [&](int x, int y) { return grid.in_bounds(x, y) && regions.region[grid.index(x, y)] == region; };
@@ -265,7 +268,7 @@ struct Builder {
     double best_score = -1.0;
     for (int y = fy - r; y <= fy + r; ++y) {
       for (int x = fx - r; x <= fx + r; ++x) {
-        if (!same_region(x, y)) continue;
+        if (!same_region(x, y) || partition.distance_m()[grid.index(x, y)] < min_separation) continue;
         const Point2 p{grid.cell_center_x_m(x), grid.cell_center_y_m(y)};
         const double d = distance(p, far);
         if (d > reach) continue;
@@ -297,7 +300,7 @@ struct Builder {
       }
       uncovered.resize(kept);
       if (uncovered.empty()) break;
-      const Point2 p = coverage_position(far_cell);
+      const Point2 p = coverage_position(far_cell, partition);
       const int id = add_node(p, NodeKind::kRoom);
       ++out.coverage_nodes;
       partition.add_source(cell_of(p), id);
@@ -400,8 +403,13 @@ struct Builder {
       const std::vector<std::size_t> cells = crossing_cells(partition, crossing);
       const Point2 pa = out.nodes[static_cast<std::size_t>(crossing.a)].position;
       const Point2 pb = out.nodes[static_cast<std::size_t>(crossing.b)].position;
+      // The shortest walkable path, taut; drivable as it is, or on the
+      // drivable cells, or by a short detour inside the two cells.
+      std::vector<Point2> walk = pull_string(grid, regions.region, pa, cells, pb);
       std::vector<Point2> path;
-      if (std::all_of(cells.begin(), cells.end(), [&](std::size_t c) { return regions.drivable(c); })) {
+      if (polyline_on_cells(grid, regions.robot_region, walk)) {
+        path = walk;
+      } else if (std::all_of(cells.begin(), cells.end(), [&](std::size_t c) { return regions.drivable(c); })) {
         path = pull_string(grid, regions.robot_region, pa, cells, pb);
       } else if (regions.drivable(cells.front()) && regions.drivable(cells.back())) {
         const std::vector<std::size_t> detour = shortest_cell_path(grid, cells.front(), cells.back(), [&](std::size_t c) {
@@ -414,7 +422,7 @@ struct Builder {
         }
       }
       const bool drivable = !path.empty();
-      if (!drivable) path = pull_string(grid, regions.region, pa, cells, pb);
+      if (!drivable) path = std::move(walk);
       if (path.empty()) continue;  // cannot happen: partition steps stay on walkable cells
       out.edges.push_back(make_edge(crossing.a, crossing.b, std::move(path), drivable));
     }
