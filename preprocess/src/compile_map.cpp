@@ -172,10 +172,9 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
                          number(params.graph.min_component_area_m2) + " m2");
   }
   const ClearanceField clearance(grid);
-  const RobotFootprint footprint = RobotFootprint::from_parameters(params.robot);
-  const double robot_radius_m = footprint.inscribed_radius_m() > 0.0 ? footprint.inscribed_radius_m() : params.robot.radius_m;
-  const WalkableRegions regions =
-      label_walkable_regions(grid, params.human.radius_m, robot_radius_m, params.cleanup.min_region_area_m2);
+  const WalkableRegions regions = label_walkable_regions(grid, params.human.radius_m,
+                                                         inscribed_robot_radius_m(params.robot),
+                                                         params.cleanup.min_region_area_m2);
   if (regions.count() == 0) {
     throw InputError(map.source_path, "image",
                      "no region where a person (human.radius_m = " + number(params.human.radius_m) +

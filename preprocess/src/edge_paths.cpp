@@ -104,7 +104,8 @@ std::vector<std::size_t> shortest_cell_path(const OccupancyGrid& grid, std::size
 }
 
 std::vector<Point2> pull_string(const OccupancyGrid& grid, const std::vector<std::int32_t>& labels, Point2 from,
-                                const std::vector<std::size_t>& cells, Point2 to) {
+                                const std::vector<std::size_t>& cells, Point2 to,
+                                const std::function<bool(Point2, Point2)>& shortcut_ok) {
   std::vector<Point2> points{from};
   for (std::size_t i = 1; i + 1 < cells.size(); ++i) points.push_back(centre(grid, cells[i]));
   points.push_back(to);
@@ -117,7 +118,10 @@ std::vector<Point2> pull_string(const OccupancyGrid& grid, const std::vector<std
   std::size_t anchor = 0;
   while (anchor + 1 < points.size()) {
     std::size_t reach = anchor + 1;
-    while (reach + 1 < points.size() && clear(points[anchor], points[reach + 1])) ++reach;
+    while (reach + 1 < points.size() && clear(points[anchor], points[reach + 1]) &&
+           (!shortcut_ok || shortcut_ok(points[anchor], points[reach + 1]))) {
+      ++reach;
+    }
     out.push_back(points[reach]);
     anchor = reach;
   }

@@ -36,10 +36,12 @@ std::vector<std::size_t> shortest_cell_path(const OccupancyGrid& grid, std::size
 // The polyline from `from` (inside cells.front()) through the centres of the
 // inner cells to `to` (inside cells.back()), with every vertex dropped that
 // the straight segment from the last kept vertex can skip while staying on
-// cells labelled >= 0 in `labels`. Empty when the unshortened polyline
-// itself leaves those cells.
+// cells labelled >= 0 in `labels` (and, when given, passing
+// `shortcut_ok(a, b)`). Empty when the unshortened polyline itself leaves
+// those cells.
 std::vector<Point2> pull_string(const OccupancyGrid& grid, const std::vector<std::int32_t>& labels, Point2 from,
-                                const std::vector<std::size_t>& cells, Point2 to);
+                                const std::vector<std::size_t>& cells, Point2 to,
+                                const std::function<bool(Point2, Point2)>& shortcut_ok = nullptr);
 
 // Does every segment of the polyline stay on cells labelled >= 0? False for
 // an empty polyline.

@@ -19,41 +19,66 @@ GeodesicPartition::GeodesicPartition(const OccupancyGrid& grid, const std::vecto
       distance_m_(grid.cell_count(), std::numeric_limits<float>::infinity()),
       parent_(grid.cell_count(), -1) {}
 
-void GeodesicPartition::add_source(std::size_t cell, std::int32_t node) {
+struct GeodesicPartition::Item {
+  float d;
+  std::int32_t node;
+  std::size_t cell;
+  bool operator>(const Item& o) const {
+    if (d != o.d) return d > o.d;
+    if (node != o.node) return node > o.node;
+    return cell > o.cell;
+  }
+};
+
+template <typename Queue>
+void GeodesicPartition::run(Queue& queue) {
   const OccupancyGrid& g = *grid_;
   const std::vector<std::int32_t>& mask = *traversable_;
-  MinQueue queue;
-  distance_m_[cell] = 0.0f;
-  nearest_[cell] = node;
-  parent_[cell] = static_cast<std::int64_t>(cell);
-  queue.push({0.0f, cell});
   const float straight = static_cast<float>(g.resolution_m);
   const float diagonal = static_cast<float>(g.resolution_m * std::sqrt(2.0));
-  auto open = [&](int x, int y) { return g.in_bounds(x, y) && mask[g.index(x, y)] >= 0; };
+  const int w = g.width_cells, h = g.height_cells;
+  auto open = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && mask[static_cast<std::size_t>(y) * w + x] >= 0; };
   while (!queue.empty()) {
-    const auto [d, c] = queue.top();
+    const Item item = queue.top();
     queue.pop();
-    if (d > distance_m_[c] || nearest_[c] != node) continue;
-    const int x = static_cast<int>(c % g.width_cells);
-    const int y = static_cast<int>(c / g.width_cells);
+    const std::size_t c = item.cell;
+    if (item.d > distance_m_[c] || nearest_[c] != item.node) continue;
+    const int x = static_cast<int>(c % w);
+    const int y = static_cast<int>(c / w);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const int nx = x + dx, ny = y + dy;
         if (!open(nx, ny)) continue;
         if (dx != 0 && dy != 0 && (!open(x + dx, y) || !open(x, y + dy))) continue;
-        const std::size_t m = g.index(nx, ny);
-        const float nd = d + (dx != 0 && dy != 0 ? diagonal : straight);
-        // Ties keep the earlier node, so the partition does not depend on float noise.
-        if (nd < distance_m_[m]) {
+        const std::size_t m = static_cast<std::size_t>(ny) * w + nx;
+        const float nd = item.d + (dx != 0 && dy != 0 ? diagonal : straight);
+        // Ties go to the smaller node id, so the partition does not depend on float noise.
+        if (nd < distance_m_[m] || (nd == distance_m_[m] && item.node < nearest_[m])) {
           distance_m_[m] = nd;
-          nearest_[m] = node;
+          nearest_[m] = item.node;
           parent_[m] = static_cast<std::int64_t>(c);
-          queue.push({nd, m});
+          queue.push({nd, item.node, m});
         }
       }
     }
   }
+}
+
+void GeodesicPartition::add_source(std::size_t cell, std::int32_t node) {
+  add_sources({{cell, node}});
+}
+
+void GeodesicPartition::add_sources(const std::vector<std::pair<std::size_t, std::int32_t>>& cell_nodes) {
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (const auto& [cell, node] : cell_nodes) {
+    if (distance_m_[cell] == 0.0f && nearest_[cell] >= 0 && nearest_[cell] < node) continue;  // shared cell: smaller id
+    distance_m_[cell] = 0.0f;
+    nearest_[cell] = node;
+    parent_[cell] = static_cast<std::int64_t>(cell);
+    queue.push({0.0f, node, cell});
+  }
+  run(queue);
 }
 
 std::vector<std::size_t> GeodesicPartition::path_to_source(std::size_t cell) const {

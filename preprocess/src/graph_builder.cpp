@@ -13,6 +13,7 @@
 #include "foresight/preprocess/geodesic_partition.hpp"
 #include "foresight/runtime/grid_line_of_sight.hpp"
 #include "foresight/runtime/polyline.hpp"
+#include "foresight/runtime/robot_footprint.hpp"
 
 namespace foresight::detail {
 namespace {
@@ -132,6 +133,7 @@ struct Builder {
   const AgentParameters& parameters;
   double spacing_m;
   double min_separation_m;
+  double robot_radius_m;  // the footprint's inscribed radius for polygons
   std::size_t fixed_count = 0;
   BuiltGraph out;
   NodeSpacing hash;
@@ -143,6 +145,7 @@ struct Builder {
         parameters(p),
         spacing_m(p.graph.node_spacing_m),
         min_separation_m(0.6 * p.graph.node_spacing_m),
+        robot_radius_m(inscribed_robot_radius_m(p.robot)),
         hash(0.6 * p.graph.node_spacing_m) {}
 
   std::size_t cell_of(Point2 p) const { return grid.index(grid.world_to_cell_x(p.x_m), grid.world_to_cell_y(p.y_m)); }
@@ -170,6 +173,12 @@ struct Builder {
   }
 
   int add_node(Point2 p, NodeKind kind, std::string name = {}) {
+    // On a drivable cell but too close to a wall for the robot (off the
+    // cell's centre): the centre, which clears it.
+    const std::size_t cell = cell_of(p);
+    if (regions.drivable(cell) && clearance.point_clearance_m(p, robot_radius_m) < robot_radius_m - 1e-9) {
+      p = centre(cell);
+    }
     GraphNode node;
     node.position = p;
     node.kind = kind;
@@ -243,24 +252,25 @@ struct Builder {
 
   GeodesicPartition partition_all() const {
     GeodesicPartition partition(grid, regions.region);
+    std::vector<std::pair<std::size_t, std::int32_t>> sources;
     for (std::size_t i = 0; i < out.nodes.size(); ++i) {
-      partition.add_source(cell_of(out.nodes[i].position), static_cast<std::int32_t>(i));
+      sources.emplace_back(cell_of(out.nodes[i].position), static_cast<std::int32_t>(i));
     }
+    partition.add_sources(sources);
     return partition;
   }
 
   // Where an uncovered cell is farthest from every node, add a node near it:
   // up to 0.75 spacing away, in sight, where the clearance is largest (capped
-  // at what the robot needs, so it does not hug a wall), but far enough from
-  // every other node that its edges stay longer than half a spacing (so it is
-  // never merged away): grid steps overestimate a path by up to 8.3 %, and
-  // the other node may sit anywhere in its cell.
-  Point2 coverage_position(std::size_t far_cell, const GeodesicPartition& partition) const {
+  // at what the robot needs, so it does not hug a wall), but at least 0.55
+  // spacing (straight line, so along any path too) from every other node, so
+  // that it is never merged away.
+  Point2 coverage_position(std::size_t far_cell) const {
     const int fx = static_cast<int>(far_cell % grid.width_cells), fy = static_cast<int>(far_cell / grid.width_cells);
     const Point2 far = centre(far_cell);
     const std::int32_t region = regions.region[far_cell];
     const double reach = 0.75 * spacing_m;
-    const float min_separation = static_cast<float>(0.5 * spacing_m * 1.083 + 2.0 * grid.resolution_m);
+    const double keep_away_m = 0.55 * spacing_m;
     const int r = std::max(1, static_cast<int>(reach / grid.resolution_m));
     const double cap = std::max(0.5 * spacing_m, parameters.robot.radius_m + 2 * grid.resolution_m);
     auto same_region = [&](int x, int y) { return grid.in_bounds(x, y) && regions.region[grid.index(x, y)] == region; };
@@ -268,8 +278,9 @@ struct Builder {
     double best_score = -1.0;
     for (int y = fy - r; y <= fy + r; ++y) {
       for (int x = fx - r; x <= fx + r; ++x) {
-        if (!same_region(x, y) || partition.distance_m()[grid.index(x, y)] < min_separation) continue;
+        if (!same_region(x, y)) continue;
         const Point2 p{grid.cell_center_x_m(x), grid.cell_center_y_m(y)};
+        if (hash.has_node_within(p, keep_away_m)) continue;
         const double d = distance(p, far);
         if (d > reach) continue;
         const double score = std::min<double>(clearance.cell_clearance_m(x, y), cap) - 1e-3 * d;
@@ -300,7 +311,7 @@ struct Builder {
       }
       uncovered.resize(kept);
       if (uncovered.empty()) break;
-      const Point2 p = coverage_position(far_cell, partition);
+      const Point2 p = coverage_position(far_cell);
       const int id = add_node(p, NodeKind::kRoom);
       ++out.coverage_nodes;
       partition.add_source(cell_of(p), id);
@@ -376,6 +387,32 @@ struct Builder {
     return true;
   }
 
+  // The robot drives a path when it stays on drivable cells and its exact
+  // clearance falls short of the robot's radius by at most the dip of a step
+  // between two points that clear it, 0.8 cell apart either side of the
+  // middle (a node off its cell centre to a neighbouring centre):
+  // r - sqrt(r^2 - (0.8 res)^2), 3 mm at 5 cm cells, 8 cm at 25 cm cells.
+  double robot_tolerance_m() const {
+    const double half_step = 0.8 * grid.resolution_m;
+    return robot_radius_m - std::sqrt(std::max(0.0, robot_radius_m * robot_radius_m - half_step * half_step));
+  }
+  bool robot_segment(Point2 a, Point2 b) const {
+    const double need = robot_radius_m - robot_tolerance_m();
+    return clearance.segment_clearance_m(a, b, need) >= need;
+  }
+  bool drivable_path(const std::vector<Point2>& path) const {
+    if (!polyline_on_cells(grid, regions.robot_region, path)) return false;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      if (!robot_segment(path[i - 1], path[i])) return false;
+    }
+    return true;
+  }
+  std::vector<Point2> pull_drivable(Point2 from, const std::vector<std::size_t>& cells, Point2 to) const {
+    std::vector<Point2> path = pull_string(grid, regions.robot_region, from, cells, to,
+                                           [&](Point2 a, Point2 b) { return robot_segment(a, b); });
+    return drivable_path(path) ? path : std::vector<Point2>{};
+  }
+
   GraphEdge make_edge(std::int32_t a, std::int32_t b, std::vector<Point2> path, bool drivable) const {
     GraphEdge e;
     e.u = NodeId(a);
@@ -393,9 +430,8 @@ struct Builder {
   }
 
   // One edge per touching pair of walkable cells, along the shortest
-  // walkable path between the two nodes. It is robot-passable when that path
-  // (or one at most half as long again inside the same two cells) stays on
-  // drivable cells.
+  // walkable path between the two nodes. It is robot-passable when that path,
+  // or a drivable one at most half as long again, stays on drivable cells.
   void connect(const GeodesicPartition& partition) {
     out.edges.clear();
     const auto& nearest = partition.nearest_node();
@@ -404,20 +440,23 @@ struct Builder {
       const Point2 pa = out.nodes[static_cast<std::size_t>(crossing.a)].position;
       const Point2 pb = out.nodes[static_cast<std::size_t>(crossing.b)].position;
       // The shortest walkable path, taut; drivable as it is, or on the
-      // drivable cells, or by a short detour inside the two cells.
+      // drivable cells, or by a short drivable detour (inside the ellipse of
+      // points whose distances to the two nodes add up to the limit).
       std::vector<Point2> walk = pull_string(grid, regions.region, pa, cells, pb);
       std::vector<Point2> path;
-      if (polyline_on_cells(grid, regions.robot_region, walk)) {
+      if (drivable_path(walk)) {
         path = walk;
       } else if (std::all_of(cells.begin(), cells.end(), [&](std::size_t c) { return regions.drivable(c); })) {
-        path = pull_string(grid, regions.robot_region, pa, cells, pb);
-      } else if (regions.drivable(cells.front()) && regions.drivable(cells.back())) {
-        const std::vector<std::size_t> detour = shortest_cell_path(grid, cells.front(), cells.back(), [&](std::size_t c) {
-          return regions.drivable(c) && (nearest[c] == crossing.a || nearest[c] == crossing.b);
-        });
+        path = pull_drivable(pa, cells, pb);
+      }
+      if (path.empty() && regions.drivable(cells.front()) && regions.drivable(cells.back())) {
         const double limit_m = 1.5 * cell_path_length_m(grid, cells) + 2.0 * grid.resolution_m;
+        const std::vector<std::size_t> detour = shortest_cell_path(grid, cells.front(), cells.back(), [&](std::size_t c) {
+          const Point2 p = centre(c);
+          return regions.drivable(c) && distance(p, pa) + distance(p, pb) <= limit_m;
+        });
         if (!detour.empty() && cell_path_length_m(grid, detour) <= limit_m) {
-          path = pull_string(grid, regions.robot_region, pa, detour, pb);
+          path = pull_drivable(pa, detour, pb);
           out.robot_detours += path.empty() ? 0 : 1;
         }
       }
@@ -426,7 +465,7 @@ struct Builder {
       if (path.empty()) continue;  // cannot happen: partition steps stay on walkable cells
       out.edges.push_back(make_edge(crossing.a, crossing.b, std::move(path), drivable));
     }
-    // Two destinations in one cell: the later owns the cell; the earlier is
+    // Two destinations in one cell: the earlier owns the cell; the later is
     // joined to it inside the cell.
     for (std::size_t k = 0; k < out.nodes.size(); ++k) {
       const std::int32_t owner = nearest[cell_of(out.nodes[k].position)];
@@ -460,18 +499,20 @@ struct Builder {
       if (e.robot_passable) parent[find(parent, e.u.index())] = find(parent, e.v.index());
     }
     GeodesicPartition robot(grid, regions.robot_region);
+    std::vector<std::pair<std::size_t, std::int32_t>> sources;
     for (std::size_t k = 0; k < n; ++k) {
-      if (drivable_node(k)) robot.add_source(cell_of(out.nodes[k].position), static_cast<std::int32_t>(k));
+      if (drivable_node(k)) sources.emplace_back(cell_of(out.nodes[k].position), static_cast<std::int32_t>(k));
     }
+    robot.add_sources(sources);
     std::vector<BoundaryCrossing> crossings = boundary_crossings(grid, robot);
     std::stable_sort(crossings.begin(), crossings.end(),
                      [](const BoundaryCrossing& l, const BoundaryCrossing& r) { return l.length_m < r.length_m; });
     for (const auto& crossing : crossings) {
       const auto a = static_cast<std::size_t>(crossing.a), b = static_cast<std::size_t>(crossing.b);
       if (find(parent, a) == find(parent, b)) continue;
-      std::vector<Point2> path = pull_string(grid, regions.robot_region, out.nodes[a].position,
-                                             crossing_cells(robot, crossing), out.nodes[b].position);
-      if (path.empty()) continue;  // cannot happen: partition steps stay on drivable cells
+      std::vector<Point2> path = pull_drivable(out.nodes[a].position, crossing_cells(robot, crossing),
+                                               out.nodes[b].position);
+      if (path.empty()) continue;  // grazes a corner: the next crossing may join the two
       GraphEdge e = make_edge(crossing.a, crossing.b, std::move(path), true);
       auto it = edge_of.find({crossing.a, crossing.b});
       if (it != edge_of.end()) {

@@ -64,6 +64,10 @@ bool body_fits_cell(const ClearanceField& clearance, int x, int y, double radius
   return clearance.cell_clearance_m(x, y) + 0.5 * g.resolution_m >= radius_m - 1e-6;
 }
 
+bool robot_fits_cell(const ClearanceField& clearance, int x, int y, double radius_m) {
+  return clearance.grid().is_free(x, y) && clearance.cell_clearance_m(x, y) >= radius_m - 1e-6;
+}
+
 WalkableRegions label_walkable_regions(const OccupancyGrid& grid, double human_radius_m, double robot_radius_m,
                                        double min_region_area_m2) {
   WalkableRegions out;
@@ -82,11 +86,14 @@ WalkableRegions label_walkable_regions(const OccupancyGrid& grid, double human_r
   }
   out.region = label_components(grid, walkable, min_cells, &out.region_cells, &out.dropped_regions,
                                 &out.dropped_region_cells);
+  // The robot is held to the exact clearance of the cell centre (to the
+  // nearest non-free cell's square, the map border included).
+  const ClearanceField exact(grid);
   std::vector<char> drivable(n, 0);
   for (int y = 0; y < grid.height_cells; ++y) {
     for (int x = 0; x < grid.width_cells; ++x) {
       const std::size_t c = grid.index(x, y);
-      drivable[c] = out.region[c] >= 0 && body_fits_cell(clearance, x, y, robot_radius_m);
+      drivable[c] = out.region[c] >= 0 && robot_fits_cell(exact, x, y, robot_radius_m);
     }
   }
   std::vector<std::int64_t> robot_sizes;

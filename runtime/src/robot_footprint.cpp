@@ -68,4 +68,9 @@ std::vector<Point2> RobotFootprint::placed(const Waypoint& pose) const {
   return out;
 }
 
+double inscribed_robot_radius_m(const RobotParameters& robot) {
+  const double inscribed = RobotFootprint::from_parameters(robot).inscribed_radius_m();
+  return inscribed > 0.0 ? inscribed : robot.radius_m;
+}
+
 }  // namespace foresight

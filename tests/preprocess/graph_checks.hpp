@@ -22,19 +22,22 @@
 
 namespace foresight::test {
 
-// 4-connected regions of the cells where a body of `radius_m` fits (centre
-// at least radius_m from every non-free cell's centre of the map, the
-// convention of docs/map-compiler.md), restricted to cells with
-// within[c] >= 0 when given; regions smaller than min_area_m2 get -1.
+// 4-connected regions of the cells where a body of `radius_m` fits,
+// restricted to cells with within[c] >= 0 when given; regions smaller than
+// min_area_m2 get -1. The conventions of docs/map-compiler.md: a person
+// (exact = false) fits where the cell centre is radius_m from every
+// non-free cell's centre of the map; the robot (exact = true) where it is
+// radius_m from every non-free cell's square, the map border included.
 inline std::vector<std::int32_t> fitting_regions(const CompiledMap& m, double radius_m, double min_area_m2,
-                                                 const std::vector<std::int32_t>* within = nullptr) {
+                                                 bool exact, const std::vector<std::int32_t>* within = nullptr) {
   const OccupancyGrid& g = m.grid;
-  const ClearanceField field(g, /*border_is_obstacle=*/false);
+  const ClearanceField field(g, /*border_is_obstacle=*/exact);
   std::vector<char> fits(g.cell_count(), 0);
   for (int y = 0; y < g.height_cells; ++y) {
     for (int x = 0; x < g.width_cells; ++x) {
       const std::size_t c = g.index(x, y);
-      fits[c] = g.is_free(x, y) && field.cell_clearance_m(x, y) + 0.5 * g.resolution_m >= radius_m - 1e-6 &&
+      const double slack = exact ? 0.0 : 0.5 * g.resolution_m;
+      fits[c] = g.is_free(x, y) && field.cell_clearance_m(x, y) + slack >= radius_m - 1e-6 &&
                 (!within || (*within)[c] >= 0);
     }
   }
@@ -66,13 +69,10 @@ inline std::vector<std::int32_t> fitting_regions(const CompiledMap& m, double ra
 }
 
 inline std::vector<std::int32_t> walkable_regions_of(const CompiledMap& m) {
-  return fitting_regions(m, m.parameters.human.radius_m, m.parameters.cleanup.min_region_area_m2);
+  return fitting_regions(m, m.parameters.human.radius_m, m.parameters.cleanup.min_region_area_m2, /*exact=*/false);
 }
 
-inline double robot_radius_of(const CompiledMap& m) {
-  const RobotFootprint f = RobotFootprint::from_parameters(m.parameters.robot);
-  return f.inscribed_radius_m() > 0.0 ? f.inscribed_radius_m() : m.parameters.robot.radius_m;
-}
+inline double robot_radius_of(const CompiledMap& m) { return inscribed_robot_radius_m(m.parameters.robot); }
 
 inline std::size_t cell_of(const CompiledMap& m, Point2 p) {
   return m.grid.index(m.grid.world_to_cell_x(p.x_m), m.grid.world_to_cell_y(p.y_m));
@@ -93,15 +93,24 @@ inline testing::AssertionResult nodes_on_walkable_cells(const CompiledMap& m) {
 }
 
 // Every edge has a path from u to v of its length; sampled every 1/8 cell
-// it stays on free cells where the person fits (robot-passable edges: where
-// the robot fits); no edge is too narrow for both.
+// it stays on free cells where the person fits; a robot-passable edge's
+// samples also lie on cells where the robot fits, and closer to an obstacle
+// than the robot's radius (exact distance) by at most the dip of a step
+// between neighbouring cell centres (docs/map-compiler.md); no edge is too
+// narrow for both.
 inline testing::AssertionResult edge_paths_follow_free_space(const CompiledMap& m) {
   const OccupancyGrid& g = m.grid;
-  const ClearanceField field(g, /*border_is_obstacle=*/false);
+  const ClearanceField field(g, /*border_is_obstacle=*/false), exact(g);
   const double human = m.parameters.human.radius_m, robot = robot_radius_of(m);
-  auto fits = [&](double x_m, double y_m, double radius_m) {
+  auto person_fits = [&](double x_m, double y_m) {
     const int x = g.world_to_cell_x(x_m), y = g.world_to_cell_y(y_m);
-    return g.is_free(x, y) && field.cell_clearance_m(x, y) + 0.5 * g.resolution_m >= radius_m - 1e-6;
+    return g.is_free(x, y) && field.cell_clearance_m(x, y) + 0.5 * g.resolution_m >= human - 1e-6;
+  };
+  auto robot_fits = [&](double x_m, double y_m) {
+    const int x = g.world_to_cell_x(x_m), y = g.world_to_cell_y(y_m);
+    const double dip = robot - std::sqrt(std::max(0.0, robot * robot - std::pow(0.8 * g.resolution_m, 2)));
+    return g.is_free(x, y) && exact.cell_clearance_m(x, y) >= robot - 1e-6 &&
+           exact.point_clearance_m({x_m, y_m}, robot) >= robot - dip - 1e-9;
   };
   for (std::size_t i = 0; i < m.edges.size(); ++i) {
     const GraphEdge& e = m.edges[i];
@@ -123,13 +132,13 @@ inline testing::AssertionResult edge_paths_follow_free_space(const CompiledMap& 
         // The end point exactly (a + (b - a) rounds, and a node may sit on a cell corner).
         const double x = s == samples ? b.x_m : a.x_m + t * (b.x_m - a.x_m);
         const double y = s == samples ? b.y_m : a.y_m + t * (b.y_m - a.y_m);
-        if (!fits(x, y, e.robot_passable ? std::max(robot, human) : human)) {
+        if (!person_fits(x, y) || (e.robot_passable && !robot_fits(x, y))) {
           const int cx = g.world_to_cell_x(x), cy = g.world_to_cell_y(y);
           return testing::AssertionFailure() << "edge " << i << (e.robot_passable ? " (robot)" : " (human-only)")
                                              << " leaves the cells where it fits at (" << x << ", " << y << "), cell ("
                                              << cx << ", " << cy << ")"
-                                             << (g.is_free(cx, cy) ? " free, clearance " : " not free")
-                                             << (g.is_free(cx, cy) ? std::to_string(field.cell_clearance_m(cx, cy)) : "");
+                                             << (g.is_free(cx, cy) ? " free, exact clearance " : " not free")
+                                             << (g.is_free(cx, cy) ? std::to_string(exact.point_clearance_m({x, y}, 1.0)) : "");
         }
       }
     }
@@ -187,7 +196,8 @@ inline testing::AssertionResult one_human_component_per_walkable_region(const Co
 
 inline testing::AssertionResult one_robot_component_per_robot_region(const CompiledMap& m) {
   const auto walkable = walkable_regions_of(m);
-  const auto robot = fitting_regions(m, robot_radius_of(m), m.parameters.cleanup.min_region_area_m2, &walkable);
+  const auto robot =
+      fitting_regions(m, robot_radius_of(m), m.parameters.cleanup.min_region_area_m2, /*exact=*/true, &walkable);
   return one_component_per_region(m, robot, [](const GraphEdge& e) { return e.robot_passable; }, "robot");
 }
 

@@ -6,6 +6,7 @@
 // corner. Each cell keeps its parent towards its node, so the shortest path
 // from any cell back to its node can be read off.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "foresight/runtime/occupancy_grid.hpp"
@@ -19,8 +20,12 @@ class GeodesicPartition {
   GeodesicPartition(const OccupancyGrid& grid, const std::vector<std::int32_t>& traversable);
 
   // Adds a source at `cell` labelled `node` and relaxes only cells it now
-  // reaches first. `cell` must be traversable.
+  // reaches first (ties keep the earlier node). `cell` must be traversable.
   void add_source(std::size_t cell, std::int32_t node);
+  // Many sources at once, as one multi-source Dijkstra (ties go to the
+  // smaller node id): the same partition as adding them one by one in
+  // ascending node order, without flooding cells a later source takes back.
+  void add_sources(const std::vector<std::pair<std::size_t, std::int32_t>>& cell_nodes);
 
   const std::vector<std::int32_t>& nearest_node() const { return nearest_; }
   const std::vector<float>& distance_m() const { return distance_m_; }
@@ -46,6 +51,10 @@ class GeodesicPartition {
   std::vector<std::int32_t> nearest_;
   std::vector<float> distance_m_;
   std::vector<std::int64_t> parent_;
+
+  struct Item;
+  template <typename Queue>
+  void run(Queue& queue);
 };
 
 }  // namespace foresight

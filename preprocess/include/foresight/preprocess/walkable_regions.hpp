@@ -3,10 +3,14 @@
 // "Walkable regions"). A free cell is walkable when its centre lies at least
 // the human radius from the centre of every non-free cell of the map (nav2's
 // inflation convention: a body centred anywhere in the cell fits to within
-// half a cell; the map border is no obstacle). Walkable regions are the 4-connected sets of walkable cells; those
-// smaller than cleanup.min_region_area_m2 are dropped (no nodes). Robot
-// regions are the same with the robot's inscribed radius, inside kept
-// walkable regions.
+// half a cell; the map border is no obstacle), a generous test so that no
+// passage a person can use is lost to the grid. Walkable regions are the
+// 4-connected sets of walkable cells; those smaller than
+// cleanup.min_region_area_m2 are dropped (no nodes). The robot is held to
+// the exact test: a cell is drivable when its centre is at least the robot's
+// (inscribed) radius from every non-free cell's square, the map border
+// included; robot regions are the 4-connected drivable cells of kept
+// walkable regions, dropped below the same area.
 #include <cstdint>
 #include <vector>
 
@@ -15,9 +19,13 @@
 
 namespace foresight {
 
-// Does a body of `radius_m` centred in cell (x, y) fit, by the convention
+// Does a person of `radius_m` centred in cell (x, y) fit, by the convention
 // above? `clearance` built with border_is_obstacle = false.
 bool body_fits_cell(const ClearanceField& clearance, int x, int y, double radius_m);
+
+// Does the robot of `radius_m` fit at the centre of cell (x, y)? `clearance`
+// built with border_is_obstacle = true.
+bool robot_fits_cell(const ClearanceField& clearance, int x, int y, double radius_m);
 
 struct WalkableRegions {
   std::vector<std::int32_t> region;        // per cell: kept walkable region id, -1 elsewhere

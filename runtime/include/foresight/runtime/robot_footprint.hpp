@@ -39,6 +39,11 @@ class RobotFootprint {
   double inscribed_m_ = 0.0;
 };
 
+// The radius the map compiler holds the robot to (robot regions, drivable
+// edges): the inscribed radius of the footprint, robot.radius_m for a
+// circle or for a polygon whose origin lies outside it. docs/map-compiler.md.
+double inscribed_robot_radius_m(const RobotParameters& robot);
+
 // Distance from p to the segment a-b.
 double point_segment_distance_m(Point2 p, Point2 a, Point2 b);
 // Even-odd point-in-polygon test.
