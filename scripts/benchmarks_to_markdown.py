@@ -375,10 +375,10 @@ def growth_area_section(runs, ctx):
                      fmt_time(r.seconds)] + stage_cells(r, names))
     return ["## Growth with map area", "",
             "The find1 grid tiled side by side into one building (a door "
-            f"{door_text(ctx)}is opened through each shared wall; *components* counts the free-space "
-            "components that carry graph nodes), compiled with default scenario parameters "
+            f"{door_text(ctx)}is opened through each shared wall; *walkable regions* counts the "
+            "connected areas where a person fits), compiled with default scenario parameters "
             "via `compile_map`. Stage columns in milliseconds.", "",
-            table(["tiles", "cells", "area m²", "free m²", "components", "nodes", "edges", "compile"] + names,
+            table(["tiles", "cells", "area m²", "free m²", "walkable regions", "nodes", "edges", "compile"] + names,
                   rows), "",
             exponent_line(ok, "cells", "cells"), "",
             exponent_line(ok, "nodes", "nodes")]

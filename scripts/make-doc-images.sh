@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates the pictures in docs/images from the shipped environments and
-# two real maps. Needs a built `foresight` (scripts/quickstart.sh builds it).
+# Regenerates the graph, visibility and route pictures in docs/images from
+# the shipped environments and two real maps. Needs a built `foresight` (scripts/quickstart.sh builds it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${BUILD_DIR:-build}/tools/foresight
@@ -11,6 +11,8 @@ for env in find1 find2 find3 follow known_a known_b; do
   "$bin" render "$tmp/$env.fsm" -o "docs/images/${env}_graph.png" -q
 done
 "$bin" render "$tmp/find1.fsm" -o docs/images/find1_node_visibility.png --node 23 -q
+"$bin" compile docs/images/route_find1_cart.yaml -o "$tmp/find1_cart.fsm" -q
+"$bin" route "$tmp/find1_cart.fsm" --from 4.5,2.5,0 --to 35.5,18 -o docs/images/route_find1_cart.png -q > /dev/null
 shared=../shared/maps
 if [ -d "$shared" ]; then
   "$bin" compile "$shared/intel_lab/intel.yaml" -o "$tmp/intel.fsm" -q

@@ -78,8 +78,8 @@ int run_search(const std::string& map_path, SelectorKind method, std::uint64_t s
                   decision.route.size(), decision.switched_to_greedy ? " (greedy)" : "");
     }
 
-    // Act: hand decision.waypoints (up to waypoints[stop]) to the navigation
-    // stack, or turn in place once when decision.rotate.
+    // Act: hand decision.path (the way to route[stop] along the edges' paths)
+    // to the navigation stack, or turn in place once when decision.rotate.
     world.step();  // simulation: the person and the obstacles move meanwhile
     if (!decision.rotate) {
       pose = drive_toward(pose, decision, map.parameters.robot.speed_mps * dt_s);  // simulation

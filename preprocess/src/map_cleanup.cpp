@@ -4,26 +4,23 @@
 #include <vector>
 
 namespace foresight {
+namespace {
 
-SpeckCleanup remove_specks(const OccupancyGrid& grid, double speck_area_m2) {
-  SpeckCleanup out;
-  out.skeleton_grid = grid;
-  const double cell_area = grid.resolution_m * grid.resolution_m;
-  if (!(speck_area_m2 > 0.0)) return out;
+// Visits every 8-connected blob of cells with member(state): the blob's
+// cells, whether it touches the map border, and whether any cell around it
+// (neither member nor outside the map) satisfies `breaks(state)`.
+template <typename Member, typename Breaks, typename Visit>
+void for_each_blob(const OccupancyGrid& grid, Member&& member, Breaks&& breaks, Visit&& visit) {
   const std::size_t n = grid.cell_count();
   std::vector<char> seen(n, 0);
-  std::vector<std::size_t> stack, blob;
+  std::vector<std::size_t> blob;
   for (std::size_t start = 0; start < n; ++start) {
-    if (seen[start] || grid.cells[start] == CellState::kFree) continue;
-    bool touches_border = false;
-    blob.clear();
+    if (seen[start] || !member(grid.cells[start])) continue;
+    bool touches_border = false, broken = false;
+    blob.assign(1, start);
     seen[start] = 1;
-    stack.push_back(start);
-    while (!stack.empty()) {
-      const std::size_t c = stack.back();
-      stack.pop_back();
-      blob.push_back(c);
-      const int x = static_cast<int>(c % grid.width_cells), y = static_cast<int>(c / grid.width_cells);
+    for (std::size_t i = 0; i < blob.size(); ++i) {
+      const int x = static_cast<int>(blob[i] % grid.width_cells), y = static_cast<int>(blob[i] / grid.width_cells);
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           if (!dx && !dy) continue;
@@ -32,17 +29,35 @@ SpeckCleanup remove_specks(const OccupancyGrid& grid, double speck_area_m2) {
             continue;
           }
           const std::size_t m = grid.index(x + dx, y + dy);
-          if (seen[m] || grid.cells[m] == CellState::kFree) continue;
+          if (!member(grid.cells[m])) {
+            broken = broken || breaks(grid.cells[m]);
+            continue;
+          }
+          if (seen[m]) continue;
           seen[m] = 1;
-          stack.push_back(m);
+          blob.push_back(m);
         }
       }
     }
-    if (touches_border || static_cast<double>(blob.size()) * cell_area >= speck_area_m2) continue;
-    ++out.specks;
-    out.speck_cells += static_cast<std::int64_t>(blob.size());
-    for (std::size_t c : blob) out.skeleton_grid.cells[c] = CellState::kFree;
+    visit(blob, touches_border, broken);
   }
+}
+
+}  // namespace
+
+SpeckCleanup remove_specks(const OccupancyGrid& grid, double speck_area_m2) {
+  SpeckCleanup out;
+  out.skeleton_grid = grid;
+  if (!(speck_area_m2 > 0.0)) return out;
+  const double cell_area = grid.resolution_m * grid.resolution_m;
+  for_each_blob(
+      grid, [](CellState s) { return s != CellState::kFree; }, [](CellState) { return false; },
+      [&](const std::vector<std::size_t>& blob, bool touches_border, bool) {
+        if (touches_border || static_cast<double>(blob.size()) * cell_area >= speck_area_m2) return;
+        ++out.specks;
+        out.speck_cells += static_cast<std::int64_t>(blob.size());
+        for (std::size_t c : blob) out.skeleton_grid.cells[c] = CellState::kFree;
+      });
   return out;
 }
 
@@ -50,37 +65,21 @@ UnknownCleanup apply_unknown_policy(OccupancyGrid& grid, const MapCleanupParamet
   UnknownCleanup out;
   const double cell_area = grid.resolution_m * grid.resolution_m;
   if (cleanup.unknown_speck_area_m2 > 0.0) {
-    const std::size_t n = grid.cell_count();
-    std::vector<char> seen(n, 0);
-    std::vector<std::size_t> blob;
-    for (std::size_t start = 0; start < n; ++start) {
-      if (seen[start] || grid.cells[start] != CellState::kUnknown) continue;
-      bool enclosed = true;  // by free cells only, inside the map
-      blob.assign(1, start);
-      seen[start] = 1;
-      for (std::size_t i = 0; i < blob.size(); ++i) {
-        const int x = static_cast<int>(blob[i] % grid.width_cells), y = static_cast<int>(blob[i] / grid.width_cells);
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            if (!dx && !dy) continue;
-            if (!grid.in_bounds(x + dx, y + dy)) {
-              enclosed = false;
-              continue;
-            }
-            const std::size_t m = grid.index(x + dx, y + dy);
-            if (grid.cells[m] == CellState::kOccupied) enclosed = false;
-            if (grid.cells[m] == CellState::kUnknown && !seen[m]) {
-              seen[m] = 1;
-              blob.push_back(m);
-            }
+    std::vector<std::size_t> filled;
+    // Enclosed by free cells only (an occupied neighbour makes it part of a wall), inside the map.
+    for_each_blob(
+        grid, [](CellState s) { return s == CellState::kUnknown; },
+        [](CellState s) { return s == CellState::kOccupied; },
+        [&](const std::vector<std::size_t>& blob, bool touches_border, bool touches_occupied) {
+          if (touches_border || touches_occupied ||
+              static_cast<double>(blob.size()) * cell_area >= cleanup.unknown_speck_area_m2) {
+            return;
           }
-        }
-      }
-      if (!enclosed || static_cast<double>(blob.size()) * cell_area >= cleanup.unknown_speck_area_m2) continue;
-      ++out.specks;
-      out.cells_made_free += static_cast<std::int64_t>(blob.size());
-      for (std::size_t c : blob) grid.cells[c] = CellState::kFree;
-    }
+          ++out.specks;
+          filled.insert(filled.end(), blob.begin(), blob.end());
+        });
+    out.cells_made_free += static_cast<std::int64_t>(filled.size());
+    for (std::size_t c : filled) grid.cells[c] = CellState::kFree;
   }
   if (cleanup.unknown_is_free) {
     for (auto& c : grid.cells) {
