@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/map_summary.hpp"
 #include "grid_builder.hpp"
 #include "test_paths.hpp"
 
@@ -137,6 +138,39 @@ TEST(CompileMap, MapWithoutFreeSpaceIsAnInputError) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "image");
+  }
+}
+
+TEST(CompileMap, DestinationAgainstAWallMovesOntoAWalkableCell) {
+  // A 4 x 3 m room at 0.05 m; "desk" 5 cm from the wall, where no person's
+  // centre fits, moves onto the nearest walkable cell (about 0.2 m out).
+  MapBuilder b(5.0, 4.0, 0.05);
+  b.carve(0.5, 0.5, 4.5, 3.5);
+  Scenario s;
+  s.destinations = {{"desk", {0.55, 2.0}}, {"door", {3.0, 2.0}}};
+  const CompiledMap m = compile(b.map, s);
+  const Point2 desk = m.nodes[m.destinations[0].node.index()].position;
+  EXPECT_GT(desk.x_m, 0.6);
+  EXPECT_LT(desk.x_m, 0.9);
+  EXPECT_NEAR(desk.y_m, 2.0, 0.1);
+  EXPECT_DOUBLE_EQ(m.nodes[m.destinations[1].node.index()].position.x_m, 3.0) << "a walkable one stays put";
+  EXPECT_EQ(manifest_value(m, "quality.cleanup.destinations_moved"), "1");
+}
+
+TEST(CompileMap, DestinationDeepInANicheNoOneFitsIsAnInputError) {
+  // A 0.3 m wide, 2 m deep niche off a room: no person fits there, and no
+  // walkable cell is within 1 m of its end.
+  MapBuilder b(6.0, 5.0, 0.05);
+  b.carve(0.5, 0.5, 3.5, 4.5).carve(3.4, 2.35, 5.5, 2.65);
+  Scenario s;
+  s.source_path = "niche.yaml";
+  s.destinations = {{"desk", {2.0, 2.5}}, {"niche", {5.3, 2.5}}};
+  try {
+    compile(b.map, s);
+    FAIL() << "accepted a destination no person can stand at";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "destinations[1] (niche)");
+    EXPECT_NE(std::string(e.what()).find("does not fit"), std::string::npos) << e.what();
   }
 }
 

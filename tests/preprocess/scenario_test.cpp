@@ -144,6 +144,28 @@ TEST(Scenario, FootprintAsNav2String) {
   EXPECT_DOUBLE_EQ(s.parameters.robot.footprint[2][1], -0.2);
 }
 
+TEST(Scenario, CleanupIsReadAndItsUnknownHolesDefaultByMapType) {
+  const std::string dir = test::make_temp_dir("scenario-cleanup");
+  const std::string given = dir + "/given.yaml", ros = dir + "/ros.yaml";
+  std::ofstream(given) << "map: " << test::fixtures_dir() << "/maps/grey_p5.yaml\n"
+                       << "cleanup: {speck_area_m2: 0.02, min_region_area_m2: 2, unknown_speck_area_m2: 0.5, "
+                          "unknown: free}\n";
+  std::ofstream(ros) << "map: " << test::fixtures_dir() << "/maps/grey_p5.yaml\n";
+  const Scenario s = load_scenario(given);
+  EXPECT_DOUBLE_EQ(s.parameters.cleanup.speck_area_m2, 0.02);
+  EXPECT_DOUBLE_EQ(s.parameters.cleanup.min_region_area_m2, 2.0);
+  EXPECT_DOUBLE_EQ(s.parameters.cleanup.unknown_speck_area_m2, 0.5);
+  EXPECT_TRUE(s.parameters.cleanup.unknown_is_free);
+  const Scenario d = load_scenario(ros);
+  EXPECT_DOUBLE_EQ(d.parameters.cleanup.unknown_speck_area_m2, 0.0) << "a ROS map keeps its unknown cells";
+  EXPECT_FALSE(d.parameters.cleanup.unknown_is_free);
+  EXPECT_DOUBLE_EQ(default_scenario("x/building.bt").parameters.cleanup.unknown_speck_area_m2,
+                   kUnknownSpeckAreaOctomapM2);
+  EXPECT_DOUBLE_EQ(default_scenario("x/building.OT").parameters.cleanup.unknown_speck_area_m2,
+                   kUnknownSpeckAreaOctomapM2);
+  EXPECT_DOUBLE_EQ(default_scenario("x/map.yaml").parameters.cleanup.unknown_speck_area_m2, 0.0);
+}
+
 TEST(Scenario, DefaultScenarioForABareMap) {
   const Scenario s = default_scenario("data/x/map.yaml");
   EXPECT_EQ(s.map_path, "data/x/map.yaml");
@@ -354,6 +376,12 @@ const RuleCase kRuleCases[] = {
      "paths: [{from: a, to: b, points: [[1, 1], [2, x]]}]\n",
      "paths[0].points[1][1]", "must be a number"},
     {"robot: {radius_m: 0.3}\nrobot: {radius_m: 0.4}\n", "robot", "duplicate key"},
+    {"cleanup: {speck_area_m2: -0.1}\n", "cleanup.speck_area_m2", "must be >= 0"},
+    {"cleanup: {min_region_area_m2: x}\n", "cleanup.min_region_area_m2", "must be a number"},
+    {"cleanup: {unknown_speck_area_m2: -1}\n", "cleanup.unknown_speck_area_m2", "must be >= 0"},
+    {"cleanup: {unknown: maybe}\n", "cleanup.unknown", "must be 'obstacle' or 'free'"},
+    {"cleanup: {specks: 1}\n", "cleanup.specks", "unknown key"},
+    {"cleanup: 3\n", "cleanup", "must be a mapping"},
 };
 
 std::string rule_name(const ::testing::TestParamInfo<RuleCase>& info) {
