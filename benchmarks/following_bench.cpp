@@ -49,6 +49,7 @@ void BM_FollowTrainOneTable(benchmark::State& state) {
   for (const PersonTrajectory& t : d.trajectories)
     if (t.from_destination == office) office_only.push_back(t);
   FollowTrainingOptions options;  // 4000 episodes, 200 particles
+  options.variant = FollowVariant::named("default");
   options.threads = 1;
   NullProgress quiet;
   for (auto _ : state) {
@@ -57,16 +58,24 @@ void BM_FollowTrainOneTable(benchmark::State& state) {
   }
   state.counters["target_s"] = 10.0;
   state.counters["episodes"] = options.sarsa.max_episodes;
-  state.SetLabel("train one Q-table (office start, data/follow, 4000 episodes, 200 particles, one thread)");
+  state.SetLabel("train one Q-table (office start, data/follow, default variant '" + options.variant.name +
+                 "', 4000 episodes, 200 particles, one thread)");
 }
 
 void BM_FollowDecision(benchmark::State& state) {
   const FollowData& d = data();
   const FollowActionSpace space(d.map);
+  // The default variant's layout and rule: the guard, the fallback (visit
+  // counts), the heuristic prior.
+  const FollowVariant variant = FollowVariant::named("default");
+  const FollowStates states(space, variant.seen_in_state);
   QTableFile tables;
-  tables.tables.push_back({"office", QTable(space.action_counts(), 0.0)});
+  tables.manifest = variant.to_manifest();
+  tables.manifest["graph_fingerprint"] = follow_graph_fingerprint(d.map);
+  tables.tables.push_back({"office", QTable(states.action_counts(), 0.0)});
+  tables.tables.push_back({visits_table_name("office"), QTable(states.action_counts(), 10.0)});
   FollowSessionOptions options;  // 1000 particles, i = 3
-  FollowSession session(d.map, tables, options);
+  FollowSession session = FollowSession::create(d.map, tables, options);
   const PersonTrajectory* walk = nullptr;
   for (const PersonTrajectory& t : d.trajectories)
     if (t.from_destination == destination(d.map, "office") && t.route == 1) walk = &t;  // office -> printer
@@ -85,12 +94,17 @@ void BM_FollowDecision(benchmark::State& state) {
     // The robot trails one sample behind; every third step the person is not seen.
     const Point2 robot = walk->position_at(std::max<std::int64_t>(0, step - 1));
     const std::optional<Point2> seen = step % 3 == 2 ? std::nullopt : std::optional<Point2>(person);
-    benchmark::DoNotOptimize(session.step({robot.x_m, robot.y_m, 0.0}, seen).goal_node);
+    FollowObservation o;
+    o.pose = {robot.x_m, robot.y_m, 0.0};
+    o.elapsed_s = static_cast<double>(step) * session.step_seconds();
+    o.person = seen;
+    benchmark::DoNotOptimize(session.update(o).goal_node);
     ++step;
   }
   state.counters["target_s"] = 500e-6;
   state.counters["particles"] = static_cast<double>(options.filter.particle_count);
-  state.SetLabel("FollowSession::step on data/follow: filter predict + update + 3-step prediction, 1000 particles");
+  state.SetLabel("FollowSession::update on data/follow: filter predict + update + 3-step prediction, 1000 particles, "
+                 "default variant's rule");
 }
 
 BENCHMARK(BM_FollowTrainOneTable)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);

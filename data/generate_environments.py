@@ -672,6 +672,13 @@ def index_readme(envs, facts):
         lines.append("| [%s](%s/) | %s | %s | %s × %s | %s | %d × %d | %d | %s |"
                      % (env.name, env.name, env.title, env.figure, num(env.plan.width_m), num(env.plan.height_m),
                         num(env.plan.res), env.plan.nx, env.plan.ny, len(env.scenario["destinations"]), passage))
+    validation = [env.name for env in envs if env.figure == VALIDATION_FIGURE]
+    if validation:
+        lines += ["", "%s are validation floors for following (chapter 5): built with the same rules and parameters"
+                  % ", ".join("`%s`" % n for n in validation),
+                  "as `follow`, but with their own layouts, to check that a following policy generalises. Nothing",
+                  "is tuned or chosen on them (no learning parameter, default or heuristic), and they ship no",
+                  "trajectory file (`foresight follow-trajectories` generates one from the typical paths)."]
     lines += ["", "All files are generated: regenerate with `python3 data/generate_environments.py`.",
               "The script checks every map before writing it (connected free space, wall border, destinations",
               ">= 0.5 m from walls, typical paths in free space >= 0.25 m from walls, openings wide enough for",
@@ -881,6 +888,338 @@ def follow():
                       "simulated trajectory is one route."])
 
 
+VALIDATION_FIGURE = "none (validation floor for Ch. 5, built like Sec. 5.5.1; not used to choose any default)"
+
+VALIDATION_NOTE = ("Validation floor for following (chapter 5), built with the same rules, parameters and checks as "
+                   "`data/follow` but with its own layout. It exists to check that a following policy generalises: "
+                   "nothing (learning parameters, defaults, heuristics) may be tuned or chosen on it.")
+
+FOLLOW_NOTES = ["No trajectory file is shipped: `foresight follow-trajectories` generates one from the typical "
+                "paths (the person model), and `follow-train` / `follow-bench` read it with `--trajectories`.",
+                "Section 5.5 uses no dynamic obstacles, hence `count: [0, 0]`; `visits: 1` because each simulated "
+                "trajectory is one route."]
+
+
+def follow_b():
+    p = Plan(41.0, 20.5, 0.25, min_gap_m=1.0, solid_m=0.5)
+    # An L-shaped 2 m corridor: west-east along y 8..10, then north along x 27..29
+    # to the north wall. Rooms on both sides of both legs.
+    p.room(0.5, 8.0, 29.0, 10.0)                 # west-east leg; west end: reception
+    p.room(27.0, 10.0, 29.0, 20.0)               # south-north leg, to the north wall
+    # south of the west-east leg (y 0.5 .. 7.75)
+    p.room(0.5, 0.5, 8.0, 7.75)                  # canteen
+    p.door(5.0, 7.75, 6.25, 8.0)
+    p.block(0.5, 1.5, 1.25, 5.5)                 # counter on the west wall
+    p.block(2.5, 2.5, 6.0, 3.25)                 # table
+    p.room(8.25, 0.5, 19.0, 7.75)                # open-plan office, two doors
+    p.door(9.5, 7.75, 10.75, 8.0)                # west door
+    p.door(16.5, 7.75, 17.75, 8.0)               # east door
+    p.block(10.0, 2.0, 17.5, 2.75)               # desk rows
+    p.block(10.0, 4.5, 17.5, 5.25)
+    p.room(19.25, 0.5, 29.0, 7.75)               # store
+    p.door(21.0, 7.75, 22.25, 8.0)
+    p.block(25.5, 2.0, 26.0, 6.0)                # shelves
+    p.block(27.0, 2.0, 27.5, 6.0)
+    # east of the south-north leg (x 29.25 .. 40.5)
+    p.room(29.25, 0.5, 40.5, 11.0)               # workshop, door at the corner of the L
+    p.door(29.0, 8.25, 29.25, 9.75)
+    p.block(32.0, 3.0, 38.0, 4.5)                # workbench
+    p.room(29.25, 11.25, 40.5, 20.0)             # lab
+    p.door(29.0, 16.0, 29.25, 17.25)
+    p.block(31.5, 12.75, 39.0, 13.5)             # lab benches
+    p.block(31.5, 18.0, 39.0, 18.75)
+    # north of the west-east leg, west of the south-north leg (y 10.25 .. 20.0)
+    p.room(0.5, 10.25, 8.5, 20.0)                # meeting room
+    p.door(3.0, 10.0, 4.25, 10.25)
+    p.block(2.5, 14.0, 6.5, 16.0)                # meeting table
+    p.room(8.75, 10.25, 17.75, 20.0)             # office (the person's desk)
+    p.door(12.0, 10.0, 13.25, 10.25)
+    p.block(10.0, 17.5, 16.5, 18.25)             # desk row
+    # x 18..26.75, y 10..12.5: solid service strip (shafts, stores) under the
+    # library, with the narrow service passage from the corridor
+    p.room(18.0, 12.5, 26.75, 20.0)              # library, door on the south-north leg
+    p.door(26.75, 18.0, 27.0, 19.25)
+    p.block(19.5, 14.0, 20.0, 18.5)              # shelves
+    p.block(24.0, 14.0, 24.5, 18.5)
+    p.human_passage(22.0, 10.0, 22.5, 12.5)
+    p.finish()
+
+    sc = large_parameters(visits=1, obstacles=(0, 0))
+    sc["destinations"] = [
+        dest("reception", 1.5, 9.0, "west end of the west-east corridor"),
+        dest("canteen", 4.0, 5.5, "canteen, south-west"),
+        dest("office", 13.0, 15.0, "office, north of the west-east corridor"),
+        dest("library", 22.5, 16.0, "library in the inner corner of the L (door on the south-north corridor)"),
+        dest("lab", 35.75, 15.75, "lab, east of the south-north corridor"),
+        dest("workshop", 35.0, 7.0, "workshop, south-east, door at the corner of the L"),
+        dest("store", 24.0, 4.0, "store, south of the corridor"),
+    ]
+    sc["transitions"] = {
+        "reception": {"office": 0.4, "lab": 0.3, "workshop": 0.3},
+        "office": {"library": 0.5, "canteen": 0.5},
+        "lab": {"canteen": 1.0},
+        "workshop": {"reception": 1.0},
+        "canteen": {"store": 1.0},
+    }
+    yc, xl = 9.0, 28.0  # corridor centre lines
+    office_door, canteen_door, store_door = 12.625, 5.625, 21.625
+    sc["paths"] = [
+        {"from": "reception", "to": "office", "weight": 1.0,
+         "note": "shortest",
+         "points": [[1.5, yc], [office_door, yc], [office_door, 11.0], [13.0, 15.0]]},
+        {"from": "reception", "to": "lab", "weight": 1.0,
+         "note": "shortest: along the west-east corridor, then north (shares its start with path 3)",
+         "points": [[1.5, yc], [xl, yc], [xl, 16.625], [30.0, 16.625], [35.75, 15.75]]},
+        {"from": "reception", "to": "workshop", "weight": 1.0,
+         "note": "shortest: straight on at the corner of the L (splits from path 2 there)",
+         "points": [[1.5, yc], [30.0, yc], [35.0, 7.0]]},
+        {"from": "office", "to": "library", "weight": 1.0,
+         "note": "shortest for the person, through the human-only passage",
+         "points": [[13.0, 15.0], [office_door, 11.0], [office_door, yc], [22.25, yc], [22.25, 13.0], [22.5, 16.0]]},
+        {"from": "office", "to": "canteen", "weight": 1.0,
+         "note": "shortest (shares its start with path 4, then turns west)",
+         "points": [[13.0, 15.0], [office_door, 11.0], [office_door, yc], [canteen_door, yc], [canteen_door, 7.0],
+                    [4.0, 5.5]]},
+        {"from": "lab", "to": "canteen", "weight": 1.0,
+         "note": "detour: through the open-plan office, in by its east door and out by its west door",
+         "points": [[35.75, 15.75], [30.0, 16.625], [xl, 16.625], [xl, yc], [17.125, yc], [17.125, 6.5],
+                    [10.125, 6.5], [10.125, yc], [canteen_door, yc], [canteen_door, 7.0], [4.0, 5.5]]},
+        {"from": "workshop", "to": "reception", "weight": 1.0,
+         "note": "shortest",
+         "points": [[35.0, 7.0], [30.0, yc], [1.5, yc]]},
+        {"from": "canteen", "to": "store", "weight": 1.0,
+         "note": "shortest",
+         "points": [[4.0, 5.5], [canteen_door, 7.0], [canteen_door, yc], [store_door, yc], [store_door, 7.0],
+                    [24.0, 4.0]]},
+    ]
+    return Env("follow_b", "validation floor for following: L-shaped corridor", VALIDATION_FIGURE,
+               VALIDATION_NOTE + " An L-shaped 2 m corridor runs from the reception at the west end eastwards "
+               "(y 8–10 m) and turns north at x 27–29 m up to the north wall. South of it lie the canteen, an "
+               "open-plan office with two doors (at room level the one loop) and a store; east of the north leg a workshop "
+               "(door at the corner of the L) and a lab; north of the west leg a meeting room, an office and, in "
+               "the inner corner of the L, the library, whose door is on the north leg near its end. A solid "
+               "2.5 m service strip under the library carries the narrow service passage from the corridor into "
+               "the library. Doors are 1.25 m (1.5 m at the workshop), walls 0.25 m (outer walls 0.5 m); "
+               "furniture stands free in most rooms. Eight typical routes: six shortest, one detour, one through "
+               "the human-only passage.",
+               p, sc,
+               passage_text="A 0.5 m × 2.5 m service passage through the solid strip under the library, from "
+                            "the west-east corridor (south) into the library (north).",
+               notes=["Transitions follow the eight routes (one route per pair); destinations without a row "
+                      "(library, store) default to uniform transitions with generated paths."] + FOLLOW_NOTES)
+
+
+def follow_c():
+    p = Plan(40.0, 20.0, 0.25, min_gap_m=1.0, solid_m=0.5)
+    # A T-shaped 2 m corridor: the main corridor along the south facade (rooms on
+    # its north side only) and a stem north from its middle to the north wall.
+    p.room(0.5, 0.5, 39.5, 2.5)                  # main corridor; west end: reception
+    p.room(19.0, 2.5, 21.0, 19.5)                # stem
+    # west wing (x 0.5 .. 18.75)
+    p.room(0.5, 2.75, 9.0, 10.0)                 # kitchen
+    p.door(6.0, 2.5, 7.25, 2.75)
+    p.block(0.5, 4.0, 1.25, 8.5)                 # counter on the west wall
+    p.block(5.75, 5.0, 7.75, 6.5)                # table
+    p.room(9.25, 2.75, 18.75, 10.0)              # office
+    p.door(14.0, 2.5, 15.25, 2.75)
+    p.block(10.5, 5.0, 13.0, 6.0)                # desks
+    p.block(15.0, 5.0, 17.5, 6.0)
+    # y 10 .. 12: solid archive band (compact shelving, shafts) with the narrow passage
+    p.human_passage(4.0, 10.0, 4.5, 12.0)
+    p.room(0.5, 12.0, 18.75, 19.5)               # studio, door on the stem only
+    p.door(18.75, 16.0, 19.0, 17.25)
+    p.block(9.0, 12.0, 9.25, 16.5)               # partition wall from the south wall
+    p.block(13.0, 14.0, 15.0, 15.0)              # work table
+    # east wing (x 21.25 .. 39.5)
+    p.room(21.25, 2.75, 30.0, 11.0)              # lab, doors onto the main corridor and the stem
+    p.door(23.0, 2.5, 24.25, 2.75)
+    p.door(21.0, 8.0, 21.25, 9.25)
+    p.block(24.5, 5.0, 28.5, 6.0)                # lab bench
+    p.room(30.25, 2.75, 39.5, 11.0)              # copy room
+    p.door(32.0, 2.5, 33.25, 2.75)
+    p.block(37.5, 6.0, 39.5, 9.0)                # printers
+    p.room(21.25, 11.25, 39.5, 19.5)             # meeting room
+    p.door(21.0, 14.5, 21.25, 15.75)
+    p.block(27.0, 14.0, 34.0, 16.5)              # conference table
+    p.finish()
+
+    sc = large_parameters(visits=1, obstacles=(0, 0))
+    sc["destinations"] = [
+        dest("reception", 2.0, 1.5, "west end of the main corridor"),
+        dest("kitchen", 3.25, 6.0, "kitchen, west wing"),
+        dest("office", 14.0, 8.0, "office, west wing"),
+        dest("studio", 4.5, 15.5, "studio, north-west (door on the stem, behind a partition)"),
+        dest("lab", 26.5, 8.5, "lab, east wing (two doors)"),
+        dest("copy", 34.5, 7.0, "copy room, east wing"),
+        dest("meeting", 25.0, 15.25, "meeting room, north-east"),
+    ]
+    sc["transitions"] = {
+        "reception": {"meeting": 0.5, "copy": 0.5},
+        "kitchen": {"studio": 1.0},
+        "studio": {"copy": 1.0},
+        "meeting": {"reception": 1.0},
+        "copy": {"office": 1.0},
+        "lab": {"kitchen": 1.0},
+    }
+    yc, xs = 1.5, 20.0  # corridor centre lines
+    kitchen_door, office_door, lab_door, copy_door = 6.625, 14.625, 23.625, 32.625
+    sc["paths"] = [
+        {"from": "reception", "to": "meeting", "weight": 1.0,
+         "note": "shortest: along the main corridor, up the stem (shares its start with path 2)",
+         "points": [[2.0, yc], [xs, yc], [xs, 15.125], [22.0, 15.125], [25.0, 15.25]]},
+        {"from": "reception", "to": "copy", "weight": 1.0,
+         "note": "shortest: straight on past the stem (splits from path 1 there)",
+         "points": [[2.0, yc], [copy_door, yc], [copy_door, 3.5], [34.5, 7.0]]},
+        {"from": "kitchen", "to": "studio", "weight": 1.0,
+         "note": "shortest for the person, through the human-only passage",
+         "points": [[3.25, 6.0], [4.25, 9.0], [4.25, 13.0], [4.5, 15.5]]},
+        {"from": "studio", "to": "copy", "weight": 1.0,
+         "note": "shortest: round the partition, down the stem, along the main corridor",
+         "points": [[4.5, 15.5], [9.125, 18.0], [17.5, 16.625], [xs, 16.625], [xs, yc], [copy_door, yc],
+                    [copy_door, 3.5], [34.5, 7.0]]},
+        {"from": "meeting", "to": "reception", "weight": 1.0,
+         "note": "detour: through the lab, in by its stem door and out by its corridor door",
+         "points": [[25.0, 15.25], [22.0, 15.125], [xs, 15.125], [xs, 8.625], [22.5, 8.625], [lab_door, 4.0],
+                    [lab_door, yc], [2.0, yc]]},
+        {"from": "copy", "to": "office", "weight": 1.0,
+         "note": "shortest",
+         "points": [[34.5, 7.0], [copy_door, 3.5], [copy_door, yc], [office_door, yc], [office_door, 3.5],
+                    [14.0, 8.0]]},
+        {"from": "lab", "to": "kitchen", "weight": 1.0,
+         "note": "shortest",
+         "points": [[26.5, 8.5], [23.75, 7.5], [lab_door, 4.0], [lab_door, yc], [kitchen_door, yc],
+                    [kitchen_door, 3.5], [3.25, 6.0]]},
+    ]
+    return Env("follow_c", "validation floor for following: T-shaped corridor", VALIDATION_FIGURE,
+               VALIDATION_NOTE + " A T-shaped 2 m corridor: the main corridor runs along the south facade "
+               "(rooms on its north side only) and a stem leaves its middle (x 19–21 m) northwards to the north "
+               "wall. West of the stem lie the kitchen and an office on the main corridor and, behind a solid "
+               "2 m archive band, a studio whose only door is on the stem, half divided by a partition "
+               "wall; east of the stem a lab with doors onto both corridors (at room level the one loop), a copy room and a "
+               "meeting room. The narrow passage through the archive band links the kitchen and the studio. "
+               "Doors are 1.25 m, walls 0.25 m (outer walls 0.5 m). Seven typical routes: five shortest, one "
+               "detour, one through the human-only passage.",
+               p, sc,
+               passage_text="A 0.5 m × 2 m passage through the archive band, from the kitchen (south) to the "
+                            "studio (north).",
+               notes=["Transitions follow the seven routes (one route per pair); the office, which has no row, "
+                      "defaults to uniform transitions with generated paths."] + FOLLOW_NOTES)
+
+
+def follow_d():
+    p = Plan(42.0, 20.0, 0.25, min_gap_m=1.0, solid_m=0.5)
+    # A 2 m ring corridor (x 8..34, y 5..15) round a core of two rooms; rooms
+    # outside the ring on all four sides.
+    p.room(8.0, 5.0, 34.0, 7.0)                  # south leg
+    p.room(8.0, 13.0, 34.0, 15.0)                # north leg
+    p.room(8.0, 7.0, 10.0, 13.0)                 # west leg
+    p.room(32.0, 7.0, 34.0, 13.0)                # east leg
+    # core (y 7.25 .. 12.75)
+    p.room(10.25, 7.25, 20.75, 12.75)            # seminar room
+    p.door(14.0, 12.75, 15.25, 13.0)
+    p.block(12.5, 9.25, 18.5, 10.75)             # seminar table
+    p.room(21.0, 7.25, 31.75, 12.75)             # canteen, a through-room between the legs
+    p.door(25.0, 12.75, 26.25, 13.0)
+    p.door(25.0, 7.0, 26.25, 7.25)
+    p.block(22.5, 9.5, 24.0, 10.5)               # tables
+    p.block(27.5, 9.5, 29.0, 10.5)
+    # west: the lobby, the full height of the floor
+    p.room(0.5, 0.5, 7.75, 19.5)                 # lobby
+    p.door(7.75, 9.0, 8.0, 11.0)
+    p.block(3.0, 12.5, 6.0, 13.25)               # reception desk
+    # north (y 15.25 .. 19.5)
+    p.room(8.0, 15.25, 20.0, 19.5)               # office
+    p.door(13.0, 15.0, 14.25, 15.25)
+    p.block(9.5, 17.0, 12.5, 17.75)              # desks
+    p.block(15.0, 17.0, 18.5, 17.75)
+    p.room(20.25, 15.25, 34.0, 19.5)             # studio
+    p.door(28.0, 15.0, 29.25, 15.25)
+    p.block(22.0, 17.0, 26.0, 18.0)              # drawing table
+    # east (x 34.25 .. 41.5)
+    p.room(34.25, 9.25, 41.5, 19.5)              # lab
+    p.door(34.0, 11.0, 34.25, 12.25)
+    p.block(36.5, 12.0, 37.0, 17.5)              # shelves
+    p.room(34.25, 0.5, 41.5, 9.0)                # workshop
+    p.door(34.0, 7.25, 34.25, 8.75)
+    p.block(37.0, 4.0, 40.0, 5.5)                # workbench
+    # south (y 0.5 .. 4.75)
+    p.room(8.0, 0.5, 20.0, 4.75)                 # store
+    p.door(11.5, 4.75, 12.75, 5.0)
+    p.block(14.0, 1.5, 18.5, 2.0)                # shelves
+    p.room(20.25, 0.5, 31.75, 4.75)              # kitchen
+    p.door(22.0, 4.75, 23.25, 5.0)
+    p.block(24.0, 0.5, 29.0, 1.25)               # counter on the south wall
+    # x 31.75 .. 34.25: solid plant room with the narrow service passage
+    p.human_passage(31.75, 2.0, 34.25, 2.5)
+    p.finish()
+
+    sc = large_parameters(visits=1, obstacles=(0, 0))
+    sc["destinations"] = [
+        dest("lobby", 4.0, 10.0, "lobby, west of the ring"),
+        dest("office", 13.75, 17.5, "office, north-west"),
+        dest("studio", 30.0, 17.5, "studio, north-east"),
+        dest("seminar", 15.5, 11.75, "seminar room, inside the ring"),
+        dest("kitchen", 27.0, 3.0, "kitchen, south"),
+        dest("workshop", 37.5, 7.0, "workshop, south-east"),
+        dest("store", 10.5, 2.5, "store, south-west"),
+    ]
+    sc["transitions"] = {
+        "lobby": {"studio": 0.5, "workshop": 0.5},
+        "kitchen": {"workshop": 1.0},
+        "office": {"kitchen": 1.0},
+        "studio": {"seminar": 1.0},
+        "seminar": {"lobby": 1.0},
+        "workshop": {"store": 1.0},
+        "store": {"office": 1.0},
+    }
+    ys, yn, xw, xe = 6.0, 14.0, 9.0, 33.0  # ring centre lines
+    office_door, studio_door, seminar_door, store_door, kitchen_door = 13.625, 28.625, 14.625, 12.125, 22.625
+    sc["paths"] = [
+        {"from": "lobby", "to": "studio", "weight": 1.0,
+         "note": "shortest: north on the west leg, east on the north leg (shares its start with path 2)",
+         "points": [[4.0, 10.0], [xw, 10.0], [xw, yn], [studio_door, yn], [studio_door, 16.0], [30.0, 17.5]]},
+        {"from": "lobby", "to": "workshop", "weight": 1.0,
+         "note": "shortest: south on the west leg (splits from path 1 there), east on the south leg",
+         "points": [[4.0, 10.0], [xw, 10.0], [xw, ys], [xe, ys], [xe, 8.0], [35.5, 8.0], [37.5, 7.0]]},
+        {"from": "kitchen", "to": "workshop", "weight": 1.0,
+         "note": "shortest for the person, through the human-only passage",
+         "points": [[27.0, 3.0], [30.5, 2.25], [35.5, 2.25], [35.75, 6.25], [37.5, 7.0]]},
+        {"from": "office", "to": "kitchen", "weight": 1.0,
+         "note": "detour: the long way round the ring (north leg, east leg, south leg) instead of through the "
+                 "canteen",
+         "points": [[13.75, 17.5], [office_door, 15.75], [office_door, yn], [xe, yn], [xe, ys], [kitchen_door, ys],
+                    [kitchen_door, 4.0], [27.0, 3.0]]},
+        {"from": "studio", "to": "seminar", "weight": 1.0,
+         "note": "shortest",
+         "points": [[30.0, 17.5], [studio_door, 16.0], [studio_door, yn], [seminar_door, yn], [seminar_door, 12.0],
+                    [15.5, 11.75]]},
+        {"from": "seminar", "to": "lobby", "weight": 1.0,
+         "note": "shortest",
+         "points": [[15.5, 11.75], [seminar_door, 12.5], [seminar_door, yn], [xw, yn], [xw, 10.0], [4.0, 10.0]]},
+        {"from": "workshop", "to": "store", "weight": 1.0,
+         "note": "shortest: east leg, south leg",
+         "points": [[37.5, 7.0], [35.5, 8.0], [xe, 8.0], [xe, ys], [store_door, ys], [store_door, 4.0],
+                    [10.5, 2.5]]},
+        {"from": "store", "to": "office", "weight": 1.0,
+         "note": "shortest: west leg, north leg",
+         "points": [[10.5, 2.5], [store_door, 4.0], [store_door, ys], [xw, ys], [xw, yn], [office_door, yn],
+                    [office_door, 15.75], [13.75, 17.5]]},
+    ]
+    return Env("follow_d", "validation floor for following: ring corridor", VALIDATION_FIGURE,
+               VALIDATION_NOTE + " A 2 m ring corridor (x 8–34 m, y 5–15 m) runs round a core of two rooms: a "
+               "seminar room and a canteen with doors onto both the north and the south leg, so besides the ring "
+               "itself there is a second loop through the canteen. Outside the ring: a lobby the full height of "
+               "the floor in the west (door onto the west leg), an office and a studio in the north, a lab and a "
+               "workshop in the east, a store and a kitchen in the south. Between the kitchen and the workshop a "
+               "solid 2.5 m plant room carries the narrow service passage. Doors are 1.25 m (2 m at the lobby), "
+               "walls 0.25 m (outer walls 0.5 m). Eight typical routes: six shortest, one detour (the long way "
+               "round the ring), one through the human-only passage.",
+               p, sc,
+               passage_text="A 0.5 m × 2.5 m service passage through the plant room in the south-east, from the "
+                            "kitchen (west) to the workshop (east).",
+               notes=["Every destination has a transition row and every transition one route."] + FOLLOW_NOTES)
+
+
 def find1():
     p = Plan(41.0, 20.5, 0.25, min_gap_m=1.0, solid_m=0.5)
     # Two west-east corridors joined by three north-south ones: two loops, plus
@@ -1078,7 +1417,7 @@ def find3():
                       "3–5 dynamic obstacles and `visits: 4` as in 6.5.1."])
 
 
-ENVIRONMENTS = [known_a, known_b, follow, find1, find2, find3]
+ENVIRONMENTS = [known_a, known_b, follow, follow_b, follow_c, follow_d, find1, find2, find3]
 
 
 def main():

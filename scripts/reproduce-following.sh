@@ -10,8 +10,13 @@
 # train one Q-table per start destination on the 60 % training trajectories
 # (`foresight follow-train`, learning curves drawn); run the paired
 # evaluation on the 40 % test trajectories (`foresight follow-bench`); the
-# same with replacing eligibility traces (an ablation); draw
-# one learned-policy episode (`foresight render --episode`); format
+# ablation: every variant (docs/following.md, "Variants") trained with the
+# same seed and run on the training and the test trajectories; the override
+# margin and the intercept confidence swept on the training trajectories
+# (where the default is chosen);
+# the default on the validation floors data/follow_b, _c, _d with walks
+# generated from their person models; draw one learned-policy episode
+# (`foresight render --follow-episode`); format
 # everything (scripts/results_following_to_markdown.py). Every number in the
 # section comes from the JSON files written here.
 #
@@ -58,21 +63,49 @@ if ! cmp -s "$work/trajectories.json" "$root/data/follow/trajectories.json"; the
   exit 1
 fi
 
-log "training (seed $train_seed)"
+variants="dissertation replacing unstuck fallback trail prior sweep intercept seen shaping heuristic"
+margins="500 2000 5000 10000"
+confidences="0.5 0.7 0.8 0.9 0.95"
+floors="follow_b follow_c follow_d"
+
+log "training the default variant (seed $train_seed)"
 "$foresight" follow-train "$scenario" -o "$work/follow.fsq" --seed "$train_seed" --threads "$threads" \
   --plot "$images/follow_learning_curves.png" --json > "$results/train.json"
 log "evaluation ($runs paired runs, seed $seed)"
 "$foresight" follow-bench "$scenario" --policy "$work/follow.fsq" --runs "$runs" --seed "$seed" \
   --threads "$threads" --json --episode-json "$results/episode.json" --episode-run "$episode_run" \
   --episode-method learned > "$results/bench.json"
-log "ablation: replacing instead of accumulating eligibility traces (same seeds)"
-"$foresight" follow-train "$scenario" -o "$work/follow-replacing.fsq" --seed "$train_seed" --threads "$threads" \
-  --traces replacing -q > /dev/null
-"$foresight" follow-bench "$scenario" --policy "$work/follow-replacing.fsq" --runs "$runs" --seed "$seed" \
-  --threads "$threads" --methods learned,direct --json -q > "$results/bench-replacing-traces.json"
-log "the learned policy on its own training trajectories"
-"$foresight" follow-bench "$scenario" --policy "$work/follow.fsq" --runs "$runs" --seed "$seed" \
-  --threads "$threads" --methods learned,direct --split train --json -q > "$results/bench-training-set.json"
+mkdir -p "$results/ablation" "$results/floors"
+for v in $variants; do
+  log "ablation: variant $v (same seeds), training and test trajectories"
+  "$foresight" follow-train "$scenario" -o "$work/$v.fsq" --variant "$v" --seed "$train_seed" --threads "$threads" \
+    -q --json > "$results/ablation/$v-learning.json"
+  for split in train test; do
+    "$foresight" follow-bench "$scenario" --policy "$work/$v.fsq" --runs "$runs" --seed "$seed" --split "$split" \
+      --threads "$threads" --methods learned,direct --json -q > "$results/ablation/$v-$split.json"
+  done
+done
+for margin in $margins; do
+  log "override margin $margin (default variant), training trajectories only: the default is chosen here"
+  "$foresight" follow-train "$scenario" -o "$work/margin-$margin.fsq" --variant default --override-margin "$margin" \
+    --seed "$train_seed" --threads "$threads" -q > /dev/null
+  "$foresight" follow-bench "$scenario" --policy "$work/margin-$margin.fsq" --runs "$runs" --seed "$seed" \
+    --split train --threads "$threads" --methods learned,direct --json -q > "$results/ablation/margin-$margin-train.json"
+done
+for confidence in $confidences; do
+  log "intercept confidence $confidence (default variant), training trajectories only: the default is chosen here"
+  "$foresight" follow-train "$scenario" -o "$work/confidence-$confidence.fsq" --variant default \
+    --intercept-confidence "$confidence" --seed "$train_seed" --threads "$threads" -q > /dev/null
+  "$foresight" follow-bench "$scenario" --policy "$work/confidence-$confidence.fsq" --runs "$runs" --seed "$seed" \
+    --split train --threads "$threads" --methods learned,direct --json -q > "$results/ablation/confidence-$confidence-train.json"
+done
+for floor in $floors; do
+  log "validation floor data/$floor (walks generated from its person model, seed 1)"
+  "$foresight" follow-train "$root/data/$floor/scenario.yaml" -o "$work/$floor.fsq" --seed "$train_seed" \
+    --threads "$threads" -q > /dev/null
+  "$foresight" follow-bench "$root/data/$floor/scenario.yaml" --policy "$work/$floor.fsq" --runs "$runs" \
+    --seed "$seed" --threads "$threads" --json -q > "$results/floors/$floor.json"
+done
 "$foresight" compile "$scenario" -o "$work/follow.fsm" > /dev/null 2>&1
 if "$foresight" render "$work/follow.fsm" --follow-episode "$results/episode.json" -o "$images/follow_episode.png" \
      > /dev/null 2> "$work/render.err"; then
@@ -81,6 +114,7 @@ else
   log "episode picture skipped: $(cat "$work/render.err")"
   episode_image=""
 fi
-python3 "$root/scripts/results_following_to_markdown.py" --bench "$results/bench.json" --ablation "$results/bench-replacing-traces.json" --training-set "$results/bench-training-set.json" --train "$results/train.json" \
-  --episode "$results/episode.json" --episode-image "$episode_image" --command "$invocation" --output "$output"
+python3 "$root/scripts/results_following_to_markdown.py" --bench "$results/bench.json" --train "$results/train.json" \
+  --ablation-dir "$results/ablation" --variants "$variants" --margins "$margins" --confidences "$confidences" --floors-dir "$results/floors" \
+  --floors "$floors" --episode "$results/episode.json" --episode-image "$episode_image" --command "$invocation" --output "$output"
 log "wrote the chapter-5 section of $output"

@@ -6,13 +6,17 @@
 #
 #   scripts/reproduce-known.sh
 #
-# For every seed and both maps: `foresight known-bench --json` (trajectories,
-# predictor, one SARSA(λ) Q-table per start location, 250 paired runs per test
-# trajectory), once with ε = 0.05 at execution (Table 1) and once with ε = 0
-# (a diagnostic); on known_a with the main seed also the picture of one detour
-# episode (docs/images/known_a_detour_episode.png). Every number in the
-# section comes from the JSON files written here
-# (scripts/results_known_to_markdown.py). Takes well under a minute.
+# For every seed, both maps and both readings of the segment orientation
+# (4.4.2: `--orientation literal`, [0°, 60°] counter-clockwise, and
+# `--orientation symmetric`, ±60°): `foresight known-bench --json`
+# (trajectories, predictor, one SARSA(λ) Q-table per start location, 250
+# paired runs per test trajectory), once with ε = 0.05 at execution (Table 1)
+# and once with ε = 0 (a diagnostic), into <env>-<reading>-seed<S>.json and
+# <env>-<reading>-seed<S>-eps0.json; on known_a with the main seed and
+# known-bench's default reading also the picture of one detour episode
+# (docs/images/known_a_detour_episode.png). Every number in the section comes
+# from the JSON files written here (scripts/results_known_to_markdown.py).
+# Takes a few minutes.
 #
 # Environment:
 #   BUILD_DIR   build directory with the foresight binary (default: <repo>/build;
@@ -55,21 +59,33 @@ all_seeds="$seed"
 for s in $seeds; do
   [ "$s" = "$seed" ] || all_seeds="$all_seeds $s"
 done
-for env in known_a known_b; do
-  for s in $all_seeds; do
-    extra=()
-    if [ "$env" = known_a ] && [ "$s" = "$seed" ]; then
-      extra=(--episode-image "$work/episode.png")
-    fi
-    log "$env seed $s"
-    "$foresight" known-bench "$root/data/$env" --runs-per-trajectory "$runs" --seed "$s" --threads "$threads" \
-      --json -q "${extra[@]}" > "$results/$env-seed$s.json"
-    "$foresight" known-bench "$root/data/$env" --runs-per-trajectory "$runs" --seed "$s" --threads "$threads" \
-      --execution-epsilon 0 --json -q > "$results/$env-seed$s-eps0.json"
+readings="literal symmetric"
+# The reading known-bench uses without --orientation (it draws the picture
+# and gets the detailed tables), as the binary reports it.
+default_reading="$("$foresight" known-bench "$root/data/known_a" --runs-per-trajectory 1 --episodes 1 --json -q |
+  python3 -c 'import json, sys; print(json.load(sys.stdin)["trajectories"]["segment_orientation"])')"
+case " $readings " in
+  *" $default_reading "*) ;;
+  *) log "known-bench's default reading '$default_reading' is not one of: $readings"; exit 1 ;;
+esac
+for reading in $readings; do
+  for env in known_a known_b; do
+    for s in $all_seeds; do
+      extra=()
+      if [ "$env" = known_a ] && [ "$s" = "$seed" ] && [ "$reading" = "$default_reading" ]; then
+        extra=(--episode-image "$work/episode.png")
+      fi
+      log "$env $reading seed $s"
+      "$foresight" known-bench "$root/data/$env" --runs-per-trajectory "$runs" --seed "$s" --threads "$threads" \
+        --orientation "$reading" --json -q "${extra[@]}" > "$results/$env-$reading-seed$s.json"
+      "$foresight" known-bench "$root/data/$env" --runs-per-trajectory "$runs" --seed "$s" --threads "$threads" \
+        --orientation "$reading" --execution-epsilon 0 --json -q > "$results/$env-$reading-seed$s-eps0.json"
+    done
   done
 done
 
 python3 "$root/scripts/results_known_to_markdown.py" "$results" --seeds "$seeds" --main-seed "$seed" \
+  --readings "$readings" --default-reading "$default_reading" \
   --invocation "$invocation" --image "$image_rel" > "$work/section.md"
 
 mkdir -p "$(dirname "$image")"

@@ -26,12 +26,30 @@ def pval(p):
     return "–" if p is None else (f"{p:.2g}" if p >= 1e-4 else f"{p:.1e}")
 
 
+def metrics_cells(e):
+    ci = e.get("failed_ci95_pct") or [None, None]
+    return (f"{num(e['failed_runs_pct'], 2, ' %')} [{num(ci[0], 1)}, {num(ci[1], 1)}] | {num(e['stuck_runs_pct'], 1, ' %')} | "
+            f"{num(e['visible_pct'], 1, ' %')} | {num(e['longest_unseen_s'], 1, ' s')} | {num(e['reacquire_s'], 1, ' s')} | "
+            f"{num(e['mean_distance_m'], 2, ' m')}")
+
+
+def path_cells(e, direct=False):
+    if direct:
+        return f"{num(e['mean_path_m'])} | – | – | – |"
+    return (f"{num(e['mean_path_m'])} | {num(e['path_reduction_vs_direct_pct'], 2, ' %')} | {e['paired_runs']} | "
+            f"{pval(e['p_t'])} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bench", required=True)
     ap.add_argument("--train", required=True)
-    ap.add_argument("--ablation", default="", help="follow-bench JSON of the replacing-traces policy")
-    ap.add_argument("--training-set", default="", help="follow-bench --split train JSON")
+    ap.add_argument("--ablation-dir", required=True, help="<variant>-train.json / -test.json, margin-<m>-train.json")
+    ap.add_argument("--variants", required=True, help="space-separated, in ablation order")
+    ap.add_argument("--margins", default="", help="space-separated override margins swept on the training split")
+    ap.add_argument("--confidences", default="", help="space-separated intercept confidences swept on the training split")
+    ap.add_argument("--floors-dir", default="")
+    ap.add_argument("--floors", default="", help="space-separated validation floors")
     ap.add_argument("--episode", required=True)
     ap.add_argument("--episode-image", default="")
     ap.add_argument("--command", required=True)
@@ -41,51 +59,88 @@ def main():
     train = json.load(open(a.train))
     episode = json.load(open(a.episode))
     m = bench["methods"]
+    variants = a.variants.split()
+    load = lambda name: json.load(open(f"{a.ablation_dir}/{name}.json"))
+    diss = load("dissertation-test")["methods"]["learned"]
     lines = [BEGIN, "", "## Chapter 5: following under occlusions (Tables 2 and 3)", "",
              f"Regenerate with `{a.command}`. Environment `data/follow` (41 × 20.5 m at 0.25 m, graph spacing 1.5 m, "
              "one human-only passage), the 105 trajectories of `data/follow/trajectories.json` "
              f"(60 % training, {bench['test_trajectories']} test trajectories), {bench['runs']} paired runs "
              f"(run k on test trajectory k mod {bench['test_trajectories']}, seed {bench['seed']}), particle filter "
              f"with {bench['particles']} particles, at most {bench['max_steps']} steps of {bench['step_s']} s. "
-             f"Q-tables: {train['episodes']} SARSA(λ) episodes each, seed {train['seed']}.", "",
+             f"Q-tables: {train['episodes']} SARSA(λ) episodes each, seed {train['seed']}. The learned policy is the "
+             f"default variant `{bench['variant']}`; `dissertation` is the method as written (the Table 2 reproduction).", "",
              "### Table 2 and Table 3 as measured", "",
-             "| method | mean path (m) | path reduction vs direct | paired runs | p (z-test) | p (t-test) | failed runs | dissertation: reduction / significance / failed |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| method | mean path (m) | path reduction vs direct | paired runs | p (t-test) | failed runs [95 % CI] | stuck runs | person in view | longest unseen | reacquire | robot–person distance | dissertation: reduction / significance / failed |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name in ("learned", "direct", "three-steps-ahead", "final-destination"):
         if name not in m:
             continue
         e = m[name]
         paper = PAPER[name]
-        lines.append(f"| {name} | {num(e['mean_path_m'])} | {num(e['path_reduction_vs_direct_pct'], 2, ' %')} | "
-                     f"{e['paired_runs'] if name != 'direct' else '–'} | {pval(e['p_z'])} | {pval(e['p_t'])} | "
-                     f"{num(e['failed_runs_pct'], 2, ' %')} | {paper[0]} / {paper[1]} / {paper[2]} |")
-    if a.ablation:
-        ab = json.load(open(a.ablation))["methods"]["learned"]
-        lines.append(f"| learned, replacing traces (ablation) | {num(ab['mean_path_m'])} | "
-                     f"{num(ab['path_reduction_vs_direct_pct'], 2, ' %')} | {ab['paired_runs']} | {pval(ab['p_z'])} | "
-                     f"{pval(ab['p_t'])} | {num(ab['failed_runs_pct'], 2, ' %')} | – |")
-    if a.training_set:
-        tr = json.load(open(a.training_set))["methods"]
-        for name in ("learned", "direct"):
-            e = tr[name]
-            lines.append(f"| {name}, on the training trajectories | {num(e['mean_path_m'])} | "
-                         f"{num(e['path_reduction_vs_direct_pct'], 2, ' %')} | "
-                         f"{e['paired_runs'] if name != 'direct' else '–'} | {pval(e['p_z'])} | {pval(e['p_t'])} | "
-                         f"{num(e['failed_runs_pct'], 2, ' %')} | – |")
+        label = f"learned (`{bench['variant']}`)" if name == "learned" else name
+        lines.append(f"| {label} | {path_cells(e, name == 'direct')} {metrics_cells(e)} | {paper[0]} / {paper[1]} / {paper[2]} |")
+    lines.append(f"| learned (`dissertation`, as written) | {path_cells(diss)} {metrics_cells(diss)} | {PAPER['learned'][0]} / "
+                 f"{PAPER['learned'][1]} / {PAPER['learned'][2]} |")
     lines += ["", "Path reduction = 100 (1 − mean(method) / mean(direct)) over the runs both the method and direct "
-              "following met the person in; positive is shorter. Mean path is over the method's own successful runs.",
-              "", "Failed runs per route (%, route numbers as in `data/follow/README.md`):", ""]
+              "following met the person in; positive is shorter; p from the paired two-tailed t-test. Mean path is over "
+              "the method's own successful runs. A run is *stuck* when the robot stood still for more than 20 s with the "
+              "person unseen and its prediction unchanged; *reacquire* is the mean time from losing the person to seeing "
+              "them again; the 95 % interval of the failure rate is Wilson's.", "",
+              "Per route: failed runs (%) / path reduction vs direct (%) on the runs both met the person in "
+              "(route numbers as in `data/follow/README.md`):", ""]
     routes = sorted({r["route"] for e in m.values() for r in e["routes"]})
     lines.append("| method | " + " | ".join(f"route {r}" for r in routes) + " |")
     lines.append("|---|" + "---|" * len(routes))
-    rows = list(m.items())
-    if a.ablation:
-        rows.append(("learned, replacing traces", json.load(open(a.ablation))["methods"]["learned"]))
-    if a.training_set:
-        rows.append(("learned, training trajectories", json.load(open(a.training_set))["methods"]["learned"]))
+    rows = list(m.items()) + [("learned (dissertation)", diss)]
     for name, e in rows:
         by = {r["route"]: r for r in e["routes"]}
-        lines.append(f"| {name} | " + " | ".join(num(by[r]["failed_runs_pct"], 0) if r in by else "–" for r in routes) + " |")
+        cell = lambda r: (num(by[r]["failed_runs_pct"], 0) + " / " + num(by[r].get("path_reduction_vs_direct_pct"), 1)) if r in by else "–"
+        lines.append(f"| {name} | " + " | ".join(cell(r) for r in routes) + " |")
+    lines += ["", "### Ablation: from the dissertation's method to the default", "",
+              "Each row adds one change to the row above it (docs/following.md, \"Variants\"); `seen` and `shaping` "
+              "are each added to `replacing` alone; `heuristic` is the reference: the default's heuristic step "
+              "(trail, sweep and intercept) with the guard, no Q-table. Same training seed, same evaluation seed and runs, learned policy against direct following "
+              "on the same runs. The default is chosen on the **training** trajectories.", "",
+              "| variant | train: failed | train: stuck | train: path vs direct (p) | test: failed | test: stuck | test: path vs direct (p) | test: paired runs |",
+              "|---|---|---|---|---|---|---|---|"]
+    for v in variants:
+        tr = load(f"{v}-train")["methods"]["learned"]
+        te = load(f"{v}-test")["methods"]["learned"]
+        mark = " (default)" if v == bench["variant"] else ""
+        lines.append(f"| `{v}`{mark} | {num(tr['failed_runs_pct'], 2, ' %')} | {num(tr['stuck_runs_pct'], 1, ' %')} | "
+                     f"{num(tr['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(tr['p_t'])}) | "
+                     f"{num(te['failed_runs_pct'], 2, ' %')} | {num(te['stuck_runs_pct'], 1, ' %')} | "
+                     f"{num(te['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(te['p_t'])}) | {te['paired_runs']} |")
+    if a.margins:
+        lines += ["", "Override margin of the default variant (how much more, in Eq. 31 units, the Q-table's greedy action must be "
+                  "worth than the heuristic's before it overrides it; R_max = 10 000), training trajectories only:", "",
+                  "| margin | failed | stuck | path vs direct (p) | paired runs |", "|---|---|---|---|---|"]
+        for margin in a.margins.split():
+            e = load(f"margin-{margin}-train")["methods"]["learned"]
+            lines.append(f"| {margin} | {num(e['failed_runs_pct'], 2, ' %')} | {num(e['stuck_runs_pct'], 1, ' %')} | "
+                         f"{num(e['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(e['p_t'])}) | {e['paired_runs']} |")
+    if a.confidences:
+        lines += ["", "### Intercept confidence", "",
+                  "Intercept confidence of the default variant (the predicted destination's weight above which the "
+                  "robot meets the person there instead of trailing them), training trajectories only; the default is "
+                  "the one with the fewest failures, then the largest path reduction:", "",
+                  "| confidence | failed | stuck | path vs direct (p) | paired runs |", "|---|---|---|---|---|"]
+        for confidence in a.confidences.split():
+            e = load(f"confidence-{confidence}-train")["methods"]["learned"]
+            lines.append(f"| {confidence} | {num(e['failed_runs_pct'], 2, ' %')} | {num(e['stuck_runs_pct'], 1, ' %')} | "
+                         f"{num(e['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(e['p_t'])}) | {e['paired_runs']} |")
+    if a.floors:
+        lines += ["", "### Other floors built the same way", "",
+                  "`data/follow_b` (L corridor), `data/follow_c` (T corridor), `data/follow_d` (ring): walks generated "
+                  "from each scenario's person model (`follow-train` / `follow-bench` without a trajectory file, walk "
+                  "seed 1), the default variant trained on their training walks, the same runs and seed as above.", "",
+                  "| floor | method | mean path (m) | path vs direct | paired runs | p (t-test) | failed runs [95 % CI] | stuck runs | person in view | longest unseen | reacquire | robot–person distance |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for floor in a.floors.split():
+            fm = json.load(open(f"{a.floors_dir}/{floor}.json"))["methods"]
+            for name, e in fm.items():
+                lines.append(f"| {floor} | {name} | {path_cells(e, name == 'direct')} {metrics_cells(e)} |")
     lines += ["", "Learning (first and last 10 % of the episodes; success = met by a shorter path than direct following, "
               "the R_max case of Eq. 31):", "",
               "| start | training trajectories | return first | return last | success first | success last | direct following failed on its training trajectories |",

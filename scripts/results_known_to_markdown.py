@@ -3,11 +3,15 @@
 files `foresight known-bench --json` wrote (scripts/reproduce-known.sh).
 
 Usage: results_known_to_markdown.py DIR --seeds "1 2 ..." --main-seed S
+           [--readings "literal symmetric"] [--default-reading literal]
            [--invocation TEXT] [--image REL_PATH]
 
-DIR holds <env>-seed<S>.json (execution epsilon 0.05) and
-<env>-seed<S>-eps0.json (the epsilon = 0 diagnostic) for env in known_a,
-known_b. Every number below is read from those files.
+DIR holds <env>-<reading>-seed<S>.json (execution epsilon 0.05) and
+<env>-<reading>-seed<S>-eps0.json (the epsilon = 0 diagnostic) for env in
+known_a, known_b and every reading of the segment orientation (4.4.2,
+`known-bench --orientation`). Table 1 is given for every reading; the
+detailed tables and the picture for the default one. Every number below is
+read from those files.
 """
 
 import argparse
@@ -26,6 +30,12 @@ PAPER_LOCAL_MINIMA_PCT = 8.0
 ROWS = [("known_a", "basic", "Fig. 7a (known_a)", "Basic set"),
         ("known_a", "with_cycles", "Fig. 7a (known_a)", "With cycles"),
         ("known_b", "basic", "Fig. 7b (known_b)", "Basic set")]
+READING_TEXT = {
+    "literal": "the signed angle from the line to the destination, counter-clockwise, is uniform in "
+               "[0°, 60°]: every segment leans to the same side",
+    "symmetric": "the unsigned angle is uniform in [0°, 60°], turned left or right with probability ½ "
+                 "(±60°): a zig-zag",
+}
 
 
 def load(path):
@@ -61,19 +71,49 @@ def main():
     ap.add_argument("dir")
     ap.add_argument("--seeds", required=True)
     ap.add_argument("--main-seed", required=True, type=int)
+    ap.add_argument("--readings", default="literal symmetric")
+    ap.add_argument("--default-reading", default="literal")
     ap.add_argument("--invocation", default="scripts/reproduce-known.sh")
     ap.add_argument("--image", default="")
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split()]
     if a.main_seed not in seeds:
         seeds = [a.main_seed] + seeds
+    readings = a.readings.split()
+    if a.default_reading not in readings:
+        raise SystemExit("results_known_to_markdown.py: default reading %s is not in --readings" % a.default_reading)
+    readings = [a.default_reading] + [r for r in readings if r != a.default_reading]
+    dflt = a.default_reading
     docs = {}
-    for env in ("known_a", "known_b"):
+    for rd in readings:
+        for env in ("known_a", "known_b"):
+            for s in seeds:
+                for kind, suffix in (("main", ""), ("eps0", "-eps0")):
+                    doc = load(os.path.join(a.dir, "%s-%s-seed%d%s.json" % (env, rd, s, suffix)))
+                    got = doc["trajectories"]["segment_orientation"]
+                    if got != rd:
+                        raise SystemExit("results_known_to_markdown.py: %s-%s-seed%d%s.json holds the %s reading"
+                                         % (env, rd, s, suffix, got))
+                    docs[(rd, env, s, kind)] = doc
+
+    def label(rd):
+        return "%s%s" % (rd, " (default)" if rd == dflt else "")
+
+    def mean_of(rd, env, name, key, kind="main", variant=None):
+        vals = []
         for s in seeds:
-            docs[(env, s, "main")] = load(os.path.join(a.dir, "%s-seed%d.json" % (env, s)))
-            docs[(env, s, "eps0")] = load(os.path.join(a.dir, "%s-seed%d-eps0.json" % (env, s)))
-    main_a = docs[("known_a", a.main_seed, "main")]
-    main_b = docs[("known_b", a.main_seed, "main")]
+            r = find_set(docs[(rd, env, s, kind)], name)
+            if variant:
+                r = r[variant]
+            vals.append(r[key])
+        return statistics.mean(vals)
+
+    def traj_mean(rd, env, key):
+        return statistics.mean(docs[(rd, env, s, "main")]["trajectories"][key] for s in seeds)
+
+    main_a = docs[(dflt, "known_a", a.main_seed, "main")]
+    main_b = docs[(dflt, "known_b", a.main_seed, "main")]
+    cell_m = main_a["grid"]["cell_m"]
     out = []
     w = out.append
     w("## Chapter 4: foresighted following with known poses (Table 1)")
@@ -84,50 +124,105 @@ def main():
     g = main_a["grid"]
     lr = main_a["learning"]
     pr = main_a["predictor"]
-    w("Setup (as measured in the runs): %d × %d grid of %.1f m cells (%d robot-passable on known_a, %d on known_b), "
+    w("Setup (as measured in the runs, %s reading): %d × %d grid of %.1f m cells (%d robot-passable on known_a, %d on known_b), "
       "collision checks every %.2f m, %d relative states (Eq. 28) × 9 actions; %d training and %d + %d test "
-      "trajectories on known_a, %d and %d on known_b; %d SARSA(λ) episodes per start location (ε %s, "
+      "trajectories on known_a, %d and %d on known_b, %.2f m segments; %d SARSA(λ) episodes per start location (ε %s, "
       "α %.2g, γ %.2g, λ %.2g, R_max %g, ≤ %d steps), ε %.2g at execution; predictor reward weights fitted to "
       "the training trajectories: %.1f per metre, obstacle weight %.2g on known_a (%.1f / %.2g on known_b), "
       "prediction %d steps ahead; %d runs per test trajectory."
-      % (g["width_cells"], g["height_cells"], g["cell_m"], g["robot_cells"], main_b["grid"]["robot_cells"],
+      % (dflt, g["width_cells"], g["height_cells"], g["cell_m"], g["robot_cells"], main_b["grid"]["robot_cells"],
          g["collision_step_m"], g["relative_states"], main_a["trajectories"]["training"],
          main_a["trajectories"]["test_basic"], main_a["trajectories"]["test_detour"],
-         main_b["trajectories"]["training"], main_b["trajectories"]["test_basic"], lr["episodes"],
+         main_b["trajectories"]["training"], main_b["trajectories"]["test_basic"],
+         main_a["trajectories"]["segment_m"], lr["episodes"],
          lr["epsilon_schedule"], lr["alpha"], lr["gamma"], lr["lambda"], lr["r_max"], lr["max_steps"],
          lr["execution_epsilon"], pr["step_cost_per_m"], pr["obstacle_weight"],
          main_b["predictor"]["step_cost_per_m"], main_b["predictor"]["obstacle_weight"], pr["prediction_steps"],
          main_a["runs_per_trajectory"]))
     w("")
-    w("### Table 1 as measured (mean over %d seeds, [min, max])" % len(seeds))
+    w("### Two readings of the segment orientation (4.4.2)")
     w("")
-    w("Seeds %s: each seed draws new trajectories, trains new Q-tables and runs new paired episodes. "
-      "Gain in distance is against direct following, gain in time against wait-and-observe-first "
-      "(positive = the learned policy is better)." % ", ".join(str(s) for s in seeds))
+    w("4.4.2: \"The orientation of the segments relative to the destination is chosen uniformly from the "
+      "interval [0°, 60°].\" Both readings are run on the same seeds (`foresight known-bench --orientation`): %s. "
+      "Why %s is the default: [following-known-poses.md](following-known-poses.md#interpretation-choices). "
+      "What they do to the basic test trajectories and to the robots on them (mean over the seeds; "
+      "the largest distance is that of a trajectory from the straight line start → destination, "
+      "to compare with the %.1f m cells; widened: segments drawn from the fallback interval because "
+      "every draw from the nominal one collided):"
+      % ("; ".join("**%s**: %s" % (label(rd), READING_TEXT.get(rd, "")) for rd in readings), dflt, cell_m))
     w("")
-    w("| Test trajectories | | Gain in distance | dissertation | Gain in time | dissertation | "
-      "seeds significant (α = 0.05) dist. / time | local minima | dissertation |")
-    # (the dissertation: all significant, all gains positive)
-    w("|---|---|---|---|---|---|---|---|---|")
-    for env, name, fig, label in ROWS:
-        recs = [find_set(docs[(env, s, "main")], name) for s in seeds]
-        sig_d = sum(1 for r in recs if r["p_distance"] is not None and r["p_distance"] < 0.05)
-        sig_t = sum(1 for r in recs if r["p_time"] is not None and r["p_time"] < 0.05)
-        sig_pos_d = sum(1 for r in recs if r["p_distance"] is not None and r["p_distance"] < 0.05
-                        and r["distance_gain_pct"] is not None and r["distance_gain_pct"] > 0)
-        pd, pt = PAPER[(env, name)]
-        w("| %s | %s | %s | %.1f %% | %s | %.1f %% | %d / %d (%d significant with a positive distance gain) | %s | %.0f %% |"
-          % (fig, label, spread([r["distance_gain_pct"] for r in recs]), pd,
-             spread([r["time_gain_pct"] for r in recs]), pt, sig_d, sig_t, sig_pos_d,
-             spread([r["local_minima_pct"] for r in recs]), PAPER_LOCAL_MINIMA_PCT))
+    w("| Basic test set | reading | person's path m | largest distance from the straight line m | widened segments | "
+      "robot path m (learned / direct / oracle) |")
+    w("|---|---|---|---|---|---|")
+    for env in ("known_a", "known_b"):
+        for rd in readings:
+            w("| %s | %s | %.2f | %.2f | %.1f %% | %.2f / %.2f / %.2f |"
+              % (env, label(rd), traj_mean(rd, env, "mean_test_length_m"), traj_mean(rd, env, "mean_test_max_offset_m"),
+                 traj_mean(rd, env, "test_widened_segments_pct"), mean_of(rd, env, "basic", "mean_distance_m"),
+                 mean_of(rd, env, "basic", "mean_direct_distance_m"), mean_of(rd, env, "basic", "mean_oracle_distance_m")))
     w("")
-    w("### Seed %d in detail" % a.main_seed)
+
+    def reading_sentence(rd):
+        off = [traj_mean(rd, env, "mean_test_max_offset_m") for env in ("known_a", "known_b")]
+        direct = [mean_of(rd, env, "basic", "mean_direct_distance_m") for env in ("known_a", "known_b")]
+        gain = [mean_of(rd, env, "basic", "distance_gain_pct") for env in ("known_a", "known_b")]
+        cells = ("less than one %.1f m cell" % cell_m if max(off) < cell_m else
+                 "about one %.1f m cell or more" % cell_m if min(off) >= 0.9 * cell_m else
+                 "up to about one %.1f m cell" % cell_m)
+        shape = {"literal": "every segment leans the same way, so a trajectory bows out to one side of the straight "
+                            "line, by %.2f m (known_a) and %.2f m (known_b) at most",
+                 "symmetric": "the zig-zag's sideways steps cancel, so a trajectory strays from the straight line "
+                              "by %.2f m (known_a) and %.2f m (known_b) at most"}.get(
+                     rd, "a trajectory strays from the straight line by %.2f m (known_a) and %.2f m (known_b) at most")
+        text = "**%s reading** on the basic sets: %s, %s" % (rd.capitalize(), shape % tuple(off), cells)
+        others = [o for o in readings if o != rd]
+        if others:
+            o = others[0]
+            odirect = [mean_of(o, env, "basic", "mean_direct_distance_m") for env in ("known_a", "known_b")]
+
+            def vs(x, y):
+                return "longer" if x > 1.03 * y else "shorter" if x < 0.97 * y else "about the same"
+            text += ("; the direct follower, which steps toward the person's cell, drives %.2f m on known_a "
+                     "(%s reading: %.2f m, so %s) and %.2f m on known_b (%.2f m, %s)"
+                     % (direct[0], o, odirect[0], vs(direct[0], odirect[0]), direct[1], odirect[1],
+                        vs(direct[1], odirect[1])))
+        text += ("; the learned robot's distance gain over it is %.1f %% on known_a and %.1f %% on known_b "
+                 "(dissertation: 7.9 %% and 18.3 %%)." % tuple(gain))
+        return text
+
+    for rd in readings:
+        w("### Table 1 as measured, %s reading%s (mean over %d seeds, [min, max])"
+          % (rd, ", the default" if rd == dflt else "", len(seeds)))
+        w("")
+        w("Seeds %s: each seed draws new trajectories, trains new Q-tables and runs new paired episodes. "
+          "Gain in distance is against direct following, gain in time against wait-and-observe-first "
+          "(positive = the learned policy is better)." % ", ".join(str(s) for s in seeds))
+        w("")
+        w("| Test trajectories | | Gain in distance | dissertation | Gain in time | dissertation | "
+          "seeds significant (α = 0.05) dist. / time | local minima | dissertation |")
+        # (the dissertation: all significant, all gains positive)
+        w("|---|---|---|---|---|---|---|---|---|")
+        for env, name, fig, lab in ROWS:
+            recs = [find_set(docs[(rd, env, s, "main")], name) for s in seeds]
+            sig_d = sum(1 for r in recs if r["p_distance"] is not None and r["p_distance"] < 0.05)
+            sig_t = sum(1 for r in recs if r["p_time"] is not None and r["p_time"] < 0.05)
+            sig_pos_d = sum(1 for r in recs if r["p_distance"] is not None and r["p_distance"] < 0.05
+                            and r["distance_gain_pct"] is not None and r["distance_gain_pct"] > 0)
+            pd, pt = PAPER[(env, name)]
+            w("| %s | %s | %s | %.1f %% | %s | %.1f %% | %d / %d (%d significant with a positive distance gain) | %s | %.0f %% |"
+              % (fig, lab, spread([r["distance_gain_pct"] for r in recs]), pd,
+                 spread([r["time_gain_pct"] for r in recs]), pt, sig_d, sig_t, sig_pos_d,
+                 spread([r["local_minima_pct"] for r in recs]), PAPER_LOCAL_MINIMA_PCT))
+        w("")
+        w(reading_sentence(rd))
+        w("")
+    w("### Seed %d in detail (%s reading)" % (a.main_seed, dflt))
     w("")
     w("| Test set | runs evaluated | distance gain | p (dist.) | time gain | p (time) | local minima | "
       "robot path m (learned / direct / oracle) | completion steps (learned / wait) |")
     w("|---|---|---|---|---|---|---|---|---|")
-    for env, name, fig, label in ROWS:
-        r = find_set(docs[(env, a.main_seed, "main")], name)
+    for env, name, fig, lab in ROWS:
+        r = find_set(docs[(dflt, env, a.main_seed, "main")], name)
         w("| %s %s | %d of %d | %s | %s | %s | %s | %s | %.2f / %.2f / %.2f | %.2f / %.2f |"
           % (env, name, r["evaluated_runs"], r["runs"], pct(r["distance_gain_pct"]), pval(r["p_distance"]),
              pct(r["time_gain_pct"]), pval(r["p_time"]), pct(r["local_minima_pct"]), r["mean_distance_m"],
@@ -146,72 +241,73 @@ def main():
     w("The same runs, but after the person's arrival the robot drives the shortest path to the destination "
       "instead of following the Q-table (the improvement 4.4.5 suggests). Mean over the seeds [min, max]:")
     w("")
-    w("| Test set | distance gain | time gain | local minima | seed %d: p (dist.) / p (time) |" % a.main_seed)
-    w("|---|---|---|---|---|")
-    for env, name, fig, label in ROWS:
-        recs = [find_set(docs[(env, s, "main")], name)["shortest_path_after_arrival"] for s in seeds]
-        m = find_set(docs[(env, a.main_seed, "main")], name)["shortest_path_after_arrival"]
-        w("| %s %s | %s | %s | %s | %s / %s |"
-          % (env, name, spread([r["distance_gain_pct"] for r in recs]), spread([r["time_gain_pct"] for r in recs]),
-             spread([r["local_minima_pct"] for r in recs]), pval(m["p_distance"]), pval(m["p_time"])))
+    w("| Test set | reading | distance gain | time gain | local minima | seed %d: p (dist.) / p (time) |" % a.main_seed)
+    w("|---|---|---|---|---|---|")
+    for env, name, fig, lab in ROWS:
+        for rd in readings:
+            recs = [find_set(docs[(rd, env, s, "main")], name)["shortest_path_after_arrival"] for s in seeds]
+            m = find_set(docs[(rd, env, a.main_seed, "main")], name)["shortest_path_after_arrival"]
+            w("| %s %s | %s | %s | %s | %s | %s / %s |"
+              % (env, name, label(rd), spread([r["distance_gain_pct"] for r in recs]),
+                 spread([r["time_gain_pct"] for r in recs]), spread([r["local_minima_pct"] for r in recs]),
+                 pval(m["p_distance"]), pval(m["p_time"])))
     w("")
     w("### Diagnostic: no exploration at execution (ε = 0)")
     w("")
     w("Same seeds, trajectories and Q-tables, but the learned robot never takes a random action:")
     w("")
-    w("| Test set | distance gain | time gain | local minima |")
-    w("|---|---|---|---|")
-    for env, name, fig, label in ROWS:
-        recs = [find_set(docs[(env, s, "eps0")], name) for s in seeds]
-        w("| %s %s | %s | %s | %s |" % (env, name, spread([r["distance_gain_pct"] for r in recs]),
-                                       spread([r["time_gain_pct"] for r in recs]),
-                                       spread([r["local_minima_pct"] for r in recs])))
+    w("| Test set | reading | distance gain | time gain | local minima |")
+    w("|---|---|---|---|---|")
+    for env, name, fig, lab in ROWS:
+        for rd in readings:
+            recs = [find_set(docs[(rd, env, s, "eps0")], name) for s in seeds]
+            w("| %s %s | %s | %s | %s | %s |" % (env, name, label(rd), spread([r["distance_gain_pct"] for r in recs]),
+                                                spread([r["time_gain_pct"] for r in recs]),
+                                                spread([r["local_minima_pct"] for r in recs])))
     w("")
     if a.image:
         w("![A detour episode on known_a: the learned robot waits while the person loops round the obstacle, "
           "then meets them at the destination](%s)" % a.image)
         w("")
-        w("*A with-cycles run (the detour run of seed %d with the largest saving over direct following; "
+        w("*A with-cycles run (the detour run of seed %d, %s reading, with the largest saving over direct following; "
           "`foresight known-bench data/known_a --seed %d --episode-image ...`): (a) while the person (blue) "
           "walks round the obstacle on the left, the learned robot (red; the bigger the disc, the longer it "
           "stood there) waits in the middle of the room instead of trailing the person like the direct follower "
           "(dashed); (b) it then meets the person at the destination, as in the dissertation's Fig. 8/9.*"
-          % (a.main_seed, a.main_seed))
+          % (a.main_seed, dflt, a.main_seed))
         w("")
     # Explanation: numbers from the runs, reasons from the method.
-    def mean_of(env, name, key, kind="main", variant=None):
-        vals = []
-        for s in seeds:
-            r = find_set(docs[(env, s, kind)], name)
-            if variant:
-                r = r[variant]
-            vals.append(r[key])
-        return statistics.mean(vals)
-
-    a_basic_d = mean_of("known_a", "basic", "distance_gain_pct")
-    b_basic_d = mean_of("known_b", "basic", "distance_gain_pct")
-    cyc_d = mean_of("known_a", "with_cycles", "distance_gain_pct")
-    a_basic_d0 = mean_of("known_a", "basic", "distance_gain_pct", "eps0")
-    b_basic_d0 = mean_of("known_b", "basic", "distance_gain_pct", "eps0")
-    t_vals = [mean_of(e, n, "time_gain_pct") for e, n, _, _ in ROWS]
-    lm = [mean_of(e, n, "local_minima_pct") for e, n, _, _ in ROWS]
+    basic_d = {rd: (mean_of(rd, "known_a", "basic", "distance_gain_pct"), mean_of(rd, "known_b", "basic", "distance_gain_pct"))
+               for rd in readings}
+    basic_d0 = {rd: (mean_of(rd, "known_a", "basic", "distance_gain_pct", "eps0"),
+                     mean_of(rd, "known_b", "basic", "distance_gain_pct", "eps0")) for rd in readings}
+    cyc_d = mean_of(dflt, "known_a", "with_cycles", "distance_gain_pct")
+    t_vals = [mean_of(dflt, e, n, "time_gain_pct") for e, n, _, _ in ROWS]
+    lm = [mean_of(dflt, e, n, "local_minima_pct") for e, n, _, _ in ROWS]
     w("### Where the measurement differs from the dissertation, and why")
+    w("")
+    w("Numbers of the %s reading unless said otherwise." % dflt)
     w("")
     w("* **Gain in distance with detours** (%.1f %% vs 19.1 %%): this is where the learned behaviour pays "
       "off as in the dissertation: the robot does not follow the person round the obstacle but waits "
       "(picture above)." % cyc_d)
-    w("* **Gain in distance on the basic sets** (%.1f %% on known_a and %.1f %% on known_b vs 7.9 %% and "
-      "18.3 %%): not reproduced; on goal-directed trajectories the learned robot drives about as far as, or "
-      "farther than, the direct follower. Likely reasons: (1) our direct follower lives on the same "
-      "0.6 m grid and takes one shortest-path step toward the person's *cell* per step, so the person's "
-      "25 cm zig-zags (±60°) vanish below the grid resolution and it drives almost the shortest path behind "
-      "the person; the dissertation does not say how its direct follower tracked the person, and one that "
-      "retraces the person's own path would be longer. (2) Exploration at execution costs distance: with "
-      "ε = 0 the basic gains become %.1f %% and %.1f %%. (3) The state of Eq. 28 holds only offsets: no "
-      "absolute position, no time, no 'the person has stopped' flag, so one table entry serves situations "
-      "that need different actions; the oracle row shows how much a robot that knew the destination could "
-      "save. Changing the state or the reward would no longer be the dissertation's method, so we report "
-      "it as is." % (a_basic_d, b_basic_d, a_basic_d0, b_basic_d0))
+    paper_basic = (PAPER[("known_a", "basic")][0], PAPER[("known_b", "basic")][0])
+    below = all(basic_d[rd][i] < paper_basic[i] for rd in readings for i in (0, 1))
+    w("* **Gain in distance on the basic sets** (%s vs 7.9 %% and 18.3 %% on known_a and known_b): %s; on "
+      "goal-directed trajectories the learned robot saves little over the direct follower, or drives farther. "
+      "Likely reasons: (1) our direct follower lives on the same %.1f m grid and "
+      "takes one shortest-path step toward the person's *cell* per step, so whatever the person does below "
+      "the grid's resolution costs it nothing; how far the trajectories stray from the straight line "
+      "(table of the two readings) decides how much there is to save, and the dissertation does not say how "
+      "its direct follower tracked the person (one that retraces the person's own path would be longer). "
+      "(2) Exploration at execution costs distance: with ε = 0 the basic gains become %s. (3) The state of "
+      "Eq. 28 holds only offsets: no absolute position, no time, no 'the person has stopped' flag, so one "
+      "table entry serves situations that need different actions; the oracle row shows how much a robot that "
+      "knew the destination could save. Changing the state or the reward would no longer be the "
+      "dissertation's method, so we report it as is."
+      % ("; ".join("%s reading %.1f %% and %.1f %%" % ((rd,) + basic_d[rd]) for rd in readings),
+         "below the dissertation's under every reading" if below else "not reproduced everywhere", cell_m,
+         "; ".join("%.1f %% and %.1f %% (%s)" % (basic_d0[rd] + (rd,)) for rd in readings)))
     w("* **Gain in time** (%.1f %%, %.1f %% and %.1f %% vs 13.1–14.6 %%): larger than in the dissertation. "
       "Wait-and-observe-first only starts when the person has arrived, while the learned robot is already "
       "moving toward the destination; with the robot starting within 0.6 m of the person and short "
@@ -225,9 +321,9 @@ def main():
       "basic-set distance gain moves by several points between seeds, so a single seed's number (or the "
       "dissertation's single training run) is a noisy estimate.")
     w("* **Parameters the text does not give**: α, γ, λ. γ = 0.8 was chosen over the learner's default "
-      "0.95 by comparing the two on known_a with seeds 1, 11, 12 and 13 before this table was generated "
-      "(higher γ makes reaching the terminal reward R_max one step earlier worth far more than the metres "
-      "of Eq. 29); α = 0.1 and λ = 0.9 are the learner's defaults.")
+      "0.95 by comparing the two on known_a with seeds 1, 11, 12 and 13 (symmetric reading) before this "
+      "table was generated (higher γ makes reaching the terminal reward R_max one step earlier worth far more "
+      "than the metres of Eq. 29); α = 0.1 and λ = 0.9 are the learner's defaults.")
     w("")
     sys.stdout.write("\n".join(out) + "\n")
 

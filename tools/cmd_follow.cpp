@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -43,11 +44,51 @@ CompiledMap load_follow_map(const std::string& input, std::ostream& err, bool qu
   return map;
 }
 
-std::vector<PersonTrajectory> load_follow_trajectories(const po::variables_map& vm, const std::string& input,
-                                                       const CompiledMap& map) {
-  const std::string path =
-      vm.count("trajectories") ? vm["trajectories"].as<std::string>() : default_trajectories_path(input);
-  return load_trajectories(path, map);
+// The routes follow-trajectories walks: a scenario's own `paths:`, else
+// every typical path of the compiled map.
+FollowTrajectoryOptions trajectory_options_for(const std::string& input, std::uint64_t seed) {
+  FollowTrajectoryOptions options;
+  options.seed = seed;
+  if (is_scenario_path(input)) {
+    const std::size_t given = load_scenario(input).paths.size();
+    for (std::size_t r = 0; r < given; ++r) options.routes.push_back(static_cast<std::int32_t>(r));
+  }
+  return options;
+}
+
+struct FollowTrajectorySet {
+  std::vector<PersonTrajectory> trajectories;
+  json source;  // where they came from, for the output
+};
+
+// --trajectories FILE, else trajectories.json beside the input, else walks
+// generated from the scenario's person model (as follow-trajectories does,
+// seed --trajectory-seed), said on stderr and in the output.
+FollowTrajectorySet load_follow_trajectories(const po::variables_map& vm, const std::string& input,
+                                             const CompiledMap& map, std::ostream& err, bool quiet) {
+  FollowTrajectorySet set;
+  const std::string beside = default_trajectories_path(input);
+  if (vm.count("trajectories") || std::filesystem::exists(beside)) {
+    const std::string path = vm.count("trajectories") ? vm["trajectories"].as<std::string>() : beside;
+    set.trajectories = load_trajectories(path, map);
+    set.source = {{"file", path}};
+    return set;
+  }
+  const std::uint64_t seed = parse_seed(vm["trajectory-seed"].as<std::string>());
+  FollowTrajectoryOptions options = trajectory_options_for(input, seed);
+  try {
+    set.trajectories = generate_follow_trajectories(map, options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(input, "paths", e.what());
+  }
+  set.source = {{"generated", true}, {"seed", seed}, {"per_route", options.per_route},
+                {"train_fraction", fixed_number(options.train_fraction, 2)}};
+  if (!quiet) {
+    err << "[" << environment_name(input) << "] no trajectory file: generated " << set.trajectories.size()
+        << " walks from the scenario's person model (follow-trajectories, seed " << seed << ", " << options.per_route
+        << " per route, " << static_cast<int>(std::lround(100 * options.train_fraction)) << " % for training)\n";
+  }
+  return set;
 }
 
 QTableFile load_policy(const std::string& path) {
@@ -75,6 +116,14 @@ double parse_fraction(const std::string& option, const std::string& text) {
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !(v >= 0.0 && v <= 1.0))
     throw UsageError("--" + option + ": '" + text + "' must be a number in [0, 1]");
+  return v;
+}
+
+double parse_non_negative(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v >= 0.0))
+    throw UsageError("--" + option + ": '" + text + "' must be a finite number >= 0");
   return v;
 }
 
@@ -114,14 +163,9 @@ int run_follow_trajectories(const Args& args, std::ostream& out, std::ostream& e
     const std::string input = vm["input"].as<std::string>();
     const bool quiet = vm.count("quiet") > 0;
     const CompiledMap map = load_follow_map(input, err, quiet);
-    FollowTrajectoryOptions options;
-    options.seed = parse_seed(vm["seed"].as<std::string>());
+    FollowTrajectoryOptions options = trajectory_options_for(input, parse_seed(vm["seed"].as<std::string>()));
     options.per_route = static_cast<int>(parse_integer("per-route", vm["per-route"].as<std::string>(), 1, 100000));
     options.train_fraction = static_cast<double>(parse_integer("train-percent", vm["train-percent"].as<std::string>(), 0, 100)) / 100.0;
-    if (is_scenario_path(input)) {
-      const std::size_t given = load_scenario(input).paths.size();
-      for (std::size_t r = 0; r < given; ++r) options.routes.push_back(static_cast<std::int32_t>(r));
-    }
     const std::vector<PersonTrajectory> trajectories = generate_follow_trajectories(map, options);
     save_trajectories(vm["output"].as<std::string>(), map, trajectories,
                       {{"command", "foresight follow-trajectories"}, {"environment", environment_name(input)},
@@ -154,15 +198,27 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
     visible.add_options()
         ("help,h", "show this help")
         ("output,o", po::value<std::string>(), "Q-table file to write")
-        ("trajectories", po::value<std::string>(), "trajectory file (default: trajectories.json beside the input)")
+        ("trajectories", po::value<std::string>(),
+         "trajectory file (default: trajectories.json beside the input, else walks generated from the person model)")
+        ("trajectory-seed", po::value<std::string>()->default_value("1"), "seed of generated walks (no trajectory file)")
+        ("variant", po::value<std::string>()->default_value("default"),
+         "dissertation, replacing, unstuck, fallback, trail, prior, sweep, intercept, seen, shaping, heuristic or "
+         "default "
+         "(docs/following.md); changes joined by '+' for a custom set")
         ("episodes", po::value<std::string>()->default_value("4000"), "learning episodes per Q-table")
         ("seed", po::value<std::string>()->default_value("1"), "learning seed")
         ("particles", po::value<std::string>()->default_value("200"), "particle-filter size while learning")
         ("alpha", po::value<std::string>()->default_value("0.1"), "learning rate")
         ("gamma", po::value<std::string>()->default_value("0.95"), "discount")
         ("lambda", po::value<std::string>()->default_value("0.9"), "eligibility-trace decay")
-        ("traces", po::value<std::string>()->default_value("accumulating"),
-         "accumulating (Eq. 16) or replacing eligibility traces")
+        ("traces", po::value<std::string>(),
+         "accumulating (Eq. 16) or replacing eligibility traces (default: the variant's)")
+        ("override-margin", po::value<std::string>(),
+         "prior variants: how much more (Eq. 31 units) a learned action must be worth than the heuristic's "
+         "(default: the variant's)")
+        ("intercept-confidence", po::value<std::string>(),
+         "intercept variants: predicted-destination weight in [0, 1] above which the robot meets the person "
+         "there instead of trailing them (default: the variant's)")
         ("threads,j", po::value<std::string>(), "worker threads (default: all cores; the tables do not depend on it)")
         ("plot", po::value<std::string>(), "draw the return per episode, .svg or .png")
         ("json", "summary as JSON on stdout")
@@ -192,18 +248,37 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
     options.sarsa.alpha = parse_fraction("alpha", vm["alpha"].as<std::string>());
     options.sarsa.gamma = parse_fraction("gamma", vm["gamma"].as<std::string>());
     options.sarsa.lambda = parse_fraction("lambda", vm["lambda"].as<std::string>());
-    const std::string traces = vm["traces"].as<std::string>();
-    if (traces == "replacing") {
-      options.sarsa.traces = TraceKind::kReplacing;
-    } else if (traces != "accumulating") {
-      throw UsageError("--traces: '" + traces + "' must be accumulating or replacing");
+    try {
+      options.variant = FollowVariant::named(vm["variant"].as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--variant: ") + e.what());
+    }
+    if (vm.count("traces")) {
+      const std::string traces = vm["traces"].as<std::string>();
+      if (traces != "replacing" && traces != "accumulating")
+        throw UsageError("--traces: '" + traces + "' must be accumulating or replacing");
+      options.variant.replacing_traces = traces == "replacing";
+      options.variant.name += traces == "replacing" ? "+replacing" : "+accumulating";
+    }
+    if (vm.count("override-margin")) {
+      if (!options.variant.heuristic_prior) throw UsageError("--override-margin: variant '" + options.variant.name +
+                                                             "' has no heuristic prior (use prior, sweep, intercept or a set with +prior)");
+      options.variant.override_margin = parse_non_negative("override-margin", vm["override-margin"].as<std::string>());
+    }
+    if (vm.count("intercept-confidence")) {
+      if (options.variant.intercept_confidence <= 0.0)
+        throw UsageError("--intercept-confidence: variant '" + options.variant.name +
+                         "' does not intercept (use intercept or a set with +intercept)");
+      options.variant.intercept_confidence =
+          parse_fraction("intercept-confidence", vm["intercept-confidence"].as<std::string>());
     }
     const std::string input = vm["input"].as<std::string>();
     const bool quiet = vm.count("quiet") > 0;
     const CompiledMap map = load_follow_map(input, err, quiet);
-    const std::vector<PersonTrajectory> trajectories = load_follow_trajectories(vm, input, map);
+    const FollowTrajectorySet set = load_follow_trajectories(vm, input, map, err, quiet);
     ProgressBar progress(err, "follow-train " + environment_name(input), quiet);
-    FollowTrainingResult result = train_follow_policies(map, trajectories, options, progress);
+    FollowTrainingResult result = train_follow_policies(map, set.trajectories, options, progress);
+    result.file.manifest["trajectories"] = set.source.dump();
     result.file.manifest["map"] = input;
     save_q_tables(result.file, vm["output"].as<std::string>());
     if (!plot.empty()) {
@@ -219,8 +294,10 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
     }
     json j;
     j["environment"] = environment_name(input);
+    j["variant"] = options.variant.name;
     j["episodes"] = options.sarsa.max_episodes;
     j["seed"] = options.sarsa.seed;
+    j["trajectories"] = set.source;
     json tables = json::array();
     for (const FollowTableResult& t : result.tables) {
       const auto& curve = t.learning.curve;
@@ -302,7 +379,9 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     visible.add_options()
         ("help,h", "show this help")
         ("policy,p", po::value<std::string>(), "Q-tables from follow-train (needed for the learned method)")
-        ("trajectories", po::value<std::string>(), "trajectory file (default: trajectories.json beside the input)")
+        ("trajectories", po::value<std::string>(),
+         "trajectory file (default: trajectories.json beside the input, else walks generated from the person model)")
+        ("trajectory-seed", po::value<std::string>()->default_value("1"), "seed of generated walks (no trajectory file)")
         ("runs,r", po::value<std::string>()->default_value("420"), "paired runs N; run k uses test trajectory k mod T")
         ("seed", po::value<std::string>()->default_value("1"), "master seed; run k uses episode_seed(S, k)")
         ("methods,m", po::value<std::string>()->default_value("learned,direct,three-steps-ahead,final-destination"),
@@ -321,9 +400,12 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
-          << "\nJSON: environment, runs, seed, test_trajectories, methods {mean_path_m, failed_runs_pct,\n"
-             "path_reduction_vs_direct_pct, paired_runs, z, p_z, t, p_t, mean_steps, mean_observations}.\n"
-             "The path reduction is over the runs both the method and direct following succeeded in.\n";
+          << "\nJSON: environment, runs, seed, test_trajectories, trajectories (file or generated), variant,\n"
+             "methods {mean_path_m, failed_runs_pct, failed_ci95_pct [low, high], stuck_runs_pct, visible_pct,\n"
+             "longest_unseen_s, longest_unseen_max_s, reacquire_s, mean_distance_m,\n"
+             "path_reduction_vs_direct_pct, paired_runs, z, p_z, t, p_t, mean_steps, mean_observations, routes}.\n"
+             "The path reduction is over the runs both the method and direct following succeeded in; a run is\n"
+             "stuck when the robot stood still for more than 20 s with the person unseen and its belief unchanged.\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
@@ -355,8 +437,9 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const CompiledMap map = load_follow_map(input, err, quiet);
     const std::string split = vm["split"].as<std::string>();
     if (split != "test" && split != "train") throw UsageError("--split: '" + split + "' must be test or train");
-    const std::vector<PersonTrajectory> test = select_split(
-        load_follow_trajectories(vm, input, map), split == "test" ? TrajectorySplit::kTest : TrajectorySplit::kTrain);
+    const FollowTrajectorySet set = load_follow_trajectories(vm, input, map, err, quiet);
+    const std::vector<PersonTrajectory> test =
+        select_split(set.trajectories, split == "test" ? TrajectorySplit::kTest : TrajectorySplit::kTrain);
     if (test.empty()) throw InputError(input, "trajectories", "no trajectory with split \"" + split + "\"");
     QTableFile policy;
     if (vm.count("policy")) {
@@ -384,11 +467,11 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       sim.record = true;
       int particles_step = static_cast<int>(parse_integer("particles-step", vm["particles-step"].as<std::string>(), -1, 100000));
       const FollowActionSpace space(map);
-      const QTable* table = method == FollowMethod::kLearned
-                                ? policy.find(map.destinations[static_cast<std::size_t>(t.from_destination)].name)
-                                : nullptr;
+      const std::string& start = map.destinations[static_cast<std::size_t>(t.from_destination)].name;
+      const QTable* table = method == FollowMethod::kLearned ? policy.find(start) : nullptr;
       if (method == FollowMethod::kLearned && table == nullptr) throw UsageError("--episode-method learned needs --policy");
-      const auto chosen = make_follow_policy(method, space, table);
+      const auto chosen = make_follow_policy(method, space, table, FollowVariant::from_manifest(policy.manifest),
+                                             find_visits_table(policy, start));
       const std::uint64_t seed = sim::episode_seed(options.seed, run);
       if (particles_step < 0) {  // the middle of the episode, found by a first run
         particles_step = static_cast<int>(run_follow_episode(map, space, t, *chosen, seed, sim).steps / 2);
@@ -408,11 +491,20 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     j["particles"] = options.simulation.filter.particle_count;
     j["max_steps"] = options.simulation.max_steps;
     j["step_s"] = fixed_number(step_seconds(map.parameters));
+    j["trajectories"] = set.source;
+    if (!result.variant.empty()) j["variant"] = result.variant;
     json methods = json::object();
     for (const FollowMethodSummary& s : summary) {
       json e;
       e["mean_path_m"] = fixed_number(s.mean_path_m);
       e["failed_runs_pct"] = fixed_number(s.failed_runs_pct);
+      e["failed_ci95_pct"] = {fixed_number(s.failed_ci95_low_pct, 2), fixed_number(s.failed_ci95_high_pct, 2)};
+      e["stuck_runs_pct"] = fixed_number(s.stuck_runs_pct, 2);
+      e["visible_pct"] = fixed_number(s.visible_pct, 2);
+      e["longest_unseen_s"] = fixed_number(s.longest_unseen_s, 2);
+      e["longest_unseen_max_s"] = fixed_number(s.longest_unseen_max_s, 2);
+      e["reacquire_s"] = fixed_number(s.reacquire_s, 2);
+      e["mean_distance_m"] = fixed_number(s.mean_distance_m, 2);
       e["path_reduction_vs_direct_pct"] =
           s.path_reduction_vs_direct_pct ? fixed_number(*s.path_reduction_vs_direct_pct) : json(nullptr);
       e["paired_runs"] = s.paired_runs;
@@ -425,7 +517,10 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       json routes = json::array();
       for (const FollowRouteSummary& r : s.routes)
         routes.push_back({{"route", r.route + 1}, {"runs", r.runs}, {"failed_runs_pct", fixed_number(r.failed_runs_pct)},
-                          {"mean_path_m", fixed_number(r.mean_path_m)}});
+                          {"mean_path_m", fixed_number(r.mean_path_m)},
+                          {"path_reduction_vs_direct_pct",
+                           r.path_reduction_vs_direct_pct ? fixed_number(*r.path_reduction_vs_direct_pct) : json(nullptr)},
+                          {"paired_runs", r.paired_runs}});
       e["routes"] = routes;
       methods[to_string(s.method)] = e;
     }
@@ -436,13 +531,15 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       out << environment_name(input) << ": " << options.runs << " paired runs over " << test.size()
           << " test trajectories, seed " << options.seed << "\n\n";
       out << std::left << std::setw(19) << "method" << std::right << std::setw(12) << "mean path" << std::setw(11)
-          << "failed" << std::setw(15) << "vs direct" << std::setw(10) << "p (z)" << std::setw(8) << "pairs" << "\n";
+          << "failed" << std::setw(15) << "vs direct" << std::setw(10) << "p (z)" << std::setw(8) << "pairs"
+          << std::setw(9) << "stuck" << std::setw(10) << "visible" << std::setw(11) << "reacquire" << "\n";
       for (const FollowMethodSummary& s : summary) {
         out << std::left << std::setw(19) << to_string(s.method) << std::right << std::setw(10) << fmt(s.mean_path_m, 2)
             << " m" << std::setw(9) << fmt(s.failed_runs_pct, 2) << " %" << std::setw(13)
             << (s.path_reduction_vs_direct_pct ? fmt(*s.path_reduction_vs_direct_pct, 2) + " %" : std::string("-"))
             << std::setw(10) << (s.z_test ? fmt_p(s.z_test->p_two_tailed) : std::string("-")) << std::setw(8)
-            << s.paired_runs << "\n";
+            << s.paired_runs << std::setw(7) << fmt(s.stuck_runs_pct, 1) << " %" << std::setw(8)
+            << fmt(s.visible_pct, 1) << " %" << std::setw(9) << fmt(s.reacquire_s, 1) << " s\n";
       }
       out << "(vs direct: path reduction over runs both succeeded in; positive = shorter)\n\nper route, failed % / mean path m:\n";
       for (const FollowMethodSummary& s : summary) {

@@ -1,5 +1,6 @@
 // foresight known-bench <env folder | scenario.yaml> --runs-per-trajectory N --seed S [--threads T]
-//                       [--episodes E] [--json] [--episode-image FILE.png|FILE.svg]
+//                       [--episodes E] [--orientation literal|symmetric] [--json]
+//                       [--episode-image FILE.png|FILE.svg]
 //
 // Chapter 4 (Table 1): generate the person trajectories, train the
 // softened-MDP predictor and one SARSA(λ) Q-table per start location, and
@@ -56,6 +57,19 @@ json variant_json(const KnownVariantSummary& v) {
   return j;
 }
 
+// How far a trajectory strays sideways: its largest distance from the straight
+// segment start -> destination (to compare with the 0.6 m grid).
+double max_offset_m(const KnownTrajectory& t) {
+  const Point2 a = t.points.front(), b = t.points.back();
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, len2 = dx * dx + dy * dy;
+  double worst = 0.0;
+  for (const Point2& p : t.points) {
+    const double u = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2, 0.0, 1.0) : 0.0;
+    worst = std::max(worst, std::hypot(p.x_m - (a.x_m + u * dx), p.y_m - (a.y_m + u * dy)));
+  }
+  return worst;
+}
+
 // "0:0.4,6000:0.2" with short numbers (format_epsilon_schedule keeps every digit).
 std::string schedule_text(const EpsilonSchedule& schedule) {
   std::string out;
@@ -87,12 +101,24 @@ json report_json(const KnownBenchReport& r, const KnownBenchConfig& c) {
                     {"obstacle_range_m", fixed_number(w.obstacle_range_m)},
                     {"prediction_steps", r.predictor.prediction_steps},
                     {"training_log_likelihood", fixed_number(r.predictor.log_likelihood, 3)}};
-  double mean_len = 0.0;
-  for (const KnownTrajectory& t : r.trajectories.test_basic) mean_len += t.length_m() / r.trajectories.test_basic.size();
-  j["trajectories"] = {{"training", r.trajectories.training.size()},
+  double mean_len = 0.0, mean_offset = 0.0;
+  std::size_t segments = 0, widened = 0;
+  for (const KnownTrajectory& t : r.trajectories.test_basic) {
+    mean_len += t.length_m() / r.trajectories.test_basic.size();
+    mean_offset += max_offset_m(t) / r.trajectories.test_basic.size();
+    segments += t.points.size() - 1;
+    widened += static_cast<std::size_t>(t.widened_segments);
+  }
+  j["trajectories"] = {{"segment_orientation", to_string(c.trajectories.orientation)},
+                       {"segment_m", fixed_number(c.trajectories.segment_m)},
+                       {"max_deviation_deg", fixed_number(c.trajectories.max_deviation_deg)},
+                       {"training", r.trajectories.training.size()},
                        {"test_basic", r.trajectories.test_basic.size()},
                        {"test_detour", r.trajectories.test_detour.size()},
-                       {"mean_test_length_m", fixed_number(mean_len)}};
+                       {"mean_test_length_m", fixed_number(mean_len)},
+                       {"mean_test_max_offset_m", fixed_number(mean_offset)},
+                       {"test_widened_segments_pct",
+                        fixed_number(100.0 * widened / std::max<std::size_t>(1, segments))}};
   j["learning"] = {{"episodes", c.learning.sarsa.max_episodes},
                    {"max_steps", c.learning.sarsa.max_steps_per_episode},
                    {"epsilon_schedule", schedule_text(c.learning.sarsa.epsilon_schedule)},
@@ -130,7 +156,8 @@ json report_json(const KnownBenchReport& r, const KnownBenchConfig& c) {
 
 void print_table(std::ostream& out, const KnownBenchReport& r, const KnownBenchConfig& c) {
   out << r.world.spec.name << ": " << c.bench.runs_per_trajectory << " runs per test trajectory, seed " << c.bench.seed
-      << ", " << c.learning.sarsa.max_episodes << " training episodes per start\n\n";
+      << ", " << c.learning.sarsa.max_episodes << " training episodes per start, "
+      << to_string(c.trajectories.orientation) << " segment orientation\n\n";
   out << std::left << std::setw(13) << "set" << std::setw(24) << "variant" << std::right << std::setw(8) << "runs"
       << std::setw(12) << "dist gain" << std::setw(11) << "p dist" << std::setw(12) << "time gain" << std::setw(11)
       << "p time" << std::setw(14) << "local minima" << "\n";
@@ -223,6 +250,9 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("train-per-class", po::value<std::string>(),
          "training trajectories per motion class (default: 20 with a fixed start, 15 otherwise)")
         ("test-per-class", po::value<std::string>()->default_value("5"), "test trajectories per motion class")
+        ("orientation", po::value<std::string>()->default_value("literal"),
+         "segment angle to the destination line (4.4.2): literal = [0°, 60°] counter-clockwise, "
+         "symmetric = ±60°")
         ("execution-epsilon", po::value<std::string>()->default_value("0.05"),
          "ε of the learned policies in the test runs (4.4.3: 0.05)")
         ("fixed-start", po::value<std::string>(),
@@ -235,7 +265,9 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
-          << "\nJSON: environment, seed, runs_per_trajectory, grid, predictor, trajectories, learning, tables,\n"
+          << "\nJSON: environment, seed, runs_per_trajectory, grid, predictor, trajectories (segment_orientation,\n"
+             "mean_test_max_offset_m: the basic test paths' largest distance from the straight line,\n"
+             "test_widened_segments_pct: their segments drawn from the widened interval), learning, tables,\n"
              "sets [{set, trajectories, runs, distance_gain_pct (vs direct following), time_gain_pct (vs\n"
              "wait-and-observe-first), p_distance, p_time (paired two-tailed t-tests), local_minima_pct,\n"
              "evaluated_runs, mean_*, shortest_path_after_arrival {the same for the variant}}].\n";
@@ -258,6 +290,16 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
       if (config.learning.sarsa.max_episodes < 2) config.learning.sarsa.epsilon_schedule = {{0, 0.4}};
     }
     config.trajectories.test_per_class = integer_option(vm, "test-per-class", 1, 10000);
+    {
+      const std::string text = vm["orientation"].as<std::string>();
+      if (text == "literal") {
+        config.trajectories.orientation = SegmentOrientation::kLiteral;
+      } else if (text == "symmetric") {
+        config.trajectories.orientation = SegmentOrientation::kSymmetric;
+      } else {
+        throw UsageError("--orientation: '" + text + "' must be literal or symmetric");
+      }
+    }
     {
       const std::string text = vm["execution-epsilon"].as<std::string>();
       char* end = nullptr;

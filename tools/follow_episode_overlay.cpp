@@ -34,6 +34,9 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
   o.value_label = "share of particles";
   const json& steps = j.at("steps");
   const json* at = &steps.front();
+  // Losses and reacquisitions along the walk, at the person's positions.
+  bool was_visible = false, seen_before = false;
+  Point2 last_seen;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const json& s = steps[i];
     if (!s.is_object()) throw InputError(path, "steps[" + std::to_string(i) + "]", "must be an object");
@@ -44,8 +47,18 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
       o.rotate_at.push_back(robot);
     if (s.value("step", -1) == shown) at = &s;
     const json& person = s.contains("person") ? s.at("person") : json();
-    if (person.is_array() && person.size() == 2 && person[0].is_number() && person[1].is_number())
-      o.person_path.push_back({person[0].get<double>(), person[1].get<double>()});
+    if (person.is_array() && person.size() == 2 && person[0].is_number() && person[1].is_number()) {
+      const Point2 here{person[0].get<double>(), person[1].get<double>()};
+      o.person_path.push_back(here);
+      const json& visible = s.contains("visible") ? s.at("visible") : json();
+      if (!visible.is_null() && !visible.is_boolean()) throw InputError(path, where + ".visible", "must be true or false");
+      const bool seen = visible.is_boolean() && visible.get<bool>();
+      if (was_visible && !seen) o.lost_at.push_back(last_seen);
+      if (!was_visible && seen && seen_before) o.seen_again_at.push_back(here);
+      if (seen) last_seen = here;
+      seen_before = seen_before || seen;
+      was_visible = seen;
+    }
   }
   if (!at->contains("robot") || !at->contains("person"))
     throw InputError(path, "steps.robot", "every step needs robot [x, y, heading] and person [x, y]");

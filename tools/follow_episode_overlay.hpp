@@ -3,7 +3,8 @@
 // `follow-bench --episode-json`), like the dissertation's Fig. 12 / 17:
 // nodes coloured by the share of particles on them at the recorded step,
 // the robot and the person at that step, the robot's path over the episode
-// (as the drawn route) and the nodes where it made 360° observations.
+// (as the drawn route), the nodes where it made 360° observations, and
+// where the person was lost (last seen) and seen again.
 #include <string>
 
 #include "foresight/runtime/compiled_map.hpp"

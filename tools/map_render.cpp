@@ -62,6 +62,8 @@ constexpr Rgb kColorPerson = hex(0xd81b60);    // the (hidden) person
 constexpr Rgb kColorGoal = hex(0x000000);      // selected search location
 constexpr Rgb kColorRoute = hex(0x1565c0);
 constexpr Rgb kColorNoValue = hex(0x9e9e9e);
+constexpr Rgb kColorLost = hex(0xb71c1c);       // following: the person lost here
+constexpr Rgb kColorSeenAgain = hex(0x2e7d32);  // and seen again here
 
 // Sequential scale of the belief overlay (ColorBrewer YlOrRd-like), 5 stops.
 constexpr Rgb kScaleStops[] = {hex(0xffffcc), hex(0xfed976), hex(0xfd8d3c), hex(0xe31a1c), hex(0x800026)};
@@ -243,7 +245,7 @@ enum class Swatch {
   kFree, kOccupied, kUnknown, kOutline, kRobotEdge, kHumanOnlyEdge, kImpassableEdge, kCorridor, kJunction, kRoom,
   kDestination, kVisibility, kRange, kVisibleRing, kFovCone, kFovRing, kFocusNode, kFaded,
   kGradient, kNoValue, kRobot, kPerson, kPersonPath, kGoal, kRoute, kRotateAt, kShapeBlockedEdge, kFootprint,
-  kIsland,
+  kIsland, kLostAt, kSeenAgainAt,
 };
 
 struct LegendItem {
@@ -428,6 +430,8 @@ Layout make_layout(const CompiledMap& map, const RenderOptions& options, cairo_t
       return label.empty() ? std::string(fallback) : label;
     };
     if (!b.person_path.empty()) items.push_back({Swatch::kPersonPath, "person's path"});
+    if (!b.lost_at.empty()) items.push_back({Swatch::kLostAt, "person lost (last seen here)"});
+    if (!b.seen_again_at.empty()) items.push_back({Swatch::kSeenAgainAt, "person seen again"});
     if (b.goal.valid()) items.push_back({Swatch::kGoal, or_default(b.goal_label, "selected goal")});
     if (b.route.size() >= 2) items.push_back({Swatch::kRoute, or_default(b.route_label, "planned route")});
     if (!b.rotate_at.empty())
@@ -817,6 +821,27 @@ void person_marker(cairo_t* cr, double x, double y, double r) {
   cairo_fill(cr);
 }
 
+// A cross with a white halo: where the person was lost.
+void lost_marker(cairo_t* cr, double x, double y, double r) {
+  for (const auto& [color, width] : {std::pair<Rgb, double>{kColorWhite, 4.6}, {kColorLost, 2.4}}) {
+    cairo_new_path(cr);
+    cairo_move_to(cr, x - r, y - r);
+    cairo_line_to(cr, x + r, y + r);
+    cairo_move_to(cr, x - r, y + r);
+    cairo_line_to(cr, x + r, y - r);
+    set_color(cr, color);
+    cairo_set_line_width(cr, width);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_stroke(cr);
+  }
+}
+
+// A thick ring with a white halo: where the person was seen again.
+void seen_again_marker(cairo_t* cr, double x, double y, double r) {
+  ring(cr, x, y, r, 4.6, kColorWhite);
+  ring(cr, x, y, r, 2.6, kColorSeenAgain);
+}
+
 void goal_marker(cairo_t* cr, double x, double y, double r) {
   ring(cr, x, y, r, 2.6, kColorWhite);
   ring(cr, x, y, r, 1.6, kColorGoal);
@@ -918,6 +943,8 @@ void draw_belief(cairo_t* cr, const CompiledMap& map, const Layout& L, bool labe
     const Point2 p = map.nodes[b.goal.index()].position;
     goal_marker(cr, geo.x_px(p.x_m), geo.y_px(p.y_m), 10.0 * m);
   }
+  for (const Point2 p : b.lost_at) lost_marker(cr, geo.x_px(p.x_m), geo.y_px(p.y_m), 6.0 * m);
+  for (const Point2 p : b.seen_again_at) seen_again_marker(cr, geo.x_px(p.x_m), geo.y_px(p.y_m), 6.5 * m);
   const double person_r = std::max(5.0, map.parameters.human.radius_m * geo.scale_px_per_m);
   person_marker(cr, geo.x_px(b.person.x_m), geo.y_px(b.person.y_m), person_r);
   const double robot_r = std::max(6.0, map.parameters.robot.radius_m * geo.scale_px_per_m);
@@ -1071,6 +1098,8 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       line(kColorShapeBlockedEdge, 3.2, false);
       break;
     }
+    case Swatch::kLostAt: lost_marker(cr, cx, cy, 5.0); break;
+    case Swatch::kSeenAgainAt: seen_again_marker(cr, cx, cy, 5.5); break;
     case Swatch::kFootprint:
       outlined_box(cr, x + 6.5, y + 2.5, w - 13.0, h - 5.0, kColorFootprint, 0.18, kColorFootprint, 1.4);
       break;

@@ -32,6 +32,8 @@ struct BeliefOverlay {
   std::vector<NodeId> route;        // the plan being driven, robot's node first
   std::vector<NodeId> rotate_at;    // intermediate 360° observations of the plan
   std::vector<Point2> person_path;  // the person's walk (a following episode); empty: not drawn
+  std::vector<Point2> lost_at;       // where the person was last seen before a loss (a cross)
+  std::vector<Point2> seen_again_at; // where they were detected again after it (a ring)
   // Legend wording; empty: the search wording ("selected goal", "planned route", ...).
   std::string goal_label, route_label, rotate_label;
 };

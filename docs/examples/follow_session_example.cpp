@@ -1,6 +1,6 @@
 // Foresighted following on the robot (docs/following.md): load the compiled
 // map and the Q-tables once, start when the person sets off, then call
-// FollowSession::step once per update period with the robot pose and the
+// FollowSession::update once per update period with the robot pose and the
 // person detection (or none) and hand the returned goal to the robot's own
 // navigation stack.
 //
@@ -58,15 +58,21 @@ int main(int argc, char** argv) {
                                      person.y_m + (goal.y_m - person.y_m) * std::min(1.0, 1.2 / d)};
         if (map.node_at(next.x_m, next.y_m).valid()) person = next;
       }
-      const bool seen = foresight::distance_m(person, robot.position()) < 10.0;
-      const foresight::FollowDecision decision =
-          session.step(robot, seen ? std::optional<foresight::Point2>(person) : std::nullopt, rotating);
+      // Report the step: pose, time, the detection if any, whether the robot turned.
+      foresight::FollowObservation observation;
+      observation.pose = robot;
+      observation.elapsed_s = k * session.step_seconds();
+      observation.rotating = rotating;
+      if (foresight::distance_m(person, robot.position()) < 10.0) observation.person = person;
+      const foresight::FollowDecision decision = session.update(observation);
       rotating = decision.kind == foresight::FollowActionKind::kObserve;
       predicted = decision.prediction.node;
       observations += rotating ? 1 : 0;
       if (decision.kind == foresight::FollowActionKind::kMove) {
+        // A navigation stack would follow decision.path (the edge's free-space
+        // path) to decision.goal_position; here the robot just gets there.
         robot.heading_rad = std::atan2(decision.goal_position.y_m - robot.y_m, decision.goal_position.x_m - robot.x_m);
-        robot.x_m = decision.goal_position.x_m;  // the navigation stack reaches the local goal
+        robot.x_m = decision.goal_position.x_m;
         robot.y_m = decision.goal_position.y_m;
         ++moves;
       }

@@ -1,10 +1,12 @@
 #include "foresight/planning/follow_benchmark.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 #include "foresight/planning/parallel_jobs.hpp"
 #include "foresight/runtime/sim/rng.hpp"
@@ -26,24 +28,30 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
   for (const PersonTrajectory& t : test) validate_trajectory(t, map);
 
   const FollowActionSpace space(map);
+  const FollowVariant variant = tables == nullptr ? FollowVariant{} : FollowVariant::from_manifest(tables->manifest);
   // Policies per (method, trajectory start): only the learned one differs by start.
   std::vector<std::vector<std::unique_ptr<FollowPolicy>>> policies(options.methods.size());
   for (std::size_t m = 0; m < options.methods.size(); ++m) {
     for (const PersonTrajectory& t : test) {
       const QTable* table = nullptr;
+      const QTable* visits = nullptr;
       if (options.methods[m] == FollowMethod::kLearned) {
         const std::string& start = map.destinations[static_cast<std::size_t>(t.from_destination)].name;
         table = tables == nullptr ? nullptr : tables->find(start);
         if (table == nullptr)
           throw std::invalid_argument("follow benchmark: the policy has no Q-table for start destination '" + start +
                                       "' (trajectory '" + t.name + "')");
+        visits = find_visits_table(*tables, start);
       }
-      policies[m].push_back(make_follow_policy(options.methods[m], space, table));
+      policies[m].push_back(make_follow_policy(options.methods[m], space, table, variant, visits));
     }
   }
 
   FollowBenchmarkResult result;
   result.options = options;
+  result.step_s = step_seconds(map.parameters);
+  for (FollowMethod m : options.methods)
+    if (m == FollowMethod::kLearned) result.variant = variant.name;
   for (FollowMethod m : options.methods) result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(options.runs))});
   const std::size_t method_count = options.methods.size();
   SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * method_count);
@@ -61,6 +69,7 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
     run.robot_path_m = e.robot_path_m;
     run.steps = e.steps;
     run.observations = e.observations;
+    run.metrics = e.metrics;
   }, &shared);
   return result;
 }
@@ -87,10 +96,32 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
       steps.push_back(static_cast<double>(r.steps));
     }
     s.failed_runs_pct = s.runs == 0 ? 0.0 : 100.0 * failed / s.runs;
+    std::tie(s.failed_ci95_low_pct, s.failed_ci95_high_pct) = wilson_interval_pct(failed, s.runs);
+    const double dt = result.step_s;
+    double visible = 0.0, sensed = 0.0, distance = 0.0, longest = 0.0, reacquire = 0.0, reacquisitions = 0.0;
+    int stuck = 0;
+    for (const FollowRun& r : m.runs) {
+      const FollowRunMetrics& q = r.metrics;
+      visible += q.visible_steps;
+      sensed += q.sensed_steps;
+      distance += q.distance_sum_m;
+      longest += q.longest_unseen_steps * dt;
+      s.longest_unseen_max_s = std::max(s.longest_unseen_max_s, q.longest_unseen_steps * dt);
+      reacquire += q.reacquire_steps * dt;
+      reacquisitions += q.reacquisitions;
+      stuck += q.longest_still_unseen_steps * dt > kFollowStuckSeconds ? 1 : 0;
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    s.visible_pct = sensed > 0.0 ? 100.0 * visible / sensed : nan;
+    s.mean_distance_m = sensed > 0.0 ? distance / sensed : nan;
+    s.longest_unseen_s = s.runs > 0 ? longest / s.runs : nan;
+    s.reacquire_s = reacquisitions > 0.0 ? reacquire / reacquisitions : nan;
+    s.stuck_runs_pct = s.runs > 0 ? 100.0 * stuck / s.runs : 0.0;
     s.mean_path_m = paths.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(paths);
     s.mean_steps = steps.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(steps);
     s.mean_observations = s.runs == 0 ? 0.0 : observations / s.runs;
-    if (direct != nullptr && m.method != FollowMethod::kDirect) {
+    const bool paired = direct != nullptr && m.method != FollowMethod::kDirect;
+    if (paired) {
       std::vector<double> a, b;
       for (std::size_t k = 0; k < m.runs.size(); ++k) {
         if (!m.runs[k].met || !direct->runs[k].met) continue;
@@ -104,15 +135,23 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
         s.t_test = paired_t_test(a, b);
       }
     }
-    std::map<std::int32_t, std::vector<const FollowRun*>> by_route;
-    for (const FollowRun& r : m.runs) by_route[r.route].push_back(&r);
+    std::map<std::int32_t, std::vector<std::size_t>> by_route;
+    for (std::size_t k = 0; k < m.runs.size(); ++k) by_route[m.runs[k].route].push_back(k);
     for (const auto& [route, runs] : by_route) {
       FollowRouteSummary rs;
       rs.route = route;
       rs.runs = static_cast<int>(runs.size());
-      std::vector<double> met_paths;
-      for (const FollowRun* r : runs)
-        if (r->met) met_paths.push_back(r->robot_path_m);
+      std::vector<double> met_paths, a, b;
+      for (const std::size_t k : runs) {
+        const FollowRun& r = m.runs[k];
+        if (r.met) met_paths.push_back(r.robot_path_m);
+        if (paired && r.met && direct->runs[k].met) {
+          a.push_back(r.robot_path_m);
+          b.push_back(direct->runs[k].robot_path_m);
+        }
+      }
+      rs.paired_runs = a.size();
+      if (!a.empty()) rs.path_reduction_vs_direct_pct = 100.0 * (1.0 - mean(a) / mean(b));
       rs.failed_runs_pct = 100.0 * static_cast<double>(runs.size() - met_paths.size()) / static_cast<double>(runs.size());
       rs.mean_path_m = met_paths.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(met_paths);
       s.routes.push_back(rs);

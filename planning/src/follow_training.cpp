@@ -20,6 +20,12 @@ FollowTrainingOptions::FollowTrainingOptions() {
 
 void validate(const FollowTrainingOptions& options) {
   validate(options.sarsa);
+  if (options.variant.still_guard_steps < 0 || options.variant.min_visits < 0 || options.variant.search_steps < 0)
+    throw std::invalid_argument("variant: still_guard_steps, min_visits and search_steps must be >= 0");
+  if (!(options.variant.override_margin >= 0.0) || !std::isfinite(options.variant.override_margin))
+    throw std::invalid_argument("variant: override_margin must be a finite number >= 0");
+  if (!(options.variant.intercept_confidence >= 0.0 && options.variant.intercept_confidence <= 1.0))
+    throw std::invalid_argument("variant: intercept_confidence must be in [0, 1]");
   if (!(options.r_max > 0.0) || !std::isfinite(options.r_max)) throw std::invalid_argument("r_max must be > 0");
   if (options.threads < 1) throw std::invalid_argument("threads must be >= 1");
   if (options.simulation.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
@@ -32,6 +38,7 @@ FollowLearningEnvironment::FollowLearningEnvironment(const CompiledMap& map, con
                                                      const FollowTrainingOptions& options)
     : map_(&map),
       space_(&space),
+      states_(space, options.variant.seen_in_state),
       trajectories_(std::move(trajectories)),
       direct_path_m_(std::move(direct_path_m)),
       options_(options) {
@@ -43,9 +50,23 @@ FollowLearningEnvironment::FollowLearningEnvironment(const CompiledMap& map, con
   options_.simulation.convert_waits_to_observations = true;
 }
 
-int FollowLearningEnvironment::current_state() const {
+int FollowLearningEnvironment::current_state() const { return states_.of(simulation_->context()); }
+
+double FollowLearningEnvironment::potential(int state) const {
+  const double d = space_->robot_distance_to_m(states_.robot_of(state), states_.predicted_of(state));
+  return std::isfinite(d) ? -d : 0.0;
+}
+
+int FollowLearningEnvironment::exploited_action(int state, const QTable& q) const {
+  if (!options_.variant.heuristic_prior) return q.greedy_action(state);
+  if (rule_table_ != &q) {
+    FollowVariant rule = options_.variant;
+    rule.min_visits = 0;  // the counts are still being collected
+    rule_.emplace(*space_, q, rule);
+    rule_table_ = &q;
+  }
   const FollowContext& c = simulation_->context();
-  return space_->state(c.robot_node, c.prediction.node.valid() ? c.prediction.node : c.robot_node);
+  return space_->index_of(c.robot_node, rule_->decide_with(c, q, nullptr));
 }
 
 int FollowLearningEnvironment::reset(sim::Rng& rng) {
@@ -55,7 +76,7 @@ int FollowLearningEnvironment::reset(sim::Rng& rng) {
 }
 
 SarsaStep FollowLearningEnvironment::step(int state, int action, sim::Rng& /*rng*/) {
-  const NodeId robot = space_->robot_of(state);
+  const NodeId robot = states_.robot_of(state);
   const FollowAction executed = simulation_->execute(space_->action(robot, action));
   const FollowContext& c = simulation_->context();
   SarsaStep out;
@@ -64,20 +85,28 @@ SarsaStep FollowLearningEnvironment::step(int state, int action, sim::Rng& /*rng
     out.reward = options_.r_max;
     out.terminal = true;
     ++successes_;
-    return out;
+  } else {
+    const double to_destination = space_->robot_distance_to_m(c.robot_node, simulation_->destination_node());
+    const double to_prediction = c.person_visible || !c.prediction.node.valid()
+                                     ? 0.0
+                                     : space_->robot_distance_to_m(c.robot_node, c.prediction.node);
+    const double action_cost =
+        executed.kind == FollowActionKind::kMove ? map_->edges[executed.edge.index()].length_m : 0.0;
+    out.reward = -to_destination - to_prediction - action_cost;
+    out.terminal = simulation_->done();
   }
-  const double to_destination = space_->robot_distance_to_m(c.robot_node, simulation_->destination_node());
-  const double to_prediction =
-      c.person_visible || !c.prediction.node.valid() ? 0.0 : space_->robot_distance_to_m(c.robot_node, c.prediction.node);
-  const double action_cost = executed.kind == FollowActionKind::kMove ? map_->edges[executed.edge.index()].length_m : 0.0;
-  out.reward = -to_destination - to_prediction - action_cost;
-  out.terminal = simulation_->done();
+  if (options_.variant.potential_shaping) {
+    const double next = out.terminal ? 0.0 : potential(out.next_state);
+    out.reward += options_.sarsa.gamma * next - potential(state);
+  }
   return out;
 }
 
 FollowTrainingResult train_follow_policies(const CompiledMap& map, const std::vector<PersonTrajectory>& trajectories,
-                                           const FollowTrainingOptions& options, ProgressSink& progress) {
-  validate(options);
+                                           const FollowTrainingOptions& given, ProgressSink& progress) {
+  validate(given);
+  FollowTrainingOptions options = given;
+  if (options.variant.replacing_traces) options.sarsa.traces = TraceKind::kReplacing;
   const FollowActionSpace space(map);
   std::map<std::int32_t, std::vector<const PersonTrajectory*>> by_start;
   for (const PersonTrajectory& t : trajectories) {
@@ -127,12 +156,16 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map, const std::ve
     t.direct_failed_pct = direct_failed_pct[start];
     t.learning = std::move(learned[k]);
     result.file.tables.push_back({t.start_destination, t.learning.q});
+    if (options.variant.min_visits > 0) result.file.tables.push_back({visits_table_name(t.start_destination), t.learning.visits});
     result.tables.push_back(std::move(t));
     trajectory_count += static_cast<int>(list.size());
     ++k;
   }
   auto& m = result.file.manifest;
-  m["state_space"] = "follow-graph-v1: s = robot_node * N + predicted_node, N = " + std::to_string(map.node_count());
+  m["state_space"] = "follow-graph-v1: s = robot_node * N + predicted_node" +
+                     std::string(options.variant.seen_in_state ? " (+ N * N while the person is in view)" : "") +
+                     ", N = " + std::to_string(map.node_count());
+  for (const auto& [key, value] : options.variant.to_manifest()) m[key] = value;
   m["actions"] = "0 wait, 1 observe, 2 + j move to the j-th robot-passable neighbour (ascending node id)";
   m["graph_fingerprint"] = follow_graph_fingerprint(map);
   m["alpha"] = std::to_string(options.sarsa.alpha);

@@ -24,6 +24,9 @@ class Walker {
 
   // Appends random segments from points.back() toward `target`; ends on it
   // exactly when `exact`, otherwise within one segment of it.
+  // Segments drawn from a widened interval so far.
+  int widened() const { return widened_; }
+
   bool walk(std::vector<Point2>& points, Point2 target, bool exact) {
     while (true) {
       const Point2 p = points.back();
@@ -44,13 +47,36 @@ class Walker {
  private:
   Point2 next_point(Point2 p, Point2 target) {
     const double heading = std::atan2(target.y_m - p.y_m, target.x_m - p.x_m);
-    for (double max_dev = options_.max_deviation_deg; max_dev <= 180.0 + 1e-9; max_dev += 15.0) {
-      for (int attempt = 0; attempt < 64; ++attempt) {
-        const double dev = rng_.uniform(0.0, max_dev) * kPi / 180.0;
-        const double side = rng_.bernoulli(0.5) ? 1.0 : -1.0;
-        const double a = heading + side * dev;
-        const Point2 q{p.x_m + options_.segment_m * std::cos(a), p.y_m + options_.segment_m * std::sin(a)};
-        if (known::segment_is_free(map_, p, q, radius_, options_.collision_step_m)) return q;
+    Point2 q;
+    const auto free_at = [&](double delta_rad) {
+      q = {p.x_m + options_.segment_m * std::cos(heading + delta_rad),
+           p.y_m + options_.segment_m * std::sin(heading + delta_rad)};
+      return known::segment_is_free(map_, p, q, radius_, options_.collision_step_m);
+    };
+    if (options_.orientation == SegmentOrientation::kSymmetric) {
+      // Two draws per attempt (magnitude, side) and the same widening steps
+      // as before the option existed, so old trajectories reproduce bit for bit.
+      for (double max_dev = options_.max_deviation_deg; max_dev <= 180.0 + 1e-9; max_dev += 15.0) {
+        for (int attempt = 0; attempt < 64; ++attempt) {
+          const double dev = rng_.uniform(0.0, max_dev) * kPi / 180.0;
+          const double side = rng_.bernoulli(0.5) ? 1.0 : -1.0;
+          if (free_at(side * dev)) {
+            widened_ += max_dev > options_.max_deviation_deg ? 1 : 0;
+            return q;
+          }
+        }
+      }
+    } else {
+      // [0°, W], widened to [-15°, W + 15°], ... until it is the full circle.
+      for (double widen_deg = 0.0;; widen_deg += 15.0) {
+        const double lo_deg = -widen_deg, hi_deg = options_.max_deviation_deg + widen_deg;
+        for (int attempt = 0; attempt < 64; ++attempt) {
+          if (free_at(rng_.uniform(lo_deg, hi_deg) * kPi / 180.0)) {
+            widened_ += widen_deg > 0.0 ? 1 : 0;
+            return q;
+          }
+        }
+        if (hi_deg - lo_deg >= 360.0 - 1e-9) break;
       }
     }
     throw std::invalid_argument("trajectory generator: the person is boxed in at (" + std::to_string(p.x_m) + ", " +
@@ -61,6 +87,7 @@ class Walker {
   double radius_;
   const KnownTrajectoryOptions& options_;
   sim::Rng& rng_;
+  int widened_ = 0;
 };
 
 KnownTrajectory make_trajectory(const KnownWorld& world, const KnownTrajectoryOptions& options, int from, int to,
@@ -92,10 +119,15 @@ KnownTrajectory make_trajectory(const KnownWorld& world, const KnownTrajectoryOp
                                 world.spec.locations[static_cast<std::size_t>(to)].name + " within " +
                                 std::to_string(options.max_segments) + " segments");
   }
+  t.widened_segments = walker.widened();
   return t;
 }
 
 }  // namespace
+
+const char* to_string(SegmentOrientation o) {
+  return o == SegmentOrientation::kSymmetric ? "symmetric" : "literal";
+}
 
 double KnownTrajectory::length_m() const {
   double l = 0.0;

@@ -132,4 +132,12 @@ RelativeMean relative_mean(const std::vector<double>& a, const std::vector<doubl
   return r;
 }
 
+std::pair<double, double> wilson_interval_pct(int successes, int trials) {
+  if (trials <= 0) return {0.0, 0.0};
+  const double z = 1.959963984540054, n = trials, p = static_cast<double>(successes) / n;
+  const double centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / (1.0 + z * z / n);
+  return {100.0 * std::max(0.0, centre - half), 100.0 * std::min(1.0, centre + half)};
+}
+
 }  // namespace foresight

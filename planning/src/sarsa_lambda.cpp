@@ -159,7 +159,10 @@ void validate(const SarsaOptions& o) {
 // ---- learner --------------------------------------------------------------------
 
 SarsaLearner::SarsaLearner(const SarsaEnvironment& env, const SarsaOptions& options)
-    : options_(options), decay_(options.gamma * options.lambda), q_(action_counts_of(env), options.initial_q) {
+    : options_(options),
+      decay_(options.gamma * options.lambda),
+      q_(action_counts_of(env), options.initial_q),
+      visits_(action_counts_of(env), 0.0) {
   validate(options_);
   require(q_.pair_count() < static_cast<std::size_t>(0x7fffffff), "sarsa: too many state-action pairs");
   slot_.assign(q_.pair_count(), -1);
@@ -167,9 +170,15 @@ SarsaLearner::SarsaLearner(const SarsaEnvironment& env, const SarsaOptions& opti
 }
 
 int SarsaLearner::select_action(int state, double epsilon, sim::Rng& rng) const {
+  if (q_.action_count(state) <= 0) throw std::logic_error("sarsa: state " + std::to_string(state) + " has no actions");
+  return select_action(state, q_.greedy_action(state), epsilon, rng);
+}
+
+int SarsaLearner::select_action(int state, int greedy, double epsilon, sim::Rng& rng) const {
   const int n = q_.action_count(state);
   if (n <= 0) throw std::logic_error("sarsa: state " + std::to_string(state) + " has no actions");
-  const int greedy = q_.greedy_action(state);
+  if (greedy < 0 || greedy >= n)
+    throw std::logic_error("sarsa: exploited action " + std::to_string(greedy) + " outside 0.." + std::to_string(n - 1));
   if (n == 1) return greedy;
   if (!rng.bernoulli(epsilon)) return greedy;
   const int k = static_cast<int>(rng.uniform_int(0, n - 2));  // one of the n - 1 non-greedy actions
@@ -230,19 +239,24 @@ SarsaEpisodeStats SarsaLearner::run_episode(SarsaEnvironment& env, sim::Rng& rng
   };
   int s = env.reset(rng);
   check_state(s);
-  int a = select_action(s, epsilon, rng);
+  auto choose = [&](int state) {
+    if (q_.action_count(state) <= 0) throw std::logic_error("sarsa: state " + std::to_string(state) + " has no actions");
+    return select_action(state, env.exploited_action(state, q_), epsilon, rng);
+  };
+  int a = choose(s);
   for (int t = 0; t < options_.max_steps_per_episode; ++t) {
     const SarsaStep out = env.step(s, a, rng);
     stats.total_reward += out.reward;
     ++stats.steps;
     const std::size_t pair = q_.pair_index(s, a);
+    visits_.mutable_values()[pair] += 1.0;
     double target = out.reward;
     int s_next = -1;
     int a_next = -1;
     if (!out.terminal) {
       s_next = out.next_state;
       check_state(s_next);
-      a_next = select_action(s_next, epsilon, rng);
+      a_next = choose(s_next);
       target += options_.gamma * q_.value(s_next, a_next);  // Q_t, before this step's update
     }
     const double td_error = target - q_.values()[pair];  // Eq. 18
@@ -277,6 +291,7 @@ SarsaResult train_sarsa(SarsaEnvironment& env, const SarsaOptions& options, Prog
     report.done(k + 1);
   }
   result.q = learner.release_q();
+  result.visits = learner.release_visits();
   return result;
 }
 

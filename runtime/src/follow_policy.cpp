@@ -1,5 +1,7 @@
 #include "foresight/runtime/follow/follow_policy.hpp"
 
+#include "foresight/runtime/follow/follow_heuristic.hpp"
+
 #include <stdexcept>
 
 namespace foresight {
@@ -26,24 +28,56 @@ std::vector<FollowMethod> all_follow_methods() {
           FollowMethod::kFinalDestination};
 }
 
-LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table)
-    : space_(&space), table_(&table) {
-  if (table.state_count() != space.state_count())
+LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table,
+                                         const FollowVariant& variant, const QTable* visits)
+    : space_(&space), table_(&table), variant_(variant), states_(space, variant.seen_in_state), visits_(visits) {
+  if (table.state_count() != states_.count())
     throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +
-                                " states, the map's action space " + std::to_string(space.state_count()) +
-                                " (was it trained on another map?)");
+                                " states, the map's state space " + std::to_string(states_.count()) +
+                                " (was it trained on another map or as another variant?)");
   for (int k = 0; k < space.node_count(); ++k) {
     const NodeId robot(k);
-    if (table.action_count(space.state(robot, robot)) != space.action_count(robot))
+    const int s = states_.state(robot, robot, false);
+    if (table.action_count(s) != space.action_count(robot))
       throw std::invalid_argument("learned following policy: the Q-table's actions at node " + std::to_string(k) +
                                   " do not match the map (was it trained on another map?)");
   }
+  if (variant.min_visits > 0) {
+    if (visits == nullptr)
+      throw std::invalid_argument("learned following policy: variant '" + variant.name +
+                                  "' falls back in rarely tried states and needs the training visit counts");
+    if (visits->offsets() != table.offsets())
+      throw std::invalid_argument("learned following policy: the visit counts do not match the Q-table's layout");
+  }
+}
+
+FollowAction LearnedFollowPolicy::heuristic_step(const FollowContext& context) const {
+  return follow_heuristic_step(*space_, context, variant_);
 }
 
 FollowAction LearnedFollowPolicy::decide(const FollowContext& context) const {
-  const NodeId predicted = context.prediction.node.valid() ? context.prediction.node : context.robot_node;
-  const int state = space_->state(context.robot_node, predicted);
-  return space_->action(context.robot_node, table_->greedy_action(state));
+  return decide_with(context, *table_, visits_);
+}
+
+FollowAction LearnedFollowPolicy::decide_with(const FollowContext& context, const QTable& table,
+                                              const QTable* visits) const {
+  if (variant_.heuristic_only) return heuristic_step(context);
+  // Standing still while the belief no longer moves (the person lost, or
+  // standing at their destination in view): waiting longer cannot help, and
+  // the dissertation's policy waits here forever.
+  if (variant_.still_guard_steps > 0 && context.still_steps >= variant_.still_guard_steps)
+    return heuristic_step(context);
+  const int state = states_.of(context);
+  const int greedy = table.greedy_action(state);
+  if (variant_.min_visits > 0 && visits != nullptr && visits->value(state, greedy) < variant_.min_visits)
+    return heuristic_step(context);
+  if (variant_.heuristic_prior) {
+    const FollowAction fallback = heuristic_step(context);
+    const int index = space_->index_of(context.robot_node, fallback);
+    if (index >= 0 && table.value(state, greedy) - table.value(state, index) <= variant_.override_margin)
+      return fallback;
+  }
+  return space_->action(context.robot_node, greedy);
 }
 
 FollowAction DirectFollowingPolicy::decide(const FollowContext& context) const {
@@ -66,16 +100,23 @@ FollowAction PredictionHeuristicPolicy::decide(const FollowContext& context) con
 }
 
 std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const FollowActionSpace& space,
-                                                 const QTable* table) {
+                                                 const QTable* table, const FollowVariant& variant,
+                                                 const QTable* visits) {
   switch (method) {
     case FollowMethod::kLearned:
       if (table == nullptr) throw std::invalid_argument("the learned policy needs a Q-table");
-      return std::make_unique<LearnedFollowPolicy>(space, *table);
+      return std::make_unique<LearnedFollowPolicy>(space, *table, variant, visits);
     case FollowMethod::kDirect: return std::make_unique<DirectFollowingPolicy>(space);
     case FollowMethod::kThreeStepsAhead:
     case FollowMethod::kFinalDestination: return std::make_unique<PredictionHeuristicPolicy>(space, method);
   }
   throw std::invalid_argument("unknown following method");
+}
+
+std::string visits_table_name(const std::string& start) { return start + "#visits"; }
+
+const QTable* find_visits_table(const QTableFile& file, const std::string& start) {
+  return file.find(visits_table_name(start));
 }
 
 }  // namespace foresight

@@ -1,7 +1,8 @@
 // The chapter-4 trajectory generator: deterministic for a seed, independent
-// streams per trajectory, 25 cm segments within the orientation interval,
-// collision-free for the person's disc, ending on the destination; detours
-// loop round the left obstacle; A* distances on the grid world.
+// streams per trajectory, 25 cm segments within the orientation interval
+// (both readings: [0°, 60°] counter-clockwise and ±60°), collision-free for
+// the person's disc, ending on the destination; detours loop round the left
+// obstacle; A* distances on the grid world.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,6 +40,15 @@ KnownEnvironmentSpec lab() {
 
 double dist(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
+// Signed angle (counter-clockwise positive, in (-180°, 180°]) from the line
+// p -> goal to the segment p -> q.
+double signed_deg(Point2 p, Point2 q, Point2 goal) {
+  double d = std::atan2(q.y_m - p.y_m, q.x_m - p.x_m) - std::atan2(goal.y_m - p.y_m, goal.x_m - p.x_m);
+  while (d > kPi) d -= 2 * kPi;
+  while (d <= -kPi) d += 2 * kPi;
+  return d * 180.0 / kPi;
+}
+
 TEST(KnownWorld, ClassesAndAStarDistances) {
   const KnownWorld w = build_known_world(lab());
   ASSERT_EQ(w.classes.size(), 3u);
@@ -69,6 +79,7 @@ TEST(KnownWorld, ClassesAndAStarDistances) {
 TEST(KnownTrajectories, DeterministicCollisionFreeAndShapedAsSpecified) {
   const KnownWorld w = build_known_world(lab());
   KnownTrajectoryOptions o;
+  o.orientation = SegmentOrientation::kSymmetric;
   o.training_per_class = 4;
   o.test_per_class = 2;
   o.with_cycles = true;
@@ -99,6 +110,7 @@ TEST(KnownTrajectories, DeterministicCollisionFreeAndShapedAsSpecified) {
   int within_interval = 0, segments = 0;
   for (const auto* set : {&a.training, &a.test_basic, &a.test_detour}) {
     for (const KnownTrajectory& t : *set) {
+      const int outside_before = segments - within_interval;
       ASSERT_GE(t.points.size(), 2u);
       EXPECT_LT(dist(t.points.front(), w.spec.locations[static_cast<std::size_t>(t.from)].position), 1e-12);
       EXPECT_LT(dist(t.points.back(), w.spec.locations[static_cast<std::size_t>(t.to)].position), 1e-12);
@@ -120,10 +132,144 @@ TEST(KnownTrajectories, DeterministicCollisionFreeAndShapedAsSpecified) {
           ++segments;
         }
       }
+      EXPECT_LE(segments - within_interval - outside_before, t.widened_segments);
     }
   }
   // Only segments that would otherwise collide leave [0°, 60°].
   EXPECT_GT(within_interval, 0.97 * segments);
+}
+
+TEST(KnownTrajectories, SymmetricReadingReproducesTheTrajectoriesBeforeTheOption) {
+  // Pinned from the generator before SegmentOrientation existed (its
+  // docs/results/known JSON files reproduce under --orientation symmetric):
+  // the same draws in the same order give the same points.
+  const KnownWorld w = build_known_world(lab());
+  KnownTrajectoryOptions o;
+  o.orientation = SegmentOrientation::kSymmetric;
+  o.training_per_class = 1;
+  o.test_per_class = 1;
+  const KnownTrajectorySets s = generate_known_trajectories(w, o, 42);
+  ASSERT_EQ(s.training.size(), 3u);
+  const KnownTrajectory& t = s.training[0];
+  ASSERT_EQ(t.points.size(), 14u);
+  EXPECT_NEAR(t.points[5].x_m, 2.143186512797024, 1e-9);
+  EXPECT_NEAR(t.points[5].y_m, 1.8129782346466812, 1e-9);
+  EXPECT_NEAR(t.speed_mps, 1.0891597948270018, 1e-12);
+  std::size_t points = 0;
+  double checksum = 0.0;
+  for (const auto* set : {&s.training, &s.test_basic}) {
+    for (const KnownTrajectory& tr : *set) {
+      for (const Point2& p : tr.points) checksum += 3.0 * p.x_m + p.y_m, ++points;
+    }
+  }
+  EXPECT_EQ(points, 74u);
+  EXPECT_NEAR(checksum, 720.40517581204233, 1e-8);
+}
+
+TEST(KnownTrajectories, LiteralReadingTurnsCounterClockwiseWithinZeroToSixtyDegrees) {
+  const KnownWorld w = build_known_world(lab());
+  KnownTrajectoryOptions o;  // the default
+  ASSERT_EQ(o.orientation, SegmentOrientation::kLiteral);
+  EXPECT_STREQ(to_string(o.orientation), "literal");
+  EXPECT_STREQ(to_string(SegmentOrientation::kSymmetric), "symmetric");
+  o.training_per_class = 6;
+  o.test_per_class = 3;
+  o.with_cycles = true;
+  const KnownTrajectorySets a = generate_known_trajectories(w, o, 42);
+  const KnownTrajectorySets b = generate_known_trajectories(w, o, 42);
+  ASSERT_EQ(a.training.size(), b.training.size());
+  for (std::size_t i = 0; i < a.training.size(); ++i) {
+    ASSERT_EQ(a.training[i].points.size(), b.training[i].points.size());
+    for (std::size_t k = 0; k < a.training[i].points.size(); ++k) {
+      EXPECT_EQ(a.training[i].points[k].x_m, b.training[i].points[k].x_m);
+      EXPECT_EQ(a.training[i].points[k].y_m, b.training[i].points[k].y_m);
+    }
+  }
+  KnownTrajectoryOptions sym = o;
+  sym.orientation = SegmentOrientation::kSymmetric;
+  const KnownTrajectorySets c = generate_known_trajectories(w, sym, 42);
+  bool differs = false;  // (a first left turn can coincide: both map the first draw to the same angle)
+  for (std::size_t i = 0; i < a.training.size() && !differs; ++i) {
+    differs = a.training[i].points.size() != c.training[i].points.size() ||
+              a.training[i].points[2].x_m != c.training[i].points[2].x_m;
+  }
+  EXPECT_TRUE(differs) << "the readings draw differently";
+
+  int inside = 0, outside = 0;
+  double sum_deg = 0.0;
+  for (const auto* set : {&a.training, &a.test_basic, &a.test_detour}) {
+    for (const KnownTrajectory& t : *set) {
+      const int outside_before = outside;
+      EXPECT_LT(dist(t.points.front(), w.spec.locations[static_cast<std::size_t>(t.from)].position), 1e-12);
+      EXPECT_LT(dist(t.points.back(), w.spec.locations[static_cast<std::size_t>(t.to)].position), 1e-12);
+      for (std::size_t k = 1; k < t.points.size(); ++k) {
+        const Point2 p = t.points[k - 1], q = t.points[k];
+        EXPECT_TRUE(known::segment_is_free(w.spec.map, p, q, w.spec.human_radius_m, 0.03));
+        // Detour legs aim at loop corners; the last segment ends on the goal.
+        if (t.detour || k + 1 == t.points.size()) continue;
+        EXPECT_NEAR(dist(p, q), 0.25, 1e-9);
+        const double deg = signed_deg(p, q, t.points.back());
+        if (deg >= -1e-9 && deg <= 60.0 + 1e-9) {
+          ++inside;
+          sum_deg += deg;
+          continue;
+        }
+        // The documented fallback: a segment leaves [0°, 60°] only when part
+        // of that fan collides (a free fan is hit by the first draw).
+        ++outside;
+        bool fan_blocked = false;
+        for (int fan = 0; fan <= 60 && !fan_blocked; ++fan) {
+          const double a_rad = std::atan2(t.points.back().y_m - p.y_m, t.points.back().x_m - p.x_m) + fan * kPi / 180.0;
+          const Point2 r{p.x_m + 0.25 * std::cos(a_rad), p.y_m + 0.25 * std::sin(a_rad)};
+          fan_blocked = !known::segment_is_free(w.spec.map, p, r, w.spec.human_radius_m, 0.03);
+        }
+        EXPECT_TRUE(fan_blocked) << "segment at " << deg << "° from a free fan at (" << p.x_m << ", " << p.y_m << ")";
+      }
+      EXPECT_LE(outside - outside_before, t.widened_segments) << "every segment outside [0°, 60°] is a widened one";
+    }
+  }
+  ASSERT_GT(inside, 100);
+  // Leaning left pushes the person into the lab's walls and box more often
+  // than the zig-zag does, but the fallback stays the exception.
+  EXPECT_GT(inside, 0.8 * (inside + outside));
+  // One side only: the mean angle is the interval's centre (30°), not 0°.
+  EXPECT_NEAR(sum_deg / inside, 30.0, 3.0);
+}
+
+TEST(KnownTrajectories, LiteralFallbackWidensBothEndsSoThePersonCanTurnRight) {
+  // The start lies in a pocket: a wall 0.3 m above it reaches from the left
+  // wall to x = 2.7 m, another closes it 0.3 m to its left; the destination
+  // lies up and to the right, past the upper wall's end. Every step in
+  // [0°, 60°] (counter-clockwise from the line to the destination: up or
+  // up-left) and every further step to the left hits a wall, so the first
+  // segment comes from the widened interval's clockwise end: widening
+  // [0°, 60°] on the counter-clockwise end only would leave the person
+  // boxed in.
+  KnownEnvironmentSpec s = lab();
+  OccupancyGrid& g = s.map;
+  for (int y = 0; y < g.height_cells; ++y) {
+    for (int x = 0; x < g.width_cells; ++x) {
+      const double cx = g.cell_center_x_m(x), cy = g.cell_center_y_m(y);
+      const bool above = cx < 2.7 && cy > 1.2 && cy < 1.35;
+      const bool left = cx > 1.95 && cx < 2.1 && cy < 1.35;
+      if (above || left) g.cells[g.index(x, y)] = CellState::kOccupied;
+    }
+  }
+  s.locations = {{"start", {2.4, 0.9}}, {"up", {3.3, 2.7}}};
+  const KnownWorld w = build_known_world(s);
+  KnownTrajectoryOptions o;
+  o.training_per_class = 5;
+  o.test_per_class = 1;
+  const KnownTrajectorySets t = generate_known_trajectories(w, o, 5);
+  for (const KnownTrajectory& tr : t.training) {
+    ASSERT_GE(tr.points.size(), 3u);
+    EXPECT_LT(dist(tr.points.back(), s.locations[1].position), 1e-12);
+    EXPECT_LT(signed_deg(tr.points[0], tr.points[1], tr.points.back()), 0.0) << "first step turns right";
+    EXPECT_GE(tr.widened_segments, 1);
+    for (std::size_t k = 1; k < tr.points.size(); ++k) {
+      EXPECT_TRUE(known::segment_is_free(w.spec.map, tr.points[k - 1], tr.points[k], w.spec.human_radius_m, 0.03));
+    }
+  }
 }
 
 TEST(KnownTrajectories, DetoursLoopRoundTheLeftObstacle) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "foresight/runtime/follow/follow_policy.hpp"
+#include "foresight/runtime/follow/follow_simulation.hpp"
+#include "foresight/runtime/search/search_selector.hpp"
 #include "runtime/follow_test_support.hpp"
 
 namespace foresight {
@@ -16,6 +18,15 @@ QTableFile tables_for(const CompiledMap& m, const std::string& name, double valu
   return file;
 }
 
+FollowObservation seen_at(Point2 robot, double elapsed_s, std::optional<Point2> person, bool rotating = false) {
+  FollowObservation o;
+  o.pose = {robot.x_m, robot.y_m, 0.0};
+  o.elapsed_s = elapsed_s;
+  o.person = person;
+  o.rotating = rotating;
+  return o;
+}
+
 TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
   const CompiledMap m = testing::loop_map();
   const FollowActionSpace space(m);
@@ -26,54 +37,148 @@ TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
     if (q.action_count(s) > FollowActionSpace::kFirstMoveIndex) q.set_value(s, FollowActionSpace::kFirstMoveIndex, 1.0);
   FollowSessionOptions options;
   options.filter.particle_count = 100;
-  FollowSession session(m, file, options);
-  EXPECT_THROW(session.step({1.5, 1.5, 0.0}, std::nullopt), std::logic_error);
+  FollowSession session = FollowSession::create(m, file, options);
+  EXPECT_THROW(session.update(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
   EXPECT_THROW(session.start("b"), std::invalid_argument);  // no table for b
   session.start("a");
-  const FollowDecision d = session.step({1.5, 1.5, 0.0}, Point2{1.6, 1.5});
+  const FollowDecision d = session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5}));
   EXPECT_EQ(d.kind, FollowActionKind::kMove);
   EXPECT_EQ(d.robot_node, NodeId(0));
   EXPECT_EQ(d.goal_node, space.moves(NodeId(0)).front().node);
   EXPECT_DOUBLE_EQ(d.goal_position.x_m, m.nodes[d.goal_node.index()].position.x_m);
+  ASSERT_GE(d.path.size(), 2u) << "the edge's path to the goal";
+  EXPECT_DOUBLE_EQ(d.path.back().x_m, d.goal_position.x_m);
   EXPECT_TRUE(d.person_visible);
   EXPECT_TRUE(d.prediction.node.valid());
+  EXPECT_EQ(&session.map(), &m) << "the session shares the map";
 }
 
 TEST(FollowSession, WaitsOutOfViewTurnIntoAWholeRotation) {
   const CompiledMap m = testing::loop_map();
   FollowSessionOptions options;
   options.filter.particle_count = 100;
-  FollowSession session(m, tables_for(m, "a", 0.0), options);  // all-zero table: always wait
+  FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);  // all-zero table: always wait
   session.start("a");
-  EXPECT_EQ(session.step({1.5, 1.5, 0.0}, Point2{1.5, 1.5}).kind, FollowActionKind::kWait);
-  EXPECT_EQ(session.step({1.5, 1.5, 0.0}, std::nullopt).kind, FollowActionKind::kObserve);
+  const double dt = session.step_seconds();
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).kind, FollowActionKind::kWait);
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, dt, std::nullopt)).kind, FollowActionKind::kObserve);
   for (int k = 1; k < session.rotation_steps(); ++k)
-    EXPECT_EQ(session.step({1.5, 1.5, 0.0}, std::nullopt, true).kind, FollowActionKind::kObserve);
+    EXPECT_EQ(session.update(seen_at({1.5, 1.5}, (k + 1) * dt, std::nullopt, true)).kind, FollowActionKind::kObserve);
   // Seen during the rotation: it ends.
-  EXPECT_EQ(session.step({1.5, 1.5, 0.0}, Point2{3.0, 1.5}, true).kind, FollowActionKind::kWait);
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, (session.rotation_steps() + 1) * dt, Point2{3.0, 1.5}, true)).kind,
+            FollowActionKind::kWait);
+}
+
+TEST(FollowSession, TimestampsCountTheStepsThatPassed) {
+  const CompiledMap m = testing::loop_map();
+  FollowSessionOptions options;
+  options.filter.particle_count = 50;
+  FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  session.start("a");
+  const double dt = session.step_seconds();
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).step, 0);
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 3.0 * dt, Point2{1.5, 1.5})).step, 3) << "a late update catches up";
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 3.2 * dt, Point2{1.5, 1.5})).step, 4) << "at least one step per update";
+  EXPECT_THROW(session.update(seen_at({1.5, 1.5}, 1.0 * dt, std::nullopt)), std::invalid_argument)
+      << "time went backwards";
+}
+
+TEST(FollowSession, UsesTheNodesThePerceptionReallySaw) {
+  const CompiledMap m = testing::loop_map();
+  FollowSessionOptions options;
+  options.filter.particle_count = 200;
+  FollowSession a = FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  FollowSession b = FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  a.start("a");
+  b.start("a");
+  const double dt = a.step_seconds();
+  a.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
+  b.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
+  FollowObservation nothing = seen_at({1.5, 1.5}, dt, std::nullopt);
+  nothing.observed_nodes = std::vector<NodeId>{};  // an occluded camera saw no node
+  a.update(seen_at({1.5, 1.5}, dt, std::nullopt));
+  b.update(nothing);
+  EXPECT_NE(a.filter().weights(), b.filter().weights()) << "the default view down-weights the nodes in the cone";
 }
 
 TEST(FollowSession, RejectsTablesOfAnotherMap) {
   const CompiledMap m = testing::loop_map();
   QTableFile file = tables_for(m, "a", 0.0);
   file.manifest["graph_fingerprint"] = "0123456789abcdef";
-  EXPECT_THROW(FollowSession(m, file), std::invalid_argument);
+  EXPECT_THROW(FollowSession::create(m, file), std::invalid_argument);
   QTableFile unknown = tables_for(m, "nowhere", 0.0);
-  EXPECT_THROW(FollowSession(m, unknown), std::invalid_argument);
+  EXPECT_THROW(FollowSession::create(m, unknown), std::invalid_argument);
   QTableFile small;
   small.tables.push_back({"a", QTable(std::vector<int>(4, 2), 0.0)});
-  EXPECT_THROW(FollowSession(m, small), std::invalid_argument);
+  EXPECT_THROW(FollowSession::create(m, small), std::invalid_argument);
+  QTableFile needs_visits = tables_for(m, "a", 0.0);
+  for (const auto& [key, value] : FollowVariant::named("fallback").to_manifest()) needs_visits.manifest[key] = value;
+  EXPECT_THROW(FollowSession::create(m, needs_visits), std::invalid_argument) << "a fallback variant needs visit counts";
 }
 
 TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
   const CompiledMap m = testing::loop_map();
   FollowSessionOptions options;
   options.filter.particle_count = 50;
-  FollowSession session(m, tables_for(m, "a", 0.0), options);
+  FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);
   session.start("a");
-  EXPECT_THROW(session.step({-5.0, -5.0, 0.0}, std::nullopt), std::invalid_argument);
-  session.step({1.5, 1.5, 0.0}, std::nullopt);
-  EXPECT_EQ(session.step({-5.0, -5.0, 0.0}, std::nullopt).robot_node, NodeId(0));
+  const double dt = session.step_seconds();
+  EXPECT_THROW(session.update(seen_at({-5.0, -5.0}, 0.0, std::nullopt)), std::invalid_argument);
+  session.update(seen_at({1.5, 1.5}, 0.0, std::nullopt));
+  EXPECT_EQ(session.update(seen_at({-5.0, -5.0}, dt, std::nullopt)).robot_node, NodeId(0));
+}
+
+// The robot-side session and the simulated episode run one tracker and one
+// executor: fed what the simulation sensed, step by step, the session makes
+// the simulation's decisions.
+TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
+  const CompiledMap m = testing::loop_map();
+  const FollowActionSpace space(m);
+  for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "seen", "heuristic"}) {
+    const FollowVariant v = FollowVariant::named(variant);
+    QTableFile file;
+    file.manifest = v.to_manifest();
+    file.manifest["graph_fingerprint"] = follow_graph_fingerprint(m);
+    const FollowStates states(space, v.seen_in_state);
+    QTable q(states.action_counts(), 0.0), visits(states.action_counts(), 5.0);
+    for (int s = 0; s < q.state_count(); ++s) {  // a table that waits in some states and moves in others
+      const int a = (s * 7) % q.action_count(s);
+      q.set_value(s, a, s % 2 == 0 ? 1000.0 : 1.0);  // above and below the prior's override margin
+      if (s % 3 == 0) visits.set_value(s, a, 0.0);
+    }
+    file.tables.push_back({"a", q});
+    file.tables.push_back({visits_table_name("a"), visits});
+    const std::size_t path = testing::find_path(m, 0, 1);
+    ASSERT_LT(path, m.person.paths.size());
+    const PersonTrajectory walk = testing::walk_path(m, path, 0.8);
+    const std::uint64_t seed = 42;
+    FollowSimulationOptions sim;
+    sim.filter.particle_count = 150;
+    sim.record = true;
+    const LearnedFollowPolicy policy(space, q, v, &visits);
+    const FollowEpisodeResult episode = run_follow_episode(m, space, walk, policy, seed, sim);
+    ASSERT_GT(episode.records.size(), 5u);
+
+    FollowSessionOptions options;
+    options.filter = sim.filter;
+    options.seed = seed;
+    FollowSession session = FollowSession::create(m, file, options);
+    session.start(m.destinations[static_cast<std::size_t>(walk.from_destination)].name);
+    const double dt = session.step_seconds();
+    // The last step ends the episode: no decision was made there.
+    for (std::size_t i = 0; i + 1 < episode.records.size(); ++i) {
+      const FollowStepRecord& r = episode.records[i];
+      FollowObservation o;
+      o.pose = r.robot;
+      o.elapsed_s = static_cast<double>(r.step) * dt;
+      o.rotating = r.rotating;
+      if (r.person_visible) o.person = r.person;
+      const FollowDecision d = session.update(o);
+      EXPECT_EQ(d.robot_node, r.robot_node) << variant << " step " << r.step;
+      EXPECT_EQ(d.prediction.node, r.predicted_node) << variant << " step " << r.step;
+      EXPECT_EQ(d.kind, r.action) << variant << " step " << r.step;
+    }
+  }
 }
 
 }  // namespace

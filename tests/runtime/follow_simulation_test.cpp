@@ -117,5 +117,34 @@ TEST(FollowSimulation, DirectFollowingGetsStuckWhereThePersonTakesTheHumanOnlySl
   EXPECT_TRUE(heuristic.met);
 }
 
+// The dissertation's failure: a table whose greedy action is a wait keeps the
+// robot in place for good once the person is out of view. With the guard
+// (every variant from "unstuck" on) it never stands still longer than the
+// guard and one look round while its belief does not change.
+TEST(FollowSimulation, GuardedPoliciesNeverWaitOnABeliefThatNoLongerChanges) {
+  const CompiledMap m = testing::loop_map();
+  const FollowActionSpace space(m);
+  const double dt = step_seconds(m.parameters);
+  for (const char* name : {"dissertation", "unstuck", "trail", "default"}) {
+    const FollowVariant v = FollowVariant::named(name);
+    const FollowStates states(space, v.seen_in_state);
+    QTable q(states.action_counts(), 0.0), visits(states.action_counts(), 10.0);
+    for (int s = 0; s < q.state_count(); ++s) q.set_value(s, FollowActionSpace::kWaitIndex, 1e6);  // always wait
+    const LearnedFollowPolicy policy(space, q, v, &visits);
+    double longest_still_s = 0.0;
+    for (std::size_t path = 0; path < m.person.paths.size(); ++path)
+      for (std::uint64_t seed : {1u, 2u}) {
+        const FollowEpisodeResult r = run_follow_episode(m, space, walk_path(m, path, 0.8), policy, seed, small_filter());
+        longest_still_s = std::max(longest_still_s, r.metrics.longest_still_unseen_steps * dt);
+      }
+    const int rotation = std::max(1, search::rotation_steps(m));
+    if (v.still_guard_steps == 0) {
+      EXPECT_GT(longest_still_s, 20.0) << name << ": the as-written policy waits for good";
+    } else {
+      EXPECT_LE(longest_still_s, (v.still_guard_steps + rotation) * dt) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace foresight

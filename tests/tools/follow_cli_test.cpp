@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -47,10 +48,21 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
   EXPECT_EQ(j["runs"], 16);
   for (const char* m : {"learned", "direct", "three-steps-ahead", "final-destination"}) {
     ASSERT_TRUE(j["methods"].contains(m)) << m;
-    for (const char* key : {"mean_path_m", "path_reduction_vs_direct_pct", "failed_runs_pct", "p_z", "p_t", "routes"})
+    for (const char* key : {"mean_path_m", "path_reduction_vs_direct_pct", "failed_runs_pct", "p_z", "p_t", "routes",
+                            "visible_pct", "longest_unseen_s", "reacquire_s", "mean_distance_m", "stuck_runs_pct",
+                            "failed_ci95_pct"})
       EXPECT_TRUE(j["methods"][m].contains(key)) << m << "." << key;
+    const json& ci = j["methods"][m]["failed_ci95_pct"];
+    ASSERT_EQ(ci.size(), 2u) << m;
+    const double failed = j["methods"][m]["failed_runs_pct"];
+    EXPECT_LE(ci[0].get<double>(), failed) << m;
+    EXPECT_GE(ci[1].get<double>(), failed) << m;
+    EXPECT_GE(j["methods"][m]["visible_pct"].get<double>(), 0.0) << m;
+    EXPECT_LE(j["methods"][m]["visible_pct"].get<double>(), 100.0) << m;
+    for (const json& route : j["methods"][m]["routes"]) EXPECT_TRUE(route.contains("path_reduction_vs_direct_pct"));
   }
   EXPECT_TRUE(j["methods"]["direct"]["path_reduction_vs_direct_pct"].is_null());
+  EXPECT_EQ(j["variant"], "intercept") << "the default variant, read back from the Q-table file's header";
   // One episode for the picture.
   r = run(bench + " --methods direct --episode-json " + file("ep.json") + " --episode-run 3 --episode-method direct");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -71,7 +83,53 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
   EXPECT_FALSE(fs::exists(fs::path(dir_) / "bad.png"));
 }
 
+// The ablation variants are trained as named and run from the file's header:
+// the bench reports the variant it read, and the as-written variant differs
+// from the default on the same runs.
+TEST_F(FollowCli, VariantsTravelInTheQTableHeader) {
+  const std::string common = " --episodes 40 --particles 40 -q";
+  std::map<std::string, std::string> outputs;
+  for (const char* v : {"dissertation", "unstuck", "heuristic"}) {
+    const std::string fsq = file(std::string(v) + ".fsq");
+    CliRun r = run("follow-train " + follow() + " -o " + fsq + " --variant " + v + common + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json::parse(r.out)["variant"], v);
+    r = run("follow-bench " + follow() + " --policy " + fsq + " --runs 12 --seed 4 --particles 40 --methods learned -q --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["variant"], v);
+    outputs[v] = j["methods"].dump();
+  }
+  EXPECT_NE(outputs["dissertation"], outputs["heuristic"]);
+}
+
+// No trajectory file: walks come from the scenario's person model, seeded,
+// and the output says so.
+TEST_F(FollowCli, GeneratesWalksWhenThereIsNoTrajectoryFile) {
+  const std::string scenario = data_arg("follow_b/scenario.yaml");
+  CliRun r = run("follow-train " + scenario + " -o " + file("b.fsq") + " --episodes 30 --particles 40 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("generated"), std::string::npos) << r.err;
+  const json train = json::parse(r.out);
+  ASSERT_TRUE(train.contains("trajectories"));
+  EXPECT_TRUE(train["trajectories"].contains("generated")) << train["trajectories"].dump();
+  const std::string bench = "follow-bench " + scenario + " --policy " + file("b.fsq") +
+                            " --runs 8 --particles 40 --methods learned,direct -q --json";
+  const CliRun a = run(bench + " --trajectory-seed 1"), b = run(bench + " --trajectory-seed 2");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(a.out, b.out) << "another walk seed, other walks";
+  EXPECT_EQ(a.out, run(bench + " --trajectory-seed 1").out);
+}
+
 TEST_F(FollowCli, BadInputGivesOneLineAndExitCode2) {
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --variant best -q", "--variant");
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --variant replacing+magic -q", "magic");
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --variant unstuck --override-margin 10 -q", "--override-margin");
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --override-margin -1 -q", "--override-margin");
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --variant prior --intercept-confidence 0.9 -q",
+                     "--intercept-confidence");
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --intercept-confidence 1.5 -q", "--intercept-confidence");
   expect_usage_error("follow-bench " + follow() + " --runs 2 -q", "--policy");
   expect_usage_error("follow-bench " + follow() + " --methods direct,closest -q", "closest");
   expect_usage_error("follow-train " + follow() + " -q", "-o");

@@ -1,6 +1,7 @@
 // End-to-end tests of `foresight known-bench` on data/known_a and
 // data/known_b: the JSON records of Table 1, byte-identical output at any
-// --threads, the episode picture, and one line + exit code 2 for bad input.
+// --threads, the two segment-orientation readings, the episode picture, and
+// one line + exit code 2 for bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,6 +35,7 @@ TEST_F(KnownBenchCli, JsonHasTable1RecordsForBothMaps) {
   EXPECT_EQ(j.at("trajectories").at("training"), 60);
   EXPECT_EQ(j.at("trajectories").at("test_basic"), 15);
   EXPECT_EQ(j.at("trajectories").at("test_detour"), 5);
+  EXPECT_EQ(j.at("trajectories").at("segment_orientation"), "literal");  // the default (4.4.2 as written)
   EXPECT_EQ(j.at("learning").at("episodes"), 12000);
   EXPECT_EQ(j.at("learning").at("epsilon_schedule"), "0:0.4,6000:0.2");
   ASSERT_EQ(j.at("sets").size(), 2u);
@@ -71,6 +73,23 @@ TEST_F(KnownBenchCli, SameSeedSameBytesAtAnyThreadCount) {
   EXPECT_NE(one.out, other.out);
 }
 
+TEST_F(KnownBenchCli, OrientationOptionNamesTheReadingAndChangesTheTrajectories) {
+  const std::string args =
+      "known-bench " + env("known_a") + " --runs-per-trajectory 1 --seed 3 --episodes 10 --json -q";
+  const CliRun literal = run(args + " --orientation literal");
+  const CliRun symmetric = run(args + " --orientation symmetric");
+  ASSERT_EQ(literal.exit_code, 0) << literal.err;
+  ASSERT_EQ(symmetric.exit_code, 0) << symmetric.err;
+  const json l = json::parse(literal.out), s = json::parse(symmetric.out);
+  EXPECT_EQ(l.at("trajectories").at("segment_orientation"), "literal");
+  EXPECT_EQ(s.at("trajectories").at("segment_orientation"), "symmetric");
+  EXPECT_NE(l.at("trajectories").at("mean_test_length_m"), s.at("trajectories").at("mean_test_length_m"));
+  // Leaning to one side strays farther from the straight line than the zig-zag.
+  EXPECT_GT(l.at("trajectories").at("mean_test_max_offset_m").get<double>(),
+            s.at("trajectories").at("mean_test_max_offset_m").get<double>());
+  EXPECT_EQ(run(args).out, literal.out);
+}
+
 TEST_F(KnownBenchCli, TableProgressAndEpisodeImage) {
   const std::string image = path("episode.png");
   const CliRun r = run("known-bench " + env("known_a") + " --runs-per-trajectory 5 --seed 2 --episodes 2000 --episode-image '" +
@@ -97,6 +116,8 @@ TEST_F(KnownBenchCli, BadInputIsOneLineAndExitCode2) {
   expect_usage_error("known-bench " + env("known_a") + " --epsilon-schedule 5:0.4", "--epsilon-schedule");
   expect_usage_error("known-bench " + env("known_a") + " --episode-image out.jpg", "--episode-image");
   expect_usage_error("known-bench " + env("known_a") + " --fixed-start kitchen", "--fixed-start");
+  expect_usage_error("known-bench " + env("known_a") + " --orientation sideways", "--orientation");
+  expect_usage_error("known-bench " + env("known_a") + " --orientation Literal", "--orientation");
   expect_usage_error("known-bench " + env("known_a/map.yaml"), "not a scenario");
   expect_usage_error("known-bench", "missing");
   expect_usage_error("known-bench " + env("known_a") + " --runs-per-trajectory 1 --episodes 10 -q --save-q-tables '" +

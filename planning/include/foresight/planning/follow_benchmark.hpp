@@ -8,12 +8,17 @@
 //
 // Measures, per method:
 // * failed_runs_pct: runs in which the robot did not meet the person at the
-//   final destination within max_steps;
+//   final destination within max_steps, with a Wilson 95 % interval;
 // * mean_path_m: metres driven, over the method's successful runs;
 // * path_reduction_vs_direct_pct = 100 (1 - mean(a) / mean(direct)) over the
 //   runs both the method and direct following succeeded in (a paired
 //   sample; positive = shorter than direct following), with the two-tailed
-//   paired z-test (the dissertation's test) and paired t-test on those pairs.
+//   paired z-test (the dissertation's test) and paired t-test on those pairs;
+// * what users of following benchmarks expect: the share of steps with the
+//   person in view, the longest time unseen, the mean time from losing the
+//   person to seeing them again, the mean robot-person distance, and the
+//   share of runs in which the robot stood still for more than 20 s with the
+//   person unseen and its belief unchanged (stuck runs).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -44,7 +49,12 @@ struct FollowRun {
   double robot_path_m = 0.0;
   std::int64_t steps = 0;
   int observations = 0;
+  FollowRunMetrics metrics;
 };
+
+// A run is stuck when the robot stood still for more than this with the
+// person unseen and its belief unchanged.
+constexpr double kFollowStuckSeconds = 20.0;
 
 struct FollowMethodRuns {
   FollowMethod method = FollowMethod::kDirect;
@@ -53,6 +63,8 @@ struct FollowMethodRuns {
 
 struct FollowBenchmarkResult {
   FollowBenchmarkOptions options;
+  double step_s = 0.0;                    // the map's step
+  std::string variant;                    // the learned policy's variant (when run)
   std::vector<FollowMethodRuns> methods;  // in options.methods order
 };
 
@@ -69,12 +81,24 @@ struct FollowRouteSummary {
   int runs = 0;
   double failed_runs_pct = 0.0;
   double mean_path_m = 0.0;  // successful runs (NaN if none)
+  // Against direct following on this route's runs both succeeded in (absent
+  // for direct itself, when it was not run, or without such runs).
+  std::optional<double> path_reduction_vs_direct_pct;
+  std::size_t paired_runs = 0;
 };
 
 struct FollowMethodSummary {
   FollowMethod method = FollowMethod::kDirect;
   int runs = 0;
   double failed_runs_pct = 0.0;
+  double failed_ci95_low_pct = 0.0;   // Wilson score interval of the failure rate
+  double failed_ci95_high_pct = 0.0;
+  double visible_pct = 0.0;           // of all steps of all runs, the person in view
+  double longest_unseen_s = 0.0;      // per run, averaged
+  double longest_unseen_max_s = 0.0;  // over all runs
+  double reacquire_s = 0.0;           // mean time from losing the person to seeing them again (NaN if never)
+  double mean_distance_m = 0.0;       // robot-person distance over all steps
+  double stuck_runs_pct = 0.0;        // runs with a stuck stretch (kFollowStuckSeconds)
   double mean_path_m = 0.0;           // over the method's successful runs (NaN if none)
   double mean_steps = 0.0;            // time to meet, successful runs, in steps
   double mean_observations = 0.0;     // observation actions per run

@@ -22,6 +22,9 @@
 // running out of time end the episode. Direct following's path on each
 // training trajectory is simulated once (its own seed) before learning; when
 // direct following fails on a trajectory any meeting counts as shorter.
+// With the variant's potential-based shaping the learner sees
+// r + γΦ(s') − Φ(s), Φ(s) = −A*(robot node, predicted node of s), Φ = 0 at
+// the end (Ng et al. 1999: the optimal policy is kept).
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -31,7 +34,10 @@
 #include "foresight/planning/sarsa_lambda.hpp"
 #include "foresight/runtime/compiled_map.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
+#include "foresight/runtime/follow/follow_policy.hpp"
 #include "foresight/runtime/follow/follow_simulation.hpp"
+#include "foresight/runtime/follow/follow_states.hpp"
+#include "foresight/runtime/follow/follow_variant.hpp"
 #include "foresight/runtime/follow/person_trajectory.hpp"
 #include "foresight/runtime/progress.hpp"
 #include "foresight/runtime/q_table.hpp"
@@ -44,6 +50,9 @@ struct FollowTrainingOptions {
   double r_max = 10000.0;              // R_max of Eq. 31
   FollowSimulationOptions simulation;  // particle_count defaults to 200 for learning speed
   int threads = 1;                     // >= 1; the tables do not depend on it
+  // The dissertation's method as written, or a measured change of it
+  // (follow_variant.hpp). Its replacing_traces overrides sarsa.traces.
+  FollowVariant variant;
 };
 // Throws std::invalid_argument naming the first bad field.
 void validate(const FollowTrainingOptions& options);
@@ -58,10 +67,13 @@ class FollowLearningEnvironment final : public SarsaEnvironment {
                             std::vector<const PersonTrajectory*> trajectories, std::vector<double> direct_path_m,
                             const FollowTrainingOptions& options);
 
-  int state_count() const override { return space_->state_count(); }
-  int action_count(int state) const override { return space_->action_count(space_->robot_of(state)); }
+  int state_count() const override { return states_.count(); }
+  int action_count(int state) const override { return states_.action_count(state); }
   int reset(sim::Rng& rng) override;
   SarsaStep step(int state, int action, sim::Rng& rng) override;
+  // With a heuristic prior (variant.heuristic_prior): the run-time rule
+  // (LearnedFollowPolicy::decide_with) on the live table; else the greedy action.
+  int exploited_action(int state, const QTable& q) const override;
 
   // The simulation of the current episode (after reset()).
   const FollowSimulation& simulation() const { return *simulation_; }
@@ -70,26 +82,34 @@ class FollowLearningEnvironment final : public SarsaEnvironment {
 
  private:
   int current_state() const;
+  double potential(int state) const;
 
   const CompiledMap* map_;
   const FollowActionSpace* space_;
+  FollowStates states_;
   std::vector<const PersonTrajectory*> trajectories_;
   std::vector<double> direct_path_m_;
   FollowTrainingOptions options_;
   std::size_t current_ = 0;
   std::optional<FollowSimulation> simulation_;
   int successes_ = 0;
+  // The prior's rule, bound to the learner's table on first use.
+  mutable std::optional<LearnedFollowPolicy> rule_;
+  mutable const QTable* rule_table_ = nullptr;
 };
 
 struct FollowTableResult {
   std::string start_destination;  // the table's name
   int training_trajectories = 0;
-  SarsaResult learning;           // Q-table and learning curve
+  SarsaResult learning;           // Q-table, visit counts and learning curve
   double direct_failed_pct = 0.0; // of its training trajectories
 };
 
 struct FollowTrainingResult {
-  QTableFile file;                       // tables named by start destination, plus the manifest
+  // Tables named by start destination (and their visit counts, named by
+  // visits_table_name(), when the variant falls back), plus the manifest
+  // with the variant's "variant.*" keys.
+  QTableFile file;
   std::vector<FollowTableResult> tables; // in destination order
 };
 

@@ -3,15 +3,26 @@
 // straight 25 cm segments whose orientation relative to the destination is
 // drawn uniformly from [0°, 60°].
 //
-// Our reading of "orientation relative to the destination": the angle between
-// a segment and the straight line from the segment's start to the current
-// target is |δ| with |δ| ~ U[0°, 60°], turned to the left or to the right
-// with probability 1/2 each (the text gives an unsigned interval; a fixed
-// side would make every trajectory spiral one way). Every segment is
-// collision-checked for the person's disc every 3 cm against the occupancy
-// map; a colliding draw is redrawn (up to 64 times), and only if all 64
-// collide is the interval widened by 15° (up to 180°) for that segment, so a
-// person can slide along an obstacle that blocks the straight line. When the
+// Two readings of "orientation relative to the destination", with δ the
+// signed angle from the straight line (segment start -> current target) to
+// the segment, counter-clockwise positive (the map frame is x right, y up):
+//   kLiteral (default)  δ ~ U[0°, 60°]: the text's interval taken as it
+//       stands, an orientation is a signed angle and nothing mentions a
+//       random side. Every segment turns left of the target line, so the
+//       path is a consistent counter-clockwise arc (it still closes in on
+//       the target: cos δ >= 1/2).
+//   kSymmetric          |δ| ~ U[0°, 60°], turned left or right with
+//       probability 1/2 each (δ in [-60°, 60°]): a zig-zag whose sideways
+//       steps average out. Same random draws, in the same order, as before
+//       the option existed, so earlier results reproduce.
+// Every segment is collision-checked for the person's disc every 3 cm
+// against the occupancy map; a colliding draw is redrawn (up to 64 times),
+// and only if all 64 collide is the interval widened by 15° at both ends
+// for that segment (symmetric: [-75°, 75°], [-90°, 90°], ... up to ±180°;
+// literal: [-15°, 75°], [-30°, 90°], ... until it covers the full circle),
+// so a person can slide along an obstacle that blocks the straight line on
+// either side; widening the literal interval on one end only could leave
+// a person boxed in against an obstacle on their left. When the
 // destination is within one segment the last, shorter segment ends exactly
 // on it.
 //
@@ -44,12 +55,18 @@ struct KnownTrajectory {
   double speed_mps = 1.0;
   std::vector<Point2> points;  // points.front() = start location, back() = destination
   double detour_length_m = 0.0;  // arc length at which the loop round the obstacle ends (0 without)
+  int widened_segments = 0;      // segments drawn from the widened interval (the fallback), see above
   double length_m() const;
 };
 
+// How a segment's drawn angle relates to the line to the target (see above).
+enum class SegmentOrientation { kLiteral, kSymmetric };
+const char* to_string(SegmentOrientation o);  // "literal", "symmetric"
+
 struct KnownTrajectoryOptions {
   double segment_m = 0.25;
-  double max_deviation_deg = 60.0;
+  double max_deviation_deg = 60.0;  // the interval's width: [0, max] (literal) or [-max, max] (symmetric)
+  SegmentOrientation orientation = SegmentOrientation::kLiteral;
   double collision_step_m = 0.03;
   int training_per_class = 20;  // Fig. 7a: 20 per destination; Fig. 7b: 15 per pair
   int test_per_class = 5;

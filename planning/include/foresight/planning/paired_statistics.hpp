@@ -20,6 +20,7 @@
 //   p = 0.
 // Student-t quantiles and tails come from Boost.Math (header-only).
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace foresight {
@@ -83,5 +84,10 @@ struct RelativeMean {
   double ci95_half_width_percent = 0.0;
 };
 RelativeMean relative_mean(const std::vector<double>& a, const std::vector<double>& baseline);
+
+// Wilson score 95 % interval (z = 1.96) of a proportion, in percent:
+// `successes` of `trials` (the interval of a failure rate when counting
+// failures). [0, 0] for no trials.
+std::pair<double, double> wilson_interval_pct(int successes, int trials);
 
 }  // namespace foresight

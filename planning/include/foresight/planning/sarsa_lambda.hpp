@@ -64,6 +64,11 @@ class SarsaEnvironment {
   virtual int reset(sim::Rng& rng) = 0;
   // Executes `action` in `state` (the state reset/step last returned).
   virtual SarsaStep step(int state, int action, sim::Rng& rng) = 0;
+  // The action the learner exploits in `state` (the state reset/step last
+  // returned) with probability 1 − ε: the table's greedy action, unless the
+  // environment runs a prior policy that the table only overrides (chapter
+  // 5's "prior" variant, follow_variant.hpp).
+  virtual int exploited_action(int state, const QTable& q) const { return q.greedy_action(state); }
 };
 
 // ε for episodes [from_episode, next breakpoint's from_episode).
@@ -137,10 +142,15 @@ class SarsaLearner {
   // ε-greedy choice in `state`: draws nothing when A(s) = 1, else one word
   // (explore?) plus one more when exploring. Throws std::logic_error if A(s) = 0.
   int select_action(int state, double epsilon, sim::Rng& rng) const;
+  // The same around a given exploited action (0..A(s)-1).
+  int select_action(int state, int exploited, double epsilon, sim::Rng& rng) const;
 
   const QTable& q() const { return q_; }
   QTable& mutable_q() { return q_; }
   QTable release_q() { return std::move(q_); }
+  // How often each pair was executed so far (same layout as q()).
+  const QTable& visits() const { return visits_; }
+  QTable release_visits() { return std::move(visits_); }
   // e(s, a) as of the last processed step (Eq. 16); 0 after an episode ends.
   double trace(int state, int action) const;
   std::size_t active_trace_count() const { return active_.size(); }
@@ -155,6 +165,7 @@ class SarsaLearner {
   SarsaOptions options_;
   double decay_ = 0.0;  // γλ
   QTable q_;
+  QTable visits_;
   struct ActiveTrace {
     std::size_t pair = 0;
     double trace = 0.0;
@@ -166,6 +177,7 @@ class SarsaLearner {
 
 struct SarsaResult {
   QTable q;
+  QTable visits;                         // executions per pair (same layout as q)
   std::vector<SarsaEpisodeStats> curve;  // one per episode, in order
   SarsaOptions options;                  // as run (seed included)
 };

@@ -21,6 +21,26 @@ struct FollowContext {
   NodeId last_seen_node;         // node of the last detection (the start node before any)
   ParticlePrediction prediction; // node i steps ahead, predicted final destination
   FollowAction previous;         // the last executed action (wait before the first)
+  // Steps in a row, up to this one, without the person in view.
+  int unseen_steps = 0;
+  // The robot has stood on the last-seen node (or as near as it can get, its
+  // robot proxy) since that detection: the person is not there any more.
+  bool last_seen_visited = false;
+  // The robot has stood on the predicted final destination (its robot proxy)
+  // since the last detection without meeting the person there: the belief
+  // points at a place already searched (a filter whose particles all sit
+  // there cannot learn otherwise from not seeing them).
+  bool predicted_destination_searched = false;
+  // Of the destinations not stood on since the last detection, the one
+  // nearest (person's shortest path) to the last-seen node; invalid when
+  // none is left (the tracker then starts a new round).
+  NodeId next_unsearched_destination;
+  // Steps in a row, up to this one, in which the robot stood still (its last
+  // action was no move) and the prediction (node and final destination) did
+  // not change: the belief no longer moves.
+  int still_steps = 0;
+  // The same, with the person out of view in every one of those steps.
+  int still_unseen_steps = 0;
 };
 
 }  // namespace foresight

@@ -1,7 +1,9 @@
 #pragma once
 // Following policies behind one interface (dissertation 5.4, 5.5.2):
-// * learned: the Q-table's greedy action in s = (robot node, predicted node)
-//   (ε = 0 at run time); its waits become observations (follow_actions.hpp);
+// * learned: the Q-table's greedy action in s = (robot node, predicted node
+//   [, person in view]) (ε = 0 at run time); its waits become observations
+//   (follow_actions.hpp); the variant's guards may override it
+//   (follow_variant.hpp);
 // * direct following: each step one node toward the person's node, or toward
 //   the node where they were last seen, over robot-passable edges; when that
 //   node cannot be reached (a human-only passage) or the robot is already
@@ -19,6 +21,8 @@
 
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
+#include "foresight/runtime/follow/follow_states.hpp"
+#include "foresight/runtime/follow/follow_variant.hpp"
 #include "foresight/runtime/q_table.hpp"
 
 namespace foresight {
@@ -42,16 +46,32 @@ class FollowPolicy {
 
 class LearnedFollowPolicy final : public FollowPolicy {
  public:
-  // `space` and `table` must outlive the policy; throws std::invalid_argument
-  // when the table's layout does not match the action space.
-  LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table);
+  // `space`, `table` and `visits` (when given) must outlive the policy; the
+  // variant says how the table's states are laid out and which guards run
+  // (follow_variant.hpp). `visits` holds, per state-action pair, how often
+  // training tried it (needed when variant.min_visits > 0). Throws
+  // std::invalid_argument when the layouts do not match the action space.
+  LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table, const FollowVariant& variant = {},
+                      const QTable* visits = nullptr);
   FollowMethod method() const override { return FollowMethod::kLearned; }
   FollowAction decide(const FollowContext& context) const override;
+  // The same rule with another table of this layout: training calls it with
+  // the learner's live Q-table, so a variant with a heuristic prior exploits
+  // exactly the rule the robot runs (without the visit counts, which are
+  // still being collected).
+  FollowAction decide_with(const FollowContext& context, const QTable& table, const QTable* visits) const;
   bool converts_waits_to_observations() const override { return true; }
+  const FollowVariant& variant() const { return variant_; }
 
  private:
+  // The variant's heuristic (follow_heuristic.hpp): the step the guards take.
+  FollowAction heuristic_step(const FollowContext& context) const;
+
   const FollowActionSpace* space_;
   const QTable* table_;
+  FollowVariant variant_;
+  FollowStates states_;
+  const QTable* visits_;
 };
 
 class DirectFollowingPolicy final : public FollowPolicy {
@@ -76,8 +96,15 @@ class PredictionHeuristicPolicy final : public FollowPolicy {
   FollowMethod method_;
 };
 
-// The policy for `method`; kLearned needs `table` (std::invalid_argument if null).
+// The policy for `method`; kLearned needs `table` (std::invalid_argument if
+// null), trained as `variant` (with `visits` when the variant falls back).
 std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const FollowActionSpace& space,
-                                                 const QTable* table = nullptr);
+                                                 const QTable* table = nullptr, const FollowVariant& variant = {},
+                                                 const QTable* visits = nullptr);
+
+// The learned policy's tables in a Q-table file: the values of `start`, and
+// (when the file has them) how often training tried each pair.
+const QTable* find_visits_table(const QTableFile& file, const std::string& start);
+std::string visits_table_name(const std::string& start);
 
 }  // namespace foresight

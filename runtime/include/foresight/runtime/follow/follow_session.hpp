@@ -1,30 +1,32 @@
 #pragma once
 // The robot-side API of foresighted following under occlusions (dissertation
-// chapter 5): load the compiled map and the Q-tables once, start a session
-// when the person sets off from a known destination, then call step() once
-// per update period with the robot's pose and the person detection (or
-// none). Each step updates the graph particle filter (a detection, or a
-// negative observation over the nodes in the camera's view), predicts the
-// person's node i steps ahead, looks up the Q-table of the start destination
-// in s = (robot node, predicted node) and returns what to do next: drive to a
-// neighbouring node (its metric position is the local goal for the robot's
-// own navigation stack), wait, or rotate once (observe).
+// chapter 5), shaped like search::SearchSession: the compiled map is shared
+// (the session keeps a reference, never a copy of its tables), the Q-tables
+// are loaded once, start() is called when the person sets off from a known
+// destination, then update() once per step with a timestamped observation:
+// the robot's pose, the person detection (or none), whether the robot spent
+// the step rotating, and optionally the graph nodes its perception really saw.
 //
-// Clock: call step() every step_seconds() (graph spacing / robot speed). An
-// observation is a 360° rotation of rotation_steps() periods: the session
-// keeps answering kObserve for them (pass rotating = true meanwhile, the view
-// is then all round) and ends it early in the step the person is seen, as the
-// training simulation does (follow_simulation.hpp).
+// Each update runs the same tracker and executor as the simulated episode
+// (follow_simulation.hpp, runtime/src/follow_executor.hpp): the particle
+// filter predicts once per step that passed, takes the detection or the
+// nodes in view, predicts the person's node i steps ahead, and when a new
+// action is due the learned policy (with its variant's guards) chooses one:
+// drive to a neighbouring node (its metric position and the edge's
+// free-space path are the local goal for the robot's navigation stack),
+// wait, or rotate once (observe: the session keeps answering kObserve for
+// rotation_steps() steps, and ends it in the step the person is seen).
 //
-// Eigen and the standard library only; no allocation per step beyond the
-// filter's prediction tally.
+// Eigen and the standard library only.
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "foresight/runtime/compiled_map.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
+#include "foresight/runtime/follow/follow_variant.hpp"
 #include "foresight/runtime/particle_filter.hpp"
 #include "foresight/runtime/q_table.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
@@ -33,47 +35,70 @@ namespace foresight {
 
 struct FollowSessionOptions {
   ParticleFilterOptions filter;  // 1000 particles, i = 3 by default
-  std::uint64_t seed = 1;        // the filter's random streams
+  std::uint64_t seed = 1;        // the filter's random streams (an episode's seed tracks as that episode)
+};
+
+// What the robot reports once per step.
+struct FollowObservation {
+  sim::RobotPose pose;           // map frame
+  double elapsed_s = 0.0;        // since start(); must not go backwards
+  bool rotating = false;         // this step was spent turning 360° (the view was all round)
+  std::optional<Point2> person;  // the confirmed detection, if any
+  // The graph nodes the robot's perception really saw (from its obstacle
+  // layer). Default: the compiled visibility set of the robot's node within
+  // range and, unless rotating, inside the camera cone (sim::nodes_in_view
+  // without obstacles).
+  std::optional<std::vector<NodeId>> observed_nodes;
 };
 
 struct FollowDecision {
   FollowActionKind kind = FollowActionKind::kWait;
   NodeId goal_node;             // kMove: the neighbour to drive to; else the robot's node
   Point2 goal_position;         // metric position of goal_node (map frame)
+  // kMove: the edge's free-space path from the robot's node to goal_node
+  // (the compiler's walkable polyline); empty otherwise.
+  std::vector<Point2> path;
   NodeId robot_node;            // where the session placed the robot on the graph
   bool person_visible = false;  // this step had a detection
   ParticlePrediction prediction;
+  std::int64_t step = 0;        // steps since start() (elapsed_s / dt)
 };
 
 class FollowSession {
  public:
-  // Loads both files; throws ArtifactError / QTableFileError naming the file,
-  // or std::invalid_argument when the tables were not trained for this map.
+  // `map` must outlive the session (the session keeps a reference). Throws
+  // std::invalid_argument when the tables were not trained for this map, a
+  // table names no destination, or the variant's layout does not match.
+  static FollowSession create(const CompiledMap& map, QTableFile tables, const FollowSessionOptions& options = {});
+  // Convenience: loads both files (ArtifactError / QTableFileError naming the
+  // file) and keeps the map alive inside the session.
   static FollowSession load(const std::string& compiled_map_path, const std::string& q_tables_path,
                             const FollowSessionOptions& options = {});
-  FollowSession(CompiledMap map, QTableFile tables, const FollowSessionOptions& options = {});
   FollowSession(FollowSession&&) noexcept;
   FollowSession& operator=(FollowSession&&) noexcept;
   ~FollowSession();
 
   // The person sets off from `start_destination` (a destination name with a
-  // Q-table); resets the filter. std::invalid_argument for an unknown name.
+  // Q-table); resets the filter and the clock. std::invalid_argument for an
+  // unknown name.
   void start(const std::string& start_destination);
   bool started() const;
 
-  // One update. `person` is the detected position, or nullopt when the person
-  // is not seen; `rotating` says the robot spent this period rotating (the
-  // view is all round). std::logic_error before start(); a robot pose off the
-  // mapped free space keeps the last graph node (std::invalid_argument if there is none yet).
-  FollowDecision step(const sim::RobotPose& robot, const std::optional<Point2>& person, bool rotating = false);
+  // One update. std::logic_error before start(); std::invalid_argument for a
+  // non-finite pose, an elapsed time that goes backwards, or a pose off the
+  // mapped free space before any graph node is known (later such poses keep
+  // the last node).
+  FollowDecision update(const FollowObservation& observation);
 
   double step_seconds() const;
   int rotation_steps() const;
   const CompiledMap& map() const;
+  const FollowVariant& variant() const;
   const GraphParticleFilter& filter() const;
 
  private:
   struct State;
+  explicit FollowSession(std::unique_ptr<State> state);
   std::unique_ptr<State> state_;
 };
 

@@ -26,6 +26,7 @@
 // the same episode: the sensor noise of step k and the filter's streams come
 // from the seed only.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "foresight/runtime/compiled_map.hpp"
@@ -46,6 +47,19 @@ struct FollowSimulationOptions {
   int record_particles_at_step = -1;  // also keep the particles' positions at this step
 };
 
+// What users of following benchmarks measure, per run (docs/following.md).
+struct FollowRunMetrics {
+  int sensed_steps = 0;             // steps 0 .. the last one
+  int visible_steps = 0;            // steps with the person detected
+  int longest_unseen_steps = 0;     // longest run of steps without a detection
+  int reacquisitions = 0;           // unseen runs that ended with a detection
+  int reacquire_steps = 0;          // their steps, summed
+  double distance_sum_m = 0.0;      // robot-person distance, summed over the steps
+  // Longest run of steps standing still with the person unseen and the
+  // prediction unchanged (FollowContext::still_unseen_steps).
+  int longest_still_unseen_steps = 0;
+};
+
 struct FollowStepRecord {
   std::int64_t step = 0;
   NodeId robot_node;
@@ -58,6 +72,11 @@ struct FollowStepRecord {
   FollowActionKind action = FollowActionKind::kWait;  // executed from this step on
 };
 
+namespace detail {
+class FollowTracker;
+class FollowExecutor;
+}  // namespace detail
+
 class FollowSimulation {
  public:
   // `map`, `space` and `trajectory` must outlive the simulation. Throws
@@ -67,26 +86,32 @@ class FollowSimulation {
   // The simulation keeps a pointer to the trajectory: no temporaries.
   FollowSimulation(const CompiledMap&, const FollowActionSpace&, PersonTrajectory&&, std::uint64_t,
                    const FollowSimulationOptions& = {}) = delete;
+  FollowSimulation(FollowSimulation&&) noexcept;
+  FollowSimulation& operator=(FollowSimulation&&) noexcept;
+  ~FollowSimulation();
 
-  const FollowContext& context() const { return context_; }
+  const FollowContext& context() const;
   // Executes `requested` (through effective_action() when the options say
-  // so); returns the action executed. No-op once done().
+  // so) until the next decision is due: one step for a move or a wait, the
+  // observation's steps (fewer when the person comes into view). Returns the
+  // action executed. No-op once done().
   FollowAction execute(const FollowAction& requested);
 
   bool met() const;
-  bool done() const { return met() || context_.step >= options_.max_steps; }
+  bool done() const { return met() || context().step >= options_.max_steps; }
   double robot_path_m() const { return robot_path_m_; }
-  std::int64_t step() const { return context_.step; }
+  std::int64_t step() const { return context().step; }
   int observation_count() const { return observations_; }
   NodeId destination_node() const { return destination_node_; }
   const PersonTrajectory& trajectory() const { return *trajectory_; }
-  const GraphParticleFilter& filter() const { return filter_; }
+  const GraphParticleFilter& filter() const;
   const sim::RobotPose& robot_pose() const { return pose_; }
   const std::vector<FollowStepRecord>& records() const { return records_; }
   const std::vector<Point2>& recorded_particles() const { return recorded_particles_; }
+  const FollowRunMetrics& metrics() const { return metrics_; }
 
  private:
-  void advance(bool rotating);
+  void step_once(const FollowAction& action);
   void sense(bool rotating);
   void record(bool rotating);
   void face_tracked_person();
@@ -96,14 +121,16 @@ class FollowSimulation {
   const PersonTrajectory* trajectory_;
   FollowSimulationOptions options_;
   sim::Rng sensor_rng_;
-  GraphParticleFilter filter_;
-  FollowContext context_;
+  std::unique_ptr<detail::FollowTracker> tracker_;
+  std::unique_ptr<detail::FollowExecutor> executor_;
+  FollowRunMetrics metrics_;
   sim::RobotPose pose_;
+  NodeId robot_node_;
   NodeId destination_node_;
   double robot_path_m_ = 0.0;
-  int rotation_steps_ = 1;
   int observations_ = 0;
   std::vector<NodeId> view_scratch_;
+  std::vector<NodeId> no_nodes_;
   std::vector<sim::Disc> no_obstacles_;  // section 5.5 has no dynamic obstacles
   std::vector<FollowStepRecord> records_;
   std::vector<Point2> recorded_particles_;
@@ -114,6 +141,7 @@ struct FollowEpisodeResult {
   double robot_path_m = 0.0;
   std::int64_t steps = 0;
   int observations = 0;
+  FollowRunMetrics metrics;
   std::vector<FollowStepRecord> records;     // when options.record
   std::vector<Point2> particles;             // when options.record_particles_at_step >= 0
 };

@@ -1,0 +1,86 @@
+#pragma once
+// How the learned follower is trained and run (docs/following.md,
+// "Variants"): the dissertation's method as written, and the measured changes
+// that make it work. Every variant keeps the core of chapter 5: the state of
+// Eq. 30, the reward of Eq. 31, SARSA(λ), the wait / observe / move actions.
+// A variant is stored in the Q-table file's manifest ("variant.*" keys), so a
+// table is always run the way it was trained.
+//
+// The ablation chain (each name adds one change to the one before it):
+//   dissertation  as written: Eq. 16 accumulating traces, s = (robot, predicted),
+//                 the greedy action of the Q-table;
+//   replacing     + replacing eligibility traces (a wait repeated in place is
+//                 credited once, not up to 1 / (1 - γλ) times);
+//   unstuck       + a guard: after `still_guard_steps` steps standing still
+//                 while the prediction does not change, the robot takes the
+//                 heuristic step instead of waiting on;
+//   fallback      + in a state whose greedy action training tried fewer than
+//                 `min_visits` times, the heuristic step;
+//   trail         + the heuristic step trails the person (follow_heuristic.hpp)
+//                 instead of heading for the prediction;
+//   prior         + the heuristic step is the default action, in training (the
+//                 action SARSA exploits) and on the robot; the Q-table overrides
+//                 it where its greedy action is worth more than
+//                 `override_margin` above the heuristic's;
+//   sweep         + when the predicted destination has been searched (the
+//                 robot stood there since the loss), the trail heuristic
+//                 searches the other destinations, nearest to the last-seen
+//                 node first: a filter whose particles all sit at one place
+//                 learns nothing from not seeing the person there;
+//   intercept     + the trail heuristic meets the person instead of trailing
+//                 them where the robot is already nearer the confidently
+//                 predicted destination (weight >= `intercept_confidence`)
+//                 than they are: the foresight of chapter 5, as a rule.
+// Changes tried on top of "replacing" and not kept (measured in results.md):
+//   seen          the state also says whether the person is in view (2 N² states);
+//   shaping       potential-based shaping (Ng et al. 1999): r + γΦ(s') − Φ(s)
+//                 with Φ(s) = −A*(robot, predicted).
+// "heuristic" is the reference row: the heuristic step alone, no Q-table.
+// Explicit sets join change names with '+', e.g. "replacing+seen".
+// "default" is the variant chosen on data/follow's training trajectories
+// (scripts/reproduce-following.sh, docs/results.md).
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace foresight {
+
+enum class FollowHeuristic : std::uint8_t {
+  kPrediction = 0,  // toward the predicted node, then the predicted destination
+  kTrail = 1,       // follow_heuristic.hpp: trail, search where last seen, then the prediction
+};
+
+struct FollowVariant {
+  std::string name = "dissertation";
+  // Learning.
+  bool replacing_traces = false;
+  bool seen_in_state = false;
+  bool potential_shaping = false;
+  // Deciding.
+  int still_guard_steps = 0;  // 0: no guard
+  int min_visits = 0;         // 0: no fallback
+  FollowHeuristic heuristic = FollowHeuristic::kPrediction;
+  int search_steps = 0;           // trail: steps out of view to look round where last seen
+  bool heuristic_prior = false;   // the heuristic is the default action (training and run time)
+  double override_margin = 0.0;   // Q(s, greedy) - Q(s, heuristic) above this overrides (prior only)
+  bool heuristic_only = false;    // reference: never use the Q-table
+  bool search_destinations = false; // trail: a searched predicted destination sends the robot to the others
+  double intercept_confidence = 0.0; // trail: meet rather than trail above this destination weight (0: never)
+
+  // The named variants: the ablation chain, the side changes, "heuristic", "default".
+  static std::vector<std::string> names();
+  // std::invalid_argument for an unknown name.
+  static FollowVariant named(const std::string& name);
+
+  // "variant.*" manifest entries, and back; a manifest without them is the
+  // dissertation's variant (tables trained before variants existed).
+  // from_manifest throws std::invalid_argument naming a malformed key.
+  std::map<std::string, std::string> to_manifest() const;
+  static FollowVariant from_manifest(const std::map<std::string, std::string>& manifest);
+};
+
+// The name of the default variant.
+const char* default_follow_variant();
+
+}  // namespace foresight
