@@ -112,24 +112,25 @@ def main():
                      f"{num(tr['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(tr['p_t'])}) | "
                      f"{num(te['failed_runs_pct'], 2, ' %')} | {num(te['stuck_runs_pct'], 1, ' %')} | "
                      f"{num(te['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(te['p_t'])}) | {te['paired_runs']} |")
+    def sweep_table(label, values, prefix):
+        """One row per swept value: the learned policy on the training trajectories."""
+        out = [f"| {label} | failed | stuck | path vs direct (p) | paired runs |", "|---|---|---|---|---|"]
+        for value in values.split():
+            e = load(f"{prefix}-{value}-train")["methods"]["learned"]
+            out.append(f"| {value} | {num(e['failed_runs_pct'], 2, ' %')} | {num(e['stuck_runs_pct'], 1, ' %')} | "
+                       f"{num(e['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(e['p_t'])}) | {e['paired_runs']} |")
+        return out
+
     if a.margins:
         lines += ["", "Override margin of the default variant (how much more, in Eq. 31 units, the Q-table's greedy action must be "
-                  "worth than the heuristic's before it overrides it; R_max = 10 000), training trajectories only:", "",
-                  "| margin | failed | stuck | path vs direct (p) | paired runs |", "|---|---|---|---|---|"]
-        for margin in a.margins.split():
-            e = load(f"margin-{margin}-train")["methods"]["learned"]
-            lines.append(f"| {margin} | {num(e['failed_runs_pct'], 2, ' %')} | {num(e['stuck_runs_pct'], 1, ' %')} | "
-                         f"{num(e['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(e['p_t'])}) | {e['paired_runs']} |")
+                  "worth than the heuristic's before it overrides it; R_max = 10 000), training trajectories only:", ""]
+        lines += sweep_table("margin", a.margins, "margin")
     if a.confidences:
         lines += ["", "### Intercept confidence", "",
                   "Intercept confidence of the default variant (the predicted destination's weight above which the "
                   "robot meets the person there instead of trailing them), training trajectories only; the default is "
-                  "the one with the fewest failures, then the largest path reduction:", "",
-                  "| confidence | failed | stuck | path vs direct (p) | paired runs |", "|---|---|---|---|---|"]
-        for confidence in a.confidences.split():
-            e = load(f"confidence-{confidence}-train")["methods"]["learned"]
-            lines.append(f"| {confidence} | {num(e['failed_runs_pct'], 2, ' %')} | {num(e['stuck_runs_pct'], 1, ' %')} | "
-                         f"{num(e['path_reduction_vs_direct_pct'], 2, ' %')} ({pval(e['p_t'])}) | {e['paired_runs']} |")
+                  "the one with the fewest failures, then the largest path reduction:", ""]
+        lines += sweep_table("confidence", a.confidences, "confidence")
     if a.floors:
         lines += ["", "### Other floors built the same way", "",
                   "`data/follow_b` (L corridor), `data/follow_c` (T corridor), `data/follow_d` (ring): walks generated "
