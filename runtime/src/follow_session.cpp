@@ -159,6 +159,11 @@ double FollowSession::step_seconds() const { return state_->dt_s; }
 int FollowSession::rotation_steps() const { return state_->rotation_steps; }
 const CompiledMap& FollowSession::map() const { return *state_->map; }
 const FollowVariant& FollowSession::variant() const { return state_->variant; }
+const FollowContext& FollowSession::context() const {
+  if (!state_->tracker) throw std::logic_error("follow session: context() before start()");
+  return state_->tracker->context();
+}
+
 const GraphParticleFilter& FollowSession::filter() const {
   if (!state_->tracker) throw std::logic_error("follow session: filter() before start()");
   return state_->tracker->filter();

@@ -53,6 +53,42 @@ TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
   EXPECT_EQ(&session.map(), &m) << "the session shares the map";
 }
 
+// The search bookkeeping the heuristic step reads: a destination the robot
+// has stood on out of view is searched (the next one to search is another),
+// and a detection starts the search afresh.
+TEST(FollowSession, DestinationsStoodOnOutOfViewCountAsSearched) {
+  const CompiledMap m = testing::loop_map();
+  FollowSessionOptions options;
+  options.filter.particle_count = 100;
+  FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  EXPECT_THROW(session.context(), std::logic_error);
+  session.start("a");
+  const double dt = session.step_seconds();
+  const NodeId b = m.destinations[1].node;  // node 6, 9 m along the loop from a
+  const Point2 at_b = m.nodes[b.index()].position;
+  // The robot sees the person walk from a to b, then stands there and loses them.
+  int step = 0;
+  for (int k = 0; k <= 6; ++k, ++step) {
+    const Point2 p = m.nodes[static_cast<std::size_t>(k)].position;
+    session.update(seen_at(p, step * dt, p));
+  }
+  ASSERT_EQ(session.context().last_seen_node, b);
+  EXPECT_EQ(session.context().next_unsearched_destination, b) << "nearest the last-seen node: b itself";
+  for (int k = 0; k < 40; ++k, ++step) session.update(seen_at(at_b, step * dt, std::nullopt));
+  const FollowContext& lost = session.context();
+  ASSERT_TRUE(lost.next_unsearched_destination.valid());
+  EXPECT_NE(lost.next_unsearched_destination, b) << "b was stood on for 60 s unseen";
+  const NodeId next = lost.next_unsearched_destination;
+  for (const Destination& d : m.destinations) {
+    if (d.node == b || d.node == next) continue;
+    EXPECT_LE(m.human_distance(b, next), m.human_distance(b, d.node)) << "nearest to b first, not " << d.name;
+  }
+  // Seen again: nothing counts as searched any more.
+  session.update(seen_at(at_b, step * dt, at_b));
+  EXPECT_FALSE(session.context().predicted_destination_searched);
+  EXPECT_EQ(session.context().next_unsearched_destination, b);
+}
+
 TEST(FollowSession, WaitsOutOfViewTurnIntoAWholeRotation) {
   const CompiledMap m = testing::loop_map();
   FollowSessionOptions options;

@@ -26,6 +26,7 @@
 
 #include "foresight/runtime/compiled_map.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
+#include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
 #include "foresight/runtime/particle_filter.hpp"
 #include "foresight/runtime/q_table.hpp"
@@ -95,6 +96,9 @@ class FollowSession {
   const CompiledMap& map() const;
   const FollowVariant& variant() const;
   const GraphParticleFilter& filter() const;
+  // What the policy knew at the last update (for logging and display).
+  // std::logic_error before start().
+  const FollowContext& context() const;
 
  private:
   struct State;
