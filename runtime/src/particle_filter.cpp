@@ -294,7 +294,12 @@ void GraphParticleFilter::walk_on_path(Particle& p, double s_m) const {
 NodeId GraphParticleFilter::next_hop(NodeId from, NodeId target) const {
   NodeId best;
   float best_m = kUnreachable;
+  // Only a neighbour strictly nearer the target: with zero-length edges
+  // (coincident nodes on real maps) two neighbours can tie and a particle
+  // would hop between them for ever without walking a metre.
+  const float from_m = human_distance_m(from, target);
   for (std::size_t i = neighbor_offset_[from.index()]; i < neighbor_offset_[from.index() + 1]; ++i) {
+    if (!(human_distance_m(neighbors_[i].node, target) < from_m)) continue;
     const float m = neighbors_[i].length_m + human_distance_m(neighbors_[i].node, target);
     if (m < best_m) {
       best_m = m;
