@@ -12,7 +12,8 @@
 # evaluation on the 40 % test trajectories (`foresight follow-bench`); the
 # ablation: every variant (docs/following.md, "Variants") trained with the
 # same seed and run on the training and the test trajectories; the override
-# margin and the intercept confidence swept on the training trajectories
+# margin, the intercept confidence and the filter's recovery rate swept on the
+# training trajectories
 # (where the default is chosen);
 # the default on the validation floors data/follow_b, _c, _d with walks
 # generated from their person models; draw one learned-policy episode
@@ -63,9 +64,10 @@ if ! cmp -s "$work/trajectories.json" "$root/data/follow/trajectories.json"; the
   exit 1
 fi
 
-variants="dissertation replacing unstuck fallback trail prior sweep intercept seen shaping heuristic"
+variants="dissertation replacing unstuck fallback trail prior sweep intercept recover seen shaping heuristic"
 margins="500 2000 5000 10000"
 confidences="0.5 0.7 0.8 0.9 0.95"
+rates="0.01 0.03 0.1 0.3"
 floors="follow_b follow_c follow_d"
 
 log "training the default variant (seed $train_seed)"
@@ -99,6 +101,13 @@ for confidence in $confidences; do
   "$foresight" follow-bench "$scenario" --policy "$work/confidence-$confidence.fsq" --runs "$runs" --seed "$seed" \
     --split train --threads "$threads" --methods learned,direct --json -q > "$results/ablation/confidence-$confidence-train.json"
 done
+for rate in $rates; do
+  log "recovery rate $rate (default variant), training trajectories only: the default is chosen here"
+  "$foresight" follow-train "$scenario" -o "$work/rate-$rate.fsq" --variant default \
+    --recovery-alpha-fast "$rate" --seed "$train_seed" --threads "$threads" -q > /dev/null
+  "$foresight" follow-bench "$scenario" --policy "$work/rate-$rate.fsq" --runs "$runs" --seed "$seed" \
+    --split train --threads "$threads" --methods learned,direct --json -q > "$results/ablation/rate-$rate-train.json"
+done
 for floor in $floors; do
   log "validation floor data/$floor (walks generated from its person model, seed 1)"
   "$foresight" follow-train "$root/data/$floor/scenario.yaml" -o "$work/$floor.fsq" --seed "$train_seed" \
@@ -115,6 +124,6 @@ else
   episode_image=""
 fi
 python3 "$root/scripts/results_following_to_markdown.py" --bench "$results/bench.json" --train "$results/train.json" \
-  --ablation-dir "$results/ablation" --variants "$variants" --margins "$margins" --confidences "$confidences" --floors-dir "$results/floors" \
+  --ablation-dir "$results/ablation" --variants "$variants" --margins "$margins" --confidences "$confidences" --rates "$rates" --floors-dir "$results/floors" \
   --floors "$floors" --episode "$results/episode.json" --episode-image "$episode_image" --command "$invocation" --output "$output"
 log "wrote the chapter-5 section of $output"

@@ -48,6 +48,7 @@ def main():
     ap.add_argument("--variants", required=True, help="space-separated, in ablation order")
     ap.add_argument("--margins", default="", help="space-separated override margins swept on the training split")
     ap.add_argument("--confidences", default="", help="space-separated intercept confidences swept on the training split")
+    ap.add_argument("--rates", default="", help="space-separated filter recovery rates (alpha_fast) swept on the training split")
     ap.add_argument("--floors-dir", default="")
     ap.add_argument("--floors", default="", help="space-separated validation floors")
     ap.add_argument("--episode", required=True)
@@ -100,7 +101,7 @@ def main():
     lines += ["", "### Ablation: from the dissertation's method to the default", "",
               "Each row adds one change to the row above it (docs/following.md, \"Variants\"); `seen` and `shaping` "
               "are each added to `replacing` alone; `heuristic` is the reference: the default's heuristic step "
-              "(trail, sweep and intercept) with the guard, no Q-table. Same training seed, same evaluation seed and runs, learned policy against direct following "
+              "(trail, sweep and intercept, on the recovering filter) with the guard, no Q-table. Same training seed, same evaluation seed and runs, learned policy against direct following "
               "on the same runs. The default is chosen on the **training** trajectories.", "",
               "| variant | train: failed | train: stuck | train: path vs direct (p) | test: failed | test: stuck | test: path vs direct (p) | test: paired runs |",
               "|---|---|---|---|---|---|---|---|"]
@@ -131,6 +132,13 @@ def main():
                   "robot meets the person there instead of trailing them), training trajectories only; the default is "
                   "the one with the fewest failures, then the largest path reduction:", ""]
         lines += sweep_table("confidence", a.confidences, "confidence")
+    if a.rates:
+        lines += ["", "### Recovery rate", "",
+                  "Fast rate α_fast of the default variant's filter recovery (augmented MCL: the running mean of the "
+                  "observation likelihood that is compared with the slow one, α_slow = 0.001; ROS amcl's default is "
+                  "0.1), training trajectories only; the default is the one with the fewest failures, then the largest "
+                  "path reduction:", ""]
+        lines += sweep_table("α_fast", a.rates, "rate")
     if a.floors:
         lines += ["", "### Other floors built the same way", "",
                   "`data/follow_b` (L corridor), `data/follow_c` (T corridor), `data/follow_d` (ring): walks generated "

@@ -219,6 +219,9 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
         ("intercept-confidence", po::value<std::string>(),
          "intercept variants: predicted-destination weight in [0, 1] above which the robot meets the person "
          "there instead of trailing them (default: the variant's)")
+        ("recovery-alpha-fast", po::value<std::string>(),
+         "recover variants: the particle filter's fast likelihood mean rate, in (alpha_slow, 1] "
+         "(default: the variant's)")
         ("threads,j", po::value<std::string>(), "worker threads (default: all cores; the tables do not depend on it)")
         ("plot", po::value<std::string>(), "draw the return per episode, .svg or .png")
         ("json", "summary as JSON on stdout")
@@ -271,6 +274,16 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
                          "' does not intercept (use intercept or a set with +intercept)");
       options.variant.intercept_confidence =
           parse_fraction("intercept-confidence", vm["intercept-confidence"].as<std::string>());
+    }
+    if (vm.count("recovery-alpha-fast")) {
+      if (options.variant.recovery_alpha_fast <= 0.0)
+        throw UsageError("--recovery-alpha-fast: variant '" + options.variant.name +
+                         "' has no filter recovery (use recover or a set with +recover)");
+      const double fast = parse_fraction("recovery-alpha-fast", vm["recovery-alpha-fast"].as<std::string>());
+      if (!(fast > options.variant.recovery_alpha_slow))
+        throw UsageError("--recovery-alpha-fast: must be above the slow rate " +
+                         std::to_string(options.variant.recovery_alpha_slow));
+      options.variant.recovery_alpha_fast = fast;
     }
     const std::string input = vm["input"].as<std::string>();
     const bool quiet = vm.count("quiet") > 0;
@@ -403,7 +416,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
           << "\nJSON: environment, runs, seed, test_trajectories, trajectories (file or generated), variant,\n"
              "methods {mean_path_m, failed_runs_pct, failed_ci95_pct [low, high], stuck_runs_pct, visible_pct,\n"
              "longest_unseen_s, longest_unseen_max_s, reacquire_s, mean_distance_m,\n"
-             "path_reduction_vs_direct_pct, paired_runs, z, p_z, t, p_t, mean_steps, mean_observations, routes}.\n"
+             "path_reduction_vs_direct_pct, paired_runs, z, p_z, t, p_t, mean_steps, mean_observations, routes,\n"
+             "failed_runs (run indices)}.\n"
              "The path reduction is over the runs both the method and direct following succeeded in; a run is\n"
              "stuck when the robot stood still for more than 20 s with the person unseen and its belief unchanged.\n";
       return kExitOk;
@@ -522,6 +536,13 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
                            r.path_reduction_vs_direct_pct ? fixed_number(*r.path_reduction_vs_direct_pct) : json(nullptr)},
                           {"paired_runs", r.paired_runs}});
       e["routes"] = routes;
+      // Which runs failed, so that one can be drawn with --episode-run.
+      json failed = json::array();
+      for (const FollowMethodRuns& m : result.methods)
+        if (m.method == s.method)
+          for (std::size_t k = 0; k < m.runs.size(); ++k)
+            if (!m.runs[k].met) failed.push_back(k);
+      e["failed_runs"] = failed;
       methods[to_string(s.method)] = e;
     }
     j["methods"] = methods;

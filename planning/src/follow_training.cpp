@@ -48,6 +48,7 @@ FollowLearningEnvironment::FollowLearningEnvironment(const CompiledMap& map, con
   options_.simulation.record = false;
   options_.simulation.record_particles_at_step = -1;
   options_.simulation.convert_waits_to_observations = true;
+  options_.simulation.filter = options_.variant.filter_options(options_.simulation.filter);
 }
 
 int FollowLearningEnvironment::current_state() const { return states_.of(simulation_->context()); }

@@ -98,7 +98,8 @@ void FollowSession::start(const std::string& start_destination) {
   const QTable* table = s.tables.find(start_destination);
   if (index < 0 || table == nullptr) fail("no Q-table for start destination '" + start_destination + "'");
   s.policy.emplace(s.space, *table, s.variant, find_visits_table(s.tables, start_destination));
-  s.tracker.emplace(*s.map, s.space, index, detail::follow_filter_rng(s.options.seed), s.options.filter);
+  s.tracker.emplace(*s.map, s.space, index, detail::follow_filter_rng(s.options.seed),
+                    s.policy->filter_options(s.options.filter));
   s.executor.emplace(s.rotation_steps, s.policy->converts_waits_to_observations());
   s.first_update = true;
   s.last_elapsed_s = 0.0;

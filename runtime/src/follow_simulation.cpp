@@ -170,6 +170,7 @@ FollowEpisodeResult run_follow_episode(const CompiledMap& map, const FollowActio
                                        const PersonTrajectory& trajectory, const FollowPolicy& policy,
                                        std::uint64_t seed, FollowSimulationOptions options) {
   options.convert_waits_to_observations = policy.converts_waits_to_observations();
+  options.filter = policy.filter_options(options.filter);
   FollowSimulation simulation(map, space, trajectory, seed, options);
   while (!simulation.done()) simulation.execute(policy.decide(simulation.context()));
   FollowEpisodeResult result;

@@ -26,9 +26,15 @@ constexpr double kOverrideMargin = 5000.0;
 // the person there rather than trail them. Chosen on data/follow's training
 // trajectories (docs/results.md, "Intercept confidence").
 constexpr double kInterceptConfidence = 0.9;
+// Recover: the rates of the filter's augmented-MCL running means
+// (particle_filter.hpp). The slow one is ROS amcl's default; the fast one was
+// chosen on data/follow's training trajectories (docs/results.md, "Recovery
+// rate"; amcl's default is 0.1).
+constexpr double kRecoveryAlphaSlow = 0.001;
+constexpr double kRecoveryAlphaFast = 0.03;
 
 const std::vector<std::string>& chain() {
-  static const std::vector<std::string> names = {"dissertation", "replacing", "unstuck", "fallback", "trail", "prior", "sweep", "intercept"};
+  static const std::vector<std::string> names = {"dissertation", "replacing", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover"};
   return names;
 }
 
@@ -49,17 +55,20 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
     v.search_destinations = true;
   } else if (change == "intercept") {
     v.intercept_confidence = kInterceptConfidence;
+  } else if (change == "recover") {
+    v.recovery_alpha_slow = kRecoveryAlphaSlow;
+    v.recovery_alpha_fast = kRecoveryAlphaFast;
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
     throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
-                                "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, seen, shaping, heuristic)");
+                                "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, seen, shaping, heuristic)");
   }
 }
 
 }  // namespace
 
-const char* default_follow_variant() { return "intercept"; }
+const char* default_follow_variant() { return "recover"; }
 
 std::vector<std::string> FollowVariant::names() {
   std::vector<std::string> out = chain();
@@ -92,7 +101,7 @@ FollowVariant FollowVariant::named(const std::string& name) {
     return v;
   }
   if (resolved == "heuristic") {  // the default's heuristic step with the guard, no Q-table
-    for (const char* c : {"replacing", "unstuck", "trail", "sweep", "intercept", "heuristic"}) apply(v, c, name);
+    for (const char* c : {"replacing", "unstuck", "trail", "sweep", "intercept", "recover", "heuristic"}) apply(v, c, name);
     return v;
   }
   std::string known;
@@ -104,7 +113,7 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
   char margin[64], confidence[64];
   std::snprintf(margin, sizeof margin, "%.17g", override_margin);
   std::snprintf(confidence, sizeof confidence, "%.17g", intercept_confidence);
-  return {{"variant", name},
+  std::map<std::string, std::string> m = {{"variant", name},
           {"variant.replacing_traces", replacing_traces ? "1" : "0"},
           {"variant.seen_in_state", seen_in_state ? "1" : "0"},
           {"variant.potential_shaping", potential_shaping ? "1" : "0"},
@@ -117,6 +126,21 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
           {"variant.heuristic_only", heuristic_only ? "1" : "0"},
           {"variant.search_destinations", search_destinations ? "1" : "0"},
           {"variant.intercept_confidence", confidence}};
+  // Written only when on, so tables of the variants without it stay as they were.
+  if (recovery_alpha_fast > 0.0) {
+    char slow[64], fast[64];
+    std::snprintf(slow, sizeof slow, "%.17g", recovery_alpha_slow);
+    std::snprintf(fast, sizeof fast, "%.17g", recovery_alpha_fast);
+    m["variant.recovery_alpha_slow"] = slow;
+    m["variant.recovery_alpha_fast"] = fast;
+  }
+  return m;
+}
+
+ParticleFilterOptions FollowVariant::filter_options(ParticleFilterOptions base) const {
+  base.recovery_alpha_slow = recovery_alpha_slow;
+  base.recovery_alpha_fast = recovery_alpha_fast;
+  return base;
 }
 
 FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::string>& manifest) {
@@ -178,6 +202,12 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   v.intercept_confidence = number("variant.intercept_confidence");
   if (v.intercept_confidence > 1.0)
     throw bad("variant.intercept_confidence", "a weight in [0, 1]", text("variant.intercept_confidence") ? *text("variant.intercept_confidence") : "");
+  v.recovery_alpha_slow = number("variant.recovery_alpha_slow");
+  v.recovery_alpha_fast = number("variant.recovery_alpha_fast");
+  const bool recovery_off = v.recovery_alpha_slow == 0.0 && v.recovery_alpha_fast == 0.0;
+  if (!recovery_off && !(v.recovery_alpha_slow > 0.0 && v.recovery_alpha_slow < v.recovery_alpha_fast && v.recovery_alpha_fast <= 1.0))
+    throw bad("variant.recovery_alpha_fast", "above variant.recovery_alpha_slow (> 0) and at most 1",
+              text("variant.recovery_alpha_fast") ? *text("variant.recovery_alpha_fast") : "");
   return v;
 }
 

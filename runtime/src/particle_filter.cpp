@@ -20,6 +20,7 @@ constexpr std::uint64_t kInitStream = 1;
 constexpr std::uint64_t kMotionStream = 2;
 constexpr std::uint64_t kResampleStream = 3;
 constexpr std::uint64_t kPredictionStream = 4;
+constexpr std::uint64_t kRecoveryStream = 5;
 
 
 [[noreturn]] void invalid(const std::string& what) {
@@ -60,6 +61,10 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     invalid("resample_threshold must lie in [0, 1]");
   }
   if (options.prediction_steps < 0) invalid("prediction_steps must be >= 0");
+  const double a_slow = options.recovery_alpha_slow, a_fast = options.recovery_alpha_fast;
+  if (!((a_slow == 0.0 && a_fast == 0.0) || (a_slow > 0.0 && a_slow < a_fast && a_fast <= 1.0))) {
+    invalid("recovery_alpha_slow and recovery_alpha_fast must both be 0 (off) or satisfy 0 < slow < fast <= 1");
+  }
   if (!std::isfinite(options.speed_mps)) invalid("speed_mps must be finite");
 
   const PersonModel& person = map.person;
@@ -194,6 +199,7 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
   f.motion_ = Draws(rng.split(kMotionStream));
   f.resample_rng_ = rng.split(kResampleStream);
   f.prediction_seed_ = rng.split(kPredictionStream).seed();
+  f.recovery_ = Draws(rng.split(kRecoveryStream));
   Draws init_draws(rng.split(kInitStream));
 
   const std::size_t count = options.particle_count;
@@ -219,19 +225,24 @@ void GraphParticleFilter::set_speed_mps(double speed_mps) {
 
 // ---------------------------------------------------------------- motion
 
-void GraphParticleFilter::start_leg(Particle& p, std::int32_t from_destination, Draws& draws) const {
+std::int32_t GraphParticleFilter::draw_leg(std::int32_t from_destination, Draws& draws) const {
   const auto& paths = leg_paths_[static_cast<std::size_t>(from_destination)];
   const auto& cdf = leg_cdf_[static_cast<std::size_t>(from_destination)];
+  if (paths.empty()) return -1;
+  const double u = draws.rng.uniform01() * cdf.back();
+  std::size_t pick = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin());
+  pick = std::min(pick, paths.size() - 1);
+  return paths[pick];
+}
+
+void GraphParticleFilter::start_leg(Particle& p, std::int32_t from_destination, Draws& draws) const {
   const int visits = map_->person.human.visits;
-  if (paths.empty() || (visits > 0 && p.legs >= visits)) {
+  if (leg_paths_[static_cast<std::size_t>(from_destination)].empty() || (visits > 0 && p.legs >= visits)) {
     p.waiting = true;
     p.finished = true;
     return;
   }
-  const double u = draws.rng.uniform01() * cdf.back();
-  std::size_t pick = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin());
-  pick = std::min(pick, paths.size() - 1);
-  const std::int32_t path = paths[pick];
+  const std::int32_t path = draw_leg(from_destination, draws);
   const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(path)];
   p.path = path;
   p.destination = tp.to;
@@ -243,7 +254,40 @@ void GraphParticleFilter::start_leg(Particle& p, std::int32_t from_destination, 
   p.finished = false;
   p.rejoin_index = -1;
   p.wait_steps = 0;
+  p.leg_steps = 0;
   ++p.legs;
+}
+
+void GraphParticleFilter::redraw_leg(Particle& p, Draws& draws) const {
+  if (p.path < 0) return;
+  const std::int32_t from = map_->person.paths[static_cast<std::size_t>(p.path)].from;
+  const std::int32_t path = draw_leg(from, draws);
+  if (path < 0) return;
+  const NodeId here = p.node;
+  const std::int32_t legs = p.legs, leg_steps = p.leg_steps;
+  const double walked_m = static_cast<double>(leg_steps) * speed_mps_ * dt_s_;
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(path)];
+  // Where it stands, on the new leg: the leg's node nearest (human distance)
+  // its node; of passes equally near, the one nearest the metres walked.
+  std::int32_t nearest = 0;
+  float nearest_m = kUnreachable;
+  double schedule_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < tp.nodes.size(); ++k) {
+    const float d_m = human_distance_m(here, tp.nodes[k]);
+    const double off_m = std::abs(cumulative_m(path, static_cast<std::int32_t>(k)) - walked_m);
+    if (d_m < nearest_m || (d_m == nearest_m && off_m < schedule_m)) {
+      nearest_m = d_m;
+      schedule_m = off_m;
+      nearest = static_cast<std::int32_t>(k);
+    }
+  }
+  p = Particle();
+  p.path = path;
+  p.destination = tp.to;
+  p.legs = legs;
+  p.leg_steps = leg_steps;
+  walk_on_path(p, cumulative_m(path, nearest));
+  if (nearest + 1 >= path_size(path)) arrive(p, draws);
 }
 
 double GraphParticleFilter::Draws::normal() {
@@ -423,6 +467,7 @@ void GraphParticleFilter::move(Particle& p, Draws& draws) const {
     start_leg(p, p.destination, draws);
     if (p.finished) return;
   }
+  ++p.leg_steps;
   const bool detour = options_.detour_probability > 0.0 && draws.rng.bernoulli(options_.detour_probability);
   if (p.off_path) {
     if (detour) {
@@ -459,7 +504,10 @@ void GraphParticleFilter::update_detection(Point2 position) {
     const double dx = q.x_m - position.x_m, dy = q.y_m - position.y_m;
     weights_[i] *= std::exp(-(dx * dx + dy * dy - min_d2) * inv_two_sigma2);
   }
-  finish_update();
+  // The weights summed to 1 before: their sum now, unshifted, is the mean likelihood.
+  double shifted = 0.0;
+  for (double w : weights_) shifted += w;
+  finish_update(shifted * std::exp(-min_d2 * inv_two_sigma2));
 }
 
 void GraphParticleFilter::update_no_detection(const std::vector<NodeId>& view_nodes, Point2 robot_position) {
@@ -474,10 +522,12 @@ void GraphParticleFilter::update_no_detection(const std::vector<NodeId>& view_no
   for (NodeId k : view_nodes) {
     if (k.valid() && k.index() < node_count_) scratch_in_view_[k.index()] = 0;
   }
-  finish_update();
+  double likelihood = 0.0;
+  for (double w : weights_) likelihood += w;
+  finish_update(likelihood);
 }
 
-void GraphParticleFilter::finish_update() {
+void GraphParticleFilter::finish_update(double likelihood) {
   const std::size_t count = particles_.size();
   double sum = 0.0;
   for (double w : weights_) sum += w;
@@ -488,8 +538,29 @@ void GraphParticleFilter::finish_update() {
     for (double& w : weights_) w *= inv;
   }
   last_update_n_eff_ = effective_sample_size();
+  double inject = 0.0;
+  if (options_.recovery_alpha_fast > 0.0 && std::isfinite(likelihood)) {
+    if (w_slow_ <= 0.0) w_slow_ = w_fast_ = likelihood;
+    w_slow_ += options_.recovery_alpha_slow * (likelihood - w_slow_);
+    w_fast_ += options_.recovery_alpha_fast * (likelihood - w_fast_);
+    if (w_slow_ > 0.0) inject = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+  }
+  if (inject > 0.0) {
+    resample();
+    for (Particle& p : particles_) {
+      if (!(recovery_.rng.uniform01() < inject)) continue;
+      redraw_leg(p, recovery_);
+      ++injected_count_;
+    }
+    w_slow_ = w_fast_ = 0.0;
+    return;
+  }
   if (!(last_update_n_eff_ < options_.resample_threshold * static_cast<double>(count))) return;
+  resample();
+}
 
+void GraphParticleFilter::resample() {
+  const std::size_t count = particles_.size();
   // Low-variance (systematic) resampling: one uniform offset, N equally spaced pointers.
   const double step = 1.0 / static_cast<double>(count);
   const double u0 = resample_rng_.uniform01() * step;

@@ -170,7 +170,7 @@ TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
 TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
   const CompiledMap m = testing::loop_map();
   const FollowActionSpace space(m);
-  for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "seen", "heuristic"}) {
+  for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover", "seen", "heuristic"}) {
     const FollowVariant v = FollowVariant::named(variant);
     QTableFile file;
     file.manifest = v.to_manifest();

@@ -43,6 +43,14 @@ TEST(FollowVariant, TheChainAddsOneChangeAtATime) {
   EXPECT_TRUE(in.search_destinations && in.heuristic_prior);
   EXPECT_GT(in.intercept_confidence, 0.0);
   EXPECT_LE(in.intercept_confidence, 1.0);
+  EXPECT_EQ(in.recovery_alpha_fast, 0.0);
+  const FollowVariant rec = FollowVariant::named("recover");
+  EXPECT_GT(rec.intercept_confidence, 0.0);
+  EXPECT_GT(rec.recovery_alpha_slow, 0.0);
+  EXPECT_GT(rec.recovery_alpha_fast, rec.recovery_alpha_slow);
+  const ParticleFilterOptions filter = rec.filter_options({});
+  EXPECT_EQ(filter.recovery_alpha_fast, rec.recovery_alpha_fast);
+  EXPECT_EQ(in.filter_options({}).recovery_alpha_fast, 0.0);
   const FollowVariant ref = FollowVariant::named("heuristic");
   EXPECT_TRUE(ref.search_destinations && ref.intercept_confidence > 0.0) << "the reference runs the default's heuristic";
   // Side changes sit on top of replacing traces only.
@@ -89,6 +97,8 @@ TEST(FollowVariant, RoundTripsThroughTheQTableFileHeader) {
     EXPECT_EQ(back.heuristic_only, v.heuristic_only) << name;
     EXPECT_EQ(back.search_destinations, v.search_destinations) << name;
     EXPECT_EQ(back.intercept_confidence, v.intercept_confidence) << name;
+    EXPECT_EQ(back.recovery_alpha_slow, v.recovery_alpha_slow) << name;
+    EXPECT_EQ(back.recovery_alpha_fast, v.recovery_alpha_fast) << name;
   }
 }
 
@@ -111,6 +121,8 @@ TEST(FollowVariant, OldTablesAreTheDissertationsAndBadKeysAreNamed) {
   EXPECT_NE(message({{"variant.override_margin", "nan"}}).find("variant.override_margin"), std::string::npos);
   EXPECT_NE(message({{"variant.search_steps", "8x"}}).find("variant.search_steps"), std::string::npos);
   EXPECT_NE(message({{"variant.intercept_confidence", "1.5"}}).find("variant.intercept_confidence"), std::string::npos);
+  EXPECT_NE(message({{"variant.recovery_alpha_slow", "0.2"}, {"variant.recovery_alpha_fast", "0.1"}}).find("variant.recovery_alpha_fast"),
+            std::string::npos);
 }
 
 }  // namespace

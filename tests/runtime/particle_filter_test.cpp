@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "foresight/runtime/sim/person_walker.hpp"
@@ -336,6 +337,58 @@ TEST(ParticleFilter, WeightsStayNormalisedWhenEveryParticleIsRuledOut) {
   expect_normalised(f);
 }
 
+// The person is seen in the cross corridor (only a -> c goes there), then on
+// the clockwise branch toward d, where after resampling no particle on the
+// way to d is left. Returns the weight of the particles heading to d.
+double seen_going_elsewhere(const CompiledMap& m, const ParticleFilterOptions& options, std::size_t* injected) {
+  auto f = GraphParticleFilter::create(m, kA, rng(), options);
+  for (int step = 0; step < 5; ++step) f.predict();
+  f.update_detection(m.nodes[20].position);
+  f.predict();
+  f.update_detection(m.nodes[21].position);
+  EXPECT_EQ(f.predict_ahead().destination, kC);
+  for (int node : {17, 17, 16, 16}) {
+    f.predict();
+    f.update_detection(m.nodes[static_cast<std::size_t>(node)].position);
+    expect_normalised(f);
+  }
+  *injected = f.injected_count();
+  double to_d = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.particles()[i].destination == kD) to_d += f.weights()[i];
+  return to_d;
+}
+
+TEST(ParticleFilter, RecoveryFindsAPersonWhoWentWhereNoParticleWent) {
+  const CompiledMap m = testing::loop_map();
+  std::size_t injected = 0;
+  // Without recovery every particle keeps its leg to c: the detections are
+  // explained by particles on detours, still heading to c.
+  EXPECT_LT(seen_going_elsewhere(m, {}, &injected), 0.02);
+  EXPECT_EQ(injected, 0u);
+  // With it, particles redrawn on the other legs from a, where they stand,
+  // give d a share again.
+  ParticleFilterOptions recover;
+  recover.recovery_alpha_slow = 0.001;
+  recover.recovery_alpha_fast = 0.1;
+  EXPECT_GT(seen_going_elsewhere(m, recover, &injected), 0.15);
+  EXPECT_GT(injected, 0u);
+}
+
+TEST(ParticleFilter, RecoveryDoesNotFireWhileTheObservationsAreExplained) {
+  const CompiledMap m = testing::loop_map();
+  ParticleFilterOptions recover;
+  recover.recovery_alpha_slow = 0.001;
+  recover.recovery_alpha_fast = 0.1;
+  auto f = GraphParticleFilter::create(m, kA, rng(), recover);
+  // Nothing in view: every update explains the observation perfectly.
+  for (int step = 0; step < 20; ++step) {
+    f.predict();
+    f.update_no_detection({}, m.nodes[0].position);
+  }
+  EXPECT_EQ(f.injected_count(), 0u);
+}
+
 TEST(ParticleFilter, RejectsBadInput) {
   const CompiledMap m = testing::loop_map();
   EXPECT_THROW(GraphParticleFilter::create(m, -1, rng()), std::invalid_argument);
@@ -343,6 +396,12 @@ TEST(ParticleFilter, RejectsBadInput) {
   ParticleFilterOptions o;
   o.particle_count = 0;
   EXPECT_THROW(GraphParticleFilter::create(m, kA, rng(), o), std::invalid_argument);
+  for (const auto& [slow, fast] : std::vector<std::pair<double, double>>{{0.1, 0.1}, {0.0, 0.1}, {0.2, 0.1}, {0.1, 1.5}}) {
+    ParticleFilterOptions r;
+    r.recovery_alpha_slow = slow;
+    r.recovery_alpha_fast = fast;
+    EXPECT_THROW(GraphParticleFilter::create(m, kA, rng(), r), std::invalid_argument) << slow << " " << fast;
+  }
   o = {};
   o.observation_sigma_m = 0.0;
   EXPECT_THROW(GraphParticleFilter::create(m, kA, rng(), o), std::invalid_argument);

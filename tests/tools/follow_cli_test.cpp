@@ -60,9 +60,14 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
     EXPECT_GE(j["methods"][m]["visible_pct"].get<double>(), 0.0) << m;
     EXPECT_LE(j["methods"][m]["visible_pct"].get<double>(), 100.0) << m;
     for (const json& route : j["methods"][m]["routes"]) EXPECT_TRUE(route.contains("path_reduction_vs_direct_pct"));
+    // The failed runs by index, as many as the rate says.
+    const json& failed_runs = j["methods"][m]["failed_runs"];
+    ASSERT_TRUE(failed_runs.is_array()) << m;
+    EXPECT_NEAR(100.0 * static_cast<double>(failed_runs.size()) / j["runs"].get<double>(), failed, 1e-3) << m;
+    for (const json& k : failed_runs) EXPECT_LT(k.get<int>(), j["runs"].get<int>()) << m;
   }
   EXPECT_TRUE(j["methods"]["direct"]["path_reduction_vs_direct_pct"].is_null());
-  EXPECT_EQ(j["variant"], "intercept") << "the default variant, read back from the Q-table file's header";
+  EXPECT_EQ(j["variant"], "recover") << "the default variant, read back from the Q-table file's header";
   // One episode for the picture.
   r = run(bench + " --methods direct --episode-json " + file("ep.json") + " --episode-run 3 --episode-method direct");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -40,6 +40,26 @@
 //   they are reset to uniform), N_eff = 1 / sum w_i^2, and only when
 //   N_eff < N / 2 the particles are resampled (low-variance / systematic) to
 //   uniform weights; resample_count() counts these.
+// * Recovery (off by default; augmented Monte Carlo localisation, Thrun,
+//   Burgard & Fox, Probabilistic Robotics, table 8.3): each update's mean
+//   likelihood l = sum_i w_i * p(z | x_i) (detections without the shift that
+//   keeps the weights from underflowing) feeds two running means,
+//   w_slow += a_slow (l - w_slow) and w_fast += a_fast (l - w_fast)
+//   (0 < a_slow < a_fast <= 1; both start at the first l). When
+//   q = 1 - w_fast / w_slow > 0 the observations have lately been worse
+//   explained than usual: the particles are resampled and each one, with
+//   probability q, is redrawn from the person model given where it stands:
+//   a leg from the same start destination, drawn as at the start, at that
+//   leg's node nearest (human distance) to the particle's node (waiting
+//   there when it is the leg's destination); where the leg passes that place
+//   more than once (a detour there and back), at the pass whose arc length
+//   is nearest the distance walked since the leg began at the estimated
+//   speed. A person who went to another
+//   destination than every particle did is so given particles that head
+//   there. Then w_slow = w_fast = 0 (they restart at the next l), as ROS
+//   amcl does. injected_count() counts redrawn particles. (Keeping the
+//   metres walked instead of the place measured worse on data/follow's
+//   training trajectories: a person back from a detour is behind schedule.)
 // * Prediction i steps ahead (default 3): copies of the particles are moved i
 //   steps without observations, on their own random stream (the live filter is
 //   not disturbed and the same state always gives the same prediction). The
@@ -78,6 +98,9 @@ struct ParticleFilterOptions {
   double observation_sigma_m = 1.0;      // detection likelihood width
   double resample_threshold = 0.5;       // resample when N_eff < threshold * N
   int prediction_steps = 3;              // i of the i-steps-ahead prediction
+  // Recovery (see above): both 0 = off; else 0 < slow < fast <= 1.
+  double recovery_alpha_slow = 0.0;
+  double recovery_alpha_fast = 0.0;
 };
 
 struct Particle {
@@ -96,6 +119,7 @@ struct Particle {
   double hop_length_m = 0.0;      // off path: length of the edge hop_from - hop_to
   std::int32_t wait_steps = 0;    // waiting: steps left before leaving
   std::int32_t legs = 0;          // legs started
+  std::int32_t leg_steps = 0;     // steps walked since the current leg started
 };
 
 struct ParticlePrediction {
@@ -143,6 +167,8 @@ class GraphParticleFilter {
   // N_eff computed by the last update, before any resampling (N before the first update).
   double last_update_effective_sample_size() const { return last_update_n_eff_; }
   std::size_t resample_count() const { return resample_count_; }
+  // Particles redrawn by the recovery so far.
+  std::size_t injected_count() const { return injected_count_; }
   std::int64_t step_count() const { return step_count_; }
   // Weight per graph node (node_count() entries, sums to 1).
   std::vector<double> node_histogram() const;
@@ -170,6 +196,10 @@ class GraphParticleFilter {
   GraphParticleFilter() = default;
 
   void start_leg(Particle& p, std::int32_t from_destination, Draws& draws) const;
+  // A typical path of a leg from `from_destination` (the leg table's draw); -1 when there is none.
+  std::int32_t draw_leg(std::int32_t from_destination, Draws& draws) const;
+  // Recovery: `p` on a newly drawn leg from its leg's start, where it stands.
+  void redraw_leg(Particle& p, Draws& draws) const;
   void move(Particle& p, Draws& draws) const;
   void walk_on_path(Particle& p, double s_m) const;
   void walk_off_path(Particle& p, double s_m) const;
@@ -192,7 +222,9 @@ class GraphParticleFilter {
     const std::vector<float>& table = distance_m_.empty() ? map_->human_distance_m : distance_m_;
     return table[a.index() * node_count_ + b.index()];
   }
-  void finish_update();
+  // `likelihood`: the update's mean likelihood (recovery only).
+  void finish_update(double likelihood);
+  void resample();
   ParticlePrediction cluster(const std::vector<Particle>& particles, int steps);
 
   const CompiledMap* map_ = nullptr;
@@ -220,6 +252,9 @@ class GraphParticleFilter {
   std::uint64_t prediction_seed_ = 0;
   std::int64_t step_count_ = 0;
   std::size_t resample_count_ = 0;
+  Draws recovery_{sim::Rng(0)};
+  double w_slow_ = 0.0, w_fast_ = 0.0;
+  std::size_t injected_count_ = 0;
   double last_update_n_eff_ = 0.0;
 
   // Scratch (sized at create(), reused).

@@ -42,6 +42,9 @@ class FollowPolicy {
   virtual FollowAction decide(const FollowContext& context) const = 0;
   // Whether successive waits out of view are executed as observations.
   virtual bool converts_waits_to_observations() const { return false; }
+  // The particle filter this policy decides on: `base` as given, or changed
+  // by the policy (a learned variant's recovery).
+  virtual ParticleFilterOptions filter_options(const ParticleFilterOptions& base) const { return base; }
 };
 
 class LearnedFollowPolicy final : public FollowPolicy {
@@ -61,6 +64,9 @@ class LearnedFollowPolicy final : public FollowPolicy {
   // still being collected).
   FollowAction decide_with(const FollowContext& context, const QTable& table, const QTable* visits) const;
   bool converts_waits_to_observations() const override { return true; }
+  ParticleFilterOptions filter_options(const ParticleFilterOptions& base) const override {
+    return variant_.filter_options(base);
+  }
   const FollowVariant& variant() const { return variant_; }
 
  private:

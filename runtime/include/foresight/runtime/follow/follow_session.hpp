@@ -35,7 +35,9 @@
 namespace foresight {
 
 struct FollowSessionOptions {
-  ParticleFilterOptions filter;  // 1000 particles, i = 3 by default
+  // 1000 particles, i = 3 by default; the Q-table's variant sets the
+  // recovery rates on top (follow_variant.hpp, "recover").
+  ParticleFilterOptions filter;
   std::uint64_t seed = 1;        // the filter's random streams (an episode's seed tracks as that episode)
 };
 

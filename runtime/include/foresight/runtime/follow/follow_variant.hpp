@@ -30,7 +30,12 @@
 //   intercept     + the trail heuristic meets the person instead of trailing
 //                 them where the robot is already nearer the confidently
 //                 predicted destination (weight >= `intercept_confidence`)
-//                 than they are: the foresight of chapter 5, as a rule.
+//                 than they are: the foresight of chapter 5, as a rule;
+//   recover       + the particle filter recovers when the observations are
+//                 lately worse explained than usual (augmented MCL,
+//                 particle_filter.hpp): particles are redrawn on other legs
+//                 from the same start, as far along, so a confidently wrong
+//                 prediction gives way to where the person went.
 // Changes tried on top of "replacing" and not kept (measured in results.md):
 //   seen          the state also says whether the person is in view (2 N² states);
 //   shaping       potential-based shaping (Ng et al. 1999): r + γΦ(s') − Φ(s)
@@ -43,6 +48,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include "foresight/runtime/particle_filter.hpp"
 
 namespace foresight {
 
@@ -67,6 +74,12 @@ struct FollowVariant {
   bool heuristic_only = false;    // reference: never use the Q-table
   bool search_destinations = false; // trail: a searched predicted destination sends the robot to the others
   double intercept_confidence = 0.0; // trail: meet rather than trail above this destination weight (0: never)
+  // The filter's recovery (particle_filter.hpp, ParticleFilterOptions): 0, 0 = off.
+  double recovery_alpha_slow = 0.0;
+  double recovery_alpha_fast = 0.0;
+
+  // `base` with this variant's filter settings (the recovery).
+  ParticleFilterOptions filter_options(ParticleFilterOptions base) const;
 
   // The named variants: the ablation chain, the side changes, "heuristic", "default".
   static std::vector<std::string> names();
