@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "foresight/planning/parallel_jobs.hpp"
+#include "foresight/planning/parallel_for_indexed.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
@@ -32,7 +32,7 @@ void run_episodes(const CompiledMap& map, const PersonHmm& hmm, const std::vecto
                   std::uint64_t seed, int threads, const search::EpisodeOptions& episode,
                   std::vector<MethodEpisodes>& out, SharedProgress& progress) {
   const std::size_t m = methods.size();
-  run_jobs(threads, static_cast<std::size_t>(runs) * m, [&](std::size_t item) {
+  parallel_for_indexed(threads, static_cast<std::size_t>(runs) * m, [&](std::size_t item) {
     const std::size_t k = item / m;
     const std::size_t method = item % m;
     out[method].episodes[k] = search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), episode);

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "foresight/planning/parallel_jobs.hpp"
+#include "foresight/planning/parallel_for_indexed.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
@@ -56,7 +56,7 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
   const std::size_t method_count = options.methods.size();
   SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * method_count);
   shared.start();
-  run_jobs(options.threads, static_cast<std::size_t>(options.runs) * method_count, [&](std::size_t item) {
+  parallel_for_indexed(options.threads, static_cast<std::size_t>(options.runs) * method_count, [&](std::size_t item) {
     const std::size_t k = item / method_count;
     const std::size_t m = item % method_count;
     const std::size_t t = k % test.size();

@@ -1,14 +1,12 @@
 #include "foresight/planning/known_benchmark.hpp"
 
-#include <atomic>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 
 #include "foresight/planning/paired_statistics.hpp"
-#include "foresight/planning/thread_pool.hpp"
+#include "foresight/planning/parallel_for_indexed.hpp"
 #include "foresight/runtime/known/following_policy.hpp"
 #include "foresight/runtime/known/grid_routes.hpp"
 
@@ -151,42 +149,25 @@ KnownSetResult run_known_set(const KnownPolicies& policies, const std::vector<Pe
   r.outcomes.assign(static_cast<std::size_t>(r.runs) * kKnownMethodCount, {});
   r.robot_starts.assign(static_cast<std::size_t>(r.runs), 0);
   r.oracle_distance_m.assign(static_cast<std::size_t>(r.runs), 0.0);
-  progress.report(name, 0.0);
-  std::atomic<int> next{0};
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
-  std::exception_ptr failure;
-  const int per_report = std::max(1, r.runs / 100);
-  run_on_threads(options.threads, [&] {
-    try {
-      for (int job = next++; job < r.runs; job = next++) {
-        const int k = job / options.runs_per_trajectory, run = job % options.runs_per_trajectory;
-        const PersonTimeline& person = trajectories[static_cast<std::size_t>(k)];
-        sim::Rng start_rng =
-            sim::Rng(options.seed).split(set_id).split(static_cast<std::uint64_t>(k)).split(static_cast<std::uint64_t>(run)).split(0);
-        const int start = sample_robot_start(*policies.world, person.position.front(), options.task.robot_start_radius_m,
-                                             start_rng);
-        r.robot_starts[static_cast<std::size_t>(job)] = start;
-        r.oracle_distance_m[static_cast<std::size_t>(job)] = oracle_distance_m(*policies.world, person, start, options.task);
-        for (int m = 0; m < kKnownMethodCount; ++m) {
-          r.outcomes[static_cast<std::size_t>(job) * kKnownMethodCount + static_cast<std::size_t>(m)] =
-              run_known_method(policies, person, static_cast<KnownMethod>(m), start,
-                               known_policy_rng(options.seed, set_id, k, run), options)
-                  .outcome;
-        }
-        const int d = ++done;
-        if (d % per_report == 0 || d == r.runs) {
-          std::lock_guard<std::mutex> lock(progress_mutex);
-          progress.report(name, static_cast<double>(d) / r.runs);
-        }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      if (!failure) failure = std::current_exception();
-      next = r.runs;
+  SharedProgress shared(progress, name, static_cast<std::size_t>(r.runs));
+  shared.start();
+  parallel_for_indexed(options.threads, static_cast<std::size_t>(r.runs), [&](std::size_t item) {
+    const int job = static_cast<int>(item);
+    const int k = job / options.runs_per_trajectory, run = job % options.runs_per_trajectory;
+    const PersonTimeline& person = trajectories[static_cast<std::size_t>(k)];
+    sim::Rng start_rng =
+        sim::Rng(options.seed).split(set_id).split(static_cast<std::uint64_t>(k)).split(static_cast<std::uint64_t>(run)).split(0);
+    const int start = sample_robot_start(*policies.world, person.position.front(), options.task.robot_start_radius_m,
+                                         start_rng);
+    r.robot_starts[item] = start;
+    r.oracle_distance_m[item] = oracle_distance_m(*policies.world, person, start, options.task);
+    for (int m = 0; m < kKnownMethodCount; ++m) {
+      r.outcomes[item * static_cast<std::size_t>(kKnownMethodCount) + static_cast<std::size_t>(m)] =
+          run_known_method(policies, person, static_cast<KnownMethod>(m), start,
+                           known_policy_rng(options.seed, set_id, k, run), options)
+              .outcome;
     }
-  });
-  if (failure) std::rethrow_exception(failure);
+  }, &shared);
   for (int i = 0; i < r.runs; ++i) {
     const KnownRunOutcome* o = &r.outcomes[static_cast<std::size_t>(i) * kKnownMethodCount];
     if (!o[static_cast<int>(KnownMethod::kDirect)].completed || !o[static_cast<int>(KnownMethod::kWaitObserve)].completed) {

@@ -1,14 +1,12 @@
 #include "foresight/planning/sarsa_lambda.hpp"
-#include "foresight/planning/thread_pool.hpp"
+#include "foresight/planning/parallel_for_indexed.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 namespace foresight {
 namespace {
@@ -47,9 +45,9 @@ class EpisodeProgress {
 
 // Aggregates the per-problem "sarsa" fractions of train_many into one
 // fraction of all episodes; one report at a time.
-class SharedProgress {
+class ProblemsProgress {
  public:
-  SharedProgress(ProgressSink& sink, const std::vector<SarsaProblem>& problems) : sink_(sink) {
+  ProblemsProgress(ProgressSink& sink, const std::vector<SarsaProblem>& problems) : sink_(sink) {
     for (const auto& p : problems) {
       weights_.push_back(static_cast<double>(std::max(1, p.options.max_episodes)));
       total_ += weights_.back();
@@ -74,11 +72,11 @@ class SharedProgress {
 
 class ProblemProgress final : public ProgressSink {
  public:
-  ProblemProgress(SharedProgress& shared, std::size_t problem) : shared_(shared), problem_(problem) {}
+  ProblemProgress(ProblemsProgress& shared, std::size_t problem) : shared_(shared), problem_(problem) {}
   void report(std::string_view, double fraction) override { shared_.report(problem_, fraction); }
 
  private:
-  SharedProgress& shared_;
+  ProblemsProgress& shared_;
   std::size_t problem_;
 };
 
@@ -302,26 +300,13 @@ std::vector<SarsaResult> train_many(const std::vector<SarsaProblem>& problems, i
     validate(p.options);
   }
   std::vector<SarsaResult> results(problems.size());
-  std::vector<std::exception_ptr> errors(problems.size());
-  SharedProgress shared(progress, problems);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < problems.size(); i = next++) {
-      try {
-        const std::unique_ptr<SarsaEnvironment> env = problems[i].make_environment();
-        if (!env) throw std::invalid_argument("train_many: problem '" + problems[i].name + "' made no environment");
-        ProblemProgress sink(shared, i);
-        results[i] = train_sarsa(*env, problems[i].options, sink);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const int n_threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), problems.size()));
-  run_on_threads(n_threads, worker);
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);  // the lowest-index failure, at any thread count
-  }
+  ProblemsProgress shared(progress, problems);
+  parallel_for_indexed(threads, problems.size(), [&](std::size_t i) {
+    const std::unique_ptr<SarsaEnvironment> env = problems[i].make_environment();
+    if (!env) throw std::invalid_argument("train_many: problem '" + problems[i].name + "' made no environment");
+    ProblemProgress sink(shared, i);
+    results[i] = train_sarsa(*env, problems[i].options, sink);
+  });
   return results;
 }
 

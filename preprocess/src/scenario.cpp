@@ -1,4 +1,4 @@
-// scenario.yaml (DESIGN.md "Scenario"): parsed and validated once, here.
+// scenario.yaml (docs/maps-and-scenarios.md): parsed and validated once, here.
 // Every unknown key, wrong type and out-of-range value is an InputError
 // naming the dotted key (robot.radius_m, destinations[2].name, ...).
 #include "foresight/preprocess/scenario.hpp"

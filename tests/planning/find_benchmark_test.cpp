@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "foresight/planning/distance_tables.hpp"
 #include "foresight/planning/person_model_builder.hpp"
 #include "foresight/runtime/sim/rng.hpp"
+#include "planning/recording_progress.hpp"
 #include "runtime/search_test_map.hpp"
 
 namespace foresight {
@@ -93,19 +93,7 @@ bool same(const search::EpisodeResult& a, const search::EpisodeResult& b) {
          std::memcmp(&a.robot_path_m, &b.robot_path_m, sizeof(double)) == 0;
 }
 
-class RecordingProgress final : public ProgressSink {
- public:
-  void report(std::string_view stage, double fraction) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stages.emplace_back(stage);
-    fractions.push_back(fraction);
-  }
-  std::vector<std::string> stages;
-  std::vector<double> fractions;
-
- private:
-  std::mutex mutex_;
-};
+using test::RecordingProgress;
 
 FindBenchmarkOptions small_options(int threads) {
   FindBenchmarkOptions o;

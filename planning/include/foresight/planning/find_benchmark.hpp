@@ -1,6 +1,6 @@
 #pragma once
 // Paired evaluation of the people-finding selectors (dissertation 6.5,
-// DESIGN.md "Evaluation protocol"): N episodes, each run once per method with
+// docs/design.md "Evaluation protocol"): N episodes, each run once per method with
 // the same episode seed sim::episode_seed(seed, k), so every method meets the
 // same person trajectory, obstacles and sensor noise. Episodes are spread
 // over worker threads but stored by (method, episode index), and every

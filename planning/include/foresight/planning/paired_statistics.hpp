@@ -1,5 +1,5 @@
 #pragma once
-// Statistics of paired experiments (DESIGN.md "Evaluation protocol"): every
+// Statistics of paired experiments (docs/design.md "Evaluation protocol"): every
 // method runs on the same episodes, so method A's sample a_k and method B's
 // sample b_k belong together and are compared through d_k = a_k - b_k.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario file (DESIGN.md): which map, the robot's and the person's
+// The scenario file (docs/maps-and-scenarios.md): which map, the robot's and the person's
 // bodies and habits, sensor model and graph settings. Loaded and validated once.
 #include <string>
 #include <vector>

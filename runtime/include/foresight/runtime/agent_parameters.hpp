@@ -1,7 +1,7 @@
 #pragma once
 // Robot, human, sensor and graph parameters from the scenario, carried in the
 // compiled artifact so run-time code uses the values the map was compiled for.
-// Defaults are DESIGN.md's.
+// Defaults: docs/maps-and-scenarios.md, "Scenario".
 #include <vector>
 
 namespace foresight {

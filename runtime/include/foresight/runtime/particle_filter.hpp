@@ -3,7 +3,7 @@
 // al. 2003): the belief over the followed person's position when they may be
 // out of view.
 //
-// Model (one step lasts dt = step_seconds(map.parameters), DESIGN.md "Clock"):
+// Model (one step lasts dt = step_seconds(map.parameters), docs/design.md "Clock"):
 // * Start: every particle stands at the person's known start destination and
 //   leaves in the first step (the following experiments start when the person
 //   sets off). Each particle draws its next destination from row `start` of

@@ -42,7 +42,7 @@ struct PersonModel {
 };
 
 // One simulation / HMM step lasts node_spacing_m / robot.speed_mps seconds
-// (DESIGN.md, "Clock"): the robot moves about one graph edge per step.
+// (docs/design.md, "Clock"): the robot moves about one graph edge per step.
 inline double step_seconds(const AgentParameters& p) { return p.graph.node_spacing_m / p.robot.speed_mps; }
 
 }  // namespace foresight

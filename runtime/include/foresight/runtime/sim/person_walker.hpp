@@ -3,7 +3,7 @@
 // paths between destinations, waits at each destination, and stays at the
 // last one.
 //
-// Rules (one step lasts dt = step_seconds(map.parameters), DESIGN.md "Clock"):
+// Rules (one step lasts dt = step_seconds(map.parameters), docs/design.md "Clock"):
 // * A leg: at destination d the next destination is drawn from row d of
 //   model.transition (destinations without a typical path from d are left
 //   out), then one of the typical paths between them with probability

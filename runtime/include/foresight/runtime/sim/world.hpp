@@ -10,7 +10,7 @@
 // or on the thread that runs it. Components draw from separate streams split
 // from the seed (person, obstacles, sensor).
 //
-// Clock (DESIGN.md): one step() lasts dt_s() = step_seconds(map.parameters).
+// Clock (docs/design.md): one step() lasts dt_s() = step_seconds(map.parameters).
 // The sensor noise is one uniform draw per step, shared by every query in
 // that step: a person in view at distance d is missed when the draw is below
 // false_negative_probability(d).

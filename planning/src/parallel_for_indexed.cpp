@@ -1,9 +1,10 @@
-#include "foresight/planning/parallel_jobs.hpp"
+#include "foresight/planning/parallel_for_indexed.hpp"
 
 #include <algorithm>
 #include <exception>
-
-#include "foresight/planning/thread_pool.hpp"
+#include <limits>
+#include <thread>
+#include <vector>
 
 namespace foresight {
 
@@ -17,11 +18,13 @@ void SharedProgress::one_done() {
   }
 }
 
-void run_jobs(int threads, std::size_t total, const std::function<void(std::size_t)>& job, SharedProgress* progress) {
+void parallel_for_indexed(int threads, std::size_t total, const std::function<void(std::size_t)>& job,
+                          SharedProgress* progress) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
-  std::exception_ptr error;
   std::mutex error_mutex;
+  std::exception_ptr error;
+  std::size_t error_index = std::numeric_limits<std::size_t>::max();
   auto worker = [&] {
     for (;;) {
       if (failed.load()) return;
@@ -31,15 +34,25 @@ void run_jobs(int threads, std::size_t total, const std::function<void(std::size
         job(item);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
+        if (item < error_index) {
+          error_index = item;
+          error = std::current_exception();
+        }
         failed = true;
         return;
       }
       if (progress != nullptr) progress->one_done();
     }
   };
-  const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(total, 1)));
-  run_on_threads(n, worker);
+  const auto n = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(total, 1));
+  if (n <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(n);
+    for (std::size_t t = 0; t < n; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+  }
   if (error) std::rethrow_exception(error);
 }
 

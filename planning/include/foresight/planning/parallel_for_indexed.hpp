@@ -1,8 +1,10 @@
 #pragma once
-// Indexed jobs on a few threads, for the paired benchmarks: job i writes its
-// result into slot i, so the results never depend on the thread count or on
-// the order in which threads pick jobs. The first exception stops the
-// remaining jobs and is rethrown by run_jobs.
+// Indexed jobs on a few threads, the one worker loop of the library (paired
+// benchmarks, SARSA(λ) training, OMPL edge routes): job i writes its result
+// into slot i, so the results never depend on the thread count or on the
+// order in which threads pick jobs. Jobs are taken in index order; after a
+// failure no new job starts, and the failure of the lowest index is
+// rethrown, the same one at any thread count (every lower job had started).
 #include <atomic>
 #include <cstddef>
 #include <functional>
@@ -33,8 +35,8 @@ class SharedProgress {
 };
 
 // Runs job(0) .. job(total - 1) on min(threads, total) threads (inline for
-// one), calling progress->one_done() after each when given.
-void run_jobs(int threads, std::size_t total, const std::function<void(std::size_t)>& job,
-              SharedProgress* progress = nullptr);
+// one), calling progress->one_done() after each job that returns, when given.
+void parallel_for_indexed(int threads, std::size_t total, const std::function<void(std::size_t)>& job,
+                          SharedProgress* progress = nullptr);
 
 }  // namespace foresight
