@@ -28,7 +28,7 @@ using search::SelectorKind;
 // x = 0.5 to 19.5 m (nodes 0..11 every 1.5 m from x = 1.5), and a branch
 // north from the junction node 6 at x = 10.5 m (nodes 12..16 at y = 3..9 m).
 // Destinations: west = node 0, east = node 11, north = node 16. Cell ->
-// node, O_k and FOV sets come from testing::derive_tables (the way the
+// node, O_k and FOV sets come from test::derive_tables (the way the
 // compiler defines them: line of sight on the grid, range, fov cone), the
 // distance tables from the planning library's all_pairs_distances.
 CompiledMap t_floor() {
@@ -66,7 +66,7 @@ CompiledMap t_floor() {
     m.nodes[node].name = name;
     m.destinations.push_back({name, NodeId(node)});
   }
-  testing::derive_tables(m);  // cell -> node, O_k, FOV sets (its distance tables are replaced below)
+  test::derive_tables(m);  // cell -> node, O_k, FOV sets (its distance tables are replaced below)
   m.visibility_polygons.assign(m.nodes.size(), {});
   m.robot_distance_m = all_pairs_distances(m.nodes, m.edges, Traveller::kRobot);
   m.human_distance_m = all_pairs_distances(m.nodes, m.edges, Traveller::kHuman);

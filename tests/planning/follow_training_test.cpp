@@ -29,7 +29,7 @@ FollowTrainingOptions quick(int episodes, int threads) {
 }
 
 TEST(FollowTraining, LearnsToMeetThePersonAtTheirDestination) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const std::vector<PersonTrajectory> all = trajectories_from_a(m);
   NullProgress quiet;
   const FollowTrainingResult r = train_follow_policies(m, all, quick(1500, 1), quiet);
@@ -62,7 +62,7 @@ TEST(FollowTraining, LearnsToMeetThePersonAtTheirDestination) {
 }
 
 TEST(FollowTraining, TablesDoNotDependOnTheThreadCount) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   std::vector<PersonTrajectory> all = trajectories_from_a(m);
   // A second start destination (c) so two tables train in parallel.
   FollowTrajectoryOptions o;
@@ -78,7 +78,7 @@ TEST(FollowTraining, TablesDoNotDependOnTheThreadCount) {
 }
 
 TEST(FollowTraining, RejectsNoTrainingDataAndBadOptions) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   std::vector<PersonTrajectory> test_only = select_split(trajectories_from_a(m), TrajectorySplit::kTest);
   NullProgress quiet;
   EXPECT_THROW(train_follow_policies(m, test_only, quick(10, 1), quiet), std::invalid_argument);
@@ -90,7 +90,7 @@ TEST(FollowTraining, RejectsNoTrainingDataAndBadOptions) {
 }
 
 TEST(FollowBenchmark, PairedRunsAreIdenticalAtAnyThreadCount) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const std::vector<PersonTrajectory> all = trajectories_from_a(m);
   NullProgress quiet;
   const FollowTrainingResult trained = train_follow_policies(m, all, quick(200, 1), quiet);
@@ -120,7 +120,7 @@ TEST(FollowBenchmark, PairedRunsAreIdenticalAtAnyThreadCount) {
 }
 
 TEST(FollowBenchmark, RejectsMissingTablesAndBadOptions) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const std::vector<PersonTrajectory> test = select_split(trajectories_from_a(m), TrajectorySplit::kTest);
   NullProgress quiet;
   FollowBenchmarkOptions o;

@@ -18,7 +18,7 @@ FollowTrajectoryOptions three_routes() {
 }
 
 TEST(FollowTrajectories, FifteenPerRouteSixtyPercentForTraining) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const std::vector<PersonTrajectory> all = generate_follow_trajectories(m, three_routes());
   ASSERT_EQ(all.size(), 45u);
   std::map<std::int32_t, int> train, test;
@@ -30,7 +30,7 @@ TEST(FollowTrajectories, FifteenPerRouteSixtyPercentForTraining) {
 }
 
 TEST(FollowTrajectories, WalksStayOnFreeCellsAndEndAtTheDestinations) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   FollowTrajectoryOptions o = three_routes();
   o.vertex_jitter_m = 0.5;  // large offsets must still be rejected near walls
   const double dt_s = step_seconds(m.parameters);
@@ -54,7 +54,7 @@ TEST(FollowTrajectories, WalksStayOnFreeCellsAndEndAtTheDestinations) {
 }
 
 TEST(FollowTrajectories, SameSeedSameTrajectoriesOtherSeedOthers) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const auto a = generate_follow_trajectories(m, three_routes());
   const auto b = generate_follow_trajectories(m, three_routes());
   FollowTrajectoryOptions other = three_routes();
@@ -72,7 +72,7 @@ TEST(FollowTrajectories, SameSeedSameTrajectoriesOtherSeedOthers) {
 }
 
 TEST(FollowTrajectories, RejectsBadOptions) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   FollowTrajectoryOptions o;
   o.routes = {999};
   EXPECT_THROW(generate_follow_trajectories(m, o), std::invalid_argument);

@@ -17,7 +17,7 @@ namespace {
 KnownEnvironmentSpec corridor() {
   KnownEnvironmentSpec s;
   s.name = "corridor";
-  s.map = testing::free_room(4.8, 1.2);
+  s.map = test::free_room(4.8, 1.2);
   s.locations = {{"start", {0.3, 0.3}}, {"end", {4.5, 0.9}}};
   s.fixed_start = "start";
   return s;

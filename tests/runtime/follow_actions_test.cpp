@@ -7,10 +7,10 @@
 namespace foresight {
 namespace {
 
-using testing::kSlitNode;
+using test::kSlitNode;
 
 TEST(FollowActions, StatesPairRobotAndPredictedNodes) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   const int n = static_cast<int>(m.node_count());
   EXPECT_EQ(space.state_count(), n * n);
@@ -23,7 +23,7 @@ TEST(FollowActions, StatesPairRobotAndPredictedNodes) {
 }
 
 TEST(FollowActions, MovesOnlyOverRobotPassableEdges) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   // Node 18 has ring neighbours 17 and 19 and the human-only edge to the slit.
   ASSERT_EQ(space.action_count(NodeId(18)), 4);
@@ -44,7 +44,7 @@ TEST(FollowActions, MovesOnlyOverRobotPassableEdges) {
 }
 
 TEST(FollowActions, UnreachableNodesHaveTheNearestReachableNodeAsProxy) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   EXPECT_FALSE(space.robot_reachable(NodeId(kSlitNode)));
   // Slit (3.75, 4.5): node 18 (1.5, 4.5) is 2.25 m away, node 21 (6, 4.5) too; the lower id wins.
@@ -54,7 +54,7 @@ TEST(FollowActions, UnreachableNodesHaveTheNearestReachableNodeAsProxy) {
 }
 
 TEST(FollowActions, StepTowardFollowsTheShortestRobotRouteAndWaitsWhenUnreachable) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   EXPECT_EQ(space.step_toward(NodeId(0), NodeId(3)).target, NodeId(1));
   EXPECT_EQ(space.step_toward(NodeId(0), NodeId(18)).target, NodeId(19));
@@ -73,10 +73,10 @@ TEST(FollowActions, SuccessiveWaitsOutOfViewBecomeObservations) {
 }
 
 TEST(FollowActions, GraphFingerprintChangesWithRobotPassability) {
-  CompiledMap m = testing::loop_map();
+  CompiledMap m = test::loop_map();
   const std::string before = follow_graph_fingerprint(m);
   EXPECT_EQ(before.size(), 16u);
-  EXPECT_EQ(follow_graph_fingerprint(testing::loop_map()), before);
+  EXPECT_EQ(follow_graph_fingerprint(test::loop_map()), before);
   m.edges[0].robot_passable = false;
   EXPECT_NE(follow_graph_fingerprint(m), before);
 }

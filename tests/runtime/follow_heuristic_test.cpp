@@ -7,7 +7,7 @@
 namespace foresight {
 namespace {
 
-using testing::kSlitNode;
+using test::kSlitNode;
 
 // The heuristic step of a variant: kind, 8 search steps, whether it sweeps the destinations.
 FollowVariant heuristic(FollowHeuristic kind, bool sweep) {
@@ -32,7 +32,7 @@ FollowContext lost_at_junction() {
 }
 
 TEST(FollowHeuristic, TrailsAPersonInView) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   FollowContext c = lost_at_junction();
   c.person_visible = true;
@@ -51,7 +51,7 @@ TEST(FollowHeuristic, TrailsAPersonInView) {
 }
 
 TEST(FollowHeuristic, SearchesWhereThePersonWasLostThenHeadsForThePrediction) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   FollowContext c = lost_at_junction();
   EXPECT_EQ(follow_heuristic_step(space, c, heuristic(FollowHeuristic::kTrail, false)).target, NodeId(1)) << "back to node 3";
@@ -72,7 +72,7 @@ TEST(FollowHeuristic, SearchesWhereThePersonWasLostThenHeadsForThePrediction) {
 }
 
 TEST(FollowHeuristic, LooksRoundOnlyWhenThereIsNowhereToGo) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   FollowContext c;
   c.robot_node = NodeId(10);
@@ -86,7 +86,7 @@ TEST(FollowHeuristic, LooksRoundOnlyWhenThereIsNowhereToGo) {
 }
 
 TEST(FollowHeuristic, SearchesTheOtherDestinationsOnceThePredictedOneIsSearched) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   FollowContext c;
   c.robot_node = NodeId(10);
@@ -108,7 +108,7 @@ TEST(FollowHeuristic, SearchesTheOtherDestinationsOnceThePredictedOneIsSearched)
 }
 
 TEST(FollowHeuristic, MeetsThePersonWhereItIsAheadOfThem) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   // The person, in view at node 3, confidently heads for destination c (node
   // 10); the robot at node 6 is nearer node 10 than they are.

@@ -27,8 +27,8 @@ TEST(PersonTrajectory, ResamplingKeepsTheWalkAndItsEnd) {
 }
 
 TEST(PersonTrajectory, ValidationNamesTheProblem) {
-  const CompiledMap m = testing::loop_map();
-  PersonTrajectory t = testing::walk_path(m, testing::find_path(m, 0, 1));
+  const CompiledMap m = test::loop_map();
+  PersonTrajectory t = test::walk_path(m, test::find_path(m, 0, 1));
   EXPECT_NO_THROW(validate_trajectory(t, m));
   PersonTrajectory wall = t;
   wall.positions[1] = {4.5, 4.0};  // inside a block

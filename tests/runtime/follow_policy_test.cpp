@@ -8,7 +8,7 @@
 namespace foresight {
 namespace {
 
-using testing::kSlitNode;
+using test::kSlitNode;
 
 FollowContext at(int robot, int predicted) {
   FollowContext c;
@@ -19,7 +19,7 @@ FollowContext at(int robot, int predicted) {
 }
 
 TEST(FollowPolicy, LearnedPolicyNeverChoosesARobotImpassableEdge) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   QTable q(space.action_counts(), 0.0);
   sim::Rng rng(3);
@@ -39,7 +39,7 @@ TEST(FollowPolicy, LearnedPolicyNeverChoosesARobotImpassableEdge) {
 }
 
 TEST(FollowPolicy, LearnedPolicyRejectsATableOfAnotherLayout) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   EXPECT_THROW(LearnedFollowPolicy(space, QTable(std::vector<int>(10, 3), 0.0)), std::invalid_argument);
   std::vector<int> counts = space.action_counts();
@@ -48,7 +48,7 @@ TEST(FollowPolicy, LearnedPolicyRejectsATableOfAnotherLayout) {
 }
 
 TEST(FollowPolicy, DirectFollowingHeadsForThePersonOrWhereTheyWereLastSeen) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   const DirectFollowingPolicy direct(space);
   FollowContext c = at(0, 0);
@@ -67,7 +67,7 @@ TEST(FollowPolicy, DirectFollowingHeadsForThePersonOrWhereTheyWereLastSeen) {
 }
 
 TEST(FollowPolicy, HeuristicsHeadForThePredictionThroughTheRobotProxy) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   FollowContext c = at(0, kSlitNode);
   c.prediction.destination_node = NodeId(10);
@@ -81,7 +81,7 @@ TEST(FollowPolicy, HeuristicsHeadForThePredictionThroughTheRobotProxy) {
 TEST(FollowPolicy, MethodNamesRoundTrip) {
   for (FollowMethod method : all_follow_methods()) EXPECT_EQ(parse_follow_method(to_string(method)), method);
   EXPECT_THROW(parse_follow_method("closest"), std::invalid_argument);
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   EXPECT_THROW(make_follow_policy(FollowMethod::kLearned, space, nullptr), std::invalid_argument);
   EXPECT_EQ(make_follow_policy(FollowMethod::kDirect, space)->method(), FollowMethod::kDirect);

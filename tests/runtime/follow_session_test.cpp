@@ -28,7 +28,7 @@ FollowObservation seen_at(Point2 robot, double elapsed_s, std::optional<Point2> 
 }
 
 TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   QTableFile file = tables_for(m, "a", 0.0);
   // Prefer moving to the first neighbour everywhere.
@@ -57,7 +57,7 @@ TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
 // has stood on out of view is searched (the next one to search is another),
 // and a detection starts the search afresh.
 TEST(FollowSession, DestinationsStoodOnOutOfViewCountAsSearched) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   FollowSessionOptions options;
   options.filter.particle_count = 100;
   FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);
@@ -90,7 +90,7 @@ TEST(FollowSession, DestinationsStoodOnOutOfViewCountAsSearched) {
 }
 
 TEST(FollowSession, WaitsOutOfViewTurnIntoAWholeRotation) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   FollowSessionOptions options;
   options.filter.particle_count = 100;
   FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);  // all-zero table: always wait
@@ -106,7 +106,7 @@ TEST(FollowSession, WaitsOutOfViewTurnIntoAWholeRotation) {
 }
 
 TEST(FollowSession, TimestampsCountTheStepsThatPassed) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   FollowSessionOptions options;
   options.filter.particle_count = 50;
   FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);
@@ -120,7 +120,7 @@ TEST(FollowSession, TimestampsCountTheStepsThatPassed) {
 }
 
 TEST(FollowSession, UsesTheNodesThePerceptionReallySaw) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   FollowSessionOptions options;
   options.filter.particle_count = 200;
   FollowSession a = FollowSession::create(m, tables_for(m, "a", 0.0), options);
@@ -138,7 +138,7 @@ TEST(FollowSession, UsesTheNodesThePerceptionReallySaw) {
 }
 
 TEST(FollowSession, RejectsTablesOfAnotherMap) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   QTableFile file = tables_for(m, "a", 0.0);
   file.manifest["graph_fingerprint"] = "0123456789abcdef";
   EXPECT_THROW(FollowSession::create(m, file), std::invalid_argument);
@@ -153,7 +153,7 @@ TEST(FollowSession, RejectsTablesOfAnotherMap) {
 }
 
 TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   FollowSessionOptions options;
   options.filter.particle_count = 50;
   FollowSession session = FollowSession::create(m, tables_for(m, "a", 0.0), options);
@@ -168,7 +168,7 @@ TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
 // executor: fed what the simulation sensed, step by step, the session makes
 // the simulation's decisions.
 TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover", "seen", "heuristic"}) {
     const FollowVariant v = FollowVariant::named(variant);
@@ -184,9 +184,9 @@ TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
     }
     file.tables.push_back({"a", q});
     file.tables.push_back({visits_table_name("a"), visits});
-    const std::size_t path = testing::find_path(m, 0, 1);
+    const std::size_t path = test::find_path(m, 0, 1);
     ASSERT_LT(path, m.person.paths.size());
-    const PersonTrajectory walk = testing::walk_path(m, path, 0.8);
+    const PersonTrajectory walk = test::walk_path(m, path, 0.8);
     const std::uint64_t seed = 42;
     FollowSimulationOptions sim;
     sim.filter.particle_count = 150;

@@ -9,8 +9,8 @@
 namespace foresight {
 namespace {
 
-using testing::find_path;
-using testing::walk_path;
+using test::find_path;
+using test::walk_path;
 
 constexpr std::int32_t kA = 0, kB = 1;
 
@@ -21,7 +21,7 @@ FollowSimulationOptions small_filter() {
 }
 
 TEST(FollowSimulation, StartsAtTheStartDestinationSeeingThePerson) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   const PersonTrajectory t = walk_path(m, find_path(m, kA, kB));
   const FollowSimulation sim(m, space, t, 7, small_filter());
@@ -33,7 +33,7 @@ TEST(FollowSimulation, StartsAtTheStartDestinationSeeingThePerson) {
 }
 
 TEST(FollowSimulation, DirectFollowingMeetsThePersonAlongAnOpenCorridor) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   const PersonTrajectory t = walk_path(m, find_path(m, kA, kB), 0.8);
   const FollowEpisodeResult r = run_follow_episode(m, space, t, DirectFollowingPolicy(space), 7, small_filter());
@@ -43,7 +43,7 @@ TEST(FollowSimulation, DirectFollowingMeetsThePersonAlongAnOpenCorridor) {
 }
 
 TEST(FollowSimulation, MovesCostTheirEdgeLengthAndObservationsTakeTheRotationTime) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   const PersonTrajectory t = walk_path(m, find_path(m, kA, kB));
   FollowSimulation sim(m, space, t, 7, small_filter());
@@ -68,9 +68,9 @@ TEST(FollowSimulation, MovesCostTheirEdgeLengthAndObservationsTakeTheRotationTim
 }
 
 TEST(FollowSimulation, RejectsAMoveOverARobotImpassableEdge) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
-  const std::size_t path = find_path(m, 3, kB, testing::kSlitNode);
+  const std::size_t path = find_path(m, 3, kB, test::kSlitNode);
   ASSERT_LT(path, m.person.paths.size());
   const PersonTrajectory t = walk_path(m, path);
   FollowSimulation sim(m, space, t, 7, small_filter());
@@ -78,7 +78,7 @@ TEST(FollowSimulation, RejectsAMoveOverARobotImpassableEdge) {
 }
 
 TEST(FollowSimulation, SameSeedSameEpisodeDifferentSeedDifferentFilter) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   const PersonTrajectory t = walk_path(m, find_path(m, kA, 2), 0.7);
   const auto policy = make_follow_policy(FollowMethod::kThreeStepsAhead, space);
@@ -98,11 +98,11 @@ TEST(FollowSimulation, SameSeedSameEpisodeDifferentSeedDifferentFilter) {
 }
 
 TEST(FollowSimulation, DirectFollowingGetsStuckWhereThePersonTakesTheHumanOnlySlit) {
-  CompiledMap m = testing::loop_map();
+  CompiledMap m = test::loop_map();
   // A short view so the person is lost behind the slit's walls.
   m.parameters.robot.range_m = 3.0;
   const FollowActionSpace space(m);
-  const std::size_t path = find_path(m, 3, kB, testing::kSlitNode);
+  const std::size_t path = find_path(m, 3, kB, test::kSlitNode);
   ASSERT_LT(path, m.person.paths.size());
   const PersonTrajectory t = walk_path(m, path, 0.8);
   FollowSimulationOptions o = small_filter();
@@ -110,7 +110,7 @@ TEST(FollowSimulation, DirectFollowingGetsStuckWhereThePersonTakesTheHumanOnlySl
   const FollowEpisodeResult direct = run_follow_episode(m, space, t, DirectFollowingPolicy(space), 5, o);
   EXPECT_FALSE(direct.met);
   // It ends at the slit's entrance, never inside.
-  EXPECT_NE(direct.records.back().robot_node, NodeId(testing::kSlitNode));
+  EXPECT_NE(direct.records.back().robot_node, NodeId(test::kSlitNode));
   // Heading for the predicted final destination goes round and meets the person.
   const FollowEpisodeResult heuristic =
       run_follow_episode(m, space, t, PredictionHeuristicPolicy(space, FollowMethod::kFinalDestination), 5, o);
@@ -122,7 +122,7 @@ TEST(FollowSimulation, DirectFollowingGetsStuckWhereThePersonTakesTheHumanOnlySl
 // (every variant from "unstuck" on) it never stands still longer than the
 // guard and one look round while its belief does not change.
 TEST(FollowSimulation, GuardedPoliciesNeverWaitOnABeliefThatNoLongerChanges) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const FollowActionSpace space(m);
   const double dt = step_seconds(m.parameters);
   for (const char* name : {"dissertation", "unstuck", "trail", "default"}) {

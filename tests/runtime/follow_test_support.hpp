@@ -7,7 +7,7 @@
 #include "foresight/runtime/follow/person_trajectory.hpp"
 #include "runtime/search_test_map.hpp"
 
-namespace foresight::testing {
+namespace foresight::test {
 
 // The person walks map.person.paths[path]'s polyline at `speed_mps`, one sample per step.
 inline PersonTrajectory walk_path(const CompiledMap& m, std::size_t path, double speed_mps = 1.0,
@@ -50,4 +50,4 @@ inline std::size_t find_path(const CompiledMap& m, std::int32_t from, std::int32
   return m.person.paths.size();
 }
 
-}  // namespace foresight::testing
+}  // namespace foresight::test

@@ -15,7 +15,7 @@ namespace {
 
 // A free room of w x h metres at 3 cm with an optional occupied box.
 OccupancyGrid room(double w_m, double h_m, double box_x0 = 0, double box_y0 = 0, double box_x1 = 0, double box_y1 = 0) {
-  OccupancyGrid g = testing::free_room(w_m, h_m);
+  OccupancyGrid g = test::free_room(w_m, h_m);
   for (int y = 0; y < g.height_cells; ++y) {
     for (int x = 0; x < g.width_cells; ++x) {
       const double cx = g.cell_center_x_m(x), cy = g.cell_center_y_m(y);

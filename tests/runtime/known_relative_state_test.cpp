@@ -40,7 +40,7 @@ TEST(KnownRelativeState, EncodingRoundTripsOverTheWholeSpace) {
 }
 
 TEST(KnownRelativeState, EncodeCellsIsPersonAndPredictionMinusRobot) {
-  const GridWorld grid = GridWorld::build(testing::free_room(4.8, 3.6), 0.225, GridWorld::CellRule::kCentre);
+  const GridWorld grid = GridWorld::build(test::free_room(4.8, 3.6), 0.225, GridWorld::CellRule::kCentre);
   const RelativeStateSpace space(grid);
   const int s = space.encode_cells(grid, grid.index({2, 1}), grid.index({4, 1}), grid.index({7, 5}));
   const RelativeState r = space.decode(s);
@@ -51,7 +51,7 @@ TEST(KnownRelativeState, EncodeCellsIsPersonAndPredictionMinusRobot) {
 }
 
 TEST(KnownFollowingPolicy, GreedyAmongAllowedActionsOnly) {
-  const GridWorld grid = GridWorld::build(testing::free_room(4.8, 3.6), 0.225, GridWorld::CellRule::kCentre);
+  const GridWorld grid = GridWorld::build(test::free_room(4.8, 3.6), 0.225, GridWorld::CellRule::kCentre);
   const RelativeStateSpace space(grid);
   QTable q(std::vector<int>(static_cast<std::size_t>(space.state_count()), kActionCount), 0.0);
   const int robot = grid.index({0, 0}), person = grid.index({1, 0});

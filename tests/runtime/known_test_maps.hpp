@@ -6,7 +6,7 @@
 
 #include "foresight/runtime/occupancy_grid.hpp"
 
-namespace foresight::testing {
+namespace foresight::test {
 
 inline OccupancyGrid free_room(double w_m, double h_m, double res_m = 0.03) {
   OccupancyGrid g;
@@ -17,4 +17,4 @@ inline OccupancyGrid free_room(double w_m, double h_m, double res_m = 0.03) {
   return g;
 }
 
-}  // namespace foresight::testing
+}  // namespace foresight::test

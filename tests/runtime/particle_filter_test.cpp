@@ -55,7 +55,7 @@ CompiledMap corridor() {
 }
 
 TEST(ParticleFilter, StartsAtTheStartDestinationWithSampledLegs) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   const auto f = GraphParticleFilter::create(m, kA, rng());
   ASSERT_EQ(f.size(), 1000u);
   std::set<std::int32_t> destinations;
@@ -70,10 +70,10 @@ TEST(ParticleFilter, StartsAtTheStartDestinationWithSampledLegs) {
 }
 
 TEST(ParticleFilter, WithoutObservationsMassSpreadsAlongTheTypicalPaths) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   auto f = GraphParticleFilter::create(m, kA, rng());
   const std::set<int> on_paths = nodes_on_paths_from(m, kA);
-  ASSERT_EQ(on_paths.count(testing::kSlitNode), 0u);
+  ASSERT_EQ(on_paths.count(test::kSlitNode), 0u);
   for (int step = 0; step < 6; ++step) {
     f.predict();
     expect_normalised(f);
@@ -87,7 +87,7 @@ TEST(ParticleFilter, WithoutObservationsMassSpreadsAlongTheTypicalPaths) {
     if (h[k] > 0.01) ++occupied;
   }
   EXPECT_GT(on, 0.97);                                   // detours carry little
-  EXPECT_LT(h[testing::kSlitNode], 0.03);
+  EXPECT_LT(h[test::kSlitNode], 0.03);
   EXPECT_LT(h[0], 0.1);                                  // the mass has left the start
   EXPECT_GE(occupied, 9);                                // spread over several nodes of several branches
   EXPECT_GT(mass(h, {4, 5, 6}), 0.1);                    // counter-clockwise, ~6 m out
@@ -106,7 +106,7 @@ TEST(ParticleFilter, WithoutObservationsMassSpreadsAlongTheTypicalPaths) {
 }
 
 TEST(ParticleFilter, NegativeObservationMovesMassOutOfTheView) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   auto f = GraphParticleFilter::create(m, kA, rng());
   for (int step = 0; step < 3; ++step) f.predict();
   const std::vector<int> view_ids{1, 2, 3, 4, 5};
@@ -125,7 +125,7 @@ TEST(ParticleFilter, NegativeObservationMovesMassOutOfTheView) {
 }
 
 TEST(ParticleFilter, PositiveObservationConcentratesMassOnTheObservedBranch) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   auto f = GraphParticleFilter::create(m, kA, rng());
   for (int step = 0; step < 4; ++step) f.predict();
   const std::vector<int> ccw{1, 2, 3, 4, 5, 6, 20, 21};
@@ -140,7 +140,7 @@ TEST(ParticleFilter, PositiveObservationConcentratesMassOnTheObservedBranch) {
 }
 
 TEST(ParticleFilter, ResamplesOnlyWhenTheEffectiveSampleSizeFallsBelowHalf) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   auto f = GraphParticleFilter::create(m, kA, rng());
   for (int step = 0; step < 4; ++step) f.predict();
   const double n = static_cast<double>(f.size());
@@ -198,7 +198,7 @@ TEST(ParticleFilter, ThreeStepPredictionLiesAheadOfAPersonWalkingThePath) {
 }
 
 TEST(ParticleFilter, PredictionLeavesTheLiveFilterUntouched) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   auto f = GraphParticleFilter::create(m, kA, rng());
   auto g = GraphParticleFilter::create(m, kA, rng());
   for (int step = 0; step < 5; ++step) {
@@ -216,7 +216,7 @@ TEST(ParticleFilter, PredictionLeavesTheLiveFilterUntouched) {
 }
 
 TEST(ParticleFilter, PredictedDestinationFollowsAnObservationOnOneBranch) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   // Before any observation b, c and d are about equally likely.
   {
     auto f = GraphParticleFilter::create(m, kA, rng());
@@ -274,7 +274,7 @@ TEST(ParticleFilter, WaitsAtTheDestinationThenStartsTheNextLeg) {
 }
 
 TEST(ParticleFilter, DetoursLeaveThePathAndComeBack) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   ParticleFilterOptions o;
   o.detour_probability = 0.3;
   auto f = GraphParticleFilter::create(m, kA, rng(), o);
@@ -292,7 +292,7 @@ TEST(ParticleFilter, DetoursLeaveThePathAndComeBack) {
     for (const Particle& p : g.particles()) ASSERT_FALSE(p.off_path);
   }
   // Without detours the slit (on no path from a) stays empty.
-  EXPECT_EQ(g.node_histogram()[testing::kSlitNode], 0.0);
+  EXPECT_EQ(g.node_histogram()[test::kSlitNode], 0.0);
 }
 
 bool same_particles(const GraphParticleFilter& a, const GraphParticleFilter& b) {
@@ -300,8 +300,8 @@ bool same_particles(const GraphParticleFilter& a, const GraphParticleFilter& b) 
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Particle &p = a.particles()[i], &q = b.particles()[i];
     if (p.node != q.node || p.path != q.path || p.destination != q.destination || p.off_path != q.off_path ||
-        p.waiting != q.waiting || !testing::same_bits(p.along_m, q.along_m) ||
-        !testing::same_bits(a.weights()[i], b.weights()[i])) {
+        p.waiting != q.waiting || !test::same_bits(p.along_m, q.along_m) ||
+        !test::same_bits(a.weights()[i], b.weights()[i])) {
       return false;
     }
   }
@@ -309,7 +309,7 @@ bool same_particles(const GraphParticleFilter& a, const GraphParticleFilter& b) 
 }
 
 TEST(ParticleFilter, SameSeedGivesIdenticalParticles) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   auto run = [&](std::uint64_t seed) {
     auto f = GraphParticleFilter::create(m, kA, sim::Rng(seed));
     for (int step = 0; step < 8; ++step) {
@@ -327,7 +327,7 @@ TEST(ParticleFilter, SameSeedGivesIdenticalParticles) {
 }
 
 TEST(ParticleFilter, WeightsStayNormalisedWhenEveryParticleIsRuledOut) {
-  const CompiledMap m = testing::loop_map(10.0, 0.0, 0.0);  // a perfect detector
+  const CompiledMap m = test::loop_map(10.0, 0.0, 0.0);  // a perfect detector
   auto f = GraphParticleFilter::create(m, kA, rng());
   std::vector<NodeId> all;
   for (std::size_t k = 0; k < m.node_count(); ++k) all.emplace_back(static_cast<std::int32_t>(k));
@@ -360,7 +360,7 @@ double seen_going_elsewhere(const CompiledMap& m, const ParticleFilterOptions& o
 }
 
 TEST(ParticleFilter, RecoveryFindsAPersonWhoWentWhereNoParticleWent) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   std::size_t injected = 0;
   // Without recovery every particle keeps its leg to c: the detections are
   // explained by particles on detours, still heading to c.
@@ -376,7 +376,7 @@ TEST(ParticleFilter, RecoveryFindsAPersonWhoWentWhereNoParticleWent) {
 }
 
 TEST(ParticleFilter, RecoveryDoesNotFireWhileTheObservationsAreExplained) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   ParticleFilterOptions recover;
   recover.recovery_alpha_slow = 0.001;
   recover.recovery_alpha_fast = 0.1;
@@ -390,7 +390,7 @@ TEST(ParticleFilter, RecoveryDoesNotFireWhileTheObservationsAreExplained) {
 }
 
 TEST(ParticleFilter, RejectsBadInput) {
-  const CompiledMap m = testing::loop_map();
+  const CompiledMap m = test::loop_map();
   EXPECT_THROW(GraphParticleFilter::create(m, -1, rng()), std::invalid_argument);
   EXPECT_THROW(GraphParticleFilter::create(m, 4, rng()), std::invalid_argument);
   ParticleFilterOptions o;

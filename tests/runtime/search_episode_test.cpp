@@ -12,13 +12,13 @@
 namespace foresight::search {
 namespace {
 
-using testing::distance;
-using testing::kAllKinds;
-using testing::loop_map;
-using testing::same_belief;
-using testing::same_bits;
+using test::distance;
+using test::kAllKinds;
+using test::loop_map;
+using test::same_belief;
+using test::same_bits;
 
-bool slit_node(NodeId n) { return n.value == testing::kSlitNode; }
+bool slit_node(NodeId n) { return n.value == test::kSlitNode; }
 
 // True when the point is inside the human-only slit (y = 4.5, through the left block).
 bool in_slit(Point2 p) { return std::abs(p.y_m - 4.5) < 0.5 && p.x_m > 2.5 && p.x_m < 5.5; }

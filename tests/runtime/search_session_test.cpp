@@ -14,12 +14,12 @@
 namespace foresight::search {
 namespace {
 
-using testing::distance;
-using testing::kAllKinds;
-using testing::loop_map;
-using testing::same_belief;
+using test::distance;
+using test::kAllKinds;
+using test::loop_map;
+using test::same_belief;
 
-bool slit_node(NodeId n) { return n.value == testing::kSlitNode; }
+bool slit_node(NodeId n) { return n.value == test::kSlitNode; }
 
 class SearchSessionTest : public ::testing::Test {
  protected:

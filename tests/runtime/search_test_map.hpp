@@ -28,7 +28,7 @@
 #include "foresight/runtime/person_hmm.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
-namespace foresight::testing {
+namespace foresight::test {
 
 constexpr search::SelectorKind kAllKinds[] = {search::SelectorKind::kGreedy, search::SelectorKind::kOneStep,
                                               search::SelectorKind::kLimited, search::SelectorKind::kFull};
@@ -209,4 +209,4 @@ inline CompiledMap loop_map(double range_m = 10.0, double false_negative_near = 
   return m;
 }
 
-}  // namespace foresight::testing
+}  // namespace foresight::test
