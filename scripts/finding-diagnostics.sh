@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Diagnostics behind docs/finding-analysis.md: compiles scripts/finding_diagnostics.cpp
-# against an existing build tree (only libforesight_runtime.a and Eigen), compiles the
-# find1-3 scenarios with the foresight binary of that tree, and prints markdown tables.
+# Diagnostics behind docs/finding-analysis.md: builds scripts/finding_diagnostics.cpp
+# (the finding_diagnostics target; it links only the runtime), compiles the find1-3
+# scenarios with the foresight binary of that tree, and prints markdown tables.
 #
 #   scripts/finding-diagnostics.sh            # RUNS=1000 SEED=1 ENVS="find1 find2 find3"
 #
@@ -17,11 +17,15 @@ seed="${SEED:-1}"
 envs="${ENVS:-find1 find2 find3}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-g++ -O2 -std=c++17 -pthread -I "$root/runtime/include" -I "$root/runtime/src" -I /usr/include/eigen3 \
-  "$root/scripts/finding_diagnostics.cpp" "$build_dir/runtime/libforesight_runtime.a" -o "$work/finding_diagnostics"
+# The program is a target of the build (tools/CMakeLists.txt), so CI compiles it.
+source "$root/scripts/lib.sh"
+foresight="$(foresight_binary "$build_dir" "$root" finding-diagnostics)"
+echo "finding-diagnostics: building finding_diagnostics in $build_dir" >&2
+cmake --build "$build_dir" -j"$(nproc)" --target finding_diagnostics >&2
+diagnostics="$build_dir/tools/finding_diagnostics"
 echo "# finding diagnostics: RUNS=$runs SEED=$seed ENVS=\"$envs\" (scripts/finding-diagnostics.sh)"
 for env in $envs; do
-  "$build_dir/tools/foresight" compile "$root/data/$env/scenario.yaml" -o "$work/$env.fsm" >/dev/null 2>&1
+  "$foresight" compile "$root/data/$env/scenario.yaml" -o "$work/$env.fsm" >/dev/null 2>&1
   limit="$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['time_limit_s'])" "$root/docs/results/finding/$env-bench.json")"
-  "$work/finding_diagnostics" "$env" "$work/$env.fsm" "$limit" "$runs" "$seed"
+  "$diagnostics" "$env" "$work/$env.fsm" "$limit" "$runs" "$seed"
 done

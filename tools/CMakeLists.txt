@@ -17,3 +17,11 @@ add_executable(foresight main.cpp)
 target_link_libraries(foresight PRIVATE foresight_cli)
 foresight_set_warnings(foresight)
 install(TARGETS foresight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The diagnostics behind docs/finding-analysis.md (scripts/finding-diagnostics.sh
+# runs it), built with everything else so that CI compiles it; it reads the
+# runtime's private executor header (runtime/src).
+add_executable(finding_diagnostics ${PROJECT_SOURCE_DIR}/scripts/finding_diagnostics.cpp)
+target_include_directories(finding_diagnostics PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
+target_link_libraries(finding_diagnostics PRIVATE foresight_runtime)
+foresight_set_warnings(finding_diagnostics)
