@@ -280,7 +280,7 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
         throw UsageError("--recovery-alpha-fast: variant '" + options.variant.name +
                          "' has no filter recovery (use recover or a set with +recover)");
       const double fast = parse_fraction("recovery-alpha-fast", vm["recovery-alpha-fast"].as<std::string>());
-      if (!(fast > options.variant.recovery_alpha_slow))
+      if (!valid_recovery_rates(options.variant.recovery_alpha_slow, fast))
         throw UsageError("--recovery-alpha-fast: must be above the slow rate " +
                          std::to_string(options.variant.recovery_alpha_slow));
       options.variant.recovery_alpha_fast = fast;
@@ -536,13 +536,7 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
                            r.path_reduction_vs_direct_pct ? fixed_number(*r.path_reduction_vs_direct_pct) : json(nullptr)},
                           {"paired_runs", r.paired_runs}});
       e["routes"] = routes;
-      // Which runs failed, so that one can be drawn with --episode-run.
-      json failed = json::array();
-      for (const FollowMethodRuns& m : result.methods)
-        if (m.method == s.method)
-          for (std::size_t k = 0; k < m.runs.size(); ++k)
-            if (!m.runs[k].met) failed.push_back(k);
-      e["failed_runs"] = failed;
+      e["failed_runs"] = s.failed_runs;  // so that one can be drawn with --episode-run
       methods[to_string(s.method)] = e;
     }
     j["methods"] = methods;

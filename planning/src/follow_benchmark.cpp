@@ -86,10 +86,12 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
     std::vector<double> paths, steps;
     double observations = 0.0;
     int failed = 0;
-    for (const FollowRun& r : m.runs) {
+    for (std::size_t k = 0; k < m.runs.size(); ++k) {
+      const FollowRun& r = m.runs[k];
       observations += r.observations;
       if (!r.met) {
         ++failed;
+        s.failed_runs.push_back(k);
         continue;
       }
       paths.push_back(r.robot_path_m);

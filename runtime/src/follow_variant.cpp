@@ -204,8 +204,7 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
     throw bad("variant.intercept_confidence", "a weight in [0, 1]", text("variant.intercept_confidence") ? *text("variant.intercept_confidence") : "");
   v.recovery_alpha_slow = number("variant.recovery_alpha_slow");
   v.recovery_alpha_fast = number("variant.recovery_alpha_fast");
-  const bool recovery_off = v.recovery_alpha_slow == 0.0 && v.recovery_alpha_fast == 0.0;
-  if (!recovery_off && !(v.recovery_alpha_slow > 0.0 && v.recovery_alpha_slow < v.recovery_alpha_fast && v.recovery_alpha_fast <= 1.0))
+  if (!valid_recovery_rates(v.recovery_alpha_slow, v.recovery_alpha_fast))
     throw bad("variant.recovery_alpha_fast", "above variant.recovery_alpha_slow (> 0) and at most 1",
               text("variant.recovery_alpha_fast") ? *text("variant.recovery_alpha_fast") : "");
   return v;

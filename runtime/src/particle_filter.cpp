@@ -61,8 +61,7 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     invalid("resample_threshold must lie in [0, 1]");
   }
   if (options.prediction_steps < 0) invalid("prediction_steps must be >= 0");
-  const double a_slow = options.recovery_alpha_slow, a_fast = options.recovery_alpha_fast;
-  if (!((a_slow == 0.0 && a_fast == 0.0) || (a_slow > 0.0 && a_slow < a_fast && a_fast <= 1.0))) {
+  if (!valid_recovery_rates(options.recovery_alpha_slow, options.recovery_alpha_fast)) {
     invalid("recovery_alpha_slow and recovery_alpha_fast must both be 0 (off) or satisfy 0 < slow < fast <= 1");
   }
   if (!std::isfinite(options.speed_mps)) invalid("speed_mps must be finite");
@@ -504,10 +503,7 @@ void GraphParticleFilter::update_detection(Point2 position) {
     const double dx = q.x_m - position.x_m, dy = q.y_m - position.y_m;
     weights_[i] *= std::exp(-(dx * dx + dy * dy - min_d2) * inv_two_sigma2);
   }
-  // The weights summed to 1 before: their sum now, unshifted, is the mean likelihood.
-  double shifted = 0.0;
-  for (double w : weights_) shifted += w;
-  finish_update(shifted * std::exp(-min_d2 * inv_two_sigma2));
+  finish_update(std::exp(-min_d2 * inv_two_sigma2));
 }
 
 void GraphParticleFilter::update_no_detection(const std::vector<NodeId>& view_nodes, Point2 robot_position) {
@@ -522,15 +518,16 @@ void GraphParticleFilter::update_no_detection(const std::vector<NodeId>& view_no
   for (NodeId k : view_nodes) {
     if (k.valid() && k.index() < node_count_) scratch_in_view_[k.index()] = 0;
   }
-  double likelihood = 0.0;
-  for (double w : weights_) likelihood += w;
-  finish_update(likelihood);
+  finish_update(1.0);
 }
 
-void GraphParticleFilter::finish_update(double likelihood) {
+void GraphParticleFilter::finish_update(double likelihood_scale) {
   const std::size_t count = particles_.size();
   double sum = 0.0;
   for (double w : weights_) sum += w;
+  // The weights summed to 1 before the update: their sum now, times the
+  // factor the update divided out, is its mean likelihood.
+  const double likelihood = sum * likelihood_scale;
   if (!(sum > 0.0) || !std::isfinite(sum)) {
     std::fill(weights_.begin(), weights_.end(), 1.0 / static_cast<double>(count));
   } else {

@@ -93,6 +93,7 @@ struct FollowMethodSummary {
   double failed_runs_pct = 0.0;
   double failed_ci95_low_pct = 0.0;   // Wilson score interval of the failure rate
   double failed_ci95_high_pct = 0.0;
+  std::vector<std::size_t> failed_runs;  // indices of the runs that did not meet the person
   double visible_pct = 0.0;           // of all steps of all runs, the person in view
   double longest_unseen_s = 0.0;      // per run, averaged
   double longest_unseen_max_s = 0.0;  // over all runs

@@ -103,6 +103,11 @@ struct ParticleFilterOptions {
   double recovery_alpha_fast = 0.0;
 };
 
+// Whether (slow, fast) are valid recovery rates: both 0 (off), or 0 < slow < fast <= 1.
+inline bool valid_recovery_rates(double slow, double fast) {
+  return (slow == 0.0 && fast == 0.0) || (slow > 0.0 && slow < fast && fast <= 1.0);
+}
+
 struct Particle {
   std::int32_t path = -1;         // index into map.person.paths of the current (or last) leg
   std::int32_t destination = -1;  // index into map.destinations: walked to, or waited at
@@ -222,8 +227,9 @@ class GraphParticleFilter {
     const std::vector<float>& table = distance_m_.empty() ? map_->human_distance_m : distance_m_;
     return table[a.index() * node_count_ + b.index()];
   }
-  // `likelihood`: the update's mean likelihood (recovery only).
-  void finish_update(double likelihood);
+  // `likelihood_scale`: the factor the update divided out of every weight
+  // (1, or the detection's shift), so that sum * scale is its mean likelihood.
+  void finish_update(double likelihood_scale);
   void resample();
   ParticlePrediction cluster(const std::vector<Particle>& particles, int steps);
 

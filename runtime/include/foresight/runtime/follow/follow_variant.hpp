@@ -34,8 +34,8 @@
 //   recover       + the particle filter recovers when the observations are
 //                 lately worse explained than usual (augmented MCL,
 //                 particle_filter.hpp): particles are redrawn on other legs
-//                 from the same start, as far along, so a confidently wrong
-//                 prediction gives way to where the person went.
+//                 from the same start, where they stand, so a confidently
+//                 wrong prediction gives way to where the person went.
 // Changes tried on top of "replacing" and not kept (measured in results.md):
 //   seen          the state also says whether the person is in view (2 N² states);
 //   shaping       potential-based shaping (Ng et al. 1999): r + γΦ(s') − Φ(s)
