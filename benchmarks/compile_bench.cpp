@@ -36,9 +36,9 @@
 #include "foresight/preprocess/compile_map.hpp"
 #include "foresight/preprocess/map_source.hpp"
 #include "foresight/preprocess/scenario.hpp"
-#include "foresight/runtime/artifact.hpp"
-#include "foresight/runtime/occupancy_grid.hpp"
-#include "foresight/runtime/progress.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
+#include "foresight/runtime/core/progress.hpp"
 
 namespace fs = std::filesystem;
 

@@ -46,13 +46,13 @@
 #include <utility>
 #include <vector>
 
-#include "foresight/planning/find_benchmark.hpp"
+#include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
 #include "foresight/preprocess/map_source.hpp"
 #include "foresight/preprocess/scenario.hpp"
-#include "foresight/runtime/graph_route.hpp"
-#include "foresight/runtime/person_hmm.hpp"
-#include "foresight/runtime/progress.hpp"
+#include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
+#include "foresight/runtime/core/progress.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
 namespace fs = std::filesystem;
@@ -102,7 +102,7 @@ struct Environment {
   std::string name;
   std::string label;  // shown in the report (source file, how it was made)
   CompiledMap map;
-  std::optional<PersonHmm> hmm;
+  std::optional<search::PersonHmm> hmm;
   std::vector<NodeId> start_nodes;  // robot start nodes of the decision benchmarks
 };
 
@@ -147,7 +147,7 @@ std::vector<NodeId> farthest_points(const CompiledMap& map, const std::vector<No
 
 void finish_environment(Environment& env) {
   if (env.map.adjacency.size() != env.map.node_count()) env.map.rebuild_adjacency();
-  env.hmm.emplace(PersonHmm::build(env.map, env.map.person));
+  env.hmm.emplace(search::PersonHmm::build(env.map, env.map.person));
   env.start_nodes = fixed_start_nodes(env.map);
   if (env.start_nodes.empty()) throw std::runtime_error(env.name + ": no robot-reachable start node");
 }
@@ -264,9 +264,9 @@ void environment_counters(benchmark::State& state, const Environment& env) {
 
 // The belief a decision sees: the occupation likelihood after the robot's
 // first 360° look from `robot` found nobody, predicted kBeliefSteps steps.
-Belief realistic_belief(const Environment& env, NodeId robot) {
-  const PersonHmm& hmm = *env.hmm;
-  Belief b = hmm.observe_negative(hmm.initial_belief(), env.map.visible_nodes[robot.index()],
+search::Belief realistic_belief(const Environment& env, NodeId robot) {
+  const search::PersonHmm& hmm = *env.hmm;
+  search::Belief b = hmm.observe_negative(hmm.initial_belief(), env.map.visible_nodes[robot.index()],
                                   env.map.nodes[robot.index()].position)
                  .belief;
   for (int s = 0; s < kBeliefSteps; ++s) b = hmm.predict(b);
@@ -286,7 +286,7 @@ void BM_FindDecision(benchmark::State& state, const Environment* env, const std:
     return;
   }
   const std::size_t k = env->start_nodes.size();
-  std::vector<Belief> beliefs;
+  std::vector<search::Belief> beliefs;
   for (NodeId n : env->start_nodes) beliefs.push_back(realistic_belief(*env, n));
   const double time_s = kBeliefSteps * step_seconds(env->map.parameters);
   std::vector<double> sum_s(k, 0.0);
@@ -345,12 +345,12 @@ void BM_FindHmmStep(benchmark::State& state, const Environment* env, const std::
   }
   double fov_sum = 0.0;
   for (EdgeId e : edges) fov_sum += static_cast<double>(map.fov_set(e, true).size());
-  const Belief belief = realistic_belief(*env, env->start_nodes.front());
+  const search::Belief belief = realistic_belief(*env, env->start_nodes.front());
   std::size_t i = 0;
   for (auto _ : state) {
     const EdgeId e = edges[i];
-    const Belief predicted = env->hmm->predict(belief);
-    const NegativeObservationUpdate u =
+    const search::Belief predicted = env->hmm->predict(belief);
+    const search::NegativeObservationUpdate u =
         env->hmm->observe_negative(predicted, map.fov_set(e, true), map.nodes[map.edges[e.index()].u.index()].position);
     benchmark::DoNotOptimize(u.belief.data());
     i = (i + 1) % edges.size();

@@ -10,7 +10,7 @@
 
 #include "bench_context.hpp"
 #include "follow_trajectory_file.hpp"
-#include "foresight/planning/follow_training.hpp"
+#include "foresight/planning/learning/follow_training.hpp"
 #include "foresight/preprocess/compile_map.hpp"
 #include "foresight/runtime/follow/follow_session.hpp"
 
@@ -22,7 +22,7 @@ const std::string kTrajectories = std::string(FORESIGHT_SOURCE_DIR) + "/data/fol
 
 struct FollowData {
   CompiledMap map;
-  std::vector<PersonTrajectory> trajectories;
+  std::vector<follow::PersonTrajectory> trajectories;
 };
 
 const FollowData& data() {
@@ -45,11 +45,11 @@ std::int32_t destination(const CompiledMap& map, const std::string& name) {
 void BM_FollowTrainOneTable(benchmark::State& state) {
   const FollowData& d = data();
   const std::int32_t office = destination(d.map, "office");
-  std::vector<PersonTrajectory> office_only;
-  for (const PersonTrajectory& t : d.trajectories)
+  std::vector<follow::PersonTrajectory> office_only;
+  for (const follow::PersonTrajectory& t : d.trajectories)
     if (t.from_destination == office) office_only.push_back(t);
   FollowTrainingOptions options;  // 4000 episodes, 200 particles
-  options.variant = FollowVariant::named("default");
+  options.variant = follow::FollowVariant::named("default");
   options.threads = 1;
   NullProgress quiet;
   for (auto _ : state) {
@@ -64,20 +64,20 @@ void BM_FollowTrainOneTable(benchmark::State& state) {
 
 void BM_FollowDecision(benchmark::State& state) {
   const FollowData& d = data();
-  const FollowActionSpace space(d.map);
+  const follow::FollowActionSpace space(d.map);
   // The default variant's layout and rule: the guard, the fallback (visit
   // counts), the heuristic prior.
-  const FollowVariant variant = FollowVariant::named("default");
-  const FollowStates states(space, variant.seen_in_state);
+  const follow::FollowVariant variant = follow::FollowVariant::named("default");
+  const follow::FollowStates states(space, variant.seen_in_state);
   QTableFile tables;
   tables.manifest = variant.to_manifest();
-  tables.manifest["graph_fingerprint"] = follow_graph_fingerprint(d.map);
+  tables.manifest["graph_fingerprint"] = follow::follow_graph_fingerprint(d.map);
   tables.tables.push_back({"office", QTable(states.action_counts(), 0.0)});
-  tables.tables.push_back({visits_table_name("office"), QTable(states.action_counts(), 10.0)});
-  FollowSessionOptions options;  // 1000 particles, i = 3
-  FollowSession session = FollowSession::create(d.map, tables, options);
-  const PersonTrajectory* walk = nullptr;
-  for (const PersonTrajectory& t : d.trajectories)
+  tables.tables.push_back({follow::visits_table_name("office"), QTable(states.action_counts(), 10.0)});
+  follow::FollowSessionOptions options;  // 1000 particles, i = 3
+  follow::FollowSession session = follow::FollowSession::create(d.map, tables, options);
+  const follow::PersonTrajectory* walk = nullptr;
+  for (const follow::PersonTrajectory& t : d.trajectories)
     if (t.from_destination == destination(d.map, "office") && t.route == 1) walk = &t;  // office -> printer
   if (walk == nullptr) {
     state.SkipWithError("no office -> printer trajectory");
@@ -94,7 +94,7 @@ void BM_FollowDecision(benchmark::State& state) {
     // The robot trails one sample behind; every third step the person is not seen.
     const Point2 robot = walk->position_at(std::max<std::int64_t>(0, step - 1));
     const std::optional<Point2> seen = step % 3 == 2 ? std::nullopt : std::optional<Point2>(person);
-    FollowObservation o;
+    follow::FollowObservation o;
     o.pose = {robot.x_m, robot.y_m, 0.0};
     o.elapsed_s = static_cast<double>(step) * session.step_seconds();
     o.person = seen;

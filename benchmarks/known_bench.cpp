@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "foresight/planning/known_benchmark.hpp"
-#include "foresight/runtime/progress.hpp"
+#include "foresight/planning/evaluation/known_benchmark.hpp"
+#include "foresight/runtime/core/progress.hpp"
 #include "known_spec.hpp"
 
 namespace foresight {

@@ -9,10 +9,10 @@
 #include <string>
 
 #include "bench_context.hpp"
-#include "foresight/planning/route_edges.hpp"
-#include "foresight/planning/route_query.hpp"
+#include "foresight/planning/routes/route_edges.hpp"
+#include "foresight/planning/routes/route_query.hpp"
 #include "foresight/preprocess/compile_map.hpp"
-#include "foresight/runtime/clearance_field.hpp"
+#include "foresight/runtime/core/clearance_field.hpp"
 
 namespace foresight {
 namespace {

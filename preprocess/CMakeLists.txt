@@ -12,8 +12,8 @@ target_include_directories(foresight_preprocess PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(foresight_preprocess
-  PUBLIC foresight_runtime foresight_planning
-  PRIVATE CGAL::CGAL octomap yaml-cpp PNG::PNG)
+  PUBLIC foresight_runtime
+  PRIVATE foresight_routes CGAL::CGAL octomap yaml-cpp PNG::PNG)
 target_compile_definitions(foresight_preprocess PRIVATE FORESIGHT_VERSION="${PROJECT_VERSION}")
 foresight_set_warnings(foresight_preprocess)
 if(FORESIGHT_SANITIZE)

@@ -19,12 +19,12 @@
 #include <thread>
 #include <vector>
 
-#include "foresight/runtime/artifact.hpp"
-#include "foresight/runtime/person_hmm.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/search_episode.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 #include "foresight/runtime/sim/rng.hpp"
-#include "search_executor.hpp"  // runtime/src: detail::robot_node_at
+#include "search/search_executor.hpp"  // runtime/src: detail::robot_node_at
 
 using namespace foresight;
 using namespace foresight::search;
@@ -56,14 +56,14 @@ std::string fmt(const Stat& s, int prec = 3, double scale = 1.0) {
   return buf;
 }
 
-int argmax(const Belief& b) {
+int argmax(const search::Belief& b) {
   int best = 0;
   for (int i = 1; i < b.size(); ++i)
     if (b[i] > b[best]) best = i;
   return best;
 }
 
-double entropy(const Belief& b) {
+double entropy(const search::Belief& b) {
   double h = 0;
   for (int i = 0; i < b.size(); ++i)
     if (b[i] > 0) h -= b[i] * std::log(b[i]);
@@ -115,7 +115,7 @@ struct EpisodeDiag {
   double steps_to_first_goal = NAN;
 };
 
-EpisodeDiag diagnose(const CompiledMap& map, const PersonHmm& hmm, SelectorKind kind, std::uint64_t seed,
+EpisodeDiag diagnose(const CompiledMap& map, const search::PersonHmm& hmm, SelectorKind kind, std::uint64_t seed,
                      const EpisodeOptions& opt, const std::vector<char>& is_dest, bool detail) {
   EpisodeDiag d;
   std::vector<EpisodeStep> trace;
@@ -166,7 +166,7 @@ EpisodeDiag diagnose(const CompiledMap& map, const PersonHmm& hmm, SelectorKind 
     double dwell_start = 0;
     for (std::size_t k = 0; k + 1 < trace.size(); ++k) {
       if (trace[k].time_s >= switch_s) break;
-      const Belief& b = trace[k].belief;
+      const search::Belief& b = trace[k].belief;
       const int m = argmax(b);
       ++n;
       sum_max += b[m];
@@ -343,7 +343,7 @@ int main(int argc, char** argv) {
   const double limit = std::atof(argv[3]);
   const std::size_t runs = std::strtoull(argv[4], nullptr, 10);
   const std::uint64_t master = std::strtoull(argv[5], nullptr, 10);
-  const PersonHmm hmm = PersonHmm::build(base, base.person);
+  const search::PersonHmm hmm = search::PersonHmm::build(base, base.person);
   const SelectorKind kinds[4] = {SelectorKind::kGreedy, SelectorKind::kOneStep, SelectorKind::kLimited,
                                  SelectorKind::kFull};
   std::vector<char> is_dest(base.node_count(), 0);
@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
   });
   // initial belief
   {
-    const Belief& b0 = hmm.occupation_likelihood();
+    const search::Belief& b0 = hmm.occupation_likelihood();
     double dest_mass = 0;
     for (int i = 0; i < b0.size(); ++i)
       if (is_dest[i]) dest_mass += b0[i];

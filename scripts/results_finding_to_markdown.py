@@ -290,7 +290,7 @@ def section(args):
       "limits, so ours come from the calibration above; the episode rules (clock, robot start, person start "
       "outside the robot's initial view, FOV sets while driving) and the interpretations of Eq. 34–39 are this "
       "project's, written down in `docs/finding.md` (\"Episode rules\") and at the top of "
-      "`runtime/src/search_selector.cpp`.")
+      "`runtime/src/search/search_selector.cpp`.")
     w("")
     # ---------------------------------------------------------------- pictures
     w("### Belief picture (cf. Fig. 20)")

@@ -1,4 +1,5 @@
-# Tests mirror the source tree: tests/<module>/*_test.cpp -> one executable per module.
+# Tests mirror the source tree: tests/<module>/**/*_test.cpp -> one executable per
+# module (runtime, planning/routes, planning/learning, ...), linking that module alone.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -11,30 +12,41 @@ else()
 endif()
 
 function(foresight_module_tests module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(${module}_tests ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp)
-  target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest_main)
-  target_compile_definitions(${module}_tests PRIVATE
+  string(REPLACE "/" "_" target ${module})
+  set(target ${target}_tests)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
     FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORESIGHT_FIXTURES_DIR="${FORESIGHT_FIXTURES_DIR}"
     FORESIGHT_SHARED_MAPS_DIR="${FORESIGHT_SHARED_MAPS_DIR}"
     FORESIGHT_HAVE_SHARED_MAPS=${FORESIGHT_HAVE_SHARED_MAPS}
     FORESIGHT_BINARY="$<TARGET_FILE:foresight>")
-  foresight_set_warnings(${module}_tests)
+  foresight_set_warnings(${target})
   if(module STREQUAL "tools")
-    add_dependencies(${module}_tests foresight)  # the CLI tests run the binary
+    add_dependencies(${target} foresight)  # the CLI tests run the binary
   endif()
-  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
 # runtime tests link the runtime alone: proof that it needs no CGAL/OMPL/OctoMap.
 foresight_module_tests(runtime foresight_runtime)
-foresight_module_tests(planning foresight_planning)
-foresight_module_tests(preprocess foresight_preprocess)
+foresight_module_tests(planning/routes foresight_routes)
+foresight_module_tests(planning/learning foresight_learning)
+foresight_module_tests(planning/evaluation foresight_evaluation foresight_routes)  # tests build maps with distance tables
+foresight_module_tests(preprocess foresight_preprocess foresight_routes)
+target_include_directories(preprocess_tests PRIVATE ${PROJECT_SOURCE_DIR}/preprocess/src)  # unit tests of the private CGAL-layer headers (free_space_geometry.hpp, graph_builder.hpp)
 foresight_module_tests(tools foresight_cli)
+
+# The layering of docs/design.md ("Layout"): allowed arrows between modules,
+# no third-party headers in the runtime but Eigen, no include cycles.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME architecture.layers
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(consumer)

@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "cli_common.hpp"
-#include "foresight/runtime/progress.hpp"
+#include "foresight/runtime/core/progress.hpp"
 
 namespace foresight::cli {
 

@@ -3,8 +3,8 @@
 #include <boost/program_options/errors.hpp>
 #include <iostream>
 
-#include "foresight/runtime/artifact.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 
 namespace foresight::cli {
 

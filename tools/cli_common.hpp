@@ -8,8 +8,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/progress.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/progress.hpp"
 
 namespace foresight::cli {
 

@@ -5,7 +5,7 @@
 
 #include "cli_common.hpp"
 #include "foresight/preprocess/compile_map.hpp"
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 
 namespace po = boost::program_options;
 

@@ -3,7 +3,7 @@
 #include <ostream>
 
 #include "cli_common.hpp"
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "map_export.hpp"
 
 namespace po = boost::program_options;

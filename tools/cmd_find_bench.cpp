@@ -4,7 +4,7 @@
 // foresight find-plot      BENCH.json... -o FILE.svg|FILE.png [--baseline greedy|one-step|both]
 //
 // The paired evaluation of the people-finding methods (dissertation 6.5):
-// planning/find_benchmark.hpp does the work; this file parses, loads,
+// planning/evaluation/find_benchmark.hpp does the work; this file parses, loads,
 // prints JSON with a fixed number of decimals (so the same seed gives the
 // same bytes at any --threads) and draws Fig. 21/22-style bars.
 #include <unistd.h>
@@ -28,10 +28,10 @@
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "find_plot.hpp"
-#include "foresight/planning/find_benchmark.hpp"
+#include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
-#include "foresight/runtime/input_error.hpp"
-#include "foresight/runtime/person_hmm.hpp"
+#include "foresight/runtime/core/input_error.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
@@ -78,7 +78,7 @@ std::vector<SelectorKind> parse_methods(const std::string& text) {
 
 struct Environment {
   CompiledMap map;
-  PersonHmm hmm;
+  search::PersonHmm hmm;
   std::string name;
 };
 
@@ -88,7 +88,7 @@ Environment load_environment(const std::string& input, const std::string& name, 
     throw InputError(input, "destinations", "none: finding needs the person's destinations (a scenario.yaml)");
   }
   try {
-    PersonHmm hmm = PersonHmm::build(map, map.person);
+    search::PersonHmm hmm = search::PersonHmm::build(map, map.person);
     return Environment{std::move(map), std::move(hmm), name.empty() ? environment_name(input) : name};
   } catch (const std::invalid_argument& e) {
     throw InputError(input, "person model", e.what());

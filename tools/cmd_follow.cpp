@@ -23,12 +23,12 @@
 #include "follow_plot.hpp"
 #include "follow_trajectory_file.hpp"
 #include "map_render.hpp"
-#include "foresight/planning/follow_benchmark.hpp"
-#include "foresight/planning/follow_training.hpp"
-#include "foresight/planning/follow_trajectories.hpp"
+#include "foresight/planning/evaluation/follow_benchmark.hpp"
+#include "foresight/planning/learning/follow_training.hpp"
+#include "foresight/planning/learning/follow_trajectories.hpp"
 #include "foresight/preprocess/scenario.hpp"
-#include "foresight/runtime/artifact.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
@@ -57,7 +57,7 @@ FollowTrajectoryOptions trajectory_options_for(const std::string& input, std::ui
 }
 
 struct FollowTrajectorySet {
-  std::vector<PersonTrajectory> trajectories;
+  std::vector<follow::PersonTrajectory> trajectories;
   json source;  // where they came from, for the output
 };
 
@@ -166,14 +166,14 @@ int run_follow_trajectories(const Args& args, std::ostream& out, std::ostream& e
     FollowTrajectoryOptions options = trajectory_options_for(input, parse_seed(vm["seed"].as<std::string>()));
     options.per_route = static_cast<int>(parse_integer("per-route", vm["per-route"].as<std::string>(), 1, 100000));
     options.train_fraction = static_cast<double>(parse_integer("train-percent", vm["train-percent"].as<std::string>(), 0, 100)) / 100.0;
-    const std::vector<PersonTrajectory> trajectories = generate_follow_trajectories(map, options);
+    const std::vector<follow::PersonTrajectory> trajectories = generate_follow_trajectories(map, options);
     save_trajectories(vm["output"].as<std::string>(), map, trajectories,
                       {{"command", "foresight follow-trajectories"}, {"environment", environment_name(input)},
                        {"seed", std::to_string(options.seed)}, {"per_route", std::to_string(options.per_route)},
                        {"train_fraction", std::to_string(options.train_fraction)}});
     std::map<std::int32_t, std::pair<int, int>> per_route;  // train, test
-    for (const PersonTrajectory& t : trajectories)
-      (t.split == TrajectorySplit::kTrain ? per_route[t.route].first : per_route[t.route].second)++;
+    for (const follow::PersonTrajectory& t : trajectories)
+      (t.split == follow::TrajectorySplit::kTrain ? per_route[t.route].first : per_route[t.route].second)++;
     if (vm.count("json")) {
       json j;
       j["trajectories"] = trajectories.size();
@@ -252,7 +252,7 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
     options.sarsa.gamma = parse_fraction("gamma", vm["gamma"].as<std::string>());
     options.sarsa.lambda = parse_fraction("lambda", vm["lambda"].as<std::string>());
     try {
-      options.variant = FollowVariant::named(vm["variant"].as<std::string>());
+      options.variant = follow::FollowVariant::named(vm["variant"].as<std::string>());
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--variant: ") + e.what());
     }
@@ -280,7 +280,7 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
         throw UsageError("--recovery-alpha-fast: variant '" + options.variant.name +
                          "' has no filter recovery (use recover or a set with +recover)");
       const double fast = parse_fraction("recovery-alpha-fast", vm["recovery-alpha-fast"].as<std::string>());
-      if (!valid_recovery_rates(options.variant.recovery_alpha_slow, fast))
+      if (!follow::valid_recovery_rates(options.variant.recovery_alpha_slow, fast))
         throw UsageError("--recovery-alpha-fast: must be above the slow rate " +
                          std::to_string(options.variant.recovery_alpha_slow));
       options.variant.recovery_alpha_fast = fast;
@@ -349,8 +349,8 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
 
 namespace {
 
-json episode_json(const CompiledMap& map, const PersonTrajectory& t, FollowMethod method, std::size_t run,
-                  const FollowEpisodeResult& e, int particles_step) {
+json episode_json(const CompiledMap& map, const follow::PersonTrajectory& t, follow::FollowMethod method, std::size_t run,
+                  const follow::FollowEpisodeResult& e, int particles_step) {
   json j;
   j["format"] = "foresight-follow-episode";
   j["version"] = 1;
@@ -363,7 +363,7 @@ json episode_json(const CompiledMap& map, const PersonTrajectory& t, FollowMetho
   j["robot_path_m"] = fixed_number(e.robot_path_m);
   j["particles_step"] = particles_step;
   json steps = json::array();
-  for (const FollowStepRecord& r : e.records) {
+  for (const follow::FollowStepRecord& r : e.records) {
     json s;
     s["step"] = r.step;
     s["robot"] = {fixed_number(r.robot.x_m), fixed_number(r.robot.y_m), fixed_number(r.robot.heading_rad)};
@@ -437,14 +437,14 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       std::string item;
       while (std::getline(ss, item, ',')) {
         try {
-          options.methods.push_back(parse_follow_method(item));
+          options.methods.push_back(follow::parse_follow_method(item));
         } catch (const std::invalid_argument& e) {
           throw UsageError(std::string("--methods: ") + e.what());
         }
       }
     }
     const bool needs_policy =
-        std::find(options.methods.begin(), options.methods.end(), FollowMethod::kLearned) != options.methods.end();
+        std::find(options.methods.begin(), options.methods.end(), follow::FollowMethod::kLearned) != options.methods.end();
     if (needs_policy && !vm.count("policy")) throw UsageError("--policy POLICY.fsq is needed for the learned method");
     const std::string input = vm["input"].as<std::string>();
     const bool quiet = vm.count("quiet") > 0;
@@ -452,14 +452,14 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const std::string split = vm["split"].as<std::string>();
     if (split != "test" && split != "train") throw UsageError("--split: '" + split + "' must be test or train");
     const FollowTrajectorySet set = load_follow_trajectories(vm, input, map, err, quiet);
-    const std::vector<PersonTrajectory> test =
-        select_split(set.trajectories, split == "test" ? TrajectorySplit::kTest : TrajectorySplit::kTrain);
+    const std::vector<follow::PersonTrajectory> test =
+        follow::select_split(set.trajectories, split == "test" ? follow::TrajectorySplit::kTest : follow::TrajectorySplit::kTrain);
     if (test.empty()) throw InputError(input, "trajectories", "no trajectory with split \"" + split + "\"");
     QTableFile policy;
     if (vm.count("policy")) {
       policy = load_policy(vm["policy"].as<std::string>());
       try {
-        check_follow_graph_fingerprint(policy.manifest, map);
+        follow::check_follow_graph_fingerprint(policy.manifest, map);
       } catch (const std::invalid_argument& e) {
         throw InputError(vm["policy"].as<std::string>(), "graph_fingerprint", e.what());
       }
@@ -470,28 +470,28 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
 
     if (vm.count("episode-json")) {
       const auto run = static_cast<std::size_t>(parse_integer("episode-run", vm["episode-run"].as<std::string>(), 0, options.runs - 1));
-      FollowMethod method;
+      follow::FollowMethod method;
       try {
-        method = parse_follow_method(vm["episode-method"].as<std::string>());
+        method = follow::parse_follow_method(vm["episode-method"].as<std::string>());
       } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--episode-method: ") + e.what());
       }
-      const PersonTrajectory& t = test[run % test.size()];
-      FollowSimulationOptions sim = options.simulation;
+      const follow::PersonTrajectory& t = test[run % test.size()];
+      follow::FollowSimulationOptions sim = options.simulation;
       sim.record = true;
       int particles_step = static_cast<int>(parse_integer("particles-step", vm["particles-step"].as<std::string>(), -1, 100000));
-      const FollowActionSpace space(map);
+      const follow::FollowActionSpace space(map);
       const std::string& start = map.destinations[static_cast<std::size_t>(t.from_destination)].name;
-      const QTable* table = method == FollowMethod::kLearned ? policy.find(start) : nullptr;
-      if (method == FollowMethod::kLearned && table == nullptr) throw UsageError("--episode-method learned needs --policy");
-      const auto chosen = make_follow_policy(method, space, table, FollowVariant::from_manifest(policy.manifest),
-                                             find_visits_table(policy, start));
+      const QTable* table = method == follow::FollowMethod::kLearned ? policy.find(start) : nullptr;
+      if (method == follow::FollowMethod::kLearned && table == nullptr) throw UsageError("--episode-method learned needs --policy");
+      const auto chosen = follow::make_follow_policy(method, space, table, follow::FollowVariant::from_manifest(policy.manifest),
+                                             follow::find_visits_table(policy, start));
       const std::uint64_t seed = sim::episode_seed(options.seed, run);
       if (particles_step < 0) {  // the middle of the episode, found by a first run
-        particles_step = static_cast<int>(run_follow_episode(map, space, t, *chosen, seed, sim).steps / 2);
+        particles_step = static_cast<int>(follow::run_follow_episode(map, space, t, *chosen, seed, sim).steps / 2);
       }
       sim.record_particles_at_step = particles_step;
-      const FollowEpisodeResult e = run_follow_episode(map, space, t, *chosen, seed, sim);
+      const follow::FollowEpisodeResult e = follow::run_follow_episode(map, space, t, *chosen, seed, sim);
       write_file_atomically(vm["episode-json"].as<std::string>(),
                             episode_json(map, t, method, run, e, particles_step).dump(1) + "\n");
     }

@@ -4,7 +4,7 @@
 #include <ostream>
 
 #include "cli_common.hpp"
-#include "foresight/runtime/map_summary.hpp"
+#include "foresight/runtime/core/map_summary.hpp"
 
 namespace po = boost::program_options;
 

@@ -6,7 +6,7 @@
 // softened-MDP predictor and one SARSA(λ) Q-table per start location, and
 // evaluate the learned policy against direct following (distance) and
 // wait-and-observe-first (time) on every test set. The library does the work
-// (planning/known_benchmark.hpp); this file parses, loads, prints JSON with a
+// (planning/evaluation/known_benchmark.hpp); this file parses, loads, prints JSON with a
 // fixed number of decimals (same seed = same bytes at any --threads) and
 // draws one detour episode.
 #include <algorithm>
@@ -23,8 +23,8 @@
 
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
-#include "foresight/planning/known_benchmark.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/planning/evaluation/known_benchmark.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "known_plot.hpp"
 #include "known_spec.hpp"
 #include "map_render.hpp"

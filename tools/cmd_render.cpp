@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "foresight/runtime/person_hmm.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 
 #include "cli_common.hpp"
 #include "follow_episode_overlay.hpp"
@@ -130,9 +130,9 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
       if (map.destinations.empty()) {
         throw UsageError("--belief: '" + input + "' has no destinations (compile it from a scenario.yaml)");
       }
-      PersonHmm hmm = [&] {
+      search::PersonHmm hmm = [&] {
         try {
-          return PersonHmm::build(map, map.person);
+          return search::PersonHmm::build(map, map.person);
         } catch (const std::invalid_argument& e) {
           throw UsageError(std::string("--belief: ") + e.what());
         }

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "foresight/planning/route_query.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/planning/routes/route_query.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "map_render.hpp"
 #include "route_json.hpp"
 

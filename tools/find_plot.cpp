@@ -12,7 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 
 namespace foresight {
 

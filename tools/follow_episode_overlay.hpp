@@ -7,7 +7,7 @@
 // where the person was lost (last seen) and seen again.
 #include <string>
 
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 #include "map_render.hpp"
 
 namespace foresight::cli {

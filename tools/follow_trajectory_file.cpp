@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "foresight/runtime/artifact.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "json_file.hpp"
 
 namespace foresight::cli {
@@ -23,7 +23,7 @@ double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
 }  // namespace
 
-void save_trajectories(const std::string& path, const CompiledMap& map, const std::vector<PersonTrajectory>& trajectories,
+void save_trajectories(const std::string& path, const CompiledMap& map, const std::vector<follow::PersonTrajectory>& trajectories,
                        const std::vector<std::pair<std::string, std::string>>& generator) {
   json j;
   j["format"] = kFormat;
@@ -33,7 +33,7 @@ void save_trajectories(const std::string& path, const CompiledMap& map, const st
   for (const auto& [k, v] : generator) g[k] = v;
   j["generator"] = g;
   json list = json::array();
-  for (const PersonTrajectory& t : trajectories) {
+  for (const follow::PersonTrajectory& t : trajectories) {
     json e;
     e["name"] = t.name;
     e["route"] = t.route;
@@ -50,7 +50,7 @@ void save_trajectories(const std::string& path, const CompiledMap& map, const st
   write_file_atomically(path, j.dump(1) + "\n");
 }
 
-std::vector<PersonTrajectory> load_trajectories(const std::string& path, const CompiledMap& map) {
+std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path, const CompiledMap& map) {
   const auto j = read_json_file(path);
   auto require = [&](const json& obj, const char* key, const std::string& where) -> const json& {
     if (!obj.is_object() || !obj.contains(key)) throw InputError(path, where.empty() ? key : where + "." + key, "missing");
@@ -73,12 +73,12 @@ std::vector<PersonTrajectory> load_trajectories(const std::string& path, const C
     throw InputError(path, field, "unknown destination " + v.dump());
   };
   const double map_dt_s = step_seconds(map.parameters);
-  std::vector<PersonTrajectory> out;
+  std::vector<follow::PersonTrajectory> out;
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string where = "trajectories[" + std::to_string(i) + "]";
     const json& e = list[i];
-    PersonTrajectory t;
+    follow::PersonTrajectory t;
     const json& name = require(e, "name", where);
     if (!name.is_string() || name.get<std::string>().empty()) throw InputError(path, where + ".name", "must be a non-empty string");
     t.name = name.get<std::string>();
@@ -90,8 +90,8 @@ std::vector<PersonTrajectory> load_trajectories(const std::string& path, const C
     t.from_destination = destination_index(require(e, "from", where), where + ".from");
     t.to_destination = destination_index(require(e, "to", where), where + ".to");
     const json& split = require(e, "split", where);
-    if (split == "train") t.split = TrajectorySplit::kTrain;
-    else if (split == "test") t.split = TrajectorySplit::kTest;
+    if (split == "train") t.split = follow::TrajectorySplit::kTrain;
+    else if (split == "test") t.split = follow::TrajectorySplit::kTest;
     else throw InputError(path, where + ".split", "must be \"train\" or \"test\"");
     if (e.contains("speed_mps") && e.at("speed_mps").is_number()) t.speed_mps = e.at("speed_mps").get<double>();
     const json& positions = require(e, "positions", where);
@@ -102,9 +102,9 @@ std::vector<PersonTrajectory> load_trajectories(const std::string& path, const C
         throw InputError(path, where + ".positions[" + std::to_string(k) + "]", "must be [x, y] in metres");
       t.positions.push_back({p[0].get<double>(), p[1].get<double>()});
     }
-    if (std::abs(dt_s - map_dt_s) > 1e-9) t.positions = resample_trajectory(t.positions, dt_s, map_dt_s);
+    if (std::abs(dt_s - map_dt_s) > 1e-9) t.positions = follow::resample_trajectory(t.positions, dt_s, map_dt_s);
     try {
-      validate_trajectory(t, map);
+      follow::validate_trajectory(t, map);
     } catch (const std::invalid_argument& err) {
       throw InputError(path, where, err.what());
     }

@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 
 namespace foresight::cli {
 

@@ -8,7 +8,7 @@
 
 #include "cairo_image.hpp"
 #include "cairo_text.hpp"
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "map_render.hpp"
 
 namespace foresight {

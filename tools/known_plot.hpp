@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/occupancy_grid.hpp"
-#include "foresight/runtime/point2.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
+#include "foresight/runtime/core/point2.hpp"
 
 namespace foresight {
 

@@ -7,7 +7,7 @@
 #include "bench_cli.hpp"
 #include "foresight/preprocess/map_source.hpp"
 #include "foresight/preprocess/scenario.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 
 namespace foresight {
 

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "foresight/planning/known_world.hpp"
+#include "foresight/planning/learning/known_world.hpp"
 
 namespace foresight {
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "foresight/runtime/edge_path.hpp"
+#include "foresight/runtime/core/edge_path.hpp"
 
 namespace foresight {
 

@@ -12,7 +12,7 @@
 //    "destinations": [{"name", "node"}]}
 #include <string>
 
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 
 namespace foresight {
 

@@ -15,10 +15,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "foresight/runtime/artifact.hpp"
-#include "foresight/runtime/edge_path.hpp"
-#include "foresight/runtime/graph_route.hpp"
-#include "foresight/runtime/robot_footprint.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/robot_footprint.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
@@ -1339,7 +1339,7 @@ std::string seconds_text(double s) { return fixed(s, 1) + " s"; }
 
 }  // namespace
 
-EpisodeSnapshot episode_snapshot(const CompiledMap& map, const PersonHmm& hmm, const EpisodeSnapshotOptions& options) {
+EpisodeSnapshot episode_snapshot(const CompiledMap& map, const search::PersonHmm& hmm, const EpisodeSnapshotOptions& options) {
   using search::SelectorKind;
   if (options.method != SelectorKind::kLimited && options.method != SelectorKind::kFull) {
     throw std::invalid_argument(std::string("--method: '") + search::to_string(options.method) +
@@ -1408,8 +1408,8 @@ EpisodeSnapshot episode_snapshot(const CompiledMap& map, const PersonHmm& hmm, c
       break;
     case BeliefValue::kPredicted: {
       const int arrival = goal.valid() ? std::max(1, scores[goal.index()].arrival_step) : 1;
-      const std::vector<Belief> predicted = hmm.predict_steps(before.belief, arrival);
-      const Belief& b = predicted.back();
+      const std::vector<search::Belief> predicted = hmm.predict_steps(before.belief, arrival);
+      const search::Belief& b = predicted.back();
       for (Eigen::Index i = 0; i < b.size(); ++i) o.node_values[static_cast<std::size_t>(i)] = b[i];
       o.value_label = "predicted belief Bel(t+" + std::to_string(arrival) + ") at the goal's arrival";
       break;

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/edge_route.hpp"
-#include "foresight/runtime/person_hmm.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/edge_route.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/search_episode.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
@@ -140,6 +140,6 @@ struct EpisodeSnapshot {
 // (step 0) the selection the robot is about to make is shown.
 // Throws std::invalid_argument for another method, a negative step, or a map
 // and HMM that do not match.
-EpisodeSnapshot episode_snapshot(const CompiledMap& map, const PersonHmm& hmm, const EpisodeSnapshotOptions& options);
+EpisodeSnapshot episode_snapshot(const CompiledMap& map, const search::PersonHmm& hmm, const EpisodeSnapshotOptions& options);
 
 }  // namespace foresight

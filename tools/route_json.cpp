@@ -4,8 +4,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "foresight/runtime/input_error.hpp"
-#include "foresight/runtime/waypoints.hpp"
+#include "foresight/runtime/core/input_error.hpp"
+#include "foresight/runtime/core/waypoints.hpp"
 
 namespace foresight::cli {
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "foresight/planning/route_query.hpp"
+#include "foresight/planning/routes/route_query.hpp"
 #include "map_render.hpp"
 
 namespace foresight::cli {

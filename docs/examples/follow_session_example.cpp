@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   }
   const int steps = argc >= 7 ? std::atoi(argv[6]) : 80;
   try {
-    foresight::FollowSession session = foresight::FollowSession::load(argv[1], argv[2]);
+    foresight::follow::FollowSession session = foresight::follow::FollowSession::load(argv[1], argv[2]);
     session.start(argv[4]);
     const foresight::CompiledMap& map = session.map();
     // Where the person starts and where they walk to (the farthest destination).
@@ -59,16 +59,16 @@ int main(int argc, char** argv) {
         if (map.node_at(next.x_m, next.y_m).valid()) person = next;
       }
       // Report the step: pose, time, the detection if any, whether the robot turned.
-      foresight::FollowObservation observation;
+      foresight::follow::FollowObservation observation;
       observation.pose = robot;
       observation.elapsed_s = k * session.step_seconds();
       observation.rotating = rotating;
       if (foresight::distance_m(person, robot.position()) < 10.0) observation.person = person;
-      const foresight::FollowDecision decision = session.update(observation);
-      rotating = decision.kind == foresight::FollowActionKind::kObserve;
+      const foresight::follow::FollowDecision decision = session.update(observation);
+      rotating = decision.kind == foresight::follow::FollowActionKind::kObserve;
       predicted = decision.prediction.node;
       observations += rotating ? 1 : 0;
-      if (decision.kind == foresight::FollowActionKind::kMove) {
+      if (decision.kind == foresight::follow::FollowActionKind::kMove) {
         // A navigation stack would follow decision.path (the edge's free-space
         // path) to decision.goal_position; here the robot just gets there.
         robot.heading_rad = std::atan2(decision.goal_position.y_m - robot.y_m, decision.goal_position.x_m - robot.x_m);

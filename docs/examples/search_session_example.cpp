@@ -17,7 +17,7 @@
 #include <exception>
 #include <string>
 
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/search/search_episode.hpp"  // episode_world_options (simulation only)
 #include "foresight/runtime/search/search_session.hpp"
 #include "foresight/runtime/sim/world.hpp"  // simulation only

@@ -6,7 +6,7 @@
 #include <queue>
 #include <unordered_map>
 
-#include "foresight/runtime/grid_line_of_sight.hpp"
+#include "foresight/runtime/core/grid_line_of_sight.hpp"
 
 namespace foresight::detail {
 namespace {

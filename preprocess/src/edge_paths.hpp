@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "foresight/preprocess/geodesic_partition.hpp"
-#include "foresight/runtime/occupancy_grid.hpp"
-#include "foresight/runtime/point2.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
+#include "foresight/runtime/core/point2.hpp"
 
 namespace foresight::detail {
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "foresight/preprocess/free_components.hpp"
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
 
 namespace foresight::detail {
 

@@ -11,9 +11,9 @@
 
 #include "edge_paths.hpp"
 #include "foresight/preprocess/geodesic_partition.hpp"
-#include "foresight/runtime/grid_line_of_sight.hpp"
-#include "foresight/runtime/polyline.hpp"
-#include "foresight/runtime/robot_footprint.hpp"
+#include "foresight/runtime/core/grid_line_of_sight.hpp"
+#include "foresight/runtime/core/polyline.hpp"
+#include "foresight/runtime/core/robot_footprint.hpp"
 
 namespace foresight::detail {
 namespace {

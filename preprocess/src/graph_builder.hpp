@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "foresight/preprocess/walkable_regions.hpp"
-#include "foresight/runtime/agent_parameters.hpp"
-#include "foresight/runtime/clearance_field.hpp"
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/agent_parameters.hpp"
+#include "foresight/runtime/core/clearance_field.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 #include "free_space_geometry.hpp"
 
 namespace foresight::detail {

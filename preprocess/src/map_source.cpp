@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "foresight/runtime/checksum.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/checksum.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "map_image.hpp"
 #include "map_yaml.hpp"
 

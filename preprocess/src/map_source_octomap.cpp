@@ -16,8 +16,8 @@
 #include <sstream>
 
 #include "foresight/preprocess/map_source.hpp"
-#include "foresight/runtime/checksum.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/checksum.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "map_yaml.hpp"
 
 namespace foresight {

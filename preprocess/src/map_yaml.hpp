@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 
 namespace foresight::map_detail {
 

@@ -12,7 +12,7 @@
 #include <tuple>
 #include <utility>
 
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "map_yaml.hpp"
 
 namespace foresight {

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "foresight/runtime/input_error.hpp"
-#include "foresight/runtime/map_summary.hpp"
+#include "foresight/runtime/core/input_error.hpp"
+#include "foresight/runtime/core/map_summary.hpp"
 #include "grid_builder.hpp"
 #include "test_paths.hpp"
 

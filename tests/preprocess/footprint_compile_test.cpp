@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "foresight/preprocess/compile_map.hpp"
-#include "foresight/runtime/graph_route.hpp"
-#include "foresight/runtime/waypoints.hpp"
-#include "planning/route_test_maps.hpp"
+#include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/waypoints.hpp"
+#include "planning/routes/route_test_maps.hpp"
 
 namespace foresight {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "foresight/preprocess/scenario.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "test_paths.hpp"
 
 namespace foresight {

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/clearance_field.hpp"
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/robot_footprint.hpp"
+#include "foresight/runtime/core/clearance_field.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/robot_footprint.hpp"
 
 namespace foresight::test {
 

@@ -12,8 +12,8 @@
 #include <queue>
 
 #include "foresight/preprocess/compile_map.hpp"
-#include "foresight/runtime/grid_line_of_sight.hpp"
-#include "foresight/runtime/map_summary.hpp"
+#include "foresight/runtime/core/grid_line_of_sight.hpp"
+#include "foresight/runtime/core/map_summary.hpp"
 #include "graph_checks.hpp"
 #include "test_paths.hpp"
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/checksum.hpp"
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/checksum.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "test_paths.hpp"
 
 namespace foresight {

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "foresight/runtime/input_error.hpp"
+#include "foresight/runtime/core/input_error.hpp"
 #include "test_paths.hpp"
 
 namespace foresight {

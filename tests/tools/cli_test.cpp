@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "test_paths.hpp"
 #include "tools/cli_runner.hpp"
 

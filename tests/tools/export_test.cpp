@@ -10,7 +10,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "map_export.hpp"
 #include "test_paths.hpp"
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "map_render.hpp"
 #include "test_paths.hpp"
 

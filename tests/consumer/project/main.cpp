@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "foresight/runtime/artifact.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 
 int main() {
   foresight::CompiledMap map;

@@ -8,8 +8,8 @@
 #include "foresight/preprocess/graph_quality.hpp"
 #include "foresight/preprocess/map_source.hpp"
 #include "foresight/preprocess/scenario.hpp"
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/progress.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/progress.hpp"
 
 namespace foresight {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
 
 namespace foresight {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
 
 namespace foresight {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "foresight/preprocess/walkable_regions.hpp"
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 
 namespace foresight {
 

@@ -8,8 +8,8 @@
 // the map: small enclosed unknown holes, or all of them, can read as free.
 #include <cstdint>
 
-#include "foresight/runtime/agent_parameters.hpp"
-#include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/core/agent_parameters.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
 
 namespace foresight {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
 
 namespace foresight {
 

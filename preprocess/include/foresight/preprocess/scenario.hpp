@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/agent_parameters.hpp"
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/agent_parameters.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 
 namespace foresight {
 

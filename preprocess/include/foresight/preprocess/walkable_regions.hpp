@@ -14,8 +14,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "foresight/runtime/clearance_field.hpp"
-#include "foresight/runtime/occupancy_grid.hpp"
+#include "foresight/runtime/core/clearance_field.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
 
 namespace foresight {
 

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/ids.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/ids.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 enum class FollowActionKind : std::uint8_t { kWait = 0, kObserve = 1, kMove = 2 };
 const char* to_string(FollowActionKind kind);
@@ -90,4 +90,4 @@ void check_follow_graph_fingerprint(const std::map<std::string, std::string>& ma
 // in view now.
 FollowAction effective_action(const FollowAction& requested, const FollowAction& previous, bool person_visible);
 
-}  // namespace foresight
+}  // namespace foresight::follow

@@ -6,11 +6,11 @@
 #include <cstdint>
 
 #include "foresight/runtime/follow/follow_actions.hpp"
-#include "foresight/runtime/ids.hpp"
-#include "foresight/runtime/particle_filter.hpp"
-#include "foresight/runtime/point2.hpp"
+#include "foresight/runtime/core/ids.hpp"
+#include "foresight/runtime/follow/particle_filter.hpp"
+#include "foresight/runtime/core/point2.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 struct FollowContext {
   std::int64_t step = 0;
@@ -43,4 +43,4 @@ struct FollowContext {
   int still_unseen_steps = 0;
 };
 
-}  // namespace foresight
+}  // namespace foresight::follow

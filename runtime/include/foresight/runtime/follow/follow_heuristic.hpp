@@ -24,9 +24,9 @@
 #include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowContext& context,
                                    const FollowVariant& variant);
 
-}  // namespace foresight
+}  // namespace foresight::follow

@@ -23,9 +23,9 @@
 #include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/follow_states.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
-#include "foresight/runtime/q_table.hpp"
+#include "foresight/runtime/core/q_table.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 enum class FollowMethod : std::uint8_t { kLearned = 0, kDirect = 1, kThreeStepsAhead = 2, kFinalDestination = 3 };
 // "learned", "direct", "three-steps-ahead", "final-destination".
@@ -113,4 +113,4 @@ std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const Foll
 const QTable* find_visits_table(const QTableFile& file, const std::string& start);
 std::string visits_table_name(const std::string& start);
 
-}  // namespace foresight
+}  // namespace foresight::follow

@@ -8,7 +8,7 @@
 // the step rotating, and optionally the graph nodes its perception really saw.
 //
 // Each update runs the same tracker and executor as the simulated episode
-// (follow_simulation.hpp, runtime/src/follow_executor.hpp): the particle
+// (follow_simulation.hpp, runtime/src/follow/follow_executor.hpp): the particle
 // filter predicts once per step that passed, takes the detection or the
 // nodes in view, predicts the person's node i steps ahead, and when a new
 // action is due the learned policy (with its variant's guards) chooses one:
@@ -24,15 +24,15 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
-#include "foresight/runtime/particle_filter.hpp"
-#include "foresight/runtime/q_table.hpp"
+#include "foresight/runtime/follow/particle_filter.hpp"
+#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 struct FollowSessionOptions {
   // 1000 particles, i = 3 by default; the Q-table's variant sets the
@@ -108,4 +108,4 @@ class FollowSession {
   std::unique_ptr<State> state_;
 };
 
-}  // namespace foresight
+}  // namespace foresight::follow

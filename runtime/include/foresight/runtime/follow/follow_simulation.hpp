@@ -29,15 +29,15 @@
 #include <memory>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/person_trajectory.hpp"
-#include "foresight/runtime/particle_filter.hpp"
+#include "foresight/runtime/follow/particle_filter.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 struct FollowSimulationOptions {
   ParticleFilterOptions filter;  // particle_count, prediction_steps (i = 3), ...
@@ -153,4 +153,4 @@ FollowEpisodeResult run_follow_episode(const CompiledMap& map, const FollowActio
                                        const PersonTrajectory& trajectory, const FollowPolicy& policy,
                                        std::uint64_t seed, FollowSimulationOptions options = {});
 
-}  // namespace foresight
+}  // namespace foresight::follow

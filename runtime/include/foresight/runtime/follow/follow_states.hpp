@@ -9,7 +9,7 @@
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 class FollowStates {
  public:
@@ -40,4 +40,4 @@ class FollowStates {
   int per_view_;
 };
 
-}  // namespace foresight
+}  // namespace foresight::follow

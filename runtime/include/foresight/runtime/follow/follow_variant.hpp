@@ -49,9 +49,9 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/particle_filter.hpp"
+#include "foresight/runtime/follow/particle_filter.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 enum class FollowHeuristic : std::uint8_t {
   kPrediction = 0,  // toward the predicted node, then the predicted destination
@@ -96,4 +96,4 @@ struct FollowVariant {
 // The name of the default variant.
 const char* default_follow_variant();
 
-}  // namespace foresight
+}  // namespace foresight::follow

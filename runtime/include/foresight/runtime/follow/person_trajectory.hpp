@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/point2.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/point2.hpp"
 
-namespace foresight {
+namespace foresight::follow {
 
 enum class TrajectorySplit : std::uint8_t { kTrain = 0, kTest = 1 };
 const char* to_string(TrajectorySplit split);
@@ -44,4 +44,4 @@ std::vector<Point2> resample_trajectory(const std::vector<Point2>& positions, do
 // Trajectories of one split, in order.
 std::vector<PersonTrajectory> select_split(const std::vector<PersonTrajectory>& all, TrajectorySplit split);
 
-}  // namespace foresight
+}  // namespace foresight::follow

@@ -7,7 +7,7 @@
 // ties; with probability ε one of the other allowed actions, uniformly).
 #include "foresight/runtime/known/grid_world.hpp"
 #include "foresight/runtime/known/relative_state.hpp"
-#include "foresight/runtime/q_table.hpp"
+#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight::known {

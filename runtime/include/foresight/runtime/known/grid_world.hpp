@@ -14,9 +14,9 @@
 #include <array>
 #include <vector>
 
-#include "foresight/runtime/disc_collision.hpp"
-#include "foresight/runtime/occupancy_grid.hpp"
-#include "foresight/runtime/point2.hpp"
+#include "foresight/runtime/core/disc_collision.hpp"
+#include "foresight/runtime/core/occupancy_grid.hpp"
+#include "foresight/runtime/core/point2.hpp"
 
 namespace foresight::known {
 

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/person_hmm.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 #include "foresight/runtime/sim/world.hpp"
 

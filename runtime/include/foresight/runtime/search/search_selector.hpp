@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/person_hmm.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 
 namespace foresight::search {
 

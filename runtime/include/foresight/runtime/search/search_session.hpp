@@ -11,7 +11,7 @@
 // (no re-planning midway, 6.4.2), the same hand-over to greedy after
 // switch_to_greedy_after_s. A robot that drives like the simulated one and
 // reports what the simulator sees gets the simulator's decisions, step for
-// step (tests/runtime/search_session_test.cpp checks this).
+// step (tests/runtime/search/search_session_test.cpp checks this).
 //
 // Clock: one step lasts step_seconds() = graph.node_spacing_m /
 // robot.speed_mps (1.5 s by default) — the rate the HMM was learned for.
@@ -26,8 +26,8 @@
 #include <optional>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/person_hmm.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 

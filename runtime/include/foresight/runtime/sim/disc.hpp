@@ -1,7 +1,7 @@
 #pragma once
 // A disc in the world frame: the footprint of a dynamic obstacle (another
 // person, a trolley) as the robot's sensor sees it from above.
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 
 namespace foresight::sim {
 

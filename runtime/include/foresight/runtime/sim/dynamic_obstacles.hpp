@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/sim/disc.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 

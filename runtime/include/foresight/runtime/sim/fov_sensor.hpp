@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/false_negative_model.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/false_negative_model.hpp"
 #include "foresight/runtime/sim/disc.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 

@@ -23,8 +23,8 @@
 #include <functional>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/person_model.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/person_model.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight::sim {

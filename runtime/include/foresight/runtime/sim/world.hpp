@@ -22,8 +22,8 @@
 #include <optional>
 #include <vector>
 
-#include "foresight/runtime/compiled_map.hpp"
-#include "foresight/runtime/person_model.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/person_model.hpp"
 #include "foresight/runtime/sim/dynamic_obstacles.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 #include "foresight/runtime/sim/person_walker.hpp"

@@ -1,0 +1,187 @@
+#include "foresight/planning/learning/follow_training.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "foresight/runtime/follow/follow_policy.hpp"
+
+namespace foresight {
+
+FollowTrainingOptions::FollowTrainingOptions() {
+  sarsa.epsilon_schedule = {{0, 0.35}};
+  sarsa.max_episodes = 4000;
+  sarsa.max_steps_per_episode = 100;
+  simulation.filter.particle_count = 200;
+  simulation.max_steps = 100;
+}
+
+void validate(const FollowTrainingOptions& options) {
+  validate(options.sarsa);
+  if (options.variant.still_guard_steps < 0 || options.variant.min_visits < 0 || options.variant.search_steps < 0)
+    throw std::invalid_argument("variant: still_guard_steps, min_visits and search_steps must be >= 0");
+  if (!(options.variant.override_margin >= 0.0) || !std::isfinite(options.variant.override_margin))
+    throw std::invalid_argument("variant: override_margin must be a finite number >= 0");
+  if (!(options.variant.intercept_confidence >= 0.0 && options.variant.intercept_confidence <= 1.0))
+    throw std::invalid_argument("variant: intercept_confidence must be in [0, 1]");
+  if (!(options.r_max > 0.0) || !std::isfinite(options.r_max)) throw std::invalid_argument("r_max must be > 0");
+  if (options.threads < 1) throw std::invalid_argument("threads must be >= 1");
+  if (options.simulation.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
+  if (options.simulation.filter.particle_count < 1) throw std::invalid_argument("particle count must be >= 1");
+}
+
+FollowLearningEnvironment::FollowLearningEnvironment(const CompiledMap& map, const follow::FollowActionSpace& space,
+                                                     std::vector<const follow::PersonTrajectory*> trajectories,
+                                                     std::vector<double> direct_path_m,
+                                                     const FollowTrainingOptions& options)
+    : map_(&map),
+      space_(&space),
+      states_(space, options.variant.seen_in_state),
+      trajectories_(std::move(trajectories)),
+      direct_path_m_(std::move(direct_path_m)),
+      options_(options) {
+  if (trajectories_.empty()) throw std::invalid_argument("follow learning: no training trajectory");
+  if (direct_path_m_.size() != trajectories_.size())
+    throw std::invalid_argument("follow learning: one direct-following path per trajectory expected");
+  options_.simulation.record = false;
+  options_.simulation.record_particles_at_step = -1;
+  options_.simulation.convert_waits_to_observations = true;
+  options_.simulation.filter = options_.variant.filter_options(options_.simulation.filter);
+}
+
+int FollowLearningEnvironment::current_state() const { return states_.of(simulation_->context()); }
+
+double FollowLearningEnvironment::potential(int state) const {
+  const double d = space_->robot_distance_to_m(states_.robot_of(state), states_.predicted_of(state));
+  return std::isfinite(d) ? -d : 0.0;
+}
+
+int FollowLearningEnvironment::exploited_action(int state, const QTable& q) const {
+  if (!options_.variant.heuristic_prior) return q.greedy_action(state);
+  if (rule_table_ != &q) {
+    follow::FollowVariant rule = options_.variant;
+    rule.min_visits = 0;  // the counts are still being collected
+    rule_.emplace(*space_, q, rule);
+    rule_table_ = &q;
+  }
+  const follow::FollowContext& c = simulation_->context();
+  return space_->index_of(c.robot_node, rule_->decide_with(c, q, nullptr));
+}
+
+int FollowLearningEnvironment::reset(sim::Rng& rng) {
+  current_ = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(trajectories_.size()) - 1));
+  simulation_.emplace(*map_, *space_, *trajectories_[current_], rng.next_u64(), options_.simulation);
+  return current_state();
+}
+
+SarsaStep FollowLearningEnvironment::step(int state, int action, sim::Rng& /*rng*/) {
+  const NodeId robot = states_.robot_of(state);
+  const follow::FollowAction executed = simulation_->execute(space_->action(robot, action));
+  const follow::FollowContext& c = simulation_->context();
+  SarsaStep out;
+  out.next_state = current_state();
+  if (simulation_->met() && simulation_->robot_path_m() < direct_path_m_[current_]) {
+    out.reward = options_.r_max;
+    out.terminal = true;
+    ++successes_;
+  } else {
+    const double to_destination = space_->robot_distance_to_m(c.robot_node, simulation_->destination_node());
+    const double to_prediction = c.person_visible || !c.prediction.node.valid()
+                                     ? 0.0
+                                     : space_->robot_distance_to_m(c.robot_node, c.prediction.node);
+    const double action_cost =
+        executed.kind == follow::FollowActionKind::kMove ? map_->edges[executed.edge.index()].length_m : 0.0;
+    out.reward = -to_destination - to_prediction - action_cost;
+    out.terminal = simulation_->done();
+  }
+  if (options_.variant.potential_shaping) {
+    const double next = out.terminal ? 0.0 : potential(out.next_state);
+    out.reward += options_.sarsa.gamma * next - potential(state);
+  }
+  return out;
+}
+
+FollowTrainingResult train_follow_policies(const CompiledMap& map, const std::vector<follow::PersonTrajectory>& trajectories,
+                                           const FollowTrainingOptions& given, ProgressSink& progress) {
+  validate(given);
+  FollowTrainingOptions options = given;
+  if (options.variant.replacing_traces) options.sarsa.traces = TraceKind::kReplacing;
+  const follow::FollowActionSpace space(map);
+  std::map<std::int32_t, std::vector<const follow::PersonTrajectory*>> by_start;
+  for (const follow::PersonTrajectory& t : trajectories) {
+    if (t.split != follow::TrajectorySplit::kTrain) continue;
+    follow::validate_trajectory(t, map);
+    by_start[t.from_destination].push_back(&t);
+  }
+  if (by_start.empty()) throw std::invalid_argument("follow training: no training trajectory");
+
+  // Direct following's path on each training trajectory: the success bar of Eq. 31.
+  const follow::DirectFollowingPolicy direct(space);
+  std::map<std::int32_t, std::vector<double>> direct_path_m;
+  std::map<std::int32_t, double> direct_failed_pct;
+  for (const auto& [start, list] : by_start) {
+    int failed = 0;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const follow::FollowEpisodeResult r = follow::run_follow_episode(
+          map, space, *list[i], direct, sim::derive_seed(options.sarsa.seed, 1000003u + i), options.simulation);
+      direct_path_m[start].push_back(r.met ? r.robot_path_m : std::numeric_limits<double>::infinity());
+      failed += r.met ? 0 : 1;
+    }
+    direct_failed_pct[start] = 100.0 * failed / static_cast<double>(list.size());
+  }
+
+  std::vector<SarsaProblem> problems;
+  for (const auto& [start, list] : by_start) {
+    SarsaProblem p;
+    p.name = map.destinations[static_cast<std::size_t>(start)].name;
+    p.options = options.sarsa;
+    p.options.seed = sim::derive_seed(options.sarsa.seed, static_cast<std::uint64_t>(start));
+    const auto* trajectories_of_start = &list;
+    const auto* direct_of_start = &direct_path_m.at(start);
+    p.make_environment = [&map, &space, trajectories_of_start, direct_of_start, &options]() {
+      return std::make_unique<FollowLearningEnvironment>(map, space, *trajectories_of_start, *direct_of_start, options);
+    };
+    problems.push_back(std::move(p));
+  }
+  std::vector<SarsaResult> learned = train_many(problems, options.threads, progress);
+
+  FollowTrainingResult result;
+  std::size_t k = 0;
+  int trajectory_count = 0;
+  for (const auto& [start, list] : by_start) {
+    FollowTableResult t;
+    t.start_destination = problems[k].name;
+    t.training_trajectories = static_cast<int>(list.size());
+    t.direct_failed_pct = direct_failed_pct[start];
+    t.learning = std::move(learned[k]);
+    result.file.tables.push_back({t.start_destination, t.learning.q});
+    if (options.variant.min_visits > 0) result.file.tables.push_back({follow::visits_table_name(t.start_destination), t.learning.visits});
+    result.tables.push_back(std::move(t));
+    trajectory_count += static_cast<int>(list.size());
+    ++k;
+  }
+  auto& m = result.file.manifest;
+  m["state_space"] = "follow-graph-v1: s = robot_node * N + predicted_node" +
+                     std::string(options.variant.seen_in_state ? " (+ N * N while the person is in view)" : "") +
+                     ", N = " + std::to_string(map.node_count());
+  for (const auto& [key, value] : options.variant.to_manifest()) m[key] = value;
+  m["actions"] = "0 wait, 1 observe, 2 + j move to the j-th robot-passable neighbour (ascending node id)";
+  m["graph_fingerprint"] = follow::follow_graph_fingerprint(map);
+  m["alpha"] = std::to_string(options.sarsa.alpha);
+  m["gamma"] = std::to_string(options.sarsa.gamma);
+  m["lambda"] = std::to_string(options.sarsa.lambda);
+  m["traces"] = options.sarsa.traces == TraceKind::kReplacing ? "replacing" : "accumulating";
+  m["epsilon_schedule"] = format_epsilon_schedule(options.sarsa.epsilon_schedule);
+  m["episodes"] = std::to_string(options.sarsa.max_episodes);
+  m["max_steps"] = std::to_string(options.sarsa.max_steps_per_episode);
+  m["r_max"] = std::to_string(options.r_max);
+  m["seed"] = std::to_string(options.sarsa.seed);
+  m["particles"] = std::to_string(options.simulation.filter.particle_count);
+  m["prediction_steps"] = std::to_string(options.simulation.filter.prediction_steps);
+  m["training_trajectories"] = std::to_string(trajectory_count);
+  return result;
+}
+
+}  // namespace foresight

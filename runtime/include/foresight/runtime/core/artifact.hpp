@@ -1,0 +1,46 @@
+#pragma once
+// Reading and writing the compiled map artifact (docs/artifact-format.md).
+// The writer is atomic (temp file + rename); the reader validates magic,
+// format version, length and CRC-32 before it trusts a single byte.
+#include <stdexcept>
+#include <string>
+
+#include "foresight/runtime/core/compiled_map.hpp"
+
+namespace foresight {
+
+// 2: PARM carries robot.footprint_inflation_m; ROUT (edge routes) added.
+// 3: edges follow free space (EPTH: one polyline per edge); PARM carries the
+//    map cleanup parameters.
+constexpr std::uint32_t kArtifactFormatVersion = 3;
+
+enum class ArtifactErrorCode {
+  kCannotOpen,
+  kNotAnArtifact,  // wrong magic
+  kWrongVersion,
+  kTruncated,
+  kChecksumMismatch,
+  kMalformed,  // checksum fine but contents inconsistent (a writer bug)
+  kCannotWrite,
+};
+
+class ArtifactError : public std::runtime_error {
+ public:
+  ArtifactError(ArtifactErrorCode code, const std::string& message)
+      : std::runtime_error(message), code_(code) {}
+  ArtifactErrorCode code() const { return code_; }
+
+ private:
+  ArtifactErrorCode code_;
+};
+
+// Throws ArtifactError(kCannotWrite) and leaves no partial file behind.
+void save_artifact(const CompiledMap& map, const std::string& path);
+// Throws ArtifactError; the message starts with the path.
+CompiledMap load_artifact(const std::string& path);
+
+// Atomic write of arbitrary bytes (temp file in the same folder + rename);
+// shared by every writer of output files.
+void write_file_atomically(const std::string& path, const std::string& bytes);
+
+}  // namespace foresight

@@ -1,0 +1,554 @@
+#include "foresight/runtime/core/artifact.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "core/byte_stream.hpp"
+#include "foresight/runtime/core/checksum.hpp"
+
+namespace foresight {
+namespace {
+
+using detail::ByteReader;
+using detail::ByteWriter;
+using detail::MalformedPayload;
+
+constexpr char kMagic[8] = {'F', 'S', 'I', 'G', 'H', 'T', 'M', 'P'};
+constexpr std::size_t kHeaderBytes = 32;
+
+// Section tags, four ASCII characters each (docs/artifact-format.md).
+constexpr std::uint32_t tag(const char (&s)[5]) {
+  return static_cast<std::uint32_t>(s[0]) | static_cast<std::uint32_t>(s[1]) << 8 |
+         static_cast<std::uint32_t>(s[2]) << 16 | static_cast<std::uint32_t>(s[3]) << 24;
+}
+
+void put_id_lists(ByteWriter& w, const std::vector<std::vector<NodeId>>& lists) {
+  w.put<std::uint64_t>(lists.size());
+  for (const auto& list : lists) {
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(list.size()));
+    for (NodeId id : list) w.put<std::int32_t>(id.value);
+  }
+}
+
+std::vector<std::vector<NodeId>> get_id_lists(ByteReader& r, std::size_t node_count) {
+  std::vector<std::vector<NodeId>> lists(r.get_count(4));
+  for (auto& list : lists) {
+    list.resize(r.get<std::uint32_t>());
+    for (auto& id : list) {
+      id = NodeId(r.get<std::int32_t>());
+      if (id.value < 0 || id.index() >= node_count) throw MalformedPayload("node id out of range");
+    }
+  }
+  return lists;
+}
+
+void put_rings(ByteWriter& w, const std::vector<std::vector<Point2>>& rings) {
+  w.put<std::uint64_t>(rings.size());
+  for (const auto& ring : rings) {
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(ring.size()));
+    for (const auto& p : ring) {
+      w.put<double>(p.x_m);
+      w.put<double>(p.y_m);
+    }
+  }
+}
+
+std::vector<std::vector<Point2>> get_rings(ByteReader& r) {
+  std::vector<std::vector<Point2>> rings(r.get_count(4));
+  for (auto& ring : rings) {
+    ring.resize(r.get<std::uint32_t>());
+    for (auto& p : ring) {
+      p.x_m = r.get<double>();
+      p.y_m = r.get<double>();
+    }
+  }
+  return rings;
+}
+
+void put_parameters(ByteWriter& w, const AgentParameters& p) {
+  w.put<double>(p.robot.radius_m);
+  w.put<double>(p.robot.speed_mps);
+  w.put<double>(p.robot.fov_deg);
+  w.put<double>(p.robot.range_m);
+  w.put<double>(p.robot.rotate_s);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(p.robot.footprint.size()));
+  for (const auto& pt : p.robot.footprint) {
+    w.put<double>(pt.size() > 0 ? pt[0] : 0.0);
+    w.put<double>(pt.size() > 1 ? pt[1] : 0.0);
+  }
+  w.put<double>(p.robot.footprint_inflation_m);
+  w.put<double>(p.human.radius_m);
+  w.put<double>(p.human.speed_min_mps);
+  w.put<double>(p.human.speed_max_mps);
+  w.put<double>(p.human.wait_min_s);
+  w.put<double>(p.human.wait_max_s);
+  w.put<std::int32_t>(p.human.visits);
+  w.put<double>(p.sensor.false_negative_near);
+  w.put<double>(p.sensor.false_negative_far);
+  w.put<std::int32_t>(p.dynamic_obstacles.count_min);
+  w.put<std::int32_t>(p.dynamic_obstacles.count_max);
+  w.put<double>(p.dynamic_obstacles.speed_min_mps);
+  w.put<double>(p.dynamic_obstacles.speed_max_mps);
+  w.put<double>(p.dynamic_obstacles.radius_m);
+  w.put<double>(p.graph.node_spacing_m);
+  w.put<double>(p.graph.min_component_area_m2);
+  w.put<double>(p.graph.simplify_tolerance_cells);
+  w.put<double>(p.cleanup.speck_area_m2);
+  w.put<double>(p.cleanup.min_region_area_m2);
+  w.put<double>(p.cleanup.unknown_speck_area_m2);
+  w.put<std::uint8_t>(p.cleanup.unknown_is_free ? 1 : 0);
+}
+
+AgentParameters get_parameters(ByteReader& r) {
+  AgentParameters p;
+  p.robot.radius_m = r.get<double>();
+  p.robot.speed_mps = r.get<double>();
+  p.robot.fov_deg = r.get<double>();
+  p.robot.range_m = r.get<double>();
+  p.robot.rotate_s = r.get<double>();
+  p.robot.footprint.resize(r.get<std::uint32_t>());
+  for (auto& pt : p.robot.footprint) {
+    const double x = r.get<double>();
+    const double y = r.get<double>();
+    pt = {x, y};
+  }
+  p.robot.footprint_inflation_m = r.get<double>();
+  p.human.radius_m = r.get<double>();
+  p.human.speed_min_mps = r.get<double>();
+  p.human.speed_max_mps = r.get<double>();
+  p.human.wait_min_s = r.get<double>();
+  p.human.wait_max_s = r.get<double>();
+  p.human.visits = r.get<std::int32_t>();
+  p.sensor.false_negative_near = r.get<double>();
+  p.sensor.false_negative_far = r.get<double>();
+  p.dynamic_obstacles.count_min = r.get<std::int32_t>();
+  p.dynamic_obstacles.count_max = r.get<std::int32_t>();
+  p.dynamic_obstacles.speed_min_mps = r.get<double>();
+  p.dynamic_obstacles.speed_max_mps = r.get<double>();
+  p.dynamic_obstacles.radius_m = r.get<double>();
+  p.graph.node_spacing_m = r.get<double>();
+  p.graph.min_component_area_m2 = r.get<double>();
+  p.graph.simplify_tolerance_cells = r.get<double>();
+  p.cleanup.speck_area_m2 = r.get<double>();
+  p.cleanup.min_region_area_m2 = r.get<double>();
+  p.cleanup.unknown_speck_area_m2 = r.get<double>();
+  const auto unknown = r.get<std::uint8_t>();
+  if (unknown > 1) throw MalformedPayload("bad cleanup flag");
+  p.cleanup.unknown_is_free = unknown == 1;
+  return p;
+}
+
+std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
+  std::map<std::uint32_t, std::string> sections;
+  auto section = [&](const char (&name)[5], auto&& fill) {
+    ByteWriter w;
+    fill(w);
+    sections[tag(name)] = std::move(w.bytes());
+  };
+  section("MANI", [&](ByteWriter& w) {
+    w.put<std::uint64_t>(m.source_hash);
+    w.put<std::uint64_t>(m.manifest.size());
+    for (const auto& [k, v] : m.manifest) {
+      w.put_string(k);
+      w.put_string(v);
+    }
+  });
+  section("PARM", [&](ByteWriter& w) { put_parameters(w, m.parameters); });
+  section("GRID", [&](ByteWriter& w) {
+    w.put<std::int32_t>(m.grid.width_cells);
+    w.put<std::int32_t>(m.grid.height_cells);
+    w.put<double>(m.grid.resolution_m);
+    w.put<double>(m.grid.origin_x_m);
+    w.put<double>(m.grid.origin_y_m);
+    std::vector<std::uint8_t> cells(m.grid.cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = static_cast<std::uint8_t>(m.grid.cells[i]);
+    w.put_array(cells);
+  });
+  section("NODE", [&](ByteWriter& w) {
+    w.put<std::uint64_t>(m.nodes.size());
+    for (const auto& n : m.nodes) {
+      w.put<double>(n.position.x_m);
+      w.put<double>(n.position.y_m);
+      w.put<std::uint8_t>(static_cast<std::uint8_t>(n.kind));
+      w.put<double>(n.clearance_m);
+      w.put_string(n.name);
+    }
+  });
+  section("EDGE", [&](ByteWriter& w) {
+    w.put<std::uint64_t>(m.edges.size());
+    for (const auto& e : m.edges) {
+      w.put<std::int32_t>(e.u.value);
+      w.put<std::int32_t>(e.v.value);
+      w.put<double>(e.length_m);
+      w.put<double>(e.clearance_m);
+      w.put<std::uint8_t>(static_cast<std::uint8_t>((e.robot_passable ? 1 : 0) | (e.human_passable ? 2 : 0)));
+    }
+  });
+  section("EPTH", [&](ByteWriter& w) {
+    std::vector<std::vector<Point2>> paths;
+    paths.reserve(m.edges.size());
+    for (const auto& e : m.edges) paths.push_back(e.path);
+    put_rings(w, paths);
+  });
+  section("ROUT", [&](ByteWriter& w) {
+    w.put<std::uint64_t>(m.edge_routes.size());
+    for (const auto& route : m.edge_routes) {
+      w.put<std::uint8_t>(route.footprint_blocked ? 1 : 0);
+      w.put<double>(route.length_m);
+      w.put<std::uint64_t>(route.waypoints.size());
+      for (const auto& p : route.waypoints) {
+        w.put<double>(p.x_m);
+        w.put<double>(p.y_m);
+        w.put<double>(p.yaw_rad);
+      }
+    }
+  });
+  section("DEST", [&](ByteWriter& w) {
+    w.put<std::uint64_t>(m.destinations.size());
+    for (const auto& d : m.destinations) {
+      w.put_string(d.name);
+      w.put<std::int32_t>(d.node.value);
+    }
+  });
+  section("C2ND", [&](ByteWriter& w) { w.put_array(m.cell_to_node); });
+  section("COMP", [&](ByteWriter& w) {
+    w.put<std::int32_t>(m.component_count);
+    w.put_array(m.node_component);
+  });
+  section("VISN", [&](ByteWriter& w) { put_id_lists(w, m.visible_nodes); });
+  section("VPOL", [&](ByteWriter& w) { put_rings(w, m.visibility_polygons); });
+  section("FOVN", [&](ByteWriter& w) { put_id_lists(w, m.fov_nodes); });
+  section("RDST", [&](ByteWriter& w) { w.put_array(m.robot_distance_m); });
+  section("HDST", [&](ByteWriter& w) { w.put_array(m.human_distance_m); });
+  section("RING", [&](ByteWriter& w) { put_rings(w, m.free_space_rings); });
+  section("PMOD", [&](ByteWriter& w) {
+    const auto& pm = m.person;
+    w.put<std::uint64_t>(pm.transition.size());
+    for (const auto& row : pm.transition) {
+      for (double p : row) w.put<double>(p);
+    }
+    w.put<std::uint64_t>(pm.paths.size());
+    for (const auto& path : pm.paths) {
+      w.put<std::int32_t>(path.from);
+      w.put<std::int32_t>(path.to);
+      w.put<double>(path.weight);
+      put_rings(w, {path.points});
+      put_id_lists(w, {path.nodes});
+    }
+  });
+  return sections;
+}
+
+void check(bool ok, const char* what) {
+  if (!ok) throw MalformedPayload(what);
+}
+
+CompiledMap decode_sections(const std::map<std::uint32_t, std::pair<const char*, std::size_t>>& sections) {
+  auto reader = [&](const char (&name)[5]) {
+    auto it = sections.find(tag(name));
+    if (it == sections.end()) throw MalformedPayload(std::string("missing section ") + name);
+    return ByteReader(it->second.first, it->second.second);
+  };
+  CompiledMap m;
+  {
+    auto r = reader("MANI");
+    m.source_hash = r.get<std::uint64_t>();
+    m.manifest.resize(r.get_count(8));
+    for (auto& [k, v] : m.manifest) {
+      k = r.get_string();
+      v = r.get_string();
+    }
+  }
+  {
+    auto r = reader("PARM");
+    m.parameters = get_parameters(r);
+  }
+  {
+    auto r = reader("GRID");
+    m.grid.width_cells = r.get<std::int32_t>();
+    m.grid.height_cells = r.get<std::int32_t>();
+    m.grid.resolution_m = r.get<double>();
+    m.grid.origin_x_m = r.get<double>();
+    m.grid.origin_y_m = r.get<double>();
+    const auto cells = r.get_array<std::uint8_t>();
+    check(m.grid.width_cells >= 0 && m.grid.height_cells >= 0 && m.grid.resolution_m > 0, "bad grid header");
+    check(cells.size() == static_cast<std::size_t>(m.grid.width_cells) * m.grid.height_cells, "grid size mismatch");
+    m.grid.cells.resize(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      check(cells[i] <= 2, "bad cell state");
+      m.grid.cells[i] = static_cast<CellState>(cells[i]);
+    }
+  }
+  {
+    auto r = reader("NODE");
+    m.nodes.resize(r.get_count(29));
+    for (auto& n : m.nodes) {
+      n.position.x_m = r.get<double>();
+      n.position.y_m = r.get<double>();
+      const auto kind = r.get<std::uint8_t>();
+      check(kind <= 3, "bad node kind");
+      n.kind = static_cast<NodeKind>(kind);
+      n.clearance_m = r.get<double>();
+      n.name = r.get_string();
+    }
+  }
+  const std::size_t n_nodes = m.nodes.size();
+  auto valid_node = [&](std::int32_t id) { return id >= 0 && static_cast<std::size_t>(id) < n_nodes; };
+  {
+    auto r = reader("EDGE");
+    m.edges.resize(r.get_count(25));
+    for (auto& e : m.edges) {
+      e.u = NodeId(r.get<std::int32_t>());
+      e.v = NodeId(r.get<std::int32_t>());
+      check(valid_node(e.u.value) && valid_node(e.v.value), "edge node out of range");
+      e.length_m = r.get<double>();
+      e.clearance_m = r.get<double>();
+      const auto flags = r.get<std::uint8_t>();
+      e.robot_passable = flags & 1;
+      e.human_passable = flags & 2;
+    }
+  }
+  {
+    auto r = reader("EPTH");
+    auto paths = get_rings(r);
+    check(paths.size() == m.edges.size(), "edge path count mismatch");
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      GraphEdge& e = m.edges[i];
+      e.path = std::move(paths[i]);
+      if (e.path.empty()) continue;
+      check(e.path.size() >= 2, "edge path with one point");
+      double length = 0.0;
+      for (std::size_t k = 0; k < e.path.size(); ++k) {
+        check(std::isfinite(e.path[k].x_m) && std::isfinite(e.path[k].y_m), "bad edge path point");
+        if (k > 0) length += distance_m(e.path[k - 1], e.path[k]);
+      }
+      const Point2 a = m.nodes[e.u.index()].position, b = m.nodes[e.v.index()].position;
+      check(e.path.front().x_m == a.x_m && e.path.front().y_m == a.y_m && e.path.back().x_m == b.x_m &&
+                e.path.back().y_m == b.y_m,
+            "edge path does not run from its u node to its v node");
+      check(std::abs(length - e.length_m) <= 1e-6 * std::max(1.0, length), "edge length differs from its path");
+    }
+  }
+  {
+    auto r = reader("ROUT");
+    m.edge_routes.resize(r.get_count(17));
+    check(m.edge_routes.empty() || m.edge_routes.size() == m.edges.size(), "edge route count mismatch");
+    for (std::size_t i = 0; i < m.edge_routes.size(); ++i) {
+      EdgeRoute& route = m.edge_routes[i];
+      const auto flags = r.get<std::uint8_t>();
+      check(flags <= 1, "bad edge route flags");
+      route.footprint_blocked = flags & 1;
+      route.length_m = r.get<double>();
+      check(std::isfinite(route.length_m) && route.length_m >= 0.0, "bad edge route length");
+      route.waypoints.resize(r.get_count(24));
+      for (auto& p : route.waypoints) {
+        p.x_m = r.get<double>();
+        p.y_m = r.get<double>();
+        p.yaw_rad = r.get<double>();
+        check(std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad), "bad edge route waypoint");
+      }
+      check(route.waypoints.empty() || route.waypoints.size() >= 2, "edge route with one waypoint");
+      check(route.waypoints.empty() || !route.footprint_blocked, "footprint-blocked edge with a route");
+      check(route.waypoints.empty() != m.edges[i].robot_passable, "edge route does not match robot passability");
+    }
+  }
+  {
+    auto r = reader("DEST");
+    m.destinations.resize(r.get_count(8));
+    for (auto& d : m.destinations) {
+      d.name = r.get_string();
+      d.node = NodeId(r.get<std::int32_t>());
+      check(valid_node(d.node.value), "destination node out of range");
+    }
+  }
+  {
+    auto r = reader("C2ND");
+    m.cell_to_node = r.get_array<std::int32_t>();
+    check(m.cell_to_node.size() == m.grid.cells.size(), "cell table size mismatch");
+    for (auto id : m.cell_to_node) check(id == -1 || valid_node(id), "cell table node out of range");
+  }
+  {
+    auto r = reader("COMP");
+    m.component_count = r.get<std::int32_t>();
+    m.node_component = r.get_array<std::int32_t>();
+    check(m.node_component.size() == n_nodes, "component table size mismatch");
+  }
+  {
+    auto r = reader("VISN");
+    m.visible_nodes = get_id_lists(r, n_nodes);
+    check(m.visible_nodes.size() == n_nodes, "visibility table size mismatch");
+  }
+  {
+    auto r = reader("VPOL");
+    m.visibility_polygons = get_rings(r);
+    check(m.visibility_polygons.size() == n_nodes, "visibility polygon count mismatch");
+  }
+  {
+    auto r = reader("FOVN");
+    m.fov_nodes = get_id_lists(r, n_nodes);
+    check(m.fov_nodes.size() == 2 * m.edges.size(), "FOV table size mismatch");
+  }
+  {
+    auto r = reader("RDST");
+    m.robot_distance_m = r.get_array<float>();
+    auto h = reader("HDST");
+    m.human_distance_m = h.get_array<float>();
+    check(m.robot_distance_m.size() == n_nodes * n_nodes && m.human_distance_m.size() == n_nodes * n_nodes,
+          "distance table size mismatch");
+  }
+  {
+    auto r = reader("RING");
+    m.free_space_rings = get_rings(r);
+  }
+  {
+    auto r = reader("PMOD");
+    const std::size_t d = r.get_count(8);
+    check(d == m.destinations.size() || d == 0, "transition matrix size mismatch");
+    m.person.transition.assign(d, std::vector<double>(d));
+    for (auto& row : m.person.transition) {
+      for (double& p : row) p = r.get<double>();
+    }
+    m.person.paths.resize(r.get_count(16));
+    for (auto& path : m.person.paths) {
+      path.from = r.get<std::int32_t>();
+      path.to = r.get<std::int32_t>();
+      check(path.from >= 0 && static_cast<std::size_t>(path.from) < d && path.to >= 0 &&
+                static_cast<std::size_t>(path.to) < d,
+            "path destination out of range");
+      path.weight = r.get<double>();
+      auto points = get_rings(r);
+      auto nodes = get_id_lists(r, n_nodes);
+      check(points.size() == 1 && nodes.size() == 1, "malformed path");
+      path.points = std::move(points[0]);
+      path.nodes = std::move(nodes[0]);
+    }
+    m.person.human = m.parameters.human;
+  }
+  m.rebuild_adjacency();
+  return m;
+}
+
+template <typename T>
+void put_raw(std::string& out, T v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+bool host_is_little_endian() {
+  const std::uint16_t probe = 1;
+  unsigned char first;
+  std::memcpy(&first, &probe, 1);
+  return first == 1;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& bytes) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::path temp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw ArtifactError(ArtifactErrorCode::kCannotWrite, path + ": cannot create file in " + dir.string());
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      fs::remove(temp, ec);
+      throw ArtifactError(ArtifactErrorCode::kCannotWrite, path + ": write failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw ArtifactError(ArtifactErrorCode::kCannotWrite, path + ": cannot rename temporary file: " + ec.message());
+  }
+}
+
+void save_artifact(const CompiledMap& map, const std::string& path) {
+  if (!host_is_little_endian()) throw ArtifactError(ArtifactErrorCode::kCannotWrite, "big-endian hosts are not supported");
+  std::string payload;
+  for (const auto& [t, bytes] : encode_sections(map)) {
+    put_raw<std::uint32_t>(payload, t);
+    put_raw<std::uint64_t>(payload, bytes.size());
+    payload += bytes;
+  }
+  std::string file(kMagic, sizeof(kMagic));
+  put_raw<std::uint32_t>(file, kArtifactFormatVersion);
+  put_raw<std::uint32_t>(file, 0);  // reserved
+  put_raw<std::uint64_t>(file, payload.size());
+  const std::uint32_t reserved = 0;
+  // The CRC covers the header (without the CRC field) and the payload, so a
+  // flipped byte anywhere is caught.
+  std::uint32_t crc = crc32(file.data(), file.size());
+  crc = crc32(&reserved, 4, crc);
+  crc = crc32(payload.data(), payload.size(), crc);
+  put_raw<std::uint32_t>(file, crc);
+  put_raw<std::uint32_t>(file, reserved);
+  file += payload;
+  write_file_atomically(path, file);
+}
+
+CompiledMap load_artifact(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ArtifactError(ArtifactErrorCode::kCannotOpen, path + ": cannot open compiled map");
+  std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (file.size() < sizeof(kMagic) || std::memcmp(file.data(), kMagic, sizeof(kMagic)) != 0) {
+    throw ArtifactError(ArtifactErrorCode::kNotAnArtifact,
+                        path + ": not a foresight compiled map (bad magic); run `foresight compile` to make one");
+  }
+  if (file.size() < kHeaderBytes) throw ArtifactError(ArtifactErrorCode::kTruncated, path + ": truncated header");
+  std::uint32_t version, crc;
+  std::uint64_t payload_size;
+  std::memcpy(&version, file.data() + 8, 4);
+  std::memcpy(&payload_size, file.data() + 16, 8);
+  std::memcpy(&crc, file.data() + 24, 4);
+  if (version != kArtifactFormatVersion) {
+    throw ArtifactError(ArtifactErrorCode::kWrongVersion,
+                        path + ": format version " + std::to_string(version) + ", this build reads version " +
+                            std::to_string(kArtifactFormatVersion) + "; recompile the map with `foresight compile`");
+  }
+  if (file.size() - kHeaderBytes != payload_size) {
+    throw ArtifactError(ArtifactErrorCode::kTruncated,
+                        path + ": truncated or padded: header says " + std::to_string(payload_size) +
+                            " payload bytes, file has " + std::to_string(file.size() - kHeaderBytes));
+  }
+  const char* payload = file.data() + kHeaderBytes;
+  std::uint32_t actual = crc32(file.data(), 24);
+  actual = crc32(file.data() + 28, 4, actual);
+  actual = crc32(payload, payload_size, actual);
+  if (actual != crc) {
+    throw ArtifactError(ArtifactErrorCode::kChecksumMismatch, path + ": checksum mismatch (file corrupted)");
+  }
+  std::map<std::uint32_t, std::pair<const char*, std::size_t>> sections;
+  try {
+    std::size_t pos = 0;
+    while (pos < payload_size) {
+      if (payload_size - pos < 12) throw MalformedPayload("section header past end");
+      std::uint32_t t;
+      std::uint64_t n;
+      std::memcpy(&t, payload + pos, 4);
+      std::memcpy(&n, payload + pos + 4, 8);
+      pos += 12;
+      if (n > payload_size - pos) throw MalformedPayload("section length past end");
+      sections[t] = {payload + pos, static_cast<std::size_t>(n)};
+      pos += static_cast<std::size_t>(n);
+    }
+    CompiledMap map = decode_sections(sections);
+    map.format_version = version;
+    return map;
+  } catch (const MalformedPayload& e) {
+    throw ArtifactError(ArtifactErrorCode::kMalformed, path + ": malformed payload: " + e.what());
+  }
+}
+
+}  // namespace foresight

@@ -1,0 +1,62 @@
+#include "foresight/runtime/follow/follow_heuristic.hpp"
+
+namespace foresight::follow {
+namespace {
+
+// One node toward `target` (its robot proxy) into `out`; false when there is no such move.
+bool step_to(const FollowActionSpace& space, NodeId robot, NodeId target, FollowAction& out) {
+  if (!target.valid()) return false;
+  const FollowAction step = space.step_toward(robot, space.robot_proxy(target));
+  if (step.kind != FollowActionKind::kMove) return false;
+  out = step;
+  return true;
+}
+
+// The robot is already nearer (robot's shortest path) the confidently
+// predicted destination than `target` is: trailing `target` would take it away
+// from where it will meet the person.
+bool ahead_of(const FollowActionSpace& space, const FollowContext& context, double confidence, NodeId target) {
+  const NodeId destination = context.prediction.destination_node;
+  if (confidence <= 0.0 || !destination.valid() || !target.valid()) return false;
+  if (context.prediction.destination_weight < confidence) return false;
+  return space.robot_distance_to_m(context.robot_node, destination) <
+         space.robot_distance_to_m(space.robot_proxy(target), destination);
+}
+
+}  // namespace
+
+FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowContext& context,
+                                   const FollowVariant& variant) {
+  FollowAction out;
+  const bool trail = variant.heuristic == FollowHeuristic::kTrail;
+  if (trail) {
+    const double confidence = variant.intercept_confidence;
+    const bool visible = context.person_visible && context.person_node.valid();
+    if (visible && ahead_of(space, context, confidence, context.person_node)) return FollowAction::wait();
+    if (!context.person_visible && !context.predicted_destination_searched &&
+        ahead_of(space, context, confidence, context.last_seen_node)) {
+      if (step_to(space, context.robot_node, context.prediction.destination_node, out)) return out;
+      // Waiting on the destination: once the belief has stood still as long
+      // as a search where the person was lost, go and look where it says
+      // they are (a belief held up just out of view), then come back.
+      if (context.still_unseen_steps >= variant.search_steps &&
+          step_to(space, context.robot_node, context.prediction.node, out))
+        return out;
+      return FollowAction::observe();
+    }
+    if (visible) return step_to(space, context.robot_node, context.person_node, out) ? out : FollowAction::wait();
+    if (!context.last_seen_visited && step_to(space, context.robot_node, context.last_seen_node, out)) return out;
+    if (context.unseen_steps < variant.search_steps) return FollowAction::observe();
+    if (variant.search_destinations && context.predicted_destination_searched) {
+      // The belief points at a destination already searched: the filter is
+      // wrong, so search the others, nearest to where the person was lost first.
+      if (step_to(space, context.robot_node, context.next_unsearched_destination, out)) return out;
+      return FollowAction::observe();
+    }
+  }
+  if (step_to(space, context.robot_node, context.prediction.node, out)) return out;
+  if (step_to(space, context.robot_node, context.prediction.destination_node, out)) return out;
+  return FollowAction::observe();
+}
+
+}  // namespace foresight::follow

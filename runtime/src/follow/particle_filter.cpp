@@ -1,0 +1,664 @@
+#include "foresight/runtime/follow/particle_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/false_negative_model.hpp"
+#include "foresight/runtime/core/polyline.hpp"
+
+namespace foresight::follow {
+namespace {
+
+constexpr std::uint64_t kInitStream = 1;
+constexpr std::uint64_t kMotionStream = 2;
+constexpr std::uint64_t kResampleStream = 3;
+constexpr std::uint64_t kPredictionStream = 4;
+constexpr std::uint64_t kRecoveryStream = 5;
+
+
+[[noreturn]] void invalid(const std::string& what) {
+  throw std::invalid_argument("GraphParticleFilter: " + what);
+}
+
+bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
+
+}  // namespace
+
+GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int32_t start_destination,
+                                                const sim::Rng& rng, const ParticleFilterOptions& options) {
+  GraphParticleFilter f;
+  f.map_ = &map;
+  f.options_ = options;
+  const std::size_t n = map.node_count();
+  f.node_count_ = n;
+  if (n == 0) invalid("the map has no graph nodes");
+  const std::size_t d_count = map.destinations.size();
+  if (d_count == 0) invalid("the map has no destinations");
+  if (start_destination < 0 || static_cast<std::size_t>(start_destination) >= d_count) {
+    invalid("start destination " + std::to_string(start_destination) + " is not one of the " +
+            std::to_string(d_count) + " destinations");
+  }
+  for (std::size_t d = 0; d < d_count; ++d) {
+    const NodeId node = map.destinations[d].node;
+    if (!node.valid() || node.index() >= n) invalid("destination " + std::to_string(d) + " has no valid node");
+  }
+  if (options.particle_count == 0) invalid("particle_count must be at least 1");
+  if (!(std::isfinite(options.motion_sigma_fraction) && options.motion_sigma_fraction >= 0.0)) {
+    invalid("motion_sigma_fraction must be finite and >= 0");
+  }
+  if (!(options.detour_probability >= 0.0 && options.detour_probability <= 1.0)) {
+    invalid("detour_probability must lie in [0, 1]");
+  }
+  if (!finite_positive(options.observation_sigma_m)) invalid("observation_sigma_m must be > 0");
+  if (!(options.resample_threshold >= 0.0 && options.resample_threshold <= 1.0)) {
+    invalid("resample_threshold must lie in [0, 1]");
+  }
+  if (options.prediction_steps < 0) invalid("prediction_steps must be >= 0");
+  if (!valid_recovery_rates(options.recovery_alpha_slow, options.recovery_alpha_fast)) {
+    invalid("recovery_alpha_slow and recovery_alpha_fast must both be 0 (off) or satisfy 0 < slow < fast <= 1");
+  }
+  if (!std::isfinite(options.speed_mps)) invalid("speed_mps must be finite");
+
+  const PersonModel& person = map.person;
+  const HumanParameters& human = person.human;
+  f.dt_s_ = step_seconds(map.parameters);
+  if (!finite_positive(f.dt_s_)) invalid("step_seconds(map.parameters) must be > 0");
+  f.speed_mps_ = options.speed_mps > 0.0 ? options.speed_mps : 0.5 * (human.speed_min_mps + human.speed_max_mps);
+  if (!finite_positive(f.speed_mps_)) invalid("the estimated speed (human speed range midpoint) must be > 0");
+  if (!(std::isfinite(human.wait_min_s) && human.wait_min_s >= 0.0 && std::isfinite(human.wait_max_s) &&
+        human.wait_max_s >= human.wait_min_s)) {
+    invalid("human wait range must satisfy 0 <= wait_min_s <= wait_max_s");
+  }
+  if (person.transition.size() != d_count) {
+    invalid("person.transition has " + std::to_string(person.transition.size()) + " rows for " +
+            std::to_string(d_count) + " destinations");
+  }
+  for (const auto& row : person.transition) {
+    if (row.size() != d_count) invalid("person.transition is not D x D");
+  }
+
+  // Human-passable adjacency, parallel edges merged (shortest kept), in CSR form.
+  std::vector<std::vector<HumanNeighbor>> adjacency(n);
+  for (const GraphEdge& e : map.edges) {
+    if (!e.human_passable) continue;
+    if (!e.u.valid() || !e.v.valid() || e.u.index() >= n || e.v.index() >= n) invalid("an edge has an invalid node");
+    if (e.u == e.v) continue;
+    const float len = static_cast<float>(e.length_m);
+    adjacency[e.u.index()].push_back({e.v, len});
+    adjacency[e.v.index()].push_back({e.u, len});
+  }
+  f.neighbor_offset_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    auto& list = adjacency[k];
+    std::sort(list.begin(), list.end(), [](const HumanNeighbor& a, const HumanNeighbor& b) {
+      return a.node.value != b.node.value ? a.node.value < b.node.value : a.length_m < b.length_m;
+    });
+    list.erase(std::unique(list.begin(), list.end(),
+                           [](const HumanNeighbor& a, const HumanNeighbor& b) { return a.node == b.node; }),
+               list.end());
+    f.neighbors_.insert(f.neighbors_.end(), list.begin(), list.end());
+    f.neighbor_offset_[k + 1] = f.neighbors_.size();
+  }
+
+  // Human shortest-path distances: the map's table when present (read in
+  // place, not copied: learning creates a filter per episode), else Dijkstra
+  // from every node into the filter's own table.
+  if (map.human_distance_m.size() != n * n) {
+    f.distance_m_.assign(n * n, kUnreachable);
+    using Item = std::pair<float, std::size_t>;
+    for (std::size_t src = 0; src < n; ++src) {
+      float* dist = &f.distance_m_[src * n];
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+      dist[src] = 0.0F;
+      open.push({0.0F, src});
+      while (!open.empty()) {
+        const auto [d, u] = open.top();
+        open.pop();
+        if (d > dist[u]) continue;
+        for (std::size_t i = f.neighbor_offset_[u]; i < f.neighbor_offset_[u + 1]; ++i) {
+          const std::size_t v = f.neighbors_[i].node.index();
+          const float nd = d + f.neighbors_[i].length_m;
+          if (nd < dist[v]) {
+            dist[v] = nd;
+            open.push({nd, v});
+          }
+        }
+      }
+    }
+  }
+
+  // Typical paths: valid, starting and ending at their destinations, joined by human-passable edges.
+  f.path_offset_.assign(person.paths.size() + 1, 0);
+  for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
+    const TypicalPath& path = person.paths[pi];
+    const std::string name = "typical path " + std::to_string(pi);
+    if (path.from < 0 || static_cast<std::size_t>(path.from) >= d_count || path.to < 0 ||
+        static_cast<std::size_t>(path.to) >= d_count) {
+      invalid(name + " has an invalid from/to destination");
+    }
+    if (path.nodes.empty()) invalid(name + " has no graph nodes");
+    for (NodeId node : path.nodes) {
+      if (!node.valid() || node.index() >= n) invalid(name + " has an invalid node");
+    }
+    if (path.nodes.front() != map.destinations[static_cast<std::size_t>(path.from)].node ||
+        path.nodes.back() != map.destinations[static_cast<std::size_t>(path.to)].node) {
+      invalid(name + " does not run from its `from` destination node to its `to` destination node");
+    }
+    double acc = 0.0;
+    f.cumulative_m_.push_back(0.0);
+    for (std::size_t k = 1; k < path.nodes.size(); ++k) {
+      const NodeId a = path.nodes[k - 1], b = path.nodes[k];
+      if (a != b) {
+        const bool joined = std::isfinite(f.hop_length_m(a, b));
+        if (!joined) {
+          invalid(name + ": nodes " + std::to_string(a.value) + " and " + std::to_string(b.value) +
+                  " are not joined by a human-passable edge");
+        }
+        acc += f.hop_length_m(a, b);
+      }
+      f.cumulative_m_.push_back(acc);
+    }
+    f.path_offset_[pi + 1] = f.cumulative_m_.size();
+  }
+
+  // Leg tables: P(path) = transition[from][to] * weight / (sum of the pair's weights).
+  f.leg_paths_.assign(d_count, {});
+  f.leg_cdf_.assign(d_count, {});
+  for (std::size_t from = 0; from < d_count; ++from) {
+    double acc = 0.0;
+    for (std::size_t to = 0; to < d_count; ++to) {
+      const double t = person.transition[from][to];
+      if (!(t > 0.0) || !std::isfinite(t)) continue;
+      const std::vector<std::size_t> pair =
+          person.paths_between(static_cast<std::int32_t>(from), static_cast<std::int32_t>(to));
+      double pair_weight = 0.0;
+      for (std::size_t i : pair) pair_weight += std::max(0.0, person.paths[i].weight);
+      if (!(pair_weight > 0.0) || !std::isfinite(pair_weight)) continue;
+      for (std::size_t i : pair) {
+        const double w = std::max(0.0, person.paths[i].weight);
+        if (!(w > 0.0)) continue;
+        acc += t * w / pair_weight;
+        f.leg_paths_[from].push_back(static_cast<std::int32_t>(i));
+        f.leg_cdf_[from].push_back(acc);
+      }
+    }
+  }
+  if (f.leg_paths_[static_cast<std::size_t>(start_destination)].empty()) {
+    invalid("no typical path with positive transition probability leaves start destination " +
+            std::to_string(start_destination));
+  }
+
+  f.motion_ = Draws(rng.split(kMotionStream));
+  f.resample_rng_ = rng.split(kResampleStream);
+  f.prediction_seed_ = rng.split(kPredictionStream).seed();
+  f.recovery_ = Draws(rng.split(kRecoveryStream));
+  Draws init_draws(rng.split(kInitStream));
+
+  const std::size_t count = options.particle_count;
+  f.particles_.resize(count);
+  for (Particle& p : f.particles_) {
+    p.destination = start_destination;
+    p.node = map.destinations[static_cast<std::size_t>(start_destination)].node;
+    p.waiting = true;
+    f.start_leg(p, start_destination, init_draws);
+  }
+  f.weights_.assign(count, 1.0 / static_cast<double>(count));
+  f.last_update_n_eff_ = static_cast<double>(count);
+  f.scratch_particles_.resize(count);
+  f.scratch_node_weight_.assign(n, 0.0);
+  f.scratch_in_view_.assign(n, 0);
+  return f;
+}
+
+void GraphParticleFilter::set_speed_mps(double speed_mps) {
+  if (!finite_positive(speed_mps)) throw std::invalid_argument("GraphParticleFilter: speed_mps must be > 0");
+  speed_mps_ = speed_mps;
+}
+
+// ---------------------------------------------------------------- motion
+
+std::int32_t GraphParticleFilter::draw_leg(std::int32_t from_destination, Draws& draws) const {
+  const auto& paths = leg_paths_[static_cast<std::size_t>(from_destination)];
+  const auto& cdf = leg_cdf_[static_cast<std::size_t>(from_destination)];
+  if (paths.empty()) return -1;
+  const double u = draws.rng.uniform01() * cdf.back();
+  std::size_t pick = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin());
+  pick = std::min(pick, paths.size() - 1);
+  return paths[pick];
+}
+
+void GraphParticleFilter::start_leg(Particle& p, std::int32_t from_destination, Draws& draws) const {
+  const int visits = map_->person.human.visits;
+  if (leg_paths_[static_cast<std::size_t>(from_destination)].empty() || (visits > 0 && p.legs >= visits)) {
+    p.waiting = true;
+    p.finished = true;
+    return;
+  }
+  const std::int32_t path = draw_leg(from_destination, draws);
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(path)];
+  p.path = path;
+  p.destination = tp.to;
+  p.path_index = 0;
+  p.along_m = 0.0;
+  p.node = tp.nodes.front();
+  p.off_path = false;
+  p.waiting = false;
+  p.finished = false;
+  p.rejoin_index = -1;
+  p.wait_steps = 0;
+  p.leg_steps = 0;
+  ++p.legs;
+}
+
+void GraphParticleFilter::redraw_leg(Particle& p, Draws& draws) const {
+  if (p.path < 0) return;
+  const std::int32_t from = map_->person.paths[static_cast<std::size_t>(p.path)].from;
+  const std::int32_t path = draw_leg(from, draws);
+  if (path < 0) return;
+  const NodeId here = p.node;
+  const std::int32_t legs = p.legs, leg_steps = p.leg_steps;
+  const double walked_m = static_cast<double>(leg_steps) * speed_mps_ * dt_s_;
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(path)];
+  // Where it stands, on the new leg: the leg's node nearest (human distance)
+  // its node; of passes equally near, the one nearest the metres walked.
+  std::int32_t nearest = 0;
+  float nearest_m = kUnreachable;
+  double schedule_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < tp.nodes.size(); ++k) {
+    const float d_m = human_distance_m(here, tp.nodes[k]);
+    const double off_m = std::abs(cumulative_m(path, static_cast<std::int32_t>(k)) - walked_m);
+    if (d_m < nearest_m || (d_m == nearest_m && off_m < schedule_m)) {
+      nearest_m = d_m;
+      schedule_m = off_m;
+      nearest = static_cast<std::int32_t>(k);
+    }
+  }
+  p = Particle();
+  p.path = path;
+  p.destination = tp.to;
+  p.legs = legs;
+  p.leg_steps = leg_steps;
+  walk_on_path(p, cumulative_m(path, nearest));
+  if (nearest + 1 >= path_size(path)) arrive(p, draws);
+}
+
+double GraphParticleFilter::Draws::normal() {
+  // Marsaglia's polar method on the Rng's own uniforms (the same on every
+  // standard library); each accepted pair gives two normals.
+  if (has_spare) {
+    has_spare = false;
+    return spare;
+  }
+  double u = 0.0, v = 0.0, q = 0.0;
+  do {
+    u = 2.0 * rng.uniform01() - 1.0;
+    v = 2.0 * rng.uniform01() - 1.0;
+    q = u * u + v * v;
+  } while (q >= 1.0 || q == 0.0);
+  const double k = std::sqrt(-2.0 * std::log(q) / q);
+  spare = v * k;
+  has_spare = true;
+  return u * k;
+}
+
+double GraphParticleFilter::step_sample_m(Draws& draws) const {
+  const double mean = speed_mps_ * dt_s_;
+  const double sigma = options_.motion_sigma_fraction * mean;
+  if (!(sigma > 0.0)) return mean;
+  return mean + sigma * draws.normal();
+}
+
+NodeId GraphParticleFilter::nearest_path_node(const Particle& p) const {
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(p.path)];
+  std::int32_t k = p.path_index;
+  if (k + 1 < path_size(p.path)) {
+    const double a = cumulative_m(p.path, k), b = cumulative_m(p.path, k + 1);
+    if (p.along_m - a > 0.5 * (b - a)) ++k;
+  }
+  return tp.nodes[static_cast<std::size_t>(k)];
+}
+
+void GraphParticleFilter::walk_on_path(Particle& p, double s_m) const {
+  if (s_m > 0.0) {
+    const std::int32_t size = path_size(p.path);
+    p.along_m = std::min(p.along_m + s_m, cumulative_m(p.path, size - 1));
+    while (p.path_index + 1 < size && cumulative_m(p.path, p.path_index + 1) <= p.along_m) ++p.path_index;
+  }
+  p.node = nearest_path_node(p);
+}
+
+NodeId GraphParticleFilter::next_hop(NodeId from, NodeId target) const {
+  NodeId best;
+  float best_m = kUnreachable;
+  // Only a neighbour strictly nearer the target: with zero-length edges
+  // (coincident nodes on real maps) two neighbours can tie and a particle
+  // would hop between them for ever without walking a metre.
+  const float from_m = human_distance_m(from, target);
+  for (std::size_t i = neighbor_offset_[from.index()]; i < neighbor_offset_[from.index() + 1]; ++i) {
+    if (!(human_distance_m(neighbors_[i].node, target) < from_m)) continue;
+    const float m = neighbors_[i].length_m + human_distance_m(neighbors_[i].node, target);
+    if (m < best_m) {
+      best_m = m;
+      best = neighbors_[i].node;
+    }
+  }
+  return best;
+}
+
+namespace {
+
+// Back on the path at its rejoin node.
+void rejoin(Particle& p, double along_m) {
+  p.off_path = false;
+  p.path_index = p.rejoin_index;
+  p.along_m = along_m;
+  p.rejoin_index = -1;
+  p.hop_to = NodeId();
+  p.hop_progress_m = 0.0;
+}
+
+}  // namespace
+
+void GraphParticleFilter::walk_off_path(Particle& p, double s_m) const {
+  if (!(s_m > 0.0)) return;
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(p.path)];
+  const NodeId target = tp.nodes[static_cast<std::size_t>(p.rejoin_index)];
+  while (true) {
+    if (p.hop_from == target) {
+      rejoin(p, cumulative_m(p.path, p.rejoin_index));
+      walk_on_path(p, s_m);
+      return;
+    }
+    if (!p.hop_to.valid()) {
+      p.hop_to = next_hop(p.hop_from, target);
+      if (!p.hop_to.valid()) {  // cannot happen on a consistent map: give up the detour
+        rejoin(p, cumulative_m(p.path, p.rejoin_index));
+        walk_on_path(p, 0.0);
+        return;
+      }
+      p.hop_progress_m = 0.0;
+      p.hop_length_m = hop_length_m(p.hop_from, p.hop_to);
+    }
+    const double need = p.hop_length_m - p.hop_progress_m;
+    if (s_m < need) {
+      p.hop_progress_m += s_m;
+      break;
+    }
+    s_m -= need;
+    p.hop_from = p.hop_to;
+    p.hop_to = NodeId();
+    p.hop_progress_m = 0.0;
+    if (!(s_m > 0.0) && p.hop_from != target) break;
+  }
+  p.node = p.hop_to.valid() && 2.0 * p.hop_progress_m > p.hop_length_m ? p.hop_to : p.hop_from;
+}
+
+void GraphParticleFilter::leave_path(Particle& p, Draws& draws) const {
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(p.path)];
+  const NodeId here = nearest_path_node(p);
+  // Index of `here` on the path (path_index or the one after).
+  std::int32_t j = p.path_index;
+  if (tp.nodes[static_cast<std::size_t>(j)] != here) ++j;
+  if (j + 1 >= path_size(p.path)) return;
+  const NodeId next = tp.nodes[static_cast<std::size_t>(j + 1)];
+  const std::size_t begin = neighbor_offset_[here.index()], end = neighbor_offset_[here.index() + 1];
+  std::int64_t count = 0;
+  for (std::size_t i = begin; i < end; ++i) count += neighbors_[i].node != next ? 1 : 0;
+  if (count == 0) return;
+  std::int64_t pick = draws.rng.uniform_int(0, count - 1);
+  NodeId chosen;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (neighbors_[i].node == next) continue;
+    if (pick-- == 0) {
+      chosen = neighbors_[i].node;
+      break;
+    }
+  }
+  p.off_path = true;
+  p.rejoin_index = j + 1;
+  p.hop_from = chosen;
+  p.hop_to = NodeId();
+  p.hop_progress_m = 0.0;
+  p.node = chosen;
+}
+
+void GraphParticleFilter::wander(Particle& p, Draws& draws) const {
+  const NodeId here = p.node;
+  const std::size_t begin = neighbor_offset_[here.index()], end = neighbor_offset_[here.index() + 1];
+  if (begin == end) return;
+  const auto pick = static_cast<std::size_t>(draws.rng.uniform_int(0, static_cast<std::int64_t>(end - begin) - 1));
+  p.hop_from = neighbors_[begin + pick].node;
+  p.hop_to = NodeId();
+  p.hop_progress_m = 0.0;
+  p.node = p.hop_from;
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(p.path)];
+  if (p.hop_from == tp.nodes[static_cast<std::size_t>(p.rejoin_index)]) {
+    rejoin(p, cumulative_m(p.path, p.rejoin_index));
+    p.node = p.hop_from;
+  }
+}
+
+void GraphParticleFilter::arrive(Particle& p, Draws& draws) const {
+  const HumanParameters& human = map_->person.human;
+  p.waiting = true;
+  p.off_path = false;
+  p.node = map_->destinations[static_cast<std::size_t>(p.destination)].node;
+  const double wait_s = draws.rng.uniform(human.wait_min_s, human.wait_max_s);
+  p.wait_steps = static_cast<std::int32_t>(std::ceil(wait_s / dt_s_));
+  const int visits = human.visits;
+  if (visits > 0 && p.legs >= visits) p.finished = true;
+}
+
+void GraphParticleFilter::move(Particle& p, Draws& draws) const {
+  if (p.finished) return;
+  if (p.waiting) {
+    if (p.wait_steps > 0) {
+      --p.wait_steps;
+      return;
+    }
+    start_leg(p, p.destination, draws);
+    if (p.finished) return;
+  }
+  ++p.leg_steps;
+  const bool detour = options_.detour_probability > 0.0 && draws.rng.bernoulli(options_.detour_probability);
+  if (p.off_path) {
+    if (detour) {
+      wander(p, draws);  // may land back on the path
+    } else {
+      walk_off_path(p, step_sample_m(draws));
+    }
+  } else {
+    if (detour) leave_path(p, draws);
+    if (!p.off_path) walk_on_path(p, step_sample_m(draws));
+  }
+  if (!p.off_path && p.along_m >= cumulative_m(p.path, path_size(p.path) - 1)) arrive(p, draws);
+}
+
+void GraphParticleFilter::predict() {
+  for (Particle& p : particles_) move(p, motion_);
+  ++step_count_;
+}
+
+// ---------------------------------------------------------------- observation
+
+void GraphParticleFilter::update_detection(Point2 position) {
+  const double inv_two_sigma2 = 1.0 / (2.0 * options_.observation_sigma_m * options_.observation_sigma_m);
+  // Squared distances into the weights' scale: subtracting the smallest keeps
+  // the nearest particle's factor at 1 (no underflow of every weight).
+  double min_d2 = std::numeric_limits<double>::infinity();
+  for (const Particle& p : particles_) {
+    const Point2 q = map_->nodes[p.node.index()].position;
+    const double dx = q.x_m - position.x_m, dy = q.y_m - position.y_m;
+    min_d2 = std::min(min_d2, dx * dx + dy * dy);
+  }
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Point2 q = map_->nodes[particles_[i].node.index()].position;
+    const double dx = q.x_m - position.x_m, dy = q.y_m - position.y_m;
+    weights_[i] *= std::exp(-(dx * dx + dy * dy - min_d2) * inv_two_sigma2);
+  }
+  finish_update(std::exp(-min_d2 * inv_two_sigma2));
+}
+
+void GraphParticleFilter::update_no_detection(const std::vector<NodeId>& view_nodes, Point2 robot_position) {
+  for (NodeId k : view_nodes) {
+    if (k.valid() && k.index() < node_count_) scratch_in_view_[k.index()] = 1;
+  }
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const NodeId k = particles_[i].node;
+    if (!scratch_in_view_[k.index()]) continue;
+    weights_[i] *= false_negative_probability(map_->parameters, distance_m(map_->nodes[k.index()].position, robot_position));
+  }
+  for (NodeId k : view_nodes) {
+    if (k.valid() && k.index() < node_count_) scratch_in_view_[k.index()] = 0;
+  }
+  finish_update(1.0);
+}
+
+void GraphParticleFilter::finish_update(double likelihood_scale) {
+  const std::size_t count = particles_.size();
+  double sum = 0.0;
+  for (double w : weights_) sum += w;
+  // The weights summed to 1 before the update: their sum now, times the
+  // factor the update divided out, is its mean likelihood.
+  const double likelihood = sum * likelihood_scale;
+  if (!(sum > 0.0) || !std::isfinite(sum)) {
+    std::fill(weights_.begin(), weights_.end(), 1.0 / static_cast<double>(count));
+  } else {
+    const double inv = 1.0 / sum;
+    for (double& w : weights_) w *= inv;
+  }
+  last_update_n_eff_ = effective_sample_size();
+  double inject = 0.0;
+  if (options_.recovery_alpha_fast > 0.0 && std::isfinite(likelihood)) {
+    if (w_slow_ <= 0.0) w_slow_ = w_fast_ = likelihood;
+    w_slow_ += options_.recovery_alpha_slow * (likelihood - w_slow_);
+    w_fast_ += options_.recovery_alpha_fast * (likelihood - w_fast_);
+    if (w_slow_ > 0.0) inject = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+  }
+  if (inject > 0.0) {
+    resample();
+    for (Particle& p : particles_) {
+      if (!(recovery_.rng.uniform01() < inject)) continue;
+      redraw_leg(p, recovery_);
+      ++injected_count_;
+    }
+    w_slow_ = w_fast_ = 0.0;
+    return;
+  }
+  if (!(last_update_n_eff_ < options_.resample_threshold * static_cast<double>(count))) return;
+  resample();
+}
+
+void GraphParticleFilter::resample() {
+  const std::size_t count = particles_.size();
+  // Low-variance (systematic) resampling: one uniform offset, N equally spaced pointers.
+  const double step = 1.0 / static_cast<double>(count);
+  const double u0 = resample_rng_.uniform01() * step;
+  std::size_t i = 0;
+  double c = weights_[0];
+  for (std::size_t m = 0; m < count; ++m) {
+    const double target = u0 + static_cast<double>(m) * step;
+    while (target > c && i + 1 < count) c += weights_[++i];
+    scratch_particles_[m] = particles_[i];
+  }
+  particles_.swap(scratch_particles_);
+  std::fill(weights_.begin(), weights_.end(), step);
+  ++resample_count_;
+}
+
+double GraphParticleFilter::effective_sample_size() const {
+  double s2 = 0.0;
+  for (double w : weights_) s2 += w * w;
+  return s2 > 0.0 ? 1.0 / s2 : 0.0;
+}
+
+// ---------------------------------------------------------------- prediction
+
+ParticlePrediction GraphParticleFilter::predict_ahead(int steps) {
+  if (steps < 0) throw std::invalid_argument("GraphParticleFilter::predict_ahead: steps must be >= 0");
+  std::copy(particles_.begin(), particles_.end(), scratch_particles_.begin());
+  Draws draws(sim::Rng(sim::derive_seed(prediction_seed_, static_cast<std::uint64_t>(step_count_))));
+  for (int s = 0; s < steps; ++s) {
+    for (Particle& p : scratch_particles_) move(p, draws);
+  }
+  return cluster(scratch_particles_, steps);
+}
+
+ParticlePrediction GraphParticleFilter::cluster(const std::vector<Particle>& particles, int steps) {
+  std::fill(scratch_node_weight_.begin(), scratch_node_weight_.end(), 0.0);
+  for (std::size_t i = 0; i < particles.size(); ++i) scratch_node_weight_[particles[i].node.index()] += weights_[i];
+  ParticlePrediction out;
+  out.steps = steps;
+  double best = -1.0;
+  for (std::size_t k = 0; k < node_count_; ++k) {
+    if (!(scratch_node_weight_[k] > 0.0)) continue;
+    double score = scratch_node_weight_[k];
+    for (std::size_t i = neighbor_offset_[k]; i < neighbor_offset_[k + 1]; ++i) {
+      score += scratch_node_weight_[neighbors_[i].node.index()];
+    }
+    if (score > best) {
+      best = score;
+      out.node = NodeId(static_cast<std::int32_t>(k));
+    }
+  }
+  out.cluster_weight = std::max(0.0, best);
+  out.destination = predicted_destination(&out.destination_weight);
+  if (out.destination >= 0) out.destination_node = map_->destinations[static_cast<std::size_t>(out.destination)].node;
+  return out;
+}
+
+std::int32_t GraphParticleFilter::predicted_destination(double* weight) const {
+  std::vector<double> per_destination(map_->destinations.size(), 0.0);
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const std::int32_t d = particles_[i].destination;
+    if (d >= 0) per_destination[static_cast<std::size_t>(d)] += weights_[i];
+  }
+  const auto it = std::max_element(per_destination.begin(), per_destination.end());
+  if (weight != nullptr) *weight = *it;
+  return static_cast<std::int32_t>(it - per_destination.begin());
+}
+
+// ---------------------------------------------------------------- accessors
+
+std::vector<double> GraphParticleFilter::node_histogram() const {
+  std::vector<double> out(node_count_, 0.0);
+  for (std::size_t i = 0; i < particles_.size(); ++i) out[particles_[i].node.index()] += weights_[i];
+  return out;
+}
+
+float GraphParticleFilter::hop_length_m(NodeId from, NodeId to) const {
+  if (from == to) return 0.0F;
+  for (std::size_t i = neighbor_offset_[from.index()]; i < neighbor_offset_[from.index() + 1]; ++i) {
+    if (neighbors_[i].node == to) return neighbors_[i].length_m;
+  }
+  return kUnreachable;
+}
+
+Point2 GraphParticleFilter::particle_position(const Particle& p) const {
+  // `along_m` metres from node `from` along the (shortest human) edge to `to`.
+  auto along_edge = [&](NodeId from, NodeId to, double along_m) {
+    const std::vector<Point2> polyline = edge_polyline(*map_, human_edge_between(*map_, from, to), from);
+    if (polyline.empty()) return map_->nodes[from.index()].position;
+    return point_at(polyline, cumulative_lengths(polyline), along_m);
+  };
+  if (p.off_path) {
+    if (!p.hop_to.valid() || !(p.hop_length_m > 0.0)) return map_->nodes[p.hop_from.index()].position;
+    return along_edge(p.hop_from, p.hop_to, std::clamp(p.hop_progress_m, 0.0, p.hop_length_m));
+  }
+  if (p.path < 0) return map_->nodes[p.node.index()].position;
+  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(p.path)];
+  const std::int32_t k = p.path_index;
+  const NodeId a = tp.nodes[static_cast<std::size_t>(k)];
+  if (p.waiting || k + 1 >= path_size(p.path)) return map_->nodes[(p.waiting ? p.node : a).index()].position;
+  const double s0 = cumulative_m(p.path, k), s1 = cumulative_m(p.path, k + 1);
+  return along_edge(a, tp.nodes[static_cast<std::size_t>(k + 1)], std::clamp(p.along_m - s0, 0.0, s1 - s0));
+}
+
+}  // namespace foresight::follow

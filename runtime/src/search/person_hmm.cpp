@@ -1,0 +1,380 @@
+// The people-finding HMM (dissertation 6.3).
+//
+// Model choices
+// -------------
+// Clock dt = step_seconds(parameters); mean speed v = (speed_min + speed_max)/2,
+// so the person advances s = v·dt metres per step; mean wait
+// w = (wait_min + wait_max)/2, i.e. W = max(1, w/dt) steps.
+//
+// P is the exact lumping, onto graph nodes, of a finer Markov chain whose
+// states are "waiting at destination d" and "walking path p, last passed its
+// k-th node" (k = 0 .. m-1 for a path of m+1 nodes):
+//
+//  * Walking, Eq. (W): from the k-th path node (arc length A_k along the
+//    path) the person moves to arc length x = A_k + s. If x >= A_m they have
+//    arrived at the `to` destination. Otherwise x lies on the path segment
+//    [A_r, A_{r+1}); the step goes to path node r with probability 1 - f and to
+//    r+1 with probability f, f = (x - A_r)/(A_{r+1} - A_r). The expected arc
+//    advance per step is exactly s. For s < L (the common case) this is
+//    "move on with probability s/L, stay otherwise" (expected L/v seconds per
+//    edge); for s > L it skips ahead along the path instead of capping the
+//    speed at one edge per step.
+//  * Waiting: on arrival the person waits; each step they keep waiting with
+//    probability 1 - 1/W (geometric dwell, mean W steps), else they start
+//    along an outgoing typical path p with probability T'(a,b)·weight_p /
+//    Σ_{paths a→b} weight, where T' is the destination transition matrix with
+//    pairs that have no typical path removed and rows renormalised (a
+//    destination with no outgoing path at all keeps the person forever).
+//  * Path weights: walks of path p = a→b start at rate
+//    f_p = π_a · T'(a,b) · weight_p / Σ weight, where π is the stationary
+//    distribution of T' (how often each destination is the start of a walk;
+//    lazy power iteration from uniform, so periodic and reducible chains are
+//    handled).
+//  * Occupancy of each fine state: waiting at d: μ = π_d·W; walking state
+//    (p, k): μ = f_p·e_{p,k}, with e_{p,k} = h_{p,k} / (1 - stay_{p,k}) the
+//    expected steps spent there (h = probability the walk passes node k, a
+//    forward recursion over the path). These are the stationary masses of
+//    the fine chain.
+//  * Lumping: P(i | j) = Σ_{fine x at j} μ_x q_x(i) / Σ_{fine x at j} μ_x, so
+//    P is column-stochastic and the occupation likelihood
+//    occ(j) = Σ_{x at j} μ_x / Σ μ is its stationary distribution
+//    (P · occ = occ). The dwell at a destination node is W steps of waiting
+//    plus the steps before the first path node is passed.
+//  * Nodes on no walked path and no destination: self-loop 1 and zero
+//    occupancy. No path leads into them, so their belief is zero forever: the
+//    person model says the person never goes there, and diffusing belief into
+//    such nodes would only send the robot to look where nobody walks.
+//
+// Observation (Eq. 33): p(not detected | person at i) = γ_i for i in the FOV
+// (the false-negative probability at i's distance from the robot, linear from
+// near at 0 m to far at range_m), 1 elsewhere; Bel(i) ← γ_i Bel(i), then
+// renormalise. (The dissertation text says "γ decreases with distance"; as a
+// Bayes factor it must grow with the false-negative rate, i.e. with distance.)
+#include "foresight/runtime/search/person_hmm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "foresight/runtime/core/edge_path.hpp"
+
+namespace foresight::search {
+namespace {
+
+constexpr double kStochasticTolerance = 1e-9;
+
+
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("PersonHmm: " + what); }
+
+bool finite_non_negative(double x) { return std::isfinite(x) && x >= 0.0; }
+
+// Stationary distribution of a row-stochastic matrix (row a: next destination
+// after a), by power iteration on the lazy chain (I + T)/2 — the same
+// stationary distributions, but aperiodic — started from uniform.
+std::vector<double> stationary_distribution(const std::vector<std::vector<double>>& t) {
+  const std::size_t d = t.size();
+  std::vector<double> pi(d, 1.0 / static_cast<double>(d));
+  std::vector<double> next(d);
+  for (int iteration = 0; iteration < 100000; ++iteration) {
+    for (std::size_t b = 0; b < d; ++b) next[b] = 0.5 * pi[b];
+    for (std::size_t a = 0; a < d; ++a) {
+      for (std::size_t b = 0; b < d; ++b) next[b] += 0.5 * pi[a] * t[a][b];
+    }
+    double sum = 0.0;
+    for (double x : next) sum += x;
+    double change = 0.0;
+    for (std::size_t b = 0; b < d; ++b) {
+      next[b] /= sum;
+      change += std::abs(next[b] - pi[b]);
+    }
+    pi.swap(next);
+    if (change < 1e-15) break;
+  }
+  return pi;
+}
+
+void normalise(Belief& belief) {
+  const double sum = belief.sum();
+  if (sum > 0.0) belief /= sum;
+}
+
+// One outcome of a walking step: the path position (index into the path's
+// node list) reached and its probability.
+struct StepOutcome {
+  std::size_t position;
+  double probability;
+};
+
+// Eq. (W) above for the k-th node of a path with cumulative arc lengths `arc`.
+std::vector<StepOutcome> walking_step(const std::vector<double>& arc, std::size_t k, double advance_m) {
+  const std::size_t last = arc.size() - 1;
+  const double x = arc[k] + advance_m;
+  if (x >= arc[last]) return {{last, 1.0}};
+  // First arc length > x is at index >= k+1 (arc[k] <= x) and <= last (x < arc[last]).
+  const std::size_t r = static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), x) - arc.begin()) - 1;
+  const double f = (x - arc[r]) / (arc[r + 1] - arc[r]);
+  std::vector<StepOutcome> out;
+  if (f < 1.0) out.push_back({r, 1.0 - f});
+  if (f > 0.0) out.push_back({r + 1, f});
+  return out;
+}
+
+}  // namespace
+
+PersonHmm::PersonHmm(TransitionMatrix transition, Belief occupation, std::vector<Point2> node_positions,
+                     const SensorParameters& sensor, double range_m)
+    : transition_(std::move(transition)),
+      occupation_(std::move(occupation)),
+      node_positions_(std::move(node_positions)),
+      sensor_(sensor),
+      range_m_(range_m) {}
+
+PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupation,
+                                     std::vector<Point2> node_positions, const SensorParameters& sensor,
+                                     double range_m) {
+  const Eigen::Index n = static_cast<Eigen::Index>(node_positions.size());
+  if (n == 0) fail("the graph has no nodes");
+  if (transition.rows() != n || transition.cols() != n) {
+    fail("transition matrix is " + std::to_string(transition.rows()) + " x " + std::to_string(transition.cols()) +
+         ", expected " + std::to_string(n) + " x " + std::to_string(n));
+  }
+  if (occupation.size() != n) {
+    fail("occupation likelihood has " + std::to_string(occupation.size()) + " entries, expected " +
+         std::to_string(n));
+  }
+  transition.prune(0.0);
+  transition.makeCompressed();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double sum = 0.0;
+    for (TransitionMatrix::InnerIterator it(transition, j); it; ++it) {
+      if (!finite_non_negative(it.value())) {
+        fail("transition probability p(" + std::to_string(it.row()) + " | " + std::to_string(j) +
+             ") is negative or not finite");
+      }
+      sum += it.value();
+    }
+    if (std::abs(sum - 1.0) > kStochasticTolerance) {
+      fail("column " + std::to_string(j) + " of the transition matrix sums to " + std::to_string(sum) +
+           ", not 1");
+    }
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!finite_non_negative(occupation[i])) fail("occupation likelihood of node " + std::to_string(i) + " is negative");
+  }
+  const double total = occupation.sum();
+  if (std::abs(total - 1.0) > kStochasticTolerance) {
+    fail("occupation likelihood sums to " + std::to_string(total) + ", not 1");
+  }
+  occupation /= total;
+  for (double p : {sensor.false_negative_near, sensor.false_negative_far}) {
+    if (!(p >= 0.0 && p <= 1.0)) fail("false-negative probability " + std::to_string(p) + " is outside [0, 1]");
+  }
+  if (!finite_non_negative(range_m)) fail("sensor range must be a non-negative number of metres");
+  return PersonHmm(std::move(transition), std::move(occupation), std::move(node_positions), sensor, range_m);
+}
+
+PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
+  const std::size_t n = map.nodes.size();
+  const std::size_t d = map.destinations.size();
+  if (n == 0) fail("the graph has no nodes");
+  if (d == 0) fail("the map has no destinations");
+  for (std::size_t a = 0; a < d; ++a) {
+    const NodeId node = map.destinations[a].node;
+    if (!node.valid() || node.index() >= n) fail("destination '" + map.destinations[a].name + "' has no graph node");
+  }
+  if (person.transition.size() != d) {
+    fail("destination transition matrix has " + std::to_string(person.transition.size()) + " rows for " +
+         std::to_string(d) + " destinations");
+  }
+
+  const double dt_s = step_seconds(map.parameters);
+  const HumanParameters& human = person.human;
+  const double speed_mps = 0.5 * (human.speed_min_mps + human.speed_max_mps);
+  const double advance_m = speed_mps * dt_s;
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) fail("the step duration node_spacing_m / robot.speed_mps is not positive");
+  if (!(std::isfinite(advance_m) && advance_m > 0.0)) fail("the person's mean speed is not positive");
+  const double wait_s = std::max(0.0, 0.5 * (human.wait_min_s + human.wait_max_s));
+  if (!std::isfinite(wait_s)) fail("the person's waiting time is not finite");
+  const double wait_steps = std::max(1.0, wait_s / dt_s);
+
+  // Validate the paths and sum their weights per destination pair.
+  std::vector<std::vector<double>> pair_weight(d, std::vector<double>(d, 0.0));
+  for (std::size_t p = 0; p < person.paths.size(); ++p) {
+    const TypicalPath& path = person.paths[p];
+    const std::string name = "typical path " + std::to_string(p);
+    if (path.from < 0 || path.to < 0 || static_cast<std::size_t>(path.from) >= d ||
+        static_cast<std::size_t>(path.to) >= d) {
+      fail(name + " names a destination that does not exist");
+    }
+    if (!finite_non_negative(path.weight)) fail(name + " has a negative weight");
+    if (path.nodes.empty()) fail(name + " has no graph nodes");
+    for (NodeId node : path.nodes) {
+      if (!node.valid() || node.index() >= n) fail(name + " visits a node that is not in the graph");
+    }
+    if (path.nodes.front() != map.destinations[path.from].node || path.nodes.back() != map.destinations[path.to].node) {
+      fail(name + " does not start and end at its destinations' nodes");
+    }
+    pair_weight[path.from][path.to] += path.weight;
+  }
+
+  // T': the destination transitions that some typical path realises.
+  std::vector<std::vector<double>> effective(d, std::vector<double>(d, 0.0));
+  for (std::size_t a = 0; a < d; ++a) {
+    if (person.transition[a].size() != d) fail("destination transition row " + std::to_string(a) + " has the wrong size");
+    double row = 0.0;
+    for (std::size_t b = 0; b < d; ++b) {
+      const double t = person.transition[a][b];
+      if (!finite_non_negative(t)) fail("destination transition probability is negative or not finite");
+      if (pair_weight[a][b] > 0.0) effective[a][b] = t;
+      row += effective[a][b];
+    }
+    if (row > 0.0) {
+      for (double& t : effective[a]) t /= row;
+    } else {
+      effective[a][a] = 1.0;  // no way out: the person stays at this destination
+    }
+  }
+  const std::vector<double> walks = stationary_distribution(effective);
+
+  // Fine-state occupancies μ and their transitions, lumped onto nodes.
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<double> mass(n, 0.0);
+  for (std::size_t a = 0; a < d; ++a) {
+    const std::size_t node = map.destinations[a].node.index();
+    const double waiting = walks[a] * wait_steps;
+    if (waiting <= 0.0) continue;
+    // Waiting, and the first step out of waiting, both stay at the node.
+    triplets.emplace_back(static_cast<int>(node), static_cast<int>(node), waiting);
+    mass[node] += waiting;
+  }
+  std::vector<double> arc;
+  std::vector<double> reach;
+  for (const TypicalPath& path : person.paths) {
+    if (path.weight <= 0.0) continue;
+    const double flow = walks[path.from] * effective[path.from][path.to] * path.weight / pair_weight[path.from][path.to];
+    if (flow <= 0.0) continue;
+    // A one-node path (two destinations on one node) is a zero-length walk.
+    std::vector<NodeId> nodes = path.nodes;
+    if (nodes.size() == 1) nodes.push_back(nodes.front());
+    arc.assign(nodes.size(), 0.0);
+    for (std::size_t k = 1; k < nodes.size(); ++k) {
+      arc[k] = arc[k - 1] + hop_length_m(map, nodes[k - 1], nodes[k]);
+    }
+    reach.assign(nodes.size(), 0.0);
+    reach[0] = 1.0;
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+      if (reach[k] <= 0.0) continue;
+      const std::vector<StepOutcome> outcomes = walking_step(arc, k, advance_m);
+      double stay = 0.0;
+      for (const StepOutcome& o : outcomes) {
+        if (o.position == k) stay = o.probability;
+      }
+      const double expected_steps = reach[k] / (1.0 - stay);  // stay < 1 since advance_m > 0
+      const double occupancy = flow * expected_steps;
+      const int from = static_cast<int>(nodes[k].index());
+      mass[nodes[k].index()] += occupancy;
+      for (const StepOutcome& o : outcomes) {
+        triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
+        if (o.position != k) reach[o.position] += expected_steps * o.probability;
+      }
+    }
+  }
+
+  // Divide each column by its mass; unoccupied nodes keep the person (never) there.
+  const int size = static_cast<int>(n);
+  TransitionMatrix lumped(size, size);
+  lumped.setFromTriplets(triplets.begin(), triplets.end());
+  std::vector<Eigen::Triplet<double>> normalised;
+  normalised.reserve(static_cast<std::size_t>(lumped.nonZeros()) + n);
+  double total_mass = 0.0;
+  for (int j = 0; j < size; ++j) {
+    double column = 0.0;
+    for (TransitionMatrix::InnerIterator it(lumped, j); it; ++it) column += it.value();
+    if (column > 0.0) {
+      for (TransitionMatrix::InnerIterator it(lumped, j); it; ++it) {
+        normalised.emplace_back(static_cast<int>(it.row()), j, it.value() / column);
+      }
+    } else {
+      normalised.emplace_back(j, j, 1.0);
+    }
+    total_mass += mass[static_cast<std::size_t>(j)];
+  }
+  TransitionMatrix transition(size, size);
+  transition.setFromTriplets(normalised.begin(), normalised.end());
+  transition.makeCompressed();
+
+  Belief occupation(size);
+  for (int j = 0; j < size; ++j) occupation[j] = mass[static_cast<std::size_t>(j)] / total_mass;
+
+  std::vector<Point2> positions;
+  positions.reserve(n);
+  for (const GraphNode& node : map.nodes) positions.push_back(node.position);
+  return from_transition(std::move(transition), std::move(occupation), std::move(positions), map.parameters.sensor,
+                         map.parameters.robot.range_m);
+}
+
+double PersonHmm::transition_probability(NodeId to, NodeId from) const {
+  if (!to.valid() || !from.valid() || to.index() >= node_count() || from.index() >= node_count()) {
+    fail("transition_probability: node id out of range");
+  }
+  return transition_.coeff(to.value, from.value);
+}
+
+void PersonHmm::check_size(const Belief& belief, const char* where) const {
+  if (static_cast<std::size_t>(belief.size()) != node_count()) {
+    fail(std::string(where) + ": belief has " + std::to_string(belief.size()) + " entries for " +
+         std::to_string(node_count()) + " nodes");
+  }
+}
+
+Belief PersonHmm::predict(const Belief& belief) const {
+  check_size(belief, "predict");
+  Belief next = transition_ * belief;  // sparse: O(nnz(P))
+  normalise(next);                     // only rounding to undo; columns sum to 1
+  return next;
+}
+
+std::vector<Belief> PersonHmm::predict_steps(const Belief& belief, int steps) const {
+  std::vector<Belief> out;
+  if (steps <= 0) return out;
+  out.reserve(static_cast<std::size_t>(steps));
+  out.push_back(predict(belief));
+  for (int t = 1; t < steps; ++t) out.push_back(predict(out.back()));
+  return out;
+}
+
+double PersonHmm::false_negative_at(NodeId node, Point2 robot_position) const {
+  if (!node.valid() || node.index() >= node_count()) fail("false_negative_at: node id out of range");
+  return false_negative_probability(sensor_, range_m_, distance_m(node_positions_[node.index()], robot_position));
+}
+
+NegativeObservationUpdate PersonHmm::observe_negative(const Belief& belief, const std::vector<NodeId>& observed_nodes,
+                                                      Point2 robot_position) const {
+  check_size(belief, "observe_negative");
+  NegativeObservationUpdate out;
+  Belief posterior = belief;
+  std::vector<char> done(node_count(), 0);
+  for (NodeId node : observed_nodes) {
+    if (!node.valid() || node.index() >= node_count()) fail("observe_negative: observed node id out of range");
+    if (done[node.index()]) continue;
+    done[node.index()] = 1;
+    posterior[node.value] *= false_negative_at(node, robot_position);
+  }
+  const double prior_mass = belief.sum();
+  const double remaining = posterior.sum();
+  if (!(remaining > std::numeric_limits<double>::min()) || !std::isfinite(remaining)) {
+    out.belief = belief;
+    out.miss_likelihood = 0.0;
+    out.degenerate = true;
+    return out;
+  }
+  out.miss_likelihood = prior_mass > 0.0 ? remaining / prior_mass : 1.0;
+  out.belief = std::move(posterior);
+  out.belief /= remaining;
+  return out;
+}
+
+}  // namespace foresight::search

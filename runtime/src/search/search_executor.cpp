@@ -1,0 +1,184 @@
+#include "search/search_executor.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/polyline.hpp"
+
+namespace foresight::search::detail {
+
+NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback) {
+  const std::size_t n = map.node_count();
+  const NodeId here = map.node_at(position.x_m, position.y_m);
+  const bool here_ok = here.valid() && here.index() < n;
+  const bool fallback_ok = fallback.valid() && fallback.index() < n;
+  if (here_ok) {
+    if (!fallback_ok || here == fallback) return here;
+    const bool have_table = map.robot_distance_m.size() == n * n;
+    if (!have_table || std::isfinite(map.robot_distance(fallback, here))) return here;
+  }
+  if (fallback_ok) return fallback;
+  NodeId nearest;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point2 q = map.nodes[k].position;
+    const double d = std::hypot(q.x_m - position.x_m, q.y_m - position.y_m);
+    if (d < best) {
+      best = d;
+      nearest = NodeId(static_cast<std::int32_t>(k));
+    }
+  }
+  return nearest;
+}
+
+void BeliefTracker::predict(const PersonHmm& hmm, std::int64_t steps) {
+  for (std::int64_t i = 0; i < steps; ++i) belief_ = hmm.predict(belief_);
+}
+
+void BeliefTracker::observe_negative(const PersonHmm& hmm, const std::vector<NodeId>& observed_nodes,
+                                     Point2 robot_position) {
+  if (observed_nodes.empty()) return;
+  // A degenerate update returns the prior itself, so the assignment is right either way.
+  belief_ = hmm.observe_negative(belief_, observed_nodes, robot_position).belief;
+}
+
+PlanSource::PlanSource(SelectorKind kind, double switch_to_greedy_after_s, const SelectorOptions& options)
+    : kind_(kind), switch_after_s_(switch_to_greedy_after_s), options_(options), selector_(make_selector(kind, options)) {}
+
+SearchPlan PlanSource::select(const CompiledMap& map, const PersonHmm& hmm, const Belief& belief, NodeId robot_node,
+                              double time_s) {
+  if (!switched_ && kind_ != SelectorKind::kGreedy && time_s >= switch_after_s_) {
+    switched_ = true;
+    selector_ = make_selector(SelectorKind::kGreedy, options_);
+  }
+  const SearchContext context{map, hmm, belief, robot_node, time_s};
+  return selector_->select(context);
+}
+
+PlanExecutor::PlanExecutor(SearchPlan plan, int rotation_steps)
+    : plan_(std::move(plan)), rotation_steps_(std::max(0, rotation_steps)) {
+  if (plan_.route.empty()) {
+    wait_left_ = 1;
+    return;
+  }
+  enter(0);
+}
+
+bool PlanExecutor::rotates_at(std::size_t route_index) const {
+  if (route_index >= plan_.route.size()) return false;
+  if (route_index + 1 == plan_.route.size() && plan_.rotate_at_goal) return true;
+  const NodeId node = plan_.route[route_index];
+  return std::find(plan_.rotate_at.begin(), plan_.rotate_at.end(), node) != plan_.rotate_at.end();
+}
+
+void PlanExecutor::enter(std::size_t route_index) {
+  reached_ = route_index;
+  rotation_left_ = rotates_at(route_index) ? rotation_steps_ : 0;
+  wait_left_ = 0;
+  if (plan_.route.size() == 1 && rotation_left_ == 0) wait_left_ = 1;
+}
+
+PlanExecutor::Action PlanExecutor::action() const {
+  if (rotation_left_ > 0) return Action::kRotate;
+  if (wait_left_ > 0) return Action::kWait;
+  if (reached_ + 1 < plan_.route.size()) return Action::kDrive;
+  return Action::kDone;
+}
+
+NodeId PlanExecutor::last_reached() const {
+  return plan_.route.empty() ? NodeId() : plan_.route[reached_];
+}
+
+std::size_t PlanExecutor::stop_index() const {
+  if (plan_.route.empty() || rotation_left_ > 0) return reached_;
+  for (std::size_t j = reached_ + 1; j < plan_.route.size(); ++j) {
+    if (rotates_at(j) && rotation_steps_ > 0) return j;
+  }
+  return plan_.route.size() - 1;
+}
+
+void PlanExecutor::arrive() {
+  assert(action() == Action::kDrive);
+  enter(reached_ + 1);
+}
+
+void PlanExecutor::spend_step() {
+  if (rotation_left_ > 0) {
+    --rotation_left_;
+  } else if (wait_left_ > 0) {
+    --wait_left_;
+  }
+}
+
+std::size_t drive_along(sim::RobotPose& pose, const std::vector<Point2>& waypoints, std::size_t stop,
+                        double distance_m, double* driven_m) {
+  std::size_t reached = 0;
+  double left = std::max(0.0, distance_m);
+  double driven = 0.0;
+  const std::size_t last = std::min(stop + 1, waypoints.size());
+  for (std::size_t i = 0; i < last; ++i) {
+    const double dx = waypoints[i].x_m - pose.x_m, dy = waypoints[i].y_m - pose.y_m;
+    const double d = std::hypot(dx, dy);
+    if (d > 0.0 && left > 0.0) pose.heading_rad = std::atan2(dy, dx);
+    if (d <= left + 1e-12) {
+      pose.x_m = waypoints[i].x_m;
+      pose.y_m = waypoints[i].y_m;
+      left = std::max(0.0, left - d);
+      driven += d;
+      ++reached;
+      continue;
+    }
+    pose.x_m += dx * (left / d);
+    pose.y_m += dy * (left / d);
+    driven += left;
+    break;
+  }
+  if (driven_m) *driven_m = driven;
+  return reached;
+}
+
+std::vector<Point2> route_positions(const CompiledMap& map, const SearchPlan& plan, std::size_t first,
+                                    std::size_t last) {
+  std::vector<Point2> out;
+  for (std::size_t i = first; i <= last && i < plan.route.size(); ++i) {
+    out.push_back(map.nodes[plan.route[i].index()].position);
+  }
+  return out;
+}
+
+RoutePath route_path(const CompiledMap& map, const SearchPlan& plan, std::size_t reached, std::size_t last,
+                     Point2 robot) {
+  RoutePath out;
+  out.points.push_back(robot);
+  if (reached >= last || last >= plan.route.size()) return out;
+  double arc = 0.0;
+  for (std::size_t i = reached; i < last; ++i) {
+    const NodeId a = plan.route[i], b = plan.route[i + 1];
+    const std::vector<Point2> edge = edge_polyline(map, robot_edge_between(map, a, b), a);
+    const std::vector<Point2> piece =
+        edge.empty() ? std::vector<Point2>{map.nodes[a.index()].position, map.nodes[b.index()].position} : edge;
+    const std::vector<double> cumulative = cumulative_lengths(piece);
+    // On the first edge the robot is somewhere along the path already.
+    const double from_m = i == reached ? nearest_arc_length(piece, cumulative, robot) : 0.0;
+    Point2 previous = out.points.back();
+    for (std::size_t k = 1; k < piece.size(); ++k) {
+      if (cumulative[k] <= from_m) continue;
+      arc += distance_m(previous, piece[k]);
+      out.points.push_back(piece[k]);
+      previous = piece[k];
+    }
+    if (out.points.size() == 1) {  // already at b
+      out.points.push_back(piece.back());
+      arc += distance_m(robot, piece.back());
+    }
+    out.node_arc_m.push_back(arc);
+  }
+  return out;
+}
+
+}  // namespace foresight::search::detail

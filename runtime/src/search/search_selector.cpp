@@ -1,0 +1,500 @@
+// Search-location selectors (dissertation 6.4, baselines of 6.5.2).
+//
+// Interpretations (the dissertation leaves these open)
+// ----------------------------------------------------
+// Clock. One step lasts dt = step_seconds(parameters) = node_spacing / speed,
+//   so the robot covers one node spacing per step. Driving d metres takes
+//   robot_steps_for(d) = ceil(d / node_spacing) steps (1 for any d > 0, 0 for
+//   d = 0; the ceil forgives 1e-4 of a step so that float distance tables that
+//   land a hair above a whole number of spacings do not cost an extra step;
+//   +inf gives INT_MAX). Along a route the robot reaches node m_i after
+//   robot_steps_for(length of m_0..m_i) steps (route_arrival_steps): it drives
+//   without stopping at nodes, so several short edges can share one step. A
+//   360° observation takes rotation_steps = ceil(rotate_s / dt) steps.
+//
+// limited (Eq. 34-35, Algorithm 2). Candidates are the nodes k != n_r with a
+//   finite robot distance; J_k = robot_steps_for(dist(n_r, k)) (a k at
+//   distance 0 from n_r through a zero-length edge gets J = 1). T = max J_k,
+//   Bel_{t+1..t+T} = hmm.predict_steps(belief, T), and
+//   l_k = Σ_{i∈O_k} Bel_{t+J_k}(i): R^J of Eq. 34 is the set of nodes whose
+//   shortest robot route takes exactly J steps. The robot's own node is not a
+//   candidate (Eq. 34 has 1 ≤ J, and Algorithm 2's loop starts at t = 1): the
+//   robot has just rotated there, or just arrived from a route whose FOV saw
+//   it. Only when no other node is reachable does the plan stay at n_r (and
+//   rotate). s = argmax l_k, ties (|Δ| ≤ 1e-12) by the smaller robot
+//   distance, then the smaller node id. The plan drives robot_route(n_r, s)
+//   and rotates at s.
+//
+// full (Eq. 36-39). Same candidates; for each k its own route
+//   m_0 = n_r, ..., m_L = k = robot_route(n_r, k) with arrival steps s_i and
+//   J = s_L. At intermediate step δ = 1 .. J-1 the robot is on the edge that
+//   leaves m_i, i = the last route node reached by step δ (s_i ≤ δ < s_{i+1}):
+//   it sees F = fov_set(edge m_i -> m_{i+1}, from m_i), the FOV cone from m_i
+//   along that edge (the compiled FOV sets are taken from the edge's start
+//   node; mid-edge positions of a long edge reuse it). If m_i was reached
+//   exactly at δ, 0 < i < L, and m_i is an intersection (a skeleton branch
+//   point, NodeKind::kJunction, with ≥ 3 distinct neighbours over
+//   robot-passable edges; the mesh of room nodes also has degree ≥ 3 but
+//   no intersection to look down), Eq. 39 replaces F by O_{m_i} when
+//   Σ_{O} Bel > c · Σ_{F} Bel (strict, both at the same time index) and m_i
+//   goes to plan.rotate_at. Nodes only passed mid-step are not considered
+//   for a rotation.
+//   Rotations delay the clock: the belief keeps evolving while the robot
+//   turns, so after a rotation at m_i every later step (and the goal) uses
+//   time index δ + (rotations so far) · rotation_steps; the rotation's own
+//   observation O_{m_i} counts once, at its arrival time index. The goal term
+//   uses Bel at J + all rotation delays. Eq. 36's average stays over the J-1
+//   intermediate steps (one Q per step).
+//   α (Eq. 37-38) is computed per path: (number of nodes observed for the
+//   first time across Q_1..Q_{J-1}) / (Σ |Q_δ|); the goal's O_k is not part of
+//   it. With J = 1 the second term is 0 and α = 1.
+//   s = argmax l_k with the same tie rule; plan = k's route and rotate_at.
+//
+// greedy (6.5.2 baseline, no prediction). Destinations (deduplicated by node)
+//   with a finite robot distance; pick the nearest one not yet visited in this
+//   cycle (ties by node id) and mark it visited when selected. When all are
+//   visited a new cycle starts: all unvisited again, except that the robot's
+//   own node stays visited if it is the destination just selected (it has just
+//   been observed). If that leaves nothing (a single destination) the robot
+//   stays and rotates again. A robot standing on an unvisited destination
+//   selects it at distance 0: plan {n_r}, i.e. rotate where it stands.
+//   No reachable destination at all: stay and rotate. score = 0.
+//
+// one-step (Goldhoorn et al. 2017, 6.5.2). m = argmax of the current belief
+//   (ties: smaller robot distance, then node id). If m is not robot-reachable
+//   (e.g. beyond a human-only passage) m = the most likely reachable node
+//   instead. The plan is the first edge of robot_route(n_r, m) (2 nodes), or
+//   {n_r} when the robot is at m; rotate_at_goal = false, since the robot
+//   re-estimates after every step. score = 0.
+//
+// Unreachable nodes (robot distance +inf) are never goals of any selector.
+// SearchContext::time_s is not used here: the switch to greedy after the time
+// limit (Table 4) belongs to the episode loop, which swaps the selector.
+//
+// Cost: limited is one pass over the nodes after T predictions; full also
+// reconstructs each candidate's route from the distance table and walks it,
+// summing the (small) FOV / O sets directly at each step. select() does not
+// keep every candidate's route: it rebuilds only the chosen one.
+#include "foresight/runtime/search/search_selector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "foresight/runtime/core/graph_route.hpp"
+
+namespace foresight::search {
+namespace {
+
+constexpr double kScoreTie = 1e-12;
+constexpr double kStepSlack = 1e-4;  // fraction of a step forgiven by the ceil
+
+// Predicted beliefs Bel_{t+τ} (τ ≥ 1), extended on demand (rotation delays
+// can reach past the initial horizon), with sums over O_k and over the
+// directed FOV sets. The sets are small (tens of nodes), so the sums are
+// recomputed on each use: cheaper than a memo table, and the same
+// additions in the same order.
+class BeliefHorizon {
+ public:
+  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, int initial_steps)
+      : map_(map), hmm_(hmm), now_(now), beliefs_(hmm.predict_steps(now, initial_steps)) {}
+
+  const Belief& at(int tau) {
+    while (static_cast<int>(beliefs_.size()) < tau) {
+      beliefs_.push_back(hmm_.predict(beliefs_.empty() ? now_ : beliefs_.back()));
+    }
+    return beliefs_[static_cast<std::size_t>(tau - 1)];
+  }
+
+  double sum_visible(NodeId k, int tau) { return sum(map_.visible_nodes[k.index()], at(tau)); }
+
+  double sum_fov(EdgeId e, bool from_u, int tau) { return sum(map_.fov_set(e, from_u), at(tau)); }
+
+ private:
+  static double sum(const std::vector<NodeId>& set, const Belief& bel) {
+    const double* p = bel.data();
+    double s = 0.0;
+    for (NodeId i : set) s += p[i.index()];
+    return s;
+  }
+
+  const CompiledMap& map_;
+  const PersonHmm& hmm_;
+  const Belief& now_;
+  std::vector<Belief> beliefs_;
+};
+
+// Buffers reused from one decision to the next.
+struct Scratch {
+  std::vector<NodeId> route;
+  std::vector<EdgeId> route_edges;
+  std::vector<int> arrive;
+  std::vector<std::uint32_t> seen_stamp;
+  std::uint32_t stamp = 0;
+  std::vector<char> intersection;
+};
+
+void check_context(const SearchContext& c) {
+  const std::size_t n = c.map.node_count();
+  if (!c.robot_node.valid() || c.robot_node.index() >= n) {
+    throw std::invalid_argument("search selector: robot node " + std::to_string(c.robot_node.value) +
+                                " is not a node of the map (" + std::to_string(n) + " nodes)");
+  }
+  if (static_cast<std::size_t>(c.belief.size()) != n || c.hmm.node_count() != n) {
+    throw std::invalid_argument("search selector: belief (" + std::to_string(c.belief.size()) + ") and HMM (" +
+                                std::to_string(c.hmm.node_count()) + ") must have one entry per map node (" +
+                                std::to_string(n) + ")");
+  }
+  if (c.map.robot_distance_m.size() != n * n || c.map.adjacency.size() != n || c.map.visible_nodes.size() != n ||
+      c.map.fov_nodes.size() != 2 * c.map.edges.size()) {
+    throw std::invalid_argument("search selector: the map lacks distance tables, adjacency or visibility sets");
+  }
+}
+
+// Junction nodes with >= 3 distinct neighbours over robot-passable edges.
+std::vector<char> intersection_flags(const CompiledMap& map) {
+  std::vector<char> flags(map.node_count(), 0);
+  std::vector<NodeId> seen;
+  for (std::size_t k = 0; k < map.node_count(); ++k) {
+    seen.clear();
+    for (const Neighbor& nb : map.adjacency[k]) {
+      if (!map.edges[nb.edge.index()].robot_passable) continue;
+      if (std::find(seen.begin(), seen.end(), nb.node) == seen.end()) seen.push_back(nb.node);
+    }
+    flags[k] = map.nodes[k].kind == NodeKind::kJunction && seen.size() >= 3 ? 1 : 0;
+  }
+  return flags;
+}
+
+// Strict "a is a better goal than b": higher score, then nearer, then smaller id.
+bool better(const CandidateScore& a, const CandidateScore& b) {
+  if (a.score > b.score + kScoreTie) return true;
+  if (b.score > a.score + kScoreTie) return false;
+  if (a.distance_m != b.distance_m) return a.distance_m < b.distance_m;
+  return a.node < b.node;
+}
+
+// The full version's terms of candidate `c`, driving scratch.route /
+// scratch.route_edges (already reconstructed).
+void score_full(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
+                Scratch& scratch, CandidateScore& c) {
+  const std::vector<NodeId>& route = scratch.route;
+  const std::vector<EdgeId>& edges = scratch.route_edges;
+  const std::size_t last = route.size() - 1;
+  std::vector<int>& arrive = scratch.arrive;
+  arrive.resize(route.size());
+  arrive[0] = 0;
+  double length_m = 0.0;
+  for (std::size_t i = 0; i < last; ++i) {
+    length_m += map.edges[edges[i].index()].length_m;
+    arrive[i + 1] = robot_steps_for(map, length_m);
+  }
+  const int J = std::max(1, arrive[last]);
+  c.drive_steps = J;
+  c.rotate_at.clear();
+
+  if (++scratch.stamp == 0) {  // wrapped
+    std::fill(scratch.seen_stamp.begin(), scratch.seen_stamp.end(), 0u);
+    scratch.stamp = 1;
+  }
+  const std::uint32_t stamp = scratch.stamp;
+  int shift = 0;
+  double observed_sum = 0.0;
+  long distinct = 0, total = 0;
+  std::size_t i = 0;  // last route node reached by step δ
+  for (int delta = 1; delta < J; ++delta) {
+    while (i + 1 < last && arrive[i + 1] <= delta) ++i;
+    const bool from_u = map.edges[edges[i].index()].u == route[i];
+    const int tau = delta + shift;
+    const std::vector<NodeId>* q_set = &map.fov_set(edges[i], from_u);
+    double q = horizon.sum_fov(edges[i], from_u, tau);
+    bool rotated = false;
+    if (i >= 1 && arrive[i] == delta && scratch.intersection[route[i].index()]) {
+      const double o = horizon.sum_visible(route[i], tau);
+      if (o > options.rotation_gain_c * q) {  // Eq. 39
+        q_set = &map.visible_nodes[route[i].index()];
+        q = o;
+        rotated = true;
+        c.rotate_at.push_back(route[i]);
+      }
+    }
+    observed_sum += q;
+    total += static_cast<long>(q_set->size());
+    for (NodeId n : *q_set) {  // Eq. 38: β_i = 1 the first time i is observed on this path
+      std::uint32_t& seen = scratch.seen_stamp[n.index()];
+      if (seen != stamp) {
+        seen = stamp;
+        ++distinct;
+      }
+    }
+    if (rotated) shift += rotate_steps;
+  }
+  c.alpha = total > 0 ? static_cast<double>(distinct) / static_cast<double>(total) : 1.0;
+  c.path_term = J > 1 ? c.alpha / static_cast<double>(J - 1) * observed_sum : 0.0;
+  c.arrival_step = J + shift;
+  c.goal_term = horizon.sum_visible(c.node, c.arrival_step);
+  c.score = c.goal_term + c.path_term;
+}
+
+// Scores every node into `out` (resized to the node count; its vectors'
+// capacity is reused).
+// keep_routes = false leaves CandidateScore::route empty (select() rebuilds
+// the chosen one: robot_route is deterministic, so it is the same route).
+void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOptions& options, Scratch& scratch,
+               std::vector<CandidateScore>& out, bool keep_routes = true) {
+  if (kind != SelectorKind::kLimited && kind != SelectorKind::kFull) {
+    throw std::invalid_argument(std::string("score_candidates: no l_k for selector '") + to_string(kind) + "'");
+  }
+  check_context(ctx);
+  const CompiledMap& map = ctx.map;
+  const std::size_t n = map.node_count();
+  out.resize(n);
+  int horizon_steps = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    CandidateScore& c = out[k];
+    c.node = NodeId(static_cast<std::int32_t>(k));
+    c.distance_m = map.robot_distance(ctx.robot_node, c.node);
+    c.candidate = c.node != ctx.robot_node && std::isfinite(c.distance_m);
+    c.drive_steps = c.arrival_step = 0;
+    c.goal_term = c.path_term = c.score = 0.0;
+    c.alpha = 1.0;
+    c.route.clear();
+    c.rotate_at.clear();
+    if (!c.candidate) continue;
+    c.drive_steps = std::max(1, robot_steps_for(map, c.distance_m));
+    horizon_steps = std::max(horizon_steps, c.drive_steps);
+  }
+  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, horizon_steps);
+
+  if (kind == SelectorKind::kLimited) {
+    for (CandidateScore& c : out) {
+      if (!c.candidate) continue;
+      c.arrival_step = c.drive_steps;
+      c.goal_term = horizon.sum_visible(c.node, c.arrival_step);
+      c.score = c.goal_term;
+    }
+    return;
+  }
+
+  scratch.intersection = intersection_flags(map);
+  scratch.seen_stamp.resize(n, 0u);
+  const int rotate_steps = rotation_steps(map);
+  for (CandidateScore& c : out) {
+    if (!c.candidate) continue;
+    if (!robot_route(map, ctx.robot_node, c.node, scratch.route, scratch.route_edges) || scratch.route.size() < 2) {
+      c.candidate = false;  // distance table inconsistent with the edges: not drivable
+      continue;
+    }
+    if (keep_routes) c.route.assign(scratch.route.begin(), scratch.route.end());
+    score_full(map, options, rotate_steps, horizon, scratch, c);
+  }
+}
+
+SearchPlan stay_plan(NodeId robot, bool rotate) {
+  SearchPlan plan;
+  plan.route = {robot};
+  plan.rotate_at_goal = rotate;
+  return plan;
+}
+
+class HmmSimulationSelector final : public SearchSelector {
+ public:
+  HmmSimulationSelector(SelectorKind kind, const SelectorOptions& options) : kind_(kind), options_(options) {}
+  SelectorKind kind() const override { return kind_; }
+
+  SearchPlan select(const SearchContext& ctx) override {
+    score_all(ctx, kind_, options_, scratch_, scores_, /*keep_routes=*/false);
+    for (;;) {
+      CandidateScore* best = nullptr;
+      for (CandidateScore& c : scores_) {
+        if (c.candidate && (!best || better(c, *best))) best = &c;
+      }
+      if (!best) return stay_plan(ctx.robot_node, true);
+      SearchPlan plan;
+      plan.route = robot_route(ctx.map, ctx.robot_node, best->node);
+      if (plan.route.size() < 2) {  // not drivable after all; take the next best
+        best->candidate = false;
+        continue;
+      }
+      plan.rotate_at = best->rotate_at;
+      plan.rotate_at_goal = true;
+      plan.score = best->score;
+      return plan;
+    }
+  }
+
+ private:
+  SelectorKind kind_;
+  SelectorOptions options_;
+  Scratch scratch_;                     // reused buffers (one selector per episode)
+  std::vector<CandidateScore> scores_;
+};
+
+class GreedySelector final : public SearchSelector {
+ public:
+  SelectorKind kind() const override { return SelectorKind::kGreedy; }
+
+  SearchPlan select(const SearchContext& ctx) override {
+    check_context(ctx);
+    const CompiledMap& map = ctx.map;
+    if (visited_.size() != map.node_count()) visited_.assign(map.node_count(), 0);
+    std::vector<NodeId> targets;  // reachable destination nodes, deduplicated
+    for (const Destination& d : map.destinations) {
+      if (!d.node.valid() || d.node.index() >= map.node_count()) continue;
+      if (!std::isfinite(map.robot_distance(ctx.robot_node, d.node))) continue;
+      if (std::find(targets.begin(), targets.end(), d.node) == targets.end()) targets.push_back(d.node);
+    }
+    if (targets.empty()) return stay_plan(ctx.robot_node, true);
+
+    auto nearest_unvisited = [&]() {
+      NodeId best;
+      for (NodeId t : targets) {
+        if (visited_[t.index()]) continue;
+        if (!best.valid()) {
+          best = t;
+          continue;
+        }
+        const float dt = map.robot_distance(ctx.robot_node, t), db = map.robot_distance(ctx.robot_node, best);
+        if (dt < db || (dt == db && t < best)) best = t;
+      }
+      return best;
+    };
+    NodeId goal = nearest_unvisited();
+    if (!goal.valid()) {  // every destination visited: start over
+      std::fill(visited_.begin(), visited_.end(), 0);
+      if (last_goal_ == ctx.robot_node) visited_[ctx.robot_node.index()] = 1;
+      goal = nearest_unvisited();
+      if (!goal.valid()) goal = ctx.robot_node;  // the only destination is here: look again
+    }
+    visited_[goal.index()] = 1;
+    last_goal_ = goal;
+
+    SearchPlan plan;
+    plan.route = robot_route(map, ctx.robot_node, goal);
+    if (plan.route.empty()) plan.route = {ctx.robot_node};  // table inconsistent; stay rather than fail
+    plan.rotate_at_goal = true;
+    return plan;
+  }
+
+ private:
+  std::vector<char> visited_;  // by node, this cycle
+  NodeId last_goal_;
+};
+
+class OneStepSelector final : public SearchSelector {
+ public:
+  SelectorKind kind() const override { return SelectorKind::kOneStep; }
+
+  SearchPlan select(const SearchContext& ctx) override {
+    check_context(ctx);
+    const CompiledMap& map = ctx.map;
+    // Most likely node overall, and most likely robot-reachable node.
+    NodeId best, best_reachable;
+    auto beats = [&](NodeId a, NodeId b) {
+      if (!b.valid()) return true;
+      const double pa = ctx.belief[static_cast<Eigen::Index>(a.index())];
+      const double pb = ctx.belief[static_cast<Eigen::Index>(b.index())];
+      if (pa != pb) return pa > pb;
+      const float da = map.robot_distance(ctx.robot_node, a), db = map.robot_distance(ctx.robot_node, b);
+      if (da != db) return da < db;
+      return a < b;
+    };
+    for (std::size_t k = 0; k < map.node_count(); ++k) {
+      const NodeId id(static_cast<std::int32_t>(k));
+      if (beats(id, best)) best = id;
+      if (std::isfinite(map.robot_distance(ctx.robot_node, id)) && beats(id, best_reachable)) best_reachable = id;
+    }
+    const NodeId target = std::isfinite(map.robot_distance(ctx.robot_node, best)) ? best : best_reachable;
+    std::vector<NodeId> route = robot_route(map, ctx.robot_node, target);
+    SearchPlan plan;
+    plan.rotate_at_goal = false;
+    if (route.size() >= 2) {
+      plan.route = {route[0], route[1]};
+    } else {
+      plan.route = {ctx.robot_node};
+    }
+    return plan;
+  }
+};
+
+}  // namespace
+
+const char* to_string(SelectorKind kind) {
+  switch (kind) {
+    case SelectorKind::kGreedy: return "greedy";
+    case SelectorKind::kOneStep: return "one-step";
+    case SelectorKind::kLimited: return "limited";
+    case SelectorKind::kFull: return "full";
+  }
+  return "unknown";
+}
+
+SelectorKind selector_from_string(std::string_view name) {
+  for (SelectorKind k : {SelectorKind::kGreedy, SelectorKind::kOneStep, SelectorKind::kLimited, SelectorKind::kFull}) {
+    if (name == to_string(k)) return k;
+  }
+  throw std::invalid_argument("unknown search method '" + std::string(name) +
+                              "' (expected greedy, one-step, limited or full)");
+}
+
+std::unique_ptr<SearchSelector> make_selector(SelectorKind kind, const SelectorOptions& options) {
+  switch (kind) {
+    case SelectorKind::kGreedy: return std::make_unique<GreedySelector>();
+    case SelectorKind::kOneStep: return std::make_unique<OneStepSelector>();
+    case SelectorKind::kLimited:
+    case SelectorKind::kFull: return std::make_unique<HmmSimulationSelector>(kind, options);
+  }
+  throw std::invalid_argument("make_selector: unknown selector kind");
+}
+
+int robot_steps_for(const CompiledMap& map, double distance_m) {
+  if (!(distance_m > 0.0)) return 0;
+  if (!std::isfinite(distance_m)) return std::numeric_limits<int>::max();
+  const double steps = std::ceil(distance_m / map.parameters.graph.node_spacing_m - kStepSlack);
+  return std::max(1, static_cast<int>(steps));
+}
+
+int rotation_steps(const CompiledMap& map) {
+  const double rotate_s = map.parameters.robot.rotate_s;
+  if (!(rotate_s > 0.0)) return 0;
+  return std::max(1, static_cast<int>(std::ceil(rotate_s / step_seconds(map.parameters) - kStepSlack)));
+}
+
+std::vector<int> route_arrival_steps(const CompiledMap& map, const std::vector<NodeId>& route) {
+  std::vector<int> steps;
+  steps.reserve(route.size());
+  double length_m = 0.0;
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    if (i > 0) {
+      const EdgeId e = robot_edge_between(map, route[i - 1], route[i]);
+      length_m += e.valid() ? map.edges[e.index()].length_m : std::numeric_limits<double>::infinity();
+    }
+    steps.push_back(robot_steps_for(map, length_m));
+  }
+  return steps;
+}
+
+double repetition_factor(const std::vector<std::vector<NodeId>>& observed_per_step) {
+  std::vector<NodeId> seen;
+  std::size_t total = 0;
+  for (const auto& q : observed_per_step) {
+    for (NodeId i : q) {
+      ++total;
+      if (std::find(seen.begin(), seen.end(), i) == seen.end()) seen.push_back(i);
+    }
+  }
+  return total == 0 ? 1.0 : static_cast<double>(seen.size()) / static_cast<double>(total);
+}
+
+std::vector<CandidateScore> score_candidates(const SearchContext& context, SelectorKind kind,
+                                             const SelectorOptions& options) {
+  Scratch scratch;
+  std::vector<CandidateScore> out;
+  score_all(context, kind, options, scratch, out);
+  return out;
+}
+
+}  // namespace foresight::search

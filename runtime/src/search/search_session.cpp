@@ -1,0 +1,220 @@
+// The robot-side search API. The step logic is the episode loop's
+// (search_episode.cpp) with the simulator replaced by the robot's reports;
+// both use the pieces in search_executor.hpp.
+#include "foresight/runtime/search/search_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/polyline.hpp"
+#include "search/search_executor.hpp"
+
+namespace foresight::search {
+namespace {
+
+using detail::PlanExecutor;
+
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("SearchSession: " + what); }
+
+double distance(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+double distance_to_polyline(Point2 p, const std::vector<Point2>& points) {
+  const double s = nearest_arc_length(points, cumulative_lengths(points), p);
+  return distance(p, point_at(points, cumulative_lengths(points), s));
+}
+
+// Marks the route nodes the robot at `p` has reached: the next node when
+// within `tolerance_m`, and every node before the route edge (up to the
+// next stop, measured along the edges' paths) nearest to the robot when
+// that edge is within `corridor_m`. Stops where a rotation becomes due.
+void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, double tolerance_m,
+                   double corridor_m) {
+  const std::vector<NodeId>& route = executor.plan().route;
+  auto at = [&](std::size_t i) { return map.nodes[route[i].index()].position; };
+  while (executor.action() == PlanExecutor::Action::kDrive) {
+    const std::size_t r = executor.reached_index();
+    const std::size_t stop = executor.stop_index();
+    std::size_t nearest = r;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = r; j < stop; ++j) {
+      const double d = distance_to_polyline(p, node_route_polyline(map, {route[j], route[j + 1]}, /*robot=*/true));
+      if (d < best - 1e-12) {
+        best = d;
+        nearest = j;
+      }
+    }
+    if ((nearest > r && best <= corridor_m) || distance(p, at(r + 1)) <= tolerance_m) {
+      executor.arrive();
+      continue;
+    }
+    break;
+  }
+}
+
+}  // namespace
+
+struct SearchSession::State {
+  State(const CompiledMap& m, PersonHmm h, SelectorKind k, const SessionOptions& o)
+      : map(&m),
+        hmm(std::move(h)),
+        kind(k),
+        options(o),
+        dt_s(foresight::step_seconds(m.parameters)),
+        rotation_steps(search::rotation_steps(m)),
+        tracker(hmm),
+        source(k, o.switch_to_greedy_after_s, o.selector) {}
+
+  const CompiledMap* map;
+  PersonHmm hmm;
+  SelectorKind kind;
+  SessionOptions options;
+  double dt_s;
+  int rotation_steps;
+  detail::BeliefTracker tracker;
+  detail::PlanSource source;
+  PlanExecutor executor;
+  bool have_plan = false;
+  bool started = false;
+  bool finished = false;
+  std::int64_t step = 0;
+  double last_elapsed_s = 0.0;
+  SearchDecision last;
+
+  NodeId last_reached() const { return have_plan ? executor.last_reached() : NodeId(); }
+
+  SearchDecision decision(Point2 robot, bool new_plan) const {
+    SearchDecision d;
+    d.new_plan = new_plan;
+    d.switched_to_greedy = source.switched_to_greedy();
+    d.robot_node = detail::robot_node_at(*map, robot, last_reached());
+    d.step = step;
+    d.goal = have_plan ? executor.goal() : NodeId();
+    d.goal_position = d.goal.valid() ? map->nodes[d.goal.index()].position : robot;
+    if (!have_plan) return d;
+    const PlanExecutor::Action action = executor.action();
+    d.rotate = action == PlanExecutor::Action::kRotate;
+    const std::size_t next = executor.reached_index() + 1;
+    const std::vector<NodeId>& route = executor.plan().route;
+    if (next < route.size()) {
+      d.route.assign(route.begin() + static_cast<std::ptrdiff_t>(next), route.end());
+      d.waypoints = detail::route_positions(*map, executor.plan(), next, route.size() - 1);
+    }
+    if (action == PlanExecutor::Action::kDrive) {
+      d.stop = executor.stop_index() - next;
+      d.path = detail::route_path(*map, executor.plan(), executor.reached_index(), executor.stop_index(), robot).points;
+    }
+    return d;
+  }
+};
+
+SearchSession::SearchSession(std::unique_ptr<State> state) : state_(std::move(state)) {}
+SearchSession::SearchSession(SearchSession&&) noexcept = default;
+SearchSession& SearchSession::operator=(SearchSession&&) noexcept = default;
+SearchSession::~SearchSession() = default;
+
+SearchSession SearchSession::create(const CompiledMap& map, SelectorKind kind, const SessionOptions& options) {
+  const std::size_t n = map.node_count();
+  if (n == 0) fail("the map has no graph nodes");
+  if (map.adjacency.size() != n) fail("the map has no adjacency lists (load it with load_artifact)");
+  if (map.robot_distance_m.size() != n * n) fail("the map has no robot distance table");
+  const double dt = foresight::step_seconds(map.parameters);
+  if (!(dt > 0.0) || !std::isfinite(dt)) fail("the step time node_spacing_m / speed_mps is not positive");
+  if (!(options.arrival_tolerance_m > 0.0) || !std::isfinite(options.arrival_tolerance_m)) {
+    fail("arrival_tolerance_m must be positive and finite");
+  }
+  if (std::isnan(options.switch_to_greedy_after_s)) fail("switch_to_greedy_after_s is NaN");
+  PersonHmm hmm = [&] {
+    try {
+      return PersonHmm::build(map, map.person);
+    } catch (const std::invalid_argument& e) {
+      fail(std::string("the person model does not fit the map: ") + e.what());
+    }
+  }();
+  return SearchSession(std::make_unique<State>(map, std::move(hmm), kind, options));
+}
+
+SearchDecision SearchSession::update(const RobotObservation& observation) {
+  State& s = *state_;
+  if (s.finished) return s.last;
+  const RobotPose& pose = observation.pose;
+  if (!std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.heading_rad)) {
+    fail("update: the robot pose is not finite");
+  }
+  if (!std::isfinite(observation.elapsed_s) || observation.elapsed_s < 0.0) {
+    fail("update: elapsed_s must be finite and >= 0");
+  }
+  if (s.started && observation.elapsed_s < s.last_elapsed_s - 1e-9) fail("update: elapsed_s went backwards");
+
+  const auto now_step = static_cast<std::int64_t>(std::llround(observation.elapsed_s / s.dt_s));
+  const std::int64_t steps = std::max<std::int64_t>(0, now_step - s.step);
+  s.step = std::max(s.step, now_step);
+  s.started = true;
+  s.last_elapsed_s = observation.elapsed_s;
+  const Point2 robot = pose.position();
+
+  if (observation.person_detected) {
+    s.finished = true;
+    s.last = s.decision(robot, false);
+    s.last.finished = true;
+    s.last.rotate = false;
+    s.last.person_position = observation.person_position;
+    return s.last;
+  }
+
+  // The belief: Eq. 32 once per step that passed, Eq. 33 over the nodes in view.
+  s.tracker.predict(s.hmm, steps);
+  const sim::ViewMode mode = observation.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
+  if (observation.observed_nodes) {
+    s.tracker.observe_negative(s.hmm, *observation.observed_nodes, robot);
+  } else {
+    s.tracker.observe_negative(s.hmm, sim::nodes_in_view(pose, {}, *s.map, mode), robot);
+  }
+
+  // The plan: rotation and waiting steps done, route nodes reached.
+  const double corridor_m = std::max(s.options.arrival_tolerance_m, s.map->parameters.graph.node_spacing_m);
+  if (s.have_plan) {
+    for (std::int64_t i = 0; i < steps; ++i) {
+      const PlanExecutor::Action action = s.executor.action();
+      const bool spent = action == PlanExecutor::Action::kWait ||
+                         (action == PlanExecutor::Action::kRotate && observation.rotating);
+      if (!spent) break;
+      s.executor.spend_step();
+    }
+    advance_route(s.executor, *s.map, robot, s.options.arrival_tolerance_m, corridor_m);
+  }
+  bool new_plan = false;
+  if (!s.have_plan || s.executor.done()) {
+    const NodeId from = detail::robot_node_at(*s.map, robot, s.last_reached());
+    const double time_s = static_cast<double>(s.step) * s.dt_s;
+    s.executor = PlanExecutor(s.source.select(*s.map, s.hmm, s.tracker.belief(), from, time_s), s.rotation_steps);
+    s.have_plan = true;
+    new_plan = true;
+    advance_route(s.executor, *s.map, robot, s.options.arrival_tolerance_m, corridor_m);
+  }
+  s.last = s.decision(robot, new_plan);
+  return s.last;
+}
+
+const Belief& SearchSession::belief() const { return state_->tracker.belief(); }
+const SearchDecision& SearchSession::last_decision() const { return state_->last; }
+const CompiledMap& SearchSession::map() const { return *state_->map; }
+const PersonHmm& SearchSession::hmm() const { return state_->hmm; }
+SelectorKind SearchSession::kind() const { return state_->kind; }
+double SearchSession::step_seconds() const { return state_->dt_s; }
+int SearchSession::rotation_steps() const { return state_->rotation_steps; }
+bool SearchSession::finished() const { return state_->finished; }
+
+RobotPose drive_toward(const RobotPose& pose, const SearchDecision& decision, double distance_m) {
+  RobotPose out = pose;
+  if (decision.finished || decision.rotate || decision.path.size() < 2) return out;
+  const std::vector<Point2> ahead(decision.path.begin() + 1, decision.path.end());
+  detail::drive_along(out, ahead, ahead.size() - 1, distance_m);
+  return out;
+}
+
+}  // namespace foresight::search

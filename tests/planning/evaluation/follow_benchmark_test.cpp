@@ -1,0 +1,78 @@
+#include "foresight/planning/evaluation/follow_benchmark.hpp"
+
+#include <gtest/gtest.h>
+
+#include "foresight/planning/learning/follow_training.hpp"
+#include "foresight/planning/learning/follow_trajectories.hpp"
+#include "runtime/search/search_test_map.hpp"
+
+namespace foresight {
+namespace {
+
+// Trajectories from a (destination 0) to b and c on the loop map.
+std::vector<follow::PersonTrajectory> trajectories_from_a(const CompiledMap& m) {
+  FollowTrajectoryOptions o;
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 0 && m.person.paths[i].to != 3) o.routes.push_back(static_cast<std::int32_t>(i));
+  o.per_route = 10;
+  o.seed = 2;
+  return generate_follow_trajectories(m, o);
+}
+
+FollowTrainingOptions quick(int episodes, int threads) {
+  FollowTrainingOptions o;
+  o.sarsa.max_episodes = episodes;
+  o.sarsa.seed = 9;
+  o.simulation.filter.particle_count = 100;
+  o.threads = threads;
+  return o;
+}
+
+TEST(FollowBenchmark, PairedRunsAreIdenticalAtAnyThreadCount) {
+  const CompiledMap m = test::loop_map();
+  const std::vector<follow::PersonTrajectory> all = trajectories_from_a(m);
+  NullProgress quiet;
+  const FollowTrainingResult trained = train_follow_policies(m, all, quick(200, 1), quiet);
+  FollowBenchmarkOptions o;
+  o.runs = 24;
+  o.seed = 5;
+  o.simulation.filter.particle_count = 100;
+  const std::vector<follow::PersonTrajectory> test = follow::select_split(all, follow::TrajectorySplit::kTest);
+  o.threads = 1;
+  const FollowBenchmarkResult a = run_follow_benchmark(m, test, &trained.file, o, quiet);
+  o.threads = 2;
+  const FollowBenchmarkResult b = run_follow_benchmark(m, test, &trained.file, o, quiet);
+  ASSERT_EQ(a.methods.size(), 4u);
+  for (std::size_t i = 0; i < a.methods.size(); ++i)
+    for (std::size_t k = 0; k < a.methods[i].runs.size(); ++k) {
+      EXPECT_EQ(a.methods[i].runs[k].robot_path_m, b.methods[i].runs[k].robot_path_m);
+      EXPECT_EQ(a.methods[i].runs[k].met, b.methods[i].runs[k].met);
+    }
+  const std::vector<FollowMethodSummary> s = summarize_follow_benchmark(a);
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_EQ(s[1].method, follow::FollowMethod::kDirect);
+  EXPECT_FALSE(s[1].path_reduction_vs_direct_pct.has_value());
+  for (const FollowMethodSummary& m_s : s) {
+    EXPECT_GE(m_s.failed_runs_pct, 0.0);
+    EXPECT_LE(m_s.failed_runs_pct, 100.0);
+  }
+}
+
+TEST(FollowBenchmark, RejectsMissingTablesAndBadOptions) {
+  const CompiledMap m = test::loop_map();
+  const std::vector<follow::PersonTrajectory> test = follow::select_split(trajectories_from_a(m), follow::TrajectorySplit::kTest);
+  NullProgress quiet;
+  FollowBenchmarkOptions o;
+  o.runs = 2;
+  EXPECT_THROW(run_follow_benchmark(m, test, nullptr, o, quiet), std::invalid_argument);  // learned without tables
+  o.methods = {follow::FollowMethod::kDirect, follow::FollowMethod::kDirect};
+  EXPECT_THROW(run_follow_benchmark(m, test, nullptr, o, quiet), std::invalid_argument);
+  o.methods = {follow::FollowMethod::kDirect};
+  o.runs = 0;
+  EXPECT_THROW(run_follow_benchmark(m, test, nullptr, o, quiet), std::invalid_argument);
+  o.runs = 2;
+  EXPECT_THROW(run_follow_benchmark(m, {}, nullptr, o, quiet), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foresight

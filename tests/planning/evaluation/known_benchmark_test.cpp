@@ -1,0 +1,128 @@
+// Chapter-4 learning and evaluation: the learned policy on a corridor with
+// one destination reaches it; Eq. 29's reward; the predictor's priors; and
+// the paired evaluation is the same at any thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "foresight/planning/evaluation/known_benchmark.hpp"
+#include "foresight/planning/learning/known_learning.hpp"
+
+#include "runtime/known/known_test_maps.hpp"
+
+namespace foresight {
+namespace {
+
+// An 8 x 2 cell corridor (4.8 x 1.2 m): the person walks from the left end to the right end.
+KnownEnvironmentSpec corridor() {
+  KnownEnvironmentSpec s;
+  s.name = "corridor";
+  s.map = test::free_room(4.8, 1.2);
+  s.locations = {{"start", {0.3, 0.3}}, {"end", {4.5, 0.9}}};
+  s.fixed_start = "start";
+  return s;
+}
+
+KnownTrajectory straight(const KnownWorld& w, double speed_mps) {
+  KnownTrajectory t;
+  t.from = 0;
+  t.to = 1;
+  t.speed_mps = speed_mps;
+  const Point2 a = w.spec.locations[0].position, b = w.spec.locations[1].position;
+  const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  const int n = static_cast<int>(std::ceil(l / 0.25));
+  for (int k = 0; k <= n; ++k) {
+    const double f = std::min(1.0, k * 0.25 / l);
+    t.points.push_back({a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m)});
+  }
+  return t;
+}
+
+TEST(KnownLearning, PolicyOnACorridorWithOneDestinationReachesIt) {
+  const KnownWorld w = build_known_world(corridor());
+  const std::vector<KnownTrajectory> training{straight(w, 0.9), straight(w, 1.0), straight(w, 1.1)};
+  const KnownPredictor predictor = train_known_predictor(w, training, {});
+  EXPECT_DOUBLE_EQ(predictor.priors[0][1], 1.0);
+  KnownLearningOptions options;
+  options.sarsa.max_episodes = 3000;
+  options.sarsa.epsilon_schedule = {{0, 0.4}, {1500, 0.2}};
+  NullProgress silent;
+  const std::vector<KnownTable> tables = train_known_tables(w, predictor, training, options, 5, 1, silent);
+  ASSERT_EQ(tables.size(), 1u);
+  // The learner succeeds in (nearly) every late episode.
+  int late_success = 0;
+  for (std::size_t i = tables[0].result.curve.size() - 200; i < tables[0].result.curve.size(); ++i) {
+    late_success += tables[0].result.curve[i].terminal;
+  }
+  EXPECT_GE(late_success, 190);
+  // Executed greedily from every start cell near the person, the policy meets
+  // the person at the end of the corridor.
+  const KnownPolicies policies = KnownPolicies::make(w, tables);
+  const PersonTimeline person = make_person_timeline(w, predictor, straight(w, 1.0), 30);
+  KnownBenchOptions bench;
+  bench.execution_epsilon = 0.0;
+  for (const int start : {w.robot_grid.index({0, 0}), w.robot_grid.index({1, 0}), w.robot_grid.index({0, 1})}) {
+    const KnownRunTrace r = run_known_method(policies, person, KnownMethod::kLearned, start, sim::Rng(1), bench);
+    ASSERT_TRUE(r.outcome.completed) << "start cell " << start;
+    const Point2 end = w.robot_grid.centre(r.robot_cells.back());
+    EXPECT_LT(std::hypot(end.x_m - 4.5, end.y_m - 0.9), 1.2);
+    EXPECT_LE(r.outcome.steps, person.arrival_step + 3);
+  }
+}
+
+TEST(KnownLearning, RewardIsEquation29) {
+  const KnownWorld w = build_known_world(corridor());
+  const std::vector<KnownTrajectory> training{straight(w, 1.0)};
+  const KnownPredictor predictor = train_known_predictor(w, training, {});
+  const PersonTimeline person = make_person_timeline(w, predictor, training[0], 5);
+  const int t = 2;
+  const int robot = w.robot_grid.index({0, 0});
+  const int predicted = w.robot_proxy(person.predicted_cell[static_cast<std::size_t>(t)]);
+  const double expected =
+      -w.robot_distances.at(robot, predicted) + (person.travelled_m[static_cast<std::size_t>(t)] - 0.6);
+  EXPECT_DOUBLE_EQ(known_step_reward(w, person, t, robot, 0.6), expected);
+  // The prediction three steps ahead is ahead of the person.
+  EXPECT_GT(w.robot_grid.cell(person.predicted_cell[0]).x, w.robot_grid.cell(person.cell[0]).x);
+  KnownTaskOptions task;
+  EXPECT_FALSE(known_episode_done(w, person, person.arrival_step - 1, w.robot_grid.index({7, 1}), task));
+  EXPECT_TRUE(known_episode_done(w, person, person.arrival_step, w.robot_grid.index({7, 1}), task));
+  EXPECT_FALSE(known_episode_done(w, person, person.arrival_step, w.robot_grid.index({5, 1}), task));  // 1.2 m: not closer
+}
+
+TEST(KnownBenchmark, SameSeedSameResultAtAnyThreadCount) {
+  const KnownWorld w = build_known_world(corridor());
+  const std::vector<KnownTrajectory> training{straight(w, 0.9), straight(w, 1.1)};
+  const KnownPredictor predictor = train_known_predictor(w, training, {});
+  KnownLearningOptions options;
+  options.sarsa.max_episodes = 300;
+  NullProgress silent;
+  const std::vector<KnownTable> one = train_known_tables(w, predictor, training, options, 9, 1, silent);
+  const std::vector<KnownTable> two = train_known_tables(w, predictor, training, options, 9, 2, silent);
+  EXPECT_TRUE(one[0].result.q == two[0].result.q);
+  const KnownPolicies policies = KnownPolicies::make(w, one);
+  const std::vector<PersonTimeline> set{make_person_timeline(w, predictor, straight(w, 1.0), 26),
+                                        make_person_timeline(w, predictor, straight(w, 0.9), 26)};
+  KnownBenchOptions bench;
+  bench.runs_per_trajectory = 40;
+  bench.seed = 3;
+  bench.threads = 1;
+  const KnownSetResult a = run_known_set(policies, set, "basic", 0, bench, silent);
+  bench.threads = 2;
+  const KnownSetResult b = run_known_set(policies, set, "basic", 0, bench, silent);
+  ASSERT_EQ(a.outcomes.size(), b.outcomes.size());
+  for (std::size_t i = 0; i < a.outcomes.size(); ++i) {
+    EXPECT_EQ(a.outcomes[i].completed, b.outcomes[i].completed);
+    EXPECT_EQ(a.outcomes[i].steps, b.outcomes[i].steps);
+    EXPECT_EQ(a.outcomes[i].distance_m, b.outcomes[i].distance_m);
+  }
+  EXPECT_EQ(a.learned.distance_gain_pct, b.learned.distance_gain_pct);
+  EXPECT_EQ(a.runs, 80);
+  // Wait-and-observe never moves before the person's arrival, so it is never faster than the person.
+  for (int i = 0; i < a.runs; ++i) {
+    const KnownRunOutcome& wait = a.outcomes[static_cast<std::size_t>(i) * kKnownMethodCount + 3];
+    EXPECT_GE(wait.steps, set[static_cast<std::size_t>(i / 40)].arrival_step);
+  }
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,92 @@
+#include "foresight/planning/learning/follow_training.hpp"
+
+#include <gtest/gtest.h>
+
+#include "foresight/planning/learning/follow_trajectories.hpp"
+#include "runtime/search/search_test_map.hpp"
+
+namespace foresight {
+namespace {
+
+// Trajectories from a (destination 0) to b and c on the loop map.
+std::vector<follow::PersonTrajectory> trajectories_from_a(const CompiledMap& m) {
+  FollowTrajectoryOptions o;
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 0 && m.person.paths[i].to != 3) o.routes.push_back(static_cast<std::int32_t>(i));
+  o.per_route = 10;
+  o.seed = 2;
+  return generate_follow_trajectories(m, o);
+}
+
+FollowTrainingOptions quick(int episodes, int threads) {
+  FollowTrainingOptions o;
+  o.sarsa.max_episodes = episodes;
+  o.sarsa.seed = 9;
+  o.simulation.filter.particle_count = 100;
+  o.threads = threads;
+  return o;
+}
+
+TEST(FollowTraining, LearnsToMeetThePersonAtTheirDestination) {
+  const CompiledMap m = test::loop_map();
+  const std::vector<follow::PersonTrajectory> all = trajectories_from_a(m);
+  NullProgress quiet;
+  const FollowTrainingResult r = train_follow_policies(m, all, quick(1500, 1), quiet);
+  ASSERT_EQ(r.tables.size(), 1u);
+  EXPECT_EQ(r.tables[0].start_destination, "a");
+  EXPECT_EQ(r.file.manifest.at("graph_fingerprint"), follow::follow_graph_fingerprint(m));
+  // The return grows: the last 10 % of the episodes beat the first 10 %.
+  const auto& curve = r.tables[0].learning.curve;
+  double first = 0.0, last = 0.0;
+  for (std::size_t k = 0; k < 150; ++k) {
+    first += curve[k].total_reward;
+    last += curve[curve.size() - 1 - k].total_reward;
+  }
+  EXPECT_GT(last, first);
+  // The greedy policy meets the person on training trajectories, which the
+  // untrained table (all zero: always wait) never does.
+  const follow::FollowActionSpace space(m);
+  const follow::LearnedFollowPolicy policy(space, r.file.tables[0].table);
+  const QTable untrained(space.action_counts(), 0.0);
+  const follow::LearnedFollowPolicy waiting(space, untrained);
+  follow::FollowSimulationOptions sim;
+  sim.filter.particle_count = 100;
+  int met = 0, met_untrained = 0;
+  for (const follow::PersonTrajectory& t : follow::select_split(all, follow::TrajectorySplit::kTrain)) {
+    met += follow::run_follow_episode(m, space, t, policy, 3, sim).met ? 1 : 0;
+    met_untrained += follow::run_follow_episode(m, space, t, waiting, 3, sim).met ? 1 : 0;
+  }
+  EXPECT_EQ(met_untrained, 0);
+  EXPECT_GT(met, 0);
+}
+
+TEST(FollowTraining, TablesDoNotDependOnTheThreadCount) {
+  const CompiledMap m = test::loop_map();
+  std::vector<follow::PersonTrajectory> all = trajectories_from_a(m);
+  // A second start destination (c) so two tables train in parallel.
+  FollowTrajectoryOptions o;
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 2) o.routes.push_back(static_cast<std::int32_t>(i));
+  o.per_route = 3;
+  for (follow::PersonTrajectory& t : generate_follow_trajectories(m, o)) all.push_back(std::move(t));
+  NullProgress quiet;
+  const FollowTrainingResult one = train_follow_policies(m, all, quick(200, 1), quiet);
+  const FollowTrainingResult two = train_follow_policies(m, all, quick(200, 2), quiet);
+  ASSERT_EQ(one.file.tables.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(one.file.tables[i].table == two.file.tables[i].table);
+}
+
+TEST(FollowTraining, RejectsNoTrainingDataAndBadOptions) {
+  const CompiledMap m = test::loop_map();
+  std::vector<follow::PersonTrajectory> test_only = follow::select_split(trajectories_from_a(m), follow::TrajectorySplit::kTest);
+  NullProgress quiet;
+  EXPECT_THROW(train_follow_policies(m, test_only, quick(10, 1), quiet), std::invalid_argument);
+  FollowTrainingOptions bad = quick(10, 1);
+  bad.r_max = -1.0;
+  EXPECT_THROW(train_follow_policies(m, trajectories_from_a(m), bad, quiet), std::invalid_argument);
+  bad = quick(10, 0);
+  EXPECT_THROW(train_follow_policies(m, trajectories_from_a(m), bad, quiet), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,221 @@
+#include "foresight/runtime/follow/follow_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include "foresight/runtime/follow/follow_policy.hpp"
+#include "foresight/runtime/follow/follow_simulation.hpp"
+#include "foresight/runtime/search/search_selector.hpp"
+#include "runtime/follow/follow_test_support.hpp"
+
+namespace foresight {
+namespace {
+
+QTableFile tables_for(const CompiledMap& m, const std::string& name, double value) {
+  const follow::FollowActionSpace space(m);
+  QTableFile file;
+  file.manifest["graph_fingerprint"] = follow::follow_graph_fingerprint(m);
+  file.tables.push_back({name, QTable(space.action_counts(), value)});
+  return file;
+}
+
+follow::FollowObservation seen_at(Point2 robot, double elapsed_s, std::optional<Point2> person, bool rotating = false) {
+  follow::FollowObservation o;
+  o.pose = {robot.x_m, robot.y_m, 0.0};
+  o.elapsed_s = elapsed_s;
+  o.person = person;
+  o.rotating = rotating;
+  return o;
+}
+
+TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  QTableFile file = tables_for(m, "a", 0.0);
+  // Prefer moving to the first neighbour everywhere.
+  QTable& q = file.tables[0].table;
+  for (int s = 0; s < q.state_count(); ++s)
+    if (q.action_count(s) > follow::FollowActionSpace::kFirstMoveIndex) q.set_value(s, follow::FollowActionSpace::kFirstMoveIndex, 1.0);
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 100;
+  follow::FollowSession session = follow::FollowSession::create(m, file, options);
+  EXPECT_THROW(session.update(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
+  EXPECT_THROW(session.start("b"), std::invalid_argument);  // no table for b
+  session.start("a");
+  const follow::FollowDecision d = session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5}));
+  EXPECT_EQ(d.kind, follow::FollowActionKind::kMove);
+  EXPECT_EQ(d.robot_node, NodeId(0));
+  EXPECT_EQ(d.goal_node, space.moves(NodeId(0)).front().node);
+  EXPECT_DOUBLE_EQ(d.goal_position.x_m, m.nodes[d.goal_node.index()].position.x_m);
+  ASSERT_GE(d.path.size(), 2u) << "the edge's path to the goal";
+  EXPECT_DOUBLE_EQ(d.path.back().x_m, d.goal_position.x_m);
+  EXPECT_TRUE(d.person_visible);
+  EXPECT_TRUE(d.prediction.node.valid());
+  EXPECT_EQ(&session.map(), &m) << "the session shares the map";
+}
+
+// The search bookkeeping the heuristic step reads: a destination the robot
+// has stood on out of view is searched (the next one to search is another),
+// and a detection starts the search afresh.
+TEST(FollowSession, DestinationsStoodOnOutOfViewCountAsSearched) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 100;
+  follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  EXPECT_THROW(session.context(), std::logic_error);
+  session.start("a");
+  const double dt = session.step_seconds();
+  const NodeId b = m.destinations[1].node;  // node 6, 9 m along the loop from a
+  const Point2 at_b = m.nodes[b.index()].position;
+  // The robot sees the person walk from a to b, then stands there and loses them.
+  int step = 0;
+  for (int k = 0; k <= 6; ++k, ++step) {
+    const Point2 p = m.nodes[static_cast<std::size_t>(k)].position;
+    session.update(seen_at(p, step * dt, p));
+  }
+  ASSERT_EQ(session.context().last_seen_node, b);
+  EXPECT_EQ(session.context().next_unsearched_destination, b) << "nearest the last-seen node: b itself";
+  for (int k = 0; k < 40; ++k, ++step) session.update(seen_at(at_b, step * dt, std::nullopt));
+  const follow::FollowContext& lost = session.context();
+  ASSERT_TRUE(lost.next_unsearched_destination.valid());
+  EXPECT_NE(lost.next_unsearched_destination, b) << "b was stood on for 60 s unseen";
+  const NodeId next = lost.next_unsearched_destination;
+  for (const Destination& d : m.destinations) {
+    if (d.node == b || d.node == next) continue;
+    EXPECT_LE(m.human_distance(b, next), m.human_distance(b, d.node)) << "nearest to b first, not " << d.name;
+  }
+  // Seen again: nothing counts as searched any more.
+  session.update(seen_at(at_b, step * dt, at_b));
+  EXPECT_FALSE(session.context().predicted_destination_searched);
+  EXPECT_EQ(session.context().next_unsearched_destination, b);
+}
+
+TEST(FollowSession, WaitsOutOfViewTurnIntoAWholeRotation) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 100;
+  follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);  // all-zero table: always wait
+  session.start("a");
+  const double dt = session.step_seconds();
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).kind, follow::FollowActionKind::kWait);
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, dt, std::nullopt)).kind, follow::FollowActionKind::kObserve);
+  for (int k = 1; k < session.rotation_steps(); ++k)
+    EXPECT_EQ(session.update(seen_at({1.5, 1.5}, (k + 1) * dt, std::nullopt, true)).kind, follow::FollowActionKind::kObserve);
+  // Seen during the rotation: it ends.
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, (session.rotation_steps() + 1) * dt, Point2{3.0, 1.5}, true)).kind,
+            follow::FollowActionKind::kWait);
+}
+
+TEST(FollowSession, TimestampsCountTheStepsThatPassed) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 50;
+  follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  session.start("a");
+  const double dt = session.step_seconds();
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).step, 0);
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 3.0 * dt, Point2{1.5, 1.5})).step, 3) << "a late update catches up";
+  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 3.2 * dt, Point2{1.5, 1.5})).step, 4) << "at least one step per update";
+  EXPECT_THROW(session.update(seen_at({1.5, 1.5}, 1.0 * dt, std::nullopt)), std::invalid_argument)
+      << "time went backwards";
+}
+
+TEST(FollowSession, UsesTheNodesThePerceptionReallySaw) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 200;
+  follow::FollowSession a = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  follow::FollowSession b = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  a.start("a");
+  b.start("a");
+  const double dt = a.step_seconds();
+  a.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
+  b.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
+  follow::FollowObservation nothing = seen_at({1.5, 1.5}, dt, std::nullopt);
+  nothing.observed_nodes = std::vector<NodeId>{};  // an occluded camera saw no node
+  a.update(seen_at({1.5, 1.5}, dt, std::nullopt));
+  b.update(nothing);
+  EXPECT_NE(a.filter().weights(), b.filter().weights()) << "the default view down-weights the nodes in the cone";
+}
+
+TEST(FollowSession, RejectsTablesOfAnotherMap) {
+  const CompiledMap m = test::loop_map();
+  QTableFile file = tables_for(m, "a", 0.0);
+  file.manifest["graph_fingerprint"] = "0123456789abcdef";
+  EXPECT_THROW(follow::FollowSession::create(m, file), std::invalid_argument);
+  QTableFile unknown = tables_for(m, "nowhere", 0.0);
+  EXPECT_THROW(follow::FollowSession::create(m, unknown), std::invalid_argument);
+  QTableFile small;
+  small.tables.push_back({"a", QTable(std::vector<int>(4, 2), 0.0)});
+  EXPECT_THROW(follow::FollowSession::create(m, small), std::invalid_argument);
+  QTableFile needs_visits = tables_for(m, "a", 0.0);
+  for (const auto& [key, value] : follow::FollowVariant::named("fallback").to_manifest()) needs_visits.manifest[key] = value;
+  EXPECT_THROW(follow::FollowSession::create(m, needs_visits), std::invalid_argument) << "a fallback variant needs visit counts";
+}
+
+TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 50;
+  follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  session.start("a");
+  const double dt = session.step_seconds();
+  EXPECT_THROW(session.update(seen_at({-5.0, -5.0}, 0.0, std::nullopt)), std::invalid_argument);
+  session.update(seen_at({1.5, 1.5}, 0.0, std::nullopt));
+  EXPECT_EQ(session.update(seen_at({-5.0, -5.0}, dt, std::nullopt)).robot_node, NodeId(0));
+}
+
+// The robot-side session and the simulated episode run one tracker and one
+// executor: fed what the simulation sensed, step by step, the session makes
+// the simulation's decisions.
+TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover", "seen", "heuristic"}) {
+    const follow::FollowVariant v = follow::FollowVariant::named(variant);
+    QTableFile file;
+    file.manifest = v.to_manifest();
+    file.manifest["graph_fingerprint"] = follow::follow_graph_fingerprint(m);
+    const follow::FollowStates states(space, v.seen_in_state);
+    QTable q(states.action_counts(), 0.0), visits(states.action_counts(), 5.0);
+    for (int s = 0; s < q.state_count(); ++s) {  // a table that waits in some states and moves in others
+      const int a = (s * 7) % q.action_count(s);
+      q.set_value(s, a, s % 2 == 0 ? 1000.0 : 1.0);  // above and below the prior's override margin
+      if (s % 3 == 0) visits.set_value(s, a, 0.0);
+    }
+    file.tables.push_back({"a", q});
+    file.tables.push_back({follow::visits_table_name("a"), visits});
+    const std::size_t path = test::find_path(m, 0, 1);
+    ASSERT_LT(path, m.person.paths.size());
+    const follow::PersonTrajectory walk = test::walk_path(m, path, 0.8);
+    const std::uint64_t seed = 42;
+    follow::FollowSimulationOptions sim;
+    sim.filter.particle_count = 150;
+    sim.record = true;
+    const follow::LearnedFollowPolicy policy(space, q, v, &visits);
+    const follow::FollowEpisodeResult episode = follow::run_follow_episode(m, space, walk, policy, seed, sim);
+    ASSERT_GT(episode.records.size(), 5u);
+
+    follow::FollowSessionOptions options;
+    options.filter = sim.filter;
+    options.seed = seed;
+    follow::FollowSession session = follow::FollowSession::create(m, file, options);
+    session.start(m.destinations[static_cast<std::size_t>(walk.from_destination)].name);
+    const double dt = session.step_seconds();
+    // The last step ends the episode: no decision was made there.
+    for (std::size_t i = 0; i + 1 < episode.records.size(); ++i) {
+      const follow::FollowStepRecord& r = episode.records[i];
+      follow::FollowObservation o;
+      o.pose = r.robot;
+      o.elapsed_s = static_cast<double>(r.step) * dt;
+      o.rotating = r.rotating;
+      if (r.person_visible) o.person = r.person;
+      const follow::FollowDecision d = session.update(o);
+      EXPECT_EQ(d.robot_node, r.robot_node) << variant << " step " << r.step;
+      EXPECT_EQ(d.prediction.node, r.predicted_node) << variant << " step " << r.step;
+      EXPECT_EQ(d.kind, r.action) << variant << " step " << r.step;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace foresight

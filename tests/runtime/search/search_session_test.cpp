@@ -1,0 +1,293 @@
+#include "foresight/runtime/search/search_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/search/search_episode.hpp"
+#include "runtime/search/search_test_map.hpp"
+
+namespace foresight::search {
+namespace {
+
+using test::distance;
+using test::kAllKinds;
+using test::loop_map;
+using test::same_belief;
+
+bool slit_node(NodeId n) { return n.value == test::kSlitNode; }
+
+class SearchSessionTest : public ::testing::Test {
+ protected:
+  SearchSessionTest() : map_(loop_map()) {}
+  double dt() const { return step_seconds(map_.parameters); }
+  double step_m() const { return map_.parameters.robot.speed_mps * dt(); }
+
+  static RobotObservation at(const RobotPose& pose, double elapsed_s, bool rotating = false) {
+    RobotObservation o;
+    o.pose = pose;
+    o.elapsed_s = elapsed_s;
+    o.rotating = rotating;
+    return o;
+  }
+
+  CompiledMap map_;
+};
+
+// A robot that does what the session says, in the simulator: the session's
+// decisions must reproduce run_search_episode exactly (same pose and belief
+// at every step, same goals, same detection step), on the loop with the
+// default sensor (short searches, intermediate rotations of `full`) and with
+// a short-sighted, unreliable one (long searches), with and without the
+// hand-over to greedy.
+TEST_F(SearchSessionTest, MatchesTheEpisodeLoopStepForStep) {
+  std::int64_t total_steps = 0, rotations_on_the_way = 0, switched = 0;
+  for (const CompiledMap& map : {loop_map(), loop_map(4.0, 0.5, 0.7)}) {
+    const search::PersonHmm hmm = search::PersonHmm::build(map, map.person);
+    const double step_m = map.parameters.robot.speed_mps * step_seconds(map.parameters);
+    for (double switch_s : {1e9, 20.0}) {
+      for (SelectorKind kind : kAllKinds) {
+        for (std::uint64_t seed = 0; seed < 8; ++seed) {
+          EpisodeOptions episode_options;
+          episode_options.switch_to_greedy_after_s = switch_s;
+          std::vector<EpisodeStep> trace;
+          const EpisodeResult expected = run_search_episode(map, hmm, kind, seed, episode_options, &trace);
+
+          SessionOptions options;
+          options.switch_to_greedy_after_s = switch_s;
+          options.arrival_tolerance_m = 1e-6;  // the simulated robot stops exactly on nodes
+          SearchSession session = SearchSession::create(map, kind, options);
+          sim::World world(map, map.person, seed, episode_world_options(map, hmm, seed));
+          RobotPose pose = episode_robot_start(map, seed);
+          bool rotating = false;
+          SearchDecision d;
+          std::size_t step = 0;
+          for (;; ++step) {
+            if (step > 0) {
+              world.step();
+              rotating = d.rotate;
+              pose = drive_toward(pose, d, step_m);
+              if (rotating && map.node_at(pose.x_m, pose.y_m) != d.goal) ++rotations_on_the_way;
+            }
+            const sim::ViewMode mode = rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
+            RobotObservation o = at(pose, world.time_s(), rotating);
+            o.person_detected = world.detect_person(pose, mode) == sim::Detection::kSeen;
+            o.person_position = world.person().position();
+            o.observed_nodes = world.nodes_in_view(pose, mode);
+            const NodeId previous_goal = d.goal;
+            d = session.update(o);
+            const std::string where = std::string(to_string(kind)) + " seed " + std::to_string(seed) + " step " +
+                                      std::to_string(step);
+            ASSERT_LT(step, trace.size()) << where;
+            const EpisodeStep& e = trace[step];
+            ASSERT_EQ(distance(pose.position(), e.robot), 0.0) << where;
+            ASSERT_TRUE(same_belief(session.belief(), e.belief)) << where;
+            if (step > 0) {
+              ASSERT_EQ(previous_goal, e.goal) << where;
+            }
+            if (d.finished || static_cast<std::int64_t>(step) == expected.steps) break;
+          }
+          EXPECT_EQ(d.finished, expected.found) << to_string(kind) << " seed " << seed;
+          EXPECT_EQ(static_cast<std::int64_t>(step), expected.steps);
+          EXPECT_EQ(d.switched_to_greedy, expected.switched_to_greedy);
+          if (d.finished) {
+            EXPECT_TRUE(d.person_position.has_value());
+          }
+          total_steps += expected.steps;
+          switched += expected.switched_to_greedy ? 1 : 0;
+        }
+      }
+    }
+  }
+  // The comparison covered long searches, rotations on the way and hand-overs.
+  EXPECT_GT(total_steps, 1500);
+  EXPECT_GT(rotations_on_the_way, 0);
+  EXPECT_GT(switched, 5);
+}
+
+// No simulator: a fake navigation stack moves the robot speed * dt along the
+// waypoints each step; the person is never reported.
+TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
+  for (SelectorKind kind : kAllKinds) {
+    SearchSession session = SearchSession::create(map_, kind);
+    const double tolerance_m = 0.5;
+    RobotPose pose{10.5, 4.5, 1.5707963267948966};  // node 8, looking up the right corridor
+    SearchDecision d = session.update(at(pose, 0.0));
+    EXPECT_TRUE(d.new_plan);
+    int plans = 1;
+    for (int step = 1; step <= 150; ++step) {
+      ASSERT_TRUE(d.goal.valid());
+      EXPECT_FALSE(slit_node(d.goal)) << to_string(kind);
+      EXPECT_TRUE(std::isfinite(map_.robot_distance(d.robot_node, d.goal)));
+      EXPECT_EQ(d.goal_position.x_m, map_.nodes[d.goal.index()].position.x_m);
+      ASSERT_EQ(d.route.size(), d.waypoints.size());
+      if (!d.route.empty()) {
+        EXPECT_EQ(d.route.back(), d.goal);
+        EXPECT_LT(d.stop, d.route.size());
+        for (std::size_t i = 0; i + 1 < d.route.size(); ++i) {
+          EXPECT_TRUE(robot_edge_between(map_, d.route[i], d.route[i + 1]).valid())
+              << to_string(kind) << ": route leaves the robot's edges";
+        }
+        EXPECT_EQ(d.next_node(), d.route.front());
+        // At most one edge (plus the arrival tolerance) away.
+        EXPECT_LE(distance(pose.position(), d.next_position()), 1.5 + tolerance_m + 1e-9);
+      }
+      const SearchDecision previous = d;
+      pose = d.rotate ? pose : drive_toward(pose, d, step_m());
+      d = session.update(at(pose, step * dt(), previous.rotate));
+      if (d.new_plan) {
+        ++plans;
+        // A new search location only once the old one is reached (and its rotation done).
+        EXPECT_LE(distance(pose.position(), previous.goal_position), tolerance_m) << to_string(kind);
+        EXPECT_TRUE(previous.route.size() <= 1 || previous.stop + 1 == previous.route.size());
+      } else {
+        EXPECT_EQ(d.goal, previous.goal) << to_string(kind) << " step " << step;
+      }
+      EXPECT_FALSE(d.finished);
+      EXPECT_NEAR(session.belief().sum(), 1.0, 1e-9);
+    }
+    EXPECT_GT(plans, 3) << to_string(kind);
+  }
+}
+
+TEST_F(SearchSessionTest, KeepsThePlanWhileTheRobotDoesNotMove) {
+  SearchSession session = SearchSession::create(map_, SelectorKind::kLimited);
+  const RobotPose pose{1.5, 1.5, 0.0};
+  const SearchDecision first = session.update(at(pose, 0.0));
+  ASSERT_FALSE(first.route.empty());
+  const search::Belief before = session.belief();
+  for (int step = 1; step <= 20; ++step) {
+    const SearchDecision d = session.update(at(pose, step * dt()));
+    EXPECT_FALSE(d.new_plan);
+    EXPECT_EQ(d.goal, first.goal);
+    EXPECT_EQ(d.route, first.route);
+  }
+  EXPECT_FALSE(same_belief(before, session.belief()));  // the belief still evolves
+}
+
+TEST_F(SearchSessionTest, RotationLastsRotationStepsUpdatesWhileTheRobotRotates) {
+  SearchSession session = SearchSession::create(map_, SelectorKind::kGreedy);
+  ASSERT_EQ(session.rotation_steps(), 4);  // ceil(6 s / 1.5 s)
+  // Standing on destination a: greedy selects it at distance 0 and rotates there.
+  const RobotPose pose{1.5, 1.5, 0.0};
+  SearchDecision d = session.update(at(pose, 0.0));
+  ASSERT_TRUE(d.rotate);
+  EXPECT_EQ(d.goal, NodeId(0));
+  EXPECT_TRUE(d.route.empty());
+  int step = 0;
+  // A robot that does not rotate is asked again, and the rotation does not progress.
+  for (int i = 0; i < 3; ++i) {
+    d = session.update(at(pose, ++step * dt(), false));
+    EXPECT_TRUE(d.rotate);
+  }
+  int rotate_decisions = 1;  // the one the rotation starts with
+  while (true) {
+    d = session.update(at(pose, ++step * dt(), true));
+    if (!d.rotate) break;
+    ++rotate_decisions;
+    ASSERT_LT(rotate_decisions, 10);
+  }
+  EXPECT_EQ(rotate_decisions, session.rotation_steps());
+  EXPECT_TRUE(d.new_plan);
+  EXPECT_NE(d.goal, NodeId(0));
+  EXPECT_FALSE(d.route.empty());
+}
+
+TEST_F(SearchSessionTest, ADetectionEndsTheSession) {
+  SearchSession session = SearchSession::create(map_, SelectorKind::kFull);
+  RobotPose pose{1.5, 1.5, 0.0};
+  SearchDecision d = session.update(at(pose, 0.0));
+  pose = drive_toward(pose, d, step_m());
+  d = session.update(at(pose, dt()));
+  EXPECT_FALSE(d.finished);
+  const search::Belief before = session.belief();
+  RobotObservation seen = at(pose, 2 * dt());
+  seen.person_detected = true;
+  seen.person_position = Point2{4.0, 1.5};
+  d = session.update(seen);
+  EXPECT_TRUE(d.finished);
+  EXPECT_FALSE(d.rotate);
+  ASSERT_TRUE(d.person_position.has_value());
+  EXPECT_EQ(d.person_position->x_m, 4.0);
+  EXPECT_TRUE(session.finished());
+  EXPECT_TRUE(same_belief(before, session.belief()));  // no negative update on a detection
+  // Later updates change nothing.
+  const SearchDecision later = session.update(at(RobotPose{9.0, 1.5, 0.0}, 10 * dt()));
+  EXPECT_TRUE(later.finished);
+  EXPECT_EQ(later.goal, d.goal);
+  EXPECT_TRUE(same_belief(before, session.belief()));
+  EXPECT_EQ(drive_toward(pose, later, 5.0).x_m, pose.x_m);  // nothing moves once finished
+}
+
+TEST_F(SearchSessionTest, BeliefFollowsTheElapsedStepsAndTheCompiledView) {
+  SearchSession session = SearchSession::create(map_, SelectorKind::kOneStep);
+  const search::PersonHmm& hmm = session.hmm();
+  const RobotPose pose{1.5, 1.5, 0.0};
+  // Default view: the compiled O_k of the robot's node, in range and cone, no obstacles.
+  session.update(at(pose, 0.0));
+  const std::vector<NodeId> view = sim::nodes_in_view(pose, {}, map_, sim::ViewMode::kCone);
+  ASSERT_FALSE(view.empty());
+  search::Belief expected = hmm.observe_negative(hmm.initial_belief(), view, pose.position()).belief;
+  EXPECT_TRUE(same_belief(session.belief(), expected));
+  // Three steps later (one late call): three predictions, then the observation.
+  RobotObservation o = at(pose, 3 * dt() + 0.1);
+  o.observed_nodes = std::vector<NodeId>{};
+  session.update(o);
+  for (int i = 0; i < 3; ++i) expected = hmm.predict(expected);
+  EXPECT_TRUE(same_belief(session.belief(), expected));
+  EXPECT_EQ(session.last_decision().step, 3);
+  // A rotating report looks all around: O_k within range.
+  RobotObservation r = at(pose, 4 * dt(), true);
+  session.update(r);
+  expected = hmm.predict(expected);
+  expected = hmm.observe_negative(expected, sim::nodes_in_view(pose, {}, map_, sim::ViewMode::kFullRotation),
+                                  pose.position())
+                 .belief;
+  EXPECT_TRUE(same_belief(session.belief(), expected));
+}
+
+TEST_F(SearchSessionTest, CreateRejectsWhatCannotWork) {
+  EXPECT_THROW(SearchSession::create(CompiledMap{}, SelectorKind::kGreedy), std::invalid_argument);
+  CompiledMap no_adjacency = map_;
+  no_adjacency.adjacency.clear();
+  EXPECT_THROW(SearchSession::create(no_adjacency, SelectorKind::kGreedy), std::invalid_argument);
+  CompiledMap no_table = map_;
+  no_table.robot_distance_m.clear();
+  EXPECT_THROW(SearchSession::create(no_table, SelectorKind::kFull), std::invalid_argument);
+  CompiledMap bad_person = map_;
+  bad_person.person.paths[0].from = 17;  // no such destination
+  try {
+    SearchSession::create(bad_person, SelectorKind::kFull);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("person model"), std::string::npos) << e.what();
+  }
+  SessionOptions bad;
+  bad.arrival_tolerance_m = 0.0;
+  EXPECT_THROW(SearchSession::create(map_, SelectorKind::kGreedy, bad), std::invalid_argument);
+}
+
+TEST_F(SearchSessionTest, UpdateRejectsBadReportsAndSurvivesAMove) {
+  SearchSession a = SearchSession::create(map_, SelectorKind::kLimited);
+  const RobotPose pose{1.5, 1.5, 0.0};
+  a.update(at(pose, 3.0));
+  EXPECT_THROW(a.update(at(pose, 1.5)), std::invalid_argument);  // time went backwards
+  EXPECT_THROW(a.update(at(RobotPose{std::nan(""), 1.5, 0.0}, 4.5)), std::invalid_argument);
+  SearchSession b = std::move(a);
+  const SearchDecision d = b.update(at(pose, 4.5));
+  EXPECT_TRUE(d.goal.valid());
+  EXPECT_EQ(b.kind(), SelectorKind::kLimited);
+  EXPECT_DOUBLE_EQ(b.step_seconds(), 1.5);
+  // A pose off the graph's cells still gets a plan from the nearest node.
+  SearchSession c = SearchSession::create(map_, SelectorKind::kGreedy);
+  const SearchDecision off = c.update(at(RobotPose{-3.0, 1.5, 0.0}, 0.0));
+  EXPECT_EQ(off.robot_node, NodeId(0));
+  EXPECT_TRUE(off.goal.valid());
+}
+
+}  // namespace
+}  // namespace foresight::search
