@@ -10,8 +10,8 @@
 
 #include <unistd.h>
 
+#include "core/binary_container.hpp"
 #include "core/byte_stream.hpp"
-#include "foresight/runtime/core/checksum.hpp"
 
 namespace foresight {
 namespace {
@@ -20,14 +20,12 @@ using detail::ByteReader;
 using detail::ByteWriter;
 using detail::MalformedPayload;
 
-constexpr char kMagic[8] = {'F', 'S', 'I', 'G', 'H', 'T', 'M', 'P'};
-constexpr std::size_t kHeaderBytes = 32;
+using detail::section_tag;
 
-// Section tags, four ASCII characters each (docs/artifact-format.md).
-constexpr std::uint32_t tag(const char (&s)[5]) {
-  return static_cast<std::uint32_t>(s[0]) | static_cast<std::uint32_t>(s[1]) << 8 |
-         static_cast<std::uint32_t>(s[2]) << 16 | static_cast<std::uint32_t>(s[3]) << 24;
-}
+const detail::ContainerKind kArtifactKind = {
+    {'F', 'S', 'I', 'G', 'H', 'T', 'M', 'P'}, kArtifactFormatVersion,
+    "not a foresight compiled map (bad magic); run `foresight compile` to make one", "format version ",
+    "; recompile the map with `foresight compile`"};
 
 void put_id_lists(ByteWriter& w, const std::vector<std::vector<NodeId>>& lists) {
   w.put<std::uint64_t>(lists.size());
@@ -150,7 +148,7 @@ std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
   auto section = [&](const char (&name)[5], auto&& fill) {
     ByteWriter w;
     fill(w);
-    sections[tag(name)] = std::move(w.bytes());
+    sections[section_tag(name)] = std::move(w.bytes());
   };
   section("MANI", [&](ByteWriter& w) {
     w.put<std::uint64_t>(m.source_hash);
@@ -250,9 +248,9 @@ void check(bool ok, const char* what) {
   if (!ok) throw MalformedPayload(what);
 }
 
-CompiledMap decode_sections(const std::map<std::uint32_t, std::pair<const char*, std::size_t>>& sections) {
+CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& sections) {
   auto reader = [&](const char (&name)[5]) {
-    auto it = sections.find(tag(name));
+    auto it = sections.find(section_tag(name));
     if (it == sections.end()) throw MalformedPayload(std::string("missing section ") + name);
     return ByteReader(it->second.first, it->second.second);
   };
@@ -435,18 +433,6 @@ CompiledMap decode_sections(const std::map<std::uint32_t, std::pair<const char*,
   return m;
 }
 
-template <typename T>
-void put_raw(std::string& out, T v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-bool host_is_little_endian() {
-  const std::uint16_t probe = 1;
-  unsigned char first;
-  std::memcpy(&first, &probe, 1);
-  return first == 1;
-}
-
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& bytes) {
@@ -475,76 +461,28 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
 }
 
 void save_artifact(const CompiledMap& map, const std::string& path) {
-  if (!host_is_little_endian()) throw ArtifactError(ArtifactErrorCode::kCannotWrite, "big-endian hosts are not supported");
-  std::string payload;
-  for (const auto& [t, bytes] : encode_sections(map)) {
-    put_raw<std::uint32_t>(payload, t);
-    put_raw<std::uint64_t>(payload, bytes.size());
-    payload += bytes;
+  if (!detail::host_is_little_endian()) {
+    throw ArtifactError(ArtifactErrorCode::kCannotWrite, "big-endian hosts are not supported");
   }
-  std::string file(kMagic, sizeof(kMagic));
-  put_raw<std::uint32_t>(file, kArtifactFormatVersion);
-  put_raw<std::uint32_t>(file, 0);  // reserved
-  put_raw<std::uint64_t>(file, payload.size());
-  const std::uint32_t reserved = 0;
-  // The CRC covers the header (without the CRC field) and the payload, so a
-  // flipped byte anywhere is caught.
-  std::uint32_t crc = crc32(file.data(), file.size());
-  crc = crc32(&reserved, 4, crc);
-  crc = crc32(payload.data(), payload.size(), crc);
-  put_raw<std::uint32_t>(file, crc);
-  put_raw<std::uint32_t>(file, reserved);
-  file += payload;
-  write_file_atomically(path, file);
+  write_file_atomically(path, detail::wrap_container(kArtifactKind, detail::join_sections(encode_sections(map))));
 }
 
 CompiledMap load_artifact(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ArtifactError(ArtifactErrorCode::kCannotOpen, path + ": cannot open compiled map");
-  std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (file.size() < sizeof(kMagic) || std::memcmp(file.data(), kMagic, sizeof(kMagic)) != 0) {
-    throw ArtifactError(ArtifactErrorCode::kNotAnArtifact,
-                        path + ": not a foresight compiled map (bad magic); run `foresight compile` to make one");
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const detail::OpenedContainer c = detail::open_container(kArtifactKind, file, path);
+  switch (c.status) {
+    case detail::ContainerStatus::kOk: break;
+    case detail::ContainerStatus::kBadMagic: throw ArtifactError(ArtifactErrorCode::kNotAnArtifact, c.message);
+    case detail::ContainerStatus::kWrongVersion: throw ArtifactError(ArtifactErrorCode::kWrongVersion, c.message);
+    case detail::ContainerStatus::kTruncated: throw ArtifactError(ArtifactErrorCode::kTruncated, c.message);
+    case detail::ContainerStatus::kChecksumMismatch:
+      throw ArtifactError(ArtifactErrorCode::kChecksumMismatch, c.message);
   }
-  if (file.size() < kHeaderBytes) throw ArtifactError(ArtifactErrorCode::kTruncated, path + ": truncated header");
-  std::uint32_t version, crc;
-  std::uint64_t payload_size;
-  std::memcpy(&version, file.data() + 8, 4);
-  std::memcpy(&payload_size, file.data() + 16, 8);
-  std::memcpy(&crc, file.data() + 24, 4);
-  if (version != kArtifactFormatVersion) {
-    throw ArtifactError(ArtifactErrorCode::kWrongVersion,
-                        path + ": format version " + std::to_string(version) + ", this build reads version " +
-                            std::to_string(kArtifactFormatVersion) + "; recompile the map with `foresight compile`");
-  }
-  if (file.size() - kHeaderBytes != payload_size) {
-    throw ArtifactError(ArtifactErrorCode::kTruncated,
-                        path + ": truncated or padded: header says " + std::to_string(payload_size) +
-                            " payload bytes, file has " + std::to_string(file.size() - kHeaderBytes));
-  }
-  const char* payload = file.data() + kHeaderBytes;
-  std::uint32_t actual = crc32(file.data(), 24);
-  actual = crc32(file.data() + 28, 4, actual);
-  actual = crc32(payload, payload_size, actual);
-  if (actual != crc) {
-    throw ArtifactError(ArtifactErrorCode::kChecksumMismatch, path + ": checksum mismatch (file corrupted)");
-  }
-  std::map<std::uint32_t, std::pair<const char*, std::size_t>> sections;
   try {
-    std::size_t pos = 0;
-    while (pos < payload_size) {
-      if (payload_size - pos < 12) throw MalformedPayload("section header past end");
-      std::uint32_t t;
-      std::uint64_t n;
-      std::memcpy(&t, payload + pos, 4);
-      std::memcpy(&n, payload + pos + 4, 8);
-      pos += 12;
-      if (n > payload_size - pos) throw MalformedPayload("section length past end");
-      sections[t] = {payload + pos, static_cast<std::size_t>(n)};
-      pos += static_cast<std::size_t>(n);
-    }
-    CompiledMap map = decode_sections(sections);
-    map.format_version = version;
+    CompiledMap map = decode_sections(detail::split_sections(c.payload, c.payload_size));
+    map.format_version = c.version;
     return map;
   } catch (const MalformedPayload& e) {
     throw ArtifactError(ArtifactErrorCode::kMalformed, path + ": malformed payload: " + e.what());

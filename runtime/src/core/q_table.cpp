@@ -5,9 +5,9 @@
 #include <iterator>
 #include <set>
 
+#include "core/binary_container.hpp"
 #include "core/byte_stream.hpp"
 #include "foresight/runtime/core/artifact.hpp"
-#include "foresight/runtime/core/checksum.hpp"
 
 namespace foresight {
 namespace {
@@ -16,28 +16,9 @@ using detail::ByteReader;
 using detail::ByteWriter;
 using detail::MalformedPayload;
 
-constexpr char kMagic[8] = {'F', 'S', 'I', 'G', 'H', 'T', 'Q', 'T'};
-constexpr std::size_t kHeaderBytes = 32;
-
-template <typename T>
-void put_raw(std::string& out, T value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
-}
-
-bool host_is_little_endian() {
-  const std::uint16_t probe = 1;
-  unsigned char first;
-  std::memcpy(&first, &probe, 1);
-  return first == 1;
-}
-
-// CRC over header bytes 0-23 and 28-31 plus the payload (the CRC field itself
-// excluded), as in the compiled map artifact.
-std::uint32_t file_crc(const char* header, const char* payload, std::size_t payload_size) {
-  std::uint32_t crc = crc32(header, 24);
-  crc = crc32(header + 28, 4, crc);
-  return crc32(payload, payload_size, crc);
-}
+const detail::ContainerKind kQTableKind = {{'F', 'S', 'I', 'G', 'H', 'T', 'Q', 'T'}, kQTableFormatVersion,
+                                           "not a foresight Q-table file (bad magic)", "Q-table format version ",
+                                           "; retrain the policy"};
 
 }  // namespace
 
@@ -77,7 +58,7 @@ const QTable* QTableFile::find(const std::string& name) const {
 }
 
 std::string encode_q_tables(const QTableFile& file) {
-  if (!host_is_little_endian()) {
+  if (!detail::host_is_little_endian()) {
     throw QTableFileError(QTableFileErrorCode::kCannotWrite, "big-endian hosts are not supported");
   }
   std::set<std::string> names;
@@ -100,47 +81,21 @@ std::string encode_q_tables(const QTableFile& file) {
     w.put_array(counts);
     w.put_array(t.values());
   }
-  const std::string& payload = w.bytes();
-
-  std::string out(kMagic, sizeof(kMagic));
-  put_raw<std::uint32_t>(out, kQTableFormatVersion);
-  put_raw<std::uint32_t>(out, 0);  // reserved
-  put_raw<std::uint64_t>(out, payload.size());
-  put_raw<std::uint32_t>(out, 0);  // CRC placeholder
-  put_raw<std::uint32_t>(out, 0);  // reserved
-  const std::uint32_t crc = file_crc(out.data(), payload.data(), payload.size());
-  std::memcpy(&out[24], &crc, 4);
-  out += payload;
-  return out;
+  return detail::wrap_container(kQTableKind, w.bytes());
 }
 
 QTableFile decode_q_tables(const std::string& bytes, const std::string& source) {
   using Code = QTableFileErrorCode;
-  if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
-    throw QTableFileError(Code::kNotAQTableFile, source + ": not a foresight Q-table file (bad magic)");
-  }
-  if (bytes.size() < kHeaderBytes) throw QTableFileError(Code::kTruncated, source + ": truncated header");
-  std::uint32_t version, crc;
-  std::uint64_t payload_size;
-  std::memcpy(&version, bytes.data() + 8, 4);
-  std::memcpy(&payload_size, bytes.data() + 16, 8);
-  std::memcpy(&crc, bytes.data() + 24, 4);
-  if (version != kQTableFormatVersion) {
-    throw QTableFileError(Code::kWrongVersion, source + ": Q-table format version " + std::to_string(version) +
-                                                   ", this build reads version " +
-                                                   std::to_string(kQTableFormatVersion) + "; retrain the policy");
-  }
-  if (bytes.size() - kHeaderBytes != payload_size) {
-    throw QTableFileError(Code::kTruncated, source + ": truncated or padded: header says " +
-                                                std::to_string(payload_size) + " payload bytes, file has " +
-                                                std::to_string(bytes.size() - kHeaderBytes));
-  }
-  const char* payload = bytes.data() + kHeaderBytes;
-  if (file_crc(bytes.data(), payload, static_cast<std::size_t>(payload_size)) != crc) {
-    throw QTableFileError(Code::kChecksumMismatch, source + ": checksum mismatch (file corrupted)");
+  const detail::OpenedContainer c = detail::open_container(kQTableKind, bytes, source);
+  switch (c.status) {
+    case detail::ContainerStatus::kOk: break;
+    case detail::ContainerStatus::kBadMagic: throw QTableFileError(Code::kNotAQTableFile, c.message);
+    case detail::ContainerStatus::kWrongVersion: throw QTableFileError(Code::kWrongVersion, c.message);
+    case detail::ContainerStatus::kTruncated: throw QTableFileError(Code::kTruncated, c.message);
+    case detail::ContainerStatus::kChecksumMismatch: throw QTableFileError(Code::kChecksumMismatch, c.message);
   }
   try {
-    ByteReader r(payload, static_cast<std::size_t>(payload_size));
+    ByteReader r(c.payload, c.payload_size);
     QTableFile file;
     const std::size_t n_manifest = r.get_count(8);
     for (std::size_t i = 0; i < n_manifest; ++i) {
