@@ -12,6 +12,7 @@
 
 #include "core/binary_container.hpp"
 #include "core/byte_stream.hpp"
+#include "foresight/runtime/core/map_validation.hpp"
 
 namespace foresight {
 namespace {
@@ -320,18 +321,6 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
     for (std::size_t i = 0; i < paths.size(); ++i) {
       GraphEdge& e = m.edges[i];
       e.path = std::move(paths[i]);
-      if (e.path.empty()) continue;
-      check(e.path.size() >= 2, "edge path with one point");
-      double length = 0.0;
-      for (std::size_t k = 0; k < e.path.size(); ++k) {
-        check(std::isfinite(e.path[k].x_m) && std::isfinite(e.path[k].y_m), "bad edge path point");
-        if (k > 0) length += distance_m(e.path[k - 1], e.path[k]);
-      }
-      const Point2 a = m.nodes[e.u.index()].position, b = m.nodes[e.v.index()].position;
-      check(e.path.front().x_m == a.x_m && e.path.front().y_m == a.y_m && e.path.back().x_m == b.x_m &&
-                e.path.back().y_m == b.y_m,
-            "edge path does not run from its u node to its v node");
-      check(std::abs(length - e.length_m) <= 1e-6 * std::max(1.0, length), "edge length differs from its path");
     }
   }
   {
@@ -344,17 +333,12 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
       check(flags <= 1, "bad edge route flags");
       route.footprint_blocked = flags & 1;
       route.length_m = r.get<double>();
-      check(std::isfinite(route.length_m) && route.length_m >= 0.0, "bad edge route length");
       route.waypoints.resize(r.get_count(24));
       for (auto& p : route.waypoints) {
         p.x_m = r.get<double>();
         p.y_m = r.get<double>();
         p.yaw_rad = r.get<double>();
-        check(std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad), "bad edge route waypoint");
       }
-      check(route.waypoints.empty() || route.waypoints.size() >= 2, "edge route with one waypoint");
-      check(route.waypoints.empty() || !route.footprint_blocked, "footprint-blocked edge with a route");
-      check(route.waypoints.empty() != m.edges[i].robot_passable, "edge route does not match robot passability");
     }
   }
   {
@@ -363,14 +347,12 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
     for (auto& d : m.destinations) {
       d.name = r.get_string();
       d.node = NodeId(r.get<std::int32_t>());
-      check(valid_node(d.node.value), "destination node out of range");
     }
   }
   {
     auto r = reader("C2ND");
     m.cell_to_node = r.get_array<std::int32_t>();
     check(m.cell_to_node.size() == m.grid.cells.size(), "cell table size mismatch");
-    for (auto id : m.cell_to_node) check(id == -1 || valid_node(id), "cell table node out of range");
   }
   {
     auto r = reader("COMP");
@@ -417,9 +399,6 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
     for (auto& path : m.person.paths) {
       path.from = r.get<std::int32_t>();
       path.to = r.get<std::int32_t>();
-      check(path.from >= 0 && static_cast<std::size_t>(path.from) < d && path.to >= 0 &&
-                static_cast<std::size_t>(path.to) < d,
-            "path destination out of range");
       path.weight = r.get<double>();
       auto points = get_rings(r);
       auto nodes = get_id_lists(r, n_nodes);
@@ -483,9 +462,12 @@ CompiledMap load_artifact(const std::string& path) {
   try {
     CompiledMap map = decode_sections(detail::split_sections(c.payload, c.payload_size));
     map.format_version = c.version;
+    validate(map);  // the same rules as for a map built by hand
     return map;
   } catch (const MalformedPayload& e) {
     throw ArtifactError(ArtifactErrorCode::kMalformed, path + ": malformed payload: " + e.what());
+  } catch (const MapInvariantError& e) {
+    throw ArtifactError(ArtifactErrorCode::kMalformed, path + ": malformed payload: " + e.rule());
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/false_negative_model.hpp"
+#include "foresight/runtime/core/map_validation.hpp"
 #include "foresight/runtime/core/polyline.hpp"
 
 namespace foresight::follow {
@@ -45,10 +46,6 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     invalid("start destination " + std::to_string(start_destination) + " is not one of the " +
             std::to_string(d_count) + " destinations");
   }
-  for (std::size_t d = 0; d < d_count; ++d) {
-    const NodeId node = map.destinations[d].node;
-    if (!node.valid() || node.index() >= n) invalid("destination " + std::to_string(d) + " has no valid node");
-  }
   if (options.particle_count == 0) invalid("particle_count must be at least 1");
   if (!(std::isfinite(options.motion_sigma_fraction) && options.motion_sigma_fraction >= 0.0)) {
     invalid("motion_sigma_fraction must be finite and >= 0");
@@ -76,13 +73,9 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
         human.wait_max_s >= human.wait_min_s)) {
     invalid("human wait range must satisfy 0 <= wait_min_s <= wait_max_s");
   }
-  if (person.transition.size() != d_count) {
-    invalid("person.transition has " + std::to_string(person.transition.size()) + " rows for " +
-            std::to_string(d_count) + " destinations");
-  }
-  for (const auto& row : person.transition) {
-    if (row.size() != d_count) invalid("person.transition is not D x D");
-  }
+  // Destinations, transitions and typical paths: the map's rules, one copy
+  // of them (map_validation.hpp); throws MapInvariantError.
+  validate_person_model(map, person);
 
   // Human-passable adjacency, parallel edges merged (shortest kept), in CSR form.
   std::vector<std::vector<HumanNeighbor>> adjacency(n);
@@ -134,35 +127,15 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     }
   }
 
-  // Typical paths: valid, starting and ending at their destinations, joined by human-passable edges.
+  // Cumulative arc length along each typical path (validated above).
   f.path_offset_.assign(person.paths.size() + 1, 0);
   for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
     const TypicalPath& path = person.paths[pi];
-    const std::string name = "typical path " + std::to_string(pi);
-    if (path.from < 0 || static_cast<std::size_t>(path.from) >= d_count || path.to < 0 ||
-        static_cast<std::size_t>(path.to) >= d_count) {
-      invalid(name + " has an invalid from/to destination");
-    }
-    if (path.nodes.empty()) invalid(name + " has no graph nodes");
-    for (NodeId node : path.nodes) {
-      if (!node.valid() || node.index() >= n) invalid(name + " has an invalid node");
-    }
-    if (path.nodes.front() != map.destinations[static_cast<std::size_t>(path.from)].node ||
-        path.nodes.back() != map.destinations[static_cast<std::size_t>(path.to)].node) {
-      invalid(name + " does not run from its `from` destination node to its `to` destination node");
-    }
     double acc = 0.0;
     f.cumulative_m_.push_back(0.0);
     for (std::size_t k = 1; k < path.nodes.size(); ++k) {
       const NodeId a = path.nodes[k - 1], b = path.nodes[k];
-      if (a != b) {
-        const bool joined = std::isfinite(f.hop_length_m(a, b));
-        if (!joined) {
-          invalid(name + ": nodes " + std::to_string(a.value) + " and " + std::to_string(b.value) +
-                  " are not joined by a human-passable edge");
-        }
-        acc += f.hop_length_m(a, b);
-      }
+      if (a != b) acc += f.hop_length_m(a, b);  // joined: validate_person_model
       f.cumulative_m_.push_back(acc);
     }
     f.path_offset_[pi + 1] = f.cumulative_m_.size();

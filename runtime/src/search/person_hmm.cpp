@@ -60,6 +60,7 @@
 #include <utility>
 
 #include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/map_validation.hpp"
 
 namespace foresight::search {
 namespace {
@@ -181,14 +182,9 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   const std::size_t d = map.destinations.size();
   if (n == 0) fail("the graph has no nodes");
   if (d == 0) fail("the map has no destinations");
-  for (std::size_t a = 0; a < d; ++a) {
-    const NodeId node = map.destinations[a].node;
-    if (!node.valid() || node.index() >= n) fail("destination '" + map.destinations[a].name + "' has no graph node");
-  }
-  if (person.transition.size() != d) {
-    fail("destination transition matrix has " + std::to_string(person.transition.size()) + " rows for " +
-         std::to_string(d) + " destinations");
-  }
+  // Destinations, transitions and typical paths: the map's rules, one copy
+  // of them (map_validation.hpp); throws MapInvariantError.
+  validate_person_model(map, person);
 
   const double dt_s = step_seconds(map.parameters);
   const HumanParameters& human = person.human;
@@ -200,34 +196,19 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   if (!std::isfinite(wait_s)) fail("the person's waiting time is not finite");
   const double wait_steps = std::max(1.0, wait_s / dt_s);
 
-  // Validate the paths and sum their weights per destination pair.
+  // Sum the path weights per destination pair.
   std::vector<std::vector<double>> pair_weight(d, std::vector<double>(d, 0.0));
   for (std::size_t p = 0; p < person.paths.size(); ++p) {
     const TypicalPath& path = person.paths[p];
-    const std::string name = "typical path " + std::to_string(p);
-    if (path.from < 0 || path.to < 0 || static_cast<std::size_t>(path.from) >= d ||
-        static_cast<std::size_t>(path.to) >= d) {
-      fail(name + " names a destination that does not exist");
-    }
-    if (!finite_non_negative(path.weight)) fail(name + " has a negative weight");
-    if (path.nodes.empty()) fail(name + " has no graph nodes");
-    for (NodeId node : path.nodes) {
-      if (!node.valid() || node.index() >= n) fail(name + " visits a node that is not in the graph");
-    }
-    if (path.nodes.front() != map.destinations[path.from].node || path.nodes.back() != map.destinations[path.to].node) {
-      fail(name + " does not start and end at its destinations' nodes");
-    }
     pair_weight[path.from][path.to] += path.weight;
   }
 
   // T': the destination transitions that some typical path realises.
   std::vector<std::vector<double>> effective(d, std::vector<double>(d, 0.0));
   for (std::size_t a = 0; a < d; ++a) {
-    if (person.transition[a].size() != d) fail("destination transition row " + std::to_string(a) + " has the wrong size");
     double row = 0.0;
     for (std::size_t b = 0; b < d; ++b) {
       const double t = person.transition[a][b];
-      if (!finite_non_negative(t)) fail("destination transition probability is negative or not finite");
       if (pair_weight[a][b] > 0.0) effective[a][b] = t;
       row += effective[a][b];
     }

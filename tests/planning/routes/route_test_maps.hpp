@@ -3,6 +3,7 @@
 // independent collision check (dense points inside the body, each looked up
 // in the grid) that shares no code with FootprintChecker.
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "foresight/runtime/core/edge_route.hpp"
@@ -176,8 +177,7 @@ inline CompiledMap hand_compiled(const OccupancyGrid& grid, const std::vector<Po
   }
   m.robot_distance_m = all_pairs_distances(m.nodes, m.edges, Traveller::kRobot);
   m.human_distance_m = all_pairs_distances(m.nodes, m.edges, Traveller::kHuman);
-  m.rebuild_adjacency();
-  return m;
+  return CompiledMap::from_parts(std::move(m));  // the rules every hand-built map meets
 }
 
 inline RobotParameters cart_robot() {

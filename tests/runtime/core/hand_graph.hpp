@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <initializer_list>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -59,10 +60,11 @@ inline std::vector<float> floyd_warshall(const CompiledMap& m, bool robot) {
 }
 
 // Adjacency and both distance tables from the nodes and edges.
+// Checked as every hand-built map is (CompiledMap::from_parts).
 inline void finish_graph(CompiledMap& m) {
-  m.rebuild_adjacency();
   m.robot_distance_m = floyd_warshall(m, true);
   m.human_distance_m = floyd_warshall(m, false);
+  m = CompiledMap::from_parts(std::move(m));
 }
 
 }  // namespace foresight::test

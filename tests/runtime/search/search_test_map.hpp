@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -101,6 +102,7 @@ inline void derive_tables(CompiledMap& m) {
   };
   m.robot_distance_m = table(true);
   m.human_distance_m = table(false);
+  m = CompiledMap::from_parts(std::move(m));  // the rules every hand-built map meets
 }
 
 inline void add_edge(CompiledMap& m, int u, int v, bool robot = true) {

@@ -46,8 +46,7 @@ inline CompiledMap corridor_map() {
       m.cell_to_node[g.index(x, y)] = node;
     }
   }
-  m.rebuild_adjacency();
-  return m;
+  return CompiledMap::from_parts(std::move(m));  // the rules every hand-built map meets
 }
 
 // The straight walk along the corridor, a -> b (from 0) or b -> a (from 1).

@@ -20,7 +20,8 @@ class GeodesicPartition {
   GeodesicPartition(const OccupancyGrid& grid, const std::vector<std::int32_t>& traversable);
 
   // Adds a source at `cell` labelled `node` and relaxes only cells it now
-  // reaches first (ties go to the smaller node id, which is the earlier one when nodes are added in ascending order). `cell` must be traversable.
+  // reaches first (ties go to the smaller node id: the earlier one when
+  // nodes are added in ascending order). `cell` must be traversable.
   void add_source(std::size_t cell, std::int32_t node);
   // Many sources at once, as one multi-source Dijkstra (ties go to the
   // smaller node id): the same partition as adding them one by one in

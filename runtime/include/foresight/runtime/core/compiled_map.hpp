@@ -111,6 +111,11 @@ struct CompiledMap {
   }
   // Rebuilds `adjacency` from `edges`.
   void rebuild_adjacency();
+
+  // A map assembled by hand (tests, tools, other compilers): rebuilds the
+  // adjacency and checks every rule of validate() (map_validation.hpp), so it
+  // meets the same contract as a loaded artifact. Throws MapInvariantError.
+  static CompiledMap from_parts(CompiledMap parts);
 };
 
 constexpr float kUnreachable = std::numeric_limits<float>::infinity();
