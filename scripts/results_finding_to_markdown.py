@@ -7,7 +7,7 @@ Usage: results_finding_to_markdown.py --command CMD --output docs/results.md
 
 Inputs are the JSON documents of `foresight find-bench --json` and
 `foresight find-calibrate --json` (one per environment). Every number in the
-section comes from them; the dissertation's claims (DESIGN.md "Evaluation
+section comes from them; the dissertation's claims (docs/design.md "Evaluation
 protocol", Table 4) are the only constants, and each is checked against the
 measurement. Only the text between the chapter-6 markers is replaced, so
 other chapters' sections of the file are kept. Standard library only.
@@ -201,7 +201,7 @@ def section(args):
     # ---------------------------------------------------------------- claims
     w("### Compared with the dissertation")
     w("")
-    w("The dissertation's claims (6.5.2, DESIGN.md \"Evaluation protocol\"), checked against the measurement:")
+    w("The dissertation's claims (6.5.2, docs/design.md \"Evaluation protocol\"), checked against the measurement:")
     w("")
     w("| environment | limited and full faster than greedy and one-step (p < 0.01) | "
       "full < limited < one-step < greedy (mean) | each step significant (p < 0.01) | "
@@ -289,8 +289,8 @@ def section(args):
       "floors built to the dissertation's descriptions, not its maps; the dissertation does not state its time "
       "limits, so ours come from the calibration above; the episode rules (clock, robot start, person start "
       "outside the robot's initial view, FOV sets while driving) and the interpretations of Eq. 34–39 are this "
-      "project's, written down in `docs/finding.md` (\"Episode rules\") and at the top of "
-      "`runtime/src/search/search_selector.cpp`.")
+      "project's, written down in `docs/finding.md` (\"Episode rules\", \"Selector "
+      "specification\").")
     w("")
     # ---------------------------------------------------------------- pictures
     w("### Belief picture (cf. Fig. 20)")

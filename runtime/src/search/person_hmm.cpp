@@ -1,55 +1,5 @@
 // The people-finding HMM (dissertation 6.3).
-//
-// Model choices
-// -------------
-// Clock dt = step_seconds(parameters); mean speed v = (speed_min + speed_max)/2,
-// so the person advances s = v·dt metres per step; mean wait
-// w = (wait_min + wait_max)/2, i.e. W = max(1, w/dt) steps.
-//
-// P is the exact lumping, onto graph nodes, of a finer Markov chain whose
-// states are "waiting at destination d" and "walking path p, last passed its
-// k-th node" (k = 0 .. m-1 for a path of m+1 nodes):
-//
-//  * Walking, Eq. (W): from the k-th path node (arc length A_k along the
-//    path) the person moves to arc length x = A_k + s. If x >= A_m they have
-//    arrived at the `to` destination. Otherwise x lies on the path segment
-//    [A_r, A_{r+1}); the step goes to path node r with probability 1 - f and to
-//    r+1 with probability f, f = (x - A_r)/(A_{r+1} - A_r). The expected arc
-//    advance per step is exactly s. For s < L (the common case) this is
-//    "move on with probability s/L, stay otherwise" (expected L/v seconds per
-//    edge); for s > L it skips ahead along the path instead of capping the
-//    speed at one edge per step.
-//  * Waiting: on arrival the person waits; each step they keep waiting with
-//    probability 1 - 1/W (geometric dwell, mean W steps), else they start
-//    along an outgoing typical path p with probability T'(a,b)·weight_p /
-//    Σ_{paths a→b} weight, where T' is the destination transition matrix with
-//    pairs that have no typical path removed and rows renormalised (a
-//    destination with no outgoing path at all keeps the person forever).
-//  * Path weights: walks of path p = a→b start at rate
-//    f_p = π_a · T'(a,b) · weight_p / Σ weight, where π is the stationary
-//    distribution of T' (how often each destination is the start of a walk;
-//    lazy power iteration from uniform, so periodic and reducible chains are
-//    handled).
-//  * Occupancy of each fine state: waiting at d: μ = π_d·W; walking state
-//    (p, k): μ = f_p·e_{p,k}, with e_{p,k} = h_{p,k} / (1 - stay_{p,k}) the
-//    expected steps spent there (h = probability the walk passes node k, a
-//    forward recursion over the path). These are the stationary masses of
-//    the fine chain.
-//  * Lumping: P(i | j) = Σ_{fine x at j} μ_x q_x(i) / Σ_{fine x at j} μ_x, so
-//    P is column-stochastic and the occupation likelihood
-//    occ(j) = Σ_{x at j} μ_x / Σ μ is its stationary distribution
-//    (P · occ = occ). The dwell at a destination node is W steps of waiting
-//    plus the steps before the first path node is passed.
-//  * Nodes on no walked path and no destination: self-loop 1 and zero
-//    occupancy. No path leads into them, so their belief is zero forever: the
-//    person model says the person never goes there, and diffusing belief into
-//    such nodes would only send the robot to look where nobody walks.
-//
-// Observation (Eq. 33): p(not detected | person at i) = γ_i for i in the FOV
-// (the false-negative probability at i's distance from the robot, linear from
-// near at 0 m to far at range_m), 1 elsewhere; Bel(i) ← γ_i Bel(i), then
-// renormalise. (The dissertation text says "γ decreases with distance"; as a
-// Bayes factor it must grow with the false-negative rate, i.e. with distance.)
+// The model and its choices: docs/finding.md, "HMM specification".
 #include "foresight/runtime/search/person_hmm.hpp"
 
 #include <algorithm>

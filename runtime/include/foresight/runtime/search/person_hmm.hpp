@@ -3,8 +3,8 @@
 // a sparse column-stochastic transition matrix P learned from the person's
 // typical paths, mean speed and waiting times, the occupation likelihood as
 // the initial belief, prediction (Eq. 32) and the negative-observation update
-// (Eq. 33). The model choices and their equations are written down at the
-// top of runtime/src/search/person_hmm.cpp.
+// (Eq. 33). The model choices and their equations: docs/finding.md,
+// "HMM specification".
 //
 // Model and data are separate (like GTSAM factors vs Values): a PersonHmm is
 // an immutable model (const means thread-safe); a Belief is a plain vector the

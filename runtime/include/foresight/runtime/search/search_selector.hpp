@@ -63,7 +63,7 @@ int robot_steps_for(const CompiledMap& map, double distance_m);
 // ---------------------------------------------------------------------------
 // The clock and the scoring behind `limited` and `full`, exposed for the
 // episode loop, tests and pictures (render --belief colours nodes by l_k).
-// The interpretations are written down at the top of search_selector.cpp.
+// The interpretations: docs/finding.md, "Selector specification".
 
 // Steps of one 360° observation: ceil(robot.rotate_s / dt), dt = step_seconds;
 // 0 when rotate_s is 0.
