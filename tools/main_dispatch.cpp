@@ -1,5 +1,6 @@
-#include <map>
+#include <algorithm>
 #include <ostream>
+#include <string>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -8,55 +9,72 @@ namespace foresight::cli {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: foresight <command> [options]\n"
-    "\n"
-    "commands:\n"
-    "  compile   <scenario.yaml | map.yaml | map.bt | map.ot> -o OUT   compile a map into an artifact\n"
-    "  info      OUT [--json]                        summarise a compiled map\n"
-    "  export    OUT --format json|graphml -o FILE   export the graph and visibility sets\n"
-    "  render    OUT -o FILE.png|FILE.svg [--node K] draw the map, graph and visibility\n"
-    "  route     OUT --from X,Y[,YAW] --to NODE|X,Y [--json] [-o FILE.svg]   a route for the footprint (OMPL)\n"
-    "  find-bench     <scenario.yaml | OUT> --runs N --seed S [--json]   paired finding evaluation\n"
-    "  find-calibrate <scenario.yaml | OUT> --runs M --seed S [--json]   pick the switch-to-greedy limit\n"
-    "  find-plot      BENCH.json... -o FILE.svg      relative search times (Fig. 21/22)\n"
-    "  follow-trajectories <scenario.yaml> -o FILE.json   seeded person trajectories (train/test)\n"
-    "  follow-train   <scenario.yaml> -o POLICY.fsq [--plot FILE.svg]   SARSA(lambda) Q-tables\n"
-    "  follow-bench   <scenario.yaml> --policy POLICY.fsq --runs N --seed S [--json]   Tables 2/3\n"
-    "  known-bench    <env folder | scenario.yaml> --runs-per-trajectory N --seed S [--json]   Table 1 (ch. 4)\n"
-    "\n"
-    "`foresight <command> --help` describes each command. Exit codes: 0 ok,\n"
-    "1 no solution or runtime failure, 2 bad input or usage.\n";
+using Runner = int (*)(const Args&, std::ostream&, std::ostream&);
+
+struct Command {
+  const char* name;
+  const char* synopsis;  // arguments, as `foresight <name> --help` details them
+  const char* summary;
+  Runner run;
+};
+
+// The one list of subcommands: dispatch and the usage text both come from it.
+constexpr Command kCommands[] = {
+    {"compile", "<scenario.yaml | map.yaml | map.bt | map.ot> -o OUT", "compile a map into an artifact", run_compile},
+    {"info", "OUT [--json]", "summarise a compiled map", run_info},
+    {"export", "OUT --format json|graphml -o FILE", "export the graph and visibility sets", run_export},
+    {"render", "OUT -o FILE.png|FILE.svg [--node K]", "draw the map, graph and visibility", run_render},
+    {"route", "OUT --from X,Y[,YAW] --to NODE|X,Y [--json] [-o FILE.svg]", "a route for the footprint (OMPL)",
+     run_route},
+    {"find-bench", "<scenario.yaml | OUT> --runs N --seed S [--json]", "paired finding evaluation", run_find_bench},
+    {"find-calibrate", "<scenario.yaml | OUT> --runs M --seed S [--json]", "pick the switch-to-greedy limit",
+     run_find_calibrate},
+    {"find-plot", "BENCH.json... -o FILE.svg", "relative search times (Fig. 21/22)", run_find_plot},
+    {"follow-trajectories", "<scenario.yaml> -o FILE.json", "seeded person trajectories (train/test)",
+     run_follow_trajectories},
+    {"follow-train", "<scenario.yaml> -o POLICY.fsq [--plot FILE.svg]", "SARSA(lambda) Q-tables", run_follow_train},
+    {"follow-bench", "<scenario.yaml> --policy POLICY.fsq --runs N --seed S [--json]", "Tables 2/3 (ch. 5)",
+     run_follow_bench},
+    {"known-bench", "<env folder | scenario.yaml> --runs-per-trajectory N --seed S [--json]", "Table 1 (ch. 4)",
+     run_known_bench},
+};
+
+std::string usage() {
+  std::size_t width = 0;
+  for (const Command& c : kCommands) width = std::max(width, std::string(c.name).size());
+  std::string text = "usage: foresight <command> [options]\n\ncommands:\n";
+  for (const Command& c : kCommands) {
+    const std::string name = c.name;
+    text += "  " + name + std::string(width - name.size() + 2, ' ') + c.synopsis + "\n";
+    text += std::string(width + 4, ' ') + c.summary + "\n";
+  }
+  text +=
+      "\n`foresight <command> --help` describes each command. Exit codes: 0 ok,\n"
+      "1 no solution or runtime failure, 2 bad input or usage.\n";
+  return text;
+}
 
 }  // namespace
 
 int run_main(const Args& args, std::ostream& out, std::ostream& err) {
   if (args.empty()) {
-    err << kUsage;
+    err << usage();
     return kExitBadInput;
   }
   const std::string& command = args[0];
   if (command == "--help" || command == "-h" || command == "help") {
-    out << kUsage;
+    out << usage();
     return kExitOk;
   }
   if (command == "--version") {
     out << "foresight " << FORESIGHT_VERSION << "\n";
     return kExitOk;
   }
-  using Runner = int (*)(const Args&, std::ostream&, std::ostream&);
-  static const std::map<std::string, Runner> commands = {
-      {"known-bench", run_known_bench},
-      {"compile", run_compile}, {"info", run_info}, {"export", run_export}, {"render", run_render}, {"route", run_route},
-      {"find-bench", run_find_bench}, {"find-calibrate", run_find_calibrate}, {"find-plot", run_find_plot},
-      {"follow-trajectories", run_follow_trajectories}, {"follow-train", run_follow_train},
-      {"follow-bench", run_follow_bench}};
-  const auto it = commands.find(command);
-  if (it == commands.end()) {
-    err << "foresight: unknown command '" << command << "'\n" << kUsage;
-    return kExitBadInput;
+  for (const Command& c : kCommands) {
+    if (command == c.name) return c.run(Args(args.begin() + 1, args.end()), out, err);
   }
-  return it->second(Args(args.begin() + 1, args.end()), out, err);
+  err << "foresight: unknown command '" << command << "'\n" << usage();
+  return kExitBadInput;
 }
 
 }  // namespace foresight::cli

@@ -51,11 +51,22 @@ TEST_F(Cli, HelpAndVersion) {
   r = run("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out.rfind("foresight ", 0), 0u);
-  for (const char* cmd : {"compile", "info", "export", "render"}) {
-    r = run(std::string(cmd) + " --help");
+  // Usage and dispatch come from one table: every command the usage lists
+  // answers --help (and there are as many as the usage promises).
+  const std::string usage = run("--help").out;
+  const std::size_t first = usage.find("commands:\n"), last = usage.find("\n\n", first);
+  ASSERT_NE(first, std::string::npos);
+  std::istringstream listed(usage.substr(first + 10, last - first - 10));
+  int commands = 0;
+  for (std::string line; std::getline(listed, line);) {
+    if (line.size() < 3 || line[2] == ' ') continue;  // the summary line below each command
+    const std::string cmd = line.substr(2, line.find(' ', 2) - 2);
+    ++commands;
+    r = run(cmd + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
-    EXPECT_FALSE(r.out.empty()) << cmd;
+    EXPECT_NE(r.out.find("foresight " + cmd), std::string::npos) << cmd;
   }
+  EXPECT_EQ(commands, 12);
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("frobnicate").exit_code, 2);
   EXPECT_EQ(run("compile").exit_code, 2);
