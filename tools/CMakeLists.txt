@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-file(GLOB FORESIGHT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB FORESIGHT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 list(REMOVE_ITEM FORESIGHT_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # The subcommands as a library so tests can call them in-process too.
 add_library(foresight_cli STATIC ${FORESIGHT_TOOL_SOURCES})

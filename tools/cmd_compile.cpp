@@ -20,6 +20,10 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
         ("z-min", po::value<double>(), "OctoMap: lowest height of the band projected to 2D (m)")
         ("z-max", po::value<double>(), "OctoMap: highest height of the band (m)")
         ("threads", po::value<int>()->default_value(2), "threads for the distance tables")
+        ("max-nodes", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_graph_nodes),
+         "refuse (exit 2) a graph with more nodes, before its distance tables are allocated")
+        ("max-table-mib", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_distance_table_bytes >> 20),
+         "refuse (exit 2) a graph whose two distance tables (8 N^2 bytes) exceed this many MiB")
         ("strict", "exit 1 (and write nothing) when a walkable region's graph splits into several components")
         ("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
@@ -33,6 +37,12 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
     CompileOptions options;
     options.threads = vm["threads"].as<int>();
     if (options.threads < 1) throw UsageError("--threads must be >= 1");
+    options.limits.max_graph_nodes = vm["max-nodes"].as<std::int64_t>();
+    options.limits.max_distance_table_bytes = vm["max-table-mib"].as<std::int64_t>() << 20;
+    if (options.limits.max_graph_nodes < 1) throw UsageError("--max-nodes must be >= 1");
+    if (vm["max-table-mib"].as<std::int64_t>() < 1 || vm["max-table-mib"].as<std::int64_t>() > (std::int64_t{1} << 40)) {
+      throw UsageError("--max-table-mib must lie in [1, 2^40]");
+    }
     if (vm.count("z-min")) options.z_min_m = vm["z-min"].as<double>();
     if (vm.count("z-max")) options.z_max_m = vm["z-max"].as<double>();
     StderrProgress progress(err, "compile", vm.count("quiet") > 0);

@@ -8,16 +8,55 @@
 #include <filesystem>
 #include <ostream>
 
+#include "foresight/runtime/search/episode_replay.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 
 #include "cli_common.hpp"
 #include "follow_episode_overlay.hpp"
 #include "map_render.hpp"
+#include "render/text.hpp"
 #include "route_json.hpp"
 
 namespace po = boost::program_options;
 
 namespace foresight::cli {
+namespace {
+
+// --belief: the replayed moment as the picture's overlay, in the words of the legend and subtitle.
+BeliefOverlay search_replay_overlay(const search::EpisodeReplay& r, const search::EpisodeReplayOptions& o) {
+  using render::fixed;
+  BeliefOverlay overlay;
+  overlay.robot = r.state.robot;
+  overlay.robot_heading_rad = r.state.robot_heading_rad;
+  overlay.robot_rotating = r.state.rotating;
+  overlay.person = r.state.person;
+  overlay.goal = r.goal;
+  overlay.route = r.route;
+  overlay.rotate_at = r.rotate_at;
+  overlay.node_values = r.node_values;
+  switch (o.value) {
+    case search::ReplayedValue::kLikelihood:
+      overlay.value_label = std::string("l_k (") + (o.method == search::SelectorKind::kFull ? "Eq. 36" : "Eq. 34") +
+                            ") at step " + std::to_string(r.selection_step);
+      break;
+    case search::ReplayedValue::kPredictedBelief:
+      overlay.value_label = "predicted belief Bel(t+" + std::to_string(r.predicted_steps) + ") at the goal's arrival";
+      break;
+    case search::ReplayedValue::kCurrentBelief:
+      overlay.value_label = "belief at step " + std::to_string(r.shown_step);
+      break;
+  }
+  overlay.subtitle =
+      std::string(search::to_string(o.method)) + " \u00b7 seed " + std::to_string(o.master_seed) + " episode " +
+      std::to_string(o.episode_index) + " \u00b7 step " + std::to_string(r.shown_step) + " (" +
+      fixed(r.state.time_s, 1) + " s)" + (r.found ? ", person found" : "") + " \u00b7 selection at step " +
+      std::to_string(r.selection_step) + " from node " + std::to_string(r.selection_robot_node.value) +
+      (r.goal.valid() ? ": goal " + std::to_string(r.goal.value) + ", l_k = " + fixed(r.goal_score, 4) : "") +
+      (r.after_switch ? " (after the switch to greedy: not this selector's plan)" : "");
+  return overlay;
+}
+
+}  // namespace
 
 int run_render(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("render", err, [&] {
@@ -96,25 +135,25 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
         }
         return v;
       };
-      EpisodeSnapshotOptions snap_options;
-      snap_options.seed = static_cast<std::uint64_t>(integer("seed", 1));
-      snap_options.episode = static_cast<std::uint64_t>(integer("episode", 0));
-      snap_options.step = integer("episode-step", 0);
+      search::EpisodeReplayOptions replay_options;
+      replay_options.master_seed = static_cast<std::uint64_t>(integer("seed", 1));
+      replay_options.episode_index = static_cast<std::uint64_t>(integer("episode", 0));
+      replay_options.step = integer("episode-step", 0);
       const std::string method = vm.count("method") ? vm["method"].as<std::string>() : "full";
       if (method == "full") {
-        snap_options.method = search::SelectorKind::kFull;
+        replay_options.method = search::SelectorKind::kFull;
       } else if (method == "limited") {
-        snap_options.method = search::SelectorKind::kLimited;
+        replay_options.method = search::SelectorKind::kLimited;
       } else {
         throw UsageError("--method: '" + method + "' must be full or limited");
       }
       const std::string value = vm.count("value") ? vm["value"].as<std::string>() : "likelihood";
       if (value == "likelihood") {
-        snap_options.value = BeliefValue::kLikelihood;
+        replay_options.value = search::ReplayedValue::kLikelihood;
       } else if (value == "predicted") {
-        snap_options.value = BeliefValue::kPredicted;
+        replay_options.value = search::ReplayedValue::kPredictedBelief;
       } else if (value == "current") {
-        snap_options.value = BeliefValue::kCurrent;
+        replay_options.value = search::ReplayedValue::kCurrentBelief;
       } else {
         throw UsageError("--value: '" + value + "' must be likelihood, predicted or current");
       }
@@ -125,7 +164,7 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
         if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0.0)) {
           throw UsageError("--time-limit: '" + text + "' must be a positive number of seconds");
         }
-        snap_options.episode_options.switch_to_greedy_after_s = v;
+        replay_options.episode.switch_to_greedy_after_s = v;
       }
       if (map.destinations.empty()) {
         throw UsageError("--belief: '" + input + "' has no destinations (compile it from a scenario.yaml)");
@@ -137,14 +176,14 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
           throw UsageError(std::string("--belief: ") + e.what());
         }
       }();
-      const EpisodeSnapshot snap = episode_snapshot(map, hmm, snap_options);
-      options.belief = snap.overlay;
+      const search::EpisodeReplay replay = search::replay_search_episode(map, hmm, replay_options);
+      options.belief = search_replay_overlay(replay, replay_options);
       if (!vm.count("quiet")) {
-        err << "[render] " << method << " seed " << snap_options.seed << " episode " << snap_options.episode
-            << ": step " << snap.shown_step << (snap.found ? " (person found)" : "") << ", selection at step "
-            << snap.selection_step << " from node " << snap.selection_robot_node.value << " -> goal "
-            << snap.overlay.goal.value << (snap.selection_matches ? "" : " (differs from the recomputed argmax l_k)")
-            << "\n";
+        err << "[render] " << method << " seed " << replay_options.master_seed << " episode "
+            << replay_options.episode_index << ": step " << replay.shown_step
+            << (replay.found ? " (person found)" : "") << ", selection at step " << replay.selection_step
+            << " from node " << replay.selection_robot_node.value << " -> goal " << replay.goal.value
+            << (replay.selection_matches ? "" : " (differs from the recomputed argmax l_k)") << "\n";
       }
     }
     if (vm.count("follow-episode")) {

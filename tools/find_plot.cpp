@@ -1,59 +1,41 @@
 #include "find_plot.hpp"
 
-#include "cairo_image.hpp"
-#include "cairo_text.hpp"
-
 #include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <memory>
 #include <stdexcept>
 
 #include "foresight/runtime/core/artifact.hpp"
+#include "render/color.hpp"
+#include "render/geometry.hpp"
+#include "render/text.hpp"
 
 namespace foresight {
 
 namespace {
 
-struct Rgb {
-  double r, g, b;
-};
-constexpr Rgb hex(std::uint32_t v) {
-  return {((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0};
-}
-constexpr double kPi = 3.14159265358979323846;
+using render::draw_aligned_text;
+using render::fixed;
+using render::hex;
+using render::Rgb;
+using render::set_color;
+using render::set_font;
+using render::text_width;
+
 constexpr Rgb kText = hex(0x202020);
 constexpr Rgb kAxis = hex(0x606060);
 constexpr Rgb kGrid = hex(0xe0e0e0);
 constexpr Rgb kBaseline = hex(0xc62828);
 constexpr Rgb kWhite = hex(0xffffff);
 
+// One colour per method, the same in every panel and in the legend.
 Rgb method_color(const std::string& method) {
   if (method == "greedy") return hex(0x9e9e9e);
   if (method == "one-step") return hex(0x1e88e5);
   if (method == "limited") return hex(0xfb8c00);
   if (method == "full") return hex(0x2e7d32);
   return hex(0x7e57c2);
-}
-
-void set_color(cairo_t* cr, Rgb c, double a = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, a); }
-
-// align: 0 left, 0.5 centre, 1 right of x.
-void text(cairo_t* cr, const std::string& s, double x, double y, double size, bool bold, Rgb c, double align = 0.0) {
-  const double w = text_width(cr, s, size, bold);
-  cairo_move_to(cr, x - align * w, y);
-  set_color(cr, c);
-  cairo_show_text(cr, s.c_str());
-  cairo_new_path(cr);
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
 }
 
 constexpr double kMargin = 16.0;
@@ -151,7 +133,7 @@ void draw_panel(cairo_t* cr, const FindPlotPanel& p, const PanelLayout& L, doubl
   const double bottom = top + kPlotH;
   auto y_of = [&](double pct) { return bottom - pct / L.y_max_pct * kPlotH; };
   // Title above the plot.
-  text(cr, p.title, L.plot_x + L.plot_w / 2.0, top - 12.0, 14.0, true, kText, 0.5);
+  draw_aligned_text(cr, p.title, L.plot_x + L.plot_w / 2.0, top - 12.0, 14.0, true, kText, 0.5);
   // Grid lines and tick labels.
   for (double t = 0.0; t <= L.y_max_pct + 1e-9; t += L.tick_pct) {
     const double y = std::round(y_of(t)) + 0.5;
@@ -160,12 +142,12 @@ void draw_panel(cairo_t* cr, const FindPlotPanel& p, const PanelLayout& L, doubl
     set_color(cr, kGrid);
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
-    text(cr, fixed(t, 0) + " %", L.plot_x - 6.0, y + 4.0, 11.0, false, kAxis, 1.0);
+    draw_aligned_text(cr, fixed(t, 0) + " %", L.plot_x - 6.0, y + 4.0, 11.0, false, kAxis, 1.0);
   }
   // Axis label, rotated.
   cairo_save(cr);
   cairo_move_to(cr, L.x + 12.0, top + kPlotH / 2.0);
-  cairo_rotate(cr, -kPi / 2.0);
+  cairo_rotate(cr, -render::kPi / 2.0);
   const std::string ylabel = "search time, " + p.baseline + " = 100 %";
   set_font(cr, 11.0, false);
   cairo_rel_move_to(cr, -text_width(cr, ylabel, 11.0, false) / 2.0, 0.0);
@@ -203,10 +185,11 @@ void draw_panel(cairo_t* cr, const FindPlotPanel& p, const PanelLayout& L, doubl
         cairo_stroke(cr);
         label_y = hi;
       }
-      text(cr, fixed(b.percent, 1), bx + kBarW / 2.0, label_y - (whisker ? 7.0 : 4.0), 10.0, false, kText, 0.5);
+      draw_aligned_text(cr, fixed(b.percent, 1), bx + kBarW / 2.0, label_y - (whisker ? 7.0 : 4.0), 10.0, false, kText,
+                        0.5);
       bx += kBarW + kBarGap;
     }
-    text(cr, g.environment, gx + group_width(g) / 2.0, bottom + 18.0, 12.0, true, kText, 0.5);
+    draw_aligned_text(cr, g.environment, gx + group_width(g) / 2.0, bottom + 18.0, 12.0, true, kText, 0.5);
     gx += group_width(g) + kGroupGap;
   }
   // The baseline's 100 % line, dashed, over the bars.
@@ -237,7 +220,7 @@ void draw_chart(cairo_t* cr, const std::vector<FindPlotPanel>& panels, const std
     cairo_rectangle(cr, x, C.legend_y + 2.0, 22.0, 13.0);
     set_color(cr, method_color(m));
     cairo_fill(cr);
-    text(cr, m, x + 28.0, C.legend_y + 13.0, 13.0, false, kText);
+    draw_aligned_text(cr, m, x + 28.0, C.legend_y + 13.0, 13.0, false, kText);
     x += 28.0 + text_width(cr, m, 13.0, false) + 20.0;
   }
   // A whisker glyph: vertical line with caps.
@@ -250,14 +233,14 @@ void draw_chart(cairo_t* cr, const std::vector<FindPlotPanel>& panels, const std
   set_color(cr, kText);
   cairo_set_line_width(cr, 1.3);
   cairo_stroke(cr);
-  text(cr, "95 % CI (paired)", x + 28.0, C.legend_y + 13.0, 13.0, false, kText);
+  draw_aligned_text(cr, "95 % CI (paired)", x + 28.0, C.legend_y + 13.0, 13.0, false, kText);
   for (std::size_t i = 0; i < panels.size(); ++i) draw_panel(cr, panels[i], C.panels[i], C.plot_top);
   if (!caption.empty()) {
     double size = 11.0;
     const double room = C.width - 2.0 * kMargin;
     const double w = text_width(cr, caption, size, false);
     if (w > room) size = std::max(7.0, size * room / w);
-    text(cr, caption, kMargin, C.height - kMargin, size, false, kAxis);
+    draw_aligned_text(cr, caption, kMargin, C.height - kMargin, size, false, kAxis);
   }
 }
 
@@ -267,7 +250,7 @@ std::string render_find_plot_bytes(const std::vector<FindPlotPanel>& panels, con
                                    ImageFormat format) {
   validate(panels);
   const ChartLayout C = chart_layout(panels);
-  return encode_cairo_image(static_cast<int>(C.width), static_cast<int>(C.height), format,
+  return render::encode_image(static_cast<int>(C.width), static_cast<int>(C.height), format,
                             [&](cairo_t* cr) { draw_chart(cr, panels, caption, C); });
 }
 

@@ -3,13 +3,16 @@
 // Cairo: one panel per baseline (e.g. "vs greedy = 100 %", "vs one-step =
 // 100 %"), in each panel one group of bars per environment, one bar per
 // method with its 95 % CI whisker, the 100 % line dashed. PNG or SVG by the
-// file extension (image_format_for in map_render.hpp).
+// file extension (render/encoding.hpp).
 #include <string>
 #include <vector>
 
-#include "map_render.hpp"
+#include "render/encoding.hpp"
 
 namespace foresight {
+
+using render::image_format_for;  // find-bench checks --plot with it
+using render::ImageFormat;
 
 struct FindPlotBar {
   std::string method;        // "greedy", "one-step", "limited", "full" (colour by name) or any label

@@ -49,12 +49,12 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
     const json& person = s.contains("person") ? s.at("person") : json();
     if (person.is_array() && person.size() == 2 && person[0].is_number() && person[1].is_number()) {
       const Point2 here{person[0].get<double>(), person[1].get<double>()};
-      o.person_path.push_back(here);
+      o.trail.person_path.push_back(here);
       const json& visible = s.contains("visible") ? s.at("visible") : json();
       if (!visible.is_null() && !visible.is_boolean()) throw InputError(path, where + ".visible", "must be true or false");
       const bool seen = visible.is_boolean() && visible.get<bool>();
-      if (was_visible && !seen) o.lost_at.push_back(last_seen);
-      if (!was_visible && seen && seen_before) o.seen_again_at.push_back(here);
+      if (was_visible && !seen) o.trail.lost_at.push_back(last_seen);
+      if (!was_visible && seen && seen_before) o.trail.seen_again_at.push_back(here);
       if (seen) last_seen = here;
       seen_before = seen_before || seen;
       was_visible = seen;

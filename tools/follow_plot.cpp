@@ -1,13 +1,14 @@
 #include "follow_plot.hpp"
 
+#include <cairo.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
-#include "cairo_image.hpp"
-#include "cairo_text.hpp"
 #include "foresight/runtime/core/artifact.hpp"
+#include "render/color.hpp"
+#include "render/text.hpp"
 
 namespace foresight {
 namespace {
@@ -15,9 +16,11 @@ namespace {
 constexpr double kWidth = 900.0, kHeight = 420.0;
 constexpr double kLeft = 80.0, kRight = 150.0, kTop = 40.0, kBottom = 60.0;
 
-struct Rgb {
-  double r, g, b;
-};
+using render::Rgb;
+using render::set_font;
+using render::text_width;
+
+// One colour per Q-table (cycled).
 constexpr Rgb kPalette[] = {{0.12, 0.47, 0.71}, {0.89, 0.47, 0.09}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
                             {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5}};
 
@@ -32,11 +35,8 @@ std::vector<double> moving_average(const std::vector<double>& v, std::size_t win
   return out;
 }
 
-std::string label(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f", v);
-  return buf;
-}
+// Tick labels: whole numbers.
+std::string label(double v) { return render::fixed(v, 0); }
 
 void draw(cairo_t* cr, const std::vector<LearningCurve>& curves, const std::string& caption) {
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -115,17 +115,17 @@ void draw(cairo_t* cr, const std::vector<LearningCurve>& curves, const std::stri
 }  // namespace
 
 std::string render_learning_curves_bytes(const std::vector<LearningCurve>& curves, const std::string& caption,
-                                         bool png) {
+                                         render::ImageFormat format) {
   if (curves.empty()) throw std::invalid_argument("learning curves: none");
   for (const LearningCurve& c : curves)
     if (c.returns.empty()) throw std::invalid_argument("learning curves: '" + c.name + "' has no episodes");
-  return encode_cairo_image(static_cast<int>(kWidth), static_cast<int>(kHeight), png ? ImageFormat::kPng : ImageFormat::kSvg,
-                            [&](cairo_t* cr) { draw(cr, curves, caption); });
+  return render::encode_image(static_cast<int>(kWidth), static_cast<int>(kHeight), format,
+                              [&](cairo_t* cr) { draw(cr, curves, caption); });
 }
 
 void render_learning_curves(const std::vector<LearningCurve>& curves, const std::string& caption,
                             const std::string& path) {
-  write_file_atomically(path, render_learning_curves_bytes(curves, caption, image_format_for(path) == ImageFormat::kPng));
+  write_file_atomically(path, render_learning_curves_bytes(curves, caption, render::image_format_for(path)));
 }
 
 }  // namespace foresight

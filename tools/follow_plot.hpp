@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "render/encoding.hpp"
+
 namespace foresight {
 
 struct LearningCurve {
@@ -14,7 +16,7 @@ struct LearningCurve {
 
 // Throws std::invalid_argument for no curves or an empty one.
 std::string render_learning_curves_bytes(const std::vector<LearningCurve>& curves, const std::string& caption,
-                                         bool png);
+                                         render::ImageFormat format);
 void render_learning_curves(const std::vector<LearningCurve>& curves, const std::string& caption,
                             const std::string& path);
 

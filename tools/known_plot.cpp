@@ -6,14 +6,19 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "cairo_image.hpp"
-#include "cairo_text.hpp"
 #include "foresight/runtime/core/artifact.hpp"
-#include "map_render.hpp"
+#include "render/color.hpp"
+#include "render/encoding.hpp"
+#include "render/text.hpp"
 
 namespace foresight {
 
 namespace {
+
+using render::hex;
+using render::Rgb;
+using render::set_color;
+using render::set_font;
 
 constexpr double kScale = 120.0;  // px per metre
 constexpr double kPad = 14.0;
@@ -28,16 +33,13 @@ struct Panel {
   double y(double y_m) const { return top + (map->origin_y_m + map->height_m() - y_m) * kScale; }
 };
 
-void rgb(cairo_t* cr, unsigned v, double a = 1.0) {
-  cairo_set_source_rgba(cr, ((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0, a);
-}
 
 void draw_map(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic) {
   const OccupancyGrid& m = pic.map;
-  rgb(cr, 0xffffff);
+  set_color(cr, hex(0xffffff));
   cairo_rectangle(cr, p.left, p.top, m.width_m() * kScale, m.height_m() * kScale);
   cairo_fill(cr);
-  rgb(cr, 0x505050);
+  set_color(cr, hex(0x505050));
   for (int y = 0; y < m.height_cells; ++y) {  // runs of non-free cells per row keep the SVG small
     int x = 0;
     while (x < m.width_cells) {
@@ -53,7 +55,7 @@ void draw_map(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic) {
     }
   }
   cairo_fill(cr);
-  rgb(cr, 0xb0b0b0);
+  set_color(cr, hex(0xb0b0b0));
   cairo_set_line_width(cr, 0.8);
   for (double gx = m.origin_x_m; gx <= m.origin_x_m + m.width_m() + 1e-9; gx += pic.cell_m) {
     cairo_move_to(cr, p.x(gx), p.y(m.origin_y_m));
@@ -70,10 +72,10 @@ void draw_map(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic) {
   for (std::size_t i = 0; i < pic.locations.size(); ++i) {
     const Point2 c = pic.locations[i].second;
     const bool dest = static_cast<int>(i) == pic.destination;
-    rgb(cr, dest ? 0x2e7d32 : 0x9e9e9e, 0.35);
+    set_color(cr, hex(dest ? 0x2e7d32 : 0x9e9e9e), 0.35);
     cairo_arc(cr, p.x(c.x_m), p.y(c.y_m), 1.2 * kScale * (dest ? 1.0 : 0.0) + 9.0, 0, kTau);
     cairo_fill(cr);
-    rgb(cr, dest ? 0x1b5e20 : 0x424242);
+    set_color(cr, hex(dest ? 0x1b5e20 : 0x424242));
     set_font(cr, 12.0, dest);
     cairo_move_to(cr, p.x(c.x_m) + 10.0, p.y(c.y_m) - 10.0);
     cairo_show_text(cr, pic.locations[i].first.c_str());
@@ -81,11 +83,11 @@ void draw_map(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic) {
   cairo_restore(cr);
 }
 
-void draw_path(cairo_t* cr, const Panel& p, const std::vector<Point2>& pts, std::size_t last, unsigned colour,
+void draw_path(cairo_t* cr, const Panel& p, const std::vector<Point2>& pts, std::size_t last, Rgb colour,
                double width, bool dashed, double dot) {
   if (pts.empty()) return;
   last = std::min(last, pts.size() - 1);
-  rgb(cr, colour);
+  set_color(cr, colour);
   cairo_set_line_width(cr, width);
   const double dash[] = {6.0, 4.0};
   cairo_set_dash(cr, dash, dashed ? 2 : 0, 0.0);
@@ -105,27 +107,27 @@ void draw_path(cairo_t* cr, const Panel& p, const std::vector<Point2>& pts, std:
 }
 
 void draw_panel(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic, std::size_t last, const std::string& title) {
-  rgb(cr, 0x202020);
+  set_color(cr, hex(0x202020));
   set_font(cr, 14.0, true);
   cairo_move_to(cr, p.left, p.top - 8.0);
   cairo_show_text(cr, title.c_str());
   draw_map(cr, p, pic);
-  draw_path(cr, p, pic.direct, last, 0x9e9e9e, 2.0, true, 0.0);
-  draw_path(cr, p, pic.person, last, 0x1e88e5, 2.0, false, 3.0);
-  draw_path(cr, p, pic.robot, last, 0xd32f2f, 3.0, false, 4.5);
+  draw_path(cr, p, pic.direct, last, hex(0x9e9e9e), 2.0, true, 0.0);
+  draw_path(cr, p, pic.person, last, hex(0x1e88e5), 2.0, false, 3.0);
+  draw_path(cr, p, pic.robot, last, hex(0xd32f2f), 3.0, false, 4.5);
   // Current positions.
   const Point2 h = pic.person[std::min(last, pic.person.size() - 1)];
   const Point2 r = pic.robot[std::min(last, pic.robot.size() - 1)];
-  rgb(cr, 0x0d47a1);
+  set_color(cr, hex(0x0d47a1));
   cairo_arc(cr, p.x(h.x_m), p.y(h.y_m), 0.2 * kScale, 0, kTau);
   cairo_stroke(cr);
-  rgb(cr, 0xb71c1c);
+  set_color(cr, hex(0xb71c1c));
   cairo_arc(cr, p.x(r.x_m), p.y(r.y_m), 0.225 * kScale, 0, kTau);
   cairo_stroke(cr);
 }
 
 void draw(cairo_t* cr, const KnownEpisodePicture& pic, double w, double h) {
-  rgb(cr, 0xffffff);
+  set_color(cr, hex(0xffffff));
   cairo_rectangle(cr, 0, 0, w, h);
   cairo_fill(cr);
   const double pw = pic.map.width_m() * kScale;
@@ -133,7 +135,7 @@ void draw(cairo_t* cr, const KnownEpisodePicture& pic, double w, double h) {
   Panel b{2.0 * kPad + pw, kPad + kTitleH, &pic.map};
   draw_panel(cr, a, pic, static_cast<std::size_t>(pic.split_step), pic.title_a);
   draw_panel(cr, b, pic, pic.person.size() + pic.robot.size(), pic.title_b);
-  rgb(cr, 0x404040);
+  set_color(cr, hex(0x404040));
   set_font(cr, 11.0, false);
   const double y0 = kPad + kTitleH + pic.map.height_m() * kScale + 18.0;
   cairo_move_to(cr, kPad, y0);
@@ -150,10 +152,10 @@ void render_known_episode(const KnownEpisodePicture& pic, const std::string& pat
     throw std::invalid_argument("episode picture: empty map or trajectory");
   }
   if (pic.split_step < 0) throw std::invalid_argument("episode picture: negative split step");
-  const ImageFormat format = image_format_for(path);
+  const render::ImageFormat format = render::image_format_for(path);
   const double w = 3.0 * kPad + 2.0 * pic.map.width_m() * kScale;
   const double h = kPad + kTitleH + pic.map.height_m() * kScale + kCaptionH;
-  const std::string bytes = encode_cairo_image(static_cast<int>(w), static_cast<int>(h), format,
+  const std::string bytes = render::encode_image(static_cast<int>(w), static_cast<int>(h), format,
                                                [&](cairo_t* cr) { draw(cr, pic, w, h); });
   write_file_atomically(path, bytes);
 }

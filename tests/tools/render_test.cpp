@@ -1,9 +1,11 @@
 // Rendering of a hand-built compiled map: valid PNG/SVG, colours where they
-// belong (y up), the --node view, and the CLI's error paths.
+// belong (y up), the --node view, and the CLI's error paths; the canvas's
+// encoder and belief scale (tools/render/).
 #include <cairo/cairo.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,8 @@
 #include "commands.hpp"
 #include "foresight/runtime/core/artifact.hpp"
 #include "map_render.hpp"
+#include "render/color.hpp"
+#include "render/palette.hpp"
 #include "test_paths.hpp"
 
 namespace foresight {
@@ -301,6 +305,42 @@ TEST(RenderFormat, ByExtension) {
   EXPECT_EQ(image_format_for("b.svg"), ImageFormat::kSvg);
   EXPECT_THROW(image_format_for("b.pdf"), std::invalid_argument);
   EXPECT_THROW(image_format_for("png"), std::invalid_argument);
+}
+
+// The one encoder every picture goes through: the asked size, a PNG Cairo
+// reads back with what was drawn, an SVG document.
+TEST(RenderCanvas, EncodesPngAndSvgOfTheAskedSize) {
+  const auto draw = [](cairo_t* cr) {
+    render::set_color(cr, render::hex(0x1e88e5));
+    cairo_paint(cr);
+  };
+  const std::string png = render::encode_image(30, 20, ImageFormat::kPng, draw);
+  ASSERT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  const std::string dir = test::make_temp_dir("render-canvas");
+  const std::string path = dir + "/c.png";
+  write_file_atomically(path, png);
+  SurfacePtr s = read_png(path);
+  ASSERT_EQ(cairo_surface_status(s.get()), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(s.get()), 30);
+  EXPECT_EQ(cairo_image_surface_get_height(s.get()), 20);
+  cairo_surface_flush(s.get());
+  std::uint32_t v;
+  std::memcpy(&v, cairo_image_surface_get_data(s.get()), 4);
+  EXPECT_EQ(v & 0xffffffu, 0x1e88e5u);
+  const std::string svg = render::encode_image(30, 20, ImageFormat::kSvg, draw);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
+TEST(RenderPalette, BeliefScaleRunsFromLightYellowToDarkRedAndClamps) {
+  auto same = [](render::Rgb a, render::Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; };
+  EXPECT_TRUE(same(render::scale_color(0.0), render::hex(0xffffcc)));
+  EXPECT_TRUE(same(render::scale_color(1.0), render::hex(0x800026)));
+  EXPECT_TRUE(same(render::scale_color(-3.0), render::scale_color(0.0)));
+  EXPECT_TRUE(same(render::scale_color(7.0), render::scale_color(1.0)));
+  EXPECT_TRUE(same(render::scale_color(std::nan("")), render::scale_color(0.0)));
+  EXPECT_LT(render::scale_color(0.75).g, render::scale_color(0.25).g);  // darker toward the top
 }
 
 }  // namespace

@@ -1,0 +1,32 @@
+#include "render/palette.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace foresight::render {
+namespace {
+
+constexpr Rgb kScaleStops[] = {hex(0xffffcc), hex(0xfed976), hex(0xfd8d3c), hex(0xe31a1c), hex(0x800026)};
+
+}  // namespace
+
+Rgb kind_color(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kCorridor: return kColorCorridor;
+    case NodeKind::kJunction: return kColorJunction;
+    case NodeKind::kRoom: return kColorRoom;
+    case NodeKind::kDestination: return kColorDestination;
+  }
+  return kColorCorridor;
+}
+
+Rgb scale_color(double fraction) {
+  const double f = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : 0.0;
+  const double pos = f * 4.0;
+  const int i = std::min(3, static_cast<int>(pos));
+  const double t = pos - i;
+  const Rgb a = kScaleStops[i], b = kScaleStops[i + 1];
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+}
+
+}  // namespace foresight::render
