@@ -150,6 +150,25 @@ PersonModel person_model_from_scenario(const CompiledMap& map, const Scenario& s
   }
 }
 
+// Refuses a graph whose distance tables would not fit the limits, before
+// they are allocated (8 N^2 bytes).
+void check_graph_size(std::size_t node_count, const Scenario& scenario, const ResourceLimits& limits) {
+  const auto n = static_cast<std::int64_t>(node_count);
+  const std::string file = scenario.source_path.empty() ? scenario.map_path : scenario.source_path;
+  const std::string hint = " (raise graph.node_spacing_m, compile a coarser map, or raise the limit)";
+  if (n > limits.max_graph_nodes) {
+    throw InputError(file, "graph", "the graph would have " + std::to_string(n) + " nodes, more than the limit of " +
+                                        std::to_string(limits.max_graph_nodes) + hint);
+  }
+  const std::int64_t bytes = distance_table_bytes(n);
+  if (bytes > limits.max_distance_table_bytes) {
+    throw InputError(file, "graph",
+                     "the distance tables of " + std::to_string(n) + " nodes would take " +
+                         std::to_string(bytes >> 20) + " MiB, more than the limit of " +
+                         std::to_string(limits.max_distance_table_bytes >> 20) + " MiB" + hint);
+  }
+}
+
 }  // namespace
 
 CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const CompileOptions& options,
@@ -214,6 +233,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
 
   timer.start("graph");
   detail::BuiltGraph graph = detail::build_graph(grid, regions, clearance, skeleton, fixed, params);
+  check_graph_size(graph.nodes.size(), scenario, options.limits);
   report->skeleton_vertices = graph.skeleton_vertices;
   report->coverage_nodes = graph.coverage_nodes;
   report->robot_region_nodes = graph.robot_region_nodes;

@@ -155,6 +155,21 @@ TEST_F(Cli, BareMapYamlCompilesWithDefaults) {
   EXPECT_EQ(nlohmann::json::parse(info.out)["destinations"], 0);
 }
 
+// Resource limits (docs/maps-and-scenarios.md, "Size limits"): a graph over
+// the node or distance-table limit is refused before the tables exist.
+TEST_F(Cli, GraphOverTheResourceLimitsIsRefused) {
+  const std::string out = path("big.fsm");
+  CliRun r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --quiet --max-nodes 100");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("272 nodes, more than the limit of 100"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // 272 nodes: 2 x 272^2 x 4 bytes = 0.56 MiB, within 1 MiB.
+  r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --quiet --max-table-mib 1");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --max-nodes 0").exit_code, 2);
+}
+
 TEST_F(Cli, MissingFile) { expect_bad_input(path("nope.yaml"), "nope.yaml"); }
 TEST_F(Cli, NotAnImage) { expect_bad_input(fixture("maps/broken/not_an_image.yaml"), "image"); }
 TEST_F(Cli, TruncatedPgm) { expect_bad_input(fixture("maps/broken/truncated.yaml"), "image"); }

@@ -13,6 +13,7 @@
 #include "core/binary_container.hpp"
 #include "core/byte_stream.hpp"
 #include "foresight/runtime/core/map_validation.hpp"
+#include "foresight/runtime/core/resource_limits.hpp"
 
 namespace foresight {
 namespace {
@@ -449,6 +450,14 @@ void save_artifact(const CompiledMap& map, const std::string& path) {
 CompiledMap load_artifact(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ArtifactError(ArtifactErrorCode::kCannotOpen, path + ": cannot open compiled map");
+  std::error_code size_error;
+  const auto size = std::filesystem::file_size(path, size_error);
+  const std::int64_t limit = ResourceLimits{}.max_artifact_bytes;
+  if (!size_error && size > static_cast<std::uintmax_t>(limit)) {
+    throw ArtifactError(ArtifactErrorCode::kTooLarge, path + ": " + std::to_string(size >> 20) +
+                                                          " MiB, more than the limit of " +
+                                                          std::to_string(limit >> 20) + " MiB for a compiled map");
+  }
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const detail::OpenedContainer c = detail::open_container(kArtifactKind, file, path);
   switch (c.status) {

@@ -10,6 +10,7 @@
 #include "foresight/preprocess/scenario.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/progress.hpp"
+#include "foresight/runtime/core/resource_limits.hpp"
 
 namespace foresight {
 
@@ -17,6 +18,9 @@ struct CompileOptions {
   int threads = 2;  // for the distance tables; the artifact does not depend on it
   // OctoMap height band from the command line; overrides the scenario's.
   std::optional<double> z_min_m, z_max_m;
+  // Graph size checked before the distance tables are allocated
+  // (max_graph_nodes, max_distance_table_bytes); throws InputError naming the map.
+  ResourceLimits limits;
 };
 
 // What happened, for progress output and benchmarks (not stored in the artifact).

@@ -7,11 +7,13 @@
 #include <string>
 
 #include "foresight/runtime/core/occupancy_grid.hpp"
+#include "foresight/runtime/core/resource_limits.hpp"
 
 namespace foresight {
 
-// Images above this many pixels are rejected (about 400 MB of grid work).
-constexpr std::int64_t kMaxMapPixels = 50'000'000;
+// Images (and projected OctoMaps) above this many pixels are rejected before
+// the grid is allocated (about 400 MB of grid work): ResourceLimits::max_grid_cells.
+constexpr std::int64_t kMaxMapPixels = ResourceLimits{}.max_grid_cells;
 
 struct LoadedMap {
   OccupancyGrid grid;

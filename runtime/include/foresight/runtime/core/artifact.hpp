@@ -22,6 +22,7 @@ enum class ArtifactErrorCode {
   kChecksumMismatch,
   kMalformed,  // checksum fine but contents inconsistent (a writer bug)
   kCannotWrite,
+  kTooLarge,  // over ResourceLimits::max_artifact_bytes (resource_limits.hpp); refused before reading
 };
 
 class ArtifactError : public std::runtime_error {
