@@ -50,6 +50,22 @@ double parse_seconds(const std::string& option, const std::string& text) {
   return v;
 }
 
+double parse_fraction(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v >= 0.0 && v <= 1.0))
+    throw UsageError("--" + option + ": '" + text + "' must be a number in [0, 1]");
+  return v;
+}
+
+double parse_non_negative(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v >= 0.0))
+    throw UsageError("--" + option + ": '" + text + "' must be a finite number >= 0");
+  return v;
+}
+
 int default_threads() {
   const unsigned n = std::thread::hardware_concurrency();
   return n == 0 ? 1 : static_cast<int>(n);

@@ -18,6 +18,8 @@ namespace foresight::cli {
 long long parse_integer(const std::string& option, const std::string& text, long long min, long long max);
 std::uint64_t parse_seed(const std::string& text);
 double parse_seconds(const std::string& option, const std::string& text);
+double parse_fraction(const std::string& option, const std::string& text);      // in [0, 1]
+double parse_non_negative(const std::string& option, const std::string& text);  // finite, >= 0
 // std::thread::hardware_concurrency(), at least 1.
 int default_threads();
 

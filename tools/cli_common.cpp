@@ -1,5 +1,7 @@
 #include "cli_common.hpp"
 
+#include "render/encoding.hpp"
+
 #include <boost/program_options/errors.hpp>
 #include <iostream>
 
@@ -49,6 +51,14 @@ void StderrProgress::report(std::string_view stage, double fraction) {
     err_ << "[" << prefix_ << "] " << stage << " ..." << std::flush;
   } else if (fraction >= 1.0) {
     err_ << " done\n" << std::flush;
+  }
+}
+
+void check_image_path(const std::string& path, const std::string& option) {
+  try {
+    (void)render::image_format_for(path);
+  } catch (const std::invalid_argument&) {
+    throw UsageError(option + ": '" + path + "' must end in .png or .svg");
   }
 }
 

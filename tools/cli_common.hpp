@@ -31,6 +31,10 @@ struct UsageError : std::runtime_error {
 boost::program_options::variables_map parse_with_input(const Args& args,
                                                        const boost::program_options::options_description& visible);
 
+// An output picture path: UsageError "<option>: '<path>' must end in .png or
+// .svg" otherwise. The one check every command with an image output uses.
+void check_image_path(const std::string& path, const std::string& option);
+
 // Loads a compiled map, turning loader errors into InputError-like lines.
 CompiledMap load_compiled(const std::string& path);
 

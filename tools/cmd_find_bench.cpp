@@ -218,14 +218,6 @@ std::string plot_caption(const std::vector<json>& docs) {
   return c;
 }
 
-void check_plot_path(const std::string& path, const char* option) {
-  try {
-    (void)image_format_for(path);
-  } catch (const std::invalid_argument&) {
-    throw UsageError(std::string(option) + ": '" + path + "' must end in .png or .svg");
-  }
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------- find-bench
@@ -276,7 +268,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     std::string plot;
     if (vm.count("plot")) {
       plot = vm["plot"].as<std::string>();
-      check_plot_path(plot, "--plot");
+      check_image_path(plot, "--plot");
       const auto has = [&](SelectorKind k) {
         return std::find(options.methods.begin(), options.methods.end(), k) != options.methods.end();
       };
@@ -423,7 +415,7 @@ int run_find_plot(const Args& args, std::ostream& out, std::ostream& err) {
     if (!vm.count("inputs")) throw UsageError("missing find-bench JSON files");
     if (!vm.count("output")) throw UsageError("missing -o FILE.svg|FILE.png");
     const std::string output = vm["output"].as<std::string>();
-    check_plot_path(output, "-o");
+    check_image_path(output, "-o");
     const std::string baseline = vm["baseline"].as<std::string>();
     if (baseline != "greedy" && baseline != "one-step" && baseline != "both") {
       throw UsageError("--baseline: '" + baseline + "' must be greedy, one-step or both");

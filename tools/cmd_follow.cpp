@@ -99,42 +99,6 @@ QTableFile load_policy(const std::string& path) {
   }
 }
 
-double mean_of(const std::vector<SarsaEpisodeStats>& curve, std::size_t from, std::size_t to) {
-  double sum = 0.0;
-  for (std::size_t k = from; k < to; ++k) sum += curve[k].total_reward;
-  return to > from ? sum / static_cast<double>(to - from) : std::nan("");
-}
-
-double success_pct(const std::vector<SarsaEpisodeStats>& curve, std::size_t from, std::size_t to, double r_max) {
-  std::size_t n = 0;
-  for (std::size_t k = from; k < to; ++k) n += curve[k].terminal && curve[k].total_reward > 0.5 * r_max ? 1 : 0;
-  return to > from ? 100.0 * static_cast<double>(n) / static_cast<double>(to - from) : std::nan("");
-}
-
-double parse_fraction(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(v >= 0.0 && v <= 1.0))
-    throw UsageError("--" + option + ": '" + text + "' must be a number in [0, 1]");
-  return v;
-}
-
-double parse_non_negative(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v >= 0.0))
-    throw UsageError("--" + option + ": '" + text + "' must be a finite number >= 0");
-  return v;
-}
-
-void check_image_path(const std::string& path, const char* option) {
-  try {
-    (void)image_format_for(path);
-  } catch (const std::invalid_argument&) {
-    throw UsageError(std::string(option) + ": '" + path + "' must end in .svg or .png");
-  }
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------- follow-trajectories
@@ -313,16 +277,15 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
     j["trajectories"] = set.source;
     json tables = json::array();
     for (const FollowTableResult& t : result.tables) {
-      const auto& curve = t.learning.curve;
-      const std::size_t n = curve.size(), tenth = std::max<std::size_t>(1, n / 10);
+      const LearningCurveSummary c = summarize_learning_curve(t.learning.curve, options.r_max);
       json e;
       e["start"] = t.start_destination;
       e["training_trajectories"] = t.training_trajectories;
       e["direct_failed_pct"] = fixed_number(t.direct_failed_pct, 2);
-      e["mean_return_first_10pct"] = fixed_number(mean_of(curve, 0, tenth), 1);
-      e["mean_return_last_10pct"] = fixed_number(mean_of(curve, n - tenth, n), 1);
-      e["success_first_10pct"] = fixed_number(success_pct(curve, 0, tenth, options.r_max), 2);
-      e["success_last_10pct"] = fixed_number(success_pct(curve, n - tenth, n, options.r_max), 2);
+      e["mean_return_first_10pct"] = fixed_number(c.mean_return_first, 1);
+      e["mean_return_last_10pct"] = fixed_number(c.mean_return_last, 1);
+      e["success_first_10pct"] = fixed_number(c.success_first_pct, 2);
+      e["success_last_10pct"] = fixed_number(c.success_last_pct, 2);
       tables.push_back(e);
     }
     j["tables"] = tables;

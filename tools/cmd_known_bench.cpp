@@ -312,11 +312,7 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
     std::string image;
     if (vm.count("episode-image")) {
       image = vm["episode-image"].as<std::string>();
-      try {
-        (void)image_format_for(image);
-      } catch (const std::invalid_argument&) {
-        throw UsageError("--episode-image: '" + image + "' must end in .png or .svg");
-      }
+      check_image_path(image, "--episode-image");
     }
     const bool quiet = vm.count("quiet") > 0;
     const std::string input = vm["input"].as<std::string>();

@@ -98,11 +98,7 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
     const std::string output = vm["output"].as<std::string>();
     RenderOptions options;
     options.labels = vm.count("no-labels") == 0;
-    try {
-      (void)image_format_for(output);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    check_image_path(output, "-o");
     if (vm.count("scale")) {
       options.scale_px_per_m = vm["scale"].as<double>();
       if (!(options.scale_px_per_m > 0.0)) throw UsageError("--scale must be a positive number of px per m");

@@ -82,11 +82,7 @@ int run_route(const Args& args, std::ostream& out, std::ostream& err) {
     std::string output;
     if (vm.count("output")) {
       output = vm["output"].as<std::string>();
-      try {
-        (void)image_format_for(output);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      }
+      check_image_path(output, "-o");
     }
     RouteQuery query;
     const std::vector<double> from = numbers("--from", vm["from"].as<std::string>(), 2, 3);

@@ -1,5 +1,6 @@
 #include "foresight/planning/learning/follow_training.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -182,6 +183,27 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map, const std::ve
   m["prediction_steps"] = std::to_string(options.simulation.filter.prediction_steps);
   m["training_trajectories"] = std::to_string(trajectory_count);
   return result;
+}
+
+LearningCurveSummary summarize_learning_curve(const std::vector<SarsaEpisodeStats>& curve, double r_max) {
+  const std::size_t n = curve.size(), tenth = std::max<std::size_t>(1, n / 10);
+  auto mean_return = [&](std::size_t from, std::size_t to) {
+    double sum = 0.0;
+    for (std::size_t k = from; k < to; ++k) sum += curve[k].total_reward;
+    return to > from ? sum / static_cast<double>(to - from) : std::nan("");
+  };
+  auto success_pct = [&](std::size_t from, std::size_t to) {
+    std::size_t hits = 0;
+    for (std::size_t k = from; k < to; ++k) hits += curve[k].terminal && curve[k].total_reward > 0.5 * r_max ? 1 : 0;
+    return to > from ? 100.0 * static_cast<double>(hits) / static_cast<double>(to - from) : std::nan("");
+  };
+  LearningCurveSummary s;
+  const std::size_t first_end = std::min(tenth, n), last_begin = n >= tenth ? n - tenth : 0;
+  s.mean_return_first = mean_return(0, first_end);
+  s.mean_return_last = mean_return(last_begin, n);
+  s.success_first_pct = success_pct(0, first_end);
+  s.success_last_pct = success_pct(last_begin, n);
+  return s;
 }
 
 }  // namespace foresight

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "foresight/planning/learning/follow_trajectories.hpp"
 #include "runtime/search/search_test_map.hpp"
 
@@ -86,6 +88,24 @@ TEST(FollowTraining, RejectsNoTrainingDataAndBadOptions) {
   EXPECT_THROW(train_follow_policies(m, trajectories_from_a(m), bad, quiet), std::invalid_argument);
   bad = quick(10, 0);
   EXPECT_THROW(train_follow_policies(m, trajectories_from_a(m), bad, quiet), std::invalid_argument);
+}
+
+TEST(FollowTraining, LearningCurveSummaryUsesTheFirstAndLastTenth) {
+  // 20 episodes: the first two return 0 and fail; the last two return 9000
+  // and 4000 and end in the goal (4000 < R_max / 2 = 5000 does not count).
+  std::vector<SarsaEpisodeStats> curve(20);
+  for (std::size_t k = 0; k < curve.size(); ++k) curve[k].total_reward = 100.0;
+  curve[0].total_reward = curve[1].total_reward = 0.0;
+  curve[18].total_reward = 9000.0;
+  curve[19].total_reward = 4000.0;
+  curve[18].terminal = curve[19].terminal = true;
+  const LearningCurveSummary s = summarize_learning_curve(curve, 10000.0);
+  EXPECT_DOUBLE_EQ(s.mean_return_first, 0.0);
+  EXPECT_DOUBLE_EQ(s.mean_return_last, 6500.0);
+  EXPECT_DOUBLE_EQ(s.success_first_pct, 0.0);
+  EXPECT_DOUBLE_EQ(s.success_last_pct, 50.0);
+  const LearningCurveSummary none = summarize_learning_curve({}, 10000.0);
+  EXPECT_TRUE(std::isnan(none.mean_return_first) && std::isnan(none.success_last_pct));
 }
 
 }  // namespace

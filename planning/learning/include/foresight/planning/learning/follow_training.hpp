@@ -113,6 +113,17 @@ struct FollowTrainingResult {
   std::vector<FollowTableResult> tables; // in destination order
 };
 
+// How learning went, from one table's learning curve: the mean return and
+// the share of successful episodes (ended in the goal with a return above
+// R_max / 2: met at the destination by a path shorter than direct following)
+// over the first and the last tenth of the episodes (at least one episode
+// each). NaN for an empty curve.
+struct LearningCurveSummary {
+  double mean_return_first = 0.0, mean_return_last = 0.0;
+  double success_first_pct = 0.0, success_last_pct = 0.0;
+};
+LearningCurveSummary summarize_learning_curve(const std::vector<SarsaEpisodeStats>& curve, double r_max);
+
 // Trains one table per start destination of `training` (trajectories with
 // split kTrain; others are ignored). Progress: stage "sarsa". Throws
 // std::invalid_argument for no training trajectory or a bad option.
