@@ -1,5 +1,6 @@
 #include "follow_trajectory_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,16 @@ namespace {
 
 constexpr const char* kFormat = "foresight-person-trajectories";
 constexpr int kVersion = 1;
+// Samples of all trajectories after resampling to the map's step: a file with
+// another dt_s is stretched by dt_s / step, so a few bytes could ask for any
+// number (10 million samples = 160 MB, about 170 days of walking at 1.5 s).
+constexpr long long kMaxResampledSamples = 10'000'000;
+
+std::string format_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
@@ -51,7 +62,12 @@ void save_trajectories(const std::string& path, const CompiledMap& map, const st
 }
 
 std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path, const CompiledMap& map) {
-  const auto j = read_json_file(path);
+  json j;
+  try {
+    j = read_json_file(path);
+  } catch (const json::exception& e) {  // e.g. out_of_range.406: a number too large for a double
+    throw InputError(path, "json", e.what());
+  }
   auto require = [&](const json& obj, const char* key, const std::string& where) -> const json& {
     if (!obj.is_object() || !obj.contains(key)) throw InputError(path, where.empty() ? key : where + "." + key, "missing");
     return obj.at(key);
@@ -75,6 +91,7 @@ std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path,
   const double map_dt_s = step_seconds(map.parameters);
   std::vector<follow::PersonTrajectory> out;
   std::set<std::string> names;
+  double resampled_samples = 0.0;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string where = "trajectories[" + std::to_string(i) + "]";
     const json& e = list[i];
@@ -102,7 +119,17 @@ std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path,
         throw InputError(path, where + ".positions[" + std::to_string(k) + "]", "must be [x, y] in metres");
       t.positions.push_back({p[0].get<double>(), p[1].get<double>()});
     }
-    if (std::abs(dt_s - map_dt_s) > 1e-9) t.positions = follow::resample_trajectory(t.positions, dt_s, map_dt_s);
+    if (std::abs(dt_s - map_dt_s) > 1e-9 && t.positions.size() >= 2) {
+      const double samples = std::ceil(dt_s * static_cast<double>(t.positions.size() - 1) / map_dt_s) + 1.0;
+      resampled_samples += samples;
+      if (!(resampled_samples <= static_cast<double>(kMaxResampledSamples))) {
+        throw InputError(path, where + ".positions",
+                         "resampling from dt_s " + format_number(dt_s) + " s to the map's step of " +
+                             format_number(map_dt_s) + " s gives " + format_number(samples) +
+                             " samples (at most " + std::to_string(kMaxResampledSamples) + " in the whole file)");
+      }
+      t.positions = follow::resample_trajectory(t.positions, dt_s, map_dt_s);
+    }
     try {
       follow::validate_trajectory(t, map);
     } catch (const std::invalid_argument& err) {

@@ -11,7 +11,7 @@ nlohmann::ordered_json read_json_file(const std::string& path) {
   if (!in) throw InputError(path, "file", "cannot open");
   try {
     return nlohmann::ordered_json::parse(in);
-  } catch (const nlohmann::ordered_json::parse_error& e) {
+  } catch (const nlohmann::ordered_json::exception& e) {  // syntax, or a number too large (out_of_range.406)
     throw InputError(path, "json", e.what());
   }
 }

@@ -24,8 +24,11 @@ void check_pixel_count(std::int64_t width, std::int64_t height, std::int64_t max
     throw MapImageError(out.str());
   }
   if (width > max_pixels / height) {
+    // Both are positive and at most 2^32 - 1 (PNG) here, so the product fits
+    // in 64 unsigned bits, not always in 64 signed ones.
+    const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
     std::ostringstream out;
-    out << "image is " << width << " x " << height << " = " << width * height
+    out << "image is " << width << " x " << height << " = " << pixels
         << " pixels, more than the limit of " << max_pixels;
     throw MapImageError(out.str());
   }

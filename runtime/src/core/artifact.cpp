@@ -40,7 +40,7 @@ void put_id_lists(ByteWriter& w, const std::vector<std::vector<NodeId>>& lists) 
 std::vector<std::vector<NodeId>> get_id_lists(ByteReader& r, std::size_t node_count) {
   std::vector<std::vector<NodeId>> lists(r.get_count(4));
   for (auto& list : lists) {
-    list.resize(r.get<std::uint32_t>());
+    list.resize(r.get_count32(4));  // checked before allocating: a node id is 4 bytes
     for (auto& id : list) {
       id = NodeId(r.get<std::int32_t>());
       if (id.value < 0 || id.index() >= node_count) throw MalformedPayload("node id out of range");
@@ -63,7 +63,7 @@ void put_rings(ByteWriter& w, const std::vector<std::vector<Point2>>& rings) {
 std::vector<std::vector<Point2>> get_rings(ByteReader& r) {
   std::vector<std::vector<Point2>> rings(r.get_count(4));
   for (auto& ring : rings) {
-    ring.resize(r.get<std::uint32_t>());
+    ring.resize(r.get_count32(16));  // a point is 16 bytes
     for (auto& p : ring) {
       p.x_m = r.get<double>();
       p.y_m = r.get<double>();
@@ -113,7 +113,7 @@ AgentParameters get_parameters(ByteReader& r) {
   p.robot.fov_deg = r.get<double>();
   p.robot.range_m = r.get<double>();
   p.robot.rotate_s = r.get<double>();
-  p.robot.footprint.resize(r.get<std::uint32_t>());
+  p.robot.footprint.resize(r.get_count32(16));
   for (auto& pt : p.robot.footprint) {
     const double x = r.get<double>();
     const double y = r.get<double>();

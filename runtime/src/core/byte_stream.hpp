@@ -73,6 +73,12 @@ class ByteReader {
     if (min_item_bytes > 0 && n > (size_ - pos_) / min_item_bytes) throw MalformedPayload("count exceeds section");
     return static_cast<std::size_t>(n);
   }
+  // The same for a u32 count (lists inside a section).
+  std::size_t get_count32(std::size_t min_item_bytes) {
+    const auto n = get<std::uint32_t>();
+    if (min_item_bytes > 0 && n > (size_ - pos_) / min_item_bytes) throw MalformedPayload("count exceeds section");
+    return static_cast<std::size_t>(n);
+  }
   bool at_end() const { return pos_ == size_; }
 
  private:
