@@ -31,6 +31,10 @@ if(FORESIGHT_FUZZ)
   target_compile_options(foresight_preprocess PRIVATE -fno-sanitize=vptr)
 endif()
 
+# The replay main, compiled once for every target.
+add_library(foresight_fuzz_replay_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
+foresight_set_warnings(foresight_fuzz_replay_main)
+
 # foresight_fuzz_target(<name> MAX_LEN <bytes> LIBS <targets...> [CORPUS <more seed folders...>])
 function(foresight_fuzz_target name)
   cmake_parse_arguments(F "" "MAX_LEN" "LIBS;CORPUS" ${ARGN})
@@ -41,7 +45,8 @@ function(foresight_fuzz_target name)
     list(APPEND corpus ${own}/crash)
   endif()
 
-  add_executable(${name}_fuzz_replay ${source} ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
+  add_executable(${name}_fuzz_replay ${source})
+  target_link_libraries(${name}_fuzz_replay PRIVATE foresight_fuzz_replay_main)
   set(binaries ${name}_fuzz_replay)
   if(FORESIGHT_FUZZ)
     add_executable(${name}_fuzz ${source})

@@ -5,15 +5,17 @@ The outputs are committed; run this again only to change them (or after a
 file format's version changes, so the seeds are current files):
     python3 fuzz/make_seeds.py --foresight build/tools/foresight
 
-  fixture/        corridor.pgm/.yaml (two rooms and a door), corridor_scenario.yaml
+  fixture/        corridor.pgm/.yaml (two rooms and a door, 0.25 m cells), corridor_scenario.yaml
                   (three destinations, person model), room.bt / room.ot (an
                   OctoMap room, written here byte by byte)
+  scenario/seed   an OctoMap scenario with a footprint string, the corridor scenario
   ros_map/seed    every map YAML of tests/fixtures/maps (+ the corridor) with its
                   image, as the ros_map target reads them: YAML with
                   `image: map.img`, the line "#IMAGE#", the image bytes
   octomap/seed    room.bt / room.ot behind the target's selector byte
   artifact/seed   `foresight compile` of the corridor scenario and of two_rooms
-  q_table/seed    `foresight follow-train` on the corridor (a tiny run)
+  q_table/seed    the manifest `foresight follow-train` writes on the corridor, with
+                  small tables written here; a tiny and an empty file
   trajectories/seed, route_json/seed, follow_episode/seed
                   the CLI's own outputs on the corridor
 Seed files do not end in .fsm / .fsq (.gitignore ignores *.fsm).

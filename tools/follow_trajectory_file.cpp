@@ -62,12 +62,7 @@ void save_trajectories(const std::string& path, const CompiledMap& map, const st
 }
 
 std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path, const CompiledMap& map) {
-  json j;
-  try {
-    j = read_json_file(path);
-  } catch (const json::exception& e) {  // e.g. out_of_range.406: a number too large for a double
-    throw InputError(path, "json", e.what());
-  }
+  const auto j = read_json_file(path);
   auto require = [&](const json& obj, const char* key, const std::string& where) -> const json& {
     if (!obj.is_object() || !obj.contains(key)) throw InputError(path, where.empty() ? key : where + "." + key, "missing");
     return obj.at(key);
