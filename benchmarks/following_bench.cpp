@@ -98,7 +98,7 @@ void BM_FollowDecision(benchmark::State& state) {
     o.pose = {robot.x_m, robot.y_m, 0.0};
     o.elapsed_s = static_cast<double>(step) * session.step_seconds();
     o.person = seen;
-    benchmark::DoNotOptimize(session.update(o).goal_node);
+    benchmark::DoNotOptimize(session.step(o).goal_node);
     ++step;
   }
   state.counters["target_s"] = 500e-6;

@@ -16,7 +16,7 @@ file format's version changes, so the seeds are current files):
   artifact/seed   `foresight compile` of the corridor scenario and of two_rooms
   q_table/seed    the manifest `foresight follow-train` writes on the corridor, with
                   small tables written here; a tiny and an empty file
-  trajectories/seed, route_json/seed, follow_episode/seed
+  trajectories/seed, route_json/seed, follow_episode/seed, assist_episode/seed
                   the CLI's own outputs on the corridor
 Seed files do not end in .fsm / .fsq (.gitignore ignores *.fsm).
 """
@@ -300,6 +300,13 @@ def cli_seeds(cli):
         seeds = os.path.join(FUZZ, "follow_episode", "seed")
         fresh(seeds)
         shutil.copy(episode, os.path.join(seeds, "corridor.json"))
+
+        run_json = os.path.join(tmp, "assist.json")
+        run(cli, "assist-bench", fsm, "--policy", fsq, "--runs", "1", "--seed", "1", "--duration-s", "60",
+            "--particles", "10", "--selector", "limited", "--episode-json", run_json, "-q", "--json")
+        seeds = os.path.join(FUZZ, "assist_episode", "seed")
+        fresh(seeds)
+        shutil.copy(run_json, os.path.join(seeds, "corridor.json"))
 
 
 # ---------------------------------------------------------------- scenarios

@@ -4,6 +4,7 @@
 #
 #   bash scripts/fuzz.sh                      # every target, 1,000,000 executions each
 #   FUZZ_TARGETS="artifact q_table" FUZZ_RUNS=100000 bash scripts/fuzz.sh
+#   FUZZ_TARGETS=assist_episode bash scripts/fuzz.sh   # one new target; the report keeps the others' last runs
 #
 # Steps: installs clang and its sanitizer/libFuzzer runtime if missing (as
 # scripts/install-deps.sh installs packages; CI does not need them); configures
@@ -20,8 +21,11 @@
 # Afterwards every artifact is replayed with <target>_fuzz_replay (same
 # sanitizers) to get its report, and the whole final corpus is replayed with
 # --time: the slowest input's wall time is that replay's, one run per input.
-# The report (FUZZ_REPORT, default docs/reliability.md for a full run and
-# BUILD_DIR/reliability.md for a partial one) is written from those logs.
+# The report covers every target with a summary in BUILD_DIR/fuzz-run (the
+# targets run now and the last run of the others; each row names the commit
+# and the date of its run). It goes to FUZZ_REPORT, default docs/reliability.md
+# when every target has a run of at least 1,000,000 executions, else
+# BUILD_DIR/reliability.md.
 # Progress goes to stderr.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -79,6 +83,9 @@ if [ -d /dev/shm ] && [ -w /dev/shm ]; then scratch_root=$(mktemp -d /dev/shm/fo
 cleanup() { [ "$scratch_root" = "$out" ] || rm -rf "$scratch_root"; }
 trap cleanup EXIT
 n_targets=$(echo $targets | wc -w)
+# The commit the targets were built from ("-dirty": with uncommitted changes).
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+if [ -n "$(git status --porcelain --untracked-files=no 2>/dev/null)" ]; then commit="$commit-dirty"; fi
 i=0
 for t in $targets; do
   i=$((i + 1))
@@ -153,16 +160,27 @@ for t in $targets; do
   slowest=$(grep -a '^slowest ' "$dir/timing.log" | tail -n 1 || true)
   inputs=$(grep -a '^inputs ' "$dir/timing.log" | awk '{print $2}' | tail -n 1)
   rm -rf "$scratch"
-  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$t" "${executions:-0}" "$seconds" "${cov:-?}" "$n_findings" \
-    "${inputs:-0}" "$(echo "$slowest" | awk '{print $2}')" "$(echo "$slowest" | cut -d' ' -f3-)" > "$dir/summary.tsv"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$t" "${executions:-0}" "$seconds" "${cov:-?}" "$n_findings" \
+    "${inputs:-0}" "$(echo "$slowest" | awk '{print $2}')" "$(echo "$slowest" | cut -d' ' -f3-)" "$commit" \
+    "$(date -u +%Y-%m-%d)" > "$dir/summary.tsv"
   log "[$i/$n_targets] $t: slowest input $(echo "$slowest" | awk '{printf "%.1f ms", $2 / 1000}') of ${inputs:-0}"
 done
 
 # ---------------------------------------------------------------- report
+# Every target with a summary: the ones run now and the last run of the others.
+reported=""
 full=1
-[ "$runs" -ge 1000000 ] || full=0
-[ "$(echo $targets | wc -w)" -eq "$(echo $all_targets | wc -w)" ] || full=0
+for t in $all_targets; do
+  if [ -f "$out/$t/summary.tsv" ]; then
+    reported="$reported $t"
+    executions=$(cut -f2 "$out/$t/summary.tsv")
+    [ "${executions:-0}" -ge 1000000 ] || full=0
+  else
+    full=0
+  fi
+done
 if [ "$full" -eq 1 ]; then report=${FUZZ_REPORT:-docs/reliability.md}; else report=${FUZZ_REPORT:-$build_dir/reliability.md}; fi
+targets=$reported
 python3 - "$root" "$out" "$runs" "$report" $targets <<'PY'
 import datetime, os, subprocess, sys
 
@@ -181,7 +199,8 @@ def first_line(cmd):
 rows, findings = [], []
 for t in targets:
     with open(os.path.join(out_dir, t, "summary.tsv")) as f:
-        name, execs, secs, cov, n_find, inputs, slow_us, slow_path = (f.read().rstrip("\n").split("\t") + [""] * 8)[:8]
+        name, execs, secs, cov, n_find, inputs, slow_us, slow_path, commit, day = (
+            f.read().rstrip("\n").split("\t") + [""] * 10)[:10]
     sigs = {}
     with open(os.path.join(out_dir, t, "findings.tsv")) as f:
         for line in f:
@@ -192,7 +211,7 @@ for t in targets:
     findings.append((t, sigs))
     slow = "%.1f ms" % (int(slow_us) / 1000.0) if slow_us.strip().lstrip("-").isdigit() and int(slow_us) >= 0 else "?"
     rows.append((t, int(execs or 0), int(secs or 0), cov, int(n_find or 0), len(sigs), inputs, slow,
-                 os.path.basename(slow_path.strip())))
+                 os.path.basename(slow_path.strip()), commit or "?", day or "?"))
 
 fixtures = []
 base = os.path.join(root, "tests", "fixtures", "fuzz")
@@ -213,8 +232,10 @@ L.append("catches exactly the reader's documented bad-input exception; anything 
 L.append("exception, a crash, an AddressSanitizer or UndefinedBehaviorSanitizer report, a hang")
 L.append("over 10 s, an allocation over 2048 MB) is a finding.")
 L.append("")
-L.append("- run: %s UTC, %s, %s" % (datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),
-                                   first_line(["clang++", "--version"]), first_line(["uname", "-m"])))
+L.append("- report: %s UTC, %s, %s; each row is the last run of its target, built from the commit" %
+         (datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), first_line(["clang++", "--version"]),
+          first_line(["uname", "-m"])))
+L.append("  and on the day it names")
 L.append("- per target: `-fork=1 -ignore_crashes=1 -runs=%s -rss_limit_mb=2048 -timeout=10 -report_slow_units=1`," % runs)
 L.append("  one worker, libraries built with `-fsanitize=fuzzer-no-link,address,undefined`, seeds from")
 L.append("  `tests/fixtures` (the target's `tests/fixtures/fuzz/<target>/seed` and folders named in `fuzz/CMakeLists.txt`)")
@@ -225,11 +246,11 @@ L.append("- *slowest input*: wall time of one run of the slowest input when the 
 L.append("  and any slow unit are replayed once each by `<target>_fuzz_replay --time` (the same")
 L.append("  sanitizer build, so several times slower than a release build)")
 L.append("")
-L.append("| target | executions | time (s) | coverage (edges) | findings | distinct | corpus + seeds | slowest input | slowest file |")
-L.append("|---|---:|---:|---:|---:|---:|---:|---:|---|")
-for t, execs, secs, cov, n_find, n_dist, inputs, slow, slow_file in rows:
-    L.append("| %s | %s | %d | %s | %d | %d | %s | %s | `%s` |" % (t, format(execs, ","), secs, cov, n_find, n_dist,
-                                                               inputs, slow, slow_file))
+L.append("| target | executions | time (s) | coverage (edges) | findings | distinct | corpus + seeds | slowest input | slowest file | commit | day |")
+L.append("|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|")
+for t, execs, secs, cov, n_find, n_dist, inputs, slow, slow_file, commit, day in rows:
+    L.append("| %s | %s | %d | %s | %d | %d | %s | %s | `%s` | %s | %s |" % (
+        t, format(execs, ","), secs, cov, n_find, n_dist, inputs, slow, slow_file, commit, day))
 L.append("")
 L.append("## Findings of this run")
 L.append("")

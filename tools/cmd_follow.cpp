@@ -21,6 +21,7 @@
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "follow_plot.hpp"
+#include "follow_inputs.hpp"
 #include "follow_trajectory_file.hpp"
 #include "map_render.hpp"
 #include "foresight/planning/evaluation/follow_benchmark.hpp"
@@ -37,12 +38,6 @@ namespace foresight::cli {
 
 namespace {
 
-CompiledMap load_follow_map(const std::string& input, std::ostream& err, bool quiet) {
-  CompiledMap map = load_map_input(input, err, quiet);
-  if (map.destinations.size() < 2 || map.person.paths.empty())
-    throw InputError(input, "paths", "following needs destinations and the person's typical paths (a scenario.yaml)");
-  return map;
-}
 
 // The routes follow-trajectories walks: a scenario's own `paths:`, else
 // every typical path of the compiled map.
@@ -91,13 +86,6 @@ FollowTrajectorySet load_follow_trajectories(const po::variables_map& vm, const 
   return set;
 }
 
-QTableFile load_policy(const std::string& path) {
-  try {
-    return load_q_tables(path);
-  } catch (const QTableFileError& e) {
-    throw InputError(path, "policy", e.what());
-  }
-}
 
 }  // namespace
 

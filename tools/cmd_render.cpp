@@ -12,6 +12,8 @@
 #include "foresight/runtime/search/person_hmm.hpp"
 
 #include "cli_common.hpp"
+#include "assist_episode_picture.hpp"
+#include "bench_cli.hpp"
 #include "follow_episode_overlay.hpp"
 #include "map_render.hpp"
 #include "render/text.hpp"
@@ -79,6 +81,9 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
         ("time-limit", po::value<std::string>(), "--belief: switch to greedy after SECONDS, as in find-bench")
         ("follow-episode", po::value<std::string>(),
          "draw a following episode (follow-bench --episode-json): particles, robot path, observations")
+        ("assist-episode", po::value<std::string>(),
+         "draw an assist run (assist-bench --episode-json): timeline of modes over the map at a hand-off")
+        ("handoff", po::value<std::string>(), "--assist-episode: which hand-off (default: the first loss, else the first)")
         ("quiet,q", "no summary on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -185,6 +190,22 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("follow-episode")) {
       if (belief || vm.count("node")) throw UsageError("--follow-episode cannot be combined with --belief or --node");
       options.belief = follow_episode_overlay(map, vm["follow-episode"].as<std::string>());
+    }
+    if (vm.count("handoff") && !vm.count("assist-episode")) throw UsageError("--handoff needs --assist-episode");
+    if (vm.count("assist-episode")) {
+      if (belief || vm.count("node") || vm.count("follow-episode"))
+        throw UsageError("--assist-episode cannot be combined with --belief, --node or --follow-episode");
+      const AssistEpisodeFile episode = read_assist_episode(map, vm["assist-episode"].as<std::string>());
+      const int handoff = vm.count("handoff")
+                              ? static_cast<int>(parse_integer("handoff", vm["handoff"].as<std::string>(), 0, 1000000))
+                              : -1;
+      try {
+        render_assist_episode(map, episode, handoff, options, output);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--assist-episode: ") + e.what());
+      }
+      if (!vm.count("quiet")) err << "[render] wrote " << output << "\n";
+      return kExitOk;
     }
     if (vm.count("route")) options.route = read_route_json(vm["route"].as<std::string>());
     RenderGeometry geo;

@@ -35,6 +35,8 @@ constexpr Command kCommands[] = {
     {"follow-train", "<scenario.yaml> -o POLICY.fsq [--plot FILE.svg]", "SARSA(lambda) Q-tables", run_follow_train},
     {"follow-bench", "<scenario.yaml> --policy POLICY.fsq --runs N --seed S [--json]", "Tables 2/3 (ch. 5)",
      run_follow_bench},
+    {"assist-bench", "<scenario.yaml> --policy POLICY.fsq --runs N --seed S [--json]",
+     "find, follow, find again (docs/assist.md)", run_assist_bench},
     {"known-bench", "<env folder | scenario.yaml> --runs-per-trajectory N --seed S [--json]", "Table 1 (ch. 4)",
      run_known_bench},
 };

@@ -35,3 +35,18 @@ if(FORESIGHT_BUILD_TESTS AND TARGET foresight)
   set_tests_properties(example.follow_session.follow PROPERTIES FIXTURES_REQUIRED example_follow
                        PASS_REGULAR_EXPRESSION "followed for 40 steps")
 endif()
+
+add_executable(assist_session_example assist_session_example.cpp)
+target_link_libraries(assist_session_example PRIVATE foresight_runtime)
+foresight_set_warnings(assist_session_example)
+
+# Smoke test: find, follow and find again for 5 simulated minutes on data/follow's
+# compiled map and the Q-tables of the follow example's short training.
+if(FORESIGHT_BUILD_TESTS AND TARGET foresight)
+  add_test(NAME example.assist_session.help COMMAND assist_session_example --help)
+  add_test(NAME example.assist_session.run
+           COMMAND assist_session_example ${CMAKE_CURRENT_BINARY_DIR}/follow.fsm ${CMAKE_CURRENT_BINARY_DIR}/follow.fsq
+                   --seed 2 --minutes 5)
+  set_tests_properties(example.assist_session.run PROPERTIES FIXTURES_REQUIRED example_follow
+                       PASS_REGULAR_EXPRESSION "with the person [0-9.]+ % of 200 steps")
+endif()

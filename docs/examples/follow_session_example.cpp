@@ -64,11 +64,11 @@ int main(int argc, char** argv) {
       observation.elapsed_s = k * session.step_seconds();
       observation.rotating = rotating;
       if (foresight::distance_m(person, robot.position()) < 10.0) observation.person = person;
-      const foresight::follow::FollowDecision decision = session.update(observation);
-      rotating = decision.kind == foresight::follow::FollowActionKind::kObserve;
+      const foresight::follow::FollowDecision decision = session.step(observation);
+      rotating = decision.kind == foresight::DecisionKind::kObserve;
       predicted = decision.prediction.node;
       observations += rotating ? 1 : 0;
-      if (decision.kind == foresight::follow::FollowActionKind::kMove) {
+      if (decision.kind == foresight::DecisionKind::kMove) {
         // A navigation stack would follow decision.path (the edge's free-space
         // path) to decision.goal_position; here the robot just gets there.
         robot.heading_rad = std::atan2(decision.goal_position.y_m - robot.y_m, decision.goal_position.x_m - robot.x_m);

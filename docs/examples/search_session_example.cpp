@@ -60,13 +60,12 @@ int run_search(const std::string& map_path, SelectorKind method, std::uint64_t s
     RobotObservation observation;
     observation.pose = pose;
     observation.elapsed_s = world.time_s();
-    observation.rotating = decision.rotate;
+    observation.rotating = decision.rotating();
     const sim::ViewMode view = observation.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
-    observation.person_detected = world.sees_person(pose, view);  // simulation
-    if (observation.person_detected) observation.person_position = world.person().position();
+    if (world.sees_person(pose, view)) observation.person = world.person().position();  // simulation
 
     // Decide.
-    decision = session.update(observation);
+    decision = session.step(observation);
     if (decision.finished) {
       std::printf("t = %6.1f s: person found at (%.2f, %.2f); robot at (%.2f, %.2f)\n", world.time_s(),
                   decision.person_position->x_m, decision.person_position->y_m, pose.x_m, pose.y_m);
@@ -74,14 +73,14 @@ int run_search(const std::string& map_path, SelectorKind method, std::uint64_t s
     }
     if (decision.new_plan) {
       std::printf("t = %6.1f s: search location node %d at (%.2f, %.2f), %zu route nodes ahead%s\n",
-                  world.time_s(), decision.goal.value, decision.goal_position.x_m, decision.goal_position.y_m,
+                  world.time_s(), decision.goal_node.value, decision.goal_position.x_m, decision.goal_position.y_m,
                   decision.route.size(), decision.switched_to_greedy ? " (greedy)" : "");
     }
 
     // Act: hand decision.path (the way to route[stop] along the edges' paths)
-    // to the navigation stack, or turn in place once when decision.rotate.
+    // to the navigation stack, or turn in place once when decision.rotating().
     world.step();  // simulation: the person and the obstacles move meanwhile
-    if (!decision.rotate) {
+    if (!decision.rotating()) {
       pose = drive_toward(pose, decision, map.parameters.robot.speed_mps * dt_s);  // simulation
     }
   }

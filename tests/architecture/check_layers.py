@@ -19,6 +19,7 @@ ALLOWED = {
     "runtime/search": ["runtime/core", "runtime/sim"],
     "runtime/known": ["runtime/core", "runtime/sim"],
     "runtime/follow": ["runtime/core", "runtime/sim", "runtime/search"],
+    "runtime/assist": ["runtime/core", "runtime/sim", "runtime/search", "runtime/follow"],
     "planning/routes": ["runtime/*"],
     "planning/learning": ["runtime/*"],
     "planning/evaluation": ["runtime/*", "planning/learning"],

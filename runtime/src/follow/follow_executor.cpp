@@ -11,12 +11,23 @@ namespace {
 // nearer the destination, before the destination counts as searched.
 constexpr double kAwaitSeconds = 18.0;
 
+// The node of destination `d`; invalid when out of range (create() then throws).
+NodeId destination_node(const CompiledMap& map, std::int32_t d) {
+  return d >= 0 && static_cast<std::size_t>(d) < map.destinations.size() ? map.destinations[static_cast<std::size_t>(d)].node
+                                                                         : NodeId();
+}
+
 }  // namespace
 
 FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start,
                              sim::Rng rng, const ParticleFilterOptions& options)
-    : map_(&map), space_(&space), filter_(GraphParticleFilter::create(map, start, std::move(rng), options)) {
-  context_.last_seen_node = map.destinations[static_cast<std::size_t>(start)].node;
+    : FollowTracker(map, space, GraphParticleFilter::create(map, start, std::move(rng), options),
+                    destination_node(map, start)) {}
+
+FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, GraphParticleFilter filter,
+                             NodeId found_node)
+    : map_(&map), space_(&space), filter_(std::move(filter)) {
+  context_.last_seen_node = found_node;
   searched_.assign(map.destinations.size(), false);
   const double dt_s = filter_.dt_s();
   auto steps = [dt_s](double seconds) { return dt_s > 0.0 ? std::max(1, static_cast<int>(std::floor(seconds / dt_s))) : 1; };

@@ -31,6 +31,9 @@ class FollowTracker {
   // The person sets off from destination `start` (index into map.destinations).
   FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start, sim::Rng rng,
                 const ParticleFilterOptions& options);
+  // The person was found at `found_node`; `filter` holds the hypotheses.
+  FollowTracker(const CompiledMap& map, const FollowActionSpace& space, GraphParticleFilter filter,
+                NodeId found_node);
 
   // One step: from the second call on the filter first predicts one step;
   // then the detection (`person`) or, without one, the nodes in view update

@@ -20,14 +20,29 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("follow session: " + what); }
 
+// The node a hypothesis stands at; invalid for indices out of range.
+NodeId hypothesis_node(const CompiledMap& map, const LegHypothesis& h) {
+  if (h.path >= 0) {
+    if (static_cast<std::size_t>(h.path) >= map.person.paths.size()) return NodeId();
+    const std::vector<NodeId>& nodes = map.person.paths[static_cast<std::size_t>(h.path)].nodes;
+    return h.path_index >= 0 && static_cast<std::size_t>(h.path_index) < nodes.size()
+               ? nodes[static_cast<std::size_t>(h.path_index)]
+               : NodeId();
+  }
+  return h.destination >= 0 && static_cast<std::size_t>(h.destination) < map.destinations.size()
+             ? map.destinations[static_cast<std::size_t>(h.destination)].node
+             : NodeId();
+}
+
 bool is_visits_table(const std::string& name) { return name.size() > 7 && name.rfind("#visits") == name.size() - 7; }
 
 }  // namespace
 
 struct FollowSession::State {
-  State(const CompiledMap& m, QTableFile t, const FollowSessionOptions& o)
+  State(const CompiledMap& m, std::shared_ptr<const QTableFile> t, const FollowSessionOptions& o)
       : map(&m),
-        tables(std::move(t)),
+        shared_tables(std::move(t)),
+        tables(*shared_tables),
         options(o),
         space(m),
         variant(FollowVariant::from_manifest(tables.manifest)),
@@ -36,7 +51,8 @@ struct FollowSession::State {
 
   std::shared_ptr<const CompiledMap> owned;  // set by load()
   const CompiledMap* map;
-  QTableFile tables;
+  std::shared_ptr<const QTableFile> shared_tables;  // read only, shared by copies of a robot's sessions
+  const QTableFile& tables;
   FollowSessionOptions options;
   FollowActionSpace space;
   FollowVariant variant;
@@ -50,6 +66,39 @@ struct FollowSession::State {
   std::int64_t step = 0;
   std::vector<NodeId> view;
   std::vector<sim::Disc> no_obstacles;
+  std::int32_t table_destination = -1;  // the destination whose Q-table the policy uses
+
+  void use_table(std::int32_t d) {
+    const std::string& name = map->destinations[static_cast<std::size_t>(d)].name;
+    policy.emplace(space, *tables.find(name), variant, find_visits_table(tables, name));
+    table_destination = d;
+  }
+  void restart_clock() {
+    executor.emplace(rotation_steps, policy->converts_waits_to_observations());
+    first_update = true;
+    last_elapsed_s = 0.0;
+    step = 0;
+  }
+  // The policy follows the person's leg: when most of the filter's weight is
+  // on legs from (or waiting at) another destination with a Q-table, its
+  // table is used from now on (a person who walks on after arriving).
+  void follow_leg() {
+    const GraphParticleFilter& f = tracker->filter();
+    std::vector<double> origin(map->destinations.size(), 0.0);
+    const auto& particles = f.particles();
+    const auto& weights = f.weights();
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const Particle& p = particles[i];
+      // A finished person stays: their last leg's origin keeps its table.
+      const bool at_destination = (p.waiting && !p.finished) || p.path < 0;
+      const std::int32_t o = at_destination ? p.destination : map->person.paths[static_cast<std::size_t>(p.path)].from;
+      if (o >= 0) origin[static_cast<std::size_t>(o)] += weights[i];
+    }
+    const auto best = static_cast<std::int32_t>(std::max_element(origin.begin(), origin.end()) - origin.begin());
+    if (best != table_destination && origin[static_cast<std::size_t>(best)] > 0.5 &&
+        tables.find(map->destinations[static_cast<std::size_t>(best)].name) != nullptr)
+      use_table(best);
+  }
 };
 
 FollowSession::FollowSession(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -58,6 +107,12 @@ FollowSession& FollowSession::operator=(FollowSession&&) noexcept = default;
 FollowSession::~FollowSession() = default;
 
 FollowSession FollowSession::create(const CompiledMap& map, QTableFile tables, const FollowSessionOptions& options) {
+  return create(map, std::make_shared<const QTableFile>(std::move(tables)), options);
+}
+
+FollowSession FollowSession::create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
+                                    const FollowSessionOptions& options) {
+  if (!tables) fail("no Q-tables");
   std::unique_ptr<State> state;
   try {
     state = std::make_unique<State>(map, std::move(tables), options);
@@ -97,18 +152,69 @@ void FollowSession::start(const std::string& start_destination) {
     if (s.map->destinations[d].name == start_destination) index = static_cast<std::int32_t>(d);
   const QTable* table = s.tables.find(start_destination);
   if (index < 0 || table == nullptr) fail("no Q-table for start destination '" + start_destination + "'");
-  s.policy.emplace(s.space, *table, s.variant, find_visits_table(s.tables, start_destination));
+  s.use_table(index);
   s.tracker.emplace(*s.map, s.space, index, detail::follow_filter_rng(s.options.seed),
                     s.policy->filter_options(s.options.filter));
-  s.executor.emplace(s.rotation_steps, s.policy->converts_waits_to_observations());
-  s.first_update = true;
-  s.last_elapsed_s = 0.0;
-  s.step = 0;
+  s.restart_clock();
+}
+
+void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
+  State& s = *state_;
+  // The policy: the Q-table of the leg origin with the most weight.
+  std::vector<double> origin_weight(s.map->destinations.size(), 0.0);
+  for (const LegHypothesis& h : hypotheses) {
+    const std::int32_t origin = h.path >= 0 && static_cast<std::size_t>(h.path) < s.map->person.paths.size()
+                                    ? s.map->person.paths[static_cast<std::size_t>(h.path)].from
+                                    : h.destination;
+    if (origin >= 0 && static_cast<std::size_t>(origin) < origin_weight.size() && h.weight > 0.0)
+      origin_weight[static_cast<std::size_t>(origin)] += h.weight;
+  }
+  std::int32_t best = -1;
+  for (std::size_t d = 0; d < origin_weight.size(); ++d) {
+    if (origin_weight[d] > 0.0 && s.tables.find(s.map->destinations[d].name) != nullptr &&
+        (best < 0 || origin_weight[d] > origin_weight[static_cast<std::size_t>(best)]))
+      best = static_cast<std::int32_t>(d);
+  }
+  // The node the person was found at: that of the heaviest hypothesis.
+  const LegHypothesis* heaviest = nullptr;
+  for (const LegHypothesis& h : hypotheses)
+    if (heaviest == nullptr || h.weight > heaviest->weight) heaviest = &h;
+  if (heaviest == nullptr || !(heaviest->weight > 0.0)) fail("start_from: no hypothesis has a positive weight");
+  const NodeId found = hypothesis_node(*s.map, *heaviest);  // invalid when out of range (create_from throws)
+  // No weighted origin has a table (a person waiting where no walk starts,
+  // e.g. a destination nobody leaves): the table of the destination nearest
+  // to where they were found.
+  if (best < 0 && found.valid()) {
+    float best_m = kUnreachable;
+    for (std::size_t d = 0; d < s.map->destinations.size(); ++d) {
+      if (s.tables.find(s.map->destinations[d].name) == nullptr) continue;
+      const NodeId dn = s.map->destinations[d].node;
+      const float m = s.map->human_distance_m.empty()
+                          ? static_cast<float>(distance_m(s.map->nodes[dn.index()].position, s.map->nodes[found.index()].position))
+                          : s.map->human_distance(found, dn);
+      if (best < 0 || m < best_m) {
+        best_m = m;
+        best = static_cast<std::int32_t>(d);
+      }
+    }
+  }
+  if (best < 0) fail("start_from: no destination has a Q-table");
+  s.use_table(best);
+  GraphParticleFilter filter = [&] {
+    try {
+      return GraphParticleFilter::create_from(*s.map, hypotheses, detail::follow_filter_rng(s.options.seed),
+                                              s.policy->filter_options(s.options.filter));
+    } catch (const std::invalid_argument& e) {
+      fail(std::string("start_from: ") + e.what());
+    }
+  }();
+  s.tracker.emplace(*s.map, s.space, std::move(filter), found);
+  s.restart_clock();
 }
 
 bool FollowSession::started() const { return state_->tracker.has_value(); }
 
-FollowDecision FollowSession::update(const FollowObservation& o) {
+Decision FollowSession::step(const Observation& o) {
   State& s = *state_;
   if (!s.tracker) throw std::logic_error("follow session: update() before start()");
   if (!std::isfinite(o.pose.x_m) || !std::isfinite(o.pose.y_m) || !std::isfinite(o.pose.heading_rad))
@@ -141,16 +247,27 @@ FollowDecision FollowSession::update(const FollowObservation& o) {
   s.last_elapsed_s = o.elapsed_s;
 
   const FollowContext& c = s.tracker->context();
-  if (s.executor->decision_due(c)) s.tracker->acted(s.executor->start(s.policy->decide(c), c));
+  if (s.executor->decision_due(c)) {
+    s.follow_leg();
+    s.tracker->acted(s.executor->start(s.policy->decide(c), c));
+  }
   const FollowAction& action = s.executor->current();
 
-  FollowDecision d;
-  d.kind = action.kind;
+  Decision d;
+  d.mode = SessionMode::kFollowing;
+  d.kind = action.kind == FollowActionKind::kMove      ? DecisionKind::kMove
+           : action.kind == FollowActionKind::kObserve ? DecisionKind::kObserve
+                                                       : DecisionKind::kWait;
   d.robot_node = c.robot_node;
   d.goal_node = action.kind == FollowActionKind::kMove ? action.target : c.robot_node;
   d.goal_position = s.map->nodes[d.goal_node.index()].position;
-  if (action.kind == FollowActionKind::kMove) d.path = edge_polyline(*s.map, action.edge, c.robot_node);
+  if (action.kind == FollowActionKind::kMove) {
+    d.path = edge_polyline(*s.map, action.edge, c.robot_node);
+    d.route = {d.goal_node};
+    d.waypoints = {d.goal_position};
+  }
   d.person_visible = c.person_visible;
+  d.person_position = o.person;
   d.prediction = c.prediction;
   d.step = s.step;
   return d;

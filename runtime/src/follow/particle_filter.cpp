@@ -34,18 +34,94 @@ bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
 
 GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int32_t start_destination,
                                                 const sim::Rng& rng, const ParticleFilterOptions& options) {
-  GraphParticleFilter f;
-  f.map_ = &map;
-  f.options_ = options;
-  const std::size_t n = map.node_count();
-  f.node_count_ = n;
-  if (n == 0) invalid("the map has no graph nodes");
+  if (map.node_count() == 0) invalid("the map has no graph nodes");
   const std::size_t d_count = map.destinations.size();
   if (d_count == 0) invalid("the map has no destinations");
   if (start_destination < 0 || static_cast<std::size_t>(start_destination) >= d_count) {
     invalid("start destination " + std::to_string(start_destination) + " is not one of the " +
             std::to_string(d_count) + " destinations");
   }
+  GraphParticleFilter f = prepared(map, options);
+  if (f.leg_paths_[static_cast<std::size_t>(start_destination)].empty()) {
+    invalid("no typical path with positive transition probability leaves start destination " +
+            std::to_string(start_destination));
+  }
+  Draws init_draws = f.seed_streams(rng);
+  for (Particle& p : f.particles_) {
+    p.destination = start_destination;
+    p.node = map.destinations[static_cast<std::size_t>(start_destination)].node;
+    p.waiting = true;
+    f.start_leg(p, start_destination, init_draws);
+  }
+  return f;
+}
+
+GraphParticleFilter GraphParticleFilter::create_from(const CompiledMap& map,
+                                                     const std::vector<LegHypothesis>& hypotheses,
+                                                     const sim::Rng& rng, const ParticleFilterOptions& options) {
+  if (map.node_count() == 0) invalid("the map has no graph nodes");
+  if (map.destinations.empty()) invalid("the map has no destinations");
+  GraphParticleFilter f = prepared(map, options);
+  const PersonModel& person = map.person;
+  std::vector<double> cdf;
+  double total = 0.0;
+  for (std::size_t h = 0; h < hypotheses.size(); ++h) {
+    const LegHypothesis& x = hypotheses[h];
+    const std::string where = "hypothesis " + std::to_string(h) + ": ";
+    if (!(std::isfinite(x.weight) && x.weight >= 0.0)) invalid(where + "weight must be finite and >= 0");
+    if (x.path >= 0) {
+      if (static_cast<std::size_t>(x.path) >= person.paths.size()) invalid(where + "path out of range");
+      if (x.path_index < 0 || x.path_index >= f.path_size(x.path)) invalid(where + "path_index out of range");
+    } else if (x.destination < 0 || static_cast<std::size_t>(x.destination) >= map.destinations.size()) {
+      invalid(where + "destination out of range");
+    }
+    total += x.weight;
+    cdf.push_back(total);
+  }
+  if (!(total > 0.0) || !std::isfinite(total)) invalid("no leg hypothesis has a positive weight");
+  Draws init_draws = f.seed_streams(rng);
+  // Systematic draw: one uniform offset, particles spread over the weights in order.
+  const std::size_t count = f.particles_.size();
+  const double offset = init_draws.rng.uniform01();
+  const HumanParameters& human = person.human;
+  std::size_t h = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double u = (offset + static_cast<double>(i)) / static_cast<double>(count) * total;
+    while (h + 1 < cdf.size() && cdf[h] <= u) ++h;
+    const LegHypothesis& x = hypotheses[h];
+    Particle& p = f.particles_[i];
+    p = Particle();
+    if (x.path >= 0) {
+      const TypicalPath& tp = person.paths[static_cast<std::size_t>(x.path)];
+      p.path = x.path;
+      p.destination = tp.to;
+      p.path_index = x.path_index;
+      p.along_m = f.cumulative_m(x.path, x.path_index);
+      p.node = tp.nodes[static_cast<std::size_t>(x.path_index)];
+      p.legs = 1;
+      p.leg_steps = static_cast<std::int32_t>(std::floor(p.along_m / (f.speed_mps_ * f.dt_s_)));
+    } else {
+      // Found waiting: the rest of a wait caught at a random moment.
+      p.destination = x.destination;
+      p.node = map.destinations[static_cast<std::size_t>(x.destination)].node;
+      p.waiting = true;
+      const double wait_s = init_draws.rng.uniform01() * init_draws.rng.uniform(human.wait_min_s, human.wait_max_s);
+      p.wait_steps = static_cast<std::int32_t>(std::ceil(wait_s / f.dt_s_));
+      p.legs = 1;
+      const int visits = human.visits;
+      if (visits > 0 && p.legs >= visits) p.finished = true;
+    }
+  }
+  return f;
+}
+
+GraphParticleFilter GraphParticleFilter::prepared(const CompiledMap& map, const ParticleFilterOptions& options) {
+  GraphParticleFilter f;
+  f.map_ = &map;
+  f.options_ = options;
+  const std::size_t n = map.node_count();
+  f.node_count_ = n;
+  const std::size_t d_count = map.destinations.size();
   if (options.particle_count == 0) invalid("particle_count must be at least 1");
   if (!(std::isfinite(options.motion_sigma_fraction) && options.motion_sigma_fraction >= 0.0)) {
     invalid("motion_sigma_fraction must be finite and >= 0");
@@ -163,31 +239,22 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
       }
     }
   }
-  if (f.leg_paths_[static_cast<std::size_t>(start_destination)].empty()) {
-    invalid("no typical path with positive transition probability leaves start destination " +
-            std::to_string(start_destination));
-  }
-
-  f.motion_ = Draws(rng.split(kMotionStream));
-  f.resample_rng_ = rng.split(kResampleStream);
-  f.prediction_seed_ = rng.split(kPredictionStream).seed();
-  f.recovery_ = Draws(rng.split(kRecoveryStream));
-  Draws init_draws(rng.split(kInitStream));
-
   const std::size_t count = options.particle_count;
   f.particles_.resize(count);
-  for (Particle& p : f.particles_) {
-    p.destination = start_destination;
-    p.node = map.destinations[static_cast<std::size_t>(start_destination)].node;
-    p.waiting = true;
-    f.start_leg(p, start_destination, init_draws);
-  }
   f.weights_.assign(count, 1.0 / static_cast<double>(count));
   f.last_update_n_eff_ = static_cast<double>(count);
   f.scratch_particles_.resize(count);
   f.scratch_node_weight_.assign(n, 0.0);
   f.scratch_in_view_.assign(n, 0);
   return f;
+}
+
+GraphParticleFilter::Draws GraphParticleFilter::seed_streams(const sim::Rng& rng) {
+  motion_ = Draws(rng.split(kMotionStream));
+  resample_rng_ = rng.split(kResampleStream);
+  prediction_seed_ = rng.split(kPredictionStream).seed();
+  recovery_ = Draws(rng.split(kRecoveryStream));
+  return Draws(rng.split(kInitStream));
 }
 
 void GraphParticleFilter::set_speed_mps(double speed_mps) {
@@ -501,6 +568,7 @@ void GraphParticleFilter::finish_update(double likelihood_scale) {
   // The weights summed to 1 before the update: their sum now, times the
   // factor the update divided out, is its mean likelihood.
   const double likelihood = sum * likelihood_scale;
+  last_update_likelihood_ = likelihood;
   if (!(sum > 0.0) || !std::isfinite(sum)) {
     std::fill(weights_.begin(), weights_.end(), 1.0 / static_cast<double>(count));
   } else {

@@ -173,6 +173,7 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   // Fine-state occupancies μ and their transitions, lumped onto nodes.
   std::vector<Eigen::Triplet<double>> triplets;
   std::vector<double> mass(n, 0.0);
+  std::vector<FineState> fine;
   for (std::size_t a = 0; a < d; ++a) {
     const std::size_t node = map.destinations[a].node.index();
     const double waiting = walks[a] * wait_steps;
@@ -180,10 +181,12 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
     // Waiting, and the first step out of waiting, both stay at the node.
     triplets.emplace_back(static_cast<int>(node), static_cast<int>(node), waiting);
     mass[node] += waiting;
+    fine.push_back({-1, 0, static_cast<std::int32_t>(a), map.destinations[a].node, waiting});
   }
   std::vector<double> arc;
   std::vector<double> reach;
-  for (const TypicalPath& path : person.paths) {
+  for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
+    const TypicalPath& path = person.paths[pi];
     if (path.weight <= 0.0) continue;
     const double flow = walks[path.from] * effective[path.from][path.to] * path.weight / pair_weight[path.from][path.to];
     if (flow <= 0.0) continue;
@@ -207,6 +210,9 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
       const double occupancy = flow * expected_steps;
       const int from = static_cast<int>(nodes[k].index());
       mass[nodes[k].index()] += occupancy;
+      if (occupancy > 0.0) {
+        fine.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy});
+      }
       for (const StepOutcome& o : outcomes) {
         triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
         if (o.position != k) reach[o.position] += expected_steps * o.probability;
@@ -243,8 +249,11 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   std::vector<Point2> positions;
   positions.reserve(n);
   for (const GraphNode& node : map.nodes) positions.push_back(node.position);
-  return from_transition(std::move(transition), std::move(occupation), std::move(positions), map.parameters.sensor,
-                         map.parameters.robot.range_m);
+  PersonHmm hmm = from_transition(std::move(transition), std::move(occupation), std::move(positions),
+                                  map.parameters.sensor, map.parameters.robot.range_m);
+  for (FineState& x : fine) x.mass /= total_mass;
+  hmm.fine_states_ = std::move(fine);
+  return hmm;
 }
 
 double PersonHmm::transition_probability(NodeId to, NodeId from) const {

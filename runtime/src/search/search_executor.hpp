@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -34,6 +35,7 @@ NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback);
 class BeliefTracker {
  public:
   explicit BeliefTracker(const PersonHmm& hmm) : belief_(hmm.initial_belief()) {}
+  explicit BeliefTracker(Belief initial) : belief_(std::move(initial)) {}
 
   // Eq. 32, `steps` times.
   void predict(const PersonHmm& hmm, std::int64_t steps);

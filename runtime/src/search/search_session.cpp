@@ -56,6 +56,15 @@ void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, dou
   }
 }
 
+void check_map(const CompiledMap& map) {
+  const std::size_t n = map.node_count();
+  if (n == 0) fail("the map has no graph nodes");
+  if (map.adjacency.size() != n) fail("the map has no adjacency lists (load it with load_artifact)");
+  if (map.robot_distance_m.size() != n * n) fail("the map has no robot distance table");
+  const double dt = foresight::step_seconds(map.parameters);
+  if (!(dt > 0.0) || !std::isfinite(dt)) fail("the step time node_spacing_m / speed_mps is not positive");
+}
+
 }  // namespace
 
 struct SearchSession::State {
@@ -83,21 +92,24 @@ struct SearchSession::State {
   bool finished = false;
   std::int64_t step = 0;
   double last_elapsed_s = 0.0;
-  SearchDecision last;
+  Decision last;
 
   NodeId last_reached() const { return have_plan ? executor.last_reached() : NodeId(); }
 
-  SearchDecision decision(Point2 robot, bool new_plan) const {
-    SearchDecision d;
+  Decision decision(Point2 robot, bool new_plan) const {
+    Decision d;
+    d.mode = SessionMode::kSearching;
+    d.kind = DecisionKind::kWait;
     d.new_plan = new_plan;
     d.switched_to_greedy = source.switched_to_greedy();
     d.robot_node = detail::robot_node_at(*map, robot, last_reached());
     d.step = step;
-    d.goal = have_plan ? executor.goal() : NodeId();
-    d.goal_position = d.goal.valid() ? map->nodes[d.goal.index()].position : robot;
+    d.goal_node = have_plan ? executor.goal() : NodeId();
+    d.goal_position = d.goal_node.valid() ? map->nodes[d.goal_node.index()].position : robot;
     if (!have_plan) return d;
     const PlanExecutor::Action action = executor.action();
-    d.rotate = action == PlanExecutor::Action::kRotate;
+    if (action == PlanExecutor::Action::kRotate) d.kind = DecisionKind::kObserve;
+    if (action == PlanExecutor::Action::kDrive) d.kind = DecisionKind::kMove;
     const std::size_t next = executor.reached_index() + 1;
     const std::vector<NodeId>& route = executor.plan().route;
     if (next < route.size()) {
@@ -118,16 +130,7 @@ SearchSession& SearchSession::operator=(SearchSession&&) noexcept = default;
 SearchSession::~SearchSession() = default;
 
 SearchSession SearchSession::create(const CompiledMap& map, SelectorKind kind, const SessionOptions& options) {
-  const std::size_t n = map.node_count();
-  if (n == 0) fail("the map has no graph nodes");
-  if (map.adjacency.size() != n) fail("the map has no adjacency lists (load it with load_artifact)");
-  if (map.robot_distance_m.size() != n * n) fail("the map has no robot distance table");
-  const double dt = foresight::step_seconds(map.parameters);
-  if (!(dt > 0.0) || !std::isfinite(dt)) fail("the step time node_spacing_m / speed_mps is not positive");
-  if (!(options.arrival_tolerance_m > 0.0) || !std::isfinite(options.arrival_tolerance_m)) {
-    fail("arrival_tolerance_m must be positive and finite");
-  }
-  if (std::isnan(options.switch_to_greedy_after_s)) fail("switch_to_greedy_after_s is NaN");
+  check_map(map);
   PersonHmm hmm = [&] {
     try {
       return PersonHmm::build(map, map.person);
@@ -135,10 +138,34 @@ SearchSession SearchSession::create(const CompiledMap& map, SelectorKind kind, c
       fail(std::string("the person model does not fit the map: ") + e.what());
     }
   }();
-  return SearchSession(std::make_unique<State>(map, std::move(hmm), kind, options));
+  return create(map, std::move(hmm), kind, options);
 }
 
-SearchDecision SearchSession::update(const RobotObservation& observation) {
+SearchSession SearchSession::create(const CompiledMap& map, PersonHmm hmm, SelectorKind kind,
+                                    const SessionOptions& options) {
+  check_map(map);
+  const std::size_t n = map.node_count();
+  if (hmm.node_count() != n) fail("the HMM has " + std::to_string(hmm.node_count()) + " nodes, the map " + std::to_string(n));
+  if (!(options.arrival_tolerance_m > 0.0) || !std::isfinite(options.arrival_tolerance_m)) {
+    fail("arrival_tolerance_m must be positive and finite");
+  }
+  if (std::isnan(options.switch_to_greedy_after_s)) fail("switch_to_greedy_after_s is NaN");
+  if (options.initial_belief) {
+    const Belief& b = *options.initial_belief;
+    if (static_cast<std::size_t>(b.size()) != n) {
+      fail("initial_belief has " + std::to_string(b.size()) + " entries, the map " + std::to_string(n) + " nodes");
+    }
+    if (!b.allFinite() || (b.array() < 0.0).any() || !(b.sum() > 0.0)) {
+      fail("initial_belief must be finite and non-negative with a positive sum");
+    }
+  }
+  auto state = std::make_unique<State>(map, std::move(hmm), kind, options);
+  if (options.initial_belief) state->tracker = detail::BeliefTracker(*options.initial_belief / options.initial_belief->sum());
+  state->options.initial_belief.reset();  // kept in the tracker
+  return SearchSession(std::move(state));
+}
+
+Decision SearchSession::step(const Observation& observation) {
   State& s = *state_;
   if (s.finished) return s.last;
   const RobotPose& pose = observation.pose;
@@ -157,12 +184,17 @@ SearchDecision SearchSession::update(const RobotObservation& observation) {
   s.last_elapsed_s = observation.elapsed_s;
   const Point2 robot = pose.position();
 
-  if (observation.person_detected) {
+  if (observation.person) {
     s.finished = true;
     s.last = s.decision(robot, false);
     s.last.finished = true;
-    s.last.rotate = false;
-    s.last.person_position = observation.person_position;
+    s.last.kind = DecisionKind::kWait;
+    s.last.route.clear();
+    s.last.waypoints.clear();
+    s.last.path.clear();
+    s.last.stop = 0;
+    s.last.person_visible = true;
+    s.last.person_position = observation.person;
     return s.last;
   }
 
@@ -201,7 +233,7 @@ SearchDecision SearchSession::update(const RobotObservation& observation) {
 }
 
 const Belief& SearchSession::belief() const { return state_->tracker.belief(); }
-const SearchDecision& SearchSession::last_decision() const { return state_->last; }
+const Decision& SearchSession::last_decision() const { return state_->last; }
 const CompiledMap& SearchSession::map() const { return *state_->map; }
 const PersonHmm& SearchSession::hmm() const { return state_->hmm; }
 SelectorKind SearchSession::kind() const { return state_->kind; }
@@ -209,9 +241,9 @@ double SearchSession::step_seconds() const { return state_->dt_s; }
 int SearchSession::rotation_steps() const { return state_->rotation_steps; }
 bool SearchSession::finished() const { return state_->finished; }
 
-RobotPose drive_toward(const RobotPose& pose, const SearchDecision& decision, double distance_m) {
+RobotPose drive_toward(const RobotPose& pose, const Decision& decision, double distance_m) {
   RobotPose out = pose;
-  if (decision.finished || decision.rotate || decision.path.size() < 2) return out;
+  if (decision.kind != DecisionKind::kMove || decision.path.size() < 2) return out;
   const std::vector<Point2> ahead(decision.path.begin() + 1, decision.path.end());
   detail::drive_along(out, ahead, ahead.size() - 1, distance_m);
   return out;

@@ -38,11 +38,11 @@ TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
   follow::FollowSessionOptions options;
   options.filter.particle_count = 100;
   follow::FollowSession session = follow::FollowSession::create(m, file, options);
-  EXPECT_THROW(session.update(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
+  EXPECT_THROW(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
   EXPECT_THROW(session.start("b"), std::invalid_argument);  // no table for b
   session.start("a");
-  const follow::FollowDecision d = session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5}));
-  EXPECT_EQ(d.kind, follow::FollowActionKind::kMove);
+  const follow::FollowDecision d = session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5}));
+  EXPECT_EQ(d.kind, DecisionKind::kMove);
   EXPECT_EQ(d.robot_node, NodeId(0));
   EXPECT_EQ(d.goal_node, space.moves(NodeId(0)).front().node);
   EXPECT_DOUBLE_EQ(d.goal_position.x_m, m.nodes[d.goal_node.index()].position.x_m);
@@ -70,11 +70,11 @@ TEST(FollowSession, DestinationsStoodOnOutOfViewCountAsSearched) {
   int step = 0;
   for (int k = 0; k <= 6; ++k, ++step) {
     const Point2 p = m.nodes[static_cast<std::size_t>(k)].position;
-    session.update(seen_at(p, step * dt, p));
+    session.step(seen_at(p, step * dt, p));
   }
   ASSERT_EQ(session.context().last_seen_node, b);
   EXPECT_EQ(session.context().next_unsearched_destination, b) << "nearest the last-seen node: b itself";
-  for (int k = 0; k < 40; ++k, ++step) session.update(seen_at(at_b, step * dt, std::nullopt));
+  for (int k = 0; k < 40; ++k, ++step) session.step(seen_at(at_b, step * dt, std::nullopt));
   const follow::FollowContext& lost = session.context();
   ASSERT_TRUE(lost.next_unsearched_destination.valid());
   EXPECT_NE(lost.next_unsearched_destination, b) << "b was stood on for 60 s unseen";
@@ -84,7 +84,7 @@ TEST(FollowSession, DestinationsStoodOnOutOfViewCountAsSearched) {
     EXPECT_LE(m.human_distance(b, next), m.human_distance(b, d.node)) << "nearest to b first, not " << d.name;
   }
   // Seen again: nothing counts as searched any more.
-  session.update(seen_at(at_b, step * dt, at_b));
+  session.step(seen_at(at_b, step * dt, at_b));
   EXPECT_FALSE(session.context().predicted_destination_searched);
   EXPECT_EQ(session.context().next_unsearched_destination, b);
 }
@@ -96,13 +96,13 @@ TEST(FollowSession, WaitsOutOfViewTurnIntoAWholeRotation) {
   follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);  // all-zero table: always wait
   session.start("a");
   const double dt = session.step_seconds();
-  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).kind, follow::FollowActionKind::kWait);
-  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, dt, std::nullopt)).kind, follow::FollowActionKind::kObserve);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).kind, DecisionKind::kWait);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, dt, std::nullopt)).kind, DecisionKind::kObserve);
   for (int k = 1; k < session.rotation_steps(); ++k)
-    EXPECT_EQ(session.update(seen_at({1.5, 1.5}, (k + 1) * dt, std::nullopt, true)).kind, follow::FollowActionKind::kObserve);
+    EXPECT_EQ(session.step(seen_at({1.5, 1.5}, (k + 1) * dt, std::nullopt, true)).kind, DecisionKind::kObserve);
   // Seen during the rotation: it ends.
-  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, (session.rotation_steps() + 1) * dt, Point2{3.0, 1.5}, true)).kind,
-            follow::FollowActionKind::kWait);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, (session.rotation_steps() + 1) * dt, Point2{3.0, 1.5}, true)).kind,
+            DecisionKind::kWait);
 }
 
 TEST(FollowSession, TimestampsCountTheStepsThatPassed) {
@@ -112,10 +112,10 @@ TEST(FollowSession, TimestampsCountTheStepsThatPassed) {
   follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
   session.start("a");
   const double dt = session.step_seconds();
-  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).step, 0);
-  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 3.0 * dt, Point2{1.5, 1.5})).step, 3) << "a late update catches up";
-  EXPECT_EQ(session.update(seen_at({1.5, 1.5}, 3.2 * dt, Point2{1.5, 1.5})).step, 4) << "at least one step per update";
-  EXPECT_THROW(session.update(seen_at({1.5, 1.5}, 1.0 * dt, std::nullopt)), std::invalid_argument)
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).step, 0);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 3.0 * dt, Point2{1.5, 1.5})).step, 3) << "a late update catches up";
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 3.2 * dt, Point2{1.5, 1.5})).step, 4) << "at least one step per update";
+  EXPECT_THROW(session.step(seen_at({1.5, 1.5}, 1.0 * dt, std::nullopt)), std::invalid_argument)
       << "time went backwards";
 }
 
@@ -128,12 +128,12 @@ TEST(FollowSession, UsesTheNodesThePerceptionReallySaw) {
   a.start("a");
   b.start("a");
   const double dt = a.step_seconds();
-  a.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
-  b.update(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
+  a.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
+  b.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
   follow::FollowObservation nothing = seen_at({1.5, 1.5}, dt, std::nullopt);
   nothing.observed_nodes = std::vector<NodeId>{};  // an occluded camera saw no node
-  a.update(seen_at({1.5, 1.5}, dt, std::nullopt));
-  b.update(nothing);
+  a.step(seen_at({1.5, 1.5}, dt, std::nullopt));
+  b.step(nothing);
   EXPECT_NE(a.filter().weights(), b.filter().weights()) << "the default view down-weights the nodes in the cone";
 }
 
@@ -159,9 +159,9 @@ TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
   follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
   session.start("a");
   const double dt = session.step_seconds();
-  EXPECT_THROW(session.update(seen_at({-5.0, -5.0}, 0.0, std::nullopt)), std::invalid_argument);
-  session.update(seen_at({1.5, 1.5}, 0.0, std::nullopt));
-  EXPECT_EQ(session.update(seen_at({-5.0, -5.0}, dt, std::nullopt)).robot_node, NodeId(0));
+  EXPECT_THROW(session.step(seen_at({-5.0, -5.0}, 0.0, std::nullopt)), std::invalid_argument);
+  session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt));
+  EXPECT_EQ(session.step(seen_at({-5.0, -5.0}, dt, std::nullopt)).robot_node, NodeId(0));
 }
 
 // The robot-side session and the simulated episode run one tracker and one
@@ -209,10 +209,10 @@ TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
       o.elapsed_s = static_cast<double>(r.step) * dt;
       o.rotating = r.rotating;
       if (r.person_visible) o.person = r.person;
-      const follow::FollowDecision d = session.update(o);
+      const follow::FollowDecision d = session.step(o);
       EXPECT_EQ(d.robot_node, r.robot_node) << variant << " step " << r.step;
       EXPECT_EQ(d.prediction.node, r.predicted_node) << variant << " step " << r.step;
-      EXPECT_EQ(d.kind, r.action) << variant << " step " << r.step;
+      EXPECT_EQ(to_string(d.kind), std::string(to_string(r.action))) << variant << " step " << r.step;
     }
   }
 }

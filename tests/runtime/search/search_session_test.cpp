@@ -69,17 +69,16 @@ TEST_F(SearchSessionTest, MatchesTheEpisodeLoopStepForStep) {
           for (;; ++step) {
             if (step > 0) {
               world.step();
-              rotating = d.rotate;
+              rotating = d.rotating();
               pose = drive_toward(pose, d, step_m);
-              if (rotating && map.node_at(pose.x_m, pose.y_m) != d.goal) ++rotations_on_the_way;
+              if (rotating && map.node_at(pose.x_m, pose.y_m) != d.goal_node) ++rotations_on_the_way;
             }
             const sim::ViewMode mode = rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
             RobotObservation o = at(pose, world.time_s(), rotating);
-            o.person_detected = world.detect_person(pose, mode) == sim::Detection::kSeen;
-            o.person_position = world.person().position();
+            if (world.detect_person(pose, mode) == sim::Detection::kSeen) o.person = world.person().position();
             o.observed_nodes = world.nodes_in_view(pose, mode);
-            const NodeId previous_goal = d.goal;
-            d = session.update(o);
+            const NodeId previous_goal = d.goal_node;
+            d = session.step(o);
             const std::string where = std::string(to_string(kind)) + " seed " + std::to_string(seed) + " step " +
                                       std::to_string(step);
             ASSERT_LT(step, trace.size()) << where;
@@ -116,17 +115,17 @@ TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
     SearchSession session = SearchSession::create(map_, kind);
     const double tolerance_m = 0.5;
     RobotPose pose{10.5, 4.5, 1.5707963267948966};  // node 8, looking up the right corridor
-    SearchDecision d = session.update(at(pose, 0.0));
+    SearchDecision d = session.step(at(pose, 0.0));
     EXPECT_TRUE(d.new_plan);
     int plans = 1;
     for (int step = 1; step <= 150; ++step) {
-      ASSERT_TRUE(d.goal.valid());
-      EXPECT_FALSE(slit_node(d.goal)) << to_string(kind);
-      EXPECT_TRUE(std::isfinite(map_.robot_distance(d.robot_node, d.goal)));
-      EXPECT_EQ(d.goal_position.x_m, map_.nodes[d.goal.index()].position.x_m);
+      ASSERT_TRUE(d.goal_node.valid());
+      EXPECT_FALSE(slit_node(d.goal_node)) << to_string(kind);
+      EXPECT_TRUE(std::isfinite(map_.robot_distance(d.robot_node, d.goal_node)));
+      EXPECT_EQ(d.goal_position.x_m, map_.nodes[d.goal_node.index()].position.x_m);
       ASSERT_EQ(d.route.size(), d.waypoints.size());
       if (!d.route.empty()) {
-        EXPECT_EQ(d.route.back(), d.goal);
+        EXPECT_EQ(d.route.back(), d.goal_node);
         EXPECT_LT(d.stop, d.route.size());
         for (std::size_t i = 0; i + 1 < d.route.size(); ++i) {
           EXPECT_TRUE(robot_edge_between(map_, d.route[i], d.route[i + 1]).valid())
@@ -137,15 +136,15 @@ TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
         EXPECT_LE(distance(pose.position(), d.next_position()), 1.5 + tolerance_m + 1e-9);
       }
       const SearchDecision previous = d;
-      pose = d.rotate ? pose : drive_toward(pose, d, step_m());
-      d = session.update(at(pose, step * dt(), previous.rotate));
+      pose = d.rotating() ? pose : drive_toward(pose, d, step_m());
+      d = session.step(at(pose, step * dt(), previous.rotating()));
       if (d.new_plan) {
         ++plans;
         // A new search location only once the old one is reached (and its rotation done).
         EXPECT_LE(distance(pose.position(), previous.goal_position), tolerance_m) << to_string(kind);
         EXPECT_TRUE(previous.route.size() <= 1 || previous.stop + 1 == previous.route.size());
       } else {
-        EXPECT_EQ(d.goal, previous.goal) << to_string(kind) << " step " << step;
+        EXPECT_EQ(d.goal_node, previous.goal_node) << to_string(kind) << " step " << step;
       }
       EXPECT_FALSE(d.finished);
       EXPECT_NEAR(session.belief().sum(), 1.0, 1e-9);
@@ -157,13 +156,13 @@ TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
 TEST_F(SearchSessionTest, KeepsThePlanWhileTheRobotDoesNotMove) {
   SearchSession session = SearchSession::create(map_, SelectorKind::kLimited);
   const RobotPose pose{1.5, 1.5, 0.0};
-  const SearchDecision first = session.update(at(pose, 0.0));
+  const SearchDecision first = session.step(at(pose, 0.0));
   ASSERT_FALSE(first.route.empty());
   const search::Belief before = session.belief();
   for (int step = 1; step <= 20; ++step) {
-    const SearchDecision d = session.update(at(pose, step * dt()));
+    const SearchDecision d = session.step(at(pose, step * dt()));
     EXPECT_FALSE(d.new_plan);
-    EXPECT_EQ(d.goal, first.goal);
+    EXPECT_EQ(d.goal_node, first.goal_node);
     EXPECT_EQ(d.route, first.route);
   }
   EXPECT_FALSE(same_belief(before, session.belief()));  // the belief still evolves
@@ -174,51 +173,50 @@ TEST_F(SearchSessionTest, RotationLastsRotationStepsUpdatesWhileTheRobotRotates)
   ASSERT_EQ(session.rotation_steps(), 4);  // ceil(6 s / 1.5 s)
   // Standing on destination a: greedy selects it at distance 0 and rotates there.
   const RobotPose pose{1.5, 1.5, 0.0};
-  SearchDecision d = session.update(at(pose, 0.0));
-  ASSERT_TRUE(d.rotate);
-  EXPECT_EQ(d.goal, NodeId(0));
+  SearchDecision d = session.step(at(pose, 0.0));
+  ASSERT_TRUE(d.rotating());
+  EXPECT_EQ(d.goal_node, NodeId(0));
   EXPECT_TRUE(d.route.empty());
   int step = 0;
   // A robot that does not rotate is asked again, and the rotation does not progress.
   for (int i = 0; i < 3; ++i) {
-    d = session.update(at(pose, ++step * dt(), false));
-    EXPECT_TRUE(d.rotate);
+    d = session.step(at(pose, ++step * dt(), false));
+    EXPECT_TRUE(d.rotating());
   }
   int rotate_decisions = 1;  // the one the rotation starts with
   while (true) {
-    d = session.update(at(pose, ++step * dt(), true));
-    if (!d.rotate) break;
+    d = session.step(at(pose, ++step * dt(), true));
+    if (!d.rotating()) break;
     ++rotate_decisions;
     ASSERT_LT(rotate_decisions, 10);
   }
   EXPECT_EQ(rotate_decisions, session.rotation_steps());
   EXPECT_TRUE(d.new_plan);
-  EXPECT_NE(d.goal, NodeId(0));
+  EXPECT_NE(d.goal_node, NodeId(0));
   EXPECT_FALSE(d.route.empty());
 }
 
 TEST_F(SearchSessionTest, ADetectionEndsTheSession) {
   SearchSession session = SearchSession::create(map_, SelectorKind::kFull);
   RobotPose pose{1.5, 1.5, 0.0};
-  SearchDecision d = session.update(at(pose, 0.0));
+  SearchDecision d = session.step(at(pose, 0.0));
   pose = drive_toward(pose, d, step_m());
-  d = session.update(at(pose, dt()));
+  d = session.step(at(pose, dt()));
   EXPECT_FALSE(d.finished);
   const search::Belief before = session.belief();
   RobotObservation seen = at(pose, 2 * dt());
-  seen.person_detected = true;
-  seen.person_position = Point2{4.0, 1.5};
-  d = session.update(seen);
+  seen.person = Point2{4.0, 1.5};
+  d = session.step(seen);
   EXPECT_TRUE(d.finished);
-  EXPECT_FALSE(d.rotate);
+  EXPECT_FALSE(d.rotating());
   ASSERT_TRUE(d.person_position.has_value());
   EXPECT_EQ(d.person_position->x_m, 4.0);
   EXPECT_TRUE(session.finished());
   EXPECT_TRUE(same_belief(before, session.belief()));  // no negative update on a detection
   // Later updates change nothing.
-  const SearchDecision later = session.update(at(RobotPose{9.0, 1.5, 0.0}, 10 * dt()));
+  const SearchDecision later = session.step(at(RobotPose{9.0, 1.5, 0.0}, 10 * dt()));
   EXPECT_TRUE(later.finished);
-  EXPECT_EQ(later.goal, d.goal);
+  EXPECT_EQ(later.goal_node, d.goal_node);
   EXPECT_TRUE(same_belief(before, session.belief()));
   EXPECT_EQ(drive_toward(pose, later, 5.0).x_m, pose.x_m);  // nothing moves once finished
 }
@@ -228,7 +226,7 @@ TEST_F(SearchSessionTest, BeliefFollowsTheElapsedStepsAndTheCompiledView) {
   const search::PersonHmm& hmm = session.hmm();
   const RobotPose pose{1.5, 1.5, 0.0};
   // Default view: the compiled O_k of the robot's node, in range and cone, no obstacles.
-  session.update(at(pose, 0.0));
+  session.step(at(pose, 0.0));
   const std::vector<NodeId> view = sim::nodes_in_view(pose, {}, map_, sim::ViewMode::kCone);
   ASSERT_FALSE(view.empty());
   search::Belief expected = hmm.observe_negative(hmm.initial_belief(), view, pose.position()).belief;
@@ -236,13 +234,13 @@ TEST_F(SearchSessionTest, BeliefFollowsTheElapsedStepsAndTheCompiledView) {
   // Three steps later (one late call): three predictions, then the observation.
   RobotObservation o = at(pose, 3 * dt() + 0.1);
   o.observed_nodes = std::vector<NodeId>{};
-  session.update(o);
+  session.step(o);
   for (int i = 0; i < 3; ++i) expected = hmm.predict(expected);
   EXPECT_TRUE(same_belief(session.belief(), expected));
   EXPECT_EQ(session.last_decision().step, 3);
   // A rotating report looks all around: O_k within range.
   RobotObservation r = at(pose, 4 * dt(), true);
-  session.update(r);
+  session.step(r);
   expected = hmm.predict(expected);
   expected = hmm.observe_negative(expected, sim::nodes_in_view(pose, {}, map_, sim::ViewMode::kFullRotation),
                                   pose.position())
@@ -274,19 +272,19 @@ TEST_F(SearchSessionTest, CreateRejectsWhatCannotWork) {
 TEST_F(SearchSessionTest, UpdateRejectsBadReportsAndSurvivesAMove) {
   SearchSession a = SearchSession::create(map_, SelectorKind::kLimited);
   const RobotPose pose{1.5, 1.5, 0.0};
-  a.update(at(pose, 3.0));
-  EXPECT_THROW(a.update(at(pose, 1.5)), std::invalid_argument);  // time went backwards
-  EXPECT_THROW(a.update(at(RobotPose{std::nan(""), 1.5, 0.0}, 4.5)), std::invalid_argument);
+  a.step(at(pose, 3.0));
+  EXPECT_THROW(a.step(at(pose, 1.5)), std::invalid_argument);  // time went backwards
+  EXPECT_THROW(a.step(at(RobotPose{std::nan(""), 1.5, 0.0}, 4.5)), std::invalid_argument);
   SearchSession b = std::move(a);
-  const SearchDecision d = b.update(at(pose, 4.5));
-  EXPECT_TRUE(d.goal.valid());
+  const SearchDecision d = b.step(at(pose, 4.5));
+  EXPECT_TRUE(d.goal_node.valid());
   EXPECT_EQ(b.kind(), SelectorKind::kLimited);
   EXPECT_DOUBLE_EQ(b.step_seconds(), 1.5);
   // A pose off the graph's cells still gets a plan from the nearest node.
   SearchSession c = SearchSession::create(map_, SelectorKind::kGreedy);
-  const SearchDecision off = c.update(at(RobotPose{-3.0, 1.5, 0.0}, 0.0));
+  const SearchDecision off = c.step(at(RobotPose{-3.0, 1.5, 0.0}, 0.0));
   EXPECT_EQ(off.robot_node, NodeId(0));
-  EXPECT_TRUE(off.goal.valid());
+  EXPECT_TRUE(off.goal_node.valid());
 }
 
 }  // namespace

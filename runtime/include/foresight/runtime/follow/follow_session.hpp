@@ -3,7 +3,7 @@
 // chapter 5), shaped like search::SearchSession: the compiled map is shared
 // (the session keeps a reference, never a copy of its tables), the Q-tables
 // are loaded once, start() is called when the person sets off from a known
-// destination, then update() once per step with a timestamped observation:
+// destination (or start_from() after a detection on their way), then step() once per step with a timestamped observation:
 // the robot's pose, the person detection (or none), whether the robot spent
 // the step rotating, and optionally the graph nodes its perception really saw.
 //
@@ -25,6 +25,8 @@
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/decision.hpp"
+#include "foresight/runtime/core/observation.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
@@ -41,31 +43,15 @@ struct FollowSessionOptions {
   std::uint64_t seed = 1;        // the filter's random streams (an episode's seed tracks as that episode)
 };
 
-// What the robot reports once per step.
-struct FollowObservation {
-  sim::RobotPose pose;           // map frame
-  double elapsed_s = 0.0;        // since start(); must not go backwards
-  bool rotating = false;         // this step was spent turning 360° (the view was all round)
-  std::optional<Point2> person;  // the confirmed detection, if any
-  // The graph nodes the robot's perception really saw (from its obstacle
-  // layer). Default: the compiled visibility set of the robot's node within
-  // range and, unless rotating, inside the camera cone (sim::nodes_in_view
-  // without obstacles).
-  std::optional<std::vector<NodeId>> observed_nodes;
-};
+// What the robot reports once per step: core/observation.hpp.
+using FollowObservation = Observation;
 
-struct FollowDecision {
-  FollowActionKind kind = FollowActionKind::kWait;
-  NodeId goal_node;             // kMove: the neighbour to drive to; else the robot's node
-  Point2 goal_position;         // metric position of goal_node (map frame)
-  // kMove: the edge's free-space path from the robot's node to goal_node
-  // (the compiler's walkable polyline); empty otherwise.
-  std::vector<Point2> path;
-  NodeId robot_node;            // where the session placed the robot on the graph
-  bool person_visible = false;  // this step had a detection
-  ParticlePrediction prediction;
-  std::int64_t step = 0;        // steps since start() (elapsed_s / dt)
-};
+// What the robot does next (core/decision.hpp), in mode kFollowing: kMove to
+// the neighbour `goal_node` along `path` (the edge's free-space path from the
+// robot's node; `route` and `waypoints` hold the one neighbour), kWait, or
+// kObserve for each step of a rotation; `prediction` is the particle filter's
+// prediction i steps ahead.
+using FollowDecision = Decision;
 
 class FollowSession {
  public:
@@ -73,6 +59,10 @@ class FollowSession {
   // std::invalid_argument when the tables were not trained for this map, a
   // table names no destination, or the variant's layout does not match.
   static FollowSession create(const CompiledMap& map, QTableFile tables, const FollowSessionOptions& options = {});
+  // The same with tables shared by several sessions (read only): a robot or
+  // a benchmark that starts many sessions loads them once.
+  static FollowSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
+                              const FollowSessionOptions& options = {});
   // Convenience: loads both files (ArtifactError / QTableFileError naming the
   // file) and keeps the map alive inside the session.
   static FollowSession load(const std::string& compiled_map_path, const std::string& q_tables_path,
@@ -85,13 +75,23 @@ class FollowSession {
   // Q-table); resets the filter and the clock. std::invalid_argument for an
   // unknown name.
   void start(const std::string& start_destination);
+  // The person was just detected somewhere on their way (an assist session's
+  // hand-off from search, docs/assist.md): the filter starts from these leg
+  // hypotheses (GraphParticleFilter::create_from) and the policy uses the
+  // Q-table of the start destination with the most weight (the
+  // hypotheses' leg origins; a waiting hypothesis counts for its
+  // destination; when no weighted origin has a table, that of the
+  // destination nearest to where the person was found); resets the clock.
+  // std::invalid_argument when no hypothesis has a positive weight or an
+  // index is out of range.
+  void start_from(const std::vector<LegHypothesis>& hypotheses);
   bool started() const;
 
   // One update. std::logic_error before start(); std::invalid_argument for a
   // non-finite pose, an elapsed time that goes backwards, or a pose off the
   // mapped free space before any graph node is known (later such poses keep
   // the last node).
-  FollowDecision update(const FollowObservation& observation);
+  Decision step(const Observation& observation);
 
   double step_seconds() const;
   int rotation_steps() const;

@@ -10,6 +10,7 @@
 
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/ids.hpp"
+#include "foresight/runtime/core/person_prediction.hpp"
 #include "foresight/runtime/core/point2.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
@@ -52,13 +53,18 @@ struct Particle {
   std::int32_t leg_steps = 0;     // steps walked since the current leg started
 };
 
-struct ParticlePrediction {
-  NodeId node;                        // centre of the heaviest cluster after `steps` steps
-  double cluster_weight = 0.0;        // weight of that cluster (0..1)
-  std::int32_t destination = -1;      // predicted final destination (index into map.destinations)
-  NodeId destination_node;            // its graph node
-  double destination_weight = 0.0;    // total weight of the particles heading to (or at) it
-  int steps = 0;
+// The filter's prediction (core/person_prediction.hpp).
+using ParticlePrediction = PersonPrediction;
+
+// One hypothesis about the person at the moment they are found (an assist
+// session's hand-off, docs/assist.md): walking map.person.paths[path] and
+// standing at its node path_index, or, with path < 0, waiting at
+// `destination`. Weights need not be normalised.
+struct LegHypothesis {
+  std::int32_t path = -1;
+  std::int32_t path_index = 0;
+  std::int32_t destination = -1;  // waiting at it when path < 0
+  double weight = 0.0;
 };
 
 class GraphParticleFilter {
@@ -69,6 +75,14 @@ class GraphParticleFilter {
   // come from streams split from `rng`.
   static GraphParticleFilter create(const CompiledMap& map, std::int32_t start_destination, const sim::Rng& rng,
                                     const ParticleFilterOptions& options = {});
+  // A filter for a person found on their way: particles drawn from the
+  // hypotheses by weight (systematic draw from the init stream). A walking
+  // particle has walked along_m / (speed * dt) steps of its leg; a waiting
+  // one waits the rest of a wait caught at a random moment, U(0, 1) * wait_s.
+  // std::invalid_argument for an index out of range, a negative or
+  // non-finite weight, or no positive weight.
+  static GraphParticleFilter create_from(const CompiledMap& map, const std::vector<LegHypothesis>& hypotheses,
+                                         const sim::Rng& rng, const ParticleFilterOptions& options = {});
 
   // Moves every particle one step of dt_s().
   void predict();
@@ -96,6 +110,9 @@ class GraphParticleFilter {
   double effective_sample_size() const;
   // N_eff computed by the last update, before any resampling (N before the first update).
   double last_update_effective_sample_size() const { return last_update_n_eff_; }
+  // The mean likelihood Σ_i w_i p(z | x_i) of the last update's observation
+  // (the filter's evidence for it; 1 before the first update).
+  double last_update_likelihood() const { return last_update_likelihood_; }
   std::size_t resample_count() const { return resample_count_; }
   // Particles redrawn by the recovery so far.
   std::size_t injected_count() const { return injected_count_; }
@@ -124,6 +141,11 @@ class GraphParticleFilter {
   };
 
   GraphParticleFilter() = default;
+  // Checks the options and the person model and builds the tables; the
+  // particles are default-constructed, uniformly weighted.
+  static GraphParticleFilter prepared(const CompiledMap& map, const ParticleFilterOptions& options);
+  // Splits the streams off `rng`; returns the init stream's draws.
+  Draws seed_streams(const sim::Rng& rng);
 
   void start_leg(Particle& p, std::int32_t from_destination, Draws& draws) const;
   // A typical path of a leg from `from_destination` (the leg table's draw); -1 when there is none.
@@ -187,6 +209,7 @@ class GraphParticleFilter {
   double w_slow_ = 0.0, w_fast_ = 0.0;
   std::size_t injected_count_ = 0;
   double last_update_n_eff_ = 0.0;
+  double last_update_likelihood_ = 1.0;
 
   // Scratch (sized at create(), reused).
   std::vector<Particle> scratch_particles_;

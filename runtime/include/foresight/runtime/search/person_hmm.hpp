@@ -10,6 +10,7 @@
 // an immutable model (const means thread-safe); a Belief is a plain vector the
 // caller owns and passes through predict() / observe_negative().
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,6 +44,18 @@ struct NegativeObservationUpdate {
   bool degenerate = false;
 };
 
+// One state of the finer chain that P lumps onto nodes (docs/finding.md,
+// "HMM specification"): waiting at `destination` (path < 0), or walking
+// person.paths[path] having last passed its node path_index. `mass` is its
+// stationary share (all masses sum to 1); `node` the graph node it sits at.
+struct FineState {
+  std::int32_t path = -1;
+  std::int32_t path_index = 0;
+  std::int32_t destination = -1;
+  NodeId node;
+  double mass = 0.0;
+};
+
 class PersonHmm {
  public:
   // Learns P and the occupation likelihood from the person model at the
@@ -71,6 +84,10 @@ class PersonHmm {
   // typical paths plus time waiting at destinations), normalised; the
   // stationary distribution of P. The simulator draws the start node from it.
   const Belief& occupation_likelihood() const { return occupation_; }
+  // The fine states with positive mass, in build order (destinations, then
+  // paths node by node); empty for a model made by from_transition(). What
+  // an assist session's hand-off reads "which leg explains a node" from.
+  const std::vector<FineState>& fine_states() const { return fine_states_; }
   // The initial belief of a search: the occupation likelihood.
   Belief initial_belief() const { return occupation_; }
 
@@ -95,6 +112,7 @@ class PersonHmm {
 
   TransitionMatrix transition_;
   Belief occupation_;
+  std::vector<FineState> fine_states_;
   std::vector<Point2> node_positions_;
   SensorParameters sensor_;
   double range_m_ = 0.0;

@@ -13,19 +13,14 @@
 
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/false_negative_model.hpp"
+#include "foresight/runtime/core/robot_pose.hpp"
 #include "foresight/runtime/sim/disc.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight::sim {
 
-// Robot pose in the map frame: heading 0 looks along +x, counter-clockwise positive.
-struct RobotPose {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double heading_rad = 0.0;
-
-  Point2 position() const { return {x_m, y_m}; }
-};
+// Robot pose in the map frame (core/robot_pose.hpp).
+using RobotPose = foresight::RobotPose;
 
 // kCone: the fov_deg cone around the heading (driving, waiting).
 // kFullRotation: all around, for a step spent in a 360° observation action.

@@ -1,0 +1,106 @@
+#pragma once
+// Find, follow, find again (docs/assist.md): one robot-side session that
+// searches for a person (ch. 6), follows them once found (ch. 5) and, when
+// it has lost them for lost_after_s, searches again, handing its belief over
+// each way:
+//
+//  * search -> follow: the particle filter starts at the detection, its legs
+//    and destinations weighed by the search belief (Eq. H1,
+//    belief_handoff.hpp);
+//  * follow -> re-find: the search belief starts from the filter's particles
+//    mixed with the occupation likelihood (Eq. H2).
+//
+// It is shaped like search::SearchSession and follow::FollowSession: the
+// same Observation in, the same Decision out (core/observation.hpp,
+// core/decision.hpp), whose mode says which behaviour decided. The methods
+// without a hand-off (kRestart, kRotate) are the baselines of `foresight
+// assist-bench`.
+//
+// A session is a value (movable, not copyable); the map must outlive it.
+// Eigen and the standard library only.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "foresight/runtime/assist/belief_handoff.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/decision.hpp"
+#include "foresight/runtime/core/observation.hpp"
+#include "foresight/runtime/core/q_table.hpp"
+#include "foresight/runtime/follow/follow_session.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
+#include "foresight/runtime/search/search_session.hpp"
+
+namespace foresight::assist {
+
+enum class AssistMethod : std::uint8_t {
+  kHandoff = 0,  // beliefs handed over both ways
+  kRestart = 1,  // no hand-off: follow from a uniform guess of the legs, re-find from the prior
+  kRotate = 2,   // kRestart, but on a loss first rotate (up to rotate_s), then drive to the last seen position
+};
+const char* to_string(AssistMethod method);
+// "handoff", "restart", "rotate"; false for anything else.
+bool parse_assist_method(const std::string& name, AssistMethod& out);
+
+struct AssistOptions {
+  AssistMethod method = AssistMethod::kHandoff;
+  search::SelectorKind selector = search::SelectorKind::kFull;
+  search::SessionOptions search;        // initial_belief is ignored (the session decides it)
+  follow::FollowSessionOptions follow;  // particles, i, the filter's seed
+  HandoffOptions handoff;
+  // Following: the person counts as lost after this long unseen.
+  double lost_after_s = 15.0;
+  // kRotate: how long it turns in place after a loss (the Nav2 following
+  // server's 10 s) before it drives to where the person was last seen.
+  double rotate_s = 10.0;
+};
+
+// A change of mode, for logs and pictures.
+struct ModeChange {
+  double time_s = 0.0;  // the observation's elapsed_s
+  SessionMode from = SessionMode::kSearching;
+  SessionMode to = SessionMode::kSearching;
+};
+
+class AssistSession {
+ public:
+  // Builds the HMM from map.person and the follow session from `tables`
+  // (std::invalid_argument, naming the problem, for tables trained on
+  // another map, a person model that does not fit, or bad options).
+  static AssistSession create(const CompiledMap& map, QTableFile tables, const AssistOptions& options = {});
+  // The same with Q-tables shared by several sessions (read only) and the
+  // HMM built before (PersonHmm::build(map, map.person)): what a benchmark
+  // that starts a session per run uses.
+  static AssistSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
+                              search::PersonHmm hmm, const AssistOptions& options = {});
+  AssistSession(AssistSession&&) noexcept;
+  AssistSession& operator=(AssistSession&&) noexcept;
+  ~AssistSession();
+
+  // One step. The first observation starts the search (elapsed_s 0 there);
+  // std::invalid_argument for a non-finite pose or an elapsed time that goes
+  // backwards.
+  Decision step(const Observation& observation);
+
+  SessionMode mode() const;
+  const std::vector<ModeChange>& mode_changes() const;
+  // While searching or re-finding: the belief (else nullptr).
+  const search::Belief* search_belief() const;
+  // While following: the particle filter (else nullptr).
+  const follow::GraphParticleFilter* filter() const;
+  // ε' of the last follow -> re-find hand-off (Eq. H2): the weight the
+  // alternative belief got against the filter's (0 before any).
+  double refind_alternative_weight() const;
+  const search::PersonHmm& hmm() const;
+  const CompiledMap& map() const;
+  double step_seconds() const;
+  const AssistOptions& options() const;
+
+ private:
+  struct State;
+  explicit AssistSession(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace foresight::assist

@@ -1,0 +1,317 @@
+// Find, follow, find again: the mode machine of docs/assist.md.
+#include "foresight/runtime/assist/assist_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/sim/fov_sensor.hpp"
+
+namespace foresight::assist {
+namespace {
+
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("assist session: " + what); }
+
+// The same observation on a session's own clock (its start at `start_s`).
+Observation shifted(const Observation& o, double start_s) {
+  Observation out = o;
+  out.elapsed_s = std::max(0.0, o.elapsed_s - start_s);
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(AssistMethod method) {
+  switch (method) {
+    case AssistMethod::kHandoff: return "handoff";
+    case AssistMethod::kRestart: return "restart";
+    case AssistMethod::kRotate: return "rotate";
+  }
+  return "?";
+}
+
+bool parse_assist_method(const std::string& name, AssistMethod& out) {
+  for (AssistMethod m : {AssistMethod::kHandoff, AssistMethod::kRestart, AssistMethod::kRotate}) {
+    if (name == to_string(m)) {
+      out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+struct AssistSession::State {
+  State(const CompiledMap& m, search::PersonHmm h, follow::FollowSession f, const AssistOptions& o)
+      : map(&m), hmm(std::move(h)), follow(std::move(f)), options(o), dt_s(follow.step_seconds()) {}
+
+  // The phases of the kRotate baseline's loss (reported as kRefinding).
+  enum class Recovery { kNone, kRotating, kDriving };
+
+  const CompiledMap* map;
+  search::PersonHmm hmm;
+  follow::FollowSession follow;
+  AssistOptions options;
+  double dt_s;
+  std::optional<search::SearchSession> search;
+  SessionMode mode = SessionMode::kSearching;
+  std::vector<ModeChange> changes;
+  double mode_start_s = 0.0;   // elapsed_s at which the current sub-session started
+  double last_seen_s = 0.0;    // following: the last detection
+  Point2 last_seen;            // following: where
+  bool started = false;
+  double last_elapsed_s = 0.0;
+  // Following (kHandoff with kTracked, Eq. H2'): the HMM tracked from the last sighting
+  // through the unseen steps, and both models' log evidence for those steps.
+  search::Belief tracked;
+  double log_evidence_filter = 0.0, log_evidence_tracked = 0.0;
+  std::int64_t tracked_step = 0;
+  Recovery recovery = Recovery::kNone;
+  double recovery_start_s = 0.0;
+  NodeId recovery_target;
+  std::vector<NodeId> view_scratch;
+  double last_alternative_weight = 0.0;
+
+  void change(SessionMode to, double now_s) {
+    changes.push_back({now_s, mode, to});
+    mode = to;
+    mode_start_s = now_s;
+  }
+
+  void start_search(std::optional<search::Belief> belief, SessionMode to, double now_s) {
+    search::SessionOptions so = options.search;
+    so.initial_belief = std::move(belief);
+    search.emplace(search::SearchSession::create(*map, hmm, options.selector, so));
+    change(to, now_s);
+  }
+
+  // Search -> follow at a detection; `belief` is the search's (before this step).
+  Decision start_following(const Observation& o) {
+    const Point2 z = *o.person;
+    std::vector<follow::LegHypothesis> legs;
+    if (options.method == AssistMethod::kHandoff && search) {
+      legs = hypotheses_from_belief(*map, hmm, hmm.predict(search->belief()), z, options.handoff);
+    } else {
+      legs = hypotheses_uniform(*map, hmm, z, options.handoff);
+    }
+    search.reset();
+    follow.start_from(legs);
+    change(SessionMode::kFollowing, o.elapsed_s);
+    last_seen_s = o.elapsed_s;
+    last_seen = z;
+    seen_at(o);
+    Decision d = follow.step(shifted(o, mode_start_s));
+    d.mode = mode;
+    return d;
+  }
+
+  bool tracking() const {
+    return options.method == AssistMethod::kHandoff && options.handoff.alternative == RefindAlternative::kTracked;
+  }
+
+  // A detection while following: the tracked alternative restarts there.
+  void seen_at(const Observation& o) {
+    if (!tracking()) return;
+    const std::size_t n = map->node_count();
+    NodeId k = map->node_at(o.person->x_m, o.person->y_m);
+    if (!k.valid()) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = distance_m(map->nodes[i].position, *o.person);
+        if (d < best) {
+          best = d;
+          k = NodeId(static_cast<std::int32_t>(i));
+        }
+      }
+    }
+    tracked = search::Belief::Zero(static_cast<Eigen::Index>(n));
+    tracked[static_cast<Eigen::Index>(k.index())] = 1.0;
+    log_evidence_filter = log_evidence_tracked = 0.0;
+    tracked_step = std::llround(o.elapsed_s / dt_s);
+  }
+
+  // An unseen step while following: the tracked HMM predicts and takes the
+  // negative observation; both models' evidence grows by this step's.
+  void unseen(const Observation& o) {
+    if (!tracking() || tracked.size() == 0) return;
+    const std::int64_t now = std::llround(o.elapsed_s / dt_s);
+    for (; tracked_step < now; ++tracked_step) tracked = hmm.predict(tracked);
+    const std::vector<NodeId>& view =
+        o.observed_nodes ? *o.observed_nodes
+                         : (view_scratch = sim::nodes_in_view(o.pose, {}, *map,
+                                                              o.rotating ? sim::ViewMode::kFullRotation
+                                                                         : sim::ViewMode::kCone));
+    const search::NegativeObservationUpdate u = hmm.observe_negative(tracked, view, o.pose.position());
+    tracked = u.belief;
+    log_evidence_tracked += std::log(std::max(u.miss_likelihood, 1e-300));
+    log_evidence_filter += std::log(std::max(follow.filter().last_update_likelihood(), 1e-300));
+  }
+
+  // Follow -> re-find after lost_after_s unseen.
+  Decision lose(const Observation& o) {
+    if (options.method == AssistMethod::kRotate) {
+      change(SessionMode::kRefinding, o.elapsed_s);
+      recovery = Recovery::kRotating;
+      recovery_start_s = o.elapsed_s;
+      recovery_target = map->node_at(last_seen.x_m, last_seen.y_m);
+      return recover(o);
+    }
+    std::optional<search::Belief> belief;
+    if (options.method == AssistMethod::kHandoff) {
+      const search::Belief& alternative = tracked.size() > 0 ? tracked : hmm.occupation_likelihood();
+      belief = belief_from_filter(follow.filter(), hmm, alternative, log_evidence_filter, log_evidence_tracked,
+                                  options.handoff, &last_alternative_weight);
+    }
+    start_search(std::move(belief), SessionMode::kRefinding, o.elapsed_s);
+    return searched(o);
+  }
+
+  Decision decide(const Observation& o);
+
+  Decision searched(const Observation& o) {
+    Decision d = search->step(shifted(o, mode_start_s));
+    d.mode = mode;
+    d.finished = false;
+    return d;
+  }
+
+  // The kRotate baseline: turn in place, then drive to the last seen node,
+  // then search from the prior.
+  Decision recover(const Observation& o) {
+    Decision d;
+    d.mode = mode;
+    d.step = static_cast<std::int64_t>(std::llround(o.elapsed_s / dt_s));
+    const Point2 here = o.pose.position();
+    NodeId robot = map->node_at(here.x_m, here.y_m);
+    d.robot_node = robot;
+    if (recovery == Recovery::kRotating) {
+      if (o.elapsed_s - recovery_start_s < options.rotate_s - 1e-9) {
+        d.kind = DecisionKind::kObserve;
+        d.goal_node = robot;
+        d.goal_position = here;
+        return d;
+      }
+      recovery = Recovery::kDriving;
+    }
+    if (recovery == Recovery::kDriving) {
+      std::vector<NodeId> route;
+      if (robot.valid() && recovery_target.valid()) route = robot_route(*map, robot, recovery_target);
+      if (route.size() >= 2) {
+        d.kind = DecisionKind::kMove;
+        d.goal_node = recovery_target;
+        d.goal_position = map->nodes[recovery_target.index()].position;
+        d.route.assign(route.begin() + 1, route.end());
+        for (NodeId v : d.route) d.waypoints.push_back(map->nodes[v.index()].position);
+        d.stop = d.route.size() - 1;
+        d.path = node_route_polyline(*map, route, /*robot=*/true);
+        return d;
+      }
+      // There (or no way there): search from the prior.
+      recovery = Recovery::kNone;
+      const SessionMode keep = mode;
+      start_search(std::nullopt, keep, o.elapsed_s);
+      changes.pop_back();  // still re-finding: not a change of mode
+      return searched(o);
+    }
+    return searched(o);
+  }
+};
+
+AssistSession::AssistSession(std::unique_ptr<State> state) : state_(std::move(state)) {}
+AssistSession::AssistSession(AssistSession&&) noexcept = default;
+AssistSession& AssistSession::operator=(AssistSession&&) noexcept = default;
+AssistSession::~AssistSession() = default;
+
+AssistSession AssistSession::create(const CompiledMap& map, QTableFile tables, const AssistOptions& options) {
+  search::PersonHmm hmm = [&] {
+    try {
+      return search::PersonHmm::build(map, map.person);
+    } catch (const std::invalid_argument& e) {
+      fail(std::string("the person model does not fit the map: ") + e.what());
+    }
+  }();
+  return create(map, std::make_shared<const QTableFile>(std::move(tables)), std::move(hmm), options);
+}
+
+AssistSession AssistSession::create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
+                                    search::PersonHmm hmm, const AssistOptions& options) {
+  if (!(std::isfinite(options.lost_after_s) && options.lost_after_s > 0.0)) fail("lost_after_s must be > 0");
+  if (!(std::isfinite(options.rotate_s) && options.rotate_s >= 0.0)) fail("rotate_s must be >= 0");
+  const std::string handoff = check_handoff_options(options.handoff);
+  if (!handoff.empty()) fail(handoff);
+  if (hmm.node_count() != map.node_count() || hmm.fine_states().empty())
+    fail("the HMM is not PersonHmm::build of this map");
+  follow::FollowSession follow = [&] {
+    try {
+      return follow::FollowSession::create(map, std::move(tables), options.follow);
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
+  }();
+  auto state = std::make_unique<State>(map, std::move(hmm), std::move(follow), options);
+  // Checks the map for searching now, not at the first step.
+  try {
+    state->start_search(std::nullopt, SessionMode::kSearching, 0.0);
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  state->changes.clear();
+  return AssistSession(std::move(state));
+}
+
+Decision AssistSession::step(const Observation& o) {
+  Decision d = state_->decide(o);
+  d.step = static_cast<std::int64_t>(std::llround(o.elapsed_s / state_->dt_s));  // the session's own clock
+  return d;
+}
+
+Decision AssistSession::State::decide(const Observation& o) {
+  State& s = *this;
+  if (!std::isfinite(o.pose.x_m) || !std::isfinite(o.pose.y_m) || !std::isfinite(o.pose.heading_rad))
+    fail("step: the robot pose is not finite");
+  if (!std::isfinite(o.elapsed_s) || o.elapsed_s < 0.0) fail("step: elapsed_s must be finite and >= 0");
+  if (s.started && o.elapsed_s < s.last_elapsed_s - 1e-9) fail("step: elapsed_s went backwards");
+  s.started = true;
+  s.last_elapsed_s = o.elapsed_s;
+
+  if (s.mode == SessionMode::kFollowing) {
+    if (o.person) {
+      s.last_seen_s = o.elapsed_s;
+      s.last_seen = *o.person;
+    } else if (o.elapsed_s - s.last_seen_s >= s.options.lost_after_s - 1e-9) {
+      return s.lose(o);
+    }
+    Decision d = s.follow.step(shifted(o, s.mode_start_s));
+    if (o.person) {
+      s.seen_at(o);
+    } else {
+      s.unseen(o);
+    }
+    d.mode = s.mode;
+    return d;
+  }
+  // Searching or re-finding.
+  if (o.person) return s.start_following(o);
+  if (s.recovery != State::Recovery::kNone) return s.recover(o);
+  return s.searched(o);
+}
+
+SessionMode AssistSession::mode() const { return state_->mode; }
+const std::vector<ModeChange>& AssistSession::mode_changes() const { return state_->changes; }
+const search::Belief* AssistSession::search_belief() const {
+  return state_->search ? &state_->search->belief() : nullptr;
+}
+const follow::GraphParticleFilter* AssistSession::filter() const {
+  return state_->mode == SessionMode::kFollowing ? &state_->follow.filter() : nullptr;
+}
+double AssistSession::refind_alternative_weight() const { return state_->last_alternative_weight; }
+const search::PersonHmm& AssistSession::hmm() const { return state_->hmm; }
+const CompiledMap& AssistSession::map() const { return *state_->map; }
+double AssistSession::step_seconds() const { return state_->dt_s; }
+const AssistOptions& AssistSession::options() const { return state_->options; }
+
+}  // namespace foresight::assist

@@ -1,0 +1,126 @@
+// The hand-offs between search and following (docs/assist.md).
+#include "foresight/runtime/assist/belief_handoff.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace foresight::assist {
+namespace {
+
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("belief hand-off: " + what); }
+
+// The fine states near `z` with their detection likelihood, weighted by
+// `prior(state)`; shared by both search -> follow variants.
+template <typename Prior>
+std::vector<follow::LegHypothesis> near_detection(const CompiledMap& map, const search::PersonHmm& hmm, Point2 z,
+                                                  const HandoffOptions& options, Prior prior) {
+  const std::string problem = check_handoff_options(options);
+  if (!problem.empty()) fail(problem);
+  if (!std::isfinite(z.x_m) || !std::isfinite(z.y_m)) fail("the detection is not finite");
+  const std::vector<search::FineState>& states = hmm.fine_states();
+  if (states.empty()) fail("the person model has no fine states (build the HMM with PersonHmm::build)");
+  // Within the radius; else the nearest node that carries a fine state.
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (const search::FineState& x : states) nearest_m = std::min(nearest_m, distance_m(map.nodes[x.node.index()].position, z));
+  const double reach_m = std::max(options.radius_m, nearest_m);
+  const double two_sigma2 = 2.0 * options.detection_sigma_m * options.detection_sigma_m;
+  std::vector<follow::LegHypothesis> out;
+  for (const search::FineState& x : states) {
+    const double d = distance_m(map.nodes[x.node.index()].position, z);
+    if (d > reach_m) continue;
+    // exp(-(d² - d_min²) / 2σ²): relative to the nearest, so a detection far
+    // from every path still leaves positive weights.
+    const double likelihood = std::exp(-(d * d - nearest_m * nearest_m) / two_sigma2);
+    const double w = prior(x) * likelihood;
+    if (!(w > 0.0)) continue;
+    follow::LegHypothesis h;
+    h.path = x.path;
+    h.path_index = x.path_index;
+    h.destination = x.destination;
+    h.weight = w;
+    out.push_back(h);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string check_handoff_options(const HandoffOptions& o) {
+  if (!(std::isfinite(o.detection_sigma_m) && o.detection_sigma_m > 0.0)) return "detection_sigma_m must be > 0";
+  if (!(std::isfinite(o.radius_m) && o.radius_m > 0.0)) return "radius_m must be > 0";
+  if (!(o.prior_mix >= 0.0 && o.prior_mix <= 1.0)) return "prior_mix must lie in [0, 1]";
+  return {};
+}
+
+std::vector<follow::LegHypothesis> hypotheses_from_belief(const CompiledMap& map, const search::PersonHmm& hmm,
+                                                          const search::Belief& belief, Point2 detection,
+                                                          const HandoffOptions& options) {
+  if (static_cast<std::size_t>(belief.size()) != map.node_count() || hmm.node_count() != map.node_count()) {
+    fail("the belief (" + std::to_string(belief.size()) + ") and the HMM (" + std::to_string(hmm.node_count()) +
+         ") must have one entry per map node (" + std::to_string(map.node_count()) + ")");
+  }
+  // Σ of the fine masses at each node: occupation likelihood times its total.
+  std::vector<double> node_mass(map.node_count(), 0.0);
+  for (const search::FineState& x : hmm.fine_states()) node_mass[x.node.index()] += x.mass;
+  std::vector<follow::LegHypothesis> out =
+      near_detection(map, hmm, detection, options, [&](const search::FineState& x) {
+        const double at_node = node_mass[x.node.index()];
+        return at_node > 0.0 ? belief[static_cast<Eigen::Index>(x.node.index())] * x.mass / at_node : 0.0;
+      });
+  // A belief with no mass near the detection (the search was wrong): the
+  // model's own shares there, so the filter still starts.
+  if (out.empty()) out = near_detection(map, hmm, detection, options, [](const search::FineState& x) { return x.mass; });
+  return out;
+}
+
+std::vector<follow::LegHypothesis> hypotheses_uniform(const CompiledMap& map, const search::PersonHmm& hmm,
+                                                      Point2 detection, const HandoffOptions& options) {
+  return near_detection(map, hmm, detection, options, [](const search::FineState&) { return 1.0; });
+}
+
+search::Belief belief_from_filter(const follow::GraphParticleFilter& filter, const search::PersonHmm& hmm,
+                                  const search::Belief& alternative, double log_evidence_filter,
+                                  double log_evidence_alternative, const HandoffOptions& options,
+                                  double* alternative_weight) {
+  const std::string problem = check_handoff_options(options);
+  if (!problem.empty()) fail(problem);
+  const std::vector<double> histogram = filter.node_histogram();
+  if (histogram.size() != hmm.node_count()) fail("the filter and the HMM are not on the same map");
+  const search::Belief& occupation = hmm.occupation_likelihood();
+  const bool tracked = options.alternative == RefindAlternative::kTracked;
+  const search::Belief& other = tracked ? alternative : occupation;
+  if (static_cast<std::size_t>(other.size()) != histogram.size()) fail("the alternative belief has the wrong size");
+  // ε' from the prior ε and the evidence ratio, in logs (the products are tiny).
+  double mix = options.prior_mix;
+  if (tracked && mix > 0.0 && mix < 1.0) {
+    const double log_odds = std::log(mix / (1.0 - mix)) + log_evidence_alternative - log_evidence_filter;
+    mix = std::isfinite(log_odds) ? 1.0 / (1.0 + std::exp(-log_odds)) : (log_odds > 0.0 ? 1.0 : 0.0);
+  }
+  if (alternative_weight != nullptr) *alternative_weight = mix;
+  const CompiledMap& map = filter.map();
+  search::Belief b = mix * other;
+  for (std::size_t i = 0; i < histogram.size(); ++i) {
+    if (!(histogram[i] > 0.0)) continue;
+    std::size_t to = i;
+    if (!(occupation[static_cast<Eigen::Index>(i)] > 0.0)) {
+      double best_m = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < histogram.size(); ++j) {
+        if (!(occupation[static_cast<Eigen::Index>(j)] > 0.0)) continue;
+        const double d = distance_m(map.nodes[i].position, map.nodes[j].position);
+        if (d < best_m) {
+          best_m = d;
+          to = j;
+        }
+      }
+    }
+    b[static_cast<Eigen::Index>(to)] += (1.0 - mix) * histogram[i];
+  }
+  const double sum = b.sum();
+  if (!(sum > 0.0) || !std::isfinite(sum)) return occupation;
+  return b / sum;
+}
+
+}  // namespace foresight::assist

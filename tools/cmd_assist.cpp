@@ -1,0 +1,240 @@
+// foresight assist-bench <scenario.yaml | compiled.fsm> --policy POLICY.fsq --runs N --seed S [options]
+//
+// Find, follow, find again (docs/assist.md): paired long runs of the
+// hand-off session against the two baselines without a hand-off.
+#include <boost/program_options.hpp>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "bench_cli.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "assist_episode_file.hpp"
+#include "assist_plot.hpp"
+#include "follow_inputs.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/planning/evaluation/assist_benchmark.hpp"
+#include "foresight/runtime/core/input_error.hpp"
+
+namespace foresight::cli {
+namespace {
+
+namespace po = boost::program_options;
+using json = nlohmann::ordered_json;
+
+std::vector<assist::AssistMethod> parse_assist_methods(const std::string& text) {
+  std::vector<assist::AssistMethod> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    assist::AssistMethod m;
+    if (!assist::parse_assist_method(item, m))
+      throw UsageError("--methods: unknown method '" + item + "' (handoff, restart or rotate)");
+    for (assist::AssistMethod seen : out)
+      if (seen == m) throw UsageError("--methods: '" + item + "' given twice");
+    out.push_back(m);
+  }
+  if (out.empty()) throw UsageError("--methods: no method");
+  return out;
+}
+
+json summary_json(const SampleSummary& s, int decimals) {
+  return {{"mean", fixed_number(s.mean, decimals)}, {"median", fixed_number(s.median, decimals)},
+          {"ci95", fixed_number(s.ci95_half_width, decimals)}, {"count", s.count}};
+}
+
+json t_json(const PairedTTest& t) {
+  return {{"pairs", t.count}, {"mean_difference", fixed_number(t.mean_difference, 3)}, {"t", fixed_number(t.t, 4)},
+          {"p", p_value(t.p_two_tailed)}};
+}
+
+}  // namespace
+
+int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("assist-bench", err, [&] {
+    po::options_description visible(
+        "foresight assist-bench <scenario.yaml | compiled.fsm> --policy POLICY.fsq --runs N --seed S [options]");
+    visible.add_options()
+        ("help,h", "show this help")
+        ("policy,p", po::value<std::string>(), "Q-tables from follow-train for this map")
+        ("runs,r", po::value<std::string>()->default_value("100"), "paired runs N; run k uses episode_seed(S, k)")
+        ("seed", po::value<std::string>()->default_value("1"), "master seed")
+        ("methods,m", po::value<std::string>()->default_value("handoff,restart,rotate"),
+         "comma-separated methods, in output order")
+        ("selector", po::value<std::string>()->default_value("full"), "search selector: full, limited, greedy, one-step")
+        ("duration-s", po::value<std::string>()->default_value("1200"), "simulated seconds per run")
+        ("lost-after-s", po::value<std::string>()->default_value("15"), "following: lost after this long unseen")
+        ("rotate-s", po::value<std::string>()->default_value("10"), "rotate method: turning time after a loss")
+        ("particles", po::value<std::string>()->default_value("1000"), "particle-filter size")
+        ("prior-mix", po::value<std::string>()->default_value("0.05"),
+         "follow -> re-find: share of the occupation likelihood mixed into the filter's belief (Eq. H2)")
+        ("refind-alternative", po::value<std::string>()->default_value("occupation"),
+         "follow -> re-find: what the filter's belief is mixed with: occupation (a fixed share of the prior) or "
+         "tracked (the HMM from the last sighting, weighted by evidence; measured, not better)")
+        ("handoff-radius-m", po::value<std::string>()->default_value("3"),
+         "search -> follow: fine states within this distance of the detection (Eq. H1)")
+        ("switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")
+        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
+        ("plot", po::value<std::string>(), "draw re-find times and time with the person per method, .svg or .png")
+        ("episode-json", po::value<std::string>(), "also write one recorded run (for `foresight render --assist-episode`)")
+        ("episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")
+        ("episode-method", po::value<std::string>()->default_value("handoff"), "method of --episode-json")
+        ("json", "machine-readable output on stdout")
+        ("quiet,q", "no progress on stderr");
+    const po::variables_map vm = parse_with_input(args, visible);
+    if (vm.count("help")) {
+      out << visible
+          << "\nJSON: environment, runs, seed, duration_s, step_s, selector, lost_after_s, methods {found_pct,\n"
+             "with_person_pct, first_found_s, refind_s {mean, median, ci95, count}, censored_refinds, losses,\n"
+             "losses_per_hour, arrivals, met_at_destination_pct}, pairs [{a, b, refind_ratio, with_person_pct,\n"
+             "first_found_s, refind_s, met_at_destination_pct: paired t-tests {pairs, mean_difference, t, p}}].\n"
+             "Methods: handoff (beliefs handed over both ways), restart (no hand-off: follow from a uniform guess\n"
+             "of the legs, search again from the prior), rotate (restart, but first turn in place up to --rotate-s,\n"
+             "then drive to where the person was last seen). docs/assist.md has the equations.\n";
+      return kExitOk;
+    }
+    if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    if (!vm.count("policy")) throw UsageError("--policy POLICY.fsq is required (foresight follow-train)");
+    AssistBenchmarkOptions options;
+    options.runs = static_cast<int>(parse_integer("runs", vm["runs"].as<std::string>(), 1, 100000000));
+    options.seed = parse_seed(vm["seed"].as<std::string>());
+    options.threads = vm.count("threads")
+                          ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
+                          : default_threads();
+    options.methods = parse_assist_methods(vm["methods"].as<std::string>());
+    try {
+      options.session.selector = search::selector_from_string(vm["selector"].as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--selector: ") + e.what());
+    }
+    options.episode.duration_s = parse_seconds("duration-s", vm["duration-s"].as<std::string>());
+    if (!(options.episode.duration_s > 0.0)) throw UsageError("--duration-s must be > 0");
+    options.session.lost_after_s = parse_seconds("lost-after-s", vm["lost-after-s"].as<std::string>());
+    if (!(options.session.lost_after_s > 0.0)) throw UsageError("--lost-after-s must be > 0");
+    options.session.rotate_s = parse_seconds("rotate-s", vm["rotate-s"].as<std::string>());
+    options.session.follow.filter.particle_count =
+        static_cast<std::size_t>(parse_integer("particles", vm["particles"].as<std::string>(), 1, 1000000));
+    options.session.handoff.prior_mix = parse_fraction("prior-mix", vm["prior-mix"].as<std::string>());
+    {
+      const std::string alt = vm["refind-alternative"].as<std::string>();
+      if (alt == "tracked") {
+        options.session.handoff.alternative = assist::RefindAlternative::kTracked;
+      } else if (alt == "occupation") {
+        options.session.handoff.alternative = assist::RefindAlternative::kOccupation;
+      } else {
+        throw UsageError("--refind-alternative: '" + alt + "' must be tracked or occupation");
+      }
+    }
+    options.session.handoff.radius_m = parse_non_negative("handoff-radius-m", vm["handoff-radius-m"].as<std::string>());
+    if (!(options.session.handoff.radius_m > 0.0)) throw UsageError("--handoff-radius-m must be > 0");
+    if (vm.count("switch-to-greedy-s"))
+      options.session.search.switch_to_greedy_after_s =
+          parse_seconds("switch-to-greedy-s", vm["switch-to-greedy-s"].as<std::string>());
+
+    if (vm.count("plot")) check_image_path(vm["plot"].as<std::string>(), "--plot");
+    assist::AssistMethod episode_method = assist::AssistMethod::kHandoff;
+    std::size_t episode_run = 0;
+    if (vm.count("episode-json")) {
+      if (!assist::parse_assist_method(vm["episode-method"].as<std::string>(), episode_method))
+        throw UsageError("--episode-method: unknown method '" + vm["episode-method"].as<std::string>() + "'");
+      episode_run = static_cast<std::size_t>(
+          parse_integer("episode-run", vm["episode-run"].as<std::string>(), 0, options.runs - 1));
+    }
+    const std::string input = vm["input"].as<std::string>();
+    const bool quiet = vm.count("quiet") > 0;
+    const CompiledMap map = load_follow_map(input, err, quiet);
+    const std::string policy_path = vm["policy"].as<std::string>();
+    const QTableFile policy = load_policy_for(policy_path, map);
+    ProgressBar progress(err, "assist-bench " + environment_name(input), quiet);
+    const AssistBenchmarkResult result = [&] {
+      try {
+        return run_assist_benchmark(map, policy, options, progress);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(policy_path, "policy", e.what());
+      }
+    }();
+    const std::vector<AssistMethodSummary> methods = summarize_assist_methods(result);
+    const std::vector<AssistPairSummary> pairs = summarize_assist_pairs(result);
+    if (vm.count("plot")) {
+      render_assist_plot(methods,
+                         environment_name(input) + ": " + std::to_string(options.runs) + " paired runs of " +
+                             fmt(options.episode.duration_s / 60.0, 0) + " min",
+                         vm["plot"].as<std::string>());
+    }
+    if (vm.count("episode-json")) {
+      const assist::AssistEpisodeResult e = record_assist_run(map, policy, options, episode_method, episode_run);
+      write_file_atomically(vm["episode-json"].as<std::string>(),
+                            assist_episode_json(map, environment_name(input), episode_method, episode_run,
+                                                options.seed, result.step_s, e)
+                                    .dump(1) +
+                                "\n");
+    }
+
+    json j;
+    j["environment"] = environment_name(input);
+    j["runs"] = options.runs;
+    j["seed"] = options.seed;
+    j["duration_s"] = fixed_number(options.episode.duration_s, 2);
+    j["step_s"] = fixed_number(result.step_s);
+    j["selector"] = search::to_string(options.session.selector);
+    j["lost_after_s"] = fixed_number(options.session.lost_after_s, 2);
+    j["rotate_s"] = fixed_number(options.session.rotate_s, 2);
+    j["particles"] = options.session.follow.filter.particle_count;
+    j["prior_mix"] = fixed_number(options.session.handoff.prior_mix, 4);
+    j["handoff_radius_m"] = fixed_number(options.session.handoff.radius_m, 3);
+    j["refind_alternative"] =
+        options.session.handoff.alternative == assist::RefindAlternative::kTracked ? "tracked" : "occupation";
+    json m = json::object();
+    for (const AssistMethodSummary& s : methods) {
+      json e;
+      e["found_pct"] = fixed_number(s.found_pct, 2);
+      e["with_person_pct"] = summary_json(s.with_person_pct, 2);
+      e["first_found_s"] = summary_json(s.first_found_s, 2);
+      e["refind_s"] = summary_json(s.refind_s, 2);
+      e["censored_refinds"] = s.censored_refinds;
+      e["losses"] = s.losses;
+      e["losses_per_hour"] = fixed_number(s.losses_per_hour, 2);
+      e["arrivals"] = s.arrivals;
+      e["met_at_destination_pct"] = fixed_number(s.met_at_destination_pct, 2);
+      m[assist::to_string(s.method)] = e;
+    }
+    j["methods"] = m;
+    json p = json::array();
+    for (const AssistPairSummary& s : pairs) {
+      p.push_back({{"a", assist::to_string(s.a)},
+                   {"b", assist::to_string(s.b)},
+                   {"refind_ratio", fixed_number(s.refind_ratio, 4)},
+                   {"with_person_pct", t_json(s.with_person_pct)},
+                   {"first_found_s", t_json(s.first_found_s)},
+                   {"refind_s", t_json(s.refind_s)},
+                   {"met_at_destination_pct", t_json(s.met_at_destination_pct)}});
+    }
+    j["pairs"] = p;
+    if (vm.count("json")) {
+      out << j.dump(2) << "\n";
+    } else {
+      out << "assist-bench " << environment_name(input) << ": " << options.runs << " runs of "
+          << fmt(options.episode.duration_s / 60.0, 1) << " min, selector " << search::to_string(options.session.selector)
+          << ", lost after " << fmt(options.session.lost_after_s, 1) << " s\n";
+      out << std::left << std::setw(10) << "method" << std::right << std::setw(12) << "with person" << std::setw(13)
+          << "first found" << std::setw(12) << "refind" << std::setw(10) << "median" << std::setw(12) << "losses/h"
+          << std::setw(14) << "met at dest" << "\n";
+      for (const AssistMethodSummary& s : methods) {
+        out << std::left << std::setw(10) << assist::to_string(s.method) << std::right << std::setw(10)
+            << fmt(s.with_person_pct.mean, 1) << " %" << std::setw(11) << fmt(s.first_found_s.mean, 1) << " s"
+            << std::setw(10) << fmt(s.refind_s.mean, 1) << " s" << std::setw(8) << fmt(s.refind_s.median, 1) << " s"
+            << std::setw(12) << fmt(s.losses_per_hour, 1) << std::setw(12) << fmt(s.met_at_destination_pct, 1) << " %\n";
+      }
+      for (const AssistPairSummary& s : pairs) {
+        out << assist::to_string(s.a) << " vs " << assist::to_string(s.b) << ": refind ratio " << fmt(s.refind_ratio, 3)
+            << " (p " << fmt_p(s.refind_s.p_two_tailed) << ", " << s.refind_s.count << " runs), with person p "
+            << fmt_p(s.with_person_pct.p_two_tailed) << "\n";
+      }
+    }
+    return kExitOk;
+  });
+}
+
+}  // namespace foresight::cli
