@@ -6,10 +6,13 @@
 # generated from its person model and runs the paired benchmark. One command:
 #
 #   scripts/follow-real-map.sh ../shared/maps/intel_lab/intel.yaml
+#   BENCH=assist RUNS=100 scripts/follow-real-map.sh ../shared/maps/intel_lab/intel.yaml
 #
 # Environment:
 #   BUILD_DIR     build directory with the foresight binary (default: <repo>/build)
 #   DESTINATIONS  K (default: 6)
+#   BENCH         follow (default: `foresight follow-bench`) or assist (`foresight
+#                 assist-bench`: find, follow, find again; docs/assist.md)
 #   RUNS, SEED    paired runs (default: 420) and evaluation seed (default: 1)
 #   OUT           where scenario.yaml, follow.fsq and bench.json go (default: a temporary folder)
 # The benchmark JSON goes to stdout; progress to stderr.
@@ -29,6 +32,8 @@ build_dir="${BUILD_DIR:-$root/build}"
 destinations="${DESTINATIONS:-6}"
 runs="${RUNS:-420}"
 seed="${SEED:-1}"
+bench="${BENCH:-follow}"
+case "$bench" in follow|assist) ;; *) echo "follow-real-map: BENCH=$bench must be follow or assist" >&2; exit 2 ;; esac
 log() { echo "follow-real-map: $*" >&2; }
 
 # shellcheck source=lib.sh
@@ -50,6 +55,6 @@ python3 "$root/scripts/pick_destinations.py" --graph "$out/bare.json" --map "$ma
   > "$out/scenario.yaml"
 log "training the default variant (walks generated from the person model, seed 1)"
 "$foresight" follow-train "$out/scenario.yaml" -o "$out/follow.fsq" --seed 1 -q > /dev/null
-log "benchmark: $runs paired runs, seed $seed"
-"$foresight" follow-bench "$out/scenario.yaml" --policy "$out/follow.fsq" --runs "$runs" --seed "$seed" --json -q \
+log "$bench-bench: $runs paired runs, seed $seed"
+"$foresight" "$bench-bench" "$out/scenario.yaml" --policy "$out/follow.fsq" --runs "$runs" --seed "$seed" --json -q \
   | tee "$out/bench.json"

@@ -93,6 +93,12 @@ for env in $environments; do
         --seed "$calibration_seed" --threads "$threads" --prior-mix "$mix" --refind-alternative tracked -q --json \
         > "$results/calibration/$env-tracked-$mix.json"
     done
+    for mix in 0.1 0.3; do
+      log "$env: calibration, tracked alternative with a fixed share $mix"
+      "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$calibration_runs" \
+        --seed "$calibration_seed" --threads "$threads" --prior-mix "$mix" --refind-alternative tracked-fixed -q \
+        --json > "$results/calibration/$env-tracked-fixed-$mix.json"
+    done
   fi
 done
 

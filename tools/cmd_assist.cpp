@@ -72,7 +72,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
          "follow -> re-find: share of the occupation likelihood mixed into the filter's belief (Eq. H2)")
         ("refind-alternative", po::value<std::string>()->default_value("occupation"),
          "follow -> re-find: what the filter's belief is mixed with: occupation (a fixed share of the prior) or "
-         "tracked (the HMM from the last sighting, weighted by evidence; measured, not better)")
+         "tracked (the HMM from the last sighting, weighted by evidence) or tracked-fixed (the same, fixed share)")
         ("handoff-radius-m", po::value<std::string>()->default_value("3"),
          "search -> follow: fine states within this distance of the detection (Eq. H1)")
         ("switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")
@@ -121,10 +121,12 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
       const std::string alt = vm["refind-alternative"].as<std::string>();
       if (alt == "tracked") {
         options.session.handoff.alternative = assist::RefindAlternative::kTracked;
+      } else if (alt == "tracked-fixed") {
+        options.session.handoff.alternative = assist::RefindAlternative::kTrackedFixed;
       } else if (alt == "occupation") {
         options.session.handoff.alternative = assist::RefindAlternative::kOccupation;
       } else {
-        throw UsageError("--refind-alternative: '" + alt + "' must be tracked or occupation");
+        throw UsageError("--refind-alternative: '" + alt + "' must be occupation, tracked or tracked-fixed");
       }
     }
     options.session.handoff.radius_m = parse_non_negative("handoff-radius-m", vm["handoff-radius-m"].as<std::string>());
@@ -184,8 +186,10 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     j["particles"] = options.session.follow.filter.particle_count;
     j["prior_mix"] = fixed_number(options.session.handoff.prior_mix, 4);
     j["handoff_radius_m"] = fixed_number(options.session.handoff.radius_m, 3);
-    j["refind_alternative"] =
-        options.session.handoff.alternative == assist::RefindAlternative::kTracked ? "tracked" : "occupation";
+    j["refind_alternative"] = options.session.handoff.alternative == assist::RefindAlternative::kTracked ? "tracked"
+                              : options.session.handoff.alternative == assist::RefindAlternative::kTrackedFixed
+                                  ? "tracked-fixed"
+                                  : "occupation";
     json m = json::object();
     for (const AssistMethodSummary& s : methods) {
       json e;

@@ -110,7 +110,7 @@ struct AssistSession::State {
   }
 
   bool tracking() const {
-    return options.method == AssistMethod::kHandoff && options.handoff.alternative == RefindAlternative::kTracked;
+    return options.method == AssistMethod::kHandoff && options.handoff.alternative != RefindAlternative::kOccupation;
   }
 
   // A detection while following: the tracked alternative restarts there.

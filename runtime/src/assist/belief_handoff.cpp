@@ -91,7 +91,8 @@ search::Belief belief_from_filter(const follow::GraphParticleFilter& filter, con
   if (histogram.size() != hmm.node_count()) fail("the filter and the HMM are not on the same map");
   const search::Belief& occupation = hmm.occupation_likelihood();
   const bool tracked = options.alternative == RefindAlternative::kTracked;
-  const search::Belief& other = tracked ? alternative : occupation;
+  const bool tracked_belief = tracked || options.alternative == RefindAlternative::kTrackedFixed;
+  const search::Belief& other = tracked_belief ? alternative : occupation;
   if (static_cast<std::size_t>(other.size()) != histogram.size()) fail("the alternative belief has the wrong size");
   // ε' from the prior ε and the evidence ratio, in logs (the products are tiny).
   double mix = options.prior_mix;

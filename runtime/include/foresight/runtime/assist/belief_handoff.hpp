@@ -23,6 +23,8 @@ enum class RefindAlternative : std::uint8_t {
   // how well each explained not seeing the person (Eq. H2'). Measured, not
   // better (docs/assist.md, "What was tried").
   kTracked = 1,
+  // That tracked HMM belief with the fixed share ε, the evidence not used (H2'').
+  kTrackedFixed = 2,
 };
 
 struct HandoffOptions {
@@ -64,7 +66,7 @@ std::vector<follow::LegHypothesis> hypotheses_uniform(const CompiledMap& map, co
 // observations since the last sighting (products of Σ Bel(i) p(not seen | i)
 // over the unseen steps; pass their logarithms). kTracked: A is that
 // tracked HMM belief; kOccupation: A is the occupation likelihood and ε' = ε
-// (the evidence is not used). Particle weight on a node the HMM gives no
+// (the evidence is not used); kTrackedFixed: A is the tracked belief and ε' = ε. Particle weight on a node the HMM gives no
 // occupation (a detour off every typical path, where the HMM's belief could
 // never leave) moves to the nearest node with one. Sums to 1;
 // `alternative_weight`, when given, receives ε'.
