@@ -79,12 +79,20 @@ json assist_episode_json(const CompiledMap& map, const std::string& environment,
 
 AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string& path) {
   const json j = read_json_file(path);
-  if (!j.is_object() || j.value("format", "") != kFormat)
+  const auto text = [&](const json& o, const char* key, const std::string& field) {
+    return optional_string(o, key, "", path, field);
+  };
+  const auto flag = [&](const json& o, const char* key, const std::string& field) {
+    return optional_bool(o, key, false, path, field);
+  };
+  if (!j.is_object() || text(j, "format", "format") != kFormat)
     throw InputError(path, "format", "not an assist episode (write one with assist-bench --episode-json)");
   AssistEpisodeFile f;
-  f.environment = j.value("environment", "");
-  f.method = j.value("method", "");
-  f.run = j.value("run", 0U);
+  f.environment = text(j, "environment", "environment");
+  f.method = text(j, "method", "method");
+  const long long run = optional_integer(j, "run", 0, path, "run");
+  if (run < 0) throw InputError(path, "run", "must be a run index >= 0");
+  f.run = static_cast<std::size_t>(run);
   const auto number = [&](const json& v, const std::string& field) {
     if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path, field, "must be a number");
     return v.get<double>();
@@ -103,10 +111,12 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
     if (!s.is_object()) throw InputError(path, where, "must be an object");
     assist::AssistStepRecord r;
     r.time_s = number(s.value("t", json()), where + ".t");
-    if (!parse_mode(s.value("mode", ""), r.mode)) throw InputError(path, where + ".mode", "must be searching, following or refinding");
-    if (!parse_kind(s.value("kind", ""), r.kind)) throw InputError(path, where + ".kind", "must be move, observe or wait");
-    r.person_visible = s.value("visible", false);
-    r.person_waiting = s.value("waiting", false);
+    if (!parse_mode(text(s, "mode", where + ".mode"), r.mode))
+      throw InputError(path, where + ".mode", "must be searching, following or refinding");
+    if (!parse_kind(text(s, "kind", where + ".kind"), r.kind))
+      throw InputError(path, where + ".kind", "must be move, observe or wait");
+    r.person_visible = flag(s, "visible", where + ".visible");
+    r.person_waiting = flag(s, "waiting", where + ".waiting");
     const json rp = point(s.value("robot", json()), where + ".robot", 3);
     r.robot = {rp[0].get<double>(), rp[1].get<double>(), rp[2].get<double>()};
     const json pp = point(s.value("person", json()), where + ".person", 2);
@@ -121,7 +131,7 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
     if (!s.is_object()) throw InputError(path, where, "must be an object");
     assist::AssistSnapshot x;
     x.time_s = number(s.value("t", json()), where + ".t");
-    if (!parse_mode(s.value("to", ""), x.to)) throw InputError(path, where + ".to", "must be a mode");
+    if (!parse_mode(text(s, "to", where + ".to"), x.to)) throw InputError(path, where + ".to", "must be a mode");
     const json rp = point(s.value("robot", json()), where + ".robot", 3);
     x.robot = {rp[0].get<double>(), rp[1].get<double>(), rp[2].get<double>()};
     const json pp = point(s.value("person", json()), where + ".person", 2);

@@ -442,7 +442,13 @@ int run_find_plot(const Args& args, std::ostream& out, std::ostream& err) {
                        std::string("missing relative times: ") + e.what());
     }
     if (panels.empty()) throw UsageError("no environment has the baseline '" + baseline + "' among its methods");
-    const std::string caption = vm.count("caption") ? vm["caption"].as<std::string>() : plot_caption(docs);
+    std::string caption;
+    try {
+      caption = vm.count("caption") ? vm["caption"].as<std::string>() : plot_caption(docs);
+    } catch (const json::exception& e) {
+      throw InputError(vm["inputs"].as<std::vector<std::string>>().front(), "environment",
+                       std::string("environment, runs, seed or time_limit_s of the wrong type: ") + e.what());
+    }
     try {
       render_find_plot(panels, caption, output);
     } catch (const std::invalid_argument& e) {

@@ -12,11 +12,11 @@ namespace foresight::cli {
 BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& path) {
   using json = nlohmann::ordered_json;
   const auto j = read_json_file(path);
-  if (!j.is_object() || j.value("format", "") != "foresight-follow-episode")
+  if (!j.is_object() || optional_string(j, "format", "", path, "format") != "foresight-follow-episode")
     throw InputError(path, "format", "not a follow episode (write one with follow-bench --episode-json)");
   if (!j.contains("steps") || !j.at("steps").is_array() || j.at("steps").empty())
     throw InputError(path, "steps", "missing or empty");
-  const int shown = j.value("particles_step", 0);
+  const long long shown = optional_integer(j, "particles_step", 0, path, "particles_step");
   const auto node_of = [&](const json& v, const std::string& field) {
     if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= static_cast<long long>(map.node_count()))
       throw InputError(path, field, "node id out of range for this map");
@@ -43,9 +43,10 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
     const std::string where = "steps[" + std::to_string(i) + "]";
     const NodeId robot = node_of(s.value("robot_node", json()), where + ".robot_node");
     if (o.route.empty() || o.route.back() != robot) o.route.push_back(robot);
-    if (s.value("action", "") == "observe" && (o.rotate_at.empty() || o.rotate_at.back() != robot))
+    if (optional_string(s, "action", "", path, where + ".action") == "observe" &&
+        (o.rotate_at.empty() || o.rotate_at.back() != robot))
       o.rotate_at.push_back(robot);
-    if (s.value("step", -1) == shown) at = &s;
+    if (optional_integer(s, "step", -1, path, where + ".step") == shown) at = &s;
     const json& person = s.contains("person") ? s.at("person") : json();
     if (person.is_array() && person.size() == 2 && person[0].is_number() && person[1].is_number()) {
       const Point2 here{person[0].get<double>(), person[1].get<double>()};
@@ -69,17 +70,19 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
     throw InputError(path, "steps.robot", "must be [x, y, heading] and person [x, y]");
   o.robot = {r[0].get<double>(), r[1].get<double>()};
   o.robot_heading_rad = r[2].get<double>();
-  o.robot_rotating = (*at).value("rotating", false);
+  o.robot_rotating = optional_bool(*at, "rotating", false, path, "steps.rotating");
   o.person = {p[0].get<double>(), p[1].get<double>()};
   const json predicted = (*at).value("predicted_node", json());
   if (predicted.is_number_integer() && predicted.get<long long>() >= 0) o.goal = node_of(predicted, "predicted_node");
   o.goal_label = "predicted node (3 steps ahead)";
   o.route_label = "robot's path";
   o.rotate_label = "360\u00b0 observation";
-  o.subtitle = j.value("method", std::string("?")) + " following, " + j.value("trajectory", std::string("?")) + " (" +
-               j.value("from", std::string("?")) + " -> " + j.value("to", std::string("?")) + "), particles and poses at step " +
+  o.subtitle = optional_string(j, "method", "?", path, "method") + " following, " +
+               optional_string(j, "trajectory", "?", path, "trajectory") + " (" +
+               optional_string(j, "from", "?", path, "from") + " -> " + optional_string(j, "to", "?", path, "to") +
+               "), particles and poses at step " +
                std::to_string(shown) + ", " +
-               (j.value("met", false) ? "met" : "not met");
+               (optional_bool(j, "met", false, path, "met") ? "met" : "not met");
   return o;
 }
 

@@ -8,4 +8,14 @@ namespace foresight::cli {
 
 nlohmann::ordered_json read_json_file(const std::string& path);
 
+// Optional fields of one type: `fallback` when `key` is absent, InputError(path,
+// field, "must be ...") when it holds another type (nlohmann's value() would
+// throw its own type_error instead, which is not a bad-input line).
+std::string optional_string(const nlohmann::ordered_json& object, const char* key, const std::string& fallback,
+                            const std::string& path, const std::string& field);
+bool optional_bool(const nlohmann::ordered_json& object, const char* key, bool fallback, const std::string& path,
+                   const std::string& field);
+long long optional_integer(const nlohmann::ordered_json& object, const char* key, long long fallback,
+                           const std::string& path, const std::string& field);
+
 }  // namespace foresight::cli
