@@ -142,7 +142,7 @@ void BM_AssistBench1000RunsFind1(benchmark::State& state) {
 
 BENCHMARK(BM_AssistStepFind1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_AssistHandoffStepFind1)->Unit(benchmark::kMicrosecond)->UseManualTime();
-BENCHMARK(BM_AssistBench1000RunsFind1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_AssistBench1000RunsFind1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1)->Repetitions(1);
 
 }  // namespace
 }  // namespace foresight
