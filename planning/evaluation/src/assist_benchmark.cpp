@@ -23,14 +23,20 @@ double met_pct(const AssistRun& r) {
 
 // Per-run values of two methods where both are defined (not NaN).
 template <typename Value>
-PairedTTest paired_on(const AssistMethodRuns& a, const AssistMethodRuns& b, Value value) {
-  std::vector<double> x, y;
+void paired_values(const AssistMethodRuns& a, const AssistMethodRuns& b, Value value, std::vector<double>& x,
+                   std::vector<double>& y) {
   for (std::size_t k = 0; k < a.runs.size(); ++k) {
     const double u = value(a.runs[k]), v = value(b.runs[k]);
     if (std::isnan(u) || std::isnan(v)) continue;
     x.push_back(u);
     y.push_back(v);
   }
+}
+
+template <typename Value>
+PairedTTest paired_on(const AssistMethodRuns& a, const AssistMethodRuns& b, Value value) {
+  std::vector<double> x, y;
+  paired_values(a, b, value, x, y);
   return paired_t_test(x, y);
 }
 
@@ -140,12 +146,7 @@ std::vector<AssistPairSummary> summarize_assist_pairs(const AssistBenchmarkResul
       p.refind_s = paired_on(a, b, refind);
       p.met_at_destination_pct = paired_on(a, b, met_pct);
       std::vector<double> x, y;
-      for (std::size_t k = 0; k < a.runs.size(); ++k) {
-        const double u = refind(a.runs[k]), v = refind(b.runs[k]);
-        if (std::isnan(u) || std::isnan(v)) continue;
-        x.push_back(u);
-        y.push_back(v);
-      }
+      paired_values(a, b, refind, x, y);
       p.refind_ratio = x.empty() ? kNaN : mean(x) / mean(y);
       out.push_back(p);
     }

@@ -82,11 +82,12 @@ struct AssistSession::State {
     mode_start_s = now_s;
   }
 
-  void start_search(std::optional<search::Belief> belief, SessionMode to, double now_s) {
+  // A new search from `belief` (the occupation likelihood when none), its clock starting at now_s.
+  void start_search(std::optional<search::Belief> belief, double now_s) {
     search::SessionOptions so = options.search;
     so.initial_belief = std::move(belief);
     search.emplace(search::SearchSession::create(*map, hmm, options.selector, so));
-    change(to, now_s);
+    mode_start_s = now_s;
   }
 
   // Search -> follow at a detection; `belief` is the search's (before this step).
@@ -166,7 +167,8 @@ struct AssistSession::State {
       belief = belief_from_filter(follow.filter(), hmm, alternative, log_evidence_filter, log_evidence_tracked,
                                   options.handoff, &last_alternative_weight);
     }
-    start_search(std::move(belief), SessionMode::kRefinding, o.elapsed_s);
+    change(SessionMode::kRefinding, o.elapsed_s);
+    start_search(std::move(belief), o.elapsed_s);
     return searched(o);
   }
 
@@ -212,9 +214,7 @@ struct AssistSession::State {
       }
       // There (or no way there): search from the prior.
       recovery = Recovery::kNone;
-      const SessionMode keep = mode;
-      start_search(std::nullopt, keep, o.elapsed_s);
-      changes.pop_back();  // still re-finding: not a change of mode
+      start_search(std::nullopt, o.elapsed_s);  // still re-finding: no change of mode
       return searched(o);
     }
     return searched(o);
@@ -255,11 +255,10 @@ AssistSession AssistSession::create(const CompiledMap& map, std::shared_ptr<cons
   auto state = std::make_unique<State>(map, std::move(hmm), std::move(follow), options);
   // Checks the map for searching now, not at the first step.
   try {
-    state->start_search(std::nullopt, SessionMode::kSearching, 0.0);
+    state->start_search(std::nullopt, 0.0);
   } catch (const std::invalid_argument& e) {
     fail(e.what());
   }
-  state->changes.clear();
   return AssistSession(std::move(state));
 }
 
