@@ -105,6 +105,7 @@ foresight_fuzz_target(trajectories MAX_LEN 16384 LIBS foresight_cli)
 foresight_fuzz_target(route_json MAX_LEN 4096 LIBS foresight_cli)
 foresight_fuzz_target(follow_episode MAX_LEN 16384 LIBS foresight_cli)
 foresight_fuzz_target(assist_episode MAX_LEN 16384 LIBS foresight_cli)
+foresight_fuzz_target(walk_csv MAX_LEN 8192 LIBS foresight_learning)
 
 # Rewritten only when it changes, so reconfiguring does not touch its time.
 configure_file(${PROJECT_BINARY_DIR}/fuzz_targets.txt.in ${PROJECT_BINARY_DIR}/fuzz_targets.txt COPYONLY)

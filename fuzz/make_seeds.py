@@ -18,6 +18,7 @@ file format's version changes, so the seeds are current files):
                   small tables written here; a tiny and an empty file
   trajectories/seed, route_json/seed, follow_episode/seed, assist_episode/seed
                   the CLI's own outputs on the corridor
+  walk_csv/seed   recorded walks in both CSV layouts (THÖR, headed generic), written here
 Seed files do not end in .fsm / .fsq (.gitignore ignores *.fsm).
 """
 import argparse
@@ -330,6 +331,27 @@ def scenario_seeds():
     shutil.copy(os.path.join(FIXTURE, "corridor_scenario.yaml"), os.path.join(seeds, "corridor_scenario.yaml"))
 
 
+# ---------------------------------------------------------------- recorded walks
+
+def walk_csv_seeds():
+    seeds = os.path.join(FUZZ, "walk_csv", "seed")
+    fresh(seeds)
+    thor = []
+    for track, (x0, y0, x1, y1) in enumerate([(0.5, 0.5, 4.0, 1.0), (4.0, 1.0, 0.5, 0.5)]):
+        for k in range(12):
+            f = k / 11.0
+            thor.append(f"{(track * 12 + k) * 0.4:.2f},{12001 + track},{x0 + f * (x1 - x0):.3f},"
+                        f"{y0 + f * (y1 - y0):.3f},{0.8 if 0 < k < 11 else 0.0},1.571")
+    write(os.path.join(seeds, "thor.csv"), "\n".join(thor) + "\n")
+    generic = ["# two people, interleaved rows", "t,person_id,x,y"]
+    for k in range(10):
+        generic.append(f"{k * 0.5},alice,{1.0 + 0.3 * k:.2f},2.0")
+        generic.append(f"{k * 0.5},bob,3.0,{0.5 + 0.2 * k:.2f}")
+    write(os.path.join(seeds, "generic.csv"), "\n".join(generic) + "\n")
+    write(os.path.join(seeds, "columns.csv"), "x_m, y_m, track_id, time_s, speed\n1.0, 2.0, 7, 0.0, 0\n\n"
+          "1.5, 2.0, 7, 0.5, 1\r\n2.0, 2.0, 7, 1.0, 1\n")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--foresight", required=True, help="the foresight CLI (e.g. build/tools/foresight)")
@@ -338,6 +360,7 @@ def main():
     octomap_room()
     ros_map_seeds()
     scenario_seeds()
+    walk_csv_seeds()
     cli_seeds(os.path.abspath(args.foresight))
     for base, _, files in sorted(os.walk(FUZZ)):
         for f in sorted(files):

@@ -32,7 +32,7 @@ function(foresight_planning_stage stage)
 endfunction()
 
 foresight_planning_stage(routes PUBLIC foresight_runtime PRIVATE Boost::boost foresight_ompl)
-foresight_planning_stage(learning PUBLIC foresight_runtime)
+foresight_planning_stage(learning PUBLIC foresight_runtime PRIVATE Boost::boost)
 foresight_planning_stage(evaluation PUBLIC foresight_learning foresight_runtime)
 
 # All of planning, for programs that want every stage.

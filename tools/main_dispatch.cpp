@@ -37,6 +37,8 @@ constexpr Command kCommands[] = {
      run_follow_bench},
     {"assist-bench", "<scenario.yaml> --policy POLICY.fsq --runs N --seed S [--json]",
      "find, follow, find again (docs/assist.md)", run_assist_bench},
+    {"learn-habits", "<scenario.yaml | map.yaml> TRAJECTORIES.csv... -o scenario.yaml [--json]",
+     "destinations, transitions and typical paths from recorded walks", run_learn_habits},
     {"known-bench", "<env folder | scenario.yaml> --runs-per-trajectory N --seed S [--json]", "Table 1 (ch. 4)",
      run_known_bench},
 };

@@ -22,9 +22,18 @@ double tolerance_m(double distance_m) { return 1e-3 + 1e-6 * distance_m; }
 
 bool valid_node(const CompiledMap& map, NodeId n) { return n.valid() && n.index() < map.node_count(); }
 
+// Whose edges and table a walk uses.
+enum class Mover { kRobot, kHuman };
+
+float table_distance(const CompiledMap& map, Mover mover, NodeId a, NodeId b) {
+  return mover == Mover::kRobot ? map.robot_distance(a, b) : map.human_distance(a, b);
+}
+
+bool passable(const GraphEdge& e, Mover mover) { return mover == Mover::kRobot ? e.robot_passable : e.human_passable; }
+
 // One walk; `on_route` null = fast path (strict decrease), else a visited set.
-bool walk(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes, std::vector<EdgeId>& edges,
-          std::vector<char>* on_route) {
+bool walk(const CompiledMap& map, Mover mover, NodeId from, NodeId to, std::vector<NodeId>& nodes,
+          std::vector<EdgeId>& edges, std::vector<char>* on_route) {
   nodes.clear();
   edges.clear();
   nodes.push_back(from);
@@ -33,13 +42,13 @@ bool walk(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& n
   const std::size_t max_nodes = map.node_count();
   while (current != to) {
     if (nodes.size() >= max_nodes) return false;
-    const double here = map.robot_distance(current, to);
+    const double here = table_distance(map, mover, current, to);
     const double tol = tolerance_m(here);
     Neighbor next{NodeId(), EdgeId()};
     for (const Neighbor& nb : map.adjacency[current.index()]) {
       const GraphEdge& e = map.edges[nb.edge.index()];
-      if (!e.robot_passable) continue;
-      const double there = map.robot_distance(nb.node, to);
+      if (!passable(e, mover)) continue;
+      const double there = table_distance(map, mover, nb.node, to);
       if (on_route ? (*on_route)[nb.node.index()] != 0 : !(there < here)) continue;
       if (!(std::abs(e.length_m + there - here) <= tol)) continue;  // also drops +inf
       if (!next.node.valid() || nb.node < next.node ||
@@ -56,26 +65,37 @@ bool walk(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& n
   return true;
 }
 
-}  // namespace
-
-bool robot_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,
-                 std::vector<EdgeId>& edges) {
+bool shortest_route(const CompiledMap& map, Mover mover, NodeId from, NodeId to, std::vector<NodeId>& nodes,
+                    std::vector<EdgeId>& edges) {
   nodes.clear();
   edges.clear();
   const std::size_t n = map.node_count();
   if (!valid_node(map, from) || !valid_node(map, to)) return false;
-  if (map.robot_distance_m.size() != n * n || map.adjacency.size() != n) return false;
+  const std::vector<float>& table = mover == Mover::kRobot ? map.robot_distance_m : map.human_distance_m;
+  if (table.size() != n * n || map.adjacency.size() != n) return false;
   if (from == to) {
     nodes.push_back(from);
     return true;
   }
-  if (!std::isfinite(map.robot_distance(from, to))) return false;
-  if (walk(map, from, to, nodes, edges, nullptr)) return true;
+  if (!std::isfinite(table_distance(map, mover, from, to))) return false;
+  if (walk(map, mover, from, to, nodes, edges, nullptr)) return true;
   std::vector<char> on_route(n, 0);
-  if (walk(map, from, to, nodes, edges, &on_route)) return true;
+  if (walk(map, mover, from, to, nodes, edges, &on_route)) return true;
   nodes.clear();
   edges.clear();
   return false;
+}
+
+}  // namespace
+
+bool robot_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,
+                 std::vector<EdgeId>& edges) {
+  return shortest_route(map, Mover::kRobot, from, to, nodes, edges);
+}
+
+bool human_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,
+                 std::vector<EdgeId>& edges) {
+  return shortest_route(map, Mover::kHuman, from, to, nodes, edges);
 }
 
 std::vector<NodeId> robot_route(const CompiledMap& map, NodeId from, NodeId to) {

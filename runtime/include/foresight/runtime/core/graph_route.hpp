@@ -1,6 +1,6 @@
 #pragma once
-// Robot routes on the compiled graph, read off the all-pairs robot distance
-// table (no search at run time): from each node take the neighbour v over a
+// Robot (and person) routes on the compiled graph, read off the all-pairs distance
+// tables (no search at run time): from each node take the neighbour v over a
 // robot-passable edge with length(node, v) + dist(v, to) == dist(node, to)
 // (within a metre-scale float tolerance), ties by the smaller node id.
 #include <vector>
@@ -21,6 +21,11 @@ std::vector<NodeId> robot_route(const CompiledMap& map, NodeId from, NodeId to);
 // hot loops that reconstruct many routes. Returns false (buffers empty) when
 // robot_route() would be empty.
 bool robot_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,
+                 std::vector<EdgeId>& edges);
+
+// The person's shortest walk over human-passable edges, read off the human
+// distance table by the same rule (map matching of recorded walks).
+bool human_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,
                  std::vector<EdgeId>& edges);
 
 // The shortest robot-passable edge joining a and b (either direction), or an

@@ -1,0 +1,151 @@
+#pragma once
+// Learning a person model from recorded walks (docs/habits.md): where people
+// dwell (destinations), how often they walk from one to another
+// (transitions), the routes they take (typical paths, map-matched onto the
+// compiled graph) and how fast they walk and how long they wait.
+//
+// Method (every parameter in HabitOptions):
+// 1. Tracks are cut where samples are more than `max_gap_s` apart.
+// 2. Candidate places: the first and last sample of every track, and every
+//    stay point (Li et al. 2008): a maximal run of samples within
+//    `stay_radius_m` of the run's first sample lasting >= `min_dwell_s`
+//    (the run's mean position).
+// 3. Destinations: DBSCAN over the candidates (Ester et al. 1996), radius
+//    `cluster_radius_m`, at least `min_cluster_count` candidates in a core
+//    point's neighbourhood; the core points' connected components come from
+//    Boost.Graph. Clusters holding less than `min_cluster_share` of the
+//    clustered candidates are dropped (a few people stopping mid-room to
+//    let others pass are not a destination). Each cluster's mean is snapped to the nearest cell where the
+//    person's disc is free and which reaches the graph. Named goal_1, goal_2,
+//    ... by decreasing candidate count.
+// 4. Visits: a sample within `visit_radius_m` of a destination is at it. A
+//    run of samples at one destination is a visit when it starts or ends the
+//    track or holds a stay point (walking past a destination on the way to
+//    another is not a visit). A track's walks join its consecutive visits
+//    to different destinations.
+// 5. Transitions: counted walks with add-one smoothing,
+//    P(b | a) = (C(a, b) + 1) / (sum_b' C(a, b') + D - 1), b != a.
+// 6. Typical paths: each walk's samples are map-matched onto graph nodes,
+//    by default with HMM map matching (Newson & Krumm 2009; states = nodes
+//    within `match_candidate_radius_m`, Gaussian emission `match_sigma_m`,
+//    exponential transition on |sample step - graph distance| with scale
+//    `match_beta_m`, Viterbi), or with the cell -> node table (nearest
+//    node); repeated nodes collapse, gaps between non-adjacent nodes are
+//    joined by the person's shortest walk, loops are cut. Walks of one pair whose node sequences overlap by
+//    >= `same_route_overlap` (a node counts as shared when it is on the other
+//    route or one human-passable edge from it) are one route; the
+//    `max_paths_per_pair` most-walked routes with a share >= `min_path_share`
+//    are kept, weighted by their walk counts.
+// 7. Timing: walking speed per walk (length / duration), the
+//    [speed_quantiles] range; waits are the times between arriving at and
+//    leaving a destination inside one track (at least min_dwell_s; a shorter
+//    visit is passing by), the [wait_quantiles] range,
+//    when at least `min_waits` were seen (else the caller's default stays).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foresight/planning/learning/walk_recording.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+
+namespace foresight {
+
+// How a walk's samples become graph nodes (step 6).
+enum class MapMatching { kNearest, kViterbi };
+
+struct HabitOptions {
+  double max_gap_s = 5.0;
+  double stay_radius_m = 0.5;
+  double min_dwell_s = 2.0;
+  double cluster_radius_m = 1.0;
+  int min_cluster_count = 3;
+  double min_cluster_share = 0.05;  // of all clustered candidates; smaller clusters are passers-by
+  double visit_radius_m = 1.0;
+  MapMatching map_matching = MapMatching::kViterbi;
+  double match_sigma_m = 0.75;             // Viterbi emission sigma (about half a node spacing)
+  double match_beta_m = 1.0;               // Viterbi transition scale
+  double match_candidate_radius_m = 2.0;   // Viterbi candidate nodes around a sample
+  double same_route_overlap = 0.7;
+  int max_paths_per_pair = 3;
+  double min_path_share = 0.1;
+  double speed_quantile_low = 0.1, speed_quantile_high = 0.9;
+  double wait_quantile_low = 0.1, wait_quantile_high = 0.9;
+  int min_waits = 3;
+  // Held-out prediction: walks sorted by start time, the first share trains.
+  double train_fraction = 0.7;
+};
+
+struct LearnedDestination {
+  std::string name;
+  Point2 position;       // snapped to a free cell
+  Point2 cluster_mean;   // before snapping
+  int candidates = 0;    // track ends and stay points in the cluster
+};
+
+// One walk between two learned destinations.
+struct LearnedWalk {
+  std::size_t track = 0;  // index into the recording's tracks
+  std::int32_t from = -1, to = -1;
+  double start_s = 0.0, end_s = 0.0;
+  double length_m = 0.0;
+  std::vector<NodeId> nodes;  // map-matched, simple, from `from`'s node to `to`'s
+};
+
+struct LearnedPath {
+  std::int32_t from = -1, to = -1;
+  int walks = 0;         // walks that took this route
+  double share = 0.0;    // of the pair's walks
+  std::vector<NodeId> nodes;
+  std::vector<Point2> points;  // the route's walkable polyline (edge paths)
+};
+
+// Mean log-likelihood of the next destination over the held-out walks.
+struct PredictionScore {
+  int train_walks = 0, test_walks = 0;
+  double learned = 0.0;  // transitions learned from the training walks
+  double uniform = 0.0;  // log 1 / (D - 1)
+  // Against a hand-written model (ReferenceHabits): the held-out walks whose
+  // two ends lie within visit_radius_m of two different reference
+  // destinations, scored by both models.
+  int reference_walks = 0;
+  double reference = 0.0;
+  double learned_on_reference_walks = 0.0;
+};
+
+// A hand-written person model to compare the learned one with.
+struct ReferenceHabits {
+  std::vector<Point2> destinations;
+  std::vector<std::vector<double>> transition;  // rows sum to 1
+};
+
+struct LearnedHabits {
+  std::vector<LearnedDestination> destinations;
+  std::vector<std::vector<double>> transition;  // D x D, rows sum to 1 (diagonal 0)
+  std::vector<std::vector<int>> walk_counts;    // D x D
+  std::vector<LearnedPath> paths;
+  std::vector<LearnedWalk> walks;
+  std::optional<std::pair<double, double>> speed_mps;  // none without a walk
+  std::optional<std::pair<double, double>> wait_s;     // none with fewer than min_waits waits
+  int waits_seen = 0;
+  int tracks = 0;           // after cutting at gaps
+  int candidates = 0;       // candidate places
+  int unmatched_walks = 0;  // walks that could not be mapped onto the graph
+  PredictionScore prediction;
+};
+
+// Throws std::invalid_argument naming a bad option. A recording with no
+// destination found gives an empty result (no destinations), not an error.
+LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recording, const HabitOptions& options = {},
+                           const ReferenceHabits* reference = nullptr);
+
+// Mean held-out log-likelihood of `transition` on walks given by
+// destination index pairs (entries with from/to < 0 are skipped; a zero
+// probability is floored at 1e-9).
+double mean_log_likelihood(const std::vector<std::vector<double>>& transition,
+                           const std::vector<std::pair<std::int32_t, std::int32_t>>& walks);
+
+// Add-one smoothed transitions from walk counts (the rule above).
+std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vector<int>>& counts);
+
+}  // namespace foresight

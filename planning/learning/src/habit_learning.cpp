@@ -1,0 +1,629 @@
+// Habit learning (see habit_learning.hpp for the method).
+#include "foresight/planning/learning/habit_learning.hpp"
+
+#include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/connected_components.hpp>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
+
+#include "foresight/runtime/core/disc_collision.hpp"
+#include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/graph_route.hpp"
+
+namespace foresight {
+namespace {
+
+void check(const HabitOptions& o) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("learn habits: " + what); };
+  if (!(o.max_gap_s > 0.0)) fail("max_gap_s must be > 0");
+  if (!(o.stay_radius_m > 0.0)) fail("stay_radius_m must be > 0");
+  if (!(o.min_dwell_s > 0.0)) fail("min_dwell_s must be > 0");
+  if (!(o.cluster_radius_m > 0.0)) fail("cluster_radius_m must be > 0");
+  if (o.min_cluster_count < 1) fail("min_cluster_count must be >= 1");
+  if (!(o.min_cluster_share >= 0.0 && o.min_cluster_share <= 1.0)) fail("min_cluster_share must be in [0, 1]");
+  if (!(o.visit_radius_m > 0.0)) fail("visit_radius_m must be > 0");
+  if (!(o.same_route_overlap >= 0.0 && o.same_route_overlap <= 1.0)) fail("same_route_overlap must be in [0, 1]");
+  if (o.max_paths_per_pair < 1) fail("max_paths_per_pair must be >= 1");
+  if (!(o.min_path_share >= 0.0 && o.min_path_share <= 1.0)) fail("min_path_share must be in [0, 1]");
+  auto quantiles = [&](double lo, double hi, const char* name) {
+    if (!(lo >= 0.0 && lo <= hi && hi <= 1.0)) fail(std::string(name) + " quantiles must satisfy 0 <= low <= high <= 1");
+  };
+  quantiles(o.speed_quantile_low, o.speed_quantile_high, "speed");
+  quantiles(o.wait_quantile_low, o.wait_quantile_high, "wait");
+  if (o.min_waits < 1) fail("min_waits must be >= 1");
+  if (!(o.match_sigma_m > 0.0)) fail("match_sigma_m must be > 0");
+  if (!(o.match_beta_m > 0.0)) fail("match_beta_m must be > 0");
+  if (!(o.match_candidate_radius_m > 0.0)) fail("match_candidate_radius_m must be > 0");
+  if (!(o.train_fraction > 0.0 && o.train_fraction < 1.0)) fail("train_fraction must be in (0, 1)");
+}
+
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const double pos = q * static_cast<double>(values.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+// Tracks cut where consecutive samples are more than max_gap_s apart; each
+// piece remembers the recording's track index.
+struct Piece {
+  std::size_t track = 0;
+  std::vector<WalkSample> samples;
+};
+
+std::vector<Piece> cut_tracks(const WalkRecording& recording, double max_gap_s) {
+  std::vector<Piece> out;
+  for (std::size_t t = 0; t < recording.tracks.size(); ++t) {
+    const std::vector<WalkSample>& s = recording.tracks[t].samples;
+    Piece piece{t, {}};
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (i > 0 && s[i].time_s - s[i - 1].time_s > max_gap_s) {
+        out.push_back(std::move(piece));
+        piece = Piece{t, {}};
+      }
+      piece.samples.push_back(s[i]);
+    }
+    if (!piece.samples.empty()) out.push_back(std::move(piece));
+  }
+  return out;
+}
+
+// Stay points (Li et al. 2008): maximal runs within stay_radius of their first
+// sample lasting at least min_dwell_s; the run's mean position.
+void stay_points(const std::vector<WalkSample>& s, const HabitOptions& o, std::vector<Point2>& out) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    std::size_t j = i + 1;
+    while (j < s.size() && distance_m(s[i].position, s[j].position) <= o.stay_radius_m) ++j;
+    if (s[j - 1].time_s - s[i].time_s >= o.min_dwell_s) {
+      Point2 mean{0.0, 0.0};
+      for (std::size_t k = i; k < j; ++k) {
+        mean.x_m += s[k].position.x_m;
+        mean.y_m += s[k].position.y_m;
+      }
+      const double n = static_cast<double>(j - i);
+      out.push_back(Point2{mean.x_m / n, mean.y_m / n});
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+}
+
+// Points within `radius` of a query by a uniform bucket grid (cell = radius),
+// so that DBSCAN and the map matcher's candidate search stay near-linear.
+class RadiusIndex {
+ public:
+  RadiusIndex(const std::vector<Point2>& points, double radius) : points_(points), radius_(radius) {
+    for (std::size_t i = 0; i < points.size(); ++i) buckets_[key(points[i])].push_back(i);
+  }
+  // Indices of the points within `radius` of p, ascending.
+  std::vector<std::size_t> near(Point2 p) const {
+    std::vector<std::size_t> out;
+    const auto [bx, by] = cell(p);
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = buckets_.find(pack(bx + dx, by + dy));
+        if (it == buckets_.end()) continue;
+        for (std::size_t j : it->second) {
+          if (distance_m(p, points_[j]) <= radius_) out.push_back(j);
+        }
+      }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  std::vector<std::size_t> within(std::size_t i) const { return near(points_[i]); }
+
+ private:
+  std::pair<std::int64_t, std::int64_t> cell(Point2 p) const {
+    return {static_cast<std::int64_t>(std::floor(p.x_m / radius_)), static_cast<std::int64_t>(std::floor(p.y_m / radius_))};
+  }
+  static std::int64_t pack(std::int64_t x, std::int64_t y) { return x * 4'000'003 + y; }
+  std::int64_t key(Point2 p) const {
+    const auto [x, y] = cell(p);
+    return pack(x, y);
+  }
+  std::vector<Point2> points_;
+  double radius_;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> buckets_;
+};
+
+// DBSCAN: cluster label per point, -1 for noise.
+std::vector<int> dbscan(const std::vector<Point2>& points, double radius, int min_count, int& clusters) {
+  const RadiusIndex index(points, radius);
+  std::vector<std::vector<std::size_t>> neighbours(points.size());
+  std::vector<char> core(points.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    neighbours[i] = index.within(i);
+    core[i] = static_cast<int>(neighbours[i].size()) >= min_count ? 1 : 0;
+  }
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+  Graph g(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!core[i]) continue;
+    for (std::size_t j : neighbours[i]) {
+      if (j > i && core[j]) boost::add_edge(i, j, g);
+    }
+  }
+  std::vector<int> component(points.size(), -1);
+  boost::connected_components(g, component.data());
+  // Renumber the core points' components 0.. in order of first core point;
+  // a border point joins its nearest core neighbour's cluster.
+  std::map<int, int> renumber;
+  std::vector<int> label(points.size(), -1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!core[i]) continue;
+    auto it = renumber.emplace(component[i], static_cast<int>(renumber.size())).first;
+    label[i] = it->second;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (core[i]) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j : neighbours[i]) {
+      if (!core[j]) continue;
+      const double d = distance_m(points[i], points[j]);
+      if (d < best) {
+        best = d;
+        label[i] = label[j];
+      }
+    }
+  }
+  clusters = static_cast<int>(renumber.size());
+  return label;
+}
+
+// The nearest cell centre (within 2 m) where the person's disc is free and
+// the cell reaches the graph; the point itself when none.
+Point2 snap_to_free(const CompiledMap& map, Point2 p) {
+  const OccupancyGrid& g = map.grid;
+  const double radius = map.parameters.human.radius_m;
+  const int cx = g.world_to_cell_x(p.x_m), cy = g.world_to_cell_y(p.y_m);
+  const int reach = static_cast<int>(std::ceil(2.0 / g.resolution_m));
+  double best_d = std::numeric_limits<double>::infinity();
+  Point2 best = p;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int x = cx + dx, y = cy + dy;
+      if (!g.is_free(x, y) || map.cell_to_node[g.index(x, y)] < 0) continue;
+      const Point2 c{g.cell_center_x_m(x), g.cell_center_y_m(y)};
+      const double d = distance_m(c, p);
+      if (d >= best_d || d > 2.0) continue;
+      if (!disc_is_free(g, c, radius)) continue;
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::int32_t nearest_destination(const std::vector<LearnedDestination>& dests, Point2 p, double radius) {
+  std::int32_t best = -1;
+  double best_d = radius;
+  for (std::size_t d = 0; d < dests.size(); ++d) {
+    const double dist = distance_m(dests[d].position, p);
+    if (dist <= best_d) {
+      best_d = dist;
+      best = static_cast<std::int32_t>(d);
+    }
+  }
+  return best;
+}
+
+// The node sequence of a walk before joining: the cell -> node table per sample.
+std::vector<NodeId> nearest_nodes(const CompiledMap& map, const std::vector<Point2>& positions) {
+  std::vector<NodeId> raw;
+  for (Point2 p : positions) {
+    const NodeId n = map.node_at(p.x_m, p.y_m);
+    if (n.valid() && (raw.empty() || raw.back() != n)) raw.push_back(n);
+  }
+  return raw;
+}
+
+// HMM map matching (Newson & Krumm 2009) with graph nodes as states:
+// candidates are the nodes within `candidate_radius_m` of a sample (and its
+// cell's node); emission N(|z - node|; 0, sigma); transition
+// exp(-| |z_t - z_t+1| - d_human(u, v) | / beta). Viterbi in log space. A
+// sample no candidate of the previous one can reach starts a new chain.
+std::vector<NodeId> viterbi_nodes(const CompiledMap& map, const RadiusIndex& node_index,
+                                  const std::vector<Point2>& positions, const HabitOptions& o) {
+  std::vector<NodeId> out;
+  std::vector<NodeId> prev_nodes;
+  std::vector<double> prev_score;
+  std::vector<std::vector<std::int32_t>> back;  // per sample of the chain: best predecessor index
+  std::vector<std::vector<NodeId>> layers;
+  auto flush = [&]() {
+    if (layers.empty()) return;
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < prev_score.size(); ++c) {
+      if (prev_score[c] > prev_score[best]) best = c;
+    }
+    std::vector<NodeId> chain(layers.size());
+    std::int32_t at = static_cast<std::int32_t>(best);
+    for (std::size_t t = layers.size(); t-- > 0;) {
+      chain[t] = layers[t][static_cast<std::size_t>(at)];
+      at = back[t][static_cast<std::size_t>(at)];
+    }
+    for (NodeId n : chain) {
+      if (out.empty() || out.back() != n) out.push_back(n);
+    }
+    layers.clear();
+    back.clear();
+  };
+  const double inv_two_sigma2 = 1.0 / (2.0 * o.match_sigma_m * o.match_sigma_m);
+  Point2 prev_position{};
+  for (Point2 z : positions) {
+    std::vector<NodeId> cand;
+    for (std::size_t k : node_index.near(z)) cand.push_back(NodeId(static_cast<std::int32_t>(k)));
+    const NodeId own = map.node_at(z.x_m, z.y_m);
+    if (own.valid() && std::find(cand.begin(), cand.end(), own) == cand.end()) cand.push_back(own);
+    if (cand.empty()) continue;
+    std::vector<double> score(cand.size());
+    std::vector<std::int32_t> from(cand.size(), -1);
+    for (std::size_t c = 0; c < cand.size(); ++c) {
+      const double d = distance_m(z, map.nodes[cand[c].index()].position);
+      score[c] = -d * d * inv_two_sigma2;
+    }
+    if (!layers.empty()) {
+      const double step = distance_m(prev_position, z);
+      bool any = false;
+      for (std::size_t c = 0; c < cand.size(); ++c) {
+        double best = -std::numeric_limits<double>::infinity();
+        for (std::size_t p = 0; p < prev_nodes.size(); ++p) {
+          const double route = map.human_distance(prev_nodes[p], cand[c]);
+          if (!std::isfinite(route) || !std::isfinite(prev_score[p])) continue;
+          const double v = prev_score[p] - std::abs(step - route) / o.match_beta_m;
+          if (v > best) {
+            best = v;
+            from[c] = static_cast<std::int32_t>(p);
+          }
+        }
+        any = any || from[c] >= 0;
+        score[c] = from[c] >= 0 ? score[c] + best : -std::numeric_limits<double>::infinity();
+      }
+      if (!any) {
+        flush();
+        for (std::size_t c = 0; c < cand.size(); ++c) {
+          const double d = distance_m(z, map.nodes[cand[c].index()].position);
+          score[c] = -d * d * inv_two_sigma2;
+        }
+        std::fill(from.begin(), from.end(), -1);
+      }
+    }
+    layers.push_back(cand);
+    back.push_back(from);
+    prev_nodes = cand;
+    prev_score = score;
+    prev_position = z;
+  }
+  flush();
+  return out;
+}
+
+// Map matching: the matcher's node sequence, gaps between non-adjacent nodes
+// joined by the person's shortest walk, loops cut. Empty when a gap cannot be joined.
+std::vector<NodeId> match_to_graph(const CompiledMap& map, const RadiusIndex& node_index,
+                                   const std::vector<Point2>& positions, const HabitOptions& o) {
+  const std::vector<NodeId> raw = o.map_matching == MapMatching::kViterbi ? viterbi_nodes(map, node_index, positions, o)
+                                                                           : nearest_nodes(map, positions);
+  std::vector<NodeId> joined;
+  std::vector<NodeId> hop;
+  std::vector<EdgeId> hop_edges;
+  for (NodeId n : raw) {
+    if (joined.empty() || human_edge_between(map, joined.back(), n).valid()) {
+      joined.push_back(n);
+      continue;
+    }
+    if (!human_route(map, joined.back(), n, hop, hop_edges)) return {};
+    joined.insert(joined.end(), hop.begin() + 1, hop.end());
+  }
+  // Cut loops: on revisiting a node, drop what was walked since its first visit.
+  std::vector<NodeId> simple;
+  std::unordered_map<std::int32_t, std::size_t> at;
+  for (NodeId n : joined) {
+    const auto it = at.find(n.value);
+    if (it != at.end()) {
+      for (std::size_t k = it->second + 1; k < simple.size(); ++k) at.erase(simple[k].value);
+      simple.resize(it->second + 1);
+      continue;
+    }
+    at[n.value] = simple.size();
+    simple.push_back(n);
+  }
+  return simple;
+}
+
+// Share of a's nodes that are on b or one human-passable edge from it.
+double shared_fraction(const CompiledMap& map, const std::vector<NodeId>& a, const std::vector<char>& on_b) {
+  if (a.empty()) return 1.0;
+  std::size_t shared = 0;
+  for (NodeId n : a) {
+    bool near = on_b[n.index()] != 0;
+    for (std::size_t k = 0; !near && k < map.adjacency[n.index()].size(); ++k) {
+      const Neighbor& nb = map.adjacency[n.index()][k];
+      near = map.edges[nb.edge.index()].human_passable && on_b[nb.node.index()] != 0;
+    }
+    shared += near ? 1 : 0;
+  }
+  return static_cast<double>(shared) / static_cast<double>(a.size());
+}
+
+double route_overlap(const CompiledMap& map, const std::vector<NodeId>& a, const std::vector<NodeId>& b,
+                     std::vector<char>& scratch) {
+  std::fill(scratch.begin(), scratch.end(), 0);
+  for (NodeId n : b) scratch[n.index()] = 1;
+  const double ab = shared_fraction(map, a, scratch);
+  std::fill(scratch.begin(), scratch.end(), 0);
+  for (NodeId n : a) scratch[n.index()] = 1;
+  return std::min(ab, shared_fraction(map, b, scratch));
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vector<int>>& counts) {
+  const std::size_t d = counts.size();
+  std::vector<std::vector<double>> p(d, std::vector<double>(d, 0.0));
+  if (d < 2) return p;
+  for (std::size_t a = 0; a < d; ++a) {
+    double row = 0.0;
+    for (std::size_t b = 0; b < d; ++b) row += b == a ? 0.0 : counts[a][b];
+    for (std::size_t b = 0; b < d; ++b) {
+      if (b != a) p[a][b] = (counts[a][b] + 1.0) / (row + static_cast<double>(d - 1));
+    }
+  }
+  return p;
+}
+
+double mean_log_likelihood(const std::vector<std::vector<double>>& transition,
+                           const std::vector<std::pair<std::int32_t, std::int32_t>>& walks) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& [a, b] : walks) {
+    if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= transition.size() ||
+        static_cast<std::size_t>(b) >= transition.size()) {
+      continue;
+    }
+    sum += std::log(std::max(transition[a][b], 1e-9));
+    ++n;
+  }
+  return n == 0 ? 0.0 : sum / n;
+}
+
+LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recording, const HabitOptions& options,
+                           const ReferenceHabits* reference) {
+  check(options);
+  LearnedHabits out;
+  const std::vector<Piece> pieces = cut_tracks(recording, options.max_gap_s);
+  out.tracks = static_cast<int>(pieces.size());
+
+  // 2. Candidate places.
+  std::vector<Point2> candidates;
+  for (const Piece& p : pieces) {
+    candidates.push_back(p.samples.front().position);
+    if (p.samples.size() > 1) candidates.push_back(p.samples.back().position);
+    stay_points(p.samples, options, candidates);
+  }
+  out.candidates = static_cast<int>(candidates.size());
+
+  // 3. Destinations.
+  int cluster_count = 0;
+  const std::vector<int> label = dbscan(candidates, options.cluster_radius_m, options.min_cluster_count, cluster_count);
+  std::vector<LearnedDestination> clusters(static_cast<std::size_t>(cluster_count));
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (label[i] < 0) continue;
+    LearnedDestination& c = clusters[static_cast<std::size_t>(label[i])];
+    c.cluster_mean.x_m += candidates[i].x_m;
+    c.cluster_mean.y_m += candidates[i].y_m;
+    ++c.candidates;
+  }
+  int clustered = 0;
+  for (const LearnedDestination& c : clusters) clustered += c.candidates;
+  clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                [&](const LearnedDestination& c) {
+                                  return c.candidates < options.min_cluster_share * clustered;
+                                }),
+                 clusters.end());
+  for (LearnedDestination& c : clusters) {
+    c.cluster_mean.x_m /= c.candidates;
+    c.cluster_mean.y_m /= c.candidates;
+    c.position = snap_to_free(map, c.cluster_mean);
+  }
+  std::stable_sort(clusters.begin(), clusters.end(), [](const LearnedDestination& a, const LearnedDestination& b) {
+    return std::tie(b.candidates, a.cluster_mean.x_m, a.cluster_mean.y_m) <
+           std::tie(a.candidates, b.cluster_mean.x_m, b.cluster_mean.y_m);
+  });
+  for (std::size_t d = 0; d < clusters.size(); ++d) clusters[d].name = "goal_" + std::to_string(d + 1);
+  out.destinations = clusters;
+  const std::size_t dest_count = clusters.size();
+  out.walk_counts.assign(dest_count, std::vector<int>(dest_count, 0));
+  if (dest_count == 0) return out;
+
+  std::vector<Point2> node_positions;
+  for (const GraphNode& n : map.nodes) node_positions.push_back(n.position);
+  const RadiusIndex node_index(node_positions, options.match_candidate_radius_m);
+
+  // 4. Visits and walks; 7. waits. A visit is a run of samples at one
+  // destination that starts or ends the track or holds a stay; walking past
+  // a destination on the way to another is not a visit.
+  std::vector<double> waits;
+  for (const Piece& p : pieces) {
+    const std::vector<WalkSample>& s = p.samples;
+    struct Visit {
+      std::int32_t destination;
+      std::size_t first, last;  // sample indices
+    };
+    std::vector<Visit> visits;
+    std::size_t i = 0;
+    while (i < s.size()) {
+      const std::int32_t d = nearest_destination(out.destinations, s[i].position, options.visit_radius_m);
+      std::size_t j = i + 1;
+      while (j < s.size() && nearest_destination(out.destinations, s[j].position, options.visit_radius_m) == d) ++j;
+      if (d >= 0) {
+        bool real = i == 0 || j == s.size();
+        if (!real) {
+          std::vector<Point2> stays;
+          stay_points(std::vector<WalkSample>(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(j)),
+                      options, stays);
+          real = !stays.empty();
+        }
+        if (real) {
+          if (!visits.empty() && visits.back().destination == d) {
+            visits.back().last = j - 1;  // back after a short excursion: the same visit
+          } else {
+            visits.push_back(Visit{d, i, j - 1});
+          }
+        }
+      }
+      i = j;
+    }
+    for (std::size_t v = 0; v < visits.size(); ++v) {
+      const Visit& at = visits[v];
+      const bool arrival_observed = at.first > 0;
+      const bool departure_observed = at.last + 1 < s.size();
+      const double wait_s = s[at.last].time_s - s[at.first].time_s;
+      if (arrival_observed && departure_observed && wait_s >= options.min_dwell_s) waits.push_back(wait_s);
+      if (v + 1 == visits.size()) break;
+      const Visit& next = visits[v + 1];
+      LearnedWalk w;
+      w.track = p.track;
+      w.from = at.destination;
+      w.to = next.destination;
+      w.start_s = s[at.last].time_s;
+      w.end_s = s[next.first].time_s;
+      std::vector<Point2> positions{out.destinations[static_cast<std::size_t>(w.from)].position};
+      for (std::size_t k = at.last; k <= next.first; ++k) {
+        positions.push_back(s[k].position);
+        if (k > at.last) w.length_m += distance_m(s[k - 1].position, s[k].position);
+      }
+      positions.push_back(out.destinations[static_cast<std::size_t>(w.to)].position);
+      w.nodes = match_to_graph(map, node_index, positions, options);
+      out.walks.push_back(std::move(w));
+    }
+  }
+  out.waits_seen = static_cast<int>(waits.size());
+
+  // 5. Transitions.
+  for (const LearnedWalk& w : out.walks) ++out.walk_counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
+  out.transition = smoothed_transitions(out.walk_counts);
+
+  // 6. Typical paths, per pair in (from, to) order.
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> by_pair;
+  for (std::size_t i = 0; i < out.walks.size(); ++i) {
+    if (out.walks[i].nodes.size() < 2) {
+      ++out.unmatched_walks;
+      continue;
+    }
+    by_pair[{out.walks[i].from, out.walks[i].to}].push_back(i);
+  }
+  std::vector<char> scratch(map.node_count(), 0);
+  for (const auto& [pair, walk_ids] : by_pair) {
+    // Greedy grouping in walk order; each group's route is its medoid.
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t w : walk_ids) {
+      bool placed = false;
+      for (std::vector<std::size_t>& g : groups) {
+        if (route_overlap(map, out.walks[g.front()].nodes, out.walks[w].nodes, scratch) >= options.same_route_overlap) {
+          g.push_back(w);
+          placed = true;
+          break;
+        }
+      }
+      if (!placed) groups.push_back({w});
+    }
+    std::stable_sort(groups.begin(), groups.end(),
+                     [](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) { return a.size() > b.size(); });
+    for (std::size_t g = 0; g < groups.size() && static_cast<int>(g) < options.max_paths_per_pair; ++g) {
+      const double share = static_cast<double>(groups[g].size()) / static_cast<double>(walk_ids.size());
+      if (share < options.min_path_share) break;
+      std::size_t medoid = groups[g].front();
+      double best = -1.0;
+      for (std::size_t a : groups[g]) {
+        double sum = 0.0;
+        for (std::size_t b : groups[g]) sum += route_overlap(map, out.walks[a].nodes, out.walks[b].nodes, scratch);
+        if (sum > best + 1e-12) {
+          best = sum;
+          medoid = a;
+        }
+      }
+      LearnedPath path;
+      path.from = pair.first;
+      path.to = pair.second;
+      path.walks = static_cast<int>(groups[g].size());
+      path.share = share;
+      path.nodes = out.walks[medoid].nodes;
+      path.points = node_route_polyline(map, path.nodes, /*robot=*/false);
+      out.paths.push_back(std::move(path));
+    }
+  }
+
+  // 7. Timing.
+  std::vector<double> speeds;
+  for (const LearnedWalk& w : out.walks) {
+    if (w.end_s > w.start_s && w.length_m > 0.0) speeds.push_back(w.length_m / (w.end_s - w.start_s));
+  }
+  if (!speeds.empty()) {
+    out.speed_mps = std::make_pair(std::max(0.05, quantile(speeds, options.speed_quantile_low)),
+                                   std::max(0.05, quantile(speeds, options.speed_quantile_high)));
+  }
+  if (static_cast<int>(waits.size()) >= options.min_waits) {
+    out.wait_s = std::make_pair(quantile(waits, options.wait_quantile_low), quantile(waits, options.wait_quantile_high));
+  }
+
+  // Held-out prediction: the first train_fraction of the walks by start time train.
+  std::vector<std::size_t> order(out.walks.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return out.walks[a].start_s < out.walks[b].start_s; });
+  const std::size_t train = static_cast<std::size_t>(std::floor(options.train_fraction * static_cast<double>(order.size())));
+  std::vector<std::vector<int>> train_counts(dest_count, std::vector<int>(dest_count, 0));
+  std::vector<std::pair<std::int32_t, std::int32_t>> test;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const LearnedWalk& w = out.walks[order[k]];
+    if (k < train) {
+      ++train_counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
+    } else {
+      test.emplace_back(w.from, w.to);
+    }
+  }
+  out.prediction.train_walks = static_cast<int>(train);
+  out.prediction.test_walks = static_cast<int>(test.size());
+  if (dest_count >= 2 && !test.empty()) {
+    out.prediction.learned = mean_log_likelihood(smoothed_transitions(train_counts), test);
+    out.prediction.uniform = std::log(1.0 / static_cast<double>(dest_count - 1));
+  }
+  if (reference != nullptr && reference->destinations.size() >= 2) {
+    auto nearest_reference = [&](Point2 p) {
+      std::int32_t best = -1;
+      double best_d = options.visit_radius_m;
+      for (std::size_t r = 0; r < reference->destinations.size(); ++r) {
+        const double d = distance_m(reference->destinations[r], p);
+        if (d <= best_d) {
+          best_d = d;
+          best = static_cast<std::int32_t>(r);
+        }
+      }
+      return best;
+    };
+    std::vector<std::pair<std::int32_t, std::int32_t>> ref_walks, same_walks;
+    for (const auto& [a, b] : test) {
+      const std::int32_t ra = nearest_reference(out.destinations[static_cast<std::size_t>(a)].position);
+      const std::int32_t rb = nearest_reference(out.destinations[static_cast<std::size_t>(b)].position);
+      if (ra < 0 || rb < 0 || ra == rb) continue;
+      ref_walks.emplace_back(ra, rb);
+      same_walks.emplace_back(a, b);
+    }
+    out.prediction.reference_walks = static_cast<int>(ref_walks.size());
+    if (!ref_walks.empty()) {
+      out.prediction.reference = mean_log_likelihood(reference->transition, ref_walks);
+      out.prediction.learned_on_reference_walks = mean_log_likelihood(smoothed_transitions(train_counts), same_walks);
+    }
+  }
+  return out;
+}
+
+}  // namespace foresight

@@ -1,0 +1,222 @@
+// `foresight learn-habits`: the round trip (walks made by our own walker on a
+// find1 scenario with known habits, learned back), the scenario it writes
+// compiling unchanged, the shipped THÖR recording, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "foresight/preprocess/compile_map.hpp"
+#include "foresight/runtime/sim/person_walker.hpp"
+#include "foresight/runtime/sim/rng.hpp"
+#include "tools/cli_fixture.hpp"
+
+namespace foresight {
+namespace {
+
+using json = nlohmann::ordered_json;
+using test::CliRun;
+
+std::string habits_fixture() { return test::fixtures_dir() + "/habits/find1_habits.yaml"; }
+
+const CompiledMap& truth_map() {
+  static const CompiledMap map = [] {
+    NullProgress quiet;
+    return compile_file(habits_fixture(), CompileOptions{}, quiet);
+  }();
+  return map;
+}
+
+// `people` walkers of the known model, `visits` legs each, one generic CSV row per step.
+std::string walks_csv(const CompiledMap& map, int people, int visits, std::uint64_t seed) {
+  PersonModel model = map.person;
+  model.human.visits = visits;
+  std::ostringstream csv;
+  csv << "t,person_id,x,y\n";
+  for (int k = 0; k < people; ++k) {
+    sim::PersonStartOptions start;
+    start.initial_wait = sim::InitialWait::kFull;
+    sim::PersonWalker walker(map, model, start, sim::Rng(seed).split(static_cast<std::uint64_t>(k)));
+    for (std::int64_t step = 0; step < 5000 && !walker.finished(); ++step) {
+      csv << walker.step_count() * walker.dt_s() << ",p" << k << "," << walker.position().x_m << ","
+          << walker.position().y_m << "\n";
+      walker.step();
+    }
+    csv << walker.step_count() * walker.dt_s() << ",p" << k << "," << walker.position().x_m << ","
+        << walker.position().y_m << "\n";
+  }
+  return csv.str();
+}
+
+// Distance from p to the polyline.
+double distance_to_polyline(Point2 p, const std::vector<Point2>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Point2 a = line[i], b = line[i + 1];
+    const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+    const double len2 = dx * dx + dy * dy;
+    const double t = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, distance_m(p, Point2{a.x_m + t * dx, a.y_m + t * dy}));
+  }
+  return best;
+}
+
+// Mean distance of `truth`'s points, resampled every 0.25 m, to `learned`.
+double mean_deviation_m(const std::vector<Point2>& truth, const std::vector<Point2>& learned) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i + 1 < truth.size(); ++i) {
+    const double len = distance_m(truth[i], truth[i + 1]);
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.25)));
+    for (int s = 0; s < steps; ++s) {
+      const double f = static_cast<double>(s) / steps;
+      sum += distance_to_polyline(Point2{truth[i].x_m + f * (truth[i + 1].x_m - truth[i].x_m),
+                                         truth[i].y_m + f * (truth[i + 1].y_m - truth[i].y_m)},
+                                  learned);
+      ++n;
+    }
+  }
+  return n == 0 ? 0.0 : sum / n;
+}
+
+class LearnHabitsCli : public test::CliFixture {
+ protected:
+  LearnHabitsCli() : CliFixture("learn_habits_cli") {}
+  std::string file(const std::string& name) const { return "'" + path(name) + "'"; }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+};
+
+// The round trip. Tolerances: destinations within 1 m (the issue's); each
+// row's total-variation distance to the true row <= 0.12 with ~100 walks
+// per row (the sampling error of a 5-way multinomial at n = 100 is about
+// 0.07 on average); every true typical path the walkers took at least 8
+// times is recovered: a learned path of its pair lies within 0.75 m of it
+// on average (half a node spacing).
+TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
+  const CompiledMap& map = truth_map();
+  write("walks.csv", walks_csv(map, 400, 5, 7));
+  const CliRun r = run("learn-habits '" + habits_fixture() + "' " + file("walks.csv") + " -o " + file("learned.yaml") +
+                       " --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+
+  // Destinations: each true one within 1 m of exactly one learned one.
+  const std::size_t d = map.destinations.size();
+  double worst_destination_m = 0.0, worst_tv = 0.0;
+  ASSERT_EQ(j.at("destinations").size(), d) << j.at("destinations").dump();
+  std::vector<std::size_t> learned_of(d);
+  for (std::size_t t = 0; t < d; ++t) {
+    const Point2 truth = map.nodes[map.destinations[t].node.index()].position;
+    double best = 1e9;
+    for (std::size_t l = 0; l < d; ++l) {
+      const Point2 p{j["destinations"][l]["x"].get<double>(), j["destinations"][l]["y"].get<double>()};
+      if (distance_m(truth, p) < best) {
+        best = distance_m(truth, p);
+        learned_of[t] = l;
+      }
+    }
+    EXPECT_LE(best, 1.0) << map.destinations[t].name;
+    worst_destination_m = std::max(worst_destination_m, best);
+  }
+  std::vector<std::size_t> sorted = learned_of;
+  std::sort(sorted.begin(), sorted.end());
+  ASSERT_TRUE(std::unique(sorted.begin(), sorted.end()) == sorted.end()) << "two true destinations share a learned one";
+
+  // Transitions: total variation per row.
+  for (std::size_t a = 0; a < d; ++a) {
+    double tv = 0.0;
+    for (std::size_t b = 0; b < d; ++b) {
+      tv += std::abs(map.person.transition[a][b] - j["transition"][learned_of[a]][learned_of[b]].get<double>());
+    }
+    worst_tv = std::max(worst_tv, tv / 2.0);
+    EXPECT_LE(tv / 2.0, 0.12) << "row " << map.destinations[a].name << " counts " << j["walk_counts"][learned_of[a]].dump() << " map " << testing::PrintToString(learned_of);
+  }
+
+  // Typical paths: learn them again through the library for their polylines.
+  const CompiledMap learned = [&] {
+    NullProgress quiet;
+    return compile_file(path("learned.yaml"), CompileOptions{}, quiet);  // the written scenario compiles unchanged
+  }();
+  ASSERT_EQ(learned.destinations.size(), d);
+  int checked = 0, recovered = 0;
+  for (std::size_t i = 0; i < map.person.paths.size(); ++i) {
+    const TypicalPath& truth = map.person.paths[i];
+    // Expected walks of this path: walks of its pair times its weight share.
+    double pair_weight = 0.0;
+    for (std::size_t k : map.person.paths_between(truth.from, truth.to)) pair_weight += map.person.paths[k].weight;
+    const int pair_walks = j["walk_counts"][learned_of[static_cast<std::size_t>(truth.from)]]
+                            [learned_of[static_cast<std::size_t>(truth.to)]].get<int>();
+    if (pair_walks * truth.weight / pair_weight < 8.0) continue;
+    ++checked;
+    double best = 1e9;
+    for (const TypicalPath& p : learned.person.paths) {
+      if (static_cast<std::size_t>(p.from) != learned_of[static_cast<std::size_t>(truth.from)] ||
+          static_cast<std::size_t>(p.to) != learned_of[static_cast<std::size_t>(truth.to)]) {
+        continue;
+      }
+      best = std::min(best, mean_deviation_m(truth.points, p.points));
+    }
+    if (best <= 0.75) ++recovered;
+  }
+  EXPECT_GE(checked, 20);
+  EXPECT_EQ(recovered, checked);
+  std::cout << "round trip: " << j["walks"] << " walks, worst destination " << worst_destination_m
+            << " m, worst row TV " << worst_tv << ", typical paths recovered " << recovered << " / " << checked
+            << ", held-out log-likelihood " << j["prediction"]["learned_log_likelihood"] << " vs uniform "
+            << j["prediction"]["uniform_log_likelihood"] << "\n";
+
+  // Timing: speeds inside the walker's [0.5, 1.2] m/s (walks measured between
+  // visit radii), waits inside [10, 60] s.
+  ASSERT_TRUE(j["speed_mps"].is_array());
+  EXPECT_GE(j["speed_mps"][0].get<double>(), 0.4);
+  EXPECT_LE(j["speed_mps"][1].get<double>(), 1.3);
+  ASSERT_TRUE(j["wait_s"].is_array());
+  EXPECT_GE(j["wait_s"][0].get<double>(), 8.0);
+  EXPECT_LE(j["wait_s"][1].get<double>(), 62.0);
+  // Held-out prediction beats the uniform guess on habits that are not uniform.
+  EXPECT_GT(j["prediction"]["learned_log_likelihood"].get<double>(), j["prediction"]["uniform_log_likelihood"].get<double>());
+}
+
+TEST_F(LearnHabitsCli, BadInputGetsOneLineAndExitCode2) {
+  write("bad.csv", "t,person_id,x,y\n0,a,1,2\n1,a,oops,2\n");
+  expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("bad.csv") + " -o " + file("out.yaml") + " -q",
+                     "bad.csv: row 3: x: 'oops' is not a number");
+  EXPECT_FALSE(std::filesystem::exists(path("out.yaml")));
+  write("far.csv", "t,person_id,x,y\n0,a,500,500\n1,a,501,500\n");
+  expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("far.csv") + " -o " + file("out.yaml") + " -q",
+                     "is the recording in the map's frame?");
+  expect_usage_error("learn-habits '" + habits_fixture() + "' -o " + file("out.yaml") + " -q", "missing trajectory CSV files");
+  expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("missing.csv") + " -o " + file("out.yaml") + " -q",
+                     "missing.csv: cannot open the trajectory file");
+  write("one.csv", "t,person_id,x,y\n0,a,4.5,2.5\n1,a,4.6,2.5\n");
+  expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("one.csv") + " -o " + file("out.yaml") + " -q",
+                     "no destination found");
+  expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("one.csv") + " -o " + file("out.txt") + " -q",
+                     "must end in .yaml");
+}
+
+// The shipped THÖR recording (real motion capture): five goal stations.
+TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
+  if (!test::have_shared_maps()) GTEST_SKIP() << "no ../shared/maps";
+  const std::string dir = test::shared_maps_dir() + "/thor_lab";
+  const CliRun r = run("learn-habits '" + dir + "/thor1_0.05m.yaml' '" + dir +
+                       "/trajectories/thor1_exp-1-run-2.csv' -o " + file("thor.yaml") + " --json -q --plot " +
+                       file("thor.svg"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["destinations"].size(), 5u) << j["destinations"].dump();
+  EXPECT_EQ(j["unmatched_walks"].get<int>(), 0);
+  EXPECT_TRUE(std::filesystem::exists(path("thor.svg")));
+  NullProgress quiet;
+  const CompiledMap learned = compile_file(path("thor.yaml"), CompileOptions{}, quiet);
+  EXPECT_EQ(learned.destinations.size(), 5u);
+}
+
+}  // namespace
+}  // namespace foresight

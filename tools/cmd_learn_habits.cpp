@@ -1,0 +1,233 @@
+// foresight learn-habits <scenario.yaml | map.yaml | map.bt | map.ot> TRAJECTORIES.csv... -o scenario.yaml
+//
+// Learns destinations, transitions, typical paths and timing from recorded
+// walks (docs/habits.md) and writes a scenario that compile, find-bench and
+// follow-train take unchanged.
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "bench_cli.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "foresight/planning/learning/habit_learning.hpp"
+#include "foresight/planning/learning/walk_recording.hpp"
+#include "foresight/preprocess/compile_map.hpp"
+#include "foresight/preprocess/scenario.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/input_error.hpp"
+#include "habit_plot.hpp"
+#include "habit_scenario_file.hpp"
+
+namespace foresight::cli {
+namespace {
+
+namespace po = boost::program_options;
+using json = nlohmann::ordered_json;
+
+// A recording in another frame than the map is the usual mistake: refuse it
+// when most samples fall outside the map's free cells.
+void check_frame(const CompiledMap& map, const WalkRecording& recording) {
+  for (const std::string& file : recording.files) {
+    std::size_t total = 0, outside = 0;
+    for (const RecordedTrack& t : recording.tracks) {
+      if (t.file != file) continue;
+      for (const WalkSample& s : t.samples) {
+        ++total;
+        const int x = map.grid.world_to_cell_x(s.position.x_m), y = map.grid.world_to_cell_y(s.position.y_m);
+        if (!map.grid.in_bounds(x, y) || map.grid.at(x, y) != CellState::kFree) ++outside;
+      }
+    }
+    if (total == 0) throw InputError(file, "", "no samples (expected rows of time, id, x, y)");
+    if (2 * outside > total) {
+      throw InputError(file, "x, y",
+                       std::to_string(outside) + " of " + std::to_string(total) +
+                           " samples lie outside the map's free space: is the recording in the map's frame?");
+    }
+  }
+}
+
+json habits_json(const LearnedHabits& h, const std::string& output, double seconds) {
+  json j;
+  j["output"] = output;
+  j["tracks"] = h.tracks;
+  j["candidates"] = h.candidates;
+  json dests = json::array();
+  for (const LearnedDestination& d : h.destinations) {
+    dests.push_back({{"name", d.name},
+                     {"x", fixed_number(d.position.x_m, 3)},
+                     {"y", fixed_number(d.position.y_m, 3)},
+                     {"candidates", d.candidates}});
+  }
+  j["destinations"] = dests;
+  j["walks"] = h.walks.size();
+  j["unmatched_walks"] = h.unmatched_walks;
+  j["walk_counts"] = h.walk_counts;
+  json transition = json::array();
+  for (const auto& row : h.transition) {
+    json r = json::array();
+    for (double p : row) r.push_back(fixed_number(p, 4));
+    transition.push_back(r);
+  }
+  j["transition"] = transition;
+  json paths = json::array();
+  for (const LearnedPath& p : h.paths) {
+    paths.push_back({{"from", h.destinations[static_cast<std::size_t>(p.from)].name},
+                     {"to", h.destinations[static_cast<std::size_t>(p.to)].name},
+                     {"walks", p.walks},
+                     {"share", fixed_number(p.share, 3)},
+                     {"nodes", p.nodes.size()}});
+  }
+  j["paths"] = paths;
+  j["speed_mps"] = h.speed_mps ? json::array({fixed_number(h.speed_mps->first, 2), fixed_number(h.speed_mps->second, 2)})
+                               : json(nullptr);
+  j["wait_s"] = h.wait_s ? json::array({fixed_number(h.wait_s->first, 1), fixed_number(h.wait_s->second, 1)})
+                         : json(nullptr);
+  j["waits_seen"] = h.waits_seen;
+  const PredictionScore& p = h.prediction;
+  json pred = {{"split", "walks by start time, first share trains"},
+               {"train_walks", p.train_walks},
+               {"test_walks", p.test_walks},
+               {"learned_log_likelihood", fixed_number(p.learned, 4)},
+               {"uniform_log_likelihood", fixed_number(p.uniform, 4)}};
+  if (p.reference_walks > 0) {
+    pred["reference_walks"] = p.reference_walks;
+    pred["reference_log_likelihood"] = fixed_number(p.reference, 4);
+    pred["learned_on_reference_walks"] = fixed_number(p.learned_on_reference_walks, 4);
+  }
+  j["prediction"] = pred;
+  j["seconds"] = fixed_number(seconds, 3);
+  return j;
+}
+
+}  // namespace
+
+int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("learn-habits", err, [&] {
+    po::options_description visible(
+        "foresight learn-habits <scenario.yaml | map.yaml | map.bt | map.ot> TRAJECTORIES.csv... -o scenario.yaml "
+        "[options]");
+    HabitOptions defaults;
+    visible.add_options()
+        ("help,h", "show this help")
+        ("output,o", po::value<std::string>(), "the learned scenario YAML to write")
+        ("cluster-radius-m", po::value<std::string>()->default_value("1"), "DBSCAN radius of destination candidates")
+        ("min-count", po::value<std::string>()->default_value("3"), "DBSCAN: candidates a destination needs")
+        ("min-share", po::value<std::string>()->default_value("0.05"),
+         "a destination holds at least this share of the clustered candidates")
+        ("stay-radius-m", po::value<std::string>()->default_value("0.5"), "stay points: radius of a dwell")
+        ("min-dwell-s", po::value<std::string>()->default_value("2"), "stay points: shortest dwell")
+        ("map-matching", po::value<std::string>()->default_value("viterbi"),
+         "walks onto the graph: viterbi (HMM map matching) or nearest (each sample's node)")
+        ("max-paths", po::value<std::string>()->default_value("3"), "typical paths kept per destination pair")
+        ("train-fraction", po::value<std::string>()->default_value("0.7"),
+         "held-out prediction: share of the walks (by start time) that trains")
+        ("plot", po::value<std::string>(), "draw destinations, transitions and typical paths, .svg or .png")
+        ("json", "machine-readable summary on stdout")
+        ("quiet,q", "no progress on stderr");
+    po::options_description all;
+    all.add(visible).add_options()("input", po::value<std::vector<std::string>>());
+    po::positional_options_description positional;
+    positional.add("input", -1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      out << visible
+          << "\nTRAJECTORIES: CSV, THÖR layout (no header: time_s, track_id, x_m, y_m, ...) or a header naming\n"
+             "t, person_id, x, y. JSON: output, tracks, candidates, destinations [{name, x, y, candidates}], walks,\n"
+             "unmatched_walks, walk_counts, transition, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
+             "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
+             "reference_walks, reference_log_likelihood, learned_on_reference_walks}, seconds. docs/habits.md.\n";
+      return kExitOk;
+    }
+    const std::vector<std::string> inputs = vm.count("input") ? vm["input"].as<std::vector<std::string>>()
+                                                              : std::vector<std::string>{};
+    if (inputs.empty()) throw UsageError("missing the map or scenario and the trajectory CSV files");
+    if (inputs.size() < 2) throw UsageError("missing trajectory CSV files after " + inputs[0]);
+    if (!vm.count("output")) throw UsageError("-o scenario.yaml is required");
+    const std::string input = inputs[0];
+    const std::string output = vm["output"].as<std::string>();
+    if (!is_scenario_path(output)) throw UsageError("-o: '" + output + "' must end in .yaml or .yml");
+    if (vm.count("plot")) check_image_path(vm["plot"].as<std::string>(), "--plot");
+    HabitOptions options;
+    options.cluster_radius_m = parse_non_negative("cluster-radius-m", vm["cluster-radius-m"].as<std::string>());
+    if (!(options.cluster_radius_m > 0.0)) throw UsageError("--cluster-radius-m must be > 0");
+    options.visit_radius_m = options.cluster_radius_m;
+    options.min_cluster_count = static_cast<int>(parse_integer("min-count", vm["min-count"].as<std::string>(), 1, 1000000));
+    options.min_cluster_share = parse_fraction("min-share", vm["min-share"].as<std::string>());
+    options.stay_radius_m = parse_non_negative("stay-radius-m", vm["stay-radius-m"].as<std::string>());
+    if (!(options.stay_radius_m > 0.0)) throw UsageError("--stay-radius-m must be > 0");
+    options.min_dwell_s = parse_seconds("min-dwell-s", vm["min-dwell-s"].as<std::string>());
+    if (!(options.min_dwell_s > 0.0)) throw UsageError("--min-dwell-s must be > 0");
+    {
+      const std::string m = vm["map-matching"].as<std::string>();
+      if (m == "viterbi") {
+        options.map_matching = MapMatching::kViterbi;
+      } else if (m == "nearest") {
+        options.map_matching = MapMatching::kNearest;
+      } else {
+        throw UsageError("--map-matching: '" + m + "' must be viterbi or nearest");
+      }
+    }
+    options.max_paths_per_pair = static_cast<int>(parse_integer("max-paths", vm["max-paths"].as<std::string>(), 1, 100));
+    options.train_fraction = parse_fraction("train-fraction", vm["train-fraction"].as<std::string>());
+    if (!(options.train_fraction > 0.0 && options.train_fraction < 1.0))
+      throw UsageError("--train-fraction must be in (0, 1)");
+    const bool quiet = vm.count("quiet") > 0;
+    const auto started = std::chrono::steady_clock::now();
+
+    const std::vector<std::string> files(inputs.begin() + 1, inputs.end());
+    if (!quiet) err << "[learn-habits] reading " << files.size() << " trajectory file(s) ..." << std::flush;
+    const WalkRecording recording = read_walk_csv(files);
+    if (!quiet) err << " " << recording.rows << " rows, " << recording.tracks.size() << " tracks\n";
+    if (!std::filesystem::exists(input)) throw InputError(input, "", "no such file");
+    const bool input_is_scenario = is_scenario_path(input) && is_scenario_file(input);
+    StderrProgress progress(err, "compile", quiet);
+    const CompiledMap map = compile_file(input, CompileOptions{}, progress);
+    check_frame(map, recording);
+
+    ReferenceHabits reference;
+    if (map.destinations.size() >= 2) {
+      for (const Destination& d : map.destinations) reference.destinations.push_back(map.nodes[d.node.index()].position);
+      reference.transition = map.person.transition;
+    }
+    if (!quiet) err << "[learn-habits] destinations, walks, typical paths ..." << std::flush;
+    const LearnedHabits habits = learn_habits(map, recording, options, reference.destinations.empty() ? nullptr : &reference);
+    if (!quiet) err << " done\n";
+    if (habits.destinations.empty()) {
+      throw InputError(files[0], "",
+                       "no destination found: no place gathers " + std::to_string(options.min_cluster_count) +
+                           " track ends or stays within " + fmt(options.cluster_radius_m, 2) +
+                           " m (--cluster-radius-m, --min-count)");
+    }
+
+    HabitScenarioInputs scenario_inputs{input, input_is_scenario, output, files, options};
+    const std::string yaml = habit_scenario_yaml(scenario_inputs, habits);
+    write_file_atomically(output, yaml);
+    try {
+      (void)load_scenario(output);  // what compile will read must be valid
+    } catch (const InputError& e) {
+      std::filesystem::remove(output);
+      throw std::runtime_error(std::string("the learned scenario did not validate: ") + e.what());
+    }
+    if (vm.count("plot")) {
+      render_habit_plot(map, habits, "habits learned from " + std::filesystem::path(files[0]).filename().string(),
+                        vm["plot"].as<std::string>());
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (vm.count("json")) {
+      out << habits_json(habits, output, seconds).dump(2) << "\n";
+    } else {
+      out << output << ": " << habits.destinations.size() << " destinations, " << habits.walks.size() << " walks, "
+          << habits.paths.size() << " typical paths from " << recording.tracks.size() << " tracks ("
+          << fmt(seconds, 2) << " s)\n";
+      out << "held-out next destination: mean log-likelihood " << fmt(habits.prediction.learned, 3) << " learned, "
+          << fmt(habits.prediction.uniform, 3) << " uniform over " << habits.prediction.test_walks << " walks\n";
+    }
+    return kExitOk;
+  });
+}
+
+}  // namespace foresight::cli
