@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -30,6 +31,7 @@
 #include "find_plot.hpp"
 #include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
+#include "walk_inputs.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 
@@ -142,6 +144,37 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   return j;
 }
 
+// "MIN,MAX" seconds, MIN <= MAX.
+std::pair<double, double> parse_range(const std::string& option, const std::string& text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) throw UsageError("--" + option + ": '" + text + "' must be MIN,MAX");
+  const double lo = parse_seconds(option, text.substr(0, comma));
+  const double hi = parse_seconds(option, text.substr(comma + 1));
+  if (lo > hi) throw UsageError("--" + option + ": MIN " + text.substr(0, comma) + " is above MAX");
+  return {lo, hi};
+}
+
+// The same methods on another scenario's map and model, on the same replayed
+// episodes: per method its mean search time and the paired t-test of this
+// scenario's times minus the other's, episode by episode.
+json against_json(const Environment& other, const FindBenchmarkResult& mine, const FindBenchmarkResult& theirs) {
+  json j;
+  j["environment"] = other.name;
+  json methods = json::object();
+  for (std::size_t m = 0; m < mine.methods.size(); ++m) {
+    const std::vector<double> a = search_times(mine.methods[m]);
+    const std::vector<double> b = search_times(theirs.methods[m]);
+    const PairedTTest t = paired_t_test(a, b);
+    methods[search::to_string(mine.methods[m].kind)] = {{"mean_search_s", fixed_number(mean(b))},
+                                                        {"mean_difference_s", fixed_number(t.mean_difference)},
+                                                        {"ci95_difference_s", fixed_number(t.ci95_half_width)},
+                                                        {"t", fixed_number(t.t)},
+                                                        {"p", p_value(t.p_two_tailed)}};
+  }
+  j["methods"] = methods;
+  return j;
+}
+
 void print_bench_table(std::ostream& out, const Environment& env, const FindBenchmarkResult& r,
                        const FindBenchmarkSummary& s, bool has_time_limit) {
   out << env.name << ": " << r.options.runs << " paired runs, seed " << r.options.seed << ", time limit "
@@ -241,6 +274,15 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("json", "machine-readable output on stdout")
         ("plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("replay", po::value<std::vector<std::string>>()->composing(),
+         "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
+         "walk and moment picked by the episode seed, instead of walking the scenario's model")
+        ("replay-from-s", po::value<std::string>(),
+         "--replay: only the tracks that start at or after this time (a recording split by time)")
+        ("replay-wait-s", po::value<std::string>()->default_value("10,60"), "--replay: wait between walks, MIN,MAX")
+        ("replay-visits", po::value<std::string>()->default_value("4"), "--replay: walks per episode")
+        ("against", po::value<std::string>(),
+         "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")
         ("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -280,10 +322,43 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const std::string input = vm["input"].as<std::string>();
     const Environment env =
         load_environment(input, vm.count("name") ? vm["name"].as<std::string>() : std::string(), err, quiet);
+    std::vector<std::string> replay_files;
+    if (vm.count("against") && !vm.count("replay")) {
+      throw UsageError("--against compares scenarios on one recorded person: it needs --replay");
+    }
+    if (vm.count("replay")) {
+      replay_files = vm["replay"].as<std::vector<std::string>>();
+      WalkRecording recording = read_walks_for_map(replay_files, env.map);
+      if (vm.count("replay-from-s")) {
+        recording = tracks_starting_between(recording, parse_seconds("replay-from-s", vm["replay-from-s"].as<std::string>()),
+                                            std::numeric_limits<double>::infinity());
+      }
+      sim::RecordedWalks walks = replayable_walks(recording);
+      const auto [wait_min, wait_max] = parse_range("replay-wait-s", vm["replay-wait-s"].as<std::string>());
+      walks.wait_min_s = wait_min;
+      walks.wait_max_s = wait_max;
+      walks.visits = static_cast<int>(parse_integer("replay-visits", vm["replay-visits"].as<std::string>(), 1, 1000000));
+      options.episode.replay = std::make_shared<const sim::RecordedWalks>(std::move(walks));
+    }
     ProgressBar progress(err, "find-bench " + env.name, quiet);
     const FindBenchmarkResult result = run_find_benchmark(env.map, env.hmm, options, progress);
     const FindBenchmarkSummary summary = summarize(result);
-    const json j = bench_json(env, result, summary, has_time_limit);
+    json j = bench_json(env, result, summary, has_time_limit);
+    if (options.episode.replay) {
+      j["replay"] = {{"files", replay_files},
+                     {"walks", options.episode.replay->walks.size()},
+                     {"wait_s", {fixed_number(options.episode.replay->wait_min_s), fixed_number(options.episode.replay->wait_max_s)}},
+                     {"visits", options.episode.replay->visits},
+                     {"from_s", vm.count("replay-from-s") ? fixed_number(parse_seconds("replay-from-s", vm["replay-from-s"].as<std::string>())) : json(nullptr)}};
+    }
+    if (vm.count("against")) {
+      const std::string other_input = vm["against"].as<std::string>();
+      const Environment other = load_environment(other_input, std::string(), err, quiet);
+      (void)read_walks_for_map(replay_files, other.map);  // the same frame
+      ProgressBar other_progress(err, "find-bench " + other.name, quiet);
+      const FindBenchmarkResult other_result = run_find_benchmark(other.map, other.hmm, options, other_progress);
+      j["against"] = against_json(other, result, other_result);
+    }
     if (vm.count("json")) {
       out << j.dump(2) << "\n";
     } else {
@@ -318,6 +393,15 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
          "seconds after which an episode ends as not found")
         ("json", "machine-readable output on stdout")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("replay", po::value<std::vector<std::string>>()->composing(),
+         "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
+         "walk and moment picked by the episode seed, instead of walking the scenario's model")
+        ("replay-from-s", po::value<std::string>(),
+         "--replay: only the tracks that start at or after this time (a recording split by time)")
+        ("replay-wait-s", po::value<std::string>()->default_value("10,60"), "--replay: wait between walks, MIN,MAX")
+        ("replay-visits", po::value<std::string>()->default_value("4"), "--replay: walks per episode")
+        ("against", po::value<std::string>(),
+         "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")
         ("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {

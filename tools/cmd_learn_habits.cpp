@@ -5,6 +5,7 @@
 // follow-train take unchanged.
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <limits>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -20,6 +21,7 @@
 #include "foresight/runtime/core/input_error.hpp"
 #include "habit_plot.hpp"
 #include "habit_scenario_file.hpp"
+#include "walk_inputs.hpp"
 
 namespace foresight::cli {
 namespace {
@@ -27,29 +29,7 @@ namespace {
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
 
-// A recording in another frame than the map is the usual mistake: refuse it
-// when most samples fall outside the map's free cells.
-void check_frame(const CompiledMap& map, const WalkRecording& recording) {
-  for (const std::string& file : recording.files) {
-    std::size_t total = 0, outside = 0;
-    for (const RecordedTrack& t : recording.tracks) {
-      if (t.file != file) continue;
-      for (const WalkSample& s : t.samples) {
-        ++total;
-        const int x = map.grid.world_to_cell_x(s.position.x_m), y = map.grid.world_to_cell_y(s.position.y_m);
-        if (!map.grid.in_bounds(x, y) || map.grid.at(x, y) != CellState::kFree) ++outside;
-      }
-    }
-    if (total == 0) throw InputError(file, "", "no samples (expected rows of time, id, x, y)");
-    if (2 * outside > total) {
-      throw InputError(file, "x, y",
-                       std::to_string(outside) + " of " + std::to_string(total) +
-                           " samples lie outside the map's free space: is the recording in the map's frame?");
-    }
-  }
-}
-
-json habits_json(const LearnedHabits& h, const std::string& output, double seconds) {
+json habits_json(const LearnedHabits& h, const std::string& output) {
   json j;
   j["output"] = output;
   j["tracks"] = h.tracks;
@@ -72,6 +52,7 @@ json habits_json(const LearnedHabits& h, const std::string& output, double secon
     transition.push_back(r);
   }
   j["transition"] = transition;
+  j["smoothing_alpha"] = fixed_number(h.smoothing_alpha, 2);
   json paths = json::array();
   for (const LearnedPath& p : h.paths) {
     paths.push_back({{"from", h.destinations[static_cast<std::size_t>(p.from)].name},
@@ -98,7 +79,6 @@ json habits_json(const LearnedHabits& h, const std::string& output, double secon
     pred["learned_on_reference_walks"] = fixed_number(p.learned_on_reference_walks, 4);
   }
   j["prediction"] = pred;
-  j["seconds"] = fixed_number(seconds, 3);
   return j;
 }
 
@@ -119,11 +99,17 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
          "a destination holds at least this share of the clustered candidates")
         ("stay-radius-m", po::value<std::string>()->default_value("0.5"), "stay points: radius of a dwell")
         ("min-dwell-s", po::value<std::string>()->default_value("2"), "stay points: shortest dwell")
-        ("map-matching", po::value<std::string>()->default_value("viterbi"),
-         "walks onto the graph: viterbi (HMM map matching) or nearest (each sample's node)")
+        ("map-matching", po::value<std::string>()->default_value("nearest"),
+         "walks onto the graph: nearest (each sample's node) or viterbi (HMM map matching)")
+        ("smoothing", po::value<std::string>()->default_value("add-one"),
+         "transitions: add-one, or leave-one-out (the Dirichlet pseudo-count that best predicts each counted walk "
+         "from the others)")
         ("max-paths", po::value<std::string>()->default_value("3"), "typical paths kept per destination pair")
         ("train-fraction", po::value<std::string>()->default_value("0.7"),
          "held-out prediction: share of the walks (by start time) that trains")
+        ("until-s", po::value<std::string>(),
+         "learn from the tracks that start before this time only (the rest can be replayed: find-bench "
+         "--replay-from-s)")
         ("plot", po::value<std::string>(), "draw destinations, transitions and typical paths, .svg or .png")
         ("json", "machine-readable summary on stdout")
         ("quiet,q", "no progress on stderr");
@@ -139,7 +125,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
              "t, person_id, x, y. JSON: output, tracks, candidates, destinations [{name, x, y, candidates}], walks,\n"
              "unmatched_walks, walk_counts, transition, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
              "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
-             "reference_walks, reference_log_likelihood, learned_on_reference_walks}, seconds. docs/habits.md.\n";
+             "reference_walks, reference_log_likelihood, learned_on_reference_walks}. docs/habits.md.\n";
       return kExitOk;
     }
     const std::vector<std::string> inputs = vm.count("input") ? vm["input"].as<std::vector<std::string>>()
@@ -171,6 +157,16 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
         throw UsageError("--map-matching: '" + m + "' must be viterbi or nearest");
       }
     }
+    {
+      const std::string m = vm["smoothing"].as<std::string>();
+      if (m == "add-one") {
+        options.smoothing = Smoothing::kAddOne;
+      } else if (m == "leave-one-out") {
+        options.smoothing = Smoothing::kLeaveOneOut;
+      } else {
+        throw UsageError("--smoothing: '" + m + "' must be add-one or leave-one-out");
+      }
+    }
     options.max_paths_per_pair = static_cast<int>(parse_integer("max-paths", vm["max-paths"].as<std::string>(), 1, 100));
     options.train_fraction = parse_fraction("train-fraction", vm["train-fraction"].as<std::string>());
     if (!(options.train_fraction > 0.0 && options.train_fraction < 1.0))
@@ -179,14 +175,17 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     const auto started = std::chrono::steady_clock::now();
 
     const std::vector<std::string> files(inputs.begin() + 1, inputs.end());
-    if (!quiet) err << "[learn-habits] reading " << files.size() << " trajectory file(s) ..." << std::flush;
-    const WalkRecording recording = read_walk_csv(files);
-    if (!quiet) err << " " << recording.rows << " rows, " << recording.tracks.size() << " tracks\n";
+    (void)read_walk_csv(files);  // bad rows before the compile's progress
     if (!std::filesystem::exists(input)) throw InputError(input, "", "no such file");
     const bool input_is_scenario = is_scenario_path(input) && is_scenario_file(input);
     StderrProgress progress(err, "compile", quiet);
     const CompiledMap map = compile_file(input, CompileOptions{}, progress);
-    check_frame(map, recording);
+    WalkRecording recording = read_walks_for_map(files, map);
+    if (vm.count("until-s")) {
+      recording = tracks_starting_between(recording, -std::numeric_limits<double>::infinity(),
+                                          parse_seconds("until-s", vm["until-s"].as<std::string>()));
+    }
+    if (!quiet) err << "[learn-habits] " << recording.rows << " rows, " << recording.tracks.size() << " tracks\n";
 
     ReferenceHabits reference;
     if (map.destinations.size() >= 2) {
@@ -203,7 +202,10 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
                            " m (--cluster-radius-m, --min-count)");
     }
 
-    HabitScenarioInputs scenario_inputs{input, input_is_scenario, output, files, options};
+    HabitScenarioInputs scenario_inputs{input, input_is_scenario, output, files,
+                                        vm.count("until-s") ? "tracks starting before " + vm["until-s"].as<std::string>() + " s"
+                                                            : std::string(),
+                                        options};
     const std::string yaml = habit_scenario_yaml(scenario_inputs, habits);
     write_file_atomically(output, yaml);
     try {
@@ -218,7 +220,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (vm.count("json")) {
-      out << habits_json(habits, output, seconds).dump(2) << "\n";
+      out << habits_json(habits, output).dump(2) << "\n";
     } else {
       out << output << ": " << habits.destinations.size() << " destinations, " << habits.walks.size() << " walks, "
           << habits.paths.size() << " typical paths from " << recording.tracks.size() << " tracks ("

@@ -132,10 +132,13 @@ std::string habit_scenario_yaml(const HabitScenarioInputs& in, const LearnedHabi
   std::ostringstream text;
   text << "# Learned by `foresight learn-habits` (docs/habits.md) from\n";
   for (const std::string& f : in.trajectory_files) text << "#   " << f << "\n";
+  if (!in.selection.empty()) text << "# (" << in.selection << ")\n";
   text << "# on " << in.input_path << ": " << habits.destinations.size() << " destinations, " << habits.walks.size()
        << " walks, " << habits.paths.size() << " typical paths.\n";
   text << "# Destinations: DBSCAN of track ends and stay points, radius " << number(in.options.cluster_radius_m, 2)
-       << " m, at least " << in.options.min_cluster_count << " points; transitions add-one smoothed.\n";
+       << " m, at least " << in.options.min_cluster_count << " points; transitions smoothed with pseudo-count "
+       << number(habits.smoothing_alpha, 2)
+       << (in.options.smoothing == Smoothing::kLeaveOneOut ? " (leave-one-out)" : " (add-one)") << ".\n";
   if (!habits.wait_s) {
     text << "# Waits: only " << habits.waits_seen << " observed (< " << in.options.min_waits
          << "), so human.wait_s is the input's.\n";

@@ -16,6 +16,7 @@ struct HabitScenarioInputs {
   bool input_is_scenario = false;  // else a bare map file
   std::string output_path;         // where the YAML goes (its folder anchors `map:`)
   std::vector<std::string> trajectory_files;
+  std::string selection;  // which tracks were used, when not all ("tracks starting before 180 s")
   HabitOptions options;
 };
 

@@ -33,7 +33,15 @@ const CompiledMap& truth_map() {
   return map;
 }
 
-// `people` walkers of the known model, `visits` legs each, one generic CSV row per step.
+double gaussian(sim::Rng& rng) {
+  const double u = std::max(rng.uniform01(), 1e-300);
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * rng.uniform01());
+}
+
+// `people` walkers of the known model, `visits` legs each, one generic CSV
+// row per step. Real people do not walk on the graph's skeleton and trackers
+// are noisy: each sample is offset by an AR(1) drift (0.9 per step, stationary
+// sigma 0.34 m per axis) plus white noise (sigma 0.1 m).
 std::string walks_csv(const CompiledMap& map, int people, int visits, std::uint64_t seed) {
   PersonModel model = map.person;
   model.human.visits = visits;
@@ -43,13 +51,19 @@ std::string walks_csv(const CompiledMap& map, int people, int visits, std::uint6
     sim::PersonStartOptions start;
     start.initial_wait = sim::InitialWait::kFull;
     sim::PersonWalker walker(map, model, start, sim::Rng(seed).split(static_cast<std::uint64_t>(k)));
+    sim::Rng noise = sim::Rng(seed + 1).split(static_cast<std::uint64_t>(k));
+    Point2 drift{0.0, 0.0};
+    auto row = [&] {
+      drift = Point2{0.9 * drift.x_m + 0.15 * gaussian(noise), 0.9 * drift.y_m + 0.15 * gaussian(noise)};
+      csv << walker.step_count() * walker.dt_s() << ",p" << k << ","
+          << walker.position().x_m + drift.x_m + 0.1 * gaussian(noise) << ","
+          << walker.position().y_m + drift.y_m + 0.1 * gaussian(noise) << "\n";
+    };
     for (std::int64_t step = 0; step < 5000 && !walker.finished(); ++step) {
-      csv << walker.step_count() * walker.dt_s() << ",p" << k << "," << walker.position().x_m << ","
-          << walker.position().y_m << "\n";
+      row();
       walker.step();
     }
-    csv << walker.step_count() * walker.dt_s() << ",p" << k << "," << walker.position().x_m << ","
-        << walker.position().y_m << "\n";
+    row();
   }
   return csv.str();
 }
@@ -83,6 +97,42 @@ double mean_deviation_m(const std::vector<Point2>& truth, const std::vector<Poin
     }
   }
   return n == 0 ? 0.0 : sum / n;
+}
+
+struct PathRecovery {
+  int checked = 0, recovered = 0;
+  double mean_deviation_m = 0.0;  // over the checked paths, of the closest learned path
+};
+
+// Every true typical path the walkers took at least 8 times (expected: the
+// pair's walks times the path's weight share) has a learned path of its pair
+// within 0.75 m on average (half a node spacing).
+PathRecovery path_recovery(const CompiledMap& map, const std::string& learned_yaml, const json& j,
+                           const std::vector<std::size_t>& learned_of) {
+  NullProgress quiet;
+  const CompiledMap learned = compile_file(learned_yaml, CompileOptions{}, quiet);
+  PathRecovery out;
+  EXPECT_EQ(learned.destinations.size(), map.destinations.size());
+  double sum = 0.0;
+  for (const TypicalPath& truth : map.person.paths) {
+    double pair_weight = 0.0;
+    for (std::size_t k : map.person.paths_between(truth.from, truth.to)) pair_weight += map.person.paths[k].weight;
+    const std::size_t from = learned_of[static_cast<std::size_t>(truth.from)];
+    const std::size_t to = learned_of[static_cast<std::size_t>(truth.to)];
+    const int pair_walks = j["walk_counts"][from][to].get<int>();
+    if (pair_walks * truth.weight / pair_weight < 8.0) continue;
+    ++out.checked;
+    double best = 1e9;
+    for (const TypicalPath& p : learned.person.paths) {
+      if (static_cast<std::size_t>(p.from) == from && static_cast<std::size_t>(p.to) == to) {
+        best = std::min(best, mean_deviation_m(truth.points, p.points));
+      }
+    }
+    if (best <= 0.75) ++out.recovered;
+    sum += std::min(best, 10.0);
+  }
+  out.mean_deviation_m = out.checked == 0 ? 0.0 : sum / out.checked;
+  return out;
 }
 
 class LearnHabitsCli : public test::CliFixture {
@@ -138,37 +188,23 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
     EXPECT_LE(tv / 2.0, 0.12) << "row " << map.destinations[a].name << " counts " << j["walk_counts"][learned_of[a]].dump() << " map " << testing::PrintToString(learned_of);
   }
 
-  // Typical paths: learn them again through the library for their polylines.
-  const CompiledMap learned = [&] {
-    NullProgress quiet;
-    return compile_file(path("learned.yaml"), CompileOptions{}, quiet);  // the written scenario compiles unchanged
-  }();
-  ASSERT_EQ(learned.destinations.size(), d);
-  int checked = 0, recovered = 0;
-  for (std::size_t i = 0; i < map.person.paths.size(); ++i) {
-    const TypicalPath& truth = map.person.paths[i];
-    // Expected walks of this path: walks of its pair times its weight share.
-    double pair_weight = 0.0;
-    for (std::size_t k : map.person.paths_between(truth.from, truth.to)) pair_weight += map.person.paths[k].weight;
-    const int pair_walks = j["walk_counts"][learned_of[static_cast<std::size_t>(truth.from)]]
-                            [learned_of[static_cast<std::size_t>(truth.to)]].get<int>();
-    if (pair_walks * truth.weight / pair_weight < 8.0) continue;
-    ++checked;
-    double best = 1e9;
-    for (const TypicalPath& p : learned.person.paths) {
-      if (static_cast<std::size_t>(p.from) != learned_of[static_cast<std::size_t>(truth.from)] ||
-          static_cast<std::size_t>(p.to) != learned_of[static_cast<std::size_t>(truth.to)]) {
-        continue;
-      }
-      best = std::min(best, mean_deviation_m(truth.points, p.points));
-    }
-    if (best <= 0.75) ++recovered;
-  }
-  EXPECT_GE(checked, 20);
-  EXPECT_EQ(recovered, checked);
+  // Typical paths, from the written scenario compiled unchanged (nearest-node
+  // matching, the default); the same walks matched by Viterbi for comparison
+  // (the default is the matcher that lies closer here).
+  const PathRecovery nearest = path_recovery(map, path("learned.yaml"), j, learned_of);
+  const CliRun viterbi_run = run("learn-habits '" + habits_fixture() + "' " + file("walks.csv") + " -o " +
+                                 file("viterbi.yaml") + " --map-matching viterbi --json -q");
+  ASSERT_EQ(viterbi_run.exit_code, 0) << viterbi_run.err;
+  const PathRecovery viterbi = path_recovery(map, path("viterbi.yaml"), json::parse(viterbi_run.out), learned_of);
+  EXPECT_GE(nearest.checked, 20);
+  EXPECT_EQ(nearest.recovered, nearest.checked);
+  EXPECT_EQ(viterbi.recovered, viterbi.checked);
+  EXPECT_LE(nearest.mean_deviation_m, viterbi.mean_deviation_m);
   std::cout << "round trip: " << j["walks"] << " walks, worst destination " << worst_destination_m
-            << " m, worst row TV " << worst_tv << ", typical paths recovered " << recovered << " / " << checked
-            << ", held-out log-likelihood " << j["prediction"]["learned_log_likelihood"] << " vs uniform "
+            << " m, worst row TV " << worst_tv << ", typical paths recovered " << nearest.recovered << " / "
+            << nearest.checked << " (mean deviation " << nearest.mean_deviation_m << " m; Viterbi: "
+            << viterbi.recovered << " / " << viterbi.checked << ", " << viterbi.mean_deviation_m
+            << " m), held-out log-likelihood " << j["prediction"]["learned_log_likelihood"] << " vs uniform "
             << j["prediction"]["uniform_log_likelihood"] << "\n";
 
   // Timing: speeds inside the walker's [0.5, 1.2] m/s (walks measured between
@@ -201,21 +237,82 @@ TEST_F(LearnHabitsCli, BadInputGetsOneLineAndExitCode2) {
                      "must end in .yaml");
 }
 
-// The shipped THÖR recording (real motion capture): five goal stations.
+// The shipped THÖR recording (real motion capture, data/thor_lab): the five
+// goal stations, each within 1 m of the hand-written scenario's (read off by eye).
 TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
-  if (!test::have_shared_maps()) GTEST_SKIP() << "no ../shared/maps";
-  const std::string dir = test::shared_maps_dir() + "/thor_lab";
-  const CliRun r = run("learn-habits '" + dir + "/thor1_0.05m.yaml' '" + dir +
-                       "/trajectories/thor1_exp-1-run-2.csv' -o " + file("thor.yaml") + " --json -q --plot " +
-                       file("thor.svg"));
+  const std::string dir = test::source_dir() + "/data/thor_lab";
+  const CliRun r = run("learn-habits '" + dir + "/map.yaml' '" + dir + "/recording.csv' -o " + file("thor.yaml") +
+                       " --json -q --plot " + file("thor.svg"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["destinations"].size(), 5u) << j["destinations"].dump();
   EXPECT_EQ(j["unmatched_walks"].get<int>(), 0);
+  NullProgress progress;
+  const CompiledMap hand = compile_file(dir + "/scenario.yaml", CompileOptions{}, progress);
+  for (const json& d : j["destinations"]) {
+    const Point2 p{d["x"].get<double>(), d["y"].get<double>()};
+    double best = 1e9;
+    for (const Destination& h : hand.destinations) best = std::min(best, distance_m(p, hand.nodes[h.node.index()].position));
+    EXPECT_LE(best, 1.0) << d.dump();
+  }
   EXPECT_TRUE(std::filesystem::exists(path("thor.svg")));
   NullProgress quiet;
   const CompiledMap learned = compile_file(path("thor.yaml"), CompileOptions{}, quiet);
   EXPECT_EQ(learned.destinations.size(), 5u);
+}
+
+}  // namespace
+}  // namespace foresight
+
+namespace foresight {
+namespace {
+
+class ReplayCli : public test::CliFixture {
+ protected:
+  ReplayCli() : CliFixture("replay_cli") {}
+  static std::string lab(const std::string& f) { return "'" + test::source_dir() + "/data/thor_lab/" + f + "'"; }
+};
+
+// find-bench --replay: the recorded person, the same at any thread count;
+// --against tests another scenario on the same episodes.
+TEST_F(ReplayCli, FindBenchReplaysTheRecordingAndComparesScenarios) {
+  const std::string bench = "find-bench " + lab("scenario.yaml") + " --runs 12 --seed 3 --replay " +
+                            lab("recording.csv") + " --json -q";
+  const CliRun one = run(bench + " --threads 1");
+  const CliRun two = run(bench + " --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const json j = json::parse(one.out);
+  EXPECT_EQ(j["replay"]["walks"].get<int>(), 79);  // 87 tracks, 8 of one sample
+  EXPECT_EQ(j["replay"]["visits"].get<int>(), 4);
+  // Another seed meets another recorded person.
+  const CliRun other = run("find-bench " + lab("scenario.yaml") + " --runs 12 --seed 4 --replay " +
+                           lab("recording.csv") + " --json -q --threads 2");
+  EXPECT_NE(json::parse(other.out)["methods"], j["methods"]);
+  // The scenario against itself: every difference is zero.
+  const CliRun self = run(bench + " --against " + lab("scenario.yaml"));
+  ASSERT_EQ(self.exit_code, 0) << self.err;
+  for (const auto& [name, m] : json::parse(self.out)["against"]["methods"].items()) {
+    EXPECT_EQ(m["mean_difference_s"].get<double>(), 0.0) << name;
+  }
+  // Split by time: only the late tracks.
+  const CliRun late = run(bench + " --replay-from-s 180");
+  ASSERT_EQ(late.exit_code, 0) << late.err;
+  EXPECT_LT(json::parse(late.out)["replay"]["walks"].get<int>(), 79);
+}
+
+TEST_F(ReplayCli, BadReplayInputGetsOneLineAndExitCode2) {
+  expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --against " + lab("scenario.yaml") + " -q",
+                     "--against compares scenarios on one recorded person: it needs --replay");
+  std::ofstream(path("far.csv")) << "t,person_id,x,y\n0,a,500,500\n1,a,501,500\n";
+  expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay '" + path("far.csv") + "' -q",
+                     "is the recording in the map's frame?");
+  expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") +
+                         " --replay-wait-s 9 -q",
+                     "--replay-wait-s: '9' must be MIN,MAX");
+  expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") +
+                         " --replay-from-s 9999 -q",
+                     "no track starts between");
 }
 
 }  // namespace

@@ -365,7 +365,7 @@ double route_overlap(const CompiledMap& map, const std::vector<NodeId>& a, const
 
 }  // namespace
 
-std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vector<int>>& counts) {
+std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vector<int>>& counts, double alpha) {
   const std::size_t d = counts.size();
   std::vector<std::vector<double>> p(d, std::vector<double>(d, 0.0));
   if (d < 2) return p;
@@ -373,10 +373,33 @@ std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vec
     double row = 0.0;
     for (std::size_t b = 0; b < d; ++b) row += b == a ? 0.0 : counts[a][b];
     for (std::size_t b = 0; b < d; ++b) {
-      if (b != a) p[a][b] = (counts[a][b] + 1.0) / (row + static_cast<double>(d - 1));
+      if (b != a) p[a][b] = (counts[a][b] + alpha) / (row + alpha * static_cast<double>(d - 1));
     }
   }
   return p;
+}
+
+double leave_one_out_alpha(const std::vector<std::vector<int>>& counts) {
+  const std::size_t d = counts.size();
+  if (d < 2) return 1.0;
+  double best_alpha = 1.0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (double alpha : kSmoothingGrid) {
+    double score = 0.0;
+    for (std::size_t a = 0; a < d; ++a) {
+      double row = 0.0;
+      for (std::size_t b = 0; b < d; ++b) row += b == a ? 0.0 : counts[a][b];
+      for (std::size_t b = 0; b < d; ++b) {
+        if (b == a || counts[a][b] == 0) continue;
+        score += counts[a][b] * std::log((counts[a][b] - 1.0 + alpha) / (row - 1.0 + alpha * static_cast<double>(d - 1)));
+      }
+    }
+    if (score >= best - 1e-12) {
+      best = score;
+      best_alpha = alpha;
+    }
+  }
+  return best_alpha;
 }
 
 double mean_log_likelihood(const std::vector<std::vector<double>>& transition,
@@ -509,7 +532,8 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
 
   // 5. Transitions.
   for (const LearnedWalk& w : out.walks) ++out.walk_counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
-  out.transition = smoothed_transitions(out.walk_counts);
+  out.smoothing_alpha = options.smoothing == Smoothing::kLeaveOneOut ? leave_one_out_alpha(out.walk_counts) : 1.0;
+  out.transition = smoothed_transitions(out.walk_counts, out.smoothing_alpha);
 
   // 6. Typical paths, per pair in (from, to) order.
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> by_pair;
@@ -591,9 +615,11 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
     }
   }
   out.prediction.train_walks = static_cast<int>(train);
+  double train_alpha = 1.0;
   out.prediction.test_walks = static_cast<int>(test.size());
   if (dest_count >= 2 && !test.empty()) {
-    out.prediction.learned = mean_log_likelihood(smoothed_transitions(train_counts), test);
+    train_alpha = options.smoothing == Smoothing::kLeaveOneOut ? leave_one_out_alpha(train_counts) : 1.0;
+    out.prediction.learned = mean_log_likelihood(smoothed_transitions(train_counts, train_alpha), test);
     out.prediction.uniform = std::log(1.0 / static_cast<double>(dest_count - 1));
   }
   if (reference != nullptr && reference->destinations.size() >= 2) {
@@ -620,7 +646,8 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
     out.prediction.reference_walks = static_cast<int>(ref_walks.size());
     if (!ref_walks.empty()) {
       out.prediction.reference = mean_log_likelihood(reference->transition, ref_walks);
-      out.prediction.learned_on_reference_walks = mean_log_likelihood(smoothed_transitions(train_counts), same_walks);
+      out.prediction.learned_on_reference_walks =
+          mean_log_likelihood(smoothed_transitions(train_counts, train_alpha), same_walks);
     }
   }
   return out;

@@ -87,7 +87,8 @@ EpisodeResult run_search_episode(const CompiledMap& map, const PersonHmm& hmm, S
   const double dt = step_seconds(map.parameters);
   const double step_m = map.parameters.robot.speed_mps * dt;
   const int rotate_steps = rotation_steps(map);
-  const sim::WorldOptions world_options = episode_world_options(map, hmm, episode_seed);
+  sim::WorldOptions world_options = episode_world_options(map, hmm, episode_seed);
+  world_options.person.replay = options.replay;
   sim::World world(map, map.person, episode_seed, world_options);
   sim::RobotPose pose = *world_options.robot_start;
   const NodeId start_node = detail::robot_node_at(map, pose.position(), NodeId());

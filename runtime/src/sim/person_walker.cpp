@@ -103,6 +103,10 @@ PersonWalker::PersonWalker(const CompiledMap& map, const PersonModel& model, con
       route_(start.route) {
   Rng start_rng = rng.split(kStartStream);
   visits_planned_ = route_.empty() ? model.human.visits : static_cast<int>(route_.size());
+  if (start.replay && !start.replay->walks.empty()) {
+    start_replay(start, start_rng);
+    return;
+  }
 
   auto acceptable = [&](const PersonPlacement& p) {
     return !start.accept || start.accept(placement_position(map, model, p));
@@ -259,9 +263,118 @@ bool PersonWalker::begin_next_leg() {
   return true;
 }
 
+void PersonWalker::start_replay(const PersonStartOptions& start, Rng& start_rng) {
+  replay_ = start.replay;
+  visits_planned_ = replay_->visits;
+  const RecordedWalks& h = *replay_;
+  const std::int64_t walks = static_cast<std::int64_t>(replay_->walks.size());
+  struct Draw {
+    std::size_t walk;
+    double u, wait;
+  };
+  auto position_of = [&](const Draw& d) {
+    const RecordedWalk& w = replay_->walks[d.walk];
+    return w.at(std::min(d.u, w.duration_s()));
+  };
+  Draw first{0, 0.0, 0.0}, chosen{0, 0.0, 0.0};
+  bool found = false;
+  for (int attempt = 0; attempt < std::max(1, start.max_attempts) && !found; ++attempt) {
+    Draw d;
+    d.walk = static_cast<std::size_t>(start_rng.uniform_int(0, walks - 1));
+    d.wait = start_rng.uniform(h.wait_min_s, std::max(h.wait_min_s, h.wait_max_s));
+    d.u = start_rng.uniform(0.0, replay_->walks[d.walk].duration_s() + d.wait);
+    if (attempt == 0) first = d;
+    if (!start.accept || start.accept(position_of(d))) {
+      chosen = d;
+      found = true;
+    }
+  }
+  if (!found) {
+    chosen = first;
+    start_accepted_ = false;
+  }
+  begin_replay_walk(chosen.walk);
+  const double duration = replay_->walks[chosen.walk].duration_s();
+  if (chosen.u < duration) {
+    replay_t_s_ = chosen.u;
+  } else {
+    replay_t_s_ = duration;
+    waiting_ = true;
+    replay_wait_s_ = chosen.wait - (chosen.u - duration);
+    ++visits_completed_;
+    finished_ = visits_completed_ >= visits_planned_;
+  }
+  position_ = replay_->walks[replay_walk_].at(replay_t_s_);
+  update_replay_node();
+}
+
+void PersonWalker::begin_replay_walk(std::size_t walk) {
+  replay_walk_ = walk;
+  replay_t_s_ = 0.0;
+  waiting_ = false;
+  const RecordedWalk& w = replay_->walks[walk];
+  speed_mps_ = 0.0;
+  double length = 0.0;
+  for (std::size_t i = 1; i < w.positions.size(); ++i) length += distance_m(w.positions[i - 1], w.positions[i]);
+  if (w.duration_s() > 0.0) speed_mps_ = length / w.duration_s();
+  ++legs_started_;
+}
+
+void PersonWalker::update_replay_node() {
+  const NodeId at = map_->node_at(position_.x_m, position_.y_m);
+  if (at.valid()) {
+    node_ = at;
+    return;
+  }
+  if (node_.valid()) return;
+  // A start off every node's cells (a sample on a wall pixel): the nearest node.
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < map_->nodes.size(); ++i) {
+    const double d = distance_m(map_->nodes[i].position, position_);
+    if (d < best) {
+      best = d;
+      node_ = NodeId(static_cast<std::int32_t>(i));
+    }
+  }
+}
+
+void PersonWalker::replay_step() {
+  if (waiting_) {
+    replay_wait_s_ -= dt_s_;
+    if (replay_wait_s_ > 0.0) return;
+    std::vector<std::size_t> next;
+    for (std::size_t i = 0; i < replay_->walks.size(); ++i) {
+      if (distance_m(replay_->walks[i].positions.front(), position_) <= replay_->chain_radius_m) next.push_back(i);
+    }
+    if (next.empty()) {
+      finished_ = true;
+      return;
+    }
+    begin_replay_walk(next[static_cast<std::size_t>(rng_.uniform_int(0, static_cast<std::int64_t>(next.size()) - 1))]);
+  }
+  replay_t_s_ += dt_s_;
+  const RecordedWalk& w = replay_->walks[replay_walk_];
+  if (replay_t_s_ >= w.duration_s()) {
+    replay_t_s_ = w.duration_s();
+    waiting_ = true;
+    ++visits_completed_;
+    if (visits_completed_ >= visits_planned_) {
+      finished_ = true;
+    } else {
+      replay_wait_s_ = rng_.uniform(replay_->wait_min_s, std::max(replay_->wait_min_s, replay_->wait_max_s));
+    }
+  }
+  position_ = w.at(replay_t_s_);
+  update_replay_node();
+}
+
 void PersonWalker::step() {
   ++step_count_;
   if (finished_) return;
+  if (replay_) {
+    replay_step();
+    return;
+  }
   if (waiting_) {
     if (wait_remaining_steps_ > 0) {
       --wait_remaining_steps_;

@@ -22,6 +22,16 @@ TEST(HabitLearning, AddOneSmoothingRowsSumToOneWithAZeroDiagonal) {
   EXPECT_TRUE(smoothed_transitions({{0}})[0][0] == 0.0);
 }
 
+TEST(HabitLearning, LeaveOneOutAlphaSmoothsFewOrEvenWalksMoreThanManyConsistentOnes) {
+  // Many walks that always take the same next destination: little smoothing.
+  EXPECT_EQ(leave_one_out_alpha({{0, 40, 0}, {40, 0, 0}, {0, 40, 0}}), 0.25);
+  // Walks spread evenly: as much smoothing as the grid has.
+  EXPECT_EQ(leave_one_out_alpha({{0, 10, 10}, {10, 0, 10}, {10, 10, 0}}), 64.0);
+  EXPECT_EQ(leave_one_out_alpha({{0}}), 1.0);
+  const auto p = smoothed_transitions({{0, 2, 0}, {1, 0, 1}, {0, 0, 0}}, 0.5);
+  EXPECT_DOUBLE_EQ(p[0][1], 2.5 / 3.0);
+}
+
 TEST(HabitLearning, MeanLogLikelihoodSkipsUnlabelledWalks) {
   const std::vector<std::vector<double>> p{{0.0, 0.25, 0.75}, {0.5, 0.0, 0.5}, {1.0, 0.0, 0.0}};
   EXPECT_NEAR(mean_log_likelihood(p, {{0, 2}, {1, 0}, {-1, 2}}), (std::log(0.75) + std::log(0.5)) / 2.0, 1e-12);

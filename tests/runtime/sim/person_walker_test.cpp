@@ -259,3 +259,78 @@ TEST(SimPersonWalker, ScriptedRouteWalksItsLegsInOrder) {
 
 }  // namespace
 }  // namespace foresight::sim
+
+namespace foresight::sim {
+namespace {
+
+// Two recorded walks along the corridor, a -> b in 11 s and b -> a in 16.5 s.
+std::shared_ptr<const RecordedWalks> corridor_replay() {
+  auto walks = std::make_shared<RecordedWalks>();
+  walks->walks.push_back(RecordedWalk{{0.0, 11.0}, {{1.5, 1.5}, {18.0, 1.5}}});
+  walks->walks.push_back(RecordedWalk{{0.0, 8.0, 16.5}, {{18.0, 1.5}, {10.0, 1.4}, {1.5, 1.5}}});
+  walks->wait_min_s = 3.0;
+  walks->wait_max_s = 3.0;
+  walks->visits = 3;
+  return walks;
+}
+
+TEST(SimRecordedWalk, InterpolatesInTimeAndHoldsTheEnds) {
+  const RecordedWalk w{{5.0, 7.0, 9.0}, {{0.0, 0.0}, {2.0, 0.0}, {2.0, 4.0}}};
+  EXPECT_DOUBLE_EQ(w.duration_s(), 4.0);
+  EXPECT_DOUBLE_EQ(w.at(1.0).x_m, 1.0);
+  EXPECT_DOUBLE_EQ(w.at(3.0).y_m, 2.0);
+  EXPECT_DOUBLE_EQ(w.at(-1.0).x_m, 0.0);
+  EXPECT_DOUBLE_EQ(w.at(10.0).y_m, 4.0);
+}
+
+TEST(SimPersonWalker, ReplayFollowsTheRecordingThenChainsWalksThatStartWhereItStands) {
+  const CompiledMap map = corridor_map();
+  const PersonModel model = corridor_model();
+  PersonStartOptions start;
+  start.replay = corridor_replay();
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    PersonWalker w(map, model, start, Rng(seed));
+    EXPECT_EQ(w.path(), -1);
+    EXPECT_EQ(w.target_destination(), -1);
+    std::set<int> ends_visited;
+    int legs_seen = 0;
+    bool was_waiting = w.waiting();
+    for (int step = 0; step < 200 && !w.finished(); ++step) {
+      w.step();
+      EXPECT_TRUE(w.node().valid());
+      // The corridor's two walks only ever put the person on y in [1.4, 1.5].
+      EXPECT_GE(w.position().y_m, 1.4 - 1e-9);
+      EXPECT_LE(w.position().y_m, 1.5 + 1e-9);
+      if (w.waiting() && !was_waiting) {
+        ++legs_seen;
+        ends_visited.insert(w.position().x_m > 10.0 ? 1 : 0);
+        // Arrived at a walk's end: one of the corridor's two ends.
+        EXPECT_TRUE(std::abs(w.position().x_m - 18.0) < 1e-9 || std::abs(w.position().x_m - 1.5) < 1e-9);
+      }
+      was_waiting = w.waiting();
+    }
+    EXPECT_TRUE(w.finished()) << "seed " << seed;
+    EXPECT_EQ(w.visits_completed(), 3);
+    EXPECT_LE(legs_seen, 3);
+  }
+}
+
+TEST(SimPersonWalker, ReplayIsDeterministicAndRedrawsRefusedStarts) {
+  const CompiledMap map = corridor_map();
+  const PersonModel model = corridor_model();
+  PersonStartOptions start;
+  start.replay = corridor_replay();
+  start.accept = [](Point2 p) { return p.x_m > 12.0; };
+  PersonWalker a(map, model, start, Rng(9)), b(map, model, start, Rng(9));
+  EXPECT_TRUE(a.start_accepted());
+  EXPECT_GT(a.position().x_m, 12.0);
+  for (int step = 0; step < 60; ++step) {
+    a.step();
+    b.step();
+    EXPECT_EQ(a.position().x_m, b.position().x_m);
+    EXPECT_EQ(a.waiting(), b.waiting());
+  }
+}
+
+}  // namespace
+}  // namespace foresight::sim

@@ -7,6 +7,7 @@
 // `switch_to_greedy_after_s` any method hands over to greedy (Table 4). The
 // search ends when the person is detected, or at `max_time_s` (not found).
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -20,6 +21,10 @@ struct EpisodeOptions {
   double switch_to_greedy_after_s = 1e9;  // per environment, from the calibration command
   double max_time_s = 3600.0;
   SelectorOptions selector;
+  // When set, the person replays these recorded walks (sim::PersonWalker,
+  // "Replay") instead of walking the map's person model; the HMM still uses
+  // the model. Picked and shifted in time by the episode seed.
+  std::shared_ptr<const sim::RecordedWalks> replay;
 };
 
 struct EpisodeResult {

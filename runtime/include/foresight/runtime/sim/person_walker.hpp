@@ -19,12 +19,26 @@
 //   counting its leg; after the last arrival the person stays for good.
 // * The current node is map.node_at(position); on a cell without a node (a
 //   polyline grazing a wall) the last node is kept.
+//
+// Replay (start.replay set; the model's transitions and paths are not used):
+// * Start: a walk drawn uniformly and a moment u uniform in [0, duration +
+//   wait] of it, wait uniform in [replay->wait_min_s, wait_max_s]: u
+//   inside the walk starts walking there, else waiting at its end for the
+//   rest of the wait. Redrawn like any start when `accept` refuses it.
+// * Walking follows the recording's positions in time (linear between
+//   samples); at its end the person waits a drawn wait, then walks a walk
+//   drawn uniformly among those starting within replay->chain_radius_m of
+//   where they stand (from its first sample). replay->visits walks in all; with
+//   no walk to go on with, the person stays.
+// * waiting() is true while waiting; path() and target_destination() are -1.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/person_model.hpp"
+#include "foresight/runtime/sim/recorded_walks.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight::sim {
@@ -56,6 +70,8 @@ Point2 placement_position(const CompiledMap& map, const PersonModel& model, cons
 
 struct PersonStartOptions {
   // The first of these that is set decides the start:
+  // Replay of recorded walks instead of the model's legs (rules: "Replay" below).
+  std::shared_ptr<const RecordedWalks> replay;
   std::vector<std::int32_t> route;      // scripted legs: model.paths indices walked in order,
                                         // from paths[route[0]].from; visits = route.size()
   std::int32_t destination = -1;        // waiting at this destination
@@ -104,6 +120,10 @@ class PersonWalker {
 
  private:
   void place(const PersonPlacement& placement);
+  void start_replay(const PersonStartOptions& start, Rng& start_rng);
+  void replay_step();
+  void begin_replay_walk(std::size_t walk);
+  void update_replay_node();
   bool begin_next_leg();
   void begin_walk(std::int32_t path);
   void update_position();
@@ -131,6 +151,11 @@ class PersonWalker {
   int visits_completed_ = 0;
   int visits_planned_ = 0;
   std::int64_t step_count_ = 0;
+
+  std::shared_ptr<const RecordedWalks> replay_;
+  std::size_t replay_walk_ = 0;
+  double replay_t_s_ = 0.0;       // into the current walk
+  double replay_wait_s_ = 0.0;    // left of the current wait
 };
 
 }  // namespace foresight::sim

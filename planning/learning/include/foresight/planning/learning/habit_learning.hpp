@@ -24,13 +24,16 @@
 //    another is not a visit). A track's walks join its consecutive visits
 //    to different destinations.
 // 5. Transitions: counted walks with add-one smoothing,
-//    P(b | a) = (C(a, b) + 1) / (sum_b' C(a, b') + D - 1), b != a.
+//    P(b | a) = (C(a, b) + 1) / (sum_b' C(a, b') + D - 1), b != a; or
+//    (kLeaveOneOut) with the pseudo-count that predicts the counted walks
+//    best when each is left out (leave_one_out_alpha): few or changing
+//    walks pull toward uniform, many consistent ones away from it.
 // 6. Typical paths: each walk's samples are map-matched onto graph nodes,
-//    by default with HMM map matching (Newson & Krumm 2009; states = nodes
+//    with the cell -> node table (nearest node, the default) or with HMM map
+//    matching (Newson & Krumm 2009; states = nodes
 //    within `match_candidate_radius_m`, Gaussian emission `match_sigma_m`,
 //    exponential transition on |sample step - graph distance| with scale
-//    `match_beta_m`, Viterbi), or with the cell -> node table (nearest
-//    node); repeated nodes collapse, gaps between non-adjacent nodes are
+//    `match_beta_m`, Viterbi); repeated nodes collapse, gaps between non-adjacent nodes are
 //    joined by the person's shortest walk, loops are cut. Walks of one pair whose node sequences overlap by
 //    >= `same_route_overlap` (a node counts as shared when it is on the other
 //    route or one human-passable edge from it) are one route; the
@@ -51,6 +54,9 @@
 
 namespace foresight {
 
+// How transitions are smoothed (step 5).
+enum class Smoothing { kAddOne, kLeaveOneOut };
+
 // How a walk's samples become graph nodes (step 6).
 enum class MapMatching { kNearest, kViterbi };
 
@@ -62,7 +68,10 @@ struct HabitOptions {
   int min_cluster_count = 3;
   double min_cluster_share = 0.05;  // of all clustered candidates; smaller clusters are passers-by
   double visit_radius_m = 1.0;
-  MapMatching map_matching = MapMatching::kViterbi;
+  // Nearest by default: on the round-trip test (tests/tools/learn_habits_cli_test.cpp)
+  // both recover every typical path and nearest lies closer to them (docs/habits.md).
+  MapMatching map_matching = MapMatching::kNearest;
+  Smoothing smoothing = Smoothing::kAddOne;
   double match_sigma_m = 0.75;             // Viterbi emission sigma (about half a node spacing)
   double match_beta_m = 1.0;               // Viterbi transition scale
   double match_candidate_radius_m = 2.0;   // Viterbi candidate nodes around a sample
@@ -123,6 +132,7 @@ struct LearnedHabits {
   std::vector<LearnedDestination> destinations;
   std::vector<std::vector<double>> transition;  // D x D, rows sum to 1 (diagonal 0)
   std::vector<std::vector<int>> walk_counts;    // D x D
+  double smoothing_alpha = 1.0;                 // the pseudo-count used
   std::vector<LearnedPath> paths;
   std::vector<LearnedWalk> walks;
   std::optional<std::pair<double, double>> speed_mps;  // none without a walk
@@ -145,7 +155,16 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
 double mean_log_likelihood(const std::vector<std::vector<double>>& transition,
                            const std::vector<std::pair<std::int32_t, std::int32_t>>& walks);
 
-// Add-one smoothed transitions from walk counts (the rule above).
-std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vector<int>>& counts);
+// Smoothed transitions from walk counts: P(b | a) = (C(a, b) + alpha) /
+// (sum_b' C(a, b') + alpha (D - 1)); alpha = 1 is add-one (the rule above).
+std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vector<int>>& counts, double alpha = 1.0);
+
+// The pseudo-count of kLeaveOneOut: the alpha of kSmoothingGrid whose
+// leave-one-out log-likelihood of the counted walks is highest (closed form
+// for a Dirichlet-multinomial: each walk a -> b scored by
+// (C(a, b) - 1 + alpha) / (N(a) - 1 + alpha (D - 1))); ties and rows with a
+// single walk go to the larger alpha. 1 with fewer than two destinations.
+double leave_one_out_alpha(const std::vector<std::vector<int>>& counts);
+inline constexpr double kSmoothingGrid[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0};
 
 }  // namespace foresight

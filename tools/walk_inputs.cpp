@@ -1,0 +1,64 @@
+#include "walk_inputs.hpp"
+
+#include "foresight/runtime/core/input_error.hpp"
+
+namespace foresight::cli {
+
+WalkRecording read_walks_for_map(const std::vector<std::string>& files, const CompiledMap& map) {
+  WalkRecording recording = read_walk_csv(files);
+  for (const std::string& file : recording.files) {
+    std::size_t total = 0, outside = 0;
+    for (const RecordedTrack& t : recording.tracks) {
+      if (t.file != file) continue;
+      for (const WalkSample& s : t.samples) {
+        ++total;
+        const int x = map.grid.world_to_cell_x(s.position.x_m), y = map.grid.world_to_cell_y(s.position.y_m);
+        if (!map.grid.in_bounds(x, y) || map.grid.at(x, y) != CellState::kFree) ++outside;
+      }
+    }
+    if (total == 0) throw InputError(file, "", "no samples (expected rows of time, id, x, y)");
+    if (2 * outside > total) {
+      throw InputError(file, "x, y",
+                       std::to_string(outside) + " of " + std::to_string(total) +
+                           " samples lie outside the map's free space: is the recording in the map's frame?");
+    }
+  }
+  return recording;
+}
+
+WalkRecording tracks_starting_between(const WalkRecording& recording, double from_s, double until_s) {
+  WalkRecording out;
+  out.files = recording.files;
+  for (const RecordedTrack& t : recording.tracks) {
+    if (t.samples.empty()) continue;
+    const double start = t.samples.front().time_s;
+    if (start < from_s || start >= until_s) continue;
+    out.rows += t.samples.size();
+    out.tracks.push_back(t);
+  }
+  if (out.tracks.empty()) {
+    throw InputError(recording.files.empty() ? std::string() : recording.files.front(), "time",
+                     "no track starts between " + std::to_string(from_s) + " s and " + std::to_string(until_s) + " s");
+  }
+  return out;
+}
+
+sim::RecordedWalks replayable_walks(const WalkRecording& recording) {
+  sim::RecordedWalks out;
+  for (const RecordedTrack& t : recording.tracks) {
+    if (t.samples.size() < 2 || !(t.samples.back().time_s > t.samples.front().time_s)) continue;
+    sim::RecordedWalk w;
+    for (const WalkSample& s : t.samples) {
+      w.time_s.push_back(s.time_s - t.samples.front().time_s);
+      w.positions.push_back(s.position);
+    }
+    out.walks.push_back(std::move(w));
+  }
+  if (out.walks.empty()) {
+    throw InputError(recording.files.empty() ? std::string() : recording.files.front(), "",
+                     "no track with two samples or more to replay");
+  }
+  return out;
+}
+
+}  // namespace foresight::cli

@@ -1,0 +1,28 @@
+#pragma once
+// Recorded walks given on the command line (learn-habits, find-bench
+// --replay): read, checked against the map's frame, and turned into the
+// simulator's replayable walks.
+#include <string>
+#include <vector>
+
+#include "foresight/planning/learning/walk_recording.hpp"
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/sim/recorded_walks.hpp"
+
+namespace foresight::cli {
+
+// read_walk_csv(files), then InputError(file, "x, y", ...) when more than half
+// of a file's samples lie outside the map's free cells (a recording in
+// another frame is the usual mistake) or a file has no samples.
+WalkRecording read_walks_for_map(const std::vector<std::string>& files, const CompiledMap& map);
+
+// The tracks whose first sample lies in [from_s, until_s) (a split of a
+// recording by time: learn on the early tracks, replay the late ones).
+// InputError naming the first file when no track is left.
+WalkRecording tracks_starting_between(const WalkRecording& recording, double from_s, double until_s);
+
+// Every track with at least two samples and a positive duration, times
+// rebased to its first sample. InputError naming the first file when none is left.
+sim::RecordedWalks replayable_walks(const WalkRecording& recording);
+
+}  // namespace foresight::cli
