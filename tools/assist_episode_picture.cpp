@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <memory>
 #include <stdexcept>
 
 #include "foresight/runtime/core/artifact.hpp"
@@ -29,19 +27,6 @@ Rgb mode_color(SessionMode m) {
     case SessionMode::kRefinding: return hex(0xe08a2c);
   }
   return hex(0x888888);
-}
-
-struct PngReader {
-  const std::string* bytes;
-  std::size_t at = 0;
-};
-
-cairo_status_t read_png(void* closure, unsigned char* data, unsigned int length) {
-  auto* r = static_cast<PngReader*>(closure);
-  if (r->at + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
-  std::memcpy(data, r->bytes->data() + r->at, length);
-  r->at += length;
-  return CAIRO_STATUS_SUCCESS;
 }
 
 void draw_strip(cairo_t* cr, const AssistEpisodeFile& e, const assist::AssistSnapshot& shown, double width_px) {
@@ -150,20 +135,15 @@ void render_assist_episode(const CompiledMap& map, const AssistEpisodeFile& e, i
   o.subtitle = "hand-off at " + render::fixed(shown.time_s, 0) + " s to " + to_string(shown.to) + "; walk and path ±" +
                render::fixed(kWindowS, 0) + " s";
   options.belief = o;
-  const std::string map_png = render_map_bytes(map, options, render::ImageFormat::kPng);
-  PngReader reader{&map_png};
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> image(
-      cairo_image_surface_create_from_png_stream(read_png, &reader), cairo_surface_destroy);
-  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("could not decode the map picture");
-  const int w = cairo_image_surface_get_width(image.get());
-  const int h = cairo_image_surface_get_height(image.get());
+  const render::PngPicture picture(render_map_bytes(map, options, render::ImageFormat::kPng));
+  const int w = picture.width();
+  const int h = picture.height();
   const int total_h = h + static_cast<int>(kStripHeightPx);
   const std::string bytes = render::encode_image(w, total_h, format, [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     draw_strip(cr, e, shown, w);
-    cairo_set_source_surface(cr, image.get(), 0.0, kStripHeightPx);
-    cairo_paint(cr);
+    picture.paint(cr, 0.0, kStripHeightPx);
   });
   write_file_atomically(path, bytes);
 }

@@ -2,10 +2,8 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <memory>
-#include <stdexcept>
 
 #include "foresight/runtime/core/artifact.hpp"
 #include "map_render.hpp"
@@ -19,19 +17,6 @@ namespace {
 
 using render::hex;
 using render::Rgb;
-
-struct PngReader {
-  const std::string* bytes;
-  std::size_t at = 0;
-};
-
-cairo_status_t read_png(void* closure, unsigned char* data, unsigned int length) {
-  auto* r = static_cast<PngReader*>(closure);
-  if (r->at + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
-  std::memcpy(data, r->bytes->data() + r->at, length);
-  r->at += length;
-  return CAIRO_STATUS_SUCCESS;
-}
 
 Rgb destination_color(std::size_t d) {
   return render::kIslandColors[d % (sizeof(render::kIslandColors) / sizeof(render::kIslandColors[0]))];
@@ -71,17 +56,12 @@ void render_habit_plot(const CompiledMap& map, const LearnedHabits& habits, cons
   options.labels = false;
   options.title = title;
   const RenderGeometry geo = render_geometry(map, options);
-  const std::string map_png = render_map_bytes(map, options, render::ImageFormat::kPng);
-  PngReader reader{&map_png};
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> image(
-      cairo_image_surface_create_from_png_stream(read_png, &reader), cairo_surface_destroy);
-  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("could not decode the map picture");
-  const int w = cairo_image_surface_get_width(image.get());
-  const int h = cairo_image_surface_get_height(image.get());
+  const render::PngPicture picture(render_map_bytes(map, options, render::ImageFormat::kPng));
+  const int w = picture.width();
+  const int h = picture.height();
   const std::size_t dest_count = habits.destinations.size();
   const std::string bytes = render::encode_image(w, h, format, [&](cairo_t* cr) {
-    cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
-    cairo_paint(cr);
+    picture.paint(cr, 0.0, 0.0);
     const double mark = geo.mark();
     // Typical paths, one colour per origin destination.
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);

@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include <cctype>
+#include <cstring>
 #include <stdexcept>
 
 #include "render/surface.hpp"
@@ -54,6 +55,49 @@ std::string encode_image(int width, int height, ImageFormat format, const std::f
     check_cairo(cairo_surface_status(s.get()), "SVG encoding");
   }
   return bytes;
+}
+
+struct PngPicture::Surface {
+  cairo_surface_t* image = nullptr;
+};
+
+namespace {
+
+struct PngReader {
+  const std::string* bytes;
+  std::size_t at = 0;
+};
+
+cairo_status_t read_png(void* closure, unsigned char* data, unsigned int length) {
+  auto* r = static_cast<PngReader*>(closure);
+  if (r->at + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
+  std::memcpy(data, r->bytes->data() + r->at, length);
+  r->at += length;
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+PngPicture::PngPicture(const std::string& png) : surface_(new Surface) {
+  PngReader reader{&png};
+  surface_->image = cairo_image_surface_create_from_png_stream(read_png, &reader);
+  if (cairo_surface_status(surface_->image) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface_->image);
+    delete surface_;
+    throw std::runtime_error("could not decode the map picture");
+  }
+  width_ = cairo_image_surface_get_width(surface_->image);
+  height_ = cairo_image_surface_get_height(surface_->image);
+}
+
+PngPicture::~PngPicture() {
+  cairo_surface_destroy(surface_->image);
+  delete surface_;
+}
+
+void PngPicture::paint(cairo_t* cr, double x, double y) const {
+  cairo_set_source_surface(cr, surface_->image, x, y);
+  cairo_paint(cr);
 }
 
 }  // namespace foresight::render

@@ -19,4 +19,24 @@ ImageFormat image_format_for(const std::string& path);
 // Throws std::runtime_error naming the Cairo failure.
 std::string encode_image(int width, int height, ImageFormat format, const std::function<void(cairo_t*)>& draw);
 
+// A picture made of another one: PNG bytes (a map picture from
+// encode_image) decoded once, to paint under or beside more drawing.
+// Throws std::runtime_error for bytes that are not a PNG.
+class PngPicture {
+ public:
+  explicit PngPicture(const std::string& png);
+  ~PngPicture();
+  PngPicture(const PngPicture&) = delete;
+  PngPicture& operator=(const PngPicture&) = delete;
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Paints it with its top-left corner at (x, y).
+  void paint(cairo_t* cr, double x, double y) const;
+
+ private:
+  struct Surface;
+  Surface* surface_;
+  int width_ = 0, height_ = 0;
+};
+
 }  // namespace foresight::render
