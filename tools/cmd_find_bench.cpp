@@ -393,15 +393,6 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
          "seconds after which an episode ends as not found")
         ("json", "machine-readable output on stdout")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
-        ("replay", po::value<std::vector<std::string>>()->composing(),
-         "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
-         "walk and moment picked by the episode seed, instead of walking the scenario's model")
-        ("replay-from-s", po::value<std::string>(),
-         "--replay: only the tracks that start at or after this time (a recording split by time)")
-        ("replay-wait-s", po::value<std::string>()->default_value("10,60"), "--replay: wait between walks, MIN,MAX")
-        ("replay-visits", po::value<std::string>()->default_value("4"), "--replay: walks per episode")
-        ("against", po::value<std::string>(),
-         "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")
         ("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {

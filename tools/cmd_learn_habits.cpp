@@ -29,6 +29,15 @@ namespace {
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
 
+// One of two named values of an option, or a UsageError listing both.
+template <typename E>
+E choice(const std::string& option, const std::string& value, E first, const char* first_name, E second,
+         const char* second_name) {
+  if (value == first_name) return first;
+  if (value == second_name) return second;
+  throw UsageError("--" + option + ": '" + value + "' must be " + first_name + " or " + second_name);
+}
+
 json habits_json(const LearnedHabits& h, const std::string& output) {
   json j;
   j["output"] = output;
@@ -147,26 +156,10 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     if (!(options.stay_radius_m > 0.0)) throw UsageError("--stay-radius-m must be > 0");
     options.min_dwell_s = parse_seconds("min-dwell-s", vm["min-dwell-s"].as<std::string>());
     if (!(options.min_dwell_s > 0.0)) throw UsageError("--min-dwell-s must be > 0");
-    {
-      const std::string m = vm["map-matching"].as<std::string>();
-      if (m == "viterbi") {
-        options.map_matching = MapMatching::kViterbi;
-      } else if (m == "nearest") {
-        options.map_matching = MapMatching::kNearest;
-      } else {
-        throw UsageError("--map-matching: '" + m + "' must be viterbi or nearest");
-      }
-    }
-    {
-      const std::string m = vm["smoothing"].as<std::string>();
-      if (m == "add-one") {
-        options.smoothing = Smoothing::kAddOne;
-      } else if (m == "leave-one-out") {
-        options.smoothing = Smoothing::kLeaveOneOut;
-      } else {
-        throw UsageError("--smoothing: '" + m + "' must be add-one or leave-one-out");
-      }
-    }
+    options.map_matching = choice("map-matching", vm["map-matching"].as<std::string>(), MapMatching::kNearest,
+                                  "nearest", MapMatching::kViterbi, "viterbi");
+    options.smoothing = choice("smoothing", vm["smoothing"].as<std::string>(), Smoothing::kAddOne, "add-one",
+                               Smoothing::kLeaveOneOut, "leave-one-out");
     options.max_paths_per_pair = static_cast<int>(parse_integer("max-paths", vm["max-paths"].as<std::string>(), 1, 100));
     options.train_fraction = parse_fraction("train-fraction", vm["train-fraction"].as<std::string>());
     if (!(options.train_fraction > 0.0 && options.train_fraction < 1.0))
