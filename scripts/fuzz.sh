@@ -22,8 +22,9 @@
 # sanitizers) to get its report, and the whole final corpus is replayed with
 # --time: the slowest input's wall time is that replay's, one run per input.
 # The report covers every target with a summary in BUILD_DIR/fuzz-run (the
-# targets run now and the last run of the others; each row names the commit
-# and the date of its run). It goes to FUZZ_REPORT, default docs/reliability.md
+# targets run now and the last run of the others, taken from the committed
+# docs/reliability.md in a fresh build folder; each row names the commit and
+# the date of its run). It goes to FUZZ_REPORT, default docs/reliability.md
 # when every target has a run of at least 1,000,000 executions, else
 # BUILD_DIR/reliability.md.
 # Progress goes to stderr.
@@ -168,6 +169,29 @@ done
 
 # ---------------------------------------------------------------- report
 # Every target with a summary: the ones run now and the last run of the others.
+# A target never run in this build folder (a fresh clone) takes its last run
+# from the committed docs/reliability.md, which these summaries generated, as
+# long as that run had no finding (a finding's details live only in the logs).
+for t in $all_targets; do
+  [ -f "$out/$t/summary.tsv" ] && continue
+  row=$(grep -E "^\| $t \|" "$root/docs/reliability.md" 2>/dev/null || true)
+  [ -n "$row" ] || continue
+  python3 - "$out/$t" "$row" <<'PY' || log "$t: could not take its last run from docs/reliability.md"
+import os, sys
+d, row = sys.argv[1], sys.argv[2]
+c = [x.strip() for x in row.strip().strip("|").split("|")]
+name, execs, secs, cov, n_find, _distinct, inputs, slow, slow_file, commit, day = c[:11]
+if int(n_find) != 0:
+    sys.exit(1)
+ms = slow.replace(" ms", "")
+slow_us = str(int(round(float(ms) * 1000))) if ms.replace(".", "").isdigit() else "-1"
+os.makedirs(d, exist_ok=True)
+with open(os.path.join(d, "summary.tsv"), "w") as f:
+    f.write("\t".join([name, execs.replace(",", ""), secs, cov, n_find, inputs, slow_us, slow_file.strip("`"),
+                       commit, day]) + "\n")
+open(os.path.join(d, "findings.tsv"), "w").close()
+PY
+done
 reported=""
 full=1
 for t in $all_targets; do

@@ -256,9 +256,13 @@ TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
     EXPECT_LE(best, 1.0) << d.dump();
   }
   EXPECT_TRUE(std::filesystem::exists(path("thor.svg")));
-  NullProgress quiet;
-  const CompiledMap learned = compile_file(path("thor.yaml"), CompileOptions{}, quiet);
+  const CompiledMap learned = compile_file(path("thor.yaml"), CompileOptions{}, progress);
   EXPECT_EQ(learned.destinations.size(), 5u);
+  // find-bench and follow-train take the learned scenario unchanged.
+  const CliRun find = run("find-bench " + file("thor.yaml") + " --runs 3 --seed 1 --json -q");
+  EXPECT_EQ(find.exit_code, 0) << find.err;
+  const CliRun train = run("follow-train " + file("thor.yaml") + " -o " + file("thor.fsq") + " --episodes 5 -q");
+  EXPECT_EQ(train.exit_code, 0) << train.err;
 }
 
 }  // namespace
