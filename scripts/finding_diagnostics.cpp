@@ -351,6 +351,9 @@ int main(int argc, char** argv) {
     if (dd.node.valid()) is_dest[dd.node.index()] = 1;
 
   EpisodeOptions opt;
+  // The analysis is of one-step's edge reading (to the next node, then select
+  // again), its default until issue 15 found the cost of stopping at every node.
+  opt.selector.one_step_move = search::OneStepMove::kEdge;
   opt.switch_to_greedy_after_s = limit;
   opt.max_time_s = 3600.0;
 

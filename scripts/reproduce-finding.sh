@@ -7,7 +7,9 @@
 #
 # Per environment: compile the scenario; calibrate the switch-to-greedy time
 # limit (`foresight find-calibrate`, its own seed); run the paired evaluation
-# with that limit (`foresight find-bench`, 5000 runs); then draw the bars
+# with that limit (`foresight find-bench`, 5000 runs) and, beside it, the
+# readings of one-step (greedy and one-step with --one-step-move /
+# --one-step-target variants, same runs and limit); then draw the bars
 # (`foresight find-plot`), a Fig. 20-style picture (`foresight render
 # --belief`) and format everything (scripts/results_finding_to_markdown.py).
 # Every number in the section comes from the JSON files written here.
@@ -62,6 +64,7 @@ timings="$results/timings.json"
 echo '{"environments": {' > "$work/timings.json"
 bench_files=()
 calibration_files=()
+one_step_files=()
 first=1
 for env in $envs; do
   scenario="$root/data/$env/scenario.yaml"
@@ -84,6 +87,15 @@ for env in $envs; do
   # Fig. 20-style picture: the full version's first selection of episode 0.
   "$foresight" render "$fsm" -o "$images/finding_belief_$env.png" --belief --seed "$seed" --episode 0 \
     --episode-step 1 --method full --time-limit "$limit" --quiet
+  # Readings of one-step (docs/finding.md, "Readings of one-step"): the variants beside the default.
+  for reading in "edge node" "time-step neighbourhood" "time-step off-destinations"; do
+    set -- $reading
+    log "$env: one-step, move $1, target $2"
+    "$foresight" find-bench "$fsm" --name "$env" --runs "$runs" --seed "$seed" --time-limit "$limit" \
+      --threads "$threads" --methods greedy,one-step --one-step-move "$1" --one-step-target "$2" --json \
+      > "$results/$env-one-step-$1-$2.json"
+    one_step_files+=("$results/$env-one-step-$1-$2.json")
+  done
   mv "$work/$env-calibration.json" "$results/$env-calibration.json"
   mv "$work/$env-bench.json" "$results/$env-bench.json"
   bench_files+=("$results/$env-bench.json")
@@ -103,5 +115,5 @@ log "plots"
 log "writing the chapter-6 section of $output"
 python3 "$root/scripts/results_finding_to_markdown.py" --command "$invocation" --output "$output" \
   --timings "$timings" --images-relative images --calibration "${calibration_files[@]}" \
-  --bench "${bench_files[@]}"
+  --bench "${bench_files[@]}" --one-step "${one_step_files[@]}"
 log "done"

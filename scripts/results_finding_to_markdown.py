@@ -292,6 +292,35 @@ def section(args):
       "project's, written down in `docs/finding.md` (\"Episode rules\", \"Selector "
       "specification\").")
     w("")
+    # ---------------------------------------------------------------- one-step readings
+    if args.one_step:
+        readings = [load(p) for p in args.one_step]
+        w("### Readings of one-step-to-estimation")
+        w("")
+        w("6.5.1: \"infer the currently most likely location of the user and move the robot toward that location "
+          "for one time step, then update the estimation\"; 6.3 defines the most likely location as \"the node "
+          "with the highest probability\". The default reads both literally: target the most likely node (*node*) "
+          "and drive speed × dt toward it (*time-step*), then select again. The other rows are variants "
+          "(`find-bench --one-step-move`, `--one-step-target`): *edge* drives to the next graph node and stops "
+          "there (the default before issue 15); *neighbourhood* targets the node whose belief plus its visible "
+          "neighbours' is highest; *off-destinations* the most likely node that is not a destination. Same "
+          "episodes and time limits as above; relative to greedy of the same runs.")
+        w("")
+        w("| environment | move | target | one-step mean (s) | greedy mean (s) | one-step vs greedy | p (paired) |")
+        w("|---|---|---|---:|---:|---:|---:|")
+        rows = [(b, "time-step", "node") for b in benches] + \
+               [(r, r.get("one_step_move", "time-step"), r.get("one_step_target", "node")) for r in readings]
+        for e in envs:
+            for doc, move, target in rows:
+                if doc["environment"] != e:
+                    continue
+                m = doc["methods"]
+                p = next((t["p"] for t in doc["paired_t_tests"] if {t["a"], t["b"]} == {"greedy", "one-step"}), None)
+                rel = m["one-step"].get("relative_to_greedy_pct")
+                w(f"| {e} | {move} | {target} | {m['one-step']['mean_search_s']:.1f} | "
+                  f"{m['greedy']['mean_search_s']:.1f} | {'–' if rel is None else f'{rel:.1f} %'} | "
+                  f"{'–' if p is None else (f'{p:.2g}' if p >= 1e-4 else f'{p:.1e}')} |")
+        w("")
     # ---------------------------------------------------------------- pictures
     w("### Belief picture (cf. Fig. 20)")
     w("")
@@ -328,6 +357,8 @@ def main():
     ap.add_argument("--calibration", nargs="*", default=[], help="find-calibrate --json files")
     ap.add_argument("--timings", help="timings.json written by scripts/reproduce-finding.sh")
     ap.add_argument("--images-relative", default="images", help="image folder relative to the output file")
+    ap.add_argument("--one-step", nargs="*", default=[],
+                    help="find-bench --json files of one-step variants (--methods greedy,one-step)")
     args = ap.parse_args()
     try:
         text = section(args)

@@ -110,6 +110,12 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   j["time_limit_s"] = has_time_limit ? fixed_number(r.options.episode.switch_to_greedy_after_s) : json(nullptr);
   j["max_time_s"] = fixed_number(r.options.episode.max_time_s);
   j["step_s"] = fixed_number(step_seconds(env.map.parameters));
+  if (r.options.episode.selector.one_step_target != search::OneStepTarget::kNode) {
+    j["one_step_target"] = search::to_string(r.options.episode.selector.one_step_target);  // only when not the default
+  }
+  if (r.options.episode.selector.one_step_move != search::OneStepMove::kTimeStep) {
+    j["one_step_move"] = search::to_string(r.options.episode.selector.one_step_move);
+  }
   json methods = json::object();
   for (const FindMethodSummary& m : s.methods) {
     json e;
@@ -142,6 +148,22 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   }
   j["paired_t_tests"] = tests;
   return j;
+}
+
+search::OneStepTarget parse_one_step_target(const std::string& text) {
+  try {
+    return search::one_step_target_from_string(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--one-step-target: ") + e.what());
+  }
+}
+
+search::OneStepMove parse_one_step_move(const std::string& text) {
+  try {
+    return search::one_step_move_from_string(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--one-step-move: ") + e.what());
+  }
 }
 
 // "MIN,MAX" seconds, MIN <= MAX.
@@ -274,6 +296,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("json", "machine-readable output on stdout")
         ("plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("one-step-move", po::value<std::string>()->default_value("time-step"),
+         "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
+        ("one-step-target", po::value<std::string>()->default_value("node"),
+         "where one-step steers: node (the most likely node, 6.3), neighbourhood (the node whose belief plus its "
+         "neighbours' is highest) or off-destinations (the most likely node that is not a destination)")
         ("replay", po::value<std::vector<std::string>>()->composing(),
          "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
          "walk and moment picked by the episode seed, instead of walking the scenario's model")
@@ -307,6 +334,8 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       options.episode.switch_to_greedy_after_s = parse_seconds("time-limit", vm["time-limit"].as<std::string>());
     }
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
+    options.episode.selector.one_step_target = parse_one_step_target(vm["one-step-target"].as<std::string>());
+    options.episode.selector.one_step_move = parse_one_step_move(vm["one-step-move"].as<std::string>());
     std::string plot;
     if (vm.count("plot")) {
       plot = vm["plot"].as<std::string>();
@@ -393,6 +422,11 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
          "seconds after which an episode ends as not found")
         ("json", "machine-readable output on stdout")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("one-step-move", po::value<std::string>()->default_value("time-step"),
+         "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
+        ("one-step-target", po::value<std::string>()->default_value("node"),
+         "where one-step steers: node (the most likely node, 6.3), neighbourhood (the node whose belief plus its "
+         "neighbours' is highest) or off-destinations (the most likely node that is not a destination)")
         ("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -413,6 +447,8 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
                           ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
                           : default_threads();
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
+    options.episode.selector.one_step_target = parse_one_step_target(vm["one-step-target"].as<std::string>());
+    options.episode.selector.one_step_move = parse_one_step_move(vm["one-step-move"].as<std::string>());
     const bool quiet = vm.count("quiet") > 0;
     const std::string input = vm["input"].as<std::string>();
     const Environment env =

@@ -159,6 +159,7 @@ EpisodeResult run_search_episode(const CompiledMap& map, const PersonHmm& hmm, S
         for (double arc_m : way.node_arc_m) {
           if (arc_m <= driven_m + 1e-9) executor.arrive();
         }
+        executor.spend_drive_step();
         result.robot_path_m += driven_m;
         shown_heading = pose.heading_rad;
         break;

@@ -61,7 +61,7 @@ SearchPlan PlanSource::select(const CompiledMap& map, const PersonHmm& hmm, cons
 }
 
 PlanExecutor::PlanExecutor(SearchPlan plan, int rotation_steps)
-    : plan_(std::move(plan)), rotation_steps_(std::max(0, rotation_steps)) {
+    : plan_(std::move(plan)), rotation_steps_(std::max(0, rotation_steps)), drive_steps_left_(plan_.drive_steps) {
   if (plan_.route.empty()) {
     wait_left_ = 1;
     return;
@@ -86,6 +86,7 @@ void PlanExecutor::enter(std::size_t route_index) {
 PlanExecutor::Action PlanExecutor::action() const {
   if (rotation_left_ > 0) return Action::kRotate;
   if (wait_left_ > 0) return Action::kWait;
+  if (plan_.drive_steps > 0 && drive_steps_left_ <= 0) return Action::kDone;
   if (reached_ + 1 < plan_.route.size()) return Action::kDrive;
   return Action::kDone;
 }
@@ -105,6 +106,10 @@ std::size_t PlanExecutor::stop_index() const {
 void PlanExecutor::arrive() {
   assert(action() == Action::kDrive);
   enter(reached_ + 1);
+}
+
+void PlanExecutor::spend_drive_step() {
+  if (plan_.drive_steps > 0 && drive_steps_left_ > 0) --drive_steps_left_;
 }
 
 void PlanExecutor::spend_step() {
@@ -165,6 +170,11 @@ RoutePath route_path(const CompiledMap& map, const SearchPlan& plan, std::size_t
     const std::vector<double> cumulative = cumulative_lengths(piece);
     // On the first edge the robot is somewhere along the path already.
     const double from_m = i == reached ? nearest_arc_length(piece, cumulative, robot) : 0.0;
+    if (i == reached && from_m <= 0.0 && distance_m(robot, piece.front()) > 1e-6) {
+      // Not on the first edge yet (re-selected between nodes): reach its start first.
+      arc += distance_m(robot, piece.front());
+      out.points.push_back(piece.front());
+    }
     Point2 previous = out.points.back();
     for (std::size_t k = 1; k < piece.size(); ++k) {
       if (cumulative[k] <= from_m) continue;

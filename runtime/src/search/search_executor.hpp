@@ -99,6 +99,8 @@ class PlanExecutor {
   void arrive();
   // One step spent rotating (kRotate) or waiting (kWait); nothing otherwise.
   void spend_step();
+  // One step spent driving: a plan with drive_steps > 0 is done after that many.
+  void spend_drive_step();
 
  private:
   void enter(std::size_t route_index);
@@ -108,6 +110,7 @@ class PlanExecutor {
   std::size_t reached_ = 0;
   int rotation_left_ = 0;
   int wait_left_ = 0;
+  int drive_steps_left_ = 0;  // plan_.drive_steps counting down; unused when that is 0
 };
 
 // Moves `pose` up to `distance_m` along `waypoints` (driven in order, the

@@ -311,17 +311,37 @@ class GreedySelector final : public SearchSelector {
 
 class OneStepSelector final : public SearchSelector {
  public:
+  OneStepSelector(OneStepTarget target, OneStepMove move) : target_(target), move_(move) {}
   SelectorKind kind() const override { return SelectorKind::kOneStep; }
 
   SearchPlan select(const SearchContext& ctx) override {
     check_context(ctx);
     const CompiledMap& map = ctx.map;
+    // The value each candidate node is ranked by, per reading.
+    score_.assign(map.node_count(), 0.0);
+    is_destination_.assign(map.node_count(), 0);
+    for (const Destination& d : map.destinations) is_destination_[d.node.index()] = 1;
+    for (std::size_t k = 0; k < map.node_count(); ++k) {
+      double v = ctx.belief[static_cast<Eigen::Index>(k)];
+      if (target_ == OneStepTarget::kNeighbourhood) {
+        // Neighbours the robot sees from k (O_k): standing there and looking
+        // round clears the whole score, so the target cannot hold the robot.
+        const std::vector<NodeId>& seen = map.visible_nodes[k];
+        for (const Neighbor& nb : map.adjacency[k]) {
+          if (map.edges[nb.edge.index()].human_passable && std::binary_search(seen.begin(), seen.end(), nb.node)) {
+            v += ctx.belief[static_cast<Eigen::Index>(nb.node.index())];
+          }
+        }
+      }
+      score_[k] = v;
+    }
+    auto eligible = [&](NodeId a) { return target_ != OneStepTarget::kOffDestinations || !is_destination_[a.index()]; };
     // Most likely node overall, and most likely robot-reachable node.
     NodeId best, best_reachable;
     auto beats = [&](NodeId a, NodeId b) {
       if (!b.valid()) return true;
-      const double pa = ctx.belief[static_cast<Eigen::Index>(a.index())];
-      const double pb = ctx.belief[static_cast<Eigen::Index>(b.index())];
+      const double pa = score_[a.index()];
+      const double pb = score_[b.index()];
       if (pa != pb) return pa > pb;
       const float da = map.robot_distance(ctx.robot_node, a), db = map.robot_distance(ctx.robot_node, b);
       if (da != db) return da < db;
@@ -329,23 +349,71 @@ class OneStepSelector final : public SearchSelector {
     };
     for (std::size_t k = 0; k < map.node_count(); ++k) {
       const NodeId id(static_cast<std::int32_t>(k));
+      if (!eligible(id)) continue;
       if (beats(id, best)) best = id;
       if (std::isfinite(map.robot_distance(ctx.robot_node, id)) && beats(id, best_reachable)) best_reachable = id;
     }
-    const NodeId target = std::isfinite(map.robot_distance(ctx.robot_node, best)) ? best : best_reachable;
+    if (!best.valid()) best = ctx.robot_node;  // every node a destination: stay
+    const NodeId target = std::isfinite(map.robot_distance(ctx.robot_node, best)) || !best_reachable.valid()
+                              ? best
+                              : best_reachable;
     std::vector<NodeId> route = robot_route(map, ctx.robot_node, target);
     SearchPlan plan;
     plan.rotate_at_goal = false;
-    if (route.size() >= 2) {
+    if (route.size() >= 2 && move_ == OneStepMove::kTimeStep) {
+      plan.route = std::move(route);
+      plan.drive_steps = 1;
+    } else if (route.size() >= 2) {
       plan.route = {route[0], route[1]};
     } else {
       plan.route = {ctx.robot_node};
+      // Standing at the target: the pooled readings look around there (their
+      // target can be the robot's own node while belief remains behind it,
+      // which a cone does not see). The node reading keeps 6.3's rule as written.
+      plan.rotate_at_goal = target_ != OneStepTarget::kNode;
     }
     return plan;
   }
+
+ private:
+  OneStepTarget target_;
+  OneStepMove move_;
+  std::vector<double> score_;         // per node, this selection
+  std::vector<char> is_destination_;  // per node
 };
 
 }  // namespace
+
+const char* to_string(OneStepTarget target) {
+  switch (target) {
+    case OneStepTarget::kNode: return "node";
+    case OneStepTarget::kNeighbourhood: return "neighbourhood";
+    case OneStepTarget::kOffDestinations: return "off-destinations";
+  }
+  return "?";
+}
+
+OneStepTarget one_step_target_from_string(const std::string& name) {
+  for (OneStepTarget t : {OneStepTarget::kNode, OneStepTarget::kNeighbourhood, OneStepTarget::kOffDestinations}) {
+    if (name == to_string(t)) return t;
+  }
+  throw std::invalid_argument("unknown one-step target '" + name + "' (expected node, neighbourhood or off-destinations)");
+}
+
+const char* to_string(OneStepMove move) {
+  switch (move) {
+    case OneStepMove::kTimeStep: return "time-step";
+    case OneStepMove::kEdge: return "edge";
+  }
+  return "?";
+}
+
+OneStepMove one_step_move_from_string(const std::string& name) {
+  for (OneStepMove m : {OneStepMove::kTimeStep, OneStepMove::kEdge}) {
+    if (name == to_string(m)) return m;
+  }
+  throw std::invalid_argument("unknown one-step move '" + name + "' (expected time-step or edge)");
+}
 
 const char* to_string(SelectorKind kind) {
   switch (kind) {
@@ -368,7 +436,7 @@ SelectorKind selector_from_string(std::string_view name) {
 std::unique_ptr<SearchSelector> make_selector(SelectorKind kind, const SelectorOptions& options) {
   switch (kind) {
     case SelectorKind::kGreedy: return std::make_unique<GreedySelector>();
-    case SelectorKind::kOneStep: return std::make_unique<OneStepSelector>();
+    case SelectorKind::kOneStep: return std::make_unique<OneStepSelector>(options.one_step_target, options.one_step_move);
     case SelectorKind::kLimited:
     case SelectorKind::kFull: return std::make_unique<HmmSimulationSelector>(kind, options);
   }

@@ -212,6 +212,10 @@ Decision SearchSession::step(const Observation& observation) {
   if (s.have_plan) {
     for (std::int64_t i = 0; i < steps; ++i) {
       const PlanExecutor::Action action = s.executor.action();
+      if (action == PlanExecutor::Action::kDrive && s.executor.plan().drive_steps > 0) {
+        s.executor.spend_drive_step();  // a plan for a few driving steps (one-step's time step)
+        continue;
+      }
       const bool spent = action == PlanExecutor::Action::kWait ||
                          (action == PlanExecutor::Action::kRotate && observation.rotating);
       if (!spent) break;

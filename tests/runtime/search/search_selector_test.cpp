@@ -622,31 +622,64 @@ TEST(SearchSelectorGreedy, NoReachableDestinationStays) {
 // --------------------------------------------------------------------------
 // one-step
 
-TEST(SearchSelectorOneStep, MovesOneEdgeTowardTheMostLikelyNode) {
+// The edge reading (before issue 15): one graph edge toward the most likely node.
+TEST(SearchSelectorOneStep, EdgeReadingMovesOneEdgeTowardTheMostLikelyNode) {
   const CompiledMap map = line_with_human_only_end().finish();  // 0-1-2 robot, 2-3 human-only
   const search::PersonHmm hmm = static_hmm(map);
+  SelectorOptions edge;
+  edge.one_step_move = OneStepMove::kEdge;
   {
     const search::Belief bel = belief_of(map, {{2, 0.6}, {0, 0.4}});
-    SearchPlan plan = select_once(SelectorKind::kOneStep, map, hmm, bel, 0);
+    SearchPlan plan = select_once(SelectorKind::kOneStep, map, hmm, bel, 0, edge);
     EXPECT_EQ(plan.route, ids({0, 1}));
+    EXPECT_EQ(plan.drive_steps, 0);
     EXPECT_FALSE(plan.rotate_at_goal);
     EXPECT_TRUE(plan.rotate_at.empty());
-    EXPECT_EQ(select_once(SelectorKind::kOneStep, map, hmm, bel, 2).route, ids({2}));  // already there
+    EXPECT_EQ(select_once(SelectorKind::kOneStep, map, hmm, bel, 2, edge).route, ids({2}));  // already there
   }
   {
     // Most likely node behind the human-only passage: the most likely reachable one instead.
     const search::Belief bel = belief_of(map, {{3, 0.7}, {0, 0.3}});
-    EXPECT_EQ(select_once(SelectorKind::kOneStep, map, hmm, bel, 2).route, ids({2, 1}));
+    EXPECT_EQ(select_once(SelectorKind::kOneStep, map, hmm, bel, 2, edge).route, ids({2, 1}));
   }
   {
     // Ties: the nearer node, then the smaller id.
     const search::Belief bel = belief_of(map, {{0, 0.5}, {2, 0.5}});
-    EXPECT_EQ(select_once(SelectorKind::kOneStep, map, hmm, bel, 1).route, ids({1, 0}));
+    EXPECT_EQ(select_once(SelectorKind::kOneStep, map, hmm, bel, 1, edge).route, ids({1, 0}));
     const CompiledMap longer = line(5).finish();
     const search::PersonHmm hmm5 = static_hmm(longer);
     const search::Belief bel5 = belief_of(longer, {{0, 0.5}, {3, 0.5}});
-    EXPECT_EQ(select_once(SelectorKind::kOneStep, longer, hmm5, bel5, 2).route, ids({2, 3}));
+    EXPECT_EQ(select_once(SelectorKind::kOneStep, longer, hmm5, bel5, 2, edge).route, ids({2, 3}));
   }
+}
+
+// The default, 6.5.1 read literally: the whole route toward the most likely
+// node, driven for one time step before the next selection.
+TEST(SearchSelectorOneStep, DrivesOneTimeStepAlongTheRouteToTheMostLikelyNode) {
+  const CompiledMap longer = line(5).finish();
+  const search::PersonHmm hmm = static_hmm(longer);
+  const search::Belief bel = belief_of(longer, {{4, 0.6}, {0, 0.4}});
+  const SearchPlan plan = select_once(SelectorKind::kOneStep, longer, hmm, bel, 1);
+  EXPECT_EQ(plan.route, ids({1, 2, 3, 4}));
+  EXPECT_EQ(plan.drive_steps, 1);
+  EXPECT_FALSE(plan.rotate_at_goal);
+  EXPECT_EQ(select_once(SelectorKind::kOneStep, longer, hmm, bel, 4).route, ids({4}));  // already there
+}
+
+// The variants: the target pooled with the visible neighbours, or off the destinations.
+TEST(SearchSelectorOneStep, TargetReadings) {
+  const CompiledMap longer = line(5).finish();
+  const search::PersonHmm hmm = static_hmm(longer);
+  // Node 0 is the most likely single node; nodes 2-4 hold more together around 3.
+  const search::Belief bel = belief_of(longer, {{0, 0.34}, {2, 0.22}, {3, 0.22}, {4, 0.22}});
+  EXPECT_EQ(select_once(SelectorKind::kOneStep, longer, hmm, bel, 1).route.back(), NodeId(0));
+  SelectorOptions pooled;
+  pooled.one_step_target = OneStepTarget::kNeighbourhood;
+  EXPECT_EQ(select_once(SelectorKind::kOneStep, longer, hmm, bel, 1, pooled).route.back(), NodeId(3));
+  EXPECT_EQ(one_step_target_from_string("off-destinations"), OneStepTarget::kOffDestinations);
+  EXPECT_THROW(one_step_target_from_string("mode"), std::invalid_argument);
+  EXPECT_EQ(one_step_move_from_string("edge"), OneStepMove::kEdge);
+  EXPECT_THROW(one_step_move_from_string("leap"), std::invalid_argument);
 }
 
 }  // namespace

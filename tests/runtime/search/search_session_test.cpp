@@ -140,9 +140,12 @@ TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
       d = session.step(at(pose, step * dt(), previous.rotating()));
       if (d.new_plan) {
         ++plans;
-        // A new search location only once the old one is reached (and its rotation done).
-        EXPECT_LE(distance(pose.position(), previous.goal_position), tolerance_m) << to_string(kind);
-        EXPECT_TRUE(previous.route.size() <= 1 || previous.stop + 1 == previous.route.size());
+        // A new search location only once the old one is reached (and its
+        // rotation done); one-step selects again after every driving step (6.5.1).
+        if (kind != SelectorKind::kOneStep) {
+          EXPECT_LE(distance(pose.position(), previous.goal_position), tolerance_m) << to_string(kind);
+          EXPECT_TRUE(previous.route.size() <= 1 || previous.stop + 1 == previous.route.size());
+        }
       } else {
         EXPECT_EQ(d.goal_node, previous.goal_node) << to_string(kind) << " step " << step;
       }

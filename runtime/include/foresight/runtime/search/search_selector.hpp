@@ -30,6 +30,9 @@ struct SearchPlan {
   std::vector<NodeId> rotate_at;  // intermediate route nodes with a 360° observation
   bool rotate_at_goal = true;
   double score = 0.0;             // the selector's l_k of the goal (0 for baselines)
+  // > 0: select again after this many driving steps, wherever the robot is
+  // (one-step's "for one time step"); 0: drive to the goal.
+  int drive_steps = 0;
 
   NodeId goal() const { return route.empty() ? NodeId() : route.back(); }
 };
@@ -42,8 +45,32 @@ struct SearchContext {
   double time_s = 0.0;   // since the search started
 };
 
+// Where one-step-to-estimation steers (docs/finding.md, "Readings of
+// one-step"). 6.5.1: "infer the currently most likely location of the user
+// and move the robot toward that location for one time step"; 6.3 defines the
+// most likely location as "the node with the highest probability".
+enum class OneStepTarget : std::uint8_t {
+  kNode = 0,             // the node with the highest probability (6.3; the default)
+  kNeighbourhood = 1,    // the node whose belief plus its human-graph neighbours' is highest
+  kOffDestinations = 2,  // the most likely node that is not a destination (where the person waits)
+};
+const char* to_string(OneStepTarget target);
+
+// How far one-step drives toward its target before it selects again.
+enum class OneStepMove : std::uint8_t {
+  kTimeStep = 0,  // one time step, speed x dt along the route (6.5.1: "for one time step")
+  kEdge = 1,      // to the next graph node on the route (stopping there)
+};
+const char* to_string(OneStepMove move);
+// "time-step", "edge"; throws std::invalid_argument otherwise.
+OneStepMove one_step_move_from_string(const std::string& name);
+// "node", "neighbourhood", "off-destinations"; throws std::invalid_argument otherwise.
+OneStepTarget one_step_target_from_string(const std::string& name);
+
 struct SelectorOptions {
   double rotation_gain_c = 2.0;  // Eq. 39's c (full version)
+  OneStepTarget one_step_target = OneStepTarget::kNode;
+  OneStepMove one_step_move = OneStepMove::kTimeStep;
 };
 
 class SearchSelector {
