@@ -53,6 +53,7 @@
 #include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/core/progress.hpp"
+#include "foresight/runtime/search/pomcp_planner.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
 namespace fs = std::filesystem;
@@ -321,6 +322,48 @@ void BM_FindDecision(benchmark::State& state, const Environment* env, const std:
 }
 
 // ---------------------------------------------------------------------------
+// POMCP: one decision (a planner reset from the belief, not timed, then
+// decide()) at a given simulation budget; reports simulations per second.
+
+void BM_PomcpDecision(benchmark::State& state, const Environment* env, const std::string& error, int simulations) {
+  if (env == nullptr) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const std::size_t k = env->start_nodes.size();
+  std::vector<search::Belief> beliefs;
+  for (NodeId n : env->start_nodes) beliefs.push_back(realistic_belief(*env, n));
+  search::PomcpOptions options;
+  options.simulations = simulations;
+  double decide_s = 0.0;
+  std::int64_t sims = 0;
+  std::size_t i = 0;
+  try {
+    for (auto _ : state) {
+      state.PauseTiming();
+      options.seed = static_cast<std::uint64_t>(i + 1);
+      search::PomcpPlanner planner(env->map, env->map.person, options);
+      planner.reset(beliefs[i % k]);
+      state.ResumeTiming();
+      const auto t0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(planner.decide(env->start_nodes[i % k]));
+      decide_s += seconds_since(t0);
+      sims += planner.last_simulations();
+      ++i;
+    }
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  environment_counters(state, *env);
+  state.counters["simulations"] = simulations;
+  state.counters["sims_per_s"] = decide_s > 0.0 ? static_cast<double>(sims) / decide_s : 0.0;
+  state.counters["iters"] = static_cast<double>(state.iterations());
+  state.SetLabel("PomcpPlanner::decide on find1 from the start nodes' beliefs, " + std::to_string(simulations) +
+                 " simulations, 1000 particles, horizon 40 steps");
+}
+
+// ---------------------------------------------------------------------------
 // 2. HMM predict + negative observation update.
 
 void BM_FindHmmStep(benchmark::State& state, const Environment* env, const std::string& error) {
@@ -453,6 +496,15 @@ void register_benchmarks(Environments& envs) {
           BM_FindDecision(st, e, err, kind);
         }))
         ->Unit(benchmark::kMicrosecond)
+        ->UseRealTime();
+  }
+  for (int simulations : {100, 1000, 10000}) {
+    benchmark::RegisterBenchmark(
+        ("BM_PomcpDecisionFind1/" + std::to_string(simulations)).c_str(),
+        with_env(find1, [simulations](benchmark::State& st, const Environment* e, const std::string& err) {
+          BM_PomcpDecision(st, e, err, simulations);
+        }))
+        ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
   benchmark::RegisterBenchmark("BM_FindHmmStep/find1", with_env(find1, BM_FindHmmStep))

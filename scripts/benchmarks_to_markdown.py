@@ -253,6 +253,9 @@ DESCRIPTIONS = {
     "BM_CompileFind1": "compile `data/find1/scenario.yaml` end to end",
     "BM_CompileLargestSharedMap": "compile the largest shared map end to end",
     "BM_LoadArtifactFind1": "`load_artifact` of the compiled find1 artifact",
+    "BM_PomcpDecisionFind1/100": "one POMCP decision on find1",
+    "BM_PomcpDecisionFind1/1000": "one POMCP decision on find1",
+    "BM_PomcpDecisionFind1/10000": "one POMCP decision on find1",
 }
 
 
@@ -269,6 +272,9 @@ def describe(run):
     size = run.counter("bytes")
     if size:
         text += f", {fmt_num(size / 1024.0)} KiB"
+    sims = run.counter("sims_per_s")
+    if sims:
+        text += f", {fmt_int(sims)} simulations/s"
     return text
 
 

@@ -113,6 +113,16 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   if (r.options.episode.selector.one_step_target != search::OneStepTarget::kNode) {
     j["one_step_target"] = search::to_string(r.options.episode.selector.one_step_target);  // only when not the default
   }
+  for (search::SelectorKind k : r.options.methods) {
+    if (k != search::SelectorKind::kPomcp) continue;  // only when POMCP ran
+    const search::PomcpOptions& p = r.options.episode.selector.pomcp;
+    j["pomcp"] = {{"simulations", p.time_budget_ms > 0.0 ? json(nullptr) : json(p.simulations)},
+                  {"time_budget_ms", p.time_budget_ms > 0.0 ? fixed_number(p.time_budget_ms) : json(nullptr)},
+                  {"particles", p.particles},
+                  {"horizon_steps", p.horizon_steps},
+                  {"discount", fixed_number(p.discount)},
+                  {"ucb_c", fixed_number(p.ucb_c)}};
+  }
   if (r.options.episode.selector.one_step_move != search::OneStepMove::kTimeStep) {
     j["one_step_move"] = search::to_string(r.options.episode.selector.one_step_move);
   }
@@ -296,6 +306,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("json", "machine-readable output on stdout")
         ("plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("pomcp-simulations", po::value<std::string>()->default_value("1000"),
+         "pomcp: simulations per decision (deterministic)")
+        ("pomcp-ms", po::value<std::string>(),
+         "pomcp: wall time per decision in ms instead of a simulation count (depends on the machine)")
+        ("pomcp-particles", po::value<std::string>()->default_value("1000"), "pomcp: belief particles")
         ("one-step-move", po::value<std::string>()->default_value("time-step"),
          "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
         ("one-step-target", po::value<std::string>()->default_value("node"),
@@ -336,6 +351,14 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
     options.episode.selector.one_step_target = parse_one_step_target(vm["one-step-target"].as<std::string>());
     options.episode.selector.one_step_move = parse_one_step_move(vm["one-step-move"].as<std::string>());
+    options.episode.selector.pomcp.simulations =
+        static_cast<int>(parse_integer("pomcp-simulations", vm["pomcp-simulations"].as<std::string>(), 1, 100000000));
+    options.episode.selector.pomcp.particles =
+        static_cast<int>(parse_integer("pomcp-particles", vm["pomcp-particles"].as<std::string>(), 1, 10000000));
+    if (vm.count("pomcp-ms")) {
+      options.episode.selector.pomcp.time_budget_ms = parse_non_negative("pomcp-ms", vm["pomcp-ms"].as<std::string>());
+      if (!(options.episode.selector.pomcp.time_budget_ms > 0.0)) throw UsageError("--pomcp-ms must be > 0");
+    }
     std::string plot;
     if (vm.count("plot")) {
       plot = vm["plot"].as<std::string>();
@@ -422,6 +445,11 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
          "seconds after which an episode ends as not found")
         ("json", "machine-readable output on stdout")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("pomcp-simulations", po::value<std::string>()->default_value("1000"),
+         "pomcp: simulations per decision (deterministic)")
+        ("pomcp-ms", po::value<std::string>(),
+         "pomcp: wall time per decision in ms instead of a simulation count (depends on the machine)")
+        ("pomcp-particles", po::value<std::string>()->default_value("1000"), "pomcp: belief particles")
         ("one-step-move", po::value<std::string>()->default_value("time-step"),
          "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
         ("one-step-target", po::value<std::string>()->default_value("node"),
@@ -449,6 +477,14 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
     options.episode.selector.one_step_target = parse_one_step_target(vm["one-step-target"].as<std::string>());
     options.episode.selector.one_step_move = parse_one_step_move(vm["one-step-move"].as<std::string>());
+    options.episode.selector.pomcp.simulations =
+        static_cast<int>(parse_integer("pomcp-simulations", vm["pomcp-simulations"].as<std::string>(), 1, 100000000));
+    options.episode.selector.pomcp.particles =
+        static_cast<int>(parse_integer("pomcp-particles", vm["pomcp-particles"].as<std::string>(), 1, 10000000));
+    if (vm.count("pomcp-ms")) {
+      options.episode.selector.pomcp.time_budget_ms = parse_non_negative("pomcp-ms", vm["pomcp-ms"].as<std::string>());
+      if (!(options.episode.selector.pomcp.time_budget_ms > 0.0)) throw UsageError("--pomcp-ms must be > 0");
+    }
     const bool quiet = vm.count("quiet") > 0;
     const std::string input = vm["input"].as<std::string>();
     const Environment env =

@@ -188,5 +188,25 @@ TEST_F(FindBenchCli, RenderBeliefDrawsAnEpisodeMoment) {
   expect_usage_error("render '" + fsm + "' -o '" + png + "' --belief --episode-step -1", "--episode-step");
 }
 
+// POMCP as a fifth method: the same JSON at any thread count, its settings
+// in the output, and one line + exit code 2 for a bad budget.
+TEST_F(FindBenchCli, PomcpRunsPairedWithTheOthersAndIsDeterministic) {
+  const std::string bench = "find-bench " + find1() +
+                            " --runs 4 --seed 3 --time-limit 120 --methods full,pomcp --pomcp-simulations 100 "
+                            "--pomcp-particles 100 --json -q";
+  const CliRun one = run(bench + " --threads 1");
+  const CliRun two = run(bench + " --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const json j = json::parse(one.out);
+  EXPECT_EQ(j.at("pomcp").at("simulations"), 100);
+  EXPECT_EQ(j.at("pomcp").at("particles"), 100);
+  EXPECT_GT(j.at("methods").at("pomcp").at("mean_search_s").get<double>(), 0.0);
+  EXPECT_FALSE(json::parse(run("find-bench " + find1() + " --runs 2 --json -q").out).contains("pomcp"));
+  expect_usage_error("find-bench " + find1() + " --runs 2 --methods pomcp --pomcp-simulations 0 -q",
+                     "pomcp-simulations");
+  expect_usage_error("find-bench " + find1() + " --runs 2 --methods pomcp --pomcp-ms 0 -q", "--pomcp-ms must be > 0");
+}
+
 }  // namespace
 }  // namespace foresight

@@ -382,6 +382,50 @@ class OneStepSelector final : public SearchSelector {
   std::vector<char> is_destination_;  // per node
 };
 
+// POMCP as a selector: one action per selection (an edge, or a turn where
+// the robot stands). Between selections it tells the planner what the robot
+// did and for how many steps; the person was not found meanwhile, or the
+// search would have ended.
+class PomcpSelector final : public SearchSelector {
+ public:
+  explicit PomcpSelector(const PomcpOptions& options) : options_(options) { check(options_); }
+  SelectorKind kind() const override { return SelectorKind::kPomcp; }
+
+  SearchPlan select(const SearchContext& ctx) override {
+    check_context(ctx);
+    if (!planner_ || map_ != &ctx.map) {
+      map_ = &ctx.map;
+      planner_ = std::make_unique<PomcpPlanner>(ctx.map, ctx.map.person, options_);
+      planner_->reset(ctx.belief);
+    } else {
+      const double dt = step_seconds(ctx.map.parameters);
+      const int steps = std::max(1, static_cast<int>(std::lround((ctx.time_s - last_time_s_) / dt)));
+      planner_->update(last_from_, last_action_, steps, ctx.belief);
+    }
+    const PomcpAction action = planner_->decide(ctx.robot_node);
+    last_from_ = ctx.robot_node;
+    last_action_ = action;
+    last_time_s_ = ctx.time_s;
+    SearchPlan plan;
+    if (action.observe) {
+      plan.route = {ctx.robot_node};
+      plan.rotate_at_goal = true;
+    } else {
+      plan.route = {ctx.robot_node, action.to};
+      plan.rotate_at_goal = false;
+    }
+    return plan;
+  }
+
+ private:
+  PomcpOptions options_;
+  const CompiledMap* map_ = nullptr;
+  std::unique_ptr<PomcpPlanner> planner_;
+  NodeId last_from_;
+  PomcpAction last_action_;
+  double last_time_s_ = 0.0;
+};
+
 }  // namespace
 
 const char* to_string(OneStepTarget target) {
@@ -421,22 +465,25 @@ const char* to_string(SelectorKind kind) {
     case SelectorKind::kOneStep: return "one-step";
     case SelectorKind::kLimited: return "limited";
     case SelectorKind::kFull: return "full";
+    case SelectorKind::kPomcp: return "pomcp";
   }
   return "unknown";
 }
 
 SelectorKind selector_from_string(std::string_view name) {
-  for (SelectorKind k : {SelectorKind::kGreedy, SelectorKind::kOneStep, SelectorKind::kLimited, SelectorKind::kFull}) {
+  for (SelectorKind k : {SelectorKind::kGreedy, SelectorKind::kOneStep, SelectorKind::kLimited, SelectorKind::kFull,
+                         SelectorKind::kPomcp}) {
     if (name == to_string(k)) return k;
   }
   throw std::invalid_argument("unknown search method '" + std::string(name) +
-                              "' (expected greedy, one-step, limited or full)");
+                              "' (expected greedy, one-step, limited, full or pomcp)");
 }
 
 std::unique_ptr<SearchSelector> make_selector(SelectorKind kind, const SelectorOptions& options) {
   switch (kind) {
     case SelectorKind::kGreedy: return std::make_unique<GreedySelector>();
     case SelectorKind::kOneStep: return std::make_unique<OneStepSelector>(options.one_step_target, options.one_step_move);
+    case SelectorKind::kPomcp: return std::make_unique<PomcpSelector>(options.pomcp);
     case SelectorKind::kLimited:
     case SelectorKind::kFull: return std::make_unique<HmmSimulationSelector>(kind, options);
   }

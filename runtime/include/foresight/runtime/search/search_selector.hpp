@@ -12,12 +12,14 @@
 
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
+#include "foresight/runtime/search/pomcp_planner.hpp"
 
 namespace foresight::search {
 
-enum class SelectorKind { kGreedy, kOneStep, kLimited, kFull };
+// kPomcp: the POMCP baseline (pomcp_planner.hpp), not among the four default methods.
+enum class SelectorKind { kGreedy, kOneStep, kLimited, kFull, kPomcp };
 
-const char* to_string(SelectorKind kind);  // "greedy", "one-step", "limited", "full"
+const char* to_string(SelectorKind kind);  // "greedy", "one-step", "limited", "full", "pomcp"
 // Parses those names; throws std::invalid_argument naming the bad one.
 SelectorKind selector_from_string(std::string_view name);
 
@@ -71,6 +73,7 @@ struct SelectorOptions {
   double rotation_gain_c = 2.0;  // Eq. 39's c (full version)
   OneStepTarget one_step_target = OneStepTarget::kNode;
   OneStepMove one_step_move = OneStepMove::kTimeStep;
+  PomcpOptions pomcp;
 };
 
 class SearchSelector {

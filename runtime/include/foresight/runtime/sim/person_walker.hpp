@@ -95,6 +95,9 @@ class PersonWalker {
 
   // Advances one step of dt_s().
   void step();
+  // A new stream for the walk from here on (a copy otherwise continues
+  // identically): a belief's particle simulated into its own future.
+  void reseed(Rng rng) { rng_ = rng; }
 
   Point2 position() const { return position_; }
   NodeId node() const { return node_; }

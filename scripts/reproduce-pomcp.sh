@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# POMCP against the HMM-based search (docs/finding.md, "POMCP"): regenerates
+# the "POMCP baseline" section of docs/results.md. One command:
+#
+#   scripts/reproduce-pomcp.sh
+#
+# Per environment (data/find1, find2, find3) and per POMCP budget (simulations
+# per decision): `foresight find-bench --methods greedy,one-step,limited,full,pomcp`
+# with the environment's calibrated time limit (docs/results/finding/<env>-bench.json),
+# seed SEED, paired. Larger budgets cost more per decision, so they run fewer
+# episodes (RUNS_<budget>); the other methods run on the same episodes, so
+# every comparison is paired. Then the markdown
+# (scripts/results_pomcp_to_markdown.py). Every number in the section comes
+# from the JSON files written here.
+#
+# Environment:
+#   BUILD_DIR   build directory with the foresight binary (default: <repo>/build)
+#   SEED        evaluation seed (default: 1)
+#   BUDGETS     simulations per decision (default: "100 1000 10000 100000")
+#   RUNS_100 RUNS_1000 RUNS_10000 RUNS_100000   episodes per budget (default 500, 500, 100, 20)
+#   ENVS        default: "find1 find2 find3"; BIG_ENVS: where the largest budget runs (default: find1)
+#   THREADS     worker threads (default: nproc; the results do not depend on it)
+#   RESULTS_DIR default <repo>/docs/results/pomcp; OUTPUT default <repo>/docs/results.md
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${BUILD_DIR:-$root/build}"
+seed="${SEED:-1}"
+budgets="${BUDGETS:-100 1000 10000 100000}"
+envs="${ENVS:-find1 find2 find3}"
+big_envs="${BIG_ENVS:-find1}"
+threads="${THREADS:-$(nproc)}"
+results="${RESULTS_DIR:-$root/docs/results/pomcp}"
+output="${OUTPUT:-$root/docs/results.md}"
+
+log() { echo "reproduce-pomcp: $*" >&2; }
+invocation="scripts/reproduce-pomcp.sh"
+for v in SEED BUDGETS ENVS BIG_ENVS RUNS_100 RUNS_1000 RUNS_10000 RUNS_100000; do
+  if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
+done
+
+# shellcheck source=lib.sh
+source "$root/scripts/lib.sh"
+foresight="$(foresight_binary "$build_dir" "$root" reproduce-pomcp)"
+mkdir -p "$results"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+runs_for() {
+  case "$1" in
+    100) echo "${RUNS_100:-500}" ;;
+    1000) echo "${RUNS_1000:-500}" ;;
+    10000) echo "${RUNS_10000:-100}" ;;
+    100000) echo "${RUNS_100000:-20}" ;;
+    *) echo 100 ;;
+  esac
+}
+
+files=()
+for env in $envs; do
+  fsm="$work/$env.fsm"
+  "$foresight" compile "$root/data/$env/scenario.yaml" -o "$fsm" --quiet
+  limit="$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['time_limit_s'])" \
+    "$root/docs/results/finding/$env-bench.json")"
+  largest="$(echo $budgets | tr ' ' '\n' | sort -n | tail -1)"
+  for budget in $budgets; do
+    if [ "$budget" = "$largest" ] && ! echo " $big_envs " | grep -q " $env "; then continue; fi
+    runs="$(runs_for "$budget")"
+    log "$env: pomcp $budget simulations per decision, $runs episodes (time limit $limit s)"
+    "$foresight" find-bench "$fsm" --name "$env" --runs "$runs" --seed "$seed" --time-limit "$limit" \
+      --threads "$threads" --methods greedy,one-step,limited,full,pomcp --pomcp-simulations "$budget" \
+      --json -q > "$work/out.json"
+    mv "$work/out.json" "$results/$env-pomcp-$budget.json"
+    files+=("$results/$env-pomcp-$budget.json")
+  done
+done
+python3 "$root/scripts/results_pomcp_to_markdown.py" --output "$output" --invocation "$invocation" "${files[@]}"
+log "wrote $output"
