@@ -176,6 +176,28 @@ search::OneStepMove parse_one_step_move(const std::string& text) {
   }
 }
 
+// The selectors' own options, shared by find-bench and find-calibrate.
+void add_selector_options(po::options_description& visible) {
+  visible.add_options()
+'''+opts.rstrip('
+')+''';
+}
+
+search::SelectorOptions selector_options(const po::variables_map& vm) {
+  search::SelectorOptions o;
+  o.one_step_target = parse_one_step_target(vm["one-step-target"].as<std::string>());
+  o.one_step_move = parse_one_step_move(vm["one-step-move"].as<std::string>());
+  o.pomcp.simulations =
+      static_cast<int>(parse_integer("pomcp-simulations", vm["pomcp-simulations"].as<std::string>(), 1, 100000000));
+  o.pomcp.particles =
+      static_cast<int>(parse_integer("pomcp-particles", vm["pomcp-particles"].as<std::string>(), 1, 10000000));
+  if (vm.count("pomcp-ms")) {
+    o.pomcp.time_budget_ms = parse_non_negative("pomcp-ms", vm["pomcp-ms"].as<std::string>());
+    if (!(o.pomcp.time_budget_ms > 0.0)) throw UsageError("--pomcp-ms must be > 0");
+  }
+  return o;
+}
+
 // "MIN,MAX" seconds, MIN <= MAX.
 std::pair<double, double> parse_range(const std::string& option, const std::string& text) {
   const std::size_t comma = text.find(',');
@@ -306,16 +328,6 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("json", "machine-readable output on stdout")
         ("plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
-        ("pomcp-simulations", po::value<std::string>()->default_value("1000"),
-         "pomcp: simulations per decision (deterministic)")
-        ("pomcp-ms", po::value<std::string>(),
-         "pomcp: wall time per decision in ms instead of a simulation count (depends on the machine)")
-        ("pomcp-particles", po::value<std::string>()->default_value("1000"), "pomcp: belief particles")
-        ("one-step-move", po::value<std::string>()->default_value("time-step"),
-         "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
-        ("one-step-target", po::value<std::string>()->default_value("node"),
-         "where one-step steers: node (the most likely node, 6.3), neighbourhood (the node whose belief plus its "
-         "neighbours' is highest) or off-destinations (the most likely node that is not a destination)")
         ("replay", po::value<std::vector<std::string>>()->composing(),
          "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
          "walk and moment picked by the episode seed, instead of walking the scenario's model")
@@ -326,6 +338,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("against", po::value<std::string>(),
          "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")
         ("quiet,q", "no progress on stderr");
+    add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -349,16 +362,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       options.episode.switch_to_greedy_after_s = parse_seconds("time-limit", vm["time-limit"].as<std::string>());
     }
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
-    options.episode.selector.one_step_target = parse_one_step_target(vm["one-step-target"].as<std::string>());
-    options.episode.selector.one_step_move = parse_one_step_move(vm["one-step-move"].as<std::string>());
-    options.episode.selector.pomcp.simulations =
-        static_cast<int>(parse_integer("pomcp-simulations", vm["pomcp-simulations"].as<std::string>(), 1, 100000000));
-    options.episode.selector.pomcp.particles =
-        static_cast<int>(parse_integer("pomcp-particles", vm["pomcp-particles"].as<std::string>(), 1, 10000000));
-    if (vm.count("pomcp-ms")) {
-      options.episode.selector.pomcp.time_budget_ms = parse_non_negative("pomcp-ms", vm["pomcp-ms"].as<std::string>());
-      if (!(options.episode.selector.pomcp.time_budget_ms > 0.0)) throw UsageError("--pomcp-ms must be > 0");
-    }
+    options.episode.selector = selector_options(vm);
     std::string plot;
     if (vm.count("plot")) {
       plot = vm["plot"].as<std::string>();
@@ -445,17 +449,8 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
          "seconds after which an episode ends as not found")
         ("json", "machine-readable output on stdout")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
-        ("pomcp-simulations", po::value<std::string>()->default_value("1000"),
-         "pomcp: simulations per decision (deterministic)")
-        ("pomcp-ms", po::value<std::string>(),
-         "pomcp: wall time per decision in ms instead of a simulation count (depends on the machine)")
-        ("pomcp-particles", po::value<std::string>()->default_value("1000"), "pomcp: belief particles")
-        ("one-step-move", po::value<std::string>()->default_value("time-step"),
-         "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
-        ("one-step-target", po::value<std::string>()->default_value("node"),
-         "where one-step steers: node (the most likely node, 6.3), neighbourhood (the node whose belief plus its "
-         "neighbours' is highest) or off-destinations (the most likely node that is not a destination)")
         ("quiet,q", "no progress on stderr");
+    add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -475,16 +470,7 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
                           ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
                           : default_threads();
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
-    options.episode.selector.one_step_target = parse_one_step_target(vm["one-step-target"].as<std::string>());
-    options.episode.selector.one_step_move = parse_one_step_move(vm["one-step-move"].as<std::string>());
-    options.episode.selector.pomcp.simulations =
-        static_cast<int>(parse_integer("pomcp-simulations", vm["pomcp-simulations"].as<std::string>(), 1, 100000000));
-    options.episode.selector.pomcp.particles =
-        static_cast<int>(parse_integer("pomcp-particles", vm["pomcp-particles"].as<std::string>(), 1, 10000000));
-    if (vm.count("pomcp-ms")) {
-      options.episode.selector.pomcp.time_budget_ms = parse_non_negative("pomcp-ms", vm["pomcp-ms"].as<std::string>());
-      if (!(options.episode.selector.pomcp.time_budget_ms > 0.0)) throw UsageError("--pomcp-ms must be > 0");
-    }
+    options.episode.selector = selector_options(vm);
     const bool quiet = vm.count("quiet") > 0;
     const std::string input = vm["input"].as<std::string>();
     const Environment env =
