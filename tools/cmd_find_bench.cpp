@@ -179,8 +179,16 @@ search::OneStepMove parse_one_step_move(const std::string& text) {
 // The selectors' own options, shared by find-bench and find-calibrate.
 void add_selector_options(po::options_description& visible) {
   visible.add_options()
-'''+opts.rstrip('
-')+''';
+        ("pomcp-simulations", po::value<std::string>()->default_value("1000"),
+         "pomcp: simulations per decision (deterministic)")
+        ("pomcp-ms", po::value<std::string>(),
+         "pomcp: wall time per decision in ms instead of a simulation count (depends on the machine)")
+        ("pomcp-particles", po::value<std::string>()->default_value("1000"), "pomcp: belief particles")
+        ("one-step-move", po::value<std::string>()->default_value("time-step"),
+         "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
+        ("one-step-target", po::value<std::string>()->default_value("node"),
+         "where one-step steers: node (the most likely node, 6.3), neighbourhood (the node whose belief plus its "
+         "neighbours' is highest) or off-destinations (the most likely node that is not a destination)");
 }
 
 search::SelectorOptions selector_options(const po::variables_map& vm) {
