@@ -296,7 +296,8 @@ TEST_F(ReplayCli, FindBenchReplaysTheRecordingAndComparesScenarios) {
   // The scenario against itself: every difference is zero.
   const CliRun self = run(bench + " --against " + lab("scenario.yaml"));
   ASSERT_EQ(self.exit_code, 0) << self.err;
-  for (const auto& [name, m] : json::parse(self.out)["against"]["methods"].items()) {
+  const json against = json::parse(self.out)["against"]["methods"];  // kept: items() does not own its json
+  for (const auto& [name, m] : against.items()) {
     EXPECT_EQ(m["mean_difference_s"].get<double>(), 0.0) << name;
   }
   // Split by time: only the late tracks.
