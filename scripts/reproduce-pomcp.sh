@@ -7,7 +7,9 @@
 # Per environment (data/find1, find2, find3) and per POMCP budget (simulations
 # per decision): `foresight find-bench --methods greedy,one-step,limited,full,pomcp`
 # with the environment's calibrated time limit (docs/results/finding/<env>-bench.json),
-# seed SEED, paired. Larger budgets cost more per decision, so they run fewer
+# seed SEED, paired, with each method's mean wall time per decision
+# (--time-decisions: machine dependent, so these JSONs differ run to run in
+# that field only). Larger budgets cost more per decision, so they run fewer
 # episodes (RUNS_<budget>); the other methods run on the same episodes, so
 # every comparison is paired. Then the markdown
 # (scripts/results_pomcp_to_markdown.py). Every number in the section comes
@@ -68,10 +70,14 @@ for env in $envs; do
     log "$env: pomcp $budget simulations per decision, $runs episodes (time limit $limit s)"
     "$foresight" find-bench "$fsm" --name "$env" --runs "$runs" --seed "$seed" --time-limit "$limit" \
       --threads "$threads" --methods greedy,one-step,limited,full,pomcp --pomcp-simulations "$budget" \
-      --json -q > "$work/out.json"
+      --time-decisions --json -q > "$work/out.json"
     mv "$work/out.json" "$results/$env-pomcp-$budget.json"
     files+=("$results/$env-pomcp-$budget.json")
   done
 done
+log "plot"
+mkdir -p "$root/docs/images"
+"$foresight" find-plot --compute "${files[@]}" -o "$root/docs/images/pomcp_compute.svg" --quiet \
+  --caption "POMCP points labelled by simulations per decision; the other methods from the run with the most episodes; seed $seed, calibrated time limits"
 python3 "$root/scripts/results_pomcp_to_markdown.py" --output "$output" --invocation "$invocation" "${files[@]}"
 log "wrote $output"

@@ -20,6 +20,13 @@ def pval(p):
     return "–" if p is None else (f"{p:.2g}" if p >= 1e-4 else f"{p:.1e}")
 
 
+def us(method):
+    v = method.get("mean_decision_us")
+    if v is None:
+        return "–"
+    return f"{v / 1000:.1f} ms" if v >= 1000 else f"{v:.0f} µs"
+
+
 def test(doc, a, b):
     for t in doc["paired_t_tests"]:
         if t["a"] == a and t["b"] == b:
@@ -47,8 +54,8 @@ def main():
              f"{docs[0]['seed']}, the environment's calibrated time limit); the other methods ran on the same episodes. "
              "Larger budgets ran fewer episodes (the runs column).", "",
              "| environment | simulations per decision | runs | pomcp (s) | full (s) | limited (s) | greedy (s) | "
-             "pomcp − full (s) | p | pomcp − limited (s) | p |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "pomcp − full (s) | p | pomcp − limited (s) | p | pomcp decision | full decision | limited decision |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for d in sorted(docs, key=lambda d: (d["environment"], d["pomcp"]["simulations"] or 0)):
         m = d["methods"]
         df, pf = test(d, "pomcp", "full")
@@ -56,9 +63,15 @@ def main():
         lines.append(f"| {d['environment']} | {d['pomcp']['simulations']:,} | {d['runs']} | "
                      f"{m['pomcp']['mean_search_s']:.1f} | {m['full']['mean_search_s']:.1f} | "
                      f"{m['limited']['mean_search_s']:.1f} | {m['greedy']['mean_search_s']:.1f} | "
-                     f"{df:+.1f} | {pval(pf)} | {dl:+.1f} | {pval(pl)} |")
-    lines += ["", "Decision times per budget are in [benchmarks.md](benchmarks.md) (`BM_PomcpDecisionFind1`).",
-              "", END]
+                     f"{df:+.1f} | {pval(pf)} | {dl:+.1f} | {pval(pl)} | {us(m['pomcp'])} | {us(m['full'])} | "
+                     f"{us(m['limited'])} |")
+    lines += ["", "Decision: mean wall time per selection in these runs (`find-bench --time-decisions`, 2 worker "
+              "threads on 2 cores; machine dependent). Isolated single decisions: `BM_PomcpDecisionFind1` in "
+              "[benchmarks.md](benchmarks.md).", "",
+              "![search time against wall time per decision](images/pomcp_compute.svg)", "",
+              "*Mean search time against mean wall time per decision (log), per environment: POMCP's budgets as a "
+              "curve (labelled by simulations per decision), the other methods as points from the run with the "
+              "most episodes (`foresight find-plot --compute`).*", "", END]
     replace_section(a.output, "<!-- BEGIN pomcp", END, "\n".join(lines))
 
 

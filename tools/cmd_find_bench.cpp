@@ -28,6 +28,7 @@
 
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
+#include "compute_plot.hpp"
 #include "find_plot.hpp"
 #include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
@@ -206,6 +207,53 @@ search::SelectorOptions selector_options(const po::variables_map& vm) {
   return o;
 }
 
+// find-plot --compute: per environment, POMCP at every budget and the other
+// methods from the file with the most runs. InputError naming the file and
+// field when a method lacks mean_decision_us.
+std::vector<ComputePanel> compute_panels(const std::vector<json>& docs, const std::vector<std::string>& paths) {
+  std::vector<ComputePanel> panels;
+  std::vector<long long> best_runs;
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    const json& d = docs[i];
+    try {
+      const std::string env = d.at("environment").get<std::string>();
+      auto it = std::find_if(panels.begin(), panels.end(), [&](const ComputePanel& p) { return p.environment == env; });
+      if (it == panels.end()) {
+        panels.push_back(ComputePanel{env, {}});
+        best_runs.push_back(-1);
+        it = panels.end() - 1;
+      }
+      const std::size_t k = static_cast<std::size_t>(it - panels.begin());
+      const long long runs = d.at("runs").get<long long>();
+      const bool best = runs > best_runs[k];
+      if (best) {
+        best_runs[k] = runs;
+        it->points.erase(std::remove_if(it->points.begin(), it->points.end(),
+                                        [](const ComputePoint& q) { return q.simulations == 0; }),
+                         it->points.end());
+      }
+      for (const auto& [name, m] : d.at("methods").items()) {
+        if (!m.contains("mean_decision_us")) {
+          throw InputError(paths[i], "methods." + name + ".mean_decision_us",
+                           "missing (run find-bench with --time-decisions)");
+        }
+        ComputePoint q{name, 0, m.at("mean_decision_us").get<double>(), m.at("mean_search_s").get<double>()};
+        if (name == "pomcp") {
+          const json& sims = d.at("pomcp").at("simulations");
+          q.simulations = sims.is_number_integer() ? sims.get<long long>() : 0;
+          if (q.simulations <= 0) throw InputError(paths[i], "pomcp.simulations", "needs a simulation budget");
+          it->points.push_back(q);
+        } else if (best) {
+          it->points.push_back(q);
+        }
+      }
+    } catch (const json::exception& e) {
+      throw InputError(paths[i], "", std::string("not a find-bench --time-decisions document: ") + e.what());
+    }
+  }
+  return panels;
+}
+
 // "MIN,MAX" seconds, MIN <= MAX.
 std::pair<double, double> parse_range(const std::string& option, const std::string& text) {
   const std::size_t comma = text.find(',');
@@ -336,6 +384,8 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("json", "machine-readable output on stdout")
         ("plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")
         ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
+        ("time-decisions", "add each method's mean_decision_us (wall time per selection; depends on the machine "
+                           "and the load, so the JSON is no longer the same on every run)")
         ("replay", po::value<std::vector<std::string>>()->composing(),
          "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
          "walk and moment picked by the episode seed, instead of walking the scenario's model")
@@ -408,6 +458,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const FindBenchmarkResult result = run_find_benchmark(env.map, env.hmm, options, progress);
     const FindBenchmarkSummary summary = summarize(result);
     json j = bench_json(env, result, summary, has_time_limit);
+    if (vm.count("time-decisions")) {
+      for (const FindMethodSummary& m : summary.methods) {
+        j["methods"][search::to_string(m.kind)]["mean_decision_us"] = fixed_number(m.mean_decision_us, 1);
+      }
+    }
     if (options.episode.replay) {
       j["replay"] = {{"files", replay_files},
                      {"walks", options.episode.replay->walks.size()},
@@ -542,6 +597,8 @@ int run_find_plot(const Args& args, std::ostream& out, std::ostream& err) {
         ("baseline,b", po::value<std::string>()->default_value("both"),
          "greedy (Fig. 21), one-step (Fig. 22) or both (two panels)")
         ("caption", po::value<std::string>(), "text under the chart (default: runs and seeds)")
+        ("compute", "search time against wall time per decision instead (needs find-bench --time-decisions); "
+                    "pomcp's budgets become a curve")
         ("quiet,q", "no summary on stderr");
     po::options_description all;
     all.add(visible).add_options()("inputs", po::value<std::vector<std::string>>());
@@ -574,6 +631,19 @@ int run_find_plot(const Args& args, std::ostream& out, std::ostream& err) {
       } catch (const json::exception& e) {
         throw InputError(path, "", std::string("not valid find-bench JSON: ") + e.what());
       }
+    }
+    if (vm.count("compute")) {
+      const std::vector<ComputePanel> compute = compute_panels(docs, vm["inputs"].as<std::vector<std::string>>());
+      try {
+        render_compute_plot(compute, vm.count("caption") ? vm["caption"].as<std::string>() : plot_caption(docs), output);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      } catch (const json::exception& e) {
+        throw InputError(vm["inputs"].as<std::vector<std::string>>().front(), "environment",
+                         std::string("environment, runs, seed or time_limit_s of the wrong type: ") + e.what());
+      }
+      if (!vm.count("quiet")) err << "[find-plot] wrote " << output << "\n";
+      return kExitOk;
     }
     std::vector<FindPlotPanel> panels;
     try {

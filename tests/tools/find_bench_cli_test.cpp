@@ -203,6 +203,22 @@ TEST_F(FindBenchCli, PomcpRunsPairedWithTheOthersAndIsDeterministic) {
   EXPECT_EQ(j.at("pomcp").at("particles"), 100);
   EXPECT_GT(j.at("methods").at("pomcp").at("mean_search_s").get<double>(), 0.0);
   EXPECT_FALSE(json::parse(run("find-bench " + find1() + " --runs 2 --json -q").out).contains("pomcp"));
+  EXPECT_FALSE(j.at("methods").at("full").contains("mean_decision_us"));  // only when asked: it is machine time
+  const json timed = json::parse(run(bench + " --time-decisions").out);
+  for (const char* m : {"full", "pomcp"}) EXPECT_GT(timed.at("methods").at(m).at("mean_decision_us").get<double>(), 0.0);
+  // find-plot --compute: POMCP's budgets as a curve, the others as points.
+  std::ofstream(path("b100.json")) << run(bench + " --time-decisions").out;
+  std::ofstream(path("b300.json")) << run("find-bench " + find1() +
+                                          " --runs 4 --seed 3 --time-limit 120 --methods full,pomcp "
+                                          "--pomcp-simulations 300 --pomcp-particles 100 --json -q --time-decisions")
+                                          .out;
+  const CliRun plot = run("find-plot --compute '" + path("b100.json") + "' '" + path("b300.json") + "' -o '" +
+                          path("compute.svg") + "' -q");
+  EXPECT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_TRUE(std::filesystem::exists(path("compute.svg")));
+  std::ofstream(path("untimed.json")) << one.out;
+  expect_usage_error("find-plot --compute '" + path("untimed.json") + "' -o '" + path("x.svg") + "' -q",
+                     "mean_decision_us: missing (run find-bench with --time-decisions)");
   expect_usage_error("find-bench " + find1() + " --runs 2 --methods pomcp --pomcp-simulations 0 -q",
                      "pomcp-simulations");
   expect_usage_error("find-bench " + find1() + " --runs 2 --methods pomcp --pomcp-ms 0 -q", "--pomcp-ms must be > 0");

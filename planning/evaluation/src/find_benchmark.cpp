@@ -125,12 +125,17 @@ FindBenchmarkSummary summarize(const FindBenchmarkResult& result) {
     std::size_t found = 0, switched = 0;
     std::vector<double> path_m;
     path_m.reserve(m.episodes.size());
+    double decision_s = 0.0;
+    std::int64_t decisions = 0;
     for (const search::EpisodeResult& e : m.episodes) {
+      decision_s += e.decision_s;
+      decisions += e.decisions;
       found += e.found ? 1 : 0;
       switched += e.switched_to_greedy ? 1 : 0;
       path_m.push_back(e.robot_path_m);
     }
     ms.mean_robot_path_m = mean(path_m);
+    ms.mean_decision_us = decisions > 0 ? 1e6 * decision_s / static_cast<double>(decisions) : 0.0;
     ms.found_pct = percent_of(found, m.episodes.size());
     ms.switched_to_greedy_pct = percent_of(switched, m.episodes.size());
     if (greedy) ms.relative_to_greedy = relative_mean(t, greedy_t);

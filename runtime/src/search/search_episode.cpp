@@ -7,6 +7,7 @@
 #include "foresight/runtime/core/graph_route.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -132,7 +133,11 @@ EpisodeResult run_search_episode(const CompiledMap& map, const PersonHmm& hmm, S
   for (std::int64_t step = 1; step <= max_steps; ++step) {
     if (!have_plan || executor.done()) {
       const NodeId from = detail::robot_node_at(map, pose.position(), have_plan ? executor.last_reached() : start_node);
-      executor = PlanExecutor(source.select(map, hmm, tracker.belief(), from, world.time_s()), rotate_steps);
+      const auto t0 = std::chrono::steady_clock::now();
+      SearchPlan plan = source.select(map, hmm, tracker.belief(), from, world.time_s());
+      result.decision_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++result.decisions;
+      executor = PlanExecutor(std::move(plan), rotate_steps);
       have_plan = true;
     }
     world.step();

@@ -33,6 +33,10 @@ struct EpisodeResult {
   bool switched_to_greedy = false;
   std::int64_t steps = 0;
   double robot_path_m = 0.0;
+  // The selections made and the wall time they took (steady clock): machine
+  // dependent, so reported only when asked (find-bench --time-decisions).
+  std::int64_t decisions = 0;
+  double decision_s = 0.0;
 };
 
 // What happened at every step, for pictures (render --belief) and debugging.

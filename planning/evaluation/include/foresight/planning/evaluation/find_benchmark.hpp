@@ -63,6 +63,7 @@ struct FindMethodSummary {
   search::SelectorKind kind = search::SelectorKind::kGreedy;
   SampleSummary search_s;        // mean, median, 95 % CI over all episodes
   double mean_robot_path_m = 0.0;  // metres driven per episode
+  double mean_decision_us = 0.0;   // wall time per selection over all episodes (machine dependent)
   double found_pct = 0.0;        // episodes in which the person was found
   double switched_to_greedy_pct = 0.0;  // episodes that reached the time limit (Table 4)
   std::optional<RelativeMean> relative_to_greedy;    // when greedy was run
