@@ -8,6 +8,7 @@
 
 #include "foresight/runtime/core/artifact.hpp"
 #include "render/color.hpp"
+#include "render/palette.hpp"
 #include "render/encoding.hpp"
 #include "render/text.hpp"
 
@@ -29,14 +30,6 @@ constexpr Rgb kText = hex(0x202020);
 constexpr Rgb kAxis = hex(0x606060);
 constexpr Rgb kGrid = hex(0xe0e0e0);
 
-// The colours of find-plot's bars, so a method looks the same in both charts.
-Rgb method_color(const std::string& m) {
-  if (m == "greedy") return hex(0x9e9e9e);
-  if (m == "one-step") return hex(0x1e88e5);
-  if (m == "limited") return hex(0xfb8c00);
-  if (m == "full") return hex(0x2e7d32);
-  return hex(0x7e57c2);
-}
 
 std::string time_label(double us) {
   if (us >= 1e6) return fixed(us / 1e6, 0) + " s";
@@ -81,7 +74,7 @@ void draw_panel(cairo_t* cr, const ComputePanel& p, double x0, double top, doubl
   }
   std::sort(curve.begin(), curve.end(), [](const ComputePoint& a, const ComputePoint& b) { return a.simulations < b.simulations; });
   if (curve.size() >= 2) {
-    set_color(cr, method_color("pomcp"), 0.8);
+    set_color(cr, render::search_method_color("pomcp"), 0.8);
     cairo_set_line_width(cr, 2.0);
     cairo_move_to(cr, x_of(curve.front().decision_us), y_of(curve.front().search_s));
     for (const ComputePoint& q : curve) cairo_line_to(cr, x_of(q.decision_us), y_of(q.search_s));
@@ -89,7 +82,7 @@ void draw_panel(cairo_t* cr, const ComputePanel& p, double x0, double top, doubl
   }
   for (const ComputePoint& q : p.points) {
     const double x = x_of(q.decision_us), y = y_of(q.search_s);
-    set_color(cr, method_color(q.method));
+    set_color(cr, render::search_method_color(q.method));
     cairo_arc(cr, x, y, q.simulations > 0 ? 4.5 : 6.0, 0.0, 2.0 * M_PI);
     cairo_fill(cr);
     const std::string label = q.simulations > 0 ? fixed(static_cast<double>(q.simulations), 0) : q.method;

@@ -8,6 +8,7 @@
 
 #include "foresight/runtime/core/artifact.hpp"
 #include "render/color.hpp"
+#include "render/palette.hpp"
 #include "render/geometry.hpp"
 #include "render/text.hpp"
 
@@ -29,14 +30,6 @@ constexpr Rgb kGrid = hex(0xe0e0e0);
 constexpr Rgb kBaseline = hex(0xc62828);
 constexpr Rgb kWhite = hex(0xffffff);
 
-// One colour per method, the same in every panel and in the legend.
-Rgb method_color(const std::string& method) {
-  if (method == "greedy") return hex(0x9e9e9e);
-  if (method == "one-step") return hex(0x1e88e5);
-  if (method == "limited") return hex(0xfb8c00);
-  if (method == "full") return hex(0x2e7d32);
-  return hex(0x7e57c2);
-}
 
 constexpr double kMargin = 16.0;
 constexpr double kBarW = 34.0;
@@ -166,7 +159,7 @@ void draw_panel(cairo_t* cr, const FindPlotPanel& p, const PanelLayout& L, doubl
     for (const FindPlotBar& b : g.bars) {
       const double y = y_of(std::max(0.0, b.percent));
       cairo_rectangle(cr, bx, y, kBarW, bottom - y);
-      set_color(cr, method_color(b.method), b.method == p.baseline ? 0.55 : 1.0);
+      set_color(cr, render::search_method_color(b.method), b.method == p.baseline ? 0.55 : 1.0);
       cairo_fill(cr);
       const bool whisker = std::isfinite(b.ci95_percent) && b.ci95_percent > 0.0;
       double label_y = y;
@@ -218,7 +211,7 @@ void draw_chart(cairo_t* cr, const std::vector<FindPlotPanel>& panels, const std
   double x = kMargin;
   for (const std::string& m : C.legend_methods) {
     cairo_rectangle(cr, x, C.legend_y + 2.0, 22.0, 13.0);
-    set_color(cr, method_color(m));
+    set_color(cr, render::search_method_color(m));
     cairo_fill(cr);
     draw_aligned_text(cr, m, x + 28.0, C.legend_y + 13.0, 13.0, false, kText);
     x += 28.0 + text_width(cr, m, 13.0, false) + 20.0;

@@ -29,4 +29,12 @@ Rgb scale_color(double fraction) {
   return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
 }
 
+Rgb search_method_color(const std::string& method) {
+  if (method == "greedy") return hex(0x9e9e9e);
+  if (method == "one-step") return hex(0x1e88e5);
+  if (method == "limited") return hex(0xfb8c00);
+  if (method == "full") return hex(0x2e7d32);
+  return hex(0x7e57c2);
+}
+
 }  // namespace foresight::render

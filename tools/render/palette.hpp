@@ -3,6 +3,7 @@
 // and the legend's swatches cannot drift apart.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "render/color.hpp"
@@ -66,5 +67,9 @@ Rgb kind_color(NodeKind kind);
 // A value in [0, 1] (clamped; NaN: 0) on the belief overlay's sequential
 // scale, light yellow -> orange -> dark red (ColorBrewer YlOrRd-like).
 Rgb scale_color(double fraction);
+
+// A search method's colour in the finding charts (find-plot's bars, its
+// --compute points): greedy, one-step, limited, full; anything else (pomcp) violet.
+Rgb search_method_color(const std::string& method);
 
 }  // namespace foresight::render
