@@ -22,6 +22,7 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -437,17 +438,21 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const Environment env =
         load_environment(input, vm.count("name") ? vm["name"].as<std::string>() : std::string(), err, quiet);
     std::vector<std::string> replay_files;
+    WalkRecording replay;
+    const std::optional<double> replay_from_s =
+        vm.count("replay-from-s") ? std::optional<double>(parse_seconds("replay-from-s", vm["replay-from-s"].as<std::string>()))
+                                  : std::nullopt;
     if (vm.count("against") && !vm.count("replay")) {
       throw UsageError("--against compares scenarios on one recorded person: it needs --replay");
     }
     if (vm.count("replay")) {
       replay_files = vm["replay"].as<std::vector<std::string>>();
-      WalkRecording recording = read_walks_for_map(replay_files, env.map);
-      if (vm.count("replay-from-s")) {
-        recording = tracks_starting_between(recording, parse_seconds("replay-from-s", vm["replay-from-s"].as<std::string>()),
-                                            std::numeric_limits<double>::infinity());
+      replay = read_walk_csv(replay_files);
+      check_walks_in_frame(replay, env.map);
+      if (replay_from_s) {
+        replay = tracks_starting_between(replay, *replay_from_s, std::numeric_limits<double>::infinity());
       }
-      sim::RecordedWalks walks = replayable_walks(recording);
+      sim::RecordedWalks walks = replayable_walks(replay);
       const auto [wait_min, wait_max] = parse_range("replay-wait-s", vm["replay-wait-s"].as<std::string>());
       walks.wait_min_s = wait_min;
       walks.wait_max_s = wait_max;
@@ -468,12 +473,12 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
                      {"walks", options.episode.replay->walks.size()},
                      {"wait_s", {fixed_number(options.episode.replay->wait_min_s), fixed_number(options.episode.replay->wait_max_s)}},
                      {"visits", options.episode.replay->visits},
-                     {"from_s", vm.count("replay-from-s") ? fixed_number(parse_seconds("replay-from-s", vm["replay-from-s"].as<std::string>())) : json(nullptr)}};
+                     {"from_s", replay_from_s ? fixed_number(*replay_from_s) : json(nullptr)}};
     }
     if (vm.count("against")) {
       const std::string other_input = vm["against"].as<std::string>();
       const Environment other = load_environment(other_input, std::string(), err, quiet);
-      (void)read_walks_for_map(replay_files, other.map);  // the same frame
+      check_walks_in_frame(replay, other.map);  // the same frame
       ProgressBar other_progress(err, "find-bench " + other.name, quiet);
       const FindBenchmarkResult other_result = run_find_benchmark(other.map, other.hmm, options, other_progress);
       j["against"] = against_json(other, result, other_result);

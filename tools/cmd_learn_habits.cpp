@@ -168,12 +168,12 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     const auto started = std::chrono::steady_clock::now();
 
     const std::vector<std::string> files(inputs.begin() + 1, inputs.end());
-    (void)read_walk_csv(files);  // bad rows before the compile's progress
+    WalkRecording recording = read_walk_csv(files);  // bad rows before the compile's progress
     if (!std::filesystem::exists(input)) throw InputError(input, "", "no such file");
     const bool input_is_scenario = is_scenario_path(input) && is_scenario_file(input);
     StderrProgress progress(err, "compile", quiet);
     const CompiledMap map = compile_file(input, CompileOptions{}, progress);
-    WalkRecording recording = read_walks_for_map(files, map);
+    check_walks_in_frame(recording, map);
     if (vm.count("until-s")) {
       recording = tracks_starting_between(recording, -std::numeric_limits<double>::infinity(),
                                           parse_seconds("until-s", vm["until-s"].as<std::string>()));

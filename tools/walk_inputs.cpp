@@ -4,8 +4,7 @@
 
 namespace foresight::cli {
 
-WalkRecording read_walks_for_map(const std::vector<std::string>& files, const CompiledMap& map) {
-  WalkRecording recording = read_walk_csv(files);
+void check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map) {
   for (const std::string& file : recording.files) {
     std::size_t total = 0, outside = 0;
     for (const RecordedTrack& t : recording.tracks) {
@@ -23,7 +22,6 @@ WalkRecording read_walks_for_map(const std::vector<std::string>& files, const Co
                            " samples lie outside the map's free space: is the recording in the map's frame?");
     }
   }
-  return recording;
 }
 
 WalkRecording tracks_starting_between(const WalkRecording& recording, double from_s, double until_s) {

@@ -11,10 +11,10 @@
 
 namespace foresight::cli {
 
-// read_walk_csv(files), then InputError(file, "x, y", ...) when more than half
-// of a file's samples lie outside the map's free cells (a recording in
-// another frame is the usual mistake) or a file has no samples.
-WalkRecording read_walks_for_map(const std::vector<std::string>& files, const CompiledMap& map);
+// InputError(file, "x, y", ...) when more than half of a file's samples lie
+// outside the map's free cells (a recording in another frame is the usual
+// mistake), or when a file has no samples.
+void check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map);
 
 // The tracks whose first sample lies in [from_s, until_s) (a split of a
 // recording by time: learn on the early tracks, replay the late ones).
