@@ -300,7 +300,7 @@ def section(args):
         w("6.5.1: \"infer the currently most likely location of the user and move the robot toward that location "
           "for one time step, then update the estimation\"; 6.3 defines the most likely location as \"the node "
           "with the highest probability\". The default reads both literally: target the most likely node (*node*) "
-          "and drive speed × dt toward it (*time-step*), then select again. The other rows are variants "
+          "and drive speed × dt toward it (*time-step*), then select again; standing on it, turn 360°. The other rows are variants "
           "(`find-bench --one-step-move`, `--one-step-target`): *edge* drives to the next graph node and stops "
           "there (the default before issue 15); *neighbourhood* targets the node whose belief plus its visible "
           "neighbours' is highest; *off-destinations* the most likely node that is not a destination. Same "

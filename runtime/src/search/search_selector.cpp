@@ -367,10 +367,12 @@ class OneStepSelector final : public SearchSelector {
       plan.route = {route[0], route[1]};
     } else {
       plan.route = {ctx.robot_node};
-      // Standing at the target: the pooled readings look around there (their
-      // target can be the robot's own node while belief remains behind it,
-      // which a cone does not see). The node reading keeps 6.3's rule as written.
-      plan.rotate_at_goal = target_ != OneStepTarget::kNode;
+      // Standing at the target: look around there, except in the edge reading
+      // (before issue 15), which always stands on node positions. Between
+      // nodes, or with a pooled target, the target can be the robot's own
+      // node while its belief lies behind the robot, outside the cone: without
+      // a turn the robot would wait there for good (seen on intel_lab).
+      plan.rotate_at_goal = move_ != OneStepMove::kEdge || target_ != OneStepTarget::kNode;
     }
     return plan;
   }
