@@ -609,6 +609,14 @@ def main():
         out += ["## Errors", ""] + [f"- `{r.name}`: {r.error}" for r in errors] + [""]
 
     text = "\n".join(out)
+    # Sections other scripts generate into the same file (scripts/bench-building-scale.sh,
+    # scripts/reproduce-pomcp.sh) are kept as they are.
+    if args.output != "-" and os.path.exists(args.output):
+        with open(args.output, encoding="utf-8") as f:
+            old = f.read()
+        kept = [m.group(0) for m in re.finditer(r"<!-- BEGIN (\S+?):.*?<!-- END \1 -->", old, re.S)]
+        if kept:
+            text = text.rstrip("\n") + "\n\n" + "\n\n".join(kept) + "\n"
     if args.output == "-":
         sys.stdout.write(text)
     else:

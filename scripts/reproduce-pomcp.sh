@@ -12,17 +12,20 @@
 # that field only). Larger budgets cost more per decision, so they run fewer
 # episodes (RUNS_<budget>); the other methods run on the same episodes, so
 # every comparison is paired. Then the markdown
-# (scripts/results_pomcp_to_markdown.py). Every number in the section comes
-# from the JSON files written here.
+# (scripts/results_pomcp_to_markdown.py) from every <env>-pomcp-<budget>.json in
+# RESULTS_DIR, so a partial rerun (ENVS=find2 BUDGETS=100000, say) refreshes
+# its rows and keeps the others. Every number in the section comes from those
+# JSON files.
 #
 # Environment:
 #   BUILD_DIR   build directory with the foresight binary (default: <repo>/build)
 #   SEED        evaluation seed (default: 1)
 #   BUDGETS     simulations per decision (default: "100 1000 10000 100000")
 #   RUNS_100 RUNS_1000 RUNS_10000 RUNS_100000   episodes per budget (default 500, 500, 100, 20)
-#   ENVS        default: "find1 find2 find3"; BIG_ENVS: where the largest budget runs (default: find1)
+#   ENVS        default: "find1 find2 find3"; BIG_ENVS: where the largest budget runs (default: ENVS)
 #   THREADS     worker threads (default: nproc; the results do not depend on it)
-#   RESULTS_DIR default <repo>/docs/results/pomcp; OUTPUT default <repo>/docs/results.md
+#   RESULTS_DIR default <repo>/docs/results/pomcp; OUTPUT default <repo>/docs/results.md;
+#   BENCHMARKS_OUTPUT default <repo>/docs/benchmarks.md (its "POMCP budget that matches full" section)
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,14 +33,15 @@ build_dir="${BUILD_DIR:-$root/build}"
 seed="${SEED:-1}"
 budgets="${BUDGETS:-100 1000 10000 100000}"
 envs="${ENVS:-find1 find2 find3}"
-big_envs="${BIG_ENVS:-find1}"
+big_envs="${BIG_ENVS:-$envs}"
 threads="${THREADS:-$(nproc)}"
 results="${RESULTS_DIR:-$root/docs/results/pomcp}"
 output="${OUTPUT:-$root/docs/results.md}"
 
 log() { echo "reproduce-pomcp: $*" >&2; }
 invocation="scripts/reproduce-pomcp.sh"
-for v in SEED BUDGETS ENVS BIG_ENVS RUNS_100 RUNS_1000 RUNS_10000 RUNS_100000; do
+# ENVS, BUDGETS and BIG_ENVS only choose which rows this run refreshes, so they are left out.
+for v in SEED RUNS_100 RUNS_1000 RUNS_10000 RUNS_100000; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
@@ -57,7 +61,6 @@ runs_for() {
   esac
 }
 
-files=()
 for env in $envs; do
   fsm="$work/$env.fsm"
   "$foresight" compile "$root/data/$env/scenario.yaml" -o "$fsm" --quiet
@@ -72,12 +75,15 @@ for env in $envs; do
       --threads "$threads" --methods greedy,one-step,limited,full,pomcp --pomcp-simulations "$budget" \
       --time-decisions --json -q > "$work/out.json"
     mv "$work/out.json" "$results/$env-pomcp-$budget.json"
-    files+=("$results/$env-pomcp-$budget.json")
   done
 done
+# The table and the plot cover every result in the directory (this run's and earlier ones).
+files=()
+for f in "$results"/*-pomcp-*.json; do [ -e "$f" ] && files+=("$f"); done
 log "plot"
 mkdir -p "$root/docs/images"
 "$foresight" find-plot --compute "${files[@]}" -o "$root/docs/images/pomcp_compute.svg" --quiet \
   --caption "POMCP points labelled by simulations per decision; the other methods from the run with the most episodes; seed $seed, calibrated time limits"
-python3 "$root/scripts/results_pomcp_to_markdown.py" --output "$output" --invocation "$invocation" "${files[@]}"
+python3 "$root/scripts/results_pomcp_to_markdown.py" --output "$output" --invocation "$invocation" \
+  --benchmarks-output "${BENCHMARKS_OUTPUT:-$root/docs/benchmarks.md}" "${files[@]}"
 log "wrote $output"
