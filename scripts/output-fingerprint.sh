@@ -53,7 +53,7 @@ import json, pathlib, sys
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items()
-                if not any(t in k for t in ("time_ms", "seconds", "_us", "elapsed", "wall"))}
+                if not any(t in k for t in ("time_ms", "seconds", "_us", "elapsed", "wall", "memory"))}
     if isinstance(v, list):
         return [strip(x) for x in v]
     return v

@@ -43,7 +43,7 @@ boost::program_options::variables_map parse_with_input(const Args& args,
   return vm;
 }
 
-CompiledMap load_compiled(const std::string& path) { return load_artifact(path); }
+CompiledMap load_compiled(const std::string& path, const ResourceLimits& limits) { return load_artifact(path, limits); }
 
 void StderrProgress::report(std::string_view stage, double fraction) {
   if (quiet_) return;

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/progress.hpp"
+#include "foresight/runtime/core/resource_limits.hpp"
 
 namespace foresight::cli {
 
@@ -36,7 +37,7 @@ boost::program_options::variables_map parse_with_input(const Args& args,
 void check_image_path(const std::string& path, const std::string& option);
 
 // Loads a compiled map, turning loader errors into InputError-like lines.
-CompiledMap load_compiled(const std::string& path);
+CompiledMap load_compiled(const std::string& path, const ResourceLimits& limits = {});
 
 // Progress as one rewritten line on stderr (a plain line per stage when not a terminal).
 class StderrProgress final : public ProgressSink {

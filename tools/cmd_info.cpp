@@ -1,9 +1,11 @@
 // foresight info OUT [--json]
 #include <boost/program_options.hpp>
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "cli_common.hpp"
+#include "peak_memory.hpp"
 #include "foresight/runtime/core/map_summary.hpp"
 
 namespace po = boost::program_options;
@@ -35,14 +37,22 @@ nlohmann::ordered_json graph_quality_json(const CompiledMap& map) {
 int run_info(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("info", err, [&] {
     po::options_description visible("foresight info COMPILED [--json]");
-    visible.add_options()("help,h", "show this help")("json", "machine-readable output on stdout");
+    visible.add_options()("help,h", "show this help")("json", "machine-readable output on stdout")(
+        "max-memory-mib", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_load_memory_bytes >> 20),
+        "refuse (exit 2) a map whose loading would need more memory than this (estimated before decoding)");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible;
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing compiled map");
-    const CompiledMap map = load_compiled(vm["input"].as<std::string>());
+    const std::int64_t memory_mib = vm["max-memory-mib"].as<std::int64_t>();
+    if (memory_mib < 1 || memory_mib > (std::int64_t{1} << 40)) throw UsageError("--max-memory-mib must lie in [1, 2^40]");
+    ResourceLimits limits;
+    limits.max_load_memory_bytes = memory_mib << 20;
+    const auto started = std::chrono::steady_clock::now();
+    const CompiledMap map = load_compiled(vm["input"].as<std::string>(), limits);
+    const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const MapSummary s = summarize(map);
     if (vm.count("json")) {
       nlohmann::ordered_json j;
@@ -63,6 +73,9 @@ int run_info(const Args& args, std::ostream& out, std::ostream& err) {
       nlohmann::ordered_json manifest;
       for (const auto& [k, v] : map.manifest) manifest[k] = v;
       j["manifest"] = manifest;
+      j["distance_tables"] = map.has_dense_distances() ? "dense" : "on-demand";
+      // Machine dependent: how long this load took and the process's peak memory after it.
+      j["load"] = {{"seconds", load_s}, {"peak_memory_mib", static_cast<double>(peak_resident_bytes()) / (1 << 20)}};
       out << j.dump(2) << "\n";
       return kExitOk;
     }

@@ -152,7 +152,9 @@ PersonModel person_model_from_scenario(const CompiledMap& map, const Scenario& s
 
 // Refuses a graph whose distance tables would not fit the limits, before
 // they are allocated (8 N^2 bytes).
-void check_graph_size(std::size_t node_count, const Scenario& scenario, const ResourceLimits& limits) {
+void check_graph_size(std::size_t node_count, std::int64_t cells, const Scenario& scenario,
+                      const CompileOptions& options) {
+  const ResourceLimits& limits = options.limits;
   const auto n = static_cast<std::int64_t>(node_count);
   const std::string file = scenario.source_path.empty() ? scenario.map_path : scenario.source_path;
   const std::string hint = " (raise graph.node_spacing_m, compile a coarser map, or raise the limit)";
@@ -160,16 +162,35 @@ void check_graph_size(std::size_t node_count, const Scenario& scenario, const Re
     throw InputError(file, "graph", "the graph would have " + std::to_string(n) + " nodes, more than the limit of " +
                                         std::to_string(limits.max_graph_nodes) + hint);
   }
+  const bool dense = stores_dense_distances(node_count, options);
   const std::int64_t bytes = distance_table_bytes(n);
-  if (bytes > limits.max_distance_table_bytes) {
+  if (dense && bytes > limits.max_distance_table_bytes) {
     throw InputError(file, "graph",
                      "the distance tables of " + std::to_string(n) + " nodes would take " +
                          std::to_string(bytes >> 20) + " MiB, more than the limit of " +
                          std::to_string(limits.max_distance_table_bytes >> 20) + " MiB" + hint);
   }
+  const std::int64_t need = compile_memory_estimate_bytes(cells, dense ? n : 0);
+  if (need > limits.max_compile_memory_bytes) {
+    throw InputError(file, "graph",
+                     "compiling " + std::to_string(n) + " nodes" + (dense ? " with dense distance tables" : "") +
+                         " needs about " + std::to_string(need >> 20) + " MiB, more than the memory budget of " +
+                         std::to_string(limits.max_compile_memory_bytes >> 20) + " MiB" +
+                         (dense ? " (compile with --distance-tables on-demand, or raise --max-memory-mib)"
+                                : " (raise --max-memory-mib)"));
+  }
 }
 
 }  // namespace
+
+bool stores_dense_distances(std::size_t node_count, const CompileOptions& options) {
+  switch (options.distance_tables) {
+    case DistanceStorage::kDense: return true;
+    case DistanceStorage::kOnDemand: return false;
+    case DistanceStorage::kAuto: break;
+  }
+  return static_cast<std::int64_t>(node_count) <= options.dense_distance_max_nodes;
+}
 
 CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const CompileOptions& options,
                         ProgressSink& progress, CompileReport* report) {
@@ -178,6 +199,19 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   StageTimer timer(progress, report);
   const AgentParameters& params = scenario.parameters;
 
+  {
+    // The memory budget, before the grid stages allocate their per-cell fields.
+    const auto cells = static_cast<std::int64_t>(map.grid.cells.size());
+    const std::int64_t need = compile_memory_estimate_bytes(cells, 0);
+    if (need > options.limits.max_compile_memory_bytes) {
+      throw InputError(map.source_path, "image",
+                       std::to_string(map.grid.width_cells) + " x " + std::to_string(map.grid.height_cells) +
+                           " cells need about " + std::to_string(need >> 20) +
+                           " MiB to compile, more than the memory budget of " +
+                           std::to_string(options.limits.max_compile_memory_bytes >> 20) +
+                           " MiB (raise --max-memory-mib, or use a coarser map)");
+    }
+  }
   timer.start("free space");
   OccupancyGrid grid = map.grid;
   GraphQuality quality;
@@ -233,7 +267,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
 
   timer.start("graph");
   detail::BuiltGraph graph = detail::build_graph(grid, regions, clearance, skeleton, fixed, params);
-  check_graph_size(graph.nodes.size(), scenario, options.limits);
+  check_graph_size(graph.nodes.size(), static_cast<std::int64_t>(grid.cells.size()), scenario, options);
   report->skeleton_vertices = graph.skeleton_vertices;
   report->coverage_nodes = graph.coverage_nodes;
   report->robot_region_nodes = graph.robot_region_nodes;
@@ -277,10 +311,11 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
     if (visibility[k].polygon.empty()) {
       // Simplification moved the boundary past this node: fall back to grid rays.
       ++report->visibility_fallback_nodes;
-      for (std::size_t j = 0; j < out.nodes.size(); ++j) {
-        const double d = std::hypot(positions[j].x_m - positions[k].x_m, positions[j].y_m - positions[k].y_m);
-        if (j == k || (d <= params.robot.range_m && grid_line_of_sight(grid, positions[k], positions[j]))) {
-          out.visible_nodes[k].push_back(NodeId(static_cast<std::int32_t>(j)));
+      for (const std::int32_t j : visibility[k].in_range) {
+        const auto jj = static_cast<std::size_t>(j);
+        const double d = std::hypot(positions[jj].x_m - positions[k].x_m, positions[jj].y_m - positions[k].y_m);
+        if (jj == k || (d <= params.robot.range_m && grid_line_of_sight(grid, positions[k], positions[jj]))) {
+          out.visible_nodes[k].push_back(NodeId(j));
         }
       }
     } else {
@@ -291,10 +326,13 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   out.fov_nodes = fov_sets_from_visibility(out);
   timer.stop();
 
-  timer.start("distances");
-  out.robot_distance_m = all_pairs_distances(out.nodes, out.edges, Traveller::kRobot, options.threads);
-  out.human_distance_m = all_pairs_distances(out.nodes, out.edges, Traveller::kHuman, options.threads);
-  timer.stop();
+  const bool dense = stores_dense_distances(out.nodes.size(), options);
+  if (dense) {
+    timer.start("distances");
+    out.robot_distance_m = all_pairs_distances(out.nodes, out.edges, Traveller::kRobot, options.threads);
+    out.human_distance_m = all_pairs_distances(out.nodes, out.edges, Traveller::kHuman, options.threads);
+    timer.stop();
+  }
 
   timer.start("person model");
   out.person = person_model_from_scenario(out, scenario);
@@ -323,6 +361,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
       {"edge_routes_planned", std::to_string(routing_report.planned)},
       {"edges_footprint_blocked", std::to_string(routing_report.footprint_blocked)},
       {"edge_routes_time_capped", std::to_string(routing_report.time_capped)},
+      {"distance_tables", dense ? "dense" : "on-demand"},
   };
   const GraphQuality measured = measure_graph_quality(out, regions, graph.max_cell_to_node_m);
   quality = [&] {

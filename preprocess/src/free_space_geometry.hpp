@@ -43,6 +43,10 @@ std::vector<SkeletonSegment> medial_axis(const FreeSpaceGeometry& geometry, cons
 struct NodeVisibility {
   std::vector<Point2> polygon;  // empty when the point is not inside a free face
   std::vector<std::int32_t> visible;  // indices of query points inside the polygon within range
+  // The query points within range (this one included; a hair more, never
+  // less), ascending, from a k-d tree: the candidates for `visible`, and for
+  // grid rays where `polygon` is empty.
+  std::vector<std::int32_t> in_range;
 };
 
 // Visibility of each query point with CGAL's Triangular_expansion_visibility_2

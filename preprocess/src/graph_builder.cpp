@@ -294,23 +294,36 @@ struct Builder {
   }
 
   void cover(GeodesicPartition& partition) {
-    // Cells still farther than a spacing from every node; the list only
-    // shrinks as nodes are added, so each round scans what is left.
-    std::vector<std::size_t> uncovered;
+    // The farthest cell still farther than a spacing from every node (ties:
+    // the smaller cell index), by a lazy max-heap: a node added only lowers
+    // distances, so an entry whose stored distance is above its cell's
+    // current one is pushed again with the current one. The top entry whose
+    // distance is current is then the farthest cell: every other cell's
+    // current distance is at most its stored one. A scan of all uncovered
+    // cells per added node gave the same cell in time cells x nodes
+    // (docs/benchmarks.md, "Building scale").
+    using Entry = std::pair<float, std::uint32_t>;  // (distance, cell); cells fit: max_grid_cells
+    auto farther = [](const Entry& a, const Entry& b) {
+      return a.first != b.first ? a.first < b.first : a.second > b.second;
+    };
     const auto& dist = partition.distance_m();
+    std::vector<Entry> heap;
     for (std::size_t c = 0; c < dist.size(); ++c) {
-      if (regions.walkable(c) && dist[c] > spacing_m) uncovered.push_back(c);
+      if (regions.walkable(c) && dist[c] > spacing_m) heap.emplace_back(dist[c], static_cast<std::uint32_t>(c));
     }
-    while (!uncovered.empty()) {
-      std::size_t far_cell = uncovered.front();
-      std::size_t kept = 0;
-      for (std::size_t c : uncovered) {
-        if (dist[c] <= spacing_m) continue;
-        uncovered[kept++] = c;
-        if (dist[c] > dist[far_cell] || (dist[c] == dist[far_cell] && c < far_cell)) far_cell = c;
+    std::make_heap(heap.begin(), heap.end(), farther);
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), farther);
+      const Entry top = heap.back();
+      heap.pop_back();
+      const float now = dist[top.second];
+      if (!(now > spacing_m)) continue;  // covered meanwhile
+      if (now != top.first) {            // nearer a node since: back in with its distance
+        heap.emplace_back(now, top.second);
+        std::push_heap(heap.begin(), heap.end(), farther);
+        continue;
       }
-      uncovered.resize(kept);
-      if (uncovered.empty()) break;
+      const std::size_t far_cell = top.second;
       const Point2 p = coverage_position(far_cell);
       const int id = add_node(p, NodeKind::kRoom);
       ++out.coverage_nodes;

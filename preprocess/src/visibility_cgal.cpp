@@ -6,9 +6,16 @@
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Kd_tree.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Search_traits_2.h>
+#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Triangular_expansion_visibility_2.h>
+#include <CGAL/property_map.h>
 
+#include <algorithm>
+#include <boost/tuple/tuple.hpp>
 #include <set>
 #include <tuple>
 
@@ -27,11 +34,47 @@ using Visibility = CGAL::Triangular_expansion_visibility_2<Arrangement, CGAL::Ta
 using PointLocation = CGAL::Arr_landmarks_point_location<Arrangement>;
 using DirectedSegment = std::tuple<double, double, double, double>;
 
+// The query points in a k-d tree (CGAL Spatial_searching), each with its index.
+using IndexedPoint = boost::tuple<Epick::Point_2, std::int32_t>;
+using SearchTraits = CGAL::Search_traits_adapter<IndexedPoint, CGAL::Nth_of_tuple_property_map<0, IndexedPoint>,
+                                                 CGAL::Search_traits_2<Epick>>;
+using PointTree = CGAL::Kd_tree<SearchTraits>;
+using RangeQuery = CGAL::Fuzzy_sphere<SearchTraits>;
+
+// For every query point, the indices of the points within range_m (itself
+// included), ascending: a ball query in the tree, enlarged by 1e-9 relative,
+// so it is a superset of each caller's exact test (which it still applies).
+std::vector<std::vector<std::int32_t>> points_in_range(const std::vector<Point2>& points, double range_m) {
+  std::vector<IndexedPoint> indexed;
+  indexed.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    indexed.emplace_back(Epick::Point_2(points[i].x_m, points[i].y_m), static_cast<std::int32_t>(i));
+  }
+  std::vector<std::vector<std::int32_t>> out(points.size());
+  if (points.empty()) return out;
+  PointTree tree(indexed.begin(), indexed.end());
+  tree.build();
+  const double search_m = range_m * (1.0 + 1e-9) + 1e-9;
+  std::vector<IndexedPoint> found;
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    found.clear();
+    tree.search(std::back_inserter(found), RangeQuery(indexed[q], search_m, 0.0));
+    for (const IndexedPoint& f : found) out[q].push_back(boost::get<1>(f));
+    if (std::find(out[q].begin(), out[q].end(), static_cast<std::int32_t>(q)) == out[q].end()) {
+      out[q].push_back(static_cast<std::int32_t>(q));
+    }
+    std::sort(out[q].begin(), out[q].end());
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<NodeVisibility> compute_visibility(const FreeSpaceGeometry& geometry,
                                                const std::vector<Point2>& query_points, double range_m) {
   std::vector<NodeVisibility> out(query_points.size());
+  std::vector<std::vector<std::int32_t>> in_range = points_in_range(query_points, range_m);
+  for (std::size_t q = 0; q < query_points.size(); ++q) out[q].in_range = std::move(in_range[q]);
   std::vector<Traits::Segment_2> segments;
   std::set<DirectedSegment> free_on_left;  // ring segments, directed with free space on the left
   for (const auto& ring : geometry.rings) {
@@ -76,12 +119,12 @@ std::vector<NodeVisibility> compute_visibility(const FreeSpaceGeometry& geometry
       polygon.emplace_back(out[q].polygon.back().x_m, out[q].polygon.back().y_m);
     } while (++c != first);
     const Point2& from = query_points[q];
-    for (std::size_t j = 0; j < query_points.size(); ++j) {
-      const Point2& to = query_points[j];
+    for (const std::int32_t j : out[q].in_range) {
+      const Point2& to = query_points[static_cast<std::size_t>(j)];
       const double dx = to.x_m - from.x_m, dy = to.y_m - from.y_m;
-      if (j != q && dx * dx + dy * dy > range_m * range_m) continue;
+      if (static_cast<std::size_t>(j) != q && dx * dx + dy * dy > range_m * range_m) continue;
       const auto side = CGAL::bounded_side_2(polygon.begin(), polygon.end(), Epick::Point_2(to.x_m, to.y_m), Epick());
-      if (j == q || side != CGAL::ON_UNBOUNDED_SIDE) out[q].visible.push_back(static_cast<std::int32_t>(j));
+      if (static_cast<std::size_t>(j) == q || side != CGAL::ON_UNBOUNDED_SIDE) out[q].visible.push_back(j);
     }
   }
   return out;

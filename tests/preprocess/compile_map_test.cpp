@@ -206,6 +206,48 @@ TEST(CompileMap, SameInputGivesIdenticalGraphAtAnyThreadCount) {
   EXPECT_EQ(a.cell_to_node, c.cell_to_node);
 }
 
+// Dense tables on small maps, none on large ones (or when asked): the
+// on-demand rows must then give the same distances bit for bit, and the
+// tables must be symmetric bit for bit, because routes read a distance to a
+// node off that node's row (graph_route.cpp, particle_filter.cpp).
+TEST(CompileMap, OnDemandDistancesEqualTheDenseTablesBitForBit) {
+  const std::string input = std::string(FORESIGHT_SOURCE_DIR) + "/data/find1/scenario.yaml";
+  NullProgress progress;
+  CompileOptions rows;
+  rows.distance_tables = DistanceStorage::kOnDemand;
+  const CompiledMap dense = compile_file(input, CompileOptions{}, progress);
+  const CompiledMap on_demand = compile_file(input, rows, progress);
+  ASSERT_TRUE(dense.has_dense_distances());
+  EXPECT_TRUE(on_demand.robot_distance_m.empty());
+  EXPECT_TRUE(on_demand.human_distance_m.empty());
+  EXPECT_EQ(dense.visible_nodes, on_demand.visible_nodes);
+  const std::size_t n = dense.node_count();
+  std::size_t asymmetric = 0, differing = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    const NodeId na(static_cast<std::int32_t>(a));
+    const DistanceRow robot = on_demand.robot_distances_from(na), human = on_demand.human_distances_from(na);
+    for (std::size_t b = 0; b < n; ++b) {
+      const NodeId nb(static_cast<std::int32_t>(b));
+      differing += robot[nb] != dense.robot_distance(na, nb) || human[nb] != dense.human_distance(na, nb);
+      asymmetric += dense.robot_distance(na, nb) != dense.robot_distance(nb, na) ||
+                    dense.human_distance(na, nb) != dense.human_distance(nb, na);
+    }
+  }
+  EXPECT_EQ(differing, 0U);
+  EXPECT_EQ(asymmetric, 0U);
+  auto manifest = [](const CompiledMap& m) {
+    for (const auto& [key, value] : m.manifest)
+      if (key == "distance_tables") return value;
+    return std::string();
+  };
+  EXPECT_EQ(manifest(dense), "dense");
+  EXPECT_EQ(manifest(on_demand), "on-demand");
+  CompileOptions small_threshold;
+  small_threshold.dense_distance_max_nodes = static_cast<std::int64_t>(n) - 1;
+  EXPECT_FALSE(stores_dense_distances(n, small_threshold));
+  EXPECT_TRUE(stores_dense_distances(n, CompileOptions{}));
+}
+
 TEST(CompileMap, RepeatedCompilesInOneProcessAreIdentical) {
   // A real laser map has many co-circular boundary sites, where CGAL's
   // randomised insertion order could pick a different (equally valid)

@@ -168,6 +168,53 @@ TEST_F(Cli, GraphOverTheResourceLimitsIsRefused) {
   r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --quiet --max-table-mib 1");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --max-nodes 0").exit_code, 2);
+  // Without stored tables the table limit does not apply.
+  r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out +
+          "' --quiet --max-table-mib 1 --dense-max-nodes 100");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+// Memory budgets (docs/maps-and-scenarios.md, "Size limits"): estimated
+// before the big allocations, one line and exit 2 when over; --json reports
+// the peak memory measured.
+TEST_F(Cli, CompileAndLoadOverTheMemoryBudgetAreRefused) {
+  const std::string out = path("budget.fsm");
+  CliRun r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --max-memory-mib 1");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("more than the memory budget of 1 MiB"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --quiet --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(r.out);
+  EXPECT_GT(report["peak_memory_mib"].get<double>(), 0.0);
+  EXPECT_EQ(report["nodes"], 272);
+  EXPECT_EQ(report["distance_tables"], "dense");
+  EXPECT_TRUE(report["stage_seconds"].contains("visibility"));
+  r = run("info '" + out + "' --max-memory-mib 1");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("more than the memory budget of 1 MiB"), std::string::npos) << r.err;
+  EXPECT_EQ(run("info '" + out + "' --max-memory-mib 0").exit_code, 2);
+}
+
+// Maps above --dense-max-nodes (or compiled with --distance-tables on-demand)
+// store no N x N tables; the smaller file gives the same find-bench results.
+TEST_F(Cli, OnDemandDistancesGiveTheSameResultsFromASmallerFile) {
+  const std::string dense = path("dense.fsm"), rows = path("rows.fsm");
+  ASSERT_EQ(run("compile '" + data("find1/scenario.yaml") + "' -o '" + dense + "' --quiet").exit_code, 0);
+  CliRun r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + rows + "' --quiet --distance-tables on-demand");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(fs::file_size(rows), fs::file_size(dense) / 2);
+  const CliRun info = run("info '" + rows + "' --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("on-demand"), std::string::npos);
+  const std::string bench = " --name find1 --runs 6 --seed 5 --json -q";
+  const CliRun a = run("find-bench '" + dense + "'" + bench), b = run("find-bench '" + rows + "'" + bench);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + rows + "' --distance-tables sparse");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--distance-tables must be auto, dense or on-demand"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, MissingFile) { expect_bad_input(path("nope.yaml"), "nope.yaml"); }

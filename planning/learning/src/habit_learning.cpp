@@ -190,7 +190,7 @@ Point2 snap_to_free(const CompiledMap& map, Point2 p) {
   for (int dy = -reach; dy <= reach; ++dy) {
     for (int dx = -reach; dx <= reach; ++dx) {
       const int x = cx + dx, y = cy + dy;
-      if (!g.is_free(x, y) || map.cell_to_node[g.index(x, y)] < 0) continue;
+      if (!g.is_free(x, y) || map.cell_node(g.index(x, y)) < 0) continue;
       const Point2 c{g.cell_center_x_m(x), g.cell_center_y_m(y)};
       const double d = distance_m(c, p);
       if (d >= best_d || d > 2.0) continue;

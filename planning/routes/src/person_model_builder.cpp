@@ -256,7 +256,7 @@ TypicalPath map_given_path(Context& ctx, const PathInput& in, std::size_t index)
   if (!(in.weight > 0.0) || !std::isfinite(in.weight)) fail(where + " must have a weight > 0");
   if (in.points.size() < 2) fail(where + " needs at least 2 points");
   const OccupancyGrid& grid = ctx.map.grid;
-  if (!(grid.resolution_m > 0.0) || ctx.map.cell_to_node.size() != grid.cell_count()) {
+  if (!(grid.resolution_m > 0.0) || ctx.map.cell_node_count() != grid.cell_count()) {
     fail(where + " cannot be mapped: the map has no cell -> node table");
   }
 

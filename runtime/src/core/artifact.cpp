@@ -169,7 +169,7 @@ std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
     w.put<double>(m.grid.origin_y_m);
     std::vector<std::uint8_t> cells(m.grid.cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = static_cast<std::uint8_t>(m.grid.cells[i]);
-    w.put_array(cells);
+    w.put_runs(cells);
   });
   section("NODE", [&](ByteWriter& w) {
     w.put<std::uint64_t>(m.nodes.size());
@@ -217,7 +217,20 @@ std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
       w.put<std::int32_t>(d.node.value);
     }
   });
-  section("C2ND", [&](ByteWriter& w) { w.put_array(m.cell_to_node); });
+  section("C2ND", [&](ByteWriter& w) {
+    if (!m.cell_to_node.empty() || m.cell_to_node_runs.empty()) {
+      w.put_runs(m.cell_to_node);
+      return;
+    }
+    // A loaded map's runs, in put_runs' layout (they are its runs: maximal, in cell order).
+    const CellNodeRuns& runs = m.cell_to_node_runs;
+    w.put<std::uint64_t>(runs.size());
+    w.put<std::uint64_t>(runs.run_count());
+    for (std::size_t r = 0; r < runs.run_count(); ++r) {
+      w.put<std::int32_t>(runs.value(r));
+      w.put<std::uint32_t>(static_cast<std::uint32_t>(runs.length(r)));
+    }
+  });
   section("COMP", [&](ByteWriter& w) {
     w.put<std::int32_t>(m.component_count);
     w.put_array(m.node_component);
@@ -277,14 +290,14 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
     m.grid.resolution_m = r.get<double>();
     m.grid.origin_x_m = r.get<double>();
     m.grid.origin_y_m = r.get<double>();
-    const auto cells = r.get_array<std::uint8_t>();
     check(m.grid.width_cells >= 0 && m.grid.height_cells >= 0 && m.grid.resolution_m > 0, "bad grid header");
-    check(cells.size() == static_cast<std::size_t>(m.grid.width_cells) * m.grid.height_cells, "grid size mismatch");
-    m.grid.cells.resize(cells.size());
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      check(cells[i] <= 2, "bad cell state");
-      m.grid.cells[i] = static_cast<CellState>(cells[i]);
-    }
+    const auto cell_count = static_cast<std::int64_t>(m.grid.width_cells) * m.grid.height_cells;
+    check(cell_count <= ResourceLimits{}.max_grid_cells, "grid larger than the cell limit");
+    m.grid.cells.reserve(static_cast<std::size_t>(cell_count));
+    r.get_runs<std::uint8_t>(static_cast<std::size_t>(cell_count), [&](std::uint8_t state, std::uint32_t length) {
+      check(state <= 2, "bad cell state");
+      m.grid.cells.insert(m.grid.cells.end(), length, static_cast<CellState>(state));
+    });
   }
   {
     auto r = reader("NODE");
@@ -352,8 +365,9 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
   }
   {
     auto r = reader("C2ND");
-    m.cell_to_node = r.get_array<std::int32_t>();
-    check(m.cell_to_node.size() == m.grid.cells.size(), "cell table size mismatch");
+    r.get_runs<std::int32_t>(m.grid.cells.size(), [&](std::int32_t node, std::uint32_t length) {
+      m.cell_to_node_runs.append_run(node, length);
+    });
   }
   {
     auto r = reader("COMP");
@@ -381,8 +395,9 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
     m.robot_distance_m = r.get_array<float>();
     auto h = reader("HDST");
     m.human_distance_m = h.get_array<float>();
-    check(m.robot_distance_m.size() == n_nodes * n_nodes && m.human_distance_m.size() == n_nodes * n_nodes,
-          "distance table size mismatch");
+    // Both tables, or neither (then rows are computed on demand: distance_rows.hpp).
+    const bool dense = m.robot_distance_m.size() == n_nodes * n_nodes && m.human_distance_m.size() == n_nodes * n_nodes;
+    check(dense || (m.robot_distance_m.empty() && m.human_distance_m.empty()), "distance table size mismatch");
   }
   {
     auto r = reader("RING");
@@ -447,18 +462,25 @@ void save_artifact(const CompiledMap& map, const std::string& path) {
   write_file_atomically(path, detail::wrap_container(kArtifactKind, detail::join_sections(encode_sections(map))));
 }
 
-CompiledMap load_artifact(const std::string& path) {
+CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ArtifactError(ArtifactErrorCode::kCannotOpen, path + ": cannot open compiled map");
   std::error_code size_error;
   const auto size = std::filesystem::file_size(path, size_error);
-  const std::int64_t limit = ResourceLimits{}.max_artifact_bytes;
+  const std::int64_t limit = limits.max_artifact_bytes;
   if (!size_error && size > static_cast<std::uintmax_t>(limit)) {
     throw ArtifactError(ArtifactErrorCode::kTooLarge, path + ": " + std::to_string(size >> 20) +
                                                           " MiB, more than the limit of " +
                                                           std::to_string(limit >> 20) + " MiB for a compiled map");
   }
-  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string file;
+  if (!size_error) {  // one read of the known size (a character iterator costs more than the decoding)
+    file.resize(static_cast<std::size_t>(size));
+    in.read(file.data(), static_cast<std::streamsize>(size));
+    file.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    file.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   const detail::OpenedContainer c = detail::open_container(kArtifactKind, file, path);
   switch (c.status) {
     case detail::ContainerStatus::kOk: break;
@@ -469,7 +491,25 @@ CompiledMap load_artifact(const std::string& path) {
       throw ArtifactError(ArtifactErrorCode::kChecksumMismatch, c.message);
   }
   try {
-    CompiledMap map = decode_sections(detail::split_sections(c.payload, c.payload_size));
+    const auto sections = detail::split_sections(c.payload, c.payload_size);
+    // The memory budget, before the per-cell tables are decoded: the grid's
+    // header says how many cells they hold.
+    const auto grid = sections.find(section_tag("GRID"));
+    if (grid != sections.end()) {
+      ByteReader r(grid->second.first, grid->second.second);
+      const auto w = static_cast<std::int64_t>(r.get<std::int32_t>());
+      const auto h = static_cast<std::int64_t>(r.get<std::int32_t>());
+      const std::int64_t need =
+          load_memory_estimate_bytes(static_cast<std::int64_t>(file.size()), std::max<std::int64_t>(0, w * h));
+      if (need > limits.max_load_memory_bytes) {
+        throw ArtifactError(ArtifactErrorCode::kTooLarge,
+                            path + ": loading needs about " + std::to_string(need >> 20) + " MiB (" +
+                                std::to_string(w) + " x " + std::to_string(h) +
+                                " cells), more than the memory budget of " +
+                                std::to_string(limits.max_load_memory_bytes >> 20) + " MiB");
+      }
+    }
+    CompiledMap map = decode_sections(sections);
     map.format_version = c.version;
     validate(map);  // the same rules as for a map built by hand
     return map;

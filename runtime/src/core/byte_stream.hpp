@@ -28,6 +28,25 @@ class ByteWriter {
     put<std::uint64_t>(values.size());
     if (!values.empty()) bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
+  // Run-length encoded: u64 count, u64 runs, runs x (T value, u32 length). For
+  // per-cell tables, whose rows hold long runs of one value (free space, one node).
+  template <typename T>
+  void put_runs(const std::vector<T>& values) {
+    static_assert(std::is_arithmetic_v<T>);
+    put<std::uint64_t>(values.size());
+    const std::size_t count_at = bytes_.size();
+    put<std::uint64_t>(0);
+    std::uint64_t runs = 0;
+    for (std::size_t i = 0; i < values.size();) {
+      std::size_t j = i + 1;
+      while (j < values.size() && values[j] == values[i] && j - i < 0xFFFFFFFFu) ++j;
+      put<T>(values[i]);
+      put<std::uint32_t>(static_cast<std::uint32_t>(j - i));
+      ++runs;
+      i = j;
+    }
+    std::memcpy(&bytes_[count_at], &runs, sizeof(runs));
+  }
   std::string& bytes() { return bytes_; }
 
  private:
@@ -66,6 +85,24 @@ class ByteReader {
     if (n) std::memcpy(values.data(), data_ + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
     return values;
+  }
+  // The inverse of ByteWriter::put_runs, run by run: `run(value, length)`
+  // for each, `expected` values in all (the caller knows how many, so a
+  // corrupt count cannot make it allocate).
+  template <typename T, typename Run>
+  void get_runs(std::size_t expected, Run run) {
+    static_assert(std::is_arithmetic_v<T>);
+    if (get<std::uint64_t>() != expected) throw MalformedPayload("run-length table size mismatch");
+    const std::size_t runs = get_count(sizeof(T) + sizeof(std::uint32_t));
+    std::size_t seen = 0;
+    for (std::size_t r = 0; r < runs; ++r) {
+      const T value = get<T>();
+      const auto length = get<std::uint32_t>();
+      if (length == 0 || length > expected - seen) throw MalformedPayload("bad run length");
+      run(value, length);
+      seen += length;
+    }
+    if (seen != expected) throw MalformedPayload("run-length table size mismatch");
   }
   // A count that must be plausible given the bytes left (each item >= min_item_bytes).
   std::size_t get_count(std::size_t min_item_bytes) {

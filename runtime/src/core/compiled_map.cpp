@@ -16,7 +16,19 @@ NodeId CompiledMap::node_at(double x_m, double y_m) const {
   const int x = grid.world_to_cell_x(x_m);
   const int y = grid.world_to_cell_y(y_m);
   if (!grid.in_bounds(x, y)) return NodeId();
-  return NodeId(cell_to_node[grid.index(x, y)]);
+  return NodeId(cell_node(grid.index(x, y)));
+}
+
+std::size_t CompiledMap::mapped_cell_count() const {
+  std::size_t mapped = 0;
+  if (!cell_to_node.empty()) {
+    for (auto id : cell_to_node) mapped += id >= 0 ? 1 : 0;
+    return mapped;
+  }
+  for (std::size_t r = 0; r < cell_to_node_runs.run_count(); ++r) {
+    if (cell_to_node_runs.value(r) >= 0) mapped += cell_to_node_runs.length(r);
+  }
+  return mapped;
 }
 
 void CompiledMap::rebuild_adjacency() {
@@ -26,6 +38,8 @@ void CompiledMap::rebuild_adjacency() {
     adjacency[edges[e].u.index()].push_back({edges[e].v, id});
     adjacency[edges[e].v.index()].push_back({edges[e].u, id});
   }
+  robot_rows.rebuild(nodes.size(), edges, Traveller::kRobot);
+  human_rows.rebuild(nodes.size(), edges, Traveller::kHuman);
 }
 
 }  // namespace foresight

@@ -1,4 +1,4 @@
-// Route reconstruction from the robot distance table (see graph_route.hpp).
+// Route reconstruction from the distance tables (see graph_route.hpp).
 //
 // The table is float (about 7 significant digits) and was summed by the map
 // compiler, so the equality length + dist(v, to) == dist(node, to) is tested
@@ -25,15 +25,19 @@ bool valid_node(const CompiledMap& map, NodeId n) { return n.valid() && n.index(
 // Whose edges and table a walk uses.
 enum class Mover { kRobot, kHuman };
 
-float table_distance(const CompiledMap& map, Mover mover, NodeId a, NodeId b) {
-  return mover == Mover::kRobot ? map.robot_distance(a, b) : map.human_distance(a, b);
+// Distances to the route's end, read from the end's row: the graph is
+// undirected and the compiler's tables are symmetric bit for bit
+// (tests/preprocess/compile_map_test.cpp), so this is d(node, to), and a map
+// without dense tables computes one row per route, not one per node walked.
+DistanceRow distances_to(const CompiledMap& map, Mover mover, NodeId to) {
+  return mover == Mover::kRobot ? map.robot_distances_from(to) : map.human_distances_from(to);
 }
 
 bool passable(const GraphEdge& e, Mover mover) { return mover == Mover::kRobot ? e.robot_passable : e.human_passable; }
 
 // One walk; `on_route` null = fast path (strict decrease), else a visited set.
-bool walk(const CompiledMap& map, Mover mover, NodeId from, NodeId to, std::vector<NodeId>& nodes,
-          std::vector<EdgeId>& edges, std::vector<char>* on_route) {
+bool walk(const CompiledMap& map, Mover mover, const DistanceRow& to_row, NodeId from, NodeId to,
+          std::vector<NodeId>& nodes, std::vector<EdgeId>& edges, std::vector<char>* on_route) {
   nodes.clear();
   edges.clear();
   nodes.push_back(from);
@@ -42,13 +46,13 @@ bool walk(const CompiledMap& map, Mover mover, NodeId from, NodeId to, std::vect
   const std::size_t max_nodes = map.node_count();
   while (current != to) {
     if (nodes.size() >= max_nodes) return false;
-    const double here = table_distance(map, mover, current, to);
+    const double here = to_row[current];
     const double tol = tolerance_m(here);
     Neighbor next{NodeId(), EdgeId()};
     for (const Neighbor& nb : map.adjacency[current.index()]) {
       const GraphEdge& e = map.edges[nb.edge.index()];
       if (!passable(e, mover)) continue;
-      const double there = table_distance(map, mover, nb.node, to);
+      const double there = to_row[nb.node];
       if (on_route ? (*on_route)[nb.node.index()] != 0 : !(there < here)) continue;
       if (!(std::abs(e.length_m + there - here) <= tol)) continue;  // also drops +inf
       if (!next.node.valid() || nb.node < next.node ||
@@ -71,16 +75,16 @@ bool shortest_route(const CompiledMap& map, Mover mover, NodeId from, NodeId to,
   edges.clear();
   const std::size_t n = map.node_count();
   if (!valid_node(map, from) || !valid_node(map, to)) return false;
-  const std::vector<float>& table = mover == Mover::kRobot ? map.robot_distance_m : map.human_distance_m;
-  if (table.size() != n * n || map.adjacency.size() != n) return false;
+  if (map.adjacency.size() != n) return false;
   if (from == to) {
     nodes.push_back(from);
     return true;
   }
-  if (!std::isfinite(table_distance(map, mover, from, to))) return false;
-  if (walk(map, mover, from, to, nodes, edges, nullptr)) return true;
+  const DistanceRow to_row = distances_to(map, mover, to);
+  if (!std::isfinite(to_row[from])) return false;
+  if (walk(map, mover, to_row, from, to, nodes, edges, nullptr)) return true;
   std::vector<char> on_route(n, 0);
-  if (walk(map, mover, from, to, nodes, edges, &on_route)) return true;
+  if (walk(map, mover, to_row, from, to, nodes, edges, &on_route)) return true;
   nodes.clear();
   edges.clear();
   return false;

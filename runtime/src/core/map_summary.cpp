@@ -22,7 +22,7 @@ MapSummary summarize(const CompiledMap& map) {
     else ++s.impassable_edges;
   }
   s.destinations = map.destinations.size();
-  for (auto id : map.cell_to_node) s.free_cells += id >= 0 ? 1 : 0;
+  s.free_cells = map.mapped_cell_count();
   s.components = map.component_count;
   s.max_cell_to_node_m = std::atof(manifest_value(map, "max_cell_to_node_m", "0").c_str());
   std::size_t visible = 0, fov = 0;

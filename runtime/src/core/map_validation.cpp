@@ -43,8 +43,13 @@ void validate(const CompiledMap& map) {
   require(g.cells.size() == static_cast<std::size_t>(g.width_cells) * static_cast<std::size_t>(g.height_cells),
           "grid size mismatch");
   require(g.cells.empty() || g.resolution_m > 0.0, "bad grid header");
-  require(map.cell_to_node.empty() || map.cell_to_node.size() == g.cells.size(), "cell table size mismatch");
-  for (auto id : map.cell_to_node) require(id == -1 || (id >= 0 && static_cast<std::size_t>(id) < n), "cell table node out of range");
+  require(map.cell_node_count() == 0 || map.cell_node_count() == g.cells.size(), "cell table size mismatch");
+  require(map.cell_to_node.empty() || map.cell_to_node_runs.empty(), "cell table given twice (dense and runs)");
+  auto in_range = [&](std::int32_t id) { return id == -1 || (id >= 0 && static_cast<std::size_t>(id) < n); };
+  for (auto id : map.cell_to_node) require(in_range(id), "cell table node out of range");
+  for (std::size_t r = 0; r < map.cell_to_node_runs.run_count(); ++r) {
+    require(in_range(map.cell_to_node_runs.value(r)), "cell table node out of range");
+  }
   for (std::size_t e = 0; e < map.edges.size(); ++e) {
     const GraphEdge& edge = map.edges[e];
     require(edge.u.valid() && edge.v.valid() && edge.u.index() < n && edge.v.index() < n, "edge node out of range");

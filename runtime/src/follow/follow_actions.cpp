@@ -23,8 +23,6 @@ FollowActionSpace::FollowActionSpace(const CompiledMap& map)
     : map_(&map), node_count_(static_cast<int>(map.node_count())) {
   if (map.adjacency.size() != map.node_count())
     throw std::invalid_argument("follow action space: the map has no adjacency (rebuild_adjacency())");
-  if (map.robot_distance_m.size() != map.node_count() * map.node_count())
-    throw std::invalid_argument("follow action space: the map has no robot distance table");
   moves_.resize(map.node_count());
   for (std::size_t k = 0; k < map.node_count(); ++k) {
     for (const Neighbor& n : map.adjacency[k])

@@ -189,9 +189,7 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
     for (std::size_t d = 0; d < s.map->destinations.size(); ++d) {
       if (s.tables.find(s.map->destinations[d].name) == nullptr) continue;
       const NodeId dn = s.map->destinations[d].node;
-      const float m = s.map->human_distance_m.empty()
-                          ? static_cast<float>(distance_m(s.map->nodes[dn.index()].position, s.map->nodes[found.index()].position))
-                          : s.map->human_distance(found, dn);
+      const float m = s.map->human_distance(found, dn);
       if (best < 0 || m < best_m) {
         best_m = m;
         best = static_cast<std::int32_t>(d);

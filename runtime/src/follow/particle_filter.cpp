@@ -176,33 +176,6 @@ GraphParticleFilter GraphParticleFilter::prepared(const CompiledMap& map, const 
     f.neighbor_offset_[k + 1] = f.neighbors_.size();
   }
 
-  // Human shortest-path distances: the map's table when present (read in
-  // place, not copied: learning creates a filter per episode), else Dijkstra
-  // from every node into the filter's own table.
-  if (map.human_distance_m.size() != n * n) {
-    f.distance_m_.assign(n * n, kUnreachable);
-    using Item = std::pair<float, std::size_t>;
-    for (std::size_t src = 0; src < n; ++src) {
-      float* dist = &f.distance_m_[src * n];
-      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-      dist[src] = 0.0F;
-      open.push({0.0F, src});
-      while (!open.empty()) {
-        const auto [d, u] = open.top();
-        open.pop();
-        if (d > dist[u]) continue;
-        for (std::size_t i = f.neighbor_offset_[u]; i < f.neighbor_offset_[u + 1]; ++i) {
-          const std::size_t v = f.neighbors_[i].node.index();
-          const float nd = d + f.neighbors_[i].length_m;
-          if (nd < dist[v]) {
-            dist[v] = nd;
-            open.push({nd, v});
-          }
-        }
-      }
-    }
-  }
-
   // Cumulative arc length along each typical path (validated above).
   f.path_offset_.assign(person.paths.size() + 1, 0);
   for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
@@ -380,10 +353,12 @@ NodeId GraphParticleFilter::next_hop(NodeId from, NodeId target) const {
   // Only a neighbour strictly nearer the target: with zero-length edges
   // (coincident nodes on real maps) two neighbours can tie and a particle
   // would hop between them for ever without walking a metre.
-  const float from_m = human_distance_m(from, target);
+  // The target's row (distances are symmetric): one row per target, not one per node.
+  const DistanceRow to_target = map_->human_distances_from(target);
+  const float from_m = to_target[from];
   for (std::size_t i = neighbor_offset_[from.index()]; i < neighbor_offset_[from.index() + 1]; ++i) {
-    if (!(human_distance_m(neighbors_[i].node, target) < from_m)) continue;
-    const float m = neighbors_[i].length_m + human_distance_m(neighbors_[i].node, target);
+    if (!(to_target[neighbors_[i].node] < from_m)) continue;
+    const float m = neighbors_[i].length_m + to_target[neighbors_[i].node];
     if (m < best_m) {
       best_m = m;
       best = neighbors_[i].node;

@@ -19,8 +19,7 @@ NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback) {
   const bool fallback_ok = fallback.valid() && fallback.index() < n;
   if (here_ok) {
     if (!fallback_ok || here == fallback) return here;
-    const bool have_table = map.robot_distance_m.size() == n * n;
-    if (!have_table || std::isfinite(map.robot_distance(fallback, here))) return here;
+    if (std::isfinite(map.robot_distance(fallback, here))) return here;
   }
   if (fallback_ok) return fallback;
   NodeId nearest;

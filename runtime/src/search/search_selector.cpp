@@ -10,6 +10,7 @@
 #include <string>
 
 #include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/route_tree.hpp"
 
 namespace foresight::search {
 namespace {
@@ -60,6 +61,8 @@ struct Scratch {
   std::vector<std::uint32_t> seen_stamp;
   std::uint32_t stamp = 0;
   std::vector<char> intersection;
+  RouteTree tree;                  // maps without dense tables: the routes of every candidate
+  std::vector<std::uint32_t> seen_count;  // tree walk: how often each node was observed on the way
 };
 
 void check_context(const SearchContext& c) {
@@ -73,9 +76,8 @@ void check_context(const SearchContext& c) {
                                 std::to_string(c.hmm.node_count()) + ") must have one entry per map node (" +
                                 std::to_string(n) + ")");
   }
-  if (c.map.robot_distance_m.size() != n * n || c.map.adjacency.size() != n || c.map.visible_nodes.size() != n ||
-      c.map.fov_nodes.size() != 2 * c.map.edges.size()) {
-    throw std::invalid_argument("search selector: the map lacks distance tables, adjacency or visibility sets");
+  if (c.map.adjacency.size() != n || c.map.visible_nodes.size() != n || c.map.fov_nodes.size() != 2 * c.map.edges.size()) {
+    throw std::invalid_argument("search selector: the map lacks adjacency or visibility sets");
   }
 }
 
@@ -164,6 +166,96 @@ void score_full(const CompiledMap& map, const SelectorOptions& options, int rota
   c.score = c.goal_term + c.path_term;
 }
 
+// The full version's terms of every candidate at once, along the robot's
+// route tree (maps without dense tables; route_tree.hpp): a depth-first walk
+// that drives each tree edge once. A candidate's terms depend only on its
+// route, and the steps driven before reaching node x are the same on every
+// route through x, so the walk carries score_full's running state (metres,
+// rotation shift, observed sum, observed-set counts, rotations) down the
+// tree and undoes it on the way back. Per route the additions are those of
+// score_full, in its order, so the scores are the same numbers.
+void score_full_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
+                     Scratch& scratch, std::vector<CandidateScore>& out) {
+  const RouteTree& tree = scratch.tree;
+  const std::size_t n = map.node_count();
+  scratch.seen_count.assign(n, 0u);
+  std::vector<std::uint32_t>& count = scratch.seen_count;
+  struct Frame {
+    NodeId node;
+    std::size_t next_child;   // index into tree.children
+    double length_m;          // route length to node
+    int arrive;               // robot_steps_for(length_m); 0 at the root
+    int shift;                // rotation steps added before arriving
+    double observed_sum;
+    long distinct, total;
+    std::size_t undo_size;    // observed sets pushed before this node's edge
+    std::size_t rotations;    // rotate_at entries before this node's edge
+  };
+  std::vector<const std::vector<NodeId>*> undo;  // observed sets added, to take back
+  std::vector<NodeId> rotate_at;
+  std::vector<Frame> stack;
+  stack.push_back({tree.root, tree.child_offset[tree.root.index()], 0.0, 0, 0, 0.0, 0, 0, 0, 0});
+  while (!stack.empty()) {
+    Frame& f = stack.back();
+    if (f.next_child == tree.child_offset[f.node.index() + 1]) {
+      while (undo.size() > f.undo_size) {  // leave: the sets observed on the edge into f.node
+        for (NodeId m : *undo.back()) --count[m.index()];
+        undo.pop_back();
+      }
+      rotate_at.resize(f.rotations);
+      stack.pop_back();
+      continue;
+    }
+    const NodeId child = tree.children[f.next_child++];
+    const Frame parent = f;  // copy: push_back may move the stack
+    const EdgeId edge = tree.parent_edge[child.index()];
+    const GraphEdge& e = map.edges[edge.index()];
+    const bool from_u = e.u == parent.node;
+    Frame next{child, tree.child_offset[child.index()], parent.length_m + e.length_m, 0, parent.shift,
+               parent.observed_sum, parent.distinct, parent.total, undo.size(), rotate_at.size()};
+    next.arrive = robot_steps_for(map, next.length_m);
+    const int J = std::max(1, next.arrive);
+    // Steps driven on this edge: from arriving at the parent (step 1 at the
+    // root) up to the step before arriving here (score_full's loop).
+    for (int delta = std::max(1, parent.arrive); delta < J; ++delta) {
+      const int tau = delta + next.shift;
+      const std::vector<NodeId>* q_set = &map.fov_set(edge, from_u);
+      double q = horizon.sum_fov(edge, from_u, tau);
+      bool rotated = false;
+      if (parent.node != tree.root && parent.arrive == delta && scratch.intersection[parent.node.index()]) {
+        const double o = horizon.sum_visible(parent.node, tau);
+        if (o > options.rotation_gain_c * q) {  // Eq. 39
+          q_set = &map.visible_nodes[parent.node.index()];
+          q = o;
+          rotated = true;
+          rotate_at.push_back(parent.node);
+        }
+      }
+      next.observed_sum += q;
+      next.total += static_cast<long>(q_set->size());
+      for (NodeId m : *q_set) {  // Eq. 38: β_i = 1 the first time i is observed on this path
+        if (count[m.index()]++ == 0) ++next.distinct;
+      }
+      undo.push_back(q_set);
+      if (rotated) next.shift += rotate_steps;
+    }
+    CandidateScore& c = out[child.index()];
+    if (c.candidate) {
+      c.drive_steps = J;
+      c.alpha = next.total > 0 ? static_cast<double>(next.distinct) / static_cast<double>(next.total) : 1.0;
+      c.path_term = J > 1 ? c.alpha / static_cast<double>(J - 1) * next.observed_sum : 0.0;
+      c.arrival_step = J + next.shift;
+      c.goal_term = horizon.sum_visible(c.node, c.arrival_step);
+      c.score = c.goal_term + c.path_term;
+      c.rotate_at.assign(rotate_at.begin(), rotate_at.end());
+    }
+    stack.push_back(next);
+  }
+  for (CandidateScore& c : out) {
+    if (c.candidate && !tree.reached(c.node)) c.candidate = false;  // row inconsistent with the edges
+  }
+}
+
 // Scores every node into `out` (resized to the node count; its vectors'
 // capacity is reused).
 // keep_routes = false leaves CandidateScore::route empty (select() rebuilds
@@ -178,10 +270,11 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
   const std::size_t n = map.node_count();
   out.resize(n);
   int horizon_steps = 0;
+  const DistanceRow from_robot = map.robot_distances_from(ctx.robot_node);
   for (std::size_t k = 0; k < n; ++k) {
     CandidateScore& c = out[k];
     c.node = NodeId(static_cast<std::int32_t>(k));
-    c.distance_m = map.robot_distance(ctx.robot_node, c.node);
+    c.distance_m = from_robot[c.node];
     c.candidate = c.node != ctx.robot_node && std::isfinite(c.distance_m);
     c.drive_steps = c.arrival_step = 0;
     c.goal_term = c.path_term = c.score = 0.0;
@@ -207,6 +300,16 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
   scratch.intersection = intersection_flags(map);
   scratch.seen_stamp.resize(n, 0u);
   const int rotate_steps = rotation_steps(map);
+  if (!map.has_dense_distances()) {
+    scratch.tree = robot_route_tree(map, ctx.robot_node);
+    score_full_tree(map, options, rotate_steps, horizon, scratch, out);
+    if (keep_routes) {
+      for (CandidateScore& c : out) {
+        if (c.candidate) c.route = scratch.tree.route_to(c.node);
+      }
+    }
+    return;
+  }
   for (CandidateScore& c : out) {
     if (!c.candidate) continue;
     if (!robot_route(map, ctx.robot_node, c.node, scratch.route, scratch.route_edges) || scratch.route.size() < 2) {
@@ -239,7 +342,10 @@ class HmmSimulationSelector final : public SearchSelector {
       }
       if (!best) return stay_plan(ctx.robot_node, true);
       SearchPlan plan;
-      plan.route = robot_route(ctx.map, ctx.robot_node, best->node);
+      // The route the score was computed on: the tree's on maps without dense tables.
+      plan.route = kind_ == SelectorKind::kFull && !ctx.map.has_dense_distances()
+                       ? scratch_.tree.route_to(best->node)
+                       : robot_route(ctx.map, ctx.robot_node, best->node);
       if (plan.route.size() < 2) {  // not drivable after all; take the next best
         best->candidate = false;
         continue;

@@ -60,7 +60,6 @@ void check_map(const CompiledMap& map) {
   const std::size_t n = map.node_count();
   if (n == 0) fail("the map has no graph nodes");
   if (map.adjacency.size() != n) fail("the map has no adjacency lists (load it with load_artifact)");
-  if (map.robot_distance_m.size() != n * n) fail("the map has no robot distance table");
   const double dt = foresight::step_seconds(map.parameters);
   if (!(dt > 0.0) || !std::isfinite(dt)) fail("the step time node_spacing_m / speed_mps is not positive");
 }

@@ -23,11 +23,10 @@ std::int32_t destination_at_node(const CompiledMap& map, NodeId node) {
 
 std::int32_t nearest_destination(const CompiledMap& map, NodeId node) {
   const std::size_t n = map.node_count();
-  const bool have_table = map.human_distance_m.size() == n * n;
   std::int32_t best = map.destinations.empty() ? -1 : 0;
   double best_m = std::numeric_limits<double>::infinity();
   // Graph distance first; Euclidean only when no destination is reachable by the table.
-  for (int pass = have_table ? 0 : 1; pass < 2 && !std::isfinite(best_m); ++pass) {
+  for (int pass = 0; pass < 2 && !std::isfinite(best_m); ++pass) {
     for (std::size_t d = 0; d < map.destinations.size(); ++d) {
       const NodeId dn = map.destinations[d].node;
       if (!dn.valid() || dn.index() >= n) continue;

@@ -118,7 +118,9 @@ TEST_F(ArtifactTest, RoundTripKeepsEverything) {
   EXPECT_EQ(r.person.paths[0].nodes, m.person.paths[0].nodes);
   EXPECT_DOUBLE_EQ(r.person.paths[0].points[1].y_m, 2.75);
   EXPECT_EQ(r.person.human.visits, 7) << "person.human comes from the parameters";
-  EXPECT_EQ(r.cell_to_node, m.cell_to_node);
+  ASSERT_EQ(r.cell_node_count(), m.cell_to_node.size());  // loaded as runs
+  for (std::size_t c = 0; c < m.cell_to_node.size(); ++c) EXPECT_EQ(r.cell_node(c), m.cell_to_node[c]) << c;
+  EXPECT_EQ(r.mapped_cell_count(), 4u);
   EXPECT_EQ(r.visible_nodes, m.visible_nodes);
   EXPECT_EQ(r.fov_nodes, m.fov_nodes);
   ASSERT_EQ(r.visibility_polygons.size(), 3u);
@@ -129,6 +131,47 @@ TEST_F(ArtifactTest, RoundTripKeepsEverything) {
   EXPECT_EQ(r.adjacency[1].size(), 2u);
   EXPECT_EQ(r.node_at(-0.9, 2.1), NodeId(0));
   EXPECT_FALSE(r.node_at(0.4, 2.1).valid());  // occupied cell
+}
+
+TEST_F(ArtifactTest, AMapWithoutDenseTablesRoundTripsAndAnswersFromRows) {
+  CompiledMap m = small_map();
+  m.robot_distance_m.clear();
+  m.human_distance_m.clear();
+  save_artifact(m, path_);
+  const CompiledMap r = load_artifact(path_);
+  EXPECT_TRUE(r.robot_distance_m.empty());
+  EXPECT_TRUE(r.human_distance_m.empty());
+  EXPECT_EQ(r.human_distance(NodeId(0), NodeId(1)), 0.5F);
+  EXPECT_EQ(r.human_distance(NodeId(0), NodeId(2)), static_cast<float>(0.5 + m.edges[1].length_m));
+  EXPECT_EQ(r.robot_distance(NodeId(0), NodeId(2)), kUnreachable);  // edge 1 is human-only
+  // One table without the other is malformed.
+  m.human_distance_m.assign(9, 0.0F);
+  save_artifact(m, path_);
+  EXPECT_EQ(load_error(path_), ArtifactErrorCode::kMalformed);
+}
+
+// A loaded map keeps the cell table as runs; saving it again gives the same bytes.
+TEST_F(ArtifactTest, ALoadedMapSavesToTheSameBytes) {
+  save_artifact(small_map(), path_);
+  const std::string first = read_bytes(path_);
+  const CompiledMap loaded = load_artifact(path_);
+  EXPECT_TRUE(loaded.cell_to_node.empty());
+  EXPECT_FALSE(loaded.cell_to_node_runs.empty());
+  save_artifact(loaded, path_);
+  EXPECT_EQ(read_bytes(path_), first);
+}
+
+TEST_F(ArtifactTest, OverTheLoadMemoryBudgetIsRefusedBeforeDecoding) {
+  save_artifact(small_map(), path_);
+  ResourceLimits tight;
+  tight.max_load_memory_bytes = 16;  // the file alone is more
+  try {
+    load_artifact(path_, tight);
+    ADD_FAILURE() << "accepted";
+  } catch (const ArtifactError& e) {
+    EXPECT_EQ(e.code(), ArtifactErrorCode::kTooLarge);
+    EXPECT_NE(std::string(e.what()).find("memory budget"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ArtifactTest, SavingIsDeterministic) {

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/route_tree.hpp"
+#include "runtime/search/search_test_map.hpp"
 #include "runtime/core/hand_graph.hpp"
 
 namespace foresight::search {
@@ -680,6 +682,46 @@ TEST(SearchSelectorOneStep, TargetReadings) {
   EXPECT_THROW(one_step_target_from_string("mode"), std::invalid_argument);
   EXPECT_EQ(one_step_move_from_string("edge"), OneStepMove::kEdge);
   EXPECT_THROW(one_step_move_from_string("leap"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foresight::search
+
+namespace foresight::search {
+namespace {
+
+// Maps without dense tables score the full selector along the robot's route
+// tree, one walk for all candidates (route_tree.hpp). Wherever the tree's
+// route is the route robot_route() gives, the terms must be the same numbers
+// as the per-candidate loop's; they may differ only where two routes tie.
+TEST(SearchSelectorFull, TheRouteTreeWalkScoresLikeThePerCandidateLoop) {
+  const CompiledMap dense = test::loop_map();
+  CompiledMap rows = dense;
+  rows.robot_distance_m.clear();
+  rows.human_distance_m.clear();
+  const PersonHmm hmm = PersonHmm::build(dense, dense.person);
+  Belief bel = hmm.initial_belief();
+  std::size_t compared = 0, candidates = 0;
+  for (int robot = 0; robot < static_cast<int>(dense.node_count()); robot += 3) {
+    bel = hmm.predict(bel);  // a belief that moves on between the robot's positions
+    const auto a = score_candidates(SearchContext{dense, hmm, bel, NodeId(robot), 0.0}, SelectorKind::kFull);
+    const auto b = score_candidates(SearchContext{rows, hmm, bel, NodeId(robot), 0.0}, SelectorKind::kFull);
+    const RouteTree tree = robot_route_tree(rows, NodeId(robot));
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      ASSERT_EQ(a[k].candidate, b[k].candidate) << robot << " -> " << k;
+      if (!a[k].candidate) continue;
+      ++candidates;
+      EXPECT_EQ(b[k].route, tree.route_to(NodeId(static_cast<std::int32_t>(k))));
+      if (a[k].route != b[k].route) continue;  // a tie: another shortest route
+      ++compared;
+      EXPECT_TRUE(test::same_bits(a[k].score, b[k].score)) << robot << " -> " << k;
+      EXPECT_TRUE(test::same_bits(a[k].alpha, b[k].alpha)) << robot << " -> " << k;
+      EXPECT_EQ(a[k].arrival_step, b[k].arrival_step) << robot << " -> " << k;
+      EXPECT_EQ(a[k].rotate_at, b[k].rotate_at) << robot << " -> " << k;
+    }
+  }
+  EXPECT_GT(compared, candidates * 3 / 4);  // most routes are unique
 }
 
 }  // namespace

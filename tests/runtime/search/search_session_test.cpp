@@ -156,6 +156,35 @@ TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
   }
 }
 
+// A map stored without dense tables (large floors) computes distance rows on
+// demand; the selectors that reconstruct routes one by one must then decide
+// exactly as with the tables. (The full selector walks a route tree instead,
+// which may pick another of two equally long routes: search_selector_test.cpp.)
+TEST_F(SearchSessionTest, DecidesTheSameWithoutDenseDistanceTables) {
+  CompiledMap on_demand = map_;
+  on_demand.robot_distance_m.clear();
+  on_demand.human_distance_m.clear();
+  ASSERT_FALSE(on_demand.has_dense_distances());
+  for (SelectorKind kind : kAllKinds) {
+    if (kind == SelectorKind::kFull) continue;
+    SearchSession dense = SearchSession::create(map_, kind);
+    SearchSession rows = SearchSession::create(on_demand, kind);
+    RobotPose pose{10.5, 4.5, 1.5707963267948966};
+    SearchDecision a = dense.step(at(pose, 0.0));
+    SearchDecision b = rows.step(at(pose, 0.0));
+    for (int step = 1; step <= 60; ++step) {
+      ASSERT_EQ(a.goal_node, b.goal_node) << to_string(kind) << " step " << step;
+      ASSERT_EQ(a.route, b.route) << to_string(kind) << " step " << step;
+      ASSERT_TRUE(same_belief(dense.belief(), rows.belief())) << to_string(kind) << " step " << step;
+      const bool rotating = a.rotating();
+      pose = rotating ? pose : drive_toward(pose, a, step_m());
+      a = dense.step(at(pose, step * dt(), rotating));
+      b = rows.step(at(pose, step * dt(), rotating));
+    }
+  }
+  EXPECT_GT(on_demand.robot_rows.rows_computed(), 0U);
+}
+
 TEST_F(SearchSessionTest, KeepsThePlanWhileTheRobotDoesNotMove) {
   SearchSession session = SearchSession::create(map_, SelectorKind::kLimited);
   const RobotPose pose{1.5, 1.5, 0.0};
@@ -256,9 +285,6 @@ TEST_F(SearchSessionTest, CreateRejectsWhatCannotWork) {
   CompiledMap no_adjacency = map_;
   no_adjacency.adjacency.clear();
   EXPECT_THROW(SearchSession::create(no_adjacency, SelectorKind::kGreedy), std::invalid_argument);
-  CompiledMap no_table = map_;
-  no_table.robot_distance_m.clear();
-  EXPECT_THROW(SearchSession::create(no_table, SelectorKind::kFull), std::invalid_argument);
   CompiledMap bad_person = map_;
   bad_person.person.paths[0].from = 17;  // no such destination
   try {

@@ -14,12 +14,26 @@
 
 namespace foresight {
 
+// Whether the artifact stores the N x N distance tables (docs/artifact-format.md, "Distances").
+enum class DistanceStorage {
+  kAuto,      // dense up to CompileOptions::dense_distance_max_nodes nodes, else on demand
+  kDense,     // always store the tables (refused beyond limits.max_distance_table_bytes)
+  kOnDemand,  // never: the runtime runs Dijkstra per source row, cached (distance_rows.hpp)
+};
+
+// Default threshold: 2048 nodes = 32 MiB of tables, read in about 20 ms; beyond
+// it the tables dominate the file and the load time (benchmarks.md, "Building scale").
+constexpr std::int64_t kDefaultDenseDistanceMaxNodes = 2048;
+
 struct CompileOptions {
   int threads = 2;  // for the distance tables; the artifact does not depend on it
+  DistanceStorage distance_tables = DistanceStorage::kAuto;
+  std::int64_t dense_distance_max_nodes = kDefaultDenseDistanceMaxNodes;
   // OctoMap height band from the command line; overrides the scenario's.
   std::optional<double> z_min_m, z_max_m;
   // Graph size checked before the distance tables are allocated
-  // (max_graph_nodes, max_distance_table_bytes); throws InputError naming the map.
+  // (max_graph_nodes; max_distance_table_bytes when the tables are stored);
+  // throws InputError naming the map.
   ResourceLimits limits;
 };
 
@@ -39,6 +53,9 @@ struct CompileReport {
   GraphQuality quality;  // also in the manifest ("quality.*")
   std::vector<std::pair<std::string, double>> stage_seconds;
 };
+
+// Whether a graph of `node_count` nodes gets dense tables under `options`.
+bool stores_dense_distances(std::size_t node_count, const CompileOptions& options);
 
 CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const CompileOptions& options,
                         ProgressSink& progress, CompileReport* report = nullptr);

@@ -6,13 +6,16 @@
 #include <string>
 
 #include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/resource_limits.hpp"
 
 namespace foresight {
 
 // 2: PARM carries robot.footprint_inflation_m; ROUT (edge routes) added.
 // 3: edges follow free space (EPTH: one polyline per edge); PARM carries the
 //    map cleanup parameters.
-constexpr std::uint32_t kArtifactFormatVersion = 3;
+// 4: RDST/HDST may be empty (distances on demand, large maps); GRID and C2ND
+//    are run-length encoded.
+constexpr std::uint32_t kArtifactFormatVersion = 4;
 
 enum class ArtifactErrorCode {
   kCannotOpen,
@@ -22,7 +25,7 @@ enum class ArtifactErrorCode {
   kChecksumMismatch,
   kMalformed,  // checksum fine but contents inconsistent (a writer bug)
   kCannotWrite,
-  kTooLarge,  // over ResourceLimits::max_artifact_bytes (resource_limits.hpp); refused before reading
+  kTooLarge,  // over max_artifact_bytes or max_load_memory_bytes (resource_limits.hpp); refused before decoding
 };
 
 class ArtifactError : public std::runtime_error {
@@ -37,8 +40,9 @@ class ArtifactError : public std::runtime_error {
 
 // Throws ArtifactError(kCannotWrite) and leaves no partial file behind.
 void save_artifact(const CompiledMap& map, const std::string& path);
-// Throws ArtifactError; the message starts with the path.
-CompiledMap load_artifact(const std::string& path);
+// Throws ArtifactError; the message starts with the path. `limits`:
+// max_artifact_bytes and max_load_memory_bytes (the rest is for compiling).
+CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits = {});
 
 // Atomic write of arbitrary bytes (temp file in the same folder + rename);
 // shared by every writer of output files.

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "foresight/runtime/core/agent_parameters.hpp"
+#include "foresight/runtime/core/cell_node_runs.hpp"
+#include "foresight/runtime/core/distance_rows.hpp"
 #include "foresight/runtime/core/edge_route.hpp"
 #include "foresight/runtime/core/ids.hpp"
 #include "foresight/runtime/core/occupancy_grid.hpp"
@@ -64,8 +66,11 @@ struct CompiledMap {
   std::vector<Destination> destinations;
 
   // cell_to_node[grid.index(x, y)]: geodesically nearest node, -1 for cells that
-  // are not free or not reachable from any node.
+  // are not free or not reachable from any node. Dense as the compiler (or a
+  // test) builds it; a loaded map keeps the artifact's runs instead
+  // (cell_to_node empty, cell_to_node_runs set). Read through cell_node().
   std::vector<std::int32_t> cell_to_node;
+  CellNodeRuns cell_to_node_runs;
   // Walkable region per node: the 4-connected regions of free cells where a
   // person fits (docs/map-compiler.md), numbered 0 .. component_count - 1.
   std::vector<std::int32_t> node_component;
@@ -84,6 +89,9 @@ struct CompiledMap {
   std::vector<EdgeRoute> edge_routes;
 
   // Shortest-path distances in metres, row-major N x N; +inf when unreachable.
+  // Dense tables are stored for small maps only (docs/artifact-format.md,
+  // "Distances"); when a table is empty, robot_distance() and friends compute
+  // rows on demand (distance_rows.hpp) with the same values.
   std::vector<float> robot_distance_m;
   std::vector<float> human_distance_m;
 
@@ -94,22 +102,46 @@ struct CompiledMap {
   // Simplified free-space boundary rings (outer boundaries CCW, holes CW).
   std::vector<std::vector<Point2>> free_space_rings;
 
-  // Derived on load (not stored): adjacency lists per node.
+  // Derived on load (not stored): adjacency lists per node, and the on-demand
+  // distance rows used when the dense tables are absent.
   std::vector<std::vector<Neighbor>> adjacency;
+  DistanceRows robot_rows;
+  DistanceRows human_rows;
 
   std::size_t node_count() const { return nodes.size(); }
+  // The cell table, whichever form it is in.
+  std::size_t cell_node_count() const {
+    return cell_to_node.empty() ? cell_to_node_runs.size() : cell_to_node.size();
+  }
+  std::int32_t cell_node(std::size_t cell) const {
+    return cell_to_node.empty() ? cell_to_node_runs.node(cell) : cell_to_node[cell];
+  }
+  // Cells mapped to a node (cell_node >= 0).
+  std::size_t mapped_cell_count() const;
   float robot_distance(NodeId a, NodeId b) const {
-    return robot_distance_m[a.index() * nodes.size() + b.index()];
+    return robot_distance_m.empty() ? robot_rows.distance(a, b)
+                                    : robot_distance_m[a.index() * nodes.size() + b.index()];
   }
   float human_distance(NodeId a, NodeId b) const {
-    return human_distance_m[a.index() * nodes.size() + b.index()];
+    return human_distance_m.empty() ? human_rows.distance(a, b)
+                                    : human_distance_m[a.index() * nodes.size() + b.index()];
   }
+  // Every node's distance from `source`, for loops over many targets.
+  DistanceRow robot_distances_from(NodeId source) const {
+    return robot_distance_m.empty() ? robot_rows.from(source)
+                                    : DistanceRow(&robot_distance_m[source.index() * nodes.size()], nullptr);
+  }
+  DistanceRow human_distances_from(NodeId source) const {
+    return human_distance_m.empty() ? human_rows.from(source)
+                                    : DistanceRow(&human_distance_m[source.index() * nodes.size()], nullptr);
+  }
+  bool has_dense_distances() const { return !robot_distance_m.empty() && !human_distance_m.empty(); }
   // Node of the cell containing a world point, or an invalid id.
   NodeId node_at(double x_m, double y_m) const;
   const std::vector<NodeId>& fov_set(EdgeId edge, bool from_u) const {
     return fov_nodes[edge.index() * 2 + (from_u ? 0 : 1)];
   }
-  // Rebuilds `adjacency` from `edges`.
+  // Rebuilds `adjacency` and the on-demand distance rows from `edges`.
   void rebuild_adjacency();
 
   // A map assembled by hand (tests, tools, other compilers): rebuilds the

@@ -1,6 +1,7 @@
 #pragma once
-// Robot (and person) routes on the compiled graph, read off the all-pairs distance
-// tables (no search at run time): from each node take the neighbour v over a
+// Robot (and person) routes on the compiled graph, read off the distances to
+// the route's end (one row: the dense table's, or one on-demand Dijkstra row
+// on maps stored without tables): from each node take the neighbour v over a
 // robot-passable edge with length(node, v) + dist(v, to) == dist(node, to)
 // (within a metre-scale float tolerance), ties by the smaller node id.
 #include <vector>
@@ -13,7 +14,7 @@ namespace foresight {
 // The shortest route over robot-passable edges, `from` first and `to` last;
 // `{from}` when from == to; empty when `to` is unreachable for the robot, an
 // id is out of range, or the distance table does not match the edges.
-// Requires map.adjacency (rebuild_adjacency()) and map.robot_distance_m.
+// Requires map.adjacency (rebuild_adjacency()).
 std::vector<NodeId> robot_route(const CompiledMap& map, NodeId from, NodeId to);
 
 // The same route into caller-owned buffers (cleared first), with the edge

@@ -170,10 +170,7 @@ class GraphParticleFilter {
                                      path_offset_[static_cast<std::size_t>(path)]);
   }
   double step_sample_m(Draws& draws) const;
-  float human_distance_m(NodeId a, NodeId b) const {
-    const std::vector<float>& table = distance_m_.empty() ? map_->human_distance_m : distance_m_;
-    return table[a.index() * node_count_ + b.index()];
-  }
+  float human_distance_m(NodeId a, NodeId b) const { return map_->human_distance(a, b); }
   // `likelihood_scale`: the factor the update divided out of every weight
   // (1, or the detection's shift), so that sum * scale is its mean likelihood.
   void finish_update(double likelihood_scale);
@@ -189,8 +186,6 @@ class GraphParticleFilter {
   // Human-passable adjacency (CSR).
   std::vector<std::size_t> neighbor_offset_;
   std::vector<HumanNeighbor> neighbors_;
-  // Human shortest-path distances, N x N, when the map has no table (else empty: the map's is used).
-  std::vector<float> distance_m_;
   // Per path: cumulative arc length at each node (flat, offsets per path).
   std::vector<std::size_t> path_offset_;
   std::vector<double> cumulative_m_;

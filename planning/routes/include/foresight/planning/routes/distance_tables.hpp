@@ -7,8 +7,7 @@
 
 namespace foresight {
 
-enum class Traveller { kRobot, kHuman };
-
+// Traveller (robot or person) is declared with the on-demand rows (runtime/core/distance_rows.hpp).
 // Row-major N x N metres; kUnreachable where no path exists. `threads` > 1
 // splits sources across threads; the result does not depend on it.
 std::vector<float> all_pairs_distances(const std::vector<GraphNode>& nodes, const std::vector<GraphEdge>& edges,

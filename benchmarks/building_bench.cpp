@@ -1,0 +1,179 @@
+// Building scale (docs/benchmarks.md, "Building scale"): the runtime's costs
+// on large generated floors, compiled beforehand by
+// scripts/bench-building-scale.sh, which sets FORESIGHT_BUILDING_DIR to the
+// folder holding them (<name>.fsm). Without it this program registers
+// nothing, so scripts/run-benchmarks.sh skips it.
+//
+//   BM_BuildingLoad/<floor>                   load_artifact of the compiled floor
+//   BM_BuildingDecision/<limited|full>/<floor> one make_selector(kind)->select(), from
+//                                             kStartNodes robot nodes spread over the floor
+//   BM_BuildingHmmStep/<floor>                predict() then observe_negative() with a FOV set
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench_context.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
+#include "foresight/runtime/search/search_selector.hpp"
+
+namespace foresight {
+namespace {
+
+using search::SelectorKind;
+
+constexpr int kStartNodes = 6;
+constexpr int kBeliefSteps = 4;  // as finding_bench: the belief after a first look and 4 steps
+
+struct Floor {
+  std::string name;
+  std::string path;
+  std::unique_ptr<CompiledMap> map;
+  std::unique_ptr<search::PersonHmm> hmm;
+  std::vector<NodeId> start_nodes;
+  std::vector<search::Belief> beliefs;
+  std::string error;
+};
+
+// Loaded once, on first use (the load benchmark loads its own copies).
+Floor& prepare(Floor& f) {
+  if (f.map || !f.error.empty()) return f;
+  try {
+    f.map = std::make_unique<CompiledMap>(load_artifact(f.path));
+    f.hmm = std::make_unique<search::PersonHmm>(search::PersonHmm::build(*f.map, f.map->person));
+    const std::size_t n = f.map->node_count();
+    for (int i = 0; i < kStartNodes; ++i) {
+      f.start_nodes.push_back(NodeId(static_cast<std::int32_t>(i * (n - 1) / (kStartNodes - 1))));
+    }
+    for (NodeId robot : f.start_nodes) {
+      search::Belief b = f.hmm->observe_negative(f.hmm->initial_belief(), f.map->visible_nodes[robot.index()],
+                                                 f.map->nodes[robot.index()].position)
+                             .belief;
+      for (int s = 0; s < kBeliefSteps; ++s) b = f.hmm->predict(b);
+      f.beliefs.push_back(std::move(b));
+    }
+  } catch (const std::exception& e) {
+    f.error = e.what();
+  }
+  return f;
+}
+
+void floor_counters(benchmark::State& state, const CompiledMap& map) {
+  state.counters["nodes"] = static_cast<double>(map.node_count());
+  state.counters["edges"] = static_cast<double>(map.edges.size());
+  state.counters["cells"] = static_cast<double>(map.grid.cells.size());
+  state.counters["dense_tables"] = map.has_dense_distances() ? 1.0 : 0.0;
+}
+
+void BM_BuildingLoad(benchmark::State& state, Floor* f) {
+  std::size_t nodes = 0;
+  try {
+    for (auto _ : state) {
+      const CompiledMap map = load_artifact(f->path);
+      nodes = map.node_count();
+      benchmark::DoNotOptimize(map.nodes.data());
+    }
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+  state.counters["file_bytes"] = static_cast<double>(std::filesystem::file_size(f->path));
+}
+
+void BM_BuildingDecision(benchmark::State& state, Floor* f, SelectorKind kind) {
+  prepare(*f);
+  if (!f->map) {
+    state.SkipWithError(f->error.c_str());
+    return;
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const search::SearchPlan plan = search::make_selector(kind)->select(
+        search::SearchContext{*f->map, *f->hmm, f->beliefs[i], f->start_nodes[i], 0.0});
+    benchmark::DoNotOptimize(plan.route.data());
+    i = (i + 1) % f->start_nodes.size();
+  }
+  floor_counters(state, *f->map);
+}
+
+void BM_BuildingHmmStep(benchmark::State& state, Floor* f) {
+  prepare(*f);
+  if (!f->map) {
+    state.SkipWithError(f->error.c_str());
+    return;
+  }
+  const CompiledMap& map = *f->map;
+  std::vector<EdgeId> edges;
+  for (std::size_t e = 0; e < map.edges.size() && edges.size() < 8; e += std::max<std::size_t>(1, map.edges.size() / 8)) {
+    if (map.edges[e].robot_passable) edges.push_back(EdgeId(static_cast<std::int32_t>(e)));
+  }
+  if (edges.empty()) {
+    state.SkipWithError("no robot-passable edge");
+    return;
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const EdgeId e = edges[i];
+    const search::Belief predicted = f->hmm->predict(f->beliefs.front());
+    const search::NegativeObservationUpdate u =
+        f->hmm->observe_negative(predicted, map.fov_set(e, true), map.nodes[map.edges[e.index()].u.index()].position);
+    benchmark::DoNotOptimize(u.belief.data());
+    i = (i + 1) % edges.size();
+  }
+  floor_counters(state, map);
+}
+
+void register_benchmarks(std::vector<std::unique_ptr<Floor>>& floors) {
+  const char* dir = std::getenv("FORESIGHT_BUILDING_DIR");
+  if (dir == nullptr || *dir == '\0') {
+    std::cerr << "building_bench: FORESIGHT_BUILDING_DIR not set; nothing to run (scripts/bench-building-scale.sh "
+                 "compiles the floors and sets it)\n";
+    return;
+  }
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == ".fsm") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  for (const std::string& path : paths) {
+    auto f = std::make_unique<Floor>();
+    f->name = std::filesystem::path(path).stem().string();
+    f->path = path;
+    Floor* floor = f.get();
+    floors.push_back(std::move(f));
+    benchmark::RegisterBenchmark(("BM_BuildingLoad/" + floor->name).c_str(),
+                                 [floor](benchmark::State& st) { BM_BuildingLoad(st, floor); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    for (SelectorKind kind : {SelectorKind::kLimited, SelectorKind::kFull}) {
+      benchmark::RegisterBenchmark(
+          ("BM_BuildingDecision/" + std::string(search::to_string(kind)) + "/" + floor->name).c_str(),
+          [floor, kind](benchmark::State& st) { BM_BuildingDecision(st, floor, kind); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+    benchmark::RegisterBenchmark(("BM_BuildingHmmStep/" + floor->name).c_str(),
+                                 [floor](benchmark::State& st) { BM_BuildingHmmStep(st, floor); })
+        ->Unit(benchmark::kMicrosecond)
+        ->UseRealTime();
+  }
+}
+
+}  // namespace
+}  // namespace foresight
+
+int main(int argc, char** argv) {
+  std::vector<std::unique_ptr<foresight::Floor>> floors;  // outlive the run
+  return foresight::bench::benchmark_main(argc, argv, [&floors] {
+    benchmark::AddCustomContext("foresight_building_start_nodes", std::to_string(foresight::kStartNodes));
+    foresight::register_benchmarks(floors);
+  });
+}
