@@ -5,8 +5,9 @@
 // nothing, so scripts/run-benchmarks.sh skips it.
 //
 //   BM_BuildingLoad/<floor>                   load_artifact of the compiled floor
-//   BM_BuildingDecision/<limited|full>/<floor> one make_selector(kind)->select(), from
-//                                             kStartNodes robot nodes spread over the floor
+//   BM_BuildingDecision/<limited|full>/<floor> one select() of a selector kept across decisions
+//                                             (as a SearchSession keeps it), from kStartNodes
+//                                             robot nodes spread over the floor in turn
 //   BM_BuildingHmmStep/<floor>                predict() then observe_negative() with a FOV set
 #include <benchmark/benchmark.h>
 
@@ -94,10 +95,12 @@ void BM_BuildingDecision(benchmark::State& state, Floor* f, SelectorKind kind) {
     state.SkipWithError(f->error.c_str());
     return;
   }
+  // One selector for all decisions, as a SearchSession keeps its own (it reuses its buffers).
+  const std::unique_ptr<search::SearchSelector> selector = search::make_selector(kind);
   std::size_t i = 0;
   for (auto _ : state) {
-    const search::SearchPlan plan = search::make_selector(kind)->select(
-        search::SearchContext{*f->map, *f->hmm, f->beliefs[i], f->start_nodes[i], 0.0});
+    const search::SearchPlan plan =
+        selector->select(search::SearchContext{*f->map, *f->hmm, f->beliefs[i], f->start_nodes[i], 0.0});
     benchmark::DoNotOptimize(plan.route.data());
     i = (i + 1) % f->start_nodes.size();
   }

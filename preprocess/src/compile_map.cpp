@@ -304,7 +304,14 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   timer.start("visibility");
   std::vector<Point2> positions;
   for (const auto& n : out.nodes) positions.push_back(n.position);
-  auto visibility = detail::compute_visibility(geometry, positions, params.robot.range_m);
+  // Nodes deep inside free space skip point location: the simplified rings
+  // lie within the simplification tolerance of the traced cell boundary, and
+  // a node's clearance is its distance to the nearest non-free cell; two
+  // cells of margin cover the half cell between a cell's centre and its edge.
+  const double interior_m = (params.graph.simplify_tolerance_cells + 2.0) * grid.resolution_m;
+  std::vector<char> interior(out.nodes.size(), 0);
+  for (std::size_t k = 0; k < out.nodes.size(); ++k) interior[k] = out.nodes[k].clearance_m > interior_m ? 1 : 0;
+  auto visibility = detail::compute_visibility(geometry, positions, params.robot.range_m, &interior);
   out.visible_nodes.resize(out.nodes.size());
   out.visibility_polygons.resize(out.nodes.size());
   for (std::size_t k = 0; k < out.nodes.size(); ++k) {

@@ -53,7 +53,15 @@ struct NodeVisibility {
 // on the arrangement of the rings (EPECK): its polygon and which other query
 // points lie inside it (CGAL::bounded_side_2; the boundary counts as inside)
 // no farther than `range_m`.
+//
+// `interior` (optional, one flag per query point): 1 where the caller knows
+// the point lies inside free space, farther from every ring than the
+// simplification moved it; point location (which walks the face's boundary,
+// one ring of thousands of edges on a building floor) is skipped there.
+// Elsewhere the arrangement decides, and a point outside every free face
+// gets no polygon.
 std::vector<NodeVisibility> compute_visibility(const FreeSpaceGeometry& geometry,
-                                               const std::vector<Point2>& query_points, double range_m);
+                                               const std::vector<Point2>& query_points, double range_m,
+                                               const std::vector<char>* interior = nullptr);
 
 }  // namespace foresight::detail

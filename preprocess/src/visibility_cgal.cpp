@@ -71,7 +71,8 @@ std::vector<std::vector<std::int32_t>> points_in_range(const std::vector<Point2>
 }  // namespace
 
 std::vector<NodeVisibility> compute_visibility(const FreeSpaceGeometry& geometry,
-                                               const std::vector<Point2>& query_points, double range_m) {
+                                               const std::vector<Point2>& query_points, double range_m,
+                                               const std::vector<char>* interior) {
   std::vector<NodeVisibility> out(query_points.size());
   std::vector<std::vector<std::int32_t>> in_range = points_in_range(query_points, range_m);
   for (std::size_t q = 0; q < query_points.size(); ++q) out[q].in_range = std::move(in_range[q]);
@@ -103,13 +104,29 @@ std::vector<NodeVisibility> compute_visibility(const FreeSpaceGeometry& geometry
                                CGAL::to_double(t.y())}) > 0;
   };
 
+  // Triangular expansion works in its own triangulation and uses the face
+  // only to assert it is bounded: any free face serves for interior points.
+  Arrangement::Face_const_handle some_free_face;
+  bool have_free_face = false;
+  for (auto f = arr.faces_begin(); f != arr.faces_end() && !have_free_face; ++f) {
+    if (is_free_face(f)) {
+      some_free_face = f;
+      have_free_face = true;
+    }
+  }
   for (std::size_t q = 0; q < query_points.size(); ++q) {
     const K::Point_2 p(query_points[q].x_m, query_points[q].y_m);
-    const auto located = locator.locate(p);
-    const auto* face = boost::get<Arrangement::Face_const_handle>(&located);
-    if (face == nullptr || !is_free_face(*face)) continue;  // on a boundary or inside an obstacle
+    Arrangement::Face_const_handle face;
+    if (have_free_face && interior != nullptr && q < interior->size() && (*interior)[q]) {
+      face = some_free_face;
+    } else {
+      const auto located = locator.locate(p);
+      const auto* found = boost::get<Arrangement::Face_const_handle>(&located);
+      if (found == nullptr || !is_free_face(*found)) continue;  // on a boundary or inside an obstacle
+      face = *found;
+    }
     Arrangement region;
-    const auto fh = visibility.compute_visibility(p, *face, region);
+    const auto fh = visibility.compute_visibility(p, face, region);
     auto c = fh->outer_ccb();
     const auto first = c;
     std::vector<Epick::Point_2> polygon;

@@ -271,10 +271,17 @@ void PersonHmm::check_size(const Belief& belief, const char* where) const {
 }
 
 Belief PersonHmm::predict(const Belief& belief) const {
-  check_size(belief, "predict");
-  Belief next = transition_ * belief;  // sparse: O(nnz(P))
-  normalise(next);                     // only rounding to undo; columns sum to 1
+  Belief next;
+  predict_into(belief, next);
   return next;
+}
+
+void PersonHmm::predict_into(const Belief& belief, Belief& out) const {
+  check_size(belief, "predict");
+  if (&out == &belief) fail("predict_into: the output must not be the input");
+  out.resize(belief.size());
+  out.noalias() = transition_ * belief;  // sparse: O(nnz(P))
+  normalise(out);                        // only rounding to undo; columns sum to 1
 }
 
 std::vector<Belief> PersonHmm::predict_steps(const Belief& belief, int steps) const {

@@ -25,13 +25,16 @@ constexpr double kStepSlack = 1e-4;  // fraction of a step forgiven by the ceil
 // additions in the same order.
 class BeliefHorizon {
  public:
-  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, int initial_steps)
-      : map_(map), hmm_(hmm), now_(now), beliefs_(hmm.predict_steps(now, initial_steps)) {}
+  // `storage`: vectors kept from earlier decisions, reused (a large floor
+  // predicts hundreds of steps per decision; allocating each cost a third).
+  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, int initial_steps,
+                std::vector<Belief>& storage)
+      : map_(map), hmm_(hmm), now_(now), beliefs_(storage) {
+    while (steps_ < initial_steps) extend();
+  }
 
   const Belief& at(int tau) {
-    while (static_cast<int>(beliefs_.size()) < tau) {
-      beliefs_.push_back(hmm_.predict(beliefs_.empty() ? now_ : beliefs_.back()));
-    }
+    while (steps_ < tau) extend();
     return beliefs_[static_cast<std::size_t>(tau - 1)];
   }
 
@@ -47,10 +50,18 @@ class BeliefHorizon {
     return s;
   }
 
+  void extend() {
+    if (static_cast<int>(beliefs_.size()) <= steps_) beliefs_.emplace_back();
+    hmm_.predict_into(steps_ == 0 ? now_ : beliefs_[static_cast<std::size_t>(steps_ - 1)],
+                      beliefs_[static_cast<std::size_t>(steps_)]);
+    ++steps_;
+  }
+
   const CompiledMap& map_;
   const PersonHmm& hmm_;
   const Belief& now_;
-  std::vector<Belief> beliefs_;
+  std::vector<Belief>& beliefs_;  // the first steps_ are this decision's
+  int steps_ = 0;
 };
 
 // Buffers reused from one decision to the next.
@@ -62,6 +73,7 @@ struct Scratch {
   std::uint32_t stamp = 0;
   std::vector<char> intersection;
   RouteTree tree;                  // maps without dense tables: the routes of every candidate
+  std::vector<Belief> horizon;     // BeliefHorizon's vectors, reused
   std::vector<std::uint32_t> seen_count;  // tree walk: how often each node was observed on the way
 };
 
@@ -285,7 +297,7 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
     c.drive_steps = std::max(1, robot_steps_for(map, c.distance_m));
     horizon_steps = std::max(horizon_steps, c.drive_steps);
   }
-  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, horizon_steps);
+  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, horizon_steps, scratch.horizon);
 
   if (kind == SelectorKind::kLimited) {
     for (CandidateScore& c : out) {

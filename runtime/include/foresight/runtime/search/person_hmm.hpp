@@ -93,6 +93,9 @@ class PersonHmm {
 
   // Eq. 32: Bel_t(i) = Σ_j p(i | j) Bel_{t-1}(j). O(nnz(P)).
   Belief predict(const Belief& belief) const;
+  // The same into a caller's vector (resized; `out` must not be `belief`),
+  // for loops that predict many steps without allocating each one.
+  void predict_into(const Belief& belief, Belief& out) const;
   // Bel_{t+1}, ..., Bel_{t+steps} (element 0 is one step ahead), as Algorithm 2
   // needs them. Empty for steps <= 0.
   std::vector<Belief> predict_steps(const Belief& belief, int steps) const;
