@@ -6,8 +6,10 @@
 // "Distances"): the artifact then stores only what is linear in the graph.
 //
 // Exactness: Dijkstra accumulates in double and rounds each distance to float
-// once, as the compiler's dense tables do (planning/routes/distance_tables.hpp),
-// so a row computed here equals the table's row bit for bit.
+// once, as the compiler's dense tables do (planning/routes/distance_tables.hpp,
+// Boost.Graph's dijkstra_shortest_paths), so a row computed here equals the
+// table's row bit for bit. The runtime links Eigen and the standard library
+// only, hence a binary-heap Dijkstra here rather than Boost.Graph's.
 //
 // Thread safety: const queries may run from several threads at once (a mutex
 // guards the cache; a row handed out stays valid while the caller holds it).
