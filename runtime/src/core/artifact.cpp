@@ -499,8 +499,11 @@ CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits)
       ByteReader r(grid->second.first, grid->second.second);
       const auto w = static_cast<std::int64_t>(r.get<std::int32_t>());
       const auto h = static_cast<std::int64_t>(r.get<std::int32_t>());
+      // A header beyond the cell limit is refused when the grid is decoded; here it counts as no cells
+      // (5 * w * h of two int32 overflows: found by fuzzing).
+      const bool plausible = w >= 0 && h >= 0 && w * h <= limits.max_grid_cells;
       const std::int64_t need =
-          load_memory_estimate_bytes(static_cast<std::int64_t>(file.size()), std::max<std::int64_t>(0, w * h));
+          load_memory_estimate_bytes(static_cast<std::int64_t>(file.size()), plausible ? w * h : 0);
       if (need > limits.max_load_memory_bytes) {
         throw ArtifactError(ArtifactErrorCode::kTooLarge,
                             path + ": loading needs about " + std::to_string(need >> 20) + " MiB (" +
