@@ -78,7 +78,6 @@ std::vector<StepOutcome> walking_step(const std::vector<double>& arc, std::size_
 PersonHmm::PersonHmm(TransitionMatrix transition, Belief occupation, std::vector<Point2> node_positions,
                      const SensorParameters& sensor, double range_m)
     : transition_(std::move(transition)),
-      transition_rows_(transition_),
       occupation_(std::move(occupation)),
       node_positions_(std::move(node_positions)),
       sensor_(sensor),
@@ -281,7 +280,7 @@ void PersonHmm::predict_into(const Belief& belief, Belief& out) const {
   check_size(belief, "predict");
   if (&out == &belief) fail("predict_into: the output must not be the input");
   out.resize(belief.size());
-  out.noalias() = transition_rows_ * belief;  // sparse: O(nnz(P))
+  out.noalias() = transition_ * belief;  // sparse: O(nnz(P))
   normalise(out);                        // only rounding to undo; columns sum to 1
 }
 

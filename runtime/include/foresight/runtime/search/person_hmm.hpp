@@ -114,11 +114,6 @@ class PersonHmm {
   void check_size(const Belief& belief, const char* where) const;
 
   TransitionMatrix transition_;
-  // The same matrix by rows, for predict(): one gather per node instead of a
-  // scatter per column. Each entry of the product still adds p(i | j) Bel(j)
-  // in ascending j from 0, so the result is the column-major product's bit
-  // for bit (no FMA contraction: the build does not target FMA).
-  Eigen::SparseMatrix<double, Eigen::RowMajor> transition_rows_;
   Belief occupation_;
   std::vector<FineState> fine_states_;
   std::vector<Point2> node_positions_;
