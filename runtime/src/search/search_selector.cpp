@@ -116,6 +116,26 @@ bool better(const CandidateScore& a, const CandidateScore& b) {
   return a.node < b.node;
 }
 
+// What the robot sees at step τ of driving `edge` away from `node`: the
+// edge's FOV set, or O_node when it turns there (`may_turn`: it just arrived
+// at an intersection that is not the start) because that sees more (Eq. 39).
+struct StepView {
+  const std::vector<NodeId>* seen;
+  double mass;  // predicted belief on `seen` at τ
+  bool turned;
+};
+
+StepView step_view(const CompiledMap& map, const SelectorOptions& options, BeliefHorizon& horizon,
+                   const std::vector<char>& intersection, EdgeId edge, NodeId node, bool may_turn, int tau) {
+  const bool from_u = map.edges[edge.index()].u == node;
+  StepView v{&map.fov_set(edge, from_u), horizon.sum_fov(edge, from_u, tau), false};
+  if (may_turn && intersection[node.index()]) {
+    const double o = horizon.sum_visible(node, tau);
+    if (o > options.rotation_gain_c * v.mass) v = {&map.visible_nodes[node.index()], o, true};
+  }
+  return v;
+}
+
 // The full version's terms of candidate `c`, driving scratch.route /
 // scratch.route_edges (already reconstructed).
 void score_full(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
@@ -146,30 +166,19 @@ void score_full(const CompiledMap& map, const SelectorOptions& options, int rota
   std::size_t i = 0;  // last route node reached by step δ
   for (int delta = 1; delta < J; ++delta) {
     while (i + 1 < last && arrive[i + 1] <= delta) ++i;
-    const bool from_u = map.edges[edges[i].index()].u == route[i];
-    const int tau = delta + shift;
-    const std::vector<NodeId>* q_set = &map.fov_set(edges[i], from_u);
-    double q = horizon.sum_fov(edges[i], from_u, tau);
-    bool rotated = false;
-    if (i >= 1 && arrive[i] == delta && scratch.intersection[route[i].index()]) {
-      const double o = horizon.sum_visible(route[i], tau);
-      if (o > options.rotation_gain_c * q) {  // Eq. 39
-        q_set = &map.visible_nodes[route[i].index()];
-        q = o;
-        rotated = true;
-        c.rotate_at.push_back(route[i]);
-      }
-    }
-    observed_sum += q;
-    total += static_cast<long>(q_set->size());
-    for (NodeId n : *q_set) {  // Eq. 38: β_i = 1 the first time i is observed on this path
+    const StepView v = step_view(map, options, horizon, scratch.intersection, edges[i], route[i],
+                                 i >= 1 && arrive[i] == delta, delta + shift);
+    if (v.turned) c.rotate_at.push_back(route[i]);
+    observed_sum += v.mass;
+    total += static_cast<long>(v.seen->size());
+    for (NodeId n : *v.seen) {  // Eq. 38: β_i = 1 the first time i is observed on this path
       std::uint32_t& seen = scratch.seen_stamp[n.index()];
       if (seen != stamp) {
         seen = stamp;
         ++distinct;
       }
     }
-    if (rotated) shift += rotate_steps;
+    if (v.turned) shift += rotate_steps;
   }
   c.alpha = total > 0 ? static_cast<double>(distinct) / static_cast<double>(total) : 1.0;
   c.path_term = J > 1 ? c.alpha / static_cast<double>(J - 1) * observed_sum : 0.0;
@@ -221,35 +230,24 @@ void score_full_tree(const CompiledMap& map, const SelectorOptions& options, int
     const NodeId child = tree.children[f.next_child++];
     const Frame parent = f;  // copy: push_back may move the stack
     const EdgeId edge = tree.parent_edge[child.index()];
-    const GraphEdge& e = map.edges[edge.index()];
-    const bool from_u = e.u == parent.node;
-    Frame next{child, tree.child_offset[child.index()], parent.length_m + e.length_m, 0, parent.shift,
+    Frame next{child, tree.child_offset[child.index()], parent.length_m + map.edges[edge.index()].length_m, 0,
+               parent.shift,
                parent.observed_sum, parent.distinct, parent.total, undo.size(), rotate_at.size()};
     next.arrive = robot_steps_for(map, next.length_m);
     const int J = std::max(1, next.arrive);
     // Steps driven on this edge: from arriving at the parent (step 1 at the
     // root) up to the step before arriving here (score_full's loop).
     for (int delta = std::max(1, parent.arrive); delta < J; ++delta) {
-      const int tau = delta + next.shift;
-      const std::vector<NodeId>* q_set = &map.fov_set(edge, from_u);
-      double q = horizon.sum_fov(edge, from_u, tau);
-      bool rotated = false;
-      if (parent.node != tree.root && parent.arrive == delta && scratch.intersection[parent.node.index()]) {
-        const double o = horizon.sum_visible(parent.node, tau);
-        if (o > options.rotation_gain_c * q) {  // Eq. 39
-          q_set = &map.visible_nodes[parent.node.index()];
-          q = o;
-          rotated = true;
-          rotate_at.push_back(parent.node);
-        }
-      }
-      next.observed_sum += q;
-      next.total += static_cast<long>(q_set->size());
-      for (NodeId m : *q_set) {  // Eq. 38: β_i = 1 the first time i is observed on this path
+      const StepView v = step_view(map, options, horizon, scratch.intersection, edge, parent.node,
+                                   parent.node != tree.root && parent.arrive == delta, delta + next.shift);
+      if (v.turned) rotate_at.push_back(parent.node);
+      next.observed_sum += v.mass;
+      next.total += static_cast<long>(v.seen->size());
+      for (NodeId m : *v.seen) {  // Eq. 38: β_i = 1 the first time i is observed on this path
         if (count[m.index()]++ == 0) ++next.distinct;
       }
-      undo.push_back(q_set);
-      if (rotated) next.shift += rotate_steps;
+      undo.push_back(v.seen);
+      if (v.turned) next.shift += rotate_steps;
     }
     CandidateScore& c = out[child.index()];
     if (c.candidate) {
