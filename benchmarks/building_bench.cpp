@@ -9,6 +9,11 @@
 //                                             (as a SearchSession keeps it), from kStartNodes
 //                                             robot nodes spread over the floor in turn
 //   BM_BuildingHmmStep/<floor>                predict() then observe_negative() with a FOV set
+//   BM_BuildingFollowStep/<floor>             FollowSession::step with Q-tables of one value (the
+//                                             step's cost does not depend on the values), the
+//                                             person walking the floor's first typical path;
+//                                             skipped where the dense Q-tables would not fit
+//                                             kMaxQTableBytes (their size is a counter either way)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +27,9 @@
 
 #include "bench_context.hpp"
 #include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/follow/follow_policy.hpp"
+#include "foresight/runtime/follow/follow_session.hpp"
+#include "foresight/runtime/follow/follow_states.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
@@ -32,6 +40,8 @@ using search::SelectorKind;
 
 constexpr int kStartNodes = 6;
 constexpr int kBeliefSteps = 4;  // as finding_bench: the belief after a first look and 4 steps
+// The policy and its visit counts for one start destination, dense (core/q_table.hpp).
+constexpr double kMaxQTableBytes = 1024.0 * 1024.0 * 1024.0;
 
 struct Floor {
   std::string name;
@@ -134,6 +144,69 @@ void BM_BuildingHmmStep(benchmark::State& state, Floor* f) {
   floor_counters(state, map);
 }
 
+// Bytes of one dense Q-table over the default variant's states
+// (follow_states.hpp: robot node x predicted node, twice with the view):
+// 8 per state offset and 8 per (state, action) value.
+double q_table_bytes(const follow::FollowActionSpace& space, bool seen_in_state) {
+  const double n = static_cast<double>(space.node_count());
+  double actions = 0.0;
+  for (std::size_t k = 0; k < space.node_count(); ++k) {
+    actions += static_cast<double>(space.action_count(NodeId(static_cast<std::int32_t>(k))));
+  }
+  const double views = seen_in_state ? 2.0 : 1.0;
+  return views * (8.0 * n * n + 8.0 * n * actions);
+}
+
+void BM_BuildingFollowStep(benchmark::State& state, Floor* f) {
+  prepare(*f);
+  if (!f->map) {
+    state.SkipWithError(f->error.c_str());
+    return;
+  }
+  const CompiledMap& map = *f->map;
+  const follow::FollowVariant variant = follow::FollowVariant::named("default");
+  const follow::FollowActionSpace space(map);
+  const double bytes = 2.0 * q_table_bytes(space, variant.seen_in_state);  // the policy and its visit counts
+  state.counters["q_table_bytes"] = bytes;
+  floor_counters(state, map);
+  if (bytes > kMaxQTableBytes) {
+    state.SkipWithError(("dense Q-tables would need " + std::to_string(static_cast<long long>(bytes / 1e6)) + " MB").c_str());
+    return;
+  }
+  if (map.person.paths.empty()) {
+    state.SkipWithError("no typical path");
+    return;
+  }
+  const TypicalPath& walk = map.person.paths.front();
+  const std::string start = map.destinations[static_cast<std::size_t>(walk.from)].name;
+  const follow::FollowStates states(space, variant.seen_in_state);
+  QTableFile tables;
+  tables.manifest = variant.to_manifest();
+  tables.manifest["graph_fingerprint"] = follow::follow_graph_fingerprint(map);
+  tables.tables.push_back({start, QTable(states.action_counts(), 0.0)});
+  tables.tables.push_back({follow::visits_table_name(start), QTable(states.action_counts(), 10.0)});
+  follow::FollowSession session = follow::FollowSession::create(map, std::move(tables));
+  // The person passes one path node per step (about their speed); the robot
+  // trails one node behind; every third step the person is not seen.
+  const std::int64_t last = static_cast<std::int64_t>(walk.nodes.size()) - 1;
+  std::int64_t step = 0;
+  session.start(start);
+  for (auto _ : state) {
+    if (step > last) {
+      session.start(start);
+      step = 0;
+    }
+    const Point2 person = map.nodes[walk.nodes[static_cast<std::size_t>(step)].index()].position;
+    const Point2 robot = map.nodes[walk.nodes[static_cast<std::size_t>(std::max<std::int64_t>(0, step - 1))].index()].position;
+    Observation o;
+    o.pose = {robot.x_m, robot.y_m, 0.0};
+    o.elapsed_s = static_cast<double>(step) * session.step_seconds();
+    if (step % 3 != 2) o.person = person;
+    benchmark::DoNotOptimize(session.step(o).goal_node);
+    ++step;
+  }
+}
+
 void register_benchmarks(std::vector<std::unique_ptr<Floor>>& floors) {
   const char* dir = std::getenv("FORESIGHT_BUILDING_DIR");
   if (dir == nullptr || *dir == '\0') {
@@ -165,6 +238,10 @@ void register_benchmarks(std::vector<std::unique_ptr<Floor>>& floors) {
     }
     benchmark::RegisterBenchmark(("BM_BuildingHmmStep/" + floor->name).c_str(),
                                  [floor](benchmark::State& st) { BM_BuildingHmmStep(st, floor); })
+        ->Unit(benchmark::kMicrosecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("BM_BuildingFollowStep/" + floor->name).c_str(),
+                                 [floor](benchmark::State& st) { BM_BuildingFollowStep(st, floor); })
         ->Unit(benchmark::kMicrosecond)
         ->UseRealTime();
   }

@@ -11,7 +11,8 @@
 #    stage, peak memory, artifact size) and loads it three times
 #    (`foresight info --json`: load seconds, peak memory).
 # 3. Runs benchmarks/building_bench on the compiled floors (load, a limited
-#    and a full decision, an HMM step; Google Benchmark, REPETITIONS repetitions).
+#    and a full decision, an HMM step, a FollowSession step; Google Benchmark,
+#    REPETITIONS repetitions).
 # 4. Writes the section with scripts/building_scale_to_markdown.py (growth
 #    exponents fitted there). Every number in it comes from these runs.
 #

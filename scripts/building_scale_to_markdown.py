@@ -61,18 +61,22 @@ def slope(xs, ys):
 
 
 def bench_medians(path):
+    """Median real time per benchmark and the message of each skipped one."""
     unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-    out = {}
+    out, errors = {}, {}
     with open(path) as f:
         doc = json.load(f)
     for b in doc.get("benchmarks", []):
-        if b.get("aggregate_name", "median") != "median" or b.get("error_occurred"):
-            continue
         name = b.get("run_name", b["name"])
         if name.endswith("/real_time"):  # UseRealTime() appends it
             name = name[: -len("/real_time")]
+        if b.get("error_occurred"):
+            errors[name] = b.get("error_message", "skipped")
+            continue
+        if b.get("aggregate_name", "median") != "median":
+            continue
         out[name] = b["real_time"] * unit[b.get("time_unit", "ns")]
-    return out, doc.get("context", {})
+    return out, doc.get("context", {}), errors
 
 
 def main():
@@ -83,7 +87,7 @@ def main():
     ap.add_argument("--foresight", default="")
     ap.add_argument("--output", required=True)
     a = ap.parse_args()
-    medians, context = bench_medians(os.path.join(a.work, "building_bench.json"))
+    medians, context, errors = bench_medians(os.path.join(a.work, "building_bench.json"))
     rows = []
     for spec in a.floors.split():
         name, side = spec.split(":")
@@ -105,6 +109,8 @@ def main():
             "limited_s": medians.get(f"BM_BuildingDecision/limited/{name}"),
             "full_s": medians.get(f"BM_BuildingDecision/full/{name}"),
             "hmm_s": medians.get(f"BM_BuildingHmmStep/{name}"),
+            "follow_s": medians.get(f"BM_BuildingFollowStep/{name}"),
+            "follow_note": errors.get(f"BM_BuildingFollowStep/{name}", ""),
         }
         rows.append(r)
     find1_area_m2 = 41.0 * 20.5  # data/find1: 164 x 82 cells at 0.25 m
@@ -119,14 +125,15 @@ def main():
              "the floor). Floors above 2048 nodes store no distance tables (`compile --distance-tables auto`): "
              "distances come from on-demand Dijkstra rows and the `full` selector walks the robot's route tree.", "",
              "| floor | side m | × find1 area | cells | nodes | edges | distance tables | compile | peak compile memory | "
-             "artifact | load | load (CLI, cold) | `limited` | `full` | HMM step |",
-             "|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "artifact | load | load (CLI, cold) | `limited` | `full` | HMM step | `FollowSession` step |",
+             "|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lines.append(
             f"| {r['name']} | {r['side']:.0f} | {r['area_m2'] / find1_area_m2:.1f} | {r['cells']:,} | {r['nodes']:,} | "
             f"{r['edges']:,} | {r['tables']} | {seconds(r['compile_s'])} | {size(r['compile_peak_bytes'], 'b')} | "
             f"{size(r['artifact_bytes'], 'b')} | {seconds(r['load_s'])} | {seconds(r['cli_load_s'])} | "
-            f"{seconds(r['limited_s'])} | {seconds(r['full_s'])} | {seconds(r['hmm_s'])} |")
+            f"{seconds(r['limited_s'])} | {seconds(r['full_s'])} | {seconds(r['hmm_s'])} | "
+            f"{seconds(r['follow_s']) if r['follow_s'] is not None else '– (' + r['follow_note'] + ')'} |")
     lines += ["", "Compile stages in seconds (*other*: reading the map and what lies between the stages):", "",
               "| floor | " + " | ".join(STAGES) + " | other |", "|---|" + "---:|" * (len(STAGES) + 1)]
     for r in rows:
@@ -139,7 +146,7 @@ def main():
     fits += [("peak compile memory", [r["compile_peak_bytes"] for r in rows]),
              ("artifact size", [r["artifact_bytes"] for r in rows]), ("load", [r["load_s"] for r in rows]),
              ("`limited` decision", [r["limited_s"] for r in rows]), ("`full` decision", [r["full_s"] for r in rows]),
-             ("HMM step", [r["hmm_s"] for r in rows])]
+             ("HMM step", [r["hmm_s"] for r in rows]), ("`FollowSession` step", [r["follow_s"] for r in rows])]
     lines += ["", f"Fitted growth exponents (log-log least squares over the {len(rows)} floors; a stage that ran on "
               "fewer than 3 floors gets none):", "", "| quantity | ∝ cells^ | ∝ nodes^ |", "|---|---:|---:|"]
     exponent = {}
@@ -158,9 +165,13 @@ def main():
         e = exponent.get("compile")
         ok = "–" if e is None else ("yes" if e <= 1.2 else "**no**")
         lines.append(f"| growth exponent of compile time in cells | ≤ 1.2 | {'–' if e is None else f'{e:.2f}'} | {ok} |")
-    lines += ["", "Not measured here: a `FollowSession` step. Its Q-tables hold one row per (robot node, predicted "
-              "node) pair (`runtime/include/foresight/runtime/follow/follow_states.hpp`), so training them is quadratic in the nodes; at 10⁴ nodes that "
-              "is out of reach, and following on such floors needs a state space that does not grow with N².", "",
+    lines += ["", "The `FollowSession` step runs the default variant with Q-tables of one value (a step costs the same "
+              "whatever the values: the particle filter, 1000 particles, and one row of the table), the person "
+              "walking the floor's first typical path one node per step, unseen every third step. Its Q-tables hold "
+              "one row per (robot node, predicted node) pair, twice with the view "
+              "(`runtime/include/foresight/runtime/follow/follow_states.hpp`): they grow with N², so on floors "
+              "whose dense tables (the policy and its visit counts) would pass 1 GiB the step is not measured, "
+              "and following there needs a state space that does not grow with N² (not built).", "",
               END]
     replace_section(a.output, "<!-- BEGIN building", END, "\n".join(lines))
 

@@ -34,6 +34,7 @@ seed="${SEED:-1}"
 train_seed="${TRAIN_SEED:-1}"
 calibration_seed="${CALIBRATION_SEED:-1001}"
 calibration_runs="${CALIBRATION_RUNS:-40}"
+states_runs="${STATES_RUNS:-400}"
 threads="${THREADS:-$(nproc)}"
 environments="${ENVIRONMENTS:-find1 find2 find3 follow}"
 results="${RESULTS_DIR:-$root/docs/results/assist}"
@@ -42,14 +43,14 @@ images="$root/docs/images"
 
 log() { echo "reproduce-assist: $*" >&2; }
 invocation="scripts/reproduce-assist.sh"
-for v in RUNS SEED TRAIN_SEED CALIBRATION_SEED CALIBRATION_RUNS ENVIRONMENTS; do
+for v in RUNS SEED TRAIN_SEED CALIBRATION_SEED CALIBRATION_RUNS STATES_RUNS ENVIRONMENTS; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
 # shellcheck source=lib.sh
 source "$root/scripts/lib.sh"
 foresight="$(foresight_binary "$build_dir" "$root" reproduce-assist)"
-mkdir -p "$results/calibration" "$results/loss-time" "$images"
+mkdir -p "$results/calibration" "$results/loss-time" "$results/states" "$images"
 loss_times="6 9 12 15 24"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -70,6 +71,14 @@ for env in $environments; do
   "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$runs" --seed "$seed" \
     --threads "$threads" --json "${extra[@]}" > "$results/$env.json"
   benches+=("$results/$env.json")
+  # What the follow -> re-find hand-off hands over (H2-legs or H2), on every
+  # environment (calibration seed; more runs, since this chose the default).
+  for states in legs nodes; do
+    log "$env: calibration, re-find states $states ($states_runs runs)"
+    "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$states_runs" \
+      --seed "$calibration_seed" --threads "$threads" --methods handoff,restart --refind-states "$states" -q --json \
+      > "$results/states/$env-$states.json"
+  done
   # The loss time, on every environment (calibration seed).
   for lost in $loss_times; do
     log "$env: calibration, lost after $lost s"
@@ -90,19 +99,19 @@ for env in $environments; do
     for mix in 0.05 0.2 0.5; do
       log "$env: calibration, tracked alternative, prior mix $mix"
       "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$calibration_runs" \
-        --seed "$calibration_seed" --threads "$threads" --prior-mix "$mix" --refind-alternative tracked -q --json \
+        --seed "$calibration_seed" --threads "$threads" --prior-mix "$mix" --refind-states nodes --refind-alternative tracked -q --json \
         > "$results/calibration/$env-tracked-$mix.json"
     done
     for mix in 0.1 0.3; do
       log "$env: calibration, tracked alternative with a fixed share $mix"
       "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$calibration_runs" \
-        --seed "$calibration_seed" --threads "$threads" --prior-mix "$mix" --refind-alternative tracked-fixed -q \
+        --seed "$calibration_seed" --threads "$threads" --prior-mix "$mix" --refind-states nodes --refind-alternative tracked-fixed -q \
         --json > "$results/calibration/$env-tracked-fixed-$mix.json"
     done
   fi
 done
 
 python3 "$root/scripts/results_assist_to_markdown.py" --bench "${benches[@]}" \
-  --calibration-dir "$results/calibration" --loss-time-dir "$results/loss-time" --plot-image images/assist_find1.png \
+  --calibration-dir "$results/calibration" --loss-time-dir "$results/loss-time" --states-dir "$results/states" --plot-image images/assist_find1.png \
   --episode-image images/assist_episode_find1.png --command "$invocation" --output "$output"
 log "wrote the assist section of $output"

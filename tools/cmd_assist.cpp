@@ -73,6 +73,9 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("refind-alternative", po::value<std::string>()->default_value("occupation"),
          "follow -> re-find: what the filter's belief is mixed with: occupation (a fixed share of the prior) or "
          "tracked (the HMM from the last sighting, weighted by evidence) or tracked-fixed (the same, fixed share)")
+        ("refind-states", po::value<std::string>()->default_value("legs"),
+         "follow -> re-find: what the filter hands over: nodes (its weight per graph node, searched with the node "
+         "HMM, Eq. H2) or legs (its weight per leg and wait, searched with the HMM's finer chain, Eq. H2-legs)")
         ("handoff-radius-m", po::value<std::string>()->default_value("3"),
          "search -> follow: fine states within this distance of the detection (Eq. H1)")
         ("switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")
@@ -127,6 +130,16 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         options.session.handoff.alternative = assist::RefindAlternative::kOccupation;
       } else {
         throw UsageError("--refind-alternative: '" + alt + "' must be occupation, tracked or tracked-fixed");
+      }
+    }
+    {
+      const std::string states = vm["refind-states"].as<std::string>();
+      if (states == "legs") {
+        options.session.handoff.states = assist::RefindStates::kLegs;
+      } else if (states == "nodes") {
+        options.session.handoff.states = assist::RefindStates::kNodes;
+      } else {
+        throw UsageError("--refind-states: '" + states + "' must be nodes or legs");
       }
     }
     options.session.handoff.radius_m = parse_non_negative("handoff-radius-m", vm["handoff-radius-m"].as<std::string>());
@@ -190,6 +203,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
                               : options.session.handoff.alternative == assist::RefindAlternative::kTrackedFixed
                                   ? "tracked-fixed"
                                   : "occupation";
+    j["refind_states"] = options.session.handoff.states == assist::RefindStates::kLegs ? "legs" : "nodes";
     json m = json::object();
     for (const AssistMethodSummary& s : methods) {
       json e;

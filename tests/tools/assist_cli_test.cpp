@@ -41,6 +41,7 @@ TEST_F(AssistCli, PairedJsonIsTheSameAtAnyThreadCount) {
   const json j = json::parse(one.out);
   EXPECT_EQ(j["runs"], 4);
   EXPECT_EQ(j["selector"], "limited");
+  EXPECT_EQ(j["refind_states"], "legs") << "the default hand-off (docs/assist.md)";
   for (const char* m : {"handoff", "restart", "rotate"}) {
     ASSERT_TRUE(j["methods"].contains(m)) << m;
     for (const char* key : {"with_person_pct", "first_found_s", "refind_s", "losses_per_hour", "met_at_destination_pct",
@@ -92,6 +93,7 @@ TEST_F(AssistCli, BadInputGivesOneLineAndExitCode2) {
   expect_usage_error(base + " --runs 0", "runs");
   expect_usage_error(base + " --selector best", "--selector");
   expect_usage_error(base + " --lost-after-s 0", "--lost-after-s");
+  expect_usage_error(base + " --refind-states edges", "--refind-states");
   expect_usage_error("assist-bench " + file("find1.fsm") + " -q", "--policy");
   // Q-tables trained on another map.
   CliRun r = run("compile " + data_arg("find2/scenario.yaml") + " -o " + file("find2.fsm") + " -q");

@@ -83,9 +83,12 @@ struct AssistSession::State {
   }
 
   // A new search from `belief` (the occupation likelihood when none), its clock starting at now_s.
-  void start_search(std::optional<search::Belief> belief, double now_s) {
+  // With `fine`, the search tracks the finer chain from it (H2-legs).
+  void start_search(std::optional<search::Belief> belief, double now_s,
+                    std::optional<search::FineBelief> fine = std::nullopt) {
     search::SessionOptions so = options.search;
     so.initial_belief = std::move(belief);
+    so.initial_fine_belief = std::move(fine);
     search.emplace(search::SearchSession::create(*map, hmm, options.selector, so));
     mode_start_s = now_s;
   }
@@ -94,7 +97,11 @@ struct AssistSession::State {
   Decision start_following(const Observation& o) {
     const Point2 z = *o.person;
     std::vector<follow::LegHypothesis> legs;
-    if (options.method == AssistMethod::kHandoff && search) {
+    if (options.method == AssistMethod::kHandoff && search && search->fine_belief() != nullptr) {
+      search::FineBelief predicted;
+      hmm.fine_chain().predict_into(*search->fine_belief(), predicted);
+      legs = hypotheses_from_fine_belief(*map, hmm, predicted, z, options.handoff);
+    } else if (options.method == AssistMethod::kHandoff && search) {
       legs = hypotheses_from_belief(*map, hmm, hmm.predict(search->belief()), z, options.handoff);
     } else {
       legs = hypotheses_uniform(*map, hmm, z, options.handoff);
@@ -162,6 +169,12 @@ struct AssistSession::State {
       return recover(o);
     }
     std::optional<search::Belief> belief;
+    if (options.method == AssistMethod::kHandoff && options.handoff.states == RefindStates::kLegs) {
+      change(SessionMode::kRefinding, o.elapsed_s);
+      last_alternative_weight = options.handoff.prior_mix;
+      start_search(std::nullopt, o.elapsed_s, fine_belief_from_filter(follow.filter(), hmm, options.handoff));
+      return searched(o);
+    }
     if (options.method == AssistMethod::kHandoff) {
       const search::Belief& alternative = tracked.size() > 0 ? tracked : hmm.occupation_likelihood();
       belief = belief_from_filter(follow.filter(), hmm, alternative, log_evidence_filter, log_evidence_tracked,
@@ -303,6 +316,9 @@ SessionMode AssistSession::mode() const { return state_->mode; }
 const std::vector<ModeChange>& AssistSession::mode_changes() const { return state_->changes; }
 const search::Belief* AssistSession::search_belief() const {
   return state_->search ? &state_->search->belief() : nullptr;
+}
+const search::FineBelief* AssistSession::search_fine_belief() const {
+  return state_->search ? state_->search->fine_belief() : nullptr;
 }
 const follow::GraphParticleFilter* AssistSession::filter() const {
   return state_->mode == SessionMode::kFollowing ? &state_->follow.filter() : nullptr;

@@ -10,6 +10,8 @@
 namespace foresight::assist {
 namespace {
 
+using follow::Particle;
+
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("belief hand-off: " + what); }
 
 // The fine states near `z` with their detection likelihood, weighted by
@@ -28,13 +30,14 @@ std::vector<follow::LegHypothesis> near_detection(const CompiledMap& map, const 
   const double reach_m = std::max(options.radius_m, nearest_m);
   const double two_sigma2 = 2.0 * options.detection_sigma_m * options.detection_sigma_m;
   std::vector<follow::LegHypothesis> out;
-  for (const search::FineState& x : states) {
+  for (std::size_t s = 0; s < states.size(); ++s) {
+    const search::FineState& x = states[s];
     const double d = distance_m(map.nodes[x.node.index()].position, z);
     if (d > reach_m) continue;
     // exp(-(d² - d_min²) / 2σ²): relative to the nearest, so a detection far
     // from every path still leaves positive weights.
     const double likelihood = std::exp(-(d * d - nearest_m * nearest_m) / two_sigma2);
-    const double w = prior(x) * likelihood;
+    const double w = prior(s, x) * likelihood;
     if (!(w > 0.0)) continue;
     follow::LegHypothesis h;
     h.path = x.path;
@@ -44,6 +47,13 @@ std::vector<follow::LegHypothesis> near_detection(const CompiledMap& map, const 
     out.push_back(h);
   }
   return out;
+}
+
+// The model's own shares of the fine states near the detection: a belief
+// with no mass there (the search was wrong) still starts the filter.
+std::vector<follow::LegHypothesis> model_shares(const CompiledMap& map, const search::PersonHmm& hmm, Point2 z,
+                                                const HandoffOptions& options) {
+  return near_detection(map, hmm, z, options, [](std::size_t, const search::FineState& x) { return x.mass; });
 }
 
 }  // namespace
@@ -66,19 +76,89 @@ std::vector<follow::LegHypothesis> hypotheses_from_belief(const CompiledMap& map
   std::vector<double> node_mass(map.node_count(), 0.0);
   for (const search::FineState& x : hmm.fine_states()) node_mass[x.node.index()] += x.mass;
   std::vector<follow::LegHypothesis> out =
-      near_detection(map, hmm, detection, options, [&](const search::FineState& x) {
+      near_detection(map, hmm, detection, options, [&](std::size_t, const search::FineState& x) {
         const double at_node = node_mass[x.node.index()];
         return at_node > 0.0 ? belief[static_cast<Eigen::Index>(x.node.index())] * x.mass / at_node : 0.0;
       });
   // A belief with no mass near the detection (the search was wrong): the
   // model's own shares there, so the filter still starts.
-  if (out.empty()) out = near_detection(map, hmm, detection, options, [](const search::FineState& x) { return x.mass; });
+  if (out.empty()) out = model_shares(map, hmm, detection, options);
   return out;
+}
+
+std::vector<follow::LegHypothesis> hypotheses_from_fine_belief(const CompiledMap& map, const search::PersonHmm& hmm,
+                                                               const search::FineBelief& belief, Point2 detection,
+                                                               const HandoffOptions& options) {
+  if (static_cast<std::size_t>(belief.size()) != hmm.fine_chain().state_count()) {
+    fail("the fine belief (" + std::to_string(belief.size()) + ") must have one entry per fine state (" +
+         std::to_string(hmm.fine_chain().state_count()) + ")");
+  }
+  std::vector<follow::LegHypothesis> out = near_detection(
+      map, hmm, detection, options, [&](std::size_t s, const search::FineState&) { return belief[static_cast<Eigen::Index>(s)]; });
+  if (out.empty()) out = model_shares(map, hmm, detection, options);
+  return out;
+}
+
+search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& filter, const search::PersonHmm& hmm,
+                                           const HandoffOptions& options) {
+  const std::string problem = check_handoff_options(options);
+  if (!problem.empty()) fail(problem);
+  const search::FineChain& chain = hmm.fine_chain();
+  if (chain.empty()) fail("the person model has no fine states (build the HMM with PersonHmm::build)");
+  const CompiledMap& map = filter.map();
+  if (map.node_count() != hmm.node_count()) fail("the filter and the HMM are not on the same map");
+  const double mix = options.prior_mix;
+  search::FineBelief b = mix * chain.stationary();
+  // Per node, the fine states there, for particles no state explains.
+  std::vector<std::vector<int>> at_node;
+  const std::vector<Particle>& particles = filter.particles();
+  const std::vector<double>& weights = filter.weights();
+  for (std::size_t j = 0; j < particles.size(); ++j) {
+    const Particle& p = particles[j];
+    const double w = (1.0 - mix) * weights[j];
+    if (!(w > 0.0)) continue;
+    int s = -1;
+    if (p.waiting || p.finished) {
+      s = chain.waiting_state(p.destination);
+    } else if (p.off_path) {
+      s = chain.walking_state(p.path, p.rejoin_index);  // it walks back to rejoin there
+    } else {
+      s = chain.walking_state(p.path, p.path_index);
+    }
+    if (s >= 0) {
+      b[s] += w;
+      continue;
+    }
+    // No state for this leg (a path of zero weight): the states at the
+    // nearest node that has any, by their stationary shares.
+    if (at_node.empty()) {
+      at_node.resize(map.node_count());
+      for (std::size_t k = 0; k < chain.state_count(); ++k) at_node[chain.states()[k].node.index()].push_back(static_cast<int>(k));
+    }
+    std::size_t node = p.node.valid() && p.node.index() < map.node_count() ? p.node.index() : 0;
+    if (at_node[node].empty()) {
+      double best_m = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < map.node_count(); ++k) {
+        if (at_node[k].empty()) continue;
+        const double d = distance_m(map.nodes[node].position, map.nodes[k].position);
+        if (d < best_m) {
+          best_m = d;
+          node = k;
+        }
+      }
+    }
+    double mass = 0.0;
+    for (int k : at_node[node]) mass += chain.states()[static_cast<std::size_t>(k)].mass;
+    for (int k : at_node[node]) b[k] += w * chain.states()[static_cast<std::size_t>(k)].mass / mass;
+  }
+  const double sum = b.sum();
+  if (!(sum > 0.0) || !std::isfinite(sum)) return chain.stationary();
+  return b / sum;
 }
 
 std::vector<follow::LegHypothesis> hypotheses_uniform(const CompiledMap& map, const search::PersonHmm& hmm,
                                                       Point2 detection, const HandoffOptions& options) {
-  return near_detection(map, hmm, detection, options, [](const search::FineState&) { return 1.0; });
+  return near_detection(map, hmm, detection, options, [](std::size_t, const search::FineState&) { return 1.0; });
 }
 
 search::Belief belief_from_filter(const follow::GraphParticleFilter& filter, const search::PersonHmm& hmm,

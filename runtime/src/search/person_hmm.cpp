@@ -81,7 +81,9 @@ PersonHmm::PersonHmm(TransitionMatrix transition, Belief occupation, std::vector
       occupation_(std::move(occupation)),
       node_positions_(std::move(node_positions)),
       sensor_(sensor),
-      range_m_(range_m) {}
+      range_m_(range_m) {
+  transition_.makeCompressed();  // predict_into reads the compressed arrays
+}
 
 PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupation,
                                      std::vector<Point2> node_positions, const SensorParameters& sensor,
@@ -174,6 +176,17 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   std::vector<Eigen::Triplet<double>> triplets;
   std::vector<double> mass(n, 0.0);
   std::vector<FineState> fine;
+  // The finer chain's transitions (fine_chain.hpp), resolved to state
+  // indices once every state exists: from a state to a walking position
+  // (path, index), or (index -1) to the wait at the path's destination.
+  struct FineMove {
+    int from;
+    std::int32_t path;
+    std::int32_t position;
+    double probability;
+  };
+  std::vector<FineMove> fine_moves;
+  std::vector<int> wait_state(d, -1);
   for (std::size_t a = 0; a < d; ++a) {
     const std::size_t node = map.destinations[a].node.index();
     const double waiting = walks[a] * wait_steps;
@@ -181,8 +194,10 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
     // Waiting, and the first step out of waiting, both stay at the node.
     triplets.emplace_back(static_cast<int>(node), static_cast<int>(node), waiting);
     mass[node] += waiting;
+    wait_state[a] = static_cast<int>(fine.size());
     fine.push_back({-1, 0, static_cast<std::int32_t>(a), map.destinations[a].node, waiting});
   }
+  std::vector<std::vector<int>> walk_state(person.paths.size());
   std::vector<double> arc;
   std::vector<double> reach;
   for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
@@ -199,6 +214,11 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
     }
     reach.assign(nodes.size(), 0.0);
     reach[0] = 1.0;
+    walk_state[pi].assign(nodes.size(), -1);
+    // Out of the wait at path.from: this path's share of the walks from there.
+    if (wait_state[path.from] >= 0) {
+      fine_moves.push_back({wait_state[path.from], static_cast<std::int32_t>(pi), 0, flow / walks[path.from]});
+    }
     for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
       if (reach[k] <= 0.0) continue;
       const std::vector<StepOutcome> outcomes = walking_step(arc, k, advance_m);
@@ -211,11 +231,17 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
       const int from = static_cast<int>(nodes[k].index());
       mass[nodes[k].index()] += occupancy;
       if (occupancy > 0.0) {
+        walk_state[pi][k] = static_cast<int>(fine.size());
         fine.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy});
       }
       for (const StepOutcome& o : outcomes) {
         triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
         if (o.position != k) reach[o.position] += expected_steps * o.probability;
+        if (occupancy > 0.0) {
+          const bool arrived = o.position + 1 == nodes.size();
+          fine_moves.push_back({walk_state[pi][k], static_cast<std::int32_t>(pi),
+                                arrived ? -1 : static_cast<std::int32_t>(o.position), o.probability});
+        }
       }
     }
   }
@@ -252,7 +278,44 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   PersonHmm hmm = from_transition(std::move(transition), std::move(occupation), std::move(positions),
                                   map.parameters.sensor, map.parameters.robot.range_m);
   for (FineState& x : fine) x.mass /= total_mass;
-  hmm.fine_states_ = std::move(fine);
+  // The finer chain: the moves resolved to state indices. A wait ends with
+  // probability 1 / wait_steps per step, shared among the paths out of it
+  // by their flows; a move to a state that does not exist (impossible for a
+  // model that passed validation) keeps the person where they are.
+  std::vector<double> exit_share(d, 0.0);
+  for (const FineMove& m : fine_moves) {
+    if (fine[static_cast<std::size_t>(m.from)].path < 0) {
+      exit_share[static_cast<std::size_t>(fine[static_cast<std::size_t>(m.from)].destination)] += m.probability;
+    }
+  }
+  std::vector<Eigen::Triplet<double>> fine_triplets;
+  fine_triplets.reserve(fine_moves.size() + d);
+  for (std::size_t a = 0; a < d; ++a) {
+    if (wait_state[a] < 0) continue;
+    const double leave = exit_share[a] > 0.0 ? 1.0 / wait_steps : 0.0;
+    fine_triplets.emplace_back(wait_state[a], wait_state[a], 1.0 - leave);
+  }
+  for (const FineMove& m : fine_moves) {
+    const FineState& x = fine[static_cast<std::size_t>(m.from)];
+    const std::vector<int>& walk = walk_state[static_cast<std::size_t>(m.path)];
+    int to = m.from;
+    double p = m.probability;
+    if (x.path < 0) {
+      to = walk.empty() ? -1 : walk[0];
+      p = m.probability / exit_share[static_cast<std::size_t>(x.destination)] / wait_steps;
+    } else if (m.position < 0) {
+      to = wait_state[person.paths[static_cast<std::size_t>(m.path)].to];
+    } else {
+      to = walk[static_cast<std::size_t>(m.position)];
+    }
+    fine_triplets.emplace_back(to >= 0 ? to : m.from, m.from, p);
+  }
+  const int f = static_cast<int>(fine.size());
+  Eigen::SparseMatrix<double, Eigen::ColMajor> fine_transition(f, f);
+  fine_transition.setFromTriplets(fine_triplets.begin(), fine_triplets.end());
+  fine_transition.prune(0.0);
+  hmm.fine_chain_ = FineChain(std::move(fine), std::move(fine_transition), n, person.paths.size(), d,
+                              hmm.node_positions_, map.parameters.sensor, map.parameters.robot.range_m);
   return hmm;
 }
 
@@ -279,9 +342,22 @@ Belief PersonHmm::predict(const Belief& belief) const {
 void PersonHmm::predict_into(const Belief& belief, Belief& out) const {
   check_size(belief, "predict");
   if (&out == &belief) fail("predict_into: the output must not be the input");
-  out.resize(belief.size());
-  out.noalias() = transition_ * belief;  // sparse: O(nnz(P))
-  normalise(out);                        // only rounding to undo; columns sum to 1
+  // out = P · belief, column by column as Eigen's sparse product adds (the
+  // same additions in the same order), skipping columns with no belief:
+  // they add +0 to non-negative sums, so the result is bit-identical. On a
+  // building floor most nodes lie off every typical path and carry none.
+  out.setZero(belief.size());
+  const double* b = belief.data();
+  double* o = out.data();
+  const int* outer = transition_.outerIndexPtr();
+  const int* inner = transition_.innerIndexPtr();
+  const double* value = transition_.valuePtr();
+  for (Eigen::Index j = 0; j < belief.size(); ++j) {
+    const double bj = b[j];
+    if (bj == 0.0) continue;
+    for (int k = outer[j]; k < outer[j + 1]; ++k) o[inner[k]] += value[k] * bj;
+  }
+  normalise(out);  // only rounding to undo; columns sum to 1
 }
 
 std::vector<Belief> PersonHmm::predict_steps(const Belief& belief, int steps) const {

@@ -35,13 +35,30 @@ NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback) {
   return nearest;
 }
 
+BeliefTracker::BeliefTracker(const PersonHmm& hmm, FineBelief fine) : tracks_fine_(true), fine_(std::move(fine)) {
+  hmm.fine_chain().lump_into(fine_, belief_);
+}
+
 void BeliefTracker::predict(const PersonHmm& hmm, std::int64_t steps) {
+  if (tracks_fine_) {
+    for (std::int64_t i = 0; i < steps; ++i) {
+      hmm.fine_chain().predict_into(fine_, fine_next_);
+      fine_.swap(fine_next_);
+    }
+    if (steps > 0) hmm.fine_chain().lump_into(fine_, belief_);
+    return;
+  }
   for (std::int64_t i = 0; i < steps; ++i) belief_ = hmm.predict(belief_);
 }
 
 void BeliefTracker::observe_negative(const PersonHmm& hmm, const std::vector<NodeId>& observed_nodes,
                                      Point2 robot_position) {
   if (observed_nodes.empty()) return;
+  if (tracks_fine_) {
+    fine_ = hmm.fine_chain().observe_negative(fine_, observed_nodes, robot_position);
+    hmm.fine_chain().lump_into(fine_, belief_);
+    return;
+  }
   // A degenerate update returns the prior itself, so the assignment is right either way.
   belief_ = hmm.observe_negative(belief_, observed_nodes, robot_position).belief;
 }
@@ -50,12 +67,12 @@ PlanSource::PlanSource(SelectorKind kind, double switch_to_greedy_after_s, const
     : kind_(kind), switch_after_s_(switch_to_greedy_after_s), options_(options), selector_(make_selector(kind, options)) {}
 
 SearchPlan PlanSource::select(const CompiledMap& map, const PersonHmm& hmm, const Belief& belief, NodeId robot_node,
-                              double time_s) {
+                              double time_s, const FineBelief* fine_belief) {
   if (!switched_ && kind_ != SelectorKind::kGreedy && time_s >= switch_after_s_) {
     switched_ = true;
     selector_ = make_selector(SelectorKind::kGreedy, options_);
   }
-  const SearchContext context{map, hmm, belief, robot_node, time_s};
+  const SearchContext context{map, hmm, belief, robot_node, time_s, fine_belief};
   return selector_->select(context);
 }
 

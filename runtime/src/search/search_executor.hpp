@@ -36,6 +36,9 @@ class BeliefTracker {
  public:
   explicit BeliefTracker(const PersonHmm& hmm) : belief_(hmm.initial_belief()) {}
   explicit BeliefTracker(Belief initial) : belief_(std::move(initial)) {}
+  // Tracks the finer chain (hmm.fine_chain()) from `fine`; belief() is its
+  // lumping onto nodes.
+  BeliefTracker(const PersonHmm& hmm, FineBelief fine);
 
   // Eq. 32, `steps` times.
   void predict(const PersonHmm& hmm, std::int64_t steps);
@@ -43,9 +46,13 @@ class BeliefTracker {
   void observe_negative(const PersonHmm& hmm, const std::vector<NodeId>& observed_nodes, Point2 robot_position);
 
   const Belief& belief() const { return belief_; }
+  // The fine belief when the tracker follows the finer chain, else null.
+  const FineBelief* fine() const { return tracks_fine_ ? &fine_ : nullptr; }
 
  private:
   Belief belief_;
+  bool tracks_fine_ = false;
+  FineBelief fine_, fine_next_;
 };
 
 // Plans from the method's selector; from the first selection at or after
@@ -56,7 +63,7 @@ class PlanSource {
   PlanSource(SelectorKind kind, double switch_to_greedy_after_s, const SelectorOptions& options);
 
   SearchPlan select(const CompiledMap& map, const PersonHmm& hmm, const Belief& belief, NodeId robot_node,
-                    double time_s);
+                    double time_s, const FineBelief* fine_belief = nullptr);
 
   SelectorKind kind() const { return kind_; }
   bool switched_to_greedy() const { return switched_; }

@@ -27,9 +27,11 @@ class BeliefHorizon {
  public:
   // `storage`: vectors kept from earlier decisions, reused (a large floor
   // predicts hundreds of steps per decision; allocating each cost a third).
-  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, int initial_steps,
-                std::vector<Belief>& storage)
-      : map_(map), hmm_(hmm), now_(now), beliefs_(storage) {
+  // `fine_now` (may be null): the finer chain's belief, predicted instead of
+  // `now` and lumped onto nodes; `fine_storage` its reused vectors.
+  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, const FineBelief* fine_now,
+                int initial_steps, std::vector<Belief>& storage, std::vector<FineBelief>& fine_storage)
+      : map_(map), hmm_(hmm), now_(now), fine_now_(fine_now), beliefs_(storage), fine_(fine_storage) {
     while (steps_ < initial_steps) extend();
   }
 
@@ -51,16 +53,24 @@ class BeliefHorizon {
   }
 
   void extend() {
-    if (static_cast<int>(beliefs_.size()) <= steps_) beliefs_.emplace_back();
-    hmm_.predict_into(steps_ == 0 ? now_ : beliefs_[static_cast<std::size_t>(steps_ - 1)],
-                      beliefs_[static_cast<std::size_t>(steps_)]);
+    const auto t = static_cast<std::size_t>(steps_);
+    if (beliefs_.size() <= t) beliefs_.emplace_back();
+    if (fine_now_ != nullptr) {
+      if (fine_.size() <= t) fine_.emplace_back();
+      hmm_.fine_chain().predict_into(t == 0 ? *fine_now_ : fine_[t - 1], fine_[t]);
+      hmm_.fine_chain().lump_into(fine_[t], beliefs_[t]);
+    } else {
+      hmm_.predict_into(t == 0 ? now_ : beliefs_[t - 1], beliefs_[t]);
+    }
     ++steps_;
   }
 
   const CompiledMap& map_;
   const PersonHmm& hmm_;
   const Belief& now_;
+  const FineBelief* fine_now_;
   std::vector<Belief>& beliefs_;  // the first steps_ are this decision's
+  std::vector<FineBelief>& fine_;  // with fine_now_: the fine beliefs behind them
   int steps_ = 0;
 };
 
@@ -74,6 +84,7 @@ struct Scratch {
   std::vector<char> intersection;
   RouteTree tree;                  // maps without dense tables: the routes of every candidate
   std::vector<Belief> horizon;     // BeliefHorizon's vectors, reused
+  std::vector<FineBelief> fine_horizon;
   std::vector<std::uint32_t> seen_count;  // tree walk: how often each node was observed on the way
 };
 
@@ -90,6 +101,11 @@ void check_context(const SearchContext& c) {
   }
   if (c.map.adjacency.size() != n || c.map.visible_nodes.size() != n || c.map.fov_nodes.size() != 2 * c.map.edges.size()) {
     throw std::invalid_argument("search selector: the map lacks adjacency or visibility sets");
+  }
+  if (c.fine_belief != nullptr && static_cast<std::size_t>(c.fine_belief->size()) != c.hmm.fine_chain().state_count()) {
+    throw std::invalid_argument("search selector: the fine belief (" + std::to_string(c.fine_belief->size()) +
+                                ") must have one entry per fine state of the HMM (" +
+                                std::to_string(c.hmm.fine_chain().state_count()) + ")");
   }
 }
 
@@ -295,7 +311,8 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
     c.drive_steps = std::max(1, robot_steps_for(map, c.distance_m));
     horizon_steps = std::max(horizon_steps, c.drive_steps);
   }
-  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, horizon_steps, scratch.horizon);
+  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, ctx.fine_belief, horizon_steps, scratch.horizon,
+                        scratch.fine_horizon);
 
   if (kind == SelectorKind::kLimited) {
     for (CandidateScore& c : out) {

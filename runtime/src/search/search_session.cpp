@@ -158,9 +158,25 @@ SearchSession SearchSession::create(const CompiledMap& map, PersonHmm hmm, Selec
       fail("initial_belief must be finite and non-negative with a positive sum");
     }
   }
+  if (options.initial_fine_belief) {
+    const FineBelief& b = *options.initial_fine_belief;
+    if (options.initial_belief) fail("give initial_belief or initial_fine_belief, not both");
+    if (static_cast<std::size_t>(b.size()) != hmm.fine_chain().state_count()) {
+      fail("initial_fine_belief has " + std::to_string(b.size()) + " entries, the HMM " +
+           std::to_string(hmm.fine_chain().state_count()) + " fine states");
+    }
+    if (!b.allFinite() || (b.array() < 0.0).any() || !(b.sum() > 0.0)) {
+      fail("initial_fine_belief must be finite and non-negative with a positive sum");
+    }
+  }
   auto state = std::make_unique<State>(map, std::move(hmm), kind, options);
   if (options.initial_belief) state->tracker = detail::BeliefTracker(*options.initial_belief / options.initial_belief->sum());
+  if (options.initial_fine_belief) {
+    state->tracker =
+        detail::BeliefTracker(state->hmm, *options.initial_fine_belief / options.initial_fine_belief->sum());
+  }
   state->options.initial_belief.reset();  // kept in the tracker
+  state->options.initial_fine_belief.reset();
   return SearchSession(std::move(state));
 }
 
@@ -226,7 +242,8 @@ Decision SearchSession::step(const Observation& observation) {
   if (!s.have_plan || s.executor.done()) {
     const NodeId from = detail::robot_node_at(*s.map, robot, s.last_reached());
     const double time_s = static_cast<double>(s.step) * s.dt_s;
-    s.executor = PlanExecutor(s.source.select(*s.map, s.hmm, s.tracker.belief(), from, time_s), s.rotation_steps);
+    s.executor = PlanExecutor(s.source.select(*s.map, s.hmm, s.tracker.belief(), from, time_s, s.tracker.fine()),
+                              s.rotation_steps);
     s.have_plan = true;
     new_plan = true;
     advance_route(s.executor, *s.map, robot, s.options.arrival_tolerance_m, corridor_m);
@@ -236,6 +253,7 @@ Decision SearchSession::step(const Observation& observation) {
 }
 
 const Belief& SearchSession::belief() const { return state_->tracker.belief(); }
+const FineBelief* SearchSession::fine_belief() const { return state_->tracker.fine(); }
 const Decision& SearchSession::last_decision() const { return state_->last; }
 const CompiledMap& SearchSession::map() const { return *state_->map; }
 const PersonHmm& SearchSession::hmm() const { return state_->hmm; }

@@ -84,6 +84,33 @@ TEST(AssistSession, HandoffStartsTheRefindFromTheFilterNotThePrior) {
   EXPECT_LT(near_bottom(after[1]), near_bottom(after[0]) - 0.2);
 }
 
+// H2-legs (the default) re-finds by tracking the HMM's fine chain; H2
+// (kNodes) with the node chain; the search from the prior always with the
+// node chain. Both hand-offs keep the person near where they were found.
+TEST(AssistSession, RefindStatesChooseTheChainTheSearchTracks) {
+  const CompiledMap m = test::assist_loop_map();
+  for (assist::RefindStates states : {assist::RefindStates::kLegs, assist::RefindStates::kNodes}) {
+    assist::AssistOptions o = options_for(assist::AssistMethod::kHandoff);
+    o.handoff.states = states;
+    assist::AssistSession s = assist::AssistSession::create(m, test::flat_tables(m), o);
+    const double dt = s.step_seconds();
+    const Point2 robot = m.nodes[10].position;
+    s.step(at(robot, 0.0));
+    EXPECT_EQ(s.search_fine_belief(), nullptr) << "the first search starts from the prior";
+    s.step(at(robot, dt, m.nodes[3].position));
+    int k = 2;
+    for (; s.mode() == SessionMode::kFollowing; ++k) s.step(at(robot, k * dt));
+    ASSERT_NE(s.search_belief(), nullptr);
+    EXPECT_EQ(s.search_fine_belief() != nullptr, states == assist::RefindStates::kLegs);
+    double near_bottom = 0.0;
+    for (int node : {0, 1, 2, 3, 4, 5, 6, 20, 21}) near_bottom += (*s.search_belief())[node];
+    EXPECT_GT(near_bottom, 0.5);
+    // Found again from the fine search: following again.
+    const Decision d = s.step(at(robot, k * dt, m.nodes[1].position));
+    EXPECT_EQ(d.mode, SessionMode::kFollowing);
+  }
+}
+
 // The rotate baseline turns in place for rotate_s, then drives to where the
 // person was last seen, then searches from the prior.
 TEST(AssistSession, RotateBaselineTurnsThenDrivesToTheLastSighting) {

@@ -31,6 +31,18 @@ search::Belief point_belief(std::size_t n, int node) {
   return b;
 }
 
+// 400 particles: 3/4 walking path 0 past its node 2, 1/4 waiting at destination 1.
+follow::GraphParticleFilter walking_and_waiting_filter(const CompiledMap& m, follow::ParticleFilterOptions& o) {
+  std::vector<follow::LegHypothesis> hs(2);
+  hs[0].path = 0;
+  hs[0].path_index = 2;
+  hs[0].weight = 3.0;
+  hs[1].destination = 1;
+  hs[1].weight = 1.0;
+  o.particle_count = 400;
+  return follow::GraphParticleFilter::create_from(m, hs, sim::Rng(5), o);
+}
+
 // Found at node 3 (6, 1.5), where the bottom of the ring meets the cross
 // corridor: the legs the search belief supports explain the detection.
 TEST(BeliefHandoff, LegsComeFromWhereTheSearchBelievedThePersonWas) {
@@ -75,15 +87,8 @@ TEST(BeliefHandoff, ABeliefWithNoMassNearTheDetectionFallsBackToTheModel) {
 
 TEST(BeliefHandoff, FilterStartsOnTheHypotheses) {
   const CompiledMap m = test::assist_loop_map();
-  std::vector<follow::LegHypothesis> hs(2);
-  hs[0].path = 0;
-  hs[0].path_index = 2;
-  hs[0].weight = 3.0;
-  hs[1].destination = 1;
-  hs[1].weight = 1.0;
   follow::ParticleFilterOptions o;
-  o.particle_count = 400;
-  const follow::GraphParticleFilter f = follow::GraphParticleFilter::create_from(m, hs, sim::Rng(5), o);
+  const follow::GraphParticleFilter f = walking_and_waiting_filter(m, o);
   int walking = 0;
   for (const follow::Particle& p : f.particles()) {
     if (p.waiting) {
@@ -144,6 +149,56 @@ TEST(BeliefHandoff, EvidenceWeighsTheFilterAgainstTheTrackedHmm) {
   EXPECT_GT(tracked_wins, 0.8);
   EXPECT_NEAR(b[13], tracked_wins, 1e-9) << "node 13 holds the tracked belief only";
   EXPECT_NEAR(b.sum(), 1.0, 1e-12);
+}
+
+// H2-legs: the particles' weight per fine state, each on its own leg, plus ε μ.
+TEST(BeliefHandoff, LegsBeliefPutsEachParticleOnItsLeg) {
+  const CompiledMap m = test::assist_loop_map();
+  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person);
+  const search::FineChain& chain = hmm.fine_chain();
+  follow::ParticleFilterOptions o;
+  const follow::GraphParticleFilter f = walking_and_waiting_filter(m, o);
+  assist::HandoffOptions ho;
+  ho.prior_mix = 0.1;
+  const search::FineBelief b = assist::fine_belief_from_filter(f, hmm, ho);
+  ASSERT_EQ(static_cast<std::size_t>(b.size()), chain.state_count());
+  EXPECT_NEAR(b.sum(), 1.0, 1e-12);
+  const int walk = chain.walking_state(0, 2);
+  const int wait = chain.waiting_state(1);
+  ASSERT_GE(walk, 0);
+  ASSERT_GE(wait, 0);
+  const search::FineBelief mu = chain.stationary();
+  EXPECT_NEAR(b[walk], 0.9 * 0.75 + 0.1 * mu[walk], 1e-12);
+  EXPECT_NEAR(b[wait], 0.9 * 0.25 + 0.1 * mu[wait], 1e-12);
+  // Every other state holds only its share of the prior: the other legs
+  // through the same node are not given the particles' weight.
+  for (std::size_t s = 0; s < chain.state_count(); ++s) {
+    if (static_cast<int>(s) == walk || static_cast<int>(s) == wait) continue;
+    EXPECT_NEAR(b[static_cast<Eigen::Index>(s)], 0.1 * mu[static_cast<Eigen::Index>(s)], 1e-12) << "state " << s;
+  }
+  ho.prior_mix = 2.0;
+  EXPECT_THROW(assist::fine_belief_from_filter(f, hmm, ho), std::invalid_argument);
+}
+
+// H1 from a fine belief: the leg the search tracked explains the detection,
+// not every leg through the node in the model's shares.
+TEST(BeliefHandoff, LegsFromAFineBeliefKeepTheTrackedLeg) {
+  const CompiledMap m = test::assist_loop_map();
+  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person);
+  const search::FineChain& chain = hmm.fine_chain();
+  const search::FineState& x = chain.states()[static_cast<std::size_t>(chain.walking_state(0, 2))];
+  search::FineBelief b = search::FineBelief::Zero(static_cast<Eigen::Index>(chain.state_count()));
+  b[chain.walking_state(0, 2)] = 1.0;
+  const auto hs = assist::hypotheses_from_fine_belief(m, hmm, b, m.nodes[x.node.index()].position);
+  ASSERT_EQ(hs.size(), 1u);
+  EXPECT_EQ(hs[0].path, 0);
+  EXPECT_EQ(hs[0].path_index, 2);
+  // No mass near the detection: the model's shares.
+  b.setZero();
+  b[chain.waiting_state(3)] = 1.0;
+  EXPECT_GT(assist::hypotheses_from_fine_belief(m, hmm, b, m.nodes[x.node.index()].position).size(), 1u);
+  EXPECT_THROW(assist::hypotheses_from_fine_belief(m, hmm, search::FineBelief::Ones(2), m.nodes[0].position),
+               std::invalid_argument);
 }
 
 }  // namespace

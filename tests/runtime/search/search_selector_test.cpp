@@ -726,3 +726,33 @@ TEST(SearchSelectorFull, TheRouteTreeWalkScoresLikeThePerCandidateLoop) {
 
 }  // namespace
 }  // namespace foresight::search
+
+namespace foresight::search {
+namespace {
+
+// A fine belief proportional to the stationary masses lumps onto the
+// occupation likelihood, and predicting it lumps onto P's predictions: the
+// scores match the node chain's up to rounding. A fine belief of the wrong
+// size is refused.
+TEST(SearchSelectorFineBelief, AStationaryFineBeliefScoresLikeTheNodeChain) {
+  const CompiledMap map = test::loop_map();
+  const PersonHmm hmm = PersonHmm::build(map, map.person);
+  const FineBelief fine = hmm.fine_chain().stationary();
+  Belief lumped;
+  hmm.fine_chain().lump_into(fine, lumped);
+  for (SelectorKind kind : {SelectorKind::kLimited, SelectorKind::kFull}) {
+    const auto nodes = score_candidates(SearchContext{map, hmm, hmm.initial_belief(), NodeId(0), 0.0}, kind);
+    const auto legs = score_candidates(SearchContext{map, hmm, lumped, NodeId(0), 0.0, &fine}, kind);
+    ASSERT_EQ(nodes.size(), legs.size());
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      EXPECT_EQ(nodes[k].candidate, legs[k].candidate);
+      EXPECT_NEAR(nodes[k].score, legs[k].score, 1e-12) << to_string(kind) << " node " << k;
+    }
+  }
+  const FineBelief wrong = FineBelief::Ones(2);
+  EXPECT_THROW(score_candidates(SearchContext{map, hmm, lumped, NodeId(0), 0.0, &wrong}, SelectorKind::kFull),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foresight::search

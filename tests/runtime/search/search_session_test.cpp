@@ -298,6 +298,58 @@ TEST_F(SearchSessionTest, CreateRejectsWhatCannotWork) {
   EXPECT_THROW(SearchSession::create(map_, SelectorKind::kGreedy, bad), std::invalid_argument);
 }
 
+// A session started from a fine belief tracks the finer chain: its node
+// belief is the lumping of the fine one, predicted and observed in fine
+// states, and the selectors plan on it.
+TEST_F(SearchSessionTest, AFineBeliefIsTrackedInFineStates) {
+  const PersonHmm hmm = PersonHmm::build(map_, map_.person);
+  const FineChain& chain = hmm.fine_chain();
+  const int start = chain.walking_state(0, 2);
+  ASSERT_GE(start, 0);
+  FineBelief fine = 0.05 * chain.stationary();
+  fine[start] += 0.95;
+  SessionOptions options;
+  options.initial_fine_belief = fine;
+  SearchSession session = SearchSession::create(map_, hmm, SelectorKind::kFull, options);
+  ASSERT_NE(session.fine_belief(), nullptr);
+  const RobotPose pose{10.5, 7.5, 0.0};
+  RobotObservation o = at(pose, 0.0);
+  o.observed_nodes = std::vector<NodeId>{NodeId(10)};
+  const Decision d = session.step(o);
+  EXPECT_EQ(d.kind, DecisionKind::kMove);
+  FineBelief expected = chain.observe_negative(fine, {NodeId(10)}, pose.position());
+  o = at(pose, 2 * dt());
+  o.observed_nodes = std::vector<NodeId>{NodeId(11)};
+  session.step(o);
+  FineBelief next;
+  for (int i = 0; i < 2; ++i) {
+    chain.predict_into(expected, next);
+    expected = next;
+  }
+  expected = chain.observe_negative(expected, {NodeId(11)}, pose.position());
+  ASSERT_NE(session.fine_belief(), nullptr);
+  EXPECT_LT((*session.fine_belief() - expected).cwiseAbs().maxCoeff(), 1e-15);
+  Belief lumped;
+  chain.lump_into(expected, lumped);
+  EXPECT_LT((session.belief() - lumped).cwiseAbs().maxCoeff(), 1e-15);
+  // A node-belief session has none.
+  EXPECT_EQ(SearchSession::create(map_, SelectorKind::kGreedy).fine_belief(), nullptr);
+}
+
+TEST_F(SearchSessionTest, CreateRejectsABadFineBelief) {
+  const PersonHmm hmm = PersonHmm::build(map_, map_.person);
+  SessionOptions wrong_size;
+  wrong_size.initial_fine_belief = FineBelief::Ones(3);
+  EXPECT_THROW(SearchSession::create(map_, hmm, SelectorKind::kFull, wrong_size), std::invalid_argument);
+  SessionOptions negative;
+  negative.initial_fine_belief = -hmm.fine_chain().stationary();
+  EXPECT_THROW(SearchSession::create(map_, hmm, SelectorKind::kFull, negative), std::invalid_argument);
+  SessionOptions both;
+  both.initial_fine_belief = hmm.fine_chain().stationary();
+  both.initial_belief = hmm.initial_belief();
+  EXPECT_THROW(SearchSession::create(map_, hmm, SelectorKind::kFull, both), std::invalid_argument);
+}
+
 TEST_F(SearchSessionTest, UpdateRejectsBadReportsAndSurvivesAMove) {
   SearchSession a = SearchSession::create(map_, SelectorKind::kLimited);
   const RobotPose pose{1.5, 1.5, 0.0};

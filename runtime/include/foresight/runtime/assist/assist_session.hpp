@@ -87,6 +87,9 @@ class AssistSession {
   const std::vector<ModeChange>& mode_changes() const;
   // While searching or re-finding: the belief (else nullptr).
   const search::Belief* search_belief() const;
+  // The fine belief behind it while a re-finding search tracks the HMM's
+  // fine chain (H2-legs), else null.
+  const search::FineBelief* search_fine_belief() const;
   // While following: the particle filter (else nullptr).
   const follow::GraphParticleFilter* filter() const;
   // ε' of the last follow -> re-find hand-off (Eq. H2): the weight the

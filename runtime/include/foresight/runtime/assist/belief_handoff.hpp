@@ -27,6 +27,17 @@ enum class RefindAlternative : std::uint8_t {
   kTrackedFixed = 2,
 };
 
+// What the follow -> re-find hand-off hands over.
+enum class RefindStates : std::uint8_t {
+  // The filter's weight per graph node (Eq. H2); the search predicts it with
+  // the lumped node chain, which forgets the leg and its direction.
+  kNodes = 0,
+  // The filter's weight per fine state (Eq. H2-legs): per leg and node of
+  // it, or per wait; the search tracks the finer chain, which keeps them,
+  // and a detection hands the fine belief straight to H1.
+  kLegs = 1,
+};
+
 struct HandoffOptions {
   // Width of the detection likelihood exp(-d² / 2σ²) that weighs the fine
   // states by their node's distance d from the detection (the particle
@@ -39,6 +50,7 @@ struct HandoffOptions {
   // (kTracked) or the fixed share of the occupation likelihood (kOccupation).
   double prior_mix = 0.05;
   RefindAlternative alternative = RefindAlternative::kOccupation;
+  RefindStates states = RefindStates::kLegs;  // chosen on the calibration seed (docs/assist.md)
 };
 
 // Search -> follow, Eq. H1: one hypothesis per fine state x of the HMM
@@ -52,6 +64,14 @@ struct HandoffOptions {
 std::vector<follow::LegHypothesis> hypotheses_from_belief(const CompiledMap& map, const search::PersonHmm& hmm,
                                                           const search::Belief& belief, Point2 detection,
                                                           const HandoffOptions& options = {});
+
+// Search -> follow from a search that tracks the finer chain (H1 with the
+// fine belief itself): w(x) = Bel(x) * exp(-|p(n_x) - z|² / 2σ²), with Bel
+// the fine belief predicted to the step of the detection; the leg and its
+// direction come from the search, not from the model's shares at the node.
+std::vector<follow::LegHypothesis> hypotheses_from_fine_belief(const CompiledMap& map, const search::PersonHmm& hmm,
+                                                               const search::FineBelief& belief, Point2 detection,
+                                                               const HandoffOptions& options = {});
 
 // The baseline without a transfer: the same fine states, each weighted by
 // the detection likelihood alone (a uniform guess over the legs and waits
@@ -74,6 +94,17 @@ search::Belief belief_from_filter(const follow::GraphParticleFilter& filter, con
                                   const search::Belief& alternative, double log_evidence_filter,
                                   double log_evidence_alternative, const HandoffOptions& options = {},
                                   double* alternative_weight = nullptr);
+
+// Follow -> search, Eq. H2-legs: the filter's particle weights per fine
+// state of the HMM, mixed with its stationary masses μ:
+//   Bel_0(x) = (1 - ε) Σ_j w_j [x_j = x] + ε μ(x),
+// where particle j's state x_j is the wait at its destination (waiting or
+// finished), or its path with the last node passed (off the path: the node
+// it walks back to). ε = options.prior_mix; `alternative` is not used.
+// A particle on a leg without states goes to the states at the nearest
+// node that has any, by their masses. Sums to 1.
+search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& filter, const search::PersonHmm& hmm,
+                                           const HandoffOptions& options = {});
 
 // Whether the options are usable (positive sigma and radius, mix in [0, 1]);
 // the message names the field otherwise (empty when fine).

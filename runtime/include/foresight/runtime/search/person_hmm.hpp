@@ -21,6 +21,7 @@
 #include "foresight/runtime/core/false_negative_model.hpp"
 #include "foresight/runtime/core/ids.hpp"
 #include "foresight/runtime/core/person_model.hpp"
+#include "foresight/runtime/search/fine_chain.hpp"
 
 namespace foresight::search {
 
@@ -42,18 +43,6 @@ struct NegativeObservationUpdate {
   // with a zero false-negative probability over all nodes that carry belief);
   // the prior is returned unchanged rather than a vector of zeros or NaNs.
   bool degenerate = false;
-};
-
-// One state of the finer chain that P lumps onto nodes (docs/finding.md,
-// "HMM specification"): waiting at `destination` (path < 0), or walking
-// person.paths[path] having last passed its node path_index. `mass` is its
-// stationary share (all masses sum to 1); `node` the graph node it sits at.
-struct FineState {
-  std::int32_t path = -1;
-  std::int32_t path_index = 0;
-  std::int32_t destination = -1;
-  NodeId node;
-  double mass = 0.0;
 };
 
 class PersonHmm {
@@ -87,7 +76,10 @@ class PersonHmm {
   // The fine states with positive mass, in build order (destinations, then
   // paths node by node); empty for a model made by from_transition(). What
   // an assist session's hand-off reads "which leg explains a node" from.
-  const std::vector<FineState>& fine_states() const { return fine_states_; }
+  const std::vector<FineState>& fine_states() const { return fine_chain_.states(); }
+  // The finer chain itself (fine_chain.hpp), whose states are fine_states();
+  // empty for a model made by from_transition().
+  const FineChain& fine_chain() const { return fine_chain_; }
   // The initial belief of a search: the occupation likelihood.
   Belief initial_belief() const { return occupation_; }
 
@@ -115,7 +107,7 @@ class PersonHmm {
 
   TransitionMatrix transition_;
   Belief occupation_;
-  std::vector<FineState> fine_states_;
+  FineChain fine_chain_;
   std::vector<Point2> node_positions_;
   SensorParameters sensor_;
   double range_m_ = 0.0;

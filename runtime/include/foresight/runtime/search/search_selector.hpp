@@ -45,6 +45,10 @@ struct SearchContext {
   const Belief& belief;  // current, after this step's negative observation
   NodeId robot_node;
   double time_s = 0.0;   // since the search started
+  // A search that tracks the finer chain (hmm.fine_chain(), docs/assist.md,
+  // H2-legs): its belief over fine states, of which `belief` is the lumping.
+  // The selectors then predict the fine belief and score its lumpings.
+  const FineBelief* fine_belief = nullptr;
 };
 
 // Where one-step-to-estimation steers (docs/finding.md, "Readings of

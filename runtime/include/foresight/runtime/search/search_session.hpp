@@ -49,6 +49,12 @@ struct SessionOptions {
   // likelihood. One non-negative entry per node with a positive sum
   // (normalised here): an assist session hands over what following knew.
   std::optional<Belief> initial_belief;
+  // Instead: a belief over the HMM's fine states (hmm.fine_chain()), one
+  // non-negative entry per state with a positive sum. The session then
+  // tracks the finer chain, which keeps the leg and direction the person
+  // walks (docs/assist.md, H2-legs); belief() is its lumping onto nodes.
+  // At most one of the two may be given.
+  std::optional<FineBelief> initial_fine_belief;
 };
 
 // What the robot reports once per step: core/observation.hpp. A search
@@ -90,6 +96,9 @@ class SearchSession {
   Decision step(const Observation& observation);
 
   const Belief& belief() const;  // after the last update
+  // The fine belief behind belief() when the session tracks the finer
+  // chain (SessionOptions::initial_fine_belief), else null.
+  const FineBelief* fine_belief() const;
   const Decision& last_decision() const;
   const CompiledMap& map() const;
   const PersonHmm& hmm() const;
