@@ -50,7 +50,7 @@ done
 # shellcheck source=lib.sh
 source "$root/scripts/lib.sh"
 foresight="$(foresight_binary "$build_dir" "$root" reproduce-assist)"
-mkdir -p "$results/calibration" "$results/loss-time" "$results/states" "$images"
+mkdir -p "$results/calibration" "$results/loss-time" "$results/states" "$results/fine-filter" "$images"
 loss_times="6 9 12 15 24"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -78,6 +78,14 @@ for env in $environments; do
     "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$states_runs" \
       --seed "$calibration_seed" --threads "$threads" --methods handoff,restart --refind-states "$states" -q --json \
       > "$results/states/$env-$states.json"
+  done
+  # How much of the hand-over comes from the fine forward filter (τ; the
+  # default 0.7 is the `legs` row above), on every environment.
+  for share in 0 0.3 1; do
+    log "$env: calibration, fine filter share $share ($states_runs runs)"
+    "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$states_runs" \
+      --seed "$calibration_seed" --threads "$threads" --methods handoff,restart --fine-filter-share "$share" -q \
+      --json > "$results/fine-filter/$env-$share.json"
   done
   # The loss time, on every environment (calibration seed).
   for lost in $loss_times; do
@@ -112,6 +120,6 @@ for env in $environments; do
 done
 
 python3 "$root/scripts/results_assist_to_markdown.py" --bench "${benches[@]}" \
-  --calibration-dir "$results/calibration" --loss-time-dir "$results/loss-time" --states-dir "$results/states" --plot-image images/assist_find1.png \
+  --calibration-dir "$results/calibration" --loss-time-dir "$results/loss-time" --states-dir "$results/states" --fine-filter-dir "$results/fine-filter" --plot-image images/assist_find1.png \
   --episode-image images/assist_episode_find1.png --command "$invocation" --output "$output"
 log "wrote the assist section of $output"

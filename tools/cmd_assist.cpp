@@ -76,6 +76,9 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("refind-states", po::value<std::string>()->default_value("legs"),
          "follow -> re-find: what the filter hands over: nodes (its weight per graph node, searched with the node "
          "HMM, Eq. H2) or legs (its weight per leg and wait, searched with the HMM's finer chain, Eq. H2-legs)")
+        ("fine-filter-share", po::value<std::string>()->default_value("0.7"),
+         "follow -> re-find with legs: share of the hand-over taken from the exact forward filter on the HMM's "
+         "fine chain, run through following, instead of the particles (Eq. H2-legs)")
         ("handoff-radius-m", po::value<std::string>()->default_value("3"),
          "search -> follow: fine states within this distance of the detection (Eq. H1)")
         ("switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")
@@ -142,6 +145,8 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         throw UsageError("--refind-states: '" + states + "' must be nodes or legs");
       }
     }
+    options.session.handoff.fine_filter_share =
+        parse_fraction("fine-filter-share", vm["fine-filter-share"].as<std::string>());
     options.session.handoff.radius_m = parse_non_negative("handoff-radius-m", vm["handoff-radius-m"].as<std::string>());
     if (!(options.session.handoff.radius_m > 0.0)) throw UsageError("--handoff-radius-m must be > 0");
     if (vm.count("switch-to-greedy-s"))
@@ -204,6 +209,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
                                   ? "tracked-fixed"
                                   : "occupation";
     j["refind_states"] = options.session.handoff.states == assist::RefindStates::kLegs ? "legs" : "nodes";
+    j["fine_filter_share"] = fixed_number(options.session.handoff.fine_filter_share, 4);
     json m = json::object();
     for (const AssistMethodSummary& s : methods) {
       json e;

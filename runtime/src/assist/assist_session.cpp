@@ -70,6 +70,11 @@ struct AssistSession::State {
   search::Belief tracked;
   double log_evidence_filter = 0.0, log_evidence_tracked = 0.0;
   std::int64_t tracked_step = 0;
+  // Following (kHandoff with kLegs and fine_filter_share > 0, Eq. H2-legs):
+  // the exact forward filter on the HMM's fine chain, from the hand-off's
+  // legs, through every following step (detections and negative views).
+  search::FineBelief fine_filter;
+  std::int64_t fine_filter_step = 0;
   Recovery recovery = Recovery::kNone;
   double recovery_start_s = 0.0;
   NodeId recovery_target;
@@ -112,13 +117,46 @@ struct AssistSession::State {
     last_seen_s = o.elapsed_s;
     last_seen = z;
     seen_at(o);
+    if (filtering_fine()) {
+      fine_filter = fine_belief_from_hypotheses(hmm, legs);
+      fine_filter_step = std::llround(o.elapsed_s / dt_s);
+    }
     Decision d = follow.step(shifted(o, mode_start_s));
     d.mode = mode;
     return d;
   }
 
   bool tracking() const {
-    return options.method == AssistMethod::kHandoff && options.handoff.alternative != RefindAlternative::kOccupation;
+    return options.method == AssistMethod::kHandoff && options.handoff.states == RefindStates::kNodes &&
+           options.handoff.alternative != RefindAlternative::kOccupation;
+  }
+
+  bool filtering_fine() const {
+    return options.method == AssistMethod::kHandoff && options.handoff.states == RefindStates::kLegs &&
+           options.handoff.fine_filter_share > 0.0;
+  }
+
+  // A following step of the fine forward filter: predicted to this step,
+  // then the detection's likelihood or the negative view.
+  void filter_fine(const Observation& o) {
+    if (!filtering_fine() || fine_filter.size() == 0) return;
+    const search::FineChain& chain = hmm.fine_chain();
+    const std::int64_t now = std::llround(o.elapsed_s / dt_s);
+    search::FineBelief next;
+    for (; fine_filter_step < now; ++fine_filter_step) {
+      chain.predict_into(fine_filter, next);
+      fine_filter.swap(next);
+    }
+    if (o.person) {
+      fine_filter = detection_update(*map, hmm, fine_filter, *o.person, options.handoff);
+      return;
+    }
+    const std::vector<NodeId>& view =
+        o.observed_nodes ? *o.observed_nodes
+                         : (view_scratch = sim::nodes_in_view(o.pose, {}, *map,
+                                                              o.rotating ? sim::ViewMode::kFullRotation
+                                                                         : sim::ViewMode::kCone));
+    fine_filter = chain.observe_negative(fine_filter, view, o.pose.position());
   }
 
   // A detection while following: the tracked alternative restarts there.
@@ -172,7 +210,9 @@ struct AssistSession::State {
     if (options.method == AssistMethod::kHandoff && options.handoff.states == RefindStates::kLegs) {
       change(SessionMode::kRefinding, o.elapsed_s);
       last_alternative_weight = options.handoff.prior_mix;
-      start_search(std::nullopt, o.elapsed_s, fine_belief_from_filter(follow.filter(), hmm, options.handoff));
+      start_search(std::nullopt, o.elapsed_s,
+                   fine_belief_from_filter(follow.filter(), hmm, options.handoff,
+                                           filtering_fine() && fine_filter.size() > 0 ? &fine_filter : nullptr));
       return searched(o);
     }
     if (options.method == AssistMethod::kHandoff) {
@@ -303,6 +343,7 @@ Decision AssistSession::State::decide(const Observation& o) {
     } else {
       s.unseen(o);
     }
+    s.filter_fine(o);
     d.mode = s.mode;
     return d;
   }

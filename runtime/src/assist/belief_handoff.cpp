@@ -62,6 +62,7 @@ std::string check_handoff_options(const HandoffOptions& o) {
   if (!(std::isfinite(o.detection_sigma_m) && o.detection_sigma_m > 0.0)) return "detection_sigma_m must be > 0";
   if (!(std::isfinite(o.radius_m) && o.radius_m > 0.0)) return "radius_m must be > 0";
   if (!(o.prior_mix >= 0.0 && o.prior_mix <= 1.0)) return "prior_mix must lie in [0, 1]";
+  if (!(o.fine_filter_share >= 0.0 && o.fine_filter_share <= 1.0)) return "fine_filter_share must lie in [0, 1]";
   return {};
 }
 
@@ -100,7 +101,7 @@ std::vector<follow::LegHypothesis> hypotheses_from_fine_belief(const CompiledMap
 }
 
 search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& filter, const search::PersonHmm& hmm,
-                                           const HandoffOptions& options) {
+                                           const HandoffOptions& options, const search::FineBelief* fine_filter) {
   const std::string problem = check_handoff_options(options);
   if (!problem.empty()) fail(problem);
   const search::FineChain& chain = hmm.fine_chain();
@@ -109,13 +110,23 @@ search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& fi
   if (map.node_count() != hmm.node_count()) fail("the filter and the HMM are not on the same map");
   const double mix = options.prior_mix;
   search::FineBelief b = mix * chain.stationary();
+  double particles_share = 1.0 - mix;
+  if (fine_filter != nullptr) {
+    if (static_cast<std::size_t>(fine_filter->size()) != chain.state_count()) fail("the fine filter has the wrong size");
+    const double sum = fine_filter->sum();
+    if (sum > 0.0 && std::isfinite(sum)) {
+      const double tau = options.fine_filter_share;
+      b += (1.0 - mix) * tau / sum * *fine_filter;
+      particles_share = (1.0 - mix) * (1.0 - tau);
+    }
+  }
   // Per node, the fine states there, for particles no state explains.
   std::vector<std::vector<int>> at_node;
   const std::vector<Particle>& particles = filter.particles();
   const std::vector<double>& weights = filter.weights();
   for (std::size_t j = 0; j < particles.size(); ++j) {
     const Particle& p = particles[j];
-    const double w = (1.0 - mix) * weights[j];
+    const double w = particles_share * weights[j];
     if (!(w > 0.0)) continue;
     int s = -1;
     if (p.waiting || p.finished) {
@@ -154,6 +165,44 @@ search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& fi
   const double sum = b.sum();
   if (!(sum > 0.0) || !std::isfinite(sum)) return chain.stationary();
   return b / sum;
+}
+
+search::FineBelief fine_belief_from_hypotheses(const search::PersonHmm& hmm,
+                                               const std::vector<follow::LegHypothesis>& hypotheses) {
+  const search::FineChain& chain = hmm.fine_chain();
+  search::FineBelief b = search::FineBelief::Zero(static_cast<Eigen::Index>(chain.state_count()));
+  for (const follow::LegHypothesis& h : hypotheses) {
+    const int s = h.path >= 0 ? chain.walking_state(h.path, h.path_index) : chain.waiting_state(h.destination);
+    if (s >= 0 && h.weight > 0.0 && std::isfinite(h.weight)) b[s] += h.weight;
+  }
+  const double sum = b.sum();
+  if (!(sum > 0.0) || !std::isfinite(sum)) return chain.stationary();
+  return b / sum;
+}
+
+search::FineBelief detection_update(const CompiledMap& map, const search::PersonHmm& hmm,
+                                    const search::FineBelief& belief, Point2 detection, const HandoffOptions& options) {
+  const std::string problem = check_handoff_options(options);
+  if (!problem.empty()) fail(problem);
+  const search::FineChain& chain = hmm.fine_chain();
+  if (static_cast<std::size_t>(belief.size()) != chain.state_count()) fail("the fine belief has the wrong size");
+  if (!std::isfinite(detection.x_m) || !std::isfinite(detection.y_m)) fail("the detection is not finite");
+  const std::vector<search::FineState>& states = chain.states();
+  std::vector<double> d2(states.size());
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < states.size(); ++s) {
+    const double d = distance_m(map.nodes[states[s].node.index()].position, detection);
+    d2[s] = d * d;
+    nearest2 = std::min(nearest2, d2[s]);
+  }
+  const double two_sigma2 = 2.0 * options.detection_sigma_m * options.detection_sigma_m;
+  search::FineBelief b(belief.size());
+  for (std::size_t s = 0; s < states.size(); ++s) {
+    b[static_cast<Eigen::Index>(s)] = belief[static_cast<Eigen::Index>(s)] * std::exp(-(d2[s] - nearest2) / two_sigma2);
+  }
+  const double sum = b.sum();
+  if (sum > std::numeric_limits<double>::min() && std::isfinite(sum)) return b / sum;
+  return fine_belief_from_hypotheses(hmm, model_shares(map, hmm, detection, options));
 }
 
 std::vector<follow::LegHypothesis> hypotheses_uniform(const CompiledMap& map, const search::PersonHmm& hmm,

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <cmath>
 
 #include "runtime/assist/assist_test_support.hpp"
@@ -89,9 +91,12 @@ TEST(AssistSession, HandoffStartsTheRefindFromTheFilterNotThePrior) {
 // node chain. Both hand-offs keep the person near where they were found.
 TEST(AssistSession, RefindStatesChooseTheChainTheSearchTracks) {
   const CompiledMap m = test::assist_loop_map();
-  for (assist::RefindStates states : {assist::RefindStates::kLegs, assist::RefindStates::kNodes}) {
+  const std::pair<assist::RefindStates, double> variants[] = {
+      {assist::RefindStates::kLegs, 0.0}, {assist::RefindStates::kLegs, 1.0}, {assist::RefindStates::kNodes, 0.0}};
+  for (const auto& [states, fine_filter_share] : variants) {
     assist::AssistOptions o = options_for(assist::AssistMethod::kHandoff);
     o.handoff.states = states;
+    o.handoff.fine_filter_share = fine_filter_share;  // 1: the fine forward filter alone
     assist::AssistSession s = assist::AssistSession::create(m, test::flat_tables(m), o);
     const double dt = s.step_seconds();
     const Point2 robot = m.nodes[10].position;

@@ -31,16 +31,21 @@ search::Belief point_belief(std::size_t n, int node) {
   return b;
 }
 
-// 400 particles: 3/4 walking path 0 past its node 2, 1/4 waiting at destination 1.
-follow::GraphParticleFilter walking_and_waiting_filter(const CompiledMap& m, follow::ParticleFilterOptions& o) {
+// Weight 3 walking path 0 past its node 2, weight 1 waiting at destination 1.
+std::vector<follow::LegHypothesis> walking_and_waiting() {
   std::vector<follow::LegHypothesis> hs(2);
   hs[0].path = 0;
   hs[0].path_index = 2;
   hs[0].weight = 3.0;
   hs[1].destination = 1;
   hs[1].weight = 1.0;
+  return hs;
+}
+
+// 400 particles drawn from walking_and_waiting().
+follow::GraphParticleFilter walking_and_waiting_filter(const CompiledMap& m, follow::ParticleFilterOptions& o) {
   o.particle_count = 400;
-  return follow::GraphParticleFilter::create_from(m, hs, sim::Rng(5), o);
+  return follow::GraphParticleFilter::create_from(m, walking_and_waiting(), sim::Rng(5), o);
 }
 
 // Found at node 3 (6, 1.5), where the bottom of the ring meets the cross
@@ -199,6 +204,58 @@ TEST(BeliefHandoff, LegsFromAFineBeliefKeepTheTrackedLeg) {
   EXPECT_GT(assist::hypotheses_from_fine_belief(m, hmm, b, m.nodes[x.node.index()].position).size(), 1u);
   EXPECT_THROW(assist::hypotheses_from_fine_belief(m, hmm, search::FineBelief::Ones(2), m.nodes[0].position),
                std::invalid_argument);
+}
+
+// The fine forward filter: hypotheses become a fine belief; a detection
+// keeps the states near it, in the belief's proportions; a detection no
+// state explains falls back to the model's states near it.
+TEST(BeliefHandoff, FineFilterTakesHypothesesAndDetections) {
+  const CompiledMap m = test::assist_loop_map();
+  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person);
+  const search::FineChain& chain = hmm.fine_chain();
+  const search::FineBelief b = assist::fine_belief_from_hypotheses(hmm, walking_and_waiting());
+  EXPECT_NEAR(b[chain.walking_state(0, 2)], 0.75, 1e-12);
+  EXPECT_NEAR(b[chain.waiting_state(1)], 0.25, 1e-12);
+  EXPECT_TRUE((assist::fine_belief_from_hypotheses(hmm, {}) - chain.stationary()).cwiseAbs().maxCoeff() < 1e-15);
+  // Seen at the walking state's node: it keeps (almost) all the mass.
+  const NodeId walk_node = chain.states()[static_cast<std::size_t>(chain.walking_state(0, 2))].node;
+  const search::FineBelief seen = assist::detection_update(m, hmm, b, m.nodes[walk_node.index()].position);
+  EXPECT_NEAR(seen.sum(), 1.0, 1e-12);
+  EXPECT_GT(seen[chain.walking_state(0, 2)], 0.99);
+  // A belief with all its mass at states far from the detection still
+  // carries it (the likelihood is relative to the nearest state), and one
+  // with no mass anywhere falls back to the model.
+  const search::FineBelief none = search::FineBelief::Zero(static_cast<Eigen::Index>(chain.state_count()));
+  const search::FineBelief fallback = assist::detection_update(m, hmm, none, m.nodes[3].position);
+  EXPECT_NEAR(fallback.sum(), 1.0, 1e-12);
+  for (std::size_t s = 0; s < chain.state_count(); ++s) {
+    if (fallback[static_cast<Eigen::Index>(s)] > 0.0) {
+      EXPECT_LE(distance_m(m.nodes[chain.states()[s].node.index()].position, m.nodes[3].position),
+                assist::HandoffOptions{}.radius_m + 1e-9);
+    }
+  }
+  EXPECT_THROW(assist::detection_update(m, hmm, search::FineBelief::Ones(2), m.nodes[3].position),
+               std::invalid_argument);
+}
+
+// τ of the hand-over comes from the fine filter, 1 - τ from the particles.
+TEST(BeliefHandoff, FineFilterShareMixesTheFilterIn) {
+  const CompiledMap m = test::assist_loop_map();
+  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person);
+  const search::FineChain& chain = hmm.fine_chain();
+  follow::ParticleFilterOptions o;
+  const follow::GraphParticleFilter f = walking_and_waiting_filter(m, o);
+  search::FineBelief tracked = search::FineBelief::Zero(static_cast<Eigen::Index>(chain.state_count()));
+  const int elsewhere = chain.waiting_state(3);
+  tracked[elsewhere] = 2.0;  // normalised inside
+  assist::HandoffOptions ho;
+  ho.prior_mix = 0.0;
+  ho.fine_filter_share = 0.25;
+  const search::FineBelief b = assist::fine_belief_from_filter(f, hmm, ho, &tracked);
+  EXPECT_NEAR(b[elsewhere], 0.25, 1e-12);
+  EXPECT_NEAR(b[chain.walking_state(0, 2)], 0.75 * 0.75, 1e-12);
+  ho.fine_filter_share = 1.5;
+  EXPECT_THROW(assist::fine_belief_from_filter(f, hmm, ho, &tracked), std::invalid_argument);
 }
 
 }  // namespace

@@ -51,6 +51,10 @@ struct HandoffOptions {
   double prior_mix = 0.05;
   RefindAlternative alternative = RefindAlternative::kOccupation;
   RefindStates states = RefindStates::kLegs;  // chosen on the calibration seed (docs/assist.md)
+  // kLegs: the share τ of the hand-over that comes from the exact forward
+  // filter on the fine chain run through following, instead of the
+  // particles (0: the particles alone).
+  double fine_filter_share = 0.7;  // chosen on the calibration seed (docs/assist.md)
 };
 
 // Search -> follow, Eq. H1: one hypothesis per fine state x of the HMM
@@ -103,8 +107,26 @@ search::Belief belief_from_filter(const follow::GraphParticleFilter& filter, con
 // it walks back to). ε = options.prior_mix; `alternative` is not used.
 // A particle on a leg without states goes to the states at the nearest
 // node that has any, by their masses. Sums to 1.
+// With `fine_filter` (the exact forward filter on the fine chain, run
+// through following) and τ = options.fine_filter_share:
+//   Bel_0 = (1 - ε) [(1 - τ) Σ_j w_j [x_j = x] + τ F(x)] + ε μ(x).
 search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& filter, const search::PersonHmm& hmm,
-                                           const HandoffOptions& options = {});
+                                           const HandoffOptions& options = {},
+                                           const search::FineBelief* fine_filter = nullptr);
+
+// The fine belief of leg hypotheses (H1's output): each hypothesis's weight
+// on its fine state (FineChain::walking_state / waiting_state), normalised;
+// the stationary masses when no hypothesis has a state and a weight.
+search::FineBelief fine_belief_from_hypotheses(const search::PersonHmm& hmm,
+                                               const std::vector<follow::LegHypothesis>& hypotheses);
+
+// The fine forward filter's detection update: each state scaled by
+// exp(-(d² - d_min²) / 2σ²), d its node's distance from the detection z
+// (σ = options.detection_sigma_m), renormalised. When that leaves no mass,
+// the model's states near z by their masses (as H1 without a belief).
+search::FineBelief detection_update(const CompiledMap& map, const search::PersonHmm& hmm,
+                                    const search::FineBelief& belief, Point2 detection,
+                                    const HandoffOptions& options = {});
 
 // Whether the options are usable (positive sigma and radius, mix in [0, 1]);
 // the message names the field otherwise (empty when fine).
