@@ -55,7 +55,7 @@ class Run {
  public:
   explicit Run(std::uint64_t seed)
       : d_(data()),
-        hmm_(search::PersonHmm::build(d_.map, d_.map.person)),
+        hmm_(search::PersonHmm::build(d_.map, d_.map.person, assist::HandoffOptions{}.speed_classes)),
         session_(assist::AssistSession::create(d_.map, d_.tables, hmm_, assist::AssistOptions{})),
         world_(d_.map, d_.map.person, seed, search::episode_world_options(d_.map, hmm_, seed)),
         pose_(search::episode_robot_start(d_.map, seed)) {}

@@ -50,7 +50,7 @@ done
 # shellcheck source=lib.sh
 source "$root/scripts/lib.sh"
 foresight="$(foresight_binary "$build_dir" "$root" reproduce-assist)"
-mkdir -p "$results/calibration" "$results/loss-time" "$results/states" "$results/fine-filter" "$images"
+mkdir -p "$results/calibration" "$results/loss-time" "$results/handoff" "$images"
 loss_times="6 9 12 15 24"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -71,21 +71,17 @@ for env in $environments; do
   "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$runs" --seed "$seed" \
     --threads "$threads" --json "${extra[@]}" > "$results/$env.json"
   benches+=("$results/$env.json")
-  # What the follow -> re-find hand-off hands over (H2-legs or H2), on every
-  # environment (calibration seed; more runs, since this chose the default).
-  for states in legs nodes; do
-    log "$env: calibration, re-find states $states ($states_runs runs)"
+  # The hand-off's ablation, on every environment (calibration seed; more
+  # runs, since these chose the defaults): H2 (node states), then H2-legs
+  # with the particles alone, with the fine forward filter, with speed
+  # classes (the default), and the neighbours of the chosen values.
+  for spec in nodes:0:1 legs:0:1 legs:0.7:1 legs:0.7:5 legs:0.3:5 legs:1:5 legs:0.7:3; do
+    IFS=: read -r states share classes <<< "$spec"
+    log "$env: calibration, hand-off $states, fine filter share $share, $classes speed classes ($states_runs runs)"
     "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$states_runs" \
-      --seed "$calibration_seed" --threads "$threads" --methods handoff,restart --refind-states "$states" -q --json \
-      > "$results/states/$env-$states.json"
-  done
-  # How much of the hand-over comes from the fine forward filter (τ; the
-  # default 0.7 is the `legs` row above), on every environment.
-  for share in 0 0.3 1; do
-    log "$env: calibration, fine filter share $share ($states_runs runs)"
-    "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$states_runs" \
-      --seed "$calibration_seed" --threads "$threads" --methods handoff,restart --fine-filter-share "$share" -q \
-      --json > "$results/fine-filter/$env-$share.json"
+      --seed "$calibration_seed" --threads "$threads" --methods handoff,restart --refind-states "$states" \
+      --fine-filter-share "$share" --speed-classes "$classes" -q --json \
+      > "$results/handoff/$env-$states-$share-$classes.json"
   done
   # The loss time, on every environment (calibration seed).
   for lost in $loss_times; do
@@ -120,6 +116,6 @@ for env in $environments; do
 done
 
 python3 "$root/scripts/results_assist_to_markdown.py" --bench "${benches[@]}" \
-  --calibration-dir "$results/calibration" --loss-time-dir "$results/loss-time" --states-dir "$results/states" --fine-filter-dir "$results/fine-filter" --plot-image images/assist_find1.png \
+  --calibration-dir "$results/calibration" --loss-time-dir "$results/loss-time" --handoff-dir "$results/handoff" --plot-image images/assist_find1.png \
   --episode-image images/assist_episode_find1.png --command "$invocation" --output "$output"
 log "wrote the assist section of $output"

@@ -79,6 +79,9 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("fine-filter-share", po::value<std::string>()->default_value("0.7"),
          "follow -> re-find with legs: share of the hand-over taken from the exact forward filter on the HMM's "
          "fine chain, run through following, instead of the particles (Eq. H2-legs)")
+        ("speed-classes", po::value<std::string>()->default_value("5"),
+         "follow -> re-find with legs: walking speeds K of the HMM's fine chain (each leg walked at one of K speeds "
+         "spread over the person's speed range; 1: the mean speed)")
         ("handoff-radius-m", po::value<std::string>()->default_value("3"),
          "search -> follow: fine states within this distance of the detection (Eq. H1)")
         ("switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")
@@ -147,6 +150,8 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     }
     options.session.handoff.fine_filter_share =
         parse_fraction("fine-filter-share", vm["fine-filter-share"].as<std::string>());
+    options.session.handoff.speed_classes =
+        static_cast<int>(parse_integer("speed-classes", vm["speed-classes"].as<std::string>(), 1, 64));
     options.session.handoff.radius_m = parse_non_negative("handoff-radius-m", vm["handoff-radius-m"].as<std::string>());
     if (!(options.session.handoff.radius_m > 0.0)) throw UsageError("--handoff-radius-m must be > 0");
     if (vm.count("switch-to-greedy-s"))
@@ -210,6 +215,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
                                   : "occupation";
     j["refind_states"] = options.session.handoff.states == assist::RefindStates::kLegs ? "legs" : "nodes";
     j["fine_filter_share"] = fixed_number(options.session.handoff.fine_filter_share, 4);
+    j["speed_classes"] = options.session.handoff.speed_classes;
     json m = json::object();
     for (const AssistMethodSummary& s : methods) {
       json e;

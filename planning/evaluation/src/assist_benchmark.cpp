@@ -53,7 +53,7 @@ AssistBenchmarkResult run_assist_benchmark(const CompiledMap& robot_map, const Q
         throw std::invalid_argument(std::string("assist benchmark: method '") + assist::to_string(options.methods[i]) +
                                     "' given twice");
   const CompiledMap map = assist::keep_visiting(robot_map);
-  const search::PersonHmm hmm = search::PersonHmm::build(map, map.person);
+  const search::PersonHmm hmm = search::PersonHmm::build(map, map.person, options.session.handoff.speed_classes);
   const auto shared_tables = std::make_shared<const QTableFile>(tables);
   // Fails here, once, for tables of another map or bad options.
   (void)assist::AssistSession::create(map, shared_tables, hmm, options.session);
@@ -91,7 +91,7 @@ assist::AssistEpisodeResult record_assist_run(const CompiledMap& robot_map, cons
                                               const AssistBenchmarkOptions& options, assist::AssistMethod method,
                                               std::size_t run) {
   const CompiledMap map = assist::keep_visiting(robot_map);
-  const search::PersonHmm hmm = search::PersonHmm::build(map, map.person);
+  const search::PersonHmm hmm = search::PersonHmm::build(map, map.person, options.session.handoff.speed_classes);
   assist::AssistOptions session = options.session;
   session.method = method;
   assist::AssistEpisodeOptions episode = options.episode;

@@ -280,9 +280,11 @@ AssistSession& AssistSession::operator=(AssistSession&&) noexcept = default;
 AssistSession::~AssistSession() = default;
 
 AssistSession AssistSession::create(const CompiledMap& map, QTableFile tables, const AssistOptions& options) {
+  const std::string handoff = check_handoff_options(options.handoff);
+  if (!handoff.empty()) fail(handoff);
   search::PersonHmm hmm = [&] {
     try {
-      return search::PersonHmm::build(map, map.person);
+      return search::PersonHmm::build(map, map.person, options.handoff.speed_classes);
     } catch (const std::invalid_argument& e) {
       fail(std::string("the person model does not fit the map: ") + e.what());
     }
@@ -298,6 +300,10 @@ AssistSession AssistSession::create(const CompiledMap& map, std::shared_ptr<cons
   if (!handoff.empty()) fail(handoff);
   if (hmm.node_count() != map.node_count() || hmm.fine_states().empty())
     fail("the HMM is not PersonHmm::build of this map");
+  if (hmm.fine_chain().speed_class_count() != options.handoff.speed_classes)
+    fail("the HMM's fine chain has " + std::to_string(hmm.fine_chain().speed_class_count()) +
+         " speed classes, the options ask for " + std::to_string(options.handoff.speed_classes) +
+         " (PersonHmm::build(map, person, speed_classes))");
   follow::FollowSession follow = [&] {
     try {
       return follow::FollowSession::create(map, std::move(tables), options.follow);

@@ -16,13 +16,15 @@ using follow::Particle;
 
 // The fine states near `z` with their detection likelihood, weighted by
 // `prior(state)`; shared by both search -> follow variants.
+// `states`: the HMM's fine_states() (default) or its chain's states.
 template <typename Prior>
 std::vector<follow::LegHypothesis> near_detection(const CompiledMap& map, const search::PersonHmm& hmm, Point2 z,
-                                                  const HandoffOptions& options, Prior prior) {
+                                                  const HandoffOptions& options, Prior prior,
+                                                  const std::vector<search::FineState>* of_states = nullptr) {
   const std::string problem = check_handoff_options(options);
   if (!problem.empty()) fail(problem);
   if (!std::isfinite(z.x_m) || !std::isfinite(z.y_m)) fail("the detection is not finite");
-  const std::vector<search::FineState>& states = hmm.fine_states();
+  const std::vector<search::FineState>& states = of_states != nullptr ? *of_states : hmm.fine_states();
   if (states.empty()) fail("the person model has no fine states (build the HMM with PersonHmm::build)");
   // Within the radius; else the nearest node that carries a fine state.
   double nearest_m = std::numeric_limits<double>::infinity();
@@ -49,6 +51,25 @@ std::vector<follow::LegHypothesis> near_detection(const CompiledMap& map, const 
   return out;
 }
 
+// Adds `weight` to the wait at `destination` (path < 0) or to the walking
+// states of (path, path_index), split evenly over the chain's speed classes
+// (neither the particles nor H1 know the speed). False when there is none.
+bool add_to_states(const search::FineChain& chain, std::int32_t path, std::int32_t path_index,
+                   std::int32_t destination, double weight, search::FineBelief& b) {
+  if (path < 0) {
+    const int s = chain.waiting_state(destination);
+    if (s >= 0) b[s] += weight;
+    return s >= 0;
+  }
+  std::vector<int> states;
+  for (int c = 0; c < chain.speed_class_count(); ++c) {
+    const int s = chain.walking_state(path, path_index, c);
+    if (s >= 0) states.push_back(s);
+  }
+  for (int s : states) b[s] += weight / static_cast<double>(states.size());
+  return !states.empty();
+}
+
 // The model's own shares of the fine states near the detection: a belief
 // with no mass there (the search was wrong) still starts the filter.
 std::vector<follow::LegHypothesis> model_shares(const CompiledMap& map, const search::PersonHmm& hmm, Point2 z,
@@ -63,6 +84,7 @@ std::string check_handoff_options(const HandoffOptions& o) {
   if (!(std::isfinite(o.radius_m) && o.radius_m > 0.0)) return "radius_m must be > 0";
   if (!(o.prior_mix >= 0.0 && o.prior_mix <= 1.0)) return "prior_mix must lie in [0, 1]";
   if (!(o.fine_filter_share >= 0.0 && o.fine_filter_share <= 1.0)) return "fine_filter_share must lie in [0, 1]";
+  if (o.speed_classes < 1 || o.speed_classes > 64) return "speed_classes must lie in [1, 64]";
   return {};
 }
 
@@ -95,7 +117,9 @@ std::vector<follow::LegHypothesis> hypotheses_from_fine_belief(const CompiledMap
          std::to_string(hmm.fine_chain().state_count()) + ")");
   }
   std::vector<follow::LegHypothesis> out = near_detection(
-      map, hmm, detection, options, [&](std::size_t s, const search::FineState&) { return belief[static_cast<Eigen::Index>(s)]; });
+      map, hmm, detection, options,
+      [&](std::size_t s, const search::FineState&) { return belief[static_cast<Eigen::Index>(s)]; },
+      &hmm.fine_chain().states());
   if (out.empty()) out = model_shares(map, hmm, detection, options);
   return out;
 }
@@ -128,16 +152,9 @@ search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& fi
     const Particle& p = particles[j];
     const double w = particles_share * weights[j];
     if (!(w > 0.0)) continue;
-    int s = -1;
-    if (p.waiting || p.finished) {
-      s = chain.waiting_state(p.destination);
-    } else if (p.off_path) {
-      s = chain.walking_state(p.path, p.rejoin_index);  // it walks back to rejoin there
-    } else {
-      s = chain.walking_state(p.path, p.path_index);
-    }
-    if (s >= 0) {
-      b[s] += w;
+    if (add_to_states(chain, p.waiting || p.finished ? -1 : p.path,
+                      p.off_path ? p.rejoin_index : p.path_index,  // off the path: it walks back to rejoin there
+                      p.destination, w, b)) {
       continue;
     }
     // No state for this leg (a path of zero weight): the states at the
@@ -172,8 +189,7 @@ search::FineBelief fine_belief_from_hypotheses(const search::PersonHmm& hmm,
   const search::FineChain& chain = hmm.fine_chain();
   search::FineBelief b = search::FineBelief::Zero(static_cast<Eigen::Index>(chain.state_count()));
   for (const follow::LegHypothesis& h : hypotheses) {
-    const int s = h.path >= 0 ? chain.walking_state(h.path, h.path_index) : chain.waiting_state(h.destination);
-    if (s >= 0 && h.weight > 0.0 && std::isfinite(h.weight)) b[s] += h.weight;
+    if (h.weight > 0.0 && std::isfinite(h.weight)) add_to_states(chain, h.path, h.path_index, h.destination, h.weight, b);
   }
   const double sum = b.sum();
   if (!(sum > 0.0) || !std::isfinite(sum)) return chain.stationary();

@@ -21,7 +21,7 @@ FineChain::FineChain(std::vector<FineState> states, Eigen::SparseMatrix<double, 
     : states_(std::move(states)),
       transition_(std::move(transition)),
       node_count_(node_count),
-      walking_(path_count),
+      walking_(1, std::vector<std::vector<int>>(path_count)),
       waiting_(destination_count, -1),
       node_positions_(std::move(node_positions)),
       sensor_(sensor),
@@ -41,7 +41,11 @@ FineChain::FineChain(std::vector<FineState> states, Eigen::SparseMatrix<double, 
       continue;
     }
     if (static_cast<std::size_t>(x.path) >= path_count || x.path_index < 0) fail("a walking state's path is out of range");
-    std::vector<int>& row = walking_[static_cast<std::size_t>(x.path)];
+    if (x.speed_class < 0) fail("a walking state's speed class is negative");
+    if (walking_.size() <= static_cast<std::size_t>(x.speed_class)) {
+      walking_.resize(static_cast<std::size_t>(x.speed_class) + 1, std::vector<std::vector<int>>(path_count));
+    }
+    std::vector<int>& row = walking_[static_cast<std::size_t>(x.speed_class)][static_cast<std::size_t>(x.path)];
     if (row.size() <= static_cast<std::size_t>(x.path_index)) row.resize(static_cast<std::size_t>(x.path_index) + 1, -1);
     row[static_cast<std::size_t>(x.path_index)] = static_cast<int>(s);
   }
@@ -53,9 +57,11 @@ FineBelief FineChain::stationary() const {
   return b;
 }
 
-int FineChain::walking_state(std::int32_t path, std::int32_t path_index) const {
-  if (path < 0 || static_cast<std::size_t>(path) >= walking_.size()) return -1;
-  const std::vector<int>& row = walking_[static_cast<std::size_t>(path)];
+int FineChain::walking_state(std::int32_t path, std::int32_t path_index, std::int32_t speed_class) const {
+  if (speed_class < 0 || static_cast<std::size_t>(speed_class) >= walking_.size()) return -1;
+  const std::vector<std::vector<int>>& paths = walking_[static_cast<std::size_t>(speed_class)];
+  if (path < 0 || static_cast<std::size_t>(path) >= paths.size()) return -1;
+  const std::vector<int>& row = paths[static_cast<std::size_t>(path)];
   if (row.empty()) return -1;
   for (std::int32_t k = std::min<std::int32_t>(path_index, static_cast<std::int32_t>(row.size()) - 1); k >= 0; --k) {
     if (row[static_cast<std::size_t>(k)] >= 0) return row[static_cast<std::size_t>(k)];

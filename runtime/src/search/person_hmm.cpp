@@ -73,6 +73,129 @@ std::vector<StepOutcome> walking_step(const std::vector<double>& arc, std::size_
   return out;
 }
 
+// The finer chain with `speed_classes` walking speeds (fine_chain.hpp): the
+// person walks each leg at one speed, the midpoint of one of K equally
+// likely bins of [speed_min, speed_max] (K = 1: the mean speed, the chain
+// P lumps). States: the waits (one per destination), then per class, per
+// path, per node passed. Masses: waiting π_a·W; walking (c, p, k):
+// f_p / K · e_{c,p,k} (the walking-step recursion at class c's speed);
+// normalised to sum to 1.
+FineChain build_fine_chain(const CompiledMap& map, const PersonModel& person, const std::vector<double>& walks,
+                           const std::vector<std::vector<double>>& effective,
+                           const std::vector<std::vector<double>>& pair_weight, double wait_steps, double dt_s,
+                           int speed_classes) {
+  const std::size_t d = map.destinations.size();
+  const HumanParameters& human = person.human;
+  const auto classes = static_cast<std::size_t>(std::max(1, speed_classes));
+  std::vector<double> advance_m(classes);
+  for (std::size_t c = 0; c < classes; ++c) {
+    const double speed = classes == 1 ? 0.5 * (human.speed_min_mps + human.speed_max_mps)
+                                      : human.speed_min_mps + (static_cast<double>(c) + 0.5) / static_cast<double>(classes) *
+                                                                  (human.speed_max_mps - human.speed_min_mps);
+    advance_m[c] = std::max(speed * dt_s, 1e-9);  // a zero speed would never leave the node
+  }
+  std::vector<FineState> states;
+  std::vector<int> wait_state(d, -1);
+  for (std::size_t a = 0; a < d; ++a) {
+    const double waiting = walks[a] * wait_steps;
+    if (waiting <= 0.0) continue;
+    wait_state[a] = static_cast<int>(states.size());
+    states.push_back({-1, 0, static_cast<std::int32_t>(a), map.destinations[a].node, waiting, 0});
+  }
+  // Moves to resolve once every state exists: to (class, path, position), or
+  // position -1 for the wait at the path's destination.
+  struct Move {
+    int from;
+    std::size_t speed_class;
+    std::size_t path;
+    std::int32_t position;
+    double probability;
+  };
+  std::vector<Move> moves;
+  std::vector<std::vector<std::vector<int>>> walk_state(classes, std::vector<std::vector<int>>(person.paths.size()));
+  std::vector<double> arc, reach;
+  for (std::size_t c = 0; c < classes; ++c) {
+    for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
+      const TypicalPath& path = person.paths[pi];
+      if (path.weight <= 0.0) continue;
+      const double flow =
+          walks[path.from] * effective[path.from][path.to] * path.weight / pair_weight[path.from][path.to];
+      if (flow <= 0.0) continue;
+      std::vector<NodeId> nodes = path.nodes;
+      if (nodes.size() == 1) nodes.push_back(nodes.front());
+      arc.assign(nodes.size(), 0.0);
+      for (std::size_t k = 1; k < nodes.size(); ++k) arc[k] = arc[k - 1] + hop_length_m(map, nodes[k - 1], nodes[k]);
+      reach.assign(nodes.size(), 0.0);
+      reach[0] = 1.0;
+      std::vector<int>& walk = walk_state[c][pi];
+      walk.assign(nodes.size(), -1);
+      if (wait_state[path.from] >= 0) {
+        moves.push_back({wait_state[path.from], c, pi, 0, flow / walks[path.from] / static_cast<double>(classes)});
+      }
+      for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+        if (reach[k] <= 0.0) continue;
+        const std::vector<StepOutcome> outcomes = walking_step(arc, k, advance_m[c]);
+        double stay = 0.0;
+        for (const StepOutcome& o : outcomes) {
+          if (o.position == k) stay = o.probability;
+        }
+        const double occupancy = flow / static_cast<double>(classes) * reach[k] / (1.0 - stay);
+        if (!(occupancy > 0.0)) continue;
+        walk[k] = static_cast<int>(states.size());
+        states.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy,
+                          static_cast<std::int32_t>(c)});
+        for (const StepOutcome& o : outcomes) {
+          if (o.position != k) reach[o.position] += reach[k] / (1.0 - stay) * o.probability;
+          const bool arrived = o.position + 1 == nodes.size();
+          moves.push_back({walk[k], c, pi, arrived ? -1 : static_cast<std::int32_t>(o.position), o.probability});
+        }
+      }
+    }
+  }
+  // A wait ends with probability 1 / W per step, shared among the paths out
+  // of it by their flows; a move to a state that does not exist (impossible
+  // for a validated model) keeps the person where they are.
+  std::vector<double> exit_share(d, 0.0);
+  for (const Move& m : moves) {
+    const FineState& x = states[static_cast<std::size_t>(m.from)];
+    if (x.path < 0) exit_share[static_cast<std::size_t>(x.destination)] += m.probability;
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(moves.size() + d);
+  for (std::size_t a = 0; a < d; ++a) {
+    if (wait_state[a] < 0) continue;
+    const double leave = exit_share[a] > 0.0 ? 1.0 / wait_steps : 0.0;
+    triplets.emplace_back(wait_state[a], wait_state[a], 1.0 - leave);
+  }
+  for (const Move& m : moves) {
+    const FineState& x = states[static_cast<std::size_t>(m.from)];
+    const std::vector<int>& walk = walk_state[m.speed_class][m.path];
+    int to = m.from;
+    double p = m.probability;
+    if (x.path < 0) {
+      to = walk.empty() ? -1 : walk[0];
+      p = m.probability / exit_share[static_cast<std::size_t>(x.destination)] / wait_steps;
+    } else if (m.position < 0) {
+      to = wait_state[person.paths[m.path].to];
+    } else {
+      to = walk[static_cast<std::size_t>(m.position)];
+    }
+    triplets.emplace_back(to >= 0 ? to : m.from, m.from, p);
+  }
+  double total = 0.0;
+  for (const FineState& x : states) total += x.mass;
+  for (FineState& x : states) x.mass /= total;
+  const int f = static_cast<int>(states.size());
+  Eigen::SparseMatrix<double, Eigen::ColMajor> transition(f, f);
+  transition.setFromTriplets(triplets.begin(), triplets.end());
+  transition.prune(0.0);
+  std::vector<Point2> positions;
+  positions.reserve(map.nodes.size());
+  for (const GraphNode& node : map.nodes) positions.push_back(node.position);
+  return FineChain(std::move(states), std::move(transition), map.nodes.size(), person.paths.size(), d,
+                   std::move(positions), map.parameters.sensor, map.parameters.robot.range_m);
+}
+
 }  // namespace
 
 PersonHmm::PersonHmm(TransitionMatrix transition, Belief occupation, std::vector<Point2> node_positions,
@@ -129,7 +252,8 @@ PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupat
   return PersonHmm(std::move(transition), std::move(occupation), std::move(node_positions), sensor, range_m);
 }
 
-PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
+PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person, int speed_classes) {
+  if (speed_classes < 1) fail("speed_classes must be >= 1");
   const std::size_t n = map.nodes.size();
   const std::size_t d = map.destinations.size();
   if (n == 0) fail("the graph has no nodes");
@@ -176,17 +300,6 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   std::vector<Eigen::Triplet<double>> triplets;
   std::vector<double> mass(n, 0.0);
   std::vector<FineState> fine;
-  // The finer chain's transitions (fine_chain.hpp), resolved to state
-  // indices once every state exists: from a state to a walking position
-  // (path, index), or (index -1) to the wait at the path's destination.
-  struct FineMove {
-    int from;
-    std::int32_t path;
-    std::int32_t position;
-    double probability;
-  };
-  std::vector<FineMove> fine_moves;
-  std::vector<int> wait_state(d, -1);
   for (std::size_t a = 0; a < d; ++a) {
     const std::size_t node = map.destinations[a].node.index();
     const double waiting = walks[a] * wait_steps;
@@ -194,10 +307,8 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
     // Waiting, and the first step out of waiting, both stay at the node.
     triplets.emplace_back(static_cast<int>(node), static_cast<int>(node), waiting);
     mass[node] += waiting;
-    wait_state[a] = static_cast<int>(fine.size());
     fine.push_back({-1, 0, static_cast<std::int32_t>(a), map.destinations[a].node, waiting});
   }
-  std::vector<std::vector<int>> walk_state(person.paths.size());
   std::vector<double> arc;
   std::vector<double> reach;
   for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
@@ -214,11 +325,6 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
     }
     reach.assign(nodes.size(), 0.0);
     reach[0] = 1.0;
-    walk_state[pi].assign(nodes.size(), -1);
-    // Out of the wait at path.from: this path's share of the walks from there.
-    if (wait_state[path.from] >= 0) {
-      fine_moves.push_back({wait_state[path.from], static_cast<std::int32_t>(pi), 0, flow / walks[path.from]});
-    }
     for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
       if (reach[k] <= 0.0) continue;
       const std::vector<StepOutcome> outcomes = walking_step(arc, k, advance_m);
@@ -231,17 +337,11 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
       const int from = static_cast<int>(nodes[k].index());
       mass[nodes[k].index()] += occupancy;
       if (occupancy > 0.0) {
-        walk_state[pi][k] = static_cast<int>(fine.size());
         fine.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy});
       }
       for (const StepOutcome& o : outcomes) {
         triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
         if (o.position != k) reach[o.position] += expected_steps * o.probability;
-        if (occupancy > 0.0) {
-          const bool arrived = o.position + 1 == nodes.size();
-          fine_moves.push_back({walk_state[pi][k], static_cast<std::int32_t>(pi),
-                                arrived ? -1 : static_cast<std::int32_t>(o.position), o.probability});
-        }
       }
     }
   }
@@ -278,44 +378,8 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person) {
   PersonHmm hmm = from_transition(std::move(transition), std::move(occupation), std::move(positions),
                                   map.parameters.sensor, map.parameters.robot.range_m);
   for (FineState& x : fine) x.mass /= total_mass;
-  // The finer chain: the moves resolved to state indices. A wait ends with
-  // probability 1 / wait_steps per step, shared among the paths out of it
-  // by their flows; a move to a state that does not exist (impossible for a
-  // model that passed validation) keeps the person where they are.
-  std::vector<double> exit_share(d, 0.0);
-  for (const FineMove& m : fine_moves) {
-    if (fine[static_cast<std::size_t>(m.from)].path < 0) {
-      exit_share[static_cast<std::size_t>(fine[static_cast<std::size_t>(m.from)].destination)] += m.probability;
-    }
-  }
-  std::vector<Eigen::Triplet<double>> fine_triplets;
-  fine_triplets.reserve(fine_moves.size() + d);
-  for (std::size_t a = 0; a < d; ++a) {
-    if (wait_state[a] < 0) continue;
-    const double leave = exit_share[a] > 0.0 ? 1.0 / wait_steps : 0.0;
-    fine_triplets.emplace_back(wait_state[a], wait_state[a], 1.0 - leave);
-  }
-  for (const FineMove& m : fine_moves) {
-    const FineState& x = fine[static_cast<std::size_t>(m.from)];
-    const std::vector<int>& walk = walk_state[static_cast<std::size_t>(m.path)];
-    int to = m.from;
-    double p = m.probability;
-    if (x.path < 0) {
-      to = walk.empty() ? -1 : walk[0];
-      p = m.probability / exit_share[static_cast<std::size_t>(x.destination)] / wait_steps;
-    } else if (m.position < 0) {
-      to = wait_state[person.paths[static_cast<std::size_t>(m.path)].to];
-    } else {
-      to = walk[static_cast<std::size_t>(m.position)];
-    }
-    fine_triplets.emplace_back(to >= 0 ? to : m.from, m.from, p);
-  }
-  const int f = static_cast<int>(fine.size());
-  Eigen::SparseMatrix<double, Eigen::ColMajor> fine_transition(f, f);
-  fine_transition.setFromTriplets(fine_triplets.begin(), fine_triplets.end());
-  fine_transition.prune(0.0);
-  hmm.fine_chain_ = FineChain(std::move(fine), std::move(fine_transition), n, person.paths.size(), d,
-                              hmm.node_positions_, map.parameters.sensor, map.parameters.robot.range_m);
+  hmm.fine_states_ = std::move(fine);
+  hmm.fine_chain_ = build_fine_chain(map, person, walks, effective, pair_weight, wait_steps, dt_s, speed_classes);
   return hmm;
 }
 

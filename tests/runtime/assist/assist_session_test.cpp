@@ -152,6 +152,15 @@ TEST(AssistSession, RotateBaselineTurnsThenDrivesToTheLastSighting) {
 
 TEST(AssistSession, RejectsBadOptionsAndForeignTables) {
   const CompiledMap m = test::assist_loop_map();
+  {
+    // An HMM built with other speed classes than the options name.
+    assist::AssistOptions k = options_for(assist::AssistMethod::kHandoff);
+    const search::PersonHmm one = search::PersonHmm::build(m, m.person, 1);
+    EXPECT_THROW(assist::AssistSession::create(m, std::make_shared<const QTableFile>(test::flat_tables(m)), one, k),
+                 std::invalid_argument);
+    k.handoff.speed_classes = 0;
+    EXPECT_THROW(assist::AssistSession::create(m, test::flat_tables(m), k), std::invalid_argument);
+  }
   assist::AssistOptions o = options_for(assist::AssistMethod::kHandoff);
   o.lost_after_s = 0.0;
   EXPECT_THROW(assist::AssistSession::create(m, test::flat_tables(m), o), std::invalid_argument);

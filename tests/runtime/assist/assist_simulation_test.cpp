@@ -20,7 +20,7 @@ assist::AssistOptions small(assist::AssistMethod method) {
 
 TEST(AssistSimulation, RunsTheWholeDurationWithConsistentCounts) {
   const CompiledMap m = test::assist_loop_map();
-  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person);
+  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person, assist::HandoffOptions{}.speed_classes);
   const auto tables = std::make_shared<const QTableFile>(test::flat_tables(m));
   assist::AssistEpisodeOptions e;
   e.duration_s = 300.0;
@@ -48,7 +48,7 @@ TEST(AssistSimulation, RunsTheWholeDurationWithConsistentCounts) {
 // search from the prior, so the first detection is the same for all.
 TEST(AssistSimulation, MethodsMeetTheSamePersonAndTheSameSeedRepeats) {
   const CompiledMap m = test::assist_loop_map();
-  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person);
+  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person, assist::HandoffOptions{}.speed_classes);
   const auto tables = std::make_shared<const QTableFile>(test::flat_tables(m));
   assist::AssistEpisodeOptions e;
   e.duration_s = 240.0;

@@ -157,3 +157,51 @@ TEST(FineChain, RejectsBeliefsOfTheWrongSize) {
 
 }  // namespace
 }  // namespace foresight
+
+namespace foresight {
+namespace {
+
+// K speed classes: every walking state once per class, the chain still
+// stochastic with its masses stationary, and a slow walker behind a fast one.
+TEST(FineChain, SpeedClassesWalkAtTheirOwnSpeeds) {
+  const CompiledMap m = test::loop_map();
+  const search::PersonHmm one = search::PersonHmm::build(m, m.person);
+  const search::PersonHmm three = search::PersonHmm::build(m, m.person, 3);
+  const search::FineChain& chain = three.fine_chain();
+  EXPECT_EQ(chain.speed_class_count(), 3);
+  EXPECT_EQ(one.fine_chain().speed_class_count(), 1);
+  // P, the occupation and fine_states() do not depend on the classes.
+  EXPECT_EQ((one.transition() - three.transition()).norm(), 0.0);
+  EXPECT_EQ(one.fine_states().size(), three.fine_states().size());
+  const search::FineBelief mu = chain.stationary();
+  EXPECT_NEAR(mu.sum(), 1.0, 1e-12);
+  search::FineBelief next;
+  chain.predict_into(mu, next);
+  EXPECT_LT((next - mu).cwiseAbs().maxCoeff(), 1e-12);
+  // Walk path 0 from its start in the slowest and in the fastest class.
+  const std::vector<NodeId>& path = m.person.paths[0].nodes;
+  auto mean_index_after = [&](int speed_class, int steps) {
+    search::FineBelief b = search::FineBelief::Zero(static_cast<Eigen::Index>(chain.state_count()));
+    b[chain.walking_state(0, 0, speed_class)] = 1.0;
+    for (int i = 0; i < steps; ++i) {
+      chain.predict_into(b, next);
+      b = next;
+    }
+    double mean = 0.0, on_path = 0.0;
+    for (std::size_t s = 0; s < chain.state_count(); ++s) {
+      const search::FineState& x = chain.states()[s];
+      if (x.path != 0) continue;
+      EXPECT_TRUE(x.speed_class == speed_class || b[static_cast<Eigen::Index>(s)] == 0.0) << "a walk keeps its speed";
+      mean += x.path_index * b[static_cast<Eigen::Index>(s)];
+      on_path += b[static_cast<Eigen::Index>(s)];
+    }
+    return mean / on_path;
+  };
+  ASSERT_GE(path.size(), 5u);
+  EXPECT_LT(mean_index_after(0, 3), mean_index_after(2, 3));
+  EXPECT_EQ(chain.walking_state(0, 0, 3), -1);
+  EXPECT_THROW(search::PersonHmm::build(m, m.person, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foresight

@@ -55,6 +55,9 @@ struct HandoffOptions {
   // filter on the fine chain run through following, instead of the
   // particles (0: the particles alone).
   double fine_filter_share = 0.7;  // chosen on the calibration seed (docs/assist.md)
+  // kLegs: the fine chain's walking speeds K (PersonHmm::build's
+  // speed_classes); an assist session builds its HMM with it.
+  int speed_classes = 5;  // chosen on the calibration seed (docs/assist.md)
 };
 
 // Search -> follow, Eq. H1: one hypothesis per fine state x of the HMM

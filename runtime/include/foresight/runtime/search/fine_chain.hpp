@@ -10,9 +10,16 @@
 // step of path p moves from k to k' with the walking-step probabilities; an
 // arrival at the path's last node becomes a wait at its destination; a wait
 // ends with probability 1 / wait_steps per step and starts each path out of
-// the destination with its share of the destination transitions. Lumping a
-// belief proportional to the stationary masses μ within every node and
-// predicting it gives exactly P's prediction of the lumped belief.
+// the destination with its share of the destination transitions. With one
+// speed class (the mean speed), lumping a belief proportional to the
+// stationary masses μ within every node and predicting it gives exactly P's
+// prediction of the lumped belief.
+//
+// With K speed classes, a walk starts in each class with probability 1 / K
+// and keeps it to the destination, as the simulated person keeps the speed
+// drawn for a leg: a filter over these states learns from two sightings how
+// fast the person walks, and a prediction does not run ahead of a slow
+// walker or behind a fast one.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -36,6 +43,7 @@ struct FineState {
   std::int32_t destination = -1;
   NodeId node;
   double mass = 0.0;
+  std::int32_t speed_class = 0;  // walking: which of the chain's speeds (0 when it has one)
 };
 
 // A belief over fine states, indexed like FineChain::states().
@@ -59,10 +67,12 @@ class FineChain {
 
   // The stationary masses μ as a belief.
   FineBelief stationary() const;
-  // The state of a person walking `path` with its node `path_index` last
-  // passed: that state, else the nearest earlier one of the path (steps may
-  // skip nodes), else its first; -1 when the path has no state (zero weight).
-  int walking_state(std::int32_t path, std::int32_t path_index) const;
+  // The state of a person walking `path` in speed class `speed_class` with
+  // its node `path_index` last passed: that state, else the nearest earlier
+  // one of the path (steps may skip nodes), else its first; -1 when the path
+  // has no state (zero weight) or the class is out of range.
+  int walking_state(std::int32_t path, std::int32_t path_index, std::int32_t speed_class = 0) const;
+  int speed_class_count() const { return static_cast<int>(walking_.size()); }
   // The state of waiting at `destination`; -1 when it has none.
   int waiting_state(std::int32_t destination) const;
 
@@ -84,7 +94,7 @@ class FineChain {
   std::vector<FineState> states_;
   Eigen::SparseMatrix<double, Eigen::ColMajor> transition_;
   std::size_t node_count_ = 0;
-  std::vector<std::vector<int>> walking_;  // per path, per node index: the state or -1
+  std::vector<std::vector<std::vector<int>>> walking_;  // per class, per path, per node index: the state or -1
   std::vector<int> waiting_;               // per destination: the state or -1
   std::vector<Point2> node_positions_;
   SensorParameters sensor_;

@@ -53,7 +53,11 @@ class PersonHmm {
   // the map (no destinations, node or destination indices out of range, a
   // path that does not start/end at its destinations' nodes, a negative path
   // weight or transition probability, a non-positive speed or clock).
-  static PersonHmm build(const CompiledMap& map, const PersonModel& person);
+  //
+  // `speed_classes` K shapes only fine_chain(): the person walks each leg at
+  // one of K speeds (fine_chain.hpp). P, the occupation likelihood and
+  // fine_states() use the mean speed whatever K.
+  static PersonHmm build(const CompiledMap& map, const PersonModel& person, int speed_classes = 1);
 
   // A model from a given transition matrix and initial belief (used by tests
   // and by loaders that stored P). `transition` must be N x N, non-negative,
@@ -76,9 +80,10 @@ class PersonHmm {
   // The fine states with positive mass, in build order (destinations, then
   // paths node by node); empty for a model made by from_transition(). What
   // an assist session's hand-off reads "which leg explains a node" from.
-  const std::vector<FineState>& fine_states() const { return fine_chain_.states(); }
-  // The finer chain itself (fine_chain.hpp), whose states are fine_states();
-  // empty for a model made by from_transition().
+  const std::vector<FineState>& fine_states() const { return fine_states_; }
+  // The finer chain itself (fine_chain.hpp): with one speed class its states
+  // are fine_states() and it lumps onto P; with K classes, every walking
+  // state comes once per class. Empty for a model made by from_transition().
   const FineChain& fine_chain() const { return fine_chain_; }
   // The initial belief of a search: the occupation likelihood.
   Belief initial_belief() const { return occupation_; }
@@ -107,6 +112,7 @@ class PersonHmm {
 
   TransitionMatrix transition_;
   Belief occupation_;
+  std::vector<FineState> fine_states_;
   FineChain fine_chain_;
   std::vector<Point2> node_positions_;
   SensorParameters sensor_;
