@@ -258,5 +258,23 @@ TEST(BeliefHandoff, FineFilterShareMixesTheFilterIn) {
   EXPECT_THROW(assist::fine_belief_from_filter(f, hmm, ho, &tracked), std::invalid_argument);
 }
 
+// With speed classes, a particle's or a hypothesis's weight is split evenly
+// over the classes of its leg (neither knows the speed).
+TEST(BeliefHandoff, SpeedClassesShareTheWeightOfALeg) {
+  const CompiledMap m = test::assist_loop_map();
+  const search::PersonHmm hmm = search::PersonHmm::build(m, m.person, 3);
+  const search::FineChain& chain = hmm.fine_chain();
+  const search::FineBelief b = assist::fine_belief_from_hypotheses(hmm, walking_and_waiting());
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[chain.walking_state(0, 2, c)], 0.25, 1e-12) << "class " << c;
+  EXPECT_NEAR(b[chain.waiting_state(1)], 0.25, 1e-12);
+  follow::ParticleFilterOptions o;
+  const follow::GraphParticleFilter f = walking_and_waiting_filter(m, o);
+  assist::HandoffOptions ho;
+  ho.prior_mix = 0.0;
+  ho.speed_classes = 3;
+  const search::FineBelief p = assist::fine_belief_from_filter(f, hmm, ho);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[chain.walking_state(0, 2, c)], 0.25, 1e-12) << "class " << c;
+}
+
 }  // namespace
 }  // namespace foresight
