@@ -204,17 +204,24 @@ search::FineBelief detection_update(const CompiledMap& map, const search::Person
   if (static_cast<std::size_t>(belief.size()) != chain.state_count()) fail("the fine belief has the wrong size");
   if (!std::isfinite(detection.x_m) || !std::isfinite(detection.y_m)) fail("the detection is not finite");
   const std::vector<search::FineState>& states = chain.states();
-  std::vector<double> d2(states.size());
+  // The likelihood per node (many states share one), relative to the
+  // nearest node that carries a state.
+  std::vector<double> likelihood(map.node_count(), -1.0);
   double nearest2 = std::numeric_limits<double>::infinity();
-  for (std::size_t s = 0; s < states.size(); ++s) {
-    const double d = distance_m(map.nodes[states[s].node.index()].position, detection);
-    d2[s] = d * d;
-    nearest2 = std::min(nearest2, d2[s]);
+  for (const search::FineState& x : states) {
+    double& d2 = likelihood[x.node.index()];
+    if (d2 >= 0.0) continue;
+    const double d = distance_m(map.nodes[x.node.index()].position, detection);
+    d2 = d * d;
+    nearest2 = std::min(nearest2, d2);
   }
   const double two_sigma2 = 2.0 * options.detection_sigma_m * options.detection_sigma_m;
+  for (double& l : likelihood) {
+    if (l >= 0.0) l = std::exp(-(l - nearest2) / two_sigma2);
+  }
   search::FineBelief b(belief.size());
   for (std::size_t s = 0; s < states.size(); ++s) {
-    b[static_cast<Eigen::Index>(s)] = belief[static_cast<Eigen::Index>(s)] * std::exp(-(d2[s] - nearest2) / two_sigma2);
+    b[static_cast<Eigen::Index>(s)] = belief[static_cast<Eigen::Index>(s)] * likelihood[states[s].node.index()];
   }
   const double sum = b.sum();
   if (sum > std::numeric_limits<double>::min() && std::isfinite(sum)) return b / sum;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "foresight/runtime/core/false_negative_model.hpp"
+#include "search/sparse_product.hpp"
 
 namespace foresight::search {
 namespace {
@@ -87,8 +88,7 @@ void FineChain::check_size(const FineBelief& belief, const char* where) const {
 void FineChain::predict_into(const FineBelief& belief, FineBelief& out) const {
   check_size(belief, "predict");
   if (&out == &belief) fail("predict_into: the output must not be the input");
-  out.resize(belief.size());
-  out.noalias() = transition_ * belief;
+  detail::product_skipping_zeros(transition_, belief, out);  // a tracked belief covers few legs
   const double sum = out.sum();
   if (sum > 0.0) out /= sum;  // only rounding to undo; columns sum to 1
 }

@@ -11,6 +11,7 @@
 
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/map_validation.hpp"
+#include "search/sparse_product.hpp"
 
 namespace foresight::search {
 namespace {
@@ -406,21 +407,7 @@ Belief PersonHmm::predict(const Belief& belief) const {
 void PersonHmm::predict_into(const Belief& belief, Belief& out) const {
   check_size(belief, "predict");
   if (&out == &belief) fail("predict_into: the output must not be the input");
-  // out = P · belief, column by column as Eigen's sparse product adds (the
-  // same additions in the same order), skipping columns with no belief:
-  // they add +0 to non-negative sums, so the result is bit-identical. On a
-  // building floor most nodes lie off every typical path and carry none.
-  out.setZero(belief.size());
-  const double* b = belief.data();
-  double* o = out.data();
-  const int* outer = transition_.outerIndexPtr();
-  const int* inner = transition_.innerIndexPtr();
-  const double* value = transition_.valuePtr();
-  for (Eigen::Index j = 0; j < belief.size(); ++j) {
-    const double bj = b[j];
-    if (bj == 0.0) continue;
-    for (int k = outer[j]; k < outer[j + 1]; ++k) o[inner[k]] += value[k] * bj;
-  }
+  detail::product_skipping_zeros(transition_, belief, out);  // O(nnz(P)) at most
   normalise(out);  // only rounding to undo; columns sum to 1
 }
 
