@@ -131,6 +131,13 @@ struct AssistSession::State {
            options.handoff.alternative != RefindAlternative::kOccupation;
   }
 
+  // The nodes a step saw: the robot's report, else the compiled view of its pose.
+  const std::vector<NodeId>& view_of(const Observation& o) {
+    if (o.observed_nodes) return *o.observed_nodes;
+    view_scratch = sim::nodes_in_view(o.pose, {}, *map, o.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone);
+    return view_scratch;
+  }
+
   bool filtering_fine() const {
     return options.method == AssistMethod::kHandoff && options.handoff.states == RefindStates::kLegs &&
            options.handoff.fine_filter_share > 0.0;
@@ -151,11 +158,7 @@ struct AssistSession::State {
       fine_filter = detection_update(*map, hmm, fine_filter, *o.person, options.handoff);
       return;
     }
-    const std::vector<NodeId>& view =
-        o.observed_nodes ? *o.observed_nodes
-                         : (view_scratch = sim::nodes_in_view(o.pose, {}, *map,
-                                                              o.rotating ? sim::ViewMode::kFullRotation
-                                                                         : sim::ViewMode::kCone));
+    const std::vector<NodeId>& view = view_of(o);
     fine_filter = chain.observe_negative(fine_filter, view, o.pose.position());
   }
 
@@ -186,11 +189,7 @@ struct AssistSession::State {
     if (!tracking() || tracked.size() == 0) return;
     const std::int64_t now = std::llround(o.elapsed_s / dt_s);
     for (; tracked_step < now; ++tracked_step) tracked = hmm.predict(tracked);
-    const std::vector<NodeId>& view =
-        o.observed_nodes ? *o.observed_nodes
-                         : (view_scratch = sim::nodes_in_view(o.pose, {}, *map,
-                                                              o.rotating ? sim::ViewMode::kFullRotation
-                                                                         : sim::ViewMode::kCone));
+    const std::vector<NodeId>& view = view_of(o);
     const search::NegativeObservationUpdate u = hmm.observe_negative(tracked, view, o.pose.position());
     tracked = u.belief;
     log_evidence_tracked += std::log(std::max(u.miss_likelihood, 1e-300));

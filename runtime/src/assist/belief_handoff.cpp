@@ -61,13 +61,13 @@ bool add_to_states(const search::FineChain& chain, std::int32_t path, std::int32
     if (s >= 0) b[s] += weight;
     return s >= 0;
   }
-  std::vector<int> states;
+  int found = 0;  // counted first: the weight is split over the classes that have a state
+  for (int c = 0; c < chain.speed_class_count(); ++c) found += chain.walking_state(path, path_index, c) >= 0 ? 1 : 0;
   for (int c = 0; c < chain.speed_class_count(); ++c) {
     const int s = chain.walking_state(path, path_index, c);
-    if (s >= 0) states.push_back(s);
+    if (s >= 0) b[s] += weight / static_cast<double>(found);
   }
-  for (int s : states) b[s] += weight / static_cast<double>(states.size());
-  return !states.empty();
+  return found > 0;
 }
 
 // The model's own shares of the fine states near the detection: a belief

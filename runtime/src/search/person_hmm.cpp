@@ -74,6 +74,45 @@ std::vector<StepOutcome> walking_step(const std::vector<double>& arc, std::size_
   return out;
 }
 
+// Walks of `path` start at rate f_p = π_a · T'(a,b) · weight_p / Σ weight
+// (0 for a path of no weight).
+double path_flow(const TypicalPath& path, const std::vector<double>& walks,
+                 const std::vector<std::vector<double>>& effective,
+                 const std::vector<std::vector<double>>& pair_weight) {
+  if (path.weight <= 0.0) return 0.0;
+  return walks[path.from] * effective[path.from][path.to] * path.weight / pair_weight[path.from][path.to];
+}
+
+// One typical path walked `advance_m` per step (Eq. W), shared by the lumped
+// chain and the finer chain: for each path node k that the walk passes
+// (reach h_k > 0) calls visit(k, h_k, stay_k, outcomes), then carries h on
+// to the nodes a step reaches. `nodes` receives the path's nodes (a one-node
+// path, two destinations on one node, doubled: a zero-length walk); `arc`
+// and `reach` are scratch.
+template <typename Visit>
+void walk_path(const CompiledMap& map, const TypicalPath& path, double advance_m, std::vector<NodeId>& nodes,
+               std::vector<double>& arc, std::vector<double>& reach, Visit visit) {
+  nodes = path.nodes;
+  if (nodes.size() == 1) nodes.push_back(nodes.front());
+  arc.assign(nodes.size(), 0.0);
+  for (std::size_t k = 1; k < nodes.size(); ++k) arc[k] = arc[k - 1] + hop_length_m(map, nodes[k - 1], nodes[k]);
+  reach.assign(nodes.size(), 0.0);
+  reach[0] = 1.0;
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    if (reach[k] <= 0.0) continue;
+    const std::vector<StepOutcome> outcomes = walking_step(arc, k, advance_m);
+    double stay = 0.0;
+    for (const StepOutcome& o : outcomes) {
+      if (o.position == k) stay = o.probability;
+    }
+    visit(k, reach[k], stay, outcomes);
+    const double expected_steps = reach[k] / (1.0 - stay);  // stay < 1 since advance_m > 0
+    for (const StepOutcome& o : outcomes) {
+      if (o.position != k) reach[o.position] += expected_steps * o.probability;
+    }
+  }
+}
+
 // The finer chain with `speed_classes` walking speeds (fine_chain.hpp): the
 // person walks each leg at one speed, the midpoint of one of K equally
 // likely bins of [speed_min, speed_max] (K = 1: the mean speed, the chain
@@ -114,43 +153,31 @@ FineChain build_fine_chain(const CompiledMap& map, const PersonModel& person, co
   };
   std::vector<Move> moves;
   std::vector<std::vector<std::vector<int>>> walk_state(classes, std::vector<std::vector<int>>(person.paths.size()));
+  std::vector<NodeId> nodes;
   std::vector<double> arc, reach;
   for (std::size_t c = 0; c < classes; ++c) {
     for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
       const TypicalPath& path = person.paths[pi];
-      if (path.weight <= 0.0) continue;
-      const double flow =
-          walks[path.from] * effective[path.from][path.to] * path.weight / pair_weight[path.from][path.to];
+      const double flow = path_flow(path, walks, effective, pair_weight);
       if (flow <= 0.0) continue;
-      std::vector<NodeId> nodes = path.nodes;
-      if (nodes.size() == 1) nodes.push_back(nodes.front());
-      arc.assign(nodes.size(), 0.0);
-      for (std::size_t k = 1; k < nodes.size(); ++k) arc[k] = arc[k - 1] + hop_length_m(map, nodes[k - 1], nodes[k]);
-      reach.assign(nodes.size(), 0.0);
-      reach[0] = 1.0;
       std::vector<int>& walk = walk_state[c][pi];
-      walk.assign(nodes.size(), -1);
+      walk.assign(std::max<std::size_t>(2, path.nodes.size()), -1);
       if (wait_state[path.from] >= 0) {
         moves.push_back({wait_state[path.from], c, pi, 0, flow / walks[path.from] / static_cast<double>(classes)});
       }
-      for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
-        if (reach[k] <= 0.0) continue;
-        const std::vector<StepOutcome> outcomes = walking_step(arc, k, advance_m[c]);
-        double stay = 0.0;
-        for (const StepOutcome& o : outcomes) {
-          if (o.position == k) stay = o.probability;
-        }
-        const double occupancy = flow / static_cast<double>(classes) * reach[k] / (1.0 - stay);
-        if (!(occupancy > 0.0)) continue;
-        walk[k] = static_cast<int>(states.size());
-        states.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy,
-                          static_cast<std::int32_t>(c)});
-        for (const StepOutcome& o : outcomes) {
-          if (o.position != k) reach[o.position] += reach[k] / (1.0 - stay) * o.probability;
-          const bool arrived = o.position + 1 == nodes.size();
-          moves.push_back({walk[k], c, pi, arrived ? -1 : static_cast<std::int32_t>(o.position), o.probability});
-        }
-      }
+      walk_path(map, path, advance_m[c], nodes, arc, reach,
+                [&](std::size_t k, double reach_k, double stay, const std::vector<StepOutcome>& outcomes) {
+                  const double occupancy = flow / static_cast<double>(classes) * reach_k / (1.0 - stay);
+                  if (!(occupancy > 0.0)) return;
+                  walk[k] = static_cast<int>(states.size());
+                  states.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k],
+                                    occupancy, static_cast<std::int32_t>(c)});
+                  for (const StepOutcome& o : outcomes) {
+                    const bool arrived = o.position + 1 == nodes.size();
+                    moves.push_back({walk[k], c, pi, arrived ? -1 : static_cast<std::int32_t>(o.position),
+                                     o.probability});
+                  }
+                });
     }
   }
   // A wait ends with probability 1 / W per step, shared among the paths out
@@ -310,41 +337,26 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person, in
     mass[node] += waiting;
     fine.push_back({-1, 0, static_cast<std::int32_t>(a), map.destinations[a].node, waiting});
   }
-  std::vector<double> arc;
-  std::vector<double> reach;
+  std::vector<NodeId> nodes;
+  std::vector<double> arc, reach;
   for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
     const TypicalPath& path = person.paths[pi];
-    if (path.weight <= 0.0) continue;
-    const double flow = walks[path.from] * effective[path.from][path.to] * path.weight / pair_weight[path.from][path.to];
+    const double flow = path_flow(path, walks, effective, pair_weight);
     if (flow <= 0.0) continue;
-    // A one-node path (two destinations on one node) is a zero-length walk.
-    std::vector<NodeId> nodes = path.nodes;
-    if (nodes.size() == 1) nodes.push_back(nodes.front());
-    arc.assign(nodes.size(), 0.0);
-    for (std::size_t k = 1; k < nodes.size(); ++k) {
-      arc[k] = arc[k - 1] + hop_length_m(map, nodes[k - 1], nodes[k]);
-    }
-    reach.assign(nodes.size(), 0.0);
-    reach[0] = 1.0;
-    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
-      if (reach[k] <= 0.0) continue;
-      const std::vector<StepOutcome> outcomes = walking_step(arc, k, advance_m);
-      double stay = 0.0;
-      for (const StepOutcome& o : outcomes) {
-        if (o.position == k) stay = o.probability;
-      }
-      const double expected_steps = reach[k] / (1.0 - stay);  // stay < 1 since advance_m > 0
-      const double occupancy = flow * expected_steps;
-      const int from = static_cast<int>(nodes[k].index());
-      mass[nodes[k].index()] += occupancy;
-      if (occupancy > 0.0) {
-        fine.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy});
-      }
-      for (const StepOutcome& o : outcomes) {
-        triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
-        if (o.position != k) reach[o.position] += expected_steps * o.probability;
-      }
-    }
+    walk_path(map, path, advance_m, nodes, arc, reach,
+              [&](std::size_t k, double reach_k, double stay, const std::vector<StepOutcome>& outcomes) {
+                const double expected_steps = reach_k / (1.0 - stay);
+                const double occupancy = flow * expected_steps;
+                const int from = static_cast<int>(nodes[k].index());
+                mass[nodes[k].index()] += occupancy;
+                if (occupancy > 0.0) {
+                  fine.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k],
+                                  occupancy});
+                }
+                for (const StepOutcome& o : outcomes) {
+                  triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
+                }
+              });
   }
 
   // Divide each column by its mass; unoccupied nodes keep the person (never) there.

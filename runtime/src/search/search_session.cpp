@@ -64,6 +64,18 @@ void check_map(const CompiledMap& map) {
   if (!(dt > 0.0) || !std::isfinite(dt)) fail("the step time node_spacing_m / speed_mps is not positive");
 }
 
+// A belief to start from: `size` entries, finite, non-negative, positive sum.
+void check_initial_belief(const Eigen::VectorXd& b, std::size_t size, const char* field, const char* owner,
+                          const char* what) {
+  if (static_cast<std::size_t>(b.size()) != size) {
+    fail(std::string(field) + " has " + std::to_string(b.size()) + " entries, " + owner + " " + std::to_string(size) +
+         " " + what);
+  }
+  if (!b.allFinite() || (b.array() < 0.0).any() || !(b.sum() > 0.0)) {
+    fail(std::string(field) + " must be finite and non-negative with a positive sum");
+  }
+}
+
 }  // namespace
 
 struct SearchSession::State {
@@ -149,25 +161,11 @@ SearchSession SearchSession::create(const CompiledMap& map, PersonHmm hmm, Selec
     fail("arrival_tolerance_m must be positive and finite");
   }
   if (std::isnan(options.switch_to_greedy_after_s)) fail("switch_to_greedy_after_s is NaN");
-  if (options.initial_belief) {
-    const Belief& b = *options.initial_belief;
-    if (static_cast<std::size_t>(b.size()) != n) {
-      fail("initial_belief has " + std::to_string(b.size()) + " entries, the map " + std::to_string(n) + " nodes");
-    }
-    if (!b.allFinite() || (b.array() < 0.0).any() || !(b.sum() > 0.0)) {
-      fail("initial_belief must be finite and non-negative with a positive sum");
-    }
-  }
+  if (options.initial_belief && options.initial_fine_belief) fail("give initial_belief or initial_fine_belief, not both");
+  if (options.initial_belief) check_initial_belief(*options.initial_belief, n, "initial_belief", "the map", "nodes");
   if (options.initial_fine_belief) {
-    const FineBelief& b = *options.initial_fine_belief;
-    if (options.initial_belief) fail("give initial_belief or initial_fine_belief, not both");
-    if (static_cast<std::size_t>(b.size()) != hmm.fine_chain().state_count()) {
-      fail("initial_fine_belief has " + std::to_string(b.size()) + " entries, the HMM " +
-           std::to_string(hmm.fine_chain().state_count()) + " fine states");
-    }
-    if (!b.allFinite() || (b.array() < 0.0).any() || !(b.sum() > 0.0)) {
-      fail("initial_fine_belief must be finite and non-negative with a positive sum");
-    }
+    check_initial_belief(*options.initial_fine_belief, hmm.fine_chain().state_count(), "initial_fine_belief", "the HMM",
+                         "fine states");
   }
   auto state = std::make_unique<State>(map, std::move(hmm), kind, options);
   if (options.initial_belief) state->tracker = detail::BeliefTracker(*options.initial_belief / options.initial_belief->sum());
