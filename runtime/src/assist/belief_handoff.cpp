@@ -51,6 +51,23 @@ std::vector<follow::LegHypothesis> near_detection(const CompiledMap& map, const 
   return out;
 }
 
+// The node nearest to node `from` (Euclidean; the lowest id on ties) for
+// which `wanted(k)` holds; `from` itself when none does.
+template <typename Wanted>
+std::size_t nearest_node_where(const CompiledMap& map, std::size_t from, Wanted wanted) {
+  std::size_t best = from;
+  double best_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < map.node_count(); ++k) {
+    if (!wanted(k)) continue;
+    const double d = distance_m(map.nodes[from].position, map.nodes[k].position);
+    if (d < best_m) {
+      best_m = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
 // Adds `weight` to the wait at `destination` (path < 0) or to the walking
 // states of (path, path_index), split evenly over the chain's speed classes
 // (neither the particles nor H1 know the speed). False when there is none.
@@ -164,17 +181,7 @@ search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& fi
       for (std::size_t k = 0; k < chain.state_count(); ++k) at_node[chain.states()[k].node.index()].push_back(static_cast<int>(k));
     }
     std::size_t node = p.node.valid() && p.node.index() < map.node_count() ? p.node.index() : 0;
-    if (at_node[node].empty()) {
-      double best_m = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < map.node_count(); ++k) {
-        if (at_node[k].empty()) continue;
-        const double d = distance_m(map.nodes[node].position, map.nodes[k].position);
-        if (d < best_m) {
-          best_m = d;
-          node = k;
-        }
-      }
-    }
+    if (at_node[node].empty()) node = nearest_node_where(map, node, [&](std::size_t k) { return !at_node[k].empty(); });
     double mass = 0.0;
     for (int k : at_node[node]) mass += chain.states()[static_cast<std::size_t>(k)].mass;
     for (int k : at_node[node]) b[k] += w * chain.states()[static_cast<std::size_t>(k)].mass / mass;
@@ -257,18 +264,8 @@ search::Belief belief_from_filter(const follow::GraphParticleFilter& filter, con
   search::Belief b = mix * other;
   for (std::size_t i = 0; i < histogram.size(); ++i) {
     if (!(histogram[i] > 0.0)) continue;
-    std::size_t to = i;
-    if (!(occupation[static_cast<Eigen::Index>(i)] > 0.0)) {
-      double best_m = std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j < histogram.size(); ++j) {
-        if (!(occupation[static_cast<Eigen::Index>(j)] > 0.0)) continue;
-        const double d = distance_m(map.nodes[i].position, map.nodes[j].position);
-        if (d < best_m) {
-          best_m = d;
-          to = j;
-        }
-      }
-    }
+    const auto occupied = [&](std::size_t k) { return occupation[static_cast<Eigen::Index>(k)] > 0.0; };
+    const std::size_t to = occupied(i) ? i : nearest_node_where(map, i, occupied);
     b[static_cast<Eigen::Index>(to)] += (1.0 - mix) * histogram[i];
   }
   const double sum = b.sum();
