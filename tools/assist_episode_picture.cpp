@@ -120,7 +120,7 @@ void render_assist_episode(const CompiledMap& map, const AssistEpisodeFile& e, i
   BeliefOverlay o;
   o.node_values = shown.node_weight;
   o.value_label = shown.to == SessionMode::kFollowing ? "share of particles (filter from the search belief)"
-                                                      : "search belief (from the filter's particles)";
+                                                      : "search belief handed over (particles and fine filter)";
   o.robot = shown.robot.position();
   o.robot_heading_rad = shown.robot.heading_rad;
   o.person = shown.person;

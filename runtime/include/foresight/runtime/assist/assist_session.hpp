@@ -7,8 +7,10 @@
 //  * search -> follow: the particle filter starts at the detection, its legs
 //    and destinations weighed by the search belief (Eq. H1,
 //    belief_handoff.hpp);
-//  * follow -> re-find: the search belief starts from the filter's particles
-//    mixed with the occupation likelihood (Eq. H2).
+//  * follow -> re-find: the search starts from what following knew per leg
+//    of a typical path (the particles and an exact forward filter on the
+//    HMM's fine chain) and tracks that chain (Eq. H2-legs; the node-level
+//    H2 on request).
 //
 // It is shaped like search::SearchSession and follow::FollowSession: the
 // same Observation in, the same Decision out (core/observation.hpp,
