@@ -20,7 +20,8 @@
 #   BUILD_DIR         build directory with the foresight binary (default: <repo>/build)
 #   RUNS              paired runs per environment (default: 500)
 #   SEED              evaluation seed (default: 1); TRAIN_SEED learning seed (default: 1)
-#   CALIBRATION_SEED  seed of the calibration rows (default: 1001); CALIBRATION_RUNS (default: 40)
+#   CALIBRATION_SEED  seed of the calibration rows (default: 1001); CALIBRATION_RUNS (default: 40);
+#                     STATES_RUNS runs of the hand-off ablation (default: 400); LOSS_RUNS of the loss time (default: 200)
 #   THREADS           worker threads (default: nproc; the results do not depend on it)
 #   ENVIRONMENTS      default: "find1 find2 find3 follow"
 #   RESULTS_DIR       where the JSON files go (default: <repo>/docs/results/assist)
@@ -35,6 +36,7 @@ train_seed="${TRAIN_SEED:-1}"
 calibration_seed="${CALIBRATION_SEED:-1001}"
 calibration_runs="${CALIBRATION_RUNS:-40}"
 states_runs="${STATES_RUNS:-400}"
+loss_runs="${LOSS_RUNS:-200}"
 threads="${THREADS:-$(nproc)}"
 environments="${ENVIRONMENTS:-find1 find2 find3 follow}"
 results="${RESULTS_DIR:-$root/docs/results/assist}"
@@ -43,15 +45,16 @@ images="$root/docs/images"
 
 log() { echo "reproduce-assist: $*" >&2; }
 invocation="scripts/reproduce-assist.sh"
-for v in RUNS SEED TRAIN_SEED CALIBRATION_SEED CALIBRATION_RUNS STATES_RUNS ENVIRONMENTS; do
+for v in RUNS SEED TRAIN_SEED CALIBRATION_SEED CALIBRATION_RUNS STATES_RUNS LOSS_RUNS ENVIRONMENTS; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
 # shellcheck source=lib.sh
 source "$root/scripts/lib.sh"
 foresight="$(foresight_binary "$build_dir" "$root" reproduce-assist)"
+rm -f "$results"/handoff/*.json "$results"/loss-time/*.json  # rows of earlier variants would linger
 mkdir -p "$results/calibration" "$results/loss-time" "$results/handoff" "$images"
-loss_times="6 9 12 15 24"
+loss_times="4.5 6 9 12 15 24"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
@@ -74,19 +77,24 @@ for env in $environments; do
   # The hand-off's ablation, on every environment (calibration seed; more
   # runs, since these chose the defaults): H2 (node states), then H2-legs
   # with the particles alone, with the fine forward filter, with speed
-  # classes (the default), and the neighbours of the chosen values.
-  for spec in nodes:0:1 legs:0:1 legs:0.7:1 legs:0.7:5 legs:0.3:5 legs:1:5 legs:0.7:3; do
-    IFS=: read -r states share classes <<< "$spec"
-    log "$env: calibration, hand-off $states, fine filter share $share, $classes speed classes ($states_runs runs)"
+  # classes, with the view the camera really saw, with the loss time of 6 s,
+  # with Eq. 39's c = 1000 (the default), and the neighbours of the chosen
+  # values.
+  for spec in nodes:0:1:compiled:15:2 legs:0:1:compiled:15:2 legs:0.7:1:compiled:15:2 legs:0.7:5:compiled:15:2 \
+      legs:0.7:5:line-of-sight:15:2 legs:0.7:5:line-of-sight:6:2 legs:0.7:5:line-of-sight:6:1000 \
+      legs:0.7:5:line-of-sight:6:4 legs:0.3:5:line-of-sight:6:1000 legs:1:5:line-of-sight:6:1000 \
+      legs:0.7:3:line-of-sight:6:1000; do
+    IFS=: read -r states share classes view lost gain <<< "$spec"
+    log "$env: calibration, hand-off $states, fine filter share $share, $classes speed classes, view $view, lost after $lost s, c $gain ($states_runs runs)"
     "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$states_runs" \
       --seed "$calibration_seed" --threads "$threads" --methods handoff,restart --refind-states "$states" \
-      --fine-filter-share "$share" --speed-classes "$classes" -q --json \
-      > "$results/handoff/$env-$states-$share-$classes.json"
+      --fine-filter-share "$share" --speed-classes "$classes" --view-report "$view" --lost-after-s "$lost" \
+      --rotation-gain-c "$gain" -q --json > "$results/handoff/$env-$states-$share-$classes-$view-$lost-$gain.json"
   done
   # The loss time, on every environment (calibration seed).
   for lost in $loss_times; do
     log "$env: calibration, lost after $lost s"
-    "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$calibration_runs" \
+    "$foresight" assist-bench "$work/$env.fsm" --policy "$work/$env.fsq" --runs "$loss_runs" \
       --seed "$calibration_seed" --threads "$threads" --lost-after-s "$lost" -q --json \
       > "$results/loss-time/$env-$lost.json"
   done

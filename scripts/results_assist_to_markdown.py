@@ -57,7 +57,7 @@ def main():
     ap.add_argument("--bench", nargs="+", required=True, help="assist-bench JSON, one per environment")
     ap.add_argument("--calibration-dir", default="", help="find1-prior-mix-<m>.json, find1-lost-<s>.json")
     ap.add_argument("--loss-time-dir", default="", help="<env>-<seconds>.json")
-    ap.add_argument("--handoff-dir", default="", help="<env>-<states>-<share>-<classes>.json: the hand-off ablation")
+    ap.add_argument("--handoff-dir", default="", help="<env>-<states>-<share>-<classes>-<view>-<lost>.json: the hand-off ablation")
     ap.add_argument("--plot-image", default="")
     ap.add_argument("--episode-image", default="")
     ap.add_argument("--command", required=True)
@@ -118,33 +118,45 @@ def main():
 
     rows = load_dir(a.handoff_dir)
     if rows:
-        steps = [("nodes", 0.0, 1, "H2: node states (as first built)"),
-                 ("legs", 0.0, 1, "+ fine states: the particles per leg, searched on the fine chain"),
-                 ("legs", 0.7, 1, "+ the fine forward filter, τ = 0.7"),
-                 ("legs", 0.7, 5, "+ 5 speed classes: the default"),
-                 ("legs", 0.3, 5, "τ = 0.3"), ("legs", 1.0, 5, "τ = 1"), ("legs", 0.7, 3, "3 speed classes")]
-        order = {(st, sh, k): i for i, (st, sh, k, _) in enumerate(steps)}
-        label = {(st, sh, k): text for st, sh, k, text in steps}
+        steps = [("nodes", 0.0, 1, "compiled", 15.0, 2.0, "H2: node states (as first built)"),
+                 ("legs", 0.0, 1, "compiled", 15.0, 2.0, "+ fine states: the particles per leg, searched on the fine chain"),
+                 ("legs", 0.7, 1, "compiled", 15.0, 2.0, "+ the fine forward filter, τ = 0.7"),
+                 ("legs", 0.7, 5, "compiled", 15.0, 2.0, "+ 5 speed classes"),
+                 ("legs", 0.7, 5, "line-of-sight", 15.0, 2.0, "+ the view the camera saw (simulation)"),
+                 ("legs", 0.7, 5, "line-of-sight", 6.0, 2.0, "+ lost after 6 s"),
+                 ("legs", 0.7, 5, "line-of-sight", 6.0, 1000.0, "+ c = 1000, turns on the way only where the cone sees nothing: the default"),
+                 ("legs", 0.7, 5, "line-of-sight", 6.0, 4.0, "c = 4"),
+                 ("legs", 0.3, 5, "line-of-sight", 6.0, 1000.0, "τ = 0.3"),
+                 ("legs", 1.0, 5, "line-of-sight", 6.0, 1000.0, "τ = 1"),
+                 ("legs", 0.7, 3, "line-of-sight", 6.0, 1000.0, "3 speed classes")]
+        order = {s[:6]: i for i, s in enumerate(steps)}
+        label = {s[:6]: s[6] for s in steps}
 
         def key(j):
-            return (j.get("refind_states", "nodes"), float(j.get("fine_filter_share", 0)), int(j.get("speed_classes", 1)))
+            return (j.get("refind_states", "nodes"), float(j.get("fine_filter_share", 0)), int(j.get("speed_classes", 1)),
+                    j.get("view_report", "compiled"), float(j["lost_after_s"]), float(j.get("rotation_gain_c", 2.0)))
         lines += ["", f"### Hand-off ablation ({rows[0]['runs']} runs, seed {rows[0]['seed']}, not the evaluation seed)",
                   "",
                   "Follow → re-find, one change per row on the same runs ([assist.md](assist.md#the-hand-offs)): what "
                   "is handed over (node or fine states), the share τ of the exact forward filter on the fine chain, "
-                  "and the fine chain's speed classes K. The defaults (fine states, τ = 0.7, K = 5) were chosen on "
-                  "these rows; the last three rows are their neighbours. `restart` does not hand over and is the "
-                  "same in every row.", "",
-                  "| environment | hand-off | states | τ | K | handoff re-find | median | restart re-find | "
-                  "handoff / restart | handoff with person |",
-                  "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+                  "the fine chain's speed classes K, the nodes the simulated robot reports as seen (the compiled view "
+                  "set alone, or checked by line of sight from the robot's position; [assist.md](assist.md#simulation)), "
+                  "the loss time and Eq. 39's c in every search of the session ([assist.md](assist.md#turns-on-the-way)). "
+                  "The defaults (fine states, τ = 0.7, K = 5, line of sight, 6 s, c = 1000) were chosen on these rows "
+                  "and on the loss-time rows below; the last four rows are the neighbours of c, τ and K. `restart` "
+                  "does not hand over; it changes only with the view, the loss time and c.", "",
+                  "| environment | hand-off | states | τ | K | view | lost after | c | handoff re-find | median | "
+                  "restart re-find | handoff / restart | handoff with person | restart with person |",
+                  "|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for j in sorted(rows, key=lambda j: (j["environment"], order.get(key(j), 99))):
             m = j["methods"]
-            st, sh, k = key(j)
-            lines.append(f"| {j['environment']} | {label.get(key(j), '')} | {st} | {num(sh, 1)} | {k} | "
+            st, sh, k, view, lost, gain = key(j)
+            lines.append(f"| {j['environment']} | {label.get(key(j), '')} | {st} | {num(sh, 1)} | {k} | {view} | "
+                         f"{lost:g} s | {gain:g} | "
                          f"{num(m['handoff']['refind_s']['mean'], 1, ' s')} | {num(m['handoff']['refind_s']['median'], 1, ' s')} | "
                          f"{num(m['restart']['refind_s']['mean'], 1, ' s')} | {num(ratio(m), 3)} | "
-                         f"{num(m['handoff']['with_person_pct']['mean'], 1, ' %')} |")
+                         f"{num(m['handoff']['with_person_pct']['mean'], 1, ' %')} | "
+                         f"{num(m['restart']['with_person_pct']['mean'], 1, ' %')} |")
     rows = load_dir(a.calibration_dir)
     if rows:
         lines += ["", f"### Calibration of the hand-off ({rows[0]['runs']} runs, seed {rows[0]['seed']}, not the "
@@ -172,7 +184,10 @@ def main():
         lines += ["", f"### The loss time ({rows[0]['runs']} runs, seed {rows[0]['seed']}, not the evaluation seed)", "",
                   "How long following waits unseen before it declares the person lost applies to all three methods. "
                   "Per method, the share of time with the person in view and the mean re-find time; the best loss "
-                  "time of each method by time with the person is in bold.", "",
+                  "time of each method by time with the person is in bold. The default is 6 s (the lines under the "
+                  "table say how far it is from handoff's best). The baselines keep the person longer with a later "
+                  "loss time, so those lines also compare handoff at 6 s with each baseline at its own best loss "
+                  "time.", "",
                   "| environment | lost after | handoff with person | restart with person | rotate with person | "
                   "handoff re-find | restart re-find | rotate re-find | handoff / restart |",
                   "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
@@ -188,9 +203,26 @@ def main():
                 for x in METHODS:
                     c = num(m[x]["with_person_pct"]["mean"], 1, " %")
                     cells.append(f"**{c}**" if j["lost_after_s"] == best[x] else c)
-                lines.append(f"| {env} | {num(j['lost_after_s'], 0, ' s')} | " + " | ".join(cells) + " | " +
+                lines.append(f"| {env} | {j['lost_after_s']:g} s | " + " | ".join(cells) + " | " +
                              " | ".join(num(m[x]["refind_s"]["mean"], 1, " s") for x in METHODS) +
                              f" | {num(ratio(m), 3)} |")
+        lines.append("")
+        for env in sorted(by_env):
+            js = by_env[env]
+            at_default = [j for j in js if abs(j["lost_after_s"] - 6.0) < 1e-9]
+            if not at_default:
+                continue
+            h = at_default[0]["methods"]["handoff"]["with_person_pct"]["mean"]
+            parts = []
+            for x in METHODS[1:]:
+                b = max(js, key=lambda j: j["methods"][x]["with_person_pct"]["mean"])
+                w = b["methods"][x]["with_person_pct"]["mean"]
+                parts.append(f"{x} at its best ({b['lost_after_s']:g} s) {num(w, 1, ' %')}")
+            hb = max(js, key=lambda j: j["methods"]["handoff"]["with_person_pct"]["mean"])
+            hw = hb["methods"]["handoff"]["with_person_pct"]["mean"]
+            gap = "its best" if hb is at_default[0] else f"{num(hw - h, 2)} points below its best ({hb['lost_after_s']:g} s)"
+            lines.append(f"- {env}: handoff at 6 s keeps the person in view {num(h, 1, ' %')} of the time, {gap}; "
+                         + "; ".join(parts) + ".")
     lines += ["", END]
     replace_section(a.output, "<!-- BEGIN assist", END, "\n".join(lines))
 

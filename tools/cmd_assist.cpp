@@ -65,7 +65,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
          "comma-separated methods, in output order")
         ("selector", po::value<std::string>()->default_value("full"), "search selector: full, limited, greedy, one-step")
         ("duration-s", po::value<std::string>()->default_value("1200"), "simulated seconds per run")
-        ("lost-after-s", po::value<std::string>()->default_value("15"), "following: lost after this long unseen")
+        ("lost-after-s", po::value<std::string>()->default_value("6"), "following: lost after this long unseen")
         ("rotate-s", po::value<std::string>()->default_value("10"), "rotate method: turning time after a loss")
         ("particles", po::value<std::string>()->default_value("1000"), "particle-filter size")
         ("prior-mix", po::value<std::string>()->default_value("0.05"),
@@ -85,6 +85,12 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         ("handoff-radius-m", po::value<std::string>()->default_value("3"),
          "search -> follow: fine states within this distance of the detection (Eq. H1)")
         ("switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")
+        ("rotation-gain-c", po::value<std::string>()->default_value("1000"),
+         "full selector: Eq. 39's c, turn at an intersection on the way when the 360-degree view holds more than "
+         "c times the cone's belief (the dissertation: 2)")
+        ("view-report", po::value<std::string>()->default_value("line-of-sight"),
+         "nodes the simulated robot reports as seen: line-of-sight (the compiled view checked from the robot's "
+         "position) or compiled (unchecked)")
         ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
         ("plot", po::value<std::string>(), "draw re-find times and time with the person per method, .svg or .png")
         ("episode-json", po::value<std::string>(), "also write one recorded run (for `foresight render --assist-episode`)")
@@ -154,6 +160,14 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         static_cast<int>(parse_integer("speed-classes", vm["speed-classes"].as<std::string>(), 1, 64));
     options.session.handoff.radius_m = parse_non_negative("handoff-radius-m", vm["handoff-radius-m"].as<std::string>());
     if (!(options.session.handoff.radius_m > 0.0)) throw UsageError("--handoff-radius-m must be > 0");
+    options.session.search.selector.rotation_gain_c =
+        parse_non_negative("rotation-gain-c", vm["rotation-gain-c"].as<std::string>());
+    {
+      const std::string report = vm["view-report"].as<std::string>();
+      if (report != "line-of-sight" && report != "compiled")
+        throw UsageError("--view-report must be line-of-sight or compiled, not '" + report + "'");
+      options.episode.report_line_of_sight = report == "line-of-sight";
+    }
     if (vm.count("switch-to-greedy-s"))
       options.session.search.switch_to_greedy_after_s =
           parse_seconds("switch-to-greedy-s", vm["switch-to-greedy-s"].as<std::string>());
@@ -216,6 +230,8 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     j["refind_states"] = options.session.handoff.states == assist::RefindStates::kLegs ? "legs" : "nodes";
     j["fine_filter_share"] = fixed_number(options.session.handoff.fine_filter_share, 4);
     j["speed_classes"] = options.session.handoff.speed_classes;
+    j["rotation_gain_c"] = fixed_number(options.session.search.selector.rotation_gain_c, 3);
+    j["view_report"] = options.episode.report_line_of_sight ? "line-of-sight" : "compiled";
     json m = json::object();
     for (const AssistMethodSummary& s : methods) {
       json e;

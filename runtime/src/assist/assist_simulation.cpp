@@ -55,7 +55,7 @@ AssistEpisodeResult run_assist_episode(const CompiledMap& map, const search::Per
     o.rotating = rotating;
     const Point2 person = world.person().position();
     if (world.sees_person(pose, view)) o.person = person;
-    o.observed_nodes = world.nodes_in_view(pose, view);
+    o.observed_nodes = world.nodes_in_view(pose, view, sim::NodesInViewOptions{episode.report_line_of_sight});
     const Decision d = session.step(o);
 
     // Metrics of this step.

@@ -129,7 +129,9 @@ TEST(BeliefHandoff, RefindBeliefIsTheFilterMixedWithTheOccupation) {
   const std::vector<double> h = f.node_histogram();
   for (std::size_t i = 0; i < h.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    if (occ[k] > 0.0) EXPECT_NEAR(b[k], (1.0 - o.prior_mix) * h[i] + o.prior_mix * occ[k], 1e-12) << i;
+    if (occ[k] > 0.0) {
+      EXPECT_NEAR(b[k], (1.0 - o.prior_mix) * h[i] + o.prior_mix * occ[k], 1e-12) << i;
+    }
   }
   o.prior_mix = 1.0;
   EXPECT_TRUE((assist::belief_from_filter(f, hmm, occ, 0.0, 0.0, o) - occ).cwiseAbs().maxCoeff() < 1e-12);

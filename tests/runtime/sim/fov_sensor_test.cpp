@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace foresight::sim {
@@ -183,6 +184,26 @@ TEST(SimFovSensor, NodesInViewIntersectsVisibilityConeRangeAndObstacles) {
   EXPECT_EQ(nodes_in_view(kRobot, {}, bare, ViewMode::kFullRotation), around);
   // Outside the map: nothing.
   EXPECT_TRUE(nodes_in_view(RobotPose{-5, -5, 0}, {}, map, ViewMode::kCone).empty());
+}
+
+// The compiled set is node 2's, seen from (8, 5); a robot on node 2's cell
+// but at (8.5, 6.5) sees node 6 (11, 1.5) only through the wall's end. The
+// line-of-sight check drops it, as the camera would (assist simulations
+// report this view).
+TEST(SimFovSensor, NodesInViewWithLineOfSightDropsCompiledNodesHiddenFromThePose) {
+  const CompiledMap map = room_map();
+  const RobotPose off_node{8.5, 6.5, 0.0};
+  ASSERT_EQ(map.node_at(off_node.x_m, off_node.y_m), NodeId(2));
+  using V = std::vector<NodeId>;
+  const V compiled = nodes_in_view(off_node, {}, map, ViewMode::kFullRotation);
+  EXPECT_NE(std::find(compiled.begin(), compiled.end(), NodeId(6)), compiled.end());
+  const V checked = nodes_in_view(off_node, {}, map, ViewMode::kFullRotation, NodesInViewOptions{true});
+  EXPECT_EQ(std::find(checked.begin(), checked.end(), NodeId(6)), checked.end());
+  EXPECT_EQ(visibility_of(off_node, map.nodes[6].position, {}, map, ViewMode::kFullRotation),
+            Detection::kBlockedByWall);
+  // Every checked node is in the compiled set: the check only removes.
+  for (NodeId k : checked) EXPECT_NE(std::find(compiled.begin(), compiled.end(), k), compiled.end());
+  EXPECT_LT(checked.size(), compiled.size());
 }
 
 }  // namespace

@@ -45,14 +45,31 @@ const char* to_string(AssistMethod method);
 // "handoff", "restart", "rotate"; false for anything else.
 bool parse_assist_method(const std::string& name, AssistMethod& out);
 
+// The searches' options of an assist session: SessionOptions{} with Eq. 39's
+// c = 1000 (see AssistOptions::search).
+inline search::SessionOptions default_search_options() {
+  search::SessionOptions o;
+  o.selector.rotation_gain_c = 1000.0;
+  return o;
+}
+
 struct AssistOptions {
   AssistMethod method = AssistMethod::kHandoff;
   search::SelectorKind selector = search::SelectorKind::kFull;
-  search::SessionOptions search;        // initial_belief is ignored (the session decides it)
+  // initial_belief is ignored (the session decides it). Eq. 39's c is 1000
+  // here, not the dissertation's 2: a search turns at an intersection on
+  // the way only when the cone ahead holds practically none of the belief a
+  // turn would see. A turn costs ceil(rotate_s / dt) steps, while a
+  // handed-over person walks on; c was chosen on the calibration seed
+  // among 2, 4 and 1000 (docs/results.md, "Hand-off ablation").
+  search::SessionOptions search = default_search_options();
   follow::FollowSessionOptions follow;  // particles, i, the filter's seed
   HandoffOptions handoff;
-  // Following: the person counts as lost after this long unseen.
-  double lost_after_s = 15.0;
+  // Following: the person counts as lost after this long unseen. 6 s was
+  // chosen on the calibration seed (docs/results.md, "The loss time"): the
+  // sooner the hand-off, the closer the handed-over belief still is to the
+  // person, while the learned policy, blind, turns in place.
+  double lost_after_s = 6.0;
   // kRotate: how long it turns in place after a loss (the Nav2 following
   // server's 10 s) before it drives to where the person was last seen.
   double rotate_s = 10.0;

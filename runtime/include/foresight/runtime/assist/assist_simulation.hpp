@@ -34,6 +34,13 @@ struct AssistEpisodeOptions {
   double met_radius_m = 2.0;
   double met_within_s = 30.0;
   bool record = false;  // keep one AssistStepRecord per step and the hand-off snapshots
+  // The nodes the robot reports as seen (Observation::observed_nodes): the
+  // compiled view set of the robot's node also checked by grid line of sight
+  // from the robot's actual position, as the camera that detects the person
+  // sees (default); false reports the compiled set unchecked, which can
+  // claim a room seen through a door that the camera, a little off the
+  // node, does not see (the earlier runs, kept for reproduction).
+  bool report_line_of_sight = true;
 };
 
 struct AssistStepRecord {
