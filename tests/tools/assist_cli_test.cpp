@@ -42,6 +42,9 @@ TEST_F(AssistCli, PairedJsonIsTheSameAtAnyThreadCount) {
   EXPECT_EQ(j["runs"], 4);
   EXPECT_EQ(j["selector"], "limited");
   EXPECT_EQ(j["refind_states"], "legs") << "the default hand-off (docs/assist.md)";
+  EXPECT_EQ(j["view_report"], "line-of-sight");
+  EXPECT_EQ(j["lost_after_s"], 6.0);
+  EXPECT_EQ(j["rotation_gain_c"], 1000.0);
   for (const char* m : {"handoff", "restart", "rotate"}) {
     ASSERT_TRUE(j["methods"].contains(m)) << m;
     for (const char* key : {"with_person_pct", "first_found_s", "refind_s", "losses_per_hour", "met_at_destination_pct",
@@ -94,6 +97,8 @@ TEST_F(AssistCli, BadInputGivesOneLineAndExitCode2) {
   expect_usage_error(base + " --selector best", "--selector");
   expect_usage_error(base + " --lost-after-s 0", "--lost-after-s");
   expect_usage_error(base + " --refind-states edges", "--refind-states");
+  expect_usage_error(base + " --view-report camera", "--view-report");
+  expect_usage_error(base + " --rotation-gain-c -1", "rotation-gain-c");
   expect_usage_error("assist-bench " + file("find1.fsm") + " -q", "--policy");
   // Q-tables trained on another map.
   CliRun r = run("compile " + data_arg("find2/scenario.yaml") + " -o " + file("find2.fsm") + " -q");
