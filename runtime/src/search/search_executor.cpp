@@ -12,19 +12,23 @@
 
 namespace foresight::search::detail {
 
-NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback) {
-  const std::size_t n = map.node_count();
-  const NodeId here = map.node_at(position.x_m, position.y_m);
-  const bool here_ok = here.valid() && here.index() < n;
-  const bool fallback_ok = fallback.valid() && fallback.index() < n;
-  if (here_ok) {
-    if (!fallback_ok || here == fallback) return here;
-    if (std::isfinite(map.robot_distance(fallback, here))) return here;
+namespace {
+
+bool has_robot_edge(const CompiledMap& map, std::size_t k) {
+  if (k >= map.adjacency.size()) return false;
+  for (const Neighbor& nb : map.adjacency[k]) {
+    if (map.edges[nb.edge.index()].robot_passable) return true;
   }
-  if (fallback_ok) return fallback;
+  return false;
+}
+
+// The node nearest to `position` by Euclidean distance, among those with a
+// robot-passable edge when `robot_edge`; invalid when there is none.
+NodeId nearest_node(const CompiledMap& map, Point2 position, bool robot_edge) {
   NodeId nearest;
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < map.node_count(); ++k) {
+    if (robot_edge && !has_robot_edge(map, k)) continue;
     const Point2 q = map.nodes[k].position;
     const double d = std::hypot(q.x_m - position.x_m, q.y_m - position.y_m);
     if (d < best) {
@@ -33,6 +37,23 @@ NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback) {
     }
   }
   return nearest;
+}
+
+}  // namespace
+
+NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback) {
+  const std::size_t n = map.node_count();
+  const NodeId here = map.node_at(position.x_m, position.y_m);
+  const bool here_ok = here.valid() && here.index() < n;
+  const bool fallback_ok = fallback.valid() && fallback.index() < n;
+  if (here_ok) {
+    if (fallback_ok && here != fallback && !std::isfinite(map.robot_distance(fallback, here))) return fallback;
+    if (fallback_ok || has_robot_edge(map, here.index())) return here;
+    const NodeId drivable = nearest_node(map, position, /*robot_edge=*/true);
+    return drivable.valid() ? drivable : here;
+  }
+  if (fallback_ok) return fallback;
+  return nearest_node(map, position, /*robot_edge=*/false);
 }
 
 BeliefTracker::BeliefTracker(const PersonHmm& hmm, FineBelief fine) : tracks_fine_(true), fine_(std::move(fine)) {

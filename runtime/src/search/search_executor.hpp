@@ -27,7 +27,11 @@ namespace foresight::search::detail {
 // The node the selector plans from: map.node_at(position) when it is a
 // valid node from which `fallback` (the last route node reached) is
 // robot-reachable (or when there is no fallback); otherwise `fallback`; and
-// when both are missing the nearest node by Euclidean distance.
+// when both are missing the nearest node by Euclidean distance. Without a
+// fallback, a node with no robot-passable edge (a node of a passage only
+// people fit through, which the robot's cell can lie nearest to) gives way
+// to the nearest node that has one: planning from it would find nothing
+// reachable, and the search would turn in place for good.
 NodeId robot_node_at(const CompiledMap& map, Point2 position, NodeId fallback);
 
 // The search's belief. Holds no reference to the model (the session owns its

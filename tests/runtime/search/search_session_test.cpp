@@ -185,6 +185,24 @@ TEST_F(SearchSessionTest, DecidesTheSameWithoutDenseDistanceTables) {
   EXPECT_GT(on_demand.robot_rows.rows_computed(), 0U);
 }
 
+// A robot whose cell lies nearest to the slit node (reached only over
+// human-only edges) plans from the nearest node it can drive from. Planned
+// from the slit node, nothing would be reachable and the new search would
+// turn in place for good (it did on a real floor, after a hand-off).
+TEST_F(SearchSessionTest, ARobotNearAPeopleOnlyNodePlansFromTheNearestDrivableNode) {
+  const RobotPose pose{3.0, 4.5, 0.0};
+  ASSERT_TRUE(slit_node(map_.node_at(pose.x_m, pose.y_m)));
+  for (SelectorKind kind : {SelectorKind::kFull, SelectorKind::kLimited}) {
+    SearchSession session = SearchSession::create(map_, kind);
+    const Decision d = session.step(at(pose, 0.0));
+    EXPECT_EQ(d.robot_node, NodeId(18)) << to_string(kind);  // (1.5, 4.5), 1.5 m away
+    EXPECT_EQ(d.kind, DecisionKind::kMove) << to_string(kind);
+    ASSERT_FALSE(d.route.empty());
+    EXPECT_FALSE(slit_node(d.goal_node));
+    EXPECT_TRUE(std::isfinite(map_.robot_distance(NodeId(18), d.goal_node)));
+  }
+}
+
 TEST_F(SearchSessionTest, KeepsThePlanWhileTheRobotDoesNotMove) {
   SearchSession session = SearchSession::create(map_, SelectorKind::kLimited);
   const RobotPose pose{1.5, 1.5, 0.0};
