@@ -6,7 +6,8 @@ For each follow -> re-find hand-off in one or more episode files written by
 seconds until the person was seen again, the share of the handed-over belief
 within RADIUS metres of the person's true position, whether the person was
 walking, and the robot-person distance; then summaries by those classes and
-the share of re-finding steps spent turning in place.
+the shares of re-finding steps and of unseen following steps spent turning
+in place.
 
   foresight export MAP.fsm --format json -o graph.json
   scripts/assist_losses.py --graph graph.json ep0.json ep1.json ...
@@ -32,7 +33,7 @@ def main():
         return 2
     pos = [(n["x"], n["y"]) for n in nodes]
     rows = []
-    refinding = turning = 0
+    refinding = turning = unseen = unseen_turning = 0
     for path in a.episodes:
         try:
             e = json.load(open(path))
@@ -47,6 +48,9 @@ def main():
             if s["mode"] == "refinding":
                 refinding += 1
                 turning += s["kind"] == "observe"
+            if s["mode"] == "following" and not s["visible"]:
+                unseen += 1
+                unseen_turning += s["kind"] == "observe"
         for sn in snapshots:
             if sn["to"] != "refinding":
                 continue
@@ -80,6 +84,9 @@ def main():
     print(f"open at the end: {sum(r[2] is None for r in rows)}")
     if refinding:
         print(f"re-finding steps turning in place: {turning} of {refinding} ({100.0 * turning / refinding:.0f} %)")
+    if unseen:
+        print(f"following steps with the person unseen, turning in place: {unseen_turning} of {unseen} "
+              f"({100.0 * unseen_turning / unseen:.0f} %)")
     return 0
 
 
