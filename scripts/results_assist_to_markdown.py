@@ -143,7 +143,7 @@ def main():
                   "is handed over (node or fine states), the share τ of the exact forward filter on the fine chain, "
                   "the fine chain's speed classes K, the nodes the simulated robot reports as seen (the compiled view "
                   "set alone, or checked by line of sight from the robot's position; [assist.md](assist.md#simulation)), "
-                  "the loss time and Eq. 39's c in every search of the session ([assist.md](assist.md#turns-on-the-way)). "
+                  "the loss time and Eq. 39's c in every search of the session ([assist.md](assist.md#why-re-finds-were-slow-on-real-floors-and-four-more-changes)). "
                   "The defaults (fine states, τ = 0.7, K = 5, line of sight, 6 s, c = 1000) were chosen on these rows "
                   "and on the loss-time rows below; the last four rows are the neighbours of c, τ and K. `restart` "
                   "does not hand over; it changes only with the view, the loss time and c.", "",
