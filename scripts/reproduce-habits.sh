@@ -7,21 +7,33 @@
 # Steps, on data/thor_lab (a real motion-capture recording):
 #  1. `foresight learn-habits` on the hand-written scenario and the whole
 #     recording (--plot draws docs/images/habits_thor.png), and again on the
-#     tracks that start before SPLIT_S only (the held-out split);
+#     tracks that start before SPLIT_S only (the held-out split); each with
+#     the default (balanced) transitions and, as the ablation of the issue's
+#     as-written rule, `--transitions counted`; on the split also
+#     leave-one-out smoothing;
 #  2. for each learned scenario its twin with uniform transitions (the same
-#     destinations and paths, the `transitions` block removed); on the split,
-#     also the leave-one-out smoothing variant (an ablation row);
+#     destinations and paths, the `transitions` block removed);
 #  3. `foresight find-bench --replay`: the person replays recorded walks
 #     (all of them, or those starting at SPLIT_S or later for the held-out
 #     split), RUNS paired episodes on seed SEED, all four selectors, the
-#     learned scenario `--against` the hand-written one and its uniform twin;
-#  4. the markdown (scripts/results_habits_to_markdown.py). Every number in
+#     learned scenario `--against` the hand-written one and its uniform twin
+#     (the robot's start drawn by position, so both graphs start it at one place);
+#  4. calibration, on the tracks before SPLIT_S only: INNER_FOLDS blocks,
+#     each replayed against counted and balanced transitions learned from the
+#     other blocks (how the default was chosen);
+#  5. blocked cross-validation by time: FOLDS blocks of the whole recording,
+#     each replayed against the scenario learned from the other blocks;
+#     pooled over the blocks in the markdown;
+#  6. the markdown (scripts/results_habits_to_markdown.py). Every number in
 #     the section comes from the JSON files written here.
 #
 # Environment:
 #   BUILD_DIR    build directory with the foresight binary (default: <repo>/build)
 #   RUNS         paired episodes (default: 500); SEED (default: 1)
 #   SPLIT_S      held-out split of the recording, seconds (default: 180, 70 % of its 255 s)
+#   FOLDS        blocks of the blocked cross-validation by time (default: 5)
+#   INNER_FOLDS  blocks of the tracks before SPLIT_S on which the default transitions were chosen (default: 4)
+#   GUARD_S      seconds around a replayed block also kept out of learning (default: 5)
 #   THREADS      worker threads (default: nproc; the results do not depend on it)
 #   RESULTS_DIR  where the JSON and YAML files go (default: <repo>/docs/results/habits)
 #   OUTPUT       markdown file (default: <repo>/docs/results.md; only the habits section is replaced)
@@ -32,13 +44,16 @@ build_dir="${BUILD_DIR:-$root/build}"
 runs="${RUNS:-500}"
 seed="${SEED:-1}"
 split_s="${SPLIT_S:-180}"
+folds="${FOLDS:-5}"
+inner_folds="${INNER_FOLDS:-4}"
+guard_s="${GUARD_S:-5}"
 threads="${THREADS:-$(nproc)}"
 results="${RESULTS_DIR:-$root/docs/results/habits}"
 output="${OUTPUT:-$root/docs/results.md}"
 
 log() { echo "reproduce-habits: $*" >&2; }
 invocation="scripts/reproduce-habits.sh"
-for v in RUNS SEED SPLIT_S; do
+for v in RUNS SEED SPLIT_S FOLDS INNER_FOLDS GUARD_S; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
@@ -57,18 +72,17 @@ uniform_twin() {
   awk 'BEGIN { skip = 0 } /^transitions:/ { skip = 1; next } skip && /^[^ #]/ { skip = 0 } !skip' "$1" > "$2"
 }
 
-log "learn-habits on the whole recording"
-"$foresight" learn-habits "$hand" "$recording" -o "$rel_results/thor-learned.yaml" \
-  --plot docs/images/habits_thor.png --json -q > "$rel_results/learn-all.json"
-uniform_twin "$rel_results/thor-learned.yaml" "$rel_results/thor-learned-uniform.yaml"
-log "learn-habits on the tracks starting before ${split_s} s"
-"$foresight" learn-habits "$hand" "$recording" -o "$rel_results/thor-learned-early.yaml" --until-s "$split_s" \
-  --json -q > "$rel_results/learn-early.json"
-uniform_twin "$rel_results/thor-learned-early.yaml" "$rel_results/thor-learned-early-uniform.yaml"
-log "learn-habits on the tracks starting before ${split_s} s, leave-one-out smoothing (ablation)"
-"$foresight" learn-habits "$hand" "$recording" -o "$rel_results/thor-learned-early-loo.yaml" --until-s "$split_s" \
-  --smoothing leave-one-out --json -q > "$rel_results/learn-early-loo.json"
+# Fold files of an earlier run with more folds must not be read as this run's.
+rm -f "$results"/learn-cv*.json "$results"/learn-inner*.json "$results"/cv*-vs-*.json "$results"/inner*-vs-*.json \
+  "$results"/thor-learned-cv*.yaml "$results"/thor-learned-inner*.yaml
 
+learn() {  # name [extra learn-habits options]: thor-learned-NAME.yaml, learn-NAME.json, its uniform twin
+  local name="$1"
+  shift
+  "$foresight" learn-habits "$hand" "$recording" -o "$rel_results/thor-learned-$name.yaml" --json -q "$@" \
+    > "$rel_results/learn-$name.json"
+  uniform_twin "$rel_results/thor-learned-$name.yaml" "$rel_results/thor-learned-$name-uniform.yaml"
+}
 bench() {  # name learned against [extra find-bench options]
   local name="$1" learned="$2" against="$3"
   shift 3
@@ -76,14 +90,73 @@ bench() {  # name learned against [extra find-bench options]
   "$foresight" find-bench "$learned" --name "$name" --runs "$runs" --seed "$seed" --threads "$threads" \
     --replay "$recording" --against "$against" --json -q "$@" > "$rel_results/$name.json"
 }
-bench all-vs-hand "$rel_results/thor-learned.yaml" "$hand"
-bench all-vs-uniform "$rel_results/thor-learned.yaml" "$rel_results/thor-learned-uniform.yaml"
-bench heldout-vs-hand "$rel_results/thor-learned-early.yaml" "$hand" --replay-from-s "$split_s"
-bench heldout-vs-uniform "$rel_results/thor-learned-early.yaml" "$rel_results/thor-learned-early-uniform.yaml" \
-  --replay-from-s "$split_s"
+# Block k of n over [0, END_S): "FROM UNTIL LEARN_FROM LEARN_UNTIL", the learning window widened by GUARD_S
+# (people walking together start within seconds of each other: a group-mate of a replayed walk is not learned from).
+block() {  # k n end_s
+  awk -v k="$1" -v n="$2" -v end="$3" -v g="$guard_s" \
+    'BEGIN { len = end / n; a = k * len; b = (k + 1) * len; lf = a - g; if (lf < 0) lf = 0;
+             printf "%.3f %.3f %.3f %.3f\n", a, b, lf, b + g }'
+}
+
+log "learn-habits on the whole recording"
+learn all --plot docs/images/habits_thor.png
+learn all-counted --transitions counted
+log "learn-habits on the tracks starting before ${split_s} s"
+learn early --until-s "$split_s"
+learn early-counted --until-s "$split_s" --transitions counted
+learn early-loo --until-s "$split_s" --smoothing leave-one-out
+# The scenario names of earlier runs (thor-learned.yaml) stay for the docs' links.
+cp "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned.yaml"
+
+bench all-vs-hand "$rel_results/thor-learned-all.yaml" "$hand"
+bench all-vs-uniform "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned-all-uniform.yaml"
+bench all-counted-vs-uniform "$rel_results/thor-learned-all-counted.yaml" "$rel_results/thor-learned-all-uniform.yaml"
+late=(--replay-from-s "$split_s")
+bench heldout-vs-hand "$rel_results/thor-learned-early.yaml" "$hand" "${late[@]}"
+bench heldout-vs-uniform "$rel_results/thor-learned-early.yaml" "$rel_results/thor-learned-early-uniform.yaml" "${late[@]}"
+bench heldout-counted-vs-uniform "$rel_results/thor-learned-early-counted.yaml" \
+  "$rel_results/thor-learned-early-uniform.yaml" "${late[@]}"
 bench heldout-loo-vs-uniform "$rel_results/thor-learned-early-loo.yaml" "$rel_results/thor-learned-early-uniform.yaml" \
-  --replay-from-s "$split_s"
+  "${late[@]}"
+
+# How the default (balanced transitions) was chosen, on the tracks before the
+# split only: INNER_FOLDS blocks of [0, SPLIT_S), each replayed against the
+# scenario learned from the other blocks (counted and balanced) and its twin.
+for ((k = 0; k < inner_folds; k++)); do
+  read -r from_s until_s learn_from learn_until < <(block "$k" "$inner_folds" "$split_s")
+  log "calibration block $((k + 1)) of $inner_folds: [$from_s s, $until_s s)"
+  learn "inner$k" --until-s "$split_s" --exclude-s "$learn_from,$learn_until"
+  learn "inner$k-counted" --until-s "$split_s" --exclude-s "$learn_from,$learn_until" --transitions counted
+  window=(--replay-from-s "$from_s" --replay-until-s "$until_s")
+  bench "inner$k-vs-uniform" "$rel_results/thor-learned-inner$k.yaml" "$rel_results/thor-learned-inner$k-uniform.yaml" \
+    "${window[@]}"
+  bench "inner$k-counted-vs-uniform" "$rel_results/thor-learned-inner$k-counted.yaml" \
+    "$rel_results/thor-learned-inner$k-uniform.yaml" "${window[@]}"
+done
+
+# Blocked cross-validation by time: FOLDS blocks of the whole recording by
+# track start, each replayed against the scenario learned from the others.
+last_start_s="$(awk -F, 'NF >= 4 && $1 ~ /^[0-9.eE+-]+$/ { if (!($2 in seen)) { seen[$2] = 1; if ($1 > m) m = $1 } } END { printf "%.3f", m + 1 }' "$recording")"
+for ((k = 0; k < folds; k++)); do
+  read -r from_s until_s learn_from learn_until < <(block "$k" "$folds" "$last_start_s")
+  log "fold $((k + 1)) of $folds: replay tracks starting in [$from_s s, $until_s s), learn from the others"
+  learn "cv$k" --exclude-s "$learn_from,$learn_until"
+  learn "cv$k-counted" --exclude-s "$learn_from,$learn_until" --transitions counted
+  window=(--replay-from-s "$from_s" --replay-until-s "$until_s")
+  bench "cv$k-vs-uniform" "$rel_results/thor-learned-cv$k.yaml" "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
+  bench "cv$k-counted-vs-uniform" "$rel_results/thor-learned-cv$k-counted.yaml" \
+    "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
+  bench "cv$k-vs-hand" "$rel_results/thor-learned-cv$k.yaml" "$hand" "${window[@]}"
+  # Diagnostics: the counted prior without the counted preferences; and the
+  # comparison with the hand-written scenario (another graph) with the robot's
+  # start drawn as a node index, as before `--robot-start position`.
+  python3 "$root/scripts/habits_prior_only.py" "$rel_results/thor-learned-cv$k-counted.yaml" \
+    "$rel_results/thor-learned-cv$k-prior-only.yaml"
+  bench "cv$k-prior-only-vs-uniform" "$rel_results/thor-learned-cv$k-prior-only.yaml" \
+    "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
+  bench "cv$k-vs-hand-by-node" "$rel_results/thor-learned-cv$k.yaml" "$hand" "${window[@]}" --robot-start node
+done
 
 python3 "$root/scripts/results_habits_to_markdown.py" --results "$results" --output "$output" \
-  --invocation "$invocation"
+  --invocation "$invocation" --folds "$folds" --inner-folds "$inner_folds" --guard-s "$guard_s"
 log "wrote $output"

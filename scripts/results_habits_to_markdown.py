@@ -7,9 +7,10 @@ and '<!-- END habits -->' (appended when absent). Every number comes from the
 JSON files; nothing is typed in.
 """
 import argparse
-import sys
 import json
+import math
 import os
+import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from markdown_section import replace_section  # noqa: E402
@@ -27,9 +28,85 @@ def pval(p):
     return "–" if p is None else (f"{p:.2g}" if p >= 1e-4 else f"{p:.1e}")
 
 
+def _betacf(a, b, x):
+    """Continued fraction of the regularized incomplete beta function (modified Lentz)."""
+    tiny = 1e-300
+    c, d = 1.0, 1.0 - (a + b) * x / (a + 1.0)
+    d = 1.0 / (d if abs(d) > tiny else tiny)
+    h = d
+    for m in range(1, 400):
+        for num_ in (m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
+                     -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))):
+            d = 1.0 + num_ * d
+            d = 1.0 / (d if abs(d) > tiny else tiny)
+            c = 1.0 + num_ / c
+            c = c if abs(c) > tiny else tiny
+            h *= d * c
+        if abs(d * c - 1.0) < 1e-15:
+            break
+    return h
+
+
+def regularized_beta(a, b, x):
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x))
+    if x < (a + 1.0) / (a + b + 2.0):
+        return front * _betacf(a, b, x) / a
+    return 1.0 - front * _betacf(b, a, 1.0 - x) / b
+
+
+def two_tailed_t_p(t, df):
+    """2 P(T > |t|) for Student's t with df degrees of freedom."""
+    if math.isinf(t):
+        return 0.0
+    return regularized_beta(df / 2.0, 0.5, df / (df + t * t))
+
+
+def pooled_clustered(benches, method):
+    """One paired difference over every fold's episodes: the folds replay disjoint
+    walks, so the clustered variances add with weights (n_f / N)^2; df = sum (G_f - 1)."""
+    n = sum(b["runs"] for b in benches)
+    diff = sum(b["runs"] * b["against"]["methods"][method]["mean_difference_s"] for b in benches) / n
+    var, df = 0.0, 0
+    for b in benches:
+        c = b["against"]["methods"][method]["by_start_walk"]
+        var += (b["runs"] / n) ** 2 * c["se_difference_s"] ** 2
+        df += c["walks"] - 1
+    mine = sum(b["runs"] * b["methods"][method]["mean_search_s"] for b in benches) / n
+    other = sum(b["runs"] * b["against"]["methods"][method]["mean_search_s"] for b in benches) / n
+    p = 1.0 if var == 0.0 and diff == 0.0 else (0.0 if var == 0.0 else two_tailed_t_p(diff / math.sqrt(var), df))
+    return {"learned": mine, "other": other, "diff": diff, "p": p, "df": df,
+            "walks": sum(b["against"]["methods"][method]["by_start_walk"]["walks"] for b in benches)}
+
+
 def load(results, name):
     with open(os.path.join(results, name)) as f:
         return json.load(f)
+
+
+def replayed_label(j):
+    r = j["replay"]
+    if r.get("until_s") is not None:
+        return f"[{num(r['from_s'], 0)} s, {num(r['until_s'], 0)} s) ({r['walks']} tracks)"
+    if r.get("from_s") is not None:
+        return f"starting at {num(r['from_s'], 0)} s or later ({r['walks']} tracks)"
+    return f"all ({r['walks']} tracks)"
+
+
+def pooled_table(lines, rows):
+    """rows: (label, [bench JSON per block]); one line per selector."""
+    lines += ["| transitions | against | selector | learned | other | Δ | p (walks) |", "|---|---|---|---:|---:|---:|---:|"]
+    pooled = {}
+    for label, against, benches in rows:
+        for m in METHODS:
+            q = pooled_clustered(benches, m)
+            pooled[(label, against, m)] = q
+            lines.append(f"| {label} | {against} | {m} | {num(q['learned'], 1, ' s')} | {num(q['other'], 1, ' s')} | "
+                         f"{num(q['diff'], 2, ' s')} | {pval(q['p'])} |")
+    return pooled
 
 
 def main():
@@ -37,31 +114,48 @@ def main():
     ap.add_argument("--results", required=True)
     ap.add_argument("--output", required=True)
     ap.add_argument("--invocation", default="scripts/reproduce-habits.sh")
+    ap.add_argument("--folds", type=int, default=5)
+    ap.add_argument("--inner-folds", type=int, default=4)
+    ap.add_argument("--guard-s", type=float, default=5.0)
     a = ap.parse_args()
-    learn_all = load(a.results, "learn-all.json")
-    learn_early = load(a.results, "learn-early.json")
-    learn_loo = load(a.results, "learn-early-loo.json")
-    benches = {n: load(a.results, n + ".json") for n in ["all-vs-hand", "all-vs-uniform", "heldout-vs-hand",
-                                                          "heldout-vs-uniform", "heldout-loo-vs-uniform"]}
+    learned = {n: load(a.results, f"learn-{n}.json") for n in ["all", "all-counted", "early", "early-counted", "early-loo"]}
+    benches = {n: load(a.results, n + ".json") for n in [
+        "all-vs-hand", "all-vs-uniform", "all-counted-vs-uniform", "heldout-vs-hand", "heldout-vs-uniform",
+        "heldout-counted-vs-uniform", "heldout-loo-vs-uniform"]}
+    inner = [(load(a.results, f"inner{k}-vs-uniform.json"), load(a.results, f"inner{k}-counted-vs-uniform.json"))
+             for k in range(a.inner_folds)]
+    folds = [(load(a.results, f"learn-cv{k}.json"), load(a.results, f"cv{k}-vs-uniform.json"),
+              load(a.results, f"cv{k}-counted-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand.json"),
+              load(a.results, f"cv{k}-prior-only-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand-by-node.json"))
+             for k in range(a.folds)]
     first = benches["all-vs-hand"]
+    split_s = benches["heldout-vs-uniform"]["replay"]["from_s"]
     lines = [BEGIN, "", "## Finding a person who walks as recorded", "",
              f"Generated by `{a.invocation}` on `data/thor_lab` (the THÖR lab and one real motion-capture "
              f"recording). `foresight learn-habits` learns a scenario from the recording; `foresight find-bench "
              f"--replay` then lets the person replay recorded walks (walk and moment drawn by the episode seed, "
              f"waits {num(first['replay']['wait_s'][0], 0)}–{num(first['replay']['wait_s'][1], 0)} s between walks, "
              f"{first['replay']['visits']} walks per episode) instead of walking a scenario's model, so every "
-             f"scenario meets the same recorded person: {first['runs']} paired episodes, seed {first['seed']}. "
-             "Method: [habits.md](habits.md).", "",
+             f"scenario meets the same recorded person: {first['runs']} paired episodes, seed {first['seed']}, the "
+             f"robot's start drawn by {first['replay']['robot_start']} (the same place on both scenarios' graphs). "
+             "Transitions are *balanced* (the default: add-one smoothed counts scaled by Sinkhorn–Knopp so that "
+             "every destination is equally likely a priori) unless a row says *counted* (the smoothed counts as "
+             "they are, the issue's rule as written). Method: [habits.md](habits.md).", "",
              "### What was learned", "",
-             "| learned from | smoothing α | tracks | walks | destinations | typical paths | speed | waits seen | "
-             "held-out next destination: learned | uniform | hand-written (same walks) | learned (same walks) |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for label, j in [("whole recording", learn_all), ("tracks before the split", learn_early),
-                     ("tracks before the split, leave-one-out smoothing", learn_loo)]:
+             "| learned from | transitions | smoothing α | tracks | walks | destinations | typical paths | speed | "
+             "waits seen | held-out next destination: learned | uniform | hand-written (same walks) | "
+             "learned (same walks) |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for label, form, j in [("whole recording", "balanced", learned["all"]),
+                           ("whole recording", "counted", learned["all-counted"]),
+                           ("tracks before the split", "balanced", learned["early"]),
+                           ("tracks before the split", "counted", learned["early-counted"]),
+                           ("tracks before the split, leave-one-out smoothing", "balanced", learned["early-loo"])]:
         p = j["prediction"]
         speed = "–" if j["speed_mps"] is None else f"{num(j['speed_mps'][0], 2)}–{num(j['speed_mps'][1], 2)} m/s"
-        lines.append(f"| {label} | {num(j['smoothing_alpha'], 2)} | {j['tracks']} | {j['walks']} | {len(j['destinations'])} | {len(j['paths'])} | "
-                     f"{speed} | {j['waits_seen']} | {num(p['learned_log_likelihood'], 3)} ({p['test_walks']} walks) | "
+        lines.append(f"| {label} | {form} | {num(j['smoothing_alpha'], 2)} | {j['tracks']} | {j['walks']} | "
+                     f"{len(j['destinations'])} | {len(j['paths'])} | {speed} | {j['waits_seen']} | "
+                     f"{num(p['learned_log_likelihood'], 3)} ({p['test_walks']} walks) | "
                      f"{num(p['uniform_log_likelihood'], 3)} | {num(p.get('reference_log_likelihood'), 3)} "
                      f"({p.get('reference_walks', 0)} walks) | {num(p.get('learned_on_reference_walks'), 3)} |")
     lines += ["", "Held-out next destination: the mean log-likelihood of the destination each held-out walk went "
@@ -71,35 +165,95 @@ def main():
               "![habits learned on thor_lab](images/habits_thor.png)", "",
               "### Search time on the recorded person", "",
               "Mean search time per selector; Δ is learned minus the other scenario, paired episode by episode "
-              "(negative: the learned scenario finds the person sooner).", "",
-              "| replayed walks | learned from | against | selector | learned | other | Δ | p |",
-              "|---|---|---|---|---:|---:|---:|---:|"]
-    rows = [("all", "whole recording", "hand-written", "all-vs-hand"),
-            ("all", "whole recording", "uniform transitions", "all-vs-uniform"),
-            ("after the split", "tracks before it", "hand-written", "heldout-vs-hand"),
-            ("after the split", "tracks before it", "uniform transitions", "heldout-vs-uniform"),
-            ("after the split", "tracks before it, leave-one-out smoothing (ablation)", "uniform transitions",
+              "(negative: the learned scenario finds the person sooner). Two p-values of the paired t-test: "
+              "*episodes* counts every episode as independent; *walks* clusters the episodes by the recorded walk "
+              "they start on (a cluster-robust standard error, degrees of freedom walks − 1), since many episodes "
+              "replay one walk. The second is the honest one.", "",
+              "| replayed walks | learned from | transitions | against | selector | learned | other | Δ | "
+              "p (episodes) | p (walks) |",
+              "|---|---|---|---|---|---:|---:|---:|---:|---:|"]
+    rows = [("whole recording", "balanced", "hand-written", "all-vs-hand"),
+            ("whole recording", "balanced", "uniform transitions", "all-vs-uniform"),
+            ("whole recording", "counted (ablation)", "uniform transitions", "all-counted-vs-uniform"),
+            ("tracks before it", "balanced", "hand-written", "heldout-vs-hand"),
+            ("tracks before it", "balanced", "uniform transitions", "heldout-vs-uniform"),
+            ("tracks before it", "counted (ablation)", "uniform transitions", "heldout-counted-vs-uniform"),
+            ("tracks before it, leave-one-out smoothing", "balanced (ablation)", "uniform transitions",
              "heldout-loo-vs-uniform")]
     checks = []
-    for replayed, learned_from, against, name in rows:
+    for learned_from, form, against, name in rows:
         j = benches[name]
-        if j["replay"].get("from_s") is not None:
-            replayed = f"starting at {num(j['replay']['from_s'], 0)} s or later ({j['replay']['walks']} tracks)"
-        else:
-            replayed = f"all ({j['replay']['walks']} tracks)"
+        replayed = replayed_label(j)
         for m in METHODS:
             mine = j["methods"][m]["mean_search_s"]
             other = j["against"]["methods"][m]
-            lines.append(f"| {replayed} | {learned_from} | {against} | {m} | {num(mine, 1, ' s')} | "
+            walks = other["by_start_walk"]
+            lines.append(f"| {replayed} | {learned_from} | {form} | {against} | {m} | {num(mine, 1, ' s')} | "
                          f"{num(other['mean_search_s'], 1, ' s')} | {num(other['mean_difference_s'], 2, ' s')} | "
-                         f"{pval(other['p'])} |")
-            if against == "uniform transitions" and "ablation" not in learned_from:
-                slower = other["mean_difference_s"] > 0 and other["p"] < 0.05
+                         f"{pval(other['p'])} | {pval(walks['p'])} |")
+            if against == "uniform transitions" and "ablation" not in form:
+                slower = other["mean_difference_s"] > 0 and walks["p"] < 0.05
                 checks.append(f"- {replayed}, {m}: {'✗' if slower else '✓'} learned "
                               f"{num(mine, 1, ' s')} vs uniform {num(other['mean_search_s'], 1, ' s')} "
-                              f"(Δ {num(other['mean_difference_s'], 2, ' s')}, p {pval(other['p'])})")
-    lines += ["", "The issue's check, finding with the learned scenario not slower than with uniform transitions "
-              "(✓: not slower at p < 0.05; ✗: slower at p < 0.05):", ""] + checks
+                              f"(Δ {num(other['mean_difference_s'], 2, ' s')}, p {pval(walks['p'])} over "
+                              f"{walks['walks']} walks; {pval(other['p'])} counting episodes)")
+
+    lines += ["", "### How the default was chosen (tracks before the split only)", "",
+              f"The tracks starting before {num(split_s, 0)} s are cut into {a.inner_folds} blocks; each block is "
+              f"replayed against the transitions learned from the other blocks (less {num(a.guard_s, 0)} s on each "
+              "side), counted and balanced, and their uniform twin. Pooled over the blocks "
+              f"({sum(b[0]['replay']['walks'] for b in inner)} tracks, clustered by walk):", ""]
+    pooled_table(lines, [("counted", "uniform transitions", [b[1] for b in inner]),
+                         ("balanced", "uniform transitions", [b[0] for b in inner])])
+
+    lines += ["", "### Blocked cross-validation by time", "",
+              f"The split tests one late stretch of {benches['heldout-vs-uniform']['replay']['walks']} tracks. Here "
+              f"the whole recording is cut into {a.folds} blocks by track start; each block's tracks are replayed "
+              f"({first['runs']} episodes, seed {first['seed']}) against the scenario learned from the other blocks "
+              f"(less {num(a.guard_s, 0)} s on each side of the block, so that people walking together are not "
+              "split between learning and replay) and its uniform twin. Every walk is replayed once, out of sample. "
+              "The default was chosen on the first "
+              f"{num(split_s, 0)} s, so the blocks before it are not independent of that choice; the split and the "
+              "last block are.", "",
+              "| block | replayed tracks | learned from: tracks | walks | waits seen | Δ vs uniform, balanced:"
+              + " |".join(f" {m}" for m in METHODS) + " | counted:" + " |".join(f" {m}" for m in METHODS) + " |",
+              "|---|---:|---:|---:|---:|" + "---:|" * (2 * len(METHODS))]
+    for learned_k, balanced, counted, *_ in folds:
+        r = balanced["replay"]
+        lines.append(f"| [{num(r['from_s'], 0)} s, {num(r['until_s'], 0)} s) | {r['walks']} | {learned_k['tracks']} | "
+                     f"{learned_k['walks']} | {learned_k['waits_seen']} |"
+                     + "".join(f" {num(balanced['against']['methods'][m]['mean_difference_s'], 2, ' s')} |"
+                               for m in METHODS)
+                     + "".join(f" {num(counted['against']['methods'][m]['mean_difference_s'], 2, ' s')} |"
+                               for m in METHODS))
+    lines += ["", "Pooled over the blocks (Δ: learned minus the other scenario; p over every block's walks, "
+              "clustered by walk, degrees of freedom Σ (walks − 1)):", ""]
+    pooled = pooled_table(lines, [("balanced", "uniform transitions", [f[1] for f in folds]),
+                                  ("counted (ablation)", "uniform transitions", [f[2] for f in folds]),
+                                  ("balanced", "hand-written", [f[3] for f in folds])])
+    for m in METHODS:
+        q = pooled[("balanced", "uniform transitions", m)]
+        slower = q["diff"] > 0 and q["p"] < 0.05
+        checks.append(f"- cross-validation, all {a.folds} blocks, {m}: {'✗' if slower else '✓'} learned "
+                      f"{num(q['learned'], 1, ' s')} vs uniform {num(q['other'], 1, ' s')} "
+                      f"(Δ {num(q['diff'], 2, ' s')}, p {pval(q['p'])} over {q['walks']} walks)")
+    def other_start(idx):
+        return sum(f[idx]["against"]["methods"]["full"]["by_start_walk"]["episodes_other_start_walk"] for f in folds)
+    replayed = sum(f[3]["runs"] for f in folds)
+    lines += ["", "Two diagnostics on the same blocks and seeds. *Prior only*: the counted matrix's stationary "
+              "distribution (the search's prior of where the person is) without its preferences of where people "
+              "go next (`scripts/habits_prior_only.py`); balanced is the reverse. *Robot start by node*: the "
+              "comparison with the hand-written scenario with the robot's start drawn as a node index, which is "
+              "another place on the other scenario's graph.", ""]
+    pooled_table(lines, [("prior only (diagnostic)", "uniform transitions", [f[4] for f in folds]),
+                         ("balanced, robot start by node (diagnostic)", "hand-written", [f[5] for f in folds])])
+    lines += ["", "The uniform twins share the learned scenario's graph, so both meet the same person in every "
+              "episode. The hand-written scenario has its own graph. With the robot's start drawn by position, "
+              f"the person started on another recorded walk than in the learned scenario's episode in "
+              f"{other_start(3)} of the {replayed} cross-validation episodes (full); drawn by node, in "
+              f"{other_start(5)}.",
+              "", "The issue's check, finding with the learned scenario not slower than with uniform transitions "
+              "(✓: not slower at p < 0.05 with the walk-clustered test; ✗: slower at p < 0.05):", ""] + checks
     lines += ["", END]
     replace_section(a.output, "<!-- BEGIN habits", END, "\n".join(lines))
 

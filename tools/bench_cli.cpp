@@ -66,6 +66,15 @@ double parse_non_negative(const std::string& option, const std::string& text) {
   return v;
 }
 
+std::pair<double, double> parse_seconds_range(const std::string& option, const std::string& text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) throw UsageError("--" + option + ": '" + text + "' must be MIN,MAX");
+  const double lo = parse_non_negative(option, text.substr(0, comma));
+  const double hi = parse_non_negative(option, text.substr(comma + 1));
+  if (lo > hi) throw UsageError("--" + option + ": MIN " + text.substr(0, comma) + " is above MAX");
+  return {lo, hi};
+}
+
 int default_threads() {
   const unsigned n = std::thread::hardware_concurrency();
   return n == 0 ? 1 : static_cast<int>(n);

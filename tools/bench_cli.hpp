@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <string_view>
 
 #include "cli_common.hpp"
@@ -20,6 +21,8 @@ std::uint64_t parse_seed(const std::string& text);
 double parse_seconds(const std::string& option, const std::string& text);
 double parse_fraction(const std::string& option, const std::string& text);      // in [0, 1]
 double parse_non_negative(const std::string& option, const std::string& text);  // finite, >= 0
+// "MIN,MAX" seconds: MIN, MAX finite and >= 0, MIN <= MAX.
+std::pair<double, double> parse_seconds_range(const std::string& option, const std::string& text);
 // std::thread::hardware_concurrency(), at least 1.
 int default_threads();
 

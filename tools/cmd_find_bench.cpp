@@ -255,19 +255,13 @@ std::vector<ComputePanel> compute_panels(const std::vector<json>& docs, const st
   return panels;
 }
 
-// "MIN,MAX" seconds, MIN <= MAX.
-std::pair<double, double> parse_range(const std::string& option, const std::string& text) {
-  const std::size_t comma = text.find(',');
-  if (comma == std::string::npos) throw UsageError("--" + option + ": '" + text + "' must be MIN,MAX");
-  const double lo = parse_seconds(option, text.substr(0, comma));
-  const double hi = parse_seconds(option, text.substr(comma + 1));
-  if (lo > hi) throw UsageError("--" + option + ": MIN " + text.substr(0, comma) + " is above MAX");
-  return {lo, hi};
-}
-
 // The same methods on another scenario's map and model, on the same replayed
 // episodes: per method its mean search time and the paired t-test of this
-// scenario's times minus the other's, episode by episode.
+// scenario's times minus the other's, episode by episode; and the same test
+// clustered by the recorded walk each episode started on (this scenario's
+// episode; the other's may start on another walk when the first draw was in
+// its robot's first view), since episodes replaying one walk are not
+// independent.
 json against_json(const Environment& other, const FindBenchmarkResult& mine, const FindBenchmarkResult& theirs) {
   json j;
   j["environment"] = other.name;
@@ -275,12 +269,27 @@ json against_json(const Environment& other, const FindBenchmarkResult& mine, con
   for (std::size_t m = 0; m < mine.methods.size(); ++m) {
     const std::vector<double> a = search_times(mine.methods[m]);
     const std::vector<double> b = search_times(theirs.methods[m]);
+    std::vector<long long> walks;
+    int other_start = 0;
+    for (std::size_t k = 0; k < mine.methods[m].episodes.size(); ++k) {
+      walks.push_back(mine.methods[m].episodes[k].replay_start_walk);
+      if (theirs.methods[m].episodes[k].replay_start_walk != mine.methods[m].episodes[k].replay_start_walk) ++other_start;
+    }
     const PairedTTest t = paired_t_test(a, b);
-    methods[search::to_string(mine.methods[m].kind)] = {{"mean_search_s", fixed_number(mean(b))},
-                                                        {"mean_difference_s", fixed_number(t.mean_difference)},
-                                                        {"ci95_difference_s", fixed_number(t.ci95_half_width)},
-                                                        {"t", fixed_number(t.t)},
-                                                        {"p", p_value(t.p_two_tailed)}};
+    const ClusteredPairedTTest c = clustered_paired_t_test(a, b, walks);
+    methods[search::to_string(mine.methods[m].kind)] = {
+        {"mean_search_s", fixed_number(mean(b))},
+        {"mean_difference_s", fixed_number(t.mean_difference)},
+        {"ci95_difference_s", fixed_number(t.ci95_half_width)},
+        {"t", fixed_number(t.t)},
+        {"p", p_value(t.p_two_tailed)},
+        {"by_start_walk",
+         {{"walks", c.clusters},
+          {"ci95_difference_s", fixed_number(c.ci95_half_width)},
+          {"se_difference_s", fixed_number(c.standard_error)},
+          {"t", fixed_number(c.t)},
+          {"p", p_value(c.p_two_tailed)},
+          {"episodes_other_start_walk", other_start}}}};
   }
   j["methods"] = methods;
   return j;
@@ -392,10 +401,15 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
          "walk and moment picked by the episode seed, instead of walking the scenario's model")
         ("replay-from-s", po::value<std::string>(),
          "--replay: only the tracks that start at or after this time (a recording split by time)")
+        ("replay-until-s", po::value<std::string>(),
+         "--replay: only the tracks that start before this time (with --replay-from-s: one block of the recording)")
         ("replay-wait-s", po::value<std::string>()->default_value("10,60"), "--replay: wait between walks, MIN,MAX")
         ("replay-visits", po::value<std::string>()->default_value("4"), "--replay: walks per episode")
         ("against", po::value<std::string>(),
          "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")
+        ("robot-start", po::value<std::string>()->default_value("auto"),
+         "node (a graph node, uniformly), position (a free cell, uniformly, then its node: the same place on "
+         "another scenario's graph) or auto (position with --against, node otherwise)")
         ("quiet,q", "no progress on stderr");
     add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
@@ -422,6 +436,12 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     }
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
     options.episode.selector = selector_options(vm);
+    const std::string robot_start = vm["robot-start"].as<std::string>();
+    if (robot_start == "position" || (robot_start == "auto" && vm.count("against"))) {
+      options.episode.robot_start = search::RobotStart::kPosition;
+    } else if (robot_start != "node" && robot_start != "auto") {
+      throw UsageError("--robot-start: '" + robot_start + "' must be node, position or auto");
+    }
     std::string plot;
     if (vm.count("plot")) {
       plot = vm["plot"].as<std::string>();
@@ -439,9 +459,12 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         load_environment(input, vm.count("name") ? vm["name"].as<std::string>() : std::string(), err, quiet);
     std::vector<std::string> replay_files;
     WalkRecording replay;
-    const std::optional<double> replay_from_s =
-        vm.count("replay-from-s") ? std::optional<double>(parse_seconds("replay-from-s", vm["replay-from-s"].as<std::string>()))
-                                  : std::nullopt;
+    const double replay_from_s =
+        vm.count("replay-from-s") ? parse_non_negative("replay-from-s", vm["replay-from-s"].as<std::string>()) : 0.0;
+    const double replay_until_s = vm.count("replay-until-s")
+                                      ? parse_seconds("replay-until-s", vm["replay-until-s"].as<std::string>())
+                                      : std::numeric_limits<double>::infinity();
+    if (replay_from_s >= replay_until_s) throw UsageError("--replay-from-s must be below --replay-until-s");
     if (vm.count("against") && !vm.count("replay")) {
       throw UsageError("--against compares scenarios on one recorded person: it needs --replay");
     }
@@ -449,11 +472,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       replay_files = vm["replay"].as<std::vector<std::string>>();
       replay = read_walk_csv(replay_files);
       check_walks_in_frame(replay, env.map);
-      if (replay_from_s) {
-        replay = tracks_starting_between(replay, *replay_from_s, std::numeric_limits<double>::infinity());
+      if (vm.count("replay-from-s") || vm.count("replay-until-s")) {
+        replay = tracks_starting_between(replay, replay_from_s, replay_until_s);
       }
       sim::RecordedWalks walks = replayable_walks(replay);
-      const auto [wait_min, wait_max] = parse_range("replay-wait-s", vm["replay-wait-s"].as<std::string>());
+      const auto [wait_min, wait_max] = parse_seconds_range("replay-wait-s", vm["replay-wait-s"].as<std::string>());
       walks.wait_min_s = wait_min;
       walks.wait_max_s = wait_max;
       walks.visits = static_cast<int>(parse_integer("replay-visits", vm["replay-visits"].as<std::string>(), 1, 1000000));
@@ -473,7 +496,9 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
                      {"walks", options.episode.replay->walks.size()},
                      {"wait_s", {fixed_number(options.episode.replay->wait_min_s), fixed_number(options.episode.replay->wait_max_s)}},
                      {"visits", options.episode.replay->visits},
-                     {"from_s", replay_from_s ? fixed_number(*replay_from_s) : json(nullptr)}};
+                     {"from_s", vm.count("replay-from-s") ? fixed_number(replay_from_s) : json(nullptr)},
+                     {"until_s", vm.count("replay-until-s") ? fixed_number(replay_until_s) : json(nullptr)},
+                     {"robot_start", options.episode.robot_start == search::RobotStart::kPosition ? "position" : "node"}};
     }
     if (vm.count("against")) {
       const std::string other_input = vm["against"].as<std::string>();

@@ -61,6 +61,13 @@ json habits_json(const LearnedHabits& h, const std::string& output) {
     transition.push_back(r);
   }
   j["transition"] = transition;
+  json counted = json::array();
+  for (const auto& row : h.transition_counted) {
+    json r = json::array();
+    for (double p : row) r.push_back(fixed_number(p, 4));
+    counted.push_back(r);
+  }
+  j["transition_counted"] = counted;
   j["smoothing_alpha"] = fixed_number(h.smoothing_alpha, 2);
   json paths = json::array();
   for (const LearnedPath& p : h.paths) {
@@ -113,12 +120,18 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
         ("smoothing", po::value<std::string>()->default_value("add-one"),
          "transitions: add-one, or leave-one-out (the Dirichlet pseudo-count that best predicts each counted walk "
          "from the others)")
+        ("transitions", po::value<std::string>()->default_value("balanced"),
+         "balanced (the smoothed transitions scaled by Sinkhorn-Knopp so that every destination is equally "
+         "likely a priori; what people prefer next stays) or counted (the smoothed counts as they are)")
         ("max-paths", po::value<std::string>()->default_value("3"), "typical paths kept per destination pair")
         ("train-fraction", po::value<std::string>()->default_value("0.7"),
          "held-out prediction: share of the walks (by start time) that trains")
         ("until-s", po::value<std::string>(),
          "learn from the tracks that start before this time only (the rest can be replayed: find-bench "
          "--replay-from-s)")
+        ("exclude-s", po::value<std::string>(),
+         "FROM,UNTIL: learn from the tracks that start outside this window only (a block of the recording held "
+         "out for find-bench --replay-from-s FROM --replay-until-s UNTIL)")
         ("plot", po::value<std::string>(), "draw destinations, transitions and typical paths, .svg or .png")
         ("json", "machine-readable summary on stdout")
         ("quiet,q", "no progress on stderr");
@@ -132,7 +145,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
       out << visible
           << "\nTRAJECTORIES: CSV, THÖR layout (no header: time_s, track_id, x_m, y_m, ...) or a header naming\n"
              "t, person_id, x, y. JSON: output, tracks, candidates, destinations [{name, x, y, candidates}], walks,\n"
-             "unmatched_walks, walk_counts, transition, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
+             "unmatched_walks, walk_counts, transition, transition_counted, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
              "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
              "reference_walks, reference_log_likelihood, learned_on_reference_walks}. docs/habits.md.\n";
       return kExitOk;
@@ -160,6 +173,8 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
                                   "nearest", MapMatching::kViterbi, "viterbi");
     options.smoothing = choice("smoothing", vm["smoothing"].as<std::string>(), Smoothing::kAddOne, "add-one",
                                Smoothing::kLeaveOneOut, "leave-one-out");
+    options.transitions = choice("transitions", vm["transitions"].as<std::string>(), TransitionForm::kBalanced,
+                                 "balanced", TransitionForm::kCounted, "counted");
     options.max_paths_per_pair = static_cast<int>(parse_integer("max-paths", vm["max-paths"].as<std::string>(), 1, 100));
     options.train_fraction = parse_fraction("train-fraction", vm["train-fraction"].as<std::string>());
     if (!(options.train_fraction > 0.0 && options.train_fraction < 1.0))
@@ -177,6 +192,14 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("until-s")) {
       recording = tracks_starting_between(recording, -std::numeric_limits<double>::infinity(),
                                           parse_seconds("until-s", vm["until-s"].as<std::string>()));
+    }
+    std::string held_out;
+    if (vm.count("until-s")) held_out = "tracks starting before " + vm["until-s"].as<std::string>() + " s";
+    if (vm.count("exclude-s")) {
+      const auto [from_s, until_s] = parse_seconds_range("exclude-s", vm["exclude-s"].as<std::string>());
+      recording = tracks_starting_outside(recording, from_s, until_s);
+      held_out += std::string(held_out.empty() ? "tracks" : ",") + " not starting in [" + fmt(from_s, 1) + " s, " +
+                  fmt(until_s, 1) + " s)";
     }
     if (!quiet) err << "[learn-habits] " << recording.rows << " rows, " << recording.tracks.size() << " tracks\n";
 
@@ -196,8 +219,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     }
 
     HabitScenarioInputs scenario_inputs{input, input_is_scenario, output, files,
-                                        vm.count("until-s") ? "tracks starting before " + vm["until-s"].as<std::string>() + " s"
-                                                            : std::string(),
+                                        held_out,
                                         options};
     const std::string yaml = habit_scenario_yaml(scenario_inputs, habits);
     write_file_atomically(output, yaml);

@@ -138,7 +138,11 @@ std::string habit_scenario_yaml(const HabitScenarioInputs& in, const LearnedHabi
   text << "# Destinations: DBSCAN of track ends and stay points, radius " << number(in.options.cluster_radius_m, 2)
        << " m, at least " << in.options.min_cluster_count << " points; transitions smoothed with pseudo-count "
        << number(habits.smoothing_alpha, 2)
-       << (in.options.smoothing == Smoothing::kLeaveOneOut ? " (leave-one-out)" : " (add-one)") << ".\n";
+       << (in.options.smoothing == Smoothing::kLeaveOneOut ? " (leave-one-out)" : " (add-one)")
+       << (in.options.transitions == TransitionForm::kBalanced
+               ? ", then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori"
+               : "")
+       << ".\n";
   if (!habits.wait_s) {
     text << "# Waits: only " << habits.waits_seen << " observed (< " << in.options.min_waits
          << "), so human.wait_s is the input's.\n";

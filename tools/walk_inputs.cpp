@@ -24,21 +24,35 @@ void check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map
   }
 }
 
-WalkRecording tracks_starting_between(const WalkRecording& recording, double from_s, double until_s) {
+namespace {
+
+// The tracks whose first sample lies inside [from_s, until_s) (or outside it).
+WalkRecording tracks_by_start(const WalkRecording& recording, double from_s, double until_s, bool inside) {
   WalkRecording out;
   out.files = recording.files;
   for (const RecordedTrack& t : recording.tracks) {
     if (t.samples.empty()) continue;
     const double start = t.samples.front().time_s;
-    if (start < from_s || start >= until_s) continue;
+    if ((start >= from_s && start < until_s) != inside) continue;
     out.rows += t.samples.size();
     out.tracks.push_back(t);
   }
   if (out.tracks.empty()) {
     throw InputError(recording.files.empty() ? std::string() : recording.files.front(), "time",
-                     "no track starts between " + std::to_string(from_s) + " s and " + std::to_string(until_s) + " s");
+                     std::string(inside ? "no track starts between " : "every track starts between ") +
+                         std::to_string(from_s) + " s and " + std::to_string(until_s) + " s");
   }
   return out;
+}
+
+}  // namespace
+
+WalkRecording tracks_starting_between(const WalkRecording& recording, double from_s, double until_s) {
+  return tracks_by_start(recording, from_s, until_s, true);
+}
+
+WalkRecording tracks_starting_outside(const WalkRecording& recording, double from_s, double until_s) {
+  return tracks_by_start(recording, from_s, until_s, false);
 }
 
 sim::RecordedWalks replayable_walks(const WalkRecording& recording) {

@@ -20,6 +20,10 @@ void check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map
 // recording by time: learn on the early tracks, replay the late ones).
 // InputError naming the first file when no track is left.
 WalkRecording tracks_starting_between(const WalkRecording& recording, double from_s, double until_s);
+// The other tracks: those whose first sample lies outside [from_s, until_s)
+// (learn on every block of a recording but one, replay that one). InputError
+// as above.
+WalkRecording tracks_starting_outside(const WalkRecording& recording, double from_s, double until_s);
 
 // Every track with at least two samples and a positive duration, times
 // rebased to its first sample. InputError naming the first file when none is left.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -178,12 +179,16 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
   std::sort(sorted.begin(), sorted.end());
   ASSERT_TRUE(std::unique(sorted.begin(), sorted.end()) == sorted.end()) << "two true destinations share a learned one";
 
-  // Transitions: total variation per row.
+  // Transitions: total variation per row of the smoothed counts (what was
+  // learned of the walkers' habits; the scenario gets them balanced, whose
+  // columns also sum to 1: 4 decimals each).
   for (std::size_t a = 0; a < d; ++a) {
-    double tv = 0.0;
+    double tv = 0.0, column = 0.0;
     for (std::size_t b = 0; b < d; ++b) {
-      tv += std::abs(map.person.transition[a][b] - j["transition"][learned_of[a]][learned_of[b]].get<double>());
+      tv += std::abs(map.person.transition[a][b] - j["transition_counted"][learned_of[a]][learned_of[b]].get<double>());
+      column += j["transition"][b][a].get<double>();
     }
+    EXPECT_NEAR(column, 1.0, 1e-3) << "column " << a;
     worst_tv = std::max(worst_tv, tv / 2.0);
     EXPECT_LE(tv / 2.0, 0.12) << "row " << map.destinations[a].name << " counts " << j["walk_counts"][learned_of[a]].dump() << " map " << testing::PrintToString(learned_of);
   }
@@ -256,6 +261,23 @@ TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
     EXPECT_LE(best, 1.0) << d.dump();
   }
   EXPECT_TRUE(std::filesystem::exists(path("thor.svg")));
+  // Balanced by default (columns sum to 1 too); --transitions counted writes
+  // the smoothed counts themselves.
+  for (std::size_t b = 0; b < j["transition"].size(); ++b) {
+    double column = 0.0;
+    for (const json& row : j["transition"]) column += row[b].get<double>();
+    EXPECT_NEAR(column, 1.0, 1e-3) << "column " << b;
+  }
+  EXPECT_NE(j["transition"], j["transition_counted"]);
+  const CliRun counted = run("learn-habits '" + dir + "/map.yaml' '" + dir + "/recording.csv' -o " +
+                             file("thor-counted.yaml") + " --json -q --transitions counted");
+  ASSERT_EQ(counted.exit_code, 0) << counted.err;
+  const json c = json::parse(counted.out);
+  EXPECT_EQ(c["transition"], c["transition_counted"]);
+  EXPECT_EQ(c["transition_counted"], j["transition_counted"]);
+  expect_usage_error("learn-habits '" + dir + "/map.yaml' '" + dir + "/recording.csv' -o " + file("x.yaml") +
+                         " -q --transitions sorted",
+                     "--transitions: 'sorted' must be balanced or counted");
   const CompiledMap learned = compile_file(path("thor.yaml"), CompileOptions{}, progress);
   EXPECT_EQ(learned.destinations.size(), 5u);
   // find-bench and follow-train take the learned scenario unchanged.
@@ -275,6 +297,7 @@ class ReplayCli : public test::CliFixture {
  protected:
   ReplayCli() : CliFixture("replay_cli") {}
   static std::string lab(const std::string& f) { return "'" + test::source_dir() + "/data/thor_lab/" + f + "'"; }
+  std::string file(const std::string& name) const { return "'" + path(name) + "'"; }
 };
 
 // find-bench --replay: the recorded person, the same at any thread count;
@@ -306,6 +329,85 @@ TEST_F(ReplayCli, FindBenchReplaysTheRecordingAndComparesScenarios) {
   EXPECT_LT(json::parse(late.out)["replay"]["walks"].get<int>(), 79);
 }
 
+// Blocked cross-validation by time (scripts/reproduce-habits.sh): learn-habits
+// --exclude-s keeps the tracks outside a window, find-bench --replay-from-s /
+// --replay-until-s replays the window; the two sides partition the recording.
+TEST_F(ReplayCli, ABlockOfTheRecordingIsLearnedWithoutAndReplayedAlone) {
+  const std::string learn = "learn-habits " + lab("scenario.yaml") + " " + lab("recording.csv") + " --json -q -o ";
+  const CliRun all = run(learn + file("all.yaml"));
+  const CliRun before = run(learn + file("before.yaml") + " --until-s 100");
+  const CliRun outside = run(learn + file("outside.yaml") + " --exclude-s 0,100");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  ASSERT_EQ(before.exit_code, 0) << before.err;
+  ASSERT_EQ(outside.exit_code, 0) << outside.err;
+  const int tracks_all = json::parse(all.out)["tracks"].get<int>();
+  const int tracks_before = json::parse(before.out)["tracks"].get<int>();
+  const int tracks_outside = json::parse(outside.out)["tracks"].get<int>();
+  EXPECT_GT(tracks_before, 0);
+  EXPECT_GT(tracks_outside, 0);
+  EXPECT_EQ(tracks_before + tracks_outside, tracks_all);
+  std::ifstream yaml(path("outside.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("(tracks not starting in [0.0 s, 100.0 s))"), std::string::npos) << text.substr(0, 300);
+
+  const std::string bench = "find-bench " + lab("scenario.yaml") + " --runs 20 --seed 2 --replay " + lab("recording.csv") +
+                            " --json -q --methods full";
+  const CliRun early = run(bench + " --replay-from-s 0 --replay-until-s 100");
+  const CliRun late = run(bench + " --replay-from-s 100");
+  ASSERT_EQ(early.exit_code, 0) << early.err;
+  ASSERT_EQ(late.exit_code, 0) << late.err;
+  const json e = json::parse(early.out);
+  EXPECT_EQ(e["replay"]["until_s"].get<double>(), 100.0);
+  EXPECT_EQ(e["replay"]["walks"].get<int>() + json::parse(late.out)["replay"]["walks"].get<int>(), 79);
+
+  // The clustered test: the scenario against itself starts every episode on
+  // the same walk; against its uniform twin the episodes cluster on at most
+  // as many walks as the block holds.
+  const CliRun self = run(bench + " --replay-from-s 0 --replay-until-s 100 --against " + lab("scenario.yaml"));
+  ASSERT_EQ(self.exit_code, 0) << self.err;
+  const json by_walk = json::parse(self.out)["against"]["methods"]["full"]["by_start_walk"];
+  EXPECT_EQ(by_walk["episodes_other_start_walk"].get<int>(), 0);
+  EXPECT_EQ(by_walk["p"].get<double>(), 1.0);
+  EXPECT_GE(by_walk["walks"].get<int>(), 2);
+  EXPECT_LE(by_walk["walks"].get<int>(), e["replay"]["walks"].get<int>());
+}
+
+// Two scenarios whose graphs differ (the hand-written one and a copy with
+// every destination moved 0.25 m): drawn as a node index, the robot starts at
+// another place on the other graph, and the person's start (redrawn out of
+// the robot's first view) often differs too; drawn as a cell, both meet the
+// same person in almost every episode.
+TEST_F(ReplayCli, RobotStartByPositionPairsScenariosWithDifferentGraphs) {
+  const std::string dir = test::source_dir() + "/data/thor_lab";
+  std::ifstream in(dir + "/scenario.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("map: map.yaml", "map: '" + dir + "/map.yaml'");
+  replace("x: 0.5,  y: -3.0", "x: 0.75, y: -3.25");
+  replace("x: -4.5, y: -4.5", "x: -4.25, y: -4.25");
+  replace("x: 4.5,  y: 7.5", "x: 4.25, y: 7.25");
+  std::ofstream(path("moved.yaml")) << text;
+  const std::string bench = "find-bench " + lab("scenario.yaml") + " --runs 100 --seed 5 --methods full --replay " +
+                            lab("recording.csv") + " --against " + file("moved.yaml") + " --json -q --robot-start ";
+  const CliRun by_node = run(bench + "node");
+  const CliRun by_position = run(bench + "position");
+  const CliRun by_default = run(bench.substr(0, bench.size() - std::string(" --robot-start ").size()));
+  ASSERT_EQ(by_node.exit_code, 0) << by_node.err;
+  ASSERT_EQ(by_position.exit_code, 0) << by_position.err;
+  const auto other_start = [](const CliRun& r) {
+    return json::parse(r.out)["against"]["methods"]["full"]["by_start_walk"]["episodes_other_start_walk"].get<int>();
+  };
+  EXPECT_LE(other_start(by_position), 3);
+  EXPECT_GT(other_start(by_node), 3 * std::max(1, other_start(by_position)));
+  EXPECT_EQ(json::parse(by_position.out)["replay"]["robot_start"], "position");
+  EXPECT_EQ(by_default.out, by_position.out);  // --against: position by default
+  expect_usage_error(bench + "anywhere", "--robot-start: 'anywhere' must be node, position or auto");
+}
+
 TEST_F(ReplayCli, BadReplayInputGetsOneLineAndExitCode2) {
   expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --against " + lab("scenario.yaml") + " -q",
                      "--against compares scenarios on one recorded person: it needs --replay");
@@ -318,6 +420,13 @@ TEST_F(ReplayCli, BadReplayInputGetsOneLineAndExitCode2) {
   expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") +
                          " --replay-from-s 9999 -q",
                      "no track starts between");
+  expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") +
+                         " --replay-from-s 50 --replay-until-s 50 -q",
+                     "--replay-from-s must be below --replay-until-s");
+  const std::string learn = "learn-habits " + lab("scenario.yaml") + " " + lab("recording.csv") + " -q -o " + file("x.yaml");
+  expect_usage_error(learn + " --exclude-s 100,50", "--exclude-s: MIN 100 is above MAX");
+  expect_usage_error(learn + " --exclude-s 0,1000", "every track starts between");
+  EXPECT_FALSE(std::filesystem::exists(path("x.yaml")));
 }
 
 }  // namespace

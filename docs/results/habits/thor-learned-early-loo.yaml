@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks starting before 180 s)
 # on data/thor_lab/scenario.yaml: 5 destinations, 30 walks, 11 typical paths.
-# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 0.5 (leave-one-out).
+# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 0.5 (leave-one-out), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
 # Waits: only 1 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
@@ -17,11 +17,11 @@ destinations:
   - {name: goal_4, x: 4.425, y: 7.175}
   - {name: goal_5, x: 0.375, y: 3.425}
 transitions:
-  goal_1: {goal_2: 0.1875, goal_3: 0.1875, goal_4: 0.5625, goal_5: 0.0625}
-  goal_2: {goal_1: 0.0556, goal_3: 0.611, goal_4: 0.2778, goal_5: 0.0556}
-  goal_3: {goal_1: 0.35, goal_2: 0.45, goal_4: 0.05, goal_5: 0.15}
-  goal_4: {goal_1: 0.1, goal_2: 0.7, goal_3: 0.1, goal_5: 0.1}
-  goal_5: {goal_1: 0.0625, goal_2: 0.0625, goal_3: 0.3125, goal_4: 0.5625}
+  goal_1: {goal_2: 0.2023, goal_3: 0.1623, goal_4: 0.3845, goal_5: 0.2509}
+  goal_2: {goal_1: 0.1441, goal_3: 0.4808, goal_4: 0.1725, goal_5: 0.2026}
+  goal_3: {goal_1: 0.4711, goal_2: 0.2289, goal_4: 0.0161, goal_5: 0.2839}
+  goal_4: {goal_1: 0.1868, goal_2: 0.494, goal_3: 0.0566, goal_5: 0.2626}
+  goal_5: {goal_1: 0.198, goal_2: 0.0748, goal_3: 0.3003, goal_4: 0.4269}
 paths:
   - {from: goal_1, to: goal_2, weight: 1, points: [[0.5, -3], [0.597, -1.757], [-0.225, -0.225], [-1.185, 1.31], [-1.878, 0.009], [-2.154, -1.446], [-3.875, -2.575], [-4.5, -4.5]]}
   - {from: goal_1, to: goal_3, weight: 1, points: [[0.5, -3], [0.597, -1.757], [1.822, -0.994], [2.644, 0.176], [4.175, 0.925], [4.225, 2.625], [5.5, 3.5]]}

@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks starting before 180 s)
 # on data/thor_lab/scenario.yaml: 5 destinations, 30 walks, 11 typical paths.
-# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one).
+# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
 # Waits: only 1 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
@@ -17,11 +17,11 @@ destinations:
   - {name: goal_4, x: 4.425, y: 7.175}
   - {name: goal_5, x: 0.375, y: 3.425}
 transitions:
-  goal_1: {goal_2: 0.2, goal_3: 0.2, goal_4: 0.5, goal_5: 0.1}
-  goal_2: {goal_1: 0.0909, goal_3: 0.5455, goal_4: 0.2727, goal_5: 0.0909}
-  goal_3: {goal_1: 0.3333, goal_2: 0.4167, goal_4: 0.0833, goal_5: 0.1667}
-  goal_4: {goal_1: 0.1429, goal_2: 0.5713, goal_3: 0.1429, goal_5: 0.1429}
-  goal_5: {goal_1: 0.1, goal_2: 0.1, goal_3: 0.3, goal_4: 0.5}
+  goal_1: {goal_2: 0.1987, goal_3: 0.1772, goal_4: 0.3732, goal_5: 0.2509}
+  goal_2: {goal_1: 0.162, goal_3: 0.4427, goal_4: 0.1864, goal_5: 0.2089}
+  goal_3: {goal_1: 0.4204, goal_2: 0.2683, goal_4: 0.0403, goal_5: 0.271}
+  goal_4: {goal_1: 0.2089, goal_2: 0.4267, goal_3: 0.0951, goal_5: 0.2693}
+  goal_5: {goal_1: 0.2086, goal_2: 0.1065, goal_3: 0.2849, goal_4: 0.4}
 paths:
   - {from: goal_1, to: goal_2, weight: 1, points: [[0.5, -3], [0.597, -1.757], [-0.225, -0.225], [-1.185, 1.31], [-1.878, 0.009], [-2.154, -1.446], [-3.875, -2.575], [-4.5, -4.5]]}
   - {from: goal_1, to: goal_3, weight: 1, points: [[0.5, -3], [0.597, -1.757], [1.822, -0.994], [2.644, 0.176], [4.175, 0.925], [4.225, 2.625], [5.5, 3.5]]}

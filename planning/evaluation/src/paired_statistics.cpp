@@ -4,6 +4,7 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -104,6 +105,57 @@ PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double
     return r;
   }
   r.t = r.mean_difference / (r.stddev_difference / std::sqrt(static_cast<double>(d.size())));
+  r.p_two_tailed = two_tailed_p(r.t, r.degrees_of_freedom);
+  return r;
+}
+
+ClusteredPairedTTest clustered_paired_t_test(const std::vector<double>& a, const std::vector<double>& b,
+                                             const std::vector<long long>& clusters) {
+  if (a.size() != b.size() || a.size() != clusters.size()) {
+    throw std::invalid_argument("clustered_paired_t_test: samples and clusters differ in size (" +
+                                std::to_string(a.size()) + ", " + std::to_string(b.size()) + ", " +
+                                std::to_string(clusters.size()) + ")");
+  }
+  ClusteredPairedTTest r;
+  r.count = a.size();
+  std::vector<double> d(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
+  r.mean_difference = mean(d);
+  // Residual sums per cluster, in the order clusters first appear (the sum
+  // below does not depend on it; a fixed order keeps it bit-identical).
+  std::map<long long, double> residual_sum;
+  for (std::size_t i = 0; i < d.size(); ++i) residual_sum[clusters[i]] += d[i] - r.mean_difference;
+  r.clusters = residual_sum.size();
+  r.stddev_difference = d.size() >= 2 ? sample_stddev(d) : kNaN;
+  if (r.clusters < 2) {
+    r.standard_error = kNaN;
+    r.ci95_half_width = kNaN;
+    r.t = kNaN;
+    r.degrees_of_freedom = 0.0;
+    r.p_two_tailed = kNaN;
+    return r;
+  }
+  const double g = static_cast<double>(r.clusters);
+  const double n = static_cast<double>(d.size());
+  double squares = 0.0;
+  for (const auto& [cluster, sum] : residual_sum) squares += sum * sum;
+  const double variance = g / (g - 1.0) * squares / (n * n);
+  r.degrees_of_freedom = g - 1.0;
+  const double se = std::sqrt(variance);
+  r.standard_error = se;
+  r.ci95_half_width = student_t_975(r.degrees_of_freedom) * se;
+  if (!(se > 1e-12 * std::max(1.0, std::fabs(r.mean_difference)))) {
+    // No spread between clusters to test against.
+    if (r.mean_difference == 0.0) {
+      r.t = 0.0;
+      r.p_two_tailed = 1.0;
+    } else {
+      r.t = std::copysign(std::numeric_limits<double>::infinity(), r.mean_difference);
+      r.p_two_tailed = 0.0;
+    }
+    return r;
+  }
+  r.t = r.mean_difference / se;
   r.p_two_tailed = two_tailed_p(r.t, r.degrees_of_freedom);
   return r;
 }

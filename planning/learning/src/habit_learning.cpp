@@ -402,6 +402,43 @@ double leave_one_out_alpha(const std::vector<std::vector<int>>& counts) {
   return best_alpha;
 }
 
+std::vector<std::vector<double>> balanced_transitions(std::vector<std::vector<double>> p) {
+  const std::size_t d = p.size();
+  for (std::size_t a = 0; a < d; ++a) {
+    if (p[a].size() != d) throw std::invalid_argument("balanced_transitions: the matrix is not square");
+    bool positive = false;
+    for (std::size_t b = 0; b < d; ++b) positive = positive || (b != a && p[a][b] > 0.0);
+    if (!positive && d >= 2) throw std::invalid_argument("balanced_transitions: a row has no positive entry");
+  }
+  if (d < 2) return p;
+  auto normalise_rows = [&] {
+    double worst = 0.0;
+    for (auto& row : p) {
+      double sum = 0.0;
+      for (double v : row) sum += v;
+      worst = std::max(worst, std::fabs(sum - 1.0));
+      for (double& v : row) v /= sum;
+    }
+    return worst;
+  };
+  std::vector<double> column(d);
+  for (int sweep = 0; sweep < 10000; ++sweep) {
+    std::fill(column.begin(), column.end(), 0.0);
+    for (const auto& row : p) {
+      for (std::size_t b = 0; b < d; ++b) column[b] += row[b];
+    }
+    double worst = 0.0;
+    for (std::size_t b = 0; b < d; ++b) worst = std::max(worst, std::fabs(column[b] - 1.0));
+    for (auto& row : p) {
+      for (std::size_t b = 0; b < d; ++b) row[b] /= column[b];
+    }
+    worst = std::max(worst, normalise_rows());
+    if (worst < 1e-12) break;
+  }
+  normalise_rows();
+  return p;
+}
+
 double mean_log_likelihood(const std::vector<std::vector<double>>& transition,
                            const std::vector<std::pair<std::int32_t, std::int32_t>>& walks) {
   double sum = 0.0;
@@ -533,7 +570,11 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   // 5. Transitions.
   for (const LearnedWalk& w : out.walks) ++out.walk_counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
   out.smoothing_alpha = options.smoothing == Smoothing::kLeaveOneOut ? leave_one_out_alpha(out.walk_counts) : 1.0;
-  out.transition = smoothed_transitions(out.walk_counts, out.smoothing_alpha);
+  out.transition_counted = smoothed_transitions(out.walk_counts, out.smoothing_alpha);
+  const auto written_form = [&](std::vector<std::vector<double>> p) {
+    return options.transitions == TransitionForm::kBalanced && p.size() >= 2 ? balanced_transitions(std::move(p)) : p;
+  };
+  out.transition = written_form(out.transition_counted);
 
   // 6. Typical paths, per pair in (from, to) order.
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> by_pair;
@@ -619,7 +660,7 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   out.prediction.test_walks = static_cast<int>(test.size());
   if (dest_count >= 2 && !test.empty()) {
     train_alpha = options.smoothing == Smoothing::kLeaveOneOut ? leave_one_out_alpha(train_counts) : 1.0;
-    out.prediction.learned = mean_log_likelihood(smoothed_transitions(train_counts, train_alpha), test);
+    out.prediction.learned = mean_log_likelihood(written_form(smoothed_transitions(train_counts, train_alpha)), test);
     out.prediction.uniform = std::log(1.0 / static_cast<double>(dest_count - 1));
   }
   if (reference != nullptr && reference->destinations.size() >= 2) {
@@ -647,7 +688,7 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
     if (!ref_walks.empty()) {
       out.prediction.reference = mean_log_likelihood(reference->transition, ref_walks);
       out.prediction.learned_on_reference_walks =
-          mean_log_likelihood(smoothed_transitions(train_counts, train_alpha), same_walks);
+          mean_log_likelihood(written_form(smoothed_transitions(train_counts, train_alpha)), same_walks);
     }
   }
   return out;

@@ -40,14 +40,9 @@ double normalized_angle(double a) {
   return a;
 }
 
-}  // namespace
+constexpr int kMaxCellDraws = 100000;
 
-sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode_seed) {
-  check_adjacency(map, "episode_robot_start");
-  const std::vector<NodeId> component = largest_robot_component(map);
-  sim::Rng rng = sim::Rng(episode_seed).split(kRobotStartStream);
-  const NodeId start = component[static_cast<std::size_t>(
-      rng.uniform_int(0, static_cast<std::int64_t>(component.size()) - 1))];
+sim::RobotPose pose_at_node(const CompiledMap& map, NodeId start) {
   const Point2 p = map.nodes[start.index()].position;
   sim::RobotPose pose{p.x_m, p.y_m, 0.0};
   for (const Neighbor& nb : map.adjacency[start.index()]) {
@@ -60,11 +55,41 @@ sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode
   return pose;
 }
 
-sim::WorldOptions episode_world_options(const CompiledMap& map, const PersonHmm& hmm, std::uint64_t episode_seed) {
+}  // namespace
+
+sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode_seed, RobotStart how) {
+  check_adjacency(map, "episode_robot_start");
+  const std::vector<NodeId> component = largest_robot_component(map);
+  sim::Rng rng = sim::Rng(episode_seed).split(kRobotStartStream);
+  if (how == RobotStart::kPosition) {
+    const OccupancyGrid& grid = map.grid;
+    const std::int64_t cells = static_cast<std::int64_t>(grid.width_cells) * grid.height_cells;
+    std::vector<bool> in_component(map.node_count(), false);
+    for (const NodeId n : component) in_component[n.index()] = true;
+    // A hand-built map without a full cell table has no cell to draw.
+    const bool drawable = cells > 0 && cells == static_cast<std::int64_t>(map.cell_node_count());
+    for (int draw = 0; drawable && draw < kMaxCellDraws; ++draw) {
+      const std::int64_t cell = rng.uniform_int(0, cells - 1);
+      const int x = static_cast<int>(cell % grid.width_cells), y = static_cast<int>(cell / grid.width_cells);
+      if (!grid.is_free(x, y)) continue;
+      const std::int32_t node = map.cell_node(static_cast<std::size_t>(cell));
+      if (node < 0 || !in_component[static_cast<std::size_t>(node)]) continue;
+      const Point2 p = map.nodes[static_cast<std::size_t>(node)].position;
+      const double heading = normalized_angle(rng.uniform(-kTwoPi / 2, kTwoPi / 2));
+      return sim::RobotPose{p.x_m, p.y_m, heading};
+    }
+  }
+  const NodeId start = component[static_cast<std::size_t>(
+      rng.uniform_int(0, static_cast<std::int64_t>(component.size()) - 1))];
+  return pose_at_node(map, start);
+}
+
+sim::WorldOptions episode_world_options(const CompiledMap& map, const PersonHmm& hmm, std::uint64_t episode_seed,
+                                       RobotStart robot_start) {
   sim::WorldOptions options;
   const Belief& occupation = hmm.occupation_likelihood();
   options.person.node_likelihood.assign(occupation.data(), occupation.data() + occupation.size());
-  options.robot_start = episode_robot_start(map, episode_seed);
+  options.robot_start = episode_robot_start(map, episode_seed, robot_start);
   options.robot_start_view = sim::ViewMode::kCone;
   options.dynamic_obstacles = true;
   return options;
@@ -88,7 +113,7 @@ EpisodeResult run_search_episode(const CompiledMap& map, const PersonHmm& hmm, S
   const double dt = step_seconds(map.parameters);
   const double step_m = map.parameters.robot.speed_mps * dt;
   const int rotate_steps = rotation_steps(map);
-  sim::WorldOptions world_options = episode_world_options(map, hmm, episode_seed);
+  sim::WorldOptions world_options = episode_world_options(map, hmm, episode_seed, options.robot_start);
   world_options.person.replay = options.replay;
   sim::World world(map, map.person, episode_seed, world_options);
   sim::RobotPose pose = *world_options.robot_start;
@@ -99,6 +124,7 @@ EpisodeResult run_search_episode(const CompiledMap& map, const PersonHmm& hmm, S
   PlanExecutor executor;
   bool have_plan = false;
   EpisodeResult result;
+  result.replay_start_walk = world.person().replay_start_walk();
   if (trace) trace->clear();
 
   auto record = [&](double heading_rad, bool rotating) {

@@ -293,6 +293,7 @@ void PersonWalker::start_replay(const PersonStartOptions& start, Rng& start_rng)
     start_accepted_ = false;
   }
   begin_replay_walk(chosen.walk);
+  replay_start_walk_ = static_cast<std::int32_t>(chosen.walk);
   const double duration = replay_->walks[chosen.walk].duration_s();
   if (chosen.u < duration) {
     replay_t_s_ = chosen.u;

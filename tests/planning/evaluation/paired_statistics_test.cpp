@@ -108,6 +108,68 @@ TEST(PairedStatistics, ZeroVarianceIsHandledExplicitly) {
   EXPECT_THROW(paired_t_test({1, 2}, {1}), std::invalid_argument);
 }
 
+TEST(PairedStatistics, ClusteredTestByHand) {
+  // d = {1, 3 | -1, 1 | 2, 2} in three clusters: mean 4/3, residual sums
+  // {4/3, -8/3, 4/3}, V = 3/2 * (96/9) / 36 = 4/9, se = 2/3, t = 2, df = 2.
+  const std::vector<double> a{1, 3, -1, 1, 2, 2}, b(6, 0.0);
+  const std::vector<long long> c{7, 7, 3, 3, 5, 5};
+  const ClusteredPairedTTest r = clustered_paired_t_test(a, b, c);
+  EXPECT_EQ(r.count, 6u);
+  EXPECT_EQ(r.clusters, 3u);
+  EXPECT_NEAR(r.mean_difference, 4.0 / 3.0, 1e-12);
+  EXPECT_NEAR(r.t, 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.degrees_of_freedom, 2.0);
+  // df = 2: F(t) = 1/2 + t / (2 sqrt(2 + t^2)).
+  EXPECT_NEAR(r.p_two_tailed, 2.0 * (0.5 - 2.0 / (2.0 * std::sqrt(6.0))), 1e-12);
+  EXPECT_NEAR(r.ci95_half_width, 4.3026527297 * 2.0 / 3.0, 1e-8);
+  EXPECT_NEAR(r.standard_error, 2.0 / 3.0, 1e-12);
+  // The episode-level test on the same six pairs is surer than it should be.
+  EXPECT_LT(paired_t_test(a, b).p_two_tailed, r.p_two_tailed);
+}
+
+TEST(PairedStatistics, ClusteredTestWithOnePairPerClusterIsThePairedTest) {
+  const std::vector<double> a{3, 5, 4, 6, 7, 1.5}, b{2, 4, 4, 5, 5, 2};
+  const PairedTTest plain = paired_t_test(a, b);
+  const ClusteredPairedTTest r = clustered_paired_t_test(a, b, {0, 1, 2, 3, 4, 5});
+  EXPECT_NEAR(r.t, plain.t, 1e-12);
+  EXPECT_NEAR(r.p_two_tailed, plain.p_two_tailed, 1e-12);
+  EXPECT_NEAR(r.ci95_half_width, plain.ci95_half_width, 1e-12);
+  EXPECT_DOUBLE_EQ(r.degrees_of_freedom, plain.degrees_of_freedom);
+}
+
+TEST(PairedStatistics, RepeatingEveryEpisodeFoolsOnlyTheEpisodeLevelTest) {
+  // Each of 5 pairs replayed 20 times (one cluster each): the clustered test
+  // sees the 5 pairs it has, the episode-level one 100 "independent" pairs.
+  const std::vector<double> a0{3, 5, 4, 6, 7}, b0{2, 4, 4, 5, 5};
+  std::vector<double> a, b;
+  std::vector<long long> c;
+  for (int k = 0; k < 20; ++k) {
+    for (std::size_t i = 0; i < a0.size(); ++i) {
+      a.push_back(a0[i]);
+      b.push_back(b0[i]);
+      c.push_back(static_cast<long long>(i));
+    }
+  }
+  const PairedTTest original = paired_t_test(a0, b0);
+  const ClusteredPairedTTest clustered = clustered_paired_t_test(a, b, c);
+  EXPECT_NEAR(clustered.t, original.t, 1e-9);
+  EXPECT_NEAR(clustered.p_two_tailed, original.p_two_tailed, 1e-9);
+  EXPECT_LT(paired_t_test(a, b).p_two_tailed, 1e-10);
+}
+
+TEST(PairedStatistics, ClusteredTestEdgeCases) {
+  EXPECT_THROW(clustered_paired_t_test({1, 2}, {1, 2}, {0}), std::invalid_argument);
+  EXPECT_THROW(clustered_paired_t_test({1, 2}, {1}, {0, 1}), std::invalid_argument);
+  // One cluster: no spread between clusters can be estimated.
+  const ClusteredPairedTTest one = clustered_paired_t_test({1, 2, 3}, {0, 0, 0}, {4, 4, 4});
+  EXPECT_EQ(one.clusters, 1u);
+  EXPECT_TRUE(std::isnan(one.p_two_tailed));
+  // Identical samples: no difference; a constant shift: certain.
+  const std::vector<double> x{10, 20, 30, 40};
+  EXPECT_DOUBLE_EQ(clustered_paired_t_test(x, x, {0, 0, 1, 1}).p_two_tailed, 1.0);
+  EXPECT_DOUBLE_EQ(clustered_paired_t_test({11, 21, 31, 41}, x, {0, 0, 1, 1}).p_two_tailed, 0.0);
+}
+
 TEST(PairedStatistics, RelativeMeans) {
   EXPECT_DOUBLE_EQ(relative_percent(50.0, 200.0), 25.0);
   EXPECT_TRUE(std::isnan(relative_percent(1.0, 0.0)));

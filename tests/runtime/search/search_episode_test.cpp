@@ -116,6 +116,46 @@ TEST_F(SearchEpisodeTest, RobotStartsInTheLargestRobotComponentHeadingAlongAnEdg
   }
 }
 
+// kPosition: a free cell, then its node; what it draws depends on the grid,
+// so the node is weighted by its cells, and the heading is drawn too.
+TEST_F(SearchEpisodeTest, RobotStartByPositionLandsOnARobotNodeOfTheDrawnCell) {
+  const std::vector<NodeId> component = largest_robot_component(map_);
+  std::vector<int> seen(map_.node_count(), 0);
+  int turned = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const sim::RobotPose pose = episode_robot_start(map_, seed, RobotStart::kPosition);
+    const NodeId node = map_.node_at(pose.x_m, pose.y_m);
+    ASSERT_TRUE(node.valid());
+    EXPECT_EQ(distance(pose.position(), map_.nodes[node.index()].position), 0.0);
+    EXPECT_NE(std::find(component.begin(), component.end(), node), component.end()) << "seed " << seed;
+    EXPECT_GT(pose.heading_rad, -3.14159266);
+    EXPECT_LE(pose.heading_rad, 3.14159266);
+    const Neighbor first = map_.adjacency[node.index()].front();
+    const Point2 q = map_.nodes[first.node.index()].position;
+    if (std::abs(pose.heading_rad - std::atan2(q.y_m - pose.y_m, q.x_m - pose.x_m)) > 1e-6) ++turned;
+    ++seen[node.index()];
+    const sim::RobotPose again = episode_robot_start(map_, seed, RobotStart::kPosition);
+    EXPECT_TRUE(same_bits(again.x_m, pose.x_m) && same_bits(again.y_m, pose.y_m) &&
+                same_bits(again.heading_rad, pose.heading_rad));
+  }
+  EXPECT_GT(turned, 300);  // not the node start's edge heading
+  // Every robot node owns cells, so each is drawn; no other node is.
+  for (const NodeId n : component) EXPECT_GT(seen[n.index()], 0) << "node " << n.value;
+  int drawn = 0;
+  for (int c : seen) drawn += c;
+  EXPECT_EQ(drawn, 400);
+  // The episode uses it when asked, and the person still starts out of view.
+  EpisodeOptions options;
+  options.robot_start = RobotStart::kPosition;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    std::vector<EpisodeStep> trace;
+    run_search_episode(map_, hmm_, SelectorKind::kFull, seed, options, &trace);
+    const sim::RobotPose start = episode_robot_start(map_, seed, RobotStart::kPosition);
+    EXPECT_TRUE(same_bits(trace[0].robot.x_m, start.x_m) && same_bits(trace[0].robot.y_m, start.y_m));
+    EXPECT_NE(sim::visibility_of(start, trace[0].person, {}, map_, sim::ViewMode::kCone), sim::Detection::kSeen);
+  }
+}
+
 TEST_F(SearchEpisodeTest, EveryMethodFindsThePersonOnTheLoop) {
   for (SelectorKind kind : kAllKinds) {
     double total_s = 0.0;

@@ -17,6 +17,12 @@
 
 namespace foresight::search {
 
+// How an episode's robot start is drawn (episode_robot_start).
+enum class RobotStart {
+  kNode,      // a node of the graph, uniformly
+  kPosition,  // a free cell of the map, uniformly, then its node: the same place on any graph of the map
+};
+
 struct EpisodeOptions {
   double switch_to_greedy_after_s = 1e9;  // per environment, from the calibration command
   double max_time_s = 3600.0;
@@ -25,6 +31,10 @@ struct EpisodeOptions {
   // "Replay") instead of walking the map's person model; the HMM still uses
   // the model. Picked and shifted in time by the episode seed.
   std::shared_ptr<const sim::RecordedWalks> replay;
+  // kPosition when two scenarios with different graphs on one map are
+  // compared episode by episode (find-bench --against): a node index means
+  // another place on another graph, a cell the same place.
+  RobotStart robot_start = RobotStart::kNode;
 };
 
 struct EpisodeResult {
@@ -37,6 +47,9 @@ struct EpisodeResult {
   // dependent, so reported only when asked (find-bench --time-decisions).
   std::int64_t decisions = 0;
   double decision_s = 0.0;
+  // With a replay: the recorded walk the person started on (the cluster of
+  // find-bench --against's clustered test); -1 otherwise.
+  std::int32_t replay_start_walk = -1;
 };
 
 // What happened at every step, for pictures (render --belief) and debugging.
@@ -53,18 +66,27 @@ struct EpisodeStep {
   Belief belief;  // after this step's update
 };
 
-// The robot's start of episode `episode_seed`: a node drawn uniformly (from
-// its own stream of the seed) among the nodes of the largest component of
-// robot-passable edges, heading along its first robot-passable edge (0 rad
-// for an isolated node). Depends on the map and the seed only. Throws
-// std::invalid_argument for a map without nodes or without adjacency lists.
-sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode_seed);
+// The robot's start of episode `episode_seed`, from its own stream of the seed:
+// * kNode: a node drawn uniformly among the nodes of the largest component
+//   of robot-passable edges, heading along its first robot-passable edge
+//   (0 rad for an isolated node);
+// * kPosition: a cell drawn uniformly from the grid until it is free and its
+//   node (the cell -> node table) lies in that component; the robot stands
+//   at that node, heading drawn uniformly in (-pi, pi]. The cell and the
+//   heading depend on the grid and the seed only, so scenarios whose graphs
+//   differ start the robot at the same place. After 100000 draws without
+//   such a cell (a map almost without free space), as kNode.
+// Depends on the map and the seed only. Throws std::invalid_argument for a
+// map without nodes or without adjacency lists.
+sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode_seed,
+                                   RobotStart how = RobotStart::kNode);
 
 // The world of episode `episode_seed`: the person starts from the HMM's
 // occupation likelihood, outside the robot's initial view (its fov cone at
 // episode_robot_start), dynamic obstacles on. Nothing here depends on the
 // method, so every method meets the same person, obstacles and sensor noise.
-sim::WorldOptions episode_world_options(const CompiledMap& map, const PersonHmm& hmm, std::uint64_t episode_seed);
+sim::WorldOptions episode_world_options(const CompiledMap& map, const PersonHmm& hmm, std::uint64_t episode_seed,
+                                       RobotStart robot_start = RobotStart::kNode);
 
 // Same `episode_seed` => same person trajectory, obstacles and sensor noise
 // for every method (paired evaluation). Thread-safe for distinct calls.

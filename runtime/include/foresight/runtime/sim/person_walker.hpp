@@ -119,6 +119,9 @@ class PersonWalker {
   std::int64_t step_count() const { return step_count_; }
   double dt_s() const { return dt_s_; }
   const PersonPlacement& start() const { return start_; }
+  // Replay: the index into replay->walks of the walk the person started on
+  // (episodes replaying one walk are not independent); -1 without a replay.
+  std::int32_t replay_start_walk() const { return replay_start_walk_; }
   bool start_accepted() const { return start_accepted_; }
 
  private:
@@ -157,6 +160,7 @@ class PersonWalker {
 
   std::shared_ptr<const RecordedWalks> replay_;
   std::size_t replay_walk_ = 0;
+  std::int32_t replay_start_walk_ = -1;
   double replay_t_s_ = 0.0;       // into the current walk
   double replay_wait_s_ = 0.0;    // left of the current wait
 };

@@ -60,6 +60,23 @@ struct PairedTTest {
 // Throws std::invalid_argument when a and b differ in size.
 PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double>& b);
 
+// Paired t-test when the pairs come in clusters that are not independent of
+// each other: episodes that replay the same recorded walk (find-bench
+// --replay --against), where 500 episodes may hold only 26 distinct walks.
+// Cluster-robust (CR1) standard error of mean(d) over the G clusters:
+//   V = G / (G - 1) * sum_g (sum_{i in g} (d_i - mean(d)))^2 / n^2,
+//   t = mean(d) / sqrt(V), df = G - 1.
+// With one pair per cluster (G = n) V = s_d^2 / n: exactly paired_t_test.
+// `count` is n, `degrees_of_freedom` G - 1; ci95_half_width = t_{0.975, G-1} sqrt(V). Fewer than 2 clusters:
+// t, p and the CI NaN. Zero V: as paired_t_test. Throws
+// std::invalid_argument when a, b and clusters differ in size.
+struct ClusteredPairedTTest : PairedTTest {
+  std::size_t clusters = 0;     // G
+  double standard_error = 0.0;  // sqrt(V); NaN for G < 2
+};
+ClusteredPairedTTest clustered_paired_t_test(const std::vector<double>& a, const std::vector<double>& b,
+                                             const std::vector<long long>& clusters);
+
 // Two-tailed paired z-test (Table 2's test, 5.5.2): the statistic of the
 // paired t-test, z = mean(d) / (s_d / sqrt(n)), against the standard normal:
 // p = erfc(|z| / sqrt 2). Same edge cases as paired_t_test.

@@ -28,6 +28,13 @@
 //    (kLeaveOneOut) with the pseudo-count that predicts the counted walks
 //    best when each is left out (leave_one_out_alpha): few or changing
 //    walks pull toward uniform, many consistent ones away from it.
+//    Then (kBalanced, the default) the smoothed matrix is balanced by
+//    Sinkhorn-Knopp to a doubly stochastic one (every column also sums to
+//    1): its stationary distribution, the search's prior of where the person
+//    is, becomes uniform, while the preferences of where people go next stay
+//    as close to the counted ones as a uniform prior allows (the I-projection).
+//    On THÖR the counted prior misled searches out of sample
+//    (docs/habits.md); kCounted keeps the smoothed matrix as it is.
 // 6. Typical paths: each walk's samples are map-matched onto graph nodes,
 //    with the cell -> node table (nearest node, the default) or with HMM map
 //    matching (Newson & Krumm 2009; states = nodes
@@ -57,6 +64,9 @@ namespace foresight {
 // How transitions are smoothed (step 5).
 enum class Smoothing { kAddOne, kLeaveOneOut };
 
+// Whether the smoothed transitions are balanced to a uniform prior (step 5).
+enum class TransitionForm { kBalanced, kCounted };
+
 // How a walk's samples become graph nodes (step 6).
 enum class MapMatching { kNearest, kViterbi };
 
@@ -72,6 +82,9 @@ struct HabitOptions {
   // both recover every typical path and nearest lies closer to them (docs/habits.md).
   MapMatching map_matching = MapMatching::kNearest;
   Smoothing smoothing = Smoothing::kAddOne;
+  // Balanced by default: chosen on the first 180 s of the THÖR recording
+  // (scripts/reproduce-habits.sh, inner cross-validation), docs/habits.md.
+  TransitionForm transitions = TransitionForm::kBalanced;
   double match_sigma_m = 0.75;             // Viterbi emission sigma (about half a node spacing)
   double match_beta_m = 1.0;               // Viterbi transition scale
   double match_candidate_radius_m = 2.0;   // Viterbi candidate nodes around a sample
@@ -130,7 +143,8 @@ struct ReferenceHabits {
 
 struct LearnedHabits {
   std::vector<LearnedDestination> destinations;
-  std::vector<std::vector<double>> transition;  // D x D, rows sum to 1 (diagonal 0)
+  std::vector<std::vector<double>> transition;  // D x D, rows sum to 1 (diagonal 0): what the scenario gets
+  std::vector<std::vector<double>> transition_counted;  // the smoothed counts before balancing
   std::vector<std::vector<int>> walk_counts;    // D x D
   double smoothing_alpha = 1.0;                 // the pseudo-count used
   std::vector<LearnedPath> paths;
@@ -166,5 +180,16 @@ std::vector<std::vector<double>> smoothed_transitions(const std::vector<std::vec
 // single walk go to the larger alpha. 1 with fewer than two destinations.
 double leave_one_out_alpha(const std::vector<std::vector<int>>& counts);
 inline constexpr double kSmoothingGrid[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0};
+
+// Sinkhorn-Knopp: rows and columns of `p` (square, zero diagonal) scaled
+// alternately until every row and column sums to 1 within 1e-12 (at most
+// 10000 sweeps; rows are normalised last, so they sum to 1 exactly). The
+// result's stationary distribution is uniform, and its cross-ratios
+// p_ab p_ce / (p_ae p_cb) are p's. Converges when every off-diagonal entry
+// is > 0, as in smoothed_transitions' output; with zeros it may stop at the
+// sweep limit, still row-stochastic.
+// Throws std::invalid_argument for a non-square matrix or a row without
+// positive off-diagonal entries.
+std::vector<std::vector<double>> balanced_transitions(std::vector<std::vector<double>> p);
 
 }  // namespace foresight
