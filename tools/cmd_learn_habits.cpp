@@ -38,6 +38,16 @@ E choice(const std::string& option, const std::string& value, E first, const cha
   throw UsageError("--" + option + ": '" + value + "' must be " + first_name + " or " + second_name);
 }
 
+json matrix_json(const std::vector<std::vector<double>>& rows) {
+  json m = json::array();
+  for (const auto& row : rows) {
+    json r = json::array();
+    for (double p : row) r.push_back(fixed_number(p, 4));
+    m.push_back(r);
+  }
+  return m;
+}
+
 json habits_json(const LearnedHabits& h, const std::string& output) {
   json j;
   j["output"] = output;
@@ -54,20 +64,8 @@ json habits_json(const LearnedHabits& h, const std::string& output) {
   j["walks"] = h.walks.size();
   j["unmatched_walks"] = h.unmatched_walks;
   j["walk_counts"] = h.walk_counts;
-  json transition = json::array();
-  for (const auto& row : h.transition) {
-    json r = json::array();
-    for (double p : row) r.push_back(fixed_number(p, 4));
-    transition.push_back(r);
-  }
-  j["transition"] = transition;
-  json counted = json::array();
-  for (const auto& row : h.transition_counted) {
-    json r = json::array();
-    for (double p : row) r.push_back(fixed_number(p, 4));
-    counted.push_back(r);
-  }
-  j["transition_counted"] = counted;
+  j["transition"] = matrix_json(h.transition);
+  j["transition_counted"] = matrix_json(h.transition_counted);
   j["smoothing_alpha"] = fixed_number(h.smoothing_alpha, 2);
   json paths = json::array();
   for (const LearnedPath& p : h.paths) {

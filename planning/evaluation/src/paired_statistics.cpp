@@ -14,6 +14,26 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// Too few pairs (or clusters) to estimate a spread.
+void set_untestable(PairedTTest& r) {
+  r.ci95_half_width = kNaN;
+  r.t = kNaN;
+  r.degrees_of_freedom = 0.0;
+  r.p_two_tailed = kNaN;
+}
+
+// No spread to test against: no evidence of a difference when the mean
+// difference is 0, a certain one otherwise.
+void set_without_spread(PairedTTest& r) {
+  if (r.mean_difference == 0.0) {
+    r.t = 0.0;
+    r.p_two_tailed = 1.0;
+  } else {
+    r.t = std::copysign(std::numeric_limits<double>::infinity(), r.mean_difference);
+    r.p_two_tailed = 0.0;
+  }
+}
+
 }  // namespace
 
 double mean(const std::vector<double>& values) {
@@ -84,24 +104,14 @@ PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double
   r.mean_difference = mean(d);
   if (d.size() < 2) {
     r.stddev_difference = kNaN;
-    r.ci95_half_width = kNaN;
-    r.t = kNaN;
-    r.degrees_of_freedom = 0.0;
-    r.p_two_tailed = kNaN;
+    set_untestable(r);
     return r;
   }
   r.degrees_of_freedom = static_cast<double>(d.size() - 1);
   r.stddev_difference = sample_stddev(d);
   r.ci95_half_width = ci95_half_width(d);
   if (r.stddev_difference == 0.0) {
-    // Every difference equal: no spread to test against.
-    if (r.mean_difference == 0.0) {
-      r.t = 0.0;
-      r.p_two_tailed = 1.0;
-    } else {
-      r.t = std::copysign(std::numeric_limits<double>::infinity(), r.mean_difference);
-      r.p_two_tailed = 0.0;
-    }
+    set_without_spread(r);  // every difference equal
     return r;
   }
   r.t = r.mean_difference / (r.stddev_difference / std::sqrt(static_cast<double>(d.size())));
@@ -121,18 +131,15 @@ ClusteredPairedTTest clustered_paired_t_test(const std::vector<double>& a, const
   std::vector<double> d(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
   r.mean_difference = mean(d);
-  // Residual sums per cluster, in the order clusters first appear (the sum
-  // below does not depend on it; a fixed order keeps it bit-identical).
+  // Residual sums per cluster, in cluster-label order (a fixed order keeps
+  // the sum of squares below bit-identical from run to run).
   std::map<long long, double> residual_sum;
   for (std::size_t i = 0; i < d.size(); ++i) residual_sum[clusters[i]] += d[i] - r.mean_difference;
   r.clusters = residual_sum.size();
   r.stddev_difference = d.size() >= 2 ? sample_stddev(d) : kNaN;
   if (r.clusters < 2) {
     r.standard_error = kNaN;
-    r.ci95_half_width = kNaN;
-    r.t = kNaN;
-    r.degrees_of_freedom = 0.0;
-    r.p_two_tailed = kNaN;
+    set_untestable(r);
     return r;
   }
   const double g = static_cast<double>(r.clusters);
@@ -145,14 +152,7 @@ ClusteredPairedTTest clustered_paired_t_test(const std::vector<double>& a, const
   r.standard_error = se;
   r.ci95_half_width = student_t_975(r.degrees_of_freedom) * se;
   if (!(se > 1e-12 * std::max(1.0, std::fabs(r.mean_difference)))) {
-    // No spread between clusters to test against.
-    if (r.mean_difference == 0.0) {
-      r.t = 0.0;
-      r.p_two_tailed = 1.0;
-    } else {
-      r.t = std::copysign(std::numeric_limits<double>::infinity(), r.mean_difference);
-      r.p_two_tailed = 0.0;
-    }
+    set_without_spread(r);  // no spread between clusters
     return r;
   }
   r.t = r.mean_difference / se;
