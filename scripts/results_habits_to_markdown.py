@@ -65,6 +65,18 @@ def two_tailed_t_p(t, df):
     return regularized_beta(df / 2.0, 0.5, df / (df + t * t))
 
 
+def t_975(df):
+    """Student's t 97.5 % quantile, by bisection on the two-tailed p."""
+    lo, hi = 0.0, 1000.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if two_tailed_t_p(mid, df) > 0.05:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
 def pooled_clustered(benches, method):
     """One paired difference over every fold's episodes: the folds replay disjoint
     walks, so the clustered variances add with weights (n_f / N)^2; df = sum (G_f - 1)."""
@@ -78,7 +90,7 @@ def pooled_clustered(benches, method):
     mine = sum(b["runs"] * b["methods"][method]["mean_search_s"] for b in benches) / n
     other = sum(b["runs"] * b["against"]["methods"][method]["mean_search_s"] for b in benches) / n
     p = 1.0 if var == 0.0 and diff == 0.0 else (0.0 if var == 0.0 else two_tailed_t_p(diff / math.sqrt(var), df))
-    return {"learned": mine, "other": other, "diff": diff, "p": p, "df": df,
+    return {"learned": mine, "other": other, "diff": diff, "p": p, "df": df, "ci95": t_975(df) * math.sqrt(var),
             "walks": sum(b["against"]["methods"][method]["by_start_walk"]["walks"] for b in benches)}
 
 
@@ -195,8 +207,9 @@ def main():
                 slower = other["mean_difference_s"] > 0 and walks["p"] < 0.05
                 checks.append(f"- {replayed}, {m}: {'✗' if slower else '✓'} learned "
                               f"{num(mine, 1, ' s')} vs uniform {num(other['mean_search_s'], 1, ' s')} "
-                              f"(Δ {num(other['mean_difference_s'], 2, ' s')}, p {pval(walks['p'])} over "
-                              f"{walks['walks']} walks; {pval(other['p'])} counting episodes)")
+                              f"(Δ {num(other['mean_difference_s'], 2, ' s')}, at most "
+                              f"{num(other['mean_difference_s'] + walks['ci95_difference_s'], 2, ' s')} slower at 95 %; "
+                              f"p {pval(walks['p'])} over {walks['walks']} walks, {pval(other['p'])} counting episodes)")
 
     lines += ["", "### How the default was chosen (tracks before the split only)", "",
               f"The tracks starting before {num(split_s, 0)} s are cut into {a.inner_folds} blocks; each block is "
@@ -236,7 +249,8 @@ def main():
         slower = q["diff"] > 0 and q["p"] < 0.05
         checks.append(f"- cross-validation, all {a.folds} blocks, {m}: {'✗' if slower else '✓'} learned "
                       f"{num(q['learned'], 1, ' s')} vs uniform {num(q['other'], 1, ' s')} "
-                      f"(Δ {num(q['diff'], 2, ' s')}, p {pval(q['p'])} over {q['walks']} walks)")
+                      f"(Δ {num(q['diff'], 2, ' s')}, at most {num(q['diff'] + q['ci95'], 2, ' s')} slower at 95 %; "
+                      f"p {pval(q['p'])} over {q['walks']} walks)")
     def other_start(idx):
         return sum(f[idx]["against"]["methods"]["full"]["by_start_walk"]["episodes_other_start_walk"] for f in folds)
     replayed = sum(f[3]["runs"] for f in folds)
@@ -253,7 +267,9 @@ def main():
               f"{other_start(3)} of the {replayed} cross-validation episodes (full); drawn by node, in "
               f"{other_start(5)}.",
               "", "The issue's check, finding with the learned scenario not slower than with uniform transitions "
-              "(✓: not slower at p < 0.05 with the walk-clustered test; ✗: slower at p < 0.05):", ""] + checks
+              "(✓: not slower at p < 0.05 with the walk-clustered test; ✗: slower at p < 0.05). \"At most … slower\" "
+              "is the upper end of the walk-clustered 95 % interval of Δ (0 for greedy, which does not use the "
+              "transitions):", ""] + checks
     lines += ["", END]
     replace_section(a.output, "<!-- BEGIN habits", END, "\n".join(lines))
 
