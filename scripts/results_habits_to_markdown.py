@@ -10,6 +10,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -129,6 +130,7 @@ def main():
     ap.add_argument("--folds", type=int, default=5)
     ap.add_argument("--inner-folds", type=int, default=4)
     ap.add_argument("--guard-s", type=float, default=5.0)
+    ap.add_argument("--hand", default="data/thor_lab/scenario.yaml")
     a = ap.parse_args()
     learned = {n: load(a.results, f"learn-{n}.json") for n in ["all", "all-counted", "early", "early-counted", "early-loo"]}
     benches = {n: load(a.results, n + ".json") for n in [
@@ -140,6 +142,13 @@ def main():
               load(a.results, f"cv{k}-counted-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand.json"),
               load(a.results, f"cv{k}-prior-only-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand-by-node.json"))
              for k in range(a.folds)]
+    with open(a.hand) as f:
+        stations = [(float(x), float(y)) for x, y in re.findall(r"\{name: \S+,\s+x: ([-0-9.]+),\s+y: ([-0-9.]+)\}", f.read())]
+
+    def farthest_from_station(learned_json):
+        """The largest distance from a learned destination to its nearest hand-written station (m)."""
+        return max(min(math.dist((d["x"], d["y"]), st) for st in stations) for d in learned_json["destinations"])
+
     first = benches["all-vs-hand"]
     split_s = benches["heldout-vs-uniform"]["replay"]["from_s"]
     lines = [BEGIN, "", "## Finding a person who walks as recorded", "",
@@ -227,14 +236,18 @@ def main():
               "split between learning and replay) and its uniform twin. Every walk is replayed once, out of sample. "
               "The default was chosen on the first "
               f"{num(split_s, 0)} s, so the blocks before it are not independent of that choice; the split and the "
-              "last block are.", "",
-              "| block | replayed tracks | learned from: tracks | walks | waits seen | Δ vs uniform, balanced:"
+              "last block are. *Farthest from a hand-written station*: the largest distance from a destination "
+              "learned without the block to the nearest of the hand-written scenario's five goal stations (read off "
+              "the track ends by eye, rounded to 0.5 m).", "",
+              "| block | replayed tracks | learned from: tracks | walks | waits seen | destinations | farthest from a "
+              "hand-written station | Δ vs uniform, balanced:"
               + " |".join(f" {m}" for m in METHODS) + " | counted:" + " |".join(f" {m}" for m in METHODS) + " |",
-              "|---|---:|---:|---:|---:|" + "---:|" * (2 * len(METHODS))]
+              "|---|---:|---:|---:|---:|---:|---:|" + "---:|" * (2 * len(METHODS))]
     for learned_k, balanced, counted, *_ in folds:
         r = balanced["replay"]
         lines.append(f"| [{num(r['from_s'], 0)} s, {num(r['until_s'], 0)} s) | {r['walks']} | {learned_k['tracks']} | "
-                     f"{learned_k['walks']} | {learned_k['waits_seen']} |"
+                     f"{learned_k['walks']} | {learned_k['waits_seen']} | {len(learned_k['destinations'])} | "
+                     f"{num(farthest_from_station(learned_k), 2, ' m')} |"
                      + "".join(f" {num(balanced['against']['methods'][m]['mean_difference_s'], 2, ' s')} |"
                                for m in METHODS)
                      + "".join(f" {num(counted['against']['methods'][m]['mean_difference_s'], 2, ' s')} |"
