@@ -419,7 +419,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
              "Search times of episodes in which the person is not found count as --max-time.\n"
              "JSON: environment, runs, seed, time_limit_s, methods {mean_search_s, median_search_s,\n"
              "ci95_s, relative_to_greedy_pct, relative_to_one_step_pct (+ _ci95_pct), switched_to_greedy_pct,\n"
-             "found_pct, mean_robot_path_m}, paired_t_tests [{a, b, p, t, mean_difference_s, ci95_difference_s}].\n";
+             "found_pct, mean_robot_path_m}, paired_t_tests [{a, b, p, t, mean_difference_s, ci95_difference_s}];\n"
+             "with --replay: replay {files, walks, wait_s, visits, from_s, until_s, robot_start}; with --against:\n"
+             "against {environment, methods {mean_search_s, mean_difference_s, ci95_difference_s, t, p,\n"
+             "by_start_walk {walks, ci95_difference_s, se_difference_s, t, p, episodes_other_start_walk}}}\n"
+             "(by_start_walk: the test clustered by the recorded walk each episode started on; docs/habits.md).\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
