@@ -24,7 +24,10 @@
 #  5. blocked cross-validation by time: FOLDS blocks of the whole recording,
 #     each replayed against the scenario learned from the other blocks;
 #     pooled over the blocks in the markdown;
-#  6. the markdown (scripts/results_habits_to_markdown.py). Every number in
+#  6. stable habits (simulated): `foresight simulate-walks` of a scenario with
+#     known habits makes learning and held-out walks; both transition forms
+#     against the uniform twin on the held-out walks;
+#  7. the markdown (scripts/results_habits_to_markdown.py). Every number in
 #     the section comes from the JSON files written here.
 #
 # Environment:
@@ -34,6 +37,8 @@
 #   FOLDS        blocks of the blocked cross-validation by time (default: 5)
 #   INNER_FOLDS  blocks of the tracks before SPLIT_S on which the default transitions were chosen (default: 4)
 #   GUARD_S      seconds around a replayed block also kept out of learning (default: 5)
+#   STABLE_PEOPLE, STABLE_REPLAY_PEOPLE, STABLE_RUNS
+#                stable habits (simulated): learning walkers (200), replayed walkers (1000), episodes (4000)
 #   THREADS      worker threads (default: nproc; the results do not depend on it)
 #   RESULTS_DIR  where the JSON and YAML files go (default: <repo>/docs/results/habits)
 #   OUTPUT       markdown file (default: <repo>/docs/results.md; only the habits section is replaced)
@@ -46,6 +51,9 @@ seed="${SEED:-1}"
 split_s="${SPLIT_S:-180}"
 folds="${FOLDS:-5}"
 inner_folds="${INNER_FOLDS:-4}"
+stable_people="${STABLE_PEOPLE:-200}"
+stable_replay_people="${STABLE_REPLAY_PEOPLE:-1000}"
+stable_runs="${STABLE_RUNS:-4000}"
 guard_s="${GUARD_S:-5}"
 threads="${THREADS:-$(nproc)}"
 results="${RESULTS_DIR:-$root/docs/results/habits}"
@@ -53,7 +61,7 @@ output="${OUTPUT:-$root/docs/results.md}"
 
 log() { echo "reproduce-habits: $*" >&2; }
 invocation="scripts/reproduce-habits.sh"
-for v in RUNS SEED SPLIT_S FOLDS INNER_FOLDS GUARD_S; do
+for v in RUNS SEED SPLIT_S FOLDS INNER_FOLDS GUARD_S STABLE_PEOPLE STABLE_REPLAY_PEOPLE STABLE_RUNS; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
@@ -74,7 +82,7 @@ uniform_twin() {
 
 # Fold files of an earlier run with more folds must not be read as this run's.
 rm -f "$results"/learn-cv*.json "$results"/learn-inner*.json "$results"/cv*-vs-*.json "$results"/inner*-vs-*.json \
-  "$results"/thor-learned-cv*.yaml "$results"/thor-learned-inner*.yaml
+  "$results"/thor-learned-cv*.yaml "$results"/thor-learned-inner*.yaml "$results"/stable-*
 
 learn() {  # name [extra learn-habits options]: thor-learned-NAME.yaml, learn-NAME.json, its uniform twin
   local name="$1"
@@ -156,6 +164,30 @@ for ((k = 0; k < folds; k++)); do
     "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
   bench "cv$k-vs-hand-by-node" "$rel_results/thor-learned-cv$k.yaml" "$hand" "${window[@]}" --robot-start node
 done
+
+# Stable habits (simulated): walkers of a scenario with known, non-uniform
+# habits (tests/fixtures/habits/find1_habits.yaml) make the learning walks and,
+# with another seed, the replayed ones: what the balanced default gives up
+# where habits do not change.
+stable="tests/fixtures/habits/find1_habits.yaml"
+log "stable habits: simulate-walks, learn-habits, find-bench --replay"
+"$foresight" simulate-walks "$stable" -o "$rel_results/stable-learn.csv" --people "$stable_people" --visits 5 \
+  --seed 11 --json -q > "$rel_results/stable-learn-walks.json"
+"$foresight" simulate-walks "$stable" -o "$rel_results/stable-replay.csv" --people "$stable_replay_people" \
+  --visits 5 --seed 21 --json -q > "$rel_results/stable-replay-walks.json"
+for form in balanced counted; do
+  "$foresight" learn-habits "$stable" "$rel_results/stable-learn.csv" -o "$rel_results/stable-$form.yaml" \
+    --transitions "$form" --json -q > "$rel_results/learn-stable-$form.json"
+done
+uniform_twin "$rel_results/stable-balanced.yaml" "$rel_results/stable-uniform.yaml"
+for form in balanced counted; do
+  log "find-bench stable-$form-vs-uniform"
+  "$foresight" find-bench "$rel_results/stable-$form.yaml" --name "stable-$form-vs-uniform" --runs "$stable_runs" \
+    --seed "$seed" --threads "$threads" --replay "$rel_results/stable-replay.csv" \
+    --against "$rel_results/stable-uniform.yaml" --json -q > "$rel_results/stable-$form-vs-uniform.json"
+done
+# 4 MB of regenerable rows, and the scenarios that name them.
+rm -f "$rel_results/stable-learn.csv" "$rel_results/stable-replay.csv" "$rel_results"/stable-*.yaml
 
 python3 "$root/scripts/results_habits_to_markdown.py" --results "$results" --output "$output" \
   --invocation "$invocation" --folds "$folds" --inner-folds "$inner_folds" --guard-s "$guard_s"

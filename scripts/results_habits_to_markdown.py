@@ -278,11 +278,31 @@ def main():
               "episode. The hand-written scenario has its own graph. With the robot's start drawn by position, "
               f"the person started on another recorded walk than in the learned scenario's episode in "
               f"{other_start(3)} of the {replayed} cross-validation episodes (full); drawn by node, in "
-              f"{other_start(5)}.",
-              "", "The issue's check, finding with the learned scenario not slower than with uniform transitions "
+              f"{other_start(5)}."]
+
+    stable = {form: load(a.results, f"stable-{form}-vs-uniform.json") for form in ["balanced", "counted"]}
+    stable_walks = load(a.results, "stable-learn-walks.json")
+    stable_learned = load(a.results, "learn-stable-balanced.json")
+    lines += ["", "### Stable habits (simulated)", "",
+              "THÖR's habits change within its 255 s. Where they do not, the balanced default gives something up. "
+              f"`foresight simulate-walks` walks {stable_walks['people']} people of a scenario with known, non-uniform "
+              "habits (`tests/fixtures/habits/find1_habits.yaml`, the round trip's) 5 legs each (seed 11); "
+              f"`learn-habits` learns them back ({stable_learned['walks']} walks); another "
+              f"{stable['balanced']['replay']['walks']} walkers (seed 21) are replayed, {stable['balanced']['runs']} "
+              "episodes, against the learned scenario's uniform twin:", "",
+              "| transitions | selector | learned | uniform | Δ | p (walks) | p (episodes) |",
+              "|---|---|---:|---:|---:|---:|---:|"]
+    for form in ["balanced", "counted"]:
+        j = stable[form]
+        for m in METHODS:
+            o = j["against"]["methods"][m]
+            lines.append(f"| {form} | {m} | {num(j['methods'][m]['mean_search_s'], 1, ' s')} | "
+                         f"{num(o['mean_search_s'], 1, ' s')} | {num(o['mean_difference_s'], 2, ' s')} | "
+                         f"{pval(o['by_start_walk']['p'])} | {pval(o['p'])} |")
+    lines += ["", "The issue's check, finding with the learned scenario not slower than with uniform transitions "
               "(✓: not slower at p < 0.05 with the walk-clustered test; ✗: slower at p < 0.05). \"At most … slower\" "
               "is the upper end of the walk-clustered 95 % interval of Δ (0 for greedy, which does not use the "
-              "transitions):", ""] + checks
+              "transitions). On THÖR, the issue's recording:", ""] + checks
     lines += ["", END]
     replace_section(a.output, "<!-- BEGIN habits", END, "\n".join(lines))
 

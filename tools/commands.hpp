@@ -30,6 +30,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err);
 int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err);
 // Habits from recorded walks (docs/habits.md): a scenario learned from CSV trajectories.
 int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err);
+// Walks of a scenario's own person model as a trajectory CSV (what learn-habits reads).
+int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err);
 
 // Dispatches argv[1] to a subcommand; handles --help and --version.
 int run_main(const Args& args, std::ostream& out, std::ostream& err);

@@ -39,6 +39,8 @@ constexpr Command kCommands[] = {
      "find, follow, find again (docs/assist.md)", run_assist_bench},
     {"learn-habits", "<scenario.yaml | map.yaml> TRAJECTORIES.csv... -o scenario.yaml [--json]",
      "destinations, transitions and typical paths from recorded walks", run_learn_habits},
+    {"simulate-walks", "<scenario.yaml | OUT> -o walks.csv [--people N --visits V --seed S]",
+     "walks of the scenario's person model as a trajectory CSV", run_simulate_walks},
     {"known-bench", "<env folder | scenario.yaml> --runs-per-trajectory N --seed S [--json]", "Table 1 (ch. 4)",
      run_known_bench},
 };

@@ -66,7 +66,7 @@ TEST_F(Cli, HelpAndVersion) {
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("foresight " + cmd), std::string::npos) << cmd;
   }
-  EXPECT_EQ(commands, 14);
+  EXPECT_EQ(commands, 15);
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("frobnicate").exit_code, 2);
   EXPECT_EQ(run("compile").exit_code, 2);

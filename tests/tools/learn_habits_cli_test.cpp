@@ -14,8 +14,6 @@
 #include <string>
 
 #include "foresight/preprocess/compile_map.hpp"
-#include "foresight/runtime/sim/person_walker.hpp"
-#include "foresight/runtime/sim/rng.hpp"
 #include "tools/cli_fixture.hpp"
 
 namespace foresight {
@@ -32,41 +30,6 @@ const CompiledMap& truth_map() {
     return compile_file(habits_fixture(), CompileOptions{}, quiet);
   }();
   return map;
-}
-
-double gaussian(sim::Rng& rng) {
-  const double u = std::max(rng.uniform01(), 1e-300);
-  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * rng.uniform01());
-}
-
-// `people` walkers of the known model, `visits` legs each, one generic CSV
-// row per step. Real people do not walk on the graph's skeleton and trackers
-// are noisy: each sample is offset by an AR(1) drift (0.9 per step, stationary
-// sigma 0.34 m per axis) plus white noise (sigma 0.1 m).
-std::string walks_csv(const CompiledMap& map, int people, int visits, std::uint64_t seed) {
-  PersonModel model = map.person;
-  model.human.visits = visits;
-  std::ostringstream csv;
-  csv << "t,person_id,x,y\n";
-  for (int k = 0; k < people; ++k) {
-    sim::PersonStartOptions start;
-    start.initial_wait = sim::InitialWait::kFull;
-    sim::PersonWalker walker(map, model, start, sim::Rng(seed).split(static_cast<std::uint64_t>(k)));
-    sim::Rng noise = sim::Rng(seed + 1).split(static_cast<std::uint64_t>(k));
-    Point2 drift{0.0, 0.0};
-    auto row = [&] {
-      drift = Point2{0.9 * drift.x_m + 0.15 * gaussian(noise), 0.9 * drift.y_m + 0.15 * gaussian(noise)};
-      csv << walker.step_count() * walker.dt_s() << ",p" << k << ","
-          << walker.position().x_m + drift.x_m + 0.1 * gaussian(noise) << ","
-          << walker.position().y_m + drift.y_m + 0.1 * gaussian(noise) << "\n";
-    };
-    for (std::int64_t step = 0; step < 5000 && !walker.finished(); ++step) {
-      row();
-      walker.step();
-    }
-    row();
-  }
-  return csv.str();
 }
 
 // Distance from p to the polyline.
@@ -151,7 +114,11 @@ class LearnHabitsCli : public test::CliFixture {
 // on average (half a node spacing).
 TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
   const CompiledMap& map = truth_map();
-  write("walks.csv", walks_csv(map, 400, 5, 7));
+  // 400 walkers of the known model, 5 legs each (`foresight simulate-walks`:
+  // an AR(1) drift of stationary sigma 0.34 m per axis plus 0.1 m noise).
+  const CliRun walks = run("simulate-walks '" + habits_fixture() + "' -o " + file("walks.csv") +
+                           " --people 400 --visits 5 --seed 7 -q");
+  ASSERT_EQ(walks.exit_code, 0) << walks.err;
   const CliRun r = run("learn-habits '" + habits_fixture() + "' " + file("walks.csv") + " -o " + file("learned.yaml") +
                        " --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -222,6 +189,46 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
   EXPECT_LE(j["wait_s"][1].get<double>(), 62.0);
   // Held-out prediction beats the uniform guess on habits that are not uniform.
   EXPECT_GT(j["prediction"]["learned_log_likelihood"].get<double>(), j["prediction"]["uniform_log_likelihood"].get<double>());
+}
+
+// simulate-walks: the same seed gives the same file, another seed other walks;
+// one track per walker, time in steps of dt; bad options name themselves.
+TEST_F(LearnHabitsCli, SimulateWalksWritesSeededTracksOfTheModel) {
+  const std::string base = "simulate-walks '" + habits_fixture() + "' --people 4 --visits 2 -q --json -o ";
+  const CliRun a = run(base + file("a.csv") + " --seed 3");
+  const CliRun b = run(base + file("b.csv") + " --seed 3");
+  const CliRun c = run(base + file("c.csv") + " --seed 4");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto text = [&](const std::string& name) {
+    std::ifstream in(path(name));
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(text("a.csv"), text("b.csv"));
+  EXPECT_NE(text("a.csv"), text("c.csv"));
+  const json j = json::parse(a.out);
+  EXPECT_EQ(j["people"].get<int>(), 4);
+  std::istringstream lines(text("a.csv"));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "t,person_id,x,y");
+  std::map<std::string, int> rows;
+  int total = 0;
+  while (std::getline(lines, line)) {
+    ++rows[line.substr(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1)];
+    ++total;
+  }
+  EXPECT_EQ(rows.size(), 4u);
+  EXPECT_EQ(total, j["rows"].get<int>());
+  // Two legs with waits of 10-60 s each: longer than one wait.
+  EXPECT_GT(j["duration_s"].get<double>(), 10.0);
+  // learn-habits reads it.
+  const CliRun learned = run("learn-habits '" + habits_fixture() + "' " + file("a.csv") + " -o " + file("a.yaml") + " -q");
+  EXPECT_NE(learned.exit_code, 1) << learned.err;
+  expect_usage_error("simulate-walks '" + habits_fixture() + "' -o " + file("d.csv") + " --people 0 -q",
+                     "--people");
+  expect_usage_error("simulate-walks '" + habits_fixture() + "' -q", "missing -o walks.csv");
+  expect_usage_error("simulate-walks '" + file("missing.yaml") + "' -o " + file("d.csv") + " -q", "missing.yaml");
+  EXPECT_FALSE(std::filesystem::exists(path("d.csv")));
 }
 
 TEST_F(LearnHabitsCli, BadInputGetsOneLineAndExitCode2) {

@@ -1,0 +1,75 @@
+// foresight simulate-walks <scenario.yaml | compiled.fsm> -o walks.csv [options]
+//
+// Walks of the scenario's own person model, written as the generic trajectory
+// CSV that learn-habits reads and find-bench --replay replays (docs/habits.md).
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "bench_cli.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/input_error.hpp"
+#include "simulated_walks.hpp"
+
+namespace foresight::cli {
+
+int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
+  return guarded("simulate-walks", err, [&] {
+    namespace po = boost::program_options;
+    po::options_description visible("foresight simulate-walks <scenario.yaml | compiled.fsm> -o walks.csv [options]");
+    const SimulatedWalkOptions defaults;
+    visible.add_options()
+        ("help,h", "show this help")
+        ("output,o", po::value<std::string>(), "the CSV to write (t,person_id,x,y)")
+        ("people", po::value<std::string>()->default_value(std::to_string(defaults.people)), "walkers, one track each")
+        ("visits", po::value<std::string>()->default_value(std::to_string(defaults.visits)), "legs per walker")
+        ("seed", po::value<std::string>()->default_value("1"), "walker k uses Rng(seed).split(k)")
+        ("drift-m", po::value<std::string>()->default_value("0.34"),
+         "standard deviation per axis of the slow AR(1) offset from the graph's paths")
+        ("noise-m", po::value<std::string>()->default_value("0.1"), "white tracker noise per axis")
+        ("json", "summary as JSON on stdout")
+        ("quiet,q", "no progress on stderr");
+    const po::variables_map vm = parse_with_input(args, visible);
+    if (vm.count("help")) {
+      out << visible
+          << "\nEach walker starts waiting at a destination drawn from the model's occupation and walks\n"
+             "--visits legs of the scenario's transitions and typical paths, one row per step (dt).\n"
+             "JSON: output, people, rows, duration_s (the longest track).\n";
+      return kExitOk;
+    }
+    if (!vm.count("output")) throw UsageError("missing -o walks.csv");
+    const std::string output = vm["output"].as<std::string>();
+    SimulatedWalkOptions options;
+    options.people = static_cast<int>(parse_integer("people", vm["people"].as<std::string>(), 1, 1000000));
+    options.visits = static_cast<int>(parse_integer("visits", vm["visits"].as<std::string>(), 1, 10000));
+    options.seed = parse_seed(vm["seed"].as<std::string>());
+    options.drift_m = parse_non_negative("drift-m", vm["drift-m"].as<std::string>());
+    options.noise_m = parse_non_negative("noise-m", vm["noise-m"].as<std::string>());
+    const bool quiet = vm.count("quiet") > 0;
+    const std::string input = vm["input"].as<std::string>();
+    const CompiledMap map = load_map_input(input, err, quiet);
+    if (map.destinations.size() < 2) {
+      throw InputError(input, "destinations", "a walker needs at least two destinations to walk between");
+    }
+    const SimulatedWalks walks = simulated_walks_csv(map, options);
+    write_file_atomically(output, walks.csv);
+    if (vm.count("json")) {
+      nlohmann::ordered_json j;
+      j["output"] = output;
+      j["people"] = options.people;
+      j["rows"] = walks.rows;
+      j["duration_s"] = fixed_number(walks.longest_s, 2);
+      out << j.dump(2) << "\n";
+    } else {
+      out << output << ": " << options.people << " walkers, " << walks.rows << " rows, the longest "
+          << fmt(walks.longest_s, 1) << " s\n";
+    }
+    return kExitOk;
+  });
+}
+
+}  // namespace foresight::cli

@@ -1,0 +1,38 @@
+#pragma once
+// Walks of a scenario's own person model as a trajectory CSV
+// (`foresight simulate-walks`, docs/habits.md): what learn-habits' round trip
+// learns back, and what find-bench --replay can replay as held-out walks of
+// known habits.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "foresight/runtime/core/compiled_map.hpp"
+
+namespace foresight::cli {
+
+struct SimulatedWalkOptions {
+  int people = 100;          // walkers, one track each
+  int visits = 5;            // legs per walker
+  std::uint64_t seed = 1;    // walker k: Rng(seed).split(k); its noise: Rng(seed + 1).split(k)
+  // Real people do not walk on the graph's skeleton and trackers are noisy:
+  // each sample is offset by an AR(1) drift (0.9 per step) of this
+  // stationary standard deviation per axis, plus white noise.
+  double drift_m = 0.34;
+  double noise_m = 0.1;
+  std::int64_t max_steps = 5000;  // per walker
+};
+
+// The generic CSV (`t,person_id,x,y`, person ids p0, p1, ...): one row per
+// step of each walker, from its start (waiting a whole wait at a destination
+// drawn from the model's occupation) to its last leg's end. Throws
+// std::invalid_argument for people < 1, visits < 1, max_steps < 1 or a
+// negative or non-finite drift_m or noise_m.
+struct SimulatedWalks {
+  std::string csv;
+  std::size_t rows = 0;       // data rows, without the header
+  double longest_s = 0.0;     // the longest track's duration
+};
+SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOptions& options);
+
+}  // namespace foresight::cli
