@@ -8,9 +8,9 @@
 #  1. `foresight learn-habits` on the hand-written scenario and the whole
 #     recording (--plot draws docs/images/habits_thor.png), and again on the
 #     tracks that start before SPLIT_S only (the held-out split); each with
-#     the default (balanced) transitions and, as the ablation of the issue's
-#     as-written rule, `--transitions counted`; on the split also
-#     leave-one-out smoothing;
+#     the default transitions (auto: counted or balanced, chosen on the walks)
+#     and, as ablations, `--transitions counted` (the issue's rule as written)
+#     and `--transitions balanced`; on the split also leave-one-out smoothing;
 #  2. for each learned scenario its twin with uniform transitions (the same
 #     destinations and paths, the `transitions` block removed);
 #  3. `foresight find-bench --replay`: the person replays recorded walks
@@ -18,9 +18,8 @@
 #     split), RUNS paired episodes on seed SEED, all four selectors, the
 #     learned scenario `--against` the hand-written one and its uniform twin
 #     (the robot's start drawn by position, so both graphs start it at one place);
-#  4. calibration, on the tracks before SPLIT_S only: INNER_FOLDS blocks,
-#     each replayed against counted and balanced transitions learned from the
-#     other blocks (how the default was chosen);
+#  4. on the tracks before SPLIT_S only: INNER_FOLDS blocks, each replayed
+#     against counted and balanced transitions learned from the other blocks;
 #  5. blocked cross-validation by time: FOLDS blocks of the whole recording,
 #     each replayed against the scenario learned from the other blocks;
 #     pooled over the blocks in the markdown;
@@ -109,9 +108,11 @@ block() {  # k n end_s
 log "learn-habits on the whole recording"
 learn all --plot docs/images/habits_thor.png
 learn all-counted --transitions counted
+learn all-balanced --transitions balanced
 log "learn-habits on the tracks starting before ${split_s} s"
 learn early --until-s "$split_s"
 learn early-counted --until-s "$split_s" --transitions counted
+learn early-balanced --until-s "$split_s" --transitions balanced
 learn early-loo --until-s "$split_s" --smoothing leave-one-out
 # The scenario names of earlier runs (thor-learned.yaml) stay for the docs' links.
 cp "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned.yaml"
@@ -119,21 +120,24 @@ cp "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned.yaml"
 bench all-vs-hand "$rel_results/thor-learned-all.yaml" "$hand"
 bench all-vs-uniform "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned-all-uniform.yaml"
 bench all-counted-vs-uniform "$rel_results/thor-learned-all-counted.yaml" "$rel_results/thor-learned-all-uniform.yaml"
+bench all-balanced-vs-uniform "$rel_results/thor-learned-all-balanced.yaml" "$rel_results/thor-learned-all-uniform.yaml"
 late=(--replay-from-s "$split_s")
 bench heldout-vs-hand "$rel_results/thor-learned-early.yaml" "$hand" "${late[@]}"
 bench heldout-vs-uniform "$rel_results/thor-learned-early.yaml" "$rel_results/thor-learned-early-uniform.yaml" "${late[@]}"
 bench heldout-counted-vs-uniform "$rel_results/thor-learned-early-counted.yaml" \
   "$rel_results/thor-learned-early-uniform.yaml" "${late[@]}"
+bench heldout-balanced-vs-uniform "$rel_results/thor-learned-early-balanced.yaml" \
+  "$rel_results/thor-learned-early-uniform.yaml" "${late[@]}"
 bench heldout-loo-vs-uniform "$rel_results/thor-learned-early-loo.yaml" "$rel_results/thor-learned-early-uniform.yaml" \
   "${late[@]}"
 
-# How the default (balanced transitions) was chosen, on the tracks before the
-# split only: INNER_FOLDS blocks of [0, SPLIT_S), each replayed against the
-# scenario learned from the other blocks (counted and balanced) and its twin.
+# Counted against balanced on the tracks before the split only (the
+# training part): INNER_FOLDS blocks of [0, SPLIT_S), each replayed against
+# the scenario learned from the other blocks (counted and balanced) and its twin.
 for ((k = 0; k < inner_folds; k++)); do
   read -r from_s until_s learn_from learn_until < <(block "$k" "$inner_folds" "$split_s")
   log "calibration block $((k + 1)) of $inner_folds: [$from_s s, $until_s s)"
-  learn "inner$k" --until-s "$split_s" --exclude-s "$learn_from,$learn_until"
+  learn "inner$k" --until-s "$split_s" --exclude-s "$learn_from,$learn_until" --transitions balanced
   learn "inner$k-counted" --until-s "$split_s" --exclude-s "$learn_from,$learn_until" --transitions counted
   window=(--replay-from-s "$from_s" --replay-until-s "$until_s")
   bench "inner$k-vs-uniform" "$rel_results/thor-learned-inner$k.yaml" "$rel_results/thor-learned-inner$k-uniform.yaml" \
@@ -150,9 +154,12 @@ for ((k = 0; k < folds; k++)); do
   log "fold $((k + 1)) of $folds: replay tracks starting in [$from_s s, $until_s s), learn from the others"
   learn "cv$k" --exclude-s "$learn_from,$learn_until"
   learn "cv$k-counted" --exclude-s "$learn_from,$learn_until" --transitions counted
+  learn "cv$k-balanced" --exclude-s "$learn_from,$learn_until" --transitions balanced
   window=(--replay-from-s "$from_s" --replay-until-s "$until_s")
   bench "cv$k-vs-uniform" "$rel_results/thor-learned-cv$k.yaml" "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
   bench "cv$k-counted-vs-uniform" "$rel_results/thor-learned-cv$k-counted.yaml" \
+    "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
+  bench "cv$k-balanced-vs-uniform" "$rel_results/thor-learned-cv$k-balanced.yaml" \
     "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
   bench "cv$k-vs-hand" "$rel_results/thor-learned-cv$k.yaml" "$hand" "${window[@]}"
   # Diagnostics: the counted prior without the counted preferences; and the
@@ -175,12 +182,12 @@ log "stable habits: simulate-walks, learn-habits, find-bench --replay"
   --seed 11 --json -q > "$rel_results/stable-learn-walks.json"
 "$foresight" simulate-walks "$stable" -o "$rel_results/stable-replay.csv" --people "$stable_replay_people" \
   --visits 5 --seed 21 --json -q > "$rel_results/stable-replay-walks.json"
-for form in balanced counted; do
+for form in auto balanced counted; do
   "$foresight" learn-habits "$stable" "$rel_results/stable-learn.csv" -o "$rel_results/stable-$form.yaml" \
     --transitions "$form" --json -q > "$rel_results/learn-stable-$form.json"
 done
-uniform_twin "$rel_results/stable-balanced.yaml" "$rel_results/stable-uniform.yaml"
-for form in balanced counted; do
+uniform_twin "$rel_results/stable-auto.yaml" "$rel_results/stable-uniform.yaml"
+for form in auto balanced counted; do
   log "find-bench stable-$form-vs-uniform"
   "$foresight" find-bench "$rel_results/stable-$form.yaml" --name "stable-$form-vs-uniform" --runs "$stable_runs" \
     --seed "$seed" --threads "$threads" --replay "$rel_results/stable-replay.csv" \

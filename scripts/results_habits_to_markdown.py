@@ -132,15 +132,17 @@ def main():
     ap.add_argument("--guard-s", type=float, default=5.0)
     ap.add_argument("--hand", default="data/thor_lab/scenario.yaml")
     a = ap.parse_args()
-    learned = {n: load(a.results, f"learn-{n}.json") for n in ["all", "all-counted", "early", "early-counted", "early-loo"]}
+    learned = {n: load(a.results, f"learn-{n}.json")
+               for n in ["all", "all-counted", "all-balanced", "early", "early-counted", "early-balanced", "early-loo"]}
     benches = {n: load(a.results, n + ".json") for n in [
-        "all-vs-hand", "all-vs-uniform", "all-counted-vs-uniform", "heldout-vs-hand", "heldout-vs-uniform",
-        "heldout-counted-vs-uniform", "heldout-loo-vs-uniform"]}
+        "all-vs-hand", "all-vs-uniform", "all-counted-vs-uniform", "all-balanced-vs-uniform", "heldout-vs-hand",
+        "heldout-vs-uniform", "heldout-counted-vs-uniform", "heldout-balanced-vs-uniform", "heldout-loo-vs-uniform"]}
     inner = [(load(a.results, f"inner{k}-vs-uniform.json"), load(a.results, f"inner{k}-counted-vs-uniform.json"))
              for k in range(a.inner_folds)]
     folds = [(load(a.results, f"learn-cv{k}.json"), load(a.results, f"cv{k}-vs-uniform.json"),
               load(a.results, f"cv{k}-counted-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand.json"),
-              load(a.results, f"cv{k}-prior-only-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand-by-node.json"))
+              load(a.results, f"cv{k}-prior-only-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand-by-node.json"),
+              load(a.results, f"cv{k}-balanced-vs-uniform.json"))
              for k in range(a.folds)]
     with open(a.hand) as f:
         stations = [(float(x), float(y)) for x, y in re.findall(r"\{name: \S+,\s+x: ([-0-9.]+),\s+y: ([-0-9.]+)\}", f.read())]
@@ -159,19 +161,27 @@ def main():
              f"{first['replay']['visits']} walks per episode) instead of walking a scenario's model, so every "
              f"scenario meets the same recorded person: {first['runs']} paired episodes, seed {first['seed']}, the "
              f"robot's start drawn by {first['replay']['robot_start']} (the same place on both scenarios' graphs). "
-             "Transitions are *balanced* (the default: add-one smoothed counts scaled by Sinkhorn–Knopp so that "
-             "every destination is equally likely a priori) unless a row says *counted* (the smoothed counts as "
-             "they are, the issue's rule as written). Method: [habits.md](habits.md).", "",
+             "Transitions are the default, *auto*, unless a row says otherwise: *counted* (add-one smoothed "
+             "counts, the issue's rule as written) when the counted prior predicts held-out walks' ends, blocked "
+             "by time, better than a uniform one, else *balanced* (the counts scaled by Sinkhorn–Knopp so that every "
+             "destination is equally likely a priori). `auto → counted` names what auto chose. "
+             "Method: [habits.md](habits.md).", "",
              "### What was learned", "",
              "| learned from | transitions | smoothing α | tracks | walks | destinations | typical paths | speed | "
              "waits seen | held-out next destination: learned | uniform | hand-written (same walks) | "
              "learned (same walks) |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for label, form, j in [("whole recording", "balanced", learned["all"]),
+    def auto(j):
+        return f"auto → {j['transitions_form']}"
+
+    for label, form, j in [("whole recording", auto(learned["all"]), learned["all"]),
                            ("whole recording", "counted", learned["all-counted"]),
-                           ("tracks before the split", "balanced", learned["early"]),
+                           ("whole recording", "balanced", learned["all-balanced"]),
+                           ("tracks before the split", auto(learned["early"]), learned["early"]),
                            ("tracks before the split", "counted", learned["early-counted"]),
-                           ("tracks before the split, leave-one-out smoothing", "balanced", learned["early-loo"])]:
+                           ("tracks before the split", "balanced", learned["early-balanced"]),
+                           ("tracks before the split, leave-one-out smoothing", auto(learned["early-loo"]),
+                            learned["early-loo"])]:
         p = j["prediction"]
         speed = "–" if j["speed_mps"] is None else f"{num(j['speed_mps'][0], 2)}–{num(j['speed_mps'][1], 2)} m/s"
         lines.append(f"| {label} | {form} | {num(j['smoothing_alpha'], 2)} | {j['tracks']} | {j['walks']} | "
@@ -193,14 +203,16 @@ def main():
               "| replayed walks | learned from | transitions | against | selector | learned | other | Δ | "
               "p (episodes) | p (walks) |",
               "|---|---|---|---|---|---:|---:|---:|---:|---:|"]
-    rows = [("whole recording", "balanced", "hand-written", "all-vs-hand"),
-            ("whole recording", "balanced", "uniform transitions", "all-vs-uniform"),
+    rows = [("whole recording", auto(learned["all"]), "hand-written", "all-vs-hand"),
+            ("whole recording", auto(learned["all"]), "uniform transitions", "all-vs-uniform"),
             ("whole recording", "counted (ablation)", "uniform transitions", "all-counted-vs-uniform"),
-            ("tracks before it", "balanced", "hand-written", "heldout-vs-hand"),
-            ("tracks before it", "balanced", "uniform transitions", "heldout-vs-uniform"),
+            ("whole recording", "balanced (ablation)", "uniform transitions", "all-balanced-vs-uniform"),
+            ("tracks before it", auto(learned["early"]), "hand-written", "heldout-vs-hand"),
+            ("tracks before it", auto(learned["early"]), "uniform transitions", "heldout-vs-uniform"),
             ("tracks before it", "counted (ablation)", "uniform transitions", "heldout-counted-vs-uniform"),
-            ("tracks before it, leave-one-out smoothing", "balanced (ablation)", "uniform transitions",
-             "heldout-loo-vs-uniform")]
+            ("tracks before it", "balanced (ablation)", "uniform transitions", "heldout-balanced-vs-uniform"),
+            ("tracks before it, leave-one-out smoothing", f"{auto(learned['early-loo'])} (ablation)",
+             "uniform transitions", "heldout-loo-vs-uniform")]
     checks = []
     for learned_from, form, against, name in rows:
         j = benches[name]
@@ -220,10 +232,11 @@ def main():
                               f"{num(other['mean_difference_s'] + walks['ci95_difference_s'], 2, ' s')} slower at 95 %; "
                               f"p {pval(walks['p'])} over {walks['walks']} walks, {pval(other['p'])} counting episodes)")
 
-    lines += ["", "### How the default was chosen (tracks before the split only)", "",
+    lines += ["", "### Counted against balanced on the tracks before the split", "",
               f"The tracks starting before {num(split_s, 0)} s are cut into {a.inner_folds} blocks; each block is "
               f"replayed against the transitions learned from the other blocks (less {num(a.guard_s, 0)} s on each "
-              "side), counted and balanced, and their uniform twin. Pooled over the blocks "
+              "side), counted and balanced, and their uniform twin: the training part of the split, where a "
+              "fixed choice would have been made. Pooled over the blocks "
               f"({sum(b[0]['replay']['walks'] for b in inner)} tracks, clustered by walk):", ""]
     pooled_table(lines, [("counted", "uniform transitions", [b[1] for b in inner]),
                          ("balanced", "uniform transitions", [b[0] for b in inner])])
@@ -234,31 +247,29 @@ def main():
               f"({first['runs']} episodes, seed {first['seed']}) against the scenario learned from the other blocks "
               f"(less {num(a.guard_s, 0)} s on each side of the block, so that people walking together are not "
               "split between learning and replay) and its uniform twin. Every walk is replayed once, out of sample. "
-              "The default was chosen on the first "
-              f"{num(split_s, 0)} s, so the blocks before it are not independent of that choice; the split and the "
-              "last block are. *Farthest from a hand-written station*: the largest distance from a destination "
+              "Auto decides on each block's learning walks alone. *Farthest from a hand-written station*: the largest distance from a destination "
               "learned without the block to the nearest of the hand-written scenario's five goal stations (read off "
               "the track ends by eye, rounded to 0.5 m).", "",
               "| block | replayed tracks | learned from: tracks | walks | waits seen | destinations | farthest from a "
-              "hand-written station | Δ vs uniform, balanced:"
-              + " |".join(f" {m}" for m in METHODS) + " | counted:" + " |".join(f" {m}" for m in METHODS) + " |",
-              "|---|---:|---:|---:|---:|---:|---:|" + "---:|" * (2 * len(METHODS))]
-    for learned_k, balanced, counted, *_ in folds:
-        r = balanced["replay"]
+              "hand-written station | auto chose | Δ vs uniform, default:"
+              + " |".join(f" {m}" for m in METHODS) + " | counted:" + " |".join(f" {m}" for m in METHODS)
+              + " | balanced:" + " |".join(f" {m}" for m in METHODS) + " |",
+              "|---|---:|---:|---:|---:|---:|---:|---|" + "---:|" * (3 * len(METHODS))]
+    for learned_k, default, counted, _, _, _, balanced in folds:
+        r = default["replay"]
         lines.append(f"| [{num(r['from_s'], 0)} s, {num(r['until_s'], 0)} s) | {r['walks']} | {learned_k['tracks']} | "
                      f"{learned_k['walks']} | {learned_k['waits_seen']} | {len(learned_k['destinations'])} | "
-                     f"{num(farthest_from_station(learned_k), 2, ' m')} |"
-                     + "".join(f" {num(balanced['against']['methods'][m]['mean_difference_s'], 2, ' s')} |"
-                               for m in METHODS)
-                     + "".join(f" {num(counted['against']['methods'][m]['mean_difference_s'], 2, ' s')} |"
-                               for m in METHODS))
+                     f"{num(farthest_from_station(learned_k), 2, ' m')} | {learned_k['transitions_form']} |"
+                     + "".join(f" {num(j['against']['methods'][m]['mean_difference_s'], 2, ' s')} |"
+                               for j in (default, counted, balanced) for m in METHODS))
     lines += ["", "Pooled over the blocks (Δ: learned minus the other scenario; p over every block's walks, "
               "clustered by walk, degrees of freedom Σ (walks − 1)):", ""]
-    pooled = pooled_table(lines, [("balanced", "uniform transitions", [f[1] for f in folds]),
+    pooled = pooled_table(lines, [("auto (default)", "uniform transitions", [f[1] for f in folds]),
                                   ("counted (ablation)", "uniform transitions", [f[2] for f in folds]),
-                                  ("balanced", "hand-written", [f[3] for f in folds])])
+                                  ("balanced (ablation)", "uniform transitions", [f[6] for f in folds]),
+                                  ("auto (default)", "hand-written", [f[3] for f in folds])])
     for m in METHODS:
-        q = pooled[("balanced", "uniform transitions", m)]
+        q = pooled[("auto (default)", "uniform transitions", m)]
         slower = q["diff"] > 0 and q["p"] < 0.05
         checks.append(f"- cross-validation, all {a.folds} blocks, {m}: {'✗' if slower else '✓'} learned "
                       f"{num(q['learned'], 1, ' s')} vs uniform {num(q['other'], 1, ' s')} "
@@ -273,26 +284,28 @@ def main():
               "comparison with the hand-written scenario with the robot's start drawn as a node index, which is "
               "another place on the other scenario's graph.", ""]
     pooled_table(lines, [("prior only (diagnostic)", "uniform transitions", [f[4] for f in folds]),
-                         ("balanced, robot start by node (diagnostic)", "hand-written", [f[5] for f in folds])])
+                         ("auto, robot start by node (diagnostic)", "hand-written", [f[5] for f in folds])])
     lines += ["", "The uniform twins share the learned scenario's graph, so both meet the same person in every "
               "episode. The hand-written scenario has its own graph. With the robot's start drawn by position, "
               f"the person started on another recorded walk than in the learned scenario's episode in "
               f"{other_start(3)} of the {replayed} cross-validation episodes (full); drawn by node, in "
               f"{other_start(5)}."]
 
-    stable = {form: load(a.results, f"stable-{form}-vs-uniform.json") for form in ["balanced", "counted"]}
+    stable = {form: load(a.results, f"stable-{form}-vs-uniform.json") for form in ["auto", "balanced", "counted"]}
     stable_walks = load(a.results, "stable-learn-walks.json")
-    stable_learned = load(a.results, "learn-stable-balanced.json")
+    stable_learned = load(a.results, "learn-stable-auto.json")
     lines += ["", "### Stable habits (simulated)", "",
-              "THÖR's habits change within its 255 s. Where they do not, the balanced default gives something up. "
+              "THÖR's habits change within its 255 s. Where they do not, the counted prior is worth much and "
+              "balancing gives it up. "
               f"`foresight simulate-walks` walks {stable_walks['people']} people of a scenario with known, non-uniform "
               "habits (`tests/fixtures/habits/find1_habits.yaml`, the round trip's) 5 legs each (seed 11); "
               f"`learn-habits` learns them back ({stable_learned['walks']} walks); another "
               f"{stable['balanced']['replay']['walks']} walkers (seed 21) are replayed, {stable['balanced']['runs']} "
-              "episodes, against the learned scenario's uniform twin:", "",
+              f"episodes, against the learned scenario's uniform twin. Auto chose "
+              f"{stable_learned['transitions_form']} here.", "",
               "| transitions | selector | learned | uniform | Δ | p (walks) | p (episodes) |",
               "|---|---|---:|---:|---:|---:|---:|"]
-    for form in ["balanced", "counted"]:
+    for form in ["auto", "balanced", "counted"]:
         j = stable[form]
         for m in METHODS:
             o = j["against"]["methods"][m]

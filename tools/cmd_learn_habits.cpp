@@ -66,6 +66,13 @@ json habits_json(const LearnedHabits& h, const std::string& output) {
   j["walk_counts"] = h.walk_counts;
   j["transition"] = matrix_json(h.transition);
   j["transition_counted"] = matrix_json(h.transition_counted);
+  j["transitions_form"] = h.form == TransitionForm::kCounted ? "counted" : "balanced";
+  j["prior_check"] = h.prior_check.made
+                         ? json{{"blocks", h.prior_check.blocks},
+                                {"scored_walks", h.prior_check.scored_walks},
+                                {"counted_log_likelihood", fixed_number(h.prior_check.counted)},
+                                {"uniform_log_likelihood", fixed_number(h.prior_check.uniform)}}
+                         : json(nullptr);
   j["smoothing_alpha"] = fixed_number(h.smoothing_alpha, 2);
   json paths = json::array();
   for (const LearnedPath& p : h.paths) {
@@ -118,9 +125,10 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
         ("smoothing", po::value<std::string>()->default_value("add-one"),
          "transitions: add-one, or leave-one-out (the Dirichlet pseudo-count that best predicts each counted walk "
          "from the others)")
-        ("transitions", po::value<std::string>()->default_value("balanced"),
-         "balanced (the smoothed transitions scaled by Sinkhorn-Knopp so that every destination is equally "
-         "likely a priori; what people prefer next stays) or counted (the smoothed counts as they are)")
+        ("transitions", po::value<std::string>()->default_value("auto"),
+         "counted (the smoothed counts as they are), balanced (scaled by Sinkhorn-Knopp so that every "
+         "destination is equally likely a priori; what people prefer next stays) or auto (counted when the "
+         "counted prior predicts held-out walks, blocked by time, better than a uniform one)")
         ("max-paths", po::value<std::string>()->default_value("3"), "typical paths kept per destination pair")
         ("train-fraction", po::value<std::string>()->default_value("0.7"),
          "held-out prediction: share of the walks (by start time) that trains")
@@ -143,7 +151,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
       out << visible
           << "\nTRAJECTORIES: CSV, THÖR layout (no header: time_s, track_id, x_m, y_m, ...) or a header naming\n"
              "t, person_id, x, y. JSON: output, tracks, candidates, destinations [{name, x, y, candidates}], walks,\n"
-             "unmatched_walks, walk_counts, transition, transition_counted, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
+             "unmatched_walks, walk_counts, transition, transition_counted, transitions_form, prior_check, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
              "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
              "reference_walks, reference_log_likelihood, learned_on_reference_walks}. docs/habits.md.\n";
       return kExitOk;
@@ -171,8 +179,16 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
                                   "nearest", MapMatching::kViterbi, "viterbi");
     options.smoothing = choice("smoothing", vm["smoothing"].as<std::string>(), Smoothing::kAddOne, "add-one",
                                Smoothing::kLeaveOneOut, "leave-one-out");
-    options.transitions = choice("transitions", vm["transitions"].as<std::string>(), TransitionForm::kBalanced,
-                                 "balanced", TransitionForm::kCounted, "counted");
+    const std::string form = vm["transitions"].as<std::string>();
+    if (form == "auto") {
+      options.transitions = TransitionForm::kAuto;
+    } else if (form == "counted") {
+      options.transitions = TransitionForm::kCounted;
+    } else if (form == "balanced") {
+      options.transitions = TransitionForm::kBalanced;
+    } else {
+      throw UsageError("--transitions: '" + form + "' must be auto, counted or balanced");
+    }
     options.max_paths_per_pair = static_cast<int>(parse_integer("max-paths", vm["max-paths"].as<std::string>(), 1, 100));
     options.train_fraction = parse_fraction("train-fraction", vm["train-fraction"].as<std::string>());
     if (!(options.train_fraction > 0.0 && options.train_fraction < 1.0))

@@ -139,9 +139,15 @@ std::string habit_scenario_yaml(const HabitScenarioInputs& in, const LearnedHabi
        << " m, at least " << in.options.min_cluster_count << " points; transitions smoothed with pseudo-count "
        << number(habits.smoothing_alpha, 2)
        << (in.options.smoothing == Smoothing::kLeaveOneOut ? " (leave-one-out)" : " (add-one)")
-       << (in.options.transitions == TransitionForm::kBalanced
+       << (habits.form == TransitionForm::kBalanced
                ? ", then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori"
                : "")
+       << (in.options.transitions == TransitionForm::kAuto
+               ? (habits.prior_check.made ? std::string(" (auto: the counted prior scored ") +
+                                                number(habits.prior_check.counted, 3) + " against uniform " +
+                                                number(habits.prior_check.uniform, 3) + " on held-out walks)"
+                                          : std::string(" (auto: too few walks to trust a counted prior)"))
+               : std::string())
        << ".\n";
   if (!habits.wait_s) {
     text << "# Waits: only " << habits.waits_seen << " observed (< " << in.options.min_waits

@@ -147,15 +147,15 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
   ASSERT_TRUE(std::unique(sorted.begin(), sorted.end()) == sorted.end()) << "two true destinations share a learned one";
 
   // Transitions: total variation per row of the smoothed counts (what was
-  // learned of the walkers' habits; the scenario gets them balanced, whose
-  // columns also sum to 1: 4 decimals each).
+  // learned of the walkers' habits). These habits do not change over time,
+  // so auto keeps the counted prior and the scenario gets the counts.
+  EXPECT_EQ(j["transitions_form"], "counted") << j["prior_check"].dump();
+  EXPECT_EQ(j["transition"], j["transition_counted"]);
   for (std::size_t a = 0; a < d; ++a) {
-    double tv = 0.0, column = 0.0;
+    double tv = 0.0;
     for (std::size_t b = 0; b < d; ++b) {
       tv += std::abs(map.person.transition[a][b] - j["transition_counted"][learned_of[a]][learned_of[b]].get<double>());
-      column += j["transition"][b][a].get<double>();
     }
-    EXPECT_NEAR(column, 1.0, 1e-3) << "column " << a;
     worst_tv = std::max(worst_tv, tv / 2.0);
     EXPECT_LE(tv / 2.0, 0.12) << "row " << map.destinations[a].name << " counts " << j["walk_counts"][learned_of[a]].dump() << " map " << testing::PrintToString(learned_of);
   }
@@ -268,23 +268,36 @@ TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
     EXPECT_LE(best, 1.0) << d.dump();
   }
   EXPECT_TRUE(std::filesystem::exists(path("thor.svg")));
-  // Balanced by default (columns sum to 1 too); --transitions counted writes
-  // the smoothed counts themselves.
-  for (std::size_t b = 0; b < j["transition"].size(); ++b) {
+  // auto decides by blocked cross-validation of the counted prior
+  // (prior_check); balanced columns sum to 1 too; counted is the counts.
+  ASSERT_TRUE(j["prior_check"].is_object()) << j.dump();
+  EXPECT_EQ(j["prior_check"]["blocks"].get<int>(), 5);
+  const std::string learn = "learn-habits '" + dir + "/map.yaml' '" + dir + "/recording.csv' --json -q -o ";
+  const CliRun balanced_run = run(learn + file("thor-balanced.yaml") + " --transitions balanced");
+  const CliRun counted_run = run(learn + file("thor-counted.yaml") + " --transitions counted");
+  ASSERT_EQ(balanced_run.exit_code, 0) << balanced_run.err;
+  ASSERT_EQ(counted_run.exit_code, 0) << counted_run.err;
+  const json balanced = json::parse(balanced_run.out), counted = json::parse(counted_run.out);
+  for (std::size_t b = 0; b < balanced["transition"].size(); ++b) {
     double column = 0.0;
-    for (const json& row : j["transition"]) column += row[b].get<double>();
+    for (const json& row : balanced["transition"]) column += row[b].get<double>();
     EXPECT_NEAR(column, 1.0, 1e-3) << "column " << b;
   }
-  EXPECT_NE(j["transition"], j["transition_counted"]);
-  const CliRun counted = run("learn-habits '" + dir + "/map.yaml' '" + dir + "/recording.csv' -o " +
-                             file("thor-counted.yaml") + " --json -q --transitions counted");
-  ASSERT_EQ(counted.exit_code, 0) << counted.err;
-  const json c = json::parse(counted.out);
-  EXPECT_EQ(c["transition"], c["transition_counted"]);
-  EXPECT_EQ(c["transition_counted"], j["transition_counted"]);
-  expect_usage_error("learn-habits '" + dir + "/map.yaml' '" + dir + "/recording.csv' -o " + file("x.yaml") +
-                         " -q --transitions sorted",
-                     "--transitions: 'sorted' must be balanced or counted");
+  EXPECT_NE(balanced["transition"], balanced["transition_counted"]);
+  EXPECT_EQ(counted["transition"], counted["transition_counted"]);
+  EXPECT_EQ(counted["transition_counted"], balanced["transition_counted"]);
+  EXPECT_TRUE(counted["prior_check"].is_null());
+  EXPECT_EQ(j["transition"], (j["transitions_form"] == "counted" ? counted : balanced)["transition"]);
+  // The tracks before 180 s: their counted prior predicts their own later
+  // blocks worse than a uniform one (THÖR's habits change), so auto balances.
+  const CliRun early_run = run(learn + file("thor-early.yaml") + " --until-s 180");
+  ASSERT_EQ(early_run.exit_code, 0) << early_run.err;
+  const json early = json::parse(early_run.out);
+  EXPECT_EQ(early["transitions_form"], "balanced");
+  EXPECT_LT(early["prior_check"]["counted_log_likelihood"].get<double>(),
+            early["prior_check"]["uniform_log_likelihood"].get<double>());
+  expect_usage_error(learn + file("x.yaml") + " --transitions sorted",
+                     "--transitions: 'sorted' must be auto, counted or balanced");
   const CompiledMap learned = compile_file(path("thor.yaml"), CompileOptions{}, progress);
   EXPECT_EQ(learned.destinations.size(), 5u);
   // find-bench and follow-train take the learned scenario unchanged.

@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks not starting in [0.0 s, 54.8 s))
 # on data/thor_lab/scenario.yaml: 5 destinations, 37 walks, 13 typical paths.
-# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
+# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.53 against uniform -1.609 on held-out walks).
 # Waits: only 2 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
@@ -17,11 +17,11 @@ destinations:
   - {name: goal_4, x: 0.275, y: 3.325}
   - {name: goal_5, x: 5.525, y: 3.675}
 transitions:
-  goal_1: {goal_2: 0.2044, goal_3: 0.2545, goal_4: 0.2025, goal_5: 0.3386}
-  goal_2: {goal_1: 0.2398, goal_3: 0.261, goal_4: 0.2492, goal_5: 0.25}
-  goal_3: {goal_1: 0.223, goal_2: 0.4678, goal_4: 0.2317, goal_5: 0.0775}
-  goal_4: {goal_1: 0.08, goal_2: 0.1679, goal_3: 0.4183, goal_5: 0.3338}
-  goal_5: {goal_1: 0.4572, goal_2: 0.1598, goal_3: 0.0663, goal_4: 0.3167}
+  goal_1: {goal_2: 0.1429, goal_3: 0.4286, goal_4: 0.0714, goal_5: 0.3571}
+  goal_2: {goal_1: 0.3077, goal_3: 0.3846, goal_4: 0.0769, goal_5: 0.2308}
+  goal_3: {goal_1: 0.4, goal_2: 0.4, goal_4: 0.1, goal_5: 0.1}
+  goal_4: {goal_1: 0.0909, goal_2: 0.0909, goal_3: 0.5455, goal_5: 0.2727}
+  goal_5: {goal_1: 0.6667, goal_2: 0.1111, goal_3: 0.1111, goal_4: 0.1111}
 paths:
   - {from: goal_1, to: goal_2, weight: 1, points: [[-4.5, -4.5], [-2.575, -3.275], [-2.154, -1.446], [-0.884, -1.726], [0.597, -1.757], [0.5, -3]]}
   - {from: goal_1, to: goal_3, weight: 4, points: [[-4.5, -4.5], [-5.175, -2.775], [-3.875, -2.575], [-2.154, -1.446], [-1.878, 0.009], [-1.185, 1.31], [-0.098, 2.316], [1.244, 2.929], [2.715, 3.081], [2.275, 5.375], [3.425, 6.375], [4.5, 7.5]]}

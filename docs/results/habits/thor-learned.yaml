@@ -1,7 +1,7 @@
 # Learned by `foresight learn-habits` (docs/habits.md) from
 #   data/thor_lab/recording.csv
 # on data/thor_lab/scenario.yaml: 5 destinations, 45 walks, 15 typical paths.
-# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
+# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.602 against uniform -1.609 on held-out walks).
 # Waits: only 2 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
@@ -16,11 +16,11 @@ destinations:
   - {name: goal_4, x: 5.525, y: 3.725}
   - {name: goal_5, x: 0.275, y: 3.325}
 transitions:
-  goal_1: {goal_2: 0.3256, goal_3: 0.2489, goal_4: 0.2063, goal_5: 0.2192}
-  goal_2: {goal_1: 0.1692, goal_3: 0.2667, goal_4: 0.3684, goal_5: 0.1957}
-  goal_3: {goal_1: 0.4086, goal_2: 0.2808, goal_4: 0.0742, goal_5: 0.2364}
-  goal_4: {goal_1: 0.3013, goal_2: 0.3106, goal_3: 0.0396, goal_5: 0.3485}
-  goal_5: {goal_1: 0.1209, goal_2: 0.0831, goal_3: 0.4449, goal_4: 0.3511}
+  goal_1: {goal_2: 0.3572, goal_3: 0.3571, goal_4: 0.2143, goal_5: 0.0714}
+  goal_2: {goal_1: 0.1333, goal_3: 0.4, goal_4: 0.4, goal_5: 0.0667}
+  goal_3: {goal_1: 0.4, goal_2: 0.4, goal_4: 0.1, goal_5: 0.1}
+  goal_4: {goal_1: 0.3077, goal_2: 0.4616, goal_3: 0.0769, goal_5: 0.1538}
+  goal_5: {goal_1: 0.0769, goal_2: 0.0769, goal_3: 0.5385, goal_4: 0.3077}
 paths:
   - {from: goal_1, to: goal_2, weight: 3, points: [[0.5, -3], [-1.025, -3.375], [-2.025, -4.675], [-3.025, -5.525], [-4.5, -4.5]]}
   - {from: goal_1, to: goal_2, weight: 1, points: [[0.5, -3], [0.597, -1.757], [-0.225, -0.225], [-1.185, 1.31], [-1.878, 0.009], [-2.154, -1.446], [-3.875, -2.575], [-4.5, -4.5]]}

@@ -439,6 +439,70 @@ std::vector<std::vector<double>> balanced_transitions(std::vector<std::vector<do
   return p;
 }
 
+std::vector<double> stationary_distribution(const std::vector<std::vector<double>>& p) {
+  const std::size_t d = p.size();
+  std::vector<double> pi(d, d == 0 ? 0.0 : 1.0 / static_cast<double>(d)), next(d);
+  for (int sweep = 0; sweep < 100000 && d > 0; ++sweep) {
+    std::fill(next.begin(), next.end(), 0.0);
+    for (std::size_t a = 0; a < d; ++a) {
+      next[a] += 0.5 * pi[a];
+      for (std::size_t b = 0; b < d; ++b) next[b] += 0.5 * pi[a] * p[a][b];
+    }
+    double change = 0.0;
+    for (std::size_t a = 0; a < d; ++a) change = std::max(change, std::fabs(next[a] - pi[a]));
+    pi.swap(next);
+    if (change < 1e-14) break;
+  }
+  return pi;
+}
+
+namespace {
+
+// TransitionForm::kAuto's blocked cross-validation by time (PriorCheck).
+PriorCheck check_prior(const std::vector<LearnedWalk>& walks, std::size_t dest_count, double alpha,
+                       const HabitOptions& options) {
+  PriorCheck check;
+  check.uniform = dest_count >= 2 ? std::log(1.0 / static_cast<double>(dest_count)) : 0.0;
+  const int blocks = std::max(2, options.prior_check_blocks);
+  if (dest_count < 2 || walks.size() < 2 * static_cast<std::size_t>(blocks)) return check;
+  double first = walks.front().start_s, last = walks.front().start_s;
+  for (const LearnedWalk& w : walks) {
+    first = std::min(first, w.start_s);
+    last = std::max(last, w.start_s);
+  }
+  const double span = (last - first) / blocks;
+  if (!(span > 0.0)) return check;
+  double sum = 0.0;
+  int blocks_used = 0;
+  for (int k = 0; k < blocks; ++k) {
+    const double from = first + k * span, until = k + 1 == blocks ? last + 1.0 : first + (k + 1) * span;
+    std::vector<std::vector<int>> counts(dest_count, std::vector<int>(dest_count, 0));
+    std::vector<std::int32_t> held_out;
+    for (const LearnedWalk& w : walks) {
+      if (w.start_s >= from && w.start_s < until) {
+        held_out.push_back(w.to);
+      } else if (w.start_s < from - options.prior_check_guard_s || w.start_s >= until + options.prior_check_guard_s) {
+        ++counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
+      }
+    }
+    if (held_out.empty()) continue;
+    ++blocks_used;
+    const std::vector<double> pi = stationary_distribution(smoothed_transitions(counts, alpha));
+    for (std::int32_t to : held_out) {
+      sum += std::log(std::max(pi[static_cast<std::size_t>(to)], 1e-9));
+      ++check.scored_walks;
+    }
+  }
+  if (blocks_used < 2) return check;
+  check.made = true;
+  check.blocks = blocks_used;
+  check.counted = sum / check.scored_walks;
+  check.chosen = check.counted > check.uniform ? TransitionForm::kCounted : TransitionForm::kBalanced;
+  return check;
+}
+
+}  // namespace
+
 double mean_log_likelihood(const std::vector<std::vector<double>>& transition,
                            const std::vector<std::pair<std::int32_t, std::int32_t>>& walks) {
   double sum = 0.0;
@@ -571,8 +635,13 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   for (const LearnedWalk& w : out.walks) ++out.walk_counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
   out.smoothing_alpha = options.smoothing == Smoothing::kLeaveOneOut ? leave_one_out_alpha(out.walk_counts) : 1.0;
   out.transition_counted = smoothed_transitions(out.walk_counts, out.smoothing_alpha);
+  out.form = options.transitions;
+  if (options.transitions == TransitionForm::kAuto) {
+    out.prior_check = check_prior(out.walks, dest_count, out.smoothing_alpha, options);
+    out.form = out.prior_check.chosen;
+  }
   const auto written_form = [&](std::vector<std::vector<double>> p) {
-    return options.transitions == TransitionForm::kBalanced && p.size() >= 2 ? balanced_transitions(std::move(p)) : p;
+    return out.form == TransitionForm::kBalanced && p.size() >= 2 ? balanced_transitions(std::move(p)) : p;
   };
   out.transition = written_form(out.transition_counted);
 

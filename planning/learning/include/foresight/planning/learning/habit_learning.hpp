@@ -28,13 +28,15 @@
 //    (kLeaveOneOut) with the pseudo-count that predicts the counted walks
 //    best when each is left out (leave_one_out_alpha): few or changing
 //    walks pull toward uniform, many consistent ones away from it.
-//    Then (kBalanced, the default) the smoothed matrix is balanced by
-//    Sinkhorn-Knopp to a doubly stochastic one (every column also sums to
-//    1): its stationary distribution, the search's prior of where the person
-//    is, becomes uniform, while the preferences of where people go next stay
-//    as close to the counted ones as a uniform prior allows (the I-projection).
-//    On THÖR the counted prior misled searches out of sample
-//    (docs/habits.md); kCounted keeps the smoothed matrix as it is.
+//    kBalanced scales the smoothed matrix by Sinkhorn-Knopp to a doubly
+//    stochastic one (every column also sums to 1): its stationary
+//    distribution, the search's prior of where the person is, becomes
+//    uniform, while the cross-ratios of where people go next stay the
+//    counted ones. kCounted keeps the smoothed matrix. kAuto (the default)
+//    picks between them on the walks themselves (PriorCheck): blocked
+//    cross-validation by time of the counted prior against a uniform one.
+//    On THÖR the counted prior misled searches out of sample, on stable
+//    habits it is worth much (docs/habits.md).
 // 6. Typical paths: each walk's samples are map-matched onto graph nodes,
 //    with the cell -> node table (nearest node, the default) or with HMM map
 //    matching (Newson & Krumm 2009; states = nodes
@@ -65,7 +67,7 @@ namespace foresight {
 enum class Smoothing { kAddOne, kLeaveOneOut };
 
 // Whether the smoothed transitions are balanced to a uniform prior (step 5).
-enum class TransitionForm { kBalanced, kCounted };
+enum class TransitionForm { kAuto, kBalanced, kCounted };
 
 // How a walk's samples become graph nodes (step 6).
 enum class MapMatching { kNearest, kViterbi };
@@ -82,9 +84,11 @@ struct HabitOptions {
   // both recover every typical path and nearest lies closer to them (docs/habits.md).
   MapMatching map_matching = MapMatching::kNearest;
   Smoothing smoothing = Smoothing::kAddOne;
-  // Balanced by default: chosen on the first 180 s of the THÖR recording
-  // (scripts/reproduce-habits.sh, inner cross-validation), docs/habits.md.
-  TransitionForm transitions = TransitionForm::kBalanced;
+  // kAuto: counted when the counted prior predicts held-out walks' ends
+  // better than a uniform one (PriorCheck), else balanced.
+  TransitionForm transitions = TransitionForm::kAuto;
+  int prior_check_blocks = 5;        // blocks of the walks by start time
+  double prior_check_guard_s = 5.0;  // walks this close to a held-out block are not learned from (groups)
   double match_sigma_m = 0.75;             // Viterbi emission sigma (about half a node spacing)
   double match_beta_m = 1.0;               // Viterbi transition scale
   double match_candidate_radius_m = 2.0;   // Viterbi candidate nodes around a sample
@@ -135,6 +139,28 @@ struct PredictionScore {
   double learned_on_reference_walks = 0.0;
 };
 
+// TransitionForm::kAuto's evidence. The walks are cut into `blocks` equal
+// spans of start time; each block's walks are scored by the stationary
+// distribution pi of the smoothed transitions counted from the other walks
+// (less those starting within prior_check_guard_s of the block): the mean
+// of log pi(to) over every scored walk, against log 1/D. The counted prior
+// is kept when it scores higher; with fewer than two walks per block, or
+// fewer than two blocks with walks, the check is not made and the
+// transitions are balanced (a prior from so little is not to be trusted).
+struct PriorCheck {
+  bool made = false;
+  int blocks = 0;
+  int scored_walks = 0;
+  double counted = 0.0;  // mean log pi(to)
+  double uniform = 0.0;  // log 1 / D
+  TransitionForm chosen = TransitionForm::kBalanced;
+};
+
+// The stationary distribution of a row-stochastic matrix (rows sum to 1),
+// by power iteration of the lazy chain (I + P) / 2 from uniform: for a
+// periodic chain too. Empty for an empty matrix.
+std::vector<double> stationary_distribution(const std::vector<std::vector<double>>& p);
+
 // A hand-written person model to compare the learned one with.
 struct ReferenceHabits {
   std::vector<Point2> destinations;
@@ -156,6 +182,8 @@ struct LearnedHabits {
   int candidates = 0;       // candidate places
   int unmatched_walks = 0;  // walks that could not be mapped onto the graph
   PredictionScore prediction;
+  PriorCheck prior_check;        // how kAuto chose (made = false otherwise)
+  TransitionForm form = TransitionForm::kBalanced;  // what `transition` is: kBalanced or kCounted
 };
 
 // Throws std::invalid_argument naming a bad option. A recording with no
