@@ -26,7 +26,14 @@
 #  6. stable habits (simulated): `foresight simulate-walks` of a scenario with
 #     known habits makes learning and held-out walks; both transition forms
 #     against the uniform twin on the held-out walks;
-#  7. the markdown (scripts/results_habits_to_markdown.py). Every number in
+#  7. another layout of the lab (data/thor_lab/exp3, experiment 3; nothing
+#     was tuned on it): learn-habits on it, and with --no-censor (track ends
+#     cut by the recording counted as candidates, the method before
+#     censoring) on both recordings; its walks replayed on the scenario
+#     learned from experiment 1 against that scenario's uniform twin; and
+#     FOLDS-block cross-validation on it, as in step 5; and the learned
+#     destinations of both recordings against --censor-s and --min-count;
+#  8. the markdown (scripts/results_habits_to_markdown.py). Every number in
 #     the section comes from the JSON files written here.
 #
 # Environment:
@@ -73,6 +80,8 @@ cd "$root"
 rel_results="$(realpath --relative-to="$root" "$results")"
 hand="data/thor_lab/scenario.yaml"
 recording="data/thor_lab/recording.csv"
+exp3_hand="data/thor_lab/exp3/scenario.yaml"
+exp3_recording="data/thor_lab/exp3/recording.csv"
 
 # The learned scenario without its transitions: uniform over the other destinations.
 uniform_twin() {
@@ -81,12 +90,15 @@ uniform_twin() {
 
 # Fold files of an earlier run with more folds must not be read as this run's.
 rm -f "$results"/learn-cv*.json "$results"/learn-inner*.json "$results"/cv*-vs-*.json "$results"/inner*-vs-*.json \
-  "$results"/thor-learned-cv*.yaml "$results"/thor-learned-inner*.yaml "$results"/stable-*
+  "$results"/thor-learned-cv*.yaml "$results"/thor-learned-inner*.yaml "$results"/stable-* "$results"/*exp3* "$results"/sensitivity-*
 
+# The recording learned from and replayed: experiment 1 unless a step sets them (step 7).
+learn_hand="$hand"
+learn_recording="$recording"
 learn() {  # name [extra learn-habits options]: thor-learned-NAME.yaml, learn-NAME.json, its uniform twin
   local name="$1"
   shift
-  "$foresight" learn-habits "$hand" "$recording" -o "$rel_results/thor-learned-$name.yaml" --json -q "$@" \
+  "$foresight" learn-habits "$learn_hand" "$learn_recording" -o "$rel_results/thor-learned-$name.yaml" --json -q "$@" \
     > "$rel_results/learn-$name.json"
   uniform_twin "$rel_results/thor-learned-$name.yaml" "$rel_results/thor-learned-$name-uniform.yaml"
 }
@@ -95,7 +107,11 @@ bench() {  # name learned against [extra find-bench options]
   shift 3
   log "find-bench $name"
   "$foresight" find-bench "$learned" --name "$name" --runs "$runs" --seed "$seed" --threads "$threads" \
-    --replay "$recording" --against "$against" --json -q "$@" > "$rel_results/$name.json"
+    --replay "$learn_recording" --against "$against" --json -q "$@" > "$rel_results/$name.json"
+}
+# The latest track start of a THÖR CSV plus 1 s: the end of the last cross-validation block.
+last_track_start() {
+  awk -F, 'NF >= 4 && $1 ~ /^[0-9.eE+-]+$/ { if (!($2 in seen)) { seen[$2] = 1; if ($1 > m) m = $1 } } END { printf "%.3f", m + 1 }' "$1"
 }
 # Block k of n over [0, END_S): "FROM UNTIL LEARN_FROM LEARN_UNTIL", the learning window widened by GUARD_S
 # (people walking together start within seconds of each other: a group-mate of a replayed walk is not learned from).
@@ -107,6 +123,7 @@ block() {  # k n end_s
 
 log "learn-habits on the whole recording"
 learn all --plot docs/images/habits_thor.png
+learn all-uncensored --no-censor
 learn all-counted --transitions counted
 learn all-balanced --transitions balanced
 log "learn-habits on the tracks starting before ${split_s} s"
@@ -148,7 +165,7 @@ done
 
 # Blocked cross-validation by time: FOLDS blocks of the whole recording by
 # track start, each replayed against the scenario learned from the others.
-last_start_s="$(awk -F, 'NF >= 4 && $1 ~ /^[0-9.eE+-]+$/ { if (!($2 in seen)) { seen[$2] = 1; if ($1 > m) m = $1 } } END { printf "%.3f", m + 1 }' "$recording")"
+last_start_s="$(last_track_start "$recording")"
 for ((k = 0; k < folds; k++)); do
   read -r from_s until_s learn_from learn_until < <(block "$k" "$folds" "$last_start_s")
   log "fold $((k + 1)) of $folds: replay tracks starting in [$from_s s, $until_s s), learn from the others"
@@ -171,6 +188,41 @@ for ((k = 0; k < folds; k++)); do
     "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
   bench "cv$k-vs-hand-by-node" "$rel_results/thor-learned-cv$k.yaml" "$hand" "${window[@]}" --robot-start node
 done
+
+# Another layout (experiment 3), held out from every choice of the method.
+learn_hand="$exp3_hand"
+learn_recording="$exp3_recording"
+log "another layout (experiment 3): learn-habits, transfer, cross-validation"
+learn exp3-all --plot docs/images/habits_thor_exp3.png
+learn exp3-all-uncensored --no-censor
+# What a robot that learned experiment 1's habits meets after the move.
+bench exp3-transfer-vs-uniform "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned-all-uniform.yaml"
+exp3_last_start_s="$(last_track_start "$exp3_recording")"
+for ((k = 0; k < folds; k++)); do
+  read -r from_s until_s learn_from learn_until < <(block "$k" "$folds" "$exp3_last_start_s")
+  log "experiment 3, fold $((k + 1)) of $folds: [$from_s s, $until_s s)"
+  learn "exp3-cv$k" --exclude-s "$learn_from,$learn_until"
+  window=(--replay-from-s "$from_s" --replay-until-s "$until_s")
+  bench "exp3-cv$k-vs-uniform" "$rel_results/thor-learned-exp3-cv$k.yaml" \
+    "$rel_results/thor-learned-exp3-cv$k-uniform.yaml" "${window[@]}"
+  bench "exp3-cv$k-vs-hand" "$rel_results/thor-learned-exp3-cv$k.yaml" "$exp3_hand" "${window[@]}"
+done
+learn_hand="$hand"
+learn_recording="$recording"
+# How much the destinations hang on censoring and on DBSCAN's core count:
+# both recordings, every pair of --censor-s (or --no-censor) and --min-count.
+log "destinations against --censor-s and --min-count"
+for rec in exp1 exp3; do
+  if [ "$rec" = exp1 ]; then pair=("$hand" "$recording"); else pair=("$exp3_hand" "$exp3_recording"); fi
+  for min_count in 3 4 5; do
+    for censor in off 0 0.5 1 2; do
+      if [ "$censor" = off ]; then censor_opt=(--no-censor); else censor_opt=(--censor-s "$censor"); fi
+      "$foresight" learn-habits "${pair[@]}" -o "$rel_results/sensitivity.yaml" --json -q --min-count "$min_count" \
+        "${censor_opt[@]}" > "$rel_results/sensitivity-$rec-m$min_count-c$censor.json"
+    done
+  done
+done
+rm -f "$rel_results/sensitivity.yaml"
 
 # Stable habits (simulated): walkers of a scenario with known, non-uniform
 # habits (tests/fixtures/habits/find1_habits.yaml) make the learning walks and,
@@ -197,5 +249,6 @@ done
 rm -f "$rel_results/stable-learn.csv" "$rel_results/stable-replay.csv" "$rel_results"/stable-*.yaml
 
 python3 "$root/scripts/results_habits_to_markdown.py" --results "$results" --output "$output" \
-  --invocation "$invocation" --folds "$folds" --inner-folds "$inner_folds" --guard-s "$guard_s"
+  --invocation "$invocation" --folds "$folds" --inner-folds "$inner_folds" --guard-s "$guard_s" \
+  --exp3-hand "$exp3_hand"
 log "wrote $output"

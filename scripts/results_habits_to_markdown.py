@@ -95,6 +95,9 @@ def pooled_clustered(benches, method):
             "walks": sum(b["against"]["methods"][method]["by_start_walk"]["walks"] for b in benches)}
 
 
+CENSOR = ["off", "0", "0.5", "1", "2"]  # --censor-s values of the sensitivity table (off: --no-censor)
+
+
 def load(results, name):
     with open(os.path.join(results, name)) as f:
         return json.load(f)
@@ -131,6 +134,7 @@ def main():
     ap.add_argument("--inner-folds", type=int, default=4)
     ap.add_argument("--guard-s", type=float, default=5.0)
     ap.add_argument("--hand", default="data/thor_lab/scenario.yaml")
+    ap.add_argument("--exp3-hand", default="data/thor_lab/exp3/scenario.yaml")
     a = ap.parse_args()
     learned = {n: load(a.results, f"learn-{n}.json")
                for n in ["all", "all-counted", "all-balanced", "early", "early-counted", "early-balanced", "early-loo"]}
@@ -144,12 +148,22 @@ def main():
               load(a.results, f"cv{k}-prior-only-vs-uniform.json"), load(a.results, f"cv{k}-vs-hand-by-node.json"),
               load(a.results, f"cv{k}-balanced-vs-uniform.json"))
              for k in range(a.folds)]
-    with open(a.hand) as f:
-        stations = [(float(x), float(y)) for x, y in re.findall(r"\{name: \S+,\s+x: ([-0-9.]+),\s+y: ([-0-9.]+)\}", f.read())]
+    def read_stations(path):
+        with open(path) as f:
+            return [(float(x), float(y))
+                    for x, y in re.findall(r"\{name: \S+,\s+x: ([-0-9.]+),\s+y: ([-0-9.]+)\}", f.read())]
 
-    def farthest_from_station(learned_json):
+    stations = read_stations(a.hand)
+    exp3_stations = read_stations(a.exp3_hand)
+
+    def farthest_from_station(learned_json, among=None):
         """The largest distance from a learned destination to its nearest hand-written station (m)."""
-        return max(min(math.dist((d["x"], d["y"]), st) for st in stations) for d in learned_json["destinations"])
+        among = stations if among is None else among
+        return max(min(math.dist((d["x"], d["y"]), st) for st in among) for d in learned_json["destinations"])
+
+    def farthest_station(learned_json, among):
+        """The largest distance from a hand-written station to its nearest learned destination (m)."""
+        return max(min(math.dist((d["x"], d["y"]), st) for d in learned_json["destinations"]) for st in among)
 
     first = benches["all-vs-hand"]
     split_s = benches["heldout-vs-uniform"]["replay"]["from_s"]
@@ -291,6 +305,101 @@ def main():
               f"{other_start(3)} of the {replayed} cross-validation episodes (full); drawn by node, in "
               f"{other_start(5)}."]
 
+    # Another layout (experiment 3): nothing in the method was chosen on it.
+    exp3_learned = {n: load(a.results, f"learn-{n}.json") for n in ["all", "all-uncensored", "exp3-all", "exp3-all-uncensored"]}
+    exp3_transfer = load(a.results, "exp3-transfer-vs-uniform.json")
+    exp3_folds = [(load(a.results, f"learn-exp3-cv{k}.json"), load(a.results, f"exp3-cv{k}-vs-uniform.json"),
+                   load(a.results, f"exp3-cv{k}-vs-hand.json")) for k in range(a.folds)]
+    lines += ["", "### Another layout of the lab (experiment 3), held out", "",
+              "`data/thor_lab/exp3`: THÖR's experiment 3 (the obstacles moved, a robot among the people), "
+              f"{exp3_learned['exp3-all']['tracks']} tracks, on experiment 1's map (experiment 3's obstacle map is not stored as text). Its five goal stations were read by eye off "
+              "its track ends and stays before anything ran on it (data/thor_lab/exp3/README.md). The method and "
+              "every default were chosen on experiment 1 and on simulated walks. The first run on this recording "
+              "is the *no censoring* row: every track start and end a destination candidate, as the method was "
+              "then. Tracks under way when the file began or ended, and fragments of walks the motion capture lost "
+              "near the east exit, bridge the north and east stations into one DBSCAN cluster between them, and "
+              "most tracks then start at no destination. Censoring the track ends the recording cut (step 2 of the "
+              "method, window 1 s, set before it was measured) separates them; on experiment 1 it gives "
+              f"{len(exp3_learned['all']['destinations'])} destinations against "
+              f"{len(exp3_learned['all-uncensored']['destinations'])} without. Experiment 3 has been looked at since, "
+              "so it no longer tests this change held out, and the sensitivity table below shows its margin is thin.", "",
+              "| recording | candidates | track ends cut by the recording | destinations | walks | farthest learned "
+              "destination from a station | farthest station from a learned destination |",
+              "|---|---|---:|---:|---:|---:|---:|"]
+    for label, key, among in [("experiment 1", "all", stations), ("experiment 1, no censoring (ablation)", "all-uncensored", stations),
+                              ("experiment 3", "exp3-all", exp3_stations),
+                              ("experiment 3, no censoring (the first run)", "exp3-all-uncensored", exp3_stations)]:
+        j = exp3_learned[key]
+        lines.append(f"| {label} | {j['candidates']} | {j['censored_track_ends']} | {len(j['destinations'])} | "
+                     f"{j['walks']} | {num(farthest_from_station(j, among), 2, ' m')} | "
+                     f"{num(farthest_station(j, among), 2, ' m')} |")
+    lines += ["", "How much this hangs on the two choices: the learned destinations of both recordings for each "
+              "censoring window (`--censor-s`; *off*: `--no-censor`) and DBSCAN core count (`--min-count`). Each "
+              "cell: destinations, then the farthest learned destination from a station and the farthest station "
+              "from a learned destination. The default is 1 s and 3.", "",
+              "| recording | min-count | " + " | ".join(f"censor {c}" + ("" if c == "off" else " s") for c in CENSOR) + " |",
+              "|---|---:|" + "---|" * len(CENSOR)]
+    for rec, among in [("exp1", stations), ("exp3", exp3_stations)]:
+        for mc in (3, 4, 5):
+            cells = []
+            for c in CENSOR:
+                j = load(a.results, f"sensitivity-{rec}-m{mc}-c{c}.json")
+                ok = farthest_from_station(j, among) <= 1.0 and farthest_station(j, among) <= 1.0
+                cells.append(f"{len(j['destinations'])}: {num(farthest_from_station(j, among), 2)} / "
+                             f"{num(farthest_station(j, among), 2)} m {'✓' if ok else '✗'}")
+            lines.append(f"| {'experiment 1' if rec == 'exp1' else 'experiment 3'} | {mc} | " + " | ".join(cells) + " |")
+    lines += ["", "![habits learned on experiment 3](images/habits_thor_exp3.png)", "",
+              f"Search time on experiment 3's people ({exp3_transfer['runs']} paired episodes, seed "
+              f"{exp3_transfer['seed']}). *Transfer*: the scenario learned from all of experiment 1 "
+              f"({exp3_learned['all']['transitions_form']}) against its uniform twin, replaying all "
+              f"{exp3_transfer['replay']['walks']} tracks of experiment 3: what a robot that learned the habits before "
+              f"the move meets after it. *Cross-validation*: {a.folds} blocks of experiment 3 by track start, each "
+              "replayed against the scenario learned from the others (auto) and its uniform twin, and against the "
+              "hand-written experiment-3 stations.", "",
+              "| replayed walks | learned from | transitions | against | selector | learned | other | Δ | p (episodes) | "
+              "p (walks) |", "|---|---|---|---|---|---:|---:|---:|---:|---:|"]
+    for m in METHODS:
+        other = exp3_transfer["against"]["methods"][m]
+        walks = other["by_start_walk"]
+        mine = exp3_transfer["methods"][m]["mean_search_s"]
+        lines.append(f"| {replayed_label(exp3_transfer)} | experiment 1 | {auto(exp3_learned['all'])} | uniform transitions | "
+                     f"{m} | {num(mine, 1, ' s')} | {num(other['mean_search_s'], 1, ' s')} | "
+                     f"{num(other['mean_difference_s'], 2, ' s')} | {pval(other['p'])} | {pval(walks['p'])} |")
+    lines += ["", "| block | replayed tracks | walks learned from | destinations | farthest from a station | auto chose | "
+              "Δ vs uniform:" + " |".join(f" {m}" for m in METHODS) + " |",
+              "|---|---:|---:|---:|---:|---|" + "---:|" * len(METHODS)]
+    for learned_k, vs_uniform, _ in exp3_folds:
+        r = vs_uniform["replay"]
+        lines.append(f"| [{num(r['from_s'], 0)} s, {num(r['until_s'], 0)} s) | {r['walks']} | {learned_k['walks']} | "
+                     f"{len(learned_k['destinations'])} | {num(farthest_from_station(learned_k, exp3_stations), 2, ' m')} | "
+                     f"{learned_k['transitions_form']} |"
+                     + "".join(f" {num(vs_uniform['against']['methods'][m]['mean_difference_s'], 2, ' s')} |" for m in METHODS))
+    lines += ["", "Pooled over the blocks (clustered by walk):", ""]
+    exp3_pooled = pooled_table(lines, [("auto (default)", "uniform transitions", [f[1] for f in exp3_folds]),
+                                       ("auto (default)", "hand-written", [f[2] for f in exp3_folds])])
+    exp3_checks = []
+    for m in METHODS:
+        other = exp3_transfer["against"]["methods"][m]
+        walks = other["by_start_walk"]
+        slower = other["mean_difference_s"] > 0 and walks["p"] < 0.05
+        exp3_checks.append(f"- transfer from experiment 1, {m}: {'✗' if slower else '✓'} learned "
+                           f"{num(exp3_transfer['methods'][m]['mean_search_s'], 1, ' s')} vs uniform "
+                           f"{num(other['mean_search_s'], 1, ' s')} (Δ {num(other['mean_difference_s'], 2, ' s')}, at most "
+                           f"{num(other['mean_difference_s'] + walks['ci95_difference_s'], 2, ' s')} slower at 95 %; "
+                           f"p {pval(walks['p'])} over {walks['walks']} walks)")
+    for m in METHODS:
+        q = exp3_pooled[("auto (default)", "uniform transitions", m)]
+        slower = q["diff"] > 0 and q["p"] < 0.05
+        exp3_checks.append(f"- experiment 3 cross-validation, all {a.folds} blocks, {m}: {'✗' if slower else '✓'} "
+                           f"learned {num(q['learned'], 1, ' s')} vs uniform {num(q['other'], 1, ' s')} "
+                           f"(Δ {num(q['diff'], 2, ' s')}, at most {num(q['diff'] + q['ci95'], 2, ' s')} slower at 95 %; "
+                           f"p {pval(q['p'])} over {q['walks']} walks)")
+    exp3_d = exp3_learned["exp3-all"]
+    exp3_checks.insert(0, f"- experiment 3's destinations: {'✓' if farthest_from_station(exp3_d, exp3_stations) <= 1.0 and farthest_station(exp3_d, exp3_stations) <= 1.0 else '✗'} "
+                          f"every learned destination within {num(farthest_from_station(exp3_d, exp3_stations), 2, ' m')} of a "
+                          f"station people used, every station within {num(farthest_station(exp3_d, exp3_stations), 2, ' m')} "
+                          "of a learned destination (the issue asks for 1 m)")
+
     stable = {form: load(a.results, f"stable-{form}-vs-uniform.json") for form in ["auto", "balanced", "counted"]}
     stable_walks = load(a.results, "stable-learn-walks.json")
     stable_learned = load(a.results, "learn-stable-auto.json")
@@ -316,6 +425,7 @@ def main():
               "(✓: not slower at p < 0.05 with the walk-clustered test; ✗: slower at p < 0.05). \"At most … slower\" "
               "is the upper end of the walk-clustered 95 % interval of Δ (0 for greedy, which does not use the "
               "transitions). On THÖR, the issue's recording:", ""] + checks
+    lines += ["", "On the other layout (experiment 3), held out:", ""] + exp3_checks
     lines += ["", END]
     replace_section(a.output, "<!-- BEGIN habits", END, "\n".join(lines))
 

@@ -53,6 +53,7 @@ json habits_json(const LearnedHabits& h, const std::string& output) {
   j["output"] = output;
   j["tracks"] = h.tracks;
   j["candidates"] = h.candidates;
+  j["censored_track_ends"] = h.censored_track_ends;
   json dests = json::array();
   for (const LearnedDestination& d : h.destinations) {
     dests.push_back({{"name", d.name},
@@ -120,6 +121,10 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
          "a destination holds at least this share of the clustered candidates")
         ("stay-radius-m", po::value<std::string>()->default_value("0.5"), "stay points: radius of a dwell")
         ("min-dwell-s", po::value<std::string>()->default_value("2"), "stay points: shortest dwell")
+        ("censor-s", po::value<std::string>()->default_value("1"),
+         "track starts this close to their file's first sample and ends this close to its last are no "
+         "destination candidates: the recording cut those walks, not the person")
+        ("no-censor", "count every track start and end as a destination candidate (ablation)")
         ("map-matching", po::value<std::string>()->default_value("nearest"),
          "walks onto the graph: nearest (each sample's node) or viterbi (HMM map matching)")
         ("smoothing", po::value<std::string>()->default_value("add-one"),
@@ -150,7 +155,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("help")) {
       out << visible
           << "\nTRAJECTORIES: CSV, THÖR layout (no header: time_s, track_id, x_m, y_m, ...) or a header naming\n"
-             "t, person_id, x, y. JSON: output, tracks, candidates, destinations [{name, x, y, candidates}], walks,\n"
+             "t, person_id, x, y. JSON: output, tracks, candidates, censored_track_ends, destinations [{name, x, y, candidates}], walks,\n"
              "unmatched_walks, walk_counts, transition, transition_counted, transitions_form, prior_check, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
              "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
              "reference_walks, reference_log_likelihood, learned_on_reference_walks}. docs/habits.md.\n";
@@ -175,6 +180,11 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     if (!(options.stay_radius_m > 0.0)) throw UsageError("--stay-radius-m must be > 0");
     options.min_dwell_s = parse_seconds("min-dwell-s", vm["min-dwell-s"].as<std::string>());
     if (!(options.min_dwell_s > 0.0)) throw UsageError("--min-dwell-s must be > 0");
+    options.censor_window_s = parse_non_negative("censor-s", vm["censor-s"].as<std::string>());
+    if (vm.count("no-censor")) {
+      if (!vm["censor-s"].defaulted()) throw UsageError("--no-censor and --censor-s exclude each other");
+      options.censor_window_s = -1.0;  // no track end is that close to its file's span
+    }
     options.map_matching = choice("map-matching", vm["map-matching"].as<std::string>(), MapMatching::kNearest,
                                   "nearest", MapMatching::kViterbi, "viterbi");
     options.smoothing = choice("smoothing", vm["smoothing"].as<std::string>(), Smoothing::kAddOne, "add-one",

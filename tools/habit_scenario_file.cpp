@@ -135,7 +135,10 @@ std::string habit_scenario_yaml(const HabitScenarioInputs& in, const LearnedHabi
   if (!in.selection.empty()) text << "# (" << in.selection << ")\n";
   text << "# on " << in.input_path << ": " << habits.destinations.size() << " destinations, " << habits.walks.size()
        << " walks, " << habits.paths.size() << " typical paths.\n";
-  text << "# Destinations: DBSCAN of track ends and stay points, radius " << number(in.options.cluster_radius_m, 2)
+  text << "# Destinations: DBSCAN of track ends ("
+       << (in.options.censor_window_s >= 0.0 ? std::to_string(habits.censored_track_ends) + " cut by the recording left out"
+                                              : std::string("none left out"))
+       << ") and stay points, radius " << number(in.options.cluster_radius_m, 2)
        << " m, at least " << in.options.min_cluster_count << " points; transitions smoothed with pseudo-count "
        << number(habits.smoothing_alpha, 2)
        << (in.options.smoothing == Smoothing::kLeaveOneOut ? " (leave-one-out)" : " (add-one)")

@@ -30,6 +30,7 @@ namespace {
 WalkRecording tracks_by_start(const WalkRecording& recording, double from_s, double until_s, bool inside) {
   WalkRecording out;
   out.files = recording.files;
+  out.spans = recording.spans;
   for (const RecordedTrack& t : recording.tracks) {
     if (t.samples.empty()) continue;
     const double start = t.samples.front().time_s;

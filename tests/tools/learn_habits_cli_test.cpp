@@ -249,6 +249,62 @@ TEST_F(LearnHabitsCli, BadInputGetsOneLineAndExitCode2) {
                      "must end in .yaml");
 }
 
+// Censoring: people already walking when the file begins did not start
+// there. Five tracks begin at t = 0 mid-corridor (14, 2.5), walk to the office
+// and on to the copy room, waiting at each; a sixth, still waiting at the
+// office when the file ends, ends cut too. Their first and last samples are
+// no candidates, so the corridor is no destination; with --no-censor it is one.
+TEST_F(LearnHabitsCli, TrackEndsCutByTheRecordingAreNoDestinations) {
+  std::ostringstream csv;
+  csv << "t,person_id,x,y\n";
+  const auto leg = [&csv](const std::string& id, double& t_s, Point2 from, Point2 to) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(distance_m(from, to) / 0.4)));  // 1 m/s at 2.5 Hz
+    for (int k = 0; k < steps; ++k, t_s += 0.4) {
+      const double f = static_cast<double>(k) / steps;
+      csv << t_s << "," << id << "," << from.x_m + f * (to.x_m - from.x_m) << "," << from.y_m + f * (to.y_m - from.y_m)
+          << "\n";
+    }
+  };
+  const auto wait = [&csv](const std::string& id, double& t_s, Point2 at, double for_s) {
+    for (const double until = t_s + for_s; t_s < until; t_s += 0.4) csv << t_s << "," << id << "," << at.x_m << "," << at.y_m << "\n";
+  };
+  const Point2 corridor{14.0, 2.5}, office{4.5, 2.5}, copy{24.0, 2.5};
+  for (int p = 0; p < 5; ++p) {
+    const std::string id = "p" + std::to_string(p);
+    double t = 0.0;
+    leg(id, t, corridor, office);
+    wait(id, t, office, 10.0 + p);
+    leg(id, t, office, copy);
+    wait(id, t, copy, 10.0);
+  }
+  double t = 100.0;
+  wait("z", t, copy, 5.0);
+  leg("z", t, copy, office);
+  wait("z", t, office, 30.0);
+  write("censored.csv", csv.str());
+  const std::string learn = "learn-habits '" + habits_fixture() + "' " + file("censored.csv") + " --json -q -o ";
+  const CliRun censored = run(learn + file("censored.yaml"));
+  const CliRun uncensored = run(learn + file("uncensored.yaml") + " --no-censor");
+  ASSERT_EQ(censored.exit_code, 0) << censored.err;
+  ASSERT_EQ(uncensored.exit_code, 0) << uncensored.err;
+  const auto nearest_m = [](const json& j, Point2 p) {
+    double best = 1e9;
+    for (const json& d : j["destinations"]) best = std::min(best, distance_m(p, Point2{d["x"].get<double>(), d["y"].get<double>()}));
+    return best;
+  };
+  const json c = json::parse(censored.out), u = json::parse(uncensored.out);
+  EXPECT_EQ(c["censored_track_ends"].get<int>(), 6);  // five starts at t = 0, z's end at the file's end
+  EXPECT_EQ(u["censored_track_ends"].get<int>(), 0);
+  EXPECT_EQ(c["destinations"].size(), 2u) << c["destinations"].dump();
+  EXPECT_GT(nearest_m(c, corridor), 2.0);
+  EXPECT_LE(nearest_m(u, corridor), 1.0);
+  for (const json* j : {&c, &u}) {
+    EXPECT_LE(nearest_m(*j, office), 1.0);
+    EXPECT_LE(nearest_m(*j, copy), 1.0);
+  }
+  EXPECT_EQ(c["walks"].get<int>(), 6);  // office -> copy five times, copy -> office once
+}
+
 // The shipped THÖR recording (real motion capture, data/thor_lab): the five
 // goal stations, each within 1 m of the hand-written scenario's (read off by eye).
 TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
@@ -305,6 +361,35 @@ TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
   EXPECT_EQ(find.exit_code, 0) << find.err;
   const CliRun train = run("follow-train " + file("thor.yaml") + " -o " + file("thor.fsq") + " --episodes 5 -q");
   EXPECT_EQ(train.exit_code, 0) << train.err;
+}
+
+// The held-out layout (data/thor_lab/exp3: experiment 3, another layout of
+// the lab; nothing was tuned on it). The learned destinations and the goal
+// stations people used there (read by eye, scenario.yaml) pair up within 1 m
+// both ways.
+TEST_F(LearnHabitsCli, UnseenLayoutGivesItsGoalStations) {
+  const std::string dir = test::source_dir() + "/data/thor_lab/exp3";
+  const CliRun r = run("learn-habits '" + dir + "/scenario.yaml' '" + dir + "/recording.csv' -o " + file("exp3.yaml") +
+                       " --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  NullProgress progress;
+  const CompiledMap hand = compile_file(dir + "/scenario.yaml", CompileOptions{}, progress);
+  ASSERT_EQ(hand.destinations.size(), 5u);
+  std::vector<Point2> learned;
+  for (const json& d : j["destinations"]) learned.push_back(Point2{d["x"].get<double>(), d["y"].get<double>()});
+  EXPECT_EQ(learned.size(), 5u) << j["destinations"].dump();
+  const auto nearest_m = [](Point2 p, const std::vector<Point2>& among) {
+    double best = 1e9;
+    for (const Point2& q : among) best = std::min(best, distance_m(p, q));
+    return best;
+  };
+  std::vector<Point2> stations;
+  for (const Destination& h : hand.destinations) stations.push_back(hand.nodes[h.node.index()].position);
+  for (const Point2& p : learned) EXPECT_LE(nearest_m(p, stations), 1.0) << p.x_m << ", " << p.y_m;
+  for (const Point2& s : stations) EXPECT_LE(nearest_m(s, learned), 1.0) << s.x_m << ", " << s.y_m;
+  EXPECT_GT(j["censored_track_ends"].get<int>(), 0);
+  EXPECT_EQ(j["unmatched_walks"].get<int>(), 0);
 }
 
 }  // namespace

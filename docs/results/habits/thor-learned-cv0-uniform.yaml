@@ -1,8 +1,8 @@
 # Learned by `foresight learn-habits` (docs/habits.md) from
 #   data/thor_lab/recording.csv
 # (tracks not starting in [0.0 s, 54.8 s))
-# on data/thor_lab/scenario.yaml: 5 destinations, 37 walks, 13 typical paths.
-# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.53 against uniform -1.609 on held-out walks).
+# on data/thor_lab/scenario.yaml: 5 destinations, 37 walks, 12 typical paths.
+# Destinations: DBSCAN of track ends (2 cut by the recording left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.53 against uniform -1.609 on held-out walks).
 # Waits: only 2 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
@@ -12,21 +12,20 @@ dynamic_obstacles: {count: [1, 3], speed_mps: [0.5, 1.2], radius_m: 0.3}
 graph: {node_spacing_m: 1.5}
 destinations:
   - {name: goal_1, x: -4.275, y: -4.725}
-  - {name: goal_2, x: 1.175, y: -2.425}
+  - {name: goal_2, x: 1.225, y: -2.425}
   - {name: goal_3, x: 4.475, y: 7.275}
   - {name: goal_4, x: 0.275, y: 3.325}
   - {name: goal_5, x: 5.525, y: 3.675}
 paths:
-  - {from: goal_1, to: goal_2, weight: 1, points: [[-4.5, -4.5], [-2.575, -3.275], [-2.154, -1.446], [-0.884, -1.726], [0.597, -1.757], [0.5, -3]]}
+  - {from: goal_1, to: goal_2, weight: 1, points: [[-4.5, -4.5], [-2.575, -3.275], [-2.154, -1.446], [-0.884, -1.726], [0.597, -1.757], [2.025, -2.275]]}
   - {from: goal_1, to: goal_3, weight: 4, points: [[-4.5, -4.5], [-5.175, -2.775], [-3.875, -2.575], [-2.154, -1.446], [-1.878, 0.009], [-1.185, 1.31], [-0.098, 2.316], [1.244, 2.929], [2.715, 3.081], [2.275, 5.375], [3.425, 6.375], [4.5, 7.5]]}
   - {from: goal_1, to: goal_3, weight: 1, points: [[-4.5, -4.5], [-2.575, -3.275], [-1.025, -3.375], [-0.884, -1.726], [0.597, -1.757], [1.822, -0.994], [2.644, 0.176], [2.917, 1.613], [4.225, 2.625], [4.376, 4.575], [4.488, 6.174], [4.5, 7.5]]}
   - {from: goal_1, to: goal_5, weight: 4, points: [[-4.5, -4.5], [-3.875, -2.575], [-2.575, -3.275], [-2.154, -1.446], [-0.884, -1.726], [-0.225, -0.225], [1.822, -0.994], [2.644, 0.176], [2.917, 1.613], [4.225, 2.625], [5.5, 3.5]]}
-  - {from: goal_2, to: goal_1, weight: 2, points: [[0.5, -3], [-1.025, -3.375], [-2.575, -3.275], [-4.5, -4.5]]}
-  - {from: goal_2, to: goal_1, weight: 1, points: [[0.5, -3], [0.597, -1.757], [-0.225, -0.225], [-1.185, 1.31], [-1.878, 0.009], [-2.154, -1.446], [-3.875, -2.575], [-4.5, -4.5]]}
-  - {from: goal_2, to: goal_3, weight: 4, points: [[0.5, -3], [0.597, -1.757], [1.822, -0.994], [2.644, 0.176], [1.525, 1.375], [2.715, 3.081], [4.376, 4.575], [4.488, 6.174], [4.5, 7.5]]}
-  - {from: goal_2, to: goal_5, weight: 2, points: [[0.5, -3], [0.597, -1.757], [1.822, -0.994], [2.644, 0.176], [4.175, 0.925], [4.225, 2.625], [5.5, 3.5]]}
+  - {from: goal_2, to: goal_1, weight: 3, points: [[2.025, -2.275], [0.5, -3], [-0.884, -1.726], [-1.025, -3.375], [-2.575, -3.275], [-3.025, -5.525], [-4.5, -4.5]]}
+  - {from: goal_2, to: goal_3, weight: 4, points: [[2.025, -2.275], [0.597, -1.757], [1.822, -0.994], [2.644, 0.176], [1.525, 1.375], [2.715, 3.081], [4.376, 4.575], [4.488, 6.174], [4.5, 7.5]]}
+  - {from: goal_2, to: goal_5, weight: 2, points: [[2.025, -2.275], [1.822, -0.994], [2.644, 0.176], [4.175, 0.925], [4.225, 2.625], [5.5, 3.5]]}
   - {from: goal_3, to: goal_1, weight: 3, points: [[4.5, 7.5], [3.425, 6.375], [2.275, 5.375], [1.275, 4.525], [0.5, 3.5], [-0.098, 2.316], [-1.275, 2.325], [-1.185, 1.31], [-2.225, 1.475], [-1.878, 0.009], [-2.154, -1.446], [-3.875, -2.575], [-5.175, -2.775], [-4.5, -4.5]]}
-  - {from: goal_3, to: goal_2, weight: 3, points: [[4.5, 7.5], [4.488, 6.174], [4.376, 4.575], [2.715, 3.081], [2.917, 1.613], [1.525, 1.375], [2.644, 0.176], [1.822, -0.994], [0.597, -1.757], [0.5, -3]]}
+  - {from: goal_3, to: goal_2, weight: 3, points: [[4.5, 7.5], [4.488, 6.174], [4.376, 4.575], [2.715, 3.081], [2.917, 1.613], [1.525, 1.375], [2.644, 0.176], [1.822, -0.994], [0.597, -1.757], [2.025, -2.275]]}
   - {from: goal_4, to: goal_3, weight: 5, points: [[0.5, 3.5], [1.275, 4.525], [2.275, 5.375], [3.425, 6.375], [4.5, 7.5]]}
   - {from: goal_4, to: goal_5, weight: 2, points: [[0.5, 3.5], [1.275, 4.525], [2.715, 3.081], [4.376, 4.575], [5.5, 3.5]]}
   - {from: goal_5, to: goal_1, weight: 5, points: [[5.5, 3.5], [4.376, 4.575], [4.225, 2.625], [2.715, 3.081], [2.917, 1.613], [1.525, 1.375], [1.822, -0.994], [-0.225, -0.225], [-0.884, -1.726], [-2.154, -1.446], [-2.575, -3.275], [-4.5, -4.5]]}

@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks not starting in [194.3 s, 254.1 s))
 # on data/thor_lab/scenario.yaml: 5 destinations, 33 walks, 13 typical paths.
-# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
+# Destinations: DBSCAN of track ends (6 cut by the recording left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
 # Waits: only 1 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
@@ -11,7 +11,7 @@ sensor: {false_negative: [0.05, 0.15]}
 dynamic_obstacles: {count: [1, 3], speed_mps: [0.5, 1.2], radius_m: 0.3}
 graph: {node_spacing_m: 1.5}
 destinations:
-  - {name: goal_1, x: 1.075, y: -2.575}
+  - {name: goal_1, x: 1.075, y: -2.525}
   - {name: goal_2, x: -4.325, y: -4.825}
   - {name: goal_3, x: 4.425, y: 7.225}
   - {name: goal_4, x: 5.525, y: 3.725}

@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks starting before 180 s, not starting in [130.0 s, 185.0 s))
 # on data/thor_lab/scenario.yaml: 5 destinations, 22 walks, 9 typical paths.
-# Destinations: DBSCAN of track ends and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
+# Destinations: DBSCAN of track ends (6 cut by the recording left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
 # Waits: only 1 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
@@ -11,7 +11,7 @@ sensor: {false_negative: [0.05, 0.15]}
 dynamic_obstacles: {count: [1, 3], speed_mps: [0.5, 1.2], radius_m: 0.3}
 graph: {node_spacing_m: 1.5}
 destinations:
-  - {name: goal_1, x: 0.925, y: -2.675}
+  - {name: goal_1, x: 0.925, y: -2.625}
   - {name: goal_2, x: -4.275, y: -4.775}
   - {name: goal_3, x: 5.575, y: 3.725}
   - {name: goal_4, x: 4.325, y: 7.125}

@@ -26,6 +26,7 @@ void check(const HabitOptions& o) {
   if (o.min_cluster_count < 1) fail("min_cluster_count must be >= 1");
   if (!(o.min_cluster_share >= 0.0 && o.min_cluster_share <= 1.0)) fail("min_cluster_share must be in [0, 1]");
   if (!(o.visit_radius_m > 0.0)) fail("visit_radius_m must be > 0");
+  if (!std::isfinite(o.censor_window_s)) fail("censor_window_s must be finite (negative: censor nothing)");
   if (!(o.same_route_overlap >= 0.0 && o.same_route_overlap <= 1.0)) fail("same_route_overlap must be in [0, 1]");
   if (o.max_paths_per_pair < 1) fail("max_paths_per_pair must be >= 1");
   if (!(o.min_path_share >= 0.0 && o.min_path_share <= 1.0)) fail("min_path_share must be in [0, 1]");
@@ -525,11 +526,18 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   const std::vector<Piece> pieces = cut_tracks(recording, options.max_gap_s);
   out.tracks = static_cast<int>(pieces.size());
 
-  // 2. Candidate places.
+  // 2. Candidate places. A track under way when its file began, or still
+  // under way when it ended, was cut by the recording there, not by the
+  // person arriving or leaving: that end is no candidate.
   std::vector<Point2> candidates;
   for (const Piece& p : pieces) {
-    candidates.push_back(p.samples.front().position);
-    if (p.samples.size() > 1) candidates.push_back(p.samples.back().position);
+    const RecordingSpan span = span_of(recording, recording.tracks[p.track]);
+    const bool starts_censored = p.samples.front().time_s - span.first_s <= options.censor_window_s;
+    const bool ends_censored = span.last_s - p.samples.back().time_s <= options.censor_window_s;
+    if (starts_censored) ++out.censored_track_ends;
+    if (ends_censored && p.samples.size() > 1) ++out.censored_track_ends;
+    if (!starts_censored) candidates.push_back(p.samples.front().position);
+    if (p.samples.size() > 1 && !ends_censored) candidates.push_back(p.samples.back().position);
     stay_points(p.samples, options, candidates);
   }
   out.candidates = static_cast<int>(candidates.size());

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -163,8 +164,27 @@ WalkRecording parse_walk_csv(std::string_view text, const std::string& file) {
                        "goes backwards within track '" + std::string(id.substr(0, 40)) + "'");
     }
     track.samples.push_back(WalkSample{t, Point2{x, y}});
+    RecordingSpan& span = out.spans.empty() ? out.spans.emplace_back(RecordingSpan{t, t}) : out.spans.front();
+    span.first_s = std::min(span.first_s, t);
+    span.last_s = std::max(span.last_s, t);
   }
+  if (out.spans.empty()) out.spans.push_back(RecordingSpan{});
   return out;
+}
+
+RecordingSpan span_of(const WalkRecording& recording, const RecordedTrack& track) {
+  for (std::size_t f = 0; f < recording.files.size() && f < recording.spans.size(); ++f) {
+    if (recording.files[f] == track.file) return recording.spans[f];
+  }
+  RecordingSpan span{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const RecordedTrack& t : recording.tracks) {
+    if (t.file != track.file) continue;
+    for (const WalkSample& s : t.samples) {
+      span.first_s = std::min(span.first_s, s.time_s);
+      span.last_s = std::max(span.last_s, s.time_s);
+    }
+  }
+  return span;
 }
 
 WalkRecording read_walk_csv(const std::vector<std::string>& paths) {
@@ -177,6 +197,7 @@ WalkRecording read_walk_csv(const std::vector<std::string>& paths) {
     if (in.bad()) throw InputError(path, "", "cannot read the trajectory file");
     WalkRecording one = parse_walk_csv(text.str(), path);
     all.files.push_back(path);
+    all.spans.push_back(one.spans.front());
     all.rows += one.rows;
     for (RecordedTrack& t : one.tracks) all.tracks.push_back(std::move(t));
   }

@@ -9,7 +9,10 @@
 // 2. Candidate places: the first and last sample of every track, and every
 //    stay point (Li et al. 2008): a maximal run of samples within
 //    `stay_radius_m` of the run's first sample lasting >= `min_dwell_s`
-//    (the run's mean position).
+//    (the run's mean position). A track's first sample within
+//    `censor_window_s` of its file's first sample, or its last within that
+//    of the file's last, is censored (the recording cut the walk there) and
+//    is no candidate.
 // 3. Destinations: DBSCAN over the candidates (Ester et al. 1996), radius
 //    `cluster_radius_m`, at least `min_cluster_count` candidates in a core
 //    point's neighbourhood; the core points' connected components come from
@@ -74,6 +77,8 @@ enum class MapMatching { kNearest, kViterbi };
 
 struct HabitOptions {
   double max_gap_s = 5.0;
+  // Track ends this close to their file's first or last sample are censored.
+  double censor_window_s = 1.0;
   double stay_radius_m = 0.5;
   double min_dwell_s = 2.0;
   double cluster_radius_m = 1.0;
@@ -180,6 +185,7 @@ struct LearnedHabits {
   int waits_seen = 0;
   int tracks = 0;           // after cutting at gaps
   int candidates = 0;       // candidate places
+  int censored_track_ends = 0;  // track starts and ends cut by the recording (no candidates)
   int unmatched_walks = 0;  // walks that could not be mapped onto the graph
   PredictionScore prediction;
   PriorCheck prior_check;        // how kAuto chose (made = false otherwise)

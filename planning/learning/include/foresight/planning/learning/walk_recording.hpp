@@ -35,11 +35,24 @@ struct RecordedTrack {
 
 enum class WalkCsvLayout { kThor, kGeneric };
 
+// When a file's recording began and ended: its earliest and latest sample.
+// A track that starts at the beginning was already under way (censored), and
+// one that ends at the end was cut by the recording, not by the person.
+struct RecordingSpan {
+  double first_s = 0.0;
+  double last_s = 0.0;
+};
+
 struct WalkRecording {
   std::vector<std::string> files;
+  std::vector<RecordingSpan> spans;   // one per file, kept when tracks are filtered
   std::vector<RecordedTrack> tracks;  // by file, then by first appearance
   std::size_t rows = 0;
 };
+
+// The span of the file `track` came from (its recorded span, or, for a
+// recording assembled without spans, the span of that file's tracks).
+RecordingSpan span_of(const WalkRecording& recording, const RecordedTrack& track);
 
 // Rows per file above which reading stops with an InputError (memory bound).
 constexpr std::size_t kMaxWalkCsvRows = 20'000'000;
