@@ -125,6 +125,14 @@ def pooled_table(lines, rows):
     return pooled
 
 
+def pooled_check(label, q):
+    """One line of the issue's check for a pooled comparison with uniform transitions."""
+    slower = q["diff"] > 0 and q["p"] < 0.05
+    return (f"- {label}: {'✗' if slower else '✓'} learned {num(q['learned'], 1, ' s')} vs uniform "
+            f"{num(q['other'], 1, ' s')} (Δ {num(q['diff'], 2, ' s')}, at most {num(q['diff'] + q['ci95'], 2, ' s')} "
+            f"slower at 95 %; p {pval(q['p'])} over {q['walks']} walks)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--results", required=True)
@@ -283,12 +291,8 @@ def main():
                                   ("balanced (ablation)", "uniform transitions", [f[6] for f in folds]),
                                   ("auto (default)", "hand-written", [f[3] for f in folds])])
     for m in METHODS:
-        q = pooled[("auto (default)", "uniform transitions", m)]
-        slower = q["diff"] > 0 and q["p"] < 0.05
-        checks.append(f"- cross-validation, all {a.folds} blocks, {m}: {'✗' if slower else '✓'} learned "
-                      f"{num(q['learned'], 1, ' s')} vs uniform {num(q['other'], 1, ' s')} "
-                      f"(Δ {num(q['diff'], 2, ' s')}, at most {num(q['diff'] + q['ci95'], 2, ' s')} slower at 95 %; "
-                      f"p {pval(q['p'])} over {q['walks']} walks)")
+        checks.append(pooled_check(f"cross-validation, all {a.folds} blocks, {m}",
+                                   pooled[("auto (default)", "uniform transitions", m)]))
     def other_start(idx):
         return sum(f[idx]["against"]["methods"]["full"]["by_start_walk"]["episodes_other_start_walk"] for f in folds)
     replayed = sum(f[3]["runs"] for f in folds)
@@ -388,12 +392,8 @@ def main():
                            f"{num(other['mean_difference_s'] + walks['ci95_difference_s'], 2, ' s')} slower at 95 %; "
                            f"p {pval(walks['p'])} over {walks['walks']} walks)")
     for m in METHODS:
-        q = exp3_pooled[("auto (default)", "uniform transitions", m)]
-        slower = q["diff"] > 0 and q["p"] < 0.05
-        exp3_checks.append(f"- experiment 3 cross-validation, all {a.folds} blocks, {m}: {'✗' if slower else '✓'} "
-                           f"learned {num(q['learned'], 1, ' s')} vs uniform {num(q['other'], 1, ' s')} "
-                           f"(Δ {num(q['diff'], 2, ' s')}, at most {num(q['diff'] + q['ci95'], 2, ' s')} slower at 95 %; "
-                           f"p {pval(q['p'])} over {q['walks']} walks)")
+        exp3_checks.append(pooled_check(f"experiment 3 cross-validation, all {a.folds} blocks, {m}",
+                                        exp3_pooled[("auto (default)", "uniform transitions", m)]))
     exp3_d = exp3_learned["exp3-all"]
     exp3_checks.insert(0, f"- experiment 3's destinations: {'✓' if farthest_from_station(exp3_d, exp3_stations) <= 1.0 and farthest_station(exp3_d, exp3_stations) <= 1.0 else '✗'} "
                           f"every learned destination within {num(farthest_from_station(exp3_d, exp3_stations), 2, ' m')} of a "
