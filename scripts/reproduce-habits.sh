@@ -27,12 +27,12 @@
 #     known habits makes learning and held-out walks; both transition forms
 #     against the uniform twin on the held-out walks;
 #  7. another layout of the lab (data/thor_lab/exp3, experiment 3; nothing
-#     was tuned on it): learn-habits on it, and with --no-censor (track ends
-#     cut by the recording counted as candidates, the method before
-#     censoring) on both recordings; its walks replayed on the scenario
+#     was tuned on it): learn-habits on it, and as ablations without
+#     censoring, with a fixed core count of 3, and with both (the method of
+#     the first run on it, also on experiment 1); its walks replayed on the scenario
 #     learned from experiment 1 against that scenario's uniform twin; and
 #     FOLDS-block cross-validation on it, as in step 5; and the learned
-#     destinations of both recordings against --censor-s and --min-count;
+#     destinations of both recordings against --censor-s and the core count;
 #  8. the markdown (scripts/results_habits_to_markdown.py). Every number in
 #     the section comes from the JSON files written here.
 #
@@ -123,7 +123,7 @@ block() {  # k n end_s
 
 log "learn-habits on the whole recording"
 learn all --plot docs/images/habits_thor.png
-learn all-uncensored --no-censor
+learn all-first --no-censor --core-share 0
 learn all-counted --transitions counted
 learn all-balanced --transitions balanced
 log "learn-habits on the tracks starting before ${split_s} s"
@@ -194,7 +194,10 @@ learn_hand="$exp3_hand"
 learn_recording="$exp3_recording"
 log "another layout (experiment 3): learn-habits, transfer, cross-validation"
 learn exp3-all --plot docs/images/habits_thor_exp3.png
+# Ablations, one per change since the first run (no censoring, a fixed core count of 3).
 learn exp3-all-uncensored --no-censor
+learn exp3-all-fixed-core --core-share 0
+learn exp3-all-first --no-censor --core-share 0
 # What a robot that learned experiment 1's habits meets after the move.
 bench exp3-transfer-vs-uniform "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned-all-uniform.yaml"
 exp3_last_start_s="$(last_track_start "$exp3_recording")"
@@ -210,15 +213,17 @@ done
 learn_hand="$hand"
 learn_recording="$recording"
 # How much the destinations hang on censoring and on DBSCAN's core count:
-# both recordings, every pair of --censor-s (or --no-censor) and --min-count.
-log "destinations against --censor-s and --min-count"
+# both recordings, every --censor-s (or --no-censor) with fixed core counts
+# of 3, 4 and 5 (--core-share 0 --min-count N) and with the default share.
+log "destinations against --censor-s and the core count"
 for rec in exp1 exp3; do
   if [ "$rec" = exp1 ]; then pair=("$hand" "$recording"); else pair=("$exp3_hand" "$exp3_recording"); fi
-  for min_count in 3 4 5; do
+  for core in 3 4 5 share; do
+    if [ "$core" = share ]; then core_opt=(); else core_opt=(--core-share 0 --min-count "$core"); fi
     for censor in off 0 0.5 1 2; do
       if [ "$censor" = off ]; then censor_opt=(--no-censor); else censor_opt=(--censor-s "$censor"); fi
-      "$foresight" learn-habits "${pair[@]}" -o "$rel_results/sensitivity.yaml" --json -q --min-count "$min_count" \
-        "${censor_opt[@]}" > "$rel_results/sensitivity-$rec-m$min_count-c$censor.json"
+      "$foresight" learn-habits "${pair[@]}" -o "$rel_results/sensitivity.yaml" --json -q ${core_opt[@]+"${core_opt[@]}"} \
+        "${censor_opt[@]}" > "$rel_results/sensitivity-$rec-core$core-c$censor.json"
     done
   done
 done

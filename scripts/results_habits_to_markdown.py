@@ -310,7 +310,8 @@ def main():
               f"{other_start(5)}."]
 
     # Another layout (experiment 3): nothing in the method was chosen on it.
-    exp3_learned = {n: load(a.results, f"learn-{n}.json") for n in ["all", "all-uncensored", "exp3-all", "exp3-all-uncensored"]}
+    exp3_learned = {n: load(a.results, f"learn-{n}.json")
+                    for n in ["all", "all-first", "exp3-all", "exp3-all-uncensored", "exp3-all-fixed-core", "exp3-all-first"]}
     exp3_transfer = load(a.results, "exp3-transfer-vs-uniform.json")
     exp3_folds = [(load(a.results, f"learn-exp3-cv{k}.json"), load(a.results, f"exp3-cv{k}-vs-uniform.json"),
                    load(a.results, f"exp3-cv{k}-vs-hand.json")) for k in range(a.folds)]
@@ -319,39 +320,44 @@ def main():
               f"{exp3_learned['exp3-all']['tracks']} tracks, on experiment 1's map (experiment 3's obstacle map is not stored as text). Its five goal stations were read by eye off "
               "its track ends and stays before anything ran on it (data/thor_lab/exp3/README.md). The method and "
               "every default were chosen on experiment 1 and on simulated walks. The first run on this recording "
-              "is the *no censoring* row: every track start and end a destination candidate, as the method was "
-              "then. Tracks under way when the file began or ended, and fragments of walks the motion capture lost "
-              "near the east exit, bridge the north and east stations into one DBSCAN cluster between them, and "
-              "most tracks then start at no destination. Censoring the track ends the recording cut (step 2 of the "
-              "method, window 1 s, set before it was measured) separates them; on experiment 1 it gives "
-              f"{len(exp3_learned['all']['destinations'])} destinations against "
-              f"{len(exp3_learned['all-uncensored']['destinations'])} without. Experiment 3 has been looked at since, "
-              "so it no longer tests this change held out, and the sensitivity table below shows its margin is thin.", "",
-              "| recording | candidates | track ends cut by the recording | destinations | walks | farthest learned "
-              "destination from a station | farthest station from a learned destination |",
-              "|---|---|---:|---:|---:|---:|---:|"]
-    for label, key, among in [("experiment 1", "all", stations), ("experiment 1, no censoring (ablation)", "all-uncensored", stations),
+              "is the *first run* row: every track start and end a destination candidate and a fixed DBSCAN core "
+              "count of 3, as the method was then. Tracks under way when the file began or ended, and fragments of "
+              "walks the motion capture lost near the east exit, bridge the north and east stations into one "
+              "cluster between them, and most tracks then start at no destination. Two changes followed, each an "
+              "ablation row: censoring the track ends the recording cut (step 2 of the method, window 1 s, set "
+              "before it was measured), and a core count that grows with the candidates (step 3, `--core-share`, "
+              "chosen on simulated walks with track loss only: \"Destinations when the tracker loses people\" "
+              "below). Experiment 3 has been looked at since, so it no longer tests these changes held out.", "",
+              "| recording | candidates | track ends cut by the recording | core count | destinations | walks | "
+              "farthest learned destination from a station | farthest station from a learned destination |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for label, key, among in [("experiment 1", "all", stations),
+                              ("experiment 1, as the first run (ablation)", "all-first", stations),
                               ("experiment 3", "exp3-all", exp3_stations),
-                              ("experiment 3, no censoring (the first run)", "exp3-all-uncensored", exp3_stations)]:
+                              ("experiment 3, no censoring (ablation)", "exp3-all-uncensored", exp3_stations),
+                              ("experiment 3, core count fixed at 3 (ablation)", "exp3-all-fixed-core", exp3_stations),
+                              ("experiment 3, the first run: both", "exp3-all-first", exp3_stations)]:
         j = exp3_learned[key]
-        lines.append(f"| {label} | {j['candidates']} | {j['censored_track_ends']} | {len(j['destinations'])} | "
-                     f"{j['walks']} | {num(farthest_from_station(j, among), 2, ' m')} | "
+        lines.append(f"| {label} | {j['candidates']} | {j['censored_track_ends']} | {j['core_count']} | "
+                     f"{len(j['destinations'])} | {j['walks']} | {num(farthest_from_station(j, among), 2, ' m')} | "
                      f"{num(farthest_station(j, among), 2, ' m')} |")
-    lines += ["", "How much this hangs on the two choices: the learned destinations of both recordings for each "
-              "censoring window (`--censor-s`; *off*: `--no-censor`) and DBSCAN core count (`--min-count`). Each "
-              "cell: destinations, then the farthest learned destination from a station and the farthest station "
-              "from a learned destination. The default is 1 s and 3.", "",
-              "| recording | min-count | " + " | ".join(f"censor {c}" + ("" if c == "off" else " s") for c in CENSOR) + " |",
-              "|---|---:|" + "---|" * len(CENSOR)]
+    lines += ["", "How much this hangs on the two changes: the learned destinations of both recordings for each "
+              "censoring window (`--censor-s`; *off*: `--no-censor`) and DBSCAN core count (fixed: `--core-share 0 "
+              "--min-count N`; *share*: the default, 2 % of the candidates and at least 3). Each cell: destinations, "
+              "then the farthest learned destination from a station and the farthest station from a learned "
+              "destination. The default is 1 s and the share.", "",
+              "| recording | core count | " + " | ".join(f"censor {c}" + ("" if c == "off" else " s") for c in CENSOR) + " |",
+              "|---|---|" + "---|" * len(CENSOR)]
     for rec, among in [("exp1", stations), ("exp3", exp3_stations)]:
-        for mc in (3, 4, 5):
+        for core in ("3", "4", "5", "share"):
             cells = []
             for c in CENSOR:
-                j = load(a.results, f"sensitivity-{rec}-m{mc}-c{c}.json")
+                j = load(a.results, f"sensitivity-{rec}-core{core}-c{c}.json")
                 ok = farthest_from_station(j, among) <= 1.0 and farthest_station(j, among) <= 1.0
                 cells.append(f"{len(j['destinations'])}: {num(farthest_from_station(j, among), 2)} / "
                              f"{num(farthest_station(j, among), 2)} m {'✓' if ok else '✗'}")
-            lines.append(f"| {'experiment 1' if rec == 'exp1' else 'experiment 3'} | {mc} | " + " | ".join(cells) + " |")
+            label = f"fixed {core}" if core != "share" else "share (2 %)"
+            lines.append(f"| {'experiment 1' if rec == 'exp1' else 'experiment 3'} | {label} | " + " | ".join(cells) + " |")
     lines += ["", "![habits learned on experiment 3](images/habits_thor_exp3.png)", "",
               f"Search time on experiment 3's people ({exp3_transfer['runs']} paired episodes, seed "
               f"{exp3_transfer['seed']}). *Transfer*: the scenario learned from all of experiment 1 "

@@ -54,6 +54,7 @@ json habits_json(const LearnedHabits& h, const std::string& output) {
   j["tracks"] = h.tracks;
   j["candidates"] = h.candidates;
   j["censored_track_ends"] = h.censored_track_ends;
+  j["core_count"] = h.core_count;
   json dests = json::array();
   for (const LearnedDestination& d : h.destinations) {
     dests.push_back({{"name", d.name},
@@ -117,6 +118,8 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
         ("output,o", po::value<std::string>(), "the learned scenario YAML to write")
         ("cluster-radius-m", po::value<std::string>()->default_value("1"), "DBSCAN radius of destination candidates")
         ("min-count", po::value<std::string>()->default_value("3"), "DBSCAN: candidates a destination needs")
+        ("core-share", po::value<std::string>()->default_value("0.02"),
+         "DBSCAN: a core point also needs this share of all candidates within the radius")
         ("min-share", po::value<std::string>()->default_value("0.05"),
          "a destination holds at least this share of the clustered candidates")
         ("stay-radius-m", po::value<std::string>()->default_value("0.5"), "stay points: radius of a dwell")
@@ -155,7 +158,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("help")) {
       out << visible
           << "\nTRAJECTORIES: CSV, THÖR layout (no header: time_s, track_id, x_m, y_m, ...) or a header naming\n"
-             "t, person_id, x, y. JSON: output, tracks, candidates, censored_track_ends, destinations [{name, x, y, candidates}], walks,\n"
+             "t, person_id, x, y. JSON: output, tracks, candidates, censored_track_ends, core_count, destinations [{name, x, y, candidates}], walks,\n"
              "unmatched_walks, walk_counts, transition, transition_counted, transitions_form, prior_check, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
              "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
              "reference_walks, reference_log_likelihood, learned_on_reference_walks}. docs/habits.md.\n";
@@ -176,6 +179,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     options.visit_radius_m = options.cluster_radius_m;
     options.min_cluster_count = static_cast<int>(parse_integer("min-count", vm["min-count"].as<std::string>(), 1, 1000000));
     options.min_cluster_share = parse_fraction("min-share", vm["min-share"].as<std::string>());
+    options.core_share = parse_fraction("core-share", vm["core-share"].as<std::string>());
     options.stay_radius_m = parse_non_negative("stay-radius-m", vm["stay-radius-m"].as<std::string>());
     if (!(options.stay_radius_m > 0.0)) throw UsageError("--stay-radius-m must be > 0");
     options.min_dwell_s = parse_seconds("min-dwell-s", vm["min-dwell-s"].as<std::string>());

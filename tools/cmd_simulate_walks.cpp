@@ -31,6 +31,9 @@ int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
         ("drift-m", po::value<std::string>()->default_value("0.34"),
          "standard deviation per axis of the slow AR(1) offset from the graph's paths")
         ("noise-m", po::value<std::string>()->default_value("0.1"), "white tracker noise per axis")
+        ("track-loss-per-s", po::value<std::string>()->default_value("0"),
+         "the tracker loses a walker with this hazard per second; it comes back as p<k>.<n> after a gap")
+        ("track-gap-s", po::value<std::string>()->default_value("1,5"), "LO,HI: a loss lasts between LO and HI s")
         ("json", "summary as JSON on stdout")
         ("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
@@ -38,7 +41,8 @@ int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
       out << visible
           << "\nEach walker starts waiting at a destination drawn from the model's occupation and walks\n"
              "--visits legs of the scenario's transitions and typical paths, one row per step (dt).\n"
-             "JSON: output, people, rows, duration_s (the longest track).\n";
+             "JSON: output, people, tracks (walkers plus returns after a loss), rows, duration_s (the longest\n"
+             "walker).\n";
       return kExitOk;
     }
     if (!vm.count("output")) throw UsageError("missing -o walks.csv");
@@ -49,6 +53,10 @@ int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
     options.seed = parse_seed(vm["seed"].as<std::string>());
     options.drift_m = parse_non_negative("drift-m", vm["drift-m"].as<std::string>());
     options.noise_m = parse_non_negative("noise-m", vm["noise-m"].as<std::string>());
+    options.track_loss_per_s = parse_non_negative("track-loss-per-s", vm["track-loss-per-s"].as<std::string>());
+    const auto [gap_min_s, gap_max_s] = parse_seconds_range("track-gap-s", vm["track-gap-s"].as<std::string>());
+    options.track_gap_min_s = gap_min_s;
+    options.track_gap_max_s = gap_max_s;
     const bool quiet = vm.count("quiet") > 0;
     const std::string input = vm["input"].as<std::string>();
     const CompiledMap map = load_map_input(input, err, quiet);
@@ -61,6 +69,7 @@ int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
       nlohmann::ordered_json j;
       j["output"] = output;
       j["people"] = options.people;
+      j["tracks"] = walks.tracks;
       j["rows"] = walks.rows;
       j["duration_s"] = fixed_number(walks.longest_s, 2);
       out << j.dump(2) << "\n";

@@ -139,7 +139,7 @@ std::string habit_scenario_yaml(const HabitScenarioInputs& in, const LearnedHabi
        << (in.options.censor_window_s >= 0.0 ? std::to_string(habits.censored_track_ends) + " cut by the recording left out"
                                               : std::string("none left out"))
        << ") and stay points, radius " << number(in.options.cluster_radius_m, 2)
-       << " m, at least " << in.options.min_cluster_count << " points; transitions smoothed with pseudo-count "
+       << " m, at least " << habits.core_count << " points around a core one; transitions smoothed with pseudo-count "
        << number(habits.smoothing_alpha, 2)
        << (in.options.smoothing == Smoothing::kLeaveOneOut ? " (leave-one-out)" : " (add-one)")
        << (habits.form == TransitionForm::kBalanced

@@ -28,6 +28,10 @@ SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOp
   if (o.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
   if (!(o.drift_m >= 0.0 && std::isfinite(o.drift_m))) throw std::invalid_argument("drift_m must be finite and >= 0");
   if (!(o.noise_m >= 0.0 && std::isfinite(o.noise_m))) throw std::invalid_argument("noise_m must be finite and >= 0");
+  if (!(o.track_loss_per_s >= 0.0 && std::isfinite(o.track_loss_per_s)))
+    throw std::invalid_argument("track_loss_per_s must be finite and >= 0");
+  if (!(o.track_gap_min_s >= 0.0 && o.track_gap_min_s <= o.track_gap_max_s && std::isfinite(o.track_gap_max_s)))
+    throw std::invalid_argument("the track gap must be 0 <= min <= max");
   // Innovation of the AR(1) drift whose stationary deviation is drift_m.
   const double innovation_m = o.drift_m * std::sqrt(1.0 - kDriftPerStep * kDriftPerStep);
   PersonModel model = map.person;
@@ -41,13 +45,33 @@ SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOp
     start.initial_wait = sim::InitialWait::kFull;
     sim::PersonWalker walker(map, model, start, sim::Rng(o.seed).split(static_cast<std::uint64_t>(k)));
     sim::Rng noise = sim::Rng(o.seed + 1).split(static_cast<std::uint64_t>(k));
+    sim::Rng losses = sim::Rng(o.seed + 2).split(static_cast<std::uint64_t>(k));
+    const double loss_per_step = 1.0 - std::exp(-o.track_loss_per_s * walker.dt_s());
     Point2 drift{0.0, 0.0};
+    bool step_written = false;      // a loss needs a sample before it
+    int returns = 0;                // losses so far: the id's suffix
+    int written_part = -1;          // the suffix of the last row written
+    double lost_until_s = -1.0;     // while the time is below it, the tracker has lost the walker
     auto row = [&] {
       drift = Point2{kDriftPerStep * drift.x_m + innovation_m * gaussian(noise),
                      kDriftPerStep * drift.y_m + innovation_m * gaussian(noise)};
-      csv << static_cast<double>(walker.step_count()) * walker.dt_s() << ",p" << k << ","
-          << walker.position().x_m + drift.x_m + o.noise_m * gaussian(noise) << ","
-          << walker.position().y_m + drift.y_m + o.noise_m * gaussian(noise) << "\n";
+      const double t_s = static_cast<double>(walker.step_count()) * walker.dt_s();
+      const Point2 seen{walker.position().x_m + drift.x_m + o.noise_m * gaussian(noise),
+                        walker.position().y_m + drift.y_m + o.noise_m * gaussian(noise)};
+      if (t_s < lost_until_s) return;
+      if (o.track_loss_per_s > 0.0 && step_written && losses.uniform01() < loss_per_step) {
+        lost_until_s = t_s + o.track_gap_min_s + (o.track_gap_max_s - o.track_gap_min_s) * losses.uniform01();
+        ++returns;
+        return;
+      }
+      if (returns != written_part) {  // a walker lost for good at its end makes no track
+        written_part = returns;
+        ++result.tracks;
+      }
+      csv << t_s << ",p" << k;
+      if (returns > 0) csv << "." << returns;
+      csv << "," << seen.x_m << "," << seen.y_m << "\n";
+      step_written = true;
       ++result.rows;
     };
     for (std::int64_t step = 0; step < o.max_steps && !walker.finished(); ++step) {

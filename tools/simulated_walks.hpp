@@ -20,17 +20,25 @@ struct SimulatedWalkOptions {
   // stationary standard deviation per axis, plus white noise.
   double drift_m = 0.34;
   double noise_m = 0.1;
+  // Trackers lose people mid-walk: with this hazard per second the walker
+  // is lost for a gap drawn uniformly in [track_gap_min_s, track_gap_max_s]
+  // (its samples dropped) and comes back under a new id, p<k>.<n>. Draws
+  // from Rng(seed + 2).split(k); 0 loses nobody and leaves the rest unchanged.
+  double track_loss_per_s = 0.0;
+  double track_gap_min_s = 1.0, track_gap_max_s = 5.0;
   std::int64_t max_steps = 5000;  // per walker
 };
 
 // The generic CSV (`t,person_id,x,y`, person ids p0, p1, ...): one row per
 // step of each walker, from its start (waiting a whole wait at a destination
 // drawn from the model's occupation) to its last leg's end. Throws
-// std::invalid_argument for people < 1, visits < 1, max_steps < 1 or a
-// negative or non-finite drift_m or noise_m.
+// std::invalid_argument for people < 1, visits < 1, max_steps < 1, a
+// negative or non-finite drift_m, noise_m or track_loss_per_s, or a gap
+// range that is not 0 <= min <= max (finite).
 struct SimulatedWalks {
   std::string csv;
   std::size_t rows = 0;       // data rows, without the header
+  std::size_t tracks = 0;     // ids written: walkers plus their returns after a loss
   double longest_s = 0.0;     // the longest track's duration
 };
 SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOptions& options);

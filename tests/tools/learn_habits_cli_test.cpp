@@ -9,6 +9,7 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -229,6 +230,80 @@ TEST_F(LearnHabitsCli, SimulateWalksWritesSeededTracksOfTheModel) {
   expect_usage_error("simulate-walks '" + habits_fixture() + "' -q", "missing -o walks.csv");
   expect_usage_error("simulate-walks '" + file("missing.yaml") + "' -o " + file("d.csv") + " -q", "missing.yaml");
   EXPECT_FALSE(std::filesystem::exists(path("d.csv")));
+}
+
+// Track loss: the same walkers, with samples dropped in gaps and the pieces
+// after a gap under new ids p<k>.<n>; seeded; 0 changes nothing.
+TEST_F(LearnHabitsCli, SimulateWalksLosesTracksLikeATracker) {
+  const std::string base = "simulate-walks '" + habits_fixture() + "' --people 6 --visits 3 --seed 5 -q --json -o ";
+  const CliRun whole = run(base + file("whole.csv"));
+  const CliRun zero = run(base + file("zero.csv") + " --track-loss-per-s 0");
+  const CliRun lost = run(base + file("lost.csv") + " --track-loss-per-s 0.05 --track-gap-s 2,4");
+  const CliRun again = run(base + file("again.csv") + " --track-loss-per-s 0.05 --track-gap-s 2,4");
+  ASSERT_EQ(lost.exit_code, 0) << lost.err;
+  const auto text = [&](const std::string& name) {
+    std::ifstream in(path(name));
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(text("whole.csv"), text("zero.csv"));
+  EXPECT_EQ(text("lost.csv"), text("again.csv"));
+  const json w = json::parse(whole.out), l = json::parse(lost.out);
+  EXPECT_EQ(w["tracks"].get<int>(), 6);
+  EXPECT_GT(l["tracks"].get<int>(), 6);
+  EXPECT_LT(l["rows"].get<int>(), w["rows"].get<int>());
+  // Every row of the lossy file is a row of the whole one (same time and
+  // place), under the walker's id or one of its returns.
+  std::map<std::string, std::string> whole_rows;  // "t,p<k>" -> "x,y"
+  std::istringstream in(text("whole.csv"));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    whole_rows[line.substr(0, b)] = line.substr(b + 1);
+  }
+  std::istringstream lossy(text("lost.csv"));
+  std::getline(lossy, line);
+  std::set<std::string> ids;
+  int checked = 0;
+  while (std::getline(lossy, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    const std::string id = line.substr(a + 1, b - a - 1);
+    ids.insert(id);
+    const std::string walker = id.substr(0, id.find('.'));
+    const auto it = whole_rows.find(line.substr(0, a) + "," + walker);
+    ASSERT_NE(it, whole_rows.end()) << line;
+    EXPECT_EQ(it->second, line.substr(b + 1));
+    ++checked;
+  }
+  EXPECT_EQ(checked, l["rows"].get<int>());
+  EXPECT_EQ(static_cast<int>(ids.size()), l["tracks"].get<int>());
+  expect_usage_error("simulate-walks '" + habits_fixture() + "' -o " + file("e.csv") + " --track-gap-s 4,2 -q",
+                     "--track-gap-s");
+}
+
+// Fragments of walks a tracker lost pile up along the paths as the walks
+// do: with a fixed core count of 3 (--core-share 0) DBSCAN chains the
+// floor's destinations together; the default core share keeps them apart.
+TEST_F(LearnHabitsCli, LostTracksDoNotChainDestinations) {
+  const CliRun walks = run("simulate-walks '" + habits_fixture() + "' -o " + file("lossy.csv") +
+                           " --people 100 --visits 5 --seed 9 --track-loss-per-s 0.03 -q");
+  ASSERT_EQ(walks.exit_code, 0) << walks.err;
+  const std::string learn = "learn-habits '" + habits_fixture() + "' " + file("lossy.csv") + " --json -q -o ";
+  const CliRun fixed = run(learn + file("fixed.yaml") + " --core-share 0");
+  const CliRun scaled = run(learn + file("scaled.yaml"));
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  ASSERT_EQ(scaled.exit_code, 0) << scaled.err;
+  const json f = json::parse(fixed.out), d = json::parse(scaled.out);
+  const CompiledMap& map = truth_map();
+  EXPECT_LT(f["destinations"].size(), map.destinations.size()) << f["destinations"].dump();
+  ASSERT_EQ(d["destinations"].size(), map.destinations.size()) << d["destinations"].dump();
+  EXPECT_GT(d["core_count"].get<int>(), 3);
+  for (const Destination& t : map.destinations) {
+    const Point2 truth = map.nodes[t.node.index()].position;
+    double best = 1e9;
+    for (const json& l : d["destinations"]) best = std::min(best, distance_m(truth, Point2{l["x"].get<double>(), l["y"].get<double>()}));
+    EXPECT_LE(best, 1.0) << t.name;
+  }
 }
 
 TEST_F(LearnHabitsCli, BadInputGetsOneLineAndExitCode2) {

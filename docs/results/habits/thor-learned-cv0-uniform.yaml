@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks not starting in [0.0 s, 54.8 s))
 # on data/thor_lab/scenario.yaml: 5 destinations, 37 walks, 12 typical paths.
-# Destinations: DBSCAN of track ends (2 cut by the recording left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.53 against uniform -1.609 on held-out walks).
+# Destinations: DBSCAN of track ends (2 cut by the recording left out) and stay points, radius 1 m, at least 3 points around a core one; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.53 against uniform -1.609 on held-out walks).
 # Waits: only 2 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}

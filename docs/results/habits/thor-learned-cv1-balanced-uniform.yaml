@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks not starting in [44.8 s, 104.7 s))
 # on data/thor_lab/scenario.yaml: 5 destinations, 32 walks, 17 typical paths.
-# Destinations: DBSCAN of track ends (8 cut by the recording left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
+# Destinations: DBSCAN of track ends (8 cut by the recording left out) and stay points, radius 1 m, at least 3 points around a core one; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
 human: {radius_m: 0.2, speed_mps: [0.83, 1.09], wait_s: [4.1, 6.1], visits: 4}

@@ -1,24 +1,36 @@
 # Learned by `foresight learn-habits` (docs/habits.md) from
 #   data/thor_lab/exp3/recording.csv
-# on data/thor_lab/exp3/scenario.yaml: 4 destinations, 7 walks, 3 typical paths.
-# Destinations: DBSCAN of track ends (none left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one), then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori (auto: too few walks to trust a counted prior).
+# on data/thor_lab/exp3/scenario.yaml: 5 destinations, 52 walks, 13 typical paths.
+# Destinations: DBSCAN of track ends (none left out) and stay points, radius 1 m, at least 6 points around a core one; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.55 against uniform -1.609 on held-out walks).
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
-human: {radius_m: 0.2, speed_mps: [0.72, 1.08], wait_s: [5, 8.2], visits: 4}
+human: {radius_m: 0.2, speed_mps: [0.86, 1.13], wait_s: [5, 8.2], visits: 4}
 sensor: {false_negative: [0.05, 0.15]}
 dynamic_obstacles: {count: [1, 3], speed_mps: [0.5, 1.2], radius_m: 0.3}
 graph: {node_spacing_m: 1.5}
 destinations:
-  - {name: goal_1, x: 5.025, y: 5.625}
-  - {name: goal_2, x: 0.975, y: -2.525}
-  - {name: goal_3, x: -4.125, y: -4.875}
-  - {name: goal_4, x: 0.425, y: 3.575}
+  - {name: goal_1, x: 0.975, y: -2.525}
+  - {name: goal_2, x: -4.125, y: -4.875}
+  - {name: goal_3, x: 4.625, y: 7.225}
+  - {name: goal_4, x: 5.675, y: 3.725}
+  - {name: goal_5, x: 0.425, y: 3.575}
 transitions:
-  goal_1: {goal_2: 0.3387, goal_3: 0.2482, goal_4: 0.4131}
-  goal_2: {goal_1: 0.1691, goal_3: 0.6234, goal_4: 0.2075}
-  goal_3: {goal_1: 0.3092, goal_2: 0.3112, goal_4: 0.3796}
-  goal_4: {goal_1: 0.5217, goal_2: 0.35, goal_3: 0.1283}
+  goal_1: {goal_2: 0.3846, goal_3: 0.4616, goal_4: 0.0769, goal_5: 0.0769}
+  goal_2: {goal_1: 0.0667, goal_3: 0.5999, goal_4: 0.2667, goal_5: 0.0667}
+  goal_3: {goal_1: 0.3077, goal_2: 0.1538, goal_4: 0.0769, goal_5: 0.4616}
+  goal_4: {goal_1: 0.6363, goal_2: 0.2273, goal_3: 0.0909, goal_5: 0.0455}
+  goal_5: {goal_1: 0.2222, goal_2: 0.1111, goal_3: 0.5556, goal_4: 0.1111}
 paths:
-  - {from: goal_2, to: goal_3, weight: 4, points: [[0.5, -2.5], [-0.575, -3.425], [-1.575, -4.275], [-2.875, -5.375], [-4, -5]]}
-  - {from: goal_4, to: goal_1, weight: 2, points: [[0.5, 3.5], [1.275, 4.525], [2.275, 5.375], [4.376, 4.575], [4.488, 6.174]]}
-  - {from: goal_4, to: goal_2, weight: 1, points: [[0.5, 3.5], [-0.098, 2.316], [-1.185, 1.31], [-0.075, -0.425], [1.822, -0.994], [2.025, -2.275], [0.5, -2.5]]}
+  - {from: goal_1, to: goal_2, weight: 4, points: [[0.5, -2.5], [-0.575, -3.425], [-1.575, -4.275], [-2.875, -5.375], [-4, -5]]}
+  - {from: goal_1, to: goal_3, weight: 4, points: [[0.5, -2.5], [-0.075, -0.425], [-0.175, -0.125], [-0.098, 2.316], [1.244, 2.929], [2.715, 3.081], [2.275, 5.375], [3.425, 6.375], [4.488, 6.174], [4.5, 7.5]]}
+  - {from: goal_1, to: goal_3, weight: 1, points: [[0.5, -2.5], [-0.075, -0.425], [-1.185, 1.31], [-0.098, 2.316], [1.525, 1.375], [2.644, 0.176], [4.175, 0.925], [4.225, 2.625], [5.5, 3.5], [5.759, 4.485], [6.025, 5.725], [4.5, 7.5]]}
+  - {from: goal_2, to: goal_3, weight: 8, points: [[-4, -5], [-5.225, -5.175], [-5.375, -2.925], [-4.275, -2.825], [-3.625, -1.575], [-2.154, -1.446], [-1.878, 0.009], [-1.185, 1.31], [-0.098, 2.316], [1.244, 2.929], [2.715, 3.081], [2.275, 5.375], [4.376, 4.575], [4.488, 6.174], [4.5, 7.5]]}
+  - {from: goal_2, to: goal_4, weight: 3, points: [[-4, -5], [-4.275, -2.825], [-2.575, -2.975], [-2.154, -1.446], [-0.884, -1.726], [-0.075, -0.425], [1.822, -0.994], [2.644, 0.176], [2.917, 1.613], [4.225, 2.625], [5.5, 3.5]]}
+  - {from: goal_3, to: goal_1, weight: 3, points: [[4.5, 7.5], [4.488, 6.174], [4.376, 4.575], [2.275, 5.375], [2.715, 3.081], [1.244, 2.929], [1.525, 1.375], [2.644, 0.176], [1.822, -0.994], [0.5, -2.5]]}
+  - {from: goal_3, to: goal_2, weight: 1, points: [[4.5, 7.5], [4.488, 6.174], [4.376, 4.575], [2.275, 5.375], [2.715, 3.081], [1.244, 2.929], [-0.098, 2.316], [-1.185, 1.31], [-1.878, 0.009], [-2.154, -1.446], [-3.625, -1.575], [-4.275, -2.825], [-4, -5]]}
+  - {from: goal_3, to: goal_5, weight: 5, points: [[4.5, 7.5], [4.488, 6.174], [3.425, 6.375], [2.275, 5.375], [1.275, 4.525], [0.5, 3.5]]}
+  - {from: goal_4, to: goal_1, weight: 13, points: [[5.5, 3.5], [4.225, 2.625], [2.917, 1.613], [2.644, 0.176], [1.822, -0.994], [2.025, -2.275], [0.5, -2.5]]}
+  - {from: goal_4, to: goal_2, weight: 4, points: [[5.5, 3.5], [4.225, 2.625], [2.917, 1.613], [2.644, 0.176], [1.822, -0.994], [0.5, -2.5], [-0.575, -3.425], [-1.575, -4.275], [-2.875, -5.375], [-4, -5]]}
+  - {from: goal_4, to: goal_3, weight: 1, points: [[5.5, 3.5], [5.759, 4.485], [6.025, 5.725], [4.488, 6.174], [4.5, 7.5]]}
+  - {from: goal_5, to: goal_1, weight: 1, points: [[0.5, 3.5], [-0.098, 2.316], [-1.185, 1.31], [-0.075, -0.425], [1.822, -0.994], [2.025, -2.275], [0.5, -2.5]]}
+  - {from: goal_5, to: goal_3, weight: 4, points: [[0.5, 3.5], [1.275, 4.525], [2.275, 5.375], [3.425, 6.375], [4.5, 7.5]]}

@@ -2,7 +2,7 @@
 #   data/thor_lab/exp3/recording.csv
 # (tracks not starting in [0.0 s, 63.3 s))
 # on data/thor_lab/exp3/scenario.yaml: 5 destinations, 47 walks, 11 typical paths.
-# Destinations: DBSCAN of track ends (4 cut by the recording left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.579 against uniform -1.609 on held-out walks).
+# Destinations: DBSCAN of track ends (4 cut by the recording left out) and stay points, radius 1 m, at least 4 points around a core one; transitions smoothed with pseudo-count 1 (add-one) (auto: the counted prior scored -1.579 against uniform -1.609 on held-out walks).
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
 human: {radius_m: 0.2, speed_mps: [0.87, 1.12], wait_s: [5.3, 8.2], visits: 4}

@@ -2,7 +2,7 @@
 #   data/thor_lab/recording.csv
 # (tracks starting before 180 s, not starting in [85.0 s, 140.0 s))
 # on data/thor_lab/scenario.yaml: 5 destinations, 20 walks, 11 typical paths.
-# Destinations: DBSCAN of track ends (6 cut by the recording left out) and stay points, radius 1 m, at least 3 points; transitions smoothed with pseudo-count 1 (add-one).
+# Destinations: DBSCAN of track ends (6 cut by the recording left out) and stay points, radius 1 m, at least 3 points around a core one; transitions smoothed with pseudo-count 1 (add-one).
 # Waits: only 0 observed (< 3), so human.wait_s is the input's.
 map: ../../../data/thor_lab/map.yaml
 robot: {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}

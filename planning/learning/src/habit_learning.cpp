@@ -27,6 +27,7 @@ void check(const HabitOptions& o) {
   if (!(o.min_cluster_share >= 0.0 && o.min_cluster_share <= 1.0)) fail("min_cluster_share must be in [0, 1]");
   if (!(o.visit_radius_m > 0.0)) fail("visit_radius_m must be > 0");
   if (!std::isfinite(o.censor_window_s)) fail("censor_window_s must be finite (negative: censor nothing)");
+  if (!(o.core_share >= 0.0 && o.core_share <= 1.0)) fail("core_share must be in [0, 1]");
   if (!(o.same_route_overlap >= 0.0 && o.same_route_overlap <= 1.0)) fail("same_route_overlap must be in [0, 1]");
   if (o.max_paths_per_pair < 1) fail("max_paths_per_pair must be >= 1");
   if (!(o.min_path_share >= 0.0 && o.min_path_share <= 1.0)) fail("min_path_share must be in [0, 1]");
@@ -544,7 +545,12 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
 
   // 3. Destinations.
   int cluster_count = 0;
-  const std::vector<int> label = dbscan(candidates, options.cluster_radius_m, options.min_cluster_count, cluster_count);
+  // The core count grows with the recording: walk fragments lost mid-walk
+  // pile up along the paths as the walks do, and a fixed count lets them
+  // chain destinations together.
+  out.core_count = std::max(options.min_cluster_count,
+                            static_cast<int>(std::ceil(options.core_share * static_cast<double>(candidates.size()) - 1e-9)));
+  const std::vector<int> label = dbscan(candidates, options.cluster_radius_m, out.core_count, cluster_count);
   std::vector<LearnedDestination> clusters(static_cast<std::size_t>(cluster_count));
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (label[i] < 0) continue;

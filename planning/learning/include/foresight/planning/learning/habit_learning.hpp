@@ -14,8 +14,8 @@
 //    of the file's last, is censored (the recording cut the walk there) and
 //    is no candidate.
 // 3. Destinations: DBSCAN over the candidates (Ester et al. 1996), radius
-//    `cluster_radius_m`, at least `min_cluster_count` candidates in a core
-//    point's neighbourhood; the core points' connected components come from
+//    `cluster_radius_m`, at least max(`min_cluster_count`, `core_share` of
+//    the candidates) in a core point's neighbourhood; the core points' connected components come from
 //    Boost.Graph. Clusters holding less than `min_cluster_share` of the
 //    clustered candidates are dropped (a few people stopping mid-room to
 //    let others pass are not a destination). Each cluster's mean is snapped to the nearest cell where the
@@ -83,6 +83,11 @@ struct HabitOptions {
   double min_dwell_s = 2.0;
   double cluster_radius_m = 1.0;
   int min_cluster_count = 3;
+  // A core point's neighbourhood holds at least max(min_cluster_count,
+  // ceil(core_share * candidates)) candidates (step 3).
+  // 0.02: the smallest share at which every cell of the calibration on
+  // simulated walks with track loss holds (scripts/calibrate-habit-clusters.sh).
+  double core_share = 0.02;
   double min_cluster_share = 0.05;  // of all clustered candidates; smaller clusters are passers-by
   double visit_radius_m = 1.0;
   // Nearest by default: on the round-trip test (tests/tools/learn_habits_cli_test.cpp)
@@ -186,6 +191,7 @@ struct LearnedHabits {
   int tracks = 0;           // after cutting at gaps
   int candidates = 0;       // candidate places
   int censored_track_ends = 0;  // track starts and ends cut by the recording (no candidates)
+  int core_count = 0;           // DBSCAN's core count used: max(min_cluster_count, ceil(core_share * candidates))
   int unmatched_walks = 0;  // walks that could not be mapped onto the graph
   PredictionScore prediction;
   PriorCheck prior_check;        // how kAuto chose (made = false otherwise)
