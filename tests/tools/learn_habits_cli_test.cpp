@@ -105,6 +105,10 @@ class LearnHabitsCli : public test::CliFixture {
   LearnHabitsCli() : CliFixture("learn_habits_cli") {}
   std::string file(const std::string& name) const { return "'" + path(name) + "'"; }
   void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+  std::string read(const std::string& name) const {
+    std::ifstream in(path(name));
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
 };
 
 // The round trip. Tolerances: destinations within 1 m (the issue's); each
@@ -200,15 +204,11 @@ TEST_F(LearnHabitsCli, SimulateWalksWritesSeededTracksOfTheModel) {
   const CliRun b = run(base + file("b.csv") + " --seed 3");
   const CliRun c = run(base + file("c.csv") + " --seed 4");
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  const auto text = [&](const std::string& name) {
-    std::ifstream in(path(name));
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  EXPECT_EQ(text("a.csv"), text("b.csv"));
-  EXPECT_NE(text("a.csv"), text("c.csv"));
+  EXPECT_EQ(read("a.csv"), read("b.csv"));
+  EXPECT_NE(read("a.csv"), read("c.csv"));
   const json j = json::parse(a.out);
   EXPECT_EQ(j["people"].get<int>(), 4);
-  std::istringstream lines(text("a.csv"));
+  std::istringstream lines(read("a.csv"));
   std::string line;
   std::getline(lines, line);
   EXPECT_EQ(line, "t,person_id,x,y");
@@ -241,12 +241,8 @@ TEST_F(LearnHabitsCli, SimulateWalksLosesTracksLikeATracker) {
   const CliRun lost = run(base + file("lost.csv") + " --track-loss-per-s 0.05 --track-gap-s 2,4");
   const CliRun again = run(base + file("again.csv") + " --track-loss-per-s 0.05 --track-gap-s 2,4");
   ASSERT_EQ(lost.exit_code, 0) << lost.err;
-  const auto text = [&](const std::string& name) {
-    std::ifstream in(path(name));
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  EXPECT_EQ(text("whole.csv"), text("zero.csv"));
-  EXPECT_EQ(text("lost.csv"), text("again.csv"));
+  EXPECT_EQ(read("whole.csv"), read("zero.csv"));
+  EXPECT_EQ(read("lost.csv"), read("again.csv"));
   const json w = json::parse(whole.out), l = json::parse(lost.out);
   EXPECT_EQ(w["tracks"].get<int>(), 6);
   EXPECT_GT(l["tracks"].get<int>(), 6);
@@ -254,14 +250,14 @@ TEST_F(LearnHabitsCli, SimulateWalksLosesTracksLikeATracker) {
   // Every row of the lossy file is a row of the whole one (same time and
   // place), under the walker's id or one of its returns.
   std::map<std::string, std::string> whole_rows;  // "t,p<k>" -> "x,y"
-  std::istringstream in(text("whole.csv"));
+  std::istringstream in(read("whole.csv"));
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
     const std::size_t a = line.find(','), b = line.find(',', a + 1);
     whole_rows[line.substr(0, b)] = line.substr(b + 1);
   }
-  std::istringstream lossy(text("lost.csv"));
+  std::istringstream lossy(read("lost.csv"));
   std::getline(lossy, line);
   std::set<std::string> ids;
   int checked = 0;
