@@ -88,9 +88,9 @@ uniform_twin() {
   awk 'BEGIN { skip = 0 } /^transitions:/ { skip = 1; next } skip && /^[^ #]/ { skip = 0 } !skip' "$1" > "$2"
 }
 
-# Fold files of an earlier run with more folds must not be read as this run's.
-rm -f "$results"/learn-cv*.json "$results"/learn-inner*.json "$results"/cv*-vs-*.json "$results"/inner*-vs-*.json \
-  "$results"/thor-learned-cv*.yaml "$results"/thor-learned-inner*.yaml "$results"/stable-* "$results"/*exp3* "$results"/sensitivity-*
+# Every file here is this script's: files of an earlier run (more folds,
+# renamed variants) must not be read as this run's, nor linger.
+rm -f "$results"/*.json "$results"/*.yaml "$results"/*.csv
 
 # The recording learned from and replayed: experiment 1 unless a step sets them (step 7).
 learn_hand="$hand"
