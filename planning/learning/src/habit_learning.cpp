@@ -531,8 +531,9 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   // under way when it ended, was cut by the recording there, not by the
   // person arriving or leaving: that end is no candidate.
   std::vector<Point2> candidates;
+  const std::vector<RecordingSpan> spans = track_spans(recording);
   for (const Piece& p : pieces) {
-    const RecordingSpan span = span_of(recording, recording.tracks[p.track]);
+    const RecordingSpan& span = spans[p.track];
     const bool starts_censored = p.samples.front().time_s - span.first_s <= options.censor_window_s;
     const bool ends_censored = span.last_s - p.samples.back().time_s <= options.censor_window_s;
     if (starts_censored) ++out.censored_track_ends;

@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -115,6 +114,20 @@ double number(std::string_view field, const std::string& file, std::size_t row, 
   return v;
 }
 
+// Each file's span as its tracks give it (an empty recording: its first
+// file, or "", with an empty span).
+std::map<std::string, RecordingSpan> spans_of_tracks(const WalkRecording& recording) {
+  std::map<std::string, RecordingSpan> out;
+  for (const RecordedTrack& t : recording.tracks) {
+    if (t.samples.empty()) continue;  // a track's samples are in time order: front and back bound it
+    auto [it, fresh] = out.emplace(t.file, RecordingSpan{t.samples.front().time_s, t.samples.back().time_s});
+    it->second.first_s = std::min(it->second.first_s, t.samples.front().time_s);
+    it->second.last_s = std::max(it->second.last_s, t.samples.back().time_s);
+  }
+  if (out.empty()) out.emplace(recording.files.empty() ? std::string() : recording.files.front(), RecordingSpan{});
+  return out;
+}
+
 }  // namespace
 
 WalkRecording parse_walk_csv(std::string_view text, const std::string& file) {
@@ -164,27 +177,24 @@ WalkRecording parse_walk_csv(std::string_view text, const std::string& file) {
                        "goes backwards within track '" + std::string(id.substr(0, 40)) + "'");
     }
     track.samples.push_back(WalkSample{t, Point2{x, y}});
-    RecordingSpan& span = out.spans.empty() ? out.spans.emplace_back(RecordingSpan{t, t}) : out.spans.front();
-    span.first_s = std::min(span.first_s, t);
-    span.last_s = std::max(span.last_s, t);
   }
-  if (out.spans.empty()) out.spans.push_back(RecordingSpan{});
+  out.spans.push_back(spans_of_tracks(out).begin()->second);
   return out;
 }
 
-RecordingSpan span_of(const WalkRecording& recording, const RecordedTrack& track) {
+std::vector<RecordingSpan> track_spans(const WalkRecording& recording) {
+  std::map<std::string, RecordingSpan> by_file;
   for (std::size_t f = 0; f < recording.files.size() && f < recording.spans.size(); ++f) {
-    if (recording.files[f] == track.file) return recording.spans[f];
+    by_file.emplace(recording.files[f], recording.spans[f]);
   }
-  RecordingSpan span{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  const std::map<std::string, RecordingSpan> fallback = spans_of_tracks(recording);  // files without a kept span
+  std::vector<RecordingSpan> out;
+  out.reserve(recording.tracks.size());
   for (const RecordedTrack& t : recording.tracks) {
-    if (t.file != track.file) continue;
-    for (const WalkSample& s : t.samples) {
-      span.first_s = std::min(span.first_s, s.time_s);
-      span.last_s = std::max(span.last_s, s.time_s);
-    }
+    const auto kept = by_file.find(t.file);
+    out.push_back(kept != by_file.end() ? kept->second : fallback.count(t.file) ? fallback.at(t.file) : RecordingSpan{});
   }
-  return span;
+  return out;
 }
 
 WalkRecording read_walk_csv(const std::vector<std::string>& paths) {

@@ -50,9 +50,9 @@ struct WalkRecording {
   std::size_t rows = 0;
 };
 
-// The span of the file `track` came from (its recorded span, or, for a
-// recording assembled without spans, the span of that file's tracks).
-RecordingSpan span_of(const WalkRecording& recording, const RecordedTrack& track);
+// Per track, the span of the file it came from: the kept span, or for a
+// recording assembled without spans, the span of that file's tracks.
+std::vector<RecordingSpan> track_spans(const WalkRecording& recording);
 
 // Rows per file above which reading stops with an InputError (memory bound).
 constexpr std::size_t kMaxWalkCsvRows = 20'000'000;
