@@ -161,7 +161,8 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
              "t, person_id, x, y. JSON: output, tracks, candidates, censored_track_ends, core_count, destinations [{name, x, y, candidates}], walks,\n"
              "unmatched_walks, walk_counts, transition, transition_counted, transitions_form, prior_check, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
              "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
-             "reference_walks, reference_log_likelihood, learned_on_reference_walks}. docs/habits.md.\n";
+             "reference_walks, reference_log_likelihood, learned_on_reference_walks}, samples_off_free_space (samples of the\n"
+             "files outside the map's free cells). docs/habits.md.\n";
       return kExitOk;
     }
     const std::vector<std::string> inputs = vm.count("input") ? vm["input"].as<std::vector<std::string>>()
@@ -216,7 +217,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     const bool input_is_scenario = is_scenario_path(input) && is_scenario_file(input);
     StderrProgress progress(err, "compile", quiet);
     const CompiledMap map = compile_file(input, CompileOptions{}, progress);
-    check_walks_in_frame(recording, map);
+    const std::size_t samples_off_free = check_walks_in_frame(recording, map);
     if (vm.count("until-s")) {
       recording = tracks_starting_between(recording, -std::numeric_limits<double>::infinity(),
                                           parse_seconds("until-s", vm["until-s"].as<std::string>()));
@@ -263,7 +264,9 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (vm.count("json")) {
-      out << habits_json(habits, output).dump(2) << "\n";
+      json j = habits_json(habits, output);
+      j["samples_off_free_space"] = samples_off_free;  // of every file, before --until-s / --exclude-s
+      out << j.dump(2) << "\n";
     } else {
       out << output << ": " << habits.destinations.size() << " destinations, " << habits.walks.size() << " walks, "
           << habits.paths.size() << " typical paths from " << recording.tracks.size() << " tracks ("

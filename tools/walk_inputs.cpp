@@ -4,7 +4,8 @@
 
 namespace foresight::cli {
 
-void check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map) {
+std::size_t check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map) {
+  std::size_t all_outside = 0;
   for (const std::string& file : recording.files) {
     std::size_t total = 0, outside = 0;
     for (const RecordedTrack& t : recording.tracks) {
@@ -21,7 +22,9 @@ void check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map
                        std::to_string(outside) + " of " + std::to_string(total) +
                            " samples lie outside the map's free space: is the recording in the map's frame?");
     }
+    all_outside += outside;
   }
+  return all_outside;
 }
 
 namespace {

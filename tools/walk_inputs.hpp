@@ -13,8 +13,9 @@ namespace foresight::cli {
 
 // InputError(file, "x, y", ...) when more than half of a file's samples lie
 // outside the map's free cells (a recording in another frame is the usual
-// mistake), or when a file has no samples.
-void check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map);
+// mistake), or when a file has no samples. Returns how many samples, over
+// every file, lie outside the free cells.
+std::size_t check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map);
 
 // The tracks whose first sample lies in [from_s, until_s) (a split of a
 // recording by time: learn on the early tracks, replay the late ones).

@@ -386,6 +386,7 @@ TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
   const json j = json::parse(r.out);
   EXPECT_EQ(j["destinations"].size(), 5u) << j["destinations"].dump();
   EXPECT_EQ(j["unmatched_walks"].get<int>(), 0);
+  EXPECT_EQ(j["samples_off_free_space"].get<int>(), 0);  // the recording's own layout
   NullProgress progress;
   const CompiledMap hand = compile_file(dir + "/scenario.yaml", CompileOptions{}, progress);
   for (const json& d : j["destinations"]) {
@@ -461,6 +462,9 @@ TEST_F(LearnHabitsCli, UnseenLayoutGivesItsGoalStations) {
   for (const Point2& s : stations) EXPECT_LE(nearest_m(s, learned), 1.0) << s.x_m << ", " << s.y_m;
   EXPECT_GT(j["censored_track_ends"].get<int>(), 0);
   EXPECT_EQ(j["unmatched_walks"].get<int>(), 0);
+  // Experiment 1's map: a few samples of this layout fall in its obstacles.
+  EXPECT_GT(j["samples_off_free_space"].get<int>(), 0);
+  EXPECT_LT(j["samples_off_free_space"].get<int>(), 27);  // under 1 % of 2721
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 # rounded to 0.5 m, before `learn-habits` ran on this recording (README.md).
 # The map is experiment 1's (../map.yaml): experiment 3's obstacle layout is
 # not in the source repository's text files; 12 of the recording's 2721
-# samples fall in experiment 1's obstacles. No transitions (uniform), no
+# samples fall in experiment 1's obstacles (learn-habits --json:
+# samples_off_free_space). No transitions (uniform), no
 # paths (generated): what a user writes who knows the places, not the habits.
 map: ../map.yaml
 robot:  {radius_m: 0.3, speed_mps: 1.0, fov_deg: 58, range_m: 10.0, rotate_s: 6.0}
