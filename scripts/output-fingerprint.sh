@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs a fixed, small set of foresight commands (every subcommand that writes
-# a result: compile, info, export, render, route, find-bench, find-calibrate,
-# follow-trajectories, follow-train, follow-bench, known-bench) and prints one
+# a result: compile of every data/ scenario, info, export, render, route,
+# find-bench, find-calibrate, follow-trajectories, follow-train, follow-bench,
+# assist-bench, known-bench, learn-habits, simulate-walks) and prints one
 # sha256 per output file. A refactoring that must not change results runs it
 # before and after and diffs the two listings:
 #
@@ -23,8 +24,10 @@ mkdir -p "$out"
 log() { echo "output-fingerprint: $*" >&2; }
 
 log "compile"
-"$fs" compile "$root/data/find1/scenario.yaml" -o "$out/find1.fsm" -q
-"$fs" compile "$root/data/follow/scenario.yaml" -o "$out/follow.fsm" -q
+for scenario in $(cd "$root/data" && ls -d */scenario.yaml */*/scenario.yaml 2>/dev/null | sort); do
+  name="$(dirname "$scenario" | tr / _)"
+  "$fs" compile "$root/data/$scenario" -o "$out/$name.fsm" -q
+done
 "$fs" info "$out/find1.fsm" --json > "$out/info.json"
 "$fs" export "$out/find1.fsm" --format json -o "$out/export.json"
 "$fs" export "$out/find1.fsm" --format graphml -o "$out/export.graphml"
@@ -43,6 +46,17 @@ log "follow"
 "$fs" follow-bench "$root/data/follow/scenario.yaml" --policy "$out/policy.fsq" --runs 30 --seed 1 --threads 2 --json -q \
   --episode-json "$out/episode.json" --episode-run 0 > "$out/follow-bench.json"
 "$fs" render "$out/follow.fsm" --follow-episode "$out/episode.json" -o "$out/episode.png" -q
+log "assist"
+"$fs" follow-train "$root/data/find1/scenario.yaml" -o "$out/find1-policy.fsq" --episodes 200 --seed 2 --threads 2 -q \
+  > /dev/null
+"$fs" assist-bench "$out/find1.fsm" --policy "$out/find1-policy.fsq" --runs 6 --seed 1 --threads 2 --json -q \
+  --episode-json "$out/assist-episode.json" --episode-run 0 > "$out/assist-bench.json"
+log "habits"
+"$fs" learn-habits "$root/data/thor_lab/scenario.yaml" "$root/data/thor_lab/recording.csv" -o "$out/thor-learned.yaml" \
+  --json -q > "$out/learn-habits.json"
+"$fs" simulate-walks "$out/find1.fsm" -o "$out/walks.csv" --people 5 --visits 3 --seed 4 -q
+"$fs" find-bench "$out/find1.fsm" --runs 10 --seed 2 --threads 2 --methods greedy,limited,full,pomcp --json -q \
+  > "$out/find-bench-pomcp.json"
 log "known"
 "$fs" known-bench "$root/data/known_a" --runs-per-trajectory 2 --episodes 300 --train-per-class 2 --test-per-class 1 \
   --seed 1 --threads 2 --json -q > "$out/known-bench.json"
