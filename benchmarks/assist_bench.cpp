@@ -104,8 +104,9 @@ void BM_AssistStepFind1(benchmark::State& state) {
     benchmark::DoNotOptimize(run->step(&changed));
   }
   state.counters["target_s"] = 1e-3;
-  state.SetLabel("AssistSession::step on find1, handoff method, full selector, 1000 particles: one step of "
-                 "simulated 20-minute runs (sensing and the world's step included)");
+  state.SetLabel(
+      "AssistSession::step on find1, handoff method, full selector, 1000 particles: one step of "
+      "simulated 20-minute runs (sensing and the world's step included)");
 }
 
 void BM_AssistHandoffStepFind1(benchmark::State& state) {
@@ -120,8 +121,9 @@ void BM_AssistHandoffStepFind1(benchmark::State& state) {
     state.SetIterationTime(seconds);
   }
   state.counters["target_s"] = 1e-3;
-  state.SetLabel("AssistSession::step on find1 in the steps that hand the belief over (search -> follow: "
-                 "leg hypotheses and a new filter; follow -> re-find: the filter's belief and a new search)");
+  state.SetLabel(
+      "AssistSession::step on find1 in the steps that hand the belief over (search -> follow: "
+      "leg hypotheses and a new filter; follow -> re-find: the filter's belief and a new search)");
 }
 
 void BM_AssistBench1000RunsFind1(benchmark::State& state) {
@@ -136,8 +138,9 @@ void BM_AssistBench1000RunsFind1(benchmark::State& state) {
   }
   state.counters["target_s"] = 120.0;
   state.counters["runs"] = options.runs;
-  state.SetLabel("run_assist_benchmark on find1: 1000 paired runs of 20 simulated minutes x 3 methods "
-                 "(handoff, restart, rotate), full selector, 1000 particles, 2 threads");
+  state.SetLabel(
+      "run_assist_benchmark on find1: 1000 paired runs of 20 simulated minutes x 3 methods "
+      "(handoff, restart, rotate), full selector, 1000 particles, 2 threads");
 }
 
 BENCHMARK(BM_AssistStepFind1)->Unit(benchmark::kMicrosecond)->UseRealTime();

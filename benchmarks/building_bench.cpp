@@ -64,8 +64,9 @@ Floor& prepare(Floor& f) {
       f.start_nodes.push_back(NodeId(static_cast<std::int32_t>(i * (n - 1) / (kStartNodes - 1))));
     }
     for (NodeId robot : f.start_nodes) {
-      search::Belief b = f.hmm->observe_negative(f.hmm->initial_belief(), f.map->visible_nodes[robot.index()],
-                                                 f.map->nodes[robot.index()].position)
+      search::Belief b = f.hmm
+                             ->observe_negative(f.hmm->initial_belief(), f.map->visible_nodes[robot.index()],
+                                                f.map->nodes[robot.index()].position)
                              .belief;
       for (int s = 0; s < kBeliefSteps; ++s) b = f.hmm->predict(b);
       f.beliefs.push_back(std::move(b));
@@ -125,7 +126,8 @@ void BM_BuildingHmmStep(benchmark::State& state, Floor* f) {
   }
   const CompiledMap& map = *f->map;
   std::vector<EdgeId> edges;
-  for (std::size_t e = 0; e < map.edges.size() && edges.size() < 8; e += std::max<std::size_t>(1, map.edges.size() / 8)) {
+  for (std::size_t e = 0; e < map.edges.size() && edges.size() < 8;
+       e += std::max<std::size_t>(1, map.edges.size() / 8)) {
     if (map.edges[e].robot_passable) edges.push_back(EdgeId(static_cast<std::int32_t>(e)));
   }
   if (edges.empty()) {
@@ -170,7 +172,8 @@ void BM_BuildingFollowStep(benchmark::State& state, Floor* f) {
   state.counters["q_table_bytes"] = bytes;
   floor_counters(state, map);
   if (bytes > kMaxQTableBytes) {
-    state.SkipWithError(("dense Q-tables would need " + std::to_string(static_cast<long long>(bytes / 1e6)) + " MB").c_str());
+    state.SkipWithError(
+        ("dense Q-tables would need " + std::to_string(static_cast<long long>(bytes / 1e6)) + " MB").c_str());
     return;
   }
   if (map.person.paths.empty()) {
@@ -197,7 +200,8 @@ void BM_BuildingFollowStep(benchmark::State& state, Floor* f) {
       step = 0;
     }
     const Point2 person = map.nodes[walk.nodes[static_cast<std::size_t>(step)].index()].position;
-    const Point2 robot = map.nodes[walk.nodes[static_cast<std::size_t>(std::max<std::int64_t>(0, step - 1))].index()].position;
+    const Point2 robot =
+        map.nodes[walk.nodes[static_cast<std::size_t>(std::max<std::int64_t>(0, step - 1))].index()].position;
     Observation o;
     o.pose = {robot.x_m, robot.y_m, 0.0};
     o.elapsed_s = static_cast<double>(step) * session.step_seconds();

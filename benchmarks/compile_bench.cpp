@@ -84,7 +84,8 @@ class CompileCounters {
     quality_ = report.quality;
   }
   void write(benchmark::State& state, const CompiledMap& map) const {
-    for (const auto& [key, s] : stages_) state.counters[key] = benchmark::Counter(s, benchmark::Counter::kAvgIterations);
+    for (const auto& [key, s] : stages_)
+      state.counters[key] = benchmark::Counter(s, benchmark::Counter::kAvgIterations);
     state.counters["stage" + std::to_string(stage_count_ + 1) + "_other_s"] =
         benchmark::Counter(other_s_, benchmark::Counter::kAvgIterations);
     const OccupancyGrid& g = map.grid;
@@ -192,8 +193,8 @@ void compile_shared_map(benchmark::State& state, const SharedMap& m) {
 // 3. Loading a compiled find1 artifact with the runtime loader.
 
 void BM_LoadArtifactFind1(benchmark::State& state) {
-  const fs::path path = fs::temp_directory_path() /
-                        ("foresight_compile_bench_find1_" + std::to_string(::getpid()) + ".fmap");
+  const fs::path path =
+      fs::temp_directory_path() / ("foresight_compile_bench_find1_" + std::to_string(::getpid()) + ".fmap");
   try {
     NullProgress progress;
     save_artifact(compile_file(find1_scenario_path(), CompileOptions{}, progress), path.string());
@@ -236,10 +237,10 @@ int door_position(const OccupancyGrid& g, bool horizontal_join, int width) {
   const int n = horizontal_join ? g.height_cells : g.width_cells;
   std::vector<bool> ok(static_cast<std::size_t>(n), false);
   for (int i = 0; i < n; ++i) {
-    const int a = horizontal_join ? wall_thickness(g, g.width_cells - 1, i, -1, 0)  // right edge
+    const int a = horizontal_join ? wall_thickness(g, g.width_cells - 1, i, -1, 0)    // right edge
                                   : wall_thickness(g, i, g.height_cells - 1, 0, -1);  // top edge
-    const int b = horizontal_join ? wall_thickness(g, 0, i, 1, 0)   // left edge
-                                  : wall_thickness(g, i, 0, 0, 1);  // bottom edge
+    const int b = horizontal_join ? wall_thickness(g, 0, i, 1, 0)                     // left edge
+                                  : wall_thickness(g, i, 0, 0, 1);                    // bottom edge
     ok[static_cast<std::size_t>(i)] = a > 0 && b > 0;
   }
   int best = -1;
@@ -307,7 +308,8 @@ void BM_CompileTiledFind1(benchmark::State& state) {
   }
   const Scenario scenario = default_scenario(find1_map_path());
   NullProgress progress;
-  run_compile(state, [&](CompileReport& report) { return compile_map(map, scenario, CompileOptions{}, progress, &report); });
+  run_compile(state,
+              [&](CompileReport& report) { return compile_map(map, scenario, CompileOptions{}, progress, &report); });
   state.counters["tiles_x"] = nx;
   state.counters["tiles_y"] = ny;
 }
@@ -327,7 +329,8 @@ void BM_CompileFind1NodeSpacing(benchmark::State& state, double spacing_m) {
   }
   scenario.parameters.graph.node_spacing_m = spacing_m;
   NullProgress progress;
-  run_compile(state, [&](CompileReport& report) { return compile_map(map, scenario, CompileOptions{}, progress, &report); });
+  run_compile(state,
+              [&](CompileReport& report) { return compile_map(map, scenario, CompileOptions{}, progress, &report); });
   state.counters["node_spacing_m"] = spacing_m;
 }
 
@@ -346,11 +349,14 @@ void register_benchmarks() {
 
   const std::vector<SharedMap> shared = discover_shared_maps();
   if (shared.empty()) {
-    benchmark::RegisterBenchmark("BM_CompileLargestSharedMap", [](benchmark::State& state) {
-      for (auto _ : state) {
-      }
-      state.SkipWithError(("no loadable *.yaml map under " + kSharedMapsDir).c_str());
-    })->Iterations(1)->Repetitions(1);
+    benchmark::RegisterBenchmark("BM_CompileLargestSharedMap",
+                                 [](benchmark::State& state) {
+                                   for (auto _ : state) {
+                                   }
+                                   state.SkipWithError(("no loadable *.yaml map under " + kSharedMapsDir).c_str());
+                                 })
+        ->Iterations(1)
+        ->Repetitions(1);
   } else {
     const auto largest = std::max_element(shared.begin(), shared.end(),
                                           [](const SharedMap& a, const SharedMap& b) { return a.cells < b.cells; });

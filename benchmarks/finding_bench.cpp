@@ -51,8 +51,8 @@
 #include "foresight/preprocess/map_source.hpp"
 #include "foresight/preprocess/scenario.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
-#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/core/progress.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/pomcp_planner.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
@@ -219,8 +219,8 @@ Environment compile_largest_shared_map() {
   projection.z_max_m = scenario.octomap_z_max_m;
   Environment env;
   env.name = fs::path(best_path).parent_path().filename().string();
-  env.label = fs::relative(best_path, kSharedMapsDir).string() + ", " +
-              std::to_string(scenario.destinations.size()) + " farthest-point destinations";
+  env.label = fs::relative(best_path, kSharedMapsDir).string() + ", " + std::to_string(scenario.destinations.size()) +
+              " farthest-point destinations";
   env.map = compile_map(load_map(best_path.string(), projection), scenario, CompileOptions{}, progress);
   finish_environment(env);
   return env;
@@ -268,8 +268,8 @@ void environment_counters(benchmark::State& state, const Environment& env) {
 search::Belief realistic_belief(const Environment& env, NodeId robot) {
   const search::PersonHmm& hmm = *env.hmm;
   search::Belief b = hmm.observe_negative(hmm.initial_belief(), env.map.visible_nodes[robot.index()],
-                                  env.map.nodes[robot.index()].position)
-                 .belief;
+                                          env.map.nodes[robot.index()].position)
+                         .belief;
   for (int s = 0; s < kBeliefSteps; ++s) b = hmm.predict(b);
   return b;
 }
@@ -490,20 +490,17 @@ void register_benchmarks(Environments& envs) {
 
   const Source& find1 = sources.front();
   for (SelectorKind kind : all_find_methods()) {
-    benchmark::RegisterBenchmark(
-        ("BM_FindDecision/" + std::string(search::to_string(kind)) + "/find1").c_str(),
-        with_env(find1, [kind](benchmark::State& st, const Environment* e, const std::string& err) {
-          BM_FindDecision(st, e, err, kind);
-        }))
+    benchmark::RegisterBenchmark(("BM_FindDecision/" + std::string(search::to_string(kind)) + "/find1").c_str(),
+                                 with_env(find1, [kind](benchmark::State& st, const Environment* e,
+                                                        const std::string& err) { BM_FindDecision(st, e, err, kind); }))
         ->Unit(benchmark::kMicrosecond)
         ->UseRealTime();
   }
   for (int simulations : {100, 1000, 10000}) {
     benchmark::RegisterBenchmark(
         ("BM_PomcpDecisionFind1/" + std::to_string(simulations)).c_str(),
-        with_env(find1, [simulations](benchmark::State& st, const Environment* e, const std::string& err) {
-          BM_PomcpDecision(st, e, err, simulations);
-        }))
+        with_env(find1, [simulations](benchmark::State& st, const Environment* e,
+                                      const std::string& err) { BM_PomcpDecision(st, e, err, simulations); }))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
@@ -521,9 +518,8 @@ void register_benchmarks(Environments& envs) {
     for (SelectorKind kind : {SelectorKind::kFull, SelectorKind::kLimited}) {
       benchmark::RegisterBenchmark(
           ("BM_FindDecision/" + std::string(search::to_string(kind)) + "/" + sources[s].key).c_str(),
-          with_env(sources[s], [kind](benchmark::State& st, const Environment* e, const std::string& err) {
-            BM_FindDecision(st, e, err, kind);
-          }))
+          with_env(sources[s], [kind](benchmark::State& st, const Environment* e,
+                                      const std::string& err) { BM_FindDecision(st, e, err, kind); }))
           ->Unit(benchmark::kMicrosecond)
           ->UseRealTime();
     }

@@ -103,8 +103,9 @@ void BM_FollowDecision(benchmark::State& state) {
   }
   state.counters["target_s"] = 500e-6;
   state.counters["particles"] = static_cast<double>(options.filter.particle_count);
-  state.SetLabel("FollowSession::update on data/follow: filter predict + update + 3-step prediction, 1000 particles, "
-                 "default variant's rule");
+  state.SetLabel(
+      "FollowSession::update on data/follow: filter predict + update + 3-step prediction, 1000 particles, "
+      "default variant's rule");
 }
 
 BENCHMARK(BM_FollowTrainOneTable)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);

@@ -4,10 +4,10 @@
 // compile the map, read 2180 rows, learn, write the scenario): < 5 s.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "bench_context.hpp"
 #include "commands.hpp"
@@ -22,8 +22,8 @@ void BM_LearnHabitsThor(benchmark::State& state) {
       std::filesystem::temp_directory_path() / ("foresight-habits-bench-" + std::to_string(::getpid()) + ".yaml");
   for (auto _ : state) {
     std::ostringstream sink, err;
-    const int code = cli::run_learn_habits({kLab + "/scenario.yaml", kLab + "/recording.csv", "-o", out.string(), "-q"},
-                                           sink, err);
+    const int code =
+        cli::run_learn_habits({kLab + "/scenario.yaml", kLab + "/recording.csv", "-o", out.string(), "-q"}, sink, err);
     if (code != 0) {
       state.SkipWithError(err.str().c_str());
       break;
@@ -31,8 +31,9 @@ void BM_LearnHabitsThor(benchmark::State& state) {
   }
   std::filesystem::remove(out);
   state.counters["target_s"] = 5.0;
-  state.SetLabel("foresight learn-habits data/thor_lab/scenario.yaml data/thor_lab/recording.csv: compile, read "
-                 "2180 rows, learn, write the scenario");
+  state.SetLabel(
+      "foresight learn-habits data/thor_lab/scenario.yaml data/thor_lab/recording.csv: compile, read "
+      "2180 rows, learn, write the scenario");
 }
 
 BENCHMARK(BM_LearnHabitsThor)->Unit(benchmark::kMillisecond)->UseRealTime();

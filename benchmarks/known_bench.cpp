@@ -76,7 +76,8 @@ void BM_KnownTraining(benchmark::State& state) {
 void BM_KnownTable1(benchmark::State& state) {
   try {
     std::vector<KnownEnvironmentSpec> specs;
-    for (const char* env : {"known_a", "known_b"}) specs.push_back(load_known_spec(kSourceDir + "/data/" + env, std::nullopt));
+    for (const char* env : {"known_a", "known_b"})
+      specs.push_back(load_known_spec(kSourceDir + "/data/" + env, std::nullopt));
     NullProgress silent;
     int runs = 0;
     for (auto _ : state) {

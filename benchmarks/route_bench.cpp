@@ -63,7 +63,8 @@ void BM_EdgeRoutesFind1(benchmark::State& state, double half_length_m) {
   state.counters["cart_length_m"] = 2.0 * half_length_m;
   if (options.threads == 2) state.counters["target_s"] = 10.0;  // the target: every find1 edge, 2 cores
   state.SetLabel("passability + route of every find1 edge, " + std::to_string(2.0 * half_length_m).substr(0, 3) +
-                 " x 0.5 m cart (data: docs/images/route_find1_cart.yaml), " + std::to_string(options.threads) + " thread(s)");
+                 " x 0.5 m cart (data: docs/images/route_find1_cart.yaml), " + std::to_string(options.threads) +
+                 " thread(s)");
 }
 
 // office (4.5, 2.5) -> board (35.5, 18.0): across find1, 29 graph nodes.

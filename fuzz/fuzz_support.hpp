@@ -60,7 +60,8 @@ inline void write_file(const std::string& path, const std::string& bytes) {
 
 // Little-endian u32/u64 into a byte string at `at` (the file formats are LE).
 inline void put_le(std::string& bytes, std::size_t at, std::uint64_t value, int width) {
-  for (int i = 0; i < width; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<char>((value >> (8 * i)) & 0xffu);
+  for (int i = 0; i < width; ++i)
+    bytes[at + static_cast<std::size_t>(i)] = static_cast<char>((value >> (8 * i)) & 0xffu);
 }
 
 // Called with every documented "bad input" error the target catches: silent,

@@ -82,9 +82,9 @@ struct EpisodeDiag {
   double time_s = 0;
   bool found = false;
   bool switched = false;
-  double frac_rotating = 0;   // steps rotating / steps
+  double frac_rotating = 0;     // steps rotating / steps
   bool found_rotating = false;  // detection happened in a rotation step
-  double frac_waiting = 0;    // steps with neither driving nor rotating
+  double frac_waiting = 0;      // steps with neither driving nor rotating
   // one-step
   double frac_backtrack = NAN;  // node transitions that return to the node before the previous one
   double reversals_per_min = NAN;
@@ -92,17 +92,17 @@ struct EpisodeDiag {
   double frac_argmax_jump10 = NAN;  // steps where it jumps > 10 m (robot distance)
   double mean_max_belief = NAN;
   double mean_entropy = NAN;
-  double mean_argmax_dist = NAN;  // robot distance robot -> argmax node (m)
+  double mean_argmax_dist = NAN;     // robot distance robot -> argmax node (m)
   double frac_argmax_reached = NAN;  // argmax targets reached before the argmax moved
-  double argmax_dwell_s = NAN;  // mean time an argmax node stays argmax
-  double argmax_on_dest = NAN;  // fraction of steps the argmax is a destination node
-  double argmax_aba = NAN;      // argmax changes that return to the argmax before the previous one (A->B->A)
-  double argmax_distinct = NAN; // distinct argmax nodes per episode
-  double tenure_min_dist = NAN; // closest robot distance to an argmax node during its tenure (m)
-  double tenure_within10 = NAN; // tenures during which the robot got within 10 m (sensor range)
+  double argmax_dwell_s = NAN;       // mean time an argmax node stays argmax
+  double argmax_on_dest = NAN;       // fraction of steps the argmax is a destination node
+  double argmax_aba = NAN;           // argmax changes that return to the argmax before the previous one (A->B->A)
+  double argmax_distinct = NAN;      // distinct argmax nodes per episode
+  double tenure_min_dist = NAN;      // closest robot distance to an argmax node during its tenure (m)
+  double tenure_within10 = NAN;      // tenures during which the robot got within 10 m (sensor range)
   long rot_steps = 0, drive_steps = 0, found_rot = 0, found_drive = 0;  // pooled hazard counts
-  double sel_inter_nodes = NAN; // intersection nodes inside the chosen route (full)
-  double cone_share = NAN;      // mean Σ_{cone view} Bel / Σ_{O_k of robot node} Bel (what a rotation would add)
+  double sel_inter_nodes = NAN;  // intersection nodes inside the chosen route (full)
+  double cone_share = NAN;       // mean Σ_{cone view} Bel / Σ_{O_k of robot node} Bel (what a rotation would add)
   // limited / full selections (before the switch)
   double sel_count = NAN;
   double sel_route_m = NAN;
@@ -110,8 +110,8 @@ struct EpisodeDiag {
   double sel_path_share = NAN;  // path_term / l_k of the chosen goal (full)
   double sel_alpha = NAN;
   double sel_rot_planned = NAN;  // intermediate rotations planned per selection
-  double sel_match = NAN;       // recomputed goal == executed goal
-  double inter_rot_frac = NAN;  // steps in intermediate (non-goal) rotations / steps
+  double sel_match = NAN;        // recomputed goal == executed goal
+  double inter_rot_frac = NAN;   // steps in intermediate (non-goal) rotations / steps
   double steps_to_first_goal = NAN;
 };
 
@@ -130,7 +130,8 @@ EpisodeDiag diagnose(const CompiledMap& map, const search::PersonHmm& hmm, Selec
   for (std::size_t k = 0; k < trace.size(); ++k) node[k] = map.node_at(trace[k].robot.x_m, trace[k].robot.y_m);
   std::size_t rot = 0, wait = 0;
   for (std::size_t k = 1; k < trace.size(); ++k) {
-    if (trace[k].rotating) ++rot;
+    if (trace[k].rotating)
+      ++rot;
     else if (std::hypot(trace[k].robot.x_m - trace[k - 1].robot.x_m, trace[k].robot.y_m - trace[k - 1].robot.y_m) <
              1e-9)
       ++wait;
@@ -190,7 +191,8 @@ EpisodeDiag diagnose(const CompiledMap& map, const search::PersonHmm& hmm, Selec
       if (amseq.empty() || amseq.back() != m) amseq.push_back(m);
       if (node[k].valid()) cur_min = std::min(cur_min, double(map.robot_distance(node[k], NodeId(m))));
       // robot reached the current argmax (robot at that node at this step)
-      if (node[k].valid() && node[k].index() == static_cast<std::size_t>(m) && (k == 0 || node[k - 1] != node[k] || prev != m))
+      if (node[k].valid() && node[k].index() == static_cast<std::size_t>(m) &&
+          (k == 0 || node[k - 1] != node[k] || prev != m))
         ++reached;
       prev = m;
       // share of the 360° view's belief that the cone sees from here (k >= 1: robot has a heading)
@@ -357,9 +359,10 @@ int main(int argc, char** argv) {
   opt.switch_to_greedy_after_s = limit;
   opt.max_time_s = 3600.0;
 
-  std::printf("\n## %s (runs %zu, seed %llu, time limit %.0f s, dt %.2f s, rotation %d steps, %zu nodes, %zu destinations)\n",
-              env.c_str(), runs, (unsigned long long)master, limit, step_seconds(base.parameters),
-              rotation_steps(base), base.node_count(), base.destinations.size());
+  std::printf(
+      "\n## %s (runs %zu, seed %llu, time limit %.0f s, dt %.2f s, rotation %d steps, %zu nodes, %zu destinations)\n",
+      env.c_str(), runs, (unsigned long long)master, limit, step_seconds(base.parameters), rotation_steps(base),
+      base.node_count(), base.destinations.size());
 
   // ---- default settings, all four methods, with traces
   std::vector<std::vector<EpisodeDiag>> diag(4, std::vector<EpisodeDiag>(runs));
@@ -373,12 +376,17 @@ int main(int argc, char** argv) {
     double dest_mass = 0;
     for (int i = 0; i < b0.size(); ++i)
       if (is_dest[i]) dest_mass += b0[i];
-    std::printf("\nInitial belief (occupation likelihood): max %.4f, entropy %.2f nats (uniform over %zu nodes: %.2f), mass on destination nodes %.3f\n",
-                b0[argmax(b0)], entropy(b0), base.node_count(), std::log(double(base.node_count())), dest_mass);
+    std::printf(
+        "\nInitial belief (occupation likelihood): max %.4f, entropy %.2f nats (uniform over %zu nodes: %.2f), mass on "
+        "destination nodes %.3f\n",
+        b0[argmax(b0)], entropy(b0), base.node_count(), std::log(double(base.node_count())), dest_mass);
   }
 
   std::printf("\n### Table A (%s): all methods, default settings\n\n", env.c_str());
-  std::printf("| method | mean search (s) | steps rotating | steps waiting | found during a rotation | switched to greedy | detections per rotation step (pooled) | detections per driving step (pooled) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf(
+      "| method | mean search (s) | steps rotating | steps waiting | found during a rotation | switched to greedy | "
+      "detections per rotation step (pooled) | detections per driving step (pooled) "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int m = 0; m < 4; ++m) {
     Stat t, rot, wait, frot, sw;
     for (const EpisodeDiag& e : diag[m]) {
@@ -399,8 +407,8 @@ int main(int argc, char** argv) {
     std::snprintf(hz, sizeof hz, "%.2f %% (%ld/%ld) | %.2f %% (%ld/%ld)", rs ? 100.0 * fr / rs : 0.0, fr, rs,
                   ds ? 100.0 * fd / ds : 0.0, fd, ds);
     std::printf("| %s | %s | %s %% | %s %% | %s %% | %s %% | %s |\n", to_string(kinds[m]), fmt(t, 1).c_str(),
-                fmt(rot, 1, 100).c_str(), fmt(wait, 1, 100).c_str(), fmt(frot, 1, 100).c_str(),
-                fmt(sw, 1, 100).c_str(), hz);
+                fmt(rot, 1, 100).c_str(), fmt(wait, 1, 100).c_str(), fmt(frot, 1, 100).c_str(), fmt(sw, 1, 100).c_str(),
+                hz);
   }
 
   {
@@ -423,7 +431,9 @@ int main(int argc, char** argv) {
       tmin.add(e.tenure_min_dist);
       t10.add(e.tenure_within10);
     }
-    std::printf("\n### Table B (%s): one-step-to-estimation, per episode before the switch (mean ± 95 %% CI over episodes)\n\n", env.c_str());
+    std::printf(
+        "\n### Table B (%s): one-step-to-estimation, per episode before the switch (mean ± 95 %% CI over episodes)\n\n",
+        env.c_str());
     std::printf("| quantity | value |\n|---|---:|\n");
     std::printf("| node moves that go straight back to the node before (A→B→A) | %s %% |\n", fmt(back, 1, 100).c_str());
     std::printf("| such reversals per minute | %s |\n", fmt(revm, 2).c_str());
@@ -433,7 +443,8 @@ int main(int argc, char** argv) {
     std::printf("| argmax changes that go back to the argmax before (A→B→A) | %s %% |\n", fmt(aba, 1, 100).c_str());
     std::printf("| distinct argmax nodes per episode | %s |\n", fmt(distinct, 2).c_str());
     std::printf("| closest robot distance to an argmax node while it is the argmax (m) | %s |\n", fmt(tmin, 1).c_str());
-    std::printf("| argmax tenures in which the robot gets within 10 m (sensor range) | %s %% |\n", fmt(t10, 1, 100).c_str());
+    std::printf("| argmax tenures in which the robot gets within 10 m (sensor range) | %s %% |\n",
+                fmt(t10, 1, 100).c_str());
     std::printf("| robot distance from the robot to the argmax (m) | %s |\n", fmt(dist, 1).c_str());
     std::printf("| steps whose argmax is a destination node | %s %% |\n", fmt(dest, 1, 100).c_str());
     std::printf("| max belief (mean over steps) | %s |\n", fmt(maxb, 4).c_str());
@@ -442,7 +453,10 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n### Table C (%s): limited and full selections before the switch (per-episode means)\n\n", env.c_str());
-  std::printf("| method | selections | route length (m) | drive steps J | path term / l_k | α | intermediate rotations planned / selection | steps in intermediate rotations | recomputed goal = executed | intersections inside the route |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf(
+      "| method | selections | route length (m) | drive steps J | path term / l_k | α | intermediate rotations planned "
+      "/ selection | steps in intermediate rotations | recomputed goal = executed | intersections inside the route "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int m = 2; m < 4; ++m) {
     Stat cnt, rm, J, sh, al, rp, ir, ma, in;
     for (const EpisodeDiag& e : diag[m]) {
@@ -457,23 +471,30 @@ int main(int argc, char** argv) {
       in.add(e.sel_inter_nodes);
     }
     std::printf("| %s | %s | %s | %s | %s %% | %s | %s | %s %% | %s %% | %s |\n", to_string(kinds[m]),
-                fmt(cnt, 2).c_str(), fmt(rm, 1).c_str(), fmt(J, 2).c_str(), fmt(sh, 1, 100).c_str(),
-                fmt(al, 3).c_str(), fmt(rp, 3).c_str(), fmt(ir, 1, 100).c_str(), fmt(ma, 1, 100).c_str(),
+                fmt(cnt, 2).c_str(), fmt(rm, 1).c_str(), fmt(J, 2).c_str(), fmt(sh, 1, 100).c_str(), fmt(al, 3).c_str(),
+                fmt(rp, 3).c_str(), fmt(ir, 1, 100).c_str(), fmt(ma, 1, 100).c_str(),
                 in.v.empty() ? "–" : fmt(in, 2).c_str());
   }
 
   // ---- variants (diagnostic only; never defaults). Paired with the same episodes.
   const std::vector<Variant> variants = {
-      {"rotation 0 s (no 360° views at all)", [](CompiledMap& m, EpisodeOptions&) { m.parameters.robot.rotate_s = 0.0; }},
+      {"rotation 0 s (no 360° views at all)",
+       [](CompiledMap& m, EpisodeOptions&) { m.parameters.robot.rotate_s = 0.0; }},
       {"rotation 1.5 s (1 step)", [](CompiledMap& m, EpisodeOptions&) { m.parameters.robot.rotate_s = 1.5; }},
       {"rotation 12 s (8 steps)", [](CompiledMap& m, EpisodeOptions&) { m.parameters.robot.rotate_s = 12.0; }},
-      {"full with c = 1e9 (no intermediate rotations)", [](CompiledMap&, EpisodeOptions& o) { o.selector.rotation_gain_c = 1e9; }},
+      {"full with c = 1e9 (no intermediate rotations)",
+       [](CompiledMap&, EpisodeOptions& o) { o.selector.rotation_gain_c = 1e9; }},
       {"full with c = 1", [](CompiledMap&, EpisodeOptions& o) { o.selector.rotation_gain_c = 1.0; }},
       {"full with c = 4", [](CompiledMap&, EpisodeOptions& o) { o.selector.rotation_gain_c = 4.0; }},
-      {"no time limit (never switch to greedy)", [](CompiledMap&, EpisodeOptions& o) { o.switch_to_greedy_after_s = 1e9; }},
+      {"no time limit (never switch to greedy)",
+       [](CompiledMap&, EpisodeOptions& o) { o.switch_to_greedy_after_s = 1e9; }},
   };
-  std::printf("\n### Table D (%s): diagnostic variants (same episodes; mean search time in s ± 95 %% CI; Δ = variant − default, paired)\n\n", env.c_str());
-  std::printf("| variant | method | mean (s) | Δ vs default (s) | Δ vs default limited (s) |\n|---|---|---:|---:|---:|\n");
+  std::printf(
+      "\n### Table D (%s): diagnostic variants (same episodes; mean search time in s ± 95 %% CI; Δ = variant − "
+      "default, paired)\n\n",
+      env.c_str());
+  std::printf(
+      "| variant | method | mean (s) | Δ vs default (s) | Δ vs default limited (s) |\n|---|---|---:|---:|---:|\n");
   for (const Variant& var : variants) {
     CompiledMap map = base;
     EpisodeOptions o = opt;

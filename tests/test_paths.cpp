@@ -18,8 +18,7 @@ std::string make_temp_dir(const std::string& tag) {
   static std::atomic<int> counter{0};
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() /
-                 ("foresight-test-" + tag + "-" + std::to_string(::getpid()) + "-" +
-                  std::to_string(counter++));
+                 ("foresight-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

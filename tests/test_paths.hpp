@@ -4,9 +4,9 @@
 
 namespace foresight::test {
 
-std::string source_dir();        // the repository root
-std::string fixtures_dir();      // tests/fixtures
-std::string shared_maps_dir();   // ../shared/maps (real building maps)
+std::string source_dir();       // the repository root
+std::string fixtures_dir();     // tests/fixtures
+std::string shared_maps_dir();  // ../shared/maps (real building maps)
 bool have_shared_maps();
 std::string foresight_binary();  // the built `foresight` CLI
 // A fresh, empty directory under the system temp dir, unique per call.

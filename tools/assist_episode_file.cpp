@@ -41,8 +41,7 @@ bool parse_kind(const std::string& s, DecisionKind& out) {
 }  // namespace
 
 json assist_episode_json(const CompiledMap& map, const std::string& environment, assist::AssistMethod method,
-                         std::size_t run, std::uint64_t seed, double step_s,
-                         const assist::AssistEpisodeResult& e) {
+                         std::size_t run, std::uint64_t seed, double step_s, const assist::AssistEpisodeResult& e) {
   json j;
   j["format"] = kFormat;
   j["environment"] = environment;
@@ -98,13 +97,15 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
     return v.get<double>();
   };
   const auto point = [&](const json& v, const std::string& field, std::size_t size) {
-    if (!v.is_array() || v.size() != size) throw InputError(path, field, "must be [x, y" + std::string(size == 3 ? ", heading]" : "]"));
+    if (!v.is_array() || v.size() != size)
+      throw InputError(path, field, "must be [x, y" + std::string(size == 3 ? ", heading]" : "]"));
     for (std::size_t i = 0; i < size; ++i) number(v[i], field);
     return v;
   };
   f.step_s = number(j.value("step_s", json()), "step_s");
   f.duration_s = number(j.value("duration_s", json()), "duration_s");
-  if (!j.contains("steps") || !j["steps"].is_array() || j["steps"].empty()) throw InputError(path, "steps", "missing or empty");
+  if (!j.contains("steps") || !j["steps"].is_array() || j["steps"].empty())
+    throw InputError(path, "steps", "missing or empty");
   for (std::size_t i = 0; i < j["steps"].size(); ++i) {
     const json& s = j["steps"][i];
     const std::string where = "steps[" + std::to_string(i) + "]";
@@ -138,8 +139,8 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
     x.person = {pp[0].get<double>(), pp[1].get<double>()};
     const json w = s.value("node_weight", json());
     if (!w.is_array() || w.size() != map.node_count())
-      throw InputError(path, where + ".node_weight", "must hold one weight per node of this map (" +
-                                                     std::to_string(map.node_count()) + ")");
+      throw InputError(path, where + ".node_weight",
+                       "must hold one weight per node of this map (" + std::to_string(map.node_count()) + ")");
     for (const json& v : w) x.node_weight.push_back(number(v, where + ".node_weight"));
     f.snapshots.push_back(std::move(x));
   }

@@ -22,9 +22,12 @@ constexpr double kWindowS = 60.0;  // the walk and the path drawn: this long aro
 
 Rgb mode_color(SessionMode m) {
   switch (m) {
-    case SessionMode::kSearching: return hex(0x6a8caf);
-    case SessionMode::kFollowing: return hex(0x3a9a4a);
-    case SessionMode::kRefinding: return hex(0xe08a2c);
+    case SessionMode::kSearching:
+      return hex(0x6a8caf);
+    case SessionMode::kFollowing:
+      return hex(0x3a9a4a);
+    case SessionMode::kRefinding:
+      return hex(0xe08a2c);
   }
   return hex(0x888888);
 }
@@ -33,8 +36,9 @@ void draw_strip(cairo_t* cr, const AssistEpisodeFile& e, const assist::AssistSna
   const double x0 = kMarginPx + 70.0, x1 = width_px - kMarginPx;
   const double span_s = std::max(e.duration_s, e.step_s);
   auto x_of = [&](double t) { return x0 + (x1 - x0) * std::clamp(t / span_s, 0.0, 1.0); };
-  render::draw_text(cr, e.environment + ": " + e.method + ", run " + std::to_string(e.run) + ", " +
-                            render::fixed(e.duration_s / 60.0, 1) + " simulated minutes",
+  render::draw_text(cr,
+                    e.environment + ": " + e.method + ", run " + std::to_string(e.run) + ", " +
+                        render::fixed(e.duration_s / 60.0, 1) + " simulated minutes",
                     kMarginPx, 24.0, 16.0, true, hex(0x222222));
   // Rows: mode, person in view, person at a destination.
   const double mode_y = 36.0, seen_y = 70.0, wait_y = 88.0, row_h = 12.0;
@@ -90,7 +94,8 @@ void draw_strip(cairo_t* cr, const AssistEpisodeFile& e, const assist::AssistSna
       {mode_color(SessionMode::kRefinding), "re-finding"},
       {hex(0x222222), "person in view"},
       {hex(0xb05fb0), "person at a destination"},
-      {hex(0xd62728), "hand-off drawn below (t = " + render::fixed(shown.time_s, 0) + " s, to " + to_string(shown.to) + ")"}};
+      {hex(0xd62728),
+       "hand-off drawn below (t = " + render::fixed(shown.time_s, 0) + " s, to " + to_string(shown.to) + ")"}};
   for (const auto& [color, text] : items) {
     render::set_color(cr, color);
     cairo_rectangle(cr, lx, ly - 9.0, 12.0, 10.0);
@@ -105,7 +110,8 @@ void draw_strip(cairo_t* cr, const AssistEpisodeFile& e, const assist::AssistSna
 void render_assist_episode(const CompiledMap& map, const AssistEpisodeFile& e, int snapshot, RenderOptions options,
                            const std::string& path) {
   const render::ImageFormat format = render::image_format_for(path);
-  if (e.snapshots.empty()) throw std::invalid_argument("the episode has no hand-off to draw (the person was never found)");
+  if (e.snapshots.empty())
+    throw std::invalid_argument("the episode has no hand-off to draw (the person was never found)");
   std::size_t pick = 0;
   if (snapshot < 0) {
     for (std::size_t i = e.snapshots.size(); i-- > 0;)

@@ -21,9 +21,12 @@ constexpr double kTop = 56.0, kBottom = 56.0, kPanelGap = 70.0, kLeft = 70.0, kR
 
 Rgb method_color(assist::AssistMethod m) {
   switch (m) {
-    case assist::AssistMethod::kHandoff: return hex(0x3a9a4a);
-    case assist::AssistMethod::kRestart: return hex(0x6a8caf);
-    case assist::AssistMethod::kRotate: return hex(0xe08a2c);
+    case assist::AssistMethod::kHandoff:
+      return hex(0x3a9a4a);
+    case assist::AssistMethod::kRestart:
+      return hex(0x6a8caf);
+    case assist::AssistMethod::kRotate:
+      return hex(0xe08a2c);
   }
   return hex(0x888888);
 }
@@ -72,8 +75,9 @@ void panel(cairo_t* cr, double x0, double x1, const std::string& title, const st
       cairo_line_to(cr, cx + 6.0, y_of(std::max(0.0, v - h)));
       cairo_stroke(cr);
     }
-    render::draw_aligned_text(cr, render::fixed(v, decimals), cx, y_of(v) - 6.0 - (std::isfinite(h) ? y_of(v) - y_of(v + h) : 0.0),
-                              10.0, false, hex(0x222222), 0.5);
+    render::draw_aligned_text(cr, render::fixed(v, decimals), cx,
+                              y_of(v) - 6.0 - (std::isfinite(h) ? y_of(v) - y_of(v + h) : 0.0), 10.0, false,
+                              hex(0x222222), 0.5);
   }
 }
 
@@ -82,18 +86,21 @@ void panel(cairo_t* cr, double x0, double x1, const std::string& title, const st
 void render_assist_plot(const std::vector<AssistMethodSummary>& methods, const std::string& caption,
                         const std::string& path) {
   const render::ImageFormat format = render::image_format_for(path);
-  const std::string bytes = render::encode_image(static_cast<int>(kWidth), static_cast<int>(kHeight), format, [&](cairo_t* cr) {
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    render::draw_text(cr, caption, 16.0, 22.0, 14.0, true, hex(0x222222));
-    const double mid = 0.5 * (kWidth - kLeft - kRight - kPanelGap);
-    panel(cr, kLeft, kLeft + mid, "re-find time after a loss (s, mean ± 95 %)", methods,
-          [](const AssistMethodSummary& s) { return s.refind_s.mean; },
-          [](const AssistMethodSummary& s) { return s.refind_s.ci95_half_width; }, 1);
-    panel(cr, kLeft + mid + kPanelGap, kWidth - kRight, "time with the person in view (%, mean ± 95 %)", methods,
-          [](const AssistMethodSummary& s) { return s.with_person_pct.mean; },
-          [](const AssistMethodSummary& s) { return s.with_person_pct.ci95_half_width; }, 1);
-  });
+  const std::string bytes =
+      render::encode_image(static_cast<int>(kWidth), static_cast<int>(kHeight), format, [&](cairo_t* cr) {
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        cairo_paint(cr);
+        render::draw_text(cr, caption, 16.0, 22.0, 14.0, true, hex(0x222222));
+        const double mid = 0.5 * (kWidth - kLeft - kRight - kPanelGap);
+        panel(
+            cr, kLeft, kLeft + mid, "re-find time after a loss (s, mean ± 95 %)", methods,
+            [](const AssistMethodSummary& s) { return s.refind_s.mean; },
+            [](const AssistMethodSummary& s) { return s.refind_s.ci95_half_width; }, 1);
+        panel(
+            cr, kLeft + mid + kPanelGap, kWidth - kRight, "time with the person in view (%, mean ± 95 %)", methods,
+            [](const AssistMethodSummary& s) { return s.with_person_pct.mean; },
+            [](const AssistMethodSummary& s) { return s.with_person_pct.ci95_half_width; }, 1);
+      });
   write_file_atomically(path, bytes);
 }
 

@@ -154,5 +154,4 @@ std::string fmt_p(double p) {
   return buf;
 }
 
-
 }  // namespace foresight::cli

@@ -7,8 +7,8 @@
 #include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <utility>
 #include <string_view>
+#include <utility>
 
 #include "cli_common.hpp"
 #include "foresight/runtime/core/progress.hpp"

@@ -3,8 +3,8 @@
 // Boost.Program_options, error-to-exit-code mapping, progress on stderr.
 #include <boost/program_options.hpp>
 #include <functional>
-#include <stdexcept>
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
 
 #include "commands.hpp"

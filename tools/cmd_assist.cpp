@@ -8,14 +8,14 @@
 #include <ostream>
 #include <sstream>
 
+#include "assist_episode_file.hpp"
+#include "assist_plot.hpp"
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "assist_episode_file.hpp"
-#include "assist_plot.hpp"
 #include "follow_inputs.hpp"
-#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/planning/evaluation/assist_benchmark.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 
 namespace foresight::cli {
@@ -41,12 +41,16 @@ std::vector<assist::AssistMethod> parse_assist_methods(const std::string& text) 
 }
 
 json summary_json(const SampleSummary& s, int decimals) {
-  return {{"mean", fixed_number(s.mean, decimals)}, {"median", fixed_number(s.median, decimals)},
-          {"ci95", fixed_number(s.ci95_half_width, decimals)}, {"count", s.count}};
+  return {{"mean", fixed_number(s.mean, decimals)},
+          {"median", fixed_number(s.median, decimals)},
+          {"ci95", fixed_number(s.ci95_half_width, decimals)},
+          {"count", s.count}};
 }
 
 json t_json(const PairedTTest& t) {
-  return {{"pairs", t.count}, {"mean_difference", fixed_number(t.mean_difference, 3)}, {"t", fixed_number(t.t, 4)},
+  return {{"pairs", t.count},
+          {"mean_difference", fixed_number(t.mean_difference, 3)},
+          {"t", fixed_number(t.t, 4)},
           {"p", p_value(t.p_two_tailed)}};
 }
 
@@ -56,48 +60,47 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("assist-bench", err, [&] {
     po::options_description visible(
         "foresight assist-bench <scenario.yaml | compiled.fsm> --policy POLICY.fsq --runs N --seed S [options]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("policy,p", po::value<std::string>(), "Q-tables from follow-train for this map")
-        ("runs,r", po::value<std::string>()->default_value("100"), "paired runs N; run k uses episode_seed(S, k)")
-        ("seed", po::value<std::string>()->default_value("1"), "master seed")
-        ("methods,m", po::value<std::string>()->default_value("handoff,restart,rotate"),
-         "comma-separated methods, in output order")
-        ("selector", po::value<std::string>()->default_value("full"), "search selector: full, limited, greedy, one-step")
-        ("duration-s", po::value<std::string>()->default_value("1200"), "simulated seconds per run")
-        ("lost-after-s", po::value<std::string>()->default_value("6"), "following: lost after this long unseen")
-        ("rotate-s", po::value<std::string>()->default_value("10"), "rotate method: turning time after a loss")
-        ("particles", po::value<std::string>()->default_value("1000"), "particle-filter size")
-        ("prior-mix", po::value<std::string>()->default_value("0.05"),
-         "follow -> re-find: share of the occupation likelihood mixed into the filter's belief (Eq. H2)")
-        ("refind-alternative", po::value<std::string>()->default_value("occupation"),
-         "follow -> re-find: what the filter's belief is mixed with: occupation (a fixed share of the prior) or "
-         "tracked (the HMM from the last sighting, weighted by evidence) or tracked-fixed (the same, fixed share)")
-        ("refind-states", po::value<std::string>()->default_value("legs"),
-         "follow -> re-find: what the filter hands over: nodes (its weight per graph node, searched with the node "
-         "HMM, Eq. H2) or legs (its weight per leg and wait, searched with the HMM's finer chain, Eq. H2-legs)")
-        ("fine-filter-share", po::value<std::string>()->default_value("0.7"),
-         "follow -> re-find with legs: share of the hand-over taken from the exact forward filter on the HMM's "
-         "fine chain, run through following, instead of the particles (Eq. H2-legs)")
-        ("speed-classes", po::value<std::string>()->default_value("5"),
-         "follow -> re-find with legs: walking speeds K of the HMM's fine chain (each leg walked at one of K speeds "
-         "spread over the person's speed range; 1: the mean speed)")
-        ("handoff-radius-m", po::value<std::string>()->default_value("3"),
-         "search -> follow: fine states within this distance of the detection (Eq. H1)")
-        ("switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")
-        ("rotation-gain-c", po::value<std::string>()->default_value("1000"),
-         "full selector: Eq. 39's c, turn at an intersection on the way when the 360-degree view holds more than "
-         "c times the cone's belief (the dissertation: 2)")
-        ("view-report", po::value<std::string>()->default_value("line-of-sight"),
-         "nodes the simulated robot reports as seen: line-of-sight (the compiled view checked from the robot's "
-         "position) or compiled (unchecked)")
-        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
-        ("plot", po::value<std::string>(), "draw re-find times and time with the person per method, .svg or .png")
-        ("episode-json", po::value<std::string>(), "also write one recorded run (for `foresight render --assist-episode`)")
-        ("episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")
-        ("episode-method", po::value<std::string>()->default_value("handoff"), "method of --episode-json")
-        ("json", "machine-readable output on stdout")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")("policy,p", po::value<std::string>(),
+                                                      "Q-tables from follow-train for this map")(
+        "runs,r", po::value<std::string>()->default_value("100"), "paired runs N; run k uses episode_seed(S, k)")(
+        "seed", po::value<std::string>()->default_value("1"), "master seed")(
+        "methods,m", po::value<std::string>()->default_value("handoff,restart,rotate"),
+        "comma-separated methods, in output order")("selector", po::value<std::string>()->default_value("full"),
+                                                    "search selector: full, limited, greedy, one-step")(
+        "duration-s", po::value<std::string>()->default_value("1200"), "simulated seconds per run")(
+        "lost-after-s", po::value<std::string>()->default_value("6"), "following: lost after this long unseen")(
+        "rotate-s", po::value<std::string>()->default_value("10"), "rotate method: turning time after a loss")(
+        "particles", po::value<std::string>()->default_value("1000"), "particle-filter size")(
+        "prior-mix", po::value<std::string>()->default_value("0.05"),
+        "follow -> re-find: share of the occupation likelihood mixed into the filter's belief (Eq. H2)")(
+        "refind-alternative", po::value<std::string>()->default_value("occupation"),
+        "follow -> re-find: what the filter's belief is mixed with: occupation (a fixed share of the prior) or "
+        "tracked (the HMM from the last sighting, weighted by evidence) or tracked-fixed (the same, fixed share)")(
+        "refind-states", po::value<std::string>()->default_value("legs"),
+        "follow -> re-find: what the filter hands over: nodes (its weight per graph node, searched with the node "
+        "HMM, Eq. H2) or legs (its weight per leg and wait, searched with the HMM's finer chain, Eq. H2-legs)")(
+        "fine-filter-share", po::value<std::string>()->default_value("0.7"),
+        "follow -> re-find with legs: share of the hand-over taken from the exact forward filter on the HMM's "
+        "fine chain, run through following, instead of the particles (Eq. H2-legs)")(
+        "speed-classes", po::value<std::string>()->default_value("5"),
+        "follow -> re-find with legs: walking speeds K of the HMM's fine chain (each leg walked at one of K speeds "
+        "spread over the person's speed range; 1: the mean speed)")(
+        "handoff-radius-m", po::value<std::string>()->default_value("3"),
+        "search -> follow: fine states within this distance of the detection (Eq. H1)")(
+        "switch-to-greedy-s", po::value<std::string>(), "search hands over to greedy after this long (default: never)")(
+        "rotation-gain-c", po::value<std::string>()->default_value("1000"),
+        "full selector: Eq. 39's c, turn at an intersection on the way when the 360-degree view holds more than "
+        "c times the cone's belief (the dissertation: 2)")(
+        "view-report", po::value<std::string>()->default_value("line-of-sight"),
+        "nodes the simulated robot reports as seen: line-of-sight (the compiled view checked from the robot's "
+        "position) or compiled (unchecked)")("threads,j", po::value<std::string>(),
+                                             "worker threads (default: all cores; results do not depend on it)")(
+        "plot", po::value<std::string>(), "draw re-find times and time with the person per method, .svg or .png")(
+        "episode-json", po::value<std::string>(),
+        "also write one recorded run (for `foresight render --assist-episode`)")(
+        "episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")(
+        "episode-method", po::value<std::string>()->default_value("handoff"), "method of --episode-json")(
+        "json", "machine-readable output on stdout")("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -204,11 +207,11 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     }
     if (vm.count("episode-json")) {
       const assist::AssistEpisodeResult e = record_assist_run(map, policy, options, episode_method, episode_run);
-      write_file_atomically(vm["episode-json"].as<std::string>(),
-                            assist_episode_json(map, environment_name(input), episode_method, episode_run,
-                                                options.seed, result.step_s, e)
-                                    .dump(1) +
-                                "\n");
+      write_file_atomically(
+          vm["episode-json"].as<std::string>(),
+          assist_episode_json(map, environment_name(input), episode_method, episode_run, options.seed, result.step_s, e)
+                  .dump(1) +
+              "\n");
     }
 
     json j;
@@ -262,16 +265,19 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
       out << j.dump(2) << "\n";
     } else {
       out << "assist-bench " << environment_name(input) << ": " << options.runs << " runs of "
-          << fmt(options.episode.duration_s / 60.0, 1) << " min, selector " << search::to_string(options.session.selector)
-          << ", lost after " << fmt(options.session.lost_after_s, 1) << " s\n";
+          << fmt(options.episode.duration_s / 60.0, 1) << " min, selector "
+          << search::to_string(options.session.selector) << ", lost after " << fmt(options.session.lost_after_s, 1)
+          << " s\n";
       out << std::left << std::setw(10) << "method" << std::right << std::setw(12) << "with person" << std::setw(13)
           << "first found" << std::setw(12) << "refind" << std::setw(10) << "median" << std::setw(12) << "losses/h"
-          << std::setw(14) << "met at dest" << "\n";
+          << std::setw(14) << "met at dest"
+          << "\n";
       for (const AssistMethodSummary& s : methods) {
         out << std::left << std::setw(10) << assist::to_string(s.method) << std::right << std::setw(10)
             << fmt(s.with_person_pct.mean, 1) << " %" << std::setw(11) << fmt(s.first_found_s.mean, 1) << " s"
             << std::setw(10) << fmt(s.refind_s.mean, 1) << " s" << std::setw(8) << fmt(s.refind_s.median, 1) << " s"
-            << std::setw(12) << fmt(s.losses_per_hour, 1) << std::setw(12) << fmt(s.met_at_destination_pct, 1) << " %\n";
+            << std::setw(12) << fmt(s.losses_per_hour, 1) << std::setw(12) << fmt(s.met_at_destination_pct, 1)
+            << " %\n";
       }
       for (const AssistPairSummary& s : pairs) {
         out << assist::to_string(s.a) << " vs " << assist::to_string(s.b) << ": refind ratio " << fmt(s.refind_ratio, 3)

@@ -18,31 +18,31 @@ namespace foresight::cli {
 int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("compile", err, [&] {
     po::options_description visible("foresight compile <scenario.yaml | map.yaml | map.bt | map.ot> -o OUT");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value<std::string>(), "compiled map to write (written atomically)")
-        ("z-min", po::value<double>(), "OctoMap: lowest height of the band projected to 2D (m)")
-        ("z-max", po::value<double>(), "OctoMap: highest height of the band (m)")
-        ("threads", po::value<int>()->default_value(2), "threads for the distance tables")
-        ("max-nodes", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_graph_nodes),
-         "refuse (exit 2) a graph with more nodes, before its distance tables are allocated")
-        ("max-table-mib", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_distance_table_bytes >> 20),
-         "refuse (exit 2) a graph whose two stored distance tables (8 N^2 bytes) exceed this many MiB")
-        ("max-memory-mib", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_compile_memory_bytes >> 20),
-         "refuse (exit 2) a map whose compile would need more memory than this, estimated before the big "
-         "allocations (docs/maps-and-scenarios.md, \"Size limits\")")
-        ("distance-tables", po::value<std::string>()->default_value("auto"),
-         "auto (dense N x N tables up to --dense-max-nodes nodes, else none), dense, or on-demand (none: the "
-         "runtime computes exact rows by Dijkstra when asked, cached)")
-        ("dense-max-nodes", po::value<std::int64_t>()->default_value(kDefaultDenseDistanceMaxNodes),
-         "auto: the largest graph that still gets dense tables")
-        ("json", "print what was built, each stage's seconds and the peak memory as JSON on stdout")
-        ("strict", "exit 1 (and write nothing) when a walkable region's graph splits into several components")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                      "compiled map to write (written atomically)")(
+        "z-min", po::value<double>(), "OctoMap: lowest height of the band projected to 2D (m)")(
+        "z-max", po::value<double>(), "OctoMap: highest height of the band (m)")(
+        "threads", po::value<int>()->default_value(2), "threads for the distance tables")(
+        "max-nodes", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_graph_nodes),
+        "refuse (exit 2) a graph with more nodes, before its distance tables are allocated")(
+        "max-table-mib", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_distance_table_bytes >> 20),
+        "refuse (exit 2) a graph whose two stored distance tables (8 N^2 bytes) exceed this many MiB")(
+        "max-memory-mib", po::value<std::int64_t>()->default_value(ResourceLimits{}.max_compile_memory_bytes >> 20),
+        "refuse (exit 2) a map whose compile would need more memory than this, estimated before the big "
+        "allocations (docs/maps-and-scenarios.md, \"Size limits\")")(
+        "distance-tables", po::value<std::string>()->default_value("auto"),
+        "auto (dense N x N tables up to --dense-max-nodes nodes, else none), dense, or on-demand (none: the "
+        "runtime computes exact rows by Dijkstra when asked, cached)")(
+        "dense-max-nodes", po::value<std::int64_t>()->default_value(kDefaultDenseDistanceMaxNodes),
+        "auto: the largest graph that still gets dense tables")(
+        "json", "print what was built, each stage's seconds and the peak memory as JSON on stdout")(
+        "strict", "exit 1 (and write nothing) when a walkable region's graph splits into several components")(
+        "quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
-      out << visible << "\nA scenario.yaml names its map and the robot, person and graph parameters\n"
-                        "(docs/scenario.md); a bare map uses the defaults.\n";
+      out << visible
+          << "\nA scenario.yaml names its map and the robot, person and graph parameters\n"
+             "(docs/scenario.md); a bare map uses the defaults.\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing input file");
@@ -53,11 +53,13 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
     options.limits.max_graph_nodes = vm["max-nodes"].as<std::int64_t>();
     options.limits.max_distance_table_bytes = vm["max-table-mib"].as<std::int64_t>() << 20;
     if (options.limits.max_graph_nodes < 1) throw UsageError("--max-nodes must be >= 1");
-    if (vm["max-table-mib"].as<std::int64_t>() < 1 || vm["max-table-mib"].as<std::int64_t>() > (std::int64_t{1} << 40)) {
+    if (vm["max-table-mib"].as<std::int64_t>() < 1 ||
+        vm["max-table-mib"].as<std::int64_t>() > (std::int64_t{1} << 40)) {
       throw UsageError("--max-table-mib must lie in [1, 2^40]");
     }
     const std::int64_t memory_mib = vm["max-memory-mib"].as<std::int64_t>();
-    if (memory_mib < 1 || memory_mib > (std::int64_t{1} << 40)) throw UsageError("--max-memory-mib must lie in [1, 2^40]");
+    if (memory_mib < 1 || memory_mib > (std::int64_t{1} << 40))
+      throw UsageError("--max-memory-mib must lie in [1, 2^40]");
     options.limits.max_compile_memory_bytes = memory_mib << 20;
     const std::string tables = vm["distance-tables"].as<std::string>();
     if (tables == "auto") {
@@ -118,10 +120,10 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
         robot += e.robot_passable;
         human_only += e.human_passable && !e.robot_passable;
       }
-      err << "[compile] wrote " << output << ": " << map.nodes.size() << " nodes, " << map.edges.size()
-          << " edges (" << robot << " robot, " << human_only << " human-only), " << map.component_count
-          << " walkable region(s), " << q.human_components << " human-graph component(s); boundary " << report.traced_vertices << " -> " << report.simplified_vertices
-          << " vertices\n";
+      err << "[compile] wrote " << output << ": " << map.nodes.size() << " nodes, " << map.edges.size() << " edges ("
+          << robot << " robot, " << human_only << " human-only), " << map.component_count << " walkable region(s), "
+          << q.human_components << " human-graph component(s); boundary " << report.traced_vertices << " -> "
+          << report.simplified_vertices << " vertices\n";
     }
     return kExitOk;
   });

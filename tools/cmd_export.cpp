@@ -13,11 +13,10 @@ namespace foresight::cli {
 int run_export(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("export", err, [&] {
     po::options_description visible("foresight export COMPILED --format json|graphml -o FILE");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("format,f", po::value<std::string>(), "json (nodes, edges, visibility and FOV sets) or graphml (networkx, yEd)")
-        ("output,o", po::value<std::string>(), "file to write (written atomically)")
-        ("quiet,q", "no summary on stderr");
+    visible.add_options()("help,h", "show this help")(
+        "format,f", po::value<std::string>(),
+        "json (nodes, edges, visibility and FOV sets) or graphml (networkx, yEd)")(
+        "output,o", po::value<std::string>(), "file to write (written atomically)")("quiet,q", "no summary on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible

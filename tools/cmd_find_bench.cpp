@@ -33,9 +33,9 @@
 #include "find_plot.hpp"
 #include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
-#include "walk_inputs.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
+#include "walk_inputs.hpp"
 
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
@@ -180,17 +180,16 @@ search::OneStepMove parse_one_step_move(const std::string& text) {
 
 // The selectors' own options, shared by find-bench and find-calibrate.
 void add_selector_options(po::options_description& visible) {
-  visible.add_options()
-        ("pomcp-simulations", po::value<std::string>()->default_value("1000"),
-         "pomcp: simulations per decision (deterministic)")
-        ("pomcp-ms", po::value<std::string>(),
-         "pomcp: wall time per decision in ms instead of a simulation count (depends on the machine)")
-        ("pomcp-particles", po::value<std::string>()->default_value("1000"), "pomcp: belief particles")
-        ("one-step-move", po::value<std::string>()->default_value("time-step"),
-         "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")
-        ("one-step-target", po::value<std::string>()->default_value("node"),
-         "where one-step steers: node (the most likely node, 6.3), neighbourhood (the node whose belief plus its "
-         "neighbours' is highest) or off-destinations (the most likely node that is not a destination)");
+  visible.add_options()("pomcp-simulations", po::value<std::string>()->default_value("1000"),
+                        "pomcp: simulations per decision (deterministic)")(
+      "pomcp-ms", po::value<std::string>(),
+      "pomcp: wall time per decision in ms instead of a simulation count (depends on the machine)")(
+      "pomcp-particles", po::value<std::string>()->default_value("1000"), "pomcp: belief particles")(
+      "one-step-move", po::value<std::string>()->default_value("time-step"),
+      "how far one-step drives before it selects again: time-step (speed x dt, 6.5.1) or edge (to the next node)")(
+      "one-step-target", po::value<std::string>()->default_value("node"),
+      "where one-step steers: node (the most likely node, 6.3), neighbourhood (the node whose belief plus its "
+      "neighbours' is highest) or off-destinations (the most likely node that is not a destination)");
 }
 
 search::SelectorOptions selector_options(const po::variables_map& vm) {
@@ -273,23 +272,23 @@ json against_json(const Environment& other, const FindBenchmarkResult& mine, con
     int other_start = 0;
     for (std::size_t k = 0; k < mine.methods[m].episodes.size(); ++k) {
       walks.push_back(mine.methods[m].episodes[k].replay_start_walk);
-      if (theirs.methods[m].episodes[k].replay_start_walk != mine.methods[m].episodes[k].replay_start_walk) ++other_start;
+      if (theirs.methods[m].episodes[k].replay_start_walk != mine.methods[m].episodes[k].replay_start_walk)
+        ++other_start;
     }
     const PairedTTest t = paired_t_test(a, b);
     const ClusteredPairedTTest c = clustered_paired_t_test(a, b, walks);
-    methods[search::to_string(mine.methods[m].kind)] = {
-        {"mean_search_s", fixed_number(mean(b))},
-        {"mean_difference_s", fixed_number(t.mean_difference)},
-        {"ci95_difference_s", fixed_number(t.ci95_half_width)},
-        {"t", fixed_number(t.t)},
-        {"p", p_value(t.p_two_tailed)},
-        {"by_start_walk",
-         {{"walks", c.clusters},
-          {"ci95_difference_s", fixed_number(c.ci95_half_width)},
-          {"se_difference_s", fixed_number(c.standard_error)},
-          {"t", fixed_number(c.t)},
-          {"p", p_value(c.p_two_tailed)},
-          {"episodes_other_start_walk", other_start}}}};
+    methods[search::to_string(mine.methods[m].kind)] = {{"mean_search_s", fixed_number(mean(b))},
+                                                        {"mean_difference_s", fixed_number(t.mean_difference)},
+                                                        {"ci95_difference_s", fixed_number(t.ci95_half_width)},
+                                                        {"t", fixed_number(t.t)},
+                                                        {"p", p_value(t.p_two_tailed)},
+                                                        {"by_start_walk",
+                                                         {{"walks", c.clusters},
+                                                          {"ci95_difference_s", fixed_number(c.ci95_half_width)},
+                                                          {"se_difference_s", fixed_number(c.standard_error)},
+                                                          {"t", fixed_number(c.t)},
+                                                          {"p", p_value(c.p_two_tailed)},
+                                                          {"episodes_other_start_walk", other_start}}}};
   }
   j["methods"] = methods;
   return j;
@@ -298,25 +297,25 @@ json against_json(const Environment& other, const FindBenchmarkResult& mine, con
 void print_bench_table(std::ostream& out, const Environment& env, const FindBenchmarkResult& r,
                        const FindBenchmarkSummary& s, bool has_time_limit) {
   out << env.name << ": " << r.options.runs << " paired runs, seed " << r.options.seed << ", time limit "
-      << (has_time_limit ? fmt(r.options.episode.switch_to_greedy_after_s, 1) + " s" : std::string("none"))
-      << "\n\n";
+      << (has_time_limit ? fmt(r.options.episode.switch_to_greedy_after_s, 1) + " s" : std::string("none")) << "\n\n";
   out << std::left << std::setw(10) << "method" << std::right << std::setw(10) << "mean s" << std::setw(10)
       << "median s" << std::setw(10) << "ci95 s" << std::setw(12) << "vs greedy" << std::setw(13) << "vs one-step"
-      << std::setw(11) << "switched" << std::setw(9) << "found" << "\n";
+      << std::setw(11) << "switched" << std::setw(9) << "found"
+      << "\n";
   for (const FindMethodSummary& m : s.methods) {
     out << std::left << std::setw(10) << search::to_string(m.kind) << std::right << std::setw(10)
         << fmt(m.search_s.mean, 1) << std::setw(10) << fmt(m.search_s.median, 1) << std::setw(10)
         << fmt(m.search_s.ci95_half_width, 1) << std::setw(12)
         << (m.relative_to_greedy ? fmt(m.relative_to_greedy->percent, 1) + " %" : std::string("-")) << std::setw(13)
-        << (m.relative_to_one_step ? fmt(m.relative_to_one_step->percent, 1) + " %" : std::string("-"))
-        << std::setw(11) << fmt(m.switched_to_greedy_pct, 2) + " %" << std::setw(9) << fmt(m.found_pct, 1) + " %"
+        << (m.relative_to_one_step ? fmt(m.relative_to_one_step->percent, 1) + " %" : std::string("-")) << std::setw(11)
+        << fmt(m.switched_to_greedy_pct, 2) + " %" << std::setw(9) << fmt(m.found_pct, 1) + " %"
         << "\n";
   }
   if (!s.pairs.empty()) out << "\npaired two-tailed t-tests (search time a - b):\n";
   for (const FindPairTest& p : s.pairs) {
     out << "  " << std::left << std::setw(9) << search::to_string(p.a) << " vs " << std::setw(9)
-        << search::to_string(p.b) << std::right << " mean difference " << std::setw(8)
-        << fmt(p.test.mean_difference, 1) << " s  p = " << fmt_p(p.test.p_two_tailed) << "\n";
+        << search::to_string(p.b) << std::right << " mean difference " << std::setw(8) << fmt(p.test.mean_difference, 1)
+        << " s  p = " << fmt_p(p.test.p_two_tailed) << "\n";
   }
 }
 
@@ -377,40 +376,38 @@ std::string plot_caption(const std::vector<json>& docs) {
 
 int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("find-bench", err, [&] {
-    po::options_description visible(
-        "foresight find-bench <scenario.yaml | compiled.fsm> --runs N --seed S [options]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("runs,r", po::value<std::string>()->default_value("100"), "paired episodes N (every method runs each)")
-        ("seed", po::value<std::string>()->default_value("1"), "master seed; episode k uses episode_seed(S, k)")
-        ("methods,m", po::value<std::string>()->default_value("greedy,one-step,limited,full"),
-         "comma-separated methods, in output order")
-        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
-        ("time-limit", po::value<std::string>(),
-         "seconds after which every method switches to greedy (Table 4; from `foresight find-calibrate`); "
-         "default: never")
-        ("max-time", po::value<std::string>()->default_value("3600"),
-         "seconds after which an episode ends as not found (counted with this time)")
-        ("json", "machine-readable output on stdout")
-        ("plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")
-        ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
-        ("time-decisions", "add each method's mean_decision_us (wall time per selection; depends on the machine "
-                           "and the load, so the JSON is no longer the same on every run)")
-        ("replay", po::value<std::vector<std::string>>()->composing(),
-         "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
-         "walk and moment picked by the episode seed, instead of walking the scenario's model")
-        ("replay-from-s", po::value<std::string>(),
-         "--replay: only the tracks that start at or after this time (a recording split by time)")
-        ("replay-until-s", po::value<std::string>(),
-         "--replay: only the tracks that start before this time (with --replay-from-s: one block of the recording)")
-        ("replay-wait-s", po::value<std::string>()->default_value("10,60"), "--replay: wait between walks, MIN,MAX")
-        ("replay-visits", po::value<std::string>()->default_value("4"), "--replay: walks per episode")
-        ("against", po::value<std::string>(),
-         "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")
-        ("robot-start", po::value<std::string>()->default_value("auto"),
-         "node (a graph node, uniformly), position (a free cell, uniformly, then its node: the same place on "
-         "another scenario's graph) or auto (position with --against, node otherwise)")
-        ("quiet,q", "no progress on stderr");
+    po::options_description visible("foresight find-bench <scenario.yaml | compiled.fsm> --runs N --seed S [options]");
+    visible.add_options()("help,h", "show this help")("runs,r", po::value<std::string>()->default_value("100"),
+                                                      "paired episodes N (every method runs each)")(
+        "seed", po::value<std::string>()->default_value("1"), "master seed; episode k uses episode_seed(S, k)")(
+        "methods,m", po::value<std::string>()->default_value("greedy,one-step,limited,full"),
+        "comma-separated methods, in output order")("threads,j", po::value<std::string>(),
+                                                    "worker threads (default: all cores; results do not depend on it)")(
+        "time-limit", po::value<std::string>(),
+        "seconds after which every method switches to greedy (Table 4; from `foresight find-calibrate`); "
+        "default: never")("max-time", po::value<std::string>()->default_value("3600"),
+                          "seconds after which an episode ends as not found (counted with this time)")(
+        "json", "machine-readable output on stdout")(
+        "plot", po::value<std::string>(), "also draw relative search times (Fig. 21/22 style), .svg or .png")(
+        "name", po::value<std::string>(), "environment name in the output (default: from the input path)")(
+        "time-decisions",
+        "add each method's mean_decision_us (wall time per selection; depends on the machine "
+        "and the load, so the JSON is no longer the same on every run)")(
+        "replay", po::value<std::vector<std::string>>()->composing(),
+        "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
+        "walk and moment picked by the episode seed, instead of walking the scenario's model")(
+        "replay-from-s", po::value<std::string>(),
+        "--replay: only the tracks that start at or after this time (a recording split by time)")(
+        "replay-until-s", po::value<std::string>(),
+        "--replay: only the tracks that start before this time (with --replay-from-s: one block of the recording)")(
+        "replay-wait-s", po::value<std::string>()->default_value("10,60"), "--replay: wait between walks, MIN,MAX")(
+        "replay-visits", po::value<std::string>()->default_value("4"), "--replay: walks per episode")(
+        "against", po::value<std::string>(),
+        "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")(
+        "robot-start", po::value<std::string>()->default_value("auto"),
+        "node (a graph node, uniformly), position (a free cell, uniformly, then its node: the same place on "
+        "another scenario's graph) or auto (position with --against, node otherwise)")("quiet,q",
+                                                                                       "no progress on stderr");
     add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -483,7 +480,8 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       const auto [wait_min, wait_max] = parse_seconds_range("replay-wait-s", vm["replay-wait-s"].as<std::string>());
       walks.wait_min_s = wait_min;
       walks.wait_max_s = wait_max;
-      walks.visits = static_cast<int>(parse_integer("replay-visits", vm["replay-visits"].as<std::string>(), 1, 1000000));
+      walks.visits =
+          static_cast<int>(parse_integer("replay-visits", vm["replay-visits"].as<std::string>(), 1, 1000000));
       options.episode.replay = std::make_shared<const sim::RecordedWalks>(std::move(walks));
     }
     ProgressBar progress(err, "find-bench " + env.name, quiet);
@@ -496,13 +494,15 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       }
     }
     if (options.episode.replay) {
-      j["replay"] = {{"files", replay_files},
-                     {"walks", options.episode.replay->walks.size()},
-                     {"wait_s", {fixed_number(options.episode.replay->wait_min_s), fixed_number(options.episode.replay->wait_max_s)}},
-                     {"visits", options.episode.replay->visits},
-                     {"from_s", vm.count("replay-from-s") ? fixed_number(replay_from_s) : json(nullptr)},
-                     {"until_s", vm.count("replay-until-s") ? fixed_number(replay_until_s) : json(nullptr)},
-                     {"robot_start", options.episode.robot_start == search::RobotStart::kPosition ? "position" : "node"}};
+      j["replay"] = {
+          {"files", replay_files},
+          {"walks", options.episode.replay->walks.size()},
+          {"wait_s",
+           {fixed_number(options.episode.replay->wait_min_s), fixed_number(options.episode.replay->wait_max_s)}},
+          {"visits", options.episode.replay->visits},
+          {"from_s", vm.count("replay-from-s") ? fixed_number(replay_from_s) : json(nullptr)},
+          {"until_s", vm.count("replay-until-s") ? fixed_number(replay_until_s) : json(nullptr)},
+          {"robot_start", options.episode.robot_start == search::RobotStart::kPosition ? "position" : "node"}};
     }
     if (vm.count("against")) {
       const std::string other_input = vm["against"].as<std::string>();
@@ -532,21 +532,18 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("find-calibrate", err, [&] {
     po::options_description visible(
         "foresight find-calibrate <scenario.yaml | compiled.fsm> --runs M --seed S [options]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("runs,r", po::value<std::string>()->default_value("200"), "episodes M per method and candidate")
-        ("seed", po::value<std::string>()->default_value("2"),
-         "master seed (use a different one than for find-bench)")
-        ("candidates", po::value<std::string>()->default_value("30,60,90,120,180,240,300,420,600"),
-         "candidate time limits in seconds, comma-separated")
-        ("methods,m", po::value<std::string>()->default_value("one-step,limited,full"),
-         "methods run per candidate (the objective averages limited and full)")
-        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
-        ("max-time", po::value<std::string>()->default_value("3600"),
-         "seconds after which an episode ends as not found")
-        ("json", "machine-readable output on stdout")
-        ("name", po::value<std::string>(), "environment name in the output (default: from the input path)")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")("runs,r", po::value<std::string>()->default_value("200"),
+                                                      "episodes M per method and candidate")(
+        "seed", po::value<std::string>()->default_value("2"), "master seed (use a different one than for find-bench)")(
+        "candidates", po::value<std::string>()->default_value("30,60,90,120,180,240,300,420,600"),
+        "candidate time limits in seconds, comma-separated")(
+        "methods,m", po::value<std::string>()->default_value("one-step,limited,full"),
+        "methods run per candidate (the objective averages limited and full)")(
+        "threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")(
+        "max-time", po::value<std::string>()->default_value("3600"),
+        "seconds after which an episode ends as not found")("json", "machine-readable output on stdout")(
+        "name", po::value<std::string>(), "environment name in the output (default: from the input path)")(
+        "quiet,q", "no progress on stderr");
     add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -625,15 +622,14 @@ int run_find_calibrate(const Args& args, std::ostream& out, std::ostream& err) {
 int run_find_plot(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("find-plot", err, [&] {
     po::options_description visible("foresight find-plot BENCH.json... -o FILE.svg|FILE.png [--baseline ...]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value<std::string>(), "picture to write, .svg or .png")
-        ("baseline,b", po::value<std::string>()->default_value("both"),
-         "greedy (Fig. 21), one-step (Fig. 22) or both (two panels)")
-        ("caption", po::value<std::string>(), "text under the chart (default: runs and seeds)")
-        ("compute", "search time against wall time per decision instead (needs find-bench --time-decisions); "
-                    "pomcp's budgets become a curve")
-        ("quiet,q", "no summary on stderr");
+    visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                      "picture to write, .svg or .png")(
+        "baseline,b", po::value<std::string>()->default_value("both"),
+        "greedy (Fig. 21), one-step (Fig. 22) or both (two panels)")("caption", po::value<std::string>(),
+                                                                     "text under the chart (default: runs and seeds)")(
+        "compute",
+        "search time against wall time per decision instead (needs find-bench --time-decisions); "
+        "pomcp's budgets become a curve")("quiet,q", "no summary on stderr");
     po::options_description all;
     all.add(visible).add_options()("inputs", po::value<std::vector<std::string>>());
     po::positional_options_description positional;
@@ -669,7 +665,8 @@ int run_find_plot(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("compute")) {
       const std::vector<ComputePanel> compute = compute_panels(docs, vm["inputs"].as<std::vector<std::string>>());
       try {
-        render_compute_plot(compute, vm.count("caption") ? vm["caption"].as<std::string>() : plot_caption(docs), output);
+        render_compute_plot(compute, vm.count("caption") ? vm["caption"].as<std::string>() : plot_caption(docs),
+                            output);
       } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
       } catch (const json::exception& e) {

@@ -20,16 +20,16 @@
 
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
-#include "follow_plot.hpp"
 #include "follow_inputs.hpp"
+#include "follow_plot.hpp"
 #include "follow_trajectory_file.hpp"
-#include "map_render.hpp"
 #include "foresight/planning/evaluation/follow_benchmark.hpp"
 #include "foresight/planning/learning/follow_training.hpp"
 #include "foresight/planning/learning/follow_trajectories.hpp"
 #include "foresight/preprocess/scenario.hpp"
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
+#include "map_render.hpp"
 
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
@@ -37,7 +37,6 @@ using json = nlohmann::ordered_json;
 namespace foresight::cli {
 
 namespace {
-
 
 // The routes follow-trajectories walks: a scenario's own `paths:`, else
 // every typical path of the compiled map.
@@ -76,7 +75,9 @@ FollowTrajectorySet load_follow_trajectories(const po::variables_map& vm, const 
   } catch (const std::invalid_argument& e) {
     throw InputError(input, "paths", e.what());
   }
-  set.source = {{"generated", true}, {"seed", seed}, {"per_route", options.per_route},
+  set.source = {{"generated", true},
+                {"seed", seed},
+                {"per_route", options.per_route},
                 {"train_fraction", fixed_number(options.train_fraction, 2)}};
   if (!quiet) {
     err << "[" << environment_name(input) << "] no trajectory file: generated " << set.trajectories.size()
@@ -86,22 +87,21 @@ FollowTrajectorySet load_follow_trajectories(const po::variables_map& vm, const 
   return set;
 }
 
-
 }  // namespace
 
 // ---------------------------------------------------------------- follow-trajectories
 
 int run_follow_trajectories(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("follow-trajectories", err, [&] {
-    po::options_description visible("foresight follow-trajectories <scenario.yaml | compiled.fsm> -o FILE.json [options]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value<std::string>(), "trajectory file to write (JSON)")
-        ("seed", po::value<std::string>()->default_value("1"), "seed; trajectory j of route r uses split(r).split(j)")
-        ("per-route", po::value<std::string>()->default_value("15"), "trajectories per route")
-        ("train-percent", po::value<std::string>()->default_value("60"), "share of each route's trajectories for training")
-        ("json", "summary as JSON on stdout")
-        ("quiet,q", "no progress on stderr");
+    po::options_description visible(
+        "foresight follow-trajectories <scenario.yaml | compiled.fsm> -o FILE.json [options]");
+    visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                      "trajectory file to write (JSON)")(
+        "seed", po::value<std::string>()->default_value("1"), "seed; trajectory j of route r uses split(r).split(j)")(
+        "per-route", po::value<std::string>()->default_value("15"), "trajectories per route")(
+        "train-percent", po::value<std::string>()->default_value("60"),
+        "share of each route's trajectories for training")("json", "summary as JSON on stdout")(
+        "quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -117,11 +117,14 @@ int run_follow_trajectories(const Args& args, std::ostream& out, std::ostream& e
     const CompiledMap map = load_follow_map(input, err, quiet);
     FollowTrajectoryOptions options = trajectory_options_for(input, parse_seed(vm["seed"].as<std::string>()));
     options.per_route = static_cast<int>(parse_integer("per-route", vm["per-route"].as<std::string>(), 1, 100000));
-    options.train_fraction = static_cast<double>(parse_integer("train-percent", vm["train-percent"].as<std::string>(), 0, 100)) / 100.0;
+    options.train_fraction =
+        static_cast<double>(parse_integer("train-percent", vm["train-percent"].as<std::string>(), 0, 100)) / 100.0;
     const std::vector<follow::PersonTrajectory> trajectories = generate_follow_trajectories(map, options);
     save_trajectories(vm["output"].as<std::string>(), map, trajectories,
-                      {{"command", "foresight follow-trajectories"}, {"environment", environment_name(input)},
-                       {"seed", std::to_string(options.seed)}, {"per_route", std::to_string(options.per_route)},
+                      {{"command", "foresight follow-trajectories"},
+                       {"environment", environment_name(input)},
+                       {"seed", std::to_string(options.seed)},
+                       {"per_route", std::to_string(options.per_route)},
                        {"train_fraction", std::to_string(options.train_fraction)}});
     std::map<std::int32_t, std::pair<int, int>> per_route;  // train, test
     for (const follow::PersonTrajectory& t : trajectories)
@@ -147,37 +150,35 @@ int run_follow_trajectories(const Args& args, std::ostream& out, std::ostream& e
 int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("follow-train", err, [&] {
     po::options_description visible("foresight follow-train <scenario.yaml | compiled.fsm> -o POLICY.fsq [options]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value<std::string>(), "Q-table file to write")
-        ("trajectories", po::value<std::string>(),
-         "trajectory file (default: trajectories.json beside the input, else walks generated from the person model)")
-        ("trajectory-seed", po::value<std::string>()->default_value("1"), "seed of generated walks (no trajectory file)")
-        ("variant", po::value<std::string>()->default_value("default"),
-         "dissertation, replacing, unstuck, fallback, trail, prior, sweep, intercept, seen, shaping, heuristic or "
-         "default "
-         "(docs/following.md); changes joined by '+' for a custom set")
-        ("episodes", po::value<std::string>()->default_value("4000"), "learning episodes per Q-table")
-        ("seed", po::value<std::string>()->default_value("1"), "learning seed")
-        ("particles", po::value<std::string>()->default_value("200"), "particle-filter size while learning")
-        ("alpha", po::value<std::string>()->default_value("0.1"), "learning rate")
-        ("gamma", po::value<std::string>()->default_value("0.95"), "discount")
-        ("lambda", po::value<std::string>()->default_value("0.9"), "eligibility-trace decay")
-        ("traces", po::value<std::string>(),
-         "accumulating (Eq. 16) or replacing eligibility traces (default: the variant's)")
-        ("override-margin", po::value<std::string>(),
-         "prior variants: how much more (Eq. 31 units) a learned action must be worth than the heuristic's "
-         "(default: the variant's)")
-        ("intercept-confidence", po::value<std::string>(),
-         "intercept variants: predicted-destination weight in [0, 1] above which the robot meets the person "
-         "there instead of trailing them (default: the variant's)")
-        ("recovery-alpha-fast", po::value<std::string>(),
-         "recover variants: the particle filter's fast likelihood mean rate, in (alpha_slow, 1] "
-         "(default: the variant's)")
-        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; the tables do not depend on it)")
-        ("plot", po::value<std::string>(), "draw the return per episode, .svg or .png")
-        ("json", "summary as JSON on stdout")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(), "Q-table file to write")(
+        "trajectories", po::value<std::string>(),
+        "trajectory file (default: trajectories.json beside the input, else walks generated from the person model)")(
+        "trajectory-seed", po::value<std::string>()->default_value("1"),
+        "seed of generated walks (no trajectory file)")(
+        "variant", po::value<std::string>()->default_value("default"),
+        "dissertation, replacing, unstuck, fallback, trail, prior, sweep, intercept, seen, shaping, heuristic or "
+        "default "
+        "(docs/following.md); changes joined by '+' for a custom set")(
+        "episodes", po::value<std::string>()->default_value("4000"), "learning episodes per Q-table")(
+        "seed", po::value<std::string>()->default_value("1"), "learning seed")(
+        "particles", po::value<std::string>()->default_value("200"), "particle-filter size while learning")(
+        "alpha", po::value<std::string>()->default_value("0.1"), "learning rate")(
+        "gamma", po::value<std::string>()->default_value("0.95"), "discount")(
+        "lambda", po::value<std::string>()->default_value("0.9"), "eligibility-trace decay")(
+        "traces", po::value<std::string>(),
+        "accumulating (Eq. 16) or replacing eligibility traces (default: the variant's)")(
+        "override-margin", po::value<std::string>(),
+        "prior variants: how much more (Eq. 31 units) a learned action must be worth than the heuristic's "
+        "(default: the variant's)")(
+        "intercept-confidence", po::value<std::string>(),
+        "intercept variants: predicted-destination weight in [0, 1] above which the robot meets the person "
+        "there instead of trailing them (default: the variant's)")(
+        "recovery-alpha-fast", po::value<std::string>(),
+        "recover variants: the particle filter's fast likelihood mean rate, in (alpha_slow, 1] "
+        "(default: the variant's)")("threads,j", po::value<std::string>(),
+                                    "worker threads (default: all cores; the tables do not depend on it)")(
+        "plot", po::value<std::string>(), "draw the return per episode, .svg or .png")(
+        "json", "summary as JSON on stdout")("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -193,7 +194,8 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
       check_image_path(plot, "--plot");
     }
     FollowTrainingOptions options;
-    options.sarsa.max_episodes = static_cast<int>(parse_integer("episodes", vm["episodes"].as<std::string>(), 1, 10000000));
+    options.sarsa.max_episodes =
+        static_cast<int>(parse_integer("episodes", vm["episodes"].as<std::string>(), 1, 10000000));
     options.sarsa.seed = parse_seed(vm["seed"].as<std::string>());
     options.simulation.filter.particle_count =
         static_cast<std::size_t>(parse_integer("particles", vm["particles"].as<std::string>(), 1, 1000000));
@@ -216,8 +218,9 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
       options.variant.name += traces == "replacing" ? "+replacing" : "+accumulating";
     }
     if (vm.count("override-margin")) {
-      if (!options.variant.heuristic_prior) throw UsageError("--override-margin: variant '" + options.variant.name +
-                                                             "' has no heuristic prior (use prior, sweep, intercept or a set with +prior)");
+      if (!options.variant.heuristic_prior)
+        throw UsageError("--override-margin: variant '" + options.variant.name +
+                         "' has no heuristic prior (use prior, sweep, intercept or a set with +prior)");
       options.variant.override_margin = parse_non_negative("override-margin", vm["override-margin"].as<std::string>());
     }
     if (vm.count("intercept-confidence")) {
@@ -254,8 +257,8 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
         for (const SarsaEpisodeStats& e : t.learning.curve) c.returns.push_back(e.total_reward);
         curves.push_back(std::move(c));
       }
-      render_learning_curves(curves, "follow-train " + environment_name(input) + ", seed " +
-                                         std::to_string(options.sarsa.seed), plot);
+      render_learning_curves(
+          curves, "follow-train " + environment_name(input) + ", seed " + std::to_string(options.sarsa.seed), plot);
     }
     json j;
     j["environment"] = environment_name(input);
@@ -283,14 +286,16 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
       out << "wrote " << result.tables.size() << " Q-tables to " << vm["output"].as<std::string>() << "\n";
       out << std::left << std::setw(12) << "start" << std::right << std::setw(8) << "trajs" << std::setw(16)
           << "return first" << std::setw(15) << "return last" << std::setw(15) << "success first" << std::setw(14)
-          << "success last" << "\n";
+          << "success last"
+          << "\n";
       for (const json& e : tables) {
         out << std::left << std::setw(12) << e["start"].get<std::string>() << std::right << std::setw(8)
             << e["training_trajectories"].get<int>() << std::setw(16) << e["mean_return_first_10pct"].dump()
-            << std::setw(15) << e["mean_return_last_10pct"].dump() << std::setw(13)
-            << e["success_first_10pct"].dump() << " %" << std::setw(12) << e["success_last_10pct"].dump() << " %\n";
+            << std::setw(15) << e["mean_return_last_10pct"].dump() << std::setw(13) << e["success_first_10pct"].dump()
+            << " %" << std::setw(12) << e["success_last_10pct"].dump() << " %\n";
       }
-      out << "(first/last 10 % of the episodes; success = met at the destination by a path shorter than direct following)\n";
+      out << "(first/last 10 % of the episodes; success = met at the destination by a path shorter than direct "
+             "following)\n";
     }
     return kExitOk;
   });
@@ -300,8 +305,8 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
 
 namespace {
 
-json episode_json(const CompiledMap& map, const follow::PersonTrajectory& t, follow::FollowMethod method, std::size_t run,
-                  const follow::FollowEpisodeResult& e, int particles_step) {
+json episode_json(const CompiledMap& map, const follow::PersonTrajectory& t, follow::FollowMethod method,
+                  std::size_t run, const follow::FollowEpisodeResult& e, int particles_step) {
   json j;
   j["format"] = "foresight-follow-episode";
   j["version"] = 1;
@@ -340,27 +345,26 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("follow-bench", err, [&] {
     po::options_description visible(
         "foresight follow-bench <scenario.yaml | compiled.fsm> --policy POLICY.fsq --runs N --seed S [options]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("policy,p", po::value<std::string>(), "Q-tables from follow-train (needed for the learned method)")
-        ("trajectories", po::value<std::string>(),
-         "trajectory file (default: trajectories.json beside the input, else walks generated from the person model)")
-        ("trajectory-seed", po::value<std::string>()->default_value("1"), "seed of generated walks (no trajectory file)")
-        ("runs,r", po::value<std::string>()->default_value("420"), "paired runs N; run k uses test trajectory k mod T")
-        ("seed", po::value<std::string>()->default_value("1"), "master seed; run k uses episode_seed(S, k)")
-        ("methods,m", po::value<std::string>()->default_value("learned,direct,three-steps-ahead,final-destination"),
-         "comma-separated methods, in output order")
-        ("particles", po::value<std::string>()->default_value("1000"), "particle-filter size")
-        ("split", po::value<std::string>()->default_value("test"),
-         "evaluate on the test (default) or the training trajectories")
-        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
-        ("episode-json", po::value<std::string>(), "also write one episode (for `foresight render --follow-episode`)")
-        ("episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")
-        ("episode-method", po::value<std::string>()->default_value("learned"), "method of --episode-json")
-        ("particles-step", po::value<std::string>()->default_value("-1"),
-         "step whose particles --episode-json keeps (default: the middle of the episode)")
-        ("json", "machine-readable output on stdout")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")("policy,p", po::value<std::string>(),
+                                                      "Q-tables from follow-train (needed for the learned method)")(
+        "trajectories", po::value<std::string>(),
+        "trajectory file (default: trajectories.json beside the input, else walks generated from the person model)")(
+        "trajectory-seed", po::value<std::string>()->default_value("1"),
+        "seed of generated walks (no trajectory file)")("runs,r", po::value<std::string>()->default_value("420"),
+                                                        "paired runs N; run k uses test trajectory k mod T")(
+        "seed", po::value<std::string>()->default_value("1"), "master seed; run k uses episode_seed(S, k)")(
+        "methods,m", po::value<std::string>()->default_value("learned,direct,three-steps-ahead,final-destination"),
+        "comma-separated methods, in output order")("particles", po::value<std::string>()->default_value("1000"),
+                                                    "particle-filter size")(
+        "split", po::value<std::string>()->default_value("test"),
+        "evaluate on the test (default) or the training trajectories")(
+        "threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")(
+        "episode-json", po::value<std::string>(), "also write one episode (for `foresight render --follow-episode`)")(
+        "episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")(
+        "episode-method", po::value<std::string>()->default_value("learned"), "method of --episode-json")(
+        "particles-step", po::value<std::string>()->default_value("-1"),
+        "step whose particles --episode-json keeps (default: the middle of the episode)")(
+        "json", "machine-readable output on stdout")("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -394,8 +398,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
         }
       }
     }
-    const bool needs_policy =
-        std::find(options.methods.begin(), options.methods.end(), follow::FollowMethod::kLearned) != options.methods.end();
+    const bool needs_policy = std::find(options.methods.begin(), options.methods.end(),
+                                        follow::FollowMethod::kLearned) != options.methods.end();
     if (needs_policy && !vm.count("policy")) throw UsageError("--policy POLICY.fsq is needed for the learned method");
     const std::string input = vm["input"].as<std::string>();
     const bool quiet = vm.count("quiet") > 0;
@@ -403,8 +407,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const std::string split = vm["split"].as<std::string>();
     if (split != "test" && split != "train") throw UsageError("--split: '" + split + "' must be test or train");
     const FollowTrajectorySet set = load_follow_trajectories(vm, input, map, err, quiet);
-    const std::vector<follow::PersonTrajectory> test =
-        follow::select_split(set.trajectories, split == "test" ? follow::TrajectorySplit::kTest : follow::TrajectorySplit::kTrain);
+    const std::vector<follow::PersonTrajectory> test = follow::select_split(
+        set.trajectories, split == "test" ? follow::TrajectorySplit::kTest : follow::TrajectorySplit::kTrain);
     if (test.empty()) throw InputError(input, "trajectories", "no trajectory with split \"" + split + "\"");
     QTableFile policy;
     if (vm.count("policy")) {
@@ -416,11 +420,13 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       }
     }
     ProgressBar progress(err, "follow-bench " + environment_name(input), quiet);
-    const FollowBenchmarkResult result = run_follow_benchmark(map, test, vm.count("policy") ? &policy : nullptr, options, progress);
+    const FollowBenchmarkResult result =
+        run_follow_benchmark(map, test, vm.count("policy") ? &policy : nullptr, options, progress);
     const std::vector<FollowMethodSummary> summary = summarize_follow_benchmark(result);
 
     if (vm.count("episode-json")) {
-      const auto run = static_cast<std::size_t>(parse_integer("episode-run", vm["episode-run"].as<std::string>(), 0, options.runs - 1));
+      const auto run = static_cast<std::size_t>(
+          parse_integer("episode-run", vm["episode-run"].as<std::string>(), 0, options.runs - 1));
       follow::FollowMethod method;
       try {
         method = follow::parse_follow_method(vm["episode-method"].as<std::string>());
@@ -430,13 +436,16 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       const follow::PersonTrajectory& t = test[run % test.size()];
       follow::FollowSimulationOptions sim = options.simulation;
       sim.record = true;
-      int particles_step = static_cast<int>(parse_integer("particles-step", vm["particles-step"].as<std::string>(), -1, 100000));
+      int particles_step =
+          static_cast<int>(parse_integer("particles-step", vm["particles-step"].as<std::string>(), -1, 100000));
       const follow::FollowActionSpace space(map);
       const std::string& start = map.destinations[static_cast<std::size_t>(t.from_destination)].name;
       const QTable* table = method == follow::FollowMethod::kLearned ? policy.find(start) : nullptr;
-      if (method == follow::FollowMethod::kLearned && table == nullptr) throw UsageError("--episode-method learned needs --policy");
-      const auto chosen = follow::make_follow_policy(method, space, table, follow::FollowVariant::from_manifest(policy.manifest),
-                                             follow::find_visits_table(policy, start));
+      if (method == follow::FollowMethod::kLearned && table == nullptr)
+        throw UsageError("--episode-method learned needs --policy");
+      const auto chosen =
+          follow::make_follow_policy(method, space, table, follow::FollowVariant::from_manifest(policy.manifest),
+                                     follow::find_visits_table(policy, start));
       const std::uint64_t seed = sim::episode_seed(options.seed, run);
       if (particles_step < 0) {  // the middle of the episode, found by a first run
         particles_step = static_cast<int>(follow::run_follow_episode(map, space, t, *chosen, seed, sim).steps / 2);
@@ -481,11 +490,14 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       e["mean_observations"] = fixed_number(s.mean_observations);
       json routes = json::array();
       for (const FollowRouteSummary& r : s.routes)
-        routes.push_back({{"route", r.route + 1}, {"runs", r.runs}, {"failed_runs_pct", fixed_number(r.failed_runs_pct)},
-                          {"mean_path_m", fixed_number(r.mean_path_m)},
-                          {"path_reduction_vs_direct_pct",
-                           r.path_reduction_vs_direct_pct ? fixed_number(*r.path_reduction_vs_direct_pct) : json(nullptr)},
-                          {"paired_runs", r.paired_runs}});
+        routes.push_back(
+            {{"route", r.route + 1},
+             {"runs", r.runs},
+             {"failed_runs_pct", fixed_number(r.failed_runs_pct)},
+             {"mean_path_m", fixed_number(r.mean_path_m)},
+             {"path_reduction_vs_direct_pct",
+              r.path_reduction_vs_direct_pct ? fixed_number(*r.path_reduction_vs_direct_pct) : json(nullptr)},
+             {"paired_runs", r.paired_runs}});
       e["routes"] = routes;
       e["failed_runs"] = s.failed_runs;  // so that one can be drawn with --episode-run
       methods[to_string(s.method)] = e;
@@ -498,7 +510,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
           << " test trajectories, seed " << options.seed << "\n\n";
       out << std::left << std::setw(19) << "method" << std::right << std::setw(12) << "mean path" << std::setw(11)
           << "failed" << std::setw(15) << "vs direct" << std::setw(10) << "p (z)" << std::setw(8) << "pairs"
-          << std::setw(9) << "stuck" << std::setw(10) << "visible" << std::setw(11) << "reacquire" << "\n";
+          << std::setw(9) << "stuck" << std::setw(10) << "visible" << std::setw(11) << "reacquire"
+          << "\n";
       for (const FollowMethodSummary& s : summary) {
         out << std::left << std::setw(19) << to_string(s.method) << std::right << std::setw(10) << fmt(s.mean_path_m, 2)
             << " m" << std::setw(9) << fmt(s.failed_runs_pct, 2) << " %" << std::setw(13)
@@ -507,7 +520,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
             << s.paired_runs << std::setw(7) << fmt(s.stuck_runs_pct, 1) << " %" << std::setw(8)
             << fmt(s.visible_pct, 1) << " %" << std::setw(9) << fmt(s.reacquire_s, 1) << " s\n";
       }
-      out << "(vs direct: path reduction over runs both succeeded in; positive = shorter)\n\nper route, failed % / mean path m:\n";
+      out << "(vs direct: path reduction over runs both succeeded in; positive = shorter)\n\nper route, failed % / "
+             "mean path m:\n";
       for (const FollowMethodSummary& s : summary) {
         out << "  " << std::left << std::setw(19) << to_string(s.method) << std::right;
         for (const FollowRouteSummary& r : s.routes)

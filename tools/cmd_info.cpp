@@ -5,8 +5,8 @@
 #include <ostream>
 
 #include "cli_common.hpp"
-#include "peak_memory.hpp"
 #include "foresight/runtime/core/map_summary.hpp"
+#include "peak_memory.hpp"
 
 namespace po = boost::program_options;
 
@@ -47,7 +47,8 @@ int run_info(const Args& args, std::ostream& out, std::ostream& err) {
     }
     if (!vm.count("input")) throw UsageError("missing compiled map");
     const std::int64_t memory_mib = vm["max-memory-mib"].as<std::int64_t>();
-    if (memory_mib < 1 || memory_mib > (std::int64_t{1} << 40)) throw UsageError("--max-memory-mib must lie in [1, 2^40]");
+    if (memory_mib < 1 || memory_mib > (std::int64_t{1} << 40))
+      throw UsageError("--max-memory-mib must lie in [1, 2^40]");
     ResourceLimits limits;
     limits.max_load_memory_bytes = memory_mib << 20;
     const auto started = std::chrono::steady_clock::now();
@@ -96,10 +97,9 @@ int run_info(const Args& args, std::ostream& out, std::ostream& err) {
           << q["robot_regions"] << " robot region(s), " << q["robot_components"] << " robot component(s) ("
           << q["robot_regions_with_split_graph"] << " split); largest component holds "
           << 100.0 * q["largest_component_node_share"].get<double>() << " % of the nodes\n"
-          << "cleanup          " << c["specks_ignored"] << " speck(s) left out of the skeleton ("
-          << c["speck_area_m2"] << " m2), " << c["pockets_dropped"] << " walkable pocket(s) dropped ("
-          << c["pocket_area_m2"] << " m2), " << c["narrow_free_area_m2"]
-          << " m2 of free cells too close to an obstacle for a person's centre, "
+          << "cleanup          " << c["specks_ignored"] << " speck(s) left out of the skeleton (" << c["speck_area_m2"]
+          << " m2), " << c["pockets_dropped"] << " walkable pocket(s) dropped (" << c["pocket_area_m2"] << " m2), "
+          << c["narrow_free_area_m2"] << " m2 of free cells too close to an obstacle for a person's centre, "
           << c["unknown_specks_filled"] << " unknown hole(s) read as free, " << c["destinations_moved"]
           << " destination(s) moved onto a walkable cell\n";
     }

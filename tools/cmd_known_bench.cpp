@@ -109,16 +109,16 @@ json report_json(const KnownBenchReport& r, const KnownBenchConfig& c) {
     segments += t.points.size() - 1;
     widened += static_cast<std::size_t>(t.widened_segments);
   }
-  j["trajectories"] = {{"segment_orientation", to_string(c.trajectories.orientation)},
-                       {"segment_m", fixed_number(c.trajectories.segment_m)},
-                       {"max_deviation_deg", fixed_number(c.trajectories.max_deviation_deg)},
-                       {"training", r.trajectories.training.size()},
-                       {"test_basic", r.trajectories.test_basic.size()},
-                       {"test_detour", r.trajectories.test_detour.size()},
-                       {"mean_test_length_m", fixed_number(mean_len)},
-                       {"mean_test_max_offset_m", fixed_number(mean_offset)},
-                       {"test_widened_segments_pct",
-                        fixed_number(100.0 * widened / std::max<std::size_t>(1, segments))}};
+  j["trajectories"] = {
+      {"segment_orientation", to_string(c.trajectories.orientation)},
+      {"segment_m", fixed_number(c.trajectories.segment_m)},
+      {"max_deviation_deg", fixed_number(c.trajectories.max_deviation_deg)},
+      {"training", r.trajectories.training.size()},
+      {"test_basic", r.trajectories.test_basic.size()},
+      {"test_detour", r.trajectories.test_detour.size()},
+      {"mean_test_length_m", fixed_number(mean_len)},
+      {"mean_test_max_offset_m", fixed_number(mean_offset)},
+      {"test_widened_segments_pct", fixed_number(100.0 * widened / std::max<std::size_t>(1, segments))}};
   j["learning"] = {{"episodes", c.learning.sarsa.max_episodes},
                    {"max_steps", c.learning.sarsa.max_steps_per_episode},
                    {"epsilon_schedule", schedule_text(c.learning.sarsa.epsilon_schedule)},
@@ -160,15 +160,17 @@ void print_table(std::ostream& out, const KnownBenchReport& r, const KnownBenchC
       << to_string(c.trajectories.orientation) << " segment orientation\n\n";
   out << std::left << std::setw(13) << "set" << std::setw(24) << "variant" << std::right << std::setw(8) << "runs"
       << std::setw(12) << "dist gain" << std::setw(11) << "p dist" << std::setw(12) << "time gain" << std::setw(11)
-      << "p time" << std::setw(14) << "local minima" << "\n";
+      << "p time" << std::setw(14) << "local minima"
+      << "\n";
   for (const KnownSetResult& s : r.sets) {
-    const std::pair<const char*, const KnownVariantSummary*> rows[] = {{"Q-table only", &s.learned},
-                                                                        {"+ shortest after arrival", &s.learned_then_shortest}};
+    const std::pair<const char*, const KnownVariantSummary*> rows[] = {
+        {"Q-table only", &s.learned}, {"+ shortest after arrival", &s.learned_then_shortest}};
     for (const auto& [label, v] : rows) {
       out << std::left << std::setw(13) << s.name << std::setw(24) << label << std::right << std::setw(8)
           << v->evaluated_runs << std::setw(12) << fmt(v->distance_gain_pct, 1) + " %" << std::setw(11)
           << fmt_p(v->p_distance) << std::setw(12) << fmt(v->time_gain_pct, 1) + " %" << std::setw(11)
-          << fmt_p(v->p_time) << std::setw(14) << fmt(v->local_minima_pct, 1) + " %" << "\n";
+          << fmt_p(v->p_time) << std::setw(14) << fmt(v->local_minima_pct, 1) + " %"
+          << "\n";
     }
   }
 }
@@ -177,7 +179,8 @@ void print_table(std::ostream& out, const KnownBenchReport& r, const KnownBenchC
 // (ties: the first), re-simulated step by step for the picture.
 void write_episode_image(const KnownBenchReport& r, const KnownBenchConfig& c, const std::string& path,
                          std::ostream& err, bool quiet) {
-  const auto it = std::find_if(r.sets.begin(), r.sets.end(), [](const KnownSetResult& s) { return s.name == "with_cycles"; });
+  const auto it =
+      std::find_if(r.sets.begin(), r.sets.end(), [](const KnownSetResult& s) { return s.name == "with_cycles"; });
   if (it == r.sets.end()) throw UsageError("--episode-image: this environment has no detour (with_cycles) test set");
   const std::size_t set_index = static_cast<std::size_t>(it - r.sets.begin());
   const KnownSetResult& set = *it;
@@ -239,29 +242,27 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("known-bench", err, [&] {
     po::options_description visible(
         "foresight known-bench <env folder | scenario.yaml> --runs-per-trajectory N --seed S [options]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("runs-per-trajectory,r", po::value<std::string>()->default_value("250"), "paired runs per test trajectory")
-        ("seed", po::value<std::string>()->default_value("1"), "master seed (trajectories, learning, runs)")
-        ("threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")
-        ("episodes", po::value<std::string>()->default_value("12000"), "SARSA(λ) episodes per Q-table (>= 1)")
-        ("epsilon-schedule", po::value<std::string>(),
-         "ε during learning, e.g. 0:0.4,6000:0.2 (default: 0.4, then 0.2 from half the episodes)")
-        ("train-per-class", po::value<std::string>(),
-         "training trajectories per motion class (default: 20 with a fixed start, 15 otherwise)")
-        ("test-per-class", po::value<std::string>()->default_value("5"), "test trajectories per motion class")
-        ("orientation", po::value<std::string>()->default_value("literal"),
-         "segment angle to the destination line (4.4.2): literal = [0°, 60°] counter-clockwise, "
-         "symmetric = ±60°")
-        ("execution-epsilon", po::value<std::string>()->default_value("0.05"),
-         "ε of the learned policies in the test runs (4.4.3: 0.05)")
-        ("fixed-start", po::value<std::string>(),
-         "location every trajectory starts at (default: the location named 'start' if any; '' = all pairs)")
-        ("json", "machine-readable output on stdout")
-        ("episode-image", po::value<std::string>(), "also draw one detour episode (Fig. 8/9), .png or .svg")
-        ("save-q-tables", po::value<std::string>(),
-         "also write the learned Q-tables (one per start location, docs/q-table-format.md) for a robot")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")(
+        "runs-per-trajectory,r", po::value<std::string>()->default_value("250"), "paired runs per test trajectory")(
+        "seed", po::value<std::string>()->default_value("1"), "master seed (trajectories, learning, runs)")(
+        "threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")(
+        "episodes", po::value<std::string>()->default_value("12000"), "SARSA(λ) episodes per Q-table (>= 1)")(
+        "epsilon-schedule", po::value<std::string>(),
+        "ε during learning, e.g. 0:0.4,6000:0.2 (default: 0.4, then 0.2 from half the episodes)")(
+        "train-per-class", po::value<std::string>(),
+        "training trajectories per motion class (default: 20 with a fixed start, 15 otherwise)")(
+        "test-per-class", po::value<std::string>()->default_value("5"), "test trajectories per motion class")(
+        "orientation", po::value<std::string>()->default_value("literal"),
+        "segment angle to the destination line (4.4.2): literal = [0°, 60°] counter-clockwise, "
+        "symmetric = ±60°")("execution-epsilon", po::value<std::string>()->default_value("0.05"),
+                            "ε of the learned policies in the test runs (4.4.3: 0.05)")(
+        "fixed-start", po::value<std::string>(),
+        "location every trajectory starts at (default: the location named 'start' if any; '' = all pairs)")(
+        "json", "machine-readable output on stdout")("episode-image", po::value<std::string>(),
+                                                     "also draw one detour episode (Fig. 8/9), .png or .svg")(
+        "save-q-tables", po::value<std::string>(),
+        "also write the learned Q-tables (one per start location, docs/q-table-format.md) for a robot")(
+        "quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -318,8 +319,9 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const std::string input = vm["input"].as<std::string>();
     KnownEnvironmentSpec spec;
     try {
-      spec = load_known_spec(input, vm.count("fixed-start") ? std::optional<std::string>(vm["fixed-start"].as<std::string>())
-                                                            : std::nullopt);
+      spec = load_known_spec(input, vm.count("fixed-start")
+                                        ? std::optional<std::string>(vm["fixed-start"].as<std::string>())
+                                        : std::nullopt);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--fixed-start: ") + e.what());
     }

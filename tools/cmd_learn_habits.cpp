@@ -5,8 +5,8 @@
 // follow-train take unchanged.
 #include <boost/program_options.hpp>
 #include <chrono>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -69,12 +69,11 @@ json habits_json(const LearnedHabits& h, const std::string& output) {
   j["transition"] = matrix_json(h.transition);
   j["transition_counted"] = matrix_json(h.transition_counted);
   j["transitions_form"] = h.form == TransitionForm::kCounted ? "counted" : "balanced";
-  j["prior_check"] = h.prior_check.made
-                         ? json{{"blocks", h.prior_check.blocks},
-                                {"scored_walks", h.prior_check.scored_walks},
-                                {"counted_log_likelihood", fixed_number(h.prior_check.counted)},
-                                {"uniform_log_likelihood", fixed_number(h.prior_check.uniform)}}
-                         : json(nullptr);
+  j["prior_check"] = h.prior_check.made ? json{{"blocks", h.prior_check.blocks},
+                                               {"scored_walks", h.prior_check.scored_walks},
+                                               {"counted_log_likelihood", fixed_number(h.prior_check.counted)},
+                                               {"uniform_log_likelihood", fixed_number(h.prior_check.uniform)}}
+                                        : json(nullptr);
   j["smoothing_alpha"] = fixed_number(h.smoothing_alpha, 2);
   json paths = json::array();
   for (const LearnedPath& p : h.paths) {
@@ -85,10 +84,11 @@ json habits_json(const LearnedHabits& h, const std::string& output) {
                      {"nodes", p.nodes.size()}});
   }
   j["paths"] = paths;
-  j["speed_mps"] = h.speed_mps ? json::array({fixed_number(h.speed_mps->first, 2), fixed_number(h.speed_mps->second, 2)})
-                               : json(nullptr);
-  j["wait_s"] = h.wait_s ? json::array({fixed_number(h.wait_s->first, 1), fixed_number(h.wait_s->second, 1)})
-                         : json(nullptr);
+  j["speed_mps"] = h.speed_mps
+                       ? json::array({fixed_number(h.speed_mps->first, 2), fixed_number(h.speed_mps->second, 2)})
+                       : json(nullptr);
+  j["wait_s"] =
+      h.wait_s ? json::array({fixed_number(h.wait_s->first, 1), fixed_number(h.wait_s->second, 1)}) : json(nullptr);
   j["waits_seen"] = h.waits_seen;
   const PredictionScore& p = h.prediction;
   json pred = {{"split", "walks by start time, first share trains"},
@@ -113,42 +113,40 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
         "foresight learn-habits <scenario.yaml | map.yaml | map.bt | map.ot> TRAJECTORIES.csv... -o scenario.yaml "
         "[options]");
     HabitOptions defaults;
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value<std::string>(), "the learned scenario YAML to write")
-        ("cluster-radius-m", po::value<std::string>()->default_value("1"), "DBSCAN radius of destination candidates")
-        ("min-count", po::value<std::string>()->default_value("3"), "DBSCAN: candidates a destination needs")
-        ("core-share", po::value<std::string>()->default_value("0.02"),
-         "DBSCAN: a core point also needs this share of all candidates within the radius")
-        ("min-share", po::value<std::string>()->default_value("0.05"),
-         "a destination holds at least this share of the clustered candidates")
-        ("stay-radius-m", po::value<std::string>()->default_value("0.5"), "stay points: radius of a dwell")
-        ("min-dwell-s", po::value<std::string>()->default_value("2"), "stay points: shortest dwell")
-        ("censor-s", po::value<std::string>()->default_value("1"),
-         "track starts this close to their file's first sample and ends this close to its last are no "
-         "destination candidates: the recording cut those walks, not the person")
-        ("no-censor", "count every track start and end as a destination candidate (ablation)")
-        ("map-matching", po::value<std::string>()->default_value("nearest"),
-         "walks onto the graph: nearest (each sample's node) or viterbi (HMM map matching)")
-        ("smoothing", po::value<std::string>()->default_value("add-one"),
-         "transitions: add-one, or leave-one-out (the Dirichlet pseudo-count that best predicts each counted walk "
-         "from the others)")
-        ("transitions", po::value<std::string>()->default_value("auto"),
-         "counted (the smoothed counts as they are), balanced (scaled by Sinkhorn-Knopp so that every "
-         "destination is equally likely a priori; what people prefer next stays) or auto (counted when the "
-         "counted prior predicts held-out walks, blocked by time, better than a uniform one)")
-        ("max-paths", po::value<std::string>()->default_value("3"), "typical paths kept per destination pair")
-        ("train-fraction", po::value<std::string>()->default_value("0.7"),
-         "held-out prediction: share of the walks (by start time) that trains")
-        ("until-s", po::value<std::string>(),
-         "learn from the tracks that start before this time only (the rest can be replayed: find-bench "
-         "--replay-from-s)")
-        ("exclude-s", po::value<std::string>(),
-         "FROM,UNTIL: learn from the tracks that start outside this window only (a block of the recording held "
-         "out for find-bench --replay-from-s FROM --replay-until-s UNTIL)")
-        ("plot", po::value<std::string>(), "draw destinations, transitions and typical paths, .svg or .png")
-        ("json", "machine-readable summary on stdout")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                      "the learned scenario YAML to write")(
+        "cluster-radius-m", po::value<std::string>()->default_value("1"), "DBSCAN radius of destination candidates")(
+        "min-count", po::value<std::string>()->default_value("3"), "DBSCAN: candidates a destination needs")(
+        "core-share", po::value<std::string>()->default_value("0.02"),
+        "DBSCAN: a core point also needs this share of all candidates within the radius")(
+        "min-share", po::value<std::string>()->default_value("0.05"),
+        "a destination holds at least this share of the clustered candidates")(
+        "stay-radius-m", po::value<std::string>()->default_value("0.5"), "stay points: radius of a dwell")(
+        "min-dwell-s", po::value<std::string>()->default_value("2"), "stay points: shortest dwell")(
+        "censor-s", po::value<std::string>()->default_value("1"),
+        "track starts this close to their file's first sample and ends this close to its last are no "
+        "destination candidates: the recording cut those walks, not the person")(
+        "no-censor", "count every track start and end as a destination candidate (ablation)")(
+        "map-matching", po::value<std::string>()->default_value("nearest"),
+        "walks onto the graph: nearest (each sample's node) or viterbi (HMM map matching)")(
+        "smoothing", po::value<std::string>()->default_value("add-one"),
+        "transitions: add-one, or leave-one-out (the Dirichlet pseudo-count that best predicts each counted walk "
+        "from the others)")(
+        "transitions", po::value<std::string>()->default_value("auto"),
+        "counted (the smoothed counts as they are), balanced (scaled by Sinkhorn-Knopp so that every "
+        "destination is equally likely a priori; what people prefer next stays) or auto (counted when the "
+        "counted prior predicts held-out walks, blocked by time, better than a uniform one)")(
+        "max-paths", po::value<std::string>()->default_value("3"), "typical paths kept per destination pair")(
+        "train-fraction", po::value<std::string>()->default_value("0.7"),
+        "held-out prediction: share of the walks (by start time) that trains")(
+        "until-s", po::value<std::string>(),
+        "learn from the tracks that start before this time only (the rest can be replayed: find-bench "
+        "--replay-from-s)")(
+        "exclude-s", po::value<std::string>(),
+        "FROM,UNTIL: learn from the tracks that start outside this window only (a block of the recording held "
+        "out for find-bench --replay-from-s FROM --replay-until-s UNTIL)")(
+        "plot", po::value<std::string>(), "draw destinations, transitions and typical paths, .svg or .png")(
+        "json", "machine-readable summary on stdout")("quiet,q", "no progress on stderr");
     po::options_description all;
     all.add(visible).add_options()("input", po::value<std::vector<std::string>>());
     po::positional_options_description positional;
@@ -158,15 +156,18 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("help")) {
       out << visible
           << "\nTRAJECTORIES: CSV, THÖR layout (no header: time_s, track_id, x_m, y_m, ...) or a header naming\n"
-             "t, person_id, x, y. JSON: output, tracks, candidates, censored_track_ends, core_count, destinations [{name, x, y, candidates}], walks,\n"
-             "unmatched_walks, walk_counts, transition, transition_counted, transitions_form, prior_check, paths [{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
+             "t, person_id, x, y. JSON: output, tracks, candidates, censored_track_ends, core_count, destinations "
+             "[{name, x, y, candidates}], walks,\n"
+             "unmatched_walks, walk_counts, transition, transition_counted, transitions_form, prior_check, paths "
+             "[{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
              "waits_seen, prediction {train_walks, test_walks, learned_log_likelihood, uniform_log_likelihood,\n"
-             "reference_walks, reference_log_likelihood, learned_on_reference_walks}, samples_off_free_space (samples of the\n"
+             "reference_walks, reference_log_likelihood, learned_on_reference_walks}, samples_off_free_space (samples "
+             "of the\n"
              "files outside the map's free cells). docs/habits.md.\n";
       return kExitOk;
     }
-    const std::vector<std::string> inputs = vm.count("input") ? vm["input"].as<std::vector<std::string>>()
-                                                              : std::vector<std::string>{};
+    const std::vector<std::string> inputs =
+        vm.count("input") ? vm["input"].as<std::vector<std::string>>() : std::vector<std::string>{};
     if (inputs.empty()) throw UsageError("missing the map or scenario and the trajectory CSV files");
     if (inputs.size() < 2) throw UsageError("missing trajectory CSV files after " + inputs[0]);
     if (!vm.count("output")) throw UsageError("-o scenario.yaml is required");
@@ -178,7 +179,8 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     options.cluster_radius_m = parse_non_negative("cluster-radius-m", vm["cluster-radius-m"].as<std::string>());
     if (!(options.cluster_radius_m > 0.0)) throw UsageError("--cluster-radius-m must be > 0");
     options.visit_radius_m = options.cluster_radius_m;
-    options.min_cluster_count = static_cast<int>(parse_integer("min-count", vm["min-count"].as<std::string>(), 1, 1000000));
+    options.min_cluster_count =
+        static_cast<int>(parse_integer("min-count", vm["min-count"].as<std::string>(), 1, 1000000));
     options.min_cluster_share = parse_fraction("min-share", vm["min-share"].as<std::string>());
     options.core_share = parse_fraction("core-share", vm["core-share"].as<std::string>());
     options.stay_radius_m = parse_non_negative("stay-radius-m", vm["stay-radius-m"].as<std::string>());
@@ -204,7 +206,8 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     } else {
       throw UsageError("--transitions: '" + form + "' must be auto, counted or balanced");
     }
-    options.max_paths_per_pair = static_cast<int>(parse_integer("max-paths", vm["max-paths"].as<std::string>(), 1, 100));
+    options.max_paths_per_pair =
+        static_cast<int>(parse_integer("max-paths", vm["max-paths"].as<std::string>(), 1, 100));
     options.train_fraction = parse_fraction("train-fraction", vm["train-fraction"].as<std::string>());
     if (!(options.train_fraction > 0.0 && options.train_fraction < 1.0))
       throw UsageError("--train-fraction must be in (0, 1)");
@@ -234,11 +237,13 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
 
     ReferenceHabits reference;
     if (map.destinations.size() >= 2) {
-      for (const Destination& d : map.destinations) reference.destinations.push_back(map.nodes[d.node.index()].position);
+      for (const Destination& d : map.destinations)
+        reference.destinations.push_back(map.nodes[d.node.index()].position);
       reference.transition = map.person.transition;
     }
     if (!quiet) err << "[learn-habits] destinations, walks, typical paths ..." << std::flush;
-    const LearnedHabits habits = learn_habits(map, recording, options, reference.destinations.empty() ? nullptr : &reference);
+    const LearnedHabits habits =
+        learn_habits(map, recording, options, reference.destinations.empty() ? nullptr : &reference);
     if (!quiet) err << " done\n";
     if (habits.destinations.empty()) {
       throw InputError(files[0], "",
@@ -247,9 +252,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
                            " m (--cluster-radius-m, --min-count)");
     }
 
-    HabitScenarioInputs scenario_inputs{input, input_is_scenario, output, files,
-                                        held_out,
-                                        options};
+    HabitScenarioInputs scenario_inputs{input, input_is_scenario, output, files, held_out, options};
     const std::string yaml = habit_scenario_yaml(scenario_inputs, habits);
     write_file_atomically(output, yaml);
     try {
@@ -269,8 +272,8 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
       out << j.dump(2) << "\n";
     } else {
       out << output << ": " << habits.destinations.size() << " destinations, " << habits.walks.size() << " walks, "
-          << habits.paths.size() << " typical paths from " << recording.tracks.size() << " tracks ("
-          << fmt(seconds, 2) << " s)\n";
+          << habits.paths.size() << " typical paths from " << recording.tracks.size() << " tracks (" << fmt(seconds, 2)
+          << " s)\n";
       out << "held-out next destination: mean log-likelihood " << fmt(habits.prediction.learned, 3) << " learned, "
           << fmt(habits.prediction.uniform, 3) << " uniform over " << habits.prediction.test_walks << " walks\n";
     }

@@ -11,9 +11,9 @@
 #include "foresight/runtime/search/episode_replay.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 
-#include "cli_common.hpp"
 #include "assist_episode_picture.hpp"
 #include "bench_cli.hpp"
+#include "cli_common.hpp"
 #include "follow_episode_overlay.hpp"
 #include "map_render.hpp"
 #include "render/text.hpp"
@@ -63,28 +63,29 @@ BeliefOverlay search_replay_overlay(const search::EpisodeReplay& r, const search
 int run_render(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("render", err, [&] {
     po::options_description visible("foresight render COMPILED -o FILE.png|FILE.svg [--node K] [--scale PX_PER_M]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value<std::string>(), "picture to write, PNG or SVG by extension (written atomically)")
-        ("node,n", po::value<long long>(), "show node K's visibility polygon, O_k, FOV cone and FOV set")
-        ("scale,s", po::value<double>(), "pixels per metre (default: longer side ~1600 px, >= 4 px per cell)")
-        ("no-labels", "no node ids or destination names")
-        ("route", po::value<std::string>(), "draw a route (`foresight route --json` output) with the footprint along it")
-        ("belief", "draw a moment of a simulated search (Fig. 20): nodes coloured by l_k, robot, person, goal")
-        ("seed", po::value<std::string>(), "--belief: master seed, as `find-bench --seed` (default 1)")
-        ("episode", po::value<std::string>(), "--belief: episode index k, as in find-bench (default 0)")
-        ("episode-step", po::value<std::string>(), "--belief: the step to show (default 0)")
-        ("method", po::value<std::string>(), "--belief: full (default) or limited")
-        ("value", po::value<std::string>(),
-         "--belief: likelihood (l_k of the last selection, default), predicted (belief at the goal's arrival) "
-         "or current (belief now)")
-        ("time-limit", po::value<std::string>(), "--belief: switch to greedy after SECONDS, as in find-bench")
-        ("follow-episode", po::value<std::string>(),
-         "draw a following episode (follow-bench --episode-json): particles, robot path, observations")
-        ("assist-episode", po::value<std::string>(),
-         "draw an assist run (assist-bench --episode-json): timeline of modes over the map at a hand-off")
-        ("handoff", po::value<std::string>(), "--assist-episode: which hand-off (default: the first loss, else the first)")
-        ("quiet,q", "no summary on stderr");
+    visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                      "picture to write, PNG or SVG by extension (written atomically)")(
+        "node,n", po::value<long long>(), "show node K's visibility polygon, O_k, FOV cone and FOV set")(
+        "scale,s", po::value<double>(), "pixels per metre (default: longer side ~1600 px, >= 4 px per cell)")(
+        "no-labels", "no node ids or destination names")(
+        "route", po::value<std::string>(),
+        "draw a route (`foresight route --json` output) with the footprint along it")(
+        "belief", "draw a moment of a simulated search (Fig. 20): nodes coloured by l_k, robot, person, goal")(
+        "seed", po::value<std::string>(), "--belief: master seed, as `find-bench --seed` (default 1)")(
+        "episode", po::value<std::string>(), "--belief: episode index k, as in find-bench (default 0)")(
+        "episode-step", po::value<std::string>(), "--belief: the step to show (default 0)")(
+        "method", po::value<std::string>(), "--belief: full (default) or limited")(
+        "value", po::value<std::string>(),
+        "--belief: likelihood (l_k of the last selection, default), predicted (belief at the goal's arrival) "
+        "or current (belief now)")("time-limit", po::value<std::string>(),
+                                   "--belief: switch to greedy after SECONDS, as in find-bench")(
+        "follow-episode", po::value<std::string>(),
+        "draw a following episode (follow-bench --episode-json): particles, robot path, observations")(
+        "assist-episode", po::value<std::string>(),
+        "draw an assist run (assist-bench --episode-json): timeline of modes over the map at a hand-off")(
+        "handoff", po::value<std::string>(),
+        "--assist-episode: which hand-off (default: the first loss, else the first)")("quiet,q",
+                                                                                      "no summary on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -181,9 +182,9 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
       options.belief = search_replay_overlay(replay, replay_options);
       if (!vm.count("quiet")) {
         err << "[render] " << method << " seed " << replay_options.master_seed << " episode "
-            << replay_options.episode_index << ": step " << replay.shown_step
-            << (replay.found ? " (person found)" : "") << ", selection at step " << replay.selection_step
-            << " from node " << replay.selection_robot_node.value << " -> goal " << replay.goal.value
+            << replay_options.episode_index << ": step " << replay.shown_step << (replay.found ? " (person found)" : "")
+            << ", selection at step " << replay.selection_step << " from node " << replay.selection_robot_node.value
+            << " -> goal " << replay.goal.value
             << (replay.selection_matches ? "" : " (differs from the recomputed argmax l_k)") << "\n";
       }
     }

@@ -56,15 +56,14 @@ int run_route(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("route", err, [&] {
     po::options_description visible(
         "foresight route COMPILED --from X,Y[,YAW] --to NODE|X,Y [-o FILE.svg|FILE.png] [--json] [--seed S]");
-    visible.add_options()
-        ("help,h", "show this help")
-        ("from", po::value<std::string>(), "start position in metres, optionally the heading in radians (CCW from +x)")
-        ("to", po::value<std::string>(), "goal: a node id, or a position X,Y in metres (any heading at the goal)")
-        ("output,o", po::value<std::string>(), "draw the route with the footprint along it, PNG or SVG by extension")
-        ("json", "print the route as JSON on stdout: waypoints [[x, y, yaw], ...], length_m, ...")
-        ("seed", po::value<std::string>(), "seed for OMPL's random sampling (default 1); same seed, same route")
-        ("max-iterations", po::value<std::string>(), "RRTConnect iteration budget (default 100000)")
-        ("quiet,q", "no summary on stderr");
+    visible.add_options()("help,h", "show this help")(
+        "from", po::value<std::string>(), "start position in metres, optionally the heading in radians (CCW from +x)")(
+        "to", po::value<std::string>(), "goal: a node id, or a position X,Y in metres (any heading at the goal)")(
+        "output,o", po::value<std::string>(), "draw the route with the footprint along it, PNG or SVG by extension")(
+        "json", "print the route as JSON on stdout: waypoints [[x, y, yaw], ...], length_m, ...")(
+        "seed", po::value<std::string>(), "seed for OMPL's random sampling (default 1); same seed, same route")(
+        "max-iterations", po::value<std::string>(), "RRTConnect iteration budget (default 100000)")(
+        "quiet,q", "no summary on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -101,8 +100,9 @@ int run_route(const Args& args, std::ostream& out, std::ostream& err) {
     if (to.size() == 1) {
       const double id = to[0];
       if (id != std::floor(id) || id < 0 || id >= static_cast<double>(map.node_count())) {
-        throw InputError(input, "--to", "node '" + to_text + "' does not exist (nodes 0.." +
-                                            std::to_string(static_cast<long long>(map.node_count()) - 1) + ")");
+        throw InputError(input, "--to",
+                         "node '" + to_text + "' does not exist (nodes 0.." +
+                             std::to_string(static_cast<long long>(map.node_count()) - 1) + ")");
       }
       query.goal_node = NodeId(static_cast<std::int32_t>(id));
     } else {

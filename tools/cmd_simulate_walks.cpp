@@ -22,20 +22,18 @@ int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
     namespace po = boost::program_options;
     po::options_description visible("foresight simulate-walks <scenario.yaml | compiled.fsm> -o walks.csv [options]");
     const SimulatedWalkOptions defaults;
-    visible.add_options()
-        ("help,h", "show this help")
-        ("output,o", po::value<std::string>(), "the CSV to write (t,person_id,x,y)")
-        ("people", po::value<std::string>()->default_value(std::to_string(defaults.people)), "walkers, one track each")
-        ("visits", po::value<std::string>()->default_value(std::to_string(defaults.visits)), "legs per walker")
-        ("seed", po::value<std::string>()->default_value("1"), "walker k uses Rng(seed).split(k)")
-        ("drift-m", po::value<std::string>()->default_value("0.34"),
-         "standard deviation per axis of the slow AR(1) offset from the graph's paths")
-        ("noise-m", po::value<std::string>()->default_value("0.1"), "white tracker noise per axis")
-        ("track-loss-per-s", po::value<std::string>()->default_value("0"),
-         "the tracker loses a walker with this hazard per second; it comes back as p<k>.<n> after a gap")
-        ("track-gap-s", po::value<std::string>()->default_value("1,5"), "LO,HI: a loss lasts between LO and HI s")
-        ("json", "summary as JSON on stdout")
-        ("quiet,q", "no progress on stderr");
+    visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                      "the CSV to write (t,person_id,x,y)")(
+        "people", po::value<std::string>()->default_value(std::to_string(defaults.people)), "walkers, one track each")(
+        "visits", po::value<std::string>()->default_value(std::to_string(defaults.visits)), "legs per walker")(
+        "seed", po::value<std::string>()->default_value("1"), "walker k uses Rng(seed).split(k)")(
+        "drift-m", po::value<std::string>()->default_value("0.34"),
+        "standard deviation per axis of the slow AR(1) offset from the graph's paths")(
+        "noise-m", po::value<std::string>()->default_value("0.1"), "white tracker noise per axis")(
+        "track-loss-per-s", po::value<std::string>()->default_value("0"),
+        "the tracker loses a walker with this hazard per second; it comes back as p<k>.<n> after a gap")(
+        "track-gap-s", po::value<std::string>()->default_value("1,5"), "LO,HI: a loss lasts between LO and HI s")(
+        "json", "summary as JSON on stdout")("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible

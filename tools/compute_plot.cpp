@@ -8,8 +8,8 @@
 
 #include "foresight/runtime/core/artifact.hpp"
 #include "render/color.hpp"
-#include "render/palette.hpp"
 #include "render/encoding.hpp"
+#include "render/palette.hpp"
 #include "render/text.hpp"
 
 namespace foresight {
@@ -30,15 +30,13 @@ constexpr Rgb kText = hex(0x202020);
 constexpr Rgb kAxis = hex(0x606060);
 constexpr Rgb kGrid = hex(0xe0e0e0);
 
-
 std::string time_label(double us) {
   if (us >= 1e6) return fixed(us / 1e6, 0) + " s";
   if (us >= 1e3) return fixed(us / 1e3, 0) + " ms";
   return fixed(us, 0) + " µs";
 }
 
-void draw_panel(cairo_t* cr, const ComputePanel& p, double x0, double top, double lo_dec, double hi_dec,
-                double y_max) {
+void draw_panel(cairo_t* cr, const ComputePanel& p, double x0, double top, double lo_dec, double hi_dec, double y_max) {
   const double px = x0 + kAxisW, bottom = top + kPlotH;
   auto x_of = [&](double us) { return px + (std::log10(us) - lo_dec) / (hi_dec - lo_dec) * kPanelW; };
   auto y_of = [&](double s) { return bottom - s / y_max * kPlotH; };
@@ -72,7 +70,8 @@ void draw_panel(cairo_t* cr, const ComputePanel& p, double x0, double top, doubl
   for (const ComputePoint& q : p.points) {
     if (q.simulations > 0) curve.push_back(q);
   }
-  std::sort(curve.begin(), curve.end(), [](const ComputePoint& a, const ComputePoint& b) { return a.simulations < b.simulations; });
+  std::sort(curve.begin(), curve.end(),
+            [](const ComputePoint& a, const ComputePoint& b) { return a.simulations < b.simulations; });
   if (curve.size() >= 2) {
     set_color(cr, render::search_method_color("pomcp"), 0.8);
     cairo_set_line_width(cr, 2.0);
@@ -97,7 +96,8 @@ void render_compute_plot(const std::vector<ComputePanel>& panels, const std::str
   if (panels.empty()) throw std::invalid_argument("compute plot: no environments");
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0, y_max = 0.0;
   for (const ComputePanel& p : panels) {
-    if (p.points.empty()) throw std::invalid_argument("compute plot: environment '" + p.environment + "' has no points");
+    if (p.points.empty())
+      throw std::invalid_argument("compute plot: environment '" + p.environment + "' has no points");
     for (const ComputePoint& q : p.points) {
       if (!(q.decision_us > 0.0) || !std::isfinite(q.decision_us) || !std::isfinite(q.search_s)) {
         throw std::invalid_argument("compute plot: " + p.environment + "/" + q.method + " has no decision time");
@@ -113,17 +113,17 @@ void render_compute_plot(const std::vector<ComputePanel>& panels, const std::str
                        static_cast<double>(panels.size() - 1) * kGap;
   const double top = kMargin + 30.0;
   const double height = top + kPlotH + 50.0 + 24.0 + kMargin;
-  const std::string bytes = render::encode_image(static_cast<int>(std::ceil(width)), static_cast<int>(std::ceil(height)),
-                                                 format, [&](cairo_t* cr) {
-    set_color(cr, hex(0xffffff));
-    cairo_paint(cr);
-    double x = kMargin;
-    for (const ComputePanel& p : panels) {
-      draw_panel(cr, p, x, top, lo_dec, hi_dec, y_max);
-      x += kAxisW + kPanelW + kGap;
-    }
-    draw_aligned_text(cr, caption, kMargin, height - kMargin, 11.0, false, kAxis, 0.0);
-  });
+  const std::string bytes = render::encode_image(
+      static_cast<int>(std::ceil(width)), static_cast<int>(std::ceil(height)), format, [&](cairo_t* cr) {
+        set_color(cr, hex(0xffffff));
+        cairo_paint(cr);
+        double x = kMargin;
+        for (const ComputePanel& p : panels) {
+          draw_panel(cr, p, x, top, lo_dec, hi_dec, y_max);
+          x += kAxisW + kPanelW + kGap;
+        }
+        draw_aligned_text(cr, caption, kMargin, height - kMargin, 11.0, false, kAxis, 0.0);
+      });
   write_file_atomically(path, bytes);
 }
 

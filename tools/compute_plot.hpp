@@ -9,9 +9,9 @@
 namespace foresight {
 
 struct ComputePoint {
-  std::string method;        // "pomcp", "full", ...
-  long long simulations = 0; // pomcp: its budget; 0 for the others
-  double decision_us = 0.0;  // > 0
+  std::string method;         // "pomcp", "full", ...
+  long long simulations = 0;  // pomcp: its budget; 0 for the others
+  double decision_us = 0.0;   // > 0
   double search_s = 0.0;
 };
 

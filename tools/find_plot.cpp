@@ -8,8 +8,8 @@
 
 #include "foresight/runtime/core/artifact.hpp"
 #include "render/color.hpp"
-#include "render/palette.hpp"
 #include "render/geometry.hpp"
+#include "render/palette.hpp"
 #include "render/text.hpp"
 
 namespace foresight {
@@ -30,7 +30,6 @@ constexpr Rgb kGrid = hex(0xe0e0e0);
 constexpr Rgb kBaseline = hex(0xc62828);
 constexpr Rgb kWhite = hex(0xffffff);
 
-
 constexpr double kMargin = 16.0;
 constexpr double kBarW = 34.0;
 constexpr double kBarGap = 6.0;
@@ -41,8 +40,8 @@ constexpr double kPanelGap = 36.0;
 constexpr double kMinPanelW = 300.0;
 
 struct PanelLayout {
-  double x = 0.0;      // left of the panel (axis labels start here)
-  double plot_x = 0.0; // left of the plot area
+  double x = 0.0;       // left of the panel (axis labels start here)
+  double plot_x = 0.0;  // left of the plot area
   double plot_w = 0.0;
   double y_max_pct = 0.0;
   double tick_pct = 20.0;
@@ -244,7 +243,7 @@ std::string render_find_plot_bytes(const std::vector<FindPlotPanel>& panels, con
   validate(panels);
   const ChartLayout C = chart_layout(panels);
   return render::encode_image(static_cast<int>(C.width), static_cast<int>(C.height), format,
-                            [&](cairo_t* cr) { draw_chart(cr, panels, caption, C); });
+                              [&](cairo_t* cr) { draw_chart(cr, panels, caption, C); });
 }
 
 void render_find_plot(const std::vector<FindPlotPanel>& panels, const std::string& caption, const std::string& path) {

@@ -15,9 +15,9 @@ using render::image_format_for;  // find-bench checks --plot with it
 using render::ImageFormat;
 
 struct FindPlotBar {
-  std::string method;        // "greedy", "one-step", "limited", "full" (colour by name) or any label
-  double percent = 0.0;      // mean search time relative to the panel's baseline
-  double ci95_percent = 0.0; // half width of the whisker; NaN or <= 0: none
+  std::string method;         // "greedy", "one-step", "limited", "full" (colour by name) or any label
+  double percent = 0.0;       // mean search time relative to the panel's baseline
+  double ci95_percent = 0.0;  // half width of the whisker; NaN or <= 0: none
 };
 
 struct FindPlotGroup {

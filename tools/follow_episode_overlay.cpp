@@ -18,7 +18,8 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
     throw InputError(path, "steps", "missing or empty");
   const long long shown = optional_integer(j, "particles_step", 0, path, "particles_step");
   const auto node_of = [&](const json& v, const std::string& field) {
-    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= static_cast<long long>(map.node_count()))
+    if (!v.is_number_integer() || v.get<long long>() < 0 ||
+        v.get<long long>() >= static_cast<long long>(map.node_count()))
       throw InputError(path, field, "node id out of range for this map");
     return NodeId(v.get<std::int32_t>());
   };
@@ -52,7 +53,8 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
       const Point2 here{person[0].get<double>(), person[1].get<double>()};
       o.trail.person_path.push_back(here);
       const json& visible = s.contains("visible") ? s.at("visible") : json();
-      if (!visible.is_null() && !visible.is_boolean()) throw InputError(path, where + ".visible", "must be true or false");
+      if (!visible.is_null() && !visible.is_boolean())
+        throw InputError(path, where + ".visible", "must be true or false");
       const bool seen = visible.is_boolean() && visible.get<bool>();
       if (was_visible && !seen) o.trail.lost_at.push_back(last_seen);
       if (!was_visible && seen && seen_before) o.trail.seen_again_at.push_back(here);
@@ -80,8 +82,7 @@ BeliefOverlay follow_episode_overlay(const CompiledMap& map, const std::string& 
   o.subtitle = optional_string(j, "method", "?", path, "method") + " following, " +
                optional_string(j, "trajectory", "?", path, "trajectory") + " (" +
                optional_string(j, "from", "?", path, "from") + " -> " + optional_string(j, "to", "?", path, "to") +
-               "), particles and poses at step " +
-               std::to_string(shown) + ", " +
+               "), particles and poses at step " + std::to_string(shown) + ", " +
                (optional_bool(j, "met", false, path, "met") ? "met" : "not met");
   return o;
 }

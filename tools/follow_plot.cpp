@@ -84,12 +84,14 @@ void draw(cairo_t* cr, const std::vector<LearningCurve>& curves, const std::stri
     const std::vector<double>& v = curves[i].returns;
     cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.15);
     cairo_set_line_width(cr, 0.6);
-    for (std::size_t k = 0; k < v.size(); ++k) (k == 0 ? cairo_move_to : cairo_line_to)(cr, x_px(static_cast<double>(k)), y_px(v[k]));
+    for (std::size_t k = 0; k < v.size(); ++k)
+      (k == 0 ? cairo_move_to : cairo_line_to)(cr, x_px(static_cast<double>(k)), y_px(v[k]));
     cairo_stroke(cr);
     const std::vector<double> m = moving_average(v, window);
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
     cairo_set_line_width(cr, 2.0);
-    for (std::size_t k = 0; k < m.size(); ++k) (k == 0 ? cairo_move_to : cairo_line_to)(cr, x_px(static_cast<double>(k)), y_px(m[k]));
+    for (std::size_t k = 0; k < m.size(); ++k)
+      (k == 0 ? cairo_move_to : cairo_line_to)(cr, x_px(static_cast<double>(k)), y_px(m[k]));
     cairo_stroke(cr);
     const double ly = kTop + 18.0 + 20.0 * static_cast<double>(i);
     cairo_rectangle(cr, kLeft + pw + 14.0, ly - 9.0, 18.0, 4.0);
@@ -102,7 +104,8 @@ void draw(cairo_t* cr, const std::vector<LearningCurve>& curves, const std::stri
   cairo_set_source_rgb(cr, 0.13, 0.13, 0.13);
   set_font(cr, 14.0, true);
   cairo_move_to(cr, kLeft, 24.0);
-  const std::string title = "SARSA(\u03bb) learning curves (moving average over " + std::to_string(window) + " episodes)";
+  const std::string title =
+      "SARSA(\u03bb) learning curves (moving average over " + std::to_string(window) + " episodes)";
   cairo_show_text(cr, title.c_str());
   if (!caption.empty()) {
     set_font(cr, 11.0, false);

@@ -34,7 +34,8 @@ double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
 }  // namespace
 
-void save_trajectories(const std::string& path, const CompiledMap& map, const std::vector<follow::PersonTrajectory>& trajectories,
+void save_trajectories(const std::string& path, const CompiledMap& map,
+                       const std::vector<follow::PersonTrajectory>& trajectories,
                        const std::vector<std::pair<std::string, std::string>>& generator) {
   json j;
   j["format"] = kFormat;
@@ -64,7 +65,8 @@ void save_trajectories(const std::string& path, const CompiledMap& map, const st
 std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path, const CompiledMap& map) {
   const auto j = read_json_file(path);
   auto require = [&](const json& obj, const char* key, const std::string& where) -> const json& {
-    if (!obj.is_object() || !obj.contains(key)) throw InputError(path, where.empty() ? key : where + "." + key, "missing");
+    if (!obj.is_object() || !obj.contains(key))
+      throw InputError(path, where.empty() ? key : where + "." + key, "missing");
     return obj.at(key);
   };
   if (!j.is_object() || !j.contains("format") || j.at("format") != kFormat)
@@ -92,7 +94,8 @@ std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path,
     const json& e = list[i];
     follow::PersonTrajectory t;
     const json& name = require(e, "name", where);
-    if (!name.is_string() || name.get<std::string>().empty()) throw InputError(path, where + ".name", "must be a non-empty string");
+    if (!name.is_string() || name.get<std::string>().empty())
+      throw InputError(path, where + ".name", "must be a non-empty string");
     t.name = name.get<std::string>();
     if (!names.insert(t.name).second) throw InputError(path, where + ".name", "'" + t.name + "' given twice");
     if (e.contains("route")) {
@@ -102,9 +105,12 @@ std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path,
     t.from_destination = destination_index(require(e, "from", where), where + ".from");
     t.to_destination = destination_index(require(e, "to", where), where + ".to");
     const json& split = require(e, "split", where);
-    if (split == "train") t.split = follow::TrajectorySplit::kTrain;
-    else if (split == "test") t.split = follow::TrajectorySplit::kTest;
-    else throw InputError(path, where + ".split", "must be \"train\" or \"test\"");
+    if (split == "train")
+      t.split = follow::TrajectorySplit::kTrain;
+    else if (split == "test")
+      t.split = follow::TrajectorySplit::kTest;
+    else
+      throw InputError(path, where + ".split", "must be \"train\" or \"test\"");
     if (e.contains("speed_mps") && e.at("speed_mps").is_number()) t.speed_mps = e.at("speed_mps").get<double>();
     const json& positions = require(e, "positions", where);
     if (!positions.is_array()) throw InputError(path, where + ".positions", "must be a list of [x, y]");
@@ -120,8 +126,8 @@ std::vector<follow::PersonTrajectory> load_trajectories(const std::string& path,
       if (!(resampled_samples <= static_cast<double>(kMaxResampledSamples))) {
         throw InputError(path, where + ".positions",
                          "resampling from dt_s " + format_number(dt_s) + " s to the map's step of " +
-                             format_number(map_dt_s) + " s gives " + format_number(samples) +
-                             " samples (at most " + std::to_string(kMaxResampledSamples) + " in the whole file)");
+                             format_number(map_dt_s) + " s gives " + format_number(samples) + " samples (at most " +
+                             std::to_string(kMaxResampledSamples) + " in the whole file)");
       }
       t.positions = follow::resample_trajectory(t.positions, dt_s, map_dt_s);
     }

@@ -12,7 +12,8 @@
 namespace foresight::cli {
 
 // Atomic write (temp file + rename); the manifest goes under "generator".
-void save_trajectories(const std::string& path, const CompiledMap& map, const std::vector<follow::PersonTrajectory>& trajectories,
+void save_trajectories(const std::string& path, const CompiledMap& map,
+                       const std::vector<follow::PersonTrajectory>& trajectories,
                        const std::vector<std::pair<std::string, std::string>>& generator);
 
 // Throws InputError naming the file, the field (e.g. "trajectories[3].from")

@@ -136,20 +136,20 @@ std::string habit_scenario_yaml(const HabitScenarioInputs& in, const LearnedHabi
   text << "# on " << in.input_path << ": " << habits.destinations.size() << " destinations, " << habits.walks.size()
        << " walks, " << habits.paths.size() << " typical paths.\n";
   text << "# Destinations: DBSCAN of track ends ("
-       << (in.options.censor_window_s >= 0.0 ? std::to_string(habits.censored_track_ends) + " cut by the recording left out"
-                                              : std::string("none left out"))
-       << ") and stay points, radius " << number(in.options.cluster_radius_m, 2)
-       << " m, at least " << habits.core_count << " points around a core one; transitions smoothed with pseudo-count "
-       << number(habits.smoothing_alpha, 2)
+       << (in.options.censor_window_s >= 0.0
+               ? std::to_string(habits.censored_track_ends) + " cut by the recording left out"
+               : std::string("none left out"))
+       << ") and stay points, radius " << number(in.options.cluster_radius_m, 2) << " m, at least " << habits.core_count
+       << " points around a core one; transitions smoothed with pseudo-count " << number(habits.smoothing_alpha, 2)
        << (in.options.smoothing == Smoothing::kLeaveOneOut ? " (leave-one-out)" : " (add-one)")
        << (habits.form == TransitionForm::kBalanced
                ? ", then balanced (Sinkhorn-Knopp) so that every destination is equally likely a priori"
                : "")
        << (in.options.transitions == TransitionForm::kAuto
-               ? (habits.prior_check.made ? std::string(" (auto: the counted prior scored ") +
-                                                number(habits.prior_check.counted, 3) + " against uniform " +
-                                                number(habits.prior_check.uniform, 3) + " on held-out walks)"
-                                          : std::string(" (auto: too few walks to trust a counted prior)"))
+               ? (habits.prior_check.made
+                      ? std::string(" (auto: the counted prior scored ") + number(habits.prior_check.counted, 3) +
+                            " against uniform " + number(habits.prior_check.uniform, 3) + " on held-out walks)"
+                      : std::string(" (auto: too few walks to trust a counted prior)"))
                : std::string())
        << ".\n";
   if (!habits.wait_s) {

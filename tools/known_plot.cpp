@@ -33,7 +33,6 @@ struct Panel {
   double y(double y_m) const { return top + (map->origin_y_m + map->height_m() - y_m) * kScale; }
 };
 
-
 void draw_map(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic) {
   const OccupancyGrid& m = pic.map;
   set_color(cr, hex(0xffffff));
@@ -83,8 +82,8 @@ void draw_map(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic) {
   cairo_restore(cr);
 }
 
-void draw_path(cairo_t* cr, const Panel& p, const std::vector<Point2>& pts, std::size_t last, Rgb colour,
-               double width, bool dashed, double dot) {
+void draw_path(cairo_t* cr, const Panel& p, const std::vector<Point2>& pts, std::size_t last, Rgb colour, double width,
+               bool dashed, double dot) {
   if (pts.empty()) return;
   last = std::min(last, pts.size() - 1);
   set_color(cr, colour);
@@ -99,14 +98,17 @@ void draw_path(cairo_t* cr, const Panel& p, const std::vector<Point2>& pts, std:
   for (std::size_t i = 0; i <= last; ++i) {
     // Steps spent on the same spot grow the dot: waiting shows as a big disc.
     std::size_t same = 0;
-    while (i + same + 1 <= last && std::hypot(pts[i + same + 1].x_m - pts[i].x_m, pts[i + same + 1].y_m - pts[i].y_m) < 1e-9) ++same;
+    while (i + same + 1 <= last &&
+           std::hypot(pts[i + same + 1].x_m - pts[i].x_m, pts[i + same + 1].y_m - pts[i].y_m) < 1e-9)
+      ++same;
     cairo_arc(cr, p.x(pts[i].x_m), p.y(pts[i].y_m), dot + 1.6 * static_cast<double>(same), 0, kTau);
     cairo_fill(cr);
     i += same;
   }
 }
 
-void draw_panel(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic, std::size_t last, const std::string& title) {
+void draw_panel(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic, std::size_t last,
+                const std::string& title) {
   set_color(cr, hex(0x202020));
   set_font(cr, 14.0, true);
   cairo_move_to(cr, p.left, p.top - 8.0);
@@ -139,8 +141,9 @@ void draw(cairo_t* cr, const KnownEpisodePicture& pic, double w, double h) {
   set_font(cr, 11.0, false);
   const double y0 = kPad + kTitleH + pic.map.height_m() * kScale + 18.0;
   cairo_move_to(cr, kPad, y0);
-  cairo_show_text(cr, "blue: person (a dot per step)   red: learned robot (bigger disc = more steps waited there)   "
-                      "dashed grey: direct following   green: the person's destination (1.2 m)");
+  cairo_show_text(cr,
+                  "blue: person (a dot per step)   red: learned robot (bigger disc = more steps waited there)   "
+                  "dashed grey: direct following   green: the person's destination (1.2 m)");
   cairo_move_to(cr, kPad, y0 + 16.0);
   cairo_show_text(cr, pic.caption.c_str());
 }
@@ -155,8 +158,8 @@ void render_known_episode(const KnownEpisodePicture& pic, const std::string& pat
   const render::ImageFormat format = render::image_format_for(path);
   const double w = 3.0 * kPad + 2.0 * pic.map.width_m() * kScale;
   const double h = kPad + kTitleH + pic.map.height_m() * kScale + kCaptionH;
-  const std::string bytes = render::encode_image(static_cast<int>(w), static_cast<int>(h), format,
-                                               [&](cairo_t* cr) { draw(cr, pic, w, h); });
+  const std::string bytes =
+      render::encode_image(static_cast<int>(w), static_cast<int>(h), format, [&](cairo_t* cr) { draw(cr, pic, w, h); });
   write_file_atomically(path, bytes);
 }
 

@@ -17,11 +17,11 @@ struct KnownEpisodePicture {
   OccupancyGrid map;
   double cell_m = 0.6;
   std::vector<std::pair<std::string, Point2>> locations;
-  int destination = -1;                // index into locations, highlighted
-  std::vector<Point2> person;          // per step
-  std::vector<Point2> robot;           // learned robot, per step (cell centres)
-  std::vector<Point2> direct;          // direct follower, per step
-  int split_step = 0;                  // last step of panel (a)
+  int destination = -1;        // index into locations, highlighted
+  std::vector<Point2> person;  // per step
+  std::vector<Point2> robot;   // learned robot, per step (cell centres)
+  std::vector<Point2> direct;  // direct follower, per step
+  int split_step = 0;          // last step of panel (a)
   std::string title_a, title_b, caption;
 };
 

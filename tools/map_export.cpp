@@ -33,11 +33,21 @@ std::string xml_escape(const std::string& text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // XML 1.0 forbids control characters other than tab, newline, return.
         if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
@@ -71,7 +81,8 @@ std::string export_json(const CompiledMap& map) {
   for (std::size_t i = 0; i < map.edges.size(); ++i) {
     const GraphEdge& e = map.edges[i];
     nlohmann::ordered_json path = nlohmann::ordered_json::array();
-    for (const Point2& p : edge_polyline(map, EdgeId(static_cast<std::int32_t>(i)), e.u)) path.push_back({p.x_m, p.y_m});
+    for (const Point2& p : edge_polyline(map, EdgeId(static_cast<std::int32_t>(i)), e.u))
+      path.push_back({p.x_m, p.y_m});
     edges.push_back({{"id", i},
                      {"u", e.u.value},
                      {"v", e.v.value},
@@ -83,7 +94,8 @@ std::string export_json(const CompiledMap& map) {
   }
   j["edges"] = std::move(edges);
   nlohmann::ordered_json visibility = nlohmann::ordered_json::object();
-  for (std::size_t k = 0; k < map.visible_nodes.size(); ++k) visibility[std::to_string(k)] = id_list(map.visible_nodes[k]);
+  for (std::size_t k = 0; k < map.visible_nodes.size(); ++k)
+    visibility[std::to_string(k)] = id_list(map.visible_nodes[k]);
   j["visibility"] = std::move(visibility);
   nlohmann::ordered_json fov = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < map.fov_nodes.size() && i / 2 < map.edges.size(); ++i) {
@@ -131,8 +143,8 @@ std::string export_graphml(const CompiledMap& map) {
       {"path", "edge", "path", "string"},
   };
   for (const Key& k : keys) {
-    x << "  <key id=\"" << k.id << "\" for=\"" << k.domain << "\" attr.name=\"" << k.name << "\" attr.type=\""
-      << k.type << "\"/>\n";
+    x << "  <key id=\"" << k.id << "\" for=\"" << k.domain << "\" attr.name=\"" << k.name << "\" attr.type=\"" << k.type
+      << "\"/>\n";
   }
   x << "  <graph id=\"G\" edgedefault=\"undirected\">\n";
   x << "    <data key=\"g_format_version\">" << map.format_version << "</data>\n";

@@ -46,8 +46,10 @@ RouteOverlay read_route_json(const std::string& path) {
   if (!in) throw InputError(path, "", "cannot open route file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not a JSON object (write it with `foresight route --json`)");
-  if (!j.contains("waypoints") || !j["waypoints"].is_array()) throw InputError(path, "waypoints", "missing or not a list");
+  if (j.is_discarded() || !j.is_object())
+    throw InputError(path, "", "not a JSON object (write it with `foresight route --json`)");
+  if (!j.contains("waypoints") || !j["waypoints"].is_array())
+    throw InputError(path, "waypoints", "missing or not a list");
   RouteOverlay route;
   const json& w = j["waypoints"];
   for (std::size_t i = 0; i < w.size(); ++i) {

@@ -48,10 +48,10 @@ SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOp
     sim::Rng losses = sim::Rng(o.seed + 2).split(static_cast<std::uint64_t>(k));
     const double loss_per_step = 1.0 - std::exp(-o.track_loss_per_s * walker.dt_s());
     Point2 drift{0.0, 0.0};
-    bool step_written = false;      // a loss needs a sample before it
-    int returns = 0;                // losses so far: the id's suffix
-    int written_part = -1;          // the suffix of the last row written
-    double lost_until_s = -1.0;     // while the time is below it, the tracker has lost the walker
+    bool step_written = false;   // a loss needs a sample before it
+    int returns = 0;             // losses so far: the id's suffix
+    int written_part = -1;       // the suffix of the last row written
+    double lost_until_s = -1.0;  // while the time is below it, the tracker has lost the walker
     auto row = [&] {
       drift = Point2{kDriftPerStep * drift.x_m + innovation_m * gaussian(noise),
                      kDriftPerStep * drift.y_m + innovation_m * gaussian(noise)};

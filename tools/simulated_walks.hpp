@@ -12,9 +12,9 @@
 namespace foresight::cli {
 
 struct SimulatedWalkOptions {
-  int people = 100;          // walkers, one track each
-  int visits = 5;            // legs per walker
-  std::uint64_t seed = 1;    // walker k: Rng(seed).split(k); its noise: Rng(seed + 1).split(k)
+  int people = 100;        // walkers, one track each
+  int visits = 5;          // legs per walker
+  std::uint64_t seed = 1;  // walker k: Rng(seed).split(k); its noise: Rng(seed + 1).split(k)
   // Real people do not walk on the graph's skeleton and trackers are noisy:
   // each sample is offset by an AR(1) drift (0.9 per step) of this
   // stationary standard deviation per axis, plus white noise.
@@ -37,9 +37,9 @@ struct SimulatedWalkOptions {
 // range that is not 0 <= min <= max (finite).
 struct SimulatedWalks {
   std::string csv;
-  std::size_t rows = 0;       // data rows, without the header
-  std::size_t tracks = 0;     // ids written: walkers plus their returns after a loss
-  double longest_s = 0.0;     // the longest track's duration
+  std::size_t rows = 0;    // data rows, without the header
+  std::size_t tracks = 0;  // ids written: walkers plus their returns after a loss
+  double longest_s = 0.0;  // the longest track's duration
 };
 SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOptions& options);
 

@@ -66,7 +66,8 @@ int run(const std::string& map_path, const std::string& tables_path, std::uint64
     ++steps;
     // 3. Act: hand decision.path to the navigation stack, or turn in place.
     rotating = decision.kind == DecisionKind::kObserve;
-    if (decision.kind == DecisionKind::kMove) pose = search::drive_toward(pose, decision, map.parameters.robot.speed_mps * dt_s);  // simulation
+    if (decision.kind == DecisionKind::kMove)
+      pose = search::drive_toward(pose, decision, map.parameters.robot.speed_mps * dt_s);  // simulation
     world.step();  // simulation: the person and the obstacles move on
   }
   std::printf("with the person %.1f %% of %d steps, %zu mode changes\n", 100.0 * seen_steps / steps, steps,
@@ -85,8 +86,10 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") return usage(nullptr);
     if ((a == "--seed" || a == "--minutes") && i + 1 < argc) {
       try {
-        if (a == "--seed") seed = std::stoull(argv[++i]);
-        else minutes = std::stod(argv[++i]);
+        if (a == "--seed")
+          seed = std::stoull(argv[++i]);
+        else
+          minutes = std::stod(argv[++i]);
       } catch (const std::exception&) {
         return usage("--seed and --minutes take numbers");
       }

@@ -72,8 +72,8 @@ int run_search(const std::string& map_path, SelectorKind method, std::uint64_t s
       return 0;
     }
     if (decision.new_plan) {
-      std::printf("t = %6.1f s: search location node %d at (%.2f, %.2f), %zu route nodes ahead%s\n",
-                  world.time_s(), decision.goal_node.value, decision.goal_position.x_m, decision.goal_position.y_m,
+      std::printf("t = %6.1f s: search location node %d at (%.2f, %.2f), %zu route nodes ahead%s\n", world.time_s(),
+                  decision.goal_node.value, decision.goal_position.x_m, decision.goal_position.y_m,
                   decision.route.size(), decision.switched_to_greedy ? " (greedy)" : "");
     }
 

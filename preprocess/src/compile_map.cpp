@@ -9,13 +9,13 @@
 #include "foresight/planning/routes/distance_tables.hpp"
 #include "foresight/planning/routes/person_model_builder.hpp"
 #include "foresight/planning/routes/route_edges.hpp"
-#include "foresight/runtime/core/clearance_field.hpp"
 #include "foresight/preprocess/free_components.hpp"
 #include "foresight/preprocess/graph_quality.hpp"
 #include "foresight/preprocess/map_cleanup.hpp"
 #include "foresight/preprocess/walkable_regions.hpp"
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/checksum.hpp"
+#include "foresight/runtime/core/clearance_field.hpp"
 #include "foresight/runtime/core/fov_sets.hpp"
 #include "foresight/runtime/core/grid_line_of_sight.hpp"
 #include "foresight/runtime/core/input_error.hpp"
@@ -78,15 +78,18 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
     const std::string field = "destinations[" + std::to_string(i) + "] (" + d.name + ")";
     const int x = grid.world_to_cell_x(d.position.x_m), y = grid.world_to_cell_y(d.position.y_m);
     if (!grid.in_bounds(x, y)) {
-      throw InputError(file, field, format_point(d.position) + " is outside the map (" + number(grid.origin_x_m) +
-                                        ".." + number(grid.origin_x_m + grid.width_m()) + " x " +
-                                        number(grid.origin_y_m) + ".." + number(grid.origin_y_m + grid.height_m()) +
-                                        " m)");
+      throw InputError(file, field,
+                       format_point(d.position) + " is outside the map (" + number(grid.origin_x_m) + ".." +
+                           number(grid.origin_x_m + grid.width_m()) + " x " + number(grid.origin_y_m) + ".." +
+                           number(grid.origin_y_m + grid.height_m()) + " m)");
     }
-    if (grid.at(x, y) == CellState::kOccupied) throw InputError(file, field, format_point(d.position) + " is inside a wall");
-    if (grid.at(x, y) == CellState::kUnknown) throw InputError(file, field, format_point(d.position) + " is in unknown space");
+    if (grid.at(x, y) == CellState::kOccupied)
+      throw InputError(file, field, format_point(d.position) + " is inside a wall");
+    if (grid.at(x, y) == CellState::kUnknown)
+      throw InputError(file, field, format_point(d.position) + " is in unknown space");
     if (!components.kept(grid.index(x, y))) {
-      throw InputError(file, field, format_point(d.position) + " is in a free pocket smaller than graph.min_component_area_m2");
+      throw InputError(file, field,
+                       format_point(d.position) + " is in a free pocket smaller than graph.min_component_area_m2");
     }
     if (regions.walkable(grid.index(x, y))) {
       fixed.push_back({d.name, d.position});
@@ -108,13 +111,13 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
     }
     if (!std::isfinite(best_m)) {
       const bool fits = body_fits_cell(ClearanceField(grid, /*border_is_obstacle=*/false), x, y, human_radius_m);
-      throw InputError(file, field,
-                       format_point(d.position) +
-                           (fits ? " is in a walkable pocket smaller than cleanup.min_region_area_m2 = " +
-                                       number(scenario.parameters.cleanup.min_region_area_m2) + " m2"
-                                 : " is where a person (human.radius_m = " + number(human_radius_m) +
-                                       ") does not fit, and no walkable cell is within " + number(kDestinationSnapM) +
-                                       " m in sight"));
+      throw InputError(
+          file, field,
+          format_point(d.position) + (fits ? " is in a walkable pocket smaller than cleanup.min_region_area_m2 = " +
+                                                 number(scenario.parameters.cleanup.min_region_area_m2) + " m2"
+                                           : " is where a person (human.radius_m = " + number(human_radius_m) +
+                                                 ") does not fit, and no walkable cell is within " +
+                                                 number(kDestinationSnapM) + " m in sight"));
     }
     ++*moved;
     fixed.push_back({d.name, best});
@@ -135,8 +138,8 @@ PersonModel person_model_from_scenario(const CompiledMap& map, const Scenario& s
   PersonModelInput input;
   input.human = scenario.parameters.human;
   for (const auto& t : scenario.transitions) {
-    input.transitions.push_back({index_of(t.from, "transitions." + t.from), index_of(t.to, "transitions." + t.from + "." + t.to),
-                                 t.probability});
+    input.transitions.push_back({index_of(t.from, "transitions." + t.from),
+                                 index_of(t.to, "transitions." + t.from + "." + t.to), t.probability});
   }
   for (std::size_t i = 0; i < scenario.paths.size(); ++i) {
     const auto& p = scenario.paths[i];
@@ -159,8 +162,9 @@ void check_graph_size(std::size_t node_count, std::int64_t cells, const Scenario
   const std::string file = scenario.source_path.empty() ? scenario.map_path : scenario.source_path;
   const std::string hint = " (raise graph.node_spacing_m, compile a coarser map, or raise the limit)";
   if (n > limits.max_graph_nodes) {
-    throw InputError(file, "graph", "the graph would have " + std::to_string(n) + " nodes, more than the limit of " +
-                                        std::to_string(limits.max_graph_nodes) + hint);
+    throw InputError(file, "graph",
+                     "the graph would have " + std::to_string(n) + " nodes, more than the limit of " +
+                         std::to_string(limits.max_graph_nodes) + hint);
   }
   const bool dense = stores_dense_distances(node_count, options);
   const std::int64_t bytes = distance_table_bytes(n);
@@ -185,9 +189,12 @@ void check_graph_size(std::size_t node_count, std::int64_t cells, const Scenario
 
 bool stores_dense_distances(std::size_t node_count, const CompileOptions& options) {
   switch (options.distance_tables) {
-    case DistanceStorage::kDense: return true;
-    case DistanceStorage::kOnDemand: return false;
-    case DistanceStorage::kAuto: break;
+    case DistanceStorage::kDense:
+      return true;
+    case DistanceStorage::kOnDemand:
+      return false;
+    case DistanceStorage::kAuto:
+      break;
   }
   return static_cast<std::int64_t>(node_count) <= options.dense_distance_max_nodes;
 }
@@ -225,14 +232,13 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
                          number(params.graph.min_component_area_m2) + " m2");
   }
   const ClearanceField clearance(grid);
-  const WalkableRegions regions = label_walkable_regions(grid, params.human.radius_m,
-                                                         inscribed_robot_radius_m(params.robot),
-                                                         params.cleanup.min_region_area_m2);
+  const WalkableRegions regions = label_walkable_regions(
+      grid, params.human.radius_m, inscribed_robot_radius_m(params.robot), params.cleanup.min_region_area_m2);
   if (regions.count() == 0) {
-    throw InputError(map.source_path, "image",
-                     "no region where a person (human.radius_m = " + number(params.human.radius_m) +
-                         ") fits of at least cleanup.min_region_area_m2 = " +
-                         number(params.cleanup.min_region_area_m2) + " m2");
+    throw InputError(
+        map.source_path, "image",
+        "no region where a person (human.radius_m = " + number(params.human.radius_m) +
+            ") fits of at least cleanup.min_region_area_m2 = " + number(params.cleanup.min_region_area_m2) + " m2");
   }
   const double cell_area_m2 = grid.resolution_m * grid.resolution_m;
   quality.pockets_dropped = regions.dropped_regions;
@@ -257,9 +263,9 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   } else {
     const FreeComponents clean_components =
         label_free_components(specks.skeleton_grid, params.graph.min_component_area_m2);
-    const detail::FreeSpaceGeometry clean_geometry = detail::simplify_free_space(
-        detail::trace_free_space_rings(specks.skeleton_grid, clean_components),
-        params.graph.simplify_tolerance_cells * grid.resolution_m);
+    const detail::FreeSpaceGeometry clean_geometry =
+        detail::simplify_free_space(detail::trace_free_space_rings(specks.skeleton_grid, clean_components),
+                                    params.graph.simplify_tolerance_cells * grid.resolution_m);
     skeleton = detail::medial_axis(clean_geometry, specks.skeleton_grid, clean_components);
   }
   report->skeleton_segments = skeleton.size();
@@ -296,7 +302,8 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   out.edges = std::move(graph.edges);
   out.edge_routes = std::move(edge_routes);
   out.cell_to_node = std::move(graph.cell_to_node);
-  for (std::size_t i = 0; i < fixed.size(); ++i) out.destinations.push_back({fixed[i].name, NodeId(static_cast<std::int32_t>(i))});
+  for (std::size_t i = 0; i < fixed.size(); ++i)
+    out.destinations.push_back({fixed[i].name, NodeId(static_cast<std::int32_t>(i))});
   out.component_count = regions.count();
   out.node_component = std::move(graph.node_region);
   out.rebuild_adjacency();

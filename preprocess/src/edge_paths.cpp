@@ -12,7 +12,8 @@ namespace foresight::detail {
 namespace {
 
 Point2 centre(const OccupancyGrid& g, std::size_t c) {
-  return {g.cell_center_x_m(static_cast<int>(c % g.width_cells)), g.cell_center_y_m(static_cast<int>(c / g.width_cells))};
+  return {g.cell_center_x_m(static_cast<int>(c % g.width_cells)),
+          g.cell_center_y_m(static_cast<int>(c / g.width_cells))};
 }
 
 }  // namespace
@@ -38,8 +39,8 @@ std::vector<BoundaryCrossing> boundary_crossings(const OccupancyGrid& grid, cons
         cand.cell_a = a < b ? c : m;
         cand.cell_b = a < b ? m : c;
         cand.length_m = dist[c] + step + dist[m];
-        const std::uint64_t key = static_cast<std::uint64_t>(static_cast<std::uint32_t>(cand.a)) << 32 |
-                                  static_cast<std::uint32_t>(cand.b);
+        const std::uint64_t key =
+            static_cast<std::uint64_t>(static_cast<std::uint32_t>(cand.a)) << 32 | static_cast<std::uint32_t>(cand.b);
         auto [it, inserted] = best.try_emplace(key, cand);
         // Equal lengths keep the crossing met first in scan order.
         if (!inserted && cand.length_m < it->second.length_m) it->second = cand;
@@ -49,9 +50,8 @@ std::vector<BoundaryCrossing> boundary_crossings(const OccupancyGrid& grid, cons
   std::vector<BoundaryCrossing> out;
   out.reserve(best.size());
   for (const auto& [key, crossing] : best) out.push_back(crossing);
-  std::sort(out.begin(), out.end(), [](const BoundaryCrossing& l, const BoundaryCrossing& r) {
-    return l.a != r.a ? l.a < r.a : l.b < r.b;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const BoundaryCrossing& l, const BoundaryCrossing& r) { return l.a != r.a ? l.a < r.a : l.b < r.b; });
   return out;
 }
 
@@ -70,7 +70,7 @@ std::vector<std::size_t> shortest_cell_path(const OccupancyGrid& grid, std::size
   const Point2 target = centre(grid, goal);
   auto heuristic = [&](std::size_t c) { return distance_m(centre(grid, c), target); };
   std::unordered_map<std::size_t, std::pair<double, std::size_t>> seen;  // cell -> (g, parent)
-  using Item = std::pair<double, std::size_t>;                            // (g + h, cell)
+  using Item = std::pair<double, std::size_t>;                           // (g + h, cell)
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   seen[start] = {0.0, start};
   queue.push({heuristic(start), start});

@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <string_view>
 #include <map>
+#include <string_view>
 #include <tuple>
 
 #include "free_space_geometry.hpp"

@@ -41,7 +41,7 @@ std::vector<SkeletonSegment> medial_axis(const FreeSpaceGeometry& geometry, cons
                                          const FreeComponents& components);
 
 struct NodeVisibility {
-  std::vector<Point2> polygon;  // empty when the point is not inside a free face
+  std::vector<Point2> polygon;        // empty when the point is not inside a free face
   std::vector<std::int32_t> visible;  // indices of query points inside the polygon within range
   // The query points within range (this one included; a hair more, never
   // less), ascending, from a k-d tree: the candidates for `visible`, and for

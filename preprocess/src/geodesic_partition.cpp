@@ -37,7 +37,9 @@ void GeodesicPartition::run(Queue& queue) {
   const float straight = static_cast<float>(g.resolution_m);
   const float diagonal = static_cast<float>(g.resolution_m * std::sqrt(2.0));
   const int w = g.width_cells, h = g.height_cells;
-  auto open = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && mask[static_cast<std::size_t>(y) * w + x] >= 0; };
+  auto open = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && mask[static_cast<std::size_t>(y) * w + x] >= 0;
+  };
   while (!queue.empty()) {
     const Item item = queue.top();
     queue.pop();
@@ -65,9 +67,7 @@ void GeodesicPartition::run(Queue& queue) {
   }
 }
 
-void GeodesicPartition::add_source(std::size_t cell, std::int32_t node) {
-  add_sources({{cell, node}});
-}
+void GeodesicPartition::add_source(std::size_t cell, std::int32_t node) { add_sources({{cell, node}}); }
 
 void GeodesicPartition::add_sources(const std::vector<std::pair<std::size_t, std::int32_t>>& cell_nodes) {
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;

@@ -1,8 +1,8 @@
 #include "graph_builder.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <set>
@@ -345,9 +345,9 @@ struct Builder {
       if (r < 0 || has_node[static_cast<std::size_t>(r)]) continue;
       std::size_t& w = widest[static_cast<std::size_t>(r)];
       const int x = static_cast<int>(c % grid.width_cells), y = static_cast<int>(c / grid.width_cells);
-      if (w == SIZE_MAX || clearance.cell_clearance_m(x, y) >
-                               clearance.cell_clearance_m(static_cast<int>(w % grid.width_cells),
-                                                          static_cast<int>(w / grid.width_cells))) {
+      if (w == SIZE_MAX ||
+          clearance.cell_clearance_m(x, y) > clearance.cell_clearance_m(static_cast<int>(w % grid.width_cells),
+                                                                        static_cast<int>(w / grid.width_cells))) {
         w = c;
       }
     }
@@ -464,10 +464,11 @@ struct Builder {
       }
       if (path.empty() && regions.drivable(cells.front()) && regions.drivable(cells.back())) {
         const double limit_m = 1.5 * cell_path_length_m(grid, cells) + 2.0 * grid.resolution_m;
-        const std::vector<std::size_t> detour = shortest_cell_path(grid, cells.front(), cells.back(), [&](std::size_t c) {
-          const Point2 p = centre(c);
-          return regions.drivable(c) && distance(p, pa) + distance(p, pb) <= limit_m;
-        });
+        const std::vector<std::size_t> detour =
+            shortest_cell_path(grid, cells.front(), cells.back(), [&](std::size_t c) {
+              const Point2 p = centre(c);
+              return regions.drivable(c) && distance(p, pa) + distance(p, pb) <= limit_m;
+            });
         if (!detour.empty() && cell_path_length_m(grid, detour) <= limit_m) {
           path = pull_drivable(pa, detour, pb);
           out.robot_detours += path.empty() ? 0 : 1;
@@ -486,8 +487,9 @@ struct Builder {
       const auto a = static_cast<std::int32_t>(std::min<std::size_t>(k, static_cast<std::size_t>(owner)));
       const auto b = static_cast<std::int32_t>(std::max<std::size_t>(k, static_cast<std::size_t>(owner)));
       const bool drivable = regions.drivable(cell_of(out.nodes[k].position));
-      out.edges.push_back(make_edge(a, b, {out.nodes[static_cast<std::size_t>(a)].position,
-                                           out.nodes[static_cast<std::size_t>(b)].position}, drivable));
+      out.edges.push_back(make_edge(
+          a, b, {out.nodes[static_cast<std::size_t>(a)].position, out.nodes[static_cast<std::size_t>(b)].position},
+          drivable));
     }
   }
 
@@ -523,8 +525,8 @@ struct Builder {
     for (const auto& crossing : crossings) {
       const auto a = static_cast<std::size_t>(crossing.a), b = static_cast<std::size_t>(crossing.b);
       if (find(parent, a) == find(parent, b)) continue;
-      std::vector<Point2> path = pull_drivable(out.nodes[a].position, crossing_cells(robot, crossing),
-                                               out.nodes[b].position);
+      std::vector<Point2> path =
+          pull_drivable(out.nodes[a].position, crossing_cells(robot, crossing), out.nodes[b].position);
       if (path.empty()) continue;  // grazes a corner: the next crossing may join the two
       GraphEdge e = make_edge(crossing.a, crossing.b, std::move(path), true);
       auto it = edge_of.find({crossing.a, crossing.b});
@@ -564,7 +566,8 @@ BuiltGraph build_graph(const OccupancyGrid& grid, const WalkableRegions& regions
 
   b.out.cell_to_node = partition.nearest_over_free_cells();
   b.out.node_region.resize(b.out.nodes.size());
-  for (std::size_t k = 0; k < b.out.nodes.size(); ++k) b.out.node_region[k] = regions.region[b.cell_of(b.out.nodes[k].position)];
+  for (std::size_t k = 0; k < b.out.nodes.size(); ++k)
+    b.out.node_region[k] = regions.region[b.cell_of(b.out.nodes[k].position)];
   double far_m = 0.0;
   partition.farthest_cell(&far_m);
   b.out.max_cell_to_node_m = std::max(0.0, far_m);

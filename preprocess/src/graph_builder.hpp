@@ -29,11 +29,11 @@ struct BuiltGraph {
   double max_cell_to_node_m = 0.0;        // over walkable cells, geodesic
   std::size_t skeleton_vertices = 0;      // after pruning
   std::size_t skeleton_branches = 0;
-  std::size_t coverage_nodes = 0;         // added where the skeleton left walkable cells uncovered
-  std::size_t robot_region_nodes = 0;     // added to robot regions that had none
-  std::size_t merged_nodes = 0;           // removed for lying within half a spacing of another
-  std::size_t robot_detours = 0;          // edges whose path leaves the shortest one to stay drivable
-  std::size_t robot_links = 0;            // edges added or widened to connect a robot region
+  std::size_t coverage_nodes = 0;      // added where the skeleton left walkable cells uncovered
+  std::size_t robot_region_nodes = 0;  // added to robot regions that had none
+  std::size_t merged_nodes = 0;        // removed for lying within half a spacing of another
+  std::size_t robot_detours = 0;       // edges whose path leaves the shortest one to stay drivable
+  std::size_t robot_links = 0;         // edges added or widened to connect a robot region
 };
 
 BuiltGraph build_graph(const OccupancyGrid& grid, const WalkableRegions& regions, const ClearanceField& clearance,

@@ -61,7 +61,8 @@ GraphQuality measure_graph_quality(const CompiledMap& map, const WalkableRegions
   q.human_components = static_cast<std::int32_t>(human_sizes.size());
   q.robot_components = static_cast<std::int32_t>(robot_roots.size());
   for (const auto& [region, roots] : region_components) q.regions_with_split_graph += roots.size() > 1 ? 1 : 0;
-  for (const auto& [region, roots] : robot_region_components) q.robot_regions_with_split_graph += roots.size() > 1 ? 1 : 0;
+  for (const auto& [region, roots] : robot_region_components)
+    q.robot_regions_with_split_graph += roots.size() > 1 ? 1 : 0;
   std::size_t largest = 0;
   for (const auto& [root, size] : human_sizes) largest = std::max(largest, size);
   q.largest_component_node_share = n ? static_cast<double>(largest) / static_cast<double>(n) : 0.0;

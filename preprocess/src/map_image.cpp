@@ -28,8 +28,8 @@ void check_pixel_count(std::int64_t width, std::int64_t height, std::int64_t max
     // in 64 unsigned bits, not always in 64 signed ones.
     const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
     std::ostringstream out;
-    out << "image is " << width << " x " << height << " = " << pixels
-        << " pixels, more than the limit of " << max_pixels;
+    out << "image is " << width << " x " << height << " = " << pixels << " pixels, more than the limit of "
+        << max_pixels;
     throw MapImageError(out.str());
   }
 }
@@ -134,8 +134,7 @@ class PgmReader {
     }
     const std::uint8_t* p = bytes_ + pos_;
     for (std::size_t i = 0; i < out.size(); ++i) {
-      std::uint32_t v =
-          bytes_per_sample == 2 ? (static_cast<std::uint32_t>(p[2 * i]) << 8) | p[2 * i + 1] : p[i];
+      std::uint32_t v = bytes_per_sample == 2 ? (static_cast<std::uint32_t>(p[2 * i]) << 8) | p[2 * i + 1] : p[i];
       if (v > maxval) out_of_range(i, v, maxval);
       out[i] = scale_to_8bit(v, maxval);
     }
@@ -208,8 +207,7 @@ PngStatus decode_png_rows(png_structp png, png_infop info, std::int64_t max_pixe
   png_read_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info);
   const png_uint_32 height = png_get_image_height(png, info);
-  if (width == 0 || height == 0 ||
-      static_cast<std::int64_t>(width) > max_pixels / static_cast<std::int64_t>(height)) {
+  if (width == 0 || height == 0 || static_cast<std::int64_t>(width) > max_pixels / static_cast<std::int64_t>(height)) {
     *too_large_w = width;
     *too_large_h = height;
     return PngStatus::kTooLarge;
@@ -246,8 +244,7 @@ MapImage read_png(const std::uint8_t* data, std::size_t size, std::int64_t max_p
   // (png_read_info reads every chunk up to the image data).
   if (size >= 24 && std::memcmp(data + 12, "IHDR", 4) == 0) {
     const auto be32 = [&](std::size_t at) {
-      return (static_cast<std::uint32_t>(data[at]) << 24) |
-             (static_cast<std::uint32_t>(data[at + 1]) << 16) |
+      return (static_cast<std::uint32_t>(data[at]) << 24) | (static_cast<std::uint32_t>(data[at + 1]) << 16) |
              (static_cast<std::uint32_t>(data[at + 2]) << 8) | data[at + 3];
     };
     check_pixel_count(be32(16), be32(20), max_pixels);
@@ -256,8 +253,7 @@ MapImage read_png(const std::uint8_t* data, std::size_t size, std::int64_t max_p
   source.data = data;
   source.size = size;
   PngHandles handles;
-  handles.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &source, foresight_png_error,
-                                       foresight_png_warning);
+  handles.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &source, foresight_png_error, foresight_png_warning);
   if (!handles.png) throw MapImageError("libpng could not be initialised");
   handles.info = png_create_info_struct(handles.png);
   if (!handles.info) throw MapImageError("libpng could not be initialised");

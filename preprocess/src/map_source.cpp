@@ -34,8 +34,7 @@ struct RosMapParameters {
 };
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -45,8 +44,7 @@ std::string format_number(double v) {
   return out.str();
 }
 
-double read_threshold(const YamlMap& map, const YamlReader& reader, const std::string& key,
-                      double fallback) {
+double read_threshold(const YamlMap& map, const YamlReader& reader, const std::string& key, double fallback) {
   const YAML::Node* node = map.find(key);
   if (!node) return fallback;
   const double v = reader.number(*node, key);
@@ -57,16 +55,12 @@ double read_threshold(const YamlMap& map, const YamlReader& reader, const std::s
 RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_path) {
   const YamlReader reader(yaml_path, /*allow_quoted_numbers=*/true);
   if (!root.IsMap()) {
-    reader.fail("",
-                "expected a mapping with image, resolution and origin (got " +
-                    map_detail::describe(root) + ")",
+    reader.fail("", "expected a mapping with image, resolution and origin (got " + map_detail::describe(root) + ")",
                 root);
   }
   const YamlMap map(root, "", reader);  // nav2 ignores unknown keys; so do we
   if (!map.has("image") && map.has("map")) {
-    reader.fail("image",
-                "required key is missing (this looks like a scenario file, not a ROS map YAML)",
-                root);
+    reader.fail("image", "required key is missing (this looks like a scenario file, not a ROS map YAML)", root);
   }
   RosMapParameters p;
 
@@ -85,8 +79,7 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
   if (!origin.IsSequence() || origin.size() != 3) {
     reader.fail("origin",
                 "must be a list of 3 numbers [x, y, yaw] (got " +
-                    (origin.IsSequence() ? std::to_string(origin.size()) + " elements"
-                                         : map_detail::describe(origin)) +
+                    (origin.IsSequence() ? std::to_string(origin.size()) + " elements" : map_detail::describe(origin)) +
                     ")",
                 origin);
   }
@@ -94,9 +87,7 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
   p.origin_y_m = reader.number(origin[1], "origin");
   const double yaw = reader.number(origin[2], "origin");
   if (std::abs(yaw) > 1e-9) {
-    reader.fail("origin",
-                "yaw must be 0 (rotated maps are not supported; got " + origin[2].Scalar() + ")",
-                origin[2]);
+    reader.fail("origin", "yaw must be 0 (rotated maps are not supported; got " + origin[2].Scalar() + ")", origin[2]);
   }
 
   if (const YAML::Node* negate = map.find("negate")) {
@@ -108,9 +99,7 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
     } else if (negate->IsScalar() && YAML::convert<bool>::decode(*negate, b)) {
       p.negate = b;
     } else {
-      reader.fail("negate",
-                  "must be 0, 1, true or false (got " + map_detail::describe(*negate) + ")",
-                  *negate);
+      reader.fail("negate", "must be 0, 1, true or false (got " + map_detail::describe(*negate) + ")", *negate);
     }
   }
 
@@ -120,8 +109,8 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
     const YAML::Node* at = map.find("free_thresh");
     if (!at) at = map.find("occupied_thresh");
     reader.fail("free_thresh",
-                "must be < occupied_thresh (got free_thresh " + format_number(p.free_thresh) +
-                    ", occupied_thresh " + format_number(p.occupied_thresh) + ")",
+                "must be < occupied_thresh (got free_thresh " + format_number(p.free_thresh) + ", occupied_thresh " +
+                    format_number(p.occupied_thresh) + ")",
                 at ? *at : root);
   }
 
@@ -134,8 +123,7 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
     } else if (m == "raw") {
       p.mode = MapMode::kRaw;
     } else {
-      reader.fail("mode", "must be trinary, scale or raw (got " + map_detail::describe(*mode) + ")",
-                  *mode);
+      reader.fail("mode", "must be trinary, scale or raw (got " + map_detail::describe(*mode) + ")", *mode);
     }
   }
   return p;
@@ -148,8 +136,7 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
 // nav2 stores a probability, which we keep as unknown. Raw mode: the mean
 // value itself is the cell (0 free, 100 occupied, 1..99 probabilities and
 // > 100 no-information: unknown for us).
-CellState classify(const std::uint8_t* px, const map_detail::MapImage& image,
-                   const RosMapParameters& p) {
+CellState classify(const std::uint8_t* px, const map_detail::MapImage& image, const RosMapParameters& p) {
   unsigned colour_sum = 0;
   for (int c = 0; c < image.colour_channels; ++c) colour_sum += px[c];
   const unsigned alpha = image.has_alpha ? px[image.colour_channels] : 255u;
@@ -174,9 +161,7 @@ CellState classify(const std::uint8_t* px, const map_detail::MapImage& image,
   return CellState::kUnknown;
 }
 
-std::string extension_of(const std::string& path) {
-  return lower(std::filesystem::path(path).extension().string());
-}
+std::string extension_of(const std::string& path) { return lower(std::filesystem::path(path).extension().string()); }
 
 }  // namespace
 
@@ -193,8 +178,8 @@ LoadedMap load_ros_map(const std::string& yaml_path) {
   const std::string image_bytes = map_detail::read_file_bytes(p.image_path, yaml_path, "image");
   map_detail::MapImage image;
   try {
-    image = map_detail::decode_map_image(reinterpret_cast<const std::uint8_t*>(image_bytes.data()),
-                                         image_bytes.size(), kMaxMapPixels);
+    image = map_detail::decode_map_image(reinterpret_cast<const std::uint8_t*>(image_bytes.data()), image_bytes.size(),
+                                         kMaxMapPixels);
   } catch (const map_detail::MapImageError& e) {
     throw InputError(yaml_path, "image", p.image_path + ": " + e.what());
   } catch (const std::bad_alloc&) {
@@ -218,8 +203,7 @@ LoadedMap load_ros_map(const std::string& yaml_path) {
   std::size_t free_cells = 0;
   for (int row = 0; row < image.height; ++row) {
     const int y = image.height - 1 - row;  // image rows are top-first, grid rows bottom-first
-    const std::uint8_t* src =
-        image.samples.data() + static_cast<std::size_t>(row) * image.width * stride;
+    const std::uint8_t* src = image.samples.data() + static_cast<std::size_t>(row) * image.width * stride;
     for (int x = 0; x < image.width; ++x) {
       const CellState s = classify(src + static_cast<std::size_t>(x) * stride, image, p);
       grid.cells[grid.index(x, y)] = s;
@@ -240,8 +224,7 @@ LoadedMap load_map(const std::string& path, const OctomapProjection& projection)
   if (ext == ".yaml" || ext == ".yml") return load_ros_map(path);
   if (ext == ".bt" || ext == ".ot") return load_octomap(path, projection);
   throw InputError(path, "",
-                   "unsupported map file type '" + ext +
-                       "' (expected a ROS map .yaml/.yml or an OctoMap .bt/.ot)");
+                   "unsupported map file type '" + ext + "' (expected a ROS map .yaml/.yml or an OctoMap .bt/.ot)");
 }
 
 }  // namespace foresight

@@ -114,8 +114,7 @@ class OctreeFileCheck {
   // Full (.ot) OcTree stream: per node a float log-odds, then one byte with a
   // bit per existing child; children follow depth first.
   void walk_full(std::size_t& pos, int depth, std::uint64_t& nodes) const {
-    if (bytes_.size() - pos < sizeof(float) + 1)
-      fail("truncated OctoMap file (node data ends early)");
+    if (bytes_.size() - pos < sizeof(float) + 1) fail("truncated OctoMap file (node data ends early)");
     float value = 0.0f;
     std::memcpy(&value, bytes_.data() + pos, sizeof(float));
     if (!std::isfinite(value)) fail("corrupt OctoMap file (node value is not a number)");
@@ -128,9 +127,7 @@ class OctreeFileCheck {
     }
   }
 
-  bool starts_with(const char* prefix) const {
-    return bytes_.compare(0, std::strlen(prefix), prefix) == 0;
-  }
+  bool starts_with(const char* prefix) const { return bytes_.compare(0, std::strlen(prefix), prefix) == 0; }
   std::size_t after_first_line() const {
     const std::size_t nl = bytes_.find('\n');
     return nl == std::string::npos ? bytes_.size() : nl + 1;
@@ -169,15 +166,13 @@ std::unique_ptr<octomap::OcTree> read_bt(const std::string& path, const std::str
     double res = 0.0;
     std::uint32_t size = 0;
     if (bytes.size() < sizeof type + sizeof res + sizeof size) {
-      check.fail("not an OctoMap .bt file (first line is not '" + std::string(kBinaryHeader) +
-                 "')");
+      check.fail("not an OctoMap .bt file (first line is not '" + std::string(kBinaryHeader) + "')");
     }
     std::memcpy(&type, bytes.data(), sizeof type);
     std::memcpy(&res, bytes.data() + sizeof type, sizeof res);
     std::memcpy(&size, bytes.data() + sizeof type + sizeof res, sizeof size);
     if (type != 3) {
-      check.fail("not an OctoMap .bt file (first line is not '" + std::string(kBinaryHeader) +
-                 "')");
+      check.fail("not an OctoMap .bt file (first line is not '" + std::string(kBinaryHeader) + "')");
     }
     if (!std::isfinite(res) || res <= 0.0) check.fail("OctoMap header: res must be > 0");
     expected = size;
@@ -187,8 +182,8 @@ std::unique_ptr<octomap::OcTree> read_bt(const std::string& path, const std::str
     std::uint64_t nodes = 1;  // the root
     check.walk_binary(pos, 0, nodes);
     if (nodes != expected) {
-      check.fail("corrupt OctoMap file (header says " + std::to_string(expected) +
-                 " nodes, data has " + std::to_string(nodes) + ")");
+      check.fail("corrupt OctoMap file (header says " + std::to_string(expected) + " nodes, data has " +
+                 std::to_string(nodes) + ")");
     }
   }
   auto tree = std::make_unique<octomap::OcTree>(0.1);
@@ -236,14 +231,11 @@ KeySpan leaf_span(octomap::key_type key, unsigned depth) {
 }  // namespace
 
 LoadedMap load_octomap(const std::string& path, const OctomapProjection& projection) {
-  if (!std::isfinite(projection.z_min_m))
-    throw InputError(path, "--z-min", "must be a finite number");
-  if (!std::isfinite(projection.z_max_m))
-    throw InputError(path, "--z-max", "must be a finite number");
+  if (!std::isfinite(projection.z_min_m)) throw InputError(path, "--z-min", "must be a finite number");
+  if (!std::isfinite(projection.z_max_m)) throw InputError(path, "--z-max", "must be a finite number");
   if (!(projection.z_min_m < projection.z_max_m)) {
     std::ostringstream out;
-    out << "must be < --z-max (got z_min " << projection.z_min_m << ", z_max " << projection.z_max_m
-        << ")";
+    out << "must be < --z-max (got z_min " << projection.z_min_m << ", z_max " << projection.z_max_m << ")";
     throw InputError(path, "--z-min", out.str());
   }
   if (!std::isfinite(projection.resolution_m) || projection.resolution_m < 0.0) {
@@ -261,8 +253,7 @@ LoadedMap load_octomap(const std::string& path, const OctomapProjection& project
     } else if (ext == ".ot") {
       tree = read_ot(path, bytes);
     } else {
-      throw InputError(path, "",
-                       "unsupported OctoMap file type '" + ext + "' (expected .bt or .ot)");
+      throw InputError(path, "", "unsupported OctoMap file type '" + ext + "' (expected .bt or .ot)");
     }
   } catch (const std::bad_alloc&) {
     throw InputError(path, "", "out of memory while reading the octree");
@@ -292,8 +283,8 @@ LoadedMap load_octomap(const std::string& path, const OctomapProjection& project
   const double h = std::max(1.0, std::ceil((max_y - min_y) / res - eps));
   if (w * h > static_cast<double>(kMaxMapPixels)) {
     std::ostringstream out;
-    out << "projected grid would be " << w << " x " << h << " cells, more than the limit of "
-        << kMaxMapPixels << " (use a coarser resolution)";
+    out << "projected grid would be " << w << " x " << h << " cells, more than the limit of " << kMaxMapPixels
+        << " (use a coarser resolution)";
     throw InputError(path, "--resolution", out.str());
   }
 
@@ -306,25 +297,20 @@ LoadedMap load_octomap(const std::string& path, const OctomapProjection& project
   grid.resolution_m = res;
   grid.origin_x_m = min_x;
   grid.origin_y_m = min_y;
-  grid.cells.assign(static_cast<std::size_t>(grid.width_cells) * grid.height_cells,
-                    CellState::kUnknown);
+  grid.cells.assign(static_cast<std::size_t>(grid.width_cells) * grid.height_cells, CellState::kUnknown);
 
   // Leaves whose z extent overlaps the band (touching does not count).
   const double z_tol = eps * tree_res;
   const auto clamp_key = [](double k) { return std::clamp(k, 0.0, 65535.0); };
-  const long kz_lo =
-      static_cast<long>(clamp_key(std::floor(projection.z_min_m / tree_res + eps) + kKeyCentre));
-  const long kz_hi =
-      static_cast<long>(clamp_key(std::ceil(projection.z_max_m / tree_res - eps) - 1 + kKeyCentre));
+  const long kz_lo = static_cast<long>(clamp_key(std::floor(projection.z_min_m / tree_res + eps) + kKeyCentre));
+  const long kz_hi = static_cast<long>(clamp_key(std::ceil(projection.z_max_m / tree_res - eps) - 1 + kKeyCentre));
   if (kz_lo <= kz_hi) {
-    const octomap::OcTreeKey bbx_min(static_cast<octomap::key_type>(kmin[0]),
-                                     static_cast<octomap::key_type>(kmin[1]),
+    const octomap::OcTreeKey bbx_min(static_cast<octomap::key_type>(kmin[0]), static_cast<octomap::key_type>(kmin[1]),
                                      static_cast<octomap::key_type>(kz_lo));
     const octomap::OcTreeKey bbx_max(static_cast<octomap::key_type>(kmax[0] - 1),
                                      static_cast<octomap::key_type>(kmax[1] - 1),
                                      static_cast<octomap::key_type>(kz_hi));
-    for (auto it = tree->begin_leafs_bbx(bbx_min, bbx_max), end = tree->end_leafs_bbx(); it != end;
-         ++it) {
+    for (auto it = tree->begin_leafs_bbx(bbx_min, bbx_max), end = tree->end_leafs_bbx(); it != end; ++it) {
       const octomap::OcTreeKey key = it.getKey();
       const KeySpan sx = leaf_span(key[0], it.getDepth());
       const KeySpan sy = leaf_span(key[1], it.getDepth());
@@ -339,11 +325,9 @@ LoadedMap load_octomap(const std::string& path, const OctomapProjection& project
       const int i0 = std::max(0, static_cast<int>(std::floor(x_lo / res + eps)));
       const int j0 = std::max(0, static_cast<int>(std::floor(y_lo / res + eps)));
       const int i1 =
-          std::min(grid.width_cells - 1,
-                   static_cast<int>(std::ceil((x_lo + sx.size * tree_res) / res - eps)) - 1);
+          std::min(grid.width_cells - 1, static_cast<int>(std::ceil((x_lo + sx.size * tree_res) / res - eps)) - 1);
       const int j1 =
-          std::min(grid.height_cells - 1,
-                   static_cast<int>(std::ceil((y_lo + sy.size * tree_res) / res - eps)) - 1);
+          std::min(grid.height_cells - 1, static_cast<int>(std::ceil((y_lo + sy.size * tree_res) / res - eps)) - 1);
       for (int j = j0; j <= j1; ++j) {
         for (int i = i0; i <= i1; ++i) {
           CellState& c = grid.cells[grid.index(i, j)];
@@ -357,11 +341,9 @@ LoadedMap load_octomap(const std::string& path, const OctomapProjection& project
     }
   }
 
-  if (std::none_of(grid.cells.begin(), grid.cells.end(),
-                   [](CellState c) { return c == CellState::kFree; })) {
+  if (std::none_of(grid.cells.begin(), grid.cells.end(), [](CellState c) { return c == CellState::kFree; })) {
     std::ostringstream out;
-    out << "no free cells in the height band z = [" << projection.z_min_m << ", "
-        << projection.z_max_m << "] m";
+    out << "no free cells in the height band z = [" << projection.z_min_m << ", " << projection.z_max_m << "] m";
     throw InputError(path, "--z-min", out.str());
   }
   return result;

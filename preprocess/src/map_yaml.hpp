@@ -57,8 +57,7 @@ inline std::string read_file_bytes(const std::string& path, const std::string& e
   std::error_code ec;
   const std::string prefix = error_file == path ? std::string() : path + ": ";
   const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status))
-    throw InputError(error_file, error_field, prefix + "file not found");
+  if (ec || !fs::exists(status)) throw InputError(error_file, error_field, prefix + "file not found");
   if (fs::is_directory(status)) {
     throw InputError(error_file, error_field, prefix + "is a directory, not a file");
   }
@@ -89,8 +88,7 @@ class YamlReader {
 
   const std::string& file() const { return file_; }
 
-  [[noreturn]] void fail(const std::string& field, const std::string& problem,
-                         const YAML::Node& node) const {
+  [[noreturn]] void fail(const std::string& field, const std::string& problem, const YAML::Node& node) const {
     throw InputError(file_, field, problem + where(node));
   }
 
@@ -103,8 +101,7 @@ class YamlReader {
     if (!YAML::convert<double>::decode(node, value)) {
       fail(field, "must be a number (got " + describe(node) + ")", node);
     }
-    if (!std::isfinite(value))
-      fail(field, "must be a finite number (got " + describe(node) + ")", node);
+    if (!std::isfinite(value)) fail(field, "must be a finite number (got " + describe(node) + ")", node);
     return value;
   }
 
@@ -141,14 +138,12 @@ class YamlMap {
       : prefix_(std::move(prefix)), reader_(reader) {
     if (!node.IsDefined() || node.IsNull()) return;
     if (!node.IsMap()) {
-      reader_.fail(prefix_, "must be a mapping of keys to values (got " + describe(node) + ")",
-                   node);
+      reader_.fail(prefix_, "must be a mapping of keys to values (got " + describe(node) + ")", node);
     }
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
       const YAML::Node key = it->first;
-      if (!key.IsScalar())
-        reader_.fail(prefix_, "keys must be plain names (got " + describe(key) + ")", key);
+      if (!key.IsScalar()) reader_.fail(prefix_, "keys must be plain names (got " + describe(key) + ")", key);
       const std::string name = key.Scalar();
       if (!seen.insert(name).second) reader_.fail(field(name), "duplicate key", key);
       if (!allowed.empty()) {
@@ -160,9 +155,7 @@ class YamlMap {
     }
   }
 
-  std::string field(const std::string& key) const {
-    return prefix_.empty() ? key : prefix_ + "." + key;
-  }
+  std::string field(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
   const std::string& prefix() const { return prefix_; }
   const std::vector<std::pair<std::string, YAML::Node>>& entries() const { return entries_; }
 

@@ -46,8 +46,8 @@ bool self_intersecting(const std::vector<std::vector<double>>& pts) {
       const auto &a = pts[i], &b = pts[(i + 1) % n], &c = pts[j], &d = pts[(j + 1) % n];
       const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
       if (o1 != o2 && o3 != o4) return true;
-      if ((o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
-          (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b))) {
+      if ((o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) || (o3 == 0 && on_segment(c, d, a)) ||
+          (o4 == 0 && on_segment(c, d, b))) {
         return true;
       }
     }
@@ -66,10 +66,9 @@ class ScenarioParser {
 
   Scenario parse() {
     if (!root_.IsMap()) {
-      reader_.fail("",
-                   "a scenario must be a YAML mapping with at least a 'map' key (got " +
-                       map_detail::describe(root_) + ")",
-                   root_);
+      reader_.fail(
+          "", "a scenario must be a YAML mapping with at least a 'map' key (got " + map_detail::describe(root_) + ")",
+          root_);
     }
     const YAML::Node& root = root_;  // const: a lookup must not insert keys
     if (!root["map"] && root["image"] && root["resolution"]) {
@@ -93,7 +92,8 @@ class ScenarioParser {
     if (const YAML::Node* n = top.find("transitions")) parse_transitions(*n);
     if (const YAML::Node* n = top.find("paths")) parse_paths(*n);
     if (const YAML::Node* n = top.find("trajectories")) parse_trajectories(*n);
-    if (!unknown_speck_area_given_) scenario_.parameters.cleanup.unknown_speck_area_m2 = default_unknown_speck_area_m2(scenario_.map_path);
+    if (!unknown_speck_area_given_)
+      scenario_.parameters.cleanup.unknown_speck_area_m2 = default_unknown_speck_area_m2(scenario_.map_path);
     return scenario_;
   }
 
@@ -120,8 +120,7 @@ class ScenarioParser {
   }
 
   // [min, max] or a single number (min = max).
-  std::pair<double, double> range(const YAML::Node& n, const std::string& field,
-                                  Bound bound) const {
+  std::pair<double, double> range(const YAML::Node& n, const std::string& field, Bound bound) const {
     if (n.IsScalar()) {
       const double v = number(n, field, bound);
       return {v, v};
@@ -135,8 +134,7 @@ class ScenarioParser {
     const double lo = number(n[0], field + "[0]", bound);
     const double hi = number(n[1], field + "[1]", bound);
     if (lo > hi) {
-      reader_.fail(field, "min must be <= max (got [" + n[0].Scalar() + ", " + n[1].Scalar() + "])",
-                   n);
+      reader_.fail(field, "min must be <= max (got [" + n[0].Scalar() + ", " + n[1].Scalar() + "])", n);
     }
     return {lo, hi};
   }
@@ -144,8 +142,7 @@ class ScenarioParser {
   int count(const YAML::Node& n, const std::string& field, long long min_value) const {
     const long long v = reader_.integer(n, field);
     if (v < min_value) {
-      reader_.fail(field, "must be >= " + std::to_string(min_value) + " (got " + n.Scalar() + ")",
-                   n);
+      reader_.fail(field, "must be >= " + std::to_string(min_value) + " (got " + n.Scalar() + ")", n);
     }
     if (v > 1'000'000) reader_.fail(field, "must be <= 1000000 (got " + n.Scalar() + ")", n);
     return static_cast<int>(v);
@@ -193,21 +190,16 @@ class ScenarioParser {
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext != ".yaml" && ext != ".yml" && ext != ".bt" && ext != ".ot") {
-      reader_.fail("map",
-                   "must be a ROS map .yaml/.yml or an OctoMap .bt/.ot (got '" + n.Scalar() + "')",
-                   n);
+      reader_.fail("map", "must be a ROS map .yaml/.yml or an OctoMap .bt/.ot (got '" + n.Scalar() + "')", n);
     }
   }
 
   void parse_robot(const YAML::Node& node) {
     const YamlMap m(node, "robot", reader_,
-                    {"radius_m", "speed_mps", "fov_deg", "range_m", "rotate_s", "footprint",
-                     "footprint_inflation_m"});
+                    {"radius_m", "speed_mps", "fov_deg", "range_m", "rotate_s", "footprint", "footprint_inflation_m"});
     RobotParameters& r = scenario_.parameters.robot;
-    if (auto* n = m.find("radius_m"))
-      r.radius_m = number(*n, m.field("radius_m"), Bound::kPositive);
-    if (auto* n = m.find("speed_mps"))
-      r.speed_mps = number(*n, m.field("speed_mps"), Bound::kPositive);
+    if (auto* n = m.find("radius_m")) r.radius_m = number(*n, m.field("radius_m"), Bound::kPositive);
+    if (auto* n = m.find("speed_mps")) r.speed_mps = number(*n, m.field("speed_mps"), Bound::kPositive);
     if (auto* n = m.find("fov_deg")) {
       r.fov_deg = number(*n, m.field("fov_deg"), Bound::kPositive);
       if (r.fov_deg > 360.0) {
@@ -215,8 +207,7 @@ class ScenarioParser {
       }
     }
     if (auto* n = m.find("range_m")) r.range_m = number(*n, m.field("range_m"), Bound::kPositive);
-    if (auto* n = m.find("rotate_s"))
-      r.rotate_s = number(*n, m.field("rotate_s"), Bound::kNonNegative);
+    if (auto* n = m.find("rotate_s")) r.rotate_s = number(*n, m.field("rotate_s"), Bound::kNonNegative);
     if (auto* n = m.find("footprint")) r.footprint = footprint(*n, m.field("footprint"));
     if (auto* n = m.find("footprint_inflation_m")) {
       if (r.footprint.empty()) {
@@ -229,23 +220,18 @@ class ScenarioParser {
 
   // A polygon [[x, y], ...] with >= 3 points and non-zero area. Nav2 params
   // also write it as a string "[[x, y], ...]"; that is accepted too.
-  std::vector<std::vector<double>> footprint(const YAML::Node& given,
-                                             const std::string& field) const {
+  std::vector<std::vector<double>> footprint(const YAML::Node& given, const std::string& field) const {
     YAML::Node n = given;
     if (given.IsScalar()) {
       try {
         n = YAML::Load(given.Scalar());
       } catch (const YAML::Exception&) {
-        reader_.fail(
-            field,
-            "must be a list of points [[x, y], ...] (got " + map_detail::describe(given) + ")",
-            given);
+        reader_.fail(field, "must be a list of points [[x, y], ...] (got " + map_detail::describe(given) + ")", given);
       }
     }
     if (!n.IsSequence() || n.size() < 3) {
       reader_.fail(field,
-                   "must be a list of at least 3 points [[x, y], ...] (got " +
-                       map_detail::describe(given) +
+                   "must be a list of at least 3 points [[x, y], ...] (got " + map_detail::describe(given) +
                        (n.IsSequence() ? " of " + std::to_string(n.size()) : "") + ")",
                    given);
     }
@@ -264,8 +250,10 @@ class ScenarioParser {
     if (self_intersecting(points)) reader_.fail(field, "polygon edges cross each other", given);
     for (const auto& p : points) {
       if (std::hypot(p[0], p[1]) > 100.0) {
-        reader_.fail(field, "point (" + format_number(p[0]) + ", " + format_number(p[1]) +
-                                ") is more than 100 m from the robot's origin", given);
+        reader_.fail(field,
+                     "point (" + format_number(p[0]) + ", " + format_number(p[1]) +
+                         ") is more than 100 m from the robot's origin",
+                     given);
       }
     }
     return points;
@@ -274,11 +262,9 @@ class ScenarioParser {
   void parse_human(const YAML::Node& node) {
     const YamlMap m(node, "human", reader_, {"radius_m", "speed_mps", "wait_s", "visits"});
     HumanParameters& h = scenario_.parameters.human;
-    if (auto* n = m.find("radius_m"))
-      h.radius_m = number(*n, m.field("radius_m"), Bound::kPositive);
+    if (auto* n = m.find("radius_m")) h.radius_m = number(*n, m.field("radius_m"), Bound::kPositive);
     if (auto* n = m.find("speed_mps")) {
-      std::tie(h.speed_min_mps, h.speed_max_mps) =
-          range(*n, m.field("speed_mps"), Bound::kPositive);
+      std::tie(h.speed_min_mps, h.speed_max_mps) = range(*n, m.field("speed_mps"), Bound::kPositive);
     }
     if (auto* n = m.find("wait_s")) {
       std::tie(h.wait_min_s, h.wait_max_s) = range(*n, m.field("wait_s"), Bound::kNonNegative);
@@ -297,8 +283,7 @@ class ScenarioParser {
         s.false_negative_near = probability((*n)[0], field + "[0]");
         s.false_negative_far = probability((*n)[1], field + "[1]");
       } else {
-        reader_.fail(
-            field, "must be [near, far] probabilities (got " + map_detail::describe(*n) + ")", *n);
+        reader_.fail(field, "must be [near, far] probabilities (got " + map_detail::describe(*n) + ")", *n);
       }
     }
   }
@@ -312,29 +297,22 @@ class ScenarioParser {
         d.count_min = count((*n)[0], field + "[0]", 0);
         d.count_max = count((*n)[1], field + "[1]", 0);
         if (d.count_min > d.count_max) {
-          reader_.fail(
-              field,
-              "min must be <= max (got [" + (*n)[0].Scalar() + ", " + (*n)[1].Scalar() + "])", *n);
+          reader_.fail(field, "min must be <= max (got [" + (*n)[0].Scalar() + ", " + (*n)[1].Scalar() + "])", *n);
         }
       } else if (n->IsScalar()) {
         d.count_min = d.count_max = count(*n, field, 0);
       } else {
-        reader_.fail(field,
-                     "must be [min, max] or a single count (got " + map_detail::describe(*n) + ")",
-                     *n);
+        reader_.fail(field, "must be [min, max] or a single count (got " + map_detail::describe(*n) + ")", *n);
       }
     }
     if (auto* n = m.find("speed_mps")) {
-      std::tie(d.speed_min_mps, d.speed_max_mps) =
-          range(*n, m.field("speed_mps"), Bound::kPositive);
+      std::tie(d.speed_min_mps, d.speed_max_mps) = range(*n, m.field("speed_mps"), Bound::kPositive);
     }
-    if (auto* n = m.find("radius_m"))
-      d.radius_m = number(*n, m.field("radius_m"), Bound::kPositive);
+    if (auto* n = m.find("radius_m")) d.radius_m = number(*n, m.field("radius_m"), Bound::kPositive);
   }
 
   void parse_graph(const YAML::Node& node) {
-    const YamlMap m(node, "graph", reader_,
-                    {"node_spacing_m", "min_component_area_m2", "simplify_tolerance_cells"});
+    const YamlMap m(node, "graph", reader_, {"node_spacing_m", "min_component_area_m2", "simplify_tolerance_cells"});
     GraphParameters& g = scenario_.parameters.graph;
     if (auto* n = m.find("node_spacing_m")) {
       g.node_spacing_m = number(*n, m.field("node_spacing_m"), Bound::kPositive);
@@ -343,8 +321,7 @@ class ScenarioParser {
       g.min_component_area_m2 = number(*n, m.field("min_component_area_m2"), Bound::kNonNegative);
     }
     if (auto* n = m.find("simplify_tolerance_cells")) {
-      g.simplify_tolerance_cells =
-          number(*n, m.field("simplify_tolerance_cells"), Bound::kNonNegative);
+      g.simplify_tolerance_cells = number(*n, m.field("simplify_tolerance_cells"), Bound::kNonNegative);
     }
   }
 
@@ -373,14 +350,12 @@ class ScenarioParser {
 
   void parse_octomap(const YAML::Node& node) {
     const YamlMap m(node, "octomap", reader_, {"z_min_m", "z_max_m"});
-    if (auto* n = m.find("z_min_m"))
-      scenario_.octomap_z_min_m = number(*n, m.field("z_min_m"), Bound::kAny);
-    if (auto* n = m.find("z_max_m"))
-      scenario_.octomap_z_max_m = number(*n, m.field("z_max_m"), Bound::kAny);
+    if (auto* n = m.find("z_min_m")) scenario_.octomap_z_min_m = number(*n, m.field("z_min_m"), Bound::kAny);
+    if (auto* n = m.find("z_max_m")) scenario_.octomap_z_max_m = number(*n, m.field("z_max_m"), Bound::kAny);
     if (!(scenario_.octomap_z_min_m < scenario_.octomap_z_max_m)) {
       reader_.fail("octomap.z_min_m",
-                   "must be < octomap.z_max_m (got " + format_number(scenario_.octomap_z_min_m) +
-                       " and " + format_number(scenario_.octomap_z_max_m) + ")",
+                   "must be < octomap.z_max_m (got " + format_number(scenario_.octomap_z_min_m) + " and " +
+                       format_number(scenario_.octomap_z_max_m) + ")",
                    node);
     }
   }
@@ -388,17 +363,14 @@ class ScenarioParser {
   void parse_destinations(const YAML::Node& node) {
     if (node.IsNull()) return;
     if (!node.IsSequence()) {
-      reader_.fail("destinations",
-                   "must be a list of {name, x, y} (got " + map_detail::describe(node) + ")", node);
+      reader_.fail("destinations", "must be a list of {name, x, y} (got " + map_detail::describe(node) + ")", node);
     }
     std::set<std::string> names;
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node& item = node[i];
       const std::string prefix = "destinations[" + std::to_string(i) + "]";
       if (!item.IsMap()) {
-        reader_.fail(prefix,
-                     "must be a mapping {name, x, y} (got " + map_detail::describe(item) + ")",
-                     item);
+        reader_.fail(prefix, "must be a mapping {name, x, y} (got " + map_detail::describe(item) + ")", item);
       }
       const YamlMap m(item, prefix, reader_, {"name", "x", "y"});
       ScenarioDestination d;
@@ -419,29 +391,25 @@ class ScenarioParser {
     for (const auto& [from_name, row_node] : rows.entries()) {
       const std::string row_field = rows.field(from_name);
       if (!has_destination(from_name)) {
-        reader_.fail(row_field, "unknown destination '" + from_name + "' (not in destinations)",
-                     row_node);
+        reader_.fail(row_field, "unknown destination '" + from_name + "' (not in destinations)", row_node);
       }
       if (!row_node.IsMap()) {
         reader_.fail(row_field,
-                     "must be a mapping {destination: probability} (got " +
-                         map_detail::describe(row_node) + ")",
+                     "must be a mapping {destination: probability} (got " + map_detail::describe(row_node) + ")",
                      row_node);
       }
       const YamlMap row(row_node, row_field, reader_);
       double sum = 0.0;
       for (const auto& [to_name, p_node] : row.entries()) {
         if (!has_destination(to_name)) {
-          reader_.fail(row.field(to_name),
-                       "unknown destination '" + to_name + "' (not in destinations)", p_node);
+          reader_.fail(row.field(to_name), "unknown destination '" + to_name + "' (not in destinations)", p_node);
         }
         const double p = probability(p_node, row.field(to_name));
         sum += p;
         scenario_.transitions.push_back(ScenarioTransition{from_name, to_name, p});
       }
       if (std::abs(sum - 1.0) > kRowSumTolerance) {
-        reader_.fail(row_field, "probabilities sum to " + format_number(sum) + ", must sum to 1",
-                     row_node);
+        reader_.fail(row_field, "probabilities sum to " + format_number(sum) + ", must sum to 1", row_node);
       }
     }
   }
@@ -449,19 +417,15 @@ class ScenarioParser {
   void parse_paths(const YAML::Node& node) {
     if (node.IsNull()) return;
     if (!node.IsSequence()) {
-      reader_.fail(
-          "paths",
-          "must be a list of {from, to, weight, points} (got " + map_detail::describe(node) + ")",
-          node);
+      reader_.fail("paths", "must be a list of {from, to, weight, points} (got " + map_detail::describe(node) + ")",
+                   node);
     }
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node& item = node[i];
       const std::string prefix = "paths[" + std::to_string(i) + "]";
       if (!item.IsMap()) {
-        reader_.fail(
-            prefix,
-            "must be a mapping {from, to, weight, points} (got " + map_detail::describe(item) + ")",
-            item);
+        reader_.fail(prefix, "must be a mapping {from, to, weight, points} (got " + map_detail::describe(item) + ")",
+                     item);
       }
       const YamlMap m(item, prefix, reader_, {"from", "to", "weight", "points"});
       ScenarioPath path;
@@ -472,8 +436,7 @@ class ScenarioParser {
       const std::string points_field = m.field("points");
       if (!points.IsSequence() || points.size() < 2) {
         reader_.fail(points_field,
-                     "must be a list of at least 2 points [[x, y], ...] (got " +
-                         map_detail::describe(points) +
+                     "must be a list of at least 2 points [[x, y], ...] (got " + map_detail::describe(points) +
                          (points.IsSequence() ? " of " + std::to_string(points.size()) : "") + ")",
                      points);
       }
@@ -514,7 +477,8 @@ Scenario load_scenario(const std::string& yaml_path) {
 
 double default_unknown_speck_area_m2(const std::string& map_path) {
   std::string ext = std::filesystem::path(map_path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".bt" || ext == ".ot" ? kUnknownSpeckAreaOctomapM2 : 0.0;
 }
 

@@ -1,8 +1,8 @@
 // CGAL translation unit 2 of 2: visibility polygons with
 // Triangular_expansion_visibility_2 on an exact-constructions arrangement
 // (EPICK throws Bad_object_cast on rotated scenes; see BUILD-NOTES.md).
-#include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arr_landmarks_point_location.h>
+#include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -100,8 +100,8 @@ std::vector<NodeVisibility> compute_visibility(const FreeSpaceGeometry& geometry
     const auto h = f->outer_ccb();
     const auto& s = h->source()->point();
     const auto& t = h->target()->point();
-    return free_on_left.count({CGAL::to_double(s.x()), CGAL::to_double(s.y()), CGAL::to_double(t.x()),
-                               CGAL::to_double(t.y())}) > 0;
+    return free_on_left.count(
+               {CGAL::to_double(s.x()), CGAL::to_double(s.y()), CGAL::to_double(t.x()), CGAL::to_double(t.y())}) > 0;
   };
 
   // Triangular expansion works in its own triangulation and uses the face

@@ -33,8 +33,8 @@ WalkableRegions label_walkable_regions(const OccupancyGrid& grid, double human_r
       out.narrow_free_cells += fits ? 0 : 1;
     }
   }
-  out.region = label_4_connected(grid, walkable, min_cells, &out.region_cells, &out.dropped_regions,
-                                 &out.dropped_region_cells);
+  out.region =
+      label_4_connected(grid, walkable, min_cells, &out.region_cells, &out.dropped_regions, &out.dropped_region_cells);
   // The robot is held to the exact clearance of the cell centre (to the
   // nearest non-free cell's square, the map border included).
   const ClearanceField exact(grid);

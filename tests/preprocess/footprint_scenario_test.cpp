@@ -55,8 +55,8 @@ struct Case {
 
 TEST_F(FootprintScenario, ErrorsNameTheFieldAndPosition) {
   const Case cases[] = {
-      {"robot:\n  footprint: [[0, 0], [1, 0], [0, 1]]\n  footprint_inflation_m: -0.1\n",
-       "robot.footprint_inflation_m", "must be >= 0", "line 4"},
+      {"robot:\n  footprint: [[0, 0], [1, 0], [0, 1]]\n  footprint_inflation_m: -0.1\n", "robot.footprint_inflation_m",
+       "must be >= 0", "line 4"},
       {"robot:\n  radius_m: 0.3\n  footprint_inflation_m: 0.1\n", "robot.footprint_inflation_m",
        "needs robot.footprint", "line 4"},
       {"robot:\n  footprint: [[0, 0], [3, 1], [3, 0], [0, 2]]\n", "robot.footprint", "edges cross", "line 3"},

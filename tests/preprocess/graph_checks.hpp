@@ -28,8 +28,8 @@ namespace foresight::test {
 // (exact = false) fits where the cell centre is radius_m from every
 // non-free cell's centre of the map; the robot (exact = true) where it is
 // radius_m from every non-free cell's square, the map border included.
-inline std::vector<std::int32_t> fitting_regions(const CompiledMap& m, double radius_m, double min_area_m2,
-                                                 bool exact, const std::vector<std::int32_t>* within = nullptr) {
+inline std::vector<std::int32_t> fitting_regions(const CompiledMap& m, double radius_m, double min_area_m2, bool exact,
+                                                 const std::vector<std::int32_t>* within = nullptr) {
   const OccupancyGrid& g = m.grid;
   const ClearanceField field(g, /*border_is_obstacle=*/exact);
   std::vector<char> fits(g.cell_count(), 0);
@@ -37,8 +37,8 @@ inline std::vector<std::int32_t> fitting_regions(const CompiledMap& m, double ra
     for (int x = 0; x < g.width_cells; ++x) {
       const std::size_t c = g.index(x, y);
       const double slack = exact ? 0.0 : 0.5 * g.resolution_m;
-      fits[c] = g.is_free(x, y) && field.cell_clearance_m(x, y) + slack >= radius_m - 1e-6 &&
-                (!within || (*within)[c] >= 0);
+      fits[c] =
+          g.is_free(x, y) && field.cell_clearance_m(x, y) + slack >= radius_m - 1e-6 && (!within || (*within)[c] >= 0);
     }
   }
   std::vector<std::int32_t> label(g.cell_count(), -1);
@@ -134,11 +134,11 @@ inline testing::AssertionResult edge_paths_follow_free_space(const CompiledMap& 
         const double y = s == samples ? b.y_m : a.y_m + t * (b.y_m - a.y_m);
         if (!person_fits(x, y) || (e.robot_passable && !robot_fits(x, y))) {
           const int cx = g.world_to_cell_x(x), cy = g.world_to_cell_y(y);
-          return testing::AssertionFailure() << "edge " << i << (e.robot_passable ? " (robot)" : " (human-only)")
-                                             << " leaves the cells where it fits at (" << x << ", " << y << "), cell ("
-                                             << cx << ", " << cy << ")"
-                                             << (g.is_free(cx, cy) ? " free, exact clearance " : " not free")
-                                             << (g.is_free(cx, cy) ? std::to_string(exact.point_clearance_m({x, y}, 1.0)) : "");
+          return testing::AssertionFailure()
+                 << "edge " << i << (e.robot_passable ? " (robot)" : " (human-only)")
+                 << " leaves the cells where it fits at (" << x << ", " << y << "), cell (" << cx << ", " << cy << ")"
+                 << (g.is_free(cx, cy) ? " free, exact clearance " : " not free")
+                 << (g.is_free(cx, cy) ? std::to_string(exact.point_clearance_m({x, y}, 1.0)) : "");
         }
       }
     }
@@ -190,15 +190,16 @@ testing::AssertionResult one_component_per_region(const CompiledMap& m, const st
 }
 
 inline testing::AssertionResult one_human_component_per_walkable_region(const CompiledMap& m) {
-  return one_component_per_region(m, walkable_regions_of(m), [](const GraphEdge& e) { return e.human_passable; },
-                                  "walkable");
+  return one_component_per_region(
+      m, walkable_regions_of(m), [](const GraphEdge& e) { return e.human_passable; }, "walkable");
 }
 
 inline testing::AssertionResult one_robot_component_per_robot_region(const CompiledMap& m) {
   const auto walkable = walkable_regions_of(m);
   const auto robot =
       fitting_regions(m, robot_radius_of(m), m.parameters.cleanup.min_region_area_m2, /*exact=*/true, &walkable);
-  return one_component_per_region(m, robot, [](const GraphEdge& e) { return e.robot_passable; }, "robot");
+  return one_component_per_region(
+      m, robot, [](const GraphEdge& e) { return e.robot_passable; }, "robot");
 }
 
 // Every walkable cell lies within 1.5 node spacings (geodesic, through its
@@ -257,8 +258,8 @@ inline testing::AssertionResult walkable_cells_near_own_nodes(const CompiledMap&
 inline testing::AssertionResult no_clustered_nodes(const CompiledMap& m) {
   for (std::size_t i = 0; i < m.edges.size(); ++i) {
     const GraphEdge& e = m.edges[i];
-    const bool both_fixed = m.nodes[e.u.index()].kind == NodeKind::kDestination &&
-                            m.nodes[e.v.index()].kind == NodeKind::kDestination;
+    const bool both_fixed =
+        m.nodes[e.u.index()].kind == NodeKind::kDestination && m.nodes[e.v.index()].kind == NodeKind::kDestination;
     if (!both_fixed && e.length_m < 0.5 * m.parameters.graph.node_spacing_m) {
       return testing::AssertionFailure() << "edge " << i << " joins nodes " << e.u.value << " and " << e.v.value
                                          << " only " << e.length_m << " m apart";

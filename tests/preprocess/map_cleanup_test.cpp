@@ -35,10 +35,10 @@ TEST(MapCleanup, SmallEnclosedSpecksLeaveTheSkeletonGridOnly) {
 TEST(MapCleanup, OnlyUnknownHolesEnclosedByFreeCellsReadAsFree) {
   GridBuilder b(5.0, 5.0, 0.1);
   b.carve(0.5, 0.5, 4.5, 4.5);
-  b.set(1.0, 1.0, 1.3, 1.3, CellState::kUnknown);   // a hole in the room: 9 cells
-  b.set(2.0, 2.0, 2.2, 2.2, CellState::kUnknown);   // 4 cells next to ...
-  b.block(2.2, 2.0, 2.3, 2.2);                       // ... an occupied speck
-  b.set(0.5, 3.0, 0.8, 3.3, CellState::kUnknown);    // against the wall
+  b.set(1.0, 1.0, 1.3, 1.3, CellState::kUnknown);  // a hole in the room: 9 cells
+  b.set(2.0, 2.0, 2.2, 2.2, CellState::kUnknown);  // 4 cells next to ...
+  b.block(2.2, 2.0, 2.3, 2.2);                     // ... an occupied speck
+  b.set(0.5, 3.0, 0.8, 3.3, CellState::kUnknown);  // against the wall
   MapCleanupParameters p;
   p.unknown_speck_area_m2 = 0.2;  // 20 cells
   OccupancyGrid g = b.map.grid;

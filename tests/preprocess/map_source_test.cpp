@@ -85,9 +85,7 @@ std::optional<InputError> ros_map_error(const std::string& yaml) {
   return catch_input_error([&] { load_ros_map(yaml); });
 }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // ------------------------------------------------------------- golden maps
 
@@ -133,21 +131,18 @@ TEST(MapSource, PngRgbaTrinaryAveragesOpacityIn) {
   // nav2 (trinary): shade = mean(R, G, B, opacity). Pure red (255,0,0,255)
   // -> shade 0.5 -> unknown; transparent black -> shade 0 -> occupied;
   // transparent white -> shade 0.75 -> unknown; half-transparent white -> free.
-  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("rgba_trinary.yaml")).grid),
-            (Rows{"OFUU", "FOUO", "FFFO"}));
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("rgba_trinary.yaml")).grid), (Rows{"OFUU", "FOUO", "FFFO"}));
 }
 
 TEST(MapSource, PngRgbaScaleTransparentIsUnknown) {
   // nav2 (scale): any transparency -> unknown; otherwise shade = mean(R, G, B);
   // red -> occ 0.667 -> occupied; grey 100 (occ 0.608) is a probability -> unknown.
-  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("rgba_scale.yaml")).grid),
-            (Rows{"OFUO", "FUUO", "FFUO"}));
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("rgba_scale.yaml")).grid), (Rows{"OFUO", "FUUO", "FFUO"}));
 }
 
 TEST(MapSource, PalettePngWithTransparency) {
   // index 0 black, 1 white, 2 transparent white; scale mode.
-  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("palette.yaml")).grid),
-            (Rows{"OFFU", "FUOU", "FFFO"}));
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("palette.yaml")).grid), (Rows{"OFFU", "FUOU", "FFFO"}));
 }
 
 TEST(MapSource, NegateInvertsTheShade) {
@@ -163,8 +158,7 @@ TEST(MapSource, ScaleModeIsCaseInsensitiveAndInBetweenIsUnknown) {
 
 TEST(MapSource, RawModeUsesPixelValues) {
   // RAW in make_fixtures.py: 0 free, 100 occupied, anything else unknown.
-  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("raw.yaml")).grid),
-            (Rows{"FOUU", "OFUU", "FFUO"}));
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("raw.yaml")).grid), (Rows{"FOUU", "OFUU", "FFUO"}));
 }
 
 TEST(MapSource, OriginIsLowerLeftCornerAndTopImageRowIsTopGridRow) {
@@ -195,8 +189,7 @@ TEST(MapSource, RelativeImagePathResolvesAgainstYamlFolder) {
 TEST(MapSource, AbsoluteImagePathIsUsedAsIs) {
   const std::string dir = test::make_temp_dir("abs-image");
   const std::string yaml = dir + "/map.yaml";
-  write_file(yaml, "image: " + map_fixture("grey_p5.pgm") +
-                       "\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\n");
+  write_file(yaml, "image: " + map_fixture("grey_p5.pgm") + "\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\n");
   const LoadedMap m = load_ros_map(yaml);
   EXPECT_EQ(rows_top_first(m.grid), kGreyTrinary);
   EXPECT_EQ(m.image_path, fs::path(map_fixture("grey_p5.pgm")).lexically_normal().string());
@@ -362,8 +355,7 @@ TEST(MapSource, PngOverPixelLimitIsRejectedFromTheHeader) {
   ihdr.append(reinterpret_cast<const char*>(dims), sizeof dims);
   const std::uint32_t crc = crc32(ihdr.data(), ihdr.size());
   png.append(std::string("\0\0\0\x0d", 4)).append(ihdr);
-  for (int shift = 24; shift >= 0; shift -= 8)
-    png.push_back(static_cast<char>((crc >> shift) & 0xFF));
+  for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((crc >> shift) & 0xFF));
   const std::string dir = test::make_temp_dir("huge-png");
   write_file(dir + "/huge.png", png);
   write_file(dir + "/map.yaml", "image: huge.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
@@ -450,8 +442,8 @@ TEST(MapSource, GarbageBytesNeverCrash) {
   // Every prefix of valid images must load or fail with InputError.
   const std::string dir = test::make_temp_dir("prefixes");
   write_file(dir + "/map.yaml", "image: img\nresolution: 0.05\norigin: [0, 0, 0]\n");
-  for (const char* source : {"grey_p5.pgm", "grey_p2.pgm", "grey.png", "rgba.png", "palette.png",
-                             "grey_interlaced.png"}) {
+  for (const char* source :
+       {"grey_p5.pgm", "grey_p2.pgm", "grey.png", "rgba.png", "palette.png", "grey_interlaced.png"}) {
     const std::string bytes = read_file(map_fixture(source));
     for (std::size_t n = 0; n < bytes.size(); ++n) {
       write_file(dir + "/img", bytes.substr(0, n));

@@ -58,7 +58,8 @@ TEST(NoisyMaps, SaltAndPepperFloorIsOneComponent) {
     const bool salt = g.at(x, y) == CellState::kFree;
     for (int dy = 0; dy < size; ++dy) {
       for (int dx = 0; dx < size; ++dx) {
-        if (g.in_bounds(x + dx, y + dy)) g.cells[g.index(x + dx, y + dy)] = salt ? CellState::kOccupied : CellState::kFree;
+        if (g.in_bounds(x + dx, y + dy))
+          g.cells[g.index(x + dx, y + dy)] = salt ? CellState::kOccupied : CellState::kFree;
       }
     }
   }
@@ -129,10 +130,11 @@ TEST(NoisyMaps, NoisyOfficeOctomapKeepsOfficesJoinedToTheCorridor) {
   for (int ix = 0; ix < 160; ++ix) {
     for (int iy = 0; iy < 100; ++iy) {
       const bool outer = ix == 0 || ix == 159 || iy == 0 || iy == 99;
-      const bool corridor_wall = (iy == 30 || iy == 31) && !((ix >= 20 && ix < 30) || (ix >= 75 && ix < 85) ||
-                                                             (ix >= 130 && ix < 140));
+      const bool corridor_wall =
+          (iy == 30 || iy == 31) && !((ix >= 20 && ix < 30) || (ix >= 75 && ix < 85) || (ix >= 130 && ix < 140));
       const bool office_wall = iy > 31 && (ix == 53 || ix == 106);
-      const bool desk = iy >= 70 && iy < 80 && ((ix >= 10 && ix < 40) || (ix >= 65 && ix < 95) || (ix >= 120 && ix < 150));
+      const bool desk =
+          iy >= 70 && iy < 80 && ((ix >= 10 && ix < 40) || (ix >= 65 && ix < 95) || (ix >= 120 && ix < 150));
       const bool unobserved = rng() % 100u < 3;  // columns the sensor never saw in the band
       for (int iz = 0; iz < 20; ++iz) {
         const bool wall = outer || corridor_wall || office_wall;

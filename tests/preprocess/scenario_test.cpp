@@ -21,9 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scenario_fixture(const std::string& name) {
-  return test::fixtures_dir() + "/scenarios/" + name;
-}
+std::string scenario_fixture(const std::string& name) { return test::fixtures_dir() + "/scenarios/" + name; }
 
 std::string normal(const std::string& path) { return fs::weakly_canonical(path).string(); }
 
@@ -48,9 +46,7 @@ std::optional<InputError> scenario_error(const std::string& path) {
   return std::nullopt;
 }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // ------------------------------------------------------------- valid files
 
@@ -356,10 +352,8 @@ const RuleCase kRuleCases[] = {
     {"destinations: [{name: a, x: 1, y: 1}, {name: b, x: 2, y: 2}]\n"
      "transitions: {a: {b: 1.5}}\n",
      "transitions.a.b", "must be in [0, 1]"},
-    {"destinations: [{name: a, x: 1, y: 1}]\ntransitions: {c: {a: 1}}\n", "transitions.c",
-     "unknown destination 'c'"},
-    {"destinations: [{name: a, x: 1, y: 1}]\ntransitions: {a: 1}\n", "transitions.a",
-     "must be a mapping"},
+    {"destinations: [{name: a, x: 1, y: 1}]\ntransitions: {c: {a: 1}}\n", "transitions.c", "unknown destination 'c'"},
+    {"destinations: [{name: a, x: 1, y: 1}]\ntransitions: {a: 1}\n", "transitions.a", "must be a mapping"},
     {"destinations: [{name: a, x: 1, y: 1}, {name: b, x: 2, y: 2}]\n"
      "paths: [{from: a, to: b, weight: 0, points: [[1, 1], [2, 2]]}]\n",
      "paths[0].weight", "must be > 0"},

@@ -78,15 +78,16 @@ TEST_F(AssistCli, PlotAndRecordedRunAreDrawn) {
   } else {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir_) / "run.png"));
-    expect_usage_error("render " + file("find1.fsm") + " -o " + file("x.png") + " --assist-episode " + file("run.json") +
-                           " --handoff 999 -q",
+    expect_usage_error("render " + file("find1.fsm") + " -o " + file("x.png") + " --assist-episode " +
+                           file("run.json") + " --handoff 999 -q",
                        "--handoff");
   }
   // A broken episode file: one line naming the file and the field.
   std::ofstream(std::filesystem::path(dir_) / "bad.json") << R"({"format": "foresight-assist-episode", "step_s": 1.5,
     "duration_s": 3, "steps": [{"t": 0, "mode": "dancing", "kind": "wait", "robot": [0, 0, 0], "person": [1, 1]}]})";
-  expect_usage_error("render " + file("find1.fsm") + " -o " + file("x.png") + " --assist-episode " + file("bad.json") + " -q",
-                     "steps[0].mode");
+  expect_usage_error(
+      "render " + file("find1.fsm") + " -o " + file("x.png") + " --assist-episode " + file("bad.json") + " -q",
+      "steps[0].mode");
   expect_usage_error("render " + file("find1.fsm") + " -o " + file("x.png") + " --handoff 1 -q", "--assist-episode");
 }
 

@@ -31,8 +31,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline CliRun run_cli(const std::string& dir, const std::string& args) {
   namespace fs = std::filesystem;
   const fs::path out = fs::path(dir) / "stdout.txt", err = fs::path(dir) / "stderr.txt";
-  const std::string cmd = "'" + foresight_binary() + "' " + args + " > '" + out.string() + "' 2> '" + err.string() +
-                          "' < /dev/null";
+  const std::string cmd =
+      "'" + foresight_binary() + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "' < /dev/null";
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -92,21 +92,20 @@ TEST_F(Cli, CompileInfoExportRenderFind1) {
   EXPECT_GT(info["human_only_edges"].get<int>(), 0) << "find1 has a passage only a person fits through";
   EXPECT_EQ(info["components"], 1);
   EXPECT_LE(info["max_cell_to_node_m"].get<double>(), 1.5 * 1.5);
-  EXPECT_EQ(info["edges"].get<int>(), info["robot_edges"].get<int>() + info["human_only_edges"].get<int>() +
-                                          info["impassable_edges"].get<int>());
+  EXPECT_EQ(info["edges"].get<int>(),
+            info["robot_edges"].get<int>() + info["human_only_edges"].get<int>() + info["impassable_edges"].get<int>());
   const auto& quality = info.at("graph_quality");
   for (const char* key : {"walkable_regions", "robot_regions", "human_components", "robot_components",
-                          "regions_with_split_graph", "robot_regions_with_split_graph",
-                          "largest_component_node_share", "impassable_edges", "nodes_outside_walkable",
-                          "max_cell_to_node_m"}) {
+                          "regions_with_split_graph", "robot_regions_with_split_graph", "largest_component_node_share",
+                          "impassable_edges", "nodes_outside_walkable", "max_cell_to_node_m"}) {
     EXPECT_TRUE(quality.contains(key)) << key;
   }
   EXPECT_EQ(quality["walkable_regions"], 1);
   EXPECT_EQ(quality["human_components"], 1);
   EXPECT_EQ(quality["regions_with_split_graph"], 0);
   EXPECT_DOUBLE_EQ(quality["largest_component_node_share"].get<double>(), 1.0);
-  for (const char* key : {"specks_ignored", "speck_area_m2", "pockets_dropped", "pocket_area_m2",
-                          "narrow_free_area_m2", "unknown_specks_filled", "destinations_moved"}) {
+  for (const char* key : {"specks_ignored", "speck_area_m2", "pockets_dropped", "pocket_area_m2", "narrow_free_area_m2",
+                          "unknown_specks_filled", "destinations_moved"}) {
     EXPECT_TRUE(quality.at("cleanup").contains(key)) << key;
   }
 

@@ -145,16 +145,15 @@ TEST(ExportGraphml, IsWellFormedEnoughAndDeclaresTheKeys) {
   EXPECT_EQ(count_of(x, "<graphml"), 1u);
   EXPECT_EQ(count_of(x, "</graphml>"), 1u);
   EXPECT_EQ(count_of(x, "<data "), count_of(x, "</data>"));
-  for (const char* key : {"for=\"node\" attr.name=\"x\" attr.type=\"double\"",
-                          "for=\"node\" attr.name=\"y\" attr.type=\"double\"",
-                          "for=\"node\" attr.name=\"kind\" attr.type=\"string\"",
-                          "for=\"node\" attr.name=\"name\" attr.type=\"string\"",
-                          "for=\"node\" attr.name=\"clearance_m\" attr.type=\"double\"",
-                          "for=\"edge\" attr.name=\"length_m\" attr.type=\"double\"",
-                          "for=\"edge\" attr.name=\"clearance_m\" attr.type=\"double\"",
-                          "for=\"edge\" attr.name=\"robot\" attr.type=\"boolean\"",
-                          "for=\"edge\" attr.name=\"human\" attr.type=\"boolean\"",
-                          "for=\"edge\" attr.name=\"path\" attr.type=\"string\""}) {
+  for (const char* key :
+       {"for=\"node\" attr.name=\"x\" attr.type=\"double\"", "for=\"node\" attr.name=\"y\" attr.type=\"double\"",
+        "for=\"node\" attr.name=\"kind\" attr.type=\"string\"", "for=\"node\" attr.name=\"name\" attr.type=\"string\"",
+        "for=\"node\" attr.name=\"clearance_m\" attr.type=\"double\"",
+        "for=\"edge\" attr.name=\"length_m\" attr.type=\"double\"",
+        "for=\"edge\" attr.name=\"clearance_m\" attr.type=\"double\"",
+        "for=\"edge\" attr.name=\"robot\" attr.type=\"boolean\"",
+        "for=\"edge\" attr.name=\"human\" attr.type=\"boolean\"",
+        "for=\"edge\" attr.name=\"path\" attr.type=\"string\""}) {
     EXPECT_NE(x.find(key), std::string::npos) << key;
   }
   // Names are escaped; the raw markup never appears.
@@ -243,20 +242,21 @@ TEST_F(ExportCli, NetworkxReadsTheGraphml) {
   const std::string graphml = dir_ + "/g.graphml";
   ASSERT_EQ(run({compiled_, "--format", "graphml", "-o", graphml}), 0) << err_.str();
   const std::string script = dir_ + "/check.py";
-  std::ofstream(script) << "import sys, networkx as nx\n"
-                           "g = nx.read_graphml(sys.argv[1], node_type=int)\n"
-                           "assert not g.is_directed()\n"
-                           "assert g.number_of_nodes() == 3 and g.number_of_edges() == 2\n"
-                           "assert g.nodes[0]['name'] == 'desk <A&B>', g.nodes[0]\n"
-                           "assert 'name' not in g.nodes[1]\n"
-                           "assert g.nodes[1]['kind'] == 'junction'\n"
-                           "assert abs(g.nodes[2]['x'] - 1.625) < 1e-12\n"
-                           "assert isinstance(g.nodes[2]['clearance_m'], float)\n"
-                           "e = g.edges[1, 2]\n"
-                           "assert e['robot'] is False and e['human'] is True, e\n"
-                           "assert abs(e['length_m'] - 0.656264528735224) < 1e-9 and abs(e['clearance_m'] - 0.21) < 1e-12\n"
-                           "assert e['path'] == '[[1, 0.5], [1.3, 0.6], [1.625, 0.5]]', e\n"
-                           "assert g.graph['resolution_m'] == 0.25\n";
+  std::ofstream(script)
+      << "import sys, networkx as nx\n"
+         "g = nx.read_graphml(sys.argv[1], node_type=int)\n"
+         "assert not g.is_directed()\n"
+         "assert g.number_of_nodes() == 3 and g.number_of_edges() == 2\n"
+         "assert g.nodes[0]['name'] == 'desk <A&B>', g.nodes[0]\n"
+         "assert 'name' not in g.nodes[1]\n"
+         "assert g.nodes[1]['kind'] == 'junction'\n"
+         "assert abs(g.nodes[2]['x'] - 1.625) < 1e-12\n"
+         "assert isinstance(g.nodes[2]['clearance_m'], float)\n"
+         "e = g.edges[1, 2]\n"
+         "assert e['robot'] is False and e['human'] is True, e\n"
+         "assert abs(e['length_m'] - 0.656264528735224) < 1e-9 and abs(e['clearance_m'] - 0.21) < 1e-12\n"
+         "assert e['path'] == '[[1, 0.5], [1.3, 0.6], [1.625, 0.5]]', e\n"
+         "assert g.graph['resolution_m'] == 0.25\n";
   EXPECT_EQ(std::system(("python3 " + script + " " + graphml).c_str()), 0);
 }
 

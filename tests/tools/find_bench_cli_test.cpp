@@ -205,7 +205,8 @@ TEST_F(FindBenchCli, PomcpRunsPairedWithTheOthersAndIsDeterministic) {
   EXPECT_FALSE(json::parse(run("find-bench " + find1() + " --runs 2 --json -q").out).contains("pomcp"));
   EXPECT_FALSE(j.at("methods").at("full").contains("mean_decision_us"));  // only when asked: it is machine time
   const json timed = json::parse(run(bench + " --time-decisions").out);
-  for (const char* m : {"full", "pomcp"}) EXPECT_GT(timed.at("methods").at(m).at("mean_decision_us").get<double>(), 0.0);
+  for (const char* m : {"full", "pomcp"})
+    EXPECT_GT(timed.at("methods").at(m).at("mean_decision_us").get<double>(), 0.0);
   // find-plot --compute: POMCP's budgets as a curve, the others as points.
   std::ofstream(path("b100.json")) << run(bench + " --time-decisions").out;
   std::ofstream(path("b300.json")) << run("find-bench " + find1() +

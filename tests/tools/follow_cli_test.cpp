@@ -48,9 +48,9 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
   EXPECT_EQ(j["runs"], 16);
   for (const char* m : {"learned", "direct", "three-steps-ahead", "final-destination"}) {
     ASSERT_TRUE(j["methods"].contains(m)) << m;
-    for (const char* key : {"mean_path_m", "path_reduction_vs_direct_pct", "failed_runs_pct", "p_z", "p_t", "routes",
-                            "visible_pct", "longest_unseen_s", "reacquire_s", "mean_distance_m", "stuck_runs_pct",
-                            "failed_ci95_pct"})
+    for (const char* key :
+         {"mean_path_m", "path_reduction_vs_direct_pct", "failed_runs_pct", "p_z", "p_t", "routes", "visible_pct",
+          "longest_unseen_s", "reacquire_s", "mean_distance_m", "stuck_runs_pct", "failed_ci95_pct"})
       EXPECT_TRUE(j["methods"][m].contains(key)) << m << "." << key;
     const json& ci = j["methods"][m]["failed_ci95_pct"];
     ASSERT_EQ(ci.size(), 2u) << m;
@@ -99,7 +99,8 @@ TEST_F(FollowCli, VariantsTravelInTheQTableHeader) {
     CliRun r = run("follow-train " + follow() + " -o " + fsq + " --variant " + v + common + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(json::parse(r.out)["variant"], v);
-    r = run("follow-bench " + follow() + " --policy " + fsq + " --runs 12 --seed 4 --particles 40 --methods learned -q --json");
+    r = run("follow-bench " + follow() + " --policy " + fsq +
+            " --runs 12 --seed 4 --particles 40 --methods learned -q --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json j = json::parse(r.out);
     EXPECT_EQ(j["variant"], v);
@@ -130,7 +131,8 @@ TEST_F(FollowCli, GeneratesWalksWhenThereIsNoTrajectoryFile) {
 TEST_F(FollowCli, BadInputGivesOneLineAndExitCode2) {
   expect_usage_error("follow-train " + follow() + " -o x.fsq --variant best -q", "--variant");
   expect_usage_error("follow-train " + follow() + " -o x.fsq --variant replacing+magic -q", "magic");
-  expect_usage_error("follow-train " + follow() + " -o x.fsq --variant unstuck --override-margin 10 -q", "--override-margin");
+  expect_usage_error("follow-train " + follow() + " -o x.fsq --variant unstuck --override-margin 10 -q",
+                     "--override-margin");
   expect_usage_error("follow-train " + follow() + " -o x.fsq --override-margin -1 -q", "--override-margin");
   expect_usage_error("follow-train " + follow() + " -o x.fsq --variant prior --intercept-confidence 0.9 -q",
                      "--intercept-confidence");
@@ -141,20 +143,21 @@ TEST_F(FollowCli, BadInputGivesOneLineAndExitCode2) {
   expect_usage_error("follow-bench " + follow() + " --methods direct --split validation -q", "--split");
   expect_usage_error("follow-train " + follow() + " -o x.fsq --traces dutch -q", "--traces");
   std::ofstream(fs::path(dir_) / "broken.json") << "{\"format\": \"foresight-person-trajectories\", \"version\": 1, "
-                                                    "\"dt_s\": 1.5, \"trajectories\": [{\"name\": \"x\", \"from\": "
-                                                    "\"attic\", \"to\": \"office\", \"split\": \"train\", "
-                                                    "\"positions\": [[1.5, 10], [2, 10]]}]}";
-  expect_usage_error("follow-train " + follow() + " --trajectories " + file("broken.json") + " -o " + file("p.fsq") + " -q",
-                   "trajectories[0].from");
+                                                   "\"dt_s\": 1.5, \"trajectories\": [{\"name\": \"x\", \"from\": "
+                                                   "\"attic\", \"to\": \"office\", \"split\": \"train\", "
+                                                   "\"positions\": [[1.5, 10], [2, 10]]}]}";
+  expect_usage_error(
+      "follow-train " + follow() + " --trajectories " + file("broken.json") + " -o " + file("p.fsq") + " -q",
+      "trajectories[0].from");
   EXPECT_FALSE(fs::exists(fs::path(dir_) / "p.fsq"));
   std::ofstream(fs::path(dir_) / "bad.fsq") << "not a q-table";
   expect_usage_error("follow-bench " + follow() + " --policy " + file("bad.fsq") + " -q", "bad.fsq");
   std::ofstream(fs::path(dir_) / "wall.json") << "{\"format\": \"foresight-person-trajectories\", \"version\": 1, "
-                                                  "\"dt_s\": 1.5, \"trajectories\": [{\"name\": \"x\", \"from\": "
-                                                  "\"entrance\", \"to\": \"office\", \"split\": \"test\", "
-                                                  "\"positions\": [[1.5, 10], [0.1, 0.1]]}]}";
+                                                 "\"dt_s\": 1.5, \"trajectories\": [{\"name\": \"x\", \"from\": "
+                                                 "\"entrance\", \"to\": \"office\", \"split\": \"test\", "
+                                                 "\"positions\": [[1.5, 10], [0.1, 0.1]]}]}";
   expect_usage_error("follow-bench " + follow() + " --methods direct --trajectories " + file("wall.json") + " -q",
-                   "outside the mapped free space");
+                     "outside the mapped free space");
 }
 
 }  // namespace

@@ -63,13 +63,15 @@ TEST_F(KnownBenchCli, JsonHasTable1RecordsForBothMaps) {
 }
 
 TEST_F(KnownBenchCli, SameSeedSameBytesAtAnyThreadCount) {
-  const std::string args = "known-bench " + env("known_a") + " --runs-per-trajectory 20 --seed 9 --episodes 3000 --json -q";
+  const std::string args =
+      "known-bench " + env("known_a") + " --runs-per-trajectory 20 --seed 9 --episodes 3000 --json -q";
   const CliRun one = run(args + " --threads 1");
   const CliRun two = run(args + " --threads 2");
   ASSERT_EQ(one.exit_code, 0) << one.err;
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(one.out, two.out);
-  const CliRun other = run("known-bench " + env("known_a") + " --runs-per-trajectory 20 --seed 10 --episodes 3000 --json -q");
+  const CliRun other =
+      run("known-bench " + env("known_a") + " --runs-per-trajectory 20 --seed 10 --episodes 3000 --json -q");
   EXPECT_NE(one.out, other.out);
 }
 
@@ -92,8 +94,8 @@ TEST_F(KnownBenchCli, OrientationOptionNamesTheReadingAndChangesTheTrajectories)
 
 TEST_F(KnownBenchCli, TableProgressAndEpisodeImage) {
   const std::string image = path("episode.png");
-  const CliRun r = run("known-bench " + env("known_a") + " --runs-per-trajectory 5 --seed 2 --episodes 2000 --episode-image '" +
-                       image + "'");
+  const CliRun r = run("known-bench " + env("known_a") +
+                       " --runs-per-trajectory 5 --seed 2 --episodes 2000 --episode-image '" + image + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("with_cycles"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("local minima"), std::string::npos) << r.out;

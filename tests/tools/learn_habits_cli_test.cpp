@@ -9,8 +9,8 @@
 #include <iostream>
 #include <iterator>
 #include <map>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -121,8 +121,8 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
   const CompiledMap& map = truth_map();
   // 400 walkers of the known model, 5 legs each (`foresight simulate-walks`:
   // an AR(1) drift of stationary sigma 0.34 m per axis plus 0.1 m noise).
-  const CliRun walks = run("simulate-walks '" + habits_fixture() + "' -o " + file("walks.csv") +
-                           " --people 400 --visits 5 --seed 7 -q");
+  const CliRun walks =
+      run("simulate-walks '" + habits_fixture() + "' -o " + file("walks.csv") + " --people 400 --visits 5 --seed 7 -q");
   ASSERT_EQ(walks.exit_code, 0) << walks.err;
   const CliRun r = run("learn-habits '" + habits_fixture() + "' " + file("walks.csv") + " -o " + file("learned.yaml") +
                        " --json -q");
@@ -162,7 +162,9 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
       tv += std::abs(map.person.transition[a][b] - j["transition_counted"][learned_of[a]][learned_of[b]].get<double>());
     }
     worst_tv = std::max(worst_tv, tv / 2.0);
-    EXPECT_LE(tv / 2.0, 0.12) << "row " << map.destinations[a].name << " counts " << j["walk_counts"][learned_of[a]].dump() << " map " << testing::PrintToString(learned_of);
+    EXPECT_LE(tv / 2.0, 0.12) << "row " << map.destinations[a].name << " counts "
+                              << j["walk_counts"][learned_of[a]].dump() << " map "
+                              << testing::PrintToString(learned_of);
   }
 
   // Typical paths, from the written scenario compiled unchanged (nearest-node
@@ -179,8 +181,8 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
   EXPECT_LE(nearest.mean_deviation_m, viterbi.mean_deviation_m);
   std::cout << "round trip: " << j["walks"] << " walks, worst destination " << worst_destination_m
             << " m, worst row TV " << worst_tv << ", typical paths recovered " << nearest.recovered << " / "
-            << nearest.checked << " (mean deviation " << nearest.mean_deviation_m << " m; Viterbi: "
-            << viterbi.recovered << " / " << viterbi.checked << ", " << viterbi.mean_deviation_m
+            << nearest.checked << " (mean deviation " << nearest.mean_deviation_m
+            << " m; Viterbi: " << viterbi.recovered << " / " << viterbi.checked << ", " << viterbi.mean_deviation_m
             << " m), held-out log-likelihood " << j["prediction"]["learned_log_likelihood"] << " vs uniform "
             << j["prediction"]["uniform_log_likelihood"] << "\n";
 
@@ -193,7 +195,8 @@ TEST_F(LearnHabitsCli, RoundTripRecoversDestinationsTransitionsAndPaths) {
   EXPECT_GE(j["wait_s"][0].get<double>(), 8.0);
   EXPECT_LE(j["wait_s"][1].get<double>(), 62.0);
   // Held-out prediction beats the uniform guess on habits that are not uniform.
-  EXPECT_GT(j["prediction"]["learned_log_likelihood"].get<double>(), j["prediction"]["uniform_log_likelihood"].get<double>());
+  EXPECT_GT(j["prediction"]["learned_log_likelihood"].get<double>(),
+            j["prediction"]["uniform_log_likelihood"].get<double>());
 }
 
 // simulate-walks: the same seed gives the same file, another seed other walks;
@@ -223,10 +226,10 @@ TEST_F(LearnHabitsCli, SimulateWalksWritesSeededTracksOfTheModel) {
   // Two legs with waits of 10-60 s each: longer than one wait.
   EXPECT_GT(j["duration_s"].get<double>(), 10.0);
   // learn-habits reads it.
-  const CliRun learned = run("learn-habits '" + habits_fixture() + "' " + file("a.csv") + " -o " + file("a.yaml") + " -q");
+  const CliRun learned =
+      run("learn-habits '" + habits_fixture() + "' " + file("a.csv") + " -o " + file("a.yaml") + " -q");
   EXPECT_NE(learned.exit_code, 1) << learned.err;
-  expect_usage_error("simulate-walks '" + habits_fixture() + "' -o " + file("d.csv") + " --people 0 -q",
-                     "--people");
+  expect_usage_error("simulate-walks '" + habits_fixture() + "' -o " + file("d.csv") + " --people 0 -q", "--people");
   expect_usage_error("simulate-walks '" + habits_fixture() + "' -q", "missing -o walks.csv");
   expect_usage_error("simulate-walks '" + file("missing.yaml") + "' -o " + file("d.csv") + " -q", "missing.yaml");
   EXPECT_FALSE(std::filesystem::exists(path("d.csv")));
@@ -297,7 +300,8 @@ TEST_F(LearnHabitsCli, LostTracksDoNotChainDestinations) {
   for (const Destination& t : map.destinations) {
     const Point2 truth = map.nodes[t.node.index()].position;
     double best = 1e9;
-    for (const json& l : d["destinations"]) best = std::min(best, distance_m(truth, Point2{l["x"].get<double>(), l["y"].get<double>()}));
+    for (const json& l : d["destinations"])
+      best = std::min(best, distance_m(truth, Point2{l["x"].get<double>(), l["y"].get<double>()}));
     EXPECT_LE(best, 1.0) << t.name;
   }
 }
@@ -310,9 +314,11 @@ TEST_F(LearnHabitsCli, BadInputGetsOneLineAndExitCode2) {
   write("far.csv", "t,person_id,x,y\n0,a,500,500\n1,a,501,500\n");
   expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("far.csv") + " -o " + file("out.yaml") + " -q",
                      "is the recording in the map's frame?");
-  expect_usage_error("learn-habits '" + habits_fixture() + "' -o " + file("out.yaml") + " -q", "missing trajectory CSV files");
-  expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("missing.csv") + " -o " + file("out.yaml") + " -q",
-                     "missing.csv: cannot open the trajectory file");
+  expect_usage_error("learn-habits '" + habits_fixture() + "' -o " + file("out.yaml") + " -q",
+                     "missing trajectory CSV files");
+  expect_usage_error(
+      "learn-habits '" + habits_fixture() + "' " + file("missing.csv") + " -o " + file("out.yaml") + " -q",
+      "missing.csv: cannot open the trajectory file");
   write("one.csv", "t,person_id,x,y\n0,a,4.5,2.5\n1,a,4.6,2.5\n");
   expect_usage_error("learn-habits '" + habits_fixture() + "' " + file("one.csv") + " -o " + file("out.yaml") + " -q",
                      "no destination found");
@@ -337,7 +343,8 @@ TEST_F(LearnHabitsCli, TrackEndsCutByTheRecordingAreNoDestinations) {
     }
   };
   const auto wait = [&csv](const std::string& id, double& t_s, Point2 at, double for_s) {
-    for (const double until = t_s + for_s; t_s < until; t_s += 0.4) csv << t_s << "," << id << "," << at.x_m << "," << at.y_m << "\n";
+    for (const double until = t_s + for_s; t_s < until; t_s += 0.4)
+      csv << t_s << "," << id << "," << at.x_m << "," << at.y_m << "\n";
   };
   const Point2 corridor{14.0, 2.5}, office{4.5, 2.5}, copy{24.0, 2.5};
   for (int p = 0; p < 5; ++p) {
@@ -360,7 +367,8 @@ TEST_F(LearnHabitsCli, TrackEndsCutByTheRecordingAreNoDestinations) {
   ASSERT_EQ(uncensored.exit_code, 0) << uncensored.err;
   const auto nearest_m = [](const json& j, Point2 p) {
     double best = 1e9;
-    for (const json& d : j["destinations"]) best = std::min(best, distance_m(p, Point2{d["x"].get<double>(), d["y"].get<double>()}));
+    for (const json& d : j["destinations"])
+      best = std::min(best, distance_m(p, Point2{d["x"].get<double>(), d["y"].get<double>()}));
     return best;
   };
   const json c = json::parse(censored.out), u = json::parse(uncensored.out);
@@ -392,7 +400,8 @@ TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
   for (const json& d : j["destinations"]) {
     const Point2 p{d["x"].get<double>(), d["y"].get<double>()};
     double best = 1e9;
-    for (const Destination& h : hand.destinations) best = std::min(best, distance_m(p, hand.nodes[h.node.index()].position));
+    for (const Destination& h : hand.destinations)
+      best = std::min(best, distance_m(p, hand.nodes[h.node.index()].position));
     EXPECT_LE(best, 1.0) << d.dump();
   }
   EXPECT_TRUE(std::filesystem::exists(path("thor.svg")));
@@ -483,8 +492,8 @@ class ReplayCli : public test::CliFixture {
 // find-bench --replay: the recorded person, the same at any thread count;
 // --against tests another scenario on the same episodes.
 TEST_F(ReplayCli, FindBenchReplaysTheRecordingAndComparesScenarios) {
-  const std::string bench = "find-bench " + lab("scenario.yaml") + " --runs 12 --seed 3 --replay " +
-                            lab("recording.csv") + " --json -q";
+  const std::string bench =
+      "find-bench " + lab("scenario.yaml") + " --runs 12 --seed 3 --replay " + lab("recording.csv") + " --json -q";
   const CliRun one = run(bench + " --threads 1");
   const CliRun two = run(bench + " --threads 2");
   ASSERT_EQ(one.exit_code, 0) << one.err;
@@ -530,8 +539,8 @@ TEST_F(ReplayCli, ABlockOfTheRecordingIsLearnedWithoutAndReplayedAlone) {
   const std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("(tracks not starting in [0.0 s, 100.0 s))"), std::string::npos) << text.substr(0, 300);
 
-  const std::string bench = "find-bench " + lab("scenario.yaml") + " --runs 20 --seed 2 --replay " + lab("recording.csv") +
-                            " --json -q --methods full";
+  const std::string bench = "find-bench " + lab("scenario.yaml") + " --runs 20 --seed 2 --replay " +
+                            lab("recording.csv") + " --json -q --methods full";
   const CliRun early = run(bench + " --replay-from-s 0 --replay-until-s 100");
   const CliRun late = run(bench + " --replay-from-s 100");
   ASSERT_EQ(early.exit_code, 0) << early.err;
@@ -594,16 +603,17 @@ TEST_F(ReplayCli, BadReplayInputGetsOneLineAndExitCode2) {
   std::ofstream(path("far.csv")) << "t,person_id,x,y\n0,a,500,500\n1,a,501,500\n";
   expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay '" + path("far.csv") + "' -q",
                      "is the recording in the map's frame?");
-  expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") +
-                         " --replay-wait-s 9 -q",
-                     "--replay-wait-s: '9' must be MIN,MAX");
-  expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") +
-                         " --replay-from-s 9999 -q",
-                     "no track starts between");
+  expect_usage_error(
+      "find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") + " --replay-wait-s 9 -q",
+      "--replay-wait-s: '9' must be MIN,MAX");
+  expect_usage_error(
+      "find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") + " --replay-from-s 9999 -q",
+      "no track starts between");
   expect_usage_error("find-bench " + lab("scenario.yaml") + " --runs 2 --replay " + lab("recording.csv") +
                          " --replay-from-s 50 --replay-until-s 50 -q",
                      "--replay-from-s must be below --replay-until-s");
-  const std::string learn = "learn-habits " + lab("scenario.yaml") + " " + lab("recording.csv") + " -q -o " + file("x.yaml");
+  const std::string learn =
+      "learn-habits " + lab("scenario.yaml") + " " + lab("recording.csv") + " -q -o " + file("x.yaml");
   expect_usage_error(learn + " --exclude-s 100,50", "--exclude-s: MIN 100 is above MAX");
   expect_usage_error(learn + " --exclude-s 0,1000", "every track starts between");
   EXPECT_FALSE(std::filesystem::exists(path("x.yaml")));

@@ -76,16 +76,15 @@ CompiledMap render_map_fixture() {
   }
   m.node_component.assign(4, 0);
   m.component_count = 1;
-  m.visible_nodes = {{NodeId(0), NodeId(1)}, {NodeId(0), NodeId(1), NodeId(2)}, {NodeId(1), NodeId(2)},
-                     {NodeId(3)}};
+  m.visible_nodes = {{NodeId(0), NodeId(1)}, {NodeId(0), NodeId(1), NodeId(2)}, {NodeId(1), NodeId(2)}, {NodeId(3)}};
   // Node 0 sees the rectangle x 0.25-2.2, y 0.8-2.75 (CCW).
   m.visibility_polygons.assign(4, {});
   m.visibility_polygons[0] = {{0.25, 0.8}, {2.2, 0.8}, {2.2, 2.75}, {0.25, 2.75}};
   m.fov_nodes = {{NodeId(1)}, {NodeId(0)}, {NodeId(2)}, {NodeId(1)}, {}, {}};
   m.robot_distance_m.assign(16, kUnreachable);
   m.human_distance_m.assign(16, kUnreachable);
-  m.free_space_rings = {{{0.25, 0.25}, {1.5, 0.25}, {1.5, 0.75}, {2.0, 0.75}, {2.0, 0.25}, {4.75, 0.25},
-                         {4.75, 2.75}, {0.25, 2.75}}};
+  m.free_space_rings = {
+      {{0.25, 0.25}, {1.5, 0.25}, {1.5, 0.75}, {2.0, 0.75}, {2.0, 0.25}, {4.75, 0.25}, {4.75, 2.75}, {0.25, 2.75}}};
   m.rebuild_adjacency();
   return m;
 }

@@ -32,7 +32,9 @@ class RouteCli : public testing::Test {
     delete compiled_;
   }
   CliRun route(const std::string& args) const { return test::run_cli(*dir_, "route '" + *compiled_ + "' " + args); }
-  static std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+  static std::size_t lines(const std::string& s) {
+    return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+  }
   static std::string* dir_;
   static std::string* compiled_;
 };
@@ -106,8 +108,8 @@ TEST_F(RouteCli, BadInputIsExitTwoWithOneLine) {
     const char* args;
     const char* mention;
   } cases[] = {
-      {"--from 0.1,0.1 --to 5", "inside a wall"},       // start in the outer wall
-      {"--from 4.5,2.5 --to 0.1,0.1", "inside a wall"}, // goal in the outer wall
+      {"--from 0.1,0.1 --to 5", "inside a wall"},        // start in the outer wall
+      {"--from 4.5,2.5 --to 0.1,0.1", "inside a wall"},  // goal in the outer wall
       {"--from 4.5,2.5 --to 500,2", "outside the map"},
       {"--from 4.5,2.5 --to 99999", "does not exist"},
       {"--from 4.5,2.5 --to 1.5", "does not exist"},

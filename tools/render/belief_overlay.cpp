@@ -121,8 +121,8 @@ void draw_belief_labels(cairo_t* cr, const CompiledMap& map, const RenderGeometr
   const double rx = geo.x_px(b.robot.x_m), ry = geo.y_px(b.robot.y_m);
   const double robot_r = robot_radius_px(map, geo), person_r = person_radius_px(map, geo);
   draw_text(cr, "robot", rx + robot_r + 4.0, ry + robot_r + 12.0, 12.0, true, kColorRobot, 1.0, 3.5);
-  draw_text(cr, "person", geo.x_px(b.person.x_m) + person_r + 4.0, geo.y_px(b.person.y_m) + person_r + 12.0, 12.0,
-            true, kColorPerson, 1.0, 3.5);
+  draw_text(cr, "person", geo.x_px(b.person.x_m) + person_r + 4.0, geo.y_px(b.person.y_m) + person_r + 12.0, 12.0, true,
+            kColorPerson, 1.0, 3.5);
 }
 
 }  // namespace foresight::render

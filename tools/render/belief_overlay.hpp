@@ -19,13 +19,13 @@ struct BeliefOverlay {
   std::string value_label;          // what the colours mean, for the legend
   std::string subtitle;             // one line under the title: method, episode, step
   Point2 robot;
-  double robot_heading_rad = 0.0;   // world frame, counter-clockwise from +x
-  bool robot_rotating = false;      // draw the 360° range instead of the cone
+  double robot_heading_rad = 0.0;  // world frame, counter-clockwise from +x
+  bool robot_rotating = false;     // draw the 360° range instead of the cone
   Point2 person;
-  NodeId goal;                      // invalid: none
-  std::vector<NodeId> route;        // the plan being driven, robot's node first
-  std::vector<NodeId> rotate_at;    // intermediate 360° observations of the plan
-  FollowTrail trail;                // a following episode's; empty for a search
+  NodeId goal;                    // invalid: none
+  std::vector<NodeId> route;      // the plan being driven, robot's node first
+  std::vector<NodeId> rotate_at;  // intermediate 360° observations of the plan
+  FollowTrail trail;              // a following episode's; empty for a search
   // Legend wording; empty: the search wording ("selected goal", "planned route", ...).
   std::string goal_label, route_label, rotate_label;
 };

@@ -89,8 +89,8 @@ void draw_focus_node(cairo_t* cr, const CompiledMap& map, const RenderGeometry& 
 void draw_focus_label(cairo_t* cr, const CompiledMap& map, const RenderGeometry& geo, const Focus& f) {
   const double m = geo.mark();
   const Point2 p = map.nodes[f.node.index()].position;
-  draw_text(cr, "K=" + std::to_string(f.node.value), geo.x_px(p.x_m) + 9.0 * m, geo.y_px(p.y_m) + 9.0 * m + 12.0,
-            14.0, true, kColorFocus, 1.0, 3.5);
+  draw_text(cr, "K=" + std::to_string(f.node.value), geo.x_px(p.x_m) + 9.0 * m, geo.y_px(p.y_m) + 9.0 * m + 12.0, 14.0,
+            true, kColorFocus, 1.0, 3.5);
 }
 
 }  // namespace foresight::render

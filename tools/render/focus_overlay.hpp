@@ -15,9 +15,9 @@ namespace foresight::render {
 struct Focus {
   bool active = false;  // false: no focus node, nothing drawn
   NodeId node;
-  bool has_edge = false;  // K has an edge, hence a FOV set
-  NodeId toward;          // the first edge's other end
-  double heading_rad = 0.0;  // along the first piece of that edge; world frame, counter-clockwise from +x
+  bool has_edge = false;        // K has an edge, hence a FOV set
+  NodeId toward;                // the first edge's other end
+  double heading_rad = 0.0;     // along the first piece of that edge; world frame, counter-clockwise from +x
   std::vector<NodeId> visible;  // O_k
   std::vector<NodeId> fov;      // the FOV set of the first edge, leaving K
 };
@@ -25,7 +25,7 @@ struct Focus {
 // K's view (inactive for an invalid id). K must be a node of `map`.
 Focus make_focus(const CompiledMap& map, NodeId k);
 
-bool focus_sees(const Focus& f, NodeId id);   // in O_k
+bool focus_sees(const Focus& f, NodeId id);    // in O_k
 bool focus_in_fov(const Focus& f, NodeId id);  // in the FOV set
 
 // The picture's subtitle line: counts, K's kind, position and name, the range and the FOV.

@@ -20,8 +20,8 @@ struct RenderGeometry {
   int width_px = 0;          // the whole picture
   int height_px = 0;
   double origin_x_m = 0.0;
-  double top_y_m = 0.0;  // world y of the grid's top edge
-  double map_width_px = 0.0;   // the grid's extent in the picture
+  double top_y_m = 0.0;       // world y of the grid's top edge
+  double map_width_px = 0.0;  // the grid's extent in the picture
   double map_height_px = 0.0;
   double x_px(double x_m) const { return map_left_px + (x_m - origin_x_m) * scale_px_per_m; }
   double y_px(double y_m) const { return map_top_px + (top_y_m - y_m) * scale_px_per_m; }

@@ -39,8 +39,9 @@ void draw_grid(cairo_t* cr, const CompiledMap& map, const RenderGeometry& geo, i
     unsigned char* m = mask + static_cast<std::ptrdiff_t>(row) * mask_stride;
     for (int col = 0; col < g.width_cells * block; ++col) {
       const CellState state = g.at(col / block, cy);
-      const std::uint32_t v =
-          state == CellState::kFree ? kFreeGrey : state == CellState::kOccupied ? kOccupiedGrey : kUnknownGrey;
+      const std::uint32_t v = state == CellState::kFree       ? kFreeGrey
+                              : state == CellState::kOccupied ? kOccupiedGrey
+                                                              : kUnknownGrey;
       px[col] = 0xff000000u | (v << 16) | (v << 8) | v;
       m[col] = state == CellState::kUnknown ? 0xff : 0x00;
       any_unknown = any_unknown || state == CellState::kUnknown;

@@ -46,8 +46,12 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
     cairo_set_dash(cr, nullptr, 0, 0.0);
   };
   switch (it.swatch) {
-    case Swatch::kFree: box(kFreeGrey); break;
-    case Swatch::kOccupied: box(kOccupiedGrey); break;
+    case Swatch::kFree:
+      box(kFreeGrey);
+      break;
+    case Swatch::kOccupied:
+      box(kOccupiedGrey);
+      break;
     case Swatch::kUnknown:
       box(kUnknownGrey);
       cairo_save(cr);
@@ -62,18 +66,37 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       cairo_stroke(cr);
       cairo_restore(cr);
       break;
-    case Swatch::kOutline: line(kColorOutline, 1.4, false); break;
-    case Swatch::kRobotEdge: line(kColorRobotEdge, 2.4, false); break;
-    case Swatch::kHumanOnlyEdge: line(kColorHumanOnlyEdge, 3.4, false); break;
-    case Swatch::kImpassableEdge: line(kColorImpassableEdge, 2.6, true); break;
-    case Swatch::kCorridor: node_marker(cr, NodeKind::kCorridor, cx, cy, 1.2, 1.0); break;
-    case Swatch::kFaded: node_marker(cr, NodeKind::kCorridor, cx, cy, 1.2, 0.3); break;
-    case Swatch::kJunction: node_marker(cr, NodeKind::kJunction, cx, cy, 1.2, 1.0); break;
-    case Swatch::kRoom: node_marker(cr, NodeKind::kRoom, cx, cy, 1.2, 1.0); break;
-    case Swatch::kIsland:
-      for (int i = 0; i < 3; ++i) node_marker(cr, NodeKind::kCorridor, cx - 8.0 + 8.0 * i, cy, 1.0, 1.0, &kIslandColors[i]);
+    case Swatch::kOutline:
+      line(kColorOutline, 1.4, false);
       break;
-    case Swatch::kDestination: node_marker(cr, NodeKind::kDestination, cx, cy, 1.0, 1.0); break;
+    case Swatch::kRobotEdge:
+      line(kColorRobotEdge, 2.4, false);
+      break;
+    case Swatch::kHumanOnlyEdge:
+      line(kColorHumanOnlyEdge, 3.4, false);
+      break;
+    case Swatch::kImpassableEdge:
+      line(kColorImpassableEdge, 2.6, true);
+      break;
+    case Swatch::kCorridor:
+      node_marker(cr, NodeKind::kCorridor, cx, cy, 1.2, 1.0);
+      break;
+    case Swatch::kFaded:
+      node_marker(cr, NodeKind::kCorridor, cx, cy, 1.2, 0.3);
+      break;
+    case Swatch::kJunction:
+      node_marker(cr, NodeKind::kJunction, cx, cy, 1.2, 1.0);
+      break;
+    case Swatch::kRoom:
+      node_marker(cr, NodeKind::kRoom, cx, cy, 1.2, 1.0);
+      break;
+    case Swatch::kIsland:
+      for (int i = 0; i < 3; ++i)
+        node_marker(cr, NodeKind::kCorridor, cx - 8.0 + 8.0 * i, cy, 1.0, 1.0, &kIslandColors[i]);
+      break;
+    case Swatch::kDestination:
+      node_marker(cr, NodeKind::kDestination, cx, cy, 1.0, 1.0);
+      break;
     case Swatch::kVisibility:
       outlined_box(cr, x + 0.5, y + 0.5, w - 1.0, h - 1.0, kColorVisibilityFill, 0.45, kColorVisibilityLine, 1.0);
       break;
@@ -103,7 +126,9 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       ring(cr, cx, cy, 5.6, 2.0, kColorVisibleRing);
       node_marker(cr, NodeKind::kCorridor, cx, cy, 1.0, 1.0);
       break;
-    case Swatch::kFocusNode: focus_marker(cr, cx, cy, 0.8); break;
+    case Swatch::kFocusNode:
+      focus_marker(cr, cx, cy, 0.8);
+      break;
     case Swatch::kGradient: {
       const int steps = 64;
       const double gw = kGradientW;
@@ -118,11 +143,21 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       cairo_stroke(cr);
       break;
     }
-    case Swatch::kNoValue: value_dot(cr, NodeKind::kCorridor, cx, cy, 1.2, std::nan(""), 1.0); break;
-    case Swatch::kRobot: robot_marker(cr, cx - 4.0, cy, 5.0, 0.0); break;
-    case Swatch::kPerson: person_marker(cr, cx, cy, 5.5); break;
-    case Swatch::kPersonPath: line(kColorPerson, 2.4, false); break;
-    case Swatch::kGoal: goal_marker(cr, cx, cy, 4.0); break;
+    case Swatch::kNoValue:
+      value_dot(cr, NodeKind::kCorridor, cx, cy, 1.2, std::nan(""), 1.0);
+      break;
+    case Swatch::kRobot:
+      robot_marker(cr, cx - 4.0, cy, 5.0, 0.0);
+      break;
+    case Swatch::kPerson:
+      person_marker(cr, cx, cy, 5.5);
+      break;
+    case Swatch::kPersonPath:
+      line(kColorPerson, 2.4, false);
+      break;
+    case Swatch::kGoal:
+      goal_marker(cr, cx, cy, 4.0);
+      break;
     case Swatch::kRoute: {
       const double dash[] = {8.0, 5.0};
       cairo_set_dash(cr, dash, 2, 0.0);
@@ -139,8 +174,12 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       line(kColorShapeBlockedEdge, 3.2, false);
       break;
     }
-    case Swatch::kLostAt: lost_marker(cr, cx, cy, 5.0); break;
-    case Swatch::kSeenAgainAt: seen_again_marker(cr, cx, cy, 5.5); break;
+    case Swatch::kLostAt:
+      lost_marker(cr, cx, cy, 5.0);
+      break;
+    case Swatch::kSeenAgainAt:
+      seen_again_marker(cr, cx, cy, 5.5);
+      break;
     case Swatch::kFootprint:
       outlined_box(cr, x + 6.5, y + 2.5, w - 13.0, h - 5.0, kColorFootprint, 0.18, kColorFootprint, 1.4);
       break;

@@ -11,10 +11,10 @@
 namespace foresight::render {
 
 struct RenderOptions {
-  double scale_px_per_m = 0.0;  // 0: automatic (longer side ~1600 px, at least 4 px per cell)
-  NodeId focus;                 // invalid: no focus node
-  bool labels = true;           // node ids and destination names
-  std::string title;            // first words of the title line, e.g. the map's file name
+  double scale_px_per_m = 0.0;          // 0: automatic (longer side ~1600 px, at least 4 px per cell)
+  NodeId focus;                         // invalid: no focus node
+  bool labels = true;                   // node ids and destination names
+  std::string title;                    // first words of the title line, e.g. the map's file name
   std::optional<BeliefOverlay> belief;  // not together with `focus`
   std::optional<RouteOverlay> route;    // footprint from map.parameters.robot
 };

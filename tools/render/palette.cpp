@@ -12,10 +12,14 @@ constexpr Rgb kScaleStops[] = {hex(0xffffcc), hex(0xfed976), hex(0xfd8d3c), hex(
 
 Rgb kind_color(NodeKind kind) {
   switch (kind) {
-    case NodeKind::kCorridor: return kColorCorridor;
-    case NodeKind::kJunction: return kColorJunction;
-    case NodeKind::kRoom: return kColorRoom;
-    case NodeKind::kDestination: return kColorDestination;
+    case NodeKind::kCorridor:
+      return kColorCorridor;
+    case NodeKind::kJunction:
+      return kColorJunction;
+    case NodeKind::kRoom:
+      return kColorRoom;
+    case NodeKind::kDestination:
+      return kColorDestination;
   }
   return kColorCorridor;
 }

@@ -40,15 +40,15 @@ constexpr Rgb kColorFocus = hex(0x000000);
 constexpr Rgb kColorText = hex(0x202020);
 constexpr Rgb kColorIdText = hex(0x505a60);
 constexpr Rgb kColorSubtitle = hex(0x01579b);
-constexpr Rgb kColorFrame = hex(0x9e9e9e);        // map border, legend box
-constexpr Rgb kColorSwatchLine = hex(0x808080);   // swatch outlines
+constexpr Rgb kColorFrame = hex(0x9e9e9e);       // map border, legend box
+constexpr Rgb kColorSwatchLine = hex(0x808080);  // swatch outlines
 constexpr Rgb kColorLegendFill = hex(0xf7f7f7);
 constexpr Rgb kColorWhite = hex(0xffffff);
 
 // Overlays: a search or following moment, a route.
-constexpr Rgb kColorRobot = hex(0x0d47a1);      // robot and its FOV
-constexpr Rgb kColorPerson = hex(0xd81b60);     // the (hidden) person
-constexpr Rgb kColorGoal = hex(0x000000);       // selected search location
+constexpr Rgb kColorRobot = hex(0x0d47a1);   // robot and its FOV
+constexpr Rgb kColorPerson = hex(0xd81b60);  // the (hidden) person
+constexpr Rgb kColorGoal = hex(0x000000);    // selected search location
 constexpr Rgb kColorRoute = hex(0x1565c0);
 constexpr Rgb kColorFootprint = hex(0x00838f);  // the body along a route
 constexpr Rgb kColorNoValue = hex(0x9e9e9e);

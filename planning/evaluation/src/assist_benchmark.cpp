@@ -1,8 +1,8 @@
 #include "foresight/planning/evaluation/assist_benchmark.hpp"
 
 #include <cmath>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -66,24 +66,28 @@ AssistBenchmarkResult run_assist_benchmark(const CompiledMap& robot_map, const Q
   const std::size_t total = static_cast<std::size_t>(options.runs) * method_count;
   SharedProgress shared(progress, "runs", total);
   shared.start();
-  parallel_for_indexed(options.threads, total, [&](std::size_t item) {
-    const std::size_t k = item / method_count;
-    const std::size_t m = item % method_count;
-    assist::AssistOptions session = options.session;
-    session.method = options.methods[m];
-    const assist::AssistEpisodeResult e =
-        assist::run_assist_episode(map, hmm, shared_tables, session, sim::episode_seed(options.seed, k), options.episode);
-    AssistRun& run = result.methods[m].runs[k];
-    run.found = e.found;
-    run.first_found_s = e.first_found_s;
-    run.with_person_pct = e.steps > 0 ? 100.0 * static_cast<double>(e.visible_steps) / static_cast<double>(e.steps) : 0.0;
-    run.losses = e.losses;
-    run.refind_s = e.refind_s;
-    run.censored_refinds = e.censored_refinds;
-    run.arrivals = e.arrivals;
-    run.met_arrivals = e.met_arrivals;
-    run.duration_s = static_cast<double>(e.steps) * result.step_s;
-  }, &shared);
+  parallel_for_indexed(
+      options.threads, total,
+      [&](std::size_t item) {
+        const std::size_t k = item / method_count;
+        const std::size_t m = item % method_count;
+        assist::AssistOptions session = options.session;
+        session.method = options.methods[m];
+        const assist::AssistEpisodeResult e = assist::run_assist_episode(
+            map, hmm, shared_tables, session, sim::episode_seed(options.seed, k), options.episode);
+        AssistRun& run = result.methods[m].runs[k];
+        run.found = e.found;
+        run.first_found_s = e.first_found_s;
+        run.with_person_pct =
+            e.steps > 0 ? 100.0 * static_cast<double>(e.visible_steps) / static_cast<double>(e.steps) : 0.0;
+        run.losses = e.losses;
+        run.refind_s = e.refind_s;
+        run.censored_refinds = e.censored_refinds;
+        run.arrivals = e.arrivals;
+        run.met_arrivals = e.met_arrivals;
+        run.duration_s = static_cast<double>(e.steps) * result.step_s;
+      },
+      &shared);
   return result;
 }
 
@@ -125,7 +129,8 @@ std::vector<AssistMethodSummary> summarize_assist_methods(const AssistBenchmarkR
     s.first_found_s = summarize(first);
     s.refind_s = summarize(refind);
     s.losses_per_hour = hours > 0.0 ? static_cast<double>(s.losses) / hours : kNaN;
-    s.met_at_destination_pct = s.arrivals > 0 ? 100.0 * static_cast<double>(met) / static_cast<double>(s.arrivals) : kNaN;
+    s.met_at_destination_pct =
+        s.arrivals > 0 ? 100.0 * static_cast<double>(met) / static_cast<double>(s.arrivals) : kNaN;
     out.push_back(s);
   }
   return out;

@@ -28,15 +28,19 @@ void check_methods(const std::vector<SelectorKind>& methods) {
 
 // Runs `runs` episodes of every method into `out` (pre-sized), work items
 // handed out in (episode, method) order.
-void run_episodes(const CompiledMap& map, const search::PersonHmm& hmm, const std::vector<SelectorKind>& methods, int runs,
-                  std::uint64_t seed, int threads, const search::EpisodeOptions& episode,
+void run_episodes(const CompiledMap& map, const search::PersonHmm& hmm, const std::vector<SelectorKind>& methods,
+                  int runs, std::uint64_t seed, int threads, const search::EpisodeOptions& episode,
                   std::vector<MethodEpisodes>& out, SharedProgress& progress) {
   const std::size_t m = methods.size();
-  parallel_for_indexed(threads, static_cast<std::size_t>(runs) * m, [&](std::size_t item) {
-    const std::size_t k = item / m;
-    const std::size_t method = item % m;
-    out[method].episodes[k] = search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), episode);
-  }, &progress);
+  parallel_for_indexed(
+      threads, static_cast<std::size_t>(runs) * m,
+      [&](std::size_t item) {
+        const std::size_t k = item / m;
+        const std::size_t method = item % m;
+        out[method].episodes[k] =
+            search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), episode);
+      },
+      &progress);
 }
 
 const MethodEpisodes* find_method(const FindBenchmarkResult& r, SelectorKind kind) {
@@ -99,8 +103,8 @@ FindBenchmarkResult run_find_benchmark(const CompiledMap& map, const search::Per
   }
   SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * options.methods.size());
   shared.start();
-  run_episodes(map, hmm, options.methods, options.runs, options.seed, options.threads, options.episode,
-               result.methods, shared);
+  run_episodes(map, hmm, options.methods, options.runs, options.seed, options.threads, options.episode, result.methods,
+               shared);
   return result;
 }
 

@@ -28,7 +28,8 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
   for (const follow::PersonTrajectory& t : test) follow::validate_trajectory(t, map);
 
   const follow::FollowActionSpace space(map);
-  const follow::FollowVariant variant = tables == nullptr ? follow::FollowVariant{} : follow::FollowVariant::from_manifest(tables->manifest);
+  const follow::FollowVariant variant =
+      tables == nullptr ? follow::FollowVariant{} : follow::FollowVariant::from_manifest(tables->manifest);
   // Policies per (method, trajectory start): only the learned one differs by start.
   std::vector<std::vector<std::unique_ptr<follow::FollowPolicy>>> policies(options.methods.size());
   for (std::size_t m = 0; m < options.methods.size(); ++m) {
@@ -52,25 +53,29 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
   result.step_s = step_seconds(map.parameters);
   for (follow::FollowMethod m : options.methods)
     if (m == follow::FollowMethod::kLearned) result.variant = variant.name;
-  for (follow::FollowMethod m : options.methods) result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(options.runs))});
+  for (follow::FollowMethod m : options.methods)
+    result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(options.runs))});
   const std::size_t method_count = options.methods.size();
   SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * method_count);
   shared.start();
-  parallel_for_indexed(options.threads, static_cast<std::size_t>(options.runs) * method_count, [&](std::size_t item) {
-    const std::size_t k = item / method_count;
-    const std::size_t m = item % method_count;
-    const std::size_t t = k % test.size();
-    const follow::FollowEpisodeResult e = follow::run_follow_episode(map, space, test[t], *policies[m][t],
-                                                     sim::episode_seed(options.seed, k), options.simulation);
-    FollowRun& run = result.methods[m].runs[k];
-    run.trajectory = static_cast<std::int32_t>(t);
-    run.route = test[t].route;
-    run.met = e.met;
-    run.robot_path_m = e.robot_path_m;
-    run.steps = e.steps;
-    run.observations = e.observations;
-    run.metrics = e.metrics;
-  }, &shared);
+  parallel_for_indexed(
+      options.threads, static_cast<std::size_t>(options.runs) * method_count,
+      [&](std::size_t item) {
+        const std::size_t k = item / method_count;
+        const std::size_t m = item % method_count;
+        const std::size_t t = k % test.size();
+        const follow::FollowEpisodeResult e = follow::run_follow_episode(
+            map, space, test[t], *policies[m][t], sim::episode_seed(options.seed, k), options.simulation);
+        FollowRun& run = result.methods[m].runs[k];
+        run.trajectory = static_cast<std::int32_t>(t);
+        run.route = test[t].route;
+        run.met = e.met;
+        run.robot_path_m = e.robot_path_m;
+        run.steps = e.steps;
+        run.observations = e.observations;
+        run.metrics = e.metrics;
+      },
+      &shared);
   return result;
 }
 
@@ -154,7 +159,8 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
       }
       rs.paired_runs = a.size();
       if (!a.empty()) rs.path_reduction_vs_direct_pct = 100.0 * (1.0 - mean(a) / mean(b));
-      rs.failed_runs_pct = 100.0 * static_cast<double>(runs.size() - met_paths.size()) / static_cast<double>(runs.size());
+      rs.failed_runs_pct =
+          100.0 * static_cast<double>(runs.size() - met_paths.size()) / static_cast<double>(runs.size());
       rs.mean_path_m = met_paths.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(met_paths);
       s.routes.push_back(rs);
     }

@@ -14,10 +14,14 @@ namespace foresight {
 
 const char* to_string(KnownMethod m) {
   switch (m) {
-    case KnownMethod::kLearned: return "learned";
-    case KnownMethod::kLearnedThenShortest: return "learned_then_shortest";
-    case KnownMethod::kDirect: return "direct_following";
-    case KnownMethod::kWaitObserve: return "wait_and_observe";
+    case KnownMethod::kLearned:
+      return "learned";
+    case KnownMethod::kLearnedThenShortest:
+      return "learned_then_shortest";
+    case KnownMethod::kDirect:
+      return "direct_following";
+    case KnownMethod::kWaitObserve:
+      return "wait_and_observe";
   }
   return "?";
 }
@@ -26,12 +30,17 @@ KnownPolicies KnownPolicies::make(const KnownWorld& world, const std::vector<Kno
   KnownPolicies p;
   p.world = &world;
   p.by_location.resize(world.spec.locations.size());
-  for (const KnownTable& t : tables) p.by_location[static_cast<std::size_t>(t.start)].emplace(world.robot_grid, t.result.q);
+  for (const KnownTable& t : tables)
+    p.by_location[static_cast<std::size_t>(t.start)].emplace(world.robot_grid, t.result.q);
   return p;
 }
 
 sim::Rng known_policy_rng(std::uint64_t seed, std::uint64_t set_id, int trajectory, int run) {
-  return sim::Rng(seed).split(set_id).split(static_cast<std::uint64_t>(trajectory)).split(static_cast<std::uint64_t>(run)).split(1);
+  return sim::Rng(seed)
+      .split(set_id)
+      .split(static_cast<std::uint64_t>(trajectory))
+      .split(static_cast<std::uint64_t>(run))
+      .split(1);
 }
 
 KnownRunTrace run_known_method(const KnownPolicies& policies, const PersonTimeline& person, KnownMethod method,
@@ -85,7 +94,8 @@ KnownRunTrace run_known_method(const KnownPolicies& policies, const PersonTimeli
 
 namespace {
 
-double oracle_distance_m(const KnownWorld& world, const PersonTimeline& person, int start, const KnownTaskOptions& task) {
+double oracle_distance_m(const KnownWorld& world, const PersonTimeline& person, int start,
+                         const KnownTaskOptions& task) {
   double best = std::numeric_limits<double>::infinity();
   for (int c = 0; c < world.robot_grid.cell_count(); ++c) {
     if (!world.robot_grid.passable(c) || !known_episode_done(world, person, person.arrival_step, c, task)) continue;
@@ -151,26 +161,33 @@ KnownSetResult run_known_set(const KnownPolicies& policies, const std::vector<Pe
   r.oracle_distance_m.assign(static_cast<std::size_t>(r.runs), 0.0);
   SharedProgress shared(progress, name, static_cast<std::size_t>(r.runs));
   shared.start();
-  parallel_for_indexed(options.threads, static_cast<std::size_t>(r.runs), [&](std::size_t item) {
-    const int job = static_cast<int>(item);
-    const int k = job / options.runs_per_trajectory, run = job % options.runs_per_trajectory;
-    const PersonTimeline& person = trajectories[static_cast<std::size_t>(k)];
-    sim::Rng start_rng =
-        sim::Rng(options.seed).split(set_id).split(static_cast<std::uint64_t>(k)).split(static_cast<std::uint64_t>(run)).split(0);
-    const int start = sample_robot_start(*policies.world, person.position.front(), options.task.robot_start_radius_m,
-                                         start_rng);
-    r.robot_starts[item] = start;
-    r.oracle_distance_m[item] = oracle_distance_m(*policies.world, person, start, options.task);
-    for (int m = 0; m < kKnownMethodCount; ++m) {
-      r.outcomes[item * static_cast<std::size_t>(kKnownMethodCount) + static_cast<std::size_t>(m)] =
-          run_known_method(policies, person, static_cast<KnownMethod>(m), start,
-                           known_policy_rng(options.seed, set_id, k, run), options)
-              .outcome;
-    }
-  }, &shared);
+  parallel_for_indexed(
+      options.threads, static_cast<std::size_t>(r.runs),
+      [&](std::size_t item) {
+        const int job = static_cast<int>(item);
+        const int k = job / options.runs_per_trajectory, run = job % options.runs_per_trajectory;
+        const PersonTimeline& person = trajectories[static_cast<std::size_t>(k)];
+        sim::Rng start_rng = sim::Rng(options.seed)
+                                 .split(set_id)
+                                 .split(static_cast<std::uint64_t>(k))
+                                 .split(static_cast<std::uint64_t>(run))
+                                 .split(0);
+        const int start =
+            sample_robot_start(*policies.world, person.position.front(), options.task.robot_start_radius_m, start_rng);
+        r.robot_starts[item] = start;
+        r.oracle_distance_m[item] = oracle_distance_m(*policies.world, person, start, options.task);
+        for (int m = 0; m < kKnownMethodCount; ++m) {
+          r.outcomes[item * static_cast<std::size_t>(kKnownMethodCount) + static_cast<std::size_t>(m)] =
+              run_known_method(policies, person, static_cast<KnownMethod>(m), start,
+                               known_policy_rng(options.seed, set_id, k, run), options)
+                  .outcome;
+        }
+      },
+      &shared);
   for (int i = 0; i < r.runs; ++i) {
     const KnownRunOutcome* o = &r.outcomes[static_cast<std::size_t>(i) * kKnownMethodCount];
-    if (!o[static_cast<int>(KnownMethod::kDirect)].completed || !o[static_cast<int>(KnownMethod::kWaitObserve)].completed) {
+    if (!o[static_cast<int>(KnownMethod::kDirect)].completed ||
+        !o[static_cast<int>(KnownMethod::kWaitObserve)].completed) {
       ++r.baseline_aborted_runs;
     }
   }

@@ -104,7 +104,8 @@ SarsaStep FollowLearningEnvironment::step(int state, int action, sim::Rng& /*rng
   return out;
 }
 
-FollowTrainingResult train_follow_policies(const CompiledMap& map, const std::vector<follow::PersonTrajectory>& trajectories,
+FollowTrainingResult train_follow_policies(const CompiledMap& map,
+                                           const std::vector<follow::PersonTrajectory>& trajectories,
                                            const FollowTrainingOptions& given, ProgressSink& progress) {
   validate(given);
   FollowTrainingOptions options = given;
@@ -158,7 +159,8 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map, const std::ve
     t.direct_failed_pct = direct_failed_pct[start];
     t.learning = std::move(learned[k]);
     result.file.tables.push_back({t.start_destination, t.learning.q});
-    if (options.variant.min_visits > 0) result.file.tables.push_back({follow::visits_table_name(t.start_destination), t.learning.visits});
+    if (options.variant.min_visits > 0)
+      result.file.tables.push_back({follow::visits_table_name(t.start_destination), t.learning.visits});
     result.tables.push_back(std::move(t));
     trajectory_count += static_cast<int>(list.size());
     ++k;

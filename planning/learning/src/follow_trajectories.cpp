@@ -43,10 +43,11 @@ std::vector<Point2> jitter(const OccupancyGrid& grid, const std::vector<Point2>&
   return out;
 }
 
-std::vector<Point2> sample_walk(const std::vector<Point2>& polyline, double speed_mps, double speed_jitter,
-                                double dt_s, sim::Rng& rng) {
+std::vector<Point2> sample_walk(const std::vector<Point2>& polyline, double speed_mps, double speed_jitter, double dt_s,
+                                sim::Rng& rng) {
   std::vector<double> cumulative{0.0};
-  for (std::size_t i = 1; i < polyline.size(); ++i) cumulative.push_back(cumulative.back() + distance_m(polyline[i - 1], polyline[i]));
+  for (std::size_t i = 1; i < polyline.size(); ++i)
+    cumulative.push_back(cumulative.back() + distance_m(polyline[i - 1], polyline[i]));
   const double total = cumulative.back();
   std::vector<Point2> out{polyline.front()};
   double along = 0.0;
@@ -70,7 +71,7 @@ std::vector<Point2> sample_walk(const std::vector<Point2>& polyline, double spee
 }  // namespace
 
 std::vector<follow::PersonTrajectory> generate_follow_trajectories(const CompiledMap& map,
-                                                           const FollowTrajectoryOptions& options) {
+                                                                   const FollowTrajectoryOptions& options) {
   if (options.per_route < 1) throw std::invalid_argument("trajectories: per_route must be >= 1");
   if (!(options.train_fraction >= 0.0 && options.train_fraction <= 1.0))
     throw std::invalid_argument("trajectories: train_fraction must be in [0, 1]");
@@ -89,13 +90,15 @@ std::vector<follow::PersonTrajectory> generate_follow_trajectories(const Compile
     if (r < 0 || r >= static_cast<std::int32_t>(map.person.paths.size()))
       throw std::invalid_argument("trajectories: route " + std::to_string(r) + " is not a typical path of the map");
     const TypicalPath& path = map.person.paths[static_cast<std::size_t>(r)];
-    if (path.points.size() < 2) throw std::invalid_argument("trajectories: route " + std::to_string(r) + " has no polyline");
+    if (path.points.size() < 2)
+      throw std::invalid_argument("trajectories: route " + std::to_string(r) + " has no polyline");
     const sim::Rng route_rng = sim::Rng(options.seed).split(static_cast<std::uint64_t>(r));
     std::vector<int> order(static_cast<std::size_t>(options.per_route));
     std::iota(order.begin(), order.end(), 0);
     sim::Rng shuffle = route_rng.split(1u << 20);
     for (std::size_t i = order.size(); i > 1; --i)
-      std::swap(order[i - 1], order[static_cast<std::size_t>(shuffle.uniform_int(0, static_cast<std::int64_t>(i) - 1))]);
+      std::swap(order[i - 1],
+                order[static_cast<std::size_t>(shuffle.uniform_int(0, static_cast<std::int64_t>(i) - 1))]);
     std::vector<int> rank(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) rank[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
     for (int j = 0; j < options.per_route; ++j) {
@@ -107,7 +110,8 @@ std::vector<follow::PersonTrajectory> generate_follow_trajectories(const Compile
       t.route = r;
       t.from_destination = path.from;
       t.to_destination = path.to;
-      t.split = rank[static_cast<std::size_t>(j)] < train_count ? follow::TrajectorySplit::kTrain : follow::TrajectorySplit::kTest;
+      t.split = rank[static_cast<std::size_t>(j)] < train_count ? follow::TrajectorySplit::kTrain
+                                                                : follow::TrajectorySplit::kTest;
       t.speed_mps = rng.uniform(human.speed_min_mps, human.speed_max_mps);
       const std::vector<Point2> polyline = jitter(map.grid, path.points, options.vertex_jitter_m, human.radius_m, rng);
       t.positions = sample_walk(polyline, t.speed_mps, options.speed_jitter, dt_s, rng);

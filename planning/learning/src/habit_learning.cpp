@@ -32,7 +32,8 @@ void check(const HabitOptions& o) {
   if (o.max_paths_per_pair < 1) fail("max_paths_per_pair must be >= 1");
   if (!(o.min_path_share >= 0.0 && o.min_path_share <= 1.0)) fail("min_path_share must be in [0, 1]");
   auto quantiles = [&](double lo, double hi, const char* name) {
-    if (!(lo >= 0.0 && lo <= hi && hi <= 1.0)) fail(std::string(name) + " quantiles must satisfy 0 <= low <= high <= 1");
+    if (!(lo >= 0.0 && lo <= hi && hi <= 1.0))
+      fail(std::string(name) + " quantiles must satisfy 0 <= low <= high <= 1");
   };
   quantiles(o.speed_quantile_low, o.speed_quantile_high, "speed");
   quantiles(o.wait_quantile_low, o.wait_quantile_high, "wait");
@@ -124,7 +125,8 @@ class RadiusIndex {
 
  private:
   std::pair<std::int64_t, std::int64_t> cell(Point2 p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x_m / radius_)), static_cast<std::int64_t>(std::floor(p.y_m / radius_))};
+    return {static_cast<std::int64_t>(std::floor(p.x_m / radius_)),
+            static_cast<std::int64_t>(std::floor(p.y_m / radius_))};
   }
   static std::int64_t pack(std::int64_t x, std::int64_t y) { return x * 4'000'003 + y; }
   std::int64_t key(Point2 p) const {
@@ -312,7 +314,7 @@ std::vector<NodeId> viterbi_nodes(const CompiledMap& map, const RadiusIndex& nod
 std::vector<NodeId> match_to_graph(const CompiledMap& map, const RadiusIndex& node_index,
                                    const std::vector<Point2>& positions, const HabitOptions& o) {
   const std::vector<NodeId> raw = o.map_matching == MapMatching::kViterbi ? viterbi_nodes(map, node_index, positions, o)
-                                                                           : nearest_nodes(map, positions);
+                                                                          : nearest_nodes(map, positions);
   std::vector<NodeId> joined;
   std::vector<NodeId> hop;
   std::vector<EdgeId> hop_edges;
@@ -393,7 +395,8 @@ double leave_one_out_alpha(const std::vector<std::vector<int>>& counts) {
       for (std::size_t b = 0; b < d; ++b) row += b == a ? 0.0 : counts[a][b];
       for (std::size_t b = 0; b < d; ++b) {
         if (b == a || counts[a][b] == 0) continue;
-        score += counts[a][b] * std::log((counts[a][b] - 1.0 + alpha) / (row - 1.0 + alpha * static_cast<double>(d - 1)));
+        score +=
+            counts[a][b] * std::log((counts[a][b] - 1.0 + alpha) / (row - 1.0 + alpha * static_cast<double>(d - 1)));
       }
     }
     if (score >= best - 1e-12) {
@@ -549,8 +552,9 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   // The core count grows with the recording: walk fragments lost mid-walk
   // pile up along the paths as the walks do, and a fixed count lets them
   // chain destinations together.
-  out.core_count = std::max(options.min_cluster_count,
-                            static_cast<int>(std::ceil(options.core_share * static_cast<double>(candidates.size()) - 1e-9)));
+  out.core_count =
+      std::max(options.min_cluster_count,
+               static_cast<int>(std::ceil(options.core_share * static_cast<double>(candidates.size()) - 1e-9)));
   const std::vector<int> label = dbscan(candidates, options.cluster_radius_m, out.core_count, cluster_count);
   std::vector<LearnedDestination> clusters(static_cast<std::size_t>(cluster_count));
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -562,11 +566,10 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   }
   int clustered = 0;
   for (const LearnedDestination& c : clusters) clustered += c.candidates;
-  clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
-                                [&](const LearnedDestination& c) {
-                                  return c.candidates < options.min_cluster_share * clustered;
-                                }),
-                 clusters.end());
+  clusters.erase(
+      std::remove_if(clusters.begin(), clusters.end(),
+                     [&](const LearnedDestination& c) { return c.candidates < options.min_cluster_share * clustered; }),
+      clusters.end());
   for (LearnedDestination& c : clusters) {
     c.cluster_mean.x_m /= c.candidates;
     c.cluster_mean.y_m /= c.candidates;
@@ -606,7 +609,8 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
         bool real = i == 0 || j == s.size();
         if (!real) {
           std::vector<Point2> stays;
-          stay_points(std::vector<WalkSample>(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(j)),
+          stay_points(std::vector<WalkSample>(s.begin() + static_cast<std::ptrdiff_t>(i),
+                                              s.begin() + static_cast<std::ptrdiff_t>(j)),
                       options, stays);
           real = !stays.empty();
         }
@@ -647,7 +651,8 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   out.waits_seen = static_cast<int>(waits.size());
 
   // 5. Transitions.
-  for (const LearnedWalk& w : out.walks) ++out.walk_counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
+  for (const LearnedWalk& w : out.walks)
+    ++out.walk_counts[static_cast<std::size_t>(w.from)][static_cast<std::size_t>(w.to)];
   out.smoothing_alpha = options.smoothing == Smoothing::kLeaveOneOut ? leave_one_out_alpha(out.walk_counts) : 1.0;
   out.transition_counted = smoothed_transitions(out.walk_counts, out.smoothing_alpha);
   out.form = options.transitions;
@@ -684,8 +689,9 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
       }
       if (!placed) groups.push_back({w});
     }
-    std::stable_sort(groups.begin(), groups.end(),
-                     [](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) { return a.size() > b.size(); });
+    std::stable_sort(
+        groups.begin(), groups.end(),
+        [](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) { return a.size() > b.size(); });
     for (std::size_t g = 0; g < groups.size() && static_cast<int>(g) < options.max_paths_per_pair; ++g) {
       const double share = static_cast<double>(groups[g].size()) / static_cast<double>(walk_ids.size());
       if (share < options.min_path_share) break;
@@ -720,7 +726,8 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
                                    std::max(0.05, quantile(speeds, options.speed_quantile_high)));
   }
   if (static_cast<int>(waits.size()) >= options.min_waits) {
-    out.wait_s = std::make_pair(quantile(waits, options.wait_quantile_low), quantile(waits, options.wait_quantile_high));
+    out.wait_s =
+        std::make_pair(quantile(waits, options.wait_quantile_low), quantile(waits, options.wait_quantile_high));
   }
 
   // Held-out prediction: the first train_fraction of the walks by start time train.
@@ -728,7 +735,8 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return out.walks[a].start_s < out.walks[b].start_s; });
-  const std::size_t train = static_cast<std::size_t>(std::floor(options.train_fraction * static_cast<double>(order.size())));
+  const std::size_t train =
+      static_cast<std::size_t>(std::floor(options.train_fraction * static_cast<double>(order.size())));
   std::vector<std::vector<int>> train_counts(dest_count, std::vector<int>(dest_count, 0));
   std::vector<std::pair<std::int32_t, std::int32_t>> test;
   for (std::size_t k = 0; k < order.size(); ++k) {

@@ -105,8 +105,8 @@ KnownPredictor train_known_predictor(const KnownWorld& world, const std::vector<
     }
   }
   if (!found) throw std::invalid_argument("predictor: no candidate reward weights converge");
-  KnownPredictor p{known::SoftMdp::build(world.person_grid, world.location_cells, best), {}, options.prediction_steps,
-                   best_ll};
+  KnownPredictor p{
+      known::SoftMdp::build(world.person_grid, world.location_cells, best), {}, options.prediction_steps, best_ll};
   p.priors.assign(n, std::vector<double>(n, 0.0));
   std::vector<double> from_count(n, 0.0);
   for (const KnownTrajectory& t : training) {

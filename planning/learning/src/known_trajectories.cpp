@@ -125,9 +125,7 @@ KnownTrajectory make_trajectory(const KnownWorld& world, const KnownTrajectoryOp
 
 }  // namespace
 
-const char* to_string(SegmentOrientation o) {
-  return o == SegmentOrientation::kSymmetric ? "symmetric" : "literal";
-}
+const char* to_string(SegmentOrientation o) { return o == SegmentOrientation::kSymmetric ? "symmetric" : "literal"; }
 
 double KnownTrajectory::length_m() const {
   double l = 0.0;

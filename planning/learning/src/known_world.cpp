@@ -66,10 +66,11 @@ known::GridDistances known_grid_distances(const known::GridWorld& grid) {
       }
       std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
       try {
-        boost::astar_search(g, static_cast<Vertex>(s), EuclideanHeuristic(grid, t),
-                            boost::visitor(GoalVisitor(static_cast<Vertex>(t)))
-                                .distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g)))
-                                .predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, g))));
+        boost::astar_search(
+            g, static_cast<Vertex>(s), EuclideanHeuristic(grid, t),
+            boost::visitor(GoalVisitor(static_cast<Vertex>(t)))
+                .distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g)))
+                .predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, g))));
       } catch (const FoundGoal&) {
       }
       d.metres[static_cast<std::size_t>(s * n + t)] = dist[static_cast<std::size_t>(t)];
@@ -83,7 +84,10 @@ KnownWorld build_known_world(const KnownEnvironmentSpec& spec) {
   KnownWorld w{spec,
                known::GridWorld::build(spec.map, spec.robot_radius_m, known::GridWorld::CellRule::kCentre, spec.grid),
                known::GridWorld::build(spec.map, spec.human_radius_m, known::GridWorld::CellRule::kAnywhere, spec.grid),
-               {}, {}, {}, {}};
+               {},
+               {},
+               {},
+               {}};
   w.robot_distances = known_grid_distances(w.robot_grid);
   int fixed = -1;
   for (std::size_t i = 0; i < spec.locations.size(); ++i) {

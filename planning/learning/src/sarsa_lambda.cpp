@@ -164,7 +164,8 @@ SarsaLearner::SarsaLearner(const SarsaEnvironment& env, const SarsaOptions& opti
   validate(options_);
   require(q_.pair_count() < static_cast<std::size_t>(0x7fffffff), "sarsa: too many state-action pairs");
   slot_.assign(q_.pair_count(), -1);
-  active_.reserve(std::min<std::size_t>(q_.pair_count(), 4u * static_cast<std::size_t>(options_.max_steps_per_episode)));
+  active_.reserve(
+      std::min<std::size_t>(q_.pair_count(), 4u * static_cast<std::size_t>(options_.max_steps_per_episode)));
 }
 
 int SarsaLearner::select_action(int state, double epsilon, sim::Rng& rng) const {
@@ -176,7 +177,8 @@ int SarsaLearner::select_action(int state, int greedy, double epsilon, sim::Rng&
   const int n = q_.action_count(state);
   if (n <= 0) throw std::logic_error("sarsa: state " + std::to_string(state) + " has no actions");
   if (greedy < 0 || greedy >= n)
-    throw std::logic_error("sarsa: exploited action " + std::to_string(greedy) + " outside 0.." + std::to_string(n - 1));
+    throw std::logic_error("sarsa: exploited action " + std::to_string(greedy) + " outside 0.." +
+                           std::to_string(n - 1));
   if (n == 1) return greedy;
   if (!rng.bernoulli(epsilon)) return greedy;
   const int k = static_cast<int>(rng.uniform_int(0, n - 2));  // one of the n - 1 non-greedy actions
@@ -204,7 +206,7 @@ void SarsaLearner::update(std::size_t visited_pair, double td_error) {
     } else {
       t.trace = replacing ? 1.0 : decay_ * t.trace + 1.0;  // Eq. 16 (accumulating), or replacing
     }
-    values[t.pair] += step * t.trace;                                   // Eq. 17
+    values[t.pair] += step * t.trace;  // Eq. 17
     if (t.trace < cutoff) {
       // Drop; the last entry (not yet processed this step) moves into slot i.
       slot_[t.pair] = -1;
@@ -238,7 +240,8 @@ SarsaEpisodeStats SarsaLearner::run_episode(SarsaEnvironment& env, sim::Rng& rng
   int s = env.reset(rng);
   check_state(s);
   auto choose = [&](int state) {
-    if (q_.action_count(state) <= 0) throw std::logic_error("sarsa: state " + std::to_string(state) + " has no actions");
+    if (q_.action_count(state) <= 0)
+      throw std::logic_error("sarsa: state " + std::to_string(state) + " has no actions");
     return select_action(state, env.exploited_action(state, q_), epsilon, rng);
   };
   int a = choose(s);

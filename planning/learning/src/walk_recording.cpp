@@ -66,10 +66,8 @@ struct Columns {
 constexpr std::array<const char*, 4> kColumnNames{"time", "id", "x", "y"};
 
 Columns columns_from_header(const std::vector<std::string_view>& fields, const std::string& file, std::size_t row) {
-  const std::array<std::vector<std::string>, 4> aliases{{{"t", "time", "time_s"},
-                                                         {"person_id", "track_id", "id"},
-                                                         {"x", "x_m"},
-                                                         {"y", "y_m"}}};
+  const std::array<std::vector<std::string>, 4> aliases{
+      {{"t", "time", "time_s"}, {"person_id", "track_id", "id"}, {"x", "x_m"}, {"y", "y_m"}}};
   Columns c;
   std::array<bool, 4> found{false, false, false, false};
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -78,8 +76,9 @@ Columns columns_from_header(const std::vector<std::string_view>& fields, const s
       for (const std::string& alias : aliases[k]) {
         if (name != alias) continue;
         if (found[k]) {
-          throw InputError(file, "row " + std::to_string(row) + ": header",
-                           "two columns name the " + std::string(kColumnNames[k]) + " ('" + std::string(fields[i]) + "')");
+          throw InputError(
+              file, "row " + std::to_string(row) + ": header",
+              "two columns name the " + std::string(kColumnNames[k]) + " ('" + std::string(fields[i]) + "')");
         }
         found[k] = true;
         c.index[k] = i;
@@ -89,8 +88,7 @@ Columns columns_from_header(const std::vector<std::string_view>& fields, const s
   for (std::size_t k = 0; k < 4; ++k) {
     if (!found[k]) {
       throw InputError(file, "row " + std::to_string(row) + ": header",
-                       "no " + std::string(kColumnNames[k]) +
-                           " column (expected t,person_id,x,y; see docs/habits.md)");
+                       "no " + std::string(kColumnNames[k]) + " column (expected t,person_id,x,y; see docs/habits.md)");
     }
   }
   return c;
@@ -192,7 +190,9 @@ std::vector<RecordingSpan> track_spans(const WalkRecording& recording) {
   out.reserve(recording.tracks.size());
   for (const RecordedTrack& t : recording.tracks) {
     const auto kept = by_file.find(t.file);
-    out.push_back(kept != by_file.end() ? kept->second : fallback.count(t.file) ? fallback.at(t.file) : RecordingSpan{});
+    out.push_back(kept != by_file.end()    ? kept->second
+                  : fallback.count(t.file) ? fallback.at(t.file)
+                                           : RecordingSpan{});
   }
   return out;
 }

@@ -80,7 +80,8 @@ bool FootprintChecker::is_free(const Waypoint& pose) const {
   const double lower = centre - ClearanceField::kCentreSlackCells * g.resolution_m - offset;
   const double upper = centre + offset;
   const double reach = reach_m();
-  const double inscribed = footprint_.inscribed_radius_m() > 0.0 ? footprint_.inscribed_radius_m() + extra_margin_m_ : 0.0;
+  const double inscribed =
+      footprint_.inscribed_radius_m() > 0.0 ? footprint_.inscribed_radius_m() + extra_margin_m_ : 0.0;
   if (lower > reach) return true;
   if (upper < inscribed) return false;
   if (footprint_.is_circle()) {

@@ -17,8 +17,8 @@
 #include <mutex>
 
 #include "foresight/planning/routes/se2_planner.hpp"
-#include "foresight/runtime/sim/rng.hpp"
 #include "foresight/runtime/core/waypoints.hpp"
+#include "foresight/runtime/sim/rng.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -103,8 +103,7 @@ class Corridor {
 // process-global seed never matters.
 class CorridorSampler : public ob::StateSampler {
  public:
-  CorridorSampler(const ob::StateSpace* space, const Corridor& corridor, double yaw_weight,
-                  std::uint_fast32_t seed)
+  CorridorSampler(const ob::StateSpace* space, const Corridor& corridor, double yaw_weight, std::uint_fast32_t seed)
       : ob::StateSampler(space), corridor_(corridor), yaw_weight_(yaw_weight) {
     rng_.setLocalSeed(seed);
   }
@@ -178,8 +177,10 @@ Se2Result plan_se2(const FootprintChecker& checker, const Se2Problem& problem, s
   silence_ompl();
   Se2Result result;
   std::vector<Waypoint> starts, goals;
-  for (const auto& s : problem.starts) if (checker.is_free(s)) starts.push_back(s);
-  for (const auto& g : problem.goals) if (checker.is_free(g)) goals.push_back(g);
+  for (const auto& s : problem.starts)
+    if (checker.is_free(s)) starts.push_back(s);
+  for (const auto& g : problem.goals)
+    if (checker.is_free(g)) goals.push_back(g);
   if (starts.empty()) {
     result.status = Se2Status::kNoValidStart;
     return result;

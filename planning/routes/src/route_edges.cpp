@@ -54,18 +54,21 @@ std::vector<EdgeRoute> route_edges(const ClearanceField& field, const std::vecto
   const FootprintChecker checker = planning_checker(field, footprint);
   std::vector<Se2Result> results(edges.size());
   SharedProgress shared(progress, "edge routes", edges.size());  // the caller reports the stage's start
-  parallel_for_indexed(options.threads, edges.size(), [&](std::size_t i) {
-    const GraphEdge& e = edges[i];
-    const std::vector<Point2> guide = guide_of(nodes, e);
-    const Point2 a = guide.front(), a1 = guide[1], b0 = guide[guide.size() - 2], b = guide.back();
-    Se2Problem problem;
-    problem.starts = free_headings(checker, a, std::atan2(a1.y_m - a.y_m, a1.x_m - a.x_m), options.headings);
-    problem.goals = free_headings(checker, b, std::atan2(b.y_m - b0.y_m, b.x_m - b0.x_m), options.headings);
-    problem.guide = guide;
-    Se2PlanOptions planning = options.planning;
-    planning.smooth = false;  // keep stored routes short; `foresight route` smooths the whole route
-    results[i] = plan_se2(checker, problem, sim::derive_seed(options.seed, i), planning);
-  }, &shared);
+  parallel_for_indexed(
+      options.threads, edges.size(),
+      [&](std::size_t i) {
+        const GraphEdge& e = edges[i];
+        const std::vector<Point2> guide = guide_of(nodes, e);
+        const Point2 a = guide.front(), a1 = guide[1], b0 = guide[guide.size() - 2], b = guide.back();
+        Se2Problem problem;
+        problem.starts = free_headings(checker, a, std::atan2(a1.y_m - a.y_m, a1.x_m - a.x_m), options.headings);
+        problem.goals = free_headings(checker, b, std::atan2(b.y_m - b0.y_m, b.x_m - b0.x_m), options.headings);
+        problem.guide = guide;
+        Se2PlanOptions planning = options.planning;
+        planning.smooth = false;  // keep stored routes short; `foresight route` smooths the whole route
+        results[i] = plan_se2(checker, problem, sim::derive_seed(options.seed, i), planning);
+      },
+      &shared);
   for (std::size_t i = 0; i < edges.size(); ++i) {
     GraphEdge& e = edges[i];
     Se2Result& r = results[i];

@@ -42,7 +42,8 @@ RouteQueryResult RoutePlanner::plan(const RouteQuery& query) const {
   };
   if (query.goal_node && (!query.goal_node->valid() || query.goal_node->index() >= map.node_count())) {
     return fail(RouteQueryStatus::kBadInput, "goal node " + std::to_string(query.goal_node->value) +
-                                                 " out of range (0.." + std::to_string(static_cast<long long>(map.node_count()) - 1) + ")");
+                                                 " out of range (0.." +
+                                                 std::to_string(static_cast<long long>(map.node_count()) - 1) + ")");
   }
   const Point2 goal = query.goal_node ? map.nodes[query.goal_node->index()].position : query.goal;
   if (std::string p = free_point_problem(map.grid, query.start); !p.empty()) {
@@ -53,8 +54,11 @@ RouteQueryResult RoutePlanner::plan(const RouteQuery& query) const {
   }
   const NodeId from = map.node_at(query.start.x_m, query.start.y_m);
   const NodeId to = query.goal_node ? *query.goal_node : map.node_at(goal.x_m, goal.y_m);
-  if (!from.valid()) return fail(RouteQueryStatus::kNoRoute, "start " + format_point(query.start) + " is not reachable from any graph node");
-  if (!to.valid()) return fail(RouteQueryStatus::kNoRoute, "goal " + format_point(goal) + " is not reachable from any graph node");
+  if (!from.valid())
+    return fail(RouteQueryStatus::kNoRoute,
+                "start " + format_point(query.start) + " is not reachable from any graph node");
+  if (!to.valid())
+    return fail(RouteQueryStatus::kNoRoute, "goal " + format_point(goal) + " is not reachable from any graph node");
   result.guide_nodes = robot_route(map, from, to);
   if (result.guide_nodes.empty()) {
     return fail(RouteQueryStatus::kNoRoute, "no robot-passable graph path from node " + std::to_string(from.value) +

@@ -28,9 +28,12 @@ Observation shifted(const Observation& o, double start_s) {
 
 const char* to_string(AssistMethod method) {
   switch (method) {
-    case AssistMethod::kHandoff: return "handoff";
-    case AssistMethod::kRestart: return "restart";
-    case AssistMethod::kRotate: return "rotate";
+    case AssistMethod::kHandoff:
+      return "handoff";
+    case AssistMethod::kRestart:
+      return "restart";
+    case AssistMethod::kRotate:
+      return "rotate";
   }
   return "?";
 }
@@ -60,9 +63,9 @@ struct AssistSession::State {
   std::optional<search::SearchSession> search;
   SessionMode mode = SessionMode::kSearching;
   std::vector<ModeChange> changes;
-  double mode_start_s = 0.0;   // elapsed_s at which the current sub-session started
-  double last_seen_s = 0.0;    // following: the last detection
-  Point2 last_seen;            // following: where
+  double mode_start_s = 0.0;  // elapsed_s at which the current sub-session started
+  double last_seen_s = 0.0;   // following: the last detection
+  Point2 last_seen;           // following: where
   bool started = false;
   double last_elapsed_s = 0.0;
   // Following (kHandoff with kTracked, Eq. H2'): the HMM tracked from the last sighting
@@ -134,7 +137,8 @@ struct AssistSession::State {
   // The nodes a step saw: the robot's report, else the compiled view of its pose.
   const std::vector<NodeId>& view_of(const Observation& o) {
     if (o.observed_nodes) return *o.observed_nodes;
-    view_scratch = sim::nodes_in_view(o.pose, {}, *map, o.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone);
+    view_scratch =
+        sim::nodes_in_view(o.pose, {}, *map, o.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone);
     return view_scratch;
   }
 

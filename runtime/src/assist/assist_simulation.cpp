@@ -42,8 +42,8 @@ AssistEpisodeResult run_assist_episode(const CompiledMap& map, const search::Per
   r.first_found_s = episode.duration_s;
   bool rotating = false;
   bool was_waiting = world.person().waiting();
-  double open_loss_s = -1.0;            // the open loss's time, or < 0
-  std::vector<double> arrival_s;        // arrivals waiting for their met window
+  double open_loss_s = -1.0;      // the open loss's time, or < 0
+  std::vector<double> arrival_s;  // arrivals waiting for their met window
   std::vector<char> arrival_met;
   std::size_t changes_seen = 0;
   for (std::int64_t k = 0; k < steps; ++k) {

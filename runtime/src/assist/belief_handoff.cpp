@@ -28,7 +28,8 @@ std::vector<follow::LegHypothesis> near_detection(const CompiledMap& map, const 
   if (states.empty()) fail("the person model has no fine states (build the HMM with PersonHmm::build)");
   // Within the radius; else the nearest node that carries a fine state.
   double nearest_m = std::numeric_limits<double>::infinity();
-  for (const search::FineState& x : states) nearest_m = std::min(nearest_m, distance_m(map.nodes[x.node.index()].position, z));
+  for (const search::FineState& x : states)
+    nearest_m = std::min(nearest_m, distance_m(map.nodes[x.node.index()].position, z));
   const double reach_m = std::max(options.radius_m, nearest_m);
   const double two_sigma2 = 2.0 * options.detection_sigma_m * options.detection_sigma_m;
   std::vector<follow::LegHypothesis> out;
@@ -71,8 +72,8 @@ std::size_t nearest_node_where(const CompiledMap& map, std::size_t from, Wanted 
 // Adds `weight` to the wait at `destination` (path < 0) or to the walking
 // states of (path, path_index), split evenly over the chain's speed classes
 // (neither the particles nor H1 know the speed). False when there is none.
-bool add_to_states(const search::FineChain& chain, std::int32_t path, std::int32_t path_index,
-                   std::int32_t destination, double weight, search::FineBelief& b) {
+bool add_to_states(const search::FineChain& chain, std::int32_t path, std::int32_t path_index, std::int32_t destination,
+                   double weight, search::FineBelief& b) {
   if (path < 0) {
     const int s = chain.waiting_state(destination);
     if (s >= 0) b[s] += weight;
@@ -153,7 +154,8 @@ search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& fi
   search::FineBelief b = mix * chain.stationary();
   double particles_share = 1.0 - mix;
   if (fine_filter != nullptr) {
-    if (static_cast<std::size_t>(fine_filter->size()) != chain.state_count()) fail("the fine filter has the wrong size");
+    if (static_cast<std::size_t>(fine_filter->size()) != chain.state_count())
+      fail("the fine filter has the wrong size");
     const double sum = fine_filter->sum();
     if (sum > 0.0 && std::isfinite(sum)) {
       const double tau = options.fine_filter_share;
@@ -178,7 +180,8 @@ search::FineBelief fine_belief_from_filter(const follow::GraphParticleFilter& fi
     // nearest node that has any, by their stationary shares.
     if (at_node.empty()) {
       at_node.resize(map.node_count());
-      for (std::size_t k = 0; k < chain.state_count(); ++k) at_node[chain.states()[k].node.index()].push_back(static_cast<int>(k));
+      for (std::size_t k = 0; k < chain.state_count(); ++k)
+        at_node[chain.states()[k].node.index()].push_back(static_cast<int>(k));
     }
     std::size_t node = p.node.valid() && p.node.index() < map.node_count() ? p.node.index() : 0;
     if (at_node[node].empty()) node = nearest_node_where(map, node, [&](std::size_t k) { return !at_node[k].empty(); });
@@ -196,7 +199,8 @@ search::FineBelief fine_belief_from_hypotheses(const search::PersonHmm& hmm,
   const search::FineChain& chain = hmm.fine_chain();
   search::FineBelief b = search::FineBelief::Zero(static_cast<Eigen::Index>(chain.state_count()));
   for (const follow::LegHypothesis& h : hypotheses) {
-    if (h.weight > 0.0 && std::isfinite(h.weight)) add_to_states(chain, h.path, h.path_index, h.destination, h.weight, b);
+    if (h.weight > 0.0 && std::isfinite(h.weight))
+      add_to_states(chain, h.path, h.path_index, h.destination, h.weight, b);
   }
   const double sum = b.sum();
   if (!(sum > 0.0) || !std::isfinite(sum)) return chain.stationary();

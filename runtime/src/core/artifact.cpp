@@ -25,8 +25,10 @@ using detail::MalformedPayload;
 using detail::section_tag;
 
 const detail::ContainerKind kArtifactKind = {
-    {'F', 'S', 'I', 'G', 'H', 'T', 'M', 'P'}, kArtifactFormatVersion,
-    "not a foresight compiled map (bad magic); run `foresight compile` to make one", "format version ",
+    {'F', 'S', 'I', 'G', 'H', 'T', 'M', 'P'},
+    kArtifactFormatVersion,
+    "not a foresight compiled map (bad magic); run `foresight compile` to make one",
+    "format version ",
     "; recompile the map with `foresight compile`"};
 
 void put_id_lists(ByteWriter& w, const std::vector<std::vector<NodeId>>& lists) {
@@ -147,7 +149,7 @@ AgentParameters get_parameters(ByteReader& r) {
 
 std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
   std::map<std::uint32_t, std::string> sections;
-  auto section = [&](const char (&name)[5], auto&& fill) {
+  auto section = [&](const char(&name)[5], auto&& fill) {
     ByteWriter w;
     fill(w);
     sections[section_tag(name)] = std::move(w.bytes());
@@ -264,7 +266,7 @@ void check(bool ok, const char* what) {
 }
 
 CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& sections) {
-  auto reader = [&](const char (&name)[5]) {
+  auto reader = [&](const char(&name)[5]) {
     auto it = sections.find(section_tag(name));
     if (it == sections.end()) throw MalformedPayload(std::string("missing section ") + name);
     return ByteReader(it->second.first, it->second.second);
@@ -483,10 +485,14 @@ CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits)
   }
   const detail::OpenedContainer c = detail::open_container(kArtifactKind, file, path);
   switch (c.status) {
-    case detail::ContainerStatus::kOk: break;
-    case detail::ContainerStatus::kBadMagic: throw ArtifactError(ArtifactErrorCode::kNotAnArtifact, c.message);
-    case detail::ContainerStatus::kWrongVersion: throw ArtifactError(ArtifactErrorCode::kWrongVersion, c.message);
-    case detail::ContainerStatus::kTruncated: throw ArtifactError(ArtifactErrorCode::kTruncated, c.message);
+    case detail::ContainerStatus::kOk:
+      break;
+    case detail::ContainerStatus::kBadMagic:
+      throw ArtifactError(ArtifactErrorCode::kNotAnArtifact, c.message);
+    case detail::ContainerStatus::kWrongVersion:
+      throw ArtifactError(ArtifactErrorCode::kWrongVersion, c.message);
+    case detail::ContainerStatus::kTruncated:
+      throw ArtifactError(ArtifactErrorCode::kTruncated, c.message);
     case detail::ContainerStatus::kChecksumMismatch:
       throw ArtifactError(ArtifactErrorCode::kChecksumMismatch, c.message);
   }
@@ -505,11 +511,11 @@ CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits)
       const std::int64_t need =
           load_memory_estimate_bytes(static_cast<std::int64_t>(file.size()), plausible ? w * h : 0);
       if (need > limits.max_load_memory_bytes) {
-        throw ArtifactError(ArtifactErrorCode::kTooLarge,
-                            path + ": loading needs about " + std::to_string(need >> 20) + " MiB (" +
-                                std::to_string(w) + " x " + std::to_string(h) +
-                                " cells), more than the memory budget of " +
-                                std::to_string(limits.max_load_memory_bytes >> 20) + " MiB");
+        throw ArtifactError(ArtifactErrorCode::kTooLarge, path + ": loading needs about " + std::to_string(need >> 20) +
+                                                              " MiB (" + std::to_string(w) + " x " + std::to_string(h) +
+                                                              " cells), more than the memory budget of " +
+                                                              std::to_string(limits.max_load_memory_bytes >> 20) +
+                                                              " MiB");
       }
     }
     CompiledMap map = decode_sections(sections);

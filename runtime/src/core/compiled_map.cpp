@@ -4,10 +4,14 @@ namespace foresight {
 
 const char* to_string(NodeKind kind) {
   switch (kind) {
-    case NodeKind::kCorridor: return "corridor";
-    case NodeKind::kJunction: return "junction";
-    case NodeKind::kRoom: return "room";
-    case NodeKind::kDestination: return "destination";
+    case NodeKind::kCorridor:
+      return "corridor";
+    case NodeKind::kJunction:
+      return "junction";
+    case NodeKind::kRoom:
+      return "room";
+    case NodeKind::kDestination:
+      return "destination";
   }
   return "unknown";
 }

@@ -4,18 +4,24 @@ namespace foresight {
 
 const char* to_string(DecisionKind kind) {
   switch (kind) {
-    case DecisionKind::kMove: return "move";
-    case DecisionKind::kObserve: return "observe";
-    case DecisionKind::kWait: return "wait";
+    case DecisionKind::kMove:
+      return "move";
+    case DecisionKind::kObserve:
+      return "observe";
+    case DecisionKind::kWait:
+      return "wait";
   }
   return "?";
 }
 
 const char* to_string(SessionMode mode) {
   switch (mode) {
-    case SessionMode::kSearching: return "searching";
-    case SessionMode::kFollowing: return "following";
-    case SessionMode::kRefinding: return "refinding";
+    case SessionMode::kSearching:
+      return "searching";
+    case SessionMode::kFollowing:
+      return "following";
+    case SessionMode::kRefinding:
+      return "refinding";
   }
   return "?";
 }

@@ -91,8 +91,8 @@ DistanceRows::Row DistanceRows::cached(std::size_t source) const {
 DistanceRows::Row DistanceRows::insert(std::size_t source, Row row) const {
   if (Row existing = cached(source)) return existing;  // another thread computed it meanwhile
   const std::size_t n = std::max<std::size_t>(1, node_count());
-  const auto budget_rows = static_cast<std::size_t>(std::max<std::int64_t>(0, cache_bytes_) /
-                                                    static_cast<std::int64_t>(n * sizeof(float)));
+  const auto budget_rows =
+      static_cast<std::size_t>(std::max<std::int64_t>(0, cache_bytes_) / static_cast<std::int64_t>(n * sizeof(float)));
   const std::size_t capacity = std::max(kMinCachedRows, budget_rows);
   while (lru_.size() >= capacity) {
     index_.erase(lru_.back().first);

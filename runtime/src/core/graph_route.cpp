@@ -156,5 +156,4 @@ std::vector<NodeId> largest_robot_component(const CompiledMap& map) {
   return best;
 }
 
-
 }  // namespace foresight

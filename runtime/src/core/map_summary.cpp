@@ -17,9 +17,12 @@ MapSummary summarize(const CompiledMap& map) {
   s.nodes = map.nodes.size();
   s.edges = map.edges.size();
   for (const auto& e : map.edges) {
-    if (e.robot_passable) ++s.robot_edges;
-    else if (e.human_passable) ++s.human_only_edges;
-    else ++s.impassable_edges;
+    if (e.robot_passable)
+      ++s.robot_edges;
+    else if (e.human_passable)
+      ++s.human_only_edges;
+    else
+      ++s.impassable_edges;
   }
   s.destinations = map.destinations.size();
   s.free_cells = map.mapped_cell_count();

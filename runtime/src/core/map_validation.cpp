@@ -72,7 +72,8 @@ void validate(const CompiledMap& map) {
     require(d.node.valid() && d.node.index() < n, "destination '" + d.name + "' has no graph node");
   }
   require(map.node_component.empty() || map.node_component.size() == n, "component table size mismatch");
-  for (auto c : map.node_component) require(c >= 0 && c < std::max(map.component_count, 1), "component id out of range");
+  for (auto c : map.node_component)
+    require(c >= 0 && c < std::max(map.component_count, 1), "component id out of range");
   require(map.visible_nodes.empty() || map.visible_nodes.size() == n, "visibility table size mismatch");
   require_ids_in_range(map.visible_nodes, n, "visibility table");
   require(map.visibility_polygons.empty() || map.visibility_polygons.size() == n, "visibility polygon count mismatch");
@@ -105,7 +106,8 @@ void validate_person_model(const CompiledMap& map, const PersonModel& person) {
                                              std::to_string(person.transition.size()) + " rows for " +
                                              std::to_string(d) + " destinations");
   for (std::size_t a = 0; a < d; ++a) {
-    require(person.transition[a].size() == d, "destination transition row " + std::to_string(a) + " has the wrong size");
+    require(person.transition[a].size() == d,
+            "destination transition row " + std::to_string(a) + " has the wrong size");
     for (double t : person.transition[a]) {
       require(finite_non_negative(t), "destination transition probability is negative or not finite");
     }
@@ -118,15 +120,16 @@ void validate_person_model(const CompiledMap& map, const PersonModel& person) {
             name + " names a destination that does not exist");
     require(finite_non_negative(path.weight), name + " has a negative or non-finite weight");
     require(!path.nodes.empty(), name + " has no graph nodes");
-    for (NodeId node : path.nodes) require(node.valid() && node.index() < n, name + " visits a node that is not in the graph");
+    for (NodeId node : path.nodes)
+      require(node.valid() && node.index() < n, name + " visits a node that is not in the graph");
     require(path.nodes.front() == map.destinations[static_cast<std::size_t>(path.from)].node &&
                 path.nodes.back() == map.destinations[static_cast<std::size_t>(path.to)].node,
             name + " does not start and end at its destinations' nodes");
     for (std::size_t k = 1; k < path.nodes.size(); ++k) {
       const NodeId a = path.nodes[k - 1], b = path.nodes[k];
-      require(a == b || joined_by_human_edge(map, a, b),
-              name + ": nodes " + std::to_string(a.value) + " and " + std::to_string(b.value) +
-                  " are not joined by a human-passable edge");
+      require(a == b || joined_by_human_edge(map, a, b), name + ": nodes " + std::to_string(a.value) + " and " +
+                                                             std::to_string(b.value) +
+                                                             " are not joined by a human-passable edge");
     }
   }
 }

@@ -22,8 +22,8 @@ Point2 point_at(const std::vector<Point2>& points, const std::vector<double>& cu
   if (s_m <= 0.0) return points.front();
   if (s_m >= cumulative_m.back()) return points.back();
   // cumulative_m[i - 1] <= s_m < cumulative_m[i]
-  const auto i = static_cast<std::size_t>(
-      std::upper_bound(cumulative_m.begin(), cumulative_m.end(), s_m) - cumulative_m.begin());
+  const auto i =
+      static_cast<std::size_t>(std::upper_bound(cumulative_m.begin(), cumulative_m.end(), s_m) - cumulative_m.begin());
   const double segment_m = cumulative_m[i] - cumulative_m[i - 1];
   const double t = segment_m > 0.0 ? (s_m - cumulative_m[i - 1]) / segment_m : 0.0;
   const Point2 a = points[i - 1], b = points[i];

@@ -16,8 +16,10 @@ using detail::ByteReader;
 using detail::ByteWriter;
 using detail::MalformedPayload;
 
-const detail::ContainerKind kQTableKind = {{'F', 'S', 'I', 'G', 'H', 'T', 'Q', 'T'}, kQTableFormatVersion,
-                                           "not a foresight Q-table file (bad magic)", "Q-table format version ",
+const detail::ContainerKind kQTableKind = {{'F', 'S', 'I', 'G', 'H', 'T', 'Q', 'T'},
+                                           kQTableFormatVersion,
+                                           "not a foresight Q-table file (bad magic)",
+                                           "Q-table format version ",
                                            "; retrain the policy"};
 
 }  // namespace
@@ -40,7 +42,7 @@ int QTable::greedy_action(int state) const {
   double best_value = 0.0;
   for (std::size_t i = begin; i < end; ++i) {
     const double v = values_[i];
-    if (v != v) continue;  // NaN
+    if (v != v) continue;              // NaN
     if (best < 0 || v > best_value) {  // strict: the first maximum wins
       best = static_cast<int>(i - begin);
       best_value = v;
@@ -76,7 +78,8 @@ std::string encode_q_tables(const QTableFile& file) {
     }
     const QTable& t = named.table;
     std::vector<std::uint32_t> counts(static_cast<std::size_t>(t.state_count()));
-    for (int s = 0; s < t.state_count(); ++s) counts[static_cast<std::size_t>(s)] = static_cast<std::uint32_t>(t.action_count(s));
+    for (int s = 0; s < t.state_count(); ++s)
+      counts[static_cast<std::size_t>(s)] = static_cast<std::uint32_t>(t.action_count(s));
     w.put_string(named.name);
     w.put_array(counts);
     w.put_array(t.values());
@@ -88,11 +91,16 @@ QTableFile decode_q_tables(const std::string& bytes, const std::string& source) 
   using Code = QTableFileErrorCode;
   const detail::OpenedContainer c = detail::open_container(kQTableKind, bytes, source);
   switch (c.status) {
-    case detail::ContainerStatus::kOk: break;
-    case detail::ContainerStatus::kBadMagic: throw QTableFileError(Code::kNotAQTableFile, c.message);
-    case detail::ContainerStatus::kWrongVersion: throw QTableFileError(Code::kWrongVersion, c.message);
-    case detail::ContainerStatus::kTruncated: throw QTableFileError(Code::kTruncated, c.message);
-    case detail::ContainerStatus::kChecksumMismatch: throw QTableFileError(Code::kChecksumMismatch, c.message);
+    case detail::ContainerStatus::kOk:
+      break;
+    case detail::ContainerStatus::kBadMagic:
+      throw QTableFileError(Code::kNotAQTableFile, c.message);
+    case detail::ContainerStatus::kWrongVersion:
+      throw QTableFileError(Code::kWrongVersion, c.message);
+    case detail::ContainerStatus::kTruncated:
+      throw QTableFileError(Code::kTruncated, c.message);
+    case detail::ContainerStatus::kChecksumMismatch:
+      throw QTableFileError(Code::kChecksumMismatch, c.message);
   }
   try {
     ByteReader r(c.payload, c.payload_size);
@@ -109,7 +117,8 @@ QTableFile decode_q_tables(const std::string& bytes, const std::string& source) 
     for (std::size_t i = 0; i < n_tables; ++i) {
       NamedQTable named;
       named.name = r.get_string();
-      if (named.name.empty() || !names.insert(named.name).second) throw MalformedPayload("empty or duplicate table name");
+      if (named.name.empty() || !names.insert(named.name).second)
+        throw MalformedPayload("empty or duplicate table name");
       const auto counts = r.get_array<std::uint32_t>();
       std::vector<int> action_counts(counts.size());
       std::size_t total = 0;
@@ -119,7 +128,8 @@ QTableFile decode_q_tables(const std::string& bytes, const std::string& source) 
         total += counts[s];
       }
       auto values = r.get_array<double>();
-      if (values.size() != total) throw MalformedPayload("table '" + named.name + "': value count != sum of action counts");
+      if (values.size() != total)
+        throw MalformedPayload("table '" + named.name + "': value count != sum of action counts");
       named.table = QTable(action_counts, 0.0);
       named.table.mutable_values() = std::move(values);
       file.tables.push_back(std::move(named));

@@ -19,8 +19,7 @@ bool polygon_contains(const std::vector<Point2>& polygon, Point2 p) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     const Point2 a = polygon[i], b = polygon[j];
-    if ((a.y_m > p.y_m) != (b.y_m > p.y_m) &&
-        p.x_m < (b.x_m - a.x_m) * (p.y_m - a.y_m) / (b.y_m - a.y_m) + a.x_m) {
+    if ((a.y_m > p.y_m) != (b.y_m > p.y_m) && p.x_m < (b.x_m - a.x_m) * (p.y_m - a.y_m) / (b.y_m - a.y_m) + a.x_m) {
       inside = !inside;
     }
   }

@@ -12,9 +12,12 @@ namespace foresight::follow {
 
 const char* to_string(FollowActionKind kind) {
   switch (kind) {
-    case FollowActionKind::kWait: return "wait";
-    case FollowActionKind::kObserve: return "observe";
-    case FollowActionKind::kMove: return "move";
+    case FollowActionKind::kWait:
+      return "wait";
+    case FollowActionKind::kObserve:
+      return "observe";
+    case FollowActionKind::kMove:
+      return "move";
   }
   return "?";
 }
@@ -73,9 +76,12 @@ FollowAction FollowActionSpace::action(NodeId robot, int index) const {
 
 int FollowActionSpace::index_of(NodeId robot, const FollowAction& action) const {
   switch (action.kind) {
-    case FollowActionKind::kWait: return kWaitIndex;
-    case FollowActionKind::kObserve: return kObserveIndex;
-    case FollowActionKind::kMove: break;
+    case FollowActionKind::kWait:
+      return kWaitIndex;
+    case FollowActionKind::kObserve:
+      return kObserveIndex;
+    case FollowActionKind::kMove:
+      break;
   }
   const auto& m = moves_[robot.index()];
   for (std::size_t j = 0; j < m.size(); ++j)

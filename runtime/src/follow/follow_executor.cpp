@@ -13,14 +13,15 @@ constexpr double kAwaitSeconds = 18.0;
 
 // The node of destination `d`; invalid when out of range (create() then throws).
 NodeId destination_node(const CompiledMap& map, std::int32_t d) {
-  return d >= 0 && static_cast<std::size_t>(d) < map.destinations.size() ? map.destinations[static_cast<std::size_t>(d)].node
-                                                                         : NodeId();
+  return d >= 0 && static_cast<std::size_t>(d) < map.destinations.size()
+             ? map.destinations[static_cast<std::size_t>(d)].node
+             : NodeId();
 }
 
 }  // namespace
 
-FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start,
-                             sim::Rng rng, const ParticleFilterOptions& options)
+FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start, sim::Rng rng,
+                             const ParticleFilterOptions& options)
     : FollowTracker(map, space, GraphParticleFilter::create(map, start, std::move(rng), options),
                     destination_node(map, start)) {}
 
@@ -30,7 +31,9 @@ FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& sp
   context_.last_seen_node = found_node;
   searched_.assign(map.destinations.size(), false);
   const double dt_s = filter_.dt_s();
-  auto steps = [dt_s](double seconds) { return dt_s > 0.0 ? std::max(1, static_cast<int>(std::floor(seconds / dt_s))) : 1; };
+  auto steps = [dt_s](double seconds) {
+    return dt_s > 0.0 ? std::max(1, static_cast<int>(std::floor(seconds / dt_s))) : 1;
+  };
   await_steps_ = steps(kAwaitSeconds);
 }
 
@@ -64,9 +67,8 @@ void FollowTracker::update_search(NodeId robot_node) {
   if (std::all_of(searched_.begin(), searched_.end(), [](bool s) { return s; }))
     std::fill(searched_.begin(), searched_.end(), false);
   const std::int32_t predicted = context_.prediction.destination;
-  context_.predicted_destination_searched =
-      predicted >= 0 && static_cast<std::size_t>(predicted) < searched_.size() &&
-      searched_[static_cast<std::size_t>(predicted)];
+  context_.predicted_destination_searched = predicted >= 0 && static_cast<std::size_t>(predicted) < searched_.size() &&
+                                            searched_[static_cast<std::size_t>(predicted)];
   context_.next_unsearched_destination = NodeId();
   float best_m = 0.0f;
   for (std::size_t d = 0; d < searched_.size(); ++d) {

@@ -32,8 +32,7 @@ class FollowTracker {
   FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start, sim::Rng rng,
                 const ParticleFilterOptions& options);
   // The person was found at `found_node`; `filter` holds the hypotheses.
-  FollowTracker(const CompiledMap& map, const FollowActionSpace& space, GraphParticleFilter filter,
-                NodeId found_node);
+  FollowTracker(const CompiledMap& map, const FollowActionSpace& space, GraphParticleFilter filter, NodeId found_node);
 
   // One step: from the second call on the filter first predicts one step;
   // then the detection (`person`) or, without one, the nodes in view update
@@ -71,7 +70,8 @@ class FollowTracker {
 
 class FollowExecutor {
  public:
-  FollowExecutor(int rotation_steps, bool convert_waits) : rotation_steps_(rotation_steps), convert_waits_(convert_waits) {}
+  FollowExecutor(int rotation_steps, bool convert_waits)
+      : rotation_steps_(rotation_steps), convert_waits_(convert_waits) {}
 
   // A new action is due: none is running, the observation has run its
   // course, or the person came into view during it.

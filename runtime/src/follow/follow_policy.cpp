@@ -8,10 +8,14 @@ namespace foresight::follow {
 
 const char* to_string(FollowMethod method) {
   switch (method) {
-    case FollowMethod::kLearned: return "learned";
-    case FollowMethod::kDirect: return "direct";
-    case FollowMethod::kThreeStepsAhead: return "three-steps-ahead";
-    case FollowMethod::kFinalDestination: return "final-destination";
+    case FollowMethod::kLearned:
+      return "learned";
+    case FollowMethod::kDirect:
+      return "direct";
+    case FollowMethod::kThreeStepsAhead:
+      return "three-steps-ahead";
+    case FollowMethod::kFinalDestination:
+      return "final-destination";
   }
   return "?";
 }
@@ -93,8 +97,8 @@ PredictionHeuristicPolicy::PredictionHeuristicPolicy(const FollowActionSpace& sp
 }
 
 FollowAction PredictionHeuristicPolicy::decide(const FollowContext& context) const {
-  const NodeId target = method_ == FollowMethod::kThreeStepsAhead ? context.prediction.node
-                                                                  : context.prediction.destination_node;
+  const NodeId target =
+      method_ == FollowMethod::kThreeStepsAhead ? context.prediction.node : context.prediction.destination_node;
   if (!target.valid()) return FollowAction::wait();
   return space_->step_toward(context.robot_node, space_->robot_proxy(target));
 }
@@ -106,9 +110,11 @@ std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const Foll
     case FollowMethod::kLearned:
       if (table == nullptr) throw std::invalid_argument("the learned policy needs a Q-table");
       return std::make_unique<LearnedFollowPolicy>(space, *table, variant, visits);
-    case FollowMethod::kDirect: return std::make_unique<DirectFollowingPolicy>(space);
+    case FollowMethod::kDirect:
+      return std::make_unique<DirectFollowingPolicy>(space);
     case FollowMethod::kThreeStepsAhead:
-    case FollowMethod::kFinalDestination: return std::make_unique<PredictionHeuristicPolicy>(space, method);
+    case FollowMethod::kFinalDestination:
+      return std::make_unique<PredictionHeuristicPolicy>(space, method);
   }
   throw std::invalid_argument("unknown following method");
 }

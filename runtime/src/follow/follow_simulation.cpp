@@ -17,9 +17,10 @@ namespace {
 constexpr std::uint64_t kSensorStream = 1;
 
 void check_trajectory(const CompiledMap& map, const PersonTrajectory& trajectory) {
-  if (trajectory.from_destination < 0 || trajectory.from_destination >= static_cast<std::int32_t>(map.destinations.size()) ||
-      trajectory.to_destination < 0 || trajectory.to_destination >= static_cast<std::int32_t>(map.destinations.size()) ||
-      trajectory.positions.empty())
+  if (trajectory.from_destination < 0 ||
+      trajectory.from_destination >= static_cast<std::int32_t>(map.destinations.size()) ||
+      trajectory.to_destination < 0 ||
+      trajectory.to_destination >= static_cast<std::int32_t>(map.destinations.size()) || trajectory.positions.empty())
     throw std::invalid_argument("follow simulation: trajectory '" + trajectory.name +
                                 "' needs a start and a final destination of the map and samples");
 }
@@ -35,8 +36,8 @@ FollowSimulation::FollowSimulation(const CompiledMap& map, const FollowActionSpa
       options_(options),
       sensor_rng_(sim::Rng(seed).split(kSensorStream)) {
   check_trajectory(map, trajectory);
-  tracker_ = std::make_unique<detail::FollowTracker>(map, space, trajectory.from_destination, detail::follow_filter_rng(seed),
-                                                     options.filter);
+  tracker_ = std::make_unique<detail::FollowTracker>(map, space, trajectory.from_destination,
+                                                     detail::follow_filter_rng(seed), options.filter);
   executor_ = std::make_unique<detail::FollowExecutor>(std::max(1, search::rotation_steps(map)),
                                                        options.convert_waits_to_observations);
   const NodeId start = map.destinations[static_cast<std::size_t>(trajectory.from_destination)].node;
@@ -87,7 +88,8 @@ void FollowSimulation::sense(bool rotating) {
   metrics_.longest_still_unseen_steps = std::max(metrics_.longest_still_unseen_steps, c.still_unseen_steps);
   if (options_.record_particles_at_step == c.step) {
     recorded_particles_.clear();
-    for (const Particle& p : tracker_->filter().particles()) recorded_particles_.push_back(tracker_->filter().particle_position(p));
+    for (const Particle& p : tracker_->filter().particles())
+      recorded_particles_.push_back(tracker_->filter().particle_position(p));
   }
   if (options_.record) record(rotating);
 }

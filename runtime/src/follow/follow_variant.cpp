@@ -34,17 +34,23 @@ constexpr double kRecoveryAlphaSlow = 0.001;
 constexpr double kRecoveryAlphaFast = 0.03;
 
 const std::vector<std::string>& chain() {
-  static const std::vector<std::string> names = {"dissertation", "replacing", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover"};
+  static const std::vector<std::string> names = {"dissertation", "replacing", "unstuck",   "fallback", "trail",
+                                                 "prior",        "sweep",     "intercept", "recover"};
   return names;
 }
 
 void apply(FollowVariant& v, const std::string& change, const std::string& whole) {
   if (change == "dissertation") return;
-  if (change == "replacing") v.replacing_traces = true;
-  else if (change == "seen") v.seen_in_state = true;
-  else if (change == "shaping") v.potential_shaping = true;
-  else if (change == "unstuck") v.still_guard_steps = kStillGuardSteps;
-  else if (change == "fallback") v.min_visits = kMinVisits;
+  if (change == "replacing")
+    v.replacing_traces = true;
+  else if (change == "seen")
+    v.seen_in_state = true;
+  else if (change == "shaping")
+    v.potential_shaping = true;
+  else if (change == "unstuck")
+    v.still_guard_steps = kStillGuardSteps;
+  else if (change == "fallback")
+    v.min_visits = kMinVisits;
   else if (change == "trail") {
     v.heuristic = FollowHeuristic::kTrail;
     v.search_steps = kSearchSteps;
@@ -61,8 +67,9 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
-    throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
-                                "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, seen, shaping, heuristic)");
+    throw std::invalid_argument(
+        "unknown change '" + change + "' in following variant '" + whole +
+        "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, seen, shaping, heuristic)");
   }
 }
 
@@ -101,7 +108,8 @@ FollowVariant FollowVariant::named(const std::string& name) {
     return v;
   }
   if (resolved == "heuristic") {  // the default's heuristic step with the guard, no Q-table
-    for (const char* c : {"replacing", "unstuck", "trail", "sweep", "intercept", "recover", "heuristic"}) apply(v, c, name);
+    for (const char* c : {"replacing", "unstuck", "trail", "sweep", "intercept", "recover", "heuristic"})
+      apply(v, c, name);
     return v;
   }
   std::string known;
@@ -113,19 +121,20 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
   char margin[64], confidence[64];
   std::snprintf(margin, sizeof margin, "%.17g", override_margin);
   std::snprintf(confidence, sizeof confidence, "%.17g", intercept_confidence);
-  std::map<std::string, std::string> m = {{"variant", name},
-          {"variant.replacing_traces", replacing_traces ? "1" : "0"},
-          {"variant.seen_in_state", seen_in_state ? "1" : "0"},
-          {"variant.potential_shaping", potential_shaping ? "1" : "0"},
-          {"variant.still_guard_steps", std::to_string(still_guard_steps)},
-          {"variant.min_visits", std::to_string(min_visits)},
-          {"variant.heuristic", heuristic == FollowHeuristic::kTrail ? "trail" : "prediction"},
-          {"variant.search_steps", std::to_string(search_steps)},
-          {"variant.heuristic_prior", heuristic_prior ? "1" : "0"},
-          {"variant.override_margin", margin},
-          {"variant.heuristic_only", heuristic_only ? "1" : "0"},
-          {"variant.search_destinations", search_destinations ? "1" : "0"},
-          {"variant.intercept_confidence", confidence}};
+  std::map<std::string, std::string> m = {
+      {"variant", name},
+      {"variant.replacing_traces", replacing_traces ? "1" : "0"},
+      {"variant.seen_in_state", seen_in_state ? "1" : "0"},
+      {"variant.potential_shaping", potential_shaping ? "1" : "0"},
+      {"variant.still_guard_steps", std::to_string(still_guard_steps)},
+      {"variant.min_visits", std::to_string(min_visits)},
+      {"variant.heuristic", heuristic == FollowHeuristic::kTrail ? "trail" : "prediction"},
+      {"variant.search_steps", std::to_string(search_steps)},
+      {"variant.heuristic_prior", heuristic_prior ? "1" : "0"},
+      {"variant.override_margin", margin},
+      {"variant.heuristic_only", heuristic_only ? "1" : "0"},
+      {"variant.search_destinations", search_destinations ? "1" : "0"},
+      {"variant.intercept_confidence", confidence}};
   // Written only when on, so tables of the variants without it stay as they were.
   if (recovery_alpha_fast > 0.0) {
     char slow[64], fast[64];
@@ -191,8 +200,10 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   v.still_guard_steps = count("variant.still_guard_steps");
   v.min_visits = count("variant.min_visits");
   if (const std::string* h = text("variant.heuristic")) {
-    if (*h == "trail") v.heuristic = FollowHeuristic::kTrail;
-    else if (*h != "prediction") throw bad("variant.heuristic", "prediction or trail", *h);
+    if (*h == "trail")
+      v.heuristic = FollowHeuristic::kTrail;
+    else if (*h != "prediction")
+      throw bad("variant.heuristic", "prediction or trail", *h);
   }
   v.search_steps = count("variant.search_steps");
   v.heuristic_prior = flag("variant.heuristic_prior");
@@ -201,7 +212,8 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   v.search_destinations = flag("variant.search_destinations");
   v.intercept_confidence = number("variant.intercept_confidence");
   if (v.intercept_confidence > 1.0)
-    throw bad("variant.intercept_confidence", "a weight in [0, 1]", text("variant.intercept_confidence") ? *text("variant.intercept_confidence") : "");
+    throw bad("variant.intercept_confidence", "a weight in [0, 1]",
+              text("variant.intercept_confidence") ? *text("variant.intercept_confidence") : "");
   v.recovery_alpha_slow = number("variant.recovery_alpha_slow");
   v.recovery_alpha_fast = number("variant.recovery_alpha_fast");
   if (!valid_recovery_rates(v.recovery_alpha_slow, v.recovery_alpha_fast))

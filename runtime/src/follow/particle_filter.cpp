@@ -23,10 +23,7 @@ constexpr std::uint64_t kResampleStream = 3;
 constexpr std::uint64_t kPredictionStream = 4;
 constexpr std::uint64_t kRecoveryStream = 5;
 
-
-[[noreturn]] void invalid(const std::string& what) {
-  throw std::invalid_argument("GraphParticleFilter: " + what);
-}
+[[noreturn]] void invalid(const std::string& what) { throw std::invalid_argument("GraphParticleFilter: " + what); }
 
 bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
 
@@ -38,8 +35,8 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
   const std::size_t d_count = map.destinations.size();
   if (d_count == 0) invalid("the map has no destinations");
   if (start_destination < 0 || static_cast<std::size_t>(start_destination) >= d_count) {
-    invalid("start destination " + std::to_string(start_destination) + " is not one of the " +
-            std::to_string(d_count) + " destinations");
+    invalid("start destination " + std::to_string(start_destination) + " is not one of the " + std::to_string(d_count) +
+            " destinations");
   }
   GraphParticleFilter f = prepared(map, options);
   if (f.leg_paths_[static_cast<std::size_t>(start_destination)].empty()) {
@@ -57,8 +54,8 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
 }
 
 GraphParticleFilter GraphParticleFilter::create_from(const CompiledMap& map,
-                                                     const std::vector<LegHypothesis>& hypotheses,
-                                                     const sim::Rng& rng, const ParticleFilterOptions& options) {
+                                                     const std::vector<LegHypothesis>& hypotheses, const sim::Rng& rng,
+                                                     const ParticleFilterOptions& options) {
   if (map.node_count() == 0) invalid("the map has no graph nodes");
   if (map.destinations.empty()) invalid("the map has no destinations");
   GraphParticleFilter f = prepared(map, options);
@@ -528,7 +525,8 @@ void GraphParticleFilter::update_no_detection(const std::vector<NodeId>& view_no
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const NodeId k = particles_[i].node;
     if (!scratch_in_view_[k.index()]) continue;
-    weights_[i] *= false_negative_probability(map_->parameters, distance_m(map_->nodes[k.index()].position, robot_position));
+    weights_[i] *=
+        false_negative_probability(map_->parameters, distance_m(map_->nodes[k.index()].position, robot_position));
   }
   for (NodeId k : view_nodes) {
     if (k.valid() && k.index() < node_count_) scratch_in_view_[k.index()] = 0;

@@ -39,7 +39,8 @@ void validate_trajectory(const PersonTrajectory& t, const CompiledMap& map, doub
   const auto check_end = [&](Point2 p, std::int32_t destination, const char* which) {
     const Point2 d = map.nodes[map.destinations[static_cast<std::size_t>(destination)].node.index()].position;
     if (distance_m(p, d) > tolerance_m)
-      throw std::invalid_argument(who + which + " sample is " + std::to_string(distance_m(p, d)) + " m from destination '" +
+      throw std::invalid_argument(who + which + " sample is " + std::to_string(distance_m(p, d)) +
+                                  " m from destination '" +
                                   map.destinations[static_cast<std::size_t>(destination)].name + "'");
   };
   check_end(t.positions.front(), t.from_destination, "first");
@@ -47,7 +48,8 @@ void validate_trajectory(const PersonTrajectory& t, const CompiledMap& map, doub
 }
 
 std::vector<Point2> resample_trajectory(const std::vector<Point2>& positions, double from_dt_s, double to_dt_s) {
-  if (!(from_dt_s > 0.0) || !(to_dt_s > 0.0)) throw std::invalid_argument("resample_trajectory: sample periods must be > 0");
+  if (!(from_dt_s > 0.0) || !(to_dt_s > 0.0))
+    throw std::invalid_argument("resample_trajectory: sample periods must be > 0");
   if (positions.size() < 2) return positions;
   const double duration_s = from_dt_s * static_cast<double>(positions.size() - 1);
   const auto steps = static_cast<std::size_t>(std::ceil(duration_s / to_dt_s - 1e-9));

@@ -12,7 +12,8 @@ FollowingPolicy::FollowingPolicy(const GridWorld& robot_grid, const QTable& q)
                                 " states, the grid's relative state space " + std::to_string(states_.state_count()));
   }
   for (int s = 0; s < q.state_count(); ++s) {
-    if (q.action_count(s) != kActionCount) throw std::invalid_argument("following policy: Q-table needs 9 actions per state");
+    if (q.action_count(s) != kActionCount)
+      throw std::invalid_argument("following policy: Q-table needs 9 actions per state");
   }
 }
 

@@ -63,7 +63,8 @@ GridWorld GridWorld::build(const OccupancyGrid& map, double radius_m, CellRule r
     if (!g.passable(i)) continue;
     const GridCell from = g.cell(i);
     for (int a = 0; a < kActionCount; ++a) {
-      const GridCell to{from.x + kActionDx[static_cast<std::size_t>(a)], from.y + kActionDy[static_cast<std::size_t>(a)]};
+      const GridCell to{from.x + kActionDx[static_cast<std::size_t>(a)],
+                        from.y + kActionDy[static_cast<std::size_t>(a)]};
       if (!g.in_bounds(to) || !g.passable(g.index(to))) continue;
       const int j = g.index(to);
       bool ok = true;

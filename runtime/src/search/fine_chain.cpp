@@ -41,13 +41,15 @@ FineChain::FineChain(std::vector<FineState> states, Eigen::SparseMatrix<double, 
       waiting_[static_cast<std::size_t>(x.destination)] = static_cast<int>(s);
       continue;
     }
-    if (static_cast<std::size_t>(x.path) >= path_count || x.path_index < 0) fail("a walking state's path is out of range");
+    if (static_cast<std::size_t>(x.path) >= path_count || x.path_index < 0)
+      fail("a walking state's path is out of range");
     if (x.speed_class < 0) fail("a walking state's speed class is negative");
     if (walking_.size() <= static_cast<std::size_t>(x.speed_class)) {
       walking_.resize(static_cast<std::size_t>(x.speed_class) + 1, std::vector<std::vector<int>>(path_count));
     }
     std::vector<int>& row = walking_[static_cast<std::size_t>(x.speed_class)][static_cast<std::size_t>(x.path)];
-    if (row.size() <= static_cast<std::size_t>(x.path_index)) row.resize(static_cast<std::size_t>(x.path_index) + 1, -1);
+    if (row.size() <= static_cast<std::size_t>(x.path_index))
+      row.resize(static_cast<std::size_t>(x.path_index) + 1, -1);
     row[static_cast<std::size_t>(x.path_index)] = static_cast<int>(s);
   }
 }
@@ -99,11 +101,12 @@ FineBelief FineChain::observe_negative(const FineBelief& belief, const std::vect
   std::vector<double> gamma(node_count_, 1.0);
   for (NodeId node : observed_nodes) {
     if (!node.valid() || node.index() >= node_count_) fail("observe_negative: observed node id out of range");
-    gamma[node.index()] = false_negative_probability(sensor_, range_m_,
-                                                     distance_m(node_positions_[node.index()], robot_position));
+    gamma[node.index()] =
+        false_negative_probability(sensor_, range_m_, distance_m(node_positions_[node.index()], robot_position));
   }
   FineBelief posterior = belief;
-  for (std::size_t s = 0; s < states_.size(); ++s) posterior[static_cast<Eigen::Index>(s)] *= gamma[states_[s].node.index()];
+  for (std::size_t s = 0; s < states_.size(); ++s)
+    posterior[static_cast<Eigen::Index>(s)] *= gamma[states_[s].node.index()];
   const double remaining = posterior.sum();
   if (!(remaining > std::numeric_limits<double>::min()) || !std::isfinite(remaining)) return belief;
   return posterior / remaining;

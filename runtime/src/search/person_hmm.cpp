@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kStochasticTolerance = 1e-9;
 
-
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("PersonHmm: " + what); }
 
 bool finite_non_negative(double x) { return std::isfinite(x) && x >= 0.0; }
@@ -129,9 +128,10 @@ FineChain build_fine_chain(const CompiledMap& map, const PersonModel& person, co
   const auto classes = static_cast<std::size_t>(std::max(1, speed_classes));
   std::vector<double> advance_m(classes);
   for (std::size_t c = 0; c < classes; ++c) {
-    const double speed = classes == 1 ? 0.5 * (human.speed_min_mps + human.speed_max_mps)
-                                      : human.speed_min_mps + (static_cast<double>(c) + 0.5) / static_cast<double>(classes) *
-                                                                  (human.speed_max_mps - human.speed_min_mps);
+    const double speed = classes == 1
+                             ? 0.5 * (human.speed_min_mps + human.speed_max_mps)
+                             : human.speed_min_mps + (static_cast<double>(c) + 0.5) / static_cast<double>(classes) *
+                                                         (human.speed_max_mps - human.speed_min_mps);
     advance_m[c] = std::max(speed * dt_s, 1e-9);  // a zero speed would never leave the node
   }
   std::vector<FineState> states;
@@ -165,19 +165,19 @@ FineChain build_fine_chain(const CompiledMap& map, const PersonModel& person, co
       if (wait_state[path.from] >= 0) {
         moves.push_back({wait_state[path.from], c, pi, 0, flow / walks[path.from] / static_cast<double>(classes)});
       }
-      walk_path(map, path, advance_m[c], nodes, arc, reach,
-                [&](std::size_t k, double reach_k, double stay, const std::vector<StepOutcome>& outcomes) {
-                  const double occupancy = flow / static_cast<double>(classes) * reach_k / (1.0 - stay);
-                  if (!(occupancy > 0.0)) return;
-                  walk[k] = static_cast<int>(states.size());
-                  states.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k],
-                                    occupancy, static_cast<std::int32_t>(c)});
-                  for (const StepOutcome& o : outcomes) {
-                    const bool arrived = o.position + 1 == nodes.size();
-                    moves.push_back({walk[k], c, pi, arrived ? -1 : static_cast<std::int32_t>(o.position),
-                                     o.probability});
-                  }
-                });
+      walk_path(
+          map, path, advance_m[c], nodes, arc, reach,
+          [&](std::size_t k, double reach_k, double stay, const std::vector<StepOutcome>& outcomes) {
+            const double occupancy = flow / static_cast<double>(classes) * reach_k / (1.0 - stay);
+            if (!(occupancy > 0.0)) return;
+            walk[k] = static_cast<int>(states.size());
+            states.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy,
+                              static_cast<std::int32_t>(c)});
+            for (const StepOutcome& o : outcomes) {
+              const bool arrived = o.position + 1 == nodes.size();
+              moves.push_back({walk[k], c, pi, arrived ? -1 : static_cast<std::int32_t>(o.position), o.probability});
+            }
+          });
     }
   }
   // A wait ends with probability 1 / W per step, shared among the paths out
@@ -236,9 +236,8 @@ PersonHmm::PersonHmm(TransitionMatrix transition, Belief occupation, std::vector
   transition_.makeCompressed();  // predict_into reads the compressed arrays
 }
 
-PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupation,
-                                     std::vector<Point2> node_positions, const SensorParameters& sensor,
-                                     double range_m) {
+PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupation, std::vector<Point2> node_positions,
+                                     const SensorParameters& sensor, double range_m) {
   const Eigen::Index n = static_cast<Eigen::Index>(node_positions.size());
   if (n == 0) fail("the graph has no nodes");
   if (transition.rows() != n || transition.cols() != n) {
@@ -246,8 +245,7 @@ PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupat
          ", expected " + std::to_string(n) + " x " + std::to_string(n));
   }
   if (occupation.size() != n) {
-    fail("occupation likelihood has " + std::to_string(occupation.size()) + " entries, expected " +
-         std::to_string(n));
+    fail("occupation likelihood has " + std::to_string(occupation.size()) + " entries, expected " + std::to_string(n));
   }
   transition.prune(0.0);
   transition.makeCompressed();
@@ -261,12 +259,12 @@ PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupat
       sum += it.value();
     }
     if (std::abs(sum - 1.0) > kStochasticTolerance) {
-      fail("column " + std::to_string(j) + " of the transition matrix sums to " + std::to_string(sum) +
-           ", not 1");
+      fail("column " + std::to_string(j) + " of the transition matrix sums to " + std::to_string(sum) + ", not 1");
     }
   }
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (!finite_non_negative(occupation[i])) fail("occupation likelihood of node " + std::to_string(i) + " is negative");
+    if (!finite_non_negative(occupation[i]))
+      fail("occupation likelihood of node " + std::to_string(i) + " is negative");
   }
   const double total = occupation.sum();
   if (std::abs(total - 1.0) > kStochasticTolerance) {
@@ -343,20 +341,20 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person, in
     const TypicalPath& path = person.paths[pi];
     const double flow = path_flow(path, walks, effective, pair_weight);
     if (flow <= 0.0) continue;
-    walk_path(map, path, advance_m, nodes, arc, reach,
-              [&](std::size_t k, double reach_k, double stay, const std::vector<StepOutcome>& outcomes) {
-                const double expected_steps = reach_k / (1.0 - stay);
-                const double occupancy = flow * expected_steps;
-                const int from = static_cast<int>(nodes[k].index());
-                mass[nodes[k].index()] += occupancy;
-                if (occupancy > 0.0) {
-                  fine.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k],
-                                  occupancy});
-                }
-                for (const StepOutcome& o : outcomes) {
-                  triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
-                }
-              });
+    walk_path(
+        map, path, advance_m, nodes, arc, reach,
+        [&](std::size_t k, double reach_k, double stay, const std::vector<StepOutcome>& outcomes) {
+          const double expected_steps = reach_k / (1.0 - stay);
+          const double occupancy = flow * expected_steps;
+          const int from = static_cast<int>(nodes[k].index());
+          mass[nodes[k].index()] += occupancy;
+          if (occupancy > 0.0) {
+            fine.push_back({static_cast<std::int32_t>(pi), static_cast<std::int32_t>(k), path.to, nodes[k], occupancy});
+          }
+          for (const StepOutcome& o : outcomes) {
+            triplets.emplace_back(static_cast<int>(nodes[o.position].index()), from, occupancy * o.probability);
+          }
+        });
   }
 
   // Divide each column by its mass; unoccupied nodes keep the person (never) there.
@@ -420,7 +418,7 @@ void PersonHmm::predict_into(const Belief& belief, Belief& out) const {
   check_size(belief, "predict");
   if (&out == &belief) fail("predict_into: the output must not be the input");
   detail::product_skipping_zeros(transition_, belief, out);  // O(nnz(P)) at most
-  normalise(out);  // only rounding to undo; columns sum to 1
+  normalise(out);                                            // only rounding to undo; columns sum to 1
 }
 
 std::vector<Belief> PersonHmm::predict_steps(const Belief& belief, int steps) const {

@@ -206,7 +206,8 @@ struct PomcpPlanner::State {
     return ret;
   }
 
-  void draw_particles(const Belief& belief, std::size_t count, sim::Rng rng, std::vector<sim::PersonWalker>& out) const {
+  void draw_particles(const Belief& belief, std::size_t count, sim::Rng rng,
+                      std::vector<sim::PersonWalker>& out) const {
     sim::PersonStartOptions start;
     start.node_likelihood.assign(belief.data(), belief.data() + belief.size());
     start.initial_wait = sim::InitialWait::kResidual;
@@ -270,7 +271,8 @@ void PomcpPlanner::update(NodeId from, const PomcpAction& action, int steps, con
 
 PomcpAction PomcpPlanner::decide(NodeId robot) {
   State& s = *s_;
-  if (!robot.valid() || robot.index() >= s.map->node_count()) throw std::invalid_argument("pomcp: robot node out of range");
+  if (!robot.valid() || robot.index() >= s.map->node_count())
+    throw std::invalid_argument("pomcp: robot node out of range");
   if (s.particles.empty()) throw std::logic_error("pomcp: decide() before reset()");
   sim::Rng rng = sim::Rng(s.options.seed).split(kDecisionStream).split(static_cast<std::uint64_t>(s.decisions++));
   if (s.root < 0) {
@@ -298,8 +300,8 @@ PomcpAction PomcpPlanner::decide(NodeId robot) {
       break;
     }
     sim::Rng sim_rng = rng.split(static_cast<std::uint64_t>(n));
-    const std::size_t pick = static_cast<std::size_t>(
-        sim_rng.uniform_int(0, static_cast<std::int64_t>(s.particles.size()) - 1));
+    const std::size_t pick =
+        static_cast<std::size_t>(sim_rng.uniform_int(0, static_cast<std::int64_t>(s.particles.size()) - 1));
     sim::PersonWalker w = s.particles[pick];
     w.reseed(sim_rng.split(1));
     s.rollout_order = order;

@@ -79,13 +79,13 @@ sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode
       return sim::RobotPose{p.x_m, p.y_m, heading};
     }
   }
-  const NodeId start = component[static_cast<std::size_t>(
-      rng.uniform_int(0, static_cast<std::int64_t>(component.size()) - 1))];
+  const NodeId start =
+      component[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(component.size()) - 1))];
   return pose_at_node(map, start);
 }
 
 sim::WorldOptions episode_world_options(const CompiledMap& map, const PersonHmm& hmm, std::uint64_t episode_seed,
-                                       RobotStart robot_start) {
+                                        RobotStart robot_start) {
   sim::WorldOptions options;
   const Belief& occupation = hmm.occupation_likelihood();
   options.person.node_likelihood.assign(occupation.data(), occupation.data() + occupation.size());

@@ -85,7 +85,10 @@ void BeliefTracker::observe_negative(const PersonHmm& hmm, const std::vector<Nod
 }
 
 PlanSource::PlanSource(SelectorKind kind, double switch_to_greedy_after_s, const SelectorOptions& options)
-    : kind_(kind), switch_after_s_(switch_to_greedy_after_s), options_(options), selector_(make_selector(kind, options)) {}
+    : kind_(kind),
+      switch_after_s_(switch_to_greedy_after_s),
+      options_(options),
+      selector_(make_selector(kind, options)) {}
 
 SearchPlan PlanSource::select(const CompiledMap& map, const PersonHmm& hmm, const Belief& belief, NodeId robot_node,
                               double time_s, const FineBelief* fine_belief) {
@@ -128,9 +131,7 @@ PlanExecutor::Action PlanExecutor::action() const {
   return Action::kDone;
 }
 
-NodeId PlanExecutor::last_reached() const {
-  return plan_.route.empty() ? NodeId() : plan_.route[reached_];
-}
+NodeId PlanExecutor::last_reached() const { return plan_.route.empty() ? NodeId() : plan_.route[reached_]; }
 
 std::size_t PlanExecutor::stop_index() const {
   if (plan_.route.empty() || rotation_left_ > 0) return reached_;
@@ -157,8 +158,8 @@ void PlanExecutor::spend_step() {
   }
 }
 
-std::size_t drive_along(sim::RobotPose& pose, const std::vector<Point2>& waypoints, std::size_t stop,
-                        double distance_m, double* driven_m) {
+std::size_t drive_along(sim::RobotPose& pose, const std::vector<Point2>& waypoints, std::size_t stop, double distance_m,
+                        double* driven_m) {
   std::size_t reached = 0;
   double left = std::max(0.0, distance_m);
   double driven = 0.0;

@@ -128,8 +128,8 @@ class PlanExecutor {
 // first from the pose itself), stopping at waypoints[stop]; the heading
 // becomes the direction of the last movement. Returns how many waypoints
 // were reached (passed or stood on); `driven_m` receives the distance moved.
-std::size_t drive_along(sim::RobotPose& pose, const std::vector<Point2>& waypoints, std::size_t stop,
-                        double distance_m, double* driven_m = nullptr);
+std::size_t drive_along(sim::RobotPose& pose, const std::vector<Point2>& waypoints, std::size_t stop, double distance_m,
+                        double* driven_m = nullptr);
 
 // Positions of plan.route[first .. last], inclusive.
 std::vector<Point2> route_positions(const CompiledMap& map, const SearchPlan& plan, std::size_t first,

@@ -69,7 +69,7 @@ class BeliefHorizon {
   const PersonHmm& hmm_;
   const Belief& now_;
   const FineBelief* fine_now_;
-  std::vector<Belief>& beliefs_;  // the first steps_ are this decision's
+  std::vector<Belief>& beliefs_;   // the first steps_ are this decision's
   std::vector<FineBelief>& fine_;  // with fine_now_: the fine beliefs behind them
   int steps_ = 0;
 };
@@ -82,8 +82,8 @@ struct Scratch {
   std::vector<std::uint32_t> seen_stamp;
   std::uint32_t stamp = 0;
   std::vector<char> intersection;
-  RouteTree tree;                  // maps without dense tables: the routes of every candidate
-  std::vector<Belief> horizon;     // BeliefHorizon's vectors, reused
+  RouteTree tree;               // maps without dense tables: the routes of every candidate
+  std::vector<Belief> horizon;  // BeliefHorizon's vectors, reused
   std::vector<FineBelief> fine_horizon;
   std::vector<std::uint32_t> seen_count;  // tree walk: how often each node was observed on the way
 };
@@ -99,7 +99,8 @@ void check_context(const SearchContext& c) {
                                 std::to_string(c.hmm.node_count()) + ") must have one entry per map node (" +
                                 std::to_string(n) + ")");
   }
-  if (c.map.adjacency.size() != n || c.map.visible_nodes.size() != n || c.map.fov_nodes.size() != 2 * c.map.edges.size()) {
+  if (c.map.adjacency.size() != n || c.map.visible_nodes.size() != n ||
+      c.map.fov_nodes.size() != 2 * c.map.edges.size()) {
     throw std::invalid_argument("search selector: the map lacks adjacency or visibility sets");
   }
   if (c.fine_belief != nullptr && static_cast<std::size_t>(c.fine_belief->size()) != c.hmm.fine_chain().state_count()) {
@@ -219,14 +220,14 @@ void score_full_tree(const CompiledMap& map, const SelectorOptions& options, int
   std::vector<std::uint32_t>& count = scratch.seen_count;
   struct Frame {
     NodeId node;
-    std::size_t next_child;   // index into tree.children
-    double length_m;          // route length to node
-    int arrive;               // robot_steps_for(length_m); 0 at the root
-    int shift;                // rotation steps added before arriving
+    std::size_t next_child;  // index into tree.children
+    double length_m;         // route length to node
+    int arrive;              // robot_steps_for(length_m); 0 at the root
+    int shift;               // rotation steps added before arriving
     double observed_sum;
     long distinct, total;
-    std::size_t undo_size;    // observed sets pushed before this node's edge
-    std::size_t rotations;    // rotate_at entries before this node's edge
+    std::size_t undo_size;  // observed sets pushed before this node's edge
+    std::size_t rotations;  // rotate_at entries before this node's edge
   };
   std::vector<const std::vector<NodeId>*> undo;  // observed sets added, to take back
   std::vector<NodeId> rotate_at;
@@ -246,9 +247,16 @@ void score_full_tree(const CompiledMap& map, const SelectorOptions& options, int
     const NodeId child = tree.children[f.next_child++];
     const Frame parent = f;  // copy: push_back may move the stack
     const EdgeId edge = tree.parent_edge[child.index()];
-    Frame next{child, tree.child_offset[child.index()], parent.length_m + map.edges[edge.index()].length_m, 0,
+    Frame next{child,
+               tree.child_offset[child.index()],
+               parent.length_m + map.edges[edge.index()].length_m,
+               0,
                parent.shift,
-               parent.observed_sum, parent.distinct, parent.total, undo.size(), rotate_at.size()};
+               parent.observed_sum,
+               parent.distinct,
+               parent.total,
+               undo.size(),
+               rotate_at.size()};
     next.arrive = robot_steps_for(map, next.length_m);
     const int J = std::max(1, next.arrive);
     // Steps driven on this edge: from arriving at the parent (step 1 at the
@@ -387,7 +395,7 @@ class HmmSimulationSelector final : public SearchSelector {
  private:
   SelectorKind kind_;
   SelectorOptions options_;
-  Scratch scratch_;                     // reused buffers (one selector per episode)
+  Scratch scratch_;  // reused buffers (one selector per episode)
   std::vector<CandidateScore> scores_;
 };
 
@@ -487,9 +495,8 @@ class OneStepSelector final : public SearchSelector {
       if (std::isfinite(map.robot_distance(ctx.robot_node, id)) && beats(id, best_reachable)) best_reachable = id;
     }
     if (!best.valid()) best = ctx.robot_node;  // every node a destination: stay
-    const NodeId target = std::isfinite(map.robot_distance(ctx.robot_node, best)) || !best_reachable.valid()
-                              ? best
-                              : best_reachable;
+    const NodeId target =
+        std::isfinite(map.robot_distance(ctx.robot_node, best)) || !best_reachable.valid() ? best : best_reachable;
     std::vector<NodeId> route = robot_route(map, ctx.robot_node, target);
     SearchPlan plan;
     plan.rotate_at_goal = false;
@@ -565,9 +572,12 @@ class PomcpSelector final : public SearchSelector {
 
 const char* to_string(OneStepTarget target) {
   switch (target) {
-    case OneStepTarget::kNode: return "node";
-    case OneStepTarget::kNeighbourhood: return "neighbourhood";
-    case OneStepTarget::kOffDestinations: return "off-destinations";
+    case OneStepTarget::kNode:
+      return "node";
+    case OneStepTarget::kNeighbourhood:
+      return "neighbourhood";
+    case OneStepTarget::kOffDestinations:
+      return "off-destinations";
   }
   return "?";
 }
@@ -576,13 +586,16 @@ OneStepTarget one_step_target_from_string(const std::string& name) {
   for (OneStepTarget t : {OneStepTarget::kNode, OneStepTarget::kNeighbourhood, OneStepTarget::kOffDestinations}) {
     if (name == to_string(t)) return t;
   }
-  throw std::invalid_argument("unknown one-step target '" + name + "' (expected node, neighbourhood or off-destinations)");
+  throw std::invalid_argument("unknown one-step target '" + name +
+                              "' (expected node, neighbourhood or off-destinations)");
 }
 
 const char* to_string(OneStepMove move) {
   switch (move) {
-    case OneStepMove::kTimeStep: return "time-step";
-    case OneStepMove::kEdge: return "edge";
+    case OneStepMove::kTimeStep:
+      return "time-step";
+    case OneStepMove::kEdge:
+      return "edge";
   }
   return "?";
 }
@@ -596,11 +609,16 @@ OneStepMove one_step_move_from_string(const std::string& name) {
 
 const char* to_string(SelectorKind kind) {
   switch (kind) {
-    case SelectorKind::kGreedy: return "greedy";
-    case SelectorKind::kOneStep: return "one-step";
-    case SelectorKind::kLimited: return "limited";
-    case SelectorKind::kFull: return "full";
-    case SelectorKind::kPomcp: return "pomcp";
+    case SelectorKind::kGreedy:
+      return "greedy";
+    case SelectorKind::kOneStep:
+      return "one-step";
+    case SelectorKind::kLimited:
+      return "limited";
+    case SelectorKind::kFull:
+      return "full";
+    case SelectorKind::kPomcp:
+      return "pomcp";
   }
   return "unknown";
 }
@@ -616,11 +634,15 @@ SelectorKind selector_from_string(std::string_view name) {
 
 std::unique_ptr<SearchSelector> make_selector(SelectorKind kind, const SelectorOptions& options) {
   switch (kind) {
-    case SelectorKind::kGreedy: return std::make_unique<GreedySelector>();
-    case SelectorKind::kOneStep: return std::make_unique<OneStepSelector>(options.one_step_target, options.one_step_move);
-    case SelectorKind::kPomcp: return std::make_unique<PomcpSelector>(options.pomcp);
+    case SelectorKind::kGreedy:
+      return std::make_unique<GreedySelector>();
+    case SelectorKind::kOneStep:
+      return std::make_unique<OneStepSelector>(options.one_step_target, options.one_step_move);
+    case SelectorKind::kPomcp:
+      return std::make_unique<PomcpSelector>(options.pomcp);
     case SelectorKind::kLimited:
-    case SelectorKind::kFull: return std::make_unique<HmmSimulationSelector>(kind, options);
+    case SelectorKind::kFull:
+      return std::make_unique<HmmSimulationSelector>(kind, options);
   }
   throw std::invalid_argument("make_selector: unknown selector kind");
 }

@@ -32,8 +32,7 @@ double distance_to_polyline(Point2 p, const std::vector<Point2>& points) {
 // within `tolerance_m`, and every node before the route edge (up to the
 // next stop, measured along the edges' paths) nearest to the robot when
 // that edge is within `corridor_m`. Stops where a rotation becomes due.
-void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, double tolerance_m,
-                   double corridor_m) {
+void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, double tolerance_m, double corridor_m) {
   const std::vector<NodeId>& route = executor.plan().route;
   auto at = [&](std::size_t i) { return map.nodes[route[i].index()].position; };
   while (executor.action() == PlanExecutor::Action::kDrive) {
@@ -156,19 +155,22 @@ SearchSession SearchSession::create(const CompiledMap& map, PersonHmm hmm, Selec
                                     const SessionOptions& options) {
   check_map(map);
   const std::size_t n = map.node_count();
-  if (hmm.node_count() != n) fail("the HMM has " + std::to_string(hmm.node_count()) + " nodes, the map " + std::to_string(n));
+  if (hmm.node_count() != n)
+    fail("the HMM has " + std::to_string(hmm.node_count()) + " nodes, the map " + std::to_string(n));
   if (!(options.arrival_tolerance_m > 0.0) || !std::isfinite(options.arrival_tolerance_m)) {
     fail("arrival_tolerance_m must be positive and finite");
   }
   if (std::isnan(options.switch_to_greedy_after_s)) fail("switch_to_greedy_after_s is NaN");
-  if (options.initial_belief && options.initial_fine_belief) fail("give initial_belief or initial_fine_belief, not both");
+  if (options.initial_belief && options.initial_fine_belief)
+    fail("give initial_belief or initial_fine_belief, not both");
   if (options.initial_belief) check_initial_belief(*options.initial_belief, n, "initial_belief", "the map", "nodes");
   if (options.initial_fine_belief) {
     check_initial_belief(*options.initial_fine_belief, hmm.fine_chain().state_count(), "initial_fine_belief", "the HMM",
                          "fine states");
   }
   auto state = std::make_unique<State>(map, std::move(hmm), kind, options);
-  if (options.initial_belief) state->tracker = detail::BeliefTracker(*options.initial_belief / options.initial_belief->sum());
+  if (options.initial_belief)
+    state->tracker = detail::BeliefTracker(*options.initial_belief / options.initial_belief->sum());
   if (options.initial_fine_belief) {
     state->tracker =
         detail::BeliefTracker(state->hmm, *options.initial_fine_belief / options.initial_fine_belief->sum());
@@ -229,8 +231,8 @@ Decision SearchSession::step(const Observation& observation) {
         s.executor.spend_drive_step();  // a plan for a few driving steps (one-step's time step)
         continue;
       }
-      const bool spent = action == PlanExecutor::Action::kWait ||
-                         (action == PlanExecutor::Action::kRotate && observation.rotating);
+      const bool spent =
+          action == PlanExecutor::Action::kWait || (action == PlanExecutor::Action::kRotate && observation.rotating);
       if (!spent) break;
       s.executor.spend_step();
     }

@@ -6,9 +6,7 @@
 
 namespace foresight::sim {
 namespace {
-Point2 lerp(Point2 a, Point2 b, double t) {
-  return {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)};
-}
+Point2 lerp(Point2 a, Point2 b, double t) { return {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)}; }
 
 bool has_human_edge(const CompiledMap& map, std::size_t node) {
   for (const Neighbor& n : map.adjacency[node]) {

@@ -41,12 +41,18 @@ bool segment_hits_disc(Point2 a, Point2 b, const Disc& disc) {
 
 const char* to_string(Detection detection) {
   switch (detection) {
-    case Detection::kSeen: return "seen";
-    case Detection::kOutOfRange: return "out_of_range";
-    case Detection::kOutsideCone: return "outside_cone";
-    case Detection::kBlockedByWall: return "blocked_by_wall";
-    case Detection::kBlockedByObstacle: return "blocked_by_obstacle";
-    case Detection::kFalseNegative: return "false_negative";
+    case Detection::kSeen:
+      return "seen";
+    case Detection::kOutOfRange:
+      return "out_of_range";
+    case Detection::kOutsideCone:
+      return "outside_cone";
+    case Detection::kBlockedByWall:
+      return "blocked_by_wall";
+    case Detection::kBlockedByObstacle:
+      return "blocked_by_obstacle";
+    case Detection::kFalseNegative:
+      return "false_negative";
   }
   return "unknown";
 }
@@ -73,15 +79,14 @@ Detection detect_person(const RobotPose& robot, Point2 person, const std::vector
   return Detection::kSeen;
 }
 
-bool sees_person(const RobotPose& robot, Point2 person, const std::vector<Disc>& obstacles,
-                 const CompiledMap& map, ViewMode mode, Rng& rng) {
+bool sees_person(const RobotPose& robot, Point2 person, const std::vector<Disc>& obstacles, const CompiledMap& map,
+                 ViewMode mode, Rng& rng) {
   const double u = rng.uniform01();
   return detect_person(robot, person, obstacles, map, mode, u) == Detection::kSeen;
 }
 
-std::vector<NodeId> nodes_in_view(const RobotPose& robot, const std::vector<Disc>& obstacles,
-                                  const CompiledMap& map, ViewMode mode,
-                                  const NodesInViewOptions& options) {
+std::vector<NodeId> nodes_in_view(const RobotPose& robot, const std::vector<Disc>& obstacles, const CompiledMap& map,
+                                  ViewMode mode, const NodesInViewOptions& options) {
   std::vector<NodeId> out;
   const NodeId here = map.node_at(robot.x_m, robot.y_m);
   if (!here.valid() || here.index() >= map.node_count()) return out;

@@ -123,9 +123,9 @@ PersonWalker::PersonWalker(const CompiledMap& map, const PersonModel& model, con
     start_accepted_ = acceptable(chosen);
   } else {
     assert(start.node_likelihood.empty() || start.node_likelihood.size() == map.node_count());
-    bool by_node = start.node_likelihood.size() == map.node_count() &&
-                   std::any_of(start.node_likelihood.begin(), start.node_likelihood.end(),
-                               [](double w) { return w > 0.0; });
+    bool by_node =
+        start.node_likelihood.size() == map.node_count() &&
+        std::any_of(start.node_likelihood.begin(), start.node_likelihood.end(), [](double w) { return w > 0.0; });
     std::vector<double> weights = by_node ? start.node_likelihood : std::vector<double>(map.destinations.size(), 1.0);
     auto make = [&](std::size_t i) {
       if (by_node) return placement_at_node(map, model, NodeId(static_cast<std::int32_t>(i)), start_rng);
@@ -155,7 +155,8 @@ PersonWalker::PersonWalker(const CompiledMap& map, const PersonModel& model, con
       for (std::size_t i = 0; i < weights.size(); ++i) {
         if (weights[i] > 0.0) order.push_back(i);
       }
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
       for (std::size_t i : order) {
         const PersonPlacement p = make(i);
         if (acceptable(p)) {
@@ -188,7 +189,9 @@ PersonWalker::PersonWalker(const CompiledMap& map, const PersonModel& model, con
             wait_steps(fraction * start_rng.uniform(h.wait_min_s, std::max(h.wait_min_s, h.wait_max_s)));
         break;
       }
-      case InitialWait::kNone: wait_remaining_steps_ = 0; break;
+      case InitialWait::kNone:
+        wait_remaining_steps_ = 0;
+        break;
     }
   }
 }
@@ -211,7 +214,8 @@ void PersonWalker::place(const PersonPlacement& placement) {
   update_position();
   if (!node_.valid()) {
     // Start on a cell without a node: use the node the placement names.
-    if (waiting_ && target_destination_ >= 0 && static_cast<std::size_t>(target_destination_) < map_->destinations.size()) {
+    if (waiting_ && target_destination_ >= 0 &&
+        static_cast<std::size_t>(target_destination_) < map_->destinations.size()) {
       node_ = map_->destinations[target_destination_].node;
     } else if (path_ >= 0 && !model_->paths[path_].nodes.empty()) {
       node_ = model_->paths[path_].nodes.front();

@@ -16,8 +16,7 @@ int main() {
   map.cell_to_node = {0, 1};
   map.node_component = {0, 0};
   map.component_count = 1;
-  map.visible_nodes = {{foresight::NodeId(0), foresight::NodeId(1)},
-                       {foresight::NodeId(0), foresight::NodeId(1)}};
+  map.visible_nodes = {{foresight::NodeId(0), foresight::NodeId(1)}, {foresight::NodeId(0), foresight::NodeId(1)}};
   map.visibility_polygons.resize(2);
   map.fov_nodes.resize(2);
   map.robot_distance_m = {0, 1, 1, 0};

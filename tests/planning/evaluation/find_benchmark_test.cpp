@@ -169,9 +169,8 @@ TEST(FindBenchmark, ResultsDoNotDependOnTheThreadCount) {
   const FindBenchmarkSummary a = summarize(one), b = summarize(two);
   for (std::size_t m = 0; m < a.methods.size(); ++m) {
     EXPECT_EQ(std::memcmp(&a.methods[m].search_s.mean, &b.methods[m].search_s.mean, sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(&a.methods[m].search_s.ci95_half_width, &b.methods[m].search_s.ci95_half_width,
-                          sizeof(double)),
-              0);
+    EXPECT_EQ(
+        std::memcmp(&a.methods[m].search_s.ci95_half_width, &b.methods[m].search_s.ci95_half_width, sizeof(double)), 0);
   }
   // A different seed gives different episodes.
   FindBenchmarkOptions other = small_options(2);

@@ -45,7 +45,8 @@ TEST(FollowBenchmark, PairedRunsAreIdenticalAtAnyThreadCount) {
 
 TEST(FollowBenchmark, RejectsMissingTablesAndBadOptions) {
   const CompiledMap m = test::loop_map();
-  const std::vector<follow::PersonTrajectory> test = follow::select_split(trajectories_from_a(m), follow::TrajectorySplit::kTest);
+  const std::vector<follow::PersonTrajectory> test =
+      follow::select_split(trajectories_from_a(m), follow::TrajectorySplit::kTest);
   NullProgress quiet;
   FollowBenchmarkOptions o;
   o.runs = 2;

@@ -86,7 +86,8 @@ TEST(KnownLearning, RewardIsEquation29) {
   KnownTaskOptions task;
   EXPECT_FALSE(known_episode_done(w, person, person.arrival_step - 1, w.robot_grid.index({7, 1}), task));
   EXPECT_TRUE(known_episode_done(w, person, person.arrival_step, w.robot_grid.index({7, 1}), task));
-  EXPECT_FALSE(known_episode_done(w, person, person.arrival_step, w.robot_grid.index({5, 1}), task));  // 1.2 m: not closer
+  EXPECT_FALSE(
+      known_episode_done(w, person, person.arrival_step, w.robot_grid.index({5, 1}), task));  // 1.2 m: not closer
 }
 
 TEST(KnownBenchmark, SameSeedSameResultAtAnyThreadCount) {

@@ -65,7 +65,8 @@ TEST(FollowTraining, TablesDoNotDependOnTheThreadCount) {
 
 TEST(FollowTraining, RejectsNoTrainingDataAndBadOptions) {
   const CompiledMap m = test::loop_map();
-  std::vector<follow::PersonTrajectory> test_only = follow::select_split(trajectories_from_a(m), follow::TrajectorySplit::kTest);
+  std::vector<follow::PersonTrajectory> test_only =
+      follow::select_split(trajectories_from_a(m), follow::TrajectorySplit::kTest);
   NullProgress quiet;
   EXPECT_THROW(train_follow_policies(m, test_only, quick(10, 1), quiet), std::invalid_argument);
   FollowTrainingOptions bad = quick(10, 1);

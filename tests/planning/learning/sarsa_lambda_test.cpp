@@ -53,8 +53,9 @@ class RandomGraph final : public SarsaEnvironment {
   int action_count(int s) const override { return 3 + s % 3; }
   int reset(sim::Rng& rng) override { return static_cast<int>(rng.uniform_int(0, 9999)); }
   SarsaStep step(int s, int a, sim::Rng& rng) override {
-    const int next = static_cast<int>((static_cast<std::uint64_t>(s) * 7919u + static_cast<std::uint64_t>(a) * 104729u +
-                                       rng.uniform_int(0, 3)) % 10000u);
+    const int next = static_cast<int>(
+        (static_cast<std::uint64_t>(s) * 7919u + static_cast<std::uint64_t>(a) * 104729u + rng.uniform_int(0, 3)) %
+        10000u);
     return {next, -1.0 - 0.1 * a, rng.bernoulli(0.002)};
   }
 };
@@ -188,7 +189,8 @@ TEST(SarsaLambdaTest, TraceCutoffKeepsUpdatesSparseAndChangesNothingMeasurable) 
   const SarsaResult a = train_sarsa(chain, exact, silent);
   const SarsaResult b = train_sarsa(chain, sparse, silent);
   ASSERT_EQ(a.q.pair_count(), b.q.pair_count());
-  for (std::size_t i = 0; i < a.q.pair_count(); ++i) EXPECT_NEAR(a.q.values()[i], b.q.values()[i], 1e-9);  // measured: 3e-12
+  for (std::size_t i = 0; i < a.q.pair_count(); ++i)
+    EXPECT_NEAR(a.q.values()[i], b.q.values()[i], 1e-9);  // measured: 3e-12
   for (int s = 0; s < 5; ++s) EXPECT_EQ(a.q.greedy_action(s), b.q.greedy_action(s));
   for (std::size_t k = 0; k < a.curve.size(); ++k) ASSERT_EQ(a.curve[k].steps, b.curve[k].steps) << "episode " << k;
 }
@@ -303,8 +305,8 @@ TEST(SarsaLambdaTest, EpsilonScheduleIsApplied) {
   EXPECT_EQ(format_epsilon_schedule(parsed), "0:0.40000000000000002,6000:0.20000000000000001");
   EXPECT_EQ(parse_epsilon_schedule(format_epsilon_schedule(parsed)).size(), 2u);
   EXPECT_DOUBLE_EQ(parse_epsilon_schedule("0.35").front().epsilon, 0.35);
-  EXPECT_THROW(parse_epsilon_schedule("10:0.4"), std::invalid_argument);        // must start at 0
-  EXPECT_THROW(parse_epsilon_schedule("0:0.4,0:0.2"), std::invalid_argument);   // not increasing
+  EXPECT_THROW(parse_epsilon_schedule("10:0.4"), std::invalid_argument);       // must start at 0
+  EXPECT_THROW(parse_epsilon_schedule("0:0.4,0:0.2"), std::invalid_argument);  // not increasing
   EXPECT_THROW(parse_epsilon_schedule("0:1.5"), std::invalid_argument);
   EXPECT_THROW(parse_epsilon_schedule("0:abc"), std::invalid_argument);
 }

@@ -46,7 +46,8 @@ TEST(WalkRecording, BadRowsNameFileRowAndColumn) {
   EXPECT_EQ(error_of("t,person_id,x,y\n0,a,1,nan\n"), "walks.csv: row 2: y: 'nan' is out of range (|value| <= 1e6)");
   EXPECT_EQ(error_of("t,person_id,x,y\n0,a,1,1e9\n"), "walks.csv: row 2: y: '1e9' is out of range (|value| <= 1e6)");
   EXPECT_EQ(error_of("1,a,0,0\n0.5,a,0,0\n"), "walks.csv: row 2: time: goes backwards within track 'a'");
-  EXPECT_EQ(error_of("t,x,y\n"), "walks.csv: row 1: header: no id column (expected t,person_id,x,y; see docs/habits.md)");
+  EXPECT_EQ(error_of("t,x,y\n"),
+            "walks.csv: row 1: header: no id column (expected t,person_id,x,y; see docs/habits.md)");
   EXPECT_EQ(error_of("t,id,track_id,x,y\n"), "walks.csv: row 1: header: two columns name the id ('track_id')");
   EXPECT_EQ(error_of("0,,1,1\n"), "walks.csv: row 1: id: is empty");
 }

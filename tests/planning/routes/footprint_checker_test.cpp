@@ -16,11 +16,11 @@ TEST(FootprintChecker, RectangleFitsAlongTheDoorButNotAcrossIt) {
   const OccupancyGrid g = test::door_map();
   const ClearanceField field(g);
   const FootprintChecker checker(field, test::cart_1_0_by_0_4());
-  EXPECT_TRUE(checker.is_free({3.3, 1.5, 0.0}));        // through the 0.6 m door, lengthwise
-  EXPECT_FALSE(checker.is_free({3.3, 1.5, kPi / 2}));   // crosswise: 1.0 m > 0.6 m
+  EXPECT_TRUE(checker.is_free({3.3, 1.5, 0.0}));       // through the 0.6 m door, lengthwise
+  EXPECT_FALSE(checker.is_free({3.3, 1.5, kPi / 2}));  // crosswise: 1.0 m > 0.6 m
   EXPECT_FALSE(checker.is_free({3.3, 1.5, kPi / 4}));
-  EXPECT_FALSE(checker.is_free({3.3, 1.3, 0.0}));       // 0.1 m off centre: the side touches the jamb
-  EXPECT_TRUE(checker.is_free({1.5, 1.5, 1.0}));        // middle of a room, any heading
+  EXPECT_FALSE(checker.is_free({3.3, 1.3, 0.0}));  // 0.1 m off centre: the side touches the jamb
+  EXPECT_TRUE(checker.is_free({1.5, 1.5, 1.0}));   // middle of a room, any heading
 }
 
 TEST(FootprintChecker, InflationGrowsTheBody) {
@@ -46,7 +46,8 @@ TEST(FootprintChecker, CircleMatchesTheClearance) {
 TEST(FootprintChecker, AgreesWithDenseSamplingOnRandomPoses) {
   const OccupancyGrid g = test::open_map(0.1);
   const ClearanceField field(g);
-  const RobotFootprint f = RobotFootprint::polygon({{0.6, 0.0}, {0.2, 0.35}, {-0.4, 0.25}, {-0.4, -0.25}, {0.2, -0.35}}, 0.0);
+  const RobotFootprint f =
+      RobotFootprint::polygon({{0.6, 0.0}, {0.2, 0.35}, {-0.4, 0.25}, {-0.4, -0.25}, {0.2, -0.35}}, 0.0);
   const FootprintChecker checker(field, f);
   sim::Rng rng(7);
   int missed = 0, false_alarms = 0, collisions = 0;

@@ -95,7 +95,8 @@ CompiledMap ring_map(const std::vector<int>& dest_nodes, std::vector<EdgeSpec> e
 // Five nodes in a row 1.5 m apart along y = 0, in a one-cell-high corridor.
 CompiledMap corridor_map(const std::vector<EdgeSpec>& edges, const std::vector<int>& owners = {}) {
   CompiledMap m = graph_map({{0, 0}, {1.5, 0}, {3, 0}, {4.5, 0}, {6, 0}}, edges, {0, 4});
-  add_grid(m, 15, 1, -0.75, -0.25, [](int, int) { return true; }, owners);
+  add_grid(
+      m, 15, 1, -0.75, -0.25, [](int, int) { return true; }, owners);
   return m;
 }
 std::vector<EdgeSpec> corridor_edges() { return {{0, 1}, {1, 2}, {2, 3}, {3, 4}}; }
@@ -447,7 +448,7 @@ TEST(PersonModelGiven, PolylineMapsOntoAdjacentNodes) {
   EXPECT_DOUBLE_EQ(given[0]->points[1].x_m, 3.0);
   expect_walkable(m, *given[0]);
   EXPECT_EQ(between(model, 1, 0).size(), 2u);  // the reverse direction is generated
-  EXPECT_EQ(model.paths.front().from, 0);  // given paths come first
+  EXPECT_EQ(model.paths.front().from, 0);      // given paths come first
 }
 
 TEST(PersonModelGiven, EndsAreForcedToTheDestinationNodes) {

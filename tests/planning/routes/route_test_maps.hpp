@@ -70,9 +70,7 @@ inline RobotFootprint cart_1_0_by_0_4() {
 // Points every `step_m` inside the placed body (and on its outline), each
 // must fall in a free cell.
 inline bool body_hits_grid(const OccupancyGrid& g, const RobotFootprint& f, const Waypoint& pose, double step_m) {
-  auto blocked = [&](double x, double y) {
-    return !g.is_free(g.world_to_cell_x(x), g.world_to_cell_y(y));
-  };
+  auto blocked = [&](double x, double y) { return !g.is_free(g.world_to_cell_x(x), g.world_to_cell_y(y)); };
   if (f.is_circle()) {
     const double r = f.radius_m();
     for (double dy = -r; dy <= r; dy += step_m) {

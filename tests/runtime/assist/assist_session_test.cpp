@@ -32,7 +32,8 @@ assist::AssistOptions options_for(assist::AssistMethod method) {
 // Search -> follow -> re-find, with the modes in the decisions and the log.
 TEST(AssistSession, SearchesFollowsAndSearchesAgain) {
   const CompiledMap m = test::assist_loop_map();
-  assist::AssistSession s = assist::AssistSession::create(m, test::flat_tables(m), options_for(assist::AssistMethod::kHandoff));
+  assist::AssistSession s =
+      assist::AssistSession::create(m, test::flat_tables(m), options_for(assist::AssistMethod::kHandoff));
   const double dt = s.step_seconds();
   const Point2 robot = m.nodes[0].position;
   Decision d = s.step(at(robot, 0.0));

@@ -62,8 +62,9 @@ TEST(BeliefHandoff, LegsComeFromWhereTheSearchBelievedThePersonWas) {
   EXPECT_LT(cross_corridor_share(m, on_ring), cross_corridor_share(m, assist::hypotheses_uniform(m, hmm, z)));
   // Only fine states near the detection.
   for (const follow::LegHypothesis& h : on_ring) {
-    const NodeId k = h.path >= 0 ? m.person.paths[static_cast<std::size_t>(h.path)].nodes[static_cast<std::size_t>(h.path_index)]
-                                 : m.destinations[static_cast<std::size_t>(h.destination)].node;
+    const NodeId k =
+        h.path >= 0 ? m.person.paths[static_cast<std::size_t>(h.path)].nodes[static_cast<std::size_t>(h.path_index)]
+                    : m.destinations[static_cast<std::size_t>(h.destination)].node;
     EXPECT_LE(distance_m(m.nodes[k.index()].position, z), assist::HandoffOptions{}.radius_m + 1e-9);
   }
 }
@@ -74,8 +75,9 @@ TEST(BeliefHandoff, UniformGuessWeighsByDistanceOnly) {
   const auto hs = assist::hypotheses_uniform(m, hmm, m.nodes[3].position);
   std::map<std::int32_t, double> per_node;  // node -> weight, equal for every state there
   for (const follow::LegHypothesis& h : hs) {
-    const NodeId k = h.path >= 0 ? m.person.paths[static_cast<std::size_t>(h.path)].nodes[static_cast<std::size_t>(h.path_index)]
-                                 : m.destinations[static_cast<std::size_t>(h.destination)].node;
+    const NodeId k =
+        h.path >= 0 ? m.person.paths[static_cast<std::size_t>(h.path)].nodes[static_cast<std::size_t>(h.path_index)]
+                    : m.destinations[static_cast<std::size_t>(h.destination)].node;
     auto it = per_node.emplace(k.value, h.weight).first;
     EXPECT_DOUBLE_EQ(it->second, h.weight) << "node " << k.value;
   }

@@ -25,15 +25,16 @@ CompiledMap small_map() {
   m.grid.resolution_m = 0.5;
   m.grid.origin_x_m = -1.0;
   m.grid.origin_y_m = 2.0;
-  m.grid.cells = {CellState::kFree, CellState::kFree, CellState::kOccupied,
+  m.grid.cells = {CellState::kFree, CellState::kFree,    CellState::kOccupied,
                   CellState::kFree, CellState::kUnknown, CellState::kFree};
   m.nodes = {{{-0.75, 2.25}, NodeKind::kDestination, 0.25, "desk"},
              {{-0.25, 2.25}, NodeKind::kCorridor, 0.2, ""},
              {{0.25, 2.75}, NodeKind::kRoom, 0.1, ""}};
   // Edge 1 bends round the occupied cell: its path and its length agree.
   const std::vector<Point2> bend{{-0.25, 2.25}, {-0.2, 2.6}, {0.25, 2.75}};
-  m.edges = {{NodeId(0), NodeId(1), 0.5, 0.25, true, true, {}},
-             {NodeId(1), NodeId(2), distance_m(bend[0], bend[1]) + distance_m(bend[1], bend[2]), 0.21, false, true, bend}};
+  m.edges = {
+      {NodeId(0), NodeId(1), 0.5, 0.25, true, true, {}},
+      {NodeId(1), NodeId(2), distance_m(bend[0], bend[1]) + distance_m(bend[1], bend[2]), 0.21, false, true, bend}};
   m.parameters.cleanup.speck_area_m2 = 0.07;
   m.parameters.cleanup.unknown_speck_area_m2 = 0.3;
   m.destinations = {{"desk", NodeId(0)}};

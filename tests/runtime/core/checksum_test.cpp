@@ -32,8 +32,7 @@ TEST(Checksum, Crc32ChainsLikeOneCall) {
   const std::string text = "The quick brown fox jumps over the lazy dog";
   for (std::size_t split = 0; split <= text.size(); ++split) {
     const std::uint32_t first = crc32(text.data(), split);
-    EXPECT_EQ(crc32(text.data() + split, text.size() - split, first),
-              crc32(text.data(), text.size()))
+    EXPECT_EQ(crc32(text.data() + split, text.size() - split, first), crc32(text.data(), text.size()))
         << "split at " << split;
   }
 }
@@ -49,8 +48,7 @@ TEST(Checksum, Crc32MatchesBitwiseReferenceOnAllLengthsAndAlignments) {
     for (std::size_t len = 0; offset + len <= bytes.size(); len += 7) {
       std::vector<unsigned char> part(bytes.begin() + static_cast<long>(offset),
                                       bytes.begin() + static_cast<long>(offset + len));
-      ASSERT_EQ(crc32(bytes.data() + offset, len), reference_crc32(part))
-          << "offset " << offset << " length " << len;
+      ASSERT_EQ(crc32(bytes.data() + offset, len), reference_crc32(part)) << "offset " << offset << " length " << len;
     }
   }
 }

@@ -78,8 +78,10 @@ TEST(DistanceRows, TheCacheKeepsItsBudgetAndRecomputesTheSameValues) {
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t a = 0; a < n; ++a) {
       const float d = m.robot_distance(NodeId(static_cast<std::int32_t>(a)), NodeId(0));
-      if (pass == 0) first.push_back(d);
-      else EXPECT_EQ(d, first[a]);
+      if (pass == 0)
+        first.push_back(d);
+      else
+        EXPECT_EQ(d, first[a]);
     }
   }
   // The first query of each source from node 0 row; later ones hit row 0 or miss.
@@ -114,7 +116,8 @@ TEST(DistanceRows, ConcurrentReadersSeeTheSameValues) {
   std::vector<float> expected(n * n);
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = 0; b < n; ++b)
-      expected[a * n + b] = m.human_distance(NodeId(static_cast<std::int32_t>(a)), NodeId(static_cast<std::int32_t>(b)));
+      expected[a * n + b] =
+          m.human_distance(NodeId(static_cast<std::int32_t>(a)), NodeId(static_cast<std::int32_t>(b)));
   std::vector<int> mismatches(2, 0);
   auto reader = [&](int t) {
     for (int round = 0; round < 20; ++round) {

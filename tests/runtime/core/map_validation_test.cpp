@@ -61,11 +61,16 @@ TEST(MapValidation, AValidHandBuiltMapPassesAndGetsItsAdjacency) {
 TEST(MapValidation, EachBrokenRuleIsNamed) {
   EXPECT_EQ(broken_rule([](CompiledMap& m) { m.edges[0].v = NodeId(7); }), "edge node out of range");
   EXPECT_EQ(broken_rule([](CompiledMap& m) { m.edges[1].length_m = -1.0; }), "bad edge length");
-  EXPECT_EQ(broken_rule([](CompiledMap& m) { m.edges[0].path = {{0.0, 0.0}, {0.9, 0.0}}; }),
+  EXPECT_EQ(broken_rule([](CompiledMap& m) {
+              m.edges[0].path = {{0.0, 0.0}, {0.9, 0.0}};
+            }),
             "edge path does not join its nodes");
-  EXPECT_EQ(broken_rule([](CompiledMap& m) { m.edges[0].path = {{0.0, 0.0}, {0.5, 0.5}, {1.0, 0.0}}; }),
+  EXPECT_EQ(broken_rule([](CompiledMap& m) {
+              m.edges[0].path = {{0.0, 0.0}, {0.5, 0.5}, {1.0, 0.0}};
+            }),
             "edge length differs from its path");
-  EXPECT_EQ(broken_rule([](CompiledMap& m) { m.destinations[1].node = NodeId(); }), "destination 'c' has no graph node");
+  EXPECT_EQ(broken_rule([](CompiledMap& m) { m.destinations[1].node = NodeId(); }),
+            "destination 'c' has no graph node");
   EXPECT_EQ(broken_rule([](CompiledMap& m) { m.human_distance_m.pop_back(); }), "distance table size mismatch");
   EXPECT_EQ(broken_rule([](CompiledMap& m) { m.visible_nodes.resize(2); }), "visibility table size mismatch");
   EXPECT_EQ(broken_rule([](CompiledMap& m) { m.fov_nodes.resize(4, {NodeId(3)}); }), "FOV table: node id out of range");
@@ -75,13 +80,15 @@ TEST(MapValidation, EachBrokenRuleIsNamed) {
             "destination transition probability is negative or not finite");
   EXPECT_EQ(broken_rule([](CompiledMap& m) { m.person.paths[0].to = 5; }),
             "typical path 0 names a destination that does not exist");
-  EXPECT_EQ(broken_rule([](CompiledMap& m) { m.person.paths[1].nodes = ids({2, 0}); }),
-            "typical path 1: nodes 2 and 0 are not joined by a human-passable edge");
-  EXPECT_EQ(broken_rule([](CompiledMap& m) { m.person.paths[0].nodes = ids({1, 2}); }),
-            "typical path 0 does not start and end at its destinations' nodes");
   EXPECT_EQ(broken_rule([](CompiledMap& m) {
-              m.edges[1].human_passable = false;
+              m.person.paths[1].nodes = ids({2, 0});
             }),
+            "typical path 1: nodes 2 and 0 are not joined by a human-passable edge");
+  EXPECT_EQ(broken_rule([](CompiledMap& m) {
+              m.person.paths[0].nodes = ids({1, 2});
+            }),
+            "typical path 0 does not start and end at its destinations' nodes");
+  EXPECT_EQ(broken_rule([](CompiledMap& m) { m.edges[1].human_passable = false; }),
             "typical path 0: nodes 1 and 2 are not joined by a human-passable edge");
 }
 

@@ -49,7 +49,8 @@ TEST(ParallelForIndexed, ReportsProgressUpToOne) {
   test::RecordingProgress sink;
   SharedProgress progress(sink, "jobs", 1000);
   progress.start();
-  parallel_for_indexed(3, 1000, [](std::size_t) {}, &progress);
+  parallel_for_indexed(
+      3, 1000, [](std::size_t) {}, &progress);
   ASSERT_FALSE(sink.fractions.empty());
   EXPECT_EQ(sink.fractions.front(), 0.0);
   EXPECT_EQ(sink.fractions.back(), 1.0);

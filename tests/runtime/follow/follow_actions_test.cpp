@@ -65,7 +65,8 @@ TEST(FollowActions, StepTowardFollowsTheShortestRobotRouteAndWaitsWhenUnreachabl
 TEST(FollowActions, SuccessiveWaitsOutOfViewBecomeObservations) {
   const follow::FollowAction wait = follow::FollowAction::wait(), observe = follow::FollowAction::observe();
   const follow::FollowAction move{follow::FollowActionKind::kMove, NodeId(1), EdgeId(0)};
-  EXPECT_EQ(follow::effective_action(wait, move, false).kind, follow::FollowActionKind::kWait);  // the first wait stays a wait
+  EXPECT_EQ(follow::effective_action(wait, move, false).kind,
+            follow::FollowActionKind::kWait);  // the first wait stays a wait
   EXPECT_EQ(follow::effective_action(wait, wait, false).kind, follow::FollowActionKind::kObserve);
   EXPECT_EQ(follow::effective_action(wait, observe, false).kind, follow::FollowActionKind::kObserve);
   EXPECT_EQ(follow::effective_action(wait, wait, true).kind, follow::FollowActionKind::kWait);  // person in view

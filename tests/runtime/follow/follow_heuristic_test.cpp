@@ -38,14 +38,17 @@ TEST(FollowHeuristic, TrailsAPersonInView) {
   c.person_visible = true;
   c.person_node = NodeId(5);
   c.unseen_steps = 0;
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target, NodeId(1));
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target,
+            NodeId(1));
   c.robot_node = NodeId(5);
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).kind, follow::FollowActionKind::kWait)
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).kind,
+            follow::FollowActionKind::kWait)
       << "standing with the person";
   // In the human-only slit: as near as the robot gets (node 18 or 21, its proxy).
   c.robot_node = NodeId(0);
   c.person_node = NodeId(kSlitNode);
-  const follow::FollowAction a = follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false));
+  const follow::FollowAction a =
+      follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false));
   ASSERT_EQ(a.kind, follow::FollowActionKind::kMove);
   EXPECT_EQ(a.target, space.step_toward(NodeId(0), space.robot_proxy(NodeId(kSlitNode))).target);
 }
@@ -54,17 +57,23 @@ TEST(FollowHeuristic, SearchesWhereThePersonWasLostThenHeadsForThePrediction) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);
   follow::FollowContext c = lost_at_junction();
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target, NodeId(1)) << "back to node 3";
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target,
+            NodeId(1))
+      << "back to node 3";
   c.robot_node = NodeId(3);
   c.last_seen_visited = true;
   c.unseen_steps = 4;
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).kind, follow::FollowActionKind::kObserve);
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).kind,
+            follow::FollowActionKind::kObserve);
   c.unseen_steps = 8;
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target, NodeId(20)) << "to node 13";
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target,
+            NodeId(20))
+      << "to node 13";
   // Standing on the predicted node: on to the predicted destination.
   c.robot_node = NodeId(13);
   c.prediction.node = NodeId(13);
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target, NodeId(12));
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).target,
+            NodeId(12));
   // The prediction heuristic never trails.
   c = lost_at_junction();
   EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kPrediction, false)).target,
@@ -97,13 +106,16 @@ TEST(FollowHeuristic, SearchesTheOtherDestinationsOnceThePredictedOneIsSearched)
   c.unseen_steps = 50;
   c.predicted_destination_searched = true;
   c.next_unsearched_destination = NodeId(0);
-  const follow::FollowAction a = follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, true));
+  const follow::FollowAction a =
+      follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, true));
   ASSERT_EQ(a.kind, follow::FollowActionKind::kMove);
   EXPECT_EQ(a.target, space.step_toward(NodeId(10), NodeId(0)).target);
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).kind, follow::FollowActionKind::kObserve)
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, false)).kind,
+            follow::FollowActionKind::kObserve)
       << "without the change the robot keeps looking round at the searched destination";
   c.next_unsearched_destination = NodeId();
-  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, true)).kind, follow::FollowActionKind::kObserve)
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, true)).kind,
+            follow::FollowActionKind::kObserve)
       << "nothing left to search";
 }
 

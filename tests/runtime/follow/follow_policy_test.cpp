@@ -71,15 +71,18 @@ TEST(FollowPolicy, HeuristicsHeadForThePredictionThroughTheRobotProxy) {
   const follow::FollowActionSpace space(m);
   follow::FollowContext c = at(0, kSlitNode);
   c.prediction.destination_node = NodeId(10);
-  EXPECT_EQ(follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kThreeStepsAhead).decide(c).target, NodeId(19));
-  const follow::FollowAction to_destination = follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kFinalDestination).decide(c);
+  EXPECT_EQ(follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kThreeStepsAhead).decide(c).target,
+            NodeId(19));
+  const follow::FollowAction to_destination =
+      follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kFinalDestination).decide(c);
   ASSERT_EQ(to_destination.kind, follow::FollowActionKind::kMove);
   EXPECT_EQ(to_destination.target, space.step_toward(NodeId(0), NodeId(10)).target);
   EXPECT_THROW(follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kDirect), std::invalid_argument);
 }
 
 TEST(FollowPolicy, MethodNamesRoundTrip) {
-  for (follow::FollowMethod method : follow::all_follow_methods()) EXPECT_EQ(follow::parse_follow_method(to_string(method)), method);
+  for (follow::FollowMethod method : follow::all_follow_methods())
+    EXPECT_EQ(follow::parse_follow_method(to_string(method)), method);
   EXPECT_THROW(follow::parse_follow_method("closest"), std::invalid_argument);
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);

@@ -34,7 +34,8 @@ TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
   // Prefer moving to the first neighbour everywhere.
   QTable& q = file.tables[0].table;
   for (int s = 0; s < q.state_count(); ++s)
-    if (q.action_count(s) > follow::FollowActionSpace::kFirstMoveIndex) q.set_value(s, follow::FollowActionSpace::kFirstMoveIndex, 1.0);
+    if (q.action_count(s) > follow::FollowActionSpace::kFirstMoveIndex)
+      q.set_value(s, follow::FollowActionSpace::kFirstMoveIndex, 1.0);
   follow::FollowSessionOptions options;
   options.filter.particle_count = 100;
   follow::FollowSession session = follow::FollowSession::create(m, file, options);
@@ -93,7 +94,8 @@ TEST(FollowSession, WaitsOutOfViewTurnIntoAWholeRotation) {
   const CompiledMap m = test::loop_map();
   follow::FollowSessionOptions options;
   options.filter.particle_count = 100;
-  follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);  // all-zero table: always wait
+  follow::FollowSession session =
+      follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);  // all-zero table: always wait
   session.start("a");
   const double dt = session.step_seconds();
   EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).kind, DecisionKind::kWait);
@@ -148,8 +150,10 @@ TEST(FollowSession, RejectsTablesOfAnotherMap) {
   small.tables.push_back({"a", QTable(std::vector<int>(4, 2), 0.0)});
   EXPECT_THROW(follow::FollowSession::create(m, small), std::invalid_argument);
   QTableFile needs_visits = tables_for(m, "a", 0.0);
-  for (const auto& [key, value] : follow::FollowVariant::named("fallback").to_manifest()) needs_visits.manifest[key] = value;
-  EXPECT_THROW(follow::FollowSession::create(m, needs_visits), std::invalid_argument) << "a fallback variant needs visit counts";
+  for (const auto& [key, value] : follow::FollowVariant::named("fallback").to_manifest())
+    needs_visits.manifest[key] = value;
+  EXPECT_THROW(follow::FollowSession::create(m, needs_visits), std::invalid_argument)
+      << "a fallback variant needs visit counts";
 }
 
 TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
@@ -170,7 +174,8 @@ TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
 TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);
-  for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover", "seen", "heuristic"}) {
+  for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover",
+                              "seen", "heuristic"}) {
     const follow::FollowVariant v = follow::FollowVariant::named(variant);
     QTableFile file;
     file.manifest = v.to_manifest();

@@ -36,7 +36,8 @@ TEST(FollowSimulation, DirectFollowingMeetsThePersonAlongAnOpenCorridor) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);
   const follow::PersonTrajectory t = walk_path(m, find_path(m, kA, kB), 0.8);
-  const follow::FollowEpisodeResult r = follow::run_follow_episode(m, space, t, follow::DirectFollowingPolicy(space), 7, small_filter());
+  const follow::FollowEpisodeResult r =
+      follow::run_follow_episode(m, space, t, follow::DirectFollowingPolicy(space), 7, small_filter());
   ASSERT_TRUE(r.met);
   EXPECT_NEAR(r.robot_path_m, m.robot_distance(m.destinations[kA].node, m.destinations[kB].node), 1e-6);
   EXPECT_GE(r.steps, t.arrival_step());
@@ -107,13 +108,14 @@ TEST(FollowSimulation, DirectFollowingGetsStuckWhereThePersonTakesTheHumanOnlySl
   const follow::PersonTrajectory t = walk_path(m, path, 0.8);
   follow::FollowSimulationOptions o = small_filter();
   o.record = true;
-  const follow::FollowEpisodeResult direct = follow::run_follow_episode(m, space, t, follow::DirectFollowingPolicy(space), 5, o);
+  const follow::FollowEpisodeResult direct =
+      follow::run_follow_episode(m, space, t, follow::DirectFollowingPolicy(space), 5, o);
   EXPECT_FALSE(direct.met);
   // It ends at the slit's entrance, never inside.
   EXPECT_NE(direct.records.back().robot_node, NodeId(test::kSlitNode));
   // Heading for the predicted final destination goes round and meets the person.
-  const follow::FollowEpisodeResult heuristic =
-      follow::run_follow_episode(m, space, t, follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kFinalDestination), 5, o);
+  const follow::FollowEpisodeResult heuristic = follow::run_follow_episode(
+      m, space, t, follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kFinalDestination), 5, o);
   EXPECT_TRUE(heuristic.met);
 }
 
@@ -129,12 +131,14 @@ TEST(FollowSimulation, GuardedPoliciesNeverWaitOnABeliefThatNoLongerChanges) {
     const follow::FollowVariant v = follow::FollowVariant::named(name);
     const follow::FollowStates states(space, v.seen_in_state);
     QTable q(states.action_counts(), 0.0), visits(states.action_counts(), 10.0);
-    for (int s = 0; s < q.state_count(); ++s) q.set_value(s, follow::FollowActionSpace::kWaitIndex, 1e6);  // always wait
+    for (int s = 0; s < q.state_count(); ++s)
+      q.set_value(s, follow::FollowActionSpace::kWaitIndex, 1e6);  // always wait
     const follow::LearnedFollowPolicy policy(space, q, v, &visits);
     double longest_still_s = 0.0;
     for (std::size_t path = 0; path < m.person.paths.size(); ++path)
       for (std::uint64_t seed : {1u, 2u}) {
-        const follow::FollowEpisodeResult r = follow::run_follow_episode(m, space, walk_path(m, path, 0.8), policy, seed, small_filter());
+        const follow::FollowEpisodeResult r =
+            follow::run_follow_episode(m, space, walk_path(m, path, 0.8), policy, seed, small_filter());
         longest_still_s = std::max(longest_still_s, r.metrics.longest_still_unseen_steps * dt);
       }
     const int rotation = std::max(1, search::rotation_steps(m));

@@ -11,7 +11,7 @@ namespace foresight::test {
 
 // The person walks map.person.paths[path]'s polyline at `speed_mps`, one sample per step.
 inline follow::PersonTrajectory walk_path(const CompiledMap& m, std::size_t path, double speed_mps = 1.0,
-                                  follow::TrajectorySplit split = follow::TrajectorySplit::kTrain) {
+                                          follow::TrajectorySplit split = follow::TrajectorySplit::kTrain) {
   const TypicalPath& p = m.person.paths[path];
   follow::PersonTrajectory t;
   t.name = "path" + std::to_string(path) + (split == follow::TrajectorySplit::kTrain ? "-train" : "-test");

@@ -52,7 +52,8 @@ TEST(FollowVariant, TheChainAddsOneChangeAtATime) {
   EXPECT_EQ(filter.recovery_alpha_fast, rec.recovery_alpha_fast);
   EXPECT_EQ(in.filter_options({}).recovery_alpha_fast, 0.0);
   const follow::FollowVariant ref = follow::FollowVariant::named("heuristic");
-  EXPECT_TRUE(ref.search_destinations && ref.intercept_confidence > 0.0) << "the reference runs the default's heuristic";
+  EXPECT_TRUE(ref.search_destinations && ref.intercept_confidence > 0.0)
+      << "the reference runs the default's heuristic";
   // Side changes sit on top of replacing traces only.
   const follow::FollowVariant seen = follow::FollowVariant::named("seen");
   EXPECT_TRUE(seen.seen_in_state && seen.replacing_traces);
@@ -71,7 +72,8 @@ TEST(FollowVariant, ExplicitSetsAndUnknownNames) {
   EXPECT_EQ(v.min_visits, 0);
   EXPECT_THROW(follow::FollowVariant::named("best"), std::invalid_argument);
   EXPECT_THROW(follow::FollowVariant::named("replacing+magic"), std::invalid_argument);
-  for (const std::string& name : follow::FollowVariant::names()) EXPECT_NO_THROW(follow::FollowVariant::named(name)) << name;
+  for (const std::string& name : follow::FollowVariant::names())
+    EXPECT_NO_THROW(follow::FollowVariant::named(name)) << name;
 }
 
 // What follow-train writes into the Q-table file's manifest is what the
@@ -83,7 +85,8 @@ TEST(FollowVariant, RoundTripsThroughTheQTableFileHeader) {
     file.manifest = v.to_manifest();
     file.tables.push_back({"a", QTable(std::vector<int>{2, 3}, 0.0)});
     const std::string bytes = encode_q_tables(file);
-    const follow::FollowVariant back = follow::FollowVariant::from_manifest(decode_q_tables(bytes, "test.fsq").manifest);
+    const follow::FollowVariant back =
+        follow::FollowVariant::from_manifest(decode_q_tables(bytes, "test.fsq").manifest);
     EXPECT_EQ(back.name, v.name);
     EXPECT_EQ(back.replacing_traces, v.replacing_traces) << name;
     EXPECT_EQ(back.seen_in_state, v.seen_in_state) << name;
@@ -121,7 +124,8 @@ TEST(FollowVariant, OldTablesAreTheDissertationsAndBadKeysAreNamed) {
   EXPECT_NE(message({{"variant.override_margin", "nan"}}).find("variant.override_margin"), std::string::npos);
   EXPECT_NE(message({{"variant.search_steps", "8x"}}).find("variant.search_steps"), std::string::npos);
   EXPECT_NE(message({{"variant.intercept_confidence", "1.5"}}).find("variant.intercept_confidence"), std::string::npos);
-  EXPECT_NE(message({{"variant.recovery_alpha_slow", "0.2"}, {"variant.recovery_alpha_fast", "0.1"}}).find("variant.recovery_alpha_fast"),
+  EXPECT_NE(message({{"variant.recovery_alpha_slow", "0.2"}, {"variant.recovery_alpha_fast", "0.1"}})
+                .find("variant.recovery_alpha_fast"),
             std::string::npos);
 }
 

@@ -86,13 +86,13 @@ TEST(ParticleFilter, WithoutObservationsMassSpreadsAlongTheTypicalPaths) {
     if (on_paths.count(static_cast<int>(k))) on += h[k];
     if (h[k] > 0.01) ++occupied;
   }
-  EXPECT_GT(on, 0.97);                                   // detours carry little
+  EXPECT_GT(on, 0.97);  // detours carry little
   EXPECT_LT(h[test::kSlitNode], 0.03);
-  EXPECT_LT(h[0], 0.1);                                  // the mass has left the start
-  EXPECT_GE(occupied, 9);                                // spread over several nodes of several branches
-  EXPECT_GT(mass(h, {4, 5, 6}), 0.1);                    // counter-clockwise, ~6 m out
-  EXPECT_GT(mass(h, {17, 16, 15}), 0.1);                 // clockwise
-  EXPECT_GT(mass(h, {20, 21, 22}), 0.03);                // cross corridor
+  EXPECT_LT(h[0], 0.1);                    // the mass has left the start
+  EXPECT_GE(occupied, 9);                  // spread over several nodes of several branches
+  EXPECT_GT(mass(h, {4, 5, 6}), 0.1);      // counter-clockwise, ~6 m out
+  EXPECT_GT(mass(h, {17, 16, 15}), 0.1);   // clockwise
+  EXPECT_GT(mass(h, {20, 21, 22}), 0.03);  // cross corridor
   EXPECT_EQ(f.resample_count(), 0u);
 
   // Corridor: node 12 hangs off by a human-impassable edge: never reached.
@@ -396,7 +396,8 @@ TEST(ParticleFilter, RejectsBadInput) {
   follow::ParticleFilterOptions o;
   o.particle_count = 0;
   EXPECT_THROW(follow::GraphParticleFilter::create(m, kA, rng(), o), std::invalid_argument);
-  for (const auto& [slow, fast] : std::vector<std::pair<double, double>>{{0.1, 0.1}, {0.0, 0.1}, {0.2, 0.1}, {0.1, 1.5}}) {
+  for (const auto& [slow, fast] :
+       std::vector<std::pair<double, double>>{{0.1, 0.1}, {0.0, 0.1}, {0.2, 0.1}, {0.1, 1.5}}) {
     follow::ParticleFilterOptions r;
     r.recovery_alpha_slow = slow;
     r.recovery_alpha_fast = fast;

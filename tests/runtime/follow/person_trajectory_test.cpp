@@ -44,7 +44,11 @@ TEST(PersonTrajectory, ValidationNamesTheProblem) {
   follow::PersonTrajectory short_one = t;
   short_one.positions.resize(1);
   EXPECT_THROW(follow::validate_trajectory(short_one, m), std::invalid_argument);
-  const std::vector<follow::PersonTrajectory> both = {t, [&] { follow::PersonTrajectory x = t; x.split = follow::TrajectorySplit::kTest; return x; }()};
+  const std::vector<follow::PersonTrajectory> both = {t, [&] {
+                                                        follow::PersonTrajectory x = t;
+                                                        x.split = follow::TrajectorySplit::kTest;
+                                                        return x;
+                                                      }()};
   EXPECT_EQ(follow::select_split(both, follow::TrajectorySplit::kTest).size(), 1u);
 }
 

@@ -28,9 +28,9 @@ OccupancyGrid room(double w_m, double h_m, double box_x0 = 0, double box_y0 = 0,
 TEST(KnownCollision, DiscAgainstBoxAndMapBorder) {
   const OccupancyGrid g = room(3.0, 3.0, 1.2, 1.2, 1.8, 1.8);
   EXPECT_TRUE(disc_is_free(g, {0.6, 0.6}, 0.225));
-  EXPECT_FALSE(disc_is_free(g, {1.0, 1.5}, 0.225));   // 0.2 m from the box
-  EXPECT_TRUE(disc_is_free(g, {0.9, 1.5}, 0.225));    // 0.3 m from the box
-  EXPECT_FALSE(disc_is_free(g, {0.1, 1.5}, 0.225));   // the outside of the map is not free
+  EXPECT_FALSE(disc_is_free(g, {1.0, 1.5}, 0.225));  // 0.2 m from the box
+  EXPECT_TRUE(disc_is_free(g, {0.9, 1.5}, 0.225));   // 0.3 m from the box
+  EXPECT_FALSE(disc_is_free(g, {0.1, 1.5}, 0.225));  // the outside of the map is not free
   EXPECT_NEAR(clearance_m(g, {0.9, 1.5}, 2.0), 0.3, 1e-9);
   // A segment through the box collides although both ends are free.
   EXPECT_FALSE(segment_is_free(g, {0.6, 1.5}, {2.4, 1.5}, 0.2, 0.03));
@@ -47,9 +47,9 @@ TEST(KnownGridWorld, CellsActionsAndBlockedMoves) {
   EXPECT_FALSE(robot.passable(centre));
   EXPECT_TRUE(robot.passable(robot.index({0, 0})));
   EXPECT_EQ(robot.move(robot.index({0, 0}), kStay), robot.index({0, 0}));
-  EXPECT_EQ(robot.move(robot.index({0, 0}), 1), robot.index({1, 0}));   // east
-  EXPECT_EQ(robot.move(robot.index({0, 0}), 2), -1);                    // north-east: into the box
-  EXPECT_EQ(robot.move(robot.index({0, 0}), 5), -1);                    // west: off the grid
+  EXPECT_EQ(robot.move(robot.index({0, 0}), 1), robot.index({1, 0}));  // east
+  EXPECT_EQ(robot.move(robot.index({0, 0}), 2), -1);                   // north-east: into the box
+  EXPECT_EQ(robot.move(robot.index({0, 0}), 5), -1);                   // west: off the grid
   EXPECT_DOUBLE_EQ(robot.action_length_m(1), 0.6);
   EXPECT_NEAR(robot.action_length_m(2), 0.6 * std::sqrt(2.0), 1e-12);
   EXPECT_EQ(robot.cell_at({1.7, 0.1}), robot.index({2, 0}));

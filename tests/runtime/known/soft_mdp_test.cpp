@@ -21,7 +21,8 @@ namespace {
 //   edge:   Z_e = s Z_e + 2 o Z_c + 2 d Z_e + o    (stay, two corners, two edges diagonally, the goal)
 // so  Z_e = (o + 2 o d / (1 - s)) / ((1 - s - 2d) - 4 o² / (1 - s)),  Z_c = (2 o Z_e + d) / (1 - s).
 TEST(KnownSoftMdp, ValueIterationOnThreeByThreeMatchesHandValues) {
-  const GridWorld grid = GridWorld::build(test::free_room(3.0, 3.0, 0.1), 0.2, GridWorld::CellRule::kAnywhere, {1.0, 0.03});
+  const GridWorld grid =
+      GridWorld::build(test::free_room(3.0, 3.0, 0.1), 0.2, GridWorld::CellRule::kAnywhere, {1.0, 0.03});
   const int goal = grid.index({1, 1});
   const SoftMdp mdp = SoftMdp::build(grid, {goal}, {3.0, 0.0, 1.0});
   const double s = std::exp(-3.0), o = std::exp(-3.0), d = std::exp(-3.0 * std::sqrt(2.0));
@@ -49,7 +50,8 @@ TEST(KnownSoftMdp, ValueIterationOnThreeByThreeMatchesHandValues) {
 }
 
 TEST(KnownSoftMdp, DivergingRewardsAreRejected) {
-  const GridWorld grid = GridWorld::build(test::free_room(3.0, 3.0, 0.1), 0.2, GridWorld::CellRule::kAnywhere, {1.0, 0.03});
+  const GridWorld grid =
+      GridWorld::build(test::free_room(3.0, 3.0, 0.1), 0.2, GridWorld::CellRule::kAnywhere, {1.0, 0.03});
   // e^{-0.1} per action: the soft sum over ever longer paths grows without bound.
   EXPECT_THROW(SoftMdp::build(grid, {grid.index({1, 1})}, {0.1, 0.0, 1.0}, {500, 1e-10}), std::invalid_argument);
   EXPECT_THROW(SoftMdp::build(grid, {99}, {3.0, 0.0, 1.0}), std::invalid_argument);

@@ -168,10 +168,10 @@ void expect_column_stochastic(const search::PersonHmm& hmm) {
 search::TransitionMatrix hand_transition() {
   search::TransitionMatrix p(4, 4);
   std::vector<Eigen::Triplet<double>> t = {
-      {0, 0, 0.8}, {1, 0, 0.2},                 // column 0
+      {0, 0, 0.8},  {1, 0, 0.2},                // column 0
       {0, 1, 0.25}, {1, 1, 0.5}, {2, 1, 0.25},  // column 1
       {1, 2, 0.25}, {2, 2, 0.5}, {3, 2, 0.25},  // column 2
-      {2, 3, 0.2}, {3, 3, 0.8},                 // column 3
+      {2, 3, 0.2},  {3, 3, 0.8},                // column 3
   };
   p.setFromTriplets(t.begin(), t.end());
   return p;
@@ -204,7 +204,7 @@ TEST(PersonHmm, FourNodeLineOccupationLikelihoodMatchesHandComputation) {
 TEST(PersonHmm, Eq32PredictionByHand) {
   const search::PersonHmm hmm =
       search::PersonHmm::from_transition(hand_transition(), search::Belief::Constant(4, 0.25),
-                                 {{0.0, 0.0}, {1.5, 0.0}, {3.0, 0.0}, {4.5, 0.0}}, {0.1, 0.5}, 10.0);
+                                         {{0.0, 0.0}, {1.5, 0.0}, {3.0, 0.0}, {4.5, 0.0}}, {0.1, 0.5}, 10.0);
   search::Belief b = search::Belief::Zero(4);
   b[0] = 1.0;
   // Bel_1(i) = Σ_j p(i|j) Bel_0(j) = p(i|0): (0.8, 0.2, 0, 0).
@@ -384,9 +384,10 @@ TEST(PersonHmm, FarObservedNodeKeepsMoreBeliefThanNearOne) {
   // γ = 0.1, 0.3, 0.5, so the posterior is (0.1, 0.3, 0.5)/0.9.
   search::TransitionMatrix identity(3, 3);
   identity.setIdentity();
-  const search::PersonHmm hmm = search::PersonHmm::from_transition(identity, search::Belief::Constant(3, 1.0 / 3.0),
-                                                   {{0.0, 0.0}, {5.0, 0.0}, {10.0, 0.0}}, {0.1, 0.5}, 10.0);
-  const search::NegativeObservationUpdate u = hmm.observe_negative(search::Belief::Constant(3, 1.0 / 3.0), nodes({0, 1, 2}), {0.0, 0.0});
+  const search::PersonHmm hmm = search::PersonHmm::from_transition(
+      identity, search::Belief::Constant(3, 1.0 / 3.0), {{0.0, 0.0}, {5.0, 0.0}, {10.0, 0.0}}, {0.1, 0.5}, 10.0);
+  const search::NegativeObservationUpdate u =
+      hmm.observe_negative(search::Belief::Constant(3, 1.0 / 3.0), nodes({0, 1, 2}), {0.0, 0.0});
   EXPECT_GT(u.belief[2], u.belief[1]);
   EXPECT_GT(u.belief[1], u.belief[0]);
   EXPECT_NEAR(u.belief[0], 0.1 / 0.9, kTol);
@@ -408,8 +409,8 @@ TEST(PersonHmm, ObservationThatWouldEraseAllMassKeepsThePrior) {
   search::TransitionMatrix identity(3, 3);
   identity.setIdentity();
   // A perfect sensor (γ = 0 everywhere) that sees every node holding belief.
-  const search::PersonHmm hmm = search::PersonHmm::from_transition(identity, search::Belief::Constant(3, 1.0 / 3.0),
-                                                   {{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}}, {0.0, 0.0}, 10.0);
+  const search::PersonHmm hmm = search::PersonHmm::from_transition(
+      identity, search::Belief::Constant(3, 1.0 / 3.0), {{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}}, {0.0, 0.0}, 10.0);
   search::Belief prior(3);
   prior << 0.5, 0.5, 0.0;
   const search::NegativeObservationUpdate u = hmm.observe_negative(prior, nodes({0, 1}), {0.0, 0.0});
@@ -511,12 +512,14 @@ TEST(PersonHmm, FromTransitionRejectsInvalidModels) {
   negative.insert(0, 0) = 1.5;
   negative.insert(1, 0) = -0.5;
   negative.insert(1, 1) = 1.0;
-  EXPECT_THROW(search::PersonHmm::from_transition(negative, uniform, positions, {0.1, 0.2}, 10.0), std::invalid_argument);
+  EXPECT_THROW(search::PersonHmm::from_transition(negative, uniform, positions, {0.1, 0.2}, 10.0),
+               std::invalid_argument);
 
   EXPECT_THROW(search::PersonHmm::from_transition(good, search::Belief::Constant(2, 0.4), positions, {0.1, 0.2}, 10.0),
                std::invalid_argument);
-  EXPECT_THROW(search::PersonHmm::from_transition(good, search::Belief::Constant(3, 1.0 / 3), positions, {0.1, 0.2}, 10.0),
-               std::invalid_argument);
+  EXPECT_THROW(
+      search::PersonHmm::from_transition(good, search::Belief::Constant(3, 1.0 / 3), positions, {0.1, 0.2}, 10.0),
+      std::invalid_argument);
   EXPECT_THROW(search::PersonHmm::from_transition(good, uniform, positions, {0.1, 1.2}, 10.0), std::invalid_argument);
 
   const search::PersonHmm hmm = search::PersonHmm::from_transition(good, uniform, positions, {0.1, 0.2}, 10.0);

@@ -10,8 +10,8 @@
 
 #include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/core/route_tree.hpp"
-#include "runtime/search/search_test_map.hpp"
 #include "runtime/core/hand_graph.hpp"
+#include "runtime/search/search_test_map.hpp"
 
 namespace foresight::search {
 namespace {
@@ -106,7 +106,8 @@ search::PersonHmm hmm_with_moves(const CompiledMap& map, const std::vector<std::
   p.setFromTriplets(t.begin(), t.end());
   std::vector<Point2> positions;
   for (const auto& node : map.nodes) positions.push_back(node.position);
-  return search::PersonHmm::from_transition(p, search::Belief::Constant(n, 1.0 / n), positions, SensorParameters{}, 10.0);
+  return search::PersonHmm::from_transition(p, search::Belief::Constant(n, 1.0 / n), positions, SensorParameters{},
+                                            10.0);
 }
 
 search::PersonHmm static_hmm(const CompiledMap& map) { return hmm_with_moves(map, {}); }
@@ -117,8 +118,8 @@ search::Belief belief_of(const CompiledMap& map, const std::vector<std::pair<int
   return b;
 }
 
-SearchPlan select_once(SelectorKind kind, const CompiledMap& map, const search::PersonHmm& hmm, const search::Belief& bel, int robot,
-                       const SelectorOptions& options = {}) {
+SearchPlan select_once(SelectorKind kind, const CompiledMap& map, const search::PersonHmm& hmm,
+                       const search::Belief& bel, int robot, const SelectorOptions& options = {}) {
   auto selector = make_selector(kind, options);
   return selector->select(SearchContext{map, hmm, bel, NodeId(robot), 0.0});
 }
@@ -237,16 +238,16 @@ TEST(SearchSelectorLimited, PersonWalkingAwayIsAwaitedAtTheirDestination) {
 // Straight segments see along themselves; the junction sees everything.
 MapBuilder t_junction() {
   MapBuilder b;
-  b.node(0, 0);      // 0 robot end of the stem
-  b.node(0, 1.5);    // 1
-  b.node(0, 3);      // 2
-  b.node(0, 4.5);    // 3 junction
-  b.node(-1.5, 4.5); // 4 arm A
-  b.node(-3, 4.5);   // 5
-  b.node(-4.5, 4.5); // 6
-  b.node(1.5, 4.5);  // 7 arm B
-  b.node(3, 4.5);    // 8
-  b.node(4.5, 4.5);  // 9
+  b.node(0, 0);       // 0 robot end of the stem
+  b.node(0, 1.5);     // 1
+  b.node(0, 3);       // 2
+  b.node(0, 4.5);     // 3 junction
+  b.node(-1.5, 4.5);  // 4 arm A
+  b.node(-3, 4.5);    // 5
+  b.node(-4.5, 4.5);  // 6
+  b.node(1.5, 4.5);   // 7 arm B
+  b.node(3, 4.5);     // 8
+  b.node(4.5, 4.5);   // 9
   b.edge(0, 1);
   b.edge(1, 2);
   b.edge(2, 3);
@@ -266,7 +267,8 @@ MapBuilder t_junction() {
 TEST(SearchSelectorLimited, TJunctionPersonMustPassTheJunction) {
   // The person walks 6 -> 5 -> 4 -> 3 -> 7 -> 8 -> 9 (one node per step) and stays at 9.
   const CompiledMap map = t_junction().finish();
-  const search::PersonHmm hmm = hmm_with_moves(map, {{6, 5, 1.0}, {5, 4, 1.0}, {4, 3, 1.0}, {3, 7, 1.0}, {7, 8, 1.0}, {8, 9, 1.0}});
+  const search::PersonHmm hmm =
+      hmm_with_moves(map, {{6, 5, 1.0}, {5, 4, 1.0}, {4, 3, 1.0}, {3, 7, 1.0}, {7, 8, 1.0}, {8, 9, 1.0}});
   const search::Belief bel = belief_of(map, {{6, 1.0}});
   const auto scores = score_candidates(SearchContext{map, hmm, bel, NodeId(0), 0.0}, SelectorKind::kLimited);
   // Arm A sees the person now, but not when the robot could be there.
@@ -350,7 +352,7 @@ TEST(SearchSelectorLimited, BadContextThrows) {
 TEST(SearchSelectorFull, RepetitionFactorAlpha) {
   EXPECT_DOUBLE_EQ(repetition_factor({}), 1.0);
   EXPECT_DOUBLE_EQ(repetition_factor({{}, {}}), 1.0);
-  EXPECT_DOUBLE_EQ(repetition_factor({ids({1, 2}), ids({3})}), 1.0);          // no repeats
+  EXPECT_DOUBLE_EQ(repetition_factor({ids({1, 2}), ids({3})}), 1.0);           // no repeats
   EXPECT_DOUBLE_EQ(repetition_factor({ids({1, 2}), ids({2, 3})}), 3.0 / 4.0);  // 2 twice
   EXPECT_DOUBLE_EQ(repetition_factor({ids({1, 2, 3}), ids({2, 3, 4}), ids({3, 4, 5})}), 5.0 / 9.0);
 }
@@ -368,10 +370,10 @@ TEST(SearchSelectorFull, AlphaAlongARouteWithOverlappingViews) {
   // Σ over the three steps: 0.5 + 0.5 + 1.0; averaged over J - 1 = 3 steps, times α.
   EXPECT_NEAR(scores[4].path_term, 5.0 / 9.0 * 2.0 / 3.0, kTol);
   EXPECT_NEAR(scores[4].goal_term, 1.0, kTol);  // O_4 = {2..5} holds everything
-  EXPECT_NEAR(scores[2].alpha, 1.0, kTol);       // one intermediate step, no repeats
-  EXPECT_NEAR(scores[1].alpha, 1.0, kTol);       // J = 1: no intermediate step
+  EXPECT_NEAR(scores[2].alpha, 1.0, kTol);      // one intermediate step, no repeats
+  EXPECT_NEAR(scores[1].alpha, 1.0, kTol);      // J = 1: no intermediate step
   EXPECT_NEAR(scores[1].path_term, 0.0, kTol);
-  EXPECT_TRUE(scores[4].rotate_at.empty());      // a line has no intersections
+  EXPECT_TRUE(scores[4].rotate_at.empty());  // a line has no intersections
 }
 
 // Centre 0 with branches 0-1-2 (left) and 0-3-4 (right); 5 is a side room
@@ -511,7 +513,8 @@ TEST(SearchSelectorFull, RotationDelaysTheTimeIndexOfLaterSteps) {
   MapBuilder b = junction_with_side_branch();
   for (int i = 0; i < 5; ++i) b.visible(b.node(20.0 + i, 20.0), {});  // nodes 6..10
   const CompiledMap map = b.finish();
-  const search::PersonHmm hmm = hmm_with_moves(map, {{6, 7, 1.0}, {7, 8, 1.0}, {8, 9, 1.0}, {9, 10, 1.0}, {10, 4, 1.0}});
+  const search::PersonHmm hmm =
+      hmm_with_moves(map, {{6, 7, 1.0}, {7, 8, 1.0}, {8, 9, 1.0}, {9, 10, 1.0}, {10, 4, 1.0}});
   // A little belief in the FOV at 1 (node 2) so that a huge c can veto the rotation
   // (with Σ_F = 0, Eq. 39 rotates for any c).
   const search::Belief bel = belief_of(map, {{3, 0.79}, {2, 0.01}, {6, 0.2}});

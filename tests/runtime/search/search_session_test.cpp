@@ -79,8 +79,8 @@ TEST_F(SearchSessionTest, MatchesTheEpisodeLoopStepForStep) {
             o.observed_nodes = world.nodes_in_view(pose, mode);
             const NodeId previous_goal = d.goal_node;
             d = session.step(o);
-            const std::string where = std::string(to_string(kind)) + " seed " + std::to_string(seed) + " step " +
-                                      std::to_string(step);
+            const std::string where =
+                std::string(to_string(kind)) + " seed " + std::to_string(seed) + " step " + std::to_string(step);
             ASSERT_LT(step, trace.size()) << where;
             const EpisodeStep& e = trace[step];
             ASSERT_EQ(distance(pose.position(), e.robot), 0.0) << where;
@@ -292,9 +292,9 @@ TEST_F(SearchSessionTest, BeliefFollowsTheElapsedStepsAndTheCompiledView) {
   RobotObservation r = at(pose, 4 * dt(), true);
   session.step(r);
   expected = hmm.predict(expected);
-  expected = hmm.observe_negative(expected, sim::nodes_in_view(pose, {}, map_, sim::ViewMode::kFullRotation),
-                                  pose.position())
-                 .belief;
+  expected =
+      hmm.observe_negative(expected, sim::nodes_in_view(pose, {}, map_, sim::ViewMode::kFullRotation), pose.position())
+          .belief;
   EXPECT_TRUE(same_belief(session.belief(), expected));
 }
 

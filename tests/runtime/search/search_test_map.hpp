@@ -159,12 +159,12 @@ inline CompiledMap loop_map(double range_m = 10.0, double false_negative_near = 
     n.clearance_m = 1.0;
     m.nodes.push_back(n);
   };
-  for (int i = 0; i <= 6; ++i) node(1.5 + 1.5 * i, 1.5);    // 0-6
-  for (int i = 1; i <= 3; ++i) node(10.5, 1.5 + 1.5 * i);   // 7-9
-  for (int i = 0; i <= 6; ++i) node(10.5 - 1.5 * i, 7.5);   // 10-16
-  for (int i = 1; i <= 3; ++i) node(1.5, 7.5 - 1.5 * i);    // 17-19
-  for (int i = 1; i <= 3; ++i) node(6.0, 1.5 + 1.5 * i);    // 20-22 (cross corridor)
-  node(3.75, 4.5);                                          // 23 (slit)
+  for (int i = 0; i <= 6; ++i) node(1.5 + 1.5 * i, 1.5);   // 0-6
+  for (int i = 1; i <= 3; ++i) node(10.5, 1.5 + 1.5 * i);  // 7-9
+  for (int i = 0; i <= 6; ++i) node(10.5 - 1.5 * i, 7.5);  // 10-16
+  for (int i = 1; i <= 3; ++i) node(1.5, 7.5 - 1.5 * i);   // 17-19
+  for (int i = 1; i <= 3; ++i) node(6.0, 1.5 + 1.5 * i);   // 20-22 (cross corridor)
+  node(3.75, 4.5);                                         // 23 (slit)
   for (int i = 0; i < 20; ++i) add_edge(m, i, (i + 1) % 20);
   add_edge(m, 3, 20);
   add_edge(m, 20, 21);

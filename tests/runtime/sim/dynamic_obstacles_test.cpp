@@ -60,8 +60,8 @@ TEST(SimDynamicObstacles, WanderInFreeSpaceOverHumanPassableEdgesAtTheirSpeed) {
       }
     }
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      EXPECT_GT(travelled[i], 100.0);               // they keep moving
-      EXPECT_GT(max_x[i] - min_x[i], 6.0);          // and wander, not jitter in place
+      EXPECT_GT(travelled[i], 100.0);       // they keep moving
+      EXPECT_GT(max_x[i] - min_x[i], 6.0);  // and wander, not jitter in place
     }
   }
 }

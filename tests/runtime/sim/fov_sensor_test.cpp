@@ -40,8 +40,8 @@ CompiledMap room_map() {
       if (!g.is_free(x, y)) continue;
       double best = 1e9;
       for (std::size_t k = 0; k < m.nodes.size(); ++k) {
-        const double d = std::hypot(g.cell_center_x_m(x) - m.nodes[k].position.x_m,
-                                    g.cell_center_y_m(y) - m.nodes[k].position.y_m);
+        const double d =
+            std::hypot(g.cell_center_x_m(x) - m.nodes[k].position.x_m, g.cell_center_y_m(y) - m.nodes[k].position.y_m);
         if (d < best) {
           best = d;
           m.cell_to_node[g.index(x, y)] = static_cast<std::int32_t>(k);
@@ -53,8 +53,7 @@ CompiledMap room_map() {
   for (std::size_t a = 0; a < m.nodes.size(); ++a) {
     for (std::size_t b = 0; b < m.nodes.size(); ++b) {
       const Point2 pa = m.nodes[a].position, pb = m.nodes[b].position;
-      if (std::hypot(pa.x_m - pb.x_m, pa.y_m - pb.y_m) <= m.parameters.robot.range_m &&
-          grid_line_of_sight(g, pa, pb)) {
+      if (std::hypot(pa.x_m - pb.x_m, pa.y_m - pb.y_m) <= m.parameters.robot.range_m && grid_line_of_sight(g, pa, pb)) {
         m.visible_nodes[a].push_back(NodeId(static_cast<std::int32_t>(b)));
       }
     }
@@ -121,7 +120,7 @@ TEST(SimFovSensor, BlockedByAnObstacleDiscOnTheLine) {
 TEST(SimFovSensor, SegmentDiscIntersection) {
   EXPECT_TRUE(segment_hits_disc({0, 0}, {10, 0}, Disc{{5, 0.2}, 0.3}));
   EXPECT_FALSE(segment_hits_disc({0, 0}, {10, 0}, Disc{{5, 0.3}, 0.3}));  // touching the rim
-  EXPECT_FALSE(segment_hits_disc({0, 0}, {10, 0}, Disc{{11, 0}, 0.5}));  // past the end
+  EXPECT_FALSE(segment_hits_disc({0, 0}, {10, 0}, Disc{{11, 0}, 0.5}));   // past the end
   EXPECT_TRUE(segment_hits_disc({0, 0}, {10, 0}, Disc{{10.4, 0}, 0.5}));  // end inside
   EXPECT_TRUE(segment_hits_disc({1, 1}, {1, 1}, Disc{{1.1, 1}, 0.2}));    // degenerate segment
 }
@@ -146,7 +145,7 @@ double miss_rate(const CompiledMap& map, const RobotPose& robot, Point2 person, 
 TEST(SimFovSensor, FalseNegativeRateMatchesTheModel) {
   const CompiledMap map = room_map();
   const RobotPose low{2.0, 1.5, 0.0};
-  const int n = 20000;  // binomial sd at p = 0.15: 0.0025
+  const int n = 20000;                                               // binomial sd at p = 0.15: 0.0025
   EXPECT_NEAR(miss_rate(map, low, {12.0, 1.5}, n, 11), 0.15, 0.01);  // at range_m
   EXPECT_NEAR(miss_rate(map, low, {7.0, 1.5}, n, 12), 0.10, 0.01);   // half way
   EXPECT_NEAR(miss_rate(map, low, {2.5, 1.5}, n, 13), 0.055, 0.008);

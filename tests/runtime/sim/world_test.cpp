@@ -164,10 +164,9 @@ TEST(SimWorld, SensorQueriesUseTheStepsNoiseAndTheObstacles) {
   World crowded(map, model, 8, options);
   int blocked = 0;
   for (int i = 0; i < 400; ++i) {
-    const bool on_line = std::any_of(crowded.obstacles().discs().begin(), crowded.obstacles().discs().end(),
-                                     [&](const Disc& d) {
-                                       return segment_hits_disc(robot.position(), crowded.person().position(), d);
-                                     });
+    const bool on_line =
+        std::any_of(crowded.obstacles().discs().begin(), crowded.obstacles().discs().end(),
+                    [&](const Disc& d) { return segment_hits_disc(robot.position(), crowded.person().position(), d); });
     const bool in_view_without_obstacles =
         visibility_of(robot, crowded.person().position(), {}, map, ViewMode::kCone) == Detection::kSeen;
     if (on_line && in_view_without_obstacles) {

@@ -44,10 +44,10 @@ struct CompileReport {
   std::size_t skeleton_segments = 0;    // medial-axis pieces inside free space
   std::size_t skeleton_vertices = 0;    // after spur pruning
   std::size_t coverage_nodes = 0;
-  std::size_t robot_region_nodes = 0;  // added to robot regions that had no node
-  std::size_t merged_nodes = 0;        // removed within half a spacing of another node
-  std::size_t robot_detours = 0;       // edges that leave the shortest path to stay drivable
-  std::size_t robot_links = 0;         // edges added or widened to connect robot regions
+  std::size_t robot_region_nodes = 0;         // added to robot regions that had no node
+  std::size_t merged_nodes = 0;               // removed within half a spacing of another node
+  std::size_t robot_detours = 0;              // edges that leave the shortest path to stay drivable
+  std::size_t robot_links = 0;                // edges added or widened to connect robot regions
   std::size_t visibility_fallback_nodes = 0;  // nodes outside every free face after simplification
   double max_cell_to_node_m = 0.0;
   GraphQuality quality;  // also in the manifest ("quality.*")

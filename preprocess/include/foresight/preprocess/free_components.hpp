@@ -9,7 +9,7 @@
 namespace foresight {
 
 struct FreeComponents {
-  std::vector<std::int32_t> label;  // per cell: component id, -1 if not free or dropped
+  std::vector<std::int32_t> label;       // per cell: component id, -1 if not free or dropped
   std::vector<std::int64_t> cell_count;  // per kept component
   std::int32_t count() const { return static_cast<std::int32_t>(cell_count.size()); }
   bool kept(std::size_t cell) const { return label[cell] >= 0; }

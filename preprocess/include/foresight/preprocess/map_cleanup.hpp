@@ -24,7 +24,7 @@ struct SpeckCleanup {
 SpeckCleanup remove_specks(const OccupancyGrid& grid, double speck_area_m2);
 
 struct UnknownCleanup {
-  std::size_t specks = 0;          // enclosed unknown blobs read as free
+  std::size_t specks = 0;            // enclosed unknown blobs read as free
   std::int64_t cells_made_free = 0;  // by those and by unknown_is_free
 };
 

@@ -17,8 +17,8 @@ constexpr std::int64_t kMaxMapPixels = ResourceLimits{}.max_grid_cells;
 
 struct LoadedMap {
   OccupancyGrid grid;
-  std::string source_path;      // the YAML or OctoMap file
-  std::string image_path;       // resolved image path (ROS maps)
+  std::string source_path;         // the YAML or OctoMap file
+  std::string image_path;          // resolved image path (ROS maps)
   std::uint64_t content_hash = 0;  // FNV-1a over the YAML text and image bytes
 };
 

@@ -91,8 +91,8 @@ class AssistSession {
   // The same with Q-tables shared by several sessions (read only) and the
   // HMM built before (PersonHmm::build(map, map.person)): what a benchmark
   // that starts a session per run uses.
-  static AssistSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
-                              search::PersonHmm hmm, const AssistOptions& options = {});
+  static AssistSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables, search::PersonHmm hmm,
+                              const AssistOptions& options = {});
   AssistSession(AssistSession&&) noexcept;
   AssistSession& operator=(AssistSession&&) noexcept;
   ~AssistSession();

@@ -66,15 +66,15 @@ struct AssistSnapshot {
 
 struct AssistEpisodeResult {
   std::int64_t steps = 0;
-  std::int64_t visible_steps = 0;   // steps with the person detected
+  std::int64_t visible_steps = 0;  // steps with the person detected
   bool found = false;
-  double first_found_s = 0.0;       // duration_s when never found
-  int losses = 0;                   // follow -> re-find changes
+  double first_found_s = 0.0;  // duration_s when never found
+  int losses = 0;              // follow -> re-find changes
   // Per loss: seconds from the loss to the next detection; a loss still open
   // at the end counts until the end (and in censored_refinds).
   std::vector<double> refind_s;
   int censored_refinds = 0;
-  int arrivals = 0;                 // arrivals at a destination with the met window inside the run
+  int arrivals = 0;  // arrivals at a destination with the met window inside the run
   int met_arrivals = 0;
   std::vector<ModeChange> changes;
   std::vector<AssistStepRecord> records;  // when options.record

@@ -93,10 +93,9 @@ std::vector<follow::LegHypothesis> hypotheses_uniform(const CompiledMap& map, co
 // observations since the last sighting (products of Σ Bel(i) p(not seen | i)
 // over the unseen steps; pass their logarithms). kTracked: A is that
 // tracked HMM belief; kOccupation: A is the occupation likelihood and ε' = ε
-// (the evidence is not used); kTrackedFixed: A is the tracked belief and ε' = ε. Particle weight on a node the HMM gives no
-// occupation (a detour off every typical path, where the HMM's belief could
-// never leave) moves to the nearest node with one. Sums to 1;
-// `alternative_weight`, when given, receives ε'.
+// (the evidence is not used); kTrackedFixed: A is the tracked belief and ε' = ε. Particle weight on a node the HMM
+// gives no occupation (a detour off every typical path, where the HMM's belief could never leave) moves to the nearest
+// node with one. Sums to 1; `alternative_weight`, when given, receives ε'.
 search::Belief belief_from_filter(const follow::GraphParticleFilter& filter, const search::PersonHmm& hmm,
                                   const search::Belief& alternative, double log_evidence_filter,
                                   double log_evidence_alternative, const HandoffOptions& options = {},

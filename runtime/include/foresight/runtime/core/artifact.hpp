@@ -30,8 +30,7 @@ enum class ArtifactErrorCode {
 
 class ArtifactError : public std::runtime_error {
  public:
-  ArtifactError(ArtifactErrorCode code, const std::string& message)
-      : std::runtime_error(message), code_(code) {}
+  ArtifactError(ArtifactErrorCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
   ArtifactErrorCode code() const { return code_; }
 
  private:

@@ -55,7 +55,7 @@ struct Destination {
 
 struct CompiledMap {
   std::uint32_t format_version = 0;
-  std::uint64_t source_hash = 0;  // hash of the map image, map YAML and scenario text
+  std::uint64_t source_hash = 0;                              // hash of the map image, map YAML and scenario text
   std::vector<std::pair<std::string, std::string>> manifest;  // parameters, tool version, inputs
 
   AgentParameters parameters;
@@ -110,9 +110,7 @@ struct CompiledMap {
 
   std::size_t node_count() const { return nodes.size(); }
   // The cell table, whichever form it is in.
-  std::size_t cell_node_count() const {
-    return cell_to_node.empty() ? cell_to_node_runs.size() : cell_to_node.size();
-  }
+  std::size_t cell_node_count() const { return cell_to_node.empty() ? cell_to_node_runs.size() : cell_to_node.size(); }
   std::int32_t cell_node(std::size_t cell) const {
     return cell_to_node.empty() ? cell_to_node_runs.node(cell) : cell_to_node[cell];
   }

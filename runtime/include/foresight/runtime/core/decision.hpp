@@ -33,9 +33,9 @@ struct Decision {
   // A search session is over: the person was detected (search::SearchSession
   // only; an assist session goes on following instead).
   bool finished = false;
-  NodeId goal_node;       // search: the current search location; follow: the neighbour driven to (kMove)
-                          // or the robot's node
-  Point2 goal_position;   // metric position of goal_node
+  NodeId goal_node;      // search: the current search location; follow: the neighbour driven to (kMove)
+                         // or the robot's node
+  Point2 goal_position;  // metric position of goal_node
   // The route nodes still ahead, next first and the goal last (robot-passable
   // edges only), and their positions. Following: the one neighbour while
   // moving. Empty while the robot stands (rotating or waiting).

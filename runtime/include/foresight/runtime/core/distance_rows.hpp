@@ -39,7 +39,7 @@ class DistanceRow {
   bool empty() const { return data_ == nullptr; }
 
  private:
-  const float* data_ = nullptr;                 // into a dense table or into keep_
+  const float* data_ = nullptr;                     // into a dense table or into keep_
   std::shared_ptr<const std::vector<float>> keep_;  // owns an on-demand row
 };
 
@@ -75,7 +75,7 @@ class DistanceRows {
   Row compute(std::size_t source) const;
   Row insert(std::size_t source, Row row) const;  // caller holds mutex_
 
-  std::vector<std::size_t> offset_;  // CSR: arcs of node k are [offset_[k], offset_[k + 1])
+  std::vector<std::size_t> offset_;                     // CSR: arcs of node k are [offset_[k], offset_[k + 1])
   std::vector<std::pair<std::uint32_t, double>> arcs_;  // (neighbour, edge length in metres)
   std::int64_t cache_bytes_ = kDefaultCacheBytes;
 

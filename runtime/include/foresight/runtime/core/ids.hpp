@@ -26,7 +26,5 @@ using EdgeId = StrongId<struct EdgeTag>;
 
 template <typename Tag>
 struct std::hash<foresight::StrongId<Tag>> {
-  std::size_t operator()(foresight::StrongId<Tag> id) const noexcept {
-    return std::hash<std::int32_t>{}(id.value);
-  }
+  std::size_t operator()(foresight::StrongId<Tag> id) const noexcept { return std::hash<std::int32_t>{}(id.value); }
 };

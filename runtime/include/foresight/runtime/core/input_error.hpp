@@ -19,8 +19,7 @@ class InputError : public std::runtime_error {
   const std::string& problem() const { return problem_; }
 
  private:
-  static std::string format(const std::string& file, const std::string& field,
-                            const std::string& problem) {
+  static std::string format(const std::string& file, const std::string& field, const std::string& problem) {
     std::string out = file.empty() ? std::string("<input>") : file;
     if (!field.empty()) out += ": " + field;
     out += ": " + problem;

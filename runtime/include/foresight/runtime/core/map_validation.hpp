@@ -16,8 +16,7 @@ namespace foresight {
 // An invalid_argument, so callers that handed the map in see a usage error.
 class MapInvariantError : public std::invalid_argument {
  public:
-  explicit MapInvariantError(const std::string& rule)
-      : std::invalid_argument("compiled map: " + rule), rule_(rule) {}
+  explicit MapInvariantError(const std::string& rule) : std::invalid_argument("compiled map: " + rule), rule_(rule) {}
   const std::string& rule() const { return rule_; }  // without the "compiled map: " prefix
 
  private:

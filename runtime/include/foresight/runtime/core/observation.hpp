@@ -12,9 +12,9 @@
 namespace foresight {
 
 struct Observation {
-  RobotPose pose;                // map frame
-  double elapsed_s = 0.0;        // since the session started (first step: 0); never goes backwards
-  bool rotating = false;         // this step was spent turning 360° (the view was all round)
+  RobotPose pose;          // map frame
+  double elapsed_s = 0.0;  // since the session started (first step: 0); never goes backwards
+  bool rotating = false;   // this step was spent turning 360° (the view was all round)
   // The detector confirmed the person this step, at this map position. No
   // value: not detected.
   std::optional<Point2> person;

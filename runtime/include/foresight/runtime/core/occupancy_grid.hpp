@@ -19,12 +19,9 @@ struct OccupancyGrid {
   std::vector<CellState> cells;  // row-major, index = y * width + x, y = 0 at the bottom
 
   std::size_t cell_count() const { return cells.size(); }
-  bool in_bounds(int x, int y) const {
-    return x >= 0 && y >= 0 && x < width_cells && y < height_cells;
-  }
+  bool in_bounds(int x, int y) const { return x >= 0 && y >= 0 && x < width_cells && y < height_cells; }
   std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_cells) +
-           static_cast<std::size_t>(x);
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_cells) + static_cast<std::size_t>(x);
   }
   CellState at(int x, int y) const { return cells[index(x, y)]; }
   bool is_free(int x, int y) const { return in_bounds(x, y) && at(x, y) == CellState::kFree; }
@@ -32,12 +29,8 @@ struct OccupancyGrid {
   double cell_center_x_m(int x) const { return origin_x_m + (x + 0.5) * resolution_m; }
   double cell_center_y_m(int y) const { return origin_y_m + (y + 0.5) * resolution_m; }
   // Cell containing a world point; may be out of bounds (check in_bounds).
-  int world_to_cell_x(double x_m) const {
-    return static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m));
-  }
-  int world_to_cell_y(double y_m) const {
-    return static_cast<int>(std::floor((y_m - origin_y_m) / resolution_m));
-  }
+  int world_to_cell_x(double x_m) const { return static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m)); }
+  int world_to_cell_y(double y_m) const { return static_cast<int>(std::floor((y_m - origin_y_m) / resolution_m)); }
   double width_m() const { return width_cells * resolution_m; }
   double height_m() const { return height_cells * resolution_m; }
 };

@@ -16,7 +16,7 @@ namespace foresight {
 struct TypicalPath {
   std::int32_t from = -1;  // index into CompiledMap::destinations
   std::int32_t to = -1;
-  double weight = 1.0;     // relative preference among the paths of one (from, to) pair
+  double weight = 1.0;         // relative preference among the paths of one (from, to) pair
   std::vector<Point2> points;  // metric polyline the person walks, from `from` to `to`
   // The polyline on the graph: consecutive nodes joined by human-passable
   // edges, first the `from` destination node, last the `to` node.

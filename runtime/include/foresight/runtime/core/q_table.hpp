@@ -95,8 +95,7 @@ enum class QTableFileErrorCode {
 
 class QTableFileError : public std::runtime_error {
  public:
-  QTableFileError(QTableFileErrorCode code, const std::string& message)
-      : std::runtime_error(message), code_(code) {}
+  QTableFileError(QTableFileErrorCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
   QTableFileErrorCode code() const { return code_; }
 
  private:

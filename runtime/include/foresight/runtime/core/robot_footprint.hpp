@@ -21,8 +21,8 @@ class RobotFootprint {
 
   bool is_circle() const { return polygon_.empty(); }
   const std::vector<Point2>& vertices() const { return polygon_; }  // empty for a circle
-  double radius_m() const { return radius_m_; }                      // circle only
-  double inflation_m() const { return inflation_m_; }                // polygon only
+  double radius_m() const { return radius_m_; }                     // circle only
+  double inflation_m() const { return inflation_m_; }               // polygon only
   // Largest distance from the origin to a point of the (inflated) body.
   double circumscribed_radius_m() const { return circumscribed_m_; }
   // Radius of the largest origin-centred disc inside the (inflated) body; 0

@@ -5,10 +5,10 @@
 // predicted final destination (5.5.2's heuristic).
 #include <cstdint>
 
-#include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/core/ids.hpp"
-#include "foresight/runtime/follow/particle_filter.hpp"
 #include "foresight/runtime/core/point2.hpp"
+#include "foresight/runtime/follow/follow_actions.hpp"
+#include "foresight/runtime/follow/particle_filter.hpp"
 
 namespace foresight::follow {
 
@@ -16,11 +16,11 @@ struct FollowContext {
   std::int64_t step = 0;
   NodeId robot_node;
   Point2 robot_position;
-  bool person_visible = false;   // detected in this step
-  NodeId person_node;            // node of the detection; invalid when not visible
-  NodeId last_seen_node;         // node of the last detection (the start node before any)
-  ParticlePrediction prediction; // node i steps ahead, predicted final destination
-  FollowAction previous;         // the last executed action (wait before the first)
+  bool person_visible = false;    // detected in this step
+  NodeId person_node;             // node of the detection; invalid when not visible
+  NodeId last_seen_node;          // node of the last detection (the start node before any)
+  ParticlePrediction prediction;  // node i steps ahead, predicted final destination
+  FollowAction previous;          // the last executed action (wait before the first)
   // Steps in a row, up to this one, without the person in view.
   int unseen_steps = 0;
   // The robot has stood on the last-seen node (or as near as it can get, its

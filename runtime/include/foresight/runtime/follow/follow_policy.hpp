@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/follow_states.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
-#include "foresight/runtime/core/q_table.hpp"
 
 namespace foresight::follow {
 

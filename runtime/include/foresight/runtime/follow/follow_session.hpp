@@ -3,9 +3,9 @@
 // chapter 5), shaped like search::SearchSession: the compiled map is shared
 // (the session keeps a reference, never a copy of its tables), the Q-tables
 // are loaded once, start() is called when the person sets off from a known
-// destination (or start_from() after a detection on their way), then step() once per step with a timestamped observation:
-// the robot's pose, the person detection (or none), whether the robot spent
-// the step rotating, and optionally the graph nodes its perception really saw.
+// destination (or start_from() after a detection on their way), then step() once per step with a timestamped
+// observation: the robot's pose, the person detection (or none), whether the robot spent the step rotating, and
+// optionally the graph nodes its perception really saw.
 //
 // Each update runs the same tracker and executor as the simulated episode
 // (follow_simulation.hpp, runtime/src/follow/follow_executor.hpp): the particle
@@ -27,11 +27,11 @@
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/decision.hpp"
 #include "foresight/runtime/core/observation.hpp"
+#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
 #include "foresight/runtime/follow/particle_filter.hpp"
-#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 
 namespace foresight::follow {
@@ -40,7 +40,7 @@ struct FollowSessionOptions {
   // 1000 particles, i = 3 by default; the Q-table's variant sets the
   // recovery rates on top (follow_variant.hpp, "recover").
   ParticleFilterOptions filter;
-  std::uint64_t seed = 1;        // the filter's random streams (an episode's seed tracks as that episode)
+  std::uint64_t seed = 1;  // the filter's random streams (an episode's seed tracks as that episode)
 };
 
 // What the robot reports once per step: core/observation.hpp.

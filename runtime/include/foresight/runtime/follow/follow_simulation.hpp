@@ -32,8 +32,8 @@
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
-#include "foresight/runtime/follow/person_trajectory.hpp"
 #include "foresight/runtime/follow/particle_filter.hpp"
+#include "foresight/runtime/follow/person_trajectory.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
@@ -43,18 +43,18 @@ struct FollowSimulationOptions {
   ParticleFilterOptions filter;  // particle_count, prediction_steps (i = 3), ...
   int max_steps = 100;           // the episode ends unmet after this many steps
   bool convert_waits_to_observations = true;
-  bool record = false;           // keep one FollowStepRecord per step
+  bool record = false;                // keep one FollowStepRecord per step
   int record_particles_at_step = -1;  // also keep the particles' positions at this step
 };
 
 // What users of following benchmarks measure, per run (docs/following.md).
 struct FollowRunMetrics {
-  int sensed_steps = 0;             // steps 0 .. the last one
-  int visible_steps = 0;            // steps with the person detected
-  int longest_unseen_steps = 0;     // longest run of steps without a detection
-  int reacquisitions = 0;           // unseen runs that ended with a detection
-  int reacquire_steps = 0;          // their steps, summed
-  double distance_sum_m = 0.0;      // robot-person distance, summed over the steps
+  int sensed_steps = 0;          // steps 0 .. the last one
+  int visible_steps = 0;         // steps with the person detected
+  int longest_unseen_steps = 0;  // longest run of steps without a detection
+  int reacquisitions = 0;        // unseen runs that ended with a detection
+  int reacquire_steps = 0;       // their steps, summed
+  double distance_sum_m = 0.0;   // robot-person distance, summed over the steps
   // Longest run of steps standing still with the person unseen and the
   // prediction unchanged (FollowContext::still_unseen_steps).
   int longest_still_unseen_steps = 0;
@@ -142,8 +142,8 @@ struct FollowEpisodeResult {
   std::int64_t steps = 0;
   int observations = 0;
   FollowRunMetrics metrics;
-  std::vector<FollowStepRecord> records;     // when options.record
-  std::vector<Point2> particles;             // when options.record_particles_at_step >= 0
+  std::vector<FollowStepRecord> records;  // when options.record
+  std::vector<Point2> particles;          // when options.record_particles_at_step >= 0
 };
 
 class FollowPolicy;

@@ -18,12 +18,12 @@ namespace foresight::follow {
 
 struct ParticleFilterOptions {
   std::size_t particle_count = 1000;
-  double speed_mps = 0.0;                // estimated walking speed; <= 0: midpoint of the human range
-  double motion_sigma_fraction = 0.3;    // sigma of the step length, as a fraction of v * dt
-  double detour_probability = 0.05;      // per step: leave the path / wander on
-  double observation_sigma_m = 1.0;      // detection likelihood width
-  double resample_threshold = 0.5;       // resample when N_eff < threshold * N
-  int prediction_steps = 3;              // i of the i-steps-ahead prediction
+  double speed_mps = 0.0;              // estimated walking speed; <= 0: midpoint of the human range
+  double motion_sigma_fraction = 0.3;  // sigma of the step length, as a fraction of v * dt
+  double detour_probability = 0.05;    // per step: leave the path / wander on
+  double observation_sigma_m = 1.0;    // detection likelihood width
+  double resample_threshold = 0.5;     // resample when N_eff < threshold * N
+  int prediction_steps = 3;            // i of the i-steps-ahead prediction
   // Recovery (see above): both 0 = off; else 0 < slow < fast <= 1.
   double recovery_alpha_slow = 0.0;
   double recovery_alpha_fast = 0.0;
@@ -35,22 +35,22 @@ inline bool valid_recovery_rates(double slow, double fast) {
 }
 
 struct Particle {
-  std::int32_t path = -1;         // index into map.person.paths of the current (or last) leg
-  std::int32_t destination = -1;  // index into map.destinations: walked to, or waited at
-  std::int32_t path_index = 0;    // last node of the path passed: cumulative(path_index) <= along_m
-  double along_m = 0.0;           // arc length along the path's node polyline
-  NodeId node;                    // current graph node
-  bool off_path = false;          // on a detour
-  bool waiting = false;           // standing at `destination`
-  bool finished = false;          // all legs done, stays at `destination`
-  std::int32_t rejoin_index = -1; // off path: path node index walked back to
-  NodeId hop_from;                // off path: last node reached
-  NodeId hop_to;                  // off path: next node on the way back (invalid before the first move)
-  double hop_progress_m = 0.0;    // off path: metres walked from hop_from toward hop_to
-  double hop_length_m = 0.0;      // off path: length of the edge hop_from - hop_to
-  std::int32_t wait_steps = 0;    // waiting: steps left before leaving
-  std::int32_t legs = 0;          // legs started
-  std::int32_t leg_steps = 0;     // steps walked since the current leg started
+  std::int32_t path = -1;          // index into map.person.paths of the current (or last) leg
+  std::int32_t destination = -1;   // index into map.destinations: walked to, or waited at
+  std::int32_t path_index = 0;     // last node of the path passed: cumulative(path_index) <= along_m
+  double along_m = 0.0;            // arc length along the path's node polyline
+  NodeId node;                     // current graph node
+  bool off_path = false;           // on a detour
+  bool waiting = false;            // standing at `destination`
+  bool finished = false;           // all legs done, stays at `destination`
+  std::int32_t rejoin_index = -1;  // off path: path node index walked back to
+  NodeId hop_from;                 // off path: last node reached
+  NodeId hop_to;                   // off path: next node on the way back (invalid before the first move)
+  double hop_progress_m = 0.0;     // off path: metres walked from hop_from toward hop_to
+  double hop_length_m = 0.0;       // off path: length of the edge hop_from - hop_to
+  std::int32_t wait_steps = 0;     // waiting: steps left before leaving
+  std::int32_t legs = 0;           // legs started
+  std::int32_t leg_steps = 0;      // steps walked since the current leg started
 };
 
 // The filter's prediction (core/person_prediction.hpp).

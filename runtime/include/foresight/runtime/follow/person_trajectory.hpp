@@ -18,13 +18,13 @@ enum class TrajectorySplit : std::uint8_t { kTrain = 0, kTest = 1 };
 const char* to_string(TrajectorySplit split);
 
 struct PersonTrajectory {
-  std::string name;                // unique, e.g. "route3-07"
-  std::int32_t route = -1;         // index into map.person.paths it follows; -1 if unknown (recorded)
+  std::string name;                    // unique, e.g. "route3-07"
+  std::int32_t route = -1;             // index into map.person.paths it follows; -1 if unknown (recorded)
   std::int32_t from_destination = -1;  // index into map.destinations
   std::int32_t to_destination = -1;
   TrajectorySplit split = TrajectorySplit::kTrain;
-  double speed_mps = 0.0;          // nominal walking speed (informative)
-  std::vector<Point2> positions;   // one per step, at least 2
+  double speed_mps = 0.0;         // nominal walking speed (informative)
+  std::vector<Point2> positions;  // one per step, at least 2
 
   std::int64_t arrival_step() const { return static_cast<std::int64_t>(positions.size()) - 1; }
   // Position at `step` (>= 0); the arrival position from arrival_step() on.

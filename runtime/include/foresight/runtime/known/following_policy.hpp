@@ -5,9 +5,9 @@
 // it is, the robot knows its own map: only actions the grid world allows
 // from the robot's cell compete (the highest Q among them, lower index on
 // ties; with probability ε one of the other allowed actions, uniformly).
+#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/known/grid_world.hpp"
 #include "foresight/runtime/known/relative_state.hpp"
-#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight::known {

@@ -87,8 +87,8 @@ class SoftMdp {
   GridWorld grid_;
   SoftMdpReward weights_;
   std::vector<int> goals_;
-  std::vector<double> penalty_;   // per cell: obstacle term of the reward of entering it
-  std::vector<double> values_;    // goals x cells
+  std::vector<double> penalty_;  // per cell: obstacle term of the reward of entering it
+  std::vector<double> values_;   // goals x cells
   std::vector<int> iterations_;
 };
 

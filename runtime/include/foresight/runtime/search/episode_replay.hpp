@@ -30,7 +30,7 @@ struct EpisodeReplayOptions {
   std::uint64_t episode_index = 0;            // ... and episode k: the world of sim::episode_seed(master_seed, k)
   std::int64_t step = 0;                      // the step to replay up to (>= 0)
   ReplayedValue value = ReplayedValue::kLikelihood;
-  EpisodeOptions episode;                     // as in the benchmark; max_time_s is replaced so the run stops at `step`
+  EpisodeOptions episode;  // as in the benchmark; max_time_s is replaced so the run stops at `step`
 };
 
 struct EpisodeReplay {

@@ -95,7 +95,7 @@ class FineChain {
   Eigen::SparseMatrix<double, Eigen::ColMajor> transition_;
   std::size_t node_count_ = 0;
   std::vector<std::vector<std::vector<int>>> walking_;  // per class, per path, per node index: the state or -1
-  std::vector<int> waiting_;               // per destination: the state or -1
+  std::vector<int> waiting_;                            // per destination: the state or -1
   std::vector<Point2> node_positions_;
   SensorParameters sensor_;
   double range_m_ = 0.0;

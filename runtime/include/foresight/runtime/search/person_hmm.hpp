@@ -32,7 +32,6 @@ using Belief = Eigen::VectorXd;
 // Column-major: column j is the distribution p(. | j) of the next node.
 using TransitionMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor>;
 
-
 // Result of a negative-observation update.
 struct NegativeObservationUpdate {
   Belief belief;  // the normalised posterior; the prior itself when `degenerate`
@@ -64,9 +63,8 @@ class PersonHmm {
   // every column summing to 1 (±1e-9); `occupation` of size N, non-negative,
   // summing to 1 (±1e-9; renormalised exactly); `node_positions` of size N.
   // Throws std::invalid_argument otherwise.
-  static PersonHmm from_transition(TransitionMatrix transition, Belief occupation,
-                                   std::vector<Point2> node_positions, const SensorParameters& sensor,
-                                   double range_m);
+  static PersonHmm from_transition(TransitionMatrix transition, Belief occupation, std::vector<Point2> node_positions,
+                                   const SensorParameters& sensor, double range_m);
 
   std::size_t node_count() const { return node_positions_.size(); }
   const TransitionMatrix& transition() const { return transition_; }

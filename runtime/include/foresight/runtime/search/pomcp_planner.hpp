@@ -41,12 +41,12 @@
 namespace foresight::search {
 
 struct PomcpOptions {
-  int simulations = 1000;       // per decision, >= 1 (ignored when time_budget_ms > 0)
-  double time_budget_ms = 0.0;  // > 0: simulate until this much wall time has passed
-  int particles = 1000;         // >= 1
-  int horizon_steps = 40;       // >= 1; 40 steps of 1.5 s = 60 s
-  double discount = 0.95;       // in (0, 1]
-  double ucb_c = 10.0;          // >= 0; returns lie in [-1 / (1 - discount), 0]
+  int simulations = 1000;           // per decision, >= 1 (ignored when time_budget_ms > 0)
+  double time_budget_ms = 0.0;      // > 0: simulate until this much wall time has passed
+  int particles = 1000;             // >= 1
+  int horizon_steps = 40;           // >= 1; 40 steps of 1.5 s = 60 s
+  double discount = 0.95;           // in (0, 1]
+  double ucb_c = 10.0;              // >= 0; returns lie in [-1 / (1 - discount), 0]
   double reinvigorate_share = 0.1;  // in [0, 1]
   std::uint64_t seed = 1;
 };
@@ -79,8 +79,8 @@ class PomcpPlanner {
   PomcpAction decide(NodeId robot);
 
   const std::vector<sim::PersonWalker>& particles() const;
-  int last_simulations() const;   // simulations of the last decide()
-  int reinvigorations() const;    // updates that drew new particles so far
+  int last_simulations() const;  // simulations of the last decide()
+  int reinvigorations() const;   // updates that drew new particles so far
   std::int64_t decisions() const;
 
   // The sets the robot sees on each step of `action` from `from`, and its

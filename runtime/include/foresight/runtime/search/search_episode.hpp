@@ -86,7 +86,7 @@ sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode
 // episode_robot_start), dynamic obstacles on. Nothing here depends on the
 // method, so every method meets the same person, obstacles and sensor noise.
 sim::WorldOptions episode_world_options(const CompiledMap& map, const PersonHmm& hmm, std::uint64_t episode_seed,
-                                       RobotStart robot_start = RobotStart::kNode);
+                                        RobotStart robot_start = RobotStart::kNode);
 
 // Same `episode_seed` => same person trajectory, obstacles and sensor noise
 // for every method (paired evaluation). Thread-safe for distinct calls.

@@ -31,7 +31,7 @@ struct SearchPlan {
   std::vector<NodeId> route;      // robot's current node first, goal last; size 1 = stay
   std::vector<NodeId> rotate_at;  // intermediate route nodes with a 360° observation
   bool rotate_at_goal = true;
-  double score = 0.0;             // the selector's l_k of the goal (0 for baselines)
+  double score = 0.0;  // the selector's l_k of the goal (0 for baselines)
   // > 0: select again after this many driving steps, wherever the robot is
   // (one-step's "for one time step"); 0: drive to the goal.
   int drive_steps = 0;
@@ -44,7 +44,7 @@ struct SearchContext {
   const PersonHmm& hmm;
   const Belief& belief;  // current, after this step's negative observation
   NodeId robot_node;
-  double time_s = 0.0;   // since the search started
+  double time_s = 0.0;  // since the search started
   // A search that tracks the finer chain (hmm.fine_chain(), docs/assist.md,
   // H2-legs): its belief over fine states, of which `belief` is the lumping.
   // The selectors then predict the fine belief and score its lumpings.
@@ -117,16 +117,16 @@ double repetition_factor(const std::vector<std::vector<NodeId>>& observed_per_st
 // How `limited` or `full` scores one node k as the next search location.
 struct CandidateScore {
   NodeId node;
-  bool candidate = false;          // robot-reachable and not the robot's own node
-  double distance_m = 0.0;         // robot distance n_r -> k (+inf when unreachable)
-  int drive_steps = 0;             // J: steps to drive there
-  int arrival_step = 0;            // time index of the goal term: J, plus rotation delays (full)
-  double goal_term = 0.0;          // Σ_{i∈O_k} Bel_{t+arrival}(i)   (Eq. 34 / first term of Eq. 36)
-  double path_term = 0.0;          // α/(J-1) Σ_δ Σ_{i∈Q} Bel_{t+δ}(i)  (full only; 0 when J = 1)
-  double alpha = 1.0;              // Eq. 37 (full only)
-  double score = 0.0;              // l_k = goal_term + path_term
-  std::vector<NodeId> route;       // full: robot_route(n_r, k); limited: left empty
-  std::vector<NodeId> rotate_at;   // full: intermediate nodes where Eq. 39 chose a rotation
+  bool candidate = false;         // robot-reachable and not the robot's own node
+  double distance_m = 0.0;        // robot distance n_r -> k (+inf when unreachable)
+  int drive_steps = 0;            // J: steps to drive there
+  int arrival_step = 0;           // time index of the goal term: J, plus rotation delays (full)
+  double goal_term = 0.0;         // Σ_{i∈O_k} Bel_{t+arrival}(i)   (Eq. 34 / first term of Eq. 36)
+  double path_term = 0.0;         // α/(J-1) Σ_δ Σ_{i∈Q} Bel_{t+δ}(i)  (full only; 0 when J = 1)
+  double alpha = 1.0;             // Eq. 37 (full only)
+  double score = 0.0;             // l_k = goal_term + path_term
+  std::vector<NodeId> route;      // full: robot_route(n_r, k); limited: left empty
+  std::vector<NodeId> rotate_at;  // full: intermediate nodes where Eq. 39 chose a rotation
 };
 
 // l_k for every node (result[k].node == k; non-candidates have score 0).

@@ -55,8 +55,8 @@ Detection detect_person(const RobotPose& robot, Point2 person, const std::vector
 
 // As detect_person, drawing u from `rng`; draws exactly one number per call,
 // whatever the outcome, so the stream does not depend on the geometry.
-bool sees_person(const RobotPose& robot, Point2 person, const std::vector<Disc>& obstacles,
-                 const CompiledMap& map, ViewMode mode, Rng& rng);
+bool sees_person(const RobotPose& robot, Point2 person, const std::vector<Disc>& obstacles, const CompiledMap& map,
+                 ViewMode mode, Rng& rng);
 
 struct NodesInViewOptions {
   // Also require grid_line_of_sight from the robot's actual position to each
@@ -71,8 +71,7 @@ struct NodesInViewOptions {
 // actual position, inside the cone (kCone) and not hidden by an obstacle
 // disc. A map without visibility sets falls back to all nodes with grid line
 // of sight. Empty when the robot is not on a mapped cell.
-std::vector<NodeId> nodes_in_view(const RobotPose& robot, const std::vector<Disc>& obstacles,
-                                  const CompiledMap& map, ViewMode mode,
-                                  const NodesInViewOptions& options = {});
+std::vector<NodeId> nodes_in_view(const RobotPose& robot, const std::vector<Disc>& obstacles, const CompiledMap& map,
+                                  ViewMode mode, const NodesInViewOptions& options = {});
 
 }  // namespace foresight::sim

@@ -161,8 +161,8 @@ class PersonWalker {
   std::shared_ptr<const RecordedWalks> replay_;
   std::size_t replay_walk_ = 0;
   std::int32_t replay_start_walk_ = -1;
-  double replay_t_s_ = 0.0;       // into the current walk
-  double replay_wait_s_ = 0.0;    // left of the current wait
+  double replay_t_s_ = 0.0;     // into the current walk
+  double replay_wait_s_ = 0.0;  // left of the current wait
 };
 
 }  // namespace foresight::sim

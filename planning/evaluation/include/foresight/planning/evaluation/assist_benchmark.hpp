@@ -32,9 +32,9 @@ struct AssistBenchmarkOptions {
                                                assist::AssistMethod::kRotate};
   int runs = 100;  // >= 1
   std::uint64_t seed = 1;
-  int threads = 1;  // >= 1; the results do not depend on it
-  assist::AssistOptions session;          // the method is set per method
-  assist::AssistEpisodeOptions episode;   // 20 minutes, 2 m, 30 s
+  int threads = 1;                       // >= 1; the results do not depend on it
+  assist::AssistOptions session;         // the method is set per method
+  assist::AssistEpisodeOptions episode;  // 20 minutes, 2 m, 30 s
 };
 
 struct AssistRun {
@@ -76,11 +76,11 @@ struct AssistMethodSummary {
   assist::AssistMethod method = assist::AssistMethod::kHandoff;
   int runs = 0;
   double found_pct = 0.0;
-  SampleSummary with_person_pct;   // per run
-  SampleSummary first_found_s;     // per run
+  SampleSummary with_person_pct;  // per run
+  SampleSummary first_found_s;    // per run
   std::size_t losses = 0;
   double losses_per_hour = 0.0;
-  SampleSummary refind_s;          // per loss
+  SampleSummary refind_s;  // per loss
   std::size_t censored_refinds = 0;
   std::size_t arrivals = 0;
   double met_at_destination_pct = 0.0;  // of all arrivals (NaN without any)
@@ -89,11 +89,11 @@ struct AssistMethodSummary {
 struct AssistPairSummary {
   assist::AssistMethod a = assist::AssistMethod::kHandoff;
   assist::AssistMethod b = assist::AssistMethod::kRestart;
-  PairedTTest with_person_pct;     // a - b per run
+  PairedTTest with_person_pct;  // a - b per run
   PairedTTest first_found_s;
-  PairedTTest refind_s;            // per-run means, runs where both lost the person
+  PairedTTest refind_s;                // per-run means, runs where both lost the person
   PairedTTest met_at_destination_pct;  // per run, runs where both saw an arrival
-  double refind_ratio = 0.0;       // mean refind_s(a) / mean refind_s(b) on those runs (NaN if none)
+  double refind_ratio = 0.0;           // mean refind_s(a) / mean refind_s(b) on those runs (NaN if none)
 };
 
 std::vector<AssistMethodSummary> summarize_assist_methods(const AssistBenchmarkResult& result);

@@ -16,8 +16,8 @@
 
 #include "foresight/planning/evaluation/paired_statistics.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
-#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/core/progress.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/search_episode.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
@@ -31,9 +31,9 @@ std::vector<search::SelectorKind> parse_find_methods(const std::string& comma_se
 
 struct FindBenchmarkOptions {
   std::vector<search::SelectorKind> methods = all_find_methods();
-  int runs = 100;              // N episodes, >= 1
-  std::uint64_t seed = 1;      // episode k uses sim::episode_seed(seed, k)
-  int threads = 1;             // >= 1; the results do not depend on it
+  int runs = 100;                  // N episodes, >= 1
+  std::uint64_t seed = 1;          // episode k uses sim::episode_seed(seed, k)
+  int threads = 1;                 // >= 1; the results do not depend on it
   search::EpisodeOptions episode;  // time limit (switch to greedy), max time, selector options
 };
 
@@ -61,11 +61,11 @@ std::vector<double> search_times(const MethodEpisodes& method);
 
 struct FindMethodSummary {
   search::SelectorKind kind = search::SelectorKind::kGreedy;
-  SampleSummary search_s;        // mean, median, 95 % CI over all episodes
-  double mean_robot_path_m = 0.0;  // metres driven per episode
-  double mean_decision_us = 0.0;   // wall time per selection over all episodes (machine dependent)
-  double found_pct = 0.0;        // episodes in which the person was found
-  double switched_to_greedy_pct = 0.0;  // episodes that reached the time limit (Table 4)
+  SampleSummary search_s;                            // mean, median, 95 % CI over all episodes
+  double mean_robot_path_m = 0.0;                    // metres driven per episode
+  double mean_decision_us = 0.0;                     // wall time per selection over all episodes (machine dependent)
+  double found_pct = 0.0;                            // episodes in which the person was found
+  double switched_to_greedy_pct = 0.0;               // episodes that reached the time limit (Table 4)
   std::optional<RelativeMean> relative_to_greedy;    // when greedy was run
   std::optional<RelativeMean> relative_to_one_step;  // when one-step was run
 };
@@ -113,7 +113,7 @@ struct CalibrationMethodRow {
 
 struct CalibrationRow {
   double limit_s = 0.0;
-  double objective_s = 0.0;  // mean search time of the HMM methods
+  double objective_s = 0.0;                   // mean search time of the HMM methods
   std::vector<CalibrationMethodRow> methods;  // in options.methods order
 };
 

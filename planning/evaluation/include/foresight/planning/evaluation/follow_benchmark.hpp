@@ -26,19 +26,19 @@
 
 #include "foresight/planning/evaluation/paired_statistics.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/progress.hpp"
+#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/follow/follow_policy.hpp"
 #include "foresight/runtime/follow/follow_simulation.hpp"
 #include "foresight/runtime/follow/person_trajectory.hpp"
-#include "foresight/runtime/core/progress.hpp"
-#include "foresight/runtime/core/q_table.hpp"
 
 namespace foresight {
 
 struct FollowBenchmarkOptions {
   std::vector<follow::FollowMethod> methods = follow::all_follow_methods();
-  int runs = 420;           // >= 1; run k uses test trajectory k mod T
+  int runs = 420;  // >= 1; run k uses test trajectory k mod T
   std::uint64_t seed = 1;
-  int threads = 1;          // >= 1; the results do not depend on it
+  int threads = 1;                             // >= 1; the results do not depend on it
   follow::FollowSimulationOptions simulation;  // 1000 particles, i = 3, 100 steps
 };
 
@@ -91,18 +91,18 @@ struct FollowMethodSummary {
   follow::FollowMethod method = follow::FollowMethod::kDirect;
   int runs = 0;
   double failed_runs_pct = 0.0;
-  double failed_ci95_low_pct = 0.0;   // Wilson score interval of the failure rate
+  double failed_ci95_low_pct = 0.0;  // Wilson score interval of the failure rate
   double failed_ci95_high_pct = 0.0;
   std::vector<std::size_t> failed_runs;  // indices of the runs that did not meet the person
-  double visible_pct = 0.0;           // of all steps of all runs, the person in view
-  double longest_unseen_s = 0.0;      // per run, averaged
-  double longest_unseen_max_s = 0.0;  // over all runs
-  double reacquire_s = 0.0;           // mean time from losing the person to seeing them again (NaN if never)
-  double mean_distance_m = 0.0;       // robot-person distance over all steps
-  double stuck_runs_pct = 0.0;        // runs with a stuck stretch (kFollowStuckSeconds)
-  double mean_path_m = 0.0;           // over the method's successful runs (NaN if none)
-  double mean_steps = 0.0;            // time to meet, successful runs, in steps
-  double mean_observations = 0.0;     // observation actions per run
+  double visible_pct = 0.0;              // of all steps of all runs, the person in view
+  double longest_unseen_s = 0.0;         // per run, averaged
+  double longest_unseen_max_s = 0.0;     // over all runs
+  double reacquire_s = 0.0;              // mean time from losing the person to seeing them again (NaN if never)
+  double mean_distance_m = 0.0;          // robot-person distance over all steps
+  double stuck_runs_pct = 0.0;           // runs with a stuck stretch (kFollowStuckSeconds)
+  double mean_path_m = 0.0;              // over the method's successful runs (NaN if none)
+  double mean_steps = 0.0;               // time to meet, successful runs, in steps
+  double mean_observations = 0.0;        // observation actions per run
   // Against direct following (absent for direct itself or when it was not run):
   std::optional<double> path_reduction_vs_direct_pct;
   std::size_t paired_runs = 0;        // runs both succeeded in

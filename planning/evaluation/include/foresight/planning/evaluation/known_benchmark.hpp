@@ -34,9 +34,9 @@
 
 #include "foresight/planning/learning/known_learning.hpp"
 #include "foresight/planning/learning/known_prediction.hpp"
-#include "foresight/runtime/known/following_policy.hpp"
 #include "foresight/runtime/core/progress.hpp"
 #include "foresight/runtime/core/q_table.hpp"
+#include "foresight/runtime/known/following_policy.hpp"
 
 namespace foresight {
 
@@ -95,12 +95,12 @@ struct KnownSetResult {
   std::string name;
   int trajectories = 0;
   int runs = 0;
-  int baseline_aborted_runs = 0;  // direct or wait-and-observe aborted (left out of both comparisons)
-  KnownVariantSummary learned;                 // Table 1
-  KnownVariantSummary learned_then_shortest;   // the suggested variant
+  int baseline_aborted_runs = 0;              // direct or wait-and-observe aborted (left out of both comparisons)
+  KnownVariantSummary learned;                // Table 1
+  KnownVariantSummary learned_then_shortest;  // the suggested variant
   // outcomes[(k * runs_per_trajectory + r) * kKnownMethodCount + method]
   std::vector<KnownRunOutcome> outcomes;
-  std::vector<int> robot_starts;  // per run
+  std::vector<int> robot_starts;          // per run
   std::vector<double> oracle_distance_m;  // per run, see KnownVariantSummary
 };
 

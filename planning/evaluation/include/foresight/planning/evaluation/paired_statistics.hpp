@@ -49,11 +49,11 @@ double two_tailed_p(double t, double degrees_of_freedom);
 
 struct PairedTTest {
   std::size_t count = 0;
-  double mean_difference = 0.0;      // mean(a - b)
-  double stddev_difference = 0.0;    // sample standard deviation of a - b
-  double ci95_half_width = 0.0;      // of mean(a - b)
+  double mean_difference = 0.0;    // mean(a - b)
+  double stddev_difference = 0.0;  // sample standard deviation of a - b
+  double ci95_half_width = 0.0;    // of mean(a - b)
   double t = 0.0;
-  double degrees_of_freedom = 0.0;   // n - 1
+  double degrees_of_freedom = 0.0;  // n - 1
   double p_two_tailed = 1.0;
 };
 

@@ -33,23 +33,23 @@
 
 #include "foresight/planning/learning/sarsa_lambda.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/progress.hpp"
+#include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_policy.hpp"
 #include "foresight/runtime/follow/follow_simulation.hpp"
 #include "foresight/runtime/follow/follow_states.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
 #include "foresight/runtime/follow/person_trajectory.hpp"
-#include "foresight/runtime/core/progress.hpp"
-#include "foresight/runtime/core/q_table.hpp"
 
 namespace foresight {
 
 struct FollowTrainingOptions {
   FollowTrainingOptions();
-  SarsaOptions sarsa;                  // ε 0.35, 4000 episodes of at most 100 steps (5.5.1)
-  double r_max = 10000.0;              // R_max of Eq. 31
+  SarsaOptions sarsa;                          // ε 0.35, 4000 episodes of at most 100 steps (5.5.1)
+  double r_max = 10000.0;                      // R_max of Eq. 31
   follow::FollowSimulationOptions simulation;  // particle_count defaults to 200 for learning speed
-  int threads = 1;                     // >= 1; the tables do not depend on it
+  int threads = 1;                             // >= 1; the tables do not depend on it
   // The dissertation's method as written, or a measured change of it
   // (follow_variant.hpp). Its replacing_traces overrides sarsa.traces.
   follow::FollowVariant variant;
@@ -64,8 +64,8 @@ class FollowLearningEnvironment final : public SarsaEnvironment {
   // direct following's path on trajectories[i] (+inf when it failed). The
   // map, space and trajectories must outlive the environment.
   FollowLearningEnvironment(const CompiledMap& map, const follow::FollowActionSpace& space,
-                            std::vector<const follow::PersonTrajectory*> trajectories, std::vector<double> direct_path_m,
-                            const FollowTrainingOptions& options);
+                            std::vector<const follow::PersonTrajectory*> trajectories,
+                            std::vector<double> direct_path_m, const FollowTrainingOptions& options);
 
   int state_count() const override { return states_.count(); }
   int action_count(int state) const override { return states_.action_count(state); }
@@ -101,8 +101,8 @@ class FollowLearningEnvironment final : public SarsaEnvironment {
 struct FollowTableResult {
   std::string start_destination;  // the table's name
   int training_trajectories = 0;
-  SarsaResult learning;           // Q-table, visit counts and learning curve
-  double direct_failed_pct = 0.0; // of its training trajectories
+  SarsaResult learning;            // Q-table, visit counts and learning curve
+  double direct_failed_pct = 0.0;  // of its training trajectories
 };
 
 struct FollowTrainingResult {
@@ -110,7 +110,7 @@ struct FollowTrainingResult {
   // visits_table_name(), when the variant falls back), plus the manifest
   // with the variant's "variant.*" keys.
   QTableFile file;
-  std::vector<FollowTableResult> tables; // in destination order
+  std::vector<FollowTableResult> tables;  // in destination order
 };
 
 // How learning went, from one table's learning curve: the mean return and
@@ -127,7 +127,8 @@ LearningCurveSummary summarize_learning_curve(const std::vector<SarsaEpisodeStat
 // Trains one table per start destination of `training` (trajectories with
 // split kTrain; others are ignored). Progress: stage "sarsa". Throws
 // std::invalid_argument for no training trajectory or a bad option.
-FollowTrainingResult train_follow_policies(const CompiledMap& map, const std::vector<follow::PersonTrajectory>& trajectories,
+FollowTrainingResult train_follow_policies(const CompiledMap& map,
+                                           const std::vector<follow::PersonTrajectory>& trajectories,
                                            const FollowTrainingOptions& options, ProgressSink& progress);
 
 }  // namespace foresight

@@ -35,6 +35,6 @@ struct FollowTrajectoryOptions {
 
 // Throws std::invalid_argument naming the bad option or route.
 std::vector<follow::PersonTrajectory> generate_follow_trajectories(const CompiledMap& map,
-                                                           const FollowTrajectoryOptions& options);
+                                                                   const FollowTrajectoryOptions& options);
 
 }  // namespace foresight

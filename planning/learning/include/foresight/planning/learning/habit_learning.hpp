@@ -97,11 +97,11 @@ struct HabitOptions {
   // kAuto: counted when the counted prior predicts held-out walks' ends
   // better than a uniform one (PriorCheck), else balanced.
   TransitionForm transitions = TransitionForm::kAuto;
-  int prior_check_blocks = 5;        // blocks of the walks by start time
-  double prior_check_guard_s = 5.0;  // walks this close to a held-out block are not learned from (groups)
-  double match_sigma_m = 0.75;             // Viterbi emission sigma (about half a node spacing)
-  double match_beta_m = 1.0;               // Viterbi transition scale
-  double match_candidate_radius_m = 2.0;   // Viterbi candidate nodes around a sample
+  int prior_check_blocks = 5;             // blocks of the walks by start time
+  double prior_check_guard_s = 5.0;       // walks this close to a held-out block are not learned from (groups)
+  double match_sigma_m = 0.75;            // Viterbi emission sigma (about half a node spacing)
+  double match_beta_m = 1.0;              // Viterbi transition scale
+  double match_candidate_radius_m = 2.0;  // Viterbi candidate nodes around a sample
   double same_route_overlap = 0.7;
   int max_paths_per_pair = 3;
   double min_path_share = 0.1;
@@ -114,9 +114,9 @@ struct HabitOptions {
 
 struct LearnedDestination {
   std::string name;
-  Point2 position;       // snapped to a free cell
-  Point2 cluster_mean;   // before snapping
-  int candidates = 0;    // track ends and stay points in the cluster
+  Point2 position;      // snapped to a free cell
+  Point2 cluster_mean;  // before snapping
+  int candidates = 0;   // track ends and stay points in the cluster
 };
 
 // One walk between two learned destinations.
@@ -130,8 +130,8 @@ struct LearnedWalk {
 
 struct LearnedPath {
   std::int32_t from = -1, to = -1;
-  int walks = 0;         // walks that took this route
-  double share = 0.0;    // of the pair's walks
+  int walks = 0;       // walks that took this route
+  double share = 0.0;  // of the pair's walks
   std::vector<NodeId> nodes;
   std::vector<Point2> points;  // the route's walkable polyline (edge paths)
 };
@@ -179,22 +179,22 @@ struct ReferenceHabits {
 
 struct LearnedHabits {
   std::vector<LearnedDestination> destinations;
-  std::vector<std::vector<double>> transition;  // D x D, rows sum to 1 (diagonal 0): what the scenario gets
+  std::vector<std::vector<double>> transition;          // D x D, rows sum to 1 (diagonal 0): what the scenario gets
   std::vector<std::vector<double>> transition_counted;  // the smoothed counts before balancing
-  std::vector<std::vector<int>> walk_counts;    // D x D
-  double smoothing_alpha = 1.0;                 // the pseudo-count used
+  std::vector<std::vector<int>> walk_counts;            // D x D
+  double smoothing_alpha = 1.0;                         // the pseudo-count used
   std::vector<LearnedPath> paths;
   std::vector<LearnedWalk> walks;
   std::optional<std::pair<double, double>> speed_mps;  // none without a walk
   std::optional<std::pair<double, double>> wait_s;     // none with fewer than min_waits waits
   int waits_seen = 0;
-  int tracks = 0;           // after cutting at gaps
-  int candidates = 0;       // candidate places
+  int tracks = 0;               // after cutting at gaps
+  int candidates = 0;           // candidate places
   int censored_track_ends = 0;  // track starts and ends cut by the recording (no candidates)
   int core_count = 0;           // DBSCAN's core count used: max(min_cluster_count, ceil(core_share * candidates))
-  int unmatched_walks = 0;  // walks that could not be mapped onto the graph
+  int unmatched_walks = 0;      // walks that could not be mapped onto the graph
   PredictionScore prediction;
-  PriorCheck prior_check;        // how kAuto chose (made = false otherwise)
+  PriorCheck prior_check;                           // how kAuto chose (made = false otherwise)
   TransitionForm form = TransitionForm::kBalanced;  // what `transition` is: kBalanced or kCounted
 };
 

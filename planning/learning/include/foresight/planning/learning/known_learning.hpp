@@ -27,8 +27,8 @@
 namespace foresight {
 
 struct KnownTaskOptions {
-  double r_max = 10000.0;           // R_max (4.4.3)
-  double success_radius_m = 1.2;    // robot to the person's destination (4.4.3)
+  double r_max = 10000.0;         // R_max (4.4.3)
+  double success_radius_m = 1.2;  // robot to the person's destination (4.4.3)
   double robot_start_radius_m = 0.6;
 };
 
@@ -37,8 +37,8 @@ struct KnownLearningOptions {
   SarsaOptions sarsa = default_sarsa();
   static SarsaOptions default_sarsa() {
     SarsaOptions o;
-    o.max_episodes = 12000;          // "a minimum of 12,000 learning episodes"
-    o.max_steps_per_episode = 100;   // 4.4.3
+    o.max_episodes = 12000;                        // "a minimum of 12,000 learning episodes"
+    o.max_steps_per_episode = 100;                 // 4.4.3
     o.epsilon_schedule = {{0, 0.4}, {6000, 0.2}};  // 0.4, then 0.2 "after a certain number of iterations"
     // The dissertation gives no α, γ, λ for chapter 4. γ = 0.8 was chosen
     // over the learner's default 0.95 on known_a with seeds 1, 11, 12, 13

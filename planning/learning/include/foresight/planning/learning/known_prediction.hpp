@@ -23,7 +23,7 @@ struct KnownPredictor {
   // priors[start][destination] = share of training trajectories from `start`
   // that end at `destination` (4.2 footnote: learned by counting).
   std::vector<std::vector<double>> priors;
-  int prediction_steps = 3;  // i (4.4.3)
+  int prediction_steps = 3;     // i (4.4.3)
   double log_likelihood = 0.0;  // of the training transitions under the chosen weights
 };
 
@@ -51,7 +51,9 @@ struct PersonTimeline {
   std::vector<int> cell;            // person's cell
   std::vector<int> predicted_cell;  // x^h_{t+i}
   std::vector<double> travelled_m;  // dist^h_t
-  std::size_t clamp(int t) const { return static_cast<std::size_t>(std::min<int>(t, static_cast<int>(cell.size()) - 1)); }
+  std::size_t clamp(int t) const {
+    return static_cast<std::size_t>(std::min<int>(t, static_cast<int>(cell.size()) - 1));
+  }
 };
 
 // Steps 0..arrival + extra_steps.

@@ -53,7 +53,7 @@ struct KnownTrajectory {
   int to = 0;
   bool detour = false;
   double speed_mps = 1.0;
-  std::vector<Point2> points;  // points.front() = start location, back() = destination
+  std::vector<Point2> points;    // points.front() = start location, back() = destination
   double detour_length_m = 0.0;  // arc length at which the loop round the obstacle ends (0 without)
   int widened_segments = 0;      // segments drawn from the widened interval (the fallback), see above
   double length_m() const;

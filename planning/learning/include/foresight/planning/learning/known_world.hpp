@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/known/grid_routes.hpp"
-#include "foresight/runtime/known/grid_world.hpp"
 #include "foresight/runtime/core/occupancy_grid.hpp"
 #include "foresight/runtime/core/point2.hpp"
+#include "foresight/runtime/known/grid_routes.hpp"
+#include "foresight/runtime/known/grid_world.hpp"
 
 namespace foresight {
 

@@ -92,15 +92,15 @@ std::string format_epsilon_schedule(const EpsilonSchedule& schedule);
 enum class TraceKind : std::uint8_t { kAccumulating = 0, kReplacing = 1 };
 
 struct SarsaOptions {
-  double alpha = 0.1;    // learning rate, (0, 1]
-  double gamma = 0.95;   // discount, [0, 1]
-  double lambda = 0.9;   // trace decay, [0, 1]
+  double alpha = 0.1;                              // learning rate, (0, 1]
+  double gamma = 0.95;                             // discount, [0, 1]
+  double lambda = 0.9;                             // trace decay, [0, 1]
   EpsilonSchedule epsilon_schedule = {{0, 0.35}};  // first breakpoint at episode 0, increasing, ε in [0, 1]
-  int max_episodes = 4000;           // >= 1
-  int max_steps_per_episode = 100;   // >= 1
+  int max_episodes = 4000;                         // >= 1
+  int max_steps_per_episode = 100;                 // >= 1
   double initial_q = 0.0;
   std::uint64_t seed = 1;
-  double trace_cutoff = 1e-6;        // traces below this are dropped; 0 keeps every trace until episode end
+  double trace_cutoff = 1e-6;                   // traces below this are dropped; 0 keeps every trace until episode end
   TraceKind traces = TraceKind::kAccumulating;  // Eq. 16
 };
 // Throws std::invalid_argument naming the first bad field.
@@ -199,8 +199,7 @@ struct SarsaProblem {
 // problem has its own environment and RNG stream, so every table is
 // bit-identical at any thread count. Progress: stage "sarsa", fraction of all
 // episodes done, one report at a time. Rethrows the first exception.
-std::vector<SarsaResult> train_many(const std::vector<SarsaProblem>& problems, int threads,
-                                    ProgressSink& progress);
+std::vector<SarsaResult> train_many(const std::vector<SarsaProblem>& problems, int threads, ProgressSink& progress);
 inline std::vector<SarsaResult> train_many(const std::vector<SarsaProblem>& problems, int threads) {
   NullProgress silent;
   return train_many(problems, threads, silent);

@@ -28,8 +28,8 @@ struct WalkSample {
 };
 
 struct RecordedTrack {
-  std::string file;  // the CSV it came from
-  std::string id;    // the track (person) id as written in the file
+  std::string file;                 // the CSV it came from
+  std::string id;                   // the track (person) id as written in the file
   std::vector<WalkSample> samples;  // in time order
 };
 

@@ -37,7 +37,7 @@ class FootprintChecker {
   const ClearanceField* field_;
   RobotFootprint footprint_;
   double extra_margin_m_ = 0.0;
-  double polygon_margin_m_ = 0.0;       // inflation + extra (polygon only)
+  double polygon_margin_m_ = 0.0;        // inflation + extra (polygon only)
   std::vector<unsigned char> boundary_;  // non-free cell with a free 8-neighbour
 };
 

@@ -72,7 +72,7 @@ struct PathGenerationOptions {
   double shortest_weight = 1.0;      // weight of the generated shortest path, > 0
   // Weight of each detour; lower than the shortest path's, so that the person
   // takes the shortest path half of the time with two detours (1 : 0.5 : 0.5).
-  double detour_weight = 0.5;        // > 0
+  double detour_weight = 0.5;  // > 0
 };
 
 // The person model: transition D x D, given paths mapped onto the graph (in
