@@ -13,20 +13,27 @@
 # Small run counts keep it to a few minutes; the code paths are those of
 # scripts/reproduce-*.sh. Timing fields are removed from JSON before hashing.
 #
-# Environment: BUILD_DIR (default <repo>/build), KEEP (directory to keep the
-# outputs in; default a temporary one).
+# Environment: BUILD_DIR (default <repo>/build), KEEP (directory to copy the
+# outputs to; by default they stay in /tmp/foresight-fingerprint/out).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 fs="${BUILD_DIR:-$root/build}/tools/foresight"
 [ -x "$fs" ] || { echo "output-fingerprint: $fs not built" >&2; exit 2; }
-out="${KEEP:-$(mktemp -d)}"
-mkdir -p "$out"
 log() { echo "output-fingerprint: $*" >&2; }
+# Artifacts and JSON record the paths they were made from, so every checkout
+# runs on a copy of data/ at one fixed place; a lock keeps two runs apart.
+stage=/tmp/foresight-fingerprint
+exec 9>"$stage.lock"
+flock 9
+rm -rf "$stage"
+mkdir -p "$stage/out"
+cp -r "$root/data" "$stage/data"
+out="$stage/out"
 
 log "compile"
-for scenario in $(cd "$root/data" && ls -d */scenario.yaml */*/scenario.yaml 2>/dev/null | sort); do
+for scenario in $(cd "$stage/data" && ls -d */scenario.yaml */*/scenario.yaml 2>/dev/null | sort); do
   name="$(dirname "$scenario" | tr / _)"
-  "$fs" compile "$root/data/$scenario" -o "$out/$name.fsm" -q
+  "$fs" compile "$stage/data/$scenario" -o "$out/$name.fsm" -q
 done
 "$fs" info "$out/find1.fsm" --json > "$out/info.json"
 "$fs" export "$out/find1.fsm" --format json -o "$out/export.json"
@@ -40,25 +47,25 @@ log "find"
 "$fs" find-calibrate "$out/find1.fsm" --runs 20 --seed 3 --json -q > "$out/find-calibrate.json"
 "$fs" find-bench "$out/find1.fsm" --runs 40 --seed 1 --threads 2 --json -q > "$out/find-bench.json"
 log "follow"
-"$fs" follow-trajectories "$root/data/follow/scenario.yaml" -o "$out/traj.json" --seed 1 --per-route 2 -q > /dev/null
-"$fs" follow-train "$root/data/follow/scenario.yaml" -o "$out/policy.fsq" --episodes 300 --seed 1 --threads 2 --json -q \
+"$fs" follow-trajectories "$stage/data/follow/scenario.yaml" -o "$out/traj.json" --seed 1 --per-route 2 -q > /dev/null
+"$fs" follow-train "$stage/data/follow/scenario.yaml" -o "$out/policy.fsq" --episodes 300 --seed 1 --threads 2 --json -q \
   > "$out/follow-train.json"
-"$fs" follow-bench "$root/data/follow/scenario.yaml" --policy "$out/policy.fsq" --runs 30 --seed 1 --threads 2 --json -q \
+"$fs" follow-bench "$stage/data/follow/scenario.yaml" --policy "$out/policy.fsq" --runs 30 --seed 1 --threads 2 --json -q \
   --episode-json "$out/episode.json" --episode-run 0 > "$out/follow-bench.json"
 "$fs" render "$out/follow.fsm" --follow-episode "$out/episode.json" -o "$out/episode.png" -q
 log "assist"
-"$fs" follow-train "$root/data/find1/scenario.yaml" -o "$out/find1-policy.fsq" --episodes 200 --seed 2 --threads 2 -q \
+"$fs" follow-train "$stage/data/find1/scenario.yaml" -o "$out/find1-policy.fsq" --episodes 200 --seed 2 --threads 2 -q \
   > /dev/null
 "$fs" assist-bench "$out/find1.fsm" --policy "$out/find1-policy.fsq" --runs 6 --seed 1 --threads 2 --json -q \
   --episode-json "$out/assist-episode.json" --episode-run 0 > "$out/assist-bench.json"
 log "habits"
-"$fs" learn-habits "$root/data/thor_lab/scenario.yaml" "$root/data/thor_lab/recording.csv" -o "$out/thor-learned.yaml" \
+"$fs" learn-habits "$stage/data/thor_lab/scenario.yaml" "$stage/data/thor_lab/recording.csv" -o "$out/thor-learned.yaml" \
   --json -q > "$out/learn-habits.json"
-"$fs" simulate-walks "$out/find1.fsm" -o "$out/walks.csv" --people 5 --visits 3 --seed 4 -q
+"$fs" simulate-walks "$out/find1.fsm" -o "$out/walks.csv" --people 5 --visits 3 --seed 4 -q > /dev/null
 "$fs" find-bench "$out/find1.fsm" --runs 10 --seed 2 --threads 2 --methods greedy,limited,full,pomcp --json -q \
   > "$out/find-bench-pomcp.json"
 log "known"
-"$fs" known-bench "$root/data/known_a" --runs-per-trajectory 2 --episodes 300 --train-per-class 2 --test-per-class 1 \
+"$fs" known-bench "$stage/data/known_a" --runs-per-trajectory 2 --episodes 300 --train-per-class 2 --test-per-class 1 \
   --seed 1 --threads 2 --json -q > "$out/known-bench.json"
 
 # Timing fields differ run to run; everything else must not.
@@ -79,3 +86,6 @@ for p in pathlib.Path(sys.argv[1]).glob("*.json"):
     p.with_suffix(".stripped").write_text(json.dumps(strip(data), sort_keys=True))
 EOF
 cd "$out" && sha256sum $(ls | grep -v '\.json$' | sort)
+if [ -n "${KEEP:-}" ]; then
+  mkdir -p "$KEEP" && cp -r "$out"/. "$KEEP"/
+fi
