@@ -56,7 +56,7 @@ class Run {
   explicit Run(std::uint64_t seed)
       : d_(data()),
         hmm_(search::PersonHmm::build(d_.map, d_.map.person, assist::HandoffOptions{}.speed_classes)),
-        session_(assist::AssistSession::create(d_.map, d_.tables, hmm_, assist::AssistOptions{})),
+        session_(assist::AssistSession::create(d_.map, d_.tables, hmm_, assist::AssistSessionOptions{})),
         world_(d_.map, d_.map.person, seed, search::episode_world_options(d_.map, hmm_, seed)),
         pose_(search::episode_robot_start(d_.map, seed)) {}
 
@@ -66,7 +66,7 @@ class Run {
     Observation o;
     o.pose = pose_;
     o.elapsed_s = world_.time_s();
-    o.rotating = rotating_;
+    o.rotated_last_step = rotating_;
     if (world_.sees_person(pose_, view)) o.person = world_.person().position();
     o.observed_nodes = world_.nodes_in_view(pose_, view);
     const std::size_t before = session_.mode_changes().size();

@@ -206,7 +206,7 @@ void BM_BuildingFollowStep(benchmark::State& state, Floor* f) {
     o.pose = {robot.x_m, robot.y_m, 0.0};
     o.elapsed_s = static_cast<double>(step) * session.step_seconds();
     if (step % 3 != 2) o.person = person;
-    benchmark::DoNotOptimize(session.step(o).goal_node);
+    benchmark::DoNotOptimize(session.step(o).target_node);
     ++step;
   }
 }

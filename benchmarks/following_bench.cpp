@@ -94,11 +94,11 @@ void BM_FollowDecision(benchmark::State& state) {
     // The robot trails one sample behind; every third step the person is not seen.
     const Point2 robot = walk->position_at(std::max<std::int64_t>(0, step - 1));
     const std::optional<Point2> seen = step % 3 == 2 ? std::nullopt : std::optional<Point2>(person);
-    follow::FollowObservation o;
+    Observation o;
     o.pose = {robot.x_m, robot.y_m, 0.0};
     o.elapsed_s = static_cast<double>(step) * session.step_seconds();
     o.person = seen;
-    benchmark::DoNotOptimize(session.step(o).goal_node);
+    benchmark::DoNotOptimize(session.step(o).target_node);
     ++step;
   }
   state.counters["target_s"] = 500e-6;

@@ -123,7 +123,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
                           : default_threads();
     options.methods = parse_assist_methods(vm["methods"].as<std::string>());
     try {
-      options.session.selector = search::selector_from_string(vm["selector"].as<std::string>());
+      options.session.search.selector = search::selector_from_string(vm["selector"].as<std::string>());
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--selector: ") + e.what());
     }
@@ -163,7 +163,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         static_cast<int>(parse_integer("speed-classes", vm["speed-classes"].as<std::string>(), 1, 64));
     options.session.handoff.radius_m = parse_non_negative("handoff-radius-m", vm["handoff-radius-m"].as<std::string>());
     if (!(options.session.handoff.radius_m > 0.0)) throw UsageError("--handoff-radius-m must be > 0");
-    options.session.search.selector.rotation_gain_c =
+    options.session.search.selector_options.rotation_gain_c =
         parse_non_negative("rotation-gain-c", vm["rotation-gain-c"].as<std::string>());
     {
       const std::string report = vm["view-report"].as<std::string>();
@@ -220,7 +220,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     j["seed"] = options.seed;
     j["duration_s"] = fixed_number(options.episode.duration_s, 2);
     j["step_s"] = fixed_number(result.step_s);
-    j["selector"] = search::to_string(options.session.selector);
+    j["selector"] = search::to_string(options.session.search.selector);
     j["lost_after_s"] = fixed_number(options.session.lost_after_s, 2);
     j["rotate_s"] = fixed_number(options.session.rotate_s, 2);
     j["particles"] = options.session.follow.filter.particle_count;
@@ -233,7 +233,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     j["refind_states"] = options.session.handoff.states == assist::RefindStates::kLegs ? "legs" : "nodes";
     j["fine_filter_share"] = fixed_number(options.session.handoff.fine_filter_share, 4);
     j["speed_classes"] = options.session.handoff.speed_classes;
-    j["rotation_gain_c"] = fixed_number(options.session.search.selector.rotation_gain_c, 3);
+    j["rotation_gain_c"] = fixed_number(options.session.search.selector_options.rotation_gain_c, 3);
     j["view_report"] = options.episode.report_line_of_sight ? "line-of-sight" : "compiled";
     json m = json::object();
     for (const AssistMethodSummary& s : methods) {
@@ -266,8 +266,8 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     } else {
       out << "assist-bench " << environment_name(input) << ": " << options.runs << " runs of "
           << fmt(options.episode.duration_s / 60.0, 1) << " min, selector "
-          << search::to_string(options.session.selector) << ", lost after " << fmt(options.session.lost_after_s, 1)
-          << " s\n";
+          << search::to_string(options.session.search.selector) << ", lost after "
+          << fmt(options.session.lost_after_s, 1) << " s\n";
       out << std::left << std::setw(10) << "method" << std::right << std::setw(12) << "with person" << std::setw(13)
           << "first found" << std::setw(12) << "refind" << std::setw(10) << "median" << std::setw(12) << "losses/h"
           << std::setw(14) << "met at dest"

@@ -52,9 +52,9 @@ int run(const std::string& map_path, const std::string& tables_path, std::uint64
   SessionMode mode = SessionMode::kSearching;
   while (world.time_s() < minutes * 60.0) {
     Observation observation;
-    observation.pose = pose;                 // localisation
-    observation.elapsed_s = world.time_s();  // the robot's clock since the start
-    observation.rotating = rotating;         // how the last step was spent
+    observation.pose = pose;                   // localisation
+    observation.elapsed_s = world.time_s();    // the robot's clock since the start
+    observation.rotated_last_step = rotating;  // how the last step was spent
     const sim::ViewMode view = rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
     if (world.sees_person(pose, view)) observation.person = world.person().position();  // simulation: the detector
     const Decision decision = session.step(observation);

@@ -59,21 +59,22 @@ int main(int argc, char** argv) {
         if (map.node_at(next.x_m, next.y_m).valid()) person = next;
       }
       // Report the step: pose, time, the detection if any, whether the robot turned.
-      foresight::follow::FollowObservation observation;
+      foresight::Observation observation;
       observation.pose = robot;
       observation.elapsed_s = k * session.step_seconds();
-      observation.rotating = rotating;
+      observation.rotated_last_step = rotating;
       if (foresight::distance_m(person, robot.position()) < 10.0) observation.person = person;
-      const foresight::follow::FollowDecision decision = session.step(observation);
+      const foresight::Decision decision = session.step(observation);
       rotating = decision.kind == foresight::DecisionKind::kObserve;
       predicted = decision.prediction.node;
       observations += rotating ? 1 : 0;
       if (decision.kind == foresight::DecisionKind::kMove) {
-        // A navigation stack would follow decision.path (the edge's free-space
-        // path) to decision.goal_position; here the robot just gets there.
-        robot.heading_rad = std::atan2(decision.goal_position.y_m - robot.y_m, decision.goal_position.x_m - robot.x_m);
-        robot.x_m = decision.goal_position.x_m;
-        robot.y_m = decision.goal_position.y_m;
+        // A navigation stack would follow decision.path (from the robot        // path) to decision.target_position;
+        // here the robot just gets there.
+        robot.heading_rad =
+            std::atan2(decision.target_position.y_m - robot.y_m, decision.target_position.x_m - robot.x_m);
+        robot.x_m = decision.target_position.x_m;
+        robot.y_m = decision.target_position.y_m;
         ++moves;
       }
     }

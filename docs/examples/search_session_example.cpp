@@ -36,13 +36,14 @@ int usage(const char* problem) {
 }
 
 // One search; returns the exit code. Throws ArtifactError for an unreadable
-// map and std::invalid_argument for a map the session cannot use.
+// map and SessionError for a map the session cannot use.
 int run_search(const std::string& map_path, SelectorKind method, std::uint64_t seed, double max_time_s) {
   // 1. Load the compiled map (milliseconds) and start a search.
   const CompiledMap map = load_artifact(map_path);
-  SessionOptions options;
+  SearchSessionOptions options;
+  options.selector = method;
   options.switch_to_greedy_after_s = 300.0;  // calibrate per environment (docs/finding.md)
-  SearchSession session = SearchSession::create(map, method, options);
+  SearchSession session = SearchSession::create(map, options);
   const double dt_s = session.step_seconds();
   std::printf("%s search on %s: %zu nodes, one step = %.2f s, a rotation = %d steps\n", to_string(method),
               map_path.c_str(), map.node_count(), dt_s, session.rotation_steps());
@@ -53,15 +54,15 @@ int run_search(const std::string& map_path, SelectorKind method, std::uint64_t s
   RobotPose pose = *world_options.robot_start;
 
   // 2. The robot's loop, once per step.
-  SearchDecision decision;
+  Decision decision;
   while (world.time_s() <= max_time_s) {
-    // Sense: localisation and the person detector. `rotating` says how the
-    // last step was spent (the view it had: a 360° turn or the camera cone).
-    RobotObservation observation;
+    // Sense: localisation and the person detector. `rotated_last_step` says
+    // how the last step was spent (the view it had: a 360° turn or the camera cone).
+    Observation observation;
     observation.pose = pose;
     observation.elapsed_s = world.time_s();
-    observation.rotating = decision.rotating();
-    const sim::ViewMode view = observation.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
+    observation.rotated_last_step = decision.rotating();
+    const sim::ViewMode view = observation.rotated_last_step ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
     if (world.sees_person(pose, view)) observation.person = world.person().position();  // simulation
 
     // Decide.
@@ -73,7 +74,7 @@ int run_search(const std::string& map_path, SelectorKind method, std::uint64_t s
     }
     if (decision.new_plan) {
       std::printf("t = %6.1f s: search location node %d at (%.2f, %.2f), %zu route nodes ahead%s\n", world.time_s(),
-                  decision.goal_node.value, decision.goal_position.x_m, decision.goal_position.y_m,
+                  decision.target_node.value, decision.target_position.x_m, decision.target_position.y_m,
                   decision.route.size(), decision.switched_to_greedy ? " (greedy)" : "");
     }
 

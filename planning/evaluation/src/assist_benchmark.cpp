@@ -71,7 +71,7 @@ AssistBenchmarkResult run_assist_benchmark(const CompiledMap& robot_map, const Q
       [&](std::size_t item) {
         const std::size_t k = item / method_count;
         const std::size_t m = item % method_count;
-        assist::AssistOptions session = options.session;
+        assist::AssistSessionOptions session = options.session;
         session.method = options.methods[m];
         const assist::AssistEpisodeResult e = assist::run_assist_episode(
             map, hmm, shared_tables, session, sim::episode_seed(options.seed, k), options.episode);
@@ -96,7 +96,7 @@ assist::AssistEpisodeResult record_assist_run(const CompiledMap& robot_map, cons
                                               std::size_t run) {
   const CompiledMap map = assist::keep_visiting(robot_map);
   const search::PersonHmm hmm = search::PersonHmm::build(map, map.person, options.session.handoff.speed_classes);
-  assist::AssistOptions session = options.session;
+  assist::AssistSessionOptions session = options.session;
   session.method = method;
   assist::AssistEpisodeOptions episode = options.episode;
   episode.record = true;

@@ -8,14 +8,18 @@
 #include <string>
 #include <utility>
 
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/session_error.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 
 namespace foresight::assist {
 namespace {
 
-[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("assist session: " + what); }
+constexpr const char* kSession = "AssistSession";
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) { throw SessionError(kSession, field, what); }
 
 // The same observation on a session's own clock (its start at `start_s`).
 Observation shifted(const Observation& o, double start_s) {
@@ -49,16 +53,17 @@ bool parse_assist_method(const std::string& name, AssistMethod& out) {
 }
 
 struct AssistSession::State {
-  State(const CompiledMap& m, search::PersonHmm h, follow::FollowSession f, const AssistOptions& o)
+  State(const CompiledMap& m, search::PersonHmm h, follow::FollowSession f, const AssistSessionOptions& o)
       : map(&m), hmm(std::move(h)), follow(std::move(f)), options(o), dt_s(follow.step_seconds()) {}
 
   // The phases of the kRotate baseline's loss (reported as kRefinding).
   enum class Recovery { kNone, kRotating, kDriving };
 
+  std::shared_ptr<const CompiledMap> owned;  // set by load()
   const CompiledMap* map;
   search::PersonHmm hmm;
   follow::FollowSession follow;
-  AssistOptions options;
+  AssistSessionOptions options;
   double dt_s;
   std::optional<search::SearchSession> search;
   SessionMode mode = SessionMode::kSearching;
@@ -83,6 +88,7 @@ struct AssistSession::State {
   NodeId recovery_target;
   std::vector<NodeId> view_scratch;
   double last_alternative_weight = 0.0;
+  std::optional<Decision> finished;  // once given up
 
   void change(SessionMode to, double now_s) {
     changes.push_back({now_s, mode, to});
@@ -94,10 +100,11 @@ struct AssistSession::State {
   // With `fine`, the search tracks the finer chain from it (H2-legs).
   void start_search(std::optional<search::Belief> belief, double now_s,
                     std::optional<search::FineBelief> fine = std::nullopt) {
-    search::SessionOptions so = options.search;
+    search::SearchSessionOptions so = options.search;
     so.initial_belief = std::move(belief);
     so.initial_fine_belief = std::move(fine);
-    search.emplace(search::SearchSession::create(*map, hmm, options.selector, so));
+    so.max_duration_s = std::numeric_limits<double>::infinity();  // the assist session's own limit counts
+    search.emplace(search::SearchSession::create(*map, hmm, so));
     mode_start_s = now_s;
   }
 
@@ -138,7 +145,7 @@ struct AssistSession::State {
   const std::vector<NodeId>& view_of(const Observation& o) {
     if (o.observed_nodes) return *o.observed_nodes;
     view_scratch =
-        sim::nodes_in_view(o.pose, {}, *map, o.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone);
+        sim::nodes_in_view(o.pose, {}, *map, o.rotated_last_step ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone);
     return view_scratch;
   }
 
@@ -249,8 +256,8 @@ struct AssistSession::State {
     if (recovery == Recovery::kRotating) {
       if (o.elapsed_s - recovery_start_s < options.rotate_s - 1e-9) {
         d.kind = DecisionKind::kObserve;
-        d.goal_node = robot;
-        d.goal_position = here;
+        d.target_node = robot;
+        d.target_position = here;
         return d;
       }
       recovery = Recovery::kDriving;
@@ -260,12 +267,13 @@ struct AssistSession::State {
       if (robot.valid() && recovery_target.valid()) route = robot_route(*map, robot, recovery_target);
       if (route.size() >= 2) {
         d.kind = DecisionKind::kMove;
-        d.goal_node = recovery_target;
-        d.goal_position = map->nodes[recovery_target.index()].position;
+        d.target_node = recovery_target;
+        d.target_position = map->nodes[recovery_target.index()].position;
         d.route.assign(route.begin() + 1, route.end());
         for (NodeId v : d.route) d.waypoints.push_back(map->nodes[v.index()].position);
         d.stop = d.route.size() - 1;
         d.path = node_route_polyline(*map, route, /*robot=*/true);
+        if (!d.path.empty()) d.path.front() = here;  // from where the robot stands
         return d;
       }
       // There (or no way there): search from the prior.
@@ -282,46 +290,63 @@ AssistSession::AssistSession(AssistSession&&) noexcept = default;
 AssistSession& AssistSession::operator=(AssistSession&&) noexcept = default;
 AssistSession::~AssistSession() = default;
 
-AssistSession AssistSession::create(const CompiledMap& map, QTableFile tables, const AssistOptions& options) {
+AssistSession AssistSession::create(const CompiledMap& map, QTableFile tables, const AssistSessionOptions& options) {
+  return create(map, std::make_shared<const QTableFile>(std::move(tables)), options);
+}
+
+AssistSession AssistSession::create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
+                                    const AssistSessionOptions& options) {
   const std::string handoff = check_handoff_options(options.handoff);
-  if (!handoff.empty()) fail(handoff);
+  if (!handoff.empty()) fail("options.handoff", handoff);
   search::PersonHmm hmm = [&] {
     try {
       return search::PersonHmm::build(map, map.person, options.handoff.speed_classes);
     } catch (const std::invalid_argument& e) {
-      fail(std::string("the person model does not fit the map: ") + e.what());
+      fail("map.person", std::string("the person model does not fit the map: ") + e.what());
     }
   }();
-  return create(map, std::make_shared<const QTableFile>(std::move(tables)), std::move(hmm), options);
+  return create(map, std::move(tables), std::move(hmm), options);
 }
 
 AssistSession AssistSession::create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
-                                    search::PersonHmm hmm, const AssistOptions& options) {
-  if (!(std::isfinite(options.lost_after_s) && options.lost_after_s > 0.0)) fail("lost_after_s must be > 0");
-  if (!(std::isfinite(options.rotate_s) && options.rotate_s >= 0.0)) fail("rotate_s must be >= 0");
+                                    search::PersonHmm hmm, const AssistSessionOptions& options) {
+  if (!(std::isfinite(options.lost_after_s) && options.lost_after_s > 0.0)) {
+    fail("options.lost_after_s", "must be > 0 and finite");
+  }
+  if (!(std::isfinite(options.rotate_s) && options.rotate_s >= 0.0)) fail("options.rotate_s", "must be >= 0");
+  if (!(options.max_duration_s > 0.0)) fail("options.max_duration_s", "must be > 0");
   const std::string handoff = check_handoff_options(options.handoff);
-  if (!handoff.empty()) fail(handoff);
+  if (!handoff.empty()) fail("options.handoff", handoff);
   if (hmm.node_count() != map.node_count() || hmm.fine_states().empty())
-    fail("the HMM is not PersonHmm::build of this map");
+    fail("hmm", "the HMM is not PersonHmm::build of this map");
   if (hmm.fine_chain().speed_class_count() != options.handoff.speed_classes)
-    fail("the HMM's fine chain has " + std::to_string(hmm.fine_chain().speed_class_count()) +
-         " speed classes, the options ask for " + std::to_string(options.handoff.speed_classes) +
-         " (PersonHmm::build(map, person, speed_classes))");
-  follow::FollowSession follow = [&] {
-    try {
-      return follow::FollowSession::create(map, std::move(tables), options.follow);
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-  }();
+    fail("hmm", "the HMM's fine chain has " + std::to_string(hmm.fine_chain().speed_class_count()) +
+                    " speed classes, the options ask for " + std::to_string(options.handoff.speed_classes) +
+                    " (PersonHmm::build(map, person, speed_classes))");
+  follow::FollowSessionOptions follow_options = options.follow;
+  follow_options.max_duration_s = follow_options.lost_after_s = std::numeric_limits<double>::infinity();
+  follow::FollowSession follow = follow::FollowSession::create(map, std::move(tables), follow_options);
   auto state = std::make_unique<State>(map, std::move(hmm), std::move(follow), options);
   // Checks the map for searching now, not at the first step.
-  try {
-    state->start_search(std::nullopt, 0.0);
-  } catch (const std::invalid_argument& e) {
-    fail(e.what());
-  }
+  state->start_search(std::nullopt, 0.0);
   return AssistSession(std::move(state));
+}
+
+AssistSession AssistSession::load(const std::string& artifact_path, const std::string& q_tables_path,
+                                  const AssistSessionOptions& options) {
+  auto map = std::make_shared<const CompiledMap>(load_artifact(artifact_path));
+  AssistSession session = create(*map, load_q_tables(q_tables_path), options);
+  session.state_->owned = std::move(map);
+  return session;
+}
+
+void AssistSession::reset() {
+  State& s = *state_;
+  s.follow.reset();
+  auto fresh = std::make_unique<State>(*s.map, std::move(s.hmm), std::move(s.follow), s.options);
+  fresh->owned = std::move(s.owned);
+  fresh->start_search(std::nullopt, 0.0);
+  state_ = std::move(fresh);
 }
 
 Decision AssistSession::step(const Observation& o) {
@@ -332,12 +357,23 @@ Decision AssistSession::step(const Observation& o) {
 
 Decision AssistSession::State::decide(const Observation& o) {
   State& s = *this;
-  if (!std::isfinite(o.pose.x_m) || !std::isfinite(o.pose.y_m) || !std::isfinite(o.pose.heading_rad))
-    fail("step: the robot pose is not finite");
-  if (!std::isfinite(o.elapsed_s) || o.elapsed_s < 0.0) fail("step: elapsed_s must be finite and >= 0");
-  if (s.started && o.elapsed_s < s.last_elapsed_s - 1e-9) fail("step: elapsed_s went backwards");
+  if (s.finished) return *s.finished;
+  check_observation(o, *s.map, kSession, s.started ? std::optional<double>(s.last_elapsed_s) : std::nullopt);
   s.started = true;
   s.last_elapsed_s = o.elapsed_s;
+  if (o.elapsed_s >= s.options.max_duration_s) {
+    Decision d;
+    d.mode = s.mode;
+    d.finished = true;
+    d.reason = GiveUpReason::kTimeLimit;
+    d.robot_node = s.map->node_at(o.pose.x_m, o.pose.y_m);
+    d.target_node = d.robot_node;
+    d.target_position = o.pose.position();
+    d.person_visible = o.person.has_value();
+    d.person_position = o.person;
+    s.finished = d;
+    return d;
+  }
 
   if (s.mode == SessionMode::kFollowing) {
     if (o.person) {
@@ -377,6 +413,6 @@ double AssistSession::refind_alternative_weight() const { return state_->last_al
 const search::PersonHmm& AssistSession::hmm() const { return state_->hmm; }
 const CompiledMap& AssistSession::map() const { return *state_->map; }
 double AssistSession::step_seconds() const { return state_->dt_s; }
-const AssistOptions& AssistSession::options() const { return state_->options; }
+const AssistSessionOptions& AssistSession::options() const { return state_->options; }
 
 }  // namespace foresight::assist

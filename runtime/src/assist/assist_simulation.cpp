@@ -21,7 +21,7 @@ CompiledMap keep_visiting(CompiledMap map) {
 }
 
 AssistEpisodeResult run_assist_episode(const CompiledMap& map, const search::PersonHmm& hmm,
-                                       std::shared_ptr<const QTableFile> tables, const AssistOptions& options,
+                                       std::shared_ptr<const QTableFile> tables, const AssistSessionOptions& options,
                                        std::uint64_t episode_seed, const AssistEpisodeOptions& episode) {
   if (!(std::isfinite(episode.duration_s) && episode.duration_s > 0.0)) {
     throw std::invalid_argument("assist episode: duration_s must be > 0");
@@ -29,7 +29,7 @@ AssistEpisodeResult run_assist_episode(const CompiledMap& map, const search::Per
   if (!(episode.met_radius_m > 0.0) || !(episode.met_within_s >= 0.0)) {
     throw std::invalid_argument("assist episode: met_radius_m must be > 0 and met_within_s >= 0");
   }
-  AssistOptions session_options = options;
+  AssistSessionOptions session_options = options;
   session_options.follow.seed = sim::Rng(episode_seed).split(7).seed();  // the filter's streams: the seed's own
   AssistSession session = AssistSession::create(map, std::move(tables), hmm, session_options);
   sim::World world(map, map.person, episode_seed, search::episode_world_options(map, hmm, episode_seed));
@@ -52,7 +52,7 @@ AssistEpisodeResult run_assist_episode(const CompiledMap& map, const search::Per
     Observation o;
     o.pose = pose;
     o.elapsed_s = t;
-    o.rotating = rotating;
+    o.rotated_last_step = rotating;
     const Point2 person = world.person().position();
     if (world.sees_person(pose, view)) o.person = person;
     o.observed_nodes = world.nodes_in_view(pose, view, sim::NodesInViewOptions{episode.report_line_of_sight});

@@ -26,4 +26,16 @@ const char* to_string(SessionMode mode) {
   return "?";
 }
 
+const char* to_string(GiveUpReason reason) {
+  switch (reason) {
+    case GiveUpReason::kNone:
+      return "";
+    case GiveUpReason::kTimeLimit:
+      return "time_limit";
+    case GiveUpReason::kPersonLost:
+      return "person_lost";
+  }
+  return "?";
+}
+
 }  // namespace foresight

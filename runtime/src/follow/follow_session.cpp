@@ -12,13 +12,16 @@
 #include "follow/follow_executor.hpp"
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/edge_path.hpp"
+#include "foresight/runtime/core/session_error.hpp"
 #include "foresight/runtime/follow/follow_policy.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 
 namespace foresight::follow {
 namespace {
 
-[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("follow session: " + what); }
+constexpr const char* kSession = "FollowSession";
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) { throw SessionError(kSession, field, what); }
 
 // The node a hypothesis stands at; invalid for indices out of range.
 NodeId hypothesis_node(const CompiledMap& map, const LegHypothesis& h) {
@@ -63,6 +66,8 @@ struct FollowSession::State {
   std::optional<detail::FollowExecutor> executor;
   bool first_update = true;
   double last_elapsed_s = 0.0;
+  double last_seen_s = 0.0;          // the last detection (the start when none)
+  std::optional<Decision> finished;  // once given up
   std::int64_t step = 0;
   std::vector<NodeId> view;
   std::vector<sim::Disc> no_obstacles;
@@ -77,6 +82,8 @@ struct FollowSession::State {
     executor.emplace(rotation_steps, policy->converts_waits_to_observations());
     first_update = true;
     last_elapsed_s = 0.0;
+    last_seen_s = 0.0;
+    finished.reset();
     step = 0;
   }
   // The policy follows the person's leg: when most of the filter's weight is
@@ -112,34 +119,36 @@ FollowSession FollowSession::create(const CompiledMap& map, QTableFile tables, c
 
 FollowSession FollowSession::create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
                                     const FollowSessionOptions& options) {
-  if (!tables) fail("no Q-tables");
+  if (!tables) fail("tables", "no Q-tables");
+  if (!(options.max_duration_s > 0.0)) fail("options.max_duration_s", "must be > 0");
+  if (!(options.lost_after_s > 0.0)) fail("options.lost_after_s", "must be > 0");
   std::unique_ptr<State> state;
   try {
     state = std::make_unique<State>(map, std::move(tables), options);
     check_follow_graph_fingerprint(state->tables.manifest, map);
   } catch (const std::invalid_argument& e) {
-    fail(e.what());
+    fail("tables", e.what());
   }
   const double dt = state->dt_s;
-  if (!(dt > 0.0) || !std::isfinite(dt)) fail("the step time node_spacing_m / speed_mps is not positive");
+  if (!(dt > 0.0) || !std::isfinite(dt)) fail("map", "the step time node_spacing_m / speed_mps is not positive");
   for (const NamedQTable& t : state->tables.tables) {
     if (is_visits_table(t.name)) continue;
     bool known = false;
     for (const Destination& d : map.destinations) known = known || d.name == t.name;
-    if (!known) fail("Q-table '" + t.name + "' names no destination of the map");
+    if (!known) fail("tables", "Q-table '" + t.name + "' names no destination of the map");
     try {
       LearnedFollowPolicy check(state->space, t.table, state->variant, find_visits_table(state->tables, t.name));
       (void)check;
     } catch (const std::invalid_argument& e) {
-      fail(e.what());
+      fail("tables", e.what());
     }
   }
   return FollowSession(std::move(state));
 }
 
-FollowSession FollowSession::load(const std::string& compiled_map_path, const std::string& q_tables_path,
+FollowSession FollowSession::load(const std::string& artifact_path, const std::string& q_tables_path,
                                   const FollowSessionOptions& options) {
-  auto map = std::make_shared<const CompiledMap>(load_artifact(compiled_map_path));
+  auto map = std::make_shared<const CompiledMap>(load_artifact(artifact_path));
   FollowSession session = create(*map, load_q_tables(q_tables_path), options);
   session.state_->owned = std::move(map);
   return session;
@@ -151,7 +160,9 @@ void FollowSession::start(const std::string& start_destination) {
   for (std::size_t d = 0; d < s.map->destinations.size(); ++d)
     if (s.map->destinations[d].name == start_destination) index = static_cast<std::int32_t>(d);
   const QTable* table = s.tables.find(start_destination);
-  if (index < 0 || table == nullptr) fail("no Q-table for start destination '" + start_destination + "'");
+  if (index < 0 || table == nullptr) {
+    fail("start_destination", "no Q-table for start destination '" + start_destination + "'");
+  }
   s.use_table(index);
   s.tracker.emplace(*s.map, s.space, index, detail::follow_filter_rng(s.options.seed),
                     s.policy->filter_options(s.options.filter));
@@ -179,7 +190,7 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
   const LegHypothesis* heaviest = nullptr;
   for (const LegHypothesis& h : hypotheses)
     if (heaviest == nullptr || h.weight > heaviest->weight) heaviest = &h;
-  if (heaviest == nullptr || !(heaviest->weight > 0.0)) fail("start_from: no hypothesis has a positive weight");
+  if (heaviest == nullptr || !(heaviest->weight > 0.0)) fail("hypotheses", "no hypothesis has a positive weight");
   const NodeId found = hypothesis_node(*s.map, *heaviest);  // invalid when out of range (create_from throws)
   // No weighted origin has a table (a person waiting where no walk starts,
   // e.g. a destination nobody leaves): the table of the destination nearest
@@ -196,14 +207,14 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
       }
     }
   }
-  if (best < 0) fail("start_from: no destination has a Q-table");
+  if (best < 0) fail("hypotheses", "no destination has a Q-table");
   s.use_table(best);
   GraphParticleFilter filter = [&] {
     try {
       return GraphParticleFilter::create_from(*s.map, hypotheses, detail::follow_filter_rng(s.options.seed),
                                               s.policy->filter_options(s.options.filter));
     } catch (const std::invalid_argument& e) {
-      fail(std::string("start_from: ") + e.what());
+      fail("hypotheses", e.what());
     }
   }();
   s.tracker.emplace(*s.map, s.space, std::move(filter), found);
@@ -212,20 +223,30 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
 
 bool FollowSession::started() const { return state_->tracker.has_value(); }
 
+void FollowSession::reset() {
+  State& s = *state_;
+  s.tracker.reset();
+  s.executor.reset();
+  s.policy.reset();
+  s.table_destination = -1;
+  s.first_update = true;
+  s.last_elapsed_s = s.last_seen_s = 0.0;
+  s.finished.reset();
+  s.step = 0;
+}
+
 Decision FollowSession::step(const Observation& o) {
   State& s = *state_;
-  if (!s.tracker) throw std::logic_error("follow session: update() before start()");
-  if (!std::isfinite(o.pose.x_m) || !std::isfinite(o.pose.y_m) || !std::isfinite(o.pose.heading_rad))
-    fail("update: the robot pose is not finite");
-  if (!std::isfinite(o.elapsed_s) || o.elapsed_s < 0.0) fail("update: elapsed_s must be finite and >= 0");
-  if (!s.first_update && o.elapsed_s < s.last_elapsed_s - 1e-9) fail("update: elapsed_s went backwards");
+  if (!s.tracker) throw std::logic_error("FollowSession: step() before start() or start_from()");
+  if (s.finished) return *s.finished;
+  check_observation(o, *s.map, kSession, s.first_update ? std::nullopt : std::optional<double>(s.last_elapsed_s));
 
   // Where the robot stands on the graph (the last node while it is off the map).
   NodeId robot = s.map->node_at(o.pose.x_m, o.pose.y_m);
   if (!robot.valid()) robot = s.tracker->context().robot_node;
   if (!robot.valid())
-    fail("robot pose (" + std::to_string(o.pose.x_m) + ", " + std::to_string(o.pose.y_m) +
-         ") is not on the mapped free space");
+    fail("observation.pose",
+         "(" + std::to_string(o.pose.x_m) + ", " + std::to_string(o.pose.y_m) + ") is not on the mapped free space");
 
   // One filter step per step that passed (at least one after the first update).
   int passed = 0;
@@ -237,12 +258,13 @@ Decision FollowSession::step(const Observation& o) {
   }
   if (!o.person && !o.observed_nodes) {
     s.view = sim::nodes_in_view(o.pose, s.no_obstacles, *s.map,
-                                o.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone);
+                                o.rotated_last_step ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone);
   }
   s.tracker->observe(robot, o.pose.position(), o.person, o.observed_nodes ? *o.observed_nodes : s.view);
   for (int i = 0; i < passed; ++i) s.executor->spend();
   s.first_update = false;
   s.last_elapsed_s = o.elapsed_s;
+  if (o.person) s.last_seen_s = o.elapsed_s;
 
   const FollowContext& c = s.tracker->context();
   if (s.executor->decision_due(c)) {
@@ -257,17 +279,31 @@ Decision FollowSession::step(const Observation& o) {
            : action.kind == FollowActionKind::kObserve ? DecisionKind::kObserve
                                                        : DecisionKind::kWait;
   d.robot_node = c.robot_node;
-  d.goal_node = action.kind == FollowActionKind::kMove ? action.target : c.robot_node;
-  d.goal_position = s.map->nodes[d.goal_node.index()].position;
+  d.target_node = action.kind == FollowActionKind::kMove ? action.target : c.robot_node;
+  d.target_position = s.map->nodes[d.target_node.index()].position;
   if (action.kind == FollowActionKind::kMove) {
+    // From where the robot stands, then along the edge beyond its node.
     d.path = edge_polyline(*s.map, action.edge, c.robot_node);
-    d.route = {d.goal_node};
-    d.waypoints = {d.goal_position};
+    if (!d.path.empty()) d.path.front() = o.pose.position();
+    d.route = {d.target_node};
+    d.waypoints = {d.target_position};
   }
   d.person_visible = c.person_visible;
   d.person_position = o.person;
   d.prediction = c.prediction;
   d.step = s.step;
+  const bool out_of_time = o.elapsed_s >= s.options.max_duration_s;
+  if (out_of_time || o.elapsed_s - s.last_seen_s >= s.options.lost_after_s) {
+    d.finished = true;
+    d.reason = out_of_time ? GiveUpReason::kTimeLimit : GiveUpReason::kPersonLost;
+    d.kind = DecisionKind::kWait;
+    d.target_node = c.robot_node;
+    d.target_position = s.map->nodes[c.robot_node.index()].position;
+    d.route.clear();
+    d.waypoints.clear();
+    d.path.clear();
+    s.finished = d;
+  }
   return d;
 }
 
@@ -275,13 +311,14 @@ double FollowSession::step_seconds() const { return state_->dt_s; }
 int FollowSession::rotation_steps() const { return state_->rotation_steps; }
 const CompiledMap& FollowSession::map() const { return *state_->map; }
 const FollowVariant& FollowSession::variant() const { return state_->variant; }
+const FollowSessionOptions& FollowSession::options() const { return state_->options; }
 const FollowContext& FollowSession::context() const {
-  if (!state_->tracker) throw std::logic_error("follow session: context() before start()");
+  if (!state_->tracker) throw std::logic_error("FollowSession: context() before start()");
   return state_->tracker->context();
 }
 
 const GraphParticleFilter& FollowSession::filter() const {
-  if (!state_->tracker) throw std::logic_error("follow session: filter() before start()");
+  if (!state_->tracker) throw std::logic_error("FollowSession: filter() before start()");
   return state_->tracker->filter();
 }
 

@@ -10,8 +10,10 @@
 #include <string>
 #include <utility>
 
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/polyline.hpp"
+#include "foresight/runtime/core/session_error.hpp"
 #include "search/search_executor.hpp"
 
 namespace foresight::search {
@@ -19,7 +21,9 @@ namespace {
 
 using detail::PlanExecutor;
 
-[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("SearchSession: " + what); }
+constexpr const char* kSession = "SearchSession";
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) { throw SessionError(kSession, field, what); }
 
 double distance(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
@@ -57,41 +61,42 @@ void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, dou
 
 void check_map(const CompiledMap& map) {
   const std::size_t n = map.node_count();
-  if (n == 0) fail("the map has no graph nodes");
-  if (map.adjacency.size() != n) fail("the map has no adjacency lists (load it with load_artifact)");
+  if (n == 0) fail("map", "the map has no graph nodes");
+  if (map.adjacency.size() != n) fail("map", "the map has no adjacency lists (load it with load_artifact)");
   const double dt = foresight::step_seconds(map.parameters);
-  if (!(dt > 0.0) || !std::isfinite(dt)) fail("the step time node_spacing_m / speed_mps is not positive");
+  if (!(dt > 0.0) || !std::isfinite(dt)) fail("map", "the step time node_spacing_m / speed_mps is not positive");
 }
 
 // A belief to start from: `size` entries, finite, non-negative, positive sum.
 void check_initial_belief(const Eigen::VectorXd& b, std::size_t size, const char* field, const char* owner,
                           const char* what) {
+  const std::string name = std::string("options.") + field;
   if (static_cast<std::size_t>(b.size()) != size) {
-    fail(std::string(field) + " has " + std::to_string(b.size()) + " entries, " + owner + " " + std::to_string(size) +
-         " " + what);
+    fail(name, "has " + std::to_string(b.size()) + " entries, " + owner + " " + std::to_string(size) + " " + what);
   }
   if (!b.allFinite() || (b.array() < 0.0).any() || !(b.sum() > 0.0)) {
-    fail(std::string(field) + " must be finite and non-negative with a positive sum");
+    fail(name, "must be finite and non-negative with a positive sum");
   }
 }
 
 }  // namespace
 
 struct SearchSession::State {
-  State(const CompiledMap& m, PersonHmm h, SelectorKind k, const SessionOptions& o)
+  State(const CompiledMap& m, PersonHmm h, const SearchSessionOptions& o)
       : map(&m),
         hmm(std::move(h)),
-        kind(k),
         options(o),
         dt_s(foresight::step_seconds(m.parameters)),
         rotation_steps(search::rotation_steps(m)),
         tracker(hmm),
-        source(k, o.switch_to_greedy_after_s, o.selector) {}
+        source(o.selector, o.switch_to_greedy_after_s, o.selector_options) {
+    restart();
+  }
 
+  std::shared_ptr<const CompiledMap> owned;  // set by load()
   const CompiledMap* map;
   PersonHmm hmm;
-  SelectorKind kind;
-  SessionOptions options;
+  SearchSessionOptions options;  // as given, initial beliefs included (reset() starts from them again)
   double dt_s;
   int rotation_steps;
   detail::BeliefTracker tracker;
@@ -104,6 +109,36 @@ struct SearchSession::State {
   double last_elapsed_s = 0.0;
   Decision last;
 
+  // The state before the first step.
+  void restart() {
+    if (options.initial_belief) {
+      tracker = detail::BeliefTracker(*options.initial_belief / options.initial_belief->sum());
+    } else if (options.initial_fine_belief) {
+      tracker = detail::BeliefTracker(hmm, *options.initial_fine_belief / options.initial_fine_belief->sum());
+    } else {
+      tracker = detail::BeliefTracker(hmm);
+    }
+    source = detail::PlanSource(options.selector, options.switch_to_greedy_after_s, options.selector_options);
+    executor = PlanExecutor();
+    have_plan = started = finished = false;
+    step = 0;
+    last_elapsed_s = 0.0;
+    last = Decision();
+  }
+
+  // The last decision, ended: no route, the robot waits.
+  Decision& finish(Point2 robot) {
+    finished = true;
+    last = decision(robot, false);
+    last.finished = true;
+    last.kind = DecisionKind::kWait;
+    last.route.clear();
+    last.waypoints.clear();
+    last.path.clear();
+    last.stop = 0;
+    return last;
+  }
+
   NodeId last_reached() const { return have_plan ? executor.last_reached() : NodeId(); }
 
   Decision decision(Point2 robot, bool new_plan) const {
@@ -114,8 +149,8 @@ struct SearchSession::State {
     d.switched_to_greedy = source.switched_to_greedy();
     d.robot_node = detail::robot_node_at(*map, robot, last_reached());
     d.step = step;
-    d.goal_node = have_plan ? executor.goal() : NodeId();
-    d.goal_position = d.goal_node.valid() ? map->nodes[d.goal_node.index()].position : robot;
+    d.target_node = have_plan ? executor.goal() : NodeId();
+    d.target_position = d.target_node.valid() ? map->nodes[d.target_node.index()].position : robot;
     if (!have_plan) return d;
     const PlanExecutor::Action action = executor.action();
     if (action == PlanExecutor::Action::kRotate) d.kind = DecisionKind::kObserve;
@@ -139,58 +174,54 @@ SearchSession::SearchSession(SearchSession&&) noexcept = default;
 SearchSession& SearchSession::operator=(SearchSession&&) noexcept = default;
 SearchSession::~SearchSession() = default;
 
-SearchSession SearchSession::create(const CompiledMap& map, SelectorKind kind, const SessionOptions& options) {
+SearchSession SearchSession::create(const CompiledMap& map, const SearchSessionOptions& options) {
   check_map(map);
   PersonHmm hmm = [&] {
     try {
       return PersonHmm::build(map, map.person);
     } catch (const std::invalid_argument& e) {
-      fail(std::string("the person model does not fit the map: ") + e.what());
+      fail("map.person", std::string("the person model does not fit the map: ") + e.what());
     }
   }();
-  return create(map, std::move(hmm), kind, options);
+  return create(map, std::move(hmm), options);
 }
 
-SearchSession SearchSession::create(const CompiledMap& map, PersonHmm hmm, SelectorKind kind,
-                                    const SessionOptions& options) {
+SearchSession SearchSession::create(const CompiledMap& map, PersonHmm hmm, const SearchSessionOptions& options) {
   check_map(map);
   const std::size_t n = map.node_count();
-  if (hmm.node_count() != n)
-    fail("the HMM has " + std::to_string(hmm.node_count()) + " nodes, the map " + std::to_string(n));
-  if (!(options.arrival_tolerance_m > 0.0) || !std::isfinite(options.arrival_tolerance_m)) {
-    fail("arrival_tolerance_m must be positive and finite");
+  if (hmm.node_count() != n) {
+    fail("hmm", "the HMM has " + std::to_string(hmm.node_count()) + " nodes, the map " + std::to_string(n));
   }
-  if (std::isnan(options.switch_to_greedy_after_s)) fail("switch_to_greedy_after_s is NaN");
-  if (options.initial_belief && options.initial_fine_belief)
-    fail("give initial_belief or initial_fine_belief, not both");
+  if (!(options.arrival_tolerance_m > 0.0) || !std::isfinite(options.arrival_tolerance_m)) {
+    fail("options.arrival_tolerance_m", "must be positive and finite");
+  }
+  if (std::isnan(options.switch_to_greedy_after_s)) fail("options.switch_to_greedy_after_s", "is NaN");
+  if (!(options.max_duration_s > 0.0)) fail("options.max_duration_s", "must be > 0");
+  if (options.initial_belief && options.initial_fine_belief) {
+    fail("options.initial_belief", "give initial_belief or initial_fine_belief, not both");
+  }
   if (options.initial_belief) check_initial_belief(*options.initial_belief, n, "initial_belief", "the map", "nodes");
   if (options.initial_fine_belief) {
     check_initial_belief(*options.initial_fine_belief, hmm.fine_chain().state_count(), "initial_fine_belief", "the HMM",
                          "fine states");
   }
-  auto state = std::make_unique<State>(map, std::move(hmm), kind, options);
-  if (options.initial_belief)
-    state->tracker = detail::BeliefTracker(*options.initial_belief / options.initial_belief->sum());
-  if (options.initial_fine_belief) {
-    state->tracker =
-        detail::BeliefTracker(state->hmm, *options.initial_fine_belief / options.initial_fine_belief->sum());
-  }
-  state->options.initial_belief.reset();  // kept in the tracker
-  state->options.initial_fine_belief.reset();
-  return SearchSession(std::move(state));
+  return SearchSession(std::make_unique<State>(map, std::move(hmm), options));
 }
+
+SearchSession SearchSession::load(const std::string& artifact_path, const SearchSessionOptions& options) {
+  auto map = std::make_shared<const CompiledMap>(load_artifact(artifact_path));
+  SearchSession session = create(*map, options);
+  session.state_->owned = std::move(map);
+  return session;
+}
+
+void SearchSession::reset() { state_->restart(); }
 
 Decision SearchSession::step(const Observation& observation) {
   State& s = *state_;
   if (s.finished) return s.last;
+  check_observation(observation, *s.map, kSession, s.started ? std::optional<double>(s.last_elapsed_s) : std::nullopt);
   const RobotPose& pose = observation.pose;
-  if (!std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.heading_rad)) {
-    fail("update: the robot pose is not finite");
-  }
-  if (!std::isfinite(observation.elapsed_s) || observation.elapsed_s < 0.0) {
-    fail("update: elapsed_s must be finite and >= 0");
-  }
-  if (s.started && observation.elapsed_s < s.last_elapsed_s - 1e-9) fail("update: elapsed_s went backwards");
 
   const auto now_step = static_cast<std::int64_t>(std::llround(observation.elapsed_s / s.dt_s));
   const std::int64_t steps = std::max<std::int64_t>(0, now_step - s.step);
@@ -200,22 +231,19 @@ Decision SearchSession::step(const Observation& observation) {
   const Point2 robot = pose.position();
 
   if (observation.person) {
-    s.finished = true;
-    s.last = s.decision(robot, false);
-    s.last.finished = true;
-    s.last.kind = DecisionKind::kWait;
-    s.last.route.clear();
-    s.last.waypoints.clear();
-    s.last.path.clear();
-    s.last.stop = 0;
-    s.last.person_visible = true;
-    s.last.person_position = observation.person;
+    Decision& d = s.finish(robot);
+    d.person_visible = true;
+    d.person_position = observation.person;
+    return d;
+  }
+  if (observation.elapsed_s >= s.options.max_duration_s) {
+    s.finish(robot).reason = GiveUpReason::kTimeLimit;
     return s.last;
   }
 
   // The belief: Eq. 32 once per step that passed, Eq. 33 over the nodes in view.
   s.tracker.predict(s.hmm, steps);
-  const sim::ViewMode mode = observation.rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
+  const sim::ViewMode mode = observation.rotated_last_step ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
   if (observation.observed_nodes) {
     s.tracker.observe_negative(s.hmm, *observation.observed_nodes, robot);
   } else {
@@ -231,8 +259,8 @@ Decision SearchSession::step(const Observation& observation) {
         s.executor.spend_drive_step();  // a plan for a few driving steps (one-step's time step)
         continue;
       }
-      const bool spent =
-          action == PlanExecutor::Action::kWait || (action == PlanExecutor::Action::kRotate && observation.rotating);
+      const bool spent = action == PlanExecutor::Action::kWait ||
+                         (action == PlanExecutor::Action::kRotate && observation.rotated_last_step);
       if (!spent) break;
       s.executor.spend_step();
     }
@@ -257,7 +285,8 @@ const FineBelief* SearchSession::fine_belief() const { return state_->tracker.fi
 const Decision& SearchSession::last_decision() const { return state_->last; }
 const CompiledMap& SearchSession::map() const { return *state_->map; }
 const PersonHmm& SearchSession::hmm() const { return state_->hmm; }
-SelectorKind SearchSession::kind() const { return state_->kind; }
+SelectorKind SearchSession::kind() const { return state_->options.selector; }
+const SearchSessionOptions& SearchSession::options() const { return state_->options; }
 double SearchSession::step_seconds() const { return state_->dt_s; }
 int SearchSession::rotation_steps() const { return state_->rotation_steps; }
 bool SearchSession::finished() const { return state_->finished; }

@@ -13,7 +13,7 @@ AssistBenchmarkOptions small_bench() {
   AssistBenchmarkOptions o;
   o.runs = 6;
   o.seed = 3;
-  o.session.selector = search::SelectorKind::kLimited;
+  o.session.search.selector = search::SelectorKind::kLimited;
   o.session.follow.filter.particle_count = 100;
   o.episode.duration_s = 240.0;
   return o;

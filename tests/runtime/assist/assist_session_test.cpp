@@ -16,14 +16,14 @@ Observation at(Point2 robot, double elapsed_s, std::optional<Point2> person = st
   o.pose = {robot.x_m, robot.y_m, 0.0};
   o.elapsed_s = elapsed_s;
   o.person = person;
-  o.rotating = rotating;
+  o.rotated_last_step = rotating;
   return o;
 }
 
-assist::AssistOptions options_for(assist::AssistMethod method) {
-  assist::AssistOptions o;
+assist::AssistSessionOptions options_for(assist::AssistMethod method) {
+  assist::AssistSessionOptions o;
   o.method = method;
-  o.selector = search::SelectorKind::kLimited;
+  o.search.selector = search::SelectorKind::kLimited;
   o.follow.filter.particle_count = 200;
   o.lost_after_s = 6.0;
   return o;
@@ -95,7 +95,7 @@ TEST(AssistSession, RefindStatesChooseTheChainTheSearchTracks) {
   const std::pair<assist::RefindStates, double> variants[] = {
       {assist::RefindStates::kLegs, 0.0}, {assist::RefindStates::kLegs, 1.0}, {assist::RefindStates::kNodes, 0.0}};
   for (const auto& [states, fine_filter_share] : variants) {
-    assist::AssistOptions o = options_for(assist::AssistMethod::kHandoff);
+    assist::AssistSessionOptions o = options_for(assist::AssistMethod::kHandoff);
     o.handoff.states = states;
     o.handoff.fine_filter_share = fine_filter_share;  // 1: the fine forward filter alone
     assist::AssistSession s = assist::AssistSession::create(m, test::flat_tables(m), o);
@@ -121,7 +121,7 @@ TEST(AssistSession, RefindStatesChooseTheChainTheSearchTracks) {
 // person was last seen, then searches from the prior.
 TEST(AssistSession, RotateBaselineTurnsThenDrivesToTheLastSighting) {
   const CompiledMap m = test::assist_loop_map();
-  assist::AssistOptions o = options_for(assist::AssistMethod::kRotate);
+  assist::AssistSessionOptions o = options_for(assist::AssistMethod::kRotate);
   o.rotate_s = 6.0;
   assist::AssistSession s = assist::AssistSession::create(m, test::flat_tables(m), o);
   const double dt = s.step_seconds();
@@ -141,7 +141,7 @@ TEST(AssistSession, RotateBaselineTurnsThenDrivesToTheLastSighting) {
   }
   EXPECT_EQ(rotations, static_cast<int>(std::ceil(6.0 / dt)));
   EXPECT_EQ(d.kind, DecisionKind::kMove);
-  EXPECT_EQ(d.goal_node, NodeId(3)) << "the last sighting's node";
+  EXPECT_EQ(d.target_node, NodeId(3)) << "the last sighting's node";
   ASSERT_FALSE(d.route.empty());
   EXPECT_EQ(d.route.back(), NodeId(3));
   // Standing there: search from the prior.
@@ -155,14 +155,14 @@ TEST(AssistSession, RejectsBadOptionsAndForeignTables) {
   const CompiledMap m = test::assist_loop_map();
   {
     // An HMM built with other speed classes than the options name.
-    assist::AssistOptions k = options_for(assist::AssistMethod::kHandoff);
+    assist::AssistSessionOptions k = options_for(assist::AssistMethod::kHandoff);
     const search::PersonHmm one = search::PersonHmm::build(m, m.person, 1);
     EXPECT_THROW(assist::AssistSession::create(m, std::make_shared<const QTableFile>(test::flat_tables(m)), one, k),
                  std::invalid_argument);
     k.handoff.speed_classes = 0;
     EXPECT_THROW(assist::AssistSession::create(m, test::flat_tables(m), k), std::invalid_argument);
   }
-  assist::AssistOptions o = options_for(assist::AssistMethod::kHandoff);
+  assist::AssistSessionOptions o = options_for(assist::AssistMethod::kHandoff);
   o.lost_after_s = 0.0;
   EXPECT_THROW(assist::AssistSession::create(m, test::flat_tables(m), o), std::invalid_argument);
   o = options_for(assist::AssistMethod::kHandoff);

@@ -10,10 +10,10 @@
 namespace foresight {
 namespace {
 
-assist::AssistOptions small(assist::AssistMethod method) {
-  assist::AssistOptions o;
+assist::AssistSessionOptions small(assist::AssistMethod method) {
+  assist::AssistSessionOptions o;
   o.method = method;
-  o.selector = search::SelectorKind::kLimited;
+  o.search.selector = search::SelectorKind::kLimited;
   o.follow.filter.particle_count = 100;
   return o;
 }

@@ -18,12 +18,12 @@ QTableFile tables_for(const CompiledMap& m, const std::string& name, double valu
   return file;
 }
 
-follow::FollowObservation seen_at(Point2 robot, double elapsed_s, std::optional<Point2> person, bool rotating = false) {
-  follow::FollowObservation o;
+Observation seen_at(Point2 robot, double elapsed_s, std::optional<Point2> person, bool rotating = false) {
+  Observation o;
   o.pose = {robot.x_m, robot.y_m, 0.0};
   o.elapsed_s = elapsed_s;
   o.person = person;
-  o.rotating = rotating;
+  o.rotated_last_step = rotating;
   return o;
 }
 
@@ -42,13 +42,13 @@ TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
   EXPECT_THROW(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
   EXPECT_THROW(session.start("b"), std::invalid_argument);  // no table for b
   session.start("a");
-  const follow::FollowDecision d = session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5}));
+  const Decision d = session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5}));
   EXPECT_EQ(d.kind, DecisionKind::kMove);
   EXPECT_EQ(d.robot_node, NodeId(0));
-  EXPECT_EQ(d.goal_node, space.moves(NodeId(0)).front().node);
-  EXPECT_DOUBLE_EQ(d.goal_position.x_m, m.nodes[d.goal_node.index()].position.x_m);
+  EXPECT_EQ(d.target_node, space.moves(NodeId(0)).front().node);
+  EXPECT_DOUBLE_EQ(d.target_position.x_m, m.nodes[d.target_node.index()].position.x_m);
   ASSERT_GE(d.path.size(), 2u) << "the edge's path to the goal";
-  EXPECT_DOUBLE_EQ(d.path.back().x_m, d.goal_position.x_m);
+  EXPECT_DOUBLE_EQ(d.path.back().x_m, d.target_position.x_m);
   EXPECT_TRUE(d.person_visible);
   EXPECT_TRUE(d.prediction.node.valid());
   EXPECT_EQ(&session.map(), &m) << "the session shares the map";
@@ -132,7 +132,7 @@ TEST(FollowSession, UsesTheNodesThePerceptionReallySaw) {
   const double dt = a.step_seconds();
   a.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
   b.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5}));
-  follow::FollowObservation nothing = seen_at({1.5, 1.5}, dt, std::nullopt);
+  Observation nothing = seen_at({1.5, 1.5}, dt, std::nullopt);
   nothing.observed_nodes = std::vector<NodeId>{};  // an occluded camera saw no node
   a.step(seen_at({1.5, 1.5}, dt, std::nullopt));
   b.step(nothing);
@@ -209,12 +209,12 @@ TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
     // The last step ends the episode: no decision was made there.
     for (std::size_t i = 0; i + 1 < episode.records.size(); ++i) {
       const follow::FollowStepRecord& r = episode.records[i];
-      follow::FollowObservation o;
+      Observation o;
       o.pose = r.robot;
       o.elapsed_s = static_cast<double>(r.step) * dt;
-      o.rotating = r.rotating;
+      o.rotated_last_step = r.rotating;
       if (r.person_visible) o.person = r.person;
-      const follow::FollowDecision d = session.step(o);
+      const Decision d = session.step(o);
       EXPECT_EQ(d.robot_node, r.robot_node) << variant << " step " << r.step;
       EXPECT_EQ(d.prediction.node, r.predicted_node) << variant << " step " << r.step;
       EXPECT_EQ(to_string(d.kind), std::string(to_string(r.action))) << variant << " step " << r.step;

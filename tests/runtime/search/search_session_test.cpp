@@ -21,17 +21,23 @@ using test::same_belief;
 
 bool slit_node(NodeId n) { return n.value == test::kSlitNode; }
 
+// The options of a session with selector `kind`.
+SearchSessionOptions with(SelectorKind kind, SearchSessionOptions options = {}) {
+  options.selector = kind;
+  return options;
+}
+
 class SearchSessionTest : public ::testing::Test {
  protected:
   SearchSessionTest() : map_(loop_map()) {}
   double dt() const { return step_seconds(map_.parameters); }
   double step_m() const { return map_.parameters.robot.speed_mps * dt(); }
 
-  static RobotObservation at(const RobotPose& pose, double elapsed_s, bool rotating = false) {
-    RobotObservation o;
+  static Observation at(const RobotPose& pose, double elapsed_s, bool rotating = false) {
+    Observation o;
     o.pose = pose;
     o.elapsed_s = elapsed_s;
-    o.rotating = rotating;
+    o.rotated_last_step = rotating;
     return o;
   }
 
@@ -57,27 +63,27 @@ TEST_F(SearchSessionTest, MatchesTheEpisodeLoopStepForStep) {
           std::vector<EpisodeStep> trace;
           const EpisodeResult expected = run_search_episode(map, hmm, kind, seed, episode_options, &trace);
 
-          SessionOptions options;
+          SearchSessionOptions options;
           options.switch_to_greedy_after_s = switch_s;
           options.arrival_tolerance_m = 1e-6;  // the simulated robot stops exactly on nodes
-          SearchSession session = SearchSession::create(map, kind, options);
+          SearchSession session = SearchSession::create(map, with(kind, options));
           sim::World world(map, map.person, seed, episode_world_options(map, hmm, seed));
           RobotPose pose = episode_robot_start(map, seed);
           bool rotating = false;
-          SearchDecision d;
+          Decision d;
           std::size_t step = 0;
           for (;; ++step) {
             if (step > 0) {
               world.step();
               rotating = d.rotating();
               pose = drive_toward(pose, d, step_m);
-              if (rotating && map.node_at(pose.x_m, pose.y_m) != d.goal_node) ++rotations_on_the_way;
+              if (rotating && map.node_at(pose.x_m, pose.y_m) != d.target_node) ++rotations_on_the_way;
             }
             const sim::ViewMode mode = rotating ? sim::ViewMode::kFullRotation : sim::ViewMode::kCone;
-            RobotObservation o = at(pose, world.time_s(), rotating);
+            Observation o = at(pose, world.time_s(), rotating);
             if (world.detect_person(pose, mode) == sim::Detection::kSeen) o.person = world.person().position();
             o.observed_nodes = world.nodes_in_view(pose, mode);
-            const NodeId previous_goal = d.goal_node;
+            const NodeId previous_goal = d.target_node;
             d = session.step(o);
             const std::string where =
                 std::string(to_string(kind)) + " seed " + std::to_string(seed) + " step " + std::to_string(step);
@@ -112,20 +118,20 @@ TEST_F(SearchSessionTest, MatchesTheEpisodeLoopStepForStep) {
 // waypoints each step; the person is never reported.
 TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
   for (SelectorKind kind : kAllKinds) {
-    SearchSession session = SearchSession::create(map_, kind);
+    SearchSession session = SearchSession::create(map_, with(kind));
     const double tolerance_m = 0.5;
     RobotPose pose{10.5, 4.5, 1.5707963267948966};  // node 8, looking up the right corridor
-    SearchDecision d = session.step(at(pose, 0.0));
+    Decision d = session.step(at(pose, 0.0));
     EXPECT_TRUE(d.new_plan);
     int plans = 1;
     for (int step = 1; step <= 150; ++step) {
-      ASSERT_TRUE(d.goal_node.valid());
-      EXPECT_FALSE(slit_node(d.goal_node)) << to_string(kind);
-      EXPECT_TRUE(std::isfinite(map_.robot_distance(d.robot_node, d.goal_node)));
-      EXPECT_EQ(d.goal_position.x_m, map_.nodes[d.goal_node.index()].position.x_m);
+      ASSERT_TRUE(d.target_node.valid());
+      EXPECT_FALSE(slit_node(d.target_node)) << to_string(kind);
+      EXPECT_TRUE(std::isfinite(map_.robot_distance(d.robot_node, d.target_node)));
+      EXPECT_EQ(d.target_position.x_m, map_.nodes[d.target_node.index()].position.x_m);
       ASSERT_EQ(d.route.size(), d.waypoints.size());
       if (!d.route.empty()) {
-        EXPECT_EQ(d.route.back(), d.goal_node);
+        EXPECT_EQ(d.route.back(), d.target_node);
         EXPECT_LT(d.stop, d.route.size());
         for (std::size_t i = 0; i + 1 < d.route.size(); ++i) {
           EXPECT_TRUE(robot_edge_between(map_, d.route[i], d.route[i + 1]).valid())
@@ -135,7 +141,7 @@ TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
         // At most one edge (plus the arrival tolerance) away.
         EXPECT_LE(distance(pose.position(), d.next_position()), 1.5 + tolerance_m + 1e-9);
       }
-      const SearchDecision previous = d;
+      const Decision previous = d;
       pose = d.rotating() ? pose : drive_toward(pose, d, step_m());
       d = session.step(at(pose, step * dt(), previous.rotating()));
       if (d.new_plan) {
@@ -143,11 +149,11 @@ TEST_F(SearchSessionTest, GoalsAreRobotReachableAndKeptUntilReached) {
         // A new search location only once the old one is reached (and its
         // rotation done); one-step selects again after every driving step (6.5.1).
         if (kind != SelectorKind::kOneStep) {
-          EXPECT_LE(distance(pose.position(), previous.goal_position), tolerance_m) << to_string(kind);
+          EXPECT_LE(distance(pose.position(), previous.target_position), tolerance_m) << to_string(kind);
           EXPECT_TRUE(previous.route.size() <= 1 || previous.stop + 1 == previous.route.size());
         }
       } else {
-        EXPECT_EQ(d.goal_node, previous.goal_node) << to_string(kind) << " step " << step;
+        EXPECT_EQ(d.target_node, previous.target_node) << to_string(kind) << " step " << step;
       }
       EXPECT_FALSE(d.finished);
       EXPECT_NEAR(session.belief().sum(), 1.0, 1e-9);
@@ -167,13 +173,13 @@ TEST_F(SearchSessionTest, DecidesTheSameWithoutDenseDistanceTables) {
   ASSERT_FALSE(on_demand.has_dense_distances());
   for (SelectorKind kind : kAllKinds) {
     if (kind == SelectorKind::kFull) continue;
-    SearchSession dense = SearchSession::create(map_, kind);
-    SearchSession rows = SearchSession::create(on_demand, kind);
+    SearchSession dense = SearchSession::create(map_, with(kind));
+    SearchSession rows = SearchSession::create(on_demand, with(kind));
     RobotPose pose{10.5, 4.5, 1.5707963267948966};
-    SearchDecision a = dense.step(at(pose, 0.0));
-    SearchDecision b = rows.step(at(pose, 0.0));
+    Decision a = dense.step(at(pose, 0.0));
+    Decision b = rows.step(at(pose, 0.0));
     for (int step = 1; step <= 60; ++step) {
-      ASSERT_EQ(a.goal_node, b.goal_node) << to_string(kind) << " step " << step;
+      ASSERT_EQ(a.target_node, b.target_node) << to_string(kind) << " step " << step;
       ASSERT_EQ(a.route, b.route) << to_string(kind) << " step " << step;
       ASSERT_TRUE(same_belief(dense.belief(), rows.belief())) << to_string(kind) << " step " << step;
       const bool rotating = a.rotating();
@@ -193,39 +199,39 @@ TEST_F(SearchSessionTest, ARobotNearAPeopleOnlyNodePlansFromTheNearestDrivableNo
   const RobotPose pose{3.0, 4.5, 0.0};
   ASSERT_TRUE(slit_node(map_.node_at(pose.x_m, pose.y_m)));
   for (SelectorKind kind : {SelectorKind::kFull, SelectorKind::kLimited}) {
-    SearchSession session = SearchSession::create(map_, kind);
+    SearchSession session = SearchSession::create(map_, with(kind));
     const Decision d = session.step(at(pose, 0.0));
     EXPECT_EQ(d.robot_node, NodeId(18)) << to_string(kind);  // (1.5, 4.5), 1.5 m away
     EXPECT_EQ(d.kind, DecisionKind::kMove) << to_string(kind);
     ASSERT_FALSE(d.route.empty());
-    EXPECT_FALSE(slit_node(d.goal_node));
-    EXPECT_TRUE(std::isfinite(map_.robot_distance(NodeId(18), d.goal_node)));
+    EXPECT_FALSE(slit_node(d.target_node));
+    EXPECT_TRUE(std::isfinite(map_.robot_distance(NodeId(18), d.target_node)));
   }
 }
 
 TEST_F(SearchSessionTest, KeepsThePlanWhileTheRobotDoesNotMove) {
-  SearchSession session = SearchSession::create(map_, SelectorKind::kLimited);
+  SearchSession session = SearchSession::create(map_, with(SelectorKind::kLimited));
   const RobotPose pose{1.5, 1.5, 0.0};
-  const SearchDecision first = session.step(at(pose, 0.0));
+  const Decision first = session.step(at(pose, 0.0));
   ASSERT_FALSE(first.route.empty());
   const search::Belief before = session.belief();
   for (int step = 1; step <= 20; ++step) {
-    const SearchDecision d = session.step(at(pose, step * dt()));
+    const Decision d = session.step(at(pose, step * dt()));
     EXPECT_FALSE(d.new_plan);
-    EXPECT_EQ(d.goal_node, first.goal_node);
+    EXPECT_EQ(d.target_node, first.target_node);
     EXPECT_EQ(d.route, first.route);
   }
   EXPECT_FALSE(same_belief(before, session.belief()));  // the belief still evolves
 }
 
 TEST_F(SearchSessionTest, RotationLastsRotationStepsUpdatesWhileTheRobotRotates) {
-  SearchSession session = SearchSession::create(map_, SelectorKind::kGreedy);
+  SearchSession session = SearchSession::create(map_, with(SelectorKind::kGreedy));
   ASSERT_EQ(session.rotation_steps(), 4);  // ceil(6 s / 1.5 s)
   // Standing on destination a: greedy selects it at distance 0 and rotates there.
   const RobotPose pose{1.5, 1.5, 0.0};
-  SearchDecision d = session.step(at(pose, 0.0));
+  Decision d = session.step(at(pose, 0.0));
   ASSERT_TRUE(d.rotating());
-  EXPECT_EQ(d.goal_node, NodeId(0));
+  EXPECT_EQ(d.target_node, NodeId(0));
   EXPECT_TRUE(d.route.empty());
   int step = 0;
   // A robot that does not rotate is asked again, and the rotation does not progress.
@@ -242,19 +248,19 @@ TEST_F(SearchSessionTest, RotationLastsRotationStepsUpdatesWhileTheRobotRotates)
   }
   EXPECT_EQ(rotate_decisions, session.rotation_steps());
   EXPECT_TRUE(d.new_plan);
-  EXPECT_NE(d.goal_node, NodeId(0));
+  EXPECT_NE(d.target_node, NodeId(0));
   EXPECT_FALSE(d.route.empty());
 }
 
 TEST_F(SearchSessionTest, ADetectionEndsTheSession) {
-  SearchSession session = SearchSession::create(map_, SelectorKind::kFull);
+  SearchSession session = SearchSession::create(map_, with(SelectorKind::kFull));
   RobotPose pose{1.5, 1.5, 0.0};
-  SearchDecision d = session.step(at(pose, 0.0));
+  Decision d = session.step(at(pose, 0.0));
   pose = drive_toward(pose, d, step_m());
   d = session.step(at(pose, dt()));
   EXPECT_FALSE(d.finished);
   const search::Belief before = session.belief();
-  RobotObservation seen = at(pose, 2 * dt());
+  Observation seen = at(pose, 2 * dt());
   seen.person = Point2{4.0, 1.5};
   d = session.step(seen);
   EXPECT_TRUE(d.finished);
@@ -264,15 +270,15 @@ TEST_F(SearchSessionTest, ADetectionEndsTheSession) {
   EXPECT_TRUE(session.finished());
   EXPECT_TRUE(same_belief(before, session.belief()));  // no negative update on a detection
   // Later updates change nothing.
-  const SearchDecision later = session.step(at(RobotPose{9.0, 1.5, 0.0}, 10 * dt()));
+  const Decision later = session.step(at(RobotPose{9.0, 1.5, 0.0}, 10 * dt()));
   EXPECT_TRUE(later.finished);
-  EXPECT_EQ(later.goal_node, d.goal_node);
+  EXPECT_EQ(later.target_node, d.target_node);
   EXPECT_TRUE(same_belief(before, session.belief()));
   EXPECT_EQ(drive_toward(pose, later, 5.0).x_m, pose.x_m);  // nothing moves once finished
 }
 
 TEST_F(SearchSessionTest, BeliefFollowsTheElapsedStepsAndTheCompiledView) {
-  SearchSession session = SearchSession::create(map_, SelectorKind::kOneStep);
+  SearchSession session = SearchSession::create(map_, with(SelectorKind::kOneStep));
   const search::PersonHmm& hmm = session.hmm();
   const RobotPose pose{1.5, 1.5, 0.0};
   // Default view: the compiled O_k of the robot's node, in range and cone, no obstacles.
@@ -282,14 +288,14 @@ TEST_F(SearchSessionTest, BeliefFollowsTheElapsedStepsAndTheCompiledView) {
   search::Belief expected = hmm.observe_negative(hmm.initial_belief(), view, pose.position()).belief;
   EXPECT_TRUE(same_belief(session.belief(), expected));
   // Three steps later (one late call): three predictions, then the observation.
-  RobotObservation o = at(pose, 3 * dt() + 0.1);
+  Observation o = at(pose, 3 * dt() + 0.1);
   o.observed_nodes = std::vector<NodeId>{};
   session.step(o);
   for (int i = 0; i < 3; ++i) expected = hmm.predict(expected);
   EXPECT_TRUE(same_belief(session.belief(), expected));
   EXPECT_EQ(session.last_decision().step, 3);
   // A rotating report looks all around: O_k within range.
-  RobotObservation r = at(pose, 4 * dt(), true);
+  Observation r = at(pose, 4 * dt(), true);
   session.step(r);
   expected = hmm.predict(expected);
   expected =
@@ -299,21 +305,21 @@ TEST_F(SearchSessionTest, BeliefFollowsTheElapsedStepsAndTheCompiledView) {
 }
 
 TEST_F(SearchSessionTest, CreateRejectsWhatCannotWork) {
-  EXPECT_THROW(SearchSession::create(CompiledMap{}, SelectorKind::kGreedy), std::invalid_argument);
+  EXPECT_THROW(SearchSession::create(CompiledMap{}, with(SelectorKind::kGreedy)), std::invalid_argument);
   CompiledMap no_adjacency = map_;
   no_adjacency.adjacency.clear();
-  EXPECT_THROW(SearchSession::create(no_adjacency, SelectorKind::kGreedy), std::invalid_argument);
+  EXPECT_THROW(SearchSession::create(no_adjacency, with(SelectorKind::kGreedy)), std::invalid_argument);
   CompiledMap bad_person = map_;
   bad_person.person.paths[0].from = 17;  // no such destination
   try {
-    SearchSession::create(bad_person, SelectorKind::kFull);
+    SearchSession::create(bad_person, with(SelectorKind::kFull));
     ADD_FAILURE() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("person model"), std::string::npos) << e.what();
   }
-  SessionOptions bad;
+  SearchSessionOptions bad;
   bad.arrival_tolerance_m = 0.0;
-  EXPECT_THROW(SearchSession::create(map_, SelectorKind::kGreedy, bad), std::invalid_argument);
+  EXPECT_THROW(SearchSession::create(map_, with(SelectorKind::kGreedy, bad)), std::invalid_argument);
 }
 
 // A session started from a fine belief tracks the finer chain: its node
@@ -326,12 +332,12 @@ TEST_F(SearchSessionTest, AFineBeliefIsTrackedInFineStates) {
   ASSERT_GE(start, 0);
   FineBelief fine = 0.05 * chain.stationary();
   fine[start] += 0.95;
-  SessionOptions options;
+  SearchSessionOptions options;
   options.initial_fine_belief = fine;
-  SearchSession session = SearchSession::create(map_, hmm, SelectorKind::kFull, options);
+  SearchSession session = SearchSession::create(map_, hmm, with(SelectorKind::kFull, options));
   ASSERT_NE(session.fine_belief(), nullptr);
   const RobotPose pose{10.5, 7.5, 0.0};
-  RobotObservation o = at(pose, 0.0);
+  Observation o = at(pose, 0.0);
   o.observed_nodes = std::vector<NodeId>{NodeId(10)};
   const Decision d = session.step(o);
   EXPECT_EQ(d.kind, DecisionKind::kMove);
@@ -351,39 +357,39 @@ TEST_F(SearchSessionTest, AFineBeliefIsTrackedInFineStates) {
   chain.lump_into(expected, lumped);
   EXPECT_LT((session.belief() - lumped).cwiseAbs().maxCoeff(), 1e-15);
   // A node-belief session has none.
-  EXPECT_EQ(SearchSession::create(map_, SelectorKind::kGreedy).fine_belief(), nullptr);
+  EXPECT_EQ(SearchSession::create(map_, with(SelectorKind::kGreedy)).fine_belief(), nullptr);
 }
 
 TEST_F(SearchSessionTest, CreateRejectsABadFineBelief) {
   const PersonHmm hmm = PersonHmm::build(map_, map_.person);
-  SessionOptions wrong_size;
+  SearchSessionOptions wrong_size;
   wrong_size.initial_fine_belief = FineBelief::Ones(3);
-  EXPECT_THROW(SearchSession::create(map_, hmm, SelectorKind::kFull, wrong_size), std::invalid_argument);
-  SessionOptions negative;
+  EXPECT_THROW(SearchSession::create(map_, hmm, with(SelectorKind::kFull, wrong_size)), std::invalid_argument);
+  SearchSessionOptions negative;
   negative.initial_fine_belief = -hmm.fine_chain().stationary();
-  EXPECT_THROW(SearchSession::create(map_, hmm, SelectorKind::kFull, negative), std::invalid_argument);
-  SessionOptions both;
+  EXPECT_THROW(SearchSession::create(map_, hmm, with(SelectorKind::kFull, negative)), std::invalid_argument);
+  SearchSessionOptions both;
   both.initial_fine_belief = hmm.fine_chain().stationary();
   both.initial_belief = hmm.initial_belief();
-  EXPECT_THROW(SearchSession::create(map_, hmm, SelectorKind::kFull, both), std::invalid_argument);
+  EXPECT_THROW(SearchSession::create(map_, hmm, with(SelectorKind::kFull, both)), std::invalid_argument);
 }
 
 TEST_F(SearchSessionTest, UpdateRejectsBadReportsAndSurvivesAMove) {
-  SearchSession a = SearchSession::create(map_, SelectorKind::kLimited);
+  SearchSession a = SearchSession::create(map_, with(SelectorKind::kLimited));
   const RobotPose pose{1.5, 1.5, 0.0};
   a.step(at(pose, 3.0));
   EXPECT_THROW(a.step(at(pose, 1.5)), std::invalid_argument);  // time went backwards
   EXPECT_THROW(a.step(at(RobotPose{std::nan(""), 1.5, 0.0}, 4.5)), std::invalid_argument);
   SearchSession b = std::move(a);
-  const SearchDecision d = b.step(at(pose, 4.5));
-  EXPECT_TRUE(d.goal_node.valid());
+  const Decision d = b.step(at(pose, 4.5));
+  EXPECT_TRUE(d.target_node.valid());
   EXPECT_EQ(b.kind(), SelectorKind::kLimited);
   EXPECT_DOUBLE_EQ(b.step_seconds(), 1.5);
   // A pose off the graph's cells still gets a plan from the nearest node.
-  SearchSession c = SearchSession::create(map_, SelectorKind::kGreedy);
-  const SearchDecision off = c.step(at(RobotPose{-3.0, 1.5, 0.0}, 0.0));
+  SearchSession c = SearchSession::create(map_, with(SelectorKind::kGreedy));
+  const Decision off = c.step(at(RobotPose{-3.0, 1.5, 0.0}, 0.0));
   EXPECT_EQ(off.robot_node, NodeId(0));
-  EXPECT_TRUE(off.goal_node.valid());
+  EXPECT_TRUE(off.target_node.valid());
 }
 
 }  // namespace

@@ -18,11 +18,14 @@
 // without a hand-off (kRestart, kRotate) are the baselines of `foresight
 // assist-bench`.
 //
-// A session is a value (movable, not copyable); the map must outlive it.
-// Eigen and the standard library only.
+// A session is a value (movable, not copyable); the map must outlive it
+// (load() keeps its own). The contract shared by the three sessions:
+// docs/api.md. Eigen and the standard library only.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "foresight/runtime/assist/belief_handoff.hpp"
@@ -45,25 +48,29 @@ const char* to_string(AssistMethod method);
 // "handoff", "restart", "rotate"; false for anything else.
 bool parse_assist_method(const std::string& name, AssistMethod& out);
 
-// The searches' options of an assist session: SessionOptions{} with Eq. 39's
-// c = 1000 (see AssistOptions::search).
-inline search::SessionOptions default_search_options() {
-  search::SessionOptions o;
-  o.selector.rotation_gain_c = 1000.0;
+// The searches' options of an assist session: the full selector, and Eq.
+// 39's c = 1000 (see AssistSessionOptions::search).
+inline search::SearchSessionOptions default_search_options() {
+  search::SearchSessionOptions o;
+  o.selector = search::SelectorKind::kFull;
+  o.selector_options.rotation_gain_c = 1000.0;
   return o;
 }
 
-struct AssistOptions {
+struct AssistSessionOptions {
   AssistMethod method = AssistMethod::kHandoff;
-  search::SelectorKind selector = search::SelectorKind::kFull;
-  // initial_belief is ignored (the session decides it). Eq. 39's c is 1000
-  // here, not the dissertation's 2: a search turns at an intersection on
+  // Every search's options: the selector (full here), Eq. 39's c and the
+  // switch to greedy; initial_belief, initial_fine_belief and
+  // max_duration_s are ignored (the session decides them). c is 1000 here,
+  // not the dissertation's 2: a search turns at an intersection on
   // the way only when the cone ahead holds practically none of the belief a
   // turn would see. A turn costs ceil(rotate_s / dt) steps, while a
   // handed-over person walks on; c was chosen on the calibration seed
   // among 2, 4 and 1000 (docs/results.md, "Hand-off ablation").
-  search::SessionOptions search = default_search_options();
-  follow::FollowSessionOptions follow;  // particles, i, the filter's seed
+  search::SearchSessionOptions search = default_search_options();
+  // Following: particles, i, the filter's seed (max_duration_s and
+  // lost_after_s are ignored: see below).
+  follow::FollowSessionOptions follow;
   HandoffOptions handoff;
   // Following: the person counts as lost after this long unseen. 6 s was
   // chosen on the calibration seed (docs/results.md, "The loss time"): the
@@ -73,6 +80,9 @@ struct AssistOptions {
   // kRotate: how long it turns in place after a loss (the Nav2 following
   // server's 10 s) before it drives to where the person was last seen.
   double rotate_s = 10.0;
+  // The session gives up (finished, GiveUpReason::kTimeLimit) at the first
+  // observation whose elapsed_s reaches this. Default: never.
+  double max_duration_s = std::numeric_limits<double>::infinity();
 };
 
 // A change of mode, for logs and pictures.
@@ -85,22 +95,30 @@ struct ModeChange {
 class AssistSession {
  public:
   // Builds the HMM from map.person and the follow session from `tables`
-  // (std::invalid_argument, naming the problem, for tables trained on
-  // another map, a person model that does not fit, or bad options).
-  static AssistSession create(const CompiledMap& map, QTableFile tables, const AssistOptions& options = {});
+  // (SessionError, naming the problem, for tables trained on another map, a
+  // person model that does not fit, or bad options).
+  static AssistSession create(const CompiledMap& map, QTableFile tables, const AssistSessionOptions& options = {});
+  static AssistSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
+                              const AssistSessionOptions& options = {});
   // The same with Q-tables shared by several sessions (read only) and the
   // HMM built before (PersonHmm::build(map, map.person)): what a benchmark
   // that starts a session per run uses.
   static AssistSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables, search::PersonHmm hmm,
-                              const AssistOptions& options = {});
+                              const AssistSessionOptions& options = {});
+  // Loads both files (ArtifactError / QTableFileError naming the file) and
+  // keeps the map inside the session.
+  static AssistSession load(const std::string& artifact_path, const std::string& q_tables_path,
+                            const AssistSessionOptions& options = {});
   AssistSession(AssistSession&&) noexcept;
   AssistSession& operator=(AssistSession&&) noexcept;
   ~AssistSession();
 
   // One step. The first observation starts the search (elapsed_s 0 there);
-  // std::invalid_argument for a non-finite pose or an elapsed time that goes
-  // backwards.
+  // SessionError for an observation check_observation refuses. After giving
+  // up every call returns the finished decision.
   Decision step(const Observation& observation);
+  // Starts afresh: searching from the prior, the clock at 0.
+  void reset();
 
   SessionMode mode() const;
   const std::vector<ModeChange>& mode_changes() const;
@@ -117,7 +135,7 @@ class AssistSession {
   const search::PersonHmm& hmm() const;
   const CompiledMap& map() const;
   double step_seconds() const;
-  const AssistOptions& options() const;
+  const AssistSessionOptions& options() const;
 
  private:
   struct State;

@@ -90,7 +90,7 @@ CompiledMap keep_visiting(CompiledMap map);
 // on several threads may share them). std::invalid_argument for tables that
 // do not fit the map or bad options.
 AssistEpisodeResult run_assist_episode(const CompiledMap& map, const search::PersonHmm& hmm,
-                                       std::shared_ptr<const QTableFile> tables, const AssistOptions& options,
+                                       std::shared_ptr<const QTableFile> tables, const AssistSessionOptions& options,
                                        std::uint64_t episode_seed, const AssistEpisodeOptions& episode = {});
 
 }  // namespace foresight::assist

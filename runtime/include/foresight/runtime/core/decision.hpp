@@ -1,7 +1,8 @@
 #pragma once
 // What a session tells the robot to do next. One type for every session
 // (search::SearchSession, follow::FollowSession, assist::AssistSession):
-// the kind says what to do, the mode which behaviour decided it.
+// the kind says what to do, the mode which behaviour decided it, `path` the
+// way from where the robot stands (docs/api.md).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -15,7 +16,7 @@ namespace foresight {
 
 enum class DecisionKind : std::uint8_t {
   kMove = 0,     // drive along `path` (hand `waypoints` / `path` to the navigation stack)
-  kObserve = 1,  // spend the next step rotating in place (a 360° observation), then report rotating = true
+  kObserve = 1,  // spend the next step rotating in place (a 360° observation), then report rotated_last_step
   kWait = 2,     // stand still this step
 };
 const char* to_string(DecisionKind kind);
@@ -27,15 +28,26 @@ enum class SessionMode : std::uint8_t {
 };
 const char* to_string(SessionMode mode);
 
+// Why a session stopped without what it was for. A session that gives up
+// answers finished = true and kWait from then on.
+enum class GiveUpReason : std::uint8_t {
+  kNone = 0,        // it has not given up (going on, or finished: the person was found)
+  kTimeLimit = 1,   // the observation's elapsed_s reached the options' max_duration_s
+  kPersonLost = 2,  // following: no detection for the options' lost_after_s
+};
+// "", "time_limit", "person_lost".
+const char* to_string(GiveUpReason reason);
+
 struct Decision {
   DecisionKind kind = DecisionKind::kWait;
   SessionMode mode = SessionMode::kSearching;
-  // A search session is over: the person was detected (search::SearchSession
-  // only; an assist session goes on following instead).
+  // The session is over: a search found the person (an assist session goes
+  // on following instead), or the session gave up (`reason`).
   bool finished = false;
-  NodeId goal_node;      // search: the current search location; follow: the neighbour driven to (kMove)
-                         // or the robot's node
-  Point2 goal_position;  // metric position of goal_node
+  GiveUpReason reason = GiveUpReason::kNone;
+  NodeId target_node;      // search: the current search location; follow: the neighbour driven to (kMove)
+                           // or the robot's node
+  Point2 target_position;  // metric position of target_node
   // The route nodes still ahead, next first and the goal last (robot-passable
   // edges only), and their positions. Following: the one neighbour while
   // moving. Empty while the robot stands (rotating or waiting).
@@ -45,8 +57,8 @@ struct Decision {
   // observes, or the goal). Meaningful while kMove.
   std::size_t stop = 0;
   // kMove: the way to route[stop] through free space along the edges' paths
-  // (the compiler's walkable polylines), from the robot's position (search)
-  // or from the robot's node (follow). Empty otherwise.
+  // (the compiler's walkable polylines). path[0] is the robot's position
+  // (the observation's pose); path.back() is waypoints[stop]. Empty otherwise.
   std::vector<Point2> path;
   NodeId robot_node;                      // where the session places the robot on the graph
   bool person_visible = false;            // this step had a detection
@@ -60,8 +72,8 @@ struct Decision {
 
   bool moving() const { return kind == DecisionKind::kMove; }
   bool rotating() const { return kind == DecisionKind::kObserve; }
-  NodeId next_node() const { return route.empty() ? goal_node : route.front(); }
-  Point2 next_position() const { return waypoints.empty() ? goal_position : waypoints.front(); }
+  NodeId next_node() const { return route.empty() ? target_node : route.front(); }
+  Point2 next_position() const { return waypoints.empty() ? target_position : waypoints.front(); }
 };
 
 }  // namespace foresight

@@ -19,6 +19,7 @@
 //
 // Eigen and the standard library only.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,39 +42,42 @@ struct FollowSessionOptions {
   // recovery rates on top (follow_variant.hpp, "recover").
   ParticleFilterOptions filter;
   std::uint64_t seed = 1;  // the filter's random streams (an episode's seed tracks as that episode)
+  // The session gives up (finished, GiveUpReason::kTimeLimit) at the first
+  // observation whose elapsed_s reaches this. Default: never.
+  double max_duration_s = std::numeric_limits<double>::infinity();
+  // It gives up with GiveUpReason::kPersonLost once the person has not been
+  // detected for this long (since start() when never). Default: never; an
+  // assist session searches again instead (AssistSessionOptions::lost_after_s).
+  double lost_after_s = std::numeric_limits<double>::infinity();
 };
 
-// What the robot reports once per step: core/observation.hpp.
-using FollowObservation = Observation;
-
-// What the robot does next (core/decision.hpp), in mode kFollowing: kMove to
-// the neighbour `goal_node` along `path` (the edge's free-space path from the
-// robot's node; `route` and `waypoints` hold the one neighbour), kWait, or
-// kObserve for each step of a rotation; `prediction` is the particle filter's
-// prediction i steps ahead.
-using FollowDecision = Decision;
-
+// In mode kFollowing a decision (core/decision.hpp) is kMove to the
+// neighbour `target_node` along `path` (from the robot's position along the
+// edge's free-space path; `route` and `waypoints` hold the one neighbour),
+// kWait, or kObserve for each step of a rotation; `prediction` is the
+// particle filter's prediction i steps ahead.
 class FollowSession {
  public:
   // `map` must outlive the session (the session keeps a reference). Throws
-  // std::invalid_argument when the tables were not trained for this map, a
-  // table names no destination, or the variant's layout does not match.
+  // SessionError when the tables were not trained for this map, a table
+  // names no destination, the variant's layout does not match, or an option
+  // is out of range.
   static FollowSession create(const CompiledMap& map, QTableFile tables, const FollowSessionOptions& options = {});
   // The same with tables shared by several sessions (read only): a robot or
   // a benchmark that starts many sessions loads them once.
   static FollowSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
                               const FollowSessionOptions& options = {});
-  // Convenience: loads both files (ArtifactError / QTableFileError naming the
-  // file) and keeps the map alive inside the session.
-  static FollowSession load(const std::string& compiled_map_path, const std::string& q_tables_path,
+  // Loads both files (ArtifactError / QTableFileError naming the file) and
+  // keeps the map inside the session.
+  static FollowSession load(const std::string& artifact_path, const std::string& q_tables_path,
                             const FollowSessionOptions& options = {});
   FollowSession(FollowSession&&) noexcept;
   FollowSession& operator=(FollowSession&&) noexcept;
   ~FollowSession();
 
   // The person sets off from `start_destination` (a destination name with a
-  // Q-table); resets the filter and the clock. std::invalid_argument for an
-  // unknown name.
+  // Q-table); resets the filter and the clock. SessionError for an unknown
+  // name.
   void start(const std::string& start_destination);
   // The person was just detected somewhere on their way (an assist session's
   // hand-off from search, docs/assist.md): the filter starts from these leg
@@ -82,21 +86,24 @@ class FollowSession {
   // hypotheses' leg origins; a waiting hypothesis counts for its
   // destination; when no weighted origin has a table, that of the
   // destination nearest to where the person was found); resets the clock.
-  // std::invalid_argument when no hypothesis has a positive weight or an
-  // index is out of range.
+  // SessionError when no hypothesis has a positive weight or an index is out
+  // of range.
   void start_from(const std::vector<LegHypothesis>& hypotheses);
   bool started() const;
 
-  // One update. std::logic_error before start(); std::invalid_argument for a
-  // non-finite pose, an elapsed time that goes backwards, or a pose off the
-  // mapped free space before any graph node is known (later such poses keep
-  // the last node).
+  // One update. std::logic_error before start(); SessionError for an
+  // observation check_observation refuses, or a pose off the mapped free
+  // space before any graph node is known (later such poses keep the last
+  // node). After giving up every call returns the finished decision.
   Decision step(const Observation& observation);
+  // Back to before start(): the next start() or start_from() begins afresh.
+  void reset();
 
   double step_seconds() const;
   int rotation_steps() const;
   const CompiledMap& map() const;
   const FollowVariant& variant() const;
+  const FollowSessionOptions& options() const;
   const GraphParticleFilter& filter() const;
   // What the policy knew at the last update (for logging and display).
   // std::logic_error before start().

@@ -15,15 +15,18 @@
 //
 // Clock: one step lasts step_seconds() = graph.node_spacing_m /
 // robot.speed_mps (1.5 s by default) — the rate the HMM was learned for.
-// Call step() once per step; RobotObservation::elapsed_s tells the session
-// how many steps really passed (the belief is predicted once per step).
+// Call step() once per step; Observation::elapsed_s tells the session how
+// many steps really passed (the belief is predicted once per step).
 //
-// A session is a value (movable, not copyable); the map must outlive it.
-// Distinct sessions may run on distinct threads.
+// A session is a value (movable, not copyable); the map must outlive it
+// (load() keeps its own). Distinct sessions may run on distinct threads.
+// The contract shared by the three sessions: docs/api.md.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -35,16 +38,20 @@
 
 namespace foresight::search {
 
-using RobotPose = foresight::RobotPose;
-
-struct SessionOptions {
+struct SearchSessionOptions {
+  // The search-location selector (docs/finding.md): greedy, one-step,
+  // limited, full or POMCP.
+  SelectorKind selector = SelectorKind::kLimited;
+  SelectorOptions selector_options;
   // After this search time the method hands over to greedy at its next
   // selection (Table 4); use the value calibrated for the environment.
   double switch_to_greedy_after_s = 1e9;
-  SelectorOptions selector;
   // A route node counts as reached within this distance of the robot (or
   // once the robot is on a later segment of the route).
   double arrival_tolerance_m = 0.5;
+  // The session gives up (finished, GiveUpReason::kTimeLimit) at the first
+  // observation whose elapsed_s reaches this. Default: never.
+  double max_duration_s = std::numeric_limits<double>::infinity();
   // The belief the search starts from; default the HMM's occupation
   // likelihood. One non-negative entry per node with a positive sum
   // (normalised here): an assist session hands over what following knew.
@@ -57,31 +64,28 @@ struct SessionOptions {
   std::optional<FineBelief> initial_fine_belief;
 };
 
-// What the robot reports once per step: core/observation.hpp. A search
-// uses `person` only as "detected" (the position is passed back).
-using RobotObservation = Observation;
-
-// What the robot does next (core/decision.hpp), in mode kSearching:
-// kObserve for each step of a 360° observation (the session asks for
-// ceil(rotate_s / dt) of them), kMove while a route is ahead, kWait while
-// the robot stands at the goal with nothing to do this step and once the
-// search is finished (the person was detected). `goal_node` is the current
+// In mode kSearching a decision (core/decision.hpp) is kObserve for each
+// step of a 360° observation (the session asks for ceil(rotate_s / dt) of
+// them), kMove while a route is ahead, kWait while the robot stands at the
+// target with nothing to do this step and once the search is finished (the
+// person was detected, or the session gave up). `target_node` is the current
 // search location (the plan's last node); `route`, `waypoints`, `stop` and
-// `path` lead there; `new_plan` and `switched_to_greedy` are set.
-using SearchDecision = Decision;
-
+// `path` lead there; `new_plan` and `switched_to_greedy` are set. A search
+// uses Observation::person only as "detected" (the position is passed back).
 class SearchSession {
  public:
   // Builds the HMM from map.person (PersonHmm::build) and the selector.
-  // Throws std::invalid_argument, naming the problem, for a map without
-  // nodes, adjacency or robot distance table, a person model that does not
-  // fit the map, or bad options (an initial belief of the wrong size,
-  // negative, non-finite or summing to 0); never returns a half-built session.
-  static SearchSession create(const CompiledMap& map, SelectorKind kind, const SessionOptions& options = {});
+  // Throws SessionError, naming the problem, for a map without nodes,
+  // adjacency or robot distance table, a person model that does not fit the
+  // map, or bad options (an initial belief of the wrong size, negative,
+  // non-finite or summing to 0); never returns a half-built session.
+  static SearchSession create(const CompiledMap& map, const SearchSessionOptions& options = {});
   // The same with a model built before (PersonHmm::build of this map): a
   // robot that searches again and again builds it once.
-  static SearchSession create(const CompiledMap& map, PersonHmm hmm, SelectorKind kind,
-                              const SessionOptions& options = {});
+  static SearchSession create(const CompiledMap& map, PersonHmm hmm, const SearchSessionOptions& options = {});
+  // Loads the compiled map (ArtifactError naming the file) and keeps it
+  // inside the session.
+  static SearchSession load(const std::string& artifact_path, const SearchSessionOptions& options = {});
 
   SearchSession(SearchSession&&) noexcept;
   SearchSession& operator=(SearchSession&&) noexcept;
@@ -90,19 +94,21 @@ class SearchSession {
   // One step: predicts the belief, applies the negative observation of the
   // nodes in view unless the person was detected, advances the plan (nodes
   // reached, rotation steps done) and selects a new one when it is done.
-  // After a detection every call returns the finished decision. Throws
-  // std::invalid_argument for a non-finite pose or an elapsed time that goes
-  // backwards.
+  // After a detection or giving up every call returns the finished decision.
+  // Throws SessionError for an observation check_observation refuses.
   Decision step(const Observation& observation);
+  // Starts the search afresh: the initial belief, no plan, the clock at 0.
+  void reset();
 
   const Belief& belief() const;  // after the last update
   // The fine belief behind belief() when the session tracks the finer
-  // chain (SessionOptions::initial_fine_belief), else null.
+  // chain (SearchSessionOptions::initial_fine_belief), else null.
   const FineBelief* fine_belief() const;
   const Decision& last_decision() const;
   const CompiledMap& map() const;
   const PersonHmm& hmm() const;
   SelectorKind kind() const;
+  const SearchSessionOptions& options() const;
   double step_seconds() const;  // the expected update period
   int rotation_steps() const;   // ceil(rotate_s / step_seconds())
   bool finished() const;
@@ -117,7 +123,7 @@ class SearchSession {
 // the pose after driving `distance_m` along decision.path (to
 // waypoints[stop]; heading = direction of the last movement). Nothing moves
 // unless the decision is kMove. Same motion model as run_search_episode.
-// path[0] counts as where the robot stands (a follow decision's: its node).
+// path[0] counts as where the robot stands.
 RobotPose drive_toward(const RobotPose& pose, const Decision& decision, double distance_m);
 
 }  // namespace foresight::search

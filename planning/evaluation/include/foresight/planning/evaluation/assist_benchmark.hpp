@@ -33,7 +33,7 @@ struct AssistBenchmarkOptions {
   int runs = 100;  // >= 1
   std::uint64_t seed = 1;
   int threads = 1;                       // >= 1; the results do not depend on it
-  assist::AssistOptions session;         // the method is set per method
+  assist::AssistSessionOptions session;  // the method is set per method
   assist::AssistEpisodeOptions episode;  // 20 minutes, 2 m, 30 s
 };
 
