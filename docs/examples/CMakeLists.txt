@@ -50,3 +50,18 @@ if(FORESIGHT_BUILD_TESTS AND TARGET foresight)
   set_tests_properties(example.assist_session.run PROPERTIES FIXTURES_REQUIRED example_follow
                        PASS_REGULAR_EXPRESSION "with the person [0-9.]+ % of 200 steps")
 endif()
+
+# docs/api.md's robot loop as a program: built, run on data/find1, and its
+# snippet compared with the page's.
+add_executable(robot_loop robot_loop.cpp)
+target_link_libraries(robot_loop PRIVATE foresight_runtime)
+foresight_set_warnings(robot_loop)
+if(FORESIGHT_BUILD_TESTS AND TARGET foresight)
+  add_test(NAME example.robot_loop.help COMMAND robot_loop --help)
+  add_test(NAME example.robot_loop.find1 COMMAND robot_loop ${CMAKE_CURRENT_BINARY_DIR}/find1.fsm)
+  set_tests_properties(example.robot_loop.find1 PROPERTIES FIXTURES_REQUIRED example_find1
+                       PASS_REGULAR_EXPRESSION "found the person after [0-9.]+ s")
+  add_test(NAME example.robot_loop.snippet
+           COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/api.md
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/robot_loop.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/check_snippet.cmake)
+endif()

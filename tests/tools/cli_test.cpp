@@ -8,6 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "foresight/runtime/core/artifact.hpp"
 #include "test_paths.hpp"
@@ -19,6 +21,19 @@ namespace {
 namespace fs = std::filesystem;
 using test::CliRun;
 using test::slurp;
+
+// The commands `foresight --help` lists, in its order.
+std::vector<std::string> listed_commands(const std::string& usage) {
+  std::vector<std::string> out;
+  const std::size_t first = usage.find("commands:\n"), last = usage.find("\n\n", first);
+  if (first == std::string::npos) return out;
+  std::istringstream listed(usage.substr(first + 10, last - first - 10));
+  for (std::string line; std::getline(listed, line);) {
+    if (line.size() < 3 || line[2] == ' ') continue;  // the summary line below each command
+    out.push_back(line.substr(2, line.find(' ', 2) - 2));
+  }
+  return out;
+}
 
 class Cli : public testing::Test {
  protected:
@@ -53,24 +68,34 @@ TEST_F(Cli, HelpAndVersion) {
   EXPECT_EQ(r.out.rfind("foresight ", 0), 0u);
   // Usage and dispatch come from one table: every command the usage lists
   // answers --help (and there are as many as the usage promises).
-  const std::string usage = run("--help").out;
-  const std::size_t first = usage.find("commands:\n"), last = usage.find("\n\n", first);
-  ASSERT_NE(first, std::string::npos);
-  std::istringstream listed(usage.substr(first + 10, last - first - 10));
-  int commands = 0;
-  for (std::string line; std::getline(listed, line);) {
-    if (line.size() < 3 || line[2] == ' ') continue;  // the summary line below each command
-    const std::string cmd = line.substr(2, line.find(' ', 2) - 2);
-    ++commands;
+  const std::vector<std::string> commands = listed_commands(run("--help").out);
+  for (const std::string& cmd : commands) {
     r = run(cmd + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("foresight " + cmd), std::string::npos) << cmd;
   }
-  EXPECT_EQ(commands, 15);
+  EXPECT_EQ(commands.size(), 15u);
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("frobnicate").exit_code, 2);
   EXPECT_EQ(run("compile").exit_code, 2);
   EXPECT_EQ(run("compile --no-such-flag x").exit_code, 2);
+}
+
+// docs/design.md's "Commands" table names exactly the commands the CLI has.
+TEST_F(Cli, DesignDocListsExactlyTheCommands) {
+  const std::vector<std::string> commands = listed_commands(run("--help").out);
+  ASSERT_FALSE(commands.empty());
+  const std::string design = slurp(test::source_dir() + "/docs/design.md");
+  const std::size_t section = design.find("\n## Commands\n");
+  ASSERT_NE(section, std::string::npos) << "docs/design.md has no Commands section";
+  const std::size_t end = design.find("\n## ", section + 1);
+  std::istringstream table(design.substr(section, end - section));
+  std::vector<std::string> documented;
+  for (std::string line; std::getline(table, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    documented.push_back(line.substr(3, line.find('`', 3) - 3));
+  }
+  EXPECT_EQ(documented, commands) << "the table lists the commands in the order of `foresight --help`";
 }
 
 TEST_F(Cli, CompileInfoExportRenderFind1) {

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <utility>
 
-#include <cmath>
-
+#include "foresight/runtime/core/session_error.hpp"
 #include "runtime/assist/assist_test_support.hpp"
 
 namespace foresight {
@@ -144,6 +144,9 @@ TEST(AssistSession, RotateBaselineTurnsThenDrivesToTheLastSighting) {
   EXPECT_EQ(d.target_node, NodeId(3)) << "the last sighting's node";
   ASSERT_FALSE(d.route.empty());
   EXPECT_EQ(d.route.back(), NodeId(3));
+  ASSERT_GE(d.path.size(), 2u);
+  EXPECT_EQ(d.path.front().x_m, robot.x_m) << "the path starts where the robot stands";
+  EXPECT_EQ(d.path.front().y_m, robot.y_m);
   // Standing there: search from the prior.
   d = s.step(at(m.nodes[3].position, ++k * dt));
   EXPECT_EQ(d.mode, SessionMode::kRefinding);
@@ -176,6 +179,59 @@ TEST(AssistSession, RejectsBadOptionsAndForeignTables) {
   EXPECT_TRUE(assist::parse_assist_method("rotate", parsed));
   EXPECT_EQ(parsed, assist::AssistMethod::kRotate);
   EXPECT_FALSE(assist::parse_assist_method("spin", parsed));
+}
+
+TEST(AssistSession, GivesUpAtMaxDurationAndResetsToSearching) {
+  const CompiledMap m = test::assist_loop_map();
+  assist::AssistSessionOptions o = options_for(assist::AssistMethod::kHandoff);
+  assist::AssistSession fresh = assist::AssistSession::create(m, test::flat_tables(m), o);
+  o.max_duration_s = 20.0;
+  assist::AssistSession s = assist::AssistSession::create(m, test::flat_tables(m), o);
+  const double dt = s.step_seconds();
+  const Point2 robot = m.nodes[0].position;
+  s.step(at(robot, 0.0));
+  EXPECT_EQ(s.step(at(robot, dt, m.nodes[3].position)).mode, SessionMode::kFollowing);
+  Decision d;
+  int k = 2;
+  for (; k * dt < 20.0; ++k) EXPECT_FALSE(s.step(at(robot, k * dt)).finished) << "step " << k;
+  d = s.step(at(robot, k * dt));
+  EXPECT_TRUE(d.finished);
+  EXPECT_EQ(d.reason, GiveUpReason::kTimeLimit);
+  EXPECT_EQ(d.kind, DecisionKind::kWait);
+  EXPECT_TRUE(s.step(at(robot, (k + 1) * dt, m.nodes[1].position)).finished) << "stays given up";
+
+  s.reset();
+  EXPECT_EQ(s.mode(), SessionMode::kSearching);
+  EXPECT_TRUE(s.mode_changes().empty());
+  for (int j = 0; j < 6; ++j) {
+    const std::optional<Point2> person = j == 3 ? std::optional<Point2>(m.nodes[2].position) : std::nullopt;
+    const Decision a = fresh.step(at(robot, j * dt, person));
+    const Decision b = s.step(at(robot, j * dt, person));
+    ASSERT_EQ(a.mode, b.mode) << "step " << j;
+    ASSERT_EQ(a.kind, b.kind) << "step " << j;
+    ASSERT_EQ(a.target_node, b.target_node) << "step " << j;
+  }
+}
+
+TEST(AssistSession, BadObservationsAreSessionErrors) {
+  const CompiledMap m = test::assist_loop_map();
+  assist::AssistSession s =
+      assist::AssistSession::create(m, test::flat_tables(m), options_for(assist::AssistMethod::kHandoff));
+  const Point2 robot = m.nodes[0].position;
+  s.step(at(robot, 3.0));
+  try {
+    s.step(at(robot, 1.0));
+    ADD_FAILURE() << "time ran backwards";
+  } catch (const SessionError& e) {
+    EXPECT_EQ(e.session(), "AssistSession");
+    EXPECT_EQ(e.field(), "observation.elapsed_s");
+  }
+  EXPECT_THROW(s.step(at(Point2{INFINITY, 1.0}, 4.0)), SessionError);
+  EXPECT_THROW(s.step(at(robot, 4.0, Point2{1e6, 0.0})), SessionError);
+  EXPECT_EQ(s.mode(), SessionMode::kSearching) << "a refused detection starts no following";
+  assist::AssistSessionOptions o = options_for(assist::AssistMethod::kHandoff);
+  o.max_duration_s = 0.0;
+  EXPECT_THROW(assist::AssistSession::create(m, test::flat_tables(m), o), SessionError);
 }
 
 }  // namespace

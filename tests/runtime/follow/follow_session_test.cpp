@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+#include <filesystem>
+
+#include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/session_error.hpp"
 #include "foresight/runtime/follow/follow_policy.hpp"
 #include "foresight/runtime/follow/follow_simulation.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
@@ -220,6 +225,116 @@ TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
       EXPECT_EQ(to_string(d.kind), std::string(to_string(r.action))) << variant << " step " << r.step;
     }
   }
+}
+
+// A table that prefers the first move everywhere: the robot drives.
+QTableFile moving_tables(const CompiledMap& m) {
+  QTableFile file = tables_for(m, "a", 0.0);
+  QTable& q = file.tables[0].table;
+  for (int s = 0; s < q.state_count(); ++s)
+    if (q.action_count(s) > follow::FollowActionSpace::kFirstMoveIndex)
+      q.set_value(s, follow::FollowActionSpace::kFirstMoveIndex, 1.0);
+  return file;
+}
+
+TEST(FollowSession, PathStartsAtTheRobotNotAtItsNode) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 100;
+  follow::FollowSession session = follow::FollowSession::create(m, moving_tables(m), options);
+  session.start("a");
+  const Point2 robot{1.7, 1.4};  // near node 0 at (1.5, 1.5), not on it
+  const Decision d = session.step(seen_at(robot, 0.0, Point2{1.6, 1.5}));
+  ASSERT_EQ(d.kind, DecisionKind::kMove);
+  ASSERT_GE(d.path.size(), 2u);
+  EXPECT_EQ(d.path.front().x_m, robot.x_m);
+  EXPECT_EQ(d.path.front().y_m, robot.y_m);
+  EXPECT_EQ(d.path.back().x_m, d.target_position.x_m);
+}
+
+TEST(FollowSession, GivesUpWhenLostOrOutOfTime) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 50;
+  options.lost_after_s = 3.0;
+  follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  session.start("a");
+  const double dt = session.step_seconds();  // 1.5 s
+  EXPECT_FALSE(session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).finished);
+  EXPECT_FALSE(session.step(seen_at({1.5, 1.5}, dt, std::nullopt)).finished);
+  const Decision lost = session.step(seen_at({1.5, 1.5}, 2 * dt, std::nullopt));
+  EXPECT_TRUE(lost.finished);
+  EXPECT_EQ(lost.reason, GiveUpReason::kPersonLost);
+  EXPECT_EQ(lost.kind, DecisionKind::kWait);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 3 * dt, Point2{1.5, 1.5})).reason, GiveUpReason::kPersonLost)
+      << "stays given up";
+  session.reset();
+  EXPECT_FALSE(session.started());
+  EXPECT_THROW(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
+
+  options.lost_after_s = std::numeric_limits<double>::infinity();
+  options.max_duration_s = 2 * dt;
+  follow::FollowSession timed = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  timed.start("a");
+  EXPECT_FALSE(timed.step(seen_at({1.5, 1.5}, 0.0, Point2{1.5, 1.5})).finished);
+  EXPECT_EQ(timed.step(seen_at({1.5, 1.5}, 2 * dt, Point2{1.5, 1.5})).reason, GiveUpReason::kTimeLimit);
+  options.max_duration_s = -1.0;
+  EXPECT_THROW(follow::FollowSession::create(m, tables_for(m, "a", 0.0), options), SessionError);
+}
+
+TEST(FollowSession, ResetThenStartDecidesAsAFreshSession) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 100;
+  follow::FollowSession fresh = follow::FollowSession::create(m, moving_tables(m), options);
+  follow::FollowSession reused = follow::FollowSession::create(m, moving_tables(m), options);
+  reused.start("a");
+  for (int k = 0; k < 5; ++k) reused.step(seen_at({1.5, 1.5}, k * 1.5, std::nullopt));
+  reused.reset();
+  fresh.start("a");
+  reused.start("a");
+  for (int k = 0; k < 8; ++k) {
+    const std::optional<Point2> person = k % 3 == 0 ? std::optional<Point2>(Point2{3.0, 1.5}) : std::nullopt;
+    const Decision a = fresh.step(seen_at({1.5, 1.5}, k * 1.5, person));
+    const Decision b = reused.step(seen_at({1.5, 1.5}, k * 1.5, person));
+    ASSERT_EQ(a.kind, b.kind) << "step " << k;
+    ASSERT_EQ(a.target_node, b.target_node) << "step " << k;
+    ASSERT_EQ(a.prediction.node, b.prediction.node) << "step " << k;
+  }
+}
+
+TEST(FollowSession, BadObservationsAreSessionErrors) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 50;
+  follow::FollowSession session = follow::FollowSession::create(m, tables_for(m, "a", 0.0), options);
+  session.start("a");
+  try {
+    session.step(seen_at({1.5, 1.5}, 0.0, Point2{-40.0, 1.5}));
+    ADD_FAILURE() << "a person outside the map";
+  } catch (const SessionError& e) {
+    EXPECT_EQ(e.session(), "FollowSession");
+    EXPECT_EQ(e.field(), "observation.person");
+  }
+  EXPECT_THROW(session.step(seen_at({std::nan(""), 1.5}, 0.0, std::nullopt)), SessionError);
+  EXPECT_THROW(session.start("nowhere"), SessionError);
+}
+
+TEST(FollowSession, LoadKeepsItsOwnMap) {
+  CompiledMap m = test::loop_map();
+  m.visibility_polygons.assign(m.node_count(), {});  // the file format holds one per node
+  const std::string stem =
+      (std::filesystem::temp_directory_path() / ("follow_session_load_" + std::to_string(::getpid()))).string();
+  save_artifact(m, stem + ".fsm");
+  const CompiledMap loaded_map = load_artifact(stem + ".fsm");
+  save_q_tables(moving_tables(loaded_map), stem + ".fsq");
+  follow::FollowSession session = follow::FollowSession::load(stem + ".fsm", stem + ".fsq");
+  std::filesystem::remove(stem + ".fsm");
+  std::filesystem::remove(stem + ".fsq");
+  EXPECT_EQ(session.map().node_count(), m.node_count());
+  session.start("a");
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5})).kind, DecisionKind::kMove);
+  EXPECT_THROW(follow::FollowSession::load("/nonexistent/map.fsm", stem + ".fsq"), ArtifactError);
 }
 
 }  // namespace

@@ -7,7 +7,13 @@
 #include <string>
 #include <utility>
 
+#include <unistd.h>
+#include <cstdio>
+#include <filesystem>
+
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/session_error.hpp"
 #include "foresight/runtime/search/search_episode.hpp"
 #include "runtime/search/search_test_map.hpp"
 
@@ -390,6 +396,110 @@ TEST_F(SearchSessionTest, UpdateRejectsBadReportsAndSurvivesAMove) {
   const Decision off = c.step(at(RobotPose{-3.0, 1.5, 0.0}, 0.0));
   EXPECT_EQ(off.robot_node, NodeId(0));
   EXPECT_TRUE(off.target_node.valid());
+}
+
+// Drives `session` from `pose` for `steps` steps the way a robot would
+// (along decision.path at the robot's speed); returns every decision.
+std::vector<Decision> drive(SearchSession& session, RobotPose pose, int steps, double dt, double step_m) {
+  std::vector<Decision> out;
+  bool rotated = false;
+  for (int k = 0; k < steps; ++k) {
+    Observation o;
+    o.pose = pose;
+    o.elapsed_s = k * dt;
+    o.rotated_last_step = rotated;
+    out.push_back(session.step(o));
+    rotated = out.back().rotating();
+    pose = drive_toward(pose, out.back(), step_m);
+  }
+  return out;
+}
+
+TEST_F(SearchSessionTest, PathStartsAtTheRobot) {
+  SearchSession session = SearchSession::create(map_, with(SelectorKind::kFull));
+  RobotPose pose{2.0, 1.4, 0.0};
+  for (int k = 0; k < 30; ++k) {
+    const Decision d = session.step(at(pose, k * dt()));
+    if (d.moving()) {
+      ASSERT_GE(d.path.size(), 2u);
+      EXPECT_EQ(d.path.front().x_m, pose.x_m) << "step " << k;
+      EXPECT_EQ(d.path.front().y_m, pose.y_m) << "step " << k;
+    } else {
+      EXPECT_TRUE(d.path.empty());
+    }
+    pose = drive_toward(pose, d, step_m());
+  }
+}
+
+TEST_F(SearchSessionTest, ResetStartsAfresh) {
+  for (SelectorKind kind : kAllKinds) {
+    if (kind == SelectorKind::kPomcp) continue;
+    SearchSession fresh = SearchSession::create(map_, with(kind));
+    SearchSession reused = SearchSession::create(map_, with(kind));
+    drive(reused, RobotPose{9.0, 7.5, 3.0}, 12, dt(), step_m());
+    reused.reset();
+    EXPECT_FALSE(reused.finished());
+    EXPECT_TRUE(same_belief(reused.belief(), fresh.belief()));
+    const std::vector<Decision> a = drive(fresh, RobotPose{1.5, 1.5, 0.0}, 20, dt(), step_m());
+    const std::vector<Decision> b = drive(reused, RobotPose{1.5, 1.5, 0.0}, 20, dt(), step_m());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      ASSERT_EQ(a[k].kind, b[k].kind) << to_string(kind) << " step " << k;
+      ASSERT_EQ(a[k].target_node, b[k].target_node) << to_string(kind) << " step " << k;
+      ASSERT_EQ(a[k].route, b[k].route) << to_string(kind) << " step " << k;
+    }
+  }
+}
+
+TEST_F(SearchSessionTest, GivesUpAtMaxDuration) {
+  SearchSessionOptions options = with(SelectorKind::kLimited);
+  options.max_duration_s = 4 * dt();
+  SearchSession session = SearchSession::create(map_, options);
+  const RobotPose pose{1.5, 1.5, 0.0};
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(session.step(at(pose, k * dt())).finished);
+  const Decision d = session.step(at(pose, 4 * dt()));
+  EXPECT_TRUE(d.finished);
+  EXPECT_EQ(d.reason, GiveUpReason::kTimeLimit);
+  EXPECT_EQ(d.kind, DecisionKind::kWait);
+  EXPECT_TRUE(d.path.empty());
+  EXPECT_TRUE(session.finished());
+  EXPECT_EQ(session.step(at(pose, 5 * dt())).reason, GiveUpReason::kTimeLimit) << "stays given up";
+  session.reset();
+  EXPECT_FALSE(session.step(at(pose, 0.0)).finished) << "a reset session searches again";
+  options.max_duration_s = 0.0;
+  EXPECT_THROW(SearchSession::create(map_, options), SessionError);
+}
+
+TEST_F(SearchSessionTest, BadObservationsAreSessionErrorsNamingTheField) {
+  SearchSession session = SearchSession::create(map_, with(SelectorKind::kGreedy));
+  const RobotPose pose{1.5, 1.5, 0.0};
+  session.step(at(pose, 3.0));
+  try {
+    session.step(at(pose, 1.5));
+    ADD_FAILURE() << "time ran backwards";
+  } catch (const SessionError& e) {
+    EXPECT_EQ(e.session(), "SearchSession");
+    EXPECT_EQ(e.field(), "observation.elapsed_s");
+  }
+  Observation off = at(pose, 4.5);
+  off.person = Point2{100.0, 1.5};
+  EXPECT_THROW(session.step(off), SessionError) << "a person outside the map";
+  EXPECT_FALSE(session.finished()) << "a refused observation changes nothing";
+}
+
+TEST_F(SearchSessionTest, LoadKeepsItsOwnMap) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("search_session_load_" + std::to_string(::getpid()) + ".fsm");
+  CompiledMap saved = map_;
+  saved.visibility_polygons.assign(saved.node_count(), {});  // the file format holds one per node
+  save_artifact(saved, path.string());
+  SearchSession loaded = SearchSession::load(path.string(), with(SelectorKind::kLimited));
+  std::filesystem::remove(path);
+  SearchSession created = SearchSession::create(map_, with(SelectorKind::kLimited));
+  EXPECT_EQ(loaded.map().node_count(), map_.node_count());
+  const std::vector<Decision> a = drive(loaded, RobotPose{1.5, 1.5, 0.0}, 10, dt(), step_m());
+  const std::vector<Decision> b = drive(created, RobotPose{1.5, 1.5, 0.0}, 10, dt(), step_m());
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k].target_node, b[k].target_node) << "step " << k;
+  EXPECT_THROW(SearchSession::load("/nonexistent/map.fsm"), ArtifactError);
 }
 
 }  // namespace
