@@ -18,8 +18,6 @@
 namespace foresight::detail {
 namespace {
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
-
 // The medial axis as a graph of its segment endpoints.
 struct Skeleton {
   std::vector<Point2> position;
@@ -79,7 +77,7 @@ void prune_spurs(Skeleton& s, double node_spacing_m) {
       while (true) {
         const int next = s.next_along(current, previous);
         if (next < 0) break;
-        length += distance(s.position[current], s.position[next]);
+        length += distance_m(s.position[current], s.position[next]);
         previous = current;
         current = next;
         if (s.degree(current) != 2) break;
@@ -106,7 +104,7 @@ class NodeSpacing {
         auto it = cells_.find(pack(x, y));
         if (it == cells_.end()) continue;
         for (const Point2& q : it->second) {
-          if (distance(p, q) < r) return true;
+          if (distance_m(p, q) < r) return true;
         }
       }
     }
@@ -281,7 +279,7 @@ struct Builder {
         if (!same_region(x, y)) continue;
         const Point2 p{grid.cell_center_x_m(x), grid.cell_center_y_m(y)};
         if (hash.has_node_within(p, keep_away_m)) continue;
-        const double d = distance(p, far);
+        const double d = distance_m(p, far);
         if (d > reach) continue;
         const double score = std::min<double>(clearance.cell_clearance_m(x, y), cap) - 1e-3 * d;
         if (score > best_score && segment_through_cells(grid, far, p, same_region)) {
@@ -467,7 +465,7 @@ struct Builder {
         const std::vector<std::size_t> detour =
             shortest_cell_path(grid, cells.front(), cells.back(), [&](std::size_t c) {
               const Point2 p = centre(c);
-              return regions.drivable(c) && distance(p, pa) + distance(p, pb) <= limit_m;
+              return regions.drivable(c) && distance_m(p, pa) + distance_m(p, pb) <= limit_m;
             });
         if (!detour.empty() && cell_path_length_m(grid, detour) <= limit_m) {
           path = pull_drivable(pa, detour, pb);

@@ -15,8 +15,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
-
 class Walker {
  public:
   Walker(const KnownWorld& world, const KnownTrajectoryOptions& options, sim::Rng& rng)
@@ -30,7 +28,7 @@ class Walker {
   bool walk(std::vector<Point2>& points, Point2 target, bool exact) {
     while (true) {
       const Point2 p = points.back();
-      const double d = distance(p, target);
+      const double d = distance_m(p, target);
       if (d <= options_.segment_m) {
         if (!exact) return true;
         if (d < 1e-9) return true;
@@ -104,7 +102,7 @@ KnownTrajectory make_trajectory(const KnownWorld& world, const KnownTrajectoryOp
   if (!loop.empty()) {
     std::size_t first = 0;
     for (std::size_t i = 1; i < loop.size(); ++i) {
-      if (distance(loop[i], start) < distance(loop[first], start)) first = i;
+      if (distance_m(loop[i], start) < distance_m(loop[first], start)) first = i;
     }
     const bool clockwise = rng.bernoulli(0.5);
     const std::size_t n = loop.size();
@@ -129,7 +127,7 @@ const char* to_string(SegmentOrientation o) { return o == SegmentOrientation::kS
 
 double KnownTrajectory::length_m() const {
   double l = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) l += distance(points[i - 1], points[i]);
+  for (std::size_t i = 1; i < points.size(); ++i) l += distance_m(points[i - 1], points[i]);
   return l;
 }
 
