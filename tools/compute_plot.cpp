@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "render/color.hpp"
 #include "render/encoding.hpp"
 #include "render/palette.hpp"
@@ -82,7 +83,7 @@ void draw_panel(cairo_t* cr, const ComputePanel& p, double x0, double top, doubl
   for (const ComputePoint& q : p.points) {
     const double x = x_of(q.decision_us), y = y_of(q.search_s);
     set_color(cr, render::search_method_color(q.method));
-    cairo_arc(cr, x, y, q.simulations > 0 ? 4.5 : 6.0, 0.0, 2.0 * M_PI);
+    cairo_arc(cr, x, y, q.simulations > 0 ? 4.5 : 6.0, 0.0, 2.0 * kPi);
     cairo_fill(cr);
     const std::string label = q.simulations > 0 ? fixed(static_cast<double>(q.simulations), 0) : q.method;
     draw_aligned_text(cr, label, x + 8.0, y - 6.0, 10.0, q.simulations == 0, kText, 0.0);

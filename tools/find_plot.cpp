@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "render/color.hpp"
 #include "render/geometry.hpp"
 #include "render/palette.hpp"
@@ -139,7 +140,7 @@ void draw_panel(cairo_t* cr, const FindPlotPanel& p, const PanelLayout& L, doubl
   // Axis label, rotated.
   cairo_save(cr);
   cairo_move_to(cr, L.x + 12.0, top + kPlotH / 2.0);
-  cairo_rotate(cr, -render::kPi / 2.0);
+  cairo_rotate(cr, -kPi / 2.0);
   const std::string ylabel = "search time, " + p.baseline + " = 100 %";
   set_font(cr, 11.0, false);
   cairo_rel_move_to(cr, -text_width(cr, ylabel, 11.0, false) / 2.0, 0.0);

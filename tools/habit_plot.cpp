@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "map_render.hpp"
 #include "render/color.hpp"
 #include "render/encoding.hpp"
@@ -93,7 +94,7 @@ void render_habit_plot(const CompiledMap& map, const LearnedHabits& habits, cons
       const double x = geo.x_px(dest.position.x_m), y = geo.y_px(dest.position.y_m);
       const double r = mark * (6.0 + 6.0 * std::sqrt(static_cast<double>(dest.candidates) / most));
       render::set_color(cr, destination_color(d));
-      cairo_arc(cr, x, y, r, 0.0, 2.0 * M_PI);
+      cairo_arc(cr, x, y, r, 0.0, 2.0 * kPi);
       cairo_fill_preserve(cr);
       render::set_color(cr, hex(0x111111));
       cairo_set_line_width(cr, 1.2);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "foresight/runtime/core/artifact.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "render/color.hpp"
 #include "render/encoding.hpp"
 #include "render/text.hpp"
@@ -24,7 +25,6 @@ constexpr double kScale = 120.0;  // px per metre
 constexpr double kPad = 14.0;
 constexpr double kTitleH = 26.0;
 constexpr double kCaptionH = 48.0;
-constexpr double kTau = 6.28318530717958647692;
 
 struct Panel {
   double left = 0.0, top = 0.0;
@@ -72,7 +72,7 @@ void draw_map(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic) {
     const Point2 c = pic.locations[i].second;
     const bool dest = static_cast<int>(i) == pic.destination;
     set_color(cr, hex(dest ? 0x2e7d32 : 0x9e9e9e), 0.35);
-    cairo_arc(cr, p.x(c.x_m), p.y(c.y_m), 1.2 * kScale * (dest ? 1.0 : 0.0) + 9.0, 0, kTau);
+    cairo_arc(cr, p.x(c.x_m), p.y(c.y_m), 1.2 * kScale * (dest ? 1.0 : 0.0) + 9.0, 0, kTwoPi);
     cairo_fill(cr);
     set_color(cr, hex(dest ? 0x1b5e20 : 0x424242));
     set_font(cr, 12.0, dest);
@@ -101,7 +101,7 @@ void draw_path(cairo_t* cr, const Panel& p, const std::vector<Point2>& pts, std:
     while (i + same + 1 <= last &&
            std::hypot(pts[i + same + 1].x_m - pts[i].x_m, pts[i + same + 1].y_m - pts[i].y_m) < 1e-9)
       ++same;
-    cairo_arc(cr, p.x(pts[i].x_m), p.y(pts[i].y_m), dot + 1.6 * static_cast<double>(same), 0, kTau);
+    cairo_arc(cr, p.x(pts[i].x_m), p.y(pts[i].y_m), dot + 1.6 * static_cast<double>(same), 0, kTwoPi);
     cairo_fill(cr);
     i += same;
   }
@@ -121,10 +121,10 @@ void draw_panel(cairo_t* cr, const Panel& p, const KnownEpisodePicture& pic, std
   const Point2 h = pic.person[std::min(last, pic.person.size() - 1)];
   const Point2 r = pic.robot[std::min(last, pic.robot.size() - 1)];
   set_color(cr, hex(0x0d47a1));
-  cairo_arc(cr, p.x(h.x_m), p.y(h.y_m), 0.2 * kScale, 0, kTau);
+  cairo_arc(cr, p.x(h.x_m), p.y(h.y_m), 0.2 * kScale, 0, kTwoPi);
   cairo_stroke(cr);
   set_color(cr, hex(0xb71c1c));
-  cairo_arc(cr, p.x(r.x_m), p.y(r.y_m), 0.225 * kScale, 0, kTau);
+  cairo_arc(cr, p.x(r.x_m), p.y(r.y_m), 0.225 * kScale, 0, kTwoPi);
   cairo_stroke(cr);
 }
 

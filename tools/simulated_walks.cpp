@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/sim/person_walker.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
@@ -12,7 +13,6 @@ namespace foresight::cli {
 namespace {
 
 constexpr double kDriftPerStep = 0.9;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 // Box-Muller: one standard normal draw from two uniforms.
 double gaussian(sim::Rng& rng) {

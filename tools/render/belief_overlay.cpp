@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "foresight/runtime/core/math.hpp"
 #include "render/markers.hpp"
 #include "render/palette.hpp"
 #include "render/text.hpp"

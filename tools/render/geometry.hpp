@@ -11,8 +11,6 @@
 
 namespace foresight::render {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct RenderGeometry {
   double scale_px_per_m = 0.0;
   double map_left_px = 0.0;  // pixel x of the grid's left edge (world origin_x_m)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "foresight/runtime/core/math.hpp"
 #include "render/geometry.hpp"
 #include "render/palette.hpp"
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/core/robot_footprint.hpp"
 #include "render/palette.hpp"
 
@@ -31,7 +32,7 @@ void draw_route(cairo_t* cr, const CompiledMap& map, const RenderGeometry& geo, 
   double travelled = 0.0, next = spacing_m;
   for (std::size_t i = 1; i < w.size(); ++i) {
     const double seg = std::hypot(w[i].x_m - w[i - 1].x_m, w[i].y_m - w[i - 1].y_m);
-    const double turn = std::remainder(w[i].yaw_rad - w[i - 1].yaw_rad, 2.0 * kPi);
+    const double turn = angle_remainder_rad(w[i].yaw_rad - w[i - 1].yaw_rad);
     for (; seg > 0.0 && next < travelled + seg; next += spacing_m) {
       const double t = (next - travelled) / seg;
       poses.push_back({w[i - 1].x_m + t * (w[i].x_m - w[i - 1].x_m), w[i - 1].y_m + t * (w[i].y_m - w[i - 1].y_m),

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "foresight/runtime/core/math.hpp"
 #include "render/palette.hpp"
 
 namespace foresight::render {

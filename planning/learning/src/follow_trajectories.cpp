@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "foresight/runtime/core/disc_collision.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
@@ -16,8 +17,6 @@ namespace {
 bool segment_free(const OccupancyGrid& grid, Point2 a, Point2 b, double radius_m) {
   return segment_is_free(grid, a, b, radius_m, 0.25 * grid.resolution_m);
 }
-
-constexpr double kPi = 3.14159265358979323846;
 
 double normal(sim::Rng& rng) {
   // Box-Muller on the seeded uniforms (portable across standard libraries).

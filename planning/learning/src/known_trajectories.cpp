@@ -6,14 +6,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/known/grid_world.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 class Walker {
  public:
@@ -56,7 +55,7 @@ class Walker {
       // as before the option existed, so old trajectories reproduce bit for bit.
       for (double max_dev = options_.max_deviation_deg; max_dev <= 180.0 + 1e-9; max_dev += 15.0) {
         for (int attempt = 0; attempt < 64; ++attempt) {
-          const double dev = rng_.uniform(0.0, max_dev) * kPi / 180.0;
+          const double dev = degrees_to_rad(rng_.uniform(0.0, max_dev));
           const double side = rng_.bernoulli(0.5) ? 1.0 : -1.0;
           if (free_at(side * dev)) {
             widened_ += max_dev > options_.max_deviation_deg ? 1 : 0;
@@ -69,7 +68,7 @@ class Walker {
       for (double widen_deg = 0.0;; widen_deg += 15.0) {
         const double lo_deg = -widen_deg, hi_deg = options_.max_deviation_deg + widen_deg;
         for (int attempt = 0; attempt < 64; ++attempt) {
-          if (free_at(rng_.uniform(lo_deg, hi_deg) * kPi / 180.0)) {
+          if (free_at(degrees_to_rad(rng_.uniform(lo_deg, hi_deg)))) {
             widened_ += widen_deg > 0.0 ? 1 : 0;
             return q;
           }

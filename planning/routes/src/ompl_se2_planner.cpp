@@ -17,6 +17,7 @@
 #include <mutex>
 
 #include "foresight/planning/routes/se2_planner.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/core/waypoints.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
@@ -26,20 +27,10 @@ namespace og = ompl::geometric;
 namespace foresight {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // OMPL logs every planner start to stderr; our callers report results themselves.
 void silence_ompl() {
   static std::once_flag once;
   std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
-}
-
-// Into OMPL's SO(2) range [-pi, pi).
-double wrap_yaw(double yaw) {
-  double y = std::remainder(yaw, 2.0 * kPi);
-  if (y >= kPi) y -= 2.0 * kPi;
-  if (y < -kPi) y = -kPi;
-  return y;
 }
 
 std::uint_fast32_t ompl_seed(std::uint64_t seed, std::uint64_t stream) {
@@ -149,7 +140,7 @@ Waypoint to_waypoint(const ob::State* state) {
 void set_state(ob::State* state, const Waypoint& w) {
   auto* s = state->as<ob::SE2StateSpace::StateType>();
   s->setXY(w.x_m, w.y_m);
-  s->setYaw(wrap_yaw(w.yaw_rad));
+  s->setYaw(wrap_angle_so2_rad(w.yaw_rad));
 }
 
 }  // namespace
@@ -166,7 +157,7 @@ std::vector<Waypoint> free_headings(const FootprintChecker& checker, Point2 p, d
   const double step = 2.0 * kPi / count;
   for (int k = 0; k < count; ++k) {
     const int offset = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
-    const Waypoint pose{p.x_m, p.y_m, wrap_yaw(preferred_yaw_rad + offset * step)};
+    const Waypoint pose{p.x_m, p.y_m, wrap_angle_so2_rad(preferred_yaw_rad + offset * step)};
     if (checker.is_free(pose)) out.push_back(pose);
   }
   return out;

@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include "foresight/runtime/core/math.hpp"
+
 namespace foresight {
 
 std::vector<std::vector<NodeId>> fov_sets_from_visibility(const CompiledMap& map) {
-  const double half_fov_rad = 0.5 * map.parameters.robot.fov_deg * 3.14159265358979323846 / 180.0;
+  const double half_fov_rad = degrees_to_rad(0.5 * map.parameters.robot.fov_deg);
   std::vector<std::vector<NodeId>> sets(2 * map.edges.size());
   for (std::size_t e = 0; e < map.edges.size(); ++e) {
     for (int dir = 0; dir < 2; ++dir) {
@@ -19,8 +21,7 @@ std::vector<std::vector<NodeId>> fov_sets_from_visibility(const CompiledMap& map
       const double heading = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
       for (NodeId j : map.visible_nodes[from.index()]) {
         const Point2 c = map.nodes[j.index()].position;
-        double diff = std::atan2(c.y_m - a.y_m, c.x_m - a.x_m) - heading;
-        diff = std::atan2(std::sin(diff), std::cos(diff));
+        const double diff = wrap_angle_atan2_rad(std::atan2(c.y_m - a.y_m, c.x_m - a.x_m) - heading);
         const bool at_robot = j == from || (c.x_m == a.x_m && c.y_m == a.y_m);
         // The tolerance keeps a node exactly on the cone's edge inside despite rounding.
         if (at_robot || std::abs(diff) <= half_fov_rad + 1e-12) sets[2 * e + dir].push_back(j);

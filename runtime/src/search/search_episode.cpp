@@ -5,6 +5,7 @@
 #include "foresight/runtime/search/search_episode.hpp"
 
 #include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/math.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -22,7 +23,6 @@ using detail::PlanExecutor;
 // Stream of the episode seed the robot's start is drawn from; the world uses
 // streams 1-3 (person, obstacles, sensor) of the same seed.
 constexpr std::uint64_t kRobotStartStream = 0x524f424f54ull;  // "ROBOT"
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 void check_adjacency(const CompiledMap& map, const char* where) {
   if (map.node_count() == 0) throw std::invalid_argument(std::string(where) + ": the map has no graph nodes");
@@ -31,13 +31,6 @@ void check_adjacency(const CompiledMap& map, const char* where) {
                                 ": the map has no adjacency lists (load_artifact builds them; hand-built maps "
                                 "call rebuild_adjacency())");
   }
-}
-
-double normalized_angle(double a) {
-  a = std::fmod(a, kTwoPi);
-  if (a > kTwoPi / 2) a -= kTwoPi;
-  if (a <= -kTwoPi / 2) a += kTwoPi;
-  return a;
 }
 
 constexpr int kMaxCellDraws = 100000;
@@ -75,7 +68,7 @@ sim::RobotPose episode_robot_start(const CompiledMap& map, std::uint64_t episode
       const std::int32_t node = map.cell_node(static_cast<std::size_t>(cell));
       if (node < 0 || !in_component[static_cast<std::size_t>(node)]) continue;
       const Point2 p = map.nodes[static_cast<std::size_t>(node)].position;
-      const double heading = normalized_angle(rng.uniform(-kTwoPi / 2, kTwoPi / 2));
+      const double heading = wrap_angle_rad(rng.uniform(-kPi, kPi));
       return sim::RobotPose{p.x_m, p.y_m, heading};
     }
   }
@@ -174,7 +167,7 @@ EpisodeResult run_search_episode(const CompiledMap& map, const PersonHmm& hmm, S
       case PlanExecutor::Action::kRotate: {
         mode = sim::ViewMode::kFullRotation;
         const int done_steps = rotate_steps - executor.rotation_steps_left() + 1;
-        shown_heading = normalized_angle(pose.heading_rad + kTwoPi * done_steps / rotate_steps);
+        shown_heading = wrap_angle_rad(pose.heading_rad + kTwoPi * done_steps / rotate_steps);
         executor.spend_step();
         break;
       }

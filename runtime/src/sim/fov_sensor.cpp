@@ -4,17 +4,16 @@
 #include <cmath>
 
 #include "foresight/runtime/core/grid_line_of_sight.hpp"
+#include "foresight/runtime/core/math.hpp"
 
 namespace foresight::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 bool inside_cone(const RobotPose& robot, double dx, double dy, double distance_m, double fov_deg) {
   if (fov_deg >= 360.0 || distance_m <= 0.0) return true;
   // cos of the angle between the heading and the direction to the target.
   const double cos_angle = (dx * std::cos(robot.heading_rad) + dy * std::sin(robot.heading_rad)) / distance_m;
-  return cos_angle >= std::cos(0.5 * fov_deg * kPi / 180.0) - 1e-12;
+  return cos_angle >= std::cos(degrees_to_rad(0.5 * fov_deg)) - 1e-12;
 }
 
 bool hidden_by_obstacle(Point2 from, Point2 to, const std::vector<Disc>& obstacles) {

@@ -9,12 +9,11 @@
 
 #include "foresight/planning/learning/known_trajectories.hpp"
 #include "foresight/planning/learning/known_world.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/known/grid_world.hpp"
 
 namespace foresight {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A 4.8 x 3.6 m lab at 3 cm with 6 cm walls and the Fig. 7a obstacle.
 KnownEnvironmentSpec lab() {

@@ -4,13 +4,12 @@
 
 #include <cmath>
 
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 #include "planning/routes/route_test_maps.hpp"
 
 namespace foresight {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(FootprintChecker, RectangleFitsAlongTheDoorButNotAcrossIt) {
   const OccupancyGrid g = test::door_map();

@@ -5,12 +5,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "foresight/runtime/core/math.hpp"
 #include "planning/routes/route_test_maps.hpp"
 
 namespace foresight {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Se2Problem corner_problem(const FootprintChecker& checker) {
   Se2Problem p;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "foresight/runtime/core/edge_route.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/core/occupancy_grid.hpp"
 #include "foresight/runtime/core/robot_footprint.hpp"
 
@@ -108,11 +109,10 @@ inline bool body_hits_grid(const OccupancyGrid& g, const RobotFootprint& f, cons
 // turn) and checks each pose with body_hits_grid.
 inline bool route_hits_grid(const OccupancyGrid& g, const RobotFootprint& f, const std::vector<Waypoint>& route,
                             double step_m) {
-  constexpr double kPi = 3.14159265358979323846;
   const double reach = f.circumscribed_radius_m();
   for (std::size_t i = 0; i + 1 < route.size(); ++i) {
     const Waypoint a = route[i], b = route[i + 1];
-    const double turn = std::remainder(b.yaw_rad - a.yaw_rad, 2.0 * kPi);
+    const double turn = angle_remainder_rad(b.yaw_rad - a.yaw_rad);
     const double motion = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) + reach * std::abs(turn);
     const int n = std::max(1, static_cast<int>(std::ceil(motion / step_m)));
     for (int k = 0; k <= n; ++k) {

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "foresight/runtime/core/math.hpp"
+
 namespace foresight::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A 30 m x 10 m room at 0.5 m, walls on the border and a wall x in [10, 10.5),
 // y in [3, 7). Range 10 m, fov 58°, false negatives 0.05 -> 0.15. Nodes:
