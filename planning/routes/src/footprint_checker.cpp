@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "foresight/runtime/core/math.hpp"
+
 namespace foresight {
 namespace {
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "foresight/runtime/core/math.hpp"
+
 namespace foresight {
 
 std::vector<double> cumulative_lengths(const std::vector<Point2>& points) {
@@ -34,16 +36,12 @@ double nearest_arc_length(const std::vector<Point2>& points, const std::vector<d
   double best_d2 = std::numeric_limits<double>::infinity();
   double best_s = 0.0;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Point2 a = points[i], b = points[i + 1];
-    const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-    const double len2 = dx * dx + dy * dy;
-    double t = len2 > 0.0 ? ((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    const double ex = a.x_m + t * dx - p.x_m, ey = a.y_m + t * dy - p.y_m;
+    const SegmentProjection q = project_onto_segment(p, points[i], points[i + 1]);
+    const double ex = q.point.x_m - p.x_m, ey = q.point.y_m - p.y_m;
     const double d2 = ex * ex + ey * ey;
     if (d2 < best_d2) {
       best_d2 = d2;
-      best_s = cumulative_m[i] + t * (cumulative_m[i + 1] - cumulative_m[i]);
+      best_s = cumulative_m[i] + q.t * (cumulative_m[i + 1] - cumulative_m[i]);
     }
   }
   return best_s;

@@ -5,15 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
-namespace foresight {
+#include "foresight/runtime/core/math.hpp"
 
-double point_segment_distance_m(Point2 p, Point2 a, Point2 b) {
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x_m - (a.x_m + t * dx), p.y_m - (a.y_m + t * dy));
-}
+namespace foresight {
 
 bool polygon_contains(const std::vector<Point2>& polygon, Point2 p) {
   bool inside = false;

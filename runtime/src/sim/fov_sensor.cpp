@@ -26,15 +26,9 @@ bool hidden_by_obstacle(Point2 from, Point2 to, const std::vector<Disc>& obstacl
 }  // namespace
 
 bool segment_hits_disc(Point2 a, Point2 b, const Disc& disc) {
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  const double len2 = dx * dx + dy * dy;
-  double t = 0.0;
-  if (len2 > 0.0) {
-    t = ((disc.center.x_m - a.x_m) * dx + (disc.center.y_m - a.y_m) * dy) / len2;
-    t = std::clamp(t, 0.0, 1.0);
-  }
-  const double px = a.x_m + t * dx - disc.center.x_m;
-  const double py = a.y_m + t * dy - disc.center.y_m;
+  const Point2 q = project_onto_segment(disc.center, a, b).point;
+  const double px = q.x_m - disc.center.x_m;
+  const double py = q.y_m - disc.center.y_m;
   return px * px + py * py < disc.radius_m * disc.radius_m;
 }
 

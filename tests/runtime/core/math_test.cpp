@@ -57,5 +57,31 @@ TEST(Math, RemainderAndAtan2Wraps) {
   EXPECT_NEAR(std::abs(wrap_angle_atan2_rad(kPi)), kPi, 1e-15);
 }
 
+TEST(Math, ProjectionOntoSegment) {
+  const SegmentProjection mid = project_onto_segment({1.0, 3.0}, {0.0, 1.0}, {4.0, 1.0});
+  EXPECT_DOUBLE_EQ(mid.t, 0.25);
+  EXPECT_DOUBLE_EQ(mid.point.x_m, 1.0);
+  EXPECT_DOUBLE_EQ(mid.point.y_m, 1.0);
+  const SegmentProjection past = project_onto_segment({9.0, -2.0}, {0.0, 1.0}, {4.0, 1.0});
+  EXPECT_EQ(past.t, 1.0);
+  EXPECT_EQ(past.point.x_m, 4.0);
+  const SegmentProjection before = project_onto_segment({-3.0, 0.0}, {0.0, 1.0}, {4.0, 1.0});
+  EXPECT_EQ(before.t, 0.0);
+  EXPECT_EQ(before.point.x_m, 0.0);
+  const SegmentProjection degenerate = project_onto_segment({5.0, 5.0}, {2.0, 2.0}, {2.0, 2.0});
+  EXPECT_EQ(degenerate.t, 0.0);
+  EXPECT_EQ(degenerate.point.x_m, 2.0);
+  EXPECT_EQ(degenerate.point.y_m, 2.0);
+}
+
+TEST(Math, PointSegmentDistance) {
+  EXPECT_NEAR(point_segment_distance_m({0.5, 2.0}, {0, 1}, {1, 1}), 1.0, 1e-12);
+  EXPECT_NEAR(point_segment_distance_m({4.0, 5.0}, {0, 1}, {1, 1}), 5.0, 1e-12);  // past b: 3-4-5
+  EXPECT_NEAR(point_segment_distance_m({1.0, 1.0}, {0, 0}, {2, 2}), 0.0, 1e-12);  // on the segment
+  EXPECT_NEAR(point_segment_distance_m({3.0, 4.0}, {0, 0}, {0, 0}), 5.0, 1e-12);  // a point
+  // Diagonal: distance of (0, 2) to the line y = x is sqrt(2).
+  EXPECT_NEAR(point_segment_distance_m({0.0, 2.0}, {-5, -5}, {5, 5}), std::sqrt(2.0), 1e-12);
+}
+
 }  // namespace
 }  // namespace foresight

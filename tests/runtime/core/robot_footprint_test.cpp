@@ -51,7 +51,6 @@ TEST(PolygonContains, EvenOdd) {
   const std::vector<Point2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   EXPECT_TRUE(polygon_contains(square, {0.5, 0.5}));
   EXPECT_FALSE(polygon_contains(square, {1.5, 0.5}));
-  EXPECT_NEAR(point_segment_distance_m({0.5, 2.0}, {0, 1}, {1, 1}), 1.0, 1e-12);
 }
 
 }  // namespace

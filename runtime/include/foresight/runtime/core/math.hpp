@@ -1,13 +1,16 @@
 #pragma once
-// Small maths used across the project, in one place (issue 29): π, degrees
-// and angle wrapping.
+// Small maths used across the project, in one place (issue 29): π, degrees,
+// angle wrapping and the point nearest on a segment.
 //
 // Every function is the exact sequence of floating-point operations of the
 // code it replaced, so results stay the same bit for bit. Where two copies
 // were different algorithms (they round differently), both are kept under
 // distinct names: do not swap one for the other without checking the outputs
 // (scripts/output-fingerprint.sh).
+#include <algorithm>
 #include <cmath>
+
+#include "foresight/runtime/core/point2.hpp"
 
 namespace foresight {
 
@@ -42,5 +45,27 @@ inline double wrap_angle_so2_rad(double a_rad) {
 // atan2(sin a, cos a): in [-π, π], through the rounding of sin and cos (not
 // exact, unlike wrap_angle_rad).
 inline double wrap_angle_atan2_rad(double a_rad) { return std::atan2(std::sin(a_rad), std::cos(a_rad)); }
+
+// ---- Point and segment.
+
+// The point of segment a-b nearest p: a + t (b - a), t in [0, 1] (0 when a == b).
+struct SegmentProjection {
+  double t = 0.0;
+  Point2 point;
+};
+
+inline SegmentProjection project_onto_segment(Point2 p, Point2 a, Point2 b) {
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return {t, Point2{a.x_m + t * dx, a.y_m + t * dy}};
+}
+
+// Distance from p to the segment a-b.
+inline double point_segment_distance_m(Point2 p, Point2 a, Point2 b) {
+  const Point2 q = project_onto_segment(p, a, b).point;
+  return std::hypot(p.x_m - q.x_m, p.y_m - q.y_m);
+}
 
 }  // namespace foresight

@@ -44,8 +44,6 @@ class RobotFootprint {
 // circle or for a polygon whose origin lies outside it. docs/map-compiler.md.
 double inscribed_robot_radius_m(const RobotParameters& robot);
 
-// Distance from p to the segment a-b.
-double point_segment_distance_m(Point2 p, Point2 a, Point2 b);
 // Even-odd point-in-polygon test.
 bool polygon_contains(const std::vector<Point2>& polygon, Point2 p);
 
