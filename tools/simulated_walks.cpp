@@ -14,12 +14,6 @@ namespace {
 
 constexpr double kDriftPerStep = 0.9;
 
-// Box-Muller: one standard normal draw from two uniforms.
-double gaussian(sim::Rng& rng) {
-  const double u = std::max(rng.uniform01(), 1e-300);
-  return std::sqrt(-2.0 * std::log(u)) * std::cos(kTwoPi * rng.uniform01());
-}
-
 }  // namespace
 
 SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOptions& o) {
@@ -53,11 +47,11 @@ SimulatedWalks simulated_walks_csv(const CompiledMap& map, const SimulatedWalkOp
     int written_part = -1;       // the suffix of the last row written
     double lost_until_s = -1.0;  // while the time is below it, the tracker has lost the walker
     auto row = [&] {
-      drift = Point2{kDriftPerStep * drift.x_m + innovation_m * gaussian(noise),
-                     kDriftPerStep * drift.y_m + innovation_m * gaussian(noise)};
+      drift = Point2{kDriftPerStep * drift.x_m + innovation_m * standard_normal_box_muller(noise),
+                     kDriftPerStep * drift.y_m + innovation_m * standard_normal_box_muller(noise)};
       const double t_s = static_cast<double>(walker.step_count()) * walker.dt_s();
-      const Point2 seen{walker.position().x_m + drift.x_m + o.noise_m * gaussian(noise),
-                        walker.position().y_m + drift.y_m + o.noise_m * gaussian(noise)};
+      const Point2 seen{walker.position().x_m + drift.x_m + o.noise_m * standard_normal_box_muller(noise),
+                        walker.position().y_m + drift.y_m + o.noise_m * standard_normal_box_muller(noise)};
       if (t_s < lost_until_s) return;
       if (o.track_loss_per_s > 0.0 && step_written && losses.uniform01() < loss_per_step) {
         lost_until_s = t_s + o.track_gap_min_s + (o.track_gap_max_s - o.track_gap_min_s) * losses.uniform01();

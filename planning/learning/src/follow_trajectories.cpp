@@ -18,20 +18,13 @@ bool segment_free(const OccupancyGrid& grid, Point2 a, Point2 b, double radius_m
   return segment_is_free(grid, a, b, radius_m, 0.25 * grid.resolution_m);
 }
 
-double normal(sim::Rng& rng) {
-  // Box-Muller on the seeded uniforms (portable across standard libraries).
-  const double u1 = std::max(rng.uniform01(), 1e-300);
-  const double u2 = rng.uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
-}
-
 std::vector<Point2> jitter(const OccupancyGrid& grid, const std::vector<Point2>& points, double sigma_m,
                            double radius_m, sim::Rng& rng) {
   std::vector<Point2> out = points;
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
     for (int attempt = 0; attempt < 20; ++attempt) {
-      const double dx = std::clamp(sigma_m * normal(rng), -2.0 * sigma_m, 2.0 * sigma_m);
-      const double dy = std::clamp(sigma_m * normal(rng), -2.0 * sigma_m, 2.0 * sigma_m);
+      const double dx = std::clamp(sigma_m * standard_normal_box_muller(rng), -2.0 * sigma_m, 2.0 * sigma_m);
+      const double dy = std::clamp(sigma_m * standard_normal_box_muller(rng), -2.0 * sigma_m, 2.0 * sigma_m);
       const Point2 candidate{points[i].x_m + dx, points[i].y_m + dy};
       if (segment_free(grid, out[i - 1], candidate, radius_m) && segment_free(grid, candidate, out[i + 1], radius_m)) {
         out[i] = candidate;
@@ -52,7 +45,7 @@ std::vector<Point2> sample_walk(const std::vector<Point2>& polyline, double spee
   double along = 0.0;
   std::size_t segment = 0;
   while (along < total) {
-    along += std::max(0.2, 1.0 + speed_jitter * normal(rng)) * speed_mps * dt_s;
+    along += std::max(0.2, 1.0 + speed_jitter * standard_normal_box_muller(rng)) * speed_mps * dt_s;
     if (along >= total) {
       out.push_back(polyline.back());
       break;

@@ -299,25 +299,6 @@ void GraphParticleFilter::redraw_leg(Particle& p, Draws& draws) const {
   if (nearest + 1 >= path_size(path)) arrive(p, draws);
 }
 
-double GraphParticleFilter::Draws::normal() {
-  // Marsaglia's polar method on the Rng's own uniforms (the same on every
-  // standard library); each accepted pair gives two normals.
-  if (has_spare) {
-    has_spare = false;
-    return spare;
-  }
-  double u = 0.0, v = 0.0, q = 0.0;
-  do {
-    u = 2.0 * rng.uniform01() - 1.0;
-    v = 2.0 * rng.uniform01() - 1.0;
-    q = u * u + v * v;
-  } while (q >= 1.0 || q == 0.0);
-  const double k = std::sqrt(-2.0 * std::log(q) / q);
-  spare = v * k;
-  has_spare = true;
-  return u * k;
-}
-
 double GraphParticleFilter::step_sample_m(Draws& draws) const {
   const double mean = speed_mps_ * dt_s_;
   const double sigma = options_.motion_sigma_fraction * mean;

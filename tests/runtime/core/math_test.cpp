@@ -3,9 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
 namespace {
+
+// Hands out a fixed list of uniforms and counts the draws.
+struct ScriptedUniforms {
+  std::vector<double> values;
+  std::size_t drawn = 0;
+  double uniform01() { return values.at(drawn++); }
+};
 
 TEST(Math, PiAndDegrees) {
   EXPECT_EQ(kPi, std::acos(-1.0));
@@ -81,6 +92,47 @@ TEST(Math, PointSegmentDistance) {
   EXPECT_NEAR(point_segment_distance_m({3.0, 4.0}, {0, 0}, {0, 0}), 5.0, 1e-12);  // a point
   // Diagonal: distance of (0, 2) to the line y = x is sqrt(2).
   EXPECT_NEAR(point_segment_distance_m({0.0, 2.0}, {-5, -5}, {5, 5}), std::sqrt(2.0), 1e-12);
+}
+
+TEST(Math, BoxMullerByHand) {
+  ScriptedUniforms s{{std::exp(-0.5), 0.0, std::exp(-2.0), 0.5}};
+  EXPECT_NEAR(standard_normal_box_muller(s), 1.0, 1e-14);   // sqrt(1) cos(0)
+  EXPECT_NEAR(standard_normal_box_muller(s), -2.0, 1e-14);  // sqrt(4) cos(pi)
+  EXPECT_EQ(s.drawn, 4u);
+  ScriptedUniforms zero{{0.0, 0.0}};  // u1 = 0 is held at 1e-300: finite
+  EXPECT_NEAR(standard_normal_box_muller(zero), std::sqrt(-2.0 * std::log(1e-300)), 1e-12);
+}
+
+TEST(Math, PolarByHandKeepsTheSpare) {
+  // (0, 0) -> u = v = -1, q = 2: rejected. (0.75, 0.5) -> u = 0.5, v = 0, q = 0.25.
+  ScriptedUniforms s{{0.0, 0.0, 0.75, 0.5, 0.5 + 0.5 * std::sqrt(0.5), 0.5}};
+  PolarNormalSampler normals;
+  const double k = std::sqrt(-2.0 * std::log(0.25) / 0.25);
+  EXPECT_NEAR(normals.next(s), 0.5 * k, 1e-15);
+  EXPECT_EQ(s.drawn, 4u);
+  EXPECT_EQ(normals.next(s), 0.0);  // the spare: v k, no draw
+  EXPECT_EQ(s.drawn, 4u);
+  // u = sqrt(0.5), v = 0: q = 0.5.
+  EXPECT_NEAR(normals.next(s), std::sqrt(0.5) * std::sqrt(-2.0 * std::log(0.5) / 0.5), 1e-12);
+  EXPECT_EQ(s.drawn, 6u);
+}
+
+TEST(Math, SamplersHaveUnitMoments) {
+  sim::Rng a(7), b(8);
+  PolarNormalSampler polar;
+  const int n = 200000;
+  double sum_a = 0.0, sq_a = 0.0, sum_b = 0.0, sq_b = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = standard_normal_box_muller(a), y = polar.next(b);
+    sum_a += x;
+    sq_a += x * x;
+    sum_b += y;
+    sq_b += y * y;
+  }
+  EXPECT_NEAR(sum_a / n, 0.0, 0.01);  // 4.5 standard errors
+  EXPECT_NEAR(sq_a / n, 1.0, 0.015);
+  EXPECT_NEAR(sum_b / n, 0.0, 0.01);
+  EXPECT_NEAR(sq_b / n, 1.0, 0.015);
 }
 
 }  // namespace

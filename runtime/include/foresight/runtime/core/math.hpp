@@ -1,6 +1,6 @@
 #pragma once
 // Small maths used across the project, in one place (issue 29): π, degrees,
-// angle wrapping and the point nearest on a segment.
+// angle wrapping, the point nearest on a segment and standard normal samplers.
 //
 // Every function is the exact sequence of floating-point operations of the
 // code it replaced, so results stay the same bit for bit. Where two copies
@@ -67,5 +67,45 @@ inline double point_segment_distance_m(Point2 p, Point2 a, Point2 b) {
   const Point2 q = project_onto_segment(p, a, b).point;
   return std::hypot(p.x_m - q.x_m, p.y_m - q.y_m);
 }
+
+// ---- Standard normal draws. `source` is anything with double uniform01() in
+// [0, 1) (sim::Rng): the transforms are written out here because the <random>
+// distributions differ between standard libraries.
+
+// Box-Muller, cosine branch only: two uniforms (u1 first, kept off 0) per draw.
+template <class Uniform01Source>
+double standard_normal_box_muller(Uniform01Source& source) {
+  const double u1 = std::max(source.uniform01(), 1e-300);
+  const double u2 = source.uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
+// Marsaglia's polar method: each accepted pair of uniforms gives two normals;
+// the second is kept for the next call. Rejection-sampled, so it draws a
+// varying number of uniforms.
+class PolarNormalSampler {
+ public:
+  template <class Uniform01Source>
+  double next(Uniform01Source& source) {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u = 0.0, v = 0.0, q = 0.0;
+    do {
+      u = 2.0 * source.uniform01() - 1.0;
+      v = 2.0 * source.uniform01() - 1.0;
+      q = u * u + v * v;
+    } while (q >= 1.0 || q == 0.0);
+    const double k = std::sqrt(-2.0 * std::log(q) / q);
+    spare_ = v * k;
+    has_spare_ = true;
+    return u * k;
+  }
+
+ private:
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
 
 }  // namespace foresight

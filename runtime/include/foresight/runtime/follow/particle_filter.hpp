@@ -10,6 +10,7 @@
 
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/ids.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/core/person_prediction.hpp"
 #include "foresight/runtime/core/point2.hpp"
 #include "foresight/runtime/sim/rng.hpp"
@@ -134,10 +135,9 @@ class GraphParticleFilter {
   // The random stream of one propagation, with the spare normal of the polar method.
   struct Draws {
     explicit Draws(sim::Rng r) : rng(r) {}
-    double normal();
+    double normal() { return normals.next(rng); }
     sim::Rng rng;
-    double spare = 0.0;
-    bool has_spare = false;
+    PolarNormalSampler normals;
   };
 
   GraphParticleFilter() = default;
