@@ -13,6 +13,7 @@
 #include "foresight/runtime/core/disc_collision.hpp"
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
+#include "foresight/runtime/core/math.hpp"
 
 namespace foresight {
 namespace {
@@ -444,23 +445,6 @@ std::vector<std::vector<double>> balanced_transitions(std::vector<std::vector<do
   return p;
 }
 
-std::vector<double> stationary_distribution(const std::vector<std::vector<double>>& p) {
-  const std::size_t d = p.size();
-  std::vector<double> pi(d, d == 0 ? 0.0 : 1.0 / static_cast<double>(d)), next(d);
-  for (int sweep = 0; sweep < 100000 && d > 0; ++sweep) {
-    std::fill(next.begin(), next.end(), 0.0);
-    for (std::size_t a = 0; a < d; ++a) {
-      next[a] += 0.5 * pi[a];
-      for (std::size_t b = 0; b < d; ++b) next[b] += 0.5 * pi[a] * p[a][b];
-    }
-    double change = 0.0;
-    for (std::size_t a = 0; a < d; ++a) change = std::max(change, std::fabs(next[a] - pi[a]));
-    pi.swap(next);
-    if (change < 1e-14) break;
-  }
-  return pi;
-}
-
 namespace {
 
 // TransitionForm::kAuto's blocked cross-validation by time (PriorCheck).
@@ -492,7 +476,7 @@ PriorCheck check_prior(const std::vector<LearnedWalk>& walks, std::size_t dest_c
     }
     if (held_out.empty()) continue;
     ++blocks_used;
-    const std::vector<double> pi = stationary_distribution(smoothed_transitions(counts, alpha));
+    const std::vector<double> pi = stationary_distribution_max(smoothed_transitions(counts, alpha));
     for (std::int32_t to : held_out) {
       sum += std::log(std::max(pi[static_cast<std::size_t>(to)], 1e-9));
       ++check.scored_walks;

@@ -11,6 +11,7 @@
 
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/map_validation.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "search/sparse_product.hpp"
 
 namespace foresight::search {
@@ -21,31 +22,6 @@ constexpr double kStochasticTolerance = 1e-9;
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("PersonHmm: " + what); }
 
 bool finite_non_negative(double x) { return std::isfinite(x) && x >= 0.0; }
-
-// Stationary distribution of a row-stochastic matrix (row a: next destination
-// after a), by power iteration on the lazy chain (I + T)/2 — the same
-// stationary distributions, but aperiodic — started from uniform.
-std::vector<double> stationary_distribution(const std::vector<std::vector<double>>& t) {
-  const std::size_t d = t.size();
-  std::vector<double> pi(d, 1.0 / static_cast<double>(d));
-  std::vector<double> next(d);
-  for (int iteration = 0; iteration < 100000; ++iteration) {
-    for (std::size_t b = 0; b < d; ++b) next[b] = 0.5 * pi[b];
-    for (std::size_t a = 0; a < d; ++a) {
-      for (std::size_t b = 0; b < d; ++b) next[b] += 0.5 * pi[a] * t[a][b];
-    }
-    double sum = 0.0;
-    for (double x : next) sum += x;
-    double change = 0.0;
-    for (std::size_t b = 0; b < d; ++b) {
-      next[b] /= sum;
-      change += std::abs(next[b] - pi[b]);
-    }
-    pi.swap(next);
-    if (change < 1e-15) break;
-  }
-  return pi;
-}
 
 void normalise(Belief& belief) {
   const double sum = belief.sum();
@@ -320,7 +296,7 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person, in
       effective[a][a] = 1.0;  // no way out: the person stays at this destination
     }
   }
-  const std::vector<double> walks = stationary_distribution(effective);
+  const std::vector<double> walks = stationary_distribution_l1(effective);
 
   // Fine-state occupancies μ and their transitions, lumped onto nodes.
   std::vector<Eigen::Triplet<double>> triplets;

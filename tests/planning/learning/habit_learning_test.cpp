@@ -78,19 +78,6 @@ TEST(HabitLearning, BalancedTransitionsAreDoublyStochasticWithTheCountedCrossRat
   EXPECT_THROW(balanced_transitions({{0, 1, 0}, {0, 0, 0}, {1, 0, 0}}), std::invalid_argument);
 }
 
-TEST(HabitLearning, StationaryDistributionOfPeriodicAndSkewedChains) {
-  // A two-cycle is periodic: plain power iteration would oscillate.
-  const auto two = stationary_distribution({{0, 1}, {1, 0}});
-  EXPECT_NEAR(two[0], 0.5, 1e-12);
-  EXPECT_NEAR(two[1], 0.5, 1e-12);
-  // pi P = pi by hand: from 0 always to 1; from 1 half to 0, half to 2; from 2 to 1.
-  const auto pi = stationary_distribution({{0, 1, 0}, {0.5, 0, 0.5}, {0, 1, 0}});
-  EXPECT_NEAR(pi[0], 0.25, 1e-10);
-  EXPECT_NEAR(pi[1], 0.5, 1e-10);
-  EXPECT_NEAR(pi[2], 0.25, 1e-10);
-  EXPECT_TRUE(stationary_distribution({}).empty());
-}
-
 TEST(HabitLearning, MeanLogLikelihoodSkipsUnlabelledWalks) {
   const std::vector<std::vector<double>> p{{0.0, 0.25, 0.75}, {0.5, 0.0, 0.5}, {1.0, 0.0, 0.0}};
   EXPECT_NEAR(mean_log_likelihood(p, {{0, 2}, {1, 0}, {-1, 2}}), (std::log(0.75) + std::log(0.5)) / 2.0, 1e-12);

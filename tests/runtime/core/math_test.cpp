@@ -135,5 +135,24 @@ TEST(Math, SamplersHaveUnitMoments) {
   EXPECT_NEAR(sq_b / n, 1.0, 0.015);
 }
 
+TEST(Math, StationaryDistributionOfPeriodicAndSkewedChains) {
+  for (auto stationary : {stationary_distribution_l1, stationary_distribution_max}) {
+    // A two-cycle is periodic: plain power iteration would oscillate.
+    const auto two = stationary({{0, 1}, {1, 0}});
+    EXPECT_NEAR(two[0], 0.5, 1e-12);
+    EXPECT_NEAR(two[1], 0.5, 1e-12);
+    // pi P = pi by hand: from 0 always to 1; from 1 half to 0, half to 2; from 2 to 1.
+    const auto pi = stationary({{0, 1, 0}, {0.5, 0, 0.5}, {0, 1, 0}});
+    EXPECT_NEAR(pi[0], 0.25, 1e-10);
+    EXPECT_NEAR(pi[1], 0.5, 1e-10);
+    EXPECT_NEAR(pi[2], 0.25, 1e-10);
+    // Two states: pi_0 = q / (p + q) for P = [[1-p, p], [q, 1-q]].
+    const auto skewed = stationary({{0.9, 0.1}, {0.3, 0.7}});
+    EXPECT_NEAR(skewed[0], 0.75, 1e-10);
+    EXPECT_NEAR(skewed[1], 0.25, 1e-10);
+    EXPECT_TRUE(stationary({}).empty());
+  }
+}
+
 }  // namespace
 }  // namespace foresight

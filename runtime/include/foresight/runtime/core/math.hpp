@@ -1,6 +1,7 @@
 #pragma once
 // Small maths used across the project, in one place (issue 29): π, degrees,
-// angle wrapping, the point nearest on a segment and standard normal samplers.
+// angle wrapping, the point nearest on a segment, standard normal samplers and
+// the stationary distribution of a small Markov chain.
 //
 // Every function is the exact sequence of floating-point operations of the
 // code it replaced, so results stay the same bit for bit. Where two copies
@@ -9,6 +10,7 @@
 // (scripts/output-fingerprint.sh).
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "foresight/runtime/core/point2.hpp"
 
@@ -107,5 +109,20 @@ class PolarNormalSampler {
   double spare_ = 0.0;
   bool has_spare_ = false;
 };
+
+// ---- Stationary distribution of a row-stochastic matrix t (t[a][b]: from a
+// to b), by power iteration of the lazy chain (I + T) / 2 from uniform: the
+// same stationary distributions as T, but aperiodic. Two variants that round
+// differently (summation order, renormalisation, stopping rule):
+
+// Each sweep next_b = π_b / 2 + Σ_a π_a t_ab / 2, renormalised to sum 1;
+// stops when the L1 change is below 1e-15 (or after 100000 sweeps). The
+// person model's destination occupancy (PersonHmm).
+std::vector<double> stationary_distribution_l1(const std::vector<std::vector<double>>& t);
+
+// Each sweep next = π / 2 + π T / 2 accumulated row by row, not renormalised;
+// stops when the largest change is below 1e-14 (or after 100000 sweeps).
+// Empty for an empty matrix. Habit learning's held-out check.
+std::vector<double> stationary_distribution_max(const std::vector<std::vector<double>>& t);
 
 }  // namespace foresight

@@ -166,11 +166,6 @@ struct PriorCheck {
   TransitionForm chosen = TransitionForm::kBalanced;
 };
 
-// The stationary distribution of a row-stochastic matrix (rows sum to 1),
-// by power iteration of the lazy chain (I + P) / 2 from uniform: for a
-// periodic chain too. Empty for an empty matrix.
-std::vector<double> stationary_distribution(const std::vector<std::vector<double>>& p);
-
 // A hand-written person model to compare the learned one with.
 struct ReferenceHabits {
   std::vector<Point2> destinations;
