@@ -58,20 +58,20 @@ ClearanceField::ClearanceField(const OccupancyGrid& grid, bool border_is_obstacl
   const int m = std::max(w, h);
   std::vector<double> f(m), d(m), z(m + 1);
   std::vector<int> v(m);
-  for (int x = 0; x < w; ++x) {  // columns
-    f.resize(h);
-    d.resize(h);
-    for (int y = 0; y < h; ++y) f[y] = dist[static_cast<std::size_t>(y) * w + x];
-    distance_transform_1d(f, d, v, z);
-    for (int y = 0; y < h; ++y) dist[static_cast<std::size_t>(y) * w + x] = d[y];
-  }
-  for (int y = 0; y < h; ++y) {  // rows
-    f.resize(w);
-    d.resize(w);
-    for (int x = 0; x < w; ++x) f[x] = dist[static_cast<std::size_t>(y) * w + x];
-    distance_transform_1d(f, d, v, z);
-    for (int x = 0; x < w; ++x) dist[static_cast<std::size_t>(y) * w + x] = d[x];
-  }
+  // One pass of the separable transform over `lines` lines of `length` cells:
+  // cell i of line l is dist[l * line_step + i * cell_step].
+  auto transform_lines = [&](int lines, int length, std::size_t line_step, std::size_t cell_step) {
+    f.resize(static_cast<std::size_t>(length));
+    d.resize(static_cast<std::size_t>(length));
+    for (int l = 0; l < lines; ++l) {
+      const std::size_t first = static_cast<std::size_t>(l) * line_step;
+      for (int i = 0; i < length; ++i) f[i] = dist[first + static_cast<std::size_t>(i) * cell_step];
+      distance_transform_1d(f, d, v, z);
+      for (int i = 0; i < length; ++i) dist[first + static_cast<std::size_t>(i) * cell_step] = d[i];
+    }
+  };
+  transform_lines(w, h, 1, static_cast<std::size_t>(w));  // columns
+  transform_lines(h, w, static_cast<std::size_t>(w), 1);  // rows
   clearance_m_.assign(grid.cell_count(), 0.0f);
   for (int y = 0; y < grid.height_cells; ++y) {
     for (int x = 0; x < grid.width_cells; ++x) {
