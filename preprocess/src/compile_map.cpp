@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 #include "foresight/planning/routes/distance_tables.hpp"
 #include "foresight/planning/routes/person_model_builder.hpp"
@@ -22,9 +21,12 @@
 #include "foresight/runtime/core/robot_footprint.hpp"
 #include "free_space_geometry.hpp"
 #include "graph_builder.hpp"
+#include "number_text.hpp"
 
 namespace foresight {
 namespace {
+
+using detail::number_text;
 
 constexpr std::uint64_t kEdgeRouteSeed = 1;
 
@@ -55,13 +57,6 @@ std::string format_point(Point2 p) {
   return buf;
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 // Destinations must sit in free space of a kept component. One where a
 // person does not quite fit (against a wall, in a niche) moves to the
 // nearest walkable cell in sight within kDestinationSnapM.
@@ -79,9 +74,9 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
     const int x = grid.world_to_cell_x(d.position.x_m), y = grid.world_to_cell_y(d.position.y_m);
     if (!grid.in_bounds(x, y)) {
       throw InputError(file, field,
-                       format_point(d.position) + " is outside the map (" + number(grid.origin_x_m) + ".." +
-                           number(grid.origin_x_m + grid.width_m()) + " x " + number(grid.origin_y_m) + ".." +
-                           number(grid.origin_y_m + grid.height_m()) + " m)");
+                       format_point(d.position) + " is outside the map (" + number_text(grid.origin_x_m) + ".." +
+                           number_text(grid.origin_x_m + grid.width_m()) + " x " + number_text(grid.origin_y_m) + ".." +
+                           number_text(grid.origin_y_m + grid.height_m()) + " m)");
     }
     if (grid.at(x, y) == CellState::kOccupied)
       throw InputError(file, field, format_point(d.position) + " is inside a wall");
@@ -114,10 +109,10 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
       throw InputError(
           file, field,
           format_point(d.position) + (fits ? " is in a walkable pocket smaller than cleanup.min_region_area_m2 = " +
-                                                 number(scenario.parameters.cleanup.min_region_area_m2) + " m2"
-                                           : " is where a person (human.radius_m = " + number(human_radius_m) +
+                                                 number_text(scenario.parameters.cleanup.min_region_area_m2) + " m2"
+                                           : " is where a person (human.radius_m = " + number_text(human_radius_m) +
                                                  ") does not fit, and no walkable cell is within " +
-                                                 number(kDestinationSnapM) + " m in sight"));
+                                                 number_text(kDestinationSnapM) + " m in sight"));
     }
     ++*moved;
     fixed.push_back({d.name, best});
@@ -229,16 +224,16 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   if (components.count() == 0) {
     throw InputError(map.source_path, "image",
                      "no free-space region of at least graph.min_component_area_m2 = " +
-                         number(params.graph.min_component_area_m2) + " m2");
+                         number_text(params.graph.min_component_area_m2) + " m2");
   }
   const ClearanceField clearance(grid);
   const WalkableRegions regions = label_walkable_regions(
       grid, params.human.radius_m, inscribed_robot_radius_m(params.robot), params.cleanup.min_region_area_m2);
   if (regions.count() == 0) {
-    throw InputError(
-        map.source_path, "image",
-        "no region where a person (human.radius_m = " + number(params.human.radius_m) +
-            ") fits of at least cleanup.min_region_area_m2 = " + number(params.cleanup.min_region_area_m2) + " m2");
+    throw InputError(map.source_path, "image",
+                     "no region where a person (human.radius_m = " + number_text(params.human.radius_m) +
+                         ") fits of at least cleanup.min_region_area_m2 = " +
+                         number_text(params.cleanup.min_region_area_m2) + " m2");
   }
   const double cell_area_m2 = grid.resolution_m * grid.resolution_m;
   quality.pockets_dropped = regions.dropped_regions;
@@ -358,7 +353,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
       {"tool", std::string("foresight ") + FORESIGHT_VERSION},
       {"map", map.source_path},
       {"scenario", scenario.source_path},
-      {"max_cell_to_node_m", number(report->max_cell_to_node_m)},
+      {"max_cell_to_node_m", number_text(report->max_cell_to_node_m)},
       {"traced_vertices", std::to_string(report->traced_vertices)},
       {"simplified_vertices", std::to_string(report->simplified_vertices)},
       {"skeleton_segments", std::to_string(report->skeleton_segments)},

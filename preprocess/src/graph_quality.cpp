@@ -4,21 +4,17 @@
 #include <map>
 #include <numeric>
 #include <set>
-#include <sstream>
+
+#include "number_text.hpp"
 
 namespace foresight {
 namespace {
 
+using detail::number_text;
+
 std::size_t find(std::vector<std::size_t>& parent, std::size_t v) {
   while (parent[v] != v) v = parent[v] = parent[parent[v]];
   return v;
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
 }
 
 }  // namespace
@@ -77,15 +73,15 @@ std::vector<std::pair<std::string, std::string>> quality_manifest(const GraphQua
       {"quality.robot_components", std::to_string(q.robot_components)},
       {"quality.regions_with_split_graph", std::to_string(q.regions_with_split_graph)},
       {"quality.robot_regions_with_split_graph", std::to_string(q.robot_regions_with_split_graph)},
-      {"quality.largest_component_node_share", number(q.largest_component_node_share)},
+      {"quality.largest_component_node_share", number_text(q.largest_component_node_share)},
       {"quality.impassable_edges", std::to_string(q.impassable_edges)},
       {"quality.nodes_outside_walkable", std::to_string(q.nodes_outside_walkable)},
-      {"quality.max_cell_to_node_m", number(q.max_cell_to_node_m)},
+      {"quality.max_cell_to_node_m", number_text(q.max_cell_to_node_m)},
       {"quality.cleanup.specks_ignored", std::to_string(q.specks_ignored)},
-      {"quality.cleanup.speck_area_m2", number(q.speck_area_m2)},
+      {"quality.cleanup.speck_area_m2", number_text(q.speck_area_m2)},
       {"quality.cleanup.pockets_dropped", std::to_string(q.pockets_dropped)},
-      {"quality.cleanup.pocket_area_m2", number(q.pocket_area_m2)},
-      {"quality.cleanup.narrow_free_area_m2", number(q.narrow_free_area_m2)},
+      {"quality.cleanup.pocket_area_m2", number_text(q.pocket_area_m2)},
+      {"quality.cleanup.narrow_free_area_m2", number_text(q.narrow_free_area_m2)},
       {"quality.cleanup.unknown_specks_filled", std::to_string(q.unknown_specks_filled)},
       {"quality.cleanup.unknown_cells_read_as_free", std::to_string(q.unknown_cells_read_as_free)},
       {"quality.cleanup.destinations_moved", std::to_string(q.destinations_moved)},
