@@ -6,16 +6,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/known/grid_world.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double distance(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
 class Walker {
  public:
@@ -30,7 +27,7 @@ class Walker {
   bool walk(std::vector<Point2>& points, Point2 target, bool exact) {
     while (true) {
       const Point2 p = points.back();
-      const double d = distance(p, target);
+      const double d = distance_m(p, target);
       if (d <= options_.segment_m) {
         if (!exact) return true;
         if (d < 1e-9) return true;
@@ -58,7 +55,7 @@ class Walker {
       // as before the option existed, so old trajectories reproduce bit for bit.
       for (double max_dev = options_.max_deviation_deg; max_dev <= 180.0 + 1e-9; max_dev += 15.0) {
         for (int attempt = 0; attempt < 64; ++attempt) {
-          const double dev = rng_.uniform(0.0, max_dev) * kPi / 180.0;
+          const double dev = degrees_to_rad(rng_.uniform(0.0, max_dev));
           const double side = rng_.bernoulli(0.5) ? 1.0 : -1.0;
           if (free_at(side * dev)) {
             widened_ += max_dev > options_.max_deviation_deg ? 1 : 0;
@@ -71,7 +68,7 @@ class Walker {
       for (double widen_deg = 0.0;; widen_deg += 15.0) {
         const double lo_deg = -widen_deg, hi_deg = options_.max_deviation_deg + widen_deg;
         for (int attempt = 0; attempt < 64; ++attempt) {
-          if (free_at(rng_.uniform(lo_deg, hi_deg) * kPi / 180.0)) {
+          if (free_at(degrees_to_rad(rng_.uniform(lo_deg, hi_deg)))) {
             widened_ += widen_deg > 0.0 ? 1 : 0;
             return q;
           }
@@ -104,7 +101,7 @@ KnownTrajectory make_trajectory(const KnownWorld& world, const KnownTrajectoryOp
   if (!loop.empty()) {
     std::size_t first = 0;
     for (std::size_t i = 1; i < loop.size(); ++i) {
-      if (distance(loop[i], start) < distance(loop[first], start)) first = i;
+      if (distance_m(loop[i], start) < distance_m(loop[first], start)) first = i;
     }
     const bool clockwise = rng.bernoulli(0.5);
     const std::size_t n = loop.size();
@@ -129,7 +126,7 @@ const char* to_string(SegmentOrientation o) { return o == SegmentOrientation::kS
 
 double KnownTrajectory::length_m() const {
   double l = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) l += distance(points[i - 1], points[i]);
+  for (std::size_t i = 1; i < points.size(); ++i) l += distance_m(points[i - 1], points[i]);
   return l;
 }
 
