@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Per-loss diagnosis of recorded assist runs (docs/assist.md, "Why re-finds are slow").
 
 For each follow -> re-find hand-off in one or more episode files written by

@@ -51,7 +51,7 @@ for spec in $floors; do
   name="${spec%%:*}"
   side="${spec##*:}"
   log "$name: generating a ${side} x ${side} m floor"
-  python3 "$root/scripts/generate_building.py" --width-m "$side" --height-m "$side" --seed "$seed" \
+  "$PYTHON" "$root/scripts/generate_building.py" --width-m "$side" --height-m "$side" --seed "$seed" \
     -o "$work/floors/$name" 2>/dev/null
   log "$name: compiling"
   "$foresight" compile "$work/floors/$name/scenario.yaml" -o "$work/compiled/$name.fsm" --quiet --json \
@@ -64,6 +64,6 @@ log "running building_bench (REPETITIONS=$repetitions)"
 FORESIGHT_BUILDING_DIR="$work/compiled" "$bench_dir/benchmarks/building_bench" \
   --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
   --benchmark_out_format=json --benchmark_out="$work/building_bench.json" >&2
-python3 "$root/scripts/building_scale_to_markdown.py" --work "$work" --floors "$floors" --seed "$seed" \
+"$PYTHON" "$root/scripts/building_scale_to_markdown.py" --work "$work" --floors "$floors" --seed "$seed" \
   --foresight "$foresight" --output "$output"
 log "wrote $output"

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Turns Google Benchmark JSON output into docs/benchmarks.md.
 
 Usage: benchmarks_to_markdown.py --command CMD [--output FILE] RESULT.json...

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Formats the "Building scale" section of docs/benchmarks.md (scripts/bench-building-scale.sh).
 
 Reads WORK/<floor>.compile.json (foresight compile --json), WORK/<floor>.info<k>.json

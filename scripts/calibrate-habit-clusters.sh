@@ -54,7 +54,7 @@ for pair in "intel:intel_lab/intel.yaml" "willow:willow_garage/willow-2010-02-18
   log "$name: compiling, picking 5 destinations"
   "$foresight" compile "$map" -o "$work/$name.fsm" -q
   "$foresight" export "$work/$name.fsm" --format json -o "$work/$name.json" -q
-  python3 "$root/scripts/pick_destinations.py" --graph "$work/$name.json" --map "$(realpath "$map")" --count 5 \
+  "$PYTHON" "$root/scripts/pick_destinations.py" --graph "$work/$name.json" --map "$(realpath "$map")" --count 5 \
     > "$work/$name.yaml"
   floors+=("$name")
 done
@@ -77,7 +77,7 @@ done
 # The JSON names this run's temporary files; keep the results free of them,
 # and of the learned transitions and paths, which this calibration does not read.
 sed -i -E 's|"output": "[^"]*"|"output": "walks.csv"|' "$results"/walks-*.json
-python3 - "$results" <<'PY'
+"$PYTHON" - "$results" <<'PY'
 import glob, json, sys
 keep = ["tracks", "candidates", "censored_track_ends", "core_count", "destinations", "walks", "unmatched_walks"]
 for path in glob.glob(sys.argv[1] + "/learn-*.json"):
@@ -88,7 +88,7 @@ for path in glob.glob(sys.argv[1] + "/learn-*.json"):
         f.write("\n")
 PY
 
-python3 "$root/scripts/results_habit_clusters_to_markdown.py" --results "$results" --output "$output" \
+"$PYTHON" "$root/scripts/results_habit_clusters_to_markdown.py" --results "$results" --output "$output" \
   --invocation "$invocation" --floors "${floors[*]}" --losses "${losses[*]}" --walkers "${walkers[*]}" \
   --shares "${shares[*]}" --seed "$seed"
 log "wrote $output"

@@ -26,6 +26,6 @@ diagnostics="$build_dir/tools/finding_diagnostics"
 echo "# finding diagnostics: RUNS=$runs SEED=$seed ENVS=\"$envs\" (scripts/finding-diagnostics.sh)"
 for env in $envs; do
   "$foresight" compile "$root/data/$env/scenario.yaml" -o "$work/$env.fsm" >/dev/null 2>&1
-  limit="$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['time_limit_s'])" "$root/docs/results/finding/$env-bench.json")"
+  limit="$("$PYTHON" -c "import json,sys; print(json.load(open(sys.argv[1]))['time_limit_s'])" "$root/docs/results/finding/$env-bench.json")"
   "$diagnostics" "$env" "$work/$env.fsm" "$limit" "$runs" "$seed"
 done

@@ -51,7 +51,7 @@ log "compiling $map without destinations"
 "$foresight" compile "$map" -o "$out/bare.fsm" -q
 "$foresight" export "$out/bare.fsm" --format json -o "$out/bare.json" -q
 log "picking $destinations destinations"
-python3 "$root/scripts/pick_destinations.py" --graph "$out/bare.json" --map "$map" --count "$destinations" \
+"$PYTHON" "$root/scripts/pick_destinations.py" --graph "$out/bare.json" --map "$map" --count "$destinations" \
   > "$out/scenario.yaml"
 log "training the default variant (walks generated from the person model, seed 1)"
 "$foresight" follow-train "$out/scenario.yaml" -o "$out/follow.fsq" --seed 1 -q > /dev/null

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Generate a large building floor for the building-scale benchmarks (docs/benchmarks.md, "Building scale").
 
     python3 scripts/generate_building.py --width-m 200 --height-m 200 --seed 1 -o /tmp/floor200

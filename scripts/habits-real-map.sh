@@ -22,8 +22,8 @@ log() { echo "habits-real-map: $*" >&2; }
 log "compiling $map, picking 5 destinations"
 "$foresight" compile "$map" -o "$out/bare.fsm" -q
 "$foresight" export "$out/bare.fsm" --format json -o "$out/bare.json" -q
-python3 "$root/scripts/pick_destinations.py" --graph "$out/bare.json" --map "$map" --count 5 > "$out/base.yaml"
-python3 - "$out/base.yaml" "$out/truth.yaml" <<'PY'
+"$PYTHON" "$root/scripts/pick_destinations.py" --graph "$out/bare.json" --map "$map" --count 5 > "$out/base.yaml"
+"$PYTHON" - "$out/base.yaml" "$out/truth.yaml" <<'PY'
 import random, re, sys
 text = open(sys.argv[1]).read()
 names = re.findall(r"\{name: (\S+?),", text)
@@ -52,7 +52,7 @@ for form in auto counted balanced; do
   "$foresight" find-bench "$out/$form.yaml" --runs "$runs" --seed 1 --replay "$out/replay.csv" \
     --against "$out/uniform.yaml" --json -q > "$out/$form-vs-uniform.json"
 done
-python3 - "$out" "$map" <<'PY'
+"$PYTHON" - "$out" "$map" <<'PY'
 import json, math, re, sys
 out, source = sys.argv[1], sys.argv[2]
 truth = [(float(x), float(y)) for x, y in re.findall(r"\{name: \S+?, x: ([-0-9.]+), y: ([-0-9.]+)\}", open(out + "/truth.yaml").read())]

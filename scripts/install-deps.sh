@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config python3
+  build-essential cmake pkg-config python3 python3-yaml python3-scipy
   libcgal-dev liboctomap-dev libompl-dev libeigen3-dev
   libboost-graph-dev libboost-program-options-dev libboost-filesystem-dev
   libcairo2-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev

@@ -1,5 +1,10 @@
 # Shared by the reproduce scripts (sourced, not run).
 
+# The Python the scripts run: Debian's, which has python3-yaml and
+# python3-scipy (scripts/install-deps.sh). A python3 earlier on PATH (pyenv, a
+# virtualenv) may lack them; PYTHON=... picks another interpreter.
+PYTHON="${PYTHON:-/usr/bin/python3}"
+
 # foresight_binary BUILD_DIR ROOT LOG_PREFIX: prints the path of the
 # foresight binary, configuring (Release) and building it first when missing.
 foresight_binary() {

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Writes a scenario.yaml with COUNT destinations spread over a compiled map.
 
 Reads `foresight export --format json` of a map compiled without

@@ -123,7 +123,7 @@ for env in $environments; do
   fi
 done
 
-python3 "$root/scripts/results_assist_to_markdown.py" --bench "${benches[@]}" \
+"$PYTHON" "$root/scripts/results_assist_to_markdown.py" --bench "${benches[@]}" \
   --calibration-dir "$results/calibration" --loss-time-dir "$results/loss-time" --handoff-dir "$results/handoff" --plot-image images/assist_find1.png \
   --episode-image images/assist_episode_find1.png --command "$invocation" --output "$output"
 log "wrote the assist section of $output"

@@ -58,7 +58,7 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$results" "$images"
 
 now() { date +%s.%N; }
-elapsed() { python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.2f}')" "$1" "$2"; }
+elapsed() { "$PYTHON" -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.2f}')" "$1" "$2"; }
 
 timings="$results/timings.json"
 echo '{"environments": {' > "$work/timings.json"
@@ -78,7 +78,7 @@ for env in $envs; do
   "$foresight" find-calibrate "$fsm" --name "$env" --runs "$cal_runs" --seed "$cal_seed" \
     --candidates "$candidates" --threads "$threads" --json > "$work/$env-calibration.json"
   t2=$(now)
-  limit=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["chosen_time_limit_s"])' \
+  limit=$("$PYTHON" -c 'import json, sys; print(json.load(open(sys.argv[1]))["chosen_time_limit_s"])' \
     "$work/$env-calibration.json")
   log "$env: find-bench ($runs runs, seed $seed, time limit $limit s)"
   "$foresight" find-bench "$fsm" --name "$env" --runs "$runs" --seed "$seed" --time-limit "$limit" \
@@ -113,7 +113,7 @@ log "plots"
 "$foresight" find-plot "${bench_files[@]}" --baseline one-step -o "$images/finding_vs_one_step.svg" --quiet
 
 log "writing the chapter-6 section of $output"
-python3 "$root/scripts/results_finding_to_markdown.py" --command "$invocation" --output "$output" \
+"$PYTHON" "$root/scripts/results_finding_to_markdown.py" --command "$invocation" --output "$output" \
   --timings "$timings" --images-relative images --calibration "${calibration_files[@]}" \
   --bench "${bench_files[@]}" --one-step "${one_step_files[@]}"
 log "done"

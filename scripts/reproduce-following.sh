@@ -123,7 +123,7 @@ else
   log "episode picture skipped: $(cat "$work/render.err")"
   episode_image=""
 fi
-python3 "$root/scripts/results_following_to_markdown.py" --bench "$results/bench.json" --train "$results/train.json" \
+"$PYTHON" "$root/scripts/results_following_to_markdown.py" --bench "$results/bench.json" --train "$results/train.json" \
   --ablation-dir "$results/ablation" --variants "$variants" --margins "$margins" --confidences "$confidences" --rates "$rates" --floors-dir "$results/floors" \
   --floors "$floors" --episode "$results/episode.json" --episode-image "$episode_image" --command "$invocation" --output "$output"
 log "wrote the chapter-5 section of $output"

@@ -182,7 +182,7 @@ for ((k = 0; k < folds; k++)); do
   # Diagnostics: the counted prior without the counted preferences; and the
   # comparison with the hand-written scenario (another graph) with the robot's
   # start drawn as a node index, as before `--robot-start position`.
-  python3 "$root/scripts/habits_prior_only.py" "$rel_results/thor-learned-cv$k-counted.yaml" \
+  "$PYTHON" "$root/scripts/habits_prior_only.py" "$rel_results/thor-learned-cv$k-counted.yaml" \
     "$rel_results/thor-learned-cv$k-prior-only.yaml"
   bench "cv$k-prior-only-vs-uniform" "$rel_results/thor-learned-cv$k-prior-only.yaml" \
     "$rel_results/thor-learned-cv$k-uniform.yaml" "${window[@]}"
@@ -253,7 +253,7 @@ done
 # 4 MB of regenerable rows, and the scenarios that name them.
 rm -f "$rel_results/stable-learn.csv" "$rel_results/stable-replay.csv" "$rel_results"/stable-*.yaml
 
-python3 "$root/scripts/results_habits_to_markdown.py" --results "$results" --output "$output" \
+"$PYTHON" "$root/scripts/results_habits_to_markdown.py" --results "$results" --output "$output" \
   --invocation "$invocation" --folds "$folds" --inner-folds "$inner_folds" --guard-s "$guard_s" \
   --exp3-hand "$exp3_hand"
 log "wrote $output"

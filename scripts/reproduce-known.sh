@@ -63,7 +63,7 @@ readings="literal symmetric"
 # The reading known-bench uses without --orientation (it draws the picture
 # and gets the detailed tables), as the binary reports it.
 default_reading="$("$foresight" known-bench "$root/data/known_a" --runs-per-trajectory 1 --episodes 1 --json -q |
-  python3 -c 'import json, sys; print(json.load(sys.stdin)["trajectories"]["segment_orientation"])')"
+  "$PYTHON" -c 'import json, sys; print(json.load(sys.stdin)["trajectories"]["segment_orientation"])')"
 case " $readings " in
   *" $default_reading "*) ;;
   *) log "known-bench's default reading '$default_reading' is not one of: $readings"; exit 1 ;;
@@ -84,7 +84,7 @@ for reading in $readings; do
   done
 done
 
-python3 "$root/scripts/results_known_to_markdown.py" "$results" --seeds "$seeds" --main-seed "$seed" \
+"$PYTHON" "$root/scripts/results_known_to_markdown.py" "$results" --seeds "$seeds" --main-seed "$seed" \
   --readings "$readings" --default-reading "$default_reading" \
   --invocation "$invocation" --image "$image_rel" > "$work/section.md"
 
@@ -93,7 +93,7 @@ mv "$work/episode.png" "$image.tmp" && mv "$image.tmp" "$image"
 
 # Replace only what lies between the markers (append them when absent);
 # written to a temporary file and renamed.
-python3 - "$output" "$work/section.md" <<'PY'
+"$PYTHON" - "$output" "$work/section.md" <<'PY'
 import os, sys
 path, section = sys.argv[1], open(sys.argv[2]).read()
 begin, end = "<!-- chapter4:begin -->", "<!-- chapter4:end -->"

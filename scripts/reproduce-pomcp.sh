@@ -64,7 +64,7 @@ runs_for() {
 for env in $envs; do
   fsm="$work/$env.fsm"
   "$foresight" compile "$root/data/$env/scenario.yaml" -o "$fsm" --quiet
-  limit="$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['time_limit_s'])" \
+  limit="$("$PYTHON" -c "import json,sys; print(json.load(open(sys.argv[1]))['time_limit_s'])" \
     "$root/docs/results/finding/$env-bench.json")"
   largest="$(echo $budgets | tr ' ' '\n' | sort -n | tail -1)"
   for budget in $budgets; do
@@ -84,6 +84,6 @@ log "plot"
 mkdir -p "$root/docs/images"
 "$foresight" find-plot --compute "${files[@]}" -o "$root/docs/images/pomcp_compute.svg" --quiet \
   --caption "POMCP points labelled by simulations per decision; the other methods from the run with the most episodes; seed $seed, calibrated time limits"
-python3 "$root/scripts/results_pomcp_to_markdown.py" --output "$output" --invocation "$invocation" \
+"$PYTHON" "$root/scripts/results_pomcp_to_markdown.py" --output "$output" --invocation "$invocation" \
   --benchmarks-output "${BENCHMARKS_OUTPUT:-$root/docs/benchmarks.md}" "${files[@]}"
 log "wrote $output"

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Formats the "find, follow, find again" section of docs/results.md from assist-bench JSON.
 
 Replaces the text between '<!-- BEGIN assist' and '<!-- END assist -->' (appended when

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Compares the stored finding and following results of two revisions.
 
     python3 scripts/results_compare_to_markdown.py --before REV [--title TEXT] [--output docs/results.md]

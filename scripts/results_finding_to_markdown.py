@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Writes the chapter-6 (people finding) section of docs/results.md.
 
 Usage: results_finding_to_markdown.py --command CMD --output docs/results.md

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Formats the chapter-5 section of docs/results.md from follow-train / follow-bench JSON.
 
 Replaces the text between '<!-- BEGIN chapter-5' and '<!-- END chapter-5 -->' (appended

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Formats the chapter-4 section of docs/results.md (Table 1) from the JSON
 files `foresight known-bench --json` wrote (scripts/reproduce-known.sh).
 

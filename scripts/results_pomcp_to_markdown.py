@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Formats the "POMCP baseline" section of docs/results.md from find-bench JSON.
 
 Replaces the text between '<!-- BEGIN pomcp' and '<!-- END pomcp -->' (appended when
