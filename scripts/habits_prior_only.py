@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Diagnostic variant of a learned scenario (scripts/reproduce-habits.sh): its
 transitions replaced by the matrix without preferences (P(b | a) proportional
 to one weight x_b per destination) whose stationary distribution is the
@@ -9,22 +9,19 @@ F_ab = x_a x_b, P(b | a) = F_ab / pi_a, so sum_a pi_a P(b | a) = pi_b. Together 
 balanced transitions (the learned preferences under a uniform prior) it tells
 which of the two a slower search comes from (docs/habits.md).
 
-Reads and writes the `transitions:` block as `foresight learn-habits` writes
-it (one flow map per destination); everything else is copied.
+Reads the scenario with yaml.safe_load; writes the `transitions:` block as
+`foresight learn-habits` writes it (one flow map per destination) and copies
+every other line as it is.
 """
 import argparse
-import re
+
+import yaml
 
 
-def read_transitions(lines):
-    names, rows = [], {}
-    for line in lines:
-        m = re.match(r"\s+- \{name: (\S+), x:", line)
-        if m:
-            names.append(m.group(1))
-        m = re.match(r"  (\S+): \{(.*)\}$", line)
-        if m and m.group(1) in names:
-            rows[m.group(1)] = {k: float(v) for k, v in re.findall(r"(\S+): ([0-9.eE+-]+)(?:,|$)", m.group(2))}
+def read_transitions(text):
+    doc = yaml.safe_load(text)
+    names = [d["name"] for d in doc.get("destinations") or []]
+    rows = {a: {b: float(q) for b, q in row.items()} for a, row in (doc.get("transitions") or {}).items()}
     if not names or set(rows) != set(names):
         raise SystemExit("habits_prior_only.py: no transitions block for every destination")
     return names, [[rows[a].get(b, 0.0) for b in names] for a in names]
@@ -44,8 +41,9 @@ def main():
     ap.add_argument("output")
     args = ap.parse_args()
     with open(args.input) as f:
-        lines = f.read().splitlines()
-    names, p = read_transitions(lines)
+        text = f.read()
+    names, p = read_transitions(text)
+    lines = text.splitlines()
     pi = stationary(p)
     d = len(names)
     f = [[0.0 if a == b else 1.0 for b in range(d)] for a in range(d)]
@@ -69,7 +67,7 @@ def main():
                 out.append(f"  {name}: {{" + ", ".join(f"{names[j]}: {q:.6f}" for j, q in zip(others, probs)) + "}")
             skip = True
             continue
-        if skip and re.match(r"^\S", line):
+        if skip and line[:1].strip():  # the next top-level key
             skip = False
         if not skip:
             out.append(line)

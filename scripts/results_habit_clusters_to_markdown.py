@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The habit-clusters section of docs/results.md from scripts/calibrate-habit-clusters.sh's JSON.
 
 A cell holds when the learned destinations and the true ones pair up within 1 m both ways. The
@@ -8,8 +8,9 @@ import argparse
 import json
 import math
 import os
-import re
 import sys
+
+import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from markdown_section import replace_section  # noqa: E402
@@ -38,8 +39,8 @@ def main():
     truth = {}
     for floor in floors:
         with open(os.path.join(a.results, f"truth-{floor}.txt")) as f:
-            truth[floor] = [(float(x), float(y)) for x, y in
-                            re.findall(r"\{name: \S+?,\s*x: ([-0-9.]+),\s*y: ([-0-9.]+)\}", f.read())]
+            # The scenario's `destinations:` items (calibrate-habit-clusters.sh keeps those lines), a YAML list.
+            truth[floor] = [(float(d["x"]), float(d["y"])) for d in yaml.safe_load(f)]
 
     def cell(floor, loss, people, share):
         j = load(f"learn-{floor}-l{loss}-p{people}-s{share}.json")

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Formats the "finding a person who walks as recorded" section of docs/results.md.
 
 Reads the JSON files scripts/reproduce-habits.sh writes (learn-habits --json and
@@ -10,8 +10,10 @@ import argparse
 import json
 import math
 import os
-import re
 import sys
+
+import yaml
+from scipy.stats import t as student_t
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from markdown_section import replace_section  # noqa: E402
@@ -29,53 +31,14 @@ def pval(p):
     return "–" if p is None else (f"{p:.2g}" if p >= 1e-4 else f"{p:.1e}")
 
 
-def _betacf(a, b, x):
-    """Continued fraction of the regularized incomplete beta function (modified Lentz)."""
-    tiny = 1e-300
-    c, d = 1.0, 1.0 - (a + b) * x / (a + 1.0)
-    d = 1.0 / (d if abs(d) > tiny else tiny)
-    h = d
-    for m in range(1, 400):
-        for num_ in (m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
-                     -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))):
-            d = 1.0 + num_ * d
-            d = 1.0 / (d if abs(d) > tiny else tiny)
-            c = 1.0 + num_ / c
-            c = c if abs(c) > tiny else tiny
-            h *= d * c
-        if abs(d * c - 1.0) < 1e-15:
-            break
-    return h
-
-
-def regularized_beta(a, b, x):
-    if x <= 0.0:
-        return 0.0
-    if x >= 1.0:
-        return 1.0
-    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x))
-    if x < (a + 1.0) / (a + b + 2.0):
-        return front * _betacf(a, b, x) / a
-    return 1.0 - front * _betacf(b, a, 1.0 - x) / b
-
-
 def two_tailed_t_p(t, df):
     """2 P(T > |t|) for Student's t with df degrees of freedom."""
-    if math.isinf(t):
-        return 0.0
-    return regularized_beta(df / 2.0, 0.5, df / (df + t * t))
+    return float(2.0 * student_t.sf(abs(t), df))
 
 
 def t_975(df):
-    """Student's t 97.5 % quantile, by bisection on the two-tailed p."""
-    lo, hi = 0.0, 1000.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if two_tailed_t_p(mid, df) > 0.05:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    """Student's t 97.5 % quantile."""
+    return float(student_t.ppf(0.975, df))
 
 
 def pooled_clustered(benches, method):
@@ -158,8 +121,7 @@ def main():
              for k in range(a.folds)]
     def read_stations(path):
         with open(path) as f:
-            return [(float(x), float(y))
-                    for x, y in re.findall(r"\{name: \S+,\s+x: ([-0-9.]+),\s+y: ([-0-9.]+)\}", f.read())]
+            return [(float(d["x"]), float(d["y"])) for d in yaml.safe_load(f)["destinations"]]
 
     stations = read_stations(a.hand)
     exp3_stations = read_stations(a.exp3_hand)
