@@ -254,41 +254,27 @@ std::vector<ComputePanel> compute_panels(const std::vector<json>& docs, const st
   return panels;
 }
 
-// The same methods on another scenario's map and model, on the same replayed
-// episodes: per method its mean search time and the paired t-test of this
-// scenario's times minus the other's, episode by episode; and the same test
-// clustered by the recorded walk each episode started on (this scenario's
-// episode; the other's may start on another walk when the first draw was in
-// its robot's first view), since episodes replaying one walk are not
-// independent.
-json against_json(const Environment& other, const FindBenchmarkResult& mine, const FindBenchmarkResult& theirs) {
+// find-bench --against: the evaluation layer's comparison of the two
+// scenarios on the same replayed episodes (compare_find_benchmarks), printed.
+json against_json(const Environment& other, const FindComparison& comparison) {
   json j;
   j["environment"] = other.name;
   json methods = json::object();
-  for (std::size_t m = 0; m < mine.methods.size(); ++m) {
-    const std::vector<double> a = search_times(mine.methods[m]);
-    const std::vector<double> b = search_times(theirs.methods[m]);
-    std::vector<long long> walks;
-    int other_start = 0;
-    for (std::size_t k = 0; k < mine.methods[m].episodes.size(); ++k) {
-      walks.push_back(mine.methods[m].episodes[k].replay_start_walk);
-      if (theirs.methods[m].episodes[k].replay_start_walk != mine.methods[m].episodes[k].replay_start_walk)
-        ++other_start;
-    }
-    const PairedTTest t = paired_t_test(a, b);
-    const ClusteredPairedTTest c = clustered_paired_t_test(a, b, walks);
-    methods[search::to_string(mine.methods[m].kind)] = {{"mean_search_s", fixed_number(mean(b))},
-                                                        {"mean_difference_s", fixed_number(t.mean_difference)},
-                                                        {"ci95_difference_s", fixed_number(t.ci95_half_width)},
-                                                        {"t", fixed_number(t.t)},
-                                                        {"p", p_value(t.p_two_tailed)},
-                                                        {"by_start_walk",
-                                                         {{"walks", c.clusters},
-                                                          {"ci95_difference_s", fixed_number(c.ci95_half_width)},
-                                                          {"se_difference_s", fixed_number(c.standard_error)},
-                                                          {"t", fixed_number(c.t)},
-                                                          {"p", p_value(c.p_two_tailed)},
-                                                          {"episodes_other_start_walk", other_start}}}};
+  for (const FindAgainstMethod& m : comparison.methods) {
+    const PairedTTest& t = m.test;
+    const ClusteredPairedTTest& c = m.by_start_walk;
+    methods[search::to_string(m.kind)] = {{"mean_search_s", fixed_number(m.other_mean_search_s)},
+                                          {"mean_difference_s", fixed_number(t.mean_difference)},
+                                          {"ci95_difference_s", fixed_number(t.ci95_half_width)},
+                                          {"t", fixed_number(t.t)},
+                                          {"p", p_value(t.p_two_tailed)},
+                                          {"by_start_walk",
+                                           {{"walks", c.clusters},
+                                            {"ci95_difference_s", fixed_number(c.ci95_half_width)},
+                                            {"se_difference_s", fixed_number(c.standard_error)},
+                                            {"t", fixed_number(c.t)},
+                                            {"p", p_value(c.p_two_tailed)},
+                                            {"episodes_other_start_walk", m.episodes_other_start_walk}}}};
   }
   j["methods"] = methods;
   return j;
@@ -510,7 +496,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       check_walks_in_frame(replay, other.map);  // the same frame
       ProgressBar other_progress(err, "find-bench " + other.name, quiet);
       const FindBenchmarkResult other_result = run_find_benchmark(other.map, other.hmm, options, other_progress);
-      j["against"] = against_json(other, result, other_result);
+      j["against"] = against_json(other, compare_find_benchmarks(result, other_result));
     }
     if (vm.count("json")) {
       out << j.dump(2) << "\n";

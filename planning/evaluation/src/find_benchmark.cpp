@@ -158,6 +158,41 @@ FindBenchmarkSummary summarize(const FindBenchmarkResult& result) {
   return s;
 }
 
+FindComparison compare_find_benchmarks(const FindBenchmarkResult& mine, const FindBenchmarkResult& theirs) {
+  if (mine.methods.size() != theirs.methods.size()) {
+    throw std::invalid_argument("compare_find_benchmarks: " + std::to_string(mine.methods.size()) + " methods vs " +
+                                std::to_string(theirs.methods.size()));
+  }
+  FindComparison c;
+  for (std::size_t m = 0; m < mine.methods.size(); ++m) {
+    const MethodEpisodes& a_episodes = mine.methods[m];
+    const MethodEpisodes& b_episodes = theirs.methods[m];
+    if (a_episodes.kind != b_episodes.kind || a_episodes.episodes.size() != b_episodes.episodes.size()) {
+      throw std::invalid_argument(std::string("compare_find_benchmarks: method ") + search::to_string(a_episodes.kind) +
+                                  " does not pair with " + search::to_string(b_episodes.kind) + " (" +
+                                  std::to_string(a_episodes.episodes.size()) + " vs " +
+                                  std::to_string(b_episodes.episodes.size()) + " episodes)");
+    }
+    const std::vector<double> a = search_times(a_episodes);
+    const std::vector<double> b = search_times(b_episodes);
+    std::vector<long long> walks;
+    walks.reserve(a_episodes.episodes.size());
+    FindAgainstMethod r;
+    r.kind = a_episodes.kind;
+    for (std::size_t k = 0; k < a_episodes.episodes.size(); ++k) {
+      walks.push_back(a_episodes.episodes[k].replay_start_walk);
+      if (b_episodes.episodes[k].replay_start_walk != a_episodes.episodes[k].replay_start_walk) {
+        ++r.episodes_other_start_walk;
+      }
+    }
+    r.other_mean_search_s = mean(b);
+    r.test = paired_t_test(a, b);
+    r.by_start_walk = clustered_paired_t_test(a, b, walks);
+    c.methods.push_back(r);
+  }
+  return c;
+}
+
 CalibrationResult calibrate_time_limit(const CompiledMap& map, const search::PersonHmm& hmm,
                                        const CalibrationOptions& options, ProgressSink& progress) {
   if (options.candidates_s.empty()) throw std::invalid_argument("no candidate time limits");

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foresight/planning/routes/distance_tables.hpp"
@@ -227,6 +228,77 @@ TEST(FindBenchmark, SummaryIsTheStatisticsOfTheEpisodes) {
   EXPECT_FALSE(only_full.methods[0].relative_to_greedy.has_value());
   EXPECT_FALSE(only_full.methods[0].relative_to_one_step.has_value());
   EXPECT_TRUE(only_full.pairs.empty());
+}
+
+// A hand-made result: search times and replayed start walks per method.
+FindBenchmarkResult made_result(const std::vector<std::pair<SelectorKind, std::vector<std::pair<double, int>>>>& m) {
+  FindBenchmarkResult r;
+  for (const auto& [kind, episodes] : m) {
+    MethodEpisodes e;
+    e.kind = kind;
+    for (const auto& [time_s, walk] : episodes) {
+      search::EpisodeResult x;
+      x.search_time_s = time_s;
+      x.replay_start_walk = walk;
+      e.episodes.push_back(x);
+    }
+    r.methods.push_back(e);
+  }
+  return r;
+}
+
+TEST(FindBenchmark, ComparisonOfTwoScenariosIsThePairedAndTheClusteredTestPerMethod) {
+  const FindBenchmarkResult mine = made_result({{SelectorKind::kGreedy, {{10, 0}, {12, 0}, {30, 1}, {8, 2}, {9, 2}}},
+                                                {SelectorKind::kFull, {{5, 0}, {7, 0}, {20, 1}, {6, 2}, {4, 2}}}});
+  const FindBenchmarkResult theirs = made_result({{SelectorKind::kGreedy, {{11, 0}, {12, 3}, {25, 1}, {9, 2}, {9, 2}}},
+                                                  {SelectorKind::kFull, {{9, 0}, {8, 0}, {21, 1}, {6, 2}, {8, 4}}}});
+  const FindComparison c = compare_find_benchmarks(mine, theirs);
+  ASSERT_EQ(c.methods.size(), 2u);
+  EXPECT_EQ(c.methods[0].kind, SelectorKind::kGreedy);
+  EXPECT_EQ(c.methods[1].kind, SelectorKind::kFull);
+  const std::vector<long long> walks{0, 0, 1, 2, 2};  // mine's start walks
+  for (std::size_t m = 0; m < 2; ++m) {
+    const std::vector<double> a = search_times(mine.methods[m]), b = search_times(theirs.methods[m]);
+    const FindAgainstMethod& r = c.methods[m];
+    EXPECT_DOUBLE_EQ(r.other_mean_search_s, mean(b));
+    const PairedTTest t = paired_t_test(a, b);
+    EXPECT_EQ(r.test.count, 5u);
+    EXPECT_DOUBLE_EQ(r.test.mean_difference, t.mean_difference);
+    EXPECT_DOUBLE_EQ(r.test.ci95_half_width, t.ci95_half_width);
+    EXPECT_DOUBLE_EQ(r.test.t, t.t);
+    EXPECT_DOUBLE_EQ(r.test.p_two_tailed, t.p_two_tailed);
+    const ClusteredPairedTTest ct = clustered_paired_t_test(a, b, walks);
+    EXPECT_EQ(r.by_start_walk.clusters, 3u);
+    EXPECT_DOUBLE_EQ(r.by_start_walk.standard_error, ct.standard_error);
+    EXPECT_DOUBLE_EQ(r.by_start_walk.ci95_half_width, ct.ci95_half_width);
+    EXPECT_DOUBLE_EQ(r.by_start_walk.t, ct.t);
+    EXPECT_DOUBLE_EQ(r.by_start_walk.p_two_tailed, ct.p_two_tailed);
+  }
+  EXPECT_DOUBLE_EQ(c.methods[0].test.mean_difference, (-1.0 + 0.0 + 5.0 - 1.0 + 0.0) / 5.0);
+  EXPECT_EQ(c.methods[0].episodes_other_start_walk, 1);  // episode 1: walk 3 instead of 0
+  EXPECT_EQ(c.methods[1].episodes_other_start_walk, 1);  // episode 4: walk 4 instead of 2
+
+  // A scenario against itself: no difference, no evidence of one.
+  const FindComparison self = compare_find_benchmarks(mine, mine);
+  for (const FindAgainstMethod& r : self.methods) {
+    EXPECT_EQ(r.test.mean_difference, 0.0);
+    EXPECT_EQ(r.test.t, 0.0);
+    EXPECT_EQ(r.test.p_two_tailed, 1.0);
+    EXPECT_EQ(r.by_start_walk.p_two_tailed, 1.0);
+    EXPECT_EQ(r.episodes_other_start_walk, 0);
+  }
+}
+
+TEST(FindBenchmark, ComparisonRejectsResultsThatDoNotPair) {
+  const FindBenchmarkResult two = made_result({{SelectorKind::kGreedy, {{1, 0}, {2, 1}}}});
+  const FindBenchmarkResult three = made_result({{SelectorKind::kGreedy, {{1, 0}, {2, 1}, {3, 2}}}});
+  const FindBenchmarkResult other_kind = made_result({{SelectorKind::kFull, {{1, 0}, {2, 1}}}});
+  const FindBenchmarkResult more_methods =
+      made_result({{SelectorKind::kGreedy, {{1, 0}, {2, 1}}}, {SelectorKind::kFull, {{1, 0}, {2, 1}}}});
+  EXPECT_THROW(compare_find_benchmarks(two, three), std::invalid_argument);
+  EXPECT_THROW(compare_find_benchmarks(two, other_kind), std::invalid_argument);
+  EXPECT_THROW(compare_find_benchmarks(two, more_methods), std::invalid_argument);
+  EXPECT_NO_THROW(compare_find_benchmarks(two, two));
 }
 
 TEST(FindBenchmark, ReportsProgressUpToOne) {

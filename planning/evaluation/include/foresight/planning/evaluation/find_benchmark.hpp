@@ -83,6 +83,32 @@ struct FindBenchmarkSummary {
 
 FindBenchmarkSummary summarize(const FindBenchmarkResult& result);
 
+// ---------------------------------------------------------------- two scenarios, the same episodes
+//
+// find-bench --replay --against: the same methods on another scenario's map
+// and model, on the same replayed episodes (run_find_benchmark with the same
+// options on both). Per method: the other scenario's mean search time, the
+// paired t-test of this scenario's times minus the other's, episode by
+// episode, and the same test clustered by the recorded walk each episode
+// started on (this scenario's episode; the other's may start on another walk
+// when the first draw was in its robot's first view), since episodes
+// replaying one walk are not independent (docs/habits.md, "Statistics").
+struct FindAgainstMethod {
+  search::SelectorKind kind = search::SelectorKind::kGreedy;
+  double other_mean_search_s = 0.0;    // mean search time on the other scenario
+  PairedTTest test;                    // mine - theirs, episode by episode
+  ClusteredPairedTTest by_start_walk;  // the same, clustered by replay_start_walk of mine
+  int episodes_other_start_walk = 0;   // episodes whose person started on another walk in theirs
+};
+
+struct FindComparison {
+  std::vector<FindAgainstMethod> methods;  // in mine.methods order
+};
+
+// Throws std::invalid_argument when the two results differ in their methods
+// (kinds and order) or in the number of episodes of a method.
+FindComparison compare_find_benchmarks(const FindBenchmarkResult& mine, const FindBenchmarkResult& theirs);
+
 // ---------------------------------------------------------------- calibration
 //
 // For every candidate limit L (in the given order) the same M episodes
