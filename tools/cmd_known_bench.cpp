@@ -57,19 +57,6 @@ json variant_json(const KnownVariantSummary& v) {
   return j;
 }
 
-// How far a trajectory strays sideways: its largest distance from the straight
-// segment start -> destination (to compare with the 0.6 m grid).
-double max_offset_m(const KnownTrajectory& t) {
-  const Point2 a = t.points.front(), b = t.points.back();
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, len2 = dx * dx + dy * dy;
-  double worst = 0.0;
-  for (const Point2& p : t.points) {
-    const double u = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2, 0.0, 1.0) : 0.0;
-    worst = std::max(worst, std::hypot(p.x_m - (a.x_m + u * dx), p.y_m - (a.y_m + u * dy)));
-  }
-  return worst;
-}
-
 // "0:0.4,6000:0.2" with short numbers (format_epsilon_schedule keeps every digit).
 std::string schedule_text(const EpsilonSchedule& schedule) {
   std::string out;
@@ -101,24 +88,16 @@ json report_json(const KnownBenchReport& r, const KnownBenchConfig& c) {
                     {"obstacle_range_m", fixed_number(w.obstacle_range_m)},
                     {"prediction_steps", r.predictor.prediction_steps},
                     {"training_log_likelihood", fixed_number(r.predictor.log_likelihood, 3)}};
-  double mean_len = 0.0, mean_offset = 0.0;
-  std::size_t segments = 0, widened = 0;
-  for (const KnownTrajectory& t : r.trajectories.test_basic) {
-    mean_len += t.length_m() / r.trajectories.test_basic.size();
-    mean_offset += max_offset_m(t) / r.trajectories.test_basic.size();
-    segments += t.points.size() - 1;
-    widened += static_cast<std::size_t>(t.widened_segments);
-  }
-  j["trajectories"] = {
-      {"segment_orientation", to_string(c.trajectories.orientation)},
-      {"segment_m", fixed_number(c.trajectories.segment_m)},
-      {"max_deviation_deg", fixed_number(c.trajectories.max_deviation_deg)},
-      {"training", r.trajectories.training.size()},
-      {"test_basic", r.trajectories.test_basic.size()},
-      {"test_detour", r.trajectories.test_detour.size()},
-      {"mean_test_length_m", fixed_number(mean_len)},
-      {"mean_test_max_offset_m", fixed_number(mean_offset)},
-      {"test_widened_segments_pct", fixed_number(100.0 * widened / std::max<std::size_t>(1, segments))}};
+  const KnownTestPathSummary paths = summarize_test_paths(r.trajectories.test_basic);
+  j["trajectories"] = {{"segment_orientation", to_string(c.trajectories.orientation)},
+                       {"segment_m", fixed_number(c.trajectories.segment_m)},
+                       {"max_deviation_deg", fixed_number(c.trajectories.max_deviation_deg)},
+                       {"training", r.trajectories.training.size()},
+                       {"test_basic", r.trajectories.test_basic.size()},
+                       {"test_detour", r.trajectories.test_detour.size()},
+                       {"mean_test_length_m", fixed_number(paths.mean_length_m)},
+                       {"mean_test_max_offset_m", fixed_number(paths.mean_max_offset_m)},
+                       {"test_widened_segments_pct", fixed_number(paths.widened_segments_pct)}};
   j["learning"] = {{"episodes", c.learning.sarsa.max_episodes},
                    {"max_steps", c.learning.sarsa.max_steps_per_episode},
                    {"epsilon_schedule", schedule_text(c.learning.sarsa.epsilon_schedule)},
@@ -129,13 +108,9 @@ json report_json(const KnownBenchReport& r, const KnownBenchConfig& c) {
                    {"r_max", fixed_number(c.learning.task.r_max)}};
   json tables = json::array();
   for (const KnownTable& t : r.tables) {
-    const auto& curve = t.result.curve;
-    const std::size_t tail = std::min<std::size_t>(1000, curve.size());
-    int ok = 0;
-    for (std::size_t i = curve.size() - tail; i < curve.size(); ++i) ok += curve[i].terminal ? 1 : 0;
     tables.push_back({{"start", r.world.spec.locations[static_cast<std::size_t>(t.start)].name},
-                      {"episodes", curve.size()},
-                      {"successful_last_1000_pct", fixed_number(100.0 * ok / static_cast<double>(tail))}});
+                      {"episodes", t.result.curve.size()},
+                      {"successful_last_1000_pct", fixed_number(successful_episodes_pct(t, 1000))}});
   }
   j["tables"] = tables;
   json sets = json::array();

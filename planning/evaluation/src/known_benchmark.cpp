@@ -227,4 +227,44 @@ KnownBenchReport run_known_benchmark(const KnownEnvironmentSpec& spec, const Kno
   return report;
 }
 
+namespace {
+
+// The largest distance of a trajectory's points from the segment start -> destination.
+double max_offset_m(const KnownTrajectory& t) {
+  const Point2 a = t.points.front(), b = t.points.back();
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, len2 = dx * dx + dy * dy;
+  double worst = 0.0;
+  for (const Point2& p : t.points) {
+    const double u = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2, 0.0, 1.0) : 0.0;
+    worst = std::max(worst, std::hypot(p.x_m - (a.x_m + u * dx), p.y_m - (a.y_m + u * dy)));
+  }
+  return worst;
+}
+
+}  // namespace
+
+KnownTestPathSummary summarize_test_paths(const std::vector<KnownTrajectory>& paths) {
+  KnownTestPathSummary s;
+  const double n = static_cast<double>(paths.size());
+  std::size_t segments = 0, widened = 0;
+  for (const KnownTrajectory& t : paths) {
+    // Each term divided by n before the sum, as known-bench always summed them.
+    s.mean_length_m += t.length_m() / n;
+    s.mean_max_offset_m += max_offset_m(t) / n;
+    segments += t.points.size() - 1;
+    widened += static_cast<std::size_t>(t.widened_segments);
+  }
+  s.widened_segments_pct =
+      100.0 * static_cast<double>(widened) / static_cast<double>(std::max<std::size_t>(1, segments));
+  return s;
+}
+
+double successful_episodes_pct(const KnownTable& table, std::size_t last) {
+  const std::vector<SarsaEpisodeStats>& curve = table.result.curve;
+  const std::size_t tail = std::min(last, curve.size());
+  int ok = 0;
+  for (std::size_t i = curve.size() - tail; i < curve.size(); ++i) ok += curve[i].terminal ? 1 : 0;
+  return 100.0 * ok / static_cast<double>(tail);
+}
+
 }  // namespace foresight

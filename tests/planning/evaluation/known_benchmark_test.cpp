@@ -125,5 +125,35 @@ TEST(KnownBenchmark, SameSeedSameResultAtAnyThreadCount) {
   }
 }
 
+TEST(KnownBenchmark, TestPathSummaryIsTheMeanShapeOfThePaths) {
+  KnownTrajectory line;  // straight: 2 segments, 4 m, no offset
+  line.points = {{0, 0}, {2, 0}, {4, 0}};
+  KnownTrajectory bend;  // 3 m east then 4 m north, then back 1 m: 3 segments, one widened
+  bend.points = {{0, 0}, {3, 0}, {3, 4}, {3, 3}};
+  bend.widened_segments = 1;
+  const KnownTestPathSummary s = summarize_test_paths({line, bend});
+  EXPECT_DOUBLE_EQ(s.mean_length_m, (4.0 + 8.0) / 2.0);
+  // bend's segment start -> destination runs (0, 0) -> (3, 3); (3, 0) and (3, 4) are both 3 / sqrt 2 off it.
+  EXPECT_NEAR(s.mean_max_offset_m, (0.0 + 3.0 / std::sqrt(2.0)) / 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.widened_segments_pct, 100.0 * 1.0 / 5.0);
+  const KnownTestPathSummary none = summarize_test_paths({});
+  EXPECT_EQ(none.mean_length_m, 0.0);
+  EXPECT_EQ(none.mean_max_offset_m, 0.0);
+  EXPECT_EQ(none.widened_segments_pct, 0.0);
+}
+
+TEST(KnownBenchmark, SuccessfulEpisodesAreCountedOverTheLastOnes) {
+  KnownTable t;
+  for (int k = 0; k < 10; ++k) {
+    SarsaEpisodeStats e;
+    e.terminal = k >= 6;  // the last 4 of 10 reach the destination
+    t.result.curve.push_back(e);
+  }
+  EXPECT_DOUBLE_EQ(successful_episodes_pct(t, 1000), 40.0);  // fewer episodes than asked: all of them
+  EXPECT_DOUBLE_EQ(successful_episodes_pct(t, 5), 80.0);
+  EXPECT_DOUBLE_EQ(successful_episodes_pct(t, 4), 100.0);
+  EXPECT_TRUE(std::isnan(successful_episodes_pct(KnownTable{}, 1000)));
+}
+
 }  // namespace
 }  // namespace foresight

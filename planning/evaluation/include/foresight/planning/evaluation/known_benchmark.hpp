@@ -137,6 +137,24 @@ struct KnownBenchReport {
 KnownBenchReport run_known_benchmark(const KnownEnvironmentSpec& spec, const KnownBenchConfig& config,
                                      ProgressSink& progress);
 
+// ---- what known-bench reports beside the test sets --------------------------
+
+// The test trajectories' shape: their mean length, the mean of each one's
+// largest distance from the straight segment start -> destination (how far a
+// path strays sideways, to compare with the 0.6 m grid), and the share of
+// their segments drawn from the widened interval (in percent; 0 without
+// segments). Means are 0 for no trajectories.
+struct KnownTestPathSummary {
+  double mean_length_m = 0.0;
+  double mean_max_offset_m = 0.0;
+  double widened_segments_pct = 0.0;
+};
+KnownTestPathSummary summarize_test_paths(const std::vector<KnownTrajectory>& paths);
+
+// The share of a Q-table's learning episodes that reached a terminal state,
+// among the last min(last, n) of its n episodes, in percent (NaN for n = 0).
+double successful_episodes_pct(const KnownTable& table, std::size_t last = 1000);
+
 // The policy stream of run r of trajectory k in set `set_id`.
 sim::Rng known_policy_rng(std::uint64_t seed, std::uint64_t set_id, int trajectory, int run);
 
