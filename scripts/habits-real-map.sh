@@ -25,8 +25,9 @@ log "compiling $map, picking 5 destinations"
 "$PYTHON" "$root/scripts/pick_destinations.py" --graph "$out/bare.json" --map "$map" --count 5 > "$out/base.yaml"
 "$PYTHON" - "$out/base.yaml" "$out/truth.yaml" <<'PY'
 import random, re, sys
+import yaml
 text = open(sys.argv[1]).read()
-names = re.findall(r"\{name: (\S+?),", text)
+names = [d["name"] for d in yaml.safe_load(text)["destinations"]]
 rnd = random.Random(5)
 rows = []
 for a in names:
@@ -53,9 +54,11 @@ for form in auto counted balanced; do
     --against "$out/uniform.yaml" --json -q > "$out/$form-vs-uniform.json"
 done
 "$PYTHON" - "$out" "$map" <<'PY'
-import json, math, re, sys
+import json, math, sys
+import yaml
 out, source = sys.argv[1], sys.argv[2]
-truth = [(float(x), float(y)) for x, y in re.findall(r"\{name: \S+?, x: ([-0-9.]+), y: ([-0-9.]+)\}", open(out + "/truth.yaml").read())]
+with open(out + "/truth.yaml") as f:
+    truth = [(float(d["x"]), float(d["y"])) for d in yaml.safe_load(f)["destinations"]]
 learned = json.load(open(out + "/learn-auto.json"))
 far = max(min(math.dist(t, (d["x"], d["y"])) for d in learned["destinations"]) for t in truth)
 print(f"{source}: {len(truth)} destinations, {len(learned['destinations'])} learned, the farthest true one "
