@@ -44,9 +44,13 @@ target_include_directories(preprocess_tests PRIVATE ${PROJECT_SOURCE_DIR}/prepro
 foresight_module_tests(tools foresight_cli)
 
 # The layering of docs/design.md ("Layout"): allowed arrows between modules,
-# no third-party headers in the runtime but Eigen, no include cycles.
+# no third-party headers in the runtime but Eigen, no include cycles, and no
+# statistics in the front ends (tools/ includes no Boost.Math and calls no
+# test or interval function); the self-test checks that last check.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME architecture.layers
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.layers_self_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
 
 add_subdirectory(consumer)

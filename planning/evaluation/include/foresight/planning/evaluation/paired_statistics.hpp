@@ -1,4 +1,8 @@
 #pragma once
+// The statistics module: every test, interval and distribution the
+// benchmarks report is computed here (the front ends in tools/ only print
+// the evaluation layer's reports; tests/architecture/check_layers.py).
+//
 // Statistics of paired experiments (docs/design.md "Evaluation protocol"): every
 // method runs on the same episodes, so method A's sample a_k and method B's
 // sample b_k belong together and are compared through d_k = a_k - b_k.
