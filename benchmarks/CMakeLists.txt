@@ -8,4 +8,5 @@ foreach(src IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE foresight_cli benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORESIGHT_SHARED_MAPS_DIR="${FORESIGHT_SHARED_MAPS_DIR}")
+  foresight_set_warnings(${name})
 endforeach()

@@ -152,8 +152,8 @@ void BM_BuildingHmmStep(benchmark::State& state, Floor* f) {
 double q_table_bytes(const follow::FollowActionSpace& space, bool seen_in_state) {
   const double n = static_cast<double>(space.node_count());
   double actions = 0.0;
-  for (std::size_t k = 0; k < space.node_count(); ++k) {
-    actions += static_cast<double>(space.action_count(NodeId(static_cast<std::int32_t>(k))));
+  for (int k = 0; k < space.node_count(); ++k) {
+    actions += static_cast<double>(space.action_count(NodeId(k)));
   }
   const double views = seen_in_state ? 2.0 : 1.0;
   return views * (8.0 * n * n + 8.0 * n * actions);

@@ -9,6 +9,7 @@ packages=(
   libboost-graph-dev libboost-program-options-dev libboost-filesystem-dev
   libcairo2-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
   libgtest-dev libbenchmark-dev
+  clang-format clang-tidy git
 )
 
 missing=()

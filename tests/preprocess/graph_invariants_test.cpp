@@ -31,7 +31,9 @@ std::vector<std::string> map_inputs() {
   if (test::have_shared_maps()) {
     std::vector<std::string> shared;
     for (const auto& dir : fs::directory_iterator(test::shared_maps_dir())) {
-      if (!dir.is_directory()) continue;
+      // nav2_fixtures is nav2_map_server's 1 x 1 m loader fixture: a map for
+      // the image reader, too small for a person to fit, not a building.
+      if (!dir.is_directory() || dir.path().filename() == "nav2_fixtures") continue;
       for (const auto& f : fs::directory_iterator(dir.path())) {
         if (f.path().extension() == ".yaml") shared.push_back(f.path().string());
       }

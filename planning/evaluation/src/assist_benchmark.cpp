@@ -11,6 +11,10 @@
 #include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight {
+
+std::vector<assist::AssistMethod> all_assist_methods() {
+  return {assist::AssistMethod::kHandoff, assist::AssistMethod::kRestart, assist::AssistMethod::kRotate};
+}
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "foresight/planning/evaluation/paired_statistics.hpp"
+#include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/core/parallel_for_indexed.hpp"
 #include "foresight/runtime/known/following_policy.hpp"
 #include "foresight/runtime/known/grid_routes.hpp"
@@ -232,12 +233,8 @@ namespace {
 // The largest distance of a trajectory's points from the segment start -> destination.
 double max_offset_m(const KnownTrajectory& t) {
   const Point2 a = t.points.front(), b = t.points.back();
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, len2 = dx * dx + dy * dy;
   double worst = 0.0;
-  for (const Point2& p : t.points) {
-    const double u = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2, 0.0, 1.0) : 0.0;
-    worst = std::max(worst, std::hypot(p.x_m - (a.x_m + u * dx), p.y_m - (a.y_m + u * dy)));
-  }
+  for (const Point2& p : t.points) worst = std::max(worst, point_segment_distance_m(p, a, b));
   return worst;
 }
 

@@ -264,7 +264,7 @@ std::vector<NodeId> viterbi_nodes(const CompiledMap& map, const RadiusIndex& nod
   Point2 prev_position{};
   for (Point2 z : positions) {
     std::vector<NodeId> cand;
-    for (std::size_t k : node_index.near(z)) cand.push_back(NodeId(static_cast<std::int32_t>(k)));
+    for (std::size_t k : node_index.near(z)) cand.emplace_back(static_cast<std::int32_t>(k));
     const NodeId own = map.node_at(z.x_m, z.y_m);
     if (own.valid() && std::find(cand.begin(), cand.end(), own) == cand.end()) cand.push_back(own);
     if (cand.empty()) continue;

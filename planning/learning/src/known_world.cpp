@@ -61,7 +61,7 @@ known::GridDistances known_grid_distances(const known::GridWorld& grid) {
     for (int t = 0; t < n; ++t) {
       if (!grid.passable(t)) continue;
       if (s == t) {
-        d.metres[static_cast<std::size_t>(s * n + t)] = 0.0;
+        d.metres[static_cast<std::size_t>(s) * static_cast<std::size_t>(n) + static_cast<std::size_t>(t)] = 0.0;
         continue;
       }
       std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
@@ -73,7 +73,8 @@ known::GridDistances known_grid_distances(const known::GridWorld& grid) {
                 .predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, g))));
       } catch (const FoundGoal&) {
       }
-      d.metres[static_cast<std::size_t>(s * n + t)] = dist[static_cast<std::size_t>(t)];
+      d.metres[static_cast<std::size_t>(s) * static_cast<std::size_t>(n) + static_cast<std::size_t>(t)] =
+          dist[static_cast<std::size_t>(t)];
     }
   }
   return d;

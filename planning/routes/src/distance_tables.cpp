@@ -39,6 +39,7 @@ std::vector<float> all_pairs_distances(const std::vector<GraphNode>& nodes, cons
     run_rows(0, 1);
   } else {
     std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(workers));
     for (int w = 0; w < workers; ++w) pool.emplace_back(run_rows, static_cast<std::size_t>(w), workers);
     for (auto& t : pool) t.join();
   }

@@ -172,7 +172,8 @@ struct Context {
   // The walk through `nodes` along the edges' paths.
   std::vector<Point2> polyline(const std::vector<std::int32_t>& nodes) const {
     std::vector<NodeId> ids;
-    for (std::int32_t v : nodes) ids.push_back(NodeId(v));
+    ids.reserve(ids.size() + nodes.size());
+    for (std::int32_t v : nodes) ids.emplace_back(v);
     return node_route_polyline(map, ids, /*robot=*/false);
   }
 
@@ -303,7 +304,7 @@ TypicalPath map_given_path(Context& ctx, const PathInput& in, std::size_t index)
     nodes.insert(nodes.end(), gap.begin() + 1, gap.end());
   }
   nodes.insert(nodes.end(), suffix.begin() + 1, suffix.end());
-  for (std::int32_t v : nodes) out.nodes.push_back(NodeId(v));
+  for (std::int32_t v : nodes) out.nodes.emplace_back(v);
 
   // From the destination node along the edges to where the given polyline
   // starts, the polyline, and from where it ends along the edges again.
@@ -355,7 +356,7 @@ std::vector<TypicalPath> generate_paths(Context& ctx, std::int32_t from, std::in
     p.from = from;
     p.to = to;
     p.weight = weight;
-    for (std::int32_t v : nodes) p.nodes.push_back(NodeId(v));
+    for (std::int32_t v : nodes) p.nodes.emplace_back(v);
     p.points = ctx.polyline(nodes);
     return p;
   };

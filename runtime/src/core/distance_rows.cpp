@@ -109,7 +109,7 @@ DistanceRows::Row DistanceRows::compute(std::size_t source) const {
   const std::size_t n = node_count();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   dist[source] = 0.0;
   open.push({0.0, source});
   while (!open.empty()) {

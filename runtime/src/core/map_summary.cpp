@@ -31,8 +31,8 @@ MapSummary summarize(const CompiledMap& map) {
   std::size_t visible = 0, fov = 0;
   for (const auto& o : map.visible_nodes) visible += o.size();
   for (const auto& f : map.fov_nodes) fov += f.size();
-  s.mean_visible_nodes = map.nodes.empty() ? 0.0 : static_cast<double>(visible) / map.nodes.size();
-  s.mean_fov_nodes = map.fov_nodes.empty() ? 0.0 : static_cast<double>(fov) / map.fov_nodes.size();
+  s.mean_visible_nodes = map.nodes.empty() ? 0.0 : static_cast<double>(visible) / static_cast<double>(map.nodes.size());
+  s.mean_fov_nodes = map.fov_nodes.empty() ? 0.0 : static_cast<double>(fov) / static_cast<double>(map.fov_nodes.size());
   s.width_cells = map.grid.width_cells;
   s.height_cells = map.grid.height_cells;
   s.resolution_m = map.grid.resolution_m;

@@ -22,8 +22,7 @@ NodeId destination_node(const CompiledMap& map, std::int32_t d) {
 
 FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start, sim::Rng rng,
                              const ParticleFilterOptions& options)
-    : FollowTracker(map, space, GraphParticleFilter::create(map, start, std::move(rng), options),
-                    destination_node(map, start)) {}
+    : FollowTracker(map, space, GraphParticleFilter::create(map, start, rng, options), destination_node(map, start)) {}
 
 FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, GraphParticleFilter filter,
                              NodeId found_node)

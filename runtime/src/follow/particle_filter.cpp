@@ -400,7 +400,7 @@ void GraphParticleFilter::leave_path(Particle& p, Draws& draws) const {
   std::int32_t j = p.path_index;
   if (tp.nodes[static_cast<std::size_t>(j)] != here) ++j;
   if (j + 1 >= path_size(p.path)) return;
-  const NodeId next = tp.nodes[static_cast<std::size_t>(j + 1)];
+  const NodeId next = tp.nodes[static_cast<std::size_t>(j) + 1];
   const std::size_t begin = neighbor_offset_[here.index()], end = neighbor_offset_[here.index() + 1];
   std::int64_t count = 0;
   for (std::size_t i = begin; i < end; ++i) count += neighbors_[i].node != next ? 1 : 0;
@@ -653,7 +653,7 @@ Point2 GraphParticleFilter::particle_position(const Particle& p) const {
   const NodeId a = tp.nodes[static_cast<std::size_t>(k)];
   if (p.waiting || k + 1 >= path_size(p.path)) return map_->nodes[(p.waiting ? p.node : a).index()].position;
   const double s0 = cumulative_m(p.path, k), s1 = cumulative_m(p.path, k + 1);
-  return along_edge(a, tp.nodes[static_cast<std::size_t>(k + 1)], std::clamp(p.along_m - s0, 0.0, s1 - s0));
+  return along_edge(a, tp.nodes[static_cast<std::size_t>(k) + 1], std::clamp(p.along_m - s0, 0.0, s1 - s0));
 }
 
 }  // namespace foresight::follow

@@ -58,7 +58,7 @@ GridWorld GridWorld::build(const OccupancyGrid& map, double radius_m, CellRule r
     }
     g.passable_[static_cast<std::size_t>(i)] = ok ? 1 : 0;
   }
-  g.moves_.assign(static_cast<std::size_t>(n * kActionCount), -1);
+  g.moves_.assign(static_cast<std::size_t>(n) * kActionCount, -1);
   for (int i = 0; i < n; ++i) {
     if (!g.passable(i)) continue;
     const GridCell from = g.cell(i);
@@ -77,7 +77,7 @@ GridWorld GridWorld::build(const OccupancyGrid& map, double radius_m, CellRule r
           ok = g.passable(g.index({to.x, from.y})) || g.passable(g.index({from.x, to.y}));
         }
       }
-      if (ok) g.moves_[static_cast<std::size_t>(i * kActionCount + a)] = j;
+      if (ok) g.moves_[static_cast<std::size_t>(i) * kActionCount + static_cast<std::size_t>(a)] = j;
     }
   }
   g.nearest_.assign(static_cast<std::size_t>(n), -1);

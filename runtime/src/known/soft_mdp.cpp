@@ -68,6 +68,7 @@ SoftMdp SoftMdp::build(const GridWorld& person_grid, const std::vector<int>& goa
         }
         next[static_cast<std::size_t>(s)] = acc;
         if (acc != kNegInf) {
+          // NOLINTNEXTLINE(bugprone-narrowing-conversions): clang-tidy 14 misreads infinity() in a conditional
           change = std::max(change, v[s] == kNegInf ? std::numeric_limits<double>::infinity() : std::abs(acc - v[s]));
         }
       }

@@ -16,11 +16,11 @@ namespace {
 
 }  // namespace
 
-FineChain::FineChain(std::vector<FineState> states, Eigen::SparseMatrix<double, Eigen::ColMajor> transition,
+FineChain::FineChain(std::vector<FineState> states, const Eigen::SparseMatrix<double, Eigen::ColMajor>& transition,
                      std::size_t node_count, std::size_t path_count, std::size_t destination_count,
                      std::vector<Point2> node_positions, const SensorParameters& sensor, double range_m)
     : states_(std::move(states)),
-      transition_(std::move(transition)),
+      transition_(transition),  // Eigen 3.4 SparseMatrix has no move constructor: one copy
       node_count_(node_count),
       walking_(1, std::vector<std::vector<int>>(path_count)),
       waiting_(destination_count, -1),

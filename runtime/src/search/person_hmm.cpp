@@ -196,15 +196,15 @@ FineChain build_fine_chain(const CompiledMap& map, const PersonModel& person, co
   std::vector<Point2> positions;
   positions.reserve(map.nodes.size());
   for (const GraphNode& node : map.nodes) positions.push_back(node.position);
-  return FineChain(std::move(states), std::move(transition), map.nodes.size(), person.paths.size(), d,
-                   std::move(positions), map.parameters.sensor, map.parameters.robot.range_m);
+  return FineChain(std::move(states), transition, map.nodes.size(), person.paths.size(), d, std::move(positions),
+                   map.parameters.sensor, map.parameters.robot.range_m);
 }
 
 }  // namespace
 
-PersonHmm::PersonHmm(TransitionMatrix transition, Belief occupation, std::vector<Point2> node_positions,
+PersonHmm::PersonHmm(const TransitionMatrix& transition, Belief occupation, std::vector<Point2> node_positions,
                      const SensorParameters& sensor, double range_m)
-    : transition_(std::move(transition)),
+    : transition_(transition),  // Eigen 3.4 SparseMatrix has no move constructor: one copy
       occupation_(std::move(occupation)),
       node_positions_(std::move(node_positions)),
       sensor_(sensor),
@@ -251,7 +251,7 @@ PersonHmm PersonHmm::from_transition(TransitionMatrix transition, Belief occupat
     if (!(p >= 0.0 && p <= 1.0)) fail("false-negative probability " + std::to_string(p) + " is outside [0, 1]");
   }
   if (!finite_non_negative(range_m)) fail("sensor range must be a non-negative number of metres");
-  return PersonHmm(std::move(transition), std::move(occupation), std::move(node_positions), sensor, range_m);
+  return PersonHmm(transition, std::move(occupation), std::move(node_positions), sensor, range_m);
 }
 
 PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person, int speed_classes) {
@@ -362,8 +362,8 @@ PersonHmm PersonHmm::build(const CompiledMap& map, const PersonModel& person, in
   std::vector<Point2> positions;
   positions.reserve(n);
   for (const GraphNode& node : map.nodes) positions.push_back(node.position);
-  PersonHmm hmm = from_transition(std::move(transition), std::move(occupation), std::move(positions),
-                                  map.parameters.sensor, map.parameters.robot.range_m);
+  PersonHmm hmm = from_transition(transition, std::move(occupation), std::move(positions), map.parameters.sensor,
+                                  map.parameters.robot.range_m);
   for (FineState& x : fine) x.mass /= total_mass;
   hmm.fine_states_ = std::move(fine);
   hmm.fine_chain_ = build_fine_chain(map, person, walks, effective, pair_weight, wait_steps, dt_s, speed_classes);

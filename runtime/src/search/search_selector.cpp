@@ -667,6 +667,7 @@ std::vector<int> route_arrival_steps(const CompiledMap& map, const std::vector<N
   for (std::size_t i = 0; i < route.size(); ++i) {
     if (i > 0) {
       const EdgeId e = robot_edge_between(map, route[i - 1], route[i]);
+      // NOLINTNEXTLINE(bugprone-narrowing-conversions): clang-tidy 14 misreads infinity() in a conditional
       length_m += e.valid() ? map.edges[e.index()].length_m : std::numeric_limits<double>::infinity();
     }
     steps.push_back(robot_steps_for(map, length_m));

@@ -25,11 +25,9 @@ constexpr const char* kSession = "SearchSession";
 
 [[noreturn]] void fail(const std::string& field, const std::string& what) { throw SessionError(kSession, field, what); }
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
-
 double distance_to_polyline(Point2 p, const std::vector<Point2>& points) {
   const double s = nearest_arc_length(points, cumulative_lengths(points), p);
-  return distance(p, point_at(points, cumulative_lengths(points), s));
+  return distance_m(p, point_at(points, cumulative_lengths(points), s));
 }
 
 // Marks the route nodes the robot at `p` has reached: the next node when
@@ -51,7 +49,7 @@ void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, dou
         nearest = j;
       }
     }
-    if ((nearest > r && best <= corridor_m) || distance(p, at(r + 1)) <= tolerance_m) {
+    if ((nearest > r && best <= corridor_m) || distance_m(p, at(r + 1)) <= tolerance_m) {
       executor.arrive();
       continue;
     }

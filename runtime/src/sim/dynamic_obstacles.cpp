@@ -17,7 +17,7 @@ bool has_human_edge(const CompiledMap& map, std::size_t node) {
 
 }  // namespace
 
-DynamicObstacles::DynamicObstacles(const CompiledMap& map, Rng rng) : map_(&map), rng_(std::move(rng)) {
+DynamicObstacles::DynamicObstacles(const CompiledMap& map, Rng rng) : map_(&map), rng_(rng) {
   const DynamicObstacleParameters& p = map.parameters.dynamic_obstacles;
   if (map.node_count() == 0 || map.adjacency.size() != map.node_count()) return;
   const int count_min = std::max(0, p.count_min);

@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "foresight/runtime/core/math.hpp"
+
 namespace foresight {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(PairedStatistics, MeanMedianStddev) {
   EXPECT_DOUBLE_EQ(mean({1, 2, 3, 4, 5}), 3.0);

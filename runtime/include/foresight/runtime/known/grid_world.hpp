@@ -71,7 +71,9 @@ class GridWorld {
   // Target of `action` from `index`, or -1 when the move is not allowed
   // (neighbour outside the grid or not passable, or the swept disc collides).
   // Stay is allowed in every passable cell.
-  int move(int index, int action) const { return moves_[static_cast<std::size_t>(index * kActionCount + action)]; }
+  int move(int index, int action) const {
+    return moves_[static_cast<std::size_t>(index) * kActionCount + static_cast<std::size_t>(action)];
+  }
   // Metres driven by an action: 0 (stay), cell_m or sqrt(2) cell_m.
   double action_length_m(int action) const;
 

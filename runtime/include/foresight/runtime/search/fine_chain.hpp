@@ -55,7 +55,7 @@ class FineChain {
   // `transition` is F x F column-stochastic over `states` (PersonHmm::build
   // makes it); `node_count` the graph's node count; the sensor and range give
   // γ for negative observations, as in PersonHmm.
-  FineChain(std::vector<FineState> states, Eigen::SparseMatrix<double, Eigen::ColMajor> transition,
+  FineChain(std::vector<FineState> states, const Eigen::SparseMatrix<double, Eigen::ColMajor>& transition,
             std::size_t node_count, std::size_t path_count, std::size_t destination_count,
             std::vector<Point2> node_positions, const SensorParameters& sensor, double range_m);
 

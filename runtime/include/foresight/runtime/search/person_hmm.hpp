@@ -104,7 +104,7 @@ class PersonHmm {
   double false_negative_at(NodeId node, Point2 robot_position) const;
 
  private:
-  PersonHmm(TransitionMatrix transition, Belief occupation, std::vector<Point2> node_positions,
+  PersonHmm(const TransitionMatrix& transition, Belief occupation, std::vector<Point2> node_positions,
             const SensorParameters& sensor, double range_m);
   void check_size(const Belief& belief, const char* where) const;
 

@@ -27,9 +27,12 @@
 
 namespace foresight {
 
+// handoff, restart, rotate: assist-bench's default methods. (Out of line: GCC
+// 12 warns of a maybe-uninitialized memmove when the list is inlined.)
+std::vector<assist::AssistMethod> all_assist_methods();
+
 struct AssistBenchmarkOptions {
-  std::vector<assist::AssistMethod> methods = {assist::AssistMethod::kHandoff, assist::AssistMethod::kRestart,
-                                               assist::AssistMethod::kRotate};
+  std::vector<assist::AssistMethod> methods = all_assist_methods();
   int runs = 100;  // >= 1
   std::uint64_t seed = 1;
   int threads = 1;                       // >= 1; the results do not depend on it
