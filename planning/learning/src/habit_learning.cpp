@@ -2,21 +2,24 @@
 #include "foresight/planning/learning/habit_learning.hpp"
 
 #include <algorithm>
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/connected_components.hpp>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 
+#include "foresight/planning/learning/destination_clusters.hpp"
+#include "foresight/planning/learning/view_edge.hpp"
 #include "foresight/runtime/core/disc_collision.hpp"
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/core/math.hpp"
+#include "radius_index.hpp"
 
 namespace foresight {
 namespace {
+
+using detail::RadiusIndex;
 
 void check(const HabitOptions& o) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("learn habits: " + what); };
@@ -26,6 +29,7 @@ void check(const HabitOptions& o) {
   if (!(o.cluster_radius_m > 0.0)) fail("cluster_radius_m must be > 0");
   if (o.min_cluster_count < 1) fail("min_cluster_count must be >= 1");
   if (!(o.min_cluster_share >= 0.0 && o.min_cluster_share <= 1.0)) fail("min_cluster_share must be in [0, 1]");
+  if (!(o.share_margin_sd >= 0.0 && std::isfinite(o.share_margin_sd))) fail("share_margin_sd must be >= 0");
   if (!(o.visit_radius_m > 0.0)) fail("visit_radius_m must be > 0");
   if (!std::isfinite(o.censor_window_s)) fail("censor_window_s must be finite (negative: censor nothing)");
   if (!(o.core_share >= 0.0 && o.core_share <= 1.0)) fail("core_share must be in [0, 1]");
@@ -97,90 +101,6 @@ void stay_points(const std::vector<WalkSample>& s, const HabitOptions& o, std::v
       ++i;
     }
   }
-}
-
-// Points within `radius` of a query by a uniform bucket grid (cell = radius),
-// so that DBSCAN and the map matcher's candidate search stay near-linear.
-class RadiusIndex {
- public:
-  RadiusIndex(const std::vector<Point2>& points, double radius) : points_(points), radius_(radius) {
-    for (std::size_t i = 0; i < points.size(); ++i) buckets_[key(points[i])].push_back(i);
-  }
-  // Indices of the points within `radius` of p, ascending.
-  std::vector<std::size_t> near(Point2 p) const {
-    std::vector<std::size_t> out;
-    const auto [bx, by] = cell(p);
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = buckets_.find(pack(bx + dx, by + dy));
-        if (it == buckets_.end()) continue;
-        for (std::size_t j : it->second) {
-          if (distance_m(p, points_[j]) <= radius_) out.push_back(j);
-        }
-      }
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-  std::vector<std::size_t> within(std::size_t i) const { return near(points_[i]); }
-
- private:
-  std::pair<std::int64_t, std::int64_t> cell(Point2 p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x_m / radius_)),
-            static_cast<std::int64_t>(std::floor(p.y_m / radius_))};
-  }
-  static std::int64_t pack(std::int64_t x, std::int64_t y) { return x * 4'000'003 + y; }
-  std::int64_t key(Point2 p) const {
-    const auto [x, y] = cell(p);
-    return pack(x, y);
-  }
-  std::vector<Point2> points_;
-  double radius_;
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> buckets_;
-};
-
-// DBSCAN: cluster label per point, -1 for noise.
-std::vector<int> dbscan(const std::vector<Point2>& points, double radius, int min_count, int& clusters) {
-  const RadiusIndex index(points, radius);
-  std::vector<std::vector<std::size_t>> neighbours(points.size());
-  std::vector<char> core(points.size(), 0);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    neighbours[i] = index.within(i);
-    core[i] = static_cast<int>(neighbours[i].size()) >= min_count ? 1 : 0;
-  }
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
-  Graph g(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!core[i]) continue;
-    for (std::size_t j : neighbours[i]) {
-      if (j > i && core[j]) boost::add_edge(i, j, g);
-    }
-  }
-  std::vector<int> component(points.size(), -1);
-  boost::connected_components(g, component.data());
-  // Renumber the core points' components 0.. in order of first core point;
-  // a border point joins its nearest core neighbour's cluster.
-  std::map<int, int> renumber;
-  std::vector<int> label(points.size(), -1);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!core[i]) continue;
-    auto it = renumber.emplace(component[i], static_cast<int>(renumber.size())).first;
-    label[i] = it->second;
-  }
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (core[i]) continue;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j : neighbours[i]) {
-      if (!core[j]) continue;
-      const double d = distance_m(points[i], points[j]);
-      if (d < best) {
-        best = d;
-        label[i] = label[j];
-      }
-    }
-  }
-  clusters = static_cast<int>(renumber.size());
-  return label;
 }
 
 // The nearest cell centre (within 2 m) where the person's disc is free and
@@ -516,48 +436,78 @@ LearnedHabits learn_habits(const CompiledMap& map, const WalkRecording& recordin
 
   // 2. Candidate places. A track under way when its file began, or still
   // under way when it ended, was cut by the recording there, not by the
-  // person arriving or leaving: that end is no candidate.
+  // person arriving or leaving: that end is no candidate. Nor is one where
+  // the person walked into or out of the recorded area (view_edge.hpp).
   std::vector<Point2> candidates;
   const std::vector<RecordingSpan> spans = track_spans(recording);
+  std::vector<RecordedArea> areas;
+  if (options.edge_censor) {
+    for (std::vector<double>& extent : track_extents(recording)) areas.emplace_back(std::move(extent));
+  }
   for (const Piece& p : pieces) {
     const RecordingSpan& span = spans[p.track];
     const bool starts_censored = p.samples.front().time_s - span.first_s <= options.censor_window_s;
     const bool ends_censored = span.last_s - p.samples.back().time_s <= options.censor_window_s;
     if (starts_censored) ++out.censored_track_ends;
     if (ends_censored && p.samples.size() > 1) ++out.censored_track_ends;
-    if (!starts_censored) candidates.push_back(p.samples.front().position);
-    if (p.samples.size() > 1 && !ends_censored) candidates.push_back(p.samples.back().position);
+    const auto crosses_view_edge = [&](TrackEnd which) {
+      if (walking_direction(p.samples, which, options.view_edge)) ++out.walking_track_ends;
+      const bool edge = options.edge_censor && at_view_edge(map, areas[p.track], p.samples, which, options.view_edge);
+      if (edge) ++out.edge_censored_track_ends;
+      return edge;
+    };
+    if (!starts_censored && !crosses_view_edge(TrackEnd::kStart)) candidates.push_back(p.samples.front().position);
+    if (p.samples.size() > 1 && !ends_censored && !crosses_view_edge(TrackEnd::kEnd))
+      candidates.push_back(p.samples.back().position);
     stay_points(p.samples, options, candidates);
   }
   out.candidates = static_cast<int>(candidates.size());
 
   // 3. Destinations.
-  int cluster_count = 0;
   // The core count grows with the recording: walk fragments lost mid-walk
   // pile up along the paths as the walks do, and a fixed count lets them
   // chain destinations together.
   out.core_count =
       std::max(options.min_cluster_count,
                static_cast<int>(std::ceil(options.core_share * static_cast<double>(candidates.size()) - 1e-9)));
-  const std::vector<int> label = dbscan(candidates, options.cluster_radius_m, out.core_count, cluster_count);
-  std::vector<LearnedDestination> clusters(static_cast<std::size_t>(cluster_count));
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    if (label[i] < 0) continue;
-    LearnedDestination& c = clusters[static_cast<std::size_t>(label[i])];
-    c.cluster_mean.x_m += candidates[i].x_m;
-    c.cluster_mean.y_m += candidates[i].y_m;
-    ++c.candidates;
+  DestinationClusterOptions cluster_options;
+  cluster_options.radius_m = options.cluster_radius_m;
+  cluster_options.core_count = out.core_count;
+  cluster_options.clustering = options.clustering;
+  cluster_options.mixture = options.mixture;
+  const CandidatePlaces places = cluster_destination_candidates(candidates, cluster_options);
+  out.dbscan_clusters = places.dbscan_clusters;
+  std::vector<LearnedDestination> clusters;
+  for (const CandidatePlace& place : places.places) {
+    LearnedDestination c;
+    c.cluster_mean = place.mean;
+    c.candidates = static_cast<int>(place.candidates.size());
+    clusters.push_back(c);
   }
-  int clustered = 0;
-  for (const LearnedDestination& c : clusters) clustered += c.candidates;
-  clusters.erase(
-      std::remove_if(clusters.begin(), clusters.end(),
-                     [&](const LearnedDestination& c) { return c.candidates < options.min_cluster_share * clustered; }),
-      clusters.end());
+  if (options.clustering == Clustering::kDbscan) {
+    // As first written: a cluster holds min_cluster_share of the clustered candidates.
+    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                  [&](const LearnedDestination& c) {
+                                    return c.candidates < options.min_cluster_share * places.clustered;
+                                  }),
+                   clusters.end());
+  }
   for (LearnedDestination& c : clusters) {
-    c.cluster_mean.x_m /= c.candidates;
-    c.cluster_mean.y_m /= c.candidates;
     c.position = snap_to_free(map, c.cluster_mean);
+  }
+  if (options.clustering == Clustering::kGaussianMixture) {
+    // A destination lies where at least min_cluster_share of the candidates
+    // are, within visit_radius_m of it (a component spread between two
+    // places has its mean where few are), and so many that the share is
+    // not chance: two binomial standard deviations above it.
+    const detail::RadiusIndex index(candidates, options.visit_radius_m);
+    const double n = static_cast<double>(candidates.size()), share = options.min_cluster_share;
+    const double needed = share * n + options.share_margin_sd * std::sqrt(share * (1.0 - share) * n);
+    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                  [&](const LearnedDestination& c) {
+                                    return static_cast<double>(index.count_near(c.position)) < needed;
+                                  }),
+                   clusters.end());
   }
   std::stable_sort(clusters.begin(), clusters.end(), [](const LearnedDestination& a, const LearnedDestination& b) {
     return std::tie(b.candidates, a.cluster_mean.x_m, a.cluster_mean.y_m) <

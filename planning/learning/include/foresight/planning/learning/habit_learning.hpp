@@ -61,6 +61,9 @@
 #include <string>
 #include <vector>
 
+#include "foresight/planning/learning/destination_clusters.hpp"
+#include "foresight/planning/learning/gaussian_mixture.hpp"
+#include "foresight/planning/learning/view_edge.hpp"
 #include "foresight/planning/learning/walk_recording.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 
@@ -88,7 +91,21 @@ struct HabitOptions {
   // 0.02: the smallest share at which every cell of the calibration on
   // simulated walks with track loss holds (scripts/calibrate-habit-clusters.sh).
   double core_share = 0.02;
-  double min_cluster_share = 0.05;  // of all clustered candidates; smaller clusters are passers-by
+  // kGaussianMixture: DBSCAN's clusters split by a mixture chosen by BIC,
+  // and a destination needs min_cluster_share of all N candidates within
+  // visit_radius_m, plus share_margin_sd binomial standard deviations
+  // (sqrt(share (1 - share) N): in a short recording 2 % is a few
+  // candidates, which tracker noise gathers anywhere). kDbscan: the
+  // clusters as they are, each holding min_cluster_share of the clustered
+  // candidates (the method as first written).
+  Clustering clustering = Clustering::kGaussianMixture;
+  GaussianMixtureOptions mixture;
+  double min_cluster_share = 0.02;
+  double share_margin_sd = 2.0;
+  // Track ends where the person walked out of (or into) the recorded area
+  // are no candidates (view_edge.hpp); false keeps them (the ablation).
+  bool edge_censor = true;
+  ViewEdgeOptions view_edge;
   double visit_radius_m = 1.0;
   // Nearest by default: on the round-trip test (tests/tools/learn_habits_cli_test.cpp)
   // both recover every typical path and nearest lies closer to them (docs/habits.md).
@@ -183,11 +200,14 @@ struct LearnedHabits {
   std::optional<std::pair<double, double>> speed_mps;  // none without a walk
   std::optional<std::pair<double, double>> wait_s;     // none with fewer than min_waits waits
   int waits_seen = 0;
-  int tracks = 0;               // after cutting at gaps
-  int candidates = 0;           // candidate places
-  int censored_track_ends = 0;  // track starts and ends cut by the recording (no candidates)
-  int core_count = 0;           // DBSCAN's core count used: max(min_cluster_count, ceil(core_share * candidates))
-  int unmatched_walks = 0;      // walks that could not be mapped onto the graph
+  int tracks = 0;                    // after cutting at gaps
+  int candidates = 0;                // candidate places
+  int censored_track_ends = 0;       // track starts and ends cut by the recording (no candidates)
+  int edge_censored_track_ends = 0;  // starts and ends at the edge of the recorded area (no candidates)
+  int walking_track_ends = 0;        // of the ends not cut by the recording: walking (view_edge.hpp's first rule)
+  int dbscan_clusters = 0;           // before the mixtures split them
+  int core_count = 0;                // DBSCAN's core count used: max(min_cluster_count, ceil(core_share * candidates))
+  int unmatched_walks = 0;           // walks that could not be mapped onto the graph
   PredictionScore prediction;
   PriorCheck prior_check;                           // how kAuto chose (made = false otherwise)
   TransitionForm form = TransitionForm::kBalanced;  // what `transition` is: kBalanced or kCounted
