@@ -382,6 +382,9 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "replay", po::value<std::vector<std::string>>()->composing(),
         "CSV of recorded walks (learn-habits' layouts; repeat for more files): the person replays them, "
         "walk and moment picked by the episode seed, instead of walking the scenario's model")(
+        "replay-format", po::value<std::string>()->default_value("auto"),
+        "--replay: the recordings' layout (as learn-habits --format)")(
+        "replay-fps", po::value<std::string>(), "--replay: frames per second of the frames and obsmat layouts")(
         "replay-from-s", po::value<std::string>(),
         "--replay: only the tracks that start at or after this time (a recording split by time)")(
         "replay-until-s", po::value<std::string>(),
@@ -457,7 +460,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     }
     if (vm.count("replay")) {
       replay_files = vm["replay"].as<std::vector<std::string>>();
-      replay = read_walk_csv(replay_files);
+      replay = read_walk_csv(
+          replay_files,
+          walk_read_options(
+              "replay-format", vm["replay-format"].as<std::string>(), "replay-fps",
+              vm.count("replay-fps") ? std::optional<std::string>(vm["replay-fps"].as<std::string>()) : std::nullopt));
       check_walks_in_frame(replay, env.map);
       if (vm.count("replay-from-s") || vm.count("replay-until-s")) {
         replay = tracks_starting_between(replay, replay_from_s, replay_until_s);

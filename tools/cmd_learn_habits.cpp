@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 #include "bench_cli.hpp"
@@ -48,13 +49,15 @@ json matrix_json(const std::vector<std::vector<double>>& rows) {
   return m;
 }
 
-json habits_json(const LearnedHabits& h, const std::string& output) {
+json habits_json(const LearnedHabits& h) {
   json j;
-  j["output"] = output;
   j["tracks"] = h.tracks;
   j["candidates"] = h.candidates;
   j["censored_track_ends"] = h.censored_track_ends;
+  j["edge_censored_track_ends"] = h.edge_censored_track_ends;
+  j["walking_track_ends"] = h.walking_track_ends;
   j["core_count"] = h.core_count;
+  j["dbscan_clusters"] = h.dbscan_clusters;
   json dests = json::array();
   for (const LearnedDestination& d : h.destinations) {
     dests.push_back({{"name", d.name},
@@ -119,14 +122,31 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
         "min-count", po::value<std::string>()->default_value("3"), "DBSCAN: candidates a destination needs")(
         "core-share", po::value<std::string>()->default_value("0.02"),
         "DBSCAN: a core point also needs this share of all candidates within the radius")(
-        "min-share", po::value<std::string>()->default_value("0.05"),
-        "a destination holds at least this share of the clustered candidates")(
+        "clustering", po::value<std::string>()->default_value("mixture"),
+        "mixture (DBSCAN's clusters split by a Gaussian mixture chosen by BIC; a destination needs --min-share of "
+        "all candidates within --cluster-radius-m) or dbscan (the clusters as they are, each holding --min-share "
+        "of the clustered candidates: the method as first written)")(
+        "min-separation-m", po::value<std::string>()->default_value("1.75"),
+        "mixture: components closer than this are not told apart")(
+        "valley-ratio", po::value<std::string>()->default_value("0.6"),
+        "mixture: two components are told apart when the candidates between them are at most this share of "
+        "those at the sparser of the two")(
+        "min-share", po::value<std::string>()->default_value("0.02"),
+        "a destination holds at least this share of the candidates (see --clustering)")(
         "stay-radius-m", po::value<std::string>()->default_value("0.5"), "stay points: radius of a dwell")(
         "min-dwell-s", po::value<std::string>()->default_value("2"), "stay points: shortest dwell")(
         "censor-s", po::value<std::string>()->default_value("1"),
         "track starts this close to their file's first sample and ends this close to its last are no "
         "destination candidates: the recording cut those walks, not the person")(
         "no-censor", "count every track start and end as a destination candidate (ablation)")(
+        "edge-depth-m", po::value<std::string>()->default_value("3"),
+        "a walking track end that leaves the recorded area (the hull of its file's samples) where the map's free "
+        "space goes on this far beyond it is no destination candidate: the person walked out of view")(
+        "edge-margin-m", po::value<std::string>()->default_value("1.5"),
+        "edge of view: a track end this close to the recorded area's boundary, heading out")(
+        "walking-mps", po::value<std::string>()->default_value("0.5"),
+        "edge of view: a track end is walking when its last (first) second moves at least this fast")(
+        "no-edge-censor", "keep track ends at the edge of the recorded area as candidates (ablation)")(
         "map-matching", po::value<std::string>()->default_value("nearest"),
         "walks onto the graph: nearest (each sample's node) or viterbi (HMM map matching)")(
         "smoothing", po::value<std::string>()->default_value("add-one"),
@@ -145,6 +165,10 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
         "exclude-s", po::value<std::string>(),
         "FROM,UNTIL: learn from the tracks that start outside this window only (a block of the recording held "
         "out for find-bench --replay-from-s FROM --replay-until-s UNTIL)")(
+        "format", po::value<std::string>()->default_value("auto"),
+        "layout of the recordings: thor, generic, frames (frame,id,x,y), obsmat (ETH/UCY) or auto (detected "
+        "from each file's first lines, and reported)")(
+        "fps", po::value<std::string>(), "frames per second of the frames and obsmat layouts (time = frame / fps)")(
         "plot", po::value<std::string>(), "draw destinations, transitions and typical paths, .svg or .png")(
         "json", "machine-readable summary on stdout")("quiet,q", "no progress on stderr");
     po::options_description all;
@@ -155,8 +179,11 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
     if (vm.count("help")) {
       out << visible
-          << "\nTRAJECTORIES: CSV, THÖR layout (no header: time_s, track_id, x_m, y_m, ...) or a header naming\n"
-             "t, person_id, x, y. JSON: output, tracks, candidates, censored_track_ends, core_count, destinations "
+          << "\nTRAJECTORIES: THÖR layout (no header: time_s, track_id, x_m, y_m, ...), a header naming\n"
+             "t, person_id, x, y, frame,id,x,y (--fps) or ETH/UCY obsmat (--fps). JSON: output, layouts [{file, "
+             "layout, "
+             "detected}], tracks, candidates, censored_track_ends, edge_censored_track_ends, walking_track_ends, "
+             "core_count, dbscan_clusters, destinations "
              "[{name, x, y, candidates}], walks,\n"
              "unmatched_walks, walk_counts, transition, transition_counted, transitions_form, prior_check, paths "
              "[{from, to, walks, share, nodes}], speed_mps, wait_s,\n"
@@ -192,6 +219,18 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
       if (!vm["censor-s"].defaulted()) throw UsageError("--no-censor and --censor-s exclude each other");
       options.censor_window_s = -1.0;  // no track end is that close to its file's span
     }
+    options.clustering = choice("clustering", vm["clustering"].as<std::string>(), Clustering::kGaussianMixture,
+                                "mixture", Clustering::kDbscan, "dbscan");
+    options.mixture.min_separation_m = parse_non_negative("min-separation-m", vm["min-separation-m"].as<std::string>());
+    options.mixture.valley_ratio = parse_non_negative("valley-ratio", vm["valley-ratio"].as<std::string>());
+    options.view_edge.depth_m = parse_non_negative("edge-depth-m", vm["edge-depth-m"].as<std::string>());
+    options.view_edge.walking_mps = parse_non_negative("walking-mps", vm["walking-mps"].as<std::string>());
+    options.view_edge.margin_m = parse_non_negative("edge-margin-m", vm["edge-margin-m"].as<std::string>());
+    if (vm.count("no-edge-censor")) {
+      if (!vm["edge-depth-m"].defaulted() || !vm["walking-mps"].defaulted() || !vm["edge-margin-m"].defaulted())
+        throw UsageError("--no-edge-censor excludes --edge-depth-m, --edge-margin-m and --walking-mps");
+      options.edge_censor = false;
+    }
     options.map_matching = choice("map-matching", vm["map-matching"].as<std::string>(), MapMatching::kNearest,
                                   "nearest", MapMatching::kViterbi, "viterbi");
     options.smoothing = choice("smoothing", vm["smoothing"].as<std::string>(), Smoothing::kAddOne, "add-one",
@@ -215,7 +254,11 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     const auto started = std::chrono::steady_clock::now();
 
     const std::vector<std::string> files(inputs.begin() + 1, inputs.end());
-    WalkRecording recording = read_walk_csv(files);  // bad rows before the compile's progress
+    const WalkReadOptions read_options =
+        walk_read_options("format", vm["format"].as<std::string>(), "fps",
+                          vm.count("fps") ? std::optional<std::string>(vm["fps"].as<std::string>()) : std::nullopt);
+    WalkRecording recording = read_walk_csv(files, read_options);  // bad rows before the compile's progress
+    const std::string layouts = walk_layouts_report(recording);
     if (!std::filesystem::exists(input)) throw InputError(input, "", "no such file");
     const bool input_is_scenario = is_scenario_path(input) && is_scenario_file(input);
     StderrProgress progress(err, "compile", quiet);
@@ -267,13 +310,21 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (vm.count("json")) {
-      json j = habits_json(habits, output);
+      json j;
+      j["output"] = output;
+      j["layouts"] = json::array();
+      for (std::size_t f = 0; f < recording.files.size() && f < recording.layouts.size(); ++f) {
+        j["layouts"].push_back({{"file", recording.files[f]},
+                                {"layout", to_string(recording.layouts[f].layout)},
+                                {"detected", recording.layouts[f].detected}});
+      }
+      j.update(habits_json(habits));
       j["samples_off_free_space"] = samples_off_free;  // of every file, before --until-s / --exclude-s
       out << j.dump(2) << "\n";
     } else {
-      out << output << ": " << habits.destinations.size() << " destinations, " << habits.walks.size() << " walks, "
-          << habits.paths.size() << " typical paths from " << recording.tracks.size() << " tracks (" << fmt(seconds, 2)
-          << " s)\n";
+      out << layouts << output << ": " << habits.destinations.size() << " destinations, " << habits.walks.size()
+          << " walks, " << habits.paths.size() << " typical paths from " << recording.tracks.size() << " tracks ("
+          << fmt(seconds, 2) << " s)\n";
       out << "held-out next destination: mean log-likelihood " << fmt(habits.prediction.learned, 3) << " learned, "
           << fmt(habits.prediction.uniform, 3) << " uniform over " << habits.prediction.test_walks << " walks\n";
     }

@@ -2,7 +2,9 @@
 //
 // Walks of the scenario's own person model, written as the generic trajectory
 // CSV that learn-habits reads and find-bench --replay replays (docs/habits.md).
+#include <array>
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
@@ -16,6 +18,31 @@
 #include "simulated_walks.hpp"
 
 namespace foresight::cli {
+namespace {
+
+// X_MIN,Y_MIN,X_MAX,Y_MAX in metres, min < max.
+std::array<double, 4> parse_view(const std::string& text) {
+  std::array<double, 4> v{};
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t comma = text.find(',', start);
+    if ((i < 3) == (comma == std::string::npos))
+      throw UsageError("--view: '" + text + "' must be X_MIN,Y_MIN,X_MAX,Y_MAX");
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    try {
+      std::size_t used = 0;
+      v[i] = std::stod(part, &used);
+      if (used != part.size() || !std::isfinite(v[i])) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw UsageError("--view: '" + part + "' is not a number");
+    }
+    start = comma + 1;
+  }
+  if (!(v[0] < v[2] && v[1] < v[3])) throw UsageError("--view: X_MIN < X_MAX and Y_MIN < Y_MAX are needed");
+  return v;
+}
+
+}  // namespace
 
 int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("simulate-walks", err, [&] {
@@ -33,7 +60,13 @@ int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
         "track-loss-per-s", po::value<std::string>()->default_value("0"),
         "the tracker loses a walker with this hazard per second; it comes back as p<k>.<n> after a gap")(
         "track-gap-s", po::value<std::string>()->default_value("1,5"), "LO,HI: a loss lasts between LO and HI s")(
-        "json", "summary as JSON on stdout")("quiet,q", "no progress on stderr");
+        "view", po::value<std::string>(),
+        "X_MIN,Y_MIN,X_MAX,Y_MAX: a camera sees only this rectangle; a walker who leaves it ends its track and "
+        "comes back under a new id")("missed-detections", po::value<std::string>()->default_value("0"),
+                                     "each sample is missed with this probability (the track goes on)")(
+        "hide-waits",
+        "walkers are out of sight while they wait at a destination (people crossing an open space between "
+        "exits): each walk is its own track")("json", "summary as JSON on stdout")("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -55,6 +88,10 @@ int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err) {
     const auto [gap_min_s, gap_max_s] = parse_seconds_range("track-gap-s", vm["track-gap-s"].as<std::string>());
     options.track_gap_min_s = gap_min_s;
     options.track_gap_max_s = gap_max_s;
+    if (vm.count("view")) options.view = parse_view(vm["view"].as<std::string>());
+    options.missed_detection = parse_fraction("missed-detections", vm["missed-detections"].as<std::string>());
+    if (!(options.missed_detection < 1.0)) throw UsageError("--missed-detections must be below 1");
+    options.hide_waits = vm.count("hide-waits") > 0;
     const bool quiet = vm.count("quiet") > 0;
     const std::string input = vm["input"].as<std::string>();
     const CompiledMap map = load_map_input(input, err, quiet);

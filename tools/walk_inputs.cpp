@@ -1,8 +1,37 @@
 #include "walk_inputs.hpp"
 
+#include <stdexcept>
+
+#include "bench_cli.hpp"
+#include "cli_common.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 
 namespace foresight::cli {
+
+WalkReadOptions walk_read_options(const std::string& format_option, const std::string& format,
+                                  const std::string& fps_option, const std::optional<std::string>& fps) {
+  WalkReadOptions options;
+  try {
+    options.layout = walk_layout_from_string(format);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--" + format_option + ": " + e.what());
+  }
+  if (fps) {
+    options.fps = parse_non_negative(fps_option, *fps);
+    if (!(*options.fps > 0.0)) throw UsageError("--" + fps_option + " must be > 0");
+  }
+  return options;
+}
+
+std::string walk_layouts_report(const WalkRecording& recording) {
+  std::string out;
+  for (std::size_t f = 0; f < recording.files.size() && f < recording.layouts.size(); ++f) {
+    const WalkFileLayout& l = recording.layouts[f];
+    out += recording.files[f] + ": " + to_string(l.layout) + " layout (" +
+           (l.detected ? "detected: " + l.reason : std::string("--format")) + ")\n";
+  }
+  return out;
+}
 
 std::size_t check_walks_in_frame(const WalkRecording& recording, const CompiledMap& map) {
   std::size_t all_outside = 0;
@@ -34,6 +63,8 @@ WalkRecording tracks_by_start(const WalkRecording& recording, double from_s, dou
   WalkRecording out;
   out.files = recording.files;
   out.spans = recording.spans;
+  out.extents = recording.extents;
+  out.layouts = recording.layouts;
   for (const RecordedTrack& t : recording.tracks) {
     if (t.samples.empty()) continue;
     const double start = t.samples.front().time_s;

@@ -2,6 +2,7 @@
 // Recorded walks given on the command line (learn-habits, find-bench
 // --replay): read, checked against the map's frame, and turned into the
 // simulator's replayable walks.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,14 @@
 #include "foresight/runtime/sim/recorded_walks.hpp"
 
 namespace foresight::cli {
+
+// --format (auto, thor, generic, frames, obsmat) and --fps as the reader
+// takes them; UsageError naming `format_option` or `fps_option` for a bad value.
+WalkReadOptions walk_read_options(const std::string& format_option, const std::string& format,
+                                  const std::string& fps_option, const std::optional<std::string>& fps);
+
+// One line per file: "FILE: LAYOUT layout (detected: why)" or "(--format)".
+std::string walk_layouts_report(const WalkRecording& recording);
 
 // InputError(file, "x, y", ...) when more than half of a file's samples lie
 // outside the map's free cells (a recording in another frame is the usual

@@ -100,6 +100,21 @@ PathRecovery path_recovery(const CompiledMap& map, const std::string& learned_ya
   return out;
 }
 
+// The rows of a simulate-walks CSV by "t,p<k>" (the walker without its
+// return suffix): "x,y".
+std::map<std::string, std::string> rows_by_time_and_walker(const std::string& csv) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    const std::string id = line.substr(a + 1, b - a - 1);
+    out[line.substr(0, a) + "," + id.substr(0, id.find('.'))] = line.substr(b + 1);
+  }
+  return out;
+}
+
 class LearnHabitsCli : public test::CliFixture {
  protected:
   LearnHabitsCli() : CliFixture("learn_habits_cli") {}
@@ -252,14 +267,8 @@ TEST_F(LearnHabitsCli, SimulateWalksLosesTracksLikeATracker) {
   EXPECT_LT(l["rows"].get<int>(), w["rows"].get<int>());
   // Every row of the lossy file is a row of the whole one (same time and
   // place), under the walker's id or one of its returns.
-  std::map<std::string, std::string> whole_rows;  // "t,p<k>" -> "x,y"
-  std::istringstream in(read("whole.csv"));
+  const std::map<std::string, std::string> whole_rows = rows_by_time_and_walker(read("whole.csv"));
   std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const std::size_t a = line.find(','), b = line.find(',', a + 1);
-    whole_rows[line.substr(0, b)] = line.substr(b + 1);
-  }
   std::istringstream lossy(read("lost.csv"));
   std::getline(lossy, line);
   std::set<std::string> ids;
@@ -280,15 +289,81 @@ TEST_F(LearnHabitsCli, SimulateWalksLosesTracksLikeATracker) {
                      "--track-gap-s");
 }
 
+// What a camera watching part of the floor records. Every row is one of the
+// walker's (same time and sample), and the same seed gives the same file.
+// Hidden waits: every walk its own track, from the destination it leaves
+// to the one it reaches. A view (x <= 20 of find1): no sample of a walker
+// beyond it (the noise aside), and a walk that leaves it is cut. Missed
+// detections: rows dropped, the tracks go on.
+TEST_F(LearnHabitsCli, SimulateWalksSeesWhatACameraSees) {
+  const std::string base = "simulate-walks '" + habits_fixture() + "' --people 8 --visits 3 --seed 5 -q --json -o ";
+  const CliRun whole = run(base + file("whole.csv"));
+  const CliRun hidden = run(base + file("hidden.csv") + " --hide-waits");
+  const CliRun view = run(base + file("view.csv") + " --hide-waits --view -5,-5,20,30");
+  const CliRun missed = run(base + file("missed.csv") + " --missed-detections 0.2");
+  const CliRun again = run(base + file("again.csv") + " --missed-detections 0.2");
+  for (const CliRun* r : {&whole, &hidden, &view, &missed}) ASSERT_EQ(r->exit_code, 0) << r->err;
+  EXPECT_EQ(read("missed.csv"), read("again.csv"));
+  const std::map<std::string, std::string> whole_rows = rows_by_time_and_walker(read("whole.csv"));
+  const auto tracks_of = [&](const std::string& name) {
+    std::map<std::string, std::vector<Point2>> tracks;
+    std::istringstream in(read(name));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+      const std::string id = line.substr(a + 1, b - a - 1);
+      const auto it = whole_rows.find(line.substr(0, a) + "," + id.substr(0, id.find('.')));
+      EXPECT_TRUE(it != whole_rows.end() && it->second == line.substr(b + 1)) << name << ": " << line;
+      tracks[id].push_back(Point2{std::stod(line.substr(b + 1, c - b - 1)), std::stod(line.substr(c + 1))});
+    }
+    return tracks;
+  };
+  const CompiledMap& map = truth_map();
+  const auto near_destination = [&](Point2 p) {
+    for (const Destination& d : map.destinations) {
+      if (distance_m(p, map.nodes[d.node.index()].position) < 1.5) return true;
+    }
+    return false;
+  };
+  const auto walks = tracks_of("hidden.csv");
+  EXPECT_EQ(walks.size(), 8u * 3u);  // one track per walk
+  for (const auto& [id, points] : walks) {
+    EXPECT_TRUE(near_destination(points.front())) << id;
+    EXPECT_TRUE(near_destination(points.back())) << id;
+  }
+  const auto seen = tracks_of("view.csv");
+  int cut = 0;  // tracks that end or start where a walk crosses the view's edge, at no destination
+  for (const auto& [id, points] : seen) {
+    for (Point2 p : points) EXPECT_LT(p.x_m, 21.5) << id;  // the walker within the view, the sample within the noise
+    for (Point2 end : {points.front(), points.back()}) cut += end.x_m > 18.0 && !near_destination(end) ? 1 : 0;
+  }
+  EXPECT_GT(cut, 0);
+  const json w = json::parse(whole.out), m = json::parse(missed.out);
+  EXPECT_EQ(m["tracks"].get<int>(), 8);
+  EXPECT_GT(m["rows"].get<double>(), 0.7 * w["rows"].get<double>());
+  EXPECT_LT(m["rows"].get<double>(), 0.9 * w["rows"].get<double>());
+  EXPECT_EQ(static_cast<std::size_t>(m["rows"].get<int>()), [&] {
+    std::size_t n = 0;
+    for (const auto& [id, points] : tracks_of("missed.csv")) n += points.size();
+    return n;
+  }());
+  expect_usage_error("simulate-walks '" + habits_fixture() + "' -o " + file("e.csv") + " --view 5,5,1,1 -q", "--view");
+  expect_usage_error("simulate-walks '" + habits_fixture() + "' -o " + file("e.csv") + " --missed-detections 1 -q",
+                     "--missed-detections");
+  EXPECT_FALSE(std::filesystem::exists(path("e.csv")));
+}
+
 // Fragments of walks a tracker lost pile up along the paths as the walks
 // do: with a fixed core count of 3 (--core-share 0) DBSCAN chains the
-// floor's destinations together; the default core share keeps them apart.
+// floor's destinations together (its clusters as they are, --clustering
+// dbscan); the default core share keeps them apart.
 TEST_F(LearnHabitsCli, LostTracksDoNotChainDestinations) {
   const CliRun walks = run("simulate-walks '" + habits_fixture() + "' -o " + file("lossy.csv") +
                            " --people 100 --visits 5 --seed 9 --track-loss-per-s 0.03 -q");
   ASSERT_EQ(walks.exit_code, 0) << walks.err;
   const std::string learn = "learn-habits '" + habits_fixture() + "' " + file("lossy.csv") + " --json -q -o ";
-  const CliRun fixed = run(learn + file("fixed.yaml") + " --core-share 0");
+  const CliRun fixed = run(learn + file("fixed.yaml") + " --core-share 0 --clustering dbscan");
   const CliRun scaled = run(learn + file("scaled.yaml"));
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
   ASSERT_EQ(scaled.exit_code, 0) << scaled.err;
