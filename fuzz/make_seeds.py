@@ -18,7 +18,8 @@ file format's version changes, so the seeds are current files):
                   small tables written here; a tiny and an empty file
   trajectories/seed, route_json/seed, follow_episode/seed, assist_episode/seed
                   the CLI's own outputs on the corridor
-  walk_csv/seed   recorded walks in both CSV layouts (THÖR, headed generic), written here
+  walk_csv/seed   recorded walks in every layout (THÖR, headed generic, frames, obsmat)
+                  behind the target's selector byte (layout and frame rate), written here
 Seed files do not end in .fsm / .fsq (.gitignore ignores *.fsm).
 """
 import argparse
@@ -336,20 +337,31 @@ def scenario_seeds():
 def walk_csv_seeds():
     seeds = os.path.join(FUZZ, "walk_csv", "seed")
     fresh(seeds)
+    # The target's first byte: layout = byte % 5 (0 detected, 1 thor, 2 generic, 3 frames, 4 obsmat),
+    # a frame rate given when (byte // 5) % 2 == 1.
+    detected, detected_fps, frames_fps, obsmat_fps = b"\x00", b"\x05", b"\x08", b"\x09"
     thor = []
     for track, (x0, y0, x1, y1) in enumerate([(0.5, 0.5, 4.0, 1.0), (4.0, 1.0, 0.5, 0.5)]):
         for k in range(12):
             f = k / 11.0
             thor.append(f"{(track * 12 + k) * 0.4:.2f},{12001 + track},{x0 + f * (x1 - x0):.3f},"
                         f"{y0 + f * (y1 - y0):.3f},{0.8 if 0 < k < 11 else 0.0},1.571")
-    write(os.path.join(seeds, "thor.csv"), "\n".join(thor) + "\n")
+    write(os.path.join(seeds, "thor.csv"), detected + ("\n".join(thor) + "\n").encode())
     generic = ["# two people, interleaved rows", "t,person_id,x,y"]
     for k in range(10):
         generic.append(f"{k * 0.5},alice,{1.0 + 0.3 * k:.2f},2.0")
         generic.append(f"{k * 0.5},bob,3.0,{0.5 + 0.2 * k:.2f}")
-    write(os.path.join(seeds, "generic.csv"), "\n".join(generic) + "\n")
-    write(os.path.join(seeds, "columns.csv"), "x_m, y_m, track_id, time_s, speed\n1.0, 2.0, 7, 0.0, 0\n\n"
-          "1.5, 2.0, 7, 0.5, 1\r\n2.0, 2.0, 7, 1.0, 1\n")
+    write(os.path.join(seeds, "generic.csv"), detected + ("\n".join(generic) + "\n").encode())
+    write(os.path.join(seeds, "columns.csv"), detected + b"x_m, y_m, track_id, time_s, speed\n1.0, 2.0, 7, 0.0, 0\n\n"
+          b"1.5, 2.0, 7, 0.5, 1\r\n2.0, 2.0, 7, 1.0, 1\n")
+    frames = [f"{k * 6},{1 + k % 2},{1.0 + 0.2 * k:.2f},{2.0 - 0.1 * k:.2f}" for k in range(10)]
+    write(os.path.join(seeds, "frames.csv"), frames_fps + ("\n".join(frames) + "\n").encode())
+    write(os.path.join(seeds, "frames_detected.csv"), detected_fps + ("\n".join(frames) + "\n").encode())
+    write(os.path.join(seeds, "frames_header.tsv"), detected_fps + b"frame_id\tped_id\tx\ty\n0.0\t1.0\t1.0\t1.0\n"
+          b"10.0\t1.0\t1.5\t1.0\n")
+    obsmat = [f"   {780 + 6 * k:.7e}   {1 + k % 3:.7e}   {8.4 + 0.6 * k:.7e}   0.0000000e+00   {3.5 + 0.1 * k:.7e}"
+              f"   1.6e+00   0.0000000e+00   1.7e-01" for k in range(9)]
+    write(os.path.join(seeds, "obsmat.txt"), obsmat_fps + ("\n".join(obsmat) + "\n").encode())
 
 
 def main():

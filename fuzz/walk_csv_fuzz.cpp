@@ -1,6 +1,8 @@
 // parse_walk_csv(): recorded walks for learn-habits
-// (planning/learning/walk_recording.hpp), both CSV layouts. Seeds:
-// tests/fixtures/fuzz/walk_csv/seed (fuzz/make_seeds.py). Bad input: InputError.
+// (planning/learning/walk_recording.hpp), every layout: the first byte picks
+// the layout (detected, THÖR, generic, frames, obsmat) and whether a frame
+// rate is given, the rest is the file. Seeds: tests/fixtures/fuzz/walk_csv/seed
+// (fuzz/make_seeds.py). Bad input: InputError.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -11,9 +13,32 @@
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
+  if (size == 0) return 0;
+  foresight::WalkReadOptions options;
+  const std::uint8_t pick = data[0];
+  switch (pick % 5) {
+    case 1:
+      options.layout = foresight::WalkLayout::kThor;
+      break;
+    case 2:
+      options.layout = foresight::WalkLayout::kGeneric;
+      break;
+    case 3:
+      options.layout = foresight::WalkLayout::kFrames;
+      break;
+    case 4:
+      options.layout = foresight::WalkLayout::kObsmat;
+      break;
+    default:
+      break;  // detected
+  }
+  if ((pick / 5) % 2 == 1) options.fps = 2.5;
+  const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
   try {
-    const foresight::WalkRecording r = foresight::parse_walk_csv(text, "fuzz.csv");
+    const foresight::WalkRecording r = foresight::parse_walk_csv(text, "fuzz.csv", options);
+    if (r.layouts.size() != 1 || r.spans.size() != 1 || r.extents.size() != 1)
+      foresight::fuzz::finding("a file without its layout, span or extent");
+    if (options.layout && r.layouts.front().layout != *options.layout) foresight::fuzz::finding("the layout not given");
     std::size_t samples = 0;
     for (const foresight::RecordedTrack& t : r.tracks) {
       if (t.samples.empty()) foresight::fuzz::finding("a track without samples");
