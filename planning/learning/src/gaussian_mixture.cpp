@@ -138,7 +138,7 @@ std::vector<Component> split_widest(const std::vector<Component>& cs) {
     }
   }
   std::vector<Component> out = cs;
-  const Component parent = cs[widest];
+  const Component& parent = cs[widest];  // cs, not out: out[widest] is replaced below
   const double sd = std::sqrt(std::max(widest_var, 0.0));
   // Children: half the weight each, one standard deviation either side, the
   // principal variance quartered (two halves of a spread are narrower).
