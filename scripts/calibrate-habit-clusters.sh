@@ -52,6 +52,22 @@ if [ -n "${SEED:-}" ]; then invocation="SEED=$(printf '%q' "$SEED") $invocation"
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+# learn-habits SCENARIO WALKS OPTIONS... --json into OUT. A cell where no
+# destination is found is a result (none learned), not a failure of the run:
+# its JSON then holds no destinations and the message.
+learn_cell() {  # out scenario walks [options...]
+  local out="$1" scenario="$2" walks="$3" status=0
+  shift 3
+  "$foresight" learn-habits "$scenario" "$walks" -o "$work/learned.yaml" --json -q "$@" > "$out" 2> "$work/learn.err" ||
+    status=$?
+  if [ "$status" -eq 2 ] && grep -q "no destination found" "$work/learn.err"; then
+    "$PYTHON" -c 'import json, sys; print(json.dumps({"destinations": [], "no_destination": sys.argv[1]}))' \
+      "$(sed "s|$work/||g" "$work/learn.err")" > "$out"
+  elif [ "$status" -ne 0 ]; then
+    cat "$work/learn.err" >&2
+    exit "$status"
+  fi
+}
 # The learn-*.json files of a folder cut down to the keys a calibration reads
 # (not the learned transitions and paths).
 keep_keys() {  # folder key...
@@ -64,7 +80,7 @@ for path in glob.glob(sys.argv[1] + "/learn-*.json"):
     with open(path) as f:
         j = json.load(f)
     with open(path, "w") as f:
-        json.dump({k: j[k] for k in keep}, f, indent=1)
+        json.dump({k: j[k] for k in keep + ["no_destination"] if k in j}, f, indent=1)
         f.write("\n")
 PY
 }
@@ -102,8 +118,8 @@ for floor in "${floors[@]}"; do
       "$foresight" simulate-walks "$work/$floor.yaml" -o "$work/walks.csv" --people "$people" --visits 5 \
         --seed "$seed" --track-loss-per-s "$loss" --json -q > "$results/walks-$floor-l$loss-p$people.json"
       for share in "${shares[@]}"; do
-        "$foresight" learn-habits "$work/$floor.yaml" "$work/walks.csv" -o "$work/learned.yaml" --core-share "$share" \
-          --json -q > "$results/learn-$floor-l$loss-p$people-s$share.json"
+        learn_cell "$results/learn-$floor-l$loss-p$people-s$share.json" "$work/$floor.yaml" "$work/walks.csv" \
+          --core-share "$share"
       done
     done
   done
@@ -149,16 +165,15 @@ for exits in "${exit_counts[@]}"; do
       for sep in "${separations[@]}"; do
         for valley in "${valleys[@]}"; do
           for margin in "${margins[@]}"; do
-            "$foresight" learn-habits "$floor/scenario.yaml" "$work/walks.csv" -o "$work/learned.yaml" --json -q \
-              --min-separation-m "$sep" --valley-ratio "$valley" --edge-margin-m "$margin" \
-              > "$floors_results/learn-$tag-m$sep-v$valley-e$margin.json"
+            learn_cell "$floors_results/learn-$tag-m$sep-v$valley-e$margin.json" "$floor/scenario.yaml" \
+              "$work/walks.csv" --min-separation-m "$sep" --valley-ratio "$valley" --edge-margin-m "$margin"
           done
         done
       done
       for ablation in "${ablations[@]}"; do
         # shellcheck disable=SC2086 # the ablation's options are words
-        "$foresight" learn-habits "$floor/scenario.yaml" "$work/walks.csv" -o "$work/learned.yaml" --json -q \
-          ${ablation#*:} > "$floors_results/learn-$tag-${ablation%%:*}.json"
+        learn_cell "$floors_results/learn-$tag-${ablation%%:*}.json" "$floor/scenario.yaml" "$work/walks.csv" \
+          ${ablation#*:}
       done
     done
   done

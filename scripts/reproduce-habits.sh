@@ -28,8 +28,10 @@
 #     against the uniform twin on the held-out walks;
 #  7. another layout of the lab (data/thor_lab/exp3, experiment 3; nothing
 #     was tuned on it): learn-habits on it, and as ablations without
-#     censoring, with a fixed core count of 3, and with both (the method of
-#     the first run on it, also on experiment 1); its walks replayed on the scenario
+#     censoring, with a fixed core count of 3, with DBSCAN's clusters as
+#     they are, without edge-of-view censoring, with the method before those
+#     two, and with the method of the first run on it (also on experiment
+#     1); its walks replayed on the scenario
 #     learned from experiment 1 against that scenario's uniform twin; and
 #     FOLDS-block cross-validation on it, as in step 5; and the learned
 #     destinations of both recordings against --censor-s and the core count;
@@ -123,7 +125,12 @@ block() {  # k n end_s
 
 log "learn-habits on the whole recording"
 learn all --plot docs/images/habits_thor.png
-learn all-first --no-censor --core-share 0
+# The method as it stood before each change, for the ablation rows (step 7).
+before_clusters=(--clustering dbscan --min-share 0.05 --no-edge-censor)
+learn all-first --no-censor --core-share 0 "${before_clusters[@]}"
+learn all-before-mixture "${before_clusters[@]}"
+learn all-dbscan --clustering dbscan
+learn all-no-edge --no-edge-censor
 learn all-counted --transitions counted
 learn all-balanced --transitions balanced
 log "learn-habits on the tracks starting before ${split_s} s"
@@ -194,10 +201,15 @@ learn_hand="$exp3_hand"
 learn_recording="$exp3_recording"
 log "another layout (experiment 3): learn-habits, transfer, cross-validation"
 learn exp3-all --plot docs/images/habits_thor_exp3.png
-# Ablations, one per change since the first run (no censoring, a fixed core count of 3).
+# Ablations, one per change since the first run: no censoring, a fixed core
+# count of 3, DBSCAN's clusters as they are, no edge-of-view censoring; the
+# method before the last two (issue 36), and the first run.
 learn exp3-all-uncensored --no-censor
 learn exp3-all-fixed-core --core-share 0
-learn exp3-all-first --no-censor --core-share 0
+learn exp3-all-dbscan --clustering dbscan
+learn exp3-all-no-edge --no-edge-censor
+learn exp3-all-before-mixture "${before_clusters[@]}"
+learn exp3-all-first --no-censor --core-share 0 "${before_clusters[@]}"
 # What a robot that learned experiment 1's habits meets after the move.
 bench exp3-transfer-vs-uniform "$rel_results/thor-learned-all.yaml" "$rel_results/thor-learned-all-uniform.yaml"
 exp3_last_start_s="$(last_track_start "$exp3_recording")"

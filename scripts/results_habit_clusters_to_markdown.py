@@ -46,10 +46,10 @@ def main():
         j = load(f"learn-{floor}-l{loss}-p{people}-s{share}.json")
         learned = [(d["x"], d["y"]) for d in j["destinations"]]
         t = truth[floor]
-        far = max(min(math.dist(p, q) for q in t) for p in learned)
-        miss = max(min(math.dist(p, q) for p in learned) for q in t)
+        far = max((min(math.dist(p, q) for q in t) for p in learned), default=math.inf)
+        miss = max((min(math.dist(p, q) for p in learned) for q in t), default=math.inf)
         return {"ok": far <= 1.0 and miss <= 1.0, "count": len(learned), "far": far, "miss": miss,
-                "walks": j["walks"], "core": j["core_count"]}
+                "walks": j.get("walks", 0), "core": j.get("core_count")}
 
     cells = {(f, l, p, s): cell(f, l, p, s) for f in floors for l in losses for p in walkers for s in shares}
     holding = [s for s in shares if all(cells[(f, l, p, s)]["ok"] for f in floors for l in losses for p in walkers)]
@@ -70,7 +70,8 @@ def main():
                 row = []
                 for s in shares:
                     c = cells[(f, l, p, s)]
-                    row.append(f"{c['count']}: {c['far']:.2f} / {c['miss']:.2f} m {'✓' if c['ok'] else '✗'}")
+                    row.append(f"{c['count']}: {c['far']:.2f} / {c['miss']:.2f} m {'✓' if c['ok'] else '✗'}"
+                               if c["count"] else "none learned ✗")
                 lines.append(f"| {f} | {l} | {p} | " + " | ".join(row) + " |")
     lines += ["", "Walks recovered (tracks that join two destinations) at each floor's 200 walkers, by track loss, at "
               "the chosen share:" if chosen else "No share held in every cell.", ""]

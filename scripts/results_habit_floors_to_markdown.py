@@ -44,9 +44,11 @@ def main():
         far = max((min(math.dist(p, q) for q in t) for p in learned), default=math.inf)
         miss = max((min(math.dist(p, q) for p in learned) for q in t), default=math.inf)
         return {"ok": far <= TOLERANCE_M and miss <= TOLERANCE_M, "count": len(learned), "far": far, "miss": miss,
-                "edge": j["edge_censored_track_ends"], "candidates": j["candidates"]}
+                "edge": j.get("edge_censored_track_ends", 0), "candidates": j.get("candidates", 0)}
 
     def show(c):
+        if not c["count"]:
+            return "none learned ✗"
         return f"{c['count']}: {c['far']:.2f} / {c['miss']:.2f} m {'✓' if c['ok'] else '✗'}"
 
     combos = [(m, v, e) for m in seps for v in valleys for e in margins]

@@ -273,7 +273,9 @@ def main():
 
     # Another layout (experiment 3): nothing in the method was chosen on it.
     exp3_learned = {n: load(a.results, f"learn-{n}.json")
-                    for n in ["all", "all-first", "exp3-all", "exp3-all-uncensored", "exp3-all-fixed-core", "exp3-all-first"]}
+                    for n in ["all", "all-first", "all-before-mixture", "all-dbscan", "all-no-edge", "exp3-all",
+                              "exp3-all-uncensored", "exp3-all-fixed-core", "exp3-all-dbscan", "exp3-all-no-edge",
+                              "exp3-all-before-mixture", "exp3-all-first"]}
     exp3_transfer = load(a.results, "exp3-transfer-vs-uniform.json")
     exp3_folds = [(load(a.results, f"learn-exp3-cv{k}.json"), load(a.results, f"exp3-cv{k}-vs-uniform.json"),
                    load(a.results, f"exp3-cv{k}-vs-hand.json")) for k in range(a.folds)]
@@ -289,18 +291,32 @@ def main():
               "ablation row: censoring the track ends the recording cut (step 2 of the method, window 1 s, set "
               "before it was measured), and a core count that grows with the candidates (step 3, `--core-share`, "
               "chosen on simulated walks with track loss only: \"Destinations when the tracker loses people\" "
-              "below). Experiment 3 has been looked at since, so it no longer tests these changes held out.", "",
-              "| recording | candidates | track ends cut by the recording | core count | destinations | walks | "
-              "farthest learned destination from a station | farthest station from a learned destination |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|"]
+              "below). Experiment 3 has been looked at since, so it no longer tests these changes held out. Two "
+              "more changes came with another building (issue 36), each with its ablation row on both recordings: "
+              "DBSCAN's clusters split by Gaussian mixtures (`--clustering dbscan` keeps them as they are) with a "
+              "destination needing 2 % of the candidates within 1 m, and censoring the track ends where people walk "
+              "out of (or into) the recorded area (`--no-edge-censor` keeps them); *before the mixtures* is the method "
+              "without both (DBSCAN, 5 % of the clustered candidates, no edge censoring). Their defaults were chosen on "
+              "simulated open floors only (\"Destinations on open floors\" below).", "",
+              "| recording | candidates | track ends cut by the recording | at the view's edge | core count | "
+              "destinations | walks | farthest learned destination from a station | farthest station from a "
+              "learned destination |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for label, key, among in [("experiment 1", "all", stations),
+                              ("experiment 1, DBSCAN's clusters as they are (ablation)", "all-dbscan", stations),
+                              ("experiment 1, no edge-of-view censoring (ablation)", "all-no-edge", stations),
+                              ("experiment 1, before the mixtures (ablation)", "all-before-mixture", stations),
                               ("experiment 1, as the first run (ablation)", "all-first", stations),
                               ("experiment 3", "exp3-all", exp3_stations),
                               ("experiment 3, no censoring (ablation)", "exp3-all-uncensored", exp3_stations),
                               ("experiment 3, core count fixed at 3 (ablation)", "exp3-all-fixed-core", exp3_stations),
-                              ("experiment 3, the first run: both", "exp3-all-first", exp3_stations)]:
+                              ("experiment 3, DBSCAN's clusters as they are (ablation)", "exp3-all-dbscan", exp3_stations),
+                              ("experiment 3, no edge-of-view censoring (ablation)", "exp3-all-no-edge", exp3_stations),
+                              ("experiment 3, before the mixtures (ablation)", "exp3-all-before-mixture", exp3_stations),
+                              ("experiment 3, the first run: all four off", "exp3-all-first", exp3_stations)]:
         j = exp3_learned[key]
-        lines.append(f"| {label} | {j['candidates']} | {j['censored_track_ends']} | {j['core_count']} | "
+        lines.append(f"| {label} | {j['candidates']} | {j['censored_track_ends']} | "
+                     f"{j.get('edge_censored_track_ends', 0)} | {j['core_count']} | "
                      f"{len(j['destinations'])} | {j['walks']} | {num(farthest_from_station(j, among), 2, ' m')} | "
                      f"{num(farthest_station(j, among), 2, ' m')} |")
     lines += ["", "How much this hangs on the two changes: the learned destinations of both recordings for each "
