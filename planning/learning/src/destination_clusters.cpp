@@ -1,8 +1,7 @@
 // Destination candidates grouped into places (destination_clusters.hpp).
 #include "foresight/planning/learning/destination_clusters.hpp"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/connected_components.hpp>
+#include <boost/pending/disjoint_sets.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -10,87 +9,87 @@
 #include <stdexcept>
 #include <utility>
 
-#include "radius_index.hpp"
+#include "foresight/runtime/core/math.hpp"
 
 namespace foresight {
 namespace {
 
-using detail::RadiusIndex;
-
-// The core points' graph with the connectivity of DBSCAN's (an edge between
-// every two core points within the radius), but few edges: on a grid of
-// cells of side radius / sqrt(2) the core points of one cell are all within
-// the radius of each other, so they are chained, and two cells get one edge
-// when any two of their core points are within the radius. Dense places
-// (thousands of candidates within a metre) then cost no quadratic memory.
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
-
-Graph core_graph(const std::vector<Point2>& points, const std::vector<char>& core, double radius) {
-  const double side = radius / std::sqrt(2.0);
-  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!core[i]) continue;
-    cells[{static_cast<std::int64_t>(std::floor(points[i].x_m / side)),
-           static_cast<std::int64_t>(std::floor(points[i].y_m / side))}]
-        .push_back(i);
+// DBSCAN's neighbourhoods on a bucket grid (cells of the radius), by squared
+// distances: dense places hold thousands of candidates within a metre, and
+// every candidate's neighbours are visited twice (to count them, and to
+// join core points), so nothing quadratic is stored and no square root taken.
+class Neighbourhoods {
+ public:
+  Neighbourhoods(const std::vector<Point2>& points, double radius)
+      : points_(points), radius_(radius), radius2_(radius * radius) {
+    for (std::size_t i = 0; i < points.size(); ++i) buckets_[cell(points[i])].push_back(i);
   }
-  Graph g(points.size());
-  for (const auto& [cell, members] : cells) {
-    for (std::size_t k = 1; k < members.size(); ++k) boost::add_edge(members[k - 1], members[k], g);
-    // Cells up to two away may hold points within the radius; each pair once (the later cell in map order).
-    for (std::int64_t dx = -2; dx <= 2; ++dx) {
-      for (std::int64_t dy = -2; dy <= 2; ++dy) {
-        const std::pair<std::int64_t, std::int64_t> other{cell.first + dx, cell.second + dy};
-        if (!(cell < other)) continue;
-        const auto it = cells.find(other);
-        if (it == cells.end()) continue;
-        bool joined = false;
-        for (std::size_t i : members) {
-          for (std::size_t j : it->second) {
-            if (distance_m(points[i], points[j]) <= radius) {
-              boost::add_edge(i, j, g);
-              joined = true;
-              break;
-            }
-          }
-          if (joined) break;
+  // Calls f(j) for every point j within the radius of point i (i itself included).
+  template <typename F>
+  void for_each(std::size_t i, F&& f) const {
+    const Point2 p = points_[i];
+    const auto [bx, by] = cell(p);
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = buckets_.find({bx + dx, by + dy});
+        if (it == buckets_.end()) continue;
+        for (std::size_t j : it->second) {
+          const double ex = points_[j].x_m - p.x_m, ey = points_[j].y_m - p.y_m;
+          if (ex * ex + ey * ey <= radius2_) f(j);
         }
       }
     }
   }
-  return g;
-}
 
-// DBSCAN: cluster label per point, -1 for noise.
+ private:
+  std::pair<std::int64_t, std::int64_t> cell(Point2 p) const {
+    return {static_cast<std::int64_t>(std::floor(p.x_m / radius_)),
+            static_cast<std::int64_t>(std::floor(p.y_m / radius_))};
+  }
+  const std::vector<Point2>& points_;
+  double radius_, radius2_;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> buckets_;
+};
+
+// DBSCAN: cluster label per point, -1 for noise. The core points' connected
+// components by union-find (Boost's disjoint sets).
 std::vector<int> dbscan(const std::vector<Point2>& points, double radius, int min_count, int& clusters) {
-  const RadiusIndex index(points, radius);
+  const Neighbourhoods near(points, radius);
   std::vector<char> core(points.size(), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    core[i] = static_cast<int>(index.count_near(points[i])) >= min_count ? 1 : 0;
+    int n = 0;
+    near.for_each(i, [&n](std::size_t) { ++n; });
+    core[i] = n >= min_count ? 1 : 0;
   }
-  const Graph g = core_graph(points, core, radius);
-  std::vector<int> component(points.size(), -1);
-  boost::connected_components(g, component.data());
+  boost::disjoint_sets_with_storage<> components(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!core[i]) continue;
+    near.for_each(i, [&](std::size_t j) {
+      if (j > i && core[j]) components.union_set(i, j);
+    });
+  }
   // Renumber the core points' components 0.. in order of first core point;
-  // a border point joins its nearest core neighbour's cluster (the first in index order on a tie).
-  std::map<int, int> renumber;
+  // a border point joins its nearest core neighbour's cluster (the lowest index on a tie).
+  std::map<std::size_t, int> renumber;
   std::vector<int> label(points.size(), -1);
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!core[i]) continue;
-    auto it = renumber.emplace(component[i], static_cast<int>(renumber.size())).first;
+    auto it = renumber.emplace(components.find_set(i), static_cast<int>(renumber.size())).first;
     label[i] = it->second;
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (core[i]) continue;
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j : index.within(i)) {
-      if (!core[j]) continue;
+    std::size_t best_j = points.size();
+    near.for_each(i, [&](std::size_t j) {
+      if (!core[j]) return;
       const double d = distance_m(points[i], points[j]);
-      if (d < best) {
+      if (d < best || (d == best && j < best_j)) {
         best = d;
-        label[i] = label[j];
+        best_j = j;
       }
-    }
+    });
+    if (best_j < points.size()) label[i] = label[best_j];
   }
   clusters = static_cast<int>(renumber.size());
   return label;
