@@ -489,6 +489,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     if (options.episode.replay) {
       j["replay"] = {
           {"files", replay_files},
+          {"layouts", walk_layouts_json(replay)},
           {"walks", options.episode.replay->walks.size()},
           {"wait_s",
            {fixed_number(options.episode.replay->wait_min_s), fixed_number(options.episode.replay->wait_max_s)}},

@@ -312,12 +312,7 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("json")) {
       json j;
       j["output"] = output;
-      j["layouts"] = json::array();
-      for (std::size_t f = 0; f < recording.files.size() && f < recording.layouts.size(); ++f) {
-        j["layouts"].push_back({{"file", recording.files[f]},
-                                {"layout", to_string(recording.layouts[f].layout)},
-                                {"detected", recording.layouts[f].detected}});
-      }
+      j["layouts"] = walk_layouts_json(recording);
       j.update(habits_json(habits));
       j["samples_off_free_space"] = samples_off_free;  // of every file, before --until-s / --exclude-s
       out << j.dump(2) << "\n";

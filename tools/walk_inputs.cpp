@@ -23,6 +23,16 @@ WalkReadOptions walk_read_options(const std::string& format_option, const std::s
   return options;
 }
 
+nlohmann::ordered_json walk_layouts_json(const WalkRecording& recording) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (std::size_t f = 0; f < recording.files.size() && f < recording.layouts.size(); ++f) {
+    out.push_back({{"file", recording.files[f]},
+                   {"layout", to_string(recording.layouts[f].layout)},
+                   {"detected", recording.layouts[f].detected}});
+  }
+  return out;
+}
+
 std::string walk_layouts_report(const WalkRecording& recording) {
   std::string out;
   for (std::size_t f = 0; f < recording.files.size() && f < recording.layouts.size(); ++f) {

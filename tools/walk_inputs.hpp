@@ -2,6 +2,7 @@
 // Recorded walks given on the command line (learn-habits, find-bench
 // --replay): read, checked against the map's frame, and turned into the
 // simulator's replayable walks.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ WalkReadOptions walk_read_options(const std::string& format_option, const std::s
 
 // One line per file: "FILE: LAYOUT layout (detected: why)" or "(--format)".
 std::string walk_layouts_report(const WalkRecording& recording);
+// Per file, {file, layout, detected}: the JSON's "layouts".
+nlohmann::ordered_json walk_layouts_json(const WalkRecording& recording);
 
 // InputError(file, "x, y", ...) when more than half of a file's samples lie
 // outside the map's free cells (a recording in another frame is the usual

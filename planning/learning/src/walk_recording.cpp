@@ -273,7 +273,7 @@ WalkRecording parse_walk_csv(std::string_view text, const std::string& file, con
   }
   out.layouts.push_back(layout);
   const bool frames = layout.layout == WalkLayout::kFrames || layout.layout == WalkLayout::kObsmat;
-  double seconds_per_unit = 1.0;
+  double units_per_second = 1.0;  // the frame rate for frames, else seconds
   if (frames) {
     if (!options.fps) {
       throw InputError(file, "fps",
@@ -283,7 +283,7 @@ WalkRecording parse_walk_csv(std::string_view text, const std::string& file, con
     if (!(*options.fps > 0.0 && std::isfinite(*options.fps) && *options.fps <= 1e6)) {
       throw InputError(file, "fps", "must be a number in (0, 1e6]");
     }
-    seconds_per_unit = 1.0 / *options.fps;
+    units_per_second = *options.fps;
   }
   const char* time_column = frames ? "frame" : "time";
   std::map<std::string, std::size_t, std::less<>> track_of_id;
@@ -318,7 +318,7 @@ WalkRecording parse_walk_csv(std::string_view text, const std::string& file, con
     if (++out.rows > kMaxWalkCsvRows) {
       throw InputError(file, "row " + std::to_string(row), "more than " + std::to_string(kMaxWalkCsvRows) + " rows");
     }
-    const double t = number(fields[columns.index[0]], file, row, time_column, kMaxAbsTimeS) * seconds_per_unit;
+    const double t = number(fields[columns.index[0]], file, row, time_column, kMaxAbsTimeS) / units_per_second;
     const std::string_view id_field = fields[columns.index[1]];
     if (id_field.empty()) throw InputError(file, "row " + std::to_string(row) + ": id", "is empty");
     const std::string id = frames ? person_id(id_field) : std::string(id_field);
