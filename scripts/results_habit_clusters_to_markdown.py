@@ -47,7 +47,7 @@ def main():
         learned = [(d["x"], d["y"]) for d in j["destinations"]]
         t = truth[floor]
         far = max((min(math.dist(p, q) for q in t) for p in learned), default=math.inf)
-        miss = max((min(math.dist(p, q) for p in learned) for q in t), default=math.inf)
+        miss = max((min((math.dist(p, q) for p in learned), default=math.inf) for q in t), default=math.inf)
         return {"ok": far <= 1.0 and miss <= 1.0, "count": len(learned), "far": far, "miss": miss,
                 "walks": j.get("walks", 0), "core": j.get("core_count")}
 

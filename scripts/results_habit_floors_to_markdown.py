@@ -42,7 +42,7 @@ def main():
         learned = [(d["x"], d["y"]) for d in j["destinations"]]
         t = truth(e, s)
         far = max((min(math.dist(p, q) for q in t) for p in learned), default=math.inf)
-        miss = max((min(math.dist(p, q) for p in learned) for q in t), default=math.inf)
+        miss = max((min((math.dist(p, q) for p in learned), default=math.inf) for q in t), default=math.inf)
         return {"ok": far <= TOLERANCE_M and miss <= TOLERANCE_M, "count": len(learned), "far": far, "miss": miss,
                 "edge": j.get("edge_censored_track_ends", 0), "candidates": j.get("candidates", 0)}
 
