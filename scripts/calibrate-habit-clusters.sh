@@ -30,7 +30,9 @@
 #
 # Environment: BUILD_DIR (default <repo>/build), SEED (default 11),
 # RESULTS_DIR (default <repo>/docs/results/habit-clusters), FLOORS_DIR
-# (default <repo>/docs/results/habit-floors), OUTPUT (default
+# (default: a scratch folder removed at the end; the open floors' 1,400
+# per-cell files stay out of the tree, docs/results.md holds their table;
+# set it to keep them), OUTPUT (default
 # <repo>/docs/results.md; only the habit-clusters and habit-floors sections
 # are replaced), MAPS_DIR (default <repo>/../shared/maps: the real maps),
 # PARTS (default "clusters floors": which calibrations to run).
@@ -41,7 +43,6 @@ seed="${SEED:-11}"
 results="${RESULTS_DIR:-$root/docs/results/habit-clusters}"
 output="${OUTPUT:-$root/docs/results.md}"
 maps_dir="${MAPS_DIR:-$root/../shared/maps}"
-floors_results="${FLOORS_DIR:-$root/docs/results/habit-floors}"
 parts="${PARTS:-clusters floors}"
 # shellcheck source=lib.sh
 source "$root/scripts/lib.sh"
@@ -52,6 +53,7 @@ if [ -n "${SEED:-}" ]; then invocation="SEED=$(printf '%q' "$SEED") $invocation"
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+floors_results="${FLOORS_DIR:-$work/floors}"
 # learn-habits SCENARIO WALKS OPTIONS... --json into OUT. A cell where no
 # destination is found is a result (none learned), not a failure of the run:
 # its JSON then holds no destinations and the message.
