@@ -14,6 +14,7 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 option(FORESIGHT_BUILD_TESTS "Build the test suite" ON)
 option(FORESIGHT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FORESIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FORESIGHT_BUILD_PYTHON "Build the Python module (python/) when pybind11, Python's headers and NumPy are found" ON)
 set(FORESIGHT_SHARED_MAPS_DIR "${PROJECT_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Real building maps used by the smoke tests (skipped when absent)")
 
@@ -25,6 +26,9 @@ add_subdirectory(runtime)
 add_subdirectory(planning)
 add_subdirectory(preprocess)
 add_subdirectory(tools)
+if(FORESIGHT_BUILD_PYTHON)
+  add_subdirectory(python)  # sets FORESIGHT_PYTHON_FOUND
+endif()
 
 # Examples are docs: the programs in docs/examples are built with everything else.
 if(EXISTS ${PROJECT_SOURCE_DIR}/docs/examples/CMakeLists.txt)

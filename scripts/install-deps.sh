@@ -10,6 +10,7 @@ packages=(
   libcairo2-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
   libgtest-dev libbenchmark-dev
   clang-format clang-tidy git
+  python3-dev python3-numpy python3-pytest pybind11-dev
 )
 
 missing=()

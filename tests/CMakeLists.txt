@@ -54,3 +54,29 @@ add_test(NAME architecture.layers_self_test
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
 
 add_subdirectory(consumer)
+
+# The Python module (python/): the pytest suite in tests/python, one ctest
+# per file so ctest runs them side by side, against the built package and CLI.
+if(FORESIGHT_PYTHON_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE pytest_missing OUTPUT_QUIET
+                  ERROR_QUIET)
+  if(pytest_missing)
+    message(STATUS "foresight: the Python tests are not registered (${Python3_EXECUTABLE} has no pytest; "
+                   "scripts/install-deps.sh installs python3-pytest)")
+  else()
+    file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test_file IN LISTS python_tests)
+      get_filename_component(name ${test_file} NAME_WE)
+      string(REPLACE "test_" "" name ${name})
+      add_test(NAME python.${name}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+      set_tests_properties(python.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FORESIGHT_BINARY=$<TARGET_FILE:foresight>;FORESIGHT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+    add_test(NAME python.install
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/check_install.sh ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE}
+                     ${PROJECT_SOURCE_DIR}/data/find1/scenario.yaml)
+    set_tests_properties(python.install PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  endif()
+endif()

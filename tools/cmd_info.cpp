@@ -6,33 +6,12 @@
 
 #include "cli_common.hpp"
 #include "foresight/runtime/core/map_summary.hpp"
+#include "map_info_json.hpp"
 #include "peak_memory.hpp"
 
 namespace po = boost::program_options;
 
 namespace foresight::cli {
-namespace {
-
-// The manifest's "quality.*" entries (docs/map-compiler.md, "Graph
-// quality") as numbers; empty for maps compiled without them.
-nlohmann::ordered_json graph_quality_json(const CompiledMap& map) {
-  nlohmann::ordered_json q = nlohmann::ordered_json::object();
-  const std::string prefix = "quality.", cleanup = "cleanup.";
-  for (const auto& [key, value] : map.manifest) {
-    if (key.compare(0, prefix.size(), prefix) != 0) continue;
-    std::string name = key.substr(prefix.size());
-    nlohmann::ordered_json number = nlohmann::ordered_json::parse(value, nullptr, /*allow_exceptions=*/false);
-    if (number.is_discarded()) number = value;
-    if (name.compare(0, cleanup.size(), cleanup) == 0) {
-      q["cleanup"][name.substr(cleanup.size())] = number;
-    } else {
-      q[name] = number;
-    }
-  }
-  return q;
-}
-
-}  // namespace
 
 int run_info(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("info", err, [&] {
@@ -56,25 +35,7 @@ int run_info(const Args& args, std::ostream& out, std::ostream& err) {
     const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const MapSummary s = summarize(map);
     if (vm.count("json")) {
-      nlohmann::ordered_json j;
-      j["format_version"] = s.format_version;
-      j["nodes"] = s.nodes;
-      j["edges"] = s.edges;
-      j["robot_edges"] = s.robot_edges;
-      j["human_only_edges"] = s.human_only_edges;
-      j["impassable_edges"] = s.impassable_edges;
-      j["destinations"] = s.destinations;
-      j["free_cells"] = s.free_cells;
-      j["components"] = s.components;
-      j["max_cell_to_node_m"] = s.max_cell_to_node_m;
-      j["mean_visible_nodes"] = s.mean_visible_nodes;
-      j["mean_fov_nodes"] = s.mean_fov_nodes;
-      j["grid"] = {{"width_cells", s.width_cells}, {"height_cells", s.height_cells}, {"resolution_m", s.resolution_m}};
-      j["graph_quality"] = graph_quality_json(map);
-      nlohmann::ordered_json manifest;
-      for (const auto& [k, v] : map.manifest) manifest[k] = v;
-      j["manifest"] = manifest;
-      j["distance_tables"] = map.has_dense_distances() ? "dense" : "on-demand";
+      nlohmann::ordered_json j = map_info_json(map);
       // Machine dependent: how long this load took and the process's peak memory after it.
       j["load"] = {{"seconds", load_s}, {"peak_memory_mib", static_cast<double>(peak_resident_bytes()) / (1 << 20)}};
       out << j.dump(2) << "\n";

@@ -55,11 +55,18 @@ LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const Q
   }
 }
 
+LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const FollowVariant& variant)
+    : space_(&space), table_(nullptr), variant_(variant), states_(space, variant.seen_in_state), visits_(nullptr) {
+  if (!variant.heuristic_only)
+    throw std::invalid_argument("learned following policy: variant '" + variant.name + "' needs a Q-table");
+}
+
 FollowAction LearnedFollowPolicy::heuristic_step(const FollowContext& context) const {
   return follow_heuristic_step(*space_, context, variant_);
 }
 
 FollowAction LearnedFollowPolicy::decide(const FollowContext& context) const {
+  if (variant_.heuristic_only) return heuristic_step(context);  // table_ may be null
   return decide_with(context, *table_, visits_);
 }
 

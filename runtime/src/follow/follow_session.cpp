@@ -39,6 +39,50 @@ NodeId hypothesis_node(const CompiledMap& map, const LegHypothesis& h) {
 
 bool is_visits_table(const std::string& name) { return name.size() > 7 && name.rfind("#visits") == name.size() - 7; }
 
+// The tables of a session without a learned policy: none, and the
+// "heuristic" variant in the manifest.
+QTableFile heuristic_tables(const CompiledMap& map) {
+  QTableFile file;
+  file.manifest = FollowVariant::named("heuristic").to_manifest();
+  file.manifest["graph_fingerprint"] = follow_graph_fingerprint(map);
+  return file;
+}
+
+// Where a person just seen at z may be on their walk (FollowSession::start_at).
+std::vector<LegHypothesis> hypotheses_near(const CompiledMap& map, Point2 z) {
+  constexpr double kRadiusM = 3.0, kSigmaM = 1.0;  // HandoffOptions' defaults
+  struct Place {
+    LegHypothesis h;
+    double d_m;
+  };
+  std::vector<Place> places;
+  for (std::size_t p = 0; p < map.person.paths.size(); ++p) {
+    const std::vector<NodeId>& nodes = map.person.paths[p].nodes;
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {  // the last node is the arrival: waiting there
+      LegHypothesis h;
+      h.path = static_cast<std::int32_t>(p);
+      h.path_index = static_cast<std::int32_t>(i);
+      h.destination = map.person.paths[p].to;
+      places.push_back({h, distance_m(map.nodes[nodes[i].index()].position, z)});
+    }
+  }
+  for (std::size_t d = 0; d < map.destinations.size(); ++d) {
+    LegHypothesis h;
+    h.destination = static_cast<std::int32_t>(d);
+    places.push_back({h, distance_m(map.nodes[map.destinations[d].node.index()].position, z)});
+  }
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (const Place& p : places) nearest_m = std::min(nearest_m, p.d_m);
+  const double reach_m = std::max(kRadiusM, nearest_m);
+  std::vector<LegHypothesis> out;
+  for (Place& p : places) {
+    if (p.d_m > reach_m) continue;
+    p.h.weight = std::exp(-(p.d_m * p.d_m - nearest_m * nearest_m) / (2.0 * kSigmaM * kSigmaM));
+    out.push_back(p.h);
+  }
+  return out;
+}
+
 }  // namespace
 
 struct FollowSession::State {
@@ -66,6 +110,7 @@ struct FollowSession::State {
   std::optional<detail::FollowExecutor> executor;
   bool first_update = true;
   double last_elapsed_s = 0.0;
+  double start_elapsed_s = 0.0;      // the observation clock at start (not 0 when step() started the session)
   double last_seen_s = 0.0;          // the last detection (the start when none)
   std::optional<Decision> finished;  // once given up
   std::int64_t step = 0;
@@ -73,15 +118,23 @@ struct FollowSession::State {
   std::vector<sim::Disc> no_obstacles;
   std::int32_t table_destination = -1;  // the destination whose Q-table the policy uses
 
+  bool learned() const { return !tables.tables.empty(); }
+  // Destination d can start the policy: it has a Q-table (any, without a learned policy).
+  bool has_table(std::size_t d) const { return !learned() || tables.find(map->destinations[d].name) != nullptr; }
   void use_table(std::int32_t d) {
+    table_destination = d;
+    if (!learned()) {
+      policy.emplace(space, variant);
+      return;
+    }
     const std::string& name = map->destinations[static_cast<std::size_t>(d)].name;
     policy.emplace(space, *tables.find(name), variant, find_visits_table(tables, name));
-    table_destination = d;
   }
   void restart_clock() {
     executor.emplace(rotation_steps, policy->converts_waits_to_observations());
     first_update = true;
     last_elapsed_s = 0.0;
+    start_elapsed_s = 0.0;
     last_seen_s = 0.0;
     finished.reset();
     step = 0;
@@ -102,8 +155,8 @@ struct FollowSession::State {
       if (o >= 0) origin[static_cast<std::size_t>(o)] += weights[i];
     }
     const auto best = static_cast<std::int32_t>(std::max_element(origin.begin(), origin.end()) - origin.begin());
-    if (best != table_destination && origin[static_cast<std::size_t>(best)] > 0.5 &&
-        tables.find(map->destinations[static_cast<std::size_t>(best)].name) != nullptr)
+    if (learned() && best != table_destination && origin[static_cast<std::size_t>(best)] > 0.5 &&
+        has_table(static_cast<std::size_t>(best)))
       use_table(best);
   }
 };
@@ -146,10 +199,15 @@ FollowSession FollowSession::create(const CompiledMap& map, std::shared_ptr<cons
   return FollowSession(std::move(state));
 }
 
+FollowSession FollowSession::create(const CompiledMap& map, const FollowSessionOptions& options) {
+  return create(map, heuristic_tables(map), options);
+}
+
 FollowSession FollowSession::load(const std::string& artifact_path, const std::string& q_tables_path,
                                   const FollowSessionOptions& options) {
   auto map = std::make_shared<const CompiledMap>(load_artifact(artifact_path));
-  FollowSession session = create(*map, load_q_tables(q_tables_path), options);
+  FollowSession session =
+      q_tables_path.empty() ? create(*map, options) : create(*map, load_q_tables(q_tables_path), options);
   session.state_->owned = std::move(map);
   return session;
 }
@@ -159,8 +217,7 @@ void FollowSession::start(const std::string& start_destination) {
   std::int32_t index = -1;
   for (std::size_t d = 0; d < s.map->destinations.size(); ++d)
     if (s.map->destinations[d].name == start_destination) index = static_cast<std::int32_t>(d);
-  const QTable* table = s.tables.find(start_destination);
-  if (index < 0 || table == nullptr) {
+  if (index < 0 || !s.has_table(static_cast<std::size_t>(index))) {
     fail("start_destination", "no Q-table for start destination '" + start_destination + "'");
   }
   s.use_table(index);
@@ -182,7 +239,7 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
   }
   std::int32_t best = -1;
   for (std::size_t d = 0; d < origin_weight.size(); ++d) {
-    if (origin_weight[d] > 0.0 && s.tables.find(s.map->destinations[d].name) != nullptr &&
+    if (origin_weight[d] > 0.0 && s.has_table(d) &&
         (best < 0 || origin_weight[d] > origin_weight[static_cast<std::size_t>(best)]))
       best = static_cast<std::int32_t>(d);
   }
@@ -198,7 +255,7 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
   if (best < 0 && found.valid()) {
     float best_m = kUnreachable;
     for (std::size_t d = 0; d < s.map->destinations.size(); ++d) {
-      if (s.tables.find(s.map->destinations[d].name) == nullptr) continue;
+      if (!s.has_table(d)) continue;
       const NodeId dn = s.map->destinations[d].node;
       const float m = s.map->human_distance(found, dn);
       if (best < 0 || m < best_m) {
@@ -221,6 +278,13 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
   s.restart_clock();
 }
 
+void FollowSession::start_at(Point2 detection) {
+  if (!std::isfinite(detection.x_m) || !std::isfinite(detection.y_m)) fail("detection", "is not finite");
+  const std::vector<LegHypothesis> hypotheses = hypotheses_near(*state_->map, detection);
+  if (hypotheses.empty()) fail("map.person", "the map has no destinations or typical paths to start from");
+  start_from(hypotheses);
+}
+
 bool FollowSession::started() const { return state_->tracker.has_value(); }
 
 void FollowSession::reset() {
@@ -230,16 +294,28 @@ void FollowSession::reset() {
   s.policy.reset();
   s.table_destination = -1;
   s.first_update = true;
-  s.last_elapsed_s = s.last_seen_s = 0.0;
+  s.last_elapsed_s = s.start_elapsed_s = s.last_seen_s = 0.0;
   s.finished.reset();
   s.step = 0;
 }
 
 Decision FollowSession::step(const Observation& o) {
   State& s = *state_;
-  if (!s.tracker) throw std::logic_error("FollowSession: step() before start() or start_from()");
   if (s.finished) return *s.finished;
   check_observation(o, *s.map, kSession, s.first_update ? std::nullopt : std::optional<double>(s.last_elapsed_s));
+  if (!s.tracker) {
+    // Nobody to follow yet: wait for the first detection, then start there.
+    if (!o.person) {
+      Decision d;
+      d.mode = SessionMode::kFollowing;
+      d.robot_node = s.map->node_at(o.pose.x_m, o.pose.y_m);
+      d.target_node = d.robot_node;
+      d.target_position = o.pose.position();
+      return d;
+    }
+    start_at(*o.person);
+    s.start_elapsed_s = o.elapsed_s;  // the filter's steps count from here
+  }
 
   // Where the robot stands on the graph (the last node while it is off the map).
   NodeId robot = s.map->node_at(o.pose.x_m, o.pose.y_m);
@@ -251,7 +327,7 @@ Decision FollowSession::step(const Observation& o) {
   // One filter step per step that passed (at least one after the first update).
   int passed = 0;
   if (!s.first_update) {
-    const auto now_step = static_cast<std::int64_t>(std::llround(o.elapsed_s / s.dt_s));
+    const auto now_step = static_cast<std::int64_t>(std::llround((o.elapsed_s - s.start_elapsed_s) / s.dt_s));
     passed = static_cast<int>(std::max<std::int64_t>(1, now_step - s.step));
     s.tracker->skip(passed - 1);
     s.step += passed;

@@ -44,7 +44,8 @@ TEST(FollowSession, ReturnsNeighbourGoalsFromTheStartDestinationsTable) {
   follow::FollowSessionOptions options;
   options.filter.particle_count = 100;
   follow::FollowSession session = follow::FollowSession::create(m, file, options);
-  EXPECT_THROW(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)).kind, DecisionKind::kWait) << "nobody to follow yet";
+  EXPECT_FALSE(session.started());
   EXPECT_THROW(session.start("b"), std::invalid_argument);  // no table for b
   session.start("a");
   const Decision d = session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5}));
@@ -270,7 +271,7 @@ TEST(FollowSession, GivesUpWhenLostOrOutOfTime) {
       << "stays given up";
   session.reset();
   EXPECT_FALSE(session.started());
-  EXPECT_THROW(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)), std::logic_error);
+  EXPECT_FALSE(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)).finished) << "reset: not given up any more";
 
   options.lost_after_s = std::numeric_limits<double>::infinity();
   options.max_duration_s = 2 * dt;
@@ -335,6 +336,60 @@ TEST(FollowSession, LoadKeepsItsOwnMap) {
   session.start("a");
   EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 0.0, Point2{1.6, 1.5})).kind, DecisionKind::kMove);
   EXPECT_THROW(follow::FollowSession::load("/nonexistent/map.fsm", stem + ".fsq"), ArtifactError);
+}
+
+// A session that was not started starts at the first detection, on the
+// legs near it, and counts its filter steps from there.
+TEST(FollowSession, StartsAtTheFirstDetection) {
+  const CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 200;
+  follow::FollowSession session = follow::FollowSession::create(m, moving_tables(m), options);
+  const double dt = session.step_seconds();
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 0.0, std::nullopt)).kind, DecisionKind::kWait);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 4 * dt, std::nullopt)).kind, DecisionKind::kWait);
+  const Point2 person = m.nodes[2].position;
+  const Decision d = session.step(seen_at({1.5, 1.5}, 5 * dt, person));
+  ASSERT_TRUE(session.started());
+  EXPECT_EQ(d.step, 0) << "the filter's clock starts at the detection";
+  EXPECT_TRUE(d.person_visible);
+  EXPECT_EQ(session.step(seen_at({1.5, 1.5}, 6 * dt, std::nullopt)).step, 1);
+  // The particles sit near the detection.
+  const std::vector<double> h = session.filter().node_histogram();
+  double near = 0.0;
+  for (std::size_t k = 0; k < h.size(); ++k)
+    if (distance_m(m.nodes[k].position, person) <= 3.0 + 1.5) near += h[k];
+  EXPECT_GT(near, 0.9);
+  EXPECT_THROW(session.start_at(Point2{std::nan(""), 0.0}), SessionError);
+}
+
+// Without a learned policy the session runs the heuristic rule.
+TEST(FollowSession, RunsTheHeuristicRuleWithoutAPolicy) {
+  CompiledMap m = test::loop_map();
+  follow::FollowSessionOptions options;
+  options.filter.particle_count = 100;
+  follow::FollowSession session = follow::FollowSession::create(m, options);
+  EXPECT_TRUE(session.variant().heuristic_only);
+  session.start("a");
+  int moves = 0;
+  Point2 person = m.nodes[0].position;
+  for (int k = 0; k < 12; ++k) {
+    person = m.nodes[static_cast<std::size_t>(std::min(k, 6))].position;  // walks along the bottom corridor
+    const Decision d = session.step(seen_at(m.nodes[0].position, k * session.step_seconds(), person));
+    moves += d.kind == DecisionKind::kMove ? 1 : 0;
+  }
+  EXPECT_GT(moves, 0) << "the heuristic follows the walking person";
+  session.reset();
+  session.start_at(m.nodes[5].position);
+  EXPECT_TRUE(session.started());
+
+  m.visibility_polygons.assign(m.node_count(), {});
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("follow_heuristic_" + std::to_string(::getpid()) + ".fsm")).string();
+  save_artifact(m, path);
+  follow::FollowSession loaded = follow::FollowSession::load(path, "", options);
+  std::filesystem::remove(path);
+  EXPECT_TRUE(loaded.variant().heuristic_only) << "an empty policy path: the heuristic rule";
 }
 
 }  // namespace

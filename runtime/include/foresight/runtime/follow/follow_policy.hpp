@@ -56,6 +56,9 @@ class LearnedFollowPolicy final : public FollowPolicy {
   // std::invalid_argument when the layouts do not match the action space.
   LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table, const FollowVariant& variant = {},
                       const QTable* visits = nullptr);
+  // The rule without a table: `variant` must be heuristic_only ("heuristic",
+  // follow_variant.hpp); std::invalid_argument otherwise.
+  LearnedFollowPolicy(const FollowActionSpace& space, const FollowVariant& variant);
   FollowMethod method() const override { return FollowMethod::kLearned; }
   FollowAction decide(const FollowContext& context) const override;
   // The same rule with another table of this layout: training calls it with

@@ -67,8 +67,12 @@ class FollowSession {
   // a benchmark that starts many sessions loads them once.
   static FollowSession create(const CompiledMap& map, std::shared_ptr<const QTableFile> tables,
                               const FollowSessionOptions& options = {});
+  // Without a learned policy: the "heuristic" rule of follow_variant.hpp
+  // (the learned variant's own step, no Q-table), on any map.
+  static FollowSession create(const CompiledMap& map, const FollowSessionOptions& options = {});
   // Loads both files (ArtifactError / QTableFileError naming the file) and
-  // keeps the map inside the session.
+  // keeps the map inside the session. An empty `q_tables_path` means no
+  // learned policy (the heuristic rule).
   static FollowSession load(const std::string& artifact_path, const std::string& q_tables_path,
                             const FollowSessionOptions& options = {});
   FollowSession(FollowSession&&) noexcept;
@@ -89,12 +93,19 @@ class FollowSession {
   // SessionError when no hypothesis has a positive weight or an index is out
   // of range.
   void start_from(const std::vector<LegHypothesis>& hypotheses);
+  // The person was just detected at `detection`, nothing else known: starts
+  // from every place of the typical paths and destinations within 3 m (the
+  // nearest ones when none is that close), weighted by a Gaussian of the
+  // distance (σ = 1 m; the assist hand-off's uniform guess, belief_handoff.hpp).
+  void start_at(Point2 detection);
   bool started() const;
 
-  // One update. std::logic_error before start(); SessionError for an
-  // observation check_observation refuses, or a pose off the mapped free
-  // space before any graph node is known (later such poses keep the last
-  // node). After giving up every call returns the finished decision.
+  // One update. Before start(): the first observation with a detection
+  // starts the session there (start_at), and one without answers kWait
+  // (nobody to follow yet). SessionError for an observation
+  // check_observation refuses, or a pose off the mapped free space before
+  // any graph node is known (later such poses keep the last node). After
+  // giving up every call returns the finished decision.
   Decision step(const Observation& observation);
   // Back to before start(): the next start() or start_from() begins afresh.
   void reset();
