@@ -1,5 +1,6 @@
 """Fixtures of the Python suite (registered in ctest by tests/CMakeLists.txt,
-which sets PYTHONPATH to build/python, FORESIGHT_BINARY and FORESIGHT_SOURCE_DIR)."""
+which sets PYTHONPATH to build/python, FORESIGHT_BINARY and FORESIGHT_SOURCE_DIR;
+run by hand, the source tree is this file's and the binary build/tools/foresight in it)."""
 import json
 import os
 import subprocess
@@ -22,13 +23,14 @@ def strip_timing(value):
 
 @pytest.fixture(scope="session")
 def source_dir():
-    return os.environ["FORESIGHT_SOURCE_DIR"]
+    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    return os.environ.get("FORESIGHT_SOURCE_DIR", here)
 
 
 @pytest.fixture(scope="session")
 def cli(source_dir):
     """Runs the built `foresight` binary; its stdout parsed as JSON when it prints JSON."""
-    binary = os.environ["FORESIGHT_BINARY"]
+    binary = os.environ.get("FORESIGHT_BINARY", os.path.join(source_dir, "build", "tools", "foresight"))
 
     def run(*args):
         out = subprocess.run([binary] + [str(a) for a in args], check=True, capture_output=True, timeout=600).stdout
