@@ -10,61 +10,25 @@
 #include <utility>
 
 #include "foresight/runtime/core/math.hpp"
+#include "radius_index.hpp"
 
 namespace foresight {
 namespace {
 
-// DBSCAN's neighbourhoods on a bucket grid (cells of the radius), by squared
-// distances: dense places hold thousands of candidates within a metre, and
-// every candidate's neighbours are visited twice (to count them, and to
-// join core points), so nothing quadratic is stored and no square root taken.
-class Neighbourhoods {
- public:
-  Neighbourhoods(const std::vector<Point2>& points, double radius)
-      : points_(points), radius_(radius), radius2_(radius * radius) {
-    for (std::size_t i = 0; i < points.size(); ++i) buckets_[cell(points[i])].push_back(i);
-  }
-  // Calls f(j) for every point j within the radius of point i (i itself included).
-  template <typename F>
-  void for_each(std::size_t i, F&& f) const {
-    const Point2 p = points_[i];
-    const auto [bx, by] = cell(p);
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = buckets_.find({bx + dx, by + dy});
-        if (it == buckets_.end()) continue;
-        for (std::size_t j : it->second) {
-          const double ex = points_[j].x_m - p.x_m, ey = points_[j].y_m - p.y_m;
-          if (ex * ex + ey * ey <= radius2_) f(j);
-        }
-      }
-    }
-  }
-
- private:
-  std::pair<std::int64_t, std::int64_t> cell(Point2 p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x_m / radius_)),
-            static_cast<std::int64_t>(std::floor(p.y_m / radius_))};
-  }
-  const std::vector<Point2>& points_;
-  double radius_, radius2_;
-  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> buckets_;
-};
-
 // DBSCAN: cluster label per point, -1 for noise. The core points' connected
 // components by union-find (Boost's disjoint sets).
 std::vector<int> dbscan(const std::vector<Point2>& points, double radius, int min_count, int& clusters) {
-  const Neighbourhoods near(points, radius);
+  const detail::RadiusIndex near(points, radius);
   std::vector<char> core(points.size(), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
     int n = 0;
-    near.for_each(i, [&n](std::size_t) { ++n; });
+    near.for_each_within(i, [&n](std::size_t) { ++n; });
     core[i] = n >= min_count ? 1 : 0;
   }
   boost::disjoint_sets_with_storage<> components(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!core[i]) continue;
-    near.for_each(i, [&](std::size_t j) {
+    near.for_each_within(i, [&](std::size_t j) {
       if (j > i && core[j]) components.union_set(i, j);
     });
   }
@@ -81,7 +45,7 @@ std::vector<int> dbscan(const std::vector<Point2>& points, double radius, int mi
     if (core[i]) continue;
     double best = std::numeric_limits<double>::infinity();
     std::size_t best_j = points.size();
-    near.for_each(i, [&](std::size_t j) {
+    near.for_each_within(i, [&](std::size_t j) {
       if (!core[j]) return;
       const double d = distance_m(points[i], points[j]);
       if (d < best || (d == best && j < best_j)) {

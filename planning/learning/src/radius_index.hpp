@@ -1,7 +1,8 @@
 #pragma once
 // Points within a radius of a query, by a uniform bucket grid (cell =
-// radius), so that DBSCAN, the map matcher's candidate search and the
-// destination checks stay near-linear in the number of points.
+// radius), so that DBSCAN (destination_clusters.cpp), the map matcher's
+// candidate search and the destination checks stay near-linear in the
+// number of points.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -37,6 +38,27 @@ class RadiusIndex {
     return out;
   }
   std::vector<std::size_t> within(std::size_t i) const { return near(points_[i]); }
+  // Calls f(j) for every point j within `radius` of point i (i itself
+  // included), bucket by bucket, by squared distances: DBSCAN visits every
+  // neighbourhood twice (to count it, and to join core points), and dense
+  // places hold thousands of points within a metre, so nothing is stored
+  // and no square root taken.
+  template <typename F>
+  void for_each_within(std::size_t i, F&& f) const {
+    const Point2 p = points_[i];
+    const double radius2 = radius_ * radius_;
+    const auto [bx, by] = cell(p);
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = buckets_.find(pack(bx + dx, by + dy));
+        if (it == buckets_.end()) continue;
+        for (std::size_t j : it->second) {
+          const double ex = points_[j].x_m - p.x_m, ey = points_[j].y_m - p.y_m;
+          if (ex * ex + ey * ey <= radius2) f(j);
+        }
+      }
+    }
+  }
   // How many points lie within `radius` of p.
   std::size_t count_near(Point2 p) const {
     std::size_t n = 0;
