@@ -25,6 +25,7 @@ include(GNUInstallDirs)
 add_subdirectory(runtime)
 add_subdirectory(planning)
 add_subdirectory(preprocess)
+add_subdirectory(render)
 add_subdirectory(tools)
 if(FORESIGHT_BUILD_PYTHON)
   add_subdirectory(python)  # sets FORESIGHT_PYTHON_FOUND

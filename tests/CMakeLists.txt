@@ -41,6 +41,7 @@ foresight_module_tests(planning/learning foresight_learning)
 foresight_module_tests(planning/evaluation foresight_evaluation foresight_routes)  # tests build maps with distance tables
 foresight_module_tests(preprocess foresight_preprocess foresight_routes)
 target_include_directories(preprocess_tests PRIVATE ${PROJECT_SOURCE_DIR}/preprocess/src)  # unit tests of the private CGAL-layer headers (free_space_geometry.hpp, graph_builder.hpp)
+foresight_module_tests(render foresight_render PkgConfig::CAIRO)
 foresight_module_tests(tools foresight_cli)
 
 # The layering of docs/design.md ("Layout"): allowed arrows between modules,
@@ -54,6 +55,19 @@ add_test(NAME architecture.layers_self_test
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
 
 add_subdirectory(consumer)
+
+# The viewer's pages (`foresight view`) in headless Chromium through Selenium:
+# window.foresight against the JSON export, episode playback, no console
+# error, no request but the page. Skipped (exit 77) where Chromium or
+# chromedriver is missing; Debian's Python has python3-selenium.
+set(FORESIGHT_BROWSER_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with python3-selenium for the viewer's browser test (scripts/install-deps.sh)")
+add_test(NAME render.viewer_browser
+         COMMAND ${FORESIGHT_BROWSER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render/web/viewer_browser_test.py
+                 --foresight $<TARGET_FILE:foresight> --source-dir ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
+set_tests_properties(render.viewer_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # The Python module (python/): the pytest suite in tests/python, one ctest
 # per file so ctest runs them side by side, against the built package and CLI.

@@ -1,17 +1,15 @@
 # The `foresight` CLI: one binary, one file per subcommand, each a thin layer
-# over the libraries. Rendering (Cairo) lives here because only tools draw.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# over the libraries (drawing: foresight_render, render/).
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-file(GLOB FORESIGHT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+file(GLOB FORESIGHT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM FORESIGHT_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # The subcommands as a library so tests can call them in-process too.
 add_library(foresight_cli STATIC ${FORESIGHT_TOOL_SOURCES})
 target_include_directories(foresight_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(foresight_cli PUBLIC foresight_preprocess foresight_planning foresight_runtime
-  PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json Boost::program_options yaml-cpp)
+target_link_libraries(foresight_cli PUBLIC foresight_render foresight_preprocess foresight_planning foresight_runtime
+  PRIVATE nlohmann_json::nlohmann_json Boost::program_options yaml-cpp)
 target_compile_definitions(foresight_cli PRIVATE FORESIGHT_VERSION="${PROJECT_VERSION}")
 foresight_set_warnings(foresight_cli)
 add_executable(foresight main.cpp)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bench_cli.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 #include "json_file.hpp"
 
@@ -44,6 +45,7 @@ json assist_episode_json(const CompiledMap& map, const std::string& environment,
                          std::size_t run, std::uint64_t seed, double step_s, const assist::AssistEpisodeResult& e) {
   json j;
   j["format"] = kFormat;
+  j["artifact_crc32"] = artifact_checksum(map);
   j["environment"] = environment;
   j["method"] = assist::to_string(method);
   j["run"] = run;
@@ -88,6 +90,7 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
     throw InputError(path, "format", "not an assist episode (write one with assist-bench --episode-json)");
   AssistEpisodeFile f;
   f.environment = text(j, "environment", "environment");
+  f.artifact_crc32 = optional_checksum(j, "artifact_crc32", path);
   f.method = text(j, "method", "method");
   const long long run = optional_integer(j, "run", 0, path, "run");
   if (run < 0) throw InputError(path, "run", "must be a run index >= 0");

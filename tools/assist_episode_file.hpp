@@ -1,11 +1,13 @@
 #pragma once
 // One recorded assist run as JSON (`assist-bench --episode-json`), read back
-// by `render --assist-episode`: every step's poses, mode and detection, the
-// mode changes, and the belief at each change.
+// by `render --assist-episode` and `view --episode`: every step's poses, mode
+// and detection, the mode changes, the belief at each change, and the
+// checksum of the artifact it ran on.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "foresight/render/assist_episode.hpp"
 #include "foresight/runtime/assist/assist_simulation.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 
@@ -15,13 +17,7 @@ nlohmann::ordered_json assist_episode_json(const CompiledMap& map, const std::st
                                            assist::AssistMethod method, std::size_t run, std::uint64_t seed,
                                            double step_s, const assist::AssistEpisodeResult& episode);
 
-struct AssistEpisodeFile {
-  std::string environment, method;
-  std::size_t run = 0;
-  double step_s = 0.0, duration_s = 0.0;
-  std::vector<assist::AssistStepRecord> steps;
-  std::vector<assist::AssistSnapshot> snapshots;
-};
+using AssistEpisodeFile = render::AssistEpisode;
 
 // Throws InputError naming the file and field for a malformed file or one
 // that does not fit the map (a belief of another length).

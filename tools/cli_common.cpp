@@ -1,6 +1,6 @@
 #include "cli_common.hpp"
 
-#include "render/encoding.hpp"
+#include "foresight/render/encoding.hpp"
 
 #include <boost/program_options/errors.hpp>
 #include <iostream>

@@ -9,12 +9,12 @@
 #include <sstream>
 
 #include "assist_episode_file.hpp"
-#include "assist_plot.hpp"
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "follow_inputs.hpp"
 #include "foresight/planning/evaluation/assist_benchmark.hpp"
+#include "foresight/render/assist_plot.hpp"
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 
@@ -200,10 +200,10 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const std::vector<AssistMethodSummary> methods = summarize_assist_methods(result);
     const std::vector<AssistPairSummary> pairs = summarize_assist_pairs(result);
     if (vm.count("plot")) {
-      render_assist_plot(methods,
-                         environment_name(input) + ": " + std::to_string(options.runs) + " paired runs of " +
-                             fmt(options.episode.duration_s / 60.0, 0) + " min",
-                         vm["plot"].as<std::string>());
+      render::render_assist_plot(methods,
+                                 environment_name(input) + ": " + std::to_string(options.runs) + " paired runs of " +
+                                     fmt(options.episode.duration_s / 60.0, 0) + " min",
+                                 vm["plot"].as<std::string>());
     }
     if (vm.count("episode-json")) {
       const assist::AssistEpisodeResult e = record_assist_run(map, policy, options, episode_method, episode_run);

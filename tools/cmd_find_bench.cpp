@@ -29,12 +29,15 @@
 
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
-#include "compute_plot.hpp"
-#include "find_plot.hpp"
 #include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
+#include "foresight/render/compute_plot.hpp"
+#include "foresight/render/find_plot.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
+#include "foresight/runtime/sim/rng.hpp"
+#include "search_episode_file.hpp"
 #include "walk_inputs.hpp"
 
 namespace po = boost::program_options;
@@ -392,8 +395,12 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")(
         "robot-start", po::value<std::string>()->default_value("auto"),
         "node (a graph node, uniformly), position (a free cell, uniformly, then its node: the same place on "
-        "another scenario's graph) or auto (position with --against, node otherwise)")("quiet,q",
-                                                                                       "no progress on stderr");
+        "another scenario's graph) or auto (position with --against, node otherwise)")(
+        "episode-json", po::value<std::string>(),
+        "also write one episode with its belief at every step (for `foresight view --episode`)")(
+        "episode-run", po::value<std::string>()->default_value("0"), "episode index k of --episode-json")(
+        "episode-method", po::value<std::string>()->default_value("full"), "method of --episode-json")(
+        "quiet,q", "no progress on stderr");
     add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -440,6 +447,18 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         throw UsageError("--plot draws times relative to greedy or one-step; --methods has neither");
       }
     }
+    SelectorKind episode_method = SelectorKind::kFull;
+    std::int64_t episode_run = 0;
+    if (vm.count("episode-json")) {
+      try {
+        const std::vector<SelectorKind> one = parse_find_methods(vm["episode-method"].as<std::string>());
+        if (one.size() != 1) throw std::invalid_argument("name one method");
+        episode_method = one.front();
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--episode-method: ") + e.what());
+      }
+      episode_run = parse_integer("episode-run", vm["episode-run"].as<std::string>(), 0, options.runs - 1);
+    }
     const bool quiet = vm.count("quiet") > 0;
     const std::string input = vm["input"].as<std::string>();
     const Environment env =
@@ -472,6 +491,20 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     }
     ProgressBar progress(err, "find-bench " + env.name, quiet);
     const FindBenchmarkResult result = run_find_benchmark(env.map, env.hmm, options, progress);
+    if (vm.count("episode-json")) {
+      // The benchmark's episode k again (the same seed and options), with its trace.
+      SearchEpisodeFile episode;
+      const search::EpisodeResult r = search::run_search_episode(
+          env.map, env.hmm, episode_method, sim::episode_seed(options.seed, static_cast<std::uint64_t>(episode_run)),
+          options.episode, &episode.steps);
+      episode.environment = env.name;
+      episode.method = search::to_string(episode_method);
+      episode.run = episode_run;
+      episode.seed = options.seed;
+      episode.found = r.found;
+      episode.search_time_s = r.search_time_s;
+      write_file_atomically(vm["episode-json"].as<std::string>(), search_episode_json(env.map, episode).dump(1) + "\n");
+    }
     const FindBenchmarkSummary summary = summarize(result);
     json j = bench_json(env, result, summary, has_time_limit);
     if (vm.count("time-decisions")) {

@@ -20,16 +20,17 @@
 
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
+#include "follow_episode_file.hpp"
 #include "follow_inputs.hpp"
-#include "follow_plot.hpp"
 #include "follow_trajectory_file.hpp"
 #include "foresight/planning/evaluation/follow_benchmark.hpp"
 #include "foresight/planning/learning/follow_training.hpp"
 #include "foresight/planning/learning/follow_trajectories.hpp"
 #include "foresight/preprocess/scenario.hpp"
+#include "foresight/render/follow_plot.hpp"
+#include "foresight/render/map_render.hpp"
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
-#include "map_render.hpp"
 
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
@@ -303,44 +304,6 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
 
 // ---------------------------------------------------------------- follow-bench
 
-namespace {
-
-json episode_json(const CompiledMap& map, const follow::PersonTrajectory& t, follow::FollowMethod method,
-                  std::size_t run, const follow::FollowEpisodeResult& e, int particles_step) {
-  json j;
-  j["format"] = "foresight-follow-episode";
-  j["version"] = 1;
-  j["method"] = to_string(method);
-  j["run"] = run;
-  j["trajectory"] = t.name;
-  j["from"] = map.destinations[static_cast<std::size_t>(t.from_destination)].name;
-  j["to"] = map.destinations[static_cast<std::size_t>(t.to_destination)].name;
-  j["met"] = e.met;
-  j["robot_path_m"] = fixed_number(e.robot_path_m);
-  j["particles_step"] = particles_step;
-  json steps = json::array();
-  for (const follow::FollowStepRecord& r : e.records) {
-    json s;
-    s["step"] = r.step;
-    s["robot"] = {fixed_number(r.robot.x_m), fixed_number(r.robot.y_m), fixed_number(r.robot.heading_rad)};
-    s["robot_node"] = r.robot_node.value;
-    s["person"] = {fixed_number(r.person.x_m), fixed_number(r.person.y_m)};
-    s["visible"] = r.person_visible;
-    s["rotating"] = r.rotating;
-    s["predicted_node"] = r.predicted_node.value;
-    s["predicted_destination_node"] = r.predicted_destination_node.value;
-    s["action"] = to_string(r.action);
-    steps.push_back(s);
-  }
-  j["steps"] = steps;
-  json particles = json::array();
-  for (const Point2& p : e.particles) particles.push_back({fixed_number(p.x_m, 3), fixed_number(p.y_m, 3)});
-  j["particles"] = particles;
-  return j;
-}
-
-}  // namespace
-
 int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("follow-bench", err, [&] {
     po::options_description visible(
@@ -359,7 +322,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "split", po::value<std::string>()->default_value("test"),
         "evaluate on the test (default) or the training trajectories")(
         "threads,j", po::value<std::string>(), "worker threads (default: all cores; results do not depend on it)")(
-        "episode-json", po::value<std::string>(), "also write one episode (for `foresight render --follow-episode`)")(
+        "episode-json", po::value<std::string>(),
+        "also write one episode (for `foresight render --follow-episode` and `foresight view --episode`)")(
         "episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")(
         "episode-method", po::value<std::string>()->default_value("learned"), "method of --episode-json")(
         "particles-step", po::value<std::string>()->default_value("-1"),
@@ -451,9 +415,9 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
         particles_step = static_cast<int>(follow::run_follow_episode(map, space, t, *chosen, seed, sim).steps / 2);
       }
       sim.record_particles_at_step = particles_step;
-      const follow::FollowEpisodeResult e = follow::run_follow_episode(map, space, t, *chosen, seed, sim);
+      const RecordedFollowEpisode e = record_follow_episode(map, space, t, *chosen, seed, sim);
       write_file_atomically(vm["episode-json"].as<std::string>(),
-                            episode_json(map, t, method, run, e, particles_step).dump(1) + "\n");
+                            follow_episode_json(map, t, method, run, e, particles_step).dump(1) + "\n");
     }
 
     json j;

@@ -24,10 +24,10 @@
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "foresight/planning/evaluation/known_benchmark.hpp"
+#include "foresight/render/known_plot.hpp"
+#include "foresight/render/map_render.hpp"
 #include "foresight/runtime/core/input_error.hpp"
-#include "known_plot.hpp"
 #include "known_spec.hpp"
-#include "map_render.hpp"
 
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;

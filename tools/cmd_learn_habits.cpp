@@ -17,9 +17,9 @@
 #include "foresight/planning/learning/walk_recording.hpp"
 #include "foresight/preprocess/compile_map.hpp"
 #include "foresight/preprocess/scenario.hpp"
+#include "foresight/render/habit_plot.hpp"
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
-#include "habit_plot.hpp"
 #include "habit_scenario_file.hpp"
 #include "walk_inputs.hpp"
 
@@ -262,8 +262,9 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err) {
       throw std::runtime_error(std::string("the learned scenario did not validate: ") + e.what());
     }
     if (vm.count("plot")) {
-      render_habit_plot(map, habits, "habits learned from " + std::filesystem::path(files[0]).filename().string(),
-                        vm["plot"].as<std::string>());
+      render::render_habit_plot(map, habits,
+                                "habits learned from " + std::filesystem::path(files[0]).filename().string(),
+                                vm["plot"].as<std::string>());
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (vm.count("json")) {

@@ -11,12 +11,13 @@
 #include "foresight/runtime/search/episode_replay.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 
-#include "assist_episode_picture.hpp"
+#include "assist_episode_file.hpp"
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "follow_episode_overlay.hpp"
-#include "map_render.hpp"
-#include "render/text.hpp"
+#include "foresight/render/assist_episode_picture.hpp"
+#include "foresight/render/map_render.hpp"
+#include "foresight/render/text.hpp"
 #include "route_json.hpp"
 
 namespace po = boost::program_options;
@@ -201,7 +202,7 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
                               ? static_cast<int>(parse_integer("handoff", vm["handoff"].as<std::string>(), 0, 1000000))
                               : -1;
       try {
-        render_assist_episode(map, episode, handoff, options, output);
+        render::render_assist_episode(map, episode, handoff, options, output);
       } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--assist-episode: ") + e.what());
       }

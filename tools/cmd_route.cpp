@@ -10,8 +10,8 @@
 
 #include "cli_common.hpp"
 #include "foresight/planning/routes/route_query.hpp"
+#include "foresight/render/map_render.hpp"
 #include "foresight/runtime/core/input_error.hpp"
-#include "map_render.hpp"
 #include "route_json.hpp"
 
 namespace po = boost::program_options;

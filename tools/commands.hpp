@@ -14,6 +14,8 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err);
 int run_info(const Args& args, std::ostream& out, std::ostream& err);
 int run_export(const Args& args, std::ostream& out, std::ostream& err);
 int run_render(const Args& args, std::ostream& out, std::ostream& err);
+// The interactive map viewer: one self-contained HTML page (render/view_page.hpp).
+int run_view(const Args& args, std::ostream& out, std::ostream& err);
 // An executable SE(2) route for the robot's footprint (OMPL).
 int run_route(const Args& args, std::ostream& out, std::ostream& err);
 // People finding (chapter 6): paired evaluation, time-limit calibration, bar charts.

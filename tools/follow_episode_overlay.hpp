@@ -7,8 +7,8 @@
 // where the person was lost (last seen) and seen again.
 #include <string>
 
+#include "foresight/render/map_render.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
-#include "map_render.hpp"
 
 namespace foresight::cli {
 

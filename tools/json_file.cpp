@@ -1,7 +1,9 @@
 #include "json_file.hpp"
 
+#include <cmath>
 #include <fstream>
 
+#include "foresight/render/packed_arrays.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 
 namespace foresight::cli {
@@ -37,6 +39,32 @@ long long optional_integer(const nlohmann::ordered_json& o, const char* key, lon
   if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<unsigned long long>() > 9000000000000000000ULL))
     throw InputError(path, field, "must be an integer");
   return v.get<long long>();
+}
+
+std::optional<std::uint32_t> optional_checksum(const nlohmann::ordered_json& o, const char* key,
+                                               const std::string& path) {
+  if (!o.is_object() || !o.contains(key)) return std::nullopt;
+  const nlohmann::ordered_json& v = o.at(key);
+  if (!v.is_number_unsigned() || v.get<unsigned long long>() > 0xffffffffULL)
+    throw InputError(path, key, "must be a CRC-32 (an integer 0 .. 4294967295)");
+  return static_cast<std::uint32_t>(v.get<unsigned long long>());
+}
+
+std::vector<float> read_node_weights(const nlohmann::ordered_json& o, const char* key, std::size_t node_count,
+                                     const std::string& path, const std::string& field) {
+  const std::string where = field + "." + key;
+  if (!o.is_object() || !o.contains(key) || !o.at(key).is_string())
+    throw InputError(path, where, "missing (little-endian float32 in base64)");
+  const std::optional<std::vector<float>> w = render::unpack_f32(o.at(key).get<std::string>());
+  if (!w) throw InputError(path, where, "not float32 in base64");
+  if (w->size() != node_count)
+    throw InputError(
+        path, where,
+        "has " + std::to_string(w->size()) + " weights; this map has " + std::to_string(node_count) + " nodes");
+  for (const float v : *w) {
+    if (!std::isfinite(v) || v < 0.0F) throw InputError(path, where, "weights must be finite and >= 0");
+  }
+  return *w;
 }
 
 }  // namespace foresight::cli

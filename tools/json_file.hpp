@@ -1,8 +1,11 @@
 #pragma once
 // Reads a whole JSON file for the CLI's input files (trajectories, episodes):
 // InputError(path, "file", "cannot open") or InputError(path, "json", <parser message>).
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace foresight::cli {
 
@@ -17,5 +20,13 @@ bool optional_bool(const nlohmann::ordered_json& object, const char* key, bool f
                    const std::string& field);
 long long optional_integer(const nlohmann::ordered_json& object, const char* key, long long fallback,
                            const std::string& path, const std::string& field);
+
+// An artifact checksum (CRC-32, an integer 0 .. 2^32 - 1); nullopt when `key` is absent.
+std::optional<std::uint32_t> optional_checksum(const nlohmann::ordered_json& object, const char* key,
+                                               const std::string& path);
+// One weight per node (>= 0, finite) as little-endian float32 in base64 under
+// `key`: InputError(path, field.key, ...) for bad text or another length.
+std::vector<float> read_node_weights(const nlohmann::ordered_json& object, const char* key, std::size_t node_count,
+                                     const std::string& path, const std::string& field);
 
 }  // namespace foresight::cli

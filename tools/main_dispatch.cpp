@@ -24,6 +24,8 @@ constexpr Command kCommands[] = {
     {"info", "OUT [--json]", "summarise a compiled map", run_info},
     {"export", "OUT --format json|graphml -o FILE", "export the graph and visibility sets", run_export},
     {"render", "OUT -o FILE.png|FILE.svg [--node K]", "draw the map, graph and visibility", run_render},
+    {"view", "OUT -o FILE.html [--episode EPISODE.json] [--policy POLICY.fsq]",
+     "an interactive map viewer in one HTML file", run_view},
     {"route", "OUT --from X,Y[,YAW] --to NODE|X,Y [--json] [-o FILE.svg]", "a route for the footprint (OMPL)",
      run_route},
     {"find-bench", "<scenario.yaml | OUT> --runs N --seed S [--json]", "paired finding evaluation", run_find_bench},

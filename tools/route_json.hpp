@@ -5,7 +5,7 @@
 #include <string>
 
 #include "foresight/planning/routes/route_query.hpp"
-#include "map_render.hpp"
+#include "foresight/render/map_render.hpp"
 
 namespace foresight::cli {
 

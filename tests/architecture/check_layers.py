@@ -6,7 +6,10 @@ included file's module. An arrow is allowed only if the target is listed for
 the source below; the runtime includes no third-party library but Eigen; and
 no chain of project includes leads back to the file it started from.
 
-The front ends (tools/) compute no statistics: the paired tests, intervals
+Drawing (render/) may use the runtime and the planning layers and is used by
+the front ends only: nothing in runtime/, planning/ or preprocess/ includes it.
+
+The front ends (tools/, and render/, which draws their reports) compute no statistics: the paired tests, intervals
 and Student t live in planning/evaluation's paired_statistics.hpp, so no
 file under tools/ includes Boost.Math or calls one of its test, interval or
 summary functions; the tools print the evaluation layer's finished reports.
@@ -30,6 +33,7 @@ ALLOWED = {
     "planning/learning": ["runtime/*"],
     "planning/evaluation": ["runtime/*", "planning/learning"],
     "preprocess": ["runtime/*", "planning/routes"],
+    "render": ["runtime/*", "planning/*"],
 }
 RUNTIME_FORBIDDEN = re.compile(r"#include\s*<(CGAL|ompl|octomap|yaml-cpp|boost|png|cairo|nlohmann)")
 INCLUDE = re.compile(r'#include\s*"([^"]+)"')
@@ -57,6 +61,8 @@ def module_of_path(rel):
         return "planning/" + parts[1]
     if parts[0] == "preprocess":
         return "preprocess"
+    if parts[0] == "render":
+        return "render"
     return None
 
 
@@ -71,6 +77,9 @@ def resolve(root, including, target):
     m = re.match(r"foresight/preprocess/(.+)", target)
     if m:
         return root / "preprocess/include/foresight/preprocess" / m.group(1)
+    m = re.match(r"foresight/render/(.+)", target)
+    if m:
+        return root / "render/include/foresight/render" / m.group(1)
     for base in (including.parent, root / "runtime/src"):  # private headers
         if (base / target).exists():
             return base / target
@@ -137,7 +146,7 @@ def main():
     if sys.argv[1:] == ["--self-test"]:
         return self_test()
     root = pathlib.Path(sys.argv[1]).resolve()
-    files = [p for d in ("runtime", "planning", "preprocess") for p in (root / d).rglob("*")
+    files = [p for d in ("runtime", "planning", "preprocess", "render") for p in (root / d).rglob("*")
              if p.suffix in (".hpp", ".cpp")]
     problems = []
     edges = {}
@@ -162,7 +171,7 @@ def main():
                 problems.append(f"{rel}: {src} may not include {dst} (\"{target}\")")
             edges.setdefault(f, []).append(dst_file.resolve())
     # the front ends: no statistics
-    front_ends = sorted(p for p in (root / "tools").rglob("*") if p.suffix in (".hpp", ".cpp"))
+    front_ends = sorted(p for d in ("tools", "render") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp"))
     for f in front_ends:
         problems += front_end_problems(f.relative_to(root).as_posix(), f.read_text())
     # include cycles: depth-first search with colours

@@ -82,6 +82,17 @@ TEST_F(AssistCli, PlotAndRecordedRunAreDrawn) {
                            file("run.json") + " --handoff 999 -q",
                        "--handoff");
   }
+  // Played back in the viewer; the same run does not fit another map.
+  r = run("view " + file("find1.fsm") + " --episode " + file("run.json") + " -o " + file("run.html") + " -q --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["steps"], 200);
+  json foreign = episode;
+  foreign["artifact_crc32"] = episode["artifact_crc32"].get<std::uint32_t>() ^ 1u;
+  std::ofstream(std::filesystem::path(dir_) / "foreign.json") << foreign.dump();
+  expect_usage_error(
+      "view " + file("find1.fsm") + " --episode " + file("foreign.json") + " -o " + file("x.html") + " -q",
+      "recorded on another map");
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(dir_) / "x.html"));
   // A broken episode file: one line naming the file and the field.
   std::ofstream(std::filesystem::path(dir_) / "bad.json") << R"({"format": "foresight-assist-episode", "step_s": 1.5,
     "duration_s": 3, "steps": [{"t": 0, "mode": "dancing", "kind": "wait", "robot": [0, 0, 0], "person": [1, 1]}]})";

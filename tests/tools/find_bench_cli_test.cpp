@@ -104,6 +104,33 @@ TEST_F(FindBenchCli, MissingBaselinesAreNullAndCompiledMapsWork) {
   EXPECT_NE(table.out.find("paired two-tailed t-tests"), std::string::npos);
 }
 
+// --episode-json writes episode k with its belief at every step, leaves the
+// bench's own output as it was, and the viewer plays it back.
+TEST_F(FindBenchCli, EpisodeJsonLeavesTheBenchAloneAndPlaysBack) {
+  const std::string fsm = path("find1.fsm");
+  ASSERT_EQ(run("compile " + find1() + " -o '" + fsm + "' --quiet").exit_code, 0);
+  const std::string bench = "find-bench '" + fsm + "' --runs 4 --seed 3 --methods greedy,full --json -q";
+  const CliRun plain = run(bench);
+  const CliRun with = run(bench + " --episode-json '" + path("ep.json") + "' --episode-run 2 --episode-method full");
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_EQ(with.out, plain.out);
+  const json ep = json::parse(test::slurp(path("ep.json")));
+  EXPECT_EQ(ep.at("format"), "foresight-search-episode");
+  EXPECT_EQ(ep.at("method"), "full");
+  EXPECT_EQ(ep.at("run"), 2);
+  ASSERT_FALSE(ep.at("steps").empty());
+  const std::string bytes = test::slurp(fsm);
+  std::uint32_t header = 0;
+  for (int b = 0; b < 4; ++b)
+    header |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[24 + b])) << (8 * b);
+  EXPECT_EQ(ep.at("artifact_crc32").get<std::uint32_t>(), header);
+  const CliRun v = run("view '" + fsm + "' --episode '" + path("ep.json") + "' -o '" + path("ep.html") + "' -q --json");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_EQ(json::parse(v.out).at("steps"), ep.at("steps").size());
+  expect_usage_error(bench + " --episode-json '" + path("x.json") + "' --episode-method best", "--episode-method");
+  expect_usage_error(bench + " --episode-json '" + path("x.json") + "' --episode-run 4", "--episode-run");
+}
+
 TEST_F(FindBenchCli, PlotsAreWritten) {
   const std::string svg = path("bars.svg");
   const CliRun r = run("find-bench " + find1() + " --runs 8 --seed 2 --time-limit 300 --json -q --plot '" + svg + "'");

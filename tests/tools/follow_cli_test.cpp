@@ -81,6 +81,20 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
   r = run("render " + file("follow.fsm") + " --follow-episode " + file("ep.json") + " -o " + file("ep.png") + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test::slurp(fs::path(dir_) / "ep.png").substr(1, 3), "PNG");
+  // The filter's belief at every decision, and the artifact it ran on (the compiled scenario's).
+  ASSERT_TRUE(ep.contains("beliefs"));
+  ASSERT_GE(ep["beliefs"].size(), 2u);
+  EXPECT_EQ(ep["beliefs"][0]["step"], 0);
+  const std::string fsm = test::slurp(fs::path(dir_) / "follow.fsm");
+  std::uint32_t header = 0;
+  for (int b = 0; b < 4; ++b) header |= static_cast<std::uint32_t>(static_cast<unsigned char>(fsm[24 + b])) << (8 * b);
+  EXPECT_EQ(ep["artifact_crc32"].get<std::uint32_t>(), header);
+  // ... played back in the viewer, with the policy.
+  r = run("view " + file("follow.fsm") + " --episode " + file("ep.json") + " --policy " + file("p.fsq") + " -o " +
+          file("ep.html") + " -q --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["steps"], ep["steps"].size());
+  EXPECT_EQ(json::parse(r.out)["policy_tables"], 3);
   std::ofstream(fs::path(dir_) / "not-episode.json") << "{\"format\": \"something else\"}";
   expect_usage_error("render " + file("follow.fsm") + " --follow-episode " + file("not-episode.json") + " -o " +
                          file("bad.png") + " -q",

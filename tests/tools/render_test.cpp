@@ -1,6 +1,6 @@
-// Rendering of a hand-built compiled map: valid PNG/SVG, colours where they
-// belong (y up), the --node view, and the CLI's error paths; the canvas's
-// encoder and belief scale (tools/render/).
+// `foresight render` of a hand-built compiled map: valid PNG/SVG, colours
+// where they belong (y up), the --node view, and the CLI's error paths (the
+// drawing library's own tests are in tests/render/).
 #include <cairo/cairo.h>
 #include <gtest/gtest.h>
 
@@ -14,80 +14,17 @@
 #include <string>
 
 #include "commands.hpp"
+#include "foresight/render/color.hpp"
+#include "foresight/render/map_render.hpp"
+#include "foresight/render/palette.hpp"
 #include "foresight/runtime/core/artifact.hpp"
-#include "map_render.hpp"
-#include "render/color.hpp"
-#include "render/palette.hpp"
+#include "render/render_map_fixture.hpp"
 #include "test_paths.hpp"
 
 namespace foresight {
 namespace {
 
 namespace fs = std::filesystem;
-
-// 5 m x 3 m at 0.25 m (20 x 12 cells): an occupied border, an occupied block
-// at the bottom (x 1.5-2.0 m, y 0.25-0.75 m) whose mirror image at the top is
-// free, and an unknown patch top right. Four nodes along y = 1.5 m:
-//   0 destination "desk" (1,1.5) -e0 robot- 1 junction (2,1.5) -e1 human-only-
-//   2 corridor (3,1.5) -e2 impassable- 3 room (4,1.5)
-CompiledMap render_map_fixture() {
-  CompiledMap m;
-  m.format_version = kArtifactFormatVersion;
-  m.grid.width_cells = 20;
-  m.grid.height_cells = 12;
-  m.grid.resolution_m = 0.25;
-  m.grid.cells.assign(20 * 12, CellState::kFree);
-  for (int y = 0; y < 12; ++y) {
-    for (int x = 0; x < 20; ++x) {
-      CellState& c = m.grid.cells[m.grid.index(x, y)];
-      if (x == 0 || y == 0 || x == 19 || y == 11) c = CellState::kOccupied;
-      if (x >= 6 && x <= 7 && y >= 1 && y <= 2) c = CellState::kOccupied;
-      if (x >= 16 && x <= 18 && y >= 8 && y <= 10) c = CellState::kUnknown;
-    }
-  }
-  const NodeKind kinds[] = {NodeKind::kDestination, NodeKind::kJunction, NodeKind::kCorridor, NodeKind::kRoom};
-  for (int i = 0; i < 4; ++i) {
-    GraphNode n;
-    n.position = {1.0 + i, 1.5};
-    n.kind = kinds[i];
-    n.clearance_m = 0.6;
-    if (i == 0) n.name = "desk";
-    m.nodes.push_back(n);
-  }
-  auto edge = [&](int u, int v, bool robot, bool human) {
-    GraphEdge e;
-    e.u = NodeId(u);
-    e.v = NodeId(v);
-    e.length_m = 1.0;
-    e.clearance_m = robot ? 0.5 : human ? 0.22 : 0.1;
-    e.robot_passable = robot;
-    e.human_passable = human;
-    m.edges.push_back(e);
-  };
-  edge(0, 1, true, true);
-  edge(1, 2, false, true);
-  edge(2, 3, false, false);
-  m.destinations.push_back({"desk", NodeId(0)});
-  m.cell_to_node.assign(m.grid.cells.size(), -1);
-  for (int y = 0; y < 12; ++y) {
-    for (int x = 0; x < 20; ++x) {
-      if (m.grid.at(x, y) == CellState::kFree) m.cell_to_node[m.grid.index(x, y)] = std::min(3, x / 5);
-    }
-  }
-  m.node_component.assign(4, 0);
-  m.component_count = 1;
-  m.visible_nodes = {{NodeId(0), NodeId(1)}, {NodeId(0), NodeId(1), NodeId(2)}, {NodeId(1), NodeId(2)}, {NodeId(3)}};
-  // Node 0 sees the rectangle x 0.25-2.2, y 0.8-2.75 (CCW).
-  m.visibility_polygons.assign(4, {});
-  m.visibility_polygons[0] = {{0.25, 0.8}, {2.2, 0.8}, {2.2, 2.75}, {0.25, 2.75}};
-  m.fov_nodes = {{NodeId(1)}, {NodeId(0)}, {NodeId(2)}, {NodeId(1)}, {}, {}};
-  m.robot_distance_m.assign(16, kUnreachable);
-  m.human_distance_m.assign(16, kUnreachable);
-  m.free_space_rings = {
-      {{0.25, 0.25}, {1.5, 0.25}, {1.5, 0.75}, {2.0, 0.75}, {2.0, 0.25}, {4.75, 0.25}, {4.75, 2.75}, {0.25, 2.75}}};
-  m.rebuild_adjacency();
-  return m;
-}
 
 using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 
@@ -125,7 +62,7 @@ class RenderTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::make_temp_dir("render");
-    map_ = render_map_fixture();
+    map_ = test::render_map_fixture();
     compiled_ = dir_ + "/tiny.fsm";
     save_artifact(map_, compiled_);
   }
@@ -285,61 +222,6 @@ TEST_F(RenderTest, LabelsAndScaleChangeThePicture) {
   options.scale_px_per_m = 50.0;
   options.title = "tiny";
   EXPECT_EQ(cairo_image_surface_get_width(small.get()), render_geometry(map_, options).width_px);
-}
-
-TEST(RenderScale, DefaultKeepsFourPixelsPerCellAndTheLongerSideNear1600) {
-  OccupancyGrid g;
-  g.width_cells = 164;
-  g.height_cells = 82;
-  g.resolution_m = 0.25;  // 41 x 20.5 m, the dissertation's maps
-  EXPECT_NEAR(default_scale_px_per_m(g) * 41.0, 1600.0, 1e-6);
-  g.width_cells = 1000;  // 50 m at 0.05 m: 1600 px would be 1.6 px per cell
-  g.height_cells = 200;
-  g.resolution_m = 0.05;
-  EXPECT_NEAR(default_scale_px_per_m(g), 4.0 / 0.05, 1e-9);
-}
-
-TEST(RenderFormat, ByExtension) {
-  EXPECT_EQ(image_format_for("a/b.PNG"), ImageFormat::kPng);
-  EXPECT_EQ(image_format_for("b.svg"), ImageFormat::kSvg);
-  EXPECT_THROW(image_format_for("b.pdf"), std::invalid_argument);
-  EXPECT_THROW(image_format_for("png"), std::invalid_argument);
-}
-
-// The one encoder every picture goes through: the asked size, a PNG Cairo
-// reads back with what was drawn, an SVG document.
-TEST(RenderCanvas, EncodesPngAndSvgOfTheAskedSize) {
-  const auto draw = [](cairo_t* cr) {
-    render::set_color(cr, render::hex(0x1e88e5));
-    cairo_paint(cr);
-  };
-  const std::string png = render::encode_image(30, 20, ImageFormat::kPng, draw);
-  ASSERT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  const std::string dir = test::make_temp_dir("render-canvas");
-  const std::string path = dir + "/c.png";
-  write_file_atomically(path, png);
-  SurfacePtr s = read_png(path);
-  ASSERT_EQ(cairo_surface_status(s.get()), CAIRO_STATUS_SUCCESS);
-  EXPECT_EQ(cairo_image_surface_get_width(s.get()), 30);
-  EXPECT_EQ(cairo_image_surface_get_height(s.get()), 20);
-  cairo_surface_flush(s.get());
-  std::uint32_t v;
-  std::memcpy(&v, cairo_image_surface_get_data(s.get()), 4);
-  EXPECT_EQ(v & 0xffffffu, 0x1e88e5u);
-  const std::string svg = render::encode_image(30, 20, ImageFormat::kSvg, draw);
-  EXPECT_NE(svg.find("<svg"), std::string::npos);
-  std::error_code ec;
-  fs::remove_all(dir, ec);
-}
-
-TEST(RenderPalette, BeliefScaleRunsFromLightYellowToDarkRedAndClamps) {
-  auto same = [](render::Rgb a, render::Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; };
-  EXPECT_TRUE(same(render::scale_color(0.0), render::hex(0xffffcc)));
-  EXPECT_TRUE(same(render::scale_color(1.0), render::hex(0x800026)));
-  EXPECT_TRUE(same(render::scale_color(-3.0), render::scale_color(0.0)));
-  EXPECT_TRUE(same(render::scale_color(7.0), render::scale_color(1.0)));
-  EXPECT_TRUE(same(render::scale_color(std::nan("")), render::scale_color(0.0)));
-  EXPECT_LT(render::scale_color(0.75).g, render::scale_color(0.25).g);  // darker toward the top
 }
 
 }  // namespace

@@ -464,6 +464,10 @@ void save_artifact(const CompiledMap& map, const std::string& path) {
   write_file_atomically(path, detail::wrap_container(kArtifactKind, detail::join_sections(encode_sections(map))));
 }
 
+std::uint32_t artifact_checksum(const CompiledMap& map) {
+  return detail::container_checksum(detail::wrap_container(kArtifactKind, detail::join_sections(encode_sections(map))));
+}
+
 CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ArtifactError(ArtifactErrorCode::kCannotOpen, path + ": cannot open compiled map");

@@ -45,6 +45,12 @@ std::string wrap_container(const ContainerKind& kind, const std::string& payload
   return out;
 }
 
+std::uint32_t container_checksum(const std::string& container) {
+  std::uint32_t crc = 0;
+  if (container.size() >= kHeaderBytes) std::memcpy(&crc, container.data() + kCrcOffset, sizeof crc);
+  return crc;
+}
+
 OpenedContainer open_container(const ContainerKind& kind, const std::string& bytes, const std::string& source) {
   OpenedContainer c;
   auto fail = [&](ContainerStatus status, const std::string& what) {

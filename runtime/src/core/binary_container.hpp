@@ -37,6 +37,8 @@ bool host_is_little_endian();
 
 // Header + payload. The caller checks host_is_little_endian() first.
 std::string wrap_container(const ContainerKind& kind, const std::string& payload);
+// The CRC-32 field of a container that wrap_container() wrote.
+std::uint32_t container_checksum(const std::string& container);
 
 OpenedContainer open_container(const ContainerKind& kind, const std::string& bytes, const std::string& source);
 

@@ -162,6 +162,23 @@ TEST_F(ArtifactTest, ALoadedMapSavesToTheSameBytes) {
   EXPECT_EQ(read_bytes(path_), first);
 }
 
+// The checksum episode files record: the CRC-32 in the saved file's header,
+// for the map that was saved and for the map loaded back; another map differs.
+TEST_F(ArtifactTest, ChecksumIsTheHeadersCrcBeforeAndAfterLoading) {
+  const CompiledMap m = small_map();
+  save_artifact(m, path_);
+  const std::string bytes = read_bytes(path_);
+  ASSERT_GE(bytes.size(), 28u);
+  std::uint32_t header = 0;
+  for (int b = 0; b < 4; ++b)
+    header |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[24 + b])) << (8 * b);
+  EXPECT_EQ(artifact_checksum(m), header);
+  EXPECT_EQ(artifact_checksum(load_artifact(path_)), header);
+  CompiledMap other = m;
+  other.nodes[0].position.x_m += 0.25;
+  EXPECT_NE(artifact_checksum(other), header);
+}
+
 TEST_F(ArtifactTest, OverTheLoadMemoryBudgetIsRefusedBeforeDecoding) {
   save_artifact(small_map(), path_);
   ResourceLimits tight;

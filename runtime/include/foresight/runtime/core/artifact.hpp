@@ -2,6 +2,7 @@
 // Reading and writing the compiled map artifact (docs/artifact-format.md).
 // The writer is atomic (temp file + rename); the reader validates magic,
 // format version, length and CRC-32 before it trusts a single byte.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -42,6 +43,12 @@ void save_artifact(const CompiledMap& map, const std::string& path);
 // Throws ArtifactError; the message starts with the path. `limits`:
 // max_artifact_bytes and max_load_memory_bytes (the rest is for compiling).
 CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits = {});
+
+// The CRC-32 that save_artifact(map, ...) writes into the file's header (the
+// artifact's checksum, docs/artifact-format.md): the identity of a compiled
+// map that episode files record, so that a viewer can refuse an episode of
+// another map. A loaded artifact gives the checksum its file holds.
+std::uint32_t artifact_checksum(const CompiledMap& map);
 
 // Atomic write of arbitrary bytes (temp file in the same folder + rename);
 // shared by every writer of output files.

@@ -1,0 +1,275 @@
+#!/usr/bin/env python3
+"""`foresight view` pages in headless Chromium, through Selenium (ctest render.viewer_browser).
+
+Writes three pages with the CLI and drives each through window.foresight:
+  * find1's map: select(k) for every node against `foresight export --format json`
+    (visibility set of k, the FOV entries whose `from` is k, in export order), and
+    route(a, b) against a Dijkstra over the export's robot-passable edges;
+  * data/follow with a follow-bench episode and a follow-train policy: setStep over
+    every step (the belief sums to 1 at each);
+  * find1 with a find-bench episode: setStep over every step.
+On every page: no console error and no request but the page itself. Screenshots go
+to --screenshots (docs/viewer.md shows the ones made with --screenshots docs).
+
+Skips (exit 77, one line) only where Chromium or chromedriver is missing. Every
+browser and driver it starts runs in a process group of its own, bounded in time,
+and is stopped on the way out, also on failure.
+
+Usage: viewer_browser_test.py --foresight BIN --source-dir REPO --work DIR [--screenshots DIR]
+"""
+import argparse
+import heapq
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+SKIP = 77
+TIME_LIMIT_S = 240  # the whole test; ctest's TIMEOUT is above it
+
+
+def run(cmd, deadline):
+    left = deadline - time.monotonic()
+    if left <= 0:
+        raise TimeoutError("time limit reached before: " + " ".join(cmd))
+    subprocess.run(cmd, check=True, timeout=left, stdout=subprocess.DEVNULL)
+
+
+def export_reference(path):
+    with open(path) as f:
+        j = json.load(f)
+    fov_by_node = {}
+    for entry in j["fov"]:  # in export order
+        fov_by_node.setdefault(entry["from"], []).append(entry["nodes"])
+    return j, fov_by_node
+
+
+def dijkstra(export, source):
+    """robot distances from `source` over the export's robot-passable edges"""
+    adj = {}
+    for e in export["edges"]:
+        if e["robot"]:
+            adj.setdefault(e["u"], []).append((e["v"], e["length_m"]))
+            adj.setdefault(e["v"], []).append((e["u"], e["length_m"]))
+    dist = {source: 0.0}
+    heap = [(0.0, source)]
+    while heap:
+        d, k = heapq.heappop(heap)
+        if d > dist[k]:
+            continue
+        for v, w in adj.get(k, []):
+            if d + w < dist.get(v, float("inf")):
+                dist[v] = d + w
+                heapq.heappush(heap, (d + w, v))
+    return dist
+
+
+class Browser:
+    def __init__(self, deadline):
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+        opts = webdriver.ChromeOptions()
+        opts.binary_location = shutil.which("chromium")
+        for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                  "--no-first-run", "--window-size=1400,900"):
+            opts.add_argument(a)
+        opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
+        self.service = Service(shutil.which("chromedriver"), popen_kw={"start_new_session": True})
+        self.driver = None
+        try:
+            self.driver = webdriver.Chrome(service=self.service, options=opts)
+        except Exception:
+            self.stop()
+            raise
+        left = max(5, int(deadline - time.monotonic()))
+        self.driver.set_page_load_timeout(left)
+        self.driver.set_script_timeout(left)
+
+    def stop(self):
+        try:
+            if self.driver is not None:
+                self.driver.quit()
+        except Exception:
+            pass
+        process = getattr(self.service, "process", None)
+        if process is not None and process.poll() is None:
+            try:
+                os.killpg(process.pid, signal.SIGKILL)  # the driver and the browsers it started
+            except ProcessLookupError:
+                pass
+            process.wait(timeout=10)
+
+    def open(self, path):
+        self.driver.get_log("performance")  # drop what came before
+        self.driver.get_log("browser")
+        url = "file://" + os.path.abspath(path)
+        self.driver.get(url)
+        return url
+
+    def js(self, script, *args):
+        return self.driver.execute_script(script, *args)
+
+    def check_clean(self, url, failures, what):
+        for entry in self.driver.get_log("browser"):
+            if entry.get("level") == "SEVERE":
+                failures.append(f"{what}: console error: {entry.get('message')}")
+        for entry in self.driver.get_log("performance"):
+            message = json.loads(entry["message"])["message"]
+            if message.get("method") == "Network.requestWillBeSent":
+                requested = message["params"]["request"]["url"]
+                if requested != url:
+                    failures.append(f"{what}: request other than the page: {requested}")
+
+
+def check_select(browser, export, fov_by_node, failures):
+    n = len(export["nodes"])
+    got = browser.js("const out = []; for (let k = 0; k < arguments[0]; k++) out.push(window.foresight.select(k));"
+                     " return out;", n)
+    if len(got) != n:
+        failures.append(f"select: {len(got)} answers for {n} nodes")
+        return 0
+    for k in range(n):
+        want_visible = export["visibility"][str(k)]
+        want_fov = fov_by_node.get(k, [])
+        if got[k]["visible"] != want_visible:
+            failures.append(f"select({k}).visible {got[k]['visible']} != export {want_visible}")
+        if got[k]["fov"] != want_fov:
+            failures.append(f"select({k}).fov {got[k]['fov']} != export {want_fov}")
+    for bad in (-1, n, 1.5):
+        if not browser.js("try { window.foresight.select(arguments[0]); return false; } catch (e) "
+                          "{ return e instanceof RangeError; }", bad):
+            failures.append(f"select({bad}) did not throw a RangeError")
+    return n
+
+
+def check_routes(browser, export, failures):
+    n = len(export["nodes"])
+    pairs = [(a, (a * 97 + 31) % n) for a in range(0, n, max(1, n // 12))]
+    edges = {}
+    for e in export["edges"]:
+        if e["robot"]:
+            key = (min(e["u"], e["v"]), max(e["u"], e["v"]))
+            edges[key] = min(edges.get(key, float("inf")), e["length_m"])
+    for a, b in pairs:
+        r = browser.js("return window.foresight.route(arguments[0], arguments[1]);", a, b)
+        d = dijkstra(export, a).get(b)
+        if d is None:
+            if r is not None:
+                failures.append(f"route({a}, {b}) found a route the export has none for")
+            continue
+        if r is None or r["nodes"][0] != a or r["nodes"][-1] != b:
+            failures.append(f"route({a}, {b}) = {r}, the export's graph joins them ({d:.3f} m)")
+            continue
+        length = 0.0
+        for u, v in zip(r["nodes"], r["nodes"][1:]):
+            w = edges.get((min(u, v), max(u, v)))
+            if w is None:
+                failures.append(f"route({a}, {b}): {u} -> {v} is no robot-passable edge")
+                break
+            length += w
+        if abs(length - d) > 1e-3 + 1e-6 * d or abs(r["length_m"] - d) > 1e-3 + 1e-6 * d:
+            failures.append(f"route({a}, {b}): {length:.4f} m (reported {r['length_m']:.4f}), shortest {d:.4f} m")
+    return len(pairs)
+
+
+def check_episode(browser, what, failures):
+    info = browser.js("return window.foresight.info();")
+    steps = info["steps"]
+    if steps < 2:
+        failures.append(f"{what}: info().steps = {steps}")
+        return 0
+    answers = browser.js("const out = []; for (let i = 0; i < arguments[0]; i++) out.push(window.foresight.setStep(i));"
+                         " return out;", steps)
+    for i, a in enumerate(answers):
+        if a["step"] != i:
+            failures.append(f"{what}: setStep({i}).step = {a['step']}")
+        s = a["belief_sum"]
+        if s is None or abs(s - 1.0) > 1e-4:
+            failures.append(f"{what}: setStep({i}).belief_sum = {s}")
+        for key, fields in (("robot", ("x", "y", "heading")), ("person", ("x", "y"))):
+            if any(not isinstance(a[key].get(f), (int, float)) for f in fields):
+                failures.append(f"{what}: setStep({i}).{key} = {a[key]}")
+    if not browser.js("try { window.foresight.setStep(arguments[0]); return false; } catch (e) "
+                      "{ return e instanceof RangeError; }", steps):
+        failures.append(f"{what}: setStep({steps}) did not throw a RangeError")
+    return steps
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--foresight", required=True)
+    parser.add_argument("--source-dir", required=True)
+    parser.add_argument("--work", required=True)
+    parser.add_argument("--screenshots")
+    args = parser.parse_args()
+    missing = [name for name in ("chromium", "chromedriver") if shutil.which(name) is None]
+    if missing:
+        print("viewer_browser_test: SKIPPED: " + " and ".join(missing) +
+              " not installed (scripts/install-deps.sh installs chromium and chromium-driver)")
+        return SKIP
+    import selenium  # noqa: F401  (python3-selenium; a missing module is a failure, not a skip)
+
+    deadline = time.monotonic() + TIME_LIMIT_S
+    fs, data, work = args.foresight, os.path.join(args.source_dir, "data"), args.work
+    shots = args.screenshots or work
+    os.makedirs(work, exist_ok=True)
+    os.makedirs(shots, exist_ok=True)
+    w = lambda name: os.path.join(work, name)  # noqa: E731
+    # The inputs: both maps, find1's export, a follow episode and policy, a search episode.
+    run([fs, "compile", os.path.join(data, "find1/scenario.yaml"), "-o", w("find1.fsm"), "-q"], deadline)
+    run([fs, "compile", os.path.join(data, "follow/scenario.yaml"), "-o", w("follow.fsm"), "-q"], deadline)
+    run([fs, "export", w("find1.fsm"), "--format", "json", "-o", w("find1.json"), "-q"], deadline)
+    run([fs, "follow-train", w("follow.fsm"), "-o", w("follow.fsq"), "--episodes", "40", "--seed", "1",
+         "--threads", "2", "-q"], deadline)
+    run([fs, "follow-bench", w("follow.fsm"), "--trajectories", os.path.join(data, "follow/trajectories.json"),
+         "--policy", w("follow.fsq"), "--methods", "learned", "--runs", "1", "--seed", "1", "--threads", "2", "-q",
+         "--json", "--episode-json", w("follow-episode.json")], deadline)
+    run([fs, "find-bench", w("find1.fsm"), "--runs", "3", "--seed", "2", "--threads", "2", "--methods", "full", "-q",
+         "--json", "--episode-json", w("search-episode.json"), "--episode-run", "2"], deadline)
+    run([fs, "view", w("find1.fsm"), "-o", w("find1.html"), "-q"], deadline)
+    run([fs, "view", w("follow.fsm"), "-o", w("follow.html"), "--episode", w("follow-episode.json"),
+         "--policy", w("follow.fsq"), "-q"], deadline)
+    run([fs, "view", w("find1.fsm"), "-o", w("search.html"), "--episode", w("search-episode.json"), "-q"], deadline)
+    export, fov_by_node = export_reference(w("find1.json"))
+
+    failures = []
+    counts = {}
+    browser = Browser(deadline)
+    try:
+        url = browser.open(w("find1.html"))
+        info = browser.js("return window.foresight.info();")
+        want = {"nodes": len(export["nodes"]), "edges": len(export["edges"]), "steps": 0, "map": "find1"}
+        if info != want:
+            failures.append(f"find1: info() = {info}, want {want}")
+        counts["select"] = check_select(browser, export, fov_by_node, failures)
+        counts["routes"] = check_routes(browser, export, failures)
+        browser.js("window.foresight.select(5);")
+        browser.driver.save_screenshot(os.path.join(shots, "viewer-find1.png"))
+        browser.check_clean(url, failures, "find1")
+
+        url = browser.open(w("follow.html"))
+        counts["follow steps"] = check_episode(browser, "follow episode", failures)
+        step = browser.js("return Math.floor(window.foresight.info().steps / 2);")
+        robot_node = browser.js("return window.foresight.setStep(arguments[0]).robot.node;", step)
+        browser.js("window.foresight.select(arguments[0]);", robot_node)  # the policy at the robot's node
+        browser.driver.save_screenshot(os.path.join(shots, "viewer-follow.png"))
+        browser.check_clean(url, failures, "follow")
+
+        url = browser.open(w("search.html"))
+        counts["search steps"] = check_episode(browser, "search episode", failures)
+        browser.check_clean(url, failures, "search")
+    finally:
+        browser.stop()
+    for f in failures[:40]:
+        print(f)
+    summary = ", ".join(f"{v} {k}" for k, v in counts.items())
+    print(f"viewer_browser_test: {summary}; {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
