@@ -9,7 +9,7 @@ Writes three pages with the CLI and drives each through window.foresight:
     every step (the belief sums to 1 at each);
   * find1 with a find-bench episode: setStep over every step.
 On every page: no console error and no request but the page itself. Screenshots go
-to --screenshots (docs/viewer.md shows the ones made with --screenshots docs).
+to --screenshots (docs/viewer.md shows the ones made with --screenshots docs/images).
 
 Skips (exit 77, one line) only where Chromium or chromedriver is missing. Every
 browser and driver it starts runs in a process group of its own, bounded in time,
@@ -21,8 +21,6 @@ import argparse
 import heapq
 import json
 import os
-import shutil
-import signal
 import subprocess
 import sys
 import time
@@ -65,64 +63,6 @@ def dijkstra(export, source):
                 dist[v] = d + w
                 heapq.heappush(heap, (d + w, v))
     return dist
-
-
-class Browser:
-    def __init__(self, deadline):
-        from selenium import webdriver
-        from selenium.webdriver.chrome.service import Service
-        opts = webdriver.ChromeOptions()
-        opts.binary_location = shutil.which("chromium")
-        for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                  "--no-first-run", "--window-size=1400,900"):
-            opts.add_argument(a)
-        opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
-        self.service = Service(shutil.which("chromedriver"), popen_kw={"start_new_session": True})
-        self.driver = None
-        try:
-            self.driver = webdriver.Chrome(service=self.service, options=opts)
-        except Exception:
-            self.stop()
-            raise
-        left = max(5, int(deadline - time.monotonic()))
-        self.driver.set_page_load_timeout(left)
-        self.driver.set_script_timeout(left)
-
-    def stop(self):
-        try:
-            if self.driver is not None:
-                self.driver.quit()
-        except Exception:
-            pass
-        process = getattr(self.service, "process", None)
-        if process is not None and process.poll() is None:
-            try:
-                os.killpg(process.pid, signal.SIGKILL)  # the driver and the browsers it started
-            except ProcessLookupError:
-                pass
-            process.wait(timeout=10)
-
-    def open(self, path):
-        self.driver.get_log("performance")  # drop what came before
-        self.driver.get_log("browser")
-        url = "file://" + os.path.abspath(path)
-        self.driver.get(url)
-        return url
-
-    def js(self, script, *args):
-        return self.driver.execute_script(script, *args)
-
-    def check_clean(self, url, failures, what):
-        for entry in self.driver.get_log("browser"):
-            if entry.get("level") == "SEVERE":
-                failures.append(f"{what}: console error: {entry.get('message')}")
-        for entry in self.driver.get_log("performance"):
-            message = json.loads(entry["message"])["message"]
-            if message.get("method") == "Network.requestWillBeSent":
-                requested = message["params"]["request"]["url"]
-                if requested != url:
-                    failures.append(f"{what}: request other than the page: {requested}")
 
 
 def check_select(browser, export, fov_by_node, failures):
@@ -206,7 +146,9 @@ def main():
     parser.add_argument("--work", required=True)
     parser.add_argument("--screenshots")
     args = parser.parse_args()
-    missing = [name for name in ("chromium", "chromedriver") if shutil.which(name) is None]
+    sys.path.insert(0, os.path.join(args.source_dir, "scripts"))
+    import headless_chromium  # scripts/headless_chromium.py, shared with scripts/bench-viewer.sh
+    missing = headless_chromium.missing()
     if missing:
         print("viewer_browser_test: SKIPPED: " + " and ".join(missing) +
               " not installed (scripts/install-deps.sh installs chromium and chromium-driver)")
@@ -238,9 +180,9 @@ def main():
 
     failures = []
     counts = {}
-    browser = Browser(deadline)
+    browser = headless_chromium.Browser(deadline - time.monotonic())
     try:
-        url = browser.open(w("find1.html"))
+        url, _ = browser.open(w("find1.html"))
         info = browser.js("return window.foresight.info();")
         want = {"nodes": len(export["nodes"]), "edges": len(export["edges"]), "steps": 0, "map": "find1"}
         if info != want:
@@ -248,20 +190,22 @@ def main():
         counts["select"] = check_select(browser, export, fov_by_node, failures)
         counts["routes"] = check_routes(browser, export, failures)
         browser.js("window.foresight.select(5);")
-        browser.driver.save_screenshot(os.path.join(shots, "viewer-find1.png"))
-        browser.check_clean(url, failures, "find1")
+        browser.driver.save_screenshot(os.path.join(shots, "viewer_find1.png"))
+        failures += ["find1: " + p for p in browser.problems(url)]
 
-        url = browser.open(w("follow.html"))
+        url, _ = browser.open(w("follow.html"))
         counts["follow steps"] = check_episode(browser, "follow episode", failures)
         step = browser.js("return Math.floor(window.foresight.info().steps / 2);")
         robot_node = browser.js("return window.foresight.setStep(arguments[0]).robot.node;", step)
         browser.js("window.foresight.select(arguments[0]);", robot_node)  # the policy at the robot's node
-        browser.driver.save_screenshot(os.path.join(shots, "viewer-follow.png"))
-        browser.check_clean(url, failures, "follow")
+        browser.driver.save_screenshot(os.path.join(shots, "viewer_follow.png"))
+        failures += ["follow: " + p for p in browser.problems(url)]
 
-        url = browser.open(w("search.html"))
+        url, _ = browser.open(w("search.html"))
         counts["search steps"] = check_episode(browser, "search episode", failures)
-        browser.check_clean(url, failures, "search")
+        browser.js("window.foresight.setStep(Math.floor(window.foresight.info().steps / 2));")
+        browser.driver.save_screenshot(os.path.join(shots, "viewer_search.png"))
+        failures += ["search: " + p for p in browser.problems(url)]
     finally:
         browser.stop()
     for f in failures[:40]:
