@@ -86,8 +86,7 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
   const auto flag = [&](const json& o, const char* key, const std::string& field) {
     return optional_bool(o, key, false, path, field);
   };
-  if (!j.is_object() || text(j, "format", "format") != kFormat)
-    throw InputError(path, "format", "not an assist episode (write one with assist-bench --episode-json)");
+  require_format(j, kFormat, path, "an assist episode (write one with assist-bench --episode-json)");
   AssistEpisodeFile f;
   f.environment = text(j, "environment", "environment");
   f.artifact_crc32 = optional_checksum(j, "artifact_crc32", path);
@@ -95,10 +94,7 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
   const long long run = optional_integer(j, "run", 0, path, "run");
   if (run < 0) throw InputError(path, "run", "must be a run index >= 0");
   f.run = static_cast<std::size_t>(run);
-  const auto number = [&](const json& v, const std::string& field) {
-    if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path, field, "must be a number");
-    return v.get<double>();
-  };
+  const auto number = [&](const json& v, const std::string& field) { return finite_number(v, path, field); };
   const auto point = [&](const json& v, const std::string& field, std::size_t size) {
     if (!v.is_array() || v.size() != size)
       throw InputError(path, field, "must be [x, y" + std::string(size == 3 ? ", heading]" : "]"));

@@ -101,8 +101,7 @@ json follow_episode_json(const CompiledMap& map, const follow::PersonTrajectory&
 
 FollowEpisodeFile read_follow_episode(const CompiledMap& map, const std::string& path) {
   const json j = read_json_file(path);
-  if (!j.is_object() || optional_string(j, "format", "", path, "format") != kFormat)
-    throw InputError(path, "format", "not a follow episode (write one with follow-bench --episode-json)");
+  require_format(j, kFormat, path, "a follow episode (write one with follow-bench --episode-json)");
   if (!j.contains("steps") || !j.at("steps").is_array() || j.at("steps").empty())
     throw InputError(path, "steps", "missing or empty");
   FollowEpisodeFile f;
@@ -114,10 +113,7 @@ FollowEpisodeFile read_follow_episode(const CompiledMap& map, const std::string&
   f.met = optional_bool(j, "met", false, path, "met");
   f.particles_step = optional_integer(j, "particles_step", 0, path, "particles_step");
   f.artifact_crc32 = optional_checksum(j, "artifact_crc32", path);
-  const auto number = [&](const json& v, const std::string& field) {
-    if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path, field, "must be a number");
-    return v.get<double>();
-  };
+  const auto number = [&](const json& v, const std::string& field) { return finite_number(v, path, field); };
   const auto node_of = [&](const json& v, const std::string& field, bool allow_none) {
     if (!v.is_number_integer()) throw InputError(path, field, "must be a node id");
     const long long id = v.get<long long>();

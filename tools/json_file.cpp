@@ -41,6 +41,17 @@ long long optional_integer(const nlohmann::ordered_json& o, const char* key, lon
   return v.get<long long>();
 }
 
+double finite_number(const nlohmann::ordered_json& v, const std::string& path, const std::string& field) {
+  if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path, field, "must be a number");
+  return v.get<double>();
+}
+
+void require_format(const nlohmann::ordered_json& j, const char* format, const std::string& path,
+                    const std::string& what) {
+  if (!j.is_object() || optional_string(j, "format", "", path, "format") != format)
+    throw InputError(path, "format", "not " + what);
+}
+
 std::optional<std::uint32_t> optional_checksum(const nlohmann::ordered_json& o, const char* key,
                                                const std::string& path) {
   if (!o.is_object() || !o.contains(key)) return std::nullopt;

@@ -21,6 +21,12 @@ bool optional_bool(const nlohmann::ordered_json& object, const char* key, bool f
 long long optional_integer(const nlohmann::ordered_json& object, const char* key, long long fallback,
                            const std::string& path, const std::string& field);
 
+// A finite number: InputError(path, field, "must be a number") otherwise.
+double finite_number(const nlohmann::ordered_json& value, const std::string& path, const std::string& field);
+// The file is an object whose "format" is `format`: InputError(path, "format", "not <what>") otherwise.
+void require_format(const nlohmann::ordered_json& file, const char* format, const std::string& path,
+                    const std::string& what);
+
 // An artifact checksum (CRC-32, an integer 0 .. 2^32 - 1); nullopt when `key` is absent.
 std::optional<std::uint32_t> optional_checksum(const nlohmann::ordered_json& object, const char* key,
                                                const std::string& path);

@@ -12,6 +12,7 @@
 //    "destinations": [{"name", "node"}]}
 #include <string>
 
+#include "foresight/render/markup.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 
 namespace foresight {
@@ -19,7 +20,6 @@ namespace foresight {
 std::string export_json(const CompiledMap& map);
 std::string export_graphml(const CompiledMap& map);
 
-// Escapes &, <, >, " and ' for XML text and attribute values.
-std::string xml_escape(const std::string& text);
+using render::xml_escape;  // GraphML text (foresight/render/markup.hpp)
 
 }  // namespace foresight

@@ -45,8 +45,7 @@ json search_episode_json(const CompiledMap& map, const SearchEpisodeFile& e) {
 
 SearchEpisodeFile read_search_episode(const CompiledMap& map, const std::string& path) {
   const json j = read_json_file(path);
-  if (!j.is_object() || optional_string(j, "format", "", path, "format") != kFormat)
-    throw InputError(path, "format", "not a search episode (write one with find-bench --episode-json)");
+  require_format(j, kFormat, path, "a search episode (write one with find-bench --episode-json)");
   SearchEpisodeFile f;
   f.environment = optional_string(j, "environment", "?", path, "environment");
   f.method = optional_string(j, "method", "?", path, "method");
@@ -55,10 +54,7 @@ SearchEpisodeFile read_search_episode(const CompiledMap& map, const std::string&
   f.seed = static_cast<std::uint64_t>(seed);
   f.found = optional_bool(j, "found", false, path, "found");
   f.artifact_crc32 = optional_checksum(j, "artifact_crc32", path);
-  const auto number = [&](const json& v, const std::string& field) {
-    if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path, field, "must be a number");
-    return v.get<double>();
-  };
+  const auto number = [&](const json& v, const std::string& field) { return finite_number(v, path, field); };
   f.search_time_s = number(j.value("search_time_s", json(0.0)), "search_time_s");
   if (!j.contains("steps") || !j.at("steps").is_array() || j.at("steps").empty())
     throw InputError(path, "steps", "missing or empty");

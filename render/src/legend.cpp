@@ -196,141 +196,78 @@ std::string scale_top(double value_max) {
 
 }  // namespace
 
-const char* swatch_name(Swatch s) {
-  switch (s) {
-    case Swatch::kFree:
-      return "free";
-    case Swatch::kOccupied:
-      return "occupied";
-    case Swatch::kUnknown:
-      return "unknown";
-    case Swatch::kOutline:
-      return "outline";
-    case Swatch::kRobotEdge:
-      return "robot_edge";
-    case Swatch::kHumanOnlyEdge:
-      return "human_only_edge";
-    case Swatch::kImpassableEdge:
-      return "impassable_edge";
-    case Swatch::kCorridor:
-      return "corridor";
-    case Swatch::kJunction:
-      return "junction";
-    case Swatch::kRoom:
-      return "room";
-    case Swatch::kDestination:
-      return "destination";
-    case Swatch::kVisibility:
-      return "visibility";
-    case Swatch::kRange:
-      return "range";
-    case Swatch::kVisibleRing:
-      return "visible_ring";
-    case Swatch::kFovCone:
-      return "fov_cone";
-    case Swatch::kFovRing:
-      return "fov_ring";
-    case Swatch::kFocusNode:
-      return "focus_node";
-    case Swatch::kFaded:
-      return "faded";
-    case Swatch::kGradient:
-      return "gradient";
-    case Swatch::kNoValue:
-      return "no_value";
-    case Swatch::kRobot:
-      return "robot";
-    case Swatch::kPerson:
-      return "person";
-    case Swatch::kPersonPath:
-      return "person_path";
-    case Swatch::kGoal:
-      return "goal";
-    case Swatch::kRoute:
-      return "route";
-    case Swatch::kRotateAt:
-      return "rotate_at";
-    case Swatch::kShapeBlockedEdge:
-      return "shape_blocked_edge";
-    case Swatch::kFootprint:
-      return "footprint";
-    case Swatch::kIsland:
-      return "island";
-    case Swatch::kLostAt:
-      return "lost_at";
-    case Swatch::kSeenAgainAt:
-      return "seen_again_at";
+namespace {
+
+// Each swatch's stable name and its words (nullptr: words that carry the
+// map's range or FOV, made in swatch_wording()).
+struct SwatchText {
+  Swatch swatch;
+  const char* name;
+  const char* words;
+};
+constexpr SwatchText kSwatchTexts[] = {
+    {Swatch::kFree, "free", "free"},
+    {Swatch::kOccupied, "occupied", "occupied"},
+    {Swatch::kUnknown, "unknown", "unknown"},
+    {Swatch::kOutline, "outline", "free-space outline"},
+    {Swatch::kRobotEdge, "robot_edge", "edge, robot-passable"},
+    {Swatch::kHumanOnlyEdge, "human_only_edge", "edge, human-only"},
+    {Swatch::kImpassableEdge, "impassable_edge", "edge, too narrow for both"},
+    {Swatch::kCorridor, "corridor", "corridor node"},
+    {Swatch::kJunction, "junction", "junction node"},
+    {Swatch::kRoom, "room", "room node"},
+    {Swatch::kDestination, "destination", "destination"},
+    {Swatch::kVisibility, "visibility", "visibility polygon of K"},
+    {Swatch::kRange, "range", nullptr},  // with the map's figures, below
+    {Swatch::kVisibleRing, "visible_ring", "visible from K: O_k"},
+    {Swatch::kFovCone, "fov_cone", nullptr},  // with the map's figures, below
+    {Swatch::kFovRing, "fov_ring", "in FOV"},
+    {Swatch::kFocusNode, "focus_node", "node K"},
+    {Swatch::kFaded, "faded", "faded: not visible from K"},
+    {Swatch::kGradient, "gradient", "value"},
+    {Swatch::kNoValue, "no_value", "no value (not a candidate)"},
+    {Swatch::kRobot, "robot", nullptr},  // with the map's figures, below
+    {Swatch::kPerson, "person", "person (unseen)"},
+    {Swatch::kPersonPath, "person_path", "person's path"},
+    {Swatch::kGoal, "goal", "selected goal"},
+    {Swatch::kRoute, "route", "planned route"},
+    {Swatch::kRotateAt, "rotate_at", "360\u00b0 observation on the way"},
+    {Swatch::kShapeBlockedEdge, "shape_blocked_edge", "edge, robot-impassable for the footprint's shape"},
+    {Swatch::kFootprint, "footprint", "footprint along the route"},
+    {Swatch::kIsland, "island", "islands"},
+    {Swatch::kLostAt, "lost_at", "person lost (last seen here)"},
+    {Swatch::kSeenAgainAt, "seen_again_at", "person seen again"},
+};
+
+const SwatchText& text_of(Swatch s) {
+  for (const SwatchText& t : kSwatchTexts) {
+    if (t.swatch == s) return t;
   }
-  return "?";
+  return kSwatchTexts[0];
+}
+
+}  // namespace
+
+const char* swatch_name(Swatch s) { return text_of(s).name; }
+
+std::vector<Swatch> all_swatches() {
+  std::vector<Swatch> out;
+  for (const SwatchText& t : kSwatchTexts) out.push_back(t.swatch);
+  return out;
 }
 
 std::string swatch_wording(Swatch s, const CompiledMap& map) {
-  const AgentParameters& p = map.parameters;
+  const RobotParameters& robot = map.parameters.robot;
   switch (s) {
-    case Swatch::kFree:
-      return "free";
-    case Swatch::kOccupied:
-      return "occupied";
-    case Swatch::kUnknown:
-      return "unknown";
-    case Swatch::kOutline:
-      return "free-space outline";
-    case Swatch::kRobotEdge:
-      return "edge, robot-passable";
-    case Swatch::kHumanOnlyEdge:
-      return "edge, human-only";
-    case Swatch::kImpassableEdge:
-      return "edge, too narrow for both";
-    case Swatch::kShapeBlockedEdge:
-      return "edge, robot-impassable for the footprint's shape";
-    case Swatch::kCorridor:
-      return "corridor node";
-    case Swatch::kJunction:
-      return "junction node";
-    case Swatch::kRoom:
-      return "room node";
-    case Swatch::kDestination:
-      return "destination";
-    case Swatch::kIsland:
-      return "islands";
-    case Swatch::kFootprint:
-      return "footprint along the route";
-    case Swatch::kGradient:
-      return "value";
-    case Swatch::kNoValue:
-      return "no value (not a candidate)";
     case Swatch::kRobot:
-      return "robot + FOV " + fixed(p.robot.fov_deg, 0) + "\u00b0";
-    case Swatch::kPerson:
-      return "person (unseen)";
-    case Swatch::kPersonPath:
-      return "person's path";
-    case Swatch::kLostAt:
-      return "person lost (last seen here)";
-    case Swatch::kSeenAgainAt:
-      return "person seen again";
-    case Swatch::kGoal:
-      return "selected goal";
-    case Swatch::kRoute:
-      return "planned route";
-    case Swatch::kRotateAt:
-      return "360\u00b0 observation on the way";
-    case Swatch::kFocusNode:
-      return "node K";
-    case Swatch::kVisibility:
-      return "visibility polygon of K";
+      return "robot + FOV " + fixed(robot.fov_deg, 0) + "\u00b0";
     case Swatch::kRange:
-      return "range " + fixed(p.robot.range_m, 1) + " m";
-    case Swatch::kVisibleRing:
-      return "visible from K: O_k";
+      return "range " + fixed(robot.range_m, 1) + " m";
     case Swatch::kFovCone:
-      return "FOV cone " + fixed(p.robot.fov_deg, 0) + "\u00b0";
-    case Swatch::kFovRing:
-      return "in FOV";
-    case Swatch::kFaded:
-      return "faded: not visible from K";
+      return "FOV cone " + fixed(robot.fov_deg, 0) + "\u00b0";
+    default:
+      return text_of(s).words;
   }
-  return "?";
 }
 
 std::vector<LegendItem> map_legend_items(const CompiledMap& map, const RenderOptions& options, const Focus& focus,

@@ -10,6 +10,7 @@
 
 #include "foresight/render/graph_facts.hpp"
 #include "foresight/render/layer_style.hpp"
+#include "foresight/render/markup.hpp"
 #include "foresight/render/packed_arrays.hpp"
 #include "foresight/runtime/core/edge_path.hpp"
 #include "view_style.hpp"
@@ -261,29 +262,6 @@ std::string script_safe(const std::string& text) {
   return out;
 }
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // The template with each marker replaced, in the order they appear (so no
 // inserted text is searched for the next marker).
 std::string fill_template(std::string_view page, const std::vector<std::pair<std::string_view, std::string>>& fills) {
@@ -326,7 +304,7 @@ std::string view_page_html(const CompiledMap& map, const ViewPageOptions& option
   data["policy"] = options.policy ? policy_json(*options.policy, n) : json(nullptr);
 
   return fill_template(asset("viewer.html"),
-                       {{"@FORESIGHT_TITLE@", html_escape(options.map_name + " \u00b7 foresight view")},
+                       {{"@FORESIGHT_TITLE@", xml_escape(options.map_name + " \u00b7 foresight view")},
                         {"@FORESIGHT_STYLE@", asset("viewer.css")},
                         {"@FORESIGHT_DATA@", script_safe(data.dump())},
                         {"@FORESIGHT_SCRIPT@", asset("viewer.js")}});

@@ -76,7 +76,7 @@ json view_style_json(const CompiledMap& map) {
   json layers = json::array();
   for (const MapLayer l : kMapLayers) layers.push_back(to_string(l));
   json wording = json::object();
-  for (const Swatch s : kAllSwatches) wording[swatch_name(s)] = swatch_wording(s, map);
+  for (const Swatch s : all_swatches()) wording[swatch_name(s)] = swatch_wording(s, map);
   // The picture's own legend for this map (no overlay): the page shows the same items.
   json legend = json::array();
   const NodeComponents components = human_components(map);

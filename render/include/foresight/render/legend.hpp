@@ -63,14 +63,8 @@ const char* swatch_name(Swatch s);
 // What the legend says for a swatch, without the counts and values a picture
 // appends (" (12)"): the picture's legend and the viewer page's share these words.
 std::string swatch_wording(Swatch s, const CompiledMap& map);
-constexpr Swatch kAllSwatches[] = {
-    Swatch::kFree,          Swatch::kOccupied,         Swatch::kUnknown,    Swatch::kOutline,     Swatch::kRobotEdge,
-    Swatch::kHumanOnlyEdge, Swatch::kImpassableEdge,   Swatch::kCorridor,   Swatch::kJunction,    Swatch::kRoom,
-    Swatch::kDestination,   Swatch::kVisibility,       Swatch::kRange,      Swatch::kVisibleRing, Swatch::kFovCone,
-    Swatch::kFovRing,       Swatch::kFocusNode,        Swatch::kFaded,      Swatch::kGradient,    Swatch::kNoValue,
-    Swatch::kRobot,         Swatch::kPerson,           Swatch::kPersonPath, Swatch::kGoal,        Swatch::kRoute,
-    Swatch::kRotateAt,      Swatch::kShapeBlockedEdge, Swatch::kFootprint,  Swatch::kIsland,      Swatch::kLostAt,
-    Swatch::kSeenAgainAt};
+// Every swatch, in the enum's order.
+std::vector<Swatch> all_swatches();
 
 // The items of a map picture: grid and edges always; the route's; the
 // belief overlay's (its scale runs 0 .. value_max) or the node kinds and
