@@ -1,5 +1,6 @@
 #include "assist_episode_file.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "bench_cli.hpp"
@@ -96,10 +97,7 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
   f.run = static_cast<std::size_t>(run);
   const auto number = [&](const json& v, const std::string& field) { return finite_number(v, path, field); };
   const auto point = [&](const json& v, const std::string& field, std::size_t size) {
-    if (!v.is_array() || v.size() != size)
-      throw InputError(path, field, "must be [x, y" + std::string(size == 3 ? ", heading]" : "]"));
-    for (std::size_t i = 0; i < size; ++i) number(v[i], field);
-    return v;
+    return finite_point(v, size, path, field);
   };
   f.step_s = number(j.value("step_s", json()), "step_s");
   f.duration_s = number(j.value("duration_s", json()), "duration_s");
@@ -117,10 +115,10 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
       throw InputError(path, where + ".kind", "must be move, observe or wait");
     r.person_visible = flag(s, "visible", where + ".visible");
     r.person_waiting = flag(s, "waiting", where + ".waiting");
-    const json rp = point(s.value("robot", json()), where + ".robot", 3);
-    r.robot = {rp[0].get<double>(), rp[1].get<double>(), rp[2].get<double>()};
-    const json pp = point(s.value("person", json()), where + ".person", 2);
-    r.person = {pp[0].get<double>(), pp[1].get<double>()};
+    const std::array<double, 3> rp = point(s.value("robot", json()), where + ".robot", 3);
+    r.robot = {rp[0], rp[1], rp[2]};
+    const std::array<double, 3> pp = point(s.value("person", json()), where + ".person", 2);
+    r.person = {pp[0], pp[1]};
     f.steps.push_back(r);
   }
   const json snaps = j.value("snapshots", json::array());

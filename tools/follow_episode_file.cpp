@@ -1,5 +1,6 @@
 #include "follow_episode_file.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "bench_cli.hpp"
@@ -129,13 +130,10 @@ FollowEpisodeFile read_follow_episode(const CompiledMap& map, const std::string&
     follow::FollowStepRecord r;
     r.step = optional_integer(s, "step", -1, path, where + ".step");
     r.robot_node = node_of(s.value("robot_node", json()), where + ".robot_node", false);
-    const json robot = s.value("robot", json());
-    if (!robot.is_array() || robot.size() != 3) throw InputError(path, where + ".robot", "must be [x, y, heading]");
-    r.robot = {number(robot[0], where + ".robot"), number(robot[1], where + ".robot"),
-               number(robot[2], where + ".robot")};
-    const json person = s.value("person", json());
-    if (!person.is_array() || person.size() != 2) throw InputError(path, where + ".person", "must be [x, y]");
-    r.person = {number(person[0], where + ".person"), number(person[1], where + ".person")};
+    const std::array<double, 3> robot = finite_point(s.value("robot", json()), 3, path, where + ".robot");
+    r.robot = {robot[0], robot[1], robot[2]};
+    const std::array<double, 3> person = finite_point(s.value("person", json()), 2, path, where + ".person");
+    r.person = {person[0], person[1]};
     r.person_visible = optional_bool(s, "visible", false, path, where + ".visible");
     r.rotating = optional_bool(s, "rotating", false, path, where + ".rotating");
     if (s.contains("predicted_node"))

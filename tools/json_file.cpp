@@ -46,6 +46,15 @@ double finite_number(const nlohmann::ordered_json& v, const std::string& path, c
   return v.get<double>();
 }
 
+std::array<double, 3> finite_point(const nlohmann::ordered_json& v, std::size_t size, const std::string& path,
+                                   const std::string& field) {
+  if (!v.is_array() || v.size() != size)
+    throw InputError(path, field, size == 3 ? "must be [x, y, heading]" : "must be [x, y]");
+  std::array<double, 3> out{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < size; ++i) out[i] = finite_number(v[i], path, field);
+  return out;
+}
+
 void require_format(const nlohmann::ordered_json& j, const char* format, const std::string& path,
                     const std::string& what) {
   if (!j.is_object() || optional_string(j, "format", "", path, "format") != format)

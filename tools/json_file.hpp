@@ -1,6 +1,7 @@
 #pragma once
 // Reads a whole JSON file for the CLI's input files (trajectories, episodes):
 // InputError(path, "file", "cannot open") or InputError(path, "json", <parser message>).
+#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,6 +24,10 @@ long long optional_integer(const nlohmann::ordered_json& object, const char* key
 
 // A finite number: InputError(path, field, "must be a number") otherwise.
 double finite_number(const nlohmann::ordered_json& value, const std::string& path, const std::string& field);
+// [x, y] (size 2, heading 0) or [x, y, heading] (size 3) of finite numbers:
+// InputError(path, field, "must be [x, y]" or "must be [x, y, heading]") otherwise.
+std::array<double, 3> finite_point(const nlohmann::ordered_json& value, std::size_t size, const std::string& path,
+                                   const std::string& field);
 // The file is an object whose "format" is `format`: InputError(path, "format", "not <what>") otherwise.
 void require_format(const nlohmann::ordered_json& file, const char* format, const std::string& path,
                     const std::string& what);

@@ -1,5 +1,6 @@
 #include "search_episode_file.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "bench_cli.hpp"
@@ -65,13 +66,11 @@ SearchEpisodeFile read_search_episode(const CompiledMap& map, const std::string&
     if (!s.is_object()) throw InputError(path, where, "must be an object");
     search::EpisodeStep r;
     r.time_s = number(s.value("t", json()), where + ".t");
-    const json robot = s.value("robot", json());
-    if (!robot.is_array() || robot.size() != 3) throw InputError(path, where + ".robot", "must be [x, y, heading]");
-    r.robot = {number(robot[0], where + ".robot"), number(robot[1], where + ".robot")};
-    r.robot_heading_rad = number(robot[2], where + ".robot");
-    const json person = s.value("person", json());
-    if (!person.is_array() || person.size() != 2) throw InputError(path, where + ".person", "must be [x, y]");
-    r.person = {number(person[0], where + ".person"), number(person[1], where + ".person")};
+    const std::array<double, 3> robot = finite_point(s.value("robot", json()), 3, path, where + ".robot");
+    r.robot = {robot[0], robot[1]};
+    r.robot_heading_rad = robot[2];
+    const std::array<double, 3> person = finite_point(s.value("person", json()), 2, path, where + ".person");
+    r.person = {person[0], person[1]};
     r.rotating = optional_bool(s, "rotating", false, path, where + ".rotating");
     const long long goal = optional_integer(s, "goal", -1, path, where + ".goal");
     if (goal < -1 || goal >= static_cast<long long>(map.node_count()))
