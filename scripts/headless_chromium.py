@@ -22,14 +22,16 @@ def missing():
 
 
 class Browser:
-    def __init__(self, time_limit_s, window="1400,900"):
+    def __init__(self, time_limit_s, window="1400,900", logs=True):
         from selenium import webdriver
         from selenium.webdriver.chrome.service import Service
         opts = webdriver.ChromeOptions()
         opts.binary_location = shutil.which("chromium")
+        self.logs = logs
         for a in FLAGS + ("--window-size=" + window,):
             opts.add_argument(a)
-        opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
+        if logs:  # problems() needs them; timing runs go without (DevTools then records every response)
+            opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
         self.service = Service(shutil.which("chromedriver"), popen_kw={"start_new_session": True})
         self.driver = None
         try:
@@ -62,12 +64,22 @@ class Browser:
 
     def open(self, path):
         """navigates to file://path (the logs so far dropped); returns the URL and the wall seconds it took"""
-        self.driver.get_log("performance")
-        self.driver.get_log("browser")
+        if self.logs:
+            self.driver.get_log("performance")
+            self.driver.get_log("browser")
         url = "file://" + os.path.abspath(path)
         start = time.monotonic()
         self.driver.get(url)
         return url, time.monotonic() - start
+
+    def main_thread_cpu_s(self):
+        """CPU seconds the page's main thread ran tasks since its navigation (DevTools' TaskDuration in
+        thread time); call enable_cpu_metrics() once before the first open()"""
+        metrics = self.driver.execute_cdp_cmd("Performance.getMetrics", {})["metrics"]
+        return next(m["value"] for m in metrics if m["name"] == "TaskDuration")
+
+    def enable_cpu_metrics(self):
+        self.driver.execute_cdp_cmd("Performance.enable", {"timeDomain": "threadTicks"})
 
     def js(self, script, *args):
         return self.driver.execute_script(script, *args)

@@ -7,7 +7,9 @@ Writes three pages with the CLI and drives each through window.foresight:
     route(a, b) against a Dijkstra over the export's robot-passable edges;
   * data/follow with a follow-bench episode and a follow-train policy: setStep over
     every step (the belief sums to 1 at each);
-  * find1 with a find-bench episode: setStep over every step.
+  * find1 with a find-bench episode: setStep over every step;
+  * find1 with an assist-bench episode: setStep over every step (the belief, where
+    the file records one, that is from the first hand-off on, sums to 1).
 On every page: no console error and no request but the page itself. Screenshots go
 to --screenshots (docs/viewer.md shows the ones made with --screenshots docs/images).
 
@@ -116,7 +118,7 @@ def check_routes(browser, export, failures):
     return len(pairs)
 
 
-def check_episode(browser, what, failures):
+def check_episode(browser, what, failures, belief_from_handoff=False):
     info = browser.js("return window.foresight.info();")
     steps = info["steps"]
     if steps < 2:
@@ -124,15 +126,21 @@ def check_episode(browser, what, failures):
         return 0
     answers = browser.js("const out = []; for (let i = 0; i < arguments[0]; i++) out.push(window.foresight.setStep(i));"
                          " return out;", steps)
+    with_belief = 0
     for i, a in enumerate(answers):
         if a["step"] != i:
             failures.append(f"{what}: setStep({i}).step = {a['step']}")
         s = a["belief_sum"]
+        if s is None and belief_from_handoff and with_belief == 0:
+            continue  # an assist run records no belief before its first hand-off
+        with_belief += 1
         if s is None or abs(s - 1.0) > 1e-4:
             failures.append(f"{what}: setStep({i}).belief_sum = {s}")
         for key, fields in (("robot", ("x", "y", "heading")), ("person", ("x", "y"))):
             if any(not isinstance(a[key].get(f), (int, float)) for f in fields):
                 failures.append(f"{what}: setStep({i}).{key} = {a[key]}")
+    if with_belief == 0:
+        failures.append(f"{what}: no step shows a belief")
     if not browser.js("try { window.foresight.setStep(arguments[0]); return false; } catch (e) "
                       "{ return e instanceof RangeError; }", steps):
         failures.append(f"{what}: setStep({steps}) did not throw a RangeError")
@@ -161,7 +169,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     os.makedirs(shots, exist_ok=True)
     w = lambda name: os.path.join(work, name)  # noqa: E731
-    # The inputs: both maps, find1's export, a follow episode and policy, a search episode.
+    # The inputs: both maps, find1's export, a follow episode and policy, a search and an assist episode.
     run([fs, "compile", os.path.join(data, "find1/scenario.yaml"), "-o", w("find1.fsm"), "-q"], deadline)
     run([fs, "compile", os.path.join(data, "follow/scenario.yaml"), "-o", w("follow.fsm"), "-q"], deadline)
     run([fs, "export", w("find1.fsm"), "--format", "json", "-o", w("find1.json"), "-q"], deadline)
@@ -172,10 +180,16 @@ def main():
          "--json", "--episode-json", w("follow-episode.json")], deadline)
     run([fs, "find-bench", w("find1.fsm"), "--runs", "3", "--seed", "2", "--threads", "2", "--methods", "full", "-q",
          "--json", "--episode-json", w("search-episode.json"), "--episode-run", "2"], deadline)
+    run([fs, "follow-train", w("find1.fsm"), "-o", w("find1.fsq"), "--episodes", "40", "--seed", "1",
+         "--threads", "2", "-q"], deadline)
+    run([fs, "assist-bench", w("find1.fsm"), "--policy", w("find1.fsq"), "--runs", "1", "--duration-s", "300",
+         "--particles", "200", "--seed", "1", "--threads", "2", "-q", "--json", "--episode-json",
+         w("assist-episode.json"), "--episode-method", "handoff"], deadline)
     run([fs, "view", w("find1.fsm"), "-o", w("find1.html"), "-q"], deadline)
     run([fs, "view", w("follow.fsm"), "-o", w("follow.html"), "--episode", w("follow-episode.json"),
          "--policy", w("follow.fsq"), "-q"], deadline)
     run([fs, "view", w("find1.fsm"), "-o", w("search.html"), "--episode", w("search-episode.json"), "-q"], deadline)
+    run([fs, "view", w("find1.fsm"), "-o", w("assist.html"), "--episode", w("assist-episode.json"), "-q"], deadline)
     export, fov_by_node = export_reference(w("find1.json"))
 
     failures = []
@@ -206,6 +220,10 @@ def main():
         browser.js("window.foresight.setStep(Math.floor(window.foresight.info().steps / 2));")
         browser.driver.save_screenshot(os.path.join(shots, "viewer_search.png"))
         failures += ["search: " + p for p in browser.problems(url)]
+
+        url, _ = browser.open(w("assist.html"))
+        counts["assist steps"] = check_episode(browser, "assist episode", failures, belief_from_handoff=True)
+        failures += ["assist: " + p for p in browser.problems(url)]
     finally:
         browser.stop()
     for f in failures[:40]:
