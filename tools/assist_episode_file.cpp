@@ -1,8 +1,10 @@
 #include "assist_episode_file.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "bench_cli.hpp"
+#include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 #include "json_file.hpp"
 
@@ -44,6 +46,7 @@ json assist_episode_json(const CompiledMap& map, const std::string& environment,
                          std::size_t run, std::uint64_t seed, double step_s, const assist::AssistEpisodeResult& e) {
   json j;
   j["format"] = kFormat;
+  j["artifact_crc32"] = artifact_checksum(map);
   j["environment"] = environment;
   j["method"] = assist::to_string(method);
   j["run"] = run;
@@ -84,23 +87,17 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
   const auto flag = [&](const json& o, const char* key, const std::string& field) {
     return optional_bool(o, key, false, path, field);
   };
-  if (!j.is_object() || text(j, "format", "format") != kFormat)
-    throw InputError(path, "format", "not an assist episode (write one with assist-bench --episode-json)");
+  require_format(j, kFormat, path, "an assist episode (write one with assist-bench --episode-json)");
   AssistEpisodeFile f;
   f.environment = text(j, "environment", "environment");
+  f.artifact_crc32 = optional_checksum(j, "artifact_crc32", path);
   f.method = text(j, "method", "method");
   const long long run = optional_integer(j, "run", 0, path, "run");
   if (run < 0) throw InputError(path, "run", "must be a run index >= 0");
   f.run = static_cast<std::size_t>(run);
-  const auto number = [&](const json& v, const std::string& field) {
-    if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(path, field, "must be a number");
-    return v.get<double>();
-  };
+  const auto number = [&](const json& v, const std::string& field) { return finite_number(v, path, field); };
   const auto point = [&](const json& v, const std::string& field, std::size_t size) {
-    if (!v.is_array() || v.size() != size)
-      throw InputError(path, field, "must be [x, y" + std::string(size == 3 ? ", heading]" : "]"));
-    for (std::size_t i = 0; i < size; ++i) number(v[i], field);
-    return v;
+    return finite_point(v, size, path, field);
   };
   f.step_s = number(j.value("step_s", json()), "step_s");
   f.duration_s = number(j.value("duration_s", json()), "duration_s");
@@ -118,10 +115,10 @@ AssistEpisodeFile read_assist_episode(const CompiledMap& map, const std::string&
       throw InputError(path, where + ".kind", "must be move, observe or wait");
     r.person_visible = flag(s, "visible", where + ".visible");
     r.person_waiting = flag(s, "waiting", where + ".waiting");
-    const json rp = point(s.value("robot", json()), where + ".robot", 3);
-    r.robot = {rp[0].get<double>(), rp[1].get<double>(), rp[2].get<double>()};
-    const json pp = point(s.value("person", json()), where + ".person", 2);
-    r.person = {pp[0].get<double>(), pp[1].get<double>()};
+    const std::array<double, 3> rp = point(s.value("robot", json()), where + ".robot", 3);
+    r.robot = {rp[0], rp[1], rp[2]};
+    const std::array<double, 3> pp = point(s.value("person", json()), where + ".person", 2);
+    r.person = {pp[0], pp[1]};
     f.steps.push_back(r);
   }
   const json snaps = j.value("snapshots", json::array());
