@@ -26,6 +26,7 @@ ALLOWED = {
     "runtime/known": ["runtime/core", "runtime/sim"],
     "runtime/follow": ["runtime/core", "runtime/sim", "runtime/search"],
     "runtime/assist": ["runtime/core", "runtime/sim", "runtime/search", "runtime/follow"],
+    "runtime/robot": ["runtime/core", "runtime/sim", "runtime/search", "runtime/follow", "runtime/assist"],
     "planning/routes": ["runtime/*"],
     "planning/learning": ["runtime/*"],
     "planning/evaluation": ["runtime/*", "planning/learning"],

@@ -1,0 +1,48 @@
+#include "foresight/runtime/robot/loop_state.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace foresight::robot {
+namespace {
+
+TEST(LoopStateTest, JsonNamesEveryField) {
+  LoopState s;
+  s.session = SessionKind::kFollow;
+  s.kind = DecisionKind::kMove;
+  s.mode = SessionMode::kFollowing;
+  s.found = true;
+  s.person_visible = true;
+  s.elapsed_s = 12.25;
+  s.step = 8;
+  s.steps_taken = 9;
+  s.robot_node = NodeId(3);
+  s.person = Point2{1.5, -2.0};
+  s.rejected.add(RejectedInput::kUnknownFrame);
+  s.rejected.add(RejectedInput::kNonFinite);
+  s.rejected.add(RejectedInput::kNonFinite);
+  s.timing.add(0.004, 0.003, true);
+  s.timing.add(0.0005, 0.0, false);
+  EXPECT_EQ(to_json(s),
+            "{\"session\": \"follow\", \"mode\": \"following\", \"kind\": \"move\", \"finished\": false, "
+            "\"reason\": \"\", \"found\": true, \"person_visible\": true, \"elapsed_s\": 12.250, \"step\": 8, "
+            "\"steps_taken\": 9, \"resets\": 0, \"robot_node\": 3, \"target_node\": -1, \"person\": [1.500, -2.000], "
+            "\"rejected\": {\"unknown_frame\": 1, \"non_finite\": 2, \"stale_transform\": 0, \"time_backwards\": 0, "
+            "\"outside_map\": 0, \"refused_by_session\": 0}, \"rejected_total\": 3, \"cycle\": {\"count\": 2, "
+            "\"steps\": 1, \"overhead_mean_ms\": 0.7500, \"overhead_max_ms\": 1.0000, \"step_mean_ms\": 3.0000, "
+            "\"step_max_ms\": 3.0000}}");
+}
+
+TEST(LoopStateTest, AGiveUpCarriesItsReason) {
+  LoopState s;
+  s.finished = true;
+  s.reason = GiveUpReason::kTimeLimit;
+  const std::string json = to_json(s);
+  EXPECT_NE(json.find("\"finished\": true"), std::string::npos);
+  EXPECT_NE(json.find("\"reason\": \"time_limit\""), std::string::npos);
+  EXPECT_NE(json.find("\"person\": null"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace foresight::robot

@@ -1,0 +1,319 @@
+#include "foresight/runtime/robot/robot_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "foresight/runtime/core/grid_line_of_sight.hpp"
+#include "foresight/runtime/core/math.hpp"
+#include "foresight/runtime/core/polyline.hpp"
+#include "foresight/runtime/core/session_error.hpp"
+#include "foresight/runtime/search/search_session.hpp"
+#include "foresight/runtime/sim/fov_sensor.hpp"
+#include "runtime/search/search_test_map.hpp"
+
+namespace foresight::robot {
+namespace {
+
+constexpr double kCycleS = 0.1;  // a 10 Hz loop
+
+RobotLoopOptions options_for(SessionKind kind) {
+  RobotLoopOptions o;
+  o.session = kind;
+  return o;
+}
+
+RobotPose at_node(const CompiledMap& m, int node, double heading_rad = 0.0) {
+  const Point2 p = m.nodes[static_cast<std::size_t>(node)].position;
+  return {p.x_m, p.y_m, heading_rad};
+}
+
+// A robot on the loop's 10 Hz cycle: drives the loop's path at 1 m/s
+// (heading along the motion), turns at the loop's turn rate when `turns`,
+// and has a detector that reports every cycle the person within detect_m in
+// line of sight, all round.
+struct SimulatedRobot {
+  const CompiledMap& map;
+  RobotPose pose;
+  bool turns = true;
+  double detect_m = 3.0;
+
+  void drive(const LoopOutput& out) {
+    if (out.turn_rate_radps > 0.0 && turns)
+      pose.heading_rad = wrap_angle_rad(pose.heading_rad + out.turn_rate_radps * kCycleS);
+    if (out.path.size() < 2) return;
+    const std::vector<double> s = cumulative_lengths(out.path);
+    const Point2 next = point_at(out.path, s, std::min(s.back(), 1.0 * kCycleS));
+    if (distance_m(next, pose.position()) > 1e-9)
+      pose.heading_rad = std::atan2(next.y_m - pose.y_m, next.x_m - pose.x_m);
+    pose.x_m = next.x_m;
+    pose.y_m = next.y_m;
+  }
+
+  std::vector<Point2> detect(Point2 person) const {
+    if (distance_m(pose.position(), person) <= detect_m && grid_line_of_sight(map.grid, pose.position(), person))
+      return {person};
+    return {};
+  }
+};
+
+// Runs the loop with a simulated robot until the session finishes or
+// limit_s passes; returns the session time at the end.
+double run(RobotLoop& loop, SimulatedRobot& robot, Point2 person, double limit_s, double t0_s = 0.0) {
+  for (int k = 0; k * kCycleS <= limit_s; ++k) {
+    const double now_s = t0_s + k * kCycleS;
+    loop.add_pose(now_s, robot.pose);
+    loop.add_detections(now_s, robot.pose, robot.detect(person));
+    const LoopOutput out = loop.tick(now_s);
+    if (loop.state().finished) break;
+    robot.drive(out);
+  }
+  return loop.state().elapsed_s;
+}
+
+// Standing still without a detector: 30 s at 10 Hz are 21 steps (0, 1.5, ...,
+// 30 s), and the belief is the prior predicted once per step, exactly as a
+// session stepped once per step by hand with nothing looked at.
+TEST(RobotLoopTest, StepsOncePerStepAtTenHertz) {
+  const CompiledMap m = test::loop_map();
+  RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));
+  search::SearchSession by_hand = search::SearchSession::create(m);
+  const RobotPose pose = at_node(m, 0);
+  int stepped = 0;
+  for (int k = 0; k <= 300; ++k) {
+    const double now_s = 1000.0 + k * kCycleS;
+    loop.add_pose(now_s, pose);
+    const LoopOutput out = loop.tick(now_s);
+    ASSERT_TRUE(out.has_pose);
+    if (!out.stepped) continue;
+    Observation o;
+    o.pose = pose;
+    o.elapsed_s = stepped * loop.step_seconds();
+    o.rotated_last_step = by_hand.last_decision().kind == DecisionKind::kObserve;
+    o.observed_nodes = std::vector<NodeId>{};
+    const Decision d = by_hand.step(o);
+    EXPECT_EQ(loop.decision().kind, d.kind) << "step " << stepped;
+    EXPECT_EQ(loop.decision().step, d.step);
+    ++stepped;
+  }
+  EXPECT_EQ(stepped, 21);
+  EXPECT_EQ(loop.state().steps_taken, 21u);
+  EXPECT_EQ(loop.decision().step, 20);
+  EXPECT_NEAR(loop.state().elapsed_s, 30.0, 1e-6);
+  const BeliefSnapshot b = loop.belief();
+  ASSERT_EQ(b.node_probability.size(), m.node_count());
+  for (std::size_t i = 0; i < m.node_count(); ++i)
+    EXPECT_EQ(b.node_probability[i], by_hand.belief()[static_cast<Eigen::Index>(i)]);
+}
+
+// Ten looks per step from one pose are one negative observation of the
+// camera cone per step: the loop's decisions and belief are those of a
+// session stepped by hand with the cone's nodes.
+TEST(RobotLoopTest, TheLooksOfAPeriodAreOneObservation) {
+  const CompiledMap m = test::loop_map();
+  RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));
+  search::SearchSession by_hand = search::SearchSession::create(m);
+  const RobotPose pose = at_node(m, 3, kPi / 2);  // looking up the cross corridor
+  const std::vector<NodeId> cone = sim::nodes_in_view(pose, {}, m, sim::ViewMode::kCone);
+  ASSERT_FALSE(cone.empty());
+  int stepped = 0;
+  for (int k = 0; k < 150; ++k) {
+    const double now_s = k * kCycleS;
+    loop.add_pose(now_s, pose);
+    loop.add_detections(now_s, pose, {});
+    if (!loop.tick(now_s).stepped) continue;
+    Observation o;
+    o.pose = pose;
+    o.elapsed_s = stepped * loop.step_seconds();
+    o.rotated_last_step = by_hand.last_decision().kind == DecisionKind::kObserve;
+    o.observed_nodes = cone;
+    const Decision d = by_hand.step(o);
+    EXPECT_EQ(loop.decision().kind, d.kind);
+    EXPECT_EQ(loop.decision().target_node, d.target_node);
+    ++stepped;
+  }
+  EXPECT_EQ(stepped, 10);
+  const BeliefSnapshot b = loop.belief();
+  for (std::size_t i = 0; i < m.node_count(); ++i)
+    EXPECT_EQ(b.node_probability[i], by_hand.belief()[static_cast<Eigen::Index>(i)]);
+}
+
+// Between steps the path is the decision's, from where the robot now stands.
+TEST(RobotLoopTest, BetweenStepsThePathStartsAtTheRobot) {
+  const CompiledMap m = test::loop_map();
+  RobotLoopOptions o = options_for(SessionKind::kSearch);
+  o.selector = search::SelectorKind::kGreedy;
+  RobotLoop loop = RobotLoop::create(m, o);
+  SimulatedRobot robot{m, at_node(m, 0)};
+  bool checked = false;
+  for (int k = 0; k < 600 && !checked; ++k) {
+    const double now_s = k * kCycleS;
+    loop.add_pose(now_s, robot.pose);
+    loop.add_detections(now_s, robot.pose, {});
+    const LoopOutput out = loop.tick(now_s);
+    const Decision& d = loop.decision();
+    ASSERT_FALSE(out.path.empty());
+    EXPECT_NEAR(out.path.front().x_m, robot.pose.x_m, 1e-12);
+    EXPECT_NEAR(out.path.front().y_m, robot.pose.y_m, 1e-12);
+    if (!out.stepped && d.kind == DecisionKind::kMove && out.path.size() >= 2) {
+      EXPECT_LE(polyline_length_m(out.path), polyline_length_m(d.path) + 1e-9);
+      EXPECT_NEAR(out.path.back().x_m, d.path.back().x_m, 1e-12);
+      ASSERT_TRUE(out.goal.has_value());
+      EXPECT_NEAR(out.goal->x_m, d.path.back().x_m, 1e-12);
+      checked = polyline_length_m(out.path) < polyline_length_m(d.path) - 0.5;
+    }
+    robot.drive(out);
+  }
+  EXPECT_TRUE(checked) << "never drove half a metre of a decision's path between steps";
+}
+
+// The search with a 3 m all-round detector (the ROS test's client): every
+// destination's standing person is found from every corner, by a robot that
+// turns when told and by one that never turns (its observe steps are spent
+// standing, and the plan goes on).
+TEST(RobotLoopTest, FindsAStandingPersonWithAShortSightedDetector) {
+  const CompiledMap m = test::loop_map();
+  for (bool turns : {true, false}) {
+    for (const Destination& at : m.destinations) {
+      for (int start : {0, 6, 10, 16}) {
+        if (start == at.node.value) continue;
+        RobotLoopOptions o = options_for(SessionKind::kSearch);
+        o.detection_range_m = 3.0;
+        o.max_duration_s = 600.0;
+        RobotLoop loop = RobotLoop::create(m, o);
+        SimulatedRobot robot{m, at_node(m, start), turns};
+        const double s = run(loop, robot, m.nodes[at.node.index()].position, 700.0);
+        EXPECT_TRUE(loop.state().finished) << at.name << " from " << start << (turns ? "" : " without turning");
+        EXPECT_EQ(loop.state().reason, GiveUpReason::kNone) << at.name << " from " << start;
+        EXPECT_TRUE(loop.state().found);
+        EXPECT_LT(s, 600.0);
+      }
+    }
+  }
+}
+
+TEST(RobotLoopTest, BadInputIsCountedAndDropped) {
+  const CompiledMap m = test::loop_map();
+  RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));
+  const RobotPose pose = at_node(m, 0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  loop.add_pose(0.0, {nan, 1.0, 0.0});
+  EXPECT_FALSE(loop.tick(0.0).has_pose);  // no pose yet: waits, counts nothing else
+  loop.add_pose(0.0, pose);
+  ASSERT_TRUE(loop.tick(0.0).stepped);
+  loop.add_detections(0.1, pose, {{nan, 2.0}});                  // a NaN detection: the whole message
+  loop.add_detections(0.2, pose, {{-50.0, 2.0}, {1.0e9, 1.0}});  // outside the map, one by one
+  loop.add_detections(0.3, {1.0, std::numeric_limits<double>::infinity(), 0.0}, {});
+  loop.reject(RejectedInput::kUnknownFrame);  // the shell's own refusal
+  const RejectedInputCounts& r = loop.state().rejected;
+  EXPECT_EQ(r[RejectedInput::kNonFinite], 3u);
+  EXPECT_EQ(r[RejectedInput::kOutsideMap], 2u);
+  EXPECT_EQ(r[RejectedInput::kUnknownFrame], 1u);
+  // The outside-map message still was a look, but saw nobody: the search goes on.
+  loop.add_pose(1.5, pose);
+  ASSERT_TRUE(loop.tick(1.5).stepped);
+  EXPECT_FALSE(loop.state().finished);
+  // A pose older than a second: no step on it.
+  EXPECT_FALSE(loop.tick(3.0).has_pose);
+  EXPECT_EQ(r[RejectedInput::kStaleTransform], 1u);
+  EXPECT_EQ(loop.state().steps_taken, 2u);
+  // The clock jumps back (a bag restarting): counted, and elapsed_s goes on from where it was.
+  const double before_s = loop.state().elapsed_s;
+  EXPECT_FALSE(loop.tick(0.5).has_pose);
+  EXPECT_EQ(r[RejectedInput::kTimeBackwards], 1u);
+  loop.add_detections(40.0, pose, {});  // stamped before the jump
+  EXPECT_EQ(r[RejectedInput::kTimeBackwards], 2u);
+  for (int k = 0; k <= 30; ++k) {
+    const double now_s = 0.6 + k * kCycleS;
+    loop.add_pose(now_s, pose);
+    loop.tick(now_s);
+    EXPECT_GE(loop.state().elapsed_s, before_s);
+  }
+  EXPECT_EQ(loop.state().steps_taken, 5u);  // at elapsed 3.1 (catching up), 4.5 and 6.0
+  EXPECT_EQ(r[RejectedInput::kRefusedBySession], 0u);
+  EXPECT_EQ(r.total(), 9u);
+  EXPECT_NE(to_json(loop.state()).find("\"rejected_total\": 9"), std::string::npos);
+}
+
+// Following without a policy: the session starts at the first detection,
+// the path stops standoff_m short of the person, and after lost_after_s
+// without a detection it gives up.
+TEST(RobotLoopTest, FollowingStopsShortOfThePersonAndGivesUpWhenLost) {
+  const CompiledMap m = test::loop_map();
+  RobotLoopOptions o = options_for(SessionKind::kFollow);
+  o.standoff_m = 1.0;
+  o.lost_after_s = 6.0;
+  RobotLoop loop = RobotLoop::create(m, o);
+  const RobotPose pose = at_node(m, 0);
+  loop.add_pose(0.0, pose);
+  EXPECT_EQ(loop.tick(0.0).path.size(), 1u);  // nobody to follow yet
+  EXPECT_EQ(loop.decision().kind, DecisionKind::kWait);
+  const Point2 person{3.5, 1.5};  // 2 m ahead along the bottom corridor, past node 1
+  bool moved = false;
+  for (int k = 1; k < 400 && !loop.state().finished; ++k) {
+    const double now_s = k * kCycleS;
+    loop.add_pose(now_s, pose);
+    if (now_s < 10.0) loop.add_detections(now_s, pose, {person});
+    const LoopOutput out = loop.tick(now_s);
+    if (loop.decision().kind == DecisionKind::kMove && loop.decision().person_position) {
+      ASSERT_GE(out.path.size(), 1u);
+      EXPECT_GE(distance_m(out.path.back(), person), 1.0 - 1e-9);
+      moved = moved || out.path.size() >= 2;
+    }
+  }
+  EXPECT_TRUE(loop.state().found);
+  EXPECT_TRUE(moved);
+  EXPECT_TRUE(loop.state().finished);
+  EXPECT_EQ(loop.state().reason, GiveUpReason::kPersonLost);
+  EXPECT_EQ(loop.state().mode, SessionMode::kFollowing);
+  EXPECT_NEAR(loop.state().elapsed_s, 16.5, 1e-6);  // 6 s after the last step with a detection (10.5 s)
+}
+
+TEST(RobotLoopTest, TimeLimitAndResetAndOptions) {
+  const CompiledMap m = test::loop_map();
+  RobotLoopOptions o = options_for(SessionKind::kSearch);
+  o.max_duration_s = 10.0;
+  RobotLoop loop = RobotLoop::create(m, o);
+  const RobotPose pose = at_node(m, 0);
+  for (int k = 0; k < 200 && !loop.state().finished; ++k) {
+    loop.add_pose(k * kCycleS, pose);
+    loop.tick(k * kCycleS);
+  }
+  EXPECT_TRUE(loop.state().finished);
+  EXPECT_EQ(loop.state().reason, GiveUpReason::kTimeLimit);
+  EXPECT_NEAR(loop.state().elapsed_s, 10.5, 1e-6);  // the first step at or after 10 s
+  loop.reject(RejectedInput::kUnknownFrame);
+  loop.reset();
+  EXPECT_FALSE(loop.state().finished);
+  EXPECT_EQ(loop.state().resets, 1u);
+  EXPECT_EQ(loop.state().steps_taken, 0u);
+  EXPECT_EQ(loop.state().rejected.total(), 1u);  // the counters stay
+  loop.add_pose(50.0, pose);
+  EXPECT_TRUE(loop.tick(50.0).stepped);
+  EXPECT_EQ(loop.state().elapsed_s, 0.0);
+  EXPECT_FALSE(loop.state().finished);
+
+  RobotLoopOptions bad = options_for(SessionKind::kSearch);
+  bad.standoff_m = -1.0;
+  EXPECT_THROW(RobotLoop::create(m, bad), SessionError);
+  bad = options_for(SessionKind::kAssist);  // needs Q-tables
+  EXPECT_THROW(RobotLoop::create(m, bad), SessionError);
+  bad = options_for(SessionKind::kSearch);
+  bad.detection_range_m = 0.0;
+  EXPECT_THROW(RobotLoop::create(m, bad), SessionError);
+
+  SessionKind kind{};
+  EXPECT_TRUE(parse_session_kind("assist", kind));
+  EXPECT_EQ(kind, SessionKind::kAssist);
+  EXPECT_FALSE(parse_session_kind("find", kind));
+  search::SelectorKind selector{};
+  EXPECT_TRUE(parse_selector_kind("one-step", selector));
+  EXPECT_EQ(selector, search::SelectorKind::kOneStep);
+  EXPECT_FALSE(parse_selector_kind("best", selector));
+}
+
+}  // namespace
+}  // namespace foresight::robot
