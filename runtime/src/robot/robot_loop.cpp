@@ -15,6 +15,7 @@
 #include "foresight/runtime/core/person_model.hpp"
 #include "foresight/runtime/core/session_error.hpp"
 #include "foresight/runtime/follow/follow_session.hpp"
+#include "foresight/runtime/robot/detection_range.hpp"
 #include "foresight/runtime/robot/path_ahead.hpp"
 #include "foresight/runtime/robot/step_clock.hpp"
 #include "foresight/runtime/search/search_session.hpp"
@@ -42,8 +43,6 @@ void check_options(const RobotLoopOptions& o) {
     fail("standoff_m", std::to_string(o.standoff_m) + " must be >= 0 and finite");
   if (!(o.max_pose_age_s > 0.0)) fail("max_pose_age_s", std::to_string(o.max_pose_age_s) + " must be > 0");
   if (!(o.max_duration_s > 0.0)) fail("max_duration_s", std::to_string(o.max_duration_s) + " must be > 0");
-  if (o.detection_range_m && !(*o.detection_range_m > 0.0 && std::isfinite(*o.detection_range_m)))
-    fail("detection_range_m", std::to_string(*o.detection_range_m) + " must be > 0 and finite");
   if (o.lost_after_s && !(*o.lost_after_s > 0.0))
     fail("lost_after_s", std::to_string(*o.lost_after_s) + " must be > 0");
   if (o.switch_to_greedy_after_s && !(*o.switch_to_greedy_after_s >= 0.0))
@@ -103,15 +102,20 @@ void node_snapshot(const search::Belief& belief, BeliefSnapshot& out) {
 }  // namespace
 
 struct RobotLoop::State {
-  State(const CompiledMap& m, RobotLoopOptions o, Session s)
-      : map(&m), options(std::move(o)), session(std::move(s)), clock(foresight::step_seconds(m.parameters)) {
-    range_m = options.detection_range_m.value_or(m.parameters.robot.range_m);
+  State(const CompiledMap& m, std::shared_ptr<const CompiledMap> own, RobotLoopOptions o, Session s)
+      : map(&m),
+        owned(std::move(own)),
+        options(std::move(o)),
+        session(std::move(s)),
+        clock(foresight::step_seconds(m.parameters)) {
+    range_m = m.parameters.robot.range_m;
     seen.assign(m.node_count(), 0);
     state.session = options.session;
   }
 
-  const CompiledMap* map;
-  std::shared_ptr<const CompiledMap> owned;  // set by load()
+  const CompiledMap* map;                     // the map cut to the detection range
+  std::shared_ptr<const CompiledMap> owned;   // that map when the loop made it, or load()'s
+  std::shared_ptr<const CompiledMap> loaded;  // load()'s map, when the cut one is a copy
   RobotLoopOptions options;
   Session session;
   StepClock clock;
@@ -144,8 +148,8 @@ struct RobotLoop::State {
   LoopState state;
 
   void mark_seen(const RobotPose& at, sim::ViewMode mode) {
-    for (NodeId k : sim::nodes_in_view(at, {}, *map, mode)) {
-      if (seen[k.index()] || distance_m(map->nodes[k.index()].position, at.position()) > range_m) continue;
+    for (NodeId k : sim::nodes_in_view(at, {}, *map, mode)) {  // within the detection range: the map is cut to it
+      if (seen[k.index()]) continue;
       seen[k.index()] = 1;
       seen_nodes.push_back(k);
     }
@@ -271,8 +275,13 @@ RobotLoop::~RobotLoop() = default;
 RobotLoop RobotLoop::create(const CompiledMap& map, const RobotLoopOptions& options,
                             std::shared_ptr<const QTableFile> tables) {
   check_options(options);
-  Session session = make_session(map, options, std::move(tables));
-  return RobotLoop(std::make_unique<State>(map, options, std::move(session)));
+  const double range_m = effective_detection_range_m(map, options.detection_range_m);
+  std::shared_ptr<const CompiledMap> cut;
+  if (range_m < map.parameters.robot.range_m)
+    cut = std::make_shared<const CompiledMap>(with_detection_range(map, range_m));
+  const CompiledMap& used = cut ? *cut : map;
+  Session session = make_session(used, options, std::move(tables));
+  return RobotLoop(std::make_unique<State>(used, std::move(cut), options, std::move(session)));
 }
 
 RobotLoop RobotLoop::load(const RobotLoopOptions& options) {
@@ -281,7 +290,7 @@ RobotLoop RobotLoop::load(const RobotLoopOptions& options) {
   std::shared_ptr<const QTableFile> tables;
   if (!options.policy_path.empty()) tables = std::make_shared<const QTableFile>(load_q_tables(options.policy_path));
   RobotLoop loop = create(*map, options, std::move(tables));
-  loop.state_->owned = std::move(map);
+  loop.state_->loaded = std::move(map);
   return loop;
 }
 

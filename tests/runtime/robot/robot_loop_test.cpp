@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "foresight/runtime/core/grid_line_of_sight.hpp"
 #include "foresight/runtime/core/math.hpp"
 #include "foresight/runtime/core/polyline.hpp"
 #include "foresight/runtime/core/session_error.hpp"
+#include "foresight/runtime/robot/detection_range.hpp"
+#include "foresight/runtime/robot/loop_simulation.hpp"
 #include "foresight/runtime/search/search_session.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
 #include "runtime/search/search_test_map.hpp"
@@ -20,58 +21,17 @@ namespace {
 
 constexpr double kCycleS = 0.1;  // a 10 Hz loop
 
-RobotLoopOptions options_for(SessionKind kind) {
+// A loop with the map's own detection range, so it runs the map as given.
+RobotLoopOptions options_for(SessionKind kind, double range_m = 10.0) {
   RobotLoopOptions o;
   o.session = kind;
+  o.detection_range_m = range_m;
   return o;
 }
 
 RobotPose at_node(const CompiledMap& m, int node, double heading_rad = 0.0) {
   const Point2 p = m.nodes[static_cast<std::size_t>(node)].position;
   return {p.x_m, p.y_m, heading_rad};
-}
-
-// A robot on the loop's 10 Hz cycle: drives the loop's path at 1 m/s
-// (heading along the motion), turns at the loop's turn rate when `turns`,
-// and has a detector that reports every cycle the person within detect_m in
-// line of sight, all round.
-struct SimulatedRobot {
-  const CompiledMap& map;
-  RobotPose pose;
-  bool turns = true;
-  double detect_m = 3.0;
-
-  void drive(const LoopOutput& out) {
-    if (out.turn_rate_radps > 0.0 && turns)
-      pose.heading_rad = wrap_angle_rad(pose.heading_rad + out.turn_rate_radps * kCycleS);
-    if (out.path.size() < 2) return;
-    const std::vector<double> s = cumulative_lengths(out.path);
-    const Point2 next = point_at(out.path, s, std::min(s.back(), 1.0 * kCycleS));
-    if (distance_m(next, pose.position()) > 1e-9)
-      pose.heading_rad = std::atan2(next.y_m - pose.y_m, next.x_m - pose.x_m);
-    pose.x_m = next.x_m;
-    pose.y_m = next.y_m;
-  }
-
-  std::vector<Point2> detect(Point2 person) const {
-    if (distance_m(pose.position(), person) <= detect_m && grid_line_of_sight(map.grid, pose.position(), person))
-      return {person};
-    return {};
-  }
-};
-
-// Runs the loop with a simulated robot until the session finishes or
-// limit_s passes; returns the session time at the end.
-double run(RobotLoop& loop, SimulatedRobot& robot, Point2 person, double limit_s, double t0_s = 0.0) {
-  for (int k = 0; k * kCycleS <= limit_s; ++k) {
-    const double now_s = t0_s + k * kCycleS;
-    loop.add_pose(now_s, robot.pose);
-    loop.add_detections(now_s, robot.pose, robot.detect(person));
-    const LoopOutput out = loop.tick(now_s);
-    if (loop.state().finished) break;
-    robot.drive(out);
-  }
-  return loop.state().elapsed_s;
 }
 
 // Standing still without a detector: 30 s at 10 Hz are 21 steps (0, 1.5, ...,
@@ -147,17 +107,17 @@ TEST(RobotLoopTest, BetweenStepsThePathStartsAtTheRobot) {
   RobotLoopOptions o = options_for(SessionKind::kSearch);
   o.selector = search::SelectorKind::kGreedy;
   RobotLoop loop = RobotLoop::create(m, o);
-  SimulatedRobot robot{m, at_node(m, 0)};
+  RobotPose pose = at_node(m, 0);
   bool checked = false;
   for (int k = 0; k < 600 && !checked; ++k) {
     const double now_s = k * kCycleS;
-    loop.add_pose(now_s, robot.pose);
-    loop.add_detections(now_s, robot.pose, {});
+    loop.add_pose(now_s, pose);
+    loop.add_detections(now_s, pose, {});
     const LoopOutput out = loop.tick(now_s);
     const Decision& d = loop.decision();
     ASSERT_FALSE(out.path.empty());
-    EXPECT_NEAR(out.path.front().x_m, robot.pose.x_m, 1e-12);
-    EXPECT_NEAR(out.path.front().y_m, robot.pose.y_m, 1e-12);
+    EXPECT_NEAR(out.path.front().x_m, pose.x_m, 1e-12);
+    EXPECT_NEAR(out.path.front().y_m, pose.y_m, 1e-12);
     if (!out.stepped && d.kind == DecisionKind::kMove && out.path.size() >= 2) {
       EXPECT_LE(polyline_length_m(out.path), polyline_length_m(d.path) + 1e-9);
       EXPECT_NEAR(out.path.back().x_m, d.path.back().x_m, 1e-12);
@@ -165,31 +125,31 @@ TEST(RobotLoopTest, BetweenStepsThePathStartsAtTheRobot) {
       EXPECT_NEAR(out.goal->x_m, d.path.back().x_m, 1e-12);
       checked = polyline_length_m(out.path) < polyline_length_m(d.path) - 0.5;
     }
-    robot.drive(out);
+    pose = drive_one_cycle(pose, out, {});
   }
   EXPECT_TRUE(checked) << "never drove half a metre of a decision's path between steps";
 }
 
-// The search with a 3 m all-round detector (the ROS test's client): every
-// destination's standing person is found from every corner, by a robot that
-// turns when told and by one that never turns (its observe steps are spent
-// standing, and the plan goes on).
+// The search with a 3 m all-round detector (the ROS test's client): with the
+// default detection range every destination's standing person is found from
+// every corner, by a robot that turns when told and by one that never turns
+// (its observe steps are spent standing, and the plan goes on).
 TEST(RobotLoopTest, FindsAStandingPersonWithAShortSightedDetector) {
   const CompiledMap m = test::loop_map();
   for (bool turns : {true, false}) {
+    SimulatedRobotOptions robot;
+    robot.turns = turns;
     for (const Destination& at : m.destinations) {
       for (int start : {0, 6, 10, 16}) {
         if (start == at.node.value) continue;
-        RobotLoopOptions o = options_for(SessionKind::kSearch);
-        o.detection_range_m = 3.0;
+        RobotLoopOptions o;
         o.max_duration_s = 600.0;
         RobotLoop loop = RobotLoop::create(m, o);
-        SimulatedRobot robot{m, at_node(m, start), turns};
-        const double s = run(loop, robot, m.nodes[at.node.index()].position, 700.0);
-        EXPECT_TRUE(loop.state().finished) << at.name << " from " << start << (turns ? "" : " without turning");
-        EXPECT_EQ(loop.state().reason, GiveUpReason::kNone) << at.name << " from " << start;
-        EXPECT_TRUE(loop.state().found);
-        EXPECT_LT(s, 600.0);
+        EXPECT_EQ(loop.detection_range_m(), kDefaultDetectionRangeM);
+        const LoopEpisodeResult r =
+            run_loop_episode(loop, at_node(m, start), m.nodes[at.node.index()].position, 700.0, robot);
+        EXPECT_TRUE(r.found) << at.name << " from " << start << (turns ? "" : " without turning");
+        EXPECT_LT(r.elapsed_s, 600.0);
       }
     }
   }

@@ -43,9 +43,10 @@ struct RobotLoopOptions {
   // The path handed to the robot ends this far from the person's last
   // detection (following: the robot does not drive into the person).
   double standoff_m = 1.0;
-  // How far the robot's detector sees: the nodes farther than this count as
-  // not looked at. Unset: the map's robot.range_m (the model the HMM was
-  // compiled with).
+  // How far the robot's detector sees (at most the map's robot.range_m).
+  // The session runs on the map as if compiled for it (detection_range.hpp):
+  // the selector plans with it, and only nodes within it count as looked at.
+  // Unset: kDefaultDetectionRangeM (2 m), or the map's range when shorter.
   std::optional<double> detection_range_m;
   // A robot pose older than this (against the cycle's time) is stale: the
   // loop does not step on it.

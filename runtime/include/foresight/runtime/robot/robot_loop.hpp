@@ -14,16 +14,18 @@
 //    detection of the period (a period with a detection is a step with a
 //    detection); `observed_nodes` what the detector really looked at: the
 //    union, over the period's detection messages, of the nodes in the camera
-//    cone from the robot's pose at each message's stamp, within the
-//    detection range; after an observe step in which the robot turned, its
-//    whole visibility set. A period without any detection message looked at
-//    nothing (an empty array is "looked, saw nobody"; no message is "did not
-//    look");
+//    cone from the robot's pose at each message's stamp, and after an
+//    observe step in which the robot turned, its whole visibility set. A
+//    period without a detection message looked at nothing (an empty array is
+//    "looked, saw nobody"; no message is "did not look");
+//  * the detection range: the session runs on the map cut to it
+//    (detection_range.hpp), so it plans for the detector the robot has and
+//    counts only what that detector can see;
 //  * rotated_last_step: the last decision was kObserve (the step was spent
 //    on it). Whether the robot really turned decides only the nodes counted
 //    as seen, so a robot that does not turn does not stall the plan;
 //  * between steps: the last decision's path from the robot's position on
-//    (path_ahead.hpp), cut at standoff_m before the person's last detection;
+//    (path_ahead.hpp); while following, cut standoff_m before the person;
 //    a robot that stands (observe, wait, finished) gets {position};
 //  * bad input (non-finite poses, detections outside the map, poses older
 //    than max_pose_age_s, the clock jumping backwards, observations the
@@ -78,7 +80,9 @@ class RobotLoop {
  public:
   // A loop on a loaded map (which must outlive it), with the Q-tables for
   // follow (may be null: the heuristic rule) and assist (required).
-  // SessionError for bad options or tables that do not fit the map.
+  // SessionError for bad options or tables that do not fit the map. When
+  // the detection range is shorter than the map's, the loop keeps its own
+  // copy of the map cut to it (map() is that copy).
   static RobotLoop create(const CompiledMap& map, const RobotLoopOptions& options,
                           std::shared_ptr<const QTableFile> tables = nullptr);
   // Loads options.artifact_path and options.policy_path (ArtifactError,
