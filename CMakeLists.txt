@@ -29,6 +29,12 @@ add_subdirectory(tools)
 if(FORESIGHT_BUILD_PYTHON)
   add_subdirectory(python)  # sets FORESIGHT_PYTHON_FOUND
 endif()
+option(FORESIGHT_BUILD_ROS "Build the ROS 1 node (ros/) when Debian's roscpp and message packages are found" ON)
+if(FORESIGHT_BUILD_ROS)
+  add_subdirectory(ros)  # sets FORESIGHT_ROS_FOUND and says whether foresight_node is built
+else()
+  message(STATUS "foresight: the ROS node is not built (FORESIGHT_BUILD_ROS=OFF)")
+endif()
 
 # Examples are docs: the programs in docs/examples are built with everything else.
 if(EXISTS ${PROJECT_SOURCE_DIR}/docs/examples/CMakeLists.txt)

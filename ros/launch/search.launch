@@ -1,0 +1,35 @@
+<?xml version="1.0"?>
+<!-- foresight_node finding a person (docs/ros.md):
+       ROS_PACKAGE_PATH=build/ros/package roslaunch foresight search.launch artifact:=$PWD/find1.fsm
+     Topics are relative to `ns` (default: the global namespace): detections, person in;
+     goal, path, belief, state (and cmd_vel) out; the reset service. -->
+<launch>
+  <arg name="artifact" doc="the compiled map (.fsm) from `foresight compile`"/>
+  <arg name="selector" default="limited" doc="greedy, one-step, limited, full or pomcp"/>
+  <arg name="ns" default="/" doc="the namespace of the node's topics"/>
+  <arg name="map_frame" default="map"/>
+  <arg name="base_frame" default="base_link"/>
+  <arg name="rate_hz" default="10"/>
+  <arg name="max_duration_s" default="1800" doc="give up after this long (reason time_limit)"/>
+  <arg name="detection_range_m" default="" doc="the detector's range; empty: the map's robot.range_m"/>
+  <arg name="rotate_with_cmd_vel" default="false" doc="turn in place on cmd_vel for observe steps"/>
+  <arg name="use_move_base" default="false" doc="send goals to move_base's action"/>
+  <arg name="use_sim_time" default="false" doc="follow /clock (a bag, a simulator)"/>
+  <arg name="rviz" default="false" doc="also start RViz with ros/rviz/foresight.rviz"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <node pkg="foresight" type="foresight_node" name="foresight" ns="$(arg ns)" output="screen" required="true">
+    <param name="artifact" value="$(arg artifact)"/>
+    <param name="mode" value="search"/>
+    <param name="selector" value="$(arg selector)"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+    <param name="rate_hz" value="$(arg rate_hz)"/>
+    <param name="max_duration_s" value="$(arg max_duration_s)"/>
+    <param if="$(eval arg('detection_range_m') != '')" name="detection_range_m" type="double"
+           value="$(arg detection_range_m)"/>
+    <param name="rotate_with_cmd_vel" value="$(arg rotate_with_cmd_vel)"/>
+    <param name="use_move_base" value="$(arg use_move_base)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find foresight)/rviz/foresight.rviz"/>
+</launch>
