@@ -11,6 +11,11 @@ packages=(
   libgtest-dev libbenchmark-dev
   clang-format clang-tidy git
   python3-dev python3-numpy python3-pytest pybind11-dev
+  # ROS 1 (docs/ros.md): the node's build (pkg-config), roscore and roslaunch, and the test client's rospy
+  ros-core libroscpp-dev libtf2-ros-dev libtf2-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
+  libstd-msgs-dev libstd-srvs-dev libactionlib-dev libmove-base-msgs-dev
+  python3-rospy python3-roslaunch python3-rosnode python3-tf2-ros python3-actionlib python3-geometry-msgs
+  python3-nav-msgs python3-std-msgs python3-std-srvs python3-rosgraph-msgs python3-move-base-msgs
 )
 
 missing=()

@@ -80,3 +80,18 @@ if(FORESIGHT_PYTHON_FOUND)
     set_tests_properties(python.install PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
   endif()
 endif()
+
+# The ROS 1 node (ros/, docs/ros.md): against a real roscore on 127.0.0.1 at a
+# free port, the node started by roslaunch on sim time and a rospy client
+# running the clock at 15x (ros/test/run_node_test.sh). Registered always:
+# without ROS (or without the node, when roscpp was not found) they report
+# as skipped and say what is missing.
+find_program(FORESIGHT_BASH bash)
+if(FORESIGHT_BASH)
+  foreach(mode search follow)
+    add_test(NAME ros.${mode}
+             COMMAND ${FORESIGHT_BASH} ${PROJECT_SOURCE_DIR}/ros/test/run_node_test.sh ${mode} ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties(ros.${mode} PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
