@@ -1,6 +1,7 @@
 #include "foresight/runtime/robot/loop_state.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace foresight::robot {
@@ -10,11 +11,23 @@ void CycleTiming::add(double cycle_s, double step_s, bool stepped) {
   ++cycles;
   overhead_sum_s += overhead_s;
   overhead_max_s = std::max(overhead_max_s, overhead_s);
+  ++overhead_bins[std::min(kBins - 1, static_cast<std::size_t>(overhead_s / kBinS))];
   if (stepped) {
     ++steps;
     step_sum_s += step_s;
     step_max_s = std::max(step_max_s, step_s);
   }
+}
+
+double CycleTiming::overhead_quantile_s(double q) const {
+  if (cycles == 0) return 0.0;
+  const auto rank = static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(cycles)));
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i + 1 < kBins; ++i) {
+    seen += overhead_bins[i];
+    if (seen >= rank) return std::min(overhead_max_s, static_cast<double>(i + 1) * kBinS);
+  }
+  return overhead_max_s;
 }
 
 namespace {
@@ -91,6 +104,7 @@ std::string to_json(const LoopState& s) {
   field(cycle, "count", signed_count(s.timing.cycles));
   field(cycle, "steps", signed_count(s.timing.steps));
   field(cycle, "overhead_mean_ms", s.timing.overhead_mean_s() * 1e3, 4);
+  field(cycle, "overhead_p99_ms", s.timing.overhead_quantile_s(0.99) * 1e3, 4);
   field(cycle, "overhead_max_ms", s.timing.overhead_max_s * 1e3, 4);
   field(cycle, "step_mean_ms", s.timing.step_mean_s() * 1e3, 4);
   field(cycle, "step_max_ms", s.timing.step_max_s * 1e3, 4);

@@ -30,8 +30,24 @@ TEST(LoopStateTest, JsonNamesEveryField) {
             "\"steps_taken\": 9, \"resets\": 0, \"robot_node\": 3, \"target_node\": -1, \"person\": [1.500, -2.000], "
             "\"rejected\": {\"unknown_frame\": 1, \"non_finite\": 2, \"stale_transform\": 0, \"time_backwards\": 0, "
             "\"outside_map\": 0, \"refused_by_session\": 0}, \"rejected_total\": 3, \"cycle\": {\"count\": 2, "
-            "\"steps\": 1, \"overhead_mean_ms\": 0.7500, \"overhead_max_ms\": 1.0000, \"step_mean_ms\": 3.0000, "
+            "\"steps\": 1, \"overhead_mean_ms\": 0.7500, \"overhead_p99_ms\": 1.0000, \"overhead_max_ms\": 1.0000, "
+            "\"step_mean_ms\": 3.0000, "
             "\"step_max_ms\": 3.0000}}");
+}
+
+// The 99th percentile lies in the bin of the 99th of 100 cycles: 98 cycles of
+// 0.1 ms and two of 2 ms put it in the bin that ends at 2.05 ms, capped at the
+// maximum.
+TEST(LoopStateTest, TheOverheadQuantileComesFromItsBins) {
+  CycleTiming t;
+  EXPECT_EQ(t.overhead_quantile_s(0.99), 0.0);
+  for (int i = 0; i < 98; ++i) t.add(0.0001, 0.0, false);
+  t.add(0.002, 0.0, false);
+  t.add(0.002, 0.0, false);
+  EXPECT_DOUBLE_EQ(t.overhead_quantile_s(0.99), 0.002);
+  EXPECT_NEAR(t.overhead_quantile_s(0.5), 0.00015, 1e-12);  // the bin [100, 150) us
+  t.add(0.5, 0.0, false);                                   // beyond the bins
+  EXPECT_DOUBLE_EQ(t.overhead_quantile_s(1.0), 0.5);
 }
 
 TEST(LoopStateTest, AGiveUpCarriesItsReason) {

@@ -14,6 +14,7 @@
 #include "foresight/runtime/robot/loop_simulation.hpp"
 #include "foresight/runtime/search/search_session.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
+#include "runtime/assist/assist_test_support.hpp"
 #include "runtime/search/search_test_map.hpp"
 
 namespace foresight::robot {
@@ -230,6 +231,44 @@ TEST(RobotLoopTest, FollowingStopsShortOfThePersonAndGivesUpWhenLost) {
   EXPECT_EQ(loop.state().reason, GiveUpReason::kPersonLost);
   EXPECT_EQ(loop.state().mode, SessionMode::kFollowing);
   EXPECT_NEAR(loop.state().elapsed_s, 16.5, 1e-6);  // 6 s after the last step with a detection (10.5 s)
+}
+
+// Find, follow, find again through the loop: the search finds the person,
+// the session follows, and once the person has been gone for lost_after_s
+// it searches again; the belief shown switches from nodes to particles and
+// back.
+TEST(RobotLoopTest, AssistFindsFollowsAndSearchesAgain) {
+  const CompiledMap m = test::assist_loop_map();
+  RobotLoopOptions o = options_for(SessionKind::kAssist, 3.0);
+  o.lost_after_s = 6.0;
+  RobotLoop loop = RobotLoop::create(m, o, std::make_shared<const QTableFile>(test::flat_tables(m)));
+  EXPECT_FALSE(loop.belief().node_probability.empty());
+  RobotPose pose = at_node(m, 0);
+  const Point2 person = m.nodes[10].position;
+  bool followed = false, refinding = false;
+  double followed_at_s = 0.0;
+  for (int k = 0; k < 6000 && !refinding; ++k) {
+    const double now_s = k * kCycleS;
+    loop.add_pose(now_s, pose);
+    const bool present = !followed || now_s < followed_at_s + 15.0;  // then the person leaves unseen
+    std::vector<Point2> seen;
+    if (present && distance_m(pose.position(), person) <= 3.0) seen.push_back(person);
+    loop.add_detections(now_s, pose, seen);
+    const LoopOutput out = loop.tick(now_s);
+    if (loop.state().mode == SessionMode::kFollowing && !followed) {
+      followed = true;
+      followed_at_s = now_s;
+      EXPECT_FALSE(loop.belief().particles.empty());
+      EXPECT_TRUE(loop.belief().node_probability.empty());
+    }
+    refinding = followed && loop.state().mode == SessionMode::kRefinding;
+    pose = drive_one_cycle(pose, out, {});
+  }
+  EXPECT_TRUE(followed);
+  EXPECT_TRUE(refinding);
+  EXPECT_FALSE(loop.state().finished);
+  EXPECT_FALSE(loop.belief().node_probability.empty());
+  EXPECT_EQ(loop.state().rejected.total(), 0u);
 }
 
 TEST(RobotLoopTest, TimeLimitAndResetAndOptions) {

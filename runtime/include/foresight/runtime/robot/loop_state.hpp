@@ -3,6 +3,8 @@
 // decided, how long it has run, what inputs were refused, and how long the
 // loop's cycles take. The ROS node publishes to_json() on its `state` topic
 // (docs/ros.md lists the keys).
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,14 +21,22 @@ namespace foresight::robot {
 // (RobotLoop::record_cycle), split into the session's step() and the rest
 // (the loop and the caller's own work: transforms, messages).
 struct CycleTiming {
+  // The overhead's histogram: 50 µs bins up to 5 ms, then one for the rest.
+  static constexpr double kBinS = 50e-6;
+  static constexpr std::size_t kBins = 101;
+
   std::uint64_t cycles = 0;
   std::uint64_t steps = 0;  // cycles that called step()
   double overhead_sum_s = 0.0, overhead_max_s = 0.0;
   double step_sum_s = 0.0, step_max_s = 0.0;
+  std::array<std::uint64_t, kBins> overhead_bins{};
 
   void add(double cycle_s, double step_s, bool stepped);
   double overhead_mean_s() const { return cycles ? overhead_sum_s / static_cast<double>(cycles) : 0.0; }
   double step_mean_s() const { return steps ? step_sum_s / static_cast<double>(steps) : 0.0; }
+  // The upper edge of the bin holding the q-quantile of the overhead (the
+  // maximum when that is the last bin); 0 before any cycle.
+  double overhead_quantile_s(double q) const;
 };
 
 struct LoopState {
