@@ -14,15 +14,19 @@
   <arg name="lost_after_s" default="10" doc="follow: give up after this long unseen; assist: search again"/>
   <arg name="max_duration_s" default="3600" doc="give up after this long (reason time_limit)"/>
   <arg name="standoff_m" default="1.0" doc="the path ends this far from the person"/>
-  <arg name="detection_range_m" default="" doc="the detector's range; empty: the map's robot.range_m"/>
+  <arg name="detection_range_m" default="" doc="how far the detector sees (at most the map's robot.range_m); empty: 2 m"/>
   <arg name="seed" default="1" doc="the particle filter's random streams"/>
   <arg name="rotate_with_cmd_vel" default="false" doc="turn in place on cmd_vel for observe steps"/>
   <arg name="use_move_base" default="false" doc="send goals to move_base's action"/>
   <arg name="use_sim_time" default="false" doc="follow /clock (a bag, a simulator)"/>
+  <arg name="detections" default="detections" doc="the detector's geometry_msgs/PoseArray topic"/>
+  <arg name="person" default="person" doc="a tracker's geometry_msgs/PoseStamped topic"/>
   <arg name="rviz" default="false" doc="also start RViz with ros/rviz/foresight.rviz"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="foresight" type="foresight_node" name="foresight" ns="$(arg ns)" output="screen" required="true">
+    <remap from="detections" to="$(arg detections)"/>
+    <remap from="person" to="$(arg person)"/>
     <param name="artifact" value="$(arg artifact)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="policy" value="$(arg policy)"/>

@@ -11,14 +11,18 @@
   <arg name="base_frame" default="base_link"/>
   <arg name="rate_hz" default="10"/>
   <arg name="max_duration_s" default="1800" doc="give up after this long (reason time_limit)"/>
-  <arg name="detection_range_m" default="" doc="the detector's range; empty: the map's robot.range_m"/>
+  <arg name="detection_range_m" default="" doc="how far the detector sees (at most the map's robot.range_m); empty: 2 m"/>
   <arg name="rotate_with_cmd_vel" default="false" doc="turn in place on cmd_vel for observe steps"/>
   <arg name="use_move_base" default="false" doc="send goals to move_base's action"/>
   <arg name="use_sim_time" default="false" doc="follow /clock (a bag, a simulator)"/>
+  <arg name="detections" default="detections" doc="the detector's geometry_msgs/PoseArray topic"/>
+  <arg name="person" default="person" doc="a tracker's geometry_msgs/PoseStamped topic"/>
   <arg name="rviz" default="false" doc="also start RViz with ros/rviz/foresight.rviz"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="foresight" type="foresight_node" name="foresight" ns="$(arg ns)" output="screen" required="true">
+    <remap from="detections" to="$(arg detections)"/>
+    <remap from="person" to="$(arg person)"/>
     <param name="artifact" value="$(arg artifact)"/>
     <param name="mode" value="search"/>
     <param name="selector" value="$(arg selector)"/>

@@ -8,6 +8,8 @@ detector sees the person within 3 m in line of sight on the node's latched
 ~map grid, all round, and publishes `detections` (geometry_msgs/PoseArray in
 base_link) at every tick, empty when it sees nobody.
 
+  bench   on the wall clock for --seconds, searching or following, then prints the node's last
+          state (with its cycle timing) as JSON on stdout (benchmarks/ros_node.py).
   search  20 episodes: a person stands at a destination of the scenario, the
           robot starts at another one; `reset` before each. Passes when at least
           --min-found are found. A fake move_base action server checks that the
@@ -44,6 +46,7 @@ from nav_msgs.msg import OccupancyGrid, Path
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
+from visualization_msgs.msg import MarkerArray
 
 SPEED_MPS = 1.0
 DETECT_M = 3.0
@@ -134,6 +137,10 @@ class Client:
         rospy.Subscriber("/cmd_vel", Twist, self.on_cmd_vel, queue_size=10)
         rospy.Subscriber("/goal", PoseStamped, self.on_goal, queue_size=10)
         rospy.Subscriber(NODE + "/map", OccupancyGrid, self.on_map, queue_size=1)
+        self.beliefs = 0  # belief marker arrays received (RViz's display)
+        rospy.Subscriber("/belief", MarkerArray, self.on_belief, queue_size=10)
+        if args.wall_time:
+            self.sim_t = rospy.Time.now().to_sec()
         self.move_base = None
         if args.fake_move_base:
             self.move_base = actionlib.SimpleActionServer("/move_base", MoveBaseAction, auto_start=False)
@@ -160,6 +167,10 @@ class Client:
         with self.lock:
             self.goals.append((msg.pose.position.x, msg.pose.position.y, msg.header.frame_id))
 
+    def on_belief(self, msg):
+        with self.lock:
+            self.beliefs += 1
+
     def on_map(self, msg):
         with self.lock:
             self.grid = Grid(msg)
@@ -176,16 +187,21 @@ class Client:
 
     # ---- the world, one tick
     def tick(self, detect=True, extra=None):
-        """Advances the sim clock one tick, moves the robot, publishes clock, TF and a detection."""
+        """Advances the clock one tick, moves the robot, publishes clock (sim time), TF and a detection."""
         period = 1.0 / self.args.tick_hz
         self.tick_index += 1
         wait = self.wall0 + self.tick_index * period - time.monotonic()
         if wait > 0:
             time.sleep(wait)
-        dt = period * self.args.speedup
-        self.sim_t += dt
-        stamp = rospy.Time.from_sec(self.sim_t)
-        self.clock_pub.publish(Clock(clock=stamp))
+        if self.args.wall_time:  # real time: the node's clock is the wall clock
+            stamp = rospy.Time.now()
+            dt = stamp.to_sec() - self.sim_t
+            self.sim_t = stamp.to_sec()
+        else:
+            dt = period * self.args.speedup
+            self.sim_t += dt
+            stamp = rospy.Time.from_sec(self.sim_t)
+            self.clock_pub.publish(Clock(clock=stamp))
         self.move(dt)
         if self.publish_tf:
             t = TransformStamped()
@@ -284,16 +300,79 @@ def node_pid_alive():
     return rosnode.rosnode_ping(NODE, max_count=1, verbose=False)
 
 
-def run_search(c, args):
+def episodes(args):
+    """Episode k: the person at destination k mod n, the robot at another one."""
     places = destinations(args.scenario)
+    k = 0
+    while True:
+        p = k % len(places)
+        r = (p + 1 + (k // len(places)) % (len(places) - 1)) % len(places)
+        yield k, places[p], places[r]
+        k += 1
+
+
+def walk_of(c, args):
+    """The follow walk (a shortest walk on the grid between two destinations), its length, and its point at s m."""
+    places = dict(destinations(args.scenario))
+    walk = c.grid.walk(places[args.walk_from], places[args.walk_to])
+    lengths = [math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(walk, walk[1:])]
+
+    def on_walk(s_m):
+        for (a, b), L in zip(zip(walk, walk[1:]), lengths):
+            if s_m <= L:
+                return (a[0] + (b[0] - a[0]) * s_m / L, a[1] + (b[1] - a[1]) * s_m / L)
+            s_m -= L
+        return walk[-1]
+    return walk, sum(lengths), on_walk
+
+
+def run_bench(c, args):
+    """On the wall clock for --seconds: searches (reset after each find), or following a person who walks
+    to and fro (--follow-walk); then prints the node's last state."""
+    if not c.wait_for("the node's map", lambda s: c.grid is not None, 60.0, detect=False):
+        return False
+    end = time.monotonic() + args.seconds
+    found = started = 0
+    if args.follow_walk:
+        walk, length, on_walk = walk_of(c, args)
+        along, direction = 2.0, 1.0
+        c.start_episode(walk[0], on_walk(along))
+        started = 1
+        while time.monotonic() < end:
+            along += direction * 0.8 / args.tick_hz
+            if not 0.0 <= along <= length:
+                direction, along = -direction, min(max(along, 0.0), length)
+            c.person = on_walk(along)
+            c.tick()
+        found = int(c.current_state()["found"])
+    else:
+        for k, person, robot in episodes(args):
+            if time.monotonic() >= end:
+                break
+            resets = c.start_episode(robot[1], person[1])
+            started += 1
+            while time.monotonic() < end:
+                c.tick()
+                s = c.current_state()
+                if s["resets"] >= resets and s["finished"]:
+                    found += s["found"]
+                    break
+    s = c.current_state()
+    s["bench"] = {"episodes_started": started, "found": found, "seconds": args.seconds}
+    print(json.dumps(s))
+    log("bench: %d of %d found in %.0f s" % (found, started, args.seconds))
+    return True
+
+
+def run_search(c, args):
     if not c.wait_for("the node's map and state", lambda s: c.grid is not None, 60.0, detect=False):
         return False
     found = 0
     results = []
-    for k in range(args.episodes):
-        p = k % len(places)
-        r = (p + 1 + (k // len(places)) % (len(places) - 1)) % len(places)
-        resets = c.start_episode(places[r][1], places[p][1])
+    for k, person, robot in episodes(args):
+        if k == args.episodes:
+            break
+        resets = c.start_episode(robot[1], person[1])
         wall0 = time.monotonic()
         ok = c.wait_for("episode %d to finish" % k,
                         lambda s: s["resets"] >= resets and s["steps_taken"] > 0 and s["finished"],
@@ -303,7 +382,7 @@ def run_search(c, args):
         found += hit
         results.append(s["elapsed_s"])
         log("episode %2d: person at %-8s robot from %-8s %s after %6.1f s sim (%4.1f s wall)%s" % (
-            k, places[p][0], places[r][0], "found" if hit else "NOT found", s["elapsed_s"],
+            k, person[0], robot[0], "found" if hit else "NOT found", s["elapsed_s"],
             time.monotonic() - wall0, "" if hit else " (reason %r)" % s["reason"]))
     ok = found >= args.min_found
     log("search: found %d of %d (need %d), mean %.1f s sim" % (found, args.episodes, args.min_found,
@@ -318,6 +397,9 @@ def run_search(c, args):
             ok = False
         else:
             log("move_base: %d goals, all in frame map (goal topic: %d)" % (len(sent), len(published)))
+    if c.beliefs == 0:
+        log("FAIL: no belief markers received")
+        ok = False
     return bad_input(c) and rviz_topics(args) and ok
 
 
@@ -389,18 +471,9 @@ def rviz_topics(args):
 
 
 def run_follow(c, args):
-    places = dict(destinations(args.scenario))
     if not c.wait_for("the node's map", lambda s: c.grid is not None, 60.0, detect=False):
         return False
-    walk = c.grid.walk(places[args.walk_from], places[args.walk_to])
-    lengths = [math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(walk, walk[1:])]
-
-    def on_walk(s_m):
-        for (a, b), L in zip(zip(walk, walk[1:]), lengths):
-            if s_m <= L:
-                return (a[0] + (b[0] - a[0]) * s_m / L, a[1] + (b[1] - a[1]) * s_m / L)
-            s_m -= L
-        return walk[-1]
+    walk, length, on_walk = walk_of(c, args)
     # The robot stands at the walk's start, the person 2 m on; then they walk on at 0.8 m/s.
     along = 2.0
     c.start_episode(walk[0], on_walk(along))
@@ -408,7 +481,7 @@ def run_follow(c, args):
     followed_m = 0.0
     last = list(c.robot)
     ok = c.wait_for("the first detection", lambda s: s["found"], 20.0)
-    while ok and along < sum(lengths):
+    while ok and along < length:
         along += 0.8 * args.speedup / args.tick_hz
         c.person = on_walk(along)
         c.tick()
@@ -422,7 +495,7 @@ def run_follow(c, args):
                 math.hypot(path[-1][0] - s["person"][0], path[-1][1] - s["person"][1]) < args.standoff_m - 0.05:
             too_close += 1
     log("follow: the robot drove %.1f m behind a %.1f m walk; %d ticks moving, %d paths ending inside the "
-        "stand-off" % (followed_m, sum(lengths), moves, too_close))
+        "stand-off" % (followed_m, length, moves, too_close))
     ok = ok and followed_m > 3.0 and too_close == 0
     # The person leaves the map: no more detections; the node gives up after lost_after_s.
     c.person = None
@@ -436,7 +509,7 @@ def run_follow(c, args):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("mode", choices=["search", "follow"])
+    ap.add_argument("mode", choices=["search", "follow", "bench"])
     ap.add_argument("--scenario", required=True)
     ap.add_argument("--rviz", required=True)
     ap.add_argument("--episodes", type=int, default=20)
@@ -449,12 +522,15 @@ def main():
     ap.add_argument("--walk-from", default="office")
     ap.add_argument("--walk-to", default="kitchen")
     ap.add_argument("--fake-move-base", action="store_true")
+    ap.add_argument("--wall-time", action="store_true", help="no /clock: the node runs on the wall clock")
+    ap.add_argument("--seconds", type=float, default=60.0, help="bench: how long to run")
+    ap.add_argument("--follow-walk", action="store_true", help="bench: the person walks to and fro (follow mode)")
     args = ap.parse_args()
     c = Client(args)
     # The node is up when it publishes its state (it starts on the first /clock).
     if not c.wait_for("the node's first state", lambda s: True, 120.0, detect=False):
         return 1
-    ok = run_search(c, args) if args.mode == "search" else run_follow(c, args)
+    ok = {"search": run_search, "follow": run_follow, "bench": run_bench}[args.mode](c, args)
     log("PASS" if ok else "FAIL")
     rospy.signal_shutdown("done")
     return 0 if ok else 1

@@ -31,6 +31,7 @@ ALLOWED = {
     "planning/learning": ["runtime/*"],
     "planning/evaluation": ["runtime/*", "planning/learning"],
     "preprocess": ["runtime/*", "planning/routes"],
+    "ros": ["runtime/*"],  # the ROS node: a shell over the runtime, no planning or preprocess
 }
 RUNTIME_FORBIDDEN = re.compile(r"#include\s*<(CGAL|ompl|octomap|yaml-cpp|boost|png|cairo|nlohmann)")
 INCLUDE = re.compile(r'#include\s*"([^"]+)"')
@@ -56,8 +57,8 @@ def module_of_path(rel):
         return "runtime/" + feature
     if parts[0] == "planning":
         return "planning/" + parts[1]
-    if parts[0] == "preprocess":
-        return "preprocess"
+    if parts[0] in ("preprocess", "ros"):
+        return parts[0]
     return None
 
 
@@ -138,7 +139,7 @@ def main():
     if sys.argv[1:] == ["--self-test"]:
         return self_test()
     root = pathlib.Path(sys.argv[1]).resolve()
-    files = [p for d in ("runtime", "planning", "preprocess") for p in (root / d).rglob("*")
+    files = [p for d in ("runtime", "planning", "preprocess", "ros") for p in (root / d).rglob("*")
              if p.suffix in (".hpp", ".cpp")]
     problems = []
     edges = {}
