@@ -64,6 +64,6 @@ foreach(f package.xml launch/search.launch launch/follow.launch rviz/foresight.r
 endforeach()
 
 # cmake --install: the catkin layout roslaunch knows (lib/<pkg>/, share/<pkg>/).
-install(TARGETS foresight_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/foresight)
+install(TARGETS foresight_node RUNTIME DESTINATION lib/foresight)  # where roslaunch looks, multiarch or not
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/foresight)
 install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/foresight)

@@ -7,6 +7,7 @@
   <arg name="artifact" doc="the compiled map (.fsm) from `foresight compile`"/>
   <arg name="policy" default="" doc="Q-tables (.fsq) from `foresight follow-train`; empty: the heuristic rule"/>
   <arg name="mode" default="follow" doc="follow, or assist (find, follow, find again; needs a policy)"/>
+  <arg name="selector" default="" doc="assist: the searches' selector (greedy, one-step, limited, full, pomcp); empty: full"/>
   <arg name="ns" default="/" doc="the namespace of the node's topics"/>
   <arg name="map_frame" default="map"/>
   <arg name="base_frame" default="base_link"/>
@@ -30,6 +31,7 @@
     <param name="artifact" value="$(arg artifact)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="policy" value="$(arg policy)"/>
+    <param name="selector" value="$(arg selector)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
