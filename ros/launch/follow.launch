@@ -17,6 +17,8 @@
   <arg name="standoff_m" default="1.0" doc="the path ends this far from the person"/>
   <arg name="detection_range_m" default="" doc="how far the detector sees (at most the map's robot.range_m); empty: 2 m"/>
   <arg name="seed" default="1" doc="the particle filter's random streams"/>
+  <arg name="no_detections_means_nobody" default="true"
+       doc="a step without any detections message counts as 'looked, saw nobody' (false: 'did not look')"/>
   <arg name="rotate_with_cmd_vel" default="false" doc="turn in place on cmd_vel for observe steps"/>
   <arg name="use_move_base" default="false" doc="send goals to move_base's action"/>
   <arg name="use_sim_time" default="false" doc="follow /clock (a bag, a simulator)"/>
@@ -41,6 +43,7 @@
     <param if="$(eval arg('detection_range_m') != '')" name="detection_range_m" type="double"
            value="$(arg detection_range_m)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="no_detections_means_nobody" value="$(arg no_detections_means_nobody)"/>
     <param name="rotate_with_cmd_vel" value="$(arg rotate_with_cmd_vel)"/>
     <param name="use_move_base" value="$(arg use_move_base)"/>
   </node>

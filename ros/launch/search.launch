@@ -12,6 +12,8 @@
   <arg name="rate_hz" default="10"/>
   <arg name="max_duration_s" default="1800" doc="give up after this long (reason time_limit)"/>
   <arg name="detection_range_m" default="" doc="how far the detector sees (at most the map's robot.range_m); empty: 2 m"/>
+  <arg name="no_detections_means_nobody" default="true"
+       doc="a step without any detections message counts as 'looked, saw nobody' (false: 'did not look')"/>
   <arg name="rotate_with_cmd_vel" default="false" doc="turn in place on cmd_vel for observe steps"/>
   <arg name="use_move_base" default="false" doc="send goals to move_base's action"/>
   <arg name="use_sim_time" default="false" doc="follow /clock (a bag, a simulator)"/>
@@ -32,6 +34,7 @@
     <param name="max_duration_s" value="$(arg max_duration_s)"/>
     <param if="$(eval arg('detection_range_m') != '')" name="detection_range_m" type="double"
            value="$(arg detection_range_m)"/>
+    <param name="no_detections_means_nobody" value="$(arg no_detections_means_nobody)"/>
     <param name="rotate_with_cmd_vel" value="$(arg rotate_with_cmd_vel)"/>
     <param name="use_move_base" value="$(arg use_move_base)"/>
   </node>

@@ -71,6 +71,7 @@ NodeParameters read_parameters(const ros::NodeHandle& nh) {
   int seed = 1;
   if (read(nh, "seed", seed, "an integer") && seed < 0) fail("seed", std::to_string(seed) + " must be >= 0");
   o.seed = static_cast<std::uint64_t>(seed);
+  read(nh, "no_detections_means_nobody", o.no_detections_means_nobody, "true or false");
   read(nh, "rotate_with_cmd_vel", p.rotate_with_cmd_vel, "true or false");
   read(nh, "use_move_base", p.use_move_base, "true or false");
   read(nh, "move_base_action", p.move_base_action, "a string");

@@ -78,10 +78,12 @@ std::string to_json(const LoopState& s) {
   field(out, "reason", to_string(s.reason));
   field(out, "found", s.found);
   field(out, "person_visible", s.person_visible);
+  field(out, "stamp_s", s.stamp_s, 6);
   field(out, "elapsed_s", s.elapsed_s, 3);
   field(out, "step", static_cast<long long>(s.step));
   field(out, "steps_taken", signed_count(s.steps_taken));
   field(out, "resets", signed_count(s.resets));
+  field(out, "silent_steps", signed_count(s.silent_steps));
   field(out, "robot_node", static_cast<long long>(s.robot_node.value));
   field(out, "target_node", static_cast<long long>(s.target_node.value));
   key(out, "person");

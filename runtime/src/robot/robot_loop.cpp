@@ -143,7 +143,6 @@ struct RobotLoop::State {
   std::optional<RobotPose> last_goal;
   double last_step_s = 0.0;  // the last step() call's duration (for the timing)
   bool stepped_this_cycle = false;
-  double last_now_s = 0.0;
 
   LoopState state;
 
@@ -170,9 +169,15 @@ struct RobotLoop::State {
     o.pose = pose;
     o.elapsed_s = elapsed_s;
     o.rotated_last_step = decision.kind == DecisionKind::kObserve;
+    if (looks == 0) {
+      ++state.silent_steps;
+      // A detector that speaks only when it sees someone: silence is a look from here.
+      if (options.no_detections_means_nobody) mark_seen(pose, sim::ViewMode::kCone);
+    }
+    const bool looked = looks > 0 || options.no_detections_means_nobody;
     const double dt = clock.step_seconds();
     const double turn_per_step = kTwoPi * dt / std::max(map->parameters.robot.rotate_s, dt);
-    if (o.rotated_last_step && looks > 0 && turned_rad >= kTurnedShare * turn_per_step) {
+    if (o.rotated_last_step && looked && turned_rad >= kTurnedShare * turn_per_step) {
       mark_seen(pose, sim::ViewMode::kFullRotation);
     }
     o.person = person;
@@ -187,11 +192,7 @@ struct RobotLoop::State {
     Observation o = observation(elapsed_s);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      Decision d = std::visit([&](auto& s) { return s.step(o); }, session);
-      last_step_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      stepped_this_cycle = true;
-      clock.step_taken(now_s);
-      decision = std::move(d);
+      decision = std::visit([&](auto& s) { return s.step(o); }, session);
       segment = 0;
       if (o.person) {
         last_person = o.person;
@@ -200,12 +201,12 @@ struct RobotLoop::State {
       }
       ++state.steps_taken;
     } catch (const SessionError&) {
-      // The session goes on from the step before; the step's time is spent.
-      last_step_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      stepped_this_cycle = true;
-      clock.step_taken(now_s);
+      // The session goes on from the step before; the step's time is spent all the same.
       state.rejected.add(RejectedInput::kRefusedBySession);
     }
+    last_step_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stepped_this_cycle = true;
+    clock.step_taken(now_s);
     clear_period();
     const Decision& d = decision;
     state.kind = d.kind;
@@ -256,14 +257,14 @@ struct RobotLoop::State {
     segment = 0;
     last_person.reset();
     last_goal.reset();
-    const RejectedInputCounts rejected = state.rejected;
-    const CycleTiming timing = state.timing;
-    const std::uint64_t resets = state.resets + 1;
-    state = LoopState{};
-    state.session = options.session;
-    state.rejected = rejected;
-    state.timing = timing;
-    state.resets = resets;
+    LoopState fresh;  // the counters stay: they are about the inputs, not the session
+    fresh.session = options.session;
+    fresh.rejected = state.rejected;
+    fresh.timing = state.timing;
+    fresh.resets = state.resets + 1;
+    fresh.silent_steps = state.silent_steps;
+    fresh.stamp_s = state.stamp_s;
+    state = fresh;
   }
 };
 
@@ -314,11 +315,6 @@ void RobotLoop::add_detections(double stamp_s, const RobotPose& robot_at_stamp, 
     s.state.rejected.add(RejectedInput::kNonFinite);
     return;
   }
-  if (stamp_s > s.last_now_s + s.options.max_pose_age_s && s.clock.started()) {
-    // Stamped well after the clock's present: from before a backward jump.
-    s.state.rejected.add(RejectedInput::kTimeBackwards);
-    return;
-  }
   const Point2 reference = s.last_person.value_or(robot_at_stamp.position());
   std::optional<Point2> nearest;
   for (Point2 p : people) {
@@ -346,8 +342,8 @@ LoopOutput RobotLoop::tick(double now_s) {
     s.state.rejected.add(RejectedInput::kNonFinite);
     return {};
   }
+  s.state.stamp_s = now_s;
   const StepClock::Tick tick = s.clock.tick(now_s);
-  s.last_now_s = now_s;
   if (tick == StepClock::Tick::kJumpedBack) {
     // Poses and looks from before the jump belong to another time line.
     s.state.rejected.add(RejectedInput::kTimeBackwards);

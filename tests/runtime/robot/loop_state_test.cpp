@@ -14,6 +14,7 @@ TEST(LoopStateTest, JsonNamesEveryField) {
   s.mode = SessionMode::kFollowing;
   s.found = true;
   s.person_visible = true;
+  s.stamp_s = 1012.9;
   s.elapsed_s = 12.25;
   s.step = 8;
   s.steps_taken = 9;
@@ -26,8 +27,10 @@ TEST(LoopStateTest, JsonNamesEveryField) {
   s.timing.add(0.0005, 0.0, false);
   EXPECT_EQ(to_json(s),
             "{\"session\": \"follow\", \"mode\": \"following\", \"kind\": \"move\", \"finished\": false, "
-            "\"reason\": \"\", \"found\": true, \"person_visible\": true, \"elapsed_s\": 12.250, \"step\": 8, "
-            "\"steps_taken\": 9, \"resets\": 0, \"robot_node\": 3, \"target_node\": -1, \"person\": [1.500, -2.000], "
+            "\"reason\": \"\", \"found\": true, \"person_visible\": true, \"stamp_s\": 1012.900000, "
+            "\"elapsed_s\": 12.250, \"step\": 8, "
+            "\"steps_taken\": 9, \"resets\": 0, \"silent_steps\": 0, \"robot_node\": 3, \"target_node\": -1, "
+            "\"person\": [1.500, -2.000], "
             "\"rejected\": {\"unknown_frame\": 1, \"non_finite\": 2, \"stale_transform\": 0, \"time_backwards\": 0, "
             "\"outside_map\": 0, \"refused_by_session\": 0}, \"rejected_total\": 3, \"cycle\": {\"count\": 2, "
             "\"steps\": 1, \"overhead_mean_ms\": 0.7500, \"overhead_p99_ms\": 1.0000, \"overhead_max_ms\": 1.0000, "

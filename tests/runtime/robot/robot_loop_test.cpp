@@ -35,12 +35,15 @@ RobotPose at_node(const CompiledMap& m, int node, double heading_rad = 0.0) {
   return {p.x_m, p.y_m, heading_rad};
 }
 
-// Standing still without a detector: 30 s at 10 Hz are 21 steps (0, 1.5, ...,
-// 30 s), and the belief is the prior predicted once per step, exactly as a
-// session stepped once per step by hand with nothing looked at.
+// Standing still without a detector (silence is "did not look"): 30 s at
+// 10 Hz are 21 steps (0, 1.5, ..., 30 s), and the belief is the prior
+// predicted once per step, exactly as a session stepped once per step by
+// hand with nothing looked at.
 TEST(RobotLoopTest, StepsOncePerStepAtTenHertz) {
   const CompiledMap m = test::loop_map();
-  RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));
+  RobotLoopOptions options = options_for(SessionKind::kSearch);
+  options.no_detections_means_nobody = false;
+  RobotLoop loop = RobotLoop::create(m, options);
   search::SearchSession by_hand = search::SearchSession::create(m);
   const RobotPose pose = at_node(m, 0);
   int stepped = 0;
@@ -62,8 +65,10 @@ TEST(RobotLoopTest, StepsOncePerStepAtTenHertz) {
   }
   EXPECT_EQ(stepped, 21);
   EXPECT_EQ(loop.state().steps_taken, 21u);
+  EXPECT_EQ(loop.state().silent_steps, 21u);
   EXPECT_EQ(loop.decision().step, 20);
   EXPECT_NEAR(loop.state().elapsed_s, 30.0, 1e-6);
+  EXPECT_EQ(loop.state().stamp_s, 1000.0 + 300 * kCycleS);  // the last tick's time
   const BeliefSnapshot b = loop.belief();
   ASSERT_EQ(b.node_probability.size(), m.node_count());
   for (std::size_t i = 0; i < m.node_count(); ++i)
@@ -72,34 +77,38 @@ TEST(RobotLoopTest, StepsOncePerStepAtTenHertz) {
 
 // Ten looks per step from one pose are one negative observation of the
 // camera cone per step: the loop's decisions and belief are those of a
-// session stepped by hand with the cone's nodes.
+// session stepped by hand with the cone's nodes. A detector that says
+// nothing when it sees nobody gives the same (no_detections_means_nobody).
 TEST(RobotLoopTest, TheLooksOfAPeriodAreOneObservation) {
   const CompiledMap m = test::loop_map();
-  RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));
-  search::SearchSession by_hand = search::SearchSession::create(m);
   const RobotPose pose = at_node(m, 3, kPi / 2);  // looking up the cross corridor
   const std::vector<NodeId> cone = sim::nodes_in_view(pose, {}, m, sim::ViewMode::kCone);
   ASSERT_FALSE(cone.empty());
-  int stepped = 0;
-  for (int k = 0; k < 150; ++k) {
-    const double now_s = k * kCycleS;
-    loop.add_pose(now_s, pose);
-    loop.add_detections(now_s, pose, {});
-    if (!loop.tick(now_s).stepped) continue;
-    Observation o;
-    o.pose = pose;
-    o.elapsed_s = stepped * loop.step_seconds();
-    o.rotated_last_step = by_hand.last_decision().kind == DecisionKind::kObserve;
-    o.observed_nodes = cone;
-    const Decision d = by_hand.step(o);
-    EXPECT_EQ(loop.decision().kind, d.kind);
-    EXPECT_EQ(loop.decision().target_node, d.target_node);
-    ++stepped;
+  for (bool silent : {false, true}) {
+    RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));
+    search::SearchSession by_hand = search::SearchSession::create(m);
+    int stepped = 0;
+    for (int k = 0; k < 150; ++k) {
+      const double now_s = k * kCycleS;
+      loop.add_pose(now_s, pose);
+      if (!silent) loop.add_detections(now_s, pose, {});
+      if (!loop.tick(now_s).stepped) continue;
+      Observation o;
+      o.pose = pose;
+      o.elapsed_s = stepped * loop.step_seconds();
+      o.rotated_last_step = by_hand.last_decision().kind == DecisionKind::kObserve;
+      o.observed_nodes = cone;
+      const Decision d = by_hand.step(o);
+      EXPECT_EQ(loop.decision().kind, d.kind);
+      EXPECT_EQ(loop.decision().target_node, d.target_node);
+      ++stepped;
+    }
+    EXPECT_EQ(stepped, 10);
+    EXPECT_EQ(loop.state().silent_steps, silent ? 10u : 0u);
+    const BeliefSnapshot b = loop.belief();
+    for (std::size_t i = 0; i < m.node_count(); ++i)
+      EXPECT_EQ(b.node_probability[i], by_hand.belief()[static_cast<Eigen::Index>(i)]) << (silent ? "silent" : "");
   }
-  EXPECT_EQ(stepped, 10);
-  const BeliefSnapshot b = loop.belief();
-  for (std::size_t i = 0; i < m.node_count(); ++i)
-    EXPECT_EQ(b.node_probability[i], by_hand.belief()[static_cast<Eigen::Index>(i)]);
 }
 
 // Between steps the path is the decision's, from where the robot now stands.
@@ -185,8 +194,6 @@ TEST(RobotLoopTest, BadInputIsCountedAndDropped) {
   const double before_s = loop.state().elapsed_s;
   EXPECT_FALSE(loop.tick(0.5).has_pose);
   EXPECT_EQ(r[RejectedInput::kTimeBackwards], 1u);
-  loop.add_detections(40.0, pose, {});  // stamped before the jump
-  EXPECT_EQ(r[RejectedInput::kTimeBackwards], 2u);
   for (int k = 0; k <= 30; ++k) {
     const double now_s = 0.6 + k * kCycleS;
     loop.add_pose(now_s, pose);
@@ -195,8 +202,8 @@ TEST(RobotLoopTest, BadInputIsCountedAndDropped) {
   }
   EXPECT_EQ(loop.state().steps_taken, 5u);  // at elapsed 3.1 (catching up), 4.5 and 6.0
   EXPECT_EQ(r[RejectedInput::kRefusedBySession], 0u);
-  EXPECT_EQ(r.total(), 9u);
-  EXPECT_NE(to_json(loop.state()).find("\"rejected_total\": 9"), std::string::npos);
+  EXPECT_EQ(r.total(), 8u);
+  EXPECT_NE(to_json(loop.state()).find("\"rejected_total\": 8"), std::string::npos);
 }
 
 // Following without a policy: the session starts at the first detection,
@@ -231,6 +238,29 @@ TEST(RobotLoopTest, FollowingStopsShortOfThePersonAndGivesUpWhenLost) {
   EXPECT_EQ(loop.state().reason, GiveUpReason::kPersonLost);
   EXPECT_EQ(loop.state().mode, SessionMode::kFollowing);
   EXPECT_NEAR(loop.state().elapsed_s, 16.5, 1e-6);  // 6 s after the last step with a detection (10.5 s)
+}
+
+// An observation the session refuses (following from a pose off the free
+// space, before the robot has been on the graph) is counted, its step spent,
+// and the loop goes on.
+TEST(RobotLoopTest, ARefusedObservationIsCountedAndTheLoopGoesOn) {
+  const CompiledMap m = test::loop_map();
+  RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kFollow));
+  const RobotPose in_the_wall{4.0, 4.0, 0.0};  // inside the left block
+  ASSERT_FALSE(m.node_at(in_the_wall.x_m, in_the_wall.y_m).valid());
+  const Point2 person = m.nodes[1].position;
+  loop.add_pose(0.0, in_the_wall);
+  loop.add_detections(0.0, in_the_wall, {person});
+  EXPECT_TRUE(loop.tick(0.0).stepped);
+  EXPECT_EQ(loop.state().rejected[RejectedInput::kRefusedBySession], 1u);
+  EXPECT_EQ(loop.state().steps_taken, 0u);
+  const RobotPose on_the_floor = at_node(m, 0);
+  loop.add_pose(1.5, on_the_floor);
+  loop.add_detections(1.5, on_the_floor, {person});
+  EXPECT_TRUE(loop.tick(1.5).stepped);
+  EXPECT_EQ(loop.state().steps_taken, 1u);
+  EXPECT_TRUE(loop.state().found);
+  EXPECT_EQ(loop.state().rejected.total(), 1u);
 }
 
 // Find, follow, find again through the loop: the search finds the person,

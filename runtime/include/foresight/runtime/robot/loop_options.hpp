@@ -48,6 +48,12 @@ struct RobotLoopOptions {
   // the selector plans with it, and only nodes within it count as looked at.
   // Unset: kDefaultDetectionRangeM (2 m), or the map's range when shorter.
   std::optional<double> detection_range_m;
+  // A step in which no detection message arrived: true, "looked from the
+  // step's pose and saw nobody" (a detector that publishes only when it sees
+  // someone); false, "did not look" (no negative information). Without it, a
+  // search that hears only positive detections learns nothing where it
+  // looked, and returns to the same places.
+  bool no_detections_means_nobody = true;
   // A robot pose older than this (against the cycle's time) is stale: the
   // loop does not step on it.
   double max_pose_age_s = 1.0;

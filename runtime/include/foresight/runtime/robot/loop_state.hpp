@@ -49,11 +49,15 @@ struct LoopState {
   // The session has had a detection since it started (a search that finished
   // with reason kNone found the person).
   bool found = false;
-  bool person_visible = false;    // the last step had a detection
-  double elapsed_s = 0.0;         // the session's time (since its first step)
-  std::int64_t step = 0;          // the session's step index
-  std::uint64_t steps_taken = 0;  // step() calls since the session started
-  std::uint64_t resets = 0;       // fresh sessions since the loop was made
+  bool person_visible = false;     // the last step had a detection
+  // The time of the last tick: the stamp of the path, goal and belief that
+  // tick gave, so a reader of the record can pair it with them.
+  double stamp_s = 0.0;
+  double elapsed_s = 0.0;          // the session's time (since its first step)
+  std::int64_t step = 0;           // the session's step index
+  std::uint64_t steps_taken = 0;   // step() calls since the session started
+  std::uint64_t resets = 0;        // fresh sessions since the loop was made
+  std::uint64_t silent_steps = 0;  // steps without any detection message (since the loop was made)
   NodeId robot_node, target_node;
   std::optional<Point2> person;  // the last detection the loop used (map frame)
   RejectedInputCounts rejected;  // since the loop was made (reset keeps them)

@@ -11,7 +11,7 @@ enum class RejectedInput : std::uint8_t {
   kUnknownFrame = 0,      // a detection in a frame the transforms cannot bring into the map frame
   kNonFinite = 1,         // a NaN or infinite pose (robot or detection)
   kStaleTransform = 2,    // a robot pose or transform older than max_pose_age_s
-  kTimeBackwards = 3,     // the clock jumped backwards (a bag restarting), or an input stamped before the jump
+  kTimeBackwards = 3,     // the clock jumped backwards (a bag restarting)
   kOutsideMap = 4,        // a detection outside the map's grid
   kRefusedBySession = 5,  // the session refused the observation (SessionError), e.g. a pose off the free space
 };

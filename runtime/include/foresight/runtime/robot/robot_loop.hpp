@@ -15,9 +15,10 @@
 //    detection); `observed_nodes` what the detector really looked at: the
 //    union, over the period's detection messages, of the nodes in the camera
 //    cone from the robot's pose at each message's stamp, and after an
-//    observe step in which the robot turned, its whole visibility set. A
-//    period without a detection message looked at nothing (an empty array is
-//    "looked, saw nobody"; no message is "did not look");
+//    observe step in which the robot turned, its whole visibility set. An
+//    empty array is "looked, saw nobody"; a period without any message is a
+//    look from the step's pose (no_detections_means_nobody, default) or
+//    none;
 //  * the detection range: the session runs on the map cut to it
 //    (detection_range.hpp), so it plans for the detector the robot has and
 //    counts only what that detector can see;
