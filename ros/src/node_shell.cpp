@@ -29,6 +29,12 @@ tf2::Transform to_tf2(const geometry_msgs::Transform& t) {
 }
 
 constexpr double kWarnEveryS = 5.0;
+// How long (wall clock) a cycle or a detection waits for a transform that is
+// on its way: on a fast simulated clock the TF of a tick can arrive just
+// after the /clock message that fires the cycle.
+constexpr double kTransformWaitS = 0.02;
+
+void pause_briefly() { ros::WallDuration(0.001).sleep(); }
 
 }  // namespace
 
@@ -70,25 +76,32 @@ NodeShell::NodeShell(ros::NodeHandle node, ros::NodeHandle private_node, NodePar
 }
 
 std::optional<geometry_msgs::TransformStamped> NodeShell::lookup(const std::string& frame, const ros::Time& stamp) {
-  try {
-    return tf_buffer_.lookupTransform(parameters_.map_frame, frame, stamp);
-  } catch (const tf2::ExtrapolationException& e) {
-    // Not at the stamp: the nearest one may do, if it is recent enough.
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(kTransformWaitS);
+  for (;;) {
     try {
-      geometry_msgs::TransformStamped latest = tf_buffer_.lookupTransform(parameters_.map_frame, frame, ros::Time(0));
-      if (latest.header.stamp.isZero() ||
-          std::abs((stamp - latest.header.stamp).toSec()) <= loop_.options().max_pose_age_s) {
-        return latest;
+      return tf_buffer_.lookupTransform(parameters_.map_frame, frame, stamp);
+    } catch (const tf2::ExtrapolationException& e) {
+      // Not at the stamp: the nearest one may do, if it is recent enough.
+      try {
+        geometry_msgs::TransformStamped latest = tf_buffer_.lookupTransform(parameters_.map_frame, frame, ros::Time(0));
+        if (latest.header.stamp.isZero() ||
+            std::abs((stamp - latest.header.stamp).toSec()) <= loop_.options().max_pose_age_s) {
+          return latest;
+        }
+      } catch (const tf2::TransformException&) {
       }
-    } catch (const tf2::TransformException&) {
+      if (ros::WallTime::now() < until) {  // perhaps on its way
+        pause_briefly();
+        continue;
+      }
+      loop_.reject(robot::RejectedInput::kStaleTransform);
+      warn_rejected(frame + ": " + e.what());
+    } catch (const tf2::TransformException& e) {
+      loop_.reject(robot::RejectedInput::kUnknownFrame);
+      warn_rejected("'" + frame + "': " + e.what());
     }
-    loop_.reject(robot::RejectedInput::kStaleTransform);
-    warn_rejected(frame + ": " + e.what());
-  } catch (const tf2::TransformException& e) {
-    loop_.reject(robot::RejectedInput::kUnknownFrame);
-    warn_rejected("'" + frame + "': " + e.what());
+    return std::nullopt;
   }
-  return std::nullopt;
 }
 
 std::optional<RobotPose> NodeShell::robot_pose_at(const ros::Time& stamp) {
@@ -129,9 +142,15 @@ void NodeShell::on_cycle(const ros::TimerEvent& /*event*/) {
   const auto started = std::chrono::steady_clock::now();
   const ros::Time now = ros::Time::now();
   if (now.isZero()) return;  // simulated time before the first /clock
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(kTransformWaitS);
   try {
-    const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(parameters_.map_frame, parameters_.base_frame, ros::Time(0));
+    geometry_msgs::TransformStamped t;
+    for (;;) {  // the latest pose; a stale one only after a short wait for a newer one
+      t = tf_buffer_.lookupTransform(parameters_.map_frame, parameters_.base_frame, ros::Time(0));
+      const bool fresh = t.header.stamp.isZero() || (now - t.header.stamp).toSec() <= loop_.options().max_pose_age_s;
+      if (fresh || ros::WallTime::now() >= until) break;
+      pause_briefly();
+    }
     const geometry_msgs::Transform& g = t.transform;
     loop_.add_pose(
         t.header.stamp.isZero() ? now.toSec() : t.header.stamp.toSec(),

@@ -37,8 +37,9 @@ class NodeShell {
 
   // Looks up map_frame <- frame at stamp (the latest when stamp is zero). A
   // transform that is not there at stamp but within max_tf_age_s of it is
-  // used; otherwise the input is refused and counted: kUnknownFrame for a
-  // frame TF does not connect to the map, kStaleTransform for one too old.
+  // used, and one that is not there yet is waited for briefly (wall clock);
+  // otherwise the input is refused and counted: kUnknownFrame for a frame TF
+  // does not connect to the map, kStaleTransform for one too old.
   std::optional<geometry_msgs::TransformStamped> lookup(const std::string& frame, const ros::Time& stamp);
   // The robot's pose at stamp (map_frame <- base_frame).
   std::optional<RobotPose> robot_pose_at(const ros::Time& stamp);
