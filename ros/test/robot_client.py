@@ -117,6 +117,10 @@ class Client:
         self.state = None
         self.path = []
         self.path_stamp = -1.0
+        # While set: the paths and state records of each cycle, by the cycle's stamp (they
+        # arrive on two topics, so the latest of each can belong to different cycles).
+        self.paths_by_stamp = None
+        self.states_by_stamp = None
         self.episode_start = 0.0
         self.turn_rate = 0.0
         self.grid = None
@@ -152,12 +156,16 @@ class Client:
     def on_state(self, msg):
         with self.lock:
             self.state = json.loads(msg.data)
+            if self.states_by_stamp is not None:
+                self.states_by_stamp[round(self.state["stamp_s"], 6)] = self.state
 
     def on_path(self, msg):
         with self.lock:
             self.path = [(p.pose.position.x, p.pose.position.y) for p in msg.poses]
             self.path_stamp = msg.header.stamp.to_sec()
             self.path_frame = msg.header.frame_id
+            if self.paths_by_stamp is not None:
+                self.paths_by_stamp[round(self.path_stamp, 6)] = self.path
 
     def on_cmd_vel(self, msg):
         with self.lock:
@@ -477,26 +485,42 @@ def run_follow(c, args):
     # The robot stands at the walk's start, the person 2 m on; then they walk on at 0.8 m/s.
     along = 2.0
     c.start_episode(walk[0], on_walk(along))
-    too_close = moves = 0
+    moves = 0
     followed_m = 0.0
     last = list(c.robot)
     ok = c.wait_for("the first detection", lambda s: s["found"], 20.0)
+    with c.lock:
+        c.paths_by_stamp, c.states_by_stamp = {}, {}
     while ok and along < length:
         along += 0.8 * args.speedup / args.tick_hz
         c.person = on_walk(along)
         c.tick()
         followed_m += math.hypot(c.robot[0] - last[0], c.robot[1] - last[1])
         last = list(c.robot)
-        s = c.current_state()
-        moves += s["kind"] == "move"
-        with c.lock:
-            path = list(c.path)
-        if len(path) >= 2 and s["person_visible"] and s["person"] and \
-                math.hypot(path[-1][0] - s["person"][0], path[-1][1] - s["person"][1]) < args.standoff_m - 0.05:
+        moves += c.current_state()["kind"] == "move"
+    # Each cycle's path against the person of the same cycle's record.
+    with c.lock:
+        paths, states = c.paths_by_stamp, c.states_by_stamp
+        c.paths_by_stamp = c.states_by_stamp = None
+    checked = too_close = 0
+    for stamp, s in states.items():
+        path = paths.get(stamp)
+        if path is None or len(path) < 2 or not s["person_visible"] or not s["person"]:
+            continue
+        checked += 1
+        gap = math.hypot(path[-1][0] - s["person"][0], path[-1][1] - s["person"][1])
+        if gap < args.standoff_m - 0.05:
             too_close += 1
-    log("follow: the robot drove %.1f m behind a %.1f m walk; %d ticks moving, %d paths ending inside the "
-        "stand-off" % (followed_m, length, moves, too_close))
-    ok = ok and followed_m > 3.0 and too_close == 0
+            log("follow: the path at %.3f s ends %.2f m from the person" % (stamp, gap))
+    log("follow: the robot drove %.1f m behind a %.1f m walk; %d ticks moving; of %d cycles with a path and the "
+        "person in view, %d paths ending inside the stand-off" % (followed_m, length, moves, checked, too_close))
+    ok = ok and checked >= 5 and followed_m > 3.0 and too_close == 0
+    if not ok:  # each cycle, for the log
+        for stamp in sorted(states):
+            s, path = states[stamp], paths.get(stamp)
+            log("follow: cycle %.2f: elapsed %.2f step %d %s %s, person %s %s, path of %s" % (
+                stamp, s["elapsed_s"], s["step"], s["mode"], s["kind"],
+                "seen" if s["person_visible"] else "unseen", s["person"], "-" if path is None else len(path)))
     # The person leaves the map: no more detections; the node gives up after lost_after_s.
     c.person = None
     gone = c.sim_t

@@ -98,6 +98,7 @@ pids+=("${extra[@]}")
 
 # In the background, so a TERM to this script runs the traps at once (bash waits for a
 # foreground child before it handles a signal).
+: > "$tmp/client.log" # there before tail opens it
 setsid timeout --kill-after=10 600 "$python" "$src/ros/test/robot_client.py" "$mode" \
   --scenario "$src/data/find1/scenario.yaml" --rviz "$src/ros/rviz/foresight.rviz" "${client_args[@]}" "$@" \
   2> "$tmp/client.log" &
