@@ -88,7 +88,7 @@ endif()
 # as skipped and say what is missing.
 find_program(FORESIGHT_BASH bash)
 if(FORESIGHT_BASH)
-  foreach(mode search follow)
+  foreach(mode search follow parameters)
     add_test(NAME ros.${mode}
              COMMAND ${FORESIGHT_BASH} ${PROJECT_SOURCE_DIR}/ros/test/run_node_test.sh ${mode} ${PROJECT_BINARY_DIR}
                      ${PROJECT_SOURCE_DIR})

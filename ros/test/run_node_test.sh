@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
-# One integration test of foresight_node (ctest ros.search, ros.follow): a
-# real roscore on 127.0.0.1 at a free port (ROS_HOME and ROS_LOG_DIR in a
-# temporary folder), the node started by roslaunch from ros/launch/MODE.launch
-# on data/find1 (compiled here with the built CLI) on simulated time, and the
-# client ros/test/robot_client.py playing the robot, the person and the
-# clock at 15x real time. Every process it started is stopped by process id
-# (each one's process group), also when the test fails or is interrupted.
+# One integration test of foresight_node (ctest ros.search, ros.follow,
+# ros.parameters): a real roscore on 127.0.0.1 at a free port (ROS_HOME and
+# ROS_LOG_DIR in a temporary folder), the node started by roslaunch from
+# ros/launch/MODE.launch on data/find1 (compiled here with the built CLI) on
+# simulated time, and the client ros/test/robot_client.py playing the robot,
+# the person and the clock at 15x real time; ros.parameters starts the node
+# with bad parameters, each of which must give one fatal line and exit code
+# 2. Every process it started is stopped by process id (each one's process
+# group), also when the test fails or is interrupted.
 # Exit 77 (ctest: skipped) only when roscore, roslaunch, the Python ROS
 # modules or the node are missing.
 #
-# usage: run_node_test.sh search|follow BUILD_DIR SOURCE_DIR [client options...]
+# usage: run_node_test.sh search|follow|parameters BUILD_DIR SOURCE_DIR [client options...]
 set -uo pipefail
 mode="$1" build="$2" src="$3"
 shift 3
@@ -77,6 +79,41 @@ done
 }
 
 "$build/tools/foresight" compile "$src/data/find1/scenario.yaml" -o "$tmp/find1.fsm" -q || exit 1
+
+if [ "$mode" = parameters ]; then
+  # Bad parameters at start: one fatal line naming the parameter, exit code 2.
+  for i in $(seq 300); do
+    more="$(node_pids /rosout 2> /dev/null)" && break
+    sleep 0.1
+  done
+  read -r -a extra <<< "${more:-}"
+  pids+=("${extra[@]}")
+  echo "not a compiled map" > "$tmp/corrupt.fsm"
+  node="$package/foresight/foresight_node"
+  failed=0 case=0
+  expect_fatal() { # expected-text node-arguments...
+    local want="$1" rc
+    shift
+    case=$((case + 1)) # a name of its own: private parameters stay on the master
+    timeout 30 "$node" __name:=foresight_bad_$case "$@" > "$tmp/bad.out" 2>&1
+    rc=$?
+    if [ "$rc" = 2 ] && grep -q "FATAL.*$want" "$tmp/bad.out" && [ "$(grep -c FATAL "$tmp/bad.out")" = 1 ]; then
+      echo "$name: exit 2: $(grep FATAL "$tmp/bad.out" | head -n 1)"
+    else
+      echo "$name: FAIL: $* gave exit code $rc, expected 2 and one fatal line with '$want':"
+      cat "$tmp/bad.out"
+      failed=1
+    fi
+  }
+  expect_fatal "~artifact: required" _mode:=search
+  expect_fatal "~artifact: .*missing.fsm" _artifact:="$tmp/missing.fsm"
+  expect_fatal "~artifact: .*corrupt.fsm" _artifact:="$tmp/corrupt.fsm"
+  expect_fatal "~mode: 'walk' is not search, follow or assist" _artifact:="$tmp/find1.fsm" _mode:=walk
+  expect_fatal "~rate_hz: .* must be > 0" _artifact:="$tmp/find1.fsm" _rate_hz:=0.0
+  expect_fatal "~policy: required for mode assist" _artifact:="$tmp/find1.fsm" _mode:=assist
+  [ "$failed" = 0 ] && echo "$name: PASS"
+  exit "$failed"
+fi
 launch_args=(artifact:="$tmp/find1.fsm" use_sim_time:=true)
 client_args=()
 if [ "$mode" = search ]; then
