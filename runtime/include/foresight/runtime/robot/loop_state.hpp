@@ -49,7 +49,7 @@ struct LoopState {
   // The session has had a detection since it started (a search that finished
   // with reason kNone found the person).
   bool found = false;
-  bool person_visible = false;     // the last step had a detection
+  bool person_visible = false;  // the last step had a detection
   // The time of the last tick: the stamp of the path, goal and belief that
   // tick gave, so a reader of the record can pair it with them.
   double stamp_s = 0.0;
