@@ -29,11 +29,13 @@ ALLOWED = {
     "runtime/known": ["runtime/core", "runtime/sim"],
     "runtime/follow": ["runtime/core", "runtime/sim", "runtime/search"],
     "runtime/assist": ["runtime/core", "runtime/sim", "runtime/search", "runtime/follow"],
+    "runtime/robot": ["runtime/core", "runtime/sim", "runtime/search", "runtime/follow", "runtime/assist"],
     "planning/routes": ["runtime/*"],
     "planning/learning": ["runtime/*"],
     "planning/evaluation": ["runtime/*", "planning/learning"],
     "preprocess": ["runtime/*", "planning/routes"],
     "render": ["runtime/*", "planning/*"],
+    "ros": ["runtime/*"],  # the ROS node: a shell over the runtime, no planning or preprocess
 }
 RUNTIME_FORBIDDEN = re.compile(r"#include\s*<(CGAL|ompl|octomap|yaml-cpp|boost|png|cairo|nlohmann)")
 INCLUDE = re.compile(r'#include\s*"([^"]+)"')
@@ -59,10 +61,8 @@ def module_of_path(rel):
         return "runtime/" + feature
     if parts[0] == "planning":
         return "planning/" + parts[1]
-    if parts[0] == "preprocess":
-        return "preprocess"
-    if parts[0] == "render":
-        return "render"
+    if parts[0] in ("preprocess", "render", "ros"):
+        return parts[0]
     return None
 
 
@@ -146,7 +146,7 @@ def main():
     if sys.argv[1:] == ["--self-test"]:
         return self_test()
     root = pathlib.Path(sys.argv[1]).resolve()
-    files = [p for d in ("runtime", "planning", "preprocess", "render") for p in (root / d).rglob("*")
+    files = [p for d in ("runtime", "planning", "preprocess", "render", "ros") for p in (root / d).rglob("*")
              if p.suffix in (".hpp", ".cpp")]
     problems = []
     edges = {}
