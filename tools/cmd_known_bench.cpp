@@ -105,7 +105,8 @@ json report_json(const KnownBenchReport& r, const KnownBenchConfig& c) {
                    {"alpha", fixed_number(c.learning.sarsa.alpha)},
                    {"gamma", fixed_number(c.learning.sarsa.gamma)},
                    {"lambda", fixed_number(c.learning.sarsa.lambda)},
-                   {"r_max", fixed_number(c.learning.task.r_max)}};
+                   {"r_max", fixed_number(c.learning.task.r_max)},
+                   {"r_max_needs_shorter_path", c.learning.task.r_max_needs_shorter_path}};
   json tables = json::array();
   for (const KnownTable& t : r.tables) {
     tables.push_back({{"start", r.world.spec.locations[static_cast<std::size_t>(t.start)].name},
@@ -231,6 +232,9 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "segment angle to the destination line (4.4.2): literal = [0°, 60°] counter-clockwise, "
         "symmetric = ±60°")("execution-epsilon", po::value<std::string>()->default_value("0.05"),
                             "ε of the learned policies in the test runs (4.4.3: 0.05)")(
+        "r-max-any-path",
+        "pay R_max at every meeting, not only one by a shorter path than direct following (4.3.3; the reading "
+        "before it was measured, docs/following-analysis.md)")(
         "fixed-start", po::value<std::string>(),
         "location every trajectory starts at (default: the location named 'start' if any; '' = all pairs)")(
         "json", "machine-readable output on stdout")("episode-image", po::value<std::string>(),
@@ -266,6 +270,7 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
       if (config.learning.sarsa.max_episodes < 2) config.learning.sarsa.epsilon_schedule = {{0, 0.4}};
     }
     config.trajectories.test_per_class = integer_option(vm, "test-per-class", 1, 10000);
+    config.learning.task.r_max_needs_shorter_path = vm.count("r-max-any-path") == 0;
     {
       const std::string text = vm["orientation"].as<std::string>();
       if (text == "literal") {

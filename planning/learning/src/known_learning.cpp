@@ -42,9 +42,29 @@ double known_step_reward(const KnownWorld& world, const PersonTimeline& person, 
   return -world.robot_distances.at(robot_cell, target) + (person.travelled_m[k] - robot_travelled_m);
 }
 
+double known_direct_distance_m(const KnownWorld& world, const PersonTimeline& person, int robot_cell,
+                               const KnownTaskOptions& task, int limit_steps) {
+  double travelled_m = 0.0;
+  for (int t = 0; t < limit_steps; ++t) {
+    const int target = world.robot_proxy(person.cell[person.clamp(t)]);
+    const int action = known::shortest_path_action(world.robot_grid, world.robot_distances, robot_cell, target);
+    const int next = world.robot_grid.move(robot_cell, action);
+    if (next >= 0) {
+      travelled_m += world.robot_grid.action_length_m(action);
+      robot_cell = next;
+    }
+    if (known_episode_done(world, person, t + 1, robot_cell, task)) return travelled_m;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 KnownFollowingEnvironment::KnownFollowingEnvironment(const KnownWorld& world, std::vector<PersonTimeline> timelines,
-                                                     KnownTaskOptions task)
-    : world_(&world), timelines_(std::move(timelines)), task_(task), states_(world.robot_grid) {
+                                                     KnownTaskOptions task, int limit_steps)
+    : world_(&world),
+      timelines_(std::move(timelines)),
+      task_(task),
+      states_(world.robot_grid),
+      limit_steps_(limit_steps) {
   if (timelines_.empty()) throw std::invalid_argument("known learning: no training trajectories for this start");
 }
 
@@ -58,6 +78,8 @@ int KnownFollowingEnvironment::reset(sim::Rng& rng) {
   t_ = 0;
   robot_travelled_m_ = 0.0;
   robot_ = sample_robot_start(*world_, person_->position.front(), task_.robot_start_radius_m, rng);
+  direct_m_ = task_.r_max_needs_shorter_path ? known_direct_distance_m(*world_, *person_, robot_, task_, limit_steps_)
+                                             : std::numeric_limits<double>::infinity();
   return state();
 }
 
@@ -71,7 +93,10 @@ SarsaStep KnownFollowingEnvironment::step(int, int action, sim::Rng&) {
   SarsaStep s;
   if (known_episode_done(*world_, *person_, t_, robot_, task_)) {
     s.terminal = true;
-    s.reward = task_.r_max;
+    // Met by a path no shorter than direct following's: the episode ends
+    // with the step's own reward, as in chapter 5 (follow_training.hpp).
+    s.reward = robot_travelled_m_ < direct_m_ ? task_.r_max
+                                              : known_step_reward(*world_, *person_, t_, robot_, robot_travelled_m_);
     return s;
   }
   s.reward = known_step_reward(*world_, *person_, t_, robot_, robot_travelled_m_);
@@ -96,8 +121,9 @@ std::vector<KnownTable> train_known_tables(const KnownWorld& world, const KnownP
     p.options = options.sarsa;
     p.options.seed = sim::derive_seed(seed, static_cast<std::uint64_t>(start));
     const KnownTaskOptions task = options.task;
-    p.make_environment = [&world, timelines, task]() -> std::unique_ptr<SarsaEnvironment> {
-      return std::make_unique<KnownFollowingEnvironment>(world, *timelines, task);
+    const int limit = options.sarsa.max_steps_per_episode;
+    p.make_environment = [&world, timelines, task, limit]() -> std::unique_ptr<SarsaEnvironment> {
+      return std::make_unique<KnownFollowingEnvironment>(world, *timelines, task, limit);
     };
     problems.push_back(std::move(p));
   }

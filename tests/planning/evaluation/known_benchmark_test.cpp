@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "foresight/planning/evaluation/known_benchmark.hpp"
 #include "foresight/planning/learning/known_learning.hpp"
@@ -88,6 +89,56 @@ TEST(KnownLearning, RewardIsEquation29) {
   EXPECT_TRUE(known_episode_done(w, person, person.arrival_step, w.robot_grid.index({7, 1}), task));
   EXPECT_FALSE(
       known_episode_done(w, person, person.arrival_step, w.robot_grid.index({5, 1}), task));  // 1.2 m: not closer
+}
+
+// 4.3.3: the terminal state earns R_max only "via a shorter path compared to
+// the direct following strategy"; a meeting by a longer path ends the episode
+// with the step's own reward.
+TEST(KnownLearning, RMaxNeedsAShorterPathThanDirectFollowing) {
+  const KnownWorld w = build_known_world(corridor());
+  // The person walks to the far end, back 1.8 m and on to the destination:
+  // direct following walks the detour with them.
+  KnownTrajectory detour;
+  detour.from = 0;
+  detour.to = 1;
+  detour.speed_mps = 1.0;
+  for (double x = 0.3; x < 4.5; x += 0.25) detour.points.push_back({x, 0.3});
+  for (double x = 4.5; x > 2.7; x -= 0.25) detour.points.push_back({x, 0.3});
+  for (double x = 2.7; x <= 4.5 + 1e-9; x += 0.25) detour.points.push_back({x, 0.3 + 0.6 * (x - 2.7) / 1.8});
+  const KnownPredictor predictor = train_known_predictor(w, {detour}, {});
+  const PersonTimeline person = make_person_timeline(w, predictor, detour, 100);
+  KnownTaskOptions task;
+  for (const int start : {w.robot_grid.index({0, 0}), w.robot_grid.index({1, 0}), w.robot_grid.index({0, 1})}) {
+    const double direct_m = known_direct_distance_m(w, person, start, task, 100);
+    ASSERT_TRUE(std::isfinite(direct_m));
+    EXPECT_GT(direct_m, 4.2 + 1e-9);  // more than the straight 7 cells to the far end
+  }
+  EXPECT_EQ(known_direct_distance_m(w, person, w.robot_grid.index({0, 0}), task, 1),
+            std::numeric_limits<double>::infinity());
+  // Replays of one episode: straight to the far end (at most 4.2 m) meets by
+  // a shorter path than direct following; 16 moves up and down first (9.6 m
+  // more) by a longer one.
+  auto episode_end = [&](bool needs_shorter, bool zig_zag) {
+    task.r_max_needs_shorter_path = needs_shorter;
+    KnownFollowingEnvironment env(w, {person}, task, 100);
+    sim::Rng rng(3);
+    int s = env.reset(rng);
+    SarsaStep out;
+    for (int t = 0; t < 100; ++t) {
+      const int up_down = t % 2 == 0 ? 3 : 7;  // +y, -y (grid_world.hpp)
+      out = env.step(s, zig_zag && t < 16 ? up_down : 1, rng);
+      if (out.terminal) break;
+      s = out.next_state;
+    }
+    return out;
+  };
+  const SarsaStep straight_end = episode_end(true, false);
+  ASSERT_TRUE(straight_end.terminal);
+  EXPECT_EQ(straight_end.reward, task.r_max);
+  const SarsaStep zig_zag_end = episode_end(true, true);
+  ASSERT_TRUE(zig_zag_end.terminal);
+  EXPECT_LT(zig_zag_end.reward, 0.0);
+  EXPECT_EQ(episode_end(false, true).reward, task.r_max);  // the reading before 4.3.3 was measured
 }
 
 TEST(KnownBenchmark, SameSeedSameResultAtAnyThreadCount) {

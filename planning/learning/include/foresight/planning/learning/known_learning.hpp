@@ -12,9 +12,14 @@
 //   r_t = -A*(x^r_t, x^h_{t+i}) + (dist^h_t - dist^r_t)  otherwise
 // (metres; A* on the robot grid to the predicted cell, or to the robot cell
 // nearest to it where the robot does not fit; dist = distance travelled
-// since the start). The episode ends successfully (T) when the person has
-// arrived and the robot is closer than 1.2 m to the person's destination;
-// it is aborted after 100 steps.
+// since the start). The episode ends (T) when the person has arrived and
+// the robot is closer than 1.2 m to the person's destination; it is aborted
+// after 100 steps. R_max is paid at T only when the robot got there "via a
+// shorter path compared to the direct following strategy" (4.3.3): direct
+// following is simulated from the same robot start on the same trajectory
+// at reset (when it does not get there, any meeting counts). With
+// `r_max_needs_shorter_path` off, R_max is paid at every T (the reading
+// before this was measured; docs/following-analysis.md).
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +35,8 @@ struct KnownTaskOptions {
   double r_max = 10000.0;         // R_max (4.4.3)
   double success_radius_m = 1.2;  // robot to the person's destination (4.4.3)
   double robot_start_radius_m = 0.6;
+  // 4.3.3: the terminal reward needs a shorter path than direct following's.
+  bool r_max_needs_shorter_path = true;
 };
 
 struct KnownLearningOptions {
@@ -62,11 +69,18 @@ bool known_episode_done(const KnownWorld& world, const PersonTimeline& person, i
 double known_step_reward(const KnownWorld& world, const PersonTimeline& person, int t, int robot_cell,
                          double robot_travelled_m);
 
+// Direct following's distance (every step one shortest-path move toward the
+// person's cell) from `robot_cell` until the episode is done, or +inf when it
+// is not done within `limit_steps`.
+double known_direct_distance_m(const KnownWorld& world, const PersonTimeline& person, int robot_cell,
+                               const KnownTaskOptions& task, int limit_steps);
+
 class KnownFollowingEnvironment final : public SarsaEnvironment {
  public:
   // `timelines` are this start's training trajectories (at least one), each
   // prepared for arrival + max steps.
-  KnownFollowingEnvironment(const KnownWorld& world, std::vector<PersonTimeline> timelines, KnownTaskOptions task);
+  KnownFollowingEnvironment(const KnownWorld& world, std::vector<PersonTimeline> timelines, KnownTaskOptions task,
+                            int limit_steps = 100);
 
   int state_count() const override { return states_.state_count(); }
   int action_count(int) const override { return known::kActionCount; }
@@ -83,6 +97,8 @@ class KnownFollowingEnvironment final : public SarsaEnvironment {
   int t_ = 0;
   int robot_ = 0;
   double robot_travelled_m_ = 0.0;
+  double direct_m_ = 0.0;  // direct following's distance on this episode (+inf when it fails)
+  int limit_steps_ = 100;  // the episode's step limit (the learner's)
 };
 
 struct KnownTable {
