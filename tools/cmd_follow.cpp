@@ -353,7 +353,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "seed of generated walks (no trajectory file)")("runs,r", po::value<std::string>()->default_value("420"),
                                                         "paired runs N; run k uses test trajectory k mod T")(
         "seed", po::value<std::string>()->default_value("1"), "master seed; run k uses episode_seed(S, k)")(
-        "methods,m", po::value<std::string>()->default_value("learned,direct,three-steps-ahead,final-destination"),
+        "methods,m",
+        po::value<std::string>()->default_value("learned,direct,three-steps-ahead,final-destination,oracle"),
         "comma-separated methods, in output order")("particles", po::value<std::string>()->default_value("1000"),
                                                     "particle-filter size")(
         "split", po::value<std::string>()->default_value("test"),
@@ -369,7 +370,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     if (vm.count("help")) {
       out << visible
           << "\nJSON: environment, runs, seed, test_trajectories, trajectories (file or generated), variant,\n"
-             "methods {mean_path_m, failed_runs_pct, failed_ci95_pct [low, high], stuck_runs_pct, visible_pct,\n"
+             "methods {mean_path_m, failed_runs_pct, failed_ci95_pct [low, high], stuck_runs_pct, overrides_pct,\n"
+             "visible_pct,\n"
              "longest_unseen_s, longest_unseen_max_s, reacquire_s, mean_distance_m,\n"
              "path_reduction_vs_direct_pct, paired_runs, z, p_z, t, p_t, mean_steps, mean_observations, routes,\n"
              "failed_runs (run indices)}.\n"
@@ -443,9 +445,9 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       const QTable* table = method == follow::FollowMethod::kLearned ? policy.find(start) : nullptr;
       if (method == follow::FollowMethod::kLearned && table == nullptr)
         throw UsageError("--episode-method learned needs --policy");
-      const auto chosen =
-          follow::make_follow_policy(method, space, table, follow::FollowVariant::from_manifest(policy.manifest),
-                                     follow::find_visits_table(policy, start));
+      const auto chosen = follow::make_follow_policy(
+          method, space, table, follow::FollowVariant::from_manifest(policy.manifest),
+          follow::find_visits_table(policy, start), map.destinations[static_cast<std::size_t>(t.to_destination)].node);
       const std::uint64_t seed = sim::episode_seed(options.seed, run);
       if (particles_step < 0) {  // the middle of the episode, found by a first run
         particles_step = static_cast<int>(follow::run_follow_episode(map, space, t, *chosen, seed, sim).steps / 2);
@@ -474,6 +476,7 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
       e["failed_runs_pct"] = fixed_number(s.failed_runs_pct);
       e["failed_ci95_pct"] = {fixed_number(s.failed_ci95_low_pct, 2), fixed_number(s.failed_ci95_high_pct, 2)};
       e["stuck_runs_pct"] = fixed_number(s.stuck_runs_pct, 2);
+      e["overrides_pct"] = fixed_number(s.overrides_pct, 2);
       e["visible_pct"] = fixed_number(s.visible_pct, 2);
       e["longest_unseen_s"] = fixed_number(s.longest_unseen_s, 2);
       e["longest_unseen_max_s"] = fixed_number(s.longest_unseen_max_s, 2);

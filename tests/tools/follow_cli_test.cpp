@@ -46,11 +46,11 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
   EXPECT_EQ(one.out, two.out);
   const json j = json::parse(one.out);
   EXPECT_EQ(j["runs"], 16);
-  for (const char* m : {"learned", "direct", "three-steps-ahead", "final-destination"}) {
+  for (const char* m : {"learned", "direct", "three-steps-ahead", "final-destination", "oracle"}) {
     ASSERT_TRUE(j["methods"].contains(m)) << m;
     for (const char* key :
          {"mean_path_m", "path_reduction_vs_direct_pct", "failed_runs_pct", "p_z", "p_t", "routes", "visible_pct",
-          "longest_unseen_s", "reacquire_s", "mean_distance_m", "stuck_runs_pct", "failed_ci95_pct"})
+          "longest_unseen_s", "reacquire_s", "mean_distance_m", "stuck_runs_pct", "failed_ci95_pct", "overrides_pct"})
       EXPECT_TRUE(j["methods"][m].contains(key)) << m << "." << key;
     const json& ci = j["methods"][m]["failed_ci95_pct"];
     ASSERT_EQ(ci.size(), 2u) << m;
@@ -67,6 +67,12 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
     for (const json& k : failed_runs) EXPECT_LT(k.get<int>(), j["runs"].get<int>()) << m;
   }
   EXPECT_TRUE(j["methods"]["direct"]["path_reduction_vs_direct_pct"].is_null());
+  // The rules change no rule's choice; the oracle never fails and drives no farther than direct following.
+  for (const char* m : {"direct", "three-steps-ahead", "final-destination", "oracle"})
+    EXPECT_EQ(j["methods"][m]["overrides_pct"].get<double>(), 0.0) << m;
+  EXPECT_EQ(j["methods"]["oracle"]["failed_runs_pct"].get<double>(), 0.0);
+  if (!j["methods"]["oracle"]["path_reduction_vs_direct_pct"].is_null())
+    EXPECT_GE(j["methods"]["oracle"]["path_reduction_vs_direct_pct"].get<double>(), 0.0);
   EXPECT_EQ(j["variant"], "recover") << "the default variant, read back from the Q-table file's header";
   // One episode for the picture.
   r = run(bench + " --methods direct --episode-json " + file("ep.json") + " --episode-run 3 --episode-method direct");

@@ -44,7 +44,9 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
                                       "' (trajectory '" + t.name + "')");
         visits = follow::find_visits_table(*tables, start);
       }
-      policies[m].push_back(follow::make_follow_policy(options.methods[m], space, table, variant, visits));
+      // The oracle knows this trajectory's final destination.
+      const NodeId destination = map.destinations[static_cast<std::size_t>(t.to_destination)].node;
+      policies[m].push_back(follow::make_follow_policy(options.methods[m], space, table, variant, visits, destination));
     }
   }
 
@@ -106,6 +108,7 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
     std::tie(s.failed_ci95_low_pct, s.failed_ci95_high_pct) = wilson_interval_pct(failed, s.runs);
     const double dt = result.step_s;
     double visible = 0.0, sensed = 0.0, distance = 0.0, longest = 0.0, reacquire = 0.0, reacquisitions = 0.0;
+    double decisions = 0.0, overridden = 0.0;
     int stuck = 0;
     for (const FollowRun& r : m.runs) {
       const follow::FollowRunMetrics& q = r.metrics;
@@ -117,6 +120,8 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
       reacquire += q.reacquire_steps * dt;
       reacquisitions += q.reacquisitions;
       stuck += q.longest_still_unseen_steps * dt > kFollowStuckSeconds ? 1 : 0;
+      decisions += q.decisions;
+      overridden += q.overridden_decisions;
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     s.visible_pct = sensed > 0.0 ? 100.0 * visible / sensed : nan;
@@ -124,6 +129,7 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
     s.longest_unseen_s = s.runs > 0 ? longest / s.runs : nan;
     s.reacquire_s = reacquisitions > 0.0 ? reacquire / reacquisitions : nan;
     s.stuck_runs_pct = s.runs > 0 ? 100.0 * stuck / s.runs : 0.0;
+    s.overrides_pct = decisions > 0.0 ? 100.0 * overridden / decisions : 0.0;
     s.mean_path_m = paths.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(paths);
     s.mean_steps = steps.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(steps);
     s.mean_observations = s.runs == 0 ? 0.0 : observations / s.runs;

@@ -16,6 +16,8 @@ const char* to_string(FollowMethod method) {
       return "three-steps-ahead";
     case FollowMethod::kFinalDestination:
       return "final-destination";
+    case FollowMethod::kOracle:
+      return "oracle";
   }
   return "?";
 }
@@ -24,12 +26,12 @@ FollowMethod parse_follow_method(const std::string& name) {
   for (FollowMethod m : all_follow_methods())
     if (name == to_string(m)) return m;
   throw std::invalid_argument("unknown following method '" + name +
-                              "' (expected learned, direct, three-steps-ahead or final-destination)");
+                              "' (expected learned, direct, three-steps-ahead, final-destination or oracle)");
 }
 
 std::vector<FollowMethod> all_follow_methods() {
   return {FollowMethod::kLearned, FollowMethod::kDirect, FollowMethod::kThreeStepsAhead,
-          FollowMethod::kFinalDestination};
+          FollowMethod::kFinalDestination, FollowMethod::kOracle};
 }
 
 LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table,
@@ -70,6 +72,15 @@ FollowAction LearnedFollowPolicy::decide(const FollowContext& context) const {
   return decide_with(context, *table_, visits_);
 }
 
+FollowChoice LearnedFollowPolicy::choose(const FollowContext& context) const {
+  const FollowAction action = decide(context);
+  if (variant_.heuristic_only) return {action, false};
+  const FollowAction rule = heuristic_step(context);
+  const bool same =
+      action.kind == rule.kind && (action.kind != FollowActionKind::kMove || action.target == rule.target);
+  return {action, !same};
+}
+
 FollowAction LearnedFollowPolicy::decide_with(const FollowContext& context, const QTable& table,
                                               const QTable* visits) const {
   if (variant_.heuristic_only) return heuristic_step(context);
@@ -97,6 +108,16 @@ FollowAction DirectFollowingPolicy::decide(const FollowContext& context) const {
   return space_->step_toward(context.robot_node, target);
 }
 
+OracleFollowPolicy::OracleFollowPolicy(const FollowActionSpace& space, NodeId destination)
+    : space_(&space), destination_(destination) {
+  if (!destination.valid() || destination.value >= space.node_count())
+    throw std::invalid_argument("oracle following policy: needs the person's true destination node");
+}
+
+FollowAction OracleFollowPolicy::decide(const FollowContext& context) const {
+  return space_->step_toward(context.robot_node, space_->robot_proxy(destination_));
+}
+
 PredictionHeuristicPolicy::PredictionHeuristicPolicy(const FollowActionSpace& space, FollowMethod method)
     : space_(&space), method_(method) {
   if (method != FollowMethod::kThreeStepsAhead && method != FollowMethod::kFinalDestination)
@@ -112,7 +133,7 @@ FollowAction PredictionHeuristicPolicy::decide(const FollowContext& context) con
 
 std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const FollowActionSpace& space,
                                                  const QTable* table, const FollowVariant& variant,
-                                                 const QTable* visits) {
+                                                 const QTable* visits, NodeId true_destination) {
   switch (method) {
     case FollowMethod::kLearned:
       if (table == nullptr) throw std::invalid_argument("the learned policy needs a Q-table");
@@ -122,6 +143,8 @@ std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const Foll
     case FollowMethod::kThreeStepsAhead:
     case FollowMethod::kFinalDestination:
       return std::make_unique<PredictionHeuristicPolicy>(space, method);
+    case FollowMethod::kOracle:
+      return std::make_unique<OracleFollowPolicy>(space, true_destination);
   }
   throw std::invalid_argument("unknown following method");
 }

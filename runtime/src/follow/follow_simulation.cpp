@@ -174,13 +174,21 @@ FollowEpisodeResult run_follow_episode(const CompiledMap& map, const FollowActio
   options.convert_waits_to_observations = policy.converts_waits_to_observations();
   options.filter = policy.filter_options(options.filter);
   FollowSimulation simulation(map, space, trajectory, seed, options);
-  while (!simulation.done()) simulation.execute(policy.decide(simulation.context()));
+  int decisions = 0, overridden = 0;
+  while (!simulation.done()) {
+    const FollowChoice choice = policy.choose(simulation.context());
+    ++decisions;
+    overridden += choice.overrides_rule ? 1 : 0;
+    simulation.execute(choice.action);
+  }
   FollowEpisodeResult result;
   result.met = simulation.met();
   result.robot_path_m = simulation.robot_path_m();
   result.steps = simulation.step();
   result.observations = simulation.observation_count();
   result.metrics = simulation.metrics();
+  result.metrics.decisions = decisions;
+  result.metrics.overridden_decisions = overridden;
   result.records = simulation.records();
   result.particles = simulation.recorded_particles();
   return result;

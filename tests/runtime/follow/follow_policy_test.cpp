@@ -80,6 +80,44 @@ TEST(FollowPolicy, HeuristicsHeadForThePredictionThroughTheRobotProxy) {
   EXPECT_THROW(follow::PredictionHeuristicPolicy(space, follow::FollowMethod::kDirect), std::invalid_argument);
 }
 
+TEST(FollowPolicy, OracleDrivesTheShortestPathToTheTrueDestination) {
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  const follow::OracleFollowPolicy oracle(space, NodeId(10));
+  follow::FollowContext c = at(0, kSlitNode);
+  c.prediction.destination_node = NodeId(19);  // what it believes does not matter
+  EXPECT_EQ(oracle.decide(c).target, space.step_toward(NodeId(0), NodeId(10)).target);
+  EXPECT_EQ(oracle.decide(at(10, 3)).kind, follow::FollowActionKind::kWait);
+  EXPECT_FALSE(oracle.choose(c).overrides_rule);
+  EXPECT_THROW(follow::make_follow_policy(follow::FollowMethod::kOracle, space), std::invalid_argument);
+  EXPECT_EQ(
+      follow::make_follow_policy(follow::FollowMethod::kOracle, space, nullptr, {}, nullptr, NodeId(10))->method(),
+      follow::FollowMethod::kOracle);
+}
+
+TEST(FollowPolicy, ChooseSaysWhenTheTableChangedTheRulesChoice) {
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  follow::FollowVariant v = follow::FollowVariant::named("prior");
+  v.min_visits = 0;  // no visit counts in this test
+  QTable q(space.action_counts(), 0.0);
+  const follow::LearnedFollowPolicy rule_only(space, follow::FollowVariant::named("heuristic"));
+  follow::FollowContext c = at(0, 10);
+  c.person_visible = true;  // the rule trails them
+  c.person_node = NodeId(10);
+  EXPECT_FALSE(rule_only.choose(c).overrides_rule);
+  const follow::LearnedFollowPolicy flat(space, q, v);
+  const follow::FollowChoice same = flat.choose(c);  // no value above the margin: the rule's step
+  EXPECT_FALSE(same.overrides_rule);
+  // A wait worth far more than the margin in this state overrides the rule's move.
+  ASSERT_EQ(same.action.kind, follow::FollowActionKind::kMove);
+  q.set_value(space.state(NodeId(0), NodeId(10)), follow::FollowActionSpace::kWaitIndex, 2.0 * v.override_margin + 1.0);
+  const follow::LearnedFollowPolicy tuned(space, q, v);
+  const follow::FollowChoice other = tuned.choose(c);
+  EXPECT_EQ(other.action.kind, follow::FollowActionKind::kWait);
+  EXPECT_TRUE(other.overrides_rule);
+}
+
 TEST(FollowPolicy, MethodNamesRoundTrip) {
   for (follow::FollowMethod method : follow::all_follow_methods())
     EXPECT_EQ(follow::parse_follow_method(to_string(method)), method);

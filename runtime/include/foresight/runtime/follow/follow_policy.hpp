@@ -11,7 +11,11 @@
 // * three-steps-ahead heuristic: one node toward the predicted node
 //   (prediction i = 3 steps ahead), its robot proxy when unreachable;
 // * final-destination heuristic: one node toward the predicted final
-//   destination (robot proxy when unreachable).
+//   destination (robot proxy when unreachable);
+// * oracle: knows the person's true final destination (and so their route's
+//   end) and drives the robot's shortest path there, then waits: the
+//   shortest path any follower could drive, an upper bound on what foresight
+//   can save (benchmarks only: a robot does not know it).
 // Only the learned policy turns waits into observations: the heuristics and
 // direct following have no observation action (5.5.1: "the heuristic ...
 // does not consider observation actions").
@@ -27,12 +31,26 @@
 
 namespace foresight::follow {
 
-enum class FollowMethod : std::uint8_t { kLearned = 0, kDirect = 1, kThreeStepsAhead = 2, kFinalDestination = 3 };
-// "learned", "direct", "three-steps-ahead", "final-destination".
+enum class FollowMethod : std::uint8_t {
+  kLearned = 0,
+  kDirect = 1,
+  kThreeStepsAhead = 2,
+  kFinalDestination = 3,
+  kOracle = 4
+};
+// "learned", "direct", "three-steps-ahead", "final-destination", "oracle".
 const char* to_string(FollowMethod method);
 // Throws std::invalid_argument for an unknown name.
 FollowMethod parse_follow_method(const std::string& name);
 std::vector<FollowMethod> all_follow_methods();
+
+// A decision and whether learned values made it: `overrides_rule` is true
+// when the learned policy's action differs from the one its rule (the
+// variant's heuristic step, follow_heuristic.hpp) would have taken.
+struct FollowChoice {
+  FollowAction action;
+  bool overrides_rule = false;
+};
 
 class FollowPolicy {
  public:
@@ -40,6 +58,8 @@ class FollowPolicy {
   virtual FollowMethod method() const = 0;
   // The action to take; never a move over a robot-impassable edge.
   virtual FollowAction decide(const FollowContext& context) const = 0;
+  // decide() and whether learned values changed the rule's choice (never, for a rule).
+  virtual FollowChoice choose(const FollowContext& context) const { return {decide(context), false}; }
   // Whether successive waits out of view are executed as observations.
   virtual bool converts_waits_to_observations() const { return false; }
   // The particle filter this policy decides on: `base` as given, or changed
@@ -66,6 +86,7 @@ class LearnedFollowPolicy final : public FollowPolicy {
   // exactly the rule the robot runs (without the visit counts, which are
   // still being collected).
   FollowAction decide_with(const FollowContext& context, const QTable& table, const QTable* visits) const;
+  FollowChoice choose(const FollowContext& context) const override;
   bool converts_waits_to_observations() const override { return true; }
   ParticleFilterOptions filter_options(const ParticleFilterOptions& base) const override {
     return variant_.filter_options(base);
@@ -93,6 +114,18 @@ class DirectFollowingPolicy final : public FollowPolicy {
   const FollowActionSpace* space_;
 };
 
+class OracleFollowPolicy final : public FollowPolicy {
+ public:
+  // `destination` is the person's true final destination node.
+  OracleFollowPolicy(const FollowActionSpace& space, NodeId destination);
+  FollowMethod method() const override { return FollowMethod::kOracle; }
+  FollowAction decide(const FollowContext& context) const override;
+
+ private:
+  const FollowActionSpace* space_;
+  NodeId destination_;
+};
+
 class PredictionHeuristicPolicy final : public FollowPolicy {
  public:
   // kThreeStepsAhead or kFinalDestination (std::invalid_argument otherwise).
@@ -106,10 +139,12 @@ class PredictionHeuristicPolicy final : public FollowPolicy {
 };
 
 // The policy for `method`; kLearned needs `table` (std::invalid_argument if
-// null), trained as `variant` (with `visits` when the variant falls back).
+// null), trained as `variant` (with `visits` when the variant falls back);
+// kOracle needs the person's true destination node (std::invalid_argument
+// when invalid).
 std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const FollowActionSpace& space,
                                                  const QTable* table = nullptr, const FollowVariant& variant = {},
-                                                 const QTable* visits = nullptr);
+                                                 const QTable* visits = nullptr, NodeId true_destination = NodeId());
 
 // The learned policy's tables in a Q-table file: the values of `start`, and
 // (when the file has them) how often training tried each pair.

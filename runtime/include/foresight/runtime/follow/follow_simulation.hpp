@@ -58,6 +58,10 @@ struct FollowRunMetrics {
   // Longest run of steps standing still with the person unseen and the
   // prediction unchanged (FollowContext::still_unseen_steps).
   int longest_still_unseen_steps = 0;
+  // Policy decisions (run_follow_episode), and those in which learned values
+  // changed the rule's choice (FollowPolicy::choose).
+  int decisions = 0;
+  int overridden_decisions = 0;
 };
 
 struct FollowStepRecord {

@@ -14,6 +14,9 @@
 //   runs both the method and direct following succeeded in (a paired
 //   sample; positive = shorter than direct following), with the two-tailed
 //   paired z-test (the dissertation's test) and paired t-test on those pairs;
+// * overrides_pct: the share of decisions in which the learned values
+//   changed the choice of the policy's rule (FollowPolicy::choose; 0 for
+//   the rules themselves);
 // * what users of following benchmarks expect: the share of steps with the
 //   person in view, the longest time unseen, the mean time from losing the
 //   person to seeing them again, the mean robot-person distance, and the
@@ -100,6 +103,7 @@ struct FollowMethodSummary {
   double reacquire_s = 0.0;              // mean time from losing the person to seeing them again (NaN if never)
   double mean_distance_m = 0.0;          // robot-person distance over all steps
   double stuck_runs_pct = 0.0;           // runs with a stuck stretch (kFollowStuckSeconds)
+  double overrides_pct = 0.0;            // decisions in which learned values changed the rule's choice
   double mean_path_m = 0.0;              // over the method's successful runs (NaN if none)
   double mean_steps = 0.0;               // time to meet, successful runs, in steps
   double mean_observations = 0.0;        // observation actions per run
