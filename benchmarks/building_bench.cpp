@@ -9,11 +9,12 @@
 //                                             (as a SearchSession keeps it), from kStartNodes
 //                                             robot nodes spread over the floor in turn
 //   BM_BuildingHmmStep/<floor>                predict() then observe_negative() with a FOV set
-//   BM_BuildingFollowStep/<floor>             FollowSession::step with Q-tables of one value (the
-//                                             step's cost does not depend on the values), the
-//                                             person walking the floor's first typical path;
-//                                             skipped where the dense Q-tables would not fit
-//                                             kMaxQTableBytes (their size is a counter either way)
+//   BM_BuildingFollowStep/<floor>             FollowSession::step of the default variant with
+//                                             tables of one value (the step's cost does not depend
+//                                             on the values), the person walking the floor's first
+//                                             typical path; skipped where the tables would not fit
+//                                             kMaxQTableBytes (their size is a counter either way;
+//                                             the relative state's do not grow with the floor)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -146,16 +147,21 @@ void BM_BuildingHmmStep(benchmark::State& state, Floor* f) {
   floor_counters(state, map);
 }
 
-// Bytes of one dense Q-table over the default variant's states
-// (follow_states.hpp: robot node x predicted node, twice with the view):
-// 8 per state offset and 8 per (state, action) value.
-double q_table_bytes(const follow::FollowActionSpace& space, bool seen_in_state) {
+// Bytes of one Q-table of `variant`: 8 per row offset and 8 per (row,
+// action) value; rows are the relative state's features (a count that does
+// not grow with the map) or, for the tabular states (follow_states.hpp),
+// robot node x predicted node, twice with the view.
+double q_table_bytes(const follow::FollowActionSpace& space, const follow::FollowVariant& variant) {
+  if (variant.relative_state) {
+    const double features = follow::FollowFeatures().count();
+    return 8.0 * features + 8.0 * features * follow::kRelativeActionCount;
+  }
   const double n = static_cast<double>(space.node_count());
   double actions = 0.0;
   for (int k = 0; k < space.node_count(); ++k) {
     actions += static_cast<double>(space.action_count(NodeId(k)));
   }
-  const double views = seen_in_state ? 2.0 : 1.0;
+  const double views = variant.seen_in_state ? 2.0 : 1.0;
   return views * (8.0 * n * n + 8.0 * n * actions);
 }
 
@@ -168,7 +174,7 @@ void BM_BuildingFollowStep(benchmark::State& state, Floor* f) {
   const CompiledMap& map = *f->map;
   const follow::FollowVariant variant = follow::FollowVariant::named("default");
   const follow::FollowActionSpace space(map);
-  const double bytes = 2.0 * q_table_bytes(space, variant.seen_in_state);  // the policy and its visit counts
+  const double bytes = 2.0 * q_table_bytes(space, variant);  // the policy and its visit counts
   state.counters["q_table_bytes"] = bytes;
   floor_counters(state, map);
   if (bytes > kMaxQTableBytes) {
@@ -182,12 +188,12 @@ void BM_BuildingFollowStep(benchmark::State& state, Floor* f) {
   }
   const TypicalPath& walk = map.person.paths.front();
   const std::string start = map.destinations[static_cast<std::size_t>(walk.from)].name;
-  const follow::FollowStates states(space, variant.seen_in_state);
+  const std::vector<int> rows = follow::follow_table_rows(space, variant);
   QTableFile tables;
   tables.manifest = variant.to_manifest();
   tables.manifest["graph_fingerprint"] = follow::follow_graph_fingerprint(map);
-  tables.tables.push_back({start, QTable(states.action_counts(), 0.0)});
-  tables.tables.push_back({follow::visits_table_name(start), QTable(states.action_counts(), 10.0)});
+  tables.tables.push_back({start, QTable(rows, 0.0)});
+  tables.tables.push_back({follow::visits_table_name(start), QTable(rows, 10.0)});
   follow::FollowSession session = follow::FollowSession::create(map, std::move(tables));
   // The person passes one path node per step (about their speed); the robot
   // trails one node behind; every third step the person is not seen.

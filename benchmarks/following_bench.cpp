@@ -65,15 +65,15 @@ void BM_FollowTrainOneTable(benchmark::State& state) {
 void BM_FollowDecision(benchmark::State& state) {
   const FollowData& d = data();
   const follow::FollowActionSpace space(d.map);
-  // The default variant's layout and rule: the guard, the fallback (visit
-  // counts), the heuristic prior.
+  // The default variant's layout and rule: the guard, the visit counts, the
+  // relative state's features and values.
   const follow::FollowVariant variant = follow::FollowVariant::named("default");
-  const follow::FollowStates states(space, variant.seen_in_state);
+  const std::vector<int> rows = follow::follow_table_rows(space, variant);
   QTableFile tables;
   tables.manifest = variant.to_manifest();
   tables.manifest["graph_fingerprint"] = follow::follow_graph_fingerprint(d.map);
-  tables.tables.push_back({"office", QTable(states.action_counts(), 0.0)});
-  tables.tables.push_back({follow::visits_table_name("office"), QTable(states.action_counts(), 10.0)});
+  tables.tables.push_back({"office", QTable(rows, 0.0)});
+  tables.tables.push_back({follow::visits_table_name("office"), QTable(rows, 10.0)});
   follow::FollowSessionOptions options;  // 1000 particles, i = 3
   follow::FollowSession session = follow::FollowSession::create(d.map, tables, options);
   const follow::PersonTrajectory* walk = nullptr;

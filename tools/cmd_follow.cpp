@@ -156,20 +156,29 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
         "trajectory-seed", po::value<std::string>()->default_value("1"),
         "seed of generated walks (no trajectory file)")(
         "variant", po::value<std::string>()->default_value("default"),
-        "dissertation, replacing, unstuck, fallback, trail, prior, sweep, intercept, seen, shaping, heuristic or "
-        "default "
+        "dissertation, replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, relative, pathcost, "
+        "seen, shaping, heuristic or default "
         "(docs/following.md); changes joined by '+' for a custom set")(
         "episodes", po::value<std::string>()->default_value("4000"), "learning episodes per Q-table")(
         "seed", po::value<std::string>()->default_value("1"), "learning seed")(
         "particles", po::value<std::string>()->default_value("200"), "particle-filter size while learning")(
         "alpha", po::value<std::string>()->default_value("0.1"), "learning rate")(
-        "gamma", po::value<std::string>()->default_value("0.95"), "discount")(
+        "gamma", po::value<std::string>(), "discount (default: the variant's; 0.95, pathcost 1)")(
         "lambda", po::value<std::string>()->default_value("0.9"), "eligibility-trace decay")(
+        "epsilon-schedule", po::value<std::string>(), "exploration, e.g. 0:0.35,2000:0.1 (default: the variant's)")(
+        "r-max", po::value<std::string>(),
+        "R_max: Eq. 31's meeting reward, the path reward's price of not meeting (default: the variant's)")(
+        "unseen-weight", po::value<std::string>(),
+        "path reward: per step out of view, this times the robot's distance to the prediction (default 0)")(
+        "min-visits", po::value<std::string>(),
+        "fallback and relative variants: training visits an action needs before it is trusted (default: the "
+        "variant's)")("lateness-cost", po::value<std::string>(),
+                      "path reward: metres charged per step the person waits at their destination (default 1)")(
         "traces", po::value<std::string>(),
         "accumulating (Eq. 16) or replacing eligibility traces (default: the variant's)")(
         "override-margin", po::value<std::string>(),
-        "prior variants: how much more (Eq. 31 units) a learned action must be worth than the heuristic's "
-        "(default: the variant's)")(
+        "prior and relative variants: how much more (reward units) a learned action must be worth than the "
+        "rule's (default: the variant's)")(
         "intercept-confidence", po::value<std::string>(),
         "intercept variants: predicted-destination weight in [0, 1] above which the robot meets the person "
         "there instead of trailing them (default: the variant's)")(
@@ -203,12 +212,33 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
                           ? static_cast<int>(parse_integer("threads", vm["threads"].as<std::string>(), 1, 1024))
                           : default_threads();
     options.sarsa.alpha = parse_fraction("alpha", vm["alpha"].as<std::string>());
-    options.sarsa.gamma = parse_fraction("gamma", vm["gamma"].as<std::string>());
     options.sarsa.lambda = parse_fraction("lambda", vm["lambda"].as<std::string>());
     try {
       options.variant = follow::FollowVariant::named(vm["variant"].as<std::string>());
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--variant: ") + e.what());
+    }
+    if (vm.count("epsilon-schedule")) {
+      try {
+        options.sarsa.epsilon_schedule = parse_epsilon_schedule(vm["epsilon-schedule"].as<std::string>());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--epsilon-schedule: ") + e.what());
+      }
+    }
+    if (vm.count("r-max")) {
+      options.r_max = parse_non_negative("r-max", vm["r-max"].as<std::string>());
+      if (options.r_max <= 0.0) throw UsageError("--r-max: must be > 0");
+    }
+    if (vm.count("unseen-weight"))
+      options.unseen_weight = parse_non_negative("unseen-weight", vm["unseen-weight"].as<std::string>());
+    if (vm.count("min-visits"))
+      options.variant.min_visits =
+          static_cast<int>(parse_integer("min-visits", vm["min-visits"].as<std::string>(), 0, 100000000));
+    if (vm.count("lateness-cost"))
+      options.lateness_cost_m = parse_non_negative("lateness-cost", vm["lateness-cost"].as<std::string>());
+    if (vm.count("gamma")) {  // the variant records the discount it was trained with
+      options.sarsa.gamma = parse_fraction("gamma", vm["gamma"].as<std::string>());
+      options.variant.gamma = options.sarsa.gamma;
     }
     if (vm.count("traces")) {
       const std::string traces = vm["traces"].as<std::string>();
@@ -218,9 +248,9 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
       options.variant.name += traces == "replacing" ? "+replacing" : "+accumulating";
     }
     if (vm.count("override-margin")) {
-      if (!options.variant.heuristic_prior)
+      if (!options.variant.heuristic_prior && !options.variant.relative_state)
         throw UsageError("--override-margin: variant '" + options.variant.name +
-                         "' has no heuristic prior (use prior, sweep, intercept or a set with +prior)");
+                         "' has no rule to override (use prior, sweep, intercept, relative or a set with +prior)");
       options.variant.override_margin = parse_non_negative("override-margin", vm["override-margin"].as<std::string>());
     }
     if (vm.count("intercept-confidence")) {
@@ -268,7 +298,7 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
     j["trajectories"] = set.source;
     json tables = json::array();
     for (const FollowTableResult& t : result.tables) {
-      const LearningCurveSummary c = summarize_learning_curve(t.learning.curve, options.r_max);
+      const LearningCurveSummary c = summarize_learning_curve(t.learning.curve, resolve_follow_training(options).r_max);
       json e;
       e["start"] = t.start_destination;
       e["training_trajectories"] = t.training_trajectories;

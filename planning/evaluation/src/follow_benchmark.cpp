@@ -58,6 +58,8 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
   for (follow::FollowMethod m : options.methods)
     result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(options.runs))});
   const std::size_t method_count = options.methods.size();
+  follow::FollowSimulationOptions simulation = options.simulation;
+  if (!simulation.filter_model) simulation.filter_model = follow::ParticleFilterModel::build(map);  // one for every run
   SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * method_count);
   shared.start();
   parallel_for_indexed(
@@ -67,7 +69,7 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
         const std::size_t m = item % method_count;
         const std::size_t t = k % test.size();
         const follow::FollowEpisodeResult e = follow::run_follow_episode(
-            map, space, test[t], *policies[m][t], sim::episode_seed(options.seed, k), options.simulation);
+            map, space, test[t], *policies[m][t], sim::episode_seed(options.seed, k), simulation);
         FollowRun& run = result.methods[m].runs[k];
         run.trajectory = static_cast<std::int32_t>(t);
         run.route = test[t].route;

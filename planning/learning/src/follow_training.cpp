@@ -11,8 +11,56 @@
 
 namespace foresight {
 
+namespace {
+
+// Eq. 31 variants (5.5.1).
+constexpr double kEq31Epsilon = 0.35;
+constexpr double kEq31RMax = 10000.0;
+// The relative state: little exploration, less for the last quarter.
+constexpr double kRelativeEpsilon = 0.1;
+constexpr double kRelativeLateEpsilon = 0.02;
+// The path reward: a run that does not meet the person costs as much as
+// 200 m of driving (several of data/follow's routes; a price of 10 000
+// drowns the metres in the noise of rare failures).
+constexpr double kPathFailureCostM = 200.0;
+
+// Checks an environment's inputs and sets its simulation up for learning:
+// no records, waits become observations, the variant's filter, the map's
+// shared filter tables.
+void prepare_learning(const CompiledMap& map, std::size_t trajectories, std::size_t direct_paths,
+                      FollowTrainingOptions& options) {
+  if (trajectories == 0) throw std::invalid_argument("follow learning: no training trajectory");
+  if (direct_paths != trajectories)
+    throw std::invalid_argument("follow learning: one direct-following path per trajectory expected");
+  options.simulation.record = false;
+  options.simulation.record_particles_at_step = -1;
+  options.simulation.convert_waits_to_observations = true;
+  options.simulation.filter = options.variant.filter_options(options.simulation.filter);
+  if (!options.simulation.filter_model) options.simulation.filter_model = follow::ParticleFilterModel::build(map);
+}
+
+}  // namespace
+
+FollowTrainingOptions resolve_follow_training(const FollowTrainingOptions& given) {
+  FollowTrainingOptions o = given;
+  const bool path = o.variant.reward == follow::FollowReward::kPath;
+  if (o.r_max == 0.0) o.r_max = path ? kPathFailureCostM : kEq31RMax;
+  if (o.sarsa.epsilon_schedule.empty()) {
+    if (o.variant.relative_state) {
+      const int late = std::max(1, o.sarsa.max_episodes - o.sarsa.max_episodes / 4);
+      o.sarsa.epsilon_schedule = {{0, kRelativeEpsilon}};
+      if (late < o.sarsa.max_episodes) o.sarsa.epsilon_schedule.push_back({late, kRelativeLateEpsilon});
+    } else {
+      o.sarsa.epsilon_schedule = {{0, kEq31Epsilon}};
+    }
+  }
+  if (o.variant.gamma > 0.0) o.sarsa.gamma = o.variant.gamma;
+  if (o.variant.replacing_traces) o.sarsa.traces = TraceKind::kReplacing;
+  return o;
+}
+
 FollowTrainingOptions::FollowTrainingOptions() {
-  sarsa.epsilon_schedule = {{0, 0.35}};
+  sarsa.epsilon_schedule.clear();
   sarsa.max_episodes = 4000;
   sarsa.max_steps_per_episode = 100;
   simulation.filter.particle_count = 200;
@@ -28,6 +76,8 @@ void validate(const FollowTrainingOptions& options) {
   if (!(options.variant.intercept_confidence >= 0.0 && options.variant.intercept_confidence <= 1.0))
     throw std::invalid_argument("variant: intercept_confidence must be in [0, 1]");
   if (!(options.r_max > 0.0) || !std::isfinite(options.r_max)) throw std::invalid_argument("r_max must be > 0");
+  if (!(options.lateness_cost_m >= 0.0) || !std::isfinite(options.lateness_cost_m))
+    throw std::invalid_argument("lateness_cost_m must be >= 0");
   if (options.threads < 1) throw std::invalid_argument("threads must be >= 1");
   if (options.simulation.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
   if (options.simulation.filter.particle_count < 1) throw std::invalid_argument("particle count must be >= 1");
@@ -43,14 +93,44 @@ FollowLearningEnvironment::FollowLearningEnvironment(const CompiledMap& map, con
       trajectories_(std::move(trajectories)),
       direct_path_m_(std::move(direct_path_m)),
       options_(options) {
-  if (trajectories_.empty()) throw std::invalid_argument("follow learning: no training trajectory");
-  if (direct_path_m_.size() != trajectories_.size())
-    throw std::invalid_argument("follow learning: one direct-following path per trajectory expected");
-  options_.simulation.record = false;
-  options_.simulation.record_particles_at_step = -1;
-  options_.simulation.convert_waits_to_observations = true;
-  options_.simulation.filter = options_.variant.filter_options(options_.simulation.filter);
+  prepare_learning(*map_, trajectories_.size(), direct_path_m_.size(), options_);
 }
+
+namespace {
+
+// The reward of one executed action (Eq. 31, or the path), and whether the
+// episode ended; counts the meetings that earned R_max.
+SarsaStep follow_reward(const CompiledMap& map, const follow::FollowActionSpace& space,
+                        const follow::FollowSimulation& simulation, const follow::FollowAction& executed,
+                        double direct_path_m, const FollowTrainingOptions& options, int& successes) {
+  const follow::FollowContext& c = simulation.context();
+  const double action_cost =
+      executed.kind == follow::FollowActionKind::kMove ? map.edges[executed.edge.index()].length_m : 0.0;
+  SarsaStep out;
+  out.terminal = simulation.done();
+  if (options.variant.reward == follow::FollowReward::kPath) {
+    const bool waiting_for_robot = !simulation.met() && c.step > simulation.trajectory().arrival_step();
+    const double unseen_m = options.unseen_weight > 0.0 && !c.person_visible && c.prediction.node.valid()
+                                ? options.unseen_weight * space.robot_distance_to_m(c.robot_node, c.prediction.node)
+                                : 0.0;
+    out.reward = -action_cost - (waiting_for_robot ? options.lateness_cost_m : 0.0) - unseen_m -
+                 (out.terminal && !simulation.met() ? options.r_max : 0.0);
+    return out;
+  }
+  if (simulation.met() && simulation.robot_path_m() < direct_path_m) {
+    out.reward = options.r_max;
+    out.terminal = true;
+    ++successes;
+    return out;
+  }
+  const double to_destination = space.robot_distance_to_m(c.robot_node, simulation.destination_node());
+  const double to_prediction =
+      c.person_visible || !c.prediction.node.valid() ? 0.0 : space.robot_distance_to_m(c.robot_node, c.prediction.node);
+  out.reward = -to_destination - to_prediction - action_cost;
+  return out;
+}
+
+}  // namespace
 
 int FollowLearningEnvironment::current_state() const { return states_.of(simulation_->context()); }
 
@@ -80,23 +160,8 @@ int FollowLearningEnvironment::reset(sim::Rng& rng) {
 SarsaStep FollowLearningEnvironment::step(int state, int action, sim::Rng& /*rng*/) {
   const NodeId robot = states_.robot_of(state);
   const follow::FollowAction executed = simulation_->execute(space_->action(robot, action));
-  const follow::FollowContext& c = simulation_->context();
-  SarsaStep out;
+  SarsaStep out = follow_reward(*map_, *space_, *simulation_, executed, direct_path_m_[current_], options_, successes_);
   out.next_state = current_state();
-  if (simulation_->met() && simulation_->robot_path_m() < direct_path_m_[current_]) {
-    out.reward = options_.r_max;
-    out.terminal = true;
-    ++successes_;
-  } else {
-    const double to_destination = space_->robot_distance_to_m(c.robot_node, simulation_->destination_node());
-    const double to_prediction = c.person_visible || !c.prediction.node.valid()
-                                     ? 0.0
-                                     : space_->robot_distance_to_m(c.robot_node, c.prediction.node);
-    const double action_cost =
-        executed.kind == follow::FollowActionKind::kMove ? map_->edges[executed.edge.index()].length_m : 0.0;
-    out.reward = -to_destination - to_prediction - action_cost;
-    out.terminal = simulation_->done();
-  }
   if (options_.variant.potential_shaping) {
     const double next = out.terminal ? 0.0 : potential(out.next_state);
     out.reward += options_.sarsa.gamma * next - potential(state);
@@ -104,12 +169,55 @@ SarsaStep FollowLearningEnvironment::step(int state, int action, sim::Rng& /*rng
   return out;
 }
 
+FollowRelativeLearningEnvironment::FollowRelativeLearningEnvironment(
+    const CompiledMap& map, const follow::FollowActionSpace& space,
+    std::vector<const follow::PersonTrajectory*> trajectories, std::vector<double> direct_path_m,
+    const FollowTrainingOptions& options)
+    : map_(&map),
+      space_(&space),
+      trajectories_(std::move(trajectories)),
+      direct_path_m_(std::move(direct_path_m)),
+      options_(options) {
+  prepare_learning(map, trajectories_.size(), direct_path_m_.size(), options_);
+}
+
+void FollowRelativeLearningEnvironment::features_of_context(std::vector<int>& out) const {
+  features_.active(follow::relative_follow_state(*space_, simulation_->context()), out);
+}
+
+void FollowRelativeLearningEnvironment::reset(sim::Rng& rng, std::vector<int>& features) {
+  current_ = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(trajectories_.size()) - 1));
+  simulation_.emplace(*map_, *space_, *trajectories_[current_], rng.next_u64(), options_.simulation);
+  features_of_context(features);
+}
+
+SarsaStep FollowRelativeLearningEnvironment::step(int action, sim::Rng& /*rng*/, std::vector<int>& features) {
+  const follow::FollowAction requested = follow::relative_action_step(*space_, simulation_->context(), options_.variant,
+                                                                      static_cast<follow::RelativeAction>(action));
+  const follow::FollowAction executed = simulation_->execute(requested);
+  const SarsaStep out =
+      follow_reward(*map_, *space_, *simulation_, executed, direct_path_m_[current_], options_, successes_);
+  if (!out.terminal) features_of_context(features);
+  return out;
+}
+
+int FollowRelativeLearningEnvironment::exploited_action(const std::vector<int>& features, const QTable& weights) const {
+  const follow::FollowVariant& v = options_.variant;
+  if (v.still_guard_steps > 0 && simulation_->context().still_steps >= v.still_guard_steps)
+    return static_cast<int>(follow::RelativeAction::kRule);
+  if (!rule_) {
+    follow::FollowVariant rule = v;
+    rule.min_visits = 0;  // the counts are still being collected
+    rule_.emplace(*space_, weights, rule);
+  }
+  return static_cast<int>(rule_->relative_choice(features, weights));
+}
+
 FollowTrainingResult train_follow_policies(const CompiledMap& map,
                                            const std::vector<follow::PersonTrajectory>& trajectories,
                                            const FollowTrainingOptions& given, ProgressSink& progress) {
-  validate(given);
-  FollowTrainingOptions options = given;
-  if (options.variant.replacing_traces) options.sarsa.traces = TraceKind::kReplacing;
+  FollowTrainingOptions options = resolve_follow_training(given);
+  validate(options);
   const follow::FollowActionSpace space(map);
   std::map<std::int32_t, std::vector<const follow::PersonTrajectory*>> by_start;
   for (const follow::PersonTrajectory& t : trajectories) {
@@ -119,6 +227,7 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
   }
   if (by_start.empty()) throw std::invalid_argument("follow training: no training trajectory");
 
+  options.simulation.filter_model = follow::ParticleFilterModel::build(map);  // one for every episode
   // Direct following's path on each training trajectory: the success bar of Eq. 31.
   const follow::DirectFollowingPolicy direct(space);
   std::map<std::int32_t, std::vector<double>> direct_path_m;
@@ -140,11 +249,23 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
     p.name = map.destinations[static_cast<std::size_t>(start)].name;
     p.options = options.sarsa;
     p.options.seed = sim::derive_seed(options.sarsa.seed, static_cast<std::uint64_t>(start));
+    // Every decision takes at least one step: the simulation's limit ends the episode.
+    for (const follow::PersonTrajectory* t : list)
+      p.options.max_steps_per_episode = static_cast<int>(
+          std::max<std::int64_t>(p.options.max_steps_per_episode, follow::follow_step_limit(*t, options.simulation)));
     const auto* trajectories_of_start = &list;
     const auto* direct_of_start = &direct_path_m.at(start);
-    p.make_environment = [&map, &space, trajectories_of_start, direct_of_start, &options]() {
-      return std::make_unique<FollowLearningEnvironment>(map, space, *trajectories_of_start, *direct_of_start, options);
-    };
+    if (options.variant.relative_state) {
+      p.make_linear_environment = [&map, &space, trajectories_of_start, direct_of_start, &options]() {
+        return std::make_unique<FollowRelativeLearningEnvironment>(map, space, *trajectories_of_start, *direct_of_start,
+                                                                   options);
+      };
+    } else {
+      p.make_environment = [&map, &space, trajectories_of_start, direct_of_start, &options]() {
+        return std::make_unique<FollowLearningEnvironment>(map, space, *trajectories_of_start, *direct_of_start,
+                                                           options);
+      };
+    }
     problems.push_back(std::move(p));
   }
   std::vector<SarsaResult> learned = train_many(problems, options.threads, progress);
@@ -166,11 +287,16 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
     ++k;
   }
   auto& m = result.file.manifest;
-  m["state_space"] = "follow-graph-v1: s = robot_node * N + predicted_node" +
-                     std::string(options.variant.seen_in_state ? " (+ N * N while the person is in view)" : "") +
-                     ", N = " + std::to_string(map.node_count());
+  m["state_space"] =
+      options.variant.relative_state
+          ? std::string(follow::FollowFeatures::description())
+          : "follow-graph-v1: s = robot_node * N + predicted_node" +
+                std::string(options.variant.seen_in_state ? " (+ N * N while the person is in view)" : "") +
+                ", N = " + std::to_string(map.node_count());
   for (const auto& [key, value] : options.variant.to_manifest()) m[key] = value;
-  m["actions"] = "0 wait, 1 observe, 2 + j move to the j-th robot-passable neighbour (ascending node id)";
+  m["actions"] = options.variant.relative_state
+                     ? "0 rule, 1 ahead, 2 hold (follow_relative_actions.hpp)"
+                     : "0 wait, 1 observe, 2 + j move to the j-th robot-passable neighbour (ascending node id)";
   m["graph_fingerprint"] = follow::follow_graph_fingerprint(map);
   m["alpha"] = std::to_string(options.sarsa.alpha);
   m["gamma"] = std::to_string(options.sarsa.gamma);
@@ -196,7 +322,10 @@ LearningCurveSummary summarize_learning_curve(const std::vector<SarsaEpisodeStat
   };
   auto success_pct = [&](std::size_t from, std::size_t to) {
     std::size_t hits = 0;
-    for (std::size_t k = from; k < to; ++k) hits += curve[k].terminal && curve[k].total_reward > 0.5 * r_max ? 1 : 0;
+    for (std::size_t k = from; k < to; ++k) {
+      const SarsaEpisodeStats& e = curve[k];
+      hits += (e.outcome >= 0 ? e.outcome == 1 : e.terminal && e.total_reward > 0.5 * r_max) ? 1 : 0;
+    }
     return to > from ? 100.0 * static_cast<double>(hits) / static_cast<double>(to - from) : std::nan("");
   };
   LearningCurveSummary s;

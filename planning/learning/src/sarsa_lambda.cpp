@@ -1,4 +1,7 @@
 #include "foresight/planning/learning/sarsa_lambda.hpp"
+
+#include "episode_progress.hpp"
+#include "foresight/planning/learning/linear_sarsa_lambda.hpp"
 #include "foresight/runtime/core/parallel_for_indexed.hpp"
 
 #include <algorithm>
@@ -25,23 +28,6 @@ std::vector<int> action_counts_of(const SarsaEnvironment& env) {
   }
   return counts;
 }
-
-// Reports at most ~200 times per run, and always the final 1.0.
-class EpisodeProgress {
- public:
-  EpisodeProgress(ProgressSink& sink, int episodes)
-      : sink_(sink), episodes_(episodes), every_(std::max(1, episodes / 200)) {}
-  void done(int finished) {
-    if (finished == episodes_ || finished % every_ == 0) {
-      sink_.report("sarsa", static_cast<double>(finished) / episodes_);
-    }
-  }
-
- private:
-  ProgressSink& sink_;
-  int episodes_;
-  int every_;
-};
 
 // Aggregates the per-problem "sarsa" fractions of train_many into one
 // fraction of all episodes; one report at a time.
@@ -285,7 +271,7 @@ SarsaResult train_sarsa(SarsaEnvironment& env, const SarsaOptions& options, Prog
   result.options = options;
   result.curve.reserve(static_cast<std::size_t>(options.max_episodes));
   const sim::Rng master(options.seed);
-  EpisodeProgress report(progress, options.max_episodes);
+  detail::EpisodeProgress report(progress, options.max_episodes);
   for (int k = 0; k < options.max_episodes; ++k) {
     sim::Rng rng = master.split(static_cast<std::uint64_t>(k));
     result.curve.push_back(learner.run_episode(env, rng, epsilon_at(options.epsilon_schedule, k), k));
@@ -299,15 +285,22 @@ SarsaResult train_sarsa(SarsaEnvironment& env, const SarsaOptions& options, Prog
 std::vector<SarsaResult> train_many(const std::vector<SarsaProblem>& problems, int threads, ProgressSink& progress) {
   require(threads >= 1, "train_many: threads must be at least 1");
   for (const auto& p : problems) {
-    require(static_cast<bool>(p.make_environment), "train_many: problem '" + p.name + "' has no environment");
+    require(static_cast<bool>(p.make_environment) != static_cast<bool>(p.make_linear_environment),
+            "train_many: problem '" + p.name + "' needs exactly one environment");
     validate(p.options);
   }
   std::vector<SarsaResult> results(problems.size());
   ProblemsProgress shared(progress, problems);
   parallel_for_indexed(threads, problems.size(), [&](std::size_t i) {
+    ProblemProgress sink(shared, i);
+    if (problems[i].make_linear_environment) {
+      const std::unique_ptr<LinearSarsaEnvironment> env = problems[i].make_linear_environment();
+      if (!env) throw std::invalid_argument("train_many: problem '" + problems[i].name + "' made no environment");
+      results[i] = train_linear_sarsa(*env, problems[i].options, sink);
+      return;
+    }
     const std::unique_ptr<SarsaEnvironment> env = problems[i].make_environment();
     if (!env) throw std::invalid_argument("train_many: problem '" + problems[i].name + "' made no environment");
-    ProblemProgress sink(shared, i);
     results[i] = train_sarsa(*env, problems[i].options, sink);
   });
   return results;

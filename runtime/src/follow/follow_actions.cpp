@@ -1,9 +1,12 @@
 #include "foresight/runtime/follow/follow_actions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <queue>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "foresight/runtime/core/checksum.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
@@ -23,7 +26,7 @@ const char* to_string(FollowActionKind kind) {
 }
 
 FollowActionSpace::FollowActionSpace(const CompiledMap& map)
-    : map_(&map), node_count_(static_cast<int>(map.node_count())) {
+    : map_(&map), node_count_(static_cast<int>(map.node_count())), dense_(!map.robot_distance_m.empty()) {
   if (map.adjacency.size() != map.node_count())
     throw std::invalid_argument("follow action space: the map has no adjacency (rebuild_adjacency())");
   moves_.resize(map.node_count());
@@ -56,6 +59,16 @@ FollowActionSpace::FollowActionSpace(const CompiledMap& map)
         proxy_[k] = c;
       }
     }
+  }
+  mark_destinations();
+}
+
+void FollowActionSpace::mark_destinations() {
+  destination_node_.assign(map_->node_count(), 0);
+  for (const Destination& d : map_->destinations) {
+    if (!d.node.valid() || d.node.index() >= map_->node_count()) continue;
+    destination_node_[d.node.index()] = 1;
+    destination_node_[proxy_[d.node.index()].index()] = 1;
   }
 }
 
@@ -90,11 +103,68 @@ int FollowActionSpace::index_of(NodeId robot, const FollowAction& action) const 
 }
 
 double FollowActionSpace::robot_distance_to_m(NodeId robot, NodeId target) const {
-  return map_->robot_distance(robot, robot_proxy(target));
+  return map_->robot_distance(robot_proxy(target), robot);  // the target's row (symmetric)
+}
+
+double FollowActionSpace::robot_distance_between_m(NodeId robot, NodeId target) const {
+  const NodeId to = robot_proxy(target);
+  return dense_ ? map_->robot_distance(robot, to) : astar(robot, to, nullptr);
+}
+
+double FollowActionSpace::astar(NodeId from, NodeId to, FollowAction* first) const {
+  if (from == to) return 0.0;
+  const Point2 goal = map_->nodes[to.index()].position;
+  auto h = [&](NodeId n) { return distance_m(map_->nodes[n.index()].position, goal); };
+  struct Entry {
+    double f;
+    std::int32_t node;
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : node > o.node; }
+  };
+  struct Visit {
+    double g = std::numeric_limits<double>::infinity();
+    std::int32_t parent = -1;
+    EdgeId edge;
+    bool closed = false;
+  };
+  std::unordered_map<std::int32_t, Visit> visits;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  visits[from.value].g = 0.0;
+  open.push({h(from), from.value});
+  while (!open.empty()) {
+    const Entry e = open.top();
+    open.pop();
+    Visit& here = visits[e.node];
+    if (here.closed) continue;
+    here.closed = true;
+    if (e.node == to.value) {
+      if (first != nullptr) {  // walk back to the node after `from`
+        std::int32_t k = e.node;
+        while (visits[k].parent != from.value) k = visits[k].parent;
+        *first = {FollowActionKind::kMove, NodeId(k), visits[k].edge};
+      }
+      return here.g;
+    }
+    const double g = here.g;
+    for (const Neighbor& n : moves_[static_cast<std::size_t>(e.node)]) {
+      Visit& next = visits[n.node.value];
+      const double through = g + map_->edges[n.edge.index()].length_m;
+      if (next.closed || !(through < next.g)) continue;
+      next.g = through;
+      next.parent = e.node;
+      next.edge = n.edge;
+      open.push({through + h(n.node), n.node.value});
+    }
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 FollowAction FollowActionSpace::step_toward(NodeId robot, NodeId target) const {
   if (robot == target) return FollowAction::wait();
+  if (!dense_ && destination_node_[target.index()] == 0) {
+    FollowAction first = FollowAction::wait();
+    astar(robot, target, &first);
+    return first;
+  }
   // The first hop of graph_route.hpp's route, so every caller drives the same way.
   std::vector<NodeId> nodes;
   std::vector<EdgeId> edges;

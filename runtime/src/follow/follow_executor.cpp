@@ -21,8 +21,9 @@ NodeId destination_node(const CompiledMap& map, std::int32_t d) {
 }  // namespace
 
 FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start, sim::Rng rng,
-                             const ParticleFilterOptions& options)
-    : FollowTracker(map, space, GraphParticleFilter::create(map, start, rng, options), destination_node(map, start)) {}
+                             const ParticleFilterOptions& options, std::shared_ptr<const ParticleFilterModel> model)
+    : FollowTracker(map, space, GraphParticleFilter::create(map, start, rng, options, std::move(model)),
+                    destination_node(map, start)) {}
 
 FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& space, GraphParticleFilter filter,
                              NodeId found_node)
@@ -36,6 +37,9 @@ FollowTracker::FollowTracker(const CompiledMap& map, const FollowActionSpace& sp
   await_steps_ = steps(kAwaitSeconds);
 }
 
+// Distances to a destination are asked with the destination first: on a map
+// without dense tables its row is computed once and cached, not one row per
+// place the person is seen at (distance_rows.hpp).
 void FollowTracker::update_search(NodeId robot_node) {
   if (context_.person_visible) std::fill(searched_.begin(), searched_.end(), false);
   // The wait's patience restarts whenever the prediction comes nearer the
@@ -43,7 +47,7 @@ void FollowTracker::update_search(NodeId robot_node) {
   const bool waiting = !context_.person_visible && robot_node == waited_at_;
   const NodeId awaited_node = context_.prediction.destination_node;
   const float remaining_m = context_.prediction.node.valid() && awaited_node.valid()
-                                ? map_->human_distance(context_.prediction.node, awaited_node)
+                                ? map_->human_distance(awaited_node, context_.prediction.node)
                                 : 0.0f;
   if (waiting && remaining_m < waited_nearest_m_) {
     waited_steps_ = 0;
@@ -73,7 +77,7 @@ void FollowTracker::update_search(NodeId robot_node) {
   for (std::size_t d = 0; d < searched_.size(); ++d) {
     if (searched_[d]) continue;
     const NodeId node = map_->destinations[d].node;
-    const float distance_m = map_->human_distance(context_.last_seen_node, node);
+    const float distance_m = map_->human_distance(node, context_.last_seen_node);
     if (!context_.next_unsearched_destination.valid() || distance_m < best_m) {
       context_.next_unsearched_destination = node;
       best_m = distance_m;
@@ -101,6 +105,7 @@ void FollowTracker::observe(NodeId robot_node, Point2 robot_position, const std:
     filter_.update_no_detection(view_nodes, robot_position);
   }
   context_.prediction = filter_.predict_ahead();
+  context_.remaining_walk_m = filter_.remaining_walk_m(context_.prediction.destination);
   context_.unseen_steps = context_.person_visible ? 0 : context_.unseen_steps + 1;
   const bool on_last_seen = robot_node == space_->robot_proxy(context_.last_seen_node);
   context_.last_seen_visited = context_.person_visible ? on_last_seen : context_.last_seen_visited || on_last_seen;

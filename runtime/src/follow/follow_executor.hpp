@@ -30,7 +30,7 @@ class FollowTracker {
  public:
   // The person sets off from destination `start` (index into map.destinations).
   FollowTracker(const CompiledMap& map, const FollowActionSpace& space, std::int32_t start, sim::Rng rng,
-                const ParticleFilterOptions& options);
+                const ParticleFilterOptions& options, std::shared_ptr<const ParticleFilterModel> model = nullptr);
   // The person was found at `found_node`; `filter` holds the hypotheses.
   FollowTracker(const CompiledMap& map, const FollowActionSpace& space, GraphParticleFilter filter, NodeId found_node);
 

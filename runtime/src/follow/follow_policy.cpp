@@ -37,16 +37,27 @@ std::vector<FollowMethod> all_follow_methods() {
 LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table,
                                          const FollowVariant& variant, const QTable* visits)
     : space_(&space), table_(&table), variant_(variant), states_(space, variant.seen_in_state), visits_(visits) {
-  if (table.state_count() != states_.count())
-    throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +
-                                " states, the map's state space " + std::to_string(states_.count()) +
-                                " (was it trained on another map or as another variant?)");
-  for (int k = 0; k < space.node_count(); ++k) {
-    const NodeId robot(k);
-    const int s = states_.state(robot, robot, false);
-    if (table.action_count(s) != space.action_count(robot))
-      throw std::invalid_argument("learned following policy: the Q-table's actions at node " + std::to_string(k) +
-                                  " do not match the map (was it trained on another map?)");
+  if (variant.relative_state) {
+    if (table.state_count() != features_.count())
+      throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +
+                                  " rows, the relative state " + std::to_string(features_.count()) +
+                                  " features (was it trained as another variant?)");
+    for (int f = 0; f < table.state_count(); ++f)
+      if (table.action_count(f) != kRelativeActionCount)
+        throw std::invalid_argument("learned following policy: a relative-state table needs " +
+                                    std::to_string(kRelativeActionCount) + " actions per feature");
+  } else {
+    if (table.state_count() != states_.count())
+      throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +
+                                  " states, the map's state space " + std::to_string(states_.count()) +
+                                  " (was it trained on another map or as another variant?)");
+    for (int k = 0; k < space.node_count(); ++k) {
+      const NodeId robot(k);
+      const int s = states_.state(robot, robot, false);
+      if (table.action_count(s) != space.action_count(robot))
+        throw std::invalid_argument("learned following policy: the Q-table's actions at node " + std::to_string(k) +
+                                    " do not match the map (was it trained on another map?)");
+    }
   }
   if (variant.min_visits > 0) {
     if (visits == nullptr)
@@ -81,6 +92,23 @@ FollowChoice LearnedFollowPolicy::choose(const FollowContext& context) const {
   return {action, !same};
 }
 
+RelativeAction LearnedFollowPolicy::relative_choice(const std::vector<int>& features, const QTable& weights,
+                                                    const QTable* visits) const {
+  double value[kRelativeActionCount] = {};
+  for (const int f : features)
+    for (int a = 0; a < kRelativeActionCount; ++a) value[a] += weights.value(f, a);
+  auto tried = [&](int a) {
+    if (visits == nullptr || variant_.min_visits <= 0) return true;
+    for (const int f : features)
+      if (visits->value(f, a) < variant_.min_visits) return false;
+    return true;
+  };
+  int best = static_cast<int>(RelativeAction::kRule);
+  for (int a = 1; a < kRelativeActionCount; ++a)
+    if (value[a] > value[best] && value[a] > value[0] + variant_.override_margin && tried(a)) best = a;
+  return static_cast<RelativeAction>(best);
+}
+
 FollowAction LearnedFollowPolicy::decide_with(const FollowContext& context, const QTable& table,
                                               const QTable* visits) const {
   if (variant_.heuristic_only) return heuristic_step(context);
@@ -89,6 +117,12 @@ FollowAction LearnedFollowPolicy::decide_with(const FollowContext& context, cons
   // the dissertation's policy waits here forever.
   if (variant_.still_guard_steps > 0 && context.still_steps >= variant_.still_guard_steps)
     return heuristic_step(context);
+  if (variant_.relative_state) {
+    std::vector<int> active;
+    active.reserve(FollowFeatures::kActiveFeatures);
+    features_.active(relative_follow_state(*space_, context), active);
+    return relative_action_step(*space_, context, variant_, relative_choice(active, table, visits));
+  }
   const int state = states_.of(context);
   const int greedy = table.greedy_action(state);
   if (variant_.min_visits > 0 && visits != nullptr && visits->value(state, greedy) < variant_.min_visits)
@@ -129,6 +163,12 @@ FollowAction PredictionHeuristicPolicy::decide(const FollowContext& context) con
       method_ == FollowMethod::kThreeStepsAhead ? context.prediction.node : context.prediction.destination_node;
   if (!target.valid()) return FollowAction::wait();
   return space_->step_toward(context.robot_node, space_->robot_proxy(target));
+}
+
+std::vector<int> follow_table_rows(const FollowActionSpace& space, const FollowVariant& variant) {
+  if (variant.relative_state)
+    return std::vector<int>(static_cast<std::size_t>(FollowFeatures().count()), kRelativeActionCount);
+  return FollowStates(space, variant.seen_in_state).action_counts();
 }
 
 std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const FollowActionSpace& space,

@@ -103,6 +103,7 @@ struct FollowSession::State {
   FollowSessionOptions options;
   FollowActionSpace space;
   FollowVariant variant;
+  std::shared_ptr<const ParticleFilterModel> filter_model;  // built at the first start, shared by the next ones
   double dt_s;
   int rotation_steps;
   std::optional<LearnedFollowPolicy> policy;
@@ -221,8 +222,9 @@ void FollowSession::start(const std::string& start_destination) {
     fail("start_destination", "no Q-table for start destination '" + start_destination + "'");
   }
   s.use_table(index);
+  if (!s.filter_model) s.filter_model = ParticleFilterModel::build(*s.map);
   s.tracker.emplace(*s.map, s.space, index, detail::follow_filter_rng(s.options.seed),
-                    s.policy->filter_options(s.options.filter));
+                    s.policy->filter_options(s.options.filter), s.filter_model);
   s.restart_clock();
 }
 
@@ -257,7 +259,7 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
     for (std::size_t d = 0; d < s.map->destinations.size(); ++d) {
       if (!s.has_table(d)) continue;
       const NodeId dn = s.map->destinations[d].node;
-      const float m = s.map->human_distance(found, dn);
+      const float m = s.map->human_distance(dn, found);  // the destination's row, cached
       if (best < 0 || m < best_m) {
         best_m = m;
         best = static_cast<std::int32_t>(d);
@@ -268,8 +270,9 @@ void FollowSession::start_from(const std::vector<LegHypothesis>& hypotheses) {
   s.use_table(best);
   GraphParticleFilter filter = [&] {
     try {
+      if (!s.filter_model) s.filter_model = ParticleFilterModel::build(*s.map);
       return GraphParticleFilter::create_from(*s.map, hypotheses, detail::follow_filter_rng(s.options.seed),
-                                              s.policy->filter_options(s.options.filter));
+                                              s.policy->filter_options(s.options.filter), s.filter_model);
     } catch (const std::invalid_argument& e) {
       fail("hypotheses", e.what());
     }

@@ -36,8 +36,8 @@ FollowSimulation::FollowSimulation(const CompiledMap& map, const FollowActionSpa
       options_(options),
       sensor_rng_(sim::Rng(seed).split(kSensorStream)) {
   check_trajectory(map, trajectory);
-  tracker_ = std::make_unique<detail::FollowTracker>(map, space, trajectory.from_destination,
-                                                     detail::follow_filter_rng(seed), options.filter);
+  tracker_ = std::make_unique<detail::FollowTracker>(
+      map, space, trajectory.from_destination, detail::follow_filter_rng(seed), options.filter, options.filter_model);
   executor_ = std::make_unique<detail::FollowExecutor>(std::max(1, search::rotation_steps(map)),
                                                        options.convert_waits_to_observations);
   const NodeId start = map.destinations[static_cast<std::size_t>(trajectory.from_destination)].node;
@@ -54,7 +54,8 @@ FollowSimulation::FollowSimulation(const CompiledMap& map, const FollowActionSpa
     }
   }
   robot_node_ = robot;
-  if (options_.record) records_.reserve(static_cast<std::size_t>(options_.max_steps) + 1);
+  step_limit_ = follow_step_limit(trajectory, options);
+  if (options_.record) records_.reserve(static_cast<std::size_t>(step_limit_) + 1);
   sense(false);
 }
 
@@ -166,6 +167,10 @@ FollowAction FollowSimulation::execute(const FollowAction& requested) {
     if (options_.record) records_.back().action = executor_->current().kind;  // the rotation goes on
   }
   return action;
+}
+
+std::int64_t follow_step_limit(const PersonTrajectory& trajectory, const FollowSimulationOptions& options) {
+  return std::max<std::int64_t>(options.max_steps, trajectory.arrival_step() + options.steps_after_arrival);
 }
 
 FollowEpisodeResult run_follow_episode(const CompiledMap& map, const FollowActionSpace& space,

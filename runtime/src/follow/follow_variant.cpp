@@ -32,10 +32,17 @@ constexpr double kInterceptConfidence = 0.9;
 // rate"; amcl's default is 0.1).
 constexpr double kRecoveryAlphaSlow = 0.001;
 constexpr double kRecoveryAlphaFast = 0.03;
+// Lean: the share of the particles the prediction moves ahead.
+constexpr double kPredictionSample = 0.25;
+// Relative: an action other than the rule is trusted where training took it
+// this often with every feature of the state active (chosen on data/follow's
+// training trajectories, docs/results.md).
+constexpr int kRelativeMinVisits = 20;
 
 const std::vector<std::string>& chain() {
   static const std::vector<std::string> names = {"dissertation", "replacing", "unstuck",   "fallback", "trail",
-                                                 "prior",        "sweep",     "intercept", "recover"};
+                                                 "prior",        "sweep",     "intercept", "recover",  "pace",
+                                                 "lean",         "relative",  "pathcost"};
   return names;
 }
 
@@ -64,18 +71,33 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
   } else if (change == "recover") {
     v.recovery_alpha_slow = kRecoveryAlphaSlow;
     v.recovery_alpha_fast = kRecoveryAlphaFast;
+  } else if (change == "pace") {
+    v.speed_per_particle = true;
+  } else if (change == "lean") {
+    v.prediction_sample = kPredictionSample;
+  } else if (change == "relative") {
+    v.relative_state = true;
+    // The rule is one of the relative actions (ties go to it), so no prior;
+    // the visit counts are per (feature, action).
+    v.min_visits = kRelativeMinVisits;
+    v.heuristic_prior = false;
+    v.override_margin = 0.0;
+  } else if (change == "pathcost") {
+    v.reward = FollowReward::kPath;
+    v.gamma = 1.0;
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
-    throw std::invalid_argument(
-        "unknown change '" + change + "' in following variant '" + whole +
-        "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, seen, shaping, heuristic)");
+    throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
+                                "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, "
+                                "pace, lean, relative, pathcost, "
+                                "seen, shaping, heuristic)");
   }
 }
 
 }  // namespace
 
-const char* default_follow_variant() { return "recover"; }
+const char* default_follow_variant() { return "pathcost"; }
 
 std::vector<std::string> FollowVariant::names() {
   std::vector<std::string> out = chain();
@@ -108,7 +130,8 @@ FollowVariant FollowVariant::named(const std::string& name) {
     return v;
   }
   if (resolved == "heuristic") {  // the default's heuristic step with the guard, no Q-table
-    for (const char* c : {"replacing", "unstuck", "trail", "sweep", "intercept", "recover", "heuristic"})
+    for (const char* c :
+         {"replacing", "unstuck", "trail", "sweep", "intercept", "recover", "pace", "lean", "heuristic"})
       apply(v, c, name);
     return v;
   }
@@ -143,12 +166,27 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
     m["variant.recovery_alpha_slow"] = slow;
     m["variant.recovery_alpha_fast"] = fast;
   }
+  if (speed_per_particle) m["variant.speed_per_particle"] = "1";
+  if (prediction_sample < 1.0) {
+    char share[64];
+    std::snprintf(share, sizeof share, "%.17g", prediction_sample);
+    m["variant.prediction_sample"] = share;
+  }
+  if (relative_state) m["variant.relative_state"] = "1";
+  if (reward == FollowReward::kPath) m["variant.reward"] = "path";
+  if (gamma > 0.0) {
+    char g[64];
+    std::snprintf(g, sizeof g, "%.17g", gamma);
+    m["variant.gamma"] = g;
+  }
   return m;
 }
 
 ParticleFilterOptions FollowVariant::filter_options(ParticleFilterOptions base) const {
   base.recovery_alpha_slow = recovery_alpha_slow;
   base.recovery_alpha_fast = recovery_alpha_fast;
+  base.speed_per_particle = speed_per_particle;
+  base.prediction_sample = prediction_sample;
   return base;
 }
 
@@ -219,6 +257,21 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   if (!valid_recovery_rates(v.recovery_alpha_slow, v.recovery_alpha_fast))
     throw bad("variant.recovery_alpha_fast", "above variant.recovery_alpha_slow (> 0) and at most 1",
               text("variant.recovery_alpha_fast") ? *text("variant.recovery_alpha_fast") : "");
+  v.speed_per_particle = flag("variant.speed_per_particle");
+  if (text("variant.prediction_sample") != nullptr) {
+    v.prediction_sample = number("variant.prediction_sample");
+    if (!(v.prediction_sample > 0.0 && v.prediction_sample <= 1.0))
+      throw bad("variant.prediction_sample", "a share in (0, 1]", *text("variant.prediction_sample"));
+  }
+  v.relative_state = flag("variant.relative_state");
+  if (const std::string* r = text("variant.reward")) {
+    if (*r == "path")
+      v.reward = FollowReward::kPath;
+    else if (*r != "eq31")
+      throw bad("variant.reward", "eq31 or path", *r);
+  }
+  v.gamma = number("variant.gamma");
+  if (v.gamma > 1.0) throw bad("variant.gamma", "a discount in [0, 1]", *text("variant.gamma"));
   return v;
 }
 

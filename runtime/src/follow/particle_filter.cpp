@@ -30,7 +30,8 @@ bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
 }  // namespace
 
 GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int32_t start_destination,
-                                                const sim::Rng& rng, const ParticleFilterOptions& options) {
+                                                const sim::Rng& rng, const ParticleFilterOptions& options,
+                                                std::shared_ptr<const ParticleFilterModel> model) {
   if (map.node_count() == 0) invalid("the map has no graph nodes");
   const std::size_t d_count = map.destinations.size();
   if (d_count == 0) invalid("the map has no destinations");
@@ -38,8 +39,8 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     invalid("start destination " + std::to_string(start_destination) + " is not one of the " + std::to_string(d_count) +
             " destinations");
   }
-  GraphParticleFilter f = prepared(map, options);
-  if (f.leg_paths_[static_cast<std::size_t>(start_destination)].empty()) {
+  GraphParticleFilter f = prepared(map, options, std::move(model));
+  if (f.model_->leg_paths[static_cast<std::size_t>(start_destination)].empty()) {
     invalid("no typical path with positive transition probability leaves start destination " +
             std::to_string(start_destination));
   }
@@ -48,6 +49,7 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
     p.destination = start_destination;
     p.node = map.destinations[static_cast<std::size_t>(start_destination)].node;
     p.waiting = true;
+    p.speed_mps = f.draw_speed_mps(init_draws);
     f.start_leg(p, start_destination, init_draws);
   }
   return f;
@@ -55,10 +57,11 @@ GraphParticleFilter GraphParticleFilter::create(const CompiledMap& map, std::int
 
 GraphParticleFilter GraphParticleFilter::create_from(const CompiledMap& map,
                                                      const std::vector<LegHypothesis>& hypotheses, const sim::Rng& rng,
-                                                     const ParticleFilterOptions& options) {
+                                                     const ParticleFilterOptions& options,
+                                                     std::shared_ptr<const ParticleFilterModel> model) {
   if (map.node_count() == 0) invalid("the map has no graph nodes");
   if (map.destinations.empty()) invalid("the map has no destinations");
-  GraphParticleFilter f = prepared(map, options);
+  GraphParticleFilter f = prepared(map, options, std::move(model));
   const PersonModel& person = map.person;
   std::vector<double> cdf;
   double total = 0.0;
@@ -88,6 +91,7 @@ GraphParticleFilter GraphParticleFilter::create_from(const CompiledMap& map,
     const LegHypothesis& x = hypotheses[h];
     Particle& p = f.particles_[i];
     p = Particle();
+    p.speed_mps = f.draw_speed_mps(init_draws);
     if (x.path >= 0) {
       const TypicalPath& tp = person.paths[static_cast<std::size_t>(x.path)];
       p.path = x.path;
@@ -96,7 +100,7 @@ GraphParticleFilter GraphParticleFilter::create_from(const CompiledMap& map,
       p.along_m = f.cumulative_m(x.path, x.path_index);
       p.node = tp.nodes[static_cast<std::size_t>(x.path_index)];
       p.legs = 1;
-      p.leg_steps = static_cast<std::int32_t>(std::floor(p.along_m / (f.speed_mps_ * f.dt_s_)));
+      p.leg_steps = static_cast<std::int32_t>(std::floor(p.along_m / (p.speed_mps * f.dt_s_)));
     } else {
       // Found waiting: the rest of a wait caught at a random moment.
       p.destination = x.destination;
@@ -112,36 +116,14 @@ GraphParticleFilter GraphParticleFilter::create_from(const CompiledMap& map,
   return f;
 }
 
-GraphParticleFilter GraphParticleFilter::prepared(const CompiledMap& map, const ParticleFilterOptions& options) {
-  GraphParticleFilter f;
-  f.map_ = &map;
-  f.options_ = options;
+std::shared_ptr<const ParticleFilterModel> ParticleFilterModel::build(const CompiledMap& map) {
+  if (map.node_count() == 0) invalid("the map has no graph nodes");
+  auto m = std::make_shared<ParticleFilterModel>();
+  m->map = &map;
   const std::size_t n = map.node_count();
-  f.node_count_ = n;
   const std::size_t d_count = map.destinations.size();
-  if (options.particle_count == 0) invalid("particle_count must be at least 1");
-  if (!(std::isfinite(options.motion_sigma_fraction) && options.motion_sigma_fraction >= 0.0)) {
-    invalid("motion_sigma_fraction must be finite and >= 0");
-  }
-  if (!(options.detour_probability >= 0.0 && options.detour_probability <= 1.0)) {
-    invalid("detour_probability must lie in [0, 1]");
-  }
-  if (!finite_positive(options.observation_sigma_m)) invalid("observation_sigma_m must be > 0");
-  if (!(options.resample_threshold >= 0.0 && options.resample_threshold <= 1.0)) {
-    invalid("resample_threshold must lie in [0, 1]");
-  }
-  if (options.prediction_steps < 0) invalid("prediction_steps must be >= 0");
-  if (!valid_recovery_rates(options.recovery_alpha_slow, options.recovery_alpha_fast)) {
-    invalid("recovery_alpha_slow and recovery_alpha_fast must both be 0 (off) or satisfy 0 < slow < fast <= 1");
-  }
-  if (!std::isfinite(options.speed_mps)) invalid("speed_mps must be finite");
-
   const PersonModel& person = map.person;
   const HumanParameters& human = person.human;
-  f.dt_s_ = step_seconds(map.parameters);
-  if (!finite_positive(f.dt_s_)) invalid("step_seconds(map.parameters) must be > 0");
-  f.speed_mps_ = options.speed_mps > 0.0 ? options.speed_mps : 0.5 * (human.speed_min_mps + human.speed_max_mps);
-  if (!finite_positive(f.speed_mps_)) invalid("the estimated speed (human speed range midpoint) must be > 0");
   if (!(std::isfinite(human.wait_min_s) && human.wait_min_s >= 0.0 && std::isfinite(human.wait_max_s) &&
         human.wait_max_s >= human.wait_min_s)) {
     invalid("human wait range must satisfy 0 <= wait_min_s <= wait_max_s");
@@ -151,7 +133,7 @@ GraphParticleFilter GraphParticleFilter::prepared(const CompiledMap& map, const 
   validate_person_model(map, person);
 
   // Human-passable adjacency, parallel edges merged (shortest kept), in CSR form.
-  std::vector<std::vector<HumanNeighbor>> adjacency(n);
+  std::vector<std::vector<ParticleFilterModel::HumanNeighbor>> adjacency(n);
   for (const GraphEdge& e : map.edges) {
     if (!e.human_passable) continue;
     if (!e.u.valid() || !e.v.valid() || e.u.index() >= n || e.v.index() >= n) invalid("an edge has an invalid node");
@@ -160,36 +142,38 @@ GraphParticleFilter GraphParticleFilter::prepared(const CompiledMap& map, const 
     adjacency[e.u.index()].push_back({e.v, len});
     adjacency[e.v.index()].push_back({e.u, len});
   }
-  f.neighbor_offset_.assign(n + 1, 0);
+  m->neighbor_offset.assign(n + 1, 0);
   for (std::size_t k = 0; k < n; ++k) {
     auto& list = adjacency[k];
-    std::sort(list.begin(), list.end(), [](const HumanNeighbor& a, const HumanNeighbor& b) {
-      return a.node.value != b.node.value ? a.node.value < b.node.value : a.length_m < b.length_m;
-    });
+    std::sort(list.begin(), list.end(),
+              [](const ParticleFilterModel::HumanNeighbor& a, const ParticleFilterModel::HumanNeighbor& b) {
+                return a.node.value != b.node.value ? a.node.value < b.node.value : a.length_m < b.length_m;
+              });
     list.erase(std::unique(list.begin(), list.end(),
-                           [](const HumanNeighbor& a, const HumanNeighbor& b) { return a.node == b.node; }),
+                           [](const ParticleFilterModel::HumanNeighbor& a,
+                              const ParticleFilterModel::HumanNeighbor& b) { return a.node == b.node; }),
                list.end());
-    f.neighbors_.insert(f.neighbors_.end(), list.begin(), list.end());
-    f.neighbor_offset_[k + 1] = f.neighbors_.size();
+    m->neighbors.insert(m->neighbors.end(), list.begin(), list.end());
+    m->neighbor_offset[k + 1] = m->neighbors.size();
   }
 
   // Cumulative arc length along each typical path (validated above).
-  f.path_offset_.assign(person.paths.size() + 1, 0);
+  m->path_offset.assign(person.paths.size() + 1, 0);
   for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
     const TypicalPath& path = person.paths[pi];
     double acc = 0.0;
-    f.cumulative_m_.push_back(0.0);
+    m->cumulative_m.push_back(0.0);
     for (std::size_t k = 1; k < path.nodes.size(); ++k) {
       const NodeId a = path.nodes[k - 1], b = path.nodes[k];
-      if (a != b) acc += f.hop_length_m(a, b);  // joined: validate_person_model
-      f.cumulative_m_.push_back(acc);
+      if (a != b) acc += m->hop_length_m(a, b);  // joined: validate_person_model
+      m->cumulative_m.push_back(acc);
     }
-    f.path_offset_[pi + 1] = f.cumulative_m_.size();
+    m->path_offset[pi + 1] = m->cumulative_m.size();
   }
 
   // Leg tables: P(path) = transition[from][to] * weight / (sum of the pair's weights).
-  f.leg_paths_.assign(d_count, {});
-  f.leg_cdf_.assign(d_count, {});
+  m->leg_paths.assign(d_count, {});
+  m->leg_cdf.assign(d_count, {});
   for (std::size_t from = 0; from < d_count; ++from) {
     double acc = 0.0;
     for (std::size_t to = 0; to < d_count; ++to) {
@@ -204,16 +188,64 @@ GraphParticleFilter GraphParticleFilter::prepared(const CompiledMap& map, const 
         const double w = std::max(0.0, person.paths[i].weight);
         if (!(w > 0.0)) continue;
         acc += t * w / pair_weight;
-        f.leg_paths_[from].push_back(static_cast<std::int32_t>(i));
-        f.leg_cdf_[from].push_back(acc);
+        m->leg_paths[from].push_back(static_cast<std::int32_t>(i));
+        m->leg_cdf[from].push_back(acc);
       }
     }
   }
+  return m;
+}
+
+float ParticleFilterModel::hop_length_m(NodeId from, NodeId to) const {
+  if (from == to) return 0.0F;
+  for (std::size_t i = neighbor_offset[from.index()]; i < neighbor_offset[from.index() + 1]; ++i) {
+    if (neighbors[i].node == to) return neighbors[i].length_m;
+  }
+  return kUnreachable;
+}
+
+GraphParticleFilter GraphParticleFilter::prepared(const CompiledMap& map, const ParticleFilterOptions& options,
+                                                  std::shared_ptr<const ParticleFilterModel> model) {
+  GraphParticleFilter f;
+  f.map_ = &map;
+  f.options_ = options;
+  const std::size_t n = map.node_count();
+  f.node_count_ = n;
+  if (options.particle_count == 0) invalid("particle_count must be at least 1");
+  if (!(std::isfinite(options.motion_sigma_fraction) && options.motion_sigma_fraction >= 0.0)) {
+    invalid("motion_sigma_fraction must be finite and >= 0");
+  }
+  if (!(options.detour_probability >= 0.0 && options.detour_probability <= 1.0)) {
+    invalid("detour_probability must lie in [0, 1]");
+  }
+  if (!finite_positive(options.observation_sigma_m)) invalid("observation_sigma_m must be > 0");
+  if (!(options.resample_threshold >= 0.0 && options.resample_threshold <= 1.0)) {
+    invalid("resample_threshold must lie in [0, 1]");
+  }
+  if (options.prediction_steps < 0) invalid("prediction_steps must be >= 0");
+  if (!(options.prediction_sample > 0.0 && options.prediction_sample <= 1.0)) {
+    invalid("prediction_sample must lie in (0, 1]");
+  }
+  if (!valid_recovery_rates(options.recovery_alpha_slow, options.recovery_alpha_fast)) {
+    invalid("recovery_alpha_slow and recovery_alpha_fast must both be 0 (off) or satisfy 0 < slow < fast <= 1");
+  }
+  if (!std::isfinite(options.speed_mps)) invalid("speed_mps must be finite");
+
+  const HumanParameters& human = map.person.human;
+  f.dt_s_ = step_seconds(map.parameters);
+  if (!finite_positive(f.dt_s_)) invalid("step_seconds(map.parameters) must be > 0");
+  f.speed_mps_ = options.speed_mps > 0.0 ? options.speed_mps : 0.5 * (human.speed_min_mps + human.speed_max_mps);
+  if (!finite_positive(f.speed_mps_)) invalid("the estimated speed (human speed range midpoint) must be > 0");
+  if (!model) model = ParticleFilterModel::build(map);
+  if (model->map != &map) invalid("the filter model was built for another map");
+  f.model_ = std::move(model);
   const std::size_t count = options.particle_count;
   f.particles_.resize(count);
   f.weights_.assign(count, 1.0 / static_cast<double>(count));
   f.last_update_n_eff_ = static_cast<double>(count);
   f.scratch_particles_.resize(count);
+  f.scratch_touched_.reserve(count);
+  f.scratch_weights_.reserve(count);
   f.scratch_node_weight_.assign(n, 0.0);
   f.scratch_in_view_.assign(n, 0);
   return f;
@@ -230,13 +262,21 @@ GraphParticleFilter::Draws GraphParticleFilter::seed_streams(const sim::Rng& rng
 void GraphParticleFilter::set_speed_mps(double speed_mps) {
   if (!finite_positive(speed_mps)) throw std::invalid_argument("GraphParticleFilter: speed_mps must be > 0");
   speed_mps_ = speed_mps;
+  for (Particle& p : particles_) p.speed_mps = speed_mps;
+}
+
+double GraphParticleFilter::draw_speed_mps(Draws& draws) const {
+  const HumanParameters& human = map_->person.human;
+  if (!options_.speed_per_particle || options_.speed_mps > 0.0 || !(human.speed_max_mps > human.speed_min_mps))
+    return speed_mps_;
+  return draws.rng.uniform(human.speed_min_mps, human.speed_max_mps);
 }
 
 // ---------------------------------------------------------------- motion
 
 std::int32_t GraphParticleFilter::draw_leg(std::int32_t from_destination, Draws& draws) const {
-  const auto& paths = leg_paths_[static_cast<std::size_t>(from_destination)];
-  const auto& cdf = leg_cdf_[static_cast<std::size_t>(from_destination)];
+  const auto& paths = model_->leg_paths[static_cast<std::size_t>(from_destination)];
+  const auto& cdf = model_->leg_cdf[static_cast<std::size_t>(from_destination)];
   if (paths.empty()) return -1;
   const double u = draws.rng.uniform01() * cdf.back();
   std::size_t pick = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin());
@@ -246,7 +286,7 @@ std::int32_t GraphParticleFilter::draw_leg(std::int32_t from_destination, Draws&
 
 void GraphParticleFilter::start_leg(Particle& p, std::int32_t from_destination, Draws& draws) const {
   const int visits = map_->person.human.visits;
-  if (leg_paths_[static_cast<std::size_t>(from_destination)].empty() || (visits > 0 && p.legs >= visits)) {
+  if (model_->leg_paths[static_cast<std::size_t>(from_destination)].empty() || (visits > 0 && p.legs >= visits)) {
     p.waiting = true;
     p.finished = true;
     return;
@@ -274,7 +314,8 @@ void GraphParticleFilter::redraw_leg(Particle& p, Draws& draws) const {
   if (path < 0) return;
   const NodeId here = p.node;
   const std::int32_t legs = p.legs, leg_steps = p.leg_steps;
-  const double walked_m = static_cast<double>(leg_steps) * speed_mps_ * dt_s_;
+  const double speed_mps = p.speed_mps;
+  const double walked_m = static_cast<double>(leg_steps) * speed_mps * dt_s_;
   const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(path)];
   // Where it stands, on the new leg: the leg's node nearest (human distance)
   // its node; of passes equally near, the one nearest the metres walked.
@@ -295,12 +336,13 @@ void GraphParticleFilter::redraw_leg(Particle& p, Draws& draws) const {
   p.destination = tp.to;
   p.legs = legs;
   p.leg_steps = leg_steps;
+  p.speed_mps = speed_mps;
   walk_on_path(p, cumulative_m(path, nearest));
   if (nearest + 1 >= path_size(path)) arrive(p, draws);
 }
 
-double GraphParticleFilter::step_sample_m(Draws& draws) const {
-  const double mean = speed_mps_ * dt_s_;
+double GraphParticleFilter::step_sample_m(const Particle& p, Draws& draws) const {
+  const double mean = p.speed_mps * dt_s_;
   const double sigma = options_.motion_sigma_fraction * mean;
   if (!(sigma > 0.0)) return mean;
   return mean + sigma * draws.normal();
@@ -334,12 +376,12 @@ NodeId GraphParticleFilter::next_hop(NodeId from, NodeId target) const {
   // The target's row (distances are symmetric): one row per target, not one per node.
   const DistanceRow to_target = map_->human_distances_from(target);
   const float from_m = to_target[from];
-  for (std::size_t i = neighbor_offset_[from.index()]; i < neighbor_offset_[from.index() + 1]; ++i) {
-    if (!(to_target[neighbors_[i].node] < from_m)) continue;
-    const float m = neighbors_[i].length_m + to_target[neighbors_[i].node];
+  for (std::size_t i = model_->neighbor_offset[from.index()]; i < model_->neighbor_offset[from.index() + 1]; ++i) {
+    if (!(to_target[model_->neighbors[i].node] < from_m)) continue;
+    const float m = model_->neighbors[i].length_m + to_target[model_->neighbors[i].node];
     if (m < best_m) {
       best_m = m;
-      best = neighbors_[i].node;
+      best = model_->neighbors[i].node;
     }
   }
   return best;
@@ -401,16 +443,16 @@ void GraphParticleFilter::leave_path(Particle& p, Draws& draws) const {
   if (tp.nodes[static_cast<std::size_t>(j)] != here) ++j;
   if (j + 1 >= path_size(p.path)) return;
   const NodeId next = tp.nodes[static_cast<std::size_t>(j) + 1];
-  const std::size_t begin = neighbor_offset_[here.index()], end = neighbor_offset_[here.index() + 1];
+  const std::size_t begin = model_->neighbor_offset[here.index()], end = model_->neighbor_offset[here.index() + 1];
   std::int64_t count = 0;
-  for (std::size_t i = begin; i < end; ++i) count += neighbors_[i].node != next ? 1 : 0;
+  for (std::size_t i = begin; i < end; ++i) count += model_->neighbors[i].node != next ? 1 : 0;
   if (count == 0) return;
   std::int64_t pick = draws.rng.uniform_int(0, count - 1);
   NodeId chosen;
   for (std::size_t i = begin; i < end; ++i) {
-    if (neighbors_[i].node == next) continue;
+    if (model_->neighbors[i].node == next) continue;
     if (pick-- == 0) {
-      chosen = neighbors_[i].node;
+      chosen = model_->neighbors[i].node;
       break;
     }
   }
@@ -424,10 +466,10 @@ void GraphParticleFilter::leave_path(Particle& p, Draws& draws) const {
 
 void GraphParticleFilter::wander(Particle& p, Draws& draws) const {
   const NodeId here = p.node;
-  const std::size_t begin = neighbor_offset_[here.index()], end = neighbor_offset_[here.index() + 1];
+  const std::size_t begin = model_->neighbor_offset[here.index()], end = model_->neighbor_offset[here.index() + 1];
   if (begin == end) return;
   const auto pick = static_cast<std::size_t>(draws.rng.uniform_int(0, static_cast<std::int64_t>(end - begin) - 1));
-  p.hop_from = neighbors_[begin + pick].node;
+  p.hop_from = model_->neighbors[begin + pick].node;
   p.hop_to = NodeId();
   p.hop_progress_m = 0.0;
   p.node = p.hop_from;
@@ -465,11 +507,11 @@ void GraphParticleFilter::move(Particle& p, Draws& draws) const {
     if (detour) {
       wander(p, draws);  // may land back on the path
     } else {
-      walk_off_path(p, step_sample_m(draws));
+      walk_off_path(p, step_sample_m(p, draws));
     }
   } else {
     if (detour) leave_path(p, draws);
-    if (!p.off_path) walk_on_path(p, step_sample_m(draws));
+    if (!p.off_path) walk_on_path(p, step_sample_m(p, draws));
   }
   if (!p.off_path && p.along_m >= cumulative_m(p.path, path_size(p.path) - 1)) arrive(p, draws);
 }
@@ -578,30 +620,67 @@ double GraphParticleFilter::effective_sample_size() const {
 
 ParticlePrediction GraphParticleFilter::predict_ahead(int steps) {
   if (steps < 0) throw std::invalid_argument("GraphParticleFilter::predict_ahead: steps must be >= 0");
-  std::copy(particles_.begin(), particles_.end(), scratch_particles_.begin());
   Draws draws(sim::Rng(sim::derive_seed(prediction_seed_, static_cast<std::uint64_t>(step_count_))));
-  for (int s = 0; s < steps; ++s) {
-    for (Particle& p : scratch_particles_) move(p, draws);
+  const std::size_t count = particles_.size();
+  const auto sample =
+      options_.prediction_sample >= 1.0
+          ? count
+          : std::max<std::size_t>(
+                1, static_cast<std::size_t>(std::lround(options_.prediction_sample * static_cast<double>(count))));
+  if (sample == count) {
+    std::copy(particles_.begin(), particles_.end(), scratch_particles_.begin());
+    scratch_weights_.assign(weights_.begin(), weights_.end());
+  } else {
+    // A systematic draw by weight, as resample() does: the copies carry the
+    // belief with equal weights, and moving fewer of them is cheaper.
+    const double step = 1.0 / static_cast<double>(sample);
+    const double u0 = draws.rng.uniform01() * step;
+    std::size_t i = 0;
+    double c = weights_[0];
+    for (std::size_t m = 0; m < sample; ++m) {
+      const double target = u0 + static_cast<double>(m) * step;
+      while (target > c && i + 1 < count) c += weights_[++i];
+      scratch_particles_[m] = particles_[i];
+    }
+    scratch_weights_.assign(sample, step);
   }
-  return cluster(scratch_particles_, steps);
+  for (int s = 0; s < steps; ++s) {
+    for (std::size_t m = 0; m < sample; ++m) move(scratch_particles_[m], draws);
+  }
+  return cluster(scratch_particles_, scratch_weights_, steps);
 }
 
-ParticlePrediction GraphParticleFilter::cluster(const std::vector<Particle>& particles, int steps) {
-  std::fill(scratch_node_weight_.begin(), scratch_node_weight_.end(), 0.0);
-  for (std::size_t i = 0; i < particles.size(); ++i) scratch_node_weight_[particles[i].node.index()] += weights_[i];
+ParticlePrediction GraphParticleFilter::cluster(const std::vector<Particle>& particles,
+                                                const std::vector<double>& weights, int steps) {
+  // Only the nodes holding a copy are candidates: O(N particles), whatever the map's size.
+  scratch_touched_.clear();
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const std::size_t k = particles[i].node.index();
+    if (scratch_in_view_[k] == 0) {
+      scratch_in_view_[k] = 1;
+      scratch_touched_.push_back(static_cast<std::int32_t>(k));
+    }
+    scratch_node_weight_[k] += weights[i];
+  }
   ParticlePrediction out;
   out.steps = steps;
   double best = -1.0;
-  for (std::size_t k = 0; k < node_count_; ++k) {
-    if (!(scratch_node_weight_[k] > 0.0)) continue;
-    double score = scratch_node_weight_[k];
-    for (std::size_t i = neighbor_offset_[k]; i < neighbor_offset_[k + 1]; ++i) {
-      score += scratch_node_weight_[neighbors_[i].node.index()];
+  for (const std::int32_t k : scratch_touched_) {
+    if (!(scratch_node_weight_[static_cast<std::size_t>(k)] > 0.0)) continue;
+    double score = scratch_node_weight_[static_cast<std::size_t>(k)];
+    for (std::size_t i = model_->neighbor_offset[static_cast<std::size_t>(k)];
+         i < model_->neighbor_offset[static_cast<std::size_t>(k) + 1]; ++i) {
+      score += scratch_node_weight_[model_->neighbors[i].node.index()];
     }
-    if (score > best) {
+    // As a scan in ascending node order: the lowest id wins ties.
+    if (score > best || (score == best && k < out.node.value)) {
       best = score;
-      out.node = NodeId(static_cast<std::int32_t>(k));
+      out.node = NodeId(k);
     }
+  }
+  for (const std::int32_t k : scratch_touched_) {
+    scratch_node_weight_[static_cast<std::size_t>(k)] = 0.0;
+    scratch_in_view_[static_cast<std::size_t>(k)] = 0;
   }
   out.cluster_weight = std::max(0.0, best);
   out.destination = predicted_destination(&out.destination_weight);
@@ -620,20 +699,27 @@ std::int32_t GraphParticleFilter::predicted_destination(double* weight) const {
   return static_cast<std::int32_t>(it - per_destination.begin());
 }
 
+double GraphParticleFilter::remaining_walk_m(std::int32_t destination) const {
+  double sum = 0.0, weight = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Particle& p = particles_[i];
+    if (p.destination != destination) continue;
+    weight += weights_[i];
+    if (p.waiting || p.finished || p.path < 0) continue;
+    const double end_m = cumulative_m(p.path, path_size(p.path) - 1);
+    double left_m = end_m - p.along_m;
+    if (p.off_path) left_m = end_m - cumulative_m(p.path, p.rejoin_index) + (p.hop_length_m - p.hop_progress_m);
+    sum += weights_[i] * std::max(0.0, left_m);
+  }
+  return weight > 0.0 ? sum / weight : 0.0;
+}
+
 // ---------------------------------------------------------------- accessors
 
 std::vector<double> GraphParticleFilter::node_histogram() const {
   std::vector<double> out(node_count_, 0.0);
   for (std::size_t i = 0; i < particles_.size(); ++i) out[particles_[i].node.index()] += weights_[i];
   return out;
-}
-
-float GraphParticleFilter::hop_length_m(NodeId from, NodeId to) const {
-  if (from == to) return 0.0F;
-  for (std::size_t i = neighbor_offset_[from.index()]; i < neighbor_offset_[from.index() + 1]; ++i) {
-    if (neighbors_[i].node == to) return neighbors_[i].length_m;
-  }
-  return kUnreachable;
 }
 
 Point2 GraphParticleFilter::particle_position(const Particle& p) const {

@@ -62,6 +62,32 @@ TEST(FollowActions, StepTowardFollowsTheShortestRobotRouteAndWaitsWhenUnreachabl
   EXPECT_EQ(space.step_toward(NodeId(18), NodeId(kSlitNode)).kind, follow::FollowActionKind::kWait);
 }
 
+// A map without dense distance tables (a large floor) finds the same first
+// moves and lengths by A*, and toward a destination from its cached row.
+TEST(FollowActions, WithoutDenseTablesAStarFindsTheSameRoutes) {
+  const CompiledMap dense = test::loop_map();
+  CompiledMap rows = test::loop_map();
+  rows.robot_distance_m.clear();
+  rows.human_distance_m.clear();
+  rows.rebuild_adjacency();
+  const follow::FollowActionSpace a(dense), b(rows);
+  for (int from = 0; from < a.node_count(); ++from)
+    for (int to = 0; to < a.node_count(); ++to) {
+      if (!a.robot_reachable(NodeId(to)) || !a.robot_reachable(NodeId(from))) continue;
+      const double da = a.robot_distance_between_m(NodeId(from), NodeId(to));
+      const double db = b.robot_distance_between_m(NodeId(from), NodeId(to));
+      EXPECT_NEAR(da, db, 1e-4) << from << " -> " << to;
+      const follow::FollowAction sa = a.step_toward(NodeId(from), NodeId(to));
+      const follow::FollowAction sb = b.step_toward(NodeId(from), NodeId(to));
+      EXPECT_EQ(sa.kind, sb.kind) << from << " -> " << to;
+      // Of two equally short routes the two may take either first node.
+      if (sa.kind == follow::FollowActionKind::kMove && sa.target != sb.target) {
+        EXPECT_NEAR(da, dense.edges[sb.edge.index()].length_m + a.robot_distance_between_m(sb.target, NodeId(to)),
+                    1e-4);
+      }
+    }
+}
+
 TEST(FollowActions, SuccessiveWaitsOutOfViewBecomeObservations) {
   const follow::FollowAction wait = follow::FollowAction::wait(), observe = follow::FollowAction::observe();
   const follow::FollowAction move{follow::FollowActionKind::kMove, NodeId(1), EdgeId(0)};

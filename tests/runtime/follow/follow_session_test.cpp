@@ -181,13 +181,19 @@ TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);
   for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover",
-                              "seen", "heuristic"}) {
+                              "seen", "heuristic", "pathcost"}) {
     const follow::FollowVariant v = follow::FollowVariant::named(variant);
     QTableFile file;
     file.manifest = v.to_manifest();
     file.manifest["graph_fingerprint"] = follow::follow_graph_fingerprint(m);
     const follow::FollowStates states(space, v.seen_in_state);
-    QTable q(states.action_counts(), 0.0), visits(states.action_counts(), 5.0);
+    // A relative-state table: one row of relative actions per feature.
+    const std::vector<int> rows =
+        v.relative_state
+            ? std::vector<int>(static_cast<std::size_t>(follow::FollowFeatures().count()), follow::kRelativeActionCount)
+            : states.action_counts();
+    const double tried = v.relative_state ? 2.0 * v.min_visits : 5.0;
+    QTable q(rows, 0.0), visits(rows, tried);
     for (int s = 0; s < q.state_count(); ++s) {  // a table that waits in some states and moves in others
       const int a = (s * 7) % q.action_count(s);
       q.set_value(s, a, s % 2 == 0 ? 1000.0 : 1.0);  // above and below the prior's override margin

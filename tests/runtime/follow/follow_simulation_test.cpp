@@ -127,12 +127,18 @@ TEST(FollowSimulation, GuardedPoliciesNeverWaitOnABeliefThatNoLongerChanges) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);
   const double dt = step_seconds(m.parameters);
-  for (const char* name : {"dissertation", "unstuck", "trail", "default"}) {
+  for (const char* name : {"dissertation", "unstuck", "trail", "recover", "default"}) {
     const follow::FollowVariant v = follow::FollowVariant::named(name);
     const follow::FollowStates states(space, v.seen_in_state);
-    QTable q(states.action_counts(), 0.0), visits(states.action_counts(), 10.0);
-    for (int s = 0; s < q.state_count(); ++s)
-      q.set_value(s, follow::FollowActionSpace::kWaitIndex, 1e6);  // always wait
+    // The relative state's table: one row of relative actions per feature, "hold" the wait.
+    const std::vector<int> rows =
+        v.relative_state
+            ? std::vector<int>(static_cast<std::size_t>(follow::FollowFeatures().count()), follow::kRelativeActionCount)
+            : states.action_counts();
+    const int wait =
+        v.relative_state ? static_cast<int>(follow::RelativeAction::kHold) : follow::FollowActionSpace::kWaitIndex;
+    QTable q(rows, 0.0), visits(rows, 10.0 + 2.0 * v.min_visits);
+    for (int s = 0; s < q.state_count(); ++s) q.set_value(s, wait, 1e6);  // always wait
     const follow::LearnedFollowPolicy policy(space, q, v, &visits);
     double longest_still_s = 0.0;
     for (std::size_t path = 0; path < m.person.paths.size(); ++path)

@@ -326,6 +326,83 @@ TEST(ParticleFilter, SameSeedGivesIdenticalParticles) {
   EXPECT_EQ(a.resample_count(), b.resample_count());
 }
 
+// A model built once and shared gives the filter it would have built itself.
+TEST(ParticleFilter, ASharedModelGivesTheSameFilter) {
+  const CompiledMap m = test::loop_map();
+  const auto model = follow::ParticleFilterModel::build(m);
+  auto own = follow::GraphParticleFilter::create(m, kA, sim::Rng(4));
+  auto shared = follow::GraphParticleFilter::create(m, kA, sim::Rng(4), {}, model);
+  for (int step = 0; step < 6; ++step) {
+    own.predict();
+    shared.predict();
+  }
+  EXPECT_TRUE(same_particles(own, shared));
+  EXPECT_EQ(own.predict_ahead().node, shared.predict_ahead().node);
+  const CompiledMap other = test::loop_map();
+  EXPECT_THROW(follow::GraphParticleFilter::create(other, kA, sim::Rng(4), {}, model), std::invalid_argument);
+}
+
+// With a pace per particle, a detection picks the particles that walk at
+// the person's pace: after a slow person has been seen for a while the
+// filter's mean pace is below the range's midpoint.
+TEST(ParticleFilter, EachParticleWalksAtItsOwnPace) {
+  const CompiledMap m = corridor();
+  const HumanParameters& human = m.person.human;
+  follow::ParticleFilterOptions o;
+  auto same = follow::GraphParticleFilter::create(m, 0, sim::Rng(3), o);
+  for (const follow::Particle& p : same.particles()) EXPECT_EQ(p.speed_mps, same.speed_mps());
+  o.speed_per_particle = true;
+  auto f = follow::GraphParticleFilter::create(m, 0, sim::Rng(3), o);
+  double lo = 1e9, hi = 0.0;
+  for (const follow::Particle& p : f.particles()) {
+    lo = std::min(lo, p.speed_mps);
+    hi = std::max(hi, p.speed_mps);
+  }
+  EXPECT_GE(lo, human.speed_min_mps);
+  EXPECT_LE(hi, human.speed_max_mps);
+  EXPECT_GT(hi - lo, 0.5 * (human.speed_max_mps - human.speed_min_mps));
+  // The person walks the corridor at the slowest pace, seen every step.
+  const TypicalPath& path = m.person.paths.front();
+  const double dt = f.dt_s();
+  double walked = 0.0;
+  std::size_t k = 0;
+  std::vector<double> cumulative{0.0};
+  for (std::size_t i = 1; i < path.nodes.size(); ++i)
+    cumulative.push_back(cumulative.back() + distance_m(m.nodes[path.nodes[i - 1].index()].position,
+                                                        m.nodes[path.nodes[i].index()].position));
+  for (int step = 0; step < 6; ++step) {
+    walked += human.speed_min_mps * dt;
+    while (k + 1 < cumulative.size() && cumulative[k + 1] <= walked) ++k;
+    f.predict();
+    f.update_detection(m.nodes[path.nodes[k].index()].position);
+  }
+  double pace = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) pace += f.weights()[i] * f.particles()[i].speed_mps;
+  EXPECT_LT(pace, 0.5 * (human.speed_min_mps + human.speed_max_mps));
+}
+
+// The prediction from a quarter of the particles (drawn by weight) agrees
+// with the one from all of them on a corridor, and repeats for one state.
+TEST(ParticleFilter, APredictionFromASampleAgreesWithOneFromAll) {
+  const CompiledMap m = corridor();
+  follow::ParticleFilterOptions all, quarter;
+  quarter.prediction_sample = 0.25;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    auto a = follow::GraphParticleFilter::create(m, 0, sim::Rng(seed), all);
+    auto q = follow::GraphParticleFilter::create(m, 0, sim::Rng(seed), quarter);
+    for (int step = 0; step < 4; ++step) {
+      a.predict();
+      q.predict();
+    }
+    const follow::ParticlePrediction pa = a.predict_ahead(), pq = q.predict_ahead();
+    EXPECT_LE(std::abs(pa.node.value - pq.node.value), 1) << "seed " << seed;
+    EXPECT_EQ(pa.destination, pq.destination);
+    EXPECT_EQ(q.predict_ahead().node, pq.node);
+  }
+  quarter.prediction_sample = 0.0;
+  EXPECT_THROW(follow::GraphParticleFilter::create(m, 0, sim::Rng(1), quarter), std::invalid_argument);
+}
+
 TEST(ParticleFilter, WeightsStayNormalisedWhenEveryParticleIsRuledOut) {
   const CompiledMap m = test::loop_map(10.0, 0.0, 0.0);  // a perfect detector
   auto f = follow::GraphParticleFilter::create(m, kA, rng());

@@ -64,15 +64,31 @@ class FollowActionSpace {
   // `node` itself when the robot can reach it from the largest robot component, else its proxy.
   NodeId robot_proxy(NodeId node) const { return proxy_[node.index()]; }
   bool robot_reachable(NodeId node) const { return proxy_[node.index()] == node; }
-  // Robot shortest-path length from `robot` to robot_proxy(target) (metres; +inf if none).
+  // Robot shortest-path length from `robot` to robot_proxy(target) (metres;
+  // +inf if none), from the target's row: cheap for the few targets asked
+  // often (destinations) on a map without dense tables, whose rows are cached.
   double robot_distance_to_m(NodeId robot, NodeId target) const;
+  // The same between two places that change every step (the robot and the
+  // person): on a map without dense tables an A* search (Euclidean
+  // heuristic: an edge is never shorter than the straight line between its
+  // nodes), which visits the nodes near the two instead of the whole graph.
+  double robot_distance_between_m(NodeId robot, NodeId target) const;
   // First node after `robot` on the robot's shortest route to `target` (no
-  // proxy), or an invalid id when robot == target or target is unreachable.
+  // proxy), or an invalid id when robot == target or target is unreachable;
+  // on a map without dense tables found by the same A* search, except toward
+  // a destination (or its robot proxy), whose cached row is cheaper.
   FollowAction step_toward(NodeId robot, NodeId target) const;
 
  private:
+  // A* from `from` to `to` over the robot's moves: the length (+inf when
+  // unreachable) and, when `first` is given, the first move of the route.
+  double astar(NodeId from, NodeId to, FollowAction* first) const;
+  void mark_destinations();
+
   const CompiledMap* map_;
   int node_count_ = 0;
+  bool dense_ = false;                          // the map has a dense robot distance table
+  std::vector<std::uint8_t> destination_node_;  // per node: a destination or a destination's robot proxy
   std::vector<std::vector<Neighbor>> moves_;
   std::vector<NodeId> proxy_;
 };

@@ -20,7 +20,10 @@ struct FollowContext {
   NodeId person_node;             // node of the detection; invalid when not visible
   NodeId last_seen_node;          // node of the last detection (the start node before any)
   ParticlePrediction prediction;  // node i steps ahead, predicted final destination
-  FollowAction previous;          // the last executed action (wait before the first)
+  // The metres the person has still to walk to the predicted destination on
+  // their typical path, by the filter (GraphParticleFilter::remaining_walk_m).
+  double remaining_walk_m = 0.0;
+  FollowAction previous;  // the last executed action (wait before the first)
   // Steps in a row, up to this one, without the person in view.
   int unseen_steps = 0;
   // The robot has stood on the last-seen node (or as near as it can get, its

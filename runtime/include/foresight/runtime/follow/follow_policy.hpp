@@ -3,7 +3,11 @@
 // * learned: the Q-table's greedy action in s = (robot node, predicted node
 //   [, person in view]) (ε = 0 at run time); its waits become observations
 //   (follow_actions.hpp); the variant's guards may override it
-//   (follow_variant.hpp);
+//   (follow_variant.hpp). With the relative state (variant "relative") the
+//   table holds one weight per (feature, relative action) and the value of
+//   a relative action is the sum of its weights over the state's active
+//   features (follow_relative_state.hpp); the rule's step (kRule) is taken
+//   unless another action is worth more than override_margin above it;
 // * direct following: each step one node toward the person's node, or toward
 //   the node where they were last seen, over robot-passable edges; when that
 //   node cannot be reached (a human-only passage) or the robot is already
@@ -26,6 +30,8 @@
 #include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
+#include "foresight/runtime/follow/follow_relative_actions.hpp"
+#include "foresight/runtime/follow/follow_relative_state.hpp"
 #include "foresight/runtime/follow/follow_states.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
 
@@ -84,9 +90,19 @@ class LearnedFollowPolicy final : public FollowPolicy {
   // The same rule with another table of this layout: training calls it with
   // the learner's live Q-table, so a variant with a heuristic prior exploits
   // exactly the rule the robot runs (without the visit counts, which are
-  // still being collected).
+  // still being collected). A relative-state table's visit counts have its
+  // layout too (needed when variant.min_visits > 0).
   FollowAction decide_with(const FollowContext& context, const QTable& table, const QTable* visits) const;
   FollowChoice choose(const FollowContext& context) const override;
+  // Relative state: the relative action for `features` (the active features
+  // of the state) under `weights` (feature rows x kRelativeActionCount):
+  // the best one, kRule unless another beats it by more than the margin.
+  // With `visits` (how often training took each action with each feature
+  // active) and variant.min_visits > 0, an action beats the rule only where
+  // training took it at least min_visits times with every active feature:
+  // values that generalise into states never tried are not trusted.
+  RelativeAction relative_choice(const std::vector<int>& features, const QTable& weights,
+                                 const QTable* visits = nullptr) const;
   bool converts_waits_to_observations() const override { return true; }
   ParticleFilterOptions filter_options(const ParticleFilterOptions& base) const override {
     return variant_.filter_options(base);
@@ -101,6 +117,7 @@ class LearnedFollowPolicy final : public FollowPolicy {
   const QTable* table_;
   FollowVariant variant_;
   FollowStates states_;
+  FollowFeatures features_;
   const QTable* visits_;
 };
 
@@ -137,6 +154,11 @@ class PredictionHeuristicPolicy final : public FollowPolicy {
   const FollowActionSpace* space_;
   FollowMethod method_;
 };
+
+// The actions per row of a Q-table of `variant` on `space`: one row of
+// kRelativeActionCount per feature of the relative state, else one row per
+// state of Eq. 30 (FollowStates::action_counts).
+std::vector<int> follow_table_rows(const FollowActionSpace& space, const FollowVariant& variant);
 
 // The policy for `method`; kLearned needs `table` (std::invalid_argument if
 // null), trained as `variant` (with `visits` when the variant falls back);

@@ -41,7 +41,15 @@ namespace foresight::follow {
 
 struct FollowSimulationOptions {
   ParticleFilterOptions filter;  // particle_count, prediction_steps (i = 3), ...
-  int max_steps = 100;           // the episode ends unmet after this many steps
+  // The map's filter tables, shared by the episodes of one run (built per
+  // episode when null; ParticleFilterModel::build of the same map).
+  std::shared_ptr<const ParticleFilterModel> filter_model;
+  // The episode ends unmet after max(max_steps, arrival + steps_after_arrival)
+  // steps (arrival: the trajectory's last sample): 100 steps on the shipped
+  // floors, whose walks all arrive within 60 steps, and time to get there on
+  // a floor whose walks are longer.
+  int max_steps = 100;
+  int steps_after_arrival = 40;
   bool convert_waits_to_observations = true;
   bool record = false;                // keep one FollowStepRecord per step
   int record_particles_at_step = -1;  // also keep the particles' positions at this step
@@ -102,7 +110,9 @@ class FollowSimulation {
   FollowAction execute(const FollowAction& requested);
 
   bool met() const;
-  bool done() const { return met() || context().step >= options_.max_steps; }
+  bool done() const { return met() || context().step >= step_limit_; }
+  // The step the episode ends at unmet (see FollowSimulationOptions::max_steps).
+  std::int64_t step_limit() const { return step_limit_; }
   double robot_path_m() const { return robot_path_m_; }
   std::int64_t step() const { return context().step; }
   int observation_count() const { return observations_; }
@@ -131,6 +141,7 @@ class FollowSimulation {
   sim::RobotPose pose_;
   NodeId robot_node_;
   NodeId destination_node_;
+  std::int64_t step_limit_ = 0;
   double robot_path_m_ = 0.0;
   int observations_ = 0;
   std::vector<NodeId> view_scratch_;
@@ -151,7 +162,10 @@ struct FollowEpisodeResult {
 };
 
 class FollowPolicy;
-// Runs `policy` until met or max_steps. The policy's
+// The step an episode on `trajectory` ends at unmet.
+std::int64_t follow_step_limit(const PersonTrajectory& trajectory, const FollowSimulationOptions& options);
+
+// Runs `policy` until met or the step limit. The policy's
 // converts_waits_to_observations() overrides the option of the same name.
 FollowEpisodeResult run_follow_episode(const CompiledMap& map, const FollowActionSpace& space,
                                        const PersonTrajectory& trajectory, const FollowPolicy& policy,

@@ -35,7 +35,27 @@
 //                 lately worse explained than usual (augmented MCL,
 //                 particle_filter.hpp): particles are redrawn on other legs
 //                 from the same start, where they stand, so a confidently
-//                 wrong prediction gives way to where the person went.
+//                 wrong prediction gives way to where the person went;
+//   pace          + each particle walks at its own pace, drawn from the
+//                 person model's speed range (particle_filter.hpp): a slow
+//                 person is no longer left behind by a filter whose
+//                 particles all walk the mean pace;
+//   lean          + the prediction moves a quarter of the particles, drawn
+//                 by weight, instead of all of them (a step costs half);
+//   relative      + the relative state (follow_relative_state.hpp) instead of
+//                 (robot node, predicted node): tile-coded features of the
+//                 robot's position relative to the person and the predicted
+//                 destination, values linear in them, learned by SARSA(λ)
+//                 with linear function approximation, over relative actions
+//                 (follow_relative_actions.hpp: the rule's step, ahead to the
+//                 predicted destination, hold); memory independent of
+//                 the map. The rule is the action ties go to (no prior's
+//                 margin); another action is trusted only where training
+//                 took it min_visits times with each active feature;
+//   pathcost      + the reward is the path: minus the metres of each move,
+//                 minus R_max when the person is not met in time, undiscounted
+//                 (γ = 1), so the return is the benchmark's measure (metres,
+//                 a failure priced at R_max) instead of Eq. 31's nearness.
 // Changes tried on top of "replacing" and not kept (measured in results.md):
 //   seen          the state also says whether the person is in view (2 N² states);
 //   shaping       potential-based shaping (Ng et al. 1999): r + γΦ(s') − Φ(s)
@@ -52,6 +72,12 @@
 #include "foresight/runtime/follow/particle_filter.hpp"
 
 namespace foresight::follow {
+
+enum class FollowReward : std::uint8_t {
+  kEq31 = 0,  // Eq. 31: R_max for a meeting by a shorter path than direct following, else -A*(x_r, x_D) - v A*(x_r,
+              // x_pred) - C
+  kPath = 1,  // -C per step (metres driven), -R_max when the episode ends unmet
+};
 
 enum class FollowHeuristic : std::uint8_t {
   kPrediction = 0,  // toward the predicted node, then the predicted destination
@@ -77,6 +103,12 @@ struct FollowVariant {
   // The filter's recovery (particle_filter.hpp, ParticleFilterOptions): 0, 0 = off.
   double recovery_alpha_slow = 0.0;
   double recovery_alpha_fast = 0.0;
+  bool speed_per_particle = false;  // "pace"
+  double prediction_sample = 1.0;   // "lean": share of the particles the prediction moves
+  // The relative state and actions, values linear in tile-coded features.
+  bool relative_state = false;
+  FollowReward reward = FollowReward::kEq31;
+  double gamma = 0.0;  // the discount the variant learns with; 0: the learner's (--gamma overrides)
 
   // `base` with this variant's filter settings (the recovery).
   ParticleFilterOptions filter_options(ParticleFilterOptions base) const;

@@ -6,6 +6,7 @@
 // The map (and its person model) must outlive the filter and its copies.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -19,12 +20,22 @@ namespace foresight::follow {
 
 struct ParticleFilterOptions {
   std::size_t particle_count = 1000;
-  double speed_mps = 0.0;              // estimated walking speed; <= 0: midpoint of the human range
+  double speed_mps = 0.0;  // estimated walking speed; <= 0: midpoint of the human range
+  // Each particle walks at its own speed, drawn uniformly from the person
+  // model's range when the particle is made (speed_mps <= 0 only): a
+  // person's pace is a property of the person, not step noise, and a filter
+  // whose particles all walk the mean pace runs ahead of a slow person
+  // (off: the as-written filter; the learned variants' "pace" turns it on).
+  bool speed_per_particle = false;
   double motion_sigma_fraction = 0.3;  // sigma of the step length, as a fraction of v * dt
   double detour_probability = 0.05;    // per step: leave the path / wander on
   double observation_sigma_m = 1.0;    // detection likelihood width
   double resample_threshold = 0.5;     // resample when N_eff < threshold * N
   int prediction_steps = 3;            // i of the i-steps-ahead prediction
+  // Share of the particles the prediction moves ahead, drawn by weight
+  // (systematic); in (0, 1], 1: every particle with its weight (the
+  // learned variants' "lean" moves a quarter: the prediction is most of a step's cost).
+  double prediction_sample = 1.0;
   // Recovery (see above): both 0 = off; else 0 < slow < fast <= 1.
   double recovery_alpha_slow = 0.0;
   double recovery_alpha_fast = 0.0;
@@ -52,6 +63,7 @@ struct Particle {
   std::int32_t wait_steps = 0;     // waiting: steps left before leaving
   std::int32_t legs = 0;           // legs started
   std::int32_t leg_steps = 0;      // steps walked since the current leg started
+  double speed_mps = 0.0;          // its walking pace (ParticleFilterOptions::speed_per_particle)
 };
 
 // The filter's prediction (core/person_prediction.hpp).
@@ -68,14 +80,41 @@ struct LegHypothesis {
   double weight = 0.0;
 };
 
+// The map's person model as the filter walks it: human-passable adjacency,
+// the typical paths' arc lengths and the leg tables. Built once per map (with
+// the person model's validation) and shared, read only, by every filter on
+// that map: training and the benchmarks start a filter per episode, and
+// building these tables costs more than a short episode's updates.
+struct ParticleFilterModel {
+  struct HumanNeighbor {
+    NodeId node;
+    float length_m = 0.0F;
+  };
+  // std::invalid_argument (MapInvariantError for the person model) naming
+  // what the filter cannot run on; `map` must outlive the model.
+  static std::shared_ptr<const ParticleFilterModel> build(const CompiledMap& map);
+  // Length of the human-passable edge from -> to (0 when from == to, +inf when none).
+  float hop_length_m(NodeId from, NodeId to) const;
+
+  const CompiledMap* map = nullptr;
+  std::vector<std::size_t> neighbor_offset;          // CSR over neighbors
+  std::vector<HumanNeighbor> neighbors;              // parallel edges merged (shortest kept), ascending node id
+  std::vector<std::size_t> path_offset;              // per path: its entries in cumulative_m
+  std::vector<double> cumulative_m;                  // arc length at each node of each path
+  std::vector<std::vector<std::int32_t>> leg_paths;  // per destination: the paths of its legs
+  std::vector<std::vector<double>> leg_cdf;          // and their cumulative probabilities
+};
+
 class GraphParticleFilter {
  public:
   // A ready filter for a person starting at destination `start_destination`
   // (index into map.destinations), or std::invalid_argument naming the
   // problem (bad start, options, person model or typical path). Random draws
   // come from streams split from `rng`.
+  // `model` (ParticleFilterModel::build of the same map) saves building it.
   static GraphParticleFilter create(const CompiledMap& map, std::int32_t start_destination, const sim::Rng& rng,
-                                    const ParticleFilterOptions& options = {});
+                                    const ParticleFilterOptions& options = {},
+                                    std::shared_ptr<const ParticleFilterModel> model = nullptr);
   // A filter for a person found on their way: particles drawn from the
   // hypotheses by weight (systematic draw from the init stream). A walking
   // particle has walked along_m / (speed * dt) steps of its leg; a waiting
@@ -83,7 +122,8 @@ class GraphParticleFilter {
   // std::invalid_argument for an index out of range, a negative or
   // non-finite weight, or no positive weight.
   static GraphParticleFilter create_from(const CompiledMap& map, const std::vector<LegHypothesis>& hypotheses,
-                                         const sim::Rng& rng, const ParticleFilterOptions& options = {});
+                                         const sim::Rng& rng, const ParticleFilterOptions& options = {},
+                                         std::shared_ptr<const ParticleFilterModel> model = nullptr);
 
   // Moves every particle one step of dt_s().
   void predict();
@@ -99,6 +139,11 @@ class GraphParticleFilter {
   ParticlePrediction predict_ahead() { return predict_ahead(options_.prediction_steps); }
   // Destination with the largest total weight (see above), and that weight.
   std::int32_t predicted_destination(double* weight = nullptr) const;
+  // The metres the particles heading to `destination` have still to walk on
+  // their typical path (weighted mean; 0 for those waiting there; an off-path
+  // particle counts the rest of its path from its rejoin node plus the rest
+  // of the hop it is on), 0 when none is. O(N).
+  double remaining_walk_m(std::int32_t destination) const;
 
   // The estimated walking speed may be refined by the caller (> 0).
   void set_speed_mps(double speed_mps);
@@ -127,11 +172,6 @@ class GraphParticleFilter {
   const CompiledMap& map() const { return *map_; }
 
  private:
-  struct HumanNeighbor {
-    NodeId node;
-    float length_m = 0.0F;
-  };
-
   // The random stream of one propagation, with the spare normal of the polar method.
   struct Draws {
     explicit Draws(sim::Rng r) : rng(r) {}
@@ -143,7 +183,8 @@ class GraphParticleFilter {
   GraphParticleFilter() = default;
   // Checks the options and the person model and builds the tables; the
   // particles are default-constructed, uniformly weighted.
-  static GraphParticleFilter prepared(const CompiledMap& map, const ParticleFilterOptions& options);
+  static GraphParticleFilter prepared(const CompiledMap& map, const ParticleFilterOptions& options,
+                                      std::shared_ptr<const ParticleFilterModel> model);
   // Splits the streams off `rng`; returns the init stream's draws.
   Draws seed_streams(const sim::Rng& rng);
 
@@ -159,23 +200,25 @@ class GraphParticleFilter {
   void leave_path(Particle& p, Draws& draws) const;
   void wander(Particle& p, Draws& draws) const;
   NodeId next_hop(NodeId from, NodeId target) const;
-  // Length of the human-passable edge from -> to (0 when from == to, +inf when none).
-  float hop_length_m(NodeId from, NodeId to) const;
+  float hop_length_m(NodeId from, NodeId to) const { return model_->hop_length_m(from, to); }
   NodeId nearest_path_node(const Particle& p) const;
   double cumulative_m(std::int32_t path, std::int32_t index) const {
-    return cumulative_m_[path_offset_[static_cast<std::size_t>(path)] + static_cast<std::size_t>(index)];
+    return model_->cumulative_m[model_->path_offset[static_cast<std::size_t>(path)] + static_cast<std::size_t>(index)];
   }
   std::int32_t path_size(std::int32_t path) const {
-    return static_cast<std::int32_t>(path_offset_[static_cast<std::size_t>(path) + 1] -
-                                     path_offset_[static_cast<std::size_t>(path)]);
+    return static_cast<std::int32_t>(model_->path_offset[static_cast<std::size_t>(path) + 1] -
+                                     model_->path_offset[static_cast<std::size_t>(path)]);
   }
-  double step_sample_m(Draws& draws) const;
+  double step_sample_m(const Particle& p, Draws& draws) const;
+  // A particle's pace: drawn from the human speed range, or the estimate.
+  double draw_speed_mps(Draws& draws) const;
   float human_distance_m(NodeId a, NodeId b) const { return map_->human_distance(a, b); }
   // `likelihood_scale`: the factor the update divided out of every weight
   // (1, or the detection's shift), so that sum * scale is its mean likelihood.
   void finish_update(double likelihood_scale);
   void resample();
-  ParticlePrediction cluster(const std::vector<Particle>& particles, int steps);
+  // The first weights.size() of `particles`, with those weights.
+  ParticlePrediction cluster(const std::vector<Particle>& particles, const std::vector<double>& weights, int steps);
 
   const CompiledMap* map_ = nullptr;
   ParticleFilterOptions options_;
@@ -183,15 +226,7 @@ class GraphParticleFilter {
   double dt_s_ = 0.0;
   double speed_mps_ = 0.0;
 
-  // Human-passable adjacency (CSR).
-  std::vector<std::size_t> neighbor_offset_;
-  std::vector<HumanNeighbor> neighbors_;
-  // Per path: cumulative arc length at each node (flat, offsets per path).
-  std::vector<std::size_t> path_offset_;
-  std::vector<double> cumulative_m_;
-  // Per destination: the leg table (paths and their cumulative probabilities).
-  std::vector<std::vector<std::int32_t>> leg_paths_;
-  std::vector<std::vector<double>> leg_cdf_;
+  std::shared_ptr<const ParticleFilterModel> model_;
 
   std::vector<Particle> particles_;
   std::vector<double> weights_;
@@ -208,8 +243,11 @@ class GraphParticleFilter {
 
   // Scratch (sized at create(), reused).
   std::vector<Particle> scratch_particles_;
-  std::vector<double> scratch_node_weight_;
-  std::vector<std::uint8_t> scratch_in_view_;
+  std::vector<double> scratch_node_weight_;  // all 0 between uses
+  std::vector<std::uint8_t>
+      scratch_in_view_;  // per node: in view (updates) or holding a copy (cluster); all 0 between uses
+  std::vector<std::int32_t> scratch_touched_;
+  std::vector<double> scratch_weights_;  // the prediction's copies' weights
 };
 
 }  // namespace foresight::follow

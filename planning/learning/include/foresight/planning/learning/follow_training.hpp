@@ -25,12 +25,24 @@
 // With the variant's potential-based shaping the learner sees
 // r + γΦ(s') − Φ(s), Φ(s) = −A*(robot node, predicted node of s), Φ = 0 at
 // the end (Ng et al. 1999: the optimal policy is kept).
+//
+// The relative state (variant "relative", follow_relative_state.hpp) is
+// learned by linear SARSA(λ) (linear_sarsa_lambda.hpp) over its tile-coded
+// features, with the relative actions (follow_relative_actions.hpp); the
+// action exploited with probability 1 − ε is the run-time choice (the rule
+// unless another action is worth more than the margin above it). With the
+// path reward (variant "pathcost") the reward after each action is −C, and
+// −C − R_max when the episode ends unmet; γ = 1.
+//
+// Episodes last until the simulation's step limit (follow_simulation.hpp);
+// the learner's step cap is raised to it where the walks are long.
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "foresight/planning/learning/linear_sarsa_lambda.hpp"
 #include "foresight/planning/learning/sarsa_lambda.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/progress.hpp"
@@ -46,8 +58,19 @@ namespace foresight {
 
 struct FollowTrainingOptions {
   FollowTrainingOptions();
-  SarsaOptions sarsa;                          // ε 0.35, 4000 episodes of at most 100 steps (5.5.1)
-  double r_max = 10000.0;                      // R_max of Eq. 31
+  SarsaOptions sarsa;  // ε 0.35, 4000 episodes of at most 100 steps (5.5.1)
+  // R_max of Eq. 31 (the path reward: the price of not meeting); 0: the
+  // variant's (resolve_follow_training).
+  double r_max = 0.0;
+  // The path reward: metres charged per step the person waits at their
+  // destination for the robot (a wait costs no metres, but a late robot
+  // keeps the person waiting; without it holding back is free until the
+  // time runs out).
+  double lateness_cost_m = 1.0;
+  // The path reward: Eq. 31's second term, scaled: while the person is out
+  // of view, this times A*(x_r, x_pred) per step (losing the person is what
+  // makes a run fail; 0: off).
+  double unseen_weight = 0.0;
   follow::FollowSimulationOptions simulation;  // particle_count defaults to 200 for learning speed
   int threads = 1;                             // >= 1; the tables do not depend on it
   // The dissertation's method as written, or a measured change of it
@@ -56,6 +79,15 @@ struct FollowTrainingOptions {
 };
 // Throws std::invalid_argument naming the first bad field.
 void validate(const FollowTrainingOptions& options);
+
+// The options with the variant's learning defaults where they are left open:
+// Eq. 31 variants ε 0.35 throughout (5.5.1) and R_max 10 000; the relative
+// state ε 0.1, then 0.02 for the last quarter of the episodes (its values
+// are those of the policy that explores, so little exploration late), and
+// with the path reward a failure priced at 200 m. Chosen on data/follow's
+// training trajectories (docs/following.md, "Variants"). The variant's γ
+// replaces sarsa.gamma when set.
+FollowTrainingOptions resolve_follow_training(const FollowTrainingOptions& options);
 
 // The MDP of one start destination as a SarsaEnvironment.
 class FollowLearningEnvironment final : public SarsaEnvironment {
@@ -98,6 +130,43 @@ class FollowLearningEnvironment final : public SarsaEnvironment {
   mutable const QTable* rule_table_ = nullptr;
 };
 
+// The relative state's MDP of one start destination, for linear SARSA(λ).
+class FollowRelativeLearningEnvironment final : public LinearSarsaEnvironment {
+ public:
+  // As FollowLearningEnvironment.
+  FollowRelativeLearningEnvironment(const CompiledMap& map, const follow::FollowActionSpace& space,
+                                    std::vector<const follow::PersonTrajectory*> trajectories,
+                                    std::vector<double> direct_path_m, const FollowTrainingOptions& options);
+
+  int feature_count() const override { return features_.count(); }
+  int action_count() const override { return follow::kRelativeActionCount; }
+  void reset(sim::Rng& rng, std::vector<int>& features) override;
+  SarsaStep step(int action, sim::Rng& rng, std::vector<int>& features) override;
+  // The run-time choice (LearnedFollowPolicy::relative_choice) on the live
+  // weights; the rule while the variant's guard holds.
+  int exploited_action(const std::vector<int>& features, const QTable& weights) const override;
+
+  // Met the person in time.
+  int episode_outcome() const override { return simulation_ && simulation_->met() ? 1 : 0; }
+
+  const follow::FollowSimulation& simulation() const { return *simulation_; }
+  int successes() const { return successes_; }
+
+ private:
+  void features_of_context(std::vector<int>& out) const;
+
+  const CompiledMap* map_;
+  const follow::FollowActionSpace* space_;
+  follow::FollowFeatures features_;
+  std::vector<const follow::PersonTrajectory*> trajectories_;
+  std::vector<double> direct_path_m_;
+  FollowTrainingOptions options_;
+  std::size_t current_ = 0;
+  std::optional<follow::FollowSimulation> simulation_;
+  int successes_ = 0;
+  mutable std::optional<follow::LearnedFollowPolicy> rule_;
+};
+
 struct FollowTableResult {
   std::string start_destination;  // the table's name
   int training_trajectories = 0;
@@ -114,10 +183,11 @@ struct FollowTrainingResult {
 };
 
 // How learning went, from one table's learning curve: the mean return and
-// the share of successful episodes (ended in the goal with a return above
-// R_max / 2: met at the destination by a path shorter than direct following)
-// over the first and the last tenth of the episodes (at least one episode
-// each). NaN for an empty curve.
+// the share of successful episodes (the environment's verdict where it gives
+// one: met in time, the path reward; else ended in the goal with a return
+// above R_max / 2: met at the destination by a path shorter than direct
+// following) over the first and the last tenth of the episodes (at least
+// one episode each). NaN for an empty curve.
 struct LearningCurveSummary {
   double mean_return_first = 0.0, mean_return_last = 0.0;
   double success_first_pct = 0.0, success_last_pct = 0.0;

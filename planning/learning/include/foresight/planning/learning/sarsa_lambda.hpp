@@ -111,6 +111,7 @@ struct SarsaEpisodeStats {
   int steps = 0;              // transitions executed
   bool terminal = false;      // reached a terminal state (vs cut off at the step limit)
   double epsilon = 0.0;       // ε used in this episode
+  int outcome = -1;           // the environment's verdict when it gives one: 1 succeeded, 0 failed, -1 none
 };
 
 // What an observer sees after the update of one step (test and debug hook).
@@ -186,12 +187,17 @@ struct SarsaResult {
 // Progress: stage "sarsa", fraction of episodes done (at most ~200 reports).
 SarsaResult train_sarsa(SarsaEnvironment& env, const SarsaOptions& options, ProgressSink& progress);
 
+class LinearSarsaEnvironment;  // linear_sarsa_lambda.hpp
+
 // Several independent tables (chapter 5: one per start destination).
 struct SarsaProblem {
   std::string name;
   // Builds this problem's environment inside its worker thread (so
-  // environments never share mutable state); called once.
+  // environments never share mutable state); called once. Exactly one of
+  // the two is set: a tabular environment, or one of binary features
+  // learned with linear function approximation (linear_sarsa_lambda.hpp).
   std::function<std::unique_ptr<SarsaEnvironment>()> make_environment;
+  std::function<std::unique_ptr<LinearSarsaEnvironment>()> make_linear_environment;
   SarsaOptions options;  // seeds should differ per problem (e.g. sim::derive_seed(seed, i))
 };
 
