@@ -4,6 +4,7 @@
 #include <string>
 
 #include "episode_progress.hpp"
+#include "sparse_traces.hpp"
 
 namespace foresight {
 namespace {
@@ -90,12 +91,7 @@ void LinearSarsaLearner::update_and_decay(double step) {
     values[t.pair] += step * t.trace;
     t.trace *= decay_;
     if (t.trace < cutoff) {
-      slot_[t.pair] = -1;
-      if (i + 1 != active_.size()) {
-        active_[i] = active_.back();
-        slot_[active_[i].pair] = static_cast<std::int32_t>(i);
-      }
-      active_.pop_back();
+      detail::drop_trace(active_, slot_, i);
     } else {
       ++i;
     }

@@ -3,6 +3,7 @@
 #include "episode_progress.hpp"
 #include "foresight/planning/learning/linear_sarsa_lambda.hpp"
 #include "foresight/runtime/core/parallel_for_indexed.hpp"
+#include "sparse_traces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -194,13 +195,7 @@ void SarsaLearner::update(std::size_t visited_pair, double td_error) {
     }
     values[t.pair] += step * t.trace;  // Eq. 17
     if (t.trace < cutoff) {
-      // Drop; the last entry (not yet processed this step) moves into slot i.
-      slot_[t.pair] = -1;
-      if (i + 1 != active_.size()) {
-        active_[i] = active_.back();
-        slot_[active_[i].pair] = static_cast<std::int32_t>(i);
-      }
-      active_.pop_back();
+      detail::drop_trace(active_, slot_, i);
     } else {
       ++i;
     }
