@@ -138,16 +138,10 @@ SarsaEpisodeStats LinearSarsaLearner::run_episode(LinearSarsaEnvironment& env, s
 SarsaResult train_linear_sarsa(LinearSarsaEnvironment& env, const SarsaOptions& options, ProgressSink& progress) {
   validate(options);
   LinearSarsaLearner learner(env, options);
-  SarsaResult result;
-  result.options = options;
-  result.curve.reserve(static_cast<std::size_t>(options.max_episodes));
-  const sim::Rng master(options.seed);
-  detail::EpisodeProgress report(progress, options.max_episodes);
-  for (int k = 0; k < options.max_episodes; ++k) {
-    sim::Rng rng = master.split(static_cast<std::uint64_t>(k));
-    result.curve.push_back(learner.run_episode(env, rng, epsilon_at(options.epsilon_schedule, k)));
-    report.done(k + 1);
-  }
+  SarsaResult result = detail::train_episodes(learner, options, progress,
+                                              [&env](LinearSarsaLearner& l, sim::Rng& rng, double epsilon, int /*k*/) {
+                                                return l.run_episode(env, rng, epsilon);
+                                              });
   result.q = learner.release_weights();
   result.visits = learner.release_visits();
   return result;

@@ -262,16 +262,9 @@ SarsaEpisodeStats SarsaLearner::run_episode(SarsaEnvironment& env, sim::Rng& rng
 SarsaResult train_sarsa(SarsaEnvironment& env, const SarsaOptions& options, ProgressSink& progress) {
   validate(options);
   SarsaLearner learner(env, options);
-  SarsaResult result;
-  result.options = options;
-  result.curve.reserve(static_cast<std::size_t>(options.max_episodes));
-  const sim::Rng master(options.seed);
-  detail::EpisodeProgress report(progress, options.max_episodes);
-  for (int k = 0; k < options.max_episodes; ++k) {
-    sim::Rng rng = master.split(static_cast<std::uint64_t>(k));
-    result.curve.push_back(learner.run_episode(env, rng, epsilon_at(options.epsilon_schedule, k), k));
-    report.done(k + 1);
-  }
+  SarsaResult result = detail::train_episodes(
+      learner, options, progress,
+      [&env](SarsaLearner& l, sim::Rng& rng, double epsilon, int k) { return l.run_episode(env, rng, epsilon, k); });
   result.q = learner.release_q();
   result.visits = learner.release_visits();
   return result;
