@@ -44,7 +44,9 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
                                       "' (trajectory '" + t.name + "')");
         visits = follow::find_visits_table(*tables, start);
       }
-      policies[m].push_back(follow::make_follow_policy(options.methods[m], space, table, variant, visits));
+      // The oracle knows this trajectory's final destination.
+      const NodeId destination = map.destinations[static_cast<std::size_t>(t.to_destination)].node;
+      policies[m].push_back(follow::make_follow_policy(options.methods[m], space, table, variant, visits, destination));
     }
   }
 
@@ -56,6 +58,8 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
   for (follow::FollowMethod m : options.methods)
     result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(options.runs))});
   const std::size_t method_count = options.methods.size();
+  follow::FollowSimulationOptions simulation = options.simulation;
+  if (!simulation.filter_model) simulation.filter_model = follow::ParticleFilterModel::build(map);  // one for every run
   SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * method_count);
   shared.start();
   parallel_for_indexed(
@@ -65,7 +69,7 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
         const std::size_t m = item % method_count;
         const std::size_t t = k % test.size();
         const follow::FollowEpisodeResult e = follow::run_follow_episode(
-            map, space, test[t], *policies[m][t], sim::episode_seed(options.seed, k), options.simulation);
+            map, space, test[t], *policies[m][t], sim::episode_seed(options.seed, k), simulation);
         FollowRun& run = result.methods[m].runs[k];
         run.trajectory = static_cast<std::int32_t>(t);
         run.route = test[t].route;
@@ -106,6 +110,7 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
     std::tie(s.failed_ci95_low_pct, s.failed_ci95_high_pct) = wilson_interval_pct(failed, s.runs);
     const double dt = result.step_s;
     double visible = 0.0, sensed = 0.0, distance = 0.0, longest = 0.0, reacquire = 0.0, reacquisitions = 0.0;
+    double decisions = 0.0, overridden = 0.0;
     int stuck = 0;
     for (const FollowRun& r : m.runs) {
       const follow::FollowRunMetrics& q = r.metrics;
@@ -117,6 +122,8 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
       reacquire += q.reacquire_steps * dt;
       reacquisitions += q.reacquisitions;
       stuck += q.longest_still_unseen_steps * dt > kFollowStuckSeconds ? 1 : 0;
+      decisions += q.decisions;
+      overridden += q.overridden_decisions;
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     s.visible_pct = sensed > 0.0 ? 100.0 * visible / sensed : nan;
@@ -124,6 +131,7 @@ std::vector<FollowMethodSummary> summarize_follow_benchmark(const FollowBenchmar
     s.longest_unseen_s = s.runs > 0 ? longest / s.runs : nan;
     s.reacquire_s = reacquisitions > 0.0 ? reacquire / reacquisitions : nan;
     s.stuck_runs_pct = s.runs > 0 ? 100.0 * stuck / s.runs : 0.0;
+    s.overrides_pct = decisions > 0.0 ? 100.0 * overridden / decisions : 0.0;
     s.mean_path_m = paths.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(paths);
     s.mean_steps = steps.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(steps);
     s.mean_observations = s.runs == 0 ? 0.0 : observations / s.runs;

@@ -16,6 +16,8 @@ const char* to_string(FollowMethod method) {
       return "three-steps-ahead";
     case FollowMethod::kFinalDestination:
       return "final-destination";
+    case FollowMethod::kOracle:
+      return "oracle";
   }
   return "?";
 }
@@ -24,27 +26,38 @@ FollowMethod parse_follow_method(const std::string& name) {
   for (FollowMethod m : all_follow_methods())
     if (name == to_string(m)) return m;
   throw std::invalid_argument("unknown following method '" + name +
-                              "' (expected learned, direct, three-steps-ahead or final-destination)");
+                              "' (expected learned, direct, three-steps-ahead, final-destination or oracle)");
 }
 
 std::vector<FollowMethod> all_follow_methods() {
   return {FollowMethod::kLearned, FollowMethod::kDirect, FollowMethod::kThreeStepsAhead,
-          FollowMethod::kFinalDestination};
+          FollowMethod::kFinalDestination, FollowMethod::kOracle};
 }
 
 LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table,
                                          const FollowVariant& variant, const QTable* visits)
     : space_(&space), table_(&table), variant_(variant), states_(space, variant.seen_in_state), visits_(visits) {
-  if (table.state_count() != states_.count())
-    throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +
-                                " states, the map's state space " + std::to_string(states_.count()) +
-                                " (was it trained on another map or as another variant?)");
-  for (int k = 0; k < space.node_count(); ++k) {
-    const NodeId robot(k);
-    const int s = states_.state(robot, robot, false);
-    if (table.action_count(s) != space.action_count(robot))
-      throw std::invalid_argument("learned following policy: the Q-table's actions at node " + std::to_string(k) +
-                                  " do not match the map (was it trained on another map?)");
+  if (variant.relative_state) {
+    if (table.state_count() != features_.count())
+      throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +
+                                  " rows, the relative state " + std::to_string(features_.count()) +
+                                  " features (was it trained as another variant?)");
+    for (int f = 0; f < table.state_count(); ++f)
+      if (table.action_count(f) != kRelativeActionCount)
+        throw std::invalid_argument("learned following policy: a relative-state table needs " +
+                                    std::to_string(kRelativeActionCount) + " actions per feature");
+  } else {
+    if (table.state_count() != states_.count())
+      throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +
+                                  " states, the map's state space " + std::to_string(states_.count()) +
+                                  " (was it trained on another map or as another variant?)");
+    for (int k = 0; k < space.node_count(); ++k) {
+      const NodeId robot(k);
+      const int s = states_.state(robot, robot, false);
+      if (table.action_count(s) != space.action_count(robot))
+        throw std::invalid_argument("learned following policy: the Q-table's actions at node " + std::to_string(k) +
+                                    " do not match the map (was it trained on another map?)");
+    }
   }
   if (variant.min_visits > 0) {
     if (visits == nullptr)
@@ -70,6 +83,32 @@ FollowAction LearnedFollowPolicy::decide(const FollowContext& context) const {
   return decide_with(context, *table_, visits_);
 }
 
+FollowChoice LearnedFollowPolicy::choose(const FollowContext& context) const {
+  const FollowAction action = decide(context);
+  if (variant_.heuristic_only) return {action, false};
+  const FollowAction rule = heuristic_step(context);
+  const bool same =
+      action.kind == rule.kind && (action.kind != FollowActionKind::kMove || action.target == rule.target);
+  return {action, !same};
+}
+
+RelativeAction LearnedFollowPolicy::relative_choice(const std::vector<int>& features, const QTable& weights,
+                                                    const QTable* visits) const {
+  double value[kRelativeActionCount] = {};
+  for (const int f : features)
+    for (int a = 0; a < kRelativeActionCount; ++a) value[a] += weights.value(f, a);
+  auto tried = [&](int a) {
+    if (visits == nullptr || variant_.min_visits <= 0) return true;
+    for (const int f : features)
+      if (visits->value(f, a) < variant_.min_visits) return false;
+    return true;
+  };
+  int best = static_cast<int>(RelativeAction::kRule);
+  for (int a = 1; a < kRelativeActionCount; ++a)
+    if (value[a] > value[best] && value[a] > value[0] + variant_.override_margin && tried(a)) best = a;
+  return static_cast<RelativeAction>(best);
+}
+
 FollowAction LearnedFollowPolicy::decide_with(const FollowContext& context, const QTable& table,
                                               const QTable* visits) const {
   if (variant_.heuristic_only) return heuristic_step(context);
@@ -78,6 +117,12 @@ FollowAction LearnedFollowPolicy::decide_with(const FollowContext& context, cons
   // the dissertation's policy waits here forever.
   if (variant_.still_guard_steps > 0 && context.still_steps >= variant_.still_guard_steps)
     return heuristic_step(context);
+  if (variant_.relative_state) {
+    std::vector<int> active;
+    active.reserve(FollowFeatures::kActiveFeatures);
+    features_.active(relative_follow_state(*space_, context), active);
+    return relative_action_step(*space_, context, variant_, relative_choice(active, table, visits));
+  }
   const int state = states_.of(context);
   const int greedy = table.greedy_action(state);
   if (variant_.min_visits > 0 && visits != nullptr && visits->value(state, greedy) < variant_.min_visits)
@@ -97,6 +142,16 @@ FollowAction DirectFollowingPolicy::decide(const FollowContext& context) const {
   return space_->step_toward(context.robot_node, target);
 }
 
+OracleFollowPolicy::OracleFollowPolicy(const FollowActionSpace& space, NodeId destination)
+    : space_(&space), destination_(destination) {
+  if (!destination.valid() || destination.value >= space.node_count())
+    throw std::invalid_argument("oracle following policy: needs the person's true destination node");
+}
+
+FollowAction OracleFollowPolicy::decide(const FollowContext& context) const {
+  return space_->step_toward(context.robot_node, space_->robot_proxy(destination_));
+}
+
 PredictionHeuristicPolicy::PredictionHeuristicPolicy(const FollowActionSpace& space, FollowMethod method)
     : space_(&space), method_(method) {
   if (method != FollowMethod::kThreeStepsAhead && method != FollowMethod::kFinalDestination)
@@ -110,9 +165,15 @@ FollowAction PredictionHeuristicPolicy::decide(const FollowContext& context) con
   return space_->step_toward(context.robot_node, space_->robot_proxy(target));
 }
 
+std::vector<int> follow_table_rows(const FollowActionSpace& space, const FollowVariant& variant) {
+  if (variant.relative_state)
+    return std::vector<int>(static_cast<std::size_t>(FollowFeatures().count()), kRelativeActionCount);
+  return FollowStates(space, variant.seen_in_state).action_counts();
+}
+
 std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const FollowActionSpace& space,
                                                  const QTable* table, const FollowVariant& variant,
-                                                 const QTable* visits) {
+                                                 const QTable* visits, NodeId true_destination) {
   switch (method) {
     case FollowMethod::kLearned:
       if (table == nullptr) throw std::invalid_argument("the learned policy needs a Q-table");
@@ -122,6 +183,8 @@ std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const Foll
     case FollowMethod::kThreeStepsAhead:
     case FollowMethod::kFinalDestination:
       return std::make_unique<PredictionHeuristicPolicy>(space, method);
+    case FollowMethod::kOracle:
+      return std::make_unique<OracleFollowPolicy>(space, true_destination);
   }
   throw std::invalid_argument("unknown following method");
 }

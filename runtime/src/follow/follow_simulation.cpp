@@ -36,8 +36,8 @@ FollowSimulation::FollowSimulation(const CompiledMap& map, const FollowActionSpa
       options_(options),
       sensor_rng_(sim::Rng(seed).split(kSensorStream)) {
   check_trajectory(map, trajectory);
-  tracker_ = std::make_unique<detail::FollowTracker>(map, space, trajectory.from_destination,
-                                                     detail::follow_filter_rng(seed), options.filter);
+  tracker_ = std::make_unique<detail::FollowTracker>(
+      map, space, trajectory.from_destination, detail::follow_filter_rng(seed), options.filter, options.filter_model);
   executor_ = std::make_unique<detail::FollowExecutor>(std::max(1, search::rotation_steps(map)),
                                                        options.convert_waits_to_observations);
   const NodeId start = map.destinations[static_cast<std::size_t>(trajectory.from_destination)].node;
@@ -54,7 +54,8 @@ FollowSimulation::FollowSimulation(const CompiledMap& map, const FollowActionSpa
     }
   }
   robot_node_ = robot;
-  if (options_.record) records_.reserve(static_cast<std::size_t>(options_.max_steps) + 1);
+  step_limit_ = follow_step_limit(trajectory, options);
+  if (options_.record) records_.reserve(static_cast<std::size_t>(step_limit_) + 1);
   sense(false);
 }
 
@@ -168,19 +169,31 @@ FollowAction FollowSimulation::execute(const FollowAction& requested) {
   return action;
 }
 
+std::int64_t follow_step_limit(const PersonTrajectory& trajectory, const FollowSimulationOptions& options) {
+  return std::max<std::int64_t>(options.max_steps, trajectory.arrival_step() + options.steps_after_arrival);
+}
+
 FollowEpisodeResult run_follow_episode(const CompiledMap& map, const FollowActionSpace& space,
                                        const PersonTrajectory& trajectory, const FollowPolicy& policy,
                                        std::uint64_t seed, FollowSimulationOptions options) {
   options.convert_waits_to_observations = policy.converts_waits_to_observations();
   options.filter = policy.filter_options(options.filter);
   FollowSimulation simulation(map, space, trajectory, seed, options);
-  while (!simulation.done()) simulation.execute(policy.decide(simulation.context()));
+  int decisions = 0, overridden = 0;
+  while (!simulation.done()) {
+    const FollowChoice choice = policy.choose(simulation.context());
+    ++decisions;
+    overridden += choice.overrides_rule ? 1 : 0;
+    simulation.execute(choice.action);
+  }
   FollowEpisodeResult result;
   result.met = simulation.met();
   result.robot_path_m = simulation.robot_path_m();
   result.steps = simulation.step();
   result.observations = simulation.observation_count();
   result.metrics = simulation.metrics();
+  result.metrics.decisions = decisions;
+  result.metrics.overridden_decisions = overridden;
   result.records = simulation.records();
   result.particles = simulation.recorded_particles();
   return result;

@@ -3,7 +3,11 @@
 // * learned: the Q-table's greedy action in s = (robot node, predicted node
 //   [, person in view]) (ε = 0 at run time); its waits become observations
 //   (follow_actions.hpp); the variant's guards may override it
-//   (follow_variant.hpp);
+//   (follow_variant.hpp). With the relative state (variant "relative") the
+//   table holds one weight per (feature, relative action) and the value of
+//   a relative action is the sum of its weights over the state's active
+//   features (follow_relative_state.hpp); the rule's step (kRule) is taken
+//   unless another action is worth more than override_margin above it;
 // * direct following: each step one node toward the person's node, or toward
 //   the node where they were last seen, over robot-passable edges; when that
 //   node cannot be reached (a human-only passage) or the robot is already
@@ -11,7 +15,11 @@
 // * three-steps-ahead heuristic: one node toward the predicted node
 //   (prediction i = 3 steps ahead), its robot proxy when unreachable;
 // * final-destination heuristic: one node toward the predicted final
-//   destination (robot proxy when unreachable).
+//   destination (robot proxy when unreachable);
+// * oracle: knows the person's true final destination (and so their route's
+//   end) and drives the robot's shortest path there, then waits: the
+//   shortest path any follower could drive, an upper bound on what foresight
+//   can save (benchmarks only: a robot does not know it).
 // Only the learned policy turns waits into observations: the heuristics and
 // direct following have no observation action (5.5.1: "the heuristic ...
 // does not consider observation actions").
@@ -22,17 +30,33 @@
 #include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/follow/follow_actions.hpp"
 #include "foresight/runtime/follow/follow_context.hpp"
+#include "foresight/runtime/follow/follow_relative_actions.hpp"
+#include "foresight/runtime/follow/follow_relative_state.hpp"
 #include "foresight/runtime/follow/follow_states.hpp"
 #include "foresight/runtime/follow/follow_variant.hpp"
 
 namespace foresight::follow {
 
-enum class FollowMethod : std::uint8_t { kLearned = 0, kDirect = 1, kThreeStepsAhead = 2, kFinalDestination = 3 };
-// "learned", "direct", "three-steps-ahead", "final-destination".
+enum class FollowMethod : std::uint8_t {
+  kLearned = 0,
+  kDirect = 1,
+  kThreeStepsAhead = 2,
+  kFinalDestination = 3,
+  kOracle = 4
+};
+// "learned", "direct", "three-steps-ahead", "final-destination", "oracle".
 const char* to_string(FollowMethod method);
 // Throws std::invalid_argument for an unknown name.
 FollowMethod parse_follow_method(const std::string& name);
 std::vector<FollowMethod> all_follow_methods();
+
+// A decision and whether learned values made it: `overrides_rule` is true
+// when the learned policy's action differs from the one its rule (the
+// variant's heuristic step, follow_heuristic.hpp) would have taken.
+struct FollowChoice {
+  FollowAction action;
+  bool overrides_rule = false;
+};
 
 class FollowPolicy {
  public:
@@ -40,6 +64,8 @@ class FollowPolicy {
   virtual FollowMethod method() const = 0;
   // The action to take; never a move over a robot-impassable edge.
   virtual FollowAction decide(const FollowContext& context) const = 0;
+  // decide() and whether learned values changed the rule's choice (never, for a rule).
+  virtual FollowChoice choose(const FollowContext& context) const { return {decide(context), false}; }
   // Whether successive waits out of view are executed as observations.
   virtual bool converts_waits_to_observations() const { return false; }
   // The particle filter this policy decides on: `base` as given, or changed
@@ -64,8 +90,19 @@ class LearnedFollowPolicy final : public FollowPolicy {
   // The same rule with another table of this layout: training calls it with
   // the learner's live Q-table, so a variant with a heuristic prior exploits
   // exactly the rule the robot runs (without the visit counts, which are
-  // still being collected).
+  // still being collected). A relative-state table's visit counts have its
+  // layout too (needed when variant.min_visits > 0).
   FollowAction decide_with(const FollowContext& context, const QTable& table, const QTable* visits) const;
+  FollowChoice choose(const FollowContext& context) const override;
+  // Relative state: the relative action for `features` (the active features
+  // of the state) under `weights` (feature rows x kRelativeActionCount):
+  // the best one, kRule unless another beats it by more than the margin.
+  // With `visits` (how often training took each action with each feature
+  // active) and variant.min_visits > 0, an action beats the rule only where
+  // training took it at least min_visits times with every active feature:
+  // values that generalise into states never tried are not trusted.
+  RelativeAction relative_choice(const std::vector<int>& features, const QTable& weights,
+                                 const QTable* visits = nullptr) const;
   bool converts_waits_to_observations() const override { return true; }
   ParticleFilterOptions filter_options(const ParticleFilterOptions& base) const override {
     return variant_.filter_options(base);
@@ -80,6 +117,7 @@ class LearnedFollowPolicy final : public FollowPolicy {
   const QTable* table_;
   FollowVariant variant_;
   FollowStates states_;
+  FollowFeatures features_;
   const QTable* visits_;
 };
 
@@ -91,6 +129,18 @@ class DirectFollowingPolicy final : public FollowPolicy {
 
  private:
   const FollowActionSpace* space_;
+};
+
+class OracleFollowPolicy final : public FollowPolicy {
+ public:
+  // `destination` is the person's true final destination node.
+  OracleFollowPolicy(const FollowActionSpace& space, NodeId destination);
+  FollowMethod method() const override { return FollowMethod::kOracle; }
+  FollowAction decide(const FollowContext& context) const override;
+
+ private:
+  const FollowActionSpace* space_;
+  NodeId destination_;
 };
 
 class PredictionHeuristicPolicy final : public FollowPolicy {
@@ -105,11 +155,18 @@ class PredictionHeuristicPolicy final : public FollowPolicy {
   FollowMethod method_;
 };
 
+// The actions per row of a Q-table of `variant` on `space`: one row of
+// kRelativeActionCount per feature of the relative state, else one row per
+// state of Eq. 30 (FollowStates::action_counts).
+std::vector<int> follow_table_rows(const FollowActionSpace& space, const FollowVariant& variant);
+
 // The policy for `method`; kLearned needs `table` (std::invalid_argument if
-// null), trained as `variant` (with `visits` when the variant falls back).
+// null), trained as `variant` (with `visits` when the variant falls back);
+// kOracle needs the person's true destination node (std::invalid_argument
+// when invalid).
 std::unique_ptr<FollowPolicy> make_follow_policy(FollowMethod method, const FollowActionSpace& space,
                                                  const QTable* table = nullptr, const FollowVariant& variant = {},
-                                                 const QTable* visits = nullptr);
+                                                 const QTable* visits = nullptr, NodeId true_destination = NodeId());
 
 // The learned policy's tables in a Q-table file: the values of `start`, and
 // (when the file has them) how often training tried each pair.
