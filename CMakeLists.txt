@@ -14,8 +14,9 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 option(FORESIGHT_BUILD_TESTS "Build the test suite" ON)
 option(FORESIGHT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FORESIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-set(FORESIGHT_SHARED_MAPS_DIR "${PROJECT_SOURCE_DIR}/../shared/maps" CACHE PATH
-    "Real building maps used by the smoke tests (skipped when absent)")
+# Real building maps shipped with the sources (data/maps/README.md), for the
+# real-map tests and benchmarks.
+set(FORESIGHT_REAL_MAPS_DIR "${PROJECT_SOURCE_DIR}/data/maps")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(ForesightWarnings)

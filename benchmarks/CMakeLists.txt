@@ -7,6 +7,6 @@ foreach(src IN LISTS bench_sources)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE foresight_cli benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FORESIGHT_SHARED_MAPS_DIR="${FORESIGHT_SHARED_MAPS_DIR}")
+    FORESIGHT_SHARED_MAPS_DIR="${FORESIGHT_REAL_MAPS_DIR}")
   foresight_set_warnings(${name})
 endforeach()

@@ -96,6 +96,12 @@ endfunction()
 file(WRITE ${PROJECT_BINARY_DIR}/fuzz_targets.txt.in "")
 
 foresight_fuzz_target(ros_map MAX_LEN 8192 LIBS foresight_preprocess)
+# The GraphicsMagick image reader alone, on raw image bytes (a private header of preprocess/src).
+foresight_fuzz_target(map_image MAX_LEN 16384 LIBS foresight_preprocess)
+target_include_directories(map_image_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR}/preprocess/src)
+if(FORESIGHT_FUZZ)
+  target_include_directories(map_image_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/preprocess/src)
+endif()
 foresight_fuzz_target(octomap MAX_LEN 16384 LIBS foresight_preprocess)
 foresight_fuzz_target(scenario MAX_LEN 4096 LIBS foresight_preprocess
                       CORPUS ${FORESIGHT_FUZZ_FIXTURES}/scenarios ${FORESIGHT_FUZZ_FIXTURES}/cli)

@@ -12,6 +12,9 @@ file format's version changes, so the seeds are current files):
   ros_map/seed    every map YAML of tests/fixtures/maps (+ the corridor) with its
                   image, as the ros_map target reads them: YAML with
                   `image: map.img`, the line "#IMAGE#", the image bytes
+  map_image/seed  every image of tests/fixtures/maps (broken ones too), and JPEG and
+                  GIF copies of grey_p5.pgm written by GraphicsMagick (`gm convert`,
+                  Debian's graphicsmagick; skipped with a note when absent)
   octomap/seed    room.bt / room.ot behind the target's selector byte
   artifact/seed   `foresight compile` of the corridor scenario and of two_rooms
   q_table/seed    the manifest `foresight follow-train` writes on the corridor, with
@@ -200,6 +203,26 @@ def ros_map_seeds():
         write(os.path.join(seeds, name[:-len(".yaml")]), data)
 
 
+def map_image_seeds():
+    seeds = os.path.join(FUZZ, "map_image", "seed")
+    fresh(seeds)
+    maps = os.path.join(FIXTURES, "maps")
+    for base, _, files in os.walk(maps):
+        for f in sorted(files):
+            if f.endswith(".yaml"):
+                continue
+            name = os.path.relpath(os.path.join(base, f), maps).replace(os.sep, "_").replace(".", "_")
+            write(os.path.join(seeds, name), open(os.path.join(base, f), "rb").read())
+    if not shutil.which("gm"):
+        print("make_seeds: gm (GraphicsMagick) not found: no JPEG and GIF seeds")
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        for fmt in ("jpg", "gif"):
+            out = os.path.join(tmp, "grey." + fmt)
+            subprocess.run(["gm", "convert", os.path.join(maps, "grey_p5.pgm"), out], check=True)
+            write(os.path.join(seeds, "grey_" + fmt), open(out, "rb").read())
+
+
 # ---------------------------------------------------------------- Q-tables
 
 def fsq_strings(*items):
@@ -359,6 +382,7 @@ def main():
     corridor_map()
     octomap_room()
     ros_map_seeds()
+    map_image_seeds()
     scenario_seeds()
     walk_csv_seeds()
     cli_seeds(os.path.abspath(args.foresight))

@@ -3,7 +3,10 @@
 find_package(CGAL REQUIRED)
 find_package(octomap REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(PNG REQUIRED)
+# Map images are read as nav2_map_server reads them: GraphicsMagick++
+# (Debian's libgraphicsmagick++1-dev; map_image.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GRAPHICSMAGICK REQUIRED IMPORTED_TARGET GLOBAL GraphicsMagick++)  # GLOBAL: the tests and fuzz targets link it too
 file(GLOB FORESIGHT_PREPROCESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(foresight_preprocess STATIC ${FORESIGHT_PREPROCESS_SOURCES})
 add_library(foresight::preprocess ALIAS foresight_preprocess)
@@ -13,7 +16,7 @@ target_include_directories(foresight_preprocess PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(foresight_preprocess
   PUBLIC foresight_runtime
-  PRIVATE foresight_routes CGAL::CGAL octomap yaml-cpp PNG::PNG)
+  PRIVATE foresight_routes CGAL::CGAL octomap yaml-cpp PkgConfig::GRAPHICSMAGICK)
 target_compile_definitions(foresight_preprocess PRIVATE FORESIGHT_VERSION="${PROJECT_VERSION}")
 foresight_set_warnings(foresight_preprocess)
 if(FORESIGHT_SANITIZE)

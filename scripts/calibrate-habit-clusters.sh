@@ -17,14 +17,14 @@
 # Environment: BUILD_DIR (default <repo>/build), SEED (default 11),
 # RESULTS_DIR (default <repo>/docs/results/habit-clusters), OUTPUT (default
 # <repo>/docs/results.md; only the habit-clusters section is replaced),
-# MAPS_DIR (default <repo>/../shared/maps: the real maps).
+# MAPS_DIR (default <repo>/data/maps: the real maps).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seed="${SEED:-11}"
 results="${RESULTS_DIR:-$root/docs/results/habit-clusters}"
 output="${OUTPUT:-$root/docs/results.md}"
-maps_dir="${MAPS_DIR:-$root/../shared/maps}"
+maps_dir="${MAPS_DIR:-$root/data/maps}"
 # shellcheck source=lib.sh
 source "$root/scripts/lib.sh"
 foresight="$(foresight_binary "${BUILD_DIR:-$root/build}" "$root" calibrate-habit-clusters)"

@@ -5,8 +5,8 @@
 # the default robot, person and sensor, trains the default variant on walks
 # generated from its person model and runs the paired benchmark. One command:
 #
-#   scripts/follow-real-map.sh ../shared/maps/intel_lab/intel.yaml
-#   BENCH=assist RUNS=100 scripts/follow-real-map.sh ../shared/maps/intel_lab/intel.yaml
+#   scripts/follow-real-map.sh data/maps/intel_lab/intel.yaml
+#   BENCH=assist RUNS=100 scripts/follow-real-map.sh data/maps/intel_lab/intel.yaml
 #
 # Environment:
 #   BUILD_DIR     build directory with the foresight binary (default: <repo>/build)

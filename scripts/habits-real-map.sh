@@ -5,7 +5,7 @@
 # to learn from and 500 others to replay, and compares each transition form
 # (auto, counted, balanced) with the uniform twin on the replayed walkers.
 #
-#   scripts/habits-real-map.sh ../shared/maps/intel_lab/intel.yaml
+#   scripts/habits-real-map.sh data/maps/intel_lab/intel.yaml
 #
 # Environment: BUILD_DIR (default <repo>/build), RUNS (default 2000), OUT
 # (default a temporary folder). Prints one line per form; JSON files in OUT.

@@ -13,7 +13,7 @@ done
 "$bin" render "$tmp/find1.fsm" -o docs/images/find1_node_visibility.png --node 23 -q
 "$bin" compile docs/images/route_find1_cart.yaml -o "$tmp/find1_cart.fsm" -q
 "$bin" route "$tmp/find1_cart.fsm" --from 4.5,2.5,0 --to 35.5,18 -o docs/images/route_find1_cart.png -q > /dev/null
-shared=../shared/maps
+shared=data/maps  # the real maps shipped with the repository
 if [ -d "$shared" ]; then
   "$bin" compile "$shared/intel_lab/intel.yaml" -o "$tmp/intel.fsm" -q
   "$bin" render "$tmp/intel.fsm" -o docs/images/intel_lab_graph.png -q

@@ -4,12 +4,6 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(FORESIGHT_FIXTURES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
-set(FORESIGHT_HAVE_SHARED_MAPS 0)
-if(EXISTS ${FORESIGHT_SHARED_MAPS_DIR}/README.md)
-  set(FORESIGHT_HAVE_SHARED_MAPS 1)
-else()
-  message(STATUS "foresight: ${FORESIGHT_SHARED_MAPS_DIR} not found; real-map tests report as skipped")
-endif()
 
 function(foresight_module_tests module)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
@@ -24,8 +18,7 @@ function(foresight_module_tests module)
   target_compile_definitions(${target} PRIVATE
     FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORESIGHT_FIXTURES_DIR="${FORESIGHT_FIXTURES_DIR}"
-    FORESIGHT_SHARED_MAPS_DIR="${FORESIGHT_SHARED_MAPS_DIR}"
-    FORESIGHT_HAVE_SHARED_MAPS=${FORESIGHT_HAVE_SHARED_MAPS}
+    FORESIGHT_REAL_MAPS_DIR="${FORESIGHT_REAL_MAPS_DIR}"
     FORESIGHT_BINARY="$<TARGET_FILE:foresight>")
   foresight_set_warnings(${target})
   if(module STREQUAL "tools")
@@ -41,6 +34,12 @@ foresight_module_tests(planning/learning foresight_learning)
 foresight_module_tests(planning/evaluation foresight_evaluation foresight_routes)  # tests build maps with distance tables
 foresight_module_tests(preprocess foresight_preprocess foresight_routes)
 target_include_directories(preprocess_tests PRIVATE ${PROJECT_SOURCE_DIR}/preprocess/src)  # unit tests of the private CGAL-layer headers (free_space_geometry.hpp, graph_builder.hpp)
+# The format tests write copies of maps (PNG, BMP, TIFF, GIF, JPEG) with the library that reads them.
+# The OctoMap tests write .bt/.ot files with OctoMap itself (with shared
+# libraries nothing comes along through foresight_preprocess).
+find_package(octomap REQUIRED)
+find_package(ZLIB REQUIRED)  # a valid 8000 x 8000 PNG for the pixel-limit test
+target_link_libraries(preprocess_tests PRIVATE PkgConfig::GRAPHICSMAGICK ZLIB::ZLIB ${OCTOMAP_LIBRARIES})
 foresight_module_tests(tools foresight_cli)
 
 # The layering of docs/design.md ("Layout"): allowed arrows between modules,

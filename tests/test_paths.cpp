@@ -10,8 +10,7 @@ namespace foresight::test {
 
 std::string source_dir() { return FORESIGHT_SOURCE_DIR; }
 std::string fixtures_dir() { return FORESIGHT_FIXTURES_DIR; }
-std::string shared_maps_dir() { return FORESIGHT_SHARED_MAPS_DIR; }
-bool have_shared_maps() { return FORESIGHT_HAVE_SHARED_MAPS != 0; }
+std::string real_maps_dir() { return FORESIGHT_REAL_MAPS_DIR; }
 std::string foresight_binary() { return FORESIGHT_BINARY; }
 
 std::string make_temp_dir(const std::string& tag) {

@@ -4,10 +4,9 @@
 
 namespace foresight::test {
 
-std::string source_dir();       // the repository root
-std::string fixtures_dir();     // tests/fixtures
-std::string shared_maps_dir();  // ../shared/maps (real building maps)
-bool have_shared_maps();
+std::string source_dir();        // the repository root
+std::string fixtures_dir();      // tests/fixtures
+std::string real_maps_dir();     // data/maps (real building maps, shipped)
 std::string foresight_binary();  // the built `foresight` CLI
 // A fresh, empty directory under the system temp dir, unique per call.
 std::string make_temp_dir(const std::string& tag);

@@ -1,5 +1,8 @@
 #include "map_render.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "foresight/runtime/core/artifact.hpp"
 #include "render/edge_layer.hpp"
 #include "render/focus_overlay.hpp"
@@ -19,6 +22,12 @@ namespace {
 using namespace render;
 
 MapLayout layout_for(const CompiledMap& map, const RenderOptions& options) {
+  // The layers draw the grid as stored and positions in the world: on a
+  // rotated map they would not line up, so such a picture is refused.
+  if (map.grid.rotated()) {
+    throw std::invalid_argument("rotated maps (origin yaw " + std::to_string(map.grid.origin_yaw_rad) +
+                                " rad) are not drawn yet");
+  }
   const MeasuringCanvas measure;
   return make_map_layout(map, options, measure.get());
 }

@@ -12,8 +12,8 @@ std::size_t check_walks_in_frame(const WalkRecording& recording, const CompiledM
       if (t.file != file) continue;
       for (const WalkSample& s : t.samples) {
         ++total;
-        const int x = map.grid.world_to_cell_x(s.position.x_m), y = map.grid.world_to_cell_y(s.position.y_m);
-        if (!map.grid.in_bounds(x, y) || map.grid.at(x, y) != CellState::kFree) ++outside;
+        const CellCoord c = map.grid.cell_of(s.position);
+        if (!map.grid.in_bounds(c.x, c.y) || map.grid.at(c.x, c.y) != CellState::kFree) ++outside;
       }
     }
     if (total == 0) throw InputError(file, "", "no samples (expected rows of time, id, x, y)");

@@ -1,5 +1,6 @@
 #include "foresight/preprocess/compile_map.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "foresight/runtime/core/robot_footprint.hpp"
 #include "free_space_geometry.hpp"
 #include "graph_builder.hpp"
+#include "map_frame.hpp"
 #include "number_text.hpp"
 
 namespace foresight {
@@ -57,26 +59,38 @@ std::string format_point(Point2 p) {
   return buf;
 }
 
+std::string map_extent(const OccupancyGrid& grid) {
+  if (grid.rotated()) {
+    return number_text(grid.width_m()) + " x " + number_text(grid.height_m()) + " m from (" +
+           number_text(grid.origin_x_m) + ", " + number_text(grid.origin_y_m) + "), turned by " +
+           number_text(grid.origin_yaw_rad) + " rad";
+  }
+  return number_text(grid.origin_x_m) + ".." + number_text(grid.origin_x_m + grid.width_m()) + " x " +
+         number_text(grid.origin_y_m) + ".." + number_text(grid.origin_y_m + grid.height_m()) + " m";
+}
+
 // Destinations must sit in free space of a kept component. One where a
 // person does not quite fit (against a wall, in a niche) moves to the
-// nearest walkable cell in sight within kDestinationSnapM.
+// nearest walkable cell in sight within kDestinationSnapM. The scenario's
+// positions are world positions; `grid` is in its own frame (yaw 0), turned
+// in the world as `world_frame` says; the fixed nodes come back in the grid
+// frame, where the graph is built, and messages name the world positions.
 constexpr double kDestinationSnapM = 1.0;
 
 std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, const OccupancyGrid& grid,
-                                                    const FreeComponents& components, const WalkableRegions& regions,
-                                                    std::size_t* moved) {
+                                                    const OccupancyGrid& world_frame, const FreeComponents& components,
+                                                    const WalkableRegions& regions, std::size_t* moved) {
   std::vector<detail::FixedNode> fixed;
   const std::string file = scenario.source_path.empty() ? scenario.map_path : scenario.source_path;
   const double human_radius_m = scenario.parameters.human.radius_m;
   for (std::size_t i = 0; i < scenario.destinations.size(); ++i) {
     const auto& d = scenario.destinations[i];
     const std::string field = "destinations[" + std::to_string(i) + "] (" + d.name + ")";
-    const int x = grid.world_to_cell_x(d.position.x_m), y = grid.world_to_cell_y(d.position.y_m);
+    const Point2 at = detail::grid_frame_position(world_frame, d.position);
+    const CellCoord cell = grid.cell_of(at);
+    const int x = cell.x, y = cell.y;
     if (!grid.in_bounds(x, y)) {
-      throw InputError(file, field,
-                       format_point(d.position) + " is outside the map (" + number_text(grid.origin_x_m) + ".." +
-                           number_text(grid.origin_x_m + grid.width_m()) + " x " + number_text(grid.origin_y_m) + ".." +
-                           number_text(grid.origin_y_m + grid.height_m()) + " m)");
+      throw InputError(file, field, format_point(d.position) + " is outside the map (" + map_extent(world_frame) + ")");
     }
     if (grid.at(x, y) == CellState::kOccupied)
       throw InputError(file, field, format_point(d.position) + " is inside a wall");
@@ -87,7 +101,7 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
                        format_point(d.position) + " is in a free pocket smaller than graph.min_component_area_m2");
     }
     if (regions.walkable(grid.index(x, y))) {
-      fixed.push_back({d.name, d.position});
+      fixed.push_back({d.name, at});
       continue;
     }
     const int r = static_cast<int>(std::ceil(kDestinationSnapM / grid.resolution_m));
@@ -96,9 +110,9 @@ std::vector<detail::FixedNode> checked_destinations(const Scenario& scenario, co
     for (int cy = y - r; cy <= y + r; ++cy) {
       for (int cx = x - r; cx <= x + r; ++cx) {
         if (!grid.in_bounds(cx, cy) || !regions.walkable(grid.index(cx, cy))) continue;
-        const Point2 c{grid.cell_center_x_m(cx), grid.cell_center_y_m(cy)};
-        const double m = distance_m(c, d.position);
-        if (m < best_m && m <= kDestinationSnapM && grid_line_of_sight(grid, d.position, c)) {
+        const Point2 c = grid.cell_center(cx, cy);
+        const double m = distance_m(c, at);
+        if (m < best_m && m <= kDestinationSnapM && grid_line_of_sight(grid, at, c)) {
           best_m = m;
           best = c;
         }
@@ -198,6 +212,12 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
                         ProgressSink& progress, CompileReport* report) {
   CompileReport local;
   if (!report) report = &local;
+  for (const std::string& file : {scenario.source_path, map.source_path, map.image_path}) {
+    if (!file.empty() &&
+        std::find(report->input_files.begin(), report->input_files.end(), file) == report->input_files.end()) {
+      report->input_files.push_back(file);
+    }
+  }
   StageTimer timer(progress, report);
   const AgentParameters& params = scenario.parameters;
 
@@ -215,7 +235,10 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
     }
   }
   timer.start("free space");
+  // A rotated map compiles in its grid's own frame, where the grid is
+  // axis-aligned, and turns into the world at the end (map_frame.hpp).
   OccupancyGrid grid = map.grid;
+  grid.origin_yaw_rad = 0.0;
   GraphQuality quality;
   const UnknownCleanup unknown = apply_unknown_policy(grid, params.cleanup);
   quality.unknown_specks_filled = unknown.specks;
@@ -239,7 +262,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   quality.pockets_dropped = regions.dropped_regions;
   quality.pocket_area_m2 = static_cast<double>(regions.dropped_region_cells) * cell_area_m2;
   quality.narrow_free_area_m2 = static_cast<double>(regions.narrow_free_cells) * cell_area_m2;
-  const auto fixed = checked_destinations(scenario, grid, components, regions, &quality.destinations_moved);
+  const auto fixed = checked_destinations(scenario, grid, map.grid, components, regions, &quality.destinations_moved);
   auto traced = detail::trace_free_space_rings(grid, components);
   const detail::FreeSpaceGeometry geometry =
       detail::simplify_free_space(std::move(traced), params.graph.simplify_tolerance_cells * grid.resolution_m);
@@ -344,7 +367,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   }
 
   timer.start("person model");
-  out.person = person_model_from_scenario(out, scenario);
+  out.person = person_model_from_scenario(out, detail::scenario_in_grid_frame(scenario, map.grid));
   timer.stop();
 
   for (const auto& ring : geometry.rings) out.free_space_rings.push_back(ring);
@@ -387,6 +410,7 @@ CompiledMap compile_map(const LoadedMap& map, const Scenario& scenario, const Co
   }();
   report->quality = quality;
   for (auto& entry : quality_manifest(quality)) out.manifest.push_back(std::move(entry));
+  if (map.grid.rotated()) detail::place_in_world(out, map.grid);
   return out;
 }
 

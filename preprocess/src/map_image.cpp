@@ -1,292 +1,191 @@
-// PGM (P2/P5) and PNG decoding for ROS maps. Every malformed, truncated or
-// oversized image becomes a MapImageError; nothing here may crash on input.
+// Map images through GraphicsMagick++ (Magick++), as nav2_map_server's
+// map_io.cpp reads them. Every malformed, truncated, unsupported or oversized
+// image becomes a MapImageError; nothing here may crash on input.
 #include "map_image.hpp"
 
-#include <png.h>
+#include <Magick++.h>
 
-#include <cstdio>
 #include <cstring>
-#include <limits>
-#include <sstream>
+#include <mutex>
+#include <string_view>
+
+#include "foresight/preprocess/map_source.hpp"
 
 namespace foresight::map_detail {
+
+struct MapImage::Decoded {
+  Magick::Image image;
+};
+
 namespace {
 
-std::uint8_t scale_to_8bit(std::uint32_t value, std::uint32_t maxval) {
-  if (maxval == 255) return static_cast<std::uint8_t>(value);
-  return static_cast<std::uint8_t>((value * 255u + maxval / 2u) / maxval);
-}
-
-void check_pixel_count(std::int64_t width, std::int64_t height, std::int64_t max_pixels) {
-  if (width <= 0 || height <= 0) {
-    std::ostringstream out;
-    out << "image has no pixels (" << width << " x " << height << ")";
-    throw MapImageError(out.str());
-  }
-  if (width > max_pixels / height) {
-    // Both are positive and at most 2^32 - 1 (PNG) here, so the product fits
-    // in 64 unsigned bits, not always in 64 signed ones.
-    const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
-    std::ostringstream out;
-    out << "image is " << width << " x " << height << " = " << pixels << " pixels, more than the limit of "
-        << max_pixels;
-    throw MapImageError(out.str());
-  }
-}
-
-// ---------------------------------------------------------------- PGM
-
-class PgmReader {
- public:
-  PgmReader(const std::uint8_t* data, std::size_t size) : bytes_(data), size_(size) {}
-
-  MapImage read(std::int64_t max_pixels) {
-    const char kind = static_cast<char>(bytes_[1]);
-    pos_ = 2;
-    const std::uint32_t width = header_number("width");
-    const std::uint32_t height = header_number("height");
-    const std::uint32_t maxval = header_number("maxval");
-    check_pixel_count(width, height, max_pixels);
-    if (maxval == 0 || maxval > 65535) {
-      throw MapImageError("PGM maxval must be in 1..65535 (got " + std::to_string(maxval) + ")");
-    }
-    // Exactly one whitespace character separates the header from the raster.
-    if (pos_ >= size_ || !is_space(bytes_[pos_])) {
-      throw MapImageError("PGM header is truncated (no pixel data after maxval)");
-    }
-    ++pos_;
-
-    MapImage image;
-    image.width = static_cast<int>(width);
-    image.height = static_cast<int>(height);
-    image.colour_channels = 1;
-    image.has_alpha = false;
-    const std::size_t count = static_cast<std::size_t>(width) * height;
-    image.samples.resize(count);
-    if (kind == '5') {
-      image.format = "PGM P5";
-      read_binary(image.samples, maxval);
-    } else {
-      image.format = "PGM P2";
-      read_ascii(image.samples, maxval);
-    }
-    return image;
-  }
-
- private:
-  static bool is_space(std::uint8_t c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
-  }
-  static bool is_digit(std::uint8_t c) { return c >= '0' && c <= '9'; }
-
-  void skip_space_and_comments() {
-    while (pos_ < size_) {
-      if (is_space(bytes_[pos_])) {
-        ++pos_;
-      } else if (bytes_[pos_] == '#') {
-        while (pos_ < size_ && bytes_[pos_] != '\n' && bytes_[pos_] != '\r') ++pos_;
-      } else {
-        break;
-      }
-    }
-  }
-
-  // Reads a decimal number; returns false at the end of the data.
-  bool number(std::uint32_t& value, const char* what) {
-    if (pos_ >= size_) return false;
-    if (!is_digit(bytes_[pos_])) {
-      std::ostringstream out;
-      out << "PGM " << what << " is not a number (byte " << pos_ << ")";
-      throw MapImageError(out.str());
-    }
-    std::uint64_t v = 0;
-    while (pos_ < size_ && is_digit(bytes_[pos_])) {
-      v = v * 10 + (bytes_[pos_] - '0');
-      if (v > std::numeric_limits<std::int32_t>::max()) {
-        throw MapImageError(std::string("PGM ") + what + " is too large");
-      }
-      ++pos_;
-    }
-    value = static_cast<std::uint32_t>(v);
-    return true;
-  }
-
-  std::uint32_t header_number(const char* what) {
-    skip_space_and_comments();
-    std::uint32_t v = 0;
-    if (!number(v, what)) {
-      throw MapImageError(std::string("PGM header is truncated (missing ") + what + ")");
-    }
-    if (pos_ < size_ && !is_space(bytes_[pos_]) && bytes_[pos_] != '#') {
-      throw MapImageError(std::string("PGM ") + what + " is not a number");
-    }
-    return v;
-  }
-
-  void read_binary(std::vector<std::uint8_t>& out, std::uint32_t maxval) {
-    const std::size_t bytes_per_sample = maxval > 255 ? 2 : 1;
-    const std::size_t need = out.size() * bytes_per_sample;
-    const std::size_t have = size_ - pos_;
-    if (have < need) {
-      std::ostringstream message;
-      message << "truncated PGM: pixel data has " << have << " of " << need << " bytes";
-      throw MapImageError(message.str());
-    }
-    const std::uint8_t* p = bytes_ + pos_;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      std::uint32_t v = bytes_per_sample == 2 ? (static_cast<std::uint32_t>(p[2 * i]) << 8) | p[2 * i + 1] : p[i];
-      if (v > maxval) out_of_range(i, v, maxval);
-      out[i] = scale_to_8bit(v, maxval);
-    }
-  }
-
-  void read_ascii(std::vector<std::uint8_t>& out, std::uint32_t maxval) {
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      skip_space_and_comments();
-      std::uint32_t v = 0;
-      if (!number(v, "pixel value")) {
-        std::ostringstream message;
-        message << "truncated PGM: found " << i << " of " << out.size() << " pixel values";
-        throw MapImageError(message.str());
-      }
-      if (v > maxval) out_of_range(i, v, maxval);
-      out[i] = scale_to_8bit(v, maxval);
-    }
-  }
-
-  [[noreturn]] static void out_of_range(std::size_t index, std::uint32_t v, std::uint32_t maxval) {
-    std::ostringstream message;
-    message << "PGM pixel " << index << " has value " << v << ", above maxval " << maxval;
-    throw MapImageError(message.str());
-  }
-
-  const std::uint8_t* bytes_;
-  std::size_t size_;
-  std::size_t pos_ = 0;
+// The raster formats accepted, by their first bytes. Anything else is refused
+// before GraphicsMagick sees it: its other coders (vector formats, scripts,
+// delegates to outside programs) have no business reading a map.
+struct Signature {
+  std::string_view bytes;
+  const char* format;           // for messages
+  const char* magick_prefixes;  // what GraphicsMagick must then report it read, '|'-separated
 };
 
-// ---------------------------------------------------------------- PNG
-
-struct PngSource {
-  const std::uint8_t* data = nullptr;
-  std::size_t size = 0;
-  std::size_t pos = 0;
-  char error[256] = {};
+constexpr Signature kSignatures[] = {
+    {"\x89PNG\r\n\x1a\n", "PNG", "PNG"},
+    {"BM", "BMP", "BMP"},
+    {std::string_view("II*\0", 4), "TIFF", "TIFF"},
+    {std::string_view("MM\0*", 4), "TIFF", "TIFF"},
+    {"\xff\xd8\xff", "JPEG", "JPEG"},
+    {"GIF87a", "GIF", "GIF"},
+    {"GIF89a", "GIF", "GIF"},
 };
 
-void foresight_png_read(png_structp png, png_bytep out, png_size_t length) {
-  auto* source = static_cast<PngSource*>(png_get_io_ptr(png));
-  if (source->size - source->pos < length) png_error(png, "truncated PNG (unexpected end of file)");
-  std::memcpy(out, source->data + source->pos, length);
-  source->pos += length;
-}
+constexpr const char* kSupported = "PGM, PPM, PBM, PNG, BMP, TIFF, JPEG or GIF";
 
-void foresight_png_error(png_structp png, png_const_charp message) {
-  auto* source = static_cast<PngSource*>(png_get_error_ptr(png));
-  std::snprintf(source->error, sizeof(source->error), "%s", message ? message : "PNG error");
-  png_longjmp(png, 1);
-}
+bool is_space(std::uint8_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 
-void foresight_png_warning(png_structp, png_const_charp) {}
-
-struct PngHandles {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  ~PngHandles() { png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); }
-};
-
-enum class PngStatus { kOk, kLibpngError, kTooLarge };
-
-// The only function with setjmp: it owns no C++ object with a destructor, so
-// a longjmp out of libpng skips nothing. `image` belongs to the caller.
-PngStatus decode_png_rows(png_structp png, png_infop info, std::int64_t max_pixels, MapImage* image,
-                          png_uint_32* too_large_w, png_uint_32* too_large_h) {
-  if (setjmp(png_jmpbuf(png))) return PngStatus::kLibpngError;
-
-  png_set_sig_bytes(png, 0);
-  png_read_info(png, info);
-  const png_uint_32 width = png_get_image_width(png, info);
-  const png_uint_32 height = png_get_image_height(png, info);
-  if (width == 0 || height == 0 || static_cast<std::int64_t>(width) > max_pixels / static_cast<std::int64_t>(height)) {
-    *too_large_w = width;
-    *too_large_h = height;
-    return PngStatus::kTooLarge;
-  }
-  const int bit_depth = png_get_bit_depth(png, info);
-  const int colour_type = png_get_color_type(png, info);
-  if (bit_depth == 16) png_set_scale_16(png);
-  if (colour_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
-  if (colour_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
-  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
-  const int passes = png_set_interlace_handling(png);
-  png_read_update_info(png, info);
-
-  const int channels = png_get_channels(png, info);
-  const png_size_t row_bytes = png_get_rowbytes(png, info);
-  if (channels < 1 || channels > 4 || row_bytes != static_cast<png_size_t>(width) * channels) {
-    png_error(png, "unsupported PNG pixel layout");
-  }
-  image->width = static_cast<int>(width);
-  image->height = static_cast<int>(height);
-  image->colour_channels = channels >= 3 ? 3 : 1;
-  image->has_alpha = channels == 2 || channels == 4;
-  image->samples.resize(static_cast<std::size_t>(row_bytes) * height);
-  for (int pass = 0; pass < passes; ++pass) {
-    for (png_uint_32 y = 0; y < height; ++y) {
-      png_read_row(png, image->samples.data() + static_cast<std::size_t>(y) * row_bytes, nullptr);
+// The format the first bytes announce, or nullptr; `magick` gets what
+// GraphicsMagick must report having decoded.
+const char* sniff_format(const std::uint8_t* data, std::size_t size, std::string_view* magick) {
+  // Netpbm: 'P', the type digit, then white space or a comment.
+  if (size >= 3 && data[0] == 'P' && (is_space(data[2]) || data[2] == '#')) {
+    switch (data[1]) {
+      case '1':
+      case '4':
+        *magick = "PBM|PNM";
+        return "PBM";
+      case '2':
+      case '5':
+        *magick = "PGM|PNM";
+        return "PGM";
+      case '3':
+      case '6':
+        *magick = "PPM|PNM";
+        return "PPM";
+      default:
+        return nullptr;
     }
   }
-  return PngStatus::kOk;
+  for (const Signature& s : kSignatures) {
+    if (size >= s.bytes.size() && std::memcmp(data, s.bytes.data(), s.bytes.size()) == 0) {
+      *magick = s.magick_prefixes;
+      return s.format;
+    }
+  }
+  return nullptr;
 }
 
-MapImage read_png(const std::uint8_t* data, std::size_t size, std::int64_t max_pixels) {
-  // IHDR must be the first chunk: check the size before libpng reads on
-  // (png_read_info reads every chunk up to the image data).
-  if (size >= 24 && std::memcmp(data + 12, "IHDR", 4) == 0) {
-    const auto be32 = [&](std::size_t at) {
-      return (static_cast<std::uint32_t>(data[at]) << 24) | (static_cast<std::uint32_t>(data[at + 1]) << 16) |
-             (static_cast<std::uint32_t>(data[at + 2]) << 8) | data[at + 3];
-    };
-    check_pixel_count(be32(16), be32(20), max_pixels);
+bool magick_matches(const std::string& decoded, std::string_view allowed) {
+  while (!allowed.empty()) {
+    const std::size_t bar = allowed.find('|');
+    if (decoded == allowed.substr(0, bar)) return true;
+    if (bar == std::string_view::npos) break;
+    allowed.remove_prefix(bar + 1);
   }
-  PngSource source;
-  source.data = data;
-  source.size = size;
-  PngHandles handles;
-  handles.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &source, foresight_png_error, foresight_png_warning);
-  if (!handles.png) throw MapImageError("libpng could not be initialised");
-  handles.info = png_create_info_struct(handles.png);
-  if (!handles.info) throw MapImageError("libpng could not be initialised");
-  png_set_read_fn(handles.png, &source, foresight_png_read);
+  return false;
+}
 
-  MapImage image;
-  image.format = "PNG";
-  png_uint_32 w = 0, h = 0;
-  switch (decode_png_rows(handles.png, handles.info, max_pixels, &image, &w, &h)) {
-    case PngStatus::kOk:
-      return image;
-    case PngStatus::kTooLarge:
-      check_pixel_count(w, h, max_pixels);
-      throw MapImageError("PNG has an invalid size");
-    case PngStatus::kLibpngError:
-      break;
+// GraphicsMagick's message without its source location, on one line:
+// "Magick: Unexpected end-of-file () reported by coders/pnm.c:1023 (ReadPNMImage)"
+// -> "Unexpected end-of-file".
+std::string reason(const std::exception& e) {
+  std::string s = e.what();
+  if (s.rfind("Magick: ", 0) == 0) s.erase(0, 8);
+  if (const std::size_t at = s.find(" reported by "); at != std::string::npos) s.erase(at);
+  for (std::size_t at; (at = s.find(" ()")) != std::string::npos;) s.erase(at, 3);
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
   }
-  throw MapImageError(std::string("invalid PNG: ") + source.error);
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s.empty() ? std::string("unknown GraphicsMagick error") : s;
+}
+
+void initialise_graphicsmagick() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    Magick::InitializeMagick(nullptr);
+    // Refused in the coders, from the header, before pixels are allocated.
+    MagickLib::SetMagickResourceLimit(MagickLib::PixelsResource, kMaxMapPixels);
+    // The compiler's threads are its own (--threads); decoding one map needs none.
+    MagickLib::SetMagickResourceLimit(MagickLib::ThreadsResource, 1);
+  });
+}
+
+std::uint16_t to_16_bit(Magick::Quantum q) {
+  if constexpr (MaxRGB == 65535U) {
+    return q;
+  } else {
+    return static_cast<std::uint16_t>((static_cast<std::uint64_t>(q) * 65535U + MaxRGB / 2) / MaxRGB);
+  }
 }
 
 }  // namespace
 
-MapImage decode_map_image(const std::uint8_t* bytes, std::size_t size, std::int64_t max_pixels) {
-  if (size == 0) throw MapImageError("empty file, not a PGM or PNG image");
-  if (size >= 8 && png_sig_cmp(bytes, 0, 8) == 0) return read_png(bytes, size, max_pixels);
-  if (size >= 2 && bytes[0] == 'P') {
-    if (bytes[1] == '2' || bytes[1] == '5') return PgmReader(bytes, size).read(max_pixels);
-    if (bytes[1] >= '1' && bytes[1] <= '7') {
-      throw MapImageError(std::string("unsupported PNM type P") + static_cast<char>(bytes[1]) +
-                          " (only greyscale PGM P2/P5 and PNG are supported)");
-    }
+MapImage MapImage::decode(const std::uint8_t* data, std::size_t size, std::int64_t max_pixels) {
+  if (size == 0) throw MapImageError("empty file, not an image");
+  std::string_view magick;
+  const char* format = sniff_format(data, size, &magick);
+  if (!format) {
+    throw MapImageError(std::string("not an image in a supported format (") + kSupported +
+                        ", told by the file's first bytes)");
   }
-  throw MapImageError("not a PGM (P2/P5) or PNG image");
+  initialise_graphicsmagick();
+  const Magick::Blob blob(data, size);
+  auto decoded = std::make_shared<Decoded>();
+  try {
+    decoded->image.read(blob);
+  } catch (const Magick::Exception& e) {
+    // The pixel limit comes as a resource-limit error from the pixel cache,
+    // or as a coder error from coders that check it themselves (PNG).
+    const std::string why = reason(e);
+    if (dynamic_cast<const Magick::ErrorResourceLimit*>(&e) || dynamic_cast<const Magick::WarningResourceLimit*>(&e) ||
+        why.find("resource limit") != std::string::npos) {
+      throw MapImageError(std::string(format) + " image is larger than the limit of " + std::to_string(max_pixels) +
+                          " pixels (" + why + ")");
+    }
+    // Warnings too: a truncated JPEG decodes with a warning and grey rows.
+    throw MapImageError("invalid " + std::string(format) + " image: " + why);
+  }
+  const Magick::Image& image = decoded->image;
+  if (!magick_matches(image.magick(), magick)) {
+    throw MapImageError(std::string("the file starts like a ") + format + " image but decodes as " + image.magick());
+  }
+  const auto columns = static_cast<std::int64_t>(image.columns());
+  const auto rows = static_cast<std::int64_t>(image.rows());
+  if (columns <= 0 || rows <= 0) {
+    throw MapImageError(std::string(format) + " image has no pixels (" + std::to_string(columns) + " x " +
+                        std::to_string(rows) + ")");
+  }
+  if (columns > max_pixels / rows) {
+    throw MapImageError(std::string(format) + " image is " + std::to_string(columns) + " x " + std::to_string(rows) +
+                        " pixels, more than the limit of " + std::to_string(max_pixels));
+  }
+  MapImage out;
+  out.width_ = static_cast<int>(columns);
+  out.height_ = static_cast<int>(rows);
+  out.has_alpha_ = image.matte();
+  out.format_ = format;
+  out.decoded_ = std::move(decoded);
+  return out;
+}
+
+void MapImage::read_row(int row, std::vector<Rgba16>& out) const {
+  out.resize(static_cast<std::size_t>(width_));
+  const Magick::PixelPacket* pixels = nullptr;
+  try {
+    pixels = decoded_->image.getConstPixels(0, row, static_cast<unsigned>(width_), 1);
+  } catch (const Magick::Exception& e) {
+    throw MapImageError("invalid " + format_ + " image: row " + std::to_string(row) + ": " + reason(e));
+  }
+  if (!pixels) throw MapImageError("invalid " + format_ + " image: row " + std::to_string(row) + " cannot be read");
+  for (std::size_t x = 0; x < out.size(); ++x) {
+    const Magick::PixelPacket& p = pixels[x];
+    Rgba16& o = out[x];
+    o.red = to_16_bit(p.red);
+    o.green = to_16_bit(p.green);
+    o.blue = to_16_bit(p.blue);
+    // GraphicsMagick stores opacity (0 = opaque); without matte it is not
+    // meaningful (seen non-zero in P2 PGMs), so the pixel is opaque.
+    o.alpha = has_alpha_ ? static_cast<std::uint16_t>(65535U - to_16_bit(p.opacity)) : std::uint16_t{65535};
+  }
 }
 
 }  // namespace foresight::map_detail

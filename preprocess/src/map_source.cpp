@@ -1,13 +1,16 @@
-// ROS map_server maps (YAML + PGM/PNG), read the way nav2_map_server's
-// map_io.cpp (loadMapYaml / loadMapFromFile, ImageMagick per-pixel version)
-// reads them, and dispatch between ROS maps and OctoMaps.
+// ROS map_server maps (YAML + image), read the way nav2_map_server's
+// map_io.cpp (loadMapYaml / loadMapFromFile) reads them: the image through
+// GraphicsMagick++ (map_image.hpp), nav2's per-pixel rules, the origin's yaw
+// kept as the grid's rotation. And dispatch between ROS maps and OctoMaps.
 #include "foresight/preprocess/map_source.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <new>
 #include <sstream>
+#include <vector>
 
 #include "foresight/runtime/core/checksum.hpp"
 #include "foresight/runtime/core/input_error.hpp"
@@ -27,6 +30,7 @@ struct RosMapParameters {
   double resolution_m = 0.0;
   double origin_x_m = 0.0;
   double origin_y_m = 0.0;
+  double origin_yaw_rad = 0.0;
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
@@ -85,10 +89,8 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
   }
   p.origin_x_m = reader.number(origin[0], "origin");
   p.origin_y_m = reader.number(origin[1], "origin");
-  const double yaw = reader.number(origin[2], "origin");
-  if (std::abs(yaw) > 1e-9) {
-    reader.fail("origin", "yaw must be 0 (rotated maps are not supported; got " + origin[2].Scalar() + ")", origin[2]);
-  }
+  // nav2: the pose of the lower-left pixel; the image turns about it by yaw.
+  p.origin_yaw_rad = reader.number(origin[2], "origin");
 
   if (const YAML::Node* negate = map.find("negate")) {
     // nav2 reads an int (non-zero = true) and falls back to a bool.
@@ -129,32 +131,27 @@ RosMapParameters parse_map_yaml(const YAML::Node& root, const std::string& yaml_
   return p;
 }
 
-// nav2 map_io.cpp, per pixel: shade = mean of R, G, B (grey: the grey value)
-// on 0..1, in trinary mode with the opacity averaged in as a fourth channel
-// when the image has alpha; occ = negate ? shade : 1 - shade; thresholds are
-// strict. Scale mode: any transparency -> unknown; between the thresholds
-// nav2 stores a probability, which we keep as unknown. Raw mode: the mean
-// value itself is the cell (0 free, 100 occupied, 1..99 probabilities and
-// > 100 no-information: unknown for us).
-CellState classify(const std::uint8_t* px, const map_detail::MapImage& image, const RosMapParameters& p) {
-  unsigned colour_sum = 0;
-  for (int c = 0; c < image.colour_channels; ++c) colour_sum += px[c];
-  const unsigned alpha = image.has_alpha ? px[image.colour_channels] : 255u;
-
+// nav2 map_io.cpp, per pixel: shade = the mean of red, green and blue on
+// 0..1 (a grey image has three equal channels), in trinary mode with the
+// alpha averaged in as a fourth channel when the image has alpha; occ =
+// negate ? shade : 1 - shade; thresholds are strict. Scale mode: a pixel
+// that is not opaque is unknown; between the thresholds nav2 stores a
+// probability, which we keep as unknown. Raw mode: round(shade * 255) is the
+// cell (0 free, 100 occupied, 1..99 probabilities and > 100 no information:
+// unknown for us). Each shade is one division of exact integers, so 8-bit
+// samples (scaled by 257) give the same doubles as 8-bit arithmetic.
+CellState classify(const map_detail::Rgba16& px, bool has_alpha, const RosMapParameters& p) {
+  const double colour_sum = static_cast<double>(px.red) + px.green + px.blue;
   if (p.mode == MapMode::kRaw) {
-    const long value = std::lround(static_cast<double>(colour_sum) / image.colour_channels);
-    if (value == 0) return CellState::kFree;
-    if (value == 100) return CellState::kOccupied;
+    const double value = std::round(colour_sum / (3.0 * 257.0));
+    if (value == 0.0) return CellState::kFree;
+    if (value == 100.0) return CellState::kOccupied;
     return CellState::kUnknown;
   }
-  if (p.mode == MapMode::kScale && alpha != 255u) return CellState::kUnknown;
+  if (p.mode == MapMode::kScale && has_alpha && px.alpha != 65535) return CellState::kUnknown;
 
-  double shade = 0.0;
-  if (p.mode == MapMode::kTrinary && image.has_alpha) {
-    shade = (colour_sum + alpha) / (255.0 * (image.colour_channels + 1));
-  } else {
-    shade = colour_sum / (255.0 * image.colour_channels);
-  }
+  const double shade = p.mode == MapMode::kTrinary && has_alpha ? (colour_sum + px.alpha) / (4.0 * 65535.0)
+                                                                : colour_sum / (3.0 * 65535.0);
   const double occ = p.negate ? shade : 1.0 - shade;
   if (p.occupied_thresh < occ) return CellState::kOccupied;
   if (occ < p.free_thresh) return CellState::kFree;
@@ -176,39 +173,37 @@ LoadedMap load_ros_map(const std::string& yaml_path) {
   }
 
   const std::string image_bytes = map_detail::read_file_bytes(p.image_path, yaml_path, "image");
-  map_detail::MapImage image;
-  try {
-    image = map_detail::decode_map_image(reinterpret_cast<const std::uint8_t*>(image_bytes.data()), image_bytes.size(),
-                                         kMaxMapPixels);
-  } catch (const map_detail::MapImageError& e) {
-    throw InputError(yaml_path, "image", p.image_path + ": " + e.what());
-  } catch (const std::bad_alloc&) {
-    throw InputError(yaml_path, "image", p.image_path + ": out of memory while decoding");
-  }
-
   LoadedMap out;
   out.source_path = yaml_path;
   out.image_path = p.image_path;
   out.content_hash = fnv1a64(image_bytes.data(), image_bytes.size(), fnv1a64(yaml_text));
-
   OccupancyGrid& grid = out.grid;
-  grid.width_cells = image.width;
-  grid.height_cells = image.height;
-  grid.resolution_m = p.resolution_m;
-  grid.origin_x_m = p.origin_x_m;
-  grid.origin_y_m = p.origin_y_m;
-  grid.cells.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height),
-                    CellState::kUnknown);
-  const std::size_t stride = static_cast<std::size_t>(image.channels());
   std::size_t free_cells = 0;
-  for (int row = 0; row < image.height; ++row) {
-    const int y = image.height - 1 - row;  // image rows are top-first, grid rows bottom-first
-    const std::uint8_t* src = image.samples.data() + static_cast<std::size_t>(row) * image.width * stride;
-    for (int x = 0; x < image.width; ++x) {
-      const CellState s = classify(src + static_cast<std::size_t>(x) * stride, image, p);
-      grid.cells[grid.index(x, y)] = s;
-      free_cells += s == CellState::kFree ? 1 : 0;
+  try {
+    const map_detail::MapImage image = map_detail::MapImage::decode(
+        reinterpret_cast<const std::uint8_t*>(image_bytes.data()), image_bytes.size(), kMaxMapPixels);
+    grid.width_cells = image.width();
+    grid.height_cells = image.height();
+    grid.resolution_m = p.resolution_m;
+    grid.origin_x_m = p.origin_x_m;
+    grid.origin_y_m = p.origin_y_m;
+    grid.origin_yaw_rad = p.origin_yaw_rad;
+    grid.cells.assign(static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height()),
+                      CellState::kUnknown);
+    std::vector<map_detail::Rgba16> pixels;
+    for (int row = 0; row < image.height(); ++row) {
+      const int y = image.height() - 1 - row;  // image rows are top-first, grid rows bottom-first
+      image.read_row(row, pixels);
+      for (int x = 0; x < image.width(); ++x) {
+        const CellState s = classify(pixels[static_cast<std::size_t>(x)], image.has_alpha(), p);
+        grid.cells[grid.index(x, y)] = s;
+        free_cells += s == CellState::kFree ? 1 : 0;
+      }
     }
+  } catch (const map_detail::MapImageError& e) {
+    throw InputError(yaml_path, "image", p.image_path + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    throw InputError(yaml_path, "image", p.image_path + ": out of memory while decoding");
   }
   if (free_cells == 0) {
     throw InputError(yaml_path, "image",

@@ -31,7 +31,7 @@ ALLOWED = {
     "planning/evaluation": ["runtime/*", "planning/learning"],
     "preprocess": ["runtime/*", "planning/routes"],
 }
-RUNTIME_FORBIDDEN = re.compile(r"#include\s*<(CGAL|ompl|octomap|yaml-cpp|boost|png|cairo|nlohmann)")
+RUNTIME_FORBIDDEN = re.compile(r"#include\s*<(CGAL|ompl|octomap|yaml-cpp|boost|png|cairo|nlohmann|Magick|magick)")
 INCLUDE = re.compile(r'#include\s*"([^"]+)"')
 # Statistics stay out of the front ends: the functions of paired_statistics.hpp
 # that compute a test, an interval, a distribution or a summary of a sample.

@@ -252,8 +252,7 @@ TEST(CompileMap, RepeatedCompilesInOneProcessAreIdentical) {
   // A real laser map has many co-circular boundary sites, where CGAL's
   // randomised insertion order could pick a different (equally valid)
   // Delaunay triangulation on a second compile in the same process.
-  if (!test::have_shared_maps()) GTEST_SKIP() << "../shared/maps not present";
-  const std::string input = test::shared_maps_dir() + "/aws_hospital/hospital.yaml";
+  const std::string input = test::real_maps_dir() + "/aws_hospital/hospital.yaml";
   NullProgress progress;
   const CompiledMap first = compile_file(input, CompileOptions{}, progress);
   const CompiledMap second = compile_file(input, CompileOptions{}, progress);

@@ -1,5 +1,5 @@
 // Graph invariants on every shipped environment and every real map in
-// ../shared/maps (graph_checks.hpp): nodes on walkable cells, edge paths
+// data/maps (graph_checks.hpp): nodes on walkable cells, edge paths
 // where the traveller fits, one graph component per walkable (and robot)
 // region, every walkable cell near a node of its own region, no clusters of
 // nodes, and the CGAL visibility sets agreeing with grid ray casting.
@@ -28,19 +28,17 @@ std::vector<std::string> map_inputs() {
   for (const char* env : {"known_a", "known_b", "follow", "find1", "find2", "find3"}) {
     inputs.push_back((data / env / "scenario.yaml").string());
   }
-  if (test::have_shared_maps()) {
-    std::vector<std::string> shared;
-    for (const auto& dir : fs::directory_iterator(test::shared_maps_dir())) {
-      // nav2_fixtures is nav2_map_server's 1 x 1 m loader fixture: a map for
-      // the image reader, too small for a person to fit, not a building.
-      if (!dir.is_directory() || dir.path().filename() == "nav2_fixtures") continue;
-      for (const auto& f : fs::directory_iterator(dir.path())) {
-        if (f.path().extension() == ".yaml") shared.push_back(f.path().string());
-      }
+  std::vector<std::string> real;
+  for (const auto& dir : fs::directory_iterator(test::real_maps_dir())) {
+    // nav2_fixtures is nav2_map_server's 1 x 1 m loader fixture: a map for
+    // the image reader, too small for a person to fit, not a building.
+    if (!dir.is_directory() || dir.path().filename() == "nav2_fixtures") continue;
+    for (const auto& f : fs::directory_iterator(dir.path())) {
+      if (f.path().extension() == ".yaml") real.push_back(f.path().string());
     }
-    std::sort(shared.begin(), shared.end());
-    inputs.insert(inputs.end(), shared.begin(), shared.end());
   }
+  std::sort(real.begin(), real.end());
+  inputs.insert(inputs.end(), real.begin(), real.end());
   return inputs;
 }
 

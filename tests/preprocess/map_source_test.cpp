@@ -1,15 +1,18 @@
 // Golden tests for ROS map loading (nav2 map_io semantics) and OctoMap
 // projection, plus one test per broken input. Fixtures: tests/fixtures/maps
-// (binary images from tests/fixtures/make_fixtures.py, 4 x 3 pixels).
+// (binary images from tests/fixtures/make_fixtures.py, 4 x 3 pixels) and
+// nav2_map_server's own test map (data/maps/nav2_fixtures).
 #include "foresight/preprocess/map_source.hpp"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -117,7 +120,12 @@ TEST(MapSource, InterlacedPngMatchesPgm) {
   EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_interlaced.yaml")).grid), kGreyTrinary);
 }
 
-TEST(MapSource, SixteenBitImagesAreScaledTo8Bit) {
+TEST(MapSource, BmpAndTiffMatchPgm) {
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_bmp.yaml")).grid), kGreyTrinary);
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_tif.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, SixteenBitImagesKeepTheirPrecision) {
   EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey16.yaml")).grid), kGreyTrinary);
   EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey16_png.yaml")).grid), kGreyTrinary);
 }
@@ -250,7 +258,7 @@ TEST(MapSource, TextFileNamedPgmIsNotAnImage) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "not a PGM (P2/P5) or PNG image")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "not an image in a supported format")) << e->what();
 }
 
 TEST(MapSource, TruncatedPgmP5) {
@@ -259,7 +267,7 @@ TEST(MapSource, TruncatedPgmP5) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "truncated PGM: pixel data has 5 of 12 bytes")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "truncated.pgm: invalid PGM image: Unexpected end-of-file")) << e->what();
 }
 
 TEST(MapSource, TruncatedPgmP2) {
@@ -267,7 +275,7 @@ TEST(MapSource, TruncatedPgmP2) {
   auto e = ros_map_error(yaml);
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "truncated PGM")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "invalid PGM image")) << e->what();
 }
 
 TEST(MapSource, TruncatedPng) {
@@ -276,7 +284,7 @@ TEST(MapSource, TruncatedPng) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "invalid PNG")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "invalid PNG image")) << e->what();
 }
 
 TEST(MapSource, PngWithBadCrc) {
@@ -286,18 +294,19 @@ TEST(MapSource, PngWithBadCrc) {
   EXPECT_TRUE(contains(e->problem(), "invalid PNG")) << e->what();
 }
 
-TEST(MapSource, ColourPpmIsNotSupported) {
+TEST(MapSource, ColourPpmIsReadLikeNav2) {
+  // nav2 reads a colour PPM (the mean of R, G, B); this one is all black.
   auto e = ros_map_error(map_fixture("broken/colour_ppm.yaml"));
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "unsupported PNM type P6")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "colour.ppm: no free cells")) << e->what();
 }
 
 TEST(MapSource, PgmValueAboveMaxval) {
   auto e = ros_map_error(map_fixture("broken/value_above_maxval.yaml"));
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "above maxval 15")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "invalid PGM image: Corrupt image")) << e->what();
 }
 
 TEST(MapSource, YamlWithoutResolution) {
@@ -337,32 +346,59 @@ TEST(MapSource, ResolutionNotANumber) {
 
 TEST(MapSource, ImageOverPixelLimitIsRejectedFromTheHeader) {
   // huge.pgm claims 10000 x 10000 but holds only 64 pixel bytes: the limit
-  // must be reported, not truncation, so the header is checked first.
+  // must be reported, not truncation, so the header is checked first
+  // (GraphicsMagick's pixel limit, set to kMaxMapPixels).
   const std::string yaml = map_fixture("broken/huge.yaml");
   auto e = ros_map_error(yaml);
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "10000 x 10000")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "100000000 > " + std::to_string(kMaxMapPixels))) << e->what();
   EXPECT_TRUE(contains(e->problem(), "limit of " + std::to_string(kMaxMapPixels))) << e->what();
 }
 
 TEST(MapSource, PngOverPixelLimitIsRejectedFromTheHeader) {
-  // A valid IHDR claiming 8000 x 8000 (64 M pixels) and no image data.
-  std::string png("\x89PNG\r\n\x1a\n", 8);
-  std::string ihdr("IHDR", 4);
+  // A valid 8000 x 8000 grey PNG (64 M pixels of black in 62 KB): refused
+  // from its header, before GraphicsMagick allocates its pixels (the test
+  // takes 64 MB only if the limit fails).
+  auto chunk = [](const char* kind, const std::string& payload) {
+    const std::string body = std::string(kind, 4) + payload;
+    std::string out;
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((payload.size() >> shift) & 0xFF));
+    out += body;
+    const std::uint32_t crc = crc32(body.data(), body.size());
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((crc >> shift) & 0xFF));
+    return out;
+  };
   const unsigned char dims[13] = {0, 0, 0x1f, 0x40, 0, 0, 0x1f, 0x40, 8, 0, 0, 0, 0};
-  ihdr.append(reinterpret_cast<const char*>(dims), sizeof dims);
-  const std::uint32_t crc = crc32(ihdr.data(), ihdr.size());
-  png.append(std::string("\0\0\0\x0d", 4)).append(ihdr);
-  for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((crc >> shift) & 0xFF));
+  z_stream z{};
+  ASSERT_EQ(deflateInit(&z, 9), Z_OK);
+  const std::vector<unsigned char> row(8001, 0);  // filter byte + 8000 black pixels
+  std::string idat;
+  std::vector<unsigned char> buffer(1 << 16);
+  for (int y = 0; y <= 8000; ++y) {
+    z.next_in = const_cast<unsigned char*>(row.data());  // zlib takes a non-const pointer
+    z.avail_in = y < 8000 ? static_cast<uInt>(row.size()) : 0;
+    do {
+      z.next_out = buffer.data();
+      z.avail_out = static_cast<uInt>(buffer.size());
+      deflate(&z, y < 8000 ? Z_NO_FLUSH : Z_FINISH);
+      idat.append(reinterpret_cast<const char*>(buffer.data()), buffer.size() - z.avail_out);
+    } while (z.avail_out == 0);
+  }
+  deflateEnd(&z);
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) +
+                          chunk("IHDR", std::string(reinterpret_cast<const char*>(dims), sizeof dims)) +
+                          chunk("IDAT", idat) + chunk("IEND", "");
   const std::string dir = test::make_temp_dir("huge-png");
   write_file(dir + "/huge.png", png);
   write_file(dir + "/map.yaml", "image: huge.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
   auto e = ros_map_error(dir + "/map.yaml");
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "8000 x 8000")) << e->what();
+  EXPECT_TRUE(
+      contains(e->problem(), "huge.png: PNG image is larger than the limit of " + std::to_string(kMaxMapPixels)))
+      << e->what();
 }
 
 TEST(MapSource, MapWithoutFreeSpace) {
@@ -384,11 +420,69 @@ TEST(MapSource, MalformedYamlSyntax) {
   EXPECT_TRUE(contains(e->problem(), " at line ")) << e->what();
 }
 
-TEST(MapSource, RotatedOriginIsRejected) {
-  auto e = ros_map_error(map_fixture("broken/rotated.yaml"));
-  ASSERT_TRUE(e);
-  EXPECT_EQ(e->field(), "origin");
-  EXPECT_TRUE(contains(e->problem(), "yaw must be 0 (rotated maps are not supported")) << e->what();
+TEST(MapSource, OriginYawTurnsTheGridAboutItsLowerLeftCorner) {
+  // The cells stay as stored (axis-aligned in the grid's own frame); the
+  // yaw places them in the world.
+  const LoadedMap m = load_ros_map(map_fixture("rotated.yaml"));
+  const OccupancyGrid& g = m.grid;
+  EXPECT_EQ(rows_top_first(g), kGreyTrinary);
+  EXPECT_DOUBLE_EQ(g.origin_yaw_rad, 0.5);
+  EXPECT_TRUE(g.rotated());
+  // Cell (0, 0)'s centre is (0.25, 0.25) from the corner, turned by 0.5 rad.
+  const Point2 c = g.cell_center(0, 0);
+  EXPECT_NEAR(c.x_m, -1.0 + 0.25 * std::cos(0.5) - 0.25 * std::sin(0.5), 1e-12);
+  EXPECT_NEAR(c.y_m, 2.0 + 0.25 * std::sin(0.5) + 0.25 * std::cos(0.5), 1e-12);
+  for (int y = 0; y < g.height_cells; ++y) {
+    for (int x = 0; x < g.width_cells; ++x) {
+      const CellCoord back = g.cell_of(g.cell_center(x, y));
+      EXPECT_EQ(back.x, x);
+      EXPECT_EQ(back.y, y);
+    }
+  }
+  // A point right of the unrotated grid's top-right cell lies outside the turned one.
+  EXPECT_FALSE(g.in_bounds(g.cell_of({0.9, 3.4}).x, g.cell_of({0.9, 3.4}).y));
+}
+
+// nav2_map_server's unit test map in its three formats, with nav2's origin
+// (yaw 1 rad) and default thresholds, against the cells nav2's test expects.
+TEST(MapSource, Nav2FixturesGiveNav2sExpectedGrid) {
+  const std::string dir = test::real_maps_dir() + "/nav2_fixtures";
+  std::ifstream expected_file(dir + "/expected_grid.txt");
+  ASSERT_TRUE(expected_file) << dir;
+  std::vector<std::vector<int>> expected;  // row 0 = the lowest row (y = origin)
+  for (std::string line; std::getline(expected_file, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    expected.emplace_back(std::istream_iterator<int>(row), std::istream_iterator<int>());
+  }
+  ASSERT_EQ(expected.size(), 10u);
+  const std::string yaml_text = read_file(dir + "/testmap.yaml");
+  const std::string scratch = test::make_temp_dir("nav2-fixtures");
+  for (const char* image : {"testmap.pgm", "testmap.png", "testmap.bmp"}) {
+    SCOPED_TRACE(image);
+    std::string text = yaml_text;
+    const std::string key = "image: \"testmap.png\"";
+    ASSERT_NE(text.find(key), std::string::npos);
+    text.replace(text.find(key), key.size(), "image: " + dir + "/" + image);
+    const std::string yaml = scratch + "/" + image + ".yaml";
+    write_file(yaml, text);
+    const OccupancyGrid g = load_ros_map(yaml).grid;
+    ASSERT_EQ(g.width_cells, 10);
+    ASSERT_EQ(g.height_cells, 10);
+    EXPECT_DOUBLE_EQ(g.resolution_m, 0.1);
+    EXPECT_DOUBLE_EQ(g.origin_x_m, 2.0);
+    EXPECT_DOUBLE_EQ(g.origin_y_m, 3.0);
+    EXPECT_DOUBLE_EQ(g.origin_yaw_rad, 1.0);
+    for (int y = 0; y < 10; ++y) {
+      ASSERT_EQ(expected[static_cast<std::size_t>(y)].size(), 10u);
+      for (int x = 0; x < 10; ++x) {
+        const int want = expected[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
+        const CellState got = g.at(x, y);
+        const int as_nav2 = got == CellState::kFree ? 0 : got == CellState::kOccupied ? 100 : -1;
+        EXPECT_EQ(as_nav2, want) << "cell (" << x << ", " << y << ")";
+      }
+    }
+  }
 }
 
 TEST(MapSource, OriginNeedsThreeElements) {

@@ -69,11 +69,16 @@ FootprintChecker::FootprintChecker(const ClearanceField& field, RobotFootprint f
 
 bool FootprintChecker::point_is_free(Point2 p) const {
   const OccupancyGrid& g = field_->grid();
-  return g.is_free(g.world_to_cell_x(p.x_m), g.world_to_cell_y(p.y_m));
+  const CellCoord c = g.cell_of(p);
+  return g.is_free(c.x, c.y);
 }
 
-bool FootprintChecker::is_free(const Waypoint& pose) const {
+bool FootprintChecker::is_free(const Waypoint& world_pose) const {
   const OccupancyGrid& g = field_->grid();
+  // The cell arithmetic below is in the grid's own frame (the world one
+  // unless the map is rotated).
+  const Point2 at = g.to_grid_frame({world_pose.x_m, world_pose.y_m});
+  const Waypoint pose{at.x_m, at.y_m, world_pose.yaw_rad - g.origin_yaw_rad};
   const int cx = g.world_to_cell_x(pose.x_m), cy = g.world_to_cell_y(pose.y_m);
   if (!g.is_free(cx, cy)) return false;
   // Bounds on the exact distance from the origin to the nearest non-free square.
@@ -87,15 +92,15 @@ bool FootprintChecker::is_free(const Waypoint& pose) const {
   if (lower > reach) return true;
   if (upper < inscribed) return false;
   if (footprint_.is_circle()) {
-    const Point2 p{pose.x_m, pose.y_m};
+    const Point2 p{world_pose.x_m, world_pose.y_m};
     return field_->point_clearance_m(p, reach + g.resolution_m) > reach;
   }
   return polygon_is_free(pose);
 }
 
-bool FootprintChecker::polygon_is_free(const Waypoint& pose) const {
+bool FootprintChecker::polygon_is_free(const Waypoint& grid_frame_pose) const {
   const OccupancyGrid& g = field_->grid();
-  const std::vector<Point2> body = footprint_.placed(pose);
+  const std::vector<Point2> body = footprint_.placed(grid_frame_pose);
   const double m = polygon_margin_m_;
   double x0 = body[0].x_m, x1 = x0, y0 = body[0].y_m, y1 = y0;
   for (const Point2& p : body) {

@@ -18,10 +18,10 @@ std::string format_point(Point2 p) {
 
 // Empty when the point is fine, else why not.
 std::string free_point_problem(const OccupancyGrid& grid, Point2 p) {
-  const int x = grid.world_to_cell_x(p.x_m), y = grid.world_to_cell_y(p.y_m);
-  if (!grid.in_bounds(x, y)) return format_point(p) + " is outside the map";
-  if (grid.at(x, y) == CellState::kOccupied) return format_point(p) + " is inside a wall";
-  if (grid.at(x, y) == CellState::kUnknown) return format_point(p) + " is in unknown space";
+  const CellCoord c = grid.cell_of(p);
+  if (!grid.in_bounds(c.x, c.y)) return format_point(p) + " is outside the map";
+  if (grid.at(c.x, c.y) == CellState::kOccupied) return format_point(p) + " is inside a wall";
+  if (grid.at(c.x, c.y) == CellState::kUnknown) return format_point(p) + " is in unknown space";
   return "";
 }
 

@@ -27,6 +27,7 @@ using detail::section_tag;
 const detail::ContainerKind kArtifactKind = {
     {'F', 'S', 'I', 'G', 'H', 'T', 'M', 'P'},
     kArtifactFormatVersion,
+    kOldestReadableArtifactVersion,
     "not a foresight compiled map (bad magic); run `foresight compile` to make one",
     "format version ",
     "; recompile the map with `foresight compile`"};
@@ -169,6 +170,7 @@ std::map<std::uint32_t, std::string> encode_sections(const CompiledMap& m) {
     w.put<double>(m.grid.resolution_m);
     w.put<double>(m.grid.origin_x_m);
     w.put<double>(m.grid.origin_y_m);
+    w.put<double>(m.grid.origin_yaw_rad);
     std::vector<std::uint8_t> cells(m.grid.cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = static_cast<std::uint8_t>(m.grid.cells[i]);
     w.put_runs(cells);
@@ -265,7 +267,9 @@ void check(bool ok, const char* what) {
   if (!ok) throw MalformedPayload(what);
 }
 
-CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& sections) {
+// `version`: the file's, from kOldestReadableArtifactVersion on; the one
+// place where an older payload is upgraded.
+CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& sections, std::uint32_t version) {
   auto reader = [&](const char(&name)[5]) {
     auto it = sections.find(section_tag(name));
     if (it == sections.end()) throw MalformedPayload(std::string("missing section ") + name);
@@ -292,6 +296,9 @@ CompiledMap decode_sections(const std::map<std::uint32_t, detail::SectionView>& 
     m.grid.resolution_m = r.get<double>();
     m.grid.origin_x_m = r.get<double>();
     m.grid.origin_y_m = r.get<double>();
+    // Version 4 had no yaw: its grids are axis-aligned.
+    m.grid.origin_yaw_rad = version >= 5 ? r.get<double>() : 0.0;
+    check(std::isfinite(m.grid.origin_yaw_rad), "bad grid yaw");
     check(m.grid.width_cells >= 0 && m.grid.height_cells >= 0 && m.grid.resolution_m > 0, "bad grid header");
     const auto cell_count = static_cast<std::int64_t>(m.grid.width_cells) * m.grid.height_cells;
     check(cell_count <= ResourceLimits{}.max_grid_cells, "grid larger than the cell limit");
@@ -518,7 +525,7 @@ CompiledMap load_artifact(const std::string& path, const ResourceLimits& limits)
                                                               " MiB");
       }
     }
-    CompiledMap map = decode_sections(sections);
+    CompiledMap map = decode_sections(sections, c.version);
     map.format_version = c.version;
     validate(map);  // the same rules as for a map built by hand
     return map;

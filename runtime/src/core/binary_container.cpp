@@ -61,10 +61,13 @@ OpenedContainer open_container(const ContainerKind& kind, const std::string& byt
   std::memcpy(&c.version, bytes.data() + 8, 4);
   std::memcpy(&payload_size, bytes.data() + 16, 8);
   std::memcpy(&crc, bytes.data() + kCrcOffset, 4);
-  if (c.version != kind.version) {
+  if (c.version < kind.oldest_version || c.version > kind.version) {
+    const std::string readable =
+        kind.oldest_version == kind.version
+            ? "version " + std::to_string(kind.version)
+            : "versions " + std::to_string(kind.oldest_version) + " to " + std::to_string(kind.version);
     return fail(ContainerStatus::kWrongVersion, kind.version_prefix + std::to_string(c.version) +
-                                                    ", this build reads version " + std::to_string(kind.version) +
-                                                    kind.version_remedy);
+                                                    ", this build reads " + readable + kind.version_remedy);
   }
   if (bytes.size() - kHeaderBytes != payload_size) {
     return fail(ContainerStatus::kTruncated, "truncated or padded: header says " + std::to_string(payload_size) +

@@ -17,10 +17,11 @@ namespace foresight::detail {
 
 struct ContainerKind {
   char magic[8];
-  std::uint32_t version;
-  const char* bad_magic;       // message after "<source>: "
-  const char* version_prefix;  // "<prefix>X, this build reads version Y"
-  const char* version_remedy;  // appended after the version message
+  std::uint32_t version;         // the one written
+  std::uint32_t oldest_version;  // the oldest one read (the file type's reader upgrades it)
+  const char* bad_magic;         // message after "<source>: "
+  const char* version_prefix;    // "<prefix>X, this build reads version Y"
+  const char* version_remedy;    // appended after the version message
 };
 
 enum class ContainerStatus { kOk, kBadMagic, kWrongVersion, kTruncated, kChecksumMismatch };

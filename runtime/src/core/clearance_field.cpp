@@ -83,8 +83,9 @@ ClearanceField::ClearanceField(const OccupancyGrid& grid, bool border_is_obstacl
   }
 }
 
-double ClearanceField::point_clearance_m(Point2 p, double cap_m) const {
+double ClearanceField::point_clearance_m(Point2 world, double cap_m) const {
   const OccupancyGrid& g = *grid_;
+  const Point2 p = g.to_grid_frame(world);
   const int cx = g.world_to_cell_x(p.x_m);
   const int cy = g.world_to_cell_y(p.y_m);
   if (!g.is_free(cx, cy)) return 0.0;
@@ -115,8 +116,8 @@ double ClearanceField::segment_clearance_m(Point2 a, Point2 b, double cap_m) con
   for (int i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
     const Point2 p{a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)};
-    const int cx = g.world_to_cell_x(p.x_m), cy = g.world_to_cell_y(p.y_m);
-    if (g.is_free(cx, cy) && cell_clearance_m(cx, cy) - cell_slack_m >= best) continue;
+    const CellCoord c = g.cell_of(p);
+    if (g.is_free(c.x, c.y) && cell_clearance_m(c.x, c.y) - cell_slack_m >= best) continue;
     best = std::min(best, point_clearance_m(p, best));
     if (best <= 0.0) break;
   }

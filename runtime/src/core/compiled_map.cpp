@@ -17,10 +17,9 @@ const char* to_string(NodeKind kind) {
 }
 
 NodeId CompiledMap::node_at(double x_m, double y_m) const {
-  const int x = grid.world_to_cell_x(x_m);
-  const int y = grid.world_to_cell_y(y_m);
-  if (!grid.in_bounds(x, y)) return NodeId();
-  return NodeId(cell_node(grid.index(x, y)));
+  const CellCoord c = grid.cell_of({x_m, y_m});
+  if (!grid.in_bounds(c.x, c.y)) return NodeId();
+  return NodeId(cell_node(grid.index(c.x, c.y)));
 }
 
 std::size_t CompiledMap::mapped_cell_count() const {

@@ -7,7 +7,7 @@ namespace foresight {
 
 namespace {
 
-// Distance from p to the square of map cell (x, y).
+// Distance from p (grid frame) to the square of map cell (x, y).
 double distance_to_cell(const OccupancyGrid& map, Point2 p, int x, int y) {
   const double x0 = map.origin_x_m + x * map.resolution_m, y0 = map.origin_y_m + y * map.resolution_m;
   const double dx = std::max({x0 - p.x_m, 0.0, p.x_m - (x0 + map.resolution_m)});
@@ -17,7 +17,8 @@ double distance_to_cell(const OccupancyGrid& map, Point2 p, int x, int y) {
 
 }  // namespace
 
-double clearance_m(const OccupancyGrid& map, Point2 p, double cap_m) {
+double clearance_m(const OccupancyGrid& map, Point2 world, double cap_m) {
+  const Point2 p = map.to_grid_frame(world);
   const int cx = map.world_to_cell_x(p.x_m), cy = map.world_to_cell_y(p.y_m);
   const int k = static_cast<int>(std::ceil(cap_m / map.resolution_m)) + 1;
   double best = cap_m;
@@ -30,7 +31,8 @@ double clearance_m(const OccupancyGrid& map, Point2 p, double cap_m) {
   return best;
 }
 
-bool disc_is_free(const OccupancyGrid& map, Point2 centre, double radius_m) {
+bool disc_is_free(const OccupancyGrid& map, Point2 world_centre, double radius_m) {
+  const Point2 centre = map.to_grid_frame(world_centre);
   const int x0 = map.world_to_cell_x(centre.x_m - radius_m), x1 = map.world_to_cell_x(centre.x_m + radius_m);
   const int y0 = map.world_to_cell_y(centre.y_m - radius_m), y1 = map.world_to_cell_y(centre.y_m + radius_m);
   for (int y = y0; y <= y1; ++y) {

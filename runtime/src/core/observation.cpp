@@ -41,10 +41,14 @@ void check_observation(const Observation& o, const CompiledMap& map, const std::
     finite("person.x_m", o.person->x_m);
     finite("person.y_m", o.person->y_m);
     const OccupancyGrid& g = map.grid;
-    if (!g.in_bounds(g.world_to_cell_x(o.person->x_m), g.world_to_cell_y(o.person->y_m))) {
-      fail("person", shown(*o.person) + " is outside the map (x " + shown(g.origin_x_m) + " to " +
-                         shown(g.origin_x_m + g.width_m()) + ", y " + shown(g.origin_y_m) + " to " +
-                         shown(g.origin_y_m + g.height_m()) + " m)");
+    const CellCoord cell = g.cell_of(*o.person);
+    if (!g.in_bounds(cell.x, cell.y)) {
+      const std::string extent =
+          g.rotated() ? shown(g.width_m()) + " x " + shown(g.height_m()) + " m from (" + shown(g.origin_x_m) + ", " +
+                            shown(g.origin_y_m) + "), turned by " + shown(g.origin_yaw_rad) + " rad"
+                      : "x " + shown(g.origin_x_m) + " to " + shown(g.origin_x_m + g.width_m()) + ", y " +
+                            shown(g.origin_y_m) + " to " + shown(g.origin_y_m + g.height_m()) + " m";
+      fail("person", shown(*o.person) + " is outside the map (" + extent + ")");
     }
   }
   if (o.observed_nodes) {

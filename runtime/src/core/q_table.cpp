@@ -16,11 +16,9 @@ using detail::ByteReader;
 using detail::ByteWriter;
 using detail::MalformedPayload;
 
-const detail::ContainerKind kQTableKind = {{'F', 'S', 'I', 'G', 'H', 'T', 'Q', 'T'},
-                                           kQTableFormatVersion,
-                                           "not a foresight Q-table file (bad magic)",
-                                           "Q-table format version ",
-                                           "; retrain the policy"};
+const detail::ContainerKind kQTableKind = {
+    {'F', 'S', 'I', 'G', 'H', 'T', 'Q', 'T'},   kQTableFormatVersion,      kQTableFormatVersion,
+    "not a foresight Q-table file (bad magic)", "Q-table format version ", "; retrain the policy"};
 
 }  // namespace
 

@@ -7,14 +7,17 @@
 
 namespace foresight::known {
 
-Point2 GridWorld::centre(int index) const {
+Point2 GridWorld::grid_frame_centre(int index) const {
   const GridCell c = cell(index);
-  return {origin_x_m_ + (c.x + 0.5) * cell_m_, origin_y_m_ + (c.y + 0.5) * cell_m_};
+  return {frame_.origin_x_m + (c.x + 0.5) * cell_m_, frame_.origin_y_m + (c.y + 0.5) * cell_m_};
 }
 
-int GridWorld::cell_at(Point2 p) const {
-  const GridCell c{static_cast<int>(std::floor((p.x_m - origin_x_m_) / cell_m_)),
-                   static_cast<int>(std::floor((p.y_m - origin_y_m_) / cell_m_))};
+Point2 GridWorld::centre(int index) const { return frame_.to_world(grid_frame_centre(index)); }
+
+int GridWorld::cell_at(Point2 world) const {
+  const Point2 p = frame_.to_grid_frame(world);
+  const GridCell c{static_cast<int>(std::floor((p.x_m - frame_.origin_x_m) / cell_m_)),
+                   static_cast<int>(std::floor((p.y_m - frame_.origin_y_m) / cell_m_))};
   return in_bounds(c) ? index(c) : -1;
 }
 
@@ -32,8 +35,10 @@ GridWorld GridWorld::build(const OccupancyGrid& map, double radius_m, CellRule r
   GridWorld g;
   g.cell_m_ = options.cell_m;
   g.radius_m_ = radius_m;
-  g.origin_x_m_ = map.origin_x_m;
-  g.origin_y_m_ = map.origin_y_m;
+  g.frame_.resolution_m = map.resolution_m;
+  g.frame_.origin_x_m = map.origin_x_m;
+  g.frame_.origin_y_m = map.origin_y_m;
+  g.frame_.origin_yaw_rad = map.origin_yaw_rad;
   // 1e-9: 4.8 m / 0.6 m is 8 cells even when the division rounds down.
   g.width_ = static_cast<int>(std::floor(map.width_m() / options.cell_m + 1e-9));
   g.height_ = static_cast<int>(std::floor(map.height_m() / options.cell_m + 1e-9));
@@ -50,8 +55,10 @@ GridWorld GridWorld::build(const OccupancyGrid& map, double radius_m, CellRule r
       const int k = std::max(2, static_cast<int>(std::ceil(options.cell_m / (2.0 * options.collision_step_m))));
       for (int sy = 0; sy <= k && !ok; ++sy) {
         for (int sx = 0; sx <= k && !ok; ++sx) {
-          const Point2 p{c.x_m + options.cell_m * (static_cast<double>(sx) / k - 0.5),
-                         c.y_m + options.cell_m * (static_cast<double>(sy) / k - 0.5)};
+          // Along the map's own axes: the cell's sides.
+          const Point2 m = g.grid_frame_centre(i);
+          const Point2 p = g.frame_.to_world({m.x_m + options.cell_m * (static_cast<double>(sx) / k - 0.5),
+                                              m.y_m + options.cell_m * (static_cast<double>(sy) / k - 0.5)});
           ok = disc_is_free(map, p, radius_m);
         }
       }

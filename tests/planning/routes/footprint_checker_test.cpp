@@ -22,6 +22,27 @@ TEST(FootprintChecker, RectangleFitsAlongTheDoorButNotAcrossIt) {
   EXPECT_TRUE(checker.is_free({1.5, 1.5, 1.0}));   // middle of a room, any heading
 }
 
+// A rotated map: poses in the world, the door turned with the grid.
+TEST(FootprintChecker, RotatedMapChecksWorldPoses) {
+  const OccupancyGrid flat = test::door_map();
+  OccupancyGrid rotated = flat;
+  rotated.origin_yaw_rad = 0.9;
+  const ClearanceField flat_field(flat), rotated_field(rotated);
+  const FootprintChecker flat_checker(flat_field, test::cart_1_0_by_0_4());
+  const FootprintChecker rotated_checker(rotated_field, test::cart_1_0_by_0_4());
+  for (const Waypoint& p : {Waypoint{3.3, 1.5, 0.0}, Waypoint{3.3, 1.5, kPi / 2}, Waypoint{3.3, 1.3, 0.0},
+                            Waypoint{1.5, 1.5, 1.0}, Waypoint{3.31, 1.52, 0.05}}) {
+    const Point2 q = rotated.to_world({p.x_m, p.y_m});
+    const Waypoint turned{q.x_m, q.y_m, p.yaw_rad + rotated.origin_yaw_rad};
+    EXPECT_EQ(rotated_checker.is_free(turned), flat_checker.is_free(p)) << p.x_m << ", " << p.y_m << ", " << p.yaw_rad;
+    EXPECT_EQ(rotated_checker.point_is_free(q), flat_checker.point_is_free({p.x_m, p.y_m}));
+  }
+  // Through the turned door lengthwise, not crosswise.
+  const Point2 door = rotated.to_world({3.3, 1.5});
+  EXPECT_TRUE(rotated_checker.is_free({door.x_m, door.y_m, 0.9}));
+  EXPECT_FALSE(rotated_checker.is_free({door.x_m, door.y_m, 0.9 + kPi / 2}));
+}
+
 TEST(FootprintChecker, InflationGrowsTheBody) {
   const OccupancyGrid g = test::door_map();
   const ClearanceField field(g);

@@ -225,6 +225,34 @@ TEST_F(ArtifactTest, WrongVersionIsRejectedWithAHint) {
   }
 }
 
+TEST_F(ArtifactTest, VersionFourIsUpgradedToAnUnrotatedGrid) {
+  // The corridor fuzz fixture as `foresight compile` wrote it before GRID
+  // carried a yaw (tests/fixtures/artifacts/corridor_v4_fsm).
+  const std::string v4 = test::fixtures_dir() + "/artifacts/corridor_v4_fsm";
+  const CompiledMap old_map = load_artifact(v4);
+  EXPECT_EQ(old_map.format_version, 4u);
+  EXPECT_EQ(old_map.grid.origin_yaw_rad, 0.0);
+  ASSERT_GT(old_map.nodes.size(), 0u);
+  // Written again it is a version-5 file of the same map.
+  save_artifact(old_map, path_);
+  const CompiledMap again = load_artifact(path_);
+  EXPECT_EQ(again.format_version, kArtifactFormatVersion);
+  EXPECT_EQ(again.grid.cells, old_map.grid.cells);
+  ASSERT_EQ(again.nodes.size(), old_map.nodes.size());
+  for (std::size_t k = 0; k < again.nodes.size(); ++k) {
+    EXPECT_EQ(again.nodes[k].position.x_m, old_map.nodes[k].position.x_m);
+    EXPECT_EQ(again.nodes[k].position.y_m, old_map.nodes[k].position.y_m);
+  }
+  EXPECT_EQ(again.visible_nodes, old_map.visible_nodes);
+}
+
+TEST_F(ArtifactTest, GridYawSurvivesTheRoundTrip) {
+  CompiledMap rotated = small_map();
+  rotated.grid.origin_yaw_rad = -2.5;
+  save_artifact(rotated, path_);
+  EXPECT_EQ(load_artifact(path_).grid.origin_yaw_rad, -2.5);
+}
+
 TEST_F(ArtifactTest, NotAnArtifactAndMissingFile) {
   write_bytes(path_, "image: map.pgm\nresolution: 0.05\n");
   EXPECT_EQ(load_error(path_), ArtifactErrorCode::kNotAnArtifact);

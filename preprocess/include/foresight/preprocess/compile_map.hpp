@@ -52,6 +52,10 @@ struct CompileReport {
   double max_cell_to_node_m = 0.0;
   GraphQuality quality;  // also in the manifest ("quality.*")
   std::vector<std::pair<std::string, double>> stage_seconds;
+  // Every file the compile read (scenario, map YAML, image or OctoMap), in
+  // reading order: what a build system rebuilds the artifact on
+  // (`foresight compile --depfile`, foresight_compile_map()).
+  std::vector<std::string> input_files;
 };
 
 // Whether a graph of `node_count` nodes gets dense tables under `options`.

@@ -1,6 +1,7 @@
 #pragma once
 // Loading an occupancy grid from a user's map files: ROS map_server YAML with
-// a PGM (P2/P5) or PNG image, read as nav2_map_server reads it, or an OctoMap
+// an image (PGM, PPM, PBM, PNG, BMP, TIFF, JPEG or GIF, through
+// GraphicsMagick++), read as nav2_map_server reads it, or an OctoMap
 // (.bt/.ot) projected to 2D over a height band. Every problem with the input
 // throws InputError naming the file, the field and the problem.
 #include <cstdint>
@@ -24,7 +25,7 @@ struct LoadedMap {
 
 // ROS map_server YAML: image, resolution, origin, negate, occupied_thresh,
 // free_thresh, mode (trinary | scale | raw). Relative `image` paths resolve
-// against the YAML's folder. Origin yaw must be 0.
+// against the YAML's folder. The origin's yaw becomes grid.origin_yaw_rad.
 LoadedMap load_ros_map(const std::string& yaml_path);
 
 struct OctomapProjection {

@@ -15,7 +15,10 @@ namespace foresight {
 //    map cleanup parameters.
 // 4: RDST/HDST may be empty (distances on demand, large maps); GRID and C2ND
 //    are run-length encoded.
-constexpr std::uint32_t kArtifactFormatVersion = 4;
+// 5: GRID carries the map's origin yaw (rotated maps); positions stay in the
+//    world frame. A version-4 file is read as yaw 0.
+constexpr std::uint32_t kArtifactFormatVersion = 5;
+constexpr std::uint32_t kOldestReadableArtifactVersion = 4;
 
 enum class ArtifactErrorCode {
   kCannotOpen,

@@ -12,12 +12,14 @@
 
 namespace foresight {
 
-// True when every cell the segment a-b passes through satisfies
-// `open(x, y)` (cell coordinates; called for out-of-range cells too), with
-// the corner rule above. grid_line_of_sight is this with "the cell is free".
+// True when every cell the segment a-b (world points) passes through
+// satisfies `open(x, y)` (cell coordinates; called for out-of-range cells
+// too), with the corner rule above. grid_line_of_sight is this with "the
+// cell is free".
 template <typename OpenCell>
-bool segment_through_cells(const OccupancyGrid& grid, Point2 a, Point2 b, OpenCell&& open) {
-  // Work in cell units.
+bool segment_through_cells(const OccupancyGrid& grid, Point2 world_a, Point2 world_b, OpenCell&& open) {
+  // Work in cell units, in the grid's own frame.
+  const Point2 a = grid.to_grid_frame(world_a), b = grid.to_grid_frame(world_b);
   const double ax = (a.x_m - grid.origin_x_m) / grid.resolution_m;
   const double ay = (a.y_m - grid.origin_y_m) / grid.resolution_m;
   const double bx = (b.x_m - grid.origin_x_m) / grid.resolution_m;

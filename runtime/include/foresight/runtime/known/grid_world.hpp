@@ -8,7 +8,8 @@
 // is not free (occupied, unknown or outside the map).
 //
 // Cell (0, 0) is the lower-left cell; its lower-left corner is the map's
-// origin (REP-103, docs/maps-and-scenarios.md). Cells are indexed
+// origin (REP-103, docs/maps-and-scenarios.md), and the cells run along the
+// map's own axes (turned by its yaw in the world). Cells are indexed
 // y * width + x. Cells and metres never mix: GridCell holds cell numbers,
 // Point2 metres.
 #include <array>
@@ -86,7 +87,10 @@ class GridWorld {
  private:
   int width_ = 0, height_ = 0;
   double cell_m_ = 0.6, radius_m_ = 0.0;
-  double origin_x_m_ = 0.0, origin_y_m_ = 0.0;
+  // The map's frame: origin and yaw only (no cells), for world <-> grid frame.
+  OccupancyGrid frame_;
+  // A cell's centre in the map's own frame (centre() is its world position).
+  Point2 grid_frame_centre(int index) const;
   std::vector<char> passable_;
   std::vector<int> moves_;  // cell_count * kActionCount
   std::vector<int> nearest_;

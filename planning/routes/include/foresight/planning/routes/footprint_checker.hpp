@@ -20,9 +20,9 @@ class FootprintChecker {
   FootprintChecker(const ClearanceField& field, RobotFootprint footprint, double extra_margin_m = 0.0);
 
   // True when no non-free cell (occupied, unknown, outside the map) is within
-  // the footprint's inflation + extra margin of the body at `pose`.
+  // the footprint's inflation + extra margin of the body at `pose` (world frame).
   bool is_free(const Waypoint& pose) const;
-  // The point's cell is free.
+  // The world point's cell is free.
   bool point_is_free(Point2 p) const;
 
   const RobotFootprint& footprint() const { return footprint_; }
@@ -32,7 +32,7 @@ class FootprintChecker {
   double reach_m() const { return footprint_.circumscribed_radius_m() + extra_margin_m_; }
 
  private:
-  bool polygon_is_free(const Waypoint& pose) const;
+  bool polygon_is_free(const Waypoint& grid_frame_pose) const;
 
   const ClearanceField* field_;
   RobotFootprint footprint_;
