@@ -52,4 +52,9 @@ add_test(NAME architecture.layers
 add_test(NAME architecture.layers_self_test
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
 
+# The bash completion against the built CLI (tools/completion/foresight.bash).
+add_test(NAME tools.bash_completion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/bash_completion_test.sh $<TARGET_FILE:foresight>
+                 ${PROJECT_SOURCE_DIR}/tools/completion/foresight.bash ${PROJECT_SOURCE_DIR}/data/find1)
+
 add_subdirectory(consumer)

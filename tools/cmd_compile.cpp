@@ -14,6 +14,29 @@
 namespace po = boost::program_options;
 
 namespace foresight::cli {
+namespace {
+
+// Make's syntax, as CMake's DEPFILE reads it: spaces, '#' and '$' escaped.
+std::string make_escaped(const std::string& path) {
+  std::string out;
+  for (char c : path) {
+    if (c == ' ' || c == '#') out += '\\';
+    if (c == '$') out += '$';
+    out += c;
+  }
+  return out;
+}
+
+void write_depfile(const std::string& path, const std::string& target, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::string text = make_escaped(fs::absolute(target).lexically_normal().string()) + ":";
+  for (const std::string& input : inputs)
+    text += " \\\n  " + make_escaped(fs::absolute(input).lexically_normal().string());
+  text += "\n";
+  write_file_atomically(path, text);
+}
+
+}  // namespace
 
 int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
   return guarded("compile", err, [&] {
@@ -37,7 +60,9 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
         "auto: the largest graph that still gets dense tables")(
         "json", "print what was built, each stage's seconds and the peak memory as JSON on stdout")(
         "strict", "exit 1 (and write nothing) when a walkable region's graph splits into several components")(
-        "quiet,q", "no progress on stderr");
+        "depfile", po::value<std::string>(),
+        "also write a Makefile depfile naming every file the compile read (for build systems; "
+        "foresight_compile_map() in CMake)")("quiet,q", "no progress on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -95,6 +120,7 @@ int run_compile(const Args& args, std::ostream& out, std::ostream& err) {
     }
     const Clock::time_point save_started = Clock::now();
     save_artifact(map, output);
+    if (vm.count("depfile")) write_depfile(vm["depfile"].as<std::string>(), output, report.input_files);
     const double save_s = std::chrono::duration<double>(Clock::now() - save_started).count();
     if (vm.count("json")) {
       nlohmann::ordered_json j;

@@ -55,8 +55,8 @@ std::string usage() {
     text += std::string(width + 4, ' ') + c.summary + "\n";
   }
   text +=
-      "\n`foresight <command> --help` describes each command. Exit codes: 0 ok,\n"
-      "1 no solution or runtime failure, 2 bad input or usage.\n";
+      "\n`foresight <command> --help` describes each command; `foresight [<command>] --version`\n"
+      "prints the version. Exit codes: 0 ok, 1 no solution or runtime failure, 2 bad input or usage.\n";
   return text;
 }
 
@@ -77,7 +77,13 @@ int run_main(const Args& args, std::ostream& out, std::ostream& err) {
     return kExitOk;
   }
   for (const Command& c : kCommands) {
-    if (command == c.name) return c.run(Args(args.begin() + 1, args.end()), out, err);
+    if (command != c.name) continue;
+    // --version anywhere after the command, as help2man and packagers expect of every command.
+    if (std::find(args.begin() + 1, args.end(), "--version") != args.end()) {
+      out << "foresight " << c.name << " " << FORESIGHT_VERSION << "\n";
+      return kExitOk;
+    }
+    return c.run(Args(args.begin() + 1, args.end()), out, err);
   }
   err << "foresight: unknown command '" << command << "'\n" << usage();
   return kExitBadInput;

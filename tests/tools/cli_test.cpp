@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -73,6 +74,11 @@ TEST_F(Cli, HelpAndVersion) {
     r = run(cmd + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("foresight " + cmd), std::string::npos) << cmd;
+    // --version on every command, wherever it stands (help2man asks each).
+    r = run(cmd + " --version");
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_EQ(r.out.rfind("foresight " + cmd + " ", 0), 0u) << cmd << ": " << r.out;
+    EXPECT_EQ(run(cmd + " some-input --version").out, r.out) << cmd;
   }
   EXPECT_EQ(commands.size(), 15u);
   EXPECT_EQ(run("").exit_code, 2);
@@ -241,6 +247,19 @@ TEST_F(Cli, OnDemandDistancesGiveTheSameResultsFromASmallerFile) {
   EXPECT_NE(r.err.find("--distance-tables must be auto, dense or on-demand"), std::string::npos) << r.err;
 }
 
+// --depfile names the artifact and every file the compile read, for build systems.
+TEST_F(Cli, DepfileNamesEveryFileTheCompileRead) {
+  const std::string out = path("find1.fsm"), dep = path("find1.fsm.d");
+  const CliRun r = run("compile '" + data("find1/scenario.yaml") + "' -o '" + out + "' --depfile '" + dep + "' -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dep);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind(fs::absolute(out).lexically_normal().string() + ":", 0), 0u) << text;
+  for (const char* input : {"find1/scenario.yaml", "find1/map.yaml", "find1/map.pgm"}) {
+    EXPECT_NE(text.find(fs::path(data(input)).lexically_normal().string()), std::string::npos) << input << ": " << text;
+  }
+}
+
 TEST_F(Cli, MissingFile) { expect_bad_input(path("nope.yaml"), "nope.yaml"); }
 TEST_F(Cli, NotAnImage) { expect_bad_input(fixture("maps/broken/not_an_image.yaml"), "image"); }
 TEST_F(Cli, TruncatedPgm) { expect_bad_input(fixture("maps/broken/truncated.yaml"), "image"); }
@@ -248,6 +267,22 @@ TEST_F(Cli, YamlWithoutResolution) { expect_bad_input(fixture("maps/broken/no_re
 TEST_F(Cli, ZeroResolution) { expect_bad_input(fixture("maps/broken/resolution_zero.yaml"), "resolution"); }
 TEST_F(Cli, NegativeResolution) { expect_bad_input(fixture("maps/broken/resolution_negative.yaml"), "resolution"); }
 TEST_F(Cli, ImageOverSizeLimit) { expect_bad_input(fixture("maps/broken/huge.yaml"), "image"); }
+// Bad images of every format GraphicsMagick reads for us: exit 2, one line naming the image.
+TEST_F(Cli, ZeroSizedImages) {
+  expect_bad_input(fixture("maps/broken/zero_size_pgm.yaml"), "zero_size.pgm");
+  expect_bad_input(fixture("maps/broken/zero_size_bmp.yaml"), "zero_size.bmp");
+}
+TEST_F(Cli, TruncatedBmpAndTiff) {
+  expect_bad_input(fixture("maps/broken/truncated_bmp.yaml"), "truncated.bmp");
+  expect_bad_input(fixture("maps/broken/truncated_tif.yaml"), "truncated.tif");
+  expect_bad_input(fixture("maps/broken/truncated_png.yaml"), "truncated.png");
+}
+TEST_F(Cli, UnsupportedDepth) { expect_bad_input(fixture("maps/broken/depth7_bmp.yaml"), "depth7.bmp"); }
+TEST_F(Cli, CorruptHeader) {
+  expect_bad_input(fixture("maps/broken/corrupt_jpeg.yaml"), "corrupt_header.jpg");
+  expect_bad_input(fixture("maps/broken/value_above_maxval.yaml"), "value_above_maxval.pgm");
+  expect_bad_input(fixture("maps/broken/corrupt_png.yaml"), "corrupt_crc.png");
+}
 TEST_F(Cli, MapWithNoFreeSpace) { expect_bad_input(fixture("maps/no_free.yaml"), "image"); }
 TEST_F(Cli, DestinationInAWall) { expect_bad_input(fixture("cli/destination_in_wall.yaml"), "destinations[1] (wall)"); }
 TEST_F(Cli, DestinationOutsideTheMap) { expect_bad_input(fixture("cli/destination_outside.yaml"), "outside the map"); }
