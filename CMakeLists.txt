@@ -21,6 +21,8 @@ set(FORESIGHT_REAL_MAPS_DIR "${PROJECT_SOURCE_DIR}/data/maps")
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(ForesightWarnings)
 include(GNUInstallDirs)
+include(ForesightPackaging)
+include(foresightCompileMap)  # foresight_compile_map(), also installed with the package
 
 add_subdirectory(runtime)
 add_subdirectory(planning)
@@ -41,14 +43,8 @@ if(FORESIGHT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
-# Install and export: find_package(foresight) gives foresight::runtime,
-# foresight::planning and foresight::preprocess.
-include(CMakePackageConfigHelpers)
-install(EXPORT foresightTargets NAMESPACE foresight:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foresight)
-configure_package_config_file(cmake/foresightConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/foresightConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foresight)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/foresightConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/foresightConfig.cmake ${PROJECT_BINARY_DIR}/foresightConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foresight)
+# Install and export: find_package(foresight [COMPONENTS runtime planning
+# preprocess]) gives foresight::runtime, foresight::planning (routes,
+# learning, evaluation), foresight::preprocess and the foresight::foresight
+# CLI; pkg-config foresight-runtime gives the runtime (cmake/ForesightPackaging.cmake).
+foresight_install_package()

@@ -8,7 +8,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GRAPHICSMAGICK REQUIRED IMPORTED_TARGET GLOBAL GraphicsMagick++)  # GLOBAL: the tests and fuzz targets link it too
 file(GLOB FORESIGHT_PREPROCESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(foresight_preprocess STATIC ${FORESIGHT_PREPROCESS_SOURCES})
+add_library(foresight_preprocess ${FORESIGHT_PREPROCESS_SOURCES})
 add_library(foresight::preprocess ALIAS foresight_preprocess)
 set_target_properties(foresight_preprocess PROPERTIES EXPORT_NAME preprocess OUTPUT_NAME foresight_preprocess)
 target_include_directories(foresight_preprocess PUBLIC
@@ -25,5 +25,6 @@ if(FORESIGHT_SANITIZE)
   # keep every other UBSan check on these two files.
   set_source_files_properties(src/free_space_cgal.cpp src/visibility_cgal.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
-install(TARGETS foresight_preprocess EXPORT foresightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foresight_library(foresight_preprocess)
+foresight_install_library(foresight_preprocess foresightPreprocessTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

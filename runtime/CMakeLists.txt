@@ -3,7 +3,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # One folder per feature, the same in include/, src/ and tests/: core, search,
 # follow, known, sim (docs/design.md, "Layout").
 file(GLOB_RECURSE FORESIGHT_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(foresight_runtime STATIC ${FORESIGHT_RUNTIME_SOURCES})
+add_library(foresight_runtime ${FORESIGHT_RUNTIME_SOURCES})  # shared unless -DBUILD_SHARED_LIBS=OFF
 add_library(foresight::runtime ALIAS foresight_runtime)
 set_target_properties(foresight_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME foresight_runtime)
 target_include_directories(foresight_runtime PUBLIC
@@ -14,5 +14,6 @@ target_include_directories(foresight_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 find_package(Threads REQUIRED)  # parallel_for_indexed
 target_link_libraries(foresight_runtime PUBLIC Eigen3::Eigen Threads::Threads)
 foresight_set_warnings(foresight_runtime)
-install(TARGETS foresight_runtime EXPORT foresightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foresight_library(foresight_runtime)
+foresight_install_library(foresight_runtime foresightRuntimeTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

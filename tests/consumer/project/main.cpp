@@ -1,10 +1,12 @@
-// Builds a two-node map, writes and re-reads it through the installed runtime.
+// Builds a two-node map, writes and re-reads it through the installed
+// runtime; then loads the artifact given on the command line (compiled by the
+// installed CLI) and asks it for the node at each node's position.
 #include <cstdio>
 #include <filesystem>
 
 #include "foresight/runtime/core/artifact.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   foresight::CompiledMap map;
   map.grid.width_cells = 2;
   map.grid.height_cells = 1;
@@ -30,5 +32,22 @@ int main() {
     return 1;
   }
   std::puts("consumer: round trip ok");
+  if (argc < 2) return 0;
+  try {
+    const foresight::CompiledMap map = foresight::load_artifact(argv[1]);
+    std::size_t found = 0;
+    for (std::size_t k = 0; k < map.nodes.size(); ++k) {
+      const auto& p = map.nodes[k].position;
+      found += map.node_at(p.x_m, p.y_m).valid() ? 1 : 0;
+    }
+    if (map.nodes.empty() || found != map.nodes.size()) {
+      std::printf("consumer: %s: %zu of %zu nodes found at their positions\n", argv[1], found, map.nodes.size());
+      return 1;
+    }
+    std::printf("consumer: loaded %s: %zu nodes, %zu edges\n", argv[1], map.nodes.size(), map.edges.size());
+  } catch (const foresight::ArtifactError& e) {
+    std::printf("consumer: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }
