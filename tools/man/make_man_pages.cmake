@@ -10,8 +10,16 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${FORESIGHT} --help failed (${rc})")
 endif()
 
+# The version once, from the binary; help2man then names each page after its
+# program (foresight-compile), not after the first word of its --version line.
+execute_process(COMMAND "${FORESIGHT}" --version OUTPUT_VARIABLE version_line RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT version_line MATCHES "([0-9]+\\.[0-9]+\\.[0-9]+)")
+  message(FATAL_ERROR "${FORESIGHT} --version said: ${version_line}")
+endif()
+set(version "${CMAKE_MATCH_1}")
+
 function(page program name_line)
-  execute_process(COMMAND "${HELP2MAN}" --no-info --section=1 "--name=${name_line}"
+  execute_process(COMMAND "${HELP2MAN}" --no-info --section=1 "--name=${name_line}" "--version-string=${version}"
                           "--output=${OUT}/${program}.1" "${OUT}/bin/${program}"
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
