@@ -7,8 +7,8 @@ packages=(
   build-essential cmake pkg-config python3 python3-yaml python3-scipy
   libcgal-dev liboctomap-dev libompl-dev libeigen3-dev
   libboost-graph-dev libboost-program-options-dev libboost-filesystem-dev
-  libcairo2-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
-  libgtest-dev libbenchmark-dev
+  libcairo2-dev nlohmann-json3-dev libyaml-cpp-dev libgraphicsmagick++1-dev zlib1g-dev
+  libgtest-dev libbenchmark-dev help2man
   clang-format clang-tidy git
 )
 

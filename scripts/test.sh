@@ -13,4 +13,9 @@ if [ "$lint" != 0 ]; then bash scripts/check-format.sh; fi
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DFORESIGHT_WERROR=ON ${FORESIGHT_CMAKE_ARGS:-} >&2
 cmake --build "$build_dir" -j"$(nproc)"
 if [ "$lint" != 0 ]; then BUILD_DIR="$build_dir" bash scripts/lint.sh; fi
+# The count, so a clone that silently runs fewer tests shows it (the real-map
+# tests need nothing outside the repository: data/maps).
+tests=$(ctest --test-dir "$build_dir" -N | sed -n 's/^Total Tests: //p')
+echo "test.sh: running $tests tests" >&2
 ctest --test-dir "$build_dir" -j"$(nproc)" --output-on-failure --timeout 900
+echo "test.sh: $tests tests passed" >&2
