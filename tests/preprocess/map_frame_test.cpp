@@ -23,18 +23,6 @@ namespace fs = std::filesystem;
 
 constexpr double kYawRad = 1.0;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
 Point2 turned(Point2 p, Point2 origin, double yaw) {
   const double dx = p.x_m - origin.x_m, dy = p.y_m - origin.y_m;
   return {origin.x_m + std::cos(yaw) * dx - std::sin(yaw) * dy, origin.y_m + std::sin(yaw) * dx + std::cos(yaw) * dy};
@@ -42,13 +30,13 @@ Point2 turned(Point2 p, Point2 origin, double yaw) {
 
 // A copy of map `yaml` (image by absolute path) with origin yaw `yaw`.
 std::string rotated_map(const std::string& yaml, double yaw, const std::string& dir) {
-  std::string text = read_text(yaml);
+  std::string text = test::read_file_bytes(yaml);
   const std::string image_dir = fs::absolute(fs::path(yaml).parent_path()).string();
   text = std::regex_replace(text, std::regex(R"re(image:\s*"?([^"\n]+)"?)re"), "image: " + image_dir + "/$1");
   text = std::regex_replace(text, std::regex(R"re(origin:\s*\[\s*([^,\]]+),\s*([^,\]]+),\s*[^\]]+\])re"),
                             "origin: [$1, $2, " + std::to_string(yaw) + "]");
   const std::string out = dir + "/" + fs::path(yaml).filename().string();
-  write_text(out, text);
+  test::write_file_bytes(out, text);
   return out;
 }
 

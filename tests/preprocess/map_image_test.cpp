@@ -23,18 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
 // A copy of map `yaml` whose image is GraphicsMagick's rewrite of the
 // original as `extension` (the format follows the extension), in `dir`.
 std::string copy_as(const std::string& yaml, const std::string& extension, const std::string& dir) {
@@ -49,12 +37,12 @@ std::string copy_as(const std::string& yaml, const std::string& extension, const
   Magick::Image picture;
   picture.read(original.image_path);
   picture.write(image);
-  std::istringstream lines(read_text(yaml));
+  std::istringstream lines(test::read_file_bytes(yaml));
   std::string text;
   for (std::string line; std::getline(lines, line);)
     text += (line.rfind("image:", 0) == 0 ? "image: " + image : line) + "\n";
   const std::string copy = dir + "/" + stem + "_" + extension + ".yaml";
-  write_text(copy, text);
+  test::write_file_bytes(copy, text);
   return copy;
 }
 
@@ -157,8 +145,8 @@ TEST(MapImage, JpegOfFlatBlocksGivesThePgmsCells) {
   picture.quality(100);
   picture.write(dir + "/blocks.jpg");
   const std::string header = "resolution: 0.05\norigin: [0.0, 0.0, 0.0]\n";
-  write_text(dir + "/pgm.yaml", "image: blocks.pgm\n" + header);
-  write_text(dir + "/jpg.yaml", "image: blocks.jpg\n" + header);
+  test::write_file_bytes(dir + "/pgm.yaml", "image: blocks.pgm\n" + header);
+  test::write_file_bytes(dir + "/jpg.yaml", "image: blocks.jpg\n" + header);
   const OccupancyGrid pgm = load_ros_map(dir + "/pgm.yaml").grid;
   std::size_t unknown = 0;
   for (CellState c : pgm.cells) unknown += c == CellState::kUnknown ? 1 : 0;
@@ -166,9 +154,9 @@ TEST(MapImage, JpegOfFlatBlocksGivesThePgmsCells) {
   expect_same_grid(load_ros_map(dir + "/jpg.yaml").grid, pgm);
 
   // The same JPEG cut in half decodes with a warning: refused, not read grey.
-  const std::string bytes = read_text(dir + "/blocks.jpg");
-  write_text(dir + "/cut.jpg", bytes.substr(0, bytes.size() / 2));
-  write_text(dir + "/cut.yaml", "image: cut.jpg\n" + header);
+  const std::string bytes = test::read_file_bytes(dir + "/blocks.jpg");
+  test::write_file_bytes(dir + "/cut.jpg", bytes.substr(0, bytes.size() / 2));
+  test::write_file_bytes(dir + "/cut.yaml", "image: cut.jpg\n" + header);
   try {
     load_ros_map(dir + "/cut.yaml");
     ADD_FAILURE() << "a truncated JPEG loaded";

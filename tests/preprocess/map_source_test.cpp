@@ -57,18 +57,6 @@ using Rows = std::vector<std::string>;
 // The grey fixture (GREY in make_fixtures.py) under nav2's defaults.
 const Rows kGreyTrinary = {"OFFU", "FUOU", "FFFO"};
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
 // Runs `f`, expects an InputError, checks it is one line, and returns it.
 std::optional<InputError> catch_input_error(const std::function<void()>& f) {
   try {
@@ -197,7 +185,8 @@ TEST(MapSource, RelativeImagePathResolvesAgainstYamlFolder) {
 TEST(MapSource, AbsoluteImagePathIsUsedAsIs) {
   const std::string dir = test::make_temp_dir("abs-image");
   const std::string yaml = dir + "/map.yaml";
-  write_file(yaml, "image: " + map_fixture("grey_p5.pgm") + "\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\n");
+  test::write_file_bytes(yaml,
+                         "image: " + map_fixture("grey_p5.pgm") + "\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\n");
   const LoadedMap m = load_ros_map(yaml);
   EXPECT_EQ(rows_top_first(m.grid), kGreyTrinary);
   EXPECT_EQ(m.image_path, fs::path(map_fixture("grey_p5.pgm")).lexically_normal().string());
@@ -210,21 +199,21 @@ TEST(MapSource, UnknownKeysAreIgnoredLikeNav2) {
 TEST(MapSource, ContentHashCoversYamlTextThenImageBytes) {
   const std::string yaml = map_fixture("grey_p5.yaml");
   const LoadedMap m = load_ros_map(yaml);
-  const std::string yaml_text = read_file(yaml);
-  const std::string image = read_file(map_fixture("grey_p5.pgm"));
+  const std::string yaml_text = test::read_file_bytes(yaml);
+  const std::string image = test::read_file_bytes(map_fixture("grey_p5.pgm"));
   EXPECT_EQ(m.content_hash, fnv1a64(image, fnv1a64(yaml_text)));
 
   // A different YAML text (same image) changes the hash.
   const std::string dir = test::make_temp_dir("hash");
   fs::copy_file(map_fixture("grey_p5.pgm"), dir + "/grey_p5.pgm");
-  write_file(dir + "/map.yaml", yaml_text + "# a comment\n");
+  test::write_file_bytes(dir + "/map.yaml", yaml_text + "# a comment\n");
   EXPECT_NE(load_ros_map(dir + "/map.yaml").content_hash, m.content_hash);
 }
 
 TEST(MapSource, LoadMapDispatchesOnExtension) {
   EXPECT_EQ(rows_top_first(load_map(map_fixture("grey_p5.yaml"), {}).grid), kGreyTrinary);
   const std::string dir = test::make_temp_dir("dispatch");
-  write_file(dir + "/map.pgm", read_file(map_fixture("grey_p5.pgm")));
+  test::write_file_bytes(dir + "/map.pgm", test::read_file_bytes(map_fixture("grey_p5.pgm")));
   auto e = catch_input_error([&] { load_map(dir + "/map.pgm", {}); });
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), dir + "/map.pgm");
@@ -391,8 +380,8 @@ TEST(MapSource, PngOverPixelLimitIsRejectedFromTheHeader) {
                           chunk("IHDR", std::string(reinterpret_cast<const char*>(dims), sizeof dims)) +
                           chunk("IDAT", idat) + chunk("IEND", "");
   const std::string dir = test::make_temp_dir("huge-png");
-  write_file(dir + "/huge.png", png);
-  write_file(dir + "/map.yaml", "image: huge.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  test::write_file_bytes(dir + "/huge.png", png);
+  test::write_file_bytes(dir + "/map.yaml", "image: huge.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
   auto e = ros_map_error(dir + "/map.yaml");
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
@@ -456,7 +445,7 @@ TEST(MapSource, Nav2FixturesGiveNav2sExpectedGrid) {
     expected.emplace_back(std::istream_iterator<int>(row), std::istream_iterator<int>());
   }
   ASSERT_EQ(expected.size(), 10u);
-  const std::string yaml_text = read_file(dir + "/testmap.yaml");
+  const std::string yaml_text = test::read_file_bytes(dir + "/testmap.yaml");
   const std::string scratch = test::make_temp_dir("nav2-fixtures");
   for (const char* image : {"testmap.pgm", "testmap.png", "testmap.bmp"}) {
     SCOPED_TRACE(image);
@@ -465,7 +454,7 @@ TEST(MapSource, Nav2FixturesGiveNav2sExpectedGrid) {
     ASSERT_NE(text.find(key), std::string::npos);
     text.replace(text.find(key), key.size(), "image: " + dir + "/" + image);
     const std::string yaml = scratch + "/" + image + ".yaml";
-    write_file(yaml, text);
+    test::write_file_bytes(yaml, text);
     const OccupancyGrid g = load_ros_map(yaml).grid;
     ASSERT_EQ(g.width_cells, 10);
     ASSERT_EQ(g.height_cells, 10);
@@ -522,8 +511,8 @@ TEST(MapSource, MissingImageKey) {
 
 TEST(MapSource, EmptyAndNonMappingYaml) {
   const std::string dir = test::make_temp_dir("empty-yaml");
-  write_file(dir + "/empty.yaml", "");
-  write_file(dir + "/list.yaml", "- 1\n- 2\n");
+  test::write_file_bytes(dir + "/empty.yaml", "");
+  test::write_file_bytes(dir + "/list.yaml", "- 1\n- 2\n");
   for (const char* name : {"/empty.yaml", "/list.yaml"}) {
     auto e = ros_map_error(dir + name);
     ASSERT_TRUE(e);
@@ -535,12 +524,12 @@ TEST(MapSource, EmptyAndNonMappingYaml) {
 TEST(MapSource, GarbageBytesNeverCrash) {
   // Every prefix of valid images must load or fail with InputError.
   const std::string dir = test::make_temp_dir("prefixes");
-  write_file(dir + "/map.yaml", "image: img\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  test::write_file_bytes(dir + "/map.yaml", "image: img\nresolution: 0.05\norigin: [0, 0, 0]\n");
   for (const char* source :
        {"grey_p5.pgm", "grey_p2.pgm", "grey.png", "rgba.png", "palette.png", "grey_interlaced.png"}) {
-    const std::string bytes = read_file(map_fixture(source));
+    const std::string bytes = test::read_file_bytes(map_fixture(source));
     for (std::size_t n = 0; n < bytes.size(); ++n) {
-      write_file(dir + "/img", bytes.substr(0, n));
+      test::write_file_bytes(dir + "/img", bytes.substr(0, n));
       try {
         load_ros_map(dir + "/map.yaml");
       } catch (const InputError& e) {
@@ -615,7 +604,7 @@ TEST_F(OctomapProjectionTest, MapSourceOctomapLowBandBtAndOt) {
     EXPECT_NEAR(g.origin_x_m, 0.0, 1e-9);
     EXPECT_NEAR(g.origin_y_m, 0.0, 1e-9);
     EXPECT_EQ(m.source_path, path);
-    EXPECT_EQ(m.content_hash, fnv1a64(read_file(path)));
+    EXPECT_EQ(m.content_hash, fnv1a64(test::read_file_bytes(path)));
     for (int y = 0; y < 30; ++y) {
       EXPECT_EQ(g.at(39, y), CellState::kOccupied) << "wall at y " << y;
       EXPECT_EQ(g.at(0, y), CellState::kFree);
@@ -694,15 +683,15 @@ TEST_F(OctomapProjectionTest, MapSourceOctomapEmptyBandIsRejected) {
 TEST_F(OctomapProjectionTest, MapSourceOctomapBrokenFilesNeverCrash) {
   // Every prefix of both files, and a text file named .bt/.ot.
   for (const std::string& path : {bt_path(), ot_path()}) {
-    const std::string bytes = read_file(path);
+    const std::string bytes = test::read_file_bytes(path);
     const std::string ext = fs::path(path).extension().string();
     const std::string broken = dir_ + "/broken" + ext;
-    write_file(broken, "this is not an octree\n");
+    test::write_file_bytes(broken, "this is not an octree\n");
     auto e = catch_input_error([&] { load_octomap(broken, band(0.0, 1.0)); });
     ASSERT_TRUE(e);
     EXPECT_EQ(e->file(), broken);
     for (std::size_t n = 0; n + 1 < bytes.size(); n += 1 + n / 7) {
-      write_file(broken, bytes.substr(0, n));
+      test::write_file_bytes(broken, bytes.substr(0, n));
       auto err = catch_input_error([&] { load_octomap(broken, band(0.0, 1.0)); });
       ASSERT_TRUE(err) << ext << " prefix " << n;
       EXPECT_EQ(err->file(), broken);
@@ -711,7 +700,7 @@ TEST_F(OctomapProjectionTest, MapSourceOctomapBrokenFilesNeverCrash) {
     for (std::size_t i = bytes.size() / 2; i < bytes.size(); i += 97) {
       std::string flipped = bytes;
       flipped[i] = static_cast<char>(flipped[i] ^ 0x5A);
-      write_file(broken, flipped);
+      test::write_file_bytes(broken, flipped);
       try {
         load_octomap(broken, band(0.0, 1.0));
       } catch (const InputError&) {
