@@ -50,3 +50,10 @@ set(FORESIGHT_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_V
 install(TARGETS _foresight LIBRARY DESTINATION ${FORESIGHT_PYTHON_INSTALL_DIR}/foresight)
 list(TRANSFORM FORESIGHT_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/foresight/)
 install(FILES ${FORESIGHT_PYTHON_FILES} DESTINATION ${FORESIGHT_PYTHON_INSTALL_DIR}/foresight)
+# With shared foresight libraries the installed module finds them in the
+# prefix's libdir, wherever the package folder sits below it.
+if(BUILD_SHARED_LIBS AND CMAKE_INSTALL_RPATH)
+  file(RELATIVE_PATH python_to_libdir ${CMAKE_INSTALL_PREFIX}/${FORESIGHT_PYTHON_INSTALL_DIR}/foresight
+       ${CMAKE_INSTALL_FULL_LIBDIR})
+  set_target_properties(_foresight PROPERTIES INSTALL_RPATH "$ORIGIN/${python_to_libdir}")
+endif()
