@@ -15,12 +15,15 @@ option(FORESIGHT_BUILD_TESTS "Build the test suite" ON)
 option(FORESIGHT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FORESIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FORESIGHT_BUILD_PYTHON "Build the Python module (python/) when pybind11, Python's headers and NumPy are found" ON)
-set(FORESIGHT_SHARED_MAPS_DIR "${PROJECT_SOURCE_DIR}/../shared/maps" CACHE PATH
-    "Real building maps used by the smoke tests (skipped when absent)")
+# Real building maps shipped with the sources (data/maps/README.md), for the
+# real-map tests and benchmarks.
+set(FORESIGHT_REAL_MAPS_DIR "${PROJECT_SOURCE_DIR}/data/maps")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(ForesightWarnings)
 include(GNUInstallDirs)
+include(ForesightPackaging)
+include(foresightCompileMap)  # foresight_compile_map(), also installed with the package
 
 add_subdirectory(runtime)
 add_subdirectory(planning)
@@ -51,14 +54,8 @@ if(FORESIGHT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
-# Install and export: find_package(foresight) gives foresight::runtime,
-# foresight::planning and foresight::preprocess.
-include(CMakePackageConfigHelpers)
-install(EXPORT foresightTargets NAMESPACE foresight:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foresight)
-configure_package_config_file(cmake/foresightConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/foresightConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foresight)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/foresightConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/foresightConfig.cmake ${PROJECT_BINARY_DIR}/foresightConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foresight)
+# Install and export: find_package(foresight [COMPONENTS runtime planning
+# preprocess]) gives foresight::runtime, foresight::planning (routes,
+# learning, evaluation), foresight::preprocess and the foresight::foresight
+# CLI; pkg-config foresight-runtime gives the runtime (cmake/ForesightPackaging.cmake).
+foresight_install_package()

@@ -34,7 +34,7 @@
 # per-cell files stay out of the tree, docs/results.md holds their table;
 # set it to keep them), OUTPUT (default
 # <repo>/docs/results.md; only the habit-clusters and habit-floors sections
-# are replaced), MAPS_DIR (default <repo>/../shared/maps: the real maps),
+# are replaced), MAPS_DIR (default <repo>/data/maps: the real maps),
 # PARTS (default "clusters floors": which calibrations to run).
 set -euo pipefail
 
@@ -42,7 +42,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seed="${SEED:-11}"
 results="${RESULTS_DIR:-$root/docs/results/habit-clusters}"
 output="${OUTPUT:-$root/docs/results.md}"
-maps_dir="${MAPS_DIR:-$root/../shared/maps}"
+maps_dir="${MAPS_DIR:-$root/data/maps}"
 parts="${PARTS:-clusters floors}"
 # shellcheck source=lib.sh
 source "$root/scripts/lib.sh"

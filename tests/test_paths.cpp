@@ -2,7 +2,9 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -10,8 +12,7 @@ namespace foresight::test {
 
 std::string source_dir() { return FORESIGHT_SOURCE_DIR; }
 std::string fixtures_dir() { return FORESIGHT_FIXTURES_DIR; }
-std::string shared_maps_dir() { return FORESIGHT_SHARED_MAPS_DIR; }
-bool have_shared_maps() { return FORESIGHT_HAVE_SHARED_MAPS != 0; }
+std::string real_maps_dir() { return FORESIGHT_REAL_MAPS_DIR; }
 std::string foresight_binary() { return FORESIGHT_BINARY; }
 
 std::string make_temp_dir(const std::string& tag) {
@@ -22,6 +23,18 @@ std::string make_temp_dir(const std::string& tag) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+std::string read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
 }
 
 }  // namespace foresight::test

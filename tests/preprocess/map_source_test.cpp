@@ -1,15 +1,18 @@
 // Golden tests for ROS map loading (nav2 map_io semantics) and OctoMap
 // projection, plus one test per broken input. Fixtures: tests/fixtures/maps
-// (binary images from tests/fixtures/make_fixtures.py, 4 x 3 pixels).
+// (binary images from tests/fixtures/make_fixtures.py, 4 x 3 pixels) and
+// nav2_map_server's own test map (data/maps/nav2_fixtures).
 #include "foresight/preprocess/map_source.hpp"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -53,18 +56,6 @@ using Rows = std::vector<std::string>;
 
 // The grey fixture (GREY in make_fixtures.py) under nav2's defaults.
 const Rows kGreyTrinary = {"OFFU", "FUOU", "FFFO"};
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
 
 // Runs `f`, expects an InputError, checks it is one line, and returns it.
 std::optional<InputError> catch_input_error(const std::function<void()>& f) {
@@ -117,7 +108,12 @@ TEST(MapSource, InterlacedPngMatchesPgm) {
   EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_interlaced.yaml")).grid), kGreyTrinary);
 }
 
-TEST(MapSource, SixteenBitImagesAreScaledTo8Bit) {
+TEST(MapSource, BmpAndTiffMatchPgm) {
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_bmp.yaml")).grid), kGreyTrinary);
+  EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey_tif.yaml")).grid), kGreyTrinary);
+}
+
+TEST(MapSource, SixteenBitImagesKeepTheirPrecision) {
   EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey16.yaml")).grid), kGreyTrinary);
   EXPECT_EQ(rows_top_first(load_ros_map(map_fixture("grey16_png.yaml")).grid), kGreyTrinary);
 }
@@ -189,7 +185,8 @@ TEST(MapSource, RelativeImagePathResolvesAgainstYamlFolder) {
 TEST(MapSource, AbsoluteImagePathIsUsedAsIs) {
   const std::string dir = test::make_temp_dir("abs-image");
   const std::string yaml = dir + "/map.yaml";
-  write_file(yaml, "image: " + map_fixture("grey_p5.pgm") + "\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\n");
+  test::write_file_bytes(yaml,
+                         "image: " + map_fixture("grey_p5.pgm") + "\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\n");
   const LoadedMap m = load_ros_map(yaml);
   EXPECT_EQ(rows_top_first(m.grid), kGreyTrinary);
   EXPECT_EQ(m.image_path, fs::path(map_fixture("grey_p5.pgm")).lexically_normal().string());
@@ -202,21 +199,21 @@ TEST(MapSource, UnknownKeysAreIgnoredLikeNav2) {
 TEST(MapSource, ContentHashCoversYamlTextThenImageBytes) {
   const std::string yaml = map_fixture("grey_p5.yaml");
   const LoadedMap m = load_ros_map(yaml);
-  const std::string yaml_text = read_file(yaml);
-  const std::string image = read_file(map_fixture("grey_p5.pgm"));
+  const std::string yaml_text = test::read_file_bytes(yaml);
+  const std::string image = test::read_file_bytes(map_fixture("grey_p5.pgm"));
   EXPECT_EQ(m.content_hash, fnv1a64(image, fnv1a64(yaml_text)));
 
   // A different YAML text (same image) changes the hash.
   const std::string dir = test::make_temp_dir("hash");
   fs::copy_file(map_fixture("grey_p5.pgm"), dir + "/grey_p5.pgm");
-  write_file(dir + "/map.yaml", yaml_text + "# a comment\n");
+  test::write_file_bytes(dir + "/map.yaml", yaml_text + "# a comment\n");
   EXPECT_NE(load_ros_map(dir + "/map.yaml").content_hash, m.content_hash);
 }
 
 TEST(MapSource, LoadMapDispatchesOnExtension) {
   EXPECT_EQ(rows_top_first(load_map(map_fixture("grey_p5.yaml"), {}).grid), kGreyTrinary);
   const std::string dir = test::make_temp_dir("dispatch");
-  write_file(dir + "/map.pgm", read_file(map_fixture("grey_p5.pgm")));
+  test::write_file_bytes(dir + "/map.pgm", test::read_file_bytes(map_fixture("grey_p5.pgm")));
   auto e = catch_input_error([&] { load_map(dir + "/map.pgm", {}); });
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), dir + "/map.pgm");
@@ -250,7 +247,7 @@ TEST(MapSource, TextFileNamedPgmIsNotAnImage) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "not a PGM (P2/P5) or PNG image")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "not an image in a supported format")) << e->what();
 }
 
 TEST(MapSource, TruncatedPgmP5) {
@@ -259,7 +256,7 @@ TEST(MapSource, TruncatedPgmP5) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "truncated PGM: pixel data has 5 of 12 bytes")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "truncated.pgm: invalid PGM image: Unexpected end-of-file")) << e->what();
 }
 
 TEST(MapSource, TruncatedPgmP2) {
@@ -267,7 +264,7 @@ TEST(MapSource, TruncatedPgmP2) {
   auto e = ros_map_error(yaml);
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "truncated PGM")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "invalid PGM image")) << e->what();
 }
 
 TEST(MapSource, TruncatedPng) {
@@ -276,7 +273,7 @@ TEST(MapSource, TruncatedPng) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "invalid PNG")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "invalid PNG image")) << e->what();
 }
 
 TEST(MapSource, PngWithBadCrc) {
@@ -286,18 +283,19 @@ TEST(MapSource, PngWithBadCrc) {
   EXPECT_TRUE(contains(e->problem(), "invalid PNG")) << e->what();
 }
 
-TEST(MapSource, ColourPpmIsNotSupported) {
+TEST(MapSource, ColourPpmIsReadLikeNav2) {
+  // nav2 reads a colour PPM (the mean of R, G, B); this one is all black.
   auto e = ros_map_error(map_fixture("broken/colour_ppm.yaml"));
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "unsupported PNM type P6")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "colour.ppm: no free cells")) << e->what();
 }
 
 TEST(MapSource, PgmValueAboveMaxval) {
   auto e = ros_map_error(map_fixture("broken/value_above_maxval.yaml"));
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "above maxval 15")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "invalid PGM image: Corrupt image")) << e->what();
 }
 
 TEST(MapSource, YamlWithoutResolution) {
@@ -337,32 +335,59 @@ TEST(MapSource, ResolutionNotANumber) {
 
 TEST(MapSource, ImageOverPixelLimitIsRejectedFromTheHeader) {
   // huge.pgm claims 10000 x 10000 but holds only 64 pixel bytes: the limit
-  // must be reported, not truncation, so the header is checked first.
+  // must be reported, not truncation, so the header is checked first
+  // (GraphicsMagick's pixel limit, set to kMaxMapPixels).
   const std::string yaml = map_fixture("broken/huge.yaml");
   auto e = ros_map_error(yaml);
   ASSERT_TRUE(e);
   EXPECT_EQ(e->file(), yaml);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "10000 x 10000")) << e->what();
+  EXPECT_TRUE(contains(e->problem(), "100000000 > " + std::to_string(kMaxMapPixels))) << e->what();
   EXPECT_TRUE(contains(e->problem(), "limit of " + std::to_string(kMaxMapPixels))) << e->what();
 }
 
 TEST(MapSource, PngOverPixelLimitIsRejectedFromTheHeader) {
-  // A valid IHDR claiming 8000 x 8000 (64 M pixels) and no image data.
-  std::string png("\x89PNG\r\n\x1a\n", 8);
-  std::string ihdr("IHDR", 4);
+  // A valid 8000 x 8000 grey PNG (64 M pixels of black in 62 KB): refused
+  // from its header, before GraphicsMagick allocates its pixels (the test
+  // takes 64 MB only if the limit fails).
+  auto chunk = [](const char* kind, const std::string& payload) {
+    const std::string body = std::string(kind, 4) + payload;
+    std::string out;
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((payload.size() >> shift) & 0xFF));
+    out += body;
+    const std::uint32_t crc = crc32(body.data(), body.size());
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((crc >> shift) & 0xFF));
+    return out;
+  };
   const unsigned char dims[13] = {0, 0, 0x1f, 0x40, 0, 0, 0x1f, 0x40, 8, 0, 0, 0, 0};
-  ihdr.append(reinterpret_cast<const char*>(dims), sizeof dims);
-  const std::uint32_t crc = crc32(ihdr.data(), ihdr.size());
-  png.append(std::string("\0\0\0\x0d", 4)).append(ihdr);
-  for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((crc >> shift) & 0xFF));
+  z_stream z{};
+  ASSERT_EQ(deflateInit(&z, 9), Z_OK);
+  const std::vector<unsigned char> row(8001, 0);  // filter byte + 8000 black pixels
+  std::string idat;
+  std::vector<unsigned char> buffer(1 << 16);
+  for (int y = 0; y <= 8000; ++y) {
+    z.next_in = const_cast<unsigned char*>(row.data());  // zlib takes a non-const pointer
+    z.avail_in = y < 8000 ? static_cast<uInt>(row.size()) : 0;
+    do {
+      z.next_out = buffer.data();
+      z.avail_out = static_cast<uInt>(buffer.size());
+      deflate(&z, y < 8000 ? Z_NO_FLUSH : Z_FINISH);
+      idat.append(reinterpret_cast<const char*>(buffer.data()), buffer.size() - z.avail_out);
+    } while (z.avail_out == 0);
+  }
+  deflateEnd(&z);
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) +
+                          chunk("IHDR", std::string(reinterpret_cast<const char*>(dims), sizeof dims)) +
+                          chunk("IDAT", idat) + chunk("IEND", "");
   const std::string dir = test::make_temp_dir("huge-png");
-  write_file(dir + "/huge.png", png);
-  write_file(dir + "/map.yaml", "image: huge.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  test::write_file_bytes(dir + "/huge.png", png);
+  test::write_file_bytes(dir + "/map.yaml", "image: huge.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
   auto e = ros_map_error(dir + "/map.yaml");
   ASSERT_TRUE(e);
   EXPECT_EQ(e->field(), "image");
-  EXPECT_TRUE(contains(e->problem(), "8000 x 8000")) << e->what();
+  EXPECT_TRUE(
+      contains(e->problem(), "huge.png: PNG image is larger than the limit of " + std::to_string(kMaxMapPixels)))
+      << e->what();
 }
 
 TEST(MapSource, MapWithoutFreeSpace) {
@@ -384,11 +409,69 @@ TEST(MapSource, MalformedYamlSyntax) {
   EXPECT_TRUE(contains(e->problem(), " at line ")) << e->what();
 }
 
-TEST(MapSource, RotatedOriginIsRejected) {
-  auto e = ros_map_error(map_fixture("broken/rotated.yaml"));
-  ASSERT_TRUE(e);
-  EXPECT_EQ(e->field(), "origin");
-  EXPECT_TRUE(contains(e->problem(), "yaw must be 0 (rotated maps are not supported")) << e->what();
+TEST(MapSource, OriginYawTurnsTheGridAboutItsLowerLeftCorner) {
+  // The cells stay as stored (axis-aligned in the grid's own frame); the
+  // yaw places them in the world.
+  const LoadedMap m = load_ros_map(map_fixture("rotated.yaml"));
+  const OccupancyGrid& g = m.grid;
+  EXPECT_EQ(rows_top_first(g), kGreyTrinary);
+  EXPECT_DOUBLE_EQ(g.origin_yaw_rad, 0.5);
+  EXPECT_TRUE(g.rotated());
+  // Cell (0, 0)'s centre is (0.25, 0.25) from the corner, turned by 0.5 rad.
+  const Point2 c = g.cell_center(0, 0);
+  EXPECT_NEAR(c.x_m, -1.0 + 0.25 * std::cos(0.5) - 0.25 * std::sin(0.5), 1e-12);
+  EXPECT_NEAR(c.y_m, 2.0 + 0.25 * std::sin(0.5) + 0.25 * std::cos(0.5), 1e-12);
+  for (int y = 0; y < g.height_cells; ++y) {
+    for (int x = 0; x < g.width_cells; ++x) {
+      const CellCoord back = g.cell_of(g.cell_center(x, y));
+      EXPECT_EQ(back.x, x);
+      EXPECT_EQ(back.y, y);
+    }
+  }
+  // A point right of the unrotated grid's top-right cell lies outside the turned one.
+  EXPECT_FALSE(g.in_bounds(g.cell_of({0.9, 3.4}).x, g.cell_of({0.9, 3.4}).y));
+}
+
+// nav2_map_server's unit test map in its three formats, with nav2's origin
+// (yaw 1 rad) and default thresholds, against the cells nav2's test expects.
+TEST(MapSource, Nav2FixturesGiveNav2sExpectedGrid) {
+  const std::string dir = test::real_maps_dir() + "/nav2_fixtures";
+  std::ifstream expected_file(dir + "/expected_grid.txt");
+  ASSERT_TRUE(expected_file) << dir;
+  std::vector<std::vector<int>> expected;  // row 0 = the lowest row (y = origin)
+  for (std::string line; std::getline(expected_file, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    expected.emplace_back(std::istream_iterator<int>(row), std::istream_iterator<int>());
+  }
+  ASSERT_EQ(expected.size(), 10u);
+  const std::string yaml_text = test::read_file_bytes(dir + "/testmap.yaml");
+  const std::string scratch = test::make_temp_dir("nav2-fixtures");
+  for (const char* image : {"testmap.pgm", "testmap.png", "testmap.bmp"}) {
+    SCOPED_TRACE(image);
+    std::string text = yaml_text;
+    const std::string key = "image: \"testmap.png\"";
+    ASSERT_NE(text.find(key), std::string::npos);
+    text.replace(text.find(key), key.size(), "image: " + dir + "/" + image);
+    const std::string yaml = scratch + "/" + image + ".yaml";
+    test::write_file_bytes(yaml, text);
+    const OccupancyGrid g = load_ros_map(yaml).grid;
+    ASSERT_EQ(g.width_cells, 10);
+    ASSERT_EQ(g.height_cells, 10);
+    EXPECT_DOUBLE_EQ(g.resolution_m, 0.1);
+    EXPECT_DOUBLE_EQ(g.origin_x_m, 2.0);
+    EXPECT_DOUBLE_EQ(g.origin_y_m, 3.0);
+    EXPECT_DOUBLE_EQ(g.origin_yaw_rad, 1.0);
+    for (int y = 0; y < 10; ++y) {
+      ASSERT_EQ(expected[static_cast<std::size_t>(y)].size(), 10u);
+      for (int x = 0; x < 10; ++x) {
+        const int want = expected[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
+        const CellState got = g.at(x, y);
+        const int as_nav2 = got == CellState::kFree ? 0 : got == CellState::kOccupied ? 100 : -1;
+        EXPECT_EQ(as_nav2, want) << "cell (" << x << ", " << y << ")";
+      }
+    }
+  }
 }
 
 TEST(MapSource, OriginNeedsThreeElements) {
@@ -428,8 +511,8 @@ TEST(MapSource, MissingImageKey) {
 
 TEST(MapSource, EmptyAndNonMappingYaml) {
   const std::string dir = test::make_temp_dir("empty-yaml");
-  write_file(dir + "/empty.yaml", "");
-  write_file(dir + "/list.yaml", "- 1\n- 2\n");
+  test::write_file_bytes(dir + "/empty.yaml", "");
+  test::write_file_bytes(dir + "/list.yaml", "- 1\n- 2\n");
   for (const char* name : {"/empty.yaml", "/list.yaml"}) {
     auto e = ros_map_error(dir + name);
     ASSERT_TRUE(e);
@@ -441,12 +524,12 @@ TEST(MapSource, EmptyAndNonMappingYaml) {
 TEST(MapSource, GarbageBytesNeverCrash) {
   // Every prefix of valid images must load or fail with InputError.
   const std::string dir = test::make_temp_dir("prefixes");
-  write_file(dir + "/map.yaml", "image: img\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  test::write_file_bytes(dir + "/map.yaml", "image: img\nresolution: 0.05\norigin: [0, 0, 0]\n");
   for (const char* source :
        {"grey_p5.pgm", "grey_p2.pgm", "grey.png", "rgba.png", "palette.png", "grey_interlaced.png"}) {
-    const std::string bytes = read_file(map_fixture(source));
+    const std::string bytes = test::read_file_bytes(map_fixture(source));
     for (std::size_t n = 0; n < bytes.size(); ++n) {
-      write_file(dir + "/img", bytes.substr(0, n));
+      test::write_file_bytes(dir + "/img", bytes.substr(0, n));
       try {
         load_ros_map(dir + "/map.yaml");
       } catch (const InputError& e) {
@@ -521,7 +604,7 @@ TEST_F(OctomapProjectionTest, MapSourceOctomapLowBandBtAndOt) {
     EXPECT_NEAR(g.origin_x_m, 0.0, 1e-9);
     EXPECT_NEAR(g.origin_y_m, 0.0, 1e-9);
     EXPECT_EQ(m.source_path, path);
-    EXPECT_EQ(m.content_hash, fnv1a64(read_file(path)));
+    EXPECT_EQ(m.content_hash, fnv1a64(test::read_file_bytes(path)));
     for (int y = 0; y < 30; ++y) {
       EXPECT_EQ(g.at(39, y), CellState::kOccupied) << "wall at y " << y;
       EXPECT_EQ(g.at(0, y), CellState::kFree);
@@ -600,15 +683,15 @@ TEST_F(OctomapProjectionTest, MapSourceOctomapEmptyBandIsRejected) {
 TEST_F(OctomapProjectionTest, MapSourceOctomapBrokenFilesNeverCrash) {
   // Every prefix of both files, and a text file named .bt/.ot.
   for (const std::string& path : {bt_path(), ot_path()}) {
-    const std::string bytes = read_file(path);
+    const std::string bytes = test::read_file_bytes(path);
     const std::string ext = fs::path(path).extension().string();
     const std::string broken = dir_ + "/broken" + ext;
-    write_file(broken, "this is not an octree\n");
+    test::write_file_bytes(broken, "this is not an octree\n");
     auto e = catch_input_error([&] { load_octomap(broken, band(0.0, 1.0)); });
     ASSERT_TRUE(e);
     EXPECT_EQ(e->file(), broken);
     for (std::size_t n = 0; n + 1 < bytes.size(); n += 1 + n / 7) {
-      write_file(broken, bytes.substr(0, n));
+      test::write_file_bytes(broken, bytes.substr(0, n));
       auto err = catch_input_error([&] { load_octomap(broken, band(0.0, 1.0)); });
       ASSERT_TRUE(err) << ext << " prefix " << n;
       EXPECT_EQ(err->file(), broken);
@@ -617,7 +700,7 @@ TEST_F(OctomapProjectionTest, MapSourceOctomapBrokenFilesNeverCrash) {
     for (std::size_t i = bytes.size() / 2; i < bytes.size(); i += 97) {
       std::string flipped = bytes;
       flipped[i] = static_cast<char>(flipped[i] ^ 0x5A);
-      write_file(broken, flipped);
+      test::write_file_bytes(broken, flipped);
       try {
         load_octomap(broken, band(0.0, 1.0));
       } catch (const InputError&) {
