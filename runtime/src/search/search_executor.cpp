@@ -4,11 +4,14 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "foresight/runtime/core/edge_path.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/core/polyline.hpp"
+#include "foresight/runtime/core/session_error.hpp"
 
 namespace foresight::search::detail {
 
@@ -227,6 +230,134 @@ RoutePath route_path(const CompiledMap& map, const SearchPlan& plan, std::size_t
     out.node_arc_m.push_back(arc);
   }
   return out;
+}
+
+namespace {
+
+double distance_to_polyline(Point2 p, const std::vector<Point2>& points) {
+  const double s = nearest_arc_length(points, cumulative_lengths(points), p);
+  return distance_m(p, point_at(points, cumulative_lengths(points), s));
+}
+
+// Marks the route nodes the robot at `p` has reached: the next node when
+// within `tolerance_m`, and every node before the route edge (up to the
+// next stop, measured along the edges' paths) nearest to the robot when
+// that edge is within `corridor_m`. Stops where a rotation becomes due.
+void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, double tolerance_m, double corridor_m) {
+  const std::vector<NodeId>& route = executor.plan().route;
+  auto at = [&](std::size_t i) { return map.nodes[route[i].index()].position; };
+  while (executor.action() == PlanExecutor::Action::kDrive) {
+    const std::size_t r = executor.reached_index();
+    const std::size_t stop = executor.stop_index();
+    std::size_t nearest = r;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = r; j < stop; ++j) {
+      const double d = distance_to_polyline(p, node_route_polyline(map, {route[j], route[j + 1]}, /*robot=*/true));
+      if (d < best - 1e-12) {
+        best = d;
+        nearest = j;
+      }
+    }
+    if ((nearest > r && best <= corridor_m) || distance_m(p, at(r + 1)) <= tolerance_m) {
+      executor.arrive();
+      continue;
+    }
+    break;
+  }
+}
+
+double corridor_m(const CompiledMap& map, double tolerance_m) {
+  return std::max(tolerance_m, map.parameters.graph.node_spacing_m);
+}
+
+}  // namespace
+
+void RobotPlanState::progress(const CompiledMap& map, Point2 robot, std::int64_t steps, bool rotated_last_step) {
+  if (!have_plan_) return;
+  for (std::int64_t i = 0; i < steps; ++i) {
+    const PlanExecutor::Action action = executor_.action();
+    if (action == PlanExecutor::Action::kDrive && executor_.plan().drive_steps > 0) {
+      executor_.spend_drive_step();  // a plan for a few driving steps (one-step's time step)
+      continue;
+    }
+    const bool spent =
+        action == PlanExecutor::Action::kWait || (action == PlanExecutor::Action::kRotate && rotated_last_step);
+    if (!spent) break;
+    executor_.spend_step();
+  }
+  advance_route(executor_, map, robot, tolerance_m_, corridor_m(map, tolerance_m_));
+}
+
+NodeId RobotPlanState::plan_from(const CompiledMap& map, Point2 robot) const {
+  return robot_node_at(map, robot, have_plan_ ? executor_.last_reached() : NodeId());
+}
+
+void RobotPlanState::start(const CompiledMap& map, SearchPlan plan, int rotation_steps, Point2 robot) {
+  executor_ = PlanExecutor(std::move(plan), rotation_steps);
+  have_plan_ = true;
+  advance_route(executor_, map, robot, tolerance_m_, corridor_m(map, tolerance_m_));
+}
+
+Decision RobotPlanState::decision(const CompiledMap& map, Point2 robot, bool new_plan, std::int64_t step) const {
+  Decision d;
+  d.mode = SessionMode::kSearching;
+  d.kind = DecisionKind::kWait;
+  d.new_plan = new_plan;
+  d.switched_to_greedy = source_.switched_to_greedy();
+  d.robot_node = plan_from(map, robot);
+  d.step = step;
+  d.target_node = have_plan_ ? executor_.goal() : NodeId();
+  d.target_position = d.target_node.valid() ? map.nodes[d.target_node.index()].position : robot;
+  if (!have_plan_) return d;
+  const PlanExecutor::Action action = executor_.action();
+  if (action == PlanExecutor::Action::kRotate) d.kind = DecisionKind::kObserve;
+  if (action == PlanExecutor::Action::kDrive) d.kind = DecisionKind::kMove;
+  const std::size_t next = executor_.reached_index() + 1;
+  const std::vector<NodeId>& route = executor_.plan().route;
+  if (next < route.size()) {
+    d.route.assign(route.begin() + static_cast<std::ptrdiff_t>(next), route.end());
+    d.waypoints = route_positions(map, executor_.plan(), next, route.size() - 1);
+  }
+  if (action == PlanExecutor::Action::kDrive) {
+    d.stop = executor_.stop_index() - next;
+    d.path = route_path(map, executor_.plan(), executor_.reached_index(), executor_.stop_index(), robot).points;
+  }
+  return d;
+}
+
+void check_search_map(const CompiledMap& map, const char* session) {
+  const std::size_t n = map.node_count();
+  if (n == 0) throw SessionError(session, "map", "the map has no graph nodes");
+  if (map.adjacency.size() != n) {
+    throw SessionError(session, "map", "the map has no adjacency lists (load it with load_artifact)");
+  }
+  const double dt = foresight::step_seconds(map.parameters);
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    throw SessionError(session, "map", "the step time node_spacing_m / speed_mps is not positive");
+  }
+}
+
+PersonHmm build_search_hmm(const CompiledMap& map, const char* session) {
+  try {
+    return PersonHmm::build(map, map.person);
+  } catch (const std::invalid_argument& e) {
+    throw SessionError(session, "map.person", std::string("the person model does not fit the map: ") + e.what());
+  }
+}
+
+void check_search_setup(const CompiledMap& map, const PersonHmm& hmm, double arrival_tolerance_m,
+                        double switch_to_greedy_after_s, double max_duration_s, const char* session) {
+  check_search_map(map, session);
+  const std::size_t n = map.node_count();
+  if (hmm.node_count() != n) {
+    throw SessionError(session, "hmm",
+                       "the HMM has " + std::to_string(hmm.node_count()) + " nodes, the map " + std::to_string(n));
+  }
+  if (!(arrival_tolerance_m > 0.0) || !std::isfinite(arrival_tolerance_m)) {
+    throw SessionError(session, "options.arrival_tolerance_m", "must be positive and finite");
+  }
+  if (std::isnan(switch_to_greedy_after_s)) throw SessionError(session, "options.switch_to_greedy_after_s", "is NaN");
+  if (!(max_duration_s > 0.0)) throw SessionError(session, "options.max_duration_s", "must be > 0");
 }
 
 }  // namespace foresight::search::detail

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/decision.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/search_selector.hpp"
 #include "foresight/runtime/sim/fov_sensor.hpp"
@@ -143,5 +144,51 @@ struct RoutePath {
 };
 RoutePath route_path(const CompiledMap& map, const SearchPlan& plan, std::size_t reached, std::size_t last,
                      Point2 robot);
+
+// One robot's side of a robot-driven search (SearchSession, TeamSession):
+// its method (PlanSource), its current plan (PlanExecutor) and how the
+// robot's reports advance that plan. The belief is the caller's.
+class RobotPlanState {
+ public:
+  RobotPlanState(SelectorKind kind, double switch_to_greedy_after_s, const SelectorOptions& options,
+                 double arrival_tolerance_m)
+      : source_(kind, switch_to_greedy_after_s, options), tolerance_m_(arrival_tolerance_m) {}
+
+  // `steps` steps passed (rotation and waiting steps done when the robot
+  // reports them), then the route nodes the robot at `robot` has reached.
+  void progress(const CompiledMap& map, Point2 robot, std::int64_t steps, bool rotated_last_step);
+  // No plan yet, or the current one is done.
+  bool needs_plan() const { return !have_plan_ || executor_.done(); }
+  // The node a new plan starts from (robot_node_at with the last node reached).
+  NodeId plan_from(const CompiledMap& map, Point2 robot) const;
+  // Selects with the method (or greedy after the time limit) on `belief`.
+  SearchPlan select(const CompiledMap& map, const PersonHmm& hmm, const Belief& belief, NodeId from, double time_s,
+                    const FineBelief* fine_belief = nullptr) {
+    return source_.select(map, hmm, belief, from, time_s, fine_belief);
+  }
+  // Starts `plan` and marks the nodes the robot already reached.
+  void start(const CompiledMap& map, SearchPlan plan, int rotation_steps, Point2 robot);
+  bool has_plan() const { return have_plan_; }
+  const PlanExecutor& executor() const { return executor_; }
+  bool switched_to_greedy() const { return source_.switched_to_greedy(); }
+  // The searching decision for the robot at `robot` (kWait without a plan).
+  Decision decision(const CompiledMap& map, Point2 robot, bool new_plan, std::int64_t step) const;
+
+ private:
+  PlanSource source_;
+  double tolerance_m_;
+  PlanExecutor executor_;
+  bool have_plan_ = false;
+};
+
+// The checks SearchSession and TeamSession share; SessionError naming
+// `session`, the field and the problem. The map: nodes, adjacency lists and
+// a positive step time.
+void check_search_map(const CompiledMap& map, const char* session);
+// PersonHmm::build of map.person ("map.person" when it does not fit).
+PersonHmm build_search_hmm(const CompiledMap& map, const char* session);
+// The map, the HMM's size and the options both sessions have.
+void check_search_setup(const CompiledMap& map, const PersonHmm& hmm, double arrival_tolerance_m,
+                        double switch_to_greedy_after_s, double max_duration_s, const char* session);
 
 }  // namespace foresight::search::detail

@@ -19,51 +19,9 @@
 namespace foresight::search {
 namespace {
 
-using detail::PlanExecutor;
-
 constexpr const char* kSession = "SearchSession";
 
 [[noreturn]] void fail(const std::string& field, const std::string& what) { throw SessionError(kSession, field, what); }
-
-double distance_to_polyline(Point2 p, const std::vector<Point2>& points) {
-  const double s = nearest_arc_length(points, cumulative_lengths(points), p);
-  return distance_m(p, point_at(points, cumulative_lengths(points), s));
-}
-
-// Marks the route nodes the robot at `p` has reached: the next node when
-// within `tolerance_m`, and every node before the route edge (up to the
-// next stop, measured along the edges' paths) nearest to the robot when
-// that edge is within `corridor_m`. Stops where a rotation becomes due.
-void advance_route(PlanExecutor& executor, const CompiledMap& map, Point2 p, double tolerance_m, double corridor_m) {
-  const std::vector<NodeId>& route = executor.plan().route;
-  auto at = [&](std::size_t i) { return map.nodes[route[i].index()].position; };
-  while (executor.action() == PlanExecutor::Action::kDrive) {
-    const std::size_t r = executor.reached_index();
-    const std::size_t stop = executor.stop_index();
-    std::size_t nearest = r;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = r; j < stop; ++j) {
-      const double d = distance_to_polyline(p, node_route_polyline(map, {route[j], route[j + 1]}, /*robot=*/true));
-      if (d < best - 1e-12) {
-        best = d;
-        nearest = j;
-      }
-    }
-    if ((nearest > r && best <= corridor_m) || distance_m(p, at(r + 1)) <= tolerance_m) {
-      executor.arrive();
-      continue;
-    }
-    break;
-  }
-}
-
-void check_map(const CompiledMap& map) {
-  const std::size_t n = map.node_count();
-  if (n == 0) fail("map", "the map has no graph nodes");
-  if (map.adjacency.size() != n) fail("map", "the map has no adjacency lists (load it with load_artifact)");
-  const double dt = foresight::step_seconds(map.parameters);
-  if (!(dt > 0.0) || !std::isfinite(dt)) fail("map", "the step time node_spacing_m / speed_mps is not positive");
-}
 
 // A belief to start from: `size` entries, finite, non-negative, positive sum.
 void check_initial_belief(const Eigen::VectorXd& b, std::size_t size, const char* field, const char* owner,
@@ -87,7 +45,7 @@ struct SearchSession::State {
         dt_s(foresight::step_seconds(m.parameters)),
         rotation_steps(search::rotation_steps(m)),
         tracker(hmm),
-        source(o.selector, o.switch_to_greedy_after_s, o.selector_options) {
+        plan_state(o.selector, o.switch_to_greedy_after_s, o.selector_options, o.arrival_tolerance_m) {
     restart();
   }
 
@@ -98,9 +56,7 @@ struct SearchSession::State {
   double dt_s;
   int rotation_steps;
   detail::BeliefTracker tracker;
-  detail::PlanSource source;
-  PlanExecutor executor;
-  bool have_plan = false;
+  detail::RobotPlanState plan_state;
   bool started = false;
   bool finished = false;
   std::int64_t step = 0;
@@ -116,9 +72,9 @@ struct SearchSession::State {
     } else {
       tracker = detail::BeliefTracker(hmm);
     }
-    source = detail::PlanSource(options.selector, options.switch_to_greedy_after_s, options.selector_options);
-    executor = PlanExecutor();
-    have_plan = started = finished = false;
+    plan_state = detail::RobotPlanState(options.selector, options.switch_to_greedy_after_s, options.selector_options,
+                                        options.arrival_tolerance_m);
+    started = finished = false;
     step = 0;
     last_elapsed_s = 0.0;
     last = Decision();
@@ -137,33 +93,8 @@ struct SearchSession::State {
     return last;
   }
 
-  NodeId last_reached() const { return have_plan ? executor.last_reached() : NodeId(); }
-
-  Decision decision(Point2 robot, bool new_plan) const {
-    Decision d;
-    d.mode = SessionMode::kSearching;
-    d.kind = DecisionKind::kWait;
-    d.new_plan = new_plan;
-    d.switched_to_greedy = source.switched_to_greedy();
-    d.robot_node = detail::robot_node_at(*map, robot, last_reached());
-    d.step = step;
-    d.target_node = have_plan ? executor.goal() : NodeId();
-    d.target_position = d.target_node.valid() ? map->nodes[d.target_node.index()].position : robot;
-    if (!have_plan) return d;
-    const PlanExecutor::Action action = executor.action();
-    if (action == PlanExecutor::Action::kRotate) d.kind = DecisionKind::kObserve;
-    if (action == PlanExecutor::Action::kDrive) d.kind = DecisionKind::kMove;
-    const std::size_t next = executor.reached_index() + 1;
-    const std::vector<NodeId>& route = executor.plan().route;
-    if (next < route.size()) {
-      d.route.assign(route.begin() + static_cast<std::ptrdiff_t>(next), route.end());
-      d.waypoints = detail::route_positions(*map, executor.plan(), next, route.size() - 1);
-    }
-    if (action == PlanExecutor::Action::kDrive) {
-      d.stop = executor.stop_index() - next;
-      d.path = detail::route_path(*map, executor.plan(), executor.reached_index(), executor.stop_index(), robot).points;
-    }
-    return d;
+  Decision decision(Point2 position, bool new_plan) const {
+    return plan_state.decision(*map, position, new_plan, step);
   }
 };
 
@@ -173,28 +104,14 @@ SearchSession& SearchSession::operator=(SearchSession&&) noexcept = default;
 SearchSession::~SearchSession() = default;
 
 SearchSession SearchSession::create(const CompiledMap& map, const SearchSessionOptions& options) {
-  check_map(map);
-  PersonHmm hmm = [&] {
-    try {
-      return PersonHmm::build(map, map.person);
-    } catch (const std::invalid_argument& e) {
-      fail("map.person", std::string("the person model does not fit the map: ") + e.what());
-    }
-  }();
-  return create(map, std::move(hmm), options);
+  detail::check_search_map(map, kSession);
+  return create(map, detail::build_search_hmm(map, kSession), options);
 }
 
 SearchSession SearchSession::create(const CompiledMap& map, PersonHmm hmm, const SearchSessionOptions& options) {
-  check_map(map);
+  detail::check_search_setup(map, hmm, options.arrival_tolerance_m, options.switch_to_greedy_after_s,
+                             options.max_duration_s, kSession);
   const std::size_t n = map.node_count();
-  if (hmm.node_count() != n) {
-    fail("hmm", "the HMM has " + std::to_string(hmm.node_count()) + " nodes, the map " + std::to_string(n));
-  }
-  if (!(options.arrival_tolerance_m > 0.0) || !std::isfinite(options.arrival_tolerance_m)) {
-    fail("options.arrival_tolerance_m", "must be positive and finite");
-  }
-  if (std::isnan(options.switch_to_greedy_after_s)) fail("options.switch_to_greedy_after_s", "is NaN");
-  if (!(options.max_duration_s > 0.0)) fail("options.max_duration_s", "must be > 0");
   if (options.initial_belief && options.initial_fine_belief) {
     fail("options.initial_belief", "give initial_belief or initial_fine_belief, not both");
   }
@@ -249,30 +166,14 @@ Decision SearchSession::step(const Observation& observation) {
   }
 
   // The plan: rotation and waiting steps done, route nodes reached.
-  const double corridor_m = std::max(s.options.arrival_tolerance_m, s.map->parameters.graph.node_spacing_m);
-  if (s.have_plan) {
-    for (std::int64_t i = 0; i < steps; ++i) {
-      const PlanExecutor::Action action = s.executor.action();
-      if (action == PlanExecutor::Action::kDrive && s.executor.plan().drive_steps > 0) {
-        s.executor.spend_drive_step();  // a plan for a few driving steps (one-step's time step)
-        continue;
-      }
-      const bool spent = action == PlanExecutor::Action::kWait ||
-                         (action == PlanExecutor::Action::kRotate && observation.rotated_last_step);
-      if (!spent) break;
-      s.executor.spend_step();
-    }
-    advance_route(s.executor, *s.map, robot, s.options.arrival_tolerance_m, corridor_m);
-  }
+  s.plan_state.progress(*s.map, robot, steps, observation.rotated_last_step);
   bool new_plan = false;
-  if (!s.have_plan || s.executor.done()) {
-    const NodeId from = detail::robot_node_at(*s.map, robot, s.last_reached());
+  if (s.plan_state.needs_plan()) {
+    const NodeId from = s.plan_state.plan_from(*s.map, robot);
     const double time_s = static_cast<double>(s.step) * s.dt_s;
-    s.executor = PlanExecutor(s.source.select(*s.map, s.hmm, s.tracker.belief(), from, time_s, s.tracker.fine()),
-                              s.rotation_steps);
-    s.have_plan = true;
+    s.plan_state.start(*s.map, s.plan_state.select(*s.map, s.hmm, s.tracker.belief(), from, time_s, s.tracker.fine()),
+                       s.rotation_steps, robot);
     new_plan = true;
-    advance_route(s.executor, *s.map, robot, s.options.arrival_tolerance_m, corridor_m);
   }
   s.last = s.decision(robot, new_plan);
   return s.last;
