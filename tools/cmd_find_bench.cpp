@@ -30,6 +30,7 @@
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "compute_plot.hpp"
+#include "find_bench_team.hpp"
 #include "find_plot.hpp"
 #include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
@@ -108,6 +109,7 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   json j;
   j["environment"] = env.name;
   j["runs"] = r.options.runs;
+  j["robots"] = 1;
   j["seed"] = seed_json(r.options.seed);
   j["time_limit_s"] = has_time_limit ? fixed_number(r.options.episode.switch_to_greedy_after_s) : json(nullptr);
   j["max_time_s"] = fixed_number(r.options.episode.max_time_s);
@@ -392,8 +394,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "with --replay: also run this scenario on the same replayed episodes and test it paired, per method")(
         "robot-start", po::value<std::string>()->default_value("auto"),
         "node (a graph node, uniformly), position (a free cell, uniformly, then its node: the same place on "
-        "another scenario's graph) or auto (position with --against, node otherwise)")("quiet,q",
-                                                                                       "no progress on stderr");
+        "another scenario's graph) or auto (position with --against, node otherwise)")(
+        "robots", po::value<std::string>()->default_value("1"),
+        "robots searching together; K >= 2 runs the team methods coordinated, shared and independent with "
+        "K robots (each with the one --methods selector, default limited) and that selector with one robot, "
+        "on the same episodes (docs/team-search.md)")("quiet,q", "no progress on stderr");
     add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -410,6 +415,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    const int robots = static_cast<int>(parse_integer("robots", vm["robots"].as<std::string>(), 1, 64));
     FindBenchmarkOptions options;
     options.runs = static_cast<int>(parse_integer("runs", vm["runs"].as<std::string>(), 1, 100000000));
     options.seed = parse_seed(vm["seed"].as<std::string>());
@@ -428,6 +434,16 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       options.episode.robot_start = search::RobotStart::kPosition;
     } else if (robot_start != "node" && robot_start != "auto") {
       throw UsageError("--robot-start: '" + robot_start + "' must be node, position or auto");
+    }
+    if (robots >= 2) {
+      if (!vm["methods"].defaulted() && options.methods.size() != 1) {
+        throw UsageError("--robots " + std::to_string(robots) +
+                         ": the team methods use one selector; give --methods with one name (default limited)");
+      }
+      for (const char* single : {"plot", "against", "time-decisions"}) {
+        if (vm.count(single))
+          throw UsageError(std::string("--") + single + " is for one robot, not with --robots >= 2");
+      }
     }
     std::string plot;
     if (vm.count("plot")) {
@@ -469,6 +485,25 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       walks.visits =
           static_cast<int>(parse_integer("replay-visits", vm["replay-visits"].as<std::string>(), 1, 1000000));
       options.episode.replay = std::make_shared<const sim::RecordedWalks>(std::move(walks));
+    }
+    if (robots >= 2) {
+      TeamBenchmarkOptions team;
+      team.robots = robots;
+      team.selector = vm["methods"].defaulted() ? SelectorKind::kLimited : options.methods.front();
+      team.runs = options.runs;
+      team.seed = options.seed;
+      team.threads = options.threads;
+      team.episode = options.episode;
+      ProgressBar progress(err, "find-bench " + env.name + " x" + std::to_string(robots), quiet);
+      const TeamBenchmarkResult result = run_team_benchmark(env.map, env.hmm, team, progress);
+      const TeamBenchmarkSummary summary = summarize(result);
+      if (vm.count("json")) {
+        out << team_bench_json(env.name, step_seconds(env.map.parameters), result, summary, has_time_limit).dump(2)
+            << "\n";
+      } else {
+        print_team_table(out, env.name, result, summary, has_time_limit);
+      }
+      return kExitOk;
     }
     ProgressBar progress(err, "find-bench " + env.name, quiet);
     const FindBenchmarkResult result = run_find_benchmark(env.map, env.hmm, options, progress);

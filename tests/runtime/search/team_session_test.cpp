@@ -223,6 +223,13 @@ TEST(TeamEpisodeTest, IsDeterministicAndStartsRobotZeroWhereOneRobotStarts) {
     EXPECT_GE(a.found_by, 0);
   }
   EXPECT_THROW(run_team_episode(map, hmm, TeamMethod::kShared, SelectorKind::kLimited, 0, 7), std::invalid_argument);
+  // One robot: the team loop is the one-robot episode (find-bench's baseline).
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const EpisodeResult one = run_search_episode(map, hmm, SelectorKind::kLimited, seed);
+    const TeamEpisodeResult t = run_team_episode(map, hmm, TeamMethod::kCoordinated, SelectorKind::kLimited, 1, seed);
+    EXPECT_EQ(t.search_time_s, one.search_time_s) << seed;
+    EXPECT_EQ(t.steps, one.steps) << seed;
+  }
 }
 
 }  // namespace
