@@ -4,7 +4,8 @@
 # RUNS paired runs each, seed 1, no time limit; prints a markdown table
 # (mean search time per method, speed-up over one `limited` robot on the
 # same episodes, paired p values of coordinated against shared and
-# independent). The JSON files stay in OUT.
+# independent, and the share of episodes in which a robot saw the person
+# from its start). The JSON files stay in OUT.
 #
 # Usage: scripts/team-results.sh
 # Environment: BUILD_DIR (default <repo>/build), RUNS (default 1000),
@@ -32,8 +33,8 @@ done
 import json, sys
 out, envs = sys.argv[1], sys.argv[2:]
 print("| environment | robots | coordinated s | shared s | independent s | one robot (limited) s "
-      "| coordinated vs one robot | p coord.-shared | p coord.-indep. |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+      "| coordinated vs one robot | p coord.-shared | p coord.-indep. | found at the start |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 for e in envs:
     for k in (2, 3):
         j = json.load(open(f"{out}/{e}-k{k}.json"))
@@ -42,7 +43,8 @@ for e in envs:
         print(f"| {e} | {k} | {m['coordinated']['mean_search_s']:.1f} | {m['shared']['mean_search_s']:.1f} "
               f"| {m['independent']['mean_search_s']:.1f} | {m['limited']['mean_search_s']:.1f} "
               f"| {m['coordinated']['speedup_vs_one_robot']:.2f}× "
-              f"| {p[('coordinated', 'shared')]:.2g} | {p[('coordinated', 'independent')]:.2g} |")
+              f"| {p[('coordinated', 'shared')]:.2g} | {p[('coordinated', 'independent')]:.2g} "
+              f"| {m['coordinated']['found_at_start_pct']:.1f} % |")
 print(f"\n{j['runs']} paired runs per row, seed 1, no switch to greedy; every method meets the same person "
       "walks, robot 0 starts where the one robot starts.")
 PY
