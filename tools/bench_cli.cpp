@@ -140,6 +140,17 @@ json p_value(double p) {
   return std::strtod(buf, nullptr);
 }
 
+json paired_t_test_json(const std::string& a, const std::string& b, const PairedTTest& test) {
+  json t;
+  t["a"] = a;
+  t["b"] = b;
+  t["p"] = p_value(test.p_two_tailed);
+  t["t"] = fixed_number(test.t);
+  t["mean_difference_s"] = fixed_number(test.mean_difference);
+  t["ci95_difference_s"] = fixed_number(test.ci95_half_width);
+  return t;
+}
+
 std::string fmt(double v, int decimals) {
   if (!std::isfinite(v)) return "-";
   char buf[64];

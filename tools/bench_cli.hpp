@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "cli_common.hpp"
+#include "foresight/planning/evaluation/paired_statistics.hpp"
 #include "foresight/runtime/core/progress.hpp"
 
 namespace foresight::cli {
@@ -52,6 +53,8 @@ class ProgressBar final : public ProgressSink {
 // null, no "-0.0"; p-values to 6 significant digits.
 nlohmann::ordered_json fixed_number(double v, int decimals = 4);
 nlohmann::ordered_json p_value(double p);
+// One entry of a bench's paired_t_tests: {a, b, p, t, mean_difference_s, ci95_difference_s}.
+nlohmann::ordered_json paired_t_test_json(const std::string& a, const std::string& b, const PairedTTest& test);
 // Text tables: "-" for NaN / infinity.
 std::string fmt(double v, int decimals);
 std::string fmt_p(double p);

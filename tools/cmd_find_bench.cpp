@@ -150,16 +150,8 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   }
   j["methods"] = methods;
   json tests = json::array();
-  for (const FindPairTest& p : s.pairs) {
-    json t;
-    t["a"] = search::to_string(p.a);
-    t["b"] = search::to_string(p.b);
-    t["p"] = p_value(p.test.p_two_tailed);
-    t["t"] = fixed_number(p.test.t);
-    t["mean_difference_s"] = fixed_number(p.test.mean_difference);
-    t["ci95_difference_s"] = fixed_number(p.test.ci95_half_width);
-    tests.push_back(t);
-  }
+  for (const FindPairTest& p : s.pairs)
+    tests.push_back(paired_t_test_json(search::to_string(p.a), search::to_string(p.b), p.test));
   j["paired_t_tests"] = tests;
   return j;
 }

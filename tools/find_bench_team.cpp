@@ -35,16 +35,7 @@ json team_bench_json(const std::string& environment, double step_s, const TeamBe
   }
   j["methods"] = methods;
   json tests = json::array();
-  for (const TeamPairTest& p : s.pairs) {
-    json t;
-    t["a"] = p.a;
-    t["b"] = p.b;
-    t["p"] = p_value(p.test.p_two_tailed);
-    t["t"] = fixed_number(p.test.t);
-    t["mean_difference_s"] = fixed_number(p.test.mean_difference);
-    t["ci95_difference_s"] = fixed_number(p.test.ci95_half_width);
-    tests.push_back(t);
-  }
+  for (const TeamPairTest& p : s.pairs) tests.push_back(paired_t_test_json(p.a, p.b, p.test));
   j["paired_t_tests"] = tests;
   return j;
 }

@@ -298,6 +298,17 @@ void RobotPlanState::start(const CompiledMap& map, SearchPlan plan, int rotation
   advance_route(executor_, map, robot, tolerance_m_, corridor_m(map, tolerance_m_));
 }
 
+Decision RobotPlanState::finished_decision(const CompiledMap& map, Point2 robot, std::int64_t step) const {
+  Decision d = decision(map, robot, false, step);
+  d.finished = true;
+  d.kind = DecisionKind::kWait;
+  d.route.clear();
+  d.waypoints.clear();
+  d.path.clear();
+  d.stop = 0;
+  return d;
+}
+
 Decision RobotPlanState::decision(const CompiledMap& map, Point2 robot, bool new_plan, std::int64_t step) const {
   Decision d;
   d.mode = SessionMode::kSearching;

@@ -173,6 +173,8 @@ class RobotPlanState {
   bool switched_to_greedy() const { return source_.switched_to_greedy(); }
   // The searching decision for the robot at `robot` (kWait without a plan).
   Decision decision(const CompiledMap& map, Point2 robot, bool new_plan, std::int64_t step) const;
+  // The same once the search is over: finished, kWait, no route.
+  Decision finished_decision(const CompiledMap& map, Point2 robot, std::int64_t step) const;
 
  private:
   PlanSource source_;

@@ -83,13 +83,7 @@ struct SearchSession::State {
   // The last decision, ended: no route, the robot waits.
   Decision& finish(Point2 robot) {
     finished = true;
-    last = decision(robot, false);
-    last.finished = true;
-    last.kind = DecisionKind::kWait;
-    last.route.clear();
-    last.waypoints.clear();
-    last.path.clear();
-    last.stop = 0;
+    last = plan_state.finished_decision(*map, robot, step);
     return last;
   }
 

@@ -142,14 +142,8 @@ struct TeamSession::State {
     finished = true;
     std::vector<Decision> out;
     for (std::size_t i = 0; i < team.size(); ++i) {
-      Decision d = team[i].plan.decision(*map, observations[i].pose.position(), false, step);
-      d.finished = true;
-      d.kind = DecisionKind::kWait;
+      Decision d = team[i].plan.finished_decision(*map, observations[i].pose.position(), step);
       d.reason = reason;
-      d.route.clear();
-      d.waypoints.clear();
-      d.path.clear();
-      d.stop = 0;
       d.person_visible = observations[i].person.has_value();
       d.person_position = person;
       team[i].last = d;
