@@ -403,7 +403,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
              "with --replay: replay {files, walks, wait_s, visits, from_s, until_s, robot_start}; with --against:\n"
              "against {environment, methods {mean_search_s, mean_difference_s, ci95_difference_s, t, p,\n"
              "by_start_walk {walks, ci95_difference_s, se_difference_s, t, p, episodes_other_start_walk}}}\n"
-             "(by_start_walk: the test clustered by the recorded walk each episode started on; docs/habits.md).\n";
+             "(by_start_walk: the test clustered by the recorded walk each episode started on; docs/habits.md).\n"
+             "With --robots K >= 2: robots, selector, methods {coordinated, shared, independent, <selector> (one\n"
+             "robot)} each {robots, mean_search_s, median_search_s, ci95_s, speedup_vs_one_robot,\n"
+             "switched_to_greedy_pct, found_pct, found_at_start_pct, mean_robot_path_m}, paired_t_tests as above\n"
+             "(docs/team-search.md).\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
