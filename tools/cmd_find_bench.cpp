@@ -29,6 +29,7 @@
 
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
+#include "find_bench_team.hpp"
 #include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
 #include "foresight/render/compute_plot.hpp"
@@ -111,6 +112,7 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   json j;
   j["environment"] = env.name;
   j["runs"] = r.options.runs;
+  j["robots"] = 1;
   j["seed"] = seed_json(r.options.seed);
   j["time_limit_s"] = has_time_limit ? fixed_number(r.options.episode.switch_to_greedy_after_s) : json(nullptr);
   j["max_time_s"] = fixed_number(r.options.episode.max_time_s);
@@ -151,16 +153,8 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   }
   j["methods"] = methods;
   json tests = json::array();
-  for (const FindPairTest& p : s.pairs) {
-    json t;
-    t["a"] = search::to_string(p.a);
-    t["b"] = search::to_string(p.b);
-    t["p"] = p_value(p.test.p_two_tailed);
-    t["t"] = fixed_number(p.test.t);
-    t["mean_difference_s"] = fixed_number(p.test.mean_difference);
-    t["ci95_difference_s"] = fixed_number(p.test.ci95_half_width);
-    tests.push_back(t);
-  }
+  for (const FindPairTest& p : s.pairs)
+    tests.push_back(paired_t_test_json(search::to_string(p.a), search::to_string(p.b), p.test));
   j["paired_t_tests"] = tests;
   return j;
 }
@@ -403,7 +397,10 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "also write one episode with its belief at every step (for `foresight view --episode`)")(
         "episode-run", po::value<std::string>()->default_value("0"), "episode index k of --episode-json")(
         "episode-method", po::value<std::string>()->default_value("full"), "method of --episode-json")(
-        "quiet,q", "no progress on stderr");
+        "robots", po::value<std::string>()->default_value("1"),
+        "robots searching together; K >= 2 runs the team methods coordinated, shared and independent with "
+        "K robots (each with the one --methods selector, default limited) and that selector with one robot, "
+        "on the same episodes (docs/team-search.md)")("quiet,q", "no progress on stderr");
     add_selector_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
@@ -416,10 +413,15 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
              "with --replay: replay {files, walks, wait_s, visits, from_s, until_s, robot_start}; with --against:\n"
              "against {environment, methods {mean_search_s, mean_difference_s, ci95_difference_s, t, p,\n"
              "by_start_walk {walks, ci95_difference_s, se_difference_s, t, p, episodes_other_start_walk}}}\n"
-             "(by_start_walk: the test clustered by the recorded walk each episode started on; docs/habits.md).\n";
+             "(by_start_walk: the test clustered by the recorded walk each episode started on; docs/habits.md).\n"
+             "With --robots K >= 2: robots, selector, methods {coordinated, shared, independent, <selector> (one\n"
+             "robot)} each {robots, mean_search_s, median_search_s, ci95_s, speedup_vs_one_robot,\n"
+             "switched_to_greedy_pct, found_pct, found_at_start_pct, mean_robot_path_m}, paired_t_tests as above\n"
+             "(docs/team-search.md).\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing scenario.yaml or compiled map");
+    const int robots = static_cast<int>(parse_integer("robots", vm["robots"].as<std::string>(), 1, 64));
     FindBenchmarkOptions options;
     options.runs = static_cast<int>(parse_integer("runs", vm["runs"].as<std::string>(), 1, 100000000));
     options.seed = parse_seed(vm["seed"].as<std::string>());
@@ -438,6 +440,16 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       options.episode.robot_start = search::RobotStart::kPosition;
     } else if (robot_start != "node" && robot_start != "auto") {
       throw UsageError("--robot-start: '" + robot_start + "' must be node, position or auto");
+    }
+    if (robots >= 2) {
+      if (!vm["methods"].defaulted() && options.methods.size() != 1) {
+        throw UsageError("--robots " + std::to_string(robots) +
+                         ": the team methods use one selector; give --methods with one name (default limited)");
+      }
+      for (const char* single : {"plot", "against", "time-decisions", "episode-json"}) {
+        if (vm.count(single))
+          throw UsageError(std::string("--") + single + " is for one robot, not with --robots >= 2");
+      }
     }
     std::string plot;
     if (vm.count("plot")) {
@@ -495,6 +507,25 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       walks.visits =
           static_cast<int>(parse_integer("replay-visits", vm["replay-visits"].as<std::string>(), 1, 1000000));
       options.episode.replay = std::make_shared<const sim::RecordedWalks>(std::move(walks));
+    }
+    if (robots >= 2) {
+      TeamBenchmarkOptions team;
+      team.robots = robots;
+      team.selector = vm["methods"].defaulted() ? SelectorKind::kLimited : options.methods.front();
+      team.runs = options.runs;
+      team.seed = options.seed;
+      team.threads = options.threads;
+      team.episode = options.episode;
+      ProgressBar progress(err, "find-bench " + env.name + " x" + std::to_string(robots), quiet);
+      const TeamBenchmarkResult result = run_team_benchmark(env.map, env.hmm, team, progress);
+      const TeamBenchmarkSummary summary = summarize(result);
+      if (vm.count("json")) {
+        out << team_bench_json(env.name, step_seconds(env.map.parameters), result, summary, has_time_limit).dump(2)
+            << "\n";
+      } else {
+        print_team_table(out, env.name, result, summary, has_time_limit);
+      }
+      return kExitOk;
     }
     ProgressBar progress(err, "find-bench " + env.name, quiet);
     const FindBenchmarkResult result = run_find_benchmark(env.map, env.hmm, options, progress);
