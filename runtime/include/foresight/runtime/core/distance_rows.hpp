@@ -9,7 +9,10 @@
 // once, as the compiler's dense tables do (planning/routes/distance_tables.hpp,
 // Boost.Graph's dijkstra_shortest_paths), so a row computed here equals the
 // table's row bit for bit. The runtime links Eigen and the standard library
-// only, hence a binary-heap Dijkstra here rather than Boost.Graph's.
+// only, hence a Dijkstra of its own rather than Boost.Graph's: with buckets
+// half the shortest edge wide (Dial's queue: no edge leads from a bucket into
+// itself, so a bucket's nodes are final in any order), or an indexed 4-ary
+// heap when edges are too short for buckets (distance_rows.cpp).
 //
 // Thread safety: const queries may run from several threads at once (a mutex
 // guards the cache; a row handed out stays valid while the caller holds it).
@@ -73,11 +76,15 @@ class DistanceRows {
   using Row = std::shared_ptr<const std::vector<float>>;
   Row cached(std::size_t source) const;  // caller holds mutex_; moves the row to the front
   Row compute(std::size_t source) const;
+  void dijkstra_buckets(std::size_t source, std::vector<double>& dist) const;
+  void dijkstra_heap(std::size_t source, std::vector<double>& dist) const;
   Row insert(std::size_t source, Row row) const;  // caller holds mutex_
 
   std::vector<std::size_t> offset_;                     // CSR: arcs of node k are [offset_[k], offset_[k + 1])
   std::vector<std::pair<std::uint32_t, double>> arcs_;  // (neighbour, edge length in metres)
   std::int64_t cache_bytes_ = kDefaultCacheBytes;
+  double bucket_m_ = 0.0;  // bucket width: half the shortest arc (0: use the heap)
+  std::size_t ring_ = 0;   // buckets in use at once: every label lies within the longest arc of the current one
 
   mutable std::mutex mutex_;
   mutable std::list<std::pair<std::size_t, Row>> lru_;  // most recent first
