@@ -1,76 +1,178 @@
+// The robot's route tree (route_tree.hpp).
+//
+// Why a node with one way in all along its tree route P gets the same route
+// from robot_route(): that walk, at a node x of P toward the end k, takes a
+// neighbour y over an edge e with |len(e) + d(y, k) - d(x, k)| <= tol, tol =
+// 1e-3 + 1e-6 d(x, k) <= 1e-3 + 1e-6 d(root, k) (graph_route.cpp). P's next
+// node passes that test (float rounding of the rows is ~1e-7 of a distance);
+// any other (y, e) passing it starts a route A from x to k at most tol (plus
+// rounding) longer than the shortest. A cannot go back to P's earlier nodes
+// (that costs more than an edge), so it meets P again at some node z after x,
+// coming from a node w over an edge that P does not use into z, and then
+// d(root, w) + len(w, z) <= d(root, z) + tol: a second way into z within the
+// margin (twice the largest tol). So with one way in at every node of P the
+// walk has a single choice at every step, P's; the edge being longer than
+// the margin keeps its strict-decrease test true.
 #include "foresight/runtime/core/route_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace foresight {
+namespace {
+
+double tolerance_m(double distance_m) { return 1e-3 + 1e-6 * distance_m; }  // graph_route.cpp's
+
+// The margin within which a second way into a node makes its route ambiguous,
+// for routes no longer than `longest_m`.
+double tie_margin_m(double longest_m) { return 2.0 * tolerance_m(longest_m); }
+
+struct WayIn {
+  Neighbor parent{NodeId(), EdgeId()};  // the tree's parent and edge; invalid when none fits the row
+  bool one_way = false;                 // see RouteTree::one_way_in
+};
+
+// The tree's rule at node k (reached, not the root): the smallest-id
+// robot-passable neighbour p with d(p) < d(k) and len + d(p) == d(k) within
+// tol, the shorter edge between equals; and whether it is the only way in
+// within `margin_m`.
+WayIn way_in(const CompiledMap& map, const DistanceRow& from_root, std::size_t k, double margin_m) {
+  const double here = from_root[k];
+  const double tol = tolerance_m(here);
+  WayIn w;
+  int near = 0;
+  bool short_edge = false;
+  for (const Neighbor& nb : map.adjacency[k]) {
+    const GraphEdge& e = map.edges[nb.edge.index()];
+    if (!e.robot_passable) continue;
+    const double there = from_root[nb.node];
+    const double gap = std::abs(e.length_m + there - here);
+    if (gap <= margin_m) {
+      ++near;
+      short_edge = short_edge || e.length_m <= margin_m;
+    }
+    if (!(there < here) || !(gap <= tol)) continue;
+    if (!w.parent.node.valid() || nb.node < w.parent.node ||
+        (nb.node == w.parent.node && e.length_m < map.edges[w.parent.edge.index()].length_m)) {
+      w.parent = nb;
+    }
+  }
+  w.one_way = near == 1 && !short_edge && w.parent.node.valid();
+  return w;
+}
+
+}  // namespace
 
 std::vector<NodeId> RouteTree::route_to(NodeId to) const {
-  if (!to.valid() || to.index() >= parent.size() || !reached(to)) return {};
   std::vector<NodeId> route;
-  for (NodeId n = to; n.valid(); n = n == root ? NodeId() : parent[n.index()]) route.push_back(n);
-  std::reverse(route.begin(), route.end());
+  route_to(to, route);
   return route;
 }
 
+bool RouteTree::route_to(NodeId to, std::vector<NodeId>& route) const {
+  route.clear();
+  if (!to.valid() || to.index() >= parent.size() || !reached(to)) return false;
+  for (NodeId n = to; n.valid(); n = n == root ? NodeId() : parent[n.index()]) route.push_back(n);
+  std::reverse(route.begin(), route.end());
+  return true;
+}
+
+bool RouteTree::sole_route(NodeId to) const {
+  if (!to.valid() || to.index() >= parent.size() || to == root || !reached(to)) return false;
+  for (NodeId n = to; n != root; n = parent[n.index()]) {
+    if (!one_way_in[n.index()]) return false;
+  }
+  return true;
+}
+
 RouteTree robot_route_tree(const CompiledMap& map, NodeId root) {
-  const std::size_t n = map.node_count();
   RouteTree t;
+  robot_route_tree_into(map, root, t);
+  return t;
+}
+
+void robot_route_tree_into(const CompiledMap& map, NodeId root, RouteTree& t) {
+  const std::size_t n = map.node_count();
   t.root = root;
   t.parent.assign(n, NodeId());
   t.parent_edge.assign(n, EdgeId());
+  t.one_way_in.assign(n, 0);
   t.child_offset.assign(n + 1, 0);
-  if (!root.valid() || root.index() >= n || map.adjacency.size() != n) return t;
+  t.children.clear();
+  if (!root.valid() || root.index() >= n || map.adjacency.size() != n) return;
   const DistanceRow from_root = map.robot_distances_from(root);
+  double longest_m = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const NodeId node(static_cast<std::int32_t>(k));
-    const double here = from_root[node];
-    if (node == root || !std::isfinite(here)) continue;
-    const double tol = 1e-3 + 1e-6 * here;  // graph_route.cpp's tolerance
-    Neighbor best{NodeId(), EdgeId()};
-    for (const Neighbor& nb : map.adjacency[k]) {
-      const GraphEdge& e = map.edges[nb.edge.index()];
-      if (!e.robot_passable) continue;
-      const double there = from_root[nb.node];
-      if (!(there < here) || !(std::abs(e.length_m + there - here) <= tol)) continue;
-      if (!best.node.valid() || nb.node < best.node ||
-          (nb.node == best.node && e.length_m < map.edges[best.edge.index()].length_m)) {
-        best = nb;
-      }
-    }
-    t.parent[k] = best.node;
-    t.parent_edge[k] = best.edge;
+    if (std::isfinite(from_root[k])) longest_m = std::max(longest_m, static_cast<double>(from_root[k]));
+  }
+  const double margin_m = tie_margin_m(longest_m);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == root.index() || !std::isfinite(from_root[k])) continue;
+    const WayIn w = way_in(map, from_root, k, margin_m);
+    t.parent[k] = w.parent.node;
+    t.parent_edge[k] = w.parent.edge;
+    t.one_way_in[k] = w.one_way ? 1 : 0;
   }
   // A node whose parent chain does not reach the root (a row that does not
   // belong to these edges) is not reached: cut it and what hangs below it.
-  std::vector<char> state(n, 0);  // 0 unknown, 1 reaches the root, 2 does not
+  // Parents are strictly nearer, so chains end. child_offset holds the
+  // verdicts meanwhile: 0 unknown, 1 reaches the root, 2 does not.
+  std::vector<std::size_t>& state = t.child_offset;
   state[root.index()] = 1;
-  std::vector<std::size_t> chain;
   for (std::size_t k = 0; k < n; ++k) {
-    chain.clear();
     std::size_t x = k;
-    while (state[x] == 0 && t.parent[x].valid() && chain.size() <= n) {
-      chain.push_back(x);
-      x = t.parent[x].index();
+    while (state[x] == 0 && t.parent[x].valid()) x = t.parent[x].index();
+    const std::size_t verdict = state[x] == 1 ? 1 : 2;
+    for (x = k; state[x] == 0; x = t.parent[x].index()) {
+      state[x] = verdict;
+      if (!t.parent[x].valid()) break;
     }
-    const char verdict = state[x] == 1 ? 1 : 2;
-    for (std::size_t c : chain) state[c] = verdict;
-    if (state[k] == 0) state[k] = 2;
   }
   for (std::size_t k = 0; k < n; ++k) {
-    if (state[k] != 1 || k == root.index()) {
-      if (k != root.index()) t.parent[k] = NodeId(), t.parent_edge[k] = EdgeId();
-      continue;
+    if (state[k] != 1 && k != root.index()) {
+      t.parent[k] = NodeId();
+      t.parent_edge[k] = EdgeId();
+      t.one_way_in[k] = 0;
     }
-    ++t.child_offset[t.parent[k].index() + 1];
+  }
+  std::fill(t.child_offset.begin(), t.child_offset.end(), 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (t.parent[k].valid()) ++t.child_offset[t.parent[k].index() + 1];
   }
   for (std::size_t k = 0; k < n; ++k) t.child_offset[k + 1] += t.child_offset[k];
-  t.children.assign(t.child_offset[n], NodeId());
-  std::vector<std::size_t> fill(t.child_offset.begin(), t.child_offset.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) {  // ascending k: children come out sorted
-    if (t.parent[k].valid()) t.children[fill[t.parent[k].index()]++] = NodeId(static_cast<std::int32_t>(k));
+  t.children.resize(t.child_offset[n]);
+  // Fill with a running offset per parent, borrowed from the next parent's
+  // start: after the pass, child_offset[p] has moved to child_offset[p + 1]
+  // and one shift restores it. Ascending k: children come out sorted.
+  for (std::size_t k = 0; k < n; ++k) {
+    if (t.parent[k].valid()) t.children[t.child_offset[t.parent[k].index()]++] = NodeId(static_cast<std::int32_t>(k));
   }
-  return t;
+  for (std::size_t k = n; k > 0; --k) t.child_offset[k] = t.child_offset[k - 1];
+  t.child_offset[0] = 0;
+}
+
+bool sole_tree_route(const CompiledMap& map, const DistanceRow& from_root, NodeId root, NodeId to,
+                     std::vector<NodeId>& route) {
+  route.clear();
+  const std::size_t n = map.node_count();
+  if (!root.valid() || !to.valid() || root.index() >= n || to.index() >= n || to == root || map.adjacency.size() != n ||
+      !std::isfinite(from_root[to])) {
+    return false;
+  }
+  // Every route's end is `to`, so the margin of the longest route is d(root, to)'s.
+  const double margin_m = tie_margin_m(from_root[to]);
+  route.push_back(to);
+  for (NodeId x = to; x != root;) {
+    const WayIn w = way_in(map, from_root, x.index(), margin_m);
+    if (!w.one_way || route.size() > n) {
+      route.clear();
+      return false;
+    }
+    x = w.parent.node;
+    route.push_back(x);
+  }
+  std::reverse(route.begin(), route.end());
+  return true;
 }
 
 }  // namespace foresight

@@ -2,18 +2,22 @@
 // The robot's shortest routes from one node to every node, as a tree (one
 // distance row): each node's parent is its smallest-id robot-passable
 // neighbour on a shortest route from the root (within graph_route's metre-
-// scale tolerance). Selectors that score every node (the full selector on
-// maps without dense tables) walk this tree once instead of reconstructing
-// one route per node, which would cost one distance row per node.
+// scale tolerance). Selectors that score every node (the full selector) walk
+// this tree once instead of reconstructing one route per node, which would
+// cost one distance row per node on maps without dense tables.
 //
 // The routes are shortest routes, like robot_route()'s; where two routes are
 // equally long within 1 mm the two can pick different ones (robot_route()
 // takes the smallest-id next node from the start, the tree the smallest-id
 // previous node from the end). On data/find2, 116 of its 102,720 node pairs.
+// sole_route() tells the routes where that cannot happen: no other route is
+// within twice graph_route's tolerance of the shortest, so robot_route(map,
+// root, k) is the tree's route (why: route_tree.cpp).
 #include <cstdint>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/distance_rows.hpp"
 #include "foresight/runtime/core/ids.hpp"
 
 namespace foresight {
@@ -25,13 +29,34 @@ struct RouteTree {
   // Children of each node, ascending (CSR: children[child_offset[k] .. child_offset[k + 1])).
   std::vector<std::size_t> child_offset;
   std::vector<NodeId> children;
+  // Per node: 1 when exactly one (neighbour, edge) pair leads into it within
+  // twice graph_route's tolerance of its shortest distance, over an edge
+  // longer than that; 0 for the root and for nodes not reached.
+  std::vector<char> one_way_in;
 
   bool reached(NodeId n) const { return n == root || parent[n.index()].valid(); }
   // Root first, `to` last; empty when `to` is not reached.
   std::vector<NodeId> route_to(NodeId to) const;
+  // The same into a caller's buffer (cleared first); false when not reached.
+  bool route_to(NodeId to, std::vector<NodeId>& route) const;
+  // True when `to` is reached, not the root, and one_way_in holds all along
+  // its route: the route is the only near-shortest one, robot_route() gives it.
+  bool sole_route(NodeId to) const;
 };
 
 // Requires map.adjacency (rebuild_adjacency()).
 RouteTree robot_route_tree(const CompiledMap& map, NodeId root);
+// The same into `tree`, reusing its buffers (a selector builds one per decision).
+void robot_route_tree_into(const CompiledMap& map, NodeId root, RouteTree& tree);
+
+// The tree's route from `root` to `to` alone, read off `from_root` (the
+// root's distance row), without building the tree: true, with the route in
+// `route` (root first), when it is the sole near-shortest route, which
+// robot_route(map, root, to) then gives too; false otherwise (ties, or `to`
+// not reached), and the caller asks robot_route(). O(route length x degree),
+// where robot_route() needs the distance row of `to` (a Dijkstra on maps
+// without dense tables).
+bool sole_tree_route(const CompiledMap& map, const DistanceRow& from_root, NodeId root, NodeId to,
+                     std::vector<NodeId>& route);
 
 }  // namespace foresight
