@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -32,13 +33,24 @@ void run_episodes(const CompiledMap& map, const search::PersonHmm& hmm, const st
                   int runs, std::uint64_t seed, int threads, const search::EpisodeOptions& episode,
                   std::vector<MethodEpisodes>& out, SharedProgress& progress) {
   const std::size_t m = methods.size();
+  // The selectors' tables once for all episodes, not once per episode (selector_tables.hpp).
+  search::EpisodeOptions shared = episode;
+  const bool scores = std::any_of(methods.begin(), methods.end(), [](SelectorKind k) {
+    return k == SelectorKind::kLimited || k == SelectorKind::kFull;
+  });
+  if (scores && !shared.selector.tables) {
+    try {
+      shared.selector.tables = std::make_shared<const search::SelectorTables>(map, hmm);
+    } catch (const std::invalid_argument&) {  // a map the selectors cannot run on: they say so themselves
+    }
+  }
   parallel_for_indexed(
       threads, static_cast<std::size_t>(runs) * m,
       [&](std::size_t item) {
         const std::size_t k = item / m;
         const std::size_t method = item % m;
         out[method].episodes[k] =
-            search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), episode);
+            search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), shared);
       },
       &progress);
 }

@@ -1,5 +1,6 @@
 // Search-location selectors (dissertation 6.4, baselines of 6.5.2).
-// The selectors' specification and interpretations: docs/finding.md, "Selector specification".
+// The selectors' specification and interpretations: docs/finding.md, "Selector specification";
+// how `limited` and `full` reach the same numbers with less work: docs/finding.md, "Performance".
 #include "foresight/runtime/search/search_selector.hpp"
 
 #include <algorithm>
@@ -11,81 +12,75 @@
 
 #include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/core/route_tree.hpp"
+#include "search/belief_horizon.hpp"
 
 namespace foresight::search {
 namespace {
 
+using detail::BeliefHorizon;
+
 constexpr double kScoreTie = 1e-12;
 constexpr double kStepSlack = 1e-4;  // fraction of a step forgiven by the ceil
 
-// Predicted beliefs Bel_{t+τ} (τ ≥ 1), extended on demand (rotation delays
-// can reach past the initial horizon), with sums over O_k and over the
-// directed FOV sets. The sets are small (tens of nodes), so the sums are
-// recomputed on each use: cheaper than a memo table, and the same
-// additions in the same order.
-class BeliefHorizon {
- public:
-  // `storage`: vectors kept from earlier decisions, reused (a large floor
-  // predicts hundreds of steps per decision; allocating each cost a third).
-  // `fine_now` (may be null): the finer chain's belief, predicted instead of
-  // `now` and lumped onto nodes; `fine_storage` its reused vectors.
-  BeliefHorizon(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, const FineBelief* fine_now,
-                int initial_steps, std::vector<Belief>& storage, std::vector<FineBelief>& fine_storage)
-      : map_(map), hmm_(hmm), now_(now), fine_now_(fine_now), beliefs_(storage), fine_(fine_storage) {
-    while (steps_ < initial_steps) extend();
+// robot_steps_for's arithmetic, here so that the scoring loops inline it.
+int steps_for(double distance_m, double spacing_m) {
+  if (!(distance_m > 0.0)) return 0;
+  if (!std::isfinite(distance_m)) return std::numeric_limits<int>::max();
+  const double steps = std::ceil(distance_m / spacing_m - kStepSlack);
+  return std::max(1, static_cast<int>(steps));
+}
+
+// l_k and its terms for every node of one decision, one array per field
+// (index = node): CandidateScore without the routes, which only the chosen
+// goal needs.
+struct Scores {
+  std::vector<char> candidate;
+  std::vector<double> distance_m;
+  std::vector<int> drive_steps, arrival_step;
+  std::vector<double> goal_term, path_term, alpha, score;
+
+  void resize(std::size_t n) {
+    candidate.resize(n);
+    distance_m.resize(n);
+    drive_steps.resize(n);
+    arrival_step.resize(n);
+    goal_term.resize(n);
+    path_term.resize(n);
+    alpha.resize(n);
+    score.resize(n);
   }
-
-  const Belief& at(int tau) {
-    while (steps_ < tau) extend();
-    return beliefs_[static_cast<std::size_t>(tau - 1)];
-  }
-
-  double sum_visible(NodeId k, int tau) { return sum(map_.visible_nodes[k.index()], at(tau)); }
-
-  double sum_fov(EdgeId e, bool from_u, int tau) { return sum(map_.fov_set(e, from_u), at(tau)); }
-
- private:
-  static double sum(const std::vector<NodeId>& set, const Belief& bel) {
-    const double* p = bel.data();
-    double s = 0.0;
-    for (NodeId i : set) s += p[i.index()];
-    return s;
-  }
-
-  void extend() {
-    const auto t = static_cast<std::size_t>(steps_);
-    if (beliefs_.size() <= t) beliefs_.emplace_back();
-    if (fine_now_ != nullptr) {
-      if (fine_.size() <= t) fine_.emplace_back();
-      hmm_.fine_chain().predict_into(t == 0 ? *fine_now_ : fine_[t - 1], fine_[t]);
-      hmm_.fine_chain().lump_into(fine_[t], beliefs_[t]);
-    } else {
-      hmm_.predict_into(t == 0 ? now_ : beliefs_[t - 1], beliefs_[t]);
-    }
-    ++steps_;
-  }
-
-  const CompiledMap& map_;
-  const PersonHmm& hmm_;
-  const Belief& now_;
-  const FineBelief* fine_now_;
-  std::vector<Belief>& beliefs_;   // the first steps_ are this decision's
-  std::vector<FineBelief>& fine_;  // with fine_now_: the fine beliefs behind them
-  int steps_ = 0;
 };
 
-// Buffers reused from one decision to the next.
+// A node of the depth-first walk along the route tree (score_tree): the
+// running state of score_route() on arriving there.
+struct Frame {
+  NodeId node;
+  std::size_t next_child;  // index into tree.children
+  double length_m;         // route length to node
+  int arrive;              // robot_steps_for(length_m); 0 at the root
+  int shift;               // rotation steps added before arriving
+  double observed_sum;
+  long distinct, total;
+  std::size_t undo_size;  // observed sets pushed before this node's edge
+};
+
+// Buffers and tables reused from one decision to the next (one selector per
+// episode: the same map and model each time).
 struct Scratch {
-  std::vector<NodeId> route;
+  BeliefHorizon horizon;
+  Scores scores;
+  RouteTree tree;
+  std::vector<char> on_tree;              // full: scored by the tree walk
+  std::vector<char> rotated;              // tree walk: the first step into the node rotated at its parent
+  std::vector<std::uint32_t> seen_count;  // tree walk: times each node was observed on the way (0 between walks)
+  std::vector<Frame> stack;
+  std::vector<const std::vector<NodeId>*> undo;  // observed sets added on the way, to take back
+  std::vector<NodeId> route;                     // one candidate's own route
   std::vector<EdgeId> route_edges;
   std::vector<int> arrive;
+  std::vector<NodeId> rotate_at;
   std::vector<std::uint32_t> seen_stamp;
   std::uint32_t stamp = 0;
-  std::vector<char> intersection;
-  RouteTree tree;               // maps without dense tables: the routes of every candidate
-  std::vector<Belief> horizon;  // BeliefHorizon's vectors, reused
-  std::vector<FineBelief> fine_horizon;
-  std::vector<std::uint32_t> seen_count;  // tree walk: how often each node was observed on the way
 };
 
 void check_context(const SearchContext& c) {
@@ -110,27 +105,12 @@ void check_context(const SearchContext& c) {
   }
 }
 
-// Junction nodes with >= 3 distinct neighbours over robot-passable edges.
-std::vector<char> intersection_flags(const CompiledMap& map) {
-  std::vector<char> flags(map.node_count(), 0);
-  std::vector<NodeId> seen;
-  for (std::size_t k = 0; k < map.node_count(); ++k) {
-    seen.clear();
-    for (const Neighbor& nb : map.adjacency[k]) {
-      if (!map.edges[nb.edge.index()].robot_passable) continue;
-      if (std::find(seen.begin(), seen.end(), nb.node) == seen.end()) seen.push_back(nb.node);
-    }
-    flags[k] = map.nodes[k].kind == NodeKind::kJunction && seen.size() >= 3 ? 1 : 0;
-  }
-  return flags;
-}
-
 // Strict "a is a better goal than b": higher score, then nearer, then smaller id.
-bool better(const CandidateScore& a, const CandidateScore& b) {
-  if (a.score > b.score + kScoreTie) return true;
-  if (b.score > a.score + kScoreTie) return false;
-  if (a.distance_m != b.distance_m) return a.distance_m < b.distance_m;
-  return a.node < b.node;
+bool better(const Scores& s, std::size_t a, std::size_t b) {
+  if (s.score[a] > s.score[b] + kScoreTie) return true;
+  if (s.score[b] > s.score[a] + kScoreTie) return false;
+  if (s.distance_m[a] != s.distance_m[b]) return s.distance_m[a] < s.distance_m[b];
+  return a < b;
 }
 
 // What the robot sees at step τ of driving `edge` away from `node`: the
@@ -153,43 +133,42 @@ StepView step_view(const CompiledMap& map, const SelectorOptions& options, Belie
   return v;
 }
 
-// The full version's terms of candidate `c`, driving scratch.route /
-// scratch.route_edges (already reconstructed).
-void score_full(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
-                Scratch& scratch, CandidateScore& c) {
-  const std::vector<NodeId>& route = scratch.route;
-  const std::vector<EdgeId>& edges = scratch.route_edges;
+// The full version's terms of candidate k along its own route s.route /
+// s.route_edges (already reconstructed); its rotations go to s.rotate_at.
+void score_route(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
+                 const std::vector<char>& intersection, Scratch& s, std::size_t k) {
+  const std::vector<NodeId>& route = s.route;
+  const std::vector<EdgeId>& edges = s.route_edges;
   const std::size_t last = route.size() - 1;
-  std::vector<int>& arrive = scratch.arrive;
+  std::vector<int>& arrive = s.arrive;
   arrive.resize(route.size());
   arrive[0] = 0;
   double length_m = 0.0;
   for (std::size_t i = 0; i < last; ++i) {
     length_m += map.edges[edges[i].index()].length_m;
-    arrive[i + 1] = robot_steps_for(map, length_m);
+    arrive[i + 1] = steps_for(length_m, map.parameters.graph.node_spacing_m);
   }
   const int J = std::max(1, arrive[last]);
-  c.drive_steps = J;
-  c.rotate_at.clear();
+  s.rotate_at.clear();
 
-  if (++scratch.stamp == 0) {  // wrapped
-    std::fill(scratch.seen_stamp.begin(), scratch.seen_stamp.end(), 0u);
-    scratch.stamp = 1;
+  if (++s.stamp == 0) {  // wrapped
+    std::fill(s.seen_stamp.begin(), s.seen_stamp.end(), 0u);
+    s.stamp = 1;
   }
-  const std::uint32_t stamp = scratch.stamp;
+  const std::uint32_t stamp = s.stamp;
   int shift = 0;
   double observed_sum = 0.0;
   long distinct = 0, total = 0;
   std::size_t i = 0;  // last route node reached by step δ
   for (int delta = 1; delta < J; ++delta) {
     while (i + 1 < last && arrive[i + 1] <= delta) ++i;
-    const StepView v = step_view(map, options, horizon, scratch.intersection, edges[i], route[i],
-                                 i >= 1 && arrive[i] == delta, delta + shift);
-    if (v.turned) c.rotate_at.push_back(route[i]);
+    const StepView v =
+        step_view(map, options, horizon, intersection, edges[i], route[i], i >= 1 && arrive[i] == delta, delta + shift);
+    if (v.turned) s.rotate_at.push_back(route[i]);
     observed_sum += v.mass;
     total += static_cast<long>(v.seen->size());
     for (NodeId n : *v.seen) {  // Eq. 38: β_i = 1 the first time i is observed on this path
-      std::uint32_t& seen = scratch.seen_stamp[n.index()];
+      std::uint32_t& seen = s.seen_stamp[n.index()];
       if (seen != stamp) {
         seen = stamp;
         ++distinct;
@@ -197,54 +176,50 @@ void score_full(const CompiledMap& map, const SelectorOptions& options, int rota
     }
     if (v.turned) shift += rotate_steps;
   }
-  c.alpha = total > 0 ? static_cast<double>(distinct) / static_cast<double>(total) : 1.0;
-  c.path_term = J > 1 ? c.alpha / static_cast<double>(J - 1) * observed_sum : 0.0;
-  c.arrival_step = J + shift;
-  c.goal_term = horizon.sum_visible(c.node, c.arrival_step);
-  c.score = c.goal_term + c.path_term;
+  Scores& out = s.scores;
+  out.drive_steps[k] = J;
+  out.alpha[k] = total > 0 ? static_cast<double>(distinct) / static_cast<double>(total) : 1.0;
+  out.path_term[k] = J > 1 ? out.alpha[k] / static_cast<double>(J - 1) * observed_sum : 0.0;
+  out.arrival_step[k] = J + shift;
+  out.goal_term[k] = horizon.sum_visible(NodeId(static_cast<std::int32_t>(k)), out.arrival_step[k]);
+  out.score[k] = out.goal_term[k] + out.path_term[k];
 }
 
 // The full version's terms of every candidate at once, along the robot's
-// route tree (maps without dense tables; route_tree.hpp): a depth-first walk
-// that drives each tree edge once. A candidate's terms depend only on its
-// route, and the steps driven before reaching node x are the same on every
-// route through x, so the walk carries score_full's running state (metres,
-// rotation shift, observed sum, observed-set counts, rotations) down the
-// tree and undoes it on the way back. Per route the additions are those of
-// score_full, in its order, so the scores are the same numbers.
-void score_full_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
-                     Scratch& scratch, std::vector<CandidateScore>& out) {
-  const RouteTree& tree = scratch.tree;
+// route tree (route_tree.hpp): a depth-first walk that drives each tree edge
+// once. A candidate's terms depend only on its route, and the steps driven
+// before reaching node x are the same on every route through x, so the walk
+// carries score_route's running state (metres, rotation shift, observed sum,
+// observed-set counts) down the tree and undoes it on the way back. Per route
+// the additions are those of score_route, in its order, so the scores are the
+// same numbers. `sole_routes_only` (maps with dense tables, whose routes are
+// robot_route()'s): the walk leaves out the subtrees of nodes with a second
+// way in, whose robot_route() may differ from the tree's; they are scored on
+// their own routes.
+void score_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
+                const std::vector<char>& intersection, bool sole_routes_only, Scratch& s) {
+  const RouteTree& tree = s.tree;
   const std::size_t n = map.node_count();
-  scratch.seen_count.assign(n, 0u);
-  std::vector<std::uint32_t>& count = scratch.seen_count;
-  struct Frame {
-    NodeId node;
-    std::size_t next_child;  // index into tree.children
-    double length_m;         // route length to node
-    int arrive;              // robot_steps_for(length_m); 0 at the root
-    int shift;               // rotation steps added before arriving
-    double observed_sum;
-    long distinct, total;
-    std::size_t undo_size;  // observed sets pushed before this node's edge
-    std::size_t rotations;  // rotate_at entries before this node's edge
-  };
-  std::vector<const std::vector<NodeId>*> undo;  // observed sets added, to take back
-  std::vector<NodeId> rotate_at;
-  std::vector<Frame> stack;
-  stack.push_back({tree.root, tree.child_offset[tree.root.index()], 0.0, 0, 0, 0.0, 0, 0, 0, 0});
-  while (!stack.empty()) {
-    Frame& f = stack.back();
+  if (s.seen_count.size() != n) s.seen_count.assign(n, 0u);  // each walk takes its counts back
+  s.on_tree.assign(n, 0);
+  s.rotated.resize(n);
+  std::vector<std::uint32_t>& count = s.seen_count;
+  Scores& out = s.scores;
+  s.stack.clear();
+  s.undo.clear();
+  s.stack.push_back({tree.root, tree.child_offset[tree.root.index()], 0.0, 0, 0, 0.0, 0, 0, 0});
+  while (!s.stack.empty()) {
+    Frame& f = s.stack.back();
     if (f.next_child == tree.child_offset[f.node.index() + 1]) {
-      while (undo.size() > f.undo_size) {  // leave: the sets observed on the edge into f.node
-        for (NodeId m : *undo.back()) --count[m.index()];
-        undo.pop_back();
+      while (s.undo.size() > f.undo_size) {  // leave: the sets observed on the edge into f.node
+        for (NodeId m : *s.undo.back()) --count[m.index()];
+        s.undo.pop_back();
       }
-      rotate_at.resize(f.rotations);
-      stack.pop_back();
+      s.stack.pop_back();
       continue;
     }
     const NodeId child = tree.children[f.next_child++];
+    if (sole_routes_only && !tree.one_way_in[child.index()]) continue;
     const Frame parent = f;  // copy: push_back may move the stack
     const EdgeId edge = tree.parent_edge[child.index()];
     Frame next{child,
@@ -255,105 +230,135 @@ void score_full_tree(const CompiledMap& map, const SelectorOptions& options, int
                parent.observed_sum,
                parent.distinct,
                parent.total,
-               undo.size(),
-               rotate_at.size()};
-    next.arrive = robot_steps_for(map, next.length_m);
+               s.undo.size()};
+    next.arrive = steps_for(next.length_m, map.parameters.graph.node_spacing_m);
     const int J = std::max(1, next.arrive);
+    char rotated = 0;
     // Steps driven on this edge: from arriving at the parent (step 1 at the
-    // root) up to the step before arriving here (score_full's loop).
+    // root) up to the step before arriving here (score_route's loop). Only
+    // the first can turn.
     for (int delta = std::max(1, parent.arrive); delta < J; ++delta) {
-      const StepView v = step_view(map, options, horizon, scratch.intersection, edge, parent.node,
+      const StepView v = step_view(map, options, horizon, intersection, edge, parent.node,
                                    parent.node != tree.root && parent.arrive == delta, delta + next.shift);
-      if (v.turned) rotate_at.push_back(parent.node);
+      if (v.turned) rotated = 1;
       next.observed_sum += v.mass;
       next.total += static_cast<long>(v.seen->size());
       for (NodeId m : *v.seen) {  // Eq. 38: β_i = 1 the first time i is observed on this path
         if (count[m.index()]++ == 0) ++next.distinct;
       }
-      undo.push_back(v.seen);
+      s.undo.push_back(v.seen);
       if (v.turned) next.shift += rotate_steps;
     }
-    CandidateScore& c = out[child.index()];
-    if (c.candidate) {
-      c.drive_steps = J;
-      c.alpha = next.total > 0 ? static_cast<double>(next.distinct) / static_cast<double>(next.total) : 1.0;
-      c.path_term = J > 1 ? c.alpha / static_cast<double>(J - 1) * next.observed_sum : 0.0;
-      c.arrival_step = J + next.shift;
-      c.goal_term = horizon.sum_visible(c.node, c.arrival_step);
-      c.score = c.goal_term + c.path_term;
-      c.rotate_at.assign(rotate_at.begin(), rotate_at.end());
+    const std::size_t k = child.index();
+    s.rotated[k] = rotated;
+    if (out.candidate[k]) {
+      out.drive_steps[k] = J;
+      out.alpha[k] = next.total > 0 ? static_cast<double>(next.distinct) / static_cast<double>(next.total) : 1.0;
+      out.path_term[k] = J > 1 ? out.alpha[k] / static_cast<double>(J - 1) * next.observed_sum : 0.0;
+      out.arrival_step[k] = J + next.shift;
+      out.goal_term[k] = horizon.sum_visible(child, out.arrival_step[k]);
+      out.score[k] = out.goal_term[k] + out.path_term[k];
+      s.on_tree[k] = 1;
     }
-    stack.push_back(next);
-  }
-  for (CandidateScore& c : out) {
-    if (c.candidate && !tree.reached(c.node)) c.candidate = false;  // row inconsistent with the edges
+    s.stack.push_back(next);
   }
 }
 
-// Scores every node into `out` (resized to the node count; its vectors'
-// capacity is reused).
-// keep_routes = false leaves CandidateScore::route empty (select() rebuilds
-// the chosen one: robot_route is deterministic, so it is the same route).
-void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOptions& options, Scratch& scratch,
-               std::vector<CandidateScore>& out, bool keep_routes = true) {
+// The intermediate rotations of the tree's route to k (score_tree's walk).
+void tree_rotations(const RouteTree& tree, const std::vector<char>& rotated, NodeId k, std::vector<NodeId>& out) {
+  out.clear();
+  for (NodeId z = k; z != tree.root; z = tree.parent[z.index()]) {
+    if (rotated[z.index()]) out.push_back(tree.parent[z.index()]);
+  }
+  std::reverse(out.begin(), out.end());
+}
+
+// Scores every node into s.scores (and, for `full`, s.tree / s.on_tree).
+void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOptions& options, Scratch& s) {
   if (kind != SelectorKind::kLimited && kind != SelectorKind::kFull) {
     throw std::invalid_argument(std::string("score_candidates: no l_k for selector '") + to_string(kind) + "'");
   }
   check_context(ctx);
   const CompiledMap& map = ctx.map;
   const std::size_t n = map.node_count();
+  Scores& out = s.scores;
   out.resize(n);
-  int horizon_steps = 0;
   const DistanceRow from_robot = map.robot_distances_from(ctx.robot_node);
+  const double spacing_m = map.parameters.graph.node_spacing_m;
+  BeliefHorizon& horizon = s.horizon;
+  horizon.start(map, ctx.hmm, ctx.belief, ctx.fine_belief, options.tables ? &options.tables->data() : nullptr);
+
+  if (kind == SelectorKind::kLimited) {  // arrival = J, no path term (score_candidates fills those in)
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = from_robot[k];
+      out.distance_m[k] = d;
+      const bool candidate = k != ctx.robot_node.index() && std::isfinite(d);
+      out.candidate[k] = candidate ? 1 : 0;
+      out.drive_steps[k] = candidate ? std::max(1, steps_for(d, spacing_m)) : 0;
+      out.goal_term[k] =
+          candidate ? horizon.sum_visible(NodeId(static_cast<std::int32_t>(k)), out.drive_steps[k]) : 0.0;
+      out.score[k] = out.goal_term[k];
+    }
+    return;
+  }
+
   for (std::size_t k = 0; k < n; ++k) {
-    CandidateScore& c = out[k];
-    c.node = NodeId(static_cast<std::int32_t>(k));
-    c.distance_m = from_robot[c.node];
-    c.candidate = c.node != ctx.robot_node && std::isfinite(c.distance_m);
-    c.drive_steps = c.arrival_step = 0;
-    c.goal_term = c.path_term = c.score = 0.0;
-    c.alpha = 1.0;
-    c.route.clear();
-    c.rotate_at.clear();
-    if (!c.candidate) continue;
-    c.drive_steps = std::max(1, robot_steps_for(map, c.distance_m));
-    horizon_steps = std::max(horizon_steps, c.drive_steps);
+    out.distance_m[k] = from_robot[k];
+    const bool candidate = k != ctx.robot_node.index() && std::isfinite(out.distance_m[k]);
+    out.candidate[k] = candidate ? 1 : 0;
+    out.drive_steps[k] = candidate ? std::max(1, steps_for(out.distance_m[k], spacing_m)) : 0;
+    out.arrival_step[k] = 0;
+    out.goal_term[k] = out.path_term[k] = out.score[k] = 0.0;
+    out.alpha[k] = 1.0;
   }
-  BeliefHorizon horizon(map, ctx.hmm, ctx.belief, ctx.fine_belief, horizon_steps, scratch.horizon,
-                        scratch.fine_horizon);
-
-  if (kind == SelectorKind::kLimited) {
-    for (CandidateScore& c : out) {
-      if (!c.candidate) continue;
-      c.arrival_step = c.drive_steps;
-      c.goal_term = horizon.sum_visible(c.node, c.arrival_step);
-      c.score = c.goal_term;
-    }
-    return;
-  }
-
-  scratch.intersection = intersection_flags(map);
-  scratch.seen_stamp.resize(n, 0u);
+  const std::vector<char>& intersection = horizon.tables().intersection;
+  s.seen_stamp.resize(n, 0u);
   const int rotate_steps = rotation_steps(map);
-  if (!map.has_dense_distances()) {
-    scratch.tree = robot_route_tree(map, ctx.robot_node);
-    score_full_tree(map, options, rotate_steps, horizon, scratch, out);
-    if (keep_routes) {
-      for (CandidateScore& c : out) {
-        if (c.candidate) c.route = scratch.tree.route_to(c.node);
-      }
-    }
-    return;
-  }
-  for (CandidateScore& c : out) {
-    if (!c.candidate) continue;
-    if (!robot_route(map, ctx.robot_node, c.node, scratch.route, scratch.route_edges) || scratch.route.size() < 2) {
-      c.candidate = false;  // distance table inconsistent with the edges: not drivable
+  robot_route_tree_into(map, ctx.robot_node, s.tree);
+  // Without dense tables the tree's routes are the plans' routes; with them,
+  // robot_route()'s, which are the tree's wherever the route is the sole one.
+  const bool dense = map.has_dense_distances();
+  score_tree(map, options, rotate_steps, horizon, intersection, dense, s);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!out.candidate[k] || s.on_tree[k]) continue;
+    const NodeId node(static_cast<std::int32_t>(k));
+    if (!dense || !robot_route(map, ctx.robot_node, node, s.route, s.route_edges) || s.route.size() < 2) {
+      out.candidate[k] = 0;  // no route fits the distances: not drivable
       continue;
     }
-    if (keep_routes) c.route.assign(scratch.route.begin(), scratch.route.end());
-    score_full(map, options, rotate_steps, horizon, scratch, c);
+    score_route(map, options, rotate_steps, horizon, intersection, s, k);
   }
+}
+
+// The route candidate k was scored on (into `route`) and, for `full`, its
+// intermediate rotations; false when there is none.
+bool scored_route(const SearchContext& ctx, SelectorKind kind, const SelectorOptions& options, Scratch& s,
+                  std::size_t k, std::vector<NodeId>& route, std::vector<NodeId>& rotate_at) {
+  const CompiledMap& map = ctx.map;
+  const NodeId goal(static_cast<std::int32_t>(k));
+  rotate_at.clear();
+  if (kind == SelectorKind::kLimited) {
+    // Without dense tables robot_route() needs the goal's distance row (a
+    // Dijkstra); the robot's row gives the same route when it is the sole one.
+    if (!map.has_dense_distances() &&
+        sole_tree_route(map, map.robot_distances_from(ctx.robot_node), ctx.robot_node, goal, route)) {
+      return true;
+    }
+    if (!robot_route(map, ctx.robot_node, goal, s.route, s.route_edges)) return false;
+    route.assign(s.route.begin(), s.route.end());
+    return route.size() >= 2;
+  }
+  if (s.on_tree[k]) {
+    s.tree.route_to(goal, route);
+    tree_rotations(s.tree, s.rotated, goal, rotate_at);
+    return route.size() >= 2;
+  }
+  if (!robot_route(map, ctx.robot_node, goal, s.route, s.route_edges) || s.route.size() < 2) return false;
+  score_route(map, options, rotation_steps(map), s.horizon, s.horizon.tables().intersection, s,
+              k);  // again, for its rotations
+  route = s.route;
+  rotate_at = s.rotate_at;
+  return true;
 }
 
 SearchPlan stay_plan(NodeId robot, bool rotate) {
@@ -369,25 +374,22 @@ class HmmSimulationSelector final : public SearchSelector {
   SelectorKind kind() const override { return kind_; }
 
   SearchPlan select(const SearchContext& ctx) override {
-    score_all(ctx, kind_, options_, scratch_, scores_, /*keep_routes=*/false);
+    score_all(ctx, kind_, options_, scratch_);
+    Scores& scores = scratch_.scores;
+    const std::size_t n = scores.candidate.size();
     for (;;) {
-      CandidateScore* best = nullptr;
-      for (CandidateScore& c : scores_) {
-        if (c.candidate && (!best || better(c, *best))) best = &c;
+      std::size_t best = n;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (scores.candidate[k] && (best == n || better(scores, k, best))) best = k;
       }
-      if (!best) return stay_plan(ctx.robot_node, true);
+      if (best == n) return stay_plan(ctx.robot_node, true);
       SearchPlan plan;
-      // The route the score was computed on: the tree's on maps without dense tables.
-      plan.route = kind_ == SelectorKind::kFull && !ctx.map.has_dense_distances()
-                       ? scratch_.tree.route_to(best->node)
-                       : robot_route(ctx.map, ctx.robot_node, best->node);
-      if (plan.route.size() < 2) {  // not drivable after all; take the next best
-        best->candidate = false;
+      if (!scored_route(ctx, kind_, options_, scratch_, best, plan.route, plan.rotate_at)) {
+        scores.candidate[best] = 0;  // not drivable after all; take the next best
         continue;
       }
-      plan.rotate_at = best->rotate_at;
       plan.rotate_at_goal = true;
-      plan.score = best->score;
+      plan.score = scores.score[best];
       return plan;
     }
   }
@@ -396,7 +398,6 @@ class HmmSimulationSelector final : public SearchSelector {
   SelectorKind kind_;
   SelectorOptions options_;
   Scratch scratch_;  // reused buffers (one selector per episode)
-  std::vector<CandidateScore> scores_;
 };
 
 class GreedySelector final : public SearchSelector {
@@ -648,10 +649,7 @@ std::unique_ptr<SearchSelector> make_selector(SelectorKind kind, const SelectorO
 }
 
 int robot_steps_for(const CompiledMap& map, double distance_m) {
-  if (!(distance_m > 0.0)) return 0;
-  if (!std::isfinite(distance_m)) return std::numeric_limits<int>::max();
-  const double steps = std::ceil(distance_m / map.parameters.graph.node_spacing_m - kStepSlack);
-  return std::max(1, static_cast<int>(steps));
+  return steps_for(distance_m, map.parameters.graph.node_spacing_m);
 }
 
 int rotation_steps(const CompiledMap& map) {
@@ -689,9 +687,27 @@ double repetition_factor(const std::vector<std::vector<NodeId>>& observed_per_st
 
 std::vector<CandidateScore> score_candidates(const SearchContext& context, SelectorKind kind,
                                              const SelectorOptions& options) {
-  Scratch scratch;
-  std::vector<CandidateScore> out;
-  score_all(context, kind, options, scratch, out);
+  Scratch s;
+  score_all(context, kind, options, s);
+  const Scores& scores = s.scores;
+  std::vector<CandidateScore> out(scores.candidate.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    CandidateScore& c = out[k];
+    c.node = NodeId(static_cast<std::int32_t>(k));
+    c.candidate = scores.candidate[k] != 0;
+    c.distance_m = scores.distance_m[k];
+    c.drive_steps = scores.drive_steps[k];
+    c.goal_term = scores.goal_term[k];
+    c.score = scores.score[k];
+    if (kind == SelectorKind::kLimited) {
+      c.arrival_step = c.candidate ? c.drive_steps : 0;
+      continue;  // path term 0, α 1, no route kept
+    }
+    c.arrival_step = scores.arrival_step[k];
+    c.path_term = scores.path_term[k];
+    c.alpha = scores.alpha[k];
+    if (c.candidate) scored_route(context, kind, options, s, k, c.route, c.rotate_at);
+  }
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/search/pomcp_planner.hpp"
+#include "foresight/runtime/search/selector_tables.hpp"
 
 namespace foresight::search {
 
@@ -78,6 +79,10 @@ struct SelectorOptions {
   OneStepTarget one_step_target = OneStepTarget::kNode;
   OneStepMove one_step_move = OneStepMove::kTimeStep;
   PomcpOptions pomcp;
+  // Optional: `limited` and `full`'s tables, built once for the map and
+  // model the selectors run on (selector_tables.hpp); without them each
+  // selector builds its own on its first decision. Same decisions either way.
+  std::shared_ptr<const SelectorTables> tables;
 };
 
 class SearchSelector {

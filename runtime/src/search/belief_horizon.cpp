@@ -1,0 +1,49 @@
+// The belief horizon of the selectors (belief_horizon.hpp).
+#include "search/belief_horizon.hpp"
+
+#include <algorithm>
+
+namespace foresight::search::detail {
+
+void BeliefHorizon::start(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, const FineBelief* fine_now,
+                          const SupportTables* shared) {
+  // With a fine belief `now` is not predicted; the fine states' nodes are on every D.
+  auto usable = [&](const SupportTables& t) { return t.fits(map, hmm) && (fine_now != nullptr || t.holds(now)); };
+  if (shared != nullptr && usable(*shared)) {
+    tables_ = shared;
+  } else if (usable(own_)) {
+    tables_ = &own_;
+  } else {
+    const SupportTables* previous = own_.fits(map, hmm) ? &own_ : nullptr;
+    if (previous == nullptr && shared != nullptr && shared->fits(map, hmm)) previous = shared;
+    own_.build(map, hmm, &now, previous);
+    tables_ = &own_;
+  }
+  fine_now_ = fine_now;
+  steps_ = 0;
+  const std::vector<std::uint32_t>& nodes = tables_->nodes;
+  if (values_.size() < nodes.size()) values_.resize(nodes.size());
+  if (fine_now == nullptr) {
+    for (std::size_t r = 0; r < nodes.size(); ++r) values_[r] = now[static_cast<Eigen::Index>(nodes[r])];
+  }
+}
+
+void BeliefHorizon::extend() {
+  const std::size_t m = tables_->nodes.size();
+  const auto t = static_cast<std::size_t>(steps_);
+  if (values_.size() < (t + 2) * m) values_.resize((t + 2) * m);
+  double* next = values_.data() + (t + 1) * m;
+  if (fine_now_ != nullptr) {
+    if (fine_.size() <= t) fine_.emplace_back();
+    tables_->hmm->fine_chain().predict_into(t == 0 ? *fine_now_ : fine_[t - 1], fine_[t]);
+    std::fill(next, next + m, 0.0);  // FineChain::lump_into, on D
+    const double* f = fine_[t].data();
+    const std::vector<std::uint32_t>& at = tables_->fine_local;
+    for (std::size_t s = 0; s < at.size(); ++s) next[at[s]] += f[s];
+  } else {
+    tables_->predict(values_.data() + t * m, next);
+  }
+  ++steps_;
+}
+
+}  // namespace foresight::search::detail

@@ -1,0 +1,70 @@
+#pragma once
+// Private to the selectors (search_selector.cpp): the predicted beliefs
+// Bel_{t+τ}, τ = 1, 2, ..., that `limited` and `full` score, and their sums
+// over the observed sets O_k and the directed FOV sets.
+//
+// The numbers are PersonHmm::predict_into's (or, tracking the finer chain,
+// FineChain::predict_into's, lumped onto nodes), and a sum adds its set's
+// entries in the set's order, bit for bit; only the work differs. A belief
+// is kept on the support D of support_tables.hpp alone (|D| doubles per
+// step), predicted by its gather over P's rows, and the sums read the sets
+// restricted to D. Steps are predicted when a sum first needs them, into
+// memory kept from the decisions before: once the horizon has been as long
+// before, a decision allocates nothing here.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/ids.hpp"
+#include "foresight/runtime/search/fine_chain.hpp"
+#include "foresight/runtime/search/person_hmm.hpp"
+#include "search/support_tables.hpp"
+
+namespace foresight::search::detail {
+
+class BeliefHorizon {
+ public:
+  // A decision from `now` (tracking the finer chain: `fine_now`, predicted
+  // instead of `now` and lumped). `shared` (may be null): tables built for
+  // this map and model beforehand; used when they hold `now`, else the
+  // horizon builds (and keeps) its own. All must outlive the decision.
+  void start(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, const FineBelief* fine_now,
+             const SupportTables* shared);
+
+  const SupportTables& tables() const { return *tables_; }
+
+  // Σ_{i∈O_k} Bel_{t+τ}(i), τ >= 1, adding O_k's entries in its order.
+  double sum_visible(NodeId k, int tau) {
+    return sum(tables_->visible_start[k.index()], tables_->visible_start[k.index() + 1], tables_->visible_local, tau);
+  }
+  // The same over the FOV set of driving `edge` away from its u (from_u) or v.
+  double sum_fov(EdgeId edge, bool from_u, int tau) {
+    const std::size_t s = 2 * edge.index() + (from_u ? 0 : 1);
+    return sum(tables_->fov_start[s], tables_->fov_start[s + 1], tables_->fov_local, tau);
+  }
+
+ private:
+  void extend();
+  const double* at(int tau) {
+    while (steps_ < tau) extend();
+    return values_.data() + static_cast<std::size_t>(tau) * tables_->nodes.size();
+  }
+  double sum(std::uint32_t begin, std::uint32_t end, const std::vector<std::uint32_t>& local, int tau) {
+    if (begin == end) return 0.0;  // nothing of the set can carry belief
+    const double* p = at(tau);
+    double s = 0.0;
+    for (std::uint32_t m = begin; m < end; ++m) s += p[local[m]];
+    return s;
+  }
+
+  const SupportTables* tables_ = nullptr;  // shared, or own_
+  SupportTables own_;
+  const FineBelief* fine_now_ = nullptr;
+  // Row τ of values_ (|D| entries, positions in D) is Bel_{t+τ}, rows 0..steps_.
+  std::vector<double> values_;
+  std::vector<FineBelief> fine_;  // fine_[τ - 1]: the fine belief behind row τ
+  int steps_ = 0;
+};
+
+}  // namespace foresight::search::detail

@@ -1,0 +1,27 @@
+// The selectors' shared tables (selector_tables.hpp).
+#include "foresight/runtime/search/selector_tables.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "search/support_tables.hpp"
+
+namespace foresight::search {
+
+SelectorTables::SelectorTables(const CompiledMap& map, const PersonHmm& hmm)
+    : data_(std::make_unique<detail::SupportTables>()) {
+  const std::size_t n = map.node_count();
+  if (hmm.node_count() != n || map.adjacency.size() != n || map.visible_nodes.size() != n ||
+      map.fov_nodes.size() != 2 * map.edges.size()) {
+    throw std::invalid_argument("SelectorTables: the HMM (" + std::to_string(hmm.node_count()) +
+                                " states) and the map (" + std::to_string(n) +
+                                " nodes, with adjacency and visibility sets) do not fit");
+  }
+  data_->build(map, hmm, nullptr, nullptr);
+}
+
+SelectorTables::~SelectorTables() = default;
+
+std::size_t SelectorTables::support_size() const { return data_->nodes.size(); }
+
+}  // namespace foresight::search
