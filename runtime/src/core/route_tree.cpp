@@ -28,36 +28,39 @@ double tolerance_m(double distance_m) { return 1e-3 + 1e-6 * distance_m; }  // g
 double tie_margin_m(double longest_m) { return 2.0 * tolerance_m(longest_m); }
 
 struct WayIn {
-  Neighbor parent{NodeId(), EdgeId()};  // the tree's parent and edge; invalid when none fits the row
-  bool one_way = false;                 // see RouteTree::one_way_in
+  NodeId parent;         // the tree's parent, invalid when none fits the row
+  EdgeId edge;           // the edge from it
+  bool one_way = false;  // see RouteTree::one_way_in
 };
 
 // The tree's rule at node k (reached, not the root): the smallest-id
 // robot-passable neighbour p with d(p) < d(k) and len + d(p) == d(k) within
 // tol, the shorter edge between equals; and whether it is the only way in
-// within `margin_m`.
-WayIn way_in(const CompiledMap& map, const DistanceRow& from_root, std::size_t k, double margin_m) {
+// within `margin_m`. Arcs in adjacency order (the first of equals wins).
+WayIn way_in(const RobotArcs& arcs, const DistanceRow& from_root, std::size_t k, double margin_m) {
   const double here = from_root[k];
   const double tol = tolerance_m(here);
   WayIn w;
+  double parent_length_m = 0.0;
   int near = 0;
   bool short_edge = false;
-  for (const Neighbor& nb : map.adjacency[k]) {
-    const GraphEdge& e = map.edges[nb.edge.index()];
-    if (!e.robot_passable) continue;
-    const double there = from_root[nb.node];
-    const double gap = std::abs(e.length_m + there - here);
+  for (std::uint32_t a = arcs.start[k]; a < arcs.start[k + 1]; ++a) {
+    const NodeId nb = arcs.node[a];
+    const double length_m = arcs.length_m[a];
+    const double there = from_root[nb];
+    const double gap = std::abs(length_m + there - here);
     if (gap <= margin_m) {
       ++near;
-      short_edge = short_edge || e.length_m <= margin_m;
+      short_edge = short_edge || length_m <= margin_m;
     }
     if (!(there < here) || !(gap <= tol)) continue;
-    if (!w.parent.node.valid() || nb.node < w.parent.node ||
-        (nb.node == w.parent.node && e.length_m < map.edges[w.parent.edge.index()].length_m)) {
+    if (!w.parent.valid() || nb < w.parent || (nb == w.parent && length_m < parent_length_m)) {
       w.parent = nb;
+      w.edge = arcs.edge[a];
+      parent_length_m = length_m;
     }
   }
-  w.one_way = near == 1 && !short_edge && w.parent.node.valid();
+  w.one_way = near == 1 && !short_edge && w.parent.valid();
   return w;
 }
 
@@ -85,13 +88,30 @@ bool RouteTree::sole_route(NodeId to) const {
   return true;
 }
 
+RobotArcs robot_arcs(const CompiledMap& map) {
+  RobotArcs arcs;
+  const std::size_t n = map.adjacency.size();
+  arcs.start.assign(n + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    for (const Neighbor& nb : map.adjacency[k]) {
+      const GraphEdge& e = map.edges[nb.edge.index()];
+      if (!e.robot_passable) continue;
+      arcs.node.push_back(nb.node);
+      arcs.edge.push_back(nb.edge);
+      arcs.length_m.push_back(e.length_m);
+    }
+    arcs.start[k + 1] = static_cast<std::uint32_t>(arcs.node.size());
+  }
+  return arcs;
+}
+
 RouteTree robot_route_tree(const CompiledMap& map, NodeId root) {
   RouteTree t;
-  robot_route_tree_into(map, root, t);
+  robot_route_tree_into(map, robot_arcs(map), root, t);
   return t;
 }
 
-void robot_route_tree_into(const CompiledMap& map, NodeId root, RouteTree& t) {
+void robot_route_tree_into(const CompiledMap& map, const RobotArcs& arcs, NodeId root, RouteTree& t) {
   const std::size_t n = map.node_count();
   t.root = root;
   t.parent.assign(n, NodeId());
@@ -99,7 +119,7 @@ void robot_route_tree_into(const CompiledMap& map, NodeId root, RouteTree& t) {
   t.one_way_in.assign(n, 0);
   t.child_offset.assign(n + 1, 0);
   t.children.clear();
-  if (!root.valid() || root.index() >= n || map.adjacency.size() != n) return;
+  if (!root.valid() || root.index() >= n || map.adjacency.size() != n || arcs.start.size() != n + 1) return;
   const DistanceRow from_root = map.robot_distances_from(root);
   double longest_m = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -108,9 +128,9 @@ void robot_route_tree_into(const CompiledMap& map, NodeId root, RouteTree& t) {
   const double margin_m = tie_margin_m(longest_m);
   for (std::size_t k = 0; k < n; ++k) {
     if (k == root.index() || !std::isfinite(from_root[k])) continue;
-    const WayIn w = way_in(map, from_root, k, margin_m);
-    t.parent[k] = w.parent.node;
-    t.parent_edge[k] = w.parent.edge;
+    const WayIn w = way_in(arcs, from_root, k, margin_m);
+    t.parent[k] = w.parent;
+    t.parent_edge[k] = w.edge;
     t.one_way_in[k] = w.one_way ? 1 : 0;
   }
   // A node whose parent chain does not reach the root (a row that does not
@@ -151,24 +171,24 @@ void robot_route_tree_into(const CompiledMap& map, NodeId root, RouteTree& t) {
   t.child_offset[0] = 0;
 }
 
-bool sole_tree_route(const CompiledMap& map, const DistanceRow& from_root, NodeId root, NodeId to,
-                     std::vector<NodeId>& route) {
+bool sole_tree_route(const CompiledMap& map, const RobotArcs& arcs, const DistanceRow& from_root, NodeId root,
+                     NodeId to, std::vector<NodeId>& route) {
   route.clear();
   const std::size_t n = map.node_count();
-  if (!root.valid() || !to.valid() || root.index() >= n || to.index() >= n || to == root || map.adjacency.size() != n ||
-      !std::isfinite(from_root[to])) {
+  if (!root.valid() || !to.valid() || root.index() >= n || to.index() >= n || to == root ||
+      arcs.start.size() != n + 1 || !std::isfinite(from_root[to])) {
     return false;
   }
   // Every route's end is `to`, so the margin of the longest route is d(root, to)'s.
   const double margin_m = tie_margin_m(from_root[to]);
   route.push_back(to);
   for (NodeId x = to; x != root;) {
-    const WayIn w = way_in(map, from_root, x.index(), margin_m);
+    const WayIn w = way_in(arcs, from_root, x.index(), margin_m);
     if (!w.one_way || route.size() > n) {
       route.clear();
       return false;
     }
-    x = w.parent.node;
+    x = w.parent;
     route.push_back(x);
   }
   std::reverse(route.begin(), route.end());

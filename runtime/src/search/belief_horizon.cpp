@@ -22,17 +22,28 @@ void BeliefHorizon::start(const CompiledMap& map, const PersonHmm& hmm, const Be
   fine_now_ = fine_now;
   steps_ = 0;
   const std::vector<std::uint32_t>& nodes = tables_->nodes;
-  if (values_.size() < nodes.size()) values_.resize(nodes.size());
+  reserve_rows(1, 0);
   if (fine_now == nullptr) {
     for (std::size_t r = 0; r < nodes.size(); ++r) values_[r] = now[static_cast<Eigen::Index>(nodes[r])];
   }
 }
 
+void BeliefHorizon::reserve_rows(std::size_t rows, std::size_t keep) {
+  const std::size_t need = rows * tables_->nodes.size();
+  if (need <= capacity_) return;
+  // At least 64 steps, then doubling: few regrowths, and the memory is kept for later decisions.
+  const std::size_t capacity = std::max({need, 2 * capacity_, 64 * tables_->nodes.size()});
+  std::unique_ptr<double[]> grown(new double[capacity]);
+  if (keep > 0) std::copy(values_.get(), values_.get() + keep, grown.get());
+  values_ = std::move(grown);
+  capacity_ = capacity;
+}
+
 void BeliefHorizon::extend() {
   const std::size_t m = tables_->nodes.size();
   const auto t = static_cast<std::size_t>(steps_);
-  if (values_.size() < (t + 2) * m) values_.resize((t + 2) * m);
-  double* next = values_.data() + (t + 1) * m;
+  reserve_rows(t + 2, (t + 1) * m);
+  double* next = values_.get() + (t + 1) * m;
   if (fine_now_ != nullptr) {
     if (fine_.size() <= t) fine_.emplace_back();
     tables_->hmm->fine_chain().predict_into(t == 0 ? *fine_now_ : fine_[t - 1], fine_[t]);
@@ -41,7 +52,7 @@ void BeliefHorizon::extend() {
     const std::vector<std::uint32_t>& at = tables_->fine_local;
     for (std::size_t s = 0; s < at.size(); ++s) next[at[s]] += f[s];
   } else {
-    tables_->predict(values_.data() + t * m, next);
+    tables_->predict(values_.get() + t * m, next);
   }
   ++steps_;
 }

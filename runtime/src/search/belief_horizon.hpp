@@ -13,6 +13,7 @@
 // before, a decision allocates nothing here.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -35,34 +36,36 @@ class BeliefHorizon {
   const SupportTables& tables() const { return *tables_; }
 
   // Σ_{i∈O_k} Bel_{t+τ}(i), τ >= 1, adding O_k's entries in its order.
-  double sum_visible(NodeId k, int tau) {
-    return sum(tables_->visible_start[k.index()], tables_->visible_start[k.index() + 1], tables_->visible_local, tau);
-  }
+  double sum_visible(NodeId k, int tau) { return sum(tables_->visible, k.index(), tau); }
   // The same over the FOV set of driving `edge` away from its u (from_u) or v.
   double sum_fov(EdgeId edge, bool from_u, int tau) {
-    const std::size_t s = 2 * edge.index() + (from_u ? 0 : 1);
-    return sum(tables_->fov_start[s], tables_->fov_start[s + 1], tables_->fov_local, tau);
+    return sum(tables_->fov, 2 * edge.index() + (from_u ? 0 : 1), tau);
   }
 
  private:
   void extend();
   const double* at(int tau) {
     while (steps_ < tau) extend();
-    return values_.data() + static_cast<std::size_t>(tau) * tables_->nodes.size();
+    return values_.get() + static_cast<std::size_t>(tau) * tables_->nodes.size();
   }
-  double sum(std::uint32_t begin, std::uint32_t end, const std::vector<std::uint32_t>& local, int tau) {
-    if (begin == end) return 0.0;  // nothing of the set can carry belief
+  // Room for `rows` rows, keeping the first `keep` doubles.
+  void reserve_rows(std::size_t rows, std::size_t keep);
+  double sum(const SetTable& sets, std::size_t set, int tau) {
+    const SetTable::Range& r = sets.range[set];
+    if (r.d_begin == r.d_end) return 0.0;  // nothing of the set can carry belief
     const double* p = at(tau);
     double s = 0.0;
-    for (std::uint32_t m = begin; m < end; ++m) s += p[local[m]];
+    for (std::uint32_t m = r.d_begin; m < r.d_end; ++m) s += p[sets.on_d[m]];
     return s;
   }
 
   const SupportTables* tables_ = nullptr;  // shared, or own_
   SupportTables own_;
   const FineBelief* fine_now_ = nullptr;
-  // Row τ of values_ (|D| entries, positions in D) is Bel_{t+τ}, rows 0..steps_.
-  std::vector<double> values_;
+  // Row τ of values_ (|D| entries, positions in D) is Bel_{t+τ}, rows 0..steps_;
+  // not zeroed on growth (every row is written before it is read).
+  std::unique_ptr<double[]> values_;
+  std::size_t capacity_ = 0;      // doubles
   std::vector<FineBelief> fine_;  // fine_[τ - 1]: the fine belief behind row τ
   int steps_ = 0;
 };

@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/core/route_tree.hpp"
@@ -18,6 +19,8 @@ namespace foresight::search {
 namespace {
 
 using detail::BeliefHorizon;
+using detail::SetTable;
+using detail::SupportTables;
 
 constexpr double kScoreTie = 1e-12;
 constexpr double kStepSlack = 1e-4;  // fraction of a step forgiven by the ceil
@@ -70,12 +73,15 @@ struct Scratch {
   BeliefHorizon horizon;
   Scores scores;
   RouteTree tree;
-  std::vector<char> on_tree;              // full: scored by the tree walk
-  std::vector<char> rotated;              // tree walk: the first step into the node rotated at its parent
-  std::vector<std::uint32_t> seen_count;  // tree walk: times each node was observed on the way (0 between walks)
+  std::vector<char> on_tree;  // full: scored by the tree walk
+  std::vector<char> rotated;  // tree walk: the first step into the node rotated at its parent
+  // Tree walk: times each node was observed on the way (0 between walks);
+  // 16 bits when no path can count higher (half the cache lines).
+  std::vector<std::uint16_t> seen_count16;
+  std::vector<std::uint32_t> seen_count32;
   std::vector<Frame> stack;
-  std::vector<const std::vector<NodeId>*> undo;  // observed sets added on the way, to take back
-  std::vector<NodeId> route;                     // one candidate's own route
+  std::vector<std::pair<const std::uint32_t*, const std::uint32_t*>> undo;  // sets observed on the way, to take back
+  std::vector<NodeId> route;                                                // one candidate's own route
   std::vector<EdgeId> route_edges;
   std::vector<int> arrive;
   std::vector<NodeId> rotate_at;
@@ -117,18 +123,25 @@ bool better(const Scores& s, std::size_t a, std::size_t b) {
 // edge's FOV set, or O_node when it turns there (`may_turn`: it just arrived
 // at an intersection that is not the start) because that sees more (Eq. 39).
 struct StepView {
-  const std::vector<NodeId>* seen;
-  double mass;  // predicted belief on `seen` at τ
+  const std::uint32_t* begin;  // the nodes seen (their spatial ranks, support_tables.hpp)
+  const std::uint32_t* end;
+  double mass;  // predicted belief on them at τ
   bool turned;
 };
 
-StepView step_view(const CompiledMap& map, const SelectorOptions& options, BeliefHorizon& horizon,
-                   const std::vector<char>& intersection, EdgeId edge, NodeId node, bool may_turn, int tau) {
-  const bool from_u = map.edges[edge.index()].u == node;
-  StepView v{&map.fov_set(edge, from_u), horizon.sum_fov(edge, from_u, tau), false};
-  if (may_turn && intersection[node.index()]) {
+StepView step_view(const SupportTables& t, const SelectorOptions& options, BeliefHorizon& horizon, EdgeId edge,
+                   NodeId node, bool may_turn, int tau) {
+  const bool from_u = t.edge_u[edge.index()] == node.index();
+  const std::size_t set = 2 * edge.index() + (from_u ? 0 : 1);
+  const SetTable::Range& fov = t.fov.range[set];
+  StepView v{t.fov.all.data() + fov.all_begin, t.fov.all.data() + fov.all_end, horizon.sum_fov(edge, from_u, tau),
+             false};
+  if (may_turn && t.intersection[node.index()]) {
     const double o = horizon.sum_visible(node, tau);
-    if (o > options.rotation_gain_c * v.mass) v = {&map.visible_nodes[node.index()], o, true};
+    if (o > options.rotation_gain_c * v.mass) {
+      const SetTable::Range& seen = t.visible.range[node.index()];
+      v = {t.visible.all.data() + seen.all_begin, t.visible.all.data() + seen.all_end, o, true};
+    }
   }
   return v;
 }
@@ -136,7 +149,8 @@ StepView step_view(const CompiledMap& map, const SelectorOptions& options, Belie
 // The full version's terms of candidate k along its own route s.route /
 // s.route_edges (already reconstructed); its rotations go to s.rotate_at.
 void score_route(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
-                 const std::vector<char>& intersection, Scratch& s, std::size_t k) {
+                 Scratch& s, std::size_t k) {
+  const SupportTables& t = horizon.tables();
   const std::vector<NodeId>& route = s.route;
   const std::vector<EdgeId>& edges = s.route_edges;
   const std::size_t last = route.size() - 1;
@@ -145,7 +159,7 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
   arrive[0] = 0;
   double length_m = 0.0;
   for (std::size_t i = 0; i < last; ++i) {
-    length_m += map.edges[edges[i].index()].length_m;
+    length_m += t.edge_length_m[edges[i].index()];
     arrive[i + 1] = steps_for(length_m, map.parameters.graph.node_spacing_m);
   }
   const int J = std::max(1, arrive[last]);
@@ -162,13 +176,13 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
   std::size_t i = 0;  // last route node reached by step δ
   for (int delta = 1; delta < J; ++delta) {
     while (i + 1 < last && arrive[i + 1] <= delta) ++i;
-    const StepView v =
-        step_view(map, options, horizon, intersection, edges[i], route[i], i >= 1 && arrive[i] == delta, delta + shift);
+    const StepView v = step_view(t, options, horizon, edges[i], route[i], i >= 1 && arrive[i] == delta, delta + shift);
     if (v.turned) s.rotate_at.push_back(route[i]);
     observed_sum += v.mass;
-    total += static_cast<long>(v.seen->size());
-    for (NodeId n : *v.seen) {  // Eq. 38: β_i = 1 the first time i is observed on this path
-      std::uint32_t& seen = s.seen_stamp[n.index()];
+    total += v.end - v.begin;
+    for (const std::uint32_t* n = v.begin; n != v.end;
+         ++n) {  // Eq. 38: β_i = 1 the first time i is observed on this path
+      std::uint32_t& seen = s.seen_stamp[*n];
       if (seen != stamp) {
         seen = stamp;
         ++distinct;
@@ -196,14 +210,15 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
 // robot_route()'s): the walk leaves out the subtrees of nodes with a second
 // way in, whose robot_route() may differ from the tree's; they are scored on
 // their own routes.
+template <typename Count>
 void score_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
-                const std::vector<char>& intersection, bool sole_routes_only, Scratch& s) {
+                bool sole_routes_only, bool all_terms, Scratch& s, std::vector<Count>& count) {
+  const SupportTables& t = horizon.tables();
   const RouteTree& tree = s.tree;
   const std::size_t n = map.node_count();
-  if (s.seen_count.size() != n) s.seen_count.assign(n, 0u);  // each walk takes its counts back
+  if (count.size() != n) count.assign(n, 0);  // each walk takes its counts back
   s.on_tree.assign(n, 0);
   s.rotated.resize(n);
-  std::vector<std::uint32_t>& count = s.seen_count;
   Scores& out = s.scores;
   s.stack.clear();
   s.undo.clear();
@@ -212,7 +227,7 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
     Frame& f = s.stack.back();
     if (f.next_child == tree.child_offset[f.node.index() + 1]) {
       while (s.undo.size() > f.undo_size) {  // leave: the sets observed on the edge into f.node
-        for (NodeId m : *s.undo.back()) --count[m.index()];
+        for (const std::uint32_t* m = s.undo.back().first; m != s.undo.back().second; ++m) --count[*m];
         s.undo.pop_back();
       }
       s.stack.pop_back();
@@ -224,7 +239,7 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
     const EdgeId edge = tree.parent_edge[child.index()];
     Frame next{child,
                tree.child_offset[child.index()],
-               parent.length_m + map.edges[edge.index()].length_m,
+               parent.length_m + t.edge_length_m[edge.index()],
                0,
                parent.shift,
                parent.observed_sum,
@@ -238,26 +253,33 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
     // root) up to the step before arriving here (score_route's loop). Only
     // the first can turn.
     for (int delta = std::max(1, parent.arrive); delta < J; ++delta) {
-      const StepView v = step_view(map, options, horizon, intersection, edge, parent.node,
+      const StepView v = step_view(t, options, horizon, edge, parent.node,
                                    parent.node != tree.root && parent.arrive == delta, delta + next.shift);
       if (v.turned) rotated = 1;
       next.observed_sum += v.mass;
-      next.total += static_cast<long>(v.seen->size());
-      for (NodeId m : *v.seen) {  // Eq. 38: β_i = 1 the first time i is observed on this path
-        if (count[m.index()]++ == 0) ++next.distinct;
+      next.total += v.end - v.begin;
+      for (const std::uint32_t* m = v.begin; m != v.end;
+           ++m) {  // Eq. 38: β_i = 1 the first time i is observed on this path
+        if (count[*m]++ == 0) ++next.distinct;
       }
-      s.undo.push_back(v.seen);
+      s.undo.emplace_back(v.begin, v.end);
       if (v.turned) next.shift += rotate_steps;
     }
     const std::size_t k = child.index();
     s.rotated[k] = rotated;
     if (out.candidate[k]) {
-      out.drive_steps[k] = J;
-      out.alpha[k] = next.total > 0 ? static_cast<double>(next.distinct) / static_cast<double>(next.total) : 1.0;
-      out.path_term[k] = J > 1 ? out.alpha[k] / static_cast<double>(J - 1) * next.observed_sum : 0.0;
-      out.arrival_step[k] = J + next.shift;
-      out.goal_term[k] = horizon.sum_visible(child, out.arrival_step[k]);
-      out.score[k] = out.goal_term[k] + out.path_term[k];
+      const double alpha = next.total > 0 ? static_cast<double>(next.distinct) / static_cast<double>(next.total) : 1.0;
+      const double path_term = J > 1 ? alpha / static_cast<double>(J - 1) * next.observed_sum : 0.0;
+      const int arrival = J + next.shift;
+      const double goal_term = horizon.sum_visible(child, arrival);
+      out.score[k] = goal_term + path_term;
+      if (all_terms) {  // select() needs the score alone: fewer cache lines written
+        out.drive_steps[k] = J;
+        out.alpha[k] = alpha;
+        out.path_term[k] = path_term;
+        out.arrival_step[k] = arrival;
+        out.goal_term[k] = goal_term;
+      }
       s.on_tree[k] = 1;
     }
     s.stack.push_back(next);
@@ -274,7 +296,9 @@ void tree_rotations(const RouteTree& tree, const std::vector<char>& rotated, Nod
 }
 
 // Scores every node into s.scores (and, for `full`, s.tree / s.on_tree).
-void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOptions& options, Scratch& s) {
+// `all_terms` false (select()): only candidate, distance_m and score are kept.
+void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOptions& options, bool all_terms,
+               Scratch& s) {
   if (kind != SelectorKind::kLimited && kind != SelectorKind::kFull) {
     throw std::invalid_argument(std::string("score_candidates: no l_k for selector '") + to_string(kind) + "'");
   }
@@ -294,10 +318,12 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
       out.distance_m[k] = d;
       const bool candidate = k != ctx.robot_node.index() && std::isfinite(d);
       out.candidate[k] = candidate ? 1 : 0;
-      out.drive_steps[k] = candidate ? std::max(1, steps_for(d, spacing_m)) : 0;
-      out.goal_term[k] =
-          candidate ? horizon.sum_visible(NodeId(static_cast<std::int32_t>(k)), out.drive_steps[k]) : 0.0;
-      out.score[k] = out.goal_term[k];
+      const int J = candidate ? std::max(1, steps_for(d, spacing_m)) : 0;
+      out.score[k] = candidate ? horizon.sum_visible(NodeId(static_cast<std::int32_t>(k)), J) : 0.0;
+      if (all_terms) {
+        out.drive_steps[k] = J;
+        out.goal_term[k] = out.score[k];
+      }
     }
     return;
   }
@@ -306,19 +332,32 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
     out.distance_m[k] = from_robot[k];
     const bool candidate = k != ctx.robot_node.index() && std::isfinite(out.distance_m[k]);
     out.candidate[k] = candidate ? 1 : 0;
-    out.drive_steps[k] = candidate ? std::max(1, steps_for(out.distance_m[k], spacing_m)) : 0;
-    out.arrival_step[k] = 0;
-    out.goal_term[k] = out.path_term[k] = out.score[k] = 0.0;
-    out.alpha[k] = 1.0;
+    out.score[k] = 0.0;
+    if (all_terms) {
+      out.drive_steps[k] = candidate ? std::max(1, steps_for(out.distance_m[k], spacing_m)) : 0;
+      out.arrival_step[k] = 0;
+      out.goal_term[k] = out.path_term[k] = 0.0;
+      out.alpha[k] = 1.0;
+    }
   }
-  const std::vector<char>& intersection = horizon.tables().intersection;
   s.seen_stamp.resize(n, 0u);
   const int rotate_steps = rotation_steps(map);
-  robot_route_tree_into(map, ctx.robot_node, s.tree);
+  robot_route_tree_into(map, horizon.tables().arcs, ctx.robot_node, s.tree);
   // Without dense tables the tree's routes are the plans' routes; with them,
   // robot_route()'s, which are the tree's wherever the route is the sole one.
   const bool dense = map.has_dense_distances();
-  score_tree(map, options, rotate_steps, horizon, intersection, dense, s);
+  // A node is counted at most once per step on a route (times its repeats in one set).
+  double farthest_m = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (out.candidate[k]) farthest_m = std::max(farthest_m, out.distance_m[k]);
+  }
+  const double most_counted = (steps_for(farthest_m * 1.001 + 1.0, map.parameters.graph.node_spacing_m) + 2.0) *
+                              static_cast<double>(horizon.tables().most_repeats);
+  if (most_counted < 65535.0) {
+    score_tree(map, options, rotate_steps, horizon, dense, all_terms, s, s.seen_count16);
+  } else {
+    score_tree(map, options, rotate_steps, horizon, dense, all_terms, s, s.seen_count32);
+  }
   for (std::size_t k = 0; k < n; ++k) {
     if (!out.candidate[k] || s.on_tree[k]) continue;
     const NodeId node(static_cast<std::int32_t>(k));
@@ -326,7 +365,7 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
       out.candidate[k] = 0;  // no route fits the distances: not drivable
       continue;
     }
-    score_route(map, options, rotate_steps, horizon, intersection, s, k);
+    score_route(map, options, rotate_steps, horizon, s, k);
   }
 }
 
@@ -341,7 +380,8 @@ bool scored_route(const SearchContext& ctx, SelectorKind kind, const SelectorOpt
     // Without dense tables robot_route() needs the goal's distance row (a
     // Dijkstra); the robot's row gives the same route when it is the sole one.
     if (!map.has_dense_distances() &&
-        sole_tree_route(map, map.robot_distances_from(ctx.robot_node), ctx.robot_node, goal, route)) {
+        sole_tree_route(map, s.horizon.tables().arcs, map.robot_distances_from(ctx.robot_node), ctx.robot_node, goal,
+                        route)) {
       return true;
     }
     if (!robot_route(map, ctx.robot_node, goal, s.route, s.route_edges)) return false;
@@ -354,8 +394,7 @@ bool scored_route(const SearchContext& ctx, SelectorKind kind, const SelectorOpt
     return route.size() >= 2;
   }
   if (!robot_route(map, ctx.robot_node, goal, s.route, s.route_edges) || s.route.size() < 2) return false;
-  score_route(map, options, rotation_steps(map), s.horizon, s.horizon.tables().intersection, s,
-              k);  // again, for its rotations
+  score_route(map, options, rotation_steps(map), s.horizon, s, k);  // again, for its rotations
   route = s.route;
   rotate_at = s.rotate_at;
   return true;
@@ -374,7 +413,7 @@ class HmmSimulationSelector final : public SearchSelector {
   SelectorKind kind() const override { return kind_; }
 
   SearchPlan select(const SearchContext& ctx) override {
-    score_all(ctx, kind_, options_, scratch_);
+    score_all(ctx, kind_, options_, /*all_terms=*/false, scratch_);
     Scores& scores = scratch_.scores;
     const std::size_t n = scores.candidate.size();
     for (;;) {
@@ -688,7 +727,7 @@ double repetition_factor(const std::vector<std::vector<NodeId>>& observed_per_st
 std::vector<CandidateScore> score_candidates(const SearchContext& context, SelectorKind kind,
                                              const SelectorOptions& options) {
   Scratch s;
-  score_all(context, kind, options, s);
+  score_all(context, kind, options, /*all_terms=*/true, s);
   const Scores& scores = s.scores;
   std::vector<CandidateScore> out(scores.candidate.size());
   for (std::size_t k = 0; k < out.size(); ++k) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "search/eigen_sum_order.hpp"
@@ -31,6 +32,40 @@ void gather_fixed(std::index_sequence<L...> /*lengths*/, const SupportTables& t,
   (gather_rows<L>(t.length_start[L], t.length_start[L + 1], t.column.data() + t.row_start[t.length_start[L]],
                   t.value.data() + t.row_start[t.length_start[L]], prev, next),
    ...);
+}
+
+// Each node's rank along a Z-order (Morton) curve over its position in
+// cells of one node spacing, ties by id.
+std::vector<std::uint32_t> spatial_rank(const CompiledMap& m) {
+  const std::size_t n = m.node_count();
+  double x0 = 0.0, y0 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x0 = i == 0 ? m.nodes[i].position.x_m : std::min(x0, m.nodes[i].position.x_m);
+    y0 = i == 0 ? m.nodes[i].position.y_m : std::min(y0, m.nodes[i].position.y_m);
+  }
+  const double cell_m = m.parameters.graph.node_spacing_m > 0.0 ? m.parameters.graph.node_spacing_m : 1.0;
+  auto spread = [](std::uint64_t v) {  // the low 32 bits of v to the even bits
+    v &= 0xffffffffULL;
+    v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
+    v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
+    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
+    v = (v | (v << 2)) & 0x3333333333333333ULL;
+    v = (v | (v << 1)) & 0x5555555555555555ULL;
+    return v;
+  };
+  auto cell = [&](double v) {
+    const double c = std::floor(v / cell_m);
+    return static_cast<std::uint64_t>(std::isfinite(c) ? std::clamp(c, 0.0, 4294967295.0) : 0.0);
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 q = m.nodes[i].position;
+    keyed[i] = {spread(cell(q.x_m - x0)) | (spread(cell(q.y_m - y0)) << 1), static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> rank(n);
+  for (std::size_t r = 0; r < n; ++r) rank[keyed[r].second] = static_cast<std::uint32_t>(r);
+  return rank;
 }
 
 }  // namespace
@@ -77,8 +112,14 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
     for (int k = outer[j]; k < outer[j + 1]; ++k) seed(static_cast<std::size_t>(inner[k]));
   }
 
+  // Node ids carry no locality (neighbours are thousands apart on a floor):
+  // the tables order nodes, sets and counts by a Z-order curve over the
+  // nodes' positions instead, so that what a walk along a route reads lies
+  // close together. Only where things are kept changes, not a number.
+  const std::vector<std::uint32_t> place = spatial_rank(m);
+
   // Row lengths of P on D (every entry of a column on D lies on D), then D
-  // grouped by them, ascending ids within a group.
+  // grouped by them, in spatial order within a group.
   std::vector<std::uint32_t> length(n, 0);
   for (std::size_t j = 0; j < n; ++j) {
     if (!in[j]) continue;
@@ -93,11 +134,13 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
   const std::size_t size = length_start.back();
   nodes.resize(size);
   local.assign(n, kOutside);
+  std::vector<std::uint32_t> by_place(n);
+  for (std::size_t i = 0; i < n; ++i) by_place[place[i]] = static_cast<std::uint32_t>(i);
   std::vector<std::uint32_t> next(length_start.begin(), length_start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::uint32_t i : by_place) {
     if (!in[i]) continue;
     const std::uint32_t r = next[group(i)]++;
-    nodes[r] = static_cast<std::uint32_t>(i);
+    nodes[r] = i;
     local[i] = r;
   }
   sum_end.assign(EigenOrderSum::kSlots, 0);
@@ -128,19 +171,35 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
     }
   }
 
-  auto restrict_sets = [&](const std::vector<std::vector<NodeId>>& sets, std::vector<std::uint32_t>& start,
-                           std::vector<std::uint32_t>& on_d) {
-    start.assign(sets.size() + 1, 0);
-    on_d.clear();
-    for (std::size_t s = 0; s < sets.size(); ++s) {
+  // O_k in spatial order of k, a FOV set in that of the node it is driven from.
+  std::vector<std::uint32_t> visible_order(by_place);
+  std::vector<std::uint32_t> fov_order(m.fov_nodes.size());
+  for (std::size_t s = 0; s < fov_order.size(); ++s) fov_order[s] = static_cast<std::uint32_t>(s);
+  auto from = [&](std::uint32_t s) {
+    const GraphEdge& e = m.edges[s / 2];
+    return place[(s % 2 == 0 ? e.u : e.v).index()];
+  };
+  std::stable_sort(fov_order.begin(), fov_order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return from(a) < from(b); });
+  auto store = [&](const std::vector<std::vector<NodeId>>& sets, const std::vector<std::uint32_t>& order,
+                   SetTable& table) {
+    table.range.assign(sets.size(), {0, 0, 0, 0});
+    table.all.clear();
+    table.on_d.clear();
+    for (std::uint32_t s : order) {
+      SetTable::Range& r = table.range[s];
+      r.all_begin = static_cast<std::uint32_t>(table.all.size());
+      r.d_begin = static_cast<std::uint32_t>(table.on_d.size());
       for (NodeId i : sets[s]) {
-        if (local[i.index()] != kOutside) on_d.push_back(local[i.index()]);
+        table.all.push_back(place[i.index()]);
+        if (local[i.index()] != kOutside) table.on_d.push_back(local[i.index()]);
       }
-      start[s + 1] = static_cast<std::uint32_t>(on_d.size());
+      r.all_end = static_cast<std::uint32_t>(table.all.size());
+      r.d_end = static_cast<std::uint32_t>(table.on_d.size());
     }
   };
-  restrict_sets(m.visible_nodes, visible_start, visible_local);
-  restrict_sets(m.fov_nodes, fov_start, fov_local);
+  store(m.visible_nodes, visible_order, visible);
+  store(m.fov_nodes, fov_order, fov);
   fine_local.clear();
   for (const FineState& x : h.fine_chain().states()) fine_local.push_back(local[x.node.index()]);
 
@@ -153,6 +212,22 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
       if (std::find(seen.begin(), seen.end(), nb.node) == seen.end()) seen.push_back(nb.node);
     }
     intersection[k] = m.nodes[k].kind == NodeKind::kJunction && seen.size() >= 3 ? 1 : 0;
+  }
+
+  arcs = robot_arcs(m);
+  edge_u.resize(m.edges.size());
+  edge_length_m.resize(m.edges.size());
+  for (std::size_t e = 0; e < m.edges.size(); ++e) {
+    edge_u[e] = static_cast<std::uint32_t>(m.edges[e].u.value);
+    edge_length_m[e] = m.edges[e].length_m;
+  }
+  most_repeats = 1;
+  std::vector<std::uint32_t> times(n, 0);
+  for (const auto* sets : {&m.visible_nodes, &m.fov_nodes}) {
+    for (const std::vector<NodeId>& set : *sets) {
+      for (NodeId i : set) most_repeats = std::max(most_repeats, ++times[i.index()]);
+      for (NodeId i : set) times[i.index()] = 0;
+    }
   }
 
   map = &m;

@@ -18,9 +18,25 @@
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
+#include "foresight/runtime/core/route_tree.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
 
 namespace foresight::search::detail {
+
+// A family of node sets (O_k, or the FOV sets), each kept twice: in full as
+// the nodes' spatial ranks (for the repetition counts of Eq. 38) and
+// restricted to D as positions in D (for the sums), each in the set's own
+// order. The sets are stored in an order of their own; set s's ranges
+// are range[s], both of them in one cache line.
+struct SetTable {
+  struct Range {
+    std::uint32_t all_begin, all_end;  // into all
+    std::uint32_t d_begin, d_end;      // into on_d
+  };
+  std::vector<Range> range;
+  std::vector<std::uint32_t> all;
+  std::vector<std::uint32_t> on_d;
+};
 
 struct SupportTables {
   static constexpr std::uint32_t kOutside = 0xffffffffu;
@@ -60,13 +76,17 @@ struct SupportTables {
   std::vector<std::uint32_t> length_start;
   std::vector<std::uint32_t> column;
   std::vector<double> value;
-  // O_k ∩ D and the FOV sets ∩ D as positions in D, in the sets' order
-  // (CSR over k, and over 2 * edge + (from_u ? 0 : 1)).
-  std::vector<std::uint32_t> visible_start, visible_local;
-  std::vector<std::uint32_t> fov_start, fov_local;
+  // O_k (indexed by k) and the FOV sets (by 2 * edge + (from_u ? 0 : 1)).
+  SetTable visible, fov;
   std::vector<std::uint32_t> fine_local;  // per fine state: its node's position in D
   // Eq. 39's intersections: junction nodes with >= 3 distinct robot-passable neighbours.
   std::vector<char> intersection;
+  // The map as the tree walk reads it, in flat arrays: robot arcs; each
+  // edge's u and length.
+  RobotArcs arcs;
+  std::vector<std::uint32_t> edge_u;
+  std::vector<double> edge_length_m;
+  std::uint32_t most_repeats = 1;  // the most times one node is listed in one set (1: no repeats)
 };
 
 }  // namespace foresight::search::detail

@@ -44,19 +44,32 @@ struct RouteTree {
   bool sole_route(NodeId to) const;
 };
 
+// The robot-passable edges around each node, in adjacency order, as flat
+// arrays: what the tree reads, built once per map by callers that build
+// many trees.
+struct RobotArcs {
+  std::vector<std::uint32_t> start;  // node k's arcs: [start[k], start[k + 1])
+  std::vector<NodeId> node;          // the neighbour
+  std::vector<EdgeId> edge;
+  std::vector<double> length_m;
+};
+// Requires map.adjacency (rebuild_adjacency()).
+RobotArcs robot_arcs(const CompiledMap& map);
+
 // Requires map.adjacency (rebuild_adjacency()).
 RouteTree robot_route_tree(const CompiledMap& map, NodeId root);
-// The same into `tree`, reusing its buffers (a selector builds one per decision).
-void robot_route_tree_into(const CompiledMap& map, NodeId root, RouteTree& tree);
+// The same into `tree`, reusing its buffers (a selector builds one per
+// decision); `arcs` = robot_arcs(map).
+void robot_route_tree_into(const CompiledMap& map, const RobotArcs& arcs, NodeId root, RouteTree& tree);
 
 // The tree's route from `root` to `to` alone, read off `from_root` (the
-// root's distance row), without building the tree: true, with the route in
-// `route` (root first), when it is the sole near-shortest route, which
-// robot_route(map, root, to) then gives too; false otherwise (ties, or `to`
-// not reached), and the caller asks robot_route(). O(route length x degree),
-// where robot_route() needs the distance row of `to` (a Dijkstra on maps
-// without dense tables).
-bool sole_tree_route(const CompiledMap& map, const DistanceRow& from_root, NodeId root, NodeId to,
-                     std::vector<NodeId>& route);
+// root's distance row) and `arcs` = robot_arcs(map), without building the
+// tree: true, with the route in `route` (root first), when it is the sole
+// near-shortest route, which robot_route(map, root, to) then gives too;
+// false otherwise (ties, or `to` not reached), and the caller asks
+// robot_route(). O(route length x degree), where robot_route() needs the
+// distance row of `to` (a Dijkstra on maps without dense tables).
+bool sole_tree_route(const CompiledMap& map, const RobotArcs& arcs, const DistanceRow& from_root, NodeId root,
+                     NodeId to, std::vector<NodeId>& route);
 
 }  // namespace foresight
