@@ -2,6 +2,7 @@
 #include "search/belief_horizon.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace foresight::search::detail {
 
@@ -20,12 +21,18 @@ void BeliefHorizon::start(const CompiledMap& map, const PersonHmm& hmm, const Be
     tables_ = &own_;
   }
   fine_now_ = fine_now;
+  rolling_ = false;
   steps_ = 0;
   const std::vector<std::uint32_t>& nodes = tables_->nodes;
-  reserve_rows(1, 0);
+  reserve_rows(2, 0);
   if (fine_now == nullptr) {
     for (std::size_t r = 0; r < nodes.size(); ++r) values_[r] = now[static_cast<Eigen::Index>(nodes[r])];
   }
+}
+
+void BeliefHorizon::keep_last_two() {
+  if (steps_ != 0) throw std::logic_error("BeliefHorizon::keep_last_two after a step was predicted");
+  rolling_ = true;
 }
 
 void BeliefHorizon::reserve_rows(std::size_t rows, std::size_t keep) {
@@ -42,17 +49,18 @@ void BeliefHorizon::reserve_rows(std::size_t rows, std::size_t keep) {
 void BeliefHorizon::extend() {
   const std::size_t m = tables_->nodes.size();
   const auto t = static_cast<std::size_t>(steps_);
-  reserve_rows(t + 2, (t + 1) * m);
-  double* next = values_.get() + (t + 1) * m;
+  if (!rolling_) reserve_rows(t + 2, (t + 1) * m);
+  double* next = values_.get() + row(steps_ + 1) * m;
   if (fine_now_ != nullptr) {
-    if (fine_.size() <= t) fine_.emplace_back();
-    tables_->hmm->fine_chain().predict_into(t == 0 ? *fine_now_ : fine_[t - 1], fine_[t]);
+    const std::size_t f_next = rolling_ ? t % 2 : t;  // fine_ index of step t + 1
+    if (fine_.size() <= f_next) fine_.resize(f_next + 1);
+    tables_->hmm->fine_chain().predict_into(t == 0 ? *fine_now_ : fine_[rolling_ ? (t - 1) % 2 : t - 1], fine_[f_next]);
     std::fill(next, next + m, 0.0);  // FineChain::lump_into, on D
-    const double* f = fine_[t].data();
+    const double* f = fine_[f_next].data();
     const std::vector<std::uint32_t>& at = tables_->fine_local;
     for (std::size_t s = 0; s < at.size(); ++s) next[at[s]] += f[s];
   } else {
-    tables_->predict(values_.get() + t * m, next);
+    tables_->predict(values_.get() + row(steps_) * m, next);
   }
   ++steps_;
 }

@@ -32,9 +32,17 @@ class BeliefHorizon {
   // horizon builds (and keeps) its own. All must outlive the decision.
   void start(const CompiledMap& map, const PersonHmm& hmm, const Belief& now, const FineBelief* fine_now,
              const SupportTables* shared);
+  // Before the first sum: the sums will come in non-decreasing τ (limited's
+  // sweep), so keep only the last two steps (no horizon in memory at all).
+  void keep_last_two();
 
   const SupportTables& tables() const { return *tables_; }
 
+  // Whether O_k holds a node that can carry belief (else its sums are 0).
+  bool sees_belief(NodeId k) const {
+    const SetTable::Range& r = tables_->visible.range[k.index()];
+    return r.d_begin != r.d_end;
+  }
   // Σ_{i∈O_k} Bel_{t+τ}(i), τ >= 1, adding O_k's entries in its order.
   double sum_visible(NodeId k, int tau) { return sum(tables_->visible, k.index(), tau); }
   // The same over the FOV set of driving `edge` away from its u (from_u) or v.
@@ -46,8 +54,9 @@ class BeliefHorizon {
   void extend();
   const double* at(int tau) {
     while (steps_ < tau) extend();
-    return values_.get() + static_cast<std::size_t>(tau) * tables_->nodes.size();
+    return values_.get() + row(tau) * tables_->nodes.size();
   }
+  std::size_t row(int tau) const { return static_cast<std::size_t>(rolling_ ? tau % 2 : tau); }
   // Room for `rows` rows, keeping the first `keep` doubles.
   void reserve_rows(std::size_t rows, std::size_t keep);
   double sum(const SetTable& sets, std::size_t set, int tau) {
@@ -62,11 +71,13 @@ class BeliefHorizon {
   const SupportTables* tables_ = nullptr;  // shared, or own_
   SupportTables own_;
   const FineBelief* fine_now_ = nullptr;
-  // Row τ of values_ (|D| entries, positions in D) is Bel_{t+τ}, rows 0..steps_;
-  // not zeroed on growth (every row is written before it is read).
+  bool rolling_ = false;
+  // Row τ of values_ (|D| entries, positions in D) is Bel_{t+τ}, rows 0..steps_
+  // (rolling: row τ mod 2); not zeroed on growth (every row is written before
+  // it is read).
   std::unique_ptr<double[]> values_;
   std::size_t capacity_ = 0;      // doubles
-  std::vector<FineBelief> fine_;  // fine_[τ - 1]: the fine belief behind row τ
+  std::vector<FineBelief> fine_;  // fine_[τ - 1] (rolling: fine_[(τ - 1) mod 2]): the fine belief behind row τ
   int steps_ = 0;
 };
 

@@ -24,6 +24,9 @@ using detail::SupportTables;
 
 constexpr double kScoreTie = 1e-12;
 constexpr double kStepSlack = 1e-4;  // fraction of a step forgiven by the ceil
+// `limited` keeps every predicted step up to this size (L2-resident), and
+// sweeps with two steps kept above it (building floors: megabytes).
+constexpr double kWholeHorizonBytes = 256.0 * 1024.0;
 
 // robot_steps_for's arithmetic, here so that the scoring loops inline it.
 int steps_for(double distance_m, double spacing_m) {
@@ -87,6 +90,9 @@ struct Scratch {
   std::vector<NodeId> rotate_at;
   std::vector<std::uint32_t> seen_stamp;
   std::uint32_t stamp = 0;
+  std::vector<int> arrive_step;               // limited: J per node (0 for non-candidates)
+  std::vector<std::uint32_t> by_steps_start;  // limited: candidates by J, counting sort
+  std::vector<std::uint32_t> by_steps;
 };
 
 void check_context(const SearchContext& c) {
@@ -307,26 +313,61 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
   const std::size_t n = map.node_count();
   Scores& out = s.scores;
   out.resize(n);
+  s.arrive_step.resize(n);
   const DistanceRow from_robot = map.robot_distances_from(ctx.robot_node);
   const double spacing_m = map.parameters.graph.node_spacing_m;
   BeliefHorizon& horizon = s.horizon;
-  horizon.start(map, ctx.hmm, ctx.belief, ctx.fine_belief, options.tables ? &options.tables->data() : nullptr);
+  const SupportTables* shared = options.tables ? &options.tables->data() : nullptr;
 
-  if (kind == SelectorKind::kLimited) {  // arrival = J, no path term (score_candidates fills those in)
+  if (kind == SelectorKind::kLimited) {       // arrival = J, no path term (score_candidates fills those in)
+    std::vector<int>& steps = s.arrive_step;  // J of the candidates whose O_k can see belief, else 0
+    horizon.start(map, ctx.hmm, ctx.belief, ctx.fine_belief, shared);
+    int last = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const double d = from_robot[k];
       out.distance_m[k] = d;
       const bool candidate = k != ctx.robot_node.index() && std::isfinite(d);
       out.candidate[k] = candidate ? 1 : 0;
+      out.score[k] = 0.0;
       const int J = candidate ? std::max(1, steps_for(d, spacing_m)) : 0;
-      out.score[k] = candidate ? horizon.sum_visible(NodeId(static_cast<std::int32_t>(k)), J) : 0.0;
-      if (all_terms) {
-        out.drive_steps[k] = J;
-        out.goal_term[k] = out.score[k];
+      if (all_terms) out.drive_steps[k] = J;
+      steps[k] = horizon.sees_belief(NodeId(static_cast<std::int32_t>(k))) ? J : 0;
+      last = std::max(last, steps[k]);
+    }
+    const double horizon_bytes =
+        static_cast<double>(horizon.tables().nodes.size()) * (last + 1.0) * static_cast<double>(sizeof(double));
+    if (horizon_bytes <= kWholeHorizonBytes) {  // small: keep every step, score in node order
+      for (std::size_t k = 0; k < n; ++k) {
+        if (steps[k] > 0) out.score[k] = horizon.sum_visible(NodeId(static_cast<std::int32_t>(k)), steps[k]);
       }
+    } else {
+      // Large (a building floor: megabytes): one sweep over τ, the candidates
+      // bucketed by J (counting sort), each scored when its step is
+      // predicted; only two steps are kept. The same sums, in another order.
+      horizon.keep_last_two();
+      std::vector<std::uint32_t>& first = s.by_steps_start;  // J = j: by_steps[first[j] .. first[j + 1])
+      first.assign(static_cast<std::size_t>(last) + 2, 0);
+      for (std::size_t k = 0; k < n; ++k) ++first[static_cast<std::size_t>(steps[k]) + 1];
+      for (std::size_t j = 1; j < first.size(); ++j) first[j] += first[j - 1];
+      s.by_steps.resize(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        s.by_steps[first[static_cast<std::size_t>(steps[k])]++] = static_cast<std::uint32_t>(k);
+      }
+      // first[j] is now where j + 1 starts; j = 0 (nothing to score) is left out.
+      for (std::size_t j = 1, q = first[0]; j <= static_cast<std::size_t>(last); ++j) {
+        for (; q < first[j]; ++q) {
+          const std::uint32_t k = s.by_steps[q];
+          out.score[k] = horizon.sum_visible(NodeId(static_cast<std::int32_t>(k)), static_cast<int>(j));
+        }
+      }
+    }
+    if (all_terms) {
+      for (std::size_t k = 0; k < n; ++k) out.goal_term[k] = out.score[k];
     }
     return;
   }
+
+  horizon.start(map, ctx.hmm, ctx.belief, ctx.fine_belief, shared);
 
   for (std::size_t k = 0; k < n; ++k) {
     out.distance_m[k] = from_robot[k];
