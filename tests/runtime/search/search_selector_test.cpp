@@ -567,6 +567,39 @@ TEST(SearchSelectorFull, WithNothingOnTheWayFullEqualsLimited) {
             select_once(SelectorKind::kLimited, map, hmm, bel, 0).route);
 }
 
+TEST(SearchSelectorLimited, ALongHorizonScoresLikePredictingStepByStep) {
+  // 300 nodes in a line, the person drifting both ways from a spread belief:
+  // the predicted steps up to J = 299 over 300 nodes pass the size above which
+  // `limited` sweeps over τ with two steps kept. Each score must be the sum
+  // over O_k of PersonHmm::predict applied J times, bit for bit.
+  constexpr int kNodes = 300;
+  const CompiledMap map = line(kNodes).finish();
+  std::vector<std::tuple<int, int, double>> moves;
+  for (int k = 0; k < kNodes; ++k) {
+    if (k > 0) moves.emplace_back(k, k - 1, 0.3);
+    if (k + 1 < kNodes) moves.emplace_back(k, k + 1, 0.2);
+  }
+  const search::PersonHmm hmm = hmm_with_moves(map, moves);
+  search::Belief bel = search::Belief::Zero(kNodes);
+  for (int k = 0; k < kNodes; k += 7) bel[k] = 1.0 + k % 5;
+  bel /= bel.sum();
+  constexpr int kRobot = 0;
+  const auto scores = score_candidates(SearchContext{map, hmm, bel, NodeId(kRobot), 0.0}, SelectorKind::kLimited);
+  std::vector<search::Belief> step{bel};
+  int checked = 0;
+  for (std::size_t k = 0; k < map.node_count(); ++k) {
+    if (!scores[k].candidate) continue;
+    const auto J = static_cast<std::size_t>(scores[k].arrival_step);
+    ASSERT_EQ(J, k) << "one node per step along the line";
+    while (step.size() <= J) step.push_back(hmm.predict(step.back()));
+    double want = 0.0;
+    for (NodeId i : map.visible_nodes[k]) want += step[J][static_cast<Eigen::Index>(i.index())];
+    EXPECT_TRUE(test::same_bits(scores[k].score, want)) << k << ": " << scores[k].score << " vs " << want;
+    ++checked;
+  }
+  EXPECT_EQ(checked, kNodes - 1);
+}
+
 // --------------------------------------------------------------------------
 // greedy
 
