@@ -68,6 +68,7 @@ struct Frame {
   double observed_sum;
   long distinct, total;
   std::size_t undo_size;  // observed sets pushed before this node's edge
+  bool sole;              // one way in all along the route (route_tree.hpp)
 };
 
 // Buffers and tables reused from one decision to the next (one selector per
@@ -212,10 +213,11 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
 // carries score_route's running state (metres, rotation shift, observed sum,
 // observed-set counts) down the tree and undoes it on the way back. Per route
 // the additions are those of score_route, in its order, so the scores are the
-// same numbers. `sole_routes_only` (maps with dense tables, whose routes are
-// robot_route()'s): the walk leaves out the subtrees of nodes with a second
-// way in, whose robot_route() may differ from the tree's; they are scored on
-// their own routes.
+// same numbers. Every candidate the tree reaches gets the tree route's
+// terms; on_tree marks those whose plan route is the tree's for sure: all of
+// them, or with `sole_routes_only` (maps with dense tables, whose routes are
+// robot_route()'s) those with one way in all along, the others being checked
+// against robot_route() afterwards.
 template <typename Count>
 void score_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
                 bool sole_routes_only, bool all_terms, Scratch& s, std::vector<Count>& count) {
@@ -228,7 +230,7 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
   Scores& out = s.scores;
   s.stack.clear();
   s.undo.clear();
-  s.stack.push_back({tree.root, tree.child_offset[tree.root.index()], 0.0, 0, 0, 0.0, 0, 0, 0});
+  s.stack.push_back({tree.root, tree.child_offset[tree.root.index()], 0.0, 0, 0, 0.0, 0, 0, 0, true});
   while (!s.stack.empty()) {
     Frame& f = s.stack.back();
     if (f.next_child == tree.child_offset[f.node.index() + 1]) {
@@ -240,7 +242,6 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
       continue;
     }
     const NodeId child = tree.children[f.next_child++];
-    if (sole_routes_only && !tree.one_way_in[child.index()]) continue;
     const Frame parent = f;  // copy: push_back may move the stack
     const EdgeId edge = tree.parent_edge[child.index()];
     Frame next{child,
@@ -251,7 +252,8 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
                parent.observed_sum,
                parent.distinct,
                parent.total,
-               s.undo.size()};
+               s.undo.size(),
+               parent.sole && tree.one_way_in[child.index()] != 0};
     next.arrive = steps_for(next.length_m, map.parameters.graph.node_spacing_m);
     const int J = std::max(1, next.arrive);
     char rotated = 0;
@@ -286,10 +288,20 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
         out.arrival_step[k] = arrival;
         out.goal_term[k] = goal_term;
       }
-      s.on_tree[k] = 1;
+      s.on_tree[k] = !sole_routes_only || next.sole ? 1 : 0;
     }
     s.stack.push_back(next);
   }
+}
+
+// Whether `route` over `edges` is the tree's route to its last node.
+bool is_tree_route(const RouteTree& tree, const std::vector<NodeId>& route, const std::vector<EdgeId>& edges) {
+  NodeId z = route.back();
+  for (std::size_t i = route.size() - 1; i > 0; --i) {
+    if (z != route[i] || tree.parent_edge[z.index()] != edges[i - 1]) return false;
+    z = tree.parent[z.index()];
+  }
+  return z == tree.root && z == route[0];
 }
 
 // The intermediate rotations of the tree's route to k (score_tree's walk).
@@ -404,6 +416,10 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
     const NodeId node(static_cast<std::int32_t>(k));
     if (!dense || !robot_route(map, ctx.robot_node, node, s.route, s.route_edges) || s.route.size() < 2) {
       out.candidate[k] = 0;  // no route fits the distances: not drivable
+      continue;
+    }
+    if (is_tree_route(s.tree, s.route, s.route_edges)) {
+      s.on_tree[k] = 1;  // score_tree gave this route's terms
       continue;
     }
     score_route(map, options, rotate_steps, horizon, s, k);
