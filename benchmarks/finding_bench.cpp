@@ -10,8 +10,10 @@
 // "Finding" section of docs/benchmarks.md.
 //
 // Benchmarks:
-//   BM_FindDecision/<method>/<env>  one make_selector(kind)->select(context);
-//       iterations cycle through a fixed list of robot start nodes (the
+//   BM_FindDecision/<method>/<env>  one make_selector(kind)->select(context),
+//       the selector handed the map's SelectorTables built once before the
+//       loop (as find-bench and a SearchSession's kept selector have them
+//       after the first decision); iterations cycle through a fixed list of robot start nodes (the
 //       reported time is the mean over them; slowest_start_s and
 //       fastest_start_s are the per-start-node means).
 //   BM_FindHmmStep/find1  predict() then observe_negative() with the FOV set
@@ -294,10 +296,15 @@ void BM_FindDecision(benchmark::State& state, const Environment* env, const std:
   std::vector<std::int64_t> count(k, 0);
   std::size_t i = 0;
   try {
+    search::SelectorOptions options;
+    if (kind == SelectorKind::kLimited || kind == SelectorKind::kFull) {
+      options.tables = std::make_shared<const search::SelectorTables>(env->map, *env->hmm);
+    }
     for (auto _ : state) {
       const auto t0 = std::chrono::steady_clock::now();
-      const search::SearchPlan plan = search::make_selector(kind)->select(
-          search::SearchContext{env->map, *env->hmm, beliefs[i], env->start_nodes[i], time_s});
+      const search::SearchPlan plan =
+          search::make_selector(kind, options)
+              ->select(search::SearchContext{env->map, *env->hmm, beliefs[i], env->start_nodes[i], time_s});
       benchmark::DoNotOptimize(plan.route.data());
       sum_s[i] += seconds_since(t0);
       ++count[i];
