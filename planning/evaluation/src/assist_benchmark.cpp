@@ -64,22 +64,23 @@ AssistBenchmarkResult run_assist_benchmark(const CompiledMap& robot_map, const Q
   AssistBenchmarkResult result;
   result.options = options;
   result.step_s = step_seconds(map.parameters);
+  const RunRange range = checked_run_range(options.run_range, options.runs);
   for (assist::AssistMethod m : options.methods)
-    result.methods.push_back({m, std::vector<AssistRun>(static_cast<std::size_t>(options.runs))});
+    result.methods.push_back({m, std::vector<AssistRun>(static_cast<std::size_t>(range.size()))});
   const std::size_t method_count = options.methods.size();
-  const std::size_t total = static_cast<std::size_t>(options.runs) * method_count;
+  const std::size_t total = static_cast<std::size_t>(range.size()) * method_count;
   SharedProgress shared(progress, "runs", total);
   shared.start();
   parallel_for_indexed(
       options.threads, total,
       [&](std::size_t item) {
-        const std::size_t k = item / method_count;
+        const std::size_t k = static_cast<std::size_t>(range.begin) + item / method_count;  // the run's index
         const std::size_t m = item % method_count;
         assist::AssistSessionOptions session = options.session;
         session.method = options.methods[m];
         const assist::AssistEpisodeResult e = assist::run_assist_episode(
             map, hmm, shared_tables, session, sim::episode_seed(options.seed, k), options.episode);
-        AssistRun& run = result.methods[m].runs[k];
+        AssistRun& run = result.methods[m].runs[item / method_count];
         run.found = e.found;
         run.first_found_s = e.first_found_s;
         run.with_person_pct =

@@ -26,19 +26,19 @@ void check_methods(const std::vector<SelectorKind>& methods) {
   }
 }
 
-// Runs `runs` episodes of every method into `out` (pre-sized), work items
-// handed out in (episode, method) order.
+// Runs the episodes of `range` of every method into `out` (pre-sized), work
+// items handed out in (episode, method) order.
 void run_episodes(const CompiledMap& map, const search::PersonHmm& hmm, const std::vector<SelectorKind>& methods,
-                  int runs, std::uint64_t seed, int threads, const search::EpisodeOptions& episode,
+                  RunRange range, std::uint64_t seed, int threads, const search::EpisodeOptions& episode,
                   std::vector<MethodEpisodes>& out, SharedProgress& progress) {
   const std::size_t m = methods.size();
   parallel_for_indexed(
-      threads, static_cast<std::size_t>(runs) * m,
+      threads, static_cast<std::size_t>(range.size()) * m,
       [&](std::size_t item) {
         const std::size_t k = item / m;
         const std::size_t method = item % m;
-        out[method].episodes[k] =
-            search::run_search_episode(map, hmm, methods[method], sim::episode_seed(seed, k), episode);
+        out[method].episodes[k] = search::run_search_episode(
+            map, hmm, methods[method], sim::episode_seed(seed, static_cast<std::size_t>(range.begin) + k), episode);
       },
       &progress);
 }
@@ -93,17 +93,18 @@ FindBenchmarkResult run_find_benchmark(const CompiledMap& map, const search::Per
   if (options.runs < 1) throw std::invalid_argument("runs must be at least 1");
   if (options.threads < 1) throw std::invalid_argument("threads must be at least 1");
   check_methods(options.methods);
+  const RunRange range = checked_run_range(options.run_range, options.runs);
   FindBenchmarkResult result;
   result.options = options;
   for (const SelectorKind kind : options.methods) {
     MethodEpisodes m;
     m.kind = kind;
-    m.episodes.resize(static_cast<std::size_t>(options.runs));
+    m.episodes.resize(static_cast<std::size_t>(range.size()));
     result.methods.push_back(std::move(m));
   }
-  SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * options.methods.size());
+  SharedProgress shared(progress, "episodes", static_cast<std::size_t>(range.size()) * options.methods.size());
   shared.start();
-  run_episodes(map, hmm, options.methods, options.runs, options.seed, options.threads, options.episode, result.methods,
+  run_episodes(map, hmm, options.methods, range, options.seed, options.threads, options.episode, result.methods,
                shared);
   return result;
 }
@@ -226,7 +227,8 @@ CalibrationResult calibrate_time_limit(const CompiledMap& map, const search::Per
       m.episodes.resize(static_cast<std::size_t>(options.runs));
       runs.push_back(std::move(m));
     }
-    run_episodes(map, hmm, options.methods, options.runs, options.seed, options.threads, episode, runs, shared);
+    run_episodes(map, hmm, options.methods, RunRange{0, options.runs}, options.seed, options.threads, episode, runs,
+                 shared);
     CalibrationRow row;
     row.limit_s = limit;
     double objective_sum = 0.0;

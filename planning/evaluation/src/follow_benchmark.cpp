@@ -53,20 +53,21 @@ FollowBenchmarkResult run_follow_benchmark(const CompiledMap& map, const std::ve
   result.step_s = step_seconds(map.parameters);
   for (follow::FollowMethod m : options.methods)
     if (m == follow::FollowMethod::kLearned) result.variant = variant.name;
+  const RunRange range = checked_run_range(options.run_range, options.runs);
   for (follow::FollowMethod m : options.methods)
-    result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(options.runs))});
+    result.methods.push_back({m, std::vector<FollowRun>(static_cast<std::size_t>(range.size()))});
   const std::size_t method_count = options.methods.size();
-  SharedProgress shared(progress, "episodes", static_cast<std::size_t>(options.runs) * method_count);
+  SharedProgress shared(progress, "episodes", static_cast<std::size_t>(range.size()) * method_count);
   shared.start();
   parallel_for_indexed(
-      options.threads, static_cast<std::size_t>(options.runs) * method_count,
+      options.threads, static_cast<std::size_t>(range.size()) * method_count,
       [&](std::size_t item) {
-        const std::size_t k = item / method_count;
+        const std::size_t k = static_cast<std::size_t>(range.begin) + item / method_count;  // the run's index
         const std::size_t m = item % method_count;
         const std::size_t t = k % test.size();
         const follow::FollowEpisodeResult e = follow::run_follow_episode(
             map, space, test[t], *policies[m][t], sim::episode_seed(options.seed, k), options.simulation);
-        FollowRun& run = result.methods[m].runs[k];
+        FollowRun& run = result.methods[m].runs[item / method_count];
         run.trajectory = static_cast<std::int32_t>(t);
         run.route = test[t].route;
         run.met = e.met;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -118,6 +120,19 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
     by_start[t.from_destination].push_back(&t);
   }
   if (by_start.empty()) throw std::invalid_argument("follow training: no training trajectory");
+  if (!options.only_start.empty()) {
+    for (auto it = by_start.begin(); it != by_start.end();) {
+      it = map.destinations[static_cast<std::size_t>(it->first)].name == options.only_start ? std::next(it)
+                                                                                            : by_start.erase(it);
+    }
+    if (by_start.empty()) {
+      std::string starts;
+      for (const std::string& name : follow_training_starts(map, trajectories))
+        starts += (starts.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("follow training: start '" + options.only_start +
+                                  "' has no training trajectory (starts: " + starts + ")");
+    }
+  }
 
   // Direct following's path on each training trajectory: the success bar of Eq. 31.
   const follow::DirectFollowingPolicy direct(space);
@@ -185,6 +200,20 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
   m["prediction_steps"] = std::to_string(options.simulation.filter.prediction_steps);
   m["training_trajectories"] = std::to_string(trajectory_count);
   return result;
+}
+
+std::vector<std::string> follow_training_starts(const CompiledMap& map,
+                                                const std::vector<follow::PersonTrajectory>& trajectories) {
+  std::set<std::int32_t> starts;
+  for (const follow::PersonTrajectory& t : trajectories) {
+    if (t.split == follow::TrajectorySplit::kTrain) starts.insert(t.from_destination);
+  }
+  std::vector<std::string> names;
+  for (const std::int32_t s : starts) {
+    if (s < 0 || static_cast<std::size_t>(s) >= map.destinations.size()) continue;  // validate_trajectory refuses it
+    names.push_back(map.destinations[static_cast<std::size_t>(s)].name);
+  }
+  return names;
 }
 
 LearningCurveSummary summarize_learning_curve(const std::vector<SarsaEpisodeStats>& curve, double r_max) {

@@ -184,6 +184,25 @@ TEST(FindBenchmark, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_TRUE(any_difference);
 }
 
+TEST(FindBenchmark, RunRangeRunsThoseEpisodesWithTheirUnshardedSeeds) {
+  const Fixture& f = fixture();
+  NullProgress quiet;
+  const FindBenchmarkResult whole = run_find_benchmark(f.map, f.hmm, small_options(2), quiet);
+  FindBenchmarkOptions o = small_options(2);
+  o.run_range = RunRange{3, 7};
+  const FindBenchmarkResult part = run_find_benchmark(f.map, f.hmm, o, quiet);
+  for (std::size_t m = 0; m < part.methods.size(); ++m) {
+    ASSERT_EQ(part.methods[m].episodes.size(), 4u);
+    for (std::size_t k = 0; k < 4; ++k) {
+      EXPECT_TRUE(same(part.methods[m].episodes[k], whole.methods[m].episodes[3 + k])) << m << "/" << k;
+    }
+  }
+  o.run_range = RunRange{5, 5};
+  EXPECT_TRUE(run_find_benchmark(f.map, f.hmm, o, quiet).methods[0].episodes.empty());
+  o.run_range = RunRange{8, 11};
+  EXPECT_THROW(run_find_benchmark(f.map, f.hmm, o, quiet), std::invalid_argument);
+}
+
 TEST(FindBenchmark, SummaryIsTheStatisticsOfTheEpisodes) {
   const Fixture& f = fixture();
   NullProgress quiet;

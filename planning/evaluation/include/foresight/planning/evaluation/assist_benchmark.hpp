@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "foresight/planning/evaluation/paired_statistics.hpp"
+#include "foresight/planning/evaluation/shard.hpp"
 #include "foresight/runtime/assist/assist_simulation.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/progress.hpp"
@@ -38,6 +39,7 @@ struct AssistBenchmarkOptions {
   int threads = 1;                       // >= 1; the results do not depend on it
   assist::AssistSessionOptions session;  // the method is set per method
   assist::AssistEpisodeOptions episode;  // 20 minutes, 2 m, 30 s
+  std::optional<RunRange> run_range;     // a shard: only these runs (default: all)
 };
 
 struct AssistRun {
@@ -54,7 +56,7 @@ struct AssistRun {
 
 struct AssistMethodRuns {
   assist::AssistMethod method = assist::AssistMethod::kHandoff;
-  std::vector<AssistRun> runs;  // index k = run k
+  std::vector<AssistRun> runs;  // index k = run k (run_range.begin + k in a shard)
 };
 
 struct AssistBenchmarkResult {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "foresight/planning/evaluation/paired_statistics.hpp"
+#include "foresight/planning/evaluation/shard.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/progress.hpp"
 #include "foresight/runtime/search/person_hmm.hpp"
@@ -31,15 +32,16 @@ std::vector<search::SelectorKind> parse_find_methods(const std::string& comma_se
 
 struct FindBenchmarkOptions {
   std::vector<search::SelectorKind> methods = all_find_methods();
-  int runs = 100;                  // N episodes, >= 1
-  std::uint64_t seed = 1;          // episode k uses sim::episode_seed(seed, k)
-  int threads = 1;                 // >= 1; the results do not depend on it
-  search::EpisodeOptions episode;  // time limit (switch to greedy), max time, selector options
+  int runs = 100;                     // N episodes, >= 1
+  std::uint64_t seed = 1;             // episode k uses sim::episode_seed(seed, k)
+  int threads = 1;                    // >= 1; the results do not depend on it
+  search::EpisodeOptions episode;     // time limit (switch to greedy), max time, selector options
+  std::optional<RunRange> run_range;  // a shard: only these episode indices (default: all runs)
 };
 
 struct MethodEpisodes {
   search::SelectorKind kind = search::SelectorKind::kGreedy;
-  std::vector<search::EpisodeResult> episodes;  // index k = episode k
+  std::vector<search::EpisodeResult> episodes;  // index k = episode k (run_range.begin + k in a shard)
 };
 
 struct FindBenchmarkResult {
@@ -50,8 +52,9 @@ struct FindBenchmarkResult {
 // Runs options.runs x options.methods.size() episodes with
 // search::run_search_episode. Progress: stage "episodes", fraction of
 // episodes done (reported from the worker threads, one call at a time).
-// Throws std::invalid_argument for runs < 1, threads < 1, no methods or a
-// repeated method; rethrows the first exception of an episode.
+// Throws std::invalid_argument for runs < 1, threads < 1, no methods, a
+// repeated method or a run range outside the runs; rethrows the first
+// exception of an episode.
 FindBenchmarkResult run_find_benchmark(const CompiledMap& map, const search::PersonHmm& hmm,
                                        const FindBenchmarkOptions& options, ProgressSink& progress);
 

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "foresight/planning/evaluation/paired_statistics.hpp"
+#include "foresight/planning/evaluation/shard.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 #include "foresight/runtime/core/progress.hpp"
 #include "foresight/runtime/core/q_table.hpp"
@@ -40,6 +41,7 @@ struct FollowBenchmarkOptions {
   std::uint64_t seed = 1;
   int threads = 1;                             // >= 1; the results do not depend on it
   follow::FollowSimulationOptions simulation;  // 1000 particles, i = 3, 100 steps
+  std::optional<RunRange> run_range;           // a shard: only these runs (default: all)
 };
 
 struct FollowRun {
@@ -58,7 +60,7 @@ constexpr double kFollowStuckSeconds = 20.0;
 
 struct FollowMethodRuns {
   follow::FollowMethod method = follow::FollowMethod::kDirect;
-  std::vector<FollowRun> runs;  // index k = run k
+  std::vector<FollowRun> runs;  // index k = run k (run_range.begin + k in a shard)
 };
 
 struct FollowBenchmarkResult {

@@ -53,6 +53,11 @@ struct FollowTrainingOptions {
   // The dissertation's method as written, or a measured change of it
   // (follow_variant.hpp). Its replacing_traces overrides sarsa.traces.
   follow::FollowVariant variant;
+  // Non-empty: train only the tables of this start destination (follow-train
+  // --start, one job per start on a cluster). Each start's tables depend on
+  // its own trajectories and seeds only, so they equal that start's tables
+  // of a run over all starts.
+  std::string only_start;
 };
 // Throws std::invalid_argument naming the first bad field.
 void validate(const FollowTrainingOptions& options);
@@ -124,9 +129,15 @@ struct LearningCurveSummary {
 };
 LearningCurveSummary summarize_learning_curve(const std::vector<SarsaEpisodeStats>& curve, double r_max);
 
+// The start destinations that get tables, in table order (destination
+// order): those of the training trajectories (split kTrain).
+std::vector<std::string> follow_training_starts(const CompiledMap& map,
+                                                const std::vector<follow::PersonTrajectory>& trajectories);
+
 // Trains one table per start destination of `training` (trajectories with
-// split kTrain; others are ignored). Progress: stage "sarsa". Throws
-// std::invalid_argument for no training trajectory or a bad option.
+// split kTrain; others are ignored), or of options.only_start alone.
+// Progress: stage "sarsa". Throws std::invalid_argument for no training
+// trajectory, an only_start without any, or a bad option.
 FollowTrainingResult train_follow_policies(const CompiledMap& map,
                                            const std::vector<follow::PersonTrajectory>& trajectories,
                                            const FollowTrainingOptions& options, ProgressSink& progress);
