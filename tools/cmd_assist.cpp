@@ -8,9 +8,11 @@
 #include <ostream>
 #include <sstream>
 
+#include "assist_bench_part.hpp"
 #include "assist_episode_file.hpp"
 #include "assist_plot.hpp"
 #include "bench_cli.hpp"
+#include "bench_part.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "follow_inputs.hpp"
@@ -38,20 +40,6 @@ std::vector<assist::AssistMethod> parse_assist_methods(const std::string& text) 
   }
   if (out.empty()) throw UsageError("--methods: no method");
   return out;
-}
-
-json summary_json(const SampleSummary& s, int decimals) {
-  return {{"mean", fixed_number(s.mean, decimals)},
-          {"median", fixed_number(s.median, decimals)},
-          {"ci95", fixed_number(s.ci95_half_width, decimals)},
-          {"count", s.count}};
-}
-
-json t_json(const PairedTTest& t) {
-  return {{"pairs", t.count},
-          {"mean_difference", fixed_number(t.mean_difference, 3)},
-          {"t", fixed_number(t.t, 4)},
-          {"p", p_value(t.p_two_tailed)}};
 }
 
 }  // namespace
@@ -101,6 +89,7 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "episode-run", po::value<std::string>()->default_value("0"), "run index of --episode-json")(
         "episode-method", po::value<std::string>()->default_value("handoff"), "method of --episode-json")(
         "json", "machine-readable output on stdout")("quiet,q", "no progress on stderr");
+    add_shard_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -175,6 +164,8 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
       options.session.search.switch_to_greedy_after_s =
           parse_seconds("switch-to-greedy-s", vm["switch-to-greedy-s"].as<std::string>());
 
+    const std::optional<ShardSpec> shard = shard_option(vm, {"plot", "episode-json"});
+    if (shard) options.run_range = shard_run_range(*shard, options.runs);
     if (vm.count("plot")) check_image_path(vm["plot"].as<std::string>(), "--plot");
     assist::AssistMethod episode_method = assist::AssistMethod::kHandoff;
     std::size_t episode_run = 0;
@@ -235,32 +226,20 @@ int run_assist_bench(const Args& args, std::ostream& out, std::ostream& err) {
     j["speed_classes"] = options.session.handoff.speed_classes;
     j["rotation_gain_c"] = fixed_number(options.session.search.selector_options.rotation_gain_c, 3);
     j["view_report"] = options.episode.report_line_of_sight ? "line-of-sight" : "compiled";
-    json m = json::object();
-    for (const AssistMethodSummary& s : methods) {
-      json e;
-      e["found_pct"] = fixed_number(s.found_pct, 2);
-      e["with_person_pct"] = summary_json(s.with_person_pct, 2);
-      e["first_found_s"] = summary_json(s.first_found_s, 2);
-      e["refind_s"] = summary_json(s.refind_s, 2);
-      e["censored_refinds"] = s.censored_refinds;
-      e["losses"] = s.losses;
-      e["losses_per_hour"] = fixed_number(s.losses_per_hour, 2);
-      e["arrivals"] = s.arrivals;
-      e["met_at_destination_pct"] = fixed_number(s.met_at_destination_pct, 2);
-      m[assist::to_string(s.method)] = e;
+    add_assist_summary_json(j, methods, pairs);
+    if (shard) {
+      j["methods"] = nullptr;  // merge fills in the statistics of all shards
+      j["pairs"] = nullptr;
+      const PartHeader header{"assist-bench",
+                              canonical_arguments(vm),
+                              options.seed,
+                              map_checksum(map.source_hash),
+                              file_checksums({policy_path}),
+                              *shard,
+                              options.runs};
+      write_part(part_json(header, j, assist_records_json(result)), vm, out);
+      return kExitOk;
     }
-    j["methods"] = m;
-    json p = json::array();
-    for (const AssistPairSummary& s : pairs) {
-      p.push_back({{"a", assist::to_string(s.a)},
-                   {"b", assist::to_string(s.b)},
-                   {"refind_ratio", fixed_number(s.refind_ratio, 4)},
-                   {"with_person_pct", t_json(s.with_person_pct)},
-                   {"first_found_s", t_json(s.first_found_s)},
-                   {"refind_s", t_json(s.refind_s)},
-                   {"met_at_destination_pct", t_json(s.met_at_destination_pct)}});
-    }
-    j["pairs"] = p;
     if (vm.count("json")) {
       out << j.dump(2) << "\n";
     } else {

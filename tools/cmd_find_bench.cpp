@@ -30,6 +30,7 @@
 #include "bench_cli.hpp"
 #include "cli_common.hpp"
 #include "compute_plot.hpp"
+#include "find_bench_part.hpp"
 #include "find_plot.hpp"
 #include "foresight/planning/evaluation/find_benchmark.hpp"
 #include "foresight/preprocess/compile_map.hpp"
@@ -128,37 +129,7 @@ json bench_json(const Environment& env, const FindBenchmarkResult& r, const Find
   if (r.options.episode.selector.one_step_move != search::OneStepMove::kTimeStep) {
     j["one_step_move"] = search::to_string(r.options.episode.selector.one_step_move);
   }
-  json methods = json::object();
-  for (const FindMethodSummary& m : s.methods) {
-    json e;
-    e["mean_search_s"] = fixed_number(m.search_s.mean);
-    e["median_search_s"] = fixed_number(m.search_s.median);
-    e["ci95_s"] = fixed_number(m.search_s.ci95_half_width);
-    e["relative_to_greedy_pct"] = m.relative_to_greedy ? fixed_number(m.relative_to_greedy->percent) : json(nullptr);
-    e["relative_to_greedy_ci95_pct"] =
-        m.relative_to_greedy ? fixed_number(m.relative_to_greedy->ci95_half_width_percent) : json(nullptr);
-    e["relative_to_one_step_pct"] =
-        m.relative_to_one_step ? fixed_number(m.relative_to_one_step->percent) : json(nullptr);
-    e["relative_to_one_step_ci95_pct"] =
-        m.relative_to_one_step ? fixed_number(m.relative_to_one_step->ci95_half_width_percent) : json(nullptr);
-    e["switched_to_greedy_pct"] = fixed_number(m.switched_to_greedy_pct);
-    e["found_pct"] = fixed_number(m.found_pct);
-    e["mean_robot_path_m"] = fixed_number(m.mean_robot_path_m);
-    methods[search::to_string(m.kind)] = e;
-  }
-  j["methods"] = methods;
-  json tests = json::array();
-  for (const FindPairTest& p : s.pairs) {
-    json t;
-    t["a"] = search::to_string(p.a);
-    t["b"] = search::to_string(p.b);
-    t["p"] = p_value(p.test.p_two_tailed);
-    t["t"] = fixed_number(p.test.t);
-    t["mean_difference_s"] = fixed_number(p.test.mean_difference);
-    t["ci95_difference_s"] = fixed_number(p.test.ci95_half_width);
-    tests.push_back(t);
-  }
-  j["paired_t_tests"] = tests;
+  add_find_summary_json(j, s);
   return j;
 }
 
@@ -395,6 +366,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "another scenario's graph) or auto (position with --against, node otherwise)")("quiet,q",
                                                                                        "no progress on stderr");
     add_selector_options(visible);
+    add_shard_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -423,6 +395,8 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     }
     options.episode.max_time_s = parse_seconds("max-time", vm["max-time"].as<std::string>());
     options.episode.selector = selector_options(vm);
+    const std::optional<ShardSpec> shard = shard_option(vm, {"against", "plot"});
+    if (shard) options.run_range = shard_run_range(*shard, options.runs);
     const std::string robot_start = vm["robot-start"].as<std::string>();
     if (robot_start == "position" || (robot_start == "auto" && vm.count("against"))) {
       options.episode.robot_start = search::RobotStart::kPosition;
@@ -474,11 +448,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     const FindBenchmarkResult result = run_find_benchmark(env.map, env.hmm, options, progress);
     const FindBenchmarkSummary summary = summarize(result);
     json j = bench_json(env, result, summary, has_time_limit);
-    if (vm.count("time-decisions")) {
-      for (const FindMethodSummary& m : summary.methods) {
-        j["methods"][search::to_string(m.kind)]["mean_decision_us"] = fixed_number(m.mean_decision_us, 1);
-      }
-    }
+    if (vm.count("time-decisions")) add_find_decision_times(j, summary);
     if (options.episode.replay) {
       j["replay"] = {
           {"files", replay_files},
@@ -497,6 +467,19 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       ProgressBar other_progress(err, "find-bench " + other.name, quiet);
       const FindBenchmarkResult other_result = run_find_benchmark(other.map, other.hmm, options, other_progress);
       j["against"] = against_json(other, compare_find_benchmarks(result, other_result));
+    }
+    if (shard) {
+      j["methods"] = nullptr;  // merge fills in the statistics of all shards
+      j["paired_t_tests"] = nullptr;
+      const PartHeader header{"find-bench",
+                              canonical_arguments(vm),
+                              options.seed,
+                              map_checksum(env.map.source_hash),
+                              file_checksums(replay_files),
+                              *shard,
+                              options.runs};
+      write_part(part_json(header, j, find_records_json(result, vm.count("time-decisions") > 0)), vm, out);
+      return kExitOk;
     }
     if (vm.count("json")) {
       out << j.dump(2) << "\n";

@@ -19,7 +19,9 @@
 #include <sstream>
 
 #include "bench_cli.hpp"
+#include "bench_part.hpp"
 #include "cli_common.hpp"
+#include "follow_bench_part.hpp"
 #include "follow_inputs.hpp"
 #include "follow_plot.hpp"
 #include "follow_trajectory_file.hpp"
@@ -30,6 +32,7 @@
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 #include "map_render.hpp"
+#include "policy_parts.hpp"
 
 namespace po = boost::program_options;
 using json = nlohmann::ordered_json;
@@ -161,7 +164,10 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
         "(docs/following.md); changes joined by '+' for a custom set")(
         "episodes", po::value<std::string>()->default_value("4000"), "learning episodes per Q-table")(
         "seed", po::value<std::string>()->default_value("1"), "learning seed")(
-        "particles", po::value<std::string>()->default_value("200"), "particle-filter size while learning")(
+        "start", po::value<std::string>(),
+        "train only the tables of this start destination and mark the file as a part for "
+        "`foresight merge-policies` (docs/cluster.md)")("particles", po::value<std::string>()->default_value("200"),
+                                                        "particle-filter size while learning")(
         "alpha", po::value<std::string>()->default_value("0.1"), "learning rate")(
         "gamma", po::value<std::string>()->default_value("0.95"), "discount")(
         "lambda", po::value<std::string>()->default_value("0.9"), "eligibility-trace decay")(
@@ -245,9 +251,18 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
     const CompiledMap map = load_follow_map(input, err, quiet);
     const FollowTrajectorySet set = load_follow_trajectories(vm, input, map, err, quiet);
     ProgressBar progress(err, "follow-train " + environment_name(input), quiet);
+    const std::vector<std::string> starts = follow_training_starts(map, set.trajectories);
+    if (vm.count("start")) {
+      options.only_start = vm["start"].as<std::string>();
+      if (std::find(starts.begin(), starts.end(), options.only_start) == starts.end())
+        throw UsageError("--start: '" + options.only_start + "' is not a start of the training trajectories (" +
+                         std::to_string(starts.size()) + " starts)");
+    }
     FollowTrainingResult result = train_follow_policies(map, set.trajectories, options, progress);
     result.file.manifest["trajectories"] = set.source.dump();
     result.file.manifest["map"] = input;
+    if (vm.count("start"))
+      mark_policy_part(result.file, options.only_start, starts, canonical_arguments(vm, {"start", "plot"}));
     save_q_tables(result.file, vm["output"].as<std::string>());
     if (!plot.empty()) {
       std::vector<LearningCurve> curves;
@@ -365,6 +380,7 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "particles-step", po::value<std::string>()->default_value("-1"),
         "step whose particles --episode-json keeps (default: the middle of the episode)")(
         "json", "machine-readable output on stdout")("quiet,q", "no progress on stderr");
+    add_shard_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -398,6 +414,8 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
         }
       }
     }
+    const std::optional<ShardSpec> shard = shard_option(vm, {"episode-json"});
+    if (shard) options.run_range = shard_run_range(*shard, options.runs);
     const bool needs_policy = std::find(options.methods.begin(), options.methods.end(),
                                         follow::FollowMethod::kLearned) != options.methods.end();
     if (needs_policy && !vm.count("policy")) throw UsageError("--policy POLICY.fsq is needed for the learned method");
@@ -467,42 +485,19 @@ int run_follow_bench(const Args& args, std::ostream& out, std::ostream& err) {
     j["step_s"] = fixed_number(step_seconds(map.parameters));
     j["trajectories"] = set.source;
     if (!result.variant.empty()) j["variant"] = result.variant;
-    json methods = json::object();
-    for (const FollowMethodSummary& s : summary) {
-      json e;
-      e["mean_path_m"] = fixed_number(s.mean_path_m);
-      e["failed_runs_pct"] = fixed_number(s.failed_runs_pct);
-      e["failed_ci95_pct"] = {fixed_number(s.failed_ci95_low_pct, 2), fixed_number(s.failed_ci95_high_pct, 2)};
-      e["stuck_runs_pct"] = fixed_number(s.stuck_runs_pct, 2);
-      e["visible_pct"] = fixed_number(s.visible_pct, 2);
-      e["longest_unseen_s"] = fixed_number(s.longest_unseen_s, 2);
-      e["longest_unseen_max_s"] = fixed_number(s.longest_unseen_max_s, 2);
-      e["reacquire_s"] = fixed_number(s.reacquire_s, 2);
-      e["mean_distance_m"] = fixed_number(s.mean_distance_m, 2);
-      e["path_reduction_vs_direct_pct"] =
-          s.path_reduction_vs_direct_pct ? fixed_number(*s.path_reduction_vs_direct_pct) : json(nullptr);
-      e["paired_runs"] = s.paired_runs;
-      e["z"] = s.z_test ? fixed_number(s.z_test->z) : json(nullptr);
-      e["p_z"] = s.z_test ? p_value(s.z_test->p_two_tailed) : json(nullptr);
-      e["t"] = s.t_test ? fixed_number(s.t_test->t) : json(nullptr);
-      e["p_t"] = s.t_test ? p_value(s.t_test->p_two_tailed) : json(nullptr);
-      e["mean_steps"] = fixed_number(s.mean_steps);
-      e["mean_observations"] = fixed_number(s.mean_observations);
-      json routes = json::array();
-      for (const FollowRouteSummary& r : s.routes)
-        routes.push_back(
-            {{"route", r.route + 1},
-             {"runs", r.runs},
-             {"failed_runs_pct", fixed_number(r.failed_runs_pct)},
-             {"mean_path_m", fixed_number(r.mean_path_m)},
-             {"path_reduction_vs_direct_pct",
-              r.path_reduction_vs_direct_pct ? fixed_number(*r.path_reduction_vs_direct_pct) : json(nullptr)},
-             {"paired_runs", r.paired_runs}});
-      e["routes"] = routes;
-      e["failed_runs"] = s.failed_runs;  // so that one can be drawn with --episode-run
-      methods[to_string(s.method)] = e;
+    add_follow_summary_json(j, summary);
+    if (shard) {
+      j["methods"] = nullptr;  // merge fills in the statistics of all shards
+      std::vector<std::string> files;
+      if (vm.count("policy")) files.push_back(vm["policy"].as<std::string>());
+      if (set.source.contains("file")) files.push_back(set.source["file"].get<std::string>());
+      const PartHeader header{"follow-bench",        canonical_arguments(vm),
+                              options.seed,          map_checksum(map.source_hash),
+                              file_checksums(files), *shard,
+                              options.runs};
+      write_part(part_json(header, j, follow_records_json(result)), vm, out);
+      return kExitOk;
     }
-    j["methods"] = methods;
     if (vm.count("json")) {
       out << j.dump(2) << "\n";
     } else {

@@ -33,6 +33,11 @@ int run_learn_habits(const Args& args, std::ostream& out, std::ostream& err);
 // Walks of a scenario's own person model as a trajectory CSV (what learn-habits reads).
 int run_simulate_walks(const Args& args, std::ostream& out, std::ostream& err);
 
+// The parts of a sharded bench back into its JSON (docs/cluster.md).
+int run_merge(const Args& args, std::ostream& out, std::ostream& err);
+// The parts of `follow-train --start` back into one Q-table file.
+int run_merge_policies(const Args& args, std::ostream& out, std::ostream& err);
+
 // Dispatches argv[1] to a subcommand; handles --help and --version.
 int run_main(const Args& args, std::ostream& out, std::ostream& err);
 

@@ -43,6 +43,10 @@ constexpr Command kCommands[] = {
      "walks of the scenario's person model as a trajectory CSV", run_simulate_walks},
     {"known-bench", "<env folder | scenario.yaml> --runs-per-trajectory N --seed S [--json]", "Table 1 (ch. 4)",
      run_known_bench},
+    {"merge", "PART.json... -o OUT.json", "the parts of a --shard K/N bench into its JSON (docs/cluster.md)",
+     run_merge},
+    {"merge-policies", "PART.fsq... -o POLICY.fsq", "the parts of follow-train --start into one Q-table file",
+     run_merge_policies},
 };
 
 std::string usage() {
