@@ -97,17 +97,13 @@ json merge_assist_parts(const std::vector<LoadedPart>& parts) {
     const json& records = p.part.at("records");
     const double step_s =
         read_exact_number(part_field(records, "step_s", p.path, "records.step_s"), p.path, "records.step_s");
-    const json& methods = part_field(records, "methods", p.path, "records.methods");
-    if (!methods.is_array() || methods.empty())
-      throw InputError(p.path, "records.methods", "must be a non-empty array");
+    const json& methods = record_methods(p);
     if (i == 0) {
       result.step_s = step_s;
       for (std::size_t m = 0; m < methods.size(); ++m) {
-        const std::string field = "records.methods[" + std::to_string(m) + "].method";
-        const json& name = part_field(methods[m], "method", p.path, field);
         AssistMethodRuns runs;
-        if (!name.is_string() || !assist::parse_assist_method(name.get<std::string>(), runs.method)) {
-          throw InputError(p.path, field, "unknown method");
+        if (!assist::parse_assist_method(record_method_name(p, m), runs.method)) {
+          throw InputError(p.path, "records.methods[" + std::to_string(m) + "].method", "unknown method");
         }
         result.methods.push_back(std::move(runs));
       }
@@ -118,9 +114,7 @@ json merge_assist_parts(const std::vector<LoadedPart>& parts) {
     for (std::size_t m = 0; m < methods.size(); ++m) {
       const std::string field = "records.methods[" + std::to_string(m) + "]";
       const json& e = methods[m];
-      if (part_field(e, "method", p.path, field + ".method") != assist::to_string(result.methods[m].method)) {
-        throw InputError(p.path, field + ".method", "other methods than " + parts[0].path);
-      }
+      record_method_name(p, m, assist::to_string(result.methods[m].method));
       const auto column = [&](const char* key) -> const json& {
         return part_array(e, key, runs, p.path, field + "." + key);
       };

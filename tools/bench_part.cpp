@@ -252,6 +252,23 @@ const json& part_array(const json& object, const char* key, std::size_t size, co
   return a;
 }
 
+const json& record_methods(const LoadedPart& p) {
+  const json& methods =
+      part_field(part_field(p.part, "records", p.path, "records"), "methods", p.path, "records.methods");
+  if (!methods.is_array() || methods.empty()) throw InputError(p.path, "records.methods", "must be a non-empty array");
+  return methods;
+}
+
+std::string record_method_name(const LoadedPart& p, std::size_t m, const std::string& expected) {
+  const std::string field = "records.methods[" + std::to_string(m) + "].method";
+  const json& name = part_field(record_methods(p)[m], "method", p.path, field);
+  if (!name.is_string()) throw InputError(p.path, field, "must be a string");
+  if (!expected.empty() && name != expected) {
+    throw InputError(p.path, field, "'" + name.get<std::string>() + "' where the first part has '" + expected + "'");
+  }
+  return name.get<std::string>();
+}
+
 double read_exact_number(const json& v, const std::string& path, const std::string& field) {
   if (v.is_number()) return v.get<double>();
   if (v == "nan") return std::nan("");

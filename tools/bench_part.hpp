@@ -96,6 +96,10 @@ const nlohmann::ordered_json& part_field(const nlohmann::ordered_json& object, c
 // An array of exactly `size` elements.
 const nlohmann::ordered_json& part_array(const nlohmann::ordered_json& object, const char* key, std::size_t size,
                                          const std::string& path, const std::string& field);
+// records.methods of a part: a non-empty array.
+const nlohmann::ordered_json& record_methods(const LoadedPart& p);
+// records.methods[m].method: a string, equal to `expected` when that is not empty.
+std::string record_method_name(const LoadedPart& p, std::size_t m, const std::string& expected = "");
 double read_exact_number(const nlohmann::ordered_json& v, const std::string& path, const std::string& field);
 long long read_integer(const nlohmann::ordered_json& v, const std::string& path, const std::string& field);
 bool read_bool(const nlohmann::ordered_json& v, const std::string& path, const std::string& field);

@@ -34,6 +34,17 @@ struct PartMerger {
   json (*merge)(const std::vector<LoadedPart>&);
 };
 
+// `visible` plus the part files as positional arguments ("parts").
+po::variables_map parse_parts(const Args& args, const po::options_description& visible) {
+  po::options_description all;
+  all.add(visible).add_options()("parts", po::value<std::vector<std::string>>());
+  po::positional_options_description positional;
+  positional.add("parts", -1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  return vm;
+}
+
 constexpr PartMerger kMergers[] = {
     {"find-bench", merge_find_parts},
     {"follow-bench", merge_follow_parts},
@@ -48,12 +59,7 @@ int run_merge(const Args& args, std::ostream& out, std::ostream& err) {
     visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
                                                       "the merged JSON (written atomically)")("quiet,q",
                                                                                               "no summary on stderr");
-    po::options_description all;
-    all.add(visible).add_options()("parts", po::value<std::vector<std::string>>());
-    po::positional_options_description positional;
-    positional.add("parts", -1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    const po::variables_map vm = parse_parts(args, visible);
     if (vm.count("help")) {
       out << visible
           << "\nThe parts of one `--shard K/N` bench (find-bench, follow-bench, assist-bench), in any order: every K\n"
@@ -87,12 +93,7 @@ int run_merge_policies(const Args& args, std::ostream& out, std::ostream& err) {
     visible.add_options()("help,h", "show this help")(
         "output,o", po::value<std::string>(), "the merged Q-table file (written atomically)")("quiet,q",
                                                                                               "no summary on stderr");
-    po::options_description all;
-    all.add(visible).add_options()("parts", po::value<std::vector<std::string>>());
-    po::positional_options_description positional;
-    positional.add("parts", -1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    const po::variables_map vm = parse_parts(args, visible);
     if (vm.count("help")) {
       out << visible
           << "\nThe parts of `follow-train --start NAME`, one per start destination, in any order: every\n"

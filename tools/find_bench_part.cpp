@@ -126,17 +126,13 @@ json merge_find_parts(const std::vector<LoadedPart>& parts) {
     const json& records = p.part.at("records");
     const bool td = read_bool(part_field(records, "time_decisions", p.path, "records.time_decisions"), p.path,
                               "records.time_decisions");
-    const json& methods = part_field(records, "methods", p.path, "records.methods");
-    if (!methods.is_array() || methods.empty())
-      throw InputError(p.path, "records.methods", "must be a non-empty array");
+    const json& methods = record_methods(p);
     if (i == 0) {
       time_decisions = td;
       for (std::size_t m = 0; m < methods.size(); ++m) {
-        const json& name =
-            part_field(methods[m], "method", p.path, "records.methods[" + std::to_string(m) + "].method");
         MethodEpisodes me;
         try {
-          me.kind = search::selector_from_string(name.is_string() ? name.get<std::string>() : std::string());
+          me.kind = search::selector_from_string(record_method_name(p, m));
         } catch (const std::invalid_argument& e) {
           throw InputError(p.path, "records.methods[" + std::to_string(m) + "].method", e.what());
         }
@@ -150,10 +146,7 @@ json merge_find_parts(const std::vector<LoadedPart>& parts) {
     }
     for (std::size_t m = 0; m < methods.size(); ++m) {
       const std::string field = "records.methods[" + std::to_string(m) + "]";
-      const json& name = part_field(methods[m], "method", p.path, field + ".method");
-      if (name != search::to_string(result.methods[m].kind)) {
-        throw InputError(p.path, field + ".method", "other methods than " + parts[0].path);
-      }
+      record_method_name(p, m, search::to_string(result.methods[m].kind));
       read_method_records(methods[m], static_cast<std::size_t>(p.range.size()), p.path, field,
                           result.methods[m].episodes);
     }

@@ -113,20 +113,16 @@ json merge_follow_parts(const std::vector<LoadedPart>& parts) {
         read_exact_number(part_field(records, "step_s", p.path, "records.step_s"), p.path, "records.step_s");
     const json& variant = part_field(records, "variant", p.path, "records.variant");
     if (!variant.is_string()) throw InputError(p.path, "records.variant", "must be a string");
-    const json& methods = part_field(records, "methods", p.path, "records.methods");
-    if (!methods.is_array() || methods.empty())
-      throw InputError(p.path, "records.methods", "must be a non-empty array");
+    const json& methods = record_methods(p);
     if (i == 0) {
       result.step_s = step_s;
       result.variant = variant.get<std::string>();
       for (std::size_t m = 0; m < methods.size(); ++m) {
-        const std::string field = "records.methods[" + std::to_string(m) + "].method";
-        const json& name = part_field(methods[m], "method", p.path, field);
         FollowMethodRuns runs;
         try {
-          runs.method = follow::parse_follow_method(name.is_string() ? name.get<std::string>() : std::string());
+          runs.method = follow::parse_follow_method(record_method_name(p, m));
         } catch (const std::invalid_argument& e) {
-          throw InputError(p.path, field, e.what());
+          throw InputError(p.path, "records.methods[" + std::to_string(m) + "].method", e.what());
         }
         result.methods.push_back(std::move(runs));
       }
@@ -137,9 +133,7 @@ json merge_follow_parts(const std::vector<LoadedPart>& parts) {
     for (std::size_t m = 0; m < methods.size(); ++m) {
       const std::string field = "records.methods[" + std::to_string(m) + "]";
       const json& e = methods[m];
-      if (part_field(e, "method", p.path, field + ".method") != to_string(result.methods[m].method)) {
-        throw InputError(p.path, field + ".method", "other methods than " + parts[0].path);
-      }
+      record_method_name(p, m, to_string(result.methods[m].method));
       const json& met = part_array(e, "met", runs, p.path, field + ".met");
       const json& path = part_array(e, "robot_path_m", runs, p.path, field + ".robot_path_m");
       const json& distance = part_array(e, "distance_sum_m", runs, p.path, field + ".distance_sum_m");

@@ -74,7 +74,7 @@ TEST_F(Cli, HelpAndVersion) {
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("foresight " + cmd), std::string::npos) << cmd;
   }
-  EXPECT_EQ(commands.size(), 15u);
+  EXPECT_EQ(commands.size(), 17u);
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("frobnicate").exit_code, 2);
   EXPECT_EQ(run("compile").exit_code, 2);

@@ -14,6 +14,17 @@ namespace {
 using test::quick;
 using test::trajectories_from_a;
 
+// The trajectories from a plus three per route from c: two start destinations.
+std::vector<follow::PersonTrajectory> trajectories_from_a_and_c(const CompiledMap& m) {
+  std::vector<follow::PersonTrajectory> all = trajectories_from_a(m);
+  FollowTrajectoryOptions o;
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 2) o.routes.push_back(static_cast<std::int32_t>(i));
+  o.per_route = 3;
+  for (follow::PersonTrajectory& t : generate_follow_trajectories(m, o)) all.push_back(std::move(t));
+  return all;
+}
+
 TEST(FollowTraining, LearnsToMeetThePersonAtTheirDestination) {
   const CompiledMap m = test::loop_map();
   const std::vector<follow::PersonTrajectory> all = trajectories_from_a(m);
@@ -49,18 +60,35 @@ TEST(FollowTraining, LearnsToMeetThePersonAtTheirDestination) {
 
 TEST(FollowTraining, TablesDoNotDependOnTheThreadCount) {
   const CompiledMap m = test::loop_map();
-  std::vector<follow::PersonTrajectory> all = trajectories_from_a(m);
   // A second start destination (c) so two tables train in parallel.
-  FollowTrajectoryOptions o;
-  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
-    if (m.person.paths[i].from == 2) o.routes.push_back(static_cast<std::int32_t>(i));
-  o.per_route = 3;
-  for (follow::PersonTrajectory& t : generate_follow_trajectories(m, o)) all.push_back(std::move(t));
+  const std::vector<follow::PersonTrajectory> all = trajectories_from_a_and_c(m);
   NullProgress quiet;
   const FollowTrainingResult one = train_follow_policies(m, all, quick(200, 1), quiet);
   const FollowTrainingResult two = train_follow_policies(m, all, quick(200, 2), quiet);
   ASSERT_EQ(one.file.tables.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(one.file.tables[i].table == two.file.tables[i].table);
+}
+
+TEST(FollowTraining, OneStartAloneGivesThatStartsTablesOfTheFullRun) {
+  const CompiledMap m = test::loop_map();
+  const std::vector<follow::PersonTrajectory> all = trajectories_from_a_and_c(m);
+  const std::vector<std::string> starts = follow_training_starts(m, all);
+  ASSERT_EQ(starts.size(), 2u);
+  NullProgress quiet;
+  const FollowTrainingResult full = train_follow_policies(m, all, quick(200, 2), quiet);
+  ASSERT_EQ(full.tables.size(), 2u);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    FollowTrainingOptions only = quick(200, 1);
+    only.only_start = starts[i];
+    const FollowTrainingResult part = train_follow_policies(m, all, only, quiet);
+    ASSERT_EQ(part.tables.size(), 1u);
+    EXPECT_EQ(part.tables[0].start_destination, starts[i]);
+    EXPECT_EQ(full.tables[i].start_destination, starts[i]) << "tables in start order";
+    EXPECT_TRUE(part.file.tables[0].table == full.file.tables[i].table) << starts[i];
+  }
+  FollowTrainingOptions missing = quick(10, 1);
+  missing.only_start = "nowhere";
+  EXPECT_THROW(train_follow_policies(m, all, missing, quiet), std::invalid_argument);
 }
 
 TEST(FollowTraining, RejectsNoTrainingDataAndBadOptions) {
