@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   clang-format clang-tidy git
   python3-dev python3-numpy python3-pytest pybind11-dev
+  parallel slurm-wlm munge
 )
 
 missing=()

@@ -55,6 +55,16 @@ add_test(NAME architecture.layers_self_test
 
 add_subdirectory(consumer)
 
+# Sharded benches on the tools that schedule them (docs/cluster.md): GNU
+# parallel here; each script exits 77 (skipped) only when its tool is missing.
+add_test(NAME cluster.gnu_parallel
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/parallel_shards_test.sh $<TARGET_FILE:foresight>
+                 ${PROJECT_SOURCE_DIR}/data/find1/scenario.yaml)
+set_tests_properties(cluster.gnu_parallel PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME cluster.slurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:foresight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
 # The Python module (python/): the pytest suite in tests/python, one ctest
 # per file so ctest runs them side by side, against the built package and CLI.
 if(FORESIGHT_PYTHON_FOUND)
