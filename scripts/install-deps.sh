@@ -17,6 +17,8 @@ packages=(
   libstd-msgs-dev libstd-srvs-dev libactionlib-dev libmove-base-msgs-dev
   python3-rospy python3-roslaunch python3-rosnode python3-tf2-ros python3-actionlib python3-geometry-msgs
   python3-nav-msgs python3-std-msgs python3-std-srvs python3-rosgraph-msgs python3-move-base-msgs
+  # cluster runs (docs/cluster.md)
+  parallel slurm-wlm munge
 )
 
 missing=()

@@ -80,7 +80,7 @@ TEST_F(Cli, HelpAndVersion) {
     EXPECT_EQ(r.out.rfind("foresight " + cmd + " ", 0), 0u) << cmd << ": " << r.out;
     EXPECT_EQ(run(cmd + " some-input --version").out, r.out) << cmd;
   }
-  EXPECT_EQ(commands.size(), 16u);
+  EXPECT_EQ(commands.size(), 18u);
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("frobnicate").exit_code, 2);
   EXPECT_EQ(run("compile").exit_code, 2);
