@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -136,8 +137,12 @@ TEST_F(LearnHabitsLayoutsCli, BadLinesAndOptionsExitTwoNamingTheFileAndRow) {
 
 // The ETH sequence (ETH Walking Pedestrians, "ETH": filmed from a roof, 360
 // people, 2.5 Hz annotation on frames of 15 fps). It is the shared test data's,
-// not the product's; without it this test is skipped.
-std::string eth_dir() { return test::shared_maps_dir() + "/../recordings/eth_seq_eth"; }
+// not the product's: FORESIGHT_ETH_DIR names its folder (default: the
+// recordings beside the checkout); without it this test is skipped.
+std::string eth_dir() {
+  const char* dir = std::getenv("FORESIGHT_ETH_DIR");
+  return dir != nullptr ? std::string(dir) : test::source_dir() + "/../shared/recordings/eth_seq_eth";
+}
 
 // A map of the place around the camera's view: open ground 30 m x 34 m at
 // 0.1 m; the walls of OpenTraj's map.xml (world metres) 0.3 m thick; the
