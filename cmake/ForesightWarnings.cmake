@@ -15,6 +15,12 @@ function(foresight_set_warnings target)
   target_compile_options(${target} PRIVATE ${FORESIGHT_WARNING_FLAGS})
   if(FORESIGHT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+    # Instrumented code changes what GCC's flow analysis sees: with the
+    # sanitizers it calls CGAL's own Line_2() in Epic_converter "maybe
+    # uninitialized" (visibility_cgal.cpp). Kept a warning there, not an error.
+    if(FORESIGHT_SANITIZE)
+      target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+    endif()
   endif()
 endfunction()
 
