@@ -22,11 +22,14 @@
 #include <thread>
 
 #include "bench_cli.hpp"
+#include "bench_part.hpp"
 #include "cli_common.hpp"
 #include "foresight/planning/evaluation/known_benchmark.hpp"
 #include "foresight/render/known_plot.hpp"
 #include "foresight/render/map_render.hpp"
+#include "foresight/runtime/core/checksum.hpp"
 #include "foresight/runtime/core/input_error.hpp"
+#include "known_bench_part.hpp"
 #include "known_spec.hpp"
 
 namespace po = boost::program_options;
@@ -38,23 +41,6 @@ namespace {
 
 int integer_option(const po::variables_map& vm, const std::string& name, long long min, long long max) {
   return static_cast<int>(parse_integer(name, vm[name].as<std::string>(), min, max));
-}
-
-json variant_json(const KnownVariantSummary& v) {
-  json j;
-  j["distance_gain_pct"] = fixed_number(v.distance_gain_pct);
-  j["time_gain_pct"] = fixed_number(v.time_gain_pct);
-  j["p_distance"] = p_value(v.p_distance);
-  j["p_time"] = p_value(v.p_time);
-  j["local_minima_pct"] = fixed_number(v.local_minima_pct);
-  j["evaluated_runs"] = v.evaluated_runs;
-  j["mean_distance_m"] = fixed_number(v.mean_distance_m);
-  j["mean_direct_distance_m"] = fixed_number(v.mean_direct_distance_m);
-  j["mean_time_steps"] = fixed_number(v.mean_time_steps);
-  j["mean_wait_time_steps"] = fixed_number(v.mean_wait_time_steps);
-  j["mean_oracle_distance_m"] = fixed_number(v.mean_oracle_distance_m);
-  j["oracle_distance_gain_pct"] = fixed_number(v.oracle_distance_gain_pct);
-  return j;
 }
 
 // "0:0.4,6000:0.2" with short numbers (format_epsilon_schedule keeps every digit).
@@ -114,19 +100,7 @@ json report_json(const KnownBenchReport& r, const KnownBenchConfig& c) {
                       {"successful_last_1000_pct", fixed_number(successful_episodes_pct(t, 1000))}});
   }
   j["tables"] = tables;
-  json sets = json::array();
-  for (const KnownSetResult& s : r.sets) {
-    json e;
-    e["set"] = s.name;
-    e["trajectories"] = s.trajectories;
-    e["runs"] = s.runs;
-    e["baseline_aborted_runs"] = s.baseline_aborted_runs;
-    const json learned = variant_json(s.learned);
-    for (auto it = learned.begin(); it != learned.end(); ++it) e[it.key()] = it.value();
-    e["shortest_path_after_arrival"] = variant_json(s.learned_then_shortest);
-    sets.push_back(e);
-  }
-  j["sets"] = sets;
+  j["sets"] = known_sets_json(r.sets);
   return j;
 }
 
@@ -212,6 +186,20 @@ void write_episode_image(const KnownBenchReport& r, const KnownBenchConfig& c, c
   if (!quiet) err << "[known-bench] wrote " << path << "\n";
 }
 
+// The identity of the environment for part files: the scenario file's bytes
+// and the loaded grid (its size, placement and cells), so that an edited map
+// image is another map.
+std::string known_map_checksum(const std::string& scenario_path, const KnownEnvironmentSpec& spec) {
+  std::uint64_t h = fnv1a64(file_checksum(scenario_path));
+  const OccupancyGrid& g = spec.map;
+  const double placement[] = {g.resolution_m, g.origin_x_m, g.origin_y_m, g.origin_yaw_rad};
+  const int size[] = {g.width_cells, g.height_cells};
+  h = fnv1a64(size, sizeof size, h);
+  h = fnv1a64(placement, sizeof placement, h);
+  h = fnv1a64(g.cells.data(), g.cells.size() * sizeof(CellState), h);
+  return map_checksum(h);
+}
+
 }  // namespace
 
 int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
@@ -242,6 +230,7 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "save-q-tables", po::value<std::string>(),
         "also write the learned Q-tables (one per start location, docs/q-table-format.md) for a robot")(
         "quiet,q", "no progress on stderr");
+    add_shard_options(visible);
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -250,11 +239,16 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
              "test_widened_segments_pct: their segments drawn from the widened interval), learning, tables,\n"
              "sets [{set, trajectories, runs, distance_gain_pct (vs direct following), time_gain_pct (vs\n"
              "wait-and-observe-first), p_distance, p_time (paired two-tailed t-tests), local_minima_pct,\n"
-             "evaluated_runs, mean_*, shortest_path_after_arrival {the same for the variant}}].\n";
+             "evaluated_runs, mean_*, shortest_path_after_arrival {the same for the variant}}].\n"
+             "--shard K/N: every shard generates the trajectories and trains the tables (the same, from the\n"
+             "seed), then runs its block of the test runs, numbered over the sets in order; `foresight merge`\n"
+             "gives the unsharded --json (docs/cluster.md).\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing environment folder or scenario.yaml");
+    const std::optional<ShardSpec> shard = shard_option(vm, {"episode-image", "save-q-tables"});
     KnownBenchConfig config;
+    config.shard = shard;
     config.bench.runs_per_trajectory = integer_option(vm, "runs-per-trajectory", 1, 1000000);
     config.bench.seed = parse_seed(vm["seed"].as<std::string>());
     config.bench.threads = vm.count("threads") ? integer_option(vm, "threads", 1, 1024) : default_threads();
@@ -352,6 +346,16 @@ int run_known_bench(const Args& args, std::ostream& out, std::ostream& err) {
         throw InputError(path, "", problem);
       }
       if (!quiet) err << "[known-bench] wrote " << path << "\n";
+    }
+    if (shard) {
+      json document = report_json(report, config);
+      document["sets"] = nullptr;  // merge fills in the statistics of all shards
+      const PartHeader header{"known-bench",     canonical_arguments(vm),
+                              config.bench.seed, known_map_checksum(known_scenario_path(input), spec),
+                              json::object(),    *shard,
+                              report.total_runs};
+      write_part(part_json(header, document, known_records_json(report)), vm, out);
+      return kExitOk;
     }
     if (vm.count("json")) {
       out << report_json(report, config).dump(2) << "\n";

@@ -19,6 +19,7 @@
 #include "foresight/runtime/core/artifact.hpp"
 #include "foresight/runtime/core/input_error.hpp"
 #include "foresight/runtime/core/q_table.hpp"
+#include "known_bench_part.hpp"
 #include "policy_parts.hpp"
 
 namespace po = boost::program_options;
@@ -49,6 +50,7 @@ constexpr PartMerger kMergers[] = {
     {"find-bench", merge_find_parts},
     {"follow-bench", merge_follow_parts},
     {"assist-bench", merge_assist_parts},
+    {"known-bench", merge_known_parts},
 };
 
 }  // namespace
@@ -62,7 +64,8 @@ int run_merge(const Args& args, std::ostream& out, std::ostream& err) {
     const po::variables_map vm = parse_parts(args, visible);
     if (vm.count("help")) {
       out << visible
-          << "\nThe parts of one `--shard K/N` bench (find-bench, follow-bench, assist-bench), in any order: every K\n"
+          << "\nThe parts of one `--shard K/N` bench (find-bench, follow-bench, assist-bench, known-bench), in any "
+             "order: every K\n"
              "of 1..N exactly once, all of one command, program version, arguments, seed, map and input\n"
              "files. The output is the unsharded --json document, byte for byte but for timing keys "
              "(docs/cluster.md).\n";

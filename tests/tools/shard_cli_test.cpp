@@ -165,24 +165,11 @@ TEST_F(ShardCli, BadShardSpecsAreUsageErrors) {
   expect_usage_error("merge", "missing part files");
 }
 
-// follow-bench and assist-bench shards, and follow-train split by start,
-// on data/follow with short trainings.
-class ShardFollowCli : public test::CliFixture {
+// Shards of one bench command merged back: parts 1..n, merged in reverse order.
+class ShardMergeFixture : public test::CliFixture {
  protected:
-  ShardFollowCli() : CliFixture("shard_follow_cli") {}
+  explicit ShardMergeFixture(const char* name) : CliFixture(name) {}
   std::string file(const std::string& name) const { return "'" + path(name) + "'"; }
-  static std::string follow() { return data_arg("follow/scenario.yaml"); }
-  std::string train(const std::string& extra, int seed = 4) const {
-    return "follow-train " + follow() + " --trajectories " + file("t.json") +
-           " --episodes 30 --particles 30 -q --seed " + std::to_string(seed) + extra;
-  }
-  void SetUp() override {
-    CliFixture::SetUp();
-    CliRun r = run("follow-trajectories " + follow() + " -o " + file("t.json") + " --seed 3 --per-route 3 -q");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    r = run(train(" -o " + file("whole.fsq")));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
   // Parts 1..n of `bench` merged in reverse order; the merged bytes.
   std::string sharded(const std::string& bench, int n) const {
     std::string parts;
@@ -195,6 +182,25 @@ class ShardFollowCli : public test::CliFixture {
     const CliRun m = run("merge" + parts + " -o " + file("merged.json") + " -q");
     EXPECT_EQ(m.exit_code, 0) << m.err;
     return slurp(path("merged.json"));
+  }
+};
+
+// follow-bench and assist-bench shards, and follow-train split by start,
+// on data/follow with short trainings.
+class ShardFollowCli : public ShardMergeFixture {
+ protected:
+  ShardFollowCli() : ShardMergeFixture("shard_follow_cli") {}
+  static std::string follow() { return data_arg("follow/scenario.yaml"); }
+  std::string train(const std::string& extra, int seed = 4) const {
+    return "follow-train " + follow() + " --trajectories " + file("t.json") +
+           " --episodes 30 --particles 30 -q --seed " + std::to_string(seed) + extra;
+  }
+  void SetUp() override {
+    CliFixture::SetUp();
+    CliRun r = run("follow-trajectories " + follow() + " -o " + file("t.json") + " --seed 3 --per-route 3 -q");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = run(train(" -o " + file("whole.fsq")));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
   }
 };
 
@@ -254,6 +260,34 @@ TEST_F(ShardFollowCli, TrainingSplitByStartMergesIntoTheSameFile) {
   std::ofstream(path("broken.fsq")) << "not a q-table file";
   refused(" " + file("entrance.fsq") + " " + file("broken.fsq"), "broken.fsq");
   expect_usage_error(train(" --start hall -o " + file("x.fsq")), "--start: 'hall'");
+}
+
+// known-bench: every shard trains the same tables, then runs its block of
+// the test runs numbered over both of known_a's sets (basic, with_cycles).
+class ShardKnownCli : public ShardMergeFixture {
+ protected:
+  ShardKnownCli() : ShardMergeFixture("shard_known_cli") {}
+};
+
+TEST_F(ShardKnownCli, KnownBenchMergeEqualsTheUnshardedJson) {
+  const std::string bench =
+      "known-bench " + data_arg("known_a") + " --runs-per-trajectory 3 --episodes 300 --seed 5 -q --threads 2";
+  const CliRun whole = run(bench + " --json");
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  ASSERT_EQ(json::parse(whole.out).at("sets").size(), 2u);
+  EXPECT_EQ(sharded(bench, 2), whole.out);
+  EXPECT_EQ(sharded(bench, 7), whole.out) << "blocks that straddle the two sets";
+  const CliRun part = run(bench + " --shard 1/2 --json");
+  ASSERT_EQ(part.exit_code, 0) << part.err;
+  const json p = json::parse(part.out);
+  EXPECT_EQ(p.at("command"), "known-bench");
+  EXPECT_EQ(p.at("runs"), 105);  // (15 basic + 20 with cycles) trajectories x 3
+  EXPECT_TRUE(p.at("document").at("sets").is_null());
+  EXPECT_EQ(p.at("records").at("sets")[1].at("block"), (json{0, 7}));  // runs 45..51 of the 105
+  expect_usage_error(bench + " --shard 1/2 --json --episode-image " + file("x.png"),
+                     "--episode-image cannot be sharded");
+  expect_usage_error(bench + " --shard 1/2 --json --save-q-tables " + file("x.fsq"),
+                     "--save-q-tables cannot be sharded");
 }
 
 }  // namespace

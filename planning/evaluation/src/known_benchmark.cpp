@@ -150,21 +150,23 @@ KnownVariantSummary summarize_variant(const KnownSetResult& r, KnownMethod metho
 
 KnownSetResult run_known_set(const KnownPolicies& policies, const std::vector<PersonTimeline>& trajectories,
                              const std::string& name, std::uint64_t set_id, const KnownBenchOptions& options,
-                             ProgressSink& progress) {
+                             ProgressSink& progress, const std::optional<RunRange>& range) {
   if (options.runs_per_trajectory < 1) throw std::invalid_argument("known bench: runs per trajectory must be >= 1");
   if (options.threads < 1) throw std::invalid_argument("known bench: threads must be >= 1");
   KnownSetResult r;
   r.name = name;
   r.trajectories = static_cast<int>(trajectories.size());
   r.runs = r.trajectories * options.runs_per_trajectory;
+  const RunRange block = checked_run_range(range, r.runs);
   r.outcomes.assign(static_cast<std::size_t>(r.runs) * kKnownMethodCount, {});
   r.robot_starts.assign(static_cast<std::size_t>(r.runs), 0);
   r.oracle_distance_m.assign(static_cast<std::size_t>(r.runs), 0.0);
-  SharedProgress shared(progress, name, static_cast<std::size_t>(r.runs));
+  SharedProgress shared(progress, name, static_cast<std::size_t>(block.size()));
   shared.start();
   parallel_for_indexed(
-      options.threads, static_cast<std::size_t>(r.runs),
-      [&](std::size_t item) {
+      options.threads, static_cast<std::size_t>(block.size()),
+      [&](std::size_t offset) {
+        const std::size_t item = static_cast<std::size_t>(block.begin) + offset;
         const int job = static_cast<int>(item);
         const int k = job / options.runs_per_trajectory, run = job % options.runs_per_trajectory;
         const PersonTimeline& person = trajectories[static_cast<std::size_t>(k)];
@@ -185,6 +187,17 @@ KnownSetResult run_known_set(const KnownPolicies& policies, const std::vector<Pe
         }
       },
       &shared);
+  if (block.size() == r.runs) summarize_known_set(r);
+  return r;
+}
+
+void summarize_known_set(KnownSetResult& r) {
+  if (r.outcomes.size() != static_cast<std::size_t>(r.runs) * kKnownMethodCount ||
+      r.oracle_distance_m.size() != static_cast<std::size_t>(r.runs)) {
+    throw std::invalid_argument("known bench: set '" + r.name + "' has " + std::to_string(r.oracle_distance_m.size()) +
+                                " runs recorded, not " + std::to_string(r.runs));
+  }
+  r.baseline_aborted_runs = 0;
   for (int i = 0; i < r.runs; ++i) {
     const KnownRunOutcome* o = &r.outcomes[static_cast<std::size_t>(i) * kKnownMethodCount];
     if (!o[static_cast<int>(KnownMethod::kDirect)].completed ||
@@ -194,13 +207,20 @@ KnownSetResult run_known_set(const KnownPolicies& policies, const std::vector<Pe
   }
   r.learned = summarize_variant(r, KnownMethod::kLearned, r.runs);
   r.learned_then_shortest = summarize_variant(r, KnownMethod::kLearnedThenShortest, r.runs);
-  return r;
+}
+
+std::vector<int> known_set_runs(const KnownBenchReport& report, const KnownBenchOptions& options) {
+  std::vector<int> runs;
+  for (const std::vector<PersonTimeline>& set : report.set_timelines) {
+    runs.push_back(static_cast<int>(set.size()) * options.runs_per_trajectory);
+  }
+  return runs;
 }
 
 KnownBenchReport run_known_benchmark(const KnownEnvironmentSpec& spec, const KnownBenchConfig& config,
                                      ProgressSink& progress) {
   const std::uint64_t seed = config.bench.seed;
-  KnownBenchReport report{build_known_world(spec), {}, {}, {}, {}, {}};
+  KnownBenchReport report{build_known_world(spec), {}, {}, {}, {}, {}, 0, {}};
   report.trajectories = generate_known_trajectories(report.world, config.trajectories, sim::derive_seed(seed, 1));
   report.predictor = train_known_predictor(report.world, report.trajectories.training, config.predictor);
   report.tables = train_known_tables(report.world, report.predictor, report.trajectories.training, config.learning,
@@ -221,9 +241,21 @@ KnownBenchReport run_known_benchmark(const KnownEnvironmentSpec& spec, const Kno
   }
   KnownBenchOptions bench = config.bench;
   bench.seed = sim::derive_seed(seed, 3);
+  const std::vector<int> set_runs = known_set_runs(report, bench);
+  for (const int n : set_runs) report.total_runs += n;
+  report.run_range = config.shard ? shard_run_range(*config.shard, report.total_runs) : RunRange{0, report.total_runs};
   const char* names[] = {"basic", "with_cycles"};
+  int first = 0;  // the set's first run in the numbering over all sets
   for (std::size_t i = 0; i < report.set_timelines.size(); ++i) {
-    report.sets.push_back(run_known_set(policies, report.set_timelines[i], names[i], i, bench, progress));
+    std::optional<RunRange> range;
+    if (config.shard) {
+      // The shard's block, clipped to this set and in its own numbering.
+      const int begin = std::clamp(report.run_range.begin - first, 0, set_runs[i]);
+      const int end = std::clamp(report.run_range.end - first, 0, set_runs[i]);
+      range = RunRange{begin, end};
+    }
+    report.sets.push_back(run_known_set(policies, report.set_timelines[i], names[i], i, bench, progress, range));
+    first += set_runs[i];
   }
   return report;
 }

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/planning/evaluation/shard.hpp"
 #include "foresight/planning/learning/known_learning.hpp"
 #include "foresight/planning/learning/known_prediction.hpp"
 #include "foresight/runtime/core/progress.hpp"
@@ -106,14 +107,26 @@ struct KnownSetResult {
 
 // Runs every method on every run of every trajectory of the set. `set_id`
 // separates the streams of different sets (0 basic, 1 with cycles).
+// `range`: only these runs of the set (a shard, docs/cluster.md); the others
+// keep default outcomes and the summaries are left unset (summarize_known_set
+// over the merged runs gives them). Empty: every run, summarised.
 KnownSetResult run_known_set(const KnownPolicies& policies, const std::vector<PersonTimeline>& trajectories,
                              const std::string& name, std::uint64_t set_id, const KnownBenchOptions& options,
-                             ProgressSink& progress);
+                             ProgressSink& progress, const std::optional<RunRange>& range = std::nullopt);
+
+// baseline_aborted_runs, learned and learned_then_shortest from the set's
+// outcomes, oracle distances and run count (what run_known_set does after
+// its runs; `foresight merge` calls it on the runs of every shard).
+void summarize_known_set(KnownSetResult& set);
 
 // ---- the whole Table-1 pipeline of one environment -------------------------
 
 struct KnownBenchConfig {
   KnownBenchOptions bench;  // seed and threads for everything below
+  // Shard K of N of the test runs, numbered over the sets in order (basic's
+  // runs, then with_cycles'): each shard still generates the trajectories and
+  // trains every table (the same, from the seed), then runs only its block.
+  std::optional<ShardSpec> shard;
   KnownTrajectoryOptions trajectories;
   KnownPredictorOptions predictor;
   KnownLearningOptions learning;
@@ -127,7 +140,12 @@ struct KnownBenchReport {
   // Test sets: "basic", and "with_cycles" (basic + detours) when detours were generated.
   std::vector<std::vector<PersonTimeline>> set_timelines;
   std::vector<KnownSetResult> sets;
+  int total_runs = 0;  // of every set
+  RunRange run_range;  // the runs evaluated: all, or the shard's block
 };
+
+// The test runs of each set (trajectories × runs per trajectory), in set order.
+std::vector<int> known_set_runs(const KnownBenchReport& report, const KnownBenchOptions& options);
 
 // Generates the trajectories (seed derive_seed(seed, 1)), trains the
 // predictor and one Q-table per start location (derive_seed(seed, 2)), and
