@@ -9,23 +9,14 @@
 #include <string>
 
 #include "bench_context.hpp"
-#include "foresight/preprocess/compile_map.hpp"
-#include "foresight/runtime/core/progress.hpp"
+#include "bench_maps.hpp"
 #include "foresight/runtime/search/search_session.hpp"
 
 namespace foresight {
 namespace {
 
-const CompiledMap& find1() {
-  static const CompiledMap map = [] {
-    NullProgress quiet;
-    return compile_file(std::string(FORESIGHT_SOURCE_DIR) + "/data/find1/scenario.yaml", CompileOptions{}, quiet);
-  }();
-  return map;
-}
-
 void BM_SearchSessionStep(benchmark::State& state) {
-  const CompiledMap& map = find1();
+  const CompiledMap& map = bench::find1_map();
   search::SearchSessionOptions options;
   options.selector = search::SelectorKind::kLimited;
   search::SearchSession session = search::SearchSession::create(map, options);

@@ -17,25 +17,16 @@
 #include <vector>
 
 #include "bench_context.hpp"
-#include "foresight/preprocess/compile_map.hpp"
+#include "bench_maps.hpp"
 #include "foresight/runtime/core/graph_route.hpp"
-#include "foresight/runtime/core/progress.hpp"
 #include "foresight/runtime/search/search_session.hpp"
 #include "foresight/runtime/search/team_session.hpp"
 
 namespace foresight {
 namespace {
 
-const CompiledMap& find1() {
-  static const CompiledMap map = [] {
-    NullProgress quiet;
-    return compile_file(std::string(FORESIGHT_SOURCE_DIR) + "/data/find1/scenario.yaml", CompileOptions{}, quiet);
-  }();
-  return map;
-}
-
 const search::PersonHmm& find1_hmm() {
-  static const search::PersonHmm hmm = search::PersonHmm::build(find1(), find1().person);
+  static const search::PersonHmm hmm = search::PersonHmm::build(bench::find1_map(), bench::find1_map().person);
   return hmm;
 }
 
@@ -53,7 +44,7 @@ std::vector<Observation> spread_robots(const CompiledMap& map, int robots) {
 }
 
 void BM_TeamDecision(benchmark::State& state, search::TeamMethod method, search::SelectorKind selector) {
-  const CompiledMap& map = find1();
+  const CompiledMap& map = bench::find1_map();
   const int robots = static_cast<int>(state.range(0));
   search::TeamSessionOptions options;
   options.method = method;
@@ -73,7 +64,7 @@ void BM_TeamDecision(benchmark::State& state, search::TeamMethod method, search:
 }
 
 void BM_SearchDecision(benchmark::State& state) {
-  const CompiledMap& map = find1();
+  const CompiledMap& map = bench::find1_map();
   search::SearchSessionOptions options;
   options.selector = search::SelectorKind::kFull;
   const Observation observation = spread_robots(map, 1).front();
