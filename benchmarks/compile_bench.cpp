@@ -150,6 +150,8 @@ void BM_CompileFind1(benchmark::State& state) {
 // ---------------------------------------------------------------------------
 // 2. Shared real building maps.
 
+constexpr double kSmallestBuilding_m2 = 4.0;
+
 struct SharedMap {
   std::string name;  // folder, or folder.stem when a folder holds several maps
   std::string path;
@@ -173,7 +175,15 @@ std::vector<SharedMap> discover_shared_maps() {
     m.name = per_folder[folder] > 1 ? folder + "." + p.stem().string() : folder;
     m.path = p.string();
     try {
-      m.cells = load_map(m.path, OctomapProjection{}).grid.cell_count();
+      const OccupancyGrid grid = load_map(m.path, OctomapProjection{}).grid;
+      m.cells = grid.cell_count();
+      // A loader fixture (nav2's 1 x 1 m test map) is not a building: nobody fits, nothing to compile.
+      const double area_m2 = static_cast<double>(m.cells) * grid.resolution_m * grid.resolution_m;
+      if (area_m2 < kSmallestBuilding_m2) {
+        std::fprintf(stderr, "compile_bench: skipping %s: %.1f m2, a fixture rather than a building\n", m.path.c_str(),
+                     area_m2);
+        continue;
+      }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "compile_bench: skipping %s: %s\n", m.path.c_str(), e.what());
       continue;

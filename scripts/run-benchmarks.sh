@@ -16,6 +16,10 @@
 #   REPETITIONS  repetitions per benchmark (default: 3)
 #   JOBS         parallel build jobs (default: nproc)
 #   OUTPUT       markdown file (default: <repo>/docs/benchmarks.md)
+#   REALTIME     1: run the programs (not the build) under SCHED_FIFO priority 50
+#                (`chrt -f 50`, needs root), so that other work on a shared machine
+#                cannot take their CPU (the kernel's real-time throttle still leaves
+#                it 5 %); the report says so. Default 0: normal scheduling.
 # Progress goes to stderr; the JSON results stay in $BUILD_DIR/benchmark-results/.
 set -euo pipefail
 
@@ -30,7 +34,7 @@ log() { echo "run-benchmarks: $*" >&2; }
 # The command line as the user would type it again (for the report).
 invocation="scripts/run-benchmarks.sh"
 for a in "$@"; do invocation+=" $(printf '%q' "$a")"; done
-for v in BENCHES BUILD_DIR REPETITIONS JOBS OUTPUT; do
+for v in BENCHES BUILD_DIR REPETITIONS JOBS OUTPUT REALTIME; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
@@ -67,6 +71,15 @@ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DFORESIGHT_BUILD_TE
 log "building ${benches[*]} in $build_dir (-j$jobs)"
 cmake --build "$build_dir" -j"$jobs" --target "${benches[@]}" >&2
 
+runner=()
+scheduling="normal (SCHED_OTHER)"
+if [ "${REALTIME:-0}" = 1 ]; then
+  command -v chrt > /dev/null || { log "REALTIME=1 needs chrt (util-linux)"; exit 2; }
+  chrt -f 50 true 2> /dev/null || { log "REALTIME=1: chrt -f 50 refused (needs root or CAP_SYS_NICE)"; exit 2; }
+  runner=(chrt -f 50)
+  scheduling="SCHED_FIFO priority 50 (chrt -f 50): other work on the machine cannot take the benchmarks' CPU"
+fi
+
 results="$build_dir/benchmark-results"
 mkdir -p "$results"
 rm -f "$results"/*.json
@@ -79,7 +92,7 @@ for b in "${benches[@]}"; do
         --benchmark_out_format=json --benchmark_out="$json" "$@")
   log "running $b (console progress below, JSON to $json)"
   # Console table on stderr for progress; the JSON file is what the report uses.
-  "$bin" --benchmark_format=console "${args[@]}" >&2
+  "${runner[@]}" "$bin" --benchmark_format=console "${args[@]}" >&2
   # Google Benchmark leaves the file empty when the filter matched nothing.
   if [ ! -s "$json" ]; then
     log "$b ran no benchmark; left out of the report"
@@ -102,6 +115,6 @@ fi
 log "writing $output"
 python3 "$root/scripts/benchmarks_to_markdown.py" \
   --command "$invocation" "${bench_commands[@]}" \
-  --nproc "$(nproc)" --build-type Release --source "$source_rev" \
+  --nproc "$(nproc)" --build-type Release --source "$source_rev" --scheduling "$scheduling" \
   --output "$output" "${json_files[@]}"
 log "done"
