@@ -17,7 +17,9 @@
 #
 # Environment: BUILD_DIR (foresight's build, default <repo>/build), WORK
 # (default $BUILD_DIR/viewer-bench), SEED (default 1), REPEATS (default 5),
-# FLOOR, OUTPUT (default <repo>/docs/benchmarks.md).
+# FLOOR, OUTPUT (default <repo>/docs/benchmarks.md), REALTIME (1: the openings run
+# under SCHED_FIFO priority 50, `chrt -f 50`, needs root, so that other work on a
+# shared machine cannot take Chromium's CPU; the section says so).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,7 +35,7 @@ export PYTHONDONTWRITEBYTECODE=1
 source "$root/scripts/lib.sh"
 fs="$(foresight_binary "$build_dir" "$root" bench-viewer)"
 invocation="scripts/bench-viewer.sh"
-for v in SEED REPEATS FLOOR; do
+for v in SEED REPEATS FLOOR REALTIME; do
   if [ -n "${!v:-}" ]; then invocation="$v=$(printf '%q' "${!v}") $invocation"; fi
 done
 
@@ -67,10 +69,18 @@ log "data/find1: map and search episode pages"
 "$fs" view "$work/find1.fsm" -o "$work/find1.html" -q
 "$fs" view "$work/find1.fsm" -o "$work/find1-search.html" --episode "$work/search-episode.json" -q
 
+runner=()
+scheduling="normal (SCHED_OTHER)"
+if [ "${REALTIME:-0}" = 1 ]; then
+  chrt -f 50 true 2> /dev/null || { log "REALTIME=1: chrt -f 50 refused (needs root or CAP_SYS_NICE)"; exit 2; }
+  runner=(chrt -f 50)
+  scheduling="SCHED_FIFO priority 50 (chrt -f 50): other work on the machine cannot take Chromium's CPU"
+fi
 log "opening every page $repeats times in headless Chromium"
-"$PYTHON" "$root/scripts/viewer_bench.py" --output "$output" --command "$invocation" --repeats "$repeats" \
+"${runner[@]}" "$PYTHON" "$root/scripts/viewer_bench.py" --output "$output" --command "$invocation" --repeats "$repeats" \
   --json "$work/viewer-bench.json" \
   --note "Inputs: the floor of \`scripts/generate_building.py --width-m 200 --height-m 200 --seed $seed\` (as in \"Building scale\"); data/follow with a 300-episode \`follow-train\` policy and \`follow-bench --episode-json\` run 0; data/find1 with \`find-bench --runs 1 --seed 1 --methods full --episode-json\`." \
+  --note "Scheduling of the openings: $scheduling." \
   --note "Writing the floor's page (\`foresight view\`, load included) took $floor_view_ms ms (wall)." \
   "floor=$work/floor.html=200 × 200 m floor, map only" \
   "follow_episode=$work/follow-episode.html=data/follow, a follow-bench episode" \
