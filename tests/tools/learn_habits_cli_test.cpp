@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -517,6 +518,54 @@ TEST_F(LearnHabitsCli, ThorRecordingGivesItsGoalStations) {
   EXPECT_EQ(find.exit_code, 0) << find.err;
   const CliRun train = run("follow-train " + file("thor.yaml") + " -o " + file("thor.fsq") + " --episodes 5 -q");
   EXPECT_EQ(train.exit_code, 0) << train.err;
+}
+
+// The THÖR lab turned by a yaw (nav2's origin yaw) and its recording turned
+// with it: the learned destinations are the unturned ones turned, snapped to
+// the same cells (docs/maps-and-scenarios.md, "Rotated maps").
+TEST_F(LearnHabitsCli, RotatedMapLearnsTheTurnedDestinations) {
+  const std::string dir = test::source_dir() + "/data/thor_lab";
+  constexpr double kYaw = 0.7;
+  const Point2 origin{-11.0, -10.0};  // map.yaml's origin corner
+  const auto turned = [&](Point2 p) {
+    const double dx = p.x_m - origin.x_m, dy = p.y_m - origin.y_m;
+    return Point2{origin.x_m + std::cos(kYaw) * dx - std::sin(kYaw) * dy,
+                  origin.y_m + std::sin(kYaw) * dx + std::cos(kYaw) * dy};
+  };
+  std::ofstream(path("map.yaml")) << "image: " << dir << "/map.pgm\nresolution: 0.05\norigin: [-11.0, -10.0, " << kYaw
+                                  << "]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  {
+    std::ifstream in(dir + "/recording.csv");
+    std::ofstream out(path("recording.csv"));
+    std::string line;
+    out.precision(17);
+    while (std::getline(in, line)) {
+      double t = 0, x = 0, y = 0, speed = 0, heading = 0;
+      long long id = 0;
+      if (std::sscanf(line.c_str(), "%lf,%lld,%lf,%lf,%lf,%lf", &t, &id, &x, &y, &speed, &heading) != 6) {
+        out << line << "\n";  // a header or comment
+        continue;
+      }
+      const Point2 p = turned({x, y});
+      out << t << "," << id << "," << p.x_m << "," << p.y_m << "," << speed << "," << heading + kYaw << "\n";
+    }
+  }
+  const CliRun flat =
+      run("learn-habits '" + dir + "/map.yaml' '" + dir + "/recording.csv' -o " + file("flat.yaml") + " --json -q");
+  const CliRun rotated = run("learn-habits " + file("map.yaml") + " " + file("recording.csv") + " -o " +
+                             file("rotated.yaml") + " --json -q");
+  ASSERT_EQ(flat.exit_code, 0) << flat.err;
+  ASSERT_EQ(rotated.exit_code, 0) << rotated.err;
+  const json f = json::parse(flat.out), r = json::parse(rotated.out);
+  EXPECT_EQ(r["samples_off_free_space"], f["samples_off_free_space"]);
+  ASSERT_EQ(r["destinations"].size(), f["destinations"].size());
+  for (std::size_t i = 0; i < f["destinations"].size(); ++i) {
+    const Point2 want = turned({f["destinations"][i]["x"].get<double>(), f["destinations"][i]["y"].get<double>()});
+    const Point2 got{r["destinations"][i]["x"].get<double>(), r["destinations"][i]["y"].get<double>()};
+    EXPECT_LT(distance_m(want, got), 2.5e-3) << "destination " << i << ": " << r["destinations"][i].dump() << " vs "
+                                             << f["destinations"][i].dump() << " turned";
+  }
+  EXPECT_EQ(r["walks"], f["walks"]);
 }
 
 // The held-out layout (data/thor_lab/exp3: experiment 3, another layout of

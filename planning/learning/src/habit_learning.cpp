@@ -108,7 +108,8 @@ void stay_points(const std::vector<WalkSample>& s, const HabitOptions& o, std::v
 Point2 snap_to_free(const CompiledMap& map, Point2 p) {
   const OccupancyGrid& g = map.grid;
   const double radius = map.parameters.human.radius_m;
-  const int cx = g.world_to_cell_x(p.x_m), cy = g.world_to_cell_y(p.y_m);
+  const CellCoord at = g.cell_of(p);  // world -> cell, also on a rotated map
+  const int cx = at.x, cy = at.y;
   const int reach = static_cast<int>(std::ceil(2.0 / g.resolution_m));
   double best_d = std::numeric_limits<double>::infinity();
   Point2 best = p;
@@ -116,7 +117,7 @@ Point2 snap_to_free(const CompiledMap& map, Point2 p) {
     for (int dx = -reach; dx <= reach; ++dx) {
       const int x = cx + dx, y = cy + dy;
       if (!g.is_free(x, y) || map.cell_node(g.index(x, y)) < 0) continue;
-      const Point2 c{g.cell_center_x_m(x), g.cell_center_y_m(y)};
+      const Point2 c = g.cell_center(x, y);
       const double d = distance_m(c, p);
       if (d >= best_d || d > 2.0) continue;
       if (!disc_is_free(g, c, radius)) continue;

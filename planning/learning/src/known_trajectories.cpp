@@ -176,7 +176,9 @@ std::vector<Point2> left_obstacle_loop(const OccupancyGrid& map, double margin_m
   const double right = map.origin_x_m + (bx1 + 1) * map.resolution_m + margin_m;
   const double bottom = map.origin_y_m + by0 * map.resolution_m - margin_m;
   const double top = map.origin_y_m + (by1 + 1) * map.resolution_m + margin_m;
-  return {{left, bottom}, {right, bottom}, {right, top}, {left, top}};
+  // The corners found in the grid's frame, placed in the world (turned on a rotated map).
+  return {map.to_world({left, bottom}), map.to_world({right, bottom}), map.to_world({right, top}),
+          map.to_world({left, top})};
 }
 
 KnownTrajectorySets generate_known_trajectories(const KnownWorld& world, const KnownTrajectoryOptions& options,

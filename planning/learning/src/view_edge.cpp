@@ -20,8 +20,9 @@ void check(const ViewEdgeOptions& o) {
   if (!(o.depth_m >= 0.0 && std::isfinite(o.depth_m))) fail("depth_m must be >= 0");
 }
 
-bool free_cell(const OccupancyGrid& g, Point2 p) {
-  return g.is_free(g.world_to_cell_x(p.x_m), g.world_to_cell_y(p.y_m));
+bool free_cell(const OccupancyGrid& g, Point2 world) {
+  const CellCoord c = g.cell_of(world);
+  return g.is_free(c.x, c.y);
 }
 
 }  // namespace

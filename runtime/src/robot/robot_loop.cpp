@@ -85,8 +85,9 @@ bool finite_pose(const RobotPose& p) {
 
 bool finite_point(Point2 p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m); }
 
-bool on_grid(const OccupancyGrid& g, Point2 p) {
-  return g.in_bounds(g.world_to_cell_x(p.x_m), g.world_to_cell_y(p.y_m));
+bool on_grid(const OccupancyGrid& g, Point2 world) {
+  const CellCoord c = g.cell_of(world);  // also on a rotated map
+  return g.in_bounds(c.x, c.y);
 }
 
 void particle_snapshot(const follow::GraphParticleFilter& filter, BeliefSnapshot& out) {

@@ -271,6 +271,23 @@ TEST(KnownTrajectories, LiteralFallbackWidensBothEndsSoThePersonCanTurnRight) {
   }
 }
 
+// On a map turned by a yaw (nav2's origin yaw) the loop is the unturned
+// map's loop turned about the origin corner: it still goes round the obstacle.
+TEST(KnownTrajectories, TheDetourLoopTurnsWithARotatedMap) {
+  const KnownWorld w = build_known_world(lab());
+  OccupancyGrid turned = w.spec.map;
+  turned.origin_yaw_rad = 1.0;
+  const std::vector<Point2> flat = left_obstacle_loop(w.spec.map, 0.45), loop = left_obstacle_loop(turned, 0.45);
+  ASSERT_EQ(loop.size(), 4u);
+  ASSERT_EQ(flat.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Point2 want = turned.to_world(flat[i]);
+    EXPECT_NEAR(loop[i].x_m, want.x_m, 1e-9);
+    EXPECT_NEAR(loop[i].y_m, want.y_m, 1e-9);
+    EXPECT_TRUE(disc_is_free(turned, loop[i], 0.2)) << "corner " << i << " off the turned map's free space";
+  }
+}
+
 TEST(KnownTrajectories, DetoursLoopRoundTheLeftObstacle) {
   const KnownWorld w = build_known_world(lab());
   const std::vector<Point2> loop = left_obstacle_loop(w.spec.map, 0.45);

@@ -88,5 +88,31 @@ TEST(ViewEdge, WalkingOutOfViewWhereTheFloorGoesOnIsCensored) {
   EXPECT_THROW(at_view_edge(map, area, walk(4.0, 11.8, 1.0), TrackEnd::kEnd, bad), std::invalid_argument);
 }
 
+// The same room turned by a yaw about its origin corner (nav2's origin yaw),
+// with every sample turned alike: the same ends are censored.
+TEST(ViewEdge, ARotatedMapCensorsTheSameEnds) {
+  const CompiledMap flat = room();
+  CompiledMap turned_room = room();
+  turned_room.grid.origin_yaw_rad = 0.7;
+  const OccupancyGrid& g = turned_room.grid;  // its to_world() turns a flat position
+  std::vector<Point2> seen = seen_area();
+  for (Point2& p : seen) p = g.to_world(p);
+  const RecordedArea flat_area(recorded_extent(seen_area())), turned_area(recorded_extent(seen));
+  const ViewEdgeOptions o;
+  const auto turn_walk = [&](std::vector<WalkSample> w) {
+    for (WalkSample& s : w) s.position = g.to_world(s.position);
+    return w;
+  };
+  int censored = 0;
+  for (const auto& [walk_samples, which] :
+       {std::pair{walk(4.0, 11.8, 1.0), TrackEnd::kEnd}, std::pair{walk(11.8, 4.0, 1.0), TrackEnd::kStart},
+        std::pair{walk(4.0, 11.8, 1.0, 3.0), TrackEnd::kEnd}, std::pair{walk(6.0, 0.3, 1.0), TrackEnd::kEnd}}) {
+    const bool want = at_view_edge(flat, flat_area, walk_samples, which, o);
+    EXPECT_EQ(at_view_edge(turned_room, turned_area, turn_walk(walk_samples), which, o), want);
+    censored += want ? 1 : 0;
+  }
+  EXPECT_EQ(censored, 2);  // both kinds of answer were compared
+}
+
 }  // namespace
 }  // namespace foresight

@@ -165,6 +165,24 @@ TEST(RobotLoopTest, FindsAStandingPersonWithAShortSightedDetector) {
   }
 }
 
+// On a rotated map (nav2's origin yaw) "outside the map" means outside the
+// turned grid, not outside its unturned bounds.
+TEST(RobotLoopTest, OutsideTheMapMeansOutsideTheTurnedGrid) {
+  CompiledMap m = test::loop_map();
+  OccupancyGrid& g = m.grid;
+  g.origin_yaw_rad = kPi / 2.0;  // the grid now lies to the left of its origin corner
+  const Point2 inside = g.to_world({g.origin_x_m + 0.5 * g.width_m(), g.origin_y_m + 0.5 * g.height_m()});
+  const Point2 unturned_only{g.origin_x_m + 0.5 * g.width_m(), g.origin_y_m + 0.5 * g.height_m()};
+  ASSERT_TRUE(g.in_bounds(g.cell_of(inside).x, g.cell_of(inside).y));
+  ASSERT_FALSE(g.in_bounds(g.cell_of(unturned_only).x, g.cell_of(unturned_only).y));
+  RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));
+  const RobotPose pose{inside.x_m, inside.y_m, 0.0};
+  loop.add_pose(0.0, pose);
+  ASSERT_TRUE(loop.tick(0.0).stepped);
+  loop.add_detections(0.1, pose, {{inside.x_m, inside.y_m}, {unturned_only.x_m, unturned_only.y_m}});
+  EXPECT_EQ(loop.state().rejected[RejectedInput::kOutsideMap], 1u);
+}
+
 TEST(RobotLoopTest, BadInputIsCountedAndDropped) {
   const CompiledMap m = test::loop_map();
   RobotLoop loop = RobotLoop::create(m, options_for(SessionKind::kSearch));

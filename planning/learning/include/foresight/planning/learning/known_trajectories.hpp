@@ -88,7 +88,8 @@ struct KnownTrajectorySets {
 KnownTrajectorySets generate_known_trajectories(const KnownWorld& world, const KnownTrajectoryOptions& options,
                                                 std::uint64_t seed);
 
-// The bounding box corners of the obstacle on the left, widened by `margin_m`
+// The bounding box corners of the obstacle on the left (in the grid's own
+// frame), widened by `margin_m`, in world coordinates
 // (counter-clockwise from the lower left); empty when the map has no
 // obstacle apart from its walls.
 std::vector<Point2> left_obstacle_loop(const OccupancyGrid& map, double margin_m);
