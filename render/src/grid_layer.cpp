@@ -52,8 +52,20 @@ void draw_grid(cairo_t* cr, const CompiledMap& map, const RenderGeometry& geo, i
 
   const double image_px = geo.scale_px_per_m * g.resolution_m / block;
   cairo_matrix_t to_cells;  // device -> grid image space
-  cairo_matrix_init_scale(&to_cells, 1.0 / image_px, 1.0 / image_px);
-  cairo_matrix_translate(&to_cells, -geo.map_left_px, -geo.map_top_px);
+  if (!g.rotated()) {
+    cairo_matrix_init_scale(&to_cells, 1.0 / image_px, 1.0 / image_px);
+    cairo_matrix_translate(&to_cells, -geo.map_left_px, -geo.map_top_px);
+  } else {
+    // Device px -> world (north up) -> the grid's frame (turned back by the
+    // yaw about the origin corner) -> image columns and rows (rows top down).
+    const double c = std::cos(g.origin_yaw_rad), s = std::sin(g.origin_yaw_rad);
+    const double k = block / g.resolution_m, per_px = 1.0 / geo.scale_px_per_m;
+    const double cx0 = geo.origin_x_m - g.origin_x_m, cy0 = geo.top_y_m - g.origin_y_m;
+    const double xx = k * c * per_px, xy = -k * s * per_px, yx = k * s * per_px, yy = k * c * per_px;
+    const double x0 = k * (c * cx0 + s * cy0) - xx * geo.map_left_px - xy * geo.map_top_px;
+    const double y0 = k * (g.height_m() + s * cx0 - c * cy0) - yx * geo.map_left_px - yy * geo.map_top_px;
+    cairo_matrix_init(&to_cells, xx, yx, xy, yy, x0, y0);
+  }
 
   PatternPtr grid_pattern(cairo_pattern_create_for_surface(img.get()), cairo_pattern_destroy);
   cairo_pattern_set_filter(grid_pattern.get(), CAIRO_FILTER_NEAREST);

@@ -65,8 +65,9 @@ MapLayout make_map_layout(const CompiledMap& map, const RenderOptions& options, 
   MapLayout L;
   const double s = options.scale_px_per_m > 0.0 ? options.scale_px_per_m : default_scale_px_per_m(g);
   if (!(s > 0.0) || !std::isfinite(s)) throw std::invalid_argument("--scale must be a positive number of px per m");
-  L.geo.map_width_px = g.width_m() * s;
-  L.geo.map_height_px = g.height_m() * s;
+  const WorldBox box = grid_world_box(g);
+  L.geo.map_width_px = box.width_m * s;
+  L.geo.map_height_px = box.height_m * s;
   if (L.geo.map_width_px > kMaxImageSidePx || L.geo.map_height_px > kMaxImageSidePx) {
     throw std::invalid_argument("--scale " + fixed(s, 2) + " px/m makes a " + fixed(L.geo.map_width_px, 0) + " x " +
                                 fixed(L.geo.map_height_px, 0) + " px picture; the limit is " +
@@ -104,8 +105,8 @@ MapLayout make_map_layout(const CompiledMap& map, const RenderOptions& options, 
   L.geo.scale_px_per_m = s;
   L.geo.map_left_px = std::round((width - L.geo.map_width_px) / 2.0);
   L.geo.map_top_px = std::round(y);
-  L.geo.origin_x_m = g.origin_x_m;
-  L.geo.top_y_m = g.origin_y_m + g.height_m();
+  L.geo.origin_x_m = box.min_x_m;
+  L.geo.top_y_m = box.min_y_m + box.height_m;
   y = L.geo.map_top_px + L.geo.map_height_px + 12.0;
 
   // Legend: swatches with labels, flowed into rows; the scale bar to its right.

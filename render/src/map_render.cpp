@@ -22,12 +22,6 @@ namespace {
 using namespace render;
 
 MapLayout layout_for(const CompiledMap& map, const RenderOptions& options) {
-  // The layers draw the grid as stored and positions in the world: on a
-  // rotated map they would not line up, so such a picture is refused.
-  if (map.grid.rotated()) {
-    throw std::invalid_argument("rotated maps (origin yaw " + std::to_string(map.grid.origin_yaw_rad) +
-                                " rad) are not drawn yet");
-  }
   const MeasuringCanvas measure;
   return make_map_layout(map, options, measure.get());
 }

@@ -103,18 +103,22 @@ json quantized_rings_json(const std::vector<std::vector<Point2>>& rings, const O
 json map_json(const CompiledMap& map, const std::string& name) {
   const OccupancyGrid& g = map.grid;
   const GridRuns runs = grid_runs(g);
-  return {{"name", name},
-          {"resolution_m", g.resolution_m},
-          {"origin_x_m", g.origin_x_m},
-          {"origin_y_m", g.origin_y_m},
-          {"width_cells", g.width_cells},
-          {"height_cells", g.height_cells},
-          {"grid", {{"values", pack_u8(runs.values)}, {"lengths", pack_u16(runs.lengths)}}},
-          {"outline", rings_json(map.free_space_rings)},
-          {"robot",
-           {{"fov_deg", map.parameters.robot.fov_deg},
-            {"range_m", map.parameters.robot.range_m},
-            {"radius_m", map.parameters.robot.radius_m}}}};
+  json j = {{"name", name},
+            {"resolution_m", g.resolution_m},
+            {"origin_x_m", g.origin_x_m},
+            {"origin_y_m", g.origin_y_m},
+            {"width_cells", g.width_cells},
+            {"height_cells", g.height_cells},
+            {"grid", {{"values", pack_u8(runs.values)}, {"lengths", pack_u16(runs.lengths)}}},
+            {"outline", rings_json(map.free_space_rings)},
+            {"robot",
+             {{"fov_deg", map.parameters.robot.fov_deg},
+              {"range_m", map.parameters.robot.range_m},
+              {"radius_m", map.parameters.robot.radius_m}}}};
+  // nav2's origin yaw: the page turns the grid image about the origin corner
+  // (everything else is in world coordinates already). Absent for yaw 0.
+  if (g.rotated()) j["origin_yaw_rad"] = g.origin_yaw_rad;
+  return j;
 }
 
 json nodes_json(const CompiledMap& map) {

@@ -261,11 +261,23 @@
   }
 
   const widthM = grid.width_cells * grid.resolution_m, heightM = grid.height_cells * grid.resolution_m;
+  // nav2's origin yaw turns the grid about its origin corner; the page shows the world frame, north up.
+  const yaw = grid.origin_yaw_rad || 0;
+  const box = (() => {
+    const c = Math.cos(yaw), s = Math.sin(yaw);
+    const xs = [], ys = [];
+    for (const [u, v] of [[0, 0], [widthM, 0], [0, heightM], [widthM, heightM]]) {
+      xs.push(grid.origin_x_m + c * u - s * v);
+      ys.push(grid.origin_y_m + s * u + c * v);
+    }
+    const x0 = Math.min(...xs), y0 = Math.min(...ys);
+    return {x0, y0, w: Math.max(...xs) - x0, h: Math.max(...ys) - y0};
+  })();
   function fit() {
     const pad = 0.95;
-    view.s = Math.max(1e-3, Math.min(view.w / Math.max(widthM, 1e-6), view.h / Math.max(heightM, 1e-6)) * pad);
-    view.cx = grid.origin_x_m + widthM / 2;
-    view.cy = grid.origin_y_m + heightM / 2;
+    view.s = Math.max(1e-3, Math.min(view.w / Math.max(box.w, 1e-6), view.h / Math.max(box.h, 1e-6)) * pad);
+    view.cx = box.x0 + box.w / 2;
+    view.cy = box.y0 + box.h / 2;
   }
   const sx = (x) => (x - view.cx) * view.s + view.w / 2;
   const sy = (y) => view.h / 2 - (y - view.cy) * view.s;
@@ -327,7 +339,15 @@
     const belief = ep ? beliefAt(state.step) : null;
     if (L.grid && gridCanvas) {
       ctx.imageSmoothingEnabled = false;
-      ctx.drawImage(gridCanvas, sx(grid.origin_x_m), sy(grid.origin_y_m + heightM), widthM * view.s, heightM * view.s);
+      if (yaw === 0) {
+        ctx.drawImage(gridCanvas, sx(grid.origin_x_m), sy(grid.origin_y_m + heightM), widthM * view.s, heightM * view.s);
+      } else {
+        ctx.save();  // about the origin corner; the canvas's y points down, so the turn is -yaw
+        ctx.translate(sx(grid.origin_x_m), sy(grid.origin_y_m));
+        ctx.rotate(-yaw);
+        ctx.drawImage(gridCanvas, 0, -heightM * view.s, widthM * view.s, heightM * view.s);
+        ctx.restore();
+      }
     }
     const k = state.selected;
     if (L.visibility && k >= 0) drawVisibility(k, m);

@@ -71,6 +71,16 @@ TEST_F(ViewPage, IsOneFileWithNothingToFetch) {
   EXPECT_EQ(html.find("@FORESIGHT_"), std::string::npos) << "every marker is filled";
 }
 
+// nav2's origin yaw reaches the page, which turns the grid image by it
+// (render/web/viewer.js); a map without one carries no key.
+TEST_F(ViewPage, CarriesTheOriginYawOfARotatedMap) {
+  EXPECT_FALSE(page_data(page({"tiny"}))["map"].contains("origin_yaw_rad"));
+  CompiledMap turned = map_;
+  turned.grid.origin_yaw_rad = 0.9;
+  const json d = page_data(view_page_html(turned, {"tiny"}));
+  EXPECT_EQ(d["map"]["origin_yaw_rad"], 0.9);
+}
+
 TEST_F(ViewPage, DataDecodesToTheMap) {
   const json d = page_data(page({"tiny"}));
   EXPECT_EQ(d["map"]["name"], "tiny");

@@ -27,10 +27,19 @@ struct RenderGeometry {
   double mark() const { return std::clamp(scale_px_per_m / 40.0, 0.8, 1.6); }
 };
 
+// The grid's extent in the world: its own rectangle, or on a rotated map
+// (nav2's origin yaw) the axis-aligned box round the turned rectangle. The
+// picture shows the world frame, north up, so a rotated grid is drawn turned.
+struct WorldBox {
+  double min_x_m = 0.0, min_y_m = 0.0;
+  double width_m = 0.0, height_m = 0.0;
+};
+WorldBox grid_world_box(const OccupancyGrid& grid);
+
 // Largest picture side accepted (Cairo's image surfaces stop at 32767).
 constexpr int kMaxImageSidePx = 30000;
 
-// px/m that makes the longer side of the map ~1600 px, at least 4 px per cell,
+// px/m that makes the longer side of the map's world box ~1600 px, at least 4 px per cell,
 // and never more than kMaxImageSidePx; 0 for an empty grid.
 double default_scale_px_per_m(const OccupancyGrid& grid);
 

@@ -26,8 +26,8 @@ using render::RenderGeometry;
 using render::RenderOptions;
 using render::RouteOverlay;
 
-// The layout render_map() uses. Throws std::invalid_argument for a rotated
-// map (origin yaw != 0: not drawn yet), an empty grid,
+// The layout render_map() uses (a rotated map, nav2's origin yaw, is drawn
+// turned in the world frame). Throws std::invalid_argument for an empty grid,
 // a non-positive scale, a picture larger than kMaxImageSidePx, a focus node
 // out of range, or a belief overlay with the wrong number of values, a
 // goal/route node out of range or together with a focus node.
