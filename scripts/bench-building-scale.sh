@@ -22,6 +22,9 @@
 #   WORK             floors and results (default $BENCH_BUILD_DIR/building)
 #   SEED             generator seed (default 1); REPETITIONS (default 3)
 #   OUTPUT           markdown file (default <repo>/docs/benchmarks.md)
+#   REALTIME         1: compile, info and building_bench run under SCHED_FIFO priority 50
+#                    (`chrt -f 50`, needs root), so that other work on a shared machine
+#                    cannot take their CPU; the section says so
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -43,6 +46,14 @@ if [ ! -x "$bench_dir/benchmarks/building_bench" ]; then
   cmake --build "$bench_dir" -j"$(nproc)" --target building_bench >&2
 fi
 
+runner=()
+scheduling=""
+if [ "${REALTIME:-0}" = 1 ]; then
+  chrt -f 50 true 2> /dev/null || { log "REALTIME=1: chrt -f 50 refused (needs root)"; exit 2; }
+  runner=(chrt -f 50)
+  scheduling="SCHED_FIFO priority 50 (chrt -f 50): other work on the machine cannot take their CPU"
+fi
+
 rm -rf "$work"
 mkdir -p "$work/floors" "$work/compiled"
 # name:side_m (square floors)
@@ -54,16 +65,16 @@ for spec in $floors; do
   "$PYTHON" "$root/scripts/generate_building.py" --width-m "$side" --height-m "$side" --seed "$seed" \
     -o "$work/floors/$name" 2>/dev/null
   log "$name: compiling"
-  "$foresight" compile "$work/floors/$name/scenario.yaml" -o "$work/compiled/$name.fsm" --quiet --json \
+  "${runner[@]}" "$foresight" compile "$work/floors/$name/scenario.yaml" -o "$work/compiled/$name.fsm" --quiet --json \
     > "$work/$name.compile.json"
   for k in 1 2 3; do
-    "$foresight" info "$work/compiled/$name.fsm" --json > "$work/$name.info$k.json"
+    "${runner[@]}" "$foresight" info "$work/compiled/$name.fsm" --json > "$work/$name.info$k.json"
   done
 done
 log "running building_bench (REPETITIONS=$repetitions)"
-FORESIGHT_BUILDING_DIR="$work/compiled" "$bench_dir/benchmarks/building_bench" \
+FORESIGHT_BUILDING_DIR="$work/compiled" "${runner[@]}" "$bench_dir/benchmarks/building_bench" \
   --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
   --benchmark_out_format=json --benchmark_out="$work/building_bench.json" >&2
 "$PYTHON" "$root/scripts/building_scale_to_markdown.py" --work "$work" --floors "$floors" --seed "$seed" \
-  --foresight "$foresight" --output "$output"
+  --foresight "$foresight" --scheduling "$scheduling" --output "$output"
 log "wrote $output"
