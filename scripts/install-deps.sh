@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev help2man
   clang-format clang-tidy git
   python3-dev python3-numpy python3-pytest pybind11-dev
-  chromium chromium-driver python3-selenium
+  chromium chromium-driver python3-selenium firefox-esr python3-pil
   # ROS 1 (docs/ros.md): the node's build (pkg-config), roscore and roslaunch, and the test client's rospy
   ros-core libroscpp-dev libtf2-ros-dev libtf2-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
   libstd-msgs-dev libstd-srvs-dev libactionlib-dev libmove-base-msgs-dev

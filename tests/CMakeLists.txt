@@ -72,6 +72,14 @@ add_test(NAME render.viewer_browser
                  --work ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
 set_tests_properties(render.viewer_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# The same pages drawn by headless Firefox (no geckodriver in Debian 12, so no
+# driver: Firefox's own --screenshot, read back): walls, destinations, an episode.
+add_test(NAME render.viewer_firefox
+         COMMAND ${FORESIGHT_BROWSER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render/web/viewer_firefox_test.py
+                 --foresight $<TARGET_FILE:foresight> --source-dir ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/viewer_firefox)
+set_tests_properties(render.viewer_firefox PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # Sharded benches on the tools that schedule them (docs/cluster.md): GNU
 # parallel here; each script exits 77 (skipped) only when its tool is missing.
 add_test(NAME cluster.gnu_parallel
