@@ -12,8 +12,10 @@
 #include <queue>
 
 #include "foresight/preprocess/compile_map.hpp"
+#include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/core/grid_line_of_sight.hpp"
 #include "foresight/runtime/core/map_summary.hpp"
+#include "foresight/runtime/core/route_tree.hpp"
 #include "graph_checks.hpp"
 #include "test_paths.hpp"
 
@@ -125,6 +127,44 @@ TEST_P(GraphInvariants, VisibilityAgreesWithGridRayCasting) {
   const double rate = static_cast<double>(agree) / pairs;
   RecordProperty("agreement", std::to_string(rate));
   EXPECT_GE(rate, 0.98) << agree << " of " << pairs << " pairs agree";
+}
+
+// The full selector takes robot_route()'s routes off the route tree where
+// RobotRouteSteps says they are the tree's (route_tree.hpp): on every map
+// with dense tables, for every pair (every 16th root above 600 nodes), the
+// table's route is robot_route()'s and its verdict is the comparison's.
+TEST_P(GraphInvariants, RobotRouteStepsGiveRobotRoutesAndTellTreeRoutes) {
+  const CompiledMap& m = compiled(GetParam());
+  if (!m.has_dense_distances()) GTEST_SKIP() << "no dense tables";
+  const RobotArcs arcs = robot_arcs(m);
+  const RobotRouteSteps steps = robot_route_steps(m, arcs);
+  ASSERT_FALSE(steps.empty());
+  const std::size_t n = m.node_count();
+  const std::size_t stride = n > 600 ? 16 : 1;
+  std::vector<NodeId> route, from_steps, tree_route;
+  std::vector<EdgeId> edges, steps_edges;
+  std::size_t pairs = 0, tree_routes = 0;
+  RouteTree tree;
+  for (std::size_t r = 0; r < n; r += stride) {
+    const NodeId root(static_cast<std::int32_t>(r));
+    robot_route_tree_into(m, arcs, root, tree);
+    for (std::size_t k = 0; k < n; ++k) {
+      const NodeId to(static_cast<std::int32_t>(k));
+      const bool found = robot_route(m, root, to, route, edges);
+      if (steps.route(arcs, root, to, from_steps, steps_edges)) {
+        ASSERT_TRUE(found) << r << " -> " << k;
+        ASSERT_EQ(from_steps, route) << r << " -> " << k;
+        ASSERT_EQ(steps_edges, edges) << r << " -> " << k;
+      }
+      if (k == r || !tree.route_to(to, tree_route)) continue;
+      ++pairs;
+      const bool same = found && route == tree_route;
+      tree_routes += same ? 1 : 0;
+      ASSERT_EQ(steps.gives_tree_route(arcs, tree, to), same) << r << " -> " << k;
+    }
+  }
+  RecordProperty("tree_routes", std::to_string(tree_routes) + " of " + std::to_string(pairs));
+  EXPECT_GT(pairs, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, GraphInvariants, testing::ValuesIn(map_inputs()), test_name);

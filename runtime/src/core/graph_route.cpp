@@ -35,6 +35,27 @@ DistanceRow distances_to(const CompiledMap& map, Mover mover, NodeId to) {
 
 bool passable(const GraphEdge& e, Mover mover) { return mover == Mover::kRobot ? e.robot_passable : e.human_passable; }
 
+// The walk's step from `current`; `on_route` null = fast path (strict
+// decrease), else a visited set. Invalid when no neighbour fits.
+Neighbor step(const CompiledMap& map, Mover mover, const DistanceRow& to_row, NodeId current,
+              const std::vector<char>* on_route) {
+  const double here = to_row[current];
+  const double tol = tolerance_m(here);
+  Neighbor next{NodeId(), EdgeId()};
+  for (const Neighbor& nb : map.adjacency[current.index()]) {
+    const GraphEdge& e = map.edges[nb.edge.index()];
+    if (!passable(e, mover)) continue;
+    const double there = to_row[nb.node];
+    if (on_route ? (*on_route)[nb.node.index()] != 0 : !(there < here)) continue;
+    if (!(std::abs(e.length_m + there - here) <= tol)) continue;  // also drops +inf
+    if (!next.node.valid() || nb.node < next.node ||
+        (nb.node == next.node && e.length_m < map.edges[next.edge.index()].length_m)) {
+      next = nb;
+    }
+  }
+  return next;
+}
+
 // One walk; `on_route` null = fast path (strict decrease), else a visited set.
 bool walk(const CompiledMap& map, Mover mover, const DistanceRow& to_row, NodeId from, NodeId to,
           std::vector<NodeId>& nodes, std::vector<EdgeId>& edges, std::vector<char>* on_route) {
@@ -46,20 +67,7 @@ bool walk(const CompiledMap& map, Mover mover, const DistanceRow& to_row, NodeId
   const std::size_t max_nodes = map.node_count();
   while (current != to) {
     if (nodes.size() >= max_nodes) return false;
-    const double here = to_row[current];
-    const double tol = tolerance_m(here);
-    Neighbor next{NodeId(), EdgeId()};
-    for (const Neighbor& nb : map.adjacency[current.index()]) {
-      const GraphEdge& e = map.edges[nb.edge.index()];
-      if (!passable(e, mover)) continue;
-      const double there = to_row[nb.node];
-      if (on_route ? (*on_route)[nb.node.index()] != 0 : !(there < here)) continue;
-      if (!(std::abs(e.length_m + there - here) <= tol)) continue;  // also drops +inf
-      if (!next.node.valid() || nb.node < next.node ||
-          (nb.node == next.node && e.length_m < map.edges[next.edge.index()].length_m)) {
-        next = nb;
-      }
-    }
+    const Neighbor next = step(map, mover, to_row, current, on_route);
     if (!next.node.valid()) return false;
     nodes.push_back(next.node);
     edges.push_back(next.edge);
@@ -91,6 +99,10 @@ bool shortest_route(const CompiledMap& map, Mover mover, NodeId from, NodeId to,
 }
 
 }  // namespace
+
+Neighbor robot_route_step(const CompiledMap& map, const DistanceRow& to_row, NodeId at) {
+  return step(map, Mover::kRobot, to_row, at, nullptr);
+}
 
 bool robot_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,
                  std::vector<EdgeId>& edges) {

@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "foresight/runtime/core/graph_route.hpp"
+
 namespace foresight {
 namespace {
 
@@ -169,6 +171,73 @@ void robot_route_tree_into(const CompiledMap& map, const RobotArcs& arcs, NodeId
   }
   for (std::size_t k = n; k > 0; --k) t.child_offset[k] = t.child_offset[k - 1];
   t.child_offset[0] = 0;
+}
+
+RobotRouteSteps robot_route_steps(const CompiledMap& map, const RobotArcs& arcs) {
+  RobotRouteSteps steps;
+  const std::size_t n = map.node_count();
+  if (!map.has_dense_distances() || map.adjacency.size() != n || arcs.start.size() != n + 1) return steps;
+  for (std::size_t x = 0; x < n; ++x) {
+    if (arcs.start[x + 1] - arcs.start[x] >= RobotRouteSteps::kNone) return steps;
+  }
+  steps.node_count = n;
+  steps.slot.assign(n * n, RobotRouteSteps::kNone);
+  for (std::size_t k = 0; k < n; ++k) {
+    const DistanceRow to_k = map.robot_distances_from(NodeId(static_cast<std::int32_t>(k)));
+    std::uint8_t* row = steps.slot.data() + k * n;
+    for (std::size_t x = 0; x < n; ++x) {
+      if (x == k) continue;
+      const Neighbor next = robot_route_step(map, to_k, NodeId(static_cast<std::int32_t>(x)));
+      if (!next.node.valid()) continue;
+      // robot_route_step picks a (neighbour, edge) pair; its arc among x's
+      // (the robot-passable adjacency in order, so the pair is unique there).
+      for (std::uint32_t a = arcs.start[x]; a < arcs.start[x + 1]; ++a) {
+        if (arcs.node[a] == next.node && arcs.edge[a] == next.edge) {
+          row[x] = static_cast<std::uint8_t>(a - arcs.start[x]);
+          break;
+        }
+      }
+    }
+  }
+  return steps;
+}
+
+bool RobotRouteSteps::gives_tree_route(const RobotArcs& arcs, const RouteTree& tree, NodeId k) const {
+  if (!k.valid() || k.index() >= node_count || k == tree.root || !tree.reached(k)) return false;
+  // robot_route() walks from the root; the tree is read from k up: every
+  // tree edge (p, z) on the way must be robot_route()'s step at p toward k.
+  const std::uint8_t* row = slot.data() + k.index() * node_count;
+  for (NodeId z = k; z != tree.root;) {
+    const NodeId p = tree.parent[z.index()];
+    const std::uint8_t at = row[p.index()];
+    if (at == kNone) return false;
+    const std::uint32_t a = arcs.start[p.index()] + at;
+    if (arcs.node[a] != z || arcs.edge[a] != tree.parent_edge[z.index()]) return false;
+    z = p;
+  }
+  return true;
+}
+
+bool RobotRouteSteps::route(const RobotArcs& arcs, NodeId from, NodeId to, std::vector<NodeId>& nodes,
+                            std::vector<EdgeId>& edges) const {
+  nodes.clear();
+  edges.clear();
+  if (!from.valid() || !to.valid() || from.index() >= node_count || to.index() >= node_count) return false;
+  const std::uint8_t* row = slot.data() + to.index() * node_count;
+  nodes.push_back(from);
+  for (NodeId x = from; x != to;) {
+    const std::uint8_t at = row[x.index()];
+    if (at == kNone || nodes.size() >= node_count) {  // robot_route()'s first try fails here too
+      nodes.clear();
+      edges.clear();
+      return false;
+    }
+    const std::uint32_t a = arcs.start[x.index()] + at;
+    x = arcs.node[a];
+    nodes.push_back(x);
+    edges.push_back(arcs.edge[a]);
+  }
+  return true;
 }
 
 bool sole_tree_route(const CompiledMap& map, const RobotArcs& arcs, const DistanceRow& from_root, NodeId root,

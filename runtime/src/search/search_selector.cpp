@@ -411,15 +411,27 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
   } else {
     score_tree(map, options, rotate_steps, horizon, dense, all_terms, s, s.seen_count32);
   }
+  // robot_route()'s steps, when the shared tables hold them: the same test
+  // without walking each route against its end's distance row.
+  const RobotRouteSteps* steps = horizon.tables().route_steps.get();
+  if (steps != nullptr && steps->node_count != n) steps = nullptr;
+  const RobotArcs& arcs = horizon.tables().arcs;
   for (std::size_t k = 0; k < n; ++k) {
     if (!out.candidate[k] || s.on_tree[k]) continue;
     const NodeId node(static_cast<std::int32_t>(k));
-    if (!dense || !robot_route(map, ctx.robot_node, node, s.route, s.route_edges) || s.route.size() < 2) {
+    if (dense && steps != nullptr && steps->gives_tree_route(arcs, s.tree, node)) {
+      s.on_tree[k] = 1;  // score_tree gave this route's terms
+      continue;
+    }
+    const bool found =
+        dense && ((steps != nullptr && steps->route(arcs, ctx.robot_node, node, s.route, s.route_edges)) ||
+                  robot_route(map, ctx.robot_node, node, s.route, s.route_edges));
+    if (!found || s.route.size() < 2) {
       out.candidate[k] = 0;  // no route fits the distances: not drivable
       continue;
     }
-    if (is_tree_route(s.tree, s.route, s.route_edges)) {
-      s.on_tree[k] = 1;  // score_tree gave this route's terms
+    if (is_tree_route(s.tree, s.route, s.route_edges)) {  // (with steps: only after a second try)
+      s.on_tree[k] = 1;
       continue;
     }
     score_route(map, options, rotate_steps, horizon, s, k);

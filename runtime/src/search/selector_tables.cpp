@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "search/support_tables.hpp"
 
@@ -18,10 +19,14 @@ SelectorTables::SelectorTables(const CompiledMap& map, const PersonHmm& hmm)
                                 " nodes, with adjacency and visibility sets) do not fit");
   }
   data_->build(map, hmm, nullptr, nullptr);
+  RobotRouteSteps steps = robot_route_steps(map, data_->arcs);
+  if (!steps.empty()) data_->route_steps = std::make_shared<const RobotRouteSteps>(std::move(steps));
 }
 
 SelectorTables::~SelectorTables() = default;
 
 std::size_t SelectorTables::support_size() const { return data_->nodes.size(); }
+
+bool SelectorTables::has_route_steps() const { return data_->route_steps != nullptr; }
 
 }  // namespace foresight::search

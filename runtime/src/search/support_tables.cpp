@@ -230,6 +230,9 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
     }
   }
 
+  // `previous` was built for this map (the caller checks), possibly this very object.
+  std::shared_ptr<const RobotRouteSteps> steps = previous != nullptr ? previous->route_steps : nullptr;
+  route_steps = std::move(steps);
   map = &m;
   hmm = &h;
   node_count = n;

@@ -15,6 +15,7 @@
 // by length so that each group is a loop of fixed trip count.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -87,6 +88,10 @@ struct SupportTables {
   std::vector<std::uint32_t> edge_u;
   std::vector<double> edge_length_m;
   std::uint32_t most_repeats = 1;  // the most times one node is listed in one set (1: no repeats)
+  // robot_route()'s steps (route_tree.hpp) on maps with dense tables, built
+  // by SelectorTables alone (|nodes|^2 work, once per map) and kept by the
+  // rebuilds that start from them; null: `full` asks robot_route().
+  std::shared_ptr<const RobotRouteSteps> route_steps;
 };
 
 }  // namespace foresight::search::detail

@@ -4,12 +4,14 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
 
 #include "foresight/runtime/core/graph_route.hpp"
 #include "foresight/runtime/core/route_tree.hpp"
+#include "foresight/runtime/search/selector_tables.hpp"
 #include "runtime/core/hand_graph.hpp"
 #include "runtime/search/search_test_map.hpp"
 
@@ -758,6 +760,40 @@ TEST(SearchSelectorFull, TheRouteTreeWalkScoresLikeThePerCandidateLoop) {
     }
   }
   EXPECT_GT(compared, candidates * 3 / 4);  // most routes are unique
+}
+
+// Tables built once (SelectorTables, as find-bench hands them out) carry
+// robot_route()'s steps; with them `full` tells tree routes by table
+// instead of walking robot_route(). Every candidate of every robot node,
+// ties on the loop included, gets the same route, rotations and terms.
+TEST(SearchSelectorFull, SharedTablesWithRouteStepsScoreLikeTheSelectorsOwn) {
+  const CompiledMap map = test::loop_map();
+  const PersonHmm hmm = PersonHmm::build(map, map.person);
+  SelectorOptions shared;
+  shared.tables = std::make_shared<const SelectorTables>(map, hmm);
+  ASSERT_TRUE(shared.tables->has_route_steps());
+  Belief bel = hmm.initial_belief();
+  std::size_t off_tree = 0;
+  for (int robot = 0; robot < static_cast<int>(map.node_count()); ++robot) {
+    bel = hmm.predict(bel);
+    const SearchContext ctx{map, hmm, bel, NodeId(robot), 0.0};
+    const auto own = score_candidates(ctx, SelectorKind::kFull);
+    const auto with_steps = score_candidates(ctx, SelectorKind::kFull, shared);
+    const RouteTree tree = robot_route_tree(map, NodeId(robot));
+    ASSERT_EQ(own.size(), with_steps.size());
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      const CandidateScore &a = own[k], &b = with_steps[k];
+      ASSERT_EQ(a.candidate, b.candidate) << robot << " -> " << k;
+      if (!a.candidate) continue;
+      off_tree += a.route != tree.route_to(NodeId(static_cast<std::int32_t>(k))) ? 1 : 0;
+      EXPECT_EQ(a.route, b.route) << robot << " -> " << k;
+      EXPECT_EQ(a.rotate_at, b.rotate_at) << robot << " -> " << k;
+      EXPECT_TRUE(test::same_bits(a.score, b.score)) << robot << " -> " << k;
+      EXPECT_TRUE(test::same_bits(a.alpha, b.alpha)) << robot << " -> " << k;
+      EXPECT_EQ(a.arrival_step, b.arrival_step) << robot << " -> " << k;
+    }
+  }
+  EXPECT_GT(off_tree, 0u);  // the loop's ties: robot_route() and the tree disagree somewhere
 }
 
 }  // namespace

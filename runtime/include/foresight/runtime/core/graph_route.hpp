@@ -24,6 +24,12 @@ std::vector<NodeId> robot_route(const CompiledMap& map, NodeId from, NodeId to);
 bool robot_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,
                  std::vector<EdgeId>& edges);
 
+// robot_route()'s step from `at` toward the route's end whose distance row
+// is `to_row` (first try: strictly nearer neighbours only): the neighbour and
+// the edge, both invalid when none fits (robot_route() then walks again with
+// a visited set). For tables of many routes' steps (route_tree.hpp).
+Neighbor robot_route_step(const CompiledMap& map, const DistanceRow& to_row, NodeId at);
+
 // The person's shortest walk over human-passable edges, read off the human
 // distance table by the same rule (map matching of recorded walks).
 bool human_route(const CompiledMap& map, NodeId from, NodeId to, std::vector<NodeId>& nodes,

@@ -62,6 +62,31 @@ RouteTree robot_route_tree(const CompiledMap& map, NodeId root);
 // decision); `arcs` = robot_arcs(map).
 void robot_route_tree_into(const CompiledMap& map, const RobotArcs& arcs, NodeId root, RouteTree& tree);
 
+// robot_route()'s step at every node toward every node, on maps with dense
+// distance tables: what a selector needs to tell, for each node k, whether
+// robot_route(root, k) is the tree's route without walking it against k's
+// row (the deg-many tests per route node that robot_route() repeats).
+// |nodes|^2 bytes (at most 4 MiB: dense tables stop at 2,048 nodes by
+// default, the float table beside it is 4 bytes per pair).
+struct RobotRouteSteps {
+  static constexpr std::uint8_t kNone = 0xff;  // no first-try step fits (or x == k)
+  std::size_t node_count = 0;
+  // slot[k * node_count + x]: robot_route_step(map, row of k, x) as its
+  // position among x's arcs (RobotArcs), or kNone.
+  std::vector<std::uint8_t> slot;
+
+  bool empty() const { return slot.empty(); }
+  // Whether robot_route(tree.root, k) is tree.route_to(k) (k reached, not the root).
+  bool gives_tree_route(const RobotArcs& arcs, const RouteTree& tree, NodeId k) const;
+  // robot_route(from, to) into the buffers (cleared first) when its first try
+  // succeeds, read off the table; false otherwise, and the caller asks
+  // robot_route() (which then walks with a visited set, or finds no route).
+  bool route(const RobotArcs& arcs, NodeId from, NodeId to, std::vector<NodeId>& nodes,
+             std::vector<EdgeId>& edges) const;
+};
+// Empty when the map has no dense tables or a node has 255 or more robot arcs.
+RobotRouteSteps robot_route_steps(const CompiledMap& map, const RobotArcs& arcs);
+
 // The tree's route from `root` to `to` alone, read off `from_root` (the
 // root's distance row) and `arcs` = robot_arcs(map), without building the
 // tree: true, with the route in `route` (root first), when it is the sole

@@ -2,7 +2,8 @@
 // What the `limited` and `full` selectors derive from one map and person
 // model before they score anything: the nodes that can carry belief, P on
 // them by rows, the observed and FOV sets restricted to them, the
-// intersections (docs/finding.md, "Performance"). A selector builds its own
+// intersections, and robot_route()'s steps between every two nodes (dense
+// tables only; |nodes|^2 bytes) (docs/finding.md, "Performance"). A selector builds its own
 // on its first decision; built once here and handed to every selector of a
 // benchmark (SelectorOptions::tables), it is not rebuilt per episode. It
 // changes no number: a decision with or without it is the same.
@@ -32,6 +33,10 @@ class SelectorTables {
 
   // Nodes that can carry belief (the support the predictions are kept on).
   std::size_t support_size() const;
+  // Whether robot_route()'s steps are tabled (maps with dense distance
+  // tables, route_tree.hpp's RobotRouteSteps): `full` then tells which
+  // candidates' routes are the route tree's without walking robot_route().
+  bool has_route_steps() const;
   const detail::SupportTables& data() const { return *data_; }
 
  private:
