@@ -77,8 +77,10 @@ std::vector<NodeId> RouteTree::route_to(NodeId to) const {
 bool RouteTree::route_to(NodeId to, std::vector<NodeId>& route) const {
   route.clear();
   if (!to.valid() || to.index() >= parent.size() || !reached(to)) return false;
-  for (NodeId n = to; n.valid(); n = n == root ? NodeId() : parent[n.index()]) route.push_back(n);
-  std::reverse(route.begin(), route.end());
+  std::size_t length = 1;  // counted first: one allocation at most
+  for (NodeId n = to; n != root; n = parent[n.index()]) ++length;
+  route.resize(length);
+  for (NodeId n = to; length > 0; n = n == root ? n : parent[n.index()]) route[--length] = n;
   return true;
 }
 

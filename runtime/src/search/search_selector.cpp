@@ -36,6 +36,15 @@ int steps_for(double distance_m, double spacing_m) {
   return std::max(1, static_cast<int>(steps));
 }
 
+// Set bits of v; inline (the build targets plain x86-64, where
+// __builtin_popcountll is a libgcc call).
+int count_bits(std::uint64_t v) {
+  v = v - ((v >> 1) & 0x5555555555555555ULL);
+  v = (v & 0x3333333333333333ULL) + ((v >> 2) & 0x3333333333333333ULL);
+  v = (v + (v >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
+  return static_cast<int>((v * 0x0101010101010101ULL) >> 56);
+}
+
 // l_k and its terms for every node of one decision, one array per field
 // (index = node): CandidateScore without the routes, which only the chosen
 // goal needs.
@@ -67,7 +76,7 @@ struct Frame {
   int shift;               // rotation steps added before arriving
   double observed_sum;
   long distinct, total;
-  std::size_t undo_size;  // observed sets pushed before this node's edge
+  std::size_t undo_size;  // changed words pushed before this node's edge
   bool sole;              // one way in all along the route (route_tree.hpp)
 };
 
@@ -79,13 +88,13 @@ struct Scratch {
   RouteTree tree;
   std::vector<char> on_tree;  // full: scored by the tree walk
   std::vector<char> rotated;  // tree walk: the first step into the node rotated at its parent
-  // Tree walk: times each node was observed on the way (0 between walks);
-  // 16 bits when no path can count higher (half the cache lines).
-  std::vector<std::uint16_t> seen_count16;
-  std::vector<std::uint32_t> seen_count32;
+  // Tree walk: the nodes observed on the way, a bit per spatial rank (all
+  // clear between walks), and the words changed on the way with their
+  // values before, to take back.
+  std::vector<std::uint64_t> seen_bits;
   std::vector<Frame> stack;
-  std::vector<std::pair<const std::uint32_t*, const std::uint32_t*>> undo;  // sets observed on the way, to take back
-  std::vector<NodeId> route;                                                // one candidate's own route
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> undo;
+  std::vector<NodeId> route;  // one candidate's own route
   std::vector<EdgeId> route_edges;
   std::vector<int> arrive;
   std::vector<NodeId> rotate_at;
@@ -130,25 +139,21 @@ bool better(const Scores& s, std::size_t a, std::size_t b) {
 // edge's FOV set, or O_node when it turns there (`may_turn`: it just arrived
 // at an intersection that is not the start) because that sees more (Eq. 39).
 struct StepView {
-  const std::uint32_t* begin;  // the nodes seen (their spatial ranks, support_tables.hpp)
-  const std::uint32_t* end;
-  double mass;  // predicted belief on them at τ
+  const SetTable* sets;  // the set seen: (*sets).range[set] (spatial ranks, support_tables.hpp)
+  std::size_t set;
+  double mass;  // predicted belief on it at τ
   bool turned;
+  const SetTable::Range& range() const { return sets->range[set]; }
 };
 
 StepView step_view(const SupportTables& t, const SelectorOptions& options, BeliefHorizon& horizon, EdgeId edge,
                    NodeId node, bool may_turn, int tau) {
   const bool from_u = t.edge_u[edge.index()] == node.index();
   const std::size_t set = 2 * edge.index() + (from_u ? 0 : 1);
-  const SetTable::Range& fov = t.fov.range[set];
-  StepView v{t.fov.all.data() + fov.all_begin, t.fov.all.data() + fov.all_end, horizon.sum_fov(edge, from_u, tau),
-             false};
+  StepView v{&t.fov, set, horizon.sum_fov(edge, from_u, tau), false};
   if (may_turn && t.intersection[node.index()]) {
     const double o = horizon.sum_visible(node, tau);
-    if (o > options.rotation_gain_c * v.mass) {
-      const SetTable::Range& seen = t.visible.range[node.index()];
-      v = {t.visible.all.data() + seen.all_begin, t.visible.all.data() + seen.all_end, o, true};
-    }
+    if (o > options.rotation_gain_c * v.mass) v = {&t.visible, node.index(), o, true};
   }
   return v;
 }
@@ -186,8 +191,10 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
     const StepView v = step_view(t, options, horizon, edges[i], route[i], i >= 1 && arrive[i] == delta, delta + shift);
     if (v.turned) s.rotate_at.push_back(route[i]);
     observed_sum += v.mass;
-    total += v.end - v.begin;
-    for (const std::uint32_t* n = v.begin; n != v.end;
+    const SetTable::Range& r = v.range();
+    total += r.all_end - r.all_begin;
+    const std::uint32_t* all = v.sets->all.data();
+    for (const std::uint32_t* n = all + r.all_begin; n != all + r.all_end;
          ++n) {  // Eq. 38: β_i = 1 the first time i is observed on this path
       std::uint32_t& seen = s.seen_stamp[*n];
       if (seen != stamp) {
@@ -218,13 +225,13 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
 // them, or with `sole_routes_only` (maps with dense tables, whose routes are
 // robot_route()'s) those with one way in all along, the others being checked
 // against robot_route() afterwards.
-template <typename Count>
 void score_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
-                bool sole_routes_only, bool all_terms, Scratch& s, std::vector<Count>& count) {
+                bool sole_routes_only, bool all_terms, Scratch& s) {
   const SupportTables& t = horizon.tables();
   const RouteTree& tree = s.tree;
   const std::size_t n = map.node_count();
-  if (count.size() != n) count.assign(n, 0);  // each walk takes its counts back
+  std::vector<std::uint64_t>& seen = s.seen_bits;
+  if (seen.size() != n / 64 + 1) seen.assign(n / 64 + 1, 0);  // each walk takes its bits back
   s.on_tree.assign(n, 0);
   s.rotated.resize(n);
   Scores& out = s.scores;
@@ -234,8 +241,8 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
   while (!s.stack.empty()) {
     Frame& f = s.stack.back();
     if (f.next_child == tree.child_offset[f.node.index() + 1]) {
-      while (s.undo.size() > f.undo_size) {  // leave: the sets observed on the edge into f.node
-        for (const std::uint32_t* m = s.undo.back().first; m != s.undo.back().second; ++m) --count[*m];
+      while (s.undo.size() > f.undo_size) {  // leave: what the edge into f.node observed first
+        seen[s.undo.back().first] = s.undo.back().second;
         s.undo.pop_back();
       }
       s.stack.pop_back();
@@ -265,12 +272,19 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
                                    parent.node != tree.root && parent.arrive == delta, delta + next.shift);
       if (v.turned) rotated = 1;
       next.observed_sum += v.mass;
-      next.total += v.end - v.begin;
-      for (const std::uint32_t* m = v.begin; m != v.end;
-           ++m) {  // Eq. 38: β_i = 1 the first time i is observed on this path
-        if (count[*m]++ == 0) ++next.distinct;
+      const SetTable::Range& r = v.range();
+      next.total += r.all_end - r.all_begin;
+      const std::uint32_t* word = v.sets->word.data();
+      const std::uint64_t* mask = v.sets->mask.data();
+      for (std::uint32_t w = r.word_begin; w < r.word_end;
+           ++w) {  // Eq. 38: β_i = 1 the first time i is observed on this path
+        const std::uint64_t before = seen[word[w]];
+        const std::uint64_t first = mask[w] & ~before;
+        if (first == 0) continue;  // all seen before on this path (the usual case: views overlap)
+        next.distinct += count_bits(first);
+        s.undo.emplace_back(word[w], before);
+        seen[word[w]] = before | first;
       }
-      s.undo.emplace_back(v.begin, v.end);
       if (v.turned) next.shift += rotate_steps;
     }
     const std::size_t k = child.index();
@@ -399,18 +413,7 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
   // Without dense tables the tree's routes are the plans' routes; with them,
   // robot_route()'s, which are the tree's wherever the route is the sole one.
   const bool dense = map.has_dense_distances();
-  // A node is counted at most once per step on a route (times its repeats in one set).
-  double farthest_m = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (out.candidate[k]) farthest_m = std::max(farthest_m, out.distance_m[k]);
-  }
-  const double most_counted = (steps_for(farthest_m * 1.001 + 1.0, map.parameters.graph.node_spacing_m) + 2.0) *
-                              static_cast<double>(horizon.tables().most_repeats);
-  if (most_counted < 65535.0) {
-    score_tree(map, options, rotate_steps, horizon, dense, all_terms, s, s.seen_count16);
-  } else {
-    score_tree(map, options, rotate_steps, horizon, dense, all_terms, s, s.seen_count32);
-  }
+  score_tree(map, options, rotate_steps, horizon, dense, all_terms, s);
   // robot_route()'s steps, when the shared tables hold them: the same test
   // without walking each route against its end's distance row.
   const RobotRouteSteps* steps = horizon.tables().route_steps.get();

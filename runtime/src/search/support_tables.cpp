@@ -183,19 +183,36 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
                    [&](std::uint32_t a, std::uint32_t b) { return from(a) < from(b); });
   auto store = [&](const std::vector<std::vector<NodeId>>& sets, const std::vector<std::uint32_t>& order,
                    SetTable& table) {
-    table.range.assign(sets.size(), {0, 0, 0, 0});
+    table.range.assign(sets.size(), {0, 0, 0, 0, 0, 0});
     table.all.clear();
     table.on_d.clear();
+    table.word.clear();
+    table.mask.clear();
+    std::vector<std::uint32_t> ranks;
     for (std::uint32_t s : order) {
       SetTable::Range& r = table.range[s];
       r.all_begin = static_cast<std::uint32_t>(table.all.size());
       r.d_begin = static_cast<std::uint32_t>(table.on_d.size());
+      r.word_begin = static_cast<std::uint32_t>(table.word.size());
+      ranks.clear();
       for (NodeId i : sets[s]) {
         table.all.push_back(place[i.index()]);
+        ranks.push_back(place[i.index()]);
         if (local[i.index()] != kOutside) table.on_d.push_back(local[i.index()]);
+      }
+      std::sort(ranks.begin(), ranks.end());
+      for (std::uint32_t q : ranks) {
+        const std::uint64_t bit = std::uint64_t{1} << (q % 64);
+        if (table.word.size() > r.word_begin && table.word.back() == q / 64) {
+          table.mask.back() |= bit;
+        } else {
+          table.word.push_back(q / 64);
+          table.mask.push_back(bit);
+        }
       }
       r.all_end = static_cast<std::uint32_t>(table.all.size());
       r.d_end = static_cast<std::uint32_t>(table.on_d.size());
+      r.word_end = static_cast<std::uint32_t>(table.word.size());
     }
   };
   store(m.visible_nodes, visible_order, visible);
@@ -220,14 +237,6 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
   for (std::size_t e = 0; e < m.edges.size(); ++e) {
     edge_u[e] = static_cast<std::uint32_t>(m.edges[e].u.value);
     edge_length_m[e] = m.edges[e].length_m;
-  }
-  most_repeats = 1;
-  std::vector<std::uint32_t> times(n, 0);
-  for (const auto* sets : {&m.visible_nodes, &m.fov_nodes}) {
-    for (const std::vector<NodeId>& set : *sets) {
-      for (NodeId i : set) most_repeats = std::max(most_repeats, ++times[i.index()]);
-      for (NodeId i : set) times[i.index()] = 0;
-    }
   }
 
   // `previous` was built for this map (the caller checks), possibly this very object.

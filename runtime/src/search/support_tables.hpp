@@ -24,19 +24,24 @@
 
 namespace foresight::search::detail {
 
-// A family of node sets (O_k, or the FOV sets), each kept twice: in full as
-// the nodes' spatial ranks (for the repetition counts of Eq. 38) and
-// restricted to D as positions in D (for the sums), each in the set's own
-// order. The sets are stored in an order of their own; set s's ranges
-// are range[s], both of them in one cache line.
+// A family of node sets (O_k, or the FOV sets), each kept three ways: in
+// full as the nodes' spatial ranks (for the repetition counts of Eq. 38),
+// the same as 64-bit words of a bitset over the ranks (word index and mask,
+// ascending: the route tree's distinct counts, a few words per set since
+// nearby nodes have nearby ranks), and restricted to D as positions in D
+// (for the sums), each in the set's own order. The sets are stored in an
+// order of their own; set s's ranges are range[s], in one cache line.
 struct SetTable {
   struct Range {
-    std::uint32_t all_begin, all_end;  // into all
-    std::uint32_t d_begin, d_end;      // into on_d
+    std::uint32_t all_begin, all_end;    // into all
+    std::uint32_t d_begin, d_end;        // into on_d
+    std::uint32_t word_begin, word_end;  // into word and mask
   };
   std::vector<Range> range;
   std::vector<std::uint32_t> all;
   std::vector<std::uint32_t> on_d;
+  std::vector<std::uint32_t> word;  // rank / 64
+  std::vector<std::uint64_t> mask;  // bit rank % 64 of each rank in the set with that word
 };
 
 struct SupportTables {
@@ -87,7 +92,6 @@ struct SupportTables {
   RobotArcs arcs;
   std::vector<std::uint32_t> edge_u;
   std::vector<double> edge_length_m;
-  std::uint32_t most_repeats = 1;  // the most times one node is listed in one set (1: no repeats)
   // robot_route()'s steps (route_tree.hpp) on maps with dense tables, built
   // by SelectorTables alone (|nodes|^2 work, once per map) and kept by the
   // rebuilds that start from them; null: `full` asks robot_route().
