@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <utility>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "search/eigen_sum_order.hpp"
 
@@ -12,18 +16,62 @@ namespace foresight::search::detail {
 namespace {
 
 // next[r] = Σ_e value[e] · prev[column[e]] over the rows [begin, end) of
-// `Length` entries each (from 0: 0 + x is x), in the rows' order.
+// `Length` entries each (from 0: 0 + x is x), in the rows' order. Rows go in
+// pairs whose entries are interleaved (pair_entries()): both lanes of a
+// packed multiply and add are the scalar operations on one row each, in the
+// same order, so the sums are the same bit for bit. An odd last row is
+// stored plainly.
 template <std::size_t Length>
 void gather_rows(std::uint32_t begin, std::uint32_t end, const std::uint32_t* column, const double* value,
                  const double* prev, double* next) {
   const std::uint32_t* c = column;
   const double* v = value;
-  for (std::uint32_t r = begin; r < end; ++r, c += Length, v += Length) {
+  std::uint32_t r = begin;
+  for (; r + 1 < end; r += 2, c += 2 * Length, v += 2 * Length) {
+#if defined(__SSE2__)
+    __m128d acc = _mm_setzero_pd();
+    if constexpr (Length > 0) {
+      for (std::size_t e = 0; e < Length; ++e) {
+        const __m128d p = _mm_loadh_pd(_mm_load_sd(prev + c[2 * e]), prev + c[2 * e + 1]);
+        acc = _mm_add_pd(acc, _mm_mul_pd(_mm_loadu_pd(v + 2 * e), p));
+      }
+    }
+    _mm_storeu_pd(next + r, acc);
+#else
+    double a0 = 0.0, a1 = 0.0;
+    if constexpr (Length > 0) {
+      for (std::size_t e = 0; e < Length; ++e) {
+        a0 += v[2 * e] * prev[c[2 * e]];
+        a1 += v[2 * e + 1] * prev[c[2 * e + 1]];
+      }
+    }
+    next[r] = a0;
+    next[r + 1] = a1;
+#endif
+  }
+  if (r < end) {
     double acc = 0.0;
     if constexpr (Length > 0) {
       for (std::size_t e = 0; e < Length; ++e) acc += v[e] * prev[c[e]];
     }
     next[r] = acc;
+  }
+}
+
+// Reorders the entries of each fixed-length group of rows [first, last) of
+// `length` entries so that gather_rows reads a pair of rows entry by entry:
+// pair q's entry e of its row j at 2 q length + 2 e + j from the group's start.
+template <typename T>
+void pair_entries(std::vector<T>& entries, std::size_t group_begin, std::size_t rows, std::size_t length) {
+  if (length == 0 || rows < 2) return;
+  std::vector<T> plain(entries.begin() + static_cast<std::ptrdiff_t>(group_begin),
+                       entries.begin() + static_cast<std::ptrdiff_t>(group_begin + 2 * (rows / 2) * length));
+  for (std::size_t q = 0; q < rows / 2; ++q) {
+    for (std::size_t e = 0; e < length; ++e) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        entries[group_begin + 2 * q * length + 2 * e + j] = plain[(2 * q + j) * length + e];
+      }
+    }
   }
 }
 
@@ -169,6 +217,13 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
       column[at] = local[j];
       value[at] = entry[k];
     }
+  }
+
+  for (std::size_t fixed = 1; fixed <= kFixedLengths; ++fixed) {
+    const std::size_t rows = length_start[fixed + 1] - length_start[fixed];
+    if (rows == 0) continue;
+    pair_entries(column, row_start[length_start[fixed]], rows, fixed);
+    pair_entries(value, row_start[length_start[fixed]], rows, fixed);
   }
 
   // O_k in spatial order of k, a FOV set in that of the node it is driven from.

@@ -77,7 +77,9 @@ struct SupportTables {
   std::vector<std::uint32_t> sum_end;
   // P on D: row r's entries at [row_start[r], row_start[r + 1]), columns as
   // positions in D; rows of length L from length_start[L] (L <= kFixedLengths;
-  // the last group holds the longer rows).
+  // the last group holds the longer rows). Within a group of fixed length the
+  // rows go in pairs with their entries interleaved (support_tables.cpp,
+  // pair_entries), so row_start bounds the pair, not the row.
   std::vector<std::uint32_t> row_start;
   std::vector<std::uint32_t> length_start;
   std::vector<std::uint32_t> column;
