@@ -242,6 +242,30 @@ bool RobotRouteSteps::route(const RobotArcs& arcs, NodeId from, NodeId to, std::
   return true;
 }
 
+double RobotRouteForest::bytes_for(std::size_t node_count) {
+  // Per tree and node: parent, parent edge, child offset, child, one-way flag; the verdicts.
+  const double per_pair = sizeof(NodeId) + sizeof(EdgeId) + sizeof(std::size_t) + sizeof(NodeId) + 2.0;
+  return per_pair * static_cast<double>(node_count) * static_cast<double>(node_count);
+}
+
+RobotRouteForest robot_route_forest(const CompiledMap& map, const RobotArcs& arcs, const RobotRouteSteps& steps) {
+  RobotRouteForest forest;
+  const std::size_t n = map.node_count();
+  if (steps.node_count != n) return forest;
+  forest.node_count = n;
+  forest.tree.resize(n);
+  forest.plan_is_tree.assign(n * n, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    RouteTree& tree = forest.tree[r];
+    robot_route_tree_into(map, arcs, NodeId(static_cast<std::int32_t>(r)), tree);
+    char* verdict = forest.plan_is_tree.data() + r * n;
+    for (std::size_t k = 0; k < n; ++k) {
+      verdict[k] = steps.gives_tree_route(arcs, tree, NodeId(static_cast<std::int32_t>(k))) ? 1 : 0;
+    }
+  }
+  return forest;
+}
+
 bool sole_tree_route(const CompiledMap& map, const RobotArcs& arcs, const DistanceRow& from_root, NodeId root,
                      NodeId to, std::vector<NodeId>& route) {
   route.clear();

@@ -85,9 +85,11 @@ struct Frame {
 struct Scratch {
   BeliefHorizon horizon;
   Scores scores;
-  RouteTree tree;
-  std::vector<char> on_tree;  // full: scored by the tree walk
-  std::vector<char> rotated;  // tree walk: the first step into the node rotated at its parent
+  RouteTree tree;                          // built for this decision, unless the tables keep every node's
+  const RouteTree* tree_in_use = nullptr;  // &tree, or the tables' tree of the robot node
+  const char* plan_is_tree = nullptr;      // with the tables' tree: their verdicts (route_tree.hpp)
+  std::vector<char> on_tree;               // full: scored by the tree walk
+  std::vector<char> rotated;               // tree walk: the first step into the node rotated at its parent
   // Tree walk: the nodes observed on the way, a bit per spatial rank (all
   // clear between walks), and the words changed on the way with their
   // values before, to take back.
@@ -228,7 +230,7 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
 void score_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
                 bool sole_routes_only, bool all_terms, Scratch& s) {
   const SupportTables& t = horizon.tables();
-  const RouteTree& tree = s.tree;
+  const RouteTree& tree = *s.tree_in_use;
   const std::size_t n = map.node_count();
   std::vector<std::uint64_t>& seen = s.seen_bits;
   if (seen.size() != n / 64 + 1) seen.assign(n / 64 + 1, 0);  // each walk takes its bits back
@@ -302,7 +304,11 @@ void score_tree(const CompiledMap& map, const SelectorOptions& options, int rota
         out.arrival_step[k] = arrival;
         out.goal_term[k] = goal_term;
       }
-      s.on_tree[k] = !sole_routes_only || next.sole ? 1 : 0;
+      if (s.plan_is_tree != nullptr) {
+        s.on_tree[k] = s.plan_is_tree[k];
+      } else {
+        s.on_tree[k] = !sole_routes_only || next.sole ? 1 : 0;
+      }
     }
     s.stack.push_back(next);
   }
@@ -409,7 +415,15 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
   }
   s.seen_stamp.resize(n, 0u);
   const int rotate_steps = rotation_steps(map);
-  robot_route_tree_into(map, horizon.tables().arcs, ctx.robot_node, s.tree);
+  const RobotRouteForest* forest = horizon.tables().route_forest.get();
+  if (forest != nullptr && forest->node_count == n) {
+    s.tree_in_use = &forest->tree[ctx.robot_node.index()];
+    s.plan_is_tree = forest->plan_is_tree.data() + ctx.robot_node.index() * n;
+  } else {
+    robot_route_tree_into(map, horizon.tables().arcs, ctx.robot_node, s.tree);
+    s.tree_in_use = &s.tree;
+    s.plan_is_tree = nullptr;
+  }
   // Without dense tables the tree's routes are the plans' routes; with them,
   // robot_route()'s, which are the tree's wherever the route is the sole one.
   const bool dense = map.has_dense_distances();
@@ -422,7 +436,7 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
   for (std::size_t k = 0; k < n; ++k) {
     if (!out.candidate[k] || s.on_tree[k]) continue;
     const NodeId node(static_cast<std::int32_t>(k));
-    if (dense && steps != nullptr && steps->gives_tree_route(arcs, s.tree, node)) {
+    if (dense && steps != nullptr && s.plan_is_tree == nullptr && steps->gives_tree_route(arcs, s.tree, node)) {
       s.on_tree[k] = 1;  // score_tree gave this route's terms
       continue;
     }
@@ -433,7 +447,7 @@ void score_all(const SearchContext& ctx, SelectorKind kind, const SelectorOption
       out.candidate[k] = 0;  // no route fits the distances: not drivable
       continue;
     }
-    if (is_tree_route(s.tree, s.route, s.route_edges)) {  // (with steps: only after a second try)
+    if (is_tree_route(*s.tree_in_use, s.route, s.route_edges)) {  // (with steps: only after a second try)
       s.on_tree[k] = 1;
       continue;
     }
@@ -461,8 +475,8 @@ bool scored_route(const SearchContext& ctx, SelectorKind kind, const SelectorOpt
     return route.size() >= 2;
   }
   if (s.on_tree[k]) {
-    s.tree.route_to(goal, route);
-    tree_rotations(s.tree, s.rotated, goal, rotate_at);
+    s.tree_in_use->route_to(goal, route);
+    tree_rotations(*s.tree_in_use, s.rotated, goal, rotate_at);
     return route.size() >= 2;
   }
   if (!robot_route(map, ctx.robot_node, goal, s.route, s.route_edges) || s.route.size() < 2) return false;

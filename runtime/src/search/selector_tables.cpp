@@ -9,7 +9,7 @@
 
 namespace foresight::search {
 
-SelectorTables::SelectorTables(const CompiledMap& map, const PersonHmm& hmm)
+SelectorTables::SelectorTables(const CompiledMap& map, const PersonHmm& hmm, double route_forest_bytes)
     : data_(std::make_unique<detail::SupportTables>()) {
   const std::size_t n = map.node_count();
   if (hmm.node_count() != n || map.adjacency.size() != n || map.visible_nodes.size() != n ||
@@ -20,7 +20,11 @@ SelectorTables::SelectorTables(const CompiledMap& map, const PersonHmm& hmm)
   }
   data_->build(map, hmm, nullptr, nullptr);
   RobotRouteSteps steps = robot_route_steps(map, data_->arcs);
-  if (!steps.empty()) data_->route_steps = std::make_shared<const RobotRouteSteps>(std::move(steps));
+  if (steps.empty()) return;
+  if (RobotRouteForest::bytes_for(n) <= route_forest_bytes) {
+    data_->route_forest = std::make_shared<const RobotRouteForest>(robot_route_forest(map, data_->arcs, steps));
+  }
+  data_->route_steps = std::make_shared<const RobotRouteSteps>(std::move(steps));
 }
 
 SelectorTables::~SelectorTables() = default;
@@ -28,5 +32,7 @@ SelectorTables::~SelectorTables() = default;
 std::size_t SelectorTables::support_size() const { return data_->nodes.size(); }
 
 bool SelectorTables::has_route_steps() const { return data_->route_steps != nullptr; }
+
+bool SelectorTables::has_route_forest() const { return data_->route_forest != nullptr; }
 
 }  // namespace foresight::search

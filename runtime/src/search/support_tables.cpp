@@ -296,7 +296,9 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
 
   // `previous` was built for this map (the caller checks), possibly this very object.
   std::shared_ptr<const RobotRouteSteps> steps = previous != nullptr ? previous->route_steps : nullptr;
+  std::shared_ptr<const RobotRouteForest> forest = previous != nullptr ? previous->route_forest : nullptr;
   route_steps = std::move(steps);
+  route_forest = std::move(forest);
   map = &m;
   hmm = &h;
   node_count = n;

@@ -98,6 +98,9 @@ struct SupportTables {
   // by SelectorTables alone (|nodes|^2 work, once per map) and kept by the
   // rebuilds that start from them; null: `full` asks robot_route().
   std::shared_ptr<const RobotRouteSteps> route_steps;
+  // Every robot node's route tree and verdicts (route_tree.hpp), where they
+  // fit in SelectorTables' budget; the same ownership. Null: one tree per decision.
+  std::shared_ptr<const RobotRouteForest> route_forest;
 };
 
 }  // namespace foresight::search::detail

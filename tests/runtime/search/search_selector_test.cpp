@@ -766,31 +766,36 @@ TEST(SearchSelectorFull, TheRouteTreeWalkScoresLikeThePerCandidateLoop) {
 // robot_route()'s steps; with them `full` tells tree routes by table
 // instead of walking robot_route(). Every candidate of every robot node,
 // ties on the loop included, gets the same route, rotations and terms.
+// With every node's tree kept (the default budget) or none (budget 0: one
+// tree per decision, told by the steps).
 TEST(SearchSelectorFull, SharedTablesWithRouteStepsScoreLikeTheSelectorsOwn) {
   const CompiledMap map = test::loop_map();
   const PersonHmm hmm = PersonHmm::build(map, map.person);
-  SelectorOptions shared;
-  shared.tables = std::make_shared<const SelectorTables>(map, hmm);
-  ASSERT_TRUE(shared.tables->has_route_steps());
+  SelectorOptions forest, steps_only;
+  forest.tables = std::make_shared<const SelectorTables>(map, hmm);
+  steps_only.tables = std::make_shared<const SelectorTables>(map, hmm, 0.0);
+  ASSERT_TRUE(forest.tables->has_route_steps() && forest.tables->has_route_forest());
+  ASSERT_TRUE(steps_only.tables->has_route_steps() && !steps_only.tables->has_route_forest());
   Belief bel = hmm.initial_belief();
   std::size_t off_tree = 0;
-  for (int robot = 0; robot < static_cast<int>(map.node_count()); ++robot) {
+  for (int robot = 0; robot < 2 * static_cast<int>(map.node_count()); ++robot) {
     bel = hmm.predict(bel);
-    const SearchContext ctx{map, hmm, bel, NodeId(robot), 0.0};
+    const SelectorOptions& shared = robot % 2 == 0 ? forest : steps_only;
+    const SearchContext ctx{map, hmm, bel, NodeId(robot / 2), 0.0};
     const auto own = score_candidates(ctx, SelectorKind::kFull);
     const auto with_steps = score_candidates(ctx, SelectorKind::kFull, shared);
-    const RouteTree tree = robot_route_tree(map, NodeId(robot));
+    const RouteTree tree = robot_route_tree(map, NodeId(robot / 2));
     ASSERT_EQ(own.size(), with_steps.size());
     for (std::size_t k = 0; k < own.size(); ++k) {
       const CandidateScore &a = own[k], &b = with_steps[k];
-      ASSERT_EQ(a.candidate, b.candidate) << robot << " -> " << k;
+      ASSERT_EQ(a.candidate, b.candidate) << robot / 2 << " -> " << k;
       if (!a.candidate) continue;
       off_tree += a.route != tree.route_to(NodeId(static_cast<std::int32_t>(k))) ? 1 : 0;
-      EXPECT_EQ(a.route, b.route) << robot << " -> " << k;
-      EXPECT_EQ(a.rotate_at, b.rotate_at) << robot << " -> " << k;
-      EXPECT_TRUE(test::same_bits(a.score, b.score)) << robot << " -> " << k;
-      EXPECT_TRUE(test::same_bits(a.alpha, b.alpha)) << robot << " -> " << k;
-      EXPECT_EQ(a.arrival_step, b.arrival_step) << robot << " -> " << k;
+      EXPECT_EQ(a.route, b.route) << robot / 2 << " -> " << k;
+      EXPECT_EQ(a.rotate_at, b.rotate_at) << robot / 2 << " -> " << k;
+      EXPECT_TRUE(test::same_bits(a.score, b.score)) << robot / 2 << " -> " << k;
+      EXPECT_TRUE(test::same_bits(a.alpha, b.alpha)) << robot / 2 << " -> " << k;
+      EXPECT_EQ(a.arrival_step, b.arrival_step) << robot / 2 << " -> " << k;
     }
   }
   EXPECT_GT(off_tree, 0u);  // the loop's ties: robot_route() and the tree disagree somewhere

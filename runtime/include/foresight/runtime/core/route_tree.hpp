@@ -87,6 +87,21 @@ struct RobotRouteSteps {
 // Empty when the map has no dense tables or a node has 255 or more robot arcs.
 RobotRouteSteps robot_route_steps(const CompiledMap& map, const RobotArcs& arcs);
 
+// Every node's route tree with robot_route()'s verdicts, for maps small
+// enough to keep them all (a selector then builds no tree per decision).
+struct RobotRouteForest {
+  std::vector<RouteTree> tree;  // by root
+  // plan_is_tree[root * n + k]: robot_route(root, k) is tree[root]'s route to k.
+  std::vector<char> plan_is_tree;
+  std::size_t node_count = 0;
+
+  bool empty() const { return tree.empty(); }
+  // The bytes it takes for `node_count` nodes (about), to decide whether to build it.
+  static double bytes_for(std::size_t node_count);
+};
+// From `steps` = robot_route_steps(map, arcs) (not empty).
+RobotRouteForest robot_route_forest(const CompiledMap& map, const RobotArcs& arcs, const RobotRouteSteps& steps);
+
 // The tree's route from `root` to `to` alone, read off `from_root` (the
 // root's distance row) and `arcs` = robot_arcs(map), without building the
 // tree: true, with the route in `route` (root first), when it is the sole
