@@ -224,9 +224,10 @@ void score_route(const CompiledMap& map, const SelectorOptions& options, int rot
 // the additions are those of score_route, in its order, so the scores are the
 // same numbers. Every candidate the tree reaches gets the tree route's
 // terms; on_tree marks those whose plan route is the tree's for sure: all of
-// them, or with `sole_routes_only` (maps with dense tables, whose routes are
+// them; with the tables' tree of the robot node, those their verdicts name;
+// or with `sole_routes_only` (maps with dense tables, whose routes are
 // robot_route()'s) those with one way in all along, the others being checked
-// against robot_route() afterwards.
+// against robot_route() (or its tabled steps) afterwards.
 void score_tree(const CompiledMap& map, const SelectorOptions& options, int rotate_steps, BeliefHorizon& horizon,
                 bool sole_routes_only, bool all_terms, Scratch& s) {
   const SupportTables& t = horizon.tables();
