@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <utility>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "search/eigen_sum_order.hpp"
 
@@ -12,18 +16,62 @@ namespace foresight::search::detail {
 namespace {
 
 // next[r] = Σ_e value[e] · prev[column[e]] over the rows [begin, end) of
-// `Length` entries each (from 0: 0 + x is x), in the rows' order.
+// `Length` entries each (from 0: 0 + x is x), in the rows' order. Rows go in
+// pairs whose entries are interleaved (pair_entries()): both lanes of a
+// packed multiply and add are the scalar operations on one row each, in the
+// same order, so the sums are the same bit for bit. An odd last row is
+// stored plainly.
 template <std::size_t Length>
 void gather_rows(std::uint32_t begin, std::uint32_t end, const std::uint32_t* column, const double* value,
                  const double* prev, double* next) {
   const std::uint32_t* c = column;
   const double* v = value;
-  for (std::uint32_t r = begin; r < end; ++r, c += Length, v += Length) {
+  std::uint32_t r = begin;
+  for (; r + 1 < end; r += 2, c += 2 * Length, v += 2 * Length) {
+#if defined(__SSE2__)
+    __m128d acc = _mm_setzero_pd();
+    if constexpr (Length > 0) {
+      for (std::size_t e = 0; e < Length; ++e) {
+        const __m128d p = _mm_loadh_pd(_mm_load_sd(prev + c[2 * e]), prev + c[2 * e + 1]);
+        acc = _mm_add_pd(acc, _mm_mul_pd(_mm_loadu_pd(v + 2 * e), p));
+      }
+    }
+    _mm_storeu_pd(next + r, acc);
+#else
+    double a0 = 0.0, a1 = 0.0;
+    if constexpr (Length > 0) {
+      for (std::size_t e = 0; e < Length; ++e) {
+        a0 += v[2 * e] * prev[c[2 * e]];
+        a1 += v[2 * e + 1] * prev[c[2 * e + 1]];
+      }
+    }
+    next[r] = a0;
+    next[r + 1] = a1;
+#endif
+  }
+  if (r < end) {
     double acc = 0.0;
     if constexpr (Length > 0) {
       for (std::size_t e = 0; e < Length; ++e) acc += v[e] * prev[c[e]];
     }
     next[r] = acc;
+  }
+}
+
+// Reorders the entries of each fixed-length group of rows [first, last) of
+// `length` entries so that gather_rows reads a pair of rows entry by entry:
+// pair q's entry e of its row j at 2 q length + 2 e + j from the group's start.
+template <typename T>
+void pair_entries(std::vector<T>& entries, std::size_t group_begin, std::size_t rows, std::size_t length) {
+  if (length == 0 || rows < 2) return;
+  std::vector<T> plain(entries.begin() + static_cast<std::ptrdiff_t>(group_begin),
+                       entries.begin() + static_cast<std::ptrdiff_t>(group_begin + 2 * (rows / 2) * length));
+  for (std::size_t q = 0; q < rows / 2; ++q) {
+    for (std::size_t e = 0; e < length; ++e) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        entries[group_begin + 2 * q * length + 2 * e + j] = plain[(2 * q + j) * length + e];
+      }
+    }
   }
 }
 
@@ -171,6 +219,13 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
     }
   }
 
+  for (std::size_t fixed = 1; fixed <= kFixedLengths; ++fixed) {
+    const std::size_t rows = length_start[fixed + 1] - length_start[fixed];
+    if (rows == 0) continue;
+    pair_entries(column, row_start[length_start[fixed]], rows, fixed);
+    pair_entries(value, row_start[length_start[fixed]], rows, fixed);
+  }
+
   // O_k in spatial order of k, a FOV set in that of the node it is driven from.
   std::vector<std::uint32_t> visible_order(by_place);
   std::vector<std::uint32_t> fov_order(m.fov_nodes.size());
@@ -183,19 +238,36 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
                    [&](std::uint32_t a, std::uint32_t b) { return from(a) < from(b); });
   auto store = [&](const std::vector<std::vector<NodeId>>& sets, const std::vector<std::uint32_t>& order,
                    SetTable& table) {
-    table.range.assign(sets.size(), {0, 0, 0, 0});
+    table.range.assign(sets.size(), {0, 0, 0, 0, 0, 0});
     table.all.clear();
     table.on_d.clear();
+    table.word.clear();
+    table.mask.clear();
+    std::vector<std::uint32_t> ranks;
     for (std::uint32_t s : order) {
       SetTable::Range& r = table.range[s];
       r.all_begin = static_cast<std::uint32_t>(table.all.size());
       r.d_begin = static_cast<std::uint32_t>(table.on_d.size());
+      r.word_begin = static_cast<std::uint32_t>(table.word.size());
+      ranks.clear();
       for (NodeId i : sets[s]) {
         table.all.push_back(place[i.index()]);
+        ranks.push_back(place[i.index()]);
         if (local[i.index()] != kOutside) table.on_d.push_back(local[i.index()]);
+      }
+      std::sort(ranks.begin(), ranks.end());
+      for (std::uint32_t q : ranks) {
+        const std::uint64_t bit = std::uint64_t{1} << (q % 64);
+        if (table.word.size() > r.word_begin && table.word.back() == q / 64) {
+          table.mask.back() |= bit;
+        } else {
+          table.word.push_back(q / 64);
+          table.mask.push_back(bit);
+        }
       }
       r.all_end = static_cast<std::uint32_t>(table.all.size());
       r.d_end = static_cast<std::uint32_t>(table.on_d.size());
+      r.word_end = static_cast<std::uint32_t>(table.word.size());
     }
   };
   store(m.visible_nodes, visible_order, visible);
@@ -221,15 +293,12 @@ void SupportTables::build(const CompiledMap& m, const PersonHmm& h, const Belief
     edge_u[e] = static_cast<std::uint32_t>(m.edges[e].u.value);
     edge_length_m[e] = m.edges[e].length_m;
   }
-  most_repeats = 1;
-  std::vector<std::uint32_t> times(n, 0);
-  for (const auto* sets : {&m.visible_nodes, &m.fov_nodes}) {
-    for (const std::vector<NodeId>& set : *sets) {
-      for (NodeId i : set) most_repeats = std::max(most_repeats, ++times[i.index()]);
-      for (NodeId i : set) times[i.index()] = 0;
-    }
-  }
 
+  // `previous` was built for this map (the caller checks), possibly this very object.
+  std::shared_ptr<const RobotRouteSteps> steps = previous != nullptr ? previous->route_steps : nullptr;
+  std::shared_ptr<const RobotRouteForest> forest = previous != nullptr ? previous->route_forest : nullptr;
+  route_steps = std::move(steps);
+  route_forest = std::move(forest);
   map = &m;
   hmm = &h;
   node_count = n;

@@ -15,6 +15,7 @@
 // by length so that each group is a loop of fixed trip count.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -23,19 +24,24 @@
 
 namespace foresight::search::detail {
 
-// A family of node sets (O_k, or the FOV sets), each kept twice: in full as
-// the nodes' spatial ranks (for the repetition counts of Eq. 38) and
-// restricted to D as positions in D (for the sums), each in the set's own
-// order. The sets are stored in an order of their own; set s's ranges
-// are range[s], both of them in one cache line.
+// A family of node sets (O_k, or the FOV sets), each kept three ways: in
+// full as the nodes' spatial ranks (for the repetition counts of Eq. 38),
+// the same as 64-bit words of a bitset over the ranks (word index and mask,
+// ascending: the route tree's distinct counts, a few words per set since
+// nearby nodes have nearby ranks), and restricted to D as positions in D
+// (for the sums), each in the set's own order. The sets are stored in an
+// order of their own; set s's ranges are range[s], in one cache line.
 struct SetTable {
   struct Range {
-    std::uint32_t all_begin, all_end;  // into all
-    std::uint32_t d_begin, d_end;      // into on_d
+    std::uint32_t all_begin, all_end;    // into all
+    std::uint32_t d_begin, d_end;        // into on_d
+    std::uint32_t word_begin, word_end;  // into word and mask
   };
   std::vector<Range> range;
   std::vector<std::uint32_t> all;
   std::vector<std::uint32_t> on_d;
+  std::vector<std::uint32_t> word;  // rank / 64
+  std::vector<std::uint64_t> mask;  // bit rank % 64 of each rank in the set with that word
 };
 
 struct SupportTables {
@@ -71,7 +77,9 @@ struct SupportTables {
   std::vector<std::uint32_t> sum_end;
   // P on D: row r's entries at [row_start[r], row_start[r + 1]), columns as
   // positions in D; rows of length L from length_start[L] (L <= kFixedLengths;
-  // the last group holds the longer rows).
+  // the last group holds the longer rows). Within a group of fixed length the
+  // rows go in pairs with their entries interleaved (support_tables.cpp,
+  // pair_entries), so row_start bounds the pair, not the row.
   std::vector<std::uint32_t> row_start;
   std::vector<std::uint32_t> length_start;
   std::vector<std::uint32_t> column;
@@ -86,7 +94,13 @@ struct SupportTables {
   RobotArcs arcs;
   std::vector<std::uint32_t> edge_u;
   std::vector<double> edge_length_m;
-  std::uint32_t most_repeats = 1;  // the most times one node is listed in one set (1: no repeats)
+  // robot_route()'s steps (route_tree.hpp) on maps with dense tables, built
+  // by SelectorTables alone (|nodes|^2 work, once per map) and kept by the
+  // rebuilds that start from them; null: `full` asks robot_route().
+  std::shared_ptr<const RobotRouteSteps> route_steps;
+  // Every robot node's route tree and verdicts (route_tree.hpp), where they
+  // fit in SelectorTables' budget; the same ownership. Null: one tree per decision.
+  std::shared_ptr<const RobotRouteForest> route_forest;
 };
 
 }  // namespace foresight::search::detail
