@@ -177,6 +177,7 @@ FollowRelativeLearningEnvironment::FollowRelativeLearningEnvironment(
     const FollowTrainingOptions& options)
     : map_(&map),
       space_(&space),
+      features_(options.variant.feature_scale()),
       trajectories_(std::move(trajectories)),
       direct_path_m_(std::move(direct_path_m)),
       options_(options) {
@@ -228,6 +229,20 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
     by_start[t.from_destination].push_back(&t);
   }
   if (by_start.empty()) throw std::invalid_argument("follow training: no training trajectory");
+  // The scale of the floor: the mean walk of all its training trajectories
+  // (every start, so a --start job prices and tiles as the whole run does).
+  double walk_sum_m = 0.0;
+  int walks = 0;
+  for (const follow::PersonTrajectory& t : trajectories) {
+    if (t.split != follow::TrajectorySplit::kTrain) continue;
+    walk_sum_m += t.length_m();
+    ++walks;
+  }
+  const double mean_walk_m = walk_sum_m / walks;
+  if (options.variant.walk_scaled_features) options.variant.walk_m = mean_walk_m;
+  if (given.r_max == 0.0 && options.variant.failure_walks > 0.0 &&
+      options.variant.reward == follow::FollowReward::kPath)
+    options.r_max = options.variant.failure_walks * mean_walk_m;
   if (!options.only_start.empty()) {
     for (auto it = by_start.begin(); it != by_start.end();) {
       it = map.destinations[static_cast<std::size_t>(it->first)].name == options.only_start ? std::next(it)

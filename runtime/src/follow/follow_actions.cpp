@@ -106,6 +106,10 @@ double FollowActionSpace::robot_distance_to_m(NodeId robot, NodeId target) const
   return map_->robot_distance(robot_proxy(target), robot);  // the target's row (symmetric)
 }
 
+double FollowActionSpace::human_distance_to_m(NodeId from, NodeId destination) const {
+  return map_->human_distance(destination, from);  // the destination's row (symmetric)
+}
+
 double FollowActionSpace::robot_distance_between_m(NodeId robot, NodeId target) const {
   const NodeId to = robot_proxy(target);
   return dense_ ? map_->robot_distance(robot, to) : astar(robot, to, nullptr);

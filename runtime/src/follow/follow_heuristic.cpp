@@ -1,5 +1,7 @@
 #include "foresight/runtime/follow/follow_heuristic.hpp"
 
+#include <cmath>
+
 namespace foresight::follow {
 namespace {
 
@@ -23,6 +25,17 @@ bool ahead_of(const FollowActionSpace& space, const FollowContext& context, doub
          space.robot_distance_to_m(space.robot_proxy(target), destination);
 }
 
+// The robot's way from `target` (its robot proxy) to the predicted
+// destination is more than `ratio` longer than the person's walk there: they
+// are on a passage the robot cannot drive.
+bool detoured(const FollowActionSpace& space, const FollowContext& context, double ratio, NodeId target) {
+  const NodeId destination = context.prediction.destination_node;
+  if (ratio <= 0.0 || !destination.valid() || !target.valid()) return false;
+  const double walk_m = space.human_distance_to_m(target, destination);
+  if (!std::isfinite(walk_m)) return false;
+  return space.robot_distance_to_m(space.robot_proxy(target), destination) > (1.0 + ratio) * walk_m;
+}
+
 }  // namespace
 
 FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowContext& context,
@@ -44,9 +57,14 @@ FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowC
         return out;
       return FollowAction::observe();
     }
+    // Trailing the person on a way the robot cannot take: meet them instead.
+    const NodeId trailed = visible ? context.person_node : context.last_seen_node;
+    if (!context.predicted_destination_searched && detoured(space, context, variant.detour_ratio, trailed) &&
+        step_to(space, context.robot_node, context.prediction.destination_node, out))
+      return out;
     if (visible) return step_to(space, context.robot_node, context.person_node, out) ? out : FollowAction::wait();
     if (!context.last_seen_visited && step_to(space, context.robot_node, context.last_seen_node, out)) return out;
-    if (context.unseen_steps < variant.search_steps) return FollowAction::observe();
+    if (!variant.pursue && context.unseen_steps < variant.search_steps) return FollowAction::observe();
     if (variant.search_destinations && context.predicted_destination_searched) {
       // The belief points at a destination already searched: the filter is
       // wrong, so search the others, nearest to where the person was lost first.

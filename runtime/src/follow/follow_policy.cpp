@@ -36,7 +36,12 @@ std::vector<FollowMethod> all_follow_methods() {
 
 LearnedFollowPolicy::LearnedFollowPolicy(const FollowActionSpace& space, const QTable& table,
                                          const FollowVariant& variant, const QTable* visits)
-    : space_(&space), table_(&table), variant_(variant), states_(space, variant.seen_in_state), visits_(visits) {
+    : space_(&space),
+      table_(&table),
+      variant_(variant),
+      states_(space, variant.seen_in_state),
+      features_(variant.feature_scale()),
+      visits_(visits) {
   if (variant.relative_state) {
     if (table.state_count() != features_.count())
       throw std::invalid_argument("learned following policy: the Q-table has " + std::to_string(table.state_count()) +

@@ -17,6 +17,17 @@ FollowAction toward(const FollowActionSpace& space, const FollowContext& context
   return step.kind == FollowActionKind::kMove ? step : stay(context);
 }
 
+// The robot is nearer (its shortest path) the predicted destination than the
+// person in view, or where they were lost: waiting lets them come to it.
+bool ahead_of_person(const FollowActionSpace& space, const FollowContext& context) {
+  const NodeId destination = context.prediction.destination_node;
+  const NodeId person = context.person_visible && context.person_node.valid() ? context.person_node
+                                                                              : context.last_seen_node;
+  if (!destination.valid() || !person.valid()) return false;
+  return space.robot_distance_to_m(context.robot_node, destination) <
+         space.robot_distance_to_m(space.robot_proxy(person), destination);
+}
+
 }  // namespace
 
 const char* to_string(RelativeAction action) {
@@ -41,6 +52,7 @@ FollowAction relative_action_step(const FollowActionSpace& space, const FollowCo
       out = toward(space, context, context.prediction.destination_node);
       break;
     case RelativeAction::kHold:
+      if (variant.hold_guard && !ahead_of_person(space, context)) return follow_heuristic_step(space, context, variant);
       out = stay(context);
       break;
   }

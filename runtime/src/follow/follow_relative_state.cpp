@@ -24,8 +24,10 @@ int unseen_band(int steps) {
 }
 constexpr int kDiscreteFeatures = kUnseenBands * 2 * 2 * 2 * 2;
 
-// Metres with +inf (no route) as the far end of every range.
-double finite_or(double metres, double far_m) { return std::isfinite(metres) ? metres : far_m; }
+// Metres with +inf (no route) as the far end of every range, far enough past
+// it that no scale (FollowFeatures) brings it back inside.
+constexpr double kFar = 1e6;
+double finite_or(double metres, double end_m) { return std::isfinite(metres) ? metres : kFar * end_m; }
 
 }  // namespace
 
@@ -50,10 +52,11 @@ RelativeFollowState relative_follow_state(const FollowActionSpace& space, const 
   return s;
 }
 
-FollowFeatures::FollowFeatures()
+FollowFeatures::FollowFeatures(double metres_scale)
     : shortcut_({kShortcut, kWeight}, kTilings),
       lead_({kLead, kWeight}, kTilings),
-      apart_({kApart, kWeight}, kTilings) {
+      apart_({kApart, kWeight}, kTilings),
+      metres_scale_(metres_scale > 0.0 ? metres_scale : 1.0) {
   // [shortcut: hidden, visible][lead: hidden, visible][apart: hidden, visible][discrete][bias]
   discrete_offset_ = 2 * shortcut_.feature_count() + 2 * lead_.feature_count() + 2 * apart_.feature_count();
   bias_ = discrete_offset_ + kDiscreteFeatures;
@@ -63,11 +66,11 @@ FollowFeatures::FollowFeatures()
 void FollowFeatures::active(const RelativeFollowState& s, std::vector<int>& out) const {
   out.clear();
   const int view = s.visible ? 1 : 0;
-  const double shortcut[2] = {s.shortcut_m, s.destination_weight};
+  const double shortcut[2] = {s.shortcut_m / metres_scale_, s.destination_weight};
   shortcut_.active(shortcut, view * shortcut_.feature_count(), out);
-  const double lead[2] = {s.lead_m, s.destination_weight};
+  const double lead[2] = {s.lead_m / metres_scale_, s.destination_weight};
   lead_.active(lead, 2 * shortcut_.feature_count() + view * lead_.feature_count(), out);
-  const double apart[2] = {s.apart_m, s.destination_weight};
+  const double apart[2] = {s.apart_m / metres_scale_, s.destination_weight};
   apart_.active(apart, 2 * shortcut_.feature_count() + 2 * lead_.feature_count() + view * apart_.feature_count(), out);
   int discrete = unseen_band(s.unseen_steps);
   discrete = discrete * 2 + (s.target_unreachable ? 1 : 0);

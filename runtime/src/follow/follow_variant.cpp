@@ -1,5 +1,7 @@
 #include "foresight/runtime/follow/follow_variant.hpp"
 
+#include "foresight/runtime/follow/follow_relative_state.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -38,11 +40,21 @@ constexpr double kPredictionSample = 0.25;
 // this often with every feature of the state active (chosen on data/follow's
 // training trajectories, docs/results.md).
 constexpr int kRelativeMinVisits = 20;
+// Detour: the robot's way from the person to the predicted destination is
+// this much longer than the person's (1.5 times) before the robot stops
+// trailing them: the robot drives no faster than they walk, so half as far
+// again is a lead it can no longer make up by following.
+constexpr double kDetourRatio = 0.5;
+// Price: the 200 m failure price chosen on data/follow's training
+// trajectories (kPathFailureCostM, follow_training.cpp), in units of their
+// mean walk (27.2 m).
+constexpr double kFailureWalks = 200.0 / FollowFeatures::kReferenceWalkM;
 
 const std::vector<std::string>& chain() {
   static const std::vector<std::string> names = {"dissertation", "replacing", "unstuck",   "fallback", "trail",
                                                  "prior",        "sweep",     "intercept", "recover",  "pace",
-                                                 "lean",         "relative",  "pathcost"};
+                                                 "lean",         "relative",  "pathcost", "detour",   "guard",
+                                                 "price",        "scale"};
   return names;
 }
 
@@ -85,23 +97,37 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
   } else if (change == "pathcost") {
     v.reward = FollowReward::kPath;
     v.gamma = 1.0;
+  } else if (change == "pursue") {
+    v.pursue = true;
+  } else if (change == "detour") {
+    v.detour_ratio = kDetourRatio;
+  } else if (change == "guard") {
+    v.hold_guard = true;
+  } else if (change == "price") {
+    v.failure_walks = kFailureWalks;
+  } else if (change == "scale") {
+    v.walk_scaled_features = true;
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
     throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
                                 "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, "
-                                "pace, lean, relative, pathcost, "
+                                "pace, lean, relative, pathcost, pursue, detour, guard, price, scale, "
                                 "seen, shaping, heuristic)");
   }
 }
 
 }  // namespace
 
-const char* default_follow_variant() { return "pathcost"; }
+const char* default_follow_variant() { return "scale"; }
+
+double FollowVariant::feature_scale() const {
+  return walk_scaled_features && walk_m > 0.0 ? walk_m / FollowFeatures::kReferenceWalkM : 1.0;
+}
 
 std::vector<std::string> FollowVariant::names() {
   std::vector<std::string> out = chain();
-  out.insert(out.end(), {"seen", "shaping", "heuristic", "default"});
+  out.insert(out.end(), {"seen", "shaping", "pursue", "heuristic", "default"});
   return out;
 }
 
@@ -124,6 +150,12 @@ FollowVariant FollowVariant::named(const std::string& name) {
     for (auto it = list.begin(); it <= at; ++it) apply(v, *it, name);
     return v;
   }
+  if (resolved == "pursue") {  // side change, on the default
+    v = named(default_follow_variant());
+    v.name = resolved;
+    apply(v, resolved, name);
+    return v;
+  }
   if (resolved == "seen" || resolved == "shaping") {  // side changes, on top of replacing traces
     apply(v, "replacing", name);
     apply(v, resolved, name);
@@ -131,7 +163,7 @@ FollowVariant FollowVariant::named(const std::string& name) {
   }
   if (resolved == "heuristic") {  // the default's heuristic step with the guard, no Q-table
     for (const char* c :
-         {"replacing", "unstuck", "trail", "sweep", "intercept", "recover", "pace", "lean", "heuristic"})
+         {"replacing", "unstuck", "trail", "sweep", "intercept", "recover", "pace", "lean", "detour", "heuristic"})
       apply(v, c, name);
     return v;
   }
@@ -173,6 +205,23 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
     m["variant.prediction_sample"] = share;
   }
   if (relative_state) m["variant.relative_state"] = "1";
+  if (pursue) m["variant.pursue"] = "1";
+  if (detour_ratio > 0.0) {
+    char ratio[64];
+    std::snprintf(ratio, sizeof ratio, "%.17g", detour_ratio);
+    m["variant.detour_ratio"] = ratio;
+  }
+  if (hold_guard) m["variant.hold_guard"] = "1";
+  auto put = [&m](const char* key, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    m[key] = text;
+  };
+  if (failure_walks > 0.0) put("variant.failure_walks", failure_walks);
+  if (walk_scaled_features) {
+    m["variant.walk_scaled_features"] = "1";
+    put("variant.walk_m", walk_m);
+  }
   if (reward == FollowReward::kPath) m["variant.reward"] = "path";
   if (gamma > 0.0) {
     char g[64];
@@ -264,6 +313,12 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
       throw bad("variant.prediction_sample", "a share in (0, 1]", *text("variant.prediction_sample"));
   }
   v.relative_state = flag("variant.relative_state");
+  v.pursue = flag("variant.pursue");
+  v.detour_ratio = number("variant.detour_ratio");
+  v.hold_guard = flag("variant.hold_guard");
+  v.failure_walks = number("variant.failure_walks");
+  v.walk_scaled_features = flag("variant.walk_scaled_features");
+  v.walk_m = number("variant.walk_m");
   if (const std::string* r = text("variant.reward")) {
     if (*r == "path")
       v.reward = FollowReward::kPath;

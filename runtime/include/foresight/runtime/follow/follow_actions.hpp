@@ -73,6 +73,9 @@ class FollowActionSpace {
   // heuristic: an edge is never shorter than the straight line between its
   // nodes), which visits the nodes near the two instead of the whole graph.
   double robot_distance_between_m(NodeId robot, NodeId target) const;
+  // The person's shortest walk from `from` to `destination` (metres; +inf if
+  // none), from the destination's row (cached on a map without dense tables).
+  double human_distance_to_m(NodeId from, NodeId destination) const;
   // First node after `robot` on the robot's shortest route to `target` (no
   // proxy), or an invalid id when robot == target or target is unreachable;
   // on a map without dense tables found by the same A* search, except toward

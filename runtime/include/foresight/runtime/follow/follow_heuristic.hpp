@@ -8,7 +8,11 @@
 //   * the person in view: one node toward them (their robot proxy), a wait
 //     when there;
 //   * lost: back to where they were last seen (as direct following does) and,
-//     once there, a look round for `search_steps` steps since the loss;
+//     once there, a look round for `search_steps` steps since the loss
+//     (with `pursue`: no look round, on toward the predicted node);
+//   * with `detour_ratio` > 0: where the robot's way from the person (or
+//     their last-seen node) to the predicted destination is that much longer
+//     than the person's, one node toward the destination instead of trailing;
 //   * still not seen: the kPrediction step, so the robot never waits on a
 //     belief that no longer changes;
 //   * with `intercept_confidence` > 0, while the predicted destination has

@@ -50,10 +50,16 @@ RelativeFollowState relative_follow_state(const FollowActionSpace& space, const 
 
 class FollowFeatures {
  public:
+  // The mean walk the metre tiles were sized on: data/follow's 63 training
+  // trajectories (27.24 m).
+  static constexpr double kReferenceWalkM = 27.2;
   static constexpr int kTilings = 8;
   static constexpr int kActiveFeatures = 3 * kTilings + 2;
 
-  FollowFeatures();
+  // `metres_scale` divides every distance before tiling: 1 keeps the tiles
+  // in metres (sized for walks of kReferenceWalkM), a floor whose walks are
+  // twice as long tiles them twice as wide (FollowVariant::feature_scale).
+  explicit FollowFeatures(double metres_scale = 1.0);
   int count() const { return count_; }
   // The kActiveFeatures active features of `state`, ascending groups.
   void active(const RelativeFollowState& state, std::vector<int>& out) const;
@@ -64,6 +70,7 @@ class FollowFeatures {
   TileCoding shortcut_;  // (shortcut_m, destination_weight)
   TileCoding lead_;      // (lead_m, destination_weight)
   TileCoding apart_;     // (apart_m, destination_weight)
+  double metres_scale_ = 1.0;
   int discrete_offset_ = 0;
   int bias_ = 0;
   int count_ = 0;

@@ -56,6 +56,30 @@
 //                 minus R_max when the person is not met in time, undiscounted
 //                 (γ = 1), so the return is the benchmark's measure (metres,
 //                 a failure priced at R_max) instead of Eq. 31's nearness.
+//   detour        + the trail heuristic drives to the predicted destination
+//                 instead of trailing where the robot's way from the person
+//                 to it is more than `detour_ratio` longer than theirs (the
+//                 person took a passage the robot cannot drive: trailing them
+//                 to its mouth and round again loses them);
+//   guard         + a learned `hold` is taken only while the robot is nearer
+//                 the predicted destination than the person (or where they
+//                 were lost): behind them, holding lets them walk out of
+//                 view and then turns into looking round in place;
+//   price         + the path reward's failure costs `failure_walks` mean
+//                 training walks instead of a fixed R_max in metres (200 m
+//                 was chosen on data/follow, whose walks average 27.2 m: a
+//                 building with walks twice as long makes a failure cheap);
+//   scale         + the relative state's distance tiles are in units of the
+//                 mean training walk (FollowFeatures' metre tiles were sized
+//                 on data/follow's): on a longer floor they widen instead of
+//                 saturating at 20 m / 40 m.
+// Changes tried on top of the default and not kept (docs/following-analysis.md):
+//   pursue        the trail heuristic, once the robot stands where the
+//                 person was lost, drives on toward the filter's predicted
+//                 node instead of looking round there for `search_steps`
+//                 steps (a person lost round a corner walks on at the robot's
+//                 pace: every step spent turning is a step they gain);
+//                 the look round is left for where the prediction is reached.
 // Changes tried on top of "replacing" and not kept (measured in results.md):
 //   seen          the state also says whether the person is in view (2 N² states);
 //   shaping       potential-based shaping (Ng et al. 1999): r + γΦ(s') − Φ(s)
@@ -100,6 +124,17 @@ struct FollowVariant {
   bool heuristic_only = false;        // reference: never use the Q-table
   bool search_destinations = false;   // trail: a searched predicted destination sends the robot to the others
   double intercept_confidence = 0.0;  // trail: meet rather than trail above this destination weight (0: never)
+  bool pursue = false;                // trail: drive on toward the prediction where the person was lost
+  double detour_ratio = 0.0;          // trail: intercept when the robot's way is this much longer (0: never)
+  bool hold_guard = false;            // relative: hold only while nearer the predicted destination than the person
+  // "price": a failure costs this many mean training walks (0: R_max in metres).
+  double failure_walks = 0.0;
+  // "scale": the relative state's distances are tiled in units of the mean
+  // training walk; training sets walk_m (0 until then: metres).
+  bool walk_scaled_features = false;
+  double walk_m = 0.0;
+  // What FollowFeatures divides the metres by: walk_m / kReferenceWalkM, or 1.
+  double feature_scale() const;
   // The filter's recovery (particle_filter.hpp, ParticleFilterOptions): 0, 0 = off.
   double recovery_alpha_slow = 0.0;
   double recovery_alpha_fast = 0.0;
