@@ -160,8 +160,9 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
         "trajectory-seed", po::value<std::string>()->default_value("1"),
         "seed of generated walks (no trajectory file)")(
         "variant", po::value<std::string>()->default_value("default"),
-        "dissertation, replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, relative, pathcost, "
-        "seen, shaping, heuristic or default "
+        "dissertation, replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, pace, lean, relative, "
+        "pathcost, "
+        "detour, guard, price, scale, seen, shaping, pursue, heuristic or default "
         "(docs/following.md); changes joined by '+' for a custom set")(
         "episodes", po::value<std::string>()->default_value("4000"), "learning episodes per Q-table")(
         "seed", po::value<std::string>()->default_value("1"), "learning seed")(

@@ -74,7 +74,7 @@ TEST_F(FollowCli, TrainAndBenchEndToEnd) {
   if (!j["methods"]["oracle"]["path_reduction_vs_direct_pct"].is_null()) {
     EXPECT_GE(j["methods"]["oracle"]["path_reduction_vs_direct_pct"].get<double>(), 0.0);
   }
-  EXPECT_EQ(j["variant"], "pathcost") << "the default variant, read back from the Q-table file's header";
+  EXPECT_EQ(j["variant"], "scale") << "the default variant, read back from the Q-table file's header";
   // One episode for the picture.
   r = run(bench + " --methods direct --episode-json " + file("ep.json") + " --episode-run 3 --episode-method direct");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -21,8 +21,8 @@ FollowAction toward(const FollowActionSpace& space, const FollowContext& context
 // person in view, or where they were lost: waiting lets them come to it.
 bool ahead_of_person(const FollowActionSpace& space, const FollowContext& context) {
   const NodeId destination = context.prediction.destination_node;
-  const NodeId person = context.person_visible && context.person_node.valid() ? context.person_node
-                                                                              : context.last_seen_node;
+  const NodeId person =
+      context.person_visible && context.person_node.valid() ? context.person_node : context.last_seen_node;
   if (!destination.valid() || !person.valid()) return false;
   return space.robot_distance_to_m(context.robot_node, destination) <
          space.robot_distance_to_m(space.robot_proxy(person), destination);

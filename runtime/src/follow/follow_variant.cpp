@@ -51,10 +51,9 @@ constexpr double kDetourRatio = 0.5;
 constexpr double kFailureWalks = 200.0 / FollowFeatures::kReferenceWalkM;
 
 const std::vector<std::string>& chain() {
-  static const std::vector<std::string> names = {"dissertation", "replacing", "unstuck",   "fallback", "trail",
-                                                 "prior",        "sweep",     "intercept", "recover",  "pace",
-                                                 "lean",         "relative",  "pathcost", "detour",   "guard",
-                                                 "price",        "scale"};
+  static const std::vector<std::string> names = {
+      "dissertation", "replacing", "unstuck",  "fallback", "trail",  "prior", "sweep", "intercept", "recover",
+      "pace",         "lean",      "relative", "pathcost", "detour", "guard", "price", "scale"};
   return names;
 }
 

@@ -119,6 +119,39 @@ TEST(FollowHeuristic, SearchesTheOtherDestinationsOnceThePredictedOneIsSearched)
       << "nothing left to search";
 }
 
+// "detour": the person lost in the human-only slit. Toward a destination
+// the robot's way from the slit's robot proxy is much longer than the
+// person's walk through it, the robot heads for the destination instead of
+// trailing them to the slit's mouth; toward one it reaches about as soon, it trails.
+TEST(FollowHeuristic, MeetsThePersonWhereTrailingThemIsADetour) {
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  follow::FollowContext c;
+  c.robot_node = NodeId(2);
+  c.last_seen_node = NodeId(kSlitNode);
+  c.unseen_steps = 1;
+  follow::FollowVariant v = heuristic(follow::FollowHeuristic::kTrail, true);
+  v.detour_ratio = 0.25;
+  const NodeId mouth = space.robot_proxy(NodeId(kSlitNode));
+  int detours = 0, trails = 0;
+  for (const NodeId destination : {NodeId(0), NodeId(6), NodeId(10), NodeId(16)}) {
+    c.prediction.node = destination;
+    c.prediction.destination_node = destination;
+    const double robot_m = space.robot_distance_to_m(mouth, destination);
+    const double walk_m = space.human_distance_to_m(NodeId(kSlitNode), destination);
+    const NodeId expected = robot_m > 1.25 * walk_m ? destination : mouth;
+    (expected == destination ? detours : trails) += 1;
+    EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, space.step_toward(NodeId(2), expected).target)
+        << "destination node " << destination.value;
+  }
+  EXPECT_GT(detours, 0) << "the slit is a shortcut toward some destination";
+  EXPECT_GT(trails, 0);
+  // Without the change the robot trails toward every destination.
+  v.detour_ratio = 0.0;
+  c.prediction.destination_node = NodeId(0);
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, space.step_toward(NodeId(2), mouth).target);
+}
+
 TEST(FollowHeuristic, MeetsThePersonWhereItIsAheadOfThem) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);

@@ -83,6 +83,39 @@ TEST(FollowRelativeState, FeaturesAreAFixedNumberWhateverTheMap) {
   EXPECT_EQ(common, 1) << "only the bias";
 }
 
+// Tiles in units of the walk ("scale"): a floor twice as large, with every
+// distance doubled, lights the features data/follow's metres light; a
+// missing route stays at the far end of its range at any scale.
+TEST(FollowRelativeState, ScaledFeaturesTileDistancesInWalks) {
+  follow::RelativeFollowState s;
+  s.visible = true;
+  s.destination_weight = 0.6;
+  s.shortcut_m = 13.0;
+  s.lead_m = -7.0;
+  s.apart_m = 5.5;
+  follow::RelativeFollowState twice = s;
+  twice.shortcut_m *= 2.0;
+  twice.lead_m *= 2.0;
+  twice.apart_m *= 2.0;
+  std::vector<int> metres, walks, unscaled;
+  follow::FollowFeatures().active(s, metres);
+  follow::FollowFeatures(2.0).active(twice, walks);
+  follow::FollowFeatures().active(twice, unscaled);
+  EXPECT_EQ(walks, metres);
+  EXPECT_NE(unscaled, metres) << "the doubled distances fall on other tiles in metres";
+
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  follow::FollowContext c = seen_on_the_way();
+  follow::RelativeFollowState none = follow::relative_follow_state(space, c);
+  none.shortcut_m = -1e9;  // what relative_follow_state gives for no route: far past the range's end
+  none.apart_m = 1e9;
+  std::vector<int> far1, far3;
+  follow::FollowFeatures().active(none, far1);
+  follow::FollowFeatures(3.0).active(none, far3);
+  EXPECT_EQ(far1, far3);
+}
+
 TEST(FollowRelativeActions, EachBecomesOnePrimitiveAction) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "foresight/runtime/core/q_table.hpp"
+#include "foresight/runtime/follow/follow_relative_state.hpp"
 
 namespace foresight {
 namespace {
@@ -60,6 +61,20 @@ TEST(FollowVariant, TheChainAddsOneChangeAtATime) {
   EXPECT_EQ(seen.still_guard_steps, 0);
   EXPECT_TRUE(follow::FollowVariant::named("shaping").potential_shaping);
   EXPECT_TRUE(follow::FollowVariant::named("heuristic").heuristic_only);
+  // The building changes: the rule's detour is the reference's too; the
+  // default prices failures and tiles distances in walks; pursue is a side
+  // change on the default.
+  const follow::FollowVariant scale = follow::FollowVariant::named("scale");
+  EXPECT_TRUE(scale.detour_ratio > 0.0 && scale.hold_guard && scale.failure_walks > 0.0 && scale.walk_scaled_features);
+  EXPECT_FALSE(scale.pursue);
+  EXPECT_GT(ref.detour_ratio, 0.0);
+  EXPECT_FALSE(ref.hold_guard);
+  const follow::FollowVariant pursue = follow::FollowVariant::named("pursue");
+  EXPECT_TRUE(pursue.pursue && pursue.walk_scaled_features);
+  EXPECT_EQ(scale.feature_scale(), 1.0) << "no walk measured yet: metres";
+  follow::FollowVariant trained = scale;
+  trained.walk_m = 2.0 * follow::FollowFeatures::kReferenceWalkM;
+  EXPECT_DOUBLE_EQ(trained.feature_scale(), 2.0);
   // "default" resolves to a named variant.
   EXPECT_EQ(follow::FollowVariant::named("default").name, follow::default_follow_variant());
 }
@@ -98,6 +113,12 @@ TEST(FollowVariant, RoundTripsThroughTheQTableFileHeader) {
     EXPECT_EQ(back.heuristic_prior, v.heuristic_prior) << name;
     EXPECT_EQ(back.override_margin, v.override_margin) << name;
     EXPECT_EQ(back.heuristic_only, v.heuristic_only) << name;
+    EXPECT_EQ(back.pursue, v.pursue) << name;
+    EXPECT_EQ(back.detour_ratio, v.detour_ratio) << name;
+    EXPECT_EQ(back.hold_guard, v.hold_guard) << name;
+    EXPECT_EQ(back.failure_walks, v.failure_walks) << name;
+    EXPECT_EQ(back.walk_scaled_features, v.walk_scaled_features) << name;
+    EXPECT_EQ(back.walk_m, v.walk_m) << name;
     EXPECT_EQ(back.search_destinations, v.search_destinations) << name;
     EXPECT_EQ(back.intercept_confidence, v.intercept_confidence) << name;
     EXPECT_EQ(back.recovery_alpha_slow, v.recovery_alpha_slow) << name;
