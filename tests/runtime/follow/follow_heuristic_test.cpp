@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "runtime/search/search_test_map.hpp"
 
 namespace foresight {
@@ -130,21 +133,29 @@ TEST(FollowHeuristic, MeetsThePersonWhereTrailingThemIsADetour) {
   c.robot_node = NodeId(2);
   c.last_seen_node = NodeId(kSlitNode);
   c.unseen_steps = 1;
-  follow::FollowVariant v = heuristic(follow::FollowHeuristic::kTrail, true);
-  v.detour_ratio = 0.25;
   const NodeId mouth = space.robot_proxy(NodeId(kSlitNode));
+  const std::vector<NodeId> destinations = {NodeId(0), NodeId(6), NodeId(10), NodeId(16)};
+  // How much longer the robot's way from the mouth is than the walk through
+  // the slit, per destination; the ratio splits them.
+  std::vector<double> longer;
+  for (const NodeId d : destinations)
+    longer.push_back(space.robot_distance_to_m(mouth, d) / space.human_distance_to_m(NodeId(kSlitNode), d) - 1.0);
+  const double low = *std::min_element(longer.begin(), longer.end());
+  const double high = *std::max_element(longer.begin(), longer.end());
+  ASSERT_GT(high, 0.0) << "the slit is a shortcut toward some destination";
+  follow::FollowVariant v = heuristic(follow::FollowHeuristic::kTrail, true);
+  v.detour_ratio = 0.5 * (std::max(low, 0.0) + high);
   int detours = 0, trails = 0;
-  for (const NodeId destination : {NodeId(0), NodeId(6), NodeId(10), NodeId(16)}) {
+  for (std::size_t k = 0; k < destinations.size(); ++k) {
+    const NodeId destination = destinations[k];
     c.prediction.node = destination;
     c.prediction.destination_node = destination;
-    const double robot_m = space.robot_distance_to_m(mouth, destination);
-    const double walk_m = space.human_distance_to_m(NodeId(kSlitNode), destination);
-    const NodeId expected = robot_m > 1.25 * walk_m ? destination : mouth;
+    const NodeId expected = longer[k] > v.detour_ratio ? destination : mouth;
     (expected == destination ? detours : trails) += 1;
     EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, space.step_toward(NodeId(2), expected).target)
         << "destination node " << destination.value;
   }
-  EXPECT_GT(detours, 0) << "the slit is a shortcut toward some destination";
+  EXPECT_GT(detours, 0);
   EXPECT_GT(trails, 0);
   // Without the change the robot trails toward every destination.
   v.detour_ratio = 0.0;

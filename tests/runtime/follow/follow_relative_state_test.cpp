@@ -109,6 +109,7 @@ TEST(FollowRelativeState, ScaledFeaturesTileDistancesInWalks) {
   follow::FollowContext c = seen_on_the_way();
   follow::RelativeFollowState none = follow::relative_follow_state(space, c);
   none.shortcut_m = -1e9;  // what relative_follow_state gives for no route: far past the range's end
+  none.lead_m = -1e9;
   none.apart_m = 1e9;
   std::vector<int> far1, far3;
   follow::FollowFeatures().active(none, far1);
