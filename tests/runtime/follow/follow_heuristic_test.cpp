@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "runtime/search/search_test_map.hpp"
 
 namespace foresight {
@@ -117,6 +120,47 @@ TEST(FollowHeuristic, SearchesTheOtherDestinationsOnceThePredictedOneIsSearched)
   EXPECT_EQ(follow::follow_heuristic_step(space, c, heuristic(follow::FollowHeuristic::kTrail, true)).kind,
             follow::FollowActionKind::kObserve)
       << "nothing left to search";
+}
+
+// "detour": the person lost in the human-only slit. Toward a destination
+// the robot's way from the slit's robot proxy is much longer than the
+// person's walk through it, the robot heads for the destination instead of
+// trailing them to the slit's mouth; toward one it reaches about as soon, it trails.
+TEST(FollowHeuristic, MeetsThePersonWhereTrailingThemIsADetour) {
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  follow::FollowContext c;
+  c.robot_node = NodeId(2);
+  c.last_seen_node = NodeId(kSlitNode);
+  c.unseen_steps = 1;
+  const NodeId mouth = space.robot_proxy(NodeId(kSlitNode));
+  const std::vector<NodeId> destinations = {NodeId(0), NodeId(6), NodeId(10), NodeId(16)};
+  // How much longer the robot's way from the mouth is than the walk through
+  // the slit, per destination; the ratio splits them.
+  std::vector<double> longer;
+  for (const NodeId d : destinations)
+    longer.push_back(space.robot_distance_to_m(mouth, d) / space.human_distance_to_m(NodeId(kSlitNode), d) - 1.0);
+  const double low = *std::min_element(longer.begin(), longer.end());
+  const double high = *std::max_element(longer.begin(), longer.end());
+  ASSERT_GT(high, 0.0) << "the slit is a shortcut toward some destination";
+  follow::FollowVariant v = heuristic(follow::FollowHeuristic::kTrail, true);
+  v.detour_ratio = 0.5 * (std::max(low, 0.0) + high);
+  int detours = 0, trails = 0;
+  for (std::size_t k = 0; k < destinations.size(); ++k) {
+    const NodeId destination = destinations[k];
+    c.prediction.node = destination;
+    c.prediction.destination_node = destination;
+    const NodeId expected = longer[k] > v.detour_ratio ? destination : mouth;
+    (expected == destination ? detours : trails) += 1;
+    EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, space.step_toward(NodeId(2), expected).target)
+        << "destination node " << destination.value;
+  }
+  EXPECT_GT(detours, 0);
+  EXPECT_GT(trails, 0);
+  // Without the change the robot trails toward every destination.
+  v.detour_ratio = 0.0;
+  c.prediction.destination_node = NodeId(0);
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, space.step_toward(NodeId(2), mouth).target);
 }
 
 TEST(FollowHeuristic, MeetsThePersonWhereItIsAheadOfThem) {
