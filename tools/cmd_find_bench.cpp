@@ -40,6 +40,7 @@
 #include "foresight/runtime/search/person_hmm.hpp"
 #include "foresight/runtime/sim/rng.hpp"
 #include "search_episode_file.hpp"
+#include "team_episode_file.hpp"
 #include "walk_inputs.hpp"
 
 namespace po = boost::program_options;
@@ -375,7 +376,8 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "episode-json", po::value<std::string>(),
         "also write one episode with its belief at every step (for `foresight view --episode`)")(
         "episode-run", po::value<std::string>()->default_value("0"), "episode index k of --episode-json")(
-        "episode-method", po::value<std::string>()->default_value("full"), "method of --episode-json")(
+        "episode-method", po::value<std::string>()->default_value("full"),
+        "method of --episode-json (with --robots K >= 2: coordinated (default), shared or independent)")(
         "robots", po::value<std::string>()->default_value("1"),
         "robots searching together; K >= 2 runs the team methods coordinated, shared and independent with "
         "K robots (each with the one --methods selector, default limited) and that selector with one robot, "
@@ -428,7 +430,7 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         throw UsageError("--robots " + std::to_string(robots) +
                          ": the team methods use one selector; give --methods with one name (default limited)");
       }
-      for (const char* single : {"plot", "against", "time-decisions", "episode-json", "shard"}) {
+      for (const char* single : {"plot", "against", "time-decisions", "shard"}) {
         if (vm.count(single))
           throw UsageError(std::string("--") + single + " is for one robot, not with --robots >= 2");
       }
@@ -446,7 +448,17 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
     }
     SelectorKind episode_method = SelectorKind::kFull;
     std::int64_t episode_run = 0;
-    if (vm.count("episode-json")) {
+    search::TeamMethod team_episode_method = search::TeamMethod::kCoordinated;
+    if (vm.count("episode-json") && robots >= 2) {
+      if (!vm["episode-method"].defaulted()) {
+        try {
+          team_episode_method = search::team_method_from_string(vm["episode-method"].as<std::string>());
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(std::string("--episode-method: ") + e.what());
+        }
+      }
+      episode_run = parse_integer("episode-run", vm["episode-run"].as<std::string>(), 0, options.runs - 1);
+    } else if (vm.count("episode-json")) {
       try {
         const std::vector<SelectorKind> one = parse_find_methods(vm["episode-method"].as<std::string>());
         if (one.size() != 1) throw std::invalid_argument("name one method");
@@ -501,6 +513,11 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
       ProgressBar progress(err, "find-bench " + env.name + " x" + std::to_string(robots), quiet);
       const TeamBenchmarkResult result = run_team_benchmark(env.map, env.hmm, team, progress);
       const TeamBenchmarkSummary summary = summarize(result);
+      if (vm.count("episode-json")) {
+        const TeamEpisodeFile episode =
+            team_episode_file(env.map, env.hmm, env.name, team, team_episode_method, episode_run);
+        write_file_atomically(vm["episode-json"].as<std::string>(), team_episode_json(env.map, episode).dump(1) + "\n");
+      }
       if (vm.count("json")) {
         out << team_bench_json(env.name, step_seconds(env.map.parameters), result, summary, has_time_limit).dump(2)
             << "\n";

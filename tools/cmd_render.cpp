@@ -1,11 +1,14 @@
 // foresight render COMPILED -o FILE.png|FILE.svg [--node K] [--scale PX_PER_M] [--no-labels]
 //                  [--belief --seed S [--episode K] --episode-step N [--method full|limited]
 //                   [--value likelihood|predicted|current] [--time-limit SECONDS]]
+//                  [--team-episode FILE [--episode-step N]]
 #include <boost/program_options.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <ostream>
 
 #include "foresight/runtime/search/episode_replay.hpp"
@@ -19,6 +22,7 @@
 #include "foresight/render/map_render.hpp"
 #include "foresight/render/text.hpp"
 #include "route_json.hpp"
+#include "team_episode_overlay.hpp"
 
 namespace po = boost::program_options;
 
@@ -85,8 +89,10 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
         "assist-episode", po::value<std::string>(),
         "draw an assist run (assist-bench --episode-json): timeline of modes over the map at a hand-off")(
         "handoff", po::value<std::string>(),
-        "--assist-episode: which hand-off (default: the first loss, else the first)")("quiet,q",
-                                                                                      "no summary on stderr");
+        "--assist-episode: which hand-off (default: the first loss, else the first)")(
+        "team-episode", po::value<std::string>(),
+        "draw a team search (find-bench --robots K --episode-json): shared belief, each robot's path in its own "
+        "colour; --episode-step N picks the step (default: the last)")("quiet,q", "no summary on stderr");
     const po::variables_map vm = parse_with_input(args, visible);
     if (vm.count("help")) {
       out << visible
@@ -97,7 +103,9 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
              "first edge and blue rings for its FOV set; other nodes faded. World +y is up.\n"
              "With --belief: episode k of --seed run with --method up to --episode-step; nodes coloured\n"
              "(light yellow -> dark red) by the observability likelihood l_k the last selection\n"
-             "maximised; robot (blue, FOV cone), person (magenta), goal (black rings), route (dashed).\n";
+             "maximised; robot (blue, FOV cone), person (magenta), goal (black rings), route (dashed).\n"
+             "With --team-episode: nodes coloured by the shared belief at --episode-step (default the last);\n"
+             "each robot's path so far, its marker and a ring at its search location in its own colour.\n";
       return kExitOk;
     }
     if (!vm.count("input")) throw UsageError("missing compiled map");
@@ -122,8 +130,23 @@ int run_render(const Args& args, std::ostream& out, std::ostream& err) {
     }
     options.title = std::filesystem::path(input).stem().string();
     const bool belief = vm.count("belief") > 0;
+    const bool team = vm.count("team-episode") > 0;
     for (const char* key : {"seed", "episode", "episode-step", "method", "value", "time-limit"}) {
+      if (team && std::string(key) == "episode-step") continue;
       if (!belief && vm.count(key)) throw UsageError(std::string("--") + key + " needs --belief");
+    }
+    if (team) {
+      if (belief || vm.count("node") || vm.count("follow-episode") || vm.count("assist-episode"))
+        throw UsageError(
+            "--team-episode cannot be combined with --belief, --node, --follow-episode or --assist-episode");
+      const std::string path = vm["team-episode"].as<std::string>();
+      const TeamEpisodeFile episode = read_team_episode(map, path);
+      const std::optional<long long> step =
+          vm.count("episode-step")
+              ? std::optional<long long>(parse_integer("episode-step", vm["episode-step"].as<std::string>(), 0,
+                                                       std::numeric_limits<int>::max()))
+              : std::nullopt;
+      options.belief = team_episode_overlay(map, episode, step);
     }
     if (belief) {
       if (vm.count("node")) throw UsageError("--belief and --node cannot be combined");

@@ -3,6 +3,7 @@
 #include <iomanip>
 
 #include "bench_cli.hpp"
+#include "foresight/runtime/sim/rng.hpp"
 
 namespace foresight::cli {
 
@@ -63,6 +64,25 @@ void print_team_table(std::ostream& out, const std::string& environment, const T
         << " mean difference " << std::setw(8) << fmt(p.test.mean_difference, 1)
         << " s  p = " << fmt_p(p.test.p_two_tailed) << "\n";
   }
+}
+
+TeamEpisodeFile team_episode_file(const CompiledMap& map, const search::PersonHmm& hmm, const std::string& environment,
+                                  const TeamBenchmarkOptions& options, search::TeamMethod method, std::int64_t run) {
+  TeamEpisodeFile f;
+  const search::TeamEpisodeResult r = search::run_team_episode(
+      map, hmm, method, options.selector, options.robots,
+      sim::episode_seed(options.seed, static_cast<std::uint64_t>(run)), options.episode, &f.steps);
+  f.environment = environment;
+  f.method = search::to_string(method);
+  f.selector = search::to_string(options.selector);
+  f.robots = options.robots;
+  f.run = run;
+  f.seed = options.seed;
+  f.found = r.found;
+  f.found_by = r.found_by;
+  f.search_time_s = r.search_time_s;
+  f.robot_path_m = r.robot_path_m;
+  return f;
 }
 
 }  // namespace foresight::cli

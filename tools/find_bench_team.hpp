@@ -7,6 +7,7 @@
 #include <string>
 
 #include "foresight/planning/evaluation/team_benchmark.hpp"
+#include "team_episode_file.hpp"
 
 namespace foresight::cli {
 
@@ -14,5 +15,10 @@ nlohmann::ordered_json team_bench_json(const std::string& environment, double st
                                        const TeamBenchmarkSummary& s, bool has_time_limit);
 void print_team_table(std::ostream& out, const std::string& environment, const TeamBenchmarkResult& r,
                       const TeamBenchmarkSummary& s, bool has_time_limit);
+
+// --episode-json: the benchmark's run `run` of `method` again (the same
+// seed and options), with its trace.
+TeamEpisodeFile team_episode_file(const CompiledMap& map, const search::PersonHmm& hmm, const std::string& environment,
+                                  const TeamBenchmarkOptions& options, search::TeamMethod method, std::int64_t run);
 
 }  // namespace foresight::cli

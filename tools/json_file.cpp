@@ -1,6 +1,7 @@
 #include "json_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "foresight/render/packed_arrays.hpp"
@@ -68,6 +69,26 @@ std::optional<std::uint32_t> optional_checksum(const nlohmann::ordered_json& o, 
   if (!v.is_number_unsigned() || v.get<unsigned long long>() > 0xffffffffULL)
     throw InputError(path, key, "must be a CRC-32 (an integer 0 .. 4294967295)");
   return static_cast<std::uint32_t>(v.get<unsigned long long>());
+}
+
+namespace {
+std::string hex32(std::uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08x", v);
+  return buf;
+}
+}  // namespace
+
+void check_recorded_map(const std::string& path, const std::optional<std::uint32_t>& recorded,
+                        std::uint32_t map_checksum, const char* writer) {
+  if (!recorded)
+    throw InputError(
+        path, "artifact_crc32",
+        std::string("missing: the episode does not say which map it ran on (write it again with ") + writer + ")");
+  if (*recorded != map_checksum)
+    throw InputError(
+        path, "artifact_crc32",
+        "recorded on another map (artifact checksum " + hex32(*recorded) + ", this map's " + hex32(map_checksum) + ")");
 }
 
 std::vector<float> read_node_weights(const nlohmann::ordered_json& o, const char* key, std::size_t node_count,

@@ -35,6 +35,10 @@ void require_format(const nlohmann::ordered_json& file, const char* format, cons
 // An artifact checksum (CRC-32, an integer 0 .. 2^32 - 1); nullopt when `key` is absent.
 std::optional<std::uint32_t> optional_checksum(const nlohmann::ordered_json& object, const char* key,
                                                const std::string& path);
+// The episode's recorded artifact checksum is this map's: InputError(path,
+// "artifact_crc32", ...) when it is missing (`writer` says how to write one) or another map's.
+void check_recorded_map(const std::string& path, const std::optional<std::uint32_t>& recorded,
+                        std::uint32_t map_checksum, const char* writer);
 // One weight per node (>= 0, finite) as little-endian float32 in base64 under
 // `key`: InputError(path, field.key, ...) for bad text or another length.
 std::vector<float> read_node_weights(const nlohmann::ordered_json& object, const char* key, std::size_t node_count,

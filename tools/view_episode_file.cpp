@@ -1,7 +1,6 @@
 #include "view_episode_file.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <optional>
 
 #include "assist_episode_file.hpp"
@@ -14,24 +13,6 @@
 
 namespace foresight::cli {
 namespace {
-
-std::string hex32(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08x", v);
-  return buf;
-}
-
-void check_recorded_map(const std::string& path, const std::optional<std::uint32_t>& recorded,
-                        std::uint32_t map_checksum, const char* writer) {
-  if (!recorded)
-    throw InputError(
-        path, "artifact_crc32",
-        std::string("missing: the episode does not say which map it ran on (write it again with ") + writer + ")");
-  if (*recorded != map_checksum)
-    throw InputError(
-        path, "artifact_crc32",
-        "recorded on another map (artifact checksum " + hex32(*recorded) + ", this map's " + hex32(map_checksum) + ")");
-}
 
 // Seen, lost (where last seen) and found again, on the walk's own steps.
 void add_sight_events(render::ViewEpisode& v) {

@@ -77,8 +77,9 @@ double largest_value(const BeliefOverlay& b) {
 void draw_belief(cairo_t* cr, const CompiledMap& map, const RenderGeometry& geo, const BeliefOverlay& b,
                  double value_max) {
   const double m = geo.mark();
-  draw_robot_view(cr, map, geo, b);
+  if (b.team.empty()) draw_robot_view(cr, map, geo, b);
   draw_person_path(cr, geo, b.trail);
+  draw_team_paths(cr, geo, b.team);
   draw_plan_route(cr, map, geo, b.route);
   // Nodes, the larger values on top.
   std::vector<std::size_t> order(map.nodes.size());
@@ -99,6 +100,10 @@ void draw_belief(cairo_t* cr, const CompiledMap& map, const RenderGeometry& geo,
   }
   draw_trail_events(cr, geo, b.trail);
   person_marker(cr, geo.x_px(b.person.x_m), geo.y_px(b.person.y_m), person_radius_px(map, geo));
+  if (!b.team.empty()) {
+    draw_team_robots(cr, map, geo, b.team);
+    return;
+  }
   robot_marker(cr, geo.x_px(b.robot.x_m), geo.y_px(b.robot.y_m), robot_radius_px(map, geo), b.robot_heading_rad);
 }
 
@@ -121,7 +126,11 @@ void draw_belief_labels(cairo_t* cr, const CompiledMap& map, const RenderGeometr
   }
   const double rx = geo.x_px(b.robot.x_m), ry = geo.y_px(b.robot.y_m);
   const double robot_r = robot_radius_px(map, geo), person_r = person_radius_px(map, geo);
-  draw_text(cr, "robot", rx + robot_r + 4.0, ry + robot_r + 12.0, 12.0, true, kColorRobot, 1.0, 3.5);
+  if (b.team.empty()) {
+    draw_text(cr, "robot", rx + robot_r + 4.0, ry + robot_r + 12.0, 12.0, true, kColorRobot, 1.0, 3.5);
+  } else {
+    draw_team_labels(cr, map, geo, b.team);
+  }
   draw_text(cr, "person", geo.x_px(b.person.x_m) + person_r + 4.0, geo.y_px(b.person.y_m) + person_r + 12.0, 12.0, true,
             kColorPerson, 1.0, 3.5);
 }

@@ -7,6 +7,7 @@
 
 #include "foresight/render/markers.hpp"
 #include "foresight/render/palette.hpp"
+#include "foresight/render/team_overlay.hpp"
 #include "foresight/render/text.hpp"
 
 namespace foresight::render {
@@ -147,7 +148,12 @@ void draw_swatch(cairo_t* cr, const LegendItem& it) {
       value_dot(cr, NodeKind::kCorridor, cx, cy, 1.2, std::nan(""), 1.0);
       break;
     case Swatch::kRobot:
-      robot_marker(cr, cx - 4.0, cy, 5.0, 0.0);
+      if (it.tint) {
+        line(*it.tint, 3.5, false);
+        robot_marker(cr, cx, cy, 5.0, 0.0, *it.tint);
+      } else {
+        robot_marker(cr, cx - 4.0, cy, 5.0, 0.0);
+      }
       break;
     case Swatch::kPerson:
       person_marker(cr, cx, cy, 5.5);
@@ -293,7 +299,12 @@ std::vector<LegendItem> map_legend_items(const CompiledMap& map, const RenderOpt
     items.push_back({Swatch::kGradient, b.value_label + ": 0 \u2026 " + scale_top(value_max)});
     items.push_back({Swatch::kNoValue, word(Swatch::kNoValue)});
     items.push_back({Swatch::kDestination, word(Swatch::kDestination) + " (diamond)"});
-    items.push_back({Swatch::kRobot, word(Swatch::kRobot)});
+    if (b.team.empty()) items.push_back({Swatch::kRobot, word(Swatch::kRobot)});
+    for (std::size_t r = 0; r < b.team.size(); ++r) {
+      LegendItem robot{Swatch::kRobot, b.team[r].label};
+      robot.tint = team_robot_color(r);
+      items.push_back(robot);
+    }
     items.push_back({Swatch::kPerson, word(Swatch::kPerson)});
     const auto or_default = [&](const std::string& label, Swatch s) { return label.empty() ? word(s) : label; };
     if (!b.trail.person_path.empty()) items.push_back({Swatch::kPersonPath, word(Swatch::kPersonPath)});

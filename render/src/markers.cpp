@@ -62,9 +62,13 @@ void focus_marker(cairo_t* cr, double x, double y, double m) {
 }
 
 void robot_marker(cairo_t* cr, double x, double y, double r, double heading_rad) {
+  robot_marker(cr, x, y, r, heading_rad, kColorRobot);
+}
+
+void robot_marker(cairo_t* cr, double x, double y, double r, double heading_rad, Rgb color) {
   cairo_new_path(cr);
   cairo_arc(cr, x, y, r, 0.0, 2.0 * kPi);
-  set_color(cr, kColorRobot);
+  set_color(cr, color);
   cairo_fill_preserve(cr);
   set_color(cr, kColorWhite);
   cairo_set_line_width(cr, 1.5);
@@ -72,7 +76,7 @@ void robot_marker(cairo_t* cr, double x, double y, double r, double heading_rad)
   // Heading: picture y points down, world y up.
   cairo_move_to(cr, x, y);
   cairo_line_to(cr, x + 1.9 * r * std::cos(heading_rad), y - 1.9 * r * std::sin(heading_rad));
-  set_color(cr, kColorRobot);
+  set_color(cr, color);
   cairo_set_line_width(cr, 2.5);
   cairo_stroke(cr);
 }

@@ -84,6 +84,7 @@ TeamEpisodeResult run_team_episode(const CompiledMap& map, const PersonHmm& hmm,
       s.time_s = world.time_s();
       for (std::size_t r = 0; r < k; ++r) {
         s.robots.push_back(poses[r].position());
+        s.robot_headings_rad.push_back(poses[r].heading_rad);
         s.goals.push_back(decisions[r].target_node);
       }
       s.person = world.person().position();

@@ -10,6 +10,7 @@
 #include "foresight/render/cairo_fwd.hpp"
 #include "foresight/render/follow_overlay.hpp"
 #include "foresight/render/geometry.hpp"
+#include "foresight/render/team_overlay.hpp"
 #include "foresight/runtime/core/compiled_map.hpp"
 
 namespace foresight::render {
@@ -26,6 +27,9 @@ struct BeliefOverlay {
   std::vector<NodeId> route;      // the plan being driven, robot's node first
   std::vector<NodeId> rotate_at;  // intermediate 360° observations of the plan
   FollowTrail trail;              // a following episode's; empty for a search
+  // A team episode's robots (render --team-episode); non-empty: drawn
+  // instead of `robot`, its view, `goal` and `route`.
+  std::vector<TeamRobotTrack> team;
   // Legend wording; empty: the search wording ("selected goal", "planned route", ...).
   std::string goal_label, route_label, rotate_label;
 };

@@ -2,10 +2,12 @@
 // The legend under the map: one swatch and label per thing the picture
 // shows (only those it shows), flowed into rows inside a light box. The
 // swatches are drawn with the layers' own glyphs (markers.hpp).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "foresight/render/cairo_fwd.hpp"
+#include "foresight/render/color.hpp"
 #include "foresight/render/focus_overlay.hpp"
 #include "foresight/render/graph_facts.hpp"
 #include "foresight/render/map_options.hpp"
@@ -50,7 +52,8 @@ enum class Swatch {
 struct LegendItem {
   Swatch swatch;
   std::string label;
-  double x = 0.0, y = 0.0;  // top-left of the swatch, set by flow_legend()
+  double x = 0.0, y = 0.0;                 // top-left of the swatch, set by flow_legend()
+  std::optional<Rgb> tint = std::nullopt;  // kRobot: a team robot's colour (its path and marker)
 };
 
 struct LegendBox {

@@ -21,6 +21,8 @@ void focus_marker(cairo_t* cr, double x, double y, double m);
 
 // A disc with a heading tick (heading: world frame, counter-clockwise from +x).
 void robot_marker(cairo_t* cr, double x, double y, double r, double heading_rad);
+// The same in `color` (a team's robots, team_overlay.hpp).
+void robot_marker(cairo_t* cr, double x, double y, double r, double heading_rad, Rgb color);
 void person_marker(cairo_t* cr, double x, double y, double r);
 // Double ring: the selected search location (or the predicted node).
 void goal_marker(cairo_t* cr, double x, double y, double r);

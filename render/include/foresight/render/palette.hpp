@@ -56,6 +56,12 @@ constexpr Rgb kColorValueEdge = hex(0x5d4037);  // outline of a coloured value d
 constexpr Rgb kColorLost = hex(0xb71c1c);       // following: the person lost here
 constexpr Rgb kColorSeenAgain = hex(0x2e7d32);  // and seen again here
 
+// A team episode's robots (render --team-episode), one colour each, cycled:
+// none of them the belief scale's yellow-red, the person's magenta or the goal's black.
+constexpr Rgb kTeamRobotColors[] = {hex(0x1e88e5), hex(0x2e7d32), hex(0x5e35b1),
+                                    hex(0x00838f), hex(0x6d4c41), hex(0x37474f)};
+constexpr std::size_t kTeamRobotColorCount = sizeof kTeamRobotColors / sizeof kTeamRobotColors[0];
+
 // A follow policy's actions (the viewer's policy view): wait, a 360°
 // observation, and the moves to a robot node's neighbours, cycled; none of
 // them the person's magenta.

@@ -36,7 +36,8 @@ struct TeamEpisodeResult {
 struct TeamEpisodeStep {
   double time_s = 0.0;
   std::vector<Point2> robots;
-  std::vector<NodeId> goals;  // each robot's current search location
+  std::vector<double> robot_headings_rad;  // world frame, counter-clockwise from +x
+  std::vector<NodeId> goals;               // each robot's current search location
   Point2 person;
   Belief belief;  // the session's belief() after this step
 };
