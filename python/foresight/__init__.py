@@ -25,6 +25,8 @@ from ._foresight import (  # noqa: F401  (the public names)
     Observation,
     SearchSession,
     SessionError,
+    TeamMethod,
+    TeamSession,
     __version__,
     _cli,
     load,
@@ -32,7 +34,7 @@ from ._foresight import (  # noqa: F401  (the public names)
 
 __all__ = [
     "AssistSession", "Decision", "FollowSession", "InputError", "Map", "Observation", "SearchSession",
-    "SessionError", "__version__", "assist_bench", "compile", "find_bench", "follow_bench", "known_bench",
+    "SessionError", "TeamMethod", "TeamSession", "__version__", "assist_bench", "compile", "find_bench", "follow_bench", "known_bench",
     "load",
 ]
 

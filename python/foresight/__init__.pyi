@@ -105,6 +105,30 @@ class AssistSession:
     @staticmethod
     def defaults() -> Dict[str, Any]: ...
 
+class TeamMethod:
+    coordinated: "TeamMethod"
+    shared: "TeamMethod"
+    independent: "TeamMethod"
+    name: str
+    value: int
+
+class TeamSession:
+    robots: List[int]
+    belief: npt.NDArray[np.float64]
+    method: TeamMethod
+    finished: bool
+    step_seconds: float
+    map: Map
+    options: Dict[str, Any]
+    def __init__(self, map: Map, method: Any = ..., robots: int = ..., **options: Any) -> None: ...
+    def step(self, observations: Sequence[Observation]) -> List[Decision]: ...
+    def add_robot(self) -> int: ...
+    def remove_robot(self, id: int) -> None: ...
+    def robot_belief(self, id: int) -> npt.NDArray[np.float64]: ...
+    def last_decision(self, id: int) -> Decision: ...
+    @staticmethod
+    def defaults() -> Dict[str, Any]: ...
+
 def find_bench(
     scenario: str,
     runs: Optional[int] = ...,

@@ -41,6 +41,7 @@ void bind_errors(py::module_& m);
 void bind_map(py::module_& m);
 void bind_observation_and_decision(py::module_& m);
 void bind_sessions(py::module_& m);
+void bind_team(py::module_& m);
 void bind_cli(py::module_& m);
 
 }  // namespace foresight::python

@@ -1,4 +1,4 @@
-// The `_foresight` extension: maps, the three sessions and the CLI's
+// The `_foresight` extension: maps, the sessions (search, follow, assist, team) and the CLI's
 // commands, for the `foresight` package (python/foresight/__init__.py).
 #include "bindings.hpp"
 
@@ -84,5 +84,6 @@ PYBIND11_MODULE(_foresight, m) {
   bind_map(m);
   bind_observation_and_decision(m);
   bind_sessions(m);
+  bind_team(m);
   bind_cli(m);
 }
