@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the graph, visibility and route pictures in docs/images from
+# Regenerates the graph, visibility, route and team-search pictures in docs/images from
 # the shipped environments and two real maps. Needs a built `foresight` (scripts/quickstart.sh builds it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,6 +13,10 @@ done
 "$bin" render "$tmp/find1.fsm" -o docs/images/find1_node_visibility.png --node 23 -q
 "$bin" compile docs/images/route_find1_cart.yaml -o "$tmp/find1_cart.fsm" -q
 "$bin" route "$tmp/find1_cart.fsm" --from 4.5,2.5,0 --to 35.5,18 -o docs/images/route_find1_cart.png -q > /dev/null
+# A team search (docs/team-search.md): three coordinated robots on find1, run 3 of seed 1, halfway.
+"$bin" find-bench data/find1/scenario.yaml --runs 4 --seed 1 --robots 3 --episode-run 3 --episode-json "$tmp/team.json" \
+  --json -q > /dev/null
+"$bin" render "$tmp/find1.fsm" --team-episode "$tmp/team.json" --episode-step 12 -o docs/images/team_find1.png -q
 shared=data/maps  # the real maps shipped with the repository
 if [ -d "$shared" ]; then
   "$bin" compile "$shared/intel_lab/intel.yaml" -o "$tmp/intel.fsm" -q
