@@ -20,6 +20,8 @@ double team_robot_radius_px(const CompiledMap& map, const RenderGeometry& geo) {
 Rgb team_robot_color(std::size_t robot) { return kTeamRobotColors[robot % kTeamRobotColorCount]; }
 
 void draw_team_paths(cairo_t* cr, const RenderGeometry& geo, const std::vector<TeamRobotTrack>& team) {
+  if (team.empty()) return;
+  cairo_save(cr);  // the caps and joins stay the paths' own
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (std::size_t r = 0; r < team.size(); ++r) {
@@ -33,6 +35,7 @@ void draw_team_paths(cairo_t* cr, const RenderGeometry& geo, const std::vector<T
     cairo_set_line_width(cr, 3.5 * geo.mark());
     cairo_stroke(cr);
   }
+  cairo_restore(cr);
 }
 
 void draw_team_robots(cairo_t* cr, const CompiledMap& map, const RenderGeometry& geo,
