@@ -374,7 +374,8 @@ int run_find_bench(const Args& args, std::ostream& out, std::ostream& err) {
         "node (a graph node, uniformly), position (a free cell, uniformly, then its node: the same place on "
         "another scenario's graph) or auto (position with --against, node otherwise)")(
         "episode-json", po::value<std::string>(),
-        "also write one episode with its belief at every step (for `foresight view --episode`)")(
+        "also write one episode with its belief at every step (for `foresight view --episode`; with --robots "
+        "K >= 2 a team episode for `foresight render --team-episode`)")(
         "episode-run", po::value<std::string>()->default_value("0"), "episode index k of --episode-json")(
         "episode-method", po::value<std::string>()->default_value("full"),
         "method of --episode-json (with --robots K >= 2: coordinated (default), shared or independent)")(
