@@ -4,7 +4,6 @@
 #include <string>
 
 #include "episode_progress.hpp"
-#include "sparse_traces.hpp"
 
 namespace foresight {
 namespace {
@@ -50,7 +49,7 @@ LinearSarsaLearner::LinearSarsaLearner(const LinearSarsaEnvironment& env, const 
   validate(options_);
   if (w_.pair_count() >= static_cast<std::size_t>(0x7fffffff))
     throw std::invalid_argument("linear SARSA: too many weights");
-  slot_.assign(w_.pair_count(), -1);
+  traces_.reset(w_.pair_count());
 }
 
 int LinearSarsaLearner::choose(const LinearSarsaEnvironment& env, const std::vector<int>& features, double epsilon,
@@ -73,35 +72,20 @@ void LinearSarsaLearner::mark(const std::vector<int>& features, int action) {
                              std::to_string(w_.state_count() - 1));
     const std::size_t pair = w_.pair_index(f, action);
     visits_.mutable_values()[pair] += 1.0;
-    std::int32_t& slot = slot_[pair];
-    if (slot < 0) {
-      slot = static_cast<std::int32_t>(active_.size());
-      active_.push_back({pair, 0.0});
-    }
-    double& z = active_[static_cast<std::size_t>(slot)].trace;
+    double& z = traces_.activate(pair).trace;
     z = replacing ? 1.0 : z + 1.0;
   }
 }
 
 void LinearSarsaLearner::update_and_decay(double step) {
   double* values = w_.mutable_values().data();
-  const double cutoff = options_.trace_cutoff;
-  for (std::size_t i = 0; i < active_.size();) {
-    ActiveTrace& t = active_[i];
+  traces_.update_each(options_.trace_cutoff, [&](SparseTraces::Entry& t) {
     values[t.pair] += step * t.trace;
     t.trace *= decay_;
-    if (t.trace < cutoff) {
-      detail::drop_trace(active_, slot_, i);
-    } else {
-      ++i;
-    }
-  }
+  });
 }
 
-void LinearSarsaLearner::clear_traces() {
-  for (const ActiveTrace& t : active_) slot_[t.pair] = -1;
-  active_.clear();
-}
+void LinearSarsaLearner::clear_traces() { traces_.clear(); }
 
 SarsaEpisodeStats LinearSarsaLearner::run_episode(LinearSarsaEnvironment& env, sim::Rng& rng, double epsilon) {
   clear_traces();

@@ -3,7 +3,6 @@
 #include "episode_progress.hpp"
 #include "foresight/planning/learning/linear_sarsa_lambda.hpp"
 #include "foresight/runtime/core/parallel_for_indexed.hpp"
-#include "sparse_traces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -150,8 +149,8 @@ SarsaLearner::SarsaLearner(const SarsaEnvironment& env, const SarsaOptions& opti
       visits_(action_counts_of(env), 0.0) {
   validate(options_);
   require(q_.pair_count() < static_cast<std::size_t>(0x7fffffff), "sarsa: too many state-action pairs");
-  slot_.assign(q_.pair_count(), -1);
-  active_.reserve(
+  traces_.reset(q_.pair_count());
+  traces_.reserve(
       std::min<std::size_t>(q_.pair_count(), 4u * static_cast<std::size_t>(options_.max_steps_per_episode)));
 }
 
@@ -172,40 +171,24 @@ int SarsaLearner::select_action(int state, int greedy, double epsilon, sim::Rng&
   return k >= greedy ? k + 1 : k;
 }
 
-double SarsaLearner::trace(int state, int action) const {
-  const std::int32_t slot = slot_[q_.pair_index(state, action)];
-  return slot < 0 ? 0.0 : active_[static_cast<std::size_t>(slot)].trace;
-}
+double SarsaLearner::trace(int state, int action) const { return traces_.trace(q_.pair_index(state, action)); }
 
 void SarsaLearner::update(std::size_t visited_pair, double td_error) {
-  if (slot_[visited_pair] < 0) {
-    slot_[visited_pair] = static_cast<std::int32_t>(active_.size());
-    active_.push_back({visited_pair, 0.0});
-  }
+  traces_.activate(visited_pair);
   const double step = options_.alpha * td_error;
-  const double cutoff = options_.trace_cutoff;
   const bool replacing = options_.traces == TraceKind::kReplacing;
   double* values = q_.mutable_values().data();
-  for (std::size_t i = 0; i < active_.size();) {
-    ActiveTrace& t = active_[i];
+  traces_.update_each(options_.trace_cutoff, [&](SparseTraces::Entry& t) {
     if (t.pair != visited_pair) {
       t.trace *= decay_;
     } else {
       t.trace = replacing ? 1.0 : decay_ * t.trace + 1.0;  // Eq. 16 (accumulating), or replacing
     }
     values[t.pair] += step * t.trace;  // Eq. 17
-    if (t.trace < cutoff) {
-      detail::drop_trace(active_, slot_, i);
-    } else {
-      ++i;
-    }
-  }
+  });
 }
 
-void SarsaLearner::clear_traces() {
-  for (const ActiveTrace& t : active_) slot_[t.pair] = -1;
-  active_.clear();
-}
+void SarsaLearner::clear_traces() { traces_.clear(); }
 
 SarsaEpisodeStats SarsaLearner::run_episode(SarsaEnvironment& env, sim::Rng& rng, double epsilon, int episode) {
   clear_traces();

@@ -76,12 +76,7 @@ class LinearSarsaLearner {
   double decay_ = 0.0;
   QTable w_;
   QTable visits_;
-  struct ActiveTrace {
-    std::size_t pair = 0;
-    double trace = 0.0;
-  };
-  std::vector<ActiveTrace> active_;
-  std::vector<std::int32_t> slot_;  // per pair: index into active_, or -1
+  SparseTraces traces_;
 };
 
 // Runs options.max_episodes episodes; episode k uses Rng(options.seed).split(k).

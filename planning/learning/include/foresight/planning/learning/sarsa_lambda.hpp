@@ -37,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/planning/learning/sparse_traces.hpp"
 #include "foresight/runtime/core/progress.hpp"
 #include "foresight/runtime/core/q_table.hpp"
 #include "foresight/runtime/sim/rng.hpp"
@@ -154,7 +155,7 @@ class SarsaLearner {
   QTable release_visits() { return std::move(visits_); }
   // e(s, a) as of the last processed step (Eq. 16); 0 after an episode ends.
   double trace(int state, int action) const;
-  std::size_t active_trace_count() const { return active_.size(); }
+  std::size_t active_trace_count() const { return traces_.active_count(); }
 
   // Called after every step's update; empty by default (costs one branch).
   void set_observer(Observer observer) { observer_ = std::move(observer); }
@@ -167,12 +168,7 @@ class SarsaLearner {
   double decay_ = 0.0;  // γλ
   QTable q_;
   QTable visits_;
-  struct ActiveTrace {
-    std::size_t pair = 0;
-    double trace = 0.0;
-  };
-  std::vector<ActiveTrace> active_;
-  std::vector<std::int32_t> slot_;  // per pair: index into active_, or -1
+  SparseTraces traces_;
   Observer observer_;
 };
 
