@@ -46,13 +46,8 @@ if [ ! -x "$bench_dir/benchmarks/building_bench" ]; then
   cmake --build "$bench_dir" -j"$(nproc)" --target building_bench >&2
 fi
 
-runner=()
-scheduling=""
-if [ "${REALTIME:-0}" = 1 ]; then
-  chrt -f 50 true 2> /dev/null || { log "REALTIME=1: chrt -f 50 refused (needs root)"; exit 2; }
-  runner=(chrt -f 50)
-  scheduling="SCHED_FIFO priority 50 (chrt -f 50): other work on the machine cannot take their CPU"
-fi
+realtime_runner bench-building-scale
+[ "${REALTIME:-0}" = 1 ] || scheduling=""  # the section names the scheduling only when it was real-time
 
 rm -rf "$work"
 mkdir -p "$work/floors" "$work/compiled"

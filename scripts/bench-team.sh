@@ -19,13 +19,7 @@ cmake --build "$build_dir" -j"${JOBS:-2}" --target team_bench >&2
 json="$build_dir/benchmark-results/team_bench.json"
 mkdir -p "$(dirname "$json")"
 load="$(cut -d' ' -f1-3 /proc/loadavg)"
-runner=()
-scheduling="normal scheduling"
-if [ "${REALTIME:-0}" = 1 ]; then
-  chrt -f 50 true 2> /dev/null || { echo "bench-team: REALTIME=1: chrt -f 50 refused (needs root)" >&2; exit 2; }
-  runner=(chrt -f 50)
-  scheduling="SCHED_FIFO priority 50 (REALTIME=1, chrt -f 50)"
-fi
+realtime_runner bench-team
 "${runner[@]}" "$build_dir/benchmarks/team_bench" --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
   --benchmark_out_format=json --benchmark_out="$json" >&2
 "$PYTHON" - "$json" "$output" "$root/scripts" "$load" "$repetitions" "$scheduling" <<'PY'

@@ -69,13 +69,7 @@ log "data/find1: map and search episode pages"
 "$fs" view "$work/find1.fsm" -o "$work/find1.html" -q
 "$fs" view "$work/find1.fsm" -o "$work/find1-search.html" --episode "$work/search-episode.json" -q
 
-runner=()
-scheduling="normal (SCHED_OTHER)"
-if [ "${REALTIME:-0}" = 1 ]; then
-  chrt -f 50 true 2> /dev/null || { log "REALTIME=1: chrt -f 50 refused (needs root or CAP_SYS_NICE)"; exit 2; }
-  runner=(chrt -f 50)
-  scheduling="SCHED_FIFO priority 50 (chrt -f 50): other work on the machine cannot take Chromium's CPU"
-fi
+realtime_runner bench-viewer
 log "opening every page $repeats times in headless Chromium"
 "${runner[@]}" "$PYTHON" "$root/scripts/viewer_bench.py" --output "$output" --command "$invocation" --repeats "$repeats" \
   --json "$work/viewer-bench.json" \

@@ -20,3 +20,19 @@ foresight_binary() {
   fi
   echo "$binary"
 }
+
+# realtime_runner PREFIX: with REALTIME=1 sets the array `runner` to `chrt -f 50`
+# (SCHED_FIFO priority 50, needs root) and `scheduling` to a sentence for the
+# report; otherwise an empty runner and "normal (SCHED_OTHER)". The measured
+# programs run as "${runner[@]}" PROGRAM ..., never the builds: on a shared
+# machine other work then cannot take their CPU (the kernel's real-time
+# throttle still leaves it 5 %). Exits 2 when chrt is refused.
+realtime_runner() {
+  runner=()
+  scheduling="normal (SCHED_OTHER)"
+  if [ "${REALTIME:-0}" = 1 ]; then
+    chrt -f 50 true 2> /dev/null || { echo "$1: REALTIME=1: chrt -f 50 refused (needs root or CAP_SYS_NICE)" >&2; exit 2; }
+    runner=(chrt -f 50)
+    scheduling="SCHED_FIFO priority 50 (chrt -f 50): other work on the machine cannot take the measured programs' CPU"
+  fi
+}

@@ -71,14 +71,9 @@ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DFORESIGHT_BUILD_TE
 log "building ${benches[*]} in $build_dir (-j$jobs)"
 cmake --build "$build_dir" -j"$jobs" --target "${benches[@]}" >&2
 
-runner=()
-scheduling="normal (SCHED_OTHER)"
-if [ "${REALTIME:-0}" = 1 ]; then
-  command -v chrt > /dev/null || { log "REALTIME=1 needs chrt (util-linux)"; exit 2; }
-  chrt -f 50 true 2> /dev/null || { log "REALTIME=1: chrt -f 50 refused (needs root or CAP_SYS_NICE)"; exit 2; }
-  runner=(chrt -f 50)
-  scheduling="SCHED_FIFO priority 50 (chrt -f 50): other work on the machine cannot take the benchmarks' CPU"
-fi
+# shellcheck source=lib.sh
+source "$root/scripts/lib.sh"
+realtime_runner run-benchmarks
 
 results="$build_dir/benchmark-results"
 mkdir -p "$results"
