@@ -27,7 +27,10 @@ import json, sys
 path, output, scripts, load, reps, scheduling = sys.argv[1:]
 sys.path.insert(0, scripts)
 from markdown_section import replace_section
-runs = {b["run_name"]: b for b in json.load(open(path))["benchmarks"] if b.get("aggregate_name") == "median"}
+benchmarks = json.load(open(path))["benchmarks"]
+# The medians of the repetitions; a single repetition has no aggregates, so its one run stands.
+runs = {b["run_name"]: b for b in benchmarks if b.get("run_type") == "iteration"}
+runs.update({b["run_name"]: b for b in benchmarks if b.get("aggregate_name") == "median"})
 def us(b, key):
     return b[key] * {"us": 1.0, "ms": 1e3, "ns": 1e-3, "s": 1e6}[b["time_unit"]]
 ref = runs["BM_SearchDecision/full/find1"]
