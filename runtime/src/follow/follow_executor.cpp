@@ -72,6 +72,7 @@ void FollowTracker::update_search(NodeId robot_node) {
   const std::int32_t predicted = context_.prediction.destination;
   context_.predicted_destination_searched = predicted >= 0 && static_cast<std::size_t>(predicted) < searched_.size() &&
                                             searched_[static_cast<std::size_t>(predicted)];
+  context_.searched_destinations.assign(searched_.begin(), searched_.end());
   context_.next_unsearched_destination = NodeId();
   float best_m = 0.0f;
   for (std::size_t d = 0; d < searched_.size(); ++d) {
@@ -114,6 +115,7 @@ void FollowTracker::observe(NodeId robot_node, Point2 robot_position, const std:
   context_.still_steps = !moved && same_belief ? context_.still_steps + 1 : 0;
   context_.still_unseen_steps = !moved && !context_.person_visible && same_belief ? context_.still_unseen_steps + 1 : 0;
   update_search(robot_node);
+  context_.filter = &filter_;
   started_ = true;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "foresight/runtime/follow/follow_meeting.hpp"
+
 namespace foresight::follow {
 namespace {
 
@@ -36,6 +38,15 @@ bool detoured(const FollowActionSpace& space, const FollowContext& context, doub
   return space.robot_distance_to_m(space.robot_proxy(target), destination) > (1.0 + ratio) * walk_m;
 }
 
+// With `meet`, lost: the first destination of the meeting tour (invalid when
+// the variant plans none or no destination holds particle weight).
+NodeId meeting_target(const FollowActionSpace& space, const FollowContext& context, const FollowVariant& variant) {
+  if (!variant.meet_tour || context.person_visible || context.filter == nullptr) return NodeId();
+  const MeetingTour tour = plan_meeting_tour(space, *context.filter, context.robot_node, context.searched_destinations);
+  if (tour.destinations.empty()) return NodeId();
+  return context.filter->map().destinations[static_cast<std::size_t>(tour.destinations.front())].node;
+}
+
 }  // namespace
 
 FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowContext& context,
@@ -59,12 +70,19 @@ FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowC
     }
     // Trailing the person on a way the robot cannot take: meet them instead.
     const NodeId trailed = visible ? context.person_node : context.last_seen_node;
+    const NodeId meeting = meeting_target(space, context, variant);
     if (!context.predicted_destination_searched && detoured(space, context, variant.detour_ratio, trailed) &&
-        step_to(space, context.robot_node, context.prediction.destination_node, out))
+        step_to(space, context.robot_node, meeting.valid() ? meeting : context.prediction.destination_node, out))
       return out;
     if (visible) return step_to(space, context.robot_node, context.person_node, out) ? out : FollowAction::wait();
     if (!context.last_seen_visited && step_to(space, context.robot_node, context.last_seen_node, out)) return out;
     if (!variant.pursue && context.unseen_steps < variant.search_steps) return FollowAction::observe();
+    if (meeting.valid()) {
+      // Lost and looked for: search the destinations in the tour's order
+      // (standing on its first one: wait there for the person).
+      if (step_to(space, context.robot_node, meeting, out)) return out;
+      return FollowAction::observe();
+    }
     if (variant.search_destinations && context.predicted_destination_searched) {
       // The belief points at a destination already searched: the filter is
       // wrong, so search the others, nearest to where the person was lost first.

@@ -53,7 +53,7 @@ constexpr double kFailureWalks = 200.0 / FollowFeatures::kReferenceWalkM;
 const std::vector<std::string>& chain() {
   static const std::vector<std::string> names = {
       "dissertation", "replacing", "unstuck",  "fallback", "trail",  "prior", "sweep", "intercept", "recover",
-      "pace",         "lean",      "relative", "pathcost", "detour", "guard", "price", "scale"};
+      "pace",         "lean",      "relative", "pathcost", "detour", "guard", "price", "scale",     "meet"};
   return names;
 }
 
@@ -106,12 +106,14 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
     v.failure_walks = kFailureWalks;
   } else if (change == "scale") {
     v.walk_scaled_features = true;
+  } else if (change == "meet") {
+    v.meet_tour = true;
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
     throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
                                 "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, "
-                                "pace, lean, relative, pathcost, pursue, detour, guard, price, scale, "
+                                "pace, lean, relative, pathcost, pursue, detour, guard, price, scale, meet, "
                                 "seen, shaping, heuristic)");
   }
 }
@@ -211,6 +213,7 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
     m["variant.detour_ratio"] = ratio;
   }
   if (hold_guard) m["variant.hold_guard"] = "1";
+  if (meet_tour) m["variant.meet_tour"] = "1";
   auto put = [&m](const char* key, double value) {
     char text[64];
     std::snprintf(text, sizeof text, "%.17g", value);
@@ -315,6 +318,7 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   v.pursue = flag("variant.pursue");
   v.detour_ratio = number("variant.detour_ratio");
   v.hold_guard = flag("variant.hold_guard");
+  v.meet_tour = flag("variant.meet_tour");
   v.failure_walks = number("variant.failure_walks");
   v.walk_scaled_features = flag("variant.walk_scaled_features");
   v.walk_m = number("variant.walk_m");

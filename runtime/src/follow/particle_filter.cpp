@@ -705,13 +705,17 @@ double GraphParticleFilter::remaining_walk_m(std::int32_t destination) const {
     const Particle& p = particles_[i];
     if (p.destination != destination) continue;
     weight += weights_[i];
-    if (p.waiting || p.finished || p.path < 0) continue;
-    const double end_m = cumulative_m(p.path, path_size(p.path) - 1);
-    double left_m = end_m - p.along_m;
-    if (p.off_path) left_m = end_m - cumulative_m(p.path, p.rejoin_index) + (p.hop_length_m - p.hop_progress_m);
-    sum += weights_[i] * std::max(0.0, left_m);
+    sum += weights_[i] * remaining_walk_m(p);
   }
   return weight > 0.0 ? sum / weight : 0.0;
+}
+
+double GraphParticleFilter::remaining_walk_m(const Particle& p) const {
+  if (p.waiting || p.finished || p.path < 0) return 0.0;
+  const double end_m = cumulative_m(p.path, path_size(p.path) - 1);
+  double left_m = end_m - p.along_m;
+  if (p.off_path) left_m = end_m - cumulative_m(p.path, p.rejoin_index) + (p.hop_length_m - p.hop_progress_m);
+  return std::max(0.0, left_m);
 }
 
 // ---------------------------------------------------------------- accessors

@@ -4,6 +4,7 @@
 // and the particle filter's prediction i steps ahead (Eq. 30) with the
 // predicted final destination (5.5.2's heuristic).
 #include <cstdint>
+#include <vector>
 
 #include "foresight/runtime/core/ids.hpp"
 #include "foresight/runtime/core/point2.hpp"
@@ -38,6 +39,11 @@ struct FollowContext {
   // nearest (person's shortest path) to the last-seen node; invalid when
   // none is left (the tracker then starts a new round).
   NodeId next_unsearched_destination;
+  // Per destination (map.destinations): stood on since the last detection.
+  std::vector<std::uint8_t> searched_destinations;
+  // The tracker's live filter, for rules that plan on its particles
+  // (follow_meeting.hpp); null in a context made by hand.
+  const GraphParticleFilter* filter = nullptr;
   // Steps in a row, up to this one, in which the robot stood still (its last
   // action was no move) and the prediction (node and final destination) did
   // not change: the belief no longer moves.

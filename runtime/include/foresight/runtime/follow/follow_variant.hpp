@@ -72,7 +72,14 @@
 //   scale         + the relative state's distance tiles are in units of the
 //                 mean training walk (FollowFeatures' metre tiles were sized
 //                 on data/follow's): on a longer floor they widen instead of
-//                 saturating at 20 m / 40 m.
+//                 saturating at 20 m / 40 m;
+//   meet          + once the person is lost (and looked for where they were
+//                 last seen), the trail heuristic heads for the first
+//                 destination of the tour that maximises the probability of
+//                 meeting them in time (follow_meeting.hpp: per particle its
+//                 destination and remaining walk against the robot's drive),
+//                 instead of the three-steps-ahead prediction and the sweep
+//                 nearest the last-seen node; the detour heads there too.
 // Changes tried on top of the default and not kept (docs/following-analysis.md):
 //   pursue        the trail heuristic, once the robot stands where the
 //                 person was lost, drives on toward the filter's predicted
@@ -126,6 +133,7 @@ struct FollowVariant {
   double intercept_confidence = 0.0;  // trail: meet rather than trail above this destination weight (0: never)
   bool pursue = false;                // trail: drive on toward the prediction where the person was lost
   double detour_ratio = 0.0;          // trail: intercept when the robot's way is this much longer (0: never)
+  bool meet_tour = false;             // trail, lost: the destination tour of follow_meeting.hpp ("meet")
   bool hold_guard = false;            // relative: hold only while nearer the predicted destination than the person
   // "price": a failure costs this many mean training walks (0: R_max in metres).
   double failure_walks = 0.0;

@@ -144,6 +144,9 @@ class GraphParticleFilter {
   // particle counts the rest of its path from its rejoin node plus the rest
   // of the hop it is on), 0 when none is. O(N).
   double remaining_walk_m(std::int32_t destination) const;
+  // The same for one particle: the metres it has still to walk to its
+  // destination (0 when waiting or finished there). O(1).
+  double remaining_walk_m(const Particle& particle) const;
 
   // The estimated walking speed may be refined by the caller (> 0).
   void set_speed_mps(double speed_mps);

@@ -1,0 +1,98 @@
+#include "foresight/runtime/follow/follow_meeting.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "runtime/search/search_test_map.hpp"
+
+namespace foresight {
+namespace {
+
+// The loop (search_test_map.hpp): destinations a = node 0, b = 6, c = 10,
+// d = 16, robot edges 1.5 m at 1 m/s. The person waits at b or c (weights
+// given) and stays there U[wait_min_s, wait_max_s] from now.
+follow::GraphParticleFilter waiting_at_b_or_c(const CompiledMap& m, double weight_b, double weight_c) {
+  std::vector<follow::LegHypothesis> h(2);
+  h[0].destination = 1;
+  h[0].weight = weight_b;
+  h[1].destination = 2;
+  h[1].weight = weight_c;
+  return follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
+}
+
+CompiledMap loop_with_waits(double wait_min_s, double wait_max_s) {
+  CompiledMap m = test::loop_map();
+  m.person.human.wait_min_s = wait_min_s;
+  m.person.human.wait_max_s = wait_max_s;
+  return m;
+}
+
+// From a (node 0) b is 9 m away and c 15 m (through the cross corridor),
+// b to c 6 m. With waits of 10-20 s the likelier c (0.6) is reached at 15 s
+// whichever comes first, met with probability 0.5; b (0.4) only in full
+// when it comes first: b, c meets 0.4 + 0.3, c, b 0.3 + 0.
+TEST(FollowMeeting, SearchesTheDestinationItCanStillReachInTimeFirst) {
+  const CompiledMap m = loop_with_waits(10.0, 20.0);
+  const follow::FollowActionSpace space(m);
+  const follow::GraphParticleFilter filter = waiting_at_b_or_c(m, 0.4, 0.6);
+  const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(0), {});
+  ASSERT_EQ(tour.destinations.size(), 2U);
+  EXPECT_EQ(tour.destinations[0], 1) << "b, though c is likelier";
+  EXPECT_EQ(tour.destinations[1], 2);
+  // The particles are drawn from the hypotheses by weight: about 0.4 and 0.6.
+  EXPECT_NEAR(tour.meet_probability, 0.7, 0.05);
+}
+
+// With waits long enough for both orders to meet the person, the order with
+// the shorter expected drive wins: from node 13 (the cross corridor's top
+// junction) c is 4.5 m away, b 10.5 m, and going by c costs b only 1.5 s more.
+TEST(FollowMeeting, TiesGoToTheShorterExpectedDrive) {
+  const CompiledMap m = loop_with_waits(100.0, 200.0);
+  const follow::FollowActionSpace space(m);
+  const follow::GraphParticleFilter filter = waiting_at_b_or_c(m, 0.8, 0.2);
+  const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(13), {});
+  ASSERT_EQ(tour.destinations.size(), 2U);
+  EXPECT_NEAR(tour.meet_probability, 1.0, 1e-9);
+  EXPECT_EQ(tour.destinations[0], 2) << "c on the way to the likelier b";
+  // From a, b comes first: 9 s to it, c 6 m further.
+  const follow::MeetingTour from_a = follow::plan_meeting_tour(space, filter, NodeId(0), {});
+  EXPECT_EQ(from_a.destinations[0], 1);
+  EXPECT_GT(from_a.expected_drive_s, 9.0);
+  EXPECT_LT(from_a.expected_drive_s, 15.0);
+}
+
+TEST(FollowMeeting, LeavesOutSearchedAndEmptyDestinations) {
+  const CompiledMap m = loop_with_waits(10.0, 60.0);
+  const follow::FollowActionSpace space(m);
+  const follow::GraphParticleFilter filter = waiting_at_b_or_c(m, 0.5, 0.5);
+  const std::vector<std::uint8_t> b_searched = {0, 1, 0, 0};
+  const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(0), b_searched);
+  ASSERT_EQ(tour.destinations.size(), 1U) << "a and d hold no particle, b is searched";
+  EXPECT_EQ(tour.destinations[0], 2);
+  const std::vector<std::uint8_t> both = {0, 1, 1, 0};
+  EXPECT_TRUE(follow::plan_meeting_tour(space, filter, NodeId(0), both).destinations.empty());
+}
+
+// A person still walking, 3 m before c (path a -> c through the cross
+// corridor, at node 12), at 0.5-1.2 m/s, who waits at most 1 s there: a
+// robot next to c meets them, one at a (15 m, 15 s away) cannot.
+TEST(FollowMeeting, CountsTheWalkStillAhead) {
+  const CompiledMap m = loop_with_waits(0.0, 1.0);
+  const follow::FollowActionSpace space(m);
+  std::size_t path = m.person.paths.size();
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 0 && m.person.paths[i].to == 2 && m.person.paths[i].nodes.size() == 11) path = i;
+  ASSERT_LT(path, m.person.paths.size());
+  ASSERT_EQ(m.person.paths[path].nodes[8], NodeId(12));
+  std::vector<follow::LegHypothesis> h(1);
+  h[0].path = static_cast<std::int32_t>(path);
+  h[0].path_index = 8;
+  h[0].weight = 1.0;
+  const follow::GraphParticleFilter filter = follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
+  EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(11), {}).meet_probability, 1.0, 1e-9);
+  EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(0), {}).meet_probability, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace foresight
