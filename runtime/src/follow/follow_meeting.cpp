@@ -7,28 +7,48 @@
 namespace foresight::follow {
 namespace {
 
-// One destination's particles, by arrival: the person reaches it after t_i
-// and leaves after a wait w ~ U[wait_min, wait_max] (the person model), so a
-// robot arriving at T meets particle i with probability P(w >= T - t_i).
+// Sorted times with the weight of the entries before each.
+struct Timeline {
+  std::vector<std::pair<double, double>> entries;  // (time, weight), sorted once filled
+  std::vector<double> weight_to{0.0};              // weight_to[k]: entries 0..k-1
+  std::vector<double> weighted_to{0.0};            // the same of weight * time
+  void finish() {
+    std::sort(entries.begin(), entries.end());
+    for (const auto& [time_s, weight] : entries) {
+      weight_to.push_back(weight_to.back() + weight);
+      weighted_to.push_back(weighted_to.back() + weight * time_s);
+    }
+  }
+  // Index of the first entry at or after `time_s`.
+  std::size_t from(double time_s) const {
+    return static_cast<std::size_t>(std::lower_bound(entries.begin(), entries.end(), std::make_pair(time_s, -1.0)) -
+                                    entries.begin());
+  }
+};
+
+// One destination's particles as the robot may meet them there, by the
+// filter's own person model: one that will stay for good (its last leg, or
+// finished) whenever the robot comes; one waiting there until it has waited
+// its drawn wait; one still walking, arriving after t_i and then waiting
+// w ~ U[wait_min, wait_max], with probability P(w >= T - t_i).
 struct Arrivals {
-  std::vector<double> arrival_s;    // ascending
-  std::vector<double> weight_to;    // weight_to[k] = sum of the weights of entries 0..k-1
-  std::vector<double> weighted_to;  // the same of weight * arrival_s
+  double staying = 0.0;
+  Timeline leaving;   // waiting particles: the time they leave
+  Timeline arriving;  // walking particles: the time they arrive
   double wait_min_s = 0.0, wait_max_s = 0.0;
-  double weight() const { return weight_to.back(); }
-  // The weight of the particles met by a robot arriving after `time_s`: those
-  // that arrive after time_s - wait_min in full, those between time_s -
-  // wait_max and it by the share of waits long enough.
+  double weight() const { return staying + leaving.weight_to.back() + arriving.weight_to.back(); }
+  // The weight of the particles met by a robot that arrives after `time_s`.
   double met_by(double time_s) const {
-    auto index = [&](double t) {
-      return static_cast<std::size_t>(std::lower_bound(arrival_s.begin(), arrival_s.end(), t) - arrival_s.begin());
-    };
-    const std::size_t full = index(time_s - wait_min_s);
-    double met = weight() - weight_to[full];
+    double met = staying + leaving.weight_to.back() - leaving.weight_to[leaving.from(time_s)];
+    // Walking: in full those that arrive after time_s - wait_min; those
+    // between time_s - wait_max and that by the share of waits long enough.
+    const std::size_t full = arriving.from(time_s - wait_min_s);
+    met += arriving.weight_to.back() - arriving.weight_to[full];
     const double span_s = wait_max_s - wait_min_s;
     if (span_s > 0.0) {
-      const std::size_t band = index(time_s - wait_max_s);
-      met += ((wait_max_s - time_s) * (weight_to[full] - weight_to[band]) + (weighted_to[full] - weighted_to[band])) /
+      const std::size_t band = arriving.from(time_s - wait_max_s);
+      met += ((wait_max_s - time_s) * (arriving.weight_to[full] - arriving.weight_to[band]) +
+              (arriving.weighted_to[full] - arriving.weighted_to[band])) /
              span_s;
     }
     return met;
@@ -45,35 +65,35 @@ MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticl
   const double robot_mps = map.parameters.robot.speed_mps;
   auto is_searched = [&](std::size_t d) { return d < searched.size() && searched[d] != 0; };
 
-  std::vector<std::vector<std::pair<double, double>>> by_destination(destination_count);
+  std::vector<Arrivals> arrivals(destination_count);
+  for (Arrivals& a : arrivals) {
+    a.wait_min_s = human.wait_min_s;
+    a.wait_max_s = human.wait_max_s;
+  }
   const std::vector<Particle>& particles = filter.particles();
   const std::vector<double>& weights = filter.weights();
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const Particle& p = particles[i];
     if (p.destination < 0 || static_cast<std::size_t>(p.destination) >= destination_count) continue;
     if (is_searched(static_cast<std::size_t>(p.destination)) || !(weights[i] > 0.0)) continue;
-    const double pace_mps = p.speed_mps > 0.0 ? p.speed_mps : filter.speed_mps();
-    by_destination[static_cast<std::size_t>(p.destination)].emplace_back(filter.remaining_walk_m(p) / pace_mps,
-                                                                         weights[i]);
+    Arrivals& a = arrivals[static_cast<std::size_t>(p.destination)];
+    const bool last_leg = human.visits > 0 && p.legs >= human.visits;
+    if (p.finished || (last_leg && !p.waiting)) {
+      a.staying += weights[i];
+    } else if (p.waiting) {
+      a.leaving.entries.emplace_back(p.wait_steps * filter.dt_s(), weights[i]);
+    } else {
+      const double pace_mps = p.speed_mps > 0.0 ? p.speed_mps : filter.speed_mps();
+      a.arriving.entries.emplace_back(filter.remaining_walk_m(p) / pace_mps, weights[i]);
+    }
   }
-  std::vector<Arrivals> arrivals(destination_count);
   std::vector<std::int32_t> candidates;
   for (std::size_t d = 0; d < destination_count; ++d) {
-    auto& list = by_destination[d];
-    if (list.empty()) continue;
+    Arrivals& a = arrivals[d];
+    a.leaving.finish();
+    a.arriving.finish();
+    if (!(a.weight() > 0.0)) continue;
     if (!std::isfinite(space.robot_distance_to_m(robot, map.destinations[d].node))) continue;
-    std::sort(list.begin(), list.end());
-    Arrivals& out = arrivals[d];
-    out.wait_min_s = human.wait_min_s;
-    out.wait_max_s = human.wait_max_s;
-    out.arrival_s.resize(list.size());
-    out.weight_to.assign(list.size() + 1, 0.0);
-    out.weighted_to.assign(list.size() + 1, 0.0);
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      out.arrival_s[k] = list[k].first;
-      out.weight_to[k + 1] = out.weight_to[k] + list[k].second;
-      out.weighted_to[k + 1] = out.weighted_to[k] + list[k].second * list[k].first;
-    }
     candidates.push_back(static_cast<std::int32_t>(d));
   }
   MeetingTour best;

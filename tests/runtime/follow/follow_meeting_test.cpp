@@ -4,19 +4,23 @@
 
 #include <vector>
 
-#include "runtime/search/search_test_map.hpp"
+#include "runtime/follow/follow_test_support.hpp"
 
 namespace foresight {
 namespace {
 
 // The loop (search_test_map.hpp): destinations a = node 0, b = 6, c = 10,
-// d = 16, robot edges 1.5 m at 1 m/s. The person waits at b or c (weights
-// given) and stays there U[wait_min_s, wait_max_s] from now.
-follow::GraphParticleFilter waiting_at_b_or_c(const CompiledMap& m, double weight_b, double weight_c) {
+// d = 16, robot edges 1.5 m at 1 m/s. The person has just reached b or c
+// (the end of a path from a; weights given) and waits there U[wait_min_s,
+// wait_max_s] from now (their first of several visits).
+follow::GraphParticleFilter arrived_at_b_or_c(const CompiledMap& m, double weight_b, double weight_c) {
   std::vector<follow::LegHypothesis> h(2);
-  h[0].destination = 1;
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t path = test::find_path(m, 0, k + 1);
+    h[static_cast<std::size_t>(k)].path = static_cast<std::int32_t>(path);
+    h[static_cast<std::size_t>(k)].path_index = static_cast<std::int32_t>(m.person.paths[path].nodes.size()) - 1;
+  }
   h[0].weight = weight_b;
-  h[1].destination = 2;
   h[1].weight = weight_c;
   return follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
 }
@@ -35,7 +39,7 @@ CompiledMap loop_with_waits(double wait_min_s, double wait_max_s) {
 TEST(FollowMeeting, SearchesTheDestinationItCanStillReachInTimeFirst) {
   const CompiledMap m = loop_with_waits(10.0, 20.0);
   const follow::FollowActionSpace space(m);
-  const follow::GraphParticleFilter filter = waiting_at_b_or_c(m, 0.4, 0.6);
+  const follow::GraphParticleFilter filter = arrived_at_b_or_c(m, 0.4, 0.6);
   const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(0), {});
   ASSERT_EQ(tour.destinations.size(), 2U);
   EXPECT_EQ(tour.destinations[0], 1) << "b, though c is likelier";
@@ -50,7 +54,7 @@ TEST(FollowMeeting, SearchesTheDestinationItCanStillReachInTimeFirst) {
 TEST(FollowMeeting, TiesGoToTheShorterExpectedDrive) {
   const CompiledMap m = loop_with_waits(100.0, 200.0);
   const follow::FollowActionSpace space(m);
-  const follow::GraphParticleFilter filter = waiting_at_b_or_c(m, 0.8, 0.2);
+  const follow::GraphParticleFilter filter = arrived_at_b_or_c(m, 0.8, 0.2);
   const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(13), {});
   ASSERT_EQ(tour.destinations.size(), 2U);
   EXPECT_NEAR(tour.meet_probability, 1.0, 1e-9);
@@ -65,7 +69,7 @@ TEST(FollowMeeting, TiesGoToTheShorterExpectedDrive) {
 TEST(FollowMeeting, LeavesOutSearchedAndEmptyDestinations) {
   const CompiledMap m = loop_with_waits(10.0, 60.0);
   const follow::FollowActionSpace space(m);
-  const follow::GraphParticleFilter filter = waiting_at_b_or_c(m, 0.5, 0.5);
+  const follow::GraphParticleFilter filter = arrived_at_b_or_c(m, 0.5, 0.5);
   const std::vector<std::uint8_t> b_searched = {0, 1, 0, 0};
   const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(0), b_searched);
   ASSERT_EQ(tour.destinations.size(), 1U) << "a and d hold no particle, b is searched";
@@ -76,7 +80,8 @@ TEST(FollowMeeting, LeavesOutSearchedAndEmptyDestinations) {
 
 // A person still walking, 3 m before c (path a -> c through the cross
 // corridor, at node 12), at 0.5-1.2 m/s, who waits at most 1 s there: a
-// robot next to c meets them, one at a (15 m, 15 s away) cannot.
+// robot next to c meets them, one at a (15 m, 15 s away) cannot, unless it
+// is their last leg.
 TEST(FollowMeeting, CountsTheWalkStillAhead) {
   const CompiledMap m = loop_with_waits(0.0, 1.0);
   const follow::FollowActionSpace space(m);
@@ -92,6 +97,12 @@ TEST(FollowMeeting, CountsTheWalkStillAhead) {
   const follow::GraphParticleFilter filter = follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
   EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(11), {}).meet_probability, 1.0, 1e-9);
   EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(0), {}).meet_probability, 0.0, 1e-9);
+  // On their last leg (one visit) the person stays at c for good: met however late.
+  CompiledMap once = m;
+  once.person.human.visits = 1;
+  const follow::FollowActionSpace space_once(once);
+  const follow::GraphParticleFilter last_leg = follow::GraphParticleFilter::create_from(once, h, sim::Rng(5));
+  EXPECT_NEAR(follow::plan_meeting_tour(space_once, last_leg, NodeId(0), {}).meet_probability, 1.0, 1e-9);
 }
 
 }  // namespace

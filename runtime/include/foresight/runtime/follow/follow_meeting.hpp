@@ -6,15 +6,17 @@
 //
 // The robot plans a tour over the destinations not yet searched since the
 // loss and heads for its first one. Per particle i (destination d_i, weight
-// w_i) the person reaches d_i after t_i = remaining walk / the particle's
-// pace and leaves after a wait w ~ U[wait_min_s, wait_max_s] (the person
-// model, as the filter's particles do); the robot reaches the k-th
-// destination of a tour after T_k, its drive time (shortest robot paths at
-// the robot's speed, destination to destination), and meets particle i there
-// with probability P(w >= T_k - t_i). A visit is assumed to tell whether the
-// person is there (the tracker marks a destination stood on as searched).
+// w_i), by the filter's own person model: still walking, the person reaches
+// d_i after t_i = remaining walk / the particle's pace and leaves after a wait
+// w ~ U[wait_min_s, wait_max_s], so a robot arriving at T meets them with
+// probability P(w >= T - t_i); waiting there, they leave when their drawn
+// wait is over; on their last leg (human.visits) they stay for good. The
+// robot reaches the k-th destination of a tour after T_k, its drive time
+// (shortest robot paths at the robot's speed, destination to destination).
+// A visit is assumed to tell whether the person is there (the tracker marks a
+// destination stood on as searched).
 // The tour chosen maximises
-//   P(meet in time) = sum_i w_i P(w >= T(d_i) - t_i),
+//   P(meet in time) = sum_i w_i P(met at d_i | the robot there at T(d_i)),
 // ties (within 1e-9) broken by the shorter expected drive to the person's
 // destination, sum_d p_d T(d) (the search-theory cost of an order); the
 // heaviest `kMeetingTourMax` destinations are ordered exhaustively, the
