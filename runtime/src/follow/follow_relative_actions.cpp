@@ -45,6 +45,9 @@ const char* to_string(RelativeAction action) {
 FollowAction relative_action_step(const FollowActionSpace& space, const FollowContext& context,
                                   const FollowVariant& variant, RelativeAction action) {
   FollowAction out;
+  // "trust": the values, learned over features of the predicted destination,
+  // do not see the meeting tour the rule plans over every destination.
+  if (variant.values_in_view_only && !context.person_visible) action = RelativeAction::kRule;
   switch (action) {
     case RelativeAction::kRule:
       return follow_heuristic_step(space, context, variant);

@@ -52,8 +52,8 @@ constexpr double kFailureWalks = 200.0 / FollowFeatures::kReferenceWalkM;
 
 const std::vector<std::string>& chain() {
   static const std::vector<std::string> names = {
-      "dissertation", "replacing", "unstuck",  "fallback", "trail",  "prior", "sweep", "intercept", "recover",
-      "pace",         "lean",      "relative", "pathcost", "detour", "guard", "price", "scale",     "meet"};
+      "dissertation", "replacing", "unstuck",  "fallback", "trail", "prior", "sweep", "intercept", "recover", "pace",
+      "lean",         "relative",  "pathcost", "detour",   "guard", "price", "scale", "meet",      "trust"};
   return names;
 }
 
@@ -108,12 +108,14 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
     v.walk_scaled_features = true;
   } else if (change == "meet") {
     v.meet_tour = true;
+  } else if (change == "trust") {
+    v.values_in_view_only = true;
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
     throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
                                 "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, "
-                                "pace, lean, relative, pathcost, pursue, detour, guard, price, scale, meet, "
+                                "pace, lean, relative, pathcost, pursue, detour, guard, price, scale, meet, trust, "
                                 "seen, shaping, heuristic)");
   }
 }
@@ -214,6 +216,7 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
   }
   if (hold_guard) m["variant.hold_guard"] = "1";
   if (meet_tour) m["variant.meet_tour"] = "1";
+  if (values_in_view_only) m["variant.values_in_view_only"] = "1";
   auto put = [&m](const char* key, double value) {
     char text[64];
     std::snprintf(text, sizeof text, "%.17g", value);
@@ -319,6 +322,7 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   v.detour_ratio = number("variant.detour_ratio");
   v.hold_guard = flag("variant.hold_guard");
   v.meet_tour = flag("variant.meet_tour");
+  v.values_in_view_only = flag("variant.values_in_view_only");
   v.failure_walks = number("variant.failure_walks");
   v.walk_scaled_features = flag("variant.walk_scaled_features");
   v.walk_m = number("variant.walk_m");

@@ -1,5 +1,7 @@
 #include "foresight/runtime/follow/follow_meeting.hpp"
 
+#include "foresight/runtime/follow/follow_heuristic.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -103,6 +105,36 @@ TEST(FollowMeeting, CountsTheWalkStillAhead) {
   const follow::FollowActionSpace space_once(once);
   const follow::GraphParticleFilter last_leg = follow::GraphParticleFilter::create_from(once, h, sim::Rng(5));
   EXPECT_NEAR(follow::plan_meeting_tour(space_once, last_leg, NodeId(0), {}).meet_probability, 1.0, 1e-9);
+}
+
+// The rule with `meet`: lost and looked for at node 3, it heads for the
+// tour's first destination (b, 4.5 m: met in full, then c at 10.5 s) instead
+// of the three-steps-ahead prediction (node 13, by the cross corridor).
+TEST(FollowMeeting, TheLostRuleHeadsForTheToursFirstDestination) {
+  const CompiledMap m = loop_with_waits(10.0, 20.0);
+  const follow::FollowActionSpace space(m);
+  const follow::GraphParticleFilter filter = arrived_at_b_or_c(m, 0.4, 0.6);
+  follow::FollowContext c;
+  c.robot_node = NodeId(3);
+  c.last_seen_node = NodeId(3);
+  c.last_seen_visited = true;
+  c.unseen_steps = 8;
+  c.prediction.node = NodeId(13);
+  c.prediction.destination_node = NodeId(10);
+  c.prediction.destination = 2;
+  c.searched_destinations.assign(4, 0);
+  c.filter = &filter;
+  follow::FollowVariant v;
+  v.heuristic = follow::FollowHeuristic::kTrail;
+  v.search_steps = 8;
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, NodeId(20)) << "without meet: to the prediction";
+  v.meet_tour = true;
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, NodeId(4));
+  c.robot_node = NodeId(6);
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, v).kind, follow::FollowActionKind::kObserve)
+      << "on b, not searched yet: waits there";
+  c.searched_destinations[1] = 1;
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, NodeId(7)) << "b searched: on to c";
 }
 
 }  // namespace

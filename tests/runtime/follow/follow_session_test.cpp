@@ -181,7 +181,7 @@ TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);
   for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover",
-                              "seen", "heuristic", "pathcost", "detour", "guard", "scale"}) {
+                              "seen", "heuristic", "pathcost", "detour", "guard", "scale", "meet", "trust"}) {
     const follow::FollowVariant v = follow::FollowVariant::named(variant);
     QTableFile file;
     file.manifest = v.to_manifest();

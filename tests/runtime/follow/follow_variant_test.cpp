@@ -72,6 +72,11 @@ TEST(FollowVariant, TheChainAddsOneChangeAtATime) {
   const follow::FollowVariant pursue = follow::FollowVariant::named("pursue");
   EXPECT_TRUE(pursue.pursue && pursue.walk_scaled_features);
   EXPECT_EQ(scale.feature_scale(), 1.0) << "no walk measured yet: metres";
+  // The search for a lost person: the tour, then values only in view.
+  EXPECT_FALSE(scale.meet_tour || scale.values_in_view_only);
+  const follow::FollowVariant trust = follow::FollowVariant::named("trust");
+  EXPECT_TRUE(trust.meet_tour && trust.values_in_view_only && trust.walk_scaled_features);
+  EXPECT_FALSE(follow::FollowVariant::named("meet").values_in_view_only);
   follow::FollowVariant trained = scale;
   trained.walk_m = 2.0 * follow::FollowFeatures::kReferenceWalkM;
   EXPECT_DOUBLE_EQ(trained.feature_scale(), 2.0);
@@ -119,6 +124,8 @@ TEST(FollowVariant, RoundTripsThroughTheQTableFileHeader) {
     EXPECT_EQ(back.failure_walks, v.failure_walks) << name;
     EXPECT_EQ(back.walk_scaled_features, v.walk_scaled_features) << name;
     EXPECT_EQ(back.walk_m, v.walk_m) << name;
+    EXPECT_EQ(back.meet_tour, v.meet_tour) << name;
+    EXPECT_EQ(back.values_in_view_only, v.values_in_view_only) << name;
     EXPECT_EQ(back.search_destinations, v.search_destinations) << name;
     EXPECT_EQ(back.intercept_confidence, v.intercept_confidence) << name;
     EXPECT_EQ(back.recovery_alpha_slow, v.recovery_alpha_slow) << name;

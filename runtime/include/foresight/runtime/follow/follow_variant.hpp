@@ -79,7 +79,11 @@
 //                 meeting them in time (follow_meeting.hpp: per particle its
 //                 destination and remaining walk against the robot's drive),
 //                 instead of the three-steps-ahead prediction and the sweep
-//                 nearest the last-seen node; the detour heads there too.
+//                 nearest the last-seen node; the detour heads there too;
+//   trust         + the learned values choose only while the person is in
+//                 view; lost, the rule's step (the meeting tour): the
+//                 relative state describes the predicted destination, not
+//                 the tour over all of them that the rule plans.
 // Changes tried on top of the default and not kept (docs/following-analysis.md):
 //   pursue        the trail heuristic, once the robot stands where the
 //                 person was lost, drives on toward the filter's predicted
@@ -134,6 +138,7 @@ struct FollowVariant {
   bool pursue = false;                // trail: drive on toward the prediction where the person was lost
   double detour_ratio = 0.0;          // trail: intercept when the robot's way is this much longer (0: never)
   bool meet_tour = false;             // trail, lost: the destination tour of follow_meeting.hpp ("meet")
+  bool values_in_view_only = false;   // relative: the learned actions only while the person is in view ("trust")
   bool hold_guard = false;            // relative: hold only while nearer the predicted destination than the person
   // "price": a failure costs this many mean training walks (0: R_max in metres).
   double failure_walks = 0.0;
