@@ -34,15 +34,20 @@ CompiledMap loop_with_waits(double wait_min_s, double wait_max_s) {
   return m;
 }
 
+// The tour from `robot` for that person, who waits U[wait_min_s, wait_max_s].
+follow::MeetingTour tour_for_b_or_c(double wait_min_s, double wait_max_s, double weight_b, double weight_c,
+                                    NodeId robot) {
+  const CompiledMap m = loop_with_waits(wait_min_s, wait_max_s);
+  const follow::FollowActionSpace space(m);
+  return follow::plan_meeting_tour(space, arrived_at_b_or_c(m, weight_b, weight_c), robot, {});
+}
+
 // From a (node 0) b is 9 m away and c 15 m (through the cross corridor),
 // b to c 6 m. With waits of 10-20 s the likelier c (0.6) is reached at 15 s
 // whichever comes first, met with probability 0.5; b (0.4) only in full
 // when it comes first: b, c meets 0.4 + 0.3, c, b 0.3 + 0.
 TEST(FollowMeeting, SearchesTheDestinationItCanStillReachInTimeFirst) {
-  const CompiledMap m = loop_with_waits(10.0, 20.0);
-  const follow::FollowActionSpace space(m);
-  const follow::GraphParticleFilter filter = arrived_at_b_or_c(m, 0.4, 0.6);
-  const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(0), {});
+  const follow::MeetingTour tour = tour_for_b_or_c(10.0, 20.0, 0.4, 0.6, NodeId(0));
   ASSERT_EQ(tour.destinations.size(), 2U);
   EXPECT_EQ(tour.destinations[0], 1) << "b, though c is likelier";
   EXPECT_EQ(tour.destinations[1], 2);
@@ -54,15 +59,12 @@ TEST(FollowMeeting, SearchesTheDestinationItCanStillReachInTimeFirst) {
 // the shorter expected drive wins: from node 13 (the cross corridor's top
 // junction) c is 4.5 m away, b 10.5 m, and going by c costs b only 1.5 s more.
 TEST(FollowMeeting, TiesGoToTheShorterExpectedDrive) {
-  const CompiledMap m = loop_with_waits(100.0, 200.0);
-  const follow::FollowActionSpace space(m);
-  const follow::GraphParticleFilter filter = arrived_at_b_or_c(m, 0.8, 0.2);
-  const follow::MeetingTour tour = follow::plan_meeting_tour(space, filter, NodeId(13), {});
+  const follow::MeetingTour tour = tour_for_b_or_c(100.0, 200.0, 0.8, 0.2, NodeId(13));
   ASSERT_EQ(tour.destinations.size(), 2U);
   EXPECT_NEAR(tour.meet_probability, 1.0, 1e-9);
   EXPECT_EQ(tour.destinations[0], 2) << "c on the way to the likelier b";
   // From a, b comes first: 9 s to it, c 6 m further.
-  const follow::MeetingTour from_a = follow::plan_meeting_tour(space, filter, NodeId(0), {});
+  const follow::MeetingTour from_a = tour_for_b_or_c(100.0, 200.0, 0.8, 0.2, NodeId(0));
   EXPECT_EQ(from_a.destinations[0], 1);
   EXPECT_GT(from_a.expected_drive_s, 9.0);
   EXPECT_LT(from_a.expected_drive_s, 15.0);
