@@ -1,6 +1,7 @@
 #include "foresight/runtime/follow/particle_filter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -163,6 +164,7 @@ std::shared_ptr<const ParticleFilterModel> ParticleFilterModel::build(const Comp
     const TypicalPath& path = person.paths[pi];
     double acc = 0.0;
     m->cumulative_m.push_back(0.0);
+    m->path_nodes.insert(m->path_nodes.end(), path.nodes.begin(), path.nodes.end());
     for (std::size_t k = 1; k < path.nodes.size(); ++k) {
       const NodeId a = path.nodes[k - 1], b = path.nodes[k];
       if (a != b) acc += m->hop_length_m(a, b);  // joined: validate_person_model
@@ -349,22 +351,27 @@ double GraphParticleFilter::step_sample_m(const Particle& p, Draws& draws) const
 }
 
 NodeId GraphParticleFilter::nearest_path_node(const Particle& p) const {
-  const TypicalPath& tp = map_->person.paths[static_cast<std::size_t>(p.path)];
+  const double* cumulative = path_cumulative_m(p.path);
   std::int32_t k = p.path_index;
   if (k + 1 < path_size(p.path)) {
-    const double a = cumulative_m(p.path, k), b = cumulative_m(p.path, k + 1);
+    const double a = cumulative[k], b = cumulative[k + 1];
     if (p.along_m - a > 0.5 * (b - a)) ++k;
   }
-  return tp.nodes[static_cast<std::size_t>(k)];
+  return path_nodes(p.path)[k];
 }
 
 void GraphParticleFilter::walk_on_path(Particle& p, double s_m) const {
+  const std::int32_t size = path_size(p.path);
+  const double* cumulative = path_cumulative_m(p.path);
+  std::int32_t k = p.path_index;
   if (s_m > 0.0) {
-    const std::int32_t size = path_size(p.path);
-    p.along_m = std::min(p.along_m + s_m, cumulative_m(p.path, size - 1));
-    while (p.path_index + 1 < size && cumulative_m(p.path, p.path_index + 1) <= p.along_m) ++p.path_index;
+    p.along_m = std::min(p.along_m + s_m, cumulative[size - 1]);
+    while (k + 1 < size && cumulative[k + 1] <= p.along_m) ++k;
+    p.path_index = k;
   }
-  p.node = nearest_path_node(p);
+  // nearest_path_node, with the path's tables at hand (the filter's most frequent step).
+  if (k + 1 < size && p.along_m - cumulative[k] > 0.5 * (cumulative[k + 1] - cumulative[k])) ++k;
+  p.node = path_nodes(p.path)[k];
 }
 
 NodeId GraphParticleFilter::next_hop(NodeId from, NodeId target) const {
@@ -527,32 +534,57 @@ void GraphParticleFilter::update_detection(Point2 position) {
   const double inv_two_sigma2 = 1.0 / (2.0 * options_.observation_sigma_m * options_.observation_sigma_m);
   // Squared distances into the weights' scale: subtracting the smallest keeps
   // the nearest particle's factor at 1 (no underflow of every weight).
+  // Particles gather on few nodes: each node's distance and factor is
+  // computed once (the numbers a per-particle loop computes).
+  scratch_touched_.clear();
   double min_d2 = std::numeric_limits<double>::infinity();
   for (const Particle& p : particles_) {
-    const Point2 q = map_->nodes[p.node.index()].position;
+    const std::size_t k = p.node.index();
+    if (scratch_in_view_[k] != 0) continue;
+    scratch_in_view_[k] = 1;
+    scratch_touched_.push_back(static_cast<std::int32_t>(k));
+    const Point2 q = map_->nodes[k].position;
     const double dx = q.x_m - position.x_m, dy = q.y_m - position.y_m;
-    min_d2 = std::min(min_d2, dx * dx + dy * dy);
+    scratch_node_weight_[k] = dx * dx + dy * dy;
+    min_d2 = std::min(min_d2, scratch_node_weight_[k]);
   }
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const Point2 q = map_->nodes[particles_[i].node.index()].position;
-    const double dx = q.x_m - position.x_m, dy = q.y_m - position.y_m;
-    weights_[i] *= std::exp(-(dx * dx + dy * dy - min_d2) * inv_two_sigma2);
+  for (const std::int32_t k : scratch_touched_) {
+    double& factor = scratch_node_weight_[static_cast<std::size_t>(k)];
+    factor = std::exp(-(factor - min_d2) * inv_two_sigma2);
   }
+  for (std::size_t i = 0; i < particles_.size(); ++i) weights_[i] *= scratch_node_weight_[particles_[i].node.index()];
+  clear_touched();
   finish_update(std::exp(-min_d2 * inv_two_sigma2));
 }
 
+void GraphParticleFilter::clear_touched() {
+  for (const std::int32_t k : scratch_touched_) {
+    scratch_node_weight_[static_cast<std::size_t>(k)] = 0.0;
+    scratch_in_view_[static_cast<std::size_t>(k)] = 0;
+  }
+  scratch_touched_.clear();
+}
+
 void GraphParticleFilter::update_no_detection(const std::vector<NodeId>& view_nodes, Point2 robot_position) {
+  // Marks: 1 in view, 2 in view with its factor computed (once per node, on
+  // the first particle there).
   for (NodeId k : view_nodes) {
     if (k.valid() && k.index() < node_count_) scratch_in_view_[k.index()] = 1;
   }
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const NodeId k = particles_[i].node;
-    if (!scratch_in_view_[k.index()]) continue;
-    weights_[i] *=
-        false_negative_probability(map_->parameters, distance_m(map_->nodes[k.index()].position, robot_position));
+    const std::size_t k = particles_[i].node.index();
+    if (scratch_in_view_[k] == 0) continue;
+    if (scratch_in_view_[k] == 1) {
+      scratch_node_weight_[k] =
+          false_negative_probability(map_->parameters, distance_m(map_->nodes[k].position, robot_position));
+      scratch_in_view_[k] = 2;
+    }
+    weights_[i] *= scratch_node_weight_[k];
   }
   for (NodeId k : view_nodes) {
-    if (k.valid() && k.index() < node_count_) scratch_in_view_[k.index()] = 0;
+    if (!k.valid() || k.index() >= node_count_) continue;
+    scratch_in_view_[k.index()] = 0;
+    scratch_node_weight_[k.index()] = 0.0;
   }
   finish_update(1.0);
 }
@@ -620,7 +652,7 @@ double GraphParticleFilter::effective_sample_size() const {
 
 ParticlePrediction GraphParticleFilter::predict_ahead(int steps) {
   if (steps < 0) throw std::invalid_argument("GraphParticleFilter::predict_ahead: steps must be >= 0");
-  Draws draws(sim::Rng(sim::derive_seed(prediction_seed_, static_cast<std::uint64_t>(step_count_))));
+  Draws draws(sim::derive_seed(prediction_seed_, static_cast<std::uint64_t>(step_count_)));
   const std::size_t count = particles_.size();
   const auto sample =
       options_.prediction_sample >= 1.0
@@ -678,10 +710,7 @@ ParticlePrediction GraphParticleFilter::cluster(const std::vector<Particle>& par
       out.node = NodeId(k);
     }
   }
-  for (const std::int32_t k : scratch_touched_) {
-    scratch_node_weight_[static_cast<std::size_t>(k)] = 0.0;
-    scratch_in_view_[static_cast<std::size_t>(k)] = 0;
-  }
+  clear_touched();
   out.cluster_weight = std::max(0.0, best);
   out.destination = predicted_destination(&out.destination_weight);
   if (out.destination >= 0) out.destination_node = map_->destinations[static_cast<std::size_t>(out.destination)].node;
@@ -689,14 +718,19 @@ ParticlePrediction GraphParticleFilter::cluster(const std::vector<Particle>& par
 }
 
 std::int32_t GraphParticleFilter::predicted_destination(double* weight) const {
-  std::vector<double> per_destination(map_->destinations.size(), 0.0);
+  // On the stack for the usual few destinations: no allocation in a step.
+  constexpr std::size_t kOnStack = 64;
+  const std::size_t d_count = map_->destinations.size();
+  std::array<double, kOnStack> stack{};
+  std::vector<double> heap(d_count > kOnStack ? d_count : 0, 0.0);
+  double* per_destination = d_count > kOnStack ? heap.data() : stack.data();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const std::int32_t d = particles_[i].destination;
     if (d >= 0) per_destination[static_cast<std::size_t>(d)] += weights_[i];
   }
-  const auto it = std::max_element(per_destination.begin(), per_destination.end());
-  if (weight != nullptr) *weight = *it;
-  return static_cast<std::int32_t>(it - per_destination.begin());
+  const double* best = std::max_element(per_destination, per_destination + d_count);
+  if (weight != nullptr) *weight = *best;
+  return static_cast<std::int32_t>(best - per_destination);
 }
 
 double GraphParticleFilter::remaining_walk_m(std::int32_t destination) const {

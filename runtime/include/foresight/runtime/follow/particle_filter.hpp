@@ -101,6 +101,7 @@ struct ParticleFilterModel {
   std::vector<HumanNeighbor> neighbors;              // parallel edges merged (shortest kept), ascending node id
   std::vector<std::size_t> path_offset;              // per path: its entries in cumulative_m
   std::vector<double> cumulative_m;                  // arc length at each node of each path
+  std::vector<NodeId> path_nodes;                    // each path's nodes, beside cumulative_m (one load per step)
   std::vector<std::vector<std::int32_t>> leg_paths;  // per destination: the paths of its legs
   std::vector<std::vector<double>> leg_cdf;          // and their cumulative probabilities
 };
@@ -175,6 +176,8 @@ class GraphParticleFilter {
   // The random stream of one propagation, with the spare normal of the polar method.
   struct Draws {
     explicit Draws(sim::Rng r) : rng(r) {}
+    // Seeded in place: a generator's state is 2.5 KB, not worth a copy per prediction.
+    explicit Draws(std::uint64_t seed) : rng(seed) {}
     double normal() { return normals.next(rng); }
     sim::Rng rng;
     PolarNormalSampler normals;
@@ -202,8 +205,13 @@ class GraphParticleFilter {
   NodeId next_hop(NodeId from, NodeId target) const;
   float hop_length_m(NodeId from, NodeId to) const { return model_->hop_length_m(from, to); }
   NodeId nearest_path_node(const Particle& p) const;
-  double cumulative_m(std::int32_t path, std::int32_t index) const {
-    return model_->cumulative_m[model_->path_offset[static_cast<std::size_t>(path)] + static_cast<std::size_t>(index)];
+  double cumulative_m(std::int32_t path, std::int32_t index) const { return path_cumulative_m(path)[index]; }
+  // A path's arc lengths and nodes (ParticleFilterModel), indexed by path node.
+  const double* path_cumulative_m(std::int32_t path) const {
+    return model_->cumulative_m.data() + model_->path_offset[static_cast<std::size_t>(path)];
+  }
+  const NodeId* path_nodes(std::int32_t path) const {
+    return model_->path_nodes.data() + model_->path_offset[static_cast<std::size_t>(path)];
   }
   std::int32_t path_size(std::int32_t path) const {
     return static_cast<std::int32_t>(model_->path_offset[static_cast<std::size_t>(path) + 1] -
@@ -217,6 +225,8 @@ class GraphParticleFilter {
   // (1, or the detection's shift), so that sum * scale is its mean likelihood.
   void finish_update(double likelihood_scale);
   void resample();
+  // Zeroes the per-node scratch at the nodes in scratch_touched_, and empties it.
+  void clear_touched();
   // The first weights.size() of `particles`, with those weights.
   ParticlePrediction cluster(const std::vector<Particle>& particles, const std::vector<double>& weights, int steps);
 
