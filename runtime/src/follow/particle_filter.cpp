@@ -365,8 +365,18 @@ void GraphParticleFilter::walk_on_path(Particle& p, double s_m) const {
   const double* cumulative = path_cumulative_m(p.path);
   std::int32_t k = p.path_index;
   if (s_m > 0.0) {
-    p.along_m = std::min(p.along_m + s_m, cumulative[size - 1]);
-    while (k + 1 < size && cumulative[k + 1] <= p.along_m) ++k;
+    const double along_m = std::min(p.along_m + s_m, cumulative[size - 1]);
+    p.along_m = along_m;
+    // The nodes passed: a step passes none, one or two about equally often,
+    // which no branch predicts; so two tests without a branch, then the loop
+    // for the rare longer step (the same test as `while (passes(k)) ++k`).
+    auto passes = [&](std::int32_t j) {
+      return static_cast<std::int32_t>(j + 1 < size) &
+             static_cast<std::int32_t>(cumulative[std::min(j + 1, size - 1)] <= along_m);
+    };
+    k += passes(k);
+    k += passes(k);
+    while (k + 1 < size && cumulative[k + 1] <= along_m) ++k;
     p.path_index = k;
   }
   // nearest_path_node, with the path's tables at hand (the filter's most frequent step).
