@@ -158,6 +158,8 @@ std::shared_ptr<const ParticleFilterModel> ParticleFilterModel::build(const Comp
     m->neighbor_offset[k + 1] = m->neighbors.size();
   }
 
+  if (map.human_distance_m.empty()) m->hop_memo = std::make_unique<ParticleFilterModel::HopMemo>();
+
   // Cumulative arc length along each typical path (validated above).
   m->path_offset.assign(person.paths.size() + 1, 0);
   for (std::size_t pi = 0; pi < person.paths.size(); ++pi) {
@@ -384,22 +386,33 @@ void GraphParticleFilter::walk_on_path(Particle& p, double s_m) const {
   p.node = path_nodes(p.path)[k];
 }
 
-NodeId GraphParticleFilter::next_hop(NodeId from, NodeId target) const {
+NodeId ParticleFilterModel::next_hop(NodeId from, NodeId target) const {
+  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from.value)) << 32) |
+                            static_cast<std::uint32_t>(target.value);
+  if (hop_memo) {
+    const std::lock_guard<std::mutex> lock(hop_memo->mutex);
+    const auto it = hop_memo->hops.find(key);
+    if (it != hop_memo->hops.end()) return it->second;
+  }
   NodeId best;
   float best_m = kUnreachable;
   // Only a neighbour strictly nearer the target: with zero-length edges
   // (coincident nodes on real maps) two neighbours can tie and a particle
   // would hop between them for ever without walking a metre.
   // The target's row (distances are symmetric): one row per target, not one per node.
-  const DistanceRow to_target = map_->human_distances_from(target);
+  const DistanceRow to_target = map->human_distances_from(target);
   const float from_m = to_target[from];
-  for (std::size_t i = model_->neighbor_offset[from.index()]; i < model_->neighbor_offset[from.index() + 1]; ++i) {
-    if (!(to_target[model_->neighbors[i].node] < from_m)) continue;
-    const float m = model_->neighbors[i].length_m + to_target[model_->neighbors[i].node];
+  for (std::size_t i = neighbor_offset[from.index()]; i < neighbor_offset[from.index() + 1]; ++i) {
+    if (!(to_target[neighbors[i].node] < from_m)) continue;
+    const float m = neighbors[i].length_m + to_target[neighbors[i].node];
     if (m < best_m) {
       best_m = m;
-      best = model_->neighbors[i].node;
+      best = neighbors[i].node;
     }
+  }
+  if (hop_memo) {
+    const std::lock_guard<std::mutex> lock(hop_memo->mutex);
+    if (hop_memo->hops.size() < HopMemo::kMaxEntries) hop_memo->hops.emplace(key, best);
   }
   return best;
 }

@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <mutex>
+#include <unordered_map>
 #include <vector>
 
 #include "foresight/runtime/core/compiled_map.hpp"
@@ -95,6 +97,10 @@ struct ParticleFilterModel {
   static std::shared_ptr<const ParticleFilterModel> build(const CompiledMap& map);
   // Length of the human-passable edge from -> to (0 when from == to, +inf when none).
   float hop_length_m(NodeId from, NodeId to) const;
+  // The neighbour of `from` a particle walks to on its way back to path node
+  // `target`: of those strictly nearer the target (human distance), the one
+  // that makes the way shortest; invalid when none is.
+  NodeId next_hop(NodeId from, NodeId target) const;
 
   const CompiledMap* map = nullptr;
   std::vector<std::size_t> neighbor_offset;          // CSR over neighbors
@@ -104,6 +110,17 @@ struct ParticleFilterModel {
   std::vector<NodeId> path_nodes;                    // each path's nodes, beside cumulative_m (one load per step)
   std::vector<std::vector<std::int32_t>> leg_paths;  // per destination: the paths of its legs
   std::vector<std::vector<double>> leg_cdf;          // and their cumulative probabilities
+
+  // next_hop's answers on a map without dense distance tables, where each
+  // costs a Dijkstra row of the target (the rows' cache holds fewer rows than
+  // a large floor's paths have nodes): (from, target) -> hop, shared by the
+  // filters of every thread. Bounded; an answer is the same computed or kept.
+  struct HopMemo {
+    static constexpr std::size_t kMaxEntries = std::size_t{1} << 20;
+    std::mutex mutex;
+    std::unordered_map<std::uint64_t, NodeId> hops;
+  };
+  std::unique_ptr<HopMemo> hop_memo;  // null on maps with dense tables
 };
 
 class GraphParticleFilter {
@@ -202,7 +219,7 @@ class GraphParticleFilter {
   void arrive(Particle& p, Draws& draws) const;
   void leave_path(Particle& p, Draws& draws) const;
   void wander(Particle& p, Draws& draws) const;
-  NodeId next_hop(NodeId from, NodeId target) const;
+  NodeId next_hop(NodeId from, NodeId target) const { return model_->next_hop(from, target); }
   float hop_length_m(NodeId from, NodeId to) const { return model_->hop_length_m(from, to); }
   NodeId nearest_path_node(const Particle& p) const;
   double cumulative_m(std::int32_t path, std::int32_t index) const { return path_cumulative_m(path)[index]; }
