@@ -21,13 +21,20 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream_id) {
   return splitmix64(splitmix64(seed) ^ splitmix64(stream_id + 0x632BE59BD9B4E019ull));
 }
 
+void Rng::refill() {
+  if (!engine_) engine_.emplace(seed_);
+  Engine& engine = *engine_;
+  for (std::uint64_t& word : block_) word = engine();
+  next_ = 0;
+}
+
 std::int64_t Rng::uniform_int(std::int64_t lo, std::int64_t hi) {
   const std::uint64_t span = static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo) + 1;
-  if (span == 0) return static_cast<std::int64_t>(engine_());  // the full 64-bit range
+  if (span == 0) return static_cast<std::int64_t>(next_u64());  // the full 64-bit range
   // Reject the lowest (2^64 mod span) words so every residue is equally likely.
   const std::uint64_t threshold = (0 - span) % span;
-  std::uint64_t x = engine_();
-  while (x < threshold) x = engine_();
+  std::uint64_t x = next_u64();
+  while (x < threshold) x = next_u64();
   return static_cast<std::int64_t>(static_cast<std::uint64_t>(lo) + x % span);
 }
 

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <optional>
+#include <random>
 #include <vector>
 
 namespace foresight::sim {
@@ -15,6 +18,29 @@ TEST(SimRng, EngineIsTheStandardMt19937_64) {
   std::uint64_t x = 0;
   for (int i = 0; i < 10000; ++i) x = rng.next_u64();
   EXPECT_EQ(x, 9981545732273789042ull);
+}
+
+TEST(SimRng, WordsAreStdMt19937_64sAcrossBlocksAndCopies) {
+  // Rng draws its engine's words a block at a time and seeds it on the first
+  // draw (rng.hpp): the words must still be std::mt19937_64's, one for one,
+  // and a copy taken before the first draw or inside a block must go on as
+  // the original does.
+  for (const std::uint64_t seed : {0ull, 1ull, 5489ull, 0x9E3779B97F4A7C15ull}) {
+    std::mt19937_64 reference(seed);
+    Rng rng(seed);
+    const Rng unseeded = rng;
+    std::optional<Rng> copy;
+    for (int i = 0; i < 1000; ++i) {  // three blocks and a part
+      if (i == 400) copy = rng;
+      ASSERT_EQ(rng.next_u64(), reference()) << "seed " << seed << ", word " << i;
+    }
+    Rng again = unseeded;
+    std::mt19937_64 from_start(seed);
+    for (int i = 0; i < 500; ++i) ASSERT_EQ(again.next_u64(), from_start());
+    std::mt19937_64 from_400(seed);
+    from_400.discard(400);
+    for (int i = 0; i < 500; ++i) ASSERT_EQ(copy->next_u64(), from_400());
+  }
 }
 
 TEST(SimRng, SameSeedSameSequenceDifferentSeedDifferent) {
