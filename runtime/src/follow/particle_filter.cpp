@@ -744,9 +744,10 @@ std::int32_t GraphParticleFilter::predicted_destination(double* weight) const {
   // On the stack for the usual few destinations: no allocation in a step.
   constexpr std::size_t kOnStack = 64;
   const std::size_t d_count = map_->destinations.size();
-  std::array<double, kOnStack> stack{};
+  std::array<double, kOnStack> stack;
   std::vector<double> heap(d_count > kOnStack ? d_count : 0, 0.0);
   double* per_destination = d_count > kOnStack ? heap.data() : stack.data();
+  std::fill(per_destination, per_destination + d_count, 0.0);
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const std::int32_t d = particles_[i].destination;
     if (d >= 0) per_destination[static_cast<std::size_t>(d)] += weights_[i];

@@ -9,12 +9,26 @@
 namespace foresight::sim {
 namespace {
 
-bool inside_cone(const RobotPose& robot, double dx, double dy, double distance_m, double fov_deg) {
-  if (fov_deg >= 360.0 || distance_m <= 0.0) return true;
-  // cos of the angle between the heading and the direction to the target.
-  const double cos_angle = (dx * std::cos(robot.heading_rad) + dy * std::sin(robot.heading_rad)) / distance_m;
-  return cos_angle >= std::cos(degrees_to_rad(0.5 * fov_deg)) - 1e-12;
-}
+// The camera's cone from one pose: its trigonometry once per pose, not once
+// per node tested (the same numbers either way).
+class ViewCone {
+ public:
+  ViewCone(const RobotPose& robot, double fov_deg)
+      : all_round_(fov_deg >= 360.0),
+        cos_heading_(std::cos(robot.heading_rad)),
+        sin_heading_(std::sin(robot.heading_rad)),
+        min_cos_(std::cos(degrees_to_rad(0.5 * fov_deg)) - 1e-12) {}
+  bool contains(double dx, double dy, double distance_m) const {
+    if (all_round_ || distance_m <= 0.0) return true;
+    // cos of the angle between the heading and the direction to the target.
+    const double cos_angle = (dx * cos_heading_ + dy * sin_heading_) / distance_m;
+    return cos_angle >= min_cos_;
+  }
+
+ private:
+  bool all_round_;
+  double cos_heading_, sin_heading_, min_cos_;
+};
 
 bool hidden_by_obstacle(Point2 from, Point2 to, const std::vector<Disc>& obstacles) {
   for (const Disc& d : obstacles) {
@@ -55,7 +69,7 @@ Detection visibility_of(const RobotPose& robot, Point2 target, const std::vector
   const double dx = target.x_m - robot.x_m, dy = target.y_m - robot.y_m;
   const double distance_m = std::hypot(dx, dy);
   if (distance_m > map.parameters.robot.range_m) return Detection::kOutOfRange;
-  if (mode == ViewMode::kCone && !inside_cone(robot, dx, dy, distance_m, map.parameters.robot.fov_deg)) {
+  if (mode == ViewMode::kCone && !ViewCone(robot, map.parameters.robot.fov_deg).contains(dx, dy, distance_m)) {
     return Detection::kOutsideCone;
   }
   if (!grid_line_of_sight(map.grid, robot.position(), target)) return Detection::kBlockedByWall;
@@ -86,14 +100,14 @@ std::vector<NodeId> nodes_in_view(const RobotPose& robot, const std::vector<Disc
   const bool compiled = map.visible_nodes.size() == map.node_count();
   const bool check_walls = options.check_grid_line_of_sight || !compiled;
   const double range_m = map.parameters.robot.range_m;
-  const double fov_deg = map.parameters.robot.fov_deg;
+  const ViewCone cone(robot, map.parameters.robot.fov_deg);
 
   auto consider = [&](NodeId k) {
     const Point2 p = map.nodes[k.index()].position;
     const double dx = p.x_m - robot.x_m, dy = p.y_m - robot.y_m;
     const double distance_m = std::hypot(dx, dy);
     if (distance_m > range_m) return;
-    if (mode == ViewMode::kCone && !inside_cone(robot, dx, dy, distance_m, fov_deg)) return;
+    if (mode == ViewMode::kCone && !cone.contains(dx, dy, distance_m)) return;
     if (hidden_by_obstacle(robot.position(), p, obstacles)) return;
     if (check_walls && !grid_line_of_sight(map.grid, robot.position(), p)) return;
     out.push_back(k);
