@@ -31,6 +31,7 @@ TARGETS = [
     ("`limited` decision", "limited_s", 5e-3, "s"),
     ("`full` decision", "full_s", 20e-3, "s"),
     ("HMM step", "hmm_s", 1e-3, "s"),
+    ("`FollowSession` step", "follow_s", 1e-3, "s"),
 ]
 
 
@@ -168,13 +169,14 @@ def main():
         e = exponent.get("compile")
         ok = "–" if e is None else ("yes" if e <= 1.2 else "**no**")
         lines.append(f"| growth exponent of compile time in cells | ≤ 1.2 | {'–' if e is None else f'{e:.2f}'} | {ok} |")
-    lines += ["", "The `FollowSession` step runs the default variant with Q-tables of one value (a step costs the same "
-              "whatever the values: the particle filter, 1000 particles, and one row of the table), the person "
-              "walking the floor's first typical path one node per step, unseen every third step. Its Q-tables hold "
-              "one row per (robot node, predicted node) pair, twice with the view "
-              "(`runtime/include/foresight/runtime/follow/follow_states.hpp`): they grow with N², so on floors "
-              "whose dense tables (the policy and its visit counts) would pass 1 GiB the step is not measured, "
-              "and following there needs a state space that does not grow with N² (not built).", "",
+    lines += ["", "The `FollowSession` step runs the default variant with weights of one value (a step costs the same "
+              "whatever the values: the particle filter, 1000 particles, the rule and the relative state's "
+              "features), the person walking the floor's first typical path one node per step, unseen every "
+              "third step. The default's relative state (`runtime/include/foresight/runtime/follow/"
+              "follow_relative_state.hpp`) has the same features on every floor, so its weights do not grow "
+              "with the floor; the as-written tabular state (one row per (robot node, predicted node) pair) "
+              "would grow with N². Training on the 120 m and 200 m floors: \"Follow training at building "
+              "scale\" (`scripts/bench-follow-train-scale.sh`).", "",
               END]
     replace_section(a.output, "<!-- BEGIN building", END, "\n".join(lines))
 
