@@ -1,8 +1,8 @@
-// Speed of chapter-5 following (issue targets, reported in docs/benchmarks.md
+// Speed of chapter-5 following (issue 32, item 7; reported in docs/benchmarks.md
 // by scripts/run-benchmarks.sh, never asserted):
-// * training one Q-table (the office start of data/follow, 4000 episodes) on one core: < 10 s;
+// * training one Q-table (the office start of data/follow, 4000 episodes) on one core: <= 2 s;
 // * one robot decision with FollowSession (particle-filter predict + update +
-//   3-step prediction with 1000 particles, Q-table lookup): < 500 us.
+//   3-step prediction with 1000 particles, the policy's step): <= 100 us.
 #include <benchmark/benchmark.h>
 
 #include <stdexcept>
@@ -56,7 +56,7 @@ void BM_FollowTrainOneTable(benchmark::State& state) {
     const FollowTrainingResult r = train_follow_policies(d.map, office_only, options, quiet);
     benchmark::DoNotOptimize(r.file.tables.size());
   }
-  state.counters["target_s"] = 10.0;
+  state.counters["target_s"] = 2.0;
   state.counters["episodes"] = options.sarsa.max_episodes;
   state.SetLabel("train one Q-table (office start, data/follow, default variant '" + options.variant.name +
                  "', 4000 episodes, 200 particles, one thread)");
@@ -101,7 +101,7 @@ void BM_FollowDecision(benchmark::State& state) {
     benchmark::DoNotOptimize(session.step(o).target_node);
     ++step;
   }
-  state.counters["target_s"] = 500e-6;
+  state.counters["target_s"] = 100e-6;
   state.counters["particles"] = static_cast<double>(options.filter.particle_count);
   state.SetLabel(
       "FollowSession::update on data/follow: filter predict + update + 3-step prediction, 1000 particles, "
