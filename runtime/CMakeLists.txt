@@ -14,11 +14,6 @@ target_include_directories(foresight_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 find_package(Threads REQUIRED)  # parallel_for_indexed
 target_link_libraries(foresight_runtime PUBLIC Eigen3::Eigen Threads::Threads)
 foresight_set_warnings(foresight_runtime)
-# The random engine's refill without a branch per word (sim/rng.hpp): GCC
-# keeps a loop's if-conversion by default only where it vectorises the loop.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/sim/rng.cpp PROPERTIES COMPILE_OPTIONS -ftree-loop-if-convert)
-endif()
 foresight_library(foresight_runtime)
 foresight_install_library(foresight_runtime foresightRuntimeTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,3 +1,9 @@
+// The engine's refill without a branch per word (rng.hpp): GCC keeps a
+// loop's if-conversion by default only where it vectorises the loop. Before
+// the includes, so that the engine's template code parsed here carries it.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("tree-loop-if-convert")
+#endif
 #include "foresight/runtime/sim/rng.hpp"
 
 #include <cmath>
