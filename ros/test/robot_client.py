@@ -494,7 +494,7 @@ def run_follow(c, args):
     # on the walk's phase against the node's 1.5 s steps and on the node's lag
     # behind a clock 15x faster than real time: on a loaded machine the robot
     # sometimes lost the person early and drove only to where it had seen them
-    # (3.0 m; 3 of 63 stressed runs, none of 63 with this wait).
+    # (3.0 m; 3 of 66 stressed runs, none of 48 with this wait).
     ok = ok and c.wait_for("the node's first move toward the person", lambda s: s["kind"] == "move", 10.0)
     with c.lock:
         c.paths_by_stamp, c.states_by_stamp = {}, {}
