@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Following on any building map, with no hand-made scenario: picks K
-# destinations spread over the map (farthest-point sampling over the nodes
+# destinations spread over the map (farthest-point sampling over the charted nodes
 # the robot can reach, scripts/pick_destinations.py), writes a scenario with
 # the default robot, person and sensor, trains the default variant on walks
 # generated from its person model and runs the paired benchmark. One command:
@@ -15,6 +15,8 @@
 #                 assist-bench`: find, follow, find again; docs/assist.md)
 #   RUNS, SEED    paired runs (default: 420) and evaluation seed (default: 1)
 #   OUT           where scenario.yaml, follow.fsq and bench.json go (default: a temporary folder)
+#   INCLUDE_UNCHARTED  1: destinations may lie in uncharted space the map's thresholds read as
+#                 free (the picking before; default 0: charted nodes only, scripts/pick_destinations.py)
 # The benchmark JSON goes to stdout; progress to stderr.
 set -euo pipefail
 
@@ -51,8 +53,14 @@ log "compiling $map without destinations"
 "$foresight" compile "$map" -o "$out/bare.fsm" -q
 "$foresight" export "$out/bare.fsm" --format json -o "$out/bare.json" -q
 log "picking $destinations destinations"
+pick_options=()
+case "${INCLUDE_UNCHARTED:-0}" in
+  0) ;;
+  1) pick_options+=(--include-uncharted) ;;
+  *) echo "follow-real-map: INCLUDE_UNCHARTED=${INCLUDE_UNCHARTED} must be 0 or 1" >&2; exit 2 ;;
+esac
 "$PYTHON" "$root/scripts/pick_destinations.py" --graph "$out/bare.json" --map "$map" --count "$destinations" \
-  > "$out/scenario.yaml"
+  "${pick_options[@]}" > "$out/scenario.yaml"
 log "training the default variant (walks generated from the person model, seed 1)"
 "$foresight" follow-train "$out/scenario.yaml" -o "$out/follow.fsq" --seed 1 -q > /dev/null
 log "$bench-bench: $runs paired runs, seed $seed"

@@ -60,6 +60,17 @@ add_test(NAME tools.bash_completion
 
 add_subdirectory(consumer)
 
+# scripts/pick_destinations.py (follow-real-map.sh's destinations) against the
+# built CLI: no destination in an uncharted margin that the map's thresholds
+# read as free. Debian's Python has python3-yaml and python3-pil.
+set(FORESIGHT_SCRIPTS_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with python3-yaml and python3-pil for the scripts' tests (scripts/install-deps.sh)")
+add_test(NAME scripts.pick_destinations
+         COMMAND ${FORESIGHT_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/pick_destinations_test.py
+                 --foresight $<TARGET_FILE:foresight> --source-dir ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/pick_destinations)
+set_tests_properties(scripts.pick_destinations PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # The viewer's pages (`foresight view`) in headless Chromium through Selenium:
 # window.foresight against the JSON export, episode playback, no console
 # error, no request but the page. Skipped (exit 77) where Chromium or

@@ -97,6 +97,7 @@ void FollowTracker::observe(NodeId robot_node, Point2 robot_position, const std:
   context_.robot_node = robot_node;
   context_.robot_position = robot_position;
   context_.person_visible = person.has_value();
+  context_.previous_person_node = context_.person_node;
   context_.person_node = NodeId();
   if (person) {
     context_.person_node = map_->node_at(person->x_m, person->y_m);

@@ -76,7 +76,13 @@ FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowC
       return out;
     if (visible) return step_to(space, context.robot_node, context.person_node, out) ? out : FollowAction::wait();
     if (!context.last_seen_visited && step_to(space, context.robot_node, context.last_seen_node, out)) return out;
-    if (!variant.pursue && context.unseen_steps < variant.search_steps) return FollowAction::observe();
+    // The look round where the person was lost; with `weigh`, only while it
+    // is worth as much as setting off on the tour now.
+    if (!variant.pursue && context.unseen_steps < variant.search_steps &&
+        !(variant.weigh_look && meeting.valid() &&
+          !look_round_pays(space, *context.filter, context.robot_node, context.searched_destinations,
+                           (variant.search_steps - context.unseen_steps) * context.filter->dt_s())))
+      return FollowAction::observe();
     if (meeting.valid()) {
       // Lost and looked for: search the destinations in the tour's order
       // (standing on its first one: wait there for the person).

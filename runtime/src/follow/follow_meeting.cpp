@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "foresight/runtime/core/false_negative_model.hpp"
+
 namespace foresight::follow {
 namespace {
 
@@ -55,10 +57,10 @@ struct Arrivals {
   }
 };
 
-}  // namespace
-
-MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
-                              const std::vector<std::uint8_t>& searched) {
+// The best tour setting off after `start_s`, each particle's weight times
+// factor[i] (all 1 when factor is empty).
+MeetingTour best_tour(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
+                      const std::vector<std::uint8_t>& searched, double start_s, const std::vector<double>& factor) {
   const CompiledMap& map = filter.map();
   const std::size_t destination_count = map.destinations.size();
   const HumanParameters& human = map.person.human;
@@ -75,16 +77,17 @@ MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticl
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const Particle& p = particles[i];
     if (p.destination < 0 || static_cast<std::size_t>(p.destination) >= destination_count) continue;
-    if (is_searched(static_cast<std::size_t>(p.destination)) || !(weights[i] > 0.0)) continue;
+    const double weight = factor.empty() ? weights[i] : weights[i] * factor[i];
+    if (is_searched(static_cast<std::size_t>(p.destination)) || !(weight > 0.0)) continue;
     Arrivals& a = arrivals[static_cast<std::size_t>(p.destination)];
     const bool last_leg = human.visits > 0 && p.legs >= human.visits;
     if (p.finished || (last_leg && !p.waiting)) {
-      a.staying += weights[i];
+      a.staying += weight;
     } else if (p.waiting) {
-      a.leaving.entries.emplace_back(p.wait_steps * filter.dt_s(), weights[i]);
+      a.leaving.entries.emplace_back(p.wait_steps * filter.dt_s(), weight);
     } else {
       const double pace_mps = p.speed_mps > 0.0 ? p.speed_mps : filter.speed_mps();
-      a.arriving.entries.emplace_back(filter.remaining_walk_m(p) / pace_mps, weights[i]);
+      a.arriving.entries.emplace_back(filter.remaining_walk_m(p) / pace_mps, weight);
     }
   }
   std::vector<std::int32_t> candidates;
@@ -111,7 +114,7 @@ MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticl
   auto drive_s = [&](NodeId from, std::int32_t d) { return space.robot_distance_to_m(from, node_of(d)) / robot_mps; };
   bool first = true;
   do {
-    double time_s = 0.0, met = 0.0, expected_s = 0.0;
+    double time_s = start_s, met = 0.0, expected_s = 0.0;
     NodeId at = robot;
     for (const std::int32_t d : order) {
       time_s += drive_s(at, d);
@@ -132,6 +135,34 @@ MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticl
   best.destinations.insert(best.destinations.end(), candidates.begin() + static_cast<std::ptrdiff_t>(ordered),
                            candidates.end());
   return best;
+}
+
+}  // namespace
+
+MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
+                              const std::vector<std::uint8_t>& searched) {
+  return best_tour(space, filter, robot, searched, 0.0, {});
+}
+
+bool look_round_pays(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
+                     const std::vector<std::uint8_t>& searched, double look_s) {
+  const CompiledMap& map = filter.map();
+  if (!robot.valid() || robot.index() >= map.visible_nodes.size()) return true;
+  const std::vector<NodeId>& view = map.visible_nodes[robot.index()];  // sorted
+  const Point2 at = map.nodes[robot.index()].position;
+  const std::vector<Particle>& particles = filter.particles();
+  const std::vector<double>& weights = filter.weights();
+  std::vector<double> missed(particles.size(), 1.0);
+  double seen_now = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const NodeId n = particles[i].node;
+    if (!std::binary_search(view.begin(), view.end(), n)) continue;
+    missed[i] = false_negative_probability(map.parameters, distance_m(map.nodes[n.index()].position, at));
+    seen_now += weights[i] * (1.0 - missed[i]);
+  }
+  const double look = seen_now + best_tour(space, filter, robot, searched, look_s, missed).meet_probability;
+  const double go = best_tour(space, filter, robot, searched, 0.0, {}).meet_probability;
+  return look >= go - 1e-9;
 }
 
 }  // namespace foresight::follow

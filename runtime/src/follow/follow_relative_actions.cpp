@@ -28,6 +28,14 @@ bool ahead_of_person(const FollowActionSpace& space, const FollowContext& contex
          space.robot_distance_to_m(space.robot_proxy(person), destination);
 }
 
+// In view now and a step ago, and the person's walk to the robot's node is
+// shorter than it was.
+bool person_coming(const FollowActionSpace& space, const FollowContext& context) {
+  if (!context.person_node.valid() || !context.previous_person_node.valid()) return false;
+  return space.human_distance_to_m(context.person_node, context.robot_node) <
+         space.human_distance_to_m(context.previous_person_node, context.robot_node);
+}
+
 }  // namespace
 
 const char* to_string(RelativeAction action) {
@@ -56,6 +64,15 @@ FollowAction relative_action_step(const FollowActionSpace& space, const FollowCo
       break;
     case RelativeAction::kHold:
       if (variant.hold_guard && !ahead_of_person(space, context)) return follow_heuristic_step(space, context, variant);
+      // "coming": in view, wait only for a person who comes nearer; one who
+      // walks away (round a corner, into a passage the robot cannot drive)
+      // is trailed by the rule.
+      if (variant.coming_hold && context.person_visible && !person_coming(space, context))
+        return follow_heuristic_step(space, context, variant);
+      // "sure": waiting for the person to come pays only where the robot
+      // knows where they go, the rule's own test for meeting them there.
+      if (variant.sure_hold && !(context.prediction.destination_weight >= variant.intercept_confidence))
+        return follow_heuristic_step(space, context, variant);
       out = stay(context);
       break;
   }

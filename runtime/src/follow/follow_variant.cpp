@@ -110,13 +110,19 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
     v.meet_tour = true;
   } else if (change == "trust") {
     v.values_in_view_only = true;
+  } else if (change == "weigh") {
+    v.weigh_look = true;
+  } else if (change == "sure") {
+    v.sure_hold = true;
+  } else if (change == "coming") {
+    v.coming_hold = true;
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
     throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
                                 "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, "
                                 "pace, lean, relative, pathcost, pursue, detour, guard, price, scale, meet, trust, "
-                                "seen, shaping, heuristic)");
+                                "weigh, sure, coming, seen, shaping, heuristic)");
   }
 }
 
@@ -130,7 +136,7 @@ double FollowVariant::feature_scale() const {
 
 std::vector<std::string> FollowVariant::names() {
   std::vector<std::string> out = chain();
-  out.insert(out.end(), {"seen", "shaping", "pursue", "heuristic", "default"});
+  out.insert(out.end(), {"seen", "shaping", "pursue", "weigh", "sure", "coming", "heuristic", "default"});
   return out;
 }
 
@@ -155,6 +161,12 @@ FollowVariant FollowVariant::named(const std::string& name) {
   }
   if (resolved == "pursue") {  // side change, on the default
     v = named(default_follow_variant());
+    v.name = resolved;
+    apply(v, resolved, name);
+    return v;
+  }
+  if (resolved == "weigh" || resolved == "sure" || resolved == "coming") {  // side changes, on the tour
+    v = named(resolved == "weigh" ? "meet" : "weigh");
     v.name = resolved;
     apply(v, resolved, name);
     return v;
@@ -216,6 +228,9 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
   }
   if (hold_guard) m["variant.hold_guard"] = "1";
   if (meet_tour) m["variant.meet_tour"] = "1";
+  if (weigh_look) m["variant.weigh_look"] = "1";
+  if (sure_hold) m["variant.sure_hold"] = "1";
+  if (coming_hold) m["variant.coming_hold"] = "1";
   if (values_in_view_only) m["variant.values_in_view_only"] = "1";
   auto put = [&m](const char* key, double value) {
     char text[64];
@@ -322,6 +337,9 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   v.detour_ratio = number("variant.detour_ratio");
   v.hold_guard = flag("variant.hold_guard");
   v.meet_tour = flag("variant.meet_tour");
+  v.weigh_look = flag("variant.weigh_look");
+  v.sure_hold = flag("variant.sure_hold");
+  v.coming_hold = flag("variant.coming_hold");
   v.values_in_view_only = flag("variant.values_in_view_only");
   v.failure_walks = number("variant.failure_walks");
   v.walk_scaled_features = flag("variant.walk_scaled_features");

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "runtime/follow/follow_test_support.hpp"
@@ -137,6 +138,80 @@ TEST(FollowMeeting, TheLostRuleHeadsForTheToursFirstDestination) {
       << "on b, not searched yet: waits there";
   c.searched_destinations[1] = 1;
   EXPECT_EQ(follow::follow_heuristic_step(space, c, v).target, NodeId(7)) << "b searched: on to c";
+}
+
+// `weigh`. A person walking a -> c through the cross corridor, at node 21
+// (7.5 m before c; the filter's mean pace 0.85 m/s: there after 8.8 s), who
+// waits at most 1 s there. From node 3, 3 m down the cross corridor, a look
+// round sees them at once, and the tour (c after 10.5 s) comes too late: the
+// look round pays. From node 16 (the top left corner, behind the block) it
+// sees nothing; the tour reaches c at 9 s and meets them with probability
+// 1 - (9 - 8.8) (a wait U[0, 1] s still going on), after a 12 s look round
+// not at all: it does not pay.
+TEST(FollowMeeting, ALookRoundPaysOnlyWhereItCanSeeThePerson) {
+  const CompiledMap m = loop_with_waits(0.0, 1.0);
+  const follow::FollowActionSpace space(m);
+  std::size_t path = m.person.paths.size();
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 0 && m.person.paths[i].to == 2 && m.person.paths[i].nodes.size() == 11) path = i;
+  ASSERT_LT(path, m.person.paths.size());
+  ASSERT_EQ(m.person.paths[path].nodes[5], NodeId(21));
+  std::vector<follow::LegHypothesis> h(1);
+  h[0].path = static_cast<std::int32_t>(path);
+  h[0].path_index = 5;
+  h[0].weight = 1.0;
+  const follow::GraphParticleFilter filter = follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
+  ASSERT_NEAR(filter.speed_mps(), 0.85, 1e-9);
+  ASSERT_TRUE(std::binary_search(m.visible_nodes[3].begin(), m.visible_nodes[3].end(), NodeId(21)));
+  ASSERT_FALSE(std::binary_search(m.visible_nodes[16].begin(), m.visible_nodes[16].end(), NodeId(21)));
+  EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(16), {}).meet_probability, 1.0 - (9.0 - 7.5 / 0.85),
+              1e-9);
+  EXPECT_TRUE(follow::look_round_pays(space, filter, NodeId(3), {}, 12.0));
+  EXPECT_FALSE(follow::look_round_pays(space, filter, NodeId(16), {}, 12.0));
+  // A look so short that the tour loses nothing by it: ties go to the look round.
+  EXPECT_TRUE(follow::look_round_pays(space, filter, NodeId(16), {}, 0.0));
+  // On their last leg the person stays at c for good: the look round costs nothing.
+  CompiledMap once = m;
+  once.person.human.visits = 1;
+  const follow::FollowActionSpace space_once(once);
+  EXPECT_TRUE(follow::look_round_pays(space_once, follow::GraphParticleFilter::create_from(once, h, sim::Rng(5)),
+                                      NodeId(16), {}, 12.0));
+}
+
+// The rule with `meet` and `weigh`, just lost at node 16 with the person of
+// the test above out of its view: without `weigh` it looks round there; with
+// it, it sets off on the tour.
+TEST(FollowMeeting, TheWeighedRuleSkipsALookRoundThatCannotSeeThePerson) {
+  const CompiledMap m = loop_with_waits(0.0, 1.0);
+  const follow::FollowActionSpace space(m);
+  std::size_t path = m.person.paths.size();
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 0 && m.person.paths[i].to == 2 && m.person.paths[i].nodes.size() == 11) path = i;
+  ASSERT_LT(path, m.person.paths.size());
+  std::vector<follow::LegHypothesis> h(1);
+  h[0].path = static_cast<std::int32_t>(path);
+  h[0].path_index = 5;
+  h[0].weight = 1.0;
+  const follow::GraphParticleFilter filter = follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
+  follow::FollowContext c;
+  c.robot_node = NodeId(16);
+  c.last_seen_node = NodeId(16);
+  c.last_seen_visited = true;
+  c.unseen_steps = 1;
+  c.prediction.node = NodeId(22);
+  c.prediction.destination_node = NodeId(10);
+  c.prediction.destination = 2;
+  c.searched_destinations.assign(4, 0);
+  c.filter = &filter;
+  follow::FollowVariant v;
+  v.heuristic = follow::FollowHeuristic::kTrail;
+  v.search_steps = 8;
+  v.meet_tour = true;
+  EXPECT_EQ(follow::follow_heuristic_step(space, c, v).kind, follow::FollowActionKind::kObserve);
+  v.weigh_look = true;
+  const follow::FollowAction step = follow::follow_heuristic_step(space, c, v);
+  EXPECT_EQ(step.kind, follow::FollowActionKind::kMove);
+  EXPECT_EQ(step.target, NodeId(15)) << "toward c, the tour's only destination, along the top corridor";
 }
 
 }  // namespace

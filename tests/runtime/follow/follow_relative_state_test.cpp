@@ -142,5 +142,38 @@ TEST(FollowRelativeActions, EachBecomesOnePrimitiveAction) {
   EXPECT_STREQ(follow::to_string(follow::RelativeAction::kAhead), "ahead");
 }
 
+// The side changes on a learned hold, the person in view at node 3 and the
+// robot at node 1: `sure` waits only at the intercept confidence, `coming`
+// only for a person who came nearer since the step before; else the rule's
+// step (trailing them).
+TEST(FollowRelativeActions, SureAndComingHoldsFallBackToTheRule) {
+  const CompiledMap m = test::loop_map();
+  const follow::FollowActionSpace space(m);
+  follow::FollowVariant v = follow::FollowVariant::named("relative");
+  v.intercept_confidence = 0.9;
+  follow::FollowContext c = seen_on_the_way();
+  const follow::FollowAction rule = follow::relative_action_step(space, c, v, follow::RelativeAction::kRule);
+  ASSERT_EQ(rule.kind, follow::FollowActionKind::kMove);
+  auto hold = [&](const follow::FollowContext& context) {
+    return follow::relative_action_step(space, context, v, follow::RelativeAction::kHold);
+  };
+  v.sure_hold = true;
+  EXPECT_EQ(hold(c).kind, follow::FollowActionKind::kWait) << "weight 0.9: sure";
+  c.prediction.destination_weight = 0.5;
+  EXPECT_EQ(hold(c).kind, follow::FollowActionKind::kMove);
+  EXPECT_EQ(hold(c).target, rule.target);
+  v.sure_hold = false;
+  v.coming_hold = true;
+  c.previous_person_node = NodeId(4);  // 4.5 m from the robot, now 3 m: coming
+  EXPECT_EQ(hold(c).kind, follow::FollowActionKind::kWait);
+  c.previous_person_node = NodeId(2);  // 1.5 m, now 3 m: walking away
+  EXPECT_EQ(hold(c).target, rule.target);
+  c.previous_person_node = NodeId();  // not in view a step ago
+  EXPECT_EQ(hold(c).kind, follow::FollowActionKind::kMove);
+  c.person_visible = false;  // lost: the hold is a look round, whatever came before
+  c.person_node = NodeId();
+  EXPECT_EQ(hold(c).kind, follow::FollowActionKind::kObserve);
+}
+
 }  // namespace
 }  // namespace foresight

@@ -180,8 +180,9 @@ TEST(FollowSession, KeepsTheLastNodeWhenThePoseLeavesTheMap) {
 TEST(FollowSession, MakesTheSimulatedEpisodesDecisions) {
   const CompiledMap m = test::loop_map();
   const follow::FollowActionSpace space(m);
-  for (const char* variant : {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover",
-                              "seen", "heuristic", "pathcost", "detour", "guard", "scale", "meet", "trust"}) {
+  for (const char* variant :
+       {"dissertation", "unstuck", "fallback", "trail", "prior", "sweep", "intercept", "recover", "seen", "heuristic",
+        "pathcost", "detour", "guard", "scale", "meet", "trust", "weigh", "sure", "coming"}) {
     const follow::FollowVariant v = follow::FollowVariant::named(variant);
     QTableFile file;
     file.manifest = v.to_manifest();

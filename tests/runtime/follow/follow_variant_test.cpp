@@ -77,6 +77,15 @@ TEST(FollowVariant, TheChainAddsOneChangeAtATime) {
   const follow::FollowVariant trust = follow::FollowVariant::named("trust");
   EXPECT_TRUE(trust.meet_tour && trust.values_in_view_only && trust.walk_scaled_features);
   EXPECT_FALSE(follow::FollowVariant::named("meet").values_in_view_only);
+  // The weighed look round: a side change on top of meet.
+  const follow::FollowVariant weigh = follow::FollowVariant::named("weigh");
+  EXPECT_TRUE(weigh.meet_tour && weigh.weigh_look && weigh.walk_scaled_features && !weigh.values_in_view_only);
+  EXPECT_FALSE(follow::FollowVariant::named("meet").weigh_look || follow::FollowVariant::named("trust").weigh_look);
+  const follow::FollowVariant sure = follow::FollowVariant::named("sure");
+  const follow::FollowVariant coming = follow::FollowVariant::named("coming");
+  EXPECT_TRUE(sure.weigh_look && sure.sure_hold && !sure.coming_hold);
+  EXPECT_TRUE(coming.weigh_look && coming.coming_hold && !coming.sure_hold);
+  EXPECT_FALSE(weigh.sure_hold || weigh.coming_hold);
   follow::FollowVariant trained = scale;
   trained.walk_m = 2.0 * follow::FollowFeatures::kReferenceWalkM;
   EXPECT_DOUBLE_EQ(trained.feature_scale(), 2.0);
@@ -126,6 +135,9 @@ TEST(FollowVariant, RoundTripsThroughTheQTableFileHeader) {
     EXPECT_EQ(back.walk_m, v.walk_m) << name;
     EXPECT_EQ(back.meet_tour, v.meet_tour) << name;
     EXPECT_EQ(back.values_in_view_only, v.values_in_view_only) << name;
+    EXPECT_EQ(back.weigh_look, v.weigh_look) << name;
+    EXPECT_EQ(back.sure_hold, v.sure_hold) << name;
+    EXPECT_EQ(back.coming_hold, v.coming_hold) << name;
     EXPECT_EQ(back.search_destinations, v.search_destinations) << name;
     EXPECT_EQ(back.intercept_confidence, v.intercept_confidence) << name;
     EXPECT_EQ(back.recovery_alpha_slow, v.recovery_alpha_slow) << name;

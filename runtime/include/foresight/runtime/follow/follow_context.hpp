@@ -20,6 +20,7 @@ struct FollowContext {
   bool person_visible = false;    // detected in this step
   NodeId person_node;             // node of the detection; invalid when not visible
   NodeId last_seen_node;          // node of the last detection (the start node before any)
+  NodeId previous_person_node;    // person_node of the step before (invalid when not visible then)
   ParticlePrediction prediction;  // node i steps ahead, predicted final destination
   // The metres the person has still to walk to the predicted destination on
   // their typical path, by the filter (GraphParticleFilter::remaining_walk_m).

@@ -45,4 +45,17 @@ struct MeetingTour {
 MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
                               const std::vector<std::uint8_t>& searched);
 
+// The look round where the person was lost, weighed against the tour (the
+// `weigh` variant): looking round from `robot` for `look_s` meets the person
+// with
+//   P(look) = D + P(tour after look_s | not seen),
+// D = sum_i w_i [n_i in O_robot] (1 - P_fn(|n_i - robot|)) the chance the
+// 360° view sees them now, the tour's particles weighted by their chance of
+// being missed; setting off now meets them with P(tour now). True when the
+// look round is worth at least as much (ties to the look round, the rule's
+// step). A person who walked on behind a wall is not in O_robot: looking
+// round for them only loses time.
+bool look_round_pays(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
+                     const std::vector<std::uint8_t>& searched, double look_s);
+
 }  // namespace foresight::follow

@@ -84,6 +84,19 @@
 //                 view; lost, the rule's step (the meeting tour): the
 //                 relative state describes the predicted destination, not
 //                 the tour over all of them that the rule plans.
+// A side change on top of "meet" (docs/following-analysis.md):
+//   weigh         the look round where the person was lost is kept only
+//                 while it gives at least the tour's chance of meeting them
+//                 (follow_meeting.hpp, look_round_pays): a person who walked
+//                 on behind a wall or through a passage the robot cannot
+//                 take is not in the 360° view, and every step spent
+//                 turning is a step they gain.
+//   sure          (on top of weigh) a learned hold is taken only where the
+//                 predicted destination has the intercept confidence: the
+//                 rule's own test for waiting for the person there.
+//   coming        (on top of weigh) a learned hold in view is taken only
+//                 while the person comes nearer (their walk to the robot's
+//                 node shorter than a step ago); one walking away is trailed.
 // Changes tried on top of the default and not kept (docs/following-analysis.md):
 //   pursue        the trail heuristic, once the robot stands where the
 //                 person was lost, drives on toward the filter's predicted
@@ -138,6 +151,9 @@ struct FollowVariant {
   bool pursue = false;                // trail: drive on toward the prediction where the person was lost
   double detour_ratio = 0.0;          // trail: intercept when the robot's way is this much longer (0: never)
   bool meet_tour = false;             // trail, lost: the destination tour of follow_meeting.hpp ("meet")
+  bool weigh_look = false;            // meet: look round only where it beats the tour (look_round_pays, "weigh")
+  bool sure_hold = false;             // relative: hold only at the intercept confidence ("sure")
+  bool coming_hold = false;           // relative: hold in view only for a person who comes nearer ("coming")
   bool values_in_view_only = false;   // relative: the learned actions only while the person is in view ("trust")
   bool hold_guard = false;            // relative: hold only while nearer the predicted destination than the person
   // "price": a failure costs this many mean training walks (0: R_max in metres).
