@@ -324,6 +324,11 @@ int run_follow_train(const Args& args, std::ostream& out, std::ostream& err) {
       e["mean_return_last_10pct"] = fixed_number(c.mean_return_last, 1);
       e["success_first_10pct"] = fixed_number(c.success_first_pct, 2);
       e["success_last_10pct"] = fixed_number(c.success_last_pct, 2);
+      if (!std::isnan(t.vouch_values_return)) {  // the "vouch" check
+        e["vouch_values_return"] = fixed_number(t.vouch_values_return, 2);
+        e["vouch_rule_return"] = fixed_number(t.vouch_rule_return, 2);
+        e["values_kept"] = t.values_kept;
+      }
       tables.push_back(e);
     }
     j["tables"] = tables;

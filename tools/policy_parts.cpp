@@ -1,6 +1,7 @@
 #include "policy_parts.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 #include "bench_part.hpp"
 #include "cli_common.hpp"
@@ -16,6 +17,7 @@ constexpr const char* kStarts = "part.starts";
 constexpr const char* kVersion = "part.program_version";
 constexpr const char* kArguments = "part.arguments";
 constexpr const char* kTrajectories = "training_trajectories";  // per part; summed by the merge
+constexpr const char* kVouchPrefix = "vouch.";                  // per start: united by the merge
 
 struct PolicyPart {
   std::string path;
@@ -77,6 +79,9 @@ QTableFile merge_policy_parts(const std::vector<std::string>& paths) {
     for (auto* m : {&a, &b}) {
       m->erase(kStart);
       m->erase(kTrajectories);
+      // The per-start verdicts of the variant's "vouch" check differ by part.
+      for (auto it = m->begin(); it != m->end();)
+        it = it->first.rfind(kVouchPrefix, 0) == 0 ? m->erase(it) : std::next(it);
     }
     if (a != b) {
       for (const auto& [key, value] : b) {
@@ -117,6 +122,8 @@ QTableFile merge_policy_parts(const std::vector<std::string>& paths) {
       throw InputError(p.path, std::string("manifest.") + kTrajectories, "not a number");
     }
     for (const NamedQTable& t : p.file.tables) merged.tables.push_back(t);
+    for (const auto& [key, value] : p.file.manifest)
+      if (key.rfind(kVouchPrefix, 0) == 0) merged.manifest[key] = value;
   }
   for (const char* key : {kStart, kStarts, kVersion, kArguments}) merged.manifest.erase(key);
   merged.manifest[kTrajectories] = std::to_string(trajectories);

@@ -262,6 +262,25 @@ TEST_F(ShardFollowCli, TrainingSplitByStartMergesIntoTheSameFile) {
   expect_usage_error(train(" --start hall -o " + file("x.fsq")), "--start: 'hall'");
 }
 
+// With the "vouch" check each part carries its own start's verdict
+// (manifest "vouch.<start>"): the merge unites them, and the merged file is
+// still the one follow-train writes in a single run.
+TEST_F(ShardFollowCli, VouchedTrainingSplitByStartMergesIntoTheSameFile) {
+  ASSERT_EQ(run(train(" --variant vouch -o " + file("whole_vouch.fsq"))).exit_code, 0);
+  std::string parts;
+  for (const char* s : {"entrance", "office", "meeting"}) {
+    const CliRun r =
+        run(train(" --variant vouch --start " + std::string(s) + " -o " + file(std::string(s) + "_vouch.fsq")));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    parts += " " + file(std::string(s) + "_vouch.fsq");
+  }
+  const CliRun m = run("merge-policies" + parts + " -o " + file("merged_vouch.fsq") + " -q");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  const std::string whole = slurp(path("whole_vouch.fsq"));
+  EXPECT_NE(whole.find("vouch.office"), std::string::npos);
+  EXPECT_TRUE(slurp(path("merged_vouch.fsq")) == whole) << "merged policy differs from one follow-train run";
+}
+
 // known-bench: every shard trains the same tables, then runs its block of
 // the test runs numbered over both of known_a's sets (basic, with_cycles).
 class ShardKnownCli : public ShardMergeFixture {

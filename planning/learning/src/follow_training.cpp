@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -39,6 +40,62 @@ void prepare_learning(const CompiledMap& map, std::size_t trajectories, std::siz
   options.simulation.convert_waits_to_observations = true;
   options.simulation.filter = options.variant.filter_options(options.simulation.filter);
   if (!options.simulation.filter_model) options.simulation.filter_model = follow::ParticleFilterModel::build(map);
+}
+
+// The path reward's return of one finished episode: minus the metres
+// driven, the lateness charge per step the person waited at their
+// destination, and the failure price when unmet (follow_reward's terms summed).
+double episode_return(const follow::FollowEpisodeResult& r, const follow::PersonTrajectory& trajectory,
+                      const FollowTrainingOptions& options) {
+  const std::int64_t waited = std::max<std::int64_t>(0, r.steps - trajectory.arrival_step());
+  return -r.robot_path_m - options.lateness_cost_m * static_cast<double>(waited) - (r.met ? 0.0 : options.r_max);
+}
+
+// "vouch": the return of `policy` on every walk of `walks`,
+// kVouchEpisodesPerWalk episodes each, seeded from `seed` alone (the values
+// and the rule see the same episodes, so their returns pair up).
+std::vector<double> vouch_returns(const CompiledMap& map, const follow::FollowActionSpace& space,
+                                  const std::vector<const follow::PersonTrajectory*>& walks,
+                                  const follow::FollowPolicy& policy, std::uint64_t seed,
+                                  const FollowTrainingOptions& options) {
+  // The robot's filter, not training's smaller one: the check is of the
+  // policy the robot will run.
+  follow::FollowSimulationOptions simulation = options.simulation;
+  simulation.filter.particle_count = follow::ParticleFilterOptions().particle_count;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < walks.size(); ++i) {
+    for (int e = 0; e < kVouchEpisodesPerWalk; ++e) {
+      const std::uint64_t episode_seed =
+          sim::derive_seed(seed, 5000011u + i * static_cast<std::uint64_t>(kVouchEpisodesPerWalk) + e);
+      out.push_back(episode_return(follow::run_follow_episode(map, space, *walks[i], policy, episode_seed, simulation),
+                                   *walks[i], options));
+    }
+  }
+  return out;
+}
+
+// The one-sided 5 % point of the standard normal: the rule must be better
+// than the values by more than chance before the values are dropped.
+constexpr double kVouchZ = 1.6448536269514722;
+
+// Whether the rule's returns beat the values' (paired, one-sided z test at 5 %).
+bool rule_beats_values(const std::vector<double>& values, const std::vector<double>& rule) {
+  const std::size_t n = values.size();
+  if (n < 2) return false;
+  double mean = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mean += rule[i] - values[i];
+  mean /= static_cast<double>(n);
+  double var = 0.0;
+  for (std::size_t i = 0; i < n; ++i) var += (rule[i] - values[i] - mean) * (rule[i] - values[i] - mean);
+  var /= static_cast<double>(n - 1);
+  if (!(var > 0.0)) return mean > 0.0;
+  return mean / std::sqrt(var / static_cast<double>(n)) > kVouchZ;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
 }
 
 }  // namespace
@@ -309,6 +366,32 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
     t.training_trajectories = static_cast<int>(list.size());
     t.direct_failed_pct = direct_failed_pct[start];
     t.learning = std::move(learned[k]);
+    if (options.variant.vouch_values && options.variant.relative_state && options.variant.min_visits > 0) {
+      // Drop the values where the rule alone returns more on this start's
+      // own training walks (beyond chance): no action then counts as tried,
+      // so the robot takes the rule's step from that start (relative_choice).
+      follow::FollowVariant rule_variant = options.variant;
+      rule_variant.heuristic_only = true;
+      const follow::LearnedFollowPolicy values(space, t.learning.q, options.variant, &t.learning.visits);
+      const follow::LearnedFollowPolicy rule(space, rule_variant);
+      const std::uint64_t seed = sim::derive_seed(problems[k].options.seed, 7000003u);
+      const std::vector<double> with_values = vouch_returns(map, space, list, values, seed, options);
+      const std::vector<double> with_rule = vouch_returns(map, space, list, rule, seed, options);
+      t.vouch_values_return = mean_of(with_values);
+      t.vouch_rule_return = mean_of(with_rule);
+      t.values_kept = !rule_beats_values(with_values, with_rule);
+      if (!t.values_kept) {
+        std::vector<int> layout;
+        layout.reserve(static_cast<std::size_t>(t.learning.visits.state_count()));
+        for (int st = 0; st < t.learning.visits.state_count(); ++st)
+          layout.push_back(t.learning.visits.action_count(st));
+        t.learning.visits = QTable(layout, 0.0);
+      }
+      char verdict[160];
+      std::snprintf(verdict, sizeof verdict, "%s: values %.17g, rule %.17g", t.values_kept ? "values" : "rule",
+                    t.vouch_values_return, t.vouch_rule_return);
+      result.file.manifest["vouch." + t.start_destination] = verdict;
+    }
     result.file.tables.push_back({t.start_destination, t.learning.q});
     if (options.variant.min_visits > 0)
       result.file.tables.push_back({follow::visits_table_name(t.start_destination), t.learning.visits});

@@ -116,13 +116,15 @@ void apply(FollowVariant& v, const std::string& change, const std::string& whole
     v.sure_hold = true;
   } else if (change == "coming") {
     v.coming_hold = true;
+  } else if (change == "vouch") {
+    v.vouch_values = true;
   } else if (change == "heuristic") {
     v.heuristic_only = true;
   } else {
     throw std::invalid_argument("unknown change '" + change + "' in following variant '" + whole +
                                 "' (expected replacing, unstuck, fallback, trail, prior, sweep, intercept, recover, "
                                 "pace, lean, relative, pathcost, pursue, detour, guard, price, scale, meet, trust, "
-                                "weigh, sure, coming, seen, shaping, heuristic)");
+                                "weigh, sure, coming, vouch, seen, shaping, heuristic)");
   }
 }
 
@@ -136,7 +138,7 @@ double FollowVariant::feature_scale() const {
 
 std::vector<std::string> FollowVariant::names() {
   std::vector<std::string> out = chain();
-  out.insert(out.end(), {"seen", "shaping", "pursue", "weigh", "sure", "coming", "heuristic", "default"});
+  out.insert(out.end(), {"seen", "shaping", "pursue", "weigh", "sure", "coming", "vouch", "heuristic", "default"});
   return out;
 }
 
@@ -165,7 +167,7 @@ FollowVariant FollowVariant::named(const std::string& name) {
     apply(v, resolved, name);
     return v;
   }
-  if (resolved == "weigh" || resolved == "sure" || resolved == "coming") {  // side changes, on the tour
+  if (resolved == "weigh" || resolved == "sure" || resolved == "coming" || resolved == "vouch") {  // on the tour
     v = named(resolved == "weigh" ? "meet" : "weigh");
     v.name = resolved;
     apply(v, resolved, name);
@@ -231,6 +233,7 @@ std::map<std::string, std::string> FollowVariant::to_manifest() const {
   if (weigh_look) m["variant.weigh_look"] = "1";
   if (sure_hold) m["variant.sure_hold"] = "1";
   if (coming_hold) m["variant.coming_hold"] = "1";
+  if (vouch_values) m["variant.vouch_values"] = "1";
   if (values_in_view_only) m["variant.values_in_view_only"] = "1";
   auto put = [&m](const char* key, double value) {
     char text[64];
@@ -340,6 +343,7 @@ FollowVariant FollowVariant::from_manifest(const std::map<std::string, std::stri
   v.weigh_look = flag("variant.weigh_look");
   v.sure_hold = flag("variant.sure_hold");
   v.coming_hold = flag("variant.coming_hold");
+  v.vouch_values = flag("variant.vouch_values");
   v.values_in_view_only = flag("variant.values_in_view_only");
   v.failure_walks = number("variant.failure_walks");
   v.walk_scaled_features = flag("variant.walk_scaled_features");

@@ -91,6 +91,58 @@ TEST(FollowTraining, OneStartAloneGivesThatStartsTablesOfTheFullRun) {
   EXPECT_THROW(train_follow_policies(m, all, missing, quiet), std::invalid_argument);
 }
 
+// "vouch": each start's values run against the rule alone on its own
+// training walks. The verdict and both mean returns are reported and kept in
+// the manifest; dropped values leave a visits table of zeros (the robot then
+// takes the rule's step), kept ones the learner's counts. Values that never
+// override the rule (trained too briefly for any action to count as tried)
+// return what the rule returns, and are kept. The same at any thread count.
+TEST(FollowTraining, VouchKeepsTheValuesOnlyWhereTheRuleDoesNotBeatThem) {
+  const CompiledMap m = test::loop_map();
+  const std::vector<follow::PersonTrajectory> all = trajectories_from_a_and_c(m);
+  NullProgress quiet;
+  auto trained = [&](int episodes, int threads) {
+    FollowTrainingOptions o = quick(episodes, threads);
+    o.variant = follow::FollowVariant::named("vouch");
+    return train_follow_policies(m, all, o, quiet);
+  };
+  const FollowTrainingResult brief = trained(2, 1);
+  ASSERT_EQ(brief.tables.size(), 2u);
+  for (const FollowTableResult& t : brief.tables) {
+    EXPECT_DOUBLE_EQ(t.vouch_values_return, t.vouch_rule_return) << t.start_destination;
+    EXPECT_TRUE(t.values_kept) << t.start_destination;
+    EXPECT_EQ(brief.file.manifest.at("vouch." + t.start_destination).rfind("values: ", 0), 0u);
+  }
+  const FollowTrainingResult one = trained(300, 1);
+  const FollowTrainingResult two = trained(300, 2);
+  ASSERT_EQ(one.tables.size(), 2u);
+  for (std::size_t i = 0; i < one.tables.size(); ++i) {
+    const FollowTableResult& t = one.tables[i];
+    EXPECT_TRUE(std::isfinite(t.vouch_values_return) && std::isfinite(t.vouch_rule_return));
+    EXPECT_EQ(t.values_kept, two.tables[i].values_kept);
+    EXPECT_DOUBLE_EQ(t.vouch_values_return, two.tables[i].vouch_values_return);
+    const QTable* visits = nullptr;
+    for (const NamedQTable& named : one.file.tables)
+      if (named.name == follow::visits_table_name(t.start_destination)) visits = &named.table;
+    ASSERT_NE(visits, nullptr);
+    double counted = 0.0;
+    for (int st = 0; st < visits->state_count(); ++st)
+      for (int a = 0; a < visits->action_count(st); ++a) counted += visits->value(st, a);
+    if (t.values_kept) {
+      EXPECT_TRUE(*visits == t.learning.visits);
+      EXPECT_GT(counted, 0.0);
+    } else {
+      EXPECT_EQ(counted, 0.0) << t.start_destination << ": dropped values, no action counts as tried";
+    }
+  }
+  // Without the change: no check, no verdict.
+  FollowTrainingOptions plain = quick(2, 1);
+  plain.variant = follow::FollowVariant::named("weigh");
+  const FollowTrainingResult unchecked = train_follow_policies(m, all, plain, quiet);
+  EXPECT_TRUE(std::isnan(unchecked.tables[0].vouch_values_return) && unchecked.tables[0].values_kept);
+  EXPECT_EQ(unchecked.file.manifest.count("vouch.a"), 0u);
+}
+
 TEST(FollowTraining, RejectsNoTrainingDataAndBadOptions) {
   const CompiledMap m = test::loop_map();
   std::vector<follow::PersonTrajectory> test_only =

@@ -97,6 +97,13 @@
 //   coming        (on top of weigh) a learned hold in view is taken only
 //                 while the person comes nearer (their walk to the robot's
 //                 node shorter than a step ago); one walking away is trailed.
+//   vouch         (on top of weigh) after training, each start's values are
+//                 run against the rule alone on that start's own training
+//                 walks (the path reward's return, kVouchEpisodesPerWalk
+//                 seeded episodes each, follow_training.hpp) and dropped
+//                 where the rule returns more (paired, one-sided 5 %): that
+//                 start's visit counts are zeroed, so the robot takes the
+//                 rule's step from it.
 // Changes tried on top of the default and not kept (docs/following-analysis.md):
 //   pursue        the trail heuristic, once the robot stands where the
 //                 person was lost, drives on toward the filter's predicted
@@ -154,6 +161,7 @@ struct FollowVariant {
   bool weigh_look = false;            // meet: look round only where it beats the tour (look_round_pays, "weigh")
   bool sure_hold = false;             // relative: hold only at the intercept confidence ("sure")
   bool coming_hold = false;           // relative: hold in view only for a person who comes nearer ("coming")
+  bool vouch_values = false;          // relative: per start, values only where they beat the rule in training ("vouch")
   bool values_in_view_only = false;   // relative: the learned actions only while the person is in view ("trust")
   bool hold_guard = false;            // relative: hold only while nearer the predicted destination than the person
   // "price": a failure costs this many mean training walks (0: R_max in metres).

@@ -36,6 +36,7 @@
 //
 // Episodes last until the simulation's step limit (follow_simulation.hpp);
 // the learner's step cap is raised to it where the walks are long.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -177,7 +178,19 @@ struct FollowTableResult {
   int training_trajectories = 0;
   SarsaResult learning;            // Q-table, visit counts and learning curve
   double direct_failed_pct = 0.0;  // of its training trajectories
+  // The variant's "vouch" check (follow_variant.hpp): the mean return of the
+  // learned values and of the rule alone on this start's training walks
+  // (kVouchEpisodesPerWalk seeded episodes each, the path reward, the
+  // robot's 1000 particles), and whether the values were kept (dropped where
+  // the rule returns more, paired one-sided z test at 5 %); without the
+  // check, NaN and true.
+  double vouch_values_return = std::nan("");
+  double vouch_rule_return = std::nan("");
+  bool values_kept = true;
 };
+
+// The "vouch" check's episodes per training walk, for the values and for the rule.
+inline constexpr int kVouchEpisodesPerWalk = 4;
 
 struct FollowTrainingResult {
   // Tables named by start destination (and their visit counts, named by
