@@ -43,6 +43,37 @@ follow::MeetingTour tour_for_b_or_c(double wait_min_s, double wait_max_s, double
   return follow::plan_meeting_tour(space, arrived_at_b_or_c(m, weight_b, weight_c), robot, {});
 }
 
+// The leg a -> c through the cross corridor (nodes 0 1 2 3 20 21 22 13 12
+// 11 10), for a person at its `index`-th node, walking.
+std::vector<follow::LegHypothesis> walking_a_to_c(const CompiledMap& m, std::int32_t index) {
+  std::size_t path = m.person.paths.size();
+  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
+    if (m.person.paths[i].from == 0 && m.person.paths[i].to == 2 && m.person.paths[i].nodes.size() == 11) path = i;
+  EXPECT_LT(path, m.person.paths.size());
+  std::vector<follow::LegHypothesis> h(1);
+  h[0].path = static_cast<std::int32_t>(path);
+  h[0].path_index = index;
+  h[0].weight = 1.0;
+  return h;
+}
+
+// Lost at `robot` (looked for there for `unseen_steps`), the belief
+// `filter`'s, with a prediction toward c (node 10) through `predicted`.
+follow::FollowContext lost_at(NodeId robot, int unseen_steps, NodeId predicted,
+                              const follow::GraphParticleFilter& filter) {
+  follow::FollowContext c;
+  c.robot_node = robot;
+  c.last_seen_node = robot;
+  c.last_seen_visited = true;
+  c.unseen_steps = unseen_steps;
+  c.prediction.node = predicted;
+  c.prediction.destination_node = NodeId(10);
+  c.prediction.destination = 2;
+  c.searched_destinations.assign(4, 0);
+  c.filter = &filter;
+  return c;
+}
+
 // From a (node 0) b is 9 m away and c 15 m (through the cross corridor),
 // b to c 6 m. With waits of 10-20 s the likelier c (0.6) is reached at 15 s
 // whichever comes first, met with probability 0.5; b (0.4) only in full
@@ -90,15 +121,8 @@ TEST(FollowMeeting, LeavesOutSearchedAndEmptyDestinations) {
 TEST(FollowMeeting, CountsTheWalkStillAhead) {
   const CompiledMap m = loop_with_waits(0.0, 1.0);
   const follow::FollowActionSpace space(m);
-  std::size_t path = m.person.paths.size();
-  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
-    if (m.person.paths[i].from == 0 && m.person.paths[i].to == 2 && m.person.paths[i].nodes.size() == 11) path = i;
-  ASSERT_LT(path, m.person.paths.size());
-  ASSERT_EQ(m.person.paths[path].nodes[8], NodeId(12));
-  std::vector<follow::LegHypothesis> h(1);
-  h[0].path = static_cast<std::int32_t>(path);
-  h[0].path_index = 8;
-  h[0].weight = 1.0;
+  const std::vector<follow::LegHypothesis> h = walking_a_to_c(m, 8);
+  ASSERT_EQ(m.person.paths[static_cast<std::size_t>(h[0].path)].nodes[8], NodeId(12));
   const follow::GraphParticleFilter filter = follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
   EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(11), {}).meet_probability, 1.0, 1e-9);
   EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(0), {}).meet_probability, 0.0, 1e-9);
@@ -117,16 +141,7 @@ TEST(FollowMeeting, TheLostRuleHeadsForTheToursFirstDestination) {
   const CompiledMap m = loop_with_waits(10.0, 20.0);
   const follow::FollowActionSpace space(m);
   const follow::GraphParticleFilter filter = arrived_at_b_or_c(m, 0.4, 0.6);
-  follow::FollowContext c;
-  c.robot_node = NodeId(3);
-  c.last_seen_node = NodeId(3);
-  c.last_seen_visited = true;
-  c.unseen_steps = 8;
-  c.prediction.node = NodeId(13);
-  c.prediction.destination_node = NodeId(10);
-  c.prediction.destination = 2;
-  c.searched_destinations.assign(4, 0);
-  c.filter = &filter;
+  follow::FollowContext c = lost_at(NodeId(3), 8, NodeId(13), filter);
   follow::FollowVariant v;
   v.heuristic = follow::FollowHeuristic::kTrail;
   v.search_steps = 8;
@@ -151,15 +166,8 @@ TEST(FollowMeeting, TheLostRuleHeadsForTheToursFirstDestination) {
 TEST(FollowMeeting, ALookRoundPaysOnlyWhereItCanSeeThePerson) {
   const CompiledMap m = loop_with_waits(0.0, 1.0);
   const follow::FollowActionSpace space(m);
-  std::size_t path = m.person.paths.size();
-  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
-    if (m.person.paths[i].from == 0 && m.person.paths[i].to == 2 && m.person.paths[i].nodes.size() == 11) path = i;
-  ASSERT_LT(path, m.person.paths.size());
-  ASSERT_EQ(m.person.paths[path].nodes[5], NodeId(21));
-  std::vector<follow::LegHypothesis> h(1);
-  h[0].path = static_cast<std::int32_t>(path);
-  h[0].path_index = 5;
-  h[0].weight = 1.0;
+  const std::vector<follow::LegHypothesis> h = walking_a_to_c(m, 5);
+  ASSERT_EQ(m.person.paths[static_cast<std::size_t>(h[0].path)].nodes[5], NodeId(21));
   const follow::GraphParticleFilter filter = follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
   ASSERT_NEAR(filter.speed_mps(), 0.85, 1e-9);
   ASSERT_TRUE(std::binary_search(m.visible_nodes[3].begin(), m.visible_nodes[3].end(), NodeId(21)));
@@ -184,25 +192,9 @@ TEST(FollowMeeting, ALookRoundPaysOnlyWhereItCanSeeThePerson) {
 TEST(FollowMeeting, TheWeighedRuleSkipsALookRoundThatCannotSeeThePerson) {
   const CompiledMap m = loop_with_waits(0.0, 1.0);
   const follow::FollowActionSpace space(m);
-  std::size_t path = m.person.paths.size();
-  for (std::size_t i = 0; i < m.person.paths.size(); ++i)
-    if (m.person.paths[i].from == 0 && m.person.paths[i].to == 2 && m.person.paths[i].nodes.size() == 11) path = i;
-  ASSERT_LT(path, m.person.paths.size());
-  std::vector<follow::LegHypothesis> h(1);
-  h[0].path = static_cast<std::int32_t>(path);
-  h[0].path_index = 5;
-  h[0].weight = 1.0;
+  const std::vector<follow::LegHypothesis> h = walking_a_to_c(m, 5);
   const follow::GraphParticleFilter filter = follow::GraphParticleFilter::create_from(m, h, sim::Rng(5));
-  follow::FollowContext c;
-  c.robot_node = NodeId(16);
-  c.last_seen_node = NodeId(16);
-  c.last_seen_visited = true;
-  c.unseen_steps = 1;
-  c.prediction.node = NodeId(22);
-  c.prediction.destination_node = NodeId(10);
-  c.prediction.destination = 2;
-  c.searched_destinations.assign(4, 0);
-  c.filter = &filter;
+  const follow::FollowContext c = lost_at(NodeId(16), 1, NodeId(22), filter);
   follow::FollowVariant v;
   v.heuristic = follow::FollowHeuristic::kTrail;
   v.search_steps = 8;
