@@ -74,6 +74,12 @@ std::vector<double> vouch_returns(const CompiledMap& map, const follow::FollowAc
   return out;
 }
 
+double mean_of(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
 // The one-sided 5 % point of the standard normal: the rule must be better
 // than the values by more than chance before the values are dropped.
 constexpr double kVouchZ = 1.6448536269514722;
@@ -90,12 +96,6 @@ bool rule_beats_values(const std::vector<double>& values, const std::vector<doub
   var /= static_cast<double>(n - 1);
   if (!(var > 0.0)) return mean > 0.0;
   return mean / std::sqrt(var / static_cast<double>(n)) > kVouchZ;
-}
-
-double mean_of(const std::vector<double>& v) {
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
 }
 
 }  // namespace
@@ -380,13 +380,8 @@ FollowTrainingResult train_follow_policies(const CompiledMap& map,
       t.vouch_values_return = mean_of(with_values);
       t.vouch_rule_return = mean_of(with_rule);
       t.values_kept = !rule_beats_values(with_values, with_rule);
-      if (!t.values_kept) {
-        std::vector<int> layout;
-        layout.reserve(static_cast<std::size_t>(t.learning.visits.state_count()));
-        for (int st = 0; st < t.learning.visits.state_count(); ++st)
-          layout.push_back(t.learning.visits.action_count(st));
-        t.learning.visits = QTable(layout, 0.0);
-      }
+      if (!t.values_kept)
+        std::fill(t.learning.visits.mutable_values().begin(), t.learning.visits.mutable_values().end(), 0.0);
       char verdict[160];
       std::snprintf(verdict, sizeof verdict, "%s: values %.17g, rule %.17g", t.values_kept ? "values" : "rule",
                     t.vouch_values_return, t.vouch_rule_return);

@@ -38,11 +38,15 @@ bool detoured(const FollowActionSpace& space, const FollowContext& context, doub
   return space.robot_distance_to_m(space.robot_proxy(target), destination) > (1.0 + ratio) * walk_m;
 }
 
-// With `meet`, lost: the first destination of the meeting tour (invalid when
-// the variant plans none or no destination holds particle weight).
-NodeId meeting_target(const FollowActionSpace& space, const FollowContext& context, const FollowVariant& variant) {
-  if (!variant.meet_tour || context.person_visible || context.filter == nullptr) return NodeId();
-  const MeetingTour tour = plan_meeting_tour(space, *context.filter, context.robot_node, context.searched_destinations);
+// With `meet`, lost: the meeting tour (empty when the variant plans none or
+// no destination holds particle weight).
+MeetingTour meeting_tour(const FollowActionSpace& space, const FollowContext& context, const FollowVariant& variant) {
+  if (!variant.meet_tour || context.person_visible || context.filter == nullptr) return {};
+  return plan_meeting_tour(space, *context.filter, context.robot_node, context.searched_destinations);
+}
+
+// The tour's first destination (invalid for an empty tour).
+NodeId first_stop(const FollowContext& context, const MeetingTour& tour) {
   if (tour.destinations.empty()) return NodeId();
   return context.filter->map().destinations[static_cast<std::size_t>(tour.destinations.front())].node;
 }
@@ -70,7 +74,8 @@ FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowC
     }
     // Trailing the person on a way the robot cannot take: meet them instead.
     const NodeId trailed = visible ? context.person_node : context.last_seen_node;
-    const NodeId meeting = meeting_target(space, context, variant);
+    const MeetingTour tour = meeting_tour(space, context, variant);
+    const NodeId meeting = first_stop(context, tour);
     if (!context.predicted_destination_searched && detoured(space, context, variant.detour_ratio, trailed) &&
         step_to(space, context.robot_node, meeting.valid() ? meeting : context.prediction.destination_node, out))
       return out;
@@ -81,7 +86,7 @@ FollowAction follow_heuristic_step(const FollowActionSpace& space, const FollowC
     if (!variant.pursue && context.unseen_steps < variant.search_steps &&
         !(variant.weigh_look && meeting.valid() &&
           !look_round_pays(space, *context.filter, context.robot_node, context.searched_destinations,
-                           (variant.search_steps - context.unseen_steps) * context.filter->dt_s())))
+                           (variant.search_steps - context.unseen_steps) * context.filter->dt_s(), tour)))
       return FollowAction::observe();
     if (meeting.valid()) {
       // Lost and looked for: search the destinations in the tour's order

@@ -145,7 +145,7 @@ MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticl
 }
 
 bool look_round_pays(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
-                     const std::vector<std::uint8_t>& searched, double look_s) {
+                     const std::vector<std::uint8_t>& searched, double look_s, const MeetingTour& now) {
   const CompiledMap& map = filter.map();
   if (!robot.valid() || robot.index() >= map.visible_nodes.size()) return true;
   const std::vector<NodeId>& view = map.visible_nodes[robot.index()];  // sorted
@@ -161,8 +161,7 @@ bool look_round_pays(const FollowActionSpace& space, const GraphParticleFilter& 
     seen_now += weights[i] * (1.0 - missed[i]);
   }
   const double look = seen_now + best_tour(space, filter, robot, searched, look_s, missed).meet_probability;
-  const double go = best_tour(space, filter, robot, searched, 0.0, {}).meet_probability;
-  return look >= go - 1e-9;
+  return look >= now.meet_probability - 1e-9;
 }
 
 }  // namespace foresight::follow

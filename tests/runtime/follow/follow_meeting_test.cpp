@@ -74,6 +74,12 @@ follow::FollowContext lost_at(NodeId robot, int unseen_steps, NodeId predicted,
   return c;
 }
 
+// look_round_pays from `robot`, nothing searched, against the tour planned from there.
+bool look_pays(const follow::FollowActionSpace& space, const follow::GraphParticleFilter& filter, NodeId robot,
+               double look_s) {
+  return follow::look_round_pays(space, filter, robot, {}, look_s, follow::plan_meeting_tour(space, filter, robot, {}));
+}
+
 // From a (node 0) b is 9 m away and c 15 m (through the cross corridor),
 // b to c 6 m. With waits of 10-20 s the likelier c (0.6) is reached at 15 s
 // whichever comes first, met with probability 0.5; b (0.4) only in full
@@ -174,16 +180,16 @@ TEST(FollowMeeting, ALookRoundPaysOnlyWhereItCanSeeThePerson) {
   ASSERT_FALSE(std::binary_search(m.visible_nodes[16].begin(), m.visible_nodes[16].end(), NodeId(21)));
   EXPECT_NEAR(follow::plan_meeting_tour(space, filter, NodeId(16), {}).meet_probability, 1.0 - (9.0 - 7.5 / 0.85),
               1e-9);
-  EXPECT_TRUE(follow::look_round_pays(space, filter, NodeId(3), {}, 12.0));
-  EXPECT_FALSE(follow::look_round_pays(space, filter, NodeId(16), {}, 12.0));
+  EXPECT_TRUE(look_pays(space, filter, NodeId(3), 12.0));
+  EXPECT_FALSE(look_pays(space, filter, NodeId(16), 12.0));
   // A look so short that the tour loses nothing by it: ties go to the look round.
-  EXPECT_TRUE(follow::look_round_pays(space, filter, NodeId(16), {}, 0.0));
+  EXPECT_TRUE(look_pays(space, filter, NodeId(16), 0.0));
   // On their last leg the person stays at c for good: the look round costs nothing.
   CompiledMap once = m;
   once.person.human.visits = 1;
   const follow::FollowActionSpace space_once(once);
-  EXPECT_TRUE(follow::look_round_pays(space_once, follow::GraphParticleFilter::create_from(once, h, sim::Rng(5)),
-                                      NodeId(16), {}, 12.0));
+  const follow::GraphParticleFilter last_leg = follow::GraphParticleFilter::create_from(once, h, sim::Rng(5));
+  EXPECT_TRUE(look_pays(space_once, last_leg, NodeId(16), 12.0));
 }
 
 // The rule with `meet` and `weigh`, just lost at node 16 with the person of

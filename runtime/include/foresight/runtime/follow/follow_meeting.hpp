@@ -51,11 +51,12 @@ MeetingTour plan_meeting_tour(const FollowActionSpace& space, const GraphParticl
 //   P(look) = D + P(tour after look_s | not seen),
 // D = sum_i w_i [n_i in O_robot] (1 - P_fn(|n_i - robot|)) the chance the
 // 360° view sees them now, the tour's particles weighted by their chance of
-// being missed; setting off now meets them with P(tour now). True when the
-// look round is worth at least as much (ties to the look round, the rule's
-// step). A person who walked on behind a wall is not in O_robot: looking
-// round for them only loses time.
+// being missed; setting off now meets them with P(tour now), the meet
+// probability of `now` (plan_meeting_tour's tour from `robot`, which the
+// caller has planned already). True when the look round is worth at least as
+// much (ties to the look round, the rule's step). A person who walked on
+// behind a wall is not in O_robot: looking round for them only loses time.
 bool look_round_pays(const FollowActionSpace& space, const GraphParticleFilter& filter, NodeId robot,
-                     const std::vector<std::uint8_t>& searched, double look_s);
+                     const std::vector<std::uint8_t>& searched, double look_s, const MeetingTour& now);
 
 }  // namespace foresight::follow

@@ -84,7 +84,7 @@
 //                 view; lost, the rule's step (the meeting tour): the
 //                 relative state describes the predicted destination, not
 //                 the tour over all of them that the rule plans.
-// A side change on top of "meet" (docs/following-analysis.md):
+// Side changes on top of "meet" (docs/following-analysis.md):
 //   weigh         the look round where the person was lost is kept only
 //                 while it gives at least the tour's chance of meeting them
 //                 (follow_meeting.hpp, look_round_pays): a person who walked
